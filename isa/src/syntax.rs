@@ -568,6 +568,7 @@ pub fn parse_line(line: &str) -> Result<Option<Parsed>, LineMessage> {
         };
         operands.push(operand);
     }
+    c.eat(',');
     if !c.at_end() {
         return Err(LineMessage::new(c.col(), format!(
             "too many operands for `{first}`: it takes `{first} {}`", op.info().shape.syntax
