@@ -1,0 +1,105 @@
+//! The functional (untimed) runner: every thread runs the program to `HALT`, round-robin in
+//! slices, with no timing model. It gives the same image as the cycle-level model, much faster.
+//!
+//! Threads take turns in global order, each running up to [`SLICE`] instructions (or until
+//! it blocks at a barrier or halts), so atomically fetched work is spread over all threads
+//! and barriers make progress. In this mode a thread's "cycle" (`CLOCK`, `--stop-cycle`) is
+//! its instruction count.
+
+use crate::machine::thread::ThreadStatus;
+use crate::machine::{Fault, FaultKind, Machine, Outcome};
+use trax_isa::opcode::OPCODES;
+
+/// Instructions a thread runs before the next thread's turn.
+pub const SLICE: u32 = 64;
+
+/// How a run ended when no thread faulted.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RunEnd {
+    /// Every thread reached `HALT`.
+    AllHalted,
+    /// `--stop-cycle` was reached first; the listed threads (global index, PC) had not halted.
+    StopCycle { cycle: u64, running: Vec<(u32, u32)> },
+}
+
+/// Counts from a functional run.
+#[derive(Clone, Debug)]
+pub struct FunctionalStats {
+    /// Instructions executed, all threads.
+    pub instructions: u64,
+    /// Executions per opcode (indexed by `Opcode as usize`).
+    pub per_opcode: Vec<u64>,
+    /// Executions per thread.
+    pub per_thread: Vec<u64>,
+    /// Executions per instruction (indexed by PC), for profiles.
+    pub per_pc: Vec<u64>,
+    /// The largest per-thread instruction count (the functional mode's "cycles").
+    pub max_thread_instructions: u64,
+}
+
+/// Run every thread to `HALT` (or to `stop_cycle` instructions per thread).
+pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, FunctionalStats), Fault> {
+    let n = m.threads.len();
+    let mut per_opcode = vec![0u64; OPCODES.len()];
+    let mut per_pc = vec![0u64; m.code.len()];
+    let limit = m.config.max_thread_instructions;
+    let stop = stop_cycle.unwrap_or(u64::MAX);
+    let mut stopped = vec![false; n];
+    loop {
+        let mut progress = false;
+        let mut running = 0;
+        for t in 0..n {
+            if m.threads[t].status == ThreadStatus::Halted || stopped[t] {
+                continue;
+            }
+            running += 1;
+            for _ in 0..SLICE {
+                let th = &mut m.threads[t];
+                if th.executed >= stop {
+                    stopped[t] = true;
+                    break;
+                }
+                if th.executed >= limit {
+                    return Err(m.fault(t, FaultKind::InstructionLimit { limit }));
+                }
+                th.clock = th.executed;
+                let pc = th.pc as usize;
+                match m.step(t) {
+                    Outcome::Done => {
+                        progress = true;
+                        per_pc[pc] += 1;
+                        per_opcode[m.code[pc].op as usize] += 1;
+                    }
+                    Outcome::Halt => {
+                        progress = true;
+                        break;
+                    }
+                    Outcome::Blocked => break,
+                    Outcome::Fault(k) => return Err(m.fault(t, k)),
+                }
+            }
+        }
+        if running == 0 {
+            break;
+        }
+        if !progress {
+            if stopped.iter().any(|&s| s) {
+                break; // the remaining threads wait for stopped ones
+            }
+            let t = (0..n).find(|&t| m.threads[t].status == ThreadStatus::Running).unwrap_or(0);
+            return Err(m.fault(t, FaultKind::Deadlock));
+        }
+    }
+    let per_thread: Vec<u64> = m.threads.iter().map(|t| t.executed).collect();
+    let stats = FunctionalStats {
+        instructions: per_thread.iter().sum(),
+        max_thread_instructions: per_thread.iter().copied().max().unwrap_or(0),
+        per_thread,
+        per_opcode,
+        per_pc,
+    };
+    let running: Vec<(u32, u32)> =
+        m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
+    let end = if running.is_empty() { RunEnd::AllHalted } else { RunEnd::StopCycle { cycle: stop, running } };
+    Ok((end, stats))
+}

@@ -1,0 +1,168 @@
+//! The architectural state of a TRaX chip and how it is built from a program and a memory
+//! image: per-thread registers and local stores, shared global memory, global registers.
+//!
+//! Both execution modes drive the same state through [`exec::execute`]: the functional
+//! runner ([`crate::functional`]) and the cycle-level model. An instruction's effect is
+//! computed when it issues; timing is modelled separately, as in simtrax.
+
+pub mod debug_print;
+pub mod exec;
+pub mod fault;
+pub mod thread;
+
+use crate::machine::fault::LoadError;
+use std::io::Write;
+use std::sync::Arc;
+use thread::Thread;
+use trax_isa::opcode::Kind;
+use trax_isa::{MachInst, Program, regs};
+
+pub use exec::{Outcome, execute};
+pub use fault::{Fault, FaultKind};
+
+/// Bytes of local store per thread.
+pub const LOCAL_STORE_BYTES: usize = 32 * 1024;
+
+/// Machine shape and limits.
+#[derive(Clone, Debug)]
+pub struct MachineConfig {
+    /// Registers per thread (`--num-regs`).
+    pub num_regs: usize,
+    /// TMs per L2 (`--num-TMs`).
+    pub num_tms: u32,
+    /// Thread processors per TM (`--num-thread-procs`).
+    pub threads_per_tm: u32,
+    /// L2 clusters (`--num-l2s`).
+    pub num_l2s: u32,
+    /// Global registers (`--num-globals`).
+    pub num_globals: usize,
+    /// A thread that executes more instructions than this faults (runaway-loop guard).
+    pub max_thread_instructions: u64,
+}
+
+impl Default for MachineConfig {
+    fn default() -> Self {
+        MachineConfig {
+            num_regs: regs::DEFAULT_NUM_REGS,
+            num_tms: 1,
+            threads_per_tm: 1,
+            num_l2s: 1,
+            num_globals: 8,
+            max_thread_instructions: 1 << 32,
+        }
+    }
+}
+
+impl MachineConfig {
+    /// Threads on the whole chip.
+    pub fn total_threads(&self) -> usize {
+        (self.num_tms * self.threads_per_tm * self.num_l2s) as usize
+    }
+}
+
+/// State shared by all threads.
+pub struct Shared {
+    /// Global memory, one word per address.
+    pub gmem: Vec<u32>,
+    /// Global registers.
+    pub globals: Vec<u32>,
+    /// Threads on the chip (for `INC_RESET`).
+    pub total_threads: u32,
+    /// Where `PRINT` and `PRINTF` write.
+    pub out: Box<dyn Write + Send>,
+    /// Register names, for `PRINT`.
+    pub reg_names: Arc<Vec<String>>,
+    /// Index of `$sp`, for the stack-overflow check.
+    pub sp_reg: Option<u16>,
+    /// Lowest address the stack may reach (the end of the data segment).
+    pub stack_limit: u32,
+    /// Whether the program wrote to a register named `$zero` (reported once at the end).
+    pub wrote_zero: bool,
+}
+
+/// A whole chip's architectural state.
+pub struct Machine {
+    /// The program.
+    pub program: Arc<Program>,
+    /// Its instructions.
+    pub code: Vec<MachInst>,
+    /// Threads in global order: L2 cluster, then TM, then thread processor.
+    pub threads: Vec<Thread>,
+    /// Shared state.
+    pub shared: Shared,
+    /// Shape and limits.
+    pub config: MachineConfig,
+}
+
+impl Machine {
+    /// Build the machine: check the program against the configuration, copy the data
+    /// segment into every local store, and point every thread at instruction 0.
+    pub fn new(program: Arc<Program>, gmem: Vec<u32>, config: MachineConfig, out: Box<dyn Write + Send>) -> Result<Machine, LoadError> {
+        check_program(&program, &config)?;
+        let total = config.total_threads();
+        let mut threads = Vec::with_capacity(total);
+        let mut gid = 0u32;
+        for l2 in 0..config.num_l2s {
+            for tm in 0..config.num_tms {
+                for tp in 0..config.threads_per_tm {
+                    let global_tm = tm + config.num_tms * l2;
+                    threads.push(Thread::new(gid, global_tm, tp, l2, config.num_regs, &program.data));
+                    gid += 1;
+                }
+            }
+        }
+        let shared = Shared {
+            gmem,
+            globals: vec![0; config.num_globals],
+            total_threads: total as u32,
+            out,
+            reg_names: Arc::new(program.reg_names.clone()),
+            sp_reg: program.reg_index("$sp"),
+            stack_limit: program.data.len() as u32,
+            wrote_zero: false,
+        };
+        Ok(Machine { code: program.insts.clone(), program, threads, shared, config })
+    }
+
+    /// Execute one instruction of thread `t` (at its current PC).
+    #[inline]
+    pub fn step(&mut self, t: usize) -> Outcome {
+        let th = &mut self.threads[t];
+        let Some(inst) = self.code.get(th.pc as usize) else {
+            return Outcome::Fault(FaultKind::PcOutOfRange { pc: th.pc });
+        };
+        execute(th, &mut self.shared, *inst)
+    }
+
+    /// A fault report for thread `t` at its current PC.
+    pub fn fault(&self, t: usize, kind: FaultKind) -> Fault {
+        let th = &self.threads[t];
+        Fault::new(kind, th, &self.program)
+    }
+}
+
+/// Refuse programs that use more registers than the machine has.
+fn check_program(p: &Program, c: &MachineConfig) -> Result<(), LoadError> {
+    if p.reg_names.len() > c.num_regs {
+        return Err(LoadError::TooManyRegisters { declared: p.reg_names.len(), num_regs: c.num_regs });
+    }
+    for (pc, inst) in p.insts.iter().enumerate() {
+        let info = inst.op.info();
+        let mut a = 0;
+        for k in info.shape.kinds {
+            let reg = match k {
+                Kind::RegIdx => Some(inst.args[a]),
+                Kind::Mem => Some(inst.args[a + 1]),
+                Kind::Def | Kind::Use | Kind::UseDef | Kind::Link => Some(inst.args[a]),
+                _ => None,
+            };
+            if let Some(r) = reg {
+                if r < 0 || r as usize >= c.num_regs {
+                    return Err(LoadError::RegisterOutOfRange { pc, reg: r, num_regs: c.num_regs, text: p.inst_text(pc) });
+                }
+            }
+            a += k.arg_count();
+        }
+    }
+    Ok(())
+}

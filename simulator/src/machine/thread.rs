@@ -1,0 +1,90 @@
+//! One thread processor's architectural state.
+
+use super::LOCAL_STORE_BYTES;
+use trax_isa::regs;
+
+/// What a thread is doing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ThreadStatus {
+    /// Executing.
+    Running,
+    /// Reached `HALT`.
+    Halted,
+}
+
+/// drand48's multiplier, increment and default seed.
+const RAND_A: u64 = 0x5DEE_CE66D;
+const RAND_C: u64 = 0xB;
+// glibc's drand48 state before any seeding call is all zeros.
+const RAND_SEED: u64 = 0;
+const RAND_MASK: u64 = (1 << 48) - 1;
+
+/// Registers, local store, PC pair and FP flag of one thread.
+pub struct Thread {
+    /// Register file (`--num-regs` words).
+    pub regs: Box<[u32]>,
+    /// Local store (32 KiB, byte-addressed, little-endian).
+    pub local: Box<[u8]>,
+    /// The instruction to execute next.
+    pub pc: u32,
+    /// The one after it: PC + 1, or a branch target once a branch has executed (the
+    /// instruction at `pc` is then the branch's delay slot).
+    pub npc: u32,
+    /// The hidden FP condition flag.
+    pub fcc: bool,
+    /// drand48 state of this thread's `RAND` stream.
+    pub rand: u64,
+    /// Running or halted.
+    pub status: ThreadStatus,
+    /// Instructions executed.
+    pub executed: u64,
+    /// The value `CLOCK` returns (the TM's cycle; the instruction count in functional mode).
+    pub clock: u64,
+    /// Global thread index.
+    pub gid: u32,
+    /// Global TM index.
+    pub tm: u32,
+    /// Thread index within the TM.
+    pub tp: u32,
+}
+
+impl Thread {
+    /// A thread at instruction 0 with the data segment at local address 0.
+    ///
+    /// simtrax leaves registers and the rest of the local store as host garbage; here they
+    /// are zero, so runs are deterministic. Registers 1-3 hold the ids, as on simtrax.
+    pub fn new(gid: u32, tm: u32, tp: u32, l2: u32, num_regs: usize, data: &[u8]) -> Thread {
+        let mut regs_ = vec![0u32; num_regs].into_boxed_slice();
+        regs_[regs::TID as usize] = tp;
+        regs_[regs::CID as usize] = tm;
+        regs_[regs::L2ID as usize] = l2;
+        let mut local = vec![0u8; LOCAL_STORE_BYTES].into_boxed_slice();
+        local[..data.len()].copy_from_slice(data);
+        // Thread 0's stream is drand48's default one, as simtrax's single shared stream
+        // starts; the others are offset so every thread gets its own deterministic stream
+        // whatever the interleaving of threads.
+        let rand = RAND_SEED.wrapping_add((gid as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)) & RAND_MASK;
+        Thread { regs: regs_, local, pc: 0, npc: 1, fcc: false, rand, status: ThreadStatus::Running, executed: 0, clock: 0, gid, tm, tp }
+    }
+
+    /// The next value of this thread's drand48 stream, in [0, 1).
+    pub fn next_rand(&mut self) -> f64 {
+        self.rand = (RAND_A.wrapping_mul(self.rand).wrapping_add(RAND_C)) & RAND_MASK;
+        self.rand as f64 / (1u64 << 48) as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thread_zero_follows_drand48() {
+        // drand48()'s first value with the default seed (simtrax reports 3.9e-14)
+        let mut t = Thread::new(0, 0, 0, 0, 8, &[]);
+        let v = t.next_rand();
+        assert!((v - 3.907985046680551e-14).abs() < 1e-20, "{v}");
+        let mut u = Thread::new(1, 0, 1, 0, 8, &[]);
+        assert_ne!(u.next_rand(), v);
+    }
+}
