@@ -5,6 +5,7 @@
 //! * [`scene`]: OBJ/MTL/view/light loading, the BVH builder and the global-memory image.
 //! * [`output`]: framebuffer to PNG/PPM.
 
+pub mod config;
 pub mod functional;
 pub mod machine;
 pub mod output;
