@@ -12,6 +12,7 @@
 
 pub mod assemble;
 pub mod diag;
+pub mod doc;
 pub mod intrinsics;
 pub mod opcode;
 pub mod preamble;

@@ -1,0 +1,209 @@
+//! The `traxsim` command line: simtrax's option names (so a simtrax user can switch) plus
+//! traxsim's own. Options that only the cycle-level model uses are accepted by every mode.
+
+use clap::Parser;
+use std::path::PathBuf;
+
+/// Memory-image layout choice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum LayoutArg {
+    /// Only the regions the scene needs (header, framebuffer, materials, BVH, triangles,
+    /// camera, background, light).
+    Compact,
+    /// simtrax's layout, region for region (z-buffer, texture coordinates, normals, per-node
+    /// arrays, permutation and Hammersley tables), for kernels that read them.
+    Simtrax,
+}
+
+/// Simulate a TRaX kernel: load TRaX assembly and a scene, run every thread, write the image.
+#[derive(Parser, Debug, Clone)]
+#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.")]
+pub struct Args {
+    /// The kernel's TRaX assembly file.
+    #[arg(value_name = "KERNEL.s")]
+    pub kernel: Option<PathBuf>,
+    /// The kernel's assembly file (simtrax's name for the positional argument).
+    #[arg(long = "load-assembly", value_name = "FILE")]
+    pub load_assembly: Option<PathBuf>,
+
+    // ---- scene ----
+    /// Wavefront OBJ model (materials from its `mtllib`).
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// simtrax camera file (15 numbers); without it the model's bounds are framed.
+    #[arg(long = "view-file", value_name = "FILE")]
+    pub view_file: Option<PathBuf>,
+    /// simtrax point-light file (3 numbers); without it a light is placed automatically.
+    #[arg(long = "light-file", value_name = "FILE")]
+    pub light_file: Option<PathBuf>,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 128)]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 128)]
+    pub height: u32,
+    /// Ray epsilon stored in header word 18.
+    #[arg(long, default_value_t = 1e-4)]
+    pub epsilon: f32,
+    /// Samples per pixel (header word 17).
+    #[arg(long = "num-samples", default_value_t = 1)]
+    pub num_samples: u32,
+    /// Ray depth (header word 16).
+    #[arg(long = "ray-depth", default_value_t = 1)]
+    pub ray_depth: u32,
+    /// Far plane stored in camera word 33.
+    #[arg(long = "far-value", default_value_t = 1000.0)]
+    pub far_value: f32,
+    /// Background colour written to the background record (r g b).
+    #[arg(long, num_args = 3, value_names = ["R", "G", "B"], default_values_t = [0.561f32, 0.729, 0.988])]
+    pub background: Vec<f32>,
+    /// No scene: only the header and the framebuffer are loaded.
+    #[arg(long = "no-scene")]
+    pub no_scene: bool,
+    /// Memory-image layout.
+    #[arg(long, value_enum, default_value_t = LayoutArg::Compact)]
+    pub layout: LayoutArg,
+    /// Largest number of triangles in a BVH leaf.
+    #[arg(long = "max-leaf-size", default_value_t = 8)]
+    pub max_leaf_size: u32,
+    /// Free words of global memory after the image (a heap for kernels that want one).
+    #[arg(long = "heap-words", default_value_t = 0)]
+    pub heap_words: u32,
+    /// Write the BVH down to this depth as Graphviz dot to bvh.dot (or --dot-file).
+    #[arg(long = "write-dot", value_name = "DEPTH")]
+    pub write_dot: Option<u32>,
+    /// File for --write-dot.
+    #[arg(long = "dot-file", default_value = "bvh.dot")]
+    pub dot_file: PathBuf,
+
+    // ---- machine ----
+    /// simtrax config file (functional-unit latencies and widths, caches, memory).
+    #[arg(long = "config-file", value_name = "FILE")]
+    pub config_file: Option<PathBuf>,
+    /// Thread multiprocessors per L2.
+    #[arg(long = "num-TMs", visible_alias = "num-cores", default_value_t = 1)]
+    pub num_tms: u32,
+    /// Thread processors per TM.
+    #[arg(long = "num-thread-procs", default_value_t = 1)]
+    pub num_thread_procs: u32,
+    /// L2 clusters.
+    #[arg(long = "num-l2s", default_value_t = 1)]
+    pub num_l2s: u32,
+    /// Registers per thread.
+    #[arg(long = "num-regs", default_value_t = 128)]
+    pub num_regs: usize,
+    /// Global registers (atomics, barriers).
+    #[arg(long = "num-globals", default_value_t = 8)]
+    pub num_globals: usize,
+    /// Stop after this many cycles (instructions per thread in functional mode).
+    #[arg(long = "stop-cycle", value_name = "N")]
+    pub stop_cycle: Option<u64>,
+    /// A thread that executes more instructions than this stops with an error.
+    #[arg(long = "max-instructions", default_value_t = 1 << 32)]
+    pub max_instructions: u64,
+    /// Run the untimed functional model.
+    #[arg(long)]
+    pub functional: bool,
+
+    // ---- output ----
+    /// Image file (PNG, or PPM for a .ppm name).
+    #[arg(long, short = 'o', value_name = "PATH")]
+    pub output: Option<PathBuf>,
+    /// simtrax's output naming: PREFIX.ppm (PREFIX.png with --use-png-ext).
+    #[arg(long = "output-prefix", value_name = "PREFIX")]
+    pub output_prefix: Option<String>,
+    /// With --output-prefix, write PNG instead of PPM.
+    #[arg(long = "use-png-ext")]
+    pub use_png_ext: bool,
+    /// Write no image.
+    #[arg(long = "no-png")]
+    pub no_png: bool,
+    /// Write the memory image (raw little-endian words) to --mem-file and exit.
+    #[arg(long = "write-mem-file")]
+    pub write_mem_file: bool,
+    /// File for --write-mem-file.
+    #[arg(long = "mem-file", default_value = "memory.mem")]
+    pub mem_file: PathBuf,
+    /// Write global memory after the run (raw little-endian words) to FILE.
+    #[arg(long = "dump-memory", value_name = "FILE")]
+    pub dump_memory: Option<PathBuf>,
+    /// Print the assembler's symbol table.
+    #[arg(long = "print-symbols")]
+    pub print_symbols: bool,
+    /// Suppress the statistics report.
+    #[arg(long = "no-cpi")]
+    pub no_cpi: bool,
+
+    // ---- cycle-level model options (see docs/traxsim.md) ----
+    /// Instruction caches per TM.
+    #[arg(long = "num-icaches", default_value_t = 1)]
+    pub num_icaches: u32,
+    /// Banks per instruction cache.
+    #[arg(long = "num-icache-banks", default_value_t = 1)]
+    pub num_icache_banks: u32,
+    /// Host threads for the simulation (0: the available cores).
+    #[arg(long = "sim-threads", visible_alias = "simulation-threads", default_value_t = 0)]
+    pub sim_threads: usize,
+    /// Fixed-latency DRAM (the MEMORY line's latency) instead of the banked DRAM model.
+    #[arg(long = "disable-usimm")]
+    pub disable_usimm: bool,
+    /// Clock for frames per second and rays per second, in MHz.
+    #[arg(long = "clock-mhz", default_value_t = 1000.0)]
+    pub clock_mhz: f64,
+    /// Write the statistics as JSON to FILE.
+    #[arg(long = "stats-json", value_name = "FILE")]
+    pub stats_json: Option<PathBuf>,
+    /// Write a per-instruction and per-source-line profile to FILE.
+    #[arg(long = "profile", value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+    /// Per-cycle issue trace (1: what each thread issued or why it stalled).
+    #[arg(long = "issue-verbosity", default_value_t = 0)]
+    pub issue_verbosity: u32,
+    /// Limit the issue trace to cycles FROM..TO.
+    #[arg(long = "trace-cycles", value_name = "FROM..TO")]
+    pub trace_cycles: Option<String>,
+    /// simtrax's USIMM config file (accepted for compatibility; see docs/traxsim.md).
+    #[arg(long = "usimm-config", value_name = "FILE", hide = true)]
+    pub usimm_config: Option<PathBuf>,
+    /// simtrax's DRAM timing file (accepted for compatibility).
+    #[arg(long = "vi-file", value_name = "FILE", hide = true)]
+    pub vi_file: Option<PathBuf>,
+    /// simtrax's cache area tables (accepted for compatibility; traxsim reports no area).
+    #[arg(long = "dcacheparams", value_name = "FILE", hide = true)]
+    pub dcacheparams: Option<PathBuf>,
+    /// simtrax's icache area tables (accepted for compatibility).
+    #[arg(long = "icacheparams", value_name = "FILE", hide = true)]
+    pub icacheparams: Option<PathBuf>,
+    /// More detail in the report.
+    #[arg(long)]
+    pub verbose: bool,
+}
+
+impl Args {
+    /// The kernel path from the positional argument or `--load-assembly`.
+    pub fn kernel_path(&self) -> Result<PathBuf, String> {
+        match (&self.kernel, &self.load_assembly) {
+            (Some(a), Some(b)) if a != b => Err(format!("two kernels given: `{}` and `{}`", a.display(), b.display())),
+            (Some(a), _) | (None, Some(a)) => Ok(a.clone()),
+            (None, None) => Err("no kernel given: pass `traxsim KERNEL.s` or `--load-assembly KERNEL.s`".into()),
+        }
+    }
+
+    /// Where to write the image, if anywhere.
+    pub fn image_path(&self) -> Option<PathBuf> {
+        if self.no_png {
+            return None;
+        }
+        if let Some(o) = &self.output {
+            return Some(o.clone());
+        }
+        Some(match &self.output_prefix {
+            Some(p) => {
+                let ext = if self.use_png_ext { "png" } else { "ppm" };
+                // simtrax adds no extension to a prefix that already ends in it
+                if p.ends_with(ext) { PathBuf::from(p) } else { PathBuf::from(format!("{p}.{ext}")) }
+            }
+            None => PathBuf::from("out.png"),
+        })
+    }
+}
