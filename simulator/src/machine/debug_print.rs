@@ -5,8 +5,8 @@
 
 use super::fault::FaultKind;
 use super::thread::Thread;
-use super::{LOCAL_STORE_BYTES, Shared};
-use std::io::Write;
+use super::LOCAL_STORE_BYTES;
+use super::env::Env;
 
 /// C's `%f` of a float promoted to double (glibc spelling of infinities and NaNs).
 pub fn c_float(v: f64, precision: usize) -> String {
@@ -21,18 +21,18 @@ pub fn c_float(v: f64, precision: usize) -> String {
 
 /// `PRINT r`: the register as signed, unsigned and float. Register 0 prints an empty line,
 /// as on simtrax.
-pub fn print_register(sh: &mut Shared, th: &Thread, reg: u16) {
+pub fn print_register<E: Env>(sh: &mut E, th: &Thread, reg: u16) {
     let v = th.regs[reg as usize];
     let line = if reg == 0 {
         "\n".to_string()
     } else {
-        let name = sh.reg_names.get(reg as usize).map(String::as_str).unwrap_or("?");
+        let name = sh.reg_names().get(reg as usize).map(String::as_str).unwrap_or("?");
         format!(
             "<Thread: {}> Register {reg} (\"{name}\") has value {}, {}, {}\n",
             th.gid, v as i32, v, c_float(f32::from_bits(v) as f64, 6)
         )
     };
-    let _ = sh.out.write_all(line.as_bytes());
+    sh.print(line.as_bytes());
 }
 
 fn local_u32(th: &Thread, a: u32) -> Result<u32, FaultKind> {
@@ -58,7 +58,7 @@ fn local_cstr(th: &Thread, a: u32) -> Result<Vec<u8>, FaultKind> {
 /// arguments follow at `r + 12`, one 4-byte slot each, except `%f`, which reads an 8-byte
 /// double at the next multiple of 8 (simtrax's protocol). Supported: flags `-0+ `, width,
 /// precision, and `d i u x X c s f %`.
-pub fn printf(sh: &mut Shared, th: &Thread, a: u32) -> Result<(), FaultKind> {
+pub fn printf<E: Env>(sh: &mut E, th: &Thread, a: u32) -> Result<(), FaultKind> {
     let fmt = local_cstr(th, local_u32(th, a)?)?;
     let mut arg = a.wrapping_add(12);
     let mut out = format!("<Thread: {}> ", th.gid).into_bytes();
@@ -155,6 +155,6 @@ pub fn printf(sh: &mut Shared, th: &Thread, a: u32) -> Result<(), FaultKind> {
     if out.last() != Some(&b'\n') {
         out.push(b'\n');
     }
-    let _ = sh.out.write_all(&out);
+    sh.print(&out);
     Ok(())
 }

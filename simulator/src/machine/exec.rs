@@ -7,9 +7,10 @@
 //! taken mod 32, `INT_MIN / -1` wraps instead of crashing the host.
 
 use super::debug_print::{print_register, printf};
+use super::env::{AtomicOp, Env};
 use super::fault::FaultKind;
 use super::thread::{Thread, ThreadStatus};
-use super::{LOCAL_STORE_BYTES, Shared};
+use super::LOCAL_STORE_BYTES;
 use trax_isa::opcode::Opcode;
 use trax_isa::{MachInst, regs};
 
@@ -51,22 +52,16 @@ fn local_addr(th: &Thread, off: i32, base: i32, size: u32) -> Result<usize, Faul
 }
 
 #[inline(always)]
-fn global_index(sh: &Shared, addr: u32) -> Result<usize, FaultKind> {
-    if (addr as usize) < sh.gmem.len() {
-        Ok(addr as usize)
-    } else {
-        Err(FaultKind::GlobalOutOfBounds { addr, size: sh.gmem.len() as u32 })
-    }
+fn global_index<E: Env>(env: &E, addr: u32) -> Result<usize, FaultKind> {
+    let n = env.gmem_len();
+    if (addr as usize) < n { Ok(addr as usize) } else { Err(FaultKind::GlobalOutOfBounds { addr, size: n as u32 }) }
 }
 
 #[inline(always)]
-fn global_reg(sh: &Shared, th: &Thread, r: i32) -> Result<usize, FaultKind> {
+fn global_reg<E: Env>(env: &E, th: &Thread, r: i32) -> Result<usize, FaultKind> {
     let i = th.regs[r as usize];
-    if (i as usize) < sh.globals.len() {
-        Ok(i as usize)
-    } else {
-        Err(FaultKind::GlobalRegOutOfRange { index: i, count: sh.globals.len() as u32 })
-    }
+    let n = env.globals_len();
+    if (i as usize) < n { Ok(i as usize) } else { Err(FaultKind::GlobalRegOutOfRange { index: i, count: n as u32 }) }
 }
 
 fn read_u32(m: &[u8], a: usize) -> u32 {
@@ -79,7 +74,7 @@ fn write_u32(m: &mut [u8], a: usize, v: u32) {
 /// Execute the instruction at `th.pc`. On `Done` the PC pair has advanced (a taken branch
 /// redirects `npc`, so its delay slot runs next); on anything else nothing has changed.
 #[inline]
-pub fn execute(th: &mut Thread, sh: &mut Shared, inst: MachInst) -> Outcome {
+pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: MachInst) -> Outcome {
     let [a0, a1, a2, _] = inst.args;
     let r = |th: &Thread, i: i32| th.regs[i as usize];
     let mut next = th.npc.wrapping_add(1);
@@ -314,49 +309,53 @@ pub fn execute(th: &mut Thread, sh: &mut Shared, inst: MachInst) -> Outcome {
         // ---- global memory ----
         Load => {
             let i = fault!(global_index(sh, r(th, a1).wrapping_add(a2 as u32)));
-            set!(a0, sh.gmem[i])
+            set!(a0, sh.load(i))
         }
         Store => {
             let i = fault!(global_index(sh, r(th, a0).wrapping_add(a2 as u32)));
-            sh.gmem[i] = r(th, a1);
+            sh.store(i, r(th, a1));
         }
         AtomicFpAdd => {
             let i = fault!(global_index(sh, r(th, a0).wrapping_add(a2 as u32)));
-            sh.gmem[i] = b(f(sh.gmem[i]) + f(r(th, a1)));
+            sh.fp_add(i, f(r(th, a1)));
         }
         // ---- global registers ----
-        AtomicInc | AtomicDec | IncReset | GlobalRead => {
+        AtomicInc | AtomicDec | IncReset | AtomicAdd => {
             let g = fault!(global_reg(sh, th, a1));
-            let old = sh.globals[g];
-            sh.globals[g] = match inst.op {
-                AtomicInc => old.wrapping_add(1),
-                AtomicDec => old.wrapping_sub(1),
-                IncReset => if old == sh.total_threads - 1 { 0 } else { old.wrapping_add(1) },
-                _ => old,
+            let op = match inst.op {
+                AtomicInc => AtomicOp::Inc,
+                AtomicDec => AtomicOp::Dec,
+                IncReset => AtomicOp::IncReset,
+                _ => AtomicOp::Add(r(th, a2)),
             };
-            set!(a0, old)
+            if let Some(v) = sh.atomic(op, g, th.gid, a0 as u16) {
+                set!(a0, v)
+            }
         }
-        AtomicAdd => {
+        GlobalRead => {
             let g = fault!(global_reg(sh, th, a1));
-            sh.globals[g] = sh.globals[g].wrapping_add(r(th, a2));
-            set!(a0, sh.globals[g])
+            set!(a0, sh.global(g))
         }
         GlobalStore => {
             let g = fault!(global_reg(sh, th, a0));
-            sh.globals[g] = r(th, a1);
+            sh.atomic(AtomicOp::Store(r(th, a1)), g, th.gid, 0);
         }
-        Barrier | SemAcq => {
+        Barrier => {
             let g = fault!(global_reg(sh, th, a0));
-            if sh.globals[g] != 0 {
+            if sh.global(g) != 0 {
                 return Outcome::Blocked;
             }
-            if inst.op == SemAcq {
-                sh.globals[g] = 1;
+        }
+        SemAcq => {
+            let g = fault!(global_reg(sh, th, a0));
+            if sh.global(g) != 0 {
+                return Outcome::Blocked;
             }
+            sh.atomic(AtomicOp::SemAcquire { pc: th.pc, npc: th.npc }, g, th.gid, 0);
         }
         SemRel => {
             let g = fault!(global_reg(sh, th, a0));
-            sh.globals[g] = 0;
+            sh.atomic(AtomicOp::Store(0), g, th.gid, 0);
         }
         // ---- debug ----
         Print => print_register(sh, th, a0 as u16),
@@ -374,8 +373,9 @@ pub fn execute(th: &mut Thread, sh: &mut Shared, inst: MachInst) -> Outcome {
         }
     }
     if let Some((rd, v)) = dest {
-        if Some(rd as u16) == sh.sp_reg && (v < sh.stack_limit || v as usize > LOCAL_STORE_BYTES) {
-            return Outcome::Fault(FaultKind::StackOverflow { sp: v, limit: sh.stack_limit });
+        let (sp, limit) = sh.stack();
+        if Some(rd as u16) == sp && (v < limit || v as usize > LOCAL_STORE_BYTES) {
+            return Outcome::Fault(FaultKind::StackOverflow { sp: v, limit });
         }
         th.regs[rd as usize] = v;
     }

@@ -6,6 +6,7 @@
 //! computed when it issues; timing is modelled separately, as in simtrax.
 
 pub mod debug_print;
+pub mod env;
 pub mod exec;
 pub mod fault;
 pub mod thread;
@@ -76,8 +77,41 @@ pub struct Shared {
     pub sp_reg: Option<u16>,
     /// Lowest address the stack may reach (the end of the data segment).
     pub stack_limit: u32,
-    /// Whether the program wrote to a register named `$zero` (reported once at the end).
-    pub wrote_zero: bool,
+}
+
+impl env::Env for Shared {
+    fn gmem_len(&self) -> usize {
+        self.gmem.len()
+    }
+    fn load(&self, i: usize) -> u32 {
+        self.gmem[i]
+    }
+    fn store(&mut self, i: usize, v: u32) {
+        self.gmem[i] = v;
+    }
+    fn fp_add(&mut self, i: usize, v: f32) {
+        self.gmem[i] = (f32::from_bits(self.gmem[i]) + v).to_bits();
+    }
+    fn globals_len(&self) -> usize {
+        self.globals.len()
+    }
+    fn global(&self, g: usize) -> u32 {
+        self.globals[g]
+    }
+    fn atomic(&mut self, op: env::AtomicOp, g: usize, _gid: u32, _dest: u16) -> Option<u32> {
+        let (new, result) = op.apply(self.globals[g], self.total_threads);
+        self.globals[g] = new;
+        result
+    }
+    fn reg_names(&self) -> &[String] {
+        &self.reg_names
+    }
+    fn print(&mut self, bytes: &[u8]) {
+        let _ = self.out.write_all(bytes);
+    }
+    fn stack(&self) -> (Option<u16>, u32) {
+        (self.sp_reg, self.stack_limit)
+    }
 }
 
 /// A whole chip's architectural state.
@@ -119,7 +153,6 @@ impl Machine {
             reg_names: Arc::new(program.reg_names.clone()),
             sp_reg: program.reg_index("$sp"),
             stack_limit: program.data.len() as u32,
-            wrote_zero: false,
         };
         Ok(Machine { code: program.insts.clone(), program, threads, shared, config })
     }
