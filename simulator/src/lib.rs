@@ -9,4 +9,5 @@ pub mod config;
 pub mod functional;
 pub mod machine;
 pub mod output;
+pub mod scene;
 pub mod testing;

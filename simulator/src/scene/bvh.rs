@@ -1,0 +1,555 @@
+//! The BVH builder: a binary BVH by full-sweep object SAH, the algorithm of simtrax's `BVH.cc`,
+//! made deterministic and bounded.
+//!
+//! * Cost of a split of n triangles into the first k and the rest along one axis:
+//!   `1 + (k·A(L) + (n−k)·A(R)) / A(node)` (C_trav = C_isec = 1), A = box surface area,
+//!   A(node) the area of the union of the triangles' boxes. A leaf costs n.
+//! * Triangles are ordered on each axis by the midpoint of their bounding box on that axis,
+//!   **ties broken by input order** (simtrax uses an unstable `std::sort`). The three orders are
+//!   sorted once and kept by stable partitioning, which gives exactly the order a per-node stable
+//!   sort would, in O(n log n) per level instead of O(n log² n).
+//! * Axes are tried x, y, z; a later axis wins only if strictly cheaper; within an axis ties go
+//!   to the larger k; a split is made only if strictly cheaper than the leaf. These are simtrax's
+//!   rules.
+//! * A node of more than `max_leaf` triangles that SAH would keep as a leaf is split anyway, at
+//!   its cheapest split (ties: closest to the median). simtrax has no bound and corrupts leaves of
+//!   more than 127 triangles.
+//! * A node whose box has zero area (all triangles on one line or point) has no SAH information:
+//!   it is a leaf if it fits the bound, else split at the median of the x order.
+//! * Children are allocated as a pair when their parent is split and the left subtree is built
+//!   first, so indices follow simtrax's pre-order (root → 1,2; node 1 → 3,4; ...), siblings are
+//!   adjacent and every left child has an odd index. Leaves are contiguous runs of the triangle
+//!   array in left-first depth-first order; inside a leaf, triangles are in x-midpoint order.
+
+use std::time::{Duration, Instant};
+
+/// One node as built (before the +0.001 on max and the address fix-up of the memory image).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BvhNode {
+    /// Tight box of the node's triangles.
+    pub min: [f32; 3],
+    /// Tight box max.
+    pub max: [f32; 3],
+    /// Number of triangles for a leaf, 0 for an interior node.
+    pub count: u32,
+    /// Interior: index of the left child (the right one is `index + 1`). Leaf: position of its
+    /// first triangle in the triangle array.
+    pub index: u32,
+}
+
+impl BvhNode {
+    /// Whether this is a leaf.
+    pub fn is_leaf(&self) -> bool {
+        self.count > 0
+    }
+}
+
+/// Build statistics, for the run report and regression checks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BvhStats {
+    /// Nodes (2·leaves − 1).
+    pub nodes: u32,
+    /// Leaves.
+    pub leaves: u32,
+    /// Longest root-to-leaf path in edges (a root leaf has depth 0). A traversal stack that
+    /// pushes one sibling per level needs this many entries.
+    pub max_depth: u32,
+    /// Largest leaf, in triangles.
+    pub max_leaf_triangles: u32,
+    /// The leaf-size bound used.
+    pub max_leaf_size: u32,
+    /// Nodes split only because of the bound (SAH would have made them leaves).
+    pub forced_splits: u32,
+    /// simtrax's recursive SAH cost: leaf n, interior 1 + (A_L·C_L + A_R·C_R)/A.
+    pub sah_cost: f64,
+    /// Wall-clock build time (sorting, building and costing).
+    pub build_time: Duration,
+}
+
+/// A built BVH.
+#[derive(Clone, Debug)]
+pub struct Bvh {
+    /// Nodes; node 0 is the root.
+    pub nodes: Vec<BvhNode>,
+    /// `order[k]` = index (in input order) of the triangle at position k of the triangle array.
+    pub order: Vec<u32>,
+    /// Statistics.
+    pub stats: BvhStats,
+}
+
+/// Surface area of a box, in f64. An empty (inverted) box has area 0.
+pub fn box_area(min: &[f32; 3], max: &[f32; 3]) -> f64 {
+    let d = [max[0] as f64 - min[0] as f64, max[1] as f64 - min[1] as f64, max[2] as f64 - min[2] as f64];
+    if d[0] < 0.0 || d[1] < 0.0 || d[2] < 0.0 {
+        return 0.0;
+    }
+    2.0 * (d[0] * d[1] + d[0] * d[2] + d[1] * d[2])
+}
+
+/// simtrax's SAH cost of a tree. A zero-area interior node (where the formula is 0/0) costs
+/// 1 + C_L + C_R: a ray that reaches it is taken to reach both children.
+pub fn sah_cost(nodes: &[BvhNode]) -> f64 {
+    if nodes.is_empty() {
+        return 0.0;
+    }
+    let mut cost = vec![0f64; nodes.len()];
+    // Children always have larger indices than their parent.
+    for i in (0..nodes.len()).rev() {
+        let n = &nodes[i];
+        cost[i] = if n.is_leaf() {
+            n.count as f64
+        } else {
+            let (l, r) = (n.index as usize, n.index as usize + 1);
+            let a = box_area(&n.min, &n.max);
+            if a > 0.0 {
+                1.0 + (box_area(&nodes[l].min, &nodes[l].max) * cost[l] + box_area(&nodes[r].min, &nodes[r].max) * cost[r]) / a
+            } else {
+                1.0 + cost[l] + cost[r]
+            }
+        };
+    }
+    cost[0]
+}
+
+#[derive(Clone, Copy)]
+struct Aabb {
+    lo: [f32; 3],
+    hi: [f32; 3],
+}
+
+impl Aabb {
+    const EMPTY: Aabb = Aabb { lo: [f32::INFINITY; 3], hi: [f32::NEG_INFINITY; 3] };
+    #[inline]
+    fn grow(&mut self, b: &Aabb) {
+        for k in 0..3 {
+            self.lo[k] = self.lo[k].min(b.lo[k]);
+            self.hi[k] = self.hi[k].max(b.hi[k]);
+        }
+    }
+    #[inline]
+    fn area(&self) -> f64 {
+        box_area(&self.lo, &self.hi)
+    }
+}
+
+/// Build a BVH over triangles given as 9 floats each (p0, p1, p2). `max_leaf` ≥ 1.
+/// An empty input gives an empty tree.
+pub fn build(positions: &[f32], max_leaf: u32) -> Bvh {
+    let start = Instant::now();
+    let max_leaf = max_leaf.max(1) as usize;
+    let n = positions.len() / 9;
+    let boxes: Vec<Aabb> = positions
+        .chunks_exact(9)
+        .map(|p| {
+            let mut b = Aabb::EMPTY;
+            for v in p.chunks_exact(3) {
+                b.grow(&Aabb { lo: [v[0], v[1], v[2]], hi: [v[0], v[1], v[2]] });
+            }
+            b
+        })
+        .collect();
+    // Halving each bound first keeps the midpoint finite for any finite input.
+    let mid = |t: u32, a: usize| boxes[t as usize].lo[a] * 0.5 + boxes[t as usize].hi[a] * 0.5;
+    let mut order: [Vec<u32>; 3] = std::array::from_fn(|a| {
+        let mut v: Vec<u32> = (0..n as u32).collect();
+        v.sort_unstable_by(|&x, &y| mid(x, a).total_cmp(&mid(y, a)).then(x.cmp(&y)));
+        v
+    });
+
+    let mut nodes: Vec<BvhNode> = Vec::with_capacity(2 * n.max(1));
+    let mut stats = BvhStats {
+        nodes: 0,
+        leaves: 0,
+        max_depth: 0,
+        max_leaf_triangles: 0,
+        max_leaf_size: max_leaf as u32,
+        forced_splits: 0,
+        sah_cost: 0.0,
+        build_time: Duration::ZERO,
+    };
+    if n == 0 {
+        stats.build_time = start.elapsed();
+        return Bvh { nodes, order: Vec::new(), stats };
+    }
+    nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+    let mut right_area = vec![0f64; n];
+    let mut is_left = vec![false; n];
+    let mut tmp = vec![0u32; n];
+    // (node, first, end, depth); popping the left child first gives simtrax's pre-order.
+    let mut stack: Vec<(u32, usize, usize, u32)> = vec![(0, 0, n, 0)];
+    while let Some((id, s, e, depth)) = stack.pop() {
+        let cnt = e - s;
+        let mut bb = Aabb::EMPTY;
+        for &t in &order[0][s..e] {
+            bb.grow(&boxes[t as usize]);
+        }
+        stats.max_depth = stats.max_depth.max(depth);
+        let node_area = bb.area();
+        let split = if cnt == 1 {
+            None
+        } else if node_area > 0.0 && node_area.is_finite() {
+            choose_split(&order, &boxes, s, e, node_area, max_leaf, &mut right_area, &mut stats.forced_splits)
+        } else if cnt > max_leaf {
+            Some((0, cnt / 2))
+        } else {
+            None
+        };
+        let node = &mut nodes[id as usize];
+        node.min = bb.lo;
+        node.max = bb.hi;
+        match split {
+            None => {
+                node.count = cnt as u32;
+                node.index = s as u32;
+                stats.leaves += 1;
+                stats.max_leaf_triangles = stats.max_leaf_triangles.max(cnt as u32);
+            }
+            Some((axis, k)) => {
+                let left = nodes.len() as u32;
+                nodes[id as usize].count = 0;
+                nodes[id as usize].index = left;
+                nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+                nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+                partition(&mut order, axis, s, e, s + k, &mut is_left, &mut tmp);
+                stack.push((left + 1, s + k, e, depth + 1));
+                stack.push((left, s, s + k, depth + 1));
+            }
+        }
+    }
+    stats.nodes = nodes.len() as u32;
+    stats.sah_cost = sah_cost(&nodes);
+    let [x_order, _, _] = order;
+    stats.build_time = start.elapsed();
+    Bvh { nodes, order: x_order, stats }
+}
+
+/// The split (axis, k) of `order[..][s..e]` by simtrax's SAH rules, or None for a leaf.
+#[allow(clippy::too_many_arguments)]
+fn choose_split(
+    order: &[Vec<u32>; 3],
+    boxes: &[Aabb],
+    s: usize,
+    e: usize,
+    node_area: f64,
+    max_leaf: usize,
+    right_area: &mut [f64],
+    forced_splits: &mut u32,
+) -> Option<(usize, usize)> {
+    let cnt = e - s;
+    let mut best_cost = cnt as f64;
+    let mut best = None;
+    // Cheapest split regardless of the leaf cost; ties closest to the median.
+    let mut fallback = (f64::INFINITY, usize::MAX, (0usize, cnt / 2));
+    for (axis, ord) in order.iter().enumerate() {
+        let ord = &ord[s..e];
+        let mut rb = Aabb::EMPTY;
+        for k in (1..cnt).rev() {
+            rb.grow(&boxes[ord[k] as usize]);
+            right_area[k] = rb.area();
+        }
+        let mut lb = Aabb::EMPTY;
+        let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
+        for k in 1..cnt {
+            lb.grow(&boxes[ord[k - 1] as usize]);
+            let cost = 1.0 + (k as f64 * lb.area() + (cnt - k) as f64 * right_area[k]) / node_area;
+            if cost <= axis_cost {
+                (axis_cost, axis_k) = (cost, k);
+            }
+            let dist = k.abs_diff(cnt / 2);
+            if cost < fallback.0 || (cost == fallback.0 && dist < fallback.1) {
+                fallback = (cost, dist, (axis, k));
+            }
+        }
+        if axis_cost < best_cost {
+            best_cost = axis_cost;
+            best = Some((axis, axis_k));
+        }
+    }
+    if best.is_none() && cnt > max_leaf {
+        *forced_splits += 1;
+        return Some(fallback.2);
+    }
+    best
+}
+
+/// Split the range [s, e) of all three orders so that the first `mid − s` triangles of
+/// `order[axis]` come first in each, keeping each order's relative sequence (stable).
+fn partition(order: &mut [Vec<u32>; 3], axis: usize, s: usize, e: usize, mid: usize, is_left: &mut [bool], tmp: &mut [u32]) {
+    for (i, &t) in order[axis][s..e].iter().enumerate() {
+        is_left[t as usize] = s + i < mid;
+    }
+    for (b, ord) in order.iter_mut().enumerate() {
+        if b == axis {
+            continue;
+        }
+        let r = &mut ord[s..e];
+        let mut l = 0;
+        let mut rr = mid - s;
+        for &t in r.iter() {
+            if is_left[t as usize] {
+                tmp[l] = t;
+                l += 1;
+            } else {
+                tmp[rr] = t;
+                rr += 1;
+            }
+        }
+        r.copy_from_slice(&tmp[..e - s]);
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// Deterministic pseudo-random numbers in [0, 1).
+    pub(crate) struct Lcg(pub u64);
+    impl Lcg {
+        pub fn next(&mut self) -> f32 {
+            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((self.0 >> 40) as f32) / (1u64 << 24) as f32
+        }
+    }
+
+    /// A soup of `n` small random triangles in a 10-unit cube, some duplicated and some
+    /// degenerate, to exercise ties.
+    pub(crate) fn soup(n: usize, seed: u64) -> Vec<f32> {
+        let mut r = Lcg(seed);
+        let mut p = Vec::with_capacity(9 * n);
+        for i in 0..n {
+            if i % 17 == 5 && i > 0 {
+                // exact duplicate of the previous triangle
+                let prev: Vec<f32> = p[p.len() - 9..].to_vec();
+                p.extend_from_slice(&prev);
+                continue;
+            }
+            let c = [r.next() * 10.0, r.next() * 10.0, r.next() * 10.0];
+            for v in 0..3 {
+                for k in 0..3 {
+                    let d = if i % 23 == 7 { 0.0 } else { r.next() - 0.5 };
+                    p.push(c[k] + d * (1 + v) as f32 * 0.5);
+                }
+            }
+        }
+        p
+    }
+
+    fn tri_box(p: &[f32], t: usize) -> Aabb {
+        let mut b = Aabb::EMPTY;
+        for v in p[9 * t..9 * t + 9].chunks_exact(3) {
+            b.grow(&Aabb { lo: [v[0], v[1], v[2]], hi: [v[0], v[1], v[2]] });
+        }
+        b
+    }
+
+    /// Check every structural invariant and recompute the SAH cost from the triangles alone.
+    /// Returns the recomputed cost.
+    pub(crate) fn check_invariants(bvh: &Bvh, p: &[f32], max_leaf: u32) -> f64 {
+        let n = p.len() / 9;
+        let nodes = &bvh.nodes;
+        assert_eq!(nodes.len(), 2 * bvh.stats.leaves as usize - 1);
+        assert_eq!(bvh.stats.nodes as usize, nodes.len());
+        // order is a permutation
+        let mut seen = vec![false; n];
+        for &t in &bvh.order {
+            assert!(!seen[t as usize]);
+            seen[t as usize] = true;
+        }
+        assert_eq!(bvh.order.len(), n);
+        // every node except the root is the child of exactly one node; pairs are (odd, odd+1)
+        let mut parent = vec![usize::MAX; nodes.len()];
+        for (i, nd) in nodes.iter().enumerate() {
+            if !nd.is_leaf() {
+                let l = nd.index as usize;
+                assert!(l % 2 == 1 && l + 1 < nodes.len() && l > i, "node {i} children {l}");
+                for c in [l, l + 1] {
+                    assert_eq!(parent[c], usize::MAX, "node {c} has two parents");
+                    parent[c] = i;
+                }
+            }
+        }
+        assert!(parent.iter().skip(1).all(|&x| x != usize::MAX));
+        // leaves tile the triangle array in depth-first order; each triangle in exactly one leaf
+        let mut next = 0u32;
+        let mut depth_max = 0;
+        let mut stack = vec![(0usize, 0u32)];
+        while let Some((i, d)) = stack.pop() {
+            depth_max = depth_max.max(d);
+            let nd = &nodes[i];
+            if nd.is_leaf() {
+                assert_eq!(nd.index, next);
+                assert!(nd.count <= max_leaf || nd.count == 1);
+                next += nd.count;
+            } else {
+                stack.push((nd.index as usize + 1, d + 1));
+                stack.push((nd.index as usize, d + 1));
+            }
+        }
+        assert_eq!(next as usize, n);
+        assert_eq!(depth_max, bvh.stats.max_depth);
+        // independent boxes and cost, bottom-up from the triangles
+        fn rec(i: usize, nodes: &[BvhNode], order: &[u32], p: &[f32]) -> (Aabb, f64) {
+            let nd = &nodes[i];
+            if nd.is_leaf() {
+                let mut b = Aabb::EMPTY;
+                for k in nd.index..nd.index + nd.count {
+                    b.grow(&tri_box(p, order[k as usize] as usize));
+                }
+                assert_eq!((b.lo, b.hi), (nd.min, nd.max), "leaf {i} box not tight");
+                return (b, nd.count as f64);
+            }
+            let (lb, lc) = rec(nd.index as usize, nodes, order, p);
+            let (rb, rc) = rec(nd.index as usize + 1, nodes, order, p);
+            let mut b = lb;
+            b.grow(&rb);
+            assert_eq!((b.lo, b.hi), (nd.min, nd.max), "node {i} box is not the union of its children");
+            let a = b.area();
+            let c = if a > 0.0 { 1.0 + (lb.area() * lc + rb.area() * rc) / a } else { 1.0 + lc + rc };
+            (b, c)
+        }
+        let (_, cost) = rec(0, nodes, &bvh.order, p);
+        assert!((cost - bvh.stats.sah_cost).abs() <= 1e-9 * cost, "{cost} vs {}", bvh.stats.sah_cost);
+        cost
+    }
+
+    /// The straightforward builder (sort every node's triangles on each axis, recursively), as a
+    /// reference for the presorted one.
+    fn reference_build(p: &[f32], max_leaf: usize) -> Vec<BvhNode> {
+        let n = p.len() / 9;
+        let boxes: Vec<Aabb> = (0..n).map(|t| tri_box(p, t)).collect();
+        let mut nodes = vec![BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 }];
+        let mut tris: Vec<u32> = (0..n as u32).collect();
+        fn go(id: usize, s: usize, e: usize, tris: &mut Vec<u32>, boxes: &[Aabb], nodes: &mut Vec<BvhNode>, ml: usize) {
+            let cnt = e - s;
+            let mut bb = Aabb::EMPTY;
+            for &t in &tris[s..e] {
+                bb.grow(&boxes[t as usize]);
+            }
+            nodes[id].min = bb.lo;
+            nodes[id].max = bb.hi;
+            let a = bb.area();
+            let mid = |t: u32, ax: usize| boxes[t as usize].lo[ax] * 0.5 + boxes[t as usize].hi[ax] * 0.5;
+            let mut best = (cnt as f64, None);
+            let mut fb = (f64::INFINITY, usize::MAX, (0, cnt / 2));
+            if cnt > 1 && a > 0.0 {
+                for ax in 0..3 {
+                    let mut v = tris[s..e].to_vec();
+                    v.sort_by(|&x, &y| mid(x, ax).total_cmp(&mid(y, ax)).then(x.cmp(&y)));
+                    // simtrax's scan: from the highest k down, first strictly better wins
+                    for k in (1..cnt).rev() {
+                        let (mut l, mut r) = (Aabb::EMPTY, Aabb::EMPTY);
+                        v[..k].iter().for_each(|&t| l.grow(&boxes[t as usize]));
+                        v[k..].iter().for_each(|&t| r.grow(&boxes[t as usize]));
+                        let c = 1.0 + (k as f64 * l.area() + (cnt - k) as f64 * r.area()) / a;
+                        if c < best.0 {
+                            best = (c, Some((ax, k)));
+                        }
+                        let d = k.abs_diff(cnt / 2);
+                        if c < fb.0 || (c == fb.0 && (d < fb.1 || (d == fb.1 && ax == fb.2.0 && k < fb.2.1))) {
+                            fb = (c, d, (ax, k));
+                        }
+                    }
+                }
+            }
+            let split = match best.1 {
+                Some(x) => Some(x),
+                None if cnt > ml && a > 0.0 => Some(fb.2),
+                None if cnt > ml => Some((0, cnt / 2)),
+                None => None,
+            };
+            match split {
+                None => {
+                    let mut v = tris[s..e].to_vec();
+                    v.sort_by(|&x, &y| mid(x, 0).total_cmp(&mid(y, 0)).then(x.cmp(&y)));
+                    tris[s..e].copy_from_slice(&v);
+                    nodes[id].count = cnt as u32;
+                    nodes[id].index = s as u32;
+                }
+                Some((ax, k)) => {
+                    let mut v = tris[s..e].to_vec();
+                    v.sort_by(|&x, &y| mid(x, ax).total_cmp(&mid(y, ax)).then(x.cmp(&y)));
+                    tris[s..e].copy_from_slice(&v);
+                    let l = nodes.len();
+                    nodes[id].index = l as u32;
+                    nodes.push(nodes[id]);
+                    nodes.push(nodes[id]);
+                    go(l, s, s + k, tris, boxes, nodes, ml);
+                    go(l + 1, s + k, e, tris, boxes, nodes, ml);
+                }
+            }
+        }
+        go(0, 0, n, &mut tris, &boxes, &mut nodes, max_leaf);
+        nodes
+    }
+
+    #[test]
+    fn invariants_on_generated_scenes() {
+        for (n, seed, ml) in [(1, 1, 8), (2, 2, 8), (3, 3, 1), (50, 4, 2), (500, 5, 8), (2000, 6, 4), (777, 7, 1)] {
+            let p = soup(n, seed);
+            let bvh = build(&p, ml);
+            check_invariants(&bvh, &p, ml);
+            assert!(bvh.stats.max_leaf_triangles <= ml.max(1));
+        }
+    }
+
+    #[test]
+    fn matches_the_per_node_sorting_builder() {
+        for (n, seed, ml) in [(2, 11, 8), (9, 12, 8), (64, 13, 2), (300, 14, 8), (300, 15, 1)] {
+            let p = soup(n, seed);
+            let fast = build(&p, ml);
+            let slow = reference_build(&p, ml as usize);
+            assert_eq!(fast.nodes, slow, "n={n} seed={seed}");
+        }
+    }
+
+    #[test]
+    fn coincident_triangles_respect_the_bound_and_stay_shallow() {
+        // 1000 copies of one triangle: SAH never splits, the bound forces balanced splits.
+        let one = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let p: Vec<f32> = one.iter().copied().cycle().take(9 * 1000).collect();
+        let bvh = build(&p, 8);
+        check_invariants(&bvh, &p, 8);
+        assert!(bvh.stats.max_depth <= 8, "{}", bvh.stats.max_depth);
+        assert!(bvh.stats.forced_splits > 0);
+        // Points (zero-area boxes) too.
+        let p = vec![1.0f32; 9 * 100];
+        let bvh = build(&p, 4);
+        check_invariants(&bvh, &p, 4);
+        assert!(bvh.stats.max_depth <= 6);
+    }
+
+    #[test]
+    fn single_triangle_and_empty() {
+        let p = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let bvh = build(&p, 8);
+        assert_eq!(bvh.nodes.len(), 1);
+        assert_eq!(bvh.stats.sah_cost, 1.0);
+        assert_eq!(build(&[], 8).nodes.len(), 0);
+    }
+
+    #[test]
+    fn deterministic() {
+        let p = soup(3000, 99);
+        let a = build(&p, 8);
+        let b = build(&p, 8);
+        assert_eq!(a.nodes, b.nodes);
+        assert_eq!(a.order, b.order);
+    }
+
+    #[test]
+    fn two_separated_clusters_split_at_the_gap() {
+        let mut p = Vec::new();
+        for c in [0.0f32, 100.0] {
+            for i in 0..4 {
+                let o = c + i as f32;
+                p.extend_from_slice(&[o, 0.0, 0.0, o + 0.5, 0.0, 0.0, o, 0.5, 0.0]);
+            }
+        }
+        let bvh = build(&p, 8);
+        let root = bvh.nodes[0];
+        assert!(!root.is_leaf());
+        let l = bvh.nodes[root.index as usize];
+        assert_eq!(l.max[0], 3.5);
+        assert!(bvh.nodes[root.index as usize + 1].min[0] == 100.0);
+    }
+}
