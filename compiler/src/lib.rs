@@ -1,1 +1,5 @@
-//! traxcc
+//! traxcc: a C99-subset compiler for the TRaX ray-tracing processor.
+pub mod diag;
+pub mod pp;
+pub mod source;
+pub mod syntax;

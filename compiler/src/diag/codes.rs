@@ -1,0 +1,160 @@
+//! The registry of diagnostic codes. Each code has a title (what `traxcc --explain` prints
+//! first) and a paragraph; `docs/diagnostics.md` has a section per code and a test keeps the
+//! two in step.
+//!
+//! Ranges: `E00xx` characters and literals, `E01xx` preprocessor, `E02xx` syntax, `E1xxx`
+//! semantic, `E2xxx` what TRaX kernels may not do, `Wxxxx` warnings.
+
+/// A diagnostic code such as `E1001`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Code(pub &'static str);
+
+impl std::fmt::Display for Code {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.0)
+    }
+}
+
+macro_rules! codes {
+    ($( $name:ident : $title:literal, $explain:literal; )*) => {
+        $( #[doc = $title] pub const $name: Code = Code(stringify!($name)); )*
+        /// Every code with its title and explanation.
+        pub const ALL: &[(Code, &str, &str)] = &[ $( ($name, $title, $explain), )* ];
+    };
+}
+
+codes! {
+    // ---- characters and literals ----
+    E0001: "unexpected character",
+        "A byte that starts no C token (for example `@`, `$`, a backtick or a non-ASCII byte outside a comment).";
+    E0002: "unterminated block comment",
+        "A `/*` comment has no closing `*/` before the end of the file.";
+    E0003: "unterminated string or character literal",
+        "A string or character literal is not closed before the end of the line.";
+    E0004: "invalid numeric literal",
+        "The token looks like a number but is not a valid C integer or floating constant (bad digit, bad suffix, missing exponent digits, hex floating constants).";
+    E0005: "integer literal too large",
+        "The value does not fit in `int` or `unsigned int`. Decimal constants without a `u` suffix must fit in `int`, because C would give them type `long`, which traxcc does not have.";
+    E0006: "floating literal out of range",
+        "The value overflows `float` (becomes infinity). traxcc gives unsuffixed floating constants type `float`.";
+    E0007: "invalid character literal",
+        "Empty, multi-character or unknown-escape character literals.";
+    // ---- preprocessor ----
+    E0101: "unknown preprocessor directive",
+        "Only `#include #define #undef #if #ifdef #ifndef #elif #else #endif #pragma #error #warning` and the null directive `#` are recognised.";
+    E0102: "malformed preprocessor directive",
+        "The directive is missing its name or has extra or wrong tokens.";
+    E0103: "include file not found",
+        "The file named by `#include` is not in the including file's directory, any `-I` directory, or the runtime directory.";
+    E0104: "conditional directives do not match",
+        "An `#else`, `#elif` or `#endif` without an `#if`, a second `#else`, or an `#if` whose `#endif` is missing.";
+    E0105: "wrong macro invocation",
+        "A function-like macro was invoked with the wrong number of arguments, or its argument list is not closed.";
+    E0106: "preprocessor limit exceeded",
+        "Macro expansion or `#include` nesting is too deep, or an expansion produced too many tokens (for example by exponential self-reference). The limits are in docs/kernel-language.md.";
+    E0107: "#error directive",
+        "The source asked for compilation to fail with `#error`.";
+    E0108: "invalid #if expression",
+        "The controlling expression of `#if`/`#elif` is not an integer constant expression after macro expansion.";
+    E0109: "unsupported preprocessor feature",
+        "Stringizing (`#`), token pasting (`##`), variadic macros and `#line` are not supported.";
+    E0110: "cannot read source file",
+        "The input or an included file cannot be read, or is larger than 16 MiB.";
+    // ---- syntax ----
+    E0201: "syntax error",
+        "The parser found a token that cannot continue the program here. It skips to the next `;` or `}` and goes on, so later errors are reported too.";
+    E0202: "unexpected end of file",
+        "The file ends in the middle of a declaration, statement or expression.";
+    E0203: "nesting too deep",
+        "Expressions, statements, brackets or declarators nest deeper than traxcc's limit of 256 levels. Split the expression or the function.";
+    // ---- semantic ----
+    E1001: "use of undeclared identifier",
+        "The name is not declared in any enclosing scope.";
+    E1002: "conflicting or repeated declaration",
+        "The name was already declared in this scope with a different meaning or type, or a function or struct is defined twice.";
+    E1003: "mismatched types",
+        "A value of one type is used where an incompatible type is needed (assignment, initialisation, argument, return value).";
+    E1004: "invalid operands to a binary operator",
+        "The operand types do not fit the operator (for example `struct` operands to `+`, or `%` on `float`).";
+    E1005: "invalid operand to a unary operator",
+        "The operand type does not fit the operator (for example `-` on a struct or `*` on a non-pointer).";
+    E1006: "expression is not assignable",
+        "The left side of an assignment, or the operand of `++`/`--`/`&`, is not an lvalue.";
+    E1007: "assignment to a const object",
+        "The object is declared `const`, or is reached through a pointer to `const`.";
+    E1008: "wrong number of arguments",
+        "A function is called with a different number of arguments than it declares.";
+    E1009: "called object is not a function",
+        "Only declared functions (and intrinsics) can be called; traxcc has no function pointers.";
+    E1010: "no such struct member",
+        "The struct type has no member with that name.";
+    E1011: "member access on a non-struct",
+        "`.` needs a struct on the left and `->` a pointer to a struct.";
+    E1012: "invalid subscript",
+        "Only arrays and pointers can be subscripted, and the index must be an integer.";
+    E1013: "incomplete type",
+        "An object of type `void` or of a struct that is declared but not defined, or arithmetic on `void *`.";
+    E1014: "not an integer constant expression",
+        "Array sizes, `case` labels, `#if`-free constant positions and global initialisers need values known at compile time.";
+    E1015: "invalid array size",
+        "Array sizes must be positive integer constants.";
+    E1016: "misplaced `break` or `continue`",
+        "`break` must be inside a loop or `switch`, `continue` inside a loop.";
+    E1017: "misplaced or duplicate `case`",
+        "`case` and `default` must be inside a `switch`; each value and `default` may appear once per switch.";
+    E1018: "wrong `return`",
+        "A `void` function returns a value, or a non-void function has a `return` without one.";
+    E1019: "invalid cast",
+        "The cast converts between types C does not allow (struct to scalar, float to pointer, ...).";
+    E1020: "invalid type specifiers",
+        "The declaration has no type, two types, or an impossible combination such as `unsigned float`.";
+    E1021: "invalid initializer",
+        "Too many initialisers, braces around a scalar in the wrong place, or a non-constant initialiser for a global.";
+    E1022: "call of an undeclared function",
+        "C99 has no implicit function declarations. Declare the function first, or `#include \"trax.h\"` for the intrinsics.";
+    E1023: "wrong declaration of an intrinsic",
+        "The name belongs to a TRaX intrinsic but the declaration does not match its prototype in trax.h, or the program tries to define it.";
+    E1024: "invalid constant arithmetic",
+        "Division by zero or a shift out of range in a constant expression.";
+    E1025: "array index out of bounds",
+        "A constant index is negative or past the end of the array.";
+    E1026: "invalid `sizeof`",
+        "`sizeof` of a function, of `void` or of an incomplete struct.";
+    E1027: "invalid function declaration",
+        "A function returns an array or a function, a parameter has no name in a definition, or a parameter is `void` when others exist.";
+    E1028: "invalid struct definition",
+        "A struct has a duplicate member, a member of incomplete type, or contains itself.";
+    // ---- kernel restrictions ----
+    E2001: "type not supported on TRaX",
+        "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, structs, arrays and pointers to local objects. `double`, `long`, `short`, `char`, unions, enums and `_Complex` are rejected; use `float` and `int`.";
+    E2002: "language feature not supported",
+        "Not part of the kernel language: `typedef`, `goto`, labels, string literals outside `#include`, variadic functions, function pointers, `volatile`, `extern` objects, designated initialisers and compound literals, variable-length arrays.";
+    E2003: "missing or wrong entry point",
+        "A kernel must define `void trax_main(void)`.";
+    E2004: "intrinsic argument must be a constant",
+        "Some intrinsics take an immediate operand (`trax_getid(1..3)`).";
+    E2005: "object too large for local memory",
+        "Each TRaX thread has 32 KiB of local memory for its stack and globals; the object does not fit.";
+    // ---- warnings ----
+    W0001: "unused variable",
+        "A local variable is declared but never used.";
+    W0002: "variable set but not used",
+        "A local variable is assigned but its value is never read.";
+    W0003: "implicit conversion loses precision",
+        "A `float` is implicitly converted to an integer type (assignment, initialisation, argument or return). Write a cast if it is intended.";
+    W0004: "control reaches end of non-void function",
+        "A path through the function ends without `return`; the caller then reads an unspecified value (traxcc returns 0).";
+    W0005: "unknown pragma",
+        "Only `#pragma once` means something to traxcc; other pragmas are ignored.";
+    W0006: "macro redefined",
+        "A macro is defined again with a different body; the new definition wins.";
+    W0007: "#warning directive",
+        "The source asked for a warning with `#warning`.";
+    W0008: "implicit conversion changes a constant",
+        "A constant is implicitly converted to a type that cannot represent it.";
+}
+
+/// The title and explanation of a code given as text (`E1001`), for `--explain`.
+pub fn lookup(code: &str) -> Option<(Code, &'static str, &'static str)> {
+    ALL.iter().copied().find(|(c, _, _)| c.0.eq_ignore_ascii_case(code))
+}

@@ -1,0 +1,217 @@
+//! Macro expansion with hide sets (Prosser's algorithm, as in chibicc and the C standard's
+//! rescanning rules).
+//!
+//! * A token carries the set of macro names that must not be expanded again from it; a macro's
+//!   replacement gets the invocation's hide set plus the macro's own name, so
+//!   `#define foo foo` or mutual recursion terminate after one round.
+//! * Arguments are fully expanded on their own before substitution (C99 6.10.3.1).
+//! * Every token of a replacement list gets a fresh virtual position recording its spelling
+//!   and the expansion, so diagnostics can point into the `#define` and at the call site.
+//!   Argument tokens keep their own positions.
+//! * Limits: argument pre-expansion recursion [`MAX_EXPANSION_DEPTH`], total tokens produced by
+//!   expansion [`MAX_EXPANDED_TOKENS`]. Exceeding either reports E0106 once and stops expanding.
+
+use super::{Macro, Preprocessor};
+use crate::diag::{codes, Diagnostic};
+use crate::source::{Expansion, Span};
+use crate::syntax::token::Token;
+use std::collections::VecDeque;
+use std::rc::Rc;
+
+/// Deepest nesting of macro invocations inside macro arguments.
+pub const MAX_EXPANSION_DEPTH: usize = 128;
+/// Most tokens all macro expansions of one compilation may produce.
+pub const MAX_EXPANDED_TOKENS: usize = 1 << 20;
+
+/// A token during expansion.
+#[derive(Clone, Debug)]
+pub struct ETok {
+    /// The token.
+    pub tok: Token,
+    /// Its position.
+    pub span: Span,
+    /// Names that must not be expanded from this token.
+    pub hide: Rc<Vec<Rc<str>>>,
+}
+
+impl ETok {
+    pub(super) fn plain(tok: Token, span: Span) -> ETok {
+        ETok { tok, span, hide: Rc::new(vec![]) }
+    }
+}
+
+fn with_hidden(hide: &Rc<Vec<Rc<str>>>, extra: &[Rc<str>]) -> Rc<Vec<Rc<str>>> {
+    if extra.iter().all(|n| hide.contains(n)) {
+        return hide.clone();
+    }
+    let mut v = (**hide).clone();
+    for n in extra {
+        if !v.contains(n) {
+            v.push(n.clone());
+        }
+    }
+    Rc::new(v)
+}
+
+impl Preprocessor<'_> {
+    /// Fully macro-expand a token list.
+    pub(super) fn expand(&mut self, input: Vec<ETok>, depth: usize) -> Vec<ETok> {
+        let mut input: VecDeque<ETok> = input.into();
+        let mut out = Vec::with_capacity(input.len());
+        if depth > MAX_EXPANSION_DEPTH {
+            if let Some(t) = input.front() {
+                self.limit_error(t.span, format!("macro arguments nest deeper than {MAX_EXPANSION_DEPTH} levels"));
+            }
+            return input.into();
+        }
+        while let Some(t) = input.pop_front() {
+            if self.expansion_stopped {
+                out.push(t);
+                out.extend(input);
+                break;
+            }
+            let Some(name) = t.tok.ident_text().map(Rc::<str>::from) else {
+                out.push(t);
+                continue;
+            };
+            if t.hide.contains(&name) {
+                out.push(t);
+                continue;
+            }
+            let Some(m) = self.macros.get(&name).cloned() else {
+                out.push(t);
+                continue;
+            };
+            match &m.params {
+                None => {
+                    let e = self.sm.add_expansion(Expansion { name: name.to_string(), call: t.span, def: m.name_span });
+                    let hide = with_hidden(&t.hide, std::slice::from_ref(&name));
+                    let repl = self.replacement(&m, e, &hide, &[]);
+                    for r in repl.into_iter().rev() {
+                        input.push_front(r);
+                    }
+                }
+                Some(params) => {
+                    if input.front().map(|n| &n.tok) != Some(&Token::LParen) {
+                        out.push(t);
+                        continue;
+                    }
+                    let Some((args, rparen)) = self.collect_args(&t, &mut input) else {
+                        continue;
+                    };
+                    let args = if params.is_empty() && args.len() == 1 && args[0].is_empty() {
+                        vec![]
+                    } else {
+                        args
+                    };
+                    if args.len() != params.len() {
+                        let call = Span::new(t.span.lo, rparen.hi);
+                        self.diags.push(
+                            Diagnostic::error(
+                                codes::E0105,
+                                call,
+                                format!(
+                                    "macro `{name}` takes {} argument{} but {} were given",
+                                    params.len(),
+                                    if params.len() == 1 { "" } else { "s" },
+                                    args.len()
+                                ),
+                            )
+                            .with_secondary(m.name_span, "macro defined here"),
+                        );
+                        continue;
+                    }
+                    let expanded: Vec<Vec<ETok>> =
+                        args.into_iter().map(|a| self.expand(a, depth + 1)).collect();
+                    let call = Span::new(t.span.lo, rparen.hi);
+                    let e = self.sm.add_expansion(Expansion { name: name.to_string(), call, def: m.name_span });
+                    let hide = with_hidden(&t.hide, std::slice::from_ref(&name));
+                    let repl = self.replacement(&m, e, &hide, &expanded);
+                    for r in repl.into_iter().rev() {
+                        input.push_front(r);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The replacement list of `m` for expansion `e`, with parameters substituted.
+    fn replacement(
+        &mut self,
+        m: &Macro,
+        e: crate::source::ExpId,
+        hide: &Rc<Vec<Rc<str>>>,
+        args: &[Vec<ETok>],
+    ) -> Vec<ETok> {
+        let mut out = Vec::with_capacity(m.body.len());
+        for b in &m.body {
+            if let (Some(params), Some(id)) = (&m.params, b.tok.ident_text()) {
+                if let Some(i) = params.iter().position(|p| &**p == id) {
+                    for a in &args[i] {
+                        out.push(ETok { tok: a.tok.clone(), span: a.span, hide: with_hidden(&a.hide, hide) });
+                    }
+                    continue;
+                }
+            }
+            let span = match self.sm.add_virtual(b.span, e) {
+                Some(s) => s,
+                None => {
+                    self.limit_error(b.span, "too many macro-expanded tokens".to_string());
+                    return out;
+                }
+            };
+            out.push(ETok { tok: b.tok.clone(), span, hide: hide.clone() });
+        }
+        self.expanded_tokens += out.len();
+        if self.expanded_tokens > MAX_EXPANDED_TOKENS {
+            let call = self.sm.expansion(e).call;
+            self.limit_error(call, format!("macro expansion produced more than {MAX_EXPANDED_TOKENS} tokens"));
+            out.clear();
+        }
+        out
+    }
+
+    /// Collect the parenthesised arguments following a function-like macro name. Consumes
+    /// them from `input`. Returns `None` (after reporting) if the list is not closed.
+    fn collect_args(&mut self, name: &ETok, input: &mut VecDeque<ETok>) -> Option<(Vec<Vec<ETok>>, Span)> {
+        let open = input.pop_front()?; // the `(`
+        let mut args = vec![vec![]];
+        let mut level = 0usize;
+        while let Some(t) = input.pop_front() {
+            match t.tok {
+                Token::LParen => level += 1,
+                Token::RParen if level == 0 => return Some((args, t.span)),
+                Token::RParen => level -= 1,
+                Token::Comma if level == 0 => {
+                    args.push(vec![]);
+                    continue;
+                }
+                _ => {}
+            }
+            // `args` always has a last element.
+            if let Some(last) = args.last_mut() {
+                last.push(t);
+            }
+        }
+        self.diags.push(
+            Diagnostic::error(
+                codes::E0105,
+                Span::new(name.span.lo, open.span.hi),
+                format!("unterminated argument list invoking macro `{}`", name.tok.ident_text().unwrap_or("")),
+            )
+            .with_label("this `(` is never closed"),
+        );
+        None
+    }
+
+    pub(super) fn limit_error(&mut self, span: Span, message: String) {
+        if !self.expansion_stopped {
+            self.expansion_stopped = true;
+            self.diags.push(
+                Diagnostic::error(codes::E0106, span, message)
+                    .with_note("macro expansion stopped here; a self-referential or exponentially growing macro is the usual cause"),
+            );
+        }
+    }
+}

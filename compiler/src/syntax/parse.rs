@@ -1,0 +1,181 @@
+//! Stage `parse`: preprocessed tokens to the AST (`--emit=ast`).
+//!
+//! * The token vector is the parser's external token stream (`(lo, token, hi)` triples).
+//! * A cheap pre-pass rejects bracket nesting deeper than [`MAX_DEPTH`] before parsing, which
+//!   bounds brace initialisers and struct definitions; the grammar actions bound expressions
+//!   and statements.
+//! * Recovered syntax errors become E0201 diagnostics; errors on a [`Token::BadToken`] are
+//!   dropped because the lexer already reported them. A fatal error (end of file, nesting
+//!   limit) ends the parse with what was built so far.
+
+use super::actions::ParseFail;
+use super::ast::{TranslationUnit, MAX_DEPTH};
+use super::token::Token;
+use crate::diag::{codes, Diagnostic, Diags};
+use crate::pp::Tok;
+use crate::source::Span;
+use lalrpop_util::{ErrorRecovery, ParseError};
+
+lalrpop_util::lalrpop_mod!(
+    #[allow(clippy::all, unused_parens, unused_imports, missing_docs)]
+    grammar,
+    "/syntax/grammar.rs"
+);
+
+/// Parse a token stream. Always returns a tree (possibly with `Error` nodes).
+pub fn parse(toks: &[Tok], diags: &mut Diags) -> TranslationUnit {
+    if let Some(span) = too_deep(toks) {
+        diags.push(
+            Diagnostic::error(codes::E0203, span, format!("brackets nest deeper than {MAX_DEPTH} levels"))
+                .with_label("nesting limit exceeded here"),
+        );
+        return TranslationUnit::default();
+    }
+    let mut errors: Vec<ErrorRecovery<u32, Token, ParseFail>> = vec![];
+    let input = toks.iter().map(|t| Ok::<_, ParseFail>((t.span.lo, t.tok.clone(), t.span.hi)));
+    let result = grammar::TranslationUnitParser::new().parse(&mut errors, input);
+    let end = toks.last().map(|t| t.span.end()).unwrap_or_default();
+    for e in errors {
+        report(e.error, end, diags);
+    }
+    match result {
+        Ok(tu) => tu,
+        Err(e) => {
+            report(e, end, diags);
+            TranslationUnit::default()
+        }
+    }
+}
+
+fn too_deep(toks: &[Tok]) -> Option<Span> {
+    let mut depth = 0u32;
+    for t in toks {
+        match t.tok {
+            Token::LParen | Token::LBracket | Token::LBrace => {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Some(t.span);
+                }
+            }
+            Token::RParen | Token::RBracket | Token::RBrace => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// `"\";\""` (lalrpop's terminal name) to `` `;` ``, `"\"identifier\""` to `identifier`.
+fn pretty_expected(e: &str) -> String {
+    let inner = e.trim_matches('"');
+    let words = ["identifier", "integer constant", "floating constant", "character constant", "string literal"];
+    if words.contains(&inner) { inner.to_string() } else { format!("`{inner}`") }
+}
+
+fn expected_list(expected: &[String]) -> Option<String> {
+    // Long lists ("any expression or declaration") help nobody; name short ones.
+    let shown: Vec<String> = expected
+        .iter()
+        .filter(|e| !matches!(e.trim_matches('"'), "invalid token" | "preprocessing number" | "newline" | "line comment" | "block comment" | "#" | "##"))
+        .map(|e| pretty_expected(e))
+        .collect();
+    match shown.len() {
+        0 => None,
+        1 => Some(shown[0].clone()),
+        2..=5 => {
+            let (last, rest) = shown.split_last()?;
+            Some(format!("{} or {last}", rest.join(", ")))
+        }
+        _ => None,
+    }
+}
+
+fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
+    match e {
+        ParseError::UnrecognizedToken { token: (lo, tok, hi), expected } => {
+            if tok == Token::BadToken {
+                return;
+            }
+            let span = Span::new(lo, hi);
+            let found = tok.describe();
+            let d = match expected_list(&expected) {
+                Some(list) => Diagnostic::error(codes::E0201, span, format!("expected {list}, found {found}"))
+                    .with_label(format!("expected {list}")),
+                None => Diagnostic::error(codes::E0201, span, format!("unexpected {found}"))
+                    .with_label("unexpected token"),
+            };
+            let d = if tok == Token::Hash || tok == Token::HashHash {
+                d.with_note("`#` only starts a preprocessor directive at the beginning of a line")
+            } else {
+                d
+            };
+            diags.push(d);
+        }
+        ParseError::UnrecognizedEof { location, expected } => {
+            let span = Span::new(location, location).to(end);
+            let msg = match expected_list(&expected) {
+                Some(list) => format!("unexpected end of file, expected {list}"),
+                None => "unexpected end of file".to_string(),
+            };
+            diags.push(Diagnostic::error(codes::E0202, span, msg).with_label("the file ends here"));
+        }
+        ParseError::ExtraToken { token: (lo, tok, hi) } => {
+            diags.push(Diagnostic::error(codes::E0201, Span::new(lo, hi), format!("unexpected {}", tok.describe())));
+        }
+        ParseError::InvalidToken { location } => {
+            // Only lalrpop's built-in lexer produces this; the external stream never does.
+            diags.push(Diagnostic::error(codes::E0201, Span::new(location, location), "invalid token"));
+        }
+        ParseError::User { error: ParseFail::TooDeep(span) } => {
+            diags.push(
+                Diagnostic::error(codes::E0203, span, format!("expression or statement nests deeper than {MAX_DEPTH} levels"))
+                    .with_label("nesting limit exceeded here")
+                    .with_help("split it into smaller expressions or functions"),
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pp::{preprocess, PpOptions};
+    use crate::source::SourceMap;
+
+    pub(crate) fn parse_str(src: &str) -> (String, Vec<String>) {
+        let mut sm = SourceMap::new();
+        let f = sm.add_file("t.c".into(), "t.c".into(), src.into()).unwrap();
+        let mut d = Diags::new();
+        let toks = preprocess(&mut sm, f, &PpOptions::default(), &mut d);
+        let tu = parse(&toks, &mut d);
+        let msgs = d.iter().map(|d| format!("{}: {}", d.code, d.message)).collect();
+        (super::super::ast_print::print(&tu, &sm, f), msgs)
+    }
+
+    #[test]
+    fn parses_a_small_kernel() {
+        let (ast, msgs) = parse_str(
+            "#define N 4\nstruct P { float x, y; };\nstatic int f(int a, struct P *p) { return a + (int)p->x; }\n\
+             void trax_main(void) { int a[N]; for (int i = 0; i < N; i++) { if (i) a[i] = f(i, 0); else a[i] = -1; } }\n",
+        );
+        assert!(msgs.is_empty(), "{msgs:?}");
+        assert!(ast.contains("member ->x"), "{ast}");
+        assert!(ast.contains("params void"), "{ast}");
+    }
+
+    #[test]
+    fn recovers_from_several_errors() {
+        let (_, msgs) = parse_str("void f(void) { int x = ; x = 1 }\nint g(void) { return 1 + ; }\nint h;\n");
+        assert_eq!(msgs.len(), 3, "{msgs:?}");
+        assert!(msgs.iter().all(|m| m.starts_with("E0201")), "{msgs:?}");
+    }
+
+    #[test]
+    fn deep_nesting_is_an_error_not_a_crash() {
+        let src = format!("int x = {}1;", "-".repeat(100_000));
+        let (_, msgs) = parse_str(&src);
+        assert!(msgs.iter().any(|m| m.starts_with("E0203")), "{msgs:?}");
+        let src = format!("int x = {}1{};", "(".repeat(10_000), ")".repeat(10_000));
+        let (_, msgs) = parse_str(&src);
+        assert!(msgs.iter().any(|m| m.starts_with("E0203")), "{msgs:?}");
+    }
+}
