@@ -279,16 +279,17 @@ pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: MachInst) -> Outcome {
         }
         // ---- control flow ----
         Beq | Bne | Beqz | Bnez | Bgez | Bgtz | Blez | Bltz | Bc1t | Bc1f => {
-            let x = r(th, a0) as i32;
+            // bc1t/bc1f have only a target operand: read `rs` only for the others
+            let x = || r(th, a0) as i32;
             let (taken, target) = match inst.op {
                 Beq => (r(th, a0) == r(th, a1), a2),
                 Bne => (r(th, a0) != r(th, a1), a2),
-                Beqz => (x == 0, a1),
-                Bnez => (x != 0, a1),
-                Bgez => (x >= 0, a1),
-                Bgtz => (x > 0, a1),
-                Blez => (x <= 0, a1),
-                Bltz => (x < 0, a1),
+                Beqz => (x() == 0, a1),
+                Bnez => (x() != 0, a1),
+                Bgez => (x() >= 0, a1),
+                Bgtz => (x() > 0, a1),
+                Blez => (x() <= 0, a1),
+                Bltz => (x() < 0, a1),
                 Bc1t => (th.fcc, a0),
                 _ => (!th.fcc, a0),
             };
