@@ -38,13 +38,15 @@ pub fn faure_permutation(b: u32) -> Vec<u32> {
     }
 }
 
-/// Radical inverse of `i` in base `b` with each digit mapped through `perm`.
-fn radical_inverse(mut i: u32, b: u32, perm: &[u32]) -> f64 {
-    let (mut v, mut scale) = (0.0f64, 1.0 / b as f64);
+/// Radical inverse of `i` in base `b` with each digit mapped through `perm`, accumulated in
+/// single precision (v += digit·scale; scale /= b), which is what reproduces simtrax's literals
+/// to the bit after rounding (double precision differs in 2 of the 512).
+fn radical_inverse(mut i: u32, b: u32, perm: &[u32]) -> f32 {
+    let (mut v, mut scale) = (0.0f32, 1.0 / b as f32);
     while i > 0 {
-        v += perm[(i % b) as usize] as f64 * scale;
+        v += perm[(i % b) as usize] as f32 * scale;
         i /= b;
-        scale /= b as f64;
+        scale /= b as f32;
     }
     v
 }
@@ -53,8 +55,9 @@ fn radical_inverse(mut i: u32, b: u32, perm: &[u32]) -> f64 {
 /// radical inverses of i in bases 2 and 3, columns 3–7 the Faure-scrambled radical inverses in
 /// bases 5, 7, 11, 13 and 17 (row 1 is 0.6 = 3/5 and 2/7 in columns 3 and 4, as documented).
 ///
-/// simtrax stores these as 6-significant-digit literals; every value here is computed exactly and
-/// then rounded to 6 significant digits the same way, which reproduces its table.
+/// simtrax stores these as 6-significant-digit literals. Computing each value in `f32` and
+/// rounding it to 6 significant digits reproduces all 512 of them bit for bit (checked once
+/// against simtrax's `Hammersley.h`; the literals are not copied here).
 pub fn hammersley() -> [f32; 512] {
     const BASES: [u32; 7] = [2, 3, 5, 7, 11, 13, 17];
     let perms: Vec<Vec<u32>> =
@@ -63,7 +66,7 @@ pub fn hammersley() -> [f32; 512] {
     for i in 0..64u32 {
         t[8 * i as usize] = round6(i as f64 / 64.0);
         for (c, &b) in BASES.iter().enumerate() {
-            t[8 * i as usize + 1 + c] = round6(radical_inverse(i, b, &perms[c]));
+            t[8 * i as usize + 1 + c] = round6(radical_inverse(i, b, &perms[c]) as f64);
         }
     }
     t
@@ -119,5 +122,18 @@ mod tests {
         assert_eq!(h[8 * 63], 0.984375);
         assert_eq!(h[8 * 3 + 1], 0.75);
         assert!(h.iter().all(|&v| (0.0..1.0).contains(&v)));
+    }
+
+    #[test]
+    fn hammersley_matches_simtrax_bit_for_bit() {
+        // FNV-1a of the 512 little-endian words; equal to the same hash of simtrax's
+        // Hammersley.h literals (checked when this was written).
+        let mut h: u64 = 0xcbf29ce484222325;
+        for v in hammersley() {
+            for b in v.to_bits().to_le_bytes() {
+                h = (h ^ b as u64).wrapping_mul(0x100000001b3);
+            }
+        }
+        assert_eq!(h, 0x372af138d256e9d5);
     }
 }
