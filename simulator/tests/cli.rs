@@ -1,0 +1,116 @@
+//! The `traxsim` binary end to end: outputs, simtrax option names, and every kind of bad
+//! input giving a clear message and exit code 1 (never a panic).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn traxsim(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_traxsim")).args(args).current_dir(dir).output().unwrap()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("traxsim-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn kernel(name: &str) -> String {
+    format!("{}/../kernels/handwritten/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn assert_user_error(o: &Output, needles: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "stderr: {e}");
+    assert!(!e.contains("panicked"), "{e}");
+    for n in needles {
+        assert!(e.contains(n), "missing {n:?} in: {e}");
+    }
+}
+
+#[test]
+fn renders_and_names_outputs_as_simtrax() {
+    let d = scratch("outputs");
+    let o = traxsim(&[&kernel("gradient.s"), "--no-scene", "--width", "16", "--height", "8", "--num-cores", "2", "--num-thread-procs", "2", "-o", "g.png"], &d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(d.join("g.png")).unwrap().to_rgb8();
+    assert_eq!((img.width(), img.height()), (16, 8));
+    assert_eq!(img.get_pixel(15, 7).0, [(15.0f32 / 16.0 * 255.0) as u8, 0, 0]);
+    // simtrax's --output-prefix: PPM unless --use-png-ext
+    let o = traxsim(&["--load-assembly", &kernel("gradient.s"), "--no-scene", "--width", "4", "--height", "4", "--output-prefix", "out"], &d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read(d.join("out.ppm")).unwrap().starts_with(b"P6\n4 4\n255\n"));
+    let o = traxsim(&[&kernel("gradient.s"), "--no-scene", "--width", "4", "--height", "4", "--output-prefix", "out", "--use-png-ext"], &d);
+    assert!(o.status.success());
+    assert!(d.join("out.png").exists());
+    let o = traxsim(&[&kernel("gradient.s"), "--no-scene", "--no-png"], &d);
+    assert!(o.status.success());
+}
+
+#[test]
+fn memory_file_dot_file_and_symbols() {
+    let d = scratch("files");
+    let o = traxsim(&[&kernel("raycast.s"), "--write-mem-file", "--mem-file", "m.mem", "--width", "8", "--height", "8"], &d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bytes = std::fs::read(d.join("m.mem")).unwrap();
+    let word = |i: usize| u32::from_le_bytes(bytes[4 * i..4 * i + 4].try_into().unwrap());
+    assert_eq!((word(1), word(4), word(7)), (8, 8, 42));
+    assert!(!d.join("out.png").exists(), "--write-mem-file does not simulate");
+    let o = traxsim(&[&kernel("raycast.s"), "--width", "8", "--height", "8", "--write-dot", "2", "--print-symbols", "--no-png"], &d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let dot = std::fs::read_to_string(d.join("bvh.dot")).unwrap();
+    assert!(dot.starts_with("graph BVH {"), "{dot}");
+    assert!(String::from_utf8_lossy(&o.stdout).contains("ISECT\tText\t"));
+}
+
+#[test]
+fn bad_assembly_is_reported_with_position() {
+    let d = scratch("asm");
+    std::fs::write(d.join("k.s"), ".start:\n\tadd\t$2, $3, $4\n\tjr\t$ra\n").unwrap();
+    let o = traxsim(&["k.s"], &d);
+    assert_user_error(&o, &["error: unknown instruction `add`", "--> k.s:2:2", "TRaX spells it `addu`", "could not assemble `k.s` (2 errors)"]);
+}
+
+#[test]
+fn missing_and_bad_inputs() {
+    let d = scratch("inputs");
+    assert_user_error(&traxsim(&[], &d), &["no kernel given"]);
+    assert_user_error(&traxsim(&["nope.s"], &d), &["cannot read kernel `nope.s`"]);
+    let k = kernel("gradient.s");
+    assert_user_error(&traxsim(&[&k, "--model", "missing.obj"], &d), &["missing.obj"]);
+    std::fs::write(d.join("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n").unwrap();
+    assert_user_error(&traxsim(&[&k, "--model", "bad.obj"], &d), &["bad.obj:4:"]);
+    std::fs::write(d.join("tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    std::fs::write(d.join("bad.view"), "0 0 5  0 0 -1  0 1 0  0  -1 1 -1 1\n").unwrap();
+    assert_user_error(&traxsim(&[&k, "--model", "tri.obj", "--view-file", "bad.view"], &d), &["bad.view:"]);
+    std::fs::write(d.join("bad.light"), "1 2\n").unwrap();
+    assert_user_error(&traxsim(&[&k, "--model", "tri.obj", "--light-file", "bad.light"], &d), &["bad.light:"]);
+    std::fs::write(d.join("bad.config"), "FPADD 2 2\nFPMUL x 1\n").unwrap();
+    assert_user_error(&traxsim(&[&k, "--config-file", "bad.config", "--no-scene"], &d), &["bad.config:2:7: expected a latency"]);
+    std::fs::write(d.join("small.config"), "INTADD 1 1\nBLT 1 1\nBITWISE 1 1\nL1 1 8192 4 4\n").unwrap();
+    assert_user_error(&traxsim(&[&k, "--config-file", "small.config", "--no-scene"], &d), &["needs the Int Mul unit", "no `INTMUL` line"]);
+    assert_user_error(&traxsim(&[&k, "--no-scene", "--num-regs", "40"], &d), &["declares 72 registers but --num-regs is 40"]);
+    assert_eq!(traxsim(&[&k, "--width", "banana"], &d).status.code(), Some(2), "clap's usage errors exit with 2");
+}
+
+#[test]
+fn kernel_faults_stop_with_thread_pc_and_line() {
+    let d = scratch("fault");
+    let src = format!(
+        "{}main:\n\t.file\t1 \"k.c\"\n\t.loc\t1 12 3\n\tLOADIMM\t$8, 100000000\n\tLOAD\t$2, $8, 0\n\tjr\t$ra\n\tnop\n.TRaX_INIT:\n",
+        trax_isa::preamble::preamble()
+    );
+    std::fs::write(d.join("k.s"), &src).unwrap();
+    let o = traxsim(&["k.s", "--no-scene", "--num-thread-procs", "2"], &d);
+    let line = src.lines().position(|l| l.contains("LOAD\t$2")).unwrap() + 1;
+    assert_user_error(&o, &[
+        "thread 0 (TM 0, thread 0) stopped at pc",
+        "global-memory address 100000000 is outside the memory image",
+        &format!("--> k.s:{line}: LOAD $2, $8, 0"),
+        "--> source: k.c:12:3",
+    ]);
+}
