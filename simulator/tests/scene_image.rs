@@ -352,6 +352,11 @@ fn builtin_cornell_box() {
     assert_eq!((b.nodes, b.leaves, b.max_depth, b.max_leaf_triangles), (33, 17, 6, 2));
     assert!((b.sah_cost - 11.836378).abs() < 5e-7, "{}", b.sah_cost);
     let w = &img.words;
+    // Compact layout at 128×128 (docs/memory-image.md): materials right after the framebuffer,
+    // nodes at the next address ≡ 8 (mod 16), then triangles, camera, background, light.
+    let addrs = [h::START_MATLS, h::START_SCENE, h::START_TRIANGLES, h::START_CAMERA, h::START_BG, h::START_LIGHT, h::END_MEMORY];
+    assert_eq!(addrs.map(|i| w[i]), [49194, 49320, 49584, 49936, 49970, 49973, 49976]);
+    assert_eq!(w.len(), 49976);
     let cam = w[h::START_CAMERA] as usize;
     let c = |k: usize| f32::from_bits(w[cam + k]);
     assert_eq!([c(0), c(1), c(2)], [278.0, 273.0, -800.0]);

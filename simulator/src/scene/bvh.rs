@@ -325,9 +325,9 @@ pub(crate) mod tests {
             }
             let c = [r.next() * 10.0, r.next() * 10.0, r.next() * 10.0];
             for v in 0..3 {
-                for k in 0..3 {
+                for ck in c {
                     let d = if i % 23 == 7 { 0.0 } else { r.next() - 0.5 };
-                    p.push(c[k] + d * (1 + v) as f32 * 0.5);
+                    p.push(ck + d * (1 + v) as f32 * 0.5);
                 }
             }
         }
@@ -534,6 +534,23 @@ pub(crate) mod tests {
         let b = build(&p, 8);
         assert_eq!(a.nodes, b.nodes);
         assert_eq!(a.order, b.order);
+    }
+
+    #[test]
+    fn ties_go_to_the_larger_k_and_the_earlier_axis() {
+        // Three unit triangles at x = 0, 10, 20: splitting after the first or after the second
+        // costs exactly the same; simtrax's scan keeps the larger k. y and z tie with x and
+        // lose to it.
+        let mut p = Vec::new();
+        for x in [0.0f32, 10.0, 20.0] {
+            p.extend_from_slice(&[x, 0.0, 0.0, x + 1.0, 0.0, 0.0, x, 1.0, 0.0]);
+        }
+        let bvh = build(&p, 8);
+        let root = bvh.nodes[0];
+        let (l, r) = (bvh.nodes[root.index as usize], bvh.nodes[root.index as usize + 1]);
+        assert!(!l.is_leaf() && r.is_leaf() && r.count == 1, "{:?}", bvh.nodes);
+        assert_eq!(r.min[0], 20.0);
+        assert_eq!(bvh.order, vec![0, 1, 2]);
     }
 
     #[test]

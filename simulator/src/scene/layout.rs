@@ -358,7 +358,7 @@ pub(crate) fn write(p: &Params, scene: Option<&SceneData<'_>>) -> Result<MemoryI
     if size > MAX_WORDS {
         return Err(SceneError::Options(format!(
             "the memory image would need {size} words ({} GiB), more than the 2^31-word address space",
-            size * 4 >> 30
+            (size * 4) >> 30
         )));
     }
     let mut w = vec![0u32; size as usize];
@@ -521,12 +521,10 @@ fn write_scene(w: &mut [u32], pl: &Plan, s: &SceneData<'_>) {
         w[at + 9] = k as u32;
         w[at + 10] = mesh.material[t];
     }
-    if let Some(tc) = pl.texcoords {
-        if let Some(src) = &mesh.texcoords {
-            for (k, &t) in order.iter().enumerate() {
-                for j in 0..9 {
-                    w[tc as usize + 9 * k + j] = src[9 * t as usize + j].to_bits();
-                }
+    if let (Some(tc), Some(src)) = (pl.texcoords, &mesh.texcoords) {
+        for (k, &t) in order.iter().enumerate() {
+            for j in 0..9 {
+                w[tc as usize + 9 * k + j] = src[9 * t as usize + j].to_bits();
             }
         }
     }

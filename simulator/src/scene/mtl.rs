@@ -108,7 +108,7 @@ pub(crate) fn check_mtl(src: &Source<'_>, warnings: &mut Vec<String>) -> Result<
 
 /// Convert tobj's materials (in its merged order) and append the default grey one.
 pub(crate) fn convert(mats: &[tobj::Material]) -> Vec<Material> {
-    let rgb = |c: Option<[_; 3]>| c.map_or([0f32; 3], |c: [_; 3]| [c[0] as f32, c[1] as f32, c[2] as f32]);
+    let rgb = |c: Option<[f32; 3]>| c.unwrap_or([0.0; 3]);
     let mut out: Vec<Material> = mats
         .iter()
         .map(|m| Material {
@@ -117,7 +117,7 @@ pub(crate) fn convert(mats: &[tobj::Material]) -> Vec<Material> {
             ka: rgb(m.ambient),
             kd: rgb(m.diffuse),
             ks: rgb(m.specular),
-            ni: m.optical_density.map(|v| v as f32),
+            ni: m.optical_density,
         })
         .collect();
     out.push(Material::grey());

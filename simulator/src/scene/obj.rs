@@ -74,6 +74,8 @@ pub(crate) fn load_obj_source(src: &Source<'_>, read_mtl: &MtlReader<'_>, warnin
         });
     }
     let next_lib = Cell::new(0usize);
+    // `..Default::default()` keeps this building if a tobj feature adds option fields.
+    #[allow(clippy::needless_update)]
     let opts = tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true, ..Default::default() };
     let loader = |_: &Path| -> tobj::MTLLoadResult {
         let i = next_lib.get();
@@ -118,14 +120,14 @@ pub(crate) fn load_obj_source(src: &Source<'_>, read_mtl: &MtlReader<'_>, warnin
                 let g = mesh.geometric_normal(t);
                 for &i in tri {
                     let i = i as usize;
-                    let n = [tm.normals[3 * i] as f32, tm.normals[3 * i + 1] as f32, tm.normals[3 * i + 2] as f32];
+                    let n = [tm.normals[3 * i], tm.normals[3 * i + 1], tm.normals[3 * i + 2]];
                     normals.extend_from_slice(if n == [0.0; 3] { &g } else { &n });
                 }
             }
             if scan.any_vt {
                 for &i in tri {
                     let i = i as usize;
-                    texcoords.extend_from_slice(&[tm.texcoords[2 * i] as f32, tm.texcoords[2 * i + 1] as f32, 0.0]);
+                    texcoords.extend_from_slice(&[tm.texcoords[2 * i], tm.texcoords[2 * i + 1], 0.0]);
                 }
             }
         }

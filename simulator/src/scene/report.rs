@@ -128,9 +128,10 @@ impl fmt::Display for SceneReport {
             }
         }
         if let Some(b) = &self.bvh {
+            let forced = if b.forced_splits > 0 { format!(", {} split(s) forced by the bound", b.forced_splits) } else { String::new() };
             writeln!(
                 f,
-                "bvh: {} nodes, {} leaves, depth {}, largest leaf {} (bound {}), SAH cost {:.6}, built in {:.1} ms",
+                "bvh: {} nodes, {} leaves, depth {}, largest leaf {} (bound {}{forced}), SAH cost {:.6}, built in {:.1} ms",
                 b.nodes,
                 b.leaves,
                 b.max_depth,

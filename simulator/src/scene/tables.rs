@@ -27,7 +27,7 @@ pub fn faure_permutation(b: u32) -> Vec<u32> {
     if b == 2 {
         return vec![0, 1];
     }
-    if b % 2 == 0 {
+    if b.is_multiple_of(2) {
         let half = faure_permutation(b / 2);
         half.iter().map(|&x| 2 * x).chain(half.iter().map(|&x| 2 * x + 1)).collect()
     } else {

@@ -186,7 +186,7 @@ fn centre_shift(rel: &[[f64; 3]], t: f64, k: usize) -> f64 {
         a = a.min(q[k]);
         b = b.max(q[k]);
     }
-    if !(a < b) {
+    if a >= b {
         return 0.0;
     }
     for _ in 0..60 {
