@@ -110,6 +110,9 @@ fn validate(o: &SceneOptions) -> Result<(), SceneError> {
     if o.num_tms == 0 || o.threads_per_tm == 0 || o.num_l2s == 0 {
         return bad("--num-TMs, --num-thread-procs and --num-l2s must be at least 1".into());
     }
+    if o.num_tms as u64 * o.threads_per_tm as u64 > i32::MAX as u64 {
+        return bad(format!("{} TMs × {} threads per TM do not fit header word 25", o.num_tms, o.threads_per_tm));
+    }
     if !(1..=127).contains(&o.max_leaf_size) {
         return bad(format!(
             "the leaf-size bound must be 1 to 127 (simtrax's builder keeps leaf counts in a signed byte), got {}",

@@ -426,6 +426,43 @@ mod tests {
     }
 
     #[test]
+    fn mangled_files_never_panic() {
+        // Random single-character edits of a valid OBJ + MTL pair: every outcome must be a value.
+        let obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0 1\nv 0 1 0\nv 1 1 0 0.5 0.5 0.5\nvt 0 0\nvt 1 1\nvn 0 0 1\n\
+                   o a\nusemtl A\nf 1/1/1 2/2/1 3/1/1\ng b\nf -4 -3 -2 -1\nf 1//1 3//1 4//1\nl 1 2\n";
+        let mtl = "newmtl A\nKa 0.1 0.2 0.3\nKd 1 0 0\nNi 1.5\nillum 2\nnewmtl B\nKd 0.5\n";
+        let alphabet = b"0123456789/- .#\nfvtnlomuseKdai\te+";
+        let mut r = crate::scene::bvh::tests::Lcg(7);
+        let (mut ok, mut err) = (0, 0);
+        for _ in 0..3000 {
+            let (mut o, mut m) = (obj.as_bytes().to_vec(), mtl.as_bytes().to_vec());
+            for _ in 0..1 + (r.next() * 3.0) as usize {
+                let target = if r.next() < 0.7 { &mut o } else { &mut m };
+                let at = (r.next() * target.len() as f32) as usize % target.len();
+                let c = alphabet[(r.next() * alphabet.len() as f32) as usize % alphabet.len()];
+                if r.next() < 0.5 { target[at] = c } else { target.insert(at, c) }
+            }
+            let p = PathBuf::from("f.obj");
+            let Ok(src) = Source::from_bytes(&p, o) else { continue };
+            let m2 = m.clone();
+            let reader = move |_: &str| -> Result<Option<(PathBuf, Vec<u8>)>, std::io::Error> { Ok(Some((PathBuf::from("m.mtl"), m2.clone()))) };
+            match load_obj_source(&src, &reader, &mut vec![]) {
+                Ok(mesh) => {
+                    ok += 1;
+                    assert_eq!(mesh.positions.len(), 9 * mesh.num_triangles());
+                    assert!(mesh.positions.iter().all(|v| v.is_finite()));
+                    assert!(mesh.material.iter().all(|&id| (id as usize) < mesh.materials.len()));
+                }
+                Err(e) => {
+                    err += 1;
+                    let _ = e.to_string();
+                }
+            }
+        }
+        assert!(ok > 100 && err > 100, "{ok} loaded, {err} rejected");
+    }
+
+    #[test]
     fn invalid_utf8_is_located() {
         let p = PathBuf::from("u.obj");
         let e = Source::from_bytes(&p, b"v 0 0 0\nv \xff 0 0\n".to_vec()).err().unwrap();

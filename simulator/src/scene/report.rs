@@ -171,8 +171,7 @@ impl fmt::Display for SceneReport {
         };
         writeln!(
             f,
-            "memory image ({layout} layout): {} words used (END = {}), memory size {} words = {}",
-            self.end,
+            "memory image ({layout} layout): END = {}, memory size {} words = {}",
             self.end,
             self.image_words,
             size(self.image_bytes)
