@@ -150,6 +150,10 @@ pub struct Args {
     /// Clock for frames per second and rays per second, in MHz.
     #[arg(long = "clock-mhz", default_value_t = 1000.0)]
     pub clock_mhz: f64,
+    /// Rays each pixel sample casts, for the rays-per-second figure (rays per frame =
+    /// width x height x samples x this).
+    #[arg(long = "rays-per-pixel", default_value_t = 1)]
+    pub rays_per_pixel: u32,
     /// Write the statistics as JSON to FILE.
     #[arg(long = "stats-json", value_name = "FILE")]
     pub stats_json: Option<PathBuf>,
@@ -180,6 +184,19 @@ pub struct Args {
 }
 
 impl Args {
+    /// The `--trace-cycles FROM..TO` window (inclusive); the whole run without it.
+    pub fn trace_window(&self) -> Result<(u64, u64), String> {
+        let Some(w) = &self.trace_cycles else { return Ok((0, u64::MAX)) };
+        let bad = || format!("--trace-cycles expects FROM..TO (cycle numbers, e.g. 100..200), got `{w}`");
+        let (a, b) = w.split_once("..").ok_or_else(bad)?;
+        let from = if a.is_empty() { 0 } else { a.trim().parse().map_err(|_| bad())? };
+        let to = if b.is_empty() { u64::MAX } else { b.trim().parse().map_err(|_| bad())? };
+        if from > to {
+            return Err(bad());
+        }
+        Ok((from, to))
+    }
+
     /// The kernel path from the positional argument or `--load-assembly`.
     pub fn kernel_path(&self) -> Result<PathBuf, String> {
         match (&self.kernel, &self.load_assembly) {

@@ -3,6 +3,8 @@
 //! * [`machine`]: architectural state and the semantics of every instruction.
 //! * [`functional`]: the untimed runner.
 //! * [`scene`]: OBJ/MTL/view/light loading, the BVH builder and the global-memory image.
+//! * [`timing`]: the cycle-level model.
+//! * [`report`], [`profile`]: what a run reports.
 //! * [`output`]: framebuffer to PNG/PPM.
 
 pub mod cli;
@@ -10,6 +12,9 @@ pub mod config;
 pub mod functional;
 pub mod machine;
 pub mod output;
+pub mod profile;
+pub mod report;
 pub mod run;
 pub mod scene;
 pub mod testing;
+pub mod timing;

@@ -7,7 +7,11 @@ use crate::config::ChipConfig;
 use crate::functional::{self, RunEnd};
 use crate::machine::{Machine, MachineConfig};
 use crate::output;
+use crate::profile::Profile;
+use crate::report::{Report, RunInfo};
 use crate::scene::{self, Layout, SceneOptions};
+use crate::timing::{self, TimingOptions};
+use trax_isa::Unit;
 use std::io::Write;
 use std::sync::Arc;
 use std::time::Instant;
@@ -81,15 +85,51 @@ pub fn run(args: &Args) -> Result<(), String> {
         num_globals: args.num_globals,
         max_thread_instructions: args.max_instructions,
     };
+    let timing_opts = TimingOptions {
+        num_icaches: args.num_icaches,
+        num_icache_banks: args.num_icache_banks,
+        fixed_dram: args.disable_usimm,
+        stop_cycle: args.stop_cycle,
+        sim_threads: 1,
+        issue_verbosity: args.issue_verbosity,
+        trace_window: args.trace_window()?,
+        progress: true,
+    };
+    let params = if args.functional { None } else { Some(timing::params(&chip, &timing_opts)?) };
     let (width, height, fb) = (image.width, image.height, image.fb_start() as usize);
+    let memory_words = image.words.len() as u64;
     let program = Arc::new(program);
     let mut machine = Machine::new(program.clone(), image.words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
+    let info = |host_seconds: f64| RunInfo {
+        config: chip.source.clone(),
+        shape: (args.num_tms, args.num_thread_procs, args.num_l2s),
+        clock_mhz: args.clock_mhz,
+        rays_per_frame: width as u64 * height as u64 * args.num_samples as u64 * args.rays_per_pixel as u64,
+        host_seconds,
+        sim_threads: 1,
+        memory_words,
+        widths: Unit::ALL.iter().map(|u| chip.unit(*u).map(|c| c.width).unwrap_or(0)).collect(),
+    };
     let t0 = Instant::now();
-    let result = functional::run(&mut machine, args.stop_cycle);
-    let host = t0.elapsed();
-    let _ = machine.shared.out.flush();
-    let (end, stats) = result.map_err(|f| f.render(&name))?;
+    let (end, report, profile) = match params {
+        None => {
+            let result = functional::run(&mut machine, args.stop_cycle);
+            let _ = machine.shared.out.flush();
+            let (end, stats) = result.map_err(|f| f.render(&name))?;
+            let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64()));
+            let profile = args.profile.as_ref().map(|_| Profile::functional(&program, &stats));
+            (end, report, profile)
+        }
+        Some(params) => {
+            let result = timing::run(&mut machine, params, &timing_opts);
+            let _ = machine.shared.out.flush();
+            let r = result.map_err(|f| f.render(&name))?;
+            let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64()));
+            let profile = args.profile.as_ref().map(|_| Profile::timing(&program, &r));
+            (r.end, report, profile)
+        }
+    };
     if let RunEnd::StopCycle { cycle, running } = &end {
         eprintln!("warning: stopped at --stop-cycle {cycle} with {} thread(s) still running:", running.len());
         for (gid, pc) in running.iter().take(8) {
@@ -105,15 +145,15 @@ pub fn run(args: &Args) -> Result<(), String> {
         output::write_image(&path, &rgb, width, height)?;
         println!("image: {} ({width}x{height})", path.display());
     }
+    if let Some(p) = &args.stats_json {
+        let json = serde_json::to_string_pretty(&report).map_err(|e| format!("cannot encode the statistics: {e}"))?;
+        std::fs::write(p, json + "\n").map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
+    }
+    if let (Some(p), Some(prof)) = (&args.profile, profile) {
+        std::fs::write(p, prof.to_string()).map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
+    }
     if !args.no_cpi {
-        let secs = host.as_secs_f64().max(1e-9);
-        println!(
-            "mode: functional (untimed)\ninstructions: {} ({:.1} M/s host), per thread: max {}, min {}",
-            stats.instructions,
-            stats.instructions as f64 / secs / 1e6,
-            stats.max_thread_instructions,
-            stats.per_thread.iter().min().copied().unwrap_or(0)
-        );
+        print!("{report}");
     }
     Ok(())
 }

@@ -1,0 +1,429 @@
+//! The end-of-run report: one data structure, printed as text (`Display`) or JSON
+//! (`--stats-json`, with the total as a top-level `cycles` field).
+
+use crate::functional::FunctionalStats;
+use crate::timing::stats::{STALL_KINDS, Stall};
+use crate::timing::TimingResult;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt;
+use trax_isa::opcode::OPCODES;
+use trax_isa::Unit;
+
+/// What the report needs to know about the run besides the counters.
+#[derive(Clone, Debug)]
+pub struct RunInfo {
+    /// Config file name.
+    pub config: String,
+    /// TMs per L2, threads per TM, L2s.
+    pub shape: (u32, u32, u32),
+    /// Clock for FPS and rays/s.
+    pub clock_mhz: f64,
+    /// Rays per frame (pixels x samples x rays per pixel).
+    pub rays_per_frame: u64,
+    /// Host seconds spent in the simulation loop.
+    pub host_seconds: f64,
+    /// Host threads used.
+    pub sim_threads: usize,
+    /// Global-memory image size in words.
+    pub memory_words: u64,
+    /// Unit widths from the config (per unit index), for utilisation.
+    pub widths: Vec<u32>,
+}
+
+/// Instructions issued.
+#[derive(Clone, Debug, Serialize)]
+pub struct Instructions {
+    /// All issued instructions except nops.
+    pub issued: u64,
+    /// Nops issued.
+    pub nops: u64,
+    /// Issued per unit class (config names; built-in units by their names).
+    pub by_unit: BTreeMap<String, u64>,
+    /// Issued per opcode (the dynamic instruction mix, nops included).
+    pub by_opcode: BTreeMap<String, u64>,
+}
+
+/// One TM.
+#[derive(Clone, Debug, Serialize)]
+pub struct TmReport {
+    /// Global TM index.
+    pub tm: usize,
+    /// Instructions issued (no nops).
+    pub issued: u64,
+    /// The cycle all its threads had halted (None if it never halted).
+    pub halt_cycle: Option<u64>,
+    /// Issued per cycle.
+    pub ipc: f64,
+}
+
+/// Stall thread-cycles.
+#[derive(Clone, Debug, Serialize)]
+pub struct Stalls {
+    /// Operand produced by a non-memory instruction not ready.
+    pub operand_not_ready: u64,
+    /// Operand produced by a global load not ready.
+    pub memory: u64,
+    /// Unit, L1 bank or global-register port taken.
+    pub unit_busy: u64,
+    /// No instruction-cache port.
+    pub icache: u64,
+    /// At a barrier or semaphore.
+    pub barrier: u64,
+    /// At HALT waiting for the TM's other threads.
+    pub halted: u64,
+    /// Operand stalls by the opcode that produced the awaited value.
+    pub by_producer: BTreeMap<String, u64>,
+    /// Unit-busy stalls by the opcode of the waiting instruction.
+    pub conflicts_by_opcode: BTreeMap<String, u64>,
+}
+
+/// One unit class's use.
+#[derive(Clone, Debug, Serialize)]
+pub struct UnitUse {
+    /// Config name.
+    pub unit: String,
+    /// Instructions issued to it.
+    pub issued: u64,
+    /// Units per TM.
+    pub width: u32,
+    /// issued / (width x cycles x TMs), in percent.
+    pub utilisation_pct: f64,
+}
+
+/// One cache level (all instances summed).
+#[derive(Clone, Debug, Serialize)]
+pub struct CacheReport {
+    /// Loads and stores.
+    pub accesses: u64,
+    /// Load hits.
+    pub hits: u64,
+    /// Misses (stores included, as simtrax counts them).
+    pub misses: u64,
+    /// Loads merged with a line being filled.
+    pub hit_under_miss: u64,
+    /// Stores.
+    pub stores: u64,
+    /// Cycles accesses waited for a bank.
+    pub bank_conflicts: u64,
+    /// hits / accesses (null when there were none).
+    pub hit_rate: Option<f64>,
+}
+
+/// Main memory.
+#[derive(Clone, Debug, Serialize)]
+pub struct DramReport {
+    /// `banked` or `fixed`.
+    pub model: String,
+    /// Line reads.
+    pub reads: u64,
+    /// Line writes.
+    pub writes: u64,
+    /// Bytes read per cycle = GB/s at 1 GHz.
+    pub read_bandwidth_gbps: f64,
+    /// Reads that found their row open (banked model).
+    pub row_hit_rate: Option<f64>,
+    /// Average read latency in core cycles.
+    pub avg_read_latency: Option<f64>,
+}
+
+/// Host-side speed.
+#[derive(Clone, Debug, Serialize)]
+pub struct Host {
+    /// Seconds in the simulation loop.
+    pub seconds: f64,
+    /// Simulated instructions (nops included) per host second.
+    pub instructions_per_second: f64,
+    /// Simulated cycles per host second.
+    pub cycles_per_second: f64,
+    /// Host threads.
+    pub sim_threads: usize,
+}
+
+/// The whole report.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    /// `timing` or `functional`.
+    pub mode: String,
+    /// Total cycles (timing) or the largest per-thread instruction count (functional).
+    pub cycles: u64,
+    /// Config file.
+    pub config: String,
+    /// TMs per L2.
+    pub tms_per_l2: u32,
+    /// Threads per TM.
+    pub threads_per_tm: u32,
+    /// L2 clusters.
+    pub l2s: u32,
+    /// Clock in MHz.
+    pub clock_mhz: f64,
+    /// Frames per second at the clock (one run = one frame).
+    pub fps: f64,
+    /// Rays per frame.
+    pub rays_per_frame: u64,
+    /// Million rays per second at the clock.
+    pub mrays_per_second: f64,
+    /// Instructions.
+    pub instructions: Instructions,
+    /// Per TM.
+    pub tms: Vec<TmReport>,
+    /// Stalls (timing mode).
+    pub stalls: Option<Stalls>,
+    /// Unit utilisation (timing mode).
+    pub units: Vec<UnitUse>,
+    /// L1 (timing mode).
+    pub l1: Option<CacheReport>,
+    /// L2 (timing mode).
+    pub l2: Option<CacheReport>,
+    /// DRAM (timing mode).
+    pub dram: Option<DramReport>,
+    /// Global memory image in words.
+    pub memory_words: u64,
+    /// Host speed.
+    pub host: Host,
+}
+
+fn unit_name(u: Unit) -> String {
+    match u {
+        Unit::FpInvSqrt => "FPINV (inv. sqrt)".into(),
+        Unit::FpDiv => "FPINV (divider)".into(),
+        _ => u.config_name().map(String::from).unwrap_or_else(|| u.display_name().to_string()),
+    }
+}
+
+fn opcode_map(v: &[u64]) -> BTreeMap<String, u64> {
+    v.iter().enumerate().filter(|(_, n)| **n > 0).map(|(i, n)| (OPCODES[i].mnemonic.to_string(), *n)).collect()
+}
+
+fn cache_report(c: &crate::timing::cache::CacheStats) -> CacheReport {
+    CacheReport {
+        accesses: c.accesses,
+        hits: c.hits,
+        misses: c.misses,
+        hit_under_miss: c.hit_under_miss,
+        stores: c.stores,
+        bank_conflicts: c.bank_conflicts,
+        hit_rate: (c.accesses > 0).then(|| c.hits as f64 / c.accesses as f64),
+    }
+}
+
+impl Report {
+    fn base(mode: &str, cycles: u64, info: &RunInfo, instructions: Instructions) -> Report {
+        let secs = info.clock_mhz * 1e6;
+        let fps = if cycles > 0 { secs / cycles as f64 } else { 0.0 };
+        let total = instructions.issued + instructions.nops;
+        Report {
+            mode: mode.into(),
+            cycles,
+            config: info.config.clone(),
+            tms_per_l2: info.shape.0,
+            threads_per_tm: info.shape.1,
+            l2s: info.shape.2,
+            clock_mhz: info.clock_mhz,
+            fps,
+            rays_per_frame: info.rays_per_frame,
+            mrays_per_second: fps * info.rays_per_frame as f64 / 1e6,
+            instructions,
+            tms: vec![],
+            stalls: None,
+            units: vec![],
+            l1: None,
+            l2: None,
+            dram: None,
+            memory_words: info.memory_words,
+            host: Host {
+                seconds: info.host_seconds,
+                instructions_per_second: total as f64 / info.host_seconds.max(1e-9),
+                cycles_per_second: cycles as f64 / info.host_seconds.max(1e-9),
+                sim_threads: info.sim_threads,
+            },
+        }
+    }
+
+    /// The report of a timed run.
+    pub fn timing(r: &TimingResult, info: &RunInfo) -> Report {
+        let t = r.total();
+        let by_unit: BTreeMap<String, u64> = Unit::ALL
+            .iter()
+            .filter(|u| t.unit_issued[u.index()] > 0 && **u != Unit::None)
+            .map(|u| (unit_name(*u), t.unit_issued[u.index()]))
+            .collect();
+        let nop_count = t.nops;
+        let mut rep = Report::base(
+            "timing",
+            r.cycles,
+            info,
+            Instructions { issued: t.issued, nops: nop_count, by_unit, by_opcode: opcode_map(&t.per_opcode) },
+        );
+        rep.tms = r
+            .tms
+            .iter()
+            .enumerate()
+            .map(|(i, (s, h))| TmReport { tm: i, issued: s.issued, halt_cycle: *h, ipc: s.issued as f64 / r.cycles.max(1) as f64 })
+            .collect();
+        let st = |k: Stall| t.stall[k as usize];
+        rep.stalls = Some(Stalls {
+            operand_not_ready: st(Stall::Operand),
+            memory: st(Stall::Memory),
+            unit_busy: st(Stall::Unit),
+            icache: st(Stall::ICache),
+            barrier: st(Stall::Sync),
+            halted: st(Stall::Halted),
+            by_producer: opcode_map(&t.data_by_producer),
+            conflicts_by_opcode: opcode_map(&t.conflict_by_opcode),
+        });
+        let n_tms = r.tms.len() as f64;
+        rep.units = Unit::ALL
+            .iter()
+            .filter(|u| u.config_name().is_some() && t.unit_issued[u.index()] > 0)
+            .map(|u| {
+                let w = info.widths[u.index()];
+                UnitUse {
+                    unit: unit_name(*u),
+                    issued: t.unit_issued[u.index()],
+                    width: w,
+                    utilisation_pct: 100.0 * t.unit_issued[u.index()] as f64 / (w as f64 * r.cycles.max(1) as f64 * n_tms),
+                }
+            })
+            .collect();
+        rep.l1 = Some(cache_report(&r.l1));
+        rep.l2 = Some(cache_report(&r.l2));
+        let d = &r.dram;
+        rep.dram = Some(DramReport {
+            model: if r.fixed_dram { "fixed".into() } else { "banked".into() },
+            reads: d.reads,
+            writes: d.writes,
+            read_bandwidth_gbps: d.reads as f64 * 64.0 / r.cycles.max(1) as f64 * info.clock_mhz / 1000.0,
+            row_hit_rate: (!r.fixed_dram && d.reads > 0).then(|| d.row_hits as f64 / d.reads as f64),
+            avg_read_latency: (d.reads > 0).then(|| d.read_latency_sum as f64 / d.reads as f64),
+        });
+        rep
+    }
+
+    /// The report of a functional run (no timing: cycles = the longest thread's instruction count).
+    pub fn functional(s: &FunctionalStats, info: &RunInfo) -> Report {
+        let nop = |m: &str| OPCODES.iter().position(|i| i.mnemonic == m).map(|i| s.per_opcode[i]).unwrap_or(0);
+        let nops = nop("nop") + nop("NOP") + nop("PROF");
+        let mut by_unit: BTreeMap<String, u64> = BTreeMap::new();
+        for (i, n) in s.per_opcode.iter().enumerate() {
+            if *n > 0 && OPCODES[i].unit != Unit::None {
+                *by_unit.entry(unit_name(OPCODES[i].unit)).or_default() += n;
+            }
+        }
+        Report::base(
+            "functional",
+            s.max_thread_instructions,
+            info,
+            Instructions { issued: s.instructions - nops, nops, by_unit, by_opcode: opcode_map(&s.per_opcode) },
+        )
+    }
+}
+
+fn pct(n: u64, d: u64) -> String {
+    if d == 0 { "-".into() } else { format!("{:.2}%", 100.0 * n as f64 / d as f64) }
+}
+
+impl fmt::Display for Report {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let threads = self.tms_per_l2 as u64 * self.threads_per_tm as u64 * self.l2s as u64;
+        writeln!(
+            f,
+            "== traxsim: {} model, {} TM{} x {} thread{} x {} L2, {} ==",
+            self.mode,
+            self.tms_per_l2,
+            if self.tms_per_l2 == 1 { "" } else { "s" },
+            self.threads_per_tm,
+            if self.threads_per_tm == 1 { "" } else { "s" },
+            self.l2s,
+            self.config
+        )?;
+        if self.mode == "functional" {
+            writeln!(f, "cycles: not modelled (--functional); the longest thread executed {} instructions", self.cycles)?;
+        } else {
+            writeln!(f, "cycles:               {}", self.cycles)?;
+            writeln!(f, "frames per second:    {:.4} at {} MHz", self.fps, self.clock_mhz)?;
+            writeln!(f, "rays per second:      {:.3} M ({} rays per frame)", self.mrays_per_second, self.rays_per_frame)?;
+        }
+        let i = &self.instructions;
+        writeln!(f, "instructions issued:  {} (+ {} nops)", i.issued, i.nops)?;
+        let units: Vec<String> = i.by_unit.iter().map(|(u, n)| format!("{u} {n}")).collect();
+        writeln!(f, "  by unit:            {}", units.join(", "))?;
+        let mut mix: Vec<(&String, &u64)> = i.by_opcode.iter().collect();
+        mix.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+        let top: Vec<String> = mix.iter().take(12).map(|(m, n)| format!("{m} {n}")).collect();
+        writeln!(f, "  hottest opcodes:    {}", top.join(", "))?;
+        if !self.tms.is_empty() {
+            let ipc: Vec<String> = self.tms.iter().map(|t| format!("{:.3}", t.ipc)).collect();
+            let total: f64 = self.tms.iter().map(|t| t.ipc).sum();
+            writeln!(f, "IPC per TM:           {} (chip {:.3})", ipc.join(" "), total)?;
+        }
+        if let Some(s) = &self.stalls {
+            let tc = threads * self.cycles;
+            writeln!(f, "stalls (thread-cycles of {tc}):")?;
+            for (name, n) in [
+                ("operand not ready", s.operand_not_ready),
+                ("memory", s.memory),
+                ("unit busy", s.unit_busy),
+                ("icache port", s.icache),
+                ("barrier", s.barrier),
+                ("halted", s.halted),
+            ] {
+                writeln!(f, "  {name:<19} {n:>12} ({})", pct(n, tc))?;
+            }
+            let top = |m: &BTreeMap<String, u64>| {
+                let mut v: Vec<(&String, &u64)> = m.iter().collect();
+                v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+                v.iter().take(6).map(|(k, n)| format!("{k} {n}")).collect::<Vec<_>>().join(", ")
+            };
+            writeln!(f, "  operand stalls caused by: {}", top(&s.by_producer))?;
+            writeln!(f, "  unit-busy stalls of:      {}", top(&s.conflicts_by_opcode))?;
+        }
+        if !self.units.is_empty() {
+            writeln!(f, "unit utilisation:")?;
+            for u in &self.units {
+                writeln!(f, "  {:<19} {:>7.2}% ({} issued, width {})", u.unit, u.utilisation_pct, u.issued, u.width)?;
+            }
+        }
+        for (name, c) in [("L1", &self.l1), ("L2", &self.l2)] {
+            if let Some(c) = c {
+                writeln!(
+                    f,
+                    "{name}: {} accesses, {} hits, {} misses ({} hit under miss), {} stores, {} bank-conflict cycles, hit rate {}",
+                    c.accesses,
+                    c.hits,
+                    c.misses,
+                    c.hit_under_miss,
+                    c.stores,
+                    c.bank_conflicts,
+                    c.hit_rate.map(|h| format!("{h:.4}")).unwrap_or_else(|| "-".into())
+                )?;
+            }
+        }
+        if let Some(d) = &self.dram {
+            writeln!(
+                f,
+                "DRAM ({}): {} line reads, {} line writes, {:.3} GB/s read at {} MHz, row hit rate {}, average read latency {}",
+                d.model,
+                d.reads,
+                d.writes,
+                d.read_bandwidth_gbps,
+                self.clock_mhz,
+                d.row_hit_rate.map(|h| format!("{h:.3}")).unwrap_or_else(|| "-".into()),
+                d.avg_read_latency.map(|h| format!("{h:.1} cycles")).unwrap_or_else(|| "-".into())
+            )?;
+        }
+        writeln!(f, "global memory image:  {} words ({:.1} KiB)", self.memory_words, self.memory_words as f64 * 4.0 / 1024.0)?;
+        writeln!(
+            f,
+            "host: {:.3} s, {:.2} M simulated instructions/s, {:.3} M cycles/s, {} thread{}",
+            self.host.seconds,
+            self.host.instructions_per_second / 1e6,
+            self.host.cycles_per_second / 1e6,
+            self.host.sim_threads,
+            if self.host.sim_threads == 1 { "" } else { "s" }
+        )
+    }
+}
+
+/// Unused-kind guard: the report lists every stall kind.
+const _: () = assert!(STALL_KINDS == 6);

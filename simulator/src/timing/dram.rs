@@ -1,0 +1,165 @@
+//! Main memory: a fixed-latency model (`--disable-usimm`) and a banked row-buffer model (the
+//! default) standing in for simtrax's USIMM GDDR5 simulation.
+//!
+//! The banked model uses USIMM's default organisation and timing (`gddr5_8ch.cfg`, which has
+//! 16 channels, and `1Gb_x16_amd2GHz.vi`): 16 channels x 16 banks, 64-byte lines, address
+//! mapping 1 (from the low bits: 6 bits line offset, 7 column, 4 channel, 4 bank, row), open-page
+//! policy, DRAM clock = 2 x core clock, and in DRAM cycles T_RCD = T_RP = T_CAS = 28,
+//! T_RAS = 70, T_CCD = 4, T_DATA_TRANS = 4. Each request reserves its bank and its channel's
+//! data bus when it arrives (first come, first served in arrival order), which makes its
+//! completion time known at once and the model O(1) per request; USIMM's FR-FCFS reordering
+//! and write batching are not modelled (docs/timing-model.md says what that changes).
+
+use serde::Serialize;
+
+const T_RCD: u64 = 28;
+const T_RP: u64 = 28;
+const T_CAS: u64 = 28;
+const T_RAS: u64 = 70;
+const T_CCD: u64 = 4;
+const T_DATA: u64 = 4;
+/// Controller pass-through (queue insertion and scheduling) in DRAM cycles. simtrax measured
+/// an average open-row read latency of 35 DRAM cycles against T_CAS + T_DATA = 32.
+const T_CTRL: u64 = 3;
+const CHANNELS: usize = 16;
+const BANKS: usize = 16;
+
+/// DRAM counters.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct DramStats {
+    /// Line reads.
+    pub reads: u64,
+    /// Line writes.
+    pub writes: u64,
+    /// Reads that found their row open.
+    pub row_hits: u64,
+    /// Reads that had to open a row.
+    pub row_misses: u64,
+    /// Sum of read latencies in core cycles.
+    pub read_latency_sum: u64,
+}
+
+/// One DRAM bank's row buffer and timing state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Bank {
+    open_row: Option<u32>,
+    /// DRAM cycle of the last activate.
+    act_at: u64,
+    /// Earliest DRAM cycle of the next column command.
+    col_ready: u64,
+}
+
+/// The memory behind the L2s.
+#[derive(Clone, Debug)]
+pub enum Dram {
+    /// Every line takes `latency` cycles; `bandwidth` words per cycle are drained.
+    Fixed {
+        /// MEMORY latency.
+        latency: u64,
+        /// Counters.
+        stats: DramStats,
+    },
+    /// Banks with row buffers and per-channel data buses.
+    Banked {
+        /// Per channel, per bank.
+        banks: Vec<Bank>,
+        /// Per channel: DRAM cycle its data bus is free.
+        bus_free: Vec<u64>,
+        /// Counters.
+        stats: DramStats,
+    },
+}
+
+impl Dram {
+    /// The fixed-latency model.
+    pub fn fixed(latency: u32) -> Dram {
+        Dram::Fixed { latency: latency as u64, stats: DramStats::default() }
+    }
+    /// The banked row-buffer model.
+    pub fn banked() -> Dram {
+        Dram::Banked { banks: vec![Bank::default(); CHANNELS * BANKS], bus_free: vec![0; CHANNELS], stats: DramStats::default() }
+    }
+    /// Counters.
+    pub fn stats(&self) -> &DramStats {
+        match self {
+            Dram::Fixed { stats, .. } | Dram::Banked { stats, .. } => stats,
+        }
+    }
+
+    /// A line access arriving at core cycle `now` for word address `addr`; returns the core
+    /// cycle its data is available (reads) or written (writes).
+    pub fn access(&mut self, addr: u32, now: u64, write: bool) -> u64 {
+        match self {
+            Dram::Fixed { latency, stats } => {
+                if write { stats.writes += 1 } else { stats.reads += 1; stats.read_latency_sum += *latency }
+                now + *latency
+            }
+            Dram::Banked { banks, bus_free, stats } => {
+                let byte = addr as u64 * 4;
+                let channel = ((byte >> 13) & 15) as usize;
+                let bank = ((byte >> 17) & 15) as usize;
+                let row = (byte >> 21) as u32;
+                let b = &mut banks[channel * BANKS + bank];
+                let arrive = 2 * now + T_CTRL;
+                let cas = if b.open_row == Some(row) {
+                    if !write {
+                        stats.row_hits += 1;
+                    }
+                    arrive.max(b.col_ready)
+                } else {
+                    if !write {
+                        stats.row_misses += 1;
+                    }
+                    let act = match b.open_row {
+                        None => arrive.max(b.col_ready),
+                        Some(_) => arrive.max(b.col_ready).max(b.act_at + T_RAS) + T_RP,
+                    };
+                    b.act_at = act;
+                    b.open_row = Some(row);
+                    act + T_RCD
+                };
+                b.col_ready = cas + T_CCD;
+                let data = (cas + T_CAS).max(bus_free[channel]);
+                let done = data + T_DATA;
+                bus_free[channel] = done;
+                let core = done.div_ceil(2);
+                if write {
+                    stats.writes += 1;
+                } else {
+                    stats.reads += 1;
+                    stats.read_latency_sum += core - now;
+                }
+                core
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn open_row_reads_take_about_17_core_cycles() {
+        let mut d = Dram::banked();
+        let first = d.access(0, 100, false) - 100; // row closed: activate + CAS
+        let second = d.access(16, 200, false) - 200; // next line, same row
+        assert_eq!(second, (T_CTRL + T_CAS + T_DATA).div_ceil(2));
+        assert_eq!(first, (T_CTRL + T_RCD + T_CAS + T_DATA).div_ceil(2));
+        // another row of the same bank: precharge first
+        let third = d.access(1 << 19, 300, false) - 300;
+        assert!(third > first, "{third} vs {first}");
+        assert_eq!(d.stats().row_hits, 1);
+    }
+
+    #[test]
+    fn a_busy_bus_queues_requests() {
+        let mut d = Dram::banked();
+        d.access(0, 0, false);
+        let a = d.access(16, 50, false);
+        let b = d.access(32, 50, false);
+        assert!(b > a, "the second burst waits for the data bus: {a} {b}");
+        let mut f = Dram::fixed(100);
+        assert_eq!(f.access(0, 7, false), 107);
+    }
+}

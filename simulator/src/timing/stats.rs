@@ -1,0 +1,104 @@
+//! Counters the cycle-level model keeps per TM.
+
+use trax_isa::Unit;
+use trax_isa::opcode::OPCODES;
+
+/// Why a thread did not issue in a cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Stall {
+    /// An operand produced by a non-memory instruction was not ready.
+    Operand = 0,
+    /// An operand produced by a global-memory load was not ready.
+    Memory = 1,
+    /// The unit (or the L1 bank, or the TM's global-register port) was taken.
+    Unit = 2,
+    /// No instruction-cache port was free.
+    ICache = 3,
+    /// Waiting at a `BARRIER` or `SEM_ACQ`.
+    Sync = 4,
+    /// At `HALT`, waiting for the TM's other threads.
+    Halted = 5,
+}
+
+/// Number of stall kinds.
+pub const STALL_KINDS: usize = 6;
+
+impl Stall {
+    /// Every kind, in index order.
+    pub const ALL: [Stall; STALL_KINDS] = [Stall::Operand, Stall::Memory, Stall::Unit, Stall::ICache, Stall::Sync, Stall::Halted];
+    /// Report name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stall::Operand => "operand not ready",
+            Stall::Memory => "memory",
+            Stall::Unit => "unit busy",
+            Stall::ICache => "icache",
+            Stall::Sync => "barrier",
+            Stall::Halted => "halted",
+        }
+    }
+}
+
+/// One TM's counters.
+#[derive(Clone, Debug)]
+pub struct TmStats {
+    /// Instructions issued, not counting nops.
+    pub issued: u64,
+    /// `nop`s issued.
+    pub nops: u64,
+    /// Issues per opcode.
+    pub per_opcode: Vec<u64>,
+    /// Issues per instruction.
+    pub pc_exec: Vec<u64>,
+    /// Stall thread-cycles per instruction and kind (charged to the instruction waiting).
+    pub pc_stall: Vec<[u64; STALL_KINDS]>,
+    /// Stall thread-cycles per kind.
+    pub stall: [u64; STALL_KINDS],
+    /// Operand stall thread-cycles by the opcode that produced the awaited operand.
+    pub data_by_producer: Vec<u64>,
+    /// Unit-busy stall thread-cycles by the opcode of the waiting instruction.
+    pub conflict_by_opcode: Vec<u64>,
+    /// Issues per unit.
+    pub unit_issued: Vec<u64>,
+    /// Threads of this TM.
+    pub threads: usize,
+}
+
+impl TmStats {
+    /// Zeroed counters for a program of `code_len` instructions.
+    pub fn new(code_len: usize, threads: usize) -> TmStats {
+        TmStats {
+            issued: 0,
+            nops: 0,
+            per_opcode: vec![0; OPCODES.len()],
+            pc_exec: vec![0; code_len],
+            pc_stall: vec![[0; STALL_KINDS]; code_len],
+            stall: [0; STALL_KINDS],
+            data_by_producer: vec![0; OPCODES.len()],
+            conflict_by_opcode: vec![0; OPCODES.len()],
+            unit_issued: vec![0; Unit::COUNT],
+            threads,
+        }
+    }
+    /// Add another TM's counters.
+    pub fn add(&mut self, o: &TmStats) {
+        self.issued += o.issued;
+        self.nops += o.nops;
+        let add = |a: &mut Vec<u64>, b: &Vec<u64>| a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+        add(&mut self.per_opcode, &o.per_opcode);
+        add(&mut self.pc_exec, &o.pc_exec);
+        add(&mut self.data_by_producer, &o.data_by_producer);
+        add(&mut self.conflict_by_opcode, &o.conflict_by_opcode);
+        add(&mut self.unit_issued, &o.unit_issued);
+        for (a, b) in self.pc_stall.iter_mut().zip(&o.pc_stall) {
+            for k in 0..STALL_KINDS {
+                a[k] += b[k];
+            }
+        }
+        for k in 0..STALL_KINDS {
+            self.stall[k] += o.stall[k];
+        }
+        self.threads += o.threads;
+    }
+}

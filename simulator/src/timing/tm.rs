@@ -1,0 +1,555 @@
+//! One thread multiprocessor in the cycle-level model: fetch, scoreboard and issue of its
+//! threads (phase A of every cycle).
+//!
+//! Each thread is in one state:
+//!
+//! ```text
+//!            fetch port             operands ready            unit free
+//!   Fetch ───────────────► Sleep ─────────────────► Ready ───────────────► (issued) ──► Fetch
+//!     │   (icache conflict)   │  (data dependence)     │  (unit busy / bank)
+//!     │                       └─ Pending: a load's latency is decided at the end of the cycle
+//!     └─ HALT: Halted                                   └─ Sync: BARRIER / SEM_ACQ waiting
+//! ```
+//!
+//! Only threads that can make progress are visited: `Fetch` threads wait in an LRU queue
+//! (threads that issued longest ago fetch first, as simtrax starts its round with the most
+//! starved thread), `Ready` threads in one FIFO per unit, `Sleep` threads in a heap keyed by
+//! the cycle their operands are ready. When a queue's resource is used up for the cycle, the
+//! rest of the queue is not visited; the cycles a thread waits are added to its stall counters
+//! when it moves on. So a cycle costs time in proportion to what issues, not to the thread count.
+
+use super::cache::{Cache, Lookup, PENDING};
+use super::decode::{PcInfo, Special};
+use super::params::{FETCHES_PER_BANK, Params};
+use super::stats::{Stall, TmStats};
+use crate::machine::env::{AtomicOp, Env};
+use crate::machine::thread::Thread;
+use crate::machine::{Fault, FaultKind, Outcome, execute};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, VecDeque};
+use trax_isa::{MachInst, Opcode, Program, Unit};
+
+/// A thread's state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TState {
+    /// Needs an instruction-cache port to fetch its next instruction.
+    Fetch,
+    /// Holds a fetched instruction whose operands become ready at a known cycle.
+    Sleep,
+    /// Holds an instruction with ready operands, waiting for its unit.
+    Ready,
+    /// Holds an instruction waiting on a load whose latency is decided at the end of the cycle.
+    Pending,
+    /// Waits at a `BARRIER` or `SEM_ACQ` until a global register changes.
+    Sync,
+    /// Reached `HALT`.
+    Halted,
+}
+
+/// A global-memory write deferred to the end of the cycle.
+#[derive(Clone, Copy, Debug)]
+pub enum GWrite {
+    /// `STORE`.
+    Store(u32, u32),
+    /// `ATOMIC_FPADD`.
+    FpAdd(u32, f32),
+}
+
+/// A global-register operation deferred to the end of the cycle.
+#[derive(Clone, Copy, Debug)]
+pub struct AtomicReq {
+    /// Local thread index.
+    pub t: u32,
+    /// Destination register.
+    pub dest: u16,
+    /// The operation.
+    pub op: AtomicOp,
+    /// Global register index.
+    pub g: u32,
+}
+
+/// An L1 event the L2 and DRAM resolve at the end of the cycle.
+#[derive(Clone, Copy, Debug)]
+pub enum MemReq {
+    /// A load missed the L1: thread, register, word address.
+    Load(u32, u16, u32),
+    /// A load merged with a fill requested earlier this cycle.
+    Merge(u32, u16, u32),
+    /// A write-through store.
+    Store(u32),
+}
+
+/// Effects of one TM's cycle that other TMs could observe, applied in TM order after every TM
+/// has issued (so results do not depend on how TMs are spread over host threads).
+#[derive(Default)]
+pub struct Deferred {
+    /// Global-memory writes.
+    pub writes: Vec<GWrite>,
+    /// Global-register operations.
+    pub atomics: Vec<AtomicReq>,
+    /// L1 misses and stores.
+    pub mem: Vec<MemReq>,
+    /// Program output.
+    pub out: Vec<u8>,
+}
+
+/// The deferring [`Env`] of one TM during its issue phase.
+struct TmEnv<'a> {
+    gmem: &'a [u32],
+    globals: &'a [u32],
+    d: &'a mut Deferred,
+    reg_names: &'a [String],
+    stack: (Option<u16>, u32),
+    first: usize,
+}
+
+impl Env for TmEnv<'_> {
+    fn gmem_len(&self) -> usize {
+        self.gmem.len()
+    }
+    fn load(&self, i: usize) -> u32 {
+        self.gmem[i]
+    }
+    fn store(&mut self, i: usize, v: u32) {
+        self.d.writes.push(GWrite::Store(i as u32, v));
+    }
+    fn fp_add(&mut self, i: usize, v: f32) {
+        self.d.writes.push(GWrite::FpAdd(i as u32, v));
+    }
+    fn globals_len(&self) -> usize {
+        self.globals.len()
+    }
+    fn global(&self, g: usize) -> u32 {
+        self.globals[g]
+    }
+    fn atomic(&mut self, op: AtomicOp, g: usize, gid: u32, dest: u16) -> Option<u32> {
+        self.d.atomics.push(AtomicReq { t: gid - self.first as u32, dest, op, g: g as u32 });
+        None
+    }
+    fn reg_names(&self) -> &[String] {
+        self.reg_names
+    }
+    fn print(&mut self, bytes: &[u8]) {
+        self.d.out.extend_from_slice(bytes);
+    }
+    fn stack(&self) -> (Option<u16>, u32) {
+        self.stack
+    }
+}
+
+/// What the issue phase reads but does not own.
+pub struct Ctx<'a> {
+    /// Instructions.
+    pub code: &'a [MachInst],
+    /// Their decoded timing facts.
+    pub pcinfo: &'a [PcInfo],
+    /// Timing parameters.
+    pub params: &'a Params,
+    /// Global memory (as of the start of the cycle).
+    pub gmem: &'a [u32],
+    /// Global registers (as of the start of the cycle).
+    pub globals: &'a [u32],
+    /// The program (fault reports, register names).
+    pub program: &'a Program,
+    /// `$sp` and the stack limit.
+    pub stack: (Option<u16>, u32),
+    /// Per-thread instruction limit.
+    pub max_instructions: u64,
+}
+
+/// One TM's timing state.
+pub struct Tm {
+    /// Global TM index.
+    pub index: usize,
+    /// Its first thread's global index.
+    pub first: usize,
+    /// Threads.
+    pub n: usize,
+    nregs: usize,
+    /// Per-thread state.
+    pub state: Vec<TState>,
+    /// When the thread's current wait began.
+    since: Vec<u64>,
+    /// Cycle of the thread's last issue.
+    pub last_issue: Vec<u64>,
+    /// Per register (thread-major): the cycle its value is ready.
+    reg_ready: Vec<u64>,
+    /// Per register: the opcode that last wrote it (for stall attribution).
+    reg_prod: Vec<u16>,
+    fcc_ready: Vec<u64>,
+    fcc_prod: Vec<u16>,
+    fetch_q: VecDeque<u32>,
+    ready_q: Vec<VecDeque<u32>>,
+    /// Units with a non-empty ready queue.
+    ready_units: u32,
+    sleepers: BinaryHeap<Reverse<(u64, u32)>>,
+    /// Threads waiting in `Sync`.
+    pub sync_waiters: Vec<u32>,
+    halted: usize,
+    /// The cycle every thread had reached HALT.
+    pub halt_cycle: Option<u64>,
+    unit_used: Vec<u32>,
+    fetch_used: Vec<u8>,
+    /// The L1 data cache.
+    pub l1: Cache,
+    /// This cycle's deferred effects.
+    pub deferred: Deferred,
+    /// Counters.
+    pub stats: TmStats,
+}
+
+impl Tm {
+    /// A TM whose threads all start fetching instruction 0 at cycle 0.
+    pub fn new(index: usize, first: usize, n: usize, nregs: usize, params: &Params, code_len: usize) -> Tm {
+        Tm {
+            index,
+            first,
+            n,
+            nregs,
+            state: vec![TState::Fetch; n],
+            since: vec![0; n],
+            last_issue: vec![u64::MAX; n],
+            reg_ready: vec![0; n * nregs],
+            reg_prod: vec![0; n * nregs],
+            fcc_ready: vec![0; n],
+            fcc_prod: vec![0; n],
+            fetch_q: (0..n as u32).collect(),
+            ready_q: vec![VecDeque::new(); Unit::COUNT],
+            ready_units: 0,
+            sleepers: BinaryHeap::new(),
+            sync_waiters: Vec::new(),
+            halted: 0,
+            halt_cycle: None,
+            unit_used: vec![0; Unit::COUNT],
+            fetch_used: vec![0; (params.icaches * params.icache_banks) as usize],
+            l1: Cache::new(params.l1),
+            deferred: Deferred::default(),
+            stats: TmStats::new(code_len, n),
+        }
+    }
+
+    /// Whether anything can happen in cycle `c` without outside help.
+    pub fn active_at(&self, c: u64) -> bool {
+        self.halt_cycle.is_none()
+            && (!self.fetch_q.is_empty() || self.ready_units != 0 || self.sleepers.peek().is_some_and(|r| r.0.0 <= c))
+    }
+
+    /// The next cycle something is due, if any.
+    pub fn next_event(&self) -> Option<u64> {
+        if self.halt_cycle.is_some() {
+            return None;
+        }
+        self.sleepers.peek().map(|r| r.0.0)
+    }
+
+    /// Operand readiness of the instruction `pi` for thread `t`: the cycle and the producer
+    /// opcode of the latest operand.
+    #[inline]
+    fn operands(&self, t: usize, pi: &PcInfo) -> (u64, u16) {
+        let base = t * self.nregs;
+        let mut ready = 0;
+        let mut prod = 0;
+        for &r in &pi.uses[..pi.n_uses as usize] {
+            let at = self.reg_ready[base + r as usize];
+            if at > ready {
+                ready = at;
+                prod = self.reg_prod[base + r as usize];
+            }
+        }
+        if pi.uses_fcc && self.fcc_ready[t] > ready {
+            ready = self.fcc_ready[t];
+            prod = self.fcc_prod[t];
+        }
+        (ready, prod)
+    }
+
+    fn count_stall(&mut self, kind: Stall, pc: u32, cycles: u64) {
+        if cycles > 0 {
+            self.stats.stall[kind as usize] += cycles;
+            self.stats.pc_stall[pc as usize][kind as usize] += cycles;
+        }
+    }
+
+    fn count_data_stall(&mut self, pc: u32, prod: u16, cycles: u64) {
+        if cycles > 0 {
+            let kind = if prod == Opcode::Load as u16 { Stall::Memory } else { Stall::Operand };
+            self.count_stall(kind, pc, cycles);
+            self.stats.data_by_producer[prod as usize] += cycles;
+        }
+    }
+
+    fn push_ready(&mut self, t: u32, unit: usize) {
+        self.ready_q[unit].push_back(t);
+        self.ready_units |= 1 << unit;
+    }
+
+    /// Phase A of cycle `c`: wake, issue from the ready queues, fetch.
+    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<(), Fault> {
+        self.unit_used.iter_mut().for_each(|u| *u = 0);
+        self.fetch_used.iter_mut().for_each(|u| *u = 0);
+        // operands that became ready
+        while let Some(&Reverse((w, t))) = self.sleepers.peek() {
+            if w > c {
+                break;
+            }
+            self.sleepers.pop();
+            let pc = threads[t as usize].pc as usize;
+            self.state[t as usize] = TState::Ready;
+            self.since[t as usize] = c;
+            self.push_ready(t, ctx.pcinfo[pc].unit as usize);
+        }
+        // threads holding an instruction with ready operands, oldest first, per unit
+        let mut units = self.ready_units;
+        while units != 0 {
+            let u = units.trailing_zeros() as usize;
+            units &= units - 1;
+            let mut busy: Vec<u32> = Vec::new();
+            while self.unit_used[u] < ctx.params.width[u] {
+                let Some(t) = self.ready_q[u].pop_front() else { break };
+                if !self.issue(t as usize, c, ctx, threads)? {
+                    busy.push(t);
+                }
+            }
+            for t in busy.into_iter().rev() {
+                self.ready_q[u].push_front(t);
+            }
+            if self.ready_q[u].is_empty() {
+                self.ready_units &= !(1 << u);
+            }
+        }
+        // fetch, least recently issued first, while ports remain
+        let total_ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
+        let mut ports = total_ports;
+        let mut skipped: Vec<u32> = Vec::new();
+        let mut left = self.fetch_q.len();
+        while ports > 0 && left > 0 {
+            left -= 1;
+            let t = self.fetch_q.pop_front().unwrap();
+            let th = &threads[t as usize];
+            let bank = (t % ctx.params.icaches) * ctx.params.icache_banks + th.pc % ctx.params.icache_banks;
+            if self.fetch_used[bank as usize] >= FETCHES_PER_BANK {
+                skipped.push(t);
+                continue;
+            }
+            self.fetch_used[bank as usize] += 1;
+            ports -= 1;
+            self.fetch(t as usize, c, ctx, threads)?;
+        }
+        for t in skipped.into_iter().rev() {
+            self.fetch_q.push_front(t);
+        }
+        Ok(())
+    }
+
+    /// Thread `t` got a fetch port in cycle `c`.
+    fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<(), Fault> {
+        let pc = threads[t].pc;
+        let waited = c - self.since[t];
+        self.count_stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
+        let Some(pi) = ctx.pcinfo.get(pc as usize) else {
+            return Err(Fault::new(FaultKind::PcOutOfRange { pc }, &threads[t], ctx.program));
+        };
+        if pi.special == Special::Halt {
+            self.state[t] = TState::Halted;
+            self.since[t] = c;
+            self.halted += 1;
+            threads[t].status = crate::machine::thread::ThreadStatus::Halted;
+            if self.halted == self.n {
+                self.halt(c);
+            }
+            return Ok(());
+        }
+        let (ready, prod) = self.operands(t, pi);
+        if ready == PENDING {
+            self.state[t] = TState::Pending;
+            self.since[t] = c;
+        } else if ready > c {
+            self.count_data_stall(pc, prod, ready - c);
+            self.state[t] = TState::Sleep;
+            self.since[t] = ready;
+            self.sleepers.push(Reverse((ready, t as u32)));
+        } else {
+            self.since[t] = c;
+            let unit = pi.unit as usize;
+            if self.unit_used[unit] >= ctx.params.width[unit] || !self.issue(t, c, ctx, threads)? {
+                self.state[t] = TState::Ready;
+                self.push_ready(t as u32, unit);
+            }
+        }
+        Ok(())
+    }
+
+    /// Try to issue thread `t`'s held instruction in cycle `c` (its operands are ready and its
+    /// unit has a slot). Returns false when a resource refused it (the thread stays Ready).
+    fn issue(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<bool, Fault> {
+        let th = &mut threads[t];
+        let pc = th.pc;
+        let pi = &ctx.pcinfo[pc as usize];
+        let inst = ctx.code[pc as usize];
+        let unit = pi.unit as usize;
+        let mut gaddr = 0u32;
+        if matches!(pi.special, Special::Load | Special::Store) {
+            gaddr = th.regs[pi.base as usize].wrapping_add(pi.offset as u32);
+            if (gaddr as usize) < ctx.gmem.len() && !self.l1.bank_free(gaddr, c) {
+                return Ok(false);
+            }
+        }
+        if th.executed >= ctx.max_instructions {
+            return Err(Fault::new(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx.program));
+        }
+        th.clock = c;
+        let outcome = {
+            let mut env = TmEnv {
+                gmem: ctx.gmem,
+                globals: ctx.globals,
+                d: &mut self.deferred,
+                reg_names: &ctx.program.reg_names,
+                stack: ctx.stack,
+                first: self.first,
+            };
+            execute(th, &mut env, inst)
+        };
+        match outcome {
+            Outcome::Done => {}
+            Outcome::Blocked => {
+                // BARRIER / SEM_ACQ: wait until a global register changes
+                let waited = c - self.since[t];
+                self.count_stall(Stall::Unit, pc, waited);
+                self.state[t] = TState::Sync;
+                self.since[t] = c;
+                self.sync_waiters.push(t as u32);
+                return Ok(true);
+            }
+            Outcome::Halt => unreachable!("HALT is handled at fetch"),
+            Outcome::Fault(k) => return Err(Fault::new(k, &threads[t], ctx.program)),
+        }
+        self.unit_used[unit] += 1;
+        // waiting for the unit counts as a resource conflict of this instruction
+        let waited = c - self.since[t];
+        if waited > 0 {
+            self.count_stall(Stall::Unit, pc, waited);
+            self.stats.conflict_by_opcode[inst.op as usize] += waited;
+            if pi.special != Special::None && pi.special != Special::Nop {
+                self.l1.stats.bank_conflicts += waited;
+            }
+        }
+        let base = t * self.nregs;
+        let mut ready = c + pi.latency as u64;
+        match pi.special {
+            Special::Load if (gaddr as usize) < ctx.gmem.len() => {
+                self.l1.use_bank(gaddr, c);
+                let dest = pi.defs[0];
+                ready = match self.l1.lookup(gaddr, c) {
+                    Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
+                    Lookup::Filling(PENDING) => {
+                        self.deferred.mem.push(MemReq::Merge(t as u32, dest, gaddr));
+                        PENDING
+                    }
+                    Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
+                    Lookup::Miss => {
+                        self.l1.start_fill(gaddr, PENDING);
+                        self.deferred.mem.push(MemReq::Load(t as u32, dest, gaddr));
+                        PENDING
+                    }
+                };
+            }
+            Special::Store => {
+                self.l1.use_bank(gaddr, c);
+                self.l1.store();
+                self.deferred.mem.push(MemReq::Store(gaddr));
+            }
+            _ => {}
+        }
+        for &r in &pi.defs[..pi.n_defs as usize] {
+            self.reg_ready[base + r as usize] = ready;
+            self.reg_prod[base + r as usize] = inst.op as u16;
+        }
+        if pi.defs_fcc {
+            self.fcc_ready[t] = ready;
+            self.fcc_prod[t] = inst.op as u16;
+        }
+        let s = &mut self.stats;
+        if pi.special == Special::Nop {
+            s.nops += 1;
+        } else {
+            s.issued += 1;
+        }
+        s.per_opcode[inst.op as usize] += 1;
+        s.pc_exec[pc as usize] += 1;
+        s.unit_issued[unit] += 1;
+        self.last_issue[t] = c;
+        self.state[t] = TState::Fetch;
+        self.since[t] = c + 1;
+        self.fetch_q.push_back(t as u32);
+        Ok(true)
+    }
+
+    /// Every thread reached HALT in cycle `c`.
+    fn halt(&mut self, c: u64) {
+        self.halt_cycle = Some(c);
+        for t in 0..self.n {
+            let waited = c - self.since[t];
+            self.stats.stall[Stall::Halted as usize] += waited;
+        }
+    }
+
+    /// A load of thread `t` into `reg` completes at `at` (decided at the end of cycle `c`).
+    pub fn resolve_load(&mut self, t: usize, reg: u16, at: u64, pcinfo: &[PcInfo], threads: &[Thread]) {
+        let i = t * self.nregs + reg as usize;
+        if self.reg_ready[i] == PENDING {
+            self.reg_ready[i] = at;
+        }
+        if self.state[t] == TState::Pending {
+            let pc = threads[t].pc;
+            let pi = &pcinfo[pc as usize];
+            let (ready, prod) = self.operands(t, pi);
+            if ready != PENDING {
+                let waited = ready.saturating_sub(self.since[t]);
+                self.count_data_stall(pc, prod, waited);
+                self.state[t] = TState::Sleep;
+                self.since[t] = ready;
+                self.sleepers.push(Reverse((ready, t as u32)));
+            }
+        }
+    }
+
+
+    /// Write the result of a deferred global-register operation.
+    pub fn atomic_result(&mut self, t: usize, reg: u16, value: u32, threads: &mut [Thread]) {
+        threads[t].regs[reg as usize] = value;
+    }
+
+    /// A `SEM_ACQ` lost its race: thread `t` goes back to it.
+    pub fn retry_sem(&mut self, t: usize, pc: u32, npc: u32, threads: &mut [Thread]) {
+        threads[t].pc = pc;
+        threads[t].npc = npc;
+        threads[t].executed -= 1;
+    }
+
+    /// Global registers changed: threads at a barrier try again next cycle.
+    pub fn wake_sync(&mut self, c: u64, pcinfo: &[PcInfo], threads: &[Thread]) {
+        for t in std::mem::take(&mut self.sync_waiters) {
+            let waited = c + 1 - self.since[t as usize];
+            let pc = threads[t as usize].pc;
+            self.count_stall(Stall::Sync, pc, waited);
+            self.state[t as usize] = TState::Ready;
+            self.since[t as usize] = c + 1;
+            self.push_ready(t, pcinfo[pc as usize].unit as usize);
+        }
+    }
+
+    /// Per-thread stall of this cycle for the issue trace.
+    pub fn trace_state(&self, t: usize, c: u64) -> &'static str {
+        if self.last_issue[t] == c {
+            return "issued";
+        }
+        match self.state[t] {
+            TState::Fetch => "stall: icache port",
+            TState::Sleep => "stall: operand not ready",
+            TState::Ready => "stall: unit busy",
+            TState::Pending => "stall: memory",
+            TState::Sync => "stall: barrier",
+            TState::Halted => "halted",
+        }
+    }
+}
