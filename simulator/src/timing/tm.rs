@@ -287,6 +287,8 @@ impl Tm {
     pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<(), Fault> {
         self.unit_used.iter_mut().for_each(|u| *u = 0);
         self.fetch_used.iter_mut().for_each(|u| *u = 0);
+        // Threads that issue below join the back of the fetch queue for the next cycle.
+        let mut left = self.fetch_q.len();
         // operands that became ready
         while let Some(&Reverse((w, t))) = self.sleepers.peek() {
             if w > c {
@@ -321,7 +323,6 @@ impl Tm {
         let total_ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
         let mut ports = total_ports;
         let mut skipped: Vec<u32> = Vec::new();
-        let mut left = self.fetch_q.len();
         while ports > 0 && left > 0 {
             left -= 1;
             let t = self.fetch_q.pop_front().unwrap();
