@@ -52,3 +52,26 @@ pub fn run_asm(src: &str, gmem: Vec<u32>, config: MachineConfig) -> Run {
     let result = functional::run(&mut machine, None);
     Run { machine, result, output: cap.text() }
 }
+
+/// Assemble `src` and run it on the cycle-level model with `chip` (simtrax config text, or
+/// the default config when `None`), fixed-latency DRAM when `fixed_dram`.
+pub fn run_timed(
+    src: &str,
+    gmem: Vec<u32>,
+    config: MachineConfig,
+    chip: Option<&str>,
+    fixed_dram: bool,
+) -> (Machine, Result<crate::timing::TimingResult, Fault>, String) {
+    let prog = assemble("test.s", src).unwrap_or_else(|e| panic!("{e}"));
+    let chip = match chip {
+        Some(t) => crate::config::ChipConfig::parse("test.config", t).unwrap_or_else(|e| panic!("{e}")),
+        None => crate::config::ChipConfig::default_config(),
+    };
+    chip.check_program(&prog).unwrap_or_else(|e| panic!("{e}"));
+    let cap = Capture::default();
+    let mut machine = Machine::new(Arc::new(prog), gmem, config, Box::new(cap.clone())).unwrap_or_else(|e| panic!("{e}"));
+    let opts = crate::timing::TimingOptions { fixed_dram, ..Default::default() };
+    let params = crate::timing::params(&chip, &opts).unwrap_or_else(|e| panic!("{e}"));
+    let r = crate::timing::run(&mut machine, params, &opts);
+    (machine, r, cap.text())
+}
