@@ -1,1 +1,189 @@
-fn main() {}
+//! `traxcc`: compile a TRaX kernel written in a C99 subset.
+//!
+//! ```text
+//! kernel.c ──[pp: pp/mod.rs + syntax/lexer.rs (logos)]──► Vec<Tok>            --emit=tokens
+//!          ──[parse: syntax/grammar.lalrpop]───────────► ast::TranslationUnit --emit=ast   (spanned, has Error nodes)
+//!          ──[sema: sema/*.rs]─────────────────────────► hir::Program         --emit=hir   (typed, conversions explicit)
+//!          ──[lower: lower/*.rs (cranelift-frontend)]──► lower::Module        --emit=clif  (verified CLIF)
+//!          ──[opt: Cranelift passes, Flags only]───────► ir::Function         --emit=clif-opt    (later issue)
+//!          ──[isel]────────────────────────────────────► VCode<Inst>          --emit=vcode       (later issue)
+//!          ──[regalloc2]───────────────────────────────► allocated VCode      --emit=vcode-alloc (later issue)
+//!          ──[emit]────────────────────────────────────► TRaX assembly        --emit=asm         (later issue)
+//! ```
+//!
+//! This binary only parses the command line and calls [`traxcc::driver`]. Exit codes: 0 success
+//! (warnings allowed), 1 errors in the kernel, 2 command-line errors, 101 internal compiler
+//! error (a bug in traxcc, reported as such).
+
+use clap::{CommandFactory, FromArgMatches, Parser};
+use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use traxcc::diag::{codes, render};
+use traxcc::driver::{self, Session, Stage};
+use traxcc::pp::{Define, PpOptions};
+
+#[derive(Parser, Debug)]
+#[command(name = "traxcc", version, about = "Compile a TRaX kernel (C99 subset) to Cranelift IR")]
+struct Cli {
+    /// The kernel source file.
+    input: Option<PathBuf>,
+    /// Stages to print, comma-separated: tokens, ast, hir, clif.
+    #[arg(long, default_value = "clif", value_name = "STAGES")]
+    emit: String,
+    /// Output file (`-` for standard output).
+    #[arg(short = 'o', default_value = "-", value_name = "FILE")]
+    output: String,
+    /// Add a directory to the include search path.
+    #[arg(short = 'I', value_name = "DIR")]
+    include: Vec<PathBuf>,
+    /// Define a macro: NAME or NAME=VALUE.
+    #[arg(short = 'D', value_name = "NAME[=VALUE]")]
+    define: Vec<String>,
+    /// Undefine a macro.
+    #[arg(short = 'U', value_name = "NAME")]
+    undef: Vec<String>,
+    /// The runtime include directory (default: the one next to this build of traxcc).
+    #[arg(long, value_name = "DIR")]
+    runtime_dir: Option<PathBuf>,
+    /// Diagnostic format: human or short.
+    #[arg(long, default_value = "human", value_name = "FORMAT")]
+    error_format: String,
+    /// Print the explanation of a diagnostic code and exit.
+    #[arg(long, value_name = "CODE")]
+    explain: Option<String>,
+}
+
+fn usage_error(msg: &str) -> ExitCode {
+    eprintln!("error: {msg}");
+    ExitCode::from(2)
+}
+
+/// `-D`/`-U` in command-line order (gcc processes them in order).
+fn defines(cli: &Cli, m: &clap::ArgMatches) -> Vec<Define> {
+    let mut all: Vec<(usize, Define)> = vec![];
+    if let Some(idx) = m.indices_of("define") {
+        for (i, d) in idx.zip(&cli.define) {
+            let def = match d.split_once('=') {
+                Some((n, v)) => Define::Def(n.to_string(), Some(v.to_string())),
+                None => Define::Def(d.clone(), None),
+            };
+            all.push((i, def));
+        }
+    }
+    if let Some(idx) = m.indices_of("undef") {
+        for (i, u) in idx.zip(&cli.undef) {
+            all.push((i, Define::Undef(u.clone())));
+        }
+    }
+    all.sort_by_key(|(i, _)| *i);
+    all.into_iter().map(|(_, d)| d).collect()
+}
+
+fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
+    if let Some(code) = &cli.explain {
+        return match codes::lookup(code) {
+            Some((c, title, text)) => {
+                println!("{c}: {title}\n\n{text}");
+                ExitCode::SUCCESS
+            }
+            None => usage_error(&format!("unknown diagnostic code `{code}`")),
+        };
+    }
+    let Some(input) = cli.input.clone() else {
+        return usage_error("no input file (try `traxcc --help`)");
+    };
+    let style = match cli.error_format.as_str() {
+        "human" => render::Style::Human,
+        "short" => render::Style::Short,
+        other => return usage_error(&format!("unknown error format `{other}` (use human or short)")),
+    };
+    let mut stages = vec![];
+    for name in cli.emit.split(',').map(str::trim) {
+        match Stage::from_name(name) {
+            Some(s) => stages.push(s),
+            None => {
+                let avail: Vec<&str> = Stage::ALL.iter().map(|s| s.name()).collect();
+                let msg = if Stage::PLANNED.contains(&name) {
+                    format!("`--emit={name}` is not available yet: the TRaX backend comes with a later traxcc; available stages: {}", avail.join(", "))
+                } else {
+                    format!("unknown stage `{name}`; available stages: {}", avail.join(", "))
+                };
+                return usage_error(&msg);
+            }
+        }
+    }
+    let pp = PpOptions {
+        include_dirs: cli.include.clone(),
+        runtime_dir: Some(cli.runtime_dir.clone().unwrap_or_else(driver::default_runtime_dir)),
+        defines: defines(&cli, &m),
+    };
+    let mut out = String::new();
+    let mut failed = false;
+    let mut sessions = vec![];
+    for (n, stage) in stages.iter().enumerate() {
+        // Each stage runs in a fresh session so diagnostics are reported once per input.
+        let mut s = Session::new(pp.clone());
+        let main = s.load(&input);
+        let text = main.and_then(|f| s.emit(f, *stage));
+        if stages.len() > 1 {
+            out.push_str(&format!(";; ==== {} ====\n", stage.name()));
+        }
+        if let Some(t) = text {
+            out.push_str(&t);
+        }
+        failed |= s.failed();
+        // Only the last session's diagnostics are printed: it ran the most phases.
+        if n + 1 == stages.len() {
+            sessions.push(s);
+        }
+    }
+    if let Some(s) = sessions.last() {
+        let mut err = StandardStream::stderr(ColorChoice::Auto);
+        let _ = render::emit(&mut err, &s.diags, &s.sm, style);
+    }
+    if failed {
+        return ExitCode::from(1);
+    }
+    let written = if cli.output == "-" {
+        std::io::stdout().write_all(out.as_bytes())
+    } else {
+        std::fs::write(&cli.output, out)
+    };
+    if let Err(e) = written {
+        eprintln!("error: cannot write `{}`: {e}", cli.output);
+        return ExitCode::from(1);
+    }
+    ExitCode::SUCCESS
+}
+
+fn main() -> ExitCode {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("unknown panic");
+        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        if msg.starts_with("internal compiler error") {
+            eprintln!("{msg}");
+        } else {
+            eprintln!("internal compiler error: unexpected panic: {msg}");
+        }
+        eprintln!("note: this is a bug in traxcc, not in your kernel{at}");
+        eprintln!("note: please report it together with the input file");
+    }));
+    let m = Cli::command().get_matches();
+    let cli = match Cli::from_arg_matches(&m) {
+        Ok(c) => c,
+        Err(e) => e.exit(),
+    };
+    // Deeply nested (but accepted) programs recurse in sema and lowering; give them room.
+    let worker = std::thread::Builder::new().stack_size(64 << 20).spawn(move || run(cli, m));
+    match worker.map(|h| h.join()) {
+        Ok(Ok(code)) => code,
+        _ => ExitCode::from(101),
+    }
+}

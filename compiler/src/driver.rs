@@ -1,0 +1,167 @@
+//! The pipeline as a library: one [`Session`] per compilation, one method per stage, and the
+//! printers `--emit` uses. The binary (`main.rs`) only parses the command line and calls this;
+//! tests and the fuzzer call it directly.
+//!
+//! Stages stop at the first phase that reported errors (the front end — preprocessing, lexing
+//! and parsing — counts as one phase), so later phases never see broken input.
+
+use crate::diag::{Diags, Severity};
+use crate::lower;
+use crate::pp::{self, PpOptions, Tok};
+use crate::sema::{self, hir::Program};
+use crate::source::{FileId, SourceMap, Span};
+use crate::syntax::{ast, ast_print, parse};
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+/// A stage `--emit` can print.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Stage {
+    /// Preprocessed tokens.
+    Tokens,
+    /// The syntax tree.
+    Ast,
+    /// The typed program.
+    Hir,
+    /// Verified Cranelift IR.
+    Clif,
+}
+
+impl Stage {
+    /// Every stage, in pipeline order.
+    pub const ALL: [Stage; 4] = [Stage::Tokens, Stage::Ast, Stage::Hir, Stage::Clif];
+    /// Stages a later traxcc will add; `--emit` names them in its error message.
+    pub const PLANNED: [&'static str; 4] = ["clif-opt", "vcode", "vcode-alloc", "asm"];
+
+    /// The `--emit` name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Tokens => "tokens",
+            Stage::Ast => "ast",
+            Stage::Hir => "hir",
+            Stage::Clif => "clif",
+        }
+    }
+
+    /// Parse an `--emit` name.
+    pub fn from_name(s: &str) -> Option<Stage> {
+        Stage::ALL.into_iter().find(|st| st.name() == s)
+    }
+}
+
+/// The runtime include directory this build of traxcc was compiled next to.
+pub fn default_runtime_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("runtime")
+}
+
+/// One compilation.
+pub struct Session {
+    /// All source text.
+    pub sm: SourceMap,
+    /// Everything reported so far.
+    pub diags: Diags,
+    /// Preprocessor options.
+    pub pp: PpOptions,
+}
+
+impl Session {
+    /// A session with these preprocessor options.
+    pub fn new(pp: PpOptions) -> Session {
+        Session { sm: SourceMap::new(), diags: Diags::new(), pp }
+    }
+
+    /// Read the main file (reports a diagnostic on failure).
+    pub fn load(&mut self, path: &Path) -> Option<FileId> {
+        pp::load_file(&mut self.sm, path, path.display().to_string(), None, &mut self.diags)
+    }
+
+    /// Add source text as a file (tests, fuzzing).
+    pub fn add_source(&mut self, name: &str, text: &str) -> Option<FileId> {
+        self.sm.add_file(name.to_string(), PathBuf::from(name), text.to_string())
+    }
+
+    /// Preprocess.
+    pub fn tokens(&mut self, main: FileId) -> Vec<Tok> {
+        pp::preprocess(&mut self.sm, main, &self.pp, &mut self.diags)
+    }
+
+    /// Preprocess and parse.
+    pub fn ast(&mut self, main: FileId) -> ast::TranslationUnit {
+        let toks = self.tokens(main);
+        parse::parse(&toks, &mut self.diags)
+    }
+
+    /// Up to sema; `None` if the front end reported errors.
+    pub fn hir(&mut self, main: FileId) -> Option<Program> {
+        let tu = self.ast(main);
+        if self.diags.has_errors() {
+            return None;
+        }
+        Some(sema::check(&tu, &self.sm, &mut self.diags))
+    }
+
+    /// Up to verified CLIF; `None` if an earlier phase reported errors.
+    pub fn clif(&mut self, main: FileId) -> Option<lower::Module> {
+        let prog = self.hir(main)?;
+        if self.diags.has_errors() {
+            return None;
+        }
+        Some(lower::lower(&prog))
+    }
+
+    /// Run up to `stage` and print it. `None` if errors stopped the pipeline first.
+    pub fn emit(&mut self, main: FileId, stage: Stage) -> Option<String> {
+        match stage {
+            Stage::Tokens => {
+                let toks = self.tokens(main);
+                Some(print_tokens(&toks, &self.sm, main))
+            }
+            Stage::Ast => {
+                let tu = self.ast(main);
+                Some(ast_print::print(&tu, &self.sm, main))
+            }
+            Stage::Hir => {
+                let p = self.hir(main)?;
+                if self.diags.has_errors() {
+                    return None;
+                }
+                Some(sema::hir_print::print(&p))
+            }
+            Stage::Clif => self.clif(main).map(|m| m.to_string()),
+        }
+    }
+
+    /// True if an error was reported.
+    pub fn failed(&self) -> bool {
+        self.diags.has_errors()
+    }
+
+    /// Number of warnings.
+    pub fn warnings(&self) -> usize {
+        self.diags.iter().filter(|d| d.severity == Severity::Warning).count()
+    }
+}
+
+fn pos(sm: &SourceMap, span: Span, main: FileId) -> String {
+    let spelled = sm.spelling(span);
+    match (sm.line_col(spelled), sm.file_of(spelled.lo)) {
+        (Some((_, l, c)), Some(f)) if f == main => format!("{l}:{c}"),
+        (Some((name, l, c)), _) => format!("{name}:{l}:{c}"),
+        _ => "?".into(),
+    }
+}
+
+/// `--emit=tokens`: one token per line: position of its spelling, class, text, and the macro
+/// it came from.
+pub fn print_tokens(toks: &[Tok], sm: &SourceMap, main: FileId) -> String {
+    let mut out = String::new();
+    for t in toks {
+        let text = sm.text(sm.spelling(t.span));
+        let via = match sm.expansion_of(t.span) {
+            Some(e) => format!(" (from macro {})", sm.expansion(e).name),
+            None => String::new(),
+        };
+        let _ = writeln!(out, "{} {} {}{via}", pos(sm, t.span, main), t.tok.class(), text);
+    }
+    out
+}

@@ -1,0 +1,168 @@
+//! Conversions: implicit ones "as if by assignment" (C99 6.5.16.1: initialisers, assignments,
+//! arguments, return values), the usual arithmetic conversions, and explicit casts. Every
+//! conversion becomes an explicit [`ExprKind::Convert`] node.
+
+use super::consteval::{self, truthy};
+use super::hir::{Const, Expr, ExprKind};
+use super::types::Ty;
+use super::Checker;
+use crate::diag::{codes, Diagnostic};
+use crate::source::Span;
+
+/// Where an implicit conversion happens (for messages).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum AssignCtx<'a> {
+    Init,
+    Assign,
+    Arg(&'a str, usize),
+    Return,
+}
+
+impl AssignCtx<'_> {
+    fn what(&self) -> String {
+        match self {
+            AssignCtx::Init => "initializing".into(),
+            AssignCtx::Assign => "assigning".into(),
+            AssignCtx::Arg(f, i) => format!("passing argument {} of `{f}`", i + 1),
+            AssignCtx::Return => "returning".into(),
+        }
+    }
+}
+
+/// Wrap `e` in a conversion to `to` (no checks; nothing if the type is already right).
+pub(super) fn convert(e: Expr, to: &Ty) -> Expr {
+    if e.ty == *to || e.ty.is_error() || to.is_error() {
+        return e;
+    }
+    let span = e.span;
+    // Fold conversions of constants right away, so HIR shows `1.0` for `(float)1`.
+    if let ExprKind::Const(c) = e.kind {
+        if to.is_scalar() {
+            return Expr::konst(consteval::convert(c, &e.ty, to), to.clone(), span);
+        }
+    }
+    Expr { kind: ExprKind::Convert(Box::new(e)), ty: to.clone(), span }
+}
+
+/// A null pointer constant: an integer constant expression with value 0.
+pub(super) fn is_null_constant(e: &Expr) -> bool {
+    e.ty.is_integer() && matches!(consteval::eval(e), Ok(c) if !truthy(c))
+}
+
+impl Checker<'_> {
+    /// Convert `e` as if by assignment to an object of type `to`.
+    pub(super) fn assign_convert(&mut self, e: Expr, to: &Ty, ctx: AssignCtx) -> Expr {
+        let from = e.ty.clone();
+        if from.is_error() || to.is_error() || from == *to {
+            return e;
+        }
+        let span = e.span;
+        if from.is_arith() && to.is_arith() {
+            self.narrowing_warnings(&e, to, ctx);
+            return convert(e, to);
+        }
+        match (&from, to) {
+            (Ty::Ptr(fp, fk), Ty::Ptr(tp, tk)) => {
+                let compatible = fp == tp || **fp == Ty::Void || **tp == Ty::Void;
+                if !compatible {
+                    self.mismatch(span, &from, to, ctx, None);
+                    return Expr::error(span);
+                }
+                if *fk && !*tk {
+                    self.push(
+                        Diagnostic::error(codes::E1003, span, format!("{} `{}` to `{}` discards the `const` qualifier", ctx.what(), self.ty_name(&from), self.ty_name(to)))
+                            .with_label("points to const data"),
+                    );
+                    return Expr::error(span);
+                }
+                convert(e, to)
+            }
+            (_, Ty::Ptr(..)) if is_null_constant(&e) => Expr::konst(Const::Int(0), to.clone(), span),
+            (Ty::Ptr(..), Ty::Bool) => convert(e, to),
+            (Ty::Struct(_), Ty::Struct(_)) => {
+                self.mismatch(span, &from, to, ctx, None);
+                Expr::error(span)
+            }
+            (_, Ty::Ptr(..)) if from.is_integer() => {
+                self.mismatch(span, &from, to, ctx, Some("use a cast if the integer is a local-memory address"));
+                Expr::error(span)
+            }
+            _ => {
+                self.mismatch(span, &from, to, ctx, None);
+                Expr::error(span)
+            }
+        }
+    }
+
+    fn mismatch(&mut self, span: Span, from: &Ty, to: &Ty, ctx: AssignCtx, help: Option<&str>) {
+        let mut d = Diagnostic::error(codes::E1003, span, "mismatched types")
+            .with_label(format!("expected `{}`, found `{}`", self.ty_name(to), self.ty_name(from)))
+            .with_note(format!("while {}", ctx.what()));
+        if let Some(h) = help {
+            d = d.with_help(h);
+        }
+        self.push(d);
+    }
+
+    fn narrowing_warnings(&mut self, e: &Expr, to: &Ty, ctx: AssignCtx) {
+        let c = consteval::eval(e).ok();
+        match (&e.ty, to, c) {
+            (Ty::Float, Ty::Int | Ty::Uint, Some(Const::Float(f))) => {
+                let lo = if *to == Ty::Int { i32::MIN as f64 } else { 0.0 };
+                let hi = if *to == Ty::Int { i32::MAX as f64 } else { u32::MAX as f64 };
+                if !((f as f64) >= lo && (f as f64) <= hi) {
+                    self.push(Diagnostic::warning(codes::W0008, e.span, format!("constant {f} does not fit in `{}`", self.ty_name(to))));
+                } else if f.fract() != 0.0 {
+                    self.push(Diagnostic::warning(codes::W0003, e.span, format!("implicit conversion from `float` to `{}` changes {f} to {}", self.ty_name(to), f.trunc())));
+                }
+            }
+            (Ty::Float, Ty::Int | Ty::Uint, None) => {
+                self.push(
+                    Diagnostic::warning(codes::W0003, e.span, format!("implicit conversion from `float` to `{}` may lose precision", self.ty_name(to)))
+                        .with_note(format!("while {}", ctx.what()))
+                        .with_help(format!("write `({})` to convert explicitly", self.ty_name(to))),
+                );
+            }
+            (Ty::Int | Ty::Uint, Ty::Float, Some(Const::Int(i))) => {
+                let exact = if e.ty == Ty::Int { (i as i32 as f32) as i64 == i as i32 as i64 } else { (i as f32) as u64 == i as u64 };
+                if !exact {
+                    let v = if e.ty == Ty::Int { (i as i32).to_string() } else { i.to_string() };
+                    self.push(Diagnostic::warning(codes::W0008, e.span, format!("implicit conversion to `float` changes {v} to {}", consteval_float(i, &e.ty))));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// An explicit cast `(to)e`.
+    pub(super) fn cast(&mut self, e: Expr, to: &Ty, span: Span) -> Expr {
+        let from = e.ty.clone();
+        if from.is_error() || to.is_error() {
+            return Expr { ty: to.clone(), ..e };
+        }
+        if *to == Ty::Void {
+            return Expr { kind: ExprKind::Convert(Box::new(e)), ty: Ty::Void, span };
+        }
+        let ok = match (&from, to) {
+            (f, t) if f.is_arith() && t.is_arith() => true,
+            (Ty::Ptr(..), Ty::Ptr(..)) => true,
+            (f, Ty::Ptr(..)) if f.is_integer() => true,
+            (Ty::Ptr(..), t) if t.is_integer() => true,
+            _ => false,
+        };
+        if !ok {
+            self.push(
+                Diagnostic::error(codes::E1019, span, format!("cannot cast `{}` to `{}`", self.ty_name(&from), self.ty_name(to)))
+                    .with_label("invalid cast"),
+            );
+            return Expr::error(span);
+        }
+        let mut out = convert(e, to);
+        out.span = span;
+        out
+    }
+}
+
+fn consteval_float(i: u32, ty: &Ty) -> f32 {
+    if *ty == Ty::Int { i as i32 as f32 } else { i as f32 }
+}
