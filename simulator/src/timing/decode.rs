@@ -20,9 +20,11 @@ pub enum Special {
     Nop,
 }
 
-/// Decoded timing facts of one instruction.
+/// Decoded timing facts of one instruction, with the instruction itself (one lookup per issue).
 #[derive(Clone, Copy, Debug)]
 pub struct PcInfo {
+    /// The instruction.
+    pub inst: MachInst,
     /// Registers read.
     pub uses: [u16; 4],
     /// How many of `uses` are valid.
@@ -31,10 +33,6 @@ pub struct PcInfo {
     pub defs: [u16; 4],
     /// How many of `defs` are valid.
     pub n_defs: u8,
-    /// Reads the FP flag.
-    pub uses_fcc: bool,
-    /// Writes the FP flag.
-    pub defs_fcc: bool,
     /// Unit index.
     pub unit: u8,
     /// Result latency.
@@ -47,8 +45,9 @@ pub struct PcInfo {
     pub offset: i32,
 }
 
-/// Decode every instruction of a program.
-pub fn decode(code: &[MachInst], p: &Params) -> Vec<PcInfo> {
+/// Decode every instruction of a program. The hidden FP flag is scoreboarded as register
+/// `fcc` (one past the last real register), so it joins the use and def lists.
+pub fn decode(code: &[MachInst], p: &Params, fcc: u16) -> Vec<PcInfo> {
     code.iter()
         .map(|inst| {
             let info = inst.op.info();
@@ -56,8 +55,19 @@ pub fn decode(code: &[MachInst], p: &Params) -> Vec<PcInfo> {
             let d = info.defs(&inst.args);
             let mut uses = [0u16; 4];
             let mut defs = [0u16; 4];
-            uses[..u.as_slice().len()].copy_from_slice(u.as_slice());
-            defs[..d.as_slice().len()].copy_from_slice(d.as_slice());
+            let mut n_uses = u.as_slice().len();
+            let mut n_defs = d.as_slice().len();
+            uses[..n_uses].copy_from_slice(u.as_slice());
+            defs[..n_defs].copy_from_slice(d.as_slice());
+            // no instruction reads three registers and the FP flag, or writes four registers
+            if inst.op.uses_fcc() {
+                uses[n_uses] = fcc;
+                n_uses += 1;
+            }
+            if inst.op.defs_fcc() {
+                defs[n_defs] = fcc;
+                n_defs += 1;
+            }
             let special = match inst.op {
                 Opcode::Load => Special::Load,
                 Opcode::Store | Opcode::AtomicFpAdd => Special::Store,
@@ -72,12 +82,11 @@ pub fn decode(code: &[MachInst], p: &Params) -> Vec<PcInfo> {
             };
             debug_assert!(info.unit != Unit::Branch || info.flow != Flow::Next);
             PcInfo {
+                inst: *inst,
                 uses,
-                n_uses: u.as_slice().len() as u8,
+                n_uses: n_uses as u8,
                 defs,
-                n_defs: d.as_slice().len() as u8,
-                uses_fcc: inst.op.uses_fcc(),
-                defs_fcc: inst.op.defs_fcc(),
+                n_defs: n_defs as u8,
                 unit: p.unit(inst.op) as u8,
                 latency: p.latency[inst.op as usize],
                 special,

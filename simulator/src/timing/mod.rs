@@ -67,6 +67,8 @@ impl TimingResult {
 /// The chip: per-TM timing state plus the shared memory system.
 struct Chip {
     tms: Vec<Tm>,
+    /// Per TM: the effects of the current cycle waiting for phase B.
+    deferred: Vec<tm::Deferred>,
     l2s: Vec<Cache>,
     dram: Dram,
     params: Params,
@@ -75,11 +77,17 @@ struct Chip {
 }
 
 impl Chip {
-    /// Phase B of cycle `c`.
+    /// Phase B of cycle `c`: each TM's deferred effects, in TM order. Within a TM: global
+    /// writes, then global-register operations, then memory-system requests, then output.
     fn end_of_cycle(&mut self, c: u64, m: &mut Machine) {
         let tpt = m.config.threads_per_tm as usize;
-        for tm in &mut self.tms {
-            for w in tm.deferred.writes.drain(..) {
+        let (l1_hit, l2_hit) = (self.params.l1.hit_latency as u64, self.params.l2.hit_latency as u64);
+        let mut changed = false;
+        for (tm, d) in self.tms.iter_mut().zip(&mut self.deferred) {
+            if d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty() {
+                continue;
+            }
+            for w in d.writes.drain(..) {
                 match w {
                     GWrite::Store(i, v) => m.shared.gmem[i as usize] = v,
                     GWrite::FpAdd(i, v) => {
@@ -88,11 +96,12 @@ impl Chip {
                     }
                 }
             }
-        }
-        let mut changed = false;
-        for tm in &mut self.tms {
+            if !d.out.is_empty() {
+                let _ = m.shared.out.write_all(&d.out);
+                d.out.clear();
+            }
             let threads = &mut m.threads[tm.first..tm.first + tpt];
-            for a in std::mem::take(&mut tm.deferred.atomics) {
+            for a in d.atomics.drain(..) {
                 let old = m.shared.globals[a.g as usize];
                 if let AtomicOp::SemAcquire { pc, npc } = a.op {
                     if old != 0 {
@@ -107,22 +116,11 @@ impl Chip {
                     tm.atomic_result(a.t as usize, a.dest, v, threads);
                 }
             }
-        }
-        if changed {
-            for tm in &mut self.tms {
-                if !tm.sync_waiters.is_empty() {
-                    tm.wake_sync(c, &self.pcinfo, &m.threads[tm.first..tm.first + tpt]);
-                }
-            }
-        }
-        let (l1_hit, l2_hit) = (self.params.l1.hit_latency as u64, self.params.l2.hit_latency as u64);
-        for tm in &mut self.tms {
-            if tm.deferred.mem.is_empty() {
+            if d.mem.is_empty() {
                 continue;
             }
             let l2 = &mut self.l2s[tm.index / self.tms_per_l2];
-            let threads = &m.threads[tm.first..tm.first + tpt];
-            for req in std::mem::take(&mut tm.deferred.mem) {
+            for req in d.mem.drain(..) {
                 match req {
                     MemReq::Load(t, reg, addr) => {
                         let arrive = c + l1_hit;
@@ -160,10 +158,11 @@ impl Chip {
                 }
             }
         }
-        for tm in &mut self.tms {
-            if !tm.deferred.out.is_empty() {
-                let _ = m.shared.out.write_all(&tm.deferred.out);
-                tm.deferred.out.clear();
+        if changed {
+            for tm in &mut self.tms {
+                if !tm.sync_waiters.is_empty() {
+                    tm.wake_sync(c, &self.pcinfo, &m.threads[tm.first..tm.first + tpt]);
+                }
             }
         }
     }
@@ -176,14 +175,15 @@ pub fn params(chip: &ChipConfig, opts: &TimingOptions) -> Result<Params, String>
 
 /// Run every thread of `m` on the cycle-level model with `params`.
 pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<TimingResult, Fault> {
-    let pcinfo = decode::decode(&m.code, &params);
+    let pcinfo = decode::decode(&m.code, &params, m.config.num_regs as u16);
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
     let n_tms = (cfg.num_tms * cfg.num_l2s) as usize;
     let tms: Vec<Tm> = (0..n_tms).map(|k| Tm::new(k, k * tpt, tpt, cfg.num_regs, &params, m.code.len())).collect();
     let l2s = (0..cfg.num_l2s).map(|_| Cache::new(params.l2)).collect();
     let dram = if opts.fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() };
-    let mut chip = Chip { tms, l2s, dram, params, pcinfo, tms_per_l2: cfg.num_tms as usize };
+    let deferred = (0..n_tms).map(|_| tm::Deferred::default()).collect();
+    let mut chip = Chip { tms, deferred, l2s, dram, params, pcinfo, tms_per_l2: cfg.num_tms as usize };
     let program = m.program.clone();
     let stack = (m.shared.sp_reg, m.shared.stack_limit);
     let tracing = opts.issue_verbosity > 0;
@@ -203,9 +203,9 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
                 stack,
                 max_instructions: cfg.max_thread_instructions,
             };
-            for tm in &mut chip.tms {
+            for (tm, d) in chip.tms.iter_mut().zip(&mut chip.deferred) {
                 if tm.active_at(c) {
-                    tm.cycle(c, &ctx, &mut m.threads[tm.first..tm.first + tpt])?;
+                    tm.cycle(c, &ctx, &mut m.threads[tm.first..tm.first + tpt], d).map_err(|f| *f)?;
                 }
             }
         }
@@ -270,7 +270,14 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     Ok(TimingResult {
         end,
         cycles,
-        tms: chip.tms.into_iter().map(|t| (t.stats, t.halt_cycle)).collect(),
+        tms: chip
+            .tms
+            .into_iter()
+            .map(|mut t| {
+                t.stats.finish(&chip.pcinfo);
+                (t.stats, t.halt_cycle)
+            })
+            .collect(),
         l1,
         l2,
         dram: *chip.dram.stats(),

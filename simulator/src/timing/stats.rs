@@ -81,6 +81,27 @@ impl TmStats {
             threads,
         }
     }
+    /// Derive the totals from the per-instruction counts (the issue loop only keeps those).
+    pub fn finish(&mut self, pcinfo: &[super::decode::PcInfo]) {
+        self.per_opcode.iter_mut().for_each(|x| *x = 0);
+        self.unit_issued.iter_mut().for_each(|x| *x = 0);
+        self.conflict_by_opcode.iter_mut().for_each(|x| *x = 0);
+        let halted = self.stall[Stall::Halted as usize];
+        self.stall = [0; STALL_KINDS];
+        self.stall[Stall::Halted as usize] = halted;
+        self.issued = 0;
+        self.nops = 0;
+        for (pc, pi) in pcinfo.iter().enumerate() {
+            let n = self.pc_exec[pc];
+            self.per_opcode[pi.inst.op as usize] += n;
+            self.unit_issued[pi.unit as usize] += n;
+            if pi.special == super::decode::Special::Nop { self.nops += n } else { self.issued += n }
+            self.conflict_by_opcode[pi.inst.op as usize] += self.pc_stall[pc][Stall::Unit as usize];
+            for k in 0..STALL_KINDS {
+                self.stall[k] += self.pc_stall[pc][k];
+            }
+        }
+    }
     /// Add another TM's counters.
     pub fn add(&mut self, o: &TmStats) {
         self.issued += o.issued;

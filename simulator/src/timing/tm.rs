@@ -29,6 +29,9 @@ use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
 use trax_isa::{MachInst, Opcode, Program, Unit};
 
+/// A scoreboard entry whose ready cycle is not known yet.
+const PENDING_SLOT: u64 = u64::MAX;
+
 /// A thread's state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TState {
@@ -94,7 +97,7 @@ pub struct Deferred {
 }
 
 /// The deferring [`Env`] of one TM during its issue phase.
-struct TmEnv<'a> {
+pub struct TmEnv<'a> {
     gmem: &'a [u32],
     globals: &'a [u32],
     d: &'a mut Deferred,
@@ -172,12 +175,11 @@ pub struct Tm {
     since: Vec<u64>,
     /// Cycle of the thread's last issue.
     pub last_issue: Vec<u64>,
-    /// Per register (thread-major): the cycle its value is ready.
+    /// The scoreboard, per thread `nregs + 1` entries (the last is the FP flag): the cycle the
+    /// value is ready in the high 48 bits and the opcode that wrote it (for stall attribution)
+    /// in the low 16, so the latest operand and its producer come out of one `max`.
+    /// [`PENDING_SLOT`] marks a load whose latency is decided at the end of the cycle.
     reg_ready: Vec<u64>,
-    /// Per register: the opcode that last wrote it (for stall attribution).
-    reg_prod: Vec<u16>,
-    fcc_ready: Vec<u64>,
-    fcc_prod: Vec<u16>,
     fetch_q: VecDeque<u32>,
     ready_q: Vec<VecDeque<u32>>,
     /// Units with a non-empty ready queue.
@@ -188,12 +190,14 @@ pub struct Tm {
     halted: usize,
     /// The cycle every thread had reached HALT.
     pub halt_cycle: Option<u64>,
-    unit_used: Vec<u32>,
+    unit_used: [u32; Unit::COUNT],
     fetch_used: Vec<u8>,
+    /// Per thread: the first fetch-port slot of its instruction cache (`(t mod icaches) x banks`).
+    icache_base: Vec<u32>,
+    /// `banks - 1` when the bank count is a power of two (the PC picks the bank by masking).
+    bank_mask: Option<u32>,
     /// The L1 data cache.
     pub l1: Cache,
-    /// This cycle's deferred effects.
-    pub deferred: Deferred,
     /// Counters.
     pub stats: TmStats,
 }
@@ -205,14 +209,11 @@ impl Tm {
             index,
             first,
             n,
-            nregs,
+            nregs: nregs + 1,
             state: vec![TState::Fetch; n],
             since: vec![0; n],
             last_issue: vec![u64::MAX; n],
-            reg_ready: vec![0; n * nregs],
-            reg_prod: vec![0; n * nregs],
-            fcc_ready: vec![0; n],
-            fcc_prod: vec![0; n],
+            reg_ready: vec![0; n * (nregs + 1)],
             fetch_q: (0..n as u32).collect(),
             ready_q: vec![VecDeque::new(); Unit::COUNT],
             ready_units: 0,
@@ -220,10 +221,11 @@ impl Tm {
             sync_waiters: Vec::new(),
             halted: 0,
             halt_cycle: None,
-            unit_used: vec![0; Unit::COUNT],
+            unit_used: [0; Unit::COUNT],
             fetch_used: vec![0; (params.icaches * params.icache_banks) as usize],
+            icache_base: (0..n as u32).map(|t| (t % params.icaches) * params.icache_banks).collect(),
+            bank_mask: params.icache_banks.is_power_of_two().then(|| params.icache_banks - 1),
             l1: Cache::new(params.l1),
-            deferred: Deferred::default(),
             stats: TmStats::new(code_len, n),
         }
     }
@@ -246,26 +248,19 @@ impl Tm {
     /// opcode of the latest operand.
     #[inline]
     fn operands(&self, t: usize, pi: &PcInfo) -> (u64, u16) {
-        let base = t * self.nregs;
-        let mut ready = 0;
-        let mut prod = 0;
+        let regs = &self.reg_ready[t * self.nregs..(t + 1) * self.nregs];
+        let mut m = 0u64;
         for &r in &pi.uses[..pi.n_uses as usize] {
-            let at = self.reg_ready[base + r as usize];
-            if at > ready {
-                ready = at;
-                prod = self.reg_prod[base + r as usize];
-            }
+            m = m.max(regs[r as usize]);
         }
-        if pi.uses_fcc && self.fcc_ready[t] > ready {
-            ready = self.fcc_ready[t];
-            prod = self.fcc_prod[t];
-        }
-        (ready, prod)
+        if m == PENDING_SLOT { (PENDING, Opcode::Load as u16) } else { (m >> 16, m as u16) }
     }
 
+    /// Charge stall cycles to an instruction (totals are summed at the end, in
+    /// [`TmStats::finish`]).
+    #[inline]
     fn count_stall(&mut self, kind: Stall, pc: u32, cycles: u64) {
         if cycles > 0 {
-            self.stats.stall[kind as usize] += cycles;
             self.stats.pc_stall[pc as usize][kind as usize] += cycles;
         }
     }
@@ -284,9 +279,21 @@ impl Tm {
     }
 
     /// Phase A of cycle `c`: wake, issue from the ready queues, fetch.
-    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<(), Fault> {
-        self.unit_used.iter_mut().for_each(|u| *u = 0);
-        self.fetch_used.iter_mut().for_each(|u| *u = 0);
+    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut Deferred) -> Result<(), Box<Fault>> {
+        let env = &mut TmEnv {
+            gmem: ctx.gmem,
+            globals: ctx.globals,
+            d,
+            reg_names: &ctx.program.reg_names,
+            stack: ctx.stack,
+            first: self.first,
+        };
+        self.unit_used = [0; Unit::COUNT];
+        if self.fetch_used.len() == 1 {
+            self.fetch_used[0] = 0;
+        } else {
+            self.fetch_used.iter_mut().for_each(|u| *u = 0);
+        }
         // Threads that issue below join the back of the fetch queue for the next cycle.
         let mut left = self.fetch_q.len();
         // operands that became ready
@@ -308,7 +315,7 @@ impl Tm {
             let mut busy: Vec<u32> = Vec::new();
             while self.unit_used[u] < ctx.params.width[u] {
                 let Some(t) = self.ready_q[u].pop_front() else { break };
-                if !self.issue(t as usize, c, ctx, threads)? {
+                if !self.issue(t as usize, c, ctx, threads, env)? {
                     busy.push(t);
                 }
             }
@@ -326,15 +333,19 @@ impl Tm {
         while ports > 0 && left > 0 {
             left -= 1;
             let t = self.fetch_q.pop_front().unwrap();
-            let th = &threads[t as usize];
-            let bank = (t % ctx.params.icaches) * ctx.params.icache_banks + th.pc % ctx.params.icache_banks;
+            let pc = threads[t as usize].pc;
+            let within = match self.bank_mask {
+                Some(m) => pc & m,
+                None => pc % ctx.params.icache_banks,
+            };
+            let bank = self.icache_base[t as usize] + within;
             if self.fetch_used[bank as usize] >= FETCHES_PER_BANK {
                 skipped.push(t);
                 continue;
             }
             self.fetch_used[bank as usize] += 1;
             ports -= 1;
-            self.fetch(t as usize, c, ctx, threads)?;
+            self.fetch(t as usize, c, ctx, threads, env)?;
         }
         for t in skipped.into_iter().rev() {
             self.fetch_q.push_front(t);
@@ -343,12 +354,12 @@ impl Tm {
     }
 
     /// Thread `t` got a fetch port in cycle `c`.
-    fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<(), Fault> {
+    fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv) -> Result<(), Box<Fault>> {
         let pc = threads[t].pc;
         let waited = c - self.since[t];
         self.count_stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
-            return Err(Fault::new(FaultKind::PcOutOfRange { pc }, &threads[t], ctx.program));
+            return Err(Box::new(Fault::new(FaultKind::PcOutOfRange { pc }, &threads[t], ctx.program)));
         };
         if pi.special == Special::Halt {
             self.state[t] = TState::Halted;
@@ -372,7 +383,7 @@ impl Tm {
         } else {
             self.since[t] = c;
             let unit = pi.unit as usize;
-            if self.unit_used[unit] >= ctx.params.width[unit] || !self.issue(t, c, ctx, threads)? {
+            if self.unit_used[unit] >= ctx.params.width[unit] || !self.issue(t, c, ctx, threads, env)? {
                 self.state[t] = TState::Ready;
                 self.push_ready(t as u32, unit);
             }
@@ -382,11 +393,11 @@ impl Tm {
 
     /// Try to issue thread `t`'s held instruction in cycle `c` (its operands are ready and its
     /// unit has a slot). Returns false when a resource refused it (the thread stays Ready).
-    fn issue(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread]) -> Result<bool, Fault> {
+    fn issue(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv) -> Result<bool, Box<Fault>> {
         let th = &mut threads[t];
         let pc = th.pc;
         let pi = &ctx.pcinfo[pc as usize];
-        let inst = ctx.code[pc as usize];
+        let inst = pi.inst;
         let unit = pi.unit as usize;
         let mut gaddr = 0u32;
         if matches!(pi.special, Special::Load | Special::Store) {
@@ -396,20 +407,10 @@ impl Tm {
             }
         }
         if th.executed >= ctx.max_instructions {
-            return Err(Fault::new(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx.program));
+            return Err(Box::new(Fault::new(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx.program)));
         }
         th.clock = c;
-        let outcome = {
-            let mut env = TmEnv {
-                gmem: ctx.gmem,
-                globals: ctx.globals,
-                d: &mut self.deferred,
-                reg_names: &ctx.program.reg_names,
-                stack: ctx.stack,
-                first: self.first,
-            };
-            execute(th, &mut env, inst)
-        };
+        let outcome = execute(th, env, inst);
         match outcome {
             Outcome::Done => {}
             Outcome::Blocked => {
@@ -422,14 +423,13 @@ impl Tm {
                 return Ok(true);
             }
             Outcome::Halt => unreachable!("HALT is handled at fetch"),
-            Outcome::Fault(k) => return Err(Fault::new(k, &threads[t], ctx.program)),
+            Outcome::Fault(k) => return Err(Box::new(Fault::new(k, &threads[t], ctx.program))),
         }
         self.unit_used[unit] += 1;
         // waiting for the unit counts as a resource conflict of this instruction
         let waited = c - self.since[t];
         if waited > 0 {
             self.count_stall(Stall::Unit, pc, waited);
-            self.stats.conflict_by_opcode[inst.op as usize] += waited;
             if pi.special != Special::None && pi.special != Special::Nop {
                 self.l1.stats.bank_conflicts += waited;
             }
@@ -443,13 +443,13 @@ impl Tm {
                 ready = match self.l1.lookup(gaddr, c) {
                     Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
                     Lookup::Filling(PENDING) => {
-                        self.deferred.mem.push(MemReq::Merge(t as u32, dest, gaddr));
+                        env.d.mem.push(MemReq::Merge(t as u32, dest, gaddr));
                         PENDING
                     }
                     Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
                     Lookup::Miss => {
                         self.l1.start_fill(gaddr, PENDING);
-                        self.deferred.mem.push(MemReq::Load(t as u32, dest, gaddr));
+                        env.d.mem.push(MemReq::Load(t as u32, dest, gaddr));
                         PENDING
                     }
                 };
@@ -457,27 +457,16 @@ impl Tm {
             Special::Store => {
                 self.l1.use_bank(gaddr, c);
                 self.l1.store();
-                self.deferred.mem.push(MemReq::Store(gaddr));
+                env.d.mem.push(MemReq::Store(gaddr));
             }
             _ => {}
         }
+        let slot = if ready == PENDING { PENDING_SLOT } else { ready << 16 | inst.op as u64 };
         for &r in &pi.defs[..pi.n_defs as usize] {
-            self.reg_ready[base + r as usize] = ready;
-            self.reg_prod[base + r as usize] = inst.op as u16;
+            self.reg_ready[base + r as usize] = slot;
         }
-        if pi.defs_fcc {
-            self.fcc_ready[t] = ready;
-            self.fcc_prod[t] = inst.op as u16;
-        }
-        let s = &mut self.stats;
-        if pi.special == Special::Nop {
-            s.nops += 1;
-        } else {
-            s.issued += 1;
-        }
-        s.per_opcode[inst.op as usize] += 1;
-        s.pc_exec[pc as usize] += 1;
-        s.unit_issued[unit] += 1;
+        // per-opcode and per-unit counts are derived from these at the end
+        self.stats.pc_exec[pc as usize] += 1;
         self.last_issue[t] = c;
         self.state[t] = TState::Fetch;
         self.since[t] = c + 1;
@@ -497,8 +486,8 @@ impl Tm {
     /// A load of thread `t` into `reg` completes at `at` (decided at the end of cycle `c`).
     pub fn resolve_load(&mut self, t: usize, reg: u16, at: u64, pcinfo: &[PcInfo], threads: &[Thread]) {
         let i = t * self.nregs + reg as usize;
-        if self.reg_ready[i] == PENDING {
-            self.reg_ready[i] = at;
+        if self.reg_ready[i] == PENDING_SLOT {
+            self.reg_ready[i] = at << 16 | Opcode::Load as u64;
         }
         if self.state[t] == TState::Pending {
             let pc = threads[t].pc;
