@@ -161,7 +161,14 @@ pub fn print_tokens(toks: &[Tok], sm: &SourceMap, main: FileId) -> String {
             Some(e) => format!(" (from macro {})", sm.expansion(e).name),
             None => String::new(),
         };
-        let _ = writeln!(out, "{} {} {}{via}", pos(sm, t.span, main), t.tok.class(), text);
+        // Constants also show their value after phase 7 (`u` marks `unsigned`).
+        let value = match &t.tok {
+            crate::syntax::token::Token::IntLit(i) => format!(" = {}{}", i.value, if i.unsigned { "u" } else { "" }),
+            crate::syntax::token::Token::FloatLit(f) => format!(" = {f:?}"),
+            crate::syntax::token::Token::CharLit(c) => format!(" = {c}"),
+            _ => String::new(),
+        };
+        let _ = writeln!(out, "{} {} {}{value}{via}", pos(sm, t.span, main), t.tok.class(), text);
     }
     out
 }

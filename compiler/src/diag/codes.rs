@@ -95,7 +95,7 @@ codes! {
     E1013: "incomplete type",
         "An object of type `void` or of a struct that is declared but not defined, or arithmetic on `void *`.";
     E1014: "not an integer constant expression",
-        "Array sizes, `case` labels, `#if`-free constant positions and global initialisers need values known at compile time.";
+        "Array sizes and `case` labels need integer values known at compile time; an expression that reads a variable or calls a function is not constant (C99 6.6).";
     E1015: "invalid array size",
         "Array sizes must be positive integer constants.";
     E1016: "misplaced `break` or `continue`",

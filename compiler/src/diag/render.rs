@@ -88,7 +88,16 @@ pub fn emit(
         Style::Human => term::DisplayStyle::Rich,
         Style::Short => term::DisplayStyle::Short,
     };
-    for d in diags.iter() {
+    // Source order (file, then offset) reads best; diagnostics without a location go last.
+    // Phases run one after another, so this only reorders within one phase.
+    let mut sorted: Vec<&Diagnostic> = diags.iter().collect();
+    sorted.sort_by_key(|d| {
+        d.primary_span()
+            .and_then(|s| sm.resolve(s))
+            .map(|r| (r.file.0, r.range.start))
+            .unwrap_or((u32::MAX, usize::MAX))
+    });
+    for d in sorted {
         let c = to_codespan(d, sm);
         if term::emit(w, &config, sm, &c).is_err() {
             // A label that cannot be rendered (should not happen) must not lose the message.

@@ -319,6 +319,10 @@ impl FnLower<'_> {
             self.enter(merge);
             return p;
         }
+        if let ExprKind::Unary(UnOp::Not, a) = &e.kind {
+            let c = self.cond_i8(a);
+            return self.b.ins().icmp_imm_u(IntCC::Equal, c, 0);
+        }
         if let ExprKind::Binary(op, a, b) = &e.kind {
             if op.is_compare() {
                 let (x, y) = (self.scalar(a), self.scalar(b));

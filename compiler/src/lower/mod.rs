@@ -167,6 +167,14 @@ impl fmt::Display for Module {
             for intr in used {
                 writeln!(f, "; u{}:{} = {}", intrinsics::CLIF_NAMESPACE, intr.index(), intr.info().c_prototype())?;
             }
+            // Symbols print as `userextnameR` (R indexes the function's name table), so say
+            // which data object each one is.
+            for (r, name) in func.func.params.user_named_funcs().iter() {
+                if name.namespace == NS_DATA {
+                    let obj = self.data.get(name.index as usize).map(|d| d.name.as_str()).unwrap_or("?");
+                    writeln!(f, "; userextname{} = u{NS_DATA}:{} {obj}", r.as_u32(), name.index)?;
+                }
+            }
             write!(f, "{}", func.func.display())?;
         }
         Ok(())

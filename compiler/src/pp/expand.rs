@@ -97,6 +97,8 @@ impl Preprocessor<'_> {
                         continue;
                     }
                     let Some((args, rparen)) = self.collect_args(&t, &mut input) else {
+                        // Reported; a bad token keeps the parser from reporting it again.
+                        out.push(ETok::plain(Token::BadToken, t.span));
                         continue;
                     };
                     let args = if params.is_empty() && args.len() == 1 && args[0].is_empty() {
@@ -119,6 +121,7 @@ impl Preprocessor<'_> {
                             )
                             .with_secondary(m.name_span, "macro defined here"),
                         );
+                        out.push(ETok::plain(Token::BadToken, call));
                         continue;
                     }
                     let expanded: Vec<Vec<ETok>> =
@@ -165,7 +168,7 @@ impl Preprocessor<'_> {
         }
         self.expanded_tokens += out.len();
         if self.expanded_tokens > MAX_EXPANDED_TOKENS {
-            let call = self.sm.expansion(e).call;
+            let call = self.sm.expansion_chain(e).0;
             self.limit_error(call, format!("macro expansion produced more than {MAX_EXPANDED_TOKENS} tokens"));
             out.clear();
         }

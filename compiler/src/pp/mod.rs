@@ -147,6 +147,9 @@ pub fn preprocess(sm: &mut SourceMap, main: FileId, opts: &PpOptions, diags: &mu
         pp.run_file(p, 0);
     }
     pp.run_file(main, 0);
+    if pp.expansion_stopped {
+        return vec![];
+    }
     let out = std::mem::take(&mut pp.out);
     out.into_iter().map(|t| classify(t, pp.diags)).collect()
 }
@@ -220,6 +223,10 @@ impl Preprocessor<'_> {
         }
         let toks = std::mem::take(pending);
         let expanded = self.expand(toks, 0);
+        if self.expansion_stopped {
+            // After a blow-up the output is garbage; stop producing it (E0106 was reported).
+            return;
+        }
         self.out.extend(expanded.into_iter().map(|t| Tok { tok: t.tok, span: t.span }));
     }
 
@@ -367,7 +374,8 @@ impl Preprocessor<'_> {
             i += 1;
         }
         let expanded = self.expand(toks, 0);
-        match cond_expr::eval(&expanded, dspan.end()) {
+        let end = args.last().map(|t| t.span.end()).unwrap_or(dspan.end());
+        match cond_expr::eval(&expanded, end) {
             Ok(v) => v != 0,
             Err(e) => {
                 self.diags.push(Diagnostic::error(codes::E0108, e.span, e.message));

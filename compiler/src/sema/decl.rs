@@ -236,7 +236,7 @@ impl Checker<'_> {
                 fields.push(Field { name: name.name.clone(), ty, konst, offset, span: name.span });
             }
         }
-        if fields.is_empty() && !decls.is_empty() || decls.is_empty() {
+        if decls.is_empty() {
             self.err(codes::E1028, span, "a struct must have at least one member");
         }
         let size = align_to(size, align);

@@ -73,7 +73,9 @@ impl Checker<'_> {
 
     /// Check an integer constant expression; `None` after reporting.
     pub(super) fn const_int(&mut self, e: &ast::Expr, what: &str) -> Option<(i64, Span)> {
+        self.const_ctx += 1;
         let v = self.rvalue(e);
+        self.const_ctx -= 1;
         if v.ty.is_error() {
             return None;
         }
@@ -340,7 +342,10 @@ impl Checker<'_> {
                     }
                 }
             }
-            U::AddrOf => match self.operand(a) {
+            U::AddrOf => match {
+                self.addr_of_index = matches!(a.kind, A::Index(..));
+                self.operand(a)
+            } {
                 Operand::Place(p) => {
                     self.mark_addr_taken(&p);
                     let ty = p.ty.clone().ptr_to(p.konst);
@@ -456,7 +461,7 @@ impl Checker<'_> {
         };
         let (a, b) = (convert(a, &ty), convert(b, &ty));
         let rty = if hop.is_compare() { Ty::Int } else { ty };
-        if matches!(op, B::Div | B::Rem) && rty.is_integer() && matches!(consteval::eval(&b), Ok(Const::Int(0))) {
+        if self.const_ctx == 0 && matches!(op, B::Div | B::Rem) && rty.is_integer() && matches!(consteval::eval(&b), Ok(Const::Int(0))) {
             self.push(Diagnostic::warning(codes::W0008, b.span, "division by zero").with_note("the result is undefined"));
         }
         mk(ExprKind::Binary(hop, Box::new(a), Box::new(b)), rty)
@@ -657,6 +662,7 @@ impl Checker<'_> {
     }
 
     fn index(&mut self, a: &ast::Expr, i: &ast::Expr, span: Span) -> Operand {
+        let one_past_ok = std::mem::take(&mut self.addr_of_index);
         let base = self.operand(a);
         if let Operand::Place(p) = &base {
             if let Ty::Array(elem, n) = &p.ty {
@@ -674,10 +680,11 @@ impl Checker<'_> {
                 match consteval::eval(&idx) {
                     Ok(Const::Int(v)) => {
                         let v = v as i32;
-                        if v < 0 || v as u32 > n {
+                        if v < 0 || v as u32 > n || v as u32 == n && !one_past_ok {
                             self.push(
                                 Diagnostic::error(codes::E1025, i.span, format!("index {v} is out of bounds for an array of {n} elements"))
-                                    .with_label(format!("valid indices are 0 to {}", n.saturating_sub(1))),
+                                    .with_label(format!("valid indices are 0 to {}", n.saturating_sub(1)))
+                                    .with_note("only `&a[N]` may name the element one past the end"),
                             );
                             return Operand::Value(Expr::error(span));
                         }

@@ -197,7 +197,9 @@ impl Checker<'_> {
             }
             return (ty.clone(), vec![0; self.prog.structs.size(ty) as usize]);
         };
+        self.const_ctx += 1;
         let (ty, list, expr) = self.flatten(ty, no_size, init, span);
+        self.const_ctx -= 1;
         let size = self.prog.structs.size(&ty);
         if size > super::LOCAL_MEMORY_BYTES {
             return (ty, vec![]);

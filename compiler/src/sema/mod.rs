@@ -79,6 +79,10 @@ pub struct Checker<'a> {
     fcx: Option<FnCx>,
     /// Intrinsics declared so far, with the declaration's span.
     intrinsics: HashMap<Intrinsic, Span>,
+    /// Inside an expression that must be constant (its errors replace run-time warnings).
+    const_ctx: u32,
+    /// The next array index is the operand of `&`, where one past the end is allowed.
+    addr_of_index: bool,
 }
 
 /// Check a translation unit.
@@ -91,6 +95,8 @@ pub fn check(tu: &ast::TranslationUnit, sm: &SourceMap, diags: &mut Diags) -> Pr
         tags: vec![HashMap::new()],
         fcx: None,
         intrinsics: HashMap::new(),
+        const_ctx: 0,
+        addr_of_index: false,
     };
     for item in &tu.items {
         match item {

@@ -35,13 +35,19 @@ pub fn parse(toks: &[Tok], diags: &mut Diags) -> TranslationUnit {
     let input = toks.iter().map(|t| Ok::<_, ParseFail>((t.span.lo, t.tok.clone(), t.span.hi)));
     let result = grammar::TranslationUnitParser::new().parse(&mut errors, input);
     let end = toks.last().map(|t| t.span.end()).unwrap_or_default();
+    // The file ending right after input the lexer or preprocessor rejected is not news.
+    let bad_end = toks.last().is_some_and(|t| t.tok == Token::BadToken);
     for e in errors {
-        report(e.error, end, diags);
+        if !(bad_end && matches!(e.error, ParseError::UnrecognizedEof { .. })) {
+            report(e.error, end, diags);
+        }
     }
     match result {
         Ok(tu) => tu,
         Err(e) => {
-            report(e, end, diags);
+            if !(bad_end && matches!(e, ParseError::UnrecognizedEof { .. })) {
+                report(e, end, diags);
+            }
             TranslationUnit::default()
         }
     }

@@ -1,0 +1,3 @@
+/* Included by macros.c. */
+#pragma once
+#define FROM_HEADER 42
