@@ -17,7 +17,7 @@
 
 use clap::{CommandFactory, FromArgMatches, Parser};
 use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use traxcc::diag::{codes, render};
@@ -140,7 +140,9 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         }
     }
     if let Some(s) = sessions.last() {
-        let mut err = StandardStream::stderr(ColorChoice::Auto);
+        // termcolor's `Auto` only looks at TERM/NO_COLOR; colour only a real terminal.
+        let choice = if std::io::stderr().is_terminal() { ColorChoice::Auto } else { ColorChoice::Never };
+        let mut err = StandardStream::stderr(choice);
         let _ = render::emit(&mut err, &s.diags, &s.sm, style);
     }
     if failed {

@@ -56,6 +56,8 @@ pub(super) struct FnLower<'a> {
     pub switches: Vec<(Vec<Block>, Option<Block>)>,
     /// The current block already ends in a terminator.
     pub terminated: bool,
+    /// The entry block (reachable even while it is still empty).
+    entry: Option<Block>,
     index_of: &'a [u32],
     fn_refs: HashMap<Callee, ir::FuncRef>,
     sigs: HashMap<Signature, ir::SigRef>,
@@ -90,6 +92,7 @@ pub(super) fn lower_function(prog: &Program, f: &Func, index_of: &[u32]) -> Func
         jumps: vec![],
         switches: vec![],
         terminated: false,
+        entry: None,
         index_of,
         fn_refs: HashMap::new(),
         sigs: HashMap::new(),
@@ -103,6 +106,7 @@ pub(super) fn lower_function(prog: &Program, f: &Func, index_of: &[u32]) -> Func
 impl FnLower<'_> {
     fn run(mut self) {
         let entry = self.b.create_block();
+        self.entry = Some(entry);
         self.b.append_block_params_for_function_params(entry);
         self.b.switch_to_block(entry);
         // The entry block has no predecessors.
@@ -175,6 +179,9 @@ impl FnLower<'_> {
             return false;
         }
         match self.b.current_block() {
+            // The entry block is not in the layout until its first instruction, so the
+            // builder cannot tell it from a dead block yet.
+            Some(cur) if Some(cur) == self.entry => true,
             Some(cur) => !(self.b.is_unreachable() && !self.b.func.layout.is_block_inserted(cur)),
             None => false,
         }

@@ -1,0 +1,138 @@
+//! The `traxcc` binary: stages, output files, macros from the command line, exit codes and
+//! error formats.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn traxcc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_traxcc"))
+        .args(args)
+        .output()
+        .expect("the traxcc binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn temp(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("traxcc-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let p = dir.join(name);
+    std::fs::write(&p, text).expect("write temp file");
+    p
+}
+
+#[test]
+fn compiles_a_kernel_to_clif_by_default() {
+    let o = traxcc(&["../kernels/gradient.c"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("function %trax_main() system_v {"));
+    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+}
+
+#[test]
+fn every_stage_prints() {
+    for (stage, needle) in [("tokens", "keyword void"), ("ast", "function @"), ("hir", "fn trax_main() -> void"), ("clif", "block0")] {
+        let o = traxcc(&["../kernels/gradient.c", &format!("--emit={stage}")]);
+        assert_eq!(o.status.code(), Some(0), "{stage}: {}", stderr(&o));
+        assert!(stdout(&o).contains(needle), "{stage}: {needle} not in output");
+    }
+    let o = traxcc(&["../kernels/gradient.c", "--emit=ast,hir"]);
+    let out = stdout(&o);
+    assert!(out.contains(";; ==== ast ====") && out.contains(";; ==== hir ===="), "{out}");
+}
+
+#[test]
+fn unavailable_and_unknown_stages_are_usage_errors() {
+    let o = traxcc(&["../kernels/gradient.c", "--emit=asm"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not available yet"), "{}", stderr(&o));
+    let o = traxcc(&["../kernels/gradient.c", "--emit=nonsense"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown stage `nonsense`"), "{}", stderr(&o));
+    let o = traxcc(&[]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn output_file_and_stdout() {
+    let out = std::env::temp_dir().join(format!("traxcc-out-{}.clif", std::process::id()));
+    let o = traxcc(&["../kernels/gradient.c", "-o", out.to_str().expect("utf-8 path")]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).is_empty());
+    let text = std::fs::read_to_string(&out).expect("output written");
+    assert!(text.contains("function %trax_main"));
+    let _ = std::fs::remove_file(&out);
+    let o = traxcc(&["../kernels/gradient.c", "-o", "-", "--emit=hir"]);
+    assert!(stdout(&o).contains("fn trax_main"));
+}
+
+#[test]
+fn defines_and_include_dirs() {
+    let inc = temp("cfg.h", "#define FROM_INC 3\n");
+    let dir = inc.parent().expect("has a parent").to_str().expect("utf-8").to_string();
+    let src = temp(
+        "defines.c",
+        "#include \"trax.h\"\n#include <cfg.h>\n#ifndef N\n#error N missing\n#endif\n#ifdef GONE\n#error GONE defined\n#endif\n\
+         void trax_main(void) { trax_printi(N + FROM_INC + TRAX + __TRAXCC__); }\n",
+    );
+    let s = src.to_str().expect("utf-8");
+    let o = traxcc(&[s, "-I", &dir, "-DN=4", "-DGONE", "-UGONE", "--emit=hir"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("const 4: int") && stdout(&o).contains("const 3: int"), "{}", stdout(&o));
+    let o = traxcc(&[s, "-I", &dir]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("#error N missing"), "{}", stderr(&o));
+}
+
+#[test]
+fn user_errors_exit_1_with_rendered_diagnostics() {
+    let src = temp("bad.c", "void trax_main(void) {\n    int x = ;\n}\n");
+    let o = traxcc(&[src.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(e.contains("error[E0201]") && e.contains("bad.c:2:13") && e.contains("^"), "{e}");
+    assert!(stdout(&o).is_empty(), "no output on errors");
+    assert!(!e.contains('\u{1b}'), "no colour when stderr is not a terminal");
+}
+
+#[test]
+fn short_error_format() {
+    let src = temp("short.c", "void trax_main(void) { y = 1; }\n");
+    let o = traxcc(&[src.to_str().expect("utf-8"), "--error-format=short"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    let first = e.lines().next().unwrap_or_default();
+    assert!(first.ends_with("short.c:1:24: error[E1001]: use of undeclared identifier `y`"), "{e}");
+    let o = traxcc(&[src.to_str().expect("utf-8"), "--error-format=json"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn warnings_do_not_fail() {
+    let src = temp("warn.c", "void trax_main(void) { int unused; }\n");
+    let o = traxcc(&[src.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(stderr(&o).contains("warning[W0001]: unused variable `unused`"), "{}", stderr(&o));
+}
+
+#[test]
+fn missing_input_is_e0110() {
+    let o = traxcc(&["/nonexistent/kernel.c"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("error[E0110]: cannot read `/nonexistent/kernel.c`"), "{}", stderr(&o));
+}
+
+#[test]
+fn explain() {
+    let o = traxcc(&["--explain", "E1003"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(stdout(&o).starts_with("E1003: mismatched types"), "{}", stdout(&o));
+    let o = traxcc(&["--explain", "E9999"]);
+    assert_eq!(o.status.code(), Some(2));
+}
