@@ -138,6 +138,15 @@ pub struct Host {
     pub cycles_per_second: f64,
     /// Host threads.
     pub sim_threads: usize,
+    /// Peak resident memory of the process, in KiB (Linux; null elsewhere).
+    pub peak_rss_kib: Option<u64>,
+}
+
+/// The process's peak resident set size (VmHWM), in KiB.
+pub fn peak_rss_kib() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 /// The whole report.
@@ -236,6 +245,7 @@ impl Report {
                 instructions_per_second: total as f64 / info.host_seconds.max(1e-9),
                 cycles_per_second: cycles as f64 / info.host_seconds.max(1e-9),
                 sim_threads: info.sim_threads,
+                peak_rss_kib: peak_rss_kib(),
             },
         }
     }
@@ -415,12 +425,13 @@ impl fmt::Display for Report {
         writeln!(f, "global memory image:  {} words ({:.1} KiB)", self.memory_words, self.memory_words as f64 * 4.0 / 1024.0)?;
         writeln!(
             f,
-            "host: {:.3} s, {:.2} M simulated instructions/s, {:.3} M cycles/s, {} thread{}",
+            "host: {:.3} s, {:.2} M simulated instructions/s, {:.3} M cycles/s, {} thread{}{}",
             self.host.seconds,
             self.host.instructions_per_second / 1e6,
             self.host.cycles_per_second / 1e6,
             self.host.sim_threads,
-            if self.host.sim_threads == 1 { "" } else { "s" }
+            if self.host.sim_threads == 1 { "" } else { "s" },
+            self.host.peak_rss_kib.map(|k| format!(", peak memory {:.1} MiB", k as f64 / 1024.0)).unwrap_or_default()
         )
     }
 }

@@ -90,7 +90,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         num_icache_banks: args.num_icache_banks,
         fixed_dram: args.disable_usimm,
         stop_cycle: args.stop_cycle,
-        sim_threads: 1,
+        sim_threads: args.sim_threads,
         issue_verbosity: args.issue_verbosity,
         trace_window: args.trace_window()?,
         progress: true,
@@ -101,13 +101,13 @@ pub fn run(args: &Args) -> Result<(), String> {
     let program = Arc::new(program);
     let mut machine = Machine::new(program.clone(), image.words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
-    let info = |host_seconds: f64| RunInfo {
+    let info = |host_seconds: f64, sim_threads: usize| RunInfo {
         config: chip.source.clone(),
         shape: (args.num_tms, args.num_thread_procs, args.num_l2s),
         clock_mhz: args.clock_mhz,
         rays_per_frame: width as u64 * height as u64 * args.num_samples as u64 * args.rays_per_pixel as u64,
         host_seconds,
-        sim_threads: 1,
+        sim_threads,
         memory_words,
         widths: Unit::ALL.iter().map(|u| chip.unit(*u).map(|c| c.width).unwrap_or(0)).collect(),
     };
@@ -117,7 +117,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             let result = functional::run(&mut machine, args.stop_cycle);
             let _ = machine.shared.out.flush();
             let (end, stats) = result.map_err(|f| f.render(&name))?;
-            let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64()));
+            let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64(), 1));
             let profile = args.profile.as_ref().map(|_| Profile::functional(&program, &stats));
             (end, report, profile)
         }
@@ -125,7 +125,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             let result = timing::run(&mut machine, params, &timing_opts);
             let _ = machine.shared.out.flush();
             let r = result.map_err(|f| f.render(&name))?;
-            let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64()));
+            let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64(), r.sim_threads));
             let profile = args.profile.as_ref().map(|_| Profile::timing(&program, &r));
             (r.end, report, profile)
         }

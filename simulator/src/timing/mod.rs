@@ -9,30 +9,32 @@
 //!
 //! Each cycle has two phases. Phase A: every TM issues (`tm.rs`); an instruction's effect on
 //! its own thread happens at issue, as in simtrax, while effects other threads could see
-//! (global stores, atomics, L2/DRAM traffic, output) are queued. Phase B: the queues are
-//! applied in TM order. Phase A never reads anything another TM writes in the same cycle, so
-//! the result is the same however TMs are spread over host threads. Cycles in which no TM can
-//! do anything are skipped.
+//! (global stores, atomics, L2/DRAM traffic, output) are queued. Phase B (`memsys.rs`): the
+//! queues are applied in TM order. Phase A never reads anything another TM writes in the same
+//! cycle, so TMs can issue on several host threads (`--sim-threads`) and the result is the same
+//! bit for bit. Cycles in which no TM can do anything are skipped.
 
 pub mod cache;
 pub mod decode;
 pub mod dram;
+pub mod memsys;
 pub mod params;
 pub mod stats;
 pub mod tm;
 
-use crate::config::ChipConfig;
 use crate::functional::RunEnd;
-use crate::machine::env::AtomicOp;
-use crate::machine::thread::ThreadStatus;
+use crate::machine::thread::{Thread, ThreadStatus};
 use crate::machine::{Fault, FaultKind, Machine};
-use cache::{Cache, CacheStats, Lookup};
+use cache::{Cache, CacheStats};
 use dram::Dram;
+use memsys::MemSys;
 use params::Params;
 pub use params::TimingOptions;
 use stats::TmStats;
 use std::io::{IsTerminal, Write};
-use tm::{Ctx, GWrite, MemReq, Tm};
+use std::sync::atomic::{AtomicU32, AtomicU64, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use tm::{Ctx, Deferred, Tm};
 
 /// What a timed run measured.
 #[derive(Clone, Debug)]
@@ -51,6 +53,8 @@ pub struct TimingResult {
     pub dram: dram::DramStats,
     /// Whether DRAM was the fixed-latency model.
     pub fixed_dram: bool,
+    /// Host threads used.
+    pub sim_threads: usize,
 }
 
 impl TimingResult {
@@ -64,113 +68,131 @@ impl TimingResult {
     }
 }
 
-/// The chip: per-TM timing state plus the shared memory system.
-struct Chip {
-    tms: Vec<Tm>,
-    /// Per TM: the effects of the current cycle waiting for phase B.
-    deferred: Vec<tm::Deferred>,
-    l2s: Vec<Cache>,
-    dram: Dram,
-    params: Params,
-    pcinfo: Vec<decode::PcInfo>,
-    tms_per_l2: usize,
+/// A contiguous range of TMs with their threads: what one host thread simulates in phase A.
+pub struct Part {
+    /// The TMs.
+    pub tms: Vec<Tm>,
+    /// Their deferred effects of the current cycle.
+    pub deferred: Vec<Deferred>,
+    /// Their threads, TM by TM.
+    pub threads: Vec<Thread>,
+    /// Global index of the first thread.
+    pub first_thread: usize,
+    /// Threads per TM.
+    pub tpt: usize,
+    /// A fault in phase A (the first, in TM order).
+    pub fault: Option<Box<Fault>>,
+    /// Issue-trace lines of the current cycle.
+    pub trace: Vec<u8>,
 }
 
-impl Chip {
-    /// Phase B of cycle `c`: each TM's deferred effects, in TM order. Within a TM: global
-    /// writes, then global-register operations, then memory-system requests, then output.
-    fn end_of_cycle(&mut self, c: u64, m: &mut Machine) {
-        let tpt = m.config.threads_per_tm as usize;
-        let (l1_hit, l2_hit) = (self.params.l1.hit_latency as u64, self.params.l2.hit_latency as u64);
-        let mut changed = false;
-        for (tm, d) in self.tms.iter_mut().zip(&mut self.deferred) {
-            if d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty() {
-                continue;
-            }
-            for w in d.writes.drain(..) {
-                match w {
-                    GWrite::Store(i, v) => m.shared.gmem[i as usize] = v,
-                    GWrite::FpAdd(i, v) => {
-                        let x = &mut m.shared.gmem[i as usize];
-                        *x = (f32::from_bits(*x) + v).to_bits();
-                    }
-                }
-            }
-            if !d.out.is_empty() {
-                let _ = m.shared.out.write_all(&d.out);
-                d.out.clear();
-            }
-            let threads = &mut m.threads[tm.first..tm.first + tpt];
-            for a in d.atomics.drain(..) {
-                let old = m.shared.globals[a.g as usize];
-                if let AtomicOp::SemAcquire { pc, npc } = a.op {
-                    if old != 0 {
-                        tm.retry_sem(a.t as usize, pc, npc, threads);
-                        continue;
-                    }
-                }
-                let (new, result) = a.op.apply(old, m.shared.total_threads);
-                changed |= new != old;
-                m.shared.globals[a.g as usize] = new;
-                if let Some(v) = result {
-                    tm.atomic_result(a.t as usize, a.dest, v, threads);
-                }
-            }
-            if d.mem.is_empty() {
-                continue;
-            }
-            let l2 = &mut self.l2s[tm.index / self.tms_per_l2];
-            for req in d.mem.drain(..) {
-                match req {
-                    MemReq::Load(t, reg, addr) => {
-                        let arrive = c + l1_hit;
-                        let at = l2.take_bank_from(addr, arrive);
-                        l2.stats.bank_conflicts += at - arrive;
-                        let ready = match l2.lookup(addr, at) {
-                            Lookup::Hit => at + l2_hit,
-                            Lookup::Filling(f) => f.max(at) + l2_hit,
-                            Lookup::Miss => {
-                                let r = match &mut self.dram {
-                                    Dram::Fixed { .. } => {
-                                        self.dram.access(addr, at, false);
-                                        at + l2_hit + self.params.mem_latency as u64
-                                    }
-                                    Dram::Banked { .. } => self.dram.access(addr, at, false),
-                                };
-                                l2.start_fill(addr, r);
-                                r
-                            }
-                        };
-                        tm.l1.resolve_fill(addr, ready);
-                        tm.resolve_load(t as usize, reg, ready, &self.pcinfo, threads);
-                    }
-                    MemReq::Merge(t, reg, addr) => {
-                        let ready = tm.l1.fill_time(addr).unwrap_or(c) + l1_hit;
-                        tm.resolve_load(t as usize, reg, ready, &self.pcinfo, threads);
-                    }
-                    MemReq::Store(addr) => {
-                        let arrive = c + l1_hit;
-                        let at = l2.take_bank_from(addr, arrive);
-                        l2.stats.bank_conflicts += at - arrive;
-                        l2.store();
-                        self.dram.access(addr, at, true);
-                    }
+impl Part {
+    /// The threads of TM `k` of this part.
+    pub fn tm_threads(&mut self, k: usize) -> &mut [Thread] {
+        let lo = self.tms[k].first - self.first_thread;
+        &mut self.threads[lo..lo + self.tpt]
+    }
+
+    /// Phase A of cycle `c` for every TM of the part.
+    fn phase_a(&mut self, c: u64, ctx: &Ctx, trace: bool) {
+        for k in 0..self.tms.len() {
+            let lo = self.tms[k].first - self.first_thread;
+            let (tm, d) = (&mut self.tms[k], &mut self.deferred[k]);
+            if tm.active_at(c) {
+                if let Err(f) = tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d) {
+                    self.fault = Some(f);
+                    return;
                 }
             }
         }
-        if changed {
-            for tm in &mut self.tms {
-                if !tm.sync_waiters.is_empty() {
-                    tm.wake_sync(c, &self.pcinfo, &m.threads[tm.first..tm.first + tpt]);
-                }
-            }
+        if trace {
+            self.trace_now(c, ctx);
         }
     }
 }
 
 /// Resolve the timing parameters (an error names what the config lacks).
-pub fn params(chip: &ChipConfig, opts: &TimingOptions) -> Result<Params, String> {
+pub fn params(chip: &crate::config::ChipConfig, opts: &TimingOptions) -> Result<Params, String> {
     Params::new(chip, opts)
+}
+
+/// Host threads to use: `--sim-threads`, 0 meaning the available cores, never more than TMs.
+pub fn host_threads(requested: usize, tms: usize) -> usize {
+    let n = if requested == 0 { std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1) } else { requested };
+    n.clamp(1, tms.max(1))
+}
+
+/// The hand-over between the leader and the other host threads, one slot per worker.
+struct Workers {
+    /// Incremented once per cycle by the leader; `u64::MAX` tells workers to stop.
+    generation: AtomicU64,
+    /// The cycle to simulate.
+    cycle: AtomicU64,
+    /// Workers that finished phase A of the current generation.
+    done: AtomicUsize,
+    /// Each worker's part while it works on it.
+    slots: Vec<Mutex<Option<Part>>>,
+    /// The worker threads (to wake them) and the leader (to be woken).
+    handles: Mutex<Vec<Option<std::thread::Thread>>>,
+    leader: std::thread::Thread,
+}
+
+/// Spin this many times before parking: a hand-over normally takes well under a microsecond,
+/// but a descheduled peer (a busy host) would otherwise cost a whole time slice per cycle.
+const SPINS: u32 = 2000;
+
+impl Workers {
+    fn work(&self, w: usize, ctx: &Ctx) {
+        let mut seen = 0u64;
+        let mut spins = 0u32;
+        loop {
+            let g = self.generation.load(Ordering::Acquire);
+            if g == seen {
+                spins += 1;
+                if spins > SPINS {
+                    std::thread::park();
+                } else {
+                    std::hint::spin_loop();
+                }
+                continue;
+            }
+            if g == u64::MAX {
+                return;
+            }
+            spins = 0;
+            seen = g;
+            let c = self.cycle.load(Ordering::Acquire);
+            let mut slot = self.slots[w].lock().expect("a worker slot");
+            if let Some(part) = slot.as_mut() {
+                part.phase_a(c, ctx, false);
+            }
+            drop(slot);
+            if self.done.fetch_add(1, Ordering::AcqRel) + 2 == self.slots.len() {
+                self.leader.unpark();
+            }
+        }
+    }
+
+    /// Start the next generation and wake any parked worker.
+    fn start(&self) {
+        self.generation.fetch_add(1, Ordering::AcqRel);
+        for h in self.handles.lock().expect("worker handles").iter().flatten() {
+            h.unpark();
+        }
+    }
+
+    /// Wait until every worker finished the current generation.
+    fn wait(&self) {
+        let mut spins = 0u32;
+        while self.done.load(Ordering::Acquire) + 1 < self.slots.len() {
+            spins += 1;
+            if spins > SPINS {
+                std::thread::park_timeout(std::time::Duration::from_millis(1));
+            } else {
+                std::hint::spin_loop();
+            }
+        }
+    }
 }
 
 /// Run every thread of `m` on the cycle-level model with `params`.
@@ -179,61 +201,172 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
     let n_tms = (cfg.num_tms * cfg.num_l2s) as usize;
-    let tms: Vec<Tm> = (0..n_tms).map(|k| Tm::new(k, k * tpt, tpt, cfg.num_regs, &params, m.code.len())).collect();
-    let l2s = (0..cfg.num_l2s).map(|_| Cache::new(params.l2)).collect();
-    let dram = if opts.fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() };
-    let deferred = (0..n_tms).map(|_| tm::Deferred::default()).collect();
-    let mut chip = Chip { tms, deferred, l2s, dram, params, pcinfo, tms_per_l2: cfg.num_tms as usize };
+    let hosts = host_threads(opts.sim_threads, n_tms);
+    // split the TMs (and their threads) into `hosts` contiguous parts of nearly equal size
+    let mut threads = std::mem::take(&mut m.threads).into_iter();
+    let mut parts: Vec<Part> = Vec::new();
+    let mut next_tm = 0;
+    for h in 0..hosts {
+        let count = n_tms / hosts + usize::from(h < n_tms % hosts);
+        let tms: Vec<Tm> = (next_tm..next_tm + count).map(|k| Tm::new(k, k * tpt, tpt, cfg.num_regs, &params, m.code.len())).collect();
+        parts.push(Part {
+            tms,
+            deferred: (0..count).map(|_| Deferred::default()).collect(),
+            threads: threads.by_ref().take(count * tpt).collect(),
+            first_thread: next_tm * tpt,
+            tpt,
+            fault: None,
+            trace: Vec::new(),
+        });
+        next_tm += count;
+    }
+    let gmem: Vec<AtomicU32> = m.shared.gmem.iter().map(|&w| AtomicU32::new(w)).collect();
+    let globals: Vec<AtomicU32> = m.shared.globals.iter().map(|&w| AtomicU32::new(w)).collect();
+    let mut mem = MemSys {
+        l2s: (0..cfg.num_l2s).map(|_| Cache::new(params.l2)).collect(),
+        dram: if opts.fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() },
+        tms_per_l2: cfg.num_tms as usize,
+        l1_hit: params.l1.hit_latency as u64,
+        l2_hit: params.l2.hit_latency as u64,
+        mem_latency: params.mem_latency as u64,
+        total_threads: m.shared.total_threads,
+    };
     let program = m.program.clone();
-    let stack = (m.shared.sp_reg, m.shared.stack_limit);
+    let ctx = Ctx {
+        code: &m.code,
+        pcinfo: &pcinfo,
+        params: &params,
+        gmem: &gmem,
+        globals: &globals,
+        program: &program,
+        stack: (m.shared.sp_reg, m.shared.stack_limit),
+        max_instructions: cfg.max_thread_instructions,
+    };
     let tracing = opts.issue_verbosity > 0;
     let (trace_from, trace_to) = opts.trace_window;
-    let mut trace_out = std::io::BufWriter::new(std::io::stdout());
+    let workers = Workers {
+        generation: AtomicU64::new(0),
+        cycle: AtomicU64::new(0),
+        done: AtomicUsize::new(0),
+        slots: (0..hosts).map(|_| Mutex::new(None)).collect(),
+        handles: Mutex::new(vec![None; hosts]),
+        leader: std::thread::current(),
+    };
+    let out = &mut m.shared.out;
+    let outcome = std::thread::scope(|scope| {
+        for w in 1..hosts {
+            let (workers, ctx) = (&workers, &ctx);
+            let h = scope.spawn(move || workers.work(w, ctx));
+            workers.handles.lock().expect("worker handles")[w] = Some(h.thread().clone());
+        }
+        let r = cycle_loop(&mut parts, &mut mem, &ctx, &workers, out, opts, (tracing, trace_from, trace_to));
+        workers.generation.store(u64::MAX, Ordering::Release);
+        for h in workers.handles.lock().expect("worker handles").iter().flatten() {
+            h.unpark();
+        }
+        r
+    });
+    // put the machine back together
+    m.threads = parts.iter_mut().flat_map(|p| std::mem::take(&mut p.threads)).collect();
+    m.shared.gmem = gmem.into_iter().map(AtomicU32::into_inner).collect();
+    m.shared.globals = globals.into_iter().map(AtomicU32::into_inner).collect();
+    let end = outcome.map_err(|f| *f)?;
+    let tms: Vec<Tm> = parts.into_iter().flat_map(|p| p.tms).collect();
+    let mut l1 = CacheStats::default();
+    for tm in &tms {
+        l1.add(&tm.l1.stats);
+    }
+    let mut l2 = CacheStats::default();
+    for c2 in &mem.l2s {
+        l2.add(&c2.stats);
+    }
+    let cycles = match &end {
+        RunEnd::AllHalted => tms.iter().filter_map(|t| t.halt_cycle).max().unwrap_or(0) + 1,
+        RunEnd::StopCycle { cycle, .. } => *cycle,
+    };
+    Ok(TimingResult {
+        end,
+        cycles,
+        tms: tms
+            .into_iter()
+            .map(|mut t| {
+                t.stats.finish(&pcinfo);
+                (t.stats, t.halt_cycle)
+            })
+            .collect(),
+        l1,
+        l2,
+        dram: *mem.dram.stats(),
+        fixed_dram: opts.fixed_dram,
+        sim_threads: hosts,
+    })
+}
+
+/// The leader's loop: phase A (own part here, the others on the workers), phase B, next cycle.
+fn cycle_loop(
+    parts: &mut [Part],
+    mem: &mut MemSys,
+    ctx: &Ctx,
+    workers: &Workers,
+    out: &mut Box<dyn Write + Send>,
+    opts: &TimingOptions,
+    (tracing, trace_from, trace_to): (bool, u64, u64),
+) -> Result<RunEnd, Box<Fault>> {
+    let hosts = parts.len();
     let mut progress = Progress::new(opts.progress);
+    let mut trace_out = std::io::BufWriter::new(std::io::stdout());
     let mut c: u64 = 0;
-    let end = loop {
-        {
-            let ctx = Ctx {
-                code: &m.code,
-                pcinfo: &chip.pcinfo,
-                params: &chip.params,
-                gmem: &m.shared.gmem,
-                globals: &m.shared.globals,
-                program: &program,
-                stack,
-                max_instructions: cfg.max_thread_instructions,
-            };
-            for (tm, d) in chip.tms.iter_mut().zip(&mut chip.deferred) {
-                if tm.active_at(c) {
-                    tm.cycle(c, &ctx, &mut m.threads[tm.first..tm.first + tpt], d).map_err(|f| *f)?;
+    loop {
+        let trace_now = tracing && c >= trace_from && c <= trace_to;
+        if hosts == 1 {
+            parts[0].phase_a(c, ctx, trace_now);
+        } else {
+            // hand every other part to its worker, do the first here, take them back
+            for (w, p) in parts.iter_mut().enumerate().skip(1) {
+                *workers.slots[w].lock().expect("a worker slot") = Some(std::mem::replace(p, empty_part()));
+            }
+            workers.done.store(0, Ordering::Release);
+            workers.cycle.store(c, Ordering::Release);
+            workers.start();
+            parts[0].phase_a(c, ctx, trace_now);
+            workers.wait();
+            for (w, p) in parts.iter_mut().enumerate().skip(1) {
+                *p = workers.slots[w].lock().expect("a worker slot").take().expect("the worker returns its part");
+                if trace_now {
+                    // workers do not trace; trace their TMs here (the states are as phase A left them)
+                    p.trace_now(c, ctx);
                 }
             }
         }
-        if tracing && c >= trace_from && c <= trace_to {
-            for tm in &chip.tms {
-                for t in 0..tm.n {
-                    let th = &m.threads[tm.first + t];
-                    let _ = writeln!(
-                        trace_out,
-                        "cycle {c} TM {} thread {t}: {} pc {} {}",
-                        tm.index,
-                        tm.trace_state(t, c),
-                        th.pc,
-                        program.inst_text(th.pc as usize).replace('\t', " ")
-                    );
-                }
+        if let Some(f) = parts.iter_mut().find_map(|p| p.fault.take()) {
+            return Err(f);
+        }
+        if trace_now {
+            for p in parts.iter_mut() {
+                let _ = trace_out.write_all(&p.trace);
+                p.trace.clear();
             }
         }
-        chip.end_of_cycle(c, m);
-        if chip.tms.iter().all(|t| t.halt_cycle.is_some()) {
-            break RunEnd::AllHalted;
+        mem.phase_b(c, parts, ctx, out);
+        let tms = || parts.iter().flat_map(|p| p.tms.iter());
+        if tms().all(|t| t.halt_cycle.is_some()) {
+            let _ = trace_out.flush();
+            progress.finish();
+            return Ok(RunEnd::AllHalted);
         }
         if opts.stop_cycle.is_some_and(|s| c + 1 >= s) {
-            let running = m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
-            break RunEnd::StopCycle { cycle: c + 1, running };
+            let running = parts
+                .iter()
+                .flat_map(|p| p.threads.iter())
+                .filter(|t| t.status == ThreadStatus::Running)
+                .map(|t| (t.gid, t.pc))
+                .collect();
+            let _ = trace_out.flush();
+            progress.finish();
+            return Ok(RunEnd::StopCycle { cycle: c + 1, running });
         }
         let mut next = u64::MAX;
-        for tm in &chip.tms {
+        for tm in tms() {
             if tm.active_at(c + 1) {
                 next = c + 1;
                 break;
@@ -242,47 +375,40 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
                 next = next.min(e);
             }
         }
-        if tracing && c + 1 >= trace_from && c < trace_to {
-            next = next.min(c + 1);
+        if tracing && c < trace_to {
+            // visit every cycle of the trace window
+            next = next.min((c + 1).max(trace_from));
         }
         if next == u64::MAX {
             // nothing can ever happen again: every running thread waits at a barrier
-            let t = m.threads.iter().position(|t| t.status == ThreadStatus::Running).unwrap_or(0);
-            return Err(m.fault(t, FaultKind::Deadlock));
+            let p = parts.iter().find(|p| p.threads.iter().any(|t| t.status == ThreadStatus::Running)).unwrap_or(&parts[0]);
+            let th = p.threads.iter().find(|t| t.status == ThreadStatus::Running).unwrap_or(&p.threads[0]);
+            return Err(Box::new(Fault::new(FaultKind::Deadlock, th, ctx.program)));
         }
         c = next.max(c + 1);
-        progress.tick(c, m);
-    };
-    progress.finish();
-    let _ = trace_out.flush();
-    let mut l1 = CacheStats::default();
-    for tm in &chip.tms {
-        l1.add(&tm.l1.stats);
+        progress.tick(c, parts);
     }
-    let mut l2 = CacheStats::default();
-    for c2 in &chip.l2s {
-        l2.add(&c2.stats);
+}
+
+fn empty_part() -> Part {
+    Part { tms: vec![], deferred: vec![], threads: vec![], first_thread: 0, tpt: 1, fault: None, trace: vec![] }
+}
+
+impl Part {
+    fn trace_now(&mut self, c: u64, ctx: &Ctx) {
+        for tm in &self.tms {
+            let lo = tm.first - self.first_thread;
+            for t in 0..tm.n {
+                let (what, pc) = tm.trace_state(t, c, self.threads[lo + t].pc);
+                let _ = writeln!(
+                    self.trace,
+                    "cycle {c} TM {} thread {t}: {what} pc {pc} {}",
+                    tm.index,
+                    ctx.program.inst_text(pc as usize).replace('\t', " ")
+                );
+            }
+        }
     }
-    let cycles = match &end {
-        RunEnd::AllHalted => chip.tms.iter().filter_map(|t| t.halt_cycle).max().unwrap_or(0) + 1,
-        RunEnd::StopCycle { cycle, .. } => *cycle,
-    };
-    Ok(TimingResult {
-        end,
-        cycles,
-        tms: chip
-            .tms
-            .into_iter()
-            .map(|mut t| {
-                t.stats.finish(&chip.pcinfo);
-                (t.stats, t.halt_cycle)
-            })
-            .collect(),
-        l1,
-        l2,
-        dram: *chip.dram.stats(),
-        fixed_dram: opts.fixed_dram,
-    })
 }
 
 /// A progress bar on stderr for long runs (only when stderr is a terminal; created after a
@@ -298,13 +424,13 @@ impl Progress {
         Progress { bar: None, enabled: enabled && std::io::stderr().is_terminal(), start: std::time::Instant::now() }
     }
     #[inline]
-    fn tick(&mut self, c: u64, m: &Machine) {
+    fn tick(&mut self, c: u64, parts: &[Part]) {
         if self.enabled && c & 0xFFFF == 0 {
-            self.tick_slow(c, m);
+            self.tick_slow(c, parts);
         }
     }
     #[cold]
-    fn tick_slow(&mut self, c: u64, m: &Machine) {
+    fn tick_slow(&mut self, c: u64, parts: &[Part]) {
         if self.start.elapsed().as_millis() < 1000 {
             return;
         }
@@ -313,8 +439,9 @@ impl Progress {
             p.set_style(indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}").expect("a valid template"));
             p
         });
-        let halted = m.threads.iter().filter(|t| t.status == ThreadStatus::Halted).count();
-        bar.set_message(format!("cycle {c}, {halted}/{} threads halted", m.threads.len()));
+        let threads = parts.iter().map(|p| p.threads.len()).sum::<usize>();
+        let halted = parts.iter().flat_map(|p| p.threads.iter()).filter(|t| t.status == ThreadStatus::Halted).count();
+        bar.set_message(format!("cycle {c}, {halted}/{threads} threads halted"));
         bar.tick();
     }
     fn finish(&mut self) {

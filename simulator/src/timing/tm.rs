@@ -27,6 +27,8 @@ use crate::machine::thread::Thread;
 use crate::machine::{Fault, FaultKind, Outcome, execute};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
+use std::sync::atomic::AtomicU32;
+use std::sync::atomic::Ordering::Relaxed;
 use trax_isa::{MachInst, Opcode, Program, Unit};
 
 /// A scoreboard entry whose ready cycle is not known yet.
@@ -98,8 +100,8 @@ pub struct Deferred {
 
 /// The deferring [`Env`] of one TM during its issue phase.
 pub struct TmEnv<'a> {
-    gmem: &'a [u32],
-    globals: &'a [u32],
+    gmem: &'a [AtomicU32],
+    globals: &'a [AtomicU32],
     d: &'a mut Deferred,
     reg_names: &'a [String],
     stack: (Option<u16>, u32),
@@ -111,7 +113,7 @@ impl Env for TmEnv<'_> {
         self.gmem.len()
     }
     fn load(&self, i: usize) -> u32 {
-        self.gmem[i]
+        self.gmem[i].load(Relaxed)
     }
     fn store(&mut self, i: usize, v: u32) {
         self.d.writes.push(GWrite::Store(i as u32, v));
@@ -123,7 +125,7 @@ impl Env for TmEnv<'_> {
         self.globals.len()
     }
     fn global(&self, g: usize) -> u32 {
-        self.globals[g]
+        self.globals[g].load(Relaxed)
     }
     fn atomic(&mut self, op: AtomicOp, g: usize, gid: u32, dest: u16) -> Option<u32> {
         self.d.atomics.push(AtomicReq { t: gid - self.first as u32, dest, op, g: g as u32 });
@@ -148,10 +150,12 @@ pub struct Ctx<'a> {
     pub pcinfo: &'a [PcInfo],
     /// Timing parameters.
     pub params: &'a Params,
-    /// Global memory (as of the start of the cycle).
-    pub gmem: &'a [u32],
+    /// Global memory (as of the start of the cycle). Atomic cells so host threads can share
+    /// it; phase A only reads it and phase B, alone, writes it, so `Relaxed` suffices (the
+    /// hand-over between phases orders them).
+    pub gmem: &'a [AtomicU32],
     /// Global registers (as of the start of the cycle).
-    pub globals: &'a [u32],
+    pub globals: &'a [AtomicU32],
     /// The program (fault reports, register names).
     pub program: &'a Program,
     /// `$sp` and the stack limit.
@@ -175,6 +179,8 @@ pub struct Tm {
     since: Vec<u64>,
     /// Cycle of the thread's last issue.
     pub last_issue: Vec<u64>,
+    /// PC of the thread's last issued instruction (for the issue trace).
+    pub last_pc: Vec<u32>,
     /// The scoreboard, per thread `nregs + 1` entries (the last is the FP flag): the cycle the
     /// value is ready in the high 48 bits and the opcode that wrote it (for stall attribution)
     /// in the low 16, so the latest operand and its producer come out of one `max`.
@@ -213,6 +219,7 @@ impl Tm {
             state: vec![TState::Fetch; n],
             since: vec![0; n],
             last_issue: vec![u64::MAX; n],
+            last_pc: vec![0; n],
             reg_ready: vec![0; n * (nregs + 1)],
             fetch_q: (0..n as u32).collect(),
             ready_q: vec![VecDeque::new(); Unit::COUNT],
@@ -468,6 +475,7 @@ impl Tm {
         // per-opcode and per-unit counts are derived from these at the end
         self.stats.pc_exec[pc as usize] += 1;
         self.last_issue[t] = c;
+        self.last_pc[t] = pc;
         self.state[t] = TState::Fetch;
         self.since[t] = c + 1;
         self.fetch_q.push_back(t as u32);
@@ -528,18 +536,20 @@ impl Tm {
         }
     }
 
-    /// Per-thread stall of this cycle for the issue trace.
-    pub fn trace_state(&self, t: usize, c: u64) -> &'static str {
+    /// What thread `t` did in cycle `c`, for the issue trace, and the PC it concerns (the
+    /// issued instruction, or the one it waits to issue; `pc` is the thread's current PC).
+    pub fn trace_state(&self, t: usize, c: u64, pc: u32) -> (&'static str, u32) {
         if self.last_issue[t] == c {
-            return "issued";
+            return ("issued", self.last_pc[t]);
         }
-        match self.state[t] {
+        let what = match self.state[t] {
             TState::Fetch => "stall: icache port",
             TState::Sleep => "stall: operand not ready",
             TState::Ready => "stall: unit busy",
             TState::Pending => "stall: memory",
             TState::Sync => "stall: barrier",
             TState::Halted => "halted",
-        }
+        };
+        (what, pc)
     }
 }

@@ -1,0 +1,125 @@
+//! Phase B of a cycle: the L2s, DRAM, global memory and global registers apply what every TM
+//! queued in phase A, in TM order (and in issue order within a TM), so the outcome does not
+//! depend on which host thread simulated which TM.
+
+use super::cache::{Cache, Lookup};
+use super::dram::Dram;
+use super::tm::{Ctx, GWrite, MemReq};
+use super::Part;
+use crate::machine::env::AtomicOp;
+use std::io::Write;
+use std::sync::atomic::Ordering::Relaxed;
+
+/// The memory system shared by the TMs.
+pub struct MemSys {
+    /// One L2 per cluster.
+    pub l2s: Vec<Cache>,
+    /// Main memory.
+    pub dram: Dram,
+    /// TMs per L2 (which L2 a TM uses).
+    pub tms_per_l2: usize,
+    /// L1 hit latency.
+    pub l1_hit: u64,
+    /// L2 hit latency.
+    pub l2_hit: u64,
+    /// MEMORY latency (fixed-DRAM mode).
+    pub mem_latency: u64,
+    /// Threads on the chip (`INC_RESET`).
+    pub total_threads: u32,
+}
+
+impl MemSys {
+    /// Phase B of cycle `c`. Within a TM: global writes, output, global-register operations,
+    /// then memory-system requests; barrier waiters wake if any global register changed.
+    pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
+        let mut changed = false;
+        for part in parts.iter_mut() {
+            for k in 0..part.tms.len() {
+                let d = &mut part.deferred[k];
+                if d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty() {
+                    continue;
+                }
+                for w in d.writes.drain(..) {
+                    match w {
+                        GWrite::Store(i, v) => ctx.gmem[i as usize].store(v, Relaxed),
+                        GWrite::FpAdd(i, v) => {
+                            let x = &ctx.gmem[i as usize];
+                            x.store((f32::from_bits(x.load(Relaxed)) + v).to_bits(), Relaxed);
+                        }
+                    }
+                }
+                if !d.out.is_empty() {
+                    let _ = out.write_all(&d.out);
+                    d.out.clear();
+                }
+                let lo = part.tms[k].first - part.first_thread;
+                let threads = &mut part.threads[lo..lo + part.tpt];
+                let tm = &mut part.tms[k];
+                for a in d.atomics.drain(..) {
+                    let cell = &ctx.globals[a.g as usize];
+                    let old = cell.load(Relaxed);
+                    if let AtomicOp::SemAcquire { pc, npc } = a.op {
+                        if old != 0 {
+                            tm.retry_sem(a.t as usize, pc, npc, threads);
+                            continue;
+                        }
+                    }
+                    let (new, result) = a.op.apply(old, self.total_threads);
+                    changed |= new != old;
+                    cell.store(new, Relaxed);
+                    if let Some(v) = result {
+                        tm.atomic_result(a.t as usize, a.dest, v, threads);
+                    }
+                }
+                if d.mem.is_empty() {
+                    continue;
+                }
+                let l2 = &mut self.l2s[tm.index / self.tms_per_l2];
+                for req in d.mem.drain(..) {
+                    match req {
+                        MemReq::Load(t, reg, addr) => {
+                            let arrive = c + self.l1_hit;
+                            let at = l2.take_bank_from(addr, arrive);
+                            l2.stats.bank_conflicts += at - arrive;
+                            let ready = match l2.lookup(addr, at) {
+                                Lookup::Hit => at + self.l2_hit,
+                                Lookup::Filling(f) => f.max(at) + self.l2_hit,
+                                Lookup::Miss => {
+                                    let done = self.dram.access(addr, at, false);
+                                    // the fixed model's latency is counted from the L2 lookup
+                                    let r = if matches!(self.dram, Dram::Fixed { .. }) { at + self.l2_hit + self.mem_latency } else { done };
+                                    l2.start_fill(addr, r);
+                                    r
+                                }
+                            };
+                            tm.l1.resolve_fill(addr, ready);
+                            tm.resolve_load(t as usize, reg, ready, ctx.pcinfo, threads);
+                        }
+                        MemReq::Merge(t, reg, addr) => {
+                            let ready = tm.l1.fill_time(addr).unwrap_or(c) + self.l1_hit;
+                            tm.resolve_load(t as usize, reg, ready, ctx.pcinfo, threads);
+                        }
+                        MemReq::Store(addr) => {
+                            let arrive = c + self.l1_hit;
+                            let at = l2.take_bank_from(addr, arrive);
+                            l2.stats.bank_conflicts += at - arrive;
+                            l2.store();
+                            self.dram.access(addr, at, true);
+                        }
+                    }
+                }
+            }
+        }
+        if changed {
+            for part in parts.iter_mut() {
+                for k in 0..part.tms.len() {
+                    if !part.tms[k].sync_waiters.is_empty() {
+                        let lo = part.tms[k].first - part.first_thread;
+                        let threads = &part.threads[lo..lo + part.tpt];
+                        part.tms[k].wake_sync(c, ctx.pcinfo, threads);
+                    }
+                }
+            }
+        }
+    }
+}
