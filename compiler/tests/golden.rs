@@ -242,3 +242,14 @@ fn every_code_has_a_diag_golden_and_docs() {
     assert!(missing_doc.is_empty(), "codes without a `## CODE` section in docs/diagnostics.md: {missing_doc:?}");
     assert!(missing_test.is_empty(), "codes no tests/golden/diag/*.stderr shows: {missing_test:?}");
 }
+
+#[test]
+fn intrinsics_are_documented_and_declared() {
+    let docs = std::fs::read_to_string("../docs/kernel-language.md").expect("docs/kernel-language.md exists");
+    let header = std::fs::read_to_string("../runtime/trax.h").expect("runtime/trax.h exists");
+    for i in trax_isa::intrinsics::Intrinsic::ALL {
+        let proto = i.info().c_prototype();
+        assert!(docs.contains(&format!("| {} | `{proto}`", i.index())), "docs/kernel-language.md lacks `{proto}` as intrinsic {}", i.index());
+        assert!(header.contains(&proto), "runtime/trax.h does not declare `{proto}`");
+    }
+}
