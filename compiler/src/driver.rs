@@ -51,7 +51,9 @@ impl Stage {
 
 /// The runtime include directory this build of traxcc was compiled next to.
 pub fn default_runtime_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("runtime")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("runtime")
 }
 
 /// One compilation.
@@ -67,17 +69,28 @@ pub struct Session {
 impl Session {
     /// A session with these preprocessor options.
     pub fn new(pp: PpOptions) -> Session {
-        Session { sm: SourceMap::new(), diags: Diags::new(), pp }
+        Session {
+            sm: SourceMap::new(),
+            diags: Diags::new(),
+            pp,
+        }
     }
 
     /// Read the main file (reports a diagnostic on failure).
     pub fn load(&mut self, path: &Path) -> Option<FileId> {
-        pp::load_file(&mut self.sm, path, path.display().to_string(), None, &mut self.diags)
+        pp::load_file(
+            &mut self.sm,
+            path,
+            path.display().to_string(),
+            None,
+            &mut self.diags,
+        )
     }
 
     /// Add source text as a file (tests, fuzzing).
     pub fn add_source(&mut self, name: &str, text: &str) -> Option<FileId> {
-        self.sm.add_file(name.to_string(), PathBuf::from(name), text.to_string())
+        self.sm
+            .add_file(name.to_string(), PathBuf::from(name), text.to_string())
     }
 
     /// Preprocess.
@@ -138,7 +151,10 @@ impl Session {
 
     /// Number of warnings.
     pub fn warnings(&self) -> usize {
-        self.diags.iter().filter(|d| d.severity == Severity::Warning).count()
+        self.diags
+            .iter()
+            .filter(|d| d.severity == Severity::Warning)
+            .count()
     }
 }
 
@@ -163,12 +179,20 @@ pub fn print_tokens(toks: &[Tok], sm: &SourceMap, main: FileId) -> String {
         };
         // Constants also show their value after phase 7 (`u` marks `unsigned`).
         let value = match &t.tok {
-            crate::syntax::token::Token::IntLit(i) => format!(" = {}{}", i.value, if i.unsigned { "u" } else { "" }),
+            crate::syntax::token::Token::IntLit(i) => {
+                format!(" = {}{}", i.value, if i.unsigned { "u" } else { "" })
+            }
             crate::syntax::token::Token::FloatLit(f) => format!(" = {f:?}"),
             crate::syntax::token::Token::CharLit(c) => format!(" = {c}"),
             _ => String::new(),
         };
-        let _ = writeln!(out, "{} {} {}{value}{via}", pos(sm, t.span, main), t.tok.class(), text);
+        let _ = writeln!(
+            out,
+            "{} {} {}{value}{via}",
+            pos(sm, t.span, main),
+            t.tok.class(),
+            text
+        );
     }
     out
 }

@@ -1,11 +1,11 @@
 //! traxcc: a C99-subset compiler for the TRaX ray-tracing processor.
 pub mod diag;
+pub mod driver;
+pub mod lower;
 pub mod pp;
 pub mod sema;
 pub mod source;
 pub mod syntax;
-pub mod driver;
-pub mod lower;
 
 /// Report an internal compiler error: a broken invariant of traxcc itself, never a problem
 /// with the user's program. It panics with a message that says so; the driver turns the

@@ -25,7 +25,11 @@ use traxcc::driver::{self, Session, Stage};
 use traxcc::pp::{Define, PpOptions};
 
 #[derive(Parser, Debug)]
-#[command(name = "traxcc", version, about = "Compile a TRaX kernel (C99 subset) to Cranelift IR")]
+#[command(
+    name = "traxcc",
+    version,
+    about = "Compile a TRaX kernel (C99 subset) to Cranelift IR"
+)]
 struct Cli {
     /// The kernel source file.
     input: Option<PathBuf>,
@@ -97,7 +101,11 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
     let style = match cli.error_format.as_str() {
         "human" => render::Style::Human,
         "short" => render::Style::Short,
-        other => return usage_error(&format!("unknown error format `{other}` (use human or short)")),
+        other => {
+            return usage_error(&format!(
+                "unknown error format `{other}` (use human or short)"
+            ));
+        }
     };
     let mut stages = vec![];
     for name in cli.emit.split(',').map(str::trim) {
@@ -106,9 +114,15 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
             None => {
                 let avail: Vec<&str> = Stage::ALL.iter().map(|s| s.name()).collect();
                 let msg = if Stage::PLANNED.contains(&name) {
-                    format!("`--emit={name}` is not available yet: the TRaX backend comes with a later traxcc; available stages: {}", avail.join(", "))
+                    format!(
+                        "`--emit={name}` is not available yet: the TRaX backend comes with a later traxcc; available stages: {}",
+                        avail.join(", ")
+                    )
                 } else {
-                    format!("unknown stage `{name}`; available stages: {}", avail.join(", "))
+                    format!(
+                        "unknown stage `{name}`; available stages: {}",
+                        avail.join(", ")
+                    )
                 };
                 return usage_error(&msg);
             }
@@ -116,7 +130,11 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
     }
     let pp = PpOptions {
         include_dirs: cli.include.clone(),
-        runtime_dir: Some(cli.runtime_dir.clone().unwrap_or_else(driver::default_runtime_dir)),
+        runtime_dir: Some(
+            cli.runtime_dir
+                .clone()
+                .unwrap_or_else(driver::default_runtime_dir),
+        ),
         defines: defines(&cli, &m),
     };
     let mut out = String::new();
@@ -141,7 +159,11 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
     }
     if let Some(s) = sessions.last() {
         // termcolor's `Auto` only looks at TERM/NO_COLOR; colour only a real terminal.
-        let choice = if std::io::stderr().is_terminal() { ColorChoice::Auto } else { ColorChoice::Never };
+        let choice = if std::io::stderr().is_terminal() {
+            ColorChoice::Auto
+        } else {
+            ColorChoice::Never
+        };
         let mut err = StandardStream::stderr(choice);
         let _ = render::emit(&mut err, &s.diags, &s.sm, style);
     }
@@ -168,7 +190,10 @@ fn main() -> ExitCode {
             .map(String::as_str)
             .or_else(|| info.payload().downcast_ref::<&str>().copied())
             .unwrap_or("unknown panic");
-        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        let at = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
         if msg.starts_with("internal compiler error") {
             eprintln!("{msg}");
         } else {
@@ -183,7 +208,9 @@ fn main() -> ExitCode {
         Err(e) => e.exit(),
     };
     // Deeply nested (but accepted) programs recurse in sema and lowering; give them room.
-    let worker = std::thread::Builder::new().stack_size(64 << 20).spawn(move || run(cli, m));
+    let worker = std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(move || run(cli, m));
     match worker.map(|h| h.join()) {
         Ok(Ok(code)) => code,
         _ => ExitCode::from(101),

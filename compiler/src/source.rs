@@ -124,7 +124,13 @@ impl SourceMap {
         self.next_base = end as u32;
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        self.files.push(SourceFile { name, path, text, base, line_starts });
+        self.files.push(SourceFile {
+            name,
+            path,
+            text,
+            base,
+            line_starts,
+        });
         Some(FileId(self.files.len() as u32 - 1))
     }
 
@@ -135,7 +141,10 @@ impl SourceMap {
 
     /// All files, in load order.
     pub fn files(&self) -> impl Iterator<Item = (FileId, &SourceFile)> {
-        self.files.iter().enumerate().map(|(i, f)| (FileId(i as u32), f))
+        self.files
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (FileId(i as u32), f))
     }
 
     /// The span of bytes `lo..hi` of a file.
@@ -190,7 +199,11 @@ impl SourceMap {
     }
 
     fn virt_tok(&self, p: u32) -> Option<VirtTok> {
-        if p < VIRT_BASE { None } else { self.virt.get((p - VIRT_BASE) as usize).copied() }
+        if p < VIRT_BASE {
+            None
+        } else {
+            self.virt.get((p - VIRT_BASE) as usize).copied()
+        }
     }
 
     /// The chain of expansions from `ctx` outwards.
@@ -248,10 +261,20 @@ impl SourceMap {
         let file = self.file_of(alo)?;
         let f = self.file(file);
         let lo = (alo - f.base) as usize;
-        let hi_candidate = if self.file_of(blo) == Some(file) && bhi >= alo { bhi } else { ahi };
-        let hi = ((hi_candidate.saturating_sub(f.base)) as usize).min(f.text.len()).max(lo);
+        let hi_candidate = if self.file_of(blo) == Some(file) && bhi >= alo {
+            bhi
+        } else {
+            ahi
+        };
+        let hi = ((hi_candidate.saturating_sub(f.base)) as usize)
+            .min(f.text.len())
+            .max(lo);
         let lo = lo.min(f.text.len());
-        Some(Resolved { file, range: lo..hi, expansion: common })
+        Some(Resolved {
+            file,
+            range: lo..hi,
+            expansion: common,
+        })
     }
 
     /// The outermost call site of the expansions `span` is inside, as written in a real file,
@@ -278,7 +301,10 @@ impl SourceMap {
         let r = self.resolve(span)?;
         let f = self.file(r.file);
         let line = f.line_starts.partition_point(|&s| s <= r.range.start) - 1;
-        let col = f.text[f.line_starts[line]..r.range.start.min(f.text.len())].chars().count() + 1;
+        let col = f.text[f.line_starts[line]..r.range.start.min(f.text.len())]
+            .chars()
+            .count()
+            + 1;
         Some((f.name.clone(), line + 1, col))
     }
 
@@ -313,25 +339,44 @@ impl<'a> Files<'a> for SourceMap {
     type Source = &'a str;
 
     fn name(&'a self, id: FileId) -> Result<String, FilesError> {
-        self.files.get(id.0 as usize).map(|f| f.name.clone()).ok_or(FilesError::FileMissing)
+        self.files
+            .get(id.0 as usize)
+            .map(|f| f.name.clone())
+            .ok_or(FilesError::FileMissing)
     }
 
     fn source(&'a self, id: FileId) -> Result<&'a str, FilesError> {
-        self.files.get(id.0 as usize).map(|f| f.text.as_str()).ok_or(FilesError::FileMissing)
+        self.files
+            .get(id.0 as usize)
+            .map(|f| f.text.as_str())
+            .ok_or(FilesError::FileMissing)
     }
 
     fn line_index(&'a self, id: FileId, byte_index: usize) -> Result<usize, FilesError> {
-        let f = self.files.get(id.0 as usize).ok_or(FilesError::FileMissing)?;
+        let f = self
+            .files
+            .get(id.0 as usize)
+            .ok_or(FilesError::FileMissing)?;
         Ok(f.line_starts.partition_point(|&s| s <= byte_index) - 1)
     }
 
     fn line_range(&'a self, id: FileId, line_index: usize) -> Result<Range<usize>, FilesError> {
-        let f = self.files.get(id.0 as usize).ok_or(FilesError::FileMissing)?;
+        let f = self
+            .files
+            .get(id.0 as usize)
+            .ok_or(FilesError::FileMissing)?;
         let start = *f
             .line_starts
             .get(line_index)
-            .ok_or(FilesError::LineTooLarge { given: line_index, max: f.line_starts.len() - 1 })?;
-        let end = f.line_starts.get(line_index + 1).copied().unwrap_or(f.text.len());
+            .ok_or(FilesError::LineTooLarge {
+                given: line_index,
+                max: f.line_starts.len() - 1,
+            })?;
+        let end = f
+            .line_starts
+            .get(line_index + 1)
+            .copied()
+            .unwrap_or(f.text.len());
         Ok(start..end)
     }
 }
@@ -343,12 +388,19 @@ mod tests {
     #[test]
     fn real_spans_resolve_to_their_bytes() {
         let mut sm = SourceMap::new();
-        let a = sm.add_file("a.c".into(), "a.c".into(), "int x;\nint y;\n".into()).unwrap();
-        let b = sm.add_file("b.c".into(), "b.c".into(), "float z;".into()).unwrap();
+        let a = sm
+            .add_file("a.c".into(), "a.c".into(), "int x;\nint y;\n".into())
+            .unwrap();
+        let b = sm
+            .add_file("b.c".into(), "b.c".into(), "float z;".into())
+            .unwrap();
         let s = sm.span_in(b, 6, 7);
         assert_eq!(sm.resolve(s).unwrap().range, 6..7);
         assert_eq!(sm.resolve(s).unwrap().file, b);
-        assert_eq!(sm.line_col(sm.span_in(a, 11, 12)), Some(("a.c".into(), 2, 5)));
+        assert_eq!(
+            sm.line_col(sm.span_in(a, 11, 12)),
+            Some(("a.c".into(), 2, 5))
+        );
         assert_eq!(sm.text(sm.span_in(a, 0, 3)), "int");
     }
 
@@ -360,7 +412,11 @@ mod tests {
         let mut sm = SourceMap::new();
         let f = sm.add_file("m.c".into(), "m.c".into(), src.into()).unwrap();
         let call = sm.span_in(f, 28, 33); // SQ(b)
-        let e = sm.add_expansion(Expansion { name: "SQ".into(), call, def: sm.span_in(f, 8, 10) });
+        let e = sm.add_expansion(Expansion {
+            name: "SQ".into(),
+            call,
+            def: sm.span_in(f, 8, 10),
+        });
         let open = sm.add_virtual(sm.span_in(f, 14, 15), e).unwrap();
         let close = sm.add_virtual(sm.span_in(f, 22, 23), e).unwrap();
         let a = sm.span_in(f, 24, 25);

@@ -37,14 +37,25 @@ fn compiles_a_kernel_to_clif_by_default() {
 
 #[test]
 fn every_stage_prints() {
-    for (stage, needle) in [("tokens", "keyword void"), ("ast", "function @"), ("hir", "fn trax_main() -> void"), ("clif", "block0")] {
+    for (stage, needle) in [
+        ("tokens", "keyword void"),
+        ("ast", "function @"),
+        ("hir", "fn trax_main() -> void"),
+        ("clif", "block0"),
+    ] {
         let o = traxcc(&["../kernels/gradient.c", &format!("--emit={stage}")]);
         assert_eq!(o.status.code(), Some(0), "{stage}: {}", stderr(&o));
-        assert!(stdout(&o).contains(needle), "{stage}: {needle} not in output");
+        assert!(
+            stdout(&o).contains(needle),
+            "{stage}: {needle} not in output"
+        );
     }
     let o = traxcc(&["../kernels/gradient.c", "--emit=ast,hir"]);
     let out = stdout(&o);
-    assert!(out.contains(";; ==== ast ====") && out.contains(";; ==== hir ===="), "{out}");
+    assert!(
+        out.contains(";; ==== ast ====") && out.contains(";; ==== hir ===="),
+        "{out}"
+    );
 }
 
 #[test]
@@ -54,7 +65,11 @@ fn unavailable_and_unknown_stages_are_usage_errors() {
     assert!(stderr(&o).contains("not available yet"), "{}", stderr(&o));
     let o = traxcc(&["../kernels/gradient.c", "--emit=nonsense"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("unknown stage `nonsense`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("unknown stage `nonsense`"),
+        "{}",
+        stderr(&o)
+    );
     let o = traxcc(&[]);
     assert_eq!(o.status.code(), Some(2));
 }
@@ -62,7 +77,11 @@ fn unavailable_and_unknown_stages_are_usage_errors() {
 #[test]
 fn output_file_and_stdout() {
     let out = std::env::temp_dir().join(format!("traxcc-out-{}.clif", std::process::id()));
-    let o = traxcc(&["../kernels/gradient.c", "-o", out.to_str().expect("utf-8 path")]);
+    let o = traxcc(&[
+        "../kernels/gradient.c",
+        "-o",
+        out.to_str().expect("utf-8 path"),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).is_empty());
     let text = std::fs::read_to_string(&out).expect("output written");
@@ -75,7 +94,12 @@ fn output_file_and_stdout() {
 #[test]
 fn defines_and_include_dirs() {
     let inc = temp("cfg.h", "#define FROM_INC 3\n");
-    let dir = inc.parent().expect("has a parent").to_str().expect("utf-8").to_string();
+    let dir = inc
+        .parent()
+        .expect("has a parent")
+        .to_str()
+        .expect("utf-8")
+        .to_string();
     let src = temp(
         "defines.c",
         "#include \"trax.h\"\n#include <cfg.h>\n#ifndef N\n#error N missing\n#endif\n#ifdef GONE\n#error GONE defined\n#endif\n\
@@ -84,7 +108,11 @@ fn defines_and_include_dirs() {
     let s = src.to_str().expect("utf-8");
     let o = traxcc(&[s, "-I", &dir, "-DN=4", "-DGONE", "-UGONE", "--emit=hir"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(stdout(&o).contains("const 4: int") && stdout(&o).contains("const 3: int"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("const 4: int") && stdout(&o).contains("const 3: int"),
+        "{}",
+        stdout(&o)
+    );
     let o = traxcc(&[s, "-I", &dir]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("#error N missing"), "{}", stderr(&o));
@@ -96,9 +124,15 @@ fn user_errors_exit_1_with_rendered_diagnostics() {
     let o = traxcc(&[src.to_str().expect("utf-8")]);
     assert_eq!(o.status.code(), Some(1));
     let e = stderr(&o);
-    assert!(e.contains("error[E0201]") && e.contains("bad.c:2:13") && e.contains("^"), "{e}");
+    assert!(
+        e.contains("error[E0201]") && e.contains("bad.c:2:13") && e.contains("^"),
+        "{e}"
+    );
     assert!(stdout(&o).is_empty(), "no output on errors");
-    assert!(!e.contains('\u{1b}'), "no colour when stderr is not a terminal");
+    assert!(
+        !e.contains('\u{1b}'),
+        "no colour when stderr is not a terminal"
+    );
 }
 
 #[test]
@@ -108,7 +142,10 @@ fn short_error_format() {
     assert_eq!(o.status.code(), Some(1));
     let e = stderr(&o);
     let first = e.lines().next().unwrap_or_default();
-    assert!(first.ends_with("short.c:1:24: error[E1001]: use of undeclared identifier `y`"), "{e}");
+    assert!(
+        first.ends_with("short.c:1:24: error[E1001]: use of undeclared identifier `y`"),
+        "{e}"
+    );
     let o = traxcc(&[src.to_str().expect("utf-8"), "--error-format=json"]);
     assert_eq!(o.status.code(), Some(2));
 }
@@ -118,21 +155,33 @@ fn warnings_do_not_fail() {
     let src = temp("warn.c", "void trax_main(void) { int unused; }\n");
     let o = traxcc(&[src.to_str().expect("utf-8")]);
     assert_eq!(o.status.code(), Some(0));
-    assert!(stderr(&o).contains("warning[W0001]: unused variable `unused`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("warning[W0001]: unused variable `unused`"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn missing_input_is_e0110() {
     let o = traxcc(&["/nonexistent/kernel.c"]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("error[E0110]: cannot read `/nonexistent/kernel.c`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("error[E0110]: cannot read `/nonexistent/kernel.c`"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn explain() {
     let o = traxcc(&["--explain", "E1003"]);
     assert_eq!(o.status.code(), Some(0));
-    assert!(stdout(&o).starts_with("E1003: mismatched types"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).starts_with("E1003: mismatched types"),
+        "{}",
+        stdout(&o)
+    );
     let o = traxcc(&["--explain", "E9999"]);
     assert_eq!(o.status.code(), Some(2));
 }

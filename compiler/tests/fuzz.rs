@@ -6,7 +6,7 @@
 //! `TRAXCC_FUZZ_ITERS=N` changes the number of mutants (default 3000) and `TRAXCC_FUZZ_SEED`
 //! the seed. A failing mutant is written to `target/fuzz-failures/` and named in the panic.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 use traxcc::driver::Session;
 use traxcc::pp::PpOptions;
@@ -22,25 +22,116 @@ impl Rng {
         self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
     }
     fn below(&mut self, n: usize) -> usize {
-        if n == 0 { 0 } else { (self.next() % n as u64) as usize }
+        if n == 0 {
+            0
+        } else {
+            (self.next() % n as u64) as usize
+        }
     }
 }
 
 /// Fragments that make mutants interesting for a C front end.
 const DICT: &[&str] = &[
-    "(", ")", "{", "}", "[", "]", ";", ",", "*", "&", "->", ".", "=", "==", "+=", "<<=", "?", ":",
-    "++", "--", "!", "~", "/*", "*/", "//", "\"", "'", "\\", "\n", "#", "##", "#define X(a) a a\n",
-    "#if 1\n", "#endif\n", "#include \"trax.h\"\n", "#undef X\n", "X(", "struct S", "struct S { int a; }",
-    "int", "float", "unsigned", "_Bool", "void", "const", "static", "return", "if", "else", "while",
-    "for", "do", "switch", "case 1:", "default:", "break;", "continue;", "sizeof", "(int)", "(float)",
-    "0", "1", "-1", "0x", "1e", "1.5f", "2147483648", "4294967295u", "'a'", "x", "trax_main",
-    "loadf(0, 1)", "storei(1, 2, 3)", "trax_getid(n)", "min", "&x", "*p", "a[i]", "s.a", "p->a",
-    "double", "goto", "typedef", "...", "@", "\u{FFFD}", "\0",
+    "(",
+    ")",
+    "{",
+    "}",
+    "[",
+    "]",
+    ";",
+    ",",
+    "*",
+    "&",
+    "->",
+    ".",
+    "=",
+    "==",
+    "+=",
+    "<<=",
+    "?",
+    ":",
+    "++",
+    "--",
+    "!",
+    "~",
+    "/*",
+    "*/",
+    "//",
+    "\"",
+    "'",
+    "\\",
+    "\n",
+    "#",
+    "##",
+    "#define X(a) a a\n",
+    "#if 1\n",
+    "#endif\n",
+    "#include \"trax.h\"\n",
+    "#undef X\n",
+    "X(",
+    "struct S",
+    "struct S { int a; }",
+    "int",
+    "float",
+    "unsigned",
+    "_Bool",
+    "void",
+    "const",
+    "static",
+    "return",
+    "if",
+    "else",
+    "while",
+    "for",
+    "do",
+    "switch",
+    "case 1:",
+    "default:",
+    "break;",
+    "continue;",
+    "sizeof",
+    "(int)",
+    "(float)",
+    "0",
+    "1",
+    "-1",
+    "0x",
+    "1e",
+    "1.5f",
+    "2147483648",
+    "4294967295u",
+    "'a'",
+    "x",
+    "trax_main",
+    "loadf(0, 1)",
+    "storei(1, 2, 3)",
+    "trax_getid(n)",
+    "min",
+    "&x",
+    "*p",
+    "a[i]",
+    "s.a",
+    "p->a",
+    "double",
+    "goto",
+    "typedef",
+    "...",
+    "@",
+    "\u{FFFD}",
+    "\0",
 ];
 
 fn corpus() -> Vec<Vec<u8>> {
     let mut out = vec![];
-    for dir in ["../kernels", "tests/golden/clif", "tests/golden/hir", "tests/golden/ast", "tests/golden/tokens", "tests/golden/diag", "../runtime"] {
+    for dir in [
+        "../kernels",
+        "tests/golden/clif",
+        "tests/golden/hir",
+        "tests/golden/ast",
+        "tests/golden/tokens",
+        "tests/golden/diag",
+        "../runtime",
+    ] {
         let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
             .expect("directory exists")
             .filter_map(|e| e.ok().map(|e| e.path()))
@@ -106,7 +197,11 @@ fn mutate(src: &[u8], rng: &mut Rng) -> Vec<u8> {
 fn gentle(v: &mut Vec<u8>, rng: &mut Rng) {
     let pick = |v: &Vec<u8>, rng: &mut Rng, f: &dyn Fn(u8) -> bool| {
         let idx: Vec<usize> = (0..v.len()).filter(|&i| f(v[i])).collect();
-        if idx.is_empty() { None } else { Some(idx[rng.below(idx.len())]) }
+        if idx.is_empty() {
+            None
+        } else {
+            Some(idx[rng.below(idx.len())])
+        }
     };
     match rng.below(4) {
         0 => {
@@ -121,9 +216,15 @@ fn gentle(v: &mut Vec<u8>, rng: &mut Rng) {
             }
         }
         k => {
-            let starts: Vec<usize> = std::iter::once(0).chain((0..v.len()).filter(|&i| v[i] == b'\n').map(|i| i + 1)).collect();
+            let starts: Vec<usize> = std::iter::once(0)
+                .chain((0..v.len()).filter(|&i| v[i] == b'\n').map(|i| i + 1))
+                .collect();
             let a = starts[rng.below(starts.len())];
-            let b = v[a..].iter().position(|&c| c == b'\n').map(|p| a + p + 1).unwrap_or(v.len());
+            let b = v[a..]
+                .iter()
+                .position(|&c| c == b'\n')
+                .map(|p| a + p + 1)
+                .unwrap_or(v.len());
             if k == 2 {
                 let line: Vec<u8> = v[a..b].to_vec();
                 v.splice(b..b, line);
@@ -136,8 +237,14 @@ fn gentle(v: &mut Vec<u8>, rng: &mut Rng) {
 
 #[test]
 fn mutated_kernels_never_panic() {
-    let iters: usize = std::env::var("TRAXCC_FUZZ_ITERS").ok().and_then(|s| s.parse().ok()).unwrap_or(3000);
-    let seed: u64 = std::env::var("TRAXCC_FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(SEED);
+    let iters: usize = std::env::var("TRAXCC_FUZZ_ITERS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3000);
+    let seed: u64 = std::env::var("TRAXCC_FUZZ_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(SEED);
     let corpus = corpus();
     let mut rng = Rng(seed | 1);
     let mut failures = vec![];
@@ -155,7 +262,11 @@ fn mutated_kernels_never_panic() {
             let f = s.add_source("tests/golden/fuzz.c", &text).expect("fits");
             let ok = s.clif(f).is_some() && !s.failed();
             // Rendering must not panic either.
-            let _ = traxcc::diag::render::to_string(&s.diags, &s.sm, traxcc::diag::render::Style::Human);
+            let _ = traxcc::diag::render::to_string(
+                &s.diags,
+                &s.sm,
+                traxcc::diag::render::Style::Human,
+            );
             ok
         }));
         match outcome {
@@ -170,10 +281,19 @@ fn mutated_kernels_never_panic() {
             }
         }
     }
-    eprintln!("fuzz: {iters} mutants, {lowered} lowered to verified CLIF, {rejected} rejected with diagnostics");
-    assert!(failures.is_empty(), "{} mutants panicked; inputs saved: {failures:?}", failures.len());
+    eprintln!(
+        "fuzz: {iters} mutants, {lowered} lowered to verified CLIF, {rejected} rejected with diagnostics"
+    );
+    assert!(
+        failures.is_empty(),
+        "{} mutants panicked; inputs saved: {failures:?}",
+        failures.len()
+    );
     // The mutator must keep some mutants valid, or lowering would go untested.
-    assert!(lowered > iters / 20, "only {lowered} of {iters} mutants compiled ({rejected} rejected)");
+    assert!(
+        lowered > iters / 20,
+        "only {lowered} of {iters} mutants compiled ({rejected} rejected)"
+    );
 }
 
 /// The default seed (any fixed value keeps the test deterministic).

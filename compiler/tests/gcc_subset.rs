@@ -38,21 +38,43 @@ fn check(files: &[PathBuf]) {
     let mut failures = vec![];
     for f in files {
         let mut cmd = Command::new(&gcc);
-        cmd.args(["-std=c99", "-pedantic-errors", "-fsyntax-only", "-Werror=implicit-function-declaration", "-I", "../runtime", "-x", "c"]);
+        cmd.args([
+            "-std=c99",
+            "-pedantic-errors",
+            "-fsyntax-only",
+            "-Werror=implicit-function-declaration",
+            "-I",
+            "../runtime",
+            "-x",
+            "c",
+        ]);
         let out = if f.extension().is_some_and(|e| e == "h") {
             // A header alone is an empty translation unit; include it twice (which also checks
             // its include guard) from a one-line unit on stdin.
             let abs = f.canonicalize().unwrap_or_else(|_| f.clone());
-            let unit = format!("#include \"{0}\"\n#include \"{0}\"\nint header_check_;\n", abs.display());
+            let unit = format!(
+                "#include \"{0}\"\n#include \"{0}\"\nint header_check_;\n",
+                abs.display()
+            );
             run_stdin(cmd.arg("-"), &unit)
         } else {
-            cmd.arg(f).output().unwrap_or_else(|e| panic!("cannot run gcc: {e}"))
+            cmd.arg(f)
+                .output()
+                .unwrap_or_else(|e| panic!("cannot run gcc: {e}"))
         };
         if !out.status.success() {
-            failures.push(format!("{}:\n{}", f.display(), String::from_utf8_lossy(&out.stderr)));
+            failures.push(format!(
+                "{}:\n{}",
+                f.display(),
+                String::from_utf8_lossy(&out.stderr)
+            ));
         }
     }
-    assert!(failures.is_empty(), "not valid C99 for gcc:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "not valid C99 for gcc:\n{}",
+        failures.join("\n")
+    );
 }
 
 fn run_stdin(cmd: &mut Command, input: &str) -> std::process::Output {
@@ -64,7 +86,12 @@ fn run_stdin(cmd: &mut Command, input: &str) -> std::process::Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap_or_else(|e| panic!("cannot run gcc: {e}"));
-    child.stdin.take().expect("piped").write_all(input.as_bytes()).expect("write to gcc");
+    child
+        .stdin
+        .take()
+        .expect("piped")
+        .write_all(input.as_bytes())
+        .expect("write to gcc");
     child.wait_with_output().expect("gcc runs")
 }
 
@@ -78,7 +105,10 @@ fn kernels_are_c99() {
 #[test]
 fn runtime_headers_are_c99() {
     let files = c_files("../runtime", "h");
-    assert!(files.iter().any(|f| f.ends_with("trax.h")), "runtime/trax.h is missing");
+    assert!(
+        files.iter().any(|f| f.ends_with("trax.h")),
+        "runtime/trax.h is missing"
+    );
     check(&files);
 }
 
@@ -98,12 +128,25 @@ fn gcc_rejects_what_the_host_path_must_not_hide() {
     let dir = std::env::temp_dir().join(format!("traxcc-gcc-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let bad = dir.join("bad.c");
-    std::fs::write(&bad, "#include \"trax.h\"\nvoid trax_main(void) { int x = undeclared_thing; }\n").expect("write");
+    std::fs::write(
+        &bad,
+        "#include \"trax.h\"\nvoid trax_main(void) { int x = undeclared_thing; }\n",
+    )
+    .expect("write");
     let out = Command::new(gcc())
-        .args(["-std=c99", "-pedantic-errors", "-fsyntax-only", "-I", "../runtime"])
+        .args([
+            "-std=c99",
+            "-pedantic-errors",
+            "-fsyntax-only",
+            "-I",
+            "../runtime",
+        ])
         .arg(&bad)
         .output()
         .expect("run gcc");
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(!out.status.success(), "gcc accepted an undeclared identifier");
+    assert!(
+        !out.status.success(),
+        "gcc accepted an undeclared identifier"
+    );
 }

@@ -13,7 +13,7 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use traxcc::diag::{render, Severity};
+use traxcc::diag::{Severity, render};
 use traxcc::driver::{Session, Stage};
 use traxcc::pp::PpOptions;
 
@@ -28,14 +28,21 @@ fn inputs(dir: &str) -> Vec<PathBuf> {
         .filter(|p| p.extension().is_some_and(|x| x == "c"))
         .collect();
     v.sort();
-    assert!(!v.is_empty(), "no inputs in {dir}: a golden directory must not be empty");
+    assert!(
+        !v.is_empty(),
+        "no inputs in {dir}: a golden directory must not be empty"
+    );
     v
 }
 
 fn options() -> PpOptions {
     // Tests run in the crate directory; the runtime directory is named relatively so that the
     // paths in diagnostics are the same on every machine.
-    PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines: vec![] }
+    PpOptions {
+        include_dirs: vec![],
+        runtime_dir: Some(PathBuf::from("../runtime")),
+        defines: vec![],
+    }
 }
 
 struct Outcome {
@@ -60,9 +67,13 @@ fn run(path: &Path, stage: Stage) -> Outcome {
             Some((d.severity, d.code.0.to_string(), file, line))
         })
         .filter(|(_, _, f, _)| *f == shown)
-        .map(|(sev, c, f, l)| (sev, c, f, l))
         .collect();
-    Outcome { output, stderr, errors: s.diags.error_count(), diags }
+    Outcome {
+        output,
+        stderr,
+        errors: s.diags.error_count(),
+        diags,
+    }
 }
 
 /// Compare with (or write) the expected file; returns a failure description.
@@ -75,17 +86,26 @@ fn check_file(expected: &Path, actual: &str) -> Option<String> {
         if actual.is_empty() {
             let _ = std::fs::remove_file(expected);
         } else {
-            std::fs::write(expected, actual).unwrap_or_else(|e| panic!("cannot write {}: {e}", expected.display()));
+            std::fs::write(expected, actual)
+                .unwrap_or_else(|e| panic!("cannot write {}: {e}", expected.display()));
         }
         return None;
     }
-    Some(format!("{} differs:\n{}", expected.display(), diff(&old, actual)))
+    Some(format!(
+        "{} differs:\n{}",
+        expected.display(),
+        diff(&old, actual)
+    ))
 }
 
 /// A small line diff: the first differing region with context.
 fn diff(old: &str, new: &str) -> String {
     let (a, b): (Vec<&str>, Vec<&str>) = (old.lines().collect(), new.lines().collect());
-    let first = a.iter().zip(&b).position(|(x, y)| x != y).unwrap_or(a.len().min(b.len()));
+    let first = a
+        .iter()
+        .zip(&b)
+        .position(|(x, y)| x != y)
+        .unwrap_or(a.len().min(b.len()));
     let mut out = String::new();
     let lo = first.saturating_sub(3);
     for l in &a[lo..first] {
@@ -116,7 +136,11 @@ fn ok_stage(dir: &str, stage: Stage, ext: &str) {
     for input in inputs(dir) {
         let o = run(&input, stage);
         if o.errors > 0 {
-            failures.push(format!("{}: expected no errors, got:\n{}", input.display(), o.stderr));
+            failures.push(format!(
+                "{}: expected no errors, got:\n{}",
+                input.display(),
+                o.stderr
+            ));
             continue;
         }
         let Some(out) = o.output else {
@@ -153,11 +177,19 @@ fn clif() {
 fn kernels() {
     let mut failures = vec![];
     for input in inputs("../kernels") {
-        let name = input.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
+        let name = input
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default()
+            .to_string();
         for (stage, ext) in [(Stage::Hir, "hir"), (Stage::Clif, "clif")] {
             let o = run(&input, stage);
             if o.errors > 0 {
-                failures.push(format!("{}: expected no errors, got:\n{}", input.display(), o.stderr));
+                failures.push(format!(
+                    "{}: expected no errors, got:\n{}",
+                    input.display(),
+                    o.stderr
+                ));
                 continue;
             }
             let golden = Path::new("tests/golden/kernels").join(format!("{name}.{ext}"));
@@ -172,7 +204,9 @@ fn kernels() {
 fn annotations(src: &str) -> Vec<(Severity, String, usize)> {
     let mut out = vec![];
     for (i, line) in src.lines().enumerate() {
-        let Some(pos) = line.find("//~") else { continue };
+        let Some(pos) = line.find("//~") else {
+            continue;
+        };
         let rest = &line[pos + 3..];
         let up = rest.chars().take_while(|c| *c == '^').count();
         let mut words = rest[up..].split_whitespace();
@@ -181,7 +215,9 @@ fn annotations(src: &str) -> Vec<(Severity, String, usize)> {
             Some("WARNING") => Severity::Warning,
             other => panic!("line {}: bad annotation kind {other:?}", i + 1),
         };
-        let code = words.next().unwrap_or_else(|| panic!("line {}: annotation without a code", i + 1));
+        let code = words
+            .next()
+            .unwrap_or_else(|| panic!("line {}: annotation without a code", i + 1));
         out.push((sev, code.to_string(), i + 1 - up));
     }
     out
@@ -193,7 +229,10 @@ fn diagnostics() {
     for input in inputs("tests/golden/diag") {
         let o = run(&input, Stage::Clif);
         if o.stderr.is_empty() {
-            failures.push(format!("{}: expected diagnostics, got none", input.display()));
+            failures.push(format!(
+                "{}: expected diagnostics, got none",
+                input.display()
+            ));
             continue;
         }
         failures.extend(check_file(&input.with_extension("stderr"), &o.stderr));
@@ -201,7 +240,10 @@ fn diagnostics() {
         let mut expected = annotations(&src);
         let mut unexpected = vec![];
         for (sev, code, _, line) in &o.diags {
-            match expected.iter().position(|(s, c, l)| s == sev && c == code && l == line) {
+            match expected
+                .iter()
+                .position(|(s, c, l)| s == sev && c == code && l == line)
+            {
                 Some(i) => {
                     expected.remove(i);
                 }
@@ -209,11 +251,22 @@ fn diagnostics() {
             }
         }
         if !unexpected.is_empty() {
-            failures.push(format!("{}: diagnostics without a `//~` annotation: {}", input.display(), unexpected.join(", ")));
+            failures.push(format!(
+                "{}: diagnostics without a `//~` annotation: {}",
+                input.display(),
+                unexpected.join(", ")
+            ));
         }
         if !expected.is_empty() {
-            let missing: Vec<String> = expected.iter().map(|(_, c, l)| format!("{c} at line {l}")).collect();
-            failures.push(format!("{}: annotated but not reported: {}", input.display(), missing.join(", ")));
+            let missing: Vec<String> = expected
+                .iter()
+                .map(|(_, c, l)| format!("{c} at line {l}"))
+                .collect();
+            failures.push(format!(
+                "{}: annotated but not reported: {}",
+                input.display(),
+                missing.join(", ")
+            ));
         }
     }
     report(failures);
@@ -221,10 +274,12 @@ fn diagnostics() {
 
 #[test]
 fn every_code_has_a_diag_golden_and_docs() {
-    let docs = std::fs::read_to_string("../docs/diagnostics.md").expect("docs/diagnostics.md exists");
+    let docs =
+        std::fs::read_to_string("../docs/diagnostics.md").expect("docs/diagnostics.md exists");
     let mut goldens = String::new();
     for input in inputs("tests/golden/diag") {
-        goldens.push_str(&std::fs::read_to_string(input.with_extension("stderr")).unwrap_or_default());
+        goldens
+            .push_str(&std::fs::read_to_string(input.with_extension("stderr")).unwrap_or_default());
     }
     let mut missing_doc = vec![];
     let mut missing_test = vec![];
@@ -234,22 +289,40 @@ fn every_code_has_a_diag_golden_and_docs() {
         if !docs.contains(&format!("## {code}")) {
             missing_doc.push(code.0);
         }
-        let tag = if code.0.starts_with('W') { format!("warning[{code}]") } else { format!("error[{code}]") };
+        let tag = if code.0.starts_with('W') {
+            format!("warning[{code}]")
+        } else {
+            format!("error[{code}]")
+        };
         if !goldens.contains(&tag) && !elsewhere.contains(&code.0) {
             missing_test.push(code.0);
         }
     }
-    assert!(missing_doc.is_empty(), "codes without a `## CODE` section in docs/diagnostics.md: {missing_doc:?}");
-    assert!(missing_test.is_empty(), "codes no tests/golden/diag/*.stderr shows: {missing_test:?}");
+    assert!(
+        missing_doc.is_empty(),
+        "codes without a `## CODE` section in docs/diagnostics.md: {missing_doc:?}"
+    );
+    assert!(
+        missing_test.is_empty(),
+        "codes no tests/golden/diag/*.stderr shows: {missing_test:?}"
+    );
 }
 
 #[test]
 fn intrinsics_are_documented_and_declared() {
-    let docs = std::fs::read_to_string("../docs/kernel-language.md").expect("docs/kernel-language.md exists");
+    let docs = std::fs::read_to_string("../docs/kernel-language.md")
+        .expect("docs/kernel-language.md exists");
     let header = std::fs::read_to_string("../runtime/trax.h").expect("runtime/trax.h exists");
     for i in trax_isa::intrinsics::Intrinsic::ALL {
         let proto = i.info().c_prototype();
-        assert!(docs.contains(&format!("| {} | `{proto}`", i.index())), "docs/kernel-language.md lacks `{proto}` as intrinsic {}", i.index());
-        assert!(header.contains(&proto), "runtime/trax.h does not declare `{proto}`");
+        assert!(
+            docs.contains(&format!("| {} | `{proto}`", i.index())),
+            "docs/kernel-language.md lacks `{proto}` as intrinsic {}",
+            i.index()
+        );
+        assert!(
+            header.contains(&proto),
+            "runtime/trax.h does not declare `{proto}`"
+        );
     }
 }

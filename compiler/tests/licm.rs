@@ -3,17 +3,26 @@
 //! (settings::Flags only, no TargetIsa) on lowered kernels and checks that loop-invariant
 //! global loads (`loadf`) and arithmetic leave the loop, and that the verifier still passes.
 
+use cranelift_codegen::Context;
 use cranelift_codegen::control::ControlPlane;
 use cranelift_codegen::ir::{Function, Opcode};
-use cranelift_codegen::Context;
 use std::path::PathBuf;
 use traxcc::driver::Session;
 use traxcc::pp::PpOptions;
 
 fn lower(src: &str) -> Vec<(String, Function)> {
-    let mut s = Session::new(PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines: vec![] });
+    let mut s = Session::new(PpOptions {
+        include_dirs: vec![],
+        runtime_dir: Some(PathBuf::from("../runtime")),
+        defines: vec![],
+    });
     let f = s.add_source("licm.c", src).expect("fits");
-    let m = s.clif(f).unwrap_or_else(|| panic!("did not compile: {:?}", s.diags.iter().map(|d| &d.message).collect::<Vec<_>>()));
+    let m = s.clif(f).unwrap_or_else(|| {
+        panic!(
+            "did not compile: {:?}",
+            s.diags.iter().map(|d| &d.message).collect::<Vec<_>>()
+        )
+    });
     m.functions.into_iter().map(|f| (f.name, f.func)).collect()
 }
 
@@ -24,10 +33,12 @@ fn optimize(func: Function) -> Context {
     ctx.verify_if(&flags).expect("verifies before");
     ctx.compute_cfg();
     ctx.compute_domtree();
-    ctx.eliminate_unreachable_code(&flags).expect("unreachable code");
+    ctx.eliminate_unreachable_code(&flags)
+        .expect("unreachable code");
     ctx.remove_constant_phis(&flags).expect("constant phis");
     ctx.func.dfg.resolve_all_aliases();
-    ctx.egraph_pass(&flags, &mut ControlPlane::default()).expect("egraph");
+    ctx.egraph_pass(&flags, &mut ControlPlane::default())
+        .expect("egraph");
     ctx.verify_if(&flags).expect("verifies after");
     ctx.compute_cfg();
     ctx.compute_domtree();
@@ -42,14 +53,21 @@ fn split(ctx: &Context) -> (Vec<Opcode>, Vec<Opcode>) {
         let in_loop = ctx.loop_analysis.innermost_loop(block).is_some();
         for inst in ctx.func.layout.block_insts(block) {
             let op = ctx.func.dfg.insts[inst].opcode();
-            if in_loop { inside.push(op) } else { outside.push(op) }
+            if in_loop {
+                inside.push(op)
+            } else {
+                outside.push(op)
+            }
         }
     }
     (inside, outside)
 }
 
 fn func<'a>(fs: &'a [(String, Function)], name: &str) -> &'a Function {
-    &fs.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("no function {name}")).1
+    &fs.iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no function {name}"))
+        .1
 }
 
 #[test]
@@ -75,9 +93,19 @@ fn invariant_loads_leave_while_and_for_loops() {
         let (inside, outside) = split(&ctx);
         let loads_in = inside.iter().filter(|o| **o == Opcode::Load).count();
         let loads_out = outside.iter().filter(|o| **o == Opcode::Load).count();
-        assert_eq!(loads_out, 1, "{name}: the invariant load was not hoisted:\n{}", ctx.func.display());
+        assert_eq!(
+            loads_out,
+            1,
+            "{name}: the invariant load was not hoisted:\n{}",
+            ctx.func.display()
+        );
         let expected_in = if name == "sum_for" { 1 } else { 0 };
-        assert_eq!(loads_in, expected_in, "{name}: loads left in the loop:\n{}", ctx.func.display());
+        assert_eq!(
+            loads_in,
+            expected_in,
+            "{name}: loads left in the loop:\n{}",
+            ctx.func.display()
+        );
     }
 }
 
@@ -85,7 +113,8 @@ fn invariant_loads_leave_while_and_for_loops() {
 fn lowered_loops_test_at_the_bottom() {
     // Before optimisation: the loop body is entered from a guard and from a latch that ends in
     // `brif cond, body, exit` (one branch per iteration).
-    let fs = lower("void trax_main(void) { int k = 0; for (int i = 0; i < 10; i++) k += i; (void)k; }");
+    let fs =
+        lower("void trax_main(void) { int k = 0; for (int i = 0; i < 10; i++) k += i; (void)k; }");
     let f = func(&fs, "trax_main");
     let brifs = f
         .layout
@@ -96,7 +125,11 @@ fn lowered_loops_test_at_the_bottom() {
     assert_eq!(brifs, 2, "guard + bottom test expected:\n{}", f.display());
     let ctx = optimize(f.clone());
     let (inside, _) = split(&ctx);
-    assert!(inside.contains(&Opcode::Brif), "the loop's own test is inside it:\n{}", ctx.func.display());
+    assert!(
+        inside.contains(&Opcode::Brif),
+        "the loop's own test is inside it:\n{}",
+        ctx.func.display()
+    );
 }
 
 #[test]
@@ -112,7 +145,9 @@ fn every_kernel_survives_the_optimiser() {
             runtime_dir: Some(PathBuf::from("../runtime")),
             defines: vec![],
         });
-        let f = s.add_source(&path.display().to_string(), &src).expect("fits");
+        let f = s
+            .add_source(&path.display().to_string(), &src)
+            .expect("fits");
         let m = s.clif(f).expect("kernels compile");
         for fd in m.functions {
             optimize(fd.func);

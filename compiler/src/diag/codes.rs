@@ -156,5 +156,7 @@ codes! {
 
 /// The title and explanation of a code given as text (`E1001`), for `--explain`.
 pub fn lookup(code: &str) -> Option<(Code, &'static str, &'static str)> {
-    ALL.iter().copied().find(|(c, _, _)| c.0.eq_ignore_ascii_case(code))
+    ALL.iter()
+        .copied()
+        .find(|(c, _, _)| c.0.eq_ignore_ascii_case(code))
 }

@@ -26,8 +26,14 @@ fn to_codespan(d: &Diagnostic, sm: &SourceMap) -> cs::Diagnostic<crate::source::
     let mut labels = vec![];
     let mut notes = vec![];
     for l in &d.labels {
-        let Some(r) = sm.resolve(l.span) else { continue };
-        let style = if l.primary { cs::LabelStyle::Primary } else { cs::LabelStyle::Secondary };
+        let Some(r) = sm.resolve(l.span) else {
+            continue;
+        };
+        let style = if l.primary {
+            cs::LabelStyle::Primary
+        } else {
+            cs::LabelStyle::Secondary
+        };
         labels.push(cs::Label::new(style, r.file, r.range.clone()).with_message(&l.message));
         if let (true, Some(e)) = (l.primary, r.expansion) {
             let (call, names) = sm.expansion_chain(e);
@@ -70,7 +76,11 @@ fn summary(diags: &Diags) -> Option<String> {
             1 => "; 1 warning emitted".to_string(),
             n => format!("; {n} warnings emitted"),
         };
-        let errs = if e == 1 { "1 previous error".to_string() } else { format!("{e} previous errors") };
+        let errs = if e == 1 {
+            "1 previous error".to_string()
+        } else {
+            format!("{e} previous errors")
+        };
         s.push_str(&format!("error: could not compile due to {errs}{warn}\n"));
     }
     if s.is_empty() { None } else { Some(s) }
@@ -83,10 +93,13 @@ pub fn emit(
     sm: &SourceMap,
     style: Style,
 ) -> std::io::Result<()> {
-    let mut config = term::Config::default();
-    config.display_style = match style {
+    let display_style = match style {
         Style::Human => term::DisplayStyle::Rich,
         Style::Short => term::DisplayStyle::Short,
+    };
+    let config = term::Config {
+        display_style,
+        ..term::Config::default()
     };
     // Source order (file, then offset) reads best; diagnostics without a location go last.
     // Phases run one after another, so this only reorders within one phase.

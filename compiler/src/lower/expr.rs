@@ -10,7 +10,7 @@ use crate::ice;
 use crate::sema::hir::{BinOp, CompoundOp, Const, Expr, ExprKind, UnOp};
 use crate::sema::types::{Scalar, Ty};
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
-use cranelift_codegen::ir::{types, Block, BlockArg, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::ir::{Block, BlockArg, InstBuilder, MemFlagsData, Value, types};
 use trax_isa::intrinsics::{Intrinsic, Lowering};
 
 fn int_cc(op: BinOp, signed: bool) -> IntCC {
@@ -48,7 +48,12 @@ impl FnLower<'_> {
         let v = self.value(e);
         match v.as_slice() {
             [x] => *x,
-            _ => ice!("lower", "expected a scalar, got {} leaves ({})", v.len(), self.prog.structs.name(&e.ty)),
+            _ => ice!(
+                "lower",
+                "expected a scalar, got {} leaves ({})",
+                v.len(),
+                self.prog.structs.name(&e.ty)
+            ),
         }
     }
 
@@ -86,7 +91,11 @@ impl FnLower<'_> {
                     }
                     CompoundOp::Ptr { elem, sub } => {
                         let s = self.scale(r, *elem);
-                        if *sub { self.b.ins().isub(old, s) } else { self.b.ins().iadd(old, s) }
+                        if *sub {
+                            self.b.ins().isub(old, s)
+                        } else {
+                            self.b.ins().iadd(old, s)
+                        }
                     }
                 };
                 self.store(&loc, &p.ty, &[new]);
@@ -131,7 +140,10 @@ impl FnLower<'_> {
                 let (x, y) = (self.scalar(a), self.scalar(b));
                 let d = self.b.ins().isub(x, y);
                 let v = if elem.is_power_of_two() {
-                    let sh = self.b.ins().iconst(types::I32, elem.trailing_zeros() as i64);
+                    let sh = self
+                        .b
+                        .ins()
+                        .iconst(types::I32, elem.trailing_zeros() as i64);
                     self.b.ins().sshr(d, sh)
                 } else {
                     let s = self.b.ins().iconst(types::I32, *elem as i64);
@@ -168,13 +180,22 @@ impl FnLower<'_> {
             ExprKind::Intrinsic(i, args) => self.intrinsic(*i, args),
             ExprKind::Member(a, idx) => {
                 let v = self.value(a);
-                let Ty::Struct(id) = &a.ty else { ice!("lower", "member of a non-struct value") };
+                let Ty::Struct(id) = &a.ty else {
+                    ice!("lower", "member of a non-struct value")
+                };
                 let def = self.prog.structs.get(*id);
-                let before: u32 = def.fields[..*idx as usize].iter().map(|f| self.prog.structs.leaf_count(&f.ty)).sum();
+                let before: u32 = def.fields[..*idx as usize]
+                    .iter()
+                    .map(|f| self.prog.structs.leaf_count(&f.ty))
+                    .sum();
                 let n = self.prog.structs.leaf_count(&def.fields[*idx as usize].ty);
                 v[before as usize..(before + n) as usize].to_vec()
             }
-            ExprKind::Error => ice!("lower", "erroneous expression reached lowering in `{}`", self.f.name),
+            ExprKind::Error => ice!(
+                "lower",
+                "erroneous expression reached lowering in `{}`",
+                self.f.name
+            ),
         }
     }
 
@@ -280,7 +301,9 @@ impl FnLower<'_> {
         };
         let ins = self.b.ins();
         match (fs, ts) {
-            (Scalar::I32, Scalar::I32) | (Scalar::Bool, Scalar::Bool) | (Scalar::F32, Scalar::F32) => x,
+            (Scalar::I32, Scalar::I32)
+            | (Scalar::Bool, Scalar::Bool)
+            | (Scalar::F32, Scalar::F32) => x,
             (_, Scalar::Bool) => self.truth_i8(x, from),
             (Scalar::Bool, Scalar::I32) => ins.uextend(types::I32, x),
             (Scalar::Bool, Scalar::F32) => {
@@ -303,9 +326,13 @@ impl FnLower<'_> {
             let x = self.cond_i8(a);
             let short = self.b.ins().iconst(types::I8, if *and { 0 } else { 1 });
             if *and {
-                self.b.ins().brif(x, rhs, &[], merge, &[BlockArg::Value(short)]);
+                self.b
+                    .ins()
+                    .brif(x, rhs, &[], merge, &[BlockArg::Value(short)]);
             } else {
-                self.b.ins().brif(x, merge, &[BlockArg::Value(short)], rhs, &[]);
+                self.b
+                    .ins()
+                    .brif(x, merge, &[BlockArg::Value(short)], rhs, &[]);
             }
             self.terminated = true;
             // `rhs` is only reached from the brif just emitted.
@@ -323,11 +350,11 @@ impl FnLower<'_> {
             let c = self.cond_i8(a);
             return self.b.ins().icmp_imm_u(IntCC::Equal, c, 0);
         }
-        if let ExprKind::Binary(op, a, b) = &e.kind {
-            if op.is_compare() {
-                let (x, y) = (self.scalar(a), self.scalar(b));
-                return self.compare(*op, x, y, &a.ty);
-            }
+        if let ExprKind::Binary(op, a, b) = &e.kind
+            && op.is_compare()
+        {
+            let (x, y) = (self.scalar(a), self.scalar(b));
+            return self.compare(*op, x, y, &a.ty);
         }
         let x = self.scalar(e);
         self.truth_i8(x, &e.ty)
@@ -351,7 +378,11 @@ impl FnLower<'_> {
             ExprKind::Unary(UnOp::Not, a) => self.branch_on(a, f, t),
             _ => {
                 if let Ok(c) = crate::sema::consteval::eval(e) {
-                    let target = if crate::sema::consteval::truthy(c) { t } else { f };
+                    let target = if crate::sema::consteval::truthy(c) {
+                        t
+                    } else {
+                        f
+                    };
                     self.b.ins().jump(target, &[]);
                 } else {
                     let c = self.cond_i8(e);
@@ -363,9 +394,16 @@ impl FnLower<'_> {
     }
 
     fn conditional(&mut self, c: &Expr, a: &Expr, b: &Expr, ty: &Ty) -> Vec<Value> {
-        let (then_b, else_b, merge) = (self.b.create_block(), self.b.create_block(), self.b.create_block());
+        let (then_b, else_b, merge) = (
+            self.b.create_block(),
+            self.b.create_block(),
+            self.b.create_block(),
+        );
         let tys = super::func::leaf_types(self.prog, ty);
-        let params: Vec<Value> = tys.iter().map(|t| self.b.append_block_param(merge, *t)).collect();
+        let params: Vec<Value> = tys
+            .iter()
+            .map(|t| self.b.append_block_param(merge, *t))
+            .collect();
         self.branch_on(c, then_b, else_b);
         // All edges into the arms come from `branch_on`.
         self.b.seal_block(then_b);
@@ -373,7 +411,11 @@ impl FnLower<'_> {
         for (blk, arm) in [(then_b, a), (else_b, b)] {
             self.enter(blk);
             let v = self.value(arm);
-            let args: Vec<BlockArg> = if tys.is_empty() { vec![] } else { v.iter().map(|x| BlockArg::Value(*x)).collect() };
+            let args: Vec<BlockArg> = if tys.is_empty() {
+                vec![]
+            } else {
+                v.iter().map(|x| BlockArg::Value(*x)).collect()
+            };
             self.b.ins().jump(merge, &args);
             self.terminated = true;
         }
@@ -398,8 +440,15 @@ impl FnLower<'_> {
                     }
                 };
                 let region = self.global_region();
-                let flags = MemFlagsData::trusted().with_readonly().with_can_move().with_alias_region(Some(region));
-                let ty = if i == Intrinsic::Loadf { types::F32 } else { types::I32 };
+                let flags = MemFlagsData::trusted()
+                    .with_readonly()
+                    .with_can_move()
+                    .with_alias_region(Some(region));
+                let ty = if i == Intrinsic::Loadf {
+                    types::F32
+                } else {
+                    types::I32
+                };
                 vec![self.b.ins().load(ty, flags, addr, off)]
             }
             Lowering::InvSqrt => {
@@ -418,7 +467,11 @@ impl FnLower<'_> {
             }
             Lowering::Min | Lowering::Max => {
                 let (x, y) = (self.scalar(&args[0]), self.scalar(&args[1]));
-                let cc = if info.lowering == Lowering::Min { FloatCC::LessThan } else { FloatCC::GreaterThan };
+                let cc = if info.lowering == Lowering::Min {
+                    FloatCC::LessThan
+                } else {
+                    FloatCC::GreaterThan
+                };
                 let c = self.b.ins().fcmp(cc, x, y);
                 vec![self.b.ins().select(c, x, y)]
             }

@@ -7,13 +7,14 @@
 //! * every block is sealed where its last predecessor has been emitted; each `seal_block`
 //!   call says why that point is the last. `seal_all_blocks` at the end is only a safety net.
 
-use super::{clif_ty, NS_DATA, NS_FUNCTION};
+use super::{NS_DATA, NS_FUNCTION, clif_ty};
 use crate::ice;
 use crate::sema::hir::{Func, FuncId, GlobalId, Program, Stmt};
 use crate::sema::types::{Scalar, Ty};
 use cranelift_codegen::ir::{
-    self, types, AbiParam, AliasRegion, AliasRegionData, Block, ExtFuncData, ExternalName, Function, GlobalValue,
-    GlobalValueData, InstBuilder, Signature, StackSlot, StackSlotData, StackSlotKind, UserExternalName, UserFuncName, Value,
+    self, AbiParam, AliasRegion, AliasRegionData, Block, ExtFuncData, ExternalName, Function,
+    GlobalValue, GlobalValueData, InstBuilder, Signature, StackSlot, StackSlotData, StackSlotKind,
+    UserExternalName, UserFuncName, Value, types,
 };
 use cranelift_codegen::isa::{CallConv, TargetFrontendConfig};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext, Variable};
@@ -67,15 +68,21 @@ pub(super) struct FnLower<'a> {
 
 /// The CLIF value types of a C type's leaves.
 pub(super) fn leaf_types(prog: &Program, t: &Ty) -> Vec<ir::Type> {
-    prog.structs.leaves(t).into_iter().map(|(_, s)| clif_ty(s)).collect()
+    prog.structs
+        .leaves(t)
+        .into_iter()
+        .map(|(_, s)| clif_ty(s))
+        .collect()
 }
 
 fn signature(prog: &Program, params: &[Ty], ret: &Ty) -> Signature {
     let mut sig = Signature::new(CALL_CONV);
     for p in params {
-        sig.params.extend(leaf_types(prog, p).into_iter().map(AbiParam::new));
+        sig.params
+            .extend(leaf_types(prog, p).into_iter().map(AbiParam::new));
     }
-    sig.returns.extend(leaf_types(prog, ret).into_iter().map(AbiParam::new));
+    sig.returns
+        .extend(leaf_types(prog, ret).into_iter().map(AbiParam::new));
     sig
 }
 
@@ -115,10 +122,17 @@ impl FnLower<'_> {
             let st = if l.addr_taken {
                 let size = self.prog.structs.size(&l.ty).max(1);
                 let align = self.prog.structs.align(&l.ty).max(1);
-                let data = StackSlotData::new(StackSlotKind::ExplicitSlot, size, align.trailing_zeros() as u8);
+                let data = StackSlotData::new(
+                    StackSlotKind::ExplicitSlot,
+                    size,
+                    align.trailing_zeros() as u8,
+                );
                 Storage::Slot(self.b.create_sized_stack_slot(data))
             } else {
-                let vars = leaf_types(self.prog, &l.ty).into_iter().map(|t| self.b.declare_var(t)).collect();
+                let vars = leaf_types(self.prog, &l.ty)
+                    .into_iter()
+                    .map(|t| self.b.declare_var(t))
+                    .collect();
                 Storage::Vars(vars)
             };
             self.storage.push(st);
@@ -127,7 +141,10 @@ impl FnLower<'_> {
         let mut next = 0;
         for &pid in &self.f.params {
             let n = leaf_types(self.prog, &self.f.locals[pid.0 as usize].ty).len();
-            let vals = params.get(next..next + n).unwrap_or_else(|| ice!("lower", "parameter count of `{}`", self.f.name)).to_vec();
+            let vals = params
+                .get(next..next + n)
+                .unwrap_or_else(|| ice!("lower", "parameter count of `{}`", self.f.name))
+                .to_vec();
             next += n;
             let place = crate::sema::hir::Place {
                 kind: crate::sema::hir::PlaceKind::Local(pid),
@@ -138,7 +155,11 @@ impl FnLower<'_> {
             let loc = self.place(&place);
             self.store(&loc, &place.ty, &vals);
         }
-        let body = self.f.body.as_ref().unwrap_or_else(|| ice!("lower", "`{}` has no body", self.f.name));
+        let body = self
+            .f
+            .body
+            .as_ref()
+            .unwrap_or_else(|| ice!("lower", "`{}` has no body", self.f.name));
         self.stmt(body);
         if self.is_open() {
             // Falling off the end: `void` returns; otherwise C leaves the value unspecified and
@@ -182,7 +203,7 @@ impl FnLower<'_> {
             // The entry block is not in the layout until its first instruction, so the
             // builder cannot tell it from a dead block yet.
             Some(cur) if Some(cur) == self.entry => true,
-            Some(cur) => !(self.b.is_unreachable() && !self.b.func.layout.is_block_inserted(cur)),
+            Some(cur) => !self.b.is_unreachable() || self.b.func.layout.is_block_inserted(cur),
             None => false,
         }
     }
@@ -206,9 +227,18 @@ impl FnLower<'_> {
 
     /// Start emitting into `block` (after terminating the current one).
     pub fn enter(&mut self, block: Block) {
-        if !self.terminated && self.b.current_block().is_some_and(|c| self.b.func.layout.is_block_inserted(c)) {
+        if !self.terminated
+            && self
+                .b
+                .current_block()
+                .is_some_and(|c| self.b.func.layout.is_block_inserted(c))
+        {
             // The current block is live and unterminated: it must fall through somewhere.
-            ice!("lower", "switching blocks without a terminator in `{}`", self.f.name);
+            ice!(
+                "lower",
+                "switching blocks without a terminator in `{}`",
+                self.f.name
+            );
         }
         self.b.switch_to_block(block);
         self.terminated = false;
@@ -228,11 +258,18 @@ impl FnLower<'_> {
         let (name, sig) = match c {
             Callee::Func(id) => {
                 let f = &self.prog.funcs[id.0 as usize];
-                let idx = self.index_of.get(id.0 as usize).copied().unwrap_or(u32::MAX);
+                let idx = self
+                    .index_of
+                    .get(id.0 as usize)
+                    .copied()
+                    .unwrap_or(u32::MAX);
                 if idx == u32::MAX {
                     ice!("lower", "call of undefined function `{}`", f.name);
                 }
-                (UserExternalName::new(NS_FUNCTION, idx), signature(self.prog, &f.param_tys, &f.ret))
+                (
+                    UserExternalName::new(NS_FUNCTION, idx),
+                    signature(self.prog, &f.param_tys, &f.ret),
+                )
             }
             Callee::Intrinsic(i) => {
                 let info = i.info();
@@ -242,9 +279,13 @@ impl FnLower<'_> {
                     intrinsics::CType::Void => None,
                 };
                 let mut sig = Signature::new(CALL_CONV);
-                sig.params.extend(info.params.iter().filter_map(|p| t(*p)).map(AbiParam::new));
+                sig.params
+                    .extend(info.params.iter().filter_map(|p| t(*p)).map(AbiParam::new));
                 sig.returns.extend(t(info.ret).map(AbiParam::new));
-                (UserExternalName::new(intrinsics::CLIF_NAMESPACE, i.index()), sig)
+                (
+                    UserExternalName::new(intrinsics::CLIF_NAMESPACE, i.index()),
+                    sig,
+                )
             }
         };
         // One `sigN` per distinct signature keeps the printed IR short.
@@ -257,7 +298,12 @@ impl FnLower<'_> {
             }
         };
         let name = self.b.func.declare_imported_user_function(name);
-        let r = self.b.import_function(ExtFuncData { name: ExternalName::User(name), signature: sig, colocated: true, patchable: false });
+        let r = self.b.import_function(ExtFuncData {
+            name: ExternalName::User(name),
+            signature: sig,
+            colocated: true,
+            patchable: false,
+        });
         self.fn_refs.insert(c, r);
         r
     }
@@ -267,7 +313,10 @@ impl FnLower<'_> {
         let gv = match self.globals.get(&g) {
             Some(gv) => *gv,
             None => {
-                let name = self.b.func.declare_imported_user_function(UserExternalName::new(NS_DATA, g.0));
+                let name = self
+                    .b
+                    .func
+                    .declare_imported_user_function(UserExternalName::new(NS_DATA, g.0));
                 let gv = self.b.create_global_value(GlobalValueData::Symbol {
                     name: ExternalName::User(name),
                     offset: ir::immediates::Imm64::new(0),

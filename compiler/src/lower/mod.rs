@@ -100,9 +100,19 @@ pub fn lower(prog: &Program) -> Module {
         let f = &prog.funcs[i];
         let func = func::lower_function(prog, f, &index_of);
         if let Err(errors) = cranelift_codegen::verify_function(&func, &flags) {
-            ice!("lower", "the CLIF verifier rejected `{}`:\n{}\n{}", f.name, errors, func.display());
+            ice!(
+                "lower",
+                "the CLIF verifier rejected `{}`:\n{}\n{}",
+                f.name,
+                errors,
+                func.display()
+            );
         }
-        functions.push(FunctionDef { name: f.name.to_string(), is_static: f.is_static, func });
+        functions.push(FunctionDef {
+            name: f.name.to_string(),
+            is_static: f.is_static,
+            func,
+        });
     }
     let data = prog
         .globals
@@ -119,20 +129,22 @@ pub fn lower(prog: &Program) -> Module {
         let i = index_of.get(e.0 as usize).copied()?;
         (i != u32::MAX).then_some(i as usize)
     });
-    Module { functions, data, entry }
+    Module {
+        functions,
+        data,
+        entry,
+    }
 }
 
 /// The intrinsics a function calls, by their external names.
 fn called_intrinsics(f: &Function) -> Vec<Intrinsic> {
     let mut out = vec![];
     for (_, ext) in f.dfg.ext_funcs.iter() {
-        if let ExternalName::User(r) = ext.name {
-            let u = &f.params.user_named_funcs()[r];
-            if u.namespace == intrinsics::CLIF_NAMESPACE {
-                if let Some(i) = Intrinsic::from_index(u.index) {
-                    out.push(i);
-                }
-            }
+        if let ExternalName::User(r) = ext.name
+            && f.params.user_named_funcs()[r].namespace == intrinsics::CLIF_NAMESPACE
+            && let Some(i) = Intrinsic::from_index(f.params.user_named_funcs()[r].index)
+        {
+            out.push(i);
         }
     }
     out
@@ -140,8 +152,15 @@ fn called_intrinsics(f: &Function) -> Vec<Intrinsic> {
 
 impl fmt::Display for Module {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "; traxcc CLIF: u{NS_FUNCTION}:n = function n, u{}:n = intrinsic n, u{NS_DATA}:n = data object n", intrinsics::CLIF_NAMESPACE)?;
-        writeln!(f, "; pointers are i32 local-memory byte addresses; region0 (user id {GLOBAL_MEMORY_REGION}) accesses are global-memory word addresses")?;
+        writeln!(
+            f,
+            "; traxcc CLIF: u{NS_FUNCTION}:n = function n, u{}:n = intrinsic n, u{NS_DATA}:n = data object n",
+            intrinsics::CLIF_NAMESPACE
+        )?;
+        writeln!(
+            f,
+            "; pointers are i32 local-memory byte addresses; region0 (user id {GLOBAL_MEMORY_REGION}) accesses are global-memory word addresses"
+        )?;
         for (i, d) in self.data.iter().enumerate() {
             let init: String = if d.init.iter().all(|b| *b == 0) {
                 "zero".into()
@@ -159,20 +178,44 @@ impl fmt::Display for Module {
         }
         for (i, func) in self.functions.iter().enumerate() {
             writeln!(f)?;
-            let entry = if self.entry == Some(i) { " (entry)" } else { "" };
-            writeln!(f, "; function u{NS_FUNCTION}:{i} {}{entry}{}", func.name, if func.is_static { " static" } else { "" })?;
+            let entry = if self.entry == Some(i) {
+                " (entry)"
+            } else {
+                ""
+            };
+            writeln!(
+                f,
+                "; function u{NS_FUNCTION}:{i} {}{entry}{}",
+                func.name,
+                if func.is_static { " static" } else { "" }
+            )?;
             let mut used: Vec<Intrinsic> = called_intrinsics(&func.func);
             used.sort();
             used.dedup();
             for intr in used {
-                writeln!(f, "; u{}:{} = {}", intrinsics::CLIF_NAMESPACE, intr.index(), intr.info().c_prototype())?;
+                writeln!(
+                    f,
+                    "; u{}:{} = {}",
+                    intrinsics::CLIF_NAMESPACE,
+                    intr.index(),
+                    intr.info().c_prototype()
+                )?;
             }
             // Symbols print as `userextnameR` (R indexes the function's name table), so say
             // which data object each one is.
             for (r, name) in func.func.params.user_named_funcs().iter() {
                 if name.namespace == NS_DATA {
-                    let obj = self.data.get(name.index as usize).map(|d| d.name.as_str()).unwrap_or("?");
-                    writeln!(f, "; userextname{} = u{NS_DATA}:{} {obj}", r.as_u32(), name.index)?;
+                    let obj = self
+                        .data
+                        .get(name.index as usize)
+                        .map(|d| d.name.as_str())
+                        .unwrap_or("?");
+                    writeln!(
+                        f,
+                        "; userextname{} = u{NS_DATA}:{} {obj}",
+                        r.as_u32(),
+                        name.index
+                    )?;
                 }
             }
             write!(f, "{}", func.func.display())?;

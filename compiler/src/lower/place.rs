@@ -7,21 +7,34 @@ use crate::ice;
 use crate::sema::consteval;
 use crate::sema::hir::{Const, ExprKind, GlobalId, LocalId, Place, PlaceKind};
 use crate::sema::types::{Scalar, Ty};
-use cranelift_codegen::ir::{types, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::ir::{InstBuilder, MemFlagsData, Value, types};
 
 /// A resolved place.
 pub(super) enum Loc {
     /// Bytes at `addr + off` of local memory.
-    Mem { addr: Value, off: i32, readonly: bool },
+    Mem {
+        addr: Value,
+        off: i32,
+        readonly: bool,
+    },
     /// Leaves `leaf..` of a local's variables.
     Vars { local: LocalId, leaf: u32 },
 }
 
 impl FnLower<'_> {
     fn leaf_offset_of_field(&self, st: &Ty, field: u32) -> (u32, u32, Ty) {
-        let Ty::Struct(id) = st else { ice!("lower", "field of non-struct `{}`", self.prog.structs.name(st)) };
+        let Ty::Struct(id) = st else {
+            ice!(
+                "lower",
+                "field of non-struct `{}`",
+                self.prog.structs.name(st)
+            )
+        };
         let def = self.prog.structs.get(*id);
-        let leaves_before: u32 = def.fields[..field as usize].iter().map(|f| self.prog.structs.leaf_count(&f.ty)).sum();
+        let leaves_before: u32 = def.fields[..field as usize]
+            .iter()
+            .map(|f| self.prog.structs.leaf_count(&f.ty))
+            .sum();
         let f = &def.fields[field as usize];
         (f.offset, leaves_before, f.ty.clone())
     }
@@ -30,27 +43,53 @@ impl FnLower<'_> {
     pub fn place(&mut self, p: &Place) -> Loc {
         match &p.kind {
             PlaceKind::Local(id) => match &self.storage[id.0 as usize] {
-                Storage::Vars(_) => Loc::Vars { local: *id, leaf: 0 },
+                Storage::Vars(_) => Loc::Vars {
+                    local: *id,
+                    leaf: 0,
+                },
                 Storage::Slot(ss) => {
                     let ss = *ss;
                     let addr = self.b.ins().stack_addr(types::I32, ss, 0);
-                    Loc::Mem { addr, off: 0, readonly: false }
+                    Loc::Mem {
+                        addr,
+                        off: 0,
+                        readonly: false,
+                    }
                 }
             },
             PlaceKind::Global(g) => {
                 let addr = self.global_addr(*g);
                 let readonly = self.prog.globals[g.0 as usize].konst;
-                Loc::Mem { addr, off: 0, readonly }
+                Loc::Mem {
+                    addr,
+                    off: 0,
+                    readonly,
+                }
             }
             PlaceKind::Deref(e) => {
                 let addr = self.scalar(e);
-                Loc::Mem { addr, off: 0, readonly: false }
+                Loc::Mem {
+                    addr,
+                    off: 0,
+                    readonly: false,
+                }
             }
             PlaceKind::Field(base, i) => {
                 let (off, leaf, _) = self.leaf_offset_of_field(&base.ty, *i);
                 match self.place(base) {
-                    Loc::Mem { addr, off: o, readonly } => Loc::Mem { addr, off: o + off as i32, readonly },
-                    Loc::Vars { local, leaf: l } => Loc::Vars { local, leaf: l + leaf },
+                    Loc::Mem {
+                        addr,
+                        off: o,
+                        readonly,
+                    } => Loc::Mem {
+                        addr,
+                        off: o + off as i32,
+                        readonly,
+                    },
+                    Loc::Vars { local, leaf: l } => Loc::Vars {
+                        local,
+                        leaf: l + leaf,
+                    },
                 }
             }
             PlaceKind::Index(base, idx) => {
@@ -62,17 +101,42 @@ impl FnLower<'_> {
                 };
                 let loc = self.place(base);
                 match (loc, konst) {
-                    (Loc::Mem { addr, off, readonly }, Some(k)) => Loc::Mem { addr, off: off + k * size as i32, readonly },
-                    (Loc::Mem { addr, off, readonly }, None) => {
+                    (
+                        Loc::Mem {
+                            addr,
+                            off,
+                            readonly,
+                        },
+                        Some(k),
+                    ) => Loc::Mem {
+                        addr,
+                        off: off + k * size as i32,
+                        readonly,
+                    },
+                    (
+                        Loc::Mem {
+                            addr,
+                            off,
+                            readonly,
+                        },
+                        None,
+                    ) => {
                         let i = self.scalar(idx);
                         let scaled = self.scale(i, size);
                         let addr = self.b.ins().iadd(addr, scaled);
-                        Loc::Mem { addr, off, readonly }
+                        Loc::Mem {
+                            addr,
+                            off,
+                            readonly,
+                        }
                     }
-                    (Loc::Vars { local, leaf }, Some(k)) => {
-                        Loc::Vars { local, leaf: leaf + k as u32 * self.prog.structs.leaf_count(elem) }
+                    (Loc::Vars { local, leaf }, Some(k)) => Loc::Vars {
+                        local,
+                        leaf: leaf + k as u32 * self.prog.structs.leaf_count(elem),
+                    },
+                    (Loc::Vars { .. }, None) => {
+                        ice!("lower", "dynamic index into SSA local in `{}`", self.f.name)
                     }
-                    (Loc::Vars { .. }, None) => ice!("lower", "dynamic index into SSA local in `{}`", self.f.name),
                 }
             }
         }
@@ -108,10 +172,18 @@ impl FnLower<'_> {
         match loc {
             Loc::Vars { local, leaf } => {
                 let n = self.prog.structs.leaf_count(ty);
-                let vars: Vec<_> = self.vars(*local).get(*leaf as usize..(*leaf + n) as usize).map(|v| v.to_vec()).unwrap_or_else(|| ice!("lower", "leaf out of range"));
+                let vars: Vec<_> = self
+                    .vars(*local)
+                    .get(*leaf as usize..(*leaf + n) as usize)
+                    .map(|v| v.to_vec())
+                    .unwrap_or_else(|| ice!("lower", "leaf out of range"));
                 vars.into_iter().map(|v| self.b.use_var(v)).collect()
             }
-            Loc::Mem { addr, off, readonly } => {
+            Loc::Mem {
+                addr,
+                off,
+                readonly,
+            } => {
                 let mut flags = MemFlagsData::trusted();
                 if *readonly {
                     // A `const` global is never written, and its address is always valid.
@@ -143,10 +215,17 @@ impl FnLower<'_> {
             Loc::Mem { addr, off, .. } => {
                 let leaves = self.prog.structs.leaves(ty);
                 if vals.len() != leaves.len() {
-                    ice!("lower", "storing {} leaves into {}", vals.len(), leaves.len());
+                    ice!(
+                        "lower",
+                        "storing {} leaves into {}",
+                        vals.len(),
+                        leaves.len()
+                    );
                 }
                 for ((o, _), x) in leaves.into_iter().zip(vals) {
-                    self.b.ins().store(MemFlagsData::trusted(), *x, *addr, *off + o as i32);
+                    self.b
+                        .ins()
+                        .store(MemFlagsData::trusted(), *x, *addr, *off + o as i32);
                 }
             }
         }
@@ -185,7 +264,9 @@ impl FnLower<'_> {
             }
             PlaceKind::Index(b, idx) => {
                 let (g, o) = self.const_global_offset(b)?;
-                let ExprKind::Const(Const::Int(k)) = idx.kind else { return None };
+                let ExprKind::Const(Const::Int(k)) = idx.kind else {
+                    return None;
+                };
                 Some((g, o + k * self.prog.structs.size(&p.ty)))
             }
             _ => None,

@@ -26,7 +26,11 @@ impl FnLower<'_> {
             Stmt::Decl(id, init) => self.decl(*id, init.as_ref()),
             Stmt::Block(items) => self.stmts(items),
             Stmt::If(c, a, b) => {
-                let (then_b, else_b, merge) = (self.b.create_block(), self.b.create_block(), self.b.create_block());
+                let (then_b, else_b, merge) = (
+                    self.b.create_block(),
+                    self.b.create_block(),
+                    self.b.create_block(),
+                );
                 self.branch_on(c, then_b, if b.is_some() { else_b } else { merge });
                 // Every edge into the arms comes from `branch_on`.
                 self.b.seal_block(then_b);
@@ -51,7 +55,10 @@ impl FnLower<'_> {
             Stmt::DoWhile(body, c) => self.rotated_loop(Some(c), None, body, false),
             Stmt::Switch(ctrl, values, default, body) => self.switch(ctrl, values, *default, body),
             Stmt::Case(i, body) => {
-                let blk = self.switches.last().and_then(|(cases, _)| cases.get(*i as usize).copied());
+                let blk = self
+                    .switches
+                    .last()
+                    .and_then(|(cases, _)| cases.get(*i as usize).copied());
                 if let Some(blk) = blk {
                     self.goto(blk);
                     self.enter(blk);
@@ -96,14 +103,21 @@ impl FnLower<'_> {
 
     /// `init` has been emitted; emit `[guard] body: s; cont: step; test`.
     fn rotated_loop(&mut self, cond: Option<&Expr>, step: Option<&Expr>, body: &Stmt, guard: bool) {
-        let (body_b, cont_b, exit_b) = (self.b.create_block(), self.b.create_block(), self.b.create_block());
+        let (body_b, cont_b, exit_b) = (
+            self.b.create_block(),
+            self.b.create_block(),
+            self.b.create_block(),
+        );
         let always = cond.is_none_or(|c| matches!(crate::sema::consteval::eval(c), Ok(k) if crate::sema::consteval::truthy(k)));
         match cond {
             Some(c) if guard && !always => self.branch_on(c, body_b, exit_b),
             _ => self.goto(body_b),
         }
         self.enter(body_b);
-        self.jumps.push(Jumps { brk: exit_b, cont: Some(cont_b) });
+        self.jumps.push(Jumps {
+            brk: exit_b,
+            cont: Some(cont_b),
+        });
         self.stmt(body);
         self.jumps.pop();
         self.goto(cont_b);
@@ -131,7 +145,10 @@ impl FnLower<'_> {
         let exit = self.b.create_block();
         for (value, blk) in values.iter().zip(&cases) {
             let next = self.b.create_block();
-            let c = self.b.ins().icmp_imm_s(IntCC::Equal, v, *value as i32 as i64);
+            let c = self
+                .b
+                .ins()
+                .icmp_imm_s(IntCC::Equal, v, *value as i32 as i64);
             self.b.ins().brif(c, *blk, &[], next, &[]);
             self.terminated = true;
             // The compare chain's next link has one predecessor.
@@ -142,7 +159,10 @@ impl FnLower<'_> {
         // Statements before the first label are unreachable.
         self.after_terminator();
         self.switches.push((cases.clone(), default_b));
-        self.jumps.push(Jumps { brk: exit, cont: None });
+        self.jumps.push(Jumps {
+            brk: exit,
+            cont: None,
+        });
         self.stmt(body);
         self.jumps.pop();
         self.switches.pop();
@@ -159,7 +179,12 @@ impl FnLower<'_> {
     fn decl(&mut self, id: crate::sema::hir::LocalId, init: Option<&Init>) {
         let Some(init) = init else { return };
         let ty = self.f.locals[id.0 as usize].ty.clone();
-        let place = Place { kind: PlaceKind::Local(id), ty: ty.clone(), konst: false, span: self.f.span };
+        let place = Place {
+            kind: PlaceKind::Local(id),
+            ty: ty.clone(),
+            konst: false,
+            span: self.f.span,
+        };
         match init {
             Init::Expr(e) => {
                 let v = self.value(e);
@@ -179,19 +204,38 @@ impl FnLower<'_> {
                     vals.push((*off, e.ty.clone(), v));
                 }
                 match self.place(&place) {
-                    Loc::Mem { addr, off: base, .. } => {
+                    Loc::Mem {
+                        addr, off: base, ..
+                    } => {
                         for (o, s) in &leaves {
                             if !covered.contains(o) {
                                 let z = self.zero(*s);
-                                self.b.ins().store(MemFlagsData::trusted(), z, addr, base + *o as i32);
+                                self.b.ins().store(
+                                    MemFlagsData::trusted(),
+                                    z,
+                                    addr,
+                                    base + *o as i32,
+                                );
                             }
                         }
                         for (off, t, v) in vals {
-                            self.store(&Loc::Mem { addr, off: base + off as i32, readonly: false }, &t, &v);
+                            self.store(
+                                &Loc::Mem {
+                                    addr,
+                                    off: base + off as i32,
+                                    readonly: false,
+                                },
+                                &t,
+                                &v,
+                            );
                         }
                     }
                     Loc::Vars { local, .. } => {
-                        let index: HashMap<u32, u32> = leaves.iter().enumerate().map(|(i, (o, _))| (*o, i as u32)).collect();
+                        let index: HashMap<u32, u32> = leaves
+                            .iter()
+                            .enumerate()
+                            .map(|(i, (o, _))| (*o, i as u32))
+                            .collect();
                         for (o, s) in &leaves {
                             if !covered.contains(o) {
                                 let z = self.zero(*s);
@@ -200,7 +244,9 @@ impl FnLower<'_> {
                             }
                         }
                         for (off, t, v) in vals {
-                            let leaf = index.get(&off).copied().unwrap_or_else(|| ice!("lower", "initializer offset {off} is not a leaf"));
+                            let leaf = index.get(&off).copied().unwrap_or_else(|| {
+                                ice!("lower", "initializer offset {off} is not a leaf")
+                            });
                             self.store(&Loc::Vars { local, leaf }, &t, &v);
                         }
                     }

@@ -25,7 +25,10 @@ struct P<'a> {
 }
 
 fn err<T>(span: Span, message: impl Into<String>) -> Result<T, CondError> {
-    Err(CondError { span, message: message.into() })
+    Err(CondError {
+        span,
+        message: message.into(),
+    })
 }
 
 impl P<'_> {
@@ -162,7 +165,12 @@ impl P<'_> {
                 self.bump();
                 0
             }
-            Some(t) => return err(span, format!("unexpected {} in `#if` expression", t.describe())),
+            Some(t) => {
+                return err(
+                    span,
+                    format!("unexpected {} in `#if` expression", t.describe()),
+                );
+            }
             None => return err(span, "expected an expression"),
         };
         self.depth -= 1;
@@ -185,10 +193,21 @@ fn int_value(text: &str) -> Option<i64> {
 
 /// Evaluate an expanded `#if` expression. `end` is where "expected an expression" points.
 pub fn eval(toks: &[ETok], end: Span) -> Result<i64, CondError> {
-    let mut p = P { toks, pos: 0, end, depth: 0 };
+    let mut p = P {
+        toks,
+        pos: 0,
+        end,
+        depth: 0,
+    };
     let v = p.expr()?;
     if p.pos < toks.len() {
-        return err(p.span(), format!("unexpected {} after `#if` expression", toks[p.pos].tok.describe()));
+        return err(
+            p.span(),
+            format!(
+                "unexpected {} after `#if` expression",
+                toks[p.pos].tok.describe()
+            ),
+        );
     }
     Ok(v)
 }

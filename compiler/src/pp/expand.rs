@@ -12,7 +12,7 @@
 //!   expansion [`MAX_EXPANDED_TOKENS`]. Exceeding either reports E0106 once and stops expanding.
 
 use super::{Macro, Preprocessor};
-use crate::diag::{codes, Diagnostic};
+use crate::diag::{Diagnostic, codes};
 use crate::source::{Expansion, Span};
 use crate::syntax::token::Token;
 use std::collections::VecDeque;
@@ -36,7 +36,11 @@ pub struct ETok {
 
 impl ETok {
     pub(super) fn plain(tok: Token, span: Span) -> ETok {
-        ETok { tok, span, hide: Rc::new(vec![]) }
+        ETok {
+            tok,
+            span,
+            hide: Rc::new(vec![]),
+        }
     }
 }
 
@@ -60,7 +64,10 @@ impl Preprocessor<'_> {
         let mut out = Vec::with_capacity(input.len());
         if depth > MAX_EXPANSION_DEPTH {
             if let Some(t) = input.front() {
-                self.limit_error(t.span, format!("macro arguments nest deeper than {MAX_EXPANSION_DEPTH} levels"));
+                self.limit_error(
+                    t.span,
+                    format!("macro arguments nest deeper than {MAX_EXPANSION_DEPTH} levels"),
+                );
             }
             return input.into();
         }
@@ -84,7 +91,11 @@ impl Preprocessor<'_> {
             };
             match &m.params {
                 None => {
-                    let e = self.sm.add_expansion(Expansion { name: name.to_string(), call: t.span, def: m.name_span });
+                    let e = self.sm.add_expansion(Expansion {
+                        name: name.to_string(),
+                        call: t.span,
+                        def: m.name_span,
+                    });
                     let hide = with_hidden(&t.hide, std::slice::from_ref(&name));
                     let repl = self.replacement(&m, e, &hide, &[]);
                     for r in repl.into_iter().rev() {
@@ -124,10 +135,16 @@ impl Preprocessor<'_> {
                         out.push(ETok::plain(Token::BadToken, call));
                         continue;
                     }
-                    let expanded: Vec<Vec<ETok>> =
-                        args.into_iter().map(|a| self.expand(a, depth + 1)).collect();
+                    let expanded: Vec<Vec<ETok>> = args
+                        .into_iter()
+                        .map(|a| self.expand(a, depth + 1))
+                        .collect();
                     let call = Span::new(t.span.lo, rparen.hi);
-                    let e = self.sm.add_expansion(Expansion { name: name.to_string(), call, def: m.name_span });
+                    let e = self.sm.add_expansion(Expansion {
+                        name: name.to_string(),
+                        call,
+                        def: m.name_span,
+                    });
                     let hide = with_hidden(&t.hide, std::slice::from_ref(&name));
                     let repl = self.replacement(&m, e, &hide, &expanded);
                     for r in repl.into_iter().rev() {
@@ -149,13 +166,17 @@ impl Preprocessor<'_> {
     ) -> Vec<ETok> {
         let mut out = Vec::with_capacity(m.body.len());
         for b in &m.body {
-            if let (Some(params), Some(id)) = (&m.params, b.tok.ident_text()) {
-                if let Some(i) = params.iter().position(|p| &**p == id) {
-                    for a in &args[i] {
-                        out.push(ETok { tok: a.tok.clone(), span: a.span, hide: with_hidden(&a.hide, hide) });
-                    }
-                    continue;
+            if let (Some(params), Some(id)) = (&m.params, b.tok.ident_text())
+                && let Some(i) = params.iter().position(|p| &**p == id)
+            {
+                for a in &args[i] {
+                    out.push(ETok {
+                        tok: a.tok.clone(),
+                        span: a.span,
+                        hide: with_hidden(&a.hide, hide),
+                    });
                 }
+                continue;
             }
             let span = match self.sm.add_virtual(b.span, e) {
                 Some(s) => s,
@@ -164,12 +185,19 @@ impl Preprocessor<'_> {
                     return out;
                 }
             };
-            out.push(ETok { tok: b.tok.clone(), span, hide: hide.clone() });
+            out.push(ETok {
+                tok: b.tok.clone(),
+                span,
+                hide: hide.clone(),
+            });
         }
         self.expanded_tokens += out.len();
         if self.expanded_tokens > MAX_EXPANDED_TOKENS {
             let call = self.sm.expansion_chain(e).0;
-            self.limit_error(call, format!("macro expansion produced more than {MAX_EXPANDED_TOKENS} tokens"));
+            self.limit_error(
+                call,
+                format!("macro expansion produced more than {MAX_EXPANDED_TOKENS} tokens"),
+            );
             out.clear();
         }
         out
@@ -177,7 +205,11 @@ impl Preprocessor<'_> {
 
     /// Collect the parenthesised arguments following a function-like macro name. Consumes
     /// them from `input`. Returns `None` (after reporting) if the list is not closed.
-    fn collect_args(&mut self, name: &ETok, input: &mut VecDeque<ETok>) -> Option<(Vec<Vec<ETok>>, Span)> {
+    fn collect_args(
+        &mut self,
+        name: &ETok,
+        input: &mut VecDeque<ETok>,
+    ) -> Option<(Vec<Vec<ETok>>, Span)> {
         let open = input.pop_front()?; // the `(`
         let mut args = vec![vec![]];
         let mut level = 0usize;
@@ -201,7 +233,10 @@ impl Preprocessor<'_> {
             Diagnostic::error(
                 codes::E0105,
                 Span::new(name.span.lo, open.span.hi),
-                format!("unterminated argument list invoking macro `{}`", name.tok.ident_text().unwrap_or("")),
+                format!(
+                    "unterminated argument list invoking macro `{}`",
+                    name.tok.ident_text().unwrap_or("")
+                ),
             )
             .with_label("this `(` is never closed"),
         );

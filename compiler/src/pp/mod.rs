@@ -18,9 +18,9 @@
 pub mod cond_expr;
 pub mod expand;
 
-use crate::diag::{codes, Diagnostic, Diags};
+use crate::diag::{Diagnostic, Diags, codes};
 use crate::source::{FileId, SourceMap, Span};
-use crate::syntax::lexer::{lex_file, PpTok};
+use crate::syntax::lexer::{PpTok, lex_file};
 use crate::syntax::literal::{self, LitErrorKind, Number};
 use crate::syntax::token::{IntLit, Token};
 use expand::ETok;
@@ -97,7 +97,13 @@ pub struct Preprocessor<'a> {
 }
 
 /// Read a file into the source map, reporting a failure at `at` (or globally).
-pub fn load_file(sm: &mut SourceMap, path: &Path, name: String, at: Option<Span>, diags: &mut Diags) -> Option<FileId> {
+pub fn load_file(
+    sm: &mut SourceMap,
+    path: &Path,
+    name: String,
+    at: Option<Span>,
+    diags: &mut Diags,
+) -> Option<FileId> {
     let report = |diags: &mut Diags, msg: String| {
         let d = match at {
             Some(s) => Diagnostic::error(codes::E0110, s, msg),
@@ -116,23 +122,40 @@ pub fn load_file(sm: &mut SourceMap, path: &Path, name: String, at: Option<Span>
     let canon = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
     let id = sm.add_file(name.clone(), canon, text);
     if id.is_none() {
-        report(diags, format!("`{name}` is larger than {} bytes", crate::source::MAX_FILE_BYTES));
+        report(
+            diags,
+            format!(
+                "`{name}` is larger than {} bytes",
+                crate::source::MAX_FILE_BYTES
+            ),
+        );
     }
     id
 }
 
 /// Preprocess `main` into the parser's token stream.
-pub fn preprocess(sm: &mut SourceMap, main: FileId, opts: &PpOptions, diags: &mut Diags) -> Vec<Tok> {
+pub fn preprocess(
+    sm: &mut SourceMap,
+    main: FileId,
+    opts: &PpOptions,
+    diags: &mut Diags,
+) -> Vec<Tok> {
     let mut pre = String::from(
         "#define __TRAXCC__ 1\n#define TRAX 1\n#define __STDC__ 1\n#define __STDC_VERSION__ 199901L\n",
     );
     for d in &opts.defines {
         match d {
-            Define::Def(n, v) => pre.push_str(&format!("#define {n} {}\n", v.as_deref().unwrap_or("1"))),
+            Define::Def(n, v) => {
+                pre.push_str(&format!("#define {n} {}\n", v.as_deref().unwrap_or("1")))
+            }
             Define::Undef(n) => pre.push_str(&format!("#undef {n}\n")),
         }
     }
-    let pre_id = sm.add_file("<command line>".into(), PathBuf::from("<command line>"), pre);
+    let pre_id = sm.add_file(
+        "<command line>".into(),
+        PathBuf::from("<command line>"),
+        pre,
+    );
     let mut pp = Preprocessor {
         sm,
         diags,
@@ -157,7 +180,9 @@ pub fn preprocess(sm: &mut SourceMap, main: FileId, opts: &PpOptions, diags: &mu
 /// Translation phase 7 for one token: pp-numbers become constants (or a stand-in `0` after
 /// an error, so parsing goes on).
 fn classify(t: Tok, diags: &mut Diags) -> Tok {
-    let Token::Number(text) = &t.tok else { return t };
+    let Token::Number(text) = &t.tok else {
+        return t;
+    };
     let tok = match literal::number(text) {
         Ok(Number::Int(i)) => Token::IntLit(i),
         Ok(Number::Float(f)) => Token::FloatLit(f),
@@ -173,7 +198,10 @@ fn classify(t: Tok, diags: &mut Diags) -> Tok {
                 d = d.with_help(h);
             }
             diags.push(d);
-            Token::IntLit(IntLit { value: 0, unsigned: false })
+            Token::IntLit(IntLit {
+                value: 0,
+                unsigned: false,
+            })
         }
     };
     Tok { tok, span: t.span }
@@ -227,10 +255,20 @@ impl Preprocessor<'_> {
             // After a blow-up the output is garbage; stop producing it (E0106 was reported).
             return;
         }
-        self.out.extend(expanded.into_iter().map(|t| Tok { tok: t.tok, span: t.span }));
+        self.out.extend(expanded.into_iter().map(|t| Tok {
+            tok: t.tok,
+            span: t.span,
+        }));
     }
 
-    fn directive(&mut self, line: &[PpTok], conds: &mut Vec<Cond>, active: bool, file: FileId, depth: usize) {
+    fn directive(
+        &mut self,
+        line: &[PpTok],
+        conds: &mut Vec<Cond>,
+        active: bool,
+        file: FileId,
+        depth: usize,
+    ) {
         let hash = line[0].span;
         let Some(name_tok) = line.get(1) else { return }; // null directive
         let name = name_tok.tok.ident_text().unwrap_or("");
@@ -247,11 +285,20 @@ impl Preprocessor<'_> {
                     return;
                 }
                 let taken = active && self.condition(name, args, dspan);
-                conds.push(Cond { active: taken, done: taken || !active, seen_else: false, span: dspan });
+                conds.push(Cond {
+                    active: taken,
+                    done: taken || !active,
+                    seen_else: false,
+                    span: dspan,
+                });
             }
             "elif" | "else" => {
                 let Some(c) = conds.last() else {
-                    self.diags.push(Diagnostic::error(codes::E0104, dspan, format!("`#{name}` without `#if`")));
+                    self.diags.push(Diagnostic::error(
+                        codes::E0104,
+                        dspan,
+                        format!("`#{name}` without `#if`"),
+                    ));
                     return;
                 };
                 if c.seen_else {
@@ -275,7 +322,11 @@ impl Preprocessor<'_> {
             }
             "endif" => {
                 if conds.pop().is_none() {
-                    self.diags.push(Diagnostic::error(codes::E0104, dspan, "`#endif` without `#if`"));
+                    self.diags.push(Diagnostic::error(
+                        codes::E0104,
+                        dspan,
+                        "`#endif` without `#if`",
+                    ));
                 }
                 if !args.is_empty() {
                     self.extra_tokens(name, args);
@@ -312,24 +363,37 @@ impl Preprocessor<'_> {
                 };
                 self.diags.push(d);
             }
-            "line" => self.diags.push(Diagnostic::error(codes::E0109, dspan, "`#line` is not supported")),
+            "line" => self.diags.push(Diagnostic::error(
+                codes::E0109,
+                dspan,
+                "`#line` is not supported",
+            )),
             _ => {
                 let shown = self.sm.text(name_tok.span).to_string();
                 self.diags.push(
-                    Diagnostic::error(codes::E0101, name_tok.span, format!("unknown preprocessor directive `#{shown}`"))
-                        .with_label("not a directive traxcc knows"),
+                    Diagnostic::error(
+                        codes::E0101,
+                        name_tok.span,
+                        format!("unknown preprocessor directive `#{shown}`"),
+                    )
+                    .with_label("not a directive traxcc knows"),
                 );
             }
         }
     }
 
     fn malformed(&mut self, span: Span, msg: &str) {
-        self.diags.push(Diagnostic::error(codes::E0102, span, msg.to_string()));
+        self.diags
+            .push(Diagnostic::error(codes::E0102, span, msg.to_string()));
     }
 
     fn extra_tokens(&mut self, name: &str, args: &[PpTok]) {
         let span = Span::new(args[0].span.lo, args[args.len() - 1].span.hi);
-        self.diags.push(Diagnostic::error(codes::E0102, span, format!("extra tokens after `#{name}`")));
+        self.diags.push(Diagnostic::error(
+            codes::E0102,
+            span,
+            format!("extra tokens after `#{name}`"),
+        ));
     }
 
     /// Evaluate the condition of `#if`/`#ifdef`/`#ifndef` (and `#elif`, passed as "if").
@@ -353,7 +417,11 @@ impl Preprocessor<'_> {
             let t = &args[i];
             if t.tok.ident_text() == Some("defined") {
                 let (name, next) = match (args.get(i + 1), args.get(i + 2), args.get(i + 3)) {
-                    (Some(p), Some(n), Some(c)) if p.tok == Token::LParen && c.tok == Token::RParen => (Some(n), i + 4),
+                    (Some(p), Some(n), Some(c))
+                        if p.tok == Token::LParen && c.tok == Token::RParen =>
+                    {
+                        (Some(n), i + 4)
+                    }
                     (Some(n), _, _) if n.tok != Token::LParen => (Some(n), i + 2),
                     _ => (None, i + 1),
                 };
@@ -364,7 +432,11 @@ impl Preprocessor<'_> {
                         i = next;
                     }
                     None => {
-                        self.diags.push(Diagnostic::error(codes::E0108, t.span, "`defined` needs a macro name"));
+                        self.diags.push(Diagnostic::error(
+                            codes::E0108,
+                            t.span,
+                            "`defined` needs a macro name",
+                        ));
                         return false;
                     }
                 }
@@ -378,7 +450,8 @@ impl Preprocessor<'_> {
         match cond_expr::eval(&expanded, end) {
             Ok(v) => v != 0,
             Err(e) => {
-                self.diags.push(Diagnostic::error(codes::E0108, e.span, e.message));
+                self.diags
+                    .push(Diagnostic::error(codes::E0108, e.span, e.message));
                 false
             }
         }
@@ -396,64 +469,98 @@ impl Preprocessor<'_> {
         }
         let mut rest = &args[1..];
         let mut params = None;
-        if let Some(open) = rest.first() {
-            if open.tok == Token::LParen && !open.space {
-                let mut ps: Vec<Rc<str>> = vec![];
-                let mut i = 1;
-                let mut ok = false;
-                while i < rest.len() {
-                    match (&rest[i].tok, ps.is_empty()) {
-                        (Token::RParen, true) => {
-                            ok = true;
-                            break;
-                        }
-                        (Token::Ellipsis, _) => {
-                            self.diags.push(Diagnostic::error(codes::E0109, rest[i].span, "variadic macros are not supported"));
-                            return;
-                        }
-                        (t, _) if t.ident_text().is_some() => {
-                            let p: Rc<str> = Rc::from(t.ident_text().unwrap_or(""));
-                            if ps.contains(&p) {
-                                return self.malformed(rest[i].span, &format!("duplicate macro parameter `{p}`"));
-                            }
-                            ps.push(p);
-                            match rest.get(i + 1).map(|t| &t.tok) {
-                                Some(Token::Comma) => i += 2,
-                                Some(Token::RParen) => {
-                                    i += 1;
-                                    ok = true;
-                                    break;
-                                }
-                                _ => break,
-                            }
-                        }
-                        _ => break,
+        if let Some(open) = rest.first()
+            && open.tok == Token::LParen
+            && !open.space
+        {
+            let mut ps: Vec<Rc<str>> = vec![];
+            let mut i = 1;
+            let mut ok = false;
+            while i < rest.len() {
+                match (&rest[i].tok, ps.is_empty()) {
+                    (Token::RParen, true) => {
+                        ok = true;
+                        break;
                     }
+                    (Token::Ellipsis, _) => {
+                        self.diags.push(Diagnostic::error(
+                            codes::E0109,
+                            rest[i].span,
+                            "variadic macros are not supported",
+                        ));
+                        return;
+                    }
+                    (t, _) if t.ident_text().is_some() => {
+                        let p: Rc<str> = Rc::from(t.ident_text().unwrap_or(""));
+                        if ps.contains(&p) {
+                            return self.malformed(
+                                rest[i].span,
+                                &format!("duplicate macro parameter `{p}`"),
+                            );
+                        }
+                        ps.push(p);
+                        match rest.get(i + 1).map(|t| &t.tok) {
+                            Some(Token::Comma) => i += 2,
+                            Some(Token::RParen) => {
+                                i += 1;
+                                ok = true;
+                                break;
+                            }
+                            _ => break,
+                        }
+                    }
+                    _ => break,
                 }
-                if !ok {
-                    let s = rest.get(i).map(|t| t.span).unwrap_or(open.span);
-                    return self.malformed(s, "expected a parameter name, `,` or `)` in macro parameter list");
-                }
-                params = Some(ps);
-                rest = &rest[i + 1..];
             }
+            if !ok {
+                let s = rest.get(i).map(|t| t.span).unwrap_or(open.span);
+                return self.malformed(
+                    s,
+                    "expected a parameter name, `,` or `)` in macro parameter list",
+                );
+            }
+            params = Some(ps);
+            rest = &rest[i + 1..];
         }
-        if let Some(t) = rest.iter().find(|t| matches!(t.tok, Token::Hash | Token::HashHash)) {
-            let what = if t.tok == Token::Hash { "stringizing (`#`)" } else { "token pasting (`##`)" };
-            self.diags.push(Diagnostic::error(codes::E0109, t.span, format!("{what} in macros is not supported")));
+        if let Some(t) = rest
+            .iter()
+            .find(|t| matches!(t.tok, Token::Hash | Token::HashHash))
+        {
+            let what = if t.tok == Token::Hash {
+                "stringizing (`#`)"
+            } else {
+                "token pasting (`##`)"
+            };
+            self.diags.push(Diagnostic::error(
+                codes::E0109,
+                t.span,
+                format!("{what} in macros is not supported"),
+            ));
             return;
         }
         let mut body = rest.to_vec();
         if let Some(b) = body.first_mut() {
             b.space = false;
         }
-        let m = Macro { name_span: name_tok.span, params, body };
+        let m = Macro {
+            name_span: name_tok.span,
+            params,
+            body,
+        };
         if let Some(old) = self.macros.get(&name) {
             let same = old.params == m.params
                 && old.body.len() == m.body.len()
-                && old.body.iter().zip(&m.body).all(|(a, b)| a.tok == b.tok && a.space == b.space);
+                && old
+                    .body
+                    .iter()
+                    .zip(&m.body)
+                    .all(|(a, b)| a.tok == b.tok && a.space == b.space);
             if !same {
-                let d = Diagnostic::warning(codes::W0006, name_tok.span, format!("macro `{name}` redefined"));
+                let d = Diagnostic::warning(
+                    codes::W0006,
+                    name_tok.span,
+                    format!("macro `{name}` redefined"),
+                );
                 let d = if self.sm.file_of(old.name_span.lo).is_some() {
                     d.with_secondary(old.name_span, "previous definition here")
                 } else {
@@ -473,14 +580,22 @@ impl Preprocessor<'_> {
             },
             [first, .., last] if first.tok == Token::Lt && last.tok == Token::Gt => {
                 let inner = Span::new(first.span.hi, last.span.lo);
-                (self.sm.text(inner).trim().to_string(), true, Span::new(first.span.lo, last.span.hi))
+                (
+                    self.sm.text(inner).trim().to_string(),
+                    true,
+                    Span::new(first.span.lo, last.span.hi),
+                )
             }
             _ => return self.malformed(dspan, "expected \"FILE\" or <FILE> after `#include`"),
         };
         if depth + 1 >= MAX_INCLUDE_DEPTH {
             self.diags.push(
-                Diagnostic::error(codes::E0106, span, format!("`#include` nests deeper than {MAX_INCLUDE_DEPTH} levels"))
-                    .with_help("add an include guard or `#pragma once` to the header"),
+                Diagnostic::error(
+                    codes::E0106,
+                    span,
+                    format!("`#include` nests deeper than {MAX_INCLUDE_DEPTH} levels"),
+                )
+                .with_help("add an include guard or `#pragma once` to the header"),
             );
             return;
         }
@@ -488,18 +603,31 @@ impl Preprocessor<'_> {
         let mut dirs: Vec<PathBuf> = vec![];
         if !angled {
             // The display name keeps the including file's spelling of its directory.
-            let shown = Path::new(&self.sm.file(file).name).parent().map(Path::to_path_buf);
+            let shown = Path::new(&self.sm.file(file).name)
+                .parent()
+                .map(Path::to_path_buf);
             dirs.push(shown.or(here).unwrap_or_default());
         }
         dirs.extend(self.opts.include_dirs.iter().cloned());
         dirs.extend(self.opts.runtime_dir.iter().cloned());
         let found = dirs.iter().map(|d| d.join(&name)).find(|p| p.is_file());
         let Some(path) = found else {
-            let d = Diagnostic::error(codes::E0103, span, format!("include file `{name}` not found"))
-                .with_note(format!(
-                    "searched: {}",
-                    dirs.iter().map(|d| if d.as_os_str().is_empty() { ".".into() } else { d.display().to_string() }).collect::<Vec<_>>().join(", ")
-                ));
+            let d = Diagnostic::error(
+                codes::E0103,
+                span,
+                format!("include file `{name}` not found"),
+            )
+            .with_note(format!(
+                "searched: {}",
+                dirs.iter()
+                    .map(|d| if d.as_os_str().is_empty() {
+                        ".".into()
+                    } else {
+                        d.display().to_string()
+                    })
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
             self.diags.push(d);
             return;
         };

@@ -44,7 +44,11 @@ pub fn eval(e: &Expr) -> Result<Const, EvalError> {
             Ok(Const::Int(truthy(eval(b)?) as u32))
         }
         ExprKind::Cond(c, a, b) => {
-            if truthy(eval(c)?) { eval(a) } else { eval(b) }
+            if truthy(eval(c)?) {
+                eval(a)
+            } else {
+                eval(b)
+            }
         }
         _ => Err(EvalError::NotConst(e.span)),
     }
@@ -62,7 +66,11 @@ pub fn truthy(c: Const) -> bool {
 pub fn convert(c: Const, from: &Ty, to: &Ty) -> Const {
     match (c, to) {
         (c, Ty::Bool) => Const::Int(truthy(c) as u32),
-        (Const::Int(i), Ty::Float) => Const::Float(if *from == Ty::Uint { i as f32 } else { i as i32 as f32 }),
+        (Const::Int(i), Ty::Float) => Const::Float(if *from == Ty::Uint {
+            i as f32
+        } else {
+            i as i32 as f32
+        }),
         (Const::Float(f), Ty::Int) => Const::Int(f as i32 as u32),
         (Const::Float(f), Ty::Uint | Ty::Ptr(..)) => Const::Int(f as u32),
         (c, _) => c,
@@ -87,7 +95,9 @@ fn binary(op: BinOp, a: Const, b: Const, ty: &Ty, span: Span) -> Result<Const, E
         };
         return Ok(r);
     }
-    let (Const::Int(x), Const::Int(y)) = (a, b) else { return Err(EvalError::NotConst(span)) };
+    let (Const::Int(x), Const::Int(y)) = (a, b) else {
+        return Err(EvalError::NotConst(span));
+    };
     let signed = *ty == Ty::Int;
     let (sx, sy) = (x as i32, y as i32);
     let cmp = |c: bool| Ok(Const::Int(c as u32));
@@ -133,26 +143,58 @@ mod tests {
         Expr::konst(Const::Int(v as u32), Ty::Int, Span::default())
     }
     fn bin(op: BinOp, a: Expr, b: Expr) -> Expr {
-        let ty = if op.is_compare() { Ty::Int } else { a.ty.clone() };
-        Expr { kind: ExprKind::Binary(op, Box::new(a), Box::new(b)), ty, span: Span::default() }
+        let ty = if op.is_compare() {
+            Ty::Int
+        } else {
+            a.ty.clone()
+        };
+        Expr {
+            kind: ExprKind::Binary(op, Box::new(a), Box::new(b)),
+            ty,
+            span: Span::default(),
+        }
     }
 
     #[test]
     fn signed_and_unsigned_arithmetic() {
-        assert_eq!(eval(&bin(BinOp::Div, int(-7), int(2))), Ok(Const::Int(-3i32 as u32)));
-        assert_eq!(eval(&bin(BinOp::Shr, int(-8), int(1))), Ok(Const::Int(-4i32 as u32)));
+        assert_eq!(
+            eval(&bin(BinOp::Div, int(-7), int(2))),
+            Ok(Const::Int(-3i32 as u32))
+        );
+        assert_eq!(
+            eval(&bin(BinOp::Shr, int(-8), int(1))),
+            Ok(Const::Int(-4i32 as u32))
+        );
         assert_eq!(eval(&bin(BinOp::Lt, int(-1), int(1))), Ok(Const::Int(1)));
         let u = |v: u32| Expr::konst(Const::Int(v), Ty::Uint, Span::default());
         assert_eq!(eval(&bin(BinOp::Lt, u(u32::MAX), u(1))), Ok(Const::Int(0)));
-        assert!(matches!(eval(&bin(BinOp::Rem, int(1), int(0))), Err(EvalError::DivZero(_))));
+        assert!(matches!(
+            eval(&bin(BinOp::Rem, int(1), int(0))),
+            Err(EvalError::DivZero(_))
+        ));
     }
 
     #[test]
     fn conversions_saturate_like_the_lowered_code() {
-        assert_eq!(convert(Const::Float(1e20), &Ty::Float, &Ty::Int), Const::Int(i32::MAX as u32));
-        assert_eq!(convert(Const::Float(-2.7), &Ty::Float, &Ty::Int), Const::Int(-2i32 as u32));
-        assert_eq!(convert(Const::Int(-1i32 as u32), &Ty::Int, &Ty::Float), Const::Float(-1.0));
-        assert_eq!(convert(Const::Int(u32::MAX), &Ty::Uint, &Ty::Float), Const::Float(4294967296.0));
-        assert_eq!(convert(Const::Float(0.5), &Ty::Float, &Ty::Bool), Const::Int(1));
+        assert_eq!(
+            convert(Const::Float(1e20), &Ty::Float, &Ty::Int),
+            Const::Int(i32::MAX as u32)
+        );
+        assert_eq!(
+            convert(Const::Float(-2.7), &Ty::Float, &Ty::Int),
+            Const::Int(-2i32 as u32)
+        );
+        assert_eq!(
+            convert(Const::Int(-1i32 as u32), &Ty::Int, &Ty::Float),
+            Const::Float(-1.0)
+        );
+        assert_eq!(
+            convert(Const::Int(u32::MAX), &Ty::Uint, &Ty::Float),
+            Const::Float(4294967296.0)
+        );
+        assert_eq!(
+            convert(Const::Float(0.5), &Ty::Float, &Ty::Bool),
+            Const::Int(1)
+        );
     }
 }

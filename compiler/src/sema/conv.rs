@@ -2,11 +2,11 @@
 //! arguments, return values), the usual arithmetic conversions, and explicit casts. Every
 //! conversion becomes an explicit [`ExprKind::Convert`] node.
 
+use super::Checker;
 use super::consteval::{self, truthy};
 use super::hir::{Const, Expr, ExprKind};
 use super::types::Ty;
-use super::Checker;
-use crate::diag::{codes, Diagnostic};
+use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
 
 /// Where an implicit conversion happens (for messages).
@@ -36,12 +36,16 @@ pub(super) fn convert(e: Expr, to: &Ty) -> Expr {
     }
     let span = e.span;
     // Fold conversions of constants right away, so HIR shows `1.0` for `(float)1`.
-    if let ExprKind::Const(c) = e.kind {
-        if to.is_scalar() {
-            return Expr::konst(consteval::convert(c, &e.ty, to), to.clone(), span);
-        }
+    if let ExprKind::Const(c) = e.kind
+        && to.is_scalar()
+    {
+        return Expr::konst(consteval::convert(c, &e.ty, to), to.clone(), span);
     }
-    Expr { kind: ExprKind::Convert(Box::new(e)), ty: to.clone(), span }
+    Expr {
+        kind: ExprKind::Convert(Box::new(e)),
+        ty: to.clone(),
+        span,
+    }
 }
 
 /// A null pointer constant: an integer constant expression with value 0.
@@ -70,21 +74,38 @@ impl Checker<'_> {
                 }
                 if *fk && !*tk {
                     self.push(
-                        Diagnostic::error(codes::E1003, span, format!("{} `{}` to `{}` discards the `const` qualifier", ctx.what(), self.ty_name(&from), self.ty_name(to)))
-                            .with_label("points to const data"),
+                        Diagnostic::error(
+                            codes::E1003,
+                            span,
+                            format!(
+                                "{} `{}` to `{}` discards the `const` qualifier",
+                                ctx.what(),
+                                self.ty_name(&from),
+                                self.ty_name(to)
+                            ),
+                        )
+                        .with_label("points to const data"),
                     );
                     return Expr::error(span);
                 }
                 convert(e, to)
             }
-            (_, Ty::Ptr(..)) if is_null_constant(&e) => Expr::konst(Const::Int(0), to.clone(), span),
+            (_, Ty::Ptr(..)) if is_null_constant(&e) => {
+                Expr::konst(Const::Int(0), to.clone(), span)
+            }
             (Ty::Ptr(..), Ty::Bool) => convert(e, to),
             (Ty::Struct(_), Ty::Struct(_)) => {
                 self.mismatch(span, &from, to, ctx, None);
                 Expr::error(span)
             }
             (_, Ty::Ptr(..)) if from.is_integer() => {
-                self.mismatch(span, &from, to, ctx, Some("use a cast if the integer is a local-memory address"));
+                self.mismatch(
+                    span,
+                    &from,
+                    to,
+                    ctx,
+                    Some("use a cast if the integer is a local-memory address"),
+                );
                 Expr::error(span)
             }
             _ => {
@@ -96,7 +117,11 @@ impl Checker<'_> {
 
     fn mismatch(&mut self, span: Span, from: &Ty, to: &Ty, ctx: AssignCtx, help: Option<&str>) {
         let mut d = Diagnostic::error(codes::E1003, span, "mismatched types")
-            .with_label(format!("expected `{}`, found `{}`", self.ty_name(to), self.ty_name(from)))
+            .with_label(format!(
+                "expected `{}`, found `{}`",
+                self.ty_name(to),
+                self.ty_name(from)
+            ))
             .with_note(format!("while {}", ctx.what()));
         if let Some(h) = help {
             d = d.with_help(h);
@@ -109,25 +134,66 @@ impl Checker<'_> {
         match (&e.ty, to, c) {
             (Ty::Float, Ty::Int | Ty::Uint, Some(Const::Float(f))) => {
                 let lo = if *to == Ty::Int { i32::MIN as f64 } else { 0.0 };
-                let hi = if *to == Ty::Int { i32::MAX as f64 } else { u32::MAX as f64 };
+                let hi = if *to == Ty::Int {
+                    i32::MAX as f64
+                } else {
+                    u32::MAX as f64
+                };
                 if !((f as f64) >= lo && (f as f64) <= hi) {
-                    self.push(Diagnostic::warning(codes::W0008, e.span, format!("constant {f} does not fit in `{}`", self.ty_name(to))));
+                    self.push(Diagnostic::warning(
+                        codes::W0008,
+                        e.span,
+                        format!("constant {f} does not fit in `{}`", self.ty_name(to)),
+                    ));
                 } else if f.fract() != 0.0 {
-                    self.push(Diagnostic::warning(codes::W0003, e.span, format!("implicit conversion from `float` to `{}` changes {f} to {}", self.ty_name(to), f.trunc())));
+                    self.push(Diagnostic::warning(
+                        codes::W0003,
+                        e.span,
+                        format!(
+                            "implicit conversion from `float` to `{}` changes {f} to {}",
+                            self.ty_name(to),
+                            f.trunc()
+                        ),
+                    ));
                 }
             }
             (Ty::Float, Ty::Int | Ty::Uint, None) => {
                 self.push(
-                    Diagnostic::warning(codes::W0003, e.span, format!("implicit conversion from `float` to `{}` may lose precision", self.ty_name(to)))
-                        .with_note(format!("while {}", ctx.what()))
-                        .with_help(format!("write `({})` to convert explicitly", self.ty_name(to))),
+                    Diagnostic::warning(
+                        codes::W0003,
+                        e.span,
+                        format!(
+                            "implicit conversion from `float` to `{}` may lose precision",
+                            self.ty_name(to)
+                        ),
+                    )
+                    .with_note(format!("while {}", ctx.what()))
+                    .with_help(format!(
+                        "write `({})` to convert explicitly",
+                        self.ty_name(to)
+                    )),
                 );
             }
             (Ty::Int | Ty::Uint, Ty::Float, Some(Const::Int(i))) => {
-                let exact = if e.ty == Ty::Int { (i as i32 as f32) as i64 == i as i32 as i64 } else { (i as f32) as u64 == i as u64 };
+                let exact = if e.ty == Ty::Int {
+                    (i as i32 as f32) as i64 == i as i32 as i64
+                } else {
+                    (i as f32) as u64 == i as u64
+                };
                 if !exact {
-                    let v = if e.ty == Ty::Int { (i as i32).to_string() } else { i.to_string() };
-                    self.push(Diagnostic::warning(codes::W0008, e.span, format!("implicit conversion to `float` changes {v} to {}", consteval_float(i, &e.ty))));
+                    let v = if e.ty == Ty::Int {
+                        (i as i32).to_string()
+                    } else {
+                        i.to_string()
+                    };
+                    self.push(Diagnostic::warning(
+                        codes::W0008,
+                        e.span,
+                        format!(
+                            "implicit conversion to `float` changes {v} to {}",
+                            consteval_float(i, &e.ty)
+                        ),
+                    ));
                 }
             }
             _ => {}
@@ -138,10 +204,17 @@ impl Checker<'_> {
     pub(super) fn cast(&mut self, e: Expr, to: &Ty, span: Span) -> Expr {
         let from = e.ty.clone();
         if from.is_error() || to.is_error() {
-            return Expr { ty: to.clone(), ..e };
+            return Expr {
+                ty: to.clone(),
+                ..e
+            };
         }
         if *to == Ty::Void {
-            return Expr { kind: ExprKind::Convert(Box::new(e)), ty: Ty::Void, span };
+            return Expr {
+                kind: ExprKind::Convert(Box::new(e)),
+                ty: Ty::Void,
+                span,
+            };
         }
         let ok = match (&from, to) {
             (f, t) if f.is_arith() && t.is_arith() => true,
@@ -152,8 +225,16 @@ impl Checker<'_> {
         };
         if !ok {
             self.push(
-                Diagnostic::error(codes::E1019, span, format!("cannot cast `{}` to `{}`", self.ty_name(&from), self.ty_name(to)))
-                    .with_label("invalid cast"),
+                Diagnostic::error(
+                    codes::E1019,
+                    span,
+                    format!(
+                        "cannot cast `{}` to `{}`",
+                        self.ty_name(&from),
+                        self.ty_name(to)
+                    ),
+                )
+                .with_label("invalid cast"),
             );
             return Expr::error(span);
         }
@@ -164,5 +245,9 @@ impl Checker<'_> {
 }
 
 fn consteval_float(i: u32, ty: &Ty) -> f32 {
-    if *ty == Ty::Int { i as i32 as f32 } else { i as f32 }
+    if *ty == Ty::Int {
+        i as i32 as f32
+    } else {
+        i as f32
+    }
 }

@@ -210,15 +210,31 @@ pub enum BinOp {
 impl BinOp {
     /// A comparison (result `int`, operands of the compared type).
     pub fn is_compare(self) -> bool {
-        matches!(self, BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge)
+        matches!(
+            self,
+            BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge
+        )
     }
     /// The C spelling.
     pub fn text(self) -> &'static str {
         use BinOp::*;
         match self {
-            Add => "+", Sub => "-", Mul => "*", Div => "/", Rem => "%", Shl => "<<", Shr => ">>",
-            And => "&", Or => "|", Xor => "^", Eq => "==", Ne => "!=", Lt => "<", Le => "<=",
-            Gt => ">", Ge => ">=",
+            Add => "+",
+            Sub => "-",
+            Mul => "*",
+            Div => "/",
+            Rem => "%",
+            Shl => "<<",
+            Shr => ">>",
+            And => "&",
+            Or => "|",
+            Xor => "^",
+            Eq => "==",
+            Ne => "!=",
+            Lt => "<",
+            Le => "<=",
+            Gt => ">",
+            Ge => ">=",
         }
     }
 }
@@ -312,11 +328,19 @@ pub enum ExprKind {
 impl Expr {
     /// A constant expression node.
     pub fn konst(c: Const, ty: Ty, span: Span) -> Expr {
-        Expr { kind: ExprKind::Const(c), ty, span }
+        Expr {
+            kind: ExprKind::Const(c),
+            ty,
+            span,
+        }
     }
     /// An error node.
     pub fn error(span: Span) -> Expr {
-        Expr { kind: ExprKind::Error, ty: Ty::Error, span }
+        Expr {
+            kind: ExprKind::Error,
+            ty: Ty::Error,
+            span,
+        }
     }
 }
 
@@ -336,7 +360,9 @@ impl Program {
     /// transitively. Unused `static` functions (like the accessors in trax.h) are not emitted.
     pub fn reachable_functions(&self) -> Vec<bool> {
         let mut live = vec![false; self.funcs.len()];
-        let mut work: Vec<usize> = (0..self.funcs.len()).filter(|&i| self.funcs[i].body.is_some() && !self.funcs[i].is_static).collect();
+        let mut work: Vec<usize> = (0..self.funcs.len())
+            .filter(|&i| self.funcs[i].body.is_some() && !self.funcs[i].is_static)
+            .collect();
         while let Some(i) = work.pop() {
             if live[i] {
                 continue;
@@ -361,7 +387,11 @@ impl Stmt {
             Stmt::Expr(e) => e.calls(f),
             Stmt::Decl(_, Some(Init::Expr(e))) => e.calls(f),
             Stmt::Decl(_, Some(Init::List(items))) => items.iter().for_each(|(_, e)| e.calls(f)),
-            Stmt::Decl(_, None) | Stmt::Break | Stmt::Continue | Stmt::Empty | Stmt::Return(None) => {}
+            Stmt::Decl(_, None)
+            | Stmt::Break
+            | Stmt::Continue
+            | Stmt::Empty
+            | Stmt::Return(None) => {}
             Stmt::Block(items) => items.iter().for_each(|s| s.calls(f)),
             Stmt::If(c, a, b) => {
                 c.calls(f);
@@ -409,7 +439,11 @@ impl Expr {
                 e.calls(f);
             }
             ExprKind::Unary(_, e) | ExprKind::Convert(e) | ExprKind::Member(e, _) => e.calls(f),
-            ExprKind::Binary(_, a, b) | ExprKind::PtrAdd(a, b, _) | ExprKind::PtrDiff(a, b, _) | ExprKind::Logical(_, a, b) | ExprKind::Comma(a, b) => {
+            ExprKind::Binary(_, a, b)
+            | ExprKind::PtrAdd(a, b, _)
+            | ExprKind::PtrDiff(a, b, _)
+            | ExprKind::Logical(_, a, b)
+            | ExprKind::Comma(a, b) => {
                 a.calls(f);
                 b.calls(f);
             }

@@ -88,8 +88,21 @@ impl P<'_> {
             }),
             Stmt::Switch(c, values, default, b) => {
                 let signed = c.ty == Ty::Int;
-                let vals: Vec<String> = values.iter().map(|v| if signed { (*v as i32).to_string() } else { v.to_string() }).collect();
-                let head = format!("switch cases [{}]{}", vals.join(", "), if *default { " default" } else { "" });
+                let vals: Vec<String> = values
+                    .iter()
+                    .map(|v| {
+                        if signed {
+                            (*v as i32).to_string()
+                        } else {
+                            v.to_string()
+                        }
+                    })
+                    .collect();
+                let head = format!(
+                    "switch cases [{}]{}",
+                    vals.join(", "),
+                    if *default { " default" } else { "" }
+                );
                 self.nest(&head, |p| {
                     p.expr(c);
                     p.stmt(b);
@@ -123,7 +136,14 @@ impl P<'_> {
             PlaceKind::Deref(e) => self.nest(&format!("deref: {t}{k}"), |p| p.expr(e)),
             PlaceKind::Field(b, i) => {
                 let name = match &b.ty {
-                    Ty::Struct(id) => self.prog.structs.get(*id).fields.get(*i as usize).map(|f| f.name.to_string()).unwrap_or_default(),
+                    Ty::Struct(id) => self
+                        .prog
+                        .structs
+                        .get(*id)
+                        .fields
+                        .get(*i as usize)
+                        .map(|f| f.name.to_string())
+                        .unwrap_or_default(),
                     _ => String::new(),
                 };
                 self.nest(&format!("field .{name}: {t}{k}"), |p| p.place(b))
@@ -154,8 +174,13 @@ impl P<'_> {
             }),
             ExprKind::CompoundAssign(p, op, v) => {
                 let head = match op {
-                    CompoundOp::Arith(o, ty) => format!("compound {}= in {}: {t}", o.text(), self.ty(ty)),
-                    CompoundOp::Ptr { elem, sub } => format!("compound ptr {}= x{elem}: {t}", if *sub { "-" } else { "+" }),
+                    CompoundOp::Arith(o, ty) => {
+                        format!("compound {}= in {}: {t}", o.text(), self.ty(ty))
+                    }
+                    CompoundOp::Ptr { elem, sub } => format!(
+                        "compound ptr {}= x{elem}: {t}",
+                        if *sub { "-" } else { "+" }
+                    ),
                 };
                 self.nest(&head, |q| {
                     q.place(p);
@@ -163,10 +188,16 @@ impl P<'_> {
                 })
             }
             ExprKind::IncDec(p, d, post) => {
-                let head = format!("{} {}: {t}", if *post { "post" } else { "pre" }, if *d > 0 { "inc" } else { "dec" });
+                let head = format!(
+                    "{} {}: {t}",
+                    if *post { "post" } else { "pre" },
+                    if *d > 0 { "inc" } else { "dec" }
+                );
                 self.nest(&head, |q| q.place(p))
             }
-            ExprKind::Unary(op, a) => self.nest(&format!("unary {op:?}: {t}").to_lowercase(), |q| q.expr(a)),
+            ExprKind::Unary(op, a) => {
+                self.nest(&format!("unary {op:?}: {t}").to_lowercase(), |q| q.expr(a))
+            }
             ExprKind::Binary(op, a, b) => self.nest(&format!("binary {}: {t}", op.text()), |q| {
                 q.expr(a);
                 q.expr(b);
@@ -179,10 +210,13 @@ impl P<'_> {
                 q.expr(a);
                 q.expr(b);
             }),
-            ExprKind::Logical(and, a, b) => self.nest(&format!("logical {}: {t}", if *and { "&&" } else { "||" }), |q| {
-                q.expr(a);
-                q.expr(b);
-            }),
+            ExprKind::Logical(and, a, b) => self.nest(
+                &format!("logical {}: {t}", if *and { "&&" } else { "||" }),
+                |q| {
+                    q.expr(a);
+                    q.expr(b);
+                },
+            ),
             ExprKind::Cond(c, a, b) => self.nest(&format!("cond: {t}"), |q| {
                 q.expr(c);
                 q.expr(a);
@@ -204,14 +238,23 @@ impl P<'_> {
                     }
                 })
             }
-            ExprKind::Intrinsic(i, args) => self.nest(&format!("intrinsic {}: {t}", i.name()), |q| {
-                for a in args {
-                    q.expr(a);
-                }
-            }),
+            ExprKind::Intrinsic(i, args) => {
+                self.nest(&format!("intrinsic {}: {t}", i.name()), |q| {
+                    for a in args {
+                        q.expr(a);
+                    }
+                })
+            }
             ExprKind::Member(a, i) => {
                 let name = match &a.ty {
-                    Ty::Struct(id) => self.prog.structs.get(*id).fields.get(*i as usize).map(|f| f.name.to_string()).unwrap_or_default(),
+                    Ty::Struct(id) => self
+                        .prog
+                        .structs
+                        .get(*id)
+                        .fields
+                        .get(*i as usize)
+                        .map(|f| f.name.to_string())
+                        .unwrap_or_default(),
                     _ => String::new(),
                 };
                 self.nest(&format!("member .{name}: {t}"), |q| q.expr(a))
@@ -230,7 +273,14 @@ fn structs(out: &mut String, s: &Structs) {
         }
         let _ = writeln!(out, "{name} size {} align {}", d.size, d.align);
         for f in &d.fields {
-            let _ = writeln!(out, "  +{} {}: {}{}", f.offset, f.name, s.name(&f.ty), if f.konst { " const" } else { "" });
+            let _ = writeln!(
+                out,
+                "  +{} {}: {}{}",
+                f.offset,
+                f.name,
+                s.name(&f.ty),
+                if f.konst { " const" } else { "" }
+            );
         }
     }
 }
@@ -241,7 +291,11 @@ pub fn print(prog: &Program) -> String {
     structs(&mut out, &prog.structs);
     for g in &prog.globals {
         let hex: String = g.init.iter().map(|b| format!("{b:02x}")).collect();
-        let init = if g.init.iter().all(|b| *b == 0) { "zero".to_string() } else { hex };
+        let init = if g.init.iter().all(|b| *b == 0) {
+            "zero".to_string()
+        } else {
+            hex
+        };
         let _ = writeln!(
             out,
             "global @{}: {}{}{} = {init}",
@@ -265,7 +319,13 @@ pub fn print(prog: &Program) -> String {
         if f.is_inline {
             flags.push_str(" inline");
         }
-        let _ = writeln!(out, "fn {}({}) -> {}{flags}", f.name, params.join(", "), prog.structs.name(&f.ret));
+        let _ = writeln!(
+            out,
+            "fn {}({}) -> {}{flags}",
+            f.name,
+            params.join(", "),
+            prog.structs.name(&f.ret)
+        );
         let Some(body) = &f.body else { continue };
         for (i, l) in f.locals.iter().enumerate() {
             let mut attrs = String::new();
@@ -276,9 +336,19 @@ pub fn print(prog: &Program) -> String {
                 attrs.push_str(" const");
             }
             attrs.push_str(if l.addr_taken { " memory" } else { " ssa" });
-            let _ = writeln!(out, "  local %{i} {}: {}{attrs}", l.name, prog.structs.name(&l.ty));
+            let _ = writeln!(
+                out,
+                "  local %{i} {}: {}{attrs}",
+                l.name,
+                prog.structs.name(&l.ty)
+            );
         }
-        let mut p = P { prog, func: Some(f), out: String::new(), depth: 1 };
+        let mut p = P {
+            prog,
+            func: Some(f),
+            out: String::new(),
+            depth: 1,
+        };
         p.stmt(body);
         out.push_str(&p.out);
     }

@@ -6,14 +6,17 @@
 //! following expressions, so `struct { float v[3]; int n; } s = { 1, 2, 3, 4 };` fills
 //! `v[0..3]` and `n`.
 
+use super::Checker;
 use super::consteval;
 use super::conv::AssignCtx;
 use super::hir::{Expr, Init};
 use super::types::Ty;
-use super::Checker;
-use crate::diag::{codes, Diagnostic};
+use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
 use crate::syntax::ast::{InitItem, Initializer};
+
+/// What [`Checker::flatten`] returns: the object's type, and the brace list or the expression.
+type Flat = (Ty, Option<Vec<(u32, Expr)>>, Option<Expr>);
 
 /// Expressions of one brace level, checked once each (brace elision may look at an item's
 /// type before deciding where it goes).
@@ -25,7 +28,11 @@ struct Level<'i> {
 
 impl<'i> Level<'i> {
     fn new(items: &'i [InitItem]) -> Level<'i> {
-        Level { items, checked: vec![None; items.len()], pos: 0 }
+        Level {
+            items,
+            checked: vec![None; items.len()],
+            pos: 0,
+        }
     }
     fn done(&self) -> bool {
         self.pos >= self.items.len()
@@ -45,7 +52,14 @@ impl Checker<'_> {
 
     /// Fill an object of type `ty` at `base` from the current position of `lv`. Returns how
     /// many array elements were filled when `ty` is an array (for `T a[]`).
-    fn fill(&mut self, ty: &Ty, base: u32, lv: &mut Level, out: &mut Vec<(u32, Expr)>, no_size: bool) -> u32 {
+    fn fill(
+        &mut self,
+        ty: &Ty,
+        base: u32,
+        lv: &mut Level,
+        out: &mut Vec<(u32, Expr)>,
+        no_size: bool,
+    ) -> u32 {
         match ty {
             Ty::Array(elem, n) => {
                 let es = self.prog.structs.size(elem);
@@ -89,8 +103,12 @@ impl Checker<'_> {
                 lv.pos += 1;
                 if sub.is_empty() {
                     self.push(
-                        Diagnostic::error(codes::E1021, *span, "empty initializer braces are not C99")
-                            .with_help("write `{0}` to zero-initialise"),
+                        Diagnostic::error(
+                            codes::E1021,
+                            *span,
+                            "empty initializer braces are not C99",
+                        )
+                        .with_help("write `{0}` to zero-initialise"),
                     );
                     return;
                 }
@@ -105,7 +123,9 @@ impl Checker<'_> {
                 }
             }
             Initializer::Expr(_) => {
-                let Some(v) = self.level_expr(lv, i) else { return };
+                let Some(v) = self.level_expr(lv, i) else {
+                    return;
+                };
                 if ty.is_scalar() || ty.is_error() {
                     lv.pos += 1;
                     let v = self.assign_convert(v, ty, AssignCtx::Init);
@@ -126,15 +146,23 @@ impl Checker<'_> {
             Initializer::Expr(e) => e.span,
             Initializer::List(_, s) => *s,
         };
-        self.push(Diagnostic::error(codes::E1021, span, "excess elements in initializer").with_label("no object left to initialise"));
+        self.push(
+            Diagnostic::error(codes::E1021, span, "excess elements in initializer")
+                .with_label("no object left to initialise"),
+        );
     }
 
     /// Flatten an initialiser for an object of type `ty`; fixes the length of `T a[]`.
-    fn flatten(&mut self, ty: &Ty, no_size: bool, init: &Initializer, span: Span) -> (Ty, Option<Vec<(u32, Expr)>>, Option<Expr>) {
+    /// Returns the (possibly completed) type and either the flattened list or the expression.
+    fn flatten(&mut self, ty: &Ty, no_size: bool, init: &Initializer, span: Span) -> Flat {
         match init {
             Initializer::Expr(e) => {
                 if matches!(ty, Ty::Array(..)) {
-                    self.err(codes::E1021, e.span, "an array must be initialised with a brace list");
+                    self.err(
+                        codes::E1021,
+                        e.span,
+                        "an array must be initialised with a brace list",
+                    );
                     return (ty.clone(), None, None);
                 }
                 let v = self.rvalue(e);
@@ -144,8 +172,12 @@ impl Checker<'_> {
             Initializer::List(items, lspan) => {
                 if items.is_empty() {
                     self.push(
-                        Diagnostic::error(codes::E1021, *lspan, "empty initializer braces are not C99")
-                            .with_help("write `{0}` to zero-initialise"),
+                        Diagnostic::error(
+                            codes::E1021,
+                            *lspan,
+                            "empty initializer braces are not C99",
+                        )
+                        .with_help("write `{0}` to zero-initialise"),
                     );
                     return (ty.clone(), Some(vec![]), None);
                 }
@@ -171,7 +203,13 @@ impl Checker<'_> {
     }
 
     /// The initialiser of a local.
-    pub(super) fn local_init(&mut self, ty: &Ty, no_size: bool, init: Option<&Initializer>, span: Span) -> (Ty, Option<Init>) {
+    pub(super) fn local_init(
+        &mut self,
+        ty: &Ty,
+        no_size: bool,
+        init: Option<&Initializer>,
+        span: Span,
+    ) -> (Ty, Option<Init>) {
         let Some(init) = init else {
             if no_size {
                 self.err(codes::E1015, span, "array size missing and no initializer");
@@ -189,7 +227,13 @@ impl Checker<'_> {
     }
 
     /// The type and initial bytes of a global.
-    pub(super) fn global_init(&mut self, ty: &Ty, no_size: bool, init: Option<&Initializer>, span: Span) -> (Ty, Vec<u8>) {
+    pub(super) fn global_init(
+        &mut self,
+        ty: &Ty,
+        no_size: bool,
+        init: Option<&Initializer>,
+        span: Span,
+    ) -> (Ty, Vec<u8>) {
         let Some(init) = init else {
             if no_size {
                 self.err(codes::E1015, span, "array size missing and no initializer");

@@ -5,21 +5,27 @@
 //! expression gets [`Ty::Error`], which every check accepts silently, so one mistake gives one
 //! diagnostic. Only a program without errors may be lowered.
 //!
-//! Split by syntactic category: [`decl`] (specifiers, declarators, structs, globals,
-//! functions), [`expr`], [`stmt`], [`init`] (initialisers), [`conv`] (conversions), and
-//! [`consteval`] (constant folding on HIR).
+//! Split by syntactic category: [`decl`] (specifiers, declarators, objects), [`structs`],
+//! [`func`] (prototypes and definitions), [`expr`] (operands, lvalues, unary operators),
+//! [`ops`] (binary operators, assignment, `?:`), [`access`] (calls, subscripts, members),
+//! [`stmt`], [`init`] (initialisers), [`conv`] (conversions), and [`consteval`] (constant
+//! folding on HIR).
 
+pub mod access;
 pub mod consteval;
 pub mod conv;
 pub mod decl;
 pub mod expr;
+pub mod func;
 pub mod hir;
 pub mod hir_print;
 pub mod init;
+pub mod ops;
 pub mod stmt;
+pub mod structs;
 pub mod types;
 
-use crate::diag::{codes, Diagnostic, Diags, Severity};
+use crate::diag::{Diagnostic, Diags, Severity, codes};
 use crate::source::{SourceMap, Span};
 use crate::syntax::ast;
 use hir::{FuncId, GlobalId, Local, LocalId, Program};
@@ -141,12 +147,19 @@ impl<'a> Checker<'a> {
     }
 
     fn lookup(&self, name: &str) -> Option<Sym> {
-        self.scopes.iter().rev().find_map(|s| s.get(name)).map(|(s, _)| *s)
+        self.scopes
+            .iter()
+            .rev()
+            .find_map(|s| s.get(name))
+            .map(|(s, _)| *s)
     }
 
     /// Bind a name in the innermost scope; reports a redefinition in the same scope.
     fn bind(&mut self, name: &Rc<str>, sym: Sym, span: Span) -> bool {
-        let scope = self.scopes.last_mut().expect("the file scope always exists");
+        let scope = self
+            .scopes
+            .last_mut()
+            .expect("the file scope always exists");
         if let Some((_, prev)) = scope.get(name) {
             let prev = *prev;
             self.push(
@@ -165,7 +178,10 @@ impl<'a> Checker<'a> {
         for scope in &self.scopes {
             for k in scope.keys() {
                 let d = edit_distance(name, k);
-                if d > 0 && d <= 2.max(name.len() / 3) && best.as_ref().is_none_or(|(bd, _)| d < *bd) {
+                if d > 0
+                    && d <= 2.max(name.len() / 3)
+                    && best.as_ref().is_none_or(|(bd, _)| d < *bd)
+                {
                     best = Some((d, k.clone()));
                 }
             }
@@ -175,9 +191,26 @@ impl<'a> Checker<'a> {
 
     // ---------------------------------------------------------------- locals
 
-    fn new_local(&mut self, name: Rc<str>, ty: Ty, konst: bool, is_param: bool, span: Span) -> LocalId {
-        let f = self.fcx.as_mut().expect("locals exist only inside functions");
-        f.locals.push(Local { name, ty, konst, addr_taken: false, is_param, span });
+    fn new_local(
+        &mut self,
+        name: Rc<str>,
+        ty: Ty,
+        konst: bool,
+        is_param: bool,
+        span: Span,
+    ) -> LocalId {
+        let f = self
+            .fcx
+            .as_mut()
+            .expect("locals exist only inside functions");
+        f.locals.push(Local {
+            name,
+            ty,
+            konst,
+            addr_taken: false,
+            is_param,
+            span,
+        });
         f.usage.push(Usage::default());
         LocalId(f.locals.len() as u32 - 1)
     }
@@ -215,7 +248,11 @@ impl<'a> Checker<'a> {
                 continue;
             }
             let d = if u.set {
-                Diagnostic::warning(codes::W0002, span, format!("variable `{name}` set but not used"))
+                Diagnostic::warning(
+                    codes::W0002,
+                    span,
+                    format!("variable `{name}` set but not used"),
+                )
             } else {
                 Diagnostic::warning(codes::W0001, span, format!("unused variable `{name}`"))
                     .with_help("remove it, or write `(void)name;` if it is intentionally unused")
@@ -235,18 +272,30 @@ impl<'a> Checker<'a> {
         let entry = self.prog.funcs.iter().position(|f| &*f.name == "trax_main");
         match entry {
             None => self.push(
-                Diagnostic::global(Severity::Error, codes::E2003, "no entry point: the kernel does not define `trax_main`")
-                    .with_help("add `void trax_main(void) { ... }`"),
+                Diagnostic::global(
+                    Severity::Error,
+                    codes::E2003,
+                    "no entry point: the kernel does not define `trax_main`",
+                )
+                .with_help("add `void trax_main(void) { ... }`"),
             ),
             Some(i) => {
                 let f = &self.prog.funcs[i];
                 let span = f.span;
                 if f.body.is_none() {
-                    self.push(Diagnostic::error(codes::E2003, span, "`trax_main` is declared but never defined"));
+                    self.push(Diagnostic::error(
+                        codes::E2003,
+                        span,
+                        "`trax_main` is declared but never defined",
+                    ));
                 } else if f.ret != Ty::Void || !f.param_tys.is_empty() {
                     self.push(
-                        Diagnostic::error(codes::E2003, span, "`trax_main` must be `void trax_main(void)`")
-                            .with_label("wrong signature"),
+                        Diagnostic::error(
+                            codes::E2003,
+                            span,
+                            "`trax_main` must be `void trax_main(void)`",
+                        )
+                        .with_label("wrong signature"),
                     );
                 }
                 self.prog.entry = Some(FuncId(i as u32));

@@ -2,11 +2,11 @@
 //! fall-through analysis behind the missing-return warning.
 
 use super::consteval::{self, truthy};
-use super::conv::{convert, AssignCtx};
+use super::conv::{AssignCtx, convert};
 use super::hir::{self, Stmt};
 use super::types::Ty;
 use super::{Checker, SwitchCx};
-use crate::diag::{codes, Diagnostic};
+use crate::diag::{Diagnostic, codes};
 use crate::syntax::ast::{self, StmtKind as S};
 
 impl Checker<'_> {
@@ -98,10 +98,18 @@ impl Checker<'_> {
                     let bits = v as u32;
                     if let Some(i) = sw.values.iter().position(|x| *x == bits) {
                         let prev = sw.spans[i];
-                        let shown = if sw.ty == Ty::Uint { bits.to_string() } else { (bits as i32).to_string() };
+                        let shown = if sw.ty == Ty::Uint {
+                            bits.to_string()
+                        } else {
+                            (bits as i32).to_string()
+                        };
                         self.push(
-                            Diagnostic::error(codes::E1017, span, format!("duplicate case value {shown}"))
-                                .with_secondary(prev, "first used here"),
+                            Diagnostic::error(
+                                codes::E1017,
+                                span,
+                                format!("duplicate case value {shown}"),
+                            )
+                            .with_secondary(prev, "first used here"),
                         );
                     } else {
                         sw.values.push(bits);
@@ -119,8 +127,12 @@ impl Checker<'_> {
                 };
                 if let Some(prev) = sw.default {
                     self.push(
-                        Diagnostic::error(codes::E1017, s.span, "multiple `default` labels in one `switch`")
-                            .with_secondary(prev, "first `default` here"),
+                        Diagnostic::error(
+                            codes::E1017,
+                            s.span,
+                            "multiple `default` labels in one `switch`",
+                        )
+                        .with_secondary(prev, "first `default` here"),
                     );
                     return self.stmt(body);
                 }
@@ -129,7 +141,11 @@ impl Checker<'_> {
             }
             S::Break => {
                 if self.fcx.as_ref().is_none_or(|f| f.breakable == 0) {
-                    self.err(codes::E1016, s.span, "`break` outside of a loop or `switch`");
+                    self.err(
+                        codes::E1016,
+                        s.span,
+                        "`break` outside of a loop or `switch`",
+                    );
                     return Stmt::Empty;
                 }
                 Stmt::Break
@@ -155,13 +171,26 @@ impl Checker<'_> {
 
     fn switch(&mut self, c: &ast::Expr, body: &ast::Stmt) -> Stmt {
         let v = self.rvalue(c);
-        let ty = if v.ty.is_integer() { v.ty.promoted() } else { Ty::Error };
+        let ty = if v.ty.is_integer() {
+            v.ty.promoted()
+        } else {
+            Ty::Error
+        };
         if !v.ty.is_integer() && !v.ty.is_error() {
-            self.err(codes::E1003, c.span, format!("`switch` needs an integer, not `{}`", self.ty_name(&v.ty)));
+            self.err(
+                codes::E1003,
+                c.span,
+                format!("`switch` needs an integer, not `{}`", self.ty_name(&v.ty)),
+            );
         }
         let v = convert(v, &ty);
         if let Some(f) = self.fcx.as_mut() {
-            f.switches.push(SwitchCx { ty, values: vec![], spans: vec![], default: None });
+            f.switches.push(SwitchCx {
+                ty,
+                values: vec![],
+                spans: vec![],
+                default: None,
+            });
             f.breakable += 1;
         }
         let b = self.scoped(body);
@@ -177,22 +206,34 @@ impl Checker<'_> {
     }
 
     fn ret(&mut self, e: Option<&ast::Expr>, s: &ast::Stmt) -> Stmt {
-        let ret = self.fcx.as_ref().map(|f| f.ret.clone()).unwrap_or(Ty::Error);
+        let ret = self
+            .fcx
+            .as_ref()
+            .map(|f| f.ret.clone())
+            .unwrap_or(Ty::Error);
         match (e, &ret) {
             (Some(e), Ty::Void) => {
                 let v = self.rvalue(e);
                 if !v.ty.is_error() {
                     self.push(
-                        Diagnostic::error(codes::E1018, e.span, "a `void` function cannot return a value")
-                            .with_label(format!("this has type `{}`", self.ty_name(&v.ty))),
+                        Diagnostic::error(
+                            codes::E1018,
+                            e.span,
+                            "a `void` function cannot return a value",
+                        )
+                        .with_label(format!("this has type `{}`", self.ty_name(&v.ty))),
                     );
                 }
                 Stmt::Return(None)
             }
             (None, t) if *t != Ty::Void && !t.is_error() => {
                 self.push(
-                    Diagnostic::error(codes::E1018, s.span, "`return` without a value in a function returning a value")
-                        .with_note(format!("the function returns `{}`", self.ty_name(t))),
+                    Diagnostic::error(
+                        codes::E1018,
+                        s.span,
+                        "`return` without a value in a function returning a value",
+                    )
+                    .with_note(format!("the function returns `{}`", self.ty_name(t))),
                 );
                 Stmt::Return(None)
             }

@@ -227,7 +227,12 @@ impl Structs {
     pub fn leaf_count(&self, t: &Ty) -> u32 {
         match t {
             Ty::Array(e, n) => self.leaf_count(e).saturating_mul(*n),
-            Ty::Struct(id) => self.get(*id).fields.iter().map(|f| self.leaf_count(&f.ty)).fold(0, u32::saturating_add),
+            Ty::Struct(id) => self
+                .get(*id)
+                .fields
+                .iter()
+                .map(|f| self.leaf_count(&f.ty))
+                .fold(0, u32::saturating_add),
             t if t.scalar().is_some() => 1,
             _ => 0,
         }
@@ -240,7 +245,13 @@ impl Structs {
 
     /// C declaration of `inner` with type `t` (`int (*)[4]`, `float v[3]`).
     fn declare(&self, t: &Ty, inner: &str) -> String {
-        let join = |base: &str, inner: &str| if inner.is_empty() { base.to_string() } else { format!("{base} {inner}") };
+        let join = |base: &str, inner: &str| {
+            if inner.is_empty() {
+                base.to_string()
+            } else {
+                format!("{base} {inner}")
+            }
+        };
         match t {
             Ty::Void => join("void", inner),
             Ty::Bool => join("_Bool", inner),
@@ -258,7 +269,11 @@ impl Structs {
             }
             Ty::Ptr(p, k) => {
                 let star = format!("*{inner}");
-                let star = if matches!(**p, Ty::Array(..)) { format!("({star})") } else { star };
+                let star = if matches!(**p, Ty::Array(..)) {
+                    format!("({star})")
+                } else {
+                    star
+                };
                 if *k && !matches!(**p, Ty::Array(..)) {
                     format!("const {}", self.declare(p, &star))
                 } else {
@@ -279,9 +294,27 @@ mod tests {
         st.defs.push(StructDef {
             tag: Some("P".into()),
             fields: vec![
-                Field { name: "b".into(), ty: Ty::Bool, konst: false, offset: 0, span: Span::default() },
-                Field { name: "x".into(), ty: Ty::Float, konst: false, offset: 4, span: Span::default() },
-                Field { name: "a".into(), ty: Ty::Array(Box::new(Ty::Int), 2), konst: false, offset: 8, span: Span::default() },
+                Field {
+                    name: "b".into(),
+                    ty: Ty::Bool,
+                    konst: false,
+                    offset: 0,
+                    span: Span::default(),
+                },
+                Field {
+                    name: "x".into(),
+                    ty: Ty::Float,
+                    konst: false,
+                    offset: 4,
+                    span: Span::default(),
+                },
+                Field {
+                    name: "a".into(),
+                    ty: Ty::Array(Box::new(Ty::Int), 2),
+                    konst: false,
+                    offset: 8,
+                    span: Span::default(),
+                },
             ],
             size: 16,
             align: 4,
@@ -295,11 +328,22 @@ mod tests {
     fn leaves_and_names() {
         let st = s();
         let p = Ty::Struct(StructId(0));
-        assert_eq!(st.leaves(&p), vec![(0, Scalar::Bool), (4, Scalar::F32), (8, Scalar::I32), (12, Scalar::I32)]);
+        assert_eq!(
+            st.leaves(&p),
+            vec![
+                (0, Scalar::Bool),
+                (4, Scalar::F32),
+                (8, Scalar::I32),
+                (12, Scalar::I32)
+            ]
+        );
         assert_eq!(st.leaf_count(&p), 4);
         assert_eq!(st.name(&p.clone().ptr_to(true)), "const struct P *");
         assert_eq!(st.name(&Ty::Array(Box::new(Ty::Float), 3)), "float [3]");
-        assert_eq!(st.name(&Ty::Array(Box::new(Ty::Int), 4).ptr_to(false)), "int (*)[4]");
+        assert_eq!(
+            st.name(&Ty::Array(Box::new(Ty::Int), 4).ptr_to(false)),
+            "int (*)[4]"
+        );
         assert_eq!(st.size(&Ty::Array(Box::new(p), 3)), 48);
     }
 

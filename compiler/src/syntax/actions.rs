@@ -21,7 +21,9 @@ pub type PErr = ParseError<u32, Token, ParseFail>;
 
 fn check(depth: u32, span: Span) -> Result<(), PErr> {
     if depth > MAX_DEPTH {
-        Err(ParseError::User { error: ParseFail::TooDeep(span) })
+        Err(ParseError::User {
+            error: ParseFail::TooDeep(span),
+        })
     } else {
         Ok(())
     }
@@ -65,7 +67,11 @@ pub fn for_stmt(
     step: Option<Expr>,
     body: Stmt,
 ) -> Result<Stmt, PErr> {
-    stmt(l, r, StmtKind::For(init.map(Box::new), cond, step, Box::new(body)))
+    stmt(
+        l,
+        r,
+        StmtKind::For(init.map(Box::new), cond, step, Box::new(body)),
+    )
 }
 
 /// An `if` statement.
@@ -81,7 +87,12 @@ pub fn declarator(
     name: Option<Ident>,
     suffixes: Vec<DeclSuffix>,
 ) -> Declarator {
-    Declarator { ptrs, name, suffixes, span: Span::new(l, r) }
+    Declarator {
+        ptrs,
+        name,
+        suffixes,
+        span: Span::new(l, r),
+    }
 }
 
 /// A parameter list: `(void)` is recognised by sema from a lone unnamed `void` parameter.
@@ -93,13 +104,24 @@ pub fn params(list: Vec<ParamDecl>, variadic: bool) -> Params {
         && list[0].specs.items.len() == 1
         && matches!(list[0].specs.items[0].0, DeclSpec::Type(TypeSpec::Void));
     if void {
-        Params { list: vec![], void: true, variadic }
+        Params {
+            list: vec![],
+            void: true,
+            variadic,
+        }
     } else {
-        Params { list, void: false, variadic }
+        Params {
+            list,
+            void: false,
+            variadic,
+        }
     }
 }
 
 /// An identifier node.
 pub fn ident(l: u32, r: u32, name: std::rc::Rc<str>) -> Ident {
-    Ident { name, span: Span::new(l, r) }
+    Ident {
+        name,
+        span: Span::new(l, r),
+    }
 }

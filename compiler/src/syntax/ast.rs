@@ -373,9 +373,24 @@ impl BinOp {
     pub fn text(self) -> &'static str {
         use BinOp::*;
         match self {
-            Mul => "*", Div => "/", Rem => "%", Add => "+", Sub => "-", Shl => "<<", Shr => ">>",
-            Lt => "<", Gt => ">", Le => "<=", Ge => ">=", Eq => "==", Ne => "!=",
-            BitAnd => "&", BitXor => "^", BitOr => "|", LogAnd => "&&", LogOr => "||",
+            Mul => "*",
+            Div => "/",
+            Rem => "%",
+            Add => "+",
+            Sub => "-",
+            Shl => "<<",
+            Shr => ">>",
+            Lt => "<",
+            Gt => ">",
+            Le => "<=",
+            Ge => ">=",
+            Eq => "==",
+            Ne => "!=",
+            BitAnd => "&",
+            BitXor => "^",
+            BitOr => "|",
+            LogAnd => "&&",
+            LogOr => "||",
         }
     }
 }
@@ -410,8 +425,14 @@ impl UnOp {
     pub fn text(self) -> &'static str {
         use UnOp::*;
         match self {
-            Neg => "-", Plus => "+", Not => "!", BitNot => "~", Deref => "*", AddrOf => "&",
-            PreInc | PostInc => "++", PreDec | PostDec => "--",
+            Neg => "-",
+            Plus => "+",
+            Not => "!",
+            BitNot => "~",
+            Deref => "*",
+            AddrOf => "&",
+            PreInc | PostInc => "++",
+            PreDec | PostDec => "--",
         }
     }
 }
@@ -466,13 +487,19 @@ impl Expr {
         let child = match &kind {
             ExprKind::Unary(_, a) | ExprKind::SizeofExpr(a) | ExprKind::Cast(_, a) => d(a),
             ExprKind::Member(a, _) | ExprKind::Arrow(a, _) => d(a),
-            ExprKind::Binary(_, a, b) | ExprKind::Assign(_, a, b) | ExprKind::Comma(a, b) => d(a).max(d(b)),
+            ExprKind::Binary(_, a, b) | ExprKind::Assign(_, a, b) | ExprKind::Comma(a, b) => {
+                d(a).max(d(b))
+            }
             ExprKind::Index(a, b) => d(a).max(d(b)),
             ExprKind::Cond(a, b, c) => d(a).max(d(b)).max(d(c)),
             ExprKind::Call(f, args) => args.iter().map(d).fold(d(f), u32::max),
             _ => 0,
         };
-        Expr { kind, span, depth: child + 1 }
+        Expr {
+            kind,
+            span,
+            depth: child + 1,
+        }
     }
 }
 
@@ -506,6 +533,10 @@ impl Stmt {
             StmtKind::Default(b) | StmtKind::Labeled(_, b) => s(b),
             _ => 0,
         };
-        Stmt { kind, span, depth: child + 1 }
+        Stmt {
+            kind,
+            span,
+            depth: child + 1,
+        }
     }
 }

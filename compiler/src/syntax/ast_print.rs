@@ -18,7 +18,11 @@ impl P<'_> {
         match self.sm.resolve(span) {
             Some(r) => {
                 let (name, line, col) = self.sm.line_col(span).unwrap_or_default();
-                if r.file == self.main { format!("@{line}:{col}") } else { format!("@{name}:{line}:{col}") }
+                if r.file == self.main {
+                    format!("@{line}:{col}")
+                } else {
+                    format!("@{name}:{line}:{col}")
+                }
             }
             None => "@?".to_string(),
         }
@@ -26,7 +30,12 @@ impl P<'_> {
 
     fn line(&mut self, text: &str, span: Span) {
         let pos = self.pos(span);
-        let _ = writeln!(self.out, "{:indent$}{text} {pos}", "", indent = self.depth * 2);
+        let _ = writeln!(
+            self.out,
+            "{:indent$}{text} {pos}",
+            "",
+            indent = self.depth * 2
+        );
     }
 
     fn nest(&mut self, text: &str, span: Span, f: impl FnOnce(&mut Self)) {
@@ -81,19 +90,19 @@ impl P<'_> {
         let text = format!("specs {}", words.join(" "));
         self.nest(&text, s.span, |p| {
             for (d, span) in &s.items {
-                if let DeclSpec::Type(TypeSpec::Struct(st) | TypeSpec::Union(st)) = d {
-                    if let Some(fields) = &st.fields {
-                        p.nest("fields", *span, |p| {
-                            for f in fields {
-                                p.nest("field", f.span, |p| {
-                                    p.specs(&f.specs);
-                                    for d in &f.declarators {
-                                        p.declarator("declarator", d);
-                                    }
-                                });
-                            }
-                        });
-                    }
+                if let DeclSpec::Type(TypeSpec::Struct(st) | TypeSpec::Union(st)) = d
+                    && let Some(fields) = &st.fields
+                {
+                    p.nest("fields", *span, |p| {
+                        for f in fields {
+                            p.nest("field", f.span, |p| {
+                                p.specs(&f.specs);
+                                for d in &f.declarators {
+                                    p.declarator("declarator", d);
+                                }
+                            });
+                        }
+                    });
                 }
             }
         });
@@ -209,7 +218,9 @@ impl P<'_> {
                 }
             }),
             StmtKind::Goto(l) => self.line(&format!("goto {}", l.name), s.span),
-            StmtKind::Labeled(l, b) => self.nest(&format!("label {}", l.name), s.span, |p| p.stmt(b)),
+            StmtKind::Labeled(l, b) => {
+                self.nest(&format!("label {}", l.name), s.span, |p| p.stmt(b))
+            }
             StmtKind::Error => self.line("error", s.span),
         }
     }
@@ -217,7 +228,10 @@ impl P<'_> {
     fn expr(&mut self, e: &Expr) {
         match &e.kind {
             ExprKind::Ident(n) => self.line(&format!("ident {n}"), e.span),
-            ExprKind::Int(i) => self.line(&format!("int {}{}", i.value, if i.unsigned { "u" } else { "" }), e.span),
+            ExprKind::Int(i) => self.line(
+                &format!("int {}{}", i.value, if i.unsigned { "u" } else { "" }),
+                e.span,
+            ),
             ExprKind::Float(f) => self.line(&format!("float {f:?}"), e.span),
             ExprKind::Char(c) => self.line(&format!("char {c}"), e.span),
             ExprKind::Str(s) => self.line(&format!("string {s:?}"), e.span),
@@ -228,10 +242,12 @@ impl P<'_> {
                 };
                 self.nest(&name, e.span, |p| p.expr(a))
             }
-            ExprKind::Binary(op, a, b) => self.nest(&format!("binary {}", op.text()), e.span, |p| {
-                p.expr(a);
-                p.expr(b);
-            }),
+            ExprKind::Binary(op, a, b) => {
+                self.nest(&format!("binary {}", op.text()), e.span, |p| {
+                    p.expr(a);
+                    p.expr(b);
+                })
+            }
             ExprKind::Assign(op, a, b) => {
                 let name = format!("assign {}=", op.map(|o| o.text()).unwrap_or(""));
                 self.nest(&name, e.span, |p| {
@@ -264,8 +280,12 @@ impl P<'_> {
                 p.expr(a);
                 p.expr(i);
             }),
-            ExprKind::Member(a, m) => self.nest(&format!("member .{}", m.name), e.span, |p| p.expr(a)),
-            ExprKind::Arrow(a, m) => self.nest(&format!("member ->{}", m.name), e.span, |p| p.expr(a)),
+            ExprKind::Member(a, m) => {
+                self.nest(&format!("member .{}", m.name), e.span, |p| p.expr(a))
+            }
+            ExprKind::Arrow(a, m) => {
+                self.nest(&format!("member ->{}", m.name), e.span, |p| p.expr(a))
+            }
             ExprKind::CompoundLiteral(t, items) => self.nest("compound-literal", e.span, |p| {
                 p.type_name(t);
                 for it in items {
@@ -283,7 +303,9 @@ fn spec_word(d: &DeclSpec) -> String {
         DeclSpec::Qual(q) => format!("{q:?}").to_lowercase(),
         DeclSpec::Inline => "inline".into(),
         DeclSpec::Type(t) => match t {
-            TypeSpec::Struct(s) => format!("struct {}", s.tag.as_ref().map_or("<anon>", |t| &t.name)),
+            TypeSpec::Struct(s) => {
+                format!("struct {}", s.tag.as_ref().map_or("<anon>", |t| &t.name))
+            }
             TypeSpec::Union(s) => format!("union {}", s.tag.as_ref().map_or("<anon>", |t| &t.name)),
             TypeSpec::Enum(t) => format!("enum {}", t.as_ref().map_or("<anon>", |t| &t.name)),
             TypeSpec::Bool => "_Bool".into(),
@@ -295,7 +317,12 @@ fn spec_word(d: &DeclSpec) -> String {
 
 /// Print a translation unit.
 pub fn print(tu: &TranslationUnit, sm: &SourceMap, main: FileId) -> String {
-    let mut p = P { sm, main, out: String::new(), depth: 0 };
+    let mut p = P {
+        sm,
+        main,
+        out: String::new(),
+        depth: 0,
+    };
     for item in &tu.items {
         p.item(item);
     }

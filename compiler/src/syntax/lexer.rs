@@ -10,7 +10,7 @@
 //! characters are reported once.
 
 use super::token::{LexErrorKind, Token};
-use crate::diag::{codes, Diagnostic, Diags};
+use crate::diag::{Diagnostic, Diags, codes};
 use crate::source::{FileId, SourceMap, Span};
 use logos::Logos;
 
@@ -43,11 +43,19 @@ pub fn lex_file(sm: &SourceMap, file: FileId, diags: &mut Diags) -> Vec<PpTok> {
     let flush_bad = |run: &mut Option<(usize, usize)>, diags: &mut Diags| {
         if let Some((lo, hi)) = run.take() {
             let s = &text[lo..hi];
-            let shown: String = s.chars().take(8).map(describe_char).collect::<Vec<_>>().join(" ");
+            let shown: String = s
+                .chars()
+                .take(8)
+                .map(describe_char)
+                .collect::<Vec<_>>()
+                .join(" ");
             let msg = if s.chars().count() == 1 {
                 format!("unexpected character {shown}")
             } else {
-                format!("unexpected characters {shown}{}", if s.chars().count() > 8 { " ..." } else { "" })
+                format!(
+                    "unexpected characters {shown}{}",
+                    if s.chars().count() > 8 { " ..." } else { "" }
+                )
             };
             diags.push(
                 Diagnostic::error(codes::E0001, span(lo, hi), msg)
@@ -68,39 +76,69 @@ pub fn lex_file(sm: &SourceMap, file: FileId, diags: &mut Diags) -> Vec<PpTok> {
             }
             Ok(tok) => {
                 flush_bad(&mut bad_run, diags);
-                out.push(PpTok { tok, span: span(r.start, r.end), bol, space });
+                out.push(PpTok {
+                    tok,
+                    span: span(r.start, r.end),
+                    bol,
+                    space,
+                });
             }
-            Err(LexErrorKind::Unexpected) => {
-                match &mut bad_run {
-                    Some((_, hi)) if *hi == r.start => *hi = r.end,
-                    _ => {
-                        flush_bad(&mut bad_run, diags);
-                        bad_run = Some((r.start, r.end));
-                        out.push(PpTok { tok: Token::BadToken, span: span(r.start, r.end), bol, space });
-                    }
+            Err(LexErrorKind::Unexpected) => match &mut bad_run {
+                Some((_, hi)) if *hi == r.start => *hi = r.end,
+                _ => {
+                    flush_bad(&mut bad_run, diags);
+                    bad_run = Some((r.start, r.end));
+                    out.push(PpTok {
+                        tok: Token::BadToken,
+                        span: span(r.start, r.end),
+                        bol,
+                        space,
+                    });
                 }
-            }
+            },
             Err(LexErrorKind::UnterminatedComment) => {
                 flush_bad(&mut bad_run, diags);
                 diags.push(
-                    Diagnostic::error(codes::E0002, span(r.start, r.start + 2), "unterminated block comment")
-                        .with_label("comment starts here and is never closed"),
+                    Diagnostic::error(
+                        codes::E0002,
+                        span(r.start, r.start + 2),
+                        "unterminated block comment",
+                    )
+                    .with_label("comment starts here and is never closed"),
                 );
             }
             Err(LexErrorKind::UnterminatedLiteral) => {
                 flush_bad(&mut bad_run, diags);
-                let what = if text[r.start..].starts_with('"') { "string" } else { "character" };
+                let what = if text[r.start..].starts_with('"') {
+                    "string"
+                } else {
+                    "character"
+                };
                 diags.push(
-                    Diagnostic::error(codes::E0003, span(r.start, r.start + 1), format!("unterminated {what} literal"))
-                        .with_label("missing closing quote on this line"),
+                    Diagnostic::error(
+                        codes::E0003,
+                        span(r.start, r.start + 1),
+                        format!("unterminated {what} literal"),
+                    )
+                    .with_label("missing closing quote on this line"),
                 );
-                out.push(PpTok { tok: Token::BadToken, span: span(r.start, r.end), bol, space });
+                out.push(PpTok {
+                    tok: Token::BadToken,
+                    span: span(r.start, r.end),
+                    bol,
+                    space,
+                });
             }
             Err(LexErrorKind::BadChar(m)) => {
                 flush_bad(&mut bad_run, diags);
                 diags.push(Diagnostic::error(codes::E0007, span(r.start, r.end), m));
                 // A well-formed stand-in keeps the parse going without a second error.
-                out.push(PpTok { tok: Token::CharLit(0), span: span(r.start, r.end), bol, space });
+                out.push(PpTok {
+                    tok: Token::CharLit(0),
+                    span: span(r.start, r.end),
+                    bol,
+                    space,
+                });
             }
         }
         bol = false;
@@ -136,8 +174,21 @@ mod tests {
         assert!(!d.has_errors());
         let bits: Vec<(bool, bool)> = t.iter().map(|t| (t.bol, t.space)).collect();
         // # define F ( x ) x / a b c
-        assert_eq!(bits, vec![(true, true), (false, false), (false, true), (false, false),
-            (false, false), (false, false), (false, true), (true, true), (false, true), (false, true)]);
+        assert_eq!(
+            bits,
+            vec![
+                (true, true),
+                (false, false),
+                (false, true),
+                (false, false),
+                (false, false),
+                (false, false),
+                (false, true),
+                (true, true),
+                (false, true),
+                (false, true)
+            ]
+        );
     }
 
     #[test]

@@ -34,7 +34,11 @@ pub enum LitErrorKind {
 }
 
 fn err(kind: LitErrorKind, message: impl Into<String>, help: Option<&str>) -> LitError {
-    LitError { kind, message: message.into(), help: help.map(str::to_string) }
+    LitError {
+        kind,
+        message: message.into(),
+        help: help.map(str::to_string),
+    }
 }
 
 /// A classified number.
@@ -78,10 +82,16 @@ fn int(text: &str) -> Result<IntLit, LitError> {
         (10, 0)
     };
     let body = &lower[digits_start..];
-    let digits_end = body.find(|c: char| !c.is_digit(radix)).unwrap_or(body.len());
+    let digits_end = body
+        .find(|c: char| !c.is_digit(radix))
+        .unwrap_or(body.len());
     let (digits, suffix) = body.split_at(digits_end);
     if digits.is_empty() && radix == 16 {
-        return Err(err(LitErrorKind::Invalid, format!("hexadecimal constant `{text}` has no digits"), None));
+        return Err(err(
+            LitErrorKind::Invalid,
+            format!("hexadecimal constant `{text}` has no digits"),
+            None,
+        ));
     }
     let (mut unsigned, mut long) = (false, 0);
     for c in suffix.chars() {
@@ -105,29 +115,60 @@ fn int(text: &str) -> Result<IntLit, LitError> {
             Some("traxcc integers are 32 bits; drop the `l` suffix"),
         ));
     }
-    let value = if digits.is_empty() { Some(0) } else { u64::from_str_radix(digits, radix).ok() };
-    let too_large = || err(LitErrorKind::TooLarge, format!("integer constant `{text}` is too large"), None);
+    let value = if digits.is_empty() {
+        Some(0)
+    } else {
+        u64::from_str_radix(digits, radix).ok()
+    };
+    let too_large = || {
+        err(
+            LitErrorKind::TooLarge,
+            format!("integer constant `{text}` is too large"),
+            None,
+        )
+    };
     let value = match value {
         Some(v) if v <= u32::MAX as u64 => v as u32,
         _ => return Err(too_large()),
     };
     if unsigned {
-        return Ok(IntLit { value, unsigned: true });
+        return Ok(IntLit {
+            value,
+            unsigned: true,
+        });
     }
     if value <= i32::MAX as u32 {
-        return Ok(IntLit { value, unsigned: false });
+        return Ok(IntLit {
+            value,
+            unsigned: false,
+        });
     }
     if radix == 10 {
         return Err(LitError {
-            help: Some(format!("`{text}` does not fit in `int`; write `{text}u` for an `unsigned` constant")),
-            ..err(LitErrorKind::TooLarge, format!("integer constant `{text}` is too large for `int`"), None)
+            help: Some(format!(
+                "`{text}` does not fit in `int`; write `{text}u` for an `unsigned` constant"
+            )),
+            ..err(
+                LitErrorKind::TooLarge,
+                format!("integer constant `{text}` is too large for `int`"),
+                None,
+            )
         });
     }
-    Ok(IntLit { value, unsigned: true })
+    Ok(IntLit {
+        value,
+        unsigned: true,
+    })
 }
 
 fn float(text: &str) -> Result<f32, LitError> {
-    let invalid = || err(LitErrorKind::Invalid, format!("invalid floating constant `{text}`"), None);
+    let invalid = || {
+        err(
+            LitErrorKind::Invalid,
+            format!("invalid floating constant `{text}`"),
+            None,
+        )
+    };
     let b = text.as_bytes();
     let mut i = 0;
     let mut mantissa_digits = 0;
@@ -171,11 +212,20 @@ fn float(text: &str) -> Result<f32, LitError> {
                 Some("drop the `l` suffix; floating constants are `float`"),
             ));
         }
-        _ => return Err(LitError { message: format!("invalid suffix `{suffix}` on floating constant `{text}`"), ..invalid() }),
+        _ => {
+            return Err(LitError {
+                message: format!("invalid suffix `{suffix}` on floating constant `{text}`"),
+                ..invalid()
+            });
+        }
     }
     let v: f32 = num.parse().map_err(|_| invalid())?;
     if v.is_infinite() {
-        return Err(err(LitErrorKind::FloatRange, format!("floating constant `{text}` is too large for `float`"), None));
+        return Err(err(
+            LitErrorKind::FloatRange,
+            format!("floating constant `{text}` is too large for `float`"),
+            None,
+        ));
     }
     Ok(v)
 }
@@ -203,7 +253,11 @@ pub fn escape(s: &str) -> Result<(u32, &str), &'static str> {
         return Ok((v, &s[1..]));
     }
     if c.is_digit(8) {
-        let n = s.bytes().take(3).take_while(|b| b.is_ascii_digit() && *b < b'8').count();
+        let n = s
+            .bytes()
+            .take(3)
+            .take_while(|b| b.is_ascii_digit() && *b < b'8')
+            .count();
         let v = u32::from_str_radix(&s[..n], 8).map_err(|_| "bad octal escape")?;
         if v > 255 {
             return Err("octal escape sequence out of range");
@@ -215,7 +269,8 @@ pub fn escape(s: &str) -> Result<(u32, &str), &'static str> {
         if n == 0 {
             return Err("\\x used with no following hex digits");
         }
-        let v = u32::from_str_radix(&s[1..1 + n], 16).map_err(|_| "hex escape sequence out of range")?;
+        let v = u32::from_str_radix(&s[1..1 + n], 16)
+            .map_err(|_| "hex escape sequence out of range")?;
         if v > 255 {
             return Err("hex escape sequence out of range");
         }

@@ -1,7 +1,7 @@
 //! Tokens, the lexer, literals, the AST and the parser.
 pub mod actions;
-pub mod ast_print;
 pub mod ast;
+pub mod ast_print;
 pub mod lexer;
 pub mod literal;
 pub mod parse;

@@ -9,9 +9,9 @@
 //!   limit) ends the parse with what was built so far.
 
 use super::actions::ParseFail;
-use super::ast::{TranslationUnit, MAX_DEPTH};
+use super::ast::{MAX_DEPTH, TranslationUnit};
 use super::token::Token;
-use crate::diag::{codes, Diagnostic, Diags};
+use crate::diag::{Diagnostic, Diags, codes};
 use crate::pp::Tok;
 use crate::source::Span;
 use lalrpop_util::{ErrorRecovery, ParseError};
@@ -26,13 +26,19 @@ lalrpop_util::lalrpop_mod!(
 pub fn parse(toks: &[Tok], diags: &mut Diags) -> TranslationUnit {
     if let Some(span) = too_deep(toks) {
         diags.push(
-            Diagnostic::error(codes::E0203, span, format!("brackets nest deeper than {MAX_DEPTH} levels"))
-                .with_label("nesting limit exceeded here"),
+            Diagnostic::error(
+                codes::E0203,
+                span,
+                format!("brackets nest deeper than {MAX_DEPTH} levels"),
+            )
+            .with_label("nesting limit exceeded here"),
         );
         return TranslationUnit::default();
     }
     let mut errors: Vec<ErrorRecovery<u32, Token, ParseFail>> = vec![];
-    let input = toks.iter().map(|t| Ok::<_, ParseFail>((t.span.lo, t.tok.clone(), t.span.hi)));
+    let input = toks
+        .iter()
+        .map(|t| Ok::<_, ParseFail>((t.span.lo, t.tok.clone(), t.span.hi)));
     let result = grammar::TranslationUnitParser::new().parse(&mut errors, input);
     let end = toks.last().map(|t| t.span.end()).unwrap_or_default();
     // The file ending right after input the lexer or preprocessor rejected is not news.
@@ -73,15 +79,36 @@ fn too_deep(toks: &[Tok]) -> Option<Span> {
 /// `"\";\""` (lalrpop's terminal name) to `` `;` ``, `"\"identifier\""` to `identifier`.
 fn pretty_expected(e: &str) -> String {
     let inner = e.trim_matches('"');
-    let words = ["identifier", "integer constant", "floating constant", "character constant", "string literal"];
-    if words.contains(&inner) { inner.to_string() } else { format!("`{inner}`") }
+    let words = [
+        "identifier",
+        "integer constant",
+        "floating constant",
+        "character constant",
+        "string literal",
+    ];
+    if words.contains(&inner) {
+        inner.to_string()
+    } else {
+        format!("`{inner}`")
+    }
 }
 
 fn expected_list(expected: &[String]) -> Option<String> {
     // Long lists ("any expression or declaration") help nobody; name short ones.
     let shown: Vec<String> = expected
         .iter()
-        .filter(|e| !matches!(e.trim_matches('"'), "invalid token" | "preprocessing number" | "newline" | "line comment" | "block comment" | "#" | "##"))
+        .filter(|e| {
+            !matches!(
+                e.trim_matches('"'),
+                "invalid token"
+                    | "preprocessing number"
+                    | "newline"
+                    | "line comment"
+                    | "block comment"
+                    | "#"
+                    | "##"
+            )
+        })
         .map(|e| pretty_expected(e))
         .collect();
     match shown.len() {
@@ -97,15 +124,22 @@ fn expected_list(expected: &[String]) -> Option<String> {
 
 fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
     match e {
-        ParseError::UnrecognizedToken { token: (lo, tok, hi), expected } => {
+        ParseError::UnrecognizedToken {
+            token: (lo, tok, hi),
+            expected,
+        } => {
             if tok == Token::BadToken {
                 return;
             }
             let span = Span::new(lo, hi);
             let found = tok.describe();
             let d = match expected_list(&expected) {
-                Some(list) => Diagnostic::error(codes::E0201, span, format!("expected {list}, found {found}"))
-                    .with_label(format!("expected {list}")),
+                Some(list) => Diagnostic::error(
+                    codes::E0201,
+                    span,
+                    format!("expected {list}, found {found}"),
+                )
+                .with_label(format!("expected {list}")),
                 None => Diagnostic::error(codes::E0201, span, format!("unexpected {found}"))
                     .with_label("unexpected token"),
             };
@@ -124,18 +158,34 @@ fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
             };
             diags.push(Diagnostic::error(codes::E0202, span, msg).with_label("the file ends here"));
         }
-        ParseError::ExtraToken { token: (lo, tok, hi) } => {
-            diags.push(Diagnostic::error(codes::E0201, Span::new(lo, hi), format!("unexpected {}", tok.describe())));
+        ParseError::ExtraToken {
+            token: (lo, tok, hi),
+        } => {
+            diags.push(Diagnostic::error(
+                codes::E0201,
+                Span::new(lo, hi),
+                format!("unexpected {}", tok.describe()),
+            ));
         }
         ParseError::InvalidToken { location } => {
             // Only lalrpop's built-in lexer produces this; the external stream never does.
-            diags.push(Diagnostic::error(codes::E0201, Span::new(location, location), "invalid token"));
+            diags.push(Diagnostic::error(
+                codes::E0201,
+                Span::new(location, location),
+                "invalid token",
+            ));
         }
-        ParseError::User { error: ParseFail::TooDeep(span) } => {
+        ParseError::User {
+            error: ParseFail::TooDeep(span),
+        } => {
             diags.push(
-                Diagnostic::error(codes::E0203, span, format!("expression or statement nests deeper than {MAX_DEPTH} levels"))
-                    .with_label("nesting limit exceeded here")
-                    .with_help("split it into smaller expressions or functions"),
+                Diagnostic::error(
+                    codes::E0203,
+                    span,
+                    format!("expression or statement nests deeper than {MAX_DEPTH} levels"),
+                )
+                .with_label("nesting limit exceeded here")
+                .with_help("split it into smaller expressions or functions"),
             );
         }
     }
@@ -144,7 +194,7 @@ fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pp::{preprocess, PpOptions};
+    use crate::pp::{PpOptions, preprocess};
     use crate::source::SourceMap;
 
     pub(crate) fn parse_str(src: &str) -> (String, Vec<String>) {
@@ -153,7 +203,10 @@ mod tests {
         let mut d = Diags::new();
         let toks = preprocess(&mut sm, f, &PpOptions::default(), &mut d);
         let tu = parse(&toks, &mut d);
-        let msgs = d.iter().map(|d| format!("{}: {}", d.code, d.message)).collect();
+        let msgs = d
+            .iter()
+            .map(|d| format!("{}: {}", d.code, d.message))
+            .collect();
         (super::super::ast_print::print(&tu, &sm, f), msgs)
     }
 
@@ -170,7 +223,8 @@ mod tests {
 
     #[test]
     fn recovers_from_several_errors() {
-        let (_, msgs) = parse_str("void f(void) { int x = ; x = 1 }\nint g(void) { return 1 + ; }\nint h;\n");
+        let (_, msgs) =
+            parse_str("void f(void) { int x = ; x = 1 }\nint g(void) { return 1 + ; }\nint h;\n");
         assert_eq!(msgs.len(), 3, "{msgs:?}");
         assert!(msgs.iter().all(|m| m.starts_with("E0201")), "{msgs:?}");
     }

@@ -84,7 +84,10 @@ fn quoted(lex: &mut Lexer<Token>, quote: u8) -> Result<String, LexErrorKind> {
         }
     }
     // Unterminated: swallow the rest of the line so the next token starts fresh.
-    let end = bytes.iter().position(|&b| b == b'\n').unwrap_or(bytes.len());
+    let end = bytes
+        .iter()
+        .position(|&b| b == b'\n')
+        .unwrap_or(bytes.len());
     // `end` is at a newline or the end, both char boundaries.
     lex.bump(end);
     Err(LexErrorKind::UnterminatedLiteral)
@@ -154,93 +157,178 @@ pub enum Token {
     Str(Rc<str>),
 
     // ---- keywords ----
-    #[token("auto")] KwAuto,
-    #[token("break")] KwBreak,
-    #[token("case")] KwCase,
-    #[token("char")] KwChar,
-    #[token("const")] KwConst,
-    #[token("continue")] KwContinue,
-    #[token("default")] KwDefault,
-    #[token("do")] KwDo,
-    #[token("double")] KwDouble,
-    #[token("else")] KwElse,
-    #[token("enum")] KwEnum,
-    #[token("extern")] KwExtern,
-    #[token("float")] KwFloat,
-    #[token("for")] KwFor,
-    #[token("goto")] KwGoto,
-    #[token("if")] KwIf,
-    #[token("inline")] KwInline,
-    #[token("int")] KwInt,
-    #[token("long")] KwLong,
-    #[token("register")] KwRegister,
-    #[token("restrict")] KwRestrict,
-    #[token("return")] KwReturn,
-    #[token("short")] KwShort,
-    #[token("signed")] KwSigned,
-    #[token("sizeof")] KwSizeof,
-    #[token("static")] KwStatic,
-    #[token("struct")] KwStruct,
-    #[token("switch")] KwSwitch,
-    #[token("typedef")] KwTypedef,
-    #[token("union")] KwUnion,
-    #[token("unsigned")] KwUnsigned,
-    #[token("void")] KwVoid,
-    #[token("volatile")] KwVolatile,
-    #[token("while")] KwWhile,
-    #[token("_Bool")] KwBool,
-    #[token("_Complex")] KwComplex,
-    #[token("_Imaginary")] KwImaginary,
+    #[token("auto")]
+    KwAuto,
+    #[token("break")]
+    KwBreak,
+    #[token("case")]
+    KwCase,
+    #[token("char")]
+    KwChar,
+    #[token("const")]
+    KwConst,
+    #[token("continue")]
+    KwContinue,
+    #[token("default")]
+    KwDefault,
+    #[token("do")]
+    KwDo,
+    #[token("double")]
+    KwDouble,
+    #[token("else")]
+    KwElse,
+    #[token("enum")]
+    KwEnum,
+    #[token("extern")]
+    KwExtern,
+    #[token("float")]
+    KwFloat,
+    #[token("for")]
+    KwFor,
+    #[token("goto")]
+    KwGoto,
+    #[token("if")]
+    KwIf,
+    #[token("inline")]
+    KwInline,
+    #[token("int")]
+    KwInt,
+    #[token("long")]
+    KwLong,
+    #[token("register")]
+    KwRegister,
+    #[token("restrict")]
+    KwRestrict,
+    #[token("return")]
+    KwReturn,
+    #[token("short")]
+    KwShort,
+    #[token("signed")]
+    KwSigned,
+    #[token("sizeof")]
+    KwSizeof,
+    #[token("static")]
+    KwStatic,
+    #[token("struct")]
+    KwStruct,
+    #[token("switch")]
+    KwSwitch,
+    #[token("typedef")]
+    KwTypedef,
+    #[token("union")]
+    KwUnion,
+    #[token("unsigned")]
+    KwUnsigned,
+    #[token("void")]
+    KwVoid,
+    #[token("volatile")]
+    KwVolatile,
+    #[token("while")]
+    KwWhile,
+    #[token("_Bool")]
+    KwBool,
+    #[token("_Complex")]
+    KwComplex,
+    #[token("_Imaginary")]
+    KwImaginary,
 
     // ---- punctuators ----
-    #[token("[")] LBracket,
-    #[token("]")] RBracket,
-    #[token("(")] LParen,
-    #[token(")")] RParen,
-    #[token("{")] LBrace,
-    #[token("}")] RBrace,
-    #[token(".")] Dot,
-    #[token("->")] Arrow,
-    #[token("++")] PlusPlus,
-    #[token("--")] MinusMinus,
-    #[token("&")] Amp,
-    #[token("*")] Star,
-    #[token("+")] Plus,
-    #[token("-")] Minus,
-    #[token("~")] Tilde,
-    #[token("!")] Bang,
-    #[token("/")] Slash,
-    #[token("%")] Percent,
-    #[token("<<")] Shl,
-    #[token(">>")] Shr,
-    #[token("<")] Lt,
-    #[token(">")] Gt,
-    #[token("<=")] Le,
-    #[token(">=")] Ge,
-    #[token("==")] EqEq,
-    #[token("!=")] Ne,
-    #[token("^")] Caret,
-    #[token("|")] Pipe,
-    #[token("&&")] AndAnd,
-    #[token("||")] OrOr,
-    #[token("?")] Question,
-    #[token(":")] Colon,
-    #[token(";")] Semi,
-    #[token("...")] Ellipsis,
-    #[token("=")] Assign,
-    #[token("*=")] StarEq,
-    #[token("/=")] SlashEq,
-    #[token("%=")] PercentEq,
-    #[token("+=")] PlusEq,
-    #[token("-=")] MinusEq,
-    #[token("<<=")] ShlEq,
-    #[token(">>=")] ShrEq,
-    #[token("&=")] AmpEq,
-    #[token("^=")] CaretEq,
-    #[token("|=")] PipeEq,
-    #[token(",")] Comma,
-    #[token("#")] Hash,
-    #[token("##")] HashHash,
+    #[token("[")]
+    LBracket,
+    #[token("]")]
+    RBracket,
+    #[token("(")]
+    LParen,
+    #[token(")")]
+    RParen,
+    #[token("{")]
+    LBrace,
+    #[token("}")]
+    RBrace,
+    #[token(".")]
+    Dot,
+    #[token("->")]
+    Arrow,
+    #[token("++")]
+    PlusPlus,
+    #[token("--")]
+    MinusMinus,
+    #[token("&")]
+    Amp,
+    #[token("*")]
+    Star,
+    #[token("+")]
+    Plus,
+    #[token("-")]
+    Minus,
+    #[token("~")]
+    Tilde,
+    #[token("!")]
+    Bang,
+    #[token("/")]
+    Slash,
+    #[token("%")]
+    Percent,
+    #[token("<<")]
+    Shl,
+    #[token(">>")]
+    Shr,
+    #[token("<")]
+    Lt,
+    #[token(">")]
+    Gt,
+    #[token("<=")]
+    Le,
+    #[token(">=")]
+    Ge,
+    #[token("==")]
+    EqEq,
+    #[token("!=")]
+    Ne,
+    #[token("^")]
+    Caret,
+    #[token("|")]
+    Pipe,
+    #[token("&&")]
+    AndAnd,
+    #[token("||")]
+    OrOr,
+    #[token("?")]
+    Question,
+    #[token(":")]
+    Colon,
+    #[token(";")]
+    Semi,
+    #[token("...")]
+    Ellipsis,
+    #[token("=")]
+    Assign,
+    #[token("*=")]
+    StarEq,
+    #[token("/=")]
+    SlashEq,
+    #[token("%=")]
+    PercentEq,
+    #[token("+=")]
+    PlusEq,
+    #[token("-=")]
+    MinusEq,
+    #[token("<<=")]
+    ShlEq,
+    #[token(">>=")]
+    ShrEq,
+    #[token("&=")]
+    AmpEq,
+    #[token("^=")]
+    CaretEq,
+    #[token("|=")]
+    PipeEq,
+    #[token(",")]
+    Comma,
+    #[token("#")]
+    Hash,
+    #[token("##")]
+    HashHash,
 
     /// Stands in for input the lexer rejected, so the parser can recover (the lexer has
     /// already reported the error).
@@ -252,34 +340,99 @@ impl Token {
     pub fn fixed_text(&self) -> Option<&'static str> {
         use Token::*;
         Some(match self {
-            KwAuto => "auto", KwBreak => "break", KwCase => "case", KwChar => "char",
-            KwConst => "const", KwContinue => "continue", KwDefault => "default", KwDo => "do",
-            KwDouble => "double", KwElse => "else", KwEnum => "enum", KwExtern => "extern",
-            KwFloat => "float", KwFor => "for", KwGoto => "goto", KwIf => "if",
-            KwInline => "inline", KwInt => "int", KwLong => "long", KwRegister => "register",
-            KwRestrict => "restrict", KwReturn => "return", KwShort => "short",
-            KwSigned => "signed", KwSizeof => "sizeof", KwStatic => "static",
-            KwStruct => "struct", KwSwitch => "switch", KwTypedef => "typedef",
-            KwUnion => "union", KwUnsigned => "unsigned", KwVoid => "void",
-            KwVolatile => "volatile", KwWhile => "while", KwBool => "_Bool",
-            KwComplex => "_Complex", KwImaginary => "_Imaginary",
-            LBracket => "[", RBracket => "]", LParen => "(", RParen => ")", LBrace => "{",
-            RBrace => "}", Dot => ".", Arrow => "->", PlusPlus => "++", MinusMinus => "--",
-            Amp => "&", Star => "*", Plus => "+", Minus => "-", Tilde => "~", Bang => "!",
-            Slash => "/", Percent => "%", Shl => "<<", Shr => ">>", Lt => "<", Gt => ">",
-            Le => "<=", Ge => ">=", EqEq => "==", Ne => "!=", Caret => "^", Pipe => "|",
-            AndAnd => "&&", OrOr => "||", Question => "?", Colon => ":", Semi => ";",
-            Ellipsis => "...", Assign => "=", StarEq => "*=", SlashEq => "/=",
-            PercentEq => "%=", PlusEq => "+=", MinusEq => "-=", ShlEq => "<<=",
-            ShrEq => ">>=", AmpEq => "&=", CaretEq => "^=", PipeEq => "|=", Comma => ",",
-            Hash => "#", HashHash => "##",
+            KwAuto => "auto",
+            KwBreak => "break",
+            KwCase => "case",
+            KwChar => "char",
+            KwConst => "const",
+            KwContinue => "continue",
+            KwDefault => "default",
+            KwDo => "do",
+            KwDouble => "double",
+            KwElse => "else",
+            KwEnum => "enum",
+            KwExtern => "extern",
+            KwFloat => "float",
+            KwFor => "for",
+            KwGoto => "goto",
+            KwIf => "if",
+            KwInline => "inline",
+            KwInt => "int",
+            KwLong => "long",
+            KwRegister => "register",
+            KwRestrict => "restrict",
+            KwReturn => "return",
+            KwShort => "short",
+            KwSigned => "signed",
+            KwSizeof => "sizeof",
+            KwStatic => "static",
+            KwStruct => "struct",
+            KwSwitch => "switch",
+            KwTypedef => "typedef",
+            KwUnion => "union",
+            KwUnsigned => "unsigned",
+            KwVoid => "void",
+            KwVolatile => "volatile",
+            KwWhile => "while",
+            KwBool => "_Bool",
+            KwComplex => "_Complex",
+            KwImaginary => "_Imaginary",
+            LBracket => "[",
+            RBracket => "]",
+            LParen => "(",
+            RParen => ")",
+            LBrace => "{",
+            RBrace => "}",
+            Dot => ".",
+            Arrow => "->",
+            PlusPlus => "++",
+            MinusMinus => "--",
+            Amp => "&",
+            Star => "*",
+            Plus => "+",
+            Minus => "-",
+            Tilde => "~",
+            Bang => "!",
+            Slash => "/",
+            Percent => "%",
+            Shl => "<<",
+            Shr => ">>",
+            Lt => "<",
+            Gt => ">",
+            Le => "<=",
+            Ge => ">=",
+            EqEq => "==",
+            Ne => "!=",
+            Caret => "^",
+            Pipe => "|",
+            AndAnd => "&&",
+            OrOr => "||",
+            Question => "?",
+            Colon => ":",
+            Semi => ";",
+            Ellipsis => "...",
+            Assign => "=",
+            StarEq => "*=",
+            SlashEq => "/=",
+            PercentEq => "%=",
+            PlusEq => "+=",
+            MinusEq => "-=",
+            ShlEq => "<<=",
+            ShrEq => ">>=",
+            AmpEq => "&=",
+            CaretEq => "^=",
+            PipeEq => "|=",
+            Comma => ",",
+            Hash => "#",
+            HashHash => "##",
             _ => return None,
         })
     }
 
     /// True for keywords.
     pub fn is_keyword(&self) -> bool {
-        self.fixed_text().is_some_and(|t| t.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_'))
+        self.fixed_text()
+            .is_some_and(|t| t.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_'))
     }
 
     /// The identifier spelling of an identifier or keyword (macro names may be keywords).

@@ -1,0 +1,144 @@
+//! Struct types: tags and their scopes, definitions, member layout.
+
+use super::decl::{Ctx, DeclTy};
+use super::types::{Field, StructDef, StructId, Ty, align_to};
+use super::{Checker, LOCAL_MEMORY_BYTES};
+use crate::diag::{Diagnostic, codes};
+use crate::source::Span;
+use crate::syntax::ast;
+use std::rc::Rc;
+
+impl Checker<'_> {
+    // ---------------------------------------------------------------- structs
+
+    pub(super) fn struct_spec(&mut self, s: &ast::StructSpec) -> Ty {
+        let Some(fields) = &s.fields else {
+            let Some(tag) = &s.tag else { return Ty::Error };
+            if let Some(id) = self.tags.iter().rev().find_map(|t| t.get(&tag.name)) {
+                return Ty::Struct(*id);
+            }
+            return Ty::Struct(self.new_struct(Some(tag.name.clone()), tag.span));
+        };
+        let id = match &s.tag {
+            Some(tag) => match self.tags.last().and_then(|t| t.get(&tag.name)).copied() {
+                Some(id) if self.prog.structs.get(id).complete => {
+                    let prev = self.prog.structs.get(id).span;
+                    self.push(
+                        Diagnostic::error(
+                            codes::E1002,
+                            tag.span,
+                            format!("redefinition of `struct {}`", tag.name),
+                        )
+                        .with_secondary(prev, "previous definition here"),
+                    );
+                    return Ty::Struct(id);
+                }
+                Some(id) => id,
+                None => self.new_struct(Some(tag.name.clone()), tag.span),
+            },
+            None => self.new_struct(None, s.span),
+        };
+        self.define_fields(id, fields, s.span);
+        Ty::Struct(id)
+    }
+
+    pub(super) fn new_struct(&mut self, tag: Option<Rc<str>>, span: Span) -> StructId {
+        let id = StructId(self.prog.structs.defs.len() as u32);
+        self.prog.structs.defs.push(StructDef {
+            tag: tag.clone(),
+            fields: vec![],
+            size: 0,
+            align: 1,
+            complete: false,
+            span,
+        });
+        if let (Some(t), Some(scope)) = (tag, self.tags.last_mut()) {
+            scope.insert(t, id);
+        }
+        id
+    }
+
+    pub(super) fn define_fields(&mut self, id: StructId, decls: &[ast::FieldDecl], span: Span) {
+        let mut fields: Vec<Field> = vec![];
+        let (mut size, mut align) = (0u32, 1u32);
+        for fd in decls {
+            if fd.specs.items.is_empty() {
+                continue; // a recovered syntax error
+            }
+            let base = self.specs(&fd.specs, Ctx::Field);
+            for d in &fd.declarators {
+                let Some(name) = &d.name else { continue };
+                let (ty, konst) = match self.declarator_ty(&base.ty, base.konst, d) {
+                    DeclTy::Object {
+                        unsized_array: true,
+                        ..
+                    } => {
+                        self.err(
+                            codes::E1015,
+                            d.span,
+                            "flexible array members are not supported",
+                        );
+                        (Ty::Error, false)
+                    }
+                    DeclTy::Object { ty, konst, .. } => (ty, konst),
+                    DeclTy::Func { .. } => {
+                        self.err(
+                            codes::E1028,
+                            d.span,
+                            format!("member `{}` declared as a function", name.name),
+                        );
+                        (Ty::Error, false)
+                    }
+                };
+                if !ty.is_error() && !self.prog.structs.is_complete(&ty) {
+                    self.err(
+                        codes::E1028,
+                        name.span,
+                        format!(
+                            "member `{}` has incomplete type `{}`",
+                            name.name,
+                            self.ty_name(&ty)
+                        ),
+                    );
+                    continue;
+                }
+                if let Some(prev) = fields.iter().find(|f| f.name == name.name) {
+                    let prev = prev.span;
+                    self.push(
+                        Diagnostic::error(
+                            codes::E1028,
+                            name.span,
+                            format!("duplicate member `{}`", name.name),
+                        )
+                        .with_secondary(prev, "first declared here"),
+                    );
+                    continue;
+                }
+                let (fs, fa) = (self.prog.structs.size(&ty), self.prog.structs.align(&ty));
+                let offset = align_to(size, fa);
+                size = offset.saturating_add(fs);
+                align = align.max(fa);
+                fields.push(Field {
+                    name: name.name.clone(),
+                    ty,
+                    konst,
+                    offset,
+                    span: name.span,
+                });
+            }
+        }
+        if decls.is_empty() {
+            self.err(codes::E1028, span, "a struct must have at least one member");
+        }
+        let size = align_to(size, align);
+        if size > LOCAL_MEMORY_BYTES {
+            self.err(codes::E2005, span, format!("struct is {size} bytes, more than the {LOCAL_MEMORY_BYTES} bytes of local memory"));
+        }
+        let def = &mut self.prog.structs.defs[id.0 as usize];
+        def.fields = fields;
+        def.size = size;
+        def.align = align;
+        def.complete = true;
+        def.span = span;
+    }
+}
