@@ -46,11 +46,11 @@ fn to_codespan(d: &Diagnostic, sm: &SourceMap) -> cs::Diagnostic<crate::source::
             }
             if names.len() > 1 {
                 let chain: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-                notes.push(format!("in expansion of macro {}", chain.join(" -> ")));
+                notes.push(format!("note: in expansion of macro {}", chain.join(" -> ")));
             }
         }
     }
-    notes.extend(d.notes.iter().cloned());
+    notes.extend(d.notes.iter().map(|n| format!("note: {n}")));
     notes.extend(d.help.iter().map(|h| format!("help: {h}")));
     cs::Diagnostic::new(sev)
         .with_code(d.code.0)

@@ -78,13 +78,13 @@ impl Checker<'_> {
                             codes::E1003,
                             span,
                             format!(
-                                "{} `{}` to `{}` discards the `const` qualifier",
-                                ctx.what(),
+                                "conversion from `{}` to `{}` discards the `const` qualifier",
                                 self.ty_name(&from),
                                 self.ty_name(to)
                             ),
                         )
-                        .with_label("points to const data"),
+                        .with_label("points to const data")
+                        .with_note(format!("while {}", ctx.what())),
                     );
                     return Expr::error(span);
                 }

@@ -178,9 +178,11 @@ impl<'a> Checker<'a> {
         for scope in &self.scopes {
             for k in scope.keys() {
                 let d = edit_distance(name, k);
+                // Ties go to the alphabetically first name: HashMap order must not leak into
+                // the output.
                 if d > 0
                     && d <= 2.max(name.len() / 3)
-                    && best.as_ref().is_none_or(|(bd, _)| d < *bd)
+                    && best.as_ref().is_none_or(|(bd, bk)| (d, k) < (*bd, bk))
                 {
                     best = Some((d, k.clone()));
                 }
