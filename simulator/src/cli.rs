@@ -180,6 +180,10 @@ pub struct Args {
     /// simtrax's icache area tables (accepted for compatibility).
     #[arg(long = "icacheparams", value_name = "FILE", hide = true)]
     pub icacheparams: Option<PathBuf>,
+    /// Measure the simulator's own speed (built-in programs, timing and functional modes)
+    /// and print a table; needs no kernel.
+    #[arg(long)]
+    pub bench: bool,
     /// More detail in the report.
     #[arg(long)]
     pub verbose: bool,

@@ -7,6 +7,7 @@
 //! * [`report`], [`profile`]: what a run reports.
 //! * [`output`]: framebuffer to PNG/PPM.
 
+pub mod bench;
 pub mod cli;
 pub mod config;
 pub mod functional;

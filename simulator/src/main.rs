@@ -4,7 +4,8 @@ use clap::Parser;
 
 fn main() {
     let args = traxsim::cli::Args::parse();
-    if let Err(msg) = traxsim::run::run(&args) {
+    let result = if args.bench { traxsim::bench::run(args.sim_threads.max(2)) } else { traxsim::run::run(&args) };
+    if let Err(msg) = result {
         eprintln!("{}", msg.trim_end());
         std::process::exit(1);
     }

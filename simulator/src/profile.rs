@@ -61,7 +61,7 @@ impl Profile {
     /// From a timed run.
     pub fn timing(p: &Program, r: &TimingResult) -> Profile {
         let t = r.total();
-        let rows = (0..p.insts.len()).map(|pc| Row { execs: t.pc_exec[pc], stalls: t.pc_stall[pc] }).collect();
+        let rows = (0..p.insts.len()).map(|pc| Row { execs: t.pc_exec[pc], stalls: std::array::from_fn(|k| t.pc_stall[k][pc]) }).collect();
         Profile::build(p, rows, true)
     }
     /// From a functional run (executions only).

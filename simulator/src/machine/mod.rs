@@ -15,7 +15,6 @@ use crate::machine::fault::LoadError;
 use std::io::Write;
 use std::sync::Arc;
 use thread::Thread;
-use trax_isa::opcode::Kind;
 use trax_isa::{MachInst, Program, regs};
 
 pub use exec::{Outcome, execute};
@@ -126,13 +125,17 @@ pub struct Machine {
     pub shared: Shared,
     /// Shape and limits.
     pub config: MachineConfig,
+    /// Register-file entries the program can touch (the highest index it names, the
+    /// hard-wired ones and the declared ones, + 1): per-thread arrays are this long rather
+    /// than `--num-regs`, which keeps the hot state of many threads in the host's caches.
+    pub live_regs: usize,
 }
 
 impl Machine {
     /// Build the machine: check the program against the configuration, copy the data
     /// segment into every local store, and point every thread at instruction 0.
     pub fn new(program: Arc<Program>, gmem: Vec<u32>, config: MachineConfig, out: Box<dyn Write + Send>) -> Result<Machine, LoadError> {
-        check_program(&program, &config)?;
+        let live_regs = check_program(&program, &config)?;
         let total = config.total_threads();
         let mut threads = Vec::with_capacity(total);
         let mut gid = 0u32;
@@ -140,7 +143,7 @@ impl Machine {
             for tm in 0..config.num_tms {
                 for tp in 0..config.threads_per_tm {
                     let global_tm = tm + config.num_tms * l2;
-                    threads.push(Thread::new(gid, global_tm, tp, l2, config.num_regs, &program.data));
+                    threads.push(Thread::new(gid, global_tm, tp, l2, live_regs, &program.data));
                     gid += 1;
                 }
             }
@@ -154,7 +157,7 @@ impl Machine {
             sp_reg: program.reg_index("$sp"),
             stack_limit: program.data.len() as u32,
         };
-        Ok(Machine { code: program.insts.clone(), program, threads, shared, config })
+        Ok(Machine { code: program.insts.clone(), program, threads, shared, config, live_regs })
     }
 
     /// Execute one instruction of thread `t` (at its current PC).
@@ -174,28 +177,24 @@ impl Machine {
     }
 }
 
-/// Refuse programs that use more registers than the machine has.
-fn check_program(p: &Program, c: &MachineConfig) -> Result<(), LoadError> {
+/// Refuse programs that use more registers than the machine has; return how many register
+/// entries the program can touch.
+fn check_program(p: &Program, c: &MachineConfig) -> Result<usize, LoadError> {
     if p.reg_names.len() > c.num_regs {
         return Err(LoadError::TooManyRegisters { declared: p.reg_names.len(), num_regs: c.num_regs });
     }
+    let mut live = p.reg_names.len();
     for (pc, inst) in p.insts.iter().enumerate() {
         let info = inst.op.info();
-        let mut a = 0;
-        for k in info.shape.kinds {
-            let reg = match k {
-                Kind::RegIdx => Some(inst.args[a]),
-                Kind::Mem => Some(inst.args[a + 1]),
-                Kind::Def | Kind::Use | Kind::UseDef | Kind::Link => Some(inst.args[a]),
-                _ => None,
-            };
-            if let Some(r) = reg {
-                if r < 0 || r as usize >= c.num_regs {
-                    return Err(LoadError::RegisterOutOfRange { pc, reg: r, num_regs: c.num_regs, text: p.inst_text(pc) });
-                }
+        // explicit and implicit registers (HI, LO, the link register)
+        let (uses, defs) = (info.uses(&inst.args), info.defs(&inst.args));
+        for &r in uses.as_slice().iter().chain(defs.as_slice()) {
+            if r as usize >= c.num_regs {
+                return Err(LoadError::RegisterOutOfRange { pc, reg: r as i32, num_regs: c.num_regs, text: p.inst_text(pc) });
             }
-            a += k.arg_count();
+            live = live.max(r as usize + 1);
         }
     }
-    Ok(())
+    // PRINT of any declared register and MOV of the id registers stay in range
+    Ok(live.max(regs::L2ID as usize + 1))
 }

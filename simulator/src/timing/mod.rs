@@ -197,7 +197,7 @@ impl Workers {
 
 /// Run every thread of `m` on the cycle-level model with `params`.
 pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<TimingResult, Fault> {
-    let pcinfo = decode::decode(&m.code, &params, m.config.num_regs as u16);
+    let pcinfo = decode::decode(&m.code, &params, m.live_regs as u16);
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
     let n_tms = (cfg.num_tms * cfg.num_l2s) as usize;
@@ -208,7 +208,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     let mut next_tm = 0;
     for h in 0..hosts {
         let count = n_tms / hosts + usize::from(h < n_tms % hosts);
-        let tms: Vec<Tm> = (next_tm..next_tm + count).map(|k| Tm::new(k, k * tpt, tpt, cfg.num_regs, &params, m.code.len())).collect();
+        let tms: Vec<Tm> = (next_tm..next_tm + count).map(|k| Tm::new(k, k * tpt, tpt, m.live_regs, &params, m.code.len())).collect();
         parts.push(Part {
             tms,
             deferred: (0..count).map(|_| Deferred::default()).collect(),

@@ -51,8 +51,10 @@ pub struct TmStats {
     pub per_opcode: Vec<u64>,
     /// Issues per instruction.
     pub pc_exec: Vec<u64>,
-    /// Stall thread-cycles per instruction and kind (charged to the instruction waiting).
-    pub pc_stall: Vec<[u64; STALL_KINDS]>,
+    /// Stall thread-cycles per kind and instruction (charged to the instruction waiting).
+    /// One array per kind: the issue loop adds to one kind at a time, mostly the same few
+    /// instructions, so each array stays small and hot.
+    pub pc_stall: [Vec<u64>; STALL_KINDS],
     /// Stall thread-cycles per kind.
     pub stall: [u64; STALL_KINDS],
     /// Operand stall thread-cycles by the opcode that produced the awaited operand.
@@ -73,7 +75,7 @@ impl TmStats {
             nops: 0,
             per_opcode: vec![0; OPCODES.len()],
             pc_exec: vec![0; code_len],
-            pc_stall: vec![[0; STALL_KINDS]; code_len],
+            pc_stall: std::array::from_fn(|_| vec![0; code_len]),
             stall: [0; STALL_KINDS],
             data_by_producer: vec![0; OPCODES.len()],
             conflict_by_opcode: vec![0; OPCODES.len()],
@@ -96,9 +98,9 @@ impl TmStats {
             self.per_opcode[pi.inst.op as usize] += n;
             self.unit_issued[pi.unit as usize] += n;
             if pi.special == super::decode::Special::Nop { self.nops += n } else { self.issued += n }
-            self.conflict_by_opcode[pi.inst.op as usize] += self.pc_stall[pc][Stall::Unit as usize];
+            self.conflict_by_opcode[pi.inst.op as usize] += self.pc_stall[Stall::Unit as usize][pc];
             for k in 0..STALL_KINDS {
-                self.stall[k] += self.pc_stall[pc][k];
+                self.stall[k] += self.pc_stall[k][pc];
             }
         }
     }
@@ -113,9 +115,7 @@ impl TmStats {
         add(&mut self.conflict_by_opcode, &o.conflict_by_opcode);
         add(&mut self.unit_issued, &o.unit_issued);
         for (a, b) in self.pc_stall.iter_mut().zip(&o.pc_stall) {
-            for k in 0..STALL_KINDS {
-                a[k] += b[k];
-            }
+            add(a, b);
         }
         for k in 0..STALL_KINDS {
             self.stall[k] += o.stall[k];

@@ -175,6 +175,8 @@ pub struct Tm {
     nregs: usize,
     /// Per-thread state.
     pub state: Vec<TState>,
+    /// Per thread: a copy of its PC (the fetch loop reads it without touching the thread).
+    pc: Vec<u32>,
     /// When the thread's current wait began.
     since: Vec<u64>,
     /// Cycle of the thread's last issue.
@@ -197,6 +199,10 @@ pub struct Tm {
     /// The cycle every thread had reached HALT.
     pub halt_cycle: Option<u64>,
     unit_used: [u32; Unit::COUNT],
+    /// Scratch lists reused every cycle (threads refused by a busy bank, threads whose
+    /// instruction-cache bank was full), so the cycle loop allocates nothing.
+    busy: Vec<u32>,
+    skipped: Vec<u32>,
     fetch_used: Vec<u8>,
     /// Per thread: the first fetch-port slot of its instruction cache (`(t mod icaches) x banks`).
     icache_base: Vec<u32>,
@@ -217,6 +223,7 @@ impl Tm {
             n,
             nregs: nregs + 1,
             state: vec![TState::Fetch; n],
+            pc: vec![0; n],
             since: vec![0; n],
             last_issue: vec![u64::MAX; n],
             last_pc: vec![0; n],
@@ -229,6 +236,8 @@ impl Tm {
             halted: 0,
             halt_cycle: None,
             unit_used: [0; Unit::COUNT],
+            busy: Vec::new(),
+            skipped: Vec::new(),
             fetch_used: vec![0; (params.icaches * params.icache_banks) as usize],
             icache_base: (0..n as u32).map(|t| (t % params.icaches) * params.icache_banks).collect(),
             bank_mask: params.icache_banks.is_power_of_two().then(|| params.icache_banks - 1),
@@ -268,7 +277,7 @@ impl Tm {
     #[inline]
     fn count_stall(&mut self, kind: Stall, pc: u32, cycles: u64) {
         if cycles > 0 {
-            self.stats.pc_stall[pc as usize][kind as usize] += cycles;
+            self.stats.pc_stall[kind as usize][pc as usize] += cycles;
         }
     }
 
@@ -319,14 +328,13 @@ impl Tm {
         while units != 0 {
             let u = units.trailing_zeros() as usize;
             units &= units - 1;
-            let mut busy: Vec<u32> = Vec::new();
             while self.unit_used[u] < ctx.params.width[u] {
                 let Some(t) = self.ready_q[u].pop_front() else { break };
                 if !self.issue(t as usize, c, ctx, threads, env)? {
-                    busy.push(t);
+                    self.busy.push(t);
                 }
             }
-            for t in busy.into_iter().rev() {
+            while let Some(t) = self.busy.pop() {
                 self.ready_q[u].push_front(t);
             }
             if self.ready_q[u].is_empty() {
@@ -336,25 +344,24 @@ impl Tm {
         // fetch, least recently issued first, while ports remain
         let total_ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
         let mut ports = total_ports;
-        let mut skipped: Vec<u32> = Vec::new();
         while ports > 0 && left > 0 {
             left -= 1;
             let t = self.fetch_q.pop_front().unwrap();
-            let pc = threads[t as usize].pc;
+            let pc = self.pc[t as usize];
             let within = match self.bank_mask {
                 Some(m) => pc & m,
                 None => pc % ctx.params.icache_banks,
             };
             let bank = self.icache_base[t as usize] + within;
             if self.fetch_used[bank as usize] >= FETCHES_PER_BANK {
-                skipped.push(t);
+                self.skipped.push(t);
                 continue;
             }
             self.fetch_used[bank as usize] += 1;
             ports -= 1;
             self.fetch(t as usize, c, ctx, threads, env)?;
         }
-        for t in skipped.into_iter().rev() {
+        while let Some(t) = self.skipped.pop() {
             self.fetch_q.push_front(t);
         }
         Ok(())
@@ -362,7 +369,7 @@ impl Tm {
 
     /// Thread `t` got a fetch port in cycle `c`.
     fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv) -> Result<(), Box<Fault>> {
-        let pc = threads[t].pc;
+        let pc = self.pc[t];
         let waited = c - self.since[t];
         self.count_stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
@@ -476,6 +483,7 @@ impl Tm {
         self.stats.pc_exec[pc as usize] += 1;
         self.last_issue[t] = c;
         self.last_pc[t] = pc;
+        self.pc[t] = threads[t].pc;
         self.state[t] = TState::Fetch;
         self.since[t] = c + 1;
         self.fetch_q.push_back(t as u32);
@@ -519,6 +527,7 @@ impl Tm {
 
     /// A `SEM_ACQ` lost its race: thread `t` goes back to it.
     pub fn retry_sem(&mut self, t: usize, pc: u32, npc: u32, threads: &mut [Thread]) {
+        self.pc[t] = pc;
         threads[t].pc = pc;
         threads[t].npc = npc;
         threads[t].executed -= 1;
