@@ -345,6 +345,21 @@ impl Opcode {
     pub fn defs_fcc(self) -> bool {
         self.info().implicit.contains(&Implicit::DefFcc)
     }
+    /// Machine args (simtrax numbering) that simtrax's scoreboard reads *without* waiting for
+    /// them to be ready (`simtrax-isa.md` §8): the divisor of `div` and the index/value
+    /// registers of the global-register and atomic instructions. A compiler must make sure
+    /// these registers were written at least one producer latency earlier. traxsim waits for
+    /// them, so only simtrax shows the hazard.
+    pub fn unawaited_args(self) -> &'static [usize] {
+        match self {
+            Opcode::Div => &[2],
+            Opcode::AtomicInc | Opcode::AtomicDec | Opcode::IncReset | Opcode::GlobalRead => &[1],
+            Opcode::AtomicAdd => &[1, 2],
+            Opcode::Barrier => &[0],
+            Opcode::AtomicFpAdd => &[0, 1],
+            _ => &[],
+        }
+    }
 }
 
 impl OpInfo {

@@ -167,6 +167,8 @@ impl MInst {
 
     /// The regalloc2 operands, in the order [`MInst::map_regs`] consumes allocations.
     pub fn operands(&self, out: &mut Vec<Operand>) {
+        // `reg_reuse_def` names its input by index among this instruction's operands.
+        let start = out.len();
         match self {
             MInst::Op { args, .. } => {
                 for a in args {
@@ -175,7 +177,7 @@ impl MInst {
                         Arg::Use(v) => out.push(Operand::reg_use(*v)),
                         Arg::Tied { def, src } => {
                             out.push(Operand::reg_use(*src));
-                            let idx = out.len() - 1;
+                            let idx = out.len() - 1 - start;
                             out.push(Operand::reg_reuse_def(*def, idx));
                         }
                         Arg::Mem { base, .. } => base_operand(base, out),

@@ -59,6 +59,9 @@ impl FnLower<'_> {
 
     /// Evaluate an expression.
     pub fn value(&mut self, e: &Expr) -> Vec<Value> {
+        // Source positions for the backend's `.loc` lines: the byte position of the
+        // expression's start, plus one (0 means "no position").
+        self.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(e.span.lo.wrapping_add(1)));
         match &e.kind {
             ExprKind::Const(c) => vec![self.constant(*c, &e.ty)],
             ExprKind::Load(p) => {

@@ -45,6 +45,8 @@ pub struct FunctionDef {
     pub name: String,
     /// `static`.
     pub is_static: bool,
+    /// Declared `inline` (the optimiser inlines it at every call).
+    pub is_inline: bool,
     /// Its verified IR.
     pub func: Function,
 }
@@ -111,6 +113,7 @@ pub fn lower(prog: &Program) -> Module {
         functions.push(FunctionDef {
             name: f.name.to_string(),
             is_static: f.is_static,
+            is_inline: f.is_inline,
             func,
         });
     }
@@ -218,7 +221,11 @@ impl fmt::Display for Module {
                     )?;
                 }
             }
-            write!(f, "{}", func.func.display())?;
+            // Source positions (`@xxxx` prefixes) are for the backend's `.loc` lines only; the
+            // printed IR stays free of them.
+            let mut plain = func.func.clone();
+            plain.srclocs.clear();
+            write!(f, "{}", plain.display())?;
         }
         Ok(())
     }

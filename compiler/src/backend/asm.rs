@@ -1,0 +1,130 @@
+//! The assembly file: the canonical preamble, every function, the data objects, and the
+//! closing `.TRaX_INIT:` label, each line printed through the ISA crate's printer
+//! (`isa/src/print.rs`: decimal immediates, `(sym)+N` label arithmetic, one label per line).
+//!
+//! `.file`/`.loc` lines carry source positions: a `.loc` precedes every instruction whose
+//! position differs from the previous one, so traxsim's profile and fault reports name lines.
+
+use super::emit::{PFunc, PInst, POp};
+use super::regs;
+use crate::lower::DataObject;
+use std::collections::HashMap;
+use std::fmt::Write;
+use trax_isa::preamble;
+use trax_isa::syntax::{AsmInst, Data, Expr, Operand, Stmt};
+
+/// Maps a CLIF source location to a file name, line and column.
+pub trait SourcePositions {
+    /// The position of `loc`, if known.
+    fn position(&self, loc: u32) -> Option<(String, u32, u32)>;
+}
+
+/// No source positions (tests).
+pub struct NoPositions;
+
+impl SourcePositions for NoPositions {
+    fn position(&self, _loc: u32) -> Option<(String, u32, u32)> {
+        None
+    }
+}
+
+/// The statement of one instruction.
+pub fn stmt(i: &PInst) -> Stmt {
+    let operands = i
+        .ops
+        .iter()
+        .map(|o| match o {
+            POp::Reg(r) => Operand::Reg(regs::name(*r)),
+            POp::Expr(e) => Operand::Expr(e.clone()),
+            POp::Mem { off, base } => Operand::Mem { off: off.clone(), base: regs::name(*base) },
+        })
+        .collect();
+    Stmt::Inst(AsmInst { op: i.op, operands })
+}
+
+/// Byte size of the data segment with alignment padding, and each object's offset.
+pub fn data_layout(data: &[DataObject]) -> (u32, Vec<u32>) {
+    let mut off = 0u32;
+    let mut offs = vec![];
+    for d in data {
+        let a = d.align.clamp(1, 8);
+        off = off.div_ceil(a) * a;
+        offs.push(off);
+        off += d.size.max(1);
+    }
+    (off, offs)
+}
+
+fn data_stmts(d: &DataObject) -> Vec<Stmt> {
+    let mut bytes = d.init.clone();
+    bytes.resize(d.size.max(1) as usize, 0);
+    if bytes.iter().all(|b| *b == 0) {
+        return vec![Stmt::Data(Data::Space(Expr::Num(bytes.len() as i64)))];
+    }
+    let mut out = vec![];
+    let mut chunks = bytes.chunks_exact(4);
+    let words: Vec<Expr> = chunks.by_ref().map(|c| Expr::Num(i32::from_le_bytes([c[0], c[1], c[2], c[3]]) as i64)).collect();
+    // At most 8 items per line keeps the file readable.
+    for w in words.chunks(8) {
+        out.push(Stmt::Data(Data::Word(w.to_vec())));
+    }
+    let rest: Vec<Expr> = chunks.remainder().iter().map(|b| Expr::Num(*b as i64)).collect();
+    if !rest.is_empty() {
+        out.push(Stmt::Data(Data::Byte(rest)));
+    }
+    out
+}
+
+/// Print the whole program.
+pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String], pos: &dyn SourcePositions) -> String {
+    let mut s = String::new();
+    let (data_size, offs) = data_layout(data);
+    // The stack starts at 8192 unless the data segment needs that room.
+    let stack_top = if data_size <= 4096 { preamble::DEFAULT_STACK_TOP } else { 32768 };
+    s.push_str(&preamble::register_declarations());
+    s.push_str(&preamble::startup(stack_top));
+    let mut files: HashMap<String, u32> = HashMap::new();
+    let mut file_lines = String::new();
+    let mut body = String::new();
+    for f in funcs {
+        for l in &f.entry_labels {
+            let _ = writeln!(body, "{}", Stmt::Label(l.clone()));
+        }
+        let mut last_loc = None;
+        for b in &f.blocks {
+            let _ = writeln!(body, "{}", Stmt::Label(b.label.clone()));
+            for i in &b.insts {
+                if i.loc != 0 {
+                    if let Some((file, line, col)) = pos.position(i.loc) {
+                        let next = files.len() as u32 + 1;
+                        let n = *files.entry(file.clone()).or_insert_with(|| {
+                            let _ = writeln!(file_lines, "{}", Stmt::File { num: Some(next), name: file.clone() });
+                            next
+                        });
+                        if last_loc != Some((n, line, col)) {
+                            let _ = writeln!(body, "{}", Stmt::Loc { file: n, line, col });
+                            last_loc = Some((n, line, col));
+                        }
+                    }
+                }
+                let _ = writeln!(body, "{}", stmt(i));
+            }
+        }
+    }
+    s.push_str(&file_lines);
+    s.push_str(&body);
+    let mut at = 0u32;
+    for (k, d) in data.iter().enumerate() {
+        if offs[k] > at {
+            // Alignment padding belongs to the previous object's label.
+            let _ = writeln!(s, "{}", Stmt::Data(Data::Space(Expr::Num((offs[k] - at) as i64))));
+        }
+        let _ = writeln!(s, "{}", Stmt::Label(data_labels[k].clone()));
+        for st in data_stmts(d) {
+            let _ = writeln!(s, "{st}");
+        }
+        at = offs[k] + d.size.max(1);
+    }
+    let _ = writeln!(s, "{}", preamble::INIT_LABEL);
+    s
+}

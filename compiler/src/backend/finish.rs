@@ -1,0 +1,331 @@
+//! TRaX-aware finishing passes on physical code:
+//!
+//! 1. **Delay slots** (at -O1 and up). Every branch, jump, call and return has one delay slot
+//!    that always executes. Emission leaves a `nop` there; this pass moves into it the latest
+//!    earlier instruction of the same block that the branch does not depend on and that can
+//!    move past everything between (so the program means the same). A `j` whose block offers
+//!    nothing takes a copy of its target's first instruction instead and jumps past it.
+//! 2. **Hazards** simtrax does not protect (simtrax-isa.md §8): `div` reads its divisor and the
+//!    global-register instructions read their index without waiting for them. A forward
+//!    dataflow over the blocks tracks, for every register, how many cycles its last write may
+//!    still be in flight (one cycle per instruction is the fastest the thread can go, so this
+//!    is a safe bound; a call or the function entry leaves every register unknown). Where an
+//!    unprotected read could see a pending write, `move $at, rX` goes first: it waits for rX,
+//!    so the dangerous instruction issues after rX is ready. This runs last, so no later pass
+//!    moves the guard away.
+
+use super::emit::{PBlock, PFunc, PInst, POp};
+use super::latency::Latencies;
+use std::collections::HashMap;
+use trax_isa::opcode::{Flow, Opcode};
+use trax_isa::regs::{abi, Reg};
+use trax_isa::syntax::Expr;
+use trax_isa::Unit;
+
+/// Run the finishing passes on one function.
+pub fn finish(f: &mut PFunc, lat: &Latencies, optimize: bool) {
+    if optimize {
+        fill_delay_slots(f);
+    }
+    guard_hazards(f, lat);
+}
+
+/// How an instruction touches memory or the outside world, for ordering.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MemKind {
+    /// Registers only.
+    None,
+    /// Reads the local store.
+    LocalLoad,
+    /// Writes the local store.
+    LocalStore,
+    /// Reads global memory.
+    GlobalLoad,
+    /// Writes global memory.
+    GlobalStore,
+    /// Anything else observable: atomics, barriers, prints, the clock, traps, random numbers.
+    Effect,
+}
+
+/// The memory class of an opcode.
+pub fn mem_kind(op: Opcode) -> MemKind {
+    use Opcode::*;
+    match op {
+        Lw | Lwc1 | Lb | Lbu | Lh | Lhu | Lwl | Lwr => MemKind::LocalLoad,
+        Sw | Swc1 | Sb | Sh | Swl | Swr => MemKind::LocalStore,
+        Load => MemKind::GlobalLoad,
+        Store | AtomicFpAdd => MemKind::GlobalStore,
+        Teq | Rand | Print | Printf | Clock | Halt | Prof => MemKind::Effect,
+        _ if op.unit() == Unit::GlobalRegs => MemKind::Effect,
+        _ => MemKind::None,
+    }
+}
+
+/// Bytes a local-store access covers.
+pub fn access_size(op: Opcode) -> i64 {
+    use Opcode::*;
+    match op {
+        Lb | Lbu | Sb => 1,
+        Lh | Lhu | Sh => 2,
+        _ => 4,
+    }
+}
+
+/// Whether two memory classes must stay in order (`disjoint`: the accesses provably touch
+/// different bytes).
+pub fn mem_conflict(a: MemKind, b: MemKind, disjoint: bool) -> bool {
+    use MemKind::*;
+    match (a, b) {
+        (None, _) | (_, None) => false,
+        (Effect, _) | (_, Effect) => true,
+        (LocalStore, LocalLoad | LocalStore) | (LocalLoad, LocalStore) => !disjoint,
+        (GlobalStore, GlobalLoad | GlobalStore) | (GlobalLoad, GlobalStore) => true,
+        _ => false,
+    }
+}
+
+fn local_slot(i: &PInst) -> Option<(Reg, i64, i64)> {
+    i.ops.iter().find_map(|o| match o {
+        POp::Mem { off: Expr::Num(n), base } => Some((*base, *n, access_size(i.op))),
+        _ => None,
+    })
+}
+
+/// Whether `a` and `b` (in this order, nothing between them considered) must keep their order.
+pub fn depends(a: &PInst, b: &PInst) -> bool {
+    let (ad, au, bd, bu) = (a.defs(), a.uses(), b.defs(), b.uses());
+    if ad.iter().any(|r| bu.contains(r) || bd.contains(r)) || au.iter().any(|r| bd.contains(r)) {
+        return true;
+    }
+    if a.op.flow() != Flow::Next || b.op.flow() != Flow::Next {
+        return true;
+    }
+    // `$sp`-relative accesses at different offsets never overlap: `$sp` only changes in the
+    // prologue and epilogue, which the register dependences already order.
+    let disjoint = match (local_slot(a), local_slot(b)) {
+        (Some((ba, oa, sa)), Some((bb, ob, sb))) if ba == bb && (ba == abi::SP || ba == abi::ZERO) => oa + sa <= ob || ob + sb <= oa,
+        _ => false,
+    };
+    mem_conflict(mem_kind(a.op), mem_kind(b.op), disjoint)
+}
+
+fn is_control(i: &PInst) -> bool {
+    i.op.flow() != Flow::Next
+}
+
+/// How far back the filler looks for a candidate.
+const FILL_WINDOW: usize = 24;
+
+fn fill_delay_slots(f: &mut PFunc) {
+    // Target block index by label, for filling a `j` from its target.
+    let mut k = 0;
+    while k < f.blocks.len() {
+        let mut i = 0;
+        while i < f.blocks[k].insts.len() {
+            let is_slot = i + 1 < f.blocks[k].insts.len() && is_control(&f.blocks[k].insts[i]) && f.blocks[k].insts[i + 1].op == Opcode::Nop;
+            if is_slot {
+                if let Some(c) = candidate(&f.blocks[k].insts, i) {
+                    let inst = f.blocks[k].insts.remove(c);
+                    // The branch moved up by one.
+                    f.blocks[k].insts[i] = inst;
+                    i += 1;
+                    continue;
+                }
+                if f.blocks[k].insts[i].op == Opcode::J {
+                    fill_from_target(f, k, i);
+                }
+            }
+            i += 1;
+        }
+        k += 1;
+    }
+}
+
+/// The latest instruction before the control instruction at `br` that may move into its slot.
+fn candidate(insts: &[PInst], br: usize) -> Option<usize> {
+    let branch = &insts[br];
+    let lo = br.saturating_sub(FILL_WINDOW);
+    let mut c = br;
+    while c > lo {
+        c -= 1;
+        let cand = &insts[c];
+        if is_control(cand) || (c > 0 && is_control(&insts[c - 1])) {
+            // A branch, or an instruction already sitting in a delay slot: stop here.
+            return None;
+        }
+        if cand.op == Opcode::Nop {
+            continue;
+        }
+        let cd = cand.defs();
+        let reads_branch = branch.uses().iter().any(|r| cd.contains(r));
+        // Calls write $ra; what runs in their slot must not read or write it.
+        let touches_link = branch.op.flow() == Flow::Call && (cd.contains(&abi::RA) || cand.uses().contains(&abi::RA));
+        if !reads_branch && !touches_link && mem_kind(cand.op) != MemKind::Effect && insts[c + 1..br].iter().all(|j| !depends(cand, j)) {
+            return Some(c);
+        }
+        if mem_kind(cand.op) == MemKind::Effect {
+            // Nothing earlier moves past an effect either; keep looking is pointless.
+            if insts[c + 1..br].iter().any(|j| mem_kind(j.op) != MemKind::None) {
+                return None;
+            }
+        }
+    }
+    None
+}
+
+/// Fill the slot of the `j` at `blocks[k].insts[i]` with a copy of its target's first
+/// instruction, and jump to the instruction after it (a new label splits the target block).
+fn fill_from_target(f: &mut PFunc, k: usize, i: usize) {
+    let Some(label) = f.blocks[k].insts[i].target().map(str::to_string) else { return };
+    let Some(t) = f.blocks.iter().position(|b| b.label == label) else { return };
+    let Some(first) = f.blocks[t].insts.first().cloned() else { return };
+    // A jump to its own block would split the block holding the jump.
+    if t == k || is_control(&first) || first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 {
+        return;
+    }
+    if mem_kind(first.op) == MemKind::Effect {
+        return;
+    }
+    let new_label = format!("{}.d", label);
+    if !f.blocks.iter().any(|b| b.label == new_label) {
+        let rest = f.blocks[t].insts.split_off(1);
+        f.blocks.insert(t + 1, PBlock { label: new_label.clone(), insts: rest });
+    }
+    // `t + 1` may have shifted block `k` by one.
+    let k = if t < k { k + 1 } else { k };
+    f.blocks[k].insts[i].ops = vec![POp::Expr(Expr::Sym(new_label))];
+    f.blocks[k].insts[i + 1] = first;
+}
+
+// ---- hazards ----------------------------------------------------------------------------------
+
+/// Cycles every register may still be pending where nothing is known (function entry, after
+/// a call): the longest latency of any unit.
+fn unknown(lat: &Latencies) -> u32 {
+    Opcode::all().map(|o| lat.of(o)).max().unwrap_or(16).max(16)
+}
+
+type Pending = HashMap<Reg, u32>;
+
+fn join(into: &mut Pending, from: &Pending) -> bool {
+    let mut changed = false;
+    for (r, &c) in from {
+        let e = into.entry(*r).or_insert(0);
+        if c > *e {
+            *e = c;
+            changed = true;
+        }
+    }
+    changed
+}
+
+/// Advance one cycle.
+fn tick(p: &mut Pending) {
+    p.retain(|_, c| {
+        *c = c.saturating_sub(1);
+        *c > 0
+    });
+}
+
+fn all_pending(lat: &Latencies) -> Pending {
+    (0..trax_isa::regs::abi::CANONICAL_COUNT as Reg).map(|r| (r, unknown(lat))).collect()
+}
+
+/// Walk one block from `state`, inserting guards when `insert`; returns the state at its end.
+fn walk(b: &mut PBlock, mut state: Pending, lat: &Latencies, insert: bool) -> Pending {
+    let mut i = 0;
+    while i < b.insts.len() {
+        let op = b.insts[i].op;
+        let margs = b.insts[i].margs();
+        let risky: Vec<Reg> = op.unawaited_args().iter().map(|&a| margs[a] as Reg).filter(|r| state.contains_key(r)).collect();
+        if !risky.is_empty() && insert {
+            // Guard before the instruction, or before the branch whose delay slot it fills.
+            let at = if i > 0 && is_control(&b.insts[i - 1]) { i - 1 } else { i };
+            for r in &risky {
+                b.insts.insert(at, PInst::new(Opcode::Move, vec![POp::Reg(abi::AT), POp::Reg(*r)], b.insts[i].loc));
+                i += 1;
+            }
+            for r in &risky {
+                state.remove(r);
+            }
+        }
+        let inst = &b.insts[i];
+        tick(&mut state);
+        for r in inst.defs() {
+            let l = lat.of(inst.op);
+            if l > 1 {
+                state.insert(r, l - 1);
+            } else {
+                state.remove(&r);
+            }
+        }
+        if inst.op.flow() == Flow::Call {
+            state = all_pending(lat);
+        }
+        i += 1;
+    }
+    state
+}
+
+fn successors(f: &PFunc, k: usize) -> Vec<usize> {
+    let b = &f.blocks[k];
+    let mut out = vec![];
+    let mut falls = true;
+    for (j, inst) in b.insts.iter().enumerate() {
+        match inst.op.flow() {
+            Flow::Branch | Flow::Jump => {
+                if let Some(t) = inst.target().and_then(|l| f.blocks.iter().position(|x| x.label == l)) {
+                    out.push(t);
+                }
+                // An unconditional jump (as the last control instruction) ends fall-through.
+                if inst.op.flow() == Flow::Jump && j + 2 >= b.insts.len() {
+                    falls = false;
+                }
+            }
+            Flow::JumpReg | Flow::Halt => falls = false,
+            _ => {}
+        }
+    }
+    if falls && k + 1 < f.blocks.len() {
+        out.push(k + 1);
+    }
+    out
+}
+
+fn guard_hazards(f: &mut PFunc, lat: &Latencies) {
+    let n = f.blocks.len();
+    let mut entry: Vec<Option<Pending>> = vec![None; n];
+    entry[0] = Some(all_pending(lat));
+    // Fixed point on block-entry states (values only shrink as cycles pass, so this ends).
+    let mut work: Vec<usize> = vec![0];
+    let mut rounds = 0;
+    while let Some(k) = work.pop() {
+        rounds += 1;
+        if rounds > 100 * n + 100 {
+            break;
+        }
+        let Some(s) = entry[k].clone() else { continue };
+        let mut copy = f.blocks[k].clone();
+        let out = walk(&mut copy, s, lat, false);
+        for t in successors(f, k) {
+            let changed = match &mut entry[t] {
+                Some(e) => join(e, &out),
+                None => {
+                    entry[t] = Some(out.clone());
+                    true
+                }
+            };
+            if changed {
+                work.push(t);
+            }
+        }
+    }
+    for k in 0..n {
+        // Unreachable blocks (only after a trap) need no guards.
+        if let Some(s) = entry[k].clone() {
+            let mut b = std::mem::take(&mut f.blocks[k]);
+            walk(&mut b, s, lat, true);
+            f.blocks[k] = b;
+        }
+    }
+}

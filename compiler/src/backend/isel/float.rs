@@ -1,0 +1,143 @@
+//! Floating-point rules: arithmetic (never fused: TRaX has no `madd.s`, and `a*b+c` must round
+//! twice as IEEE single does), the reciprocal and inverse-square-root patterns, `fabs` by bit
+//! masking (TRaX has no `abs.s`), and int/float conversions, with the unsigned ones expanded
+//! (TRaX converts signed words only).
+//!
+//! The register file is unified, so no `mtc1`/`mfc1` is ever needed: `cvt_s_w` reads the int
+//! bits from any register.
+
+use super::Isel;
+use crate::backend::inst::{Arg, Imm};
+use cranelift_codegen::ir::{types, Inst, InstructionData, Opcode as Op, Value};
+use regalloc2::VReg;
+use trax_isa::opcode::Opcode;
+use trax_isa::regs::abi;
+
+const ONE: u32 = 0x3f80_0000;
+/// 2^31 as an f32.
+const TWO_31: u32 = 0x4f00_0000;
+
+fn imm(k: i32) -> Arg {
+    Arg::Imm(Imm::Num(k))
+}
+
+impl Isel<'_> {
+    pub(super) fn select_float(&mut self, i: Inst, data: InstructionData) {
+        let op = data.opcode();
+        let args: Vec<Value> = self.f.dfg.inst_args(i).to_vec();
+        let res = self.f.dfg.first_result(i);
+        if self.is_alias(res) {
+            return;
+        }
+        let d = self.def(res);
+        match op {
+            Op::Fadd | Op::Fsub | Op::Fmul => {
+                let m = match op {
+                    Op::Fadd => Opcode::AddS,
+                    Op::Fsub => Opcode::SubS,
+                    _ => Opcode::MulS,
+                };
+                let (x, y) = (self.use_arg(args[0]), self.use_arg(args[1]));
+                self.op(m, vec![Arg::Def(d), x, y]);
+            }
+            Op::Fdiv => {
+                let (a, b) = (args[0], args[1]);
+                if self.const_bits(a) == Some(ONE) {
+                    // prio 1: 1 / sqrt(x) -> FPINVSQRT x (computed as 1/sqrtf(x), two roundings,
+                    // exactly what the C expression means)
+                    if let Some((_, InstructionData::Unary { opcode: Op::Sqrt, arg })) = self.producer(b) {
+                        let x = self.use_arg(arg);
+                        self.op(Opcode::FpInvSqrt, vec![Arg::Def(d), x]);
+                        return;
+                    }
+                    // prio 2: 1 / x -> FPINV x (no constant register needed)
+                    let x = self.use_arg(b);
+                    self.op(Opcode::FpInv, vec![Arg::Def(d), x]);
+                    return;
+                }
+                let (x, y) = (self.use_arg(a), self.use_arg(b));
+                self.op(Opcode::DivS, vec![Arg::Def(d), x, y]);
+            }
+            Op::Fneg => {
+                let x = self.use_arg(args[0]);
+                self.op(Opcode::NegS, vec![Arg::Def(d), x]);
+            }
+            Op::Fabs => {
+                // clear the sign bit: shift it out and back in as zero
+                let x = self.use_arg(args[0]);
+                let t = self.temp();
+                self.op(Opcode::Sll, vec![Arg::Def(t), x, imm(1)]);
+                self.op(Opcode::SrlM, vec![Arg::Def(d), Arg::Use(t), imm(1)]);
+            }
+            Op::Fcopysign => {
+                // (x & 0x7fffffff) | (y & 0x80000000)
+                let (x, y) = (self.use_arg(args[0]), self.use_arg(args[1]));
+                let (t, m, s, u) = (self.temp(), self.temp(), self.temp(), self.temp());
+                self.op(Opcode::Sll, vec![Arg::Def(t), x, imm(1)]);
+                self.op(Opcode::SrlM, vec![Arg::Def(m), Arg::Use(t), imm(1)]);
+                self.op(Opcode::SrlM, vec![Arg::Def(s), y, imm(31)]);
+                self.op(Opcode::Sll, vec![Arg::Def(u), Arg::Use(s), imm(31)]);
+                self.op(Opcode::Or, vec![Arg::Def(d), Arg::Use(m), Arg::Use(u)]);
+            }
+            Op::Sqrt => {
+                let x = self.use_arg(args[0]);
+                self.op(Opcode::FpSqrt, vec![Arg::Def(d), x]);
+            }
+            Op::FcvtFromSint => {
+                let x = self.sext32(args[0]);
+                self.op(Opcode::CvtSW, vec![Arg::Def(d), x]);
+            }
+            Op::FcvtFromUint => {
+                if self.ty(args[0]) == types::I8 {
+                    // A zero-extended byte is a non-negative int.
+                    let x = self.use_arg(args[0]);
+                    self.op(Opcode::CvtSW, vec![Arg::Def(d), x]);
+                } else {
+                    self.uint_to_float(args[0], d);
+                }
+            }
+            Op::FcvtToSint | Op::FcvtToSintSat => {
+                // Out of range is undefined in C; trunc_w_s gives INT_MIN there, as x86 does.
+                let x = self.use_arg(args[0]);
+                self.op(Opcode::TruncWS, vec![Arg::Def(d), x]);
+            }
+            Op::FcvtToUint | Op::FcvtToUintSat => self.float_to_uint(args[0], d),
+            Op::Bitcast => self.ice("bitcast between different widths"),
+            _ => self.ice(format!("no rule for `{}`", self.f.dfg.display_inst(i))),
+        }
+    }
+
+    /// `(float)n` for an unsigned `n`: below 2^31 it is the signed conversion; otherwise halve
+    /// `n` keeping the lowest bit as a sticky bit (so rounding to 24 bits is still correct),
+    /// convert, and double. `movn` picks by the sign bit.
+    fn uint_to_float(&mut self, n: Value, d: VReg) {
+        let r = self.reg(n);
+        let t: Vec<VReg> = (0..6).map(|_| self.temp()).collect();
+        let (half, low, sticky, f, f2, neg) = (t[0], t[1], t[2], t[3], t[4], t[5]);
+        let small = self.temp();
+        self.op(Opcode::CvtSW, vec![Arg::Def(small), Arg::Use(r)]);
+        self.op(Opcode::SrlM, vec![Arg::Def(half), Arg::Use(r), imm(1)]);
+        self.op(Opcode::Andi, vec![Arg::Def(low), Arg::Use(r), imm(1)]);
+        self.op(Opcode::Or, vec![Arg::Def(sticky), Arg::Use(half), Arg::Use(low)]);
+        self.op(Opcode::CvtSW, vec![Arg::Def(f), Arg::Use(sticky)]);
+        self.op(Opcode::AddS, vec![Arg::Def(f2), Arg::Use(f), Arg::Use(f)]);
+        self.op(Opcode::Slt, vec![Arg::Def(neg), Arg::Use(r), Arg::Phys(abi::ZERO)]);
+        self.op(Opcode::Movn, vec![Arg::Tied { def: d, src: small }, Arg::Use(f2), Arg::Use(neg)]);
+    }
+
+    /// `(unsigned)x`: below 2^31 the signed truncation; at or above it, truncate `x - 2^31`
+    /// (exact: such floats are integers) and set the top bit. `movf` picks when `x < 2^31`
+    /// is false.
+    fn float_to_uint(&mut self, x: Value, d: VReg) {
+        let r = self.reg(x);
+        let c = self.const_reg(TWO_31);
+        let top = self.const_reg(0x8000_0000);
+        let (lo, diff, hi, hi2) = (self.temp(), self.temp(), self.temp(), self.temp());
+        self.op(Opcode::TruncWS, vec![Arg::Def(lo), Arg::Use(r)]);
+        self.op(Opcode::SubS, vec![Arg::Def(diff), Arg::Use(r), Arg::Use(c)]);
+        self.op(Opcode::TruncWS, vec![Arg::Def(hi), Arg::Use(diff)]);
+        self.op(Opcode::Xor, vec![Arg::Def(hi2), Arg::Use(hi), Arg::Use(top)]);
+        self.op(Opcode::COltS, vec![Arg::Use(r), Arg::Use(c)]);
+        self.op(Opcode::Movf, vec![Arg::Tied { def: d, src: lo }, Arg::Use(hi2), Arg::Phys(abi::FCC0)]);
+    }
+}

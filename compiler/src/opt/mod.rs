@@ -1,0 +1,111 @@
+//! Stage `opt`: the mid-end (`--emit=clif-opt`).
+//!
+//! * `-O0`: nothing (the verified CLIF goes straight to the backend).
+//! * `-O1`: inline functions declared `inline`, promote stack slots to SSA values
+//!   (`mem2reg.rs`), then Cranelift's target-independent passes.
+//! * `-O2` (default): as `-O1`, and inline every small function and every function called once
+//!   (`inline.rs`), so helper-heavy kernels keep their rays and hits in registers.
+//!
+//! Cranelift's passes are replayed one by one with `settings::Flags` only, in the order
+//! `Context::optimize` runs them (dependencies.md §4.1): unreachable-code removal, constant
+//! phis, alias resolution, the egraph pass (GVN, constant folding, LICM, algebraic rewrites,
+//! alias analysis). In debug builds the verifier runs after every pass, and a failure is an
+//! internal compiler error naming the function and the pass.
+
+pub mod inline;
+pub mod mem2reg;
+
+use crate::ice;
+use crate::lower::{self, Module};
+use crate::timing::Timings;
+use cranelift_codegen::control::ControlPlane;
+use cranelift_codegen::ir::Function;
+use cranelift_codegen::settings::Flags;
+use cranelift_codegen::Context;
+
+/// Optimisation level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Default)]
+pub enum OptLevel {
+    /// No optimisation.
+    O0,
+    /// Cranelift's passes, `inline` functions inlined, stack slots promoted.
+    O1,
+    /// Everything, with aggressive inlining.
+    #[default]
+    O2,
+}
+
+impl OptLevel {
+    /// `-O0`, `-O1`, `-O2` (and `-O3`, which is `-O2`).
+    pub fn from_flag(s: &str) -> Option<OptLevel> {
+        match s {
+            "0" => Some(OptLevel::O0),
+            "1" => Some(OptLevel::O1),
+            "2" | "3" => Some(OptLevel::O2),
+            _ => None,
+        }
+    }
+}
+
+fn verify(func: &Function, flags: &Flags, name: &str, pass: &str) {
+    if cfg!(debug_assertions) {
+        if let Err(e) = cranelift_codegen::verify_function(func, flags) {
+            ice!("opt", "the CLIF verifier rejected function `{name}` after pass `{pass}`:\n{e}\n{}", func.display());
+        }
+    }
+}
+
+/// Cranelift's passes on one function, as `Context::optimize` runs them.
+pub fn cranelift_passes(func: &mut Function, name: &str, flags: &Flags) {
+    let mut ctx = Context::for_function(std::mem::replace(func, Function::new()));
+    let mut cp = ControlPlane::default();
+    let check = |r: Result<(), cranelift_codegen::CodegenError>, ctx: &Context, pass: &str| {
+        if let Err(e) = r {
+            ice!("opt", "pass `{pass}` failed on function `{name}`: {e:?}\n{}", ctx.func.display());
+        }
+        verify(&ctx.func, flags, name, pass);
+    };
+    ctx.compute_cfg();
+    ctx.compute_domtree();
+    let r = ctx.eliminate_unreachable_code(flags);
+    check(r, &ctx, "unreachable-code");
+    let r = ctx.remove_constant_phis(flags);
+    check(r, &ctx, "constant-phis");
+    ctx.func.dfg.resolve_all_aliases();
+    verify(&ctx.func, flags, name, "resolve-aliases");
+    let r = ctx.egraph_pass(flags, &mut cp);
+    check(r, &ctx, "egraph");
+    *func = ctx.func;
+}
+
+/// Optimise every function of `m` in place.
+pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
+    if level == OptLevel::O0 {
+        return;
+    }
+    let flags = lower::flags();
+    t.time("inline", || inline::run(m, level, &flags));
+    for f in &mut m.functions {
+        let name = f.name.clone();
+        t.time("mem2reg", || mem2reg::run(&mut f.func));
+        verify(&f.func, &flags, &name, "mem2reg");
+        t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
+    }
+}
+
+/// `--emit=clif-opt`: the functions the backend compiles, after optimisation.
+pub fn print(m: &Module) -> String {
+    let live = inline::live_functions(m);
+    let mut s = String::new();
+    for (i, f) in m.functions.iter().enumerate() {
+        if !live[i] {
+            continue;
+        }
+        s.push_str(&format!("; function u{}:{i} {}\n", lower::NS_FUNCTION, f.name));
+        let mut plain = f.func.clone();
+        plain.srclocs.clear();
+        s.push_str(&plain.display().to_string());
+        s.push('\n');
+    }
+    s
+}
