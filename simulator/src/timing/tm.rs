@@ -51,6 +51,20 @@ pub enum TState {
     Halted,
 }
 
+/// One thread's issue state.
+#[derive(Clone, Copy, Debug)]
+struct ThreadTiming {
+    state: TState,
+    /// A copy of the thread's PC (the fetch loop reads it without touching the thread).
+    pc: u32,
+    /// PC of the last issued instruction (for the issue trace).
+    last_pc: u32,
+    /// When the current wait began.
+    since: u64,
+    /// Cycle of the last issue.
+    last_issue: u64,
+}
+
 /// A global-memory write deferred to the end of the cycle.
 #[derive(Clone, Copy, Debug)]
 pub enum GWrite {
@@ -173,16 +187,9 @@ pub struct Tm {
     /// Threads.
     pub n: usize,
     nregs: usize,
-    /// Per-thread state.
-    pub state: Vec<TState>,
-    /// Per thread: a copy of its PC (the fetch loop reads it without touching the thread).
-    pc: Vec<u32>,
-    /// When the thread's current wait began.
-    since: Vec<u64>,
-    /// Cycle of the thread's last issue.
-    pub last_issue: Vec<u64>,
-    /// PC of the thread's last issued instruction (for the issue trace).
-    pub last_pc: Vec<u32>,
+    /// Per-thread issue state, one record per thread (one cache line holds what the issue
+    /// path touches).
+    th: Vec<ThreadTiming>,
     /// The scoreboard, per thread `nregs + 1` entries (the last is the FP flag): the cycle the
     /// value is ready in the high 48 bits and the opcode that wrote it (for stall attribution)
     /// in the low 16, so the latest operand and its producer come out of one `max`.
@@ -222,11 +229,7 @@ impl Tm {
             first,
             n,
             nregs: nregs + 1,
-            state: vec![TState::Fetch; n],
-            pc: vec![0; n],
-            since: vec![0; n],
-            last_issue: vec![u64::MAX; n],
-            last_pc: vec![0; n],
+            th: vec![ThreadTiming { state: TState::Fetch, pc: 0, last_pc: 0, since: 0, last_issue: u64::MAX }; n],
             reg_ready: vec![0; n * (nregs + 1)],
             fetch_q: (0..n as u32).collect(),
             ready_q: vec![VecDeque::new(); Unit::COUNT],
@@ -319,8 +322,8 @@ impl Tm {
             }
             self.sleepers.pop();
             let pc = threads[t as usize].pc as usize;
-            self.state[t as usize] = TState::Ready;
-            self.since[t as usize] = c;
+            self.th[t as usize].state = TState::Ready;
+            self.th[t as usize].since = c;
             self.push_ready(t, ctx.pcinfo[pc].unit as usize);
         }
         // threads holding an instruction with ready operands, oldest first, per unit
@@ -347,7 +350,7 @@ impl Tm {
         while ports > 0 && left > 0 {
             left -= 1;
             let t = self.fetch_q.pop_front().unwrap();
-            let pc = self.pc[t as usize];
+            let pc = self.th[t as usize].pc;
             let within = match self.bank_mask {
                 Some(m) => pc & m,
                 None => pc % ctx.params.icache_banks,
@@ -369,15 +372,15 @@ impl Tm {
 
     /// Thread `t` got a fetch port in cycle `c`.
     fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv) -> Result<(), Box<Fault>> {
-        let pc = self.pc[t];
-        let waited = c - self.since[t];
+        let pc = self.th[t].pc;
+        let waited = c - self.th[t].since;
         self.count_stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
             return Err(Box::new(Fault::new(FaultKind::PcOutOfRange { pc }, &threads[t], ctx.program)));
         };
         if pi.special == Special::Halt {
-            self.state[t] = TState::Halted;
-            self.since[t] = c;
+            self.th[t].state = TState::Halted;
+            self.th[t].since = c;
             self.halted += 1;
             threads[t].status = crate::machine::thread::ThreadStatus::Halted;
             if self.halted == self.n {
@@ -387,18 +390,18 @@ impl Tm {
         }
         let (ready, prod) = self.operands(t, pi);
         if ready == PENDING {
-            self.state[t] = TState::Pending;
-            self.since[t] = c;
+            self.th[t].state = TState::Pending;
+            self.th[t].since = c;
         } else if ready > c {
             self.count_data_stall(pc, prod, ready - c);
-            self.state[t] = TState::Sleep;
-            self.since[t] = ready;
+            self.th[t].state = TState::Sleep;
+            self.th[t].since = ready;
             self.sleepers.push(Reverse((ready, t as u32)));
         } else {
-            self.since[t] = c;
+            self.th[t].since = c;
             let unit = pi.unit as usize;
             if self.unit_used[unit] >= ctx.params.width[unit] || !self.issue(t, c, ctx, threads, env)? {
-                self.state[t] = TState::Ready;
+                self.th[t].state = TState::Ready;
                 self.push_ready(t as u32, unit);
             }
         }
@@ -429,10 +432,10 @@ impl Tm {
             Outcome::Done => {}
             Outcome::Blocked => {
                 // BARRIER / SEM_ACQ: wait until a global register changes
-                let waited = c - self.since[t];
+                let waited = c - self.th[t].since;
                 self.count_stall(Stall::Unit, pc, waited);
-                self.state[t] = TState::Sync;
-                self.since[t] = c;
+                self.th[t].state = TState::Sync;
+                self.th[t].since = c;
                 self.sync_waiters.push(t as u32);
                 return Ok(true);
             }
@@ -441,7 +444,7 @@ impl Tm {
         }
         self.unit_used[unit] += 1;
         // waiting for the unit counts as a resource conflict of this instruction
-        let waited = c - self.since[t];
+        let waited = c - self.th[t].since;
         if waited > 0 {
             self.count_stall(Stall::Unit, pc, waited);
             if pi.special != Special::None && pi.special != Special::Nop {
@@ -481,11 +484,11 @@ impl Tm {
         }
         // per-opcode and per-unit counts are derived from these at the end
         self.stats.pc_exec[pc as usize] += 1;
-        self.last_issue[t] = c;
-        self.last_pc[t] = pc;
-        self.pc[t] = threads[t].pc;
-        self.state[t] = TState::Fetch;
-        self.since[t] = c + 1;
+        self.th[t].last_issue = c;
+        self.th[t].last_pc = pc;
+        self.th[t].pc = threads[t].pc;
+        self.th[t].state = TState::Fetch;
+        self.th[t].since = c + 1;
         self.fetch_q.push_back(t as u32);
         Ok(true)
     }
@@ -494,7 +497,7 @@ impl Tm {
     fn halt(&mut self, c: u64) {
         self.halt_cycle = Some(c);
         for t in 0..self.n {
-            let waited = c - self.since[t];
+            let waited = c - self.th[t].since;
             self.stats.stall[Stall::Halted as usize] += waited;
         }
     }
@@ -505,15 +508,15 @@ impl Tm {
         if self.reg_ready[i] == PENDING_SLOT {
             self.reg_ready[i] = at << 16 | Opcode::Load as u64;
         }
-        if self.state[t] == TState::Pending {
+        if self.th[t].state == TState::Pending {
             let pc = threads[t].pc;
             let pi = &pcinfo[pc as usize];
             let (ready, prod) = self.operands(t, pi);
             if ready != PENDING {
-                let waited = ready.saturating_sub(self.since[t]);
+                let waited = ready.saturating_sub(self.th[t].since);
                 self.count_data_stall(pc, prod, waited);
-                self.state[t] = TState::Sleep;
-                self.since[t] = ready;
+                self.th[t].state = TState::Sleep;
+                self.th[t].since = ready;
                 self.sleepers.push(Reverse((ready, t as u32)));
             }
         }
@@ -527,7 +530,7 @@ impl Tm {
 
     /// A `SEM_ACQ` lost its race: thread `t` goes back to it.
     pub fn retry_sem(&mut self, t: usize, pc: u32, npc: u32, threads: &mut [Thread]) {
-        self.pc[t] = pc;
+        self.th[t].pc = pc;
         threads[t].pc = pc;
         threads[t].npc = npc;
         threads[t].executed -= 1;
@@ -536,11 +539,11 @@ impl Tm {
     /// Global registers changed: threads at a barrier try again next cycle.
     pub fn wake_sync(&mut self, c: u64, pcinfo: &[PcInfo], threads: &[Thread]) {
         for t in std::mem::take(&mut self.sync_waiters) {
-            let waited = c + 1 - self.since[t as usize];
+            let waited = c + 1 - self.th[t as usize].since;
             let pc = threads[t as usize].pc;
             self.count_stall(Stall::Sync, pc, waited);
-            self.state[t as usize] = TState::Ready;
-            self.since[t as usize] = c + 1;
+            self.th[t as usize].state = TState::Ready;
+            self.th[t as usize].since = c + 1;
             self.push_ready(t, pcinfo[pc as usize].unit as usize);
         }
     }
@@ -548,10 +551,10 @@ impl Tm {
     /// What thread `t` did in cycle `c`, for the issue trace, and the PC it concerns (the
     /// issued instruction, or the one it waits to issue; `pc` is the thread's current PC).
     pub fn trace_state(&self, t: usize, c: u64, pc: u32) -> (&'static str, u32) {
-        if self.last_issue[t] == c {
-            return ("issued", self.last_pc[t]);
+        if self.th[t].last_issue == c {
+            return ("issued", self.th[t].last_pc);
         }
-        let what = match self.state[t] {
+        let what = match self.th[t].state {
             TState::Fetch => "stall: icache port",
             TState::Sleep => "stall: operand not ready",
             TState::Ready => "stall: unit busy",
