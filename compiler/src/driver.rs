@@ -5,7 +5,9 @@
 //! Stages stop at the first phase that reported errors (the front end — preprocessing, lexing
 //! and parsing — counts as one phase), so later phases never see broken input.
 
+use crate::codegen::{self, CodegenOptions};
 use crate::diag::{Diags, Severity};
+use crate::timing::Timings;
 use crate::lower;
 use crate::pp::{self, PpOptions, Tok};
 use crate::sema::{self, hir::Program};
@@ -25,13 +27,19 @@ pub enum Stage {
     Hir,
     /// Verified Cranelift IR.
     Clif,
+    /// Cranelift IR after inlining, mem2reg and Cranelift's passes.
+    ClifOpt,
+    /// TRaX instructions on virtual registers, before register allocation.
+    Vcode,
+    /// TRaX assembly.
+    Asm,
 }
 
 impl Stage {
     /// Every stage, in pipeline order.
-    pub const ALL: [Stage; 4] = [Stage::Tokens, Stage::Ast, Stage::Hir, Stage::Clif];
+    pub const ALL: [Stage; 7] = [Stage::Tokens, Stage::Ast, Stage::Hir, Stage::Clif, Stage::ClifOpt, Stage::Vcode, Stage::Asm];
     /// Stages a later traxcc will add; `--emit` names them in its error message.
-    pub const PLANNED: [&'static str; 4] = ["clif-opt", "vcode", "vcode-alloc", "asm"];
+    pub const PLANNED: [&'static str; 1] = ["vcode-alloc"];
 
     /// The `--emit` name.
     pub fn name(self) -> &'static str {
@@ -40,6 +48,9 @@ impl Stage {
             Stage::Ast => "ast",
             Stage::Hir => "hir",
             Stage::Clif => "clif",
+            Stage::ClifOpt => "clif-opt",
+            Stage::Vcode => "vcode",
+            Stage::Asm => "asm",
         }
     }
 
@@ -64,6 +75,10 @@ pub struct Session {
     pub diags: Diags,
     /// Preprocessor options.
     pub pp: PpOptions,
+    /// Options of the back half (optimisation level, latencies).
+    pub codegen: CodegenOptions,
+    /// Time spent in each back-half phase (`--time-passes`).
+    pub timings: Timings,
 }
 
 impl Session {
@@ -73,6 +88,8 @@ impl Session {
             sm: SourceMap::new(),
             diags: Diags::new(),
             pp,
+            codegen: CodegenOptions::default(),
+            timings: Timings::default(),
         }
     }
 
@@ -122,6 +139,15 @@ impl Session {
         Some(lower::lower(&prog))
     }
 
+    /// Optimise and compile to TRaX assembly; `None` if an earlier phase reported errors.
+    pub fn backend(&mut self, main: FileId) -> Option<codegen::Products> {
+        let start = std::time::Instant::now();
+        let m = self.clif(main);
+        self.timings.add("front end", start.elapsed());
+        let m = m?;
+        Some(codegen::run(m, &self.codegen, &codegen::MapPositions(&self.sm), &mut self.timings))
+    }
+
     /// Run up to `stage` and print it. `None` if errors stopped the pipeline first.
     pub fn emit(&mut self, main: FileId, stage: Stage) -> Option<String> {
         match stage {
@@ -141,6 +167,9 @@ impl Session {
                 Some(sema::hir_print::print(&p))
             }
             Stage::Clif => self.clif(main).map(|m| m.to_string()),
+            Stage::ClifOpt => self.backend(main).map(|p| p.clif_opt),
+            Stage::Vcode => self.backend(main).map(|p| p.vcode),
+            Stage::Asm => self.backend(main).map(|p| p.asm),
         }
     }
 

@@ -5,10 +5,9 @@
 //!          ──[parse: syntax/grammar.lalrpop]───────────► ast::TranslationUnit --emit=ast   (spanned, has Error nodes)
 //!          ──[sema: sema/*.rs]─────────────────────────► hir::Program         --emit=hir   (typed, conversions explicit)
 //!          ──[lower: lower/*.rs (cranelift-frontend)]──► lower::Module        --emit=clif  (verified CLIF)
-//!          ──[opt: Cranelift passes, Flags only]───────► ir::Function         --emit=clif-opt    (later issue)
-//!          ──[isel]────────────────────────────────────► VCode<Inst>          --emit=vcode       (later issue)
-//!          ──[regalloc2]───────────────────────────────► allocated VCode      --emit=vcode-alloc (later issue)
-//!          ──[emit]────────────────────────────────────► TRaX assembly        --emit=asm         (later issue)
+//!          ──[opt: inline, mem2reg, Cranelift passes]──► lower::Module        --emit=clif-opt
+//!          ──[backend/isel (+ sched at -O1/-O2)]───────► VCode                --emit=vcode
+//!          ──[regalloc2, emit, delay slots, hazards]───► TRaX assembly        --emit=asm   (the default)
 //! ```
 //!
 //! This binary only parses the command line and calls [`traxcc::driver`]. Exit codes: 0 success
@@ -28,14 +27,23 @@ use traxcc::pp::{Define, PpOptions};
 #[command(
     name = "traxcc",
     version,
-    about = "Compile a TRaX kernel (C99 subset) to Cranelift IR"
+    about = "Compile a TRaX kernel (C99 subset) to TRaX assembly"
 )]
 struct Cli {
     /// The kernel source file.
     input: Option<PathBuf>,
-    /// Stages to print, comma-separated: tokens, ast, hir, clif.
-    #[arg(long, default_value = "clif", value_name = "STAGES")]
+    /// Stages to print, comma-separated: tokens, ast, hir, clif, clif-opt, vcode, asm.
+    #[arg(long, default_value = "asm", value_name = "STAGES")]
     emit: String,
+    /// Optimisation level: -O0, -O1 or -O2 (the default).
+    #[arg(short = 'O', default_value = "2", value_name = "LEVEL")]
+    opt: String,
+    /// simtrax config file whose unit latencies the scheduler uses (default: default.config).
+    #[arg(long = "config-file", value_name = "FILE")]
+    config_file: Option<PathBuf>,
+    /// Print the time each compiler phase took to standard error.
+    #[arg(long)]
+    time_passes: bool,
     /// Output file (`-` for standard output).
     #[arg(short = 'o', default_value = "-", value_name = "FILE")]
     output: String,
@@ -137,12 +145,24 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         ),
         defines: defines(&cli, &m),
     };
+    let Some(opt) = traxcc::opt::OptLevel::from_flag(&cli.opt) else {
+        return usage_error(&format!("unknown optimisation level `-O{}` (use -O0, -O1 or -O2)", cli.opt));
+    };
+    let latencies = match &cli.config_file {
+        None => traxcc::backend::latency::Latencies::default(),
+        Some(p) => match std::fs::read_to_string(p).map_err(|e| e.to_string()).and_then(|t| traxcc::backend::latency::Latencies::parse(&t)) {
+            Ok(l) => l,
+            Err(e) => return usage_error(&format!("config file `{}`: {e}", p.display())),
+        },
+    };
+    let codegen = traxcc::codegen::CodegenOptions { opt, latencies };
     let mut out = String::new();
     let mut failed = false;
     let mut sessions = vec![];
     for (n, stage) in stages.iter().enumerate() {
         // Each stage runs in a fresh session so diagnostics are reported once per input.
         let mut s = Session::new(pp.clone());
+        s.codegen = codegen.clone();
         let main = s.load(&input);
         let text = main.and_then(|f| s.emit(f, *stage));
         if stages.len() > 1 {
@@ -166,6 +186,11 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         };
         let mut err = StandardStream::stderr(choice);
         let _ = render::emit(&mut err, &s.diags, &s.sm, style);
+    }
+    if cli.time_passes {
+        if let Some(s) = sessions.last() {
+            eprint!("{}", s.timings.report());
+        }
     }
     if failed {
         return ExitCode::from(1);

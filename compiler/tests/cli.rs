@@ -28,10 +28,11 @@ fn temp(name: &str, text: &str) -> PathBuf {
 }
 
 #[test]
-fn compiles_a_kernel_to_clif_by_default() {
+fn compiles_a_kernel_to_assembly_by_default() {
     let o = traxcc(&["../kernels/gradient.c"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(stdout(&o).contains("function %trax_main() system_v {"));
+    assert!(stdout(&o).contains("\ntrax_main:\n"), "{}", stdout(&o));
+    assert!(stdout(&o).ends_with(".TRaX_INIT:\n"));
     assert!(stderr(&o).is_empty(), "{}", stderr(&o));
 }
 
@@ -42,6 +43,9 @@ fn every_stage_prints() {
         ("ast", "function @"),
         ("hir", "fn trax_main() -> void"),
         ("clif", "block0"),
+        ("clif-opt", "function %trax_main"),
+        ("vcode", "vcode trax_main {"),
+        ("asm", "\tREG\t$HI"),
     ] {
         let o = traxcc(&["../kernels/gradient.c", &format!("--emit={stage}")]);
         assert_eq!(o.status.code(), Some(0), "{stage}: {}", stderr(&o));
@@ -60,7 +64,7 @@ fn every_stage_prints() {
 
 #[test]
 fn unavailable_and_unknown_stages_are_usage_errors() {
-    let o = traxcc(&["../kernels/gradient.c", "--emit=asm"]);
+    let o = traxcc(&["../kernels/gradient.c", "--emit=vcode-alloc"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("not available yet"), "{}", stderr(&o));
     let o = traxcc(&["../kernels/gradient.c", "--emit=nonsense"]);
@@ -76,7 +80,7 @@ fn unavailable_and_unknown_stages_are_usage_errors() {
 
 #[test]
 fn output_file_and_stdout() {
-    let out = std::env::temp_dir().join(format!("traxcc-out-{}.clif", std::process::id()));
+    let out = std::env::temp_dir().join(format!("traxcc-out-{}.s", std::process::id()));
     let o = traxcc(&[
         "../kernels/gradient.c",
         "-o",
@@ -85,7 +89,7 @@ fn output_file_and_stdout() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).is_empty());
     let text = std::fs::read_to_string(&out).expect("output written");
-    assert!(text.contains("function %trax_main"));
+    assert!(text.contains("\ntrax_main:\n"));
     let _ = std::fs::remove_file(&out);
     let o = traxcc(&["../kernels/gradient.c", "-o", "-", "--emit=hir"]);
     assert!(stdout(&o).contains("fn trax_main"));
