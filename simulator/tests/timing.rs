@@ -158,3 +158,15 @@ fn agrees_with_simtrax_on_the_gradient_kernel() {
         within(r.unwrap().cycles, simtrax, 5.0);
     }
 }
+
+#[test]
+fn agrees_with_simtrax_on_a_load_loop() {
+    // every thread: 2000 x { LOAD; addiu; addu; addiu; bnez; nop } over its own 2000 words
+    let src = traxsim::bench::load_loop();
+    for (fixed, simtrax) in [(false, 193_372u64), (true, 192_544)] {
+        let (_, r, _) = run_timed(&src, vec![0; 128 * 2000 + 64], chip(4, 32), None, fixed);
+        let r = r.unwrap();
+        within(r.cycles, simtrax, 2.0);
+        assert_eq!(r.total().issued + r.total().nops, 1_537_024);
+    }
+}
