@@ -131,8 +131,8 @@ fn sccs(graph: &[Vec<usize>]) -> Vec<Vec<usize>> {
 struct Inliner<'a> {
     funcs: &'a [Option<Function>],
     allow: &'a dyn Fn(usize) -> bool,
-    /// (callee, number of instructions in the caller when it was inlined)
-    done: Vec<(usize, usize)>,
+    /// (callee, instructions and global values in the caller when it was inlined)
+    done: Vec<(usize, usize, usize)>,
     grown: usize,
 }
 
@@ -144,7 +144,7 @@ impl Inline for Inliner<'_> {
             return InlineCommand::KeepCall;
         }
         self.grown += size(body);
-        self.done.push((c, caller.dfg.num_insts()));
+        self.done.push((c, caller.dfg.num_insts(), caller.global_values.len()));
         InlineCommand::Inline { callee: Cow::Borrowed(body), visit_callee: false }
     }
 }
@@ -170,6 +170,22 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize) {
                 f.set_srcloc(new, loc);
             }
             k += 1;
+        }
+    }
+}
+
+/// Cranelift 0.135's inliner copies a callee's `symbol` global values verbatim, so their
+/// `ExternalName::User` still indexes the *callee's* name table; in the caller it names some
+/// other entry (another data object, or a function). Re-declare each name in the caller.
+fn fix_symbol_names(f: &mut Function, callee: &Function, first_gv: usize) {
+    for (k, gv) in callee.global_values.values().enumerate() {
+        if let ir::GlobalValueData::Symbol { name: ExternalName::User(r), .. } = gv {
+            let user = callee.params.user_named_funcs()[*r].clone();
+            let fixed = f.declare_imported_user_function(user);
+            let g = ir::GlobalValue::from_u32((first_gv + k) as u32);
+            if let ir::GlobalValueData::Symbol { name, .. } = &mut f.global_values[g] {
+                *name = ExternalName::User(fixed);
+            }
         }
     }
 }
@@ -224,9 +240,10 @@ pub fn run(m: &mut Module, level: OptLevel, flags: &Flags) {
             }
             let done = std::mem::take(&mut inl.done);
             func = ctx.func;
-            for (c, first) in done {
+            for (c, first, first_gv) in done {
                 if let Some(body) = &bodies[c] {
                     copy_srclocs(&mut func, body, first);
+                    fix_symbol_names(&mut func, body, first_gv);
                 }
             }
             super::verify(&func, flags, &m.functions[f].name, "inline");
