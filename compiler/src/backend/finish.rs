@@ -228,7 +228,11 @@ fn tick(p: &mut Pending) {
 }
 
 fn all_pending(lat: &Latencies) -> Pending {
-    (0..trax_isa::regs::abi::CANONICAL_COUNT as Reg).map(|r| (r, unknown(lat))).collect()
+    // `$zero`, `$sp` and the thread ids are never written by a program (after the preamble).
+    (0..trax_isa::regs::abi::CANONICAL_COUNT as Reg)
+        .filter(|&r| r > trax_isa::regs::L2ID && r != abi::ZERO && r != abi::SP)
+        .map(|r| (r, unknown(lat)))
+        .collect()
 }
 
 /// Walk one block from `state`, inserting guards when `insert`; returns the state at its end.

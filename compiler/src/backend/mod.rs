@@ -16,6 +16,7 @@ pub mod finish;
 pub mod inst;
 pub mod isel;
 pub mod latency;
+pub mod peephole;
 pub mod regalloc;
 pub mod regs;
 pub mod sched;
@@ -93,7 +94,12 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
         let fd = &m.functions[fi];
         let mut v = t.time("isel", || isel::select(&fd.func, &func_labels[fi], &info));
         if opts.optimize {
-            t.time("schedule", || sched::schedule_vcode(&mut v, &opts.latencies));
+            t.time("schedule", || {
+                for b in &mut v.blocks {
+                    peephole::dedupe_hilo(b);
+                }
+                sched::schedule_vcode(&mut v, &opts.latencies)
+            });
         }
         vcode_text.push_str(&v.to_string());
         let out = t.time("regalloc", || regalloc::allocate(&v));

@@ -14,6 +14,7 @@
 
 pub mod inline;
 pub mod mem2reg;
+pub mod simplify;
 
 use crate::ice;
 use crate::lower::{self, Module};
@@ -90,6 +91,8 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         t.time("mem2reg", || mem2reg::run(&mut f.func));
         verify(&f.func, &flags, &name, "mem2reg");
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
+        t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
+        verify(&f.func, &flags, &name, "merge-blocks");
     }
 }
 

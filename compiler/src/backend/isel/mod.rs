@@ -69,6 +69,8 @@ pub(crate) struct Isel<'a> {
     consts: Vec<HashMap<u32, VReg>>,
     const_insts: Vec<Vec<(MInst, u32)>>,
     cur: BlockId,
+    /// The VCode entry block (where loop constants are materialised).
+    entry_block: BlockId,
     buf: Vec<(MInst, u32)>,
     loc: u32,
     uses: SecondaryMap<Value, u32>,
@@ -143,6 +145,7 @@ impl<'a> Isel<'a> {
             consts: vec![],
             const_insts: vec![],
             cur: 0,
+            entry_block: 0,
             buf: vec![],
             loc: 0,
             uses,
@@ -235,6 +238,7 @@ impl<'a> Isel<'a> {
             }
         }
         // Block parameters.
+        self.entry_block = if needs_own_entry { 0 } else { self.block_id[entry] };
         // Block parameters (the entry's are defined by its `Args` instead: regalloc2's entry
         // block has none).
         for &b in &layout {
@@ -285,7 +289,10 @@ impl<'a> Isel<'a> {
         if needs_own_entry {
             // The CLIF entry block is a loop header: a fresh entry defines the arguments and
             // jumps to it.
-            let fake: Vec<(MInst, u32)> = self.entry_args_fresh(entry);
+            let mut fake: Vec<(MInst, u32)> = self.entry_args_fresh(entry);
+            let jump = fake.pop();
+            fake.append(&mut self.const_insts[0]);
+            fake.extend(jump);
             self.blocks[0].insts = fake;
         }
         for (id, b) in self.blocks.iter().enumerate() {
@@ -373,8 +380,12 @@ impl<'a> Isel<'a> {
     }
 
     /// A register holding the 32-bit pattern `bits`, materialised once per block.
+    ///
+    /// In a loop the constant is materialised once in the entry block instead, so an
+    /// iteration does not spend an issue slot on it (the egraph copies constants into every
+    /// block that uses them, even inside loops).
     pub fn const_reg(&mut self, bits: u32) -> VReg {
-        let b = self.cur as usize;
+        let b = if self.blocks[self.cur as usize].depth > 0 { self.entry_block as usize } else { self.cur as usize };
         if let Some(&r) = self.consts[b].get(&bits) {
             return r;
         }
