@@ -1,10 +1,6 @@
 //! TRaX-aware finishing passes on physical code:
 //!
-//! 1. **Delay slots** (at -O1 and up). Every branch, jump, call and return has one delay slot
-//!    that always executes. Emission leaves a `nop` there; this pass moves into it the latest
-//!    earlier instruction of the same block that the branch does not depend on and that can
-//!    move past everything between (so the program means the same). A `j` whose block offers
-//!    nothing takes a copy of its target's first instruction instead and jumps past it.
+//! 1. **Delay slots** (at -O1 and up): `delay.rs`.
 //! 2. **Hazards** simtrax does not protect (simtrax-isa.md §8): `div` reads its divisor and the
 //!    global-register instructions read their index without waiting for them. A forward
 //!    dataflow over the blocks tracks, for every register, how many cycles its last write may
@@ -25,7 +21,7 @@ use trax_isa::Unit;
 /// Run the finishing passes on one function.
 pub fn finish(f: &mut PFunc, lat: &Latencies, optimize: bool) {
     if optimize {
-        fill_delay_slots(f);
+        super::delay::fill_delay_slots(f);
     }
     guard_hazards(f, lat);
 }
@@ -109,92 +105,8 @@ pub fn depends(a: &PInst, b: &PInst) -> bool {
     mem_conflict(mem_kind(a.op), mem_kind(b.op), disjoint)
 }
 
-fn is_control(i: &PInst) -> bool {
+pub(crate) fn is_control(i: &PInst) -> bool {
     i.op.flow() != Flow::Next
-}
-
-/// How far back the filler looks for a candidate.
-const FILL_WINDOW: usize = 24;
-
-fn fill_delay_slots(f: &mut PFunc) {
-    // Target block index by label, for filling a `j` from its target.
-    let mut k = 0;
-    while k < f.blocks.len() {
-        let mut i = 0;
-        while i < f.blocks[k].insts.len() {
-            let is_slot = i + 1 < f.blocks[k].insts.len() && is_control(&f.blocks[k].insts[i]) && f.blocks[k].insts[i + 1].op == Opcode::Nop;
-            if is_slot {
-                if let Some(c) = candidate(&f.blocks[k].insts, i) {
-                    let inst = f.blocks[k].insts.remove(c);
-                    // The branch moved up by one.
-                    f.blocks[k].insts[i] = inst;
-                    i += 1;
-                    continue;
-                }
-                if f.blocks[k].insts[i].op == Opcode::J {
-                    fill_from_target(f, k, i);
-                }
-            }
-            i += 1;
-        }
-        k += 1;
-    }
-}
-
-/// The latest instruction before the control instruction at `br` that may move into its slot.
-fn candidate(insts: &[PInst], br: usize) -> Option<usize> {
-    let branch = &insts[br];
-    let lo = br.saturating_sub(FILL_WINDOW);
-    let mut c = br;
-    while c > lo {
-        c -= 1;
-        let cand = &insts[c];
-        if is_control(cand) || (c > 0 && is_control(&insts[c - 1])) {
-            // A branch, or an instruction already sitting in a delay slot: stop here.
-            return None;
-        }
-        if cand.op == Opcode::Nop {
-            continue;
-        }
-        let cd = cand.defs();
-        let reads_branch = branch.uses().iter().any(|r| cd.contains(r));
-        // Calls write $ra; what runs in their slot must not read or write it.
-        let touches_link = branch.op.flow() == Flow::Call && (cd.contains(&abi::RA) || cand.uses().contains(&abi::RA));
-        if !reads_branch && !touches_link && mem_kind(cand.op) != MemKind::Effect && insts[c + 1..br].iter().all(|j| !depends(cand, j)) {
-            return Some(c);
-        }
-        if mem_kind(cand.op) == MemKind::Effect {
-            // Nothing earlier moves past an effect either; keep looking is pointless.
-            if insts[c + 1..br].iter().any(|j| mem_kind(j.op) != MemKind::None) {
-                return None;
-            }
-        }
-    }
-    None
-}
-
-/// Fill the slot of the `j` at `blocks[k].insts[i]` with a copy of its target's first
-/// instruction, and jump to the instruction after it (a new label splits the target block).
-fn fill_from_target(f: &mut PFunc, k: usize, i: usize) {
-    let Some(label) = f.blocks[k].insts[i].target().map(str::to_string) else { return };
-    let Some(t) = f.blocks.iter().position(|b| b.label == label) else { return };
-    let Some(first) = f.blocks[t].insts.first().cloned() else { return };
-    // A jump to its own block would split the block holding the jump.
-    if t == k || is_control(&first) || first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 {
-        return;
-    }
-    if mem_kind(first.op) == MemKind::Effect {
-        return;
-    }
-    let new_label = format!("{}.d", label);
-    if !f.blocks.iter().any(|b| b.label == new_label) {
-        let rest = f.blocks[t].insts.split_off(1);
-        f.blocks.insert(t + 1, PBlock { label: new_label.clone(), insts: rest });
-    }
-    // `t + 1` may have shifted block `k` by one.
-    let k = if t < k { k + 1 } else { k };
-    f.blocks[k].insts[i].ops = vec![POp::Expr(Expr::Sym(new_label))];
-    f.blocks[k].insts[i + 1] = first;
 }
 
 // ---- hazards ----------------------------------------------------------------------------------
@@ -271,7 +183,7 @@ fn walk(b: &mut PBlock, mut state: Pending, lat: &Latencies, insert: bool) -> Pe
     state
 }
 
-fn successors(f: &PFunc, k: usize) -> Vec<usize> {
+pub(crate) fn successors(f: &PFunc, k: usize) -> Vec<usize> {
     let b = &f.blocks[k];
     let mut out = vec![];
     let mut falls = true;

@@ -1,0 +1,193 @@
+//! Delay-slot filling (at -O1 and up).
+//!
+//! Every branch, jump, call and return has one delay slot that always executes. Emission leaves
+//! a `nop` there; this pass tries, in order:
+//!
+//! 1. **From before**: the latest earlier instruction of the same block that the branch does
+//!    not depend on and that can move past everything between it and the branch.
+//! 2. **From the fall-through block** (conditional branches): its first instruction, if the
+//!    fall-through block has no other way in (its label is not a target) and the instruction's
+//!    results are dead where the branch goes, so executing it on the taken path changes
+//!    nothing. It must not be able to fault or have effects (no loads, stores, atomics).
+//! 3. **From the target** (conditional branches and `j`): a copy of the target's first
+//!    instruction, the branch then going to a new label just after it; for a conditional
+//!    branch the copy's results must be dead on the fall-through path. This is what fills the
+//!    back edge of a loop.
+//!
+//! Liveness is computed once on the physical code (a call or a return keeps every register
+//! alive, which is conservative).
+
+use super::emit::{PBlock, PFunc, PInst, POp};
+use super::finish::{depends, is_control, mem_kind, successors, MemKind};
+use trax_isa::opcode::{Flow, Opcode};
+use trax_isa::regs::abi;
+use trax_isa::syntax::Expr;
+
+/// How far back the filler looks for a candidate.
+const FILL_WINDOW: usize = 24;
+
+type Regs = u128;
+
+fn bits(regs: &[u16]) -> Regs {
+    regs.iter().fold(0, |m, &r| if r < 128 { m | 1 << r } else { m })
+}
+
+/// Registers live at the entry of each block.
+fn live_in(f: &PFunc) -> Vec<Regs> {
+    let n = f.blocks.len();
+    let succs: Vec<Vec<usize>> = (0..n).map(|k| successors(f, k)).collect();
+    let mut live = vec![0 as Regs; n];
+    let mut changed = true;
+    while changed {
+        changed = false;
+        for k in (0..n).rev() {
+            let mut l: Regs = succs[k].iter().fold(0, |m, &s| m | live[s]);
+            for i in f.blocks[k].insts.iter().rev() {
+                match i.op.flow() {
+                    // The caller or callee may read anything.
+                    Flow::JumpReg | Flow::Call | Flow::Halt => l = Regs::MAX,
+                    _ => {
+                        l &= !bits(&i.defs());
+                        l |= bits(&i.uses());
+                    }
+                }
+            }
+            if l != live[k] {
+                live[k] = l;
+                changed = true;
+            }
+        }
+    }
+    live
+}
+
+/// Whether an instruction may run on a path that did not ask for it: no effects, no memory
+/// access (a load could fault on an address that only the other path makes valid).
+fn speculable(i: &PInst) -> bool {
+    !is_control(i) && i.op != Opcode::Nop && mem_kind(i.op) == MemKind::None
+}
+
+fn label_index(f: &PFunc, label: &str) -> Option<usize> {
+    f.blocks.iter().position(|b| b.label == label)
+}
+
+fn is_target(f: &PFunc, label: &str) -> bool {
+    f.blocks.iter().any(|b| b.insts.iter().any(|i| i.target() == Some(label)))
+}
+
+/// Fill every delay slot of `f` that can be filled.
+pub fn fill_delay_slots(f: &mut PFunc) {
+    let live = live_in(f);
+    // Block indices shift when a target is split; map the original index to the live set.
+    let live_of = |f: &PFunc, label: &str, orig: &[String]| -> Regs {
+        orig.iter().position(|l| l == label).map(|k| live[k]).unwrap_or(Regs::MAX)
+    };
+    let orig: Vec<String> = f.blocks.iter().map(|b| b.label.clone()).collect();
+    let mut k = 0;
+    while k < f.blocks.len() {
+        let mut i = 0;
+        while i < f.blocks[k].insts.len() {
+            let insts = &f.blocks[k].insts;
+            let is_slot = i + 1 < insts.len() && is_control(&insts[i]) && insts[i + 1].op == Opcode::Nop;
+            if !is_slot {
+                i += 1;
+                continue;
+            }
+            // 1. from before
+            if let Some(c) = candidate(&f.blocks[k].insts, i) {
+                let inst = f.blocks[k].insts.remove(c);
+                f.blocks[k].insts[i] = inst;
+                continue;
+            }
+            let op = f.blocks[k].insts[i].op;
+            let conditional = op.flow() == Flow::Branch && op != Opcode::J;
+            let last = i + 2 == f.blocks[k].insts.len();
+            let target = f.blocks[k].insts[i].target().map(str::to_string);
+            // 2. from the fall-through block
+            if conditional && last && k + 1 < f.blocks.len() {
+                let next = &f.blocks[k + 1];
+                let t_live = target.as_deref().map(|t| live_of(f, t, &orig)).unwrap_or(Regs::MAX);
+                if let Some(x) = next.insts.first() {
+                    if speculable(x) && !is_target(f, &next.label) && bits(&x.defs()) & t_live == 0 && next.insts.len() > 1 {
+                        let x = f.blocks[k + 1].insts.remove(0);
+                        f.blocks[k].insts[i + 1] = x;
+                        i += 2;
+                        continue;
+                    }
+                }
+            }
+            // 3. from the target
+            if let Some(t) = target {
+                let fall_live = if conditional {
+                    match f.blocks.get(k + 1) {
+                        Some(b) if last => live_of(f, &b.label, &orig),
+                        _ => Regs::MAX,
+                    }
+                } else {
+                    0
+                };
+                fill_from_target(f, k, i, &t, fall_live);
+            }
+            i += 2;
+        }
+        k += 1;
+    }
+}
+
+/// The latest instruction before the control instruction at `br` that may move into its slot.
+fn candidate(insts: &[PInst], br: usize) -> Option<usize> {
+    let branch = &insts[br];
+    let lo = br.saturating_sub(FILL_WINDOW);
+    let mut c = br;
+    while c > lo {
+        c -= 1;
+        let cand = &insts[c];
+        if is_control(cand) || (c > 0 && is_control(&insts[c - 1])) {
+            // A branch, or an instruction already sitting in a delay slot: stop here.
+            return None;
+        }
+        if cand.op == Opcode::Nop {
+            continue;
+        }
+        let cd = cand.defs();
+        let reads_branch = branch.uses().iter().any(|r| cd.contains(r));
+        // Calls write $ra; what runs in their slot must not read or write it.
+        let touches_link = branch.op.flow() == Flow::Call && (cd.contains(&abi::RA) || cand.uses().contains(&abi::RA));
+        if !reads_branch && !touches_link && mem_kind(cand.op) != MemKind::Effect && insts[c + 1..br].iter().all(|j| !depends(cand, j)) {
+            return Some(c);
+        }
+    }
+    None
+}
+
+/// Fill the slot of the branch at `blocks[k].insts[i]` with a copy of its target's first
+/// instruction (whose results must not be in `fall_live`), and branch to the instruction after
+/// it (a new label splits the target block).
+fn fill_from_target(f: &mut PFunc, k: usize, i: usize, label: &str, fall_live: Regs) {
+    let Some(t) = label_index(f, label) else { return };
+    let Some(first) = f.blocks[t].insts.first().cloned() else { return };
+    // A jump to its own block would split the block holding the jump.
+    if t == k || !speculable(&first) && !(fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first)) {
+        return;
+    }
+    if first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 || bits(&first.defs()) & fall_live != 0 {
+        return;
+    }
+    let new_label = format!("{label}.d");
+    let t_after = match label_index(f, &new_label) {
+        Some(x) => x,
+        None => {
+            let rest = f.blocks[t].insts.split_off(1);
+            f.blocks.insert(t + 1, PBlock { label: new_label.clone(), insts: rest });
+            t + 1
+        }
+    };
+    let _ = t_after;
+    // Inserting block `t + 1` shifts block `k` when the target comes first.
+    let k = if t < k { k + 1 } else { k };
+    let ops = &mut f.blocks[k].insts[i].ops;
+    if let Some(POp::Expr(e)) = ops.iter_mut().rev().find(|o| matches!(o, POp::Expr(Expr::Sym(_)))) {
+        *e = Expr::Sym(new_label);
+    }
+    f.blocks[k].insts[i + 1] = first;
+}
