@@ -14,8 +14,9 @@
 //!    branch the copy's results must be dead on the fall-through path. This is what fills the
 //!    back edge of a loop.
 //!
-//! Liveness is computed once on the physical code (a call or a return keeps every register
-//! alive, which is conservative).
+//! Liveness is computed once on the physical code; a return keeps the result and callee-saved
+//! registers alive (only `$sp`/`$ra` in the kernel entry), a call its arguments and everything
+//! it must preserve.
 
 use super::emit::{PBlock, PFunc, PInst, POp};
 use super::finish::{depends, is_control, mem_kind, successors, MemKind};
@@ -32,8 +33,40 @@ fn bits(regs: &[u16]) -> Regs {
     regs.iter().fold(0, |m, &r| if r < 128 { m | 1 << r } else { m })
 }
 
+/// What a return needs: for the kernel entry only `$sp` and `$ra` (it returns to the
+/// preamble's HALT); otherwise the result and callee-saved registers too. Never HI, LO, the FP
+/// flag or `$at`.
+fn live_at_return(f: &PFunc) -> Regs {
+    let mut r = bits(&[abi::SP, abi::RA, abi::ZERO]);
+    if !f.entry_labels.iter().any(|l| l == "main") {
+        let mut keep: Vec<u16> = vec![abi::V0, abi::V1, abi::FP, abi::GP];
+        keep.extend((8..=15).map(abi::gpr));
+        keep.extend((0..=11).map(abi::fpr));
+        keep.extend(trax_isa::regs::abi::callee_saved());
+        r |= bits(&keep);
+    }
+    r
+}
+
+/// What a call may read besides what is live after it: its arguments and the registers it
+/// must preserve (it saves them).
+fn live_at_call() -> Regs {
+    let mut keep: Vec<u16> = vec![abi::SP, abi::ZERO, abi::RA, abi::FP, abi::GP, abi::fpr(12), abi::fpr(14)];
+    keep.extend(abi::ARGS);
+    keep.extend(trax_isa::regs::abi::callee_saved());
+    bits(&keep)
+}
+
+/// Registers a call may overwrite.
+fn call_clobbers() -> Regs {
+    let mut c: Vec<u16> = trax_isa::regs::abi::caller_saved();
+    c.extend([trax_isa::regs::HI, trax_isa::regs::LO, abi::FCC0, abi::AT, abi::RA]);
+    bits(&c)
+}
+
 /// Registers live at the entry of each block.
 fn live_in(f: &PFunc) -> Vec<Regs> {
+    let ret = live_at_return(f);
     let n = f.blocks.len();
     let succs: Vec<Vec<usize>> = (0..n).map(|k| successors(f, k)).collect();
     let mut live = vec![0 as Regs; n];
@@ -44,8 +77,9 @@ fn live_in(f: &PFunc) -> Vec<Regs> {
             let mut l: Regs = succs[k].iter().fold(0, |m, &s| m | live[s]);
             for i in f.blocks[k].insts.iter().rev() {
                 match i.op.flow() {
-                    // The caller or callee may read anything.
-                    Flow::JumpReg | Flow::Call | Flow::Halt => l = Regs::MAX,
+                    Flow::JumpReg => l = ret,
+                    Flow::Call => l = (l & !call_clobbers()) | live_at_call(),
+                    Flow::Halt => l = Regs::MAX,
                     _ => {
                         l &= !bits(&i.defs());
                         l |= bits(&i.uses());

@@ -97,7 +97,7 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
         if opts.optimize {
             t.time("schedule", || {
                 for b in &mut v.blocks {
-                    peephole::dedupe_hilo(b);
+                    peephole::dedupe_hidden(b);
                 }
                 sched::schedule_vcode(&mut v, &opts.latencies)
             });

@@ -2,7 +2,8 @@
 //!
 //! * `-O0`: nothing (the verified CLIF goes straight to the backend).
 //! * `-O1`: inline functions declared `inline`, promote stack slots to SSA values
-//!   (`mem2reg.rs`), then Cranelift's target-independent passes.
+//!   (`mem2reg.rs`), then Cranelift's target-independent passes, if-conversion (`ifconv.rs`),
+//!   Cranelift's passes again, and straight-line block merging (`simplify.rs`).
 //! * `-O2` (default): as `-O1`, and inline every small function and every function called once
 //!   (`inline.rs`), so helper-heavy kernels keep their rays and hits in registers.
 //!
@@ -12,6 +13,7 @@
 //! alias analysis). In debug builds the verifier runs after every pass, and a failure is an
 //! internal compiler error naming the function and the pass.
 
+pub mod ifconv;
 pub mod inline;
 pub mod mem2reg;
 pub mod simplify;
@@ -90,6 +92,11 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         let name = f.name.clone();
         t.time("mem2reg", || mem2reg::run(&mut f.func));
         verify(&f.func, &flags, &name, "mem2reg");
+        t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
+        // If-conversion makes selects out of small branches; a second round of Cranelift's
+        // passes removes the blocks it left unreachable and simplifies the new selects.
+        t.time("if-convert", || ifconv::run(&mut f.func));
+        verify(&f.func, &flags, &name, "if-convert");
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
         t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
         verify(&f.func, &flags, &name, "merge-blocks");

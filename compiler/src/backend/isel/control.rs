@@ -188,10 +188,22 @@ impl Isel<'_> {
 
     // ---- select ------------------------------------------------------------------------------
 
+    /// Which select operand the result shares a register with (`keep`, the value when the
+    /// move does not happen) and which one is moved in (`take`, when the condition equals the
+    /// returned polarity). `select(c, x, y)` is "keep y, take x when c"; if `x` dies here and
+    /// `y` lives on, "keep x, take y when not c" saves the copy regalloc2 would insert to
+    /// preserve `y`.
+    fn tie_order(&self, live: (bool, bool), rx: VReg, ry: VReg, when: bool) -> (VReg, VReg, bool) {
+        let (x_live, y_live) = live;
+        if !x_live && y_live { (rx, ry, !when) } else { (ry, rx, when) }
+    }
+
     pub(super) fn select_select(&mut self, i: Inst, data: InstructionData) {
         let InstructionData::Ternary { args: [c, x, y], .. } = data else { self.ice("select") };
         let d = self.def(self.f.dfg.first_result(i));
         let (c, x, y) = (self.resolve(c), self.resolve(x), self.resolve(y));
+        // Uses after this select were selected already (backwards, post-order).
+        let live = (self.live_after(x), self.live_after(y));
         match self.producer(c).map(|(_, d)| d) {
             // prio 1: select(a < b, a, b) is FPMIN a, b and select(a > b, a, b) FPMAX a, b,
             // bit for bit (NaN and signed zeros included); with the arms swapped, the other one.
@@ -209,21 +221,25 @@ impl Isel<'_> {
             Some(InstructionData::FloatCompare { cond, args: [a, b], .. }) if fp_compare(cond).is_some() => {
                 let (rx, ry) = (self.reg(x), self.reg(y));
                 let on = self.fcmp_flag(cond, a, b).unwrap_or(true);
+                let (keep, take, on) = self.tie_order(live, rx, ry, on);
                 let mv = if on { Opcode::Movt } else { Opcode::Movf };
-                self.op(mv, vec![Arg::Tied { def: d, src: ry }, Arg::Use(rx), Arg::Phys(regs::FCC0)]);
+                self.op(mv, vec![Arg::Tied { def: d, src: keep }, Arg::Use(take), Arg::Phys(regs::FCC0)]);
             }
             // prio 3: integer condition -> its truth register, then movn/movz
             Some(InstructionData::IntCompare { cond, args: [a, b], .. }) => {
                 let (rx, ry) = (self.reg(x), self.reg(y));
                 let (t, nz) = self.icmp_truth(cond, a, b);
                 let t = self.in_reg(t);
+                let (keep, take, nz) = self.tie_order(live, rx, ry, nz);
                 let mv = if nz { Opcode::Movn } else { Opcode::Movz };
-                self.op(mv, vec![Arg::Tied { def: d, src: ry }, Arg::Use(rx), Arg::Use(t)]);
+                self.op(mv, vec![Arg::Tied { def: d, src: keep }, Arg::Use(take), Arg::Use(t)]);
             }
             // base: any value, nonzero means true
             _ => {
                 let (rx, ry, rc) = (self.reg(x), self.reg(y), self.reg(c));
-                self.op(Opcode::Movn, vec![Arg::Tied { def: d, src: ry }, Arg::Use(rx), Arg::Use(rc)]);
+                let (keep, take, nz) = self.tie_order(live, rx, ry, true);
+                let mv = if nz { Opcode::Movn } else { Opcode::Movz };
+                self.op(mv, vec![Arg::Tied { def: d, src: keep }, Arg::Use(take), Arg::Use(rc)]);
             }
         }
     }

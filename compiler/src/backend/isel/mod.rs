@@ -62,6 +62,8 @@ pub(crate) struct Isel<'a> {
     /// same register as its target.
     alias: HashMap<Value, Value>,
     requested: EntitySet<Inst>,
+    /// Values some already-selected instruction reads.
+    read: EntitySet<Value>,
     blocks: Vec<VBlock>,
     block_id: SecondaryMap<Block, u32>,
     /// Split-edge block of a `brif`'s successor (0 = then, 1 = else).
@@ -139,6 +141,7 @@ impl<'a> Isel<'a> {
             next_vreg: 0,
             alias: register_aliases(f),
             requested: EntitySet::new(),
+            read: EntitySet::new(),
             blocks: vec![],
             block_id: SecondaryMap::with_default(u32::MAX),
             split: HashMap::new(),
@@ -354,6 +357,7 @@ impl<'a> Isel<'a> {
     /// The register holding `v`; selects `v`'s definition (or materialises a constant).
     pub fn reg(&mut self, v: Value) -> VReg {
         let v = self.resolve(v);
+        self.read.insert(v);
         if let Some(bits) = self.const_bits(v) {
             return self.const_reg(bits);
         }
@@ -425,6 +429,14 @@ impl<'a> Isel<'a> {
             ValueDef::Result(i, _) => Some((i, self.f.dfg.insts[i])),
             _ => None,
         }
+    }
+
+    /// Whether an instruction after the current one (or in a block it dominates) reads `v`:
+    /// selection runs backwards in post-order, so every such reader was selected already.
+    /// Constants count as live (their registers are shared).
+    pub fn live_after(&self, v: Value) -> bool {
+        let v = self.resolve(v);
+        self.const_bits(v).is_some() || self.read.contains(v)
     }
 
     /// Static use count of `v`.

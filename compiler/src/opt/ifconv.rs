@@ -1,0 +1,269 @@
+//! If-conversion: small branches become `select`s (TRaX `movn`/`movt`, `FPMIN`/`FPMAX`).
+//!
+//! A TRaX thread pays for a branch with an issue slot, a delay slot and a fetch; with several
+//! threads per TM the instruction-fetch ports are the bottleneck, so a short diamond like
+//! `(a <= b && b > 0 && a < t) ? a : NO_HIT` or a hit update `if (t < best) { best = t; id = k; }`
+//! is cheaper as compares and conditional moves. Cranelift's egraph does not do this. Three
+//! rewrites run to a fixed point:
+//!
+//! 1. **Threading**: an edge into a block that holds nothing but `jump Y(args)` goes to `Y`
+//!    directly (the block's parameters substituted), if those parameters are used nowhere else.
+//! 2. **Same target**: `brif c, M(a..), M(b..)` is `jump M(select(c, a, b)..)`.
+//! 3. **Speculation**: for `brif c, X, Y` where `X` (and/or `Y`) has no other predecessor, holds at
+//!    most [`BUDGET`] cheap instructions that cannot trap or touch memory, and jumps on to the
+//!    block the other edge reaches, its instructions move up before the branch; rule 2 then
+//!    applies.
+
+use cranelift_codegen::cursor::{Cursor, FuncCursor};
+use cranelift_codegen::flowgraph::ControlFlowGraph;
+use cranelift_codegen::ir::{Block, BlockArg, BlockCall, Function, Inst, InstBuilder, InstructionData, Opcode, Value};
+use std::collections::HashMap;
+
+/// Instructions speculated per branch at most (constants are free).
+pub const BUDGET: usize = 2;
+
+/// Whether `op` may run on a path that did not ask for it, and is cheap enough to.
+fn speculable(op: Opcode) -> bool {
+    use Opcode::*;
+    matches!(
+        op,
+        Iconst | F32const | Iadd | Isub | Imul | Ineg | Iabs | Band | Bor | Bxor | Bnot | Ishl | Ushr | Sshr | Rotl | Rotr | Icmp | Fcmp
+            | Select | Smin | Smax | Umin | Umax | Uextend | Sextend | Ireduce | Bitcast | Bmask | Fadd | Fsub | Fmul | Fneg | Fabs
+            | Fcopysign | FcvtFromSint | FcvtToSintSat | Smulhi | Umulhi
+    )
+}
+
+fn is_free(op: Opcode) -> bool {
+    matches!(op, Opcode::Iconst | Opcode::F32const)
+}
+
+fn edge_args(func: &Function, bc: BlockCall) -> Vec<BlockArg> {
+    bc.args(&func.dfg.value_lists).collect()
+}
+
+fn values(args: &[BlockArg]) -> Option<Vec<Value>> {
+    args.iter()
+        .map(|a| match a {
+            BlockArg::Value(v) => Some(*v),
+            _ => None,
+        })
+        .collect()
+}
+
+/// How often each value is used as an instruction argument or a block argument.
+fn use_counts(func: &Function) -> HashMap<Value, usize> {
+    let mut m = HashMap::new();
+    for b in func.layout.blocks() {
+        for i in func.layout.block_insts(b) {
+            for &a in func.dfg.inst_args(i) {
+                *m.entry(func.dfg.resolve_aliases(a)).or_insert(0) += 1;
+            }
+            for bc in func.dfg.insts[i].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables) {
+                for a in bc.args(&func.dfg.value_lists) {
+                    if let BlockArg::Value(v) = a {
+                        *m.entry(func.dfg.resolve_aliases(v)).or_insert(0) += 1;
+                    }
+                }
+            }
+        }
+    }
+    m
+}
+
+/// `X` holds only constants and `jump Y(args)`: `(Y, args, constants)`.
+fn trivial_jump(func: &Function, x: Block) -> Option<(Block, Vec<BlockArg>, Vec<Inst>)> {
+    let last = func.layout.last_inst(x)?;
+    let mut consts = vec![];
+    for i in func.layout.block_insts(x) {
+        if i == last {
+            break;
+        }
+        if !is_free(func.dfg.insts[i].opcode()) {
+            return None;
+        }
+        consts.push(i);
+    }
+    match func.dfg.insts[last] {
+        InstructionData::Jump { destination, .. } => Some((destination.block(&func.dfg.value_lists), edge_args(func, destination), consts)),
+        _ => None,
+    }
+}
+
+/// Rule 1 on every edge of `t`; returns whether anything changed.
+fn thread(func: &mut Function, t: Inst, uses: &HashMap<Value, usize>) -> bool {
+    let dests: Vec<BlockCall> = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables).to_vec();
+    let mut changed = false;
+    for (k, bc) in dests.into_iter().enumerate() {
+        let x = bc.block(&func.dfg.value_lists);
+        let Some((y, yargs, consts)) = trivial_jump(func, x) else { continue };
+        if y == x || Some(y) == func.layout.entry_block() || func.layout.inst_block(t) == Some(x) {
+            continue;
+        }
+        // Each parameter and constant of `x` may be used only by its jump.
+        let mut defined: Vec<Value> = func.dfg.block_params(x).to_vec();
+        defined.extend(consts.iter().map(|&c| func.dfg.first_result(c)));
+        let own_uses = |p: &Value| yargs.iter().filter(|a| **a == BlockArg::Value(*p)).count();
+        if defined.iter().any(|p| uses.get(p).copied().unwrap_or(0) != own_uses(p)) {
+            continue;
+        }
+        let Some(args) = values(&edge_args(func, bc)) else { continue };
+        let params: Vec<Value> = func.dfg.block_params(x).to_vec();
+        // Constants are copied in front of the branch.
+        let mut copies: HashMap<Value, Value> = HashMap::new();
+        for &c in &consts {
+            let r = func.dfg.first_result(c);
+            if own_uses(&r) == 0 {
+                continue;
+            }
+            let data = func.dfg.insts[c];
+            let ty = func.dfg.value_type(r);
+            let mut cur = FuncCursor::new(func).at_inst(t);
+            let v = match data {
+                InstructionData::UnaryImm { imm, .. } => cur.ins().iconst(ty, imm),
+                InstructionData::UnaryIeee32 { imm, .. } => cur.ins().f32const(imm),
+                _ => continue,
+            };
+            copies.insert(r, v);
+        }
+        let new_args: Vec<BlockArg> = yargs
+            .iter()
+            .map(|a| match a {
+                BlockArg::Value(v) => match params.iter().position(|p| p == v) {
+                    Some(i) => BlockArg::Value(args[i]),
+                    None => BlockArg::Value(copies.get(v).copied().unwrap_or(*v)),
+                },
+                other => *other,
+            })
+            .collect();
+        let nbc = BlockCall::new(y, new_args, &mut func.dfg.value_lists);
+        let dfg = &mut func.dfg;
+        dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = nbc;
+        changed = true;
+    }
+    changed
+}
+
+/// Rule 2.
+fn same_target(func: &mut Function, t: Inst) -> bool {
+    let InstructionData::Brif { arg: c, blocks: [a, b], .. } = func.dfg.insts[t] else { return false };
+    let (ta, tb) = (a.block(&func.dfg.value_lists), b.block(&func.dfg.value_lists));
+    if ta != tb {
+        return false;
+    }
+    let (Some(xa), Some(xb)) = (values(&edge_args(func, a)), values(&edge_args(func, b))) else { return false };
+    let mut cur = FuncCursor::new(func).at_inst(t);
+    let mut args = vec![];
+    for (x, y) in xa.into_iter().zip(xb) {
+        args.push(BlockArg::Value(if x == y { x } else { cur.ins().select(c, x, y) }));
+    }
+    func.replace(t).jump(ta, &args);
+    true
+}
+
+/// The cost and the final jump of speculating block `x` reached from the branch `t`, if allowed.
+fn speculation(func: &Function, cfg: &ControlFlowGraph, t: Inst, x: Block) -> Option<(usize, Block)> {
+    let from = func.layout.inst_block(t)?;
+    if x == from || cfg.pred_iter(x).count() != 1 {
+        return None;
+    }
+    let last = func.layout.last_inst(x)?;
+    let InstructionData::Jump { destination, .. } = func.dfg.insts[last] else { return None };
+    let mut cost = 0;
+    for i in func.layout.block_insts(x) {
+        if i == last {
+            break;
+        }
+        let op = func.dfg.insts[i].opcode();
+        if !speculable(op) {
+            return None;
+        }
+        cost += usize::from(!is_free(op));
+    }
+    Some((cost, destination.block(&func.dfg.value_lists)))
+}
+
+/// Move `x`'s body before `t` and make edge `k` of `t` go where `x` jumped.
+fn hoist(func: &mut Function, t: Inst, k: usize, x: Block) {
+    let InstructionData::Brif { blocks, .. } = func.dfg.insts[t] else { return };
+    let Some(args) = values(&edge_args(func, blocks[k])) else { return };
+    let params: Vec<Value> = func.dfg.block_params(x).to_vec();
+    func.dfg.detach_block_params(x);
+    for (p, a) in params.into_iter().zip(args) {
+        func.dfg.change_to_alias(p, a);
+    }
+    let Some(last) = func.layout.last_inst(x) else { return };
+    let body: Vec<Inst> = func.layout.block_insts(x).filter(|i| *i != last).collect();
+    for i in body {
+        func.layout.remove_inst(i);
+        func.layout.insert_inst(i, t);
+    }
+    let InstructionData::Jump { destination, .. } = func.dfg.insts[last] else { return };
+    let dest = destination.block(&func.dfg.value_lists);
+    let jargs: Vec<BlockArg> = edge_args(func, destination)
+        .into_iter()
+        .map(|a| match a {
+            BlockArg::Value(v) => BlockArg::Value(func.dfg.resolve_aliases(v)),
+            o => o,
+        })
+        .collect();
+    func.layout.remove_inst(last);
+    func.layout.remove_block(x);
+    let nbc = BlockCall::new(dest, jargs, &mut func.dfg.value_lists);
+    let dfg = &mut func.dfg;
+    dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = nbc;
+}
+
+/// Rule 3 at the branch `t`.
+fn speculate(func: &mut Function, cfg: &ControlFlowGraph, t: Inst) -> bool {
+    let InstructionData::Brif { blocks: [a, b], .. } = func.dfg.insts[t] else { return false };
+    let (xa, xb) = (a.block(&func.dfg.value_lists), b.block(&func.dfg.value_lists));
+    if xa == xb {
+        return false;
+    }
+    let (sa, sb) = (speculation(func, cfg, t, xa), speculation(func, cfg, t, xb));
+    let plan: Vec<(usize, Block)> = match (sa, sb) {
+        (Some((ca, da)), Some((cb, db))) if da == db && ca + cb <= BUDGET => vec![(0, xa), (1, xb)],
+        (Some((ca, da)), _) if da == xb && ca <= BUDGET => vec![(0, xa)],
+        (_, Some((cb, db))) if db == xa && cb <= BUDGET => vec![(1, xb)],
+        _ => return false,
+    };
+    for (k, x) in plan {
+        hoist(func, t, k, x);
+    }
+    true
+}
+
+/// If-convert `func`.
+pub fn run(func: &mut Function) {
+    for _round in 0..64 {
+        let mut changed = false;
+        let blocks: Vec<Block> = func.layout.blocks().collect();
+        for b in blocks {
+            if !func.layout.is_block_inserted(b) {
+                continue;
+            }
+            let Some(t) = func.layout.last_inst(b) else { continue };
+            let op = func.dfg.insts[t].opcode();
+            if op != Opcode::Brif && op != Opcode::Jump {
+                continue;
+            }
+            let uses = use_counts(func);
+            changed |= thread(func, t, &uses);
+            if op == Opcode::Brif {
+                if same_target(func, t) {
+                    changed = true;
+                    continue;
+                }
+                let cfg = ControlFlowGraph::with_function(func);
+                if speculate(func, &cfg, t) {
+                    changed = true;
+                    same_target(func, t);
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    func.dfg.resolve_all_aliases();
+}
