@@ -34,6 +34,9 @@ impl MemSys {
     pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
         let mut changed = false;
         for part in parts.iter_mut() {
+            if !std::mem::take(&mut part.deferred_any) {
+                continue;
+            }
             for k in 0..part.tms.len() {
                 let d = &mut part.deferred[k];
                 if d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty() {

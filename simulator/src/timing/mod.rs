@@ -84,6 +84,10 @@ pub struct Part {
     pub fault: Option<Box<Fault>>,
     /// Issue-trace lines of the current cycle.
     pub trace: Vec<u8>,
+    /// TMs of this part whose threads have all halted.
+    pub halted_tms: usize,
+    /// Whether phase A queued any effect for phase B this cycle.
+    pub deferred_any: bool,
 }
 
 impl Part {
@@ -103,6 +107,10 @@ impl Part {
                     self.fault = Some(f);
                     return;
                 }
+                if tm.halt_cycle == Some(c) {
+                    self.halted_tms += 1;
+                }
+                self.deferred_any |= !(d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty());
             }
         }
         if trace {
@@ -217,6 +225,8 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
             tpt,
             fault: None,
             trace: Vec::new(),
+            halted_tms: 0,
+            deferred_any: false,
         });
         next_tm += count;
     }
@@ -313,6 +323,7 @@ fn cycle_loop(
     (tracing, trace_from, trace_to): (bool, u64, u64),
 ) -> Result<RunEnd, Box<Fault>> {
     let hosts = parts.len();
+    let n_tms: usize = parts.iter().map(|p| p.tms.len()).sum();
     let mut progress = Progress::new(opts.progress);
     let mut trace_out = std::io::BufWriter::new(std::io::stdout());
     let mut c: u64 = 0;
@@ -349,7 +360,8 @@ fn cycle_loop(
         }
         mem.phase_b(c, parts, ctx, out);
         let tms = || parts.iter().flat_map(|p| p.tms.iter());
-        if tms().all(|t| t.halt_cycle.is_some()) {
+        let halted: usize = parts.iter().map(|p| p.halted_tms).sum();
+        if halted == n_tms {
             let _ = trace_out.flush();
             progress.finish();
             return Ok(RunEnd::AllHalted);
@@ -391,7 +403,7 @@ fn cycle_loop(
 }
 
 fn empty_part() -> Part {
-    Part { tms: vec![], deferred: vec![], threads: vec![], first_thread: 0, tpt: 1, fault: None, trace: vec![] }
+    Part { tms: vec![], deferred: vec![], threads: vec![], first_thread: 0, tpt: 1, fault: None, trace: vec![], halted_tms: 0, deferred_any: false }
 }
 
 impl Part {

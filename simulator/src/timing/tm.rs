@@ -206,6 +206,8 @@ pub struct Tm {
     /// The cycle every thread had reached HALT.
     pub halt_cycle: Option<u64>,
     unit_used: [u32; Unit::COUNT],
+    /// Units issued to this cycle (bit per unit), so only those counters are reset.
+    units_touched: u32,
     /// Scratch lists reused every cycle (threads refused by a busy bank, threads whose
     /// instruction-cache bank was full), so the cycle loop allocates nothing.
     busy: Vec<u32>,
@@ -239,6 +241,7 @@ impl Tm {
             halted: 0,
             halt_cycle: None,
             unit_used: [0; Unit::COUNT],
+            units_touched: 0,
             busy: Vec::new(),
             skipped: Vec::new(),
             fetch_used: vec![0; (params.icaches * params.icache_banks) as usize],
@@ -307,7 +310,11 @@ impl Tm {
             stack: ctx.stack,
             first: self.first,
         };
-        self.unit_used = [0; Unit::COUNT];
+        while self.units_touched != 0 {
+            let u = self.units_touched.trailing_zeros() as usize;
+            self.units_touched &= self.units_touched - 1;
+            self.unit_used[u] = 0;
+        }
         if self.fetch_used.len() == 1 {
             self.fetch_used[0] = 0;
         } else {
@@ -443,6 +450,7 @@ impl Tm {
             Outcome::Fault(k) => return Err(Box::new(Fault::new(k, &threads[t], ctx.program))),
         }
         self.unit_used[unit] += 1;
+        self.units_touched |= 1 << unit;
         // waiting for the unit counts as a resource conflict of this instruction
         let waited = c - self.th[t].since;
         if waited > 0 {
