@@ -14,6 +14,7 @@ pub mod functional;
 pub mod machine;
 pub mod output;
 pub mod profile;
+pub mod reference;
 pub mod report;
 pub mod run;
 pub mod scene;

@@ -192,7 +192,7 @@ mod tests {
         let r = Ray64::new([0.75, 0.25, 2.0], [0.0, 0.0, -2.0]).unwrap();
         let c = closest(&r, QUAD.iter(), 0.0, f64::INFINITY, None).unwrap();
         assert_eq!(c.index, 0);
-        assert!((c.hit.t - 0.5).abs() < 1e-15);
+        assert!((c.hit.t - 1.0).abs() < 1e-15);
         let p: Vec<f64> = (0..3).map(|k| (0..3).map(|j| c.hit.b[j] * QUAD[0][j][k]).sum()).collect();
         assert!((p[0] - 0.75).abs() < 1e-15 && (p[1] - 0.25).abs() < 1e-15);
         assert!(!c.ambiguous());

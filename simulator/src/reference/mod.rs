@@ -28,7 +28,7 @@ pub mod scene;
 pub mod variants;
 
 pub use io::{read_pfm, write_pfm, write_png};
-pub use render::render;
+pub use render::{id_colour, render, render_scene};
 pub use scene::RefScene;
 
 use std::fmt;

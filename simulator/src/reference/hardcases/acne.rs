@@ -8,6 +8,7 @@
 //! occluder is used only where h is at least 256 f32 ulps of the coordinates (so it is
 //! distinct from the surface in f32 at all).
 
+use crate::reference::exact::{self, Ray64};
 use crate::reference::rng::Rng;
 use crate::reference::variants::{self, facing_normal, hit_point, shadow_ray, spawn, PointFrom, Ray32, Spawn, TriTest, V3};
 
@@ -95,6 +96,14 @@ pub fn trials(s: &AcneSetting, n: usize, seed: u64) -> Vec<AcneTrial> {
         let o = f32v(std::array::from_fn(|k| target[k] + 2.0 * s.size * cdir[k]));
         let t32 = f32v(target);
         let cam = Ray32 { o, d: std::array::from_fn(|k| t32[k] - o[k]) };
+        // Far from the origin the rounded target can leave a small triangle: keep only camera
+        // rays that hit it clearly in exact arithmetic, so every method sees the same trials.
+        let hits = Ray64::new(o.map(f64::from), cam.d.map(f64::from))
+            .and_then(|r| exact::intersect(&r, &p, 0.0, f64::INFINITY))
+            .is_some_and(|h| h.b.iter().all(|&x| x > 1e-3));
+        if !hits {
+            continue;
+        }
         let light = f32v(std::array::from_fn(|k| target[k] + 4.0 * s.size * ldir[k]));
         let h = 1e-4 * s.size;
         let ulp = (s.offset.abs() + s.size) * f32::EPSILON as f64;
@@ -178,7 +187,7 @@ mod tests {
             let a = trials(st, 50, 1);
             assert_eq!(a, trials(st, 50, 1));
             let sc = score(&a, &shadow_methods(1e-4)[6]);
-            assert!(sc.trials >= 49, "{}: {}", st.name, sc.trials);
+            assert_eq!(sc.trials, 50, "{}", st.name);
             assert_eq!(a[0].tris.len(), 1 + st.twin as usize);
             assert_eq!(a[0].occluder.is_some(), st.offset == 0.0, "{}", st.name);
         }

@@ -396,6 +396,6 @@ mod tests {
                 }
             }
         }
-        assert!(find("long").rays.len() == 54 && find("long").rays.iter().all(|r| matches!(r.expect, Expect::Hit { .. })));
+        assert!(find("2e4").rays.len() == 54 && find("2e4").rays.iter().all(|r| matches!(r.expect, Expect::Hit { .. })));
     }
 }
