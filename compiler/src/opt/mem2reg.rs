@@ -269,10 +269,8 @@ pub fn run(func: &mut Function) {
                         .collect();
                     for (k, t) in dests.into_iter().enumerate() {
                         let vals: Vec<Value> = phis[t].iter().map(|&v| *stacks[v].last().unwrap_or(&zero[&vars[v].2])).collect();
-                        let dfg = &mut func.dfg;
-                        let bcs = dfg.insts[i].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables);
                         for val in vals {
-                            bcs[k].append_argument(val, &mut dfg.value_lists);
+                            super::append_block_arg(func, i, k, val);
                         }
                     }
                 }

@@ -15,6 +15,7 @@
 
 pub mod ifconv;
 pub mod inline;
+pub mod loops;
 pub mod mem2reg;
 pub mod simplify;
 
@@ -48,6 +49,23 @@ impl OptLevel {
             _ => None,
         }
     }
+}
+
+/// Append `val` to the arguments of destination `k` of branch `t`, as a fresh argument list.
+///
+/// Growing the list in place (`BlockCall::append_argument`) may move it within the value-list
+/// pool and free the old storage; instructions that Cranelift's passes removed from the layout
+/// can still hold copies of the old handle, and a later `resolve_all_aliases` (which visits
+/// every instruction) would then read freed storage.
+pub(crate) fn append_block_arg(func: &mut Function, t: cranelift_codegen::ir::Inst, k: usize, val: cranelift_codegen::ir::Value) {
+    use cranelift_codegen::ir::{BlockArg, BlockCall};
+    let bc = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables)[k];
+    let block = bc.block(&func.dfg.value_lists);
+    let mut args: Vec<BlockArg> = bc.args(&func.dfg.value_lists).collect();
+    args.push(BlockArg::Value(val));
+    let new = BlockCall::new(block, args, &mut func.dfg.value_lists);
+    let dfg = &mut func.dfg;
+    dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = new;
 }
 
 fn verify(func: &Function, flags: &Flags, name: &str, pass: &str) {
@@ -97,6 +115,8 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         // passes removes the blocks it left unreachable and simplifies the new selects.
         t.time("if-convert", || ifconv::run(&mut f.func));
         verify(&f.func, &flags, &name, "if-convert");
+        t.time("loops", || loops::run(&mut f.func));
+        verify(&f.func, &flags, &name, "loops");
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
         t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
         verify(&f.func, &flags, &name, "merge-blocks");

@@ -63,11 +63,11 @@ impl Isel<'_> {
                 self.op(Opcode::NegS, vec![Arg::Def(d), x]);
             }
             Op::Fabs => {
-                // clear the sign bit: shift it out and back in as zero
+                // clear the sign bit with a mask (in a loop the mask register is set up once
+                // outside it)
                 let x = self.use_arg(args[0]);
-                let t = self.temp();
-                self.op(Opcode::Sll, vec![Arg::Def(t), x, imm(1)]);
-                self.op(Opcode::SrlM, vec![Arg::Def(d), Arg::Use(t), imm(1)]);
+                let m = self.const_reg(0x7fff_ffff);
+                self.op(Opcode::And, vec![Arg::Def(d), x, Arg::Use(m)]);
             }
             Op::Fcopysign => {
                 // (x & 0x7fffffff) | (y & 0x80000000)

@@ -1,0 +1,203 @@
+//! Loop induction-variable rewrites Cranelift does not do (after its first round of passes).
+//!
+//! An induction variable here is a loop-header parameter `i` that every back edge sets to
+//! `i + 1`. Two rewrites, each saving an instruction per iteration:
+//!
+//! * **Strength reduction**: `base + i*k` (or `base + (i << s)`) with `base` and `k` invariant,
+//!   as in `tris + 11 * i`, becomes its own header parameter `p`, started at `base + i0*k` on
+//!   the entry edges and stepped by `p + k` on the back edges: an `addiu` instead of a
+//!   multiply and an add.
+//! * **Exit test**: in a rotated loop whose entry edges are guarded by `i0 < n` and whose back
+//!   edges test `i + 1 < n`, `i < n` holds on every entry to the body, so `i + 1 <= n` (no
+//!   overflow) and the test is `i + 1 != n`: one `bne` instead of `slt` + `bnez`.
+
+use cranelift_codegen::cursor::{Cursor, FuncCursor};
+use cranelift_codegen::dominator_tree::DominatorTree;
+use cranelift_codegen::flowgraph::ControlFlowGraph;
+use cranelift_codegen::ir::condcodes::{CondCode, IntCC};
+use cranelift_codegen::ir::{types, Block, BlockArg, Function, Inst, InstBuilder, InstructionData, Opcode, Value, ValueDef};
+use cranelift_codegen::loop_analysis::{Loop, LoopAnalysis};
+
+fn iconst(func: &Function, v: Value) -> Option<i64> {
+    let v = func.dfg.resolve_aliases(v);
+    match func.dfg.value_def(v) {
+        ValueDef::Result(i, _) => match func.dfg.insts[i] {
+            InstructionData::UnaryImm { opcode: Opcode::Iconst, imm } => Some(imm.bits()),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+fn def_block(func: &Function, v: Value) -> Option<Block> {
+    match func.dfg.value_def(func.dfg.resolve_aliases(v)) {
+        ValueDef::Result(i, _) => func.layout.inst_block(i),
+        ValueDef::Param(b, _) => Some(b),
+        _ => None,
+    }
+}
+
+/// `v` does not change inside loop `lp`.
+fn invariant(func: &Function, la: &LoopAnalysis, lp: Loop, v: Value) -> bool {
+    iconst(func, v).is_some() || def_block(func, v).is_some_and(|b| !la.is_in_loop(b, lp))
+}
+
+/// The argument each edge into `h` passes for parameter `j`, with the branch and whether the
+/// edge comes from inside the loop.
+fn edges(func: &Function, cfg: &ControlFlowGraph, la: &LoopAnalysis, lp: Loop, h: Block, j: usize) -> Option<Vec<(Inst, usize, Value, bool)>> {
+    let mut out = vec![];
+    for p in cfg.pred_iter(h) {
+        let dests = func.dfg.insts[p.inst].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables);
+        for (k, bc) in dests.iter().enumerate() {
+            if bc.block(&func.dfg.value_lists) != h {
+                continue;
+            }
+            let BlockArg::Value(v) = bc.args(&func.dfg.value_lists).nth(j)? else { return None };
+            out.push((p.inst, k, func.dfg.resolve_aliases(v), la.is_in_loop(p.block, lp)));
+        }
+    }
+    Some(out)
+}
+
+/// Whether `v` is `i + 1`.
+fn is_step(func: &Function, v: Value, i: Value) -> bool {
+    let ValueDef::Result(d, _) = func.dfg.value_def(v) else { return false };
+    match func.dfg.insts[d] {
+        InstructionData::Binary { opcode: Opcode::Iadd, args: [a, b] } => {
+            let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
+            (a == i && iconst(func, b) == Some(1)) || (b == i && iconst(func, a) == Some(1))
+        }
+        _ => false,
+    }
+}
+
+/// `c` (the condition of branch `t`, taken on edge `k`) means `x < n`: `Some(n)`.
+fn less_than(func: &Function, t: Inst, k: usize, x: Value) -> Option<Value> {
+    let InstructionData::Brif { arg, .. } = func.dfg.insts[t] else { return None };
+    let ValueDef::Result(ci, _) = func.dfg.value_def(func.dfg.resolve_aliases(arg)) else { return None };
+    let InstructionData::IntCompare { cond, args: [a, b], .. } = func.dfg.insts[ci] else { return None };
+    let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
+    // Taken edge (k == 0): the condition holds; else edge: it fails.
+    let cc = if k == 0 { cond } else { cond.complement() };
+    match cc {
+        IntCC::SignedLessThan if a == x => Some(b),
+        IntCC::SignedGreaterThan if b == x => Some(a),
+        _ => None,
+    }
+}
+
+fn exit_test(func: &mut Function, edges: &[(Inst, usize, Value, bool)], i: Value) {
+    let mut bound = None;
+    let mut latch_cmps = vec![];
+    for &(t, k, v, back) in edges {
+        let Some(n) = less_than(func, t, k, v) else { return };
+        if bound.is_some_and(|b| b != n) {
+            return;
+        }
+        bound = Some(n);
+        if back {
+            let InstructionData::Brif { arg, .. } = func.dfg.insts[t] else { return };
+            latch_cmps.push((func.dfg.resolve_aliases(arg), k));
+        }
+    }
+    let Some(n) = bound else { return };
+    if latch_cmps.is_empty() || !edges.iter().all(|&(_, _, v, back)| !back || is_step(func, v, i)) {
+        return;
+    }
+    for (c, k) in latch_cmps {
+        let ValueDef::Result(ci, _) = func.dfg.value_def(c) else { continue };
+        let InstructionData::IntCompare { args: [a, b], .. } = func.dfg.insts[ci] else { continue };
+        let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
+        let next = if b == n { a } else { b };
+        // On the taken edge `next < n` becomes `next != n`; on the else edge its complement.
+        let cc = if k == 0 { IntCC::NotEqual } else { IntCC::Equal };
+        func.replace(ci).icmp(cc, next, n);
+    }
+}
+
+/// Strength-reduce `base + i*k` uses of the induction variable `i` of the loop headed by `h`.
+fn strength_reduce(func: &mut Function, la: &LoopAnalysis, lp: Loop, h: Block, i: Value, edges: &[(Inst, usize, Value, bool)]) {
+    // Find `a = iadd base, t` with `t = imul i, k` / `ishl i, s` in the loop.
+    let mut cands: Vec<(Inst, Value, i64)> = vec![];
+    let blocks: Vec<Block> = func.layout.blocks().filter(|b| la.is_in_loop(*b, lp)).collect();
+    for b in blocks {
+        for inst in func.layout.block_insts(b) {
+            let InstructionData::Binary { opcode: Opcode::Iadd, args: [x, y] } = func.dfg.insts[inst] else { continue };
+            if func.dfg.value_type(func.dfg.first_result(inst)) != types::I32 {
+                continue;
+            }
+            for (base, t) in [(x, y), (y, x)] {
+                let t = func.dfg.resolve_aliases(t);
+                let ValueDef::Result(ti, _) = func.dfg.value_def(t) else { continue };
+                let k = match func.dfg.insts[ti] {
+                    InstructionData::Binary { opcode: Opcode::Imul, args: [m, c] } if func.dfg.resolve_aliases(m) == i => iconst(func, c),
+                    InstructionData::Binary { opcode: Opcode::Imul, args: [c, m] } if func.dfg.resolve_aliases(m) == i => iconst(func, c),
+                    InstructionData::Binary { opcode: Opcode::Ishl, args: [m, c] } if func.dfg.resolve_aliases(m) == i => {
+                        iconst(func, c).filter(|s| (0..31).contains(s)).map(|s| 1i64 << s)
+                    }
+                    _ => None,
+                };
+                if let Some(k) = k.filter(|k| (-32768..=32767).contains(k)) {
+                    if invariant(func, la, lp, base) {
+                        cands.push((inst, func.dfg.resolve_aliases(base), k));
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    for (inst, base, k) in cands.into_iter().take(4) {
+        let p = func.dfg.append_block_param(h, types::I32);
+        for &(t, e, v, back) in edges {
+            let mut cur = FuncCursor::new(func).at_inst(t);
+            let val = if back {
+                cur.ins().iadd_imm_s(p, k)
+            } else {
+                // A constant base may be defined inside the loop (the egraph copies constants
+                // into the blocks using them): rebuild it here.
+                let b = match iconst(cur.func, base) {
+                    Some(c) => cur.ins().iconst(types::I32, c as i32 as i64),
+                    None => base,
+                };
+                match iconst(cur.func, v) {
+                    Some(c) => cur.ins().iadd_imm_s(b, (c as i32 as i64).wrapping_mul(k) as i32 as i64),
+                    None => {
+                        let m = cur.ins().imul_imm_s(v, k);
+                        cur.ins().iadd(b, m)
+                    }
+                }
+            };
+            super::append_block_arg(func, t, e, val);
+        }
+        let a = func.dfg.first_result(inst);
+        func.dfg.clear_results(inst);
+        func.dfg.change_to_alias(a, p);
+        func.layout.remove_inst(inst);
+    }
+}
+
+/// Run both rewrites on every loop.
+pub fn run(func: &mut Function) {
+    let cfg = ControlFlowGraph::with_function(func);
+    let domtree = DominatorTree::with_function(func, &cfg);
+    let mut la = LoopAnalysis::new();
+    la.compute(func, &cfg, &domtree);
+    let loops: Vec<Loop> = la.loops().collect();
+    for lp in loops {
+        let h = la.loop_header(lp);
+        let params: Vec<Value> = func.dfg.block_params(h).to_vec();
+        for (j, &i) in params.iter().enumerate() {
+            if func.dfg.value_type(i) != types::I32 {
+                continue;
+            }
+            let Some(es) = edges(func, &cfg, &la, lp, h, j) else { continue };
+            let backs: Vec<_> = es.iter().filter(|e| e.3).collect();
+            if backs.is_empty() || !backs.iter().all(|e| is_step(func, e.2, i)) || es.iter().all(|e| e.3) {
+                continue;
+            }
+            strength_reduce(func, &la, lp, h, i, &es);
+            exit_test(func, &es, i);
+        }
+    }
+    func.dfg.resolve_all_aliases();
+}
