@@ -121,7 +121,8 @@ pub fn box_cases() -> Vec<BoxCase> {
 /// Ize's case (robustness.md §2.4): random triangles, half of them in an axis plane (boxes of
 /// zero thickness), centres at ±10^U[−4, 4] and sizes 10^U[−3, 5]; rays to random interior
 /// points. Every ray that truly hits the triangle (f64 watertight, away from its edges) must
-/// hit the triangle's tight box: a miss is a false miss of the slab test.
+/// hit the triangle's tight box: a miss is a false miss of the slab test. Half the rays aim
+/// at points next to a vertex, where the ray grazes the box.
 pub fn ize_cases(n: usize, seed: u64) -> Vec<BoxCase> {
     let mut rng = Rng::new(seed, 0x12e);
     let mut out = Vec::with_capacity(n);
@@ -138,11 +139,23 @@ pub fn ize_cases(n: usize, seed: u64) -> Vec<BoxCase> {
                 v[k] = centre[k] as f32;
             }
         }
-        let (mut a, mut b) = (rng.f64(), rng.f64());
-        if a + b > 1.0 {
-            (a, b) = (1.0 - a, 1.0 - b);
-        }
-        let w = [0.01 + 0.97 * (1.0 - a - b), 0.01 + 0.97 * a, 0.01 + 0.97 * b];
+        // The box's faces pass through the triangle's extreme vertices, so rays that graze the
+        // box aim near a vertex: half the targets lie within 10^U[−7, −2] (relative) of one.
+        let w = if rng.f64() < 0.5 {
+            let (mut a, mut b) = (rng.f64(), rng.f64());
+            if a + b > 1.0 {
+                (a, b) = (1.0 - a, 1.0 - b);
+            }
+            [1.0 - a - b, a, b]
+        } else {
+            let near = 10f64.powf(rng.range(-7.0, -2.0));
+            let split = rng.f64();
+            let mut w = [near * split, near * (1.0 - split), 0.0];
+            w[2] = 1.0 - w[0] - w[1];
+            let k = (rng.f64() * 3.0) as usize % 3;
+            w.rotate_left(k);
+            w
+        };
         let mut target: V3 = std::array::from_fn(|k| (0..3).map(|j| w[j] * tri[j][k] as f64).sum::<f64>() as f32);
         if let Some(k) = flat {
             target[k] = tri[0][k];
@@ -154,7 +167,7 @@ pub fn ize_cases(n: usize, seed: u64) -> Vec<BoxCase> {
         let tri64 = tri.map(|v| v.map(f64::from));
         let truly = Ray64::new(o.map(f64::from), d.map(f64::from))
             .and_then(|r| exact::intersect(&r, &tri64, 0.0, f64::INFINITY))
-            .is_some_and(|h| h.b.iter().all(|&x| x > 1e-9));
+            .is_some_and(|h| h.b.iter().all(|&x| x > 1e-8));
         if !truly {
             continue;
         }
