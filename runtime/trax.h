@@ -4,7 +4,8 @@
  *   - traxcc (`__TRAXCC__` is defined): the prototypes below are the TRaX intrinsics; traxcc
  *     checks each against its built-in signature and turns calls into TRaX instructions.
  *   - a host C compiler (gcc/clang, for debugging and differential tests): the same names are
- *     ordinary C functions; a host runtime library that implements them comes separately.
+ *     ordinary C functions, implemented over a memory image by runtime/host/trax_host.c (see
+ *     there for the build and run commands).
  *
  * Memory model: global memory (the scene, the framebuffer) is an array of 32-bit words and is
  * reached only through loadi/loadf/storei/storef with integer word addresses. C pointers are

@@ -1,5 +1,5 @@
-/* vec3.h: small 3-vector helpers for TRaX kernels (by-value structs, which traxcc keeps in
- * registers). Valid C99 for a host compiler too. */
+/* vec3.h: 3-vectors (positions, directions, colours) for TRaX kernels. By-value structs, which
+ * traxcc keeps in registers. Valid C99 for a host compiler too. */
 #ifndef TRAX_VEC3_H
 #define TRAX_VEC3_H
 
@@ -20,7 +20,9 @@ static inline struct vec3 v3(float x, float y, float z)
 
 static inline struct vec3 v3_add(struct vec3 a, struct vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
 static inline struct vec3 v3_sub(struct vec3 a, struct vec3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline struct vec3 v3_mul(struct vec3 a, struct vec3 b) { return v3(a.x * b.x, a.y * b.y, a.z * b.z); }
 static inline struct vec3 v3_scale(struct vec3 a, float s) { return v3(a.x * s, a.y * s, a.z * s); }
+static inline struct vec3 v3_neg(struct vec3 a) { return v3(-a.x, -a.y, -a.z); }
 static inline float v3_dot(struct vec3 a, struct vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 static inline struct vec3 v3_cross(struct vec3 a, struct vec3 b)
@@ -28,9 +30,42 @@ static inline struct vec3 v3_cross(struct vec3 a, struct vec3 b)
     return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 
-static inline struct vec3 v3_normalize(struct vec3 a) { return v3_scale(a, invsqrt(v3_dot(a, a))); }
+/* a + s * b, written out so a host compiler with -ffp-contract=off computes the same bits. */
+static inline struct vec3 v3_madd(struct vec3 a, struct vec3 b, float s)
+{
+    return v3(a.x + b.x * s, a.y + b.y * s, a.z + b.z * s);
+}
+
+/* Unit vector. With TRAX_EXACT_NORMALIZE the length is sqrtf + a divide instead of TRaX's
+ * inverse-square-root unit (the same on traxsim, which computes FPINVSQRT exactly; different
+ * on hardware with an approximate unit). */
+static inline struct vec3 v3_normalize(struct vec3 a)
+{
+#ifdef TRAX_EXACT_NORMALIZE
+    return v3_scale(a, 1.0f / sqrtf(v3_dot(a, a)));
+#else
+    return v3_scale(a, invsqrt(v3_dot(a, a)));
+#endif
+}
+
+static inline float v3_length(struct vec3 a) { return sqrtf(v3_dot(a, a)); }
+
+/* Each component clamped to [0, 1] (simtrax writes framebuffer values unclamped). */
+static inline struct vec3 v3_clamp01(struct vec3 a)
+{
+    return v3(max(min(a.x, 1.0f), 0.0f), max(min(a.y, 1.0f), 0.0f), max(min(a.z, 1.0f), 0.0f));
+}
 
 /* Three consecutive floats of global memory starting at word `addr`. */
 static inline struct vec3 v3_load(int addr) { return v3(loadf(addr, 0), loadf(addr, 1), loadf(addr, 2)); }
+
+/* Write a colour to the framebuffer pixel `pix` (3 floats per pixel from word `fb`). */
+static inline void write_pixel(int fb, int pix, struct vec3 c)
+{
+    int a = fb + 3 * pix;
+    storef(c.x, a, 0);
+    storef(c.y, a, 1);
+    storef(c.z, a, 2);
+}
 
 #endif

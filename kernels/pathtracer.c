@@ -1,0 +1,68 @@
+/* pathtracer.c: a small Kajiya-style path tracer for incoherent secondary rays.
+ *
+ * For each of --num-samples samples per pixel (header word 17): a ray through a random point of
+ * the pixel; at each of up to --ray-depth vertices (header word 16): add the direct light of the
+ * point light (Lambertian, shadow ray through the BVH), then continue in a cosine-weighted
+ * random direction with the throughput multiplied by the surface's Kd. A ray that leaves the
+ * scene adds the background times its throughput. Radiance is averaged over the samples and
+ * clamped to [0, 1]. The estimator, per sample:
+ *     L = sum_k T_k Kd_k max(0, n_k.l_k) V_k  +  T_m background     (T_0 = 1, T_k+1 = T_k Kd_k)
+ * Random numbers come from rng.h, seeded by pixel and sample, so the image does not depend on
+ * the chip's shape. */
+#include "trax.h"
+#include "scene.h"
+#include "rng.h"
+
+/* A cosine-weighted direction around the unit normal n: a uniform point of the unit disk
+ * (by rejection), lifted onto the hemisphere. */
+static struct vec3 cosine_direction(struct vec3 n, struct rng *g)
+{
+    float x, y, d;
+    do {
+        x = 2.0f * rng_next(g) - 1.0f;
+        y = 2.0f * rng_next(g) - 1.0f;
+        d = x * x + y * y;
+    } while (d >= 1.0f);
+    float z = sqrtf(1.0f - d);
+    /* an orthonormal basis (t, b, n) */
+    struct vec3 a = fabsf(n.x) > 0.5f ? v3(0.0f, 1.0f, 0.0f) : v3(1.0f, 0.0f, 0.0f);
+    struct vec3 t = v3_normalize(v3_cross(a, n));
+    struct vec3 b = v3_cross(n, t);
+    return v3_normalize(v3_add(v3_add(v3_scale(t, x), v3_scale(b, y)), v3_scale(n, z)));
+}
+
+void trax_main(void)
+{
+    int xres = GetXRes(), yres = GetYRes(), fb = GetFrameBuffer();
+    float inv_w = GetInvXRes(), inv_h = GetInvYRes();
+    int samples = GetNumSamples(), depth = GetRayDepth();
+    struct camera cam = camera_load(GetCamera());
+    struct scene s = scene_load(true);
+    struct vec3 sky = background();
+    for (int pix = atomicinc(0); pix < xres * yres; pix = atomicinc(0)) {
+        struct vec3 sum = v3(0.0f, 0.0f, 0.0f);
+        for (int k = 0; k < samples; k++) {
+            struct rng g = rng_seed(pix, k);
+            float jx = rng_next(&g), jy = rng_next(&g);
+            struct ray r = camera_ray_jittered(cam, pix % xres, pix / xres, jx, jy, inv_w, inv_h);
+            struct vec3 throughput = v3(1.0f, 1.0f, 1.0f);
+            struct vec3 radiance = v3(0.0f, 0.0f, 0.0f);
+            for (int bounce = 0; bounce < depth; bounce++) {
+                struct hit h = scene_closest(&s, r);
+                if (h.tri < 0) {
+                    radiance = v3_add(radiance, v3_mul(throughput, sky));
+                    break;
+                }
+                struct vec3 p = ray_at(r, h.t);
+                struct vec3 n = face_forward(tri_normal(h.tri), r.dir);
+                struct vec3 kd = material_kd(tri_material(h.tri));
+                radiance = v3_add(radiance, v3_scale(v3_mul(throughput, kd), lambert(&s, p, n)));
+                throughput = v3_mul(throughput, kd);
+                r.org = offset_origin(p, n);
+                r.dir = cosine_direction(n, &g);
+            }
+            sum = v3_add(sum, radiance);
+        }
+        write_pixel(fb, pix, v3_clamp01(v3_scale(sum, 1.0f / (float)samples)));
+    }
+}

@@ -1,0 +1,68 @@
+/* scene.h: the two ways a kernel finds what a ray hits: every triangle in turn, or the BVH.
+ * A kernel fills a struct scene once; with a constant `use_bvh` the compiler keeps one path. */
+#ifndef TRAX_SCENE_H
+#define TRAX_SCENE_H
+
+#include "bvh.h"
+#include "shade.h"
+
+struct scene {
+    bool use_bvh;
+    int bvh;   /* word address of node 0 */
+    int tris;  /* word address of the first triangle */
+    int ntris; /* number of triangles */
+};
+
+static inline struct scene scene_load(bool use_bvh)
+{
+    struct scene s;
+    s.use_bvh = use_bvh;
+    s.bvh = GetBVH();
+    s.tris = GetTriangles();
+    s.ntris = GetNumTriangles();
+    return s;
+}
+
+/* The closest hit with 0 < t (h.tri = -1 when nothing is hit). */
+static inline struct hit scene_closest(const struct scene *s, struct ray r)
+{
+    struct hit h = no_hit();
+    if (s->use_bvh) {
+        bvh_closest(r, s->bvh, 0.0f, &h);
+    } else {
+        struct ray_frame f = ray_frame_make(r);
+        tri_closest(r, &f, s->tris, s->ntris, 0.0f, &h);
+    }
+    return h;
+}
+
+/* Whether anything lies strictly between the origin and t_max. */
+static inline bool scene_occluded(const struct scene *s, struct ray r, float t_max)
+{
+    if (s->use_bvh)
+        return bvh_any(r, s->bvh, 0.0f, t_max);
+    struct ray_frame f = ray_frame_make(r);
+    for (int i = 0; i < s->ntris; i++) {
+        if (tri_intersect(r, &f, s->tris + 11 * i, t_max, 0.0f) < NO_HIT)
+            return true;
+    }
+    return false;
+}
+
+/* Diffuse reflection of the point light at p (unit normal n facing the viewer): max(0, n.l)
+ * when nothing lies between p and the light, else 0. */
+static inline float lambert(const struct scene *s, struct vec3 p, struct vec3 n)
+{
+    struct vec3 to = v3_sub(light_position(), p);
+    float dist = v3_length(to);
+    struct vec3 l = v3_scale(to, 1.0f / dist);
+    float ndl = v3_dot(n, l);
+    if (ndl <= 0.0f)
+        return 0.0f;
+    struct ray sr;
+    sr.org = offset_origin(p, n);
+    sr.dir = l;
+    return scene_occluded(s, sr, dist) ? 0.0f : ndl;
+}
+
+#endif

@@ -1,0 +1,148 @@
+//! The kernels of `kernels/`, end to end: each is compiled by traxcc, run on traxsim on the
+//! built-in Cornell box (and, for the box kernel, from inside the box), and its image must equal
+//! (a) the same kernel compiled natively by gcc against trax.h's host path and run on
+//! traxsim's memory image, bit for bit, and (b) a golden PNG (`tests/golden/kernels/`;
+//! `BLESS=1 cargo test -p trax-tests --test kernels` rewrites them).
+//!
+//! Every operation the kernels use is exact on both sides (traxsim's FPINVSQRT is a correctly
+//! rounded 1/sqrt, as the host's `1.0f / sqrtf(x)`), so no tolerance is needed.
+
+use std::path::PathBuf;
+use std::process::Command;
+use std::sync::Arc;
+use trax_tests::{compile_file, root};
+use traxcc::opt::OptLevel;
+use traxsim::machine::{Machine, MachineConfig};
+use traxsim::scene::{self, SceneOptions};
+
+struct Case {
+    kernel: &'static str,
+    opts: SceneOptions,
+    view: Option<&'static str>,
+}
+
+fn cases() -> Vec<Case> {
+    let small = SceneOptions { width: 24, height: 20, ..Default::default() };
+    vec![
+        Case { kernel: "gradient", opts: SceneOptions { no_scene: true, ..small.clone() }, view: None },
+        Case { kernel: "box", opts: small.clone(), view: Some("1000 800 -500  -0.75 -0.5 1  0 1 0  0  -1 1 -1 1  1.2") },
+        // from inside the box: every ray starts inside and leaves through a face
+        Case { kernel: "box", opts: small.clone(), view: Some("200 300 250  1 -0.3 0.4  0 1 0  0  -1 1 -1 1  0.8") },
+        Case { kernel: "triangles", opts: small.clone(), view: None },
+        Case { kernel: "bvh", opts: small.clone(), view: None },
+        Case { kernel: "pathtracer", opts: SceneOptions { num_samples: 3, ray_depth: 3, ..small }, view: None },
+    ]
+}
+
+fn scratch() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("trax-kernels-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn image_for(case: &Case, n: usize) -> scene::MemoryImage {
+    let mut opts = case.opts.clone();
+    if let Some(v) = case.view {
+        let p = scratch().join(format!("{}-{n}.view", case.kernel));
+        std::fs::write(&p, v).unwrap();
+        opts.view_file = Some(p);
+    }
+    scene::build_image(&opts).unwrap_or_else(|e| panic!("{e}")).0
+}
+
+fn run_traxsim(asm: &str, words: Vec<u32>, tms: u32, tps: u32) -> Vec<u32> {
+    let prog = trax_isa::assemble("kernel.s", asm).unwrap_or_else(|e| panic!("{e}"));
+    let config = MachineConfig { num_tms: tms, threads_per_tm: tps, ..Default::default() };
+    let mut m = Machine::new(Arc::new(prog), words, config, Box::new(std::io::sink())).unwrap();
+    traxsim::functional::run(&mut m, None).unwrap_or_else(|f| panic!("{}", f.render("kernel.s")));
+    m.shared.gmem
+}
+
+fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
+    let dir = scratch();
+    let exe = dir.join(format!("{kernel}-native"));
+    if !exe.exists() {
+        let out = Command::new("gcc")
+            .args(["-std=c99", "-O1", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w", "-I"])
+            .arg(root().join("runtime"))
+            .arg(root().join("kernels").join(format!("{kernel}.c")))
+            .arg(root().join("runtime/host/trax_host.c"))
+            .args(["-lm", "-o"])
+            .arg(&exe)
+            .output()
+            .expect("gcc must be installed for the kernel tests");
+        assert!(out.status.success(), "gcc: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    let (inp, outp) = (dir.join(format!("{kernel}.in.mem")), dir.join(format!("{kernel}.out.mem")));
+    traxsim::run::write_words(&inp, words).unwrap();
+    let st = Command::new(&exe).arg(&inp).arg(&outp).status().unwrap();
+    assert!(st.success(), "{kernel} native run failed");
+    std::fs::read(&outp).unwrap().chunks(4).map(|c| u32::from_le_bytes(c.try_into().unwrap())).collect()
+}
+
+fn check_golden(name: &str, rgb: &[u8], w: u32, h: u32) {
+    let path = root().join("tests/golden/kernels").join(format!("{name}.png"));
+    if std::env::var_os("BLESS").is_some() {
+        traxsim::output::write_image(&path, rgb, w, h).unwrap();
+        return;
+    }
+    let want = image::open(&path).unwrap_or_else(|e| panic!("{}: {e} (BLESS=1 creates it)", path.display())).to_rgb8();
+    assert_eq!((want.width(), want.height()), (w, h), "{name}");
+    assert!(want.as_raw() == rgb, "{name}: image differs from {} (BLESS=1 to update)", path.display());
+}
+
+#[test]
+fn kernels_match_native_builds_and_goldens() {
+    let mut asm_cache = std::collections::BTreeMap::new();
+    for (n, case) in cases().iter().enumerate() {
+        let asm = asm_cache
+            .entry(case.kernel)
+            .or_insert_with(|| compile_file(&root().join("kernels").join(format!("{}.c", case.kernel)), OptLevel::O2).unwrap());
+        let image = image_for(case, n);
+        let (fb, len) = (image.fb_start() as usize, image.fb_len() as usize);
+        let sim = run_traxsim(asm, image.words.clone(), 2, 3);
+        let native = run_native(case.kernel, &image.words);
+        let diff = (fb..fb + len).filter(|&i| sim[i] != native[i]).count();
+        assert_eq!(diff, 0, "{} (case {n}): framebuffer words differing between traxsim and the gcc build", case.kernel);
+        // the image is not blank: several distinct colours
+        let distinct: std::collections::BTreeSet<u32> = sim[fb..fb + len].iter().copied().collect();
+        assert!(distinct.len() >= 3, "{} (case {n}): only {} distinct values", case.kernel, distinct.len());
+        let rgb = traxsim::output::framebuffer_rgb(&sim, fb, image.width, image.height);
+        check_golden(&format!("{}-{n}", case.kernel), &rgb, image.width, image.height);
+    }
+}
+
+#[test]
+fn timing_mode_and_chip_shape_do_not_change_the_image() {
+    let case = &cases()[4]; // bvh
+    let asm = compile_file(&root().join("kernels/bvh.c"), OptLevel::O2).unwrap();
+    let image = image_for(case, 4);
+    let functional = run_traxsim(&asm, image.words.clone(), 1, 1);
+    let prog = Arc::new(trax_isa::assemble("bvh.s", &asm).unwrap());
+    let config = MachineConfig { num_tms: 2, threads_per_tm: 8, ..Default::default() };
+    let mut m = Machine::new(prog, image.words, config, Box::new(std::io::sink())).unwrap();
+    let chip = traxsim::config::ChipConfig::default_config();
+    let opts = traxsim::timing::TimingOptions::default();
+    let r = traxsim::timing::run(&mut m, traxsim::timing::params(&chip, &opts).unwrap(), &opts).unwrap();
+    assert!(r.cycles > 10_000);
+    assert_eq!(functional, m.shared.gmem);
+}
+
+#[test]
+fn every_kernel_assembles_through_the_isa_parser() {
+    for e in std::fs::read_dir(root().join("kernels")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "c") {
+            let asm = compile_file(&p, OptLevel::O2).unwrap();
+            for (i, line) in asm.lines().enumerate() {
+                if let Ok(Some(parsed)) = trax_isa::syntax::parse_line(line) {
+                    assert_eq!(trax_isa::syntax::parse_line(&parsed.stmt.to_string()).unwrap().unwrap().stmt, parsed.stmt, "{}:{}", p.display(), i + 1);
+                } else {
+                    assert!(trax_isa::syntax::parse_line(line).is_ok(), "{}:{}: {line}", p.display(), i + 1);
+                }
+            }
+            let prog = trax_isa::assemble(&p.display().to_string(), &asm).unwrap_or_else(|e| panic!("{e}"));
+            assert!(prog.warnings.is_empty(), "{}: {:?}", p.display(), prog.warnings);
+        }
+    }
+}
