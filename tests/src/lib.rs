@@ -60,7 +60,12 @@ pub fn printed_values(output: &str) -> Vec<String> {
 /// Run assembly functionally on one thread with an empty global memory of `words` words;
 /// returns the printed values or the fault.
 pub fn run_functional(asm: &str, words: usize) -> Result<Vec<String>, String> {
-    let r = traxsim::testing::run_asm(asm, vec![0; words], traxsim::machine::MachineConfig::default());
+    run_with_memory(asm, vec![0; words])
+}
+
+/// Run assembly functionally on one thread with global memory `gmem`.
+pub fn run_with_memory(asm: &str, gmem: Vec<u32>) -> Result<Vec<String>, String> {
+    let r = traxsim::testing::run_asm(asm, gmem, traxsim::machine::MachineConfig::default());
     match r.result {
         Ok(_) => Ok(printed_values(&r.output)),
         Err(f) => Err(format!("fault: {f:?}\noutput so far:\n{}", r.output)),

@@ -89,7 +89,34 @@ impl Isel<'_> {
                 (Arg::Use(t), nz)
             }
             _ => {
-                // Normalise to `lhs < rhs` tested for true (lt, gt) or false (ge, le).
+                // prio 1: a constant operand -> slti/sltiu against it or against it plus one
+                //   a < k: slti a,k        k < b: !(b < k+1)     a > k: !(a < k+1)   k > b: b < k
+                //   a >= k: !(a < k)       k >= b: b < k+1       a <= k: a < k+1     k <= b: !(b < k)
+                let (ka, kb) = (self.iconst(a).map(|k| k as i64), self.iconst(b).map(|k| k as i64));
+                let ka = ka.map(|k| if signed { k } else { k as u32 as i64 });
+                let kb = kb.map(|k| if signed { k } else { k as u32 as i64 });
+                let fits = |k: i64| {
+                    if signed { small(Some(k as i32)).is_some() && k <= i32::MAX as i64 } else { (k as u32 as i32 as i64) >= -32768 && (k as u32 as i32 as i64) <= 32767 && k <= u32::MAX as i64 }
+                };
+                let imm_form: Option<(Value, i64, bool)> = match (cc, ka, kb) {
+                    (IntCC::SignedLessThan | IntCC::UnsignedLessThan, _, Some(k)) if fits(k) => Some((a, k, true)),
+                    (IntCC::SignedLessThan | IntCC::UnsignedLessThan, Some(k), None) if fits(k + 1) => Some((b, k + 1, false)),
+                    (IntCC::SignedGreaterThan | IntCC::UnsignedGreaterThan, _, Some(k)) if fits(k + 1) => Some((a, k + 1, false)),
+                    (IntCC::SignedGreaterThan | IntCC::UnsignedGreaterThan, Some(k), None) if fits(k) => Some((b, k, true)),
+                    (IntCC::SignedGreaterThanOrEqual | IntCC::UnsignedGreaterThanOrEqual, _, Some(k)) if fits(k) => Some((a, k, false)),
+                    (IntCC::SignedGreaterThanOrEqual | IntCC::UnsignedGreaterThanOrEqual, Some(k), None) if fits(k + 1) => Some((b, k + 1, true)),
+                    (IntCC::SignedLessThanOrEqual | IntCC::UnsignedLessThanOrEqual, _, Some(k)) if fits(k + 1) => Some((a, k + 1, true)),
+                    (IntCC::SignedLessThanOrEqual | IntCC::UnsignedLessThanOrEqual, Some(k), None) if fits(k) => Some((b, k, false)),
+                    _ => None,
+                };
+                if let Some((x, k, holds)) = imm_form {
+                    let t = self.temp();
+                    let xa = self.cmp_operand(x, signed);
+                    let k = if signed { k as i32 } else { k as u32 as i32 };
+                    self.op(slti, vec![Arg::Def(t), xa, imm(k)]);
+                    return (Arg::Use(t), holds);
+                }
+                // base: normalise to `lhs < rhs` tested for true (lt, gt) or false (ge, le).
                 let (lhs, rhs, holds) = match cc {
                     IntCC::SignedLessThan | IntCC::UnsignedLessThan => (a, b, true),
                     IntCC::SignedGreaterThan | IntCC::UnsignedGreaterThan => (b, a, true),
@@ -98,12 +125,8 @@ impl Isel<'_> {
                 };
                 let t = self.temp();
                 let x = self.cmp_operand(lhs, signed);
-                if let Some(k) = small(self.iconst(rhs)) {
-                    self.op(slti, vec![Arg::Def(t), x, imm(k)]);
-                } else {
-                    let y = self.cmp_operand(rhs, signed);
-                    self.op(slt, vec![Arg::Def(t), x, y]);
-                }
+                let y = self.cmp_operand(rhs, signed);
+                self.op(slt, vec![Arg::Def(t), x, y]);
                 (Arg::Use(t), holds)
             }
         }

@@ -16,6 +16,8 @@ use trax_isa::regs::abi;
 const ONE: u32 = 0x3f80_0000;
 /// 2^31 as an f32.
 const TWO_31: u32 = 0x4f00_0000;
+/// 2^32 as an f32.
+const TWO_32: u32 = 0x4f80_0000;
 
 fn imm(k: i32) -> Arg {
     Arg::Imm(Imm::Num(k))
@@ -96,12 +98,25 @@ impl Isel<'_> {
                     self.uint_to_float(args[0], d);
                 }
             }
-            Op::FcvtToSint | Op::FcvtToSintSat => {
-                // Out of range is undefined in C; trunc_w_s gives INT_MIN there, as x86 does.
+            Op::FcvtToSint => {
+                // Traps when out of range in CLIF; the front end never writes it.
                 let x = self.use_arg(args[0]);
                 self.op(Opcode::TruncWS, vec![Arg::Def(d), x]);
             }
-            Op::FcvtToUint | Op::FcvtToUintSat => self.float_to_uint(args[0], d),
+            Op::FcvtToSintSat => self.float_to_int_sat(args[0], d),
+            Op::FcvtToUint => self.float_to_uint(args[0], d),
+            Op::FcvtToUintSat => {
+                // The kernel language saturates (docs/kernel-language.md): below 0 gives 0,
+                // 2^32 and above gives UINT_MAX, NaN gives 0 (float_to_uint already does).
+                let (u, v) = (self.temp(), self.temp());
+                self.float_to_uint(args[0], u);
+                let r = self.reg(args[0]);
+                let (top, ones) = (self.const_reg(TWO_32), self.const_reg(u32::MAX));
+                self.op(Opcode::COltS, vec![Arg::Use(r), Arg::Phys(abi::ZERO)]);
+                self.op(Opcode::Movt, vec![Arg::Tied { def: v, src: u }, Arg::Phys(abi::ZERO), Arg::Phys(abi::FCC0)]);
+                self.op(Opcode::COleS, vec![Arg::Use(top), Arg::Use(r)]);
+                self.op(Opcode::Movt, vec![Arg::Tied { def: d, src: v }, Arg::Use(ones), Arg::Phys(abi::FCC0)]);
+            }
             Op::Bitcast => self.ice("bitcast between different widths"),
             _ => self.ice(format!("no rule for `{}`", self.f.dfg.display_inst(i))),
         }
@@ -123,6 +138,19 @@ impl Isel<'_> {
         self.op(Opcode::AddS, vec![Arg::Def(f2), Arg::Use(f), Arg::Use(f)]);
         self.op(Opcode::Slt, vec![Arg::Def(neg), Arg::Use(r), Arg::Phys(abi::ZERO)]);
         self.op(Opcode::Movn, vec![Arg::Tied { def: d, src: small }, Arg::Use(f2), Arg::Use(neg)]);
+    }
+
+    /// `(int)x` saturating, as CLIF's `fcvt_to_sint_sat` and the kernel language define it:
+    /// `trunc_w_s` already gives INT_MIN below -2^31; 2^31 and above give INT_MAX, NaN 0.
+    fn float_to_int_sat(&mut self, x: Value, d: VReg) {
+        let r = self.reg(x);
+        let (c, max) = (self.const_reg(TWO_31), self.const_reg(i32::MAX as u32));
+        let (t, u) = (self.temp(), self.temp());
+        self.op(Opcode::TruncWS, vec![Arg::Def(t), Arg::Use(r)]);
+        self.op(Opcode::COleS, vec![Arg::Use(c), Arg::Use(r)]);
+        self.op(Opcode::Movt, vec![Arg::Tied { def: u, src: t }, Arg::Use(max), Arg::Phys(abi::FCC0)]);
+        self.op(Opcode::CEqS, vec![Arg::Use(r), Arg::Use(r)]);
+        self.op(Opcode::Movf, vec![Arg::Tied { def: d, src: u }, Arg::Phys(abi::ZERO), Arg::Phys(abi::FCC0)]);
     }
 
     /// `(unsigned)x`: below 2^31 the signed truncation; at or above it, truncate `x - 2^31`

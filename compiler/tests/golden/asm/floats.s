@@ -1,0 +1,106 @@
+	.file	1 "tests/golden/asm/floats.c"
+main:
+trax_main:
+.trax_main.0:
+	.loc	1 22 21
+	LOAD	$f11, $zero, 1
+	.loc	1 22 38
+	LOAD	$f3, $zero, 2
+	.loc	1 9 14
+	c_eq_s	$f11, $f3
+	bc1t	.trax_main.2
+	FPMIN	$12, $f11, $f3
+.trax_main.1:
+	.loc	1 10 20
+	j	.trax_main.5.d
+	.loc	1 14 77
+	FPSQRT	$8, $f3
+.trax_main.2:
+	.loc	1 11 17
+	c_ole_s	$f3, $f11
+	bc1f	.trax_main.4
+	.loc	1 11 29
+	FPINVSQRT	$12, $f11
+.trax_main.3:
+	j	.trax_main.5
+	nop
+.trax_main.4:
+	.loc	1 11 41
+	FPINV	$12, $f3
+.trax_main.5:
+	.loc	1 14 77
+	FPSQRT	$8, $f3
+.trax_main.5.d:
+	.loc	1 16 46
+	LOADIMM	$f14, 1325400064
+	.loc	1 15 35
+	LOADIMM	$10, 2147483647
+	trunc_w_s	$f12, $f11
+	c_ole_s	$f14, $f11
+	movt	$f12, $10, $fcc0
+	.loc	1 16 46
+	sub_s	$9, $f3, $f14
+	.loc	1 15 35
+	c_eq_s	$f11, $f11
+	.loc	1 16 46
+	LOADIMM	$13, -2147483648
+	.loc	1 15 35
+	movf	$f12, $zero, $fcc0
+	.loc	1 16 46
+	trunc_w_s	$14, $9
+	.loc	1 14 65
+	sub_s	$11, $f11, $f3
+	.loc	1 16 46
+	trunc_w_s	$9, $f3
+	xor_m	$13, $14, $13
+	c_olt_s	$f3, $f14
+	movf	$9, $13, $fcc0
+	FPMIN	$13, $f11, $f3
+	.loc	1 14 65
+	and_m	$10, $11, $10
+	.loc	1 16 46
+	c_olt_s	$f3, $zero
+	LOADIMM	$11, 1333788672
+	.loc	1 14 65
+	FPMAX	$13, $13, $10
+	.loc	1 16 46
+	movt	$9, $zero, $fcc0
+	LOADIMM	$10, -1
+	.loc	1 14 77
+	add_s	$13, $13, $8
+	.loc	1 16 46
+	c_ole_s	$11, $f3
+	.loc	1 23 25
+	PRINT	$12
+	.loc	1 16 46
+	movt	$9, $10, $fcc0
+	.loc	1 24 26
+	PRINT	$13
+	.loc	1 25 42
+	addu	$8, $f12, $9
+	PRINT	$8
+	LOAD	$8, $zero, 3
+	LOAD	$10, $zero, 4
+	.loc	1 18 43
+	LOADIMM	$9, 1056964608
+	.loc	1 17 45
+	srl_m	$11, $8, 1
+	andi	$12, $8, 1
+	or_m	$11, $11, $12
+	cvt_s_w	$11, $11
+	add_s	$11, $11, $11
+	.loc	1 18 39
+	cvt_s_w	$13, $10
+	.loc	1 17 45
+	cvt_s_w	$10, $8
+	slt	$12, $8, $zero
+	.loc	1 18 43
+	mul_s	$8, $13, $9
+	.loc	1 17 45
+	movn	$10, $11, $12
+	.loc	1 26 67
+	add_s	$8, $10, $8
+	PRINT	$8
+	jr	$ra
+	nop
+.TRaX_INIT:
