@@ -41,7 +41,7 @@ fn cornell_reference_agrees_with_the_f32_ray_caster() {
     // Every pixel of the closed-behind box hits a triangle, and ids are record addresses.
     let tri0 = image.header(header::START_TRIANGLES);
     let ntri = image.header(header::NUM_TRIANGLES);
-    assert!(r.hit.iter().all(|&a| a == NO_HIT || (a >= tri0 && a < tri0 + 11 * ntri && (a - tri0) % 11 == 0)));
+    assert!(r.hit.iter().all(|&a| a == NO_HIT || (a >= tri0 && a < tri0 + 11 * ntri && (a - tri0).is_multiple_of(11))));
     assert!(r.hit.iter().filter(|&&a| a != NO_HIT).count() > 48 * 48 * 9 / 10);
 }
 
@@ -110,8 +110,8 @@ fn lambert_on_a_plane_matches_the_closed_form() {
             assert!((r.t[i] - t).abs() <= 1e-9 * t, "t at {x},{y}");
             let l: Vec<f64> = (0..3).map(|k| sc.light[k] - p[k]).collect();
             let cos = (l[1] / (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt()).max(0.0);
-            for k in 0..3 {
-                let want = kd[k] as f64 * (0.2 + 0.8 * cos);
+            for (k, &c) in kd.iter().enumerate() {
+                let want = c as f64 * (0.2 + 0.8 * cos);
                 assert!((r.rgb[3 * i + k] - want).abs() < 1e-9, "{x},{y}: {} vs {want}", r.rgb[3 * i + k]);
             }
             let dn = d[1].abs() / (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
@@ -134,8 +134,9 @@ fn path_tracing_a_lone_floor_is_exact() {
     let r3 = reference::render(&image, &pp(3, 8), &opts(2)).unwrap();
     let mut hits = 0;
     for i in 0..32 * 24 {
-        for k in 0..3 {
-            let (want, want0) = if r.hit[i] == NO_HIT { (sc.background[k], sc.background[k]) } else { (kd[k] as f64 * sc.background[k], 0.0) };
+        for (k, &c) in kd.iter().enumerate() {
+            let bg = sc.background[k];
+            let (want, want0) = if r.hit[i] == NO_HIT { (bg, bg) } else { (c as f64 * bg, 0.0) };
             assert!((r.rgb[3 * i + k] - want).abs() < 1e-12, "pixel {i}");
             assert!((r3.rgb[3 * i + k] - want).abs() < 1e-12, "pixel {i}, depth 3");
             assert!((r0.rgb[3 * i + k] - want0).abs() < 1e-12, "pixel {i}, depth 0");

@@ -228,7 +228,7 @@ fn opponent(rgb: &[f32], w3: [f64; 3]) -> [Vec<f64>; 3] {
 /// `None` if the sizes do not match.
 pub fn flip(reference: &[f32], test: &[f32], width: usize, height: usize, ppd: f64) -> Option<FlipMap> {
     let n = width * height;
-    if reference.len() != 3 * n || test.len() != 3 * n || n == 0 || !(ppd > 0.0) {
+    if reference.len() != 3 * n || test.len() != 3 * n || n == 0 || ppd.is_nan() || ppd <= 0.0 {
         return None;
     }
     let wp = white();

@@ -56,11 +56,14 @@ pub fn triangle_rows() -> Vec<TriRow> {
     rows.into_iter().map(|(_, r)| r).collect()
 }
 
+/// A slab variant's interval (or a miss) and whether it is right.
+pub type BoxAnswer = (Option<(f32, f32)>, bool);
+
 /// Results of every slab variant on the named box cases, and false misses on Ize's case.
 #[derive(Clone, Debug)]
 pub struct BoxTable {
     /// Per named case, per [`SlabTest::ALL`] variant: the answer and whether it is right.
-    pub named: Vec<(BoxCase, Vec<(Option<(f32, f32)>, bool)>)>,
+    pub named: Vec<(BoxCase, Vec<BoxAnswer>)>,
     /// Rays of Ize's case.
     pub ize_rays: usize,
     /// Wrong answers per variant on Ize's case.

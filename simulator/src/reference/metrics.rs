@@ -50,7 +50,7 @@ pub struct ErrorStats {
 /// Compare `test` with `reference` (both 3 values per pixel). `None` if the lengths differ or
 /// are not a multiple of 3.
 pub fn compare(test: &[f32], reference: &[f64], threshold: f64) -> Option<ErrorStats> {
-    if test.len() != reference.len() || test.len() % 3 != 0 {
+    if test.len() != reference.len() || !test.len().is_multiple_of(3) {
         return None;
     }
     let pixels = test.len() / 3;

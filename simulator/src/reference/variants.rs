@@ -106,7 +106,9 @@ pub fn intersect(test: TriTest, r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32) ->
 }
 
 /// Möller-Trumbore about vertex `a` with edges b − a and c − a; `cull` = 0 rejects det == 0
-/// only. Returns (t, u, v) with u the weight of b and v of c.
+/// only. Returns (t, u, v) with u the weight of b and v of c. The comparisons are written as the
+/// kernels write them (`u < 0 || 1 < u` lets a NaN through; only the t test rejects it).
+#[allow(clippy::manual_range_contains)]
 fn moller(r: &Ray32, a: V3, b: V3, c: V3, cull: f32, tmin: f32, tmax: f32) -> Option<(f32, f32, f32)> {
     let e1 = sub(b, a);
     let e2 = sub(c, a);
@@ -166,6 +168,8 @@ fn edge_exact(a: f32, b: f32, c: f32, d: f32) -> f32 {
     e1 - e2
 }
 
+// `!(x > y)` is deliberate throughout: it rejects NaN, which `x <= y` would accept.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn watertight(r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32, exact: bool, bounded: bool) -> Option<Hit32> {
     if bounded {
         let n = cross(sub(p[2], p[0]), sub(p[1], p[0]));
@@ -289,6 +293,8 @@ pub fn valid_ray(o: V3, d: V3) -> bool {
     o.iter().chain(d.iter()).all(|c| c.is_finite()) && d.iter().any(|&c| c != 0.0)
 }
 
+type MinMax = fn(f32, f32) -> f32;
+
 fn fpmin(a: f32, b: f32) -> f32 {
     if a < b { a } else { b }
 }
@@ -297,11 +303,12 @@ fn fpmax(a: f32, b: f32) -> f32 {
 }
 
 /// The box interval `[t0, t1]` of a ray with `inv = 1/d` (computed by the caller once per ray,
-/// as kernels do), or `None` for a miss.
+/// as kernels do), or `None` for a miss. The arguments are the kernel helper's.
+#[allow(clippy::too_many_arguments)]
 pub fn slab(test: SlabTest, o: V3, d: V3, inv: V3, lo: V3, hi: V3, tmin: f32, tmax: f32) -> Option<(f32, f32)> {
     match test {
         SlabTest::KernelC | SlabTest::MinNum => {
-            let (mn, mx): (fn(f32, f32) -> f32, fn(f32, f32) -> f32) =
+            let (mn, mx): (MinMax, MinMax) =
                 if test == SlabTest::KernelC { (fpmin, fpmax) } else { (f32::min, f32::max) };
             let t0: V3 = std::array::from_fn(|k| (lo[k] - o[k]) * inv[k]);
             let t1: V3 = std::array::from_fn(|k| (hi[k] - o[k]) * inv[k]);

@@ -79,7 +79,7 @@ pub fn trials(s: &AcneSetting, n: usize, seed: u64) -> Vec<AcneTrial> {
         let nn = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
         let len = (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]).sqrt();
         // Skip slivers: they are another case; here the origin's error is what is measured.
-        if !(len > 0.2 * s.size * s.size) {
+        if len.is_nan() || len <= 0.2 * s.size * s.size {
             continue;
         }
         let nrm = nn.map(|c| c / len);

@@ -155,6 +155,8 @@ fn degenerate() -> Vec<TriCase> {
 
 /// Case 6: pbrt's `Triangle.BadCases` sliver (must miss), a 1 × 1e-6 needle hit at its
 /// centroid, and a 16 × 16 grid of 1e-4 triangles at 100 hit at their centroids.
+// The pbrt literals are kept as published, beyond f32 precision.
+#[allow(clippy::excessive_precision)]
 fn sliver() -> Vec<TriCase> {
     let pbrt: Vec<[V3; 3]> =
         vec![[[-1113.45459, -79.049614, -56.2431908], [-1113.45459, -87.0922699, -56.2431908], [-1113.45459, -79.2090149, -56.2431908]]];
