@@ -210,3 +210,32 @@ fn convex_leak_rays_have_the_reference_distance() {
         assert!((t - t_plane).abs() <= 1e-12 * t, "{t} vs {t_plane}");
     }
 }
+
+#[test]
+fn acne_trials_become_memory_images() {
+    let methods = acne::shadow_methods(1e-4);
+    let st = acne::SETTINGS.iter().find(|s| s.name == "S = 1e3").unwrap();
+    let trials = acne::shared_surface_trials(st, 500, 5);
+    assert_eq!(trials.len(), 500);
+    assert!(trials.iter().all(|t| t.tris == trials[0].tris));
+    let ai = acne::image(&trials).unwrap();
+    let mut mem = ai.image.words.clone();
+    assert_eq!(acne::score_results(&trials, &ai, &mem).unwrap().unwritten, 500);
+    for m in [methods[1], methods[6]] {
+        // A kernel with method `m` reads the buffer and writes blocked / visible.
+        for (i, t) in trials.iter().enumerate() {
+            let at = ai.trials_at as usize + acne::TRIAL_WORDS * i;
+            let back: Vec<f32> = (0..9).map(|k| f32::from_bits(mem[at + k])).collect();
+            assert_eq!(back, [t.cam.o, t.cam.d, t.light].concat());
+            let one = acne::score(std::slice::from_ref(t), &m);
+            mem[ai.results_at as usize + i] = one.self_hits as u32;
+        }
+        let from_image = acne::score_results(&trials, &ai, &mem).unwrap();
+        assert_eq!(from_image.self_hits, acne::score(&trials, &m).self_hits, "{}", m.name);
+    }
+    // tmin = ε fails on this surface too; pbrt's offset with its test does not.
+    assert!(acne::score(&trials, &methods[1]).self_hits > 20);
+    assert_eq!(acne::score(&trials, &methods[6]).self_hits, 0);
+    let mixed = [trials[0].clone(), acne::trials(st, 1, 9)[0].clone()];
+    assert!(acne::image(&mixed).is_err() && acne::image(&[]).is_err());
+}

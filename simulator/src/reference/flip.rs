@@ -22,12 +22,12 @@
 //!    q_f = 0.5.
 //! 3. **Combination**: `ΔE = ΔE_c^(1 − ΔE_f)`: features raise the colour error.
 //!
-//! Choices the paper leaves open: borders are handled by clamping coordinates to the image
-//! (edge replication); the Gaussian sums are applied as separable passes (each Gaussian term is
-//! separable, and the normalisation is applied to the sum). Values outside [0, 1] are clamped
-//! first (this is *LDR*-FLIP). This is not checked against NVIDIA's implementation (none is used
-//! here); the tests check the properties the paper claims (see the module tests and
-//! docs/ACCURACY.md).
+//! Details the paper leaves to its code, taken as the authors publish them: borders replicate
+//! the edge pixel; the RGB–XYZ matrix is sRGB's. Here the Gaussian sums are applied as separable
+//! passes (each Gaussian term is separable; the normalisation is applied to the sum), and
+//! values outside [0, 1] are clamped first (this is *LDR*-FLIP). No numerical comparison with
+//! NVIDIA's implementation was possible (it is not built here); the tests check the properties
+//! the paper claims (module tests, tests/reference_metrics.rs, docs/ACCURACY.md).
 
 /// Pixels per degree of the paper's default viewing condition: a 0.7 m wide 3840-pixel monitor
 /// seen from 0.7 m, `0.7 · 3840/0.7 · π/180` ≈ 67.02.
@@ -73,17 +73,24 @@ const PT: f64 = 0.95;
 const QF: f64 = 0.5;
 const FEATURE_WIDTH_DEG: f64 = 0.082;
 
-// sRGB (D65) primaries to XYZ and back.
+// Linear sRGB (D65) to XYZ: the sRGB primaries' matrix in its exact rational form; the inverse
+// is computed from it, so the two are inverse to rounding.
 const RGB2XYZ: [[f64; 3]; 3] = [
-    [0.4124564, 0.3575761, 0.1804375],
-    [0.2126729, 0.7151522, 0.0721750],
-    [0.0193339, 0.1191920, 0.9503041],
+    [10135552.0 / 24577794.0, 8788810.0 / 24577794.0, 4435075.0 / 24577794.0],
+    [2613072.0 / 12288897.0, 8788810.0 / 12288897.0, 887015.0 / 12288897.0],
+    [1425312.0 / 73733382.0, 8788810.0 / 73733382.0, 70074185.0 / 73733382.0],
 ];
-const XYZ2RGB: [[f64; 3]; 3] = [
-    [3.2404542, -1.5371385, -0.4985314],
-    [-0.9692660, 1.8760108, 0.0415560],
-    [0.0556434, -0.2040259, 1.0572252],
-];
+
+fn xyz2rgb() -> [[f64; 3]; 3] {
+    let m = &RGB2XYZ;
+    let c = |i: usize, j: usize| {
+        let (r0, r1, c0, c1) = ((i + 1) % 3, (i + 2) % 3, (j + 1) % 3, (j + 2) % 3);
+        m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0]
+    };
+    let det = m[0][0] * c(0, 0) + m[0][1] * c(0, 1) + m[0][2] * c(0, 2);
+    // inverse = adjugate / det; the adjugate is the transposed cofactor matrix.
+    std::array::from_fn(|i| std::array::from_fn(|j| c(j, i) / det))
+}
 
 fn mul(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
@@ -232,6 +239,7 @@ pub fn flip(reference: &[f32], test: &[f32], width: usize, height: usize, ppd: f
         return None;
     }
     let wp = white();
+    let to_rgb = xyz2rgb();
     let csf = csf_filters(ppd);
     let (ex, ey, px, py) = feature_filters(ppd);
     let c_max = hyab(hunt_lab([0.0, 1.0, 0.0], wp), hunt_lab([0.0, 0.0, 1.0], wp)).powf(QC);
@@ -241,7 +249,7 @@ pub fn flip(reference: &[f32], test: &[f32], width: usize, height: usize, ppd: f
         let lab: Vec<[f64; 3]> = (0..n)
             .map(|i| {
                 let xyz = ycxcz_to_xyz([filtered[0][i], filtered[1][i], filtered[2][i]], wp);
-                let rgb = mul(&XYZ2RGB, xyz).map(|v| v.clamp(0.0, 1.0));
+                let rgb = mul(&to_rgb, xyz).map(|v| v.clamp(0.0, 1.0));
                 hunt_lab(rgb, wp)
             })
             .collect();
@@ -297,9 +305,9 @@ mod tests {
     fn colour_space_round_trip() {
         let w = white();
         for rgb in [[0.2, 0.5, 0.9], [1.0, 0.0, 0.0], [0.0; 3], [1.0; 3]] {
-            let back = mul(&XYZ2RGB, ycxcz_to_xyz(xyz_to_ycxcz(mul(&RGB2XYZ, rgb), w), w));
+            let back = mul(&xyz2rgb(), ycxcz_to_xyz(xyz_to_ycxcz(mul(&RGB2XYZ, rgb), w), w));
             for k in 0..3 {
-                assert!((back[k] - rgb[k]).abs() < 1e-6);
+                assert!((back[k] - rgb[k]).abs() < 1e-12);
             }
         }
         let l = hunt_lab([1.0; 3], w);
