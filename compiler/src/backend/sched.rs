@@ -84,7 +84,10 @@ fn disjoint(a: Option<Addr>, b: Option<Addr>) -> bool {
         (Incoming(o), Incoming(p)) => !overlap(o as i64, a.size, p as i64, b.size),
         // Stack slots, the outgoing area (`Num` off `$sp`) and the incoming area are distinct.
         (Slot(..), Incoming(_)) | (Incoming(_), Slot(..)) => true,
-        (Slot(..) | Incoming(_), Num(_)) | (Num(_), Slot(..) | Incoming(_)) => a.base == Base::P(abi::SP) || b.base == Base::P(abi::SP),
+        // A `Num` offset from `$sp` itself is the outgoing area; from any other base it may
+        // point anywhere, stack slots included.
+        (Slot(..) | Incoming(_), Num(_)) => b.base == Base::P(abi::SP),
+        (Num(_), Slot(..) | Incoming(_)) => a.base == Base::P(abi::SP),
         (Num(o), Num(p)) if a.base == b.base => !overlap(o as i64, a.size, p as i64, b.size),
         // A data object is never on the stack.
         (Sym(..), Slot(..) | Incoming(_)) | (Slot(..) | Incoming(_), Sym(..)) => true,
