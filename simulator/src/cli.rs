@@ -99,7 +99,7 @@ pub struct Args {
     #[arg(long = "stop-cycle", value_name = "N")]
     pub stop_cycle: Option<u64>,
     /// A thread that executes more instructions than this stops with an error.
-    #[arg(long = "max-instructions", default_value_t = 1 << 32)]
+    #[arg(long = "max-instructions", default_value_t = 1 << 40)]
     pub max_instructions: u64,
     /// Run the untimed functional model.
     #[arg(long)]

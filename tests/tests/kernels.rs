@@ -146,3 +146,30 @@ fn every_kernel_assembles_through_the_isa_parser() {
         }
     }
 }
+
+/// `kernels/NAME.s` is what `traxcc -O2 kernels/NAME.c` prints, so the README's
+/// `traxsim kernels/NAME.s` commands work without building the compiler first (and simtrax
+/// users get assembly they can load). `BLESS=1` regenerates them.
+#[test]
+fn committed_assembly_is_current() {
+    let mut stale = Vec::new();
+    for e in std::fs::read_dir(root().join("kernels")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "c") {
+            let rel = format!("kernels/{}", p.file_name().unwrap().to_string_lossy());
+            let src = std::fs::read_to_string(&p).unwrap();
+            let asm = trax_tests::compile(&rel, &src, OptLevel::O2).unwrap();
+            // runtime headers are named relative to the repository, not to this checkout
+            let asm = asm.replace(&format!("{}/", root().display()), "");
+            let s = p.with_extension("s");
+            if std::fs::read_to_string(&s).ok().as_deref() != Some(asm.as_str()) {
+                if std::env::var_os("BLESS").is_some() {
+                    std::fs::write(&s, &asm).unwrap();
+                } else {
+                    stale.push(s.display().to_string());
+                }
+            }
+        }
+    }
+    assert!(stale.is_empty(), "stale kernel assembly (BLESS=1 cargo test -p trax-tests --test kernels): {stale:?}");
+}

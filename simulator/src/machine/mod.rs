@@ -48,7 +48,7 @@ impl Default for MachineConfig {
             threads_per_tm: 1,
             num_l2s: 1,
             num_globals: 8,
-            max_thread_instructions: 1 << 32,
+            max_thread_instructions: 1 << 40,
         }
     }
 }
