@@ -8,10 +8,18 @@
  * clamped to [0, 1]. The estimator, per sample:
  *     L = sum_k T_k Kd_k max(0, n_k.l_k) V_k  +  T_m background     (T_0 = 1, T_k+1 = T_k Kd_k)
  * Random numbers come from rng.h, seeded by pixel and sample, so the image does not depend on
- * the chip's shape. */
+ * the chip's shape and a host build gives the same pixels. With TRAX_USE_RAND they come from
+ * trax_rand (the RAND instruction: one stream per thread), as simtrax's sample path tracer did;
+ * the image then depends on which thread rendered which pixel. */
 #include "trax.h"
 #include "scene.h"
 #include "rng.h"
+
+#ifdef TRAX_USE_RAND
+#define NEXT_RANDOM(g) trax_rand()
+#else
+#define NEXT_RANDOM(g) rng_next(g)
+#endif
 
 /* A cosine-weighted direction around the unit normal n: a uniform point of the unit disk
  * (by rejection), lifted onto the hemisphere. */
@@ -19,8 +27,8 @@ static struct vec3 cosine_direction(struct vec3 n, struct rng *g)
 {
     float x, y, d;
     do {
-        x = 2.0f * rng_next(g) - 1.0f;
-        y = 2.0f * rng_next(g) - 1.0f;
+        x = 2.0f * NEXT_RANDOM(g) - 1.0f;
+        y = 2.0f * NEXT_RANDOM(g) - 1.0f;
         d = x * x + y * y;
     } while (d >= 1.0f);
     float z = sqrtf(1.0f - d);
@@ -43,7 +51,7 @@ void trax_main(void)
         struct vec3 sum = v3(0.0f, 0.0f, 0.0f);
         for (int k = 0; k < samples; k++) {
             struct rng g = rng_seed(pix, k);
-            float jx = rng_next(&g), jy = rng_next(&g);
+            float jx = NEXT_RANDOM(&g), jy = NEXT_RANDOM(&g);
             struct ray r = camera_ray_jittered(cam, pix % xres, pix / xres, jx, jy, inv_w, inv_h);
             struct vec3 throughput = v3(1.0f, 1.0f, 1.0f);
             struct vec3 radiance = v3(0.0f, 0.0f, 0.0f);

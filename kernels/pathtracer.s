@@ -90,7 +90,7 @@ main:
 trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -968
-	.loc	1 42 30
+	.loc	1 50 30
 	ATOMIC_INC	$8, $zero
 	sw	$8, 0($sp)
 	.loc	2 91 50
@@ -152,7 +152,7 @@ trax_main:
 	.loc	2 88 55
 	LOAD	$16, $zero, 7
 	sw	$16, 48($sp)
-	.loc	1 42 47
+	.loc	1 50 47
 	mul	$26, $f19, $8
 	sw	$26, 44($sp)
 	LOADIMM	$f18, 1065353216
@@ -162,7 +162,7 @@ trax_main:
 	LOADIMM	$f9, 0
 	LOADIMM	$f16, 1056964608
 	sw	$f16, 84($sp)
-	.loc	1 28 27
+	.loc	1 36 27
 	LOADIMM	$4, 2147483647
 	LOADIMM	$f6, 897988541
 	move	$f22, $f6
@@ -188,10 +188,10 @@ trax_main:
 	sw	$9, 180($sp)
 	LOADIMM	$17, 9781
 	sw	$17, 192($sp)
-	.loc	1 66 69
+	.loc	1 74 69
 	cvt_s_w	$f12, $13
 	lw	$8, 0($sp)
-	.loc	1 42 47
+	.loc	1 50 47
 	slt	$f7, $8, $26
 	beqz	$f7, .trax_main.128
 	sw	$f12, 52($sp)
@@ -228,7 +228,7 @@ trax_main:
 	.loc	5 25 14
 	negu	$2, $f10
 	lw	$13, 56($sp)
-	.loc	1 44 29
+	.loc	1 52 29
 	blez	$13, .trax_main.5
 	sw	$2, 116($sp)
 .trax_main.4:
@@ -262,7 +262,7 @@ trax_main:
 	xor_m	$f16, $f16, $f19
 	lw	$8, 0($sp)
 	lw	$18, 184($sp)
-	.loc	1 47 59
+	.loc	1 55 59
 	div	$zero, $8, $18
 	lw	$f14, 176($sp)
 	mul	$f16, $f16, $f14
@@ -291,7 +291,7 @@ trax_main:
 	cvt_s_w	$8, $8
 	.loc	7 38 15
 	xor_m	$f26, $f6, $f7
-	.loc	1 47 59
+	.loc	1 55 59
 	mfhi	$9
 	mul_s	$8, $8, $7
 	srl_m	$f10, $f26, 8
@@ -299,7 +299,7 @@ trax_main:
 	cvt_s_w	$9, $9
 	.loc	7 40 30
 	cvt_s_w	$f11, $f10
-	.loc	1 47 71
+	.loc	1 55 71
 	mflo	$10
 	.loc	5 62 28
 	add_s	$8, $9, $8
@@ -366,7 +366,7 @@ trax_main:
 	.loc	4 24 87
 	mul_s	$18, $f6, $f10
 	lw	$5, 72($sp)
-	.loc	1 50 43
+	.loc	1 58 43
 	blez	$5, .trax_main.8
 	.loc	4 24 96
 	mul_s	$f14, $f7, $f10
@@ -381,7 +381,7 @@ trax_main:
 	sw	$f18, 16($sp)
 	sw	$f18, 20($sp)
 	sw	$f9, 24($sp)
-	.loc	1 50 43
+	.loc	1 58 43
 	j	.trax_main.9
 	sw	$f9, 28($sp)
 .trax_main.8:
@@ -931,7 +931,7 @@ trax_main:
 	j	.trax_main.18
 	lw	$f11, 0($f5)
 .trax_main.59:
-	.loc	1 52 29
+	.loc	1 60 29
 	bgez	$2, .trax_main.61.d
 	move	$f28, $f21
 .trax_main.60:
@@ -962,7 +962,7 @@ trax_main:
 	move	$f6, $f22
 	lw	$f11, 80($sp)
 	lw	$f12, 72($sp)
-	.loc	1 53 68
+	.loc	1 61 68
 	j	.trax_main.122
 	lw	$f19, 76($sp)
 .trax_main.61:
@@ -1696,15 +1696,15 @@ trax_main:
 	mul_s	$10, $6, $9
 	sub_s	$9, $8, $f18
 	sub_s	$12, $10, $f18
-	.loc	1 24 17
+	.loc	1 32 17
 	mul_s	$8, $9, $9
-	.loc	1 24 25
+	.loc	1 32 25
 	mul_s	$10, $12, $12
 	add_s	$5, $8, $10
-	.loc	1 25 19
+	.loc	1 33 19
 	c_ole_s	$f18, $5
 	bc1t	.trax_main.117
-	.loc	1 28 27
+	.loc	1 36 27
 	and_m	$f19, $17, $4
 .trax_main.119:
 	lw	$8, 84($sp)
@@ -1739,7 +1739,7 @@ trax_main:
 	mul_s	$14, $24, $24
 	sub_s	$f15, $f18, $5
 	add_s	$13, $13, $14
-	.loc	1 26 28
+	.loc	1 34 28
 	FPSQRT	$1, $f15
 	FPINVSQRT	$27, $13
 	.loc	6 33 54
@@ -1854,13 +1854,13 @@ trax_main:
 	.loc	4 21 104
 	add_s	$f28, $f28, $2
 	lw	$f12, 72($sp)
-	.loc	1 50 43
+	.loc	1 58 43
 	slt	$15, $5, $f12
 	.loc	4 24 78
 	mul_s	$9, $9, $13
 	.loc	4 24 87
 	mul_s	$18, $10, $13
-	.loc	1 50 43
+	.loc	1 58 43
 	beqz	$15, .trax_main.121
 	.loc	4 24 96
 	mul_s	$f14, $12, $13
@@ -1875,7 +1875,7 @@ trax_main:
 	sw	$f12, 72($sp)
 	sw	$f19, 76($sp)
 	sw	$f11, 80($sp)
-	.loc	1 50 43
+	.loc	1 58 43
 	j	.trax_main.9
 	sw	$8, 84($sp)
 .trax_main.121:
@@ -1893,7 +1893,7 @@ trax_main:
 	add_s	$f22, $f22, $f28
 	lw	$5, 8($sp)
 	lw	$9, 56($sp)
-	.loc	1 44 29
+	.loc	1 52 29
 	slt	$f17, $12, $9
 	beqz	$f17, .trax_main.124
 	addiu	$5, $5, 6271
@@ -1936,11 +1936,11 @@ trax_main:
 	FPMAX	$f14, $f13, $zero
 	.loc	4 68 20
 	STORE	$f5, $f14, 2
-	.loc	1 42 69
+	.loc	1 50 69
 	ATOMIC_INC	$f7, $zero
 	lw	$26, 44($sp)
 	move	$f8, $f7
-	.loc	1 42 47
+	.loc	1 50 47
 	slt	$f14, $f8, $26
 	beqz	$f14, .trax_main.128
 	sw	$f7, 0($sp)

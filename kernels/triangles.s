@@ -88,821 +88,826 @@ trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -808
 	.loc	1 14 30
-	ATOMIC_INC	$12, $zero
+	ATOMIC_INC	$9, $zero
 	.loc	2 91 50
-	LOAD	$14, $zero, 10
+	LOAD	$10, $zero, 10
 	.loc	3 22 67
-	LOAD	$26, $zero, 11
+	LOAD	$14, $zero, 11
 	.loc	2 92 49
-	LOAD	$25, $zero, 12
+	LOAD	$15, $zero, 12
 	.loc	2 84 48
-	LOAD	$8, $zero, 1
+	LOAD	$f19, $zero, 1
 	.loc	2 85 48
-	LOAD	$15, $zero, 4
+	LOAD	$11, $zero, 4
 	.loc	4 60 63
-	LOAD	$10, $14, 12
-	sw	$10, 28($sp)
-	LOAD	$11, $14, 15
-	sw	$11, 32($sp)
+	LOAD	$f12, $10, 12
+	LOAD	$f15, $10, 15
 	.loc	2 86 53
-	LOAD	$11, $zero, 2
+	LOAD	$f3, $zero, 2
+	sw	$f3, 32($sp)
 	.loc	4 60 63
-	LOAD	$f15, $14, 18
-	sw	$f15, 24($sp)
+	LOAD	$f10, $10, 18
+	sw	$f10, 24($sp)
 	.loc	2 87 53
-	LOAD	$f18, $zero, 5
+	LOAD	$f10, $zero, 5
+	sw	$f10, 28($sp)
 	.loc	4 60 79
-	LOAD	$f14, $14, 13
-	sw	$f14, 20($sp)
-	LOAD	$f15, $14, 16
-	LOAD	$f12, $14, 19
+	LOAD	$f6, $10, 13
+	sw	$f6, 20($sp)
+	LOAD	$f7, $10, 16
+	LOAD	$f4, $10, 19
 	.loc	4 60 95
-	LOAD	$f5, $14, 14
-	LOAD	$f8, $14, 17
-	LOAD	$f6, $14, 20
+	LOAD	$5, $10, 14
+	LOAD	$f0, $10, 17
+	LOAD	$6, $10, 20
 	.loc	2 94 56
 	LOAD	$1, $zero, 29
 	.loc	2 93 53
-	LOAD	$18, $zero, 28
-	sw	$18, 0($sp)
+	LOAD	$f8, $zero, 28
+	sw	$f8, 0($sp)
 	.loc	4 60 63
-	LOAD	$24, $14, 0
+	LOAD	$24, $10, 0
 	.loc	4 60 79
-	LOAD	$13, $14, 1
+	LOAD	$13, $10, 1
 	.loc	4 60 95
-	LOAD	$14, $14, 2
+	LOAD	$10, $10, 2
 	.loc	4 60 63
-	LOAD	$9, $26, 0
-	sw	$9, 4($sp)
+	LOAD	$12, $14, 0
+	sw	$12, 4($sp)
 	.loc	4 60 79
-	LOAD	$9, $26, 1
-	sw	$9, 8($sp)
+	LOAD	$18, $14, 1
+	sw	$18, 8($sp)
 	.loc	4 60 95
-	LOAD	$f7, $26, 2
-	sw	$f7, 12($sp)
+	LOAD	$18, $14, 2
+	sw	$18, 12($sp)
 	.loc	4 60 63
-	LOAD	$2, $25, 0
+	LOAD	$2, $15, 0
 	.loc	4 60 79
-	LOAD	$27, $25, 1
+	LOAD	$26, $15, 1
 	.loc	4 60 95
-	LOAD	$3, $25, 2
+	LOAD	$15, $15, 2
 	.loc	2 90 53
-	LOAD	$4, $zero, 9
+	LOAD	$3, $zero, 9
 	.loc	2 88 55
-	LOAD	$5, $zero, 7
+	LOAD	$25, $zero, 7
 	.loc	5 8 16
 	LOADIMM	$f9, 1
 	.loc	1 14 47
-	mul	$6, $8, $15
-	LOADIMM	$7, 1065353216
-	LOADIMM	$f0, 3
+	mul	$27, $f19, $11
+	LOADIMM	$4, 1065353216
+	LOADIMM	$7, 3
 	LOADIMM	$f1, 1045220557
 	LOADIMM	$f2, 1061997773
-	LOADIMM	$f10, 25
-	LOADIMM	$f13, 0
+	LOADIMM	$f5, 25
+	LOADIMM	$f11, 0
 	.loc	5 8 16
 	LOADIMM	$f16, 1900671690
 	.loc	6 18 26
-	LOADIMM	$f17, 730643660
+	LOADIMM	$f13, 730643660
 	.loc	6 97 15
-	LOADIMM	$f19, 2147483647
+	LOADIMM	$f14, 2147483647
 	.loc	3 35 40
-	LOADIMM	$f3, 897988541
-	LOADIMM	$f4, 2
+	LOADIMM	$f17, 897988541
+	LOADIMM	$f18, 2
 	LOADIMM	$16, 1073741824
-	.loc	5 25 14
-	negu	$f11, $f9
-	sw	$f11, 16($sp)
-	.loc	1 14 47
-	slt	$f11, $12, $6
-	beqz	$f11, .trax_main.66
 	LOADIMM	$17, 1056964608
+	.loc	5 25 14
+	negu	$f6, $f9
+	.loc	1 14 47
+	slt	$f3, $9, $27
+	beqz	$f3, .trax_main.60
+	sw	$f6, 16($sp)
 .trax_main.3:
 	.loc	1 15 46
-	div	$zero, $12, $8
+	div	$zero, $9, $f19
 .trax_main.3.d:
-	mfhi	$f11
+	mfhi	$f3
 	.loc	5 51 24
-	cvt_s_w	$f11, $f11
+	cvt_s_w	$f3, $f3
 	.loc	1 15 58
-	mflo	$f7
-	add_s	$f11, $f11, $17
+	mflo	$f6
+	add_s	$f3, $f3, $17
 	.loc	5 52 24
-	cvt_s_w	$f7, $f7
-	mul_s	$f11, $f11, $16
-	add_s	$f7, $f7, $17
+	cvt_s_w	$f6, $f6
+	mul_s	$f3, $f3, $16
+	add_s	$f8, $f6, $17
+	lw	$8, 32($sp)
 	.loc	5 51 43
-	mul_s	$f14, $f11, $11
-	mul_s	$f7, $f7, $16
-	sub_s	$26, $f14, $7
+	mul_s	$f6, $f3, $8
+	mul_s	$f3, $f8, $16
+	sub_s	$12, $f6, $4
+	lw	$8, 28($sp)
 	.loc	5 52 43
-	mul_s	$f7, $f7, $f18
-	lw	$10, 32($sp)
+	mul_s	$f3, $f3, $8
 	.loc	4 24 78
-	mul_s	$9, $10, $26
-	sub_s	$f7, $f7, $7
+	mul_s	$f6, $f15, $12
+	sub_s	$11, $f3, $4
 	.loc	4 24 87
-	mul_s	$f11, $f15, $26
-	lw	$10, 28($sp)
+	mul_s	$8, $f7, $12
 	.loc	4 21 82
-	add_s	$9, $10, $9
-	lw	$25, 24($sp)
+	add_s	$f3, $f12, $f6
+	lw	$f10, 24($sp)
 	.loc	4 24 78
-	mul_s	$10, $25, $f7
-	lw	$f14, 20($sp)
+	mul_s	$f8, $f10, $11
+	lw	$f6, 20($sp)
 	.loc	4 21 93
-	add_s	$15, $f14, $f11
+	add_s	$8, $f6, $8
 	.loc	4 24 87
-	mul_s	$f11, $f12, $f7
+	mul_s	$f6, $f4, $11
 	.loc	4 24 96
-	mul_s	$18, $f8, $26
+	mul_s	$18, $f0, $12
 	.loc	4 21 82
-	add_s	$25, $9, $10
+	add_s	$12, $f3, $f8
 	.loc	4 21 93
-	add_s	$26, $15, $f11
+	add_s	$14, $8, $f6
 	.loc	4 21 104
-	add_s	$9, $f5, $18
+	add_s	$f3, $5, $18
 	.loc	4 24 96
-	mul_s	$f11, $f6, $f7
+	mul_s	$f8, $6, $11
 	.loc	4 26 73
-	mul_s	$f7, $25, $25
+	mul_s	$f6, $12, $12
 	.loc	4 26 85
-	mul_s	$f14, $26, $26
+	mul_s	$f10, $14, $14
 	.loc	4 21 104
-	add_s	$f28, $9, $f11
+	add_s	$11, $f3, $f8
 	.loc	4 26 85
-	add_s	$f7, $f7, $f14
+	add_s	$f3, $f6, $f10
 	.loc	4 26 97
-	mul_s	$f11, $f28, $f28
-	add_s	$f7, $f7, $f11
-	FPINVSQRT	$19, $f7
+	mul_s	$f6, $11, $11
+	add_s	$f3, $f3, $f6
+	FPINVSQRT	$f8, $f3
 	.loc	4 24 78
-	mul_s	$20, $25, $19
+	mul_s	$19, $12, $f8
 	.loc	4 24 87
-	mul_s	$21, $26, $19
+	mul_s	$20, $14, $f8
 	.loc	6 54 22
-	and_m	$f7, $20, $f19
+	and_m	$14, $19, $f14
 	.loc	6 54 43
-	and_m	$9, $21, $f19
+	and_m	$f3, $20, $f14
 	.loc	6 55 17
-	c_olt_s	$9, $f7
-	bc1f	.trax_main.5
-	mul_s	$f11, $f28, $19
+	c_olt_s	$f3, $14
+	bc1f	.trax_main.5.d
+	.loc	4 24 96
+	mul_s	$f6, $11, $f8
 .trax_main.4:
-	and_m	$f11, $f11, $f19
-	c_olt_s	$f11, $f7
-	move	$10, $f4
+	mul_s	$f3, $11, $f8
+	and_m	$f3, $f3, $f14
+	c_olt_s	$f3, $14
+	move	$8, $f18
 	.loc	6 55 28
 	j	.trax_main.6
-	movt	$10, $f13, $fcc0
+	movt	$8, $f11, $fcc0
 .trax_main.5:
 	.loc	4 24 96
-	mul_s	$f11, $f28, $19
+	mul_s	$f6, $11, $f8
+.trax_main.5.d:
 	.loc	6 54 64
-	and_m	$f11, $f11, $f19
-	c_olt_s	$f11, $9
-	move	$10, $f4
-	movt	$10, $f9, $fcc0
+	and_m	$f6, $f6, $f14
+	c_olt_s	$f6, $f3
+	move	$8, $f18
+	movt	$8, $f9, $fcc0
 .trax_main.6:
 	.loc	6 49 64
-	bnez	$10, .trax_main.8
-	move	$9, $20
+	bnez	$8, .trax_main.8
+	move	$12, $19
 .trax_main.7:
 	j	.trax_main.9.d
-	addiu	$f7, $10, 1
+	mul_s	$21, $11, $f8
 .trax_main.8:
-	mul_s	$9, $f28, $19
-	xori	$f11, $10, 1
-	movz	$9, $21, $f11
+	mul_s	$12, $11, $f8
+	xori	$f3, $8, 1
+	movz	$12, $20, $f3
 .trax_main.9:
-	addiu	$f7, $10, 1
+	mul_s	$21, $11, $f8
 .trax_main.9.d:
-	xori	$f11, $10, 2
-	movz	$f7, $f13, $f11
-	addiu	$10, $f7, 1
-	xori	$f11, $f7, 2
-	movz	$10, $f13, $f11
-	c_olt_s	$9, $zero
-	move	$f14, $f7
-	movt	$f14, $10, $fcc0
-.trax_main.12:
-	c_olt_s	$9, $zero
-	movt	$10, $f7, $fcc0
-.trax_main.15:
 	.loc	6 116 25
-	blez	$1, .trax_main.17
-	mul_s	$22, $f28, $19
-.trax_main.16:
-	lw	$19, 16($sp)
-	move	$23, $f16
-	lw	$fp, 0($sp)
-	j	.trax_main.18
-	move	$f20, $f13
-.trax_main.17:
-	lw	$19, 16($sp)
-	j	.trax_main.32
-	move	$23, $f16
-.trax_main.18:
+	blez	$1, .trax_main.11
+	move	$fp, $f11
+.trax_main.10:
+	lw	$f22, 0($sp)
+	move	$f24, $f16
+	j	.trax_main.12
+	lw	$f25, 16($sp)
+.trax_main.11:
+	move	$f24, $f16
+	j	.trax_main.26
+	lw	$f25, 16($sp)
+.trax_main.12:
 	.loc	4 60 63
-	LOAD	$f26, $fp, 0
+	LOAD	$f26, $f22, 0
 	.loc	4 60 95
-	LOAD	$10, $fp, 8
-	LOAD	$f24, $fp, 2
+	LOAD	$f3, $f22, 8
+	LOAD	$f21, $f22, 2
 	.loc	4 60 79
-	LOAD	$25, $fp, 7
-	LOAD	$15, $fp, 1
+	LOAD	$11, $f22, 7
+	LOAD	$f8, $f22, 1
 	.loc	4 60 63
-	LOAD	$26, $fp, 6
-	LOAD	$9, $fp, 3
+	LOAD	$12, $f22, 6
+	LOAD	$8, $f22, 3
 	.loc	4 22 104
-	sub_s	$f23, $10, $f24
+	sub_s	$22, $f3, $f21
 	.loc	4 22 93
-	sub_s	$f28, $25, $15
+	sub_s	$23, $11, $f8
 	.loc	4 60 79
-	LOAD	$10, $fp, 4
+	LOAD	$11, $f22, 4
 	.loc	4 22 82
-	sub_s	$f21, $26, $f26
+	sub_s	$f20, $12, $f26
 	.loc	4 30 21
-	mul_s	$26, $21, $f23
+	mul_s	$12, $20, $22
 	.loc	4 30 33
-	mul_s	$f22, $22, $f28
+	mul_s	$18, $21, $23
 	.loc	4 30 44
-	mul_s	$f7, $22, $f21
+	mul_s	$14, $21, $f20
 	.loc	4 30 56
-	mul_s	$f29, $20, $f23
+	mul_s	$f28, $19, $22
 	.loc	4 60 95
-	LOAD	$25, $fp, 5
+	LOAD	$f3, $f22, 5
 	.loc	4 22 82
-	sub_s	$f25, $9, $f26
+	sub_s	$f23, $8, $f26
 	.loc	4 30 33
-	sub_s	$26, $26, $f22
+	sub_s	$12, $12, $18
 	.loc	4 22 93
-	sub_s	$f27, $10, $15
+	sub_s	$f27, $11, $f8
 	.loc	4 30 56
-	sub_s	$f7, $f7, $f29
+	sub_s	$14, $14, $f28
 	.loc	4 30 67
-	mul_s	$9, $20, $f28
+	mul_s	$8, $19, $23
 	.loc	4 30 79
-	mul_s	$f22, $21, $f21
+	mul_s	$f28, $20, $f20
 	.loc	4 26 73
-	mul_s	$10, $f25, $26
+	mul_s	$18, $f23, $12
 	.loc	4 26 85
-	mul_s	$f11, $f27, $f7
+	mul_s	$f6, $f27, $14
 	.loc	4 22 104
-	sub_s	$25, $25, $f24
+	sub_s	$11, $f3, $f21
 	.loc	4 30 79
-	sub_s	$9, $9, $f22
+	sub_s	$8, $8, $f28
 	.loc	4 26 85
-	add_s	$10, $10, $f11
+	add_s	$f3, $18, $f6
 	.loc	4 26 97
-	mul_s	$f11, $25, $9
-	add_s	$10, $10, $f11
+	mul_s	$f6, $11, $8
+	add_s	$f3, $f3, $f6
 	.loc	6 97 15
-	and_m	$f11, $10, $f19
+	and_m	$f6, $f3, $f14
 	.loc	6 18 26
-	c_olt_s	$f11, $f17
-	bc1f	.trax_main.20.d
-	FPINV	$f22, $10
-.trax_main.19:
-	j	.trax_main.29
-	move	$f7, $f16
-.trax_main.20:
-	FPINV	$f22, $10
-.trax_main.20.d:
+	c_olt_s	$f6, $f13
+	bc1f	.trax_main.14.d
+	FPINV	$f29, $f3
+.trax_main.13:
+	j	.trax_main.23
+	move	$8, $f16
+.trax_main.14:
+	FPINV	$f29, $f3
+.trax_main.14.d:
 	.loc	4 22 82
 	sub_s	$f26, $24, $f26
 	.loc	4 22 93
-	sub_s	$f29, $13, $15
+	sub_s	$f28, $13, $f8
 	.loc	4 26 73
-	mul_s	$15, $f26, $26
+	mul_s	$f3, $f26, $12
 	.loc	4 26 85
-	mul_s	$26, $f29, $f7
+	mul_s	$14, $f28, $14
 	.loc	4 22 104
-	sub_s	$10, $14, $f24
+	sub_s	$12, $10, $f21
 	.loc	4 26 85
-	add_s	$15, $15, $26
+	add_s	$14, $f3, $14
 	.loc	4 26 97
-	mul_s	$9, $10, $9
-	add_s	$9, $15, $9
+	mul_s	$8, $12, $8
+	add_s	$8, $14, $8
 	.loc	6 101 32
-	mul_s	$15, $9, $f22
+	mul_s	$f8, $8, $f29
 	.loc	6 102 13
-	c_olt_s	$15, $zero
-	bc1f	.trax_main.22
-	move	$f7, $f16
+	c_olt_s	$f8, $zero
+	bc1f	.trax_main.16
+	move	$8, $f16
+.trax_main.15:
+	j	.trax_main.23.d
+	addiu	$fp, $fp, 1
+.trax_main.16:
+	.loc	6 102 25
+	c_olt_s	$4, $f8
+	bc1f	.trax_main.18
+	move	$8, $f16
+.trax_main.17:
+	j	.trax_main.23
+	nop
+.trax_main.18:
+	.loc	4 30 21
+	mul_s	$8, $f28, $11
+	.loc	4 30 33
+	mul_s	$14, $12, $f27
+	.loc	4 30 44
+	mul_s	$12, $12, $f23
+	.loc	4 30 56
+	mul_s	$11, $f26, $11
+	.loc	4 30 33
+	sub_s	$8, $8, $14
+	.loc	4 30 56
+	sub_s	$11, $12, $11
+	.loc	4 30 67
+	mul_s	$12, $f26, $f27
+	.loc	4 30 79
+	mul_s	$f3, $f28, $f23
+	.loc	4 26 73
+	mul_s	$14, $19, $8
+	.loc	4 26 85
+	mul_s	$f6, $20, $11
+	.loc	4 30 79
+	sub_s	$f3, $12, $f3
+	.loc	4 26 85
+	add_s	$12, $14, $f6
+	.loc	4 26 97
+	mul_s	$14, $21, $f3
+	add_s	$12, $12, $14
+	.loc	6 105 35
+	mul_s	$12, $12, $f29
+	.loc	6 106 13
+	c_olt_s	$12, $zero
+	bc1f	.trax_main.20.d
+	.loc	6 106 25
+	add_s	$12, $f8, $12
+.trax_main.19:
+	.loc	6 106 13
+	j	.trax_main.23
+	move	$8, $f16
+.trax_main.20:
+	.loc	6 106 25
+	add_s	$12, $f8, $12
+.trax_main.20.d:
+	.loc	6 106 29
+	c_olt_s	$4, $12
+	bc1f	.trax_main.22.d
+	.loc	4 26 73
+	mul_s	$8, $f20, $8
 .trax_main.21:
-	j	.trax_main.29.d
-	addiu	$f20, $f20, 1
+	.loc	6 106 29
+	j	.trax_main.23
+	move	$8, $f16
 .trax_main.22:
-	.loc	6 102 25
-	c_olt_s	$7, $15
-	bc1f	.trax_main.24
-	move	$f7, $f16
+	.loc	4 26 73
+	mul_s	$8, $f20, $8
+.trax_main.22.d:
+	.loc	4 26 85
+	mul_s	$11, $23, $11
+	.loc	4 26 97
+	mul_s	$12, $22, $f3
+	.loc	4 26 85
+	add_s	$8, $8, $11
+	.loc	4 26 97
+	add_s	$8, $8, $12
+	.loc	6 108 32
+	mul_s	$11, $8, $f29
+	c_olt_s	$11, $f24
+	move	$8, $f16
+	movt	$8, $11, $fcc0
+	c_olt_s	$zero, $11
+	movf	$8, $f16, $fcc0
 .trax_main.23:
-	j	.trax_main.29
-	nop
-.trax_main.24:
-	.loc	4 30 21
-	mul_s	$9, $f29, $25
-	.loc	4 30 33
-	mul_s	$26, $10, $f27
-	.loc	4 30 44
-	mul_s	$10, $10, $f25
-	.loc	4 30 56
-	mul_s	$25, $f26, $25
-	.loc	4 30 33
-	sub_s	$9, $9, $26
-	.loc	4 30 56
-	sub_s	$25, $10, $25
-	.loc	4 30 67
-	mul_s	$10, $f26, $f27
-	.loc	4 30 79
-	mul_s	$f7, $f29, $f25
-	.loc	4 26 73
-	mul_s	$26, $20, $9
-	.loc	4 26 85
-	mul_s	$f11, $21, $25
-	.loc	4 30 79
-	sub_s	$10, $10, $f7
-	.loc	4 26 85
-	add_s	$26, $26, $f11
-	.loc	4 26 97
-	mul_s	$f7, $22, $10
-	add_s	$26, $26, $f7
-	.loc	6 105 35
-	mul_s	$26, $26, $f22
-	.loc	6 106 13
-	c_olt_s	$26, $zero
-	bc1f	.trax_main.26
-	move	$f7, $f16
-.trax_main.25:
-	j	.trax_main.29
-	nop
-.trax_main.26:
-	.loc	6 106 25
-	add_s	$15, $15, $26
-	.loc	6 106 29
-	c_olt_s	$7, $15
-	bc1f	.trax_main.28
-	move	$f7, $f16
-.trax_main.27:
-	j	.trax_main.29
-	nop
-.trax_main.28:
-	.loc	4 26 73
-	mul_s	$9, $f21, $9
-	.loc	4 26 85
-	mul_s	$15, $f28, $25
-	.loc	4 26 97
-	mul_s	$10, $f23, $10
-	.loc	4 26 85
-	add_s	$9, $9, $15
-	.loc	4 26 97
-	add_s	$9, $9, $10
-	.loc	6 108 32
-	mul_s	$9, $9, $f22
-	c_olt_s	$9, $23
-	move	$f7, $f16
-	movt	$f7, $9, $fcc0
-	c_olt_s	$zero, $9
-	movf	$f7, $f16, $fcc0
-.trax_main.29:
-	addiu	$f20, $f20, 1
-.trax_main.29.d:
-	c_olt_s	$f7, $23
-	FPMIN	$23, $f7, $23
-	movt	$19, $fp, $fcc0
+	addiu	$fp, $fp, 1
+.trax_main.23.d:
+	c_olt_s	$8, $f24
+	FPMIN	$f24, $8, $f24
+	movt	$f25, $f22, $fcc0
 	.loc	6 116 25
-	slt	$9, $f20, $1
-	bnez	$9, .trax_main.18
-	addiu	$fp, $fp, 11
-.trax_main.32:
-	.loc	1 18 22
-	bgez	$19, .trax_main.34
-	nop
-.trax_main.33:
-	lw	$9, 12($sp)
-	lw	$10, 4($sp)
-	j	.trax_main.63
-	lw	$15, 8($sp)
-.trax_main.34:
-	.loc	4 60 79
-	LOAD	$9, $19, 4
-	LOAD	$10, $19, 1
-	.loc	4 60 95
-	LOAD	$15, $19, 8
-	LOAD	$25, $19, 2
-	LOAD	$26, $19, 5
-	.loc	4 60 79
-	LOAD	$f7, $19, 7
-	.loc	4 60 63
-	LOAD	$f23, $19, 6
-	LOAD	$f22, $19, 0
-	LOAD	$f24, $19, 3
-	.loc	4 22 93
-	sub_s	$9, $9, $10
-	.loc	4 22 104
-	sub_s	$15, $15, $25
-	sub_s	$f27, $26, $25
-	.loc	4 22 93
-	sub_s	$25, $f7, $10
-	.loc	4 22 82
-	sub_s	$26, $f23, $f22
-	sub_s	$f7, $f24, $f22
-	.loc	4 30 21
-	mul_s	$10, $9, $15
-	.loc	4 30 33
-	mul_s	$f11, $f27, $25
-	.loc	4 30 44
-	mul_s	$f28, $f27, $26
-	.loc	4 30 56
-	mul_s	$15, $f7, $15
-	.loc	4 30 33
-	sub_s	$10, $10, $f11
-	.loc	4 30 56
-	sub_s	$15, $f28, $15
-	.loc	4 30 67
-	mul_s	$25, $f7, $25
-	.loc	4 30 79
-	mul_s	$9, $9, $26
-	.loc	4 26 73
-	mul_s	$26, $10, $10
-	.loc	4 26 85
-	mul_s	$f7, $15, $15
-	.loc	4 30 79
-	sub_s	$9, $25, $9
-	.loc	4 26 85
-	add_s	$25, $26, $f7
-	.loc	4 26 97
-	mul_s	$26, $9, $9
-	add_s	$25, $25, $26
-	FPINVSQRT	$25, $25
-	.loc	4 24 78
-	mul_s	$f21, $10, $25
-	.loc	4 24 87
-	mul_s	$fp, $15, $25
-	.loc	4 26 73
-	mul_s	$10, $f21, $20
-	.loc	4 26 85
-	mul_s	$15, $fp, $21
-	.loc	4 24 96
-	mul_s	$f22, $9, $25
-	.loc	4 26 85
-	add_s	$9, $10, $15
-	.loc	4 26 97
-	mul_s	$10, $f22, $22
-	add_s	$9, $9, $10
-	.loc	3 25 98
-	c_olt_s	$zero, $9
-	bc1f	.trax_main.37.d
-	.loc	4 36 27
-	mul_s	$9, $20, $23
-.trax_main.36:
-	.loc	4 25 62
-	neg_s	$f21, $f21
-	.loc	4 25 68
-	neg_s	$fp, $fp
-	.loc	4 25 74
-	neg_s	$f22, $f22
-.trax_main.37:
-	.loc	4 36 27
-	mul_s	$9, $20, $23
-.trax_main.37.d:
-	.loc	4 36 42
-	mul_s	$10, $21, $23
-	.loc	4 36 27
-	add_s	$f23, $24, $9
-	.loc	4 36 42
-	add_s	$f25, $13, $10
-	.loc	4 36 57
-	mul_s	$15, $22, $23
-	.loc	4 22 82
-	sub_s	$9, $2, $f23
-	.loc	4 22 93
-	sub_s	$10, $27, $f25
-	.loc	4 36 57
-	add_s	$f26, $14, $15
-	.loc	4 26 73
-	mul_s	$25, $9, $9
-	.loc	4 26 85
-	mul_s	$26, $10, $10
-	.loc	4 22 104
-	sub_s	$15, $3, $f26
-	.loc	4 26 85
-	add_s	$25, $25, $26
-	.loc	4 26 97
-	mul_s	$26, $15, $15
-	add_s	$26, $25, $26
-	FPINVSQRT	$25, $26
-	.loc	4 24 78
-	mul_s	$f24, $9, $25
-	.loc	4 24 87
-	mul_s	$f20, $10, $25
-	.loc	4 26 73
-	mul_s	$9, $f21, $f24
-	.loc	4 26 85
-	mul_s	$10, $fp, $f20
-	.loc	4 24 96
-	mul_s	$22, $15, $25
-	.loc	4 26 85
-	add_s	$9, $9, $10
-	.loc	4 26 97
-	mul_s	$10, $f22, $22
-	add_s	$21, $9, $10
-	.loc	7 60 16
-	c_ole_s	$21, $zero
-	bc1f	.trax_main.39
-	.loc	4 51 71
-	FPSQRT	$20, $26
-.trax_main.38:
-	.loc	7 60 16
-	j	.trax_main.62
-	move	$21, $f13
-.trax_main.39:
-	.loc	6 54 22
-	and_m	$9, $f24, $f19
-	.loc	6 54 43
-	and_m	$10, $f20, $f19
-	.loc	6 55 17
-	c_olt_s	$10, $9
-	bc1f	.trax_main.41
-	nop
-.trax_main.40:
-	and_m	$10, $22, $f19
-	c_olt_s	$10, $9
-	move	$9, $f4
-	.loc	6 55 28
-	j	.trax_main.42
-	movt	$9, $f13, $fcc0
-.trax_main.41:
-	.loc	6 54 64
-	and_m	$9, $22, $f19
-	c_olt_s	$9, $10
-	move	$9, $f4
-	movt	$9, $f9, $fcc0
-.trax_main.42:
-	.loc	3 34 29
-	and_m	$9, $f23, $f19
-	.loc	3 34 41
-	and_m	$10, $f25, $f19
-	FPMAX	$9, $9, $10
-	.loc	3 34 54
-	and_m	$10, $f26, $f19
-	FPMAX	$9, $9, $10
-	.loc	3 35 30
-	mul_s	$9, $9, $f3
-	.loc	3 35 40
-	add_s	$15, $9, $f3
-	.loc	4 36 27
-	mul_s	$9, $f21, $15
-	.loc	4 36 42
-	mul_s	$10, $fp, $15
-	.loc	4 36 57
-	mul_s	$15, $f22, $15
-	.loc	4 36 27
-	add_s	$23, $f23, $9
-	.loc	4 36 42
-	add_s	$fp, $f25, $10
-	.loc	7 45 25
-	blez	$1, .trax_main.44
-	.loc	4 36 57
-	add_s	$f21, $f26, $15
-.trax_main.43:
-	lw	$f22, 0($sp)
-	.loc	7 45 25
-	j	.trax_main.45
-	move	$f23, $f13
-.trax_main.44:
-	j	.trax_main.61
-	move	$f14, $f13
-.trax_main.45:
-	.loc	4 60 63
-	LOAD	$f31, $f22, 0
-	.loc	4 60 95
-	LOAD	$9, $f22, 8
-	LOAD	$f29, $f22, 2
-	.loc	4 60 79
-	LOAD	$10, $f22, 7
-	LOAD	$25, $f22, 1
-	.loc	4 60 63
-	LOAD	$f7, $f22, 6
-	LOAD	$15, $f22, 3
-	.loc	4 22 104
-	sub_s	$f25, $9, $f29
-	.loc	4 22 93
-	sub_s	$f26, $10, $25
-	.loc	4 60 79
-	LOAD	$26, $f22, 4
-	.loc	4 22 82
-	sub_s	$f27, $f7, $f31
-	.loc	4 30 21
-	mul_s	$f7, $f20, $f25
-	.loc	4 30 33
-	mul_s	$18, $22, $f26
-	.loc	4 30 44
-	mul_s	$9, $22, $f27
-	.loc	4 30 56
-	mul_s	$f28, $f24, $f25
-	.loc	4 60 95
-	LOAD	$10, $f22, 5
-	.loc	4 22 82
-	sub_s	$f30, $15, $f31
-	.loc	4 30 33
-	sub_s	$f7, $f7, $18
-	.loc	4 22 93
-	sub_s	$15, $26, $25
-	.loc	4 30 56
-	sub_s	$9, $9, $f28
-	.loc	4 30 67
-	mul_s	$18, $f24, $f26
-	.loc	4 30 79
-	mul_s	$f11, $f20, $f27
-	.loc	4 26 73
-	mul_s	$f28, $f30, $f7
-	.loc	4 26 85
-	mul_s	$f14, $15, $9
-	.loc	4 22 104
-	sub_s	$26, $10, $f29
-	.loc	4 30 79
-	sub_s	$10, $18, $f11
-	.loc	4 26 85
-	add_s	$f11, $f28, $f14
-	.loc	4 26 97
-	mul_s	$f14, $26, $10
-	add_s	$f11, $f11, $f14
-	.loc	6 97 15
-	and_m	$f14, $f11, $f19
-	.loc	6 18 26
-	c_olt_s	$f14, $f17
-	bc1f	.trax_main.47.d
-	FPINV	$f28, $f11
-.trax_main.46:
-	j	.trax_main.56
-	move	$f7, $f16
-.trax_main.47:
-	FPINV	$f28, $f11
-.trax_main.47.d:
-	.loc	4 22 82
-	sub_s	$f31, $23, $f31
-	.loc	4 22 93
-	sub_s	$18, $fp, $25
-	.loc	4 26 73
-	mul_s	$25, $f31, $f7
-	.loc	4 26 85
-	mul_s	$f7, $18, $9
-	.loc	4 22 104
-	sub_s	$9, $f21, $f29
-	.loc	4 26 85
-	add_s	$25, $25, $f7
-	.loc	4 26 97
-	mul_s	$f7, $9, $10
-	add_s	$25, $25, $f7
-	.loc	6 101 32
-	mul_s	$25, $25, $f28
-	.loc	6 102 13
-	c_olt_s	$25, $zero
-	bc1f	.trax_main.49
-	move	$f7, $f16
-.trax_main.48:
-	j	.trax_main.56.d
-	.loc	5 8 16
-	c_olt_s	$f7, $f16
-.trax_main.49:
-	.loc	6 102 25
-	c_olt_s	$7, $25
-	bc1f	.trax_main.51
-	move	$f7, $f16
-.trax_main.50:
-	j	.trax_main.56
-	nop
-.trax_main.51:
-	.loc	4 30 21
-	mul_s	$f7, $18, $26
-	.loc	4 30 33
-	mul_s	$f11, $9, $15
-	.loc	4 30 44
-	mul_s	$f14, $9, $f30
-	.loc	4 30 56
-	mul_s	$26, $f31, $26
-	.loc	4 30 33
-	sub_s	$9, $f7, $f11
-	.loc	4 30 56
-	sub_s	$26, $f14, $26
-	.loc	4 30 67
-	mul_s	$10, $f31, $15
-	.loc	4 30 79
-	mul_s	$15, $18, $f30
-	.loc	4 26 73
-	mul_s	$f7, $f24, $9
-	.loc	4 26 85
-	mul_s	$f11, $f20, $26
-	.loc	4 30 79
-	sub_s	$10, $10, $15
-	.loc	4 26 85
-	add_s	$15, $f7, $f11
-	.loc	4 26 97
-	mul_s	$f7, $22, $10
-	add_s	$15, $15, $f7
-	.loc	6 105 35
-	mul_s	$15, $15, $f28
-	.loc	6 106 13
-	c_olt_s	$15, $zero
-	bc1f	.trax_main.53
-	move	$f7, $f16
-.trax_main.52:
-	j	.trax_main.56
-	nop
-.trax_main.53:
-	.loc	6 106 25
-	add_s	$15, $25, $15
-	.loc	6 106 29
-	c_olt_s	$7, $15
-	bc1f	.trax_main.55
-	move	$f7, $f16
-.trax_main.54:
-	j	.trax_main.56
-	nop
-.trax_main.55:
-	.loc	4 26 73
-	mul_s	$15, $f27, $9
-	.loc	4 26 85
-	mul_s	$25, $f26, $26
-	.loc	4 26 97
-	mul_s	$10, $f25, $10
-	.loc	4 26 85
-	add_s	$15, $15, $25
-	.loc	4 26 97
-	add_s	$9, $15, $10
-	.loc	6 108 32
-	mul_s	$9, $9, $f28
-	c_olt_s	$9, $20
-	move	$f7, $f16
-	movt	$f7, $9, $fcc0
-	c_olt_s	$zero, $9
-	movf	$f7, $f16, $fcc0
-.trax_main.56:
-	.loc	5 8 16
-	c_olt_s	$f7, $f16
-.trax_main.56.d:
-	bc1f	.trax_main.58
-	move	$f14, $f9
-.trax_main.57:
-	j	.trax_main.61
-	nop
-.trax_main.58:
-	addiu	$f23, $f23, 1
-	.loc	7 45 25
-	slt	$15, $f23, $1
-	bnez	$15, .trax_main.45
+	slt	$8, $fp, $1
+	bnez	$8, .trax_main.12
 	addiu	$f22, $f22, 11
-.trax_main.60:
-	move	$f14, $f13
-.trax_main.61:
-	movn	$21, $f13, $f14
-.trax_main.62:
-	.loc	6 33 54
-	LOAD	$15, $19, 10
-	mul_s	$9, $f2, $21
-	mul	$15, $15, $f10
-	.loc	3 18 90
-	addu	$25, $4, $15
-	.loc	4 60 63
-	LOAD	$10, $25, 4
+.trax_main.26:
+	.loc	1 18 22
+	bgez	$f25, .trax_main.28
+	nop
+.trax_main.27:
+	lw	$8, 12($sp)
+	lw	$11, 8($sp)
+	j	.trax_main.57
+	lw	$f3, 4($sp)
+.trax_main.28:
 	.loc	4 60 79
-	LOAD	$15, $25, 5
+	LOAD	$11, $f25, 4
+	LOAD	$8, $f25, 1
 	.loc	4 60 95
-	LOAD	$25, $25, 6
-	add_s	$9, $f1, $9
+	LOAD	$12, $f25, 8
+	LOAD	$14, $f25, 2
+	LOAD	$f3, $f25, 5
+	.loc	4 60 79
+	LOAD	$18, $f25, 7
+	.loc	4 60 63
+	LOAD	$22, $f25, 6
+	LOAD	$23, $f25, 0
+	LOAD	$f20, $f25, 3
+	.loc	4 22 93
+	sub_s	$f8, $11, $8
+	.loc	4 22 104
+	sub_s	$11, $12, $14
+	sub_s	$fp, $f3, $14
+	.loc	4 22 93
+	sub_s	$12, $18, $8
+	.loc	4 22 82
+	sub_s	$14, $22, $23
+	sub_s	$f3, $f20, $23
+	.loc	4 30 21
+	mul_s	$8, $f8, $11
+	.loc	4 30 33
+	mul_s	$f6, $fp, $12
+	.loc	4 30 44
+	mul_s	$18, $fp, $14
+	.loc	4 30 56
+	mul_s	$11, $f3, $11
+	.loc	4 30 33
+	sub_s	$8, $8, $f6
+	.loc	4 30 56
+	sub_s	$11, $18, $11
+	.loc	4 30 67
+	mul_s	$12, $f3, $12
+	.loc	4 30 79
+	mul_s	$f3, $f8, $14
+	.loc	4 26 73
+	mul_s	$14, $8, $8
+	.loc	4 26 85
+	mul_s	$f6, $11, $11
+	.loc	4 30 79
+	sub_s	$12, $12, $f3
+	.loc	4 26 85
+	add_s	$14, $14, $f6
+	.loc	4 26 97
+	mul_s	$f3, $12, $12
+	add_s	$14, $14, $f3
+	FPINVSQRT	$14, $14
 	.loc	4 24 78
-	mul_s	$10, $10, $9
+	mul_s	$fp, $8, $14
 	.loc	4 24 87
-	mul_s	$15, $15, $9
+	mul_s	$f20, $11, $14
+	.loc	4 26 73
+	mul_s	$8, $fp, $19
+	.loc	4 26 85
+	mul_s	$11, $f20, $20
 	.loc	4 24 96
-	mul_s	$9, $25, $9
-.trax_main.63:
-	FPMIN	$10, $10, $7
-	mul	$25, $12, $f0
-	FPMAX	$12, $10, $zero
+	mul_s	$f26, $12, $14
+	.loc	4 26 85
+	add_s	$8, $8, $11
+	.loc	4 26 97
+	mul_s	$11, $f26, $21
+	add_s	$8, $8, $11
+	.loc	3 25 98
+	c_olt_s	$zero, $8
+	bc1f	.trax_main.31.d
+	.loc	4 36 27
+	mul_s	$8, $19, $f24
+.trax_main.30:
+	.loc	4 25 62
+	neg_s	$fp, $fp
+	.loc	4 25 68
+	neg_s	$f20, $f20
+	.loc	4 25 74
+	neg_s	$f26, $f26
+.trax_main.31:
+	.loc	4 36 27
+	mul_s	$8, $19, $f24
+.trax_main.31.d:
+	.loc	4 36 42
+	mul_s	$11, $20, $f24
+	.loc	4 36 27
+	add_s	$f21, $24, $8
+	.loc	4 36 42
+	add_s	$f22, $13, $11
+	.loc	4 36 57
+	mul_s	$12, $21, $f24
+	.loc	4 22 82
+	sub_s	$8, $2, $f21
+	.loc	4 22 93
+	sub_s	$11, $26, $f22
+	.loc	4 36 57
+	add_s	$f23, $10, $12
+	.loc	4 26 73
+	mul_s	$14, $8, $8
+	.loc	4 26 85
+	mul_s	$f3, $11, $11
+	.loc	4 22 104
+	sub_s	$12, $15, $f23
+	.loc	4 26 85
+	add_s	$14, $14, $f3
+	.loc	4 26 97
+	mul_s	$f3, $12, $12
+	add_s	$f3, $14, $f3
+	FPINVSQRT	$14, $f3
+	.loc	4 24 78
+	mul_s	$20, $8, $14
+	.loc	4 24 87
+	mul_s	$21, $11, $14
+	.loc	4 26 73
+	mul_s	$8, $fp, $20
+	.loc	4 26 85
+	mul_s	$11, $f20, $21
+	.loc	4 24 96
+	mul_s	$23, $12, $14
+	.loc	4 26 85
+	add_s	$8, $8, $11
+	.loc	4 26 97
+	mul_s	$11, $f26, $23
+	add_s	$22, $8, $11
+	.loc	7 60 16
+	c_ole_s	$22, $zero
+	bc1f	.trax_main.33
+	.loc	4 51 71
+	FPSQRT	$19, $f3
+.trax_main.32:
+	.loc	7 60 16
+	j	.trax_main.56
+	move	$22, $f11
+.trax_main.33:
+	.loc	6 54 22
+	and_m	$8, $20, $f14
+	.loc	6 54 43
+	and_m	$11, $21, $f14
+	.loc	6 55 17
+	c_olt_s	$11, $8
+	bc1f	.trax_main.35
+	nop
+.trax_main.34:
+	and_m	$11, $23, $f14
+	c_olt_s	$11, $8
+	move	$8, $f18
+	.loc	6 55 28
+	j	.trax_main.36
+	movt	$8, $f11, $fcc0
+.trax_main.35:
+	.loc	6 54 64
+	and_m	$8, $23, $f14
+	c_olt_s	$8, $11
+	move	$8, $f18
+	movt	$8, $f9, $fcc0
+.trax_main.36:
+	.loc	3 34 29
+	and_m	$8, $f21, $f14
+	.loc	3 34 41
+	and_m	$11, $f22, $f14
+	FPMAX	$8, $8, $11
+	.loc	3 34 54
+	and_m	$11, $f23, $f14
+	FPMAX	$8, $8, $11
+	.loc	3 35 30
+	mul_s	$8, $8, $f17
+	.loc	3 35 40
+	add_s	$12, $8, $f17
+	.loc	4 36 27
+	mul_s	$8, $fp, $12
+	.loc	4 36 42
+	mul_s	$11, $f20, $12
+	.loc	4 36 57
+	mul_s	$12, $f26, $12
+	.loc	4 36 27
+	add_s	$fp, $f21, $8
+	.loc	4 36 42
+	add_s	$f20, $f22, $11
+	.loc	7 45 25
+	blez	$1, .trax_main.38
+	.loc	4 36 57
+	add_s	$f21, $f23, $12
+.trax_main.37:
+	move	$f26, $f11
+	.loc	7 45 25
+	j	.trax_main.39
+	lw	$f27, 0($sp)
+.trax_main.38:
+	j	.trax_main.55
+	move	$f3, $f11
+.trax_main.39:
+	.loc	4 60 63
+	LOAD	$f31, $f27, 0
+	.loc	4 60 95
+	LOAD	$12, $f27, 8
+	LOAD	$f28, $f27, 2
+	.loc	4 60 79
+	LOAD	$14, $f27, 7
+	LOAD	$11, $f27, 1
+	.loc	4 60 63
+	LOAD	$f3, $f27, 6
+	LOAD	$8, $f27, 3
+	.loc	4 22 104
+	sub_s	$f24, $12, $f28
+	.loc	4 22 93
+	sub_s	$f29, $14, $11
+	.loc	4 60 79
+	LOAD	$12, $f27, 4
+	.loc	4 22 82
+	sub_s	$f22, $f3, $f31
+	.loc	4 30 21
+	mul_s	$14, $21, $f24
+	.loc	4 30 33
+	mul_s	$f8, $23, $f29
+	.loc	4 30 44
+	mul_s	$f23, $23, $f22
+	.loc	4 30 56
+	mul_s	$18, $20, $f24
+	.loc	4 60 95
+	LOAD	$f3, $f27, 5
+	.loc	4 22 82
+	sub_s	$f30, $8, $f31
+	.loc	4 30 33
+	sub_s	$14, $14, $f8
+	.loc	4 22 93
+	sub_s	$f8, $12, $11
+	.loc	4 30 56
+	sub_s	$8, $f23, $18
+	.loc	4 30 67
+	mul_s	$18, $20, $f29
+	.loc	4 30 79
+	mul_s	$f6, $21, $f22
+	.loc	4 26 73
+	mul_s	$f23, $f30, $14
+	.loc	4 26 85
+	mul_s	$f10, $f8, $8
+	.loc	4 22 104
+	sub_s	$12, $f3, $f28
+	.loc	4 30 79
+	sub_s	$f3, $18, $f6
+	.loc	4 26 85
+	add_s	$f6, $f23, $f10
+	.loc	4 26 97
+	mul_s	$f10, $12, $f3
+	add_s	$f6, $f6, $f10
+	.loc	6 97 15
+	and_m	$f10, $f6, $f14
+	.loc	6 18 26
+	c_olt_s	$f10, $f13
+	bc1f	.trax_main.41.d
+	FPINV	$f23, $f6
+.trax_main.40:
+	j	.trax_main.50
+	move	$11, $f16
+.trax_main.41:
+	FPINV	$f23, $f6
+.trax_main.41.d:
+	.loc	4 22 82
+	sub_s	$f31, $fp, $f31
+	.loc	4 22 93
+	sub_s	$18, $f20, $11
+	.loc	4 26 73
+	mul_s	$11, $f31, $14
+	.loc	4 26 85
+	mul_s	$14, $18, $8
+	.loc	4 22 104
+	sub_s	$8, $f21, $f28
+	.loc	4 26 85
+	add_s	$11, $11, $14
+	.loc	4 26 97
+	mul_s	$14, $8, $f3
+	add_s	$11, $11, $14
+	.loc	6 101 32
+	mul_s	$11, $11, $f23
+	.loc	6 102 13
+	c_olt_s	$11, $zero
+	bc1f	.trax_main.43.d
+	.loc	6 102 25
+	c_olt_s	$4, $11
+.trax_main.42:
+	.loc	6 102 13
+	j	.trax_main.50
+	move	$11, $f16
+.trax_main.43:
+	.loc	6 102 25
+	c_olt_s	$4, $11
+.trax_main.43.d:
+	bc1f	.trax_main.45.d
+	.loc	4 30 21
+	mul_s	$14, $18, $12
+.trax_main.44:
+	.loc	6 102 25
+	j	.trax_main.50
+	move	$11, $f16
+.trax_main.45:
+	.loc	4 30 21
+	mul_s	$14, $18, $12
+.trax_main.45.d:
+	.loc	4 30 33
+	mul_s	$f3, $8, $f8
+	.loc	4 30 44
+	mul_s	$f6, $8, $f30
+	.loc	4 30 56
+	mul_s	$12, $f31, $12
+	.loc	4 30 33
+	sub_s	$8, $14, $f3
+	.loc	4 30 56
+	sub_s	$12, $f6, $12
+	.loc	4 30 67
+	mul_s	$14, $f31, $f8
+	.loc	4 30 79
+	mul_s	$f6, $18, $f30
+	.loc	4 26 73
+	mul_s	$f3, $20, $8
+	.loc	4 26 85
+	mul_s	$f8, $21, $12
+	.loc	4 30 79
+	sub_s	$14, $14, $f6
+	.loc	4 26 85
+	add_s	$f3, $f3, $f8
+	.loc	4 26 97
+	mul_s	$f6, $23, $14
+	add_s	$f3, $f3, $f6
+	.loc	6 105 35
+	mul_s	$f3, $f3, $f23
+	.loc	6 106 13
+	c_olt_s	$f3, $zero
+	bc1f	.trax_main.47.d
+	.loc	6 106 25
+	add_s	$11, $11, $f3
+.trax_main.46:
+	.loc	6 106 13
+	j	.trax_main.50
+	move	$11, $f16
+.trax_main.47:
+	.loc	6 106 25
+	add_s	$11, $11, $f3
+.trax_main.47.d:
+	.loc	6 106 29
+	c_olt_s	$4, $11
+	bc1f	.trax_main.49
+	move	$11, $f16
+.trax_main.48:
+	j	.trax_main.50.d
+	.loc	5 8 16
+	c_olt_s	$11, $f16
+.trax_main.49:
+	.loc	4 26 73
+	mul_s	$8, $f22, $8
+	.loc	4 26 85
+	mul_s	$11, $f29, $12
+	.loc	4 26 97
+	mul_s	$12, $f24, $14
+	.loc	4 26 85
+	add_s	$8, $8, $11
+	.loc	4 26 97
+	add_s	$8, $8, $12
+	.loc	6 108 32
+	mul_s	$8, $8, $f23
+	c_olt_s	$8, $19
+	move	$11, $f16
+	movt	$11, $8, $fcc0
+	c_olt_s	$zero, $8
+	movf	$11, $f16, $fcc0
+.trax_main.50:
+	.loc	5 8 16
+	c_olt_s	$11, $f16
+.trax_main.50.d:
+	bc1f	.trax_main.52
+	move	$f3, $f9
+.trax_main.51:
+	j	.trax_main.55
+	nop
+.trax_main.52:
+	addiu	$f26, $f26, 1
+	.loc	7 45 25
+	slt	$8, $f26, $1
+	bnez	$8, .trax_main.39
+	addiu	$f27, $f27, 11
+.trax_main.54:
+	move	$f3, $f11
+.trax_main.55:
+	movn	$22, $f11, $f3
+.trax_main.56:
+	.loc	6 33 54
+	LOAD	$11, $f25, 10
+	mul_s	$8, $f2, $22
+	mul	$11, $11, $f5
+	.loc	3 18 90
+	addu	$14, $3, $11
+	.loc	4 60 63
+	LOAD	$11, $14, 4
+	.loc	4 60 79
+	LOAD	$12, $14, 5
+	.loc	4 60 95
+	LOAD	$14, $14, 6
+	add_s	$8, $f1, $8
+	.loc	4 24 78
+	mul_s	$f3, $11, $8
+	.loc	4 24 87
+	mul_s	$11, $12, $8
+	.loc	4 24 96
+	mul_s	$8, $14, $8
+.trax_main.57:
+	FPMIN	$12, $f3, $4
+	mul	$9, $9, $7
+	FPMAX	$12, $12, $zero
 	.loc	4 65 22
-	addu	$10, $5, $25
-	FPMIN	$15, $15, $7
+	addu	$9, $25, $9
+	FPMIN	$11, $11, $4
 	.loc	4 66 20
-	STORE	$10, $12, 0
-	FPMAX	$12, $15, $zero
-	FPMIN	$9, $9, $7
+	STORE	$9, $12, 0
+	FPMAX	$11, $11, $zero
+	FPMIN	$8, $8, $4
 	.loc	4 67 20
-	STORE	$10, $12, 1
-	FPMAX	$9, $9, $zero
+	STORE	$9, $11, 1
+	FPMAX	$8, $8, $zero
 	.loc	4 68 20
-	STORE	$10, $9, 2
+	STORE	$9, $8, 2
 	.loc	1 14 69
-	ATOMIC_INC	$12, $zero
+	ATOMIC_INC	$9, $zero
 	.loc	1 14 47
-	slt	$9, $12, $6
-	bnez	$9, .trax_main.3.d
+	slt	$8, $9, $27
+	bnez	$8, .trax_main.3.d
 	.loc	1 15 46
-	div	$zero, $12, $8
-.trax_main.66:
+	div	$zero, $9, $f19
+.trax_main.60:
 	.loc	1 14 47
 	jr	$ra
 	addiu	$sp, $sp, 808

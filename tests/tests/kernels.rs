@@ -173,3 +173,48 @@ fn committed_assembly_is_current() {
     }
     assert!(stale.is_empty(), "stale kernel assembly (BLESS=1 cargo test -p trax-tests --test kernels): {stale:?}");
 }
+
+/// A sphere made of 576 triangles over a two-triangle floor, built in code (framed and lit
+/// automatically).
+fn sphere_scene() -> scene::Mesh {
+    let (rings, segs) = (12, 24);
+    let mut positions = Vec::new();
+    let mut material = Vec::new();
+    let p = |i: usize, j: usize| {
+        let th = std::f32::consts::PI * i as f32 / rings as f32;
+        let ph = 2.0 * std::f32::consts::PI * j as f32 / segs as f32;
+        [th.sin() * ph.cos(), th.cos() + 1.2, th.sin() * ph.sin()]
+    };
+    for i in 0..rings {
+        for j in 0..segs {
+            for tri in [[p(i, j), p(i + 1, j), p(i + 1, j + 1)], [p(i, j), p(i + 1, j + 1), p(i, j + 1)]] {
+                tri.iter().for_each(|v| positions.extend_from_slice(v));
+                material.push(0);
+            }
+        }
+    }
+    for tri in [[[-3.0, 0.0, -3.0], [3.0, 0.0, 3.0], [3.0, 0.0, -3.0]], [[-3.0, 0.0, -3.0], [-3.0, 0.0, 3.0], [3.0, 0.0, 3.0]]] {
+        tri.iter().for_each(|v: &[f32; 3]| positions.extend_from_slice(v));
+        material.push(1);
+    }
+    let mut red = scene::mesh::Material::grey();
+    red.kd = [0.8, 0.2, 0.1];
+    let grey = scene::mesh::Material::grey();
+    scene::Mesh { positions, material, normals: None, texcoords: None, materials: vec![red, grey.clone(), grey] }
+}
+
+#[test]
+fn procedural_scene_matches_the_native_build() {
+    let opts = SceneOptions { width: 20, height: 16, ..Default::default() };
+    let (image, report) = scene::build_image_from_mesh(&opts, sphere_scene()).unwrap();
+    assert_eq!(report.triangles, 578);
+    let (fb, len) = (image.fb_start() as usize, image.fb_len() as usize);
+    for kernel in ["bvh", "triangles"] {
+        let asm = compile_file(&root().join("kernels").join(format!("{kernel}.c")), OptLevel::O2).unwrap();
+        let sim = run_traxsim(&asm, image.words.clone(), 2, 4);
+        let native = run_native(kernel, &image.words);
+        assert!(sim[fb..fb + len] == native[fb..fb + len], "{kernel} on the sphere scene");
+        let red = (0..len / 3).filter(|&i| f32::from_bits(sim[fb + 3 * i]) > 2.0 * f32::from_bits(sim[fb + 3 * i + 1])).count();
+        assert!(red > 8, "{kernel}: the red sphere is in the picture ({red} pixels)");
+    }
+}
