@@ -76,7 +76,7 @@ fn slab_tests() {
     let named = hardcases::box_cases();
     assert_eq!(hardcases::score_box(&named, SlabTest::Robust), 0);
     // Each naive form fails some named case, and all of them "hit" NaN rays.
-    for t in [SlabTest::KernelC, SlabTest::MinNum, SlabTest::SignOfD] {
+    for t in [SlabTest::Naive, SlabTest::MinNum, SlabTest::SignOfD] {
         assert!(hardcases::score_box(&named, t) > 0, "{t:?}");
         let nan = named.iter().find(|c| c.name == "NaN direction").unwrap();
         assert!(nan.run(t).is_some(), "{t:?}");
@@ -84,11 +84,11 @@ fn slab_tests() {
     let minus_zero = named.iter().find(|c| c.name == "axis ray (−0, −0, 1)").unwrap();
     assert_eq!(minus_zero.run(SlabTest::SignOfD), None);
     let on_plane = named.iter().find(|c| c.name == "origin on the x = min plane, dx = +0").unwrap();
-    assert_eq!(on_plane.run(SlabTest::KernelC), None, "bvh.c's slab test misses rays in a box face");
+    assert_eq!(on_plane.run(SlabTest::Naive), None, "the naive slab test misses rays in a box face");
     assert!(matches!(on_plane.expect, BoxExpect::Hit { .. }));
     let ize = hardcases::ize_cases(50_000, 7);
     assert_eq!(hardcases::score_box(&ize, SlabTest::Robust), 0, "Ize's widening loses no box");
-    assert!(hardcases::score_box(&ize, SlabTest::KernelC) > 0, "rounding false misses are detected");
+    assert!(hardcases::score_box(&ize, SlabTest::Naive) > 0, "rounding false misses are detected");
 }
 
 #[test]
@@ -214,6 +214,8 @@ fn convex_leak_rays_have_the_reference_distance() {
 #[test]
 fn acne_trials_become_memory_images() {
     let methods = acne::shadow_methods(1e-4);
+    let m = |name: &str| *methods.iter().find(|m| m.name.starts_with(name)).unwrap();
+    let (tmin_eps, guaranteed) = (m("tmin = ε"), m("pbrt offset + δt"));
     let st = acne::SETTINGS.iter().find(|s| s.name == "S = 1e3").unwrap();
     let trials = acne::shared_surface_trials(st, 500, 5);
     assert_eq!(trials.len(), 500);
@@ -221,7 +223,7 @@ fn acne_trials_become_memory_images() {
     let ai = acne::image(&trials).unwrap();
     let mut mem = ai.image.words.clone();
     assert_eq!(acne::score_results(&trials, &ai, &mem).unwrap().unwritten, 500);
-    for m in [methods[1], methods[6]] {
+    for m in [tmin_eps, guaranteed] {
         // A kernel with method `m` reads the buffer and writes blocked / visible.
         for (i, t) in trials.iter().enumerate() {
             let at = ai.trials_at as usize + acne::TRIAL_WORDS * i;
@@ -234,8 +236,8 @@ fn acne_trials_become_memory_images() {
         assert_eq!(from_image.self_hits, acne::score(&trials, &m).self_hits, "{}", m.name);
     }
     // tmin = ε fails on this surface too; pbrt's offset with its test does not.
-    assert!(acne::score(&trials, &methods[1]).self_hits > 20);
-    assert_eq!(acne::score(&trials, &methods[6]).self_hits, 0);
+    assert!(acne::score(&trials, &tmin_eps).self_hits > 20);
+    assert_eq!(acne::score(&trials, &guaranteed).self_hits, 0);
     let mixed = [trials[0].clone(), acne::trials(st, 1, 9)[0].clone()];
     assert!(acne::image(&mixed).is_err() && acne::image(&[]).is_err());
 }

@@ -124,24 +124,37 @@ fn lambert_on_a_plane_matches_the_closed_form() {
 
 #[test]
 fn path_tracing_a_lone_floor_is_exact() {
-    // Every bounce off the floor escapes to the background: L = Kd · background, no noise.
+    // Every bounce off the floor escapes to the background, so the estimator has no variance:
+    // depth 1 (the primary hit only) gives Kd·cos with the light, 0 without; depth ≥ 2 adds
+    // Kd·background; depth 0 is black; misses give the background from depth 1 on.
     let kd = [0.5f32, 0.25, 1.0];
     let image = floor(kd, 32, 24);
     let sc = reference::RefScene::from_image(&image).unwrap();
-    let pp = |ray_depth, samples| RefMode::PathTrace(PathParams { samples, ray_depth, ..PathParams::default() });
-    let r = reference::render(&image, &pp(1, 8), &opts(2)).unwrap();
-    let r0 = reference::render(&image, &pp(0, 8), &opts(2)).unwrap();
-    let r3 = reference::render(&image, &pp(3, 8), &opts(2)).unwrap();
+    let run = |ray_depth, direct_light| {
+        let p = PathParams { samples: 8, ray_depth, direct_light, pixel_jitter: false, ..PathParams::default() };
+        reference::render(&image, &RefMode::PathTrace(p), &RefOptions { clamp: false, ..opts(2) }).unwrap()
+    };
+    let lam = reference::render(&image, &RefMode::Lambert { ambient: 0.0, diffuse: 1.0, shadows: true }, &RefOptions { clamp: false, ..opts(2) }).unwrap();
+    let cases = [(0, false), (1, false), (1, true), (2, false), (2, true), (4, true)];
+    let images: Vec<_> = cases.iter().map(|&(d, l)| run(d, l)).collect();
     let mut hits = 0;
     for i in 0..32 * 24 {
+        let hit = images[0].hit[i] != NO_HIT;
+        hits += hit as usize;
         for (k, &c) in kd.iter().enumerate() {
-            let bg = sc.background[k];
-            let (want, want0) = if r.hit[i] == NO_HIT { (bg, bg) } else { (c as f64 * bg, 0.0) };
-            assert!((r.rgb[3 * i + k] - want).abs() < 1e-12, "pixel {i}");
-            assert!((r3.rgb[3 * i + k] - want).abs() < 1e-12, "pixel {i}, depth 3");
-            assert!((r0.rgb[3 * i + k] - want0).abs() < 1e-12, "pixel {i}, depth 0");
+            let (bg, c) = (sc.background[k], c as f64);
+            // Lambert with ambient 0 and diffuse 1 is Kd·max(0, n·l)·visible.
+            let direct = lam.rgb[3 * i + k];
+            for (&(depth, light), img) in cases.iter().zip(&images) {
+                let want = match (depth, hit) {
+                    (0, _) => 0.0,
+                    (_, false) => bg,
+                    (1, true) => if light { direct } else { 0.0 },
+                    (_, true) => c * bg + if light { direct } else { 0.0 },
+                };
+                assert!((img.rgb[3 * i + k] - want).abs() < 1e-12, "pixel {i}, depth {depth}, light {light}");
+            }
         }
-        hits += (r.hit[i] != NO_HIT) as usize;
     }
     assert!(hits > 50);
 }
@@ -149,7 +162,7 @@ fn path_tracing_a_lone_floor_is_exact() {
 #[test]
 fn path_tracing_converges_and_is_deterministic() {
     let image = cornell(12, 12);
-    let mode = |samples, seed| RefMode::PathTrace(PathParams { samples, ray_depth: 3, seed, ..PathParams::default() });
+    let mode = |samples, seed| RefMode::PathTrace(PathParams { samples, ray_depth: 3, seed, direct_light: false, ..PathParams::default() });
     let converged = reference::render(&image, &mode(2048, 99), &opts(2)).unwrap();
     let err = |samples: u32| {
         let r = reference::render(&image, &mode(samples, 7), &opts(2)).unwrap();
@@ -163,7 +176,7 @@ fn path_tracing_converges_and_is_deterministic() {
     assert_eq!(a, b, "the image must not depend on the thread count");
     let c = reference::render(&image, &mode(8, 4), &opts(1)).unwrap();
     assert_ne!(a.rgb, c.rgb, "the seed changes the noise");
-    // Next-event estimation only adds light.
+    // Next-event estimation only adds light (it draws no random numbers: the paths are the same).
     let nee = RefMode::PathTrace(PathParams { samples: 8, ray_depth: 3, seed: 3, direct_light: true, ..PathParams::default() });
     let d = reference::render(&image, &nee, &RefOptions { clamp: false, ..opts(2) }).unwrap();
     let a_unclamped = reference::render(&image, &mode(8, 3), &RefOptions { clamp: false, ..opts(2) }).unwrap();
@@ -214,7 +227,9 @@ fn bad_input_is_an_error_not_a_panic() {
     assert!(r.rgb.iter().all(|v| v.is_finite()));
     assert!(RefMode::parse("path:x", &image).is_err() && RefMode::parse("nope", &image).is_err());
     assert_eq!(RefMode::parse("raycast", &image).unwrap(), RefMode::raycast());
-    assert!(matches!(RefMode::parse("path:64", &image).unwrap(), RefMode::PathTrace(p) if p.samples == 64 && p.ray_depth == 1));
+    assert!(matches!(RefMode::parse("path:64", &image).unwrap(), RefMode::PathTrace(p) if p.samples == 64 && p.ray_depth == 1 && p.direct_light && p.pixel_jitter));
+    assert_eq!(RefMode::parse("box", &image).unwrap(), RefMode::BoxFaces);
+    assert!(reference::render(&empty, &RefMode::BoxFaces, &opts(1)).is_err());
 }
 
 #[test]
@@ -232,4 +247,93 @@ fn id_buffer_convention_round_trips() {
     assert_eq!(metrics::wrong_hits(&read, &r).unwrap().wrong, 0);
     assert_eq!(metrics::t_buffer(&mem).unwrap().len(), ids.len());
     assert_eq!(metrics::framebuffer(&mem).unwrap().len(), 3 * ids.len());
+}
+
+/// box.c on the host: camera_ray (normalised), box.h's robust entry test, box.c's face choice.
+fn box_c(image: &MemoryImage) -> Vec<f32> {
+    let w = &image.words;
+    let f = |a: u32| f32::from_bits(w[a as usize]);
+    let v3 = |a: u32| [f(a), f(a + 1), f(a + 2)];
+    let (cam, node) = (image.header(header::START_CAMERA), image.header(header::START_SCENE));
+    let (eye, gaze, u, v) = (v3(cam), v3(cam + 12), v3(cam + 15), v3(cam + 18));
+    let (lo, hi) = (v3(node), v3(node + 3));
+    let bg = v3(image.header(header::START_BG));
+    let (iw, ih) = (f(header::INV_XRES as u32), f(header::INV_YRES as u32));
+    let mut out = Vec::new();
+    for pix in 0..image.width * image.height {
+        let (x, y) = (pix % image.width, pix / image.width);
+        let px = (x as f32 + 0.5) * 2.0 * iw - 1.0;
+        let py = (y as f32 + 0.5) * 2.0 * ih - 1.0;
+        let d: [f32; 3] = std::array::from_fn(|k| gaze[k] + u[k] * px + v[k] * py);
+        let inv_len = 1.0 / (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let d = d.map(|c| c * inv_len);
+        let inv = d.map(|c| 1.0 / c);
+        let fmax = |a: f32, b: f32| if a > b { a } else { b };
+        let fmin = |a: f32, b: f32| if a < b { a } else { b };
+        let (mut tn, mut tf) = (-1e30f32, 1e30f32);
+        for k in 0..3 {
+            let (n, fa) = if inv[k] < 0.0 { (hi[k], lo[k]) } else { (lo[k], hi[k]) };
+            tn = fmax((n - eye[k]) * inv[k], tn);
+            tf = fmin((fa - eye[k]) * inv[k], tf);
+        }
+        tf *= 1.000_000_4; // box.h's TRAX_BOX_WIDEN, 1 + 2γ(3) rounded to f32
+        let mut c = bg;
+        if tn <= tf && tf >= 0.0 {
+            let inside = tn < 0.0;
+            let t0: [f32; 3] = std::array::from_fn(|k| (lo[k] - eye[k]) * inv[k]);
+            let t1: [f32; 3] = std::array::from_fn(|k| (hi[k] - eye[k]) * inv[k]);
+            let (n, fa): ([f32; 3], [f32; 3]) = (std::array::from_fn(|k| fmin(t0[k], t1[k])), std::array::from_fn(|k| fmax(t0[k], t1[k])));
+            let axis = if !inside {
+                if n[0] >= n[1] && n[0] >= n[2] { 0 } else if n[1] >= n[2] { 1 } else { 2 }
+            } else if fa[0] <= fa[1] && fa[0] <= fa[2] {
+                0
+            } else if fa[1] <= fa[2] {
+                1
+            } else {
+                2
+            };
+            let s = if inside == (d[axis] > 0.0) { 1.0 } else { 0.5 };
+            c = [0.0; 3];
+            c[axis] = if inside { 0.5 } else { 1.0 } * s;
+        }
+        out.extend(c);
+    }
+    out
+}
+
+#[test]
+fn box_reference_means_what_box_c_computes() {
+    let outside = cornell(40, 40);
+    let mut inside = outside.clone();
+    // Move the eye into the box (near its centre, off the symmetry planes) and widen the view
+    // tenfold so that rays leave through the side faces as well as the back.
+    let cam = inside.header(header::START_CAMERA) as usize;
+    for (k, v) in [270.0f32, 280.0, 300.0].iter().enumerate() {
+        inside.words[cam + k] = v.to_bits();
+    }
+    for w in 15..21 {
+        inside.words[cam + w] = (f32::from_bits(inside.words[cam + w]) * 10.0).to_bits();
+    }
+    for (image, want_inside) in [(&outside, false), (&inside, true)] {
+        let r = reference::render(image, &RefMode::BoxFaces, &opts(2)).unwrap();
+        let k = box_c(image);
+        let mut hits = 0;
+        for i in 0..40 * 40 {
+            if r.ambiguous[i] {
+                continue;
+            }
+            assert_eq!(&k[3 * i..3 * i + 3], &r.rgb_f32()[3 * i..3 * i + 3], "pixel {i}");
+            if r.hit[i] != NO_HIT {
+                hits += 1;
+                // Inside, every colour is at half brightness.
+                assert!(r.rgb[3 * i..3 * i + 3].iter().all(|&c| c <= 0.5) || !want_inside);
+            }
+        }
+        assert!(hits > 400, "{hits}");
+        let mut colours: Vec<[u32; 3]> = r.rgb.chunks(3).map(|c| [c[0], c[1], c[2]].map(|v| (v * 4.0) as u32)).collect();
+        colours.sort();
+        colours.dedup();
+        // Outside: the front face and the background; inside: five faces.
+        assert_eq!(colours.len(), if want_inside { 5 } else { 2 }, "{colours:?}");
+    }
 }

@@ -40,8 +40,9 @@ pub const NO_HIT: u32 = u32::MAX;
 /// What the kernel computes per pixel, i.e. which shading the reference evaluates.
 #[derive(Clone, Debug, PartialEq)]
 pub enum RefMode {
-    /// kernels/handwritten/raycast.s: `colour = Kd * (ambient + diffuse * max(0, n.l) * visible)`
-    /// with a hard shadow ray to the point light (n = geometric normal facing the ray).
+    /// kernels/handwritten/raycast.s, kernels/triangles.c and kernels/bvh.c:
+    /// `colour = Kd * (ambient + diffuse * max(0, n.l) * visible)` with a hard shadow ray to the
+    /// point light (n = geometric normal facing the ray).
     Lambert {
         /// 0.2 in raycast.s.
         ambient: f64,
@@ -50,7 +51,8 @@ pub enum RefMode {
         /// Trace a shadow ray (false: `visible` is always 1).
         shadows: bool,
     },
-    /// kernels/triangles.c: grey `ambient + diffuse * |n . d̂|` (a headlight, no light source).
+    /// A headlight: grey `ambient + diffuse * |n . d̂|`, no light source (the first, pre-runtime
+    /// version of kernels/triangles.c).
     Facing {
         /// 0.2 in triangles.c.
         ambient: f64,
@@ -59,20 +61,25 @@ pub enum RefMode {
     },
     /// Unshaded: the material's Kd, or a colour made from the triangle's address.
     Flat(FlatColour),
+    /// kernels/box.c: BVH node 0's box (as stored, max + 0.001), unshaded: the face the ray
+    /// enters by, x red, y green, z blue, 0.5 for a min face and 1.0 for a max face; from inside
+    /// the box, the face it leaves by at half those values. Misses get the background.
+    BoxFaces,
     /// A converged path-tracing reference for issue 6's path tracer.
     PathTrace(PathParams),
 }
 
 impl RefMode {
-    /// What raycast.s computes.
+    /// What raycast.s, triangles.c and bvh.c compute.
     pub fn raycast() -> Self {
         RefMode::Lambert { ambient: 0.2, diffuse: 0.8, shadows: true }
     }
-    /// What triangles.c computes.
+    /// The headlight shader.
     pub fn facing() -> Self {
         RefMode::Facing { ambient: 0.2, diffuse: 0.8 }
     }
-    /// Parse a CLI name: `raycast`, `facing`, `flat`, `ids`, `path[:SAMPLES]`.
+    /// Parse a CLI name: `raycast`, `facing`, `flat`, `ids`, `box`, `path[:SAMPLES]` (path: the
+    /// ray depth of header word 16, next-event estimation and pixel jitter as pathtracer.c).
     pub fn parse(s: &str, image: &crate::scene::MemoryImage) -> Result<Self, RefError> {
         let depth = image.words.get(crate::scene::header::RAY_DEPTH).copied().unwrap_or(1);
         match s {
@@ -80,9 +87,10 @@ impl RefMode {
             "facing" | "triangles" => Ok(Self::facing()),
             "flat" | "material" => Ok(RefMode::Flat(FlatColour::Material)),
             "ids" | "id" => Ok(RefMode::Flat(FlatColour::TriangleId)),
+            "box" => Ok(RefMode::BoxFaces),
             _ => {
                 let rest = s.strip_prefix("path").ok_or_else(|| {
-                    RefError(format!("unknown reference mode `{s}` (raycast, facing, flat, ids, path[:SAMPLES])"))
+                    RefError(format!("unknown reference mode `{s}` (raycast, facing, flat, ids, box, path[:SAMPLES])"))
                 })?;
                 let samples = match rest.strip_prefix(':') {
                     None if rest.is_empty() => PathParams::DEFAULT_SAMPLES,
@@ -104,24 +112,26 @@ pub enum FlatColour {
     TriangleId,
 }
 
-/// The path tracer being referenced (simtrax-machine.md §7.7): up to `ray_depth` diffuse bounces
-/// after the primary hit, each cosine-weighted about the normal facing the incoming ray,
-/// throughput *= Kd at every hit, a ray that misses adds throughput × background and ends the
-/// path. A path still inside the scene after `ray_depth` bounces adds nothing. No 1/π, no light
-/// fall-off (the sample shader has neither). The mean over `samples` is clamped to [0, 1] when
-/// [`RefOptions::clamp`] is set, as the kernel clamps before storing.
+/// The path tracer being referenced, kernels/pathtracer.c (after simtrax-machine.md §7.7): a path
+/// has up to `ray_depth` vertices. At each, a ray that misses adds throughput × background and
+/// ends the path; a hit adds `throughput · Kd · max(0, n·l) · visible` for the white point light
+/// (with `direct_light`), multiplies the throughput by Kd and continues in a cosine-weighted
+/// direction about the normal facing the incoming ray. A path still in the scene after
+/// `ray_depth` vertices adds nothing more (depth 0 is black). No 1/π, no light fall-off. The mean
+/// over `samples` is clamped to [0, 1] when [`RefOptions::clamp`] is set, as the kernel clamps.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PathParams {
     /// Samples per pixel (a converged reference wants thousands; the error falls as 1/√n).
     pub samples: u32,
-    /// Bounces after the primary hit (header word 16, `--ray-depth`).
+    /// Path vertices (header word 16, `--ray-depth`): 1 = the primary hit only.
     pub ray_depth: u32,
     /// Seed of the per-pixel random streams (the image is a function of the seed).
     pub seed: u64,
-    /// Also add the white point light at every hit (`throughput * Kd * max(0, n.l) * visible`),
-    /// for a path tracer with next-event estimation. Off in simtrax's sample.
+    /// Add the white point light at every hit (`throughput * Kd * max(0, n.l) * visible`):
+    /// next-event estimation, as pathtracer.c does (simtrax's 2014 sample did not).
     pub direct_light: bool,
-    /// Jitter each sample uniformly inside the pixel (box filter) instead of the pixel centre.
+    /// Jitter each sample uniformly inside the pixel (box filter), as pathtracer.c does; off =
+    /// every sample through the pixel centre.
     pub pixel_jitter: bool,
 }
 
@@ -132,7 +142,7 @@ impl PathParams {
 
 impl Default for PathParams {
     fn default() -> Self {
-        PathParams { samples: Self::DEFAULT_SAMPLES, ray_depth: 1, seed: 1, direct_light: false, pixel_jitter: false }
+        PathParams { samples: Self::DEFAULT_SAMPLES, ray_depth: 1, seed: 1, direct_light: true, pixel_jitter: true }
     }
 }
 

@@ -35,6 +35,9 @@ pub fn render(image: &MemoryImage, mode: &RefMode, opts: &RefOptions) -> Result<
     {
         return Err(RefError("a path-tracing reference needs at least one sample".into()));
     }
+    if *mode == RefMode::BoxFaces && scene.root_box.is_none() {
+        return Err(RefError("the box reference needs BVH node 0 (header words 8 and 21)".into()));
+    }
     Ok(render_scene(&scene, mode, opts))
 }
 
@@ -147,6 +150,9 @@ fn lambert_term(scene: &RefScene, s: &Surface, shadows: bool) -> f64 {
 
 fn pixel(scene: &RefScene, mode: &RefMode, opts: &RefOptions, x: usize, y: usize) -> Px {
     let d = scene.primary_dir(x as f64, y as f64);
+    if *mode == RefMode::BoxFaces {
+        return box_pixel(scene, d);
+    }
     let c = trace(scene, scene.eye, d, 0.0, opts.tmax, None);
     let mut px = Px { rgb: scene.background, hit: NO_HIT, t: f64::INFINITY, ambiguous: false };
     if let Some(c) = &c {
@@ -182,7 +188,55 @@ fn pixel(scene: &RefScene, mode: &RefMode, opts: &RefOptions, x: usize, y: usize
             Some(c) => id_colour(scene.tris[c.index].addr),
         },
         RefMode::PathTrace(p) => path_pixel(scene, p, opts, x, y, c.as_ref()),
+        // Returned above; box.c traces no triangles.
+        RefMode::BoxFaces => scene.background,
     };
+    px
+}
+
+/// box.c's picture of BVH node 0 (see [`RefMode::BoxFaces`]): exact slab distances in f64, a
+/// closed box, ties between faces broken as box.c breaks them (x, then y, then z). `hit` is the
+/// node's address when the box is hit; `t` the distance to the face shown.
+fn box_pixel(scene: &RefScene, d: V3) -> Px {
+    let mut px = Px { rgb: scene.background, hit: NO_HIT, t: f64::INFINITY, ambiguous: false };
+    let Some((lo, hi, addr)) = scene.root_box else { return px };
+    let o = scene.eye;
+    let (mut near, mut far) = ([f64::NEG_INFINITY; 3], [f64::INFINITY; 3]);
+    for k in 0..3 {
+        if d[k] == 0.0 {
+            // Parallel to the slab: inside it (boundary included) constrains nothing.
+            if o[k] < lo[k] || o[k] > hi[k] {
+                return px;
+            }
+        } else {
+            let (a, b) = ((lo[k] - o[k]) / d[k], (hi[k] - o[k]) / d[k]);
+            (near[k], far[k]) = (a.min(b), a.max(b));
+        }
+    }
+    let tn = near[0].max(near[1]).max(near[2]);
+    let tf = far[0].min(far[1]).min(far[2]);
+    if tn > tf || tf < 0.0 {
+        return px;
+    }
+    let inside = tn < 0.0;
+    type Better = fn(f64, f64) -> bool;
+    let (v, better): (&[f64; 3], Better) = if inside { (&far, |a, b| a <= b) } else { (&near, |a, b| a >= b) };
+    let axis = if better(v[0], v[1]) && better(v[0], v[2]) {
+        0
+    } else if better(v[1], v[2]) {
+        1
+    } else {
+        2
+    };
+    let positive = d[axis] > 0.0;
+    let s = if inside == positive { 1.0 } else { 0.5 };
+    let k = if inside { 0.5 } else { 1.0 };
+    px.rgb = [0.0; 3];
+    px.rgb[axis] = k * s;
+    px.hit = addr;
+    px.t = v[axis];
+    // Another face within a relative 1e-6: an edge or corner, where f32 may pick either face.
+    px.ambiguous = (0..3).any(|j| j != axis && (v[j] - v[axis]).abs() <= exact::AMBIGUOUS_T * v[axis].abs().max(1e-30));
     px
 }
 
@@ -212,13 +266,13 @@ fn path_pixel(scene: &RefScene, p: &PathParams, opts: &RefOptions, x: usize, y: 
     scale(sum, 1.0 / p.samples as f64)
 }
 
-/// One path: the primary hit is given, later bounces are traced here.
+/// One path: the primary hit is given, later vertices are traced here.
 fn path_sample(scene: &RefScene, p: &PathParams, rng: &mut Rng, mut dir: V3, first: Option<exact::Closest>) -> V3 {
     let mut radiance = [0.0; 3];
     let mut throughput = [1.0; 3];
     let mut hit = first;
     let tmin = secondary_tmin(scene);
-    for bounce in 0..=p.ray_depth {
+    for vertex in 0..p.ray_depth {
         let Some(c) = hit else {
             for k in 0..3 {
                 radiance[k] += throughput[k] * scene.background[k];
@@ -233,13 +287,10 @@ fn path_sample(scene: &RefScene, p: &PathParams, rng: &mut Rng, mut dir: V3, fir
                 radiance[k] += throughput[k] * kd[k] * g;
             }
         }
-        if bounce == p.ray_depth {
-            break;
-        }
         for k in 0..3 {
             throughput[k] *= kd[k];
         }
-        if throughput.iter().all(|&v| v == 0.0) {
+        if vertex + 1 == p.ray_depth || throughput.iter().all(|&v| v == 0.0) {
             break;
         }
         dir = cosine_direction(s.n, rng.f64(), rng.f64());

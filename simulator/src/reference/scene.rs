@@ -48,6 +48,9 @@ pub struct RefScene {
     pub ray_depth: u32,
     /// `--num-samples` (word 17).
     pub num_samples: u32,
+    /// BVH node 0's box as stored (min, max: the writer adds 0.001 to max) and its address, if
+    /// the image has nodes.
+    pub root_box: Option<([f64; 3], [f64; 3], u32)>,
     /// Largest |coordinate| of any vertex, eye or light: the scale for relative tolerances.
     pub extent: f64,
     /// What was skipped.
@@ -117,6 +120,11 @@ impl RefScene {
                 extent = extent.max(c.abs());
             }
         }
+        let nodes = hdr(header::NUM_NODES)? as u64;
+        let root_box = match region("BVH nodes", header::START_SCENE, 8 * nodes) {
+            Ok(at) if nodes > 0 => Some((v3(at), v3(at + 3), at as u32)),
+            _ => None,
+        };
         let scene = RefScene {
             width,
             height,
@@ -132,6 +140,7 @@ impl RefScene {
             epsilon: f(hdr(header::EPSILON)?),
             ray_depth: hdr(header::RAY_DEPTH)?,
             num_samples: hdr(header::NUM_SAMPLES)?,
+            root_box,
             extent: extent.max(f64::MIN_POSITIVE),
             warnings,
         };

@@ -3,12 +3,13 @@
 //! converts to it), left-to-right dot products, the FPMIN/FPMAX semantics `a < b ? a : b`.
 //! These functions are the specification the kernel-language helpers must match bit for bit.
 //!
-//! * Ray/triangle ([`TriTest`]): three Möller-Trumbore forms found in this project and the
-//!   literature, and three watertight forms (Woop, Benthin and Wald, JCGT 2013).
-//! * Ray/box ([`SlabTest`]): the kernels' naive slab test, two other naive forms from
-//!   robustness.md §2.3, and the robust form.
-//! * Shadow-ray origins ([`Spawn`]): fixed epsilons, Wächter and Binder (Ray Tracing Gems ch. 6),
-//!   pbrt-v4's error bound with `OffsetRayOrigin`.
+//! * Ray/triangle ([`TriTest`]): four Möller-Trumbore forms found in this project and the
+//!   literature, the runtime's watertight form (runtime/triangle.h) and three watertight forms of
+//!   the paper (Woop, Benthin and Wald, JCGT 2013) with and without pbrt-v4's additions.
+//! * Ray/box ([`SlabTest`]): the runtime's naive slab test, two other naive forms from
+//!   robustness.md §2.3, and the robust form (runtime/box.h's default).
+//! * Shadow-ray origins ([`Spawn`]): fixed epsilons, the runtime's scaled offset, Wächter and
+//!   Binder (Ray Tracing Gems ch. 6), pbrt-v4's error bound with `OffsetRayOrigin`.
 
 /// A 3-vector of f32.
 pub type V3 = [f32; 3];
@@ -57,8 +58,15 @@ pub enum TriTest {
     MollerRaycast,
     /// Möller and Trumbore's published code: rejects |det| < 1e-6 (an absolute threshold).
     MollerCull,
-    /// kernels/bvh.c and triangles.c: e1 = p0 − p2, e2 = p1 − p2, rejects |det| < 1e-9.
-    MollerKernelC,
+    /// Edges from p2 (e1 = p0 − p2, e2 = p1 − p2) as simtrax's sample shaders, rejecting
+    /// |det| < 1e-9: the kernels/bvh.c and triangles.c written before the runtime.
+    MollerP2,
+    /// runtime/triangle.h's default: e1 = p1 − p0, e2 = p2 − p0, rejects |det| < 1e-12.
+    MollerRuntime,
+    /// runtime/triangle.h with `TRAX_TRI_WATERTIGHT`: the paper's test without the fallback, t
+    /// computed as `(u·Az + v·Bz + w·Cz)·Sz / det` and range-tested after the division; ties of
+    /// |d| components pick the later axis.
+    WatertightRuntime,
     /// Woop-Benthin-Wald in f32, edge functions as computed (no fallback).
     Watertight,
     /// Woop-Benthin-Wald with the exact sign of an edge function that rounds to 0, from
@@ -71,10 +79,12 @@ pub enum TriTest {
 
 impl TriTest {
     /// Every variant, naive first.
-    pub const ALL: [TriTest; 6] = [
+    pub const ALL: [TriTest; 8] = [
         TriTest::MollerRaycast,
         TriTest::MollerCull,
-        TriTest::MollerKernelC,
+        TriTest::MollerP2,
+        TriTest::MollerRuntime,
+        TriTest::WatertightRuntime,
         TriTest::Watertight,
         TriTest::WatertightExact,
         TriTest::WatertightBounded,
@@ -84,7 +94,9 @@ impl TriTest {
         match self {
             TriTest::MollerRaycast => "MT raycast.s",
             TriTest::MollerCull => "MT |det|<1e-6",
-            TriTest::MollerKernelC => "MT bvh.c",
+            TriTest::MollerP2 => "MT p2-based",
+            TriTest::MollerRuntime => "MT runtime",
+            TriTest::WatertightRuntime => "WBW runtime",
             TriTest::Watertight => "WBW f32",
             TriTest::WatertightExact => "WBW exact",
             TriTest::WatertightBounded => "WBW+δt",
@@ -98,7 +110,9 @@ pub fn intersect(test: TriTest, r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32) ->
     match test {
         TriTest::MollerRaycast => moller(r, p[0], p[1], p[2], 0.0, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
         TriTest::MollerCull => moller(r, p[0], p[1], p[2], 1e-6, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
-        TriTest::MollerKernelC => moller(r, p[2], p[0], p[1], 1e-9, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [u, v, 1.0 - u - v] }),
+        TriTest::MollerP2 => moller(r, p[2], p[0], p[1], 1e-9, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [u, v, 1.0 - u - v] }),
+        TriTest::MollerRuntime => moller(r, p[0], p[1], p[2], 1e-12, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
+        TriTest::WatertightRuntime => watertight_runtime(r, p, tmin, tmax),
         TriTest::Watertight => watertight(r, p, tmin, tmax, false, false),
         TriTest::WatertightExact => watertight(r, p, tmin, tmax, true, false),
         TriTest::WatertightBounded => watertight(r, p, tmin, tmax, true, true),
@@ -241,6 +255,43 @@ fn watertight(r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32, exact: bool, bounded
     Some(Hit32 { t, b: [u * inv, v * inv, w * inv] })
 }
 
+/// runtime/triangle.h's watertight test, operation for operation.
+fn watertight_runtime(r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32) -> Option<Hit32> {
+    let (ax_, ay_, az_) = (r.d[0].abs(), r.d[1].abs(), r.d[2].abs());
+    let kz = if ax_ > ay_ {
+        if ax_ > az_ { 0 } else { 2 }
+    } else if ay_ > az_ {
+        1
+    } else {
+        2
+    };
+    let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
+    let dz = r.d[kz];
+    if dz < 0.0 {
+        std::mem::swap(&mut kx, &mut ky);
+    }
+    let (sx, sy, sz) = (r.d[kx] / dz, r.d[ky] / dz, 1.0 / dz);
+    let a = sub(p[0], r.o);
+    let b = sub(p[1], r.o);
+    let c = sub(p[2], r.o);
+    let (az, bz, cz) = (a[kz], b[kz], c[kz]);
+    let (ax, ay) = (a[kx] - sx * az, a[ky] - sy * az);
+    let (bx, by) = (b[kx] - sx * bz, b[ky] - sy * bz);
+    let (cx, cy) = (c[kx] - sx * cz, c[ky] - sy * cz);
+    let u = cx * by - cy * bx;
+    let v = ax * cy - ay * cx;
+    let w = bx * ay - by * ax;
+    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+        return None;
+    }
+    let det = u + v + w;
+    if det == 0.0 {
+        return None;
+    }
+    let t = (u * az + v * bz + w * cz) * sz / det;
+    (t > tmin && t < tmax).then(|| Hit32 { t, b: [u / det, v / det, w / det] })
+}
+
 /// Closest hit over `tris` with `tmin < t < tmax` and the number of triangles hit.
 pub fn closest(test: TriTest, r: &Ray32, tris: &[[V3; 3]], tmin: f32, tmax: f32) -> (Option<(usize, Hit32)>, usize) {
     let mut best: Option<(usize, Hit32)> = None;
@@ -259,27 +310,29 @@ pub fn closest(test: TriTest, r: &Ray32, tris: &[[V3; 3]], tmin: f32, tmax: f32)
 /// Ray/box variants. Boxes are closed: a ray touching the boundary hits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SlabTest {
-    /// kernels/bvh.c: `t_near = max(min(tx0, tx1), ...)`, `t_far = min(max(...))` with TRaX's
-    /// FPMIN/FPMAX (`a < b ? a : b`), hit iff `t_near <= t_far && t_far > tmin && t_near < tmax`
-    /// (bvh.c has tmin = 0).
-    KernelC,
+    /// runtime/box.h with `TRAX_BOX_NAIVE` (and the first kernels/bvh.c): `t_near =
+    /// max(min(tx0, tx1), ...)`, `t_far = min(max(...))` with TRaX's FPMIN/FPMAX
+    /// (`a < b ? a : b`), hit iff `t_near <= t_far && t_far >= tmin && t_near < tmax` (tmin = 0
+    /// there).
+    Naive,
     /// The same with IEEE minNum/maxNum (Rust `f32::min`, C `fmin`), which drop a NaN operand.
     MinNum,
     /// Near and far planes chosen by `d < 0`, which −0 gets wrong.
     SignOfD,
     /// Near/far chosen by the sign bit of 1/d, the interval updated by compare-and-select so a
-    /// NaN from 0·∞ never enters it, and t_far widened by 1 + 2γ(3) (Ize 2013). Callers also
-    /// reject NaN and zero-length rays once per ray ([`valid_ray`]).
+    /// NaN from 0·∞ never enters it, and t_far widened by 1 + 2γ(3) (Ize 2013): the decisions
+    /// of runtime/box.h's default. Callers also reject NaN and zero-length rays once per ray
+    /// ([`valid_ray`]), which box.h does not.
     Robust,
 }
 
 impl SlabTest {
     /// Every variant.
-    pub const ALL: [SlabTest; 4] = [SlabTest::KernelC, SlabTest::MinNum, SlabTest::SignOfD, SlabTest::Robust];
+    pub const ALL: [SlabTest; 4] = [SlabTest::Naive, SlabTest::MinNum, SlabTest::SignOfD, SlabTest::Robust];
     /// Short name for tables.
     pub fn name(self) -> &'static str {
         match self {
-            SlabTest::KernelC => "bvh.c slab",
+            SlabTest::Naive => "naive slab (box.h)",
             SlabTest::MinNum => "minNum slab",
             SlabTest::SignOfD => "d<0 slab",
             SlabTest::Robust => "robust slab",
@@ -307,14 +360,14 @@ fn fpmax(a: f32, b: f32) -> f32 {
 #[allow(clippy::too_many_arguments)]
 pub fn slab(test: SlabTest, o: V3, d: V3, inv: V3, lo: V3, hi: V3, tmin: f32, tmax: f32) -> Option<(f32, f32)> {
     match test {
-        SlabTest::KernelC | SlabTest::MinNum => {
+        SlabTest::Naive | SlabTest::MinNum => {
             let (mn, mx): (MinMax, MinMax) =
-                if test == SlabTest::KernelC { (fpmin, fpmax) } else { (f32::min, f32::max) };
+                if test == SlabTest::Naive { (fpmin, fpmax) } else { (f32::min, f32::max) };
             let t0: V3 = std::array::from_fn(|k| (lo[k] - o[k]) * inv[k]);
             let t1: V3 = std::array::from_fn(|k| (hi[k] - o[k]) * inv[k]);
             let near = mx(mx(mn(t0[0], t1[0]), mn(t0[1], t1[1])), mn(t0[2], t1[2]));
             let far = mn(mn(mx(t0[0], t1[0]), mx(t0[1], t1[1])), mx(t0[2], t1[2]));
-            (near <= far && far > tmin && near < tmax).then(|| (near.max(tmin), far.min(tmax)))
+            (near <= far && far >= tmin && near < tmax).then(|| (near.max(tmin), far.min(tmax)))
         }
         SlabTest::SignOfD | SlabTest::Robust => {
             let widen = if test == SlabTest::Robust { 1.0 + 2.0 * gamma(3) } else { 1.0 };
@@ -355,6 +408,14 @@ pub enum Spawn {
     Tmin(f32),
     /// The origin pushed ε along the normal (raycast.s pushes 0.01).
     NormalOffset(f32),
+    /// The origin pushed `rel·max|pᵢ| + abs` along the normal: runtime/shade.h's
+    /// `offset_origin` (rel = abs = 1e-6, about 8 ulps of the largest coordinate).
+    ScaledOffset {
+        /// Relative part.
+        rel: f32,
+        /// Absolute floor.
+        abs: f32,
+    },
     /// Wächter and Binder: 256 ulps along the normal on the integer bit pattern, or n/65536
     /// near zero (|p| < 1/32).
     WaechterBinder,
@@ -403,6 +464,11 @@ pub fn spawn(method: Spawn, pt: V3, n: V3, p: &[V3; 3], b: V3) -> (V3, f32) {
         Spawn::None => (pt, 0.0),
         Spawn::Tmin(e) => (pt, e),
         Spawn::NormalOffset(e) => (std::array::from_fn(|k| pt[k] + n[k] * e), 0.0),
+        Spawn::ScaledOffset { rel, abs } => {
+            let m = pt[0].abs().max(pt[1].abs()).max(pt[2].abs());
+            let e = m * rel + abs;
+            (std::array::from_fn(|k| pt[k] + n[k] * e), 0.0)
+        }
         Spawn::WaechterBinder => {
             const ORIGIN: f32 = 1.0 / 32.0;
             const FLOAT_SCALE: f32 = 1.0 / 65536.0;

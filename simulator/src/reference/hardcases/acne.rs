@@ -179,6 +179,7 @@ pub fn shadow_methods(eps: f32) -> Vec<ShadowMethod> {
         m("tmin = ε (o+td)", RayT, Spawn::Tmin(eps), TriTest::WatertightExact),
         m("+ε·n (o+td)", RayT, Spawn::NormalOffset(eps), TriTest::WatertightExact),
         m("raycast.s: +0.01·n, MT (o+td)", RayT, Spawn::NormalOffset(0.01), TriTest::MollerRaycast),
+        m("runtime: +(1e-6·|p| + 1e-6)·n, MT (o+td)", RayT, Spawn::ScaledOffset { rel: 1e-6, abs: 1e-6 }, TriTest::MollerRuntime),
         m("Wächter–Binder (bary)", Barycentric, Spawn::WaechterBinder, TriTest::WatertightExact),
         m("pbrt offset (bary)", Barycentric, Spawn::PbrtBound, TriTest::WatertightExact),
         m("pbrt offset + δt test (bary)", Barycentric, Spawn::PbrtBound, TriTest::WatertightBounded),
@@ -287,7 +288,7 @@ mod tests {
         for st in &SETTINGS {
             let a = trials(st, 50, 1);
             assert_eq!(a, trials(st, 50, 1));
-            let sc = score(&a, &shadow_methods(1e-4)[6]);
+            let sc = score(&a, shadow_methods(1e-4).last().unwrap());
             assert_eq!(sc.trials, 50, "{}", st.name);
             assert_eq!(a[0].tris.len(), 1 + st.twin as usize);
             assert_eq!(a[0].occluder.is_some(), st.offset == 0.0, "{}", st.name);
