@@ -141,9 +141,9 @@ pub struct Args {
     /// Banks per instruction cache.
     #[arg(long = "num-icache-banks", default_value_t = 1)]
     pub num_icache_banks: u32,
-    /// Host threads for the cycle-level model (0: the available cores). Results are the same
-    /// for any value. The default is 1 because handing TMs to other host threads every cycle
-    /// costs more than it saves on small chips (docs/PERFORMANCE.md).
+    /// Host threads for the cycle-level model; 0 picks the available cores, one per 16 TMs at
+    /// most. Results are the same for any value. The default is 1: host threads hand TMs over
+    /// every simulated cycle, which pays only on big chips and idle hosts (docs/PERFORMANCE.md).
     #[arg(long = "sim-threads", visible_alias = "simulation-threads", default_value_t = 1)]
     pub sim_threads: usize,
     /// Fixed-latency DRAM (the MEMORY line's latency) instead of the banked DRAM model.

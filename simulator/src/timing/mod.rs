@@ -124,9 +124,19 @@ pub fn params(chip: &crate::config::ChipConfig, opts: &TimingOptions) -> Result<
     Params::new(chip, opts)
 }
 
-/// Host threads to use: `--sim-threads`, 0 meaning the available cores, never more than TMs.
+/// TMs a host thread should have before a second one pays for the per-cycle hand-over
+/// (measured: docs/PERFORMANCE.md).
+pub const TMS_PER_HOST_THREAD: usize = 16;
+
+/// Host threads to use: `--sim-threads N`, or for 0 the available cores but no more than one
+/// per [`TMS_PER_HOST_THREAD`] TMs; never more than the TMs.
 pub fn host_threads(requested: usize, tms: usize) -> usize {
-    let n = if requested == 0 { std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1) } else { requested };
+    let n = if requested == 0 {
+        let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+        cores.min(tms / TMS_PER_HOST_THREAD)
+    } else {
+        requested
+    };
     n.clamp(1, tms.max(1))
 }
 
