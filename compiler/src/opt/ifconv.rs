@@ -17,7 +17,10 @@
 use cranelift_codegen::cursor::{Cursor, FuncCursor};
 use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::ir::{Block, BlockArg, BlockCall, Function, Inst, InstBuilder, InstructionData, Opcode, Value};
+use cranelift_codegen::entity::SecondaryMap;
 use std::collections::HashMap;
+
+type Uses = SecondaryMap<Value, u32>;
 
 /// Instructions speculated per branch at most (constants are free).
 pub const BUDGET: usize = 2;
@@ -51,17 +54,17 @@ fn values(args: &[BlockArg]) -> Option<Vec<Value>> {
 }
 
 /// How often each value is used as an instruction argument or a block argument.
-fn use_counts(func: &Function) -> HashMap<Value, usize> {
-    let mut m = HashMap::new();
+fn use_counts(func: &Function) -> Uses {
+    let mut m = Uses::new();
     for b in func.layout.blocks() {
         for i in func.layout.block_insts(b) {
             for &a in func.dfg.inst_args(i) {
-                *m.entry(func.dfg.resolve_aliases(a)).or_insert(0) += 1;
+                m[func.dfg.resolve_aliases(a)] += 1;
             }
             for bc in func.dfg.insts[i].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables) {
                 for a in bc.args(&func.dfg.value_lists) {
                     if let BlockArg::Value(v) = a {
-                        *m.entry(func.dfg.resolve_aliases(v)).or_insert(0) += 1;
+                        m[func.dfg.resolve_aliases(v)] += 1;
                     }
                 }
             }
@@ -90,7 +93,7 @@ fn trivial_jump(func: &Function, x: Block) -> Option<(Block, Vec<BlockArg>, Vec<
 }
 
 /// Rule 1 on every edge of `t`; returns whether anything changed.
-fn thread(func: &mut Function, t: Inst, uses: &HashMap<Value, usize>) -> bool {
+fn thread(func: &mut Function, t: Inst, uses: &Uses) -> bool {
     let dests: Vec<BlockCall> = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables).to_vec();
     let mut changed = false;
     for (k, bc) in dests.into_iter().enumerate() {
@@ -103,7 +106,7 @@ fn thread(func: &mut Function, t: Inst, uses: &HashMap<Value, usize>) -> bool {
         let mut defined: Vec<Value> = func.dfg.block_params(x).to_vec();
         defined.extend(consts.iter().map(|&c| func.dfg.first_result(c)));
         let own_uses = |p: &Value| yargs.iter().filter(|a| **a == BlockArg::Value(*p)).count();
-        if defined.iter().any(|p| uses.get(p).copied().unwrap_or(0) != own_uses(p)) {
+        if defined.iter().any(|p| uses[*p] as usize != own_uses(p)) {
             continue;
         }
         let Some(args) = values(&edge_args(func, bc)) else { continue };
@@ -234,34 +237,47 @@ fn speculate(func: &mut Function, cfg: &ControlFlowGraph, t: Inst) -> bool {
 }
 
 /// If-convert `func`.
+///
+/// Use counts and the CFG are computed once per round; a round stops at the first change
+/// (which may invalidate both) and the next round starts over, so the cost is one linear scan
+/// per rewrite.
 pub fn run(func: &mut Function) {
-    for _round in 0..64 {
+    const MAX_REWRITES: usize = 10_000;
+    for _ in 0..MAX_REWRITES {
+        let uses = use_counts(func);
+        let cfg = ControlFlowGraph::with_function(func);
         let mut changed = false;
+        let mut progress = false;
         let blocks: Vec<Block> = func.layout.blocks().collect();
         for b in blocks {
-            if !func.layout.is_block_inserted(b) {
-                continue;
-            }
             let Some(t) = func.layout.last_inst(b) else { continue };
             let op = func.dfg.insts[t].opcode();
             if op != Opcode::Brif && op != Opcode::Jump {
                 continue;
             }
-            let uses = use_counts(func);
-            changed |= thread(func, t, &uses);
-            if op == Opcode::Brif {
+            // Follow a chain of trivial blocks in one rewrite (the uses of the blocks' own
+            // parameters and constants do not change on the way).
+            let mut hops = 0;
+            while hops < 64 && thread(func, t, &uses) {
+                hops += 1;
+            }
+            changed = hops > 0;
+            if !changed && op == Opcode::Brif {
+                // Rule 2 only removes an edge and keeps every use count: the scan goes on.
                 if same_target(func, t) {
-                    changed = true;
+                    progress = true;
                     continue;
                 }
-                let cfg = ControlFlowGraph::with_function(func);
                 if speculate(func, &cfg, t) {
-                    changed = true;
                     same_target(func, t);
+                    changed = true;
                 }
             }
+            if changed {
+                break;
+            }
         }
-        if !changed {
+        if !changed && !progress {
             break;
         }
     }

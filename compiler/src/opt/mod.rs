@@ -106,13 +106,19 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
     }
     let flags = lower::flags();
     t.time("inline", || inline::run(m, level, &flags));
-    for f in &mut m.functions {
+    // Functions inlined everywhere are dead: the backend never compiles them, so neither
+    // does the optimiser.
+    let live = inline::live_functions(m);
+    for (f, _) in m.functions.iter_mut().zip(&live).filter(|(_, l)| **l) {
         let name = f.name.clone();
         t.time("mem2reg", || mem2reg::run(&mut f.func));
         verify(&f.func, &flags, &name, "mem2reg");
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
         // If-conversion makes selects out of small branches; a second round of Cranelift's
         // passes removes the blocks it left unreachable and simplifies the new selects.
+        // Merging first removes the chains of jump-only blocks inlining leaves behind, so
+        // if-conversion has far fewer (and cheaper) rewrites to make.
+        t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
         t.time("if-convert", || ifconv::run(&mut f.func));
         verify(&f.func, &flags, &name, "if-convert");
         t.time("loops", || loops::run(&mut f.func));

@@ -61,18 +61,17 @@ fact:
 	sw	$ra, 16($sp)
 	sw	$16, 20($sp)
 	.loc	1 9 38
-	LOADIMM	$24, 1
-	slt	$24, $24, $4
-	bnez	$24, .fact.2
+	slti	$15, $4, 2
+	beqz	$15, .fact.2
 	move	$16, $4
 .fact.1:
 	j	.fact.3
 	LOADIMM	$2, 1
 .fact.2:
-	move	$5, $16
+	move	$3, $16
 	.loc	1 9 59
 	jal	fact
-	addiu	$4, $5, -1
+	addiu	$4, $3, -1
 	move	$4, $16
 	mul	$2, $4, $2
 .fact.3:

@@ -5,7 +5,7 @@ trax_main:
 .trax_main.0:
 	.loc	1 10 28
 	ATOMIC_INC	$9, $zero
-	.loc	2 87 55
+	.loc	2 88 55
 	LOAD	$24, $zero, 7
 	.loc	1 10 36
 	slti	$f6, $9, 16

@@ -3,71 +3,68 @@ main:
 trax_main:
 .trax_main.0:
 	.loc	1 8 39
-	LOAD	$f6, $zero, 9
+	LOAD	$f4, $zero, 9
 	.loc	1 8 22
 	LOAD	$12, $zero, 8
 	.loc	1 11 52
-	LOAD	$f11, $zero, 3
-	.loc	1 14 16
-	LOADIMM	$3, 1
-	LOADIMM	$7, 3
+	LOAD	$f9, $zero, 3
+	LOADIMM	$5, 3
 	.loc	1 10 25
-	blez	$f6, .trax_main.2
-	LOADIMM	$f16, 1069547520
+	blez	$f4, .trax_main.2
+	LOADIMM	$f13, 1069547520
 .trax_main.1:
-	LOADIMM	$27, 0
+	LOADIMM	$26, 0
 	j	.trax_main.3
-	move	$2, $27
+	move	$1, $26
 .trax_main.2:
 	j	.trax_main.6
-	LOADIMM	$27, 0
+	LOADIMM	$26, 0
 .trax_main.3:
 	.loc	1 11 31
-	LOAD	$8, $12, 2
-	addiu	$2, $2, 1
+	LOAD	$f18, $12, 2
+	addiu	$1, $1, 1
 	addiu	$12, $12, 7
-	mul_s	$8, $8, $f16
+	mul_s	$f19, $f18, $f13
 	.loc	1 11 52
-	add_s	$8, $8, $f11
+	add_s	$f19, $f19, $f9
 	.loc	1 10 25
-	bne	$2, $f6, .trax_main.3
+	bne	$1, $f4, .trax_main.3
 	.loc	1 11 52
-	add_s	$27, $27, $8
+	add_s	$26, $26, $f19
 .trax_main.6:
 	.loc	1 12 17
-	PRINT	$27
-	LOAD	$f7, $zero, 10
+	PRINT	$26
+	LOAD	$f6, $zero, 10
 	.loc	1 14 16
-	LOADIMM	$8, 1
-	slt	$8, $8, $f7
-	beqz	$8, .trax_main.8
-	LOADIMM	$f14, 0
+	slti	$8, $f6, 2
+	bnez	$8, .trax_main.8
+	LOADIMM	$f12, 0
 .trax_main.7:
 	j	.trax_main.9.d
-	andi	$8, $f7, 1
+	andi	$8, $f6, 1
 .trax_main.8:
 	j	.trax_main.15
-	LOADIMM	$f14, 0
+	LOADIMM	$f12, 0
 .trax_main.9:
-	andi	$8, $f7, 1
+	andi	$8, $f6, 1
 .trax_main.9.d:
 	.loc	1 15 18
 	beqz	$8, .trax_main.11
-	mul	$8, $f7, $7
+	mul	$8, $f6, $5
 .trax_main.10:
 	.loc	1 15 31
 	j	.trax_main.12
-	addiu	$f7, $8, 1
+	addiu	$f6, $8, 1
 .trax_main.11:
-	sra_m	$f7, $f7, 1
+	sra_m	$f6, $f6, 1
 .trax_main.12:
 	.loc	1 14 16
-	slt	$8, $3, $f7
-	bnez	$8, .trax_main.9
-	addiu	$f14, $f14, 1
+	slti	$8, $f6, 2
+	beqz	$8, .trax_main.9
+	addiu	$f12, $f12, 1
 .trax_main.15:
 	.loc	1 18 17
-	PRINT	$f14
+	PRINT	$f12
 	jr	$ra
 	nop
 .TRaX_INIT:
