@@ -269,7 +269,7 @@ impl Report {
             .tms
             .iter()
             .enumerate()
-            .map(|(i, (s, h))| TmReport { tm: i, issued: s.issued, halt_cycle: *h, ipc: s.issued as f64 / r.cycles.max(1) as f64 })
+            .map(|(i, s)| TmReport { tm: i, issued: s.issued, halt_cycle: s.halt_cycle, ipc: s.issued as f64 / r.cycles.max(1) as f64 })
             .collect();
         let st = |k: Stall| t.stall[k as usize];
         rep.stalls = Some(Stalls {

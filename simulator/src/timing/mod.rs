@@ -30,7 +30,7 @@ use dram::Dram;
 use memsys::MemSys;
 use params::Params;
 pub use params::TimingOptions;
-use stats::TmStats;
+use stats::{PcStats, Stall, TmStats};
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::{AtomicU32, AtomicU64, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -43,8 +43,10 @@ pub struct TimingResult {
     pub end: RunEnd,
     /// Total cycles (the last TM's halt cycle + 1).
     pub cycles: u64,
-    /// Per TM: its counters and the cycle it halted.
-    pub tms: Vec<(TmStats, Option<u64>)>,
+    /// Per TM: instructions issued and the cycle it halted.
+    pub tms: Vec<TmSummary>,
+    /// The whole chip's counters.
+    pub totals: TmStats,
     /// All L1s together.
     pub l1: CacheStats,
     /// All L2s together.
@@ -57,14 +59,21 @@ pub struct TimingResult {
     pub sim_threads: usize,
 }
 
+/// One TM's figures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TmSummary {
+    /// Instructions issued, not counting nops.
+    pub issued: u64,
+    /// Nops issued.
+    pub nops: u64,
+    /// The cycle all its threads had halted.
+    pub halt_cycle: Option<u64>,
+}
+
 impl TimingResult {
-    /// All TMs' counters summed.
+    /// The whole chip's counters.
     pub fn total(&self) -> TmStats {
-        let mut t = self.tms[0].0.clone();
-        for (s, _) in &self.tms[1..] {
-            t.add(s);
-        }
-        t
+        self.totals.clone()
     }
 }
 
@@ -88,6 +97,8 @@ pub struct Part {
     pub halted_tms: usize,
     /// Whether phase A queued any effect for phase B this cycle.
     pub deferred_any: bool,
+    /// Per-instruction counters of this part's TMs.
+    pub pcstats: PcStats,
 }
 
 impl Part {
@@ -103,7 +114,7 @@ impl Part {
             let lo = self.tms[k].first - self.first_thread;
             let (tm, d) = (&mut self.tms[k], &mut self.deferred[k]);
             if tm.active_at(c) {
-                if let Err(f) = tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d) {
+                if let Err(f) = tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d, &mut self.pcstats) {
                     self.fault = Some(f);
                     return;
                 }
@@ -226,7 +237,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     let mut next_tm = 0;
     for h in 0..hosts {
         let count = n_tms / hosts + usize::from(h < n_tms % hosts);
-        let tms: Vec<Tm> = (next_tm..next_tm + count).map(|k| Tm::new(k, k * tpt, tpt, m.live_regs, &params, m.code.len())).collect();
+        let tms: Vec<Tm> = (next_tm..next_tm + count).map(|k| Tm::new(k, k * tpt, tpt, m.live_regs, &params)).collect();
         parts.push(Part {
             tms,
             deferred: (0..count).map(|_| Deferred::default()).collect(),
@@ -237,6 +248,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
             trace: Vec::new(),
             halted_tms: 0,
             deferred_any: false,
+            pcstats: PcStats::new(m.code.len()),
         });
         next_tm += count;
     }
@@ -291,7 +303,25 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     m.shared.gmem = gmem.into_iter().map(AtomicU32::into_inner).collect();
     m.shared.globals = globals.into_iter().map(AtomicU32::into_inner).collect();
     let end = outcome.map_err(|f| *f)?;
+    // totals: every part's per-instruction counters, then the derived figures
+    let mut totals = TmStats::new(m.code.len(), 0);
+    for p in &parts {
+        for (a, b) in totals.pc_exec.iter_mut().zip(&p.pcstats.pc_exec) {
+            *a += b;
+        }
+        for k in 0..stats::STALL_KINDS {
+            for (a, b) in totals.pc_stall[k].iter_mut().zip(&p.pcstats.pc_stall[k]) {
+                *a += b;
+            }
+        }
+        for (a, b) in totals.data_by_producer.iter_mut().zip(&p.pcstats.data_by_producer) {
+            *a += b;
+        }
+    }
     let tms: Vec<Tm> = parts.into_iter().flat_map(|p| p.tms).collect();
+    totals.stall[Stall::Halted as usize] = tms.iter().map(|t| t.halted_stall).sum();
+    totals.threads = tms.iter().map(|t| t.n).sum();
+    totals.finish(&pcinfo);
     let mut l1 = CacheStats::default();
     for tm in &tms {
         l1.add(&tm.l1.stats);
@@ -307,13 +337,8 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     Ok(TimingResult {
         end,
         cycles,
-        tms: tms
-            .into_iter()
-            .map(|mut t| {
-                t.stats.finish(&pcinfo);
-                (t.stats, t.halt_cycle)
-            })
-            .collect(),
+        tms: tms.iter().map(|t| TmSummary { issued: t.issued, nops: t.nops, halt_cycle: t.halt_cycle }).collect(),
+        totals,
         l1,
         l2,
         dram: *mem.dram.stats(),
@@ -413,7 +438,18 @@ fn cycle_loop(
 }
 
 fn empty_part() -> Part {
-    Part { tms: vec![], deferred: vec![], threads: vec![], first_thread: 0, tpt: 1, fault: None, trace: vec![], halted_tms: 0, deferred_any: false }
+    Part {
+        tms: vec![],
+        deferred: vec![],
+        threads: vec![],
+        first_thread: 0,
+        tpt: 1,
+        fault: None,
+        trace: vec![],
+        halted_tms: 0,
+        deferred_any: false,
+        pcstats: PcStats::new(0),
+    }
 }
 
 impl Part {

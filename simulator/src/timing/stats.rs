@@ -40,6 +40,45 @@ impl Stall {
     }
 }
 
+/// Per-instruction counters of the TMs one host thread simulates (one set per part, not per
+/// TM, so the arrays stay few and hot in the host's caches).
+#[derive(Clone, Debug)]
+pub struct PcStats {
+    /// Issues per instruction.
+    pub pc_exec: Vec<u64>,
+    /// Stall thread-cycles per kind and instruction.
+    pub pc_stall: [Vec<u64>; STALL_KINDS],
+    /// Operand stall thread-cycles by the producing opcode.
+    pub data_by_producer: Vec<u64>,
+}
+
+impl PcStats {
+    /// Zeroed counters for a program of `code_len` instructions.
+    pub fn new(code_len: usize) -> PcStats {
+        PcStats {
+            pc_exec: vec![0; code_len],
+            pc_stall: std::array::from_fn(|_| vec![0; code_len]),
+            data_by_producer: vec![0; OPCODES.len()],
+        }
+    }
+    /// Charge stall cycles to an instruction.
+    #[inline]
+    pub fn stall(&mut self, kind: Stall, pc: u32, cycles: u64) {
+        if cycles > 0 {
+            self.pc_stall[kind as usize][pc as usize] += cycles;
+        }
+    }
+    /// Charge operand-stall cycles, split into memory and other operands by the producer.
+    #[inline]
+    pub fn data_stall(&mut self, pc: u32, prod: u16, cycles: u64) {
+        if cycles > 0 {
+            let kind = if prod == trax_isa::Opcode::Load as u16 { Stall::Memory } else { Stall::Operand };
+            self.stall(kind, pc, cycles);
+            self.data_by_producer[prod as usize] += cycles;
+        }
+    }
+}
+
 /// One TM's counters.
 #[derive(Clone, Debug)]
 pub struct TmStats {

@@ -21,7 +21,7 @@
 use super::cache::{Cache, Lookup, PENDING};
 use super::decode::{PcInfo, Special};
 use super::params::{FETCHES_PER_BANK, Params};
-use super::stats::{Stall, TmStats};
+use super::stats::{PcStats, Stall};
 use crate::machine::env::{AtomicOp, Env};
 use crate::machine::thread::Thread;
 use crate::machine::{Fault, FaultKind, Outcome, execute};
@@ -117,6 +117,7 @@ pub struct TmEnv<'a> {
     gmem: &'a [AtomicU32],
     globals: &'a [AtomicU32],
     d: &'a mut Deferred,
+    ps: &'a mut PcStats,
     reg_names: &'a [String],
     stack: (Option<u16>, u32),
     first: usize,
@@ -219,13 +220,17 @@ pub struct Tm {
     bank_mask: Option<u32>,
     /// The L1 data cache.
     pub l1: Cache,
-    /// Counters.
-    pub stats: TmStats,
+    /// Instructions issued, not counting nops.
+    pub issued: u64,
+    /// Nops issued.
+    pub nops: u64,
+    /// Thread-cycles spent at HALT waiting for the TM's other threads.
+    pub halted_stall: u64,
 }
 
 impl Tm {
     /// A TM whose threads all start fetching instruction 0 at cycle 0.
-    pub fn new(index: usize, first: usize, n: usize, nregs: usize, params: &Params, code_len: usize) -> Tm {
+    pub fn new(index: usize, first: usize, n: usize, nregs: usize, params: &Params) -> Tm {
         Tm {
             index,
             first,
@@ -248,7 +253,9 @@ impl Tm {
             icache_base: (0..n as u32).map(|t| (t % params.icaches) * params.icache_banks).collect(),
             bank_mask: params.icache_banks.is_power_of_two().then(|| params.icache_banks - 1),
             l1: Cache::new(params.l1),
-            stats: TmStats::new(code_len, n),
+            issued: 0,
+            nops: 0,
+            halted_stall: 0,
         }
     }
 
@@ -278,34 +285,18 @@ impl Tm {
         if m == PENDING_SLOT { (PENDING, Opcode::Load as u16) } else { (m >> 16, m as u16) }
     }
 
-    /// Charge stall cycles to an instruction (totals are summed at the end, in
-    /// [`TmStats::finish`]).
-    #[inline]
-    fn count_stall(&mut self, kind: Stall, pc: u32, cycles: u64) {
-        if cycles > 0 {
-            self.stats.pc_stall[kind as usize][pc as usize] += cycles;
-        }
-    }
-
-    fn count_data_stall(&mut self, pc: u32, prod: u16, cycles: u64) {
-        if cycles > 0 {
-            let kind = if prod == Opcode::Load as u16 { Stall::Memory } else { Stall::Operand };
-            self.count_stall(kind, pc, cycles);
-            self.stats.data_by_producer[prod as usize] += cycles;
-        }
-    }
-
     fn push_ready(&mut self, t: u32, unit: usize) {
         self.ready_q[unit].push_back(t);
         self.ready_units |= 1 << unit;
     }
 
     /// Phase A of cycle `c`: wake, issue from the ready queues, fetch.
-    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut Deferred) -> Result<(), Box<Fault>> {
+    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut Deferred, ps: &mut PcStats) -> Result<(), Box<Fault>> {
         let env = &mut TmEnv {
             gmem: ctx.gmem,
             globals: ctx.globals,
             d,
+            ps,
             reg_names: &ctx.program.reg_names,
             stack: ctx.stack,
             first: self.first,
@@ -381,7 +372,7 @@ impl Tm {
     fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv) -> Result<(), Box<Fault>> {
         let pc = self.th[t].pc;
         let waited = c - self.th[t].since;
-        self.count_stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
+        env.ps.stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
             return Err(Box::new(Fault::new(FaultKind::PcOutOfRange { pc }, &threads[t], ctx.program)));
         };
@@ -400,7 +391,7 @@ impl Tm {
             self.th[t].state = TState::Pending;
             self.th[t].since = c;
         } else if ready > c {
-            self.count_data_stall(pc, prod, ready - c);
+            env.ps.data_stall(pc, prod, ready - c);
             self.th[t].state = TState::Sleep;
             self.th[t].since = ready;
             self.sleepers.push(Reverse((ready, t as u32)));
@@ -440,7 +431,7 @@ impl Tm {
             Outcome::Blocked => {
                 // BARRIER / SEM_ACQ: wait until a global register changes
                 let waited = c - self.th[t].since;
-                self.count_stall(Stall::Unit, pc, waited);
+                env.ps.stall(Stall::Unit, pc, waited);
                 self.th[t].state = TState::Sync;
                 self.th[t].since = c;
                 self.sync_waiters.push(t as u32);
@@ -454,7 +445,7 @@ impl Tm {
         // waiting for the unit counts as a resource conflict of this instruction
         let waited = c - self.th[t].since;
         if waited > 0 {
-            self.count_stall(Stall::Unit, pc, waited);
+            env.ps.stall(Stall::Unit, pc, waited);
             if pi.special != Special::None && pi.special != Special::Nop {
                 self.l1.stats.bank_conflicts += waited;
             }
@@ -491,7 +482,12 @@ impl Tm {
             self.reg_ready[base + r as usize] = slot;
         }
         // per-opcode and per-unit counts are derived from these at the end
-        self.stats.pc_exec[pc as usize] += 1;
+        env.ps.pc_exec[pc as usize] += 1;
+        if pi.special == Special::Nop {
+            self.nops += 1;
+        } else {
+            self.issued += 1;
+        }
         self.th[t].last_issue = c;
         self.th[t].last_pc = pc;
         self.th[t].pc = threads[t].pc;
@@ -506,12 +502,12 @@ impl Tm {
         self.halt_cycle = Some(c);
         for t in 0..self.n {
             let waited = c - self.th[t].since;
-            self.stats.stall[Stall::Halted as usize] += waited;
+            self.halted_stall += waited;
         }
     }
 
     /// A load of thread `t` into `reg` completes at `at` (decided at the end of cycle `c`).
-    pub fn resolve_load(&mut self, t: usize, reg: u16, at: u64, pcinfo: &[PcInfo], threads: &[Thread]) {
+    pub fn resolve_load(&mut self, t: usize, reg: u16, at: u64, pcinfo: &[PcInfo], threads: &[Thread], ps: &mut PcStats) {
         let i = t * self.nregs + reg as usize;
         if self.reg_ready[i] == PENDING_SLOT {
             self.reg_ready[i] = at << 16 | Opcode::Load as u64;
@@ -522,7 +518,7 @@ impl Tm {
             let (ready, prod) = self.operands(t, pi);
             if ready != PENDING {
                 let waited = ready.saturating_sub(self.th[t].since);
-                self.count_data_stall(pc, prod, waited);
+                ps.data_stall(pc, prod, waited);
                 self.th[t].state = TState::Sleep;
                 self.th[t].since = ready;
                 self.sleepers.push(Reverse((ready, t as u32)));
@@ -545,11 +541,11 @@ impl Tm {
     }
 
     /// Global registers changed: threads at a barrier try again next cycle.
-    pub fn wake_sync(&mut self, c: u64, pcinfo: &[PcInfo], threads: &[Thread]) {
+    pub fn wake_sync(&mut self, c: u64, pcinfo: &[PcInfo], threads: &[Thread], ps: &mut PcStats) {
         for t in std::mem::take(&mut self.sync_waiters) {
             let waited = c + 1 - self.th[t as usize].since;
             let pc = threads[t as usize].pc;
-            self.count_stall(Stall::Sync, pc, waited);
+            ps.stall(Stall::Sync, pc, waited);
             self.th[t as usize].state = TState::Ready;
             self.th[t as usize].since = c + 1;
             self.push_ready(t, pcinfo[pc as usize].unit as usize);
