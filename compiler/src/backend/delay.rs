@@ -109,9 +109,52 @@ fn is_target(f: &PFunc, label: &str) -> bool {
     f.blocks.iter().any(|b| b.insts.iter().any(|i| i.target() == Some(label)))
 }
 
+/// Branches over a jump: `bcc A; nop` falling into `B: [X;] j C; nop` with `A` right after
+/// `B` (and `B` reached only by falling through) is `b!cc C; X` falling into `A`, when `X`
+/// may run on the way to `A` (its results are dead there). This is the shape of an early exit
+/// that passes a value (`if (miss) return NO_HIT;` after inlining): the exit path loses a jump
+/// and two delay slots.
+fn branch_over_jump(f: &mut PFunc, live: &[Regs], labels: &[String]) {
+    let live_at = |l: &str| labels.iter().position(|x| x == l).map(|k| live[k]).unwrap_or(Regs::MAX);
+    let mut k = 0;
+    while k + 2 < f.blocks.len() {
+        let n = f.blocks[k].insts.len();
+        let ok = n >= 2 && f.blocks[k].insts[n - 1].op == Opcode::Nop && {
+            let br = &f.blocks[k].insts[n - 2];
+            br.op.flow() == Flow::Branch && br.op != Opcode::J && br.target() == Some(f.blocks[k + 2].label.as_str())
+        };
+        let b = &f.blocks[k + 1];
+        let shape = match b.insts.as_slice() {
+            [j, nop] if j.op == Opcode::J && nop.op == Opcode::Nop => Some(None),
+            [x, j, nop] if j.op == Opcode::J && nop.op == Opcode::Nop && speculable(x) => Some(Some(x.clone())),
+            _ => None,
+        };
+        if let (true, Some(x)) = (ok, shape) {
+            let a_live = live_at(&f.blocks[k + 2].label);
+            let dead = x.as_ref().is_none_or(|x| bits(&x.defs()) & a_live == 0);
+            if dead && !is_target(f, &f.blocks[k + 1].label) {
+                let c = f.blocks[k + 1].insts[x.is_some() as usize].target().map(str::to_string);
+                if let Some(c) = c {
+                    let br = &mut f.blocks[k].insts[n - 2];
+                    br.op = super::emit::invert(br.op);
+                    if let Some(POp::Expr(e)) = br.ops.iter_mut().rev().find(|o| matches!(o, POp::Expr(Expr::Sym(_)))) {
+                        *e = Expr::Sym(c);
+                    }
+                    f.blocks[k].insts[n - 1] = x.unwrap_or_else(PInst::nop);
+                    f.blocks.remove(k + 1);
+                    continue;
+                }
+            }
+        }
+        k += 1;
+    }
+}
+
 /// Fill every delay slot of `f` that can be filled.
 pub fn fill_delay_slots(f: &mut PFunc) {
     let live = live_in(f);
+    let labels: Vec<String> = f.blocks.iter().map(|b| b.label.clone()).collect();
+    branch_over_jump(f, &live, &labels);
     // Block indices shift when a target is split; map the original index to the live set.
     let live_of = |f: &PFunc, label: &str, orig: &[String]| -> Regs {
         orig.iter().position(|l| l == label).map(|k| live[k]).unwrap_or(Regs::MAX)

@@ -37,6 +37,12 @@ fn def_block(func: &Function, v: Value) -> Option<Block> {
     }
 }
 
+/// The same value, or equal constants (the egraph copies constants into each block).
+fn same_value(func: &Function, a: Value, b: Value) -> bool {
+    let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
+    a == b || iconst(func, a).is_some_and(|c| iconst(func, b) == Some(c))
+}
+
 /// `v` does not change inside loop `lp`.
 fn invariant(func: &Function, la: &LoopAnalysis, lp: Loop, v: Value) -> bool {
     iconst(func, v).is_some() || def_block(func, v).is_some_and(|b| !la.is_in_loop(b, lp))
@@ -79,9 +85,11 @@ fn less_than(func: &Function, t: Inst, k: usize, x: Value) -> Option<Value> {
     let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
     // Taken edge (k == 0): the condition holds; else edge: it fails.
     let cc = if k == 0 { cond } else { cond.complement() };
+    // The egraph gives every block its own copy of a constant: compare those by value.
+    let same = |p: Value, q: Value| same_value(func, p, q);
     match cc {
-        IntCC::SignedLessThan if a == x => Some(b),
-        IntCC::SignedGreaterThan if b == x => Some(a),
+        IntCC::SignedLessThan if same(a, x) => Some(b),
+        IntCC::SignedGreaterThan if same(b, x) => Some(a),
         _ => None,
     }
 }
@@ -91,7 +99,7 @@ fn exit_test(func: &mut Function, edges: &[(Inst, usize, Value, bool)], i: Value
     let mut latch_cmps = vec![];
     for &(t, k, v, back) in edges {
         let Some(n) = less_than(func, t, k, v) else { return };
-        if bound.is_some_and(|b| b != n) {
+        if bound.is_some_and(|b| !same_value(func, b, n)) {
             return;
         }
         bound = Some(n);
@@ -108,7 +116,7 @@ fn exit_test(func: &mut Function, edges: &[(Inst, usize, Value, bool)], i: Value
         let ValueDef::Result(ci, _) = func.dfg.value_def(c) else { continue };
         let InstructionData::IntCompare { args: [a, b], .. } = func.dfg.insts[ci] else { continue };
         let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
-        let next = if b == n { a } else { b };
+        let next = if same_value(func, b, n) { a } else { b };
         // On the taken edge `next < n` becomes `next != n`; on the else edge its complement.
         let cc = if k == 0 { IntCC::NotEqual } else { IntCC::Equal };
         func.replace(ci).icmp(cc, next, n);

@@ -412,72 +412,37 @@ impl Tm {
         let th = &mut threads[t];
         let pc = th.pc;
         let pi = &ctx.pcinfo[pc as usize];
-        let inst = pi.inst;
-        let unit = pi.unit as usize;
-        let mut gaddr = 0u32;
-        if matches!(pi.special, Special::Load | Special::Store) {
-            gaddr = th.regs[pi.base as usize].wrapping_add(pi.offset as u32);
-            if (gaddr as usize) < ctx.gmem.len() && !self.l1.bank_free(gaddr, c) {
-                return Ok(false);
-            }
+        let memory = matches!(pi.special, Special::Load | Special::Store);
+        let gaddr = if memory { th.regs[pi.base as usize].wrapping_add(pi.offset as u32) } else { 0 };
+        let in_range = (gaddr as usize) < ctx.gmem.len();
+        if memory && in_range && !self.l1.bank_free(gaddr, c) {
+            return Ok(false);
         }
         if th.executed >= ctx.max_instructions {
-            return Err(Box::new(Fault::new(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx.program)));
+            return Err(self.fault(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx));
         }
         th.clock = c;
-        let outcome = execute(th, env, inst);
-        match outcome {
+        match execute(th, env, pi.inst) {
             Outcome::Done => {}
-            Outcome::Blocked => {
-                // BARRIER / SEM_ACQ: wait until a global register changes
-                let waited = c - self.th[t].since;
-                env.ps.stall(Stall::Unit, pc, waited);
-                self.th[t].state = TState::Sync;
-                self.th[t].since = c;
-                self.sync_waiters.push(t as u32);
-                return Ok(true);
-            }
+            Outcome::Blocked => return Ok(self.block(t, c, pc, env)),
             Outcome::Halt => unreachable!("HALT is handled at fetch"),
-            Outcome::Fault(k) => return Err(Box::new(Fault::new(k, &threads[t], ctx.program))),
+            Outcome::Fault(k) => return Err(self.fault(k, th, ctx)),
         }
+        let next_pc = th.pc;
+        let unit = pi.unit as usize;
         self.unit_used[unit] += 1;
         self.units_touched |= 1 << unit;
         // waiting for the unit counts as a resource conflict of this instruction
         let waited = c - self.th[t].since;
         if waited > 0 {
             env.ps.stall(Stall::Unit, pc, waited);
-            if pi.special != Special::None && pi.special != Special::Nop {
+            if memory {
                 self.l1.stats.bank_conflicts += waited;
             }
         }
+        let ready = if memory && in_range { self.memory_access(t, c, pi, gaddr, ctx, env) } else { c + pi.latency as u64 };
+        let slot = if ready == PENDING { PENDING_SLOT } else { ready << 16 | pi.inst.op as u64 };
         let base = t * self.nregs;
-        let mut ready = c + pi.latency as u64;
-        match pi.special {
-            Special::Load if (gaddr as usize) < ctx.gmem.len() => {
-                self.l1.use_bank(gaddr, c);
-                let dest = pi.defs[0];
-                ready = match self.l1.lookup(gaddr, c) {
-                    Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
-                    Lookup::Filling(PENDING) => {
-                        env.d.mem.push(MemReq::Merge(t as u32, dest, gaddr));
-                        PENDING
-                    }
-                    Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
-                    Lookup::Miss => {
-                        self.l1.start_fill(gaddr, PENDING);
-                        env.d.mem.push(MemReq::Load(t as u32, dest, gaddr));
-                        PENDING
-                    }
-                };
-            }
-            Special::Store => {
-                self.l1.use_bank(gaddr, c);
-                self.l1.store();
-                env.d.mem.push(MemReq::Store(gaddr));
-            }
-            _ => {}
-        }
-        let slot = if ready == PENDING { PENDING_SLOT } else { ready << 16 | inst.op as u64 };
         for &r in &pi.defs[..pi.n_defs as usize] {
             self.reg_ready[base + r as usize] = slot;
         }
@@ -488,13 +453,54 @@ impl Tm {
         } else {
             self.issued += 1;
         }
-        self.th[t].last_issue = c;
-        self.th[t].last_pc = pc;
-        self.th[t].pc = threads[t].pc;
-        self.th[t].state = TState::Fetch;
-        self.th[t].since = c + 1;
+        let tt = &mut self.th[t];
+        tt.last_issue = c;
+        tt.last_pc = pc;
+        tt.pc = next_pc;
+        tt.state = TState::Fetch;
+        tt.since = c + 1;
         self.fetch_q.push_back(t as u32);
         Ok(true)
+    }
+
+    /// The L1 side of an issued `LOAD` (its result's ready cycle, or [`PENDING`]) or `STORE`.
+    fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, ctx: &Ctx, env: &mut TmEnv) -> u64 {
+        self.l1.use_bank(gaddr, c);
+        if pi.special == Special::Store {
+            self.l1.store();
+            env.d.mem.push(MemReq::Store(gaddr));
+            return c + pi.latency as u64;
+        }
+        let dest = pi.defs[0];
+        match self.l1.lookup(gaddr, c) {
+            Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
+            Lookup::Filling(PENDING) => {
+                env.d.mem.push(MemReq::Merge(t as u32, dest, gaddr));
+                PENDING
+            }
+            Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
+            Lookup::Miss => {
+                self.l1.start_fill(gaddr, PENDING);
+                env.d.mem.push(MemReq::Load(t as u32, dest, gaddr));
+                PENDING
+            }
+        }
+    }
+
+    /// A `BARRIER` or `SEM_ACQ` found its global register busy: wait until it changes.
+    #[cold]
+    fn block(&mut self, t: usize, c: u64, pc: u32, env: &mut TmEnv) -> bool {
+        let waited = c - self.th[t].since;
+        env.ps.stall(Stall::Unit, pc, waited);
+        self.th[t].state = TState::Sync;
+        self.th[t].since = c;
+        self.sync_waiters.push(t as u32);
+        true
+    }
+
+    #[cold]
+    fn fault(&self, k: FaultKind, th: &Thread, ctx: &Ctx) -> Box<Fault> {
+        Box::new(Fault::new(k, th, ctx.program))
     }
 
     /// Every thread reached HALT in cycle `c`.
