@@ -156,10 +156,11 @@ pub fn fill_delay_slots(f: &mut PFunc) {
     let labels: Vec<String> = f.blocks.iter().map(|b| b.label.clone()).collect();
     branch_over_jump(f, &live, &labels);
     // Block indices shift when a target is split; map the original index to the live set.
-    let live_of = |f: &PFunc, label: &str, orig: &[String]| -> Regs {
+    let live_of = |_f: &PFunc, label: &str, orig: &[String]| -> Regs {
         orig.iter().position(|l| l == label).map(|k| live[k]).unwrap_or(Regs::MAX)
     };
-    let orig: Vec<String> = f.blocks.iter().map(|b| b.label.clone()).collect();
+    // Indices of `live` are those of the blocks before `branch_over_jump` removed any.
+    let orig = labels;
     let mut k = 0;
     while k < f.blocks.len() {
         let mut i = 0;

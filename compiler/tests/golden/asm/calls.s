@@ -62,10 +62,8 @@ fact:
 	sw	$16, 20($sp)
 	.loc	1 9 38
 	slti	$15, $4, 2
-	beqz	$15, .fact.2
 	move	$16, $4
-.fact.1:
-	j	.fact.3
+	bnez	$15, .fact.3
 	LOADIMM	$2, 1
 .fact.2:
 	move	$3, $16

@@ -8,29 +8,20 @@ trax_main:
 	LOAD	$f3, $zero, 2
 	.loc	1 9 14
 	c_eq_s	$f11, $f3
-	bc1t	.trax_main.2
+	bc1f	.trax_main.5
 	FPMIN	$12, $f11, $f3
-.trax_main.1:
-	.loc	1 10 20
-	j	.trax_main.5.d
-	.loc	1 14 77
-	FPSQRT	$8, $f3
 .trax_main.2:
 	.loc	1 11 17
 	c_ole_s	$f3, $f11
-	bc1f	.trax_main.4
+	bc1t	.trax_main.5
 	.loc	1 11 29
 	FPINVSQRT	$12, $f11
-.trax_main.3:
-	j	.trax_main.5
-	nop
 .trax_main.4:
 	.loc	1 11 41
 	FPINV	$12, $f3
 .trax_main.5:
 	.loc	1 14 77
 	FPSQRT	$8, $f3
-.trax_main.5.d:
 	.loc	1 16 46
 	LOADIMM	$f14, 1325400064
 	.loc	1 15 35

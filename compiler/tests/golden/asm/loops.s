@@ -37,17 +37,13 @@ trax_main:
 	LOAD	$f6, $zero, 10
 	.loc	1 14 16
 	slti	$8, $f6, 2
-	bnez	$8, .trax_main.8
+	beqz	$8, .trax_main.9
 	LOADIMM	$f12, 0
-.trax_main.7:
-	j	.trax_main.9.d
-	andi	$8, $f6, 1
 .trax_main.8:
 	j	.trax_main.15
 	LOADIMM	$f12, 0
 .trax_main.9:
 	andi	$8, $f6, 1
-.trax_main.9.d:
 	.loc	1 15 18
 	beqz	$8, .trax_main.11
 	mul	$8, $f6, $5

@@ -16,12 +16,10 @@ trax_main:
 	addiu	$9, $12, 4
 	.loc	1 10 25
 	slti	$13, $10, 40
-	beqz	$13, .trax_main.3
 	.loc	1 11 11
 	sw	$11, 0($12)
-.trax_main.2:
 	.loc	1 10 25
-	j	.trax_main.1
+	bnez	$13, .trax_main.1
 	move	$12, $9
 .trax_main.3:
 	.loc	1 16 25

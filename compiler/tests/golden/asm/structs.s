@@ -4,24 +4,24 @@ trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -32
 	.loc	1 21 19
-	LOAD	$f0, $zero, 3
-	LOADIMM	$f19, 1
+	LOAD	$7, $zero, 3
+	LOADIMM	$f18, 1
 	.loc	1 22 25
-	blez	$f0, .trax_main.2
+	blez	$7, .trax_main.2
 	.loc	1 20 30
-	negu	$f14, $f19
+	negu	$f13, $f18
 .trax_main.1:
 	.loc	1 22 25
 	LOADIMM	$13, 0
 	LOADIMM	$26, 1900671690
 	move	$4, $13
 	j	.trax_main.3
-	move	$5, $f14
+	move	$5, $f13
 .trax_main.2:
 	LOADIMM	$26, 1900671690
 	LOADIMM	$4, 0
 	j	.trax_main.6
-	move	$5, $f14
+	move	$5, $f13
 .trax_main.3:
 	.loc	1 23 31
 	LOAD	$9, $13, 100
@@ -29,20 +29,18 @@ trax_main:
 	c_olt_s	$9, $26
 	FPMIN	$26, $9, $26
 	movt	$5, $13, $fcc0
+	movt	$4, $f18, $fcc0
 	.loc	1 22 25
-	beq	$8, $f0, .trax_main.6
-	movt	$4, $f19, $fcc0
-.trax_main.4:
-	j	.trax_main.3
+	bne	$8, $7, .trax_main.3
 	move	$13, $8
 .trax_main.6:
 	.loc	1 24 17
 	PRINT	$26
-	movn	$f14, $5, $4
+	movn	$f13, $5, $4
 	.loc	1 27 25
 	LOADIMM	$f10, 0
 	.loc	1 25 35
-	PRINT	$f14
+	PRINT	$f13
 	.loc	1 28 19
 	addiu	$f17, $sp, 0
 	move	$f15, $f17
@@ -56,26 +54,24 @@ trax_main:
 	addiu	$f15, $f15, 4
 .trax_main.9:
 	.loc	1 29 25
-	blez	$f0, .trax_main.15
+	blez	$7, .trax_main.15
 	nop
 .trax_main.10:
 	LOADIMM	$8, 0
 .trax_main.12:
 	.loc	1 30 25
-	LOAD	$10, $8, 200
+	LOAD	$9, $8, 200
 	addiu	$8, $8, 1
-	.loc	1 29 25
-	slt	$9, $8, $f0
-	andi	$10, $10, 7
-	sll	$10, $10, 2
+	andi	$9, $9, 7
+	sll	$9, $9, 2
 	.loc	1 30 30
-	addu	$10, $f17, $10
-	lw	$11, 0($10)
-	addiu	$11, $11, 1
+	addu	$9, $f17, $9
+	lw	$10, 0($9)
+	addiu	$10, $10, 1
 	.loc	1 29 25
-	bnez	$9, .trax_main.12
+	bne	$8, $7, .trax_main.12
 	.loc	1 30 30
-	sw	$11, 0($10)
+	sw	$10, 0($9)
 .trax_main.15:
 	LOAD	$8, $zero, 4
 	andi	$8, $8, 7
