@@ -104,6 +104,10 @@ pub struct Args {
     /// Run the untimed functional model.
     #[arg(long)]
     pub functional: bool,
+    /// Model approximate FPINV, FPINVSQRT, FPSQRT and div_s units: each result is the exact one
+    /// rounded to 12 significant bits (relative error at most 2^-12, like x86's rcpps/rsqrtps).
+    #[arg(long = "approx-rcp-rsqrt")]
+    pub approx_rcp_rsqrt: bool,
 
     // ---- output ----
     /// Image file (PNG, or PPM for a .ppm name).
@@ -180,6 +184,12 @@ pub struct Args {
     /// simtrax's icache area tables (accepted for compatibility).
     #[arg(long = "icacheparams", value_name = "FILE", hide = true)]
     pub icacheparams: Option<PathBuf>,
+    /// Render the f64 reference of the scene (raycast, facing, flat, ids, box, path[:SAMPLES];
+    /// docs/ACCURACY.md) as PNG and PFM. Without a kernel: to --output (default reference.png)
+    /// and a .pfm beside it. With a kernel: after the run, to STEM.ref.png and STEM.ref.pfm
+    /// beside the image, and print the kernel's error against it.
+    #[arg(long, value_name = "MODE")]
+    pub reference: Option<String>,
     /// Measure the simulator's own speed (built-in programs, timing and functional modes)
     /// and print a table; needs no kernel.
     #[arg(long)]

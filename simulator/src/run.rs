@@ -44,6 +44,9 @@ pub fn scene_options(a: &Args) -> SceneOptions {
 
 /// Run `traxsim` with `args`; progress and the report go to stdout, warnings to stderr.
 pub fn run(args: &Args) -> Result<(), String> {
+    if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
+        return crate::reference::cli::reference_only(args);
+    }
     let kernel = args.kernel_path()?;
     let name = kernel.display().to_string();
     let text = std::fs::read_to_string(&kernel).map_err(|e| format!("cannot read kernel `{name}`: {e}"))?;
@@ -84,6 +87,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         num_l2s: args.num_l2s,
         num_globals: args.num_globals,
         max_thread_instructions: args.max_instructions,
+        approx_fpinv: args.approx_rcp_rsqrt,
     };
     let timing_opts = TimingOptions {
         num_icaches: args.num_icaches,
@@ -98,6 +102,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     let params = if args.functional { None } else { Some(timing::params(&chip, &timing_opts)?) };
     let (width, height, fb) = (image.width, image.height, image.fb_start() as usize);
     let memory_words = image.words.len() as u64;
+    // --reference renders from the initial image after the run.
+    let ref_image = args.reference.as_ref().map(|_| image.clone());
     let program = Arc::new(program);
     let mut machine = Machine::new(program.clone(), image.words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
@@ -154,6 +160,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     if !args.no_cpi {
         print!("{report}");
+    }
+    if let Some(img) = &ref_image {
+        crate::reference::cli::after_run(args, img, &machine.shared.gmem)?;
     }
     Ok(())
 }

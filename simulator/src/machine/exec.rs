@@ -36,6 +36,12 @@ fn b(x: f32) -> u32 {
     x.to_bits()
 }
 
+/// The result of an FPINV-family unit: the exact f32 result, or its approximation.
+#[inline(always)]
+fn fpinv_unit(th: &Thread, exact: f32) -> f32 {
+    if th.approx_fpinv { super::approx::round(exact) } else { exact }
+}
+
 /// C's `(int)x` as x86 computes it: NaN and out-of-range values give `INT_MIN`.
 #[inline]
 pub fn trunc_to_i32(x: f32) -> i32 {
@@ -178,10 +184,11 @@ pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: MachInst) -> Outcome {
         AddS | FpAddL => set!(a0, b(f(r(th, a1)) + f(r(th, a2)))),
         SubS | FpSubL => set!(a0, b(f(r(th, a1)) - f(r(th, a2)))),
         MulS | FpMulL => set!(a0, b(f(r(th, a1)) * f(r(th, a2)))),
-        DivS | FpDivL => set!(a0, b(f(r(th, a1)) / f(r(th, a2)))),
-        FpInv => set!(a0, b(1.0 / f(r(th, a1)))),
-        FpInvSqrt => set!(a0, b(1.0 / f(r(th, a1)).sqrt())),
-        FpSqrt => set!(a0, b(f(r(th, a1)).sqrt())),
+        // The FPINV unit family, exact unless `--approx-rcp-rsqrt` (super::approx).
+        DivS | FpDivL => set!(a0, b(fpinv_unit(th, f(r(th, a1)) / f(r(th, a2))))),
+        FpInv => set!(a0, b(fpinv_unit(th, 1.0 / f(r(th, a1))))),
+        FpInvSqrt => set!(a0, b(fpinv_unit(th, 1.0 / f(r(th, a1)).sqrt()))),
+        FpSqrt => set!(a0, b(fpinv_unit(th, f(r(th, a1)).sqrt()))),
         FpMin => {
             let (x, y) = (f(r(th, a1)), f(r(th, a2)));
             set!(a0, b(if x < y { x } else { y }))

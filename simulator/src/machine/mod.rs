@@ -5,6 +5,7 @@
 //! runner ([`crate::functional`]) and the cycle-level model. An instruction's effect is
 //! computed when it issues; timing is modelled separately, as in simtrax.
 
+pub mod approx;
 pub mod debug_print;
 pub mod env;
 pub mod exec;
@@ -38,6 +39,8 @@ pub struct MachineConfig {
     pub num_globals: usize,
     /// A thread that executes more instructions than this faults (runaway-loop guard).
     pub max_thread_instructions: u64,
+    /// Approximate FPINV, FPINVSQRT, FPSQRT and div_s (`--approx-rcp-rsqrt`, [`approx`]).
+    pub approx_fpinv: bool,
 }
 
 impl Default for MachineConfig {
@@ -49,6 +52,7 @@ impl Default for MachineConfig {
             num_l2s: 1,
             num_globals: 8,
             max_thread_instructions: 1 << 40,
+            approx_fpinv: false,
         }
     }
 }
@@ -143,7 +147,9 @@ impl Machine {
             for tm in 0..config.num_tms {
                 for tp in 0..config.threads_per_tm {
                     let global_tm = tm + config.num_tms * l2;
-                    threads.push(Thread::new(gid, global_tm, tp, l2, live_regs, &program.data));
+                    let mut th = Thread::new(gid, global_tm, tp, l2, live_regs, &program.data);
+                    th.approx_fpinv = config.approx_fpinv;
+                    threads.push(th);
                     gid += 1;
                 }
             }

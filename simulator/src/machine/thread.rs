@@ -46,6 +46,8 @@ pub struct Thread {
     pub tm: u32,
     /// Thread index within the TM.
     pub tp: u32,
+    /// The FPINV unit family is approximate (`--approx-rcp-rsqrt`, [`super::approx`]).
+    pub approx_fpinv: bool,
 }
 
 impl Thread {
@@ -64,7 +66,7 @@ impl Thread {
         // starts; the others are offset so every thread gets its own deterministic stream
         // whatever the interleaving of threads.
         let rand = RAND_SEED.wrapping_add((gid as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)) & RAND_MASK;
-        Thread { regs: regs_, local, pc: 0, npc: 1, fcc: false, rand, status: ThreadStatus::Running, executed: 0, clock: 0, gid, tm, tp }
+        Thread { regs: regs_, local, pc: 0, npc: 1, fcc: false, rand, status: ThreadStatus::Running, executed: 0, clock: 0, gid, tm, tp, approx_fpinv: false }
     }
 
     /// The next value of this thread's drand48 stream, in [0, 1).

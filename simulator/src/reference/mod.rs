@@ -10,12 +10,14 @@
 //! * [`variants`]: the f32 intersection variants exactly as a kernel would compute them
 //!   (Möller-Trumbore, watertight, naive and robust slab tests, shadow-ray origins). They are
 //!   the specification the kernel-language helpers must match.
+//! * [`cli`]: `traxsim --reference MODE` (the reference image, and a kernel's error against it).
 //! * [`hardcases`], [`measure`]: generated hard-case scenes with rays and the correct answers,
 //!   and the failure counts of every variant on every case (the table in docs/ACCURACY.md).
 //!
 //! Nothing here panics on bad input: a memory image without a scene or with pointers outside
 //! memory gives a [`RefError`].
 
+pub mod cli;
 pub mod exact;
 pub mod flip;
 pub mod hardcases;

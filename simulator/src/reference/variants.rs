@@ -33,6 +33,71 @@ pub fn gamma(n: i32) -> f32 {
     (n as f32 * e) / (1.0 - n as f32 * e)
 }
 
+/// The FPINV unit family (`FPINV`, `FPINVSQRT`, `FPSQRT`, `div_s`) as a kernel meets it: the
+/// simulator's exact units or `--approx-rcp-rsqrt` ([`crate::machine::approx`]), and whether the
+/// kernel refines each result with a Newton step (runtime/fmath.h's `TRAX_RCP_REFINE`). Every
+/// reciprocal, division and square root of the variants below goes through one of these, in
+/// the same place as runtime/*.h.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Fp {
+    /// The units are approximate (`traxsim --approx-rcp-rsqrt`).
+    pub approx: bool,
+    /// The kernel was built with `-DTRAX_RCP_REFINE`.
+    pub refine: bool,
+}
+
+impl Fp {
+    /// traxsim's default units, unrefined: `1.0f / x` and friends, correctly rounded.
+    pub const EXACT: Fp = Fp { approx: false, refine: false };
+    /// The four combinations, exact units first.
+    pub const ALL: [Fp; 4] = [
+        Fp { approx: false, refine: false },
+        Fp { approx: false, refine: true },
+        Fp { approx: true, refine: false },
+        Fp { approx: true, refine: true },
+    ];
+    /// Short name for tables.
+    pub fn name(self) -> &'static str {
+        match (self.approx, self.refine) {
+            (false, false) => "exact units",
+            (false, true) => "exact units + Newton",
+            (true, false) => "approx. units",
+            (true, true) => "approx. units + Newton",
+        }
+    }
+    fn unit(self, v: f32) -> f32 {
+        if self.approx { crate::machine::approx::round(v) } else { v }
+    }
+    /// `rcp(x)`: FPINV, then with `refine` one Newton step `r·(2 − x·r)` unless `x·r` is NaN
+    /// (x = ±0 or ±∞, where the unit's ±∞ or ±0 is already exact).
+    pub fn rcp(self, x: f32) -> f32 {
+        let r = self.unit(1.0 / x);
+        if !self.refine {
+            return r;
+        }
+        let e = x * r;
+        if e.is_nan() { r } else { r * (2.0 - e) }
+    }
+    /// `fdiv(a, b)`: div_s, or with `refine` `a · rcp(b)`.
+    pub fn div(self, a: f32, b: f32) -> f32 {
+        if self.refine { a * self.rcp(b) } else { self.unit(a / b) }
+    }
+    /// `rsqrt(x)`: FPINVSQRT, then with `refine` one Newton step `y·(1.5 − 0.5·(x·y)·y)` unless
+    /// that product is NaN.
+    pub fn rsqrt(self, x: f32) -> f32 {
+        let y = self.unit(1.0 / x.sqrt());
+        if !self.refine {
+            return y;
+        }
+        let e = x * y * y;
+        if e.is_nan() { y } else { y * (1.5 - 0.5 * e) }
+    }
+    /// `fsqrt(x)`: FPSQRT, or with `refine` `x · rsqrt(x)` for finite x > 0.
+    pub fn sqrt(self, x: f32) -> f32 {
+        if self.refine && x > 0.0 && x < f32::INFINITY { x * self.rsqrt(x) } else { self.unit(x.sqrt()) }
+    }
+}
+
 /// A ray; the direction need not be unit length (t is in its units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray32 {
@@ -107,15 +172,22 @@ impl TriTest {
 /// Test `r` against triangle `p`, accepting `tmin < t < tmax` (watertight forms: `t ≤ tmax`
 /// in the scaled comparison, as the paper writes it).
 pub fn intersect(test: TriTest, r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32) -> Option<Hit32> {
+    intersect_fp(Fp::EXACT, test, r, p, tmin, tmax)
+}
+
+/// [`intersect`] with the FPINV units `fp` (the forms in runtime/triangle.h take their
+/// reciprocals and divisions from runtime/fmath.h; [`TriTest::WatertightRuntime`], no longer
+/// in the runtime, always divides exactly).
+pub fn intersect_fp(fp: Fp, test: TriTest, r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32) -> Option<Hit32> {
     match test {
-        TriTest::MollerRaycast => moller(r, p[0], p[1], p[2], 0.0, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
-        TriTest::MollerCull => moller(r, p[0], p[1], p[2], 1e-6, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
-        TriTest::MollerP2 => moller(r, p[2], p[0], p[1], 1e-9, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [u, v, 1.0 - u - v] }),
-        TriTest::MollerRuntime => moller(r, p[0], p[1], p[2], 1e-12, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
+        TriTest::MollerRaycast => moller(fp, r, p[0], p[1], p[2], 0.0, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
+        TriTest::MollerCull => moller(fp, r, p[0], p[1], p[2], 1e-6, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
+        TriTest::MollerP2 => moller(fp, r, p[2], p[0], p[1], 1e-9, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [u, v, 1.0 - u - v] }),
+        TriTest::MollerRuntime => moller(fp, r, p[0], p[1], p[2], 1e-12, tmin, tmax).map(|(t, u, v)| Hit32 { t, b: [1.0 - u - v, u, v] }),
         TriTest::WatertightRuntime => watertight_runtime(r, p, tmin, tmax),
-        TriTest::Watertight => watertight(r, p, tmin, tmax, false, false),
-        TriTest::WatertightExact => watertight(r, p, tmin, tmax, true, false),
-        TriTest::WatertightBounded => watertight(r, p, tmin, tmax, true, true),
+        TriTest::Watertight => watertight(fp, r, p, tmin, tmax, false, false),
+        TriTest::WatertightExact => watertight(fp, r, p, tmin, tmax, true, false),
+        TriTest::WatertightBounded => watertight(fp, r, p, tmin, tmax, true, true),
     }
 }
 
@@ -123,7 +195,8 @@ pub fn intersect(test: TriTest, r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32) ->
 /// only. Returns (t, u, v) with u the weight of b and v of c. The comparisons are written as the
 /// kernels write them (`u < 0 || 1 < u` lets a NaN through; only the t test rejects it).
 #[allow(clippy::manual_range_contains)]
-fn moller(r: &Ray32, a: V3, b: V3, c: V3, cull: f32, tmin: f32, tmax: f32) -> Option<(f32, f32, f32)> {
+#[allow(clippy::too_many_arguments)]
+fn moller(fp: Fp, r: &Ray32, a: V3, b: V3, c: V3, cull: f32, tmin: f32, tmax: f32) -> Option<(f32, f32, f32)> {
     let e1 = sub(b, a);
     let e2 = sub(c, a);
     let pv = cross(r.d, e2);
@@ -135,7 +208,7 @@ fn moller(r: &Ray32, a: V3, b: V3, c: V3, cull: f32, tmin: f32, tmax: f32) -> Op
     } else if det > -cull && det < cull {
         return None;
     }
-    let inv = 1.0 / det;
+    let inv = fp.rcp(det);
     let tv = sub(r.o, a);
     let u = dot(tv, pv) * inv;
     if u < 0.0 || 1.0 < u {
@@ -184,7 +257,7 @@ fn edge_exact(a: f32, b: f32, c: f32, d: f32) -> f32 {
 
 // `!(x > y)` is deliberate throughout: it rejects NaN, which `x <= y` would accept.
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-fn watertight(r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32, exact: bool, bounded: bool) -> Option<Hit32> {
+fn watertight(fp: Fp, r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32, exact: bool, bounded: bool) -> Option<Hit32> {
     if bounded {
         let n = cross(sub(p[2], p[0]), sub(p[1], p[0]));
         if dot(n, n) == 0.0 {
@@ -205,9 +278,9 @@ fn watertight(r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32, exact: bool, bounded
     if r.d[kz] < 0.0 {
         std::mem::swap(&mut kx, &mut ky);
     }
-    let sx = r.d[kx] / r.d[kz];
-    let sy = r.d[ky] / r.d[kz];
-    let sz = 1.0 / r.d[kz];
+    let sx = fp.div(r.d[kx], r.d[kz]);
+    let sy = fp.div(r.d[ky], r.d[kz]);
+    let sz = fp.rcp(r.d[kz]);
     // Per triangle.
     let a = sub(p[0], r.o);
     let b = sub(p[1], r.o);
@@ -234,11 +307,12 @@ fn watertight(r: &Ray32, p: &[V3; 3], tmin: f32, tmax: f32, exact: bool, bounded
     if !(ts > tmin * ds && ts <= tmax * ds) {
         return None;
     }
-    let inv = 1.0 / det;
+    let inv = fp.rcp(det);
     let t = t_scaled * inv;
     if bounded {
-        // pbrt-v4's conservative bound on the rounding error of t (pbrt book §6.8.7).
-        let max3 = |x: f32, y: f32, z: f32| x.abs().max(y.abs()).max(z.abs());
+        // pbrt-v4's conservative bound on the rounding error of t (pbrt book §6.8.7), with
+        // FPMAX as the kernel takes it.
+        let max3 = |x: f32, y: f32, z: f32| fpmax(fpmax(x.abs(), y.abs()), z.abs());
         let max_zt = max3(az, bz, cz);
         let max_xt = max3(ax, bx, cx);
         let max_yt = max3(ay, by, cy);
@@ -307,6 +381,23 @@ pub fn closest(test: TriTest, r: &Ray32, tris: &[[V3; 3]], tmin: f32, tmax: f32)
     (best, count)
 }
 
+/// The closest hit as runtime/triangle.h's `tri_closest` finds it: triangles in order, each
+/// tested with the closest hit so far as its tmax (starting at `tmax`), a hit replacing it when
+/// its t is smaller. Returns the index and the hit.
+pub fn closest_first(fp: Fp, test: TriTest, r: &Ray32, tris: &[[V3; 3]], tmin: f32, tmax: f32) -> Option<(usize, Hit32)> {
+    let mut best: Option<(usize, Hit32)> = None;
+    let mut t_best = tmax;
+    for (i, p) in tris.iter().enumerate() {
+        if let Some(h) = intersect_fp(fp, test, r, p, tmin, t_best)
+            && h.t < t_best
+        {
+            t_best = h.t;
+            best = Some((i, h));
+        }
+    }
+    best
+}
+
 /// Ray/box variants. Boxes are closed: a ray touching the boundary hits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SlabTest {
@@ -348,10 +439,12 @@ pub fn valid_ray(o: V3, d: V3) -> bool {
 
 type MinMax = fn(f32, f32) -> f32;
 
-fn fpmin(a: f32, b: f32) -> f32 {
+/// TRaX FPMIN: `a < b ? a : b` (the second operand when either is NaN).
+pub fn fpmin(a: f32, b: f32) -> f32 {
     if a < b { a } else { b }
 }
-fn fpmax(a: f32, b: f32) -> f32 {
+/// TRaX FPMAX: `a > b ? a : b`.
+pub fn fpmax(a: f32, b: f32) -> f32 {
     if a > b { a } else { b }
 }
 
@@ -367,7 +460,8 @@ pub fn slab(test: SlabTest, o: V3, d: V3, inv: V3, lo: V3, hi: V3, tmin: f32, tm
             let t1: V3 = std::array::from_fn(|k| (hi[k] - o[k]) * inv[k]);
             let near = mx(mx(mn(t0[0], t1[0]), mn(t0[1], t1[1])), mn(t0[2], t1[2]));
             let far = mn(mn(mx(t0[0], t1[0]), mx(t0[1], t1[1])), mx(t0[2], t1[2]));
-            (near <= far && far >= tmin && near < tmax).then(|| (near.max(tmin), far.min(tmax)))
+            // The interval clipped with the same min/max (FPMAX/FPMIN for the kernel's form).
+            (near <= far && far >= tmin && near < tmax).then(|| (mx(near, tmin), mn(far, tmax)))
         }
         SlabTest::SignOfD | SlabTest::Robust => {
             let widen = if test == SlabTest::Robust { 1.0 + 2.0 * gamma(3) } else { 1.0 };
@@ -434,8 +528,13 @@ pub fn hit_point(from: PointFrom, r: &Ray32, p: &[V3; 3], h: &Hit32) -> V3 {
 
 /// The unit geometric normal of `p` (p1 − p0) × (p2 − p0), turned to the side of `w`.
 pub fn facing_normal(p: &[V3; 3], w: V3) -> V3 {
+    facing_normal_fp(Fp::EXACT, p, w)
+}
+
+/// [`facing_normal`] normalised with `fp.rsqrt` (runtime/vec3.h's `v3_normalize`).
+pub fn facing_normal_fp(fp: Fp, p: &[V3; 3], w: V3) -> V3 {
     let n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-    let inv = 1.0 / dot(n, n).sqrt();
+    let inv = fp.rsqrt(dot(n, n));
     let n = [n[0] * inv, n[1] * inv, n[2] * inv];
     if dot(n, w) < 0.0 { [-n[0], -n[1], -n[2]] } else { n }
 }
@@ -504,9 +603,14 @@ pub fn spawn(method: Spawn, pt: V3, n: V3, p: &[V3; 3], b: V3) -> (V3, f32) {
 /// The shadow ray from `origin` to the point light: unit direction, tmin as given, tmax = the
 /// distance, computed in f32 as a kernel does (`sqrt`, one reciprocal, three multiplies).
 pub fn shadow_ray(origin: V3, light: V3) -> (Ray32, f32) {
+    shadow_ray_fp(Fp::EXACT, origin, light)
+}
+
+/// [`shadow_ray`] with `fp.sqrt` and `fp.rcp` (runtime/scene.h's `lambert`).
+pub fn shadow_ray_fp(fp: Fp, origin: V3, light: V3) -> (Ray32, f32) {
     let l = sub(light, origin);
-    let dist = dot(l, l).sqrt();
-    let inv = 1.0 / dist;
+    let dist = fp.sqrt(dot(l, l));
+    let inv = fp.rcp(dist);
     (Ray32 { o: origin, d: [l[0] * inv, l[1] * inv, l[2] * inv] }, dist)
 }
 
@@ -549,6 +653,34 @@ mod tests {
             assert!((q[0] - 0.75).abs() < 1e-6 && (q[1] - 0.25).abs() < 1e-6, "{t:?} {q:?}");
             assert!(intersect(t, &r, &p, 0.0, 0.5).is_none(), "{t:?} tmax");
             assert!(intersect(t, &r, &p, 1.5, 9.0).is_none(), "{t:?} tmin");
+        }
+    }
+
+    #[test]
+    fn fp_units() {
+        let xs = [1.0f32, 3.0, 0.1, 7.5e-3, 123456.7, 1e-30, 3e30, -2.5];
+        for x in xs {
+            // Exact units are the C expressions.
+            let e = Fp::EXACT;
+            assert_eq!((e.rcp(x), e.div(2.0, x), e.rsqrt(x.abs()), e.sqrt(x.abs())), (1.0 / x, 2.0 / x, 1.0 / x.abs().sqrt(), x.abs().sqrt()));
+            // Approximate units err by up to 2^-12; one Newton step brings them within a few ulps.
+            let (a, ar) = (Fp { approx: true, refine: false }, Fp { approx: true, refine: true });
+            let rel = |v: f32, w: f64| ((v as f64 - w) / w).abs();
+            assert!(rel(a.rcp(x), 1.0 / x as f64) <= 2.5e-4, "{x}");
+            assert!(rel(ar.rcp(x), 1.0 / x as f64) <= 4.0 * f32::EPSILON as f64, "{x}: {}", rel(ar.rcp(x), 1.0 / x as f64));
+            let y = x.abs();
+            assert!(rel(ar.rsqrt(y), 1.0 / (y as f64).sqrt()) <= 4.0 * f32::EPSILON as f64, "{x}");
+            assert!(rel(ar.sqrt(y), (y as f64).sqrt()) <= 4.0 * f32::EPSILON as f64, "{x}");
+            assert!(rel(ar.div(5.0, x), 5.0 / x as f64) <= 4.0 * f32::EPSILON as f64, "{x}");
+        }
+        // The special values slab tests rely on survive refinement.
+        for fp in Fp::ALL {
+            assert_eq!(fp.rcp(0.0), f32::INFINITY, "{fp:?}");
+            assert_eq!(fp.rcp(-0.0), f32::NEG_INFINITY, "{fp:?}");
+            assert_eq!(fp.rcp(f32::INFINITY), 0.0, "{fp:?}");
+            assert_eq!(fp.rsqrt(0.0), f32::INFINITY, "{fp:?}");
+            assert_eq!(fp.sqrt(0.0), 0.0, "{fp:?}");
+            assert!(fp.rcp(f32::NAN).is_nan() && fp.sqrt(-1.0).is_nan(), "{fp:?}");
         }
     }
 

@@ -306,9 +306,7 @@ impl Tm {
             self.units_touched &= self.units_touched - 1;
             self.unit_used[u] = 0;
         }
-        if self.fetch_used.len() == 1 {
-            self.fetch_used[0] = 0;
-        } else {
+        if self.fetch_used.len() > 1 {
             self.fetch_used.iter_mut().for_each(|u| *u = 0);
         }
         // Threads that issue below join the back of the fetch queue for the next cycle.
@@ -343,8 +341,15 @@ impl Tm {
             }
         }
         // fetch, least recently issued first, while ports remain
-        let total_ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
-        let mut ports = total_ports;
+        if self.fetch_used.len() == 1 {
+            // one bank (simtrax's default): the first two threads in line fetch
+            for _ in 0..left.min(FETCHES_PER_BANK as usize) {
+                let t = self.fetch_q.pop_front().expect("counted");
+                self.fetch(t as usize, c, ctx, threads, env)?;
+            }
+            return Ok(());
+        }
+        let mut ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
         while ports > 0 && left > 0 {
             left -= 1;
             let t = self.fetch_q.pop_front().unwrap();
@@ -371,11 +376,10 @@ impl Tm {
     /// Thread `t` got a fetch port in cycle `c`.
     fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv) -> Result<(), Box<Fault>> {
         let pc = self.th[t].pc;
-        let waited = c - self.th[t].since;
-        env.ps.stall(Stall::ICache, pc.min(ctx.code.len() as u32 - 1), waited);
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
-            return Err(Box::new(Fault::new(FaultKind::PcOutOfRange { pc }, &threads[t], ctx.program)));
+            return Err(self.fault(FaultKind::PcOutOfRange { pc }, &threads[t], ctx));
         };
+        env.ps.stall(Stall::ICache, pc, c - self.th[t].since);
         if pi.special == Special::Halt {
             self.th[t].state = TState::Halted;
             self.th[t].since = c;

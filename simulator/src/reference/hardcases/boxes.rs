@@ -3,7 +3,7 @@
 
 use crate::reference::exact::{self, Ray64};
 use crate::reference::rng::Rng;
-use crate::reference::variants::{slab, valid_ray, SlabTest, V3};
+use crate::reference::variants::{slab, valid_ray, Fp, SlabTest, V3};
 use crate::scene::{build_image, MemoryImage, SceneError, SceneOptions};
 
 /// What a box test must answer. Boxes are **closed**: a ray that touches the boundary hits.
@@ -49,10 +49,15 @@ impl BoxCase {
     /// What `test` answers: the reciprocal is taken once per ray (as kernels do) and the robust
     /// form also rejects invalid rays once per ray.
     pub fn run(&self, test: SlabTest) -> Option<(f32, f32)> {
+        self.run_fp(Fp::EXACT, test)
+    }
+
+    /// [`BoxCase::run`] with the reciprocals from `fp` (runtime/box.h's `ray_inv_dir`).
+    pub fn run_fp(&self, fp: Fp, test: SlabTest) -> Option<(f32, f32)> {
         if test == SlabTest::Robust && !(valid_ray(self.o, self.d) && self.tmin <= self.tmax) {
             return None;
         }
-        let inv = self.d.map(|c| 1.0 / c);
+        let inv = self.d.map(|c| fp.rcp(c));
         slab(test, self.o, self.d, inv, self.lo, self.hi, self.tmin, self.tmax)
     }
 
