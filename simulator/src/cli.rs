@@ -145,10 +145,11 @@ pub struct Args {
     /// Banks per instruction cache.
     #[arg(long = "num-icache-banks", default_value_t = 1)]
     pub num_icache_banks: u32,
-    /// Host threads for the cycle-level model; 0 picks the available cores, one per 16 TMs at
-    /// most. Results are the same for any value. The default is 1: host threads hand TMs over
-    /// every simulated cycle, which pays only on big chips and idle hosts (docs/PERFORMANCE.md).
-    #[arg(long = "sim-threads", visible_alias = "simulation-threads", default_value_t = 1)]
+    /// Host threads for the cycle-level model. The default, 0, uses the available cores but
+    /// gives each at least 16 TMs (a smaller chip runs on one host thread: handing TMs over
+    /// every simulated cycle costs more than it saves, docs/PERFORMANCE.md). Results are the
+    /// same for any value.
+    #[arg(long = "sim-threads", visible_alias = "simulation-threads", default_value_t = 0)]
     pub sim_threads: usize,
     /// Fixed-latency DRAM (the MEMORY line's latency) instead of the banked DRAM model.
     #[arg(long = "disable-usimm")]
