@@ -9,6 +9,9 @@
 //! 1. **Threading**: an edge into a block that holds nothing but `jump Y(args)` goes to `Y`
 //!    directly (the block's parameters substituted), if those parameters are used nowhere else.
 //! 2. **Same target**: `brif c, M(a..), M(b..)` is `jump M(select(c, a, b)..)`.
+//! 4. **Known test**: an edge passing constants into a block that only tests them
+//!    (`J(p): c = fcmp lt p, K; brif c, X, Y`, the join after `if (miss) return NO_HIT;` and the
+//!    caller's `t < NO_HIT`) goes straight to the side the test takes for those constants.
 //! 3. **Speculation**: for `brif c, X, Y` where `X` (and/or `Y`) has no other predecessor, holds at
 //!    most [`BUDGET`] cheap instructions that cannot trap or touch memory, and jumps on to the
 //!    block the other edge reaches, its instructions move up before the branch; rule 2 then
@@ -16,6 +19,7 @@
 
 use cranelift_codegen::cursor::{Cursor, FuncCursor};
 use cranelift_codegen::flowgraph::ControlFlowGraph;
+use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
 use cranelift_codegen::ir::{Block, BlockArg, BlockCall, Function, Inst, InstBuilder, InstructionData, Opcode, Value};
 use cranelift_codegen::entity::SecondaryMap;
 use std::collections::HashMap;
@@ -146,6 +150,154 @@ fn thread(func: &mut Function, t: Inst, uses: &Uses) -> bool {
     changed
 }
 
+/// The value of a constant (`iconst` bits, `f32const` bits) defined by `v`.
+fn const_of(func: &Function, v: Value) -> Option<u64> {
+    let v = func.dfg.resolve_aliases(v);
+    let cranelift_codegen::ir::ValueDef::Result(i, _) = func.dfg.value_def(v) else { return None };
+    match func.dfg.insts[i] {
+        InstructionData::UnaryImm { opcode: Opcode::Iconst, imm } => Some(imm.bits() as u64),
+        InstructionData::UnaryIeee32 { opcode: Opcode::F32const, imm } => Some(imm.bits() as u64),
+        _ => None,
+    }
+}
+
+fn eval_icmp(cc: IntCC, ty: cranelift_codegen::ir::Type, a: u64, b: u64) -> bool {
+    let bits = ty.bits();
+    let mask = if bits >= 64 { u64::MAX } else { (1u64 << bits) - 1 };
+    let (ua, ub) = (a & mask, b & mask);
+    let sext = |x: u64| ((x << (64 - bits)) as i64) >> (64 - bits);
+    let (sa, sb) = (sext(ua), sext(ub));
+    match cc {
+        IntCC::Equal => ua == ub,
+        IntCC::NotEqual => ua != ub,
+        IntCC::SignedLessThan => sa < sb,
+        IntCC::SignedLessThanOrEqual => sa <= sb,
+        IntCC::SignedGreaterThan => sa > sb,
+        IntCC::SignedGreaterThanOrEqual => sa >= sb,
+        IntCC::UnsignedLessThan => ua < ub,
+        IntCC::UnsignedLessThanOrEqual => ua <= ub,
+        IntCC::UnsignedGreaterThan => ua > ub,
+        IntCC::UnsignedGreaterThanOrEqual => ua >= ub,
+    }
+}
+
+fn eval_fcmp(cc: FloatCC, a: f32, b: f32) -> bool {
+    use FloatCC::*;
+    let uno = a.is_nan() || b.is_nan();
+    match cc {
+        Ordered => !uno,
+        Unordered => uno,
+        Equal => a == b,
+        NotEqual => a != b,
+        OrderedNotEqual => !uno && a != b,
+        UnorderedOrEqual => uno || a == b,
+        LessThan => a < b,
+        LessThanOrEqual => a <= b,
+        GreaterThan => a > b,
+        GreaterThanOrEqual => a >= b,
+        UnorderedOrLessThan => uno || a < b,
+        UnorderedOrLessThanOrEqual => uno || a <= b,
+        UnorderedOrGreaterThan => uno || a > b,
+        UnorderedOrGreaterThanOrEqual => uno || a >= b,
+    }
+}
+
+/// Rule 4 on every edge of `t`.
+fn known_test(func: &mut Function, t: Inst, uses: &Uses) -> bool {
+    let dests: Vec<BlockCall> = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables).to_vec();
+    for (k, bc) in dests.into_iter().enumerate() {
+        let j = bc.block(&func.dfg.value_lists);
+        if func.layout.inst_block(t) == Some(j) {
+            continue;
+        }
+        // J: constants, one compare, a brif on it.
+        let Some(last) = func.layout.last_inst(j) else { continue };
+        let InstructionData::Brif { arg: c, blocks: [bt, bf], .. } = func.dfg.insts[last] else { continue };
+        let c = func.dfg.resolve_aliases(c);
+        let mut cmp = None;
+        let mut consts = vec![];
+        let mut shape_ok = true;
+        for i in func.layout.block_insts(j) {
+            if i == last {
+                break;
+            }
+            let op = func.dfg.insts[i].opcode();
+            if is_free(op) {
+                consts.push(i);
+            } else if matches!(op, Opcode::Icmp | Opcode::Fcmp) && cmp.is_none() && func.dfg.first_result(i) == c {
+                cmp = Some(i);
+            } else {
+                shape_ok = false;
+            }
+        }
+        let Some(ci) = cmp.filter(|_| shape_ok) else { continue };
+        // Everything J defines is used inside J only (the edge bypasses J).
+        let params: Vec<Value> = func.dfg.block_params(j).to_vec();
+        let mut defined = params.clone();
+        defined.extend(consts.iter().map(|&i| func.dfg.first_result(i)));
+        let mut inside: HashMap<Value, u32> = HashMap::new();
+        for &a in func.dfg.inst_args(ci) {
+            *inside.entry(func.dfg.resolve_aliases(a)).or_insert(0) += 1;
+        }
+        for b in [bt, bf] {
+            for a in b.args(&func.dfg.value_lists) {
+                if let BlockArg::Value(v) = a {
+                    *inside.entry(func.dfg.resolve_aliases(v)).or_insert(0) += 1;
+                }
+            }
+        }
+        if defined.iter().any(|d| uses[*d] != inside.get(d).copied().unwrap_or(0)) || uses[c] != 1 {
+            continue;
+        }
+        let Some(args) = values(&edge_args(func, bc)) else { continue };
+        let subst = |func: &Function, v: Value| -> Value {
+            let v = func.dfg.resolve_aliases(v);
+            params.iter().position(|p| *p == v).map(|i| func.dfg.resolve_aliases(args[i])).unwrap_or(v)
+        };
+        let [x, y] = match func.dfg.insts[ci] {
+            InstructionData::IntCompare { args: [a, b], .. } | InstructionData::FloatCompare { args: [a, b], .. } => [a, b],
+            _ => continue,
+        };
+        let (xa, ya) = (subst(func, x), subst(func, y));
+        let (Some(kx), Some(ky)) = (const_of(func, xa), const_of(func, ya)) else { continue };
+        let taken = match func.dfg.insts[ci] {
+            InstructionData::IntCompare { cond, .. } => eval_icmp(cond, func.dfg.value_type(xa), kx, ky),
+            InstructionData::FloatCompare { cond, .. } => eval_fcmp(cond, f32::from_bits(kx as u32), f32::from_bits(ky as u32)),
+            _ => continue,
+        };
+        let side = if taken { bt } else { bf };
+        let target = side.block(&func.dfg.value_lists);
+        if target == j {
+            continue;
+        }
+        let mut new_args = vec![];
+        for a in edge_args(func, side) {
+            let BlockArg::Value(v) = a else { return false };
+            let v = subst(func, v);
+            // J's own constants are copied in front of the edge's branch.
+            let v = match consts.iter().find(|&&i| func.dfg.first_result(i) == v) {
+                Some(&ci) => {
+                    let data = func.dfg.insts[ci];
+                    let ty = func.dfg.value_type(v);
+                    let mut cur = FuncCursor::new(func).at_inst(t);
+                    match data {
+                        InstructionData::UnaryImm { imm, .. } => cur.ins().iconst(ty, imm),
+                        InstructionData::UnaryIeee32 { imm, .. } => cur.ins().f32const(imm),
+                        _ => return false,
+                    }
+                }
+                None => v,
+            };
+            new_args.push(BlockArg::Value(v));
+        }
+        let nbc = BlockCall::new(target, new_args, &mut func.dfg.value_lists);
+        let dfg = &mut func.dfg;
+        dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = nbc;
+        return true;
+    }
+    false
+}
+
 /// Rule 2.
 fn same_target(func: &mut Function, t: Inst) -> bool {
     let InstructionData::Brif { arg: c, blocks: [a, b], .. } = func.dfg.insts[t] else { return false };
@@ -261,7 +413,7 @@ pub fn run(func: &mut Function) {
             while hops < 64 && thread(func, t, &uses) {
                 hops += 1;
             }
-            changed = hops > 0;
+            changed = hops > 0 || known_test(func, t, &uses);
             if !changed && op == Opcode::Brif {
                 // Rule 2 only removes an edge and keeps every use count: the scan goes on.
                 if same_target(func, t) {
