@@ -113,6 +113,8 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         let name = f.name.clone();
         t.time("mem2reg", || mem2reg::run(&mut f.func));
         verify(&f.func, &flags, &name, "mem2reg");
+        t.time("reassociate", || simplify::reassociate(&mut f.func));
+        verify(&f.func, &flags, &name, "reassociate");
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
         // If-conversion makes selects out of small branches; a second round of Cranelift's
         // passes removes the blocks it left unreachable and simplifies the new selects.
@@ -126,6 +128,13 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
         t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
         verify(&f.func, &flags, &name, "merge-blocks");
+        // The egraph folds constants back into address arithmetic; split them out again and
+        // share what is left (a BVH node's two children differ by a constant).
+        t.time("reassociate", || {
+            simplify::reassociate(&mut f.func);
+            simplify::gvn(&mut f.func)
+        });
+        verify(&f.func, &flags, &name, "reassociate");
     }
 }
 
