@@ -51,7 +51,9 @@ pub fn reference_only(args: &Args) -> Result<(), String> {
     let mode = args.reference.as_deref().unwrap_or("raycast");
     let (image, report) = scene::build_image(&crate::run::scene_options(args)).map_err(|e| e.to_string())?;
     print!("{report}");
-    let (png, pfm) = reference_paths(args.image_path().as_deref(), false);
+    // Without -o or --output-prefix the reference is not `out.png`, a kernel's default.
+    let named = args.output.is_some() || args.output_prefix.is_some();
+    let (png, pfm) = reference_paths(args.image_path().filter(|_| named).as_deref(), false);
     let t0 = Instant::now();
     let r = write_reference(&image, mode, &png, &pfm)?;
     println!(
