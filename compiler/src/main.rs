@@ -187,10 +187,8 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         let mut err = StandardStream::stderr(choice);
         let _ = render::emit(&mut err, &s.diags, &s.sm, style);
     }
-    if cli.time_passes {
-        if let Some(s) = sessions.last() {
-            eprint!("{}", s.timings.report());
-        }
+    if let (true, Some(s)) = (cli.time_passes, sessions.last()) {
+        eprint!("{}", s.timings.report());
     }
     if failed {
         return ExitCode::from(1);

@@ -94,8 +94,8 @@ pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String
         for b in &f.blocks {
             let _ = writeln!(body, "{}", Stmt::Label(b.label.clone()));
             for i in &b.insts {
-                if i.loc != 0 {
-                    if let Some((file, line, col)) = pos.position(i.loc) {
+                if i.loc != 0
+                    && let Some((file, line, col)) = pos.position(i.loc) {
                         let next = files.len() as u32 + 1;
                         let n = *files.entry(file.clone()).or_insert_with(|| {
                             let _ = writeln!(file_lines, "{}", Stmt::File { num: Some(next), name: file.clone() });
@@ -106,7 +106,6 @@ pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String
                             last_loc = Some((n, line, col));
                         }
                     }
-                }
                 let _ = writeln!(body, "{}", stmt(i));
             }
         }

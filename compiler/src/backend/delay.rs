@@ -185,14 +185,13 @@ pub fn fill_delay_slots(f: &mut PFunc) {
             if conditional && last && k + 1 < f.blocks.len() {
                 let next = &f.blocks[k + 1];
                 let t_live = target.as_deref().map(|t| live_of(f, t, &orig)).unwrap_or(Regs::MAX);
-                if let Some(x) = next.insts.first() {
-                    if speculable(x) && !is_target(f, &next.label) && bits(&x.defs()) & t_live == 0 && next.insts.len() > 1 {
+                if let Some(x) = next.insts.first()
+                    && speculable(x) && !is_target(f, &next.label) && bits(&x.defs()) & t_live == 0 && next.insts.len() > 1 {
                         let x = f.blocks[k + 1].insts.remove(0);
                         f.blocks[k].insts[i + 1] = x;
                         i += 2;
                         continue;
                     }
-                }
             }
             // 3. from the target
             if let Some(t) = target {
@@ -245,7 +244,10 @@ fn fill_from_target(f: &mut PFunc, k: usize, i: usize, label: &str, fall_live: R
     let Some(t) = label_index(f, label) else { return };
     let Some(first) = f.blocks[t].insts.first().cloned() else { return };
     // A jump to its own block would split the block holding the jump.
-    if t == k || !speculable(&first) && !(fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first)) {
+    // A conditional branch needs an instruction that may run on the other path too; after a
+    // `j` (nothing live on an "other path") anything but an effect or a branch will do.
+    let movable = speculable(&first) || (fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first));
+    if t == k || !movable {
         return;
     }
     if first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 || bits(&first.defs()) & fall_live != 0 {

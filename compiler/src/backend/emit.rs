@@ -92,12 +92,11 @@ impl PInst {
             v.push(abi::FCC0);
         }
         // MOV rd, N names register N as an immediate.
-        if self.op == Opcode::Mov {
-            if let Some(POp::Expr(Expr::Num(n))) = self.ops.get(1) {
+        if self.op == Opcode::Mov
+            && let Some(POp::Expr(Expr::Num(n))) = self.ops.get(1) {
                 v.retain(|r| *r != 0);
                 v.push(*n as Reg);
             }
-        }
         v
     }
 
@@ -197,7 +196,6 @@ pub fn invert(op: Opcode) -> Opcode {
 
 struct Emitter<'a> {
     v: &'a VCode,
-    out: &'a Output,
     cx: &'a EmitCtx<'a>,
     frame: Frame,
 }
@@ -363,7 +361,7 @@ pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
     if size > 30000 {
         ice!("emit", "function `{}` needs a {size}-byte stack frame; the local store is 32 KiB", v.name);
     }
-    let e = Emitter { v, out, cx, frame: Frame { size, slot_off, spill_base, saves } };
+    let e = Emitter { v, cx, frame: Frame { size, slot_off, spill_base, saves } };
 
     // ---- bodies and terminators ----
     let n = v.blocks.len();

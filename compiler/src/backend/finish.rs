@@ -236,9 +236,9 @@ fn guard_hazards(f: &mut PFunc, lat: &Latencies) {
             }
         }
     }
-    for k in 0..n {
+    for (k, state) in entry.into_iter().enumerate() {
         // Unreachable blocks (only after a trap) need no guards.
-        if let Some(s) = entry[k].clone() {
+        if let Some(s) = state {
             let mut b = std::mem::take(&mut f.blocks[k]);
             walk(&mut b, s, lat, true);
             f.blocks[k] = b;

@@ -75,11 +75,7 @@ impl Latencies {
 
     /// Cycles from issue until the result can be used.
     pub fn of(&self, op: Opcode) -> u32 {
-        match op {
-            // `mflo`/`mfhi` read HI/LO, which the divider or multiplier writes; their own
-            // latency is the register file's.
-            _ => self.latency[op.unit().index()],
-        }
+        self.latency[op.unit().index()]
     }
 
     /// Instructions of this unit class a TM accepts per cycle.

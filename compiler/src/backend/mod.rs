@@ -25,7 +25,7 @@ pub mod vcode;
 
 use crate::lower::{Module, NS_FUNCTION};
 use crate::timing::Timings;
-use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
+use cranelift_codegen::ir::{ExternalName, Function, InstructionData};
 use latency::Latencies;
 
 /// Back-end options.
@@ -63,14 +63,12 @@ fn outgoing_area(f: &Function) -> u32 {
     let mut area = 0;
     for b in f.layout.blocks() {
         for i in f.layout.block_insts(b) {
-            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i] {
-                if let ExternalName::User(r) = f.dfg.ext_funcs[func_ref].name {
-                    if f.params.user_named_funcs()[r].namespace == NS_FUNCTION {
+            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
+                && let ExternalName::User(r) = f.dfg.ext_funcs[func_ref].name
+                    && f.params.user_named_funcs()[r].namespace == NS_FUNCTION {
                         let sig = &f.dfg.signatures[f.dfg.ext_funcs[func_ref].signature];
                         area = area.max(abi::compute(sig).area);
                     }
-                }
-            }
         }
     }
     area
@@ -79,8 +77,6 @@ fn outgoing_area(f: &Function) -> u32 {
 /// Compile every function of `m` (already optimised) and print the program.
 pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &mut Timings) -> Output {
     let (func_labels, data_labels) = labels(m);
-    let sigs: Vec<ir::Signature> = m.functions.iter().map(|f| f.func.signature.clone()).collect();
-    let info = isel::ModuleInfo { sigs: &sigs };
     let mut vcode_text = String::new();
     let mut pfuncs = vec![];
     // The entry first, so the program reads top-down.
@@ -93,7 +89,7 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
     }
     for &fi in &order {
         let fd = &m.functions[fi];
-        let mut v = t.time("isel", || isel::select(&fd.func, &func_labels[fi], &info));
+        let mut v = t.time("isel", || isel::select(&fd.func, &func_labels[fi]));
         if opts.optimize {
             t.time("schedule", || {
                 for b in &mut v.blocks {

@@ -113,7 +113,7 @@ fn hidden(op: Opcode) -> (Vec<u16>, Vec<u16>) {
 
 fn schedule_region(region: Vec<(MInst, u32)>, lat: &Latencies) -> Vec<(MInst, u32)> {
     let n = region.len();
-    if n < 3 || n > MAX_REGION {
+    if !(3..=MAX_REGION).contains(&n) {
         return region;
     }
     let op_of = |m: &MInst| match m {
@@ -123,7 +123,7 @@ fn schedule_region(region: Vec<(MInst, u32)>, lat: &Latencies) -> Vec<(MInst, u3
     // succs[i]: (j, min distance in cycles)
     let mut succs: Vec<Vec<(usize, u32)>> = vec![vec![]; n];
     let mut npred = vec![0usize; n];
-    let mut add = |succs: &mut Vec<Vec<(usize, u32)>>, npred: &mut Vec<usize>, a: usize, b: usize, d: u32| {
+    let add = |succs: &mut Vec<Vec<(usize, u32)>>, npred: &mut Vec<usize>, a: usize, b: usize, d: u32| {
         if let Some(e) = succs[a].iter_mut().find(|(x, _)| *x == b) {
             e.1 = e.1.max(d);
         } else {

@@ -36,11 +36,10 @@ fn call_sites(f: &Function) -> Vec<usize> {
     let mut v = vec![];
     for b in f.layout.blocks() {
         for i in f.layout.block_insts(b) {
-            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i] {
-                if let Some(c) = callee_index(f, func_ref) {
+            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
+                && let Some(c) = callee_index(f, func_ref) {
                     v.push(c);
                 }
-            }
         }
     }
     v

@@ -145,12 +145,11 @@ fn strength_reduce(func: &mut Function, la: &LoopAnalysis, lp: Loop, h: Block, i
                     }
                     _ => None,
                 };
-                if let Some(k) = k.filter(|k| (-32768..=32767).contains(k)) {
-                    if invariant(func, la, lp, base) {
+                if let Some(k) = k.filter(|k| (-32768..=32767).contains(k))
+                    && invariant(func, la, lp, base) {
                         cands.push((inst, func.dfg.resolve_aliases(base), k));
                         break;
                     }
-                }
             }
         }
     }

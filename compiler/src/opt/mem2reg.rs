@@ -64,19 +64,17 @@ pub fn run(func: &mut Function) {
                 _ => {}
             }
             for (k, a) in args.iter().enumerate() {
-                if !counted[k] {
-                    if let Some(&(ss, _)) = addr_of.get(a) {
+                if !counted[k]
+                    && let Some(&(ss, _)) = addr_of.get(a) {
                         escaped.insert(ss, true);
                     }
-                }
             }
             for bc in func.dfg.insts[i].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables) {
                 for a in bc.args(&func.dfg.value_lists) {
-                    if let BlockArg::Value(v) = a {
-                        if let Some(&(ss, _)) = addr_of.get(&func.dfg.resolve_aliases(v)) {
+                    if let BlockArg::Value(v) = a
+                        && let Some(&(ss, _)) = addr_of.get(&func.dfg.resolve_aliases(v)) {
                             escaped.insert(ss, true);
                         }
-                    }
                 }
             }
         }

@@ -69,11 +69,10 @@ pub(crate) fn append_block_arg(func: &mut Function, t: cranelift_codegen::ir::In
 }
 
 fn verify(func: &Function, flags: &Flags, name: &str, pass: &str) {
-    if cfg!(debug_assertions) {
-        if let Err(e) = cranelift_codegen::verify_function(func, flags) {
+    if cfg!(debug_assertions)
+        && let Err(e) = cranelift_codegen::verify_function(func, flags) {
             ice!("opt", "the CLIF verifier rejected function `{name}` after pass `{pass}`:\n{e}\n{}", func.display());
         }
-    }
 }
 
 /// Cranelift's passes on one function, as `Context::optimize` runs them.

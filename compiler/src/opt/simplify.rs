@@ -26,8 +26,7 @@ pub fn merge_blocks(func: &mut Function) {
         if !func.layout.is_block_inserted(a) {
             continue;
         }
-        loop {
-            let Some(t) = func.layout.last_inst(a) else { break };
+        while let Some(t) = func.layout.last_inst(a) {
             let InstructionData::Jump { destination, .. } = func.dfg.insts[t] else { break };
             let b = destination.block(&func.dfg.value_lists);
             if b == a || b == entry || preds[b] != 1 {
@@ -170,11 +169,10 @@ pub fn gvn(func: &mut Function) {
         for i in insts {
             let op = func.dfg.insts[i].opcode();
             let key_imm = match func.dfg.insts[i] {
-                InstructionData::Binary { opcode, .. }
-                    if matches!(opcode, Opcode::Iadd | Opcode::Isub | Opcode::Imul | Opcode::Ishl | Opcode::Ushr | Opcode::Sshr | Opcode::Band | Opcode::Bor | Opcode::Bxor) =>
-                {
-                    0
-                }
+                InstructionData::Binary {
+                    opcode: Opcode::Iadd | Opcode::Isub | Opcode::Imul | Opcode::Ishl | Opcode::Ushr | Opcode::Sshr | Opcode::Band | Opcode::Bor | Opcode::Bxor,
+                    ..
+                } => 0,
                 InstructionData::UnaryImm { opcode: Opcode::Iconst, imm } => imm.bits(),
                 _ => continue,
             };

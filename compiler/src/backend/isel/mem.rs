@@ -31,11 +31,10 @@ impl Isel<'_> {
     /// A local-store address `addr + off` as an `off(base)` operand.
     pub fn local_addr(&mut self, addr: Value, off: i32) -> (Imm, Base) {
         let addr = self.resolve(addr);
-        if let Some(k) = self.iconst(addr) {
-            if fits_i16(k as i64 + off as i64) {
+        if let Some(k) = self.iconst(addr)
+            && fits_i16(k as i64 + off as i64) {
                 return (Imm::Num(k + off), Base::P(abi::ZERO));
             }
-        }
         match self.producer(addr).map(|(_, d)| d) {
             // prio 1: a stack slot -> ss+off($sp)
             Some(InstructionData::StackAddr { stack_slot, offset, .. }) => {
@@ -50,11 +49,10 @@ impl Isel<'_> {
             // prio 2: base + constant -> fold the constant
             Some(InstructionData::Binary { opcode: Op::Iadd, args: [x, y] }) => {
                 for (b, k) in [(x, y), (y, x)] {
-                    if let Some(k) = self.iconst(k) {
-                        if fits_i16(k as i64 + off as i64) {
+                    if let Some(k) = self.iconst(k)
+                        && fits_i16(k as i64 + off as i64) {
                             return self.local_addr(b, k + off);
                         }
-                    }
                 }
             }
             _ => {}
@@ -71,18 +69,16 @@ impl Isel<'_> {
     /// A global-memory word address `addr + off` as the `rbase, imm` of LOAD/STORE.
     pub fn global_addr(&mut self, addr: Value, off: i32) -> (i32, Base) {
         let addr = self.resolve(addr);
-        if let Some(k) = self.iconst(addr) {
-            if fits_i16(k as i64 + off as i64) {
+        if let Some(k) = self.iconst(addr)
+            && fits_i16(k as i64 + off as i64) {
                 return (k + off, Base::P(abi::ZERO));
             }
-        }
         if let Some((_, InstructionData::Binary { opcode: Op::Iadd, args: [x, y] })) = self.producer(addr) {
             for (b, k) in [(x, y), (y, x)] {
-                if let Some(k) = self.iconst(k) {
-                    if fits_i16(k as i64 + off as i64) {
+                if let Some(k) = self.iconst(k)
+                    && fits_i16(k as i64 + off as i64) {
                         return self.global_addr(b, k + off);
                     }
-                }
             }
         }
         if fits_i16(off as i64) {

@@ -31,21 +31,16 @@ use super::vcode::{VBlock, VCode};
 use crate::ice;
 use cranelift_codegen::entity::{EntitySet, SecondaryMap};
 use cranelift_codegen::flowgraph::ControlFlowGraph;
-use cranelift_codegen::ir::{self, types, Block, Function, Inst, InstructionData, Opcode as Op, Type, Value, ValueDef};
+use cranelift_codegen::ir::{types, Block, Function, Inst, InstructionData, Opcode as Op, Type, Value, ValueDef};
 use regalloc2::{RegClass, VReg};
 use std::collections::HashMap;
 use trax_isa::opcode::Opcode;
 use trax_isa::regs::abi;
 
-/// What the selector needs to know about the rest of the module.
-pub struct ModuleInfo<'a> {
-    /// Signatures of the module's functions (namespace 0 index -> signature).
-    pub sigs: &'a [ir::Signature],
-}
-
-/// Select one function.
-pub fn select(f: &Function, name: &str, module: &ModuleInfo) -> VCode {
-    let mut s = Isel::new(f, name, module);
+/// Select one function. Calls take their ABI from the callee's signature as the call site
+/// imports it, so nothing else about the module is needed.
+pub fn select(f: &Function, name: &str) -> VCode {
+    let mut s = Isel::new(f, name);
     s.run();
     VCode::new(name.to_string(), s.blocks, s.next_vreg as usize)
 }
@@ -55,7 +50,6 @@ const NO_VREG: u32 = u32::MAX;
 pub(crate) struct Isel<'a> {
     pub f: &'a Function,
     pub name: &'a str,
-    pub module: &'a ModuleInfo<'a>,
     vreg_of: SecondaryMap<Value, u32>,
     next_vreg: u32,
     /// Value aliases introduced by selection (`uextend` of a bool, `bitcast`): the value is the
@@ -75,7 +69,6 @@ pub(crate) struct Isel<'a> {
     entry_block: BlockId,
     buf: Vec<(MInst, u32)>,
     loc: u32,
-    uses: SecondaryMap<Value, u32>,
     cfg: ControlFlowGraph,
 }
 
@@ -115,28 +108,12 @@ fn register_aliases(f: &Function) -> HashMap<Value, Value> {
 }
 
 impl<'a> Isel<'a> {
-    fn new(f: &'a Function, name: &'a str, module: &'a ModuleInfo<'a>) -> Self {
+    fn new(f: &'a Function, name: &'a str) -> Self {
         let mut cfg = ControlFlowGraph::new();
         cfg.compute(f);
-        let mut uses = SecondaryMap::new();
-        for b in f.layout.blocks() {
-            for i in f.layout.block_insts(b) {
-                for &a in f.dfg.inst_args(i) {
-                    uses[f.dfg.resolve_aliases(a)] += 1;
-                }
-                for bc in f.dfg.insts[i].branch_destination(&f.dfg.jump_tables, &f.dfg.exception_tables) {
-                    for a in bc.args(&f.dfg.value_lists) {
-                        if let ir::BlockArg::Value(v) = a {
-                            uses[f.dfg.resolve_aliases(v)] += 1;
-                        }
-                    }
-                }
-            }
-        }
         Isel {
             f,
             name,
-            module,
             vreg_of: SecondaryMap::with_default(NO_VREG),
             next_vreg: 0,
             alias: register_aliases(f),
@@ -151,7 +128,6 @@ impl<'a> Isel<'a> {
             entry_block: 0,
             buf: vec![],
             loc: 0,
-            uses,
             cfg,
         }
     }
@@ -223,8 +199,8 @@ impl<'a> Isel<'a> {
             let id = self.new_block();
             self.block_id[b] = id;
             self.blocks[id as usize].depth = depth[b];
-            if let Some(t) = self.f.layout.last_inst(b) {
-                if let InstructionData::Brif { blocks, .. } = self.f.dfg.insts[t] {
+            if let Some(t) = self.f.layout.last_inst(b)
+                && let InstructionData::Brif { blocks, .. } = self.f.dfg.insts[t] {
                     let same = blocks[0].block(&self.f.dfg.value_lists) == blocks[1].block(&self.f.dfg.value_lists);
                     for (k, bc) in blocks.iter().enumerate() {
                         let target = bc.block(&self.f.dfg.value_lists);
@@ -238,7 +214,6 @@ impl<'a> Isel<'a> {
                         }
                     }
                 }
-            }
         }
         // Block parameters.
         self.entry_block = if needs_own_entry { 0 } else { self.block_id[entry] };
@@ -437,11 +412,6 @@ impl<'a> Isel<'a> {
     pub fn live_after(&self, v: Value) -> bool {
         let v = self.resolve(v);
         self.const_bits(v).is_some() || self.read.contains(v)
-    }
-
-    /// Static use count of `v`.
-    pub fn use_count(&self, v: Value) -> u32 {
-        self.uses[self.resolve(v)]
     }
 
     pub fn ty(&self, v: Value) -> Type {
