@@ -319,12 +319,11 @@ fn resolve(asm: &Asm, op: Opcode, k: Kind, operand: &Operand, n_text: i64) -> Re
             Ok((v as i32, 0))
         }
         (Kind::Target, Operand::Expr(e)) => {
-            if let Expr::Sym(s) = e {
-                if let Some(sym) = asm.symbols.get(s) {
-                    if sym.kind == SymbolKind::Data {
-                        return Err((format!("`{s}` is a data label, not a code address"), None));
-                    }
-                }
+            if let Expr::Sym(s) = e
+                && let Some(sym) = asm.symbols.get(s)
+                && sym.kind == SymbolKind::Data
+            {
+                return Err((format!("`{s}` is a data label, not a code address"), None));
             }
             let v = value(e)?;
             // the stub is two or more instructions past the last written one

@@ -538,14 +538,14 @@ pub fn parse_line(line: &str) -> Result<Option<Parsed>, LineMessage> {
         operands.push(Operand::Reg("$ra".into()));
         operand_cols.push(col);
         kinds_iter.remove(0);
-    } else if matches!(op, Opcode::Bc1t | Opcode::Bc1f) && count == 2 {
-        if let Some(Tok::Sym(s)) = c.peek_tok() {
-            if s.starts_with("$fcc") {
-                warnings.push(LineMessage::new(c.col(), format!("`{first} $fcc0, L` crashes simtrax")).help(format!("write `{first} L`")));
-                c.pos += 1;
-                c.eat(',');
-            }
-        }
+    } else if matches!(op, Opcode::Bc1t | Opcode::Bc1f)
+        && count == 2
+        && let Some(Tok::Sym(s)) = c.peek_tok()
+        && s.starts_with("$fcc")
+    {
+        warnings.push(LineMessage::new(c.col(), format!("`{first} $fcc0, L` crashes simtrax")).help(format!("write `{first} L`")));
+        c.pos += 1;
+        c.eat(',');
     }
     for (n, k) in kinds_iter.iter().enumerate() {
         if c.at_end() {

@@ -55,7 +55,7 @@ fn cases() -> Vec<Case> {
 pub fn run(threads: usize) -> Result<(), String> {
     let chip = ChipConfig::default_config();
     let cfg = MachineConfig { num_tms: 4, threads_per_tm: 32, ..Default::default() };
-    let threads = timing::host_threads(threads, 4).max(2).min(4);
+    let threads = timing::host_threads(threads, 4).clamp(2, 4);
     println!("traxsim --bench: 4 TMs x 32 threads, default.config, banked DRAM; best of 3 runs each\n");
     println!("| program | mode | simulated instructions | cycles | host s | M instr/s | M cycles/s | vs simtrax |");
     println!("|---|---|---|---|---|---|---|---|");

@@ -187,10 +187,10 @@ impl ChipConfig {
                 }
             }
         }
-        if let (Some(l1), Some(l2)) = (c.l1, c.l2) {
-            if l1.log2_line_words != l2.log2_line_words {
-                return Err(ConfigError { file: file.into(), line: 0, col: 0, message: "the L1 and L2 line sizes must match".into() });
-            }
+        if let (Some(l1), Some(l2)) = (c.l1, c.l2)
+            && l1.log2_line_words != l2.log2_line_words
+        {
+            return Err(ConfigError { file: file.into(), line: 0, col: 0, message: "the L1 and L2 line sizes must match".into() });
         }
         Ok(c)
     }

@@ -48,6 +48,8 @@ pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, Function
     loop {
         let mut progress = false;
         let mut running = 0;
+        // `t` indexes the threads, the stop flags and `Machine::step`, which borrows the machine
+        #[allow(clippy::needless_range_loop)]
         for t in 0..n {
             if m.threads[t].status == ThreadStatus::Halted || stopped[t] {
                 continue;

@@ -45,7 +45,7 @@ fn fpinv_unit(th: &Thread, exact: f32) -> f32 {
 /// C's `(int)x` as x86 computes it: NaN and out-of-range values give `INT_MIN`.
 #[inline]
 pub fn trunc_to_i32(x: f32) -> i32 {
-    if x.is_nan() || x >= 2147483648.0 || x < -2147483648.0 { i32::MIN } else { x as i32 }
+    if x.is_nan() || !(-2147483648.0..2147483648.0).contains(&x) { i32::MIN } else { x as i32 }
 }
 
 #[inline(always)]

@@ -61,11 +61,11 @@ impl MemSys {
                 for a in d.atomics.drain(..) {
                     let cell = &ctx.globals[a.g as usize];
                     let old = cell.load(Relaxed);
-                    if let AtomicOp::SemAcquire { pc, npc } = a.op {
-                        if old != 0 {
-                            tm.retry_sem(a.t as usize, pc, npc, threads);
-                            continue;
-                        }
+                    if let AtomicOp::SemAcquire { pc, npc } = a.op
+                        && old != 0
+                    {
+                        tm.retry_sem(a.t as usize, pc, npc, threads);
+                        continue;
                     }
                     let (new, result) = a.op.apply(old, self.total_threads);
                     changed |= new != old;

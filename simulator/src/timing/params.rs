@@ -74,7 +74,7 @@ impl Params {
         let l2 = chip.l2.ok_or("the config has no `L2` line; the cycle-level model needs one")?;
         let mem_latency = chip.memory.map(|m| m.latency).unwrap_or(100);
         let mut width = vec![u32::MAX; Unit::COUNT];
-        let mut unit_latency = vec![1u32; Unit::COUNT];
+        let mut unit_latency = [1u32; Unit::COUNT];
         for u in Unit::ALL {
             match u {
                 Unit::LocalStore | Unit::RegFile | Unit::None => {}
