@@ -17,9 +17,10 @@ void trax_main(void)
         struct ray r = camera_ray(cam, pix % xres, pix / xres, inv_w, inv_h);
         struct vec3 inv = ray_inv_dir(r);
         struct vec3 c = background();
-        float t_near = box_entry(r, inv, node, NO_HIT);
-        if (t_near < NO_HIT) {
-            bool inside = t_near < 0.0f;
+        /* the whole line through the box (tmin = -inf), so an entry behind the eye shows */
+        struct box_span span = box_interval(r, inv, node, -NO_HIT, NO_HIT);
+        if (box_accepts_ray(r, 0.0f, NO_HIT) && span.hit && span.t1 >= 0.0f) {
+            bool inside = span.t0 < 0.0f;
             /* the face is the plane the ray crosses at the distance that decided the hit */
             float t0x = (lo.x - r.org.x) * inv.x, t1x = (hi.x - r.org.x) * inv.x;
             float t0y = (lo.y - r.org.y) * inv.y, t1y = (hi.y - r.org.y) * inv.y;

@@ -80,404 +80,466 @@
 	.file	2 "runtime/trax.h"
 	.file	3 "runtime/shade.h"
 	.file	4 "runtime/vec3.h"
-	.file	5 "runtime/ray.h"
-	.file	6 "runtime/box.h"
+	.file	5 "runtime/box.h"
+	.file	6 "runtime/ray.h"
 main:
 trax_main:
 .trax_main.0:
 	.loc	1 16 30
 	ATOMIC_INC	$9, $zero
-	.loc	2 89 47
-	LOAD	$f8, $zero, 8
 	.loc	2 91 50
-	LOAD	$25, $zero, 10
-	.loc	3 22 67
-	LOAD	$26, $zero, 11
+	LOAD	$2, $zero, 10
+	.loc	2 89 47
+	LOAD	$f7, $zero, 8
+	.loc	3 32 67
+	LOAD	$4, $zero, 11
 	.loc	2 84 48
 	LOAD	$8, $zero, 1
+	.loc	4 53 63
+	LOAD	$f8, $2, 0
+	.loc	4 53 79
+	LOAD	$f17, $2, 1
+	.loc	4 53 95
+	LOAD	$10, $2, 2
 	.loc	2 85 48
-	LOAD	$1, $zero, 4
-	.loc	4 60 95
-	LOAD	$10, $25, 2
-	.loc	4 60 79
-	LOAD	$f19, $25, 1
-	.loc	4 60 63
-	LOAD	$f13, $25, 0
-	LOAD	$2, $f8, 0
-	LOAD	$3, $f8, 3
-	.loc	4 60 79
-	LOAD	$6, $f8, 1
-	LOAD	$7, $f8, 4
-	.loc	4 60 95
-	LOAD	$f0, $f8, 2
-	LOAD	$f1, $f8, 5
-	LOAD	$11, $25, 14
-	LOAD	$12, $25, 17
+	LOAD	$7, $zero, 4
+	.loc	5 31 26
+	sub_s	$3, $f8, $f8
+	.loc	5 31 48
+	sub_s	$5, $f17, $f17
+	.loc	4 53 63
+	LOAD	$f1, $f7, 0
+	LOAD	$f2, $f7, 3
+	.loc	4 53 79
+	LOAD	$f3, $f7, 1
+	LOAD	$f4, $f7, 4
+	.loc	4 53 95
+	LOAD	$f9, $f7, 2
+	LOAD	$f10, $f7, 5
+	.loc	5 31 48
+	add_s	$f0, $3, $5
+	.loc	5 31 70
+	sub_s	$f5, $10, $10
+	.loc	4 53 63
+	LOAD	$11, $2, 12
+	LOAD	$12, $2, 15
 	.loc	2 86 53
-	LOAD	$13, $zero, 2
-	.loc	4 60 95
-	LOAD	$14, $25, 20
+	LOAD	$24, $zero, 2
+	.loc	4 53 63
+	LOAD	$13, $2, 18
 	.loc	2 87 53
-	LOAD	$15, $zero, 5
-	.loc	4 60 63
-	LOAD	$f16, $25, 12
-	LOAD	$24, $25, 15
-	LOAD	$f17, $25, 18
-	.loc	4 60 79
-	LOAD	$f12, $25, 13
-	LOAD	$f15, $25, 16
-	LOAD	$f14, $25, 19
-	.loc	4 60 63
-	LOAD	$f18, $26, 0
-	.loc	4 60 79
-	LOAD	$25, $26, 1
-	.loc	4 60 95
-	LOAD	$26, $26, 2
+	LOAD	$14, $zero, 5
+	.loc	4 53 79
+	LOAD	$15, $2, 13
+	LOAD	$25, $2, 16
+	LOAD	$26, $2, 19
+	.loc	4 53 95
+	LOAD	$27, $2, 14
+	LOAD	$1, $2, 17
+	LOAD	$2, $2, 20
+	.loc	4 53 63
+	LOAD	$f19, $4, 0
+	.loc	4 53 79
+	LOAD	$3, $4, 1
+	.loc	4 53 95
+	LOAD	$4, $4, 2
 	.loc	2 88 55
-	LOAD	$27, $zero, 7
+	LOAD	$5, $zero, 7
+	LOADIMM	$6, 2139095040
+	LOADIMM	$f14, 1
 	.loc	1 16 47
-	mul	$1, $8, $1
-	.loc	1 24 33
-	sub_s	$5, $2, $f13
-	.loc	1 24 65
-	sub_s	$4, $3, $f13
+	mul	$7, $8, $7
+	.loc	5 31 70
+	add_s	$f0, $f0, $f5
+	.loc	5 44 36
+	c_ole_s	$zero, $6
 	.loc	1 25 33
-	sub_s	$2, $6, $f19
+	sub_s	$f6, $f1, $f8
 	.loc	1 25 65
-	sub_s	$3, $7, $f19
+	sub_s	$f5, $f2, $f8
 	.loc	1 26 33
-	sub_s	$6, $f0, $10
+	sub_s	$f3, $f3, $f17
 	.loc	1 26 65
-	sub_s	$7, $f1, $10
-	LOADIMM	$f0, 3
-	.loc	1 37 41
-	LOADIMM	$f1, 0
-	LOADIMM	$f2, 1056964608
-	LOADIMM	$f3, 1065353216
-	.loc	5 8 16
-	LOADIMM	$f4, 1900671690
-	LOADIMM	$f5, 1065353219
-	LOADIMM	$f6, 4
-	LOADIMM	$f7, 5
-	LOADIMM	$f11, -246811958
+	sub_s	$f2, $f4, $f17
+	.loc	1 27 33
+	sub_s	$f1, $f9, $10
+	.loc	1 27 65
+	sub_s	$f4, $f10, $10
+	LOADIMM	$f9, 3
+	.loc	1 38 41
+	LOADIMM	$f10, 0
+	LOADIMM	$f11, 1056964608
+	LOADIMM	$f12, 1065353216
+	LOADIMM	$f13, 1065353219
+	LOADIMM	$f15, 4
+	LOADIMM	$f16, 5
+	LOADIMM	$f18, -8388608
+	.loc	5 32 65
+	LOADIMM	$f27, 2147483647
+	LOADIMM	$16, 1073741824
+	move	$f23, $f14
 	.loc	1 16 47
-	slt	$f10, $9, $1
-	beqz	$f10, .trax_main.28
-	LOADIMM	$f9, 1073741824
+	slt	$f21, $9, $7
+	beqz	$f21, .trax_main.32
+	.loc	5 44 36
+	movf	$f23, $zero, $fcc0
 .trax_main.3:
 	.loc	1 17 46
 	div	$zero, $9, $8
 .trax_main.3.d:
-	mfhi	$f10
-	.loc	5 51 24
-	cvt_s_w	$f10, $f10
+	mfhi	$f24
+	.loc	6 53 24
+	cvt_s_w	$f24, $f24
 	.loc	1 17 58
-	mflo	$16
-	add_s	$f10, $f10, $f2
-	.loc	5 52 24
-	cvt_s_w	$16, $16
-	mul_s	$f10, $f10, $f9
-	add_s	$16, $16, $f2
-	.loc	5 51 43
-	mul_s	$f10, $f10, $13
-	mul_s	$17, $16, $f9
-	sub_s	$16, $f10, $f3
-	.loc	5 52 43
-	mul_s	$f10, $17, $15
-	.loc	4 24 78
-	mul_s	$18, $24, $16
-	sub_s	$f10, $f10, $f3
-	.loc	4 24 87
-	mul_s	$19, $f15, $16
-	.loc	4 24 96
-	mul_s	$17, $12, $16
-	.loc	4 21 82
-	add_s	$16, $f16, $18
-	.loc	4 24 78
-	mul_s	$18, $f17, $f10
-	.loc	4 21 93
-	add_s	$19, $f12, $19
-	.loc	4 24 87
-	mul_s	$20, $f14, $f10
-	.loc	4 21 104
-	add_s	$17, $11, $17
-	.loc	4 24 96
-	mul_s	$f10, $14, $f10
-	.loc	4 21 82
-	add_s	$18, $16, $18
-	.loc	4 21 93
-	add_s	$16, $19, $20
-	.loc	4 21 104
-	add_s	$f10, $17, $f10
-	.loc	4 26 73
-	mul_s	$17, $18, $18
-	.loc	4 26 85
-	mul_s	$19, $16, $16
-	.loc	4 26 97
-	mul_s	$20, $f10, $f10
-	.loc	4 26 85
-	add_s	$17, $17, $19
-	.loc	4 26 97
-	add_s	$17, $17, $20
-	FPINVSQRT	$19, $17
-	.loc	4 24 96
-	mul_s	$f10, $f10, $19
-	.loc	4 24 87
-	mul_s	$16, $16, $19
-	FPINV	$f22, $f10
-	FPINV	$17, $16
-	.loc	4 24 78
-	mul_s	$f29, $18, $19
-	FPINV	$18, $f29
-	c_olt_s	$f22, $zero
-	move	$19, $f1
-	movt	$19, $f0, $fcc0
-	c_olt_s	$17, $zero
-	move	$20, $f1
-	movt	$20, $f0, $fcc0
-	c_olt_s	$18, $zero
-	move	$f30, $f1
-	movt	$f30, $f0, $fcc0
-	subu	$f31, $f0, $f30
-	subu	$22, $f6, $20
-	.loc	6 35 75
-	addu	$f31, $f8, $f31
-	subu	$21, $f7, $19
-	.loc	6 36 79
-	addu	$fp, $f8, $22
-	.loc	6 35 75
-	LOAD	$f31, $f31, 0
-	.loc	6 35 29
-	addu	$22, $f8, $f30
-	.loc	6 37 79
-	addu	$23, $f8, $21
-	.loc	6 36 79
-	LOAD	$21, $fp, 0
-	addu	$20, $f8, $20
-	.loc	6 35 29
-	LOAD	$22, $22, 0
-	.loc	6 37 79
-	LOAD	$23, $23, 0
-	addu	$19, $f8, $19
-	.loc	6 36 34
-	LOAD	$20, $20, 1
-	.loc	6 37 34
-	LOAD	$19, $19, 2
-	.loc	6 35 81
-	sub_s	$f20, $f31, $f13
-	.loc	6 36 85
-	sub_s	$fp, $21, $f19
-	.loc	6 35 35
-	sub_s	$21, $22, $f13
-	.loc	6 37 85
-	sub_s	$22, $23, $10
-	.loc	6 35 92
-	mul_s	$23, $f20, $18
-	.loc	6 36 39
-	sub_s	$20, $20, $f19
-	.loc	6 36 96
-	mul_s	$fp, $fp, $17
-	.loc	6 37 39
-	sub_s	$f20, $19, $10
-	.loc	6 35 46
-	mul_s	$19, $21, $18
-	.loc	6 37 96
-	mul_s	$21, $22, $f22
-	FPMIN	$22, $23, $f4
-	.loc	6 36 50
-	mul_s	$20, $20, $17
-	.loc	5 8 16
-	FPMIN	$23, $fp, $22
-	.loc	6 37 50
-	mul_s	$22, $f20, $f22
-	FPMAX	$fp, $19, $f11
-	.loc	5 8 16
-	FPMIN	$19, $21, $23
-	FPMAX	$21, $20, $fp
-	mul_s	$20, $19, $f5
-	FPMAX	$19, $22, $21
-	.loc	6 41 23
-	c_ole_s	$19, $20
-	bc1t	.trax_main.5.d
-	FPMIN	$19, $19, $f4
-.trax_main.4:
-	j	.trax_main.6
-	move	$19, $f4
+	mflo	$21
+	add_s	$f24, $f24, $f11
+	.loc	6 54 24
+	cvt_s_w	$22, $21
+	mul_s	$f24, $f24, $16
+	add_s	$22, $22, $f11
+	.loc	6 53 43
+	mul_s	$f25, $f24, $24
+	mul_s	$22, $22, $16
+	sub_s	$17, $f25, $f12
+	.loc	6 54 43
+	mul_s	$23, $22, $14
+	.loc	4 25 78
+	mul_s	$f28, $12, $17
+	sub_s	$19, $23, $f12
+	.loc	4 25 87
+	mul_s	$21, $25, $17
+	.loc	4 22 82
+	add_s	$fp, $11, $f28
+	.loc	4 25 78
+	mul_s	$f21, $13, $19
+	.loc	4 22 93
+	add_s	$20, $15, $21
+	.loc	4 25 87
+	mul_s	$22, $26, $19
+	.loc	4 25 96
+	mul_s	$21, $1, $17
+	.loc	4 22 82
+	add_s	$17, $fp, $f21
+	.loc	4 22 93
+	add_s	$18, $20, $22
+	.loc	4 22 104
+	add_s	$20, $27, $21
+	.loc	4 25 96
+	mul_s	$19, $2, $19
+	.loc	4 27 73
+	mul_s	$f20, $17, $17
+	.loc	4 27 85
+	mul_s	$f22, $18, $18
+	.loc	4 22 104
+	add_s	$19, $20, $19
+	.loc	4 27 85
+	add_s	$20, $f20, $f22
+	.loc	4 27 97
+	mul_s	$21, $19, $19
+	add_s	$20, $20, $21
+	FPINVSQRT	$20, $20
+	.loc	4 25 78
+	mul_s	$17, $17, $20
+	.loc	4 25 87
+	mul_s	$f20, $18, $20
+	.loc	5 31 92
+	sub_s	$22, $17, $17
+	.loc	5 31 114
+	sub_s	$21, $f20, $f20
+	.loc	5 31 92
+	add_s	$22, $f0, $22
+	.loc	4 25 96
+	mul_s	$f29, $19, $20
+	.loc	5 31 114
+	add_s	$18, $22, $21
+	.loc	5 31 136
+	sub_s	$19, $f29, $f29
+	add_s	$18, $18, $19
+	.loc	5 32 17
+	c_eq_s	$18, $zero
+	bc1f	.trax_main.6
+	move	$fp, $f10
 .trax_main.5:
-	FPMIN	$19, $19, $f4
-.trax_main.5.d:
-	c_ole_s	$zero, $20
-	movf	$19, $f4, $fcc0
+	.loc	5 32 31
+	and_m	$19, $17, $f27
+	.loc	5 32 48
+	and_m	$21, $f20, $f27
+	add_s	$18, $19, $21
+	.loc	5 32 65
+	and_m	$20, $f29, $f27
+	add_s	$19, $18, $20
+	c_olt_s	$zero, $19
+	move	$fp, $f14
+	movf	$fp, $zero, $fcc0
 .trax_main.6:
-	.loc	5 8 16
-	c_olt_s	$19, $f4
-	bc1t	.trax_main.8.d
-	.loc	1 31 18
-	c_olt_s	$19, $zero
+	move	$19, $f23
+	movz	$19, $f10, $fp
+	.loc	6 10 25
+	bnez	$19, .trax_main.8.d
+	FPINV	$18, $f29
 .trax_main.7:
-	move	$f10, $26
-	move	$16, $f18
-	.loc	5 8 16
-	j	.trax_main.25
-	move	$19, $25
+	move	$17, $4
+	move	$18, $3
+	j	.trax_main.29
+	move	$f29, $f19
 .trax_main.8:
-	.loc	1 31 18
-	c_olt_s	$19, $zero
+	FPINV	$18, $f29
 .trax_main.8.d:
-	bc1t	.trax_main.17
-	.loc	1 24 44
-	mul_s	$f27, $5, $18
+	FPINV	$19, $f20
+	FPINV	$20, $17
+	c_olt_s	$18, $zero
+	move	$21, $f10
+	movt	$21, $f9, $fcc0
+	c_olt_s	$19, $zero
+	move	$22, $f10
+	movt	$22, $f9, $fcc0
+	c_olt_s	$20, $zero
+	move	$fp, $f10
+	movt	$fp, $f9, $fcc0
+	subu	$f21, $f9, $fp
+	subu	$23, $f15, $22
+	.loc	5 71 75
+	addu	$f24, $f7, $f21
+	subu	$f21, $f16, $21
+	.loc	5 72 79
+	addu	$f22, $f7, $23
+	.loc	5 71 75
+	LOAD	$23, $f24, 0
+	.loc	5 71 29
+	addu	$f25, $f7, $fp
+	.loc	5 73 79
+	addu	$f21, $f7, $f21
+	.loc	5 72 79
+	LOAD	$fp, $f22, 0
+	addu	$f31, $f7, $22
+	.loc	5 71 29
+	LOAD	$f28, $f25, 0
+	.loc	5 73 79
+	LOAD	$f21, $f21, 0
+	addu	$21, $f7, $21
+	.loc	5 72 34
+	LOAD	$22, $f31, 1
+	.loc	5 73 34
+	LOAD	$21, $21, 2
+	.loc	5 71 81
+	sub_s	$f24, $23, $f8
+	.loc	5 72 85
+	sub_s	$fp, $fp, $f17
+	.loc	5 71 35
+	sub_s	$23, $f28, $f8
+	.loc	5 73 85
+	sub_s	$f22, $f21, $10
+	.loc	5 71 92
+	mul_s	$f21, $f24, $20
+	.loc	5 72 39
+	sub_s	$22, $22, $f17
+	.loc	5 72 96
+	mul_s	$fp, $fp, $19
+	.loc	5 73 39
+	sub_s	$21, $21, $10
+	.loc	5 71 46
+	mul_s	$23, $23, $20
+	.loc	5 73 96
+	mul_s	$f28, $f22, $18
+	mul_s	$f21, $f21, $f13
+	.loc	5 72 50
+	mul_s	$22, $22, $19
+	mul_s	$fp, $fp, $f13
+	.loc	5 73 50
+	mul_s	$21, $21, $18
+	FPMAX	$f22, $23, $f18
+	mul_s	$23, $f28, $f13
+	FPMIN	$f21, $f21, $6
+	.loc	5 75 36
+	FPMAX	$22, $22, $f22
+	.loc	5 76 36
+	FPMIN	$fp, $fp, $f21
+	.loc	5 75 36
+	FPMAX	$f22, $21, $22
+	.loc	5 76 36
+	FPMIN	$21, $23, $fp
+	.loc	1 22 49
+	c_ole_s	$f22, $21
+	bc1t	.trax_main.10.d
+	.loc	1 22 72
+	c_ole_s	$zero, $21
 .trax_main.9:
-	.loc	1 24 76
-	mul_s	$f30, $4, $18
-	.loc	1 25 44
-	mul_s	$f24, $2, $17
-	.loc	1 25 76
-	mul_s	$f26, $3, $17
-	.loc	1 27 33
-	FPMIN	$f23, $f27, $f30
-	.loc	1 27 53
-	FPMIN	$17, $f24, $f26
-	.loc	1 32 27
-	c_ole_s	$17, $f23
-	bc1f	.trax_main.14
-	.loc	1 26 44
-	mul_s	$f28, $6, $f22
+	move	$17, $4
+	move	$18, $3
+	.loc	1 22 49
+	j	.trax_main.29
+	move	$f29, $f19
+.trax_main.10:
+	.loc	1 22 72
+	c_ole_s	$zero, $21
+.trax_main.10.d:
+	bc1t	.trax_main.12.d
+	.loc	1 32 18
+	c_olt_s	$f22, $zero
 .trax_main.11:
-	.loc	1 26 76
-	mul_s	$f30, $7, $f22
-	.loc	1 27 73
-	FPMIN	$f30, $f28, $f30
-	.loc	1 32 39
-	c_ole_s	$f30, $f23
-	bc1f	.trax_main.14
-	c_olt_s	$19, $zero
+	move	$17, $4
+	move	$18, $3
+	.loc	1 22 72
+	j	.trax_main.29
+	move	$f29, $f19
+.trax_main.12:
+	.loc	1 32 18
+	c_olt_s	$f22, $zero
+.trax_main.12.d:
+	bc1t	.trax_main.21
+	.loc	1 25 44
+	mul_s	$21, $f6, $20
 .trax_main.13:
-	move	$f10, $f3
-	movt	$f10, $f2, $fcc0
-	c_olt_s	$zero, $f29
-	move	$16, $f3
-	movt	$16, $f2, $fcc0
-	.loc	1 34 32
-	mul_s	$16, $f10, $16
-	move	$f10, $f1
-	.loc	1 34 41
-	j	.trax_main.25
-	move	$19, $f1
-.trax_main.14:
-	mul_s	$f28, $6, $f22
-	mul_s	$f30, $7, $f22
-	FPMIN	$f29, $f28, $f30
-	.loc	1 35 34
-	c_ole_s	$f29, $17
-	bc1f	.trax_main.16
-	c_olt_s	$19, $zero
-.trax_main.15:
-	move	$f10, $f3
-	movt	$f10, $f2, $fcc0
-	c_olt_s	$zero, $16
-	move	$f25, $f3
-	movt	$f25, $f2, $fcc0
-	.loc	1 37 38
-	mul_s	$19, $f10, $f25
-	move	$f10, $f1
-	.loc	1 37 41
-	j	.trax_main.25
-	move	$16, $f1
-.trax_main.16:
-	c_olt_s	$19, $zero
-	move	$16, $f3
-	movt	$16, $f2, $fcc0
-	c_olt_s	$zero, $f10
-	move	$f10, $f3
-	movt	$f10, $f2, $fcc0
-	.loc	1 40 44
-	mul_s	$f10, $16, $f10
-	move	$16, $f1
-	j	.trax_main.25
-	move	$19, $f1
-.trax_main.17:
-	mul_s	$f23, $5, $18
-	mul_s	$f25, $4, $18
-	mul_s	$f24, $2, $17
-	mul_s	$f26, $3, $17
+	.loc	1 25 76
+	mul_s	$20, $f5, $20
+	.loc	1 26 44
+	mul_s	$22, $f3, $19
+	.loc	1 26 76
+	mul_s	$19, $f2, $19
 	.loc	1 28 33
-	FPMAX	$f21, $f23, $f25
+	FPMIN	$20, $21, $20
 	.loc	1 28 53
-	FPMAX	$20, $f24, $f26
-	.loc	1 43 27
-	c_ole_s	$f21, $20
-	bc1f	.trax_main.22
-	mul_s	$f27, $6, $f22
-.trax_main.19:
-	mul_s	$f30, $7, $f22
+	FPMIN	$19, $22, $19
+	.loc	1 33 27
+	c_ole_s	$19, $20
+	bc1f	.trax_main.18
+	.loc	1 27 44
+	mul_s	$21, $f1, $18
+.trax_main.15:
+	.loc	1 27 76
+	mul_s	$22, $f4, $18
 	.loc	1 28 73
-	FPMAX	$f28, $f27, $f30
-	.loc	1 43 39
-	c_ole_s	$f21, $f28
-	bc1f	.trax_main.22
-	c_olt_s	$19, $zero
-.trax_main.21:
-	move	$f10, $f3
-	movt	$f10, $f2, $fcc0
+	FPMIN	$21, $21, $22
+	.loc	1 33 39
+	c_ole_s	$21, $20
+	bc1f	.trax_main.18
+	c_olt_s	$f22, $zero
+.trax_main.17:
+	move	$18, $f12
+	movt	$18, $f11, $fcc0
+	c_olt_s	$zero, $17
+	move	$17, $f12
+	movt	$17, $f11, $fcc0
+	.loc	1 35 32
+	mul_s	$f29, $18, $17
+	move	$17, $f10
+	.loc	1 35 41
+	j	.trax_main.29
+	move	$18, $f10
+.trax_main.18:
+	mul_s	$17, $f1, $18
+	mul_s	$18, $f4, $18
+	FPMIN	$17, $17, $18
+	.loc	1 36 34
+	c_ole_s	$17, $19
+	bc1f	.trax_main.20
+	c_olt_s	$f22, $zero
+.trax_main.19:
+	move	$17, $f12
+	movt	$17, $f11, $fcc0
+	c_olt_s	$zero, $f20
+	move	$18, $f12
+	movt	$18, $f11, $fcc0
+	.loc	1 38 38
+	mul_s	$18, $17, $18
+	move	$17, $f10
+	.loc	1 38 41
+	j	.trax_main.29
+	move	$f29, $f10
+.trax_main.20:
+	c_olt_s	$f22, $zero
+	move	$17, $f12
+	movt	$17, $f11, $fcc0
 	c_olt_s	$zero, $f29
-	move	$16, $f2
-	movt	$16, $f3, $fcc0
-	.loc	1 45 32
-	mul_s	$16, $f10, $16
-	move	$f10, $f1
-	.loc	1 45 41
-	j	.trax_main.25
-	move	$19, $f1
-.trax_main.22:
-	mul_s	$f31, $6, $f22
-	mul_s	$17, $7, $f22
-	FPMAX	$17, $f31, $17
-	.loc	1 46 34
-	c_ole_s	$20, $17
-	bc1f	.trax_main.24
-	c_olt_s	$19, $zero
+	move	$18, $f12
+	movt	$18, $f11, $fcc0
+	.loc	1 41 44
+	mul_s	$17, $17, $18
+	move	$18, $f10
+	j	.trax_main.29
+	move	$f29, $f10
+.trax_main.21:
+	mul_s	$21, $f6, $20
+	mul_s	$20, $f5, $20
+	mul_s	$22, $f3, $19
+	mul_s	$19, $f2, $19
+	.loc	1 29 33
+	FPMAX	$20, $21, $20
+	.loc	1 29 53
+	FPMAX	$19, $22, $19
+	.loc	1 44 27
+	c_ole_s	$20, $19
+	bc1f	.trax_main.26
+	mul_s	$21, $f1, $18
 .trax_main.23:
-	move	$f10, $f3
-	movt	$f10, $f2, $fcc0
-	c_olt_s	$zero, $16
-	move	$16, $f2
-	movt	$16, $f3, $fcc0
-	.loc	1 48 38
-	mul_s	$19, $f10, $16
-	move	$f10, $f1
-	.loc	1 48 41
-	j	.trax_main.25
-	move	$16, $f1
-.trax_main.24:
-	c_olt_s	$19, $zero
-	move	$16, $f3
-	movt	$16, $f2, $fcc0
-	c_olt_s	$zero, $f10
-	move	$f10, $f2
-	movt	$f10, $f3, $fcc0
-	.loc	1 51 44
-	mul_s	$f10, $16, $f10
-	move	$16, $f1
-	move	$19, $f1
+	mul_s	$22, $f4, $18
+	.loc	1 29 73
+	FPMAX	$21, $21, $22
+	.loc	1 44 39
+	c_ole_s	$20, $21
+	bc1f	.trax_main.26
+	c_olt_s	$f22, $zero
 .trax_main.25:
-	mul	$9, $9, $f0
-	.loc	4 65 22
-	addu	$9, $27, $9
-	.loc	4 66 20
-	STORE	$9, $16, 0
-	.loc	4 67 20
-	STORE	$9, $19, 1
-	.loc	4 68 20
-	STORE	$9, $f10, 2
+	move	$18, $f12
+	movt	$18, $f11, $fcc0
+	c_olt_s	$zero, $17
+	move	$17, $f11
+	movt	$17, $f12, $fcc0
+	.loc	1 46 32
+	mul_s	$f29, $18, $17
+	move	$17, $f10
+	.loc	1 46 41
+	j	.trax_main.29
+	move	$18, $f10
+.trax_main.26:
+	mul_s	$17, $f1, $18
+	mul_s	$18, $f4, $18
+	FPMAX	$17, $17, $18
+	.loc	1 47 34
+	c_ole_s	$19, $17
+	bc1f	.trax_main.28
+	c_olt_s	$f22, $zero
+.trax_main.27:
+	move	$17, $f12
+	movt	$17, $f11, $fcc0
+	c_olt_s	$zero, $f20
+	move	$18, $f11
+	movt	$18, $f12, $fcc0
+	.loc	1 49 38
+	mul_s	$18, $17, $18
+	move	$17, $f10
+	.loc	1 49 41
+	j	.trax_main.29
+	move	$f29, $f10
+.trax_main.28:
+	c_olt_s	$f22, $zero
+	move	$17, $f12
+	movt	$17, $f11, $fcc0
+	c_olt_s	$zero, $f29
+	move	$18, $f11
+	movt	$18, $f12, $fcc0
+	.loc	1 52 44
+	mul_s	$17, $17, $18
+	move	$18, $f10
+	move	$f29, $f10
+.trax_main.29:
+	mul	$9, $9, $f9
+	.loc	4 58 22
+	addu	$9, $5, $9
+	.loc	4 59 20
+	STORE	$9, $f29, 0
+	.loc	4 60 20
+	STORE	$9, $18, 1
+	.loc	4 61 20
+	STORE	$9, $17, 2
 	.loc	1 16 69
 	ATOMIC_INC	$9, $zero
 	.loc	1 16 47
-	slt	$f10, $9, $1
-	bnez	$f10, .trax_main.3.d
+	slt	$f29, $9, $7
+	bnez	$f29, .trax_main.3.d
 	.loc	1 17 46
 	div	$zero, $9, $8
-.trax_main.28:
+.trax_main.32:
 	.loc	1 16 47
 	jr	$ra
 	nop

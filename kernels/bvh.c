@@ -13,15 +13,16 @@ void trax_main(void)
     struct camera cam = camera_load(GetCamera());
     struct scene s = scene_load(true);
     for (int pix = atomicinc(0); pix < xres * yres; pix = atomicinc(0)) {
-        struct ray r = camera_ray(cam, pix % xres, pix / xres, inv_w, inv_h);
+        int x = pix % xres, y = pix / xres;
+        struct ray r = camera_ray(cam, x, y, inv_w, inv_h);
         struct hit h = scene_closest(&s, r);
         struct vec3 c = background();
         if (h.tri >= 0) {
-            struct vec3 p = ray_at(r, h.t);
             struct vec3 n = face_forward(tri_normal(h.tri), r.dir);
-            float shade = 0.2f + 0.8f * lambert(&s, p, n);
+            float shade = 0.2f + 0.8f * lambert(&s, r, h, n);
             c = v3_scale(material_kd(tri_material(h.tri)), shade);
         }
         write_pixel(fb, pix, v3_clamp01(c));
+        id_buffer_write(cam, x, y, inv_w, inv_h, pix, h);
     }
 }

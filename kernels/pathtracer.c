@@ -31,7 +31,7 @@ static struct vec3 cosine_direction(struct vec3 n, struct rng *g)
         y = 2.0f * NEXT_RANDOM(g) - 1.0f;
         d = x * x + y * y;
     } while (d >= 1.0f);
-    float z = sqrtf(1.0f - d);
+    float z = trax_sqrt(1.0f - d);
     /* an orthonormal basis (t, b, n) */
     struct vec3 a = fabsf(n.x) > 0.5f ? v3(0.0f, 1.0f, 0.0f) : v3(1.0f, 0.0f, 0.0f);
     struct vec3 t = v3_normalize(v3_cross(a, n));
@@ -47,12 +47,18 @@ void trax_main(void)
     struct camera cam = camera_load(GetCamera());
     struct scene s = scene_load(true);
     struct vec3 sky = background();
+    float inv_samples = trax_rcp((float)samples);
     for (int pix = atomicinc(0); pix < xres * yres; pix = atomicinc(0)) {
+        int x = pix % xres, y = pix / xres;
+#ifdef TRAX_ID_BUFFER
+        /* the id buffer holds the hit of the pixel-centre ray, as the reference's */
+        id_buffer_write(cam, x, y, inv_w, inv_h, pix, scene_closest(&s, camera_ray(cam, x, y, inv_w, inv_h)));
+#endif
         struct vec3 sum = v3(0.0f, 0.0f, 0.0f);
         for (int k = 0; k < samples; k++) {
             struct rng g = rng_seed(pix, k);
             float jx = NEXT_RANDOM(&g), jy = NEXT_RANDOM(&g);
-            struct ray r = camera_ray_jittered(cam, pix % xres, pix / xres, jx, jy, inv_w, inv_h);
+            struct ray r = camera_ray_jittered(cam, x, y, jx, jy, inv_w, inv_h);
             struct vec3 throughput = v3(1.0f, 1.0f, 1.0f);
             struct vec3 radiance = v3(0.0f, 0.0f, 0.0f);
             for (int bounce = 0; bounce < depth; bounce++) {
@@ -61,16 +67,15 @@ void trax_main(void)
                     radiance = v3_add(radiance, v3_mul(throughput, sky));
                     break;
                 }
-                struct vec3 p = ray_at(r, h.t);
                 struct vec3 n = face_forward(tri_normal(h.tri), r.dir);
                 struct vec3 kd = material_kd(tri_material(h.tri));
-                radiance = v3_add(radiance, v3_scale(v3_mul(throughput, kd), lambert(&s, p, n)));
+                radiance = v3_add(radiance, v3_scale(v3_mul(throughput, kd), lambert(&s, r, h, n)));
                 throughput = v3_mul(throughput, kd);
-                r.org = offset_origin(p, n);
+                r.org = spawn_origin(r, h, n);
                 r.dir = cosine_direction(n, &g);
             }
             sum = v3_add(sum, radiance);
         }
-        write_pixel(fb, pix, v3_clamp01(v3_scale(sum, 1.0f / (float)samples)));
+        write_pixel(fb, pix, v3_clamp01(v3_scale(sum, inv_samples)));
     }
 }

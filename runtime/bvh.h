@@ -6,7 +6,8 @@
  *
  * bvh_closest visits the nearer child first, keeps the other with its entry distance, and skips
  * every subtree whose entry distance is past the closest hit found so far. bvh_any (shadow rays)
- * stops at the first hit.
+ * stops at the first hit. Both reject rays box.h does not accept (box_accepts_ray) up front, and
+ * use triangle.h's closest-hit and shadow tests respectively.
  */
 #ifndef TRAX_BVH_H
 #define TRAX_BVH_H
@@ -26,7 +27,7 @@ static inline void bvh_closest(struct ray r, int bvh, float eps, struct hit *h)
     float stack_t[TRAX_BVH_STACK];
     int sp = 0;
     int node = 0;
-    if (box_entry(r, inv, bvh, h->t) >= NO_HIT)
+    if (!box_accepts_ray(r, eps, h->t) || box_entry(r, inv, bvh, h->t) >= NO_HIT)
         return;
     for (;;) {
         int addr = bvh + 8 * node;
@@ -75,7 +76,7 @@ static inline bool bvh_any(struct ray r, int bvh, float eps, float t_max)
     int stack[TRAX_BVH_STACK];
     int sp = 0;
     int node = 0;
-    if (box_entry(r, inv, bvh, t_max) >= NO_HIT)
+    if (!box_accepts_ray(r, eps, t_max) || box_entry(r, inv, bvh, t_max) >= NO_HIT)
         return false;
     for (;;) {
         int addr = bvh + 8 * node;
@@ -95,7 +96,7 @@ static inline bool bvh_any(struct ray r, int bvh, float eps, float t_max)
             }
         } else {
             for (int i = 0; i < count; i++) {
-                if (tri_intersect(r, &f, child + 11 * i, t_max, eps) < NO_HIT)
+                if (tri_intersect_shadow(r, &f, child + 11 * i, t_max, eps) < NO_HIT)
                     return true;
             }
         }

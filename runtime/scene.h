@@ -36,33 +36,45 @@ static inline struct hit scene_closest(const struct scene *s, struct ray r)
     return h;
 }
 
-/* Whether anything lies strictly between the origin and t_max. */
+/* Whether anything lies strictly between the origin and t_max (triangle.h's shadow test). */
 static inline bool scene_occluded(const struct scene *s, struct ray r, float t_max)
 {
     if (s->use_bvh)
         return bvh_any(r, s->bvh, 0.0f, t_max);
     struct ray_frame f = ray_frame_make(r);
     for (int i = 0; i < s->ntris; i++) {
-        if (tri_intersect(r, &f, s->tris + 11 * i, t_max, 0.0f) < NO_HIT)
+        if (tri_intersect_shadow(r, &f, s->tris + 11 * i, t_max, 0.0f) < NO_HIT)
             return true;
     }
     return false;
 }
 
-/* Diffuse reflection of the point light at p (unit normal n facing the viewer): max(0, n.l)
- * when nothing lies between p and the light, else 0. */
-static inline float lambert(const struct scene *s, struct vec3 p, struct vec3 n)
+/* A shadow ray from `origin` to the point `light`: unit direction, and the distance as t_max. */
+struct shadow_ray {
+    struct ray r;
+    float dist;
+};
+
+static inline struct shadow_ray shadow_ray_to(struct vec3 origin, struct vec3 light)
 {
-    struct vec3 to = v3_sub(light_position(), p);
-    float dist = v3_length(to);
-    struct vec3 l = v3_scale(to, 1.0f / dist);
-    float ndl = v3_dot(n, l);
+    struct shadow_ray s;
+    struct vec3 to = v3_sub(light, origin);
+    s.dist = v3_length(to);
+    s.r.org = origin;
+    s.r.dir = v3_scale(to, trax_rcp(s.dist));
+    return s;
+}
+
+/* Diffuse reflection of the point light at hit `h` of ray `r` (unit normal n facing the
+ * viewer): max(0, n.l) when nothing lies between the surface and the light, else 0. The shadow
+ * ray starts at spawn_origin (shade.h) and l points from there to the light. */
+static inline float lambert(const struct scene *s, struct ray r, struct hit h, struct vec3 n)
+{
+    struct shadow_ray sr = shadow_ray_to(spawn_origin(r, h, n), light_position());
+    float ndl = v3_dot(n, sr.r.dir);
     if (ndl <= 0.0f)
         return 0.0f;
-    struct ray sr;
-    sr.org = offset_origin(p, n);
-    sr.dir = l;
-    return scene_occluded(s, sr, dist) ? 0.0f : ndl;
+    return scene_occluded(s, sr.r, sr.dist) ? 0.0f : ndl;
 }
 
 #endif

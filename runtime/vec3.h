@@ -4,6 +4,7 @@
 #define TRAX_VEC3_H
 
 #include "trax.h"
+#include "fmath.h"
 
 struct vec3 {
     float x, y, z;
@@ -36,19 +37,11 @@ static inline struct vec3 v3_madd(struct vec3 a, struct vec3 b, float s)
     return v3(a.x + b.x * s, a.y + b.y * s, a.z + b.z * s);
 }
 
-/* Unit vector. With TRAX_EXACT_NORMALIZE the length is sqrtf + a divide instead of TRaX's
- * inverse-square-root unit (the same on traxsim, which computes FPINVSQRT exactly; different
- * on hardware with an approximate unit). */
-static inline struct vec3 v3_normalize(struct vec3 a)
-{
-#ifdef TRAX_EXACT_NORMALIZE
-    return v3_scale(a, 1.0f / sqrtf(v3_dot(a, a)));
-#else
-    return v3_scale(a, invsqrt(v3_dot(a, a)));
-#endif
-}
+/* Unit vector: a times the inverse square root of a.a (FPINVSQRT; refined with
+ * TRAX_RCP_REFINE, fmath.h). */
+static inline struct vec3 v3_normalize(struct vec3 a) { return v3_scale(a, trax_rsqrt(v3_dot(a, a))); }
 
-static inline float v3_length(struct vec3 a) { return sqrtf(v3_dot(a, a)); }
+static inline float v3_length(struct vec3 a) { return trax_sqrt(v3_dot(a, a)); }
 
 /* Each component clamped to [0, 1] (simtrax writes framebuffer values unclamped). */
 static inline struct vec3 v3_clamp01(struct vec3 a)

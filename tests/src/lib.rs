@@ -1,4 +1,7 @@
 //! Shared test helpers: compile kernel source with traxcc, run the assembly on traxsim.
+//! [`hardcase`]: the hard cases of issue 7 on traxsim and their host specification.
+
+pub mod hardcase;
 
 use std::path::{Path, PathBuf};
 use traxcc::codegen::{self, CodegenOptions, MapPositions};
@@ -35,6 +38,31 @@ pub fn compile_products(name: &str, src: &str, level: OptLevel) -> Result<codege
 /// Compile `src` to TRaX assembly at `level`.
 pub fn compile(name: &str, src: &str, level: OptLevel) -> Result<String, String> {
     compile_products(name, src, level).map(|p| p.asm)
+}
+
+/// Compile a file of the repository at -O2 with `-D` switches (`NAME` or `NAME=VALUE`), as
+/// `traxcc FILE -DNAME ...` does.
+pub fn compile_with_defines(path: &Path, defines: &[&str]) -> Result<String, String> {
+    let src = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut pp = pp_options();
+    pp.defines = defines
+        .iter()
+        .map(|d| match d.split_once('=') {
+            Some((n, v)) => traxcc::pp::Define::Def(n.to_string(), Some(v.to_string())),
+            None => traxcc::pp::Define::Def(d.to_string(), None),
+        })
+        .collect();
+    let mut s = Session::new(pp);
+    let name = path.display().to_string();
+    let main = s.add_source(&name, &src).ok_or("cannot add source")?;
+    let m = s.clif(main);
+    if s.failed() {
+        return Err(render::to_string(&s.diags, &s.sm, render::Style::Short));
+    }
+    let m = m.ok_or("no module")?;
+    let opts = CodegenOptions { opt: OptLevel::O2, ..Default::default() };
+    let mut t = Timings::default();
+    Ok(codegen::run(m, &opts, &MapPositions(&s.sm), &mut t).asm)
 }
 
 /// Compile a file of the repository.

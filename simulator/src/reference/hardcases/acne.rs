@@ -224,6 +224,8 @@ pub fn score(trials: &[AcneTrial], m: &ShadowMethod) -> AcneScore {
 
 /// Words per trial in the shadow-ray buffer.
 pub const TRIAL_WORDS: usize = 9;
+/// Words per trial of the spawn record (the shadow ray's origin and t_max).
+pub const SPAWN_WORDS: usize = 4;
 
 /// Trials laid out as a traxsim memory image.
 #[derive(Clone, Debug)]
@@ -234,14 +236,18 @@ pub struct AcneImage {
     pub trials_at: u32,
     /// First result word.
     pub results_at: u32,
+    /// First spawn-record word.
+    pub spawn_at: u32,
 }
 
 /// Trials that share their surface ([`shared_surface_trials`]) as a memory image with a
 /// *shadow-ray buffer* in the heap: word END = n; trial i at END + 1 + 9i (camera origin,
 /// camera direction, light: floats); result i at END + 1 + 9n + i, which a kernel sets to 1 if
 /// its shadow ray from the camera ray's hit is blocked and 0 if the light is visible (the image
-/// holds −2 = not written). The occluders are left out (they would hide the surface from the
-/// camera). The kernel's spawn method is what is measured.
+/// holds −2 = not written; kernels/hardcases/acne.c writes 3 when its camera ray misses); and a
+/// spawn record at END + 1 + 10n + 4i where the kernel may leave its shadow ray's origin and
+/// t_max (floats), for comparing it with the host bit for bit. The occluders are left out (they
+/// would hide the surface from the camera). The kernel's spawn method is what is measured.
 pub fn image(trials: &[AcneTrial]) -> Result<AcneImage, SceneError> {
     let first = trials.first().ok_or_else(|| SceneError::Options("no acne trials".into()))?;
     if trials.iter().any(|t| t.tris != first.tris) {
@@ -249,7 +255,7 @@ pub fn image(trials: &[AcneTrial]) -> Result<AcneImage, SceneError> {
     }
     let n = trials.len();
     let case = TriCase { name: String::new(), family: Family::OnSurface, set: "", tris: first.tris.clone(), rays: vec![] };
-    let opts = SceneOptions { width: 1, height: 1, heap_words: (1 + (TRIAL_WORDS + 1) * n) as u32, ..SceneOptions::default() };
+    let opts = SceneOptions { width: 1, height: 1, heap_words: (1 + (TRIAL_WORDS + 1 + SPAWN_WORDS) * n) as u32, ..SceneOptions::default() };
     let (mut image, _) = build_image_from_mesh(&opts, case.mesh())?;
     let end = image.end as usize;
     let (at, res) = (end + 1, end + 1 + TRIAL_WORDS * n);
@@ -261,7 +267,7 @@ pub fn image(trials: &[AcneTrial]) -> Result<AcneImage, SceneError> {
         }
         w[res + i] = UNWRITTEN;
     }
-    Ok(AcneImage { image, trials_at: at as u32, results_at: res as u32 })
+    Ok(AcneImage { image, trials_at: at as u32, results_at: res as u32, spawn_at: (res + n) as u32 })
 }
 
 /// Score what a kernel left in final memory: blocked shadow rays are self-hits (the image has
