@@ -14,6 +14,8 @@ pub struct CodegenOptions {
     pub opt: OptLevel,
     /// Unit latencies from `--config-file` (default: simtrax's default.config).
     pub latencies: Latencies,
+    /// Also print the intermediate stages (`clif_opt`, `vcode`); otherwise they are empty.
+    pub intermediate_text: bool,
 }
 
 /// What the back half produced.
@@ -42,8 +44,8 @@ impl SourcePositions for MapPositions<'_> {
 /// Optimise and compile `m`.
 pub fn run(mut m: Module, opts: &CodegenOptions, pos: &dyn SourcePositions, t: &mut Timings) -> Products {
     opt::optimize(&mut m, opts.opt, t);
-    let clif_opt = opt::print(&m);
-    let bopts = backend::Options { optimize: opts.opt != OptLevel::O0, latencies: opts.latencies.clone() };
+    let clif_opt = if opts.intermediate_text { opt::print(&m) } else { String::new() };
+    let bopts = backend::Options { optimize: opts.opt != OptLevel::O0, latencies: opts.latencies.clone(), vcode_text: opts.intermediate_text };
     let out = backend::compile(&m, &bopts, pos, t);
     Products { clif_opt, vcode: out.vcode, asm: out.asm }
 }

@@ -167,8 +167,11 @@ impl Session {
                 Some(sema::hir_print::print(&p))
             }
             Stage::Clif => self.clif(main).map(|m| m.to_string()),
-            Stage::ClifOpt => self.backend(main).map(|p| p.clif_opt),
-            Stage::Vcode => self.backend(main).map(|p| p.vcode),
+            Stage::ClifOpt | Stage::Vcode => {
+                self.codegen.intermediate_text = true;
+                let p = self.backend(main);
+                p.map(|p| if stage == Stage::Vcode { p.vcode } else { p.clif_opt })
+            }
             Stage::Asm => self.backend(main).map(|p| p.asm),
         }
     }

@@ -155,7 +155,7 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
             Err(e) => return usage_error(&format!("config file `{}`: {e}", p.display())),
         },
     };
-    let codegen = traxcc::codegen::CodegenOptions { opt, latencies };
+    let codegen = traxcc::codegen::CodegenOptions { opt, latencies, intermediate_text: false };
     let mut out = String::new();
     let mut failed = false;
     let mut sessions = vec![];

@@ -30,7 +30,7 @@ pub fn compile_products(name: &str, src: &str, level: OptLevel) -> Result<codege
         return Err(render::to_string(&s.diags, &s.sm, render::Style::Short));
     }
     let m = m.ok_or("no module")?;
-    let opts = CodegenOptions { opt: level, ..Default::default() };
+    let opts = CodegenOptions { opt: level, intermediate_text: true, ..Default::default() };
     let mut t = Timings::default();
     Ok(codegen::run(m, &opts, &MapPositions(&s.sm), &mut t))
 }

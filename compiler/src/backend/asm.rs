@@ -84,6 +84,8 @@ pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String
     s.push_str(&preamble::register_declarations());
     s.push_str(&preamble::startup(stack_top));
     let mut files: HashMap<String, u32> = HashMap::new();
+    // Many instructions share a position; resolving one through the source map is not free.
+    let mut cache: HashMap<u32, Option<(String, u32, u32)>> = HashMap::new();
     let mut file_lines = String::new();
     let mut body = String::new();
     for f in funcs {
@@ -95,7 +97,8 @@ pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String
             let _ = writeln!(body, "{}", Stmt::Label(b.label.clone()));
             for i in &b.insts {
                 if i.loc != 0
-                    && let Some((file, line, col)) = pos.position(i.loc) {
+                    && let Some((file, line, col)) = cache.entry(i.loc).or_insert_with(|| pos.position(i.loc)).clone()
+                {
                         let next = files.len() as u32 + 1;
                         let n = *files.entry(file.clone()).or_insert_with(|| {
                             let _ = writeln!(file_lines, "{}", Stmt::File { num: Some(next), name: file.clone() });

@@ -19,7 +19,8 @@
 //! it must preserve.
 
 use super::emit::{PBlock, PFunc, PInst, POp};
-use super::finish::{depends, is_control, mem_kind, successors, MemKind};
+use super::finish::{depends, is_control, label_map, mem_kind, successors, MemKind};
+use std::collections::{HashMap, HashSet};
 use trax_isa::opcode::{Flow, Opcode};
 use trax_isa::regs::abi;
 use trax_isa::syntax::Expr;
@@ -68,7 +69,8 @@ fn call_clobbers() -> Regs {
 fn live_in(f: &PFunc) -> Vec<Regs> {
     let ret = live_at_return(f);
     let n = f.blocks.len();
-    let succs: Vec<Vec<usize>> = (0..n).map(|k| successors(f, k)).collect();
+    let labels = label_map(f);
+    let succs: Vec<Vec<usize>> = (0..n).map(|k| successors(f, k, &labels)).collect();
     let mut live = vec![0 as Regs; n];
     let mut changed = true;
     while changed {
@@ -101,12 +103,9 @@ fn speculable(i: &PInst) -> bool {
     !is_control(i) && i.op != Opcode::Nop && mem_kind(i.op) == MemKind::None
 }
 
-fn label_index(f: &PFunc, label: &str) -> Option<usize> {
-    f.blocks.iter().position(|b| b.label == label)
-}
-
-fn is_target(f: &PFunc, label: &str) -> bool {
-    f.blocks.iter().any(|b| b.insts.iter().any(|i| i.target() == Some(label)))
+/// Every label some instruction branches to.
+fn targets(f: &PFunc) -> HashSet<String> {
+    f.blocks.iter().flat_map(|b| b.insts.iter().filter_map(|i| i.target().map(str::to_string))).collect()
 }
 
 /// Branches over a jump: `bcc A; nop` falling into `B: [X;] j C; nop` with `A` right after
@@ -114,8 +113,9 @@ fn is_target(f: &PFunc, label: &str) -> bool {
 /// may run on the way to `A` (its results are dead there). This is the shape of an early exit
 /// that passes a value (`if (miss) return NO_HIT;` after inlining): the exit path loses a jump
 /// and two delay slots.
-fn branch_over_jump(f: &mut PFunc, live: &[Regs], labels: &[String]) {
-    let live_at = |l: &str| labels.iter().position(|x| x == l).map(|k| live[k]).unwrap_or(Regs::MAX);
+fn branch_over_jump(f: &mut PFunc, live: &HashMap<String, Regs>) {
+    let live_at = |l: &str| live.get(l).copied().unwrap_or(Regs::MAX);
+    let referenced = targets(f);
     let mut k = 0;
     while k + 2 < f.blocks.len() {
         let n = f.blocks[k].insts.len();
@@ -132,7 +132,7 @@ fn branch_over_jump(f: &mut PFunc, live: &[Regs], labels: &[String]) {
         if let (true, Some(x)) = (ok, shape) {
             let a_live = live_at(&f.blocks[k + 2].label);
             let dead = x.as_ref().is_none_or(|x| bits(&x.defs()) & a_live == 0);
-            if dead && !is_target(f, &f.blocks[k + 1].label) {
+            if dead && !referenced.contains(&f.blocks[k + 1].label) {
                 let c = f.blocks[k + 1].insts[x.is_some() as usize].target().map(str::to_string);
                 if let Some(c) = c {
                     let br = &mut f.blocks[k].insts[n - 2];
@@ -152,17 +152,15 @@ fn branch_over_jump(f: &mut PFunc, live: &[Regs], labels: &[String]) {
 
 /// Fill every delay slot of `f` that can be filled.
 pub fn fill_delay_slots(f: &mut PFunc) {
-    let live = live_in(f);
-    let labels: Vec<String> = f.blocks.iter().map(|b| b.label.clone()).collect();
-    branch_over_jump(f, &live, &labels);
-    // Block indices shift when a target is split; map the original index to the live set.
-    let live_of = |_f: &PFunc, label: &str, orig: &[String]| -> Regs {
-        orig.iter().position(|l| l == label).map(|k| live[k]).unwrap_or(Regs::MAX)
-    };
-    // Indices of `live` are those of the blocks before `branch_over_jump` removed any.
-    let orig = labels;
-    let mut k = 0;
-    while k < f.blocks.len() {
+    let live: HashMap<String, Regs> = f.blocks.iter().map(|b| b.label.clone()).zip(live_in(f)).collect();
+    branch_over_jump(f, &live);
+    let live_of = |label: &str| -> Regs { live.get(label).copied().unwrap_or(Regs::MAX) };
+    let mut referenced = targets(f);
+    let index = label_map(f);
+    // Targets whose first instruction was copied into a slot: split after it at the end (so
+    // block indices stay put meanwhile), and keep that instruction where it is until then.
+    let mut splits: HashMap<usize, String> = HashMap::new();
+    for k in 0..f.blocks.len() {
         let mut i = 0;
         while i < f.blocks[k].insts.len() {
             let insts = &f.blocks[k].insts;
@@ -172,7 +170,7 @@ pub fn fill_delay_slots(f: &mut PFunc) {
                 continue;
             }
             // 1. from before
-            if let Some(c) = candidate(&f.blocks[k].insts, i) {
+            if let Some(c) = candidate(&f.blocks[k].insts, i, splits.contains_key(&k)) {
                 let inst = f.blocks[k].insts.remove(c);
                 f.blocks[k].insts[i] = inst;
                 continue;
@@ -184,37 +182,49 @@ pub fn fill_delay_slots(f: &mut PFunc) {
             // 2. from the fall-through block
             if conditional && last && k + 1 < f.blocks.len() {
                 let next = &f.blocks[k + 1];
-                let t_live = target.as_deref().map(|t| live_of(f, t, &orig)).unwrap_or(Regs::MAX);
+                let t_live = target.as_deref().map(live_of).unwrap_or(Regs::MAX);
                 if let Some(x) = next.insts.first()
-                    && speculable(x) && !is_target(f, &next.label) && bits(&x.defs()) & t_live == 0 && next.insts.len() > 1 {
-                        let x = f.blocks[k + 1].insts.remove(0);
-                        f.blocks[k].insts[i + 1] = x;
-                        i += 2;
-                        continue;
-                    }
+                    && speculable(x)
+                    && !referenced.contains(&next.label)
+                    && bits(&x.defs()) & t_live == 0
+                    && next.insts.len() > 1
+                {
+                    let x = f.blocks[k + 1].insts.remove(0);
+                    f.blocks[k].insts[i + 1] = x;
+                    i += 2;
+                    continue;
+                }
             }
             // 3. from the target
-            if let Some(t) = target {
+            if let Some(t) = target.and_then(|l| index.get(&l).copied()) {
                 let fall_live = if conditional {
                     match f.blocks.get(k + 1) {
-                        Some(b) if last => live_of(f, &b.label, &orig),
+                        Some(b) if last => live_of(&b.label),
                         _ => Regs::MAX,
                     }
                 } else {
                     0
                 };
-                fill_from_target(f, k, i, &t, fall_live);
+                if let Some(label) = fill_from_target(f, k, i, t, fall_live, &mut splits) {
+                    referenced.insert(label);
+                }
             }
             i += 2;
         }
-        k += 1;
+    }
+    // Apply the splits, last block first so earlier indices stay valid.
+    let mut splits: Vec<(usize, String)> = splits.into_iter().collect();
+    splits.sort_by(|a, b| b.0.cmp(&a.0));
+    for (t, label) in splits {
+        let rest = f.blocks[t].insts.split_off(1);
+        f.blocks.insert(t + 1, PBlock { label, insts: rest });
     }
 }
 
 /// The latest instruction before the control instruction at `br` that may move into its slot.
-fn candidate(insts: &[PInst], br: usize) -> Option<usize> {
+fn candidate(insts: &[PInst], br: usize, first_pinned: bool) -> Option<usize> {
     let branch = &insts[br];
-    let lo = br.saturating_sub(FILL_WINDOW);
+    let lo = br.saturating_sub(FILL_WINDOW).max(usize::from(first_pinned));
     let mut c = br;
     while c > lo {
         c -= 1;
@@ -237,37 +247,24 @@ fn candidate(insts: &[PInst], br: usize) -> Option<usize> {
     None
 }
 
-/// Fill the slot of the branch at `blocks[k].insts[i]` with a copy of its target's first
-/// instruction (whose results must not be in `fall_live`), and branch to the instruction after
-/// it (a new label splits the target block).
-fn fill_from_target(f: &mut PFunc, k: usize, i: usize, label: &str, fall_live: Regs) {
-    let Some(t) = label_index(f, label) else { return };
-    let Some(first) = f.blocks[t].insts.first().cloned() else { return };
-    // A jump to its own block would split the block holding the jump.
+/// Fill the slot of the branch at `blocks[k].insts[i]` with a copy of the first instruction of
+/// its target block `t` (whose results must not be in `fall_live`), and branch to the
+/// instruction after it: the target is split there when all slots are filled (`splits`).
+/// Returns the new label.
+fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs, splits: &mut HashMap<usize, String>) -> Option<String> {
+    let first = f.blocks[t].insts.first()?.clone();
     // A conditional branch needs an instruction that may run on the other path too; after a
     // `j` (nothing live on an "other path") anything but an effect or a branch will do.
     let movable = speculable(&first) || (fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first));
-    if t == k || !movable {
-        return;
+    // A jump to its own block would split the block holding the jump.
+    if t == k || !movable || first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 || bits(&first.defs()) & fall_live != 0 {
+        return None;
     }
-    if first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 || bits(&first.defs()) & fall_live != 0 {
-        return;
-    }
-    let new_label = format!("{label}.d");
-    let t_after = match label_index(f, &new_label) {
-        Some(x) => x,
-        None => {
-            let rest = f.blocks[t].insts.split_off(1);
-            f.blocks.insert(t + 1, PBlock { label: new_label.clone(), insts: rest });
-            t + 1
-        }
-    };
-    let _ = t_after;
-    // Inserting block `t + 1` shifts block `k` when the target comes first.
-    let k = if t < k { k + 1 } else { k };
+    let new_label = splits.entry(t).or_insert_with(|| format!("{}.d", f.blocks[t].label)).clone();
     let ops = &mut f.blocks[k].insts[i].ops;
     if let Some(POp::Expr(e)) = ops.iter_mut().rev().find(|o| matches!(o, POp::Expr(Expr::Sym(_)))) {
-        *e = Expr::Sym(new_label);
+        *e = Expr::Sym(new_label.clone());
     }
     f.blocks[k].insts[i + 1] = first;
+    Some(new_label)
 }

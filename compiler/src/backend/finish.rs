@@ -183,14 +183,20 @@ fn walk(b: &mut PBlock, mut state: Pending, lat: &Latencies, insert: bool) -> Pe
     state
 }
 
-pub(crate) fn successors(f: &PFunc, k: usize) -> Vec<usize> {
+/// Block index of every label.
+pub(crate) fn label_map(f: &PFunc) -> HashMap<String, usize> {
+    f.blocks.iter().enumerate().map(|(i, b)| (b.label.clone(), i)).collect()
+}
+
+/// The successors of block `k` (`labels` from [`label_map`]).
+pub(crate) fn successors(f: &PFunc, k: usize, labels: &HashMap<String, usize>) -> Vec<usize> {
     let b = &f.blocks[k];
     let mut out = vec![];
     let mut falls = true;
     for (j, inst) in b.insts.iter().enumerate() {
         match inst.op.flow() {
             Flow::Branch | Flow::Jump => {
-                if let Some(t) = inst.target().and_then(|l| f.blocks.iter().position(|x| x.label == l)) {
+                if let Some(&t) = inst.target().and_then(|l| labels.get(l)) {
                     out.push(t);
                 }
                 // An unconditional jump (as the last control instruction) ends fall-through.
@@ -210,6 +216,8 @@ pub(crate) fn successors(f: &PFunc, k: usize) -> Vec<usize> {
 
 fn guard_hazards(f: &mut PFunc, lat: &Latencies) {
     let n = f.blocks.len();
+    let labels = label_map(f);
+    let succs: Vec<Vec<usize>> = (0..n).map(|k| successors(f, k, &labels)).collect();
     let mut entry: Vec<Option<Pending>> = vec![None; n];
     entry[0] = Some(all_pending(lat));
     // Fixed point on block-entry states (values only shrink as cycles pass, so this ends).
@@ -221,9 +229,8 @@ fn guard_hazards(f: &mut PFunc, lat: &Latencies) {
             break;
         }
         let Some(s) = entry[k].clone() else { continue };
-        let mut copy = f.blocks[k].clone();
-        let out = walk(&mut copy, s, lat, false);
-        for t in successors(f, k) {
+        let out = walk(&mut f.blocks[k], s, lat, false);
+        for &t in &succs[k] {
             let changed = match &mut entry[t] {
                 Some(e) => join(e, &out),
                 None => {

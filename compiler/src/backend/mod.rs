@@ -35,11 +35,13 @@ pub struct Options {
     pub optimize: bool,
     /// Unit latencies for the scheduler.
     pub latencies: Latencies,
+    /// Print the VCode of every function into [`Output::vcode`].
+    pub vcode_text: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { optimize: true, latencies: Latencies::default() }
+        Options { optimize: true, latencies: Latencies::default(), vcode_text: true }
     }
 }
 
@@ -98,7 +100,9 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
                 sched::schedule_vcode(&mut v, &opts.latencies)
             });
         }
-        vcode_text.push_str(&v.to_string());
+        if opts.vcode_text {
+            vcode_text.push_str(&v.to_string());
+        }
         let out = t.time("regalloc", || regalloc::allocate(&v));
         let slots = fd.func.sized_stack_slots.values().map(|s| (s.size, 1u32 << s.align_shift)).collect();
         let cx = emit::EmitCtx {

@@ -22,7 +22,7 @@ use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
 use cranelift_codegen::ir::{Block, BlockArg, BlockCall, Function, Inst, InstBuilder, InstructionData, Opcode, Value};
 use cranelift_codegen::entity::SecondaryMap;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 type Uses = SecondaryMap<Value, u32>;
 
@@ -388,23 +388,58 @@ fn speculate(func: &mut Function, cfg: &ControlFlowGraph, t: Inst) -> bool {
     true
 }
 
+/// Blocks a rewrite at branch `t` reads or changes: its block, its targets, their targets, and
+/// the blocks defining the values its edges pass.
+fn footprint(func: &Function, t: Inst, out: &mut HashSet<Block>) {
+    let dfg = &func.dfg;
+    out.extend(func.layout.inst_block(t));
+    for bc in dfg.insts[t].branch_destination(&dfg.jump_tables, &dfg.exception_tables) {
+        let x = bc.block(&dfg.value_lists);
+        out.insert(x);
+        for a in bc.args(&dfg.value_lists) {
+            if let BlockArg::Value(v) = a {
+                match dfg.value_def(dfg.resolve_aliases(v)) {
+                    cranelift_codegen::ir::ValueDef::Result(i, _) => out.extend(func.layout.inst_block(i)),
+                    cranelift_codegen::ir::ValueDef::Param(b, _) => {
+                        out.insert(b);
+                    }
+                    _ => {}
+                }
+            }
+        }
+        if let Some(last) = func.layout.last_inst(x) {
+            for bc2 in dfg.insts[last].branch_destination(&dfg.jump_tables, &dfg.exception_tables) {
+                out.insert(bc2.block(&dfg.value_lists));
+            }
+        }
+    }
+}
+
 /// If-convert `func`.
 ///
-/// Use counts and the CFG are computed once per round; a round stops at the first change
-/// (which may invalidate both) and the next round starts over, so the cost is one linear scan
-/// per rewrite.
+/// Use counts and the CFG are computed once per round. Within a round, a rewrite marks the
+/// blocks it read and changed, and later rewrites in the same round that would look at a
+/// marked block wait for the next round (whose counts are fresh), so stale data is never used.
 pub fn run(func: &mut Function) {
-    const MAX_REWRITES: usize = 10_000;
-    for _ in 0..MAX_REWRITES {
+    const MAX_ROUNDS: usize = 1_000;
+    for _ in 0..MAX_ROUNDS {
         let uses = use_counts(func);
         let cfg = ControlFlowGraph::with_function(func);
         let mut changed = false;
-        let mut progress = false;
+        let mut touched: HashSet<Block> = HashSet::new();
         let blocks: Vec<Block> = func.layout.blocks().collect();
         for b in blocks {
+            if !func.layout.is_block_inserted(b) {
+                continue;
+            }
             let Some(t) = func.layout.last_inst(b) else { continue };
             let op = func.dfg.insts[t].opcode();
             if op != Opcode::Brif && op != Opcode::Jump {
+                continue;
+            }
+            let mut fp = HashSet::new();
+            footprint(func, t, &mut fp);
+            if fp.iter().any(|x| touched.contains(x)) {
                 continue;
             }
             // Follow a chain of trivial blocks in one rewrite (the uses of the blocks' own
@@ -413,23 +448,25 @@ pub fn run(func: &mut Function) {
             while hops < 64 && thread(func, t, &uses) {
                 hops += 1;
             }
-            changed = hops > 0 || known_test(func, t, &uses);
-            if !changed && op == Opcode::Brif {
-                // Rule 2 only removes an edge and keeps every use count: the scan goes on.
-                if same_target(func, t) {
-                    progress = true;
-                    continue;
-                }
-                if speculate(func, &cfg, t) {
+            let mut done = hops > 0 || known_test(func, t, &uses);
+            if !done && op == Opcode::Brif {
+                done = same_target(func, t);
+                if !done && speculate(func, &cfg, t) {
                     same_target(func, t);
-                    changed = true;
+                    done = true;
                 }
             }
-            if changed {
-                break;
+            if done {
+                changed = true;
+                touched.extend(fp);
+                let mut after = HashSet::new();
+                if let Some(t) = func.layout.last_inst(b) {
+                    footprint(func, t, &mut after);
+                }
+                touched.extend(after);
             }
         }
-        if !changed && !progress {
+        if !changed {
             break;
         }
     }

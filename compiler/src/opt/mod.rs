@@ -68,6 +68,18 @@ pub(crate) fn append_block_arg(func: &mut Function, t: cranelift_codegen::ir::In
     dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = new;
 }
 
+/// The optimiser's flags: `opt_level=speed`, and Cranelift's own verifier after each of its
+/// passes only in debug builds (as ours).
+fn flags() -> Flags {
+    use cranelift_codegen::settings::{self, Configurable};
+    let mut b = settings::builder();
+    let verify = if cfg!(debug_assertions) { "true" } else { "false" };
+    if b.set("opt_level", "speed").is_err() || b.set("enable_verifier", verify).is_err() {
+        ice!("opt", "cranelift settings rejected");
+    }
+    Flags::new(b)
+}
+
 fn verify(func: &Function, flags: &Flags, name: &str, pass: &str) {
     if cfg!(debug_assertions)
         && let Err(e) = cranelift_codegen::verify_function(func, flags) {
@@ -103,7 +115,7 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
     if level == OptLevel::O0 {
         return;
     }
-    let flags = lower::flags();
+    let flags = flags();
     t.time("inline", || inline::run(m, level, &flags));
     // Functions inlined everywhere are dead: the backend never compiles them, so neither
     // does the optimiser.

@@ -150,7 +150,10 @@ pub fn gvn(func: &mut Function) {
     let domtree = DominatorTree::with_function(func, &cfg);
     let Some(entry) = func.layout.entry_block() else { return };
     type Key = (Opcode, cranelift_codegen::ir::Type, Vec<Value>, i64);
-    let mut scopes: Vec<HashMap<Key, Value>> = vec![];
+    // One table with an undo log per dominator-tree scope: lookups stay O(1) however deep the
+    // tree is (a long chain of diamonds makes it as deep as the function is long).
+    let mut table: HashMap<Key, Value> = HashMap::new();
+    let mut undo: Vec<Vec<Key>> = vec![];
     enum Step {
         Enter(Block),
         Leave,
@@ -159,12 +162,14 @@ pub fn gvn(func: &mut Function) {
     while let Some(step) = work.pop() {
         let b = match step {
             Step::Leave => {
-                scopes.pop();
+                for k in undo.pop().unwrap_or_default() {
+                    table.remove(&k);
+                }
                 continue;
             }
             Step::Enter(b) => b,
         };
-        scopes.push(HashMap::new());
+        let mut added = vec![];
         let insts: Vec<_> = func.layout.block_insts(b).collect();
         for i in insts {
             let op = func.dfg.insts[i].opcode();
@@ -182,14 +187,16 @@ pub fn gvn(func: &mut Function) {
                 args.sort();
             }
             let key: Key = (op, func.dfg.value_type(r), args, key_imm);
-            if let Some(&v) = scopes.iter().rev().find_map(|s| s.get(&key)) {
+            if let Some(&v) = table.get(&key) {
                 func.dfg.clear_results(i);
                 func.dfg.change_to_alias(r, v);
                 func.layout.remove_inst(i);
-            } else if let Some(top) = scopes.last_mut() {
-                top.insert(key, r);
+            } else {
+                table.insert(key.clone(), r);
+                added.push(key);
             }
         }
+        undo.push(added);
         work.push(Step::Leave);
         let children: Vec<Block> = domtree.children(b).collect();
         for c in children.into_iter().rev() {
