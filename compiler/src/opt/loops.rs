@@ -153,8 +153,23 @@ fn strength_reduce(func: &mut Function, la: &LoopAnalysis, lp: Loop, h: Block, i
             }
         }
     }
-    for (inst, base, k) in cands.into_iter().take(4) {
+    // One new parameter per distinct (base, k): the same `base + i*k` written several times (in
+    // blocks the egraph could not merge across) must become one induction variable, or the
+    // copies would be separate values and everything computed from them duplicated.
+    let mut made: Vec<((Value, i64), Value)> = vec![];
+    for (inst, base, k) in cands {
+        if let Some(&(_, p)) = made.iter().find(|(key, _)| *key == (base, k)) {
+            let a = func.dfg.first_result(inst);
+            func.dfg.clear_results(inst);
+            func.dfg.change_to_alias(a, p);
+            func.layout.remove_inst(inst);
+            continue;
+        }
+        if made.len() >= 4 {
+            break;
+        }
         let p = func.dfg.append_block_param(h, types::I32);
+        made.push(((base, k), p));
         for &(t, e, v, back) in edges {
             let mut cur = FuncCursor::new(func).at_inst(t);
             let val = if back {
