@@ -29,6 +29,66 @@ pub struct RunInfo {
     pub memory_words: u64,
     /// Unit widths from the config (per unit index), for utilisation.
     pub widths: Vec<u32>,
+    /// Instruction-fetch ports per TM (2 per icache bank), for the functional cycle estimate.
+    pub fetch_ports: u32,
+}
+
+/// The functional mode's cycle estimate (docs/traxsim.md): the largest of three lower bounds
+/// on the cycle-level model's count, from the instruction counts alone. Every TM fetches at most
+/// `min(fetch ports, threads)` instructions a cycle, every unit accepts `width` a cycle per TM,
+/// and a thread issues at most one a cycle; the busiest TM and thread do at least the average
+/// share (the functional and the timed run hand out the same work, in a different order). Close
+/// (under 1 % on the kernels) when each TM has enough threads to hide latencies, as on real TRaX
+/// chips; a few % low for one thread per TM, whose dependent instructions wait for operands.
+#[derive(Clone, Debug, Serialize)]
+pub struct CycleEstimate {
+    /// The estimate: the largest bound.
+    pub cycles: u64,
+    /// Instructions (nops included) / (TMs x min(fetch ports, threads per TM)).
+    pub issue_bound: u64,
+    /// The busiest unit class's instructions / (width x TMs).
+    pub unit_bound: u64,
+    /// Instructions / threads.
+    pub thread_bound: u64,
+    /// Which bound decided: `issue`, `unit NAME` or `thread`.
+    pub bound_by: String,
+}
+
+impl CycleEstimate {
+    /// The estimate for a functional run's counts on a chip of `info`'s shape.
+    pub fn new(s: &FunctionalStats, info: &RunInfo) -> CycleEstimate {
+        let (tms_per_l2, tps, l2s) = info.shape;
+        let per_cycle = info.fetch_ports.min(tps).max(1) as u64;
+        let n_tms = (tms_per_l2 as u64 * l2s as u64).max(1);
+        let issue_bound = s.instructions.div_ceil(n_tms * per_cycle);
+        let mut per_unit = vec![0u64; Unit::COUNT];
+        for (i, n) in s.per_opcode.iter().enumerate() {
+            per_unit[OPCODES[i].unit.index()] += n;
+        }
+        let (mut unit_bound, mut unit) = (0, String::new());
+        for u in Unit::ALL {
+            let w = info.widths.get(u.index()).copied().unwrap_or(0);
+            // built-in units (register file, local store, ...) are unlimited
+            if u.config_name().is_none() || w == 0 || w == u32::MAX {
+                continue;
+            }
+            let b = per_unit[u.index()].div_ceil(w as u64 * n_tms);
+            if b > unit_bound {
+                (unit_bound, unit) = (b, unit_name(u));
+            }
+        }
+        let thread_bound = s.instructions.div_ceil((s.per_thread.len() as u64).max(1));
+        let cycles = issue_bound.max(unit_bound).max(thread_bound);
+        // ties name the thread first (one thread per TM: both bounds are its count)
+        let bound_by = if cycles == thread_bound {
+            "thread".into()
+        } else if cycles == issue_bound {
+            "issue".into()
+        } else {
+            format!("unit {unit}")
+        };
+        CycleEstimate { cycles, issue_bound, unit_bound, thread_bound, bound_by }
+    }
 }
 
 /// Instructions issued.
@@ -188,6 +248,8 @@ pub struct Report {
     pub dram: Option<DramReport>,
     /// Global memory image in words.
     pub memory_words: u64,
+    /// Functional mode: the cycle estimate ([`CycleEstimate`]); null in timing mode.
+    pub cycle_estimate: Option<CycleEstimate>,
     /// Host speed.
     pub host: Host,
 }
@@ -240,6 +302,7 @@ impl Report {
             l2: None,
             dram: None,
             memory_words: info.memory_words,
+            cycle_estimate: None,
             host: Host {
                 seconds: info.host_seconds,
                 instructions_per_second: total as f64 / info.host_seconds.max(1e-9),
@@ -320,12 +383,14 @@ impl Report {
                 *by_unit.entry(unit_name(OPCODES[i].unit)).or_default() += n;
             }
         }
-        Report::base(
+        let mut rep = Report::base(
             "functional",
             s.max_thread_instructions,
             info,
             Instructions { issued: s.instructions - nops, nops, by_unit, by_opcode: opcode_map(&s.per_opcode) },
-        )
+        );
+        rep.cycle_estimate = Some(CycleEstimate::new(s, info));
+        rep
     }
 }
 
@@ -349,6 +414,13 @@ impl fmt::Display for Report {
         )?;
         if self.mode == "functional" {
             writeln!(f, "cycles: not modelled (--functional); the longest thread executed {} instructions", self.cycles)?;
+            if let Some(e) = &self.cycle_estimate {
+                writeln!(
+                    f,
+                    "cycle estimate:       {} ({} bound; issue {}, unit {}, thread {}; a lower bound, close with many threads per TM)",
+                    e.cycles, e.bound_by, e.issue_bound, e.unit_bound, e.thread_bound
+                )?;
+            }
         } else {
             writeln!(f, "cycles:               {}", self.cycles)?;
             writeln!(f, "frames per second:    {:.4} at {} MHz", self.fps, self.clock_mhz)?;

@@ -116,6 +116,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         sim_threads,
         memory_words,
         widths: Unit::ALL.iter().map(|u| chip.unit(*u).map(|c| c.width).unwrap_or(0)).collect(),
+        fetch_ports: 2 * args.num_icaches * args.num_icache_banks,
     };
     let t0 = Instant::now();
     let (end, report, profile) = match params {
