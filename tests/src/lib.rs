@@ -1,6 +1,8 @@
 //! Shared test helpers: compile kernel source with traxcc, run the assembly on traxsim.
 //! [`hardcase`]: the hard cases of issue 7 on traxsim and their host specification.
+//! [`bench`]: traxbench (`cargo run --release -p trax-tests --bin traxbench`).
 
+pub mod bench;
 pub mod hardcase;
 
 use std::path::{Path, PathBuf};
