@@ -179,34 +179,41 @@ pub fn fill_delay_slots(f: &mut PFunc) {
             let conditional = op.flow() == Flow::Branch && op != Opcode::J;
             let last = i + 2 == f.blocks[k].insts.len();
             let target = f.blocks[k].insts[i].target().map(str::to_string);
-            // 2. from the fall-through block
-            if conditional && last && k + 1 < f.blocks.len() {
-                let next = &f.blocks[k + 1];
-                let t_live = target.as_deref().map(live_of).unwrap_or(Regs::MAX);
-                if let Some(x) = next.insts.first()
-                    && speculable(x)
-                    && !referenced.contains(&next.label)
-                    && bits(&x.defs()) & t_live == 0
-                    && next.insts.len() > 1
-                {
-                    let x = f.blocks[k + 1].insts.remove(0);
-                    f.blocks[k].insts[i + 1] = x;
-                    i += 2;
-                    continue;
-                }
-            }
-            // 3. from the target
-            if let Some(t) = target.and_then(|l| index.get(&l).copied()) {
-                let fall_live = if conditional {
-                    match f.blocks.get(k + 1) {
-                        Some(b) if last => live_of(&b.label),
-                        _ => Regs::MAX,
+            let t_index = target.as_deref().and_then(|l| index.get(l).copied());
+            // A slot filled from one side helps that side only (the other runs a dead
+            // instruction where it ran a nop), so the likelier side is tried first.
+            let taken_first = conditional && t_index.is_some_and(|t| likely_taken(&f.blocks[k].insts, i, t <= k));
+            for step in if taken_first { [3, 2] } else { [2, 3] } {
+                if step == 2 {
+                    // 2. from the fall-through block
+                    if conditional && last && k + 1 < f.blocks.len() {
+                        let next = &f.blocks[k + 1];
+                        let t_live = target.as_deref().map(live_of).unwrap_or(Regs::MAX);
+                        if let Some(x) = next.insts.first()
+                            && speculable(x)
+                            && !referenced.contains(&next.label)
+                            && bits(&x.defs()) & t_live == 0
+                            && next.insts.len() > 1
+                        {
+                            let x = f.blocks[k + 1].insts.remove(0);
+                            f.blocks[k].insts[i + 1] = x;
+                            break;
+                        }
                     }
-                } else {
-                    0
-                };
-                if let Some(label) = fill_from_target(f, k, i, t, fall_live, &mut splits) {
-                    referenced.insert(label);
+                } else if let Some(t) = t_index {
+                    // 3. from the target
+                    let fall_live = if conditional {
+                        match f.blocks.get(k + 1) {
+                            Some(b) if last => live_of(&b.label),
+                            _ => Regs::MAX,
+                        }
+                    } else {
+                        0
+                    };
+                    if let Some(label) = fill_from_target(f, k, i, t, fall_live, &mut splits) {
+                        referenced.insert(label);
+                        break;
+                    }
                 }
             }
             i += 2;
@@ -214,10 +221,28 @@ pub fn fill_delay_slots(f: &mut PFunc) {
     }
     // Apply the splits, last block first so earlier indices stay valid.
     let mut splits: Vec<(usize, String)> = splits.into_iter().collect();
-    splits.sort_by(|a, b| b.0.cmp(&a.0));
+    splits.sort_by_key(|s| std::cmp::Reverse(s.0));
     for (t, label) in splits {
         let rest = f.blocks[t].insts.split_off(1);
         f.blocks.insert(t + 1, PBlock { label, insts: rest });
+    }
+}
+
+/// Static guess (Ball and Larus's loop and opcode heuristics) that the conditional branch at
+/// `insts[br]` is taken: loops branch back, and operands are seldom equal (so `bne`, and
+/// `bc1f` after `c_eq_s`, usually branch; `beq` and `bc1t` after `c_eq_s` usually do not).
+fn likely_taken(insts: &[PInst], br: usize, backward: bool) -> bool {
+    if backward {
+        return true;
+    }
+    let b = &insts[br];
+    match b.op {
+        Opcode::Bne => !b.uses().contains(&0),
+        Opcode::Bc1f | Opcode::Bc1t => {
+            let cmp = insts[..br].iter().rev().find(|i| i.op.defs_fcc());
+            cmp.is_some_and(|c| matches!(c.op, Opcode::CEqS | Opcode::CUeqS)) == (b.op == Opcode::Bc1f)
+        }
+        _ => false,
     }
 }
 

@@ -16,6 +16,11 @@
 //!    most [`BUDGET`] cheap instructions that cannot trap or touch memory, and jumps on to the
 //!    block the other edge reaches, its instructions move up before the branch; rule 2 then
 //!    applies.
+//!
+//! After the rounds, **correlated tests** ([`correlated`]): an edge into a block that only
+//! branches on a condition some dominating branch already decided for that edge goes to the
+//! decided side (`if (tl < K && tr < K) {..} else if (tl < K) {..}`: the second `tl < K` is
+//! known on both ways in).
 
 use cranelift_codegen::cursor::{Cursor, FuncCursor};
 use cranelift_codegen::flowgraph::ControlFlowGraph;
@@ -26,8 +31,11 @@ use std::collections::{HashMap, HashSet};
 
 type Uses = SecondaryMap<Value, u32>;
 
-/// Instructions speculated per branch at most (constants are free).
-pub const BUDGET: usize = 2;
+/// Instructions speculated per branch at most (constants are free). Measured on the kernels
+/// (docs/PERFORMANCE.md): 0 beats 1 and 2 once hoisting and correlated tests run, because a
+/// speculated instruction costs an issue slot on every path while the branch it removes was
+/// already cheap (its delay slot filled); only blocks of constants are speculated.
+pub const BUDGET: usize = 0;
 
 /// Whether `op` may run on a path that did not ask for it, and is cheap enough to.
 fn speculable(op: Opcode) -> bool {
@@ -202,6 +210,92 @@ fn eval_fcmp(cc: FloatCC, a: f32, b: f32) -> bool {
     }
 }
 
+/// A block that only tests: `J(params): consts..; [c = cmp ..;] brif c, X, Y`, where nothing
+/// `J` defines is used outside `J` (so an edge may bypass it).
+struct TestBlock {
+    params: Vec<Value>,
+    consts: Vec<Inst>,
+    /// The compare in `J`, if `c` is computed there.
+    cmp: Option<Inst>,
+    c: Value,
+    sides: [BlockCall; 2],
+}
+
+fn test_block(func: &Function, j: Block, uses: &Uses) -> Option<TestBlock> {
+    let last = func.layout.last_inst(j)?;
+    let InstructionData::Brif { arg: c, blocks: [bt, bf], .. } = func.dfg.insts[last] else { return None };
+    let c = func.dfg.resolve_aliases(c);
+    let mut cmp = None;
+    let mut consts = vec![];
+    for i in func.layout.block_insts(j) {
+        if i == last {
+            break;
+        }
+        let op = func.dfg.insts[i].opcode();
+        if is_free(op) {
+            consts.push(i);
+        } else if matches!(op, Opcode::Icmp | Opcode::Fcmp) && cmp.is_none() && func.dfg.first_result(i) == c {
+            cmp = Some(i);
+        } else {
+            return None;
+        }
+    }
+    let params: Vec<Value> = func.dfg.block_params(j).to_vec();
+    let mut defined = params.clone();
+    defined.extend(consts.iter().map(|&i| func.dfg.first_result(i)));
+    let mut inside: HashMap<Value, u32> = HashMap::new();
+    let mut count = |v: Value| *inside.entry(func.dfg.resolve_aliases(v)).or_insert(0) += 1;
+    if let Some(ci) = cmp {
+        func.dfg.inst_args(ci).iter().for_each(|&a| count(a));
+        defined.push(c);
+    }
+    count(c);
+    for b in [bt, bf] {
+        for a in b.args(&func.dfg.value_lists) {
+            if let BlockArg::Value(v) = a {
+                count(v);
+            }
+        }
+    }
+    if defined.iter().any(|d| uses[*d] != inside.get(d).copied().unwrap_or(0)) {
+        return None;
+    }
+    Some(TestBlock { params, consts, cmp, c, sides: [bt, bf] })
+}
+
+/// Make edge `k` of `t` (into the test block `tb`, passing `args`) go where `tb`'s `side`
+/// goes, `tb`'s parameters replaced by `args` and its constants copied before `t`.
+fn bypass(func: &mut Function, t: Inst, k: usize, tb: &TestBlock, args: &[Value], side: BlockCall) -> bool {
+    let subst = |func: &Function, v: Value| -> Value {
+        let v = func.dfg.resolve_aliases(v);
+        tb.params.iter().position(|p| *p == v).map(|i| func.dfg.resolve_aliases(args[i])).unwrap_or(v)
+    };
+    let target = side.block(&func.dfg.value_lists);
+    let mut new_args = vec![];
+    for a in edge_args(func, side) {
+        let BlockArg::Value(v) = a else { return false };
+        let v = subst(func, v);
+        let v = match tb.consts.iter().find(|&&i| func.dfg.first_result(i) == v) {
+            Some(&ci) => {
+                let data = func.dfg.insts[ci];
+                let ty = func.dfg.value_type(v);
+                let mut cur = FuncCursor::new(func).at_inst(t);
+                match data {
+                    InstructionData::UnaryImm { imm, .. } => cur.ins().iconst(ty, imm),
+                    InstructionData::UnaryIeee32 { imm, .. } => cur.ins().f32const(imm),
+                    _ => return false,
+                }
+            }
+            None => v,
+        };
+        new_args.push(BlockArg::Value(v));
+    }
+    let nbc = BlockCall::new(target, new_args, &mut func.dfg.value_lists);
+    let dfg = &mut func.dfg;
+    dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = nbc;
+    true
+}
+
 /// Rule 4 on every edge of `t`.
 fn known_test(func: &mut Function, t: Inst, uses: &Uses) -> bool {
     let dests: Vec<BlockCall> = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables).to_vec();
@@ -210,49 +304,15 @@ fn known_test(func: &mut Function, t: Inst, uses: &Uses) -> bool {
         if func.layout.inst_block(t) == Some(j) {
             continue;
         }
-        // J: constants, one compare, a brif on it.
-        let Some(last) = func.layout.last_inst(j) else { continue };
-        let InstructionData::Brif { arg: c, blocks: [bt, bf], .. } = func.dfg.insts[last] else { continue };
-        let c = func.dfg.resolve_aliases(c);
-        let mut cmp = None;
-        let mut consts = vec![];
-        let mut shape_ok = true;
-        for i in func.layout.block_insts(j) {
-            if i == last {
-                break;
-            }
-            let op = func.dfg.insts[i].opcode();
-            if is_free(op) {
-                consts.push(i);
-            } else if matches!(op, Opcode::Icmp | Opcode::Fcmp) && cmp.is_none() && func.dfg.first_result(i) == c {
-                cmp = Some(i);
-            } else {
-                shape_ok = false;
-            }
-        }
-        let Some(ci) = cmp.filter(|_| shape_ok) else { continue };
-        // Everything J defines is used inside J only (the edge bypasses J).
-        let params: Vec<Value> = func.dfg.block_params(j).to_vec();
-        let mut defined = params.clone();
-        defined.extend(consts.iter().map(|&i| func.dfg.first_result(i)));
-        let mut inside: HashMap<Value, u32> = HashMap::new();
-        for &a in func.dfg.inst_args(ci) {
-            *inside.entry(func.dfg.resolve_aliases(a)).or_insert(0) += 1;
-        }
-        for b in [bt, bf] {
-            for a in b.args(&func.dfg.value_lists) {
-                if let BlockArg::Value(v) = a {
-                    *inside.entry(func.dfg.resolve_aliases(v)).or_insert(0) += 1;
-                }
-            }
-        }
-        if defined.iter().any(|d| uses[*d] != inside.get(d).copied().unwrap_or(0)) || uses[c] != 1 {
+        let Some(tb) = test_block(func, j, uses) else { continue };
+        let Some(ci) = tb.cmp else { continue };
+        if uses[tb.c] != 1 {
             continue;
         }
         let Some(args) = values(&edge_args(func, bc)) else { continue };
         let subst = |func: &Function, v: Value| -> Value {
             let v = func.dfg.resolve_aliases(v);
-            params.iter().position(|p| *p == v).map(|i| func.dfg.resolve_aliases(args[i])).unwrap_or(v)
+            tb.params.iter().position(|p| *p == v).map(|i| func.dfg.resolve_aliases(args[i])).unwrap_or(v)
         };
         let [x, y] = match func.dfg.insts[ci] {
             InstructionData::IntCompare { args: [a, b], .. } | InstructionData::FloatCompare { args: [a, b], .. } => [a, b],
@@ -265,37 +325,84 @@ fn known_test(func: &mut Function, t: Inst, uses: &Uses) -> bool {
             InstructionData::FloatCompare { cond, .. } => eval_fcmp(cond, f32::from_bits(kx as u32), f32::from_bits(ky as u32)),
             _ => continue,
         };
-        let side = if taken { bt } else { bf };
-        let target = side.block(&func.dfg.value_lists);
-        if target == j {
+        let side = tb.sides[usize::from(!taken)];
+        if side.block(&func.dfg.value_lists) == j {
             continue;
         }
-        let mut new_args = vec![];
-        for a in edge_args(func, side) {
-            let BlockArg::Value(v) = a else { return false };
-            let v = subst(func, v);
-            // J's own constants are copied in front of the edge's branch.
-            let v = match consts.iter().find(|&&i| func.dfg.first_result(i) == v) {
-                Some(&ci) => {
-                    let data = func.dfg.insts[ci];
-                    let ty = func.dfg.value_type(v);
-                    let mut cur = FuncCursor::new(func).at_inst(t);
-                    match data {
-                        InstructionData::UnaryImm { imm, .. } => cur.ins().iconst(ty, imm),
-                        InstructionData::UnaryIeee32 { imm, .. } => cur.ins().f32const(imm),
-                        _ => return false,
-                    }
-                }
-                None => v,
-            };
-            new_args.push(BlockArg::Value(v));
-        }
-        let nbc = BlockCall::new(target, new_args, &mut func.dfg.value_lists);
-        let dfg = &mut func.dfg;
-        dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = nbc;
-        return true;
+        return bypass(func, t, k, &tb, &args, side);
     }
     false
+}
+
+/// Correlated tests (after the rounds above, on a fresh CFG): an edge into a test block `J`
+/// whose condition `c` is computed before `J` goes straight to the side `J` takes when the
+/// edge is only reachable with `c` known, i.e. when it leaves a `brif c` or a chain of blocks
+/// with a single predecessor each back to one. `if (a && b) {..} else if (a) {..}` tests `a`
+/// once on every path this way.
+fn correlated(func: &mut Function) {
+    const MAX_HOPS: usize = 16;
+    for _ in 0..64 {
+        let uses = use_counts(func);
+        let cfg = ControlFlowGraph::with_function(func);
+        // Blocks that gained a predecessor this round: chains through them are stale.
+        let mut grown: HashSet<Block> = HashSet::new();
+        let mut changed = false;
+        let blocks: Vec<Block> = func.layout.blocks().collect();
+        for j in blocks {
+            let Some(tb) = test_block(func, j, &uses) else { continue };
+            if tb.cmp.is_some() {
+                continue;
+            }
+            for pred in cfg.pred_iter(j) {
+                let (p, t) = (pred.block, pred.inst);
+                if grown.contains(&p) || func.layout.inst_block(t) != Some(p) {
+                    continue;
+                }
+                let dests: Vec<BlockCall> = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables).to_vec();
+                let into: Vec<usize> = (0..dests.len()).filter(|&k| dests[k].block(&func.dfg.value_lists) == j).collect();
+                let [k] = into[..] else { continue };
+                // Walk up from the edge to a branch on c.
+                let mut known = None;
+                let (mut cur, mut br, mut arm) = (p, t, k);
+                for _ in 0..MAX_HOPS {
+                    if let InstructionData::Brif { arg, .. } = func.dfg.insts[br]
+                        && func.dfg.resolve_aliases(arg) == tb.c
+                    {
+                        known = Some(arm == 0);
+                        break;
+                    }
+                    let mut preds = cfg.pred_iter(cur);
+                    let (Some(up), None) = (preds.next(), preds.next()) else { break };
+                    if grown.contains(&up.block) || func.layout.inst_block(up.inst) != Some(up.block) {
+                        break;
+                    }
+                    let ds = func.dfg.insts[up.inst].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables);
+                    let arms: Vec<usize> = (0..ds.len()).filter(|&a| ds[a].block(&func.dfg.value_lists) == cur).collect();
+                    let [a] = arms[..] else { break };
+                    (cur, br, arm) = (up.block, up.inst, a);
+                }
+                let Some(taken) = known else { continue };
+                let side = tb.sides[usize::from(!taken)];
+                let target = side.block(&func.dfg.value_lists);
+                if target == j {
+                    continue;
+                }
+                let Some(args) = values(&edge_args(func, dests[k])) else { continue };
+                // An edge from inside a loop through J may pass J's own parameters; once other
+                // edges bypass J they would no longer dominate the edge.
+                if args.iter().any(|a| tb.params.contains(&func.dfg.resolve_aliases(*a))) {
+                    continue;
+                }
+                if bypass(func, t, k, &tb, &args, side) {
+                    grown.insert(target);
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
 }
 
 /// Rule 2.
@@ -369,6 +476,7 @@ fn hoist(func: &mut Function, t: Inst, k: usize, x: Block) {
 }
 
 /// Rule 3 at the branch `t`.
+#[allow(clippy::absurd_extreme_comparisons)] // BUDGET is a tuning knob, currently 0
 fn speculate(func: &mut Function, cfg: &ControlFlowGraph, t: Inst) -> bool {
     let InstructionData::Brif { blocks: [a, b], .. } = func.dfg.insts[t] else { return false };
     let (xa, xb) = (a.block(&func.dfg.value_lists), b.block(&func.dfg.value_lists));
@@ -471,4 +579,5 @@ pub fn run(func: &mut Function) {
         }
     }
     func.dfg.resolve_all_aliases();
+    correlated(func);
 }

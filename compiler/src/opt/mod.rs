@@ -3,7 +3,8 @@
 //! * `-O0`: nothing (the verified CLIF goes straight to the backend).
 //! * `-O1`: inline functions declared `inline`, promote stack slots to SSA values
 //!   (`mem2reg.rs`), then Cranelift's target-independent passes, if-conversion (`ifconv.rs`),
-//!   Cranelift's passes again, and straight-line block merging (`simplify.rs`).
+//!   strength reduction of loop addresses (`loops.rs`), Cranelift's passes again, straight-line block merging (`simplify.rs`), hoisting of what
+//!   both arms of a branch compute (`hoist.rs`), reassociation and value numbering.
 //! * `-O2` (default): as `-O1`, and inline every small function and every function called once
 //!   (`inline.rs`), so helper-heavy kernels keep their rays and hits in registers.
 //!
@@ -13,6 +14,7 @@
 //! alias analysis). In debug builds the verifier runs after every pass, and a failure is an
 //! internal compiler error naming the function and the pass.
 
+pub mod hoist;
 pub mod ifconv;
 pub mod inline;
 pub mod loops;
@@ -141,6 +143,8 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         verify(&f.func, &flags, &name, "merge-blocks");
         // The egraph folds constants back into address arithmetic; split them out again and
         // share what is left (a BVH node's two children differ by a constant).
+        t.time("hoist", || hoist::run(&mut f.func));
+        verify(&f.func, &flags, &name, "hoist");
         t.time("reassociate", || {
             simplify::reassociate(&mut f.func);
             simplify::gvn(&mut f.func)
