@@ -486,7 +486,7 @@ trax_main:
 	move	$11, $24
 	movz	$11, $f9, $8
 	sw	$f9, 44($sp)
-	.loc	8 30 34
+	.loc	8 32 34
 	bnez	$11, .trax_main.44
 	sw	$24, 132($sp)
 .trax_main.43:
@@ -597,9 +597,9 @@ trax_main:
 	div_s	$f1, $f1, $7
 	div_s	$f3, $f7, $7
 	FPINV	$f4, $7
-	.loc	8 42 57
+	.loc	8 44 57
 	addiu	$f7, $sp, 192
-	.loc	8 43 47
+	.loc	8 45 47
 	addiu	$f10, $sp, 448
 	lw	$11, 44($sp)
 	move	$f12, $f2
@@ -608,16 +608,16 @@ trax_main:
 	sw	$at, 4($sp)
 .trax_main.49:
 	sll	$7, $11, 3
-	.loc	8 33 30
+	.loc	8 35 30
 	addu	$7, $15, $7
-	.loc	8 34 27
+	.loc	8 36 27
 	LOAD	$f13, $7, 6
-	.loc	8 36 21
+	.loc	8 38 21
 	bgez	$f13, .trax_main.57
 	LOAD	$f25, $7, 7
 .trax_main.50:
 	sll	$f13, $f25, 3
-	.loc	8 37 52
+	.loc	8 39 52
 	addu	$f13, $15, $f13
 	.loc	5 71 75
 	addu	$f17, $f13, $f0
@@ -728,15 +728,15 @@ trax_main:
 	sll	$f9, $f24, 2
 	move	$f13, $f25
 	movt	$f13, $11, $fcc0
-	.loc	8 42 28
+	.loc	8 44 28
 	addu	$f14, $f7, $f9
 	sw	$f13, 0($f14)
 	movt	$7, $f8, $fcc0
-	.loc	8 43 25
+	.loc	8 45 25
 	addu	$f13, $f10, $f9
 	sw	$7, 0($f13)
 	movt	$11, $f25, $fcc0
-	.loc	8 45 24
+	.loc	8 47 24
 	j	.trax_main.49
 	addiu	$f24, $f24, 1
 .trax_main.54:
@@ -1155,7 +1155,7 @@ trax_main:
 	bne	$7, $f13, .trax_main.60
 	addiu	$f25, $f25, 11
 .trax_main.103:
-	.loc	8 61 23
+	.loc	8 63 23
 	bnez	$f24, .trax_main.105.d
 	sll	$7, $f24, 2
 .trax_main.104:
@@ -1165,15 +1165,15 @@ trax_main:
 	sll	$7, $f24, 2
 .trax_main.105.d:
 	addu	$f6, $f10, $7
-	.loc	8 64 25
+	.loc	8 66 25
 	lw	$f6, -4($f6)
-	.loc	8 64 31
+	.loc	8 66 31
 	c_olt_s	$f6, $f12
 	bc1f	.trax_main.103
 	addiu	$f24, $f24, -1
 .trax_main.106:
 	addu	$f6, $f7, $7
-	.loc	8 67 27
+	.loc	8 69 27
 	j	.trax_main.49
 	lw	$11, -4($f6)
 .trax_main.108:
@@ -2177,7 +2177,7 @@ trax_main:
 	.loc	4 27 97
 	mul_s	$11, $25, $6
 	add_s	$f6, $8, $11
-	.loc	10 75 16
+	.loc	10 85 16
 	c_ole_s	$f6, $zero
 	bc1f	.trax_main.223
 	sw	$f7, 84($sp)
@@ -2343,7 +2343,7 @@ trax_main:
 	move	$8, $26
 	movf	$8, $zero, $fcc0
 .trax_main.259:
-	.loc	8 79 34
+	.loc	8 84 34
 	bnez	$8, .trax_main.261.d
 	FPINV	$f1, $6
 .trax_main.260:
@@ -2471,22 +2471,22 @@ trax_main:
 .trax_main.265.d:
 	div_s	$24, $7, $11
 	FPINV	$f5, $11
-	.loc	8 89 39
+	.loc	8 94 39
 	addiu	$f10, $sp, 704
 	lw	$f11, 44($sp)
 	lw	$f12, 44($sp)
 .trax_main.266:
 	sll	$8, $f12, 3
-	.loc	8 82 30
+	.loc	8 87 30
 	addu	$8, $15, $8
-	.loc	8 83 27
+	.loc	8 88 27
 	LOAD	$7, $8, 6
-	.loc	8 85 21
+	.loc	8 90 21
 	bgez	$7, .trax_main.275
 	LOAD	$f12, $8, 7
 .trax_main.267:
 	sll	$26, $f12, 3
-	.loc	8 86 51
+	.loc	8 91 51
 	addu	$f4, $15, $26
 	.loc	5 71 75
 	addu	$f8, $f4, $12
@@ -2579,24 +2579,24 @@ trax_main:
 	FPMIN	$8, $11, $8
 	c_ole_s	$f4, $8
 	movf	$f4, $f2, $fcc0
-	.loc	8 88 17
+	.loc	8 93 17
 	c_olt_s	$7, $f2
 	bc1f	.trax_main.271
 	addiu	$f3, $f12, 1
 .trax_main.268:
-	.loc	8 88 23
+	.loc	8 93 23
 	c_olt_s	$f4, $f2
 	bc1f	.trax_main.274
 	sll	$f6, $f11, 2
 .trax_main.270:
-	.loc	8 89 23
+	.loc	8 94 23
 	addu	$f6, $f10, $f6
 	sw	$f3, 0($f6)
-	.loc	8 90 24
+	.loc	8 95 24
 	j	.trax_main.266
 	addiu	$f11, $f11, 1
 .trax_main.271:
-	.loc	8 93 23
+	.loc	8 98 23
 	c_olt_s	$f4, $f2
 	bc1t	.trax_main.274.d
 	c_olt_s	$7, $f2
@@ -2609,11 +2609,11 @@ trax_main:
 	c_olt_s	$7, $f2
 .trax_main.274.d:
 	movt	$f3, $f12, $fcc0
-	.loc	8 94 24
+	.loc	8 99 24
 	j	.trax_main.266
 	move	$f12, $f3
 .trax_main.275:
-	.loc	8 98 33
+	.loc	8 103 33
 	blez	$7, .trax_main.277
 	nop
 .trax_main.276:
@@ -3159,7 +3159,7 @@ trax_main:
 .trax_main.320:
 	addiu	$f13, $f13, 1
 .trax_main.320.d:
-	.loc	8 98 33
+	.loc	8 103 33
 	beq	$f13, $7, .trax_main.323
 	addiu	$f12, $f12, 11
 .trax_main.321:
@@ -3168,7 +3168,7 @@ trax_main:
 	j	.trax_main.278
 	sw	$f3, 60($sp)
 .trax_main.323:
-	.loc	8 103 19
+	.loc	8 108 19
 	bnez	$f11, .trax_main.325.d
 	sll	$26, $f11, 2
 .trax_main.324:
@@ -3180,7 +3180,7 @@ trax_main:
 	sll	$26, $f11, 2
 .trax_main.325.d:
 	addu	$26, $f10, $26
-	.loc	8 105 22
+	.loc	8 110 22
 	lw	$f12, -4($26)
 	addiu	$f11, $f11, -1
 	sw	$11, 52($sp)

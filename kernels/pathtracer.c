@@ -62,7 +62,8 @@ void trax_main(void)
             struct vec3 throughput = v3(1.0f, 1.0f, 1.0f);
             struct vec3 radiance = v3(0.0f, 0.0f, 0.0f);
             for (int bounce = 0; bounce < depth; bounce++) {
-                struct hit h = scene_closest(&s, r);
+                /* bounces leave a surface: the test that cannot find it again (scene.h) */
+                struct hit h = bounce == 0 ? scene_closest(&s, r) : scene_closest_from_surface(&s, r);
                 if (h.tri < 0) {
                     radiance = v3_add(radiance, v3_mul(throughput, sky));
                     break;

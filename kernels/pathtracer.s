@@ -80,8 +80,8 @@
 	.file	2 "runtime/trax.h"
 	.file	3 "runtime/shade.h"
 	.file	4 "runtime/vec3.h"
-	.file	5 "runtime/ray.h"
-	.file	6 "runtime/triangle.h"
+	.file	5 "runtime/triangle.h"
+	.file	6 "runtime/ray.h"
 	.file	7 "runtime/rng.h"
 	.file	8 "runtime/box.h"
 	.file	9 "runtime/bvh.h"
@@ -90,219 +90,227 @@
 main:
 trax_main:
 .trax_main.0:
-	addiu	$sp, $sp, -1128
+	addiu	$sp, $sp, -1656
 	.loc	1 51 30
 	ATOMIC_INC	$8, $zero
-	sw	$8, 0($sp)
+	sw	$8, 64($sp)
 	.loc	2 91 50
 	LOAD	$24, $zero, 10
 	.loc	2 92 49
-	LOAD	$9, $zero, 12
+	LOAD	$11, $zero, 12
 	.loc	3 32 67
-	LOAD	$8, $zero, 11
+	LOAD	$10, $zero, 11
 	.loc	2 84 48
-	LOAD	$26, $zero, 1
+	LOAD	$14, $zero, 1
+	sw	$14, 368($sp)
 	.loc	2 85 48
-	LOAD	$11, $zero, 4
+	LOAD	$14, $zero, 4
 	.loc	2 95 54
-	LOAD	$15, $zero, 17
-	sw	$15, 104($sp)
+	LOAD	$25, $zero, 17
+	sw	$25, 100($sp)
 	.loc	2 96 52
-	LOAD	$20, $zero, 16
-	sw	$20, 120($sp)
+	LOAD	$19, $zero, 16
+	sw	$19, 116($sp)
 	.loc	4 53 63
 	LOAD	$12, $24, 0
-	sw	$12, 276($sp)
+	sw	$12, 284($sp)
 	.loc	4 53 79
 	LOAD	$13, $24, 1
-	sw	$13, 280($sp)
+	sw	$13, 288($sp)
 	.loc	4 53 95
-	LOAD	$25, $24, 2
-	sw	$25, 284($sp)
-	sw	$24, 348($sp)
+	LOAD	$f5, $24, 2
+	sw	$f5, 292($sp)
+	sw	$24, 364($sp)
 	.loc	2 86 53
-	LOAD	$21, $zero, 2
-	sw	$21, 332($sp)
+	LOAD	$f4, $zero, 2
+	sw	$f4, 340($sp)
 	.loc	2 87 53
-	LOAD	$14, $zero, 5
-	sw	$14, 316($sp)
+	LOAD	$21, $zero, 5
+	sw	$21, 324($sp)
 	.loc	2 89 47
-	LOAD	$16, $zero, 8
-	sw	$16, 236($sp)
+	LOAD	$15, $zero, 8
 	.loc	4 53 63
-	LOAD	$f18, $9, 0
-	sw	$f18, 264($sp)
+	LOAD	$26, $11, 0
+	sw	$26, 272($sp)
 	.loc	4 53 79
-	LOAD	$3, $9, 1
-	sw	$3, 260($sp)
+	LOAD	$27, $11, 1
+	sw	$27, 268($sp)
 	.loc	4 53 95
-	LOAD	$f17, $9, 2
-	sw	$f17, 256($sp)
+	LOAD	$1, $11, 2
+	sw	$1, 264($sp)
 	.loc	2 90 53
-	LOAD	$4, $zero, 9
-	sw	$4, 124($sp)
+	LOAD	$2, $zero, 9
+	sw	$2, 120($sp)
 	.loc	4 53 63
-	LOAD	$f15, $8, 0
-	sw	$f15, 116($sp)
+	LOAD	$3, $10, 0
+	sw	$3, 112($sp)
 	.loc	4 53 79
-	LOAD	$6, $8, 1
-	sw	$6, 112($sp)
+	LOAD	$7, $10, 1
+	sw	$7, 108($sp)
 	.loc	4 53 95
-	LOAD	$5, $8, 2
-	sw	$5, 108($sp)
+	LOAD	$2, $10, 2
+	sw	$2, 104($sp)
 	.loc	2 88 55
-	LOAD	$19, $zero, 7
-	sw	$19, 92($sp)
+	LOAD	$f27, $zero, 7
+	lw	$8, 368($sp)
+	sw	$f27, 88($sp)
 	.loc	1 51 47
-	mul	$14, $26, $11
-	sw	$14, 84($sp)
-	sw	$26, 356($sp)
-	.loc	5 10 25
-	LOADIMM	$27, 2139095040
-	LOADIMM	$f30, 1065353216
-	sw	$f30, 88($sp)
-	LOADIMM	$f3, 3
-	sw	$f3, 96($sp)
-	LOADIMM	$f1, 25
-	sw	$f1, 128($sp)
-	LOADIMM	$f9, 0
-	sw	$f9, 132($sp)
-	LOADIMM	$f12, 1056964608
-	sw	$f12, 140($sp)
-	LOADIMM	$f14, 1073741824
-	sw	$f14, 144($sp)
-	LOADIMM	$7, 864026624
-	sw	$7, 148($sp)
-	LOADIMM	$f2, 1
-	sw	$f2, 152($sp)
-	LOADIMM	$f19, 528482304
-	sw	$f19, 156($sp)
-	LOADIMM	$f0, 864026625
-	move	$f30, $f0
+	mul	$9, $8, $14
+	sw	$9, 80($sp)
+	LOADIMM	$f2, 1065353216
+	sw	$f2, 84($sp)
+	LOADIMM	$6, 3
+	sw	$6, 92($sp)
+	LOADIMM	$5, 2139095040
+	LOADIMM	$10, 25
+	sw	$10, 124($sp)
+	LOADIMM	$f17, 0
+	sw	$f17, 128($sp)
+	LOADIMM	$f3, 1056964608
+	sw	$f3, 136($sp)
+	LOADIMM	$f5, 1073741824
+	sw	$f5, 140($sp)
+	LOADIMM	$f12, 864026624
+	sw	$f12, 144($sp)
+	LOADIMM	$f8, 1
+	sw	$f8, 148($sp)
+	LOADIMM	$f12, 528482304
+	sw	$f12, 152($sp)
+	LOADIMM	$16, 864026625
+	sw	$16, 156($sp)
 	.loc	3 49 27
-	LOADIMM	$f16, 2147483647
-	LOADIMM	$f6, 1602224128
-	sw	$f6, 160($sp)
+	LOADIMM	$f11, 2147483647
+	LOADIMM	$f13, 1602224128
+	sw	$f13, 160($sp)
 	.loc	3 47 13
-	LOADIMM	$f7, 226492416
-	sw	$f7, 164($sp)
+	LOADIMM	$f14, 226492416
+	sw	$f14, 164($sp)
 	.loc	3 45 13
-	LOADIMM	$f11, 16777216
-	sw	$f11, 168($sp)
-	LOADIMM	$2, 887095302
-	sw	$2, 176($sp)
-	LOADIMM	$f10, 1166018560
-	.loc	6 97 20
-	LOADIMM	$1, 2
-	sw	$1, 220($sp)
-	LOADIMM	$f13, 1065353219
-	LOADIMM	$18, 1077936128
-	sw	$18, 240($sp)
-	LOADIMM	$16, 876609538
-	LOADIMM	$17, 882900995
-	LOADIMM	$f5, 872415233
-	lw	$9, 0($sp)
-	sw	$f5, 244($sp)
+	LOADIMM	$f9, 16777216
+	sw	$f9, 168($sp)
+	LOADIMM	$f10, 887095302
+	sw	$f10, 176($sp)
+	LOADIMM	$f16, 1166018560
+	.loc	5 97 20
+	LOADIMM	$f1, 2
+	sw	$f1, 224($sp)
+	LOADIMM	$f18, 1065353219
+	.loc	5 227 93
+	LOADIMM	$f25, 1077936128
+	sw	$f25, 248($sp)
+	.loc	5 222 39
+	LOADIMM	$17, 876609538
+	.loc	5 223 49
+	LOADIMM	$18, 882900995
+	.loc	5 225 47
+	LOADIMM	$f6, 872415233
+	lw	$11, 64($sp)
+	sw	$f6, 252($sp)
 	.loc	1 51 47
-	slt	$8, $9, $14
+	slt	$8, $11, $9
 	LOADIMM	$20, 4
-	sw	$20, 248($sp)
+	sw	$20, 256($sp)
 	.loc	1 50 41
-	cvt_s_w	$23, $15
-	sw	$23, 100($sp)
-	LOADIMM	$f8, 5
-	sw	$f8, 252($sp)
+	cvt_s_w	$9, $25
+	sw	$9, 96($sp)
+	LOADIMM	$f15, 5
+	sw	$f15, 260($sp)
 	LOADIMM	$22, -2073254261
-	sw	$22, 340($sp)
-	LOADIMM	$10, 2146121005
-	sw	$10, 344($sp)
-	LOADIMM	$9, 9781
+	sw	$22, 348($sp)
+	LOADIMM	$23, 2146121005
+	sw	$23, 352($sp)
+	LOADIMM	$fp, 6271
+	sw	$fp, 356($sp)
+	LOADIMM	$f0, 9781
 	.loc	1 51 47
-	beqz	$8, .trax_main.447
-	sw	$9, 352($sp)
+	beqz	$8, .trax_main.551
+	sw	$f0, 360($sp)
 .trax_main.1:
-	lw	$26, 356($sp)
-	lw	$f27, 0($sp)
+	lw	$8, 64($sp)
+	lw	$14, 368($sp)
 .trax_main.3:
 	.loc	1 52 23
-	div	$zero, $f27, $26
-	lw	$24, 348($sp)
-	sw	$26, 356($sp)
+	div	$zero, $8, $14
+	lw	$24, 364($sp)
 	.loc	4 53 63
-	LOAD	$f20, $24, 12
-	sw	$f20, 324($sp)
-	LOAD	$f21, $24, 15
-	sw	$f21, 328($sp)
-	LOAD	$f22, $24, 18
-	sw	$f22, 312($sp)
+	LOAD	$f21, $24, 12
+	sw	$f21, 332($sp)
+	LOAD	$f22, $24, 15
+	sw	$f22, 336($sp)
+	LOAD	$f23, $24, 18
+	sw	$f23, 320($sp)
 	.loc	4 53 79
-	LOAD	$f23, $24, 13
-	sw	$f23, 304($sp)
-	LOAD	$f24, $24, 16
-	sw	$f24, 308($sp)
-	LOAD	$f25, $24, 19
-	sw	$f25, 300($sp)
+	LOAD	$f24, $24, 13
+	sw	$f24, 312($sp)
+	LOAD	$f26, $24, 16
+	sw	$f26, 316($sp)
+	LOAD	$f28, $24, 19
+	sw	$f28, 308($sp)
 	.loc	4 53 95
-	LOAD	$10, $24, 14
-	sw	$10, 292($sp)
-	LOAD	$f26, $24, 17
-	sw	$f26, 296($sp)
-	LOAD	$f29, $24, 20
-	lw	$9, 352($sp)
-	lw	$f27, 0($sp)
-	sw	$f29, 288($sp)
-	mul	$8, $f27, $9
-	lw	$f2, 152($sp)
-	sw	$8, 8($sp)
-	.loc	5 27 14
-	negu	$25, $f2
-	sw	$25, 268($sp)
+	LOAD	$f31, $24, 14
+	sw	$f31, 300($sp)
+	LOAD	$f30, $24, 17
+	sw	$f30, 304($sp)
+	LOAD	$f0, $24, 20
+	lw	$f8, 148($sp)
+	sw	$f0, 296($sp)
+	.loc	6 27 14
+	negu	$f5, $f8
+	sw	$f5, 276($sp)
 	.loc	1 52 23
 	mfhi	$8
 	.loc	1 52 39
 	mflo	$9
-	.loc	5 70 24
-	cvt_s_w	$25, $8
-	sw	$25, 336($sp)
-	.loc	5 71 24
-	cvt_s_w	$fp, $9
-	lw	$15, 104($sp)
+	.loc	6 70 24
+	cvt_s_w	$f20, $8
+	sw	$f20, 344($sp)
+	.loc	6 71 24
+	cvt_s_w	$13, $9
+	lw	$25, 100($sp)
 	.loc	1 58 29
-	blez	$15, .trax_main.5
-	sw	$fp, 320($sp)
+	blez	$25, .trax_main.5
+	sw	$13, 328($sp)
 .trax_main.4:
-	lw	$f17, 8($sp)
-	lw	$at, 132($sp)
-	sw	$at, 4($sp)
+	lw	$8, 64($sp)
+	lw	$13, 360($sp)
+	lw	$at, 128($sp)
+	sw	$at, 60($sp)
+	sw	$at, 68($sp)
 	sw	$at, 72($sp)
-	sw	$at, 76($sp)
 	j	.trax_main.6
-	sw	$at, 80($sp)
+	sw	$at, 76($sp)
 .trax_main.5:
-	lw	$8, 120($sp)
-	lw	$12, 132($sp)
-	lw	$14, 244($sp)
-	lw	$4, 124($sp)
-	lw	$f1, 128($sp)
-	lw	$f4, 132($sp)
-	lw	$f9, 240($sp)
-	lw	$f12, 140($sp)
-	move	$f14, $f30
-	lw	$23, 100($sp)
-	j	.trax_main.444
-	lw	$f28, 132($sp)
+	lw	$9, 96($sp)
+	lw	$10, 124($sp)
+	lw	$12, 128($sp)
+	lw	$25, 128($sp)
+	lw	$2, 120($sp)
+	lw	$f3, 136($sp)
+	lw	$f6, 252($sp)
+	lw	$f9, 156($sp)
+	lw	$21, 116($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	j	.trax_main.548
+	lw	$f29, 128($sp)
 .trax_main.6:
-	addiu	$8, $f17, 1
-	sw	$f17, 8($sp)
-	srl_m	$9, $8, 16
+	mul	$9, $8, $13
+	lw	$10, 60($sp)
+	lw	$fp, 356($sp)
+	sw	$13, 360($sp)
+	mul	$11, $10, $fp
+	.loc	7 28 65
+	addu	$10, $9, $11
+	addiu	$9, $10, 1
+	srl_m	$11, $9, 16
 	.loc	7 17 15
-	xor_m	$8, $8, $9
-	lw	$13, 344($sp)
-	mul	$8, $8, $13
-	srl_m	$9, $8, 15
+	xor_m	$9, $9, $11
+	lw	$23, 352($sp)
+	mul	$8, $9, $23
+	srl_m	$10, $8, 15
 	.loc	7 19 15
-	xor_m	$8, $8, $9
-	lw	$22, 340($sp)
+	xor_m	$8, $8, $10
+	lw	$22, 348($sp)
 	mul	$8, $8, $22
 	srl_m	$9, $8, 16
 	.loc	7 21 15
@@ -323,68 +331,68 @@ trax_main:
 	srl_m	$10, $9, 17
 	.loc	7 37 15
 	xor_m	$9, $9, $10
-	srl_m	$10, $8, 8
+	srl_m	$13, $8, 8
 	sll	$8, $9, 5
 	.loc	7 40 30
-	cvt_s_w	$11, $10
+	cvt_s_w	$14, $13
 	.loc	7 38 15
-	xor_m	$f5, $9, $8
-	lw	$7, 148($sp)
-	sw	$f5, 56($sp)
-	mul_s	$12, $11, $7
-	srl_m	$8, $f5, 8
+	xor_m	$f2, $9, $8
+	lw	$f12, 144($sp)
+	sw	$f2, 44($sp)
+	mul_s	$24, $14, $f12
+	srl_m	$8, $f2, 8
 	.loc	7 40 30
 	cvt_s_w	$8, $8
-	lw	$25, 336($sp)
-	.loc	5 70 28
-	add_s	$13, $25, $12
-	mul_s	$8, $8, $7
-	lw	$f0, 144($sp)
-	mul_s	$13, $13, $f0
-	lw	$fp, 320($sp)
-	.loc	5 71 28
-	add_s	$8, $fp, $8
-	lw	$21, 332($sp)
-	.loc	5 70 41
-	mul_s	$14, $13, $21
-	mul_s	$9, $8, $f0
-	lw	$23, 88($sp)
-	sub_s	$8, $14, $23
-	lw	$14, 316($sp)
-	.loc	5 71 41
-	mul_s	$9, $9, $14
-	lw	$f21, 328($sp)
+	lw	$f20, 344($sp)
+	.loc	6 70 28
+	add_s	$24, $f20, $24
+	mul_s	$8, $8, $f12
+	lw	$f26, 140($sp)
+	mul_s	$24, $24, $f26
+	lw	$13, 328($sp)
+	.loc	6 71 28
+	add_s	$8, $13, $8
+	lw	$f4, 340($sp)
+	.loc	6 70 41
+	mul_s	$25, $24, $f4
+	mul_s	$9, $8, $f26
+	lw	$4, 84($sp)
+	sub_s	$8, $25, $4
+	lw	$21, 324($sp)
+	.loc	6 71 41
+	mul_s	$9, $9, $21
+	lw	$f22, 336($sp)
 	.loc	4 25 78
-	mul_s	$24, $f21, $8
-	sub_s	$10, $9, $23
-	lw	$f24, 308($sp)
+	mul_s	$27, $f22, $8
+	sub_s	$10, $9, $4
+	lw	$f26, 316($sp)
 	.loc	4 25 87
-	mul_s	$12, $f24, $8
-	lw	$f20, 324($sp)
+	mul_s	$12, $f26, $8
+	lw	$f21, 332($sp)
 	.loc	4 22 82
-	add_s	$9, $f20, $24
-	lw	$f22, 312($sp)
+	add_s	$9, $f21, $27
+	lw	$f23, 320($sp)
 	.loc	4 25 78
-	mul_s	$11, $f22, $10
-	lw	$f23, 304($sp)
+	mul_s	$11, $f23, $10
+	lw	$f24, 312($sp)
 	.loc	4 22 93
-	add_s	$12, $f23, $12
-	lw	$f25, 300($sp)
+	add_s	$12, $f24, $12
+	lw	$f28, 308($sp)
 	.loc	4 25 87
-	mul_s	$13, $f25, $10
-	lw	$f26, 296($sp)
+	mul_s	$13, $f28, $10
+	lw	$f30, 304($sp)
 	.loc	4 25 96
-	mul_s	$14, $f26, $8
+	mul_s	$14, $f30, $8
 	.loc	4 22 82
 	add_s	$8, $9, $11
 	.loc	4 22 93
 	add_s	$9, $12, $13
-	lw	$12, 292($sp)
+	lw	$f31, 300($sp)
 	.loc	4 22 104
-	add_s	$11, $12, $14
-	lw	$f29, 288($sp)
+	add_s	$11, $f31, $14
+	lw	$f0, 296($sp)
 	.loc	4 25 96
-	mul_s	$10, $f29, $10
+	mul_s	$10, $f0, $10
 	.loc	4 27 73
 	mul_s	$12, $8, $8
 	.loc	4 27 85
@@ -395,4185 +403,5187 @@ trax_main:
 	add_s	$11, $12, $13
 	.loc	4 27 97
 	mul_s	$12, $10, $10
-	c_ole_s	$zero, $27
+	c_ole_s	$zero, $5
 	add_s	$11, $11, $12
-	lw	$f24, 152($sp)
-	move	$20, $f24
-	movf	$20, $zero, $fcc0
-	sw	$20, 272($sp)
+	lw	$f8, 148($sp)
+	move	$19, $f8
+	movf	$19, $zero, $fcc0
+	sw	$19, 280($sp)
 	FPINVSQRT	$11, $11
 	.loc	4 25 78
-	mul_s	$f9, $8, $11
-	sw	$f9, 52($sp)
+	mul_s	$f17, $8, $11
+	sw	$f17, 40($sp)
 	.loc	4 25 87
-	mul_s	$f2, $9, $11
-	sw	$f2, 12($sp)
-	lw	$14, 120($sp)
-	.loc	1 64 43
-	blez	$14, .trax_main.8
+	mul_s	$16, $9, $11
+	sw	$16, 4($sp)
 	.loc	4 25 96
-	mul_s	$f25, $10, $11
-.trax_main.7:
-	sw	$14, 120($sp)
-	lw	$f20, 276($sp)
-	lw	$f21, 280($sp)
-	lw	$f22, 284($sp)
-	lw	$f23, 52($sp)
-	lw	$at, 88($sp)
-	sw	$at, 16($sp)
-	sw	$at, 20($sp)
-	sw	$at, 24($sp)
-	lw	$at, 132($sp)
-	sw	$at, 28($sp)
-	sw	$at, 60($sp)
-	sw	$at, 64($sp)
+	mul_s	$4, $10, $11
+	lw	$21, 116($sp)
 	.loc	1 64 43
+	blez	$21, .trax_main.8
+	sw	$4, 220($sp)
+.trax_main.7:
+	sw	$21, 116($sp)
+	lw	$13, 284($sp)
+	lw	$f20, 288($sp)
+	lw	$f22, 292($sp)
+	lw	$f23, 40($sp)
+	lw	$at, 128($sp)
+	sw	$at, 0($sp)
+	lw	$at, 84($sp)
+	sw	$at, 8($sp)
+	sw	$at, 12($sp)
+	sw	$at, 16($sp)
+	lw	$at, 128($sp)
+	sw	$at, 48($sp)
+	sw	$at, 52($sp)
 	j	.trax_main.9
-	sw	$at, 68($sp)
+	sw	$at, 56($sp)
 .trax_main.8:
-	sw	$14, 120($sp)
-	lw	$8, 120($sp)
-	lw	$14, 244($sp)
-	lw	$26, 132($sp)
-	lw	$4, 124($sp)
-	lw	$f1, 128($sp)
-	lw	$f4, 72($sp)
-	lw	$f7, 132($sp)
-	lw	$f9, 240($sp)
-	lw	$f11, 132($sp)
-	lw	$f12, 140($sp)
-	j	.trax_main.441
-	move	$f14, $f30
+	sw	$21, 116($sp)
+	lw	$10, 124($sp)
+	lw	$2, 120($sp)
+	lw	$3, 60($sp)
+	lw	$f0, 128($sp)
+	lw	$f3, 136($sp)
+	lw	$f4, 128($sp)
+	lw	$f6, 252($sp)
+	lw	$f9, 156($sp)
+	lw	$f15, 128($sp)
+	lw	$f25, 248($sp)
+	j	.trax_main.545
+	lw	$f26, 140($sp)
 .trax_main.9:
-	.loc	6 94 22
-	and_m	$f9, $f23, $f16
-	lw	$f2, 12($sp)
-	.loc	6 94 43
-	and_m	$f29, $f2, $f16
-	.loc	6 95 18
-	c_ole_s	$f29, $f9
-	bc1t	.trax_main.11
-	sw	$f9, 228($sp)
+	and_m	$25, $f23, $f11
+	lw	$16, 4($sp)
+	lw	$22, 0($sp)
+	.loc	1 66 42
+	bnez	$22, .trax_main.109
+	and_m	$27, $16, $f11
 .trax_main.10:
-	sw	$f29, 224($sp)
-	j	.trax_main.14
-	sw	$f9, 228($sp)
+	.loc	5 95 18
+	c_ole_s	$27, $25
+	bc1t	.trax_main.12
+	sw	$22, 0($sp)
 .trax_main.11:
-	sw	$f29, 224($sp)
-	.loc	6 94 64
-	and_m	$8, $f25, $f16
-	.loc	6 95 30
-	c_ole_s	$8, $f9
-	bc1f	.trax_main.14
-	sw	$f9, 228($sp)
-.trax_main.12:
-	lw	$8, 132($sp)
 	j	.trax_main.15
-	lw	$1, 220($sp)
+	lw	$14, 220($sp)
+.trax_main.12:
+	lw	$8, 220($sp)
+	and_m	$9, $8, $f11
+	.loc	5 95 30
+	c_ole_s	$9, $25
+	bc1f	.trax_main.14
+	nop
+.trax_main.13:
+	lw	$9, 128($sp)
+	j	.trax_main.16
+	lw	$f1, 224($sp)
 .trax_main.14:
-	and_m	$8, $f25, $f16
-	lw	$f29, 224($sp)
-	c_ole_s	$8, $f29
-	lw	$1, 220($sp)
-	lw	$f24, 152($sp)
-	move	$8, $1
-	movt	$8, $f24, $fcc0
+	lw	$14, 220($sp)
 .trax_main.15:
-	.loc	6 96 20
-	bne	$8, $1, .trax_main.17.d
-	addiu	$10, $8, 1
+	and_m	$8, $14, $f11
+	c_ole_s	$8, $27
+	lw	$f1, 224($sp)
+	lw	$f8, 148($sp)
+	move	$9, $f1
+	movt	$9, $f8, $fcc0
 .trax_main.16:
-	lw	$10, 132($sp)
-	j	.trax_main.18
-	lw	$1, 220($sp)
+	.loc	5 96 20
+	bne	$9, $f1, .trax_main.18.d
+	addiu	$8, $9, 1
 .trax_main.17:
-	addiu	$10, $8, 1
-.trax_main.17.d:
-	lw	$1, 220($sp)
+	lw	$8, 128($sp)
+	j	.trax_main.19
+	lw	$f1, 224($sp)
 .trax_main.18:
-	lw	$1, 220($sp)
-	.loc	6 97 20
-	bne	$10, $1, .trax_main.20
-	nop
+	addiu	$8, $9, 1
+.trax_main.18.d:
+	lw	$f1, 224($sp)
 .trax_main.19:
-	j	.trax_main.21
-	lw	$9, 132($sp)
+	lw	$f1, 224($sp)
+	.loc	5 97 20
+	bne	$8, $f1, .trax_main.21
+	nop
 .trax_main.20:
-	addiu	$9, $10, 1
+	j	.trax_main.22
+	lw	$10, 128($sp)
 .trax_main.21:
-	.loc	6 89 64
-	beqz	$8, .trax_main.24
-	move	$1, $f23
-.trax_main.23:
-	xori	$11, $8, 1
-	lw	$f2, 12($sp)
-	move	$1, $f25
-	movz	$1, $f2, $11
+	addiu	$10, $8, 1
+.trax_main.22:
+	.loc	5 89 64
+	beqz	$9, .trax_main.25
+	move	$4, $f23
 .trax_main.24:
-	c_olt_s	$1, $zero
-	move	$13, $10
-	movt	$13, $9, $fcc0
-	beqz	$13, .trax_main.27
-	move	$26, $f23
-.trax_main.26:
-	xori	$24, $13, 1
-	lw	$f2, 12($sp)
-	move	$26, $f25
-	movz	$26, $f2, $24
+	xori	$11, $9, 1
+	lw	$f2, 220($sp)
+	lw	$16, 4($sp)
+	move	$4, $f2
+	movz	$4, $16, $11
+.trax_main.25:
+	c_olt_s	$4, $zero
+	move	$11, $8
+	movt	$11, $10, $fcc0
+	beqz	$11, .trax_main.28
+	move	$6, $f23
 .trax_main.27:
-	c_olt_s	$1, $zero
-	movt	$9, $10, $fcc0
-	beqz	$9, .trax_main.30
-	move	$3, $f23
-.trax_main.29:
-	xori	$2, $9, 1
-	lw	$f2, 12($sp)
-	move	$3, $f25
-	movz	$3, $f2, $2
+	xori	$12, $11, 1
+	lw	$f10, 220($sp)
+	lw	$16, 4($sp)
+	move	$6, $f10
+	movz	$6, $16, $12
+.trax_main.28:
+	c_olt_s	$4, $zero
+	movt	$10, $8, $fcc0
+	beqz	$10, .trax_main.31
+	move	$f1, $f23
 .trax_main.30:
-	beqz	$13, .trax_main.33
-	move	$6, $f20
-.trax_main.32:
-	xori	$5, $13, 1
-	move	$6, $f22
-	movz	$6, $f21, $5
+	xori	$8, $10, 1
+	lw	$f19, 220($sp)
+	lw	$16, 4($sp)
+	move	$f1, $f19
+	movz	$f1, $16, $8
+.trax_main.31:
+	beqz	$11, .trax_main.34
+	move	$f19, $13
 .trax_main.33:
-	beqz	$9, .trax_main.36
-	move	$f4, $f20
-.trax_main.35:
-	xori	$f0, $9, 1
-	move	$f4, $f22
-	movz	$f4, $f21, $f0
+	xori	$12, $11, 1
+	move	$f19, $f22
+	movz	$f19, $f20, $12
+.trax_main.34:
+	beqz	$10, .trax_main.37
+	move	$12, $13
 .trax_main.36:
-	beqz	$8, .trax_main.39
-	move	$f12, $f20
-.trax_main.38:
-	xori	$f3, $8, 1
-	move	$f12, $f22
-	movz	$f12, $f21, $f3
+	xori	$14, $10, 1
+	move	$12, $f22
+	movz	$12, $f20, $14
+.trax_main.37:
+	beqz	$9, .trax_main.40
+	move	$14, $13
 .trax_main.39:
-	.loc	8 31 26
-	sub_s	$f3, $f20, $f20
-	.loc	8 31 48
-	sub_s	$f6, $f21, $f21
-	.loc	8 31 70
-	sub_s	$f5, $f22, $f22
-	.loc	8 31 48
-	add_s	$f7, $f3, $f6
-	.loc	8 31 92
-	sub_s	$f6, $f23, $f23
-	.loc	8 31 70
-	add_s	$f7, $f7, $f5
-	lw	$11, 12($sp)
-	lw	$f2, 12($sp)
-	.loc	8 31 114
-	sub_s	$f5, $f2, $11
-	.loc	8 31 92
-	add_s	$f6, $f7, $f6
-	.loc	8 31 136
-	sub_s	$f7, $f25, $f25
-	.loc	8 31 114
-	add_s	$f5, $f6, $f5
-	.loc	8 31 136
-	add_s	$f5, $f5, $f7
-	.loc	8 32 17
-	c_eq_s	$f5, $zero
-	bc1t	.trax_main.41
-	sw	$f23, 52($sp)
+	xori	$24, $9, 1
+	move	$14, $f22
+	movz	$14, $f20, $24
 .trax_main.40:
-	lw	$10, 132($sp)
-	lw	$7, 272($sp)
-	j	.trax_main.42
-	lw	$f26, 132($sp)
+	sub_s	$24, $13, $13
+	sub_s	$1, $f20, $f20
+	sub_s	$26, $f22, $f22
+	add_s	$2, $24, $1
+	sub_s	$1, $f23, $f23
+	add_s	$2, $2, $26
+	lw	$f10, 4($sp)
+	lw	$16, 4($sp)
+	sub_s	$26, $16, $f10
+	add_s	$1, $2, $1
+	lw	$8, 220($sp)
+	lw	$24, 220($sp)
+	sub_s	$2, $24, $8
+	add_s	$26, $1, $26
+	add_s	$26, $26, $2
+	.loc	8 32 17
+	c_eq_s	$26, $zero
+	bc1t	.trax_main.42
+	sw	$f23, 40($sp)
 .trax_main.41:
-	lw	$f9, 228($sp)
-	lw	$f29, 224($sp)
-	.loc	8 32 48
-	add_s	$f5, $f9, $f29
-	and_m	$f7, $f25, $f16
-	.loc	8 32 65
-	add_s	$f6, $f5, $f7
-	c_olt_s	$zero, $f6
-	lw	$f24, 152($sp)
-	move	$10, $f24
-	movf	$10, $zero, $fcc0
-	lw	$7, 272($sp)
-	lw	$f26, 132($sp)
+	lw	$8, 128($sp)
+	lw	$f15, 280($sp)
+	j	.trax_main.43
+	lw	$f17, 128($sp)
 .trax_main.42:
-	move	$f7, $7
-	movz	$f7, $f26, $10
-	sw	$f26, 132($sp)
-	.loc	9 30 34
-	bnez	$f7, .trax_main.44
-	sw	$7, 272($sp)
+	add_s	$24, $25, $27
+	lw	$25, 220($sp)
+	and_m	$26, $25, $f11
+	add_s	$25, $24, $26
+	c_olt_s	$zero, $25
+	lw	$f8, 148($sp)
+	move	$8, $f8
+	movf	$8, $zero, $fcc0
+	lw	$f15, 280($sp)
+	lw	$f17, 128($sp)
 .trax_main.43:
-	move	$f1, $27
-	j	.trax_main.108
-	lw	$f31, 268($sp)
+	move	$26, $f15
+	movz	$26, $f17, $8
+	.loc	9 32 34
+	bnez	$26, .trax_main.45
+	sw	$f17, 128($sp)
 .trax_main.44:
-	FPINV	$5, $f25
-	lw	$f2, 12($sp)
-	FPINV	$2, $f2
-	lw	$f23, 52($sp)
-	FPINV	$24, $f23
-	c_olt_s	$5, $zero
-	lw	$7, 96($sp)
-	lw	$f26, 132($sp)
-	move	$15, $f26
-	movt	$15, $7, $fcc0
-	c_olt_s	$2, $zero
-	move	$14, $f26
-	movt	$14, $7, $fcc0
-	c_olt_s	$24, $zero
-	move	$25, $f26
-	movt	$25, $7, $fcc0
-	subu	$10, $7, $25
-	lw	$20, 248($sp)
-	subu	$11, $20, $14
-	lw	$12, 236($sp)
-	.loc	8 71 75
-	addu	$7, $12, $10
-	lw	$4, 252($sp)
-	subu	$12, $4, $15
-	lw	$4, 236($sp)
-	.loc	8 72 79
-	addu	$f5, $4, $11
-	.loc	8 71 75
-	LOAD	$f1, $7, 0
-	.loc	8 71 29
-	addu	$f18, $4, $25
-	.loc	8 73 79
-	addu	$f11, $4, $12
-	.loc	8 72 79
-	LOAD	$f7, $f5, 0
-	addu	$4, $4, $14
-	.loc	8 71 29
-	LOAD	$f3, $f18, 0
-	.loc	8 73 79
-	LOAD	$f15, $f11, 0
-	lw	$7, 236($sp)
-	addu	$f0, $7, $15
-	.loc	8 72 34
-	LOAD	$7, $4, 1
-	.loc	8 73 34
-	LOAD	$4, $f0, 2
-	.loc	8 71 81
-	sub_s	$f9, $f1, $f20
-	.loc	8 72 85
-	sub_s	$f17, $f7, $f21
-	.loc	8 71 35
-	sub_s	$f1, $f3, $f20
-	.loc	8 73 85
-	sub_s	$f3, $f15, $f22
-	.loc	8 71 92
-	mul_s	$f15, $f9, $24
-	.loc	8 72 39
-	sub_s	$7, $7, $f21
-	.loc	8 72 96
-	mul_s	$f18, $f17, $2
-	.loc	8 73 39
-	sub_s	$4, $4, $f22
-	.loc	8 71 46
-	mul_s	$f1, $f1, $24
-	.loc	8 73 96
-	mul_s	$f3, $f3, $5
-	mul_s	$f17, $f15, $f13
-	.loc	8 72 50
-	mul_s	$7, $7, $2
-	mul_s	$f18, $f18, $f13
-	.loc	8 73 50
-	mul_s	$4, $4, $5
-	FPMAX	$f0, $f1, $zero
-	mul_s	$f19, $f3, $f13
-	FPMIN	$f1, $f17, $27
-	.loc	8 75 36
-	FPMAX	$7, $7, $f0
-	.loc	8 76 36
-	FPMIN	$f0, $f18, $f1
-	.loc	8 75 36
-	FPMAX	$4, $4, $7
-	.loc	8 76 36
-	FPMIN	$7, $f19, $f0
-	.loc	8 87 12
-	c_ole_s	$4, $7
-	bc1t	.trax_main.46.d
-	.loc	5 10 25
-	c_ole_s	$27, $4
+	move	$8, $5
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	lw	$f30, 276($sp)
+	j	.trax_main.212
+	sw	$f15, 280($sp)
 .trax_main.45:
-	move	$f1, $27
+	lw	$7, 220($sp)
+	FPINV	$24, $7
+	lw	$16, 4($sp)
+	FPINV	$25, $16
+	lw	$f23, 40($sp)
+	FPINV	$26, $f23
+	c_olt_s	$24, $zero
+	lw	$1, 92($sp)
+	lw	$f17, 128($sp)
+	move	$27, $f17
+	movt	$27, $1, $fcc0
+	c_olt_s	$25, $zero
+	lw	$7, 92($sp)
+	move	$1, $f17
+	movt	$1, $7, $fcc0
+	c_olt_s	$26, $zero
+	move	$2, $f17
+	movt	$2, $7, $fcc0
+	lw	$f2, 92($sp)
+	subu	$3, $f2, $2
+	lw	$f5, 256($sp)
+	subu	$7, $f5, $1
+	addu	$f2, $15, $3
+	lw	$20, 260($sp)
+	subu	$f0, $20, $27
+	addu	$f3, $15, $7
+	LOAD	$f2, $f2, 0
+	addu	$f4, $15, $2
+	addu	$f6, $15, $f0
+	LOAD	$f3, $f3, 0
+	addu	$f8, $15, $1
+	LOAD	$f5, $f4, 0
+	LOAD	$f4, $f6, 0
+	addu	$f14, $15, $27
+	LOAD	$f12, $f8, 1
+	LOAD	$f17, $f14, 2
+	sub_s	$f2, $f2, $13
+	sub_s	$f3, $f3, $f20
+	sub_s	$f13, $f5, $13
+	sub_s	$f4, $f4, $f22
+	mul_s	$f5, $f2, $26
+	sub_s	$f2, $f12, $f20
+	mul_s	$f3, $f3, $25
+	sub_s	$8, $f17, $f22
+	mul_s	$f17, $f13, $26
+	mul_s	$f9, $f4, $24
+	mul_s	$f4, $f5, $f18
+	mul_s	$f2, $f2, $25
+	mul_s	$f3, $f3, $f18
+	mul_s	$8, $8, $24
+	FPMAX	$f6, $f17, $zero
+	mul_s	$f5, $f9, $f18
+	FPMIN	$f7, $f4, $5
+	FPMAX	$f2, $f2, $f6
+	FPMIN	$f6, $f3, $f7
+	FPMAX	$f4, $8, $f2
+	FPMIN	$f6, $f5, $f6
 	.loc	8 87 12
-	j	.trax_main.108
-	lw	$f31, 268($sp)
+	c_ole_s	$f4, $f6
+	bc1t	.trax_main.47.d
+	.loc	6 10 25
+	c_ole_s	$5, $f4
 .trax_main.46:
-	.loc	5 10 25
-	c_ole_s	$27, $4
-.trax_main.46.d:
-	bc1f	.trax_main.48
-	move	$f1, $27
+	move	$8, $5
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	lw	$f30, 276($sp)
+	.loc	8 87 12
+	j	.trax_main.212
+	sw	$f15, 280($sp)
 .trax_main.47:
-	j	.trax_main.108
-	lw	$f31, 268($sp)
+	.loc	6 10 25
+	c_ole_s	$5, $f4
+.trax_main.47.d:
+	bc1f	.trax_main.49
+	move	$8, $5
 .trax_main.48:
-	.loc	10 48 16
-	div_s	$26, $26, $1
-	div_s	$3, $3, $1
-	FPINV	$4, $1
-	.loc	9 42 57
-	addiu	$f15, $sp, 360
-	.loc	9 43 47
-	addiu	$f17, $sp, 616
-	lw	$1, 132($sp)
-	move	$f1, $27
-	lw	$f3, 132($sp)
-	lw	$f31, 268($sp)
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	lw	$f30, 276($sp)
+	j	.trax_main.212
+	sw	$f15, 280($sp)
 .trax_main.49:
-	sll	$1, $1, 3
-	lw	$7, 236($sp)
-	.loc	9 33 30
-	addu	$1, $7, $1
-	.loc	9 34 27
-	LOAD	$7, $1, 6
-	.loc	9 36 21
-	bgez	$7, .trax_main.57
-	LOAD	$f8, $1, 7
+	.loc	10 48 16
+	div_s	$f3, $6, $4
+	div_s	$f10, $f1, $4
+	FPINV	$f4, $4
+	.loc	9 44 57
+	addiu	$f5, $sp, 372
+	.loc	9 45 47
+	addiu	$19, $sp, 628
+	move	$8, $5
+	lw	$4, 128($sp)
+	lw	$20, 128($sp)
+	lw	$f30, 276($sp)
 .trax_main.50:
-	sll	$1, $f8, 3
-	lw	$7, 236($sp)
-	.loc	9 37 52
-	addu	$f6, $7, $1
-	.loc	8 71 75
-	addu	$f9, $f6, $10
-	.loc	8 72 79
-	addu	$f7, $f6, $11
-	.loc	8 71 75
-	LOAD	$f5, $f9, 0
-	.loc	8 71 29
-	addu	$f18, $f6, $25
-	.loc	8 73 79
-	addu	$20, $f6, $12
-	.loc	8 72 79
-	LOAD	$7, $f7, 0
-	addu	$19, $f6, $14
-	.loc	8 71 29
-	LOAD	$1, $f18, 0
-	.loc	8 73 79
-	LOAD	$f19, $20, 0
-	LOAD	$f9, $f9, 8
-	addu	$18, $f6, $15
-	.loc	8 72 34
-	LOAD	$f11, $19, 1
-	LOAD	$f7, $f7, 8
-	.loc	8 73 34
-	LOAD	$f6, $18, 2
-	.loc	8 71 81
-	sub_s	$f26, $f5, $f20
-	LOAD	$f5, $f18, 8
-	LOAD	$f18, $20, 8
-	.loc	8 72 85
-	sub_s	$21, $7, $f21
-	LOAD	$7, $19, 9
-	.loc	8 71 35
-	sub_s	$19, $1, $f20
-	.loc	8 73 85
-	sub_s	$20, $f19, $f22
-	.loc	8 71 92
-	mul_s	$fp, $f26, $24
-	LOAD	$1, $18, 10
-	sub_s	$f19, $f9, $f20
-	.loc	8 72 39
-	sub_s	$22, $f11, $f21
-	.loc	8 72 96
-	mul_s	$23, $21, $2
-	sub_s	$21, $f7, $f21
-	.loc	8 73 39
-	sub_s	$f9, $f6, $f22
-	.loc	8 71 46
-	mul_s	$18, $19, $24
-	.loc	8 73 96
-	mul_s	$19, $20, $5
-	mul_s	$20, $fp, $f13
-	sub_s	$f7, $f5, $f20
-	sub_s	$f11, $f18, $f22
-	mul_s	$f19, $f19, $24
-	.loc	8 72 50
-	mul_s	$f6, $22, $2
-	mul_s	$f5, $23, $f13
-	sub_s	$7, $7, $f21
-	mul_s	$f18, $21, $2
-	.loc	8 73 50
-	mul_s	$f9, $f9, $5
-	FPMAX	$21, $18, $zero
-	mul_s	$18, $19, $f13
-	.loc	8 76 36
-	FPMIN	$19, $20, $f1
-	sub_s	$1, $1, $f22
-	mul_s	$f7, $f7, $24
-	mul_s	$f11, $f11, $5
-	mul_s	$f19, $f19, $f13
-	.loc	8 75 36
-	FPMAX	$f0, $f6, $21
-	.loc	8 76 36
-	FPMIN	$f2, $f5, $19
-	mul_s	$7, $7, $2
-	mul_s	$f5, $f18, $f13
-	.loc	8 75 36
-	FPMAX	$f6, $f9, $f0
-	.loc	8 76 36
-	FPMIN	$f9, $18, $f2
-	mul_s	$1, $1, $5
-	FPMAX	$f0, $f7, $zero
-	mul_s	$f7, $f11, $f13
-	FPMIN	$f2, $f19, $f1
-	c_ole_s	$f6, $f9
-	FPMAX	$7, $7, $f0
-	FPMIN	$f0, $f5, $f2
-	movf	$f6, $27, $fcc0
-	FPMAX	$f18, $1, $7
-	FPMIN	$1, $f7, $f0
-	c_ole_s	$f18, $1
-	movf	$f18, $27, $fcc0
-	.loc	5 10 25
-	c_olt_s	$f6, $27
-	bc1f	.trax_main.54
-	addiu	$1, $f8, 1
+	sll	$f14, $4, 3
+	.loc	9 35 30
+	addu	$f14, $15, $f14
+	.loc	9 36 27
+	LOAD	$f7, $f14, 6
+	.loc	9 38 21
+	bgez	$f7, .trax_main.58
+	LOAD	$21, $f14, 7
 .trax_main.51:
-	c_olt_s	$f18, $27
-	bc1t	.trax_main.53.d
-	c_ole_s	$f6, $f18
+	sll	$4, $21, 3
+	.loc	9 39 52
+	addu	$f7, $15, $4
+	.loc	8 71 75
+	addu	$f1, $f7, $3
+	.loc	8 72 79
+	addu	$4, $f7, $7
+	.loc	8 71 75
+	LOAD	$f12, $f1, 0
+	.loc	8 71 29
+	addu	$6, $f7, $2
+	.loc	8 73 79
+	addu	$23, $f7, $f0
+	.loc	8 72 79
+	LOAD	$f17, $4, 0
+	addu	$22, $f7, $1
+	.loc	8 71 29
+	LOAD	$f9, $6, 0
+	.loc	8 73 79
+	LOAD	$f13, $23, 0
+	LOAD	$f2, $f1, 8
+	addu	$f14, $f7, $27
+	.loc	8 72 34
+	LOAD	$f8, $22, 1
+	LOAD	$f1, $4, 8
+	.loc	8 73 34
+	LOAD	$4, $f14, 2
+	.loc	8 71 81
+	sub_s	$16, $f12, $13
+	LOAD	$f7, $6, 8
+	LOAD	$6, $23, 8
+	.loc	8 72 85
+	sub_s	$23, $f17, $f20
+	LOAD	$f12, $22, 9
+	.loc	8 71 35
+	sub_s	$f6, $f9, $13
+	.loc	8 73 85
+	sub_s	$f13, $f13, $f22
+	.loc	8 71 92
+	mul_s	$f21, $16, $26
+	LOAD	$f17, $f14, 10
+	sub_s	$fp, $f2, $13
+	.loc	8 72 39
+	sub_s	$f2, $f8, $f20
+	.loc	8 72 96
+	mul_s	$f28, $23, $25
+	sub_s	$23, $f1, $f20
+	.loc	8 73 39
+	sub_s	$f9, $4, $f22
+	.loc	8 71 46
+	mul_s	$f14, $f6, $26
+	.loc	8 73 96
+	mul_s	$22, $f13, $24
+	mul_s	$f27, $f21, $f18
+	sub_s	$f7, $f7, $13
+	sub_s	$f13, $6, $f22
+	mul_s	$f8, $fp, $26
+	.loc	8 72 50
+	mul_s	$4, $f2, $25
+	mul_s	$f1, $f28, $f18
+	sub_s	$f2, $f12, $f20
+	mul_s	$f12, $23, $25
+	.loc	8 73 50
+	mul_s	$6, $f9, $24
+	FPMAX	$f6, $f14, $zero
+	mul_s	$f9, $22, $f18
+	.loc	8 76 36
+	FPMIN	$16, $f27, $8
+	sub_s	$f14, $f17, $f22
+	mul_s	$f7, $f7, $26
+	mul_s	$f13, $f13, $24
+	mul_s	$f17, $f8, $f18
+	.loc	8 75 36
+	FPMAX	$f6, $4, $f6
+	.loc	8 76 36
+	FPMIN	$f8, $f1, $16
+	mul_s	$4, $f2, $25
+	mul_s	$f1, $f12, $f18
+	.loc	8 75 36
+	FPMAX	$6, $6, $f6
+	.loc	8 76 36
+	FPMIN	$f8, $f9, $f8
+	mul_s	$f2, $f14, $24
+	FPMAX	$f7, $f7, $zero
+	mul_s	$f6, $f13, $f18
+	FPMIN	$f9, $f17, $8
+	c_ole_s	$6, $f8
+	FPMAX	$4, $4, $f7
+	FPMIN	$f1, $f1, $f9
+	movf	$6, $5, $fcc0
+	FPMAX	$f7, $f2, $4
+	FPMIN	$4, $f6, $f1
+	c_ole_s	$f7, $4
+	movf	$f7, $5, $fcc0
+	.loc	6 10 25
+	c_olt_s	$6, $5
+	bc1f	.trax_main.55
+	addiu	$4, $21, 1
 .trax_main.52:
-	j	.trax_main.49
-	move	$1, $f8
+	c_olt_s	$f7, $5
+	bc1t	.trax_main.54.d
+	c_ole_s	$6, $f7
 .trax_main.53:
-	c_ole_s	$f6, $f18
-.trax_main.53.d:
-	sll	$7, $f3, 2
-	move	$f0, $f8
-	movt	$f0, $1, $fcc0
-	.loc	9 42 28
-	addu	$f2, $f15, $7
-	sw	$f0, 0($f2)
-	movt	$f6, $f18, $fcc0
-	.loc	9 43 25
-	addu	$7, $f17, $7
-	sw	$f6, 0($7)
-	movt	$1, $f8, $fcc0
-	.loc	9 45 24
-	j	.trax_main.49
-	addiu	$f3, $f3, 1
+	j	.trax_main.50
+	move	$4, $21
 .trax_main.54:
-	.loc	5 10 25
-	c_olt_s	$f18, $27
-	bc1t	.trax_main.49
+	c_ole_s	$6, $f7
+.trax_main.54.d:
+	sll	$f1, $20, 2
+	move	$f2, $21
+	movt	$f2, $4, $fcc0
+	.loc	9 44 28
+	addu	$f6, $f5, $f1
+	sw	$f2, 0($f6)
+	movt	$6, $f7, $fcc0
+	.loc	9 45 25
+	addu	$f1, $19, $f1
+	sw	$6, 0($f1)
+	movt	$4, $21, $fcc0
+	.loc	9 47 24
+	j	.trax_main.50
+	addiu	$20, $20, 1
+.trax_main.55:
+	.loc	6 10 25
+	c_olt_s	$f7, $5
+	bc1t	.trax_main.50
 	nop
-	j	.trax_main.103
-	nop
-.trax_main.57:
-	.loc	6 262 25
-	blez	$7, .trax_main.103
+	j	.trax_main.104
 	nop
 .trax_main.58:
-	lw	$f18, 132($sp)
-.trax_main.60:
-	.loc	6 184 50
-	addu	$f6, $f8, $8
-	.loc	6 187 63
-	LOAD	$f5, $f6, 6
-	.loc	6 186 63
-	LOAD	$f7, $f6, 3
-	.loc	6 184 18
-	addu	$f9, $f8, $13
-	.loc	6 184 34
-	addu	$19, $f8, $9
-	.loc	6 187 23
-	LOAD	$18, $f9, 6
-	.loc	6 186 43
-	LOAD	$f19, $19, 3
-	.loc	6 187 43
-	LOAD	$f11, $19, 6
-	.loc	6 186 23
-	LOAD	$1, $f9, 3
-	.loc	6 197 58
-	sub_s	$f27, $f5, $f12
-	.loc	6 196 58
-	sub_s	$f28, $f7, $f12
-	.loc	6 197 22
-	sub_s	$f5, $18, $6
-	.loc	6 200 29
-	mul_s	$f7, $26, $f27
-	.loc	6 196 40
-	sub_s	$f19, $f19, $f4
-	.loc	6 199 51
-	mul_s	$18, $3, $f28
-	.loc	6 197 40
-	sub_s	$20, $f11, $f4
-	.loc	6 200 51
-	mul_s	$21, $3, $f27
-	.loc	6 196 22
-	sub_s	$1, $1, $6
-	.loc	6 199 29
-	mul_s	$f0, $26, $f28
-	.loc	6 200 29
-	sub_s	$f11, $f5, $f7
-	.loc	6 199 51
-	sub_s	$f19, $f19, $18
-	.loc	6 200 51
-	sub_s	$18, $20, $21
-	.loc	6 199 29
-	sub_s	$f7, $1, $f0
-	.loc	6 143 19
-	mul_s	$21, $f11, $f19
-	.loc	6 143 27
-	mul_s	$20, $18, $f7
-	sub_s	$1, $21, $20
-	.loc	6 144 23
-	c_eq_s	$1, $zero
-	bc1f	.trax_main.63
-	mul_s	$f5, $f10, $f11
-.trax_main.62:
-	mul_s	$1, $f10, $f19
-	mul_s	$22, $f10, $18
-	mul_s	$23, $f10, $f7
-	.loc	6 134 27
-	sub_s	$f14, $f5, $f11
-	.loc	6 134 47
-	sub_s	$f0, $1, $f19
-	.loc	6 134 27
-	sub_s	$f2, $22, $18
-	.loc	6 134 47
-	sub_s	$fp, $23, $f7
-	.loc	6 134 27
-	sub_s	$f5, $f5, $f14
-	.loc	6 134 47
-	sub_s	$f26, $1, $f0
-	.loc	6 134 27
-	sub_s	$1, $22, $f2
-	.loc	6 134 47
-	sub_s	$f23, $23, $fp
-	.loc	6 135 20
-	sub_s	$22, $f11, $f5
-	.loc	6 136 34
-	mul_s	$f14, $f5, $f26
-	.loc	6 135 20
-	sub_s	$23, $18, $1
-	.loc	6 136 34
-	mul_s	$f29, $1, $f23
-	.loc	6 135 33
-	sub_s	$fp, $f19, $f26
-	.loc	6 136 34
-	sub_s	$f24, $21, $f14
-	.loc	6 136 45
-	mul_s	$f0, $22, $f26
-	.loc	6 135 33
-	sub_s	$21, $f7, $f23
-	.loc	6 136 34
-	sub_s	$f2, $20, $f29
-	.loc	6 136 45
-	mul_s	$f14, $23, $f23
-	sub_s	$20, $f24, $f0
-	.loc	6 136 56
-	mul_s	$f0, $f5, $fp
-	.loc	6 136 45
-	sub_s	$f5, $f2, $f14
-	.loc	6 136 56
-	mul_s	$f2, $1, $21
-	.loc	6 136 17
-	mul_s	$1, $22, $fp
-	.loc	6 136 56
-	sub_s	$f0, $20, $f0
-	.loc	6 136 17
-	mul_s	$f14, $23, $21
-	.loc	6 136 56
-	sub_s	$f5, $f5, $f2
-	sub_s	$f2, $1, $f0
-	sub_s	$f5, $f14, $f5
-	.loc	6 145 60
-	sub_s	$1, $f2, $f5
-.trax_main.63:
-	.loc	6 185 63
-	LOAD	$f2, $f6, 0
-	.loc	6 185 23
-	LOAD	$f5, $f9, 0
-	.loc	6 185 43
-	LOAD	$f0, $19, 0
-	.loc	6 195 58
-	sub_s	$f6, $f2, $f12
-	.loc	6 195 22
-	sub_s	$f2, $f5, $6
-	.loc	6 198 29
-	mul_s	$f5, $26, $f6
-	.loc	6 195 40
-	sub_s	$f0, $f0, $f4
-	.loc	6 198 51
-	mul_s	$f9, $3, $f6
-	.loc	6 198 29
-	sub_s	$19, $f2, $f5
-	.loc	6 198 51
-	sub_s	$20, $f0, $f9
-	.loc	6 143 19
-	mul_s	$22, $19, $18
-	.loc	6 143 27
-	mul_s	$21, $20, $f11
-	sub_s	$f9, $22, $21
-	.loc	6 144 23
-	c_eq_s	$f9, $zero
-	bc1f	.trax_main.66
-	mul_s	$f5, $f10, $19
-.trax_main.65:
-	mul_s	$f9, $f10, $18
-	mul_s	$23, $f10, $20
-	mul_s	$fp, $f10, $f11
-	.loc	6 134 27
-	sub_s	$f14, $f5, $19
-	sub_s	$f0, $f9, $18
-	sub_s	$f2, $23, $20
-	sub_s	$f23, $fp, $f11
-	sub_s	$f5, $f5, $f14
-	sub_s	$f26, $f9, $f0
-	sub_s	$f9, $23, $f2
-	sub_s	$f23, $fp, $f23
-	.loc	6 135 20
-	sub_s	$23, $19, $f5
-	.loc	6 136 34
-	mul_s	$f14, $f5, $f26
-	.loc	6 135 20
-	sub_s	$fp, $20, $f9
-	.loc	6 136 34
-	mul_s	$f24, $f9, $f23
-	sub_s	$18, $18, $f26
-	sub_s	$22, $22, $f14
-	.loc	6 136 45
-	mul_s	$f0, $23, $f26
-	sub_s	$f11, $f11, $f23
-	.loc	6 136 34
-	sub_s	$f2, $21, $f24
-	.loc	6 136 45
-	mul_s	$f14, $fp, $f23
-	sub_s	$21, $22, $f0
-	.loc	6 136 56
-	mul_s	$f0, $f5, $18
-	.loc	6 136 45
-	sub_s	$f5, $f2, $f14
-	.loc	6 136 56
-	mul_s	$f9, $f9, $f11
-	.loc	6 136 17
-	mul_s	$f2, $23, $18
-	.loc	6 136 56
-	sub_s	$f0, $21, $f0
-	.loc	6 136 17
-	mul_s	$f11, $fp, $f11
-	.loc	6 136 56
-	sub_s	$f5, $f5, $f9
-	sub_s	$f2, $f2, $f0
-	sub_s	$f5, $f11, $f5
-	.loc	6 145 60
-	sub_s	$f9, $f2, $f5
-.trax_main.66:
-	.loc	6 143 19
-	mul_s	$21, $f7, $20
-	.loc	6 143 27
-	mul_s	$18, $f19, $19
-	sub_s	$f11, $21, $18
-	.loc	6 144 23
-	c_eq_s	$f11, $zero
-	bc1f	.trax_main.69.d
-	.loc	6 204 14
-	c_olt_s	$1, $zero
-.trax_main.68:
-	mul_s	$f11, $f10, $f7
-	mul_s	$22, $f10, $20
-	mul_s	$fp, $f10, $f19
-	mul_s	$f23, $f10, $19
-	sub_s	$f14, $f11, $f7
-	sub_s	$f0, $22, $20
-	sub_s	$f2, $fp, $f19
-	sub_s	$f24, $f23, $19
-	sub_s	$f5, $f11, $f14
-	sub_s	$23, $22, $f0
-	sub_s	$f11, $fp, $f2
-	sub_s	$22, $f23, $f24
-	sub_s	$f7, $f7, $f5
-	.loc	6 136 34
-	mul_s	$f14, $f5, $23
-	sub_s	$f19, $f19, $f11
-	mul_s	$fp, $f11, $22
-	sub_s	$20, $20, $23
-	sub_s	$21, $21, $f14
-	.loc	6 136 45
-	mul_s	$f0, $f7, $23
-	sub_s	$19, $19, $22
-	.loc	6 136 34
-	sub_s	$f2, $18, $fp
-	.loc	6 136 45
-	mul_s	$f14, $f19, $22
-	sub_s	$18, $21, $f0
-	.loc	6 136 56
-	mul_s	$f0, $f5, $20
-	.loc	6 136 45
-	sub_s	$f5, $f2, $f14
-	.loc	6 136 56
-	mul_s	$f11, $f11, $19
-	.loc	6 136 17
-	mul_s	$f2, $f7, $20
-	.loc	6 136 56
-	sub_s	$f0, $18, $f0
-	.loc	6 136 17
-	mul_s	$f7, $f19, $19
-	.loc	6 136 56
-	sub_s	$f5, $f5, $f11
-	sub_s	$f0, $f2, $f0
-	sub_s	$f2, $f7, $f5
-	.loc	6 145 60
-	sub_s	$f11, $f0, $f2
-.trax_main.69:
-	.loc	6 204 14
-	c_olt_s	$1, $zero
-.trax_main.69.d:
-	bc1t	.trax_main.76.d
-	.loc	6 204 52
-	c_olt_s	$zero, $1
-.trax_main.71:
-	.loc	6 204 26
-	c_olt_s	$f9, $zero
-	bc1t	.trax_main.76.d
-	.loc	6 204 52
-	c_olt_s	$zero, $1
-.trax_main.73:
-	.loc	6 204 38
-	c_olt_s	$f11, $zero
-	bc1f	.trax_main.83.d
-	.loc	6 206 21
-	add_s	$f19, $1, $f9
-.trax_main.76:
-	.loc	6 204 52
-	c_olt_s	$zero, $1
-.trax_main.76.d:
-	bc1f	.trax_main.78.d
-	.loc	6 204 64
-	c_olt_s	$zero, $f9
-.trax_main.77:
-	lw	$1, 132($sp)
-	lw	$f0, 132($sp)
-	lw	$f2, 132($sp)
-	.loc	6 204 52
-	j	.trax_main.96
-	move	$f5, $27
-.trax_main.78:
-	.loc	6 204 64
-	c_olt_s	$zero, $f9
-.trax_main.78.d:
-	bc1f	.trax_main.80.d
-	.loc	6 204 76
-	c_olt_s	$zero, $f11
-.trax_main.79:
-	lw	$1, 132($sp)
-	lw	$f0, 132($sp)
-	lw	$f2, 132($sp)
-	.loc	6 204 64
-	j	.trax_main.96
-	move	$f5, $27
-.trax_main.80:
-	.loc	6 204 76
-	c_olt_s	$zero, $f11
-.trax_main.80.d:
-	bc1f	.trax_main.83.d
-	.loc	6 206 21
-	add_s	$f19, $1, $f9
-.trax_main.81:
-	lw	$1, 132($sp)
-	lw	$f0, 132($sp)
-	lw	$f2, 132($sp)
-	.loc	6 204 76
-	j	.trax_main.96
-	move	$f5, $27
-.trax_main.83:
-	.loc	6 206 21
-	add_s	$f19, $1, $f9
-.trax_main.83.d:
-	.loc	6 206 25
-	add_s	$f7, $f19, $f11
-	.loc	6 207 17
-	and_m	$f19, $f7, $f16
-	.loc	6 207 24
-	c_olt_s	$zero, $f19
-	bc1t	.trax_main.85.d
-	mul_s	$f19, $4, $f6
-.trax_main.84:
-	lw	$1, 132($sp)
-	lw	$f0, 132($sp)
-	lw	$f2, 132($sp)
-	j	.trax_main.96
-	move	$f5, $27
-.trax_main.85:
-	mul_s	$f19, $4, $f6
-.trax_main.85.d:
-	mul_s	$f0, $4, $f28
-	mul_s	$f19, $1, $f19
-	mul_s	$f0, $f9, $f0
-	mul_s	$f2, $4, $f27
-	add_s	$f19, $f19, $f0
-	mul_s	$f0, $f11, $f2
-	.loc	6 211 22
-	c_olt_s	$f7, $zero
-	bc1f	.trax_main.88
-	add_s	$f5, $f19, $f0
-.trax_main.86:
-	.loc	6 211 30
-	neg_s	$f5, $f5
-.trax_main.88:
-	.loc	6 212 22
-	c_olt_s	$f7, $zero
-	bc1f	.trax_main.91
-	move	$f0, $f7
-.trax_main.90:
-	.loc	6 212 30
-	neg_s	$f0, $f7
-.trax_main.91:
-	mul_s	$f2, $zero, $f0
-	.loc	6 213 23
-	c_olt_s	$f2, $f5
-	bc1t	.trax_main.93.d
-	.loc	6 213 42
-	mul_s	$f0, $f1, $f0
-.trax_main.92:
-	lw	$1, 132($sp)
-	lw	$f0, 132($sp)
-	lw	$f2, 132($sp)
-	.loc	6 213 23
-	j	.trax_main.96
-	move	$f5, $27
-.trax_main.93:
-	.loc	6 213 42
-	mul_s	$f0, $f1, $f0
-.trax_main.93.d:
-	c_ole_s	$f5, $f0
-	bc1t	.trax_main.95.d
-	FPINV	$f19, $f7
-.trax_main.94:
-	lw	$1, 132($sp)
-	lw	$f0, 132($sp)
-	lw	$f2, 132($sp)
-	j	.trax_main.96
-	move	$f5, $27
-.trax_main.95:
-	FPINV	$f19, $f7
-.trax_main.95.d:
-	mul_s	$f0, $4, $f6
-	mul_s	$f2, $4, $f28
-	mul_s	$f0, $1, $f0
-	mul_s	$f2, $f9, $f2
-	mul_s	$f5, $4, $f27
-	add_s	$f0, $f0, $f2
-	mul_s	$f2, $f11, $f5
-	add_s	$f0, $f0, $f2
-	.loc	6 216 26
-	mul_s	$f5, $f0, $f19
-	.loc	6 232 16
-	mul_s	$1, $1, $f19
-	.loc	6 233 16
-	mul_s	$f0, $f9, $f19
-	.loc	6 234 16
-	mul_s	$f2, $f11, $f19
-.trax_main.96:
-	.loc	6 265 17
-	c_olt_s	$f5, $f1
-	bc1f	.trax_main.99
+	.loc	5 262 25
+	blez	$f7, .trax_main.104
 	nop
-.trax_main.98:
-	move	$f1, $f5
-	move	$f31, $f8
-.trax_main.99:
-	addiu	$f18, $f18, 1
-	.loc	6 262 25
-	bne	$f18, $7, .trax_main.60
-	addiu	$f8, $f8, 11
-.trax_main.103:
-	.loc	9 61 23
-	beqz	$f3, .trax_main.108
-	sll	$f18, $f3, 2
-.trax_main.105:
-	addu	$f19, $f17, $f18
-	.loc	9 64 25
-	lw	$f19, -4($f19)
-	.loc	9 64 31
-	c_olt_s	$f19, $f1
-	bc1f	.trax_main.103
-	addiu	$f3, $f3, -1
-.trax_main.106:
-	addu	$1, $f15, $f18
-	.loc	9 67 27
-	j	.trax_main.49
-	lw	$1, -4($1)
-.trax_main.108:
-	.loc	1 66 29
-	bgez	$f31, .trax_main.110
-	nop
-.trax_main.109:
-	lw	$14, 116($sp)
-	lw	$22, 16($sp)
-	.loc	4 24 82
-	mul_s	$6, $22, $14
-	lw	$f1, 112($sp)
-	lw	$21, 20($sp)
-	.loc	4 24 93
-	mul_s	$5, $21, $f1
-	lw	$8, 108($sp)
-	lw	$9, 24($sp)
-	.loc	4 24 104
-	mul_s	$4, $9, $8
-	lw	$f8, 60($sp)
-	.loc	4 22 82
-	add_s	$f8, $f8, $6
-	lw	$26, 64($sp)
-	sw	$f8, 60($sp)
-	.loc	4 22 93
-	add_s	$26, $26, $5
-	lw	$9, 68($sp)
-	sw	$26, 64($sp)
-	.loc	4 22 104
-	add_s	$9, $9, $4
-	sw	$9, 68($sp)
-	lw	$8, 120($sp)
-	lw	$14, 244($sp)
-	lw	$4, 124($sp)
-	lw	$f1, 128($sp)
-	lw	$f4, 72($sp)
-	lw	$f7, 60($sp)
-	lw	$f9, 240($sp)
-	lw	$f11, 68($sp)
-	lw	$f12, 140($sp)
-	.loc	1 67 68
-	j	.trax_main.441
-	move	$f14, $f30
-.trax_main.110:
-	.loc	4 53 79
-	LOAD	$5, $f31, 4
-	LOAD	$f3, $f31, 1
-	sw	$f3, 204($sp)
-	.loc	4 53 95
-	LOAD	$8, $f31, 8
-	sw	$8, 180($sp)
-	LOAD	$24, $f31, 2
-	sw	$24, 188($sp)
-	LOAD	$f27, $f31, 5
-	sw	$f27, 184($sp)
-	.loc	4 53 79
-	LOAD	$4, $f31, 7
-	sw	$4, 196($sp)
-	.loc	4 53 63
-	LOAD	$f18, $f31, 6
-	sw	$f18, 208($sp)
-	LOAD	$f17, $f31, 0
-	sw	$f17, 216($sp)
-	LOAD	$3, $f31, 3
-	.loc	4 23 93
-	sub_s	$8, $5, $f3
-	lw	$15, 180($sp)
-	.loc	4 23 104
-	sub_s	$13, $15, $24
-	sub_s	$15, $f27, $24
-	.loc	4 23 93
-	sub_s	$11, $4, $f3
-	.loc	4 23 82
-	sub_s	$12, $f18, $f17
-	sub_s	$14, $3, $f17
-	.loc	4 31 21
-	mul_s	$1, $8, $13
-	.loc	4 31 33
-	mul_s	$4, $15, $11
-	.loc	4 31 44
-	mul_s	$26, $15, $12
-	.loc	4 31 56
-	mul_s	$2, $14, $13
-	.loc	4 31 33
-	sub_s	$9, $1, $4
-	.loc	4 31 56
-	sub_s	$10, $26, $2
-	.loc	4 31 67
-	mul_s	$14, $14, $11
-	.loc	4 31 79
-	mul_s	$24, $8, $12
-	.loc	4 27 73
-	mul_s	$4, $9, $9
-	.loc	4 27 85
-	mul_s	$6, $10, $10
-	.loc	4 31 79
-	sub_s	$11, $14, $24
-	.loc	4 27 85
-	add_s	$25, $4, $6
-	.loc	4 27 97
-	mul_s	$1, $11, $11
-	add_s	$26, $25, $1
-	FPINVSQRT	$14, $26
-	.loc	4 25 78
-	mul_s	$f5, $9, $14
-	sw	$f5, 36($sp)
-	.loc	4 25 87
-	mul_s	$8, $10, $14
-	lw	$f23, 52($sp)
-	sw	$8, 40($sp)
-	.loc	4 27 73
-	mul_s	$26, $f5, $f23
-	lw	$2, 40($sp)
-	lw	$f2, 12($sp)
-	.loc	4 27 85
-	mul_s	$1, $2, $f2
-	.loc	4 25 96
-	mul_s	$15, $11, $14
-	.loc	4 27 85
-	add_s	$25, $26, $1
-	.loc	4 27 97
-	mul_s	$1, $15, $f25
-	add_s	$26, $25, $1
-	.loc	3 35 98
-	c_olt_s	$zero, $26
-	bc1t	.trax_main.112
-	sw	$15, 44($sp)
-.trax_main.111:
-	lw	$f9, 228($sp)
-	j	.trax_main.113
-	lw	$f29, 224($sp)
-.trax_main.112:
-	lw	$f5, 36($sp)
-	.loc	4 26 62
-	neg_s	$f5, $f5
-	lw	$11, 40($sp)
-	sw	$f5, 36($sp)
-	.loc	4 26 68
-	neg_s	$11, $11
-	lw	$15, 44($sp)
-	sw	$11, 40($sp)
-	.loc	4 26 74
-	neg_s	$15, $15
-	sw	$15, 44($sp)
-	lw	$f9, 228($sp)
-	lw	$f29, 224($sp)
-.trax_main.113:
-	lw	$f9, 228($sp)
-	lw	$f29, 224($sp)
-	.loc	6 95 18
-	c_ole_s	$f29, $f9
-	bc1f	.trax_main.118
-	and_m	$1, $f25, $f16
-.trax_main.115:
-	lw	$f9, 228($sp)
-	.loc	6 95 30
-	c_ole_s	$1, $f9
-	bc1f	.trax_main.118.d
-	and_m	$4, $f25, $f16
-.trax_main.116:
-	lw	$26, 132($sp)
-	j	.trax_main.119
-	lw	$1, 220($sp)
-.trax_main.118:
-	and_m	$4, $f25, $f16
-.trax_main.118.d:
-	lw	$f29, 224($sp)
-	c_ole_s	$4, $f29
-	lw	$1, 220($sp)
-	lw	$f24, 152($sp)
-	move	$26, $1
-	movt	$26, $f24, $fcc0
-.trax_main.119:
-	lw	$1, 220($sp)
-	.loc	6 96 20
-	bne	$26, $1, .trax_main.121.d
-	addiu	$4, $26, 1
-.trax_main.120:
-	lw	$1, 220($sp)
-	j	.trax_main.122
-	lw	$4, 132($sp)
-.trax_main.121:
-	addiu	$4, $26, 1
-.trax_main.121.d:
-	lw	$1, 220($sp)
-.trax_main.122:
-	lw	$1, 220($sp)
-	.loc	6 97 20
-	bne	$4, $1, .trax_main.124
-	nop
-.trax_main.123:
-	j	.trax_main.125
-	lw	$12, 132($sp)
-.trax_main.124:
-	addiu	$12, $4, 1
-.trax_main.125:
-	.loc	6 89 64
-	bnez	$26, .trax_main.127.d
-	xori	$f6, $26, 1
-.trax_main.126:
-	j	.trax_main.128
-	lw	$f8, 52($sp)
-.trax_main.127:
-	xori	$f6, $26, 1
-.trax_main.127.d:
-	lw	$f2, 12($sp)
-	move	$f8, $f25
-	movz	$f8, $f2, $f6
-.trax_main.128:
-	c_olt_s	$f8, $zero
-	move	$6, $4
-	movt	$6, $12, $fcc0
-	bnez	$6, .trax_main.130.d
-	xori	$f11, $6, 1
-.trax_main.129:
-	j	.trax_main.131
-	lw	$f15, 52($sp)
-.trax_main.130:
-	xori	$f11, $6, 1
-.trax_main.130.d:
-	lw	$f2, 12($sp)
-	move	$f15, $f25
-	movz	$f15, $f2, $f11
-.trax_main.131:
-	c_olt_s	$f8, $zero
-	movt	$12, $4, $fcc0
-	bnez	$12, .trax_main.133.d
-	xori	$f17, $12, 1
-.trax_main.132:
-	j	.trax_main.134
-	lw	$10, 52($sp)
-.trax_main.133:
-	xori	$f17, $12, 1
-.trax_main.133.d:
-	lw	$f2, 12($sp)
-	move	$10, $f25
-	movz	$10, $f2, $f17
-.trax_main.134:
-	beqz	$6, .trax_main.137
-	move	$8, $f20
-.trax_main.136:
-	xori	$f19, $6, 1
-	move	$8, $f22
-	movz	$8, $f21, $f19
-.trax_main.137:
-	beqz	$12, .trax_main.140
-	move	$9, $f20
-.trax_main.139:
-	xori	$11, $12, 1
-	move	$9, $f22
-	movz	$9, $f21, $11
-.trax_main.140:
-	beqz	$26, .trax_main.143
-	move	$15, $f20
-.trax_main.142:
-	xori	$11, $26, 1
-	move	$15, $f22
-	movz	$15, $f21, $11
-.trax_main.143:
-	.loc	10 48 16
-	div_s	$14, $f15, $f8
-	div_s	$13, $10, $f8
-	.loc	6 184 50
-	addu	$25, $f31, $26
-	.loc	6 187 63
-	LOAD	$11, $25, 6
-	.loc	6 186 63
-	LOAD	$24, $25, 3
-	.loc	6 184 18
-	addu	$26, $f31, $6
-	.loc	6 184 34
-	addu	$1, $f31, $12
-	.loc	6 187 23
-	LOAD	$12, $26, 6
-	.loc	6 186 43
-	LOAD	$2, $1, 3
-	.loc	6 187 43
-	LOAD	$4, $1, 6
-	.loc	6 186 23
-	LOAD	$10, $26, 3
-	.loc	6 197 58
-	sub_s	$f1, $11, $15
-	.loc	6 196 58
-	sub_s	$f12, $24, $15
-	.loc	6 197 22
-	sub_s	$11, $12, $8
-	.loc	6 196 40
-	sub_s	$12, $2, $9
-	.loc	6 197 40
-	sub_s	$2, $4, $9
-	.loc	6 200 29
-	mul_s	$24, $14, $f1
-	.loc	6 199 51
-	mul_s	$4, $13, $f12
-	.loc	6 200 51
-	mul_s	$6, $13, $f1
-	.loc	6 196 22
-	sub_s	$7, $10, $8
-	.loc	6 199 29
-	mul_s	$f0, $14, $f12
-	.loc	6 200 29
-	sub_s	$10, $11, $24
-	.loc	6 199 51
-	sub_s	$24, $12, $4
-	.loc	6 200 51
-	sub_s	$12, $2, $6
-	.loc	6 199 29
-	sub_s	$f11, $7, $f0
-	.loc	6 143 19
-	mul_s	$11, $10, $24
-	.loc	6 143 27
-	mul_s	$f15, $12, $f11
-	sub_s	$f9, $11, $f15
-	.loc	6 144 23
-	c_eq_s	$f9, $zero
-	bc1f	.trax_main.146
-	sw	$f31, 32($sp)
-.trax_main.145:
-	.loc	6 133 26
-	mul_s	$2, $f10, $10
-	.loc	6 133 44
-	mul_s	$4, $f10, $24
-	.loc	6 133 26
-	mul_s	$6, $f10, $12
-	.loc	6 133 44
-	mul_s	$7, $f10, $f11
-	.loc	6 134 27
-	sub_s	$f0, $2, $10
-	.loc	6 134 47
-	sub_s	$f2, $4, $24
-	.loc	6 134 27
-	sub_s	$f3, $6, $12
-	.loc	6 134 47
-	sub_s	$f4, $7, $f11
-	.loc	6 134 27
-	sub_s	$2, $2, $f0
-	.loc	6 134 47
-	sub_s	$f5, $4, $f2
-	.loc	6 134 27
-	sub_s	$4, $6, $f3
-	.loc	6 134 47
-	sub_s	$f4, $7, $f4
-	.loc	6 135 20
-	sub_s	$6, $10, $2
-	.loc	6 136 34
-	mul_s	$f0, $2, $f5
-	.loc	6 135 20
-	sub_s	$7, $12, $4
-	.loc	6 136 34
-	mul_s	$f7, $4, $f4
-	.loc	6 135 33
-	sub_s	$f3, $24, $f5
-	.loc	6 136 34
-	sub_s	$f6, $11, $f0
-	.loc	6 136 45
-	mul_s	$f0, $6, $f5
-	.loc	6 135 33
-	sub_s	$11, $f11, $f4
-	.loc	6 136 34
-	sub_s	$f2, $f15, $f7
-	.loc	6 136 45
-	mul_s	$f5, $7, $f4
-	sub_s	$f4, $f6, $f0
-	.loc	6 136 56
-	mul_s	$f0, $2, $f3
-	.loc	6 136 45
-	sub_s	$2, $f2, $f5
-	.loc	6 136 56
-	mul_s	$f2, $4, $11
-	.loc	6 136 17
-	mul_s	$4, $6, $f3
-	.loc	6 136 56
-	sub_s	$6, $f4, $f0
-	.loc	6 136 17
-	mul_s	$11, $7, $11
-	.loc	6 136 56
-	sub_s	$2, $2, $f2
-	sub_s	$4, $4, $6
-	sub_s	$11, $11, $2
-	.loc	6 145 60
-	sub_s	$f9, $4, $11
-.trax_main.146:
-	.loc	6 185 63
-	LOAD	$2, $25, 0
-	.loc	6 185 23
-	LOAD	$25, $26, 0
-	.loc	6 185 43
-	LOAD	$11, $1, 0
-	.loc	6 195 58
-	sub_s	$7, $2, $15
-	.loc	6 195 22
-	sub_s	$8, $25, $8
-	.loc	6 198 29
-	mul_s	$14, $14, $7
-	.loc	6 195 40
-	sub_s	$9, $11, $9
-	.loc	6 198 51
-	mul_s	$11, $13, $7
-	.loc	6 198 29
-	sub_s	$8, $8, $14
-	.loc	6 198 51
-	sub_s	$26, $9, $11
-	.loc	6 143 19
-	mul_s	$9, $8, $12
-	.loc	6 143 27
-	mul_s	$f15, $26, $10
-	sub_s	$4, $9, $f15
-	.loc	6 144 23
+.trax_main.59:
+	lw	$f9, 128($sp)
+.trax_main.61:
+	.loc	5 184 50
+	addu	$f2, $21, $9
+	.loc	5 187 63
+	LOAD	$6, $f2, 6
+	.loc	5 186 63
+	LOAD	$f1, $f2, 3
+	.loc	5 184 18
+	addu	$f13, $21, $11
+	.loc	5 184 34
+	addu	$23, $21, $10
+	.loc	5 187 23
+	LOAD	$f17, $f13, 6
+	.loc	5 186 43
+	LOAD	$f8, $23, 3
+	.loc	5 187 43
+	LOAD	$f6, $23, 6
+	.loc	5 186 23
+	LOAD	$4, $f13, 3
+	.loc	5 197 58
+	sub_s	$f14, $6, $14
+	.loc	5 196 58
+	sub_s	$f12, $f1, $14
+	.loc	5 197 22
+	sub_s	$6, $f17, $f19
+	.loc	5 200 29
+	mul_s	$f1, $f3, $f14
+	.loc	5 196 40
+	sub_s	$f8, $f8, $12
+	.loc	5 199 51
+	mul_s	$16, $f10, $f12
+	.loc	5 197 40
+	sub_s	$f6, $f6, $12
+	.loc	5 200 51
+	mul_s	$22, $f10, $f14
+	.loc	5 196 22
+	sub_s	$4, $4, $f19
+	.loc	5 199 29
+	mul_s	$fp, $f3, $f12
+	.loc	5 200 29
+	sub_s	$f17, $6, $f1
+	.loc	5 199 51
+	sub_s	$f1, $f8, $16
+	.loc	5 200 51
+	sub_s	$22, $f6, $22
+	.loc	5 199 29
+	sub_s	$6, $4, $fp
+	.loc	5 143 19
+	mul_s	$f21, $f17, $f1
+	.loc	5 143 27
+	mul_s	$fp, $22, $6
+	sub_s	$4, $f21, $fp
+	.loc	5 144 23
 	c_eq_s	$4, $zero
-	bc1f	.trax_main.149
-	.loc	6 133 26
-	mul_s	$11, $f10, $8
-.trax_main.148:
-	mul_s	$13, $f10, $12
-	mul_s	$14, $f10, $26
-	mul_s	$15, $f10, $10
-	.loc	6 134 27
-	sub_s	$25, $11, $8
-	sub_s	$1, $13, $12
-	sub_s	$2, $14, $26
-	sub_s	$4, $15, $10
-	sub_s	$11, $11, $25
-	sub_s	$1, $13, $1
-	sub_s	$13, $14, $2
-	sub_s	$25, $15, $4
-	.loc	6 135 20
-	sub_s	$14, $8, $11
-	.loc	6 136 34
-	mul_s	$2, $11, $1
-	.loc	6 135 20
-	sub_s	$15, $26, $13
-	.loc	6 136 34
-	mul_s	$4, $13, $25
-	sub_s	$12, $12, $1
-	sub_s	$2, $9, $2
-	.loc	6 136 45
-	mul_s	$1, $14, $1
-	sub_s	$9, $10, $25
-	.loc	6 136 34
-	sub_s	$10, $f15, $4
-	.loc	6 136 45
-	mul_s	$4, $15, $25
-	sub_s	$25, $2, $1
-	.loc	6 136 56
-	mul_s	$1, $11, $12
-	.loc	6 136 45
-	sub_s	$10, $10, $4
-	.loc	6 136 56
-	mul_s	$11, $13, $9
-	.loc	6 136 17
-	mul_s	$14, $14, $12
-	.loc	6 136 56
-	sub_s	$25, $25, $1
-	.loc	6 136 17
-	mul_s	$9, $15, $9
-	.loc	6 136 56
-	sub_s	$10, $10, $11
-	sub_s	$11, $14, $25
-	sub_s	$9, $9, $10
-	.loc	6 145 60
-	sub_s	$4, $11, $9
-.trax_main.149:
-	.loc	6 143 19
-	mul_s	$10, $f11, $26
-	.loc	6 143 27
-	mul_s	$f15, $24, $8
-	sub_s	$9, $10, $f15
-	.loc	6 144 23
-	c_eq_s	$9, $zero
-	bc1f	.trax_main.152.d
-	.loc	6 204 14
-	c_olt_s	$f9, $zero
-.trax_main.151:
-	mul_s	$9, $f10, $f11
-	mul_s	$11, $f10, $26
-	mul_s	$12, $f10, $24
-	mul_s	$13, $f10, $8
-	sub_s	$14, $9, $f11
-	sub_s	$15, $11, $26
-	sub_s	$1, $12, $24
-	sub_s	$2, $13, $8
-	sub_s	$9, $9, $14
-	sub_s	$25, $11, $15
-	sub_s	$11, $12, $1
-	sub_s	$15, $13, $2
-	sub_s	$12, $f11, $9
-	.loc	6 136 34
-	mul_s	$2, $9, $25
-	sub_s	$13, $24, $11
-	mul_s	$1, $11, $15
-	sub_s	$14, $26, $25
-	sub_s	$24, $10, $2
-	.loc	6 136 45
-	mul_s	$25, $12, $25
-	sub_s	$8, $8, $15
-	.loc	6 136 34
-	sub_s	$10, $f15, $1
-	.loc	6 136 45
-	mul_s	$26, $13, $15
-	sub_s	$15, $24, $25
-	.loc	6 136 56
-	mul_s	$24, $9, $14
-	.loc	6 136 45
-	sub_s	$9, $10, $26
-	.loc	6 136 56
-	mul_s	$10, $11, $8
-	.loc	6 136 17
-	mul_s	$14, $12, $14
-	.loc	6 136 56
-	sub_s	$24, $15, $24
-	.loc	6 136 17
-	mul_s	$8, $13, $8
-	.loc	6 136 56
-	sub_s	$9, $9, $10
-	sub_s	$10, $14, $24
-	sub_s	$8, $8, $9
-	.loc	6 145 60
-	sub_s	$9, $10, $8
-.trax_main.152:
-	.loc	6 204 14
-	c_olt_s	$f9, $zero
-.trax_main.152.d:
-	bc1t	.trax_main.159.d
-	.loc	6 204 52
-	c_olt_s	$zero, $f9
-.trax_main.154:
-	.loc	6 204 26
+	bc1f	.trax_main.64
+	nop
+.trax_main.63:
+	.loc	5 133 26
+	mul_s	$4, $f16, $f17
+	.loc	5 133 44
+	mul_s	$f6, $f16, $f1
+	.loc	5 133 26
+	mul_s	$f8, $f16, $22
+	.loc	5 133 44
+	mul_s	$f27, $f16, $6
+	.loc	5 134 27
+	sub_s	$16, $4, $f17
+	.loc	5 134 47
+	sub_s	$f23, $f6, $f1
+	.loc	5 134 27
+	sub_s	$f24, $f8, $22
+	.loc	5 134 47
+	sub_s	$f25, $f27, $6
+	.loc	5 134 27
+	sub_s	$4, $4, $16
+	.loc	5 134 47
+	sub_s	$f6, $f6, $f23
+	.loc	5 134 27
+	sub_s	$f8, $f8, $f24
+	.loc	5 134 47
+	sub_s	$f29, $f27, $f25
+	.loc	5 135 20
+	sub_s	$f23, $f17, $4
+	.loc	5 136 34
+	mul_s	$16, $4, $f6
+	.loc	5 135 20
+	sub_s	$f27, $22, $f8
+	.loc	5 136 34
+	mul_s	$f24, $f8, $f29
+	.loc	5 135 33
+	sub_s	$f28, $f1, $f6
+	.loc	5 136 34
+	sub_s	$16, $f21, $16
+	.loc	5 136 45
+	mul_s	$f21, $f23, $f6
+	.loc	5 135 33
+	sub_s	$f6, $6, $f29
+	.loc	5 136 34
+	sub_s	$f24, $fp, $f24
+	.loc	5 136 45
+	mul_s	$f25, $f27, $f29
+	sub_s	$16, $16, $f21
+	.loc	5 136 56
+	mul_s	$fp, $4, $f28
+	.loc	5 136 45
+	sub_s	$4, $f24, $f25
+	.loc	5 136 56
+	mul_s	$f21, $f8, $f6
+	.loc	5 136 17
+	mul_s	$f8, $f23, $f28
+	.loc	5 136 56
+	sub_s	$16, $16, $fp
+	.loc	5 136 17
+	mul_s	$f6, $f27, $f6
+	.loc	5 136 56
+	sub_s	$4, $4, $f21
+	sub_s	$f8, $f8, $16
+	sub_s	$4, $f6, $4
+	.loc	5 145 60
+	sub_s	$4, $f8, $4
+.trax_main.64:
+	.loc	5 185 63
+	LOAD	$f8, $f2, 0
+	.loc	5 185 23
+	LOAD	$f2, $f13, 0
+	.loc	5 185 43
+	LOAD	$f6, $23, 0
+	.loc	5 195 58
+	sub_s	$f13, $f8, $14
+	.loc	5 195 22
+	sub_s	$f2, $f2, $f19
+	.loc	5 198 29
+	mul_s	$f8, $f3, $f13
+	.loc	5 195 40
+	sub_s	$f6, $f6, $12
+	.loc	5 198 51
+	mul_s	$16, $f10, $f13
+	.loc	5 198 29
+	sub_s	$23, $f2, $f8
+	.loc	5 198 51
+	sub_s	$fp, $f6, $16
+	.loc	5 143 19
+	mul_s	$f23, $23, $22
+	.loc	5 143 27
+	mul_s	$f21, $fp, $f17
+	sub_s	$f2, $f23, $f21
+	.loc	5 144 23
+	c_eq_s	$f2, $zero
+	bc1f	.trax_main.67
+	nop
+.trax_main.66:
+	.loc	5 133 26
+	mul_s	$f2, $f16, $23
+	mul_s	$f6, $f16, $22
+	mul_s	$f8, $f16, $fp
+	mul_s	$f27, $f16, $f17
+	.loc	5 134 27
+	sub_s	$16, $f2, $23
+	sub_s	$f24, $f6, $22
+	sub_s	$f25, $f8, $fp
+	sub_s	$f26, $f27, $f17
+	sub_s	$f2, $f2, $16
+	sub_s	$f6, $f6, $f24
+	sub_s	$f8, $f8, $f25
+	sub_s	$f31, $f27, $f26
+	.loc	5 135 20
+	sub_s	$f27, $23, $f2
+	.loc	5 136 34
+	mul_s	$16, $f2, $f6
+	.loc	5 135 20
+	sub_s	$f28, $fp, $f8
+	.loc	5 136 34
+	mul_s	$f24, $f8, $f31
+	sub_s	$22, $22, $f6
+	sub_s	$16, $f23, $16
+	.loc	5 136 45
+	mul_s	$f23, $f27, $f6
+	sub_s	$f6, $f17, $f31
+	.loc	5 136 34
+	sub_s	$f21, $f21, $f24
+	.loc	5 136 45
+	mul_s	$f24, $f28, $f31
+	sub_s	$f17, $16, $f23
+	.loc	5 136 56
+	mul_s	$16, $f2, $22
+	.loc	5 136 45
+	sub_s	$f2, $f21, $f24
+	.loc	5 136 56
+	mul_s	$f21, $f8, $f6
+	.loc	5 136 17
+	mul_s	$f8, $f27, $22
+	.loc	5 136 56
+	sub_s	$f17, $f17, $16
+	.loc	5 136 17
+	mul_s	$f6, $f28, $f6
+	.loc	5 136 56
+	sub_s	$f2, $f2, $f21
+	sub_s	$f8, $f8, $f17
+	sub_s	$f2, $f6, $f2
+	.loc	5 145 60
+	sub_s	$f2, $f8, $f2
+.trax_main.67:
+	.loc	5 143 19
+	mul_s	$f21, $6, $fp
+	.loc	5 143 27
+	mul_s	$22, $f1, $23
+	sub_s	$f17, $f21, $22
+	.loc	5 144 23
+	c_eq_s	$f17, $zero
+	bc1f	.trax_main.70.d
+	.loc	5 204 14
 	c_olt_s	$4, $zero
-	bc1t	.trax_main.159.d
-	.loc	6 204 52
-	c_olt_s	$zero, $f9
-.trax_main.156:
-	.loc	6 204 38
-	c_olt_s	$9, $zero
-	bc1f	.trax_main.166.d
-	.loc	6 206 21
-	add_s	$14, $f9, $4
-.trax_main.159:
-	.loc	6 204 52
-	c_olt_s	$zero, $f9
-.trax_main.159.d:
-	bc1f	.trax_main.161.d
-	.loc	6 204 64
+.trax_main.69:
+	mul_s	$f6, $f16, $6
+	mul_s	$f17, $f16, $fp
+	mul_s	$f28, $f16, $f1
+	mul_s	$f26, $f16, $23
+	sub_s	$f8, $f6, $6
+	sub_s	$16, $f17, $fp
+	sub_s	$f23, $f28, $f1
+	sub_s	$f31, $f26, $23
+	sub_s	$f8, $f6, $f8
+	sub_s	$f6, $f17, $16
+	sub_s	$f17, $f28, $f23
+	sub_s	$f31, $f26, $f31
+	sub_s	$6, $6, $f8
+	.loc	5 136 34
+	mul_s	$16, $f8, $f6
+	sub_s	$f1, $f1, $f17
+	mul_s	$f23, $f17, $f31
+	sub_s	$fp, $fp, $f6
+	sub_s	$16, $f21, $16
+	.loc	5 136 45
+	mul_s	$f21, $6, $f6
+	sub_s	$f6, $23, $f31
+	.loc	5 136 34
+	sub_s	$23, $22, $f23
+	.loc	5 136 45
+	mul_s	$f23, $f1, $f31
+	sub_s	$16, $16, $f21
+	.loc	5 136 56
+	mul_s	$22, $f8, $fp
+	.loc	5 136 45
+	sub_s	$f8, $23, $f23
+	.loc	5 136 56
+	mul_s	$23, $f17, $f6
+	.loc	5 136 17
+	mul_s	$f17, $6, $fp
+	.loc	5 136 56
+	sub_s	$6, $16, $22
+	.loc	5 136 17
+	mul_s	$f1, $f1, $f6
+	.loc	5 136 56
+	sub_s	$f6, $f8, $23
+	sub_s	$6, $f17, $6
+	sub_s	$f1, $f1, $f6
+	.loc	5 145 60
+	sub_s	$f17, $6, $f1
+.trax_main.70:
+	.loc	5 204 14
+	c_olt_s	$4, $zero
+.trax_main.70.d:
+	bc1t	.trax_main.77.d
+	.loc	5 204 52
 	c_olt_s	$zero, $4
-.trax_main.160:
-	lw	$f1, 132($sp)
-	move	$f3, $27
-	lw	$f4, 132($sp)
-	lw	$f7, 132($sp)
-	.loc	6 204 52
-	j	.trax_main.179
-	lw	$f17, 216($sp)
-.trax_main.161:
-	.loc	6 204 64
+.trax_main.72:
+	.loc	5 204 26
+	c_olt_s	$f2, $zero
+	bc1t	.trax_main.77.d
+	.loc	5 204 52
 	c_olt_s	$zero, $4
-.trax_main.161.d:
-	bc1f	.trax_main.163.d
-	.loc	6 204 76
-	c_olt_s	$zero, $9
-.trax_main.162:
-	lw	$f1, 132($sp)
-	move	$f3, $27
-	lw	$f4, 132($sp)
-	lw	$f7, 132($sp)
-	.loc	6 204 64
-	j	.trax_main.179
-	lw	$f17, 216($sp)
-.trax_main.163:
-	.loc	6 204 76
-	c_olt_s	$zero, $9
-.trax_main.163.d:
-	bc1f	.trax_main.166.d
-	.loc	6 206 21
-	add_s	$14, $f9, $4
-.trax_main.164:
-	lw	$f1, 132($sp)
-	move	$f3, $27
-	lw	$f4, 132($sp)
-	lw	$f7, 132($sp)
-	.loc	6 204 76
-	j	.trax_main.179
-	lw	$f17, 216($sp)
-.trax_main.166:
-	.loc	6 206 21
-	add_s	$14, $f9, $4
-.trax_main.166.d:
-	.loc	6 206 25
-	add_s	$8, $14, $9
-	.loc	6 207 17
-	and_m	$15, $8, $f16
-	.loc	6 207 24
-	c_olt_s	$zero, $15
-	bc1t	.trax_main.168.d
-	FPINV	$13, $f8
-.trax_main.167:
-	lw	$f1, 132($sp)
-	move	$f3, $27
-	lw	$f4, 132($sp)
-	lw	$f7, 132($sp)
-	j	.trax_main.179
-	lw	$f17, 216($sp)
-.trax_main.168:
-	FPINV	$13, $f8
-.trax_main.168.d:
-	mul_s	$26, $13, $7
-	mul_s	$1, $13, $f12
-	mul_s	$25, $f9, $26
-	mul_s	$1, $4, $1
-	mul_s	$26, $13, $f1
-	add_s	$24, $25, $1
-	mul_s	$26, $9, $26
-	.loc	6 211 22
-	c_olt_s	$8, $zero
-	bc1f	.trax_main.171
-	add_s	$10, $24, $26
-.trax_main.169:
-	.loc	6 211 30
-	neg_s	$10, $10
-.trax_main.171:
-	.loc	6 212 22
-	c_olt_s	$8, $zero
-	bc1f	.trax_main.174
-	move	$11, $8
-.trax_main.173:
-	.loc	6 212 30
-	neg_s	$11, $8
-.trax_main.174:
-	mul_s	$6, $zero, $11
-	.loc	6 213 23
-	c_olt_s	$6, $10
-	bc1t	.trax_main.176.d
-	mul_s	$6, $27, $11
-.trax_main.175:
-	lw	$f1, 132($sp)
-	move	$f3, $27
-	lw	$f4, 132($sp)
-	lw	$f7, 132($sp)
-	j	.trax_main.179
-	lw	$f17, 216($sp)
-.trax_main.176:
-	mul_s	$6, $27, $11
-.trax_main.176.d:
-	.loc	6 213 42
-	c_ole_s	$10, $6
-	bc1t	.trax_main.178.d
-	FPINV	$1, $f8
-.trax_main.177:
-	lw	$f1, 132($sp)
-	move	$f3, $27
-	lw	$f4, 132($sp)
-	lw	$f7, 132($sp)
-	j	.trax_main.179
-	lw	$f17, 216($sp)
-.trax_main.178:
-	FPINV	$1, $f8
-.trax_main.178.d:
-	FPINV	$15, $8
-	mul_s	$f2, $1, $7
-	mul_s	$f0, $1, $f12
-	mul_s	$7, $f9, $f2
-	mul_s	$f2, $4, $f0
-	mul_s	$f0, $1, $f1
-	add_s	$6, $7, $f2
-	mul_s	$7, $9, $f0
-	.loc	6 232 16
-	mul_s	$f1, $f9, $15
-	add_s	$6, $6, $7
-	.loc	6 233 16
-	mul_s	$f4, $4, $15
-	.loc	6 216 26
-	mul_s	$f3, $6, $15
-	.loc	6 234 16
-	mul_s	$f7, $9, $15
-	lw	$f17, 216($sp)
-.trax_main.179:
-	lw	$f17, 216($sp)
-	.loc	4 25 78
-	mul_s	$8, $f17, $f1
-	mul_s	$9, $3, $f4
-	lw	$f3, 204($sp)
-	sw	$3, 212($sp)
-	.loc	4 25 87
-	mul_s	$f12, $f3, $f1
-	mul_s	$f15, $5, $f4
-	sw	$5, 200($sp)
-	.loc	3 81 37
-	and_m	$f3, $8, $f16
-	.loc	3 81 51
-	and_m	$f5, $9, $f16
-	lw	$f18, 208($sp)
-	.loc	4 25 78
-	mul_s	$10, $f18, $f7
-	.loc	3 82 37
-	and_m	$5, $f12, $f16
-	.loc	3 82 51
-	and_m	$7, $f15, $f16
-	lw	$4, 196($sp)
-	.loc	4 25 87
-	mul_s	$f18, $4, $f7
-	lw	$24, 188($sp)
-	.loc	4 25 96
-	mul_s	$1, $24, $f1
-	lw	$f27, 184($sp)
-	mul_s	$2, $f27, $f4
-	.loc	3 81 51
-	add_s	$f6, $f3, $f5
-	.loc	3 82 51
-	add_s	$f1, $5, $7
-	.loc	3 81 65
-	and_m	$f9, $10, $f16
-	.loc	3 82 65
-	and_m	$f4, $f18, $f16
-	.loc	3 83 37
-	and_m	$6, $1, $f16
-	.loc	3 83 51
-	and_m	$f0, $2, $f16
-	lw	$24, 180($sp)
-	.loc	4 25 96
-	mul_s	$7, $24, $f7
-	.loc	3 81 65
-	add_s	$f14, $f6, $f9
-	.loc	3 82 65
-	add_s	$f7, $f1, $f4
-	.loc	3 83 51
-	add_s	$f1, $6, $f0
-	.loc	3 83 65
-	and_m	$f3, $7, $f16
-	lw	$f23, 176($sp)
-	mul_s	$f17, $f23, $f14
-	mul_s	$f11, $f23, $f7
-	add_s	$f4, $f1, $f3
-	lw	$f5, 36($sp)
-	.loc	3 84 21
-	and_m	$14, $f5, $f16
-	lw	$11, 40($sp)
-	sw	$14, 136($sp)
-	.loc	3 84 39
-	and_m	$6, $11, $f16
-	lw	$11, 136($sp)
-	.loc	3 84 28
-	mul_s	$f14, $11, $f17
-	.loc	3 84 46
-	mul_s	$f17, $6, $f11
-	sw	$6, 192($sp)
-	mul_s	$f8, $f23, $f4
-	lw	$15, 44($sp)
-	.loc	3 84 57
-	and_m	$19, $15, $f16
-	sw	$19, 172($sp)
-	.loc	3 84 46
-	add_s	$f9, $f14, $f17
-	.loc	3 84 64
-	mul_s	$f11, $19, $f8
-	add_s	$f6, $8, $9
-	add_s	$8, $f9, $f11
-	add_s	$f8, $f6, $10
-	.loc	3 85 37
-	mul_s	$f7, $8, $f5
-	.loc	3 60 18
-	c_olt_s	$zero, $f7
-	bc1f	.trax_main.185
-	add_s	$f1, $f8, $f7
-.trax_main.180:
-	.loc	3 44 21
-	and_m	$6, $f1, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$6, $f6
-	bc1f	.trax_main.182
-	nop
-.trax_main.181:
-	lw	$f24, 152($sp)
-	sw	$f6, 168($sp)
-	add_s	$f1, $f1, $f24
-	.loc	3 46 20
-	j	.trax_main.193
-	move	$f14, $f30
-.trax_main.182:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$6, $f19
-	bc1f	.trax_main.184
-	sw	$f6, 168($sp)
-.trax_main.183:
-	lw	$f7, 160($sp)
-	sw	$f19, 164($sp)
-	mul_s	$6, $f1, $f7
-	.loc	3 49 27
-	and_m	$f1, $6, $f16
-	move	$f14, $f30
-	mul_s	$f1, $f1, $f14
-	.loc	3 49 32
-	add_s	$f0, $6, $f1
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.193
-	mul_s	$f1, $f0, $f24
-.trax_main.184:
-	move	$f14, $f30
-	sw	$f19, 164($sp)
-	mul_s	$f8, $6, $f14
-	.loc	3 51 20
-	j	.trax_main.193
-	add_s	$f1, $f1, $f8
-.trax_main.185:
-	.loc	3 60 51
-	c_olt_s	$f7, $zero
-	bc1f	.trax_main.193
-	move	$f14, $f30
-.trax_main.186:
-	.loc	3 54 71
-	neg_s	$f17, $f1
-	.loc	3 44 21
-	and_m	$9, $f17, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$9, $f6
-	bc1f	.trax_main.188
-	nop
-.trax_main.187:
-	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.191
-	add_s	$f5, $f17, $f24
-.trax_main.188:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$9, $f19
-	bc1f	.trax_main.190.d
-	mul_s	$9, $9, $f14
-.trax_main.189:
-	lw	$f7, 160($sp)
-	mul_s	$9, $f17, $f7
-	.loc	3 49 27
-	and_m	$10, $9, $f16
-	mul_s	$10, $10, $f14
-	.loc	3 49 32
-	add_s	$9, $9, $10
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.191
-	mul_s	$f5, $9, $f24
-.trax_main.190:
-	mul_s	$9, $9, $f14
-.trax_main.190.d:
-	.loc	3 51 20
-	add_s	$f5, $f17, $9
-.trax_main.191:
-	.loc	3 54 71
-	neg_s	$f1, $f5
-.trax_main.193:
-	add_s	$f19, $f12, $f15
-	lw	$11, 40($sp)
-	.loc	3 85 65
-	mul_s	$f17, $8, $11
-	add_s	$f19, $f19, $f18
-	.loc	3 60 18
-	c_olt_s	$zero, $f17
-	bc1f	.trax_main.199
-	add_s	$f12, $f19, $f17
-.trax_main.194:
-	.loc	3 44 21
-	and_m	$f9, $f12, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$f9, $f6
-	bc1f	.trax_main.196
-	nop
-.trax_main.195:
-	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.207
-	add_s	$f12, $f12, $f24
-.trax_main.196:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$f9, $f19
-	bc1f	.trax_main.198.d
-	mul_s	$f19, $f9, $f14
-.trax_main.197:
-	lw	$f7, 160($sp)
-	mul_s	$f9, $f12, $f7
-	.loc	3 49 27
-	and_m	$f12, $f9, $f16
-	mul_s	$f12, $f12, $f14
-	.loc	3 49 32
-	add_s	$f11, $f9, $f12
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.207
-	mul_s	$f12, $f11, $f24
-.trax_main.198:
-	mul_s	$f19, $f9, $f14
-.trax_main.198.d:
-	.loc	3 51 20
-	j	.trax_main.207
-	add_s	$f12, $f12, $f19
-.trax_main.199:
-	.loc	3 60 51
+.trax_main.74:
+	.loc	5 204 38
 	c_olt_s	$f17, $zero
-	bc1f	.trax_main.207
-	.loc	3 54 71
-	neg_s	$9, $f12
-.trax_main.200:
-	.loc	3 44 21
-	and_m	$10, $9, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$10, $f6
-	bc1f	.trax_main.202
+	bc1f	.trax_main.84.d
+	.loc	5 206 21
+	add_s	$f1, $4, $f2
+.trax_main.77:
+	.loc	5 204 52
+	c_olt_s	$zero, $4
+.trax_main.77.d:
+	bc1f	.trax_main.79.d
+	.loc	5 204 64
+	c_olt_s	$zero, $f2
+.trax_main.78:
+	lw	$4, 128($sp)
+	move	$6, $5
+	lw	$f1, 128($sp)
+	.loc	5 204 52
+	j	.trax_main.97
+	lw	$f2, 128($sp)
+.trax_main.79:
+	.loc	5 204 64
+	c_olt_s	$zero, $f2
+.trax_main.79.d:
+	bc1f	.trax_main.81.d
+	.loc	5 204 76
+	c_olt_s	$zero, $f17
+.trax_main.80:
+	lw	$4, 128($sp)
+	move	$6, $5
+	lw	$f1, 128($sp)
+	.loc	5 204 64
+	j	.trax_main.97
+	lw	$f2, 128($sp)
+.trax_main.81:
+	.loc	5 204 76
+	c_olt_s	$zero, $f17
+.trax_main.81.d:
+	bc1f	.trax_main.84.d
+	.loc	5 206 21
+	add_s	$f1, $4, $f2
+.trax_main.82:
+	lw	$4, 128($sp)
+	move	$6, $5
+	lw	$f1, 128($sp)
+	.loc	5 204 76
+	j	.trax_main.97
+	lw	$f2, 128($sp)
+.trax_main.84:
+	.loc	5 206 21
+	add_s	$f1, $4, $f2
+.trax_main.84.d:
+	.loc	5 206 25
+	add_s	$6, $f1, $f17
+	.loc	5 207 17
+	and_m	$f1, $6, $f11
+	.loc	5 207 24
+	c_olt_s	$zero, $f1
+	bc1t	.trax_main.86.d
+	mul_s	$f6, $f4, $f13
+.trax_main.85:
+	lw	$4, 128($sp)
+	move	$6, $5
+	lw	$f1, 128($sp)
+	j	.trax_main.97
+	lw	$f2, 128($sp)
+.trax_main.86:
+	mul_s	$f6, $f4, $f13
+.trax_main.86.d:
+	mul_s	$f8, $f4, $f12
+	mul_s	$f6, $4, $f6
+	mul_s	$f8, $f2, $f8
+	mul_s	$f1, $f4, $f14
+	add_s	$f6, $f6, $f8
+	mul_s	$f8, $f17, $f1
+	.loc	5 211 22
+	c_olt_s	$6, $zero
+	bc1f	.trax_main.89
+	add_s	$f1, $f6, $f8
+.trax_main.87:
+	.loc	5 211 30
+	neg_s	$f1, $f1
+.trax_main.89:
+	.loc	5 212 22
+	c_olt_s	$6, $zero
+	bc1f	.trax_main.92
+	move	$f6, $6
+.trax_main.91:
+	.loc	5 212 30
+	neg_s	$f6, $6
+.trax_main.92:
+	mul_s	$f8, $zero, $f6
+	.loc	5 213 23
+	c_olt_s	$f8, $f1
+	bc1t	.trax_main.94.d
+	.loc	5 213 42
+	mul_s	$f6, $8, $f6
+.trax_main.93:
+	lw	$4, 128($sp)
+	move	$6, $5
+	lw	$f1, 128($sp)
+	.loc	5 213 23
+	j	.trax_main.97
+	lw	$f2, 128($sp)
+.trax_main.94:
+	.loc	5 213 42
+	mul_s	$f6, $8, $f6
+.trax_main.94.d:
+	c_ole_s	$f1, $f6
+	bc1t	.trax_main.96.d
+	FPINV	$f1, $6
+.trax_main.95:
+	lw	$4, 128($sp)
+	move	$6, $5
+	lw	$f1, 128($sp)
+	j	.trax_main.97
+	lw	$f2, 128($sp)
+.trax_main.96:
+	FPINV	$f1, $6
+.trax_main.96.d:
+	mul_s	$f13, $f4, $f13
+	mul_s	$6, $f4, $f12
+	mul_s	$f12, $4, $f13
+	mul_s	$f13, $f2, $6
+	mul_s	$f14, $f4, $f14
+	add_s	$f12, $f12, $f13
+	mul_s	$f13, $f17, $f14
+	add_s	$f12, $f12, $f13
+	.loc	5 216 26
+	mul_s	$6, $f12, $f1
+	.loc	5 232 16
+	mul_s	$4, $4, $f1
+	.loc	5 233 16
+	mul_s	$f2, $f2, $f1
+	.loc	5 234 16
+	mul_s	$f1, $f17, $f1
+.trax_main.97:
+	.loc	5 265 17
+	c_olt_s	$6, $8
+	bc1f	.trax_main.100
 	nop
-.trax_main.201:
-	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.205
-	add_s	$9, $9, $f24
-.trax_main.202:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$10, $f19
-	bc1f	.trax_main.204.d
-	mul_s	$10, $10, $f14
-.trax_main.203:
-	lw	$f7, 160($sp)
-	mul_s	$9, $9, $f7
-	.loc	3 49 27
-	and_m	$10, $9, $f16
-	mul_s	$10, $10, $f14
-	.loc	3 49 32
-	add_s	$9, $9, $10
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.205
-	mul_s	$9, $9, $f24
-.trax_main.204:
-	mul_s	$10, $10, $f14
-.trax_main.204.d:
-	.loc	3 51 20
-	add_s	$9, $9, $10
-.trax_main.205:
-	.loc	3 54 71
-	neg_s	$f12, $9
-.trax_main.207:
-	add_s	$9, $1, $2
-	lw	$15, 44($sp)
-	.loc	3 85 93
-	mul_s	$8, $8, $15
-	add_s	$9, $9, $7
-	.loc	3 60 18
-	c_olt_s	$zero, $8
-	bc1f	.trax_main.213
-	add_s	$f15, $9, $8
-.trax_main.208:
-	.loc	3 44 21
-	and_m	$f19, $f15, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$f19, $f6
-	bc1f	.trax_main.210
+.trax_main.99:
+	move	$8, $6
+	move	$f30, $21
+.trax_main.100:
+	addiu	$f9, $f9, 1
+	.loc	5 262 25
+	bne	$f9, $f7, .trax_main.61
+	addiu	$21, $21, 11
+.trax_main.104:
+	.loc	9 63 23
+	bnez	$20, .trax_main.106.d
+	sll	$f7, $20, 2
+.trax_main.105:
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	j	.trax_main.212
+	sw	$f15, 280($sp)
+.trax_main.106:
+	sll	$f7, $20, 2
+.trax_main.106.d:
+	addu	$f12, $19, $f7
+	.loc	9 66 25
+	lw	$f12, -4($f12)
+	.loc	9 66 31
+	c_olt_s	$f12, $8
+	bc1f	.trax_main.104
+	addiu	$20, $20, -1
+.trax_main.107:
+	addu	$f12, $f5, $f7
+	.loc	9 69 27
+	j	.trax_main.50
+	lw	$4, -4($f12)
+.trax_main.109:
+	lw	$f15, 280($sp)
+	sw	$22, 0($sp)
+	.loc	5 95 18
+	c_ole_s	$27, $25
+	bc1t	.trax_main.111
+	sw	$f23, 40($sp)
+.trax_main.110:
+	j	.trax_main.114
+	lw	$f0, 220($sp)
+.trax_main.111:
+	lw	$3, 220($sp)
+	.loc	5 94 64
+	and_m	$8, $3, $f11
+	.loc	5 95 30
+	c_ole_s	$8, $25
+	bc1f	.trax_main.113
 	nop
-.trax_main.209:
-	lw	$f24, 152($sp)
-	add_s	$f15, $f15, $f24
-	.loc	3 46 20
-	j	.trax_main.221
-	lw	$f4, 264($sp)
-.trax_main.210:
-	lw	$8, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$f19, $8
-	bc1f	.trax_main.212.d
-	mul_s	$8, $f19, $f14
-.trax_main.211:
-	lw	$f7, 160($sp)
-	mul_s	$f19, $f15, $f7
-	.loc	3 49 27
-	and_m	$8, $f19, $f16
-	mul_s	$8, $8, $f14
-	.loc	3 49 32
-	add_s	$8, $f19, $8
-	lw	$f24, 156($sp)
-	mul_s	$f15, $8, $f24
-	.loc	3 49 50
-	j	.trax_main.221
-	lw	$f4, 264($sp)
-.trax_main.212:
-	mul_s	$8, $f19, $f14
-.trax_main.212.d:
-	.loc	3 51 20
-	add_s	$f15, $f15, $8
-	j	.trax_main.221
-	lw	$f4, 264($sp)
-.trax_main.213:
-	.loc	3 60 51
+.trax_main.112:
+	lw	$f1, 224($sp)
+	j	.trax_main.115
+	lw	$f19, 128($sp)
+.trax_main.113:
+	lw	$f0, 220($sp)
+.trax_main.114:
+	lw	$f0, 220($sp)
+	and_m	$10, $f0, $f11
+	c_ole_s	$10, $27
+	lw	$f1, 224($sp)
+	lw	$f8, 148($sp)
+	move	$f19, $f1
+	movt	$f19, $f8, $fcc0
+.trax_main.115:
+	lw	$f1, 224($sp)
+	.loc	5 96 20
+	bne	$f19, $f1, .trax_main.117.d
+	addiu	$f12, $f19, 1
+.trax_main.116:
+	lw	$f1, 224($sp)
+	j	.trax_main.118
+	lw	$f12, 128($sp)
+.trax_main.117:
+	addiu	$f12, $f19, 1
+.trax_main.117.d:
+	lw	$f1, 224($sp)
+.trax_main.118:
+	lw	$f1, 224($sp)
+	.loc	5 97 20
+	bne	$f12, $f1, .trax_main.120
+	nop
+.trax_main.119:
+	j	.trax_main.121
+	lw	$24, 128($sp)
+.trax_main.120:
+	addiu	$24, $f12, 1
+.trax_main.121:
+	.loc	5 89 64
+	bnez	$f19, .trax_main.123.d
+	xori	$1, $f19, 1
+.trax_main.122:
+	j	.trax_main.124
+	lw	$8, 40($sp)
+.trax_main.123:
+	xori	$1, $f19, 1
+.trax_main.123.d:
+	lw	$f17, 220($sp)
+	lw	$16, 4($sp)
+	move	$8, $f17
+	movz	$8, $16, $1
+.trax_main.124:
 	c_olt_s	$8, $zero
-	bc1f	.trax_main.220
-	.loc	3 54 71
-	neg_s	$8, $f15
+	move	$26, $f12
+	movt	$26, $24, $fcc0
+	bnez	$26, .trax_main.126.d
+	xori	$6, $26, 1
+.trax_main.125:
+	j	.trax_main.127
+	lw	$12, 40($sp)
+.trax_main.126:
+	xori	$6, $26, 1
+.trax_main.126.d:
+	lw	$9, 220($sp)
+	lw	$16, 4($sp)
+	move	$12, $9
+	movz	$12, $16, $6
+.trax_main.127:
+	c_olt_s	$8, $zero
+	movt	$24, $f12, $fcc0
+	bnez	$24, .trax_main.129.d
+	xori	$f3, $24, 1
+.trax_main.128:
+	j	.trax_main.130
+	lw	$2, 40($sp)
+.trax_main.129:
+	xori	$f3, $24, 1
+.trax_main.129.d:
+	lw	$9, 220($sp)
+	lw	$16, 4($sp)
+	move	$2, $9
+	movz	$2, $16, $f3
+.trax_main.130:
+	beqz	$26, .trax_main.133
+	move	$9, $13
+.trax_main.132:
+	xori	$f6, $26, 1
+	move	$9, $f22
+	movz	$9, $f20, $f6
+.trax_main.133:
+	beqz	$24, .trax_main.136
+	move	$14, $13
+.trax_main.135:
+	xori	$f9, $24, 1
+	move	$14, $f22
+	movz	$14, $f20, $f9
+.trax_main.136:
+	beqz	$f19, .trax_main.139
+	move	$1, $13
+.trax_main.138:
+	xori	$f12, $f19, 1
+	move	$1, $f22
+	movz	$1, $f20, $f12
+.trax_main.139:
+	.loc	8 31 26
+	sub_s	$f12, $13, $13
+	.loc	8 31 48
+	sub_s	$f14, $f20, $f20
+	.loc	8 31 70
+	sub_s	$f13, $f22, $f22
+	.loc	8 31 48
+	add_s	$f17, $f12, $f14
+	lw	$f14, 40($sp)
+	lw	$f23, 40($sp)
+	.loc	8 31 92
+	sub_s	$f14, $f23, $f14
+	.loc	8 31 70
+	add_s	$f17, $f17, $f13
+	lw	$10, 4($sp)
+	lw	$16, 4($sp)
+	.loc	8 31 114
+	sub_s	$f13, $16, $10
+	.loc	8 31 92
+	add_s	$f14, $f17, $f14
+	lw	$3, 220($sp)
+	lw	$4, 220($sp)
+	.loc	8 31 136
+	sub_s	$f17, $4, $3
+	.loc	8 31 114
+	add_s	$f13, $f14, $f13
+	.loc	8 31 136
+	add_s	$f13, $f13, $f17
+	.loc	8 32 17
+	c_eq_s	$f13, $zero
+	bc1t	.trax_main.141.d
+	.loc	8 32 48
+	add_s	$f14, $25, $27
+.trax_main.140:
+	lw	$f13, 128($sp)
+	.loc	8 32 17
+	j	.trax_main.142
+	lw	$f17, 128($sp)
+.trax_main.141:
+	.loc	8 32 48
+	add_s	$f14, $25, $27
+.trax_main.141.d:
+	lw	$f3, 220($sp)
+	and_m	$f17, $f3, $f11
+	.loc	8 32 65
+	add_s	$f17, $f14, $f17
+	c_olt_s	$zero, $f17
+	lw	$f8, 148($sp)
+	move	$f13, $f8
+	movf	$f13, $zero, $fcc0
+	lw	$f17, 128($sp)
+.trax_main.142:
+	lw	$f17, 128($sp)
+	movn	$f17, $f15, $f13
+	.loc	9 32 34
+	bnez	$f17, .trax_main.144
+	sw	$f15, 280($sp)
+.trax_main.143:
+	move	$8, $5
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	j	.trax_main.212
+	lw	$f30, 276($sp)
+.trax_main.144:
+	lw	$f12, 220($sp)
+	FPINV	$f15, $f12
+	lw	$16, 4($sp)
+	FPINV	$10, $16
+	lw	$f23, 40($sp)
+	FPINV	$f3, $f23
+	c_olt_s	$f15, $zero
+	lw	$6, 92($sp)
+	lw	$f17, 128($sp)
+	move	$f4, $f17
+	movt	$f4, $6, $fcc0
+	c_olt_s	$10, $zero
+	move	$f0, $f17
+	movt	$f0, $6, $fcc0
+	c_olt_s	$f3, $zero
+	move	$7, $f17
+	movt	$7, $6, $fcc0
+	subu	$11, $6, $7
+	lw	$f5, 256($sp)
+	subu	$25, $f5, $f0
+	.loc	8 71 75
+	addu	$f8, $15, $11
+	lw	$20, 260($sp)
+	subu	$3, $20, $f4
+	.loc	8 72 79
+	addu	$f14, $15, $25
+	.loc	8 71 75
+	LOAD	$f10, $f8, 0
+	.loc	8 71 29
+	addu	$4, $15, $7
+	.loc	8 73 79
+	addu	$f1, $15, $3
+	.loc	8 72 79
+	LOAD	$f17, $f14, 0
+	addu	$27, $15, $f0
+	.loc	8 71 29
+	LOAD	$6, $4, 0
+	.loc	8 73 79
+	LOAD	$f1, $f1, 0
+	addu	$f2, $15, $f4
+	.loc	8 72 34
+	LOAD	$4, $27, 1
+	.loc	8 73 34
+	LOAD	$27, $f2, 2
+	.loc	8 71 81
+	sub_s	$f5, $f10, $13
+	.loc	8 72 85
+	sub_s	$f2, $f17, $f20
+	.loc	8 71 35
+	sub_s	$6, $6, $13
+	.loc	8 73 85
+	sub_s	$f1, $f1, $f22
+	.loc	8 71 92
+	mul_s	$f5, $f5, $f3
+	.loc	8 72 39
+	sub_s	$4, $4, $f20
+	.loc	8 72 96
+	mul_s	$f2, $f2, $10
+	.loc	8 73 39
+	sub_s	$27, $27, $f22
+	.loc	8 71 46
+	mul_s	$6, $6, $f3
+	.loc	8 73 96
+	mul_s	$f1, $f1, $f15
+	mul_s	$f5, $f5, $f18
+	.loc	8 72 50
+	mul_s	$4, $4, $10
+	mul_s	$f2, $f2, $f18
+	.loc	8 73 50
+	mul_s	$27, $27, $f15
+	FPMAX	$f6, $6, $zero
+	mul_s	$6, $f1, $f18
+	FPMIN	$f1, $f5, $5
+	.loc	8 75 36
+	FPMAX	$4, $4, $f6
+	.loc	8 76 36
+	FPMIN	$f1, $f2, $f1
+	.loc	8 75 36
+	FPMAX	$27, $27, $4
+	.loc	8 76 36
+	FPMIN	$4, $6, $f1
+	.loc	8 87 12
+	c_ole_s	$27, $4
+	bc1t	.trax_main.146.d
+	.loc	6 10 25
+	c_ole_s	$5, $27
+.trax_main.145:
+	move	$8, $5
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	.loc	8 87 12
+	j	.trax_main.212
+	lw	$f30, 276($sp)
+.trax_main.146:
+	.loc	6 10 25
+	c_ole_s	$5, $27
+.trax_main.146.d:
+	bc1f	.trax_main.148.d
+	.loc	10 48 16
+	div_s	$12, $12, $8
+.trax_main.147:
+	move	$8, $5
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	lw	$f26, 140($sp)
+	.loc	6 10 25
+	j	.trax_main.212
+	lw	$f30, 276($sp)
+.trax_main.148:
+	.loc	10 48 16
+	div_s	$12, $12, $8
+.trax_main.148.d:
+	div_s	$27, $2, $8
+	FPINV	$2, $8
+	.loc	9 44 57
+	addiu	$f5, $sp, 884
+	.loc	9 45 47
+	addiu	$f27, $sp, 1140
+	move	$8, $5
+	lw	$f12, 128($sp)
+	lw	$f28, 128($sp)
+	lw	$f30, 276($sp)
+.trax_main.149:
+	sll	$4, $f12, 3
+.trax_main.149.d:
+	.loc	9 35 30
+	addu	$4, $15, $4
+	.loc	9 36 27
+	LOAD	$19, $4, 6
+	.loc	9 38 21
+	bgez	$19, .trax_main.157
+	LOAD	$f10, $4, 7
+.trax_main.150:
+	sll	$4, $f10, 3
+	.loc	9 39 52
+	addu	$f7, $15, $4
+	.loc	8 71 75
+	addu	$f6, $f7, $11
+	.loc	8 72 79
+	addu	$f8, $f7, $25
+	.loc	8 71 75
+	LOAD	$f1, $f6, 0
+	.loc	8 71 29
+	addu	$f2, $f7, $7
+	.loc	8 73 79
+	addu	$19, $f7, $3
+	.loc	8 72 79
+	LOAD	$6, $f8, 0
+	addu	$f14, $f7, $f0
+	.loc	8 71 29
+	LOAD	$4, $f2, 0
+	.loc	8 73 79
+	LOAD	$f12, $19, 0
+	LOAD	$f9, $f6, 8
+	addu	$f13, $f7, $f4
+	.loc	8 72 34
+	LOAD	$f7, $f14, 1
+	LOAD	$f17, $f8, 8
+	.loc	8 73 34
+	LOAD	$f8, $f13, 2
+	.loc	8 71 81
+	sub_s	$20, $f1, $13
+	LOAD	$f1, $f2, 8
+	LOAD	$f2, $19, 8
+	.loc	8 72 85
+	sub_s	$19, $6, $f20
+	LOAD	$6, $f14, 9
+	.loc	8 71 35
+	sub_s	$f6, $4, $13
+	.loc	8 73 85
+	sub_s	$16, $f12, $f22
+	.loc	8 71 92
+	mul_s	$20, $20, $f3
+	LOAD	$4, $f13, 10
+	sub_s	$f13, $f9, $13
+	.loc	8 72 39
+	sub_s	$f7, $f7, $f20
+	.loc	8 72 96
+	mul_s	$21, $19, $10
+	sub_s	$f12, $f17, $f20
+	.loc	8 73 39
+	sub_s	$f14, $f8, $f22
+	.loc	8 71 46
+	mul_s	$f17, $f6, $f3
+	.loc	8 73 96
+	mul_s	$19, $16, $f15
+	mul_s	$20, $20, $f18
+	sub_s	$f8, $f1, $13
+	sub_s	$f9, $f2, $f22
+	mul_s	$f13, $f13, $f3
+	.loc	8 72 50
+	mul_s	$f1, $f7, $10
+	mul_s	$f2, $21, $f18
+	sub_s	$f7, $6, $f20
+	mul_s	$f12, $f12, $10
+	.loc	8 73 50
+	mul_s	$6, $f14, $f15
+	FPMAX	$f6, $f17, $zero
+	mul_s	$f14, $19, $f18
+	.loc	8 76 36
+	FPMIN	$16, $20, $8
+	sub_s	$f17, $4, $f22
+	mul_s	$f8, $f8, $f3
+	mul_s	$f9, $f9, $f15
+	mul_s	$f13, $f13, $f18
+	.loc	8 75 36
+	FPMAX	$4, $f1, $f6
+	.loc	8 76 36
+	FPMIN	$f6, $f2, $16
+	mul_s	$f1, $f7, $10
+	mul_s	$f2, $f12, $f18
+	.loc	8 75 36
+	FPMAX	$4, $6, $4
+	.loc	8 76 36
+	FPMIN	$6, $f14, $f6
+	mul_s	$f6, $f17, $f15
+	FPMAX	$f8, $f8, $zero
+	mul_s	$f7, $f9, $f18
+	FPMIN	$f9, $f13, $8
+	c_ole_s	$4, $6
+	FPMAX	$f8, $f1, $f8
+	FPMIN	$f1, $f2, $f9
+	movf	$4, $5, $fcc0
+	FPMAX	$6, $f6, $f8
+	FPMIN	$f1, $f7, $f1
+	c_ole_s	$6, $f1
+	movf	$6, $5, $fcc0
+	.loc	6 10 25
+	c_olt_s	$4, $5
+	bc1f	.trax_main.154
+	addiu	$f12, $f10, 1
+.trax_main.151:
+	c_olt_s	$6, $5
+	bc1t	.trax_main.153.d
+	c_ole_s	$4, $6
+.trax_main.152:
+	j	.trax_main.149
+	move	$f12, $f10
+.trax_main.153:
+	c_ole_s	$4, $6
+.trax_main.153.d:
+	sll	$f1, $f28, 2
+	move	$f2, $f10
+	movt	$f2, $f12, $fcc0
+	.loc	9 44 28
+	addu	$f6, $f5, $f1
+	sw	$f2, 0($f6)
+	movt	$4, $6, $fcc0
+	.loc	9 45 25
+	addu	$6, $f27, $f1
+	sw	$4, 0($6)
+	movt	$f12, $f10, $fcc0
+	.loc	9 47 24
+	j	.trax_main.149
+	addiu	$f28, $f28, 1
+.trax_main.154:
+	.loc	6 10 25
+	c_olt_s	$6, $5
+	bc1t	.trax_main.149.d
+	sll	$4, $f12, 3
+.trax_main.156:
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	j	.trax_main.207
+	lw	$f26, 140($sp)
+.trax_main.157:
+	.loc	5 262 25
+	blez	$19, .trax_main.159
+	nop
+.trax_main.158:
+	j	.trax_main.160
+	lw	$f7, 128($sp)
+.trax_main.159:
+	lw	$f6, 252($sp)
+	lw	$f25, 248($sp)
+	j	.trax_main.207
+	lw	$f26, 140($sp)
+.trax_main.160:
+	.loc	5 184 34
+	addu	$f8, $f10, $24
+	.loc	5 184 50
+	addu	$f9, $f10, $f19
+	.loc	5 184 18
+	addu	$f6, $f10, $26
+	.loc	5 187 43
+	LOAD	$6, $f8, 6
+	.loc	5 185 43
+	LOAD	$4, $f8, 0
+	.loc	5 186 63
+	LOAD	$f14, $f9, 3
+	.loc	5 185 63
+	LOAD	$f1, $f9, 0
+	.loc	5 187 63
+	LOAD	$f13, $f9, 6
+	.loc	5 186 43
+	LOAD	$f12, $f8, 3
+	.loc	5 186 23
+	LOAD	$f9, $f6, 3
+	.loc	5 185 23
+	LOAD	$f2, $f6, 0
+	.loc	5 187 23
+	LOAD	$f17, $f6, 6
+	.loc	5 191 54
+	sub_s	$f8, $6, $4
+	.loc	5 191 102
+	sub_s	$20, $f14, $f1
+	.loc	5 191 65
+	sub_s	$22, $f13, $f1
+	.loc	5 191 91
+	sub_s	$f6, $f12, $4
+	.loc	5 191 80
+	sub_s	$16, $f9, $f2
+	.loc	5 191 43
+	sub_s	$21, $f17, $f2
+	.loc	4 31 21
+	mul_s	$23, $f8, $20
+	.loc	4 31 33
+	mul_s	$fp, $22, $f6
+	.loc	4 31 44
+	mul_s	$22, $22, $16
+	.loc	4 31 56
+	mul_s	$f21, $21, $20
+	.loc	4 31 33
+	sub_s	$20, $23, $fp
+	.loc	4 31 56
+	sub_s	$22, $22, $f21
+	.loc	4 31 67
+	mul_s	$f6, $21, $f6
+	.loc	4 31 79
+	mul_s	$16, $f8, $16
+	.loc	4 27 73
+	mul_s	$f8, $20, $20
+	.loc	4 27 85
+	mul_s	$20, $22, $22
+	.loc	4 31 79
+	sub_s	$f6, $f6, $16
+	.loc	4 27 85
+	add_s	$f8, $f8, $20
+	.loc	4 27 97
+	mul_s	$f6, $f6, $f6
+	add_s	$f6, $f8, $f6
+	.loc	5 192 29
+	c_eq_s	$f6, $zero
+	bc1f	.trax_main.162.d
+	.loc	5 197 58
+	sub_s	$f13, $f13, $1
+.trax_main.161:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	.loc	5 192 29
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.162:
+	.loc	5 197 58
+	sub_s	$f13, $f13, $1
+.trax_main.162.d:
+	.loc	5 196 58
+	sub_s	$f14, $f14, $1
+	.loc	5 197 22
+	sub_s	$f17, $f17, $9
+	.loc	5 200 29
+	mul_s	$f6, $12, $f13
+	.loc	5 196 40
+	sub_s	$f12, $f12, $14
+	.loc	5 199 51
+	mul_s	$f8, $27, $f14
+	.loc	5 197 40
+	sub_s	$6, $6, $14
+	.loc	5 200 51
+	mul_s	$16, $27, $f13
+	.loc	5 196 22
+	sub_s	$20, $f9, $9
+	.loc	5 199 29
+	mul_s	$21, $12, $f14
+	.loc	5 200 29
+	sub_s	$f9, $f17, $f6
+	.loc	5 199 51
+	sub_s	$f17, $f12, $f8
+	.loc	5 200 51
+	sub_s	$6, $6, $16
+	.loc	5 199 29
+	sub_s	$20, $20, $21
+	.loc	5 143 19
+	mul_s	$22, $f9, $f17
+	.loc	5 143 27
+	mul_s	$21, $6, $20
+	sub_s	$f12, $22, $21
+	.loc	5 144 23
+	c_eq_s	$f12, $zero
+	bc1f	.trax_main.165
+	mul_s	$f6, $f16, $f9
+.trax_main.164:
+	mul_s	$f12, $f16, $f17
+	mul_s	$16, $f16, $6
+	mul_s	$23, $f16, $20
+	.loc	5 134 27
+	sub_s	$f8, $f6, $f9
+	.loc	5 134 47
+	sub_s	$fp, $f12, $f17
+	.loc	5 134 27
+	sub_s	$f21, $16, $6
+	.loc	5 134 47
+	sub_s	$f23, $23, $20
+	.loc	5 134 27
+	sub_s	$f8, $f6, $f8
+	.loc	5 134 47
+	sub_s	$f6, $f12, $fp
+	.loc	5 134 27
+	sub_s	$f12, $16, $f21
+	.loc	5 134 47
+	sub_s	$f23, $23, $f23
+	.loc	5 135 20
+	sub_s	$23, $f9, $f8
+	.loc	5 136 34
+	mul_s	$f24, $f8, $f6
+	.loc	5 135 20
+	sub_s	$fp, $6, $f12
+	.loc	5 136 34
+	mul_s	$16, $f12, $f23
+	.loc	5 135 33
+	sub_s	$f21, $f17, $f6
+	.loc	5 136 34
+	sub_s	$22, $22, $f24
+	.loc	5 136 45
+	mul_s	$f24, $23, $f6
+	.loc	5 135 33
+	sub_s	$f6, $20, $f23
+	.loc	5 136 34
+	sub_s	$16, $21, $16
+	.loc	5 136 45
+	mul_s	$21, $fp, $f23
+	sub_s	$f23, $22, $f24
+	.loc	5 136 56
+	mul_s	$f24, $f8, $f21
+	.loc	5 136 45
+	sub_s	$f8, $16, $21
+	.loc	5 136 56
+	mul_s	$16, $f12, $f6
+	.loc	5 136 17
+	mul_s	$f12, $23, $f21
+	.loc	5 136 56
+	sub_s	$f23, $f23, $f24
+	.loc	5 136 17
+	mul_s	$f6, $fp, $f6
+	.loc	5 136 56
+	sub_s	$f8, $f8, $16
+	sub_s	$f12, $f12, $f23
+	sub_s	$f6, $f6, $f8
+	.loc	5 145 60
+	sub_s	$f12, $f12, $f6
+.trax_main.165:
+	.loc	5 195 58
+	sub_s	$21, $f1, $1
+	.loc	5 195 22
+	sub_s	$f1, $f2, $9
+	.loc	5 198 29
+	mul_s	$f2, $12, $21
+	.loc	5 195 40
+	sub_s	$4, $4, $14
+	.loc	5 198 51
+	mul_s	$f6, $27, $21
+	.loc	5 198 29
+	sub_s	$f1, $f1, $f2
+	.loc	5 198 51
+	sub_s	$22, $4, $f6
+	.loc	5 143 19
+	mul_s	$23, $f1, $6
+	.loc	5 143 27
+	mul_s	$f2, $22, $f9
+	sub_s	$4, $23, $f2
+	.loc	5 144 23
+	c_eq_s	$4, $zero
+	bc1f	.trax_main.168.d
+	.loc	5 143 19
+	mul_s	$fp, $20, $22
+.trax_main.167:
+	mul_s	$4, $f16, $f1
+	mul_s	$f6, $f16, $6
+	mul_s	$f8, $f16, $22
+	mul_s	$16, $f16, $f9
+	.loc	5 134 27
+	sub_s	$fp, $4, $f1
+	sub_s	$f21, $f6, $6
+	sub_s	$f23, $f8, $22
+	sub_s	$f24, $16, $f9
+	sub_s	$4, $4, $fp
+	sub_s	$f6, $f6, $f21
+	sub_s	$f8, $f8, $f23
+	sub_s	$f29, $16, $f24
+	.loc	5 135 20
+	sub_s	$fp, $f1, $4
+	.loc	5 136 34
+	mul_s	$f24, $4, $f6
+	.loc	5 135 20
+	sub_s	$f21, $22, $f8
+	.loc	5 136 34
+	mul_s	$16, $f8, $f29
+	sub_s	$f23, $6, $f6
+	sub_s	$23, $23, $f24
+	.loc	5 136 45
+	mul_s	$f24, $fp, $f6
+	sub_s	$f6, $f9, $f29
+	.loc	5 136 34
+	sub_s	$16, $f2, $16
+	.loc	5 136 45
+	mul_s	$f25, $f21, $f29
+	sub_s	$f2, $23, $f24
+	.loc	5 136 56
+	mul_s	$f24, $4, $f23
+	.loc	5 136 45
+	sub_s	$4, $16, $f25
+	.loc	5 136 56
+	mul_s	$16, $f8, $f6
+	.loc	5 136 17
+	mul_s	$f8, $fp, $f23
+	.loc	5 136 56
+	sub_s	$f2, $f2, $f24
+	.loc	5 136 17
+	mul_s	$f6, $f21, $f6
+	.loc	5 136 56
+	sub_s	$4, $4, $16
+	sub_s	$f2, $f8, $f2
+	sub_s	$4, $f6, $4
+	.loc	5 145 60
+	sub_s	$4, $f2, $4
+.trax_main.168:
+	.loc	5 143 19
+	mul_s	$fp, $20, $22
+.trax_main.168.d:
+	.loc	5 143 27
+	mul_s	$23, $f17, $f1
+	sub_s	$f2, $fp, $23
+	.loc	5 144 23
+	c_eq_s	$f2, $zero
+	bc1f	.trax_main.171.d
+	.loc	5 204 14
+	c_olt_s	$f12, $zero
+.trax_main.170:
+	mul_s	$f2, $f16, $20
+	mul_s	$f6, $f16, $22
+	mul_s	$f8, $f16, $f17
+	mul_s	$16, $f16, $f1
+	sub_s	$f21, $f2, $20
+	sub_s	$f23, $f6, $22
+	sub_s	$f24, $f8, $f17
+	sub_s	$f25, $16, $f1
+	sub_s	$f2, $f2, $f21
+	sub_s	$f6, $f6, $f23
+	sub_s	$f8, $f8, $f24
+	sub_s	$f31, $16, $f25
+	sub_s	$f21, $20, $f2
+	.loc	5 136 34
+	mul_s	$f24, $f2, $f6
+	sub_s	$f23, $f17, $f8
+	mul_s	$16, $f8, $f31
+	sub_s	$f29, $22, $f6
+	sub_s	$f24, $fp, $f24
+	.loc	5 136 45
+	mul_s	$f25, $f21, $f6
+	sub_s	$f6, $f1, $f31
+	.loc	5 136 34
+	sub_s	$16, $23, $16
+	.loc	5 136 45
+	mul_s	$23, $f23, $f31
+	sub_s	$f24, $f24, $f25
+	.loc	5 136 56
+	mul_s	$f25, $f2, $f29
+	.loc	5 136 45
+	sub_s	$f2, $16, $23
+	.loc	5 136 56
+	mul_s	$16, $f8, $f6
+	.loc	5 136 17
+	mul_s	$f8, $f21, $f29
+	.loc	5 136 56
+	sub_s	$f26, $f24, $f25
+	.loc	5 136 17
+	mul_s	$f6, $f23, $f6
+	.loc	5 136 56
+	sub_s	$f2, $f2, $16
+	sub_s	$f8, $f8, $f26
+	sub_s	$f2, $f6, $f2
+	.loc	5 145 60
+	sub_s	$f2, $f8, $f2
+.trax_main.171:
+	.loc	5 204 14
+	c_olt_s	$f12, $zero
+.trax_main.171.d:
+	bc1t	.trax_main.178.d
+	.loc	5 204 52
+	c_olt_s	$zero, $f12
+.trax_main.173:
+	.loc	5 204 26
+	c_olt_s	$4, $zero
+	bc1t	.trax_main.178.d
+	.loc	5 204 52
+	c_olt_s	$zero, $f12
+.trax_main.175:
+	.loc	5 204 38
+	c_olt_s	$f2, $zero
+	bc1f	.trax_main.185.d
+	.loc	5 206 21
+	add_s	$f6, $f12, $4
+.trax_main.178:
+	.loc	5 204 52
+	c_olt_s	$zero, $f12
+.trax_main.178.d:
+	bc1f	.trax_main.180.d
+	.loc	5 204 64
+	c_olt_s	$zero, $4
+.trax_main.179:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	.loc	5 204 52
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.180:
+	.loc	5 204 64
+	c_olt_s	$zero, $4
+.trax_main.180.d:
+	bc1f	.trax_main.182.d
+	.loc	5 204 76
+	c_olt_s	$zero, $f2
+.trax_main.181:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	.loc	5 204 64
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.182:
+	.loc	5 204 76
+	c_olt_s	$zero, $f2
+.trax_main.182.d:
+	bc1f	.trax_main.185.d
+	.loc	5 206 21
+	add_s	$f6, $f12, $4
+.trax_main.183:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	.loc	5 204 76
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.185:
+	.loc	5 206 21
+	add_s	$f6, $f12, $4
+.trax_main.185.d:
+	.loc	5 206 25
+	add_s	$23, $f6, $f2
+	.loc	5 207 17
+	and_m	$f6, $23, $f11
+	.loc	5 207 24
+	c_olt_s	$zero, $f6
+	bc1t	.trax_main.187.d
+	mul_s	$f6, $2, $21
+.trax_main.186:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.187:
+	mul_s	$f6, $2, $21
+.trax_main.187.d:
+	mul_s	$f8, $2, $f14
+	mul_s	$f6, $f12, $f6
+	mul_s	$f8, $4, $f8
+	mul_s	$f29, $2, $f13
+	add_s	$f6, $f6, $f8
+	mul_s	$f8, $f2, $f29
+	.loc	5 211 22
+	c_olt_s	$23, $zero
+	bc1f	.trax_main.190
+	add_s	$f8, $f6, $f8
+.trax_main.188:
+	.loc	5 211 30
+	neg_s	$f8, $f8
+.trax_main.190:
+	.loc	5 212 22
+	c_olt_s	$23, $zero
+	bc1f	.trax_main.193
+	move	$f6, $23
+.trax_main.192:
+	.loc	5 212 30
+	neg_s	$f6, $23
+.trax_main.193:
+	mul_s	$16, $zero, $f6
+	.loc	5 213 23
+	c_olt_s	$16, $f8
+	bc1t	.trax_main.195.d
+	.loc	5 213 42
+	mul_s	$f6, $8, $f6
+.trax_main.194:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	.loc	5 213 23
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.195:
+	.loc	5 213 42
+	mul_s	$f6, $8, $f6
+.trax_main.195.d:
+	c_ole_s	$f8, $f6
+	bc1t	.trax_main.197.d
+	mul_s	$f29, $2, $21
+.trax_main.196:
+	move	$f1, $5
+	lw	$f6, 252($sp)
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	lw	$f12, 128($sp)
+	lw	$f25, 248($sp)
+	j	.trax_main.200
+	lw	$f26, 140($sp)
+.trax_main.197:
+	mul_s	$f29, $2, $21
+.trax_main.197.d:
+	mul_s	$f14, $2, $f14
+	mul_s	$f13, $2, $f13
+	.loc	5 219 38
+	and_m	$f6, $f29, $f11
+	.loc	5 219 49
+	and_m	$f8, $f14, $f11
+	.loc	5 221 38
+	and_m	$21, $22, $f11
+	.loc	5 221 49
+	and_m	$f17, $f17, $f11
+	.loc	5 219 49
+	FPMAX	$f8, $f6, $f8
+	.loc	5 219 61
+	and_m	$f31, $f13, $f11
+	.loc	5 221 49
+	FPMAX	$f6, $21, $f17
+	.loc	5 221 61
+	and_m	$f17, $6, $f11
+	.loc	5 219 61
+	FPMAX	$6, $f8, $f31
+	.loc	5 220 38
+	and_m	$f8, $f1, $f11
+	.loc	5 220 49
+	and_m	$f31, $20, $f11
+	.loc	5 221 61
+	FPMAX	$f1, $f6, $f17
+	.loc	5 220 49
+	FPMAX	$f6, $f8, $f31
+	.loc	5 220 61
+	and_m	$f8, $f9, $f11
+	.loc	5 224 49
+	add_s	$f17, $f1, $6
+	.loc	5 220 61
+	FPMAX	$f8, $f6, $f8
+	lw	$f6, 252($sp)
+	mul_s	$f9, $f6, $f8
+	mul_s	$f21, $18, $f17
+	.loc	5 223 49
+	add_s	$fp, $f8, $6
+	FPINV	$f17, $23
+	.loc	5 225 56
+	mul_s	$f9, $f9, $f1
+	.loc	5 225 75
+	mul_s	$f8, $f21, $f8
+	mul_s	$f21, $18, $fp
+	add_s	$f8, $f9, $f8
+	.loc	5 225 94
+	mul_s	$f1, $f21, $f1
+	.loc	5 226 37
+	and_m	$f9, $f12, $f11
+	.loc	5 226 47
+	and_m	$16, $4, $f11
+	FPMAX	$f9, $f9, $16
+	.loc	5 226 58
+	and_m	$16, $f2, $f11
+	.loc	5 225 94
+	add_s	$f8, $f8, $f1
+	.loc	5 226 58
+	FPMAX	$f1, $f9, $16
+	mul_s	$f9, $17, $f1
+	lw	$f26, 140($sp)
+	mul_s	$f31, $f26, $f8
+	.loc	5 227 55
+	mul_s	$f8, $f9, $6
+	.loc	5 227 74
+	mul_s	$f9, $f31, $6
+	mul_s	$f24, $17, $6
+	mul_s	$6, $f12, $f29
+	mul_s	$f14, $4, $f14
+	add_s	$f8, $f8, $f9
+	.loc	5 227 93
+	mul_s	$f1, $f24, $f1
+	add_s	$6, $6, $f14
+	mul_s	$f9, $f2, $f13
+	add_s	$f1, $f8, $f1
+	add_s	$6, $6, $f9
+	lw	$f25, 248($sp)
+	mul_s	$f8, $f25, $f1
+	.loc	5 227 108
+	and_m	$f9, $f17, $f11
+	.loc	5 216 26
+	mul_s	$f1, $6, $f17
+	.loc	5 227 108
+	mul_s	$6, $f8, $f9
+	.loc	5 228 19
+	c_olt_s	$6, $f1
+	bc1t	.trax_main.199.d
+	.loc	5 232 16
+	mul_s	$f8, $f12, $f17
+.trax_main.198:
+	move	$f1, $5
+	lw	$f8, 128($sp)
+	lw	$f9, 128($sp)
+	.loc	5 228 19
+	j	.trax_main.200
+	lw	$f12, 128($sp)
+.trax_main.199:
+	.loc	5 232 16
+	mul_s	$f8, $f12, $f17
+.trax_main.199.d:
+	.loc	5 233 16
+	mul_s	$f9, $4, $f17
+	.loc	5 234 16
+	mul_s	$f12, $f2, $f17
+.trax_main.200:
+	.loc	5 265 17
+	c_olt_s	$f1, $8
+	bc1f	.trax_main.203
+	nop
+.trax_main.202:
+	move	$8, $f1
+	move	$f30, $f10
+.trax_main.203:
+	addiu	$f7, $f7, 1
+	.loc	5 262 25
+	beq	$f7, $19, .trax_main.207
+	addiu	$f10, $f10, 11
+.trax_main.204:
+	sw	$f26, 140($sp)
+	sw	$f25, 248($sp)
+	j	.trax_main.160
+	sw	$f6, 252($sp)
+.trax_main.207:
+	.loc	9 63 23
+	beqz	$f28, .trax_main.212
+	sll	$4, $f28, 2
+.trax_main.209:
+	addu	$6, $f27, $4
+	.loc	9 66 25
+	lw	$6, -4($6)
+	.loc	9 66 31
+	c_olt_s	$6, $8
+	bc1f	.trax_main.207
+	addiu	$f28, $f28, -1
+.trax_main.210:
+	addu	$4, $f5, $4
+	.loc	9 69 27
+	lw	$f12, -4($4)
+	sw	$f26, 140($sp)
+	sw	$f25, 248($sp)
+	j	.trax_main.149
+	sw	$f6, 252($sp)
+.trax_main.212:
+	.loc	1 67 29
+	bgez	$f30, .trax_main.214
+	nop
+.trax_main.213:
+	lw	$7, 112($sp)
+	lw	$23, 8($sp)
+	.loc	4 24 82
+	mul_s	$8, $23, $7
+	lw	$21, 108($sp)
+	lw	$22, 12($sp)
+	.loc	4 24 93
+	mul_s	$9, $22, $21
+	lw	$14, 16($sp)
+	lw	$7, 104($sp)
+	.loc	4 24 104
+	mul_s	$10, $14, $7
+	lw	$f0, 48($sp)
+	.loc	4 22 82
+	add_s	$f0, $f0, $8
+	lw	$f15, 52($sp)
+	sw	$f0, 48($sp)
+	.loc	4 22 93
+	add_s	$f15, $f15, $9
+	lw	$f4, 56($sp)
+	sw	$f15, 52($sp)
+	.loc	4 22 104
+	add_s	$f4, $f4, $10
+	sw	$f4, 56($sp)
+	lw	$10, 124($sp)
+	lw	$2, 120($sp)
+	lw	$3, 60($sp)
+	lw	$f3, 136($sp)
+	lw	$f9, 156($sp)
+	.loc	1 68 68
+	j	.trax_main.545
+	lw	$21, 116($sp)
 .trax_main.214:
-	.loc	3 44 21
-	and_m	$10, $8, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$10, $f6
-	bc1f	.trax_main.216
-	nop
-.trax_main.215:
-	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.219
-	add_s	$8, $8, $f24
-.trax_main.216:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$10, $f19
-	bc1f	.trax_main.218.d
-	mul_s	$1, $10, $f14
-.trax_main.217:
-	lw	$f7, 160($sp)
-	mul_s	$10, $8, $f7
-	.loc	3 49 27
-	and_m	$13, $10, $f16
-	mul_s	$13, $13, $f14
-	.loc	3 49 32
-	add_s	$12, $10, $13
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.219
-	mul_s	$8, $12, $f24
-.trax_main.218:
-	mul_s	$1, $10, $f14
-.trax_main.218.d:
-	.loc	3 51 20
-	add_s	$8, $8, $1
-.trax_main.219:
-	.loc	3 54 71
-	neg_s	$f15, $8
-	.loc	3 60 74
-	j	.trax_main.221
-	lw	$f4, 264($sp)
-.trax_main.220:
-	lw	$f4, 264($sp)
-.trax_main.221:
-	.loc	4 23 82
-	sub_s	$8, $f4, $f1
-	lw	$f7, 260($sp)
-	sw	$f4, 264($sp)
+	.loc	4 53 79
+	LOAD	$7, $f30, 4
+	LOAD	$26, $f30, 1
+	sw	$26, 204($sp)
+	.loc	4 53 95
+	LOAD	$12, $f30, 8
+	sw	$12, 180($sp)
+	LOAD	$8, $f30, 2
+	sw	$8, 188($sp)
+	LOAD	$24, $f30, 5
+	sw	$24, 184($sp)
+	.loc	4 53 79
+	LOAD	$21, $f30, 7
+	.loc	4 53 63
+	LOAD	$25, $f30, 6
+	sw	$25, 208($sp)
+	LOAD	$f7, $f30, 0
+	sw	$f7, 216($sp)
+	LOAD	$1, $f30, 3
+	sw	$f30, 20($sp)
 	.loc	4 23 93
-	sub_s	$9, $f7, $f12
-	.loc	4 27 73
-	mul_s	$11, $8, $8
-	.loc	4 27 85
-	mul_s	$12, $9, $9
-	lw	$20, 256($sp)
+	sub_s	$f12, $7, $26
 	.loc	4 23 104
-	sub_s	$10, $20, $f15
-	.loc	4 27 85
-	add_s	$11, $11, $12
-	.loc	4 27 97
-	mul_s	$12, $10, $10
-	add_s	$12, $11, $12
-	FPINVSQRT	$11, $12
-	.loc	4 25 78
-	mul_s	$1, $8, $11
-	.loc	4 25 87
-	mul_s	$6, $9, $11
-	lw	$f5, 36($sp)
+	sub_s	$10, $12, $8
+	sub_s	$12, $24, $8
+	.loc	4 23 93
+	sub_s	$8, $21, $26
+	.loc	4 23 82
+	sub_s	$9, $25, $f7
+	sub_s	$11, $1, $f7
+	.loc	4 31 21
+	mul_s	$14, $f12, $10
+	.loc	4 31 33
+	mul_s	$24, $12, $8
+	.loc	4 31 44
+	mul_s	$12, $12, $9
+	.loc	4 31 56
+	mul_s	$10, $11, $10
+	.loc	4 31 33
+	sub_s	$f17, $14, $24
+	.loc	4 31 56
+	sub_s	$f19, $12, $10
+	.loc	4 31 67
+	mul_s	$8, $11, $8
+	.loc	4 31 79
+	mul_s	$10, $f12, $9
 	.loc	4 27 73
-	mul_s	$8, $f5, $1
-	lw	$26, 40($sp)
+	mul_s	$9, $f17, $f17
 	.loc	4 27 85
-	mul_s	$9, $26, $6
-	.loc	4 25 96
-	mul_s	$f8, $10, $11
+	mul_s	$11, $f19, $f19
+	.loc	4 31 79
+	sub_s	$8, $8, $10
 	.loc	4 27 85
-	add_s	$8, $8, $9
-	lw	$15, 44($sp)
+	add_s	$9, $9, $11
 	.loc	4 27 97
-	mul_s	$9, $15, $f8
-	add_s	$f17, $8, $9
-	.loc	11 75 16
-	c_ole_s	$f17, $zero
-	bc1f	.trax_main.223
-	.loc	10 58 18
-	FPSQRT	$f31, $12
+	mul_s	$10, $8, $8
+	add_s	$9, $9, $10
+	FPINVSQRT	$9, $9
+	.loc	4 25 78
+	mul_s	$f8, $f17, $9
+	sw	$f8, 24($sp)
+	.loc	4 25 87
+	mul_s	$f31, $f19, $9
+	lw	$f23, 40($sp)
+	sw	$f31, 28($sp)
+	.loc	4 27 73
+	mul_s	$10, $f8, $f23
+	lw	$16, 4($sp)
+	.loc	4 27 85
+	mul_s	$11, $f31, $16
+	.loc	4 25 96
+	mul_s	$f30, $8, $9
+	.loc	4 27 85
+	add_s	$8, $10, $11
+	lw	$25, 220($sp)
+	.loc	4 27 97
+	mul_s	$9, $f30, $25
+	add_s	$8, $8, $9
+	.loc	3 35 98
+	c_olt_s	$zero, $8
+	bc1t	.trax_main.216
+	sw	$f30, 32($sp)
+.trax_main.215:
+	j	.trax_main.217
+	lw	$f23, 40($sp)
+.trax_main.216:
+	lw	$f8, 24($sp)
+	.loc	4 26 62
+	neg_s	$f8, $f8
+	lw	$f31, 28($sp)
+	sw	$f8, 24($sp)
+	.loc	4 26 68
+	neg_s	$f31, $f31
+	lw	$f30, 32($sp)
+	sw	$f31, 28($sp)
+	.loc	4 26 74
+	neg_s	$f30, $f30
+	sw	$f30, 32($sp)
+	lw	$f23, 40($sp)
+.trax_main.217:
+	lw	$f23, 40($sp)
+	and_m	$6, $f23, $f11
+	lw	$16, 4($sp)
+	and_m	$3, $16, $f11
+	.loc	5 95 18
+	c_ole_s	$3, $6
+	bc1t	.trax_main.219
+	sw	$6, 232($sp)
+.trax_main.218:
+	sw	$3, 228($sp)
+	sw	$6, 232($sp)
+	j	.trax_main.222
+	lw	$f8, 220($sp)
+.trax_main.219:
+	lw	$f3, 220($sp)
+	sw	$3, 228($sp)
+	and_m	$8, $f3, $f11
+	.loc	5 95 30
+	c_ole_s	$8, $6
+	bc1f	.trax_main.221
+	sw	$6, 232($sp)
+.trax_main.220:
+	lw	$8, 128($sp)
+	j	.trax_main.223
+	lw	$f1, 224($sp)
+.trax_main.221:
+	lw	$f8, 220($sp)
 .trax_main.222:
-	lw	$14, 244($sp)
+	lw	$f8, 220($sp)
+	and_m	$8, $f8, $f11
 	lw	$3, 228($sp)
-	lw	$f9, 240($sp)
-	lw	$f18, 132($sp)
-	.loc	11 75 16
-	j	.trax_main.327
-	lw	$f29, 224($sp)
+	c_ole_s	$8, $3
+	lw	$f1, 224($sp)
+	lw	$f8, 148($sp)
+	move	$8, $f1
+	movt	$8, $f8, $fcc0
 .trax_main.223:
-	sw	$f17, 48($sp)
-	.loc	6 94 22
-	and_m	$f17, $1, $f16
-	.loc	6 94 43
-	and_m	$8, $6, $f16
-	.loc	6 95 18
-	c_ole_s	$8, $f17
-	bc1f	.trax_main.228
-	.loc	6 94 64
-	and_m	$14, $f8, $f16
+	lw	$f1, 224($sp)
+	.loc	5 96 20
+	bne	$8, $f1, .trax_main.225.d
+	addiu	$10, $8, 1
+.trax_main.224:
+	lw	$10, 128($sp)
+	j	.trax_main.226
+	lw	$f1, 224($sp)
 .trax_main.225:
-	.loc	6 95 30
-	c_ole_s	$14, $f17
-	bc1f	.trax_main.228.d
-	and_m	$25, $f8, $f16
+	addiu	$10, $8, 1
+.trax_main.225.d:
+	lw	$f1, 224($sp)
 .trax_main.226:
-	lw	$9, 220($sp)
-	j	.trax_main.229
-	lw	$20, 132($sp)
-.trax_main.228:
-	and_m	$25, $f8, $f16
-.trax_main.228.d:
-	c_ole_s	$25, $8
-	lw	$9, 220($sp)
-	lw	$f24, 152($sp)
-	move	$20, $9
-	movt	$20, $f24, $fcc0
-.trax_main.229:
-	lw	$9, 220($sp)
-	.loc	6 96 20
-	bne	$20, $9, .trax_main.231.d
-	addiu	$f18, $20, 1
-.trax_main.230:
-	lw	$9, 220($sp)
-	j	.trax_main.232
-	lw	$f18, 132($sp)
-.trax_main.231:
-	addiu	$f18, $20, 1
-.trax_main.231.d:
-	lw	$9, 220($sp)
-.trax_main.232:
-	lw	$9, 220($sp)
-	.loc	6 97 20
-	bne	$f18, $9, .trax_main.234
+	lw	$f1, 224($sp)
+	.loc	5 97 20
+	bne	$10, $f1, .trax_main.228
 	nop
+.trax_main.227:
+	j	.trax_main.229
+	lw	$9, 128($sp)
+.trax_main.228:
+	addiu	$9, $10, 1
+.trax_main.229:
+	.loc	5 89 64
+	bnez	$8, .trax_main.231.d
+	xori	$11, $8, 1
+.trax_main.230:
+	j	.trax_main.232
+	lw	$f0, 40($sp)
+.trax_main.231:
+	xori	$11, $8, 1
+.trax_main.231.d:
+	lw	$12, 220($sp)
+	lw	$16, 4($sp)
+	move	$f0, $12
+	movz	$f0, $16, $11
+.trax_main.232:
+	c_olt_s	$f0, $zero
+	move	$11, $10
+	movt	$11, $9, $fcc0
+	bnez	$11, .trax_main.234.d
+	xori	$12, $11, 1
 .trax_main.233:
 	j	.trax_main.235
-	lw	$13, 132($sp)
+	lw	$f2, 40($sp)
 .trax_main.234:
-	addiu	$13, $f18, 1
+	xori	$12, $11, 1
+.trax_main.234.d:
+	lw	$14, 220($sp)
+	lw	$16, 4($sp)
+	move	$f2, $14
+	movz	$f2, $16, $12
 .trax_main.235:
-	.loc	6 89 64
-	beqz	$20, .trax_main.238
-	move	$10, $1
+	c_olt_s	$f0, $zero
+	movt	$9, $10, $fcc0
+	bnez	$9, .trax_main.237.d
+	xori	$25, $9, 1
+.trax_main.236:
+	j	.trax_main.238
+	lw	$f10, 40($sp)
 .trax_main.237:
-	xori	$f0, $20, 1
-	move	$10, $f8
-	movz	$10, $6, $f0
+	xori	$25, $9, 1
+.trax_main.237.d:
+	lw	$10, 220($sp)
+	lw	$16, 4($sp)
+	move	$f10, $10
+	movz	$f10, $16, $25
 .trax_main.238:
-	c_olt_s	$10, $zero
-	move	$25, $f18
-	movt	$25, $13, $fcc0
-	beqz	$25, .trax_main.241
-	move	$12, $1
+	beqz	$11, .trax_main.241
+	move	$f17, $13
 .trax_main.240:
-	xori	$f5, $25, 1
-	move	$12, $f8
-	movz	$12, $6, $f5
+	xori	$2, $11, 1
+	move	$f17, $f22
+	movz	$f17, $f20, $2
 .trax_main.241:
-	c_olt_s	$10, $zero
-	movt	$13, $f18, $fcc0
-	beqz	$13, .trax_main.244
-	move	$14, $1
+	beqz	$9, .trax_main.244
+	move	$14, $13
 .trax_main.243:
-	xori	$f11, $13, 1
-	move	$14, $f8
-	movz	$14, $6, $f11
+	xori	$4, $9, 1
+	move	$14, $f22
+	movz	$14, $f20, $4
 .trax_main.244:
-	beqz	$25, .trax_main.247
-	move	$21, $f1
+	beqz	$8, .trax_main.247
+	move	$10, $13
 .trax_main.246:
-	xori	$f18, $25, 1
-	move	$21, $f15
-	movz	$21, $f12, $f18
+	xori	$f1, $8, 1
+	move	$10, $f22
+	movz	$10, $f20, $f1
 .trax_main.247:
-	beqz	$13, .trax_main.250
-	move	$22, $f1
+	.loc	10 48 16
+	div_s	$f7, $f2, $f0
+	div_s	$f3, $f10, $f0
+	lw	$f2, 20($sp)
+	.loc	5 184 50
+	addu	$f12, $f2, $8
+	.loc	5 187 63
+	LOAD	$f1, $f12, 6
+	.loc	5 186 63
+	LOAD	$f2, $f12, 3
+	lw	$f9, 20($sp)
+	.loc	5 184 18
+	addu	$24, $f9, $11
+	lw	$f13, 20($sp)
+	.loc	5 184 34
+	addu	$f10, $f13, $9
+	.loc	5 187 23
+	LOAD	$f8, $24, 6
+	.loc	5 186 43
+	LOAD	$f4, $f10, 3
+	.loc	5 187 43
+	LOAD	$f13, $f10, 6
+	.loc	5 186 23
+	LOAD	$6, $24, 3
+	.loc	5 197 58
+	sub_s	$8, $f1, $10
+	.loc	5 196 58
+	sub_s	$9, $f2, $10
+	.loc	5 197 22
+	sub_s	$f9, $f8, $f17
+	.loc	5 196 40
+	sub_s	$f5, $f4, $14
+	.loc	5 197 40
+	sub_s	$f4, $f13, $14
+	.loc	5 200 29
+	mul_s	$f13, $f7, $8
+	.loc	5 199 51
+	mul_s	$f14, $f3, $9
+	.loc	5 200 51
+	mul_s	$f8, $f3, $8
+	.loc	5 196 22
+	sub_s	$f15, $6, $f17
+	.loc	5 199 29
+	mul_s	$12, $f7, $9
+	.loc	5 200 29
+	sub_s	$6, $f9, $f13
+	.loc	5 199 51
+	sub_s	$11, $f5, $f14
+	.loc	5 200 51
+	sub_s	$f19, $f4, $f8
+	.loc	5 199 29
+	sub_s	$12, $f15, $12
+	.loc	5 143 19
+	mul_s	$f4, $6, $11
+	.loc	5 143 27
+	mul_s	$25, $f19, $12
+	sub_s	$3, $f4, $25
+	.loc	5 144 23
+	c_eq_s	$3, $zero
+	bc1f	.trax_main.250
+	.loc	5 133 26
+	mul_s	$f13, $f16, $6
 .trax_main.249:
-	xori	$f18, $13, 1
-	move	$22, $f15
-	movz	$22, $f12, $f18
+	.loc	5 133 44
+	mul_s	$f14, $f16, $11
+	.loc	5 133 26
+	mul_s	$f1, $f16, $f19
+	.loc	5 133 44
+	mul_s	$f2, $f16, $12
+	.loc	5 134 27
+	sub_s	$26, $f13, $6
+	.loc	5 134 47
+	sub_s	$27, $f14, $11
+	.loc	5 134 27
+	sub_s	$f5, $f1, $f19
+	.loc	5 134 47
+	sub_s	$f8, $f2, $12
+	.loc	5 134 27
+	sub_s	$f13, $f13, $26
+	.loc	5 134 47
+	sub_s	$2, $f14, $27
+	.loc	5 134 27
+	sub_s	$4, $f1, $f5
+	.loc	5 134 47
+	sub_s	$f2, $f2, $f8
+	.loc	5 135 20
+	sub_s	$26, $6, $f13
+	.loc	5 136 34
+	mul_s	$3, $f13, $2
+	.loc	5 135 20
+	sub_s	$f5, $f19, $4
+	.loc	5 136 34
+	mul_s	$f9, $4, $f2
+	.loc	5 135 33
+	sub_s	$27, $11, $2
+	.loc	5 136 34
+	sub_s	$3, $f4, $3
+	.loc	5 136 45
+	mul_s	$2, $26, $2
+	.loc	5 135 33
+	sub_s	$f8, $12, $f2
+	.loc	5 136 34
+	sub_s	$f9, $25, $f9
+	.loc	5 136 45
+	mul_s	$f14, $f5, $f2
+	sub_s	$25, $3, $2
+	.loc	5 136 56
+	mul_s	$2, $f13, $27
+	.loc	5 136 45
+	sub_s	$f9, $f9, $f14
+	.loc	5 136 56
+	mul_s	$f13, $4, $f8
+	.loc	5 136 17
+	mul_s	$26, $26, $27
+	.loc	5 136 56
+	sub_s	$25, $25, $2
+	.loc	5 136 17
+	mul_s	$f14, $f5, $f8
+	.loc	5 136 56
+	sub_s	$f13, $f9, $f13
+	sub_s	$f15, $26, $25
+	sub_s	$f13, $f14, $f13
+	.loc	5 145 60
+	sub_s	$3, $f15, $f13
 .trax_main.250:
-	beqz	$20, .trax_main.253
-	move	$f4, $f1
+	.loc	5 185 63
+	LOAD	$f9, $f12, 0
+	.loc	5 185 23
+	LOAD	$f12, $24, 0
+	.loc	5 185 43
+	LOAD	$f8, $f10, 0
+	.loc	5 195 58
+	sub_s	$10, $f9, $10
+	.loc	5 195 22
+	sub_s	$f10, $f12, $f17
+	.loc	5 198 29
+	mul_s	$f12, $f7, $10
+	.loc	5 195 40
+	sub_s	$f7, $f8, $14
+	.loc	5 198 51
+	mul_s	$f13, $f3, $10
+	.loc	5 198 29
+	sub_s	$f9, $f10, $f12
+	.loc	5 198 51
+	sub_s	$24, $f7, $f13
+	.loc	5 143 19
+	mul_s	$f3, $f9, $f19
+	.loc	5 143 27
+	mul_s	$25, $24, $6
+	sub_s	$14, $f3, $25
+	.loc	5 144 23
+	c_eq_s	$14, $zero
+	bc1f	.trax_main.253
+	.loc	5 133 26
+	mul_s	$f13, $f16, $f9
 .trax_main.252:
-	xori	$f19, $20, 1
-	move	$f4, $f15
-	movz	$f4, $f12, $f19
+	mul_s	$f12, $f16, $f19
+	mul_s	$f1, $f16, $24
+	mul_s	$f2, $f16, $6
+	.loc	5 134 27
+	sub_s	$14, $f13, $f9
+	sub_s	$f17, $f12, $f19
+	sub_s	$f4, $f1, $24
+	sub_s	$f5, $f2, $6
+	sub_s	$f10, $f13, $14
+	sub_s	$f17, $f12, $f17
+	sub_s	$4, $f1, $f4
+	sub_s	$f1, $f2, $f5
+	.loc	5 135 20
+	sub_s	$14, $f9, $f10
+	.loc	5 136 34
+	mul_s	$26, $f10, $f17
+	.loc	5 135 20
+	sub_s	$f4, $24, $4
+	.loc	5 136 34
+	mul_s	$f7, $4, $f1
+	sub_s	$f19, $f19, $f17
+	sub_s	$26, $f3, $26
+	.loc	5 136 45
+	mul_s	$27, $14, $f17
+	sub_s	$f5, $6, $f1
+	.loc	5 136 34
+	sub_s	$f7, $25, $f7
+	.loc	5 136 45
+	mul_s	$f12, $f4, $f1
+	sub_s	$25, $26, $27
+	.loc	5 136 56
+	mul_s	$26, $f10, $f19
+	.loc	5 136 45
+	sub_s	$f7, $f7, $f12
+	.loc	5 136 56
+	mul_s	$f10, $4, $f5
+	.loc	5 136 17
+	mul_s	$14, $14, $f19
+	.loc	5 136 56
+	sub_s	$25, $25, $26
+	.loc	5 136 17
+	mul_s	$f12, $f4, $f5
+	.loc	5 136 56
+	sub_s	$f13, $f7, $f10
+	sub_s	$f10, $14, $25
+	sub_s	$f12, $f12, $f13
+	.loc	5 145 60
+	sub_s	$14, $f10, $f12
 .trax_main.253:
-	.loc	8 31 26
-	sub_s	$f19, $f1, $f1
-	.loc	8 31 48
-	sub_s	$11, $f12, $f12
-	.loc	8 31 70
-	sub_s	$9, $f15, $f15
-	.loc	8 31 48
-	add_s	$15, $f19, $11
-	.loc	8 31 92
-	sub_s	$11, $1, $1
-	.loc	8 31 70
-	add_s	$15, $15, $9
-	.loc	8 31 114
-	sub_s	$9, $6, $6
-	.loc	8 31 92
-	add_s	$11, $15, $11
-	.loc	8 31 136
-	sub_s	$15, $f8, $f8
-	.loc	8 31 114
-	add_s	$9, $11, $9
-	.loc	8 31 136
-	add_s	$9, $9, $15
-	.loc	8 32 17
-	c_eq_s	$9, $zero
-	bc1t	.trax_main.255.d
-	.loc	8 32 48
-	add_s	$f19, $f17, $8
-.trax_main.254:
-	.loc	8 32 17
-	j	.trax_main.256
-	lw	$f17, 132($sp)
+	.loc	5 143 19
+	mul_s	$f3, $12, $24
+	.loc	5 143 27
+	mul_s	$26, $11, $f9
+	sub_s	$25, $f3, $26
+	.loc	5 144 23
+	c_eq_s	$25, $zero
+	bc1f	.trax_main.256.d
+	.loc	5 204 14
+	c_olt_s	$3, $zero
 .trax_main.255:
-	.loc	8 32 48
-	add_s	$f19, $f17, $8
-.trax_main.255.d:
-	and_m	$8, $f8, $f16
-	.loc	8 32 65
-	add_s	$8, $f19, $8
-	c_olt_s	$zero, $8
-	lw	$f24, 152($sp)
-	move	$f17, $f24
-	movf	$f17, $zero, $fcc0
+	mul_s	$f14, $f16, $12
+	mul_s	$f12, $f16, $24
+	mul_s	$6, $f16, $11
+	mul_s	$4, $f16, $f9
+	sub_s	$f19, $f14, $12
+	sub_s	$f17, $f12, $24
+	sub_s	$f4, $6, $11
+	sub_s	$f1, $4, $f9
+	sub_s	$f10, $f14, $f19
+	sub_s	$f17, $f12, $f17
+	sub_s	$2, $6, $f4
+	sub_s	$f1, $4, $f1
+	sub_s	$f19, $12, $f10
+	.loc	5 136 34
+	mul_s	$12, $f10, $f17
+	sub_s	$f2, $11, $2
+	mul_s	$f7, $2, $f1
+	sub_s	$11, $24, $f17
+	sub_s	$12, $f3, $12
+	.loc	5 136 45
+	mul_s	$24, $f19, $f17
+	sub_s	$f4, $f9, $f1
+	.loc	5 136 34
+	sub_s	$f7, $26, $f7
+	.loc	5 136 45
+	mul_s	$f8, $f2, $f1
+	sub_s	$12, $12, $24
+	.loc	5 136 56
+	mul_s	$24, $f10, $11
+	.loc	5 136 45
+	sub_s	$f7, $f7, $f8
+	.loc	5 136 56
+	mul_s	$f8, $2, $f4
+	.loc	5 136 17
+	mul_s	$11, $f19, $11
+	.loc	5 136 56
+	sub_s	$12, $12, $24
+	.loc	5 136 17
+	mul_s	$f9, $f2, $f4
+	.loc	5 136 56
+	sub_s	$f10, $f7, $f8
+	sub_s	$f8, $11, $12
+	sub_s	$f10, $f9, $f10
+	.loc	5 145 60
+	sub_s	$25, $f8, $f10
 .trax_main.256:
-	.loc	8 44 22
-	bnez	$f17, .trax_main.258.d
-	c_ole_s	$zero, $f31
-.trax_main.257:
-	j	.trax_main.259
-	lw	$f19, 132($sp)
-.trax_main.258:
-	c_ole_s	$zero, $f31
-.trax_main.258.d:
-	lw	$f24, 152($sp)
-	move	$f19, $f24
-	movf	$f19, $zero, $fcc0
-.trax_main.259:
-	.loc	9 79 34
-	bnez	$f19, .trax_main.261.d
-	FPINV	$9, $f8
-.trax_main.260:
-	lw	$14, 244($sp)
-	lw	$f9, 240($sp)
-	lw	$f17, 132($sp)
-	lw	$f18, 48($sp)
-	j	.trax_main.326
-	lw	$f26, 132($sp)
-.trax_main.261:
-	FPINV	$9, $f8
-.trax_main.261.d:
-	FPINV	$26, $6
-	FPINV	$f8, $1
-	c_olt_s	$9, $zero
-	lw	$7, 96($sp)
-	lw	$f26, 132($sp)
-	move	$8, $f26
-	movt	$8, $7, $fcc0
-	c_olt_s	$26, $zero
-	move	$5, $f26
-	movt	$5, $7, $fcc0
-	c_olt_s	$f8, $zero
-	move	$6, $f26
-	movt	$6, $7, $fcc0
-	subu	$f27, $7, $6
-	lw	$f17, 248($sp)
-	sw	$f27, 232($sp)
-	subu	$f27, $f17, $5
-	lw	$11, 232($sp)
-	lw	$15, 236($sp)
-	.loc	8 71 75
-	addu	$f17, $15, $11
-	lw	$f18, 252($sp)
-	subu	$4, $f18, $8
-	lw	$11, 236($sp)
-	.loc	8 72 79
-	addu	$f18, $11, $f27
-	.loc	8 71 75
-	LOAD	$f17, $f17, 0
-	.loc	8 71 29
-	addu	$24, $11, $6
-	.loc	8 73 79
-	addu	$2, $11, $4
-	.loc	8 72 79
-	LOAD	$11, $f18, 0
-	addu	$15, $15, $5
-	.loc	8 71 29
-	LOAD	$1, $24, 0
-	.loc	8 73 79
-	LOAD	$2, $2, 0
-	lw	$24, 236($sp)
-	addu	$3, $24, $8
-	.loc	8 72 34
-	LOAD	$24, $15, 1
-	.loc	8 73 34
-	LOAD	$15, $3, 2
-	.loc	8 71 81
-	sub_s	$7, $f17, $f1
-	.loc	8 72 85
-	sub_s	$3, $11, $f12
-	.loc	8 71 35
-	sub_s	$11, $1, $f1
-	.loc	8 73 85
-	sub_s	$2, $2, $f15
-	.loc	8 71 92
-	mul_s	$7, $7, $f8
-	.loc	8 72 39
-	sub_s	$24, $24, $f12
-	.loc	8 72 96
-	mul_s	$3, $3, $26
-	.loc	8 73 39
-	sub_s	$1, $15, $f15
-	.loc	8 71 46
-	mul_s	$15, $11, $f8
-	.loc	8 73 96
-	mul_s	$11, $2, $9
-	mul_s	$2, $7, $f13
-	.loc	8 72 50
-	mul_s	$24, $24, $26
-	mul_s	$3, $3, $f13
-	.loc	8 73 50
-	mul_s	$1, $1, $9
-	FPMAX	$7, $15, $zero
-	mul_s	$11, $11, $f13
-	.loc	8 76 36
-	FPMIN	$15, $2, $f31
-	.loc	8 75 36
-	FPMAX	$2, $24, $7
-	.loc	8 76 36
-	FPMIN	$24, $3, $15
-	.loc	8 75 36
-	FPMAX	$15, $1, $2
-	.loc	8 76 36
-	FPMIN	$11, $11, $24
-	.loc	8 87 12
-	c_ole_s	$15, $11
+	.loc	5 204 14
+	c_olt_s	$3, $zero
+.trax_main.256.d:
 	bc1t	.trax_main.263.d
-	.loc	5 10 25
-	c_ole_s	$27, $15
-.trax_main.262:
-	lw	$14, 244($sp)
-	lw	$f9, 240($sp)
-	lw	$f17, 132($sp)
-	lw	$f18, 48($sp)
-	.loc	8 87 12
-	j	.trax_main.326
-	lw	$f26, 132($sp)
+	.loc	5 204 52
+	c_olt_s	$zero, $3
+.trax_main.258:
+	.loc	5 204 26
+	c_olt_s	$14, $zero
+	bc1t	.trax_main.263.d
+	.loc	5 204 52
+	c_olt_s	$zero, $3
+.trax_main.260:
+	.loc	5 204 38
+	c_olt_s	$25, $zero
+	bc1f	.trax_main.270.d
+	.loc	5 206 21
+	add_s	$11, $3, $14
 .trax_main.263:
-	.loc	5 10 25
-	c_ole_s	$27, $15
+	.loc	5 204 52
+	c_olt_s	$zero, $3
 .trax_main.263.d:
 	bc1f	.trax_main.265.d
-	.loc	10 48 16
-	div_s	$f18, $12, $10
+	.loc	5 204 64
+	c_olt_s	$zero, $14
 .trax_main.264:
-	lw	$14, 244($sp)
-	lw	$f9, 240($sp)
-	lw	$f17, 132($sp)
-	lw	$f18, 48($sp)
-	.loc	5 10 25
-	j	.trax_main.326
-	lw	$f26, 132($sp)
+	lw	$26, 128($sp)
+	move	$27, $5
+	lw	$2, 128($sp)
+	lw	$3, 128($sp)
+	.loc	5 204 52
+	j	.trax_main.283
+	lw	$f7, 216($sp)
 .trax_main.265:
-	.loc	10 48 16
-	div_s	$f18, $12, $10
+	.loc	5 204 64
+	c_olt_s	$zero, $14
 .trax_main.265.d:
-	div_s	$3, $14, $10
-	FPINV	$2, $10
-	.loc	9 89 39
-	addiu	$24, $sp, 872
-	lw	$f3, 132($sp)
-	lw	$f17, 132($sp)
+	bc1f	.trax_main.267.d
+	.loc	5 204 76
+	c_olt_s	$zero, $25
 .trax_main.266:
-	sll	$10, $f17, 3
-	lw	$f17, 236($sp)
-	.loc	9 82 30
-	addu	$10, $f17, $10
-	.loc	9 83 27
-	LOAD	$f28, $10, 6
-	.loc	9 85 21
-	bgez	$f28, .trax_main.275
-	LOAD	$f17, $10, 7
+	lw	$26, 128($sp)
+	move	$27, $5
+	lw	$2, 128($sp)
+	lw	$3, 128($sp)
+	.loc	5 204 64
+	j	.trax_main.283
+	lw	$f7, 216($sp)
 .trax_main.267:
-	sll	$7, $f17, 3
-	lw	$10, 236($sp)
-	.loc	9 86 51
-	addu	$15, $10, $7
-	lw	$10, 232($sp)
-	.loc	8 71 75
-	addu	$f5, $15, $10
-	.loc	8 72 79
-	addu	$f9, $15, $f27
-	.loc	8 71 75
-	LOAD	$11, $f5, 0
-	.loc	8 71 29
-	addu	$12, $15, $6
-	.loc	8 73 79
-	addu	$14, $15, $4
-	.loc	8 72 79
-	LOAD	$10, $f9, 0
-	addu	$f23, $15, $5
-	.loc	8 71 29
-	LOAD	$7, $12, 0
-	.loc	8 73 79
-	LOAD	$1, $14, 0
-	LOAD	$f11, $f5, 8
-	addu	$f6, $15, $8
-	.loc	8 72 34
-	LOAD	$f5, $f23, 1
-	LOAD	$15, $f9, 8
-	.loc	8 73 34
-	LOAD	$f9, $f6, 2
-	.loc	8 71 81
-	sub_s	$f19, $11, $f1
-	LOAD	$12, $12, 8
-	LOAD	$14, $14, 8
-	.loc	8 72 85
-	sub_s	$fp, $10, $f12
-	LOAD	$10, $f23, 9
-	.loc	8 71 35
-	sub_s	$f7, $7, $f1
-	.loc	8 73 85
-	sub_s	$18, $1, $f15
-	.loc	8 71 92
-	mul_s	$23, $f19, $f8
-	LOAD	$11, $f6, 10
-	sub_s	$7, $f11, $f1
-	.loc	8 72 39
-	sub_s	$f19, $f5, $f12
-	.loc	8 72 96
-	mul_s	$f5, $fp, $26
-	sub_s	$1, $15, $f12
-	.loc	8 73 39
-	sub_s	$f9, $f9, $f15
-	.loc	8 71 46
-	mul_s	$f11, $f7, $f8
-	.loc	8 73 96
-	mul_s	$18, $18, $9
-	mul_s	$23, $23, $f13
-	sub_s	$15, $12, $f1
-	sub_s	$14, $14, $f15
-	mul_s	$f6, $7, $f8
-	.loc	8 72 50
-	mul_s	$12, $f19, $26
-	mul_s	$f5, $f5, $f13
-	sub_s	$7, $10, $f12
-	mul_s	$1, $1, $26
-	.loc	8 73 50
-	mul_s	$10, $f9, $9
-	FPMAX	$fp, $f11, $zero
-	mul_s	$f9, $18, $f13
-	.loc	8 76 36
-	FPMIN	$18, $23, $f31
-	sub_s	$f7, $11, $f15
-	mul_s	$f11, $15, $f8
-	mul_s	$f19, $14, $9
-	mul_s	$11, $f6, $f13
-	.loc	8 75 36
-	FPMAX	$14, $12, $fp
-	.loc	8 76 36
-	FPMIN	$15, $f5, $18
-	mul_s	$f5, $7, $26
-	mul_s	$12, $1, $f13
-	.loc	8 75 36
-	FPMAX	$14, $10, $14
-	.loc	8 76 36
-	FPMIN	$15, $f9, $15
-	mul_s	$f6, $f7, $9
-	FPMAX	$f7, $f11, $zero
-	mul_s	$10, $f19, $f13
-	FPMIN	$1, $11, $f31
-	c_ole_s	$14, $15
-	FPMAX	$f9, $f5, $f7
-	FPMIN	$15, $12, $1
-	movf	$14, $27, $fcc0
-	FPMAX	$f5, $f6, $f9
-	FPMIN	$15, $10, $15
-	c_ole_s	$f5, $15
-	movf	$f5, $27, $fcc0
-	.loc	9 88 17
-	c_olt_s	$14, $27
-	bc1f	.trax_main.271
-	addiu	$7, $f17, 1
+	.loc	5 204 76
+	c_olt_s	$zero, $25
+.trax_main.267.d:
+	bc1f	.trax_main.270.d
+	.loc	5 206 21
+	add_s	$11, $3, $14
 .trax_main.268:
-	.loc	9 88 23
-	c_olt_s	$f5, $27
-	bc1f	.trax_main.274
-	sll	$f2, $f3, 2
+	lw	$26, 128($sp)
+	move	$27, $5
+	lw	$2, 128($sp)
+	lw	$3, 128($sp)
+	.loc	5 204 76
+	j	.trax_main.283
+	lw	$f7, 216($sp)
 .trax_main.270:
-	.loc	9 89 23
-	addu	$f2, $24, $f2
-	sw	$7, 0($f2)
-	.loc	9 90 24
-	j	.trax_main.266
-	addiu	$f3, $f3, 1
+	.loc	5 206 21
+	add_s	$11, $3, $14
+.trax_main.270.d:
+	.loc	5 206 25
+	add_s	$f1, $11, $25
+	.loc	5 207 17
+	and_m	$11, $f1, $f11
+	.loc	5 207 24
+	c_olt_s	$zero, $11
+	bc1t	.trax_main.272.d
+	FPINV	$11, $f0
 .trax_main.271:
-	.loc	9 93 23
-	c_olt_s	$f5, $27
-	bc1t	.trax_main.274.d
-	c_olt_s	$14, $27
+	lw	$26, 128($sp)
+	move	$27, $5
+	lw	$2, 128($sp)
+	lw	$3, 128($sp)
+	j	.trax_main.283
+	lw	$f7, 216($sp)
+.trax_main.272:
+	FPINV	$11, $f0
+.trax_main.272.d:
+	mul_s	$12, $11, $10
+	mul_s	$24, $11, $9
+	mul_s	$12, $3, $12
+	mul_s	$24, $14, $24
+	mul_s	$11, $11, $8
+	add_s	$12, $12, $24
+	mul_s	$11, $25, $11
+	.loc	5 211 22
+	c_olt_s	$f1, $zero
+	bc1f	.trax_main.275
+	add_s	$11, $12, $11
 .trax_main.273:
-	lw	$14, 244($sp)
-	j	.trax_main.323
-	lw	$f9, 240($sp)
-.trax_main.274:
-	c_olt_s	$14, $27
-.trax_main.274.d:
-	movt	$7, $f17, $fcc0
-	.loc	9 94 24
-	j	.trax_main.266
-	move	$f17, $7
+	.loc	5 211 30
+	neg_s	$11, $11
 .trax_main.275:
-	.loc	9 98 33
-	blez	$f28, .trax_main.277
-	nop
-.trax_main.276:
-	j	.trax_main.278
-	lw	$7, 132($sp)
+	.loc	5 212 22
+	c_olt_s	$f1, $zero
+	bc1f	.trax_main.278
+	move	$12, $f1
 .trax_main.277:
-	lw	$14, 244($sp)
-	j	.trax_main.323
-	lw	$f9, 240($sp)
+	.loc	5 212 30
+	neg_s	$12, $f1
 .trax_main.278:
-	.loc	6 184 34
-	addu	$f6, $f17, $13
-	.loc	6 184 50
-	addu	$f7, $f17, $20
-	.loc	6 184 18
-	addu	$f5, $f17, $25
-	.loc	6 187 43
-	LOAD	$11, $f6, 6
-	.loc	6 185 43
-	LOAD	$10, $f6, 0
-	.loc	6 186 63
-	LOAD	$1, $f7, 3
-	.loc	6 185 63
-	LOAD	$15, $f7, 0
-	.loc	6 187 63
-	LOAD	$f9, $f7, 6
-	.loc	6 186 43
-	LOAD	$14, $f6, 3
-	.loc	6 186 23
-	LOAD	$12, $f5, 3
-	.loc	6 185 23
-	LOAD	$18, $f5, 0
-	.loc	6 187 23
-	LOAD	$23, $f5, 6
-	.loc	6 191 54
-	sub_s	$f5, $11, $10
-	.loc	6 191 102
-	sub_s	$f11, $1, $15
-	.loc	6 191 65
-	sub_s	$fp, $f9, $15
-	.loc	6 191 91
-	sub_s	$f6, $14, $10
-	.loc	6 191 80
-	sub_s	$f7, $12, $18
-	.loc	6 191 43
-	sub_s	$f19, $23, $18
-	.loc	4 31 21
-	mul_s	$f0, $f5, $f11
-	.loc	4 31 33
-	mul_s	$f2, $fp, $f6
-	.loc	4 31 44
-	mul_s	$19, $fp, $f7
-	.loc	4 31 56
-	mul_s	$f11, $f19, $f11
-	.loc	4 31 33
-	sub_s	$f0, $f0, $f2
-	.loc	4 31 56
-	sub_s	$f2, $19, $f11
-	.loc	4 31 67
-	mul_s	$f11, $f19, $f6
-	.loc	4 31 79
-	mul_s	$f5, $f5, $f7
-	.loc	4 27 73
-	mul_s	$f19, $f0, $f0
-	.loc	4 27 85
-	mul_s	$f0, $f2, $f2
-	.loc	4 31 79
-	sub_s	$f2, $f11, $f5
-	.loc	4 27 85
-	add_s	$f11, $f19, $f0
-	.loc	4 27 97
-	mul_s	$f19, $f2, $f2
-	add_s	$f19, $f11, $f19
-	.loc	6 192 29
-	c_eq_s	$f19, $zero
-	bc1f	.trax_main.280.d
-	.loc	6 197 58
-	sub_s	$f23, $f9, $f4
+	mul_s	$24, $zero, $12
+	.loc	5 213 23
+	c_olt_s	$24, $11
+	bc1t	.trax_main.280.d
+	mul_s	$12, $5, $12
 .trax_main.279:
-	lw	$14, 244($sp)
-	.loc	6 192 29
-	j	.trax_main.320
-	lw	$f9, 240($sp)
+	lw	$26, 128($sp)
+	move	$27, $5
+	lw	$2, 128($sp)
+	lw	$3, 128($sp)
+	j	.trax_main.283
+	lw	$f7, 216($sp)
 .trax_main.280:
-	.loc	6 197 58
-	sub_s	$f23, $f9, $f4
+	mul_s	$12, $5, $12
 .trax_main.280.d:
-	.loc	6 196 58
-	sub_s	$f26, $1, $f4
-	.loc	6 197 22
-	sub_s	$f19, $23, $21
-	.loc	6 200 29
-	mul_s	$1, $f18, $f23
-	.loc	6 196 40
-	sub_s	$f11, $14, $22
-	.loc	6 199 51
-	mul_s	$14, $3, $f26
-	.loc	6 197 40
-	sub_s	$11, $11, $22
-	.loc	6 200 51
-	mul_s	$f5, $3, $f23
-	.loc	6 196 22
-	sub_s	$f6, $12, $21
-	.loc	6 199 29
-	mul_s	$f0, $f18, $f26
-	.loc	6 200 29
-	sub_s	$12, $f19, $1
-	.loc	6 199 51
-	sub_s	$14, $f11, $14
-	.loc	6 200 51
-	sub_s	$f9, $11, $f5
-	.loc	6 199 29
-	sub_s	$f29, $f6, $f0
-	.loc	6 143 19
-	mul_s	$23, $12, $14
-	.loc	6 143 27
-	mul_s	$11, $f9, $f29
-	sub_s	$1, $23, $11
-	.loc	6 144 23
-	c_eq_s	$1, $zero
-	bc1f	.trax_main.283.d
-	.loc	6 195 58
-	sub_s	$f30, $15, $f4
+	.loc	5 213 42
+	c_ole_s	$11, $12
+	bc1t	.trax_main.282.d
+	FPINV	$12, $f0
+.trax_main.281:
+	lw	$26, 128($sp)
+	move	$27, $5
+	lw	$2, 128($sp)
+	lw	$3, 128($sp)
+	j	.trax_main.283
+	lw	$f7, 216($sp)
 .trax_main.282:
-	.loc	6 133 26
-	mul_s	$f19, $f10, $12
-	.loc	6 133 44
-	mul_s	$f5, $f10, $14
-	.loc	6 133 26
-	mul_s	$f6, $f10, $f9
-	.loc	6 133 44
-	mul_s	$f11, $f10, $f29
-	.loc	6 134 27
-	sub_s	$1, $f19, $12
-	.loc	6 134 47
-	sub_s	$f0, $f5, $14
-	.loc	6 134 27
-	sub_s	$f2, $f6, $f9
-	.loc	6 134 47
-	sub_s	$fp, $f11, $f29
-	.loc	6 134 27
-	sub_s	$1, $f19, $1
-	.loc	6 134 47
-	sub_s	$f7, $f5, $f0
-	.loc	6 134 27
-	sub_s	$f5, $f6, $f2
-	.loc	6 134 47
-	sub_s	$f11, $f11, $fp
-	.loc	6 135 20
-	sub_s	$fp, $12, $1
-	.loc	6 136 34
-	mul_s	$f0, $1, $f7
-	.loc	6 135 20
-	sub_s	$f30, $f9, $f5
-	.loc	6 136 34
-	mul_s	$f24, $f5, $f11
-	.loc	6 135 33
-	sub_s	$f6, $14, $f7
-	.loc	6 136 34
-	sub_s	$23, $23, $f0
-	.loc	6 136 45
-	mul_s	$f0, $fp, $f7
-	.loc	6 135 33
-	sub_s	$f19, $f29, $f11
-	.loc	6 136 34
-	sub_s	$f2, $11, $f24
-	.loc	6 136 45
-	mul_s	$f7, $f30, $f11
-	sub_s	$11, $23, $f0
-	.loc	6 136 56
-	mul_s	$f0, $1, $f6
-	.loc	6 136 45
-	sub_s	$1, $f2, $f7
-	.loc	6 136 56
-	mul_s	$f5, $f5, $f19
-	.loc	6 136 17
-	mul_s	$f2, $fp, $f6
-	.loc	6 136 56
-	sub_s	$11, $11, $f0
-	.loc	6 136 17
-	mul_s	$f19, $f30, $f19
-	.loc	6 136 56
-	sub_s	$1, $1, $f5
-	sub_s	$11, $f2, $11
-	sub_s	$f19, $f19, $1
-	.loc	6 145 60
-	sub_s	$1, $11, $f19
+	FPINV	$12, $f0
+.trax_main.282.d:
+	FPINV	$11, $f1
+	mul_s	$10, $12, $10
+	mul_s	$24, $12, $9
+	mul_s	$9, $3, $10
+	mul_s	$10, $14, $24
+	mul_s	$12, $12, $8
+	add_s	$8, $9, $10
+	mul_s	$9, $25, $12
+	.loc	5 232 16
+	mul_s	$26, $3, $11
+	add_s	$8, $8, $9
+	.loc	5 233 16
+	mul_s	$3, $14, $11
+	.loc	5 216 26
+	mul_s	$27, $8, $11
+	.loc	5 234 16
+	mul_s	$2, $25, $11
+	lw	$f7, 216($sp)
 .trax_main.283:
-	.loc	6 195 58
-	sub_s	$f30, $15, $f4
-.trax_main.283.d:
-	.loc	6 195 22
-	sub_s	$f19, $18, $21
-	.loc	6 198 29
-	mul_s	$11, $f18, $f30
-	.loc	6 195 40
-	sub_s	$10, $10, $22
-	.loc	6 198 51
-	mul_s	$15, $3, $f30
-	.loc	6 198 29
-	sub_s	$18, $f19, $11
-	.loc	6 198 51
-	sub_s	$23, $10, $15
-	.loc	6 143 19
-	mul_s	$15, $18, $f9
-	.loc	6 143 27
-	mul_s	$11, $23, $12
-	sub_s	$10, $15, $11
-	.loc	6 144 23
-	c_eq_s	$10, $zero
-	bc1f	.trax_main.286.d
-	.loc	6 143 19
-	mul_s	$f5, $f29, $23
-.trax_main.285:
-	.loc	6 133 26
-	mul_s	$f19, $f10, $18
-	mul_s	$f5, $f10, $f9
-	mul_s	$f6, $f10, $23
-	mul_s	$f7, $f10, $12
-	.loc	6 134 27
-	sub_s	$10, $f19, $18
-	sub_s	$f0, $f5, $f9
-	sub_s	$f11, $f6, $23
-	sub_s	$f2, $f7, $12
-	sub_s	$10, $f19, $10
-	sub_s	$f19, $f5, $f0
-	sub_s	$f5, $f6, $f11
-	sub_s	$f7, $f7, $f2
-	.loc	6 135 20
-	sub_s	$fp, $18, $10
-	.loc	6 136 34
-	mul_s	$f0, $10, $f19
-	.loc	6 135 20
-	sub_s	$f11, $23, $f5
-	.loc	6 136 34
-	mul_s	$f24, $f5, $f7
-	sub_s	$f6, $f9, $f19
-	sub_s	$15, $15, $f0
-	.loc	6 136 45
-	mul_s	$f0, $fp, $f19
-	sub_s	$f19, $12, $f7
-	.loc	6 136 34
-	sub_s	$f2, $11, $f24
-	.loc	6 136 45
-	mul_s	$f7, $f11, $f7
-	sub_s	$11, $15, $f0
-	.loc	6 136 56
-	mul_s	$15, $10, $f6
-	.loc	6 136 45
-	sub_s	$10, $f2, $f7
-	.loc	6 136 56
-	mul_s	$f2, $f5, $f19
-	.loc	6 136 17
-	mul_s	$f0, $fp, $f6
-	.loc	6 136 56
-	sub_s	$11, $11, $15
-	.loc	6 136 17
-	mul_s	$f19, $f11, $f19
-	.loc	6 136 56
-	sub_s	$10, $10, $f2
-	sub_s	$11, $f0, $11
-	sub_s	$f19, $f19, $10
-	.loc	6 145 60
-	sub_s	$10, $11, $f19
-.trax_main.286:
-	.loc	6 143 19
-	mul_s	$f5, $f29, $23
-.trax_main.286.d:
-	.loc	6 143 27
-	mul_s	$11, $14, $18
-	sub_s	$15, $f5, $11
-	.loc	6 144 23
-	c_eq_s	$15, $zero
-	bc1f	.trax_main.289.d
-	.loc	6 204 14
-	c_olt_s	$1, $zero
-.trax_main.288:
-	mul_s	$15, $f10, $f29
-	mul_s	$f6, $f10, $23
-	mul_s	$f7, $f10, $14
-	mul_s	$f11, $f10, $18
-	sub_s	$f0, $15, $f29
-	sub_s	$f2, $f6, $23
-	sub_s	$f19, $f7, $14
-	sub_s	$19, $f11, $18
-	sub_s	$15, $15, $f0
-	sub_s	$f24, $f6, $f2
-	sub_s	$fp, $f7, $f19
-	sub_s	$f19, $f11, $19
-	sub_s	$f11, $f29, $15
-	.loc	6 136 34
-	mul_s	$f2, $15, $f24
-	sub_s	$f6, $14, $fp
-	mul_s	$f0, $fp, $f19
-	sub_s	$f7, $23, $f24
-	sub_s	$f2, $f5, $f2
-	.loc	6 136 45
-	mul_s	$f24, $f11, $f24
-	sub_s	$f5, $18, $f19
-	.loc	6 136 34
-	sub_s	$f0, $11, $f0
-	.loc	6 136 45
-	mul_s	$f19, $f6, $f19
-	sub_s	$11, $f2, $f24
-	.loc	6 136 56
-	mul_s	$15, $15, $f7
-	.loc	6 136 45
-	sub_s	$f19, $f0, $f19
-	.loc	6 136 56
-	mul_s	$f2, $fp, $f5
-	.loc	6 136 17
-	mul_s	$f0, $f11, $f7
-	.loc	6 136 56
-	sub_s	$11, $11, $15
-	.loc	6 136 17
-	mul_s	$15, $f6, $f5
-	.loc	6 136 56
-	sub_s	$f2, $f19, $f2
-	sub_s	$f19, $f0, $11
-	sub_s	$11, $15, $f2
-	.loc	6 145 60
-	sub_s	$15, $f19, $11
-.trax_main.289:
-	.loc	6 204 14
-	c_olt_s	$1, $zero
-.trax_main.289.d:
-	bc1t	.trax_main.296.d
-	.loc	6 204 52
-	c_olt_s	$zero, $1
-.trax_main.291:
-	.loc	6 204 26
-	c_olt_s	$10, $zero
-	bc1t	.trax_main.296.d
-	.loc	6 204 52
-	c_olt_s	$zero, $1
-.trax_main.293:
-	.loc	6 204 38
-	c_olt_s	$15, $zero
-	bc1f	.trax_main.303.d
-	.loc	6 206 21
-	add_s	$11, $1, $10
-.trax_main.296:
-	.loc	6 204 52
-	c_olt_s	$zero, $1
-.trax_main.296.d:
-	bc1f	.trax_main.298.d
-	.loc	6 204 64
-	c_olt_s	$zero, $10
-.trax_main.297:
-	lw	$14, 244($sp)
-	.loc	6 204 52
-	j	.trax_main.320
-	lw	$f9, 240($sp)
-.trax_main.298:
-	.loc	6 204 64
-	c_olt_s	$zero, $10
-.trax_main.298.d:
-	bc1f	.trax_main.300.d
-	.loc	6 204 76
-	c_olt_s	$zero, $15
-.trax_main.299:
-	lw	$14, 244($sp)
-	.loc	6 204 64
-	j	.trax_main.320
-	lw	$f9, 240($sp)
-.trax_main.300:
-	.loc	6 204 76
-	c_olt_s	$zero, $15
-.trax_main.300.d:
-	bc1f	.trax_main.303.d
-	.loc	6 206 21
-	add_s	$11, $1, $10
-.trax_main.301:
-	lw	$14, 244($sp)
-	.loc	6 204 76
-	j	.trax_main.320
-	lw	$f9, 240($sp)
-.trax_main.303:
-	.loc	6 206 21
-	add_s	$11, $1, $10
-.trax_main.303.d:
-	.loc	6 206 25
-	add_s	$11, $11, $15
-	.loc	6 207 17
-	and_m	$f0, $11, $f16
-	.loc	6 207 24
-	c_olt_s	$zero, $f0
-	bc1t	.trax_main.305.d
-	mul_s	$f0, $2, $f30
-.trax_main.304:
-	lw	$14, 244($sp)
-	j	.trax_main.320
-	lw	$f9, 240($sp)
-.trax_main.305:
-	mul_s	$f0, $2, $f30
-.trax_main.305.d:
-	mul_s	$f2, $2, $f26
-	mul_s	$f0, $1, $f0
-	mul_s	$f2, $10, $f2
-	mul_s	$f5, $2, $f23
-	add_s	$f0, $f0, $f2
-	mul_s	$f2, $15, $f5
-	.loc	6 211 22
-	c_olt_s	$11, $zero
-	bc1f	.trax_main.308
-	add_s	$f5, $f0, $f2
-.trax_main.306:
-	.loc	6 211 30
-	neg_s	$f5, $f5
-.trax_main.308:
-	.loc	6 212 22
-	c_olt_s	$11, $zero
-	bc1f	.trax_main.311
-	move	$f2, $11
-.trax_main.310:
-	.loc	6 212 30
-	neg_s	$f2, $11
-.trax_main.311:
-	mul_s	$f0, $zero, $f2
-	.loc	6 213 23
-	c_olt_s	$f0, $f5
-	bc1t	.trax_main.313.d
-	.loc	6 213 42
-	mul_s	$f0, $f31, $f2
-.trax_main.312:
-	lw	$14, 244($sp)
-	.loc	6 213 23
-	j	.trax_main.320
-	lw	$f9, 240($sp)
-.trax_main.313:
-	.loc	6 213 42
-	mul_s	$f0, $f31, $f2
-.trax_main.313.d:
-	c_ole_s	$f5, $f0
-	bc1t	.trax_main.315.d
-	mul_s	$f30, $2, $f30
-.trax_main.314:
-	lw	$14, 244($sp)
-	j	.trax_main.320
-	lw	$f9, 240($sp)
-.trax_main.315:
-	mul_s	$f30, $2, $f30
-.trax_main.315.d:
-	mul_s	$f26, $2, $f26
-	mul_s	$f23, $2, $f23
-	.loc	6 219 38
-	and_m	$f0, $f30, $f16
-	.loc	6 219 49
-	and_m	$f5, $f26, $f16
-	.loc	6 221 38
-	and_m	$f2, $23, $f16
-	.loc	6 221 49
-	and_m	$14, $14, $f16
-	.loc	6 219 49
-	FPMAX	$f0, $f0, $f5
-	.loc	6 219 61
-	and_m	$f5, $f23, $f16
-	.loc	6 221 49
-	FPMAX	$14, $f2, $14
-	.loc	6 221 61
-	and_m	$f2, $f9, $f16
-	.loc	6 219 61
-	FPMAX	$f9, $f0, $f5
-	.loc	6 220 38
-	and_m	$f0, $18, $f16
-	.loc	6 220 49
-	and_m	$f6, $f29, $f16
-	.loc	6 221 61
-	FPMAX	$f5, $14, $f2
-	.loc	6 220 49
-	FPMAX	$14, $f0, $f6
-	.loc	6 220 61
-	and_m	$12, $12, $f16
-	.loc	6 224 49
-	add_s	$f2, $f5, $f9
-	.loc	6 220 61
-	FPMAX	$12, $14, $12
-	lw	$14, 244($sp)
-	mul_s	$f0, $14, $12
-	mul_s	$f2, $17, $f2
-	.loc	6 223 49
-	add_s	$f6, $12, $f9
-	FPINV	$11, $11
-	.loc	6 225 56
-	mul_s	$f0, $f0, $f5
-	.loc	6 225 75
-	mul_s	$12, $f2, $12
-	mul_s	$f2, $17, $f6
-	add_s	$12, $f0, $12
-	.loc	6 225 94
-	mul_s	$f0, $f2, $f5
-	.loc	6 226 37
-	and_m	$f2, $1, $f16
-	.loc	6 226 47
-	and_m	$f5, $10, $f16
-	FPMAX	$f2, $f2, $f5
-	.loc	6 226 58
-	and_m	$f5, $15, $f16
-	.loc	6 225 94
-	add_s	$f0, $12, $f0
-	.loc	6 226 58
-	FPMAX	$12, $f2, $f5
-	mul_s	$f2, $16, $12
-	lw	$f19, 144($sp)
-	mul_s	$f5, $f19, $f0
-	.loc	6 227 55
-	mul_s	$f0, $f2, $f9
-	.loc	6 227 74
-	mul_s	$f2, $f5, $f9
-	mul_s	$f5, $16, $f9
-	mul_s	$1, $1, $f30
-	mul_s	$f6, $10, $f26
-	add_s	$10, $f0, $f2
-	.loc	6 227 93
-	mul_s	$f0, $f5, $12
-	add_s	$12, $1, $f6
-	mul_s	$15, $15, $f23
-	add_s	$1, $10, $f0
-	add_s	$10, $12, $15
-	lw	$f9, 240($sp)
-	mul_s	$12, $f9, $1
-	.loc	6 227 108
-	and_m	$15, $11, $f16
-	.loc	6 216 26
-	mul_s	$10, $10, $11
-	.loc	6 227 108
-	mul_s	$11, $12, $15
-	.loc	6 228 19
-	c_olt_s	$11, $10
-	bc1f	.trax_main.320
-	.loc	5 10 25
-	c_olt_s	$10, $27
-.trax_main.317:
-	bc1f	.trax_main.320.d
-	addiu	$7, $7, 1
-.trax_main.318:
-	lw	$f17, 152($sp)
-	lw	$f18, 48($sp)
-	j	.trax_main.326
-	lw	$f26, 132($sp)
-.trax_main.320:
-	addiu	$7, $7, 1
-.trax_main.320.d:
-	.loc	9 98 33
-	beq	$7, $f28, .trax_main.323
-	addiu	$f17, $f17, 11
-.trax_main.321:
-	sw	$f9, 240($sp)
-	j	.trax_main.278
-	sw	$14, 244($sp)
-.trax_main.323:
-	.loc	9 103 19
-	bnez	$f3, .trax_main.325.d
-	sll	$11, $f3, 2
-.trax_main.324:
-	lw	$f17, 132($sp)
-	lw	$f18, 48($sp)
-	j	.trax_main.326
-	lw	$f26, 132($sp)
-.trax_main.325:
-	sll	$11, $f3, 2
-.trax_main.325.d:
-	addu	$11, $24, $11
-	.loc	9 105 22
-	lw	$f17, -4($11)
-	addiu	$f3, $f3, -1
-	sw	$f9, 240($sp)
-	j	.trax_main.266
-	sw	$14, 244($sp)
-.trax_main.326:
-	lw	$f26, 132($sp)
-	movn	$f18, $f26, $f17
-	lw	$3, 228($sp)
-	lw	$f29, 224($sp)
-.trax_main.327:
-	lw	$3, 228($sp)
-	lw	$f29, 224($sp)
-	.loc	6 95 18
-	c_ole_s	$f29, $3
-	bc1f	.trax_main.332
-	and_m	$8, $f25, $f16
-.trax_main.329:
-	lw	$7, 228($sp)
-	.loc	6 95 30
-	c_ole_s	$8, $7
-	bc1f	.trax_main.332.d
-	and_m	$8, $f25, $f16
-.trax_main.330:
-	lw	$9, 132($sp)
-	j	.trax_main.333
-	lw	$1, 220($sp)
-.trax_main.332:
-	and_m	$8, $f25, $f16
-.trax_main.332.d:
-	lw	$f29, 224($sp)
-	c_ole_s	$8, $f29
-	lw	$1, 220($sp)
-	lw	$f24, 152($sp)
-	move	$9, $1
-	movt	$9, $f24, $fcc0
-.trax_main.333:
-	lw	$1, 220($sp)
-	.loc	6 96 20
-	bne	$9, $1, .trax_main.335.d
-	addiu	$12, $9, 1
-.trax_main.334:
-	lw	$12, 132($sp)
-	j	.trax_main.336
-	lw	$1, 220($sp)
-.trax_main.335:
-	addiu	$12, $9, 1
-.trax_main.335.d:
-	lw	$1, 220($sp)
-.trax_main.336:
-	lw	$1, 220($sp)
-	.loc	6 97 20
-	bne	$12, $1, .trax_main.338
-	nop
-.trax_main.337:
-	j	.trax_main.339
-	lw	$10, 132($sp)
-.trax_main.338:
-	addiu	$10, $12, 1
-.trax_main.339:
-	.loc	6 89 64
-	bnez	$9, .trax_main.341.d
-	xori	$13, $9, 1
-.trax_main.340:
-	j	.trax_main.342
-	lw	$8, 52($sp)
-.trax_main.341:
-	xori	$13, $9, 1
-.trax_main.341.d:
-	lw	$f2, 12($sp)
-	move	$8, $f25
-	movz	$8, $f2, $13
-.trax_main.342:
-	c_olt_s	$8, $zero
-	move	$11, $12
-	movt	$11, $10, $fcc0
-	bnez	$11, .trax_main.344.d
-	xori	$25, $11, 1
-.trax_main.343:
-	j	.trax_main.345
-	lw	$24, 52($sp)
-.trax_main.344:
-	xori	$25, $11, 1
-.trax_main.344.d:
-	lw	$f2, 12($sp)
-	move	$24, $f25
-	movz	$24, $f2, $25
-.trax_main.345:
-	c_olt_s	$8, $zero
-	movt	$10, $12, $fcc0
-	beqz	$10, .trax_main.348
-	xori	$3, $10, 1
-.trax_main.347:
-	lw	$f2, 12($sp)
-	movz	$f25, $f2, $3
-	sw	$f25, 52($sp)
-.trax_main.348:
-	beqz	$11, .trax_main.351
-	move	$f3, $f20
-.trax_main.350:
-	xori	$6, $11, 1
-	move	$f3, $f22
-	movz	$f3, $f21, $6
-.trax_main.351:
-	beqz	$10, .trax_main.354
-	move	$f12, $f20
-.trax_main.353:
-	xori	$f1, $10, 1
-	move	$f12, $f22
-	movz	$f12, $f21, $f1
-.trax_main.354:
-	beqz	$9, .trax_main.357
-	xori	$f4, $9, 1
-.trax_main.356:
-	movz	$f22, $f21, $f4
-	move	$f20, $f22
-.trax_main.357:
-	.loc	10 48 16
-	div_s	$f15, $24, $8
-	lw	$f23, 52($sp)
-	div_s	$f8, $f23, $8
-	lw	$f31, 32($sp)
-	.loc	6 184 50
-	addu	$f17, $f31, $9
-	.loc	6 187 63
-	LOAD	$f6, $f17, 6
-	.loc	6 186 63
-	LOAD	$f5, $f17, 3
-	.loc	6 184 18
-	addu	$24, $f31, $11
-	.loc	6 184 34
-	addu	$26, $f31, $10
-	.loc	6 187 23
-	LOAD	$f11, $24, 6
-	.loc	6 186 43
-	LOAD	$f7, $26, 3
-	.loc	6 187 43
-	LOAD	$10, $26, 6
-	.loc	6 186 23
-	LOAD	$f4, $24, 3
-	.loc	6 197 58
-	sub_s	$9, $f6, $f20
-	.loc	6 196 58
-	sub_s	$12, $f5, $f20
-	.loc	6 197 22
-	sub_s	$f19, $f11, $f3
-	.loc	6 196 40
-	sub_s	$f11, $f7, $f12
-	.loc	6 197 40
-	sub_s	$11, $10, $f12
-	.loc	6 200 29
-	mul_s	$10, $f15, $9
-	.loc	6 199 51
-	mul_s	$13, $f8, $12
-	.loc	6 200 51
-	mul_s	$15, $f8, $9
-	.loc	6 196 22
-	sub_s	$25, $f4, $f3
-	.loc	6 199 29
-	mul_s	$1, $f15, $12
-	.loc	6 200 29
-	sub_s	$f4, $f19, $10
-	.loc	6 199 51
-	sub_s	$10, $f11, $13
-	.loc	6 200 51
-	sub_s	$15, $11, $15
-	.loc	6 199 29
-	sub_s	$25, $25, $1
-	.loc	6 143 19
-	mul_s	$11, $f4, $10
-	.loc	6 143 27
-	mul_s	$1, $15, $25
-	sub_s	$13, $11, $1
-	.loc	6 144 23
-	c_eq_s	$13, $zero
-	bc1f	.trax_main.360
-	.loc	6 133 26
-	mul_s	$f19, $f10, $f4
-.trax_main.359:
-	.loc	6 133 44
-	mul_s	$2, $f10, $10
-	.loc	6 133 26
-	mul_s	$f5, $f10, $15
-	.loc	6 133 44
-	mul_s	$f6, $f10, $25
-	.loc	6 134 27
-	sub_s	$13, $f19, $f4
-	.loc	6 134 47
-	sub_s	$3, $2, $10
-	.loc	6 134 27
-	sub_s	$f11, $f5, $15
-	.loc	6 134 47
-	sub_s	$f7, $f6, $25
-	.loc	6 134 27
-	sub_s	$13, $f19, $13
-	.loc	6 134 47
-	sub_s	$4, $2, $3
-	.loc	6 134 27
-	sub_s	$f1, $f5, $f11
-	.loc	6 134 47
-	sub_s	$f7, $f6, $f7
-	.loc	6 135 20
-	sub_s	$2, $f4, $13
-	.loc	6 136 34
-	mul_s	$6, $13, $4
-	.loc	6 135 20
-	sub_s	$f11, $15, $f1
-	.loc	6 136 34
-	mul_s	$5, $f1, $f7
-	.loc	6 135 33
-	sub_s	$3, $10, $4
-	.loc	6 136 34
-	sub_s	$11, $11, $6
-	.loc	6 136 45
-	mul_s	$4, $2, $4
-	.loc	6 135 33
-	sub_s	$f19, $25, $f7
-	.loc	6 136 34
-	sub_s	$5, $1, $5
-	.loc	6 136 45
-	mul_s	$6, $f11, $f7
-	sub_s	$11, $11, $4
-	.loc	6 136 56
-	mul_s	$1, $13, $3
-	.loc	6 136 45
-	sub_s	$13, $5, $6
-	.loc	6 136 56
-	mul_s	$4, $f1, $f19
-	.loc	6 136 17
-	mul_s	$2, $2, $3
-	.loc	6 136 56
-	sub_s	$11, $11, $1
-	.loc	6 136 17
-	mul_s	$f19, $f11, $f19
-	.loc	6 136 56
-	sub_s	$13, $13, $4
-	sub_s	$11, $2, $11
-	sub_s	$f19, $f19, $13
-	.loc	6 145 60
-	sub_s	$13, $11, $f19
-.trax_main.360:
-	.loc	6 185 63
-	LOAD	$f19, $f17, 0
-	.loc	6 185 23
-	LOAD	$f17, $24, 0
-	.loc	6 185 43
-	LOAD	$f11, $26, 0
-	.loc	6 195 58
-	sub_s	$24, $f19, $f20
-	.loc	6 195 22
-	sub_s	$f17, $f17, $f3
-	.loc	6 198 29
-	mul_s	$f19, $f15, $24
-	.loc	6 195 40
-	sub_s	$f12, $f11, $f12
-	.loc	6 198 51
-	mul_s	$11, $f8, $24
-	.loc	6 198 29
-	sub_s	$f15, $f17, $f19
-	.loc	6 198 51
-	sub_s	$1, $f12, $11
-	.loc	6 143 19
-	mul_s	$f8, $f15, $15
-	.loc	6 143 27
-	mul_s	$2, $1, $f4
-	sub_s	$26, $f8, $2
-	.loc	6 144 23
-	c_eq_s	$26, $zero
-	bc1f	.trax_main.363
-	.loc	6 133 26
-	mul_s	$f19, $f10, $f15
-.trax_main.362:
-	mul_s	$11, $f10, $15
-	mul_s	$f3, $f10, $1
-	mul_s	$f5, $f10, $f4
-	.loc	6 134 27
-	sub_s	$26, $f19, $f15
-	sub_s	$3, $11, $15
-	sub_s	$f11, $f3, $1
-	sub_s	$f7, $f5, $f4
-	sub_s	$f17, $f19, $26
-	sub_s	$26, $11, $3
-	sub_s	$f1, $f3, $f11
-	sub_s	$f6, $f5, $f7
-	.loc	6 135 20
-	sub_s	$11, $f15, $f17
-	.loc	6 136 34
-	mul_s	$3, $f17, $26
-	.loc	6 135 20
-	sub_s	$f11, $1, $f1
-	.loc	6 136 34
-	mul_s	$f19, $f1, $f6
-	sub_s	$15, $15, $26
-	sub_s	$3, $f8, $3
-	.loc	6 136 45
-	mul_s	$26, $11, $26
-	sub_s	$f12, $f4, $f6
-	.loc	6 136 34
-	sub_s	$f19, $2, $f19
-	.loc	6 136 45
-	mul_s	$4, $f11, $f6
-	sub_s	$26, $3, $26
-	.loc	6 136 56
-	mul_s	$2, $f17, $15
-	.loc	6 136 45
-	sub_s	$f17, $f19, $4
-	.loc	6 136 56
-	mul_s	$f19, $f1, $f12
-	.loc	6 136 17
-	mul_s	$11, $11, $15
-	.loc	6 136 56
-	sub_s	$15, $26, $2
-	.loc	6 136 17
-	mul_s	$26, $f11, $f12
-	.loc	6 136 56
-	sub_s	$f17, $f17, $f19
-	sub_s	$f19, $11, $15
-	sub_s	$f17, $26, $f17
-	.loc	6 145 60
-	sub_s	$26, $f19, $f17
-.trax_main.363:
-	.loc	6 143 19
-	mul_s	$f8, $25, $1
-	.loc	6 143 27
-	mul_s	$2, $10, $f15
-	sub_s	$f12, $f8, $2
-	.loc	6 144 23
-	c_eq_s	$f12, $zero
-	bc1f	.trax_main.366.d
-	.loc	6 204 14
-	c_olt_s	$13, $zero
-.trax_main.365:
-	mul_s	$f19, $f10, $25
-	mul_s	$11, $f10, $1
-	mul_s	$f3, $f10, $10
-	mul_s	$f1, $f10, $f15
-	sub_s	$15, $f19, $25
-	sub_s	$3, $11, $1
-	sub_s	$f11, $f3, $10
-	sub_s	$f5, $f1, $f15
-	sub_s	$f17, $f19, $15
-	sub_s	$15, $11, $3
-	sub_s	$6, $f3, $f11
-	sub_s	$f4, $f1, $f5
-	sub_s	$11, $25, $f17
-	.loc	6 136 34
-	mul_s	$25, $f17, $15
-	sub_s	$f6, $10, $6
-	mul_s	$f11, $6, $f4
-	sub_s	$10, $1, $15
-	sub_s	$25, $f8, $25
-	.loc	6 136 45
-	mul_s	$15, $11, $15
-	sub_s	$f8, $f15, $f4
-	.loc	6 136 34
-	sub_s	$f11, $2, $f11
-	.loc	6 136 45
-	mul_s	$f12, $f6, $f4
-	sub_s	$15, $25, $15
-	.loc	6 136 56
-	mul_s	$25, $f17, $10
-	.loc	6 136 45
-	sub_s	$f11, $f11, $f12
-	.loc	6 136 56
-	mul_s	$f12, $6, $f8
-	.loc	6 136 17
-	mul_s	$10, $11, $10
-	.loc	6 136 56
-	sub_s	$11, $15, $25
-	.loc	6 136 17
-	mul_s	$f15, $f6, $f8
-	.loc	6 136 56
-	sub_s	$f17, $f11, $f12
-	sub_s	$f12, $10, $11
-	sub_s	$f15, $f15, $f17
-	.loc	6 145 60
-	sub_s	$f12, $f12, $f15
-.trax_main.366:
-	.loc	6 204 14
-	c_olt_s	$13, $zero
-.trax_main.366.d:
-	bc1t	.trax_main.373.d
-	.loc	6 204 52
-	c_olt_s	$zero, $13
-.trax_main.368:
-	.loc	6 204 26
-	c_olt_s	$26, $zero
-	bc1t	.trax_main.373.d
-	.loc	6 204 52
-	c_olt_s	$zero, $13
-.trax_main.370:
-	.loc	6 204 38
-	c_olt_s	$f12, $zero
-	bc1f	.trax_main.380.d
-	.loc	6 206 21
-	add_s	$10, $13, $26
-.trax_main.373:
-	.loc	6 204 52
-	c_olt_s	$zero, $13
-.trax_main.373.d:
-	bc1f	.trax_main.375.d
-	.loc	6 204 64
-	c_olt_s	$zero, $26
-.trax_main.374:
-	lw	$8, 132($sp)
-	lw	$9, 132($sp)
-	lw	$10, 132($sp)
-	move	$11, $27
-	.loc	6 204 52
-	j	.trax_main.393
-	lw	$f17, 216($sp)
-.trax_main.375:
-	.loc	6 204 64
-	c_olt_s	$zero, $26
-.trax_main.375.d:
-	bc1f	.trax_main.377.d
-	.loc	6 204 76
-	c_olt_s	$zero, $f12
-.trax_main.376:
-	lw	$8, 132($sp)
-	lw	$9, 132($sp)
-	lw	$10, 132($sp)
-	move	$11, $27
-	.loc	6 204 64
-	j	.trax_main.393
-	lw	$f17, 216($sp)
-.trax_main.377:
-	.loc	6 204 76
-	c_olt_s	$zero, $f12
-.trax_main.377.d:
-	bc1f	.trax_main.380.d
-	.loc	6 206 21
-	add_s	$10, $13, $26
-.trax_main.378:
-	lw	$8, 132($sp)
-	lw	$9, 132($sp)
-	lw	$10, 132($sp)
-	move	$11, $27
-	.loc	6 204 76
-	j	.trax_main.393
-	lw	$f17, 216($sp)
-.trax_main.380:
-	.loc	6 206 21
-	add_s	$10, $13, $26
-.trax_main.380.d:
-	.loc	6 206 25
-	add_s	$f3, $10, $f12
-	.loc	6 207 17
-	and_m	$10, $f3, $f16
-	.loc	6 207 24
-	c_olt_s	$zero, $10
-	bc1t	.trax_main.382.d
-	FPINV	$10, $8
-.trax_main.381:
-	lw	$8, 132($sp)
-	lw	$9, 132($sp)
-	lw	$10, 132($sp)
-	move	$11, $27
-	j	.trax_main.393
-	lw	$f17, 216($sp)
-.trax_main.382:
-	FPINV	$10, $8
-.trax_main.382.d:
-	mul_s	$11, $10, $24
-	mul_s	$15, $10, $12
-	mul_s	$11, $13, $11
-	mul_s	$15, $26, $15
-	mul_s	$10, $10, $9
-	add_s	$11, $11, $15
-	mul_s	$10, $f12, $10
-	.loc	6 211 22
-	c_olt_s	$f3, $zero
-	bc1f	.trax_main.385
-	add_s	$f11, $11, $10
-.trax_main.383:
-	.loc	6 211 30
-	neg_s	$f11, $f11
-.trax_main.385:
-	.loc	6 212 22
-	c_olt_s	$f3, $zero
-	bc1f	.trax_main.388
-	move	$f19, $f3
-.trax_main.387:
-	.loc	6 212 30
-	neg_s	$f19, $f3
-.trax_main.388:
-	mul_s	$10, $zero, $f19
-	.loc	6 213 23
-	c_olt_s	$10, $f11
-	bc1t	.trax_main.390.d
-	mul_s	$10, $27, $f19
-.trax_main.389:
-	lw	$8, 132($sp)
-	lw	$9, 132($sp)
-	lw	$10, 132($sp)
-	move	$11, $27
-	j	.trax_main.393
-	lw	$f17, 216($sp)
-.trax_main.390:
-	mul_s	$10, $27, $f19
-.trax_main.390.d:
-	.loc	6 213 42
-	c_ole_s	$f11, $10
-	bc1t	.trax_main.392.d
-	FPINV	$8, $8
-.trax_main.391:
-	lw	$8, 132($sp)
-	lw	$9, 132($sp)
-	lw	$10, 132($sp)
-	move	$11, $27
-	j	.trax_main.393
-	lw	$f17, 216($sp)
-.trax_main.392:
-	FPINV	$8, $8
-.trax_main.392.d:
-	FPINV	$10, $f3
-	mul_s	$11, $8, $24
-	mul_s	$12, $8, $12
-	mul_s	$11, $13, $11
-	mul_s	$12, $26, $12
-	mul_s	$8, $8, $9
-	add_s	$9, $11, $12
-	mul_s	$11, $f12, $8
-	.loc	6 232 16
-	mul_s	$8, $13, $10
-	add_s	$11, $9, $11
-	.loc	6 233 16
-	mul_s	$9, $26, $10
-	.loc	6 216 26
-	mul_s	$11, $11, $10
-	.loc	6 234 16
-	mul_s	$10, $f12, $10
-	lw	$f17, 216($sp)
-.trax_main.393:
-	lw	$f17, 216($sp)
+	lw	$f7, 216($sp)
 	.loc	4 25 78
-	mul_s	$f3, $f17, $8
-	lw	$3, 212($sp)
-	mul_s	$f8, $3, $9
-	lw	$f6, 204($sp)
+	mul_s	$f12, $f7, $26
+	mul_s	$f13, $1, $3
+	lw	$8, 204($sp)
+	sw	$1, 212($sp)
 	.loc	4 25 87
-	mul_s	$13, $f6, $8
-	lw	$5, 200($sp)
-	mul_s	$15, $5, $9
+	mul_s	$14, $8, $26
+	mul_s	$24, $7, $3
+	sw	$7, 200($sp)
 	.loc	3 81 37
-	and_m	$11, $f3, $f16
+	and_m	$10, $f12, $f11
 	.loc	3 81 51
-	and_m	$12, $f8, $f16
-	lw	$26, 208($sp)
+	and_m	$11, $f13, $f11
+	lw	$25, 208($sp)
 	.loc	4 25 78
-	mul_s	$f12, $26, $10
+	mul_s	$f17, $25, $2
 	.loc	3 82 37
-	and_m	$25, $13, $f16
+	and_m	$12, $14, $f11
 	.loc	3 82 51
-	and_m	$26, $15, $f16
-	lw	$4, 196($sp)
+	and_m	$25, $24, $f11
 	.loc	4 25 87
-	mul_s	$24, $4, $10
-	lw	$f11, 188($sp)
+	mul_s	$27, $21, $2
+	lw	$8, 188($sp)
+	sw	$21, 196($sp)
 	.loc	4 25 96
-	mul_s	$8, $f11, $8
-	lw	$f27, 184($sp)
-	mul_s	$9, $f27, $9
+	mul_s	$8, $8, $26
+	lw	$f8, 184($sp)
+	mul_s	$9, $f8, $3
 	.loc	3 81 51
-	add_s	$11, $11, $12
+	add_s	$11, $10, $11
 	.loc	3 82 51
-	add_s	$12, $25, $26
+	add_s	$12, $12, $25
 	.loc	3 81 65
-	and_m	$25, $f12, $f16
+	and_m	$25, $f17, $f11
 	.loc	3 82 65
-	and_m	$26, $24, $f16
+	and_m	$26, $27, $f11
 	.loc	3 83 37
-	and_m	$1, $8, $f16
+	and_m	$1, $8, $f11
 	.loc	3 83 51
-	and_m	$2, $9, $f16
-	lw	$3, 180($sp)
+	and_m	$3, $9, $f11
+	lw	$f10, 180($sp)
 	.loc	4 25 96
-	mul_s	$10, $3, $10
+	mul_s	$10, $f10, $2
 	.loc	3 81 65
 	add_s	$25, $11, $25
 	.loc	3 82 65
 	add_s	$11, $12, $26
 	.loc	3 83 51
-	add_s	$12, $1, $2
+	add_s	$12, $1, $3
 	.loc	3 83 65
-	and_m	$26, $10, $f16
-	lw	$f23, 176($sp)
-	mul_s	$25, $f23, $25
-	mul_s	$11, $f23, $11
-	add_s	$26, $12, $26
-	lw	$2, 136($sp)
+	and_m	$26, $10, $f11
+	lw	$2, 176($sp)
+	mul_s	$25, $2, $25
+	mul_s	$11, $2, $11
+	add_s	$12, $12, $26
+	lw	$f8, 24($sp)
+	.loc	3 84 21
+	and_m	$26, $f8, $f11
+	lw	$f31, 28($sp)
+	sw	$26, 132($sp)
+	.loc	3 84 39
+	and_m	$f29, $f31, $f11
+	sw	$f29, 192($sp)
 	.loc	3 84 28
-	mul_s	$12, $2, $25
-	lw	$6, 192($sp)
+	mul_s	$25, $26, $25
 	.loc	3 84 46
-	mul_s	$11, $6, $11
-	mul_s	$25, $f23, $26
-	add_s	$11, $12, $11
-	lw	$19, 172($sp)
+	mul_s	$26, $f29, $11
+	mul_s	$11, $2, $12
+	lw	$f30, 32($sp)
+	.loc	3 84 57
+	and_m	$f10, $f30, $f11
+	sw	$f10, 172($sp)
+	.loc	3 84 46
+	add_s	$12, $25, $26
 	.loc	3 84 64
-	mul_s	$12, $19, $25
-	add_s	$25, $f3, $f8
-	add_s	$12, $11, $12
-	add_s	$25, $25, $f12
-	lw	$f5, 36($sp)
+	mul_s	$11, $f10, $11
+	add_s	$25, $f12, $f13
+	add_s	$1, $12, $11
+	add_s	$12, $25, $f17
 	.loc	3 85 37
-	mul_s	$11, $12, $f5
+	mul_s	$11, $1, $f8
 	.loc	3 60 18
 	c_olt_s	$zero, $11
-	bc1f	.trax_main.399
-	add_s	$f20, $25, $11
-.trax_main.394:
+	bc1f	.trax_main.289
+	add_s	$f3, $12, $11
+.trax_main.284:
 	.loc	3 44 21
-	and_m	$11, $f20, $f16
-	lw	$f6, 168($sp)
+	and_m	$11, $f3, $f11
+	lw	$f13, 168($sp)
 	.loc	3 45 13
-	c_olt_s	$11, $f6
-	bc1f	.trax_main.396
+	c_olt_s	$11, $f13
+	bc1f	.trax_main.286
 	nop
-.trax_main.395:
-	lw	$f24, 152($sp)
+.trax_main.285:
+	lw	$f8, 148($sp)
+	sw	$f13, 168($sp)
+	add_s	$f3, $f3, $f8
 	.loc	3 46 20
-	j	.trax_main.407
-	add_s	$f20, $f20, $f24
-.trax_main.396:
-	lw	$f19, 164($sp)
+	j	.trax_main.297
+	lw	$f9, 156($sp)
+.trax_main.286:
+	lw	$f12, 164($sp)
 	.loc	3 47 13
-	c_olt_s	$11, $f19
-	bc1f	.trax_main.398.d
-	mul_s	$11, $11, $f14
-.trax_main.397:
-	lw	$f7, 160($sp)
-	mul_s	$11, $f20, $f7
+	c_olt_s	$11, $f12
+	bc1f	.trax_main.288
+	sw	$f13, 168($sp)
+.trax_main.287:
+	lw	$f14, 160($sp)
+	sw	$f12, 164($sp)
+	mul_s	$11, $f3, $f14
 	.loc	3 49 27
-	and_m	$25, $11, $f16
-	mul_s	$25, $25, $f14
+	and_m	$12, $11, $f11
+	lw	$f9, 156($sp)
+	mul_s	$12, $12, $f9
 	.loc	3 49 32
-	add_s	$11, $11, $25
-	lw	$f24, 156($sp)
+	add_s	$11, $11, $12
+	lw	$f24, 152($sp)
 	.loc	3 49 50
-	j	.trax_main.407
-	mul_s	$f20, $11, $f24
-.trax_main.398:
-	mul_s	$11, $11, $f14
-.trax_main.398.d:
+	j	.trax_main.297
+	mul_s	$f3, $11, $f24
+.trax_main.288:
+	lw	$f9, 156($sp)
+	sw	$f12, 164($sp)
+	mul_s	$11, $11, $f9
 	.loc	3 51 20
-	j	.trax_main.407
-	add_s	$f20, $f20, $11
-.trax_main.399:
+	j	.trax_main.297
+	add_s	$f3, $f3, $11
+.trax_main.289:
 	.loc	3 60 51
 	c_olt_s	$11, $zero
-	bc1f	.trax_main.407
+	bc1f	.trax_main.297
+	lw	$f9, 156($sp)
+.trax_main.290:
 	.loc	3 54 71
-	neg_s	$11, $f20
-.trax_main.400:
+	neg_s	$25, $f3
 	.loc	3 44 21
-	and_m	$25, $11, $f16
-	lw	$f6, 168($sp)
+	and_m	$7, $25, $f11
+	lw	$f13, 168($sp)
 	.loc	3 45 13
-	c_olt_s	$25, $f6
-	bc1f	.trax_main.402
+	c_olt_s	$7, $f13
+	bc1f	.trax_main.292
 	nop
-.trax_main.401:
-	lw	$f24, 152($sp)
+.trax_main.291:
+	lw	$f8, 148($sp)
 	.loc	3 46 20
-	j	.trax_main.405
-	add_s	$11, $11, $f24
-.trax_main.402:
-	lw	$f19, 164($sp)
+	j	.trax_main.295
+	add_s	$2, $25, $f8
+.trax_main.292:
+	lw	$f12, 164($sp)
 	.loc	3 47 13
-	c_olt_s	$25, $f19
-	bc1f	.trax_main.404.d
-	mul_s	$6, $25, $f14
-.trax_main.403:
-	lw	$f7, 160($sp)
-	mul_s	$25, $11, $f7
+	c_olt_s	$7, $f12
+	bc1f	.trax_main.294.d
+	mul_s	$f10, $7, $f9
+.trax_main.293:
+	lw	$f14, 160($sp)
+	mul_s	$7, $25, $f14
 	.loc	3 49 27
-	and_m	$26, $25, $f16
-	mul_s	$26, $26, $f14
-	.loc	3 49 32
-	add_s	$25, $25, $26
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.405
-	mul_s	$11, $25, $f24
-.trax_main.404:
-	mul_s	$6, $25, $f14
-.trax_main.404.d:
-	.loc	3 51 20
-	add_s	$11, $11, $6
-.trax_main.405:
-	.loc	3 54 71
-	neg_s	$f20, $11
-.trax_main.407:
-	add_s	$13, $13, $15
-	lw	$11, 40($sp)
-	.loc	3 85 65
-	mul_s	$11, $12, $11
-	add_s	$13, $13, $24
-	.loc	3 60 18
-	c_olt_s	$zero, $11
-	bc1f	.trax_main.413
-	add_s	$f21, $13, $11
-.trax_main.408:
-	.loc	3 44 21
-	and_m	$11, $f21, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$11, $f6
-	bc1f	.trax_main.410
-	nop
-.trax_main.409:
-	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.421
-	add_s	$f21, $f21, $f24
-.trax_main.410:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$11, $f19
-	bc1f	.trax_main.412.d
-	mul_s	$11, $11, $f14
-.trax_main.411:
-	lw	$f7, 160($sp)
-	mul_s	$11, $f21, $f7
-	.loc	3 49 27
-	and_m	$13, $11, $f16
-	mul_s	$13, $13, $f14
-	.loc	3 49 32
-	add_s	$11, $11, $13
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.421
-	mul_s	$f21, $11, $f24
-.trax_main.412:
-	mul_s	$11, $11, $f14
-.trax_main.412.d:
-	.loc	3 51 20
-	j	.trax_main.421
-	add_s	$f21, $f21, $11
-.trax_main.413:
-	.loc	3 60 51
-	c_olt_s	$11, $zero
-	bc1f	.trax_main.421
-	.loc	3 54 71
-	neg_s	$25, $f21
-.trax_main.414:
-	.loc	3 44 21
-	and_m	$7, $25, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$7, $f6
-	bc1f	.trax_main.416
-	nop
-.trax_main.415:
-	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.419
-	add_s	$f17, $25, $f24
-.trax_main.416:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$7, $f19
-	bc1f	.trax_main.418.d
-	mul_s	$f11, $7, $f14
-.trax_main.417:
-	lw	$f7, 160($sp)
-	mul_s	$7, $25, $f7
-	.loc	3 49 27
-	and_m	$f2, $7, $f16
-	mul_s	$f2, $f2, $f14
+	and_m	$f2, $7, $f11
+	mul_s	$f2, $f2, $f9
 	.loc	3 49 32
 	add_s	$f1, $7, $f2
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.419
-	mul_s	$f17, $f1, $f24
-.trax_main.418:
-	mul_s	$f11, $7, $f14
-.trax_main.418.d:
-	.loc	3 51 20
-	add_s	$f17, $25, $f11
-.trax_main.419:
-	.loc	3 54 71
-	neg_s	$f21, $f17
-.trax_main.421:
-	add_s	$26, $8, $9
-	lw	$15, 44($sp)
-	.loc	3 85 93
-	mul_s	$25, $12, $15
-	add_s	$1, $26, $10
-	.loc	3 60 18
-	c_olt_s	$zero, $25
-	bc1f	.trax_main.427
-	add_s	$f22, $1, $25
-.trax_main.422:
-	.loc	3 44 21
-	and_m	$8, $f22, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$8, $f6
-	bc1f	.trax_main.424
-	nop
-.trax_main.423:
 	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.295
+	mul_s	$2, $f1, $f24
+.trax_main.294:
+	mul_s	$f10, $7, $f9
+.trax_main.294.d:
+	.loc	3 51 20
+	add_s	$2, $25, $f10
+.trax_main.295:
+	.loc	3 54 71
+	neg_s	$f3, $2
+.trax_main.297:
+	add_s	$2, $14, $24
+	lw	$f31, 28($sp)
+	.loc	3 85 65
+	mul_s	$26, $1, $f31
+	add_s	$2, $2, $27
+	.loc	3 60 18
+	c_olt_s	$zero, $26
+	bc1f	.trax_main.303
+	add_s	$f19, $2, $26
+.trax_main.298:
+	.loc	3 44 21
+	and_m	$11, $f19, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$11, $f13
+	bc1f	.trax_main.300
+	nop
+.trax_main.299:
+	lw	$f8, 148($sp)
 	.loc	3 46 20
-	j	.trax_main.435
-	add_s	$f22, $f22, $f24
-.trax_main.424:
-	lw	$f19, 164($sp)
+	j	.trax_main.311
+	add_s	$f19, $f19, $f8
+.trax_main.300:
+	lw	$f12, 164($sp)
 	.loc	3 47 13
-	c_olt_s	$8, $f19
-	bc1f	.trax_main.426.d
-	mul_s	$25, $8, $f14
-.trax_main.425:
-	lw	$f7, 160($sp)
-	mul_s	$8, $f22, $f7
+	c_olt_s	$11, $f12
+	bc1f	.trax_main.302.d
+	mul_s	$2, $11, $f9
+.trax_main.301:
+	lw	$f14, 160($sp)
+	mul_s	$11, $f19, $f14
 	.loc	3 49 27
-	and_m	$9, $8, $f16
-	mul_s	$9, $9, $f14
+	and_m	$14, $11, $f11
+	mul_s	$14, $14, $f9
+	.loc	3 49 32
+	add_s	$12, $11, $14
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.311
+	mul_s	$f19, $12, $f24
+.trax_main.302:
+	mul_s	$2, $11, $f9
+.trax_main.302.d:
+	.loc	3 51 20
+	j	.trax_main.311
+	add_s	$f19, $f19, $2
+.trax_main.303:
+	.loc	3 60 51
+	c_olt_s	$26, $zero
+	bc1f	.trax_main.311
+	.loc	3 54 71
+	neg_s	$f1, $f19
+.trax_main.304:
+	.loc	3 44 21
+	and_m	$f10, $f1, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$f10, $f13
+	bc1f	.trax_main.306
+	nop
+.trax_main.305:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.309
+	add_s	$11, $f1, $f8
+.trax_main.306:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$f10, $f12
+	bc1f	.trax_main.308.d
+	mul_s	$11, $f10, $f9
+.trax_main.307:
+	lw	$f14, 160($sp)
+	mul_s	$f10, $f1, $f14
+	.loc	3 49 27
+	and_m	$f13, $f10, $f11
+	mul_s	$f13, $f13, $f9
+	.loc	3 49 32
+	add_s	$f12, $f10, $f13
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.309
+	mul_s	$11, $f12, $f24
+.trax_main.308:
+	mul_s	$11, $f10, $f9
+.trax_main.308.d:
+	.loc	3 51 20
+	add_s	$11, $f1, $11
+.trax_main.309:
+	.loc	3 54 71
+	neg_s	$f19, $11
+.trax_main.311:
+	add_s	$f2, $8, $9
+	lw	$f30, 32($sp)
+	.loc	3 85 93
+	mul_s	$f1, $1, $f30
+	add_s	$f4, $f2, $10
+	.loc	3 60 18
+	c_olt_s	$zero, $f1
+	bc1f	.trax_main.317
+	add_s	$f27, $f4, $f1
+.trax_main.312:
+	.loc	3 44 21
+	and_m	$1, $f27, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$1, $f13
+	bc1f	.trax_main.314
+	nop
+.trax_main.313:
+	lw	$f8, 148($sp)
+	add_s	$f27, $f27, $f8
+	.loc	3 46 20
+	j	.trax_main.325
+	lw	$f10, 272($sp)
+.trax_main.314:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$1, $f12
+	bc1f	.trax_main.316.d
+	mul_s	$f4, $1, $f9
+.trax_main.315:
+	lw	$f14, 160($sp)
+	mul_s	$1, $f27, $f14
+	.loc	3 49 27
+	and_m	$4, $1, $f11
+	mul_s	$4, $4, $f9
+	.loc	3 49 32
+	add_s	$3, $1, $4
+	lw	$f24, 152($sp)
+	mul_s	$f27, $3, $f24
+	.loc	3 49 50
+	j	.trax_main.325
+	lw	$f10, 272($sp)
+.trax_main.316:
+	mul_s	$f4, $1, $f9
+.trax_main.316.d:
+	.loc	3 51 20
+	add_s	$f27, $f27, $f4
+	j	.trax_main.325
+	lw	$f10, 272($sp)
+.trax_main.317:
+	.loc	3 60 51
+	c_olt_s	$f1, $zero
+	bc1f	.trax_main.324
+	.loc	3 54 71
+	neg_s	$f12, $f27
+.trax_main.318:
+	.loc	3 44 21
+	and_m	$8, $f12, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$8, $f13
+	bc1f	.trax_main.320
+	nop
+.trax_main.319:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.323
+	add_s	$f10, $f12, $f8
+.trax_main.320:
+	lw	$f13, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$8, $f13
+	bc1f	.trax_main.322.d
+	mul_s	$8, $8, $f9
+.trax_main.321:
+	lw	$f14, 160($sp)
+	mul_s	$8, $f12, $f14
+	.loc	3 49 27
+	and_m	$9, $8, $f11
+	mul_s	$9, $9, $f9
 	.loc	3 49 32
 	add_s	$8, $8, $9
-	lw	$f24, 156($sp)
-	.loc	3 49 50
-	j	.trax_main.435
-	mul_s	$f22, $8, $f24
-.trax_main.426:
-	mul_s	$25, $8, $f14
-.trax_main.426.d:
-	.loc	3 51 20
-	j	.trax_main.435
-	add_s	$f22, $f22, $25
-.trax_main.427:
-	.loc	3 60 51
-	c_olt_s	$25, $zero
-	bc1f	.trax_main.435
-	.loc	3 54 71
-	neg_s	$f0, $f22
-.trax_main.428:
-	.loc	3 44 21
-	and_m	$f11, $f0, $f16
-	lw	$f6, 168($sp)
-	.loc	3 45 13
-	c_olt_s	$f11, $f6
-	bc1f	.trax_main.430
-	nop
-.trax_main.429:
 	lw	$f24, 152($sp)
-	.loc	3 46 20
-	j	.trax_main.433
-	add_s	$1, $f0, $f24
-.trax_main.430:
-	lw	$f19, 164($sp)
-	.loc	3 47 13
-	c_olt_s	$f11, $f19
-	bc1f	.trax_main.432.d
-	mul_s	$f19, $f11, $f14
-.trax_main.431:
-	lw	$f7, 160($sp)
-	mul_s	$f11, $f0, $f7
-	.loc	3 49 27
-	and_m	$f12, $f11, $f16
-	mul_s	$f12, $f12, $f14
-	.loc	3 49 32
-	add_s	$f11, $f11, $f12
-	lw	$f24, 156($sp)
 	.loc	3 49 50
-	j	.trax_main.433
-	mul_s	$1, $f11, $f24
-.trax_main.432:
-	mul_s	$f19, $f11, $f14
-.trax_main.432.d:
+	j	.trax_main.323
+	mul_s	$f10, $8, $f24
+.trax_main.322:
+	mul_s	$8, $8, $f9
+.trax_main.322.d:
 	.loc	3 51 20
-	add_s	$1, $f0, $f19
-.trax_main.433:
+	add_s	$f10, $f12, $8
+.trax_main.323:
 	.loc	3 54 71
-	neg_s	$f22, $1
-.trax_main.435:
-	lw	$f8, 56($sp)
-.trax_main.436:
-	sll	$7, $f8, 13
-	.loc	7 36 15
-	xor_m	$6, $f8, $7
-	srl_m	$f0, $6, 17
-	.loc	7 37 15
-	xor_m	$6, $6, $f0
-	sll	$f0, $6, 5
-	.loc	7 38 15
-	xor_m	$3, $6, $f0
-	sll	$4, $3, 13
-	.loc	7 36 15
-	xor_m	$4, $3, $4
-	srl_m	$5, $4, 17
-	.loc	7 37 15
-	xor_m	$4, $4, $5
-	sll	$5, $4, 5
-	.loc	7 38 15
-	xor_m	$f8, $4, $5
-	srl_m	$f6, $3, 8
-	srl_m	$5, $f8, 8
-	.loc	7 40 30
-	cvt_s_w	$f7, $f6
-	cvt_s_w	$5, $5
-	lw	$7, 148($sp)
-	mul_s	$f11, $f7, $7
-	mul_s	$6, $5, $7
-	lw	$f0, 144($sp)
-	mul_s	$f11, $f0, $f11
-	mul_s	$6, $f0, $6
-	lw	$23, 88($sp)
-	sub_s	$8, $f11, $23
-	sub_s	$f17, $6, $23
-	.loc	1 32 17
-	mul_s	$7, $8, $8
-	.loc	1 32 25
-	mul_s	$f1, $f17, $f17
-	add_s	$9, $7, $f1
-	.loc	1 33 19
-	c_ole_s	$23, $9
-	bc1t	.trax_main.436
-	nop
-.trax_main.438:
-	lw	$f12, 140($sp)
-	c_olt_s	$f12, $2
-	lw	$23, 88($sp)
-	lw	$f26, 132($sp)
-	move	$3, $f26
-	movt	$3, $23, $fcc0
-	move	$4, $23
-	movt	$4, $f26, $fcc0
-	lw	$15, 44($sp)
-	.loc	4 31 21
-	mul_s	$f5, $3, $15
-	lw	$11, 40($sp)
-	mul_s	$f7, $zero, $11
-	lw	$f15, 36($sp)
-	mul_s	$f2, $zero, $f15
-	.loc	4 31 56
-	mul_s	$f4, $4, $15
-	.loc	4 31 33
-	sub_s	$2, $f5, $f7
-	.loc	4 31 56
-	sub_s	$1, $f2, $f4
-	.loc	4 31 67
-	mul_s	$f0, $4, $11
-	lw	$f5, 36($sp)
-	.loc	4 31 79
-	mul_s	$f2, $3, $f5
+	neg_s	$f27, $f10
+	.loc	3 60 74
+	j	.trax_main.325
+	lw	$f10, 272($sp)
+.trax_main.324:
+	lw	$f10, 272($sp)
+.trax_main.325:
+	.loc	4 23 82
+	sub_s	$f8, $f10, $f3
+	lw	$f12, 268($sp)
+	sw	$f10, 272($sp)
+	.loc	4 23 93
+	sub_s	$f10, $f12, $f19
 	.loc	4 27 73
-	mul_s	$f6, $2, $2
+	mul_s	$f15, $f8, $f8
 	.loc	4 27 85
-	mul_s	$f11, $1, $1
-	.loc	4 31 79
-	sub_s	$7, $f0, $f2
+	mul_s	$f17, $f10, $f10
+	lw	$19, 264($sp)
+	.loc	4 23 104
+	sub_s	$f7, $19, $f27
 	.loc	4 27 85
-	add_s	$f3, $f6, $f11
+	add_s	$f15, $f15, $f17
 	.loc	4 27 97
-	mul_s	$f5, $7, $7
-	sub_s	$3, $23, $9
-	add_s	$f5, $f3, $f5
+	mul_s	$f17, $f7, $f7
+	add_s	$f17, $f15, $f17
+	FPINVSQRT	$f12, $f17
 	.loc	10 58 18
-	FPSQRT	$10, $3
-	FPINVSQRT	$f4, $f5
-	.loc	6 70 54
-	LOAD	$9, $f31, 10
-	lw	$25, 28($sp)
-	addiu	$25, $25, 1
+	FPSQRT	$19, $f17
 	.loc	4 25 78
-	mul_s	$11, $2, $f4
-	.loc	4 25 96
-	mul_s	$15, $7, $f4
+	mul_s	$9, $f8, $f12
 	.loc	4 25 87
-	mul_s	$24, $1, $f4
-	lw	$12, 40($sp)
-	.loc	4 31 21
-	mul_s	$f7, $12, $15
-	lw	$f11, 44($sp)
-	.loc	4 31 33
-	mul_s	$f11, $f11, $24
-	lw	$f15, 44($sp)
-	.loc	4 31 44
-	mul_s	$f0, $f15, $11
-	lw	$f5, 36($sp)
-	.loc	4 31 56
-	mul_s	$f2, $f5, $15
-	.loc	4 31 33
-	sub_s	$f11, $f7, $f11
-	.loc	4 31 56
-	sub_s	$f3, $f0, $f2
-	.loc	4 31 67
-	mul_s	$26, $f5, $24
-	.loc	4 31 79
-	mul_s	$1, $12, $11
-	.loc	4 25 78
-	mul_s	$f15, $11, $8
-	mul_s	$f19, $f11, $f17
-	.loc	4 25 87
-	mul_s	$f5, $24, $8
-	mul_s	$f7, $f3, $f17
-	.loc	4 31 79
-	sub_s	$3, $26, $1
-	.loc	4 22 82
-	add_s	$f15, $f15, $f19
-	lw	$26, 36($sp)
-	.loc	4 25 78
-	mul_s	$f19, $26, $10
-	.loc	4 22 93
-	add_s	$f11, $f5, $f7
-	lw	$11, 40($sp)
-	.loc	4 25 87
-	mul_s	$11, $11, $10
-	.loc	4 25 96
-	mul_s	$6, $15, $8
-	mul_s	$f0, $3, $f17
-	.loc	4 22 82
-	add_s	$1, $f15, $f19
-	.loc	4 22 93
-	add_s	$2, $f11, $11
-	.loc	4 22 104
-	add_s	$7, $6, $f0
-	lw	$15, 44($sp)
-	.loc	4 25 96
-	mul_s	$f1, $15, $10
+	mul_s	$11, $f10, $f12
+	lw	$f8, 24($sp)
 	.loc	4 27 73
-	mul_s	$f15, $1, $1
+	mul_s	$f17, $f8, $9
+	lw	$f31, 28($sp)
 	.loc	4 27 85
-	mul_s	$f17, $2, $2
-	.loc	4 22 104
-	add_s	$5, $7, $f1
+	mul_s	$8, $f31, $11
+	.loc	4 25 96
+	mul_s	$12, $f7, $f12
 	.loc	4 27 85
-	add_s	$f2, $f15, $f17
+	add_s	$f17, $f17, $8
+	lw	$f30, 32($sp)
 	.loc	4 27 97
-	mul_s	$f4, $5, $5
-	lw	$f1, 128($sp)
-	mul	$6, $9, $f1
-	add_s	$f4, $f2, $f4
-	lw	$4, 124($sp)
-	.loc	3 28 90
-	addu	$3, $4, $6
-	FPINVSQRT	$f3, $f4
-	.loc	4 53 63
-	LOAD	$6, $3, 4
-	.loc	4 53 79
-	LOAD	$7, $3, 5
-	.loc	4 53 95
+	mul_s	$8, $f30, $12
+	add_s	$f21, $f17, $8
+	.loc	11 85 16
+	c_ole_s	$f21, $zero
+	bc1f	.trax_main.327
+	nop
+.trax_main.326:
+	lw	$3, 228($sp)
+	lw	$6, 232($sp)
+	j	.trax_main.431
+	lw	$7, 128($sp)
+.trax_main.327:
+	.loc	5 94 22
+	and_m	$26, $9, $f11
+	.loc	5 94 43
+	and_m	$1, $11, $f11
+	.loc	5 95 18
+	c_ole_s	$1, $26
+	bc1f	.trax_main.332
+	sw	$f21, 36($sp)
+.trax_main.329:
+	.loc	5 94 64
+	and_m	$8, $12, $f11
+	.loc	5 95 30
+	c_ole_s	$8, $26
+	bc1f	.trax_main.332.d
+	and_m	$8, $12, $f11
+.trax_main.330:
+	lw	$f1, 224($sp)
+	j	.trax_main.333
+	lw	$20, 128($sp)
+.trax_main.332:
+	and_m	$8, $12, $f11
+.trax_main.332.d:
+	c_ole_s	$8, $1
+	lw	$f1, 224($sp)
+	lw	$f8, 148($sp)
+	move	$20, $f1
+	movt	$20, $f8, $fcc0
+.trax_main.333:
+	lw	$f1, 224($sp)
+	.loc	5 96 20
+	bne	$20, $f1, .trax_main.335.d
+	addiu	$6, $20, 1
+.trax_main.334:
+	lw	$6, 128($sp)
+	j	.trax_main.336
+	lw	$f1, 224($sp)
+.trax_main.335:
+	addiu	$6, $20, 1
+.trax_main.335.d:
+	lw	$f1, 224($sp)
+.trax_main.336:
+	lw	$f1, 224($sp)
+	.loc	5 97 20
+	bne	$6, $f1, .trax_main.338
+	nop
+.trax_main.337:
+	j	.trax_main.339
+	lw	$f5, 128($sp)
+.trax_main.338:
+	addiu	$f5, $6, 1
+.trax_main.339:
+	.loc	5 89 64
+	beqz	$20, .trax_main.342
+	move	$f17, $9
+.trax_main.341:
+	xori	$8, $20, 1
+	move	$f17, $12
+	movz	$f17, $11, $8
+.trax_main.342:
+	c_olt_s	$f17, $zero
+	move	$fp, $6
+	movt	$fp, $f5, $fcc0
+	beqz	$fp, .trax_main.345
+	move	$8, $9
+.trax_main.344:
+	xori	$10, $fp, 1
+	move	$8, $12
+	movz	$8, $11, $10
+.trax_main.345:
+	c_olt_s	$f17, $zero
+	movt	$f5, $6, $fcc0
+	beqz	$f5, .trax_main.348
+	move	$10, $9
+.trax_main.347:
+	xori	$14, $f5, 1
+	move	$10, $12
+	movz	$10, $11, $14
+.trax_main.348:
+	beqz	$fp, .trax_main.351
+	move	$22, $f3
+.trax_main.350:
+	xori	$14, $fp, 1
+	move	$22, $f27
+	movz	$22, $f19, $14
+.trax_main.351:
+	beqz	$f5, .trax_main.354
+	move	$23, $f3
+.trax_main.353:
+	xori	$25, $f5, 1
+	move	$23, $f27
+	movz	$23, $f19, $25
+.trax_main.354:
+	beqz	$20, .trax_main.357
+	move	$14, $f3
+.trax_main.356:
+	xori	$2, $20, 1
+	move	$14, $f27
+	movz	$14, $f19, $2
+.trax_main.357:
+	.loc	8 31 26
+	sub_s	$2, $f3, $f3
+	.loc	8 31 48
+	sub_s	$4, $f19, $f19
+	.loc	8 31 70
+	sub_s	$3, $f27, $f27
+	.loc	8 31 48
+	add_s	$4, $2, $4
+	.loc	8 31 92
+	sub_s	$2, $9, $9
+	.loc	8 31 70
+	add_s	$4, $4, $3
+	.loc	8 31 114
+	sub_s	$3, $11, $11
+	.loc	8 31 92
+	add_s	$2, $4, $2
+	.loc	8 31 136
+	sub_s	$4, $12, $12
+	.loc	8 31 114
+	add_s	$2, $2, $3
+	.loc	8 31 136
+	add_s	$2, $2, $4
+	.loc	8 32 17
+	c_eq_s	$2, $zero
+	bc1t	.trax_main.359.d
+	.loc	8 32 48
+	add_s	$1, $26, $1
+.trax_main.358:
+	.loc	8 32 17
+	j	.trax_main.360
+	lw	$f0, 128($sp)
+.trax_main.359:
+	.loc	8 32 48
+	add_s	$1, $26, $1
+.trax_main.359.d:
+	and_m	$3, $12, $f11
+	.loc	8 32 65
+	add_s	$2, $1, $3
+	c_olt_s	$zero, $2
+	lw	$f8, 148($sp)
+	move	$f0, $f8
+	movf	$f0, $zero, $fcc0
+.trax_main.360:
+	.loc	8 44 22
+	bnez	$f0, .trax_main.362.d
+	c_ole_s	$zero, $19
+.trax_main.361:
+	j	.trax_main.363
+	lw	$f7, 128($sp)
+.trax_main.362:
+	c_ole_s	$zero, $19
+.trax_main.362.d:
+	lw	$f8, 148($sp)
+	move	$f7, $f8
+	movf	$f7, $zero, $fcc0
+.trax_main.363:
+	.loc	9 84 34
+	bnez	$f7, .trax_main.365.d
+	FPINV	$f4, $12
+.trax_main.364:
+	lw	$7, 36($sp)
+	lw	$f3, 128($sp)
+	j	.trax_main.430
+	lw	$f17, 128($sp)
+.trax_main.365:
+	FPINV	$f4, $12
+.trax_main.365.d:
+	FPINV	$f15, $11
+	FPINV	$f0, $9
+	c_olt_s	$f4, $zero
+	lw	$9, 128($sp)
+	lw	$6, 92($sp)
+	move	$12, $9
+	movt	$12, $6, $fcc0
+	c_olt_s	$f15, $zero
+	lw	$11, 128($sp)
+	move	$24, $11
+	movt	$24, $6, $fcc0
+	c_olt_s	$f0, $zero
+	lw	$25, 128($sp)
+	movt	$25, $6, $fcc0
+	subu	$f29, $6, $25
+	lw	$9, 256($sp)
+	sw	$f29, 236($sp)
+	subu	$21, $9, $24
+	sw	$21, 240($sp)
+	.loc	8 71 75
+	addu	$26, $15, $f29
+	lw	$9, 260($sp)
+	subu	$9, $9, $12
+	sw	$9, 244($sp)
+	.loc	8 72 79
+	addu	$27, $15, $21
+	.loc	8 71 75
+	LOAD	$26, $26, 0
+	.loc	8 71 29
+	addu	$f8, $15, $25
+	.loc	8 73 79
+	addu	$f1, $15, $9
+	.loc	8 72 79
+	LOAD	$3, $27, 0
+	addu	$9, $15, $24
+	.loc	8 71 29
+	LOAD	$f12, $f8, 0
+	.loc	8 73 79
+	LOAD	$f7, $f1, 0
+	addu	$27, $15, $12
+	.loc	8 72 34
+	LOAD	$11, $9, 1
+	.loc	8 73 34
+	LOAD	$9, $27, 2
+	.loc	8 71 81
+	sub_s	$6, $26, $f3
+	.loc	8 72 85
+	sub_s	$f2, $3, $f19
+	.loc	8 71 35
+	sub_s	$26, $f12, $f3
+	.loc	8 73 85
+	sub_s	$f10, $f7, $f27
+	.loc	8 71 92
+	mul_s	$f1, $6, $f0
+	.loc	8 72 39
+	sub_s	$11, $11, $f19
+	.loc	8 72 96
+	mul_s	$f7, $f2, $f15
+	.loc	8 73 39
+	sub_s	$9, $9, $f27
+	.loc	8 71 46
+	mul_s	$26, $26, $f0
+	.loc	8 73 96
+	mul_s	$f14, $f10, $f4
+	mul_s	$f8, $f1, $f18
+	.loc	8 72 50
+	mul_s	$11, $11, $f15
+	mul_s	$f7, $f7, $f18
+	.loc	8 73 50
+	mul_s	$9, $9, $f4
+	FPMAX	$26, $26, $zero
+	mul_s	$f10, $f14, $f18
+	.loc	8 76 36
+	FPMIN	$f12, $f8, $19
+	.loc	8 75 36
+	FPMAX	$11, $11, $26
+	.loc	8 76 36
+	FPMIN	$f12, $f7, $f12
+	.loc	8 75 36
+	FPMAX	$f8, $9, $11
+	.loc	8 76 36
+	FPMIN	$f10, $f10, $f12
+	.loc	8 87 12
+	c_ole_s	$f8, $f10
+	bc1t	.trax_main.367.d
+	.loc	6 10 25
+	c_ole_s	$5, $f8
+.trax_main.366:
+	lw	$7, 36($sp)
+	lw	$f3, 128($sp)
+	.loc	8 87 12
+	j	.trax_main.430
+	lw	$f17, 128($sp)
+.trax_main.367:
+	.loc	6 10 25
+	c_ole_s	$5, $f8
+.trax_main.367.d:
+	bc1f	.trax_main.369.d
+	.loc	10 48 16
+	div_s	$f10, $8, $f17
+.trax_main.368:
+	lw	$7, 36($sp)
+	lw	$f3, 128($sp)
+	.loc	6 10 25
+	j	.trax_main.430
+	lw	$f17, 128($sp)
+.trax_main.369:
+	.loc	10 48 16
+	div_s	$f10, $8, $f17
+.trax_main.369.d:
+	div_s	$27, $10, $f17
+	FPINV	$1, $f17
+	.loc	9 94 39
+	addiu	$11, $sp, 1396
+	lw	$8, 128($sp)
+	lw	$26, 128($sp)
+.trax_main.370:
+	sll	$9, $26, 3
+	.loc	9 87 30
+	addu	$9, $15, $9
+	.loc	9 88 27
+	LOAD	$f7, $9, 6
+	.loc	9 90 21
+	bgez	$f7, .trax_main.379
+	LOAD	$26, $9, 7
+.trax_main.371:
+	sll	$9, $26, 3
+	.loc	9 91 51
+	addu	$f13, $15, $9
+	lw	$f29, 236($sp)
+	.loc	8 71 75
+	addu	$2, $f13, $f29
+	lw	$21, 240($sp)
+	.loc	8 72 79
+	addu	$10, $f13, $21
+	.loc	8 71 75
+	LOAD	$f12, $2, 0
+	.loc	8 71 29
+	addu	$f1, $f13, $25
+	lw	$9, 244($sp)
+	.loc	8 73 79
+	addu	$f14, $f13, $9
+	.loc	8 72 79
+	LOAD	$f2, $10, 0
+	addu	$f7, $f13, $24
+	.loc	8 71 29
+	LOAD	$9, $f1, 0
+	.loc	8 73 79
+	LOAD	$6, $f14, 0
+	LOAD	$3, $2, 8
+	addu	$f13, $f13, $12
+	.loc	8 72 34
+	LOAD	$4, $f7, 1
+	LOAD	$2, $10, 8
+	.loc	8 73 34
+	LOAD	$10, $f13, 2
+	.loc	8 71 81
+	sub_s	$f12, $f12, $f3
+	LOAD	$f8, $f1, 8
+	LOAD	$f1, $f14, 8
+	.loc	8 72 85
+	sub_s	$f2, $f2, $f19
+	LOAD	$f17, $f7, 9
+	.loc	8 71 35
+	sub_s	$7, $9, $f3
+	.loc	8 73 85
+	sub_s	$6, $6, $f27
+	.loc	8 71 92
+	mul_s	$f21, $f12, $f0
+	LOAD	$9, $f13, 10
+	sub_s	$f7, $3, $f3
+	.loc	8 72 39
+	sub_s	$3, $4, $f19
+	.loc	8 72 96
+	mul_s	$f30, $f2, $f15
+	sub_s	$f14, $2, $f19
+	.loc	8 73 39
+	sub_s	$4, $10, $f27
+	.loc	8 71 46
+	mul_s	$f2, $7, $f0
+	.loc	8 73 96
+	mul_s	$f12, $6, $f4
+	mul_s	$f13, $f21, $f18
+	sub_s	$6, $f8, $f3
+	sub_s	$f1, $f1, $f27
+	mul_s	$f7, $f7, $f0
+	.loc	8 72 50
+	mul_s	$2, $3, $f15
+	mul_s	$10, $f30, $f18
+	sub_s	$3, $f17, $f19
+	mul_s	$f14, $f14, $f15
+	.loc	8 73 50
+	mul_s	$4, $4, $f4
+	FPMAX	$7, $f2, $zero
+	mul_s	$f2, $f12, $f18
+	.loc	8 76 36
+	FPMIN	$f12, $f13, $19
+	sub_s	$f8, $9, $f27
+	mul_s	$6, $6, $f0
+	mul_s	$f1, $f1, $f4
+	mul_s	$f17, $f7, $f18
+	.loc	8 75 36
+	FPMAX	$f7, $2, $7
+	.loc	8 76 36
+	FPMIN	$7, $10, $f12
+	mul_s	$10, $3, $f15
+	mul_s	$2, $f14, $f18
+	.loc	8 75 36
+	FPMAX	$9, $4, $f7
+	.loc	8 76 36
+	FPMIN	$7, $f2, $7
+	mul_s	$3, $f8, $f4
+	FPMAX	$6, $6, $zero
+	mul_s	$4, $f1, $f18
+	FPMIN	$f1, $f17, $19
+	c_ole_s	$9, $7
+	FPMAX	$10, $10, $6
+	FPMIN	$6, $2, $f1
+	movf	$9, $5, $fcc0
+	FPMAX	$2, $3, $10
+	FPMIN	$10, $4, $6
+	c_ole_s	$2, $10
+	movf	$2, $5, $fcc0
+	.loc	9 93 17
+	c_olt_s	$9, $5
+	bc1f	.trax_main.375
+	addiu	$10, $26, 1
+.trax_main.372:
+	.loc	9 93 23
+	c_olt_s	$2, $5
+	bc1f	.trax_main.378.d
+	c_olt_s	$9, $5
+.trax_main.374:
+	sll	$9, $8, 2
+	.loc	9 94 23
+	addu	$9, $11, $9
+	sw	$10, 0($9)
+	.loc	9 95 24
+	j	.trax_main.370
+	addiu	$8, $8, 1
+.trax_main.375:
+	.loc	9 98 23
+	c_olt_s	$2, $5
+	bc1f	.trax_main.427
+	nop
+.trax_main.378:
+	c_olt_s	$9, $5
+.trax_main.378.d:
+	movt	$10, $26, $fcc0
+	.loc	9 99 24
+	j	.trax_main.370
+	move	$26, $10
+.trax_main.379:
+	.loc	9 103 33
+	blez	$f7, .trax_main.427
+	nop
+.trax_main.380:
+	lw	$9, 128($sp)
+.trax_main.382:
+	.loc	5 184 34
+	addu	$2, $26, $f5
+	.loc	5 184 50
+	addu	$3, $26, $20
+	.loc	5 184 18
+	addu	$f1, $26, $fp
+	.loc	5 187 43
+	LOAD	$f17, $2, 6
+	.loc	5 185 43
+	LOAD	$10, $2, 0
+	.loc	5 186 63
+	LOAD	$6, $3, 3
+	.loc	5 185 63
+	LOAD	$f2, $3, 0
+	.loc	5 187 63
 	LOAD	$3, $3, 6
-	lw	$22, 16($sp)
-	.loc	4 24 82
-	mul_s	$22, $22, $6
-	lw	$21, 20($sp)
-	.loc	4 24 93
-	mul_s	$21, $21, $7
-	lw	$9, 24($sp)
-	.loc	4 24 104
-	mul_s	$9, $9, $3
-	.loc	4 25 78
-	mul_s	$f4, $22, $f18
-	.loc	4 25 87
-	mul_s	$f2, $21, $f18
-	.loc	4 25 96
-	mul_s	$f0, $9, $f18
-	lw	$f7, 60($sp)
-	.loc	4 22 82
-	add_s	$f7, $f7, $f4
-	lw	$26, 64($sp)
-	.loc	4 22 93
-	add_s	$26, $26, $f2
-	lw	$f11, 68($sp)
-	.loc	4 22 104
-	add_s	$f11, $f11, $f0
-	.loc	4 25 78
-	mul_s	$f23, $1, $f3
-	sw	$f23, 52($sp)
-	.loc	4 25 87
-	mul_s	$f2, $2, $f3
-	sw	$f2, 12($sp)
-	lw	$8, 120($sp)
-	.loc	1 64 43
-	beq	$25, $8, .trax_main.440
-	.loc	4 25 96
-	mul_s	$f25, $5, $f3
+	.loc	5 186 43
+	LOAD	$4, $2, 3
+	.loc	5 186 23
+	LOAD	$2, $f1, 3
+	.loc	5 185 23
+	LOAD	$f28, $f1, 0
+	.loc	5 187 23
+	LOAD	$f1, $f1, 6
+	.loc	5 191 54
+	sub_s	$f8, $f17, $10
+	.loc	5 191 102
+	sub_s	$7, $6, $f2
+	.loc	5 191 65
+	sub_s	$16, $3, $f2
+	.loc	5 191 91
+	sub_s	$f12, $4, $10
+	.loc	5 191 80
+	sub_s	$f13, $2, $f28
+	.loc	5 191 43
+	sub_s	$f14, $f1, $f28
+	.loc	4 31 21
+	mul_s	$f21, $f8, $7
+	.loc	4 31 33
+	mul_s	$21, $16, $f12
+	.loc	4 31 44
+	mul_s	$16, $16, $f13
+	.loc	4 31 56
+	mul_s	$f23, $f14, $7
+	.loc	4 31 33
+	sub_s	$7, $f21, $21
+	.loc	4 31 56
+	sub_s	$16, $16, $f23
+	.loc	4 31 67
+	mul_s	$f12, $f14, $f12
+	.loc	4 31 79
+	mul_s	$f8, $f8, $f13
+	.loc	4 27 73
+	mul_s	$7, $7, $7
+	.loc	4 27 85
+	mul_s	$f13, $16, $16
+	.loc	4 31 79
+	sub_s	$f8, $f12, $f8
+	.loc	4 27 85
+	add_s	$7, $7, $f13
+	.loc	4 27 97
+	mul_s	$f8, $f8, $f8
+	add_s	$7, $7, $f8
+	.loc	5 192 29
+	c_eq_s	$7, $zero
+	bc1t	.trax_main.424
+	.loc	5 197 58
+	sub_s	$3, $3, $14
+.trax_main.384:
+	.loc	5 196 58
+	sub_s	$6, $6, $14
+	.loc	5 197 22
+	sub_s	$7, $f1, $22
+	.loc	5 200 29
+	mul_s	$f1, $f10, $3
+	.loc	5 196 40
+	sub_s	$4, $4, $23
+	.loc	5 199 51
+	mul_s	$f8, $27, $6
+	.loc	5 197 40
+	sub_s	$f12, $f17, $23
+	.loc	5 200 51
+	mul_s	$f13, $27, $3
+	.loc	5 196 22
+	sub_s	$f14, $2, $22
+	.loc	5 199 29
+	mul_s	$16, $f10, $6
+	.loc	5 200 29
+	sub_s	$2, $7, $f1
+	.loc	5 199 51
+	sub_s	$f1, $4, $f8
+	.loc	5 200 51
+	sub_s	$f17, $f12, $f13
+	.loc	5 199 29
+	sub_s	$f23, $f14, $16
+	.loc	5 143 19
+	mul_s	$f30, $2, $f1
+	.loc	5 143 27
+	mul_s	$f21, $f17, $f23
+	sub_s	$4, $f30, $f21
+	.loc	5 144 23
+	c_eq_s	$4, $zero
+	bc1f	.trax_main.387
+	nop
+.trax_main.386:
+	.loc	5 133 26
+	mul_s	$4, $f16, $2
+	.loc	5 133 44
+	mul_s	$7, $f16, $f1
+	.loc	5 133 26
+	mul_s	$f8, $f16, $f17
+	.loc	5 133 44
+	mul_s	$f12, $f16, $f23
+	.loc	5 134 27
+	sub_s	$f13, $4, $2
+	.loc	5 134 47
+	sub_s	$f14, $7, $f1
+	.loc	5 134 27
+	sub_s	$f24, $f8, $f17
+	.loc	5 134 47
+	sub_s	$f29, $f12, $f23
+	.loc	5 134 27
+	sub_s	$4, $4, $f13
+	.loc	5 134 47
+	sub_s	$16, $7, $f14
+	.loc	5 134 27
+	sub_s	$f8, $f8, $f24
+	.loc	5 134 47
+	sub_s	$f14, $f12, $f29
+	.loc	5 135 20
+	sub_s	$f13, $2, $4
+	.loc	5 136 34
+	mul_s	$7, $4, $16
+	.loc	5 135 20
+	sub_s	$f31, $f17, $f8
+	.loc	5 136 34
+	mul_s	$f24, $f8, $f14
+	.loc	5 135 33
+	sub_s	$f12, $f1, $16
+	.loc	5 136 34
+	sub_s	$7, $f30, $7
+	.loc	5 136 45
+	mul_s	$f29, $f13, $16
+	.loc	5 135 33
+	sub_s	$16, $f23, $f14
+	.loc	5 136 34
+	sub_s	$f21, $f21, $f24
+	.loc	5 136 45
+	mul_s	$21, $f31, $f14
+	sub_s	$f14, $7, $f29
+	.loc	5 136 56
+	mul_s	$7, $4, $f12
+	.loc	5 136 45
+	sub_s	$4, $f21, $21
+	.loc	5 136 56
+	mul_s	$f21, $f8, $16
+	.loc	5 136 17
+	mul_s	$f8, $f13, $f12
+	.loc	5 136 56
+	sub_s	$f12, $f14, $7
+	.loc	5 136 17
+	mul_s	$7, $f31, $16
+	.loc	5 136 56
+	sub_s	$4, $4, $f21
+	sub_s	$f8, $f8, $f12
+	sub_s	$4, $7, $4
+	.loc	5 145 60
+	sub_s	$4, $f8, $4
+.trax_main.387:
+	.loc	5 195 58
+	sub_s	$f21, $f2, $14
+	.loc	5 195 22
+	sub_s	$7, $f28, $22
+	.loc	5 198 29
+	mul_s	$f2, $f10, $f21
+	.loc	5 195 40
+	sub_s	$f8, $10, $23
+	.loc	5 198 51
+	mul_s	$f12, $27, $f21
+	.loc	5 198 29
+	sub_s	$10, $7, $f2
+	.loc	5 198 51
+	sub_s	$f2, $f8, $f12
+	.loc	5 143 19
+	mul_s	$f31, $10, $f17
+	.loc	5 143 27
+	mul_s	$f30, $f2, $2
+	sub_s	$f28, $f31, $f30
+	.loc	5 144 23
+	c_eq_s	$f28, $zero
+	bc1f	.trax_main.390.d
+	.loc	5 143 19
+	mul_s	$f8, $f23, $f2
+.trax_main.389:
+	.loc	5 133 26
+	mul_s	$7, $f16, $10
+	mul_s	$f12, $f16, $f17
+	mul_s	$f13, $f16, $f2
+	mul_s	$f14, $f16, $2
+	.loc	5 134 27
+	sub_s	$f8, $7, $10
+	sub_s	$16, $f12, $f17
+	sub_s	$f24, $f13, $f2
+	sub_s	$f29, $f14, $2
+	sub_s	$f8, $7, $f8
+	sub_s	$16, $f12, $16
+	sub_s	$f28, $f13, $f24
+	sub_s	$f24, $f14, $f29
+	.loc	5 135 20
+	sub_s	$f13, $10, $f8
+	.loc	5 136 34
+	mul_s	$7, $f8, $16
+	.loc	5 135 20
+	sub_s	$f14, $f2, $f28
+	.loc	5 136 34
+	mul_s	$f29, $f28, $f24
+	sub_s	$f12, $f17, $16
+	sub_s	$7, $f31, $7
+	.loc	5 136 45
+	mul_s	$f31, $f13, $16
+	sub_s	$16, $2, $f24
+	.loc	5 136 34
+	sub_s	$f29, $f30, $f29
+	.loc	5 136 45
+	mul_s	$21, $f14, $f24
+	sub_s	$7, $7, $f31
+	.loc	5 136 56
+	mul_s	$f24, $f8, $f12
+	.loc	5 136 45
+	sub_s	$f8, $f29, $21
+	.loc	5 136 56
+	mul_s	$f28, $f28, $16
+	.loc	5 136 17
+	mul_s	$f12, $f13, $f12
+	.loc	5 136 56
+	sub_s	$f13, $7, $f24
+	.loc	5 136 17
+	mul_s	$7, $f14, $16
+	.loc	5 136 56
+	sub_s	$f8, $f8, $f28
+	sub_s	$f12, $f12, $f13
+	sub_s	$7, $7, $f8
+	.loc	5 145 60
+	sub_s	$f28, $f12, $7
+.trax_main.390:
+	.loc	5 143 19
+	mul_s	$f8, $f23, $f2
+.trax_main.390.d:
+	.loc	5 143 27
+	mul_s	$f31, $f1, $10
+	sub_s	$f30, $f8, $f31
+	.loc	5 144 23
+	c_eq_s	$f30, $zero
+	bc1f	.trax_main.393.d
+	.loc	5 204 14
+	c_olt_s	$4, $zero
+.trax_main.392:
+	mul_s	$7, $f16, $f23
+	mul_s	$f12, $f16, $f2
+	mul_s	$f13, $f16, $f1
+	mul_s	$f14, $f16, $10
+	sub_s	$16, $7, $f23
+	sub_s	$f24, $f12, $f2
+	sub_s	$21, $f13, $f1
+	sub_s	$f29, $f14, $10
+	sub_s	$f30, $7, $16
+	sub_s	$7, $f12, $f24
+	sub_s	$f13, $f13, $21
+	sub_s	$16, $f14, $f29
+	sub_s	$f14, $f23, $f30
+	.loc	5 136 34
+	mul_s	$21, $f30, $7
+	sub_s	$f12, $f1, $f13
+	mul_s	$f29, $f13, $16
+	sub_s	$f24, $f2, $7
+	sub_s	$f8, $f8, $21
+	.loc	5 136 45
+	mul_s	$21, $f14, $7
+	sub_s	$7, $10, $16
+	.loc	5 136 34
+	sub_s	$f29, $f31, $f29
+	.loc	5 136 45
+	mul_s	$16, $f12, $16
+	sub_s	$f8, $f8, $21
+	.loc	5 136 56
+	mul_s	$21, $f30, $f24
+	.loc	5 136 45
+	sub_s	$16, $f29, $16
+	.loc	5 136 56
+	mul_s	$f29, $f13, $7
+	.loc	5 136 17
+	mul_s	$f13, $f14, $f24
+	.loc	5 136 56
+	sub_s	$f14, $f8, $21
+	.loc	5 136 17
+	mul_s	$7, $f12, $7
+	.loc	5 136 56
+	sub_s	$f8, $16, $f29
+	sub_s	$f12, $f13, $f14
+	sub_s	$7, $7, $f8
+	.loc	5 145 60
+	sub_s	$f30, $f12, $7
+.trax_main.393:
+	.loc	5 204 14
+	c_olt_s	$4, $zero
+.trax_main.393.d:
+	bc1t	.trax_main.400.d
+	.loc	5 204 52
+	c_olt_s	$zero, $4
+.trax_main.395:
+	.loc	5 204 26
+	c_olt_s	$f28, $zero
+	bc1t	.trax_main.400.d
+	.loc	5 204 52
+	c_olt_s	$zero, $4
+.trax_main.397:
+	.loc	5 204 38
+	c_olt_s	$f30, $zero
+	bc1f	.trax_main.407.d
+	.loc	5 206 21
+	add_s	$f12, $4, $f28
+.trax_main.400:
+	.loc	5 204 52
+	c_olt_s	$zero, $4
+.trax_main.400.d:
+	bc1t	.trax_main.424
+	.loc	5 204 64
+	c_olt_s	$zero, $f28
+.trax_main.402:
+	bc1t	.trax_main.424
+	.loc	5 204 76
+	c_olt_s	$zero, $f30
+.trax_main.404:
+	bc1t	.trax_main.424
+	nop
+.trax_main.407:
+	.loc	5 206 21
+	add_s	$f12, $4, $f28
+.trax_main.407.d:
+	.loc	5 206 25
+	add_s	$f31, $f12, $f30
+	.loc	5 207 17
+	and_m	$f12, $f31, $f11
+	.loc	5 207 24
+	c_olt_s	$zero, $f12
+	bc1f	.trax_main.424
+	mul_s	$f12, $1, $f21
+.trax_main.409:
+	mul_s	$f13, $1, $6
+	mul_s	$f12, $4, $f12
+	mul_s	$f13, $f28, $f13
+	mul_s	$f14, $1, $3
+	add_s	$f12, $f12, $f13
+	mul_s	$f13, $f30, $f14
+	.loc	5 211 22
+	c_olt_s	$f31, $zero
+	bc1f	.trax_main.412
+	add_s	$f8, $f12, $f13
+.trax_main.410:
+	.loc	5 211 30
+	neg_s	$f8, $f8
+.trax_main.412:
+	.loc	5 212 22
+	c_olt_s	$f31, $zero
+	bc1f	.trax_main.415
+	move	$7, $f31
+.trax_main.414:
+	.loc	5 212 30
+	neg_s	$7, $f31
+.trax_main.415:
+	mul_s	$f12, $zero, $7
+	.loc	5 213 23
+	c_olt_s	$f12, $f8
+	bc1f	.trax_main.424
+	.loc	5 213 42
+	mul_s	$7, $19, $7
+.trax_main.417:
+	c_ole_s	$f8, $7
+	bc1f	.trax_main.424
+	mul_s	$f21, $1, $f21
+.trax_main.419:
+	mul_s	$6, $1, $6
+	mul_s	$3, $1, $3
+	.loc	5 219 38
+	and_m	$f8, $f21, $f11
+	.loc	5 219 49
+	and_m	$f12, $6, $f11
+	.loc	5 221 38
+	and_m	$7, $f2, $f11
+	.loc	5 221 49
+	and_m	$f1, $f1, $f11
+	.loc	5 219 49
+	FPMAX	$f12, $f8, $f12
+	.loc	5 219 61
+	and_m	$f13, $3, $f11
+	.loc	5 221 49
+	FPMAX	$7, $7, $f1
+	.loc	5 221 61
+	and_m	$f2, $f17, $f11
+	.loc	5 219 61
+	FPMAX	$f1, $f12, $f13
+	.loc	5 220 38
+	and_m	$f12, $10, $f11
+	.loc	5 220 49
+	and_m	$f13, $f23, $f11
+	.loc	5 221 61
+	FPMAX	$f2, $7, $f2
+	.loc	5 220 49
+	FPMAX	$f12, $f12, $f13
+	.loc	5 220 61
+	and_m	$f14, $2, $f11
+	.loc	5 224 49
+	add_s	$f13, $f2, $f1
+	.loc	5 220 61
+	FPMAX	$7, $f12, $f14
+	.loc	5 225 47
+	mul_s	$f8, $f6, $7
+	.loc	5 224 49
+	mul_s	$f12, $18, $f13
+	.loc	5 223 49
+	add_s	$f13, $7, $f1
+	FPINV	$10, $f31
+	.loc	5 225 56
+	mul_s	$f8, $f8, $f2
+	.loc	5 225 75
+	mul_s	$f12, $f12, $7
+	.loc	5 223 49
+	mul_s	$f13, $18, $f13
+	.loc	5 225 75
+	add_s	$f8, $f8, $f12
+	.loc	5 225 94
+	mul_s	$f2, $f13, $f2
+	.loc	5 226 37
+	and_m	$2, $4, $f11
+	.loc	5 226 47
+	and_m	$7, $f28, $f11
+	FPMAX	$2, $2, $7
+	.loc	5 226 58
+	and_m	$7, $f30, $f11
+	.loc	5 225 94
+	add_s	$f8, $f8, $f2
+	.loc	5 226 58
+	FPMAX	$f2, $2, $7
+	.loc	5 227 47
+	mul_s	$2, $17, $f2
+	mul_s	$f12, $f26, $f8
+	.loc	5 227 55
+	mul_s	$f8, $2, $f1
+	.loc	5 227 74
+	mul_s	$f12, $f12, $f1
+	.loc	5 222 39
+	mul_s	$f13, $17, $f1
+	mul_s	$4, $4, $f21
+	mul_s	$6, $f28, $6
+	.loc	5 227 74
+	add_s	$f8, $f8, $f12
+	.loc	5 227 93
+	mul_s	$f12, $f13, $f2
+	add_s	$4, $4, $6
+	mul_s	$6, $f30, $3
+	add_s	$f8, $f8, $f12
+	add_s	$4, $4, $6
+	mul_s	$f8, $f25, $f8
+	.loc	5 227 108
+	and_m	$f13, $10, $f11
+	.loc	5 216 26
+	mul_s	$f12, $4, $10
+	.loc	5 227 108
+	mul_s	$f8, $f8, $f13
+	.loc	5 228 19
+	c_olt_s	$f8, $f12
+	bc1f	.trax_main.424
+	.loc	6 10 25
+	c_olt_s	$f12, $5
+.trax_main.421:
+	bc1f	.trax_main.424.d
+	addiu	$9, $9, 1
+.trax_main.422:
+	lw	$7, 36($sp)
+	lw	$f3, 148($sp)
+	j	.trax_main.430
+	lw	$f17, 128($sp)
+.trax_main.424:
+	addiu	$9, $9, 1
+.trax_main.424.d:
+	.loc	9 103 33
+	bne	$9, $f7, .trax_main.382
+	addiu	$26, $26, 11
+.trax_main.427:
+	.loc	9 108 19
+	bnez	$8, .trax_main.429.d
+	sll	$9, $8, 2
+.trax_main.428:
+	lw	$7, 36($sp)
+	lw	$f3, 128($sp)
+	j	.trax_main.430
+	lw	$f17, 128($sp)
+.trax_main.429:
+	sll	$9, $8, 2
+.trax_main.429.d:
+	addu	$9, $11, $9
+	.loc	9 110 22
+	lw	$26, -4($9)
+	j	.trax_main.370
+	addiu	$8, $8, -1
+.trax_main.430:
+	lw	$f17, 128($sp)
+	movn	$7, $f17, $f3
+	lw	$3, 228($sp)
+	lw	$6, 232($sp)
+.trax_main.431:
+	lw	$3, 228($sp)
+	lw	$6, 232($sp)
+	.loc	5 95 18
+	c_ole_s	$3, $6
+	bc1t	.trax_main.433
+	nop
+.trax_main.432:
+	j	.trax_main.436
+	lw	$f4, 220($sp)
+.trax_main.433:
+	lw	$f0, 220($sp)
+	and_m	$f12, $f0, $f11
+	lw	$6, 232($sp)
+	.loc	5 95 30
+	c_ole_s	$f12, $6
+	bc1f	.trax_main.435
+	nop
+.trax_main.434:
+	lw	$f1, 224($sp)
+	j	.trax_main.437
+	lw	$f15, 128($sp)
+.trax_main.435:
+	lw	$f4, 220($sp)
+.trax_main.436:
+	lw	$f4, 220($sp)
+	and_m	$f14, $f4, $f11
+	lw	$3, 228($sp)
+	c_ole_s	$f14, $3
+	lw	$f1, 224($sp)
+	lw	$f8, 148($sp)
+	move	$f15, $f1
+	movt	$f15, $f8, $fcc0
+.trax_main.437:
+	lw	$f1, 224($sp)
+	.loc	5 96 20
+	bne	$f15, $f1, .trax_main.439.d
+	addiu	$10, $f15, 1
+.trax_main.438:
+	lw	$10, 128($sp)
+	j	.trax_main.440
+	lw	$f1, 224($sp)
 .trax_main.439:
-	lw	$f23, 52($sp)
-	move	$f30, $f14
-	sw	$22, 16($sp)
-	sw	$21, 20($sp)
-	sw	$9, 24($sp)
-	sw	$25, 28($sp)
-	sw	$f8, 56($sp)
-	sw	$f7, 60($sp)
-	sw	$26, 64($sp)
-	sw	$f11, 68($sp)
-	sw	$8, 120($sp)
-	sw	$4, 124($sp)
-	sw	$f1, 128($sp)
-	sw	$f12, 140($sp)
-	sw	$f9, 240($sp)
-	.loc	1 64 43
-	j	.trax_main.9
-	sw	$14, 244($sp)
+	addiu	$10, $f15, 1
+.trax_main.439.d:
+	lw	$f1, 224($sp)
 .trax_main.440:
-	lw	$f4, 72($sp)
+	lw	$f1, 224($sp)
+	.loc	5 97 20
+	bne	$10, $f1, .trax_main.442
+	nop
 .trax_main.441:
-	.loc	4 22 82
-	add_s	$f4, $f4, $f7
-	lw	$f28, 76($sp)
-	.loc	4 22 93
-	add_s	$f28, $f28, $26
-	lw	$12, 80($sp)
-	.loc	4 22 104
-	add_s	$12, $12, $f11
-	lw	$f27, 4($sp)
-	addiu	$f27, $f27, 1
-	lw	$f15, 8($sp)
-	lw	$15, 104($sp)
-	.loc	1 58 29
-	beq	$f27, $15, .trax_main.443
-	addiu	$f15, $f15, 6271
+	j	.trax_main.443
+	lw	$f1, 128($sp)
 .trax_main.442:
-	move	$f17, $f15
-	move	$f30, $f14
-	sw	$f27, 4($sp)
-	sw	$f4, 72($sp)
-	sw	$f28, 76($sp)
-	sw	$12, 80($sp)
-	sw	$8, 120($sp)
-	sw	$4, 124($sp)
-	sw	$f1, 128($sp)
-	sw	$f12, 140($sp)
-	sw	$f9, 240($sp)
-	j	.trax_main.6
-	sw	$14, 244($sp)
+	addiu	$f1, $10, 1
 .trax_main.443:
-	lw	$23, 100($sp)
+	.loc	5 89 64
+	bnez	$f15, .trax_main.445.d
+	xori	$9, $f15, 1
 .trax_main.444:
-	FPINV	$10, $23
-	lw	$7, 96($sp)
-	lw	$f27, 0($sp)
-	mul	$9, $f27, $7
-	lw	$19, 92($sp)
-	.loc	4 58 22
-	addu	$9, $19, $9
-	.loc	4 25 78
-	mul_s	$13, $f4, $10
-	.loc	4 25 87
-	mul_s	$11, $f28, $10
-	lw	$1, 88($sp)
-	FPMIN	$13, $13, $1
-	.loc	4 25 96
-	mul_s	$10, $12, $10
-	FPMAX	$12, $13, $zero
-	lw	$5, 88($sp)
-	FPMIN	$11, $11, $5
-	.loc	4 59 20
-	STORE	$9, $12, 0
-	FPMAX	$11, $11, $zero
-	lw	$f0, 88($sp)
-	FPMIN	$10, $10, $f0
-	.loc	4 60 20
-	STORE	$9, $11, 1
-	FPMAX	$10, $10, $zero
-	.loc	4 61 20
-	STORE	$9, $10, 2
-	.loc	1 51 69
-	ATOMIC_INC	$f27, $zero
-	lw	$9, 84($sp)
-	.loc	1 51 47
-	slt	$10, $f27, $9
-	beqz	$10, .trax_main.447
-	sw	$f27, 0($sp)
+	j	.trax_main.446
+	lw	$8, 40($sp)
 .trax_main.445:
-	lw	$26, 356($sp)
-	lw	$f27, 0($sp)
-	move	$f30, $f14
-	sw	$9, 84($sp)
-	sw	$19, 92($sp)
-	sw	$23, 100($sp)
-	sw	$8, 120($sp)
-	sw	$4, 124($sp)
-	sw	$f1, 128($sp)
-	sw	$f12, 140($sp)
-	sw	$f9, 240($sp)
-	j	.trax_main.3
-	sw	$14, 244($sp)
+	xori	$9, $f15, 1
+.trax_main.445.d:
+	lw	$8, 220($sp)
+	lw	$16, 4($sp)
+	movz	$8, $16, $9
+.trax_main.446:
+	c_olt_s	$8, $zero
+	move	$f17, $10
+	movt	$f17, $f1, $fcc0
+	bnez	$f17, .trax_main.448.d
+	xori	$11, $f17, 1
 .trax_main.447:
+	j	.trax_main.449
+	lw	$9, 40($sp)
+.trax_main.448:
+	xori	$11, $f17, 1
+.trax_main.448.d:
+	lw	$9, 220($sp)
+	lw	$16, 4($sp)
+	movz	$9, $16, $11
+.trax_main.449:
+	c_olt_s	$8, $zero
+	movt	$f1, $10, $fcc0
+	beqz	$f1, .trax_main.452
+	xori	$10, $f1, 1
+.trax_main.451:
+	lw	$11, 220($sp)
+	lw	$16, 4($sp)
+	movz	$11, $16, $10
+	sw	$11, 220($sp)
+	lw	$at, 220($sp)
+	sw	$at, 40($sp)
+.trax_main.452:
+	beqz	$f17, .trax_main.455
+	move	$25, $13
+.trax_main.454:
+	xori	$10, $f17, 1
+	move	$25, $f22
+	movz	$25, $f20, $10
+.trax_main.455:
+	beqz	$f1, .trax_main.458
+	move	$4, $13
+.trax_main.457:
+	xori	$10, $f1, 1
+	move	$4, $f22
+	movz	$4, $f20, $10
+.trax_main.458:
+	beqz	$f15, .trax_main.461
+	xori	$10, $f15, 1
+.trax_main.460:
+	movz	$f22, $f20, $10
+	move	$13, $f22
+.trax_main.461:
+	.loc	10 48 16
+	div_s	$24, $9, $8
+	lw	$f23, 40($sp)
+	div_s	$14, $f23, $8
+	lw	$f2, 20($sp)
+	.loc	5 184 50
+	addu	$26, $f2, $f15
+	.loc	5 187 63
+	LOAD	$9, $26, 6
+	.loc	5 186 63
+	LOAD	$11, $26, 3
+	.loc	5 184 18
+	addu	$3, $f2, $f17
+	.loc	5 184 34
+	addu	$27, $f2, $f1
+	.loc	5 187 23
+	LOAD	$12, $3, 6
+	.loc	5 186 43
+	LOAD	$2, $27, 3
+	.loc	5 187 43
+	LOAD	$6, $27, 6
+	.loc	5 186 23
+	LOAD	$10, $3, 3
+	.loc	5 197 58
+	sub_s	$f15, $9, $13
+	.loc	5 196 58
+	sub_s	$9, $11, $13
+	.loc	5 197 22
+	sub_s	$1, $12, $25
+	.loc	5 196 40
+	sub_s	$11, $2, $4
+	.loc	5 197 40
+	sub_s	$2, $6, $4
+	.loc	5 200 29
+	mul_s	$6, $24, $f15
+	.loc	5 199 51
+	mul_s	$f0, $14, $9
+	.loc	5 200 51
+	mul_s	$f1, $14, $f15
+	.loc	5 196 22
+	sub_s	$10, $10, $25
+	.loc	5 199 29
+	mul_s	$f2, $24, $9
+	.loc	5 200 29
+	sub_s	$12, $1, $6
+	.loc	5 199 51
+	sub_s	$f4, $11, $f0
+	.loc	5 200 51
+	sub_s	$6, $2, $f1
+	.loc	5 199 29
+	sub_s	$10, $10, $f2
+	.loc	5 143 19
+	mul_s	$2, $12, $f4
+	.loc	5 143 27
+	mul_s	$1, $6, $10
+	sub_s	$11, $2, $1
+	.loc	5 144 23
+	c_eq_s	$11, $zero
+	bc1f	.trax_main.464
+	.loc	5 133 26
+	mul_s	$f0, $f16, $12
+.trax_main.463:
+	.loc	5 133 44
+	mul_s	$f1, $f16, $f4
+	.loc	5 133 26
+	mul_s	$11, $f16, $6
+	.loc	5 133 44
+	mul_s	$f2, $f16, $10
+	.loc	5 134 27
+	sub_s	$f3, $f0, $12
+	.loc	5 134 47
+	sub_s	$f5, $f1, $f4
+	.loc	5 134 27
+	sub_s	$f8, $11, $6
+	.loc	5 134 47
+	sub_s	$f10, $f2, $10
+	.loc	5 134 27
+	sub_s	$f0, $f0, $f3
+	.loc	5 134 47
+	sub_s	$f7, $f1, $f5
+	.loc	5 134 27
+	sub_s	$11, $11, $f8
+	.loc	5 134 47
+	sub_s	$f5, $f2, $f10
+	.loc	5 135 20
+	sub_s	$f1, $12, $f0
+	.loc	5 136 34
+	mul_s	$f8, $f0, $f7
+	.loc	5 135 20
+	sub_s	$f2, $6, $11
+	.loc	5 136 34
+	mul_s	$f10, $11, $f5
+	.loc	5 135 33
+	sub_s	$f3, $f4, $f7
+	.loc	5 136 34
+	sub_s	$f8, $2, $f8
+	.loc	5 136 45
+	mul_s	$f7, $f1, $f7
+	.loc	5 135 33
+	sub_s	$2, $10, $f5
+	.loc	5 136 34
+	sub_s	$1, $1, $f10
+	.loc	5 136 45
+	mul_s	$f10, $f2, $f5
+	sub_s	$f5, $f8, $f7
+	.loc	5 136 56
+	mul_s	$f7, $f0, $f3
+	.loc	5 136 45
+	sub_s	$1, $1, $f10
+	.loc	5 136 56
+	mul_s	$f0, $11, $2
+	.loc	5 136 17
+	mul_s	$f3, $f1, $f3
+	.loc	5 136 56
+	sub_s	$f5, $f5, $f7
+	.loc	5 136 17
+	mul_s	$2, $f2, $2
+	.loc	5 136 56
+	sub_s	$1, $1, $f0
+	sub_s	$f0, $f3, $f5
+	sub_s	$1, $2, $1
+	.loc	5 145 60
+	sub_s	$11, $f0, $1
+.trax_main.464:
+	.loc	5 185 63
+	LOAD	$2, $26, 0
+	.loc	5 185 23
+	LOAD	$1, $3, 0
+	.loc	5 185 43
+	LOAD	$26, $27, 0
+	.loc	5 195 58
+	sub_s	$f17, $2, $13
+	.loc	5 195 22
+	sub_s	$25, $1, $25
+	.loc	5 198 29
+	mul_s	$27, $24, $f17
+	.loc	5 195 40
+	sub_s	$13, $26, $4
+	.loc	5 198 51
+	mul_s	$24, $14, $f17
+	.loc	5 198 29
+	sub_s	$14, $25, $27
+	.loc	5 198 51
+	sub_s	$f7, $13, $24
+	.loc	5 143 19
+	mul_s	$24, $14, $6
+	.loc	5 143 27
+	mul_s	$13, $f7, $12
+	sub_s	$f19, $24, $13
+	.loc	5 144 23
+	c_eq_s	$f19, $zero
+	bc1f	.trax_main.467
+	.loc	5 133 26
+	mul_s	$27, $f16, $14
+.trax_main.466:
+	mul_s	$26, $f16, $6
+	mul_s	$1, $f16, $f7
+	mul_s	$2, $f16, $12
+	.loc	5 134 27
+	sub_s	$f0, $27, $14
+	sub_s	$4, $26, $6
+	sub_s	$f1, $1, $f7
+	sub_s	$f2, $2, $12
+	sub_s	$25, $27, $f0
+	sub_s	$3, $26, $4
+	sub_s	$26, $1, $f1
+	sub_s	$1, $2, $f2
+	.loc	5 135 20
+	sub_s	$f0, $14, $25
+	.loc	5 136 34
+	mul_s	$f1, $25, $3
+	.loc	5 135 20
+	sub_s	$27, $f7, $26
+	.loc	5 136 34
+	mul_s	$2, $26, $1
+	sub_s	$6, $6, $3
+	sub_s	$f1, $24, $f1
+	.loc	5 136 45
+	mul_s	$f2, $f0, $3
+	sub_s	$12, $12, $1
+	.loc	5 136 34
+	sub_s	$13, $13, $2
+	.loc	5 136 45
+	mul_s	$24, $27, $1
+	sub_s	$f1, $f1, $f2
+	.loc	5 136 56
+	mul_s	$f3, $25, $6
+	.loc	5 136 45
+	sub_s	$13, $13, $24
+	.loc	5 136 56
+	mul_s	$24, $26, $12
+	.loc	5 136 17
+	mul_s	$f5, $f0, $6
+	.loc	5 136 56
+	sub_s	$f8, $f1, $f3
+	.loc	5 136 17
+	mul_s	$25, $27, $12
+	.loc	5 136 56
+	sub_s	$26, $13, $24
+	sub_s	$24, $f5, $f8
+	sub_s	$25, $25, $26
+	.loc	5 145 60
+	sub_s	$f19, $24, $25
+.trax_main.467:
+	.loc	5 143 19
+	mul_s	$13, $10, $f7
+	.loc	5 143 27
+	mul_s	$12, $f4, $14
+	sub_s	$4, $13, $12
+	.loc	5 144 23
+	c_eq_s	$4, $zero
+	bc1f	.trax_main.470.d
+	.loc	5 204 14
+	c_olt_s	$11, $zero
+.trax_main.469:
+	mul_s	$1, $f16, $10
+	mul_s	$26, $f16, $f7
+	mul_s	$25, $f16, $f4
+	mul_s	$27, $f16, $14
+	sub_s	$6, $1, $10
+	sub_s	$4, $26, $f7
+	sub_s	$2, $25, $f4
+	sub_s	$f0, $27, $14
+	sub_s	$24, $1, $6
+	sub_s	$3, $26, $4
+	sub_s	$25, $25, $2
+	sub_s	$26, $27, $f0
+	sub_s	$6, $10, $24
+	.loc	5 136 34
+	mul_s	$f1, $24, $3
+	sub_s	$10, $f4, $25
+	mul_s	$27, $25, $26
+	sub_s	$f0, $f7, $3
+	sub_s	$f1, $13, $f1
+	.loc	5 136 45
+	mul_s	$f2, $6, $3
+	sub_s	$13, $14, $26
+	.loc	5 136 34
+	sub_s	$12, $12, $27
+	.loc	5 136 45
+	mul_s	$14, $10, $26
+	sub_s	$f1, $f1, $f2
+	.loc	5 136 56
+	mul_s	$f3, $24, $f0
+	.loc	5 136 45
+	sub_s	$12, $12, $14
+	.loc	5 136 56
+	mul_s	$14, $25, $13
+	.loc	5 136 17
+	mul_s	$f4, $6, $f0
+	.loc	5 136 56
+	sub_s	$f5, $f1, $f3
+	.loc	5 136 17
+	mul_s	$13, $10, $13
+	.loc	5 136 56
+	sub_s	$24, $12, $14
+	sub_s	$14, $f4, $f5
+	sub_s	$24, $13, $24
+	.loc	5 145 60
+	sub_s	$4, $14, $24
+.trax_main.470:
+	.loc	5 204 14
+	c_olt_s	$11, $zero
+.trax_main.470.d:
+	bc1t	.trax_main.477.d
+	.loc	5 204 52
+	c_olt_s	$zero, $11
+.trax_main.472:
+	.loc	5 204 26
+	c_olt_s	$f19, $zero
+	bc1t	.trax_main.477.d
+	.loc	5 204 52
+	c_olt_s	$zero, $11
+.trax_main.474:
+	.loc	5 204 38
+	c_olt_s	$4, $zero
+	bc1f	.trax_main.484.d
+	.loc	5 206 21
+	add_s	$f2, $11, $f19
+.trax_main.477:
+	.loc	5 204 52
+	c_olt_s	$zero, $11
+.trax_main.477.d:
+	bc1f	.trax_main.479.d
+	.loc	5 204 64
+	c_olt_s	$zero, $f19
+.trax_main.478:
+	move	$8, $5
+	lw	$11, 128($sp)
+	lw	$13, 128($sp)
+	lw	$14, 128($sp)
+	.loc	5 204 52
+	j	.trax_main.497
+	lw	$f7, 216($sp)
+.trax_main.479:
+	.loc	5 204 64
+	c_olt_s	$zero, $f19
+.trax_main.479.d:
+	bc1f	.trax_main.481.d
+	.loc	5 204 76
+	c_olt_s	$zero, $4
+.trax_main.480:
+	move	$8, $5
+	lw	$11, 128($sp)
+	lw	$13, 128($sp)
+	lw	$14, 128($sp)
+	.loc	5 204 64
+	j	.trax_main.497
+	lw	$f7, 216($sp)
+.trax_main.481:
+	.loc	5 204 76
+	c_olt_s	$zero, $4
+.trax_main.481.d:
+	bc1f	.trax_main.484.d
+	.loc	5 206 21
+	add_s	$f2, $11, $f19
+.trax_main.482:
+	move	$8, $5
+	lw	$11, 128($sp)
+	lw	$13, 128($sp)
+	lw	$14, 128($sp)
+	.loc	5 204 76
+	j	.trax_main.497
+	lw	$f7, 216($sp)
+.trax_main.484:
+	.loc	5 206 21
+	add_s	$f2, $11, $f19
+.trax_main.484.d:
+	.loc	5 206 25
+	add_s	$10, $f2, $4
+	.loc	5 207 17
+	and_m	$f3, $10, $f11
+	.loc	5 207 24
+	c_olt_s	$zero, $f3
+	bc1t	.trax_main.486.d
+	FPINV	$f1, $8
+.trax_main.485:
+	move	$8, $5
+	lw	$11, 128($sp)
+	lw	$13, 128($sp)
+	lw	$14, 128($sp)
+	j	.trax_main.497
+	lw	$f7, 216($sp)
+.trax_main.486:
+	FPINV	$f1, $8
+.trax_main.486.d:
+	mul_s	$f7, $f1, $f17
+	mul_s	$f8, $f1, $9
+	mul_s	$f5, $11, $f7
+	mul_s	$f7, $f19, $f8
+	mul_s	$f8, $f1, $f15
+	add_s	$f4, $f5, $f7
+	mul_s	$f7, $4, $f8
+	.loc	5 211 22
+	c_olt_s	$10, $zero
+	bc1f	.trax_main.489
+	add_s	$6, $f4, $f7
+.trax_main.487:
+	.loc	5 211 30
+	neg_s	$6, $6
+.trax_main.489:
+	.loc	5 212 22
+	c_olt_s	$10, $zero
+	bc1f	.trax_main.492
+	move	$f7, $10
+.trax_main.491:
+	.loc	5 212 30
+	neg_s	$f7, $10
+.trax_main.492:
+	mul_s	$f12, $zero, $f7
+	.loc	5 213 23
+	c_olt_s	$f12, $6
+	bc1t	.trax_main.494.d
+	mul_s	$f13, $5, $f7
+.trax_main.493:
+	move	$8, $5
+	lw	$11, 128($sp)
+	lw	$13, 128($sp)
+	lw	$14, 128($sp)
+	j	.trax_main.497
+	lw	$f7, 216($sp)
+.trax_main.494:
+	mul_s	$f13, $5, $f7
+.trax_main.494.d:
+	.loc	5 213 42
+	c_ole_s	$6, $f13
+	bc1t	.trax_main.496.d
+	FPINV	$f8, $8
+.trax_main.495:
+	move	$8, $5
+	lw	$11, 128($sp)
+	lw	$13, 128($sp)
+	lw	$14, 128($sp)
+	j	.trax_main.497
+	lw	$f7, 216($sp)
+.trax_main.496:
+	FPINV	$f8, $8
+.trax_main.496.d:
+	FPINV	$f3, $10
+	mul_s	$f17, $f8, $f17
+	mul_s	$8, $f8, $9
+	mul_s	$f14, $11, $f17
+	mul_s	$f17, $f19, $8
+	mul_s	$f13, $f8, $f15
+	add_s	$f12, $f14, $f17
+	mul_s	$f14, $4, $f13
+	.loc	5 232 16
+	mul_s	$13, $11, $f3
+	add_s	$f13, $f12, $f14
+	.loc	5 233 16
+	mul_s	$14, $f19, $f3
+	.loc	5 216 26
+	mul_s	$8, $f13, $f3
+	.loc	5 234 16
+	mul_s	$11, $4, $f3
+	lw	$f7, 216($sp)
+.trax_main.497:
+	lw	$f7, 216($sp)
+	.loc	4 25 78
+	mul_s	$9, $f7, $13
+	lw	$1, 212($sp)
+	mul_s	$10, $1, $14
+	lw	$26, 204($sp)
+	.loc	4 25 87
+	mul_s	$f15, $26, $13
+	lw	$6, 200($sp)
+	mul_s	$f17, $6, $14
+	.loc	3 81 37
+	and_m	$f13, $9, $f11
+	.loc	3 81 51
+	and_m	$f19, $10, $f11
+	lw	$25, 208($sp)
+	.loc	4 25 78
+	mul_s	$12, $25, $11
+	.loc	3 82 37
+	and_m	$f7, $f15, $f11
+	.loc	3 82 51
+	and_m	$f10, $f17, $f11
+	lw	$21, 196($sp)
+	.loc	4 25 87
+	mul_s	$8, $21, $11
+	lw	$24, 188($sp)
+	.loc	4 25 96
+	mul_s	$3, $24, $13
+	lw	$24, 184($sp)
+	mul_s	$6, $24, $14
+	.loc	3 81 51
+	add_s	$f19, $f13, $f19
+	.loc	3 82 51
+	add_s	$f10, $f7, $f10
+	.loc	3 81 65
+	and_m	$13, $12, $f11
+	.loc	3 82 65
+	and_m	$f13, $8, $f11
+	.loc	3 83 37
+	and_m	$f4, $3, $f11
+	.loc	3 83 51
+	and_m	$f7, $6, $f11
+	lw	$f2, 180($sp)
+	.loc	4 25 96
+	mul_s	$f2, $f2, $11
+	.loc	3 81 65
+	add_s	$11, $f19, $13
+	.loc	3 82 65
+	add_s	$f19, $f10, $f13
+	.loc	3 83 51
+	add_s	$f7, $f4, $f7
+	.loc	3 83 65
+	and_m	$f8, $f2, $f11
+	lw	$2, 176($sp)
+	mul_s	$13, $2, $11
+	mul_s	$f19, $2, $f19
+	add_s	$f10, $f7, $f8
+	lw	$11, 132($sp)
+	.loc	3 84 28
+	mul_s	$13, $11, $13
+	lw	$f29, 192($sp)
+	.loc	3 84 46
+	mul_s	$14, $f29, $f19
+	mul_s	$f10, $2, $f10
+	add_s	$f8, $13, $14
+	lw	$13, 172($sp)
+	.loc	3 84 64
+	mul_s	$f10, $13, $f10
+	add_s	$f7, $9, $10
+	add_s	$f19, $f8, $f10
+	add_s	$f8, $f7, $12
+	lw	$25, 24($sp)
+	.loc	3 85 37
+	mul_s	$f7, $f19, $25
+	.loc	3 60 18
+	c_olt_s	$zero, $f7
+	bc1f	.trax_main.503
+	add_s	$13, $f8, $f7
+.trax_main.498:
+	.loc	3 44 21
+	and_m	$f0, $13, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$f0, $f13
+	bc1f	.trax_main.500
+	nop
+.trax_main.499:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.511
+	add_s	$13, $13, $f8
+.trax_main.500:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$f0, $f12
+	bc1f	.trax_main.502.d
+	mul_s	$f8, $f0, $f9
+.trax_main.501:
+	lw	$f14, 160($sp)
+	mul_s	$f0, $13, $f14
+	.loc	3 49 27
+	and_m	$f1, $f0, $f11
+	mul_s	$f1, $f1, $f9
+	.loc	3 49 32
+	add_s	$f0, $f0, $f1
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.511
+	mul_s	$13, $f0, $f24
+.trax_main.502:
+	mul_s	$f8, $f0, $f9
+.trax_main.502.d:
+	.loc	3 51 20
+	j	.trax_main.511
+	add_s	$13, $13, $f8
+.trax_main.503:
+	.loc	3 60 51
+	c_olt_s	$f7, $zero
+	bc1f	.trax_main.511
+	.loc	3 54 71
+	neg_s	$9, $13
+.trax_main.504:
+	.loc	3 44 21
+	and_m	$10, $9, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$10, $f13
+	bc1f	.trax_main.506
+	nop
+.trax_main.505:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.509
+	add_s	$9, $9, $f8
+.trax_main.506:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$10, $f12
+	bc1f	.trax_main.508.d
+	mul_s	$10, $10, $f9
+.trax_main.507:
+	lw	$f14, 160($sp)
+	mul_s	$9, $9, $f14
+	.loc	3 49 27
+	and_m	$10, $9, $f11
+	mul_s	$10, $10, $f9
+	.loc	3 49 32
+	add_s	$9, $9, $10
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.509
+	mul_s	$9, $9, $f24
+.trax_main.508:
+	mul_s	$10, $10, $f9
+.trax_main.508.d:
+	.loc	3 51 20
+	add_s	$9, $9, $10
+.trax_main.509:
+	.loc	3 54 71
+	neg_s	$13, $9
+.trax_main.511:
+	add_s	$9, $f15, $f17
+	lw	$f31, 28($sp)
+	.loc	3 85 65
+	mul_s	$f17, $f19, $f31
+	add_s	$8, $9, $8
+	.loc	3 60 18
+	c_olt_s	$zero, $f17
+	bc1f	.trax_main.517
+	add_s	$f20, $8, $f17
+.trax_main.512:
+	.loc	3 44 21
+	and_m	$f10, $f20, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$f10, $f13
+	bc1f	.trax_main.514
+	nop
+.trax_main.513:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.525
+	add_s	$f20, $f20, $f8
+.trax_main.514:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$f10, $f12
+	bc1f	.trax_main.516.d
+	mul_s	$8, $f10, $f9
+.trax_main.515:
+	lw	$f14, 160($sp)
+	mul_s	$f10, $f20, $f14
+	.loc	3 49 27
+	and_m	$f12, $f10, $f11
+	mul_s	$f12, $f12, $f9
+	.loc	3 49 32
+	add_s	$f12, $f10, $f12
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.525
+	mul_s	$f20, $f12, $f24
+.trax_main.516:
+	mul_s	$8, $f10, $f9
+.trax_main.516.d:
+	.loc	3 51 20
+	j	.trax_main.525
+	add_s	$f20, $f20, $8
+.trax_main.517:
+	.loc	3 60 51
+	c_olt_s	$f17, $zero
+	bc1f	.trax_main.525
+	.loc	3 54 71
+	neg_s	$8, $f20
+.trax_main.518:
+	.loc	3 44 21
+	and_m	$9, $8, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$9, $f13
+	bc1f	.trax_main.520
+	nop
+.trax_main.519:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.523
+	add_s	$f3, $8, $f8
+.trax_main.520:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$9, $f12
+	bc1f	.trax_main.522.d
+	mul_s	$10, $9, $f9
+.trax_main.521:
+	lw	$f14, 160($sp)
+	mul_s	$8, $8, $f14
+	.loc	3 49 27
+	and_m	$9, $8, $f11
+	mul_s	$9, $9, $f9
+	.loc	3 49 32
+	add_s	$8, $8, $9
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.523
+	mul_s	$f3, $8, $f24
+.trax_main.522:
+	mul_s	$10, $9, $f9
+.trax_main.522.d:
+	.loc	3 51 20
+	add_s	$f3, $8, $10
+.trax_main.523:
+	.loc	3 54 71
+	neg_s	$f20, $f3
+.trax_main.525:
+	add_s	$9, $3, $6
+	lw	$f30, 32($sp)
+	.loc	3 85 93
+	mul_s	$8, $f19, $f30
+	add_s	$9, $9, $f2
+	.loc	3 60 18
+	c_olt_s	$zero, $8
+	bc1f	.trax_main.531
+	add_s	$f22, $9, $8
+.trax_main.526:
+	.loc	3 44 21
+	and_m	$f17, $f22, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$f17, $f13
+	bc1f	.trax_main.528
+	nop
+.trax_main.527:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.539
+	add_s	$f22, $f22, $f8
+.trax_main.528:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$f17, $f12
+	bc1f	.trax_main.530.d
+	mul_s	$8, $f17, $f9
+.trax_main.529:
+	lw	$f14, 160($sp)
+	mul_s	$f14, $f22, $f14
+	.loc	3 49 27
+	and_m	$f17, $f14, $f11
+	mul_s	$f17, $f17, $f9
+	.loc	3 49 32
+	add_s	$f15, $f14, $f17
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.539
+	mul_s	$f22, $f15, $f24
+.trax_main.530:
+	mul_s	$8, $f17, $f9
+.trax_main.530.d:
+	.loc	3 51 20
+	j	.trax_main.539
+	add_s	$f22, $f22, $8
+.trax_main.531:
+	.loc	3 60 51
+	c_olt_s	$8, $zero
+	bc1f	.trax_main.539
+	.loc	3 54 71
+	neg_s	$8, $f22
+.trax_main.532:
+	.loc	3 44 21
+	and_m	$10, $8, $f11
+	lw	$f13, 168($sp)
+	.loc	3 45 13
+	c_olt_s	$10, $f13
+	bc1f	.trax_main.534
+	nop
+.trax_main.533:
+	lw	$f8, 148($sp)
+	.loc	3 46 20
+	j	.trax_main.537
+	add_s	$8, $8, $f8
+.trax_main.534:
+	lw	$f12, 164($sp)
+	.loc	3 47 13
+	c_olt_s	$10, $f12
+	bc1f	.trax_main.536.d
+	mul_s	$1, $10, $f9
+.trax_main.535:
+	lw	$f14, 160($sp)
+	mul_s	$10, $8, $f14
+	.loc	3 49 27
+	and_m	$14, $10, $f11
+	mul_s	$14, $14, $f9
+	.loc	3 49 32
+	add_s	$12, $10, $14
+	lw	$f24, 152($sp)
+	.loc	3 49 50
+	j	.trax_main.537
+	mul_s	$8, $12, $f24
+.trax_main.536:
+	mul_s	$1, $10, $f9
+.trax_main.536.d:
+	.loc	3 51 20
+	add_s	$8, $8, $1
+.trax_main.537:
+	.loc	3 54 71
+	neg_s	$f22, $8
+.trax_main.539:
+	lw	$f2, 44($sp)
+.trax_main.540:
+	sll	$8, $f2, 13
+	.loc	7 36 15
+	xor_m	$8, $f2, $8
+	srl_m	$9, $8, 17
+	.loc	7 37 15
+	xor_m	$8, $8, $9
+	sll	$9, $8, 5
+	.loc	7 38 15
+	xor_m	$8, $8, $9
+	sll	$9, $8, 13
+	.loc	7 36 15
+	xor_m	$9, $8, $9
+	srl_m	$10, $9, 17
+	.loc	7 37 15
+	xor_m	$9, $9, $10
+	sll	$10, $9, 5
+	.loc	7 38 15
+	xor_m	$f2, $9, $10
+	srl_m	$8, $8, 8
+	srl_m	$9, $f2, 8
+	.loc	7 40 30
+	cvt_s_w	$8, $8
+	cvt_s_w	$10, $9
+	lw	$f12, 144($sp)
+	mul_s	$9, $8, $f12
+	mul_s	$8, $10, $f12
+	mul_s	$10, $f26, $9
+	mul_s	$8, $f26, $8
+	lw	$4, 84($sp)
+	sub_s	$3, $10, $4
+	sub_s	$25, $8, $4
+	.loc	1 32 17
+	mul_s	$8, $3, $3
+	.loc	1 32 25
+	mul_s	$9, $25, $25
+	add_s	$f15, $8, $9
+	.loc	1 33 19
+	c_ole_s	$4, $f15
+	bc1t	.trax_main.540
+	nop
+.trax_main.542:
+	lw	$f3, 136($sp)
+	c_olt_s	$f3, $11
+	lw	$4, 84($sp)
+	lw	$f17, 128($sp)
+	move	$10, $f17
+	movt	$10, $4, $fcc0
+	move	$11, $4
+	movt	$11, $f17, $fcc0
+	lw	$f30, 32($sp)
+	.loc	4 31 21
+	mul_s	$8, $10, $f30
+	lw	$f31, 28($sp)
+	mul_s	$9, $zero, $f31
+	lw	$f8, 24($sp)
+	mul_s	$12, $zero, $f8
+	.loc	4 31 56
+	mul_s	$14, $11, $f30
+	.loc	4 31 33
+	sub_s	$8, $8, $9
+	.loc	4 31 56
+	sub_s	$9, $12, $14
+	.loc	4 31 67
+	mul_s	$11, $11, $f31
+	.loc	4 31 79
+	mul_s	$12, $10, $f8
+	.loc	4 27 73
+	mul_s	$10, $8, $8
+	.loc	4 27 85
+	mul_s	$14, $9, $9
+	.loc	4 31 79
+	sub_s	$11, $11, $12
+	.loc	4 27 85
+	add_s	$10, $10, $14
+	.loc	4 27 97
+	mul_s	$12, $11, $11
+	sub_s	$14, $4, $f15
+	add_s	$10, $10, $12
+	.loc	10 58 18
+	FPSQRT	$f10, $14
+	FPINVSQRT	$12, $10
+	lw	$10, 20($sp)
+	.loc	5 70 54
+	LOAD	$f1, $10, 10
+	lw	$22, 0($sp)
+	addiu	$22, $22, 1
+	.loc	4 25 78
+	mul_s	$10, $8, $12
+	.loc	4 25 96
+	mul_s	$8, $11, $12
+	.loc	4 25 87
+	mul_s	$9, $9, $12
+	.loc	4 31 21
+	mul_s	$11, $f31, $8
+	.loc	4 31 33
+	mul_s	$12, $f30, $9
+	.loc	4 31 44
+	mul_s	$24, $f30, $10
+	.loc	4 31 56
+	mul_s	$26, $f8, $8
+	.loc	4 31 33
+	sub_s	$14, $11, $12
+	.loc	4 31 56
+	sub_s	$11, $24, $26
+	.loc	4 31 67
+	mul_s	$12, $f8, $9
+	.loc	4 31 79
+	mul_s	$26, $f31, $10
+	.loc	4 25 78
+	mul_s	$24, $10, $3
+	mul_s	$27, $14, $25
+	.loc	4 25 87
+	mul_s	$10, $9, $3
+	mul_s	$11, $11, $25
+	.loc	4 31 79
+	sub_s	$9, $12, $26
+	.loc	4 22 82
+	add_s	$14, $24, $27
+	.loc	4 25 78
+	mul_s	$24, $f8, $f10
+	.loc	4 22 93
+	add_s	$10, $10, $11
+	.loc	4 25 87
+	mul_s	$11, $f31, $f10
+	.loc	4 25 96
+	mul_s	$12, $8, $3
+	mul_s	$25, $9, $25
+	.loc	4 22 82
+	add_s	$8, $14, $24
+	.loc	4 22 93
+	add_s	$9, $10, $11
+	.loc	4 22 104
+	add_s	$10, $12, $25
+	.loc	4 25 96
+	mul_s	$11, $f30, $f10
+	.loc	4 27 73
+	mul_s	$24, $8, $8
+	.loc	4 27 85
+	mul_s	$25, $9, $9
+	.loc	4 22 104
+	add_s	$11, $10, $11
+	.loc	4 27 85
+	add_s	$12, $24, $25
+	.loc	4 27 97
+	mul_s	$14, $11, $11
+	lw	$10, 124($sp)
+	mul	$24, $f1, $10
+	add_s	$12, $12, $14
+	lw	$2, 120($sp)
+	.loc	3 28 90
+	addu	$14, $2, $24
+	FPINVSQRT	$12, $12
+	.loc	4 53 63
+	LOAD	$24, $14, 4
+	.loc	4 53 79
+	LOAD	$25, $14, 5
+	.loc	4 53 95
+	LOAD	$26, $14, 6
+	lw	$23, 8($sp)
+	.loc	4 24 82
+	mul_s	$23, $23, $24
+	lw	$14, 12($sp)
+	.loc	4 24 93
+	mul_s	$14, $14, $25
+	lw	$24, 16($sp)
+	.loc	4 24 104
+	mul_s	$24, $24, $26
+	.loc	4 25 78
+	mul_s	$25, $23, $7
+	.loc	4 25 87
+	mul_s	$26, $14, $7
+	.loc	4 25 96
+	mul_s	$27, $24, $7
+	lw	$f0, 48($sp)
+	.loc	4 22 82
+	add_s	$f0, $f0, $25
+	lw	$f15, 52($sp)
+	.loc	4 22 93
+	add_s	$f15, $f15, $26
+	lw	$f4, 56($sp)
+	.loc	4 22 104
+	add_s	$f4, $f4, $27
+	.loc	4 25 78
+	mul_s	$f23, $8, $12
+	sw	$f23, 40($sp)
+	.loc	4 25 87
+	mul_s	$16, $9, $12
+	sw	$16, 4($sp)
+	.loc	4 25 96
+	mul_s	$f5, $11, $12
+	lw	$21, 116($sp)
+	.loc	1 64 43
+	beq	$22, $21, .trax_main.544
+	sw	$f5, 220($sp)
+.trax_main.543:
+	lw	$f23, 40($sp)
+	sw	$22, 0($sp)
+	sw	$23, 8($sp)
+	sw	$14, 12($sp)
+	sw	$24, 16($sp)
+	sw	$f2, 44($sp)
+	sw	$f0, 48($sp)
+	sw	$f15, 52($sp)
+	sw	$f4, 56($sp)
+	sw	$21, 116($sp)
+	sw	$2, 120($sp)
+	sw	$10, 124($sp)
+	sw	$f3, 136($sp)
+	sw	$f26, 140($sp)
+	sw	$f9, 156($sp)
+	sw	$f25, 248($sp)
+	j	.trax_main.9
+	sw	$f6, 252($sp)
+.trax_main.544:
+	lw	$3, 60($sp)
+.trax_main.545:
+	addiu	$3, $3, 1
+	lw	$25, 68($sp)
+	.loc	4 22 82
+	add_s	$25, $25, $f0
+	lw	$f29, 72($sp)
+	.loc	4 22 93
+	add_s	$f29, $f29, $f15
+	lw	$12, 76($sp)
+	lw	$f15, 100($sp)
+	.loc	1 58 29
+	slt	$f14, $3, $f15
+	beqz	$f14, .trax_main.547
+	.loc	4 22 104
+	add_s	$12, $12, $f4
+.trax_main.546:
+	lw	$8, 64($sp)
+	lw	$13, 360($sp)
+	sw	$3, 60($sp)
+	sw	$25, 68($sp)
+	sw	$f29, 72($sp)
+	sw	$12, 76($sp)
+	sw	$21, 116($sp)
+	sw	$2, 120($sp)
+	sw	$10, 124($sp)
+	sw	$f3, 136($sp)
+	sw	$f26, 140($sp)
+	sw	$f9, 156($sp)
+	sw	$f25, 248($sp)
+	.loc	1 58 29
+	j	.trax_main.6
+	sw	$f6, 252($sp)
+.trax_main.547:
+	lw	$9, 96($sp)
+.trax_main.548:
+	FPINV	$f4, $9
+	lw	$8, 64($sp)
+	lw	$6, 92($sp)
+	mul	$f10, $8, $6
+	lw	$f27, 88($sp)
+	.loc	4 58 22
+	addu	$f0, $f27, $f10
+	.loc	4 25 78
+	mul_s	$f15, $25, $f4
+	.loc	4 25 87
+	mul_s	$f10, $f29, $f4
+	lw	$4, 84($sp)
+	FPMIN	$f17, $f15, $4
+	.loc	4 25 96
+	mul_s	$f7, $12, $f4
+	FPMAX	$f14, $f17, $zero
+	FPMIN	$f13, $f10, $4
+	.loc	4 59 20
+	STORE	$f0, $f14, 0
+	FPMAX	$f14, $f13, $zero
+	FPMIN	$f12, $f7, $4
+	.loc	4 60 20
+	STORE	$f0, $f14, 1
+	FPMAX	$f12, $f12, $zero
+	.loc	4 61 20
+	STORE	$f0, $f12, 2
+	.loc	1 51 69
+	ATOMIC_INC	$8, $zero
+	sw	$8, 64($sp)
+	move	$13, $8
+	lw	$8, 80($sp)
+	.loc	1 51 47
+	slt	$f12, $13, $8
+	beqz	$f12, .trax_main.551
+	nop
+.trax_main.549:
+	sw	$f6, 252($sp)
+	sw	$f25, 248($sp)
+	sw	$f9, 156($sp)
+	sw	$f26, 140($sp)
+	sw	$f3, 136($sp)
+	sw	$10, 124($sp)
+	sw	$2, 120($sp)
+	sw	$21, 116($sp)
+	sw	$9, 96($sp)
+	sw	$f27, 88($sp)
+	sw	$8, 80($sp)
+	lw	$14, 368($sp)
+	j	.trax_main.3
+	lw	$8, 64($sp)
+.trax_main.551:
 	jr	$ra
-	addiu	$sp, $sp, 1128
+	addiu	$sp, $sp, 1656
 .TRaX_INIT:

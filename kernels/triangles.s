@@ -1757,14 +1757,14 @@ trax_main:
 	.loc	4 27 97
 	mul_s	$f5, $f31, $f1
 	add_s	$f24, $f3, $f5
-	.loc	8 75 16
+	.loc	8 85 16
 	c_ole_s	$f24, $zero
 	bc1f	.trax_main.199.d
 	.loc	6 94 22
 	and_m	$f6, $15, $f12
 .trax_main.198:
 	lw	$f7, 28($sp)
-	.loc	8 75 16
+	.loc	8 85 16
 	j	.trax_main.278
 	lw	$f24, 28($sp)
 .trax_main.199:
@@ -1864,7 +1864,7 @@ trax_main:
 	.loc	7 48 16
 	div_s	$6, $3, $25
 	div_s	$7, $f1, $25
-	.loc	8 45 25
+	.loc	8 55 25
 	blez	$12, .trax_main.231
 	FPINV	$f1, $25
 .trax_main.230:
@@ -2346,7 +2346,7 @@ trax_main:
 	lw	$f7, 28($sp)
 .trax_main.274:
 	addiu	$f27, $f27, 1
-	.loc	8 45 25
+	.loc	8 55 25
 	bne	$f27, $12, .trax_main.232
 	addiu	$19, $19, 11
 .trax_main.276:

@@ -6,8 +6,9 @@
  *
  * bvh_closest visits the nearer child first, keeps the other with its entry distance, and skips
  * every subtree whose entry distance is past the closest hit found so far. bvh_any (shadow rays)
- * stops at the first hit. Both reject rays box.h does not accept (box_accepts_ray) up front, and
- * use triangle.h's closest-hit and shadow tests respectively.
+ * stops at the first hit. Both reject rays box.h does not accept (box_accepts_ray) up front;
+ * bvh_closest uses triangle.h's closest-hit test, bvh_any its test for rays leaving a surface
+ * (bvh_closest_with takes either).
  */
 #ifndef TRAX_BVH_H
 #define TRAX_BVH_H
@@ -19,7 +20,8 @@
  * 2^64 leaves; the stack holds one entry per level). */
 #define TRAX_BVH_STACK 64
 
-static inline void bvh_closest(struct ray r, int bvh, float eps, struct hit *h)
+/* The closest hit with triangle test `test` (a TRAX_TEST_* constant). */
+static inline void bvh_closest_with(struct ray r, int bvh, float eps, struct hit *h, int test)
 {
     struct vec3 inv = ray_inv_dir(r);
     struct ray_frame f = ray_frame_make(r);
@@ -54,7 +56,7 @@ static inline void bvh_closest(struct ray r, int bvh, float eps, struct hit *h)
                 continue;
             }
         } else {
-            tri_closest(r, &f, child, count, eps, h);
+            tri_closest_with(r, &f, child, count, eps, h, test);
         }
         /* pop the next subtree that can still hold a closer hit */
         for (;;) {
@@ -67,6 +69,9 @@ static inline void bvh_closest(struct ray r, int bvh, float eps, struct hit *h)
         node = stack_node[sp];
     }
 }
+
+/* The closest hit with the closest-hit test (rays from the camera). */
+static inline void bvh_closest(struct ray r, int bvh, float eps, struct hit *h) { bvh_closest_with(r, bvh, eps, h, TRAX_TRI_CLOSEST); }
 
 /* Whether anything lies between eps and t_max along the ray (shadow rays). */
 static inline bool bvh_any(struct ray r, int bvh, float eps, float t_max)

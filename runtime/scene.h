@@ -23,18 +23,28 @@ static inline struct scene scene_load(bool use_bvh)
     return s;
 }
 
-/* The closest hit with 0 < t (h.tri = -1 when nothing is hit). */
-static inline struct hit scene_closest(const struct scene *s, struct ray r)
+/* The closest hit with 0 < t (h.tri = -1 when nothing is hit) with triangle test `test`. */
+static inline struct hit scene_closest_with(const struct scene *s, struct ray r, int test)
 {
     struct hit h = no_hit();
     if (s->use_bvh) {
-        bvh_closest(r, s->bvh, 0.0f, &h);
+        bvh_closest_with(r, s->bvh, 0.0f, &h, test);
     } else {
         struct ray_frame f = ray_frame_make(r);
-        tri_closest(r, &f, s->tris, s->ntris, 0.0f, &h);
+        tri_closest_with(r, &f, s->tris, s->ntris, 0.0f, &h, test);
     }
     return h;
 }
+
+/* The closest hit of a camera ray: the closest-hit test. */
+static inline struct hit scene_closest(const struct scene *s, struct ray r) { return scene_closest_with(s, r, TRAX_TRI_CLOSEST); }
+
+/* The closest hit of a ray leaving a surface from spawn_origin (a path's bounce): the test of
+ * shadow rays, whose bound on t keeps it from finding the surface it starts on (without it, a
+ * ray leaving at a grazing angle can hit the neighbouring triangle of the same plane). The hit's
+ * barycentrics (tri_hit_again, with the closest-hit test) are the same: both tests compute them
+ * alike and the closest-hit test accepts whatever this one accepts. */
+static inline struct hit scene_closest_from_surface(const struct scene *s, struct ray r) { return scene_closest_with(s, r, TRAX_TRI_SHADOW); }
 
 /* Whether anything lies strictly between the origin and t_max (triangle.h's shadow test). */
 static inline bool scene_occluded(const struct scene *s, struct ray r, float t_max)

@@ -8,11 +8,11 @@
  *   default                 closest hits: Woop, Benthin and Wald's watertight test (JCGT 2013)
  *                           with the exact sign of an edge function that rounds to 0 (Dekker's
  *                           error-free product, since TRaX has no double) [WatertightExact];
- *                           shadow rays: the same plus pbrt-v4's rejection of degenerate
- *                           triangles and its conservative t > delta_t [WatertightBounded], which
- *                           with shade.h's default origin never lets a shadow ray hit the surface
- *                           it starts on. TRAX_SHADOW_TRI_EXACT: shadow rays use the closest-hit
- *                           test.
+ *                           rays leaving a surface (shadow rays, a path's bounces): the same plus
+ *                           pbrt-v4's rejection of degenerate triangles and its conservative
+ *                           t > delta_t [WatertightBounded], which with shade.h's default origin
+ *                           never lets such a ray hit the surface it starts on.
+ *                           TRAX_SHADOW_TRI_EXACT: those rays use the closest-hit test.
  *   TRAX_TRI_WATERTIGHT     the watertight test as the paper writes it in f32, no fallback, for
  *                           every ray [Watertight].
  *   TRAX_TRI_MOLLER         Moller-Trumbore rejecting |det| < 1e-12 for every ray [MollerRuntime]:
@@ -249,7 +249,7 @@ static inline float tri_intersect(struct ray r, const struct ray_frame *f, int a
     return tri_test(r, f, a, eps, t_max, TRAX_TRI_CLOSEST).t;
 }
 
-/* The same with the shadow-ray test. */
+/* The same with the test of rays leaving a surface (shadow rays, bounces). */
 static inline float tri_intersect_shadow(struct ray r, const struct ray_frame *f, int a, float t_max, float eps)
 {
     return tri_test(r, f, a, eps, t_max, TRAX_TRI_SHADOW).t;

@@ -33,6 +33,7 @@ fn quick_bench_on_the_cornell_box() {
     assert_eq!((h.leaks, h.acne), (0, 0));
     let p = b.path.as_ref().unwrap();
     assert!(!p.rows.is_empty() && p.reference_noise > 0.0);
+    assert!(p.rows.iter().all(|r| r.estimated) && p.timed.as_ref().is_some_and(|r| !r.estimated));
     let (t, f) = b.lone_thread.unwrap();
     assert!(f <= t && f > t / 2, "lone thread: estimate {f} against {t}");
 

@@ -1,15 +1,20 @@
 //! The intersection variants of issue 7 in f32, operation for operation as a TRaX kernel
 //! computes them: no fused multiply-add (TRaX has none), no double precision (TRaX only
 //! converts to it), left-to-right dot products, the FPMIN/FPMAX semantics `a < b ? a : b`.
-//! These functions are the specification the kernel-language helpers must match bit for bit.
+//! These functions are the specification the kernel-language helpers must match bit for bit
+//! (tests/tests/variants.rs in trax-tests checks runtime/*.h against them through
+//! kernels/hardcases/, with exact and approximate FPINV units, [`Fp`]).
 //!
 //! * Ray/triangle ([`TriTest`]): four Möller-Trumbore forms found in this project and the
-//!   literature, the runtime's watertight form (runtime/triangle.h) and three watertight forms of
-//!   the paper (Woop, Benthin and Wald, JCGT 2013) with and without pbrt-v4's additions.
-//! * Ray/box ([`SlabTest`]): the runtime's naive slab test, two other naive forms from
-//!   robustness.md §2.3, and the robust form (runtime/box.h's default).
-//! * Shadow-ray origins ([`Spawn`]): fixed epsilons, the runtime's scaled offset, Wächter and
-//!   Binder (Ray Tracing Gems ch. 6), pbrt-v4's error bound with `OffsetRayOrigin`.
+//!   literature, issue 6's runtime watertight form and three watertight forms of the paper
+//!   (Woop, Benthin and Wald, JCGT 2013) with and without pbrt-v4's additions. runtime/triangle.h
+//!   implements `MollerRuntime` (`-DTRAX_TRI_MOLLER`), `Watertight` (`-DTRAX_TRI_WATERTIGHT`),
+//!   `WatertightExact` (closest hits by default) and `WatertightBounded` (shadow rays by default).
+//! * Ray/box ([`SlabTest`]): the runtime's naive slab test (`-DTRAX_BOX_NAIVE`), two other naive
+//!   forms from robustness.md §2.3, and the robust form (runtime/box.h's default).
+//! * Shadow-ray origins ([`Spawn`]): fixed epsilons, issue 6's scaled offset, Wächter and
+//!   Binder (Ray Tracing Gems ch. 6), pbrt-v4's error bound with `OffsetRayOrigin` (runtime/
+//!   shade.h's default; `-DTRAX_SHADOW_SCALED`, `-DTRAX_SHADOW_FIXED_EPS` for the first two).
 
 /// A 3-vector of f32.
 pub type V3 = [f32; 3];
@@ -126,9 +131,11 @@ pub enum TriTest {
     /// Edges from p2 (e1 = p0 − p2, e2 = p1 − p2) as simtrax's sample shaders, rejecting
     /// |det| < 1e-9: the kernels/bvh.c and triangles.c written before the runtime.
     MollerP2,
-    /// runtime/triangle.h's default: e1 = p1 − p0, e2 = p2 − p0, rejects |det| < 1e-12.
+    /// runtime/triangle.h with `TRAX_TRI_MOLLER` (issue 6's default): e1 = p1 − p0,
+    /// e2 = p2 − p0, rejects |det| < 1e-12.
     MollerRuntime,
-    /// runtime/triangle.h with `TRAX_TRI_WATERTIGHT`: the paper's test without the fallback, t
+    /// Issue 6's runtime/triangle.h with `TRAX_TRI_WATERTIGHT` (no longer in the runtime, kept
+    /// for the tables of part 1): the paper's test without the fallback, t
     /// computed as `(u·Az + v·Bz + w·Cz)·Sz / det` and range-tested after the division; ties of
     /// |d| components pick the later axis.
     WatertightRuntime,
@@ -413,7 +420,7 @@ pub enum SlabTest {
     /// Near/far chosen by the sign bit of 1/d, the interval updated by compare-and-select so a
     /// NaN from 0·∞ never enters it, and t_far widened by 1 + 2γ(3) (Ize 2013): the decisions
     /// of runtime/box.h's default. Callers also reject NaN and zero-length rays once per ray
-    /// ([`valid_ray`]), which box.h does not.
+    /// ([`valid_ray`]; box.h's `box_accepts_ray`).
     Robust,
 }
 
@@ -502,8 +509,9 @@ pub enum Spawn {
     Tmin(f32),
     /// The origin pushed ε along the normal (raycast.s pushes 0.01).
     NormalOffset(f32),
-    /// The origin pushed `rel·max|pᵢ| + abs` along the normal: runtime/shade.h's
-    /// `offset_origin` (rel = abs = 1e-6, about 8 ulps of the largest coordinate).
+    /// The origin pushed `rel·max|pᵢ| + abs` along the normal: issue 6's `offset_origin`,
+    /// runtime/shade.h with `TRAX_SHADOW_SCALED` (rel = abs = 1e-6, about 8 ulps of the
+    /// largest coordinate).
     ScaledOffset {
         /// Relative part.
         rel: f32,

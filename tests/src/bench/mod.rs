@@ -61,7 +61,8 @@ pub struct Options {
     pub size: u32,
     /// TMs and threads per TM of the chip.
     pub chip: (u32, u32),
-    /// Path-tracer samples per pixel (its reference takes 4096).
+    /// Path-tracer samples per pixel for its accuracy rows (functional mode; its reference takes
+    /// 4096). Its timed row for the speed table uses 16.
     pub pt_samples: u32,
     /// Trials per acne setting for the hard-case column.
     pub acne_trials: usize,
@@ -109,10 +110,12 @@ pub struct Row {
     pub variant: Variant,
     /// Approximate FPINV units.
     pub approx: bool,
-    /// Cycle model.
+    /// Cycle model (with `estimated`, a copy of the functional run).
     pub timing: RunReport,
     /// Functional mode (its `cycles` is the estimate).
     pub functional: RunReport,
+    /// The cycles are the functional estimate (no timed run).
+    pub estimated: bool,
     /// Against the reference.
     pub cmp: Comparison,
 }
@@ -135,8 +138,10 @@ pub struct SceneResult {
     pub triangles: u32,
     /// BVH nodes.
     pub nodes: u32,
-    /// Memory image words (compact layout, with the id-buffer heap).
+    /// Memory image words (compact layout, without the id-buffer heap).
     pub memory_words: u64,
+    /// Heap words added for the id buffer.
+    pub heap_words: u64,
     /// The same scene in simtrax's layout, no heap.
     pub simtrax_words: u64,
     /// Seconds for the reference.
@@ -156,8 +161,11 @@ pub struct PathResult {
     pub samples: u32,
     /// The host reference's own `samples`-sample estimate against the converged one.
     pub reference_noise: f64,
-    /// Rows (their `cmp` is against the converged reference).
+    /// Rows (their `cmp` is against the converged reference; functional runs, cycles
+    /// estimated).
     pub rows: Vec<Row>,
+    /// V1 with 16 samples, timed and functional (for the speed table).
+    pub timed: Option<Row>,
 }
 
 /// The whole report.
@@ -209,6 +217,7 @@ fn run_variant(
     image: &MemoryImage,
     reference: &RefImage,
     cache: &mut BTreeMap<(String, &'static str), PathBuf>,
+    timed: bool,
 ) -> Result<Row, String> {
     let path = crate::root().join("kernels").join(format!("{kernel}.c"));
     let key = (kernel.to_string(), v.code);
@@ -227,13 +236,13 @@ fn run_variant(
         a.push("--approx-rcp-rsqrt".into());
     }
     let tag = format!("{kernel}-{}{}", v.code, if approx { "a" } else { "" });
-    let timing = run::simulate(&o.runner, &asm, &a, false, &o.work, &tag)?;
     let functional = run::simulate(&o.runner, &asm, &a, true, &o.work, &format!("{tag}-f"))?;
+    let timing = if timed { run::simulate(&o.runner, &asm, &a, false, &o.work, &tag)? } else { functional.clone() };
     if functional.words != timing.words {
         return Err(format!("{tag}: the functional and the timed run left different memory"));
     }
     let cmp = traxsim::reference::cli::compare(image, &timing.words, reference)?;
-    Ok(Row { variant: *v, approx, timing, functional, cmp })
+    Ok(Row { variant: *v, approx, timing, functional, estimated: !timed, cmp })
 }
 
 fn runs(o: &Options) -> Vec<(Variant, bool)> {
@@ -283,13 +292,14 @@ pub fn bench(o: &Options) -> Result<Bench, String> {
         let mut rows = vec![];
         for (v, approx) in runs(o) {
             log(&format!("{}: {} {}", sc.name, v.code, if approx { "(approximate units)" } else { "" }));
-            rows.push(run_variant(o, "bvh", &v, approx, &args, &image, &reference, &mut cache)?);
+            rows.push(run_variant(o, "bvh", &v, approx, &args, &image, &reference, &mut cache, true)?);
         }
         results.push(SceneResult {
             scene: sc.clone(),
             triangles: rep.triangles,
             nodes: image.num_nodes(),
-            memory_words: image.words.len() as u64,
+            memory_words: image.end as u64,
+            heap_words: image.words.len() as u64 - image.end as u64,
             simtrax_words,
             reference_seconds,
             ambiguous: reference.ambiguous.iter().filter(|&&a| a).count(),
@@ -313,16 +323,21 @@ pub fn bench(o: &Options) -> Result<Bench, String> {
 /// The path tracer on the Cornell box at half size, against a converged reference.
 fn path_tracer(o: &Options, cache: &mut BTreeMap<(String, &'static str), PathBuf>) -> Result<Option<PathResult>, String> {
     let size = (o.size / 2).max(8);
-    let mut args = chip_args(o, size);
-    args.extend(["--ray-depth", "3", "--num-samples"].map(String::from));
-    args.push(o.pt_samples.to_string());
-    args.extend(["--heap-words".to_string(), (2 * size * size).to_string()]);
+    let args_for = |samples: u32| {
+        let mut args = chip_args(o, size);
+        args.extend(["--ray-depth", "3", "--num-samples"].map(String::from));
+        args.push(samples.to_string());
+        args.extend(["--heap-words".to_string(), (2 * size * size).to_string()]);
+        args
+    };
+    let args = args_for(o.pt_samples);
     let (image, _) = image_for(&args)?;
     let converged = if o.quick { 256 } else { 4096 };
     log(&format!("path tracer: reference with {converged} samples ..."));
     let mode = RefMode::parse(&format!("path:{converged}"), &image).map_err(|e| e.to_string())?;
     let reference = reference::render(&image, &mode, &RefOptions::default()).map_err(|e| e.to_string())?;
-    // The reference's own estimate with the kernel's sample count, from other random streams.
+    // The reference's own estimate with the kernel's sample count, from other random streams
+    // (the same seed would share the first samples with the converged image and look better).
     let RefMode::PathTrace(mut p) = mode else { return Ok(None) };
     p.samples = o.pt_samples;
     p.seed = 2;
@@ -332,9 +347,14 @@ fn path_tracer(o: &Options, cache: &mut BTreeMap<(String, &'static str), PathBuf
     let mut rows = vec![];
     for (v, approx) in pick {
         log(&format!("path tracer: {} {}", v.code, if approx { "(approximate units)" } else { "" }));
-        rows.push(run_variant(o, "pathtracer", &v, approx, &args, &image, &reference, cache)?);
+        rows.push(run_variant(o, "pathtracer", &v, approx, &args, &image, &reference, cache, false)?);
     }
-    Ok(Some(PathResult { size, samples: o.pt_samples, reference_noise: noise, rows }))
+    // The timed run for the speed table, at 16 samples (cycles scale with the sample count).
+    let short = args_for(16.min(o.pt_samples));
+    let (short_image, _) = image_for(&short)?;
+    log("path tracer: V1, timed");
+    let timed = Some(run_variant(o, "pathtracer", &VARIANTS[0], false, &short, &short_image, &reference, cache, true)?);
+    Ok(Some(PathResult { size, samples: o.pt_samples, reference_noise: noise, rows, timed }))
 }
 
 /// The markdown section and the SVG plot of a bench.

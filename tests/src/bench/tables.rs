@@ -52,11 +52,12 @@ fn row_line(s: &mut String, r: &Row, v1_cycles: u64, hard: Option<&super::HardCo
     let (leaks, acne) = hard.map_or(("-".into(), "-".into()), |h| (count(h.leaks), count(h.acne)));
     let _ = writeln!(
         s,
-        "| {} {} | {} | {} | {:.3} | {:.2} M | {} | {:.4} | {} | {wrong} | {leaks} | {acne} |",
+        "| {} {} | {} | {}{} | {:.3} | {:.2} M | {} | {:.4} | {} | {wrong} | {leaks} | {acne} |",
         r.variant.code,
         r.variant.name,
         units(r.approx),
         r.timing.cycles,
+        if r.estimated { "\\*" } else { "" },
         rel,
         r.timing.mrays,
         sci(c.stats.rel_mse),
@@ -96,17 +97,18 @@ pub fn markdown(b: &Bench, svg_name: &str) -> String {
         let _ = writeln!(s, "| {} {} | {sw} | {} | {} | {} | {} | {} |", v.code, v.name, w[0], w[1], w[2], w[3], w[4]);
     }
     let _ = writeln!(s, "\n**Scenes: memory and host memory**\n");
-    let _ = writeln!(s, "| scene | triangles | BVH nodes | memory image (+ id-buffer heap) | simtrax's layout | traxsim host memory, timing / functional | reference |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| scene | triangles | BVH nodes | memory image | the same in simtrax's layout | id-buffer heap | traxsim host memory, timing / functional | f64 reference |\n|---|---|---|---|---|---|---|---|");
     for r in &b.scenes {
         let v1 = r.rows.first();
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} / {} | {:.1} s |",
+            "| {} | {} | {} | {} | {} | {} | {} / {} | {:.1} s |",
             r.scene.name,
             r.triangles,
             r.nodes,
             kib(r.memory_words),
             kib(r.simtrax_words),
+            kib(r.heap_words),
             mib(v1.and_then(|x| x.timing.peak_rss_kib)),
             mib(v1.and_then(|x| x.functional.peak_rss_kib)),
             r.reference_seconds
@@ -124,7 +126,9 @@ pub fn markdown(b: &Bench, svg_name: &str) -> String {
         let _ = writeln!(
             s,
             "\n**The path tracer** (kernels/pathtracer.c, Cornell box {0}×{0}, {1} samples, depth 3) against a converged \
-             reference; the reference's own {1}-sample estimate scores relMSE {2} (its noise floor).\n",
+             reference; the reference's own {1}-sample estimate (other random streams) scores relMSE {2}, the noise floor. \
+             Functional runs: cycles\\* are the functional mode's estimate (within 0.3 % of the cycle model for this \
+             kernel and chip, below), rays/s follow from it.\n",
             p.size,
             p.samples,
             sci(p.reference_noise)
@@ -156,8 +160,8 @@ pub fn markdown(b: &Bench, svg_name: &str) -> String {
             line(&mut s, "bvh", &r.scene.name, chip.clone(), row);
         }
     }
-    if let Some(row) = b.path.as_ref().and_then(|p| p.rows.first()) {
-        line(&mut s, "pathtracer", "Cornell (built-in)", chip.clone(), row);
+    if let Some(row) = b.path.as_ref().and_then(|p| p.timed.as_ref()) {
+        line(&mut s, "pathtracer", "Cornell (built-in), half size, 16 spp", chip.clone(), row);
     }
     if let Some((t, f)) = b.lone_thread {
         let err = 100.0 * (f as f64 - t as f64) / t.max(1) as f64;
@@ -178,7 +182,8 @@ pub fn plot(b: &Bench) -> String {
     }
     let colour_of = |r: &Row| colours.iter().position(|c| c.0 == r.variant.code && c.1 == r.approx).unwrap_or(0);
     let (mut rel, mut diff) = (vec![], vec![]);
-    let all = b.scenes.iter().map(|r| (r.scene.name.clone(), &r.rows)).chain(b.path.iter().map(|p| ("path tracer, Cornell".to_string(), &p.rows)));
+    // The path tracer's error is sampling noise at any affordable sample count: table only.
+    let all = b.scenes.iter().map(|r| (r.scene.name.clone(), &r.rows));
     let mut series = vec![];
     for (k, (name, rows)) in all.enumerate() {
         series.push(name);

@@ -27,8 +27,8 @@ struct Cli {
     /// Threads per TM.
     #[arg(long = "num-thread-procs", default_value_t = 32)]
     tps: u32,
-    /// Path-tracer samples per pixel.
-    #[arg(long, default_value_t = 16)]
+    /// Path-tracer samples per pixel (its accuracy rows; functional mode).
+    #[arg(long, default_value_t = 256)]
     samples: u32,
     /// Shadow-ray trials per acne setting.
     #[arg(long = "acne-trials", default_value_t = 2000)]
