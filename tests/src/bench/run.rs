@@ -78,9 +78,16 @@ pub fn simulate(runner: &Runner, asm: &Path, args: &[String], functional: bool, 
     let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", json.display()))?;
     let u = |x: &serde_json::Value| x.as_u64().unwrap_or(0);
     let cycles = if functional { u(&v["cycle_estimate"]["cycles"]) } else { u(&v["cycles"]) };
+    // The functional report's own rays/s count its longest thread's instructions as cycles;
+    // here they follow from the estimate.
+    let mrays = if functional {
+        u(&v["rays_per_frame"]) as f64 * v["clock_mhz"].as_f64().unwrap_or(1000.0) / cycles.max(1) as f64
+    } else {
+        v["mrays_per_second"].as_f64().unwrap_or(0.0)
+    };
     let report = RunReport {
         cycles,
-        mrays: v["mrays_per_second"].as_f64().unwrap_or(0.0),
+        mrays,
         host_seconds: v["host"]["seconds"].as_f64().unwrap_or(0.0),
         peak_rss_kib: v["host"]["peak_rss_kib"].as_u64(),
         memory_words: u(&v["memory_words"]),
