@@ -151,21 +151,12 @@ pub struct UnitUse {
     pub utilisation_pct: f64,
 }
 
-/// One cache level (all instances summed).
+/// One cache level (all instances summed): the counters and the hit rate, flat in the JSON.
 #[derive(Clone, Debug, Serialize)]
 pub struct CacheReport {
-    /// Loads and stores.
-    pub accesses: u64,
-    /// Load hits.
-    pub hits: u64,
-    /// Misses (stores included, as simtrax counts them).
-    pub misses: u64,
-    /// Loads merged with a line being filled.
-    pub hit_under_miss: u64,
-    /// Stores.
-    pub stores: u64,
-    /// Cycles accesses waited for a bank.
-    pub bank_conflicts: u64,
+    /// Accesses, hits, misses, hits under miss, stores and bank-conflict cycles.
+    #[serde(flatten)]
+    pub counts: crate::timing::cache::CacheStats,
     /// hits / accesses (null when there were none).
     pub hit_rate: Option<f64>,
 }
@@ -267,15 +258,7 @@ fn opcode_map(v: &[u64]) -> BTreeMap<String, u64> {
 }
 
 fn cache_report(c: &crate::timing::cache::CacheStats) -> CacheReport {
-    CacheReport {
-        accesses: c.accesses,
-        hits: c.hits,
-        misses: c.misses,
-        hit_under_miss: c.hit_under_miss,
-        stores: c.stores,
-        bank_conflicts: c.bank_conflicts,
-        hit_rate: (c.accesses > 0).then(|| c.hits as f64 / c.accesses as f64),
-    }
+    CacheReport { counts: *c, hit_rate: (c.accesses > 0).then(|| c.hits as f64 / c.accesses as f64) }
 }
 
 impl Report {
@@ -471,12 +454,12 @@ impl fmt::Display for Report {
                 writeln!(
                     f,
                     "{name}: {} accesses, {} hits, {} misses ({} hit under miss), {} stores, {} bank-conflict cycles, hit rate {}",
-                    c.accesses,
-                    c.hits,
-                    c.misses,
-                    c.hit_under_miss,
-                    c.stores,
-                    c.bank_conflicts,
+                    c.counts.accesses,
+                    c.counts.hits,
+                    c.counts.misses,
+                    c.counts.hit_under_miss,
+                    c.counts.stores,
+                    c.counts.bank_conflicts,
                     c.hit_rate.map(|h| format!("{h:.4}")).unwrap_or_else(|| "-".into())
                 )?;
             }
