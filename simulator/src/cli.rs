@@ -191,6 +191,18 @@ pub struct Args {
     /// beside the image, and print the kernel's error against it.
     #[arg(long, value_name = "MODE")]
     pub reference: Option<String>,
+    /// Compare two image files (PNG, binary PPM or PFM) and print RMSE, relMSE, differing
+    /// pixels and LDR-FLIP of TEST against REFERENCE; needs no kernel.
+    #[arg(long, num_args = 2, value_names = ["REFERENCE", "TEST"])]
+    pub compare: Option<Vec<PathBuf>>,
+    /// With --compare: write the per-pixel FLIP error as a grey-scale image (black 0, white 1;
+    /// PNG, or PPM by the name) or, for a .pfm name, as floats.
+    #[arg(long, value_name = "FILE", requires = "compare")]
+    pub flip_map: Option<PathBuf>,
+    /// With --compare: pixels per degree of visual angle for FLIP (default 67.02, the FLIP
+    /// paper's 0.7 m wide 3840-pixel monitor seen from 0.7 m).
+    #[arg(long, value_name = "PPD", requires = "compare")]
+    pub ppd: Option<f64>,
     /// Measure the simulator's own speed (built-in programs, timing and functional modes)
     /// and print a table; needs no kernel.
     #[arg(long)]

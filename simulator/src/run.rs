@@ -44,6 +44,15 @@ pub fn scene_options(a: &Args) -> SceneOptions {
 
 /// Run `traxsim` with `args`; progress and the report go to stdout, warnings to stderr.
 pub fn run(args: &Args) -> Result<(), String> {
+    if let Some(files) = &args.compare {
+        let ppd = args.ppd.unwrap_or_else(crate::reference::flip::default_ppd);
+        if !(ppd.is_finite() && ppd > 0.0) {
+            return Err(format!("--ppd: expected a positive number of pixels per degree, found {ppd}"));
+        }
+        let c = crate::reference::compare::compare_files(&files[0], &files[1], ppd, args.flip_map.as_deref())?;
+        print!("{c}");
+        return Ok(());
+    }
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
         return crate::reference::cli::reference_only(args);
     }

@@ -25,9 +25,10 @@
 //! Details the paper leaves to its code, taken as the authors publish them: borders replicate
 //! the edge pixel; the RGB–XYZ matrix is sRGB's. Here the Gaussian sums are applied as separable
 //! passes (each Gaussian term is separable; the normalisation is applied to the sum), and
-//! values outside [0, 1] are clamped first (this is *LDR*-FLIP). No numerical comparison with
-//! NVIDIA's implementation was possible (it is not built here); the tests check the properties
-//! the paper claims (module tests, tests/reference_metrics.rs, docs/ACCURACY.md).
+//! values outside [0, 1] are clamped first (this is *LDR*-FLIP). The module tests and
+//! tests/reference_metrics.rs check the properties the paper claims; tests/reference_flip_nvidia.rs
+//! checks the maps against NVIDIA's own implementation (`flip-evaluator` 1.7, run by
+//! tools/flip_crosscheck.py): per pixel within 4e-5, the means within 3e-6.
 
 /// Pixels per degree of the paper's default viewing condition: a 0.7 m wide 3840-pixel monitor
 /// seen from 0.7 m, `0.7 · 3840/0.7 · π/180` ≈ 67.02.

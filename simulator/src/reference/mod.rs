@@ -18,6 +18,7 @@
 //! memory gives a [`RefError`].
 
 pub mod cli;
+pub mod compare;
 pub mod exact;
 pub mod flip;
 pub mod hardcases;
