@@ -71,7 +71,7 @@ codes! {
     E1001: "use of undeclared identifier",
         "The name is not declared in any enclosing scope.";
     E1002: "conflicting or repeated declaration",
-        "The name was already declared in this scope with a different meaning or type, or a function or struct is defined twice.";
+        "The name was already declared in this scope with a different meaning or type (an object, function, typedef name or enumerator), a function, struct or enum is defined twice, or a tag declared as a struct is used as an enum or the other way round (they share one namespace).";
     E1003: "mismatched types",
         "A value of one type is used where an incompatible type is needed (assignment, initialisation, argument, return value).";
     E1004: "invalid operands to a binary operator",
@@ -95,7 +95,7 @@ codes! {
     E1013: "incomplete type",
         "An object of type `void` or of a struct that is declared but not defined, or arithmetic on `void *`.";
     E1014: "not an integer constant expression",
-        "Array sizes and `case` labels need integer values known at compile time; an expression that reads a variable or calls a function is not constant (C99 6.6).";
+        "Array sizes, `case` labels and enumerator values need integer values known at compile time; an expression that reads a variable or calls a function is not constant (C99 6.6). Enumerators are constants.";
     E1015: "invalid array size",
         "Array sizes must be positive integer constants.";
     E1016: "misplaced `break` or `continue`",
@@ -124,11 +124,17 @@ codes! {
         "A function returns an array or a function, a parameter has no name in a definition, or a parameter is `void` when others exist.";
     E1028: "invalid struct definition",
         "A struct has a duplicate member, a member of incomplete type, or contains itself.";
+    E1029: "conflicting typedef",
+        "A typedef name is defined again in the same scope as a different type. Repeating a typedef with the same type is allowed (C11; W0009); an inner scope may define the name afresh.";
+    E1030: "enumerator value out of range",
+        "Enumerators are `int` constants (C99 6.7.2.2): an explicit value, or the previous enumerator plus one, must lie in -2147483648..2147483647.";
+    E1031: "invalid enum",
+        "`enum tag` names no enum defined so far (C has no forward declarations of enums: define the enumerators first), or an enum has no enumerators.";
     // ---- kernel restrictions ----
     E2001: "type not supported on TRaX",
-        "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, structs, arrays and pointers to local objects. `double`, `long`, `short`, `char`, unions, enums and `_Complex` are rejected; use `float` and `int`.";
+        "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, enums, structs, arrays and pointers to local objects, and typedef names for them. `double`, `long`, `short`, `char`, unions and `_Complex` are rejected; use `float` and `int`.";
     E2002: "language feature not supported",
-        "Not part of the kernel language: `typedef`, `goto`, labels, string literals outside `#include`, variadic functions, function pointers, `volatile`, `extern` objects, designated initialisers and compound literals, variable-length arrays.";
+        "Not part of the kernel language: `goto`, labels, string literals outside `#include`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, designated initialisers and compound literals, variable-length arrays (and typedefs of arrays without a size).";
     E2003: "missing or wrong entry point",
         "A kernel must define `void trax_main(void)`.";
     E2004: "intrinsic argument must be a constant",
@@ -152,6 +158,8 @@ codes! {
         "The source asked for a warning with `#warning`.";
     W0008: "implicit conversion changes a constant",
         "A constant is implicitly converted to a type that cannot represent it.";
+    W0009: "typedef redefined",
+        "A typedef name is defined again in the same scope with the same type. C11 allows this and traxcc accepts it, but C99 does not: `gcc -std=c99 -pedantic-errors` rejects the host build. Remove the repetition (an include guard usually does).";
 }
 
 /// The title and explanation of a code given as text (`E1001`), for `--explain`.

@@ -61,7 +61,8 @@ impl Checker<'_> {
         let mut inline = None;
         let (mut void, mut bool_, mut int, mut float, mut signed, mut unsigned) =
             (0, 0, 0, 0, 0, 0);
-        let mut structs: Vec<Ty> = vec![];
+        // Struct, enum and typedef names: each is a whole type on its own.
+        let mut named: Vec<Ty> = vec![];
         let mut failed = false;
         let mut first_type_span = None;
         for (spec, span) in &s.items {
@@ -69,18 +70,15 @@ impl Checker<'_> {
             match spec {
                 DeclSpec::Storage(sc) => {
                     let allowed = match ctx {
-                        Ctx::File => matches!(sc, StorageClass::Static | StorageClass::Extern),
+                        Ctx::File => matches!(
+                            sc,
+                            StorageClass::Static | StorageClass::Extern | StorageClass::Typedef
+                        ),
                         Ctx::Block => true,
                         Ctx::Param => *sc == StorageClass::Register,
                         Ctx::Field | Ctx::TypeName => false,
                     };
-                    if *sc == StorageClass::Typedef {
-                        self.push(
-                            Diagnostic::error(codes::E2002, span, "`typedef` is not supported")
-                                .with_help("write the type out, e.g. `struct Ray r;` instead of a typedef name"),
-                        );
-                        failed = true;
-                    } else if !allowed {
+                    if !allowed {
                         self.err(
                             codes::E1020,
                             span,
@@ -113,7 +111,15 @@ impl Checker<'_> {
                         TypeSpec::Float => float += 1,
                         TypeSpec::Signed => signed += 1,
                         TypeSpec::Unsigned => unsigned += 1,
-                        TypeSpec::Struct(st) => structs.push(self.struct_spec(st)),
+                        TypeSpec::Struct(st) => named.push(self.struct_spec(st)),
+                        TypeSpec::Enum(e) => named.push(self.enum_spec(e)),
+                        TypeSpec::TypedefName(n) => match self.typedef_type(n) {
+                            Some((t, k)) => {
+                                konst |= k;
+                                named.push(t);
+                            }
+                            None => failed = true,
+                        },
                         other => {
                             self.unsupported_type(other, span);
                             failed = true;
@@ -128,13 +134,13 @@ impl Checker<'_> {
         let ty = if failed {
             Ty::Error
         } else {
-            match (void, bool_, int, float, signed, unsigned, structs.len()) {
+            match (void, bool_, int, float, signed, unsigned, named.len()) {
                 (1, 0, 0, 0, 0, 0, 0) => Ty::Void,
                 (0, 1, 0, 0, 0, 0, 0) => Ty::Bool,
                 (0, 0, 0..=1, 0, 0..=1, 0, 0) if int + signed > 0 => Ty::Int,
                 (0, 0, 0..=1, 0, 0, 1, 0) => Ty::Uint,
                 (0, 0, 0, 1, 0, 0, 0) => Ty::Float,
-                (0, 0, 0, 0, 0, 0, 1) => structs.pop().unwrap_or(Ty::Error),
+                (0, 0, 0, 0, 0, 0, 1) => named.pop().unwrap_or(Ty::Error),
                 (0, 0, 0, 0, 0, 0, 0) => {
                     self.push(
                         Diagnostic::error(codes::E1020, s.span, "missing type specifier")
@@ -177,7 +183,6 @@ impl Checker<'_> {
             TypeSpec::Long => ("`long`", "use `int`: TRaX integers are 32 bits"),
             TypeSpec::Complex => ("`_Complex`", "use a struct of two floats"),
             TypeSpec::Union(_) => ("unions", "use a struct"),
-            TypeSpec::Enum(_) => ("enums", "use `#define` constants or `int`"),
             _ => ("this type", ""),
         };
         let mut d = Diagnostic::error(
@@ -344,6 +349,9 @@ impl Checker<'_> {
 
     pub(super) fn file_decl(&mut self, d: &ast::Declaration) {
         let base = self.specs(&d.specs, Ctx::File);
+        if let Some((StorageClass::Typedef, _)) = base.storage {
+            return self.typedef_decl(&base, d);
+        }
         for id in &d.declarators {
             let Some(name) = &id.declarator.name else {
                 continue;
@@ -461,6 +469,9 @@ impl Checker<'_> {
     /// A declaration inside a function body.
     pub(super) fn local_decl(&mut self, d: &ast::Declaration, out: &mut Vec<hir::Stmt>) {
         let base = self.specs(&d.specs, Ctx::Block);
+        if let Some((StorageClass::Typedef, _)) = base.storage {
+            return self.typedef_decl(&base, d);
+        }
         for id in &d.declarators {
             let Some(name) = &id.declarator.name else {
                 continue;

@@ -317,6 +317,19 @@ impl Checker<'_> {
             }
             Some(Sym::Func(_)) => Operand::Func(span),
             Some(Sym::Intrinsic(_)) => Operand::Intrinsic(span),
+            Some(Sym::Enumerator(v)) => {
+                Operand::Value(Expr::konst(Const::Int(v as u32), Ty::Int, span))
+            }
+            Some(Sym::Typedef(_)) => {
+                // The parser reads typedef names as types; this is only reachable if its
+                // scopes and sema's disagree.
+                self.err(
+                    codes::E1001,
+                    span,
+                    format!("`{n}` is a type name, not a value"),
+                );
+                Operand::Value(Expr::error(span))
+            }
             None => {
                 let mut d = Diagnostic::error(
                     codes::E1001,

@@ -151,6 +151,14 @@ impl Checker<'_> {
 
     pub(super) fn function_def(&mut self, f: &ast::FunctionDef) {
         let base = self.specs(&f.specs, Ctx::File);
+        if let Some((StorageClass::Typedef, sp)) = base.storage {
+            self.err(
+                codes::E1020,
+                sp,
+                "a function definition cannot be a `typedef`",
+            );
+            return;
+        }
         let Some(name) = &f.declarator.name else {
             return;
         };

@@ -8,13 +8,14 @@
 //! Split by syntactic category: [`decl`] (specifiers, declarators, objects), [`structs`],
 //! [`func`] (prototypes and definitions), [`expr`] (operands, lvalues, unary operators),
 //! [`ops`] (binary operators, assignment, `?:`), [`access`] (calls, subscripts, members),
-//! [`stmt`], [`init`] (initialisers), [`conv`] (conversions), and [`consteval`] (constant
-//! folding on HIR).
+//! [`stmt`], [`init`] (initialisers), [`conv`] (conversions), [`consteval`] (constant
+//! folding on HIR), [`typedefs`] and [`enums`].
 
 pub mod access;
 pub mod consteval;
 pub mod conv;
 pub mod decl;
+pub mod enums;
 pub mod expr;
 pub mod func;
 pub mod hir;
@@ -23,6 +24,7 @@ pub mod init;
 pub mod ops;
 pub mod stmt;
 pub mod structs;
+pub mod typedefs;
 pub mod types;
 
 use crate::diag::{Diagnostic, Diags, Severity, codes};
@@ -48,6 +50,27 @@ pub enum Sym {
     Func(FuncId),
     /// A TRaX intrinsic declared by its prototype.
     Intrinsic(Intrinsic),
+    /// A typedef name: index into `Checker::typedefs`.
+    Typedef(u32),
+    /// An enumeration constant (type `int`) and its value.
+    Enumerator(i32),
+}
+
+/// What a tag (`struct X`, `enum X`; one namespace in C) denotes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Tag {
+    /// A struct, complete or not.
+    Struct(StructId),
+    /// An enum (always complete: C has no forward declarations of enums): its type and where
+    /// it was defined.
+    Enum(Ty, Span),
+}
+
+/// A typedef: the type it names and whether that type is `const`.
+#[derive(Clone, Debug)]
+pub(crate) struct Typedef {
+    pub ty: Ty,
+    pub konst: bool,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -81,7 +104,9 @@ pub struct Checker<'a> {
     diags: &'a mut Diags,
     prog: Program,
     scopes: Vec<HashMap<Rc<str>, (Sym, Span)>>,
-    tags: Vec<HashMap<Rc<str>, StructId>>,
+    tags: Vec<HashMap<Rc<str>, Tag>>,
+    /// Every typedef, by [`Sym::Typedef`] index.
+    typedefs: Vec<Typedef>,
     fcx: Option<FnCx>,
     /// Intrinsics declared so far, with the declaration's span.
     intrinsics: HashMap<Intrinsic, Span>,
@@ -99,6 +124,7 @@ pub fn check(tu: &ast::TranslationUnit, sm: &SourceMap, diags: &mut Diags) -> Pr
         prog: Program::default(),
         scopes: vec![HashMap::new()],
         tags: vec![HashMap::new()],
+        typedefs: vec![],
         fcx: None,
         intrinsics: HashMap::new(),
         const_ctx: 0,

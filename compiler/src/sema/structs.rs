@@ -2,7 +2,7 @@
 
 use super::decl::{Ctx, DeclTy};
 use super::types::{Field, StructDef, StructId, Ty, align_to};
-use super::{Checker, LOCAL_MEMORY_BYTES};
+use super::{Checker, LOCAL_MEMORY_BYTES, Tag};
 use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
 use crate::syntax::ast;
@@ -14,14 +14,23 @@ impl Checker<'_> {
     pub(super) fn struct_spec(&mut self, s: &ast::StructSpec) -> Ty {
         let Some(fields) = &s.fields else {
             let Some(tag) = &s.tag else { return Ty::Error };
-            if let Some(id) = self.tags.iter().rev().find_map(|t| t.get(&tag.name)) {
-                return Ty::Struct(*id);
+            match self.tags.iter().rev().find_map(|t| t.get(&tag.name)) {
+                Some(Tag::Struct(id)) => return Ty::Struct(*id),
+                Some(Tag::Enum(_, prev)) => {
+                    let prev = *prev;
+                    self.wrong_tag(tag, "an enum", prev);
+                    return Ty::Error;
+                }
+                None => return Ty::Struct(self.new_struct(Some(tag.name.clone()), tag.span)),
             }
-            return Ty::Struct(self.new_struct(Some(tag.name.clone()), tag.span));
         };
         let id = match &s.tag {
-            Some(tag) => match self.tags.last().and_then(|t| t.get(&tag.name)).copied() {
-                Some(id) if self.prog.structs.get(id).complete => {
+            Some(tag) => match self.tags.last().and_then(|t| t.get(&tag.name)).cloned() {
+                Some(Tag::Enum(_, prev)) => {
+                    self.wrong_tag(tag, "an enum", prev);
+                    return Ty::Error;
+                }
+                Some(Tag::Struct(id)) if self.prog.structs.get(id).complete => {
                     let prev = self.prog.structs.get(id).span;
                     self.push(
                         Diagnostic::error(
@@ -33,7 +42,7 @@ impl Checker<'_> {
                     );
                     return Ty::Struct(id);
                 }
-                Some(id) => id,
+                Some(Tag::Struct(id)) => id,
                 None => self.new_struct(Some(tag.name.clone()), tag.span),
             },
             None => self.new_struct(None, s.span),
@@ -51,11 +60,24 @@ impl Checker<'_> {
             align: 1,
             complete: false,
             span,
+            typedef_name: None,
         });
         if let (Some(t), Some(scope)) = (tag, self.tags.last_mut()) {
-            scope.insert(t, id);
+            scope.insert(t, Tag::Struct(id));
         }
         id
+    }
+
+    /// `struct X` naming an enum tag or `enum X` naming a struct tag (one namespace in C).
+    pub(super) fn wrong_tag(&mut self, tag: &ast::Ident, what: &str, prev: Span) {
+        self.push(
+            Diagnostic::error(
+                codes::E1002,
+                tag.span,
+                format!("`{}` is the tag of {what}", tag.name),
+            )
+            .with_secondary(prev, "declared here"),
+        );
     }
 
     pub(super) fn define_fields(&mut self, id: StructId, decls: &[ast::FieldDecl], span: Span) {

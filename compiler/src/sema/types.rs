@@ -142,6 +142,9 @@ pub struct StructDef {
     pub complete: bool,
     /// Where it was declared or defined.
     pub span: Span,
+    /// For an anonymous struct, the first typedef name given to it (what diagnostics and the
+    /// HIR call it: `typedef struct { ... } Vec3;` is `Vec3`).
+    pub typedef_name: Option<Rc<str>>,
 }
 
 /// All struct types of a program.
@@ -263,7 +266,10 @@ impl Structs {
                 let d = self.get(*id);
                 let n = match &d.tag {
                     Some(t) => format!("struct {t}"),
-                    None => "struct <anonymous>".to_string(),
+                    None => match &d.typedef_name {
+                        Some(n) => n.to_string(),
+                        None => "struct <anonymous>".to_string(),
+                    },
                 };
                 join(&n, inner)
             }
@@ -320,6 +326,7 @@ mod tests {
             align: 4,
             complete: true,
             span: Span::default(),
+            typedef_name: None,
         });
         st
     }

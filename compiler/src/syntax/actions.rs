@@ -125,3 +125,19 @@ pub fn ident(l: u32, r: u32, name: std::rc::Rc<str>) -> Ident {
         span: Span::new(l, r),
     }
 }
+
+/// A named parameter, reported to the typedef-name scopes.
+pub fn param(
+    names: &super::typenames::TypeNames,
+    l: u32,
+    r: u32,
+    specs: DeclSpecs,
+    declarator: Declarator,
+) -> ParamDecl {
+    names.declare_param(&declarator);
+    ParamDecl {
+        specs,
+        declarator,
+        span: Span::new(l, r),
+    }
+}

@@ -92,7 +92,7 @@ pub enum StorageClass {
     Static,
     /// `extern`
     Extern,
-    /// `typedef` (rejected by sema)
+    /// `typedef`
     Typedef,
     /// `auto`
     Auto,
@@ -140,8 +140,31 @@ pub enum TypeSpec {
     Struct(StructSpec),
     /// `union ...` (rejected)
     Union(StructSpec),
-    /// `enum ...` (rejected)
-    Enum(Option<Ident>),
+    /// `enum tag`, `enum tag { ... }` or `enum { ... }`
+    Enum(EnumSpec),
+    /// A typedef name (the parser knows which identifiers are typedef names: see
+    /// `syntax/typenames.rs`).
+    TypedefName(Ident),
+}
+
+/// `enum tag { enumerators }`, `enum tag` or `enum { enumerators }`.
+#[derive(Clone, Debug)]
+pub struct EnumSpec {
+    /// The tag.
+    pub tag: Option<Ident>,
+    /// The enumerators, if this is a definition.
+    pub enumerators: Option<Vec<Enumerator>>,
+    /// The whole specifier.
+    pub span: Span,
+}
+
+/// `name` or `name = value` in an enum definition.
+#[derive(Clone, Debug)]
+pub struct Enumerator {
+    /// The enumeration constant.
+    pub name: Ident,
+    /// Its explicit value (an integer constant expression).
+    pub value: Option<Expr>,
 }
 
 /// `struct tag { fields }`, `struct tag` or `struct { fields }`.

@@ -104,6 +104,19 @@ impl P<'_> {
                         }
                     });
                 }
+                if let DeclSpec::Type(TypeSpec::Enum(e)) = d
+                    && let Some(list) = &e.enumerators
+                {
+                    p.nest("enumerators", *span, |p| {
+                        for en in list {
+                            p.nest(&format!("enumerator {}", en.name.name), en.name.span, |p| {
+                                if let Some(v) = &en.value {
+                                    p.expr(v);
+                                }
+                            });
+                        }
+                    });
+                }
             }
         });
     }
@@ -307,7 +320,8 @@ fn spec_word(d: &DeclSpec) -> String {
                 format!("struct {}", s.tag.as_ref().map_or("<anon>", |t| &t.name))
             }
             TypeSpec::Union(s) => format!("union {}", s.tag.as_ref().map_or("<anon>", |t| &t.name)),
-            TypeSpec::Enum(t) => format!("enum {}", t.as_ref().map_or("<anon>", |t| &t.name)),
+            TypeSpec::Enum(e) => format!("enum {}", e.tag.as_ref().map_or("<anon>", |t| &t.name)),
+            TypeSpec::TypedefName(n) => format!("typename {}", n.name),
             TypeSpec::Bool => "_Bool".into(),
             TypeSpec::Complex => "_Complex".into(),
             other => format!("{other:?}").to_lowercase(),

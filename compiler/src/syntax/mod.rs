@@ -6,3 +6,4 @@ pub mod lexer;
 pub mod literal;
 pub mod parse;
 pub mod token;
+pub mod typenames;

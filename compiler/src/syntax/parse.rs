@@ -1,6 +1,7 @@
 //! Stage `parse`: preprocessed tokens to the AST (`--emit=ast`).
 //!
-//! * The token vector is the parser's external token stream (`(lo, token, hi)` triples).
+//! * The token vector is the parser's external token stream (`(lo, token, hi)` triples),
+//!   read through [`Classify`], which turns typedef names into `TypeName` tokens.
 //! * A cheap pre-pass rejects bracket nesting deeper than [`MAX_DEPTH`] before parsing, which
 //!   bounds brace initialisers and struct definitions; the grammar actions bound expressions
 //!   and statements.
@@ -11,6 +12,7 @@
 use super::actions::ParseFail;
 use super::ast::{MAX_DEPTH, TranslationUnit};
 use super::token::Token;
+use super::typenames::{Classify, TypeNames};
 use crate::diag::{Diagnostic, Diags, codes};
 use crate::pp::Tok;
 use crate::source::Span;
@@ -36,10 +38,9 @@ pub fn parse(toks: &[Tok], diags: &mut Diags) -> TranslationUnit {
         return TranslationUnit::default();
     }
     let mut errors: Vec<ErrorRecovery<u32, Token, ParseFail>> = vec![];
-    let input = toks
-        .iter()
-        .map(|t| Ok::<_, ParseFail>((t.span.lo, t.tok.clone(), t.span.hi)));
-    let result = grammar::TranslationUnitParser::new().parse(&mut errors, input);
+    let names = TypeNames::default();
+    let input = Classify::new(toks, &names);
+    let result = grammar::TranslationUnitParser::new().parse(&mut errors, &names, input);
     let end = toks.last().map(|t| t.span.end()).unwrap_or_default();
     // The file ending right after input the lexer or preprocessor rejected is not news.
     let bad_end = toks.last().is_some_and(|t| t.tok == Token::BadToken);
@@ -81,6 +82,7 @@ fn pretty_expected(e: &str) -> String {
     let inner = e.trim_matches('"');
     let words = [
         "identifier",
+        "type name",
         "integer constant",
         "floating constant",
         "character constant",
@@ -192,7 +194,7 @@ fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::pp::{PpOptions, preprocess};
     use crate::source::SourceMap;

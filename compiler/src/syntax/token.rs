@@ -142,6 +142,9 @@ pub enum Token {
     /// An identifier.
     #[regex(r"[A-Za-z_][A-Za-z0-9_]*", |lex| Rc::from(lex.slice()))]
     Ident(Rc<str>),
+    /// An identifier that is a typedef name where the parser reads it. Never produced by the
+    /// lexer or the preprocessor: `syntax/typenames.rs` turns `Ident`s into these.
+    TypeName(Rc<str>),
     /// A preprocessing number, not yet classified.
     #[regex(r"\.?[0-9]([0-9A-Za-z_.]|[eEpP][+-])*", |lex| Rc::from(lex.slice()))]
     Number(Rc<str>),
@@ -438,7 +441,7 @@ impl Token {
     /// The identifier spelling of an identifier or keyword (macro names may be keywords).
     pub fn ident_text(&self) -> Option<&str> {
         match self {
-            Token::Ident(s) => Some(s),
+            Token::Ident(s) | Token::TypeName(s) => Some(s),
             t if t.is_keyword() => t.fixed_text(),
             _ => None,
         }
@@ -447,7 +450,7 @@ impl Token {
     /// The token class name used by `--emit=tokens`.
     pub fn class(&self) -> &'static str {
         match self {
-            Token::Ident(_) => "ident",
+            Token::Ident(_) | Token::TypeName(_) => "ident",
             Token::Number(_) => "ppnumber",
             Token::IntLit(_) => "int",
             Token::FloatLit(_) => "float",
@@ -464,6 +467,7 @@ impl Token {
     pub fn describe(&self) -> String {
         match self {
             Token::Ident(s) => format!("identifier `{s}`"),
+            Token::TypeName(s) => format!("type name `{s}`"),
             Token::Number(s) => format!("number `{s}`"),
             Token::IntLit(i) => format!("integer constant `{}`", i.value),
             Token::FloatLit(_) => "floating constant".to_string(),

@@ -6,8 +6,6 @@ char ch;                        //~ ERROR E2001
 long l;                         //~ ERROR E2001
 short s;                        //~ ERROR E2001
 union U { int a; float b; } u;  //~ ERROR E2001
-enum E { A, B } e;              //~ ERROR E2001
-typedef int myint;              //~ ERROR E2002
 volatile int vol;               //~ ERROR E2002
 extern int ext;                 //~ ERROR E2002
 struct P { int x, y; };
