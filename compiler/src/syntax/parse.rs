@@ -46,14 +46,14 @@ pub fn parse(toks: &[Tok], diags: &mut Diags) -> TranslationUnit {
     let bad_end = toks.last().is_some_and(|t| t.tok == Token::BadToken);
     for e in errors {
         if !(bad_end && matches!(e.error, ParseError::UnrecognizedEof { .. })) {
-            report(e.error, end, diags);
+            report(e.error, end, toks, diags);
         }
     }
     match result {
         Ok(tu) => tu,
         Err(e) => {
             if !(bad_end && matches!(e, ParseError::UnrecognizedEof { .. })) {
-                report(e, end, diags);
+                report(e, end, toks, diags);
             }
             TranslationUnit::default()
         }
@@ -124,7 +124,44 @@ fn expected_list(expected: &[String]) -> Option<String> {
     }
 }
 
-fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
+/// `Name ident` where `Name` is an ordinary identifier: most likely a type name that is not
+/// declared (or whose typedef's scope ended).
+fn unknown_type_name(toks: &[Tok], lo: u32, tok: &Token) -> Option<std::rc::Rc<str>> {
+    if !matches!(tok, Token::Ident(_)) {
+        return None;
+    }
+    let i = toks.iter().position(|t| t.span.lo == lo)?;
+    let (prev, before) = (
+        toks.get(i.checked_sub(1)?)?,
+        i.checked_sub(2).map(|k| &toks[k].tok),
+    );
+    // `Name` must stand where a declaration's specifiers start (not after `int`, `.`, ...).
+    let starts_decl = matches!(
+        before,
+        None | Some(
+            Token::Semi
+                | Token::LBrace
+                | Token::RBrace
+                | Token::LParen
+                | Token::Comma
+                | Token::KwConst
+                | Token::KwStatic
+                | Token::KwRegister
+                | Token::KwAuto
+                | Token::KwExtern
+                | Token::KwInline
+                | Token::KwVolatile
+                | Token::KwRestrict
+                | Token::KwTypedef
+        )
+    );
+    match &prev.tok {
+        Token::Ident(n) if starts_decl => Some(n.clone()),
+        _ => None,
+    }
+}
+
+fn report(e: ParseError<u32, Token, ParseFail>, end: Span, toks: &[Tok], diags: &mut Diags) {
     match e {
         ParseError::UnrecognizedToken {
             token: (lo, tok, hi),
@@ -147,6 +184,10 @@ fn report(e: ParseError<u32, Token, ParseFail>, end: Span, diags: &mut Diags) {
             };
             let d = if tok == Token::Hash || tok == Token::HashHash {
                 d.with_note("`#` only starts a preprocessor directive at the beginning of a line")
+            } else if let Some(name) = unknown_type_name(toks, lo, &tok) {
+                d.with_help(format!(
+                    "`{name}` is not a type name here: is its `typedef` missing or out of scope?"
+                ))
             } else {
                 d
             };

@@ -13,8 +13,8 @@
 //!   an identifier, so the next identifier is classified after the name is known.
 //! * **Scopes** come from the tokens, because a reduction at `}` runs only after the parser
 //!   has pulled (and classified) the token after it. The stream knows the whole token vector,
-//!   so it opens a scope before the token after each `{` (except an enum body's, whose
-//!   enumerators belong to the enclosing scope), closes it before the token after the matching
+//!   so it opens a scope before the token after each `{` (except a struct, union or enum
+//!   body's: enumerators belong to the enclosing scope), closes it before the token after the matching
 //!   `}`, and gives a `for` statement a scope from after its `(` to the end of its body (found
 //!   by a token-level statement scan). Parameter names wait in `params` until the next token
 //!   is known: after `) {` they enter the body's scope (C puts parameters there), after `)`
@@ -139,7 +139,7 @@ impl<'a> Classify<'a> {
         let matching = match_brackets(toks);
         for (i, t) in toks.iter().enumerate() {
             match t.tok {
-                Token::LBrace if !enum_body(toks, i) => {
+                Token::LBrace if !tag_body(toks, i) => {
                     opens[i + 1] = true;
                     if let Some(j) = matching[i] {
                         closes[j + 1] += 1;
@@ -188,11 +188,13 @@ impl Iterator for Classify<'_> {
     }
 }
 
-/// `enum {` or `enum tag {`: the braces of an enumerator list open no scope.
-fn enum_body(toks: &[Tok], i: usize) -> bool {
+/// `enum {`, `struct tag {` and the like: a tag's body opens no scope (enumerators declared
+/// in it, even inside a struct, belong to the enclosing scope; members are not ordinary names).
+fn tag_body(toks: &[Tok], i: usize) -> bool {
     let at = |k: usize| i.checked_sub(k).map(|k| &toks[k].tok);
-    at(1) == Some(&Token::KwEnum)
-        || (matches!(at(1), Some(Token::Ident(_))) && at(2) == Some(&Token::KwEnum))
+    let tag_kw =
+        |t: Option<&Token>| matches!(t, Some(Token::KwEnum | Token::KwStruct | Token::KwUnion));
+    tag_kw(at(1)) || (matches!(at(1), Some(Token::Ident(_))) && tag_kw(at(2)))
 }
 
 /// For each opening bracket, the index of its closing one (if the brackets balance there).
@@ -348,6 +350,8 @@ mod tests {
             syntax_errors("void f(void) { { typedef float U; } U x; }"),
             1
         );
+        // Also when the enum is inside a struct.
+        ok("typedef int T; struct S { enum { T = 1 } k; }; int x = T * 2;");
     }
 
     #[test]
