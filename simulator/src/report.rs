@@ -61,7 +61,7 @@ impl CycleEstimate {
         let per_cycle = info.fetch_ports.min(tps).max(1) as u64;
         let n_tms = (tms_per_l2 as u64 * l2s as u64).max(1);
         let issue_bound = s.instructions.div_ceil(n_tms * per_cycle);
-        let mut per_unit = vec![0u64; Unit::COUNT];
+        let mut per_unit = [0u64; Unit::COUNT];
         for (i, n) in s.per_opcode.iter().enumerate() {
             per_unit[OPCODES[i].unit.index()] += n;
         }

@@ -84,7 +84,7 @@ pub struct Comparison {
 pub fn valid_id_buffer(image: &MemoryImage, words: &[u32]) -> Option<Vec<u32>> {
     let ids = metrics::id_buffer(words)?;
     let (start, n) = (image.triangles_start()?, image.num_triangles());
-    let ok = |id: u32| id == super::NO_HIT || (id >= start && (id - start) % 11 == 0 && (id - start) / 11 < n);
+    let ok = |id: u32| id == super::NO_HIT || (id >= start && (id - start).is_multiple_of(11) && (id - start) / 11 < n);
     ids.iter().all(|&id| ok(id)).then_some(ids)
 }
 
