@@ -96,4 +96,24 @@ static inline int GetNumSamples(void) { return loadi(0, TRAX_NUM_SAMPLES); }
 static inline int GetRayDepth(void) { return loadi(0, TRAX_RAY_DEPTH); }
 static inline float GetEpsilon(void) { return loadf(0, TRAX_EPSILON); }
 
+/* ---- printf (debug output) ----
+ * printf("pixel %d: t = %.3f\n", p, t) prints one line, `<Thread: N> ` and the text, on
+ * traxsim (simtrax's PRINTF instruction; N is the global thread index) and, through the
+ * definition below, on the host (N = 0, the host runs one thread). A newline is added if the
+ * text does not end in one. traxcc knows printf as a builtin (kernels have no `char` and no
+ * variadic functions, so it cannot be declared here):
+ *   - the format must be a string literal; it is checked at compile time: flags `-0+ `, a
+ *     width, a precision for %f only, conversions %d %i %u %x %X %c %f %% (E1032);
+ *   - one argument per conversion (E1033); int, unsigned, _Bool or enum for %d %i %u %x %X %c,
+ *     float for %f (E1034); floats are promoted to double, as in C;
+ *   - printf is a statement: it returns nothing on TRaX (use of its value is an error).
+ * See docs/kernel-language.md, "printf". */
+#ifndef __TRAXCC__
+/* Host: runtime/host/trax_printf.h defines it (included by the host runtimes). A host file
+ * that wants C's own printf includes <stdio.h> before this header and writes `#undef printf`
+ * after it. */
+int trax_host_printf(const char *format, ...);
+#define printf trax_host_printf
+#endif
+
 #endif /* TRAX_H */

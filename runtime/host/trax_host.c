@@ -12,10 +12,13 @@
  * atomic counters hand it every pixel), then the memory is written back in the same format, so
  * the framebuffer can be compared word for word with traxsim's `--dump-memory`. The flags make
  * gcc compute what traxcc computes: no fused multiply-add, float constants. */
-#include "trax.h"
+/* the C library first: trax.h maps printf to the kernel's version */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "trax.h"
+#undef printf /* this file prints with C's printf; kernels get trax.h's: */
+#include "host/trax_printf.h"
 
 static unsigned *gmem;
 static long gmem_words;

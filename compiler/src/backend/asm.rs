@@ -56,6 +56,9 @@ pub fn data_layout(data: &[DataObject]) -> (u32, Vec<u32>) {
 }
 
 fn data_stmts(d: &DataObject) -> Vec<Stmt> {
+    if d.string && d.init.last() == Some(&0) {
+        return vec![Stmt::Data(Data::Asciz(d.init[..d.init.len() - 1].to_vec()))];
+    }
     let mut bytes = d.init.clone();
     bytes.resize(d.size.max(1) as usize, 0);
     if bytes.iter().all(|b| *b == 0) {

@@ -10,6 +10,7 @@
 //!                   explicit stack slots (address-taken locals), aligned
 //!                   spill slots (4 bytes each)
 //!   sp ->           outgoing area for this function's calls (16-byte home area + stack args)
+//!                   and `printf` argument blocks (`abi::printf_block`), 8-aligned
 //! ```
 //! The frame size is a multiple of 8 (o32). A leaf function with nothing to save has no frame.
 
@@ -154,6 +155,8 @@ pub struct EmitCtx<'a> {
     pub slots: Vec<(u32, u32)>,
     /// Bytes of outgoing area the function's calls need (0 if it calls nothing).
     pub out_area: u32,
+    /// Bytes the `printf` argument blocks need at `0($sp)` (they share the outgoing area).
+    pub print_area: u32,
     /// Whether this is the kernel entry (returns to the preamble's HALT: nothing to preserve
     /// but `$ra`).
     pub is_entry: bool,
@@ -338,7 +341,7 @@ fn used_callee_saved(v: &VCode, out: &Output) -> Vec<Reg> {
 /// Emit one allocated function.
 pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
     // ---- frame ----
-    let out_area = if v.has_calls { cx.out_area.max(16) } else { 0 };
+    let out_area = if v.has_calls { cx.out_area.max(16) } else { 0 }.max(cx.print_area);
     let spill_base = out_area;
     let mut off = spill_base + 4 * out.num_spillslots as u32;
     let mut slot_off = vec![];

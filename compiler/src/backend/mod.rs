@@ -23,7 +23,7 @@ pub mod regs;
 pub mod sched;
 pub mod vcode;
 
-use crate::lower::{Module, NS_FUNCTION};
+use crate::lower::{Module, NS_BUILTIN, NS_FUNCTION};
 use crate::timing::Timings;
 use cranelift_codegen::ir::{ExternalName, Function, InstructionData};
 use latency::Latencies;
@@ -76,6 +76,24 @@ fn outgoing_area(f: &Function) -> u32 {
     area
 }
 
+/// Bytes of `printf` argument block `f`'s prints need (0 without prints).
+fn print_area(f: &Function) -> u32 {
+    let mut area = 0;
+    for b in f.layout.blocks() {
+        for i in f.layout.block_insts(b) {
+            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
+                && let ExternalName::User(r) = f.dfg.ext_funcs[func_ref].name
+                && f.params.user_named_funcs()[r].namespace == NS_BUILTIN
+            {
+                let sig = &f.dfg.signatures[f.dfg.ext_funcs[func_ref].signature];
+                let floats: Vec<bool> = sig.params.iter().map(|p| p.value_type == cranelift_codegen::ir::types::F32).collect();
+                area = area.max(abi::printf_block(&floats).1);
+            }
+        }
+    }
+    area
+}
+
 /// Compile every function of `m` (already optimised) and print the program.
 pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &mut Timings) -> Output {
     let (func_labels, data_labels) = labels(m);
@@ -110,6 +128,7 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
             data_labels: &data_labels,
             slots,
             out_area: outgoing_area(&fd.func),
+            print_area: print_area(&fd.func),
             is_entry: m.entry == Some(fi),
             label: func_labels[fi].clone(),
         };

@@ -130,11 +130,17 @@ codes! {
         "Enumerators are `int` constants (C99 6.7.2.2): an explicit value, or the previous enumerator plus one, must lie in -2147483648..2147483647.";
     E1031: "invalid enum",
         "`enum tag` names no enum defined so far (C has no forward declarations of enums: define the enumerators first), or an enum has no enumerators.";
+    E1032: "invalid `printf` format",
+        "The format of `printf` must be a string literal, and traxcc checks it at compile time. Supported: flags `-0+ `, a decimal width, a precision with `%f` only, and the conversions `%d %i %u %x %X %c %f %%`. Refused: `%s` (kernels have no `char`), length modifiers (`%ld`), `*` widths, the `#` flag, and conversions traxsim does not implement (`%e %g %p %n` ...).";
+    E1033: "wrong number of `printf` arguments",
+        "Every conversion of the format except `%%` consumes one argument, and every argument after the format needs a conversion. C leaves both mistakes undefined; traxcc rejects them.";
+    E1034: "`printf` argument does not match its conversion",
+        "`%d %i %u %x %X %c` take an `int`, `unsigned`, `_Bool` or enum value; `%f` takes a `float` (promoted to `double`, as C's variadic arguments are). A `float` for `%d` or an integer for `%f` prints garbage in C; traxcc rejects it. Convert the argument with a cast, or use the other conversion.";
     // ---- kernel restrictions ----
     E2001: "type not supported on TRaX",
         "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, enums, structs, arrays and pointers to local objects, and typedef names for them. `double`, `long`, `short`, `char`, unions and `_Complex` are rejected; use `float` and `int`.";
     E2002: "language feature not supported",
-        "Not part of the kernel language: `goto`, labels, string literals outside `#include`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, designated initialisers and compound literals, variable-length arrays (and typedefs of arrays without a size).";
+        "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, designated initialisers and compound literals, variable-length arrays (and typedefs of arrays without a size).";
     E2003: "missing or wrong entry point",
         "A kernel must define `void trax_main(void)`.";
     E2004: "intrinsic argument must be a constant",

@@ -181,6 +181,19 @@ impl FnLower<'_> {
                 self.b.inst_results(call).to_vec()
             }
             ExprKind::Intrinsic(i, args) => self.intrinsic(*i, args),
+            ExprKind::Printf(s, args) => {
+                // `call u3:0(format, args...)`: a call without results is a side effect, so the
+                // optimiser keeps it and its order with other calls and memory accesses. The
+                // back end builds the argument block and issues PRINTF.
+                let mut vals = vec![self.string_addr(*s)];
+                for a in args {
+                    vals.push(self.scalar(a));
+                }
+                let tys = vals.iter().map(|v| self.b.func.dfg.value_type(*v)).collect();
+                let r = self.printf_ref(tys);
+                self.b.ins().call(r, &vals);
+                vec![]
+            }
             ExprKind::Member(a, idx) => {
                 let v = self.value(a);
                 let Ty::Struct(id) = &a.ty else {

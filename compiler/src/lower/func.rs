@@ -61,6 +61,8 @@ pub(super) struct FnLower<'a> {
     entry: Option<Block>,
     index_of: &'a [u32],
     fn_refs: HashMap<Callee, ir::FuncRef>,
+    /// `printf` references by parameter types (one per distinct signature).
+    printf_refs: HashMap<Vec<ir::Type>, ir::FuncRef>,
     sigs: HashMap<Signature, ir::SigRef>,
     globals: HashMap<GlobalId, GlobalValue>,
     region: Option<AliasRegion>,
@@ -102,6 +104,7 @@ pub(super) fn lower_function(prog: &Program, f: &Func, index_of: &[u32]) -> Func
         entry: None,
         index_of,
         fn_refs: HashMap::new(),
+        printf_refs: HashMap::new(),
         sigs: HashMap::new(),
         globals: HashMap::new(),
         region: None,
@@ -288,6 +291,25 @@ impl FnLower<'_> {
                 )
             }
         };
+        let r = self.import(name, sig);
+        self.fn_refs.insert(c, r);
+        r
+    }
+
+    /// The builtin `printf` taking these parameters (the format's address first):
+    /// `u3:0` (see [`super::NS_BUILTIN`]).
+    pub fn printf_ref(&mut self, params: Vec<ir::Type>) -> ir::FuncRef {
+        if let Some(r) = self.printf_refs.get(&params) {
+            return *r;
+        }
+        let mut sig = Signature::new(CALL_CONV);
+        sig.params.extend(params.iter().map(|t| AbiParam::new(*t)));
+        let r = self.import(UserExternalName::new(super::NS_BUILTIN, super::BUILTIN_PRINTF), sig);
+        self.printf_refs.insert(params, r);
+        r
+    }
+
+    fn import(&mut self, name: UserExternalName, sig: Signature) -> ir::FuncRef {
         // One `sigN` per distinct signature keeps the printed IR short.
         let sig = match self.sigs.get(&sig) {
             Some(s) => *s,
@@ -298,14 +320,17 @@ impl FnLower<'_> {
             }
         };
         let name = self.b.func.declare_imported_user_function(name);
-        let r = self.b.import_function(ExtFuncData {
+        self.b.import_function(ExtFuncData {
             name: ExternalName::User(name),
             signature: sig,
             colocated: true,
             patchable: false,
-        });
-        self.fn_refs.insert(c, r);
-        r
+        })
+    }
+
+    /// The address of `printf` format `s` (a data object after the globals).
+    pub fn string_addr(&mut self, s: u32) -> Value {
+        self.global_addr(GlobalId(self.prog.globals.len() as u32 + s))
     }
 
     /// The address of a global object.

@@ -38,6 +38,12 @@ pub use trax_isa::intrinsics::GLOBAL_MEMORY_REGION;
 pub const NS_FUNCTION: u32 = 0;
 /// `UserExternalName` namespace of global objects (`symbol_value`).
 pub const NS_DATA: u32 = 2;
+/// `UserExternalName` namespace of compiler builtins that are not intrinsics.
+pub const NS_BUILTIN: u32 = 3;
+/// `u3:0`: `printf(format: i32, args: i32|f32 ...)`, no results. The format is the local
+/// address of a NUL-terminated string; `i32` arguments are printed by the integer
+/// conversions, `f32` ones by `%f` (as doubles).
+pub const BUILTIN_PRINTF: u32 = 0;
 
 /// A lowered function.
 pub struct FunctionDef {
@@ -64,6 +70,8 @@ pub struct DataObject {
     pub readonly: bool,
     /// Initial contents (`size` bytes, little-endian).
     pub init: Vec<u8>,
+    /// A `printf` format: `init` is text ending in its NUL (printed as `.asciz`).
+    pub string: bool,
 }
 
 /// The lowered program.
@@ -126,7 +134,16 @@ pub fn lower(prog: &Program) -> Module {
             align: prog.structs.align(&g.ty),
             readonly: g.konst,
             init: g.init.clone(),
+            string: false,
         })
+        .chain(prog.strings.iter().enumerate().map(|(i, s)| DataObject {
+            name: format!(".fmt{i}"),
+            size: s.len() as u32,
+            align: 1,
+            readonly: true,
+            init: s.clone(),
+            string: true,
+        }))
         .collect();
     let entry = prog.entry.and_then(|e| {
         let i = index_of.get(e.0 as usize).copied()?;

@@ -20,6 +20,12 @@ fn ctype(c: CType) -> Ty {
 
 impl Checker<'_> {
     pub(super) fn call(&mut self, f: &ast::Expr, args: &[ast::Expr], span: Span) -> Expr {
+        if let A::Ident(n) = &f.kind
+            && &**n == super::printf::PRINTF
+            && self.lookup(n).is_none()
+        {
+            return self.printf_call(args, span);
+        }
         let callee = match &f.kind {
             A::Ident(n) => match self.lookup(n) {
                 Some(Sym::Func(id)) => Ok(id),

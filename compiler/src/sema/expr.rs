@@ -211,8 +211,12 @@ impl Checker<'_> {
             A::Char(c) => value(ExprKind::Const(Const::Int(*c)), Ty::Int),
             A::Str(_) => {
                 self.push(
-                    Diagnostic::error(codes::E2002, span, "string literals are not supported")
-                        .with_note("print values with `trax_printi` and `trax_printf`"),
+                    Diagnostic::error(
+                        codes::E2002,
+                        span,
+                        "string literals are only supported as the format of `printf`",
+                    )
+                    .with_note("kernels have no `char` type; print with `printf(\"x = %d\\n\", x)`"),
                 );
                 Operand::Value(Expr::error(span))
             }

@@ -37,6 +37,9 @@ pub struct Program {
     pub funcs: Vec<Func>,
     /// `trax_main`.
     pub entry: Option<FuncId>,
+    /// The distinct `printf` formats, each with its terminating NUL (data objects after the
+    /// globals).
+    pub strings: Vec<Vec<u8>>,
 }
 
 /// A global object.
@@ -319,6 +322,9 @@ pub enum ExprKind {
     Call(FuncId, Vec<Expr>),
     /// Use an intrinsic (arguments already have its parameter types).
     Intrinsic(Intrinsic, Vec<Expr>),
+    /// `printf`: the format (index into `Program::strings`) and the promoted arguments
+    /// (`int`/`unsigned` for integer conversions, `float` for `%f`), in format order.
+    Printf(u32, Vec<Expr>),
     /// Member of a struct rvalue (by member index).
     Member(Box<Expr>, u32),
     /// An erroneous expression (only in programs with errors).
@@ -456,7 +462,9 @@ impl Expr {
                 f(*id);
                 args.iter().for_each(|a| a.calls(f));
             }
-            ExprKind::Intrinsic(_, args) => args.iter().for_each(|a| a.calls(f)),
+            ExprKind::Intrinsic(_, args) | ExprKind::Printf(_, args) => {
+                args.iter().for_each(|a| a.calls(f))
+            }
         }
     }
 }

@@ -245,6 +245,14 @@ impl P<'_> {
                     }
                 })
             }
+            ExprKind::Printf(s, args) => {
+                let text = self.prog.strings.get(*s as usize).map(|b| String::from_utf8_lossy(b).into_owned()).unwrap_or_default();
+                self.nest(&format!("printf #{s} {:?}: {t}", text.trim_end_matches('\0')), |q| {
+                    for a in args {
+                        q.expr(a);
+                    }
+                })
+            }
             ExprKind::Member(a, i) => {
                 let name = match &a.ty {
                     Ty::Struct(id) => self

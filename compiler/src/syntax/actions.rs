@@ -53,9 +53,10 @@ pub fn stmt(l: u32, r: u32, kind: StmtKind) -> Result<Stmt, PErr> {
     Ok(s)
 }
 
-/// Adjacent string literals concatenate.
+/// Adjacent string literals: kept as their raw parts, because escapes are decoded before
+/// concatenation (C's translation phases 5 and 6: `"\\x4" "1"` is two characters).
 pub fn strings(parts: Vec<std::rc::Rc<str>>) -> ExprKind {
-    ExprKind::Str(std::rc::Rc::from(parts.concat()))
+    ExprKind::Str(parts)
 }
 
 /// A `for` statement.

@@ -471,8 +471,9 @@ pub enum ExprKind {
     Float(f32),
     /// A character constant.
     Char(u32),
-    /// A string literal (rejected by sema).
-    Str(Rc<str>),
+    /// A string literal: the raw text of each adjacent literal, escapes not yet decoded
+    /// (sema accepts it only as the format of `printf`).
+    Str(Vec<Rc<str>>),
     /// A unary operator.
     Unary(UnOp, Box<Expr>),
     /// A binary operator.

@@ -247,7 +247,7 @@ impl P<'_> {
             ),
             ExprKind::Float(f) => self.line(&format!("float {f:?}"), e.span),
             ExprKind::Char(c) => self.line(&format!("char {c}"), e.span),
-            ExprKind::Str(s) => self.line(&format!("string {s:?}"), e.span),
+            ExprKind::Str(s) => self.line(&format!("string {:?}", s.concat()), e.span),
             ExprKind::Unary(op, a) => {
                 let name = match op {
                     UnOp::PostInc | UnOp::PostDec => format!("postfix {}", op.text()),

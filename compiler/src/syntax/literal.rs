@@ -279,9 +279,31 @@ pub fn escape(s: &str) -> Result<(u32, &str), &'static str> {
     Err("unknown escape sequence")
 }
 
+/// Decode the raw text between the quotes of one string literal into its bytes (escapes
+/// resolved, no NUL appended). Characters outside ASCII are kept as their UTF-8 bytes.
+pub fn string_bytes(raw: &str) -> Result<Vec<u8>, &'static str> {
+    let mut out = Vec::with_capacity(raw.len());
+    let mut rest = raw;
+    while let Some(i) = rest.find('\\') {
+        out.extend_from_slice(&rest.as_bytes()[..i]);
+        let (v, r) = escape(&rest[i + 1..])?;
+        out.push(v as u8);
+        rest = r;
+    }
+    out.extend_from_slice(rest.as_bytes());
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn strings() {
+        assert_eq!(string_bytes(r#"a\n\t\\\"\0\x41z"#), Ok(b"a\n\t\\\"\0Az".to_vec()));
+        assert_eq!(string_bytes("plain"), Ok(b"plain".to_vec()));
+        assert!(string_bytes(r"\q").is_err());
+    }
 
     fn i(v: u32, unsigned: bool) -> Result<Number, LitErrorKind> {
         Ok(Number::Int(IntLit { value: v, unsigned }))

@@ -3,9 +3,12 @@
  * argument as a decimal int, which is the INT field of traxsim's PRINT line, so the two runs
  * compare exactly (floats bit for bit). Global memory and global registers start at zero, as
  * in the test harness's simulator runs. */
-#include "trax.h"
+/* the C library first: trax.h maps printf to the kernel's version */
 #include <stdio.h>
 #include <string.h>
+#include "trax.h"
+#undef printf /* this file prints with C's printf; kernels get trax.h's: */
+#include "host/trax_printf.h"
 
 static unsigned gmem[1 << 16];
 static int gregs[8];

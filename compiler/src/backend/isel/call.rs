@@ -6,8 +6,8 @@ use super::Isel;
 use crate::backend::abi::{self, Loc};
 use crate::backend::inst::{Arg, Base, Imm, MInst};
 use crate::backend::regs;
-use crate::lower::NS_FUNCTION;
-use cranelift_codegen::ir::{ExternalName, Inst, InstructionData, Value};
+use crate::lower::{NS_BUILTIN, NS_FUNCTION};
+use cranelift_codegen::ir::{types, ExternalName, Inst, InstructionData, Value};
 use trax_isa::intrinsics::{self, Intrinsic};
 use trax_isa::opcode::Opcode;
 use trax_isa::regs::abi as r;
@@ -29,6 +29,9 @@ impl Isel<'_> {
         if u.namespace == intrinsics::CLIF_NAMESPACE {
             let Some(intr) = Intrinsic::from_index(u.index) else { self.ice(format!("unknown intrinsic {}", u.index)) };
             return self.select_intrinsic(intr, &args, &results);
+        }
+        if u.namespace == NS_BUILTIN {
+            return self.select_printf(&args);
         }
         if u.namespace != NS_FUNCTION {
             self.ice(format!("call into namespace {}", u.namespace));
@@ -64,6 +67,31 @@ impl Isel<'_> {
         for l in loads {
             self.emit(l);
         }
+    }
+
+    /// `printf(format, args...)`: the argument block at `0($sp)` (in the outgoing area, which
+    /// the frame sizes for it: [`abi::printf_block`]), then `PRINTF $sp`. Word 0 is the
+    /// format's address; integers take one word each from byte 12, floats are widened by
+    /// `FTOD` into an 8-aligned double (`$sp` is 8-aligned).
+    fn select_printf(&mut self, args: &[Value]) {
+        let floats: Vec<bool> = args.iter().map(|v| self.ty(*v) == types::F32).collect();
+        let (offs, _) = abi::printf_block(&floats);
+        let sw = |me: &mut Self, x: Arg, off: u32| {
+            me.op(Opcode::Sw, vec![x, Arg::Mem { off: Imm::Num(off as i32), base: Base::P(r::SP) }]);
+        };
+        for (v, off) in args.iter().zip(offs) {
+            if self.ty(*v) == types::F32 {
+                let f = self.reg(*v);
+                let (lo, hi) = (self.temp(), self.temp());
+                self.op(Opcode::Ftod, vec![Arg::Def(lo), Arg::Def(hi), Arg::Use(f)]);
+                sw(self, Arg::Use(lo), off);
+                sw(self, Arg::Use(hi), off + 4);
+            } else {
+                let x = self.use_arg(*v);
+                sw(self, x, off);
+            }
+        }
+        self.op(Opcode::Printf, vec![Arg::Phys(r::SP)]);
     }
 
     fn select_intrinsic(&mut self, intr: Intrinsic, args: &[Value], results: &[Value]) {
