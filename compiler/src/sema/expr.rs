@@ -346,6 +346,9 @@ impl Checker<'_> {
                         "`#include <stdbool.h>` (or \"trax.h\") for `bool`, `true` and `false`",
                     ),
                     "NULL" => d.with_help("`#include \"trax.h\"` for `NULL`, or write `0`"),
+                    super::printf::PRINTF => d.with_help(
+                        "`printf` is a builtin that can only be called: `printf(\"x = %d\\n\", x)`",
+                    ),
                     _ if Intrinsic::from_name(n).is_some() => {
                         d.with_help(format!("`{n}` is a TRaX intrinsic: `#include \"trax.h\"`"))
                     }

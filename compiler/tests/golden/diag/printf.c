@@ -28,5 +28,7 @@ void trax_main(void)
     printf(i);                           //~ ERROR E1032
     int n = printf("x");                 //~ ERROR E1003
     trax_printi("n");                    //~ ERROR E2002
+    int q = printf;                      //~ ERROR E1001
+    trax_printi(q);
     trax_printi(n);
 }
