@@ -158,6 +158,22 @@ fn every_opcode_is_covered() {
 }
 
 #[test]
+fn printf_prints_c_bytes_and_signed_zero_as_c_does() {
+    // `%c` of 200 is the single byte 200 (not the two UTF-8 bytes of U+00C8), and `%+f` of -0.0
+    // is "-0.000000" (the sign bit is the value's own), as glibc prints them; `% f` of the zero
+    // slot after it is " 0.000000"
+    let src = with_preamble(
+        "LOADIMM $8, FMT\nsw $8, -64($sp)\naddiu $8, $zero, 200\nsw $8, -52($sp)\n\
+         lui $9, 32768\nFTOD $10, $11, $9\nsw $10, -48($sp)\nsw $11, -44($sp)\n\
+         addiu $8, $sp, -64\nPRINTF $8\njr $ra\nnop\nFMT:\n.asciz \"c=%c|%+f|% f\"",
+    );
+    let run = run_asm(&src, vec![0; 4], MachineConfig::default());
+    run.result.as_ref().unwrap_or_else(|f| panic!("{}", f.render("t.s")));
+    // the output is read as UTF-8 with replacement: one lone byte 200 is one U+FFFD
+    assert_eq!(run.output, "<Thread: 0> c=\u{FFFD}|-0.000000| 0.000000\n");
+}
+
+#[test]
 fn print_and_printf_output() {
     let src = with_preamble(
         "addiu $8, $zero, -1\nPRINT $8\nlui $9, 16448\nPRINT $9\nPRINT $TAB\n\

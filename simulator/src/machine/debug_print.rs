@@ -108,7 +108,8 @@ pub fn printf<E: Env>(sh: &mut E, th: &Thread, a: u32) -> Result<(), FaultKind> 
             arg = arg.wrapping_add(4);
             Ok(v)
         };
-        let body = match conv {
+        // bytes, not text: `%c` of 200 is the one byte 200, as in C
+        let body: Vec<u8> = match conv {
             b'%' => {
                 out.push(b'%');
                 continue;
@@ -117,13 +118,13 @@ pub fn printf<E: Env>(sh: &mut E, th: &Thread, a: u32) -> Result<(), FaultKind> 
                 let v = take()? as i32;
                 let s = v.unsigned_abs().to_string();
                 let sign = if v < 0 { "-" } else if plus { "+" } else if space { " " } else { "" };
-                format!("{sign}{s}")
+                format!("{sign}{s}").into_bytes()
             }
-            b'u' => take()?.to_string(),
-            b'x' => format!("{:x}", take()?),
-            b'X' => format!("{:X}", take()?),
-            b'c' => (take()? as u8 as char).to_string(),
-            b's' => String::from_utf8_lossy(&local_cstr(th, take()?)?).into_owned(),
+            b'u' => take()?.to_string().into_bytes(),
+            b'x' => format!("{:x}", take()?).into_bytes(),
+            b'X' => format!("{:X}", take()?).into_bytes(),
+            b'c' => vec![take()? as u8],
+            b's' => local_cstr(th, take()?)?,
             b'f' | b'F' => {
                 arg = (arg + 7) & !7;
                 let lo = local_u32(th, arg)? as u64;
@@ -131,25 +132,28 @@ pub fn printf<E: Env>(sh: &mut E, th: &Thread, a: u32) -> Result<(), FaultKind> 
                 arg += 8;
                 let v = f64::from_bits(hi << 32 | lo);
                 let s = c_float(v, precision.unwrap_or(6));
-                if plus && v >= 0.0 { format!("+{s}") } else if space && v >= 0.0 { format!(" {s}") } else { s }
+                // -0.0 and negative NaNs carry their own sign, as with glibc
+                let positive = !v.is_sign_negative();
+                let sign = if plus && positive { "+" } else if space && positive { " " } else { "" };
+                format!("{sign}{s}").into_bytes()
             }
             other => {
                 // unknown conversion: print it as written, use no argument
-                format!("%{}", other as char)
+                vec![b'%', other]
             }
         };
         let pad = width.saturating_sub(body.len());
         if left {
-            out.extend_from_slice(body.as_bytes());
+            out.extend_from_slice(&body);
             out.extend(std::iter::repeat_n(b' ', pad));
         } else if zero && conv != b's' && conv != b'c' {
-            let (sign, digits) = if body.starts_with(['-', '+', ' ']) { body.split_at(1) } else { ("", body.as_str()) };
-            out.extend_from_slice(sign.as_bytes());
+            let (sign, digits) = if matches!(body.first(), Some(b'-' | b'+' | b' ')) { body.split_at(1) } else { (&[][..], &body[..]) };
+            out.extend_from_slice(sign);
             out.extend(std::iter::repeat_n(b'0', pad));
-            out.extend_from_slice(digits.as_bytes());
+            out.extend_from_slice(digits);
         } else {
             out.extend(std::iter::repeat_n(b' ', pad));
-            out.extend_from_slice(body.as_bytes());
+            out.extend_from_slice(&body);
         }
     }
     if out.last() != Some(&b'\n') {
