@@ -60,11 +60,17 @@ impl Stage {
     }
 }
 
-/// The runtime include directory this build of traxcc was compiled next to.
+/// The runtime include directory this build of traxcc was compiled next to, named relative to
+/// the working directory when it lies below it: `.file` lines, `.loc`-based profiles and
+/// diagnostics then read `runtime/trax.h` (as the committed kernels do) rather than an
+/// absolute path that depends on where the checkout is.
 pub fn default_runtime_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join("runtime")
+    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = crate_dir.parent().unwrap_or(crate_dir).join("runtime");
+    std::env::current_dir()
+        .ok()
+        .and_then(|cwd| dir.strip_prefix(cwd).ok().filter(|rel| !rel.as_os_str().is_empty()).map(Path::to_path_buf))
+        .unwrap_or(dir)
 }
 
 /// One compilation.

@@ -37,6 +37,18 @@ fn compiles_a_kernel_to_assembly_by_default() {
 }
 
 #[test]
+fn the_default_runtime_is_named_relative_to_the_working_directory() {
+    // from the checkout's root, `traxcc kernels/gradient.c` gives the committed assembly
+    // byte for byte: the runtime's `.file` lines read `runtime/trax.h`, not an absolute path
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let o = Command::new(env!("CARGO_BIN_EXE_traxcc")).current_dir(&root).args(["kernels/gradient.c", "-o", "-"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("\t.file\t2 \"runtime/trax.h\"\n"), "{}", stdout(&o));
+    let committed = std::fs::read_to_string(root.join("kernels/gradient.s")).unwrap();
+    assert!(stdout(&o) == committed, "traxcc kernels/gradient.c differs from kernels/gradient.s");
+}
+
+#[test]
 fn every_stage_prints() {
     for (stage, needle) in [
         ("tokens", "keyword void"),
