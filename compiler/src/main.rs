@@ -30,7 +30,7 @@ use traxcc::pp::{Define, PpOptions};
     about = "Compile a TRaX kernel (C99 subset) to TRaX assembly"
 )]
 struct Cli {
-    /// The kernel source file.
+    /// The kernel source file (`-` for standard input).
     input: Option<PathBuf>,
     /// Stages to print, comma-separated: tokens, ast, hir, clif, clif-opt, vcode, asm.
     #[arg(long, default_value = "asm", value_name = "STAGES")]
@@ -157,13 +157,28 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
     };
     let codegen = traxcc::codegen::CodegenOptions { opt, latencies, intermediate_text: false };
     let mut out = String::new();
+    // `-` reads the kernel from standard input (named `<stdin>` in diagnostics; its quoted
+    // includes are looked up from the working directory)
+    let stdin_text = if input.as_os_str() == "-" {
+        let mut t = String::new();
+        if let Err(e) = std::io::Read::read_to_string(&mut std::io::stdin(), &mut t) {
+            eprintln!("error[E0110]: cannot read standard input: {e}");
+            return ExitCode::from(1);
+        }
+        Some(t)
+    } else {
+        None
+    };
     let mut failed = false;
     let mut sessions = vec![];
     for (n, stage) in stages.iter().enumerate() {
         // Each stage runs in a fresh session so diagnostics are reported once per input.
         let mut s = Session::new(pp.clone());
         s.codegen = codegen.clone();
-        let main = s.load(&input);
+        let main = match &stdin_text {
+            Some(t) => s.add_source("<stdin>", t),
+            None => s.load(&input),
+        };
         let text = main.and_then(|f| s.emit(f, *stage));
         if stages.len() > 1 {
             out.push_str(&format!(";; ==== {} ====\n", stage.name()));

@@ -49,6 +49,28 @@ fn the_default_runtime_is_named_relative_to_the_working_directory() {
 }
 
 #[test]
+fn reads_the_kernel_from_standard_input() {
+    use std::io::Write;
+    let run = |src: &str| {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_traxcc"))
+            .args(["-", "--emit=hir"])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        child.stdin.take().unwrap().write_all(src.as_bytes()).unwrap();
+        child.wait_with_output().unwrap()
+    };
+    let o = run("int f(int x) { return x + 1; }\nvoid trax_main(void) { f(1); }\n");
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("f"), "{}", stdout(&o));
+    let bad = run("int f(void) { return y; }\n");
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(stderr(&bad).contains("<stdin>:1:"), "{}", stderr(&bad));
+}
+
+#[test]
 fn every_stage_prints() {
     for (stage, needle) in [
         ("tokens", "keyword void"),
