@@ -161,7 +161,7 @@ pub struct Args {
     /// width x height x samples x this).
     #[arg(long = "rays-per-pixel", default_value_t = 1)]
     pub rays_per_pixel: u32,
-    /// Write the statistics as JSON to FILE.
+    /// Write the statistics as JSON to FILE (with --compare: the comparison's figures).
     #[arg(long = "stats-json", value_name = "FILE")]
     pub stats_json: Option<PathBuf>,
     /// Write a per-instruction and per-source-line profile to FILE.

@@ -51,6 +51,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
         let c = crate::reference::compare::compare_files(&files[0], &files[1], ppd, args.flip_map.as_deref())?;
         print!("{c}");
+        if let Some(p) = &args.stats_json {
+            let text = serde_json::to_string_pretty(&c.to_json()).map_err(|e| e.to_string())? + "\n";
+            std::fs::write(p, text).map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
+        }
         return Ok(());
     }
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {

@@ -134,6 +134,33 @@ fn write_flip_map(path: &Path, c: &FileComparison) -> Result<(), String> {
     crate::output::write_image(path, &grey, w, h)
 }
 
+impl FileComparison {
+    /// The figures as JSON (`--compare ... --stats-json FILE`), for scripts.
+    pub fn to_json(&self) -> serde_json::Value {
+        let s = &self.stats;
+        serde_json::json!({
+            "width": self.size.0,
+            "height": self.size.1,
+            "rmse": s.rmse,
+            "rel_mse": s.rel_mse,
+            "rel_mse_trimmed": s.rel_mse_trimmed,
+            "max_abs": s.max_abs,
+            "threshold": s.threshold,
+            "differing_pixels": s.differing,
+            "differing_pct": s.differing_pct,
+            "non_finite": s.non_finite,
+            "flip": {
+                "ppd": self.ppd,
+                "mean": self.flip.mean(),
+                "median": self.flip.percentile(50.0),
+                "p95": self.flip.percentile(95.0),
+                "p99": self.flip.percentile(99.0),
+                "max": self.flip.max(),
+            },
+        })
+    }
+}
+
 impl fmt::Display for FileComparison {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let s = &self.stats;
