@@ -20,6 +20,9 @@ pub enum RunEnd {
     AllHalted,
     /// `--stop-cycle` was reached first; the listed threads (global index, PC) had not halted.
     StopCycle { cycle: u64, running: Vec<(u32, u32)> },
+    /// Ctrl-C stopped the run at `cycle` (instructions per thread in functional mode); the
+    /// listed threads (global index, PC) had not halted.
+    Interrupted { cycle: u64, running: Vec<(u32, u32)> },
 }
 
 /// Counts from a functional run.
@@ -84,6 +87,11 @@ pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, Function
         if running == 0 {
             break;
         }
+        if crate::interrupt::requested() {
+            let running = m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
+            let cycle = m.threads.iter().map(|t| t.executed).max().unwrap_or(0);
+            return Ok((RunEnd::Interrupted { cycle, running }, stats(m, per_opcode, per_pc)));
+        }
         if !progress {
             if stopped.iter().any(|&s| s) {
                 break; // the remaining threads wait for stopped ones
@@ -92,16 +100,20 @@ pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, Function
             return Err(m.fault(t, FaultKind::Deadlock));
         }
     }
+    let stats = stats(m, per_opcode, per_pc);
+    let running: Vec<(u32, u32)> =
+        m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
+    let end = if running.is_empty() { RunEnd::AllHalted } else { RunEnd::StopCycle { cycle: stop, running } };
+    Ok((end, stats))
+}
+
+fn stats(m: &Machine, per_opcode: Vec<u64>, per_pc: Vec<u64>) -> FunctionalStats {
     let per_thread: Vec<u64> = m.threads.iter().map(|t| t.executed).collect();
-    let stats = FunctionalStats {
+    FunctionalStats {
         instructions: per_thread.iter().sum(),
         max_thread_instructions: per_thread.iter().copied().max().unwrap_or(0),
         per_thread,
         per_opcode,
         per_pc,
-    };
-    let running: Vec<(u32, u32)> =
-        m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
-    let end = if running.is_empty() { RunEnd::AllHalted } else { RunEnd::StopCycle { cycle: stop, running } };
-    Ok((end, stats))
+    }
 }

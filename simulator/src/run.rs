@@ -150,8 +150,13 @@ pub fn run(args: &Args) -> Result<(), String> {
             (r.end, report, profile)
         }
     };
-    if let RunEnd::StopCycle { cycle, running } = &end {
-        eprintln!("warning: stopped at --stop-cycle {cycle} with {} thread(s) still running:", running.len());
+    let stopped = match &end {
+        RunEnd::AllHalted => None,
+        RunEnd::StopCycle { cycle, running } => Some((format!("stopped at --stop-cycle {cycle}"), running)),
+        RunEnd::Interrupted { cycle, running } => Some((format!("interrupted (Ctrl-C) at cycle {cycle}"), running)),
+    };
+    if let Some((what, running)) = stopped {
+        eprintln!("warning: {what} with {} thread(s) still running:", running.len());
         for (gid, pc) in running.iter().take(8) {
             let at = program.source_position(*pc as usize).map(|s| format!(" ({s})")).unwrap_or_default();
             eprintln!("  thread {gid} at pc {pc}: {}{at}", program.inst_text(*pc as usize).replace('\t', " "));

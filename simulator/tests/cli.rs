@@ -114,3 +114,52 @@ fn kernel_faults_stop_with_thread_pc_and_line() {
         "--> source: k.c:12:3",
     ]);
 }
+
+/// Ctrl-C (SIGINT) stops a run that would not end, with where each thread is, the partial
+/// outputs and exit code 130, in both models.
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_a_runaway_kernel_and_says_where_it_is() {
+    let d = scratch("interrupt");
+    let src = format!(
+        "{}main:\n\t.file\t1 \"spin.c\"\n\t.loc\t1 7 5\nL:\n\taddiu\t$8, $8, 1\n\tj\tL\n\tnop\n.TRaX_INIT:\n",
+        trax_isa::preamble::preamble()
+    );
+    std::fs::write(d.join("spin.s"), &src).unwrap();
+    for mode in [&[][..], &["--functional"][..]] {
+        // the handler is installed right after argument parsing; if a loaded host delays that
+        // past the signal, the process dies of SIGINT instead (no exit code) and we try later
+        let mut done = None;
+        for delay_ms in [400, 1500, 4000] {
+            let mut child = Command::new(env!("CARGO_BIN_EXE_traxsim"))
+                .args(["spin.s", "--no-scene", "--num-thread-procs", "2", "-o", "spin.png"])
+                .args(mode)
+                .current_dir(&d)
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .unwrap();
+            std::thread::sleep(std::time::Duration::from_millis(delay_ms));
+            let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+            assert!(kill.success());
+            let start = std::time::Instant::now();
+            while child.try_wait().unwrap().is_none() {
+                assert!(start.elapsed().as_secs() < 60, "traxsim did not stop after SIGINT");
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+            let o = child.wait_with_output().unwrap();
+            if o.status.code().is_some() {
+                done = Some(o);
+                break;
+            }
+        }
+        let o = done.expect("traxsim handled SIGINT in one of the tries");
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(130), "{mode:?}: {e}");
+        for needle in ["warning: interrupted (Ctrl-C) at cycle", "with 2 thread(s) still running", "thread 0 at pc", "(spin.c:7:5)"] {
+            assert!(e.contains(needle), "{mode:?}: missing {needle:?} in: {e}");
+        }
+        assert!(d.join("spin.png").exists(), "the partial image is written");
+        std::fs::remove_file(d.join("spin.png")).unwrap();
+    }
+}

@@ -332,7 +332,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     }
     let cycles = match &end {
         RunEnd::AllHalted => tms.iter().filter_map(|t| t.halt_cycle).max().unwrap_or(0) + 1,
-        RunEnd::StopCycle { cycle, .. } => *cycle,
+        RunEnd::StopCycle { cycle, .. } | RunEnd::Interrupted { cycle, .. } => *cycle,
     };
     Ok(TimingResult {
         end,
@@ -362,6 +362,7 @@ fn cycle_loop(
     let mut progress = Progress::new(opts.progress);
     let mut trace_out = std::io::BufWriter::new(std::io::stdout());
     let mut c: u64 = 0;
+    let mut turns = 0u32;
     loop {
         let trace_now = tracing && c >= trace_from && c <= trace_to;
         if hosts == 1 {
@@ -400,6 +401,19 @@ fn cycle_loop(
             let _ = trace_out.flush();
             progress.finish();
             return Ok(RunEnd::AllHalted);
+        }
+        // (counted in loop turns, not cycles: skipped cycles must not skip the check)
+        turns = turns.wrapping_add(1);
+        if turns & 0xFFFF == 0 && crate::interrupt::requested() {
+            let running = parts
+                .iter()
+                .flat_map(|p| p.threads.iter())
+                .filter(|t| t.status == ThreadStatus::Running)
+                .map(|t| (t.gid, t.pc))
+                .collect();
+            let _ = trace_out.flush();
+            progress.finish();
+            return Ok(RunEnd::Interrupted { cycle: c + 1, running });
         }
         if opts.stop_cycle.is_some_and(|s| c + 1 >= s) {
             let running = parts
