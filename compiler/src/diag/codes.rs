@@ -136,11 +136,17 @@ codes! {
         "Every conversion of the format except `%%` consumes one argument, and every argument after the format needs a conversion. C leaves both mistakes undefined; traxcc rejects them.";
     E1034: "`printf` argument does not match its conversion",
         "`%d %i %u %x %X %c` take an `int`, `unsigned`, `_Bool` or enum value; `%f` takes a `float` (promoted to `double`, as C's variadic arguments are). A `float` for `%d` or an integer for `%f` prints garbage in C; traxcc rejects it. Convert the argument with a cast, or use the other conversion.";
+    E1035: "invalid designator",
+        "A designator does not fit the object it designates into: `.name` inside the initialiser of an array or a scalar, `[index]` inside that of a struct or a scalar, or a designator going deeper than a scalar member (`.x.y` with `x` an `int`). Designators name a member of a struct (`.x =`, `.org.x =`) or an element of an array (`[2] =`).";
+    E1036: "array designator out of range",
+        "The index of an array designator (`[i] =`) must be an integer constant expression from 0 to the array's size minus one. For `T a[] = {...}` the largest index decides the size.";
+    E1037: "initializer overrides part of a whole-struct initializer",
+        "A member was initialised with an expression of struct type (`.org = v`), and a later designator initialises only part of it (`.org.x = 1`). C99 does not say whether the rest of `.org` keeps `v`'s values, and compilers differ, so traxcc refuses it. Designate each member, or initialise the struct once. Overriding a whole member, or a scalar, is fine: the later initialiser wins.";
     // ---- kernel restrictions ----
     E2001: "type not supported on TRaX",
         "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, enums, structs, arrays and pointers to local objects, and typedef names for them. `double`, `long`, `short`, `char`, unions and `_Complex` are rejected; use `float` and `int`.";
     E2002: "language feature not supported",
-        "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, designated initialisers and compound literals, variable-length arrays (and typedefs of arrays without a size).";
+        "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, compound literals, variable-length arrays (and typedefs of arrays without a size).";
     E2003: "missing or wrong entry point",
         "A kernel must define `void trax_main(void)`.";
     E2004: "intrinsic argument must be a constant",

@@ -1,13 +1,10 @@
-//! Initialisers: brace lists with C's brace elision flattened to `(byte offset, value)` pairs,
-//! sizes of `T a[] = {...}`, and the constant bytes of global initialisers.
-//!
-//! Brace elision (C99 6.7.8p20): inside a list, an expression that meets an aggregate member
-//! of a different type starts initialising that member's first scalar and goes on with the
-//! following expressions, so `struct { float v[3]; int n; } s = { 1, 2, 3, 4 };` fills
-//! `v[0..3]` and `n`.
+//! Initialisers: the initialiser of a local or a global, flattened to `(byte offset, value)`
+//! pairs (brace lists, designators and brace elision are in `init_list.rs`), sizes of
+//! `T a[] = {...}`, and the constant bytes of global initialisers.
 
 use super::Checker;
 use super::consteval;
+use super::init_list::Entries;
 use super::conv::AssignCtx;
 use super::hir::{Expr, Init};
 use super::types::Ty;
@@ -18,143 +15,10 @@ use crate::syntax::ast::{InitItem, Initializer};
 /// What [`Checker::flatten`] returns: the object's type, and the brace list or the expression.
 type Flat = (Ty, Option<Vec<(u32, Expr)>>, Option<Expr>);
 
-/// Expressions of one brace level, checked once each (brace elision may look at an item's
-/// type before deciding where it goes).
-struct Level<'i> {
-    items: &'i [InitItem],
-    checked: Vec<Option<Expr>>,
-    pos: usize,
-}
-
-impl<'i> Level<'i> {
-    fn new(items: &'i [InitItem]) -> Level<'i> {
-        Level {
-            items,
-            checked: vec![None; items.len()],
-            pos: 0,
-        }
-    }
-    fn done(&self) -> bool {
-        self.pos >= self.items.len()
-    }
-}
-
 impl Checker<'_> {
-    fn level_expr(&mut self, lv: &mut Level, i: usize) -> Option<Expr> {
-        if let Initializer::Expr(e) = &lv.items[i].init {
-            if lv.checked[i].is_none() {
-                lv.checked[i] = Some(self.rvalue(e));
-            }
-            return lv.checked[i].clone();
-        }
-        None
-    }
-
-    /// Fill an object of type `ty` at `base` from the current position of `lv`. Returns how
-    /// many array elements were filled when `ty` is an array (for `T a[]`).
-    fn fill(
-        &mut self,
-        ty: &Ty,
-        base: u32,
-        lv: &mut Level,
-        out: &mut Vec<(u32, Expr)>,
-        no_size: bool,
-    ) -> u32 {
-        match ty {
-            Ty::Array(elem, n) => {
-                let es = self.prog.structs.size(elem);
-                let mut i = 0;
-                while !lv.done() && (no_size || i < *n) {
-                    if es == 0 || i as u64 * es as u64 >= super::LOCAL_MEMORY_BYTES as u64 {
-                        break;
-                    }
-                    self.fill_member(elem, base + i * es, lv, out);
-                    i += 1;
-                }
-                i
-            }
-            Ty::Struct(id) => {
-                let fields = self.prog.structs.get(*id).fields.clone();
-                for f in &fields {
-                    if lv.done() {
-                        break;
-                    }
-                    self.fill_member(&f.ty, base + f.offset, lv, out);
-                }
-                0
-            }
-            _ => {
-                self.fill_member(ty, base, lv, out);
-                0
-            }
-        }
-    }
-
-    fn fill_member(&mut self, ty: &Ty, base: u32, lv: &mut Level, out: &mut Vec<(u32, Expr)>) {
-        let i = lv.pos;
-        let item = &lv.items[i];
-        if let Some(d) = item.designated {
-            self.err(codes::E2002, d, "designated initializers are not supported");
-            lv.pos += 1;
-            return;
-        }
-        match &item.init {
-            Initializer::List(sub, span) => {
-                lv.pos += 1;
-                if sub.is_empty() {
-                    self.push(
-                        Diagnostic::error(
-                            codes::E1021,
-                            *span,
-                            "empty initializer braces are not C99",
-                        )
-                        .with_help("write `{0}` to zero-initialise"),
-                    );
-                    return;
-                }
-                let mut inner = Level::new(sub);
-                if ty.is_scalar() {
-                    self.fill_member(ty, base, &mut inner, out);
-                } else {
-                    self.fill(ty, base, &mut inner, out, false);
-                }
-                if !inner.done() {
-                    self.excess(&inner);
-                }
-            }
-            Initializer::Expr(_) => {
-                let Some(v) = self.level_expr(lv, i) else {
-                    return;
-                };
-                if ty.is_scalar() || ty.is_error() {
-                    lv.pos += 1;
-                    let v = self.assign_convert(v, ty, AssignCtx::Init);
-                    out.push((base, v));
-                } else if matches!(ty, Ty::Struct(_)) && v.ty == *ty || v.ty.is_error() {
-                    lv.pos += 1;
-                    out.push((base, v));
-                } else {
-                    // Brace elision: the expression initialises the aggregate's first scalar.
-                    self.fill(ty, base, lv, out, false);
-                }
-            }
-        }
-    }
-
-    fn excess(&mut self, lv: &Level) {
-        let span = match &lv.items[lv.pos].init {
-            Initializer::Expr(e) => e.span,
-            Initializer::List(_, s) => *s,
-        };
-        self.push(
-            Diagnostic::error(codes::E1021, span, "excess elements in initializer")
-                .with_label("no object left to initialise"),
-        );
-    }
-
     /// Flatten an initialiser for an object of type `ty`; fixes the length of `T a[]`.
     /// Returns the (possibly completed) type and either the flattened list or the expression.
-    fn flatten(&mut self, ty: &Ty, no_size: bool, init: &Initializer, span: Span) -> Flat {
+    fn flatten(&mut self, ty: &Ty, no_size: bool, init: &Initializer) -> Flat {
         match init {
             Initializer::Expr(e) => {
                 if matches!(ty, Ty::Array(..)) {
@@ -170,36 +34,31 @@ impl Checker<'_> {
                 (ty.clone(), None, Some(v))
             }
             Initializer::List(items, lspan) => {
-                if items.is_empty() {
-                    self.push(
-                        Diagnostic::error(
-                            codes::E1021,
-                            *lspan,
-                            "empty initializer braces are not C99",
-                        )
-                        .with_help("write `{0}` to zero-initialise"),
-                    );
-                    return (ty.clone(), Some(vec![]), None);
-                }
-                let mut lv = Level::new(items);
-                let mut out = vec![];
-                let n = if ty.is_scalar() {
-                    self.fill_member(ty, 0, &mut lv, &mut out);
-                    0
-                } else {
-                    self.fill(ty, 0, &mut lv, &mut out, no_size)
-                };
-                if !lv.done() {
-                    self.excess(&lv);
-                }
-                let ty = match (ty, no_size) {
-                    (Ty::Array(e, _), true) => Ty::Array(e.clone(), n.max(1)),
-                    _ => ty.clone(),
-                };
-                let _ = span;
-                (ty, Some(out), None)
+                let (ty, list) = self.flatten_list(ty, no_size, items, *lspan);
+                (ty, Some(list), None)
             }
         }
+    }
+
+    /// Flatten a brace list for an object of type `ty` (also a compound literal's).
+    pub(super) fn flatten_list(
+        &mut self,
+        ty: &Ty,
+        no_size: bool,
+        items: &[InitItem],
+        lspan: Span,
+    ) -> (Ty, Vec<(u32, Expr)>) {
+        if items.is_empty() {
+            self.empty_braces(lspan);
+            return (ty.clone(), vec![]);
+        }
+        let mut out = Entries::default();
+        let n = self.brace_level(ty, 0, items, &mut out, no_size);
+        let ty = match (ty, no_size) {
+            (Ty::Array(e, _), true) => Ty::Array(e.clone(), n.max(1)),
+            _ => ty.clone(),
+        };
+        (ty, out.list)
     }
 
     /// The initialiser of a local.
@@ -217,7 +76,7 @@ impl Checker<'_> {
             }
             return (ty.clone(), None);
         };
-        let (ty, list, expr) = self.flatten(ty, no_size, init, span);
+        let (ty, list, expr) = self.flatten(ty, no_size, init);
         let init = match (list, expr) {
             (Some(l), _) => Some(Init::List(l)),
             (_, Some(e)) => Some(Init::Expr(e)),
@@ -242,7 +101,7 @@ impl Checker<'_> {
             return (ty.clone(), vec![0; self.prog.structs.size(ty) as usize]);
         };
         self.const_ctx += 1;
-        let (ty, list, expr) = self.flatten(ty, no_size, init, span);
+        let (ty, list, expr) = self.flatten(ty, no_size, init);
         self.const_ctx -= 1;
         let size = self.prog.structs.size(&ty);
         if size > super::LOCAL_MEMORY_BYTES {

@@ -22,6 +22,7 @@ pub mod func;
 pub mod hir;
 pub mod hir_print;
 pub mod init;
+pub mod init_list;
 pub mod ops;
 pub mod printf;
 pub mod stmt;

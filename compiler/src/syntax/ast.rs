@@ -256,10 +256,21 @@ pub enum Initializer {
 /// One element of a brace initialiser.
 #[derive(Clone, Debug)]
 pub struct InitItem {
-    /// `.x =` or `[3] =` designators (rejected by sema, parsed for a clear message).
+    /// The span of the designation (`.org.x =`, `[3] =`), if any.
     pub designated: Option<Span>,
+    /// Its designators, outermost first (empty without a designation).
+    pub designators: Vec<Designator>,
     /// The value.
     pub init: Initializer,
+}
+
+/// One designator of a designation (C99 6.7.8).
+#[derive(Clone, Debug)]
+pub enum Designator {
+    /// `.name`.
+    Member(Ident),
+    /// `[index]` (an integer constant expression), with the span of the brackets.
+    Index(Expr, Span),
 }
 
 /// A type name (casts and `sizeof`).

@@ -76,13 +76,23 @@ impl P<'_> {
             Initializer::Expr(e) => self.nest("init", e.span, |p| p.expr(e)),
             Initializer::List(items, span) => self.nest("init-list", *span, |p| {
                 for it in items {
-                    if let Some(d) = it.designated {
-                        p.line("designator", d);
-                    }
+                    p.designators(it);
                     p.init(&it.init);
                 }
             }),
         }
+    }
+
+    fn designators(&mut self, it: &InitItem) {
+        let Some(span) = it.designated else { return };
+        self.nest("designation", span, |p| {
+            for d in &it.designators {
+                match d {
+                    Designator::Member(m) => p.line(&format!("designator .{}", m.name), m.span),
+                    Designator::Index(e, s) => p.nest("designator []", *s, |p| p.expr(e)),
+                }
+            }
+        });
     }
 
     fn specs(&mut self, s: &DeclSpecs) {
@@ -302,6 +312,7 @@ impl P<'_> {
             ExprKind::CompoundLiteral(t, items) => self.nest("compound-literal", e.span, |p| {
                 p.type_name(t);
                 for it in items {
+                    p.designators(it);
                     p.init(&it.init);
                 }
             }),

@@ -9,7 +9,6 @@ union U { int a; float b; } u;  //~ ERROR E2001
 volatile int vol;               //~ ERROR E2002
 extern int ext;                 //~ ERROR E2002
 struct P { int x, y; };
-struct P pd = { .x = 1 };       //~ ERROR E2002
 int variadic(int n, ...);       //~ ERROR E2002
 
 void trax_main(void)
