@@ -32,8 +32,12 @@ fn body(asm: &str) -> String {
 }
 
 fn compile(path: &Path) -> String {
+    compile_with(path, vec![])
+}
+
+fn compile_with(path: &Path, defines: Vec<traxcc::pp::Define>) -> String {
     let src = std::fs::read_to_string(path).expect("input");
-    let mut s = Session::new(PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines: vec![] });
+    let mut s = Session::new(PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines });
     s.codegen.opt = level(&src);
     let main = s.load(path).expect("the input exists");
     let out = s.emit(main, Stage::Asm);
@@ -77,4 +81,21 @@ fn golden_assembly() {
         ));
     }
     assert!(failures.is_empty(), "{}\nre-bless with: BLESS=1 cargo test -p traxcc --test asm_golden", failures.join("\n"));
+}
+
+/// A helper returning a compound literal compiles exactly like one returning a named local
+/// (the literal's unnamed local is promoted to registers), and the loop touches no local memory.
+#[test]
+fn compound_literal_temporaries_are_free() {
+    let path = Path::new("tests/golden/asm/compound.c");
+    let strip = |asm: &str| -> Vec<String> {
+        asm.lines().filter(|l| !l.trim_start().starts_with(".loc")).map(str::to_string).collect()
+    };
+    let literal = compile(path);
+    let named = compile_with(path, vec![traxcc::pp::Define::Def("NAMED".into(), None)]);
+    assert_eq!(strip(&literal), strip(&named), "compound literal and named local differ");
+    for l in literal.lines() {
+        let op = l.split_whitespace().next().unwrap_or("");
+        assert!(!matches!(op, "lw" | "sw" | "lb" | "sb"), "local-memory access left: {l}");
+    }
 }

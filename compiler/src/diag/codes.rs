@@ -146,7 +146,7 @@ codes! {
     E2001: "type not supported on TRaX",
         "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, enums, structs, arrays and pointers to local objects, and typedef names for them. `double`, `long`, `short`, `char`, unions and `_Complex` are rejected; use `float` and `int`.";
     E2002: "language feature not supported",
-        "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, compound literals, variable-length arrays (and typedefs of arrays without a size).";
+        "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, compound literals outside functions, variable-length arrays (and typedefs of arrays without a size).";
     E2003: "missing or wrong entry point",
         "A kernel must define `void trax_main(void)`.";
     E2004: "intrinsic argument must be a constant",

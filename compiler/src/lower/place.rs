@@ -66,6 +66,15 @@ impl FnLower<'_> {
                     readonly,
                 }
             }
+            PlaceKind::Compound(id, init) => {
+                self.decl(*id, Some(init));
+                self.place(&Place {
+                    kind: PlaceKind::Local(*id),
+                    ty: p.ty.clone(),
+                    konst: false,
+                    span: p.span,
+                })
+            }
             PlaceKind::Deref(e) => {
                 let addr = self.scalar(e);
                 Loc::Mem {

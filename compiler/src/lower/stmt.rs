@@ -176,7 +176,8 @@ impl FnLower<'_> {
         self.enter(exit);
     }
 
-    fn decl(&mut self, id: crate::sema::hir::LocalId, init: Option<&Init>) {
+    /// Initialise a local (a declaration, or a compound literal each time it is evaluated).
+    pub(super) fn decl(&mut self, id: crate::sema::hir::LocalId, init: Option<&Init>) {
         let Some(init) = init else { return };
         let ty = self.f.locals[id.0 as usize].ty.clone();
         let place = Place {

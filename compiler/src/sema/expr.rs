@@ -288,13 +288,7 @@ impl Checker<'_> {
                     }
                 }
             }
-            A::CompoundLiteral(..) => {
-                self.push(
-                    Diagnostic::error(codes::E2002, span, "compound literals are not supported")
-                        .with_help("declare a local variable with an initializer"),
-                );
-                Operand::Value(Expr::error(span))
-            }
+            A::CompoundLiteral(t, items) => self.compound_literal(t, items, span),
             A::Error => Operand::Value(Expr::error(span)),
         }
     }

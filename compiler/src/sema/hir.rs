@@ -167,6 +167,9 @@ pub enum PlaceKind {
     Global(GlobalId),
     /// `*p`.
     Deref(Box<Expr>),
+    /// A compound literal `(T){ ... }` (C99 6.5.2.5): an unnamed local of the enclosing
+    /// block, initialised each time the place is evaluated, then that local.
+    Compound(LocalId, Box<Init>),
     /// `s.member` (by member index).
     Field(Box<Place>, u32),
     /// `a[i]` of an array-typed place (`i` is `int`).
@@ -354,7 +357,7 @@ impl Place {
     /// The local this place is (part of), if it is not reached through a pointer.
     pub fn root_local(&self) -> Option<LocalId> {
         match &self.kind {
-            PlaceKind::Local(l) => Some(*l),
+            PlaceKind::Local(l) | PlaceKind::Compound(l, _) => Some(*l),
             PlaceKind::Field(p, _) | PlaceKind::Index(p, _) => p.root_local(),
             PlaceKind::Global(_) | PlaceKind::Deref(_) => None,
         }
@@ -391,8 +394,7 @@ impl Stmt {
     pub fn calls(&self, f: &mut impl FnMut(FuncId)) {
         match self {
             Stmt::Expr(e) => e.calls(f),
-            Stmt::Decl(_, Some(Init::Expr(e))) => e.calls(f),
-            Stmt::Decl(_, Some(Init::List(items))) => items.iter().for_each(|(_, e)| e.calls(f)),
+            Stmt::Decl(_, Some(init)) => init.calls(f),
             Stmt::Decl(_, None)
             | Stmt::Break
             | Stmt::Continue
@@ -421,11 +423,21 @@ impl Stmt {
     }
 }
 
+impl Init {
+    fn calls(&self, f: &mut impl FnMut(FuncId)) {
+        match self {
+            Init::Expr(e) => e.calls(f),
+            Init::List(items) => items.iter().for_each(|(_, e)| e.calls(f)),
+        }
+    }
+}
+
 impl Place {
     fn calls(&self, f: &mut impl FnMut(FuncId)) {
         match &self.kind {
             PlaceKind::Local(_) | PlaceKind::Global(_) => {}
             PlaceKind::Deref(e) => e.calls(f),
+            PlaceKind::Compound(_, init) => init.calls(f),
             PlaceKind::Field(p, _) => p.calls(f),
             PlaceKind::Index(p, i) => {
                 p.calls(f);

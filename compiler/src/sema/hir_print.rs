@@ -41,14 +41,10 @@ impl P<'_> {
             Stmt::Expr(e) => self.nest("expr", |p| p.expr(e)),
             Stmt::Decl(id, init) => {
                 let head = format!("decl {}", self.local_name(*id));
-                self.nest(&head, |p| match init {
-                    None => {}
-                    Some(Init::Expr(e)) => p.expr(e),
-                    Some(Init::List(items)) => p.nest("init-list (rest zero)", |p| {
-                        for (off, e) in items {
-                            p.nest(&format!("at +{off}"), |p| p.expr(e));
-                        }
-                    }),
+                self.nest(&head, |p| {
+                    if let Some(init) = init {
+                        p.init(init);
+                    }
                 });
             }
             Stmt::Block(items) => self.nest("block", |p| {
@@ -121,6 +117,17 @@ impl P<'_> {
         }
     }
 
+    fn init(&mut self, init: &Init) {
+        match init {
+            Init::Expr(e) => self.expr(e),
+            Init::List(items) => self.nest("init-list (rest zero)", |p| {
+                for (off, e) in items {
+                    p.nest(&format!("at +{off}"), |p| p.expr(e));
+                }
+            }),
+        }
+    }
+
     fn place(&mut self, pl: &Place) {
         let k = if pl.konst { " const" } else { "" };
         let t = self.ty(&pl.ty);
@@ -134,6 +141,10 @@ impl P<'_> {
                 self.line(&format!("global @{n}: {t}{k}"));
             }
             PlaceKind::Deref(e) => self.nest(&format!("deref: {t}{k}"), |p| p.expr(e)),
+            PlaceKind::Compound(id, init) => {
+                let n = self.local_name(*id);
+                self.nest(&format!("compound literal {n}: {t}{k}"), |p| p.init(init));
+            }
             PlaceKind::Field(b, i) => {
                 let name = match &b.ty {
                     Ty::Struct(id) => self

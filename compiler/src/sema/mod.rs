@@ -13,6 +13,7 @@
 
 pub mod access;
 pub mod consteval;
+pub mod compound;
 pub mod conv;
 pub mod decl;
 pub mod enums;

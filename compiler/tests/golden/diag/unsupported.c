@@ -9,6 +9,7 @@ union U { int a; float b; } u;  //~ ERROR E2001
 volatile int vol;               //~ ERROR E2002
 extern int ext;                 //~ ERROR E2002
 struct P { int x, y; };
+struct P pc = (struct P){ 1, 2 }; //~ ERROR E2002
 int variadic(int n, ...);       //~ ERROR E2002
 
 void trax_main(void)
@@ -17,7 +18,7 @@ void trax_main(void)
     goto out;                   //~ ERROR E2002
 out:                            //~ ERROR E2002
     x = sizeof("str");          //~ ERROR E2002
-    struct P p = (struct P){ 1, 2 }; //~ ERROR E2002
+    struct P p = { 1, 2 };
     int y = trax_main;          //~ ERROR E2002
     trax_printi(x + p.x + y);
 }
