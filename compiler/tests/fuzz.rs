@@ -3,8 +3,9 @@
 //! lexer, parser, sema and, for mutants that still check, lowering and the CLIF verifier. The
 //! property is "no panic": every outcome must be a result or diagnostics.
 //!
-//! `TRAXCC_FUZZ_ITERS=N` changes the number of mutants (default 3000) and `TRAXCC_FUZZ_SEED`
-//! the seed. A failing mutant is written to `target/fuzz-failures/` and named in the panic.
+//! `TRAXCC_FUZZ_ITERS=N` changes the number of mutants (default 3000), `TRAXCC_FUZZ_SEED`
+//! the seed, and `TRAXCC_FUZZ_BACKEND=1` sends every mutant that lowered through the back half
+//! as well (a campaign for release builds; too slow for the default debug run). A failing mutant is written to `target/fuzz-failures/` and named in the panic.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -260,6 +261,7 @@ fn mutated_kernels_never_panic() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(SEED);
+    let backend = std::env::var("TRAXCC_FUZZ_BACKEND").is_ok_and(|v| v == "1");
     let corpus = corpus();
     let mut rng = Rng(seed | 1);
     let mut failures = vec![];
@@ -276,6 +278,11 @@ fn mutated_kernels_never_panic() {
             });
             let f = s.add_source("tests/golden/fuzz.c", &text).expect("fits");
             let ok = s.clif(f).is_some() && !s.failed();
+            // TRAXCC_FUZZ_BACKEND=1: the back half too (optimisation, isel, regalloc2 with
+            // its checker, assembly) for every mutant that lowered
+            if ok && backend {
+                let _ = s.backend(f);
+            }
             // Rendering must not panic either.
             let _ = traxcc::diag::render::to_string(
                 &s.diags,
