@@ -58,9 +58,16 @@ fn run_traxsim(asm: &str, words: Vec<u32>, tms: u32, tps: u32) -> Vec<u32> {
     m.shared.gmem
 }
 
+/// Serialises the native builds: tests run in parallel and two of them may need the same
+/// kernel's executable (one must not run it while the other's gcc is still writing it).
+static NATIVE_BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
+/// Numbers each native run's memory files, so parallel runs of one kernel do not share them.
+static NATIVE_RUN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
     let dir = scratch();
     let exe = dir.join(format!("{kernel}-native"));
+    let guard = NATIVE_BUILD.lock().unwrap_or_else(|p| p.into_inner());
     if !exe.exists() {
         let out = Command::new("gcc")
             .args(["-std=c99", "-O1", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w", "-I"])
@@ -73,7 +80,9 @@ fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
             .expect("gcc must be installed for the kernel tests");
         assert!(out.status.success(), "gcc: {}", String::from_utf8_lossy(&out.stderr));
     }
-    let (inp, outp) = (dir.join(format!("{kernel}.in.mem")), dir.join(format!("{kernel}.out.mem")));
+    drop(guard);
+    let run = NATIVE_RUN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let (inp, outp) = (dir.join(format!("{kernel}-{run}.in.mem")), dir.join(format!("{kernel}-{run}.out.mem")));
     traxsim::run::write_words(&inp, words).unwrap();
     let st = Command::new(&exe).arg(&inp).arg(&outp).status().unwrap();
     assert!(st.success(), "{kernel} native run failed");
