@@ -210,7 +210,19 @@ fn pos(sm: &SourceMap, span: Span, main: FileId) -> String {
 pub fn print_tokens(toks: &[Tok], sm: &SourceMap, main: FileId) -> String {
     let mut out = String::new();
     for t in toks {
-        let text = sm.text(sm.spelling(t.span));
+        // Identifiers and strings show themselves: one made by `##`, `#` or `__FILE__` is
+        // not spelled like that anywhere in the source.
+        let quoted;
+        let text = match &t.tok {
+            crate::syntax::token::Token::Ident(s) => &**s,
+            crate::syntax::token::Token::Str(s) => {
+                quoted = format!("\"{s}\"");
+                quoted.as_str()
+            }
+            tok => tok
+                .fixed_text()
+                .unwrap_or_else(|| sm.text(sm.spelling(t.span))),
+        };
         let via = match sm.expansion_of(t.span) {
             Some(e) => format!(" (from macro {})", sm.expansion(e).name),
             None => String::new(),

@@ -57,9 +57,13 @@ codes! {
     E0108: "invalid #if expression",
         "The controlling expression of `#if`/`#elif` is not an integer constant expression after macro expansion.";
     E0109: "unsupported preprocessor feature",
-        "Stringizing (`#`), token pasting (`##`), variadic macros and `#line` are not supported.";
+        "`#line` is not supported.";
     E0110: "cannot read source file",
         "The input or an included file cannot be read, or is larger than 16 MiB.";
+    E0111: "misused macro operator",
+        "In a function-like macro's replacement list `#` must be followed by a parameter name (`#define STR(x) #x`); `##` needs a token on both sides, so it cannot begin or end a replacement list; `__VA_ARGS__` may only appear in a macro declared with `...` (`#define LOG(...) printf(__VA_ARGS__)`) and cannot be a parameter name (C99 6.10.3).";
+    E0112: "invalid token pasting",
+        "`##` joins the spellings of the tokens on its two sides, and the result must be one preprocessing token (C99 6.10.3.3): `x ## 1` gives `x1` and `- ## >` gives `->`, but `+ ## -`, `) ## (` or two string literals do not. To put two tokens side by side, leave out the `##`.";
     // ---- syntax ----
     E0201: "syntax error",
         "The parser found a token that cannot continue the program here. It skips to the next `;` or `}` and goes on, so later errors are reported too.";

@@ -11,7 +11,7 @@
 //! * Limits: argument pre-expansion recursion [`MAX_EXPANSION_DEPTH`], total tokens produced by
 //!   expansion [`MAX_EXPANDED_TOKENS`]. Exceeding either reports E0106 once and stops expanding.
 
-use super::{Macro, Preprocessor};
+use super::Preprocessor;
 use crate::diag::{Diagnostic, codes};
 use crate::source::{Expansion, Span};
 use crate::syntax::token::Token;
@@ -32,6 +32,8 @@ pub struct ETok {
     pub span: Span,
     /// Names that must not be expanded from this token.
     pub hide: Rc<Vec<Rc<str>>>,
+    /// Preceded by whitespace (or a line break), for `#`.
+    pub space: bool,
 }
 
 impl ETok {
@@ -40,11 +42,23 @@ impl ETok {
             tok,
             span,
             hide: Rc::new(vec![]),
+            space: false,
+        }
+    }
+
+    pub(super) fn spaced(tok: Token, span: Span, space: bool) -> ETok {
+        ETok {
+            space,
+            ..ETok::plain(tok, span)
         }
     }
 }
 
-fn with_hidden(hide: &Rc<Vec<Rc<str>>>, extra: &[Rc<str>]) -> Rc<Vec<Rc<str>>> {
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}
+
+pub(super) fn with_hidden(hide: &Rc<Vec<Rc<str>>>, extra: &[Rc<str>]) -> Rc<Vec<Rc<str>>> {
     if extra.iter().all(|n| hide.contains(n)) {
         return hide.clone();
     }
@@ -85,6 +99,10 @@ impl Preprocessor<'_> {
                 out.push(t);
                 continue;
             }
+            if let Some(b) = self.builtin(&name, &t) {
+                out.push(b);
+                continue;
+            }
             let Some(m) = self.macros.get(&name).cloned() else {
                 out.push(t);
                 continue;
@@ -97,7 +115,7 @@ impl Preprocessor<'_> {
                         def: m.name_span,
                     });
                     let hide = with_hidden(&t.hide, std::slice::from_ref(&name));
-                    let repl = self.replacement(&m, e, &hide, &[]);
+                    let repl = self.replacement(&m, e, &hide, &[], &[]);
                     for r in repl.into_iter().rev() {
                         input.push_front(r);
                     }
@@ -107,7 +125,9 @@ impl Preprocessor<'_> {
                         out.push(t);
                         continue;
                     }
-                    let Some((args, rparen)) = self.collect_args(&t, &mut input) else {
+                    // A variadic macro's last argument takes the remaining commas.
+                    let split = if m.variadic { params.len() } else { usize::MAX };
+                    let Some((args, rparen)) = self.collect_args(&t, &mut input, split) else {
                         // Reported; a bad token keeps the parser from reporting it again.
                         out.push(ETok::plain(Token::BadToken, t.span));
                         continue;
@@ -119,16 +139,23 @@ impl Preprocessor<'_> {
                     };
                     if args.len() != params.len() {
                         let call = Span::new(t.span.lo, rparen.hi);
+                        let n = params.len() - m.variadic as usize;
+                        let takes = if m.variadic {
+                            format!(
+                                "takes {n} argument{} and `...`, so at least {},",
+                                plural(n),
+                                n + 1
+                            )
+                        } else {
+                            format!("takes {n} argument{}", plural(n))
+                        };
+                        let given = args.len();
+                        let were = if given == 1 { "was" } else { "were" };
                         self.diags.push(
                             Diagnostic::error(
                                 codes::E0105,
                                 call,
-                                format!(
-                                    "macro `{name}` takes {} argument{} but {} were given",
-                                    params.len(),
-                                    if params.len() == 1 { "" } else { "s" },
-                                    args.len()
-                                ),
+                                format!("macro `{name}` {takes} but {given} {were} given"),
                             )
                             .with_secondary(m.name_span, "macro defined here"),
                         );
@@ -136,8 +163,8 @@ impl Preprocessor<'_> {
                         continue;
                     }
                     let expanded: Vec<Vec<ETok>> = args
-                        .into_iter()
-                        .map(|a| self.expand(a, depth + 1))
+                        .iter()
+                        .map(|a| self.expand(a.clone(), depth + 1))
                         .collect();
                     let call = Span::new(t.span.lo, rparen.hi);
                     let e = self.sm.add_expansion(Expansion {
@@ -146,59 +173,12 @@ impl Preprocessor<'_> {
                         def: m.name_span,
                     });
                     let hide = with_hidden(&t.hide, std::slice::from_ref(&name));
-                    let repl = self.replacement(&m, e, &hide, &expanded);
+                    let repl = self.replacement(&m, e, &hide, &args, &expanded);
                     for r in repl.into_iter().rev() {
                         input.push_front(r);
                     }
                 }
             }
-        }
-        out
-    }
-
-    /// The replacement list of `m` for expansion `e`, with parameters substituted.
-    fn replacement(
-        &mut self,
-        m: &Macro,
-        e: crate::source::ExpId,
-        hide: &Rc<Vec<Rc<str>>>,
-        args: &[Vec<ETok>],
-    ) -> Vec<ETok> {
-        let mut out = Vec::with_capacity(m.body.len());
-        for b in &m.body {
-            if let (Some(params), Some(id)) = (&m.params, b.tok.ident_text())
-                && let Some(i) = params.iter().position(|p| &**p == id)
-            {
-                for a in &args[i] {
-                    out.push(ETok {
-                        tok: a.tok.clone(),
-                        span: a.span,
-                        hide: with_hidden(&a.hide, hide),
-                    });
-                }
-                continue;
-            }
-            let span = match self.sm.add_virtual(b.span, e) {
-                Some(s) => s,
-                None => {
-                    self.limit_error(b.span, "too many macro-expanded tokens".to_string());
-                    return out;
-                }
-            };
-            out.push(ETok {
-                tok: b.tok.clone(),
-                span,
-                hide: hide.clone(),
-            });
-        }
-        self.expanded_tokens += out.len();
-        if self.expanded_tokens > MAX_EXPANDED_TOKENS {
-            let call = self.sm.expansion_chain(e).0;
-            self.limit_error(
-                call,
-                format!("macro expansion produced more than {MAX_EXPANDED_TOKENS} tokens"),
-            );
-            out.clear();
         }
         out
     }
@@ -209,6 +189,7 @@ impl Preprocessor<'_> {
         &mut self,
         name: &ETok,
         input: &mut VecDeque<ETok>,
+        split: usize,
     ) -> Option<(Vec<Vec<ETok>>, Span)> {
         let open = input.pop_front()?; // the `(`
         let mut args = vec![vec![]];
@@ -218,7 +199,7 @@ impl Preprocessor<'_> {
                 Token::LParen => level += 1,
                 Token::RParen if level == 0 => return Some((args, t.span)),
                 Token::RParen => level -= 1,
-                Token::Comma if level == 0 => {
+                Token::Comma if level == 0 && args.len() < split => {
                     args.push(vec![]);
                     continue;
                 }

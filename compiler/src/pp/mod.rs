@@ -5,8 +5,9 @@
 //!
 //! * Directives: `#include "..."`/`<...>` (search: the including file's directory for `"..."`,
 //!   then every `-I` directory, then the runtime directory), `#define` (object-like and
-//!   function-like), `#undef`, `#if #ifdef #ifndef #elif #else #endif` with `defined`,
+//!   function-like, variadic, with `#` and `##`: [`subst`]), `#undef`, `#if #ifdef #ifndef #elif #else #endif` with `defined`,
 //!   `#pragma once`, `#error`, `#warning`, and the null directive.
+//! * Built in: `__LINE__` and `__FILE__` (at the outermost invocation's call site).
 //! * Predefined: `__TRAXCC__` and `TRAX` (both 1), `__STDC__`, `__STDC_VERSION__`, then the
 //!   command line's `-D`/`-U` in order; they live in a pseudo-file `<command line>` so their
 //!   tokens have real positions like any other.
@@ -17,6 +18,7 @@
 
 pub mod cond_expr;
 pub mod expand;
+pub mod subst;
 
 use crate::diag::{Diagnostic, Diags, codes};
 use crate::source::{FileId, SourceMap, Span};
@@ -69,6 +71,8 @@ pub struct Macro {
     pub name_span: Span,
     /// Parameter names for a function-like macro.
     pub params: Option<Vec<Rc<str>>>,
+    /// The last parameter is `...` (named `__VA_ARGS__` in `params`).
+    pub variadic: bool,
     /// Replacement list.
     pub body: Vec<PpTok>,
 }
@@ -229,7 +233,10 @@ impl Preprocessor<'_> {
             let active = conds.last().is_none_or(|c| c.active);
             if !is_directive {
                 if active {
-                    pending.extend(line.into_iter().map(|t| ETok::plain(t.tok, t.span)));
+                    pending.extend(
+                        line.into_iter()
+                            .map(|t| ETok::spaced(t.tok, t.span, t.space || t.bol)),
+                    );
                 }
                 continue;
             }
@@ -469,6 +476,7 @@ impl Preprocessor<'_> {
         }
         let mut rest = &args[1..];
         let mut params = None;
+        let mut variadic = false;
         if let Some(open) = rest.first()
             && open.tok == Token::LParen
             && !open.space
@@ -483,15 +491,23 @@ impl Preprocessor<'_> {
                         break;
                     }
                     (Token::Ellipsis, _) => {
-                        self.diags.push(Diagnostic::error(
-                            codes::E0109,
-                            rest[i].span,
-                            "variadic macros are not supported",
-                        ));
-                        return;
+                        // `...` must be the last parameter (C99 6.10.3p1 syntax).
+                        if rest.get(i + 1).map(|t| &t.tok) == Some(&Token::RParen) {
+                            ps.push(Rc::from(subst::VA_ARGS));
+                            variadic = true;
+                            i += 1;
+                            ok = true;
+                        }
+                        break;
                     }
                     (t, _) if t.ident_text().is_some() => {
                         let p: Rc<str> = Rc::from(t.ident_text().unwrap_or(""));
+                        if &*p == subst::VA_ARGS {
+                            return self.malformed(
+                                rest[i].span,
+                                "`__VA_ARGS__` cannot be a parameter name; write `...`",
+                            );
+                        }
                         if ps.contains(&p) {
                             return self.malformed(
                                 rest[i].span,
@@ -522,20 +538,8 @@ impl Preprocessor<'_> {
             params = Some(ps);
             rest = &rest[i + 1..];
         }
-        if let Some(t) = rest
-            .iter()
-            .find(|t| matches!(t.tok, Token::Hash | Token::HashHash))
-        {
-            let what = if t.tok == Token::Hash {
-                "stringizing (`#`)"
-            } else {
-                "token pasting (`##`)"
-            };
-            self.diags.push(Diagnostic::error(
-                codes::E0109,
-                t.span,
-                format!("{what} in macros is not supported"),
-            ));
+        if let Some(d) = subst::check_body(rest, params.as_deref(), variadic) {
+            self.diags.push(d);
             return;
         }
         let mut body = rest.to_vec();
@@ -545,10 +549,12 @@ impl Preprocessor<'_> {
         let m = Macro {
             name_span: name_tok.span,
             params,
+            variadic,
             body,
         };
         if let Some(old) = self.macros.get(&name) {
             let same = old.params == m.params
+                && old.variadic == m.variadic
                 && old.body.len() == m.body.len()
                 && old
                     .body

@@ -4,8 +4,8 @@
 #define                         //~ ERROR E0102
 #define F(x) (x + 1)
 #define F(x) (x + 2)            //~ WARNING W0006
-#define CAT(a, b) a ## b        //~ ERROR E0109
-#define VAR(...) __VA_ARGS__    //~ ERROR E0109
+#define STR(a) #b               //~ ERROR E0111
+#define VAR(x) __VA_ARGS__      //~ ERROR E0111
 #pragma pack(1)                 //~ WARNING W0005
 #warning this kernel is old     //~ WARNING W0007
 #if 1 +                         //~ ERROR E0108
