@@ -408,7 +408,7 @@ impl Preprocessor<'_> {
         if kind != "if" {
             return match args {
                 [n] if n.tok.ident_text().is_some() => {
-                    let def = self.macros.contains_key(n.tok.ident_text().unwrap_or(""));
+                    let def = self.is_defined(n.tok.ident_text().unwrap_or(""));
                     def == (kind == "ifdef")
                 }
                 _ => {
@@ -434,7 +434,7 @@ impl Preprocessor<'_> {
                 };
                 match name.and_then(|n| n.tok.ident_text()) {
                     Some(n) => {
-                        let v = self.macros.contains_key(n) as u32;
+                        let v = self.is_defined(n) as u32;
                         toks.push(ETok::plain(Token::Number(Rc::from(v.to_string())), t.span));
                         i = next;
                     }

@@ -21,6 +21,8 @@ use std::rc::Rc;
 
 /// The parameter name of a variadic macro's `...`.
 pub const VA_ARGS: &str = "__VA_ARGS__";
+/// The macros built into the preprocessor rather than defined in `<command line>`.
+const BUILTINS: [&str; 2] = ["__LINE__", "__FILE__"];
 
 fn param_index(params: Option<&[Rc<str>]>, t: &Token) -> Option<usize> {
     let id = t.ident_text()?;
@@ -30,7 +32,11 @@ fn param_index(params: Option<&[Rc<str>]>, t: &Token) -> Option<usize> {
 /// Check a replacement list at `#define` time: `#` must be followed by a parameter in a
 /// function-like macro, `##` must not begin or end the list, and `__VA_ARGS__` belongs to
 /// variadic macros only.
-pub fn check_body(body: &[PpTok], params: Option<&[Rc<str>]>, variadic: bool) -> Option<Diagnostic> {
+pub fn check_body(
+    body: &[PpTok],
+    params: Option<&[Rc<str>]>,
+    variadic: bool,
+) -> Option<Diagnostic> {
     let bad = |span: Span, msg: &str, label: &str| {
         Some(Diagnostic::error(codes::E0111, span, msg.to_string()).with_label(label.to_string()))
     };
@@ -156,8 +162,7 @@ impl Preprocessor<'_> {
             if pasting && last_nonempty && !operand.is_empty() {
                 let Some(l) = out.pop() else { return vec![] };
                 let r = &operand[0];
-                let Some(span) = self.virt(Span::new(chain_lo, body[next - 1].span.hi), e)
-                else {
+                let Some(span) = self.virt(Span::new(chain_lo, body[next - 1].span.hi), e) else {
                     return vec![];
                 };
                 match self.paste_tokens(&l, r) {
@@ -277,10 +282,15 @@ impl Preprocessor<'_> {
         Some((vec![t], at + 1))
     }
 
+    /// A macro or built-in name, for `defined` and `#ifdef`.
+    pub(super) fn is_defined(&self, name: &str) -> bool {
+        self.macros.contains_key(name) || BUILTINS.contains(&name)
+    }
+
     /// `__LINE__` or `__FILE__` at `span` (the token's position), if `name` is one and not
     /// defined as a macro: the line and file of the outermost invocation's call site.
     pub(super) fn builtin(&mut self, name: &str, t: &ETok) -> Option<ETok> {
-        if name != "__LINE__" && name != "__FILE__" || self.macros.contains_key(name) {
+        if !BUILTINS.contains(&name) || self.macros.contains_key(name) {
             return None;
         }
         let site = match self.sm.expansion_of(t.span) {

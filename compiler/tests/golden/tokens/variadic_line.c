@@ -26,3 +26,9 @@ void f(void)
     WHERE;
     printf(__FILE__);
 }
+#if defined(__LINE__) && defined __FILE__ && __LINE__ == 29
+int builtins_are_defined = __LINE__;
+#endif
+#ifdef __FILE__
+int ifdef_file;
+#endif
