@@ -402,9 +402,11 @@ fn cycle_loop(
             progress.finish();
             return Ok(RunEnd::AllHalted);
         }
-        // (counted in loop turns, not cycles: skipped cycles must not skip the check)
+        // Ctrl-C (checked every 65,536 loop turns, not cycles: skipped cycles must not skip the
+        // check) or --stop-cycle: report the threads still running and where they are
         turns = turns.wrapping_add(1);
-        if turns & 0xFFFF == 0 && crate::interrupt::requested() {
+        let interrupted = turns & 0xFFFF == 0 && crate::interrupt::requested();
+        if interrupted || opts.stop_cycle.is_some_and(|s| c + 1 >= s) {
             let running = parts
                 .iter()
                 .flat_map(|p| p.threads.iter())
@@ -413,18 +415,8 @@ fn cycle_loop(
                 .collect();
             let _ = trace_out.flush();
             progress.finish();
-            return Ok(RunEnd::Interrupted { cycle: c + 1, running });
-        }
-        if opts.stop_cycle.is_some_and(|s| c + 1 >= s) {
-            let running = parts
-                .iter()
-                .flat_map(|p| p.threads.iter())
-                .filter(|t| t.status == ThreadStatus::Running)
-                .map(|t| (t.gid, t.pc))
-                .collect();
-            let _ = trace_out.flush();
-            progress.finish();
-            return Ok(RunEnd::StopCycle { cycle: c + 1, running });
+            let cycle = c + 1;
+            return Ok(if interrupted { RunEnd::Interrupted { cycle, running } } else { RunEnd::StopCycle { cycle, running } });
         }
         let mut next = u64::MAX;
         for tm in tms() {
