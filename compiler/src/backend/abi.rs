@@ -75,6 +75,28 @@ pub fn compute(sig: &Signature) -> AbiSig {
     AbiSig { params, rets, area: arg_bytes + 4 * nstack }
 }
 
+/// The `PRINTF` argument block of a `printf` call whose CLIF arguments (the format's address
+/// first) are floats where `floats` is true: each argument's byte offset from the block's
+/// start, and the block's size (a multiple of 8). The block must start 8-aligned.
+///
+/// simtrax's protocol: the word at 0 is the format's address; arguments follow from byte 12,
+/// one word each, except a float, which is a double at the next multiple of 8.
+pub fn printf_block(floats: &[bool]) -> (Vec<u32>, u32) {
+    let mut offs = vec![0];
+    let mut at: u32 = 12;
+    for &f in floats.iter().skip(1) {
+        if f {
+            at = at.div_ceil(8) * 8;
+            offs.push(at);
+            at += 8;
+        } else {
+            offs.push(at);
+            at += 4;
+        }
+    }
+    (offs, at.div_ceil(8) * 8)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -115,26 +137,4 @@ mod tests {
         assert_eq!(a.rets[13], Loc::Stack(20));
         assert_eq!(a.area, 24);
     }
-}
-
-/// The `PRINTF` argument block of a `printf` call whose CLIF arguments (the format's address
-/// first) are floats where `floats` is true: each argument's byte offset from the block's
-/// start, and the block's size (a multiple of 8). The block must start 8-aligned.
-///
-/// simtrax's protocol: the word at 0 is the format's address; arguments follow from byte 12,
-/// one word each, except a float, which is a double at the next multiple of 8.
-pub fn printf_block(floats: &[bool]) -> (Vec<u32>, u32) {
-    let mut offs = vec![0];
-    let mut at: u32 = 12;
-    for &f in floats.iter().skip(1) {
-        if f {
-            at = at.div_ceil(8) * 8;
-            offs.push(at);
-            at += 8;
-        } else {
-            offs.push(at);
-            at += 4;
-        }
-    }
-    (offs, at.div_ceil(8) * 8)
 }
