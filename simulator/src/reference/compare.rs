@@ -9,7 +9,7 @@
 //! FLIP error as a grey-scale PNG (black 0, white 1), or as a PFM with full precision.
 
 use super::flip::{self, FlipMap};
-use super::io::read_pfm;
+use super::io::parse_pfm;
 use super::metrics::{self, ErrorStats};
 use std::fmt;
 use std::path::Path;
@@ -30,7 +30,7 @@ pub fn read_image(path: &Path) -> Result<ImageFile, String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read `{}`: {e}", path.display()))?;
     let named = |e: String| format!("{}: {e}", path.display());
     if bytes.starts_with(b"PF") {
-        let (width, height, bottom_first) = read_pfm(path)?;
+        let (width, height, bottom_first) = parse_pfm(&bytes).map_err(named)?;
         return Ok(ImageFile { width, height, rgb: flip_rows(&bottom_first, width as usize, height as usize) });
     }
     if bytes.starts_with(b"P6") {
