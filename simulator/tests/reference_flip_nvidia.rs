@@ -48,40 +48,24 @@ fn flip_agrees_with_nvidias_flip_evaluator() {
 
 #[test]
 fn compare_command_reports_the_figures() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_traxsim"))
-        .args(["--compare"])
-        .arg(data("cornell-reference.png"))
-        .arg(data("cornell-naive.png"))
-        .output()
-        .unwrap();
+    let compare = |reference: &str, test: &str, extra: &[&std::ffi::OsStr]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_traxsim")).arg("--compare").arg(data(reference)).arg(data(test)).args(extra).output().unwrap()
+    };
+    // one run: the text report, and the same figures as JSON
+    let json = std::env::temp_dir().join(format!("traxsim-compare-{}.json", std::process::id()));
+    let out = compare("cornell-reference.png", "cornell-naive.png", &["--stats-json".as_ref(), json.as_os_str()]);
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
     for needle in ["128x128 pixels", "RMSE:", "relMSE:", "pixels differing by more than 0.001:", "LDR-FLIP at 67.02 pixels per degree: mean 0.0016"] {
         assert!(text.contains(needle), "missing `{needle}` in:\n{text}");
     }
-    // the same figures as JSON
-    let json = std::env::temp_dir().join(format!("traxsim-compare-{}.json", std::process::id()));
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_traxsim"))
-        .args(["--compare"])
-        .arg(data("cornell-reference.png"))
-        .arg(data("cornell-naive.png"))
-        .arg("--stats-json")
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     std::fs::remove_file(&json).ok();
     assert_eq!((v["width"].as_u64(), v["height"].as_u64()), (Some(128), Some(128)));
     let mean = v["flip"]["mean"].as_f64().unwrap();
     assert!((mean - 0.0016392).abs() < MEAN_TOL, "{mean}");
     assert!(v["differing_pixels"].as_u64().unwrap() > 0 && v["rel_mse"].as_f64().unwrap() > 0.0);
-    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_traxsim"))
-        .args(["--compare"])
-        .arg(data("pattern.png"))
-        .arg(data("cornell-naive.png"))
-        .output()
-        .unwrap();
+    let bad = compare("pattern.png", "cornell-naive.png", &[]);
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("differ in size: the reference is 97x61, the test 128x128"));
 }
