@@ -280,33 +280,39 @@ fn stmt_end(toks: &[Tok], matching: &[Option<usize>], mut i: usize) -> usize {
     }
 }
 
-/// The first `;` at bracket depth 0 from `i`, skipping nested brackets.
-fn semicolon(toks: &[Tok], matching: &[Option<usize>], mut i: usize) -> usize {
-    while let Some(t) = toks.get(i) {
-        match t.tok {
-            Token::Semi | Token::RBrace => return i,
-            Token::LParen | Token::LBracket | Token::LBrace => {
-                i = matching[i].unwrap_or(toks.len());
-            }
-            _ => {}
-        }
-        i += 1;
-    }
-    toks.len()
+/// The first `;` or `}` at bracket depth 0 from `i`, skipping nested brackets.
+fn semicolon(toks: &[Tok], matching: &[Option<usize>], i: usize) -> usize {
+    scan_to(toks, matching, i, |_| false)
 }
 
-/// The `:` that ends a `case` label's expression (which may hold `?:` pairs).
-fn case_colon(toks: &[Tok], matching: &[Option<usize>], mut i: usize) -> usize {
+/// The `:` that ends a `case` label's expression (which may hold `?:` pairs), or the first
+/// `;` or `}` at bracket depth 0.
+fn case_colon(toks: &[Tok], matching: &[Option<usize>], i: usize) -> usize {
     let mut questions = 0u32;
+    scan_to(toks, matching, i, |t| match t {
+        Token::Question => {
+            questions += 1;
+            false
+        }
+        Token::Colon if questions == 0 => true,
+        Token::Colon => {
+            questions -= 1;
+            false
+        }
+        _ => false,
+    })
+}
+
+/// The first token from `i` at bracket depth 0 that is `;`, `}` or accepted by `stop`
+/// (which sees every depth-0 token in order), skipping nested brackets; the end if none.
+fn scan_to(toks: &[Tok], matching: &[Option<usize>], mut i: usize, mut stop: impl FnMut(&Token) -> bool) -> usize {
     while let Some(t) = toks.get(i) {
         match t.tok {
-            Token::Question => questions += 1,
-            Token::Colon if questions == 0 => return i,
-            Token::Colon => questions -= 1,
             Token::Semi | Token::RBrace => return i,
             Token::LParen | Token::LBracket | Token::LBrace => {
                 i = matching[i].unwrap_or(toks.len());
             }
+            ref other if stop(other) => return i,
             _ => {}
         }
         i += 1;
