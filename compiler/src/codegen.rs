@@ -26,6 +26,16 @@ pub struct Products {
     pub vcode: String,
     /// `--emit=asm`.
     pub asm: String,
+    /// `--remarks=inline`: one line per call the inliner considered,
+    /// `file:line:col: remark: ...`, in the order it decided.
+    pub inline_remarks: Vec<String>,
+}
+
+/// One inlining decision as a line of text, clang-style.
+pub fn render_remark(r: &opt::inline::Remark, pos: &dyn SourcePositions) -> String {
+    let at = pos.position(r.loc).map(|(f, l, c)| format!("{f}:{l}:{c}: ")).unwrap_or_default();
+    let what = if r.inlined { "inlined" } else { "not inlined" };
+    format!("{at}remark: `{}` {what} into `{}`: {}", r.callee, r.caller, r.reason)
 }
 
 /// Source positions from the session's source map: a CLIF `SourceLoc` is a byte position
@@ -43,9 +53,10 @@ impl SourcePositions for MapPositions<'_> {
 
 /// Optimise and compile `m`.
 pub fn run(mut m: Module, opts: &CodegenOptions, pos: &dyn SourcePositions, t: &mut Timings) -> Products {
-    opt::optimize(&mut m, opts.opt, t);
+    let remarks = opt::optimize(&mut m, opts.opt, t);
+    let inline_remarks = remarks.iter().map(|r| render_remark(r, pos)).collect();
     let clif_opt = if opts.intermediate_text { opt::print(&m) } else { String::new() };
     let bopts = backend::Options { optimize: opts.opt != OptLevel::O0, latencies: opts.latencies.clone(), vcode_text: opts.intermediate_text };
     let out = backend::compile(&m, &bopts, pos, t);
-    Products { clif_opt, vcode: out.vcode, asm: out.asm }
+    Products { clif_opt, vcode: out.vcode, asm: out.asm, inline_remarks }
 }

@@ -85,6 +85,8 @@ pub struct Session {
     pub codegen: CodegenOptions,
     /// Time spent in each back-half phase (`--time-passes`).
     pub timings: Timings,
+    /// The inliner's decisions of the last back-half run (`--remarks=inline`).
+    pub inline_remarks: Vec<String>,
 }
 
 impl Session {
@@ -96,6 +98,7 @@ impl Session {
             pp,
             codegen: CodegenOptions::default(),
             timings: Timings::default(),
+            inline_remarks: Vec::new(),
         }
     }
 
@@ -151,7 +154,9 @@ impl Session {
         let m = self.clif(main);
         self.timings.add("front end", start.elapsed());
         let m = m?;
-        Some(codegen::run(m, &self.codegen, &codegen::MapPositions(&self.sm), &mut self.timings))
+        let mut p = codegen::run(m, &self.codegen, &codegen::MapPositions(&self.sm), &mut self.timings);
+        self.inline_remarks = std::mem::take(&mut p.inline_remarks);
+        Some(p)
     }
 
     /// Run up to `stage` and print it. `None` if errors stopped the pipeline first.

@@ -44,6 +44,10 @@ struct Cli {
     /// Print the time each compiler phase took to standard error.
     #[arg(long)]
     time_passes: bool,
+    /// Print optimisation remarks to standard error: `inline` (each call the inliner
+    /// considered, inlined or not, and why).
+    #[arg(long, value_name = "KINDS")]
+    remarks: Option<String>,
     /// Output file (`-` for standard output).
     #[arg(short = 'o', default_value = "-", value_name = "FILE")]
     output: String,
@@ -145,6 +149,13 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         ),
         defines: defines(&cli, &m),
     };
+    let mut inline_remarks = false;
+    for kind in cli.remarks.iter().flat_map(|r| r.split(',')).map(str::trim) {
+        match kind {
+            "inline" => inline_remarks = true,
+            other => return usage_error(&format!("unknown remark kind `{other}` (available: inline)")),
+        }
+    }
     let Some(opt) = traxcc::opt::OptLevel::from_flag(&cli.opt) else {
         return usage_error(&format!("unknown optimisation level `-O{}` (use -O0, -O1 or -O2)", cli.opt));
     };
@@ -201,6 +212,11 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         };
         let mut err = StandardStream::stderr(choice);
         let _ = render::emit(&mut err, &s.diags, &s.sm, style);
+    }
+    if let (true, Some(s)) = (inline_remarks, sessions.last()) {
+        for r in &s.inline_remarks {
+            eprintln!("{r}");
+        }
     }
     if let (true, Some(s)) = (cli.time_passes, sessions.last()) {
         eprint!("{}", s.timings.report());

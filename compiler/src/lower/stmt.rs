@@ -178,7 +178,10 @@ impl FnLower<'_> {
 
     /// Initialise a local (a declaration, or a compound literal each time it is evaluated).
     pub(super) fn decl(&mut self, id: crate::sema::hir::LocalId, init: Option<&Init>) {
-        let Some(init) = init else { return };
+        let Some(init) = init else {
+            self.decl_uninit(id);
+            return;
+        };
         let ty = self.f.locals[id.0 as usize].ty.clone();
         let place = Place {
             kind: PlaceKind::Local(id),
@@ -256,6 +259,41 @@ impl FnLower<'_> {
         }
     }
 }
+
+impl FnLower<'_> {
+    /// A declaration without initialiser: the object's value is indeterminate (C99 6.7.8p10)
+    /// each time the declaration is reached, so traxcc gives it zero there, as mem2reg does for
+    /// a read before any write. This is what keeps `float t;` inside a loop body from being
+    /// carried from one iteration to the next in SSA form (a phi on the loop header that only
+    /// an infeasible path needs): SSA variables get a zero definition, which costs nothing, and
+    /// small stack slots (at most [`ZEROED_SLOT`] bytes, so an array is never cleared) get zero
+    /// stores, which scalar replacement turns into the same zero definitions.
+    fn decl_uninit(&mut self, id: crate::sema::hir::LocalId) {
+        let ty = self.f.locals[id.0 as usize].ty.clone();
+        let place = Place { kind: PlaceKind::Local(id), ty: ty.clone(), konst: false, span: self.f.span };
+        let leaves = self.prog.structs.leaves(&ty);
+        match self.place(&place) {
+            Loc::Mem { addr, off: base, .. } => {
+                if self.prog.structs.size(&ty) > ZEROED_SLOT {
+                    return;
+                }
+                for (o, s) in &leaves {
+                    let z = self.zero(*s);
+                    self.b.ins().store(MemFlagsData::trusted(), z, addr, base + *o as i32);
+                }
+            }
+            Loc::Vars { local, .. } => {
+                for (leaf, (_, s)) in leaves.iter().enumerate() {
+                    let z = self.zero(*s);
+                    self.store(&Loc::Vars { local, leaf: leaf as u32 }, &scalar_ty(*s), &[z]);
+                }
+            }
+        }
+    }
+}
+
+/// Uninitialised stack-slot locals up to this many bytes are zeroed where declared.
+const ZEROED_SLOT: u32 = 32;
 
 /// A C type with the given scalar representation (for storing single leaves).
 fn scalar_ty(s: Scalar) -> Ty {

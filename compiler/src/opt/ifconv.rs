@@ -25,7 +25,7 @@
 use cranelift_codegen::cursor::{Cursor, FuncCursor};
 use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
-use cranelift_codegen::ir::{Block, BlockArg, BlockCall, Function, Inst, InstBuilder, InstructionData, Opcode, Value};
+use cranelift_codegen::ir::{types, Block, BlockArg, BlockCall, Function, Inst, InstBuilder, InstructionData, Opcode, Value};
 use cranelift_codegen::entity::SecondaryMap;
 use std::collections::{HashMap, HashSet};
 
@@ -222,6 +222,35 @@ struct TestBlock {
 }
 
 fn test_block(func: &Function, j: Block, uses: &Uses) -> Option<TestBlock> {
+    test_block_with(func, j, Some(uses), &[])
+}
+
+/// The blocks only `x` leads into: `x`, and every block all of whose predecessors are already
+/// in the set (so each is dominated by `x`), up to 32 blocks; `None` if a block is `stop`.
+fn single_entry_region(func: &Function, cfg: &ControlFlowGraph, x: Block, stop: Block) -> Vec<Block> {
+    let mut region = vec![x];
+    let mut k = 0;
+    while k < region.len() && region.len() < 32 {
+        let b = region[k];
+        k += 1;
+        let Some(t) = func.layout.last_inst(b) else { continue };
+        for bc in func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables) {
+            let s = bc.block(&func.dfg.value_lists);
+            if s == stop || region.contains(&s) || Some(s) == func.layout.entry_block() {
+                continue;
+            }
+            if cfg.pred_iter(s).all(|p| region.contains(&p.block)) {
+                region.push(s);
+            }
+        }
+    }
+    region
+}
+
+/// As [`test_block`], but what `J` defines may also be used in the blocks `also` (the region
+/// the side an edge does not take heads, when `J` is its only way in: it stays dominated by
+/// `J`). Without `uses`, only the shape is checked.
+fn test_block_with(func: &Function, j: Block, uses: Option<&Uses>, also: &[Block]) -> Option<TestBlock> {
     let last = func.layout.last_inst(j)?;
     let InstructionData::Brif { arg: c, blocks: [bt, bf], .. } = func.dfg.insts[last] else { return None };
     let c = func.dfg.resolve_aliases(c);
@@ -257,7 +286,20 @@ fn test_block(func: &Function, j: Block, uses: &Uses) -> Option<TestBlock> {
             }
         }
     }
-    if defined.iter().any(|d| uses[*d] != inside.get(d).copied().unwrap_or(0)) {
+    for &x in also {
+        for i in func.layout.block_insts(x) {
+            func.dfg.inst_args(i).iter().for_each(|&a| count(a));
+            for bc in func.dfg.insts[i].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables) {
+                for a in bc.args(&func.dfg.value_lists) {
+                    if let BlockArg::Value(v) = a {
+                        count(v);
+                    }
+                }
+            }
+        }
+    }
+    if let Some(uses) = uses
+        && defined.iter().any(|d| uses[*d] != inside.get(d).copied().unwrap_or(0)) {
         return None;
     }
     Some(TestBlock { params, consts, cmp, c, sides: [bt, bf] })
@@ -296,16 +338,20 @@ fn bypass(func: &mut Function, t: Inst, k: usize, tb: &TestBlock, args: &[Value]
     true
 }
 
-/// Rule 4 on every edge of `t`.
-fn known_test(func: &mut Function, t: Inst, uses: &Uses) -> bool {
+/// Rule 4 on every edge of `t`. The test is a compare of constants, or the block branches on
+/// one of its parameters and the edge passes a constant for it (the flag an inlined
+/// `return 0;` leaves: `if (intersect(..)) {..}`).
+/// Returns the blocks beyond the usual footprint the rewrite read, `None` if nothing changed;
+/// it waits for the next round if one of them was `touched` already in this one.
+fn known_test(func: &mut Function, cfg: &ControlFlowGraph, t: Inst, uses: &Uses, touched: &HashSet<Block>) -> Option<Vec<Block>> {
     let dests: Vec<BlockCall> = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables).to_vec();
     for (k, bc) in dests.into_iter().enumerate() {
         let j = bc.block(&func.dfg.value_lists);
         if func.layout.inst_block(t) == Some(j) {
             continue;
         }
-        let Some(tb) = test_block(func, j, uses) else { continue };
-        let Some(ci) = tb.cmp else { continue };
+        // The shape first (uses checked below, once the side taken is known).
+        let Some(tb) = test_block_with(func, j, None, &[]) else { continue };
         if uses[tb.c] != 1 {
             continue;
         }
@@ -314,24 +360,50 @@ fn known_test(func: &mut Function, t: Inst, uses: &Uses) -> bool {
             let v = func.dfg.resolve_aliases(v);
             tb.params.iter().position(|p| *p == v).map(|i| func.dfg.resolve_aliases(args[i])).unwrap_or(v)
         };
-        let [x, y] = match func.dfg.insts[ci] {
-            InstructionData::IntCompare { args: [a, b], .. } | InstructionData::FloatCompare { args: [a, b], .. } => [a, b],
-            _ => continue,
-        };
-        let (xa, ya) = (subst(func, x), subst(func, y));
-        let (Some(kx), Some(ky)) = (const_of(func, xa), const_of(func, ya)) else { continue };
-        let taken = match func.dfg.insts[ci] {
-            InstructionData::IntCompare { cond, .. } => eval_icmp(cond, func.dfg.value_type(xa), kx, ky),
-            InstructionData::FloatCompare { cond, .. } => eval_fcmp(cond, f32::from_bits(kx as u32), f32::from_bits(ky as u32)),
-            _ => continue,
+        let taken = match tb.cmp {
+            Some(ci) => {
+                let [x, y] = match func.dfg.insts[ci] {
+                    InstructionData::IntCompare { args: [a, b], .. } | InstructionData::FloatCompare { args: [a, b], .. } => [a, b],
+                    _ => continue,
+                };
+                let (xa, ya) = (subst(func, x), subst(func, y));
+                let (Some(kx), Some(ky)) = (const_of(func, xa), const_of(func, ya)) else { continue };
+                match func.dfg.insts[ci] {
+                    InstructionData::IntCompare { cond, .. } => eval_icmp(cond, func.dfg.value_type(xa), kx, ky),
+                    InstructionData::FloatCompare { cond, .. } => eval_fcmp(cond, f32::from_bits(kx as u32), f32::from_bits(ky as u32)),
+                    _ => continue,
+                }
+            }
+            None => {
+                if !tb.params.contains(&tb.c) || func.dfg.value_type(tb.c) == types::I8 || func.dfg.value_type(tb.c).is_float() {
+                    continue;
+                }
+                let Some(kc) = const_of(func, subst(func, tb.c)) else { continue };
+                let bits = func.dfg.value_type(tb.c).bits();
+                kc & (u64::MAX >> (64 - bits)) != 0
+            }
         };
         let side = tb.sides[usize::from(!taken)];
-        if side.block(&func.dfg.value_lists) == j {
+        let (y, x) = (side.block(&func.dfg.value_lists), tb.sides[usize::from(taken)].block(&func.dfg.value_lists));
+        if y == j {
             continue;
         }
-        return bypass(func, t, k, &tb, &args, side);
+        let mut read = vec![];
+        let checked = test_block(func, j, uses).or_else(|| {
+            let only_from_j = x != y && x != j && cfg.pred_iter(x).count() == 1 && cfg.pred_iter(x).all(|p| p.block == j);
+            if !only_from_j {
+                return None;
+            }
+            read = single_entry_region(func, cfg, x, j);
+            if read.contains(&y) || read.iter().any(|b| touched.contains(b)) {
+                return None;
+            }
+            test_block_with(func, j, Some(uses), &read)
+        });
+        let Some(tb) = checked else { continue };
+        return bypass(func, t, k, &tb, &args, side).then_some(read);
     }
-    false
+    None
 }
 
 /// Correlated tests (after the rounds above, on a fresh CFG): an edge into a test block `J`
@@ -556,7 +628,11 @@ pub fn run(func: &mut Function) {
             while hops < 64 && thread(func, t, &uses) {
                 hops += 1;
             }
-            let mut done = hops > 0 || known_test(func, t, &uses);
+            let mut done = hops > 0;
+            if !done && let Some(read) = known_test(func, &cfg, t, &uses, &touched) {
+                done = true;
+                fp.extend(read);
+            }
             if !done && op == Opcode::Brif {
                 done = same_target(func, t);
                 if !done && speculate(func, &cfg, t) {

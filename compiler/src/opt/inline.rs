@@ -1,11 +1,23 @@
-//! Inlining, with Cranelift's inliner (`Context::inline`) and our own policy.
+//! Inlining, with Cranelift's inliner (`Context::inline`) and our own policy: LLVM's, by
+//! measured cost.
 //!
 //! * Bottom-up over the call graph's strongly connected components (Tarjan's order: callees
 //!   first), so a callee is inlined with its own callees already inlined, each body is copied
 //!   once per call site, and nothing recursive is ever inlined into itself.
-//! * `-O1`: functions declared `inline`. `-O2`: also every function of at most
-//!   [`SMALL`] instructions and every function with a single call site (its out-of-line copy
-//!   is then dead), as long as the caller stays below [`CALLER_LIMIT`] instructions.
+//! * Each function that has callers is *simplified* before anyone decides about it: scalar
+//!   replacement and mem2reg, Cranelift's passes, block merging (`super::early`). Its cost is
+//!   the size of that simplified body, the code a call site would really receive, not the
+//!   front end's unoptimised CLIF.
+//! * `-O1`: functions declared `inline`. `-O2`: also every function with a single call site
+//!   (its out-of-line copy is then dead), every function costing at most [`SMALL`], and every
+//!   function costing at most [`IN_LOOP`] called inside a loop (a call there runs many times,
+//!   and its arguments, often pointers to the caller's structs, stay in memory across it). A
+//!   pointer argument that points into the caller's own stack frame lowers the cost by what
+//!   scalar replacement will remove once the body is inlined: the callee's loads and stores
+//!   through that parameter (LLVM's "SROA savings").
+//! * Budget: inlining into one caller stops when it has grown by [`GROWTH`] times its own
+//!   size plus [`GROWTH_MIN`] instructions, or reaches [`CALLER_LIMIT`].
+//! * Every decision at -O2 is recorded as a [`Remark`] (`traxcc --remarks=inline`).
 //! * Cranelift's inliner does not copy source locations; the inlined instructions are created
 //!   in a known order (the callee's blocks in depth-first pre-order, each block's instructions
 //!   in layout order), so their positions are copied from the callee afterwards.
@@ -13,17 +25,43 @@
 use super::OptLevel;
 use crate::ice;
 use crate::lower::{Module, NS_FUNCTION};
+use crate::timing::Timings;
+use cranelift_codegen::dominator_tree::DominatorTree;
+use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::inline::{Inline, InlineCommand};
 use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
+use cranelift_codegen::loop_analysis::LoopAnalysis;
 use cranelift_codegen::settings::Flags;
 use cranelift_codegen::traversals::Dfs;
 use cranelift_codegen::Context;
 use std::borrow::Cow;
+use std::collections::HashSet;
 
-/// Functions at most this many instructions long are inlined at -O2.
+/// Functions costing at most this many instructions are inlined everywhere at -O2.
 pub const SMALL: usize = 40;
+/// Functions costing at most this many instructions are inlined at call sites inside loops.
+pub const IN_LOOP: usize = 600;
+/// A caller may grow by this many times its own size ...
+pub const GROWTH: usize = 8;
+/// ... plus this many instructions, through inlining.
+pub const GROWTH_MIN: usize = 2_000;
 /// A caller is not grown beyond this many instructions.
 pub const CALLER_LIMIT: usize = 30_000;
+
+/// One inlining decision.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Remark {
+    /// The calling function.
+    pub caller: String,
+    /// The called function.
+    pub callee: String,
+    /// The call's source location (CLIF `SourceLoc` bits, 0 = none).
+    pub loc: u32,
+    /// Whether the call was inlined.
+    pub inlined: bool,
+    /// Why, in words.
+    pub reason: String,
+}
 
 fn callee_index(f: &Function, r: ir::FuncRef) -> Option<usize> {
     let ExternalName::User(n) = f.dfg.ext_funcs[r].name else { return None };
@@ -127,25 +165,146 @@ fn sccs(graph: &[Vec<usize>]) -> Vec<Vec<usize>> {
     t.out
 }
 
+/// What the policy knows about a callee, once it is simplified.
+struct CalleeInfo {
+    /// Its size in instructions.
+    cost: usize,
+    /// For each parameter, the loads and stores whose address is that parameter plus a
+    /// constant (what scalar replacement removes when the argument points into the caller's
+    /// frame).
+    param_mem: Vec<usize>,
+}
+
+fn callee_info(f: &Function) -> CalleeInfo {
+    use std::collections::HashMap;
+    let Some(entry) = f.layout.entry_block() else { return CalleeInfo { cost: 0, param_mem: vec![] } };
+    let params = f.dfg.block_params(entry);
+    let mut from: HashMap<ir::Value, usize> = params.iter().enumerate().map(|(k, &p)| (p, k)).collect();
+    let mut param_mem = vec![0; params.len()];
+    for b in f.layout.blocks() {
+        for i in f.layout.block_insts(b) {
+            match f.dfg.insts[i] {
+                InstructionData::Binary { opcode: ir::Opcode::Iadd, args: [x, y] } => {
+                    let k = match (from.get(&f.dfg.resolve_aliases(x)), super::addr::iconst(f, y)) {
+                        (Some(&k), Some(_)) => Some(k),
+                        _ => match (super::addr::iconst(f, x), from.get(&f.dfg.resolve_aliases(y))) {
+                            (Some(_), Some(&k)) => Some(k),
+                            _ => None,
+                        },
+                    };
+                    if let Some(k) = k {
+                        from.insert(f.dfg.first_result(i), k);
+                    }
+                }
+                InstructionData::Load { opcode: ir::Opcode::Load, arg, .. } => {
+                    if let Some(&k) = from.get(&f.dfg.resolve_aliases(arg)) {
+                        param_mem[k] += 1;
+                    }
+                }
+                InstructionData::Store { opcode: ir::Opcode::Store, args: [_, a], .. } => {
+                    if let Some(&k) = from.get(&f.dfg.resolve_aliases(a)) {
+                        param_mem[k] += 1;
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    CalleeInfo { cost: size(f), param_mem }
+}
+
+/// Whether `v` is an address in `f`'s own stack frame: `stack_addr` plus constants.
+fn into_frame(f: &Function, v: ir::Value) -> bool {
+    let mut v = f.dfg.resolve_aliases(v);
+    for _ in 0..64 {
+        let ir::ValueDef::Result(i, _) = f.dfg.value_def(v) else { return false };
+        match f.dfg.insts[i] {
+            InstructionData::StackAddr { .. } => return true,
+            InstructionData::Binary { opcode: ir::Opcode::Iadd, args: [x, y] } => {
+                v = if super::addr::iconst(f, y).is_some() {
+                    f.dfg.resolve_aliases(x)
+                } else if super::addr::iconst(f, x).is_some() {
+                    f.dfg.resolve_aliases(y)
+                } else {
+                    return false;
+                };
+            }
+            _ => return false,
+        }
+    }
+    false
+}
+
+/// Why a call is or is not inlined: `Ok(reason)` to inline, whether the caller's growth
+/// budget applies (it does not to what costs no code overall: `inline` functions, which the
+/// programmer asked for, and the only call of a function); `Err(reason)` to keep the call.
+type Decision = Result<(String, bool), String>;
+
 struct Inliner<'a> {
     funcs: &'a [Option<Function>],
-    allow: &'a dyn Fn(usize) -> bool,
+    info: &'a [Option<CalleeInfo>],
+    names: &'a [String],
+    caller: &'a str,
+    decide: &'a dyn Fn(usize, bool, usize, usize) -> Decision,
+    in_loop: HashSet<ir::Inst>,
     /// (callee, instructions and global values in the caller when it was inlined)
     done: Vec<(usize, usize, usize)>,
     grown: usize,
+    budget: usize,
+    remarks: Vec<Remark>,
 }
 
 impl Inline for Inliner<'_> {
-    fn inline(&mut self, caller: &Function, _inst: ir::Inst, _op: ir::Opcode, callee: ir::FuncRef, _args: &[ir::Value]) -> InlineCommand<'_> {
+    fn inline(&mut self, caller: &Function, inst: ir::Inst, _op: ir::Opcode, callee: ir::FuncRef, args: &[ir::Value]) -> InlineCommand<'_> {
         let Some(c) = callee_index(caller, callee) else { return InlineCommand::KeepCall };
-        let Some(Some(body)) = self.funcs.get(c) else { return InlineCommand::KeepCall };
-        if !(self.allow)(c) || self.grown + size(body) > CALLER_LIMIT {
+        let (Some(Some(body)), Some(Some(info))) = (self.funcs.get(c), self.info.get(c)) else { return InlineCommand::KeepCall };
+        let savings: usize = args.iter().zip(&info.param_mem).filter(|(a, _)| into_frame(caller, **a)).map(|(_, n)| *n).sum();
+        let in_loop = self.in_loop.contains(&inst);
+        let mut decision = (self.decide)(c, in_loop, info.cost, savings);
+        let n = size(body);
+        if let Ok((_, budgeted)) = &decision {
+            if self.grown + n > CALLER_LIMIT {
+                decision = Err(format!("`{}` would grow past {CALLER_LIMIT} instructions", self.caller));
+            } else if *budgeted && self.grown + n > self.budget {
+                decision = Err(format!("`{}` has used its growth budget ({} instructions)", self.caller, self.budget));
+            }
+        }
+        self.remarks.push(Remark {
+            caller: self.caller.to_string(),
+            callee: self.names[c].clone(),
+            loc: caller.srcloc(inst).bits(),
+            inlined: decision.is_ok(),
+            reason: match &decision {
+                Ok((r, _)) | Err(r) => r.clone(),
+            },
+        });
+        if decision.is_err() {
             return InlineCommand::KeepCall;
         }
-        self.grown += size(body);
+        self.grown += n;
         self.done.push((c, caller.dfg.num_insts(), caller.global_values.len()));
         InlineCommand::Inline { callee: Cow::Borrowed(body), visit_callee: false }
     }
+}
+
+/// The call instructions of `f` that lie inside a loop.
+fn calls_in_loops(f: &Function) -> HashSet<ir::Inst> {
+    let cfg = ControlFlowGraph::with_function(f);
+    let domtree = DominatorTree::with_function(f, &cfg);
+    let mut la = LoopAnalysis::new();
+    la.compute(f, &cfg, &domtree);
+    let mut out = HashSet::new();
+    for b in f.layout.blocks() {
+        if la.innermost_loop(b).is_none() {
+            continue;
+        }
+        for i in f.layout.block_insts(b) {
+            if f.dfg.insts[i].opcode().is_call() {
+                out.insert(i);
+            }
+        }
+    }
+    out
 }
 
 /// Give the instructions Cranelift created for an inlined body the callee's positions.
@@ -189,8 +348,37 @@ fn fix_symbol_names(f: &mut Function, callee: &Function, first_gv: usize) {
     }
 }
 
-/// Inline according to `level`'s policy.
-pub fn run(m: &mut Module, level: OptLevel, flags: &Flags) {
+/// Which functions run in a loop: every call of theirs lies in a loop of its caller, or in a
+/// function that runs in a loop (in a kernel, nearly everything runs in the pixel loop of
+/// `trax_main`, and a helper of a helper called there runs as often as the loop body).
+fn runs_in_loop(m: &Module, comps: &[Vec<usize>], n: usize) -> Vec<bool> {
+    // (caller, callee, in a loop of the caller) for every call site
+    let mut sites: Vec<Vec<(usize, bool)>> = vec![vec![]; n];
+    for (caller, f) in m.functions.iter().enumerate() {
+        let looped = calls_in_loops(&f.func);
+        for b in f.func.layout.blocks() {
+            for i in f.func.layout.block_insts(b) {
+                if let InstructionData::Call { func_ref, .. } = f.func.dfg.insts[i]
+                    && let Some(c) = callee_index(&f.func, func_ref)
+                    && c < n {
+                        sites[c].push((caller, looped.contains(&i)));
+                    }
+            }
+        }
+    }
+    let mut hot = vec![false; n];
+    // callers before callees: the reverse of Tarjan's order
+    for comp in comps.iter().rev() {
+        for &f in comp {
+            hot[f] = !sites[f].is_empty() && sites[f].iter().all(|&(caller, looped)| looped || (caller != f && hot[caller]));
+        }
+    }
+    hot
+}
+
+/// Inline according to `level`'s policy, simplifying every function that has callers before
+/// its callers decide. Returns the decisions.
+pub fn run(m: &mut Module, level: OptLevel, flags: &Flags, t: &mut Timings) -> Vec<Remark> {
     let n = m.functions.len();
     let graph: Vec<Vec<usize>> = m.functions.iter().map(|f| {
         let mut v = call_sites(&f.func);
@@ -212,40 +400,87 @@ pub fn run(m: &mut Module, level: OptLevel, flags: &Flags) {
     }
     let recursive: Vec<bool> = (0..n).map(|f| comps[comp_of[f]].len() > 1 || graph[f].contains(&f)).collect();
     let inline_flag: Vec<bool> = m.functions.iter().map(|f| f.is_inline).collect();
+    let names: Vec<String> = m.functions.iter().map(|f| f.name.clone()).collect();
+    let hot = runs_in_loop(m, &comps, n);
     let mut bodies: Vec<Option<Function>> = m.functions.iter_mut().map(|f| Some(std::mem::replace(&mut f.func, Function::new()))).collect();
+    let mut info: Vec<Option<CalleeInfo>> = (0..n).map(|_| None).collect();
+    let mut remarks = vec![];
     for comp in &comps {
         for &f in comp {
             let Some(mut func) = bodies[f].take() else { continue };
-            if graph[f].is_empty() {
-                bodies[f] = Some(func);
-                continue;
-            }
-            let my_comp = comp_of[f];
-            let sizes: Vec<usize> = bodies.iter().map(|b| b.as_ref().map(size).unwrap_or(usize::MAX)).collect();
-            let allow = |c: usize| {
-                if comp_of[c] == my_comp || recursive[c] {
-                    return false;
+            if !graph[f].is_empty() {
+                let my_comp = comp_of[f];
+                let caller_hot = hot[f];
+                let decide = |c: usize, in_loop: bool, cost: usize, savings: usize| -> Decision {
+                    if comp_of[c] == my_comp || recursive[c] {
+                        return Err("recursive".into());
+                    }
+                    if inline_flag[c] && level >= OptLevel::O1 {
+                        return Ok(("declared `inline`".into(), false));
+                    }
+                    if level < OptLevel::O2 {
+                        return Err("not declared `inline` (-O1 inlines only those)".into());
+                    }
+                    if sites[c] == 1 {
+                        return Ok(("its only call".into(), false));
+                    }
+                    let net = cost.saturating_sub(savings);
+                    let shown = if savings > 0 { format!("cost {net} ({cost} less {savings} accesses through pointers into the caller's frame)") } else { format!("cost {net}") };
+                    if net <= SMALL {
+                        return Ok((format!("{shown} <= {SMALL}"), true));
+                    }
+                    let why = if in_loop {
+                        "called in a loop".to_string()
+                    } else if caller_hot {
+                        format!("`{}` runs in a loop", names[f])
+                    } else {
+                        return Err(format!("{shown} > {SMALL}"));
+                    };
+                    if net <= IN_LOOP {
+                        Ok((format!("{why}, {shown} <= {IN_LOOP}"), true))
+                    } else {
+                        Err(format!("{why}, {shown} > {IN_LOOP}"))
+                    }
+                };
+                let own = size(&func);
+                let budget = (own * (1 + GROWTH) + GROWTH_MIN).min(CALLER_LIMIT);
+                let in_loop = calls_in_loops(&func);
+                let mut inl = Inliner {
+                    funcs: &bodies,
+                    info: &info,
+                    names: &names,
+                    caller: &names[f],
+                    decide: &decide,
+                    in_loop,
+                    done: vec![],
+                    grown: own,
+                    budget,
+                    remarks: vec![],
+                };
+                let mut ctx = Context::for_function(func);
+                let r = t.time("inline", || ctx.inline(&mut inl));
+                if let Err(e) = r {
+                    ice!("inline", "inlining into function `{}` failed: {e:?}", m.functions[f].name);
                 }
-                match level {
-                    OptLevel::O0 => false,
-                    OptLevel::O1 => inline_flag[c],
-                    OptLevel::O2 => inline_flag[c] || sites[c] == 1 || sizes[c] <= SMALL,
+                let done = std::mem::take(&mut inl.done);
+                remarks.append(&mut inl.remarks);
+                func = ctx.func;
+                for (c, first, first_gv) in done {
+                    if let Some(body) = &bodies[c] {
+                        copy_srclocs(&mut func, body, first);
+                        fix_symbol_names(&mut func, body, first_gv);
+                    }
                 }
-            };
-            let mut inl = Inliner { funcs: &bodies, allow: &allow, done: vec![], grown: size(&func) };
-            let mut ctx = Context::for_function(func);
-            if let Err(e) = ctx.inline(&mut inl) {
-                ice!("inline", "inlining into function `{}` failed: {e:?}", m.functions[f].name);
+                super::verify(&func, flags, &m.functions[f].name, "inline");
             }
-            let done = std::mem::take(&mut inl.done);
-            func = ctx.func;
-            for (c, first, first_gv) in done {
-                if let Some(body) = &bodies[c] {
-                    copy_srclocs(&mut func, body, first);
-                    fix_symbol_names(&mut func, body, first_gv);
-                }
+            // A function declared `inline` is inlined whatever it costs, so it needs no
+            // measuring; it is inlined as written (the caller simplifies it with the rest).
+            if sites[f] > 0 && !(inline_flag[f] && level >= OptLevel::O1) {
+                super::early(&mut func, &names[f], flags, t);
             }
-            super::verify(&func, flags, &m.functions[f].name, "inline");
+            if sites[f] > 0 {
+                info[f] = Some(callee_info(&func));
+            }
             bodies[f] = Some(func);
         }
     }
@@ -254,4 +489,5 @@ pub fn run(m: &mut Module, level: OptLevel, flags: &Flags) {
             f.func = b;
         }
     }
+    remarks
 }

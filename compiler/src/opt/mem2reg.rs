@@ -47,14 +47,14 @@ pub fn run(func: &mut Function) {
             let args: Vec<Value> = func.dfg.inst_args(i).iter().map(|v| func.dfg.resolve_aliases(*v)).collect();
             let mut counted = vec![false; args.len()];
             match data {
-                InstructionData::Load { opcode: Opcode::Load, arg, offset, .. } => {
+                InstructionData::Load { opcode: Opcode::Load, arg, offset, flags } if super::addr::plain_flags(func.dfg.mem_flags[flags]) => {
                     if let Some(&(ss, o)) = addr_of.get(&func.dfg.resolve_aliases(arg)) {
                         let off: i64 = offset.into();
                         raw.push((ss, o + off, func.dfg.value_type(func.dfg.first_result(i)), i, false));
                         counted[0] = true;
                     }
                 }
-                InstructionData::Store { opcode: Opcode::Store, args: [val, addr], offset, .. } => {
+                InstructionData::Store { opcode: Opcode::Store, args: [val, addr], offset, flags } if super::addr::plain_flags(func.dfg.mem_flags[flags]) => {
                     if let Some(&(ss, o)) = addr_of.get(&func.dfg.resolve_aliases(addr)) {
                         let off: i64 = offset.into();
                         raw.push((ss, o + off, func.dfg.value_type(val), i, true));

@@ -14,12 +14,14 @@
 //! alias analysis). In debug builds the verifier runs after every pass, and a failure is an
 //! internal compiler error naming the function and the pass.
 
+pub mod addr;
 pub mod hoist;
 pub mod ifconv;
 pub mod inline;
 pub mod loops;
 pub mod mem2reg;
 pub mod simplify;
+pub mod sroa;
 
 use crate::ice;
 use crate::lower::{self, Module};
@@ -112,20 +114,31 @@ pub fn cranelift_passes(func: &mut Function, name: &str, flags: &Flags) {
     *func = ctx.func;
 }
 
-/// Optimise every function of `m` in place.
-pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
+/// The simplification a function gets before its callers decide whether to inline it (its
+/// size afterwards is its inlining cost): scalar replacement and mem2reg, Cranelift's passes,
+/// straight-line block merging.
+pub(crate) fn early(func: &mut Function, name: &str, flags: &Flags, t: &mut Timings) {
+    t.time("sroa", || sroa::run(func));
+    verify(func, flags, name, "sroa");
+    t.time("cranelift", || cranelift_passes(func, name, flags));
+    t.time("merge-blocks", || simplify::merge_blocks(func));
+    verify(func, flags, name, "merge-blocks");
+}
+
+/// Optimise every function of `m` in place; the inliner's decisions.
+pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) -> Vec<inline::Remark> {
     if level == OptLevel::O0 {
-        return;
+        return vec![];
     }
     let flags = flags();
-    t.time("inline", || inline::run(m, level, &flags));
+    let remarks = inline::run(m, level, &flags, t);
     // Functions inlined everywhere are dead: the backend never compiles them, so neither
     // does the optimiser.
     let live = inline::live_functions(m);
     for (f, _) in m.functions.iter_mut().zip(&live).filter(|(_, l)| **l) {
         let name = f.name.clone();
-        t.time("mem2reg", || mem2reg::run(&mut f.func));
-        verify(&f.func, &flags, &name, "mem2reg");
+        t.time("sroa", || sroa::run(&mut f.func));
+        verify(&f.func, &flags, &name, "sroa");
         t.time("reassociate", || simplify::reassociate(&mut f.func));
         verify(&f.func, &flags, &name, "reassociate");
         t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
@@ -151,6 +164,7 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) {
         });
         verify(&f.func, &flags, &name, "reassociate");
     }
+    remarks
 }
 
 /// `--emit=clif-opt`: the functions the backend compiles, after optimisation.
