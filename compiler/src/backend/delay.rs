@@ -103,6 +103,36 @@ fn speculable(i: &PInst) -> bool {
     !is_control(i) && i.op != Opcode::Nop && mem_kind(i.op) == MemKind::None
 }
 
+/// Whether running `i` on a path that does not need it costs only its issue slot: not an
+/// instruction of a unit a TM has one of (FP multiply, the divider and square-root units,
+/// integer multiply, conversions). On a chip whose instruction fetch keeps up (several
+/// instruction caches and banks), kernels run at the FP multiplier's limit, and a multiply
+/// wasted in a delay slot costs a cycle where a `nop` costs none.
+fn cheap_to_waste(i: &PInst) -> bool {
+    use trax_isa::unit::Unit;
+    !matches!(i.op.unit(), Unit::FpMul | Unit::IntMul | Unit::FpDiv | Unit::FpInvSqrt | Unit::Conv)
+}
+
+/// How far into the fall-through block the filler looks for an instruction.
+const FALL_WINDOW: usize = 6;
+
+/// An instruction of the fall-through block `insts` that may run first, in the slot: one of
+/// the first [`FALL_WINDOW`], speculable and cheap to waste (route 2 runs it on the taken path
+/// too), its results dead where the branch goes (`t_live`), and independent of the
+/// instructions before it. Never the block's last instruction (a control instruction).
+fn fall_through_candidate(insts: &[PInst], t_live: Regs, strict: bool) -> Option<usize> {
+    for c in 0..insts.len().saturating_sub(1).min(FALL_WINDOW) {
+        let x = &insts[c];
+        if is_control(x) || (c > 0 && is_control(&insts[c - 1])) {
+            return None;
+        }
+        if x.op != Opcode::Nop && speculable(x) && (!strict || cheap_to_waste(x)) && bits(&x.defs()) & t_live == 0 && insts[..c].iter().all(|j| !depends(j, x)) {
+            return Some(c);
+        }
+    }
+    None
+}
+
 /// Every label some instruction branches to.
 fn targets(f: &PFunc) -> HashSet<String> {
     f.blocks.iter().flat_map(|b| b.insts.iter().filter_map(|i| i.target().map(str::to_string))).collect()
@@ -189,13 +219,10 @@ pub fn fill_delay_slots(f: &mut PFunc) {
                     if conditional && last && k + 1 < f.blocks.len() {
                         let next = &f.blocks[k + 1];
                         let t_live = target.as_deref().map(live_of).unwrap_or(Regs::MAX);
-                        if let Some(x) = next.insts.first()
-                            && speculable(x)
-                            && !referenced.contains(&next.label)
-                            && bits(&x.defs()) & t_live == 0
-                            && next.insts.len() > 1
+                        if !referenced.contains(&next.label)
+                            && let Some(c) = fall_through_candidate(&next.insts, t_live, taken_first)
                         {
-                            let x = f.blocks[k + 1].insts.remove(0);
+                            let x = f.blocks[k + 1].insts.remove(c);
                             f.blocks[k].insts[i + 1] = x;
                             break;
                         }
@@ -210,7 +237,7 @@ pub fn fill_delay_slots(f: &mut PFunc) {
                     } else {
                         0
                     };
-                    if let Some(label) = fill_from_target(f, k, i, t, fall_live, &mut splits) {
+                    if let Some(label) = fill_from_target(f, k, i, t, fall_live, conditional && !taken_first, &mut splits) {
                         referenced.insert(label);
                         break;
                     }
@@ -276,11 +303,11 @@ fn candidate(insts: &[PInst], br: usize, first_pinned: bool) -> Option<usize> {
 /// its target block `t` (whose results must not be in `fall_live`), and branch to the
 /// instruction after it: the target is split there when all slots are filled (`splits`).
 /// Returns the new label.
-fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs, splits: &mut HashMap<usize, String>) -> Option<String> {
+fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs, strict: bool, splits: &mut HashMap<usize, String>) -> Option<String> {
     let first = f.blocks[t].insts.first()?.clone();
     // A conditional branch needs an instruction that may run on the other path too; after a
     // `j` (nothing live on an "other path") anything but an effect or a branch will do.
-    let movable = speculable(&first) || (fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first));
+    let movable = (speculable(&first) && (!strict || cheap_to_waste(&first))) || (fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first));
     // A jump to its own block would split the block holding the jump.
     if t == k || !movable || first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 || bits(&first.defs()) & fall_live != 0 {
         return None;

@@ -20,6 +20,7 @@ pub mod ifconv;
 pub mod inline;
 pub mod loops;
 pub mod mem2reg;
+pub mod ranges;
 pub mod simplify;
 pub mod sroa;
 
@@ -147,6 +148,8 @@ pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) -> Vec<inline:
         // Merging first removes the chains of jump-only blocks inlining leaves behind, so
         // if-conversion has far fewer (and cheaper) rewrites to make.
         t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
+        t.time("ranges", || ranges::run(&mut f.func));
+        verify(&f.func, &flags, &name, "ranges");
         t.time("if-convert", || ifconv::run(&mut f.func));
         verify(&f.func, &flags, &name, "if-convert");
         t.time("loops", || loops::run(&mut f.func));
