@@ -275,16 +275,14 @@ trax_main:
 	move	$18, $22
 	movz	$18, $f7, $fp
 	.loc	6 10 25
-	bnez	$18, .trax_main.8.d
-	FPINV	$18, $f27
+	bnez	$18, .trax_main.8
+	move	$18, $f15
 .trax_main.7:
 	move	$17, $f17
-	move	$18, $f15
 	j	.trax_main.29
 	move	$f29, $f13
 .trax_main.8:
 	FPINV	$18, $f27
-.trax_main.8.d:
 	FPINV	$f22, $f20
 	FPINV	$f24, $17
 	c_olt_s	$18, $zero

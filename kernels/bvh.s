@@ -335,15 +335,14 @@ trax_main:
 	and_m	$4, $4, $f16
 	.loc	7 95 30
 	c_ole_s	$4, $f30
-	bc1f	.trax_main.8.d
-	mul_s	$7, $11, $24
+	bc1f	.trax_main.8
+	nop
 .trax_main.6:
 	lw	$25, 44($sp)
 	j	.trax_main.9
 	lw	$f17, 72($sp)
 .trax_main.8:
 	mul_s	$7, $11, $24
-.trax_main.8.d:
 	and_m	$7, $7, $f16
 	c_ole_s	$7, $26
 	lw	$4, 48($sp)
@@ -597,9 +596,8 @@ trax_main:
 	div_s	$f1, $f1, $7
 	div_s	$f3, $f7, $7
 	FPINV	$f4, $7
-	.loc	8 44 57
+	.loc	8 27 41
 	addiu	$f7, $sp, 192
-	.loc	8 45 47
 	addiu	$f10, $sp, 448
 	lw	$11, 44($sp)
 	move	$f12, $f2
@@ -807,8 +805,9 @@ trax_main:
 	.loc	7 144 23
 	c_eq_s	$11, $zero
 	bc1f	.trax_main.63
-	mul_s	$8, $17, $20
+	nop
 .trax_main.62:
+	mul_s	$8, $17, $20
 	mul_s	$f27, $17, $f9
 	mul_s	$16, $17, $23
 	mul_s	$21, $17, $f14
@@ -896,8 +895,9 @@ trax_main:
 	.loc	7 144 23
 	c_eq_s	$19, $zero
 	bc1f	.trax_main.66
-	mul_s	$8, $17, $f21
+	nop
 .trax_main.65:
+	mul_s	$8, $17, $f21
 	mul_s	$f27, $17, $23
 	mul_s	$16, $17, $fp
 	mul_s	$19, $17, $20
@@ -1440,9 +1440,10 @@ trax_main:
 	.loc	7 144 23
 	c_eq_s	$11, $zero
 	bc1f	.trax_main.146
+	nop
+.trax_main.145:
 	.loc	7 133 26
 	mul_s	$8, $17, $2
-.trax_main.145:
 	.loc	7 133 44
 	mul_s	$16, $17, $f3
 	.loc	7 133 26
@@ -1665,42 +1666,31 @@ trax_main:
 	.loc	7 204 52
 	c_olt_s	$zero, $11
 .trax_main.159.d:
-	bc1f	.trax_main.161.d
-	.loc	7 204 64
-	c_olt_s	$zero, $6
+	bc1f	.trax_main.161
+	move	$f6, $f2
 .trax_main.160:
 	lw	$f4, 44($sp)
-	move	$f6, $f2
 	lw	$f7, 44($sp)
-	.loc	7 204 52
 	j	.trax_main.179
 	lw	$f14, 44($sp)
 .trax_main.161:
 	.loc	7 204 64
 	c_olt_s	$zero, $6
-.trax_main.161.d:
-	bc1f	.trax_main.163.d
-	.loc	7 204 76
-	c_olt_s	$zero, $2
+	bc1f	.trax_main.163
+	move	$f6, $f2
 .trax_main.162:
 	lw	$f4, 44($sp)
-	move	$f6, $f2
 	lw	$f7, 44($sp)
-	.loc	7 204 64
 	j	.trax_main.179
 	lw	$f14, 44($sp)
 .trax_main.163:
 	.loc	7 204 76
 	c_olt_s	$zero, $2
-.trax_main.163.d:
-	bc1f	.trax_main.166.d
-	.loc	7 206 21
-	add_s	$7, $11, $6
+	bc1f	.trax_main.166
+	move	$f6, $f2
 .trax_main.164:
 	lw	$f4, 44($sp)
-	move	$f6, $f2
 	lw	$f7, 44($sp)
-	.loc	7 204 76
 	j	.trax_main.179
 	lw	$f14, 44($sp)
 .trax_main.166:
@@ -1929,8 +1919,8 @@ trax_main:
 	lw	$f27, 100($sp)
 	.loc	3 47 13
 	c_olt_s	$8, $f27
-	bc1f	.trax_main.190.d
-	mul_s	$8, $8, $21
+	bc1f	.trax_main.190
+	nop
 .trax_main.189:
 	lw	$f20, 96($sp)
 	mul_s	$8, $f17, $f20
@@ -1945,7 +1935,6 @@ trax_main:
 	mul_s	$f8, $8, $12
 .trax_main.190:
 	mul_s	$8, $8, $21
-.trax_main.190.d:
 	.loc	3 51 20
 	add_s	$f8, $f17, $8
 .trax_main.191:
@@ -1977,8 +1966,8 @@ trax_main:
 	lw	$f27, 100($sp)
 	.loc	3 47 13
 	c_olt_s	$f8, $f27
-	bc1f	.trax_main.198.d
-	mul_s	$8, $f8, $21
+	bc1f	.trax_main.198
+	nop
 .trax_main.197:
 	lw	$f20, 96($sp)
 	mul_s	$f8, $f29, $f20
@@ -1993,7 +1982,6 @@ trax_main:
 	mul_s	$f29, $f10, $8
 .trax_main.198:
 	mul_s	$8, $f8, $21
-.trax_main.198.d:
 	.loc	3 51 20
 	j	.trax_main.207
 	add_s	$f29, $f29, $8
@@ -2020,8 +2008,8 @@ trax_main:
 	lw	$f27, 100($sp)
 	.loc	3 47 13
 	c_olt_s	$11, $f27
-	bc1f	.trax_main.204.d
-	mul_s	$11, $11, $21
+	bc1f	.trax_main.204
+	nop
 .trax_main.203:
 	lw	$f20, 96($sp)
 	mul_s	$8, $8, $f20
@@ -2036,7 +2024,6 @@ trax_main:
 	mul_s	$12, $8, $f4
 .trax_main.204:
 	mul_s	$11, $11, $21
-.trax_main.204.d:
 	.loc	3 51 20
 	add_s	$12, $8, $11
 .trax_main.205:
@@ -2069,8 +2056,8 @@ trax_main:
 	lw	$f27, 100($sp)
 	.loc	3 47 13
 	c_olt_s	$f17, $f27
-	bc1f	.trax_main.212.d
-	mul_s	$8, $f17, $21
+	bc1f	.trax_main.212
+	nop
 .trax_main.211:
 	lw	$f20, 96($sp)
 	mul_s	$f14, $f30, $f20
@@ -2086,7 +2073,6 @@ trax_main:
 	lw	$f7, 84($sp)
 .trax_main.212:
 	mul_s	$8, $f17, $21
-.trax_main.212.d:
 	.loc	3 51 20
 	add_s	$f30, $f30, $8
 	j	.trax_main.221
@@ -2114,8 +2100,8 @@ trax_main:
 	lw	$f27, 100($sp)
 	.loc	3 47 13
 	c_olt_s	$11, $f27
-	bc1f	.trax_main.218.d
-	mul_s	$27, $11, $21
+	bc1f	.trax_main.218
+	nop
 .trax_main.217:
 	lw	$f20, 96($sp)
 	mul_s	$11, $8, $f20
@@ -2130,7 +2116,6 @@ trax_main:
 	mul_s	$8, $11, $8
 .trax_main.218:
 	mul_s	$27, $11, $21
-.trax_main.218.d:
 	.loc	3 51 20
 	add_s	$8, $8, $27
 .trax_main.219:
@@ -2344,8 +2329,8 @@ trax_main:
 	movf	$8, $zero, $fcc0
 .trax_main.259:
 	.loc	8 84 34
-	bnez	$8, .trax_main.261.d
-	FPINV	$f1, $6
+	bnez	$8, .trax_main.261
+	nop
 .trax_main.260:
 	lw	$8, 44($sp)
 	lw	$11, 52($sp)
@@ -2356,7 +2341,6 @@ trax_main:
 	lw	$f17, 56($sp)
 .trax_main.261:
 	FPINV	$f1, $6
-.trax_main.261.d:
 	FPINV	$5, $27
 	FPINV	$1, $13
 	c_olt_s	$f1, $zero
@@ -2453,25 +2437,22 @@ trax_main:
 	.loc	6 10 25
 	c_ole_s	$f2, $26
 .trax_main.263.d:
-	bc1f	.trax_main.265.d
-	.loc	9 48 16
-	div_s	$f18, $24, $11
+	bc1f	.trax_main.265
+	nop
 .trax_main.264:
 	lw	$8, 44($sp)
 	lw	$11, 52($sp)
 	lw	$f3, 60($sp)
 	lw	$f6, 8($sp)
 	lw	$f9, 44($sp)
-	.loc	6 10 25
 	j	.trax_main.326
 	lw	$f17, 56($sp)
 .trax_main.265:
 	.loc	9 48 16
 	div_s	$f18, $24, $11
-.trax_main.265.d:
 	div_s	$24, $7, $11
 	FPINV	$f5, $11
-	.loc	8 94 39
+	.loc	8 80 41
 	addiu	$f10, $sp, 704
 	lw	$f11, 44($sp)
 	lw	$f12, 44($sp)
@@ -2737,9 +2718,10 @@ trax_main:
 	.loc	7 144 23
 	c_eq_s	$f21, $zero
 	bc1f	.trax_main.283
+	nop
+.trax_main.282:
 	.loc	7 133 26
 	mul_s	$f14, $17, $f3
-.trax_main.282:
 	.loc	7 133 44
 	mul_s	$8, $17, $18
 	.loc	7 133 26
@@ -2824,9 +2806,10 @@ trax_main:
 	.loc	7 144 23
 	c_eq_s	$f9, $zero
 	bc1f	.trax_main.286
+	nop
+.trax_main.285:
 	.loc	7 133 26
 	mul_s	$f14, $17, $f8
-.trax_main.285:
 	mul_s	$8, $17, $f22
 	mul_s	$20, $17, $23
 	mul_s	$22, $17, $f3

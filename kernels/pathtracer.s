@@ -704,9 +704,8 @@ trax_main:
 	div_s	$f3, $6, $4
 	div_s	$f10, $f1, $4
 	FPINV	$f4, $4
-	.loc	9 44 57
+	.loc	9 27 41
 	addiu	$f5, $sp, 372
-	.loc	9 45 47
 	addiu	$19, $sp, 628
 	move	$8, $5
 	lw	$4, 128($sp)
@@ -1138,42 +1137,31 @@ trax_main:
 	.loc	5 204 52
 	c_olt_s	$zero, $4
 .trax_main.77.d:
-	bc1f	.trax_main.79.d
-	.loc	5 204 64
-	c_olt_s	$zero, $f2
+	bc1f	.trax_main.79
+	move	$6, $5
 .trax_main.78:
 	lw	$4, 128($sp)
-	move	$6, $5
 	lw	$f1, 128($sp)
-	.loc	5 204 52
 	j	.trax_main.97
 	lw	$f2, 128($sp)
 .trax_main.79:
 	.loc	5 204 64
 	c_olt_s	$zero, $f2
-.trax_main.79.d:
-	bc1f	.trax_main.81.d
-	.loc	5 204 76
-	c_olt_s	$zero, $f17
+	bc1f	.trax_main.81
+	move	$6, $5
 .trax_main.80:
 	lw	$4, 128($sp)
-	move	$6, $5
 	lw	$f1, 128($sp)
-	.loc	5 204 64
 	j	.trax_main.97
 	lw	$f2, 128($sp)
 .trax_main.81:
 	.loc	5 204 76
 	c_olt_s	$zero, $f17
-.trax_main.81.d:
-	bc1f	.trax_main.84.d
-	.loc	5 206 21
-	add_s	$f1, $4, $f2
+	bc1f	.trax_main.84
+	move	$6, $5
 .trax_main.82:
 	lw	$4, 128($sp)
-	move	$6, $5
 	lw	$f1, 128($sp)
-	.loc	5 204 76
 	j	.trax_main.97
 	lw	$f2, 128($sp)
 .trax_main.84:
@@ -1587,26 +1575,22 @@ trax_main:
 	.loc	6 10 25
 	c_ole_s	$5, $27
 .trax_main.146.d:
-	bc1f	.trax_main.148.d
-	.loc	10 48 16
-	div_s	$12, $12, $8
+	bc1f	.trax_main.148
+	nop
 .trax_main.147:
 	move	$8, $5
 	lw	$f6, 252($sp)
 	lw	$f25, 248($sp)
 	lw	$f26, 140($sp)
-	.loc	6 10 25
 	j	.trax_main.212
 	lw	$f30, 276($sp)
 .trax_main.148:
 	.loc	10 48 16
 	div_s	$12, $12, $8
-.trax_main.148.d:
 	div_s	$27, $2, $8
 	FPINV	$2, $8
-	.loc	9 44 57
+	.loc	9 27 41
 	addiu	$f5, $sp, 884
-	.loc	9 45 47
 	addiu	$f27, $sp, 1140
 	move	$8, $5
 	lw	$f12, 128($sp)
@@ -1884,8 +1868,9 @@ trax_main:
 	.loc	5 144 23
 	c_eq_s	$f12, $zero
 	bc1f	.trax_main.165
-	mul_s	$f6, $f16, $f9
+	nop
 .trax_main.164:
+	mul_s	$f6, $f16, $f9
 	mul_s	$f12, $f16, $f17
 	mul_s	$16, $f16, $6
 	mul_s	$23, $f16, $20
@@ -2694,9 +2679,10 @@ trax_main:
 	.loc	5 144 23
 	c_eq_s	$3, $zero
 	bc1f	.trax_main.250
+	nop
+.trax_main.249:
 	.loc	5 133 26
 	mul_s	$f13, $f16, $6
-.trax_main.249:
 	.loc	5 133 44
 	mul_s	$f14, $f16, $11
 	.loc	5 133 26
@@ -2787,9 +2773,10 @@ trax_main:
 	.loc	5 144 23
 	c_eq_s	$14, $zero
 	bc1f	.trax_main.253
+	nop
+.trax_main.252:
 	.loc	5 133 26
 	mul_s	$f13, $f16, $f9
-.trax_main.252:
 	mul_s	$f12, $f16, $f19
 	mul_s	$f1, $f16, $24
 	mul_s	$f2, $f16, $6
@@ -2918,45 +2905,34 @@ trax_main:
 	.loc	5 204 52
 	c_olt_s	$zero, $3
 .trax_main.263.d:
-	bc1f	.trax_main.265.d
-	.loc	5 204 64
-	c_olt_s	$zero, $14
+	bc1f	.trax_main.265
+	move	$27, $5
 .trax_main.264:
 	lw	$26, 128($sp)
-	move	$27, $5
 	lw	$2, 128($sp)
 	lw	$3, 128($sp)
-	.loc	5 204 52
 	j	.trax_main.283
 	lw	$f7, 216($sp)
 .trax_main.265:
 	.loc	5 204 64
 	c_olt_s	$zero, $14
-.trax_main.265.d:
-	bc1f	.trax_main.267.d
-	.loc	5 204 76
-	c_olt_s	$zero, $25
+	bc1f	.trax_main.267
+	move	$27, $5
 .trax_main.266:
 	lw	$26, 128($sp)
-	move	$27, $5
 	lw	$2, 128($sp)
 	lw	$3, 128($sp)
-	.loc	5 204 64
 	j	.trax_main.283
 	lw	$f7, 216($sp)
 .trax_main.267:
 	.loc	5 204 76
 	c_olt_s	$zero, $25
-.trax_main.267.d:
-	bc1f	.trax_main.270.d
-	.loc	5 206 21
-	add_s	$11, $3, $14
+	bc1f	.trax_main.270
+	move	$27, $5
 .trax_main.268:
 	lw	$26, 128($sp)
-	move	$27, $5
 	lw	$2, 128($sp)
 	lw	$3, 128($sp)
-	.loc	5 204 76
 	j	.trax_main.283
 	lw	$f7, 216($sp)
 .trax_main.270:
@@ -3204,8 +3180,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$7, $f12
-	bc1f	.trax_main.294.d
-	mul_s	$f10, $7, $f9
+	bc1f	.trax_main.294
+	nop
 .trax_main.293:
 	lw	$f14, 160($sp)
 	mul_s	$7, $25, $f14
@@ -3220,7 +3196,6 @@ trax_main:
 	mul_s	$2, $f1, $f24
 .trax_main.294:
 	mul_s	$f10, $7, $f9
-.trax_main.294.d:
 	.loc	3 51 20
 	add_s	$2, $25, $f10
 .trax_main.295:
@@ -3253,8 +3228,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$11, $f12
-	bc1f	.trax_main.302.d
-	mul_s	$2, $11, $f9
+	bc1f	.trax_main.302
+	nop
 .trax_main.301:
 	lw	$f14, 160($sp)
 	mul_s	$11, $f19, $f14
@@ -3269,7 +3244,6 @@ trax_main:
 	mul_s	$f19, $12, $f24
 .trax_main.302:
 	mul_s	$2, $11, $f9
-.trax_main.302.d:
 	.loc	3 51 20
 	j	.trax_main.311
 	add_s	$f19, $f19, $2
@@ -3296,8 +3270,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$f10, $f12
-	bc1f	.trax_main.308.d
-	mul_s	$11, $f10, $f9
+	bc1f	.trax_main.308
+	nop
 .trax_main.307:
 	lw	$f14, 160($sp)
 	mul_s	$f10, $f1, $f14
@@ -3312,7 +3286,6 @@ trax_main:
 	mul_s	$11, $f12, $f24
 .trax_main.308:
 	mul_s	$11, $f10, $f9
-.trax_main.308.d:
 	.loc	3 51 20
 	add_s	$11, $f1, $11
 .trax_main.309:
@@ -3346,8 +3319,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$1, $f12
-	bc1f	.trax_main.316.d
-	mul_s	$f4, $1, $f9
+	bc1f	.trax_main.316
+	nop
 .trax_main.315:
 	lw	$f14, 160($sp)
 	mul_s	$1, $f27, $f14
@@ -3363,7 +3336,6 @@ trax_main:
 	lw	$f10, 272($sp)
 .trax_main.316:
 	mul_s	$f4, $1, $f9
-.trax_main.316.d:
 	.loc	3 51 20
 	add_s	$f27, $f27, $f4
 	j	.trax_main.325
@@ -3391,8 +3363,8 @@ trax_main:
 	lw	$f13, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$8, $f13
-	bc1f	.trax_main.322.d
-	mul_s	$8, $8, $f9
+	bc1f	.trax_main.322
+	nop
 .trax_main.321:
 	lw	$f14, 160($sp)
 	mul_s	$8, $f12, $f14
@@ -3407,7 +3379,6 @@ trax_main:
 	mul_s	$f10, $8, $f24
 .trax_main.322:
 	mul_s	$8, $8, $f9
-.trax_main.322.d:
 	.loc	3 51 20
 	add_s	$f10, $f12, $8
 .trax_main.323:
@@ -3624,8 +3595,8 @@ trax_main:
 	movf	$f7, $zero, $fcc0
 .trax_main.363:
 	.loc	9 84 34
-	bnez	$f7, .trax_main.365.d
-	FPINV	$f4, $12
+	bnez	$f7, .trax_main.365
+	nop
 .trax_main.364:
 	lw	$7, 36($sp)
 	lw	$f3, 128($sp)
@@ -3633,7 +3604,6 @@ trax_main:
 	lw	$f17, 128($sp)
 .trax_main.365:
 	FPINV	$f4, $12
-.trax_main.365.d:
 	FPINV	$f15, $11
 	FPINV	$f0, $9
 	c_olt_s	$f4, $zero
@@ -3731,22 +3701,19 @@ trax_main:
 	.loc	6 10 25
 	c_ole_s	$5, $f8
 .trax_main.367.d:
-	bc1f	.trax_main.369.d
-	.loc	10 48 16
-	div_s	$f10, $8, $f17
+	bc1f	.trax_main.369
+	nop
 .trax_main.368:
 	lw	$7, 36($sp)
 	lw	$f3, 128($sp)
-	.loc	6 10 25
 	j	.trax_main.430
 	lw	$f17, 128($sp)
 .trax_main.369:
 	.loc	10 48 16
 	div_s	$f10, $8, $f17
-.trax_main.369.d:
 	div_s	$27, $10, $f17
 	FPINV	$1, $f17
-	.loc	9 94 39
+	.loc	9 80 41
 	addiu	$11, $sp, 1396
 	lw	$8, 128($sp)
 	lw	$26, 128($sp)
@@ -4579,9 +4546,10 @@ trax_main:
 	.loc	5 144 23
 	c_eq_s	$11, $zero
 	bc1f	.trax_main.464
+	nop
+.trax_main.463:
 	.loc	5 133 26
 	mul_s	$f0, $f16, $12
-.trax_main.463:
 	.loc	5 133 44
 	mul_s	$f1, $f16, $f4
 	.loc	5 133 26
@@ -4672,9 +4640,10 @@ trax_main:
 	.loc	5 144 23
 	c_eq_s	$f19, $zero
 	bc1f	.trax_main.467
+	nop
+.trax_main.466:
 	.loc	5 133 26
 	mul_s	$27, $f16, $14
-.trax_main.466:
 	mul_s	$26, $f16, $6
 	mul_s	$1, $f16, $f7
 	mul_s	$2, $f16, $12
@@ -5031,8 +5000,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$f0, $f12
-	bc1f	.trax_main.502.d
-	mul_s	$f8, $f0, $f9
+	bc1f	.trax_main.502
+	nop
 .trax_main.501:
 	lw	$f14, 160($sp)
 	mul_s	$f0, $13, $f14
@@ -5047,7 +5016,6 @@ trax_main:
 	mul_s	$13, $f0, $f24
 .trax_main.502:
 	mul_s	$f8, $f0, $f9
-.trax_main.502.d:
 	.loc	3 51 20
 	j	.trax_main.511
 	add_s	$13, $13, $f8
@@ -5074,8 +5042,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$10, $f12
-	bc1f	.trax_main.508.d
-	mul_s	$10, $10, $f9
+	bc1f	.trax_main.508
+	nop
 .trax_main.507:
 	lw	$f14, 160($sp)
 	mul_s	$9, $9, $f14
@@ -5090,7 +5058,6 @@ trax_main:
 	mul_s	$9, $9, $f24
 .trax_main.508:
 	mul_s	$10, $10, $f9
-.trax_main.508.d:
 	.loc	3 51 20
 	add_s	$9, $9, $10
 .trax_main.509:
@@ -5123,8 +5090,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$f10, $f12
-	bc1f	.trax_main.516.d
-	mul_s	$8, $f10, $f9
+	bc1f	.trax_main.516
+	nop
 .trax_main.515:
 	lw	$f14, 160($sp)
 	mul_s	$f10, $f20, $f14
@@ -5139,7 +5106,6 @@ trax_main:
 	mul_s	$f20, $f12, $f24
 .trax_main.516:
 	mul_s	$8, $f10, $f9
-.trax_main.516.d:
 	.loc	3 51 20
 	j	.trax_main.525
 	add_s	$f20, $f20, $8
@@ -5166,8 +5132,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$9, $f12
-	bc1f	.trax_main.522.d
-	mul_s	$10, $9, $f9
+	bc1f	.trax_main.522
+	nop
 .trax_main.521:
 	lw	$f14, 160($sp)
 	mul_s	$8, $8, $f14
@@ -5182,7 +5148,6 @@ trax_main:
 	mul_s	$f3, $8, $f24
 .trax_main.522:
 	mul_s	$10, $9, $f9
-.trax_main.522.d:
 	.loc	3 51 20
 	add_s	$f3, $8, $10
 .trax_main.523:
@@ -5215,8 +5180,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$f17, $f12
-	bc1f	.trax_main.530.d
-	mul_s	$8, $f17, $f9
+	bc1f	.trax_main.530
+	nop
 .trax_main.529:
 	lw	$f14, 160($sp)
 	mul_s	$f14, $f22, $f14
@@ -5231,7 +5196,6 @@ trax_main:
 	mul_s	$f22, $f15, $f24
 .trax_main.530:
 	mul_s	$8, $f17, $f9
-.trax_main.530.d:
 	.loc	3 51 20
 	j	.trax_main.539
 	add_s	$f22, $f22, $8
@@ -5258,8 +5222,8 @@ trax_main:
 	lw	$f12, 164($sp)
 	.loc	3 47 13
 	c_olt_s	$10, $f12
-	bc1f	.trax_main.536.d
-	mul_s	$1, $10, $f9
+	bc1f	.trax_main.536
+	nop
 .trax_main.535:
 	lw	$f14, 160($sp)
 	mul_s	$10, $8, $f14
@@ -5274,7 +5238,6 @@ trax_main:
 	mul_s	$8, $12, $f24
 .trax_main.536:
 	mul_s	$1, $10, $f9
-.trax_main.536.d:
 	.loc	3 51 20
 	add_s	$8, $8, $1
 .trax_main.537:

@@ -297,14 +297,13 @@ trax_main:
 	and_m	$f13, $f13, $f12
 	.loc	6 95 30
 	c_ole_s	$f13, $f28
-	bc1f	.trax_main.8.d
-	mul_s	$f17, $f26, $f31
+	bc1f	.trax_main.8
+	nop
 .trax_main.6:
 	j	.trax_main.9
 	lw	$13, 28($sp)
 .trax_main.8:
 	mul_s	$f17, $f26, $f31
-.trax_main.8.d:
 	and_m	$f17, $f17, $f12
 	c_ole_s	$f17, $f24
 	move	$13, $18
@@ -468,8 +467,9 @@ trax_main:
 	.loc	6 144 23
 	c_eq_s	$f3, $zero
 	bc1f	.trax_main.45
-	mul_s	$f13, $17, $3
+	nop
 .trax_main.44:
+	mul_s	$f13, $17, $3
 	mul_s	$f14, $17, $24
 	mul_s	$f17, $17, $f11
 	mul_s	$f18, $17, $25
@@ -1071,8 +1071,9 @@ trax_main:
 	.loc	6 144 23
 	c_eq_s	$10, $zero
 	bc1f	.trax_main.122
-	mul_s	$f17, $17, $f4
+	nop
 .trax_main.121:
+	mul_s	$f17, $17, $f4
 	mul_s	$f18, $17, $24
 	mul_s	$f14, $17, $f5
 	mul_s	$f19, $17, $25
@@ -1160,8 +1161,9 @@ trax_main:
 	.loc	6 144 23
 	c_eq_s	$f3, $zero
 	bc1f	.trax_main.125
-	mul_s	$f18, $17, $3
+	nop
 .trax_main.124:
+	mul_s	$f18, $17, $3
 	mul_s	$f17, $17, $f5
 	mul_s	$f11, $17, $f6
 	mul_s	$f13, $17, $f4
@@ -1290,42 +1292,31 @@ trax_main:
 	.loc	6 204 52
 	c_olt_s	$zero, $10
 .trax_main.135.d:
-	bc1f	.trax_main.137.d
-	.loc	6 204 64
-	c_olt_s	$zero, $f3
+	bc1f	.trax_main.137
+	move	$f11, $f8
 .trax_main.136:
 	lw	$f6, 28($sp)
 	lw	$f10, 28($sp)
-	move	$f11, $f8
-	.loc	6 204 52
 	j	.trax_main.155
 	lw	$f13, 28($sp)
 .trax_main.137:
 	.loc	6 204 64
 	c_olt_s	$zero, $f3
-.trax_main.137.d:
-	bc1f	.trax_main.139.d
-	.loc	6 204 76
-	c_olt_s	$zero, $f4
+	bc1f	.trax_main.139
+	move	$f11, $f8
 .trax_main.138:
 	lw	$f6, 28($sp)
 	lw	$f10, 28($sp)
-	move	$f11, $f8
-	.loc	6 204 64
 	j	.trax_main.155
 	lw	$f13, 28($sp)
 .trax_main.139:
 	.loc	6 204 76
 	c_olt_s	$zero, $f4
-.trax_main.139.d:
-	bc1f	.trax_main.142.d
-	.loc	6 206 21
-	add_s	$8, $10, $f3
+	bc1f	.trax_main.142
+	move	$f11, $f8
 .trax_main.140:
 	lw	$f6, 28($sp)
 	lw	$f10, 28($sp)
-	move	$f11, $f8
-	.loc	6 204 76
 	j	.trax_main.155
 	lw	$f13, 28($sp)
 .trax_main.142:
@@ -1503,8 +1494,8 @@ trax_main:
 	.loc	3 47 13
 	c_olt_s	$8, $23
 .trax_main.158.d:
-	bc1f	.trax_main.160.d
-	mul_s	$8, $8, $21
+	bc1f	.trax_main.160
+	nop
 .trax_main.159:
 	mul_s	$8, $f22, $22
 	.loc	3 49 27
@@ -1517,7 +1508,6 @@ trax_main:
 	mul_s	$f22, $8, $20
 .trax_main.160:
 	mul_s	$8, $8, $21
-.trax_main.160.d:
 	.loc	3 51 20
 	j	.trax_main.169
 	add_s	$f22, $f22, $8
@@ -1537,8 +1527,8 @@ trax_main:
 .trax_main.164:
 	.loc	3 47 13
 	c_olt_s	$1, $23
-	bc1f	.trax_main.166.d
-	mul_s	$f1, $1, $21
+	bc1f	.trax_main.166
+	nop
 .trax_main.165:
 	mul_s	$26, $26, $22
 	.loc	3 49 27
@@ -1551,7 +1541,6 @@ trax_main:
 	mul_s	$f10, $1, $20
 .trax_main.166:
 	mul_s	$f1, $1, $21
-.trax_main.166.d:
 	.loc	3 51 20
 	add_s	$f10, $26, $f1
 .trax_main.167:
@@ -1582,8 +1571,8 @@ trax_main:
 	.loc	3 47 13
 	c_olt_s	$8, $23
 .trax_main.172.d:
-	bc1f	.trax_main.174.d
-	mul_s	$24, $8, $21
+	bc1f	.trax_main.174
+	nop
 .trax_main.173:
 	mul_s	$8, $10, $22
 	.loc	3 49 27
@@ -1596,7 +1585,6 @@ trax_main:
 	mul_s	$10, $8, $20
 .trax_main.174:
 	mul_s	$24, $8, $21
-.trax_main.174.d:
 	.loc	3 51 20
 	j	.trax_main.183
 	add_s	$10, $10, $24
@@ -1616,8 +1604,8 @@ trax_main:
 .trax_main.178:
 	.loc	3 47 13
 	c_olt_s	$f3, $23
-	bc1f	.trax_main.180.d
-	mul_s	$f13, $f3, $21
+	bc1f	.trax_main.180
+	nop
 .trax_main.179:
 	mul_s	$f3, $1, $22
 	.loc	3 49 27
@@ -1630,7 +1618,6 @@ trax_main:
 	mul_s	$24, $f4, $20
 .trax_main.180:
 	mul_s	$f13, $f3, $21
-.trax_main.180.d:
 	.loc	3 51 20
 	add_s	$24, $1, $f13
 .trax_main.181:
@@ -1696,8 +1683,8 @@ trax_main:
 .trax_main.192:
 	.loc	3 47 13
 	c_olt_s	$f13, $23
-	bc1f	.trax_main.194.d
-	mul_s	$8, $f13, $21
+	bc1f	.trax_main.194
+	nop
 .trax_main.193:
 	mul_s	$f13, $f3, $22
 	.loc	3 49 27
@@ -1710,7 +1697,6 @@ trax_main:
 	mul_s	$8, $f14, $20
 .trax_main.194:
 	mul_s	$8, $f13, $21
-.trax_main.194.d:
 	.loc	3 51 20
 	add_s	$8, $f3, $8
 .trax_main.195:

@@ -1,4 +1,5 @@
-//! The kernel language is a strict subset of C99: every kernel in `kernels/`, every runtime
+//! The kernel language is a strict subset of C99: every kernel in `kernels/` (and
+//! `kernels/textbook/`), every runtime
 //! header, and every golden input that traxcc accepts must also pass
 //! `gcc -std=c99 -pedantic-errors -fsyntax-only` through trax.h's host path.
 //!
@@ -97,8 +98,9 @@ fn run_stdin(cmd: &mut Command, input: &str) -> std::process::Output {
 
 #[test]
 fn kernels_are_c99() {
-    let files = c_files("../kernels", "c");
-    assert!(files.len() >= 3, "expected the test kernels in kernels/");
+    let mut files = c_files("../kernels", "c");
+    files.extend(c_files("../kernels/textbook", "c"));
+    assert!(files.len() >= 8, "expected the test kernels in kernels/ and kernels/textbook/");
     check(&files);
 }
 

@@ -134,7 +134,8 @@ fn lowered_loops_test_at_the_bottom() {
 
 #[test]
 fn every_kernel_survives_the_optimiser() {
-    for entry in std::fs::read_dir("../kernels").expect("kernels dir") {
+    let dirs = ["../kernels", "../kernels/textbook"];
+    for entry in dirs.iter().flat_map(|d| std::fs::read_dir(d).expect("kernels dir")) {
         let path = entry.expect("entry").path();
         if path.extension().is_none_or(|e| e != "c") {
             continue;

@@ -9,7 +9,7 @@ use traxcc::opt::OptLevel;
 #[test]
 fn every_kernel_round_trips_through_the_isa_parser() {
     let mut files = vec![];
-    for dir in ["kernels", "tests/exec", "compiler/tests/golden/asm"] {
+    for dir in ["kernels", "kernels/textbook", "tests/exec", "compiler/tests/golden/asm"] {
         for e in std::fs::read_dir(root().join(dir)).expect("directory").flatten() {
             if e.path().extension().is_some_and(|x| x == "c") {
                 files.push(e.path());

@@ -141,7 +141,7 @@ fn internal_errors_name_the_function_and_the_pass() {
 #[test]
 fn no_panics_on_accepted_programs() {
     let mut files = vec![];
-    for dir in ["kernels", "tests/exec", "compiler/tests/golden/clif", "compiler/tests/golden/hir", "compiler/tests/golden/ast", "compiler/tests/golden/asm", "compiler/tests/golden/diag"] {
+    for dir in ["kernels", "kernels/textbook", "tests/exec", "compiler/tests/golden/clif", "compiler/tests/golden/hir", "compiler/tests/golden/ast", "compiler/tests/golden/asm", "compiler/tests/golden/diag"] {
         let Ok(rd) = std::fs::read_dir(root().join(dir)) else { continue };
         for e in rd.flatten() {
             if e.path().extension().is_some_and(|x| x == "c") {

@@ -1,4 +1,4 @@
-//! The kernels of `kernels/`, end to end: each is compiled by traxcc, run on traxsim on the
+//! The kernels of `kernels/` and `kernels/textbook/`, end to end: each is compiled by traxcc, run on traxsim on the
 //! built-in Cornell box (and, for the box kernel, from inside the box), and its image must equal
 //! (a) the same kernel compiled natively by gcc against trax.h's host path and run on
 //! traxsim's memory image, bit for bit, and (b) a golden PNG (`tests/golden/kernels/`;
@@ -30,7 +30,11 @@ fn cases() -> Vec<Case> {
         Case { kernel: "box", opts: small.clone(), view: Some("200 300 250  1 -0.3 0.4  0 1 0  0  -1 1 -1 1  0.8") },
         Case { kernel: "triangles", opts: small.clone(), view: None },
         Case { kernel: "bvh", opts: small.clone(), view: None },
-        Case { kernel: "pathtracer", opts: SceneOptions { num_samples: 3, ray_depth: 3, ..small }, view: None },
+        Case { kernel: "pathtracer", opts: SceneOptions { num_samples: 3, ray_depth: 3, ..small.clone() }, view: None },
+        // the textbook corpus (kernels/textbook/): structs by pointer, out-parameters
+        Case { kernel: "textbook/raycast", opts: small.clone(), view: None },
+        Case { kernel: "textbook/bvh", opts: small.clone(), view: None },
+        Case { kernel: "textbook/pathtracer", opts: SceneOptions { num_samples: 3, ray_depth: 3, ..small }, view: None },
     ]
 }
 
@@ -40,10 +44,31 @@ fn scratch() -> PathBuf {
     d
 }
 
+/// A kernel's name as a file name (`textbook/bvh` is `textbook-bvh`).
+fn flat(kernel: &str) -> String {
+    kernel.replace('/', "-")
+}
+
+/// Every kernel source: `kernels/*.c` and `kernels/textbook/*.c`.
+fn kernel_sources() -> Vec<std::path::PathBuf> {
+    let mut v = vec![];
+    for dir in ["kernels", "kernels/textbook"] {
+        for e in std::fs::read_dir(root().join(dir)).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "c") {
+                v.push(p);
+            }
+        }
+    }
+    v.sort();
+    assert!(v.len() >= 8, "kernels found: {v:?}");
+    v
+}
+
 fn image_for(case: &Case, n: usize) -> scene::MemoryImage {
     let mut opts = case.opts.clone();
     if let Some(v) = case.view {
-        let p = scratch().join(format!("{}-{n}.view", case.kernel));
+        let p = scratch().join(format!("{}-{n}.view", flat(case.kernel)));
         std::fs::write(&p, v).unwrap();
         opts.view_file = Some(p);
     }
@@ -66,7 +91,7 @@ static NATIVE_RUN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsi
 
 fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
     let dir = scratch();
-    let exe = dir.join(format!("{kernel}-native"));
+    let exe = dir.join(format!("{}-native", flat(kernel)));
     let guard = NATIVE_BUILD.lock().unwrap_or_else(|p| p.into_inner());
     if !exe.exists() {
         let out = Command::new("gcc")
@@ -82,7 +107,7 @@ fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
     }
     drop(guard);
     let run = NATIVE_RUN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let (inp, outp) = (dir.join(format!("{kernel}-{run}.in.mem")), dir.join(format!("{kernel}-{run}.out.mem")));
+    let (inp, outp) = (dir.join(format!("{}-{run}.in.mem", flat(kernel))), dir.join(format!("{}-{run}.out.mem", flat(kernel))));
     traxsim::run::write_words(&inp, words).unwrap();
     let st = Command::new(&exe).arg(&inp).arg(&outp).status().unwrap();
     assert!(st.success(), "{kernel} native run failed");
@@ -117,7 +142,7 @@ fn kernels_match_native_builds_and_goldens() {
         let distinct: std::collections::BTreeSet<u32> = sim[fb..fb + len].iter().copied().collect();
         assert!(distinct.len() >= 3, "{} (case {n}): only {} distinct values", case.kernel, distinct.len());
         let rgb = traxsim::output::framebuffer_rgb(&sim, fb, image.width, image.height);
-        check_golden(&format!("{}-{n}", case.kernel), &rgb, image.width, image.height);
+        check_golden(&format!("{}-{n}", flat(case.kernel)), &rgb, image.width, image.height);
     }
 }
 
@@ -139,44 +164,39 @@ fn timing_mode_and_chip_shape_do_not_change_the_image() {
 
 #[test]
 fn every_kernel_assembles_through_the_isa_parser() {
-    for e in std::fs::read_dir(root().join("kernels")).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "c") {
-            let asm = compile_file(&p, OptLevel::O2).unwrap();
-            for (i, line) in asm.lines().enumerate() {
-                if let Ok(Some(parsed)) = trax_isa::syntax::parse_line(line) {
-                    assert_eq!(trax_isa::syntax::parse_line(&parsed.stmt.to_string()).unwrap().unwrap().stmt, parsed.stmt, "{}:{}", p.display(), i + 1);
-                } else {
-                    assert!(trax_isa::syntax::parse_line(line).is_ok(), "{}:{}: {line}", p.display(), i + 1);
-                }
+    for p in kernel_sources() {
+        let asm = compile_file(&p, OptLevel::O2).unwrap();
+        for (i, line) in asm.lines().enumerate() {
+            if let Ok(Some(parsed)) = trax_isa::syntax::parse_line(line) {
+                assert_eq!(trax_isa::syntax::parse_line(&parsed.stmt.to_string()).unwrap().unwrap().stmt, parsed.stmt, "{}:{}", p.display(), i + 1);
+            } else {
+                assert!(trax_isa::syntax::parse_line(line).is_ok(), "{}:{}: {line}", p.display(), i + 1);
             }
-            let prog = trax_isa::assemble(&p.display().to_string(), &asm).unwrap_or_else(|e| panic!("{e}"));
-            assert!(prog.warnings.is_empty(), "{}: {:?}", p.display(), prog.warnings);
         }
+        let prog = trax_isa::assemble(&p.display().to_string(), &asm).unwrap_or_else(|e| panic!("{e}"));
+        assert!(prog.warnings.is_empty(), "{}: {:?}", p.display(), prog.warnings);
     }
 }
 
-/// `kernels/NAME.s` is what `traxcc -O2 kernels/NAME.c` prints, so the README's
+/// `kernels/NAME.s` (and `kernels/textbook/NAME.s`) is what `traxcc -O2 kernels/NAME.c`
+/// prints, so the README's
 /// `traxsim kernels/NAME.s` commands work without building the compiler first (and simtrax
 /// users get assembly they can load). `BLESS=1` regenerates them.
 #[test]
 fn committed_assembly_is_current() {
     let mut stale = Vec::new();
-    for e in std::fs::read_dir(root().join("kernels")).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "c") {
-            let rel = format!("kernels/{}", p.file_name().unwrap().to_string_lossy());
-            let src = std::fs::read_to_string(&p).unwrap();
-            let asm = trax_tests::compile(&rel, &src, OptLevel::O2).unwrap();
-            // runtime headers are named relative to the repository, not to this checkout
-            let asm = asm.replace(&format!("{}/", root().display()), "");
-            let s = p.with_extension("s");
-            if std::fs::read_to_string(&s).ok().as_deref() != Some(asm.as_str()) {
-                if std::env::var_os("BLESS").is_some() {
-                    std::fs::write(&s, &asm).unwrap();
-                } else {
-                    stale.push(s.display().to_string());
-                }
+    for p in kernel_sources() {
+        let rel = p.strip_prefix(root()).unwrap().display().to_string();
+        let src = std::fs::read_to_string(&p).unwrap();
+        let asm = trax_tests::compile(&rel, &src, OptLevel::O2).unwrap();
+        // runtime headers are named relative to the repository, not to this checkout
+        let asm = asm.replace(&format!("{}/", root().display()), "");
+        let s = p.with_extension("s");
+        if std::fs::read_to_string(&s).ok().as_deref() != Some(asm.as_str()) {
+            if std::env::var_os("BLESS").is_some() {
+                std::fs::write(&s, &asm).unwrap();
+            } else {
+                stale.push(s.display().to_string());
             }
         }
     }
@@ -218,7 +238,7 @@ fn procedural_scene_matches_the_native_build() {
     let (image, report) = scene::build_image_from_mesh(&opts, sphere_scene()).unwrap();
     assert_eq!(report.triangles, 578);
     let (fb, len) = (image.fb_start() as usize, image.fb_len() as usize);
-    for kernel in ["bvh", "triangles"] {
+    for kernel in ["bvh", "triangles", "textbook/raycast", "textbook/bvh"] {
         let asm = compile_file(&root().join("kernels").join(format!("{kernel}.c")), OptLevel::O2).unwrap();
         let sim = run_traxsim(&asm, image.words.clone(), 2, 4);
         let native = run_native(kernel, &image.words);

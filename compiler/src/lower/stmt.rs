@@ -274,7 +274,7 @@ impl FnLower<'_> {
         let leaves = self.prog.structs.leaves(&ty);
         match self.place(&place) {
             Loc::Mem { addr, off: base, .. } => {
-                if self.prog.structs.size(&ty) > ZEROED_SLOT {
+                if self.prog.structs.size(&ty) > ZEROED_SLOT || has_array(self.prog, &ty) {
                     return;
                 }
                 for (o, s) in &leaves {
@@ -292,8 +292,17 @@ impl FnLower<'_> {
     }
 }
 
-/// Uninitialised stack-slot locals up to this many bytes are zeroed where declared.
+/// Uninitialised stack-slot locals up to this many bytes (and without arrays, which a loop
+/// usually fills) are zeroed where declared.
 const ZEROED_SLOT: u32 = 32;
+
+fn has_array(prog: &crate::sema::hir::Program, ty: &Ty) -> bool {
+    match ty {
+        Ty::Array(..) => true,
+        Ty::Struct(id) => prog.structs.get(*id).fields.iter().any(|f| has_array(prog, &f.ty)),
+        _ => false,
+    }
+}
 
 /// A C type with the given scalar representation (for storing single leaves).
 fn scalar_ty(s: Scalar) -> Ty {

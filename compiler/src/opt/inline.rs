@@ -25,13 +25,11 @@
 use super::OptLevel;
 use crate::ice;
 use crate::lower::{Module, NS_FUNCTION};
-use crate::timing::Timings;
 use cranelift_codegen::dominator_tree::DominatorTree;
 use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::inline::{Inline, InlineCommand};
 use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
 use cranelift_codegen::loop_analysis::LoopAnalysis;
-use cranelift_codegen::settings::Flags;
 use cranelift_codegen::traversals::Dfs;
 use cranelift_codegen::Context;
 use std::borrow::Cow;
@@ -378,7 +376,7 @@ fn runs_in_loop(m: &Module, comps: &[Vec<usize>], n: usize) -> Vec<bool> {
 
 /// Inline according to `level`'s policy, simplifying every function that has callers before
 /// its callers decide. Returns the decisions.
-pub fn run(m: &mut Module, level: OptLevel, flags: &Flags, t: &mut Timings) -> Vec<Remark> {
+pub(crate) fn run(m: &mut Module, level: OptLevel, pm: &mut super::Passes) -> Vec<Remark> {
     let n = m.functions.len();
     let graph: Vec<Vec<usize>> = m.functions.iter().map(|f| {
         let mut v = call_sites(&f.func);
@@ -458,7 +456,7 @@ pub fn run(m: &mut Module, level: OptLevel, flags: &Flags, t: &mut Timings) -> V
                     remarks: vec![],
                 };
                 let mut ctx = Context::for_function(func);
-                let r = t.time("inline", || ctx.inline(&mut inl));
+                let r = pm.t.time("inline", || ctx.inline(&mut inl));
                 if let Err(e) = r {
                     ice!("inline", "inlining into function `{}` failed: {e:?}", m.functions[f].name);
                 }
@@ -471,12 +469,12 @@ pub fn run(m: &mut Module, level: OptLevel, flags: &Flags, t: &mut Timings) -> V
                         fix_symbol_names(&mut func, body, first_gv);
                     }
                 }
-                super::verify(&func, flags, &m.functions[f].name, "inline");
+                super::verify(&func, &pm.flags, &m.functions[f].name, "inline");
             }
             // A function declared `inline` is inlined whatever it costs, so it needs no
             // measuring; it is inlined as written (the caller simplifies it with the rest).
             if sites[f] > 0 && !(inline_flag[f] && level >= OptLevel::O1) {
-                super::early(&mut func, &names[f], flags, t);
+                pm.early(&names[f], &mut func);
             }
             if sites[f] > 0 {
                 info[f] = Some(callee_info(&func));

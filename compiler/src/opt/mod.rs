@@ -115,57 +115,104 @@ pub fn cranelift_passes(func: &mut Function, name: &str, flags: &Flags) {
     *func = ctx.func;
 }
 
-/// The simplification a function gets before its callers decide whether to inline it (its
-/// size afterwards is its inlining cost): scalar replacement and mem2reg, Cranelift's passes,
-/// straight-line block merging.
-pub(crate) fn early(func: &mut Function, name: &str, flags: &Flags, t: &mut Timings) {
-    t.time("sroa", || sroa::run(func));
-    verify(func, flags, name, "sroa");
-    t.time("cranelift", || cranelift_passes(func, name, flags));
-    t.time("merge-blocks", || simplify::merge_blocks(func));
-    verify(func, flags, name, "merge-blocks");
+/// A request to see one pass at work: the harness of `compiler/tests/passes.rs` (and
+/// anyone debugging a pass) names it, the pass manager appends every function's CLIF before
+/// and after each run of it to `text`.
+#[derive(Default)]
+pub struct Watch {
+    /// The pass, as `--time-passes` names it (`sroa`, `localmem`, `if-convert`, ...).
+    pub pass: String,
+    /// `; <pass> #<run> in <function>: before` / `: after` sections.
+    pub text: String,
+    runs: usize,
+}
+
+impl Watch {
+    /// Watch the pass named `pass`.
+    pub fn new(pass: &str) -> Watch {
+        Watch { pass: pass.to_string(), ..Default::default() }
+    }
+}
+
+fn printable(func: &Function) -> String {
+    let mut plain = func.clone();
+    plain.srclocs.clear();
+    plain.display().to_string()
+}
+
+/// Runs passes on functions: times each, verifies after each (debug builds), and shows the
+/// watched one.
+pub(crate) struct Passes<'a> {
+    flags: Flags,
+    t: &'a mut Timings,
+    watch: Option<&'a mut Watch>,
+}
+
+impl Passes<'_> {
+    /// Run pass `pass` on function `name`.
+    pub(crate) fn step(&mut self, name: &str, pass: &'static str, func: &mut Function, f: impl FnOnce(&mut Function, &Flags)) {
+        let before = self.watch.as_ref().filter(|w| w.pass == pass).map(|_| printable(func));
+        let flags = &self.flags;
+        self.t.time(pass, || f(func, flags));
+        verify(func, &self.flags, name, pass);
+        if let (Some(b), Some(w)) = (before, self.watch.as_deref_mut()) {
+            w.runs += 1;
+            w.text.push_str(&format!("; {pass} #{} in {name}: before\n{b}\n; {pass} #{} in {name}: after\n{}\n", w.runs, w.runs, printable(func)));
+        }
+    }
+
+    /// The simplification a function gets before its callers decide whether to inline it (its
+    /// size afterwards is its inlining cost): scalar replacement and mem2reg, Cranelift's
+    /// passes, straight-line block merging.
+    pub(crate) fn early(&mut self, name: &str, func: &mut Function) {
+        self.step(name, "sroa", func, |f, _| sroa::run(f));
+        self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
+        self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
+    }
+
+    /// The whole pipeline on one function, after inlining.
+    fn late(&mut self, name: &str, func: &mut Function) {
+        self.step(name, "sroa", func, |f, _| sroa::run(f));
+        self.step(name, "reassociate", func, |f, _| simplify::reassociate(f));
+        self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
+        // If-conversion makes selects out of small branches; a second round of Cranelift's
+        // passes removes the blocks it left unreachable and simplifies the new selects.
+        // Merging first removes the chains of jump-only blocks inlining leaves behind, so
+        // if-conversion has far fewer (and cheaper) rewrites to make.
+        self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
+        self.step(name, "ranges", func, |f, _| ranges::run(f));
+        self.step(name, "if-convert", func, |f, _| ifconv::run(f));
+        self.step(name, "loops", func, |f, _| loops::run(f));
+        self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
+        self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
+        // The egraph folds constants back into address arithmetic; split them out again and
+        // share what is left (a BVH node's two children differ by a constant).
+        self.step(name, "hoist", func, |f, _| hoist::run(f));
+        self.step(name, "gvn", func, |f, _| {
+            simplify::reassociate(f);
+            simplify::gvn(f)
+        });
+    }
 }
 
 /// Optimise every function of `m` in place; the inliner's decisions.
 pub fn optimize(m: &mut Module, level: OptLevel, t: &mut Timings) -> Vec<inline::Remark> {
+    optimize_watched(m, level, t, None)
+}
+
+/// [`optimize`], showing one pass at work in `watch`.
+pub fn optimize_watched(m: &mut Module, level: OptLevel, t: &mut Timings, watch: Option<&mut Watch>) -> Vec<inline::Remark> {
     if level == OptLevel::O0 {
         return vec![];
     }
-    let flags = flags();
-    let remarks = inline::run(m, level, &flags, t);
+    let mut pm = Passes { flags: flags(), t, watch };
+    let remarks = inline::run(m, level, &mut pm);
     // Functions inlined everywhere are dead: the backend never compiles them, so neither
     // does the optimiser.
     let live = inline::live_functions(m);
     for (f, _) in m.functions.iter_mut().zip(&live).filter(|(_, l)| **l) {
         let name = f.name.clone();
-        t.time("sroa", || sroa::run(&mut f.func));
-        verify(&f.func, &flags, &name, "sroa");
-        t.time("reassociate", || simplify::reassociate(&mut f.func));
-        verify(&f.func, &flags, &name, "reassociate");
-        t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
-        // If-conversion makes selects out of small branches; a second round of Cranelift's
-        // passes removes the blocks it left unreachable and simplifies the new selects.
-        // Merging first removes the chains of jump-only blocks inlining leaves behind, so
-        // if-conversion has far fewer (and cheaper) rewrites to make.
-        t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
-        t.time("ranges", || ranges::run(&mut f.func));
-        verify(&f.func, &flags, &name, "ranges");
-        t.time("if-convert", || ifconv::run(&mut f.func));
-        verify(&f.func, &flags, &name, "if-convert");
-        t.time("loops", || loops::run(&mut f.func));
-        verify(&f.func, &flags, &name, "loops");
-        t.time("cranelift", || cranelift_passes(&mut f.func, &name, &flags));
-        t.time("merge-blocks", || simplify::merge_blocks(&mut f.func));
-        verify(&f.func, &flags, &name, "merge-blocks");
-        // The egraph folds constants back into address arithmetic; split them out again and
-        // share what is left (a BVH node's two children differ by a constant).
-        t.time("hoist", || hoist::run(&mut f.func));
-        verify(&f.func, &flags, &name, "hoist");
-        t.time("reassociate", || {
-            simplify::reassociate(&mut f.func);
-            simplify::gvn(&mut f.func)
-        });
-        verify(&f.func, &flags, &name, "reassociate");
+        pm.late(&name, &mut f.func);
     }
     remarks
 }

@@ -62,6 +62,30 @@ fn args(func: &Function, bc: BlockCall) -> Vec<BlockArg> {
     bc.args(&func.dfg.value_lists).collect()
 }
 
+/// The constant `v` is (type and bits), if it is one.
+fn constant(func: &Function, v: Value) -> Option<(types::Type, u64)> {
+    let ValueDef::Result(i, _) = func.dfg.value_def(func.dfg.resolve_aliases(v)) else { return None };
+    match func.dfg.insts[i] {
+        InstructionData::UnaryImm { opcode: Opcode::Iconst, imm } => Some((func.dfg.value_type(v), imm.bits() as u64)),
+        InstructionData::UnaryIeee32 { opcode: Opcode::F32const, imm } => Some((types::F32, imm.bits() as u64)),
+        _ => None,
+    }
+}
+
+/// Whether two edges pass the same arguments: the same values, or equal constants (the
+/// egraph gives each block its own copy of a constant).
+fn same_args(func: &Function, a: BlockCall, b: BlockCall) -> bool {
+    let (x, y) = (args(func, a), args(func, b));
+    x.len() == y.len()
+        && x.iter().zip(&y).all(|(p, q)| match (p, q) {
+            (BlockArg::Value(p), BlockArg::Value(q)) => {
+                let (p, q) = (func.dfg.resolve_aliases(*p), func.dfg.resolve_aliases(*q));
+                p == q || constant(func, p).is_some_and(|c| constant(func, q) == Some(c))
+            }
+            (p, q) => p == q,
+        })
+}
+
 /// Rewrite the range tests of `func`.
 pub fn run(func: &mut Function) {
     let cfg = ControlFlowGraph::with_function(func);
@@ -96,7 +120,7 @@ pub fn run(func: &mut Function) {
             // and: B's true edge is the combined "yes", its false edge must be A's false edge;
             // or: B's false edge is the combined "no", its true edge must be A's true edge.
             let (shared_a, shared_b, yes, no) = if and { (other, bf, bt, bf) } else { (other, bt, bt, bf) };
-            let same = shared_a.block(&func.dfg.value_lists) == shared_b.block(&func.dfg.value_lists) && args(func, shared_a) == args(func, shared_b);
+            let same = shared_a.block(&func.dfg.value_lists) == shared_b.block(&func.dfg.value_lists) && same_args(func, shared_a, shared_b);
             if !same {
                 continue;
             }

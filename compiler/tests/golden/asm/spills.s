@@ -7,9 +7,10 @@ trax_main:
 	LOAD	$8, $zero, 8
 	.loc	1 10 25
 	LOADIMM	$10, 0
-	.loc	1 11 25
+	.loc	1 8 19
 	addiu	$12, $sp, 0
 .trax_main.1:
+	.loc	1 11 25
 	addu	$9, $8, $10
 	LOAD	$11, $9, 0
 	addiu	$10, $10, 1

@@ -41,7 +41,6 @@ trax_main:
 	LOADIMM	$f10, 0
 	.loc	1 25 35
 	PRINT	$f13
-	.loc	1 28 19
 	addiu	$f17, $sp, 0
 	move	$f15, $f17
 .trax_main.7:
