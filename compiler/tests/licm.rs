@@ -1,7 +1,8 @@
 //! Why loops are rotated: Cranelift 0.135's LICM only hoists out of loops whose test sits at
 //! the bottom (docs/../shared findings, §4.3). This runs the optimiser the way the backend will
 //! (settings::Flags only, no TargetIsa) on lowered kernels and checks that loop-invariant
-//! global loads (`loadf`) and arithmetic leave the loop, and that the verifier still passes.
+//! arithmetic and header loads leave the loop, other global loads stay (they may trap), and
+//! that the verifier still passes.
 
 use cranelift_codegen::Context;
 use cranelift_codegen::control::ControlPlane;
@@ -70,42 +71,41 @@ fn func<'a>(fs: &'a [(String, Function)], name: &str) -> &'a Function {
         .1
 }
 
+/// Loop-invariant arithmetic and loads from the image header leave the loop; a global load
+/// from any other address stays in it, since the loop may run zero times and the address may
+/// be one only the loop's test makes valid (opt/risk.rs: `can_move` only where proven).
 #[test]
-fn invariant_loads_leave_while_and_for_loops() {
+fn invariant_loads_leave_loops_only_where_proven_safe() {
     let fs = lower(
         "#include \"trax.h\"\n\
          static float sum_for(int base, int n) {\n\
              float s = 0.0f;\n\
              for (int i = 0; i < n; i++)\n\
-                 s += loadf(base, 3) * loadf(base + i, 0);\n\
+                 s += loadf(base, 3) * loadf(base + i, 0) + (float)(base * 3 + 7);\n\
              return s;\n\
          }\n\
-         static float sum_while(int base, int n) {\n\
+         static float sum_while(int n) {\n\
              float s = 0.0f;\n\
              int i = 0;\n\
-             while (i < n) { s += loadf(base, 4) + (float)i; i++; }\n\
+             while (i < n) { s += loadf(0, TRAX_INV_XRES) + (float)i; i++; }\n\
              return s;\n\
          }\n\
-         void trax_main(void) { trax_printf(sum_for(10, 5) + sum_while(20, 6)); }\n",
+         void trax_main(void) { trax_printf(sum_for(10, 5) + sum_while(6)); }\n",
     );
-    for name in ["sum_for", "sum_while"] {
+    // (function, loads left in the loop, loads outside, multiplies left in the loop)
+    for (name, want_in, want_out, imul_in) in [("sum_for", 2, 0, 0), ("sum_while", 0, 1, 0)] {
         let ctx = optimize(func(&fs, name).clone());
         let (inside, outside) = split(&ctx);
-        let loads_in = inside.iter().filter(|o| **o == Opcode::Load).count();
-        let loads_out = outside.iter().filter(|o| **o == Opcode::Load).count();
+        let count = |v: &[Opcode], op: Opcode| v.iter().filter(|o| **o == op).count();
         assert_eq!(
-            loads_out,
-            1,
-            "{name}: the invariant load was not hoisted:\n{}",
+            (count(&inside, Opcode::Load), count(&outside, Opcode::Load), count(&inside, Opcode::Imul)),
+            (want_in, want_out, imul_in),
+            "{name}: loads and multiplies inside and outside the loop:\n{}",
             ctx.func.display()
         );
-        let expected_in = if name == "sum_for" { 1 } else { 0 };
-        assert_eq!(
-            loads_in,
-            expected_in,
-            "{name}: loads left in the loop:\n{}",
-            ctx.func.display()
-        );
+        // `base * 3` is computed once, before the loop
+        let scaled_out = count(&outside, Opcode::Imul) + count(&outside, Opcode::Ishl);
+        assert!(name != "sum_for" || scaled_out == 1, "{name}: the invariant product did not leave the loop:\n{}", ctx.func.display());
     }
 }
 

@@ -11,7 +11,7 @@
 //! `j .start; nop`, so a label at the end of the file (conventionally `.TRaX_INIT:`) names it.
 
 use crate::diag::{AsmDiag, AsmErrors, Severity};
-use crate::opcode::{Kind, Opcode};
+use crate::opcode::{ImmRange, Kind, Opcode};
 use crate::program::{MachInst, Program, SourceLoc, Symbol, SymbolKind};
 use crate::regs::{self, PREDECLARED, Reg};
 use crate::syntax::{Data, Expr, LineMessage, Operand, Parsed, Stmt, parse_line};
@@ -104,18 +104,6 @@ fn data_size(asm: &Asm, d: &Data) -> Result<usize, String> {
         }
         Data::Ascii(s) => s.len(),
         Data::Asciz(s) => s.len() + 1,
-    })
-}
-
-/// The range an immediate operand of `op` must lie in, and what to suggest otherwise.
-fn imm_range(op: Opcode) -> Option<(i64, i64, &'static str)> {
-    use Opcode::*;
-    Some(match op {
-        Addiu | Addi | Slti | Sltiu => (-32768, 32767, "use LOADIMM into a register and the register form"),
-        Andi | Ori | Xori | Lui => (0, 65535, "use LOADIMM into a register and the register form"),
-        Sll | SrlM | SraM | Srl | Sra => (0, 31, "shift amounts are 0 to 31"),
-        Prof => (0, 15, "profile ids are 0 to 15"),
-        _ => return None,
     })
 }
 
@@ -309,12 +297,13 @@ fn resolve(asm: &Asm, op: Opcode, k: Kind, operand: &Operand, n_text: i64) -> Re
         },
         (Kind::Imm | Kind::OptImm, Operand::Expr(e)) => {
             let v = value(e)?;
-            if let Some((lo, hi, help)) = imm_range(op) {
-                if v < lo || v > hi {
+            let range = op.info().shape.imm;
+            match range.bounds() {
+                _ if range.contains(v) => {}
+                Some((lo, hi, help)) if range != ImmRange::Word => {
                     return Err((format!("immediate {v} is out of range for `{}` ({lo}..={hi})", op.mnemonic()), Some(help.into())));
                 }
-            } else if v < i32::MIN as i64 || v > u32::MAX as i64 {
-                return Err((format!("immediate {v} does not fit in 32 bits"), None));
+                _ => return Err((format!("immediate {v} does not fit in 32 bits"), None)),
             }
             Ok((v as i32, 0))
         }

@@ -8,20 +8,24 @@
 //! 2. **From the fall-through block** (conditional branches): its first instruction, if the
 //!    fall-through block has no other way in (its label is not a target) and the instruction's
 //!    results are dead where the branch goes, so executing it on the taken path changes
-//!    nothing. It must not be able to fault or have effects (no loads, stores, atomics).
+//!    nothing. It then runs on a path that did not ask for it, so the instruction table's
+//!    risk column must allow it ([`super::speculate`]: no stores or effects; a `div`, a local
+//!    load or a `LOAD` only where its divisor or address is proven safe).
 //! 3. **From the target** (conditional branches and `j`): a copy of the target's first
 //!    instruction, the branch then going to a new label just after it; for a conditional
-//!    branch the copy's results must be dead on the fall-through path. This is what fills the
-//!    back edge of a loop.
+//!    branch the copy's results must be dead on the fall-through path and the copy must be
+//!    speculable as in 2. After a `j` the copy runs exactly when the original would have.
+//!    This is what fills the back edge of a loop.
 //!
 //! Liveness is computed once on the physical code; a return keeps the result and callee-saved
 //! registers alive (only `$sp`/`$ra` in the kernel entry), a call its arguments and everything
 //! it must preserve.
 
 use super::emit::{PBlock, PFunc, PInst, POp};
-use super::finish::{depends, is_control, label_map, mem_kind, successors, MemKind};
+use super::finish::{depends, is_control, label_map, successors};
+use super::speculate::may_speculate;
 use std::collections::{HashMap, HashSet};
-use trax_isa::opcode::{Flow, Opcode};
+use trax_isa::opcode::{Flow, MemClass, Opcode};
 use trax_isa::regs::abi;
 use trax_isa::syntax::Expr;
 
@@ -97,12 +101,6 @@ fn live_in(f: &PFunc) -> Vec<Regs> {
     live
 }
 
-/// Whether an instruction may run on a path that did not ask for it: no effects, no memory
-/// access (a load could fault on an address that only the other path makes valid).
-fn speculable(i: &PInst) -> bool {
-    !is_control(i) && i.op != Opcode::Nop && mem_kind(i.op) == MemKind::None
-}
-
 /// Every label some instruction branches to.
 fn targets(f: &PFunc) -> HashSet<String> {
     f.blocks.iter().flat_map(|b| b.insts.iter().filter_map(|i| i.target().map(str::to_string))).collect()
@@ -126,7 +124,9 @@ fn branch_over_jump(f: &mut PFunc, live: &HashMap<String, Regs>) {
         let b = &f.blocks[k + 1];
         let shape = match b.insts.as_slice() {
             [j, nop] if j.op == Opcode::J && nop.op == Opcode::Nop => Some(None),
-            [x, j, nop] if j.op == Opcode::J && nop.op == Opcode::Nop && speculable(x) => Some(Some(x.clone())),
+            [x, j, nop] if j.op == Opcode::J && nop.op == Opcode::Nop && may_speculate(x, &f.blocks[k].insts[..n.saturating_sub(2)]) => {
+                Some(Some(x.clone()))
+            }
             _ => None,
         };
         if let (true, Some(x)) = (ok, shape) {
@@ -190,7 +190,7 @@ pub fn fill_delay_slots(f: &mut PFunc) {
                         let next = &f.blocks[k + 1];
                         let t_live = target.as_deref().map(live_of).unwrap_or(Regs::MAX);
                         if let Some(x) = next.insts.first()
-                            && speculable(x)
+                            && may_speculate(x, &f.blocks[k].insts[..i])
                             && !referenced.contains(&next.label)
                             && bits(&x.defs()) & t_live == 0
                             && next.insts.len() > 1
@@ -265,7 +265,7 @@ fn candidate(insts: &[PInst], br: usize, first_pinned: bool) -> Option<usize> {
         let reads_branch = branch.uses().iter().any(|r| cd.contains(r));
         // Calls write $ra; what runs in their slot must not read or write it.
         let touches_link = branch.op.flow() == Flow::Call && (cd.contains(&abi::RA) || cand.uses().contains(&abi::RA));
-        if !reads_branch && !touches_link && mem_kind(cand.op) != MemKind::Effect && insts[c + 1..br].iter().all(|j| !depends(cand, j)) {
+        if !reads_branch && !touches_link && cand.op.info().mem_class() != MemClass::Effect && insts[c + 1..br].iter().all(|j| !depends(cand, j)) {
             return Some(c);
         }
     }
@@ -273,14 +273,21 @@ fn candidate(insts: &[PInst], br: usize, first_pinned: bool) -> Option<usize> {
 }
 
 /// Fill the slot of the branch at `blocks[k].insts[i]` with a copy of the first instruction of
-/// its target block `t` (whose results must not be in `fall_live`), and branch to the
+/// its target block `t` (whose results must not be in `fall_live`, what is live on the
+/// fall-through path of a conditional branch), and branch to the
 /// instruction after it: the target is split there when all slots are filled (`splits`).
 /// Returns the new label.
 fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs, splits: &mut HashMap<usize, String>) -> Option<String> {
     let first = f.blocks[t].insts.first()?.clone();
-    // A conditional branch needs an instruction that may run on the other path too; after a
-    // `j` (nothing live on an "other path") anything but an effect or a branch will do.
-    let movable = speculable(&first) || (fall_live == 0 && mem_kind(first.op) != MemKind::Effect && !is_control(&first));
+    // A conditional branch needs an instruction that may run on the other path too (whatever
+    // is live there); after a `j` the copy runs exactly when the original would have, so
+    // anything but an effect or a branch will do.
+    let conditional = f.blocks[k].insts[i].op.flow() == Flow::Branch;
+    let movable = if conditional {
+        may_speculate(&first, &f.blocks[k].insts[..i])
+    } else {
+        !is_control(&first) && first.op.info().mem_class() != MemClass::Effect
+    };
     // A jump to its own block would split the block holding the jump.
     if t == k || !movable || first.op == Opcode::Nop || f.blocks[t].insts.len() < 2 || bits(&first.defs()) & fall_live != 0 {
         return None;

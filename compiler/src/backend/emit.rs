@@ -182,19 +182,7 @@ fn num(n: i64) -> POp {
 
 /// The branch with the opposite condition.
 pub fn invert(op: Opcode) -> Opcode {
-    match op {
-        Opcode::Beq => Opcode::Bne,
-        Opcode::Bne => Opcode::Beq,
-        Opcode::Beqz => Opcode::Bnez,
-        Opcode::Bnez => Opcode::Beqz,
-        Opcode::Bgez => Opcode::Bltz,
-        Opcode::Bltz => Opcode::Bgez,
-        Opcode::Bgtz => Opcode::Blez,
-        Opcode::Blez => Opcode::Bgtz,
-        Opcode::Bc1t => Opcode::Bc1f,
-        Opcode::Bc1f => Opcode::Bc1t,
-        other => ice!("emit", "`{}` is not a conditional branch", other.mnemonic()),
-    }
+    op.inverse().unwrap_or_else(|| ice!("emit", "`{}` is not a conditional branch", op.mnemonic()))
 }
 
 struct Emitter<'a> {

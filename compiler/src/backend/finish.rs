@@ -13,10 +13,9 @@
 use super::emit::{PBlock, PFunc, PInst, POp};
 use super::latency::Latencies;
 use std::collections::HashMap;
-use trax_isa::opcode::{Flow, Opcode};
+use trax_isa::opcode::{must_stay_ordered, Flow, Opcode};
 use trax_isa::regs::{abi, Reg};
 use trax_isa::syntax::Expr;
-use trax_isa::Unit;
 
 /// Run the finishing passes on one function.
 pub fn finish(f: &mut PFunc, lat: &Latencies, optimize: bool) {
@@ -26,63 +25,9 @@ pub fn finish(f: &mut PFunc, lat: &Latencies, optimize: bool) {
     guard_hazards(f, lat);
 }
 
-/// How an instruction touches memory or the outside world, for ordering.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MemKind {
-    /// Registers only.
-    None,
-    /// Reads the local store.
-    LocalLoad,
-    /// Writes the local store.
-    LocalStore,
-    /// Reads global memory.
-    GlobalLoad,
-    /// Writes global memory.
-    GlobalStore,
-    /// Anything else observable: atomics, barriers, prints, the clock, traps, random numbers.
-    Effect,
-}
-
-/// The memory class of an opcode.
-pub fn mem_kind(op: Opcode) -> MemKind {
-    use Opcode::*;
-    match op {
-        Lw | Lwc1 | Lb | Lbu | Lh | Lhu | Lwl | Lwr => MemKind::LocalLoad,
-        Sw | Swc1 | Sb | Sh | Swl | Swr => MemKind::LocalStore,
-        Load => MemKind::GlobalLoad,
-        Store | AtomicFpAdd => MemKind::GlobalStore,
-        Teq | Rand | Print | Printf | Clock | Halt | Prof => MemKind::Effect,
-        _ if op.unit() == Unit::GlobalRegs => MemKind::Effect,
-        _ => MemKind::None,
-    }
-}
-
-/// Bytes a local-store access covers.
-pub fn access_size(op: Opcode) -> i64 {
-    use Opcode::*;
-    match op {
-        Lb | Lbu | Sb => 1,
-        Lh | Lhu | Sh => 2,
-        _ => 4,
-    }
-}
-
-/// Whether two memory classes must stay in order (`disjoint`: the accesses provably touch
-/// different bytes).
-pub fn mem_conflict(a: MemKind, b: MemKind, disjoint: bool) -> bool {
-    use MemKind::*;
-    match (a, b) {
-        (None, _) | (_, None) => false,
-        (Effect, _) | (_, Effect) => true,
-        (LocalStore, LocalLoad | LocalStore) | (LocalLoad, LocalStore) => !disjoint,
-        (GlobalStore, GlobalLoad | GlobalStore) | (GlobalLoad, GlobalStore) => true,
-        _ => false,
-    }
-}
-
 fn local_slot(i: &PInst) -> Option<(Reg, i64, i64)> {
     i.ops.iter().find_map(|o| match o {
-        POp::Mem { off: Expr::Num(n), base } => Some((*base, *n, access_size(i.op))),
+        POp::Mem { off: Expr::Num(n), base } => i.op.info().local_bytes().map(|size| (*base, *n, size as i64)),
         _ => None,
     })
 }
@@ -102,7 +47,7 @@ pub fn depends(a: &PInst, b: &PInst) -> bool {
         (Some((ba, oa, sa)), Some((bb, ob, sb))) if ba == bb && (ba == abi::SP || ba == abi::ZERO) => oa + sa <= ob || ob + sb <= oa,
         _ => false,
     };
-    mem_conflict(mem_kind(a.op), mem_kind(b.op), disjoint)
+    must_stay_ordered(a.op.info(), b.op.info(), disjoint)
 }
 
 pub(crate) fn is_control(i: &PInst) -> bool {

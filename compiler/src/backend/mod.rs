@@ -21,6 +21,7 @@ pub mod peephole;
 pub mod regalloc;
 pub mod regs;
 pub mod sched;
+pub mod speculate;
 pub mod vcode;
 
 use crate::lower::{Module, NS_BUILTIN, NS_FUNCTION};

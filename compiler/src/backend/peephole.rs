@@ -8,7 +8,7 @@
 
 use super::inst::MInst;
 use super::vcode::VBlock;
-use trax_isa::opcode::{Implicit, Opcode};
+use trax_isa::opcode::Implicit;
 
 /// The hidden-register group an instruction writes: 1 = HI/LO, 2 = the FP flag.
 fn writes(m: &MInst) -> u8 {
@@ -28,8 +28,8 @@ pub fn dedupe_hidden(b: &mut VBlock) {
     let mut last: [Option<MInst>; 2] = [None, None];
     b.insts.retain(|(m, _)| {
         let w = writes(m);
-        let pure_op = matches!(m, MInst::Op { op, .. } if matches!(op,
-            Opcode::Div | Opcode::Mult | Opcode::Multu | Opcode::CEqS | Opcode::CUeqS | Opcode::COltS | Opcode::CUltS | Opcode::COleS | Opcode::CUleS));
+        // The instruction table says which results depend on the operands alone.
+        let pure_op = matches!(m, MInst::Op { op, .. } if op.info().value_only());
         for (k, slot) in last.iter_mut().enumerate() {
             if w & (1 << k) == 0 {
                 continue;

@@ -9,19 +9,20 @@
 //! * Regions are the runs of instructions between calls (which stay where they are) and the
 //!   block's terminator; the entry's `Args` stays first.
 //! * Dependences: vreg def -> use (the producer's latency), the hidden registers HI, LO and the
-//!   FP flag (true, anti and output dependences), and memory order ([`super::finish::mem_conflict`]
-//!   with disjointness for distinct stack slots, data objects or offsets from one base).
+//!   FP flag (true, anti and output dependences), and memory and effect order
+//!   ([`trax_isa::opcode::must_stay_ordered`], from the instruction table, with disjointness
+//!   for distinct stack slots, data objects or offsets from one base; a `div` that may trap
+//!   stays on its side of output and global stores).
 //! * Priority: the latency-weighted longest path to the end of the region; ties keep the
 //!   original order, so the schedule is deterministic.
 //! * When many values are live, instructions that end more live ranges than they start go
 //!   first, so scheduling does not cause spills.
 
-use super::finish::{access_size, mem_conflict, mem_kind, MemKind};
 use super::inst::{Arg, Base, Imm, MInst};
 use super::latency::Latencies;
 use super::vcode::VCode;
 use std::collections::HashMap;
-use trax_isa::opcode::{Implicit, Opcode};
+use trax_isa::opcode::{must_stay_ordered, Implicit, MemClass, OpInfo, Opcode};
 use trax_isa::regs::{self, abi};
 
 /// Regions larger than this are left in their original order (quadratic dependence building).
@@ -59,13 +60,14 @@ fn schedule_block(insts: &mut Vec<(MInst, u32)>, lat: &Latencies) {
 struct Addr {
     base: Base,
     off: Imm,
-    size: i64,
+    /// Bytes covered; `None` for a partial-word access (never proven disjoint).
+    size: Option<i64>,
 }
 
 fn addr_of(m: &MInst) -> Option<Addr> {
     let MInst::Op { op, args } = m else { return None };
     args.iter().find_map(|a| match a {
-        Arg::Mem { off, base } => Some(Addr { base: *base, off: *off, size: access_size(*op) }),
+        Arg::Mem { off, base } => Some(Addr { base: *base, off: *off, size: op.info().local_bytes().map(i64::from) }),
         _ => None,
     })
 }
@@ -77,18 +79,19 @@ fn overlap(a: i64, sa: i64, b: i64, sb: i64) -> bool {
 /// Whether two local-store accesses provably touch different bytes.
 fn disjoint(a: Option<Addr>, b: Option<Addr>) -> bool {
     let (Some(a), Some(b)) = (a, b) else { return false };
+    let (Some(sa), Some(sb)) = (a.size, b.size) else { return false };
     use Imm::*;
     match (a.off, b.off) {
-        (Slot(s, o), Slot(t, p)) => s != t || !overlap(o as i64, a.size, p as i64, b.size),
-        (Sym(s, o), Sym(t, p)) => s != t || !overlap(o as i64, a.size, p as i64, b.size),
-        (Incoming(o), Incoming(p)) => !overlap(o as i64, a.size, p as i64, b.size),
+        (Slot(s, o), Slot(t, p)) => s != t || !overlap(o as i64, sa, p as i64, sb),
+        (Sym(s, o), Sym(t, p)) => s != t || !overlap(o as i64, sa, p as i64, sb),
+        (Incoming(o), Incoming(p)) => !overlap(o as i64, sa, p as i64, sb),
         // Stack slots, the outgoing area (`Num` off `$sp`) and the incoming area are distinct.
         (Slot(..), Incoming(_)) | (Incoming(_), Slot(..)) => true,
         // A `Num` offset from `$sp` itself is the outgoing area; from any other base it may
         // point anywhere, stack slots included.
         (Slot(..) | Incoming(_), Num(_)) => b.base == Base::P(abi::SP),
         (Num(_), Slot(..) | Incoming(_)) => a.base == Base::P(abi::SP),
-        (Num(o), Num(p)) if a.base == b.base => !overlap(o as i64, a.size, p as i64, b.size),
+        (Num(o), Num(p)) if a.base == b.base => !overlap(o as i64, sa, p as i64, sb),
         // A data object is never on the stack.
         (Sym(..), Slot(..) | Incoming(_)) | (Slot(..) | Incoming(_), Sym(..)) => true,
         _ => false,
@@ -134,7 +137,7 @@ fn schedule_region(region: Vec<(MInst, u32)>, lat: &Latencies) -> Vec<(MInst, u3
     let mut def_at: HashMap<usize, usize> = HashMap::new();
     let mut last_hidden_def: HashMap<u16, usize> = HashMap::new();
     let mut hidden_uses_since: HashMap<u16, Vec<usize>> = HashMap::new();
-    let mut mems: Vec<(usize, MemKind, Option<Addr>)> = vec![];
+    let mut mems: Vec<(usize, &'static OpInfo, Option<Addr>)> = vec![];
     let mut uses_of: Vec<Vec<usize>> = vec![vec![]; n];
     let mut producers: Vec<Vec<usize>> = vec![vec![]; n];
     for (j, (m, _)) in region.iter().enumerate() {
@@ -168,15 +171,15 @@ fn schedule_region(region: Vec<(MInst, u32)>, lat: &Latencies) -> Vec<(MInst, u3
             hidden_uses_since.insert(*r, vec![]);
             last_hidden_def.insert(*r, j);
         }
-        let mk = mem_kind(op);
-        if mk != MemKind::None {
+        let info = op.info();
+        if info.mem_class() != MemClass::None || info.access.may_trap() {
             let a = addr_of(m);
             for &(i, k, b) in &mems {
-                if mem_conflict(k, mk, disjoint(b, a)) {
+                if must_stay_ordered(k, info, disjoint(b, a)) {
                     add(&mut succs, &mut npred, i, j, 1);
                 }
             }
-            mems.push((j, mk, a));
+            mems.push((j, info, a));
         }
     }
     // Priority: longest path to the end.

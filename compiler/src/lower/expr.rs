@@ -456,10 +456,14 @@ impl FnLower<'_> {
                     }
                 };
                 let region = self.global_region();
-                let flags = MemFlagsData::trusted()
+                let mut flags = MemFlagsData::trusted()
                     .with_readonly()
-                    .with_can_move()
                     .with_alias_region(Some(region));
+                // `can_move` lets Cranelift float the load above a guard or out of a loop that
+                // may run zero times: only where it cannot trap (opt/risk.rs).
+                if crate::opt::risk::global_load_can_move(&self.b.func, addr, off) {
+                    flags = flags.with_can_move();
+                }
                 let ty = if i == Intrinsic::Loadf {
                     types::F32
                 } else {

@@ -355,6 +355,16 @@ impl FnLower<'_> {
         self.b.ins().symbol_value(types::I32, gv)
     }
 
+    /// Whether `bytes` bytes at `addr + at` lie inside a global, `addr` being its address.
+    pub fn inside_global(&self, addr: Value, at: i32, bytes: u32) -> bool {
+        use cranelift_codegen::ir::{InstructionData, ValueDef};
+        let ValueDef::Result(d, _) = self.b.func.dfg.value_def(addr) else { return false };
+        let InstructionData::UnaryGlobalValue { global_value, .. } = self.b.func.dfg.insts[d] else { return false };
+        let Some((g, _)) = self.globals.iter().find(|(_, gv)| **gv == global_value) else { return false };
+        let size = self.prog.globals[g.0 as usize].init.len() as i64;
+        at >= 0 && i64::from(at) + i64::from(bytes) <= size
+    }
+
     /// The alias region of global-memory accesses.
     pub fn global_region(&mut self) -> AliasRegion {
         if let Some(r) = self.region {

@@ -6,9 +6,11 @@
 //!   `_Bool` is `i8` (0 or 1) in values and one byte in memory; `int`/`unsigned` are `i32`,
 //!   `float` is `f32`.
 //! * Global (DRAM) memory is **word**-addressed: `loadi/loadf(base, off)` become
-//!   `load.<ty> notrap aligned readonly can_move region0 base+off` where both the address value
-//!   and the immediate offset count 32-bit words; `region0` is the alias region with user id
+//!   `load.<ty> notrap aligned readonly region0 base+off` where both the address value and the
+//!   immediate offset count 32-bit words; `region0` is the alias region with user id
 //!   [`GLOBAL_MEMORY_REGION`]. Every other memory access has no alias region and is in bytes.
+//!   `can_move` (Cranelift may float the load anywhere its address is computed: above a guard,
+//!   out of a loop that runs zero times) only where `opt::risk` proves it cannot trap.
 //! * Calls: `UserExternalName` namespace [`NS_FUNCTION`] (index = function index in
 //!   [`Module::functions`]), [`intrinsics::CLIF_NAMESPACE`] (index = `Intrinsic as u32`);
 //!   global objects are `symbol_value` of namespace [`NS_DATA`] (index into [`Module::data`]).

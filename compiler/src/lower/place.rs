@@ -195,14 +195,20 @@ impl FnLower<'_> {
             } => {
                 let mut flags = MemFlagsData::trusted();
                 if *readonly {
-                    // A `const` global is never written, and its address is always valid.
-                    flags = flags.with_readonly().with_can_move();
+                    // A `const` global is never written.
+                    flags = flags.with_readonly();
                 }
                 self.prog
                     .structs
                     .leaves(ty)
                     .into_iter()
-                    .map(|(o, s)| self.b.ins().load(clif_ty(s), flags, *addr, *off + o as i32))
+                    .map(|(o, s)| {
+                        let at = *off + o as i32;
+                        // Its address is valid wherever the load goes (`can_move`) when it is the
+                        // global itself plus a constant inside it; an index may be guarded.
+                        let flags = if *readonly && self.inside_global(*addr, at, clif_ty(s).bytes()) { flags.with_can_move() } else { flags };
+                        self.b.ins().load(clif_ty(s), flags, *addr, at)
+                    })
                     .collect()
             }
         }

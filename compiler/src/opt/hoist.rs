@@ -1,8 +1,8 @@
 //! Hoisting of code both arms of a branch begin with.
 //!
 //! Cranelift's egraph treats pure instructions (and `readonly notrap can_move` loads, which is
-//! how the front end lowers `loadi`/`loadf`) as floating nodes and re-materialises them in each
-//! block that uses them, so a value computed before an `if` in the source and used on both sides
+//! how the front end lowers `loadi`/`loadf` of the image header) as floating nodes and
+//! re-materialises them in each block that uses them, so a value computed before an `if` in the source and used on both sides
 //! ends up computed twice: once at the top of each arm. On TRaX that costs an instruction-cache
 //! slot per copy, and it leaves the branch's delay slot with nothing to hold (the instruction
 //! it could take is below the branch on both paths). For `B: ...; brif c, S1, S2` where `B` is
@@ -21,25 +21,12 @@ use std::collections::{HashMap, HashSet};
 use std::hash::Hasher;
 
 /// Whether `i` computes its result from its operands alone (so two copies with the same
-/// operands are the same value, wherever they run).
+/// operands are the same value, wherever they run), and may move to where both arms start:
+/// the instruction table's risk column (`risk.rs`) allows any instruction without effects,
+/// a `readonly` load included, since both paths ran it anyway.
 fn pure(func: &Function, i: Inst) -> bool {
-    let data = &func.dfg.insts[i];
-    let op = data.opcode();
-    if func.dfg.inst_results(i).len() != 1 {
-        return false;
-    }
-    if let InstructionData::Load { opcode: Opcode::Load, flags, .. } = *data {
-        let flags = func.dfg.mem_flags[flags];
-        return flags.readonly() && flags.notrap() && flags.can_move();
-    }
-    !(op.can_load()
-        || op.can_store()
-        || op.can_trap()
-        || op.other_side_effects()
-        || op.is_call()
-        || op.is_branch()
-        || op.is_terminator()
-        || matches!(op, Opcode::StackAddr | Opcode::DynamicStackAddr))
+    let op = func.dfg.insts[i].opcode();
+    func.dfg.inst_results(i).len() == 1 && !matches!(op, Opcode::StackAddr | Opcode::DynamicStackAddr) && super::risk::anticipated_ok(func, i)
 }
 
 fn key(func: &Function, i: Inst) -> u64 {

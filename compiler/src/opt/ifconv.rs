@@ -13,7 +13,8 @@
 //!    (`J(p): c = fcmp lt p, K; brif c, X, Y`, the join after `if (miss) return NO_HIT;` and the
 //!    caller's `t < NO_HIT`) goes straight to the side the test takes for those constants.
 //! 3. **Speculation**: for `brif c, X, Y` where `X` (and/or `Y`) has no other predecessor, holds at
-//!    most [`BUDGET`] cheap instructions that cannot trap or touch memory, and jumps on to the
+//!    most [`BUDGET`] cheap instructions that the risk column lets run on any path (`risk.rs`:
+//!    nothing that may trap or touches memory), and jumps on to the
 //!    block the other edge reaches, its instructions move up before the branch; rule 2 then
 //!    applies.
 //!
@@ -37,8 +38,14 @@ type Uses = SecondaryMap<Value, u32>;
 /// already cheap (its delay slot filled); only blocks of constants are speculated.
 pub const BUDGET: usize = 0;
 
-/// Whether `op` may run on a path that did not ask for it, and is cheap enough to.
-fn speculable(op: Opcode) -> bool {
+/// Whether `i` may run on a path that did not ask for it (the instruction table's risk
+/// column, `risk.rs`), and is cheap enough to.
+fn speculable(func: &Function, i: Inst) -> bool {
+    cheap(func.dfg.insts[i].opcode()) && super::risk::may_speculate(func, i)
+}
+
+/// Instructions cheap enough to speculate.
+fn cheap(op: Opcode) -> bool {
     use Opcode::*;
     matches!(
         op,
@@ -436,7 +443,7 @@ fn speculation(func: &Function, cfg: &ControlFlowGraph, t: Inst, x: Block) -> Op
             break;
         }
         let op = func.dfg.insts[i].opcode();
-        if !speculable(op) {
+        if !speculable(func, i) {
             return None;
         }
         cost += usize::from(!is_free(op));

@@ -6,7 +6,8 @@
 //! * **Strength reduction**: `base + i*k` (or `base + (i << s)`) with `base` and `k` invariant,
 //!   as in `tris + 11 * i`, becomes its own header parameter `p`, started at `base + i0*k` on
 //!   the entry edges and stepped by `p + k` on the back edges: an `addiu` instead of a
-//!   multiply and an add.
+//!   multiply and an add. Only arithmetic is placed on the entry edges (speculation-safe by
+//!   the risk column, `risk.rs`).
 //! * **Exit test**: in a rotated loop whose entry edges are guarded by `i0 < n` and whose back
 //!   edges test `i + 1 < n`, `i < n` holds on every entry to the body, so `i + 1 <= n` (no
 //!   overflow) and the test is `i + 1 != n`: one `bne` instead of `slt` + `bnez`.
@@ -157,6 +158,10 @@ fn strength_reduce(func: &mut Function, la: &LoopAnalysis, lp: Loop, h: Block, i
     // blocks the egraph could not merge across) must become one induction variable, or the
     // copies would be separate values and everything computed from them duplicated.
     let mut made: Vec<((Value, i64), Value)> = vec![];
+    // The entry edges run even when the body would not (a loop may run zero times): only what
+    // the instruction table's risk column lets run anywhere goes there (`risk.rs`), and that
+    // is the arithmetic below, never the loop's loads or divisions.
+    debug_assert!([Opcode::Iconst, Opcode::Iadd, Opcode::Imul].iter().all(|&o| super::risk::opcode_risk(o, false) == trax_isa::opcode::Risk::None));
     for (inst, base, k) in cands {
         if let Some(&(_, p)) = made.iter().find(|(key, _)| *key == (base, k)) {
             let a = func.dfg.first_result(inst);

@@ -19,6 +19,7 @@ pub mod ifconv;
 pub mod inline;
 pub mod loops;
 pub mod mem2reg;
+pub mod risk;
 pub mod simplify;
 
 use crate::ice;

@@ -14,7 +14,7 @@ use super::tables::{hammersley, PERLIN_PERMUTATION};
 use super::SceneError;
 
 /// Header size in words (words 0–41).
-pub const HEADER_WORDS: u32 = 42;
+pub const HEADER_WORDS: u32 = trax_isa::opcode::GLOBAL_HEADER_WORDS;
 /// The framebuffer always starts right after the header.
 pub const FB_START: u32 = 42;
 /// Pointer value of a region the compact layout leaves out: 2³¹ (`i32::MIN`). Any small offset

@@ -2,7 +2,7 @@
 //! instruction reads and writes, its unit and latency, and what kind of timing it needs.
 
 use super::params::Params;
-use trax_isa::opcode::{Flow, Opcode};
+use trax_isa::opcode::{Flow, Timing};
 use trax_isa::{MachInst, Unit};
 
 /// What the issue loop does with an instruction besides the common path.
@@ -68,17 +68,17 @@ pub fn decode(code: &[MachInst], p: &Params, fcc: u16) -> Vec<PcInfo> {
                 defs[n_defs] = fcc;
                 n_defs += 1;
             }
-            let special = match inst.op {
-                Opcode::Load => Special::Load,
-                Opcode::Store | Opcode::AtomicFpAdd => Special::Store,
-                Opcode::Halt => Special::Halt,
-                Opcode::Nop | Opcode::NopL | Opcode::Prof => Special::Nop,
-                _ => Special::None,
+            // The timing class and the address operands come from the instruction table.
+            let special = match info.timing() {
+                Timing::GlobalLoad => Special::Load,
+                Timing::GlobalStore => Special::Store,
+                Timing::Halt => Special::Halt,
+                Timing::IssueOnly => Special::Nop,
+                Timing::Common => Special::None,
             };
-            let (base, offset) = match inst.op {
-                Opcode::Load => (inst.args[1] as u16, inst.args[2]),
-                Opcode::Store | Opcode::AtomicFpAdd => (inst.args[0] as u16, inst.args[2]),
-                _ => (0, 0),
+            let (base, offset) = match info.global_address_args() {
+                Some((b, k)) => (inst.args[b] as u16, inst.args[k]),
+                None => (0, 0),
             };
             debug_assert!(info.unit != Unit::Branch || info.flow != Flow::Next);
             PcInfo {

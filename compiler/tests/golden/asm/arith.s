@@ -75,13 +75,11 @@ trax_main:
 	mflo	$f6
 	.loc	1 19 47
 	mfhi	$f8
+	addu	$f7, $f6, $f8
+	.loc	1 27 43
+	PRINT	$f7
 	.loc	1 20 52
 	div	$zero, $25, $8
-	.loc	1 19 47
-	addu	$f8, $f6, $f8
-	.loc	1 27 43
-	PRINT	$f8
-	.loc	1 20 52
 	mflo	$f1
 	.loc	1 20 60
 	div	$zero, $24, $8

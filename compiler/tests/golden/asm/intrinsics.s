@@ -36,23 +36,23 @@ trax_main:
 	bnez	$f10, .trax_main.3
 	nop
 .trax_main.6:
+	LOAD	$f12, $zero, 6
 	.loc	1 16 29
-	LOADIMM	$f9, 100
-	div	$zero, $f9, $24
-	LOAD	$f14, $zero, 6
+	LOADIMM	$f10, 100
 	.loc	1 17 13
-	LOADIMM	$f9, 1
+	LOADIMM	$f8, 1
 	.loc	1 14 29
-	move	$at, $f14
-	ATOMIC_INC	$f15, $f14
+	move	$at, $f12
+	ATOMIC_INC	$f14, $f12
 	.loc	1 15 17
-	PRINT	$f15
+	PRINT	$f14
 	.loc	1 16 29
+	div	$zero, $f10, $24
 	mflo	$f14
 	PRINT	$f14
 	.loc	1 17 13
-	INC_RESET	$f15, $f9
-	BARRIER	$f9
+	INC_RESET	$f15, $f8
+	BARRIER	$f8
 	.loc	1 18 17
 	CLOCK	$f15
 	PRINT	$f15

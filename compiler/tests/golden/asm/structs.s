@@ -54,8 +54,8 @@ trax_main:
 	addiu	$f15, $f15, 4
 .trax_main.9:
 	.loc	1 29 25
-	blez	$7, .trax_main.15
-	nop
+	blez	$7, .trax_main.15.d
+	LOAD	$8, $zero, 4
 .trax_main.10:
 	LOADIMM	$8, 0
 .trax_main.12:
@@ -74,6 +74,7 @@ trax_main:
 	sw	$10, 0($9)
 .trax_main.15:
 	LOAD	$8, $zero, 4
+.trax_main.15.d:
 	andi	$8, $8, 7
 	sll	$8, $8, 2
 	.loc	1 31 36
