@@ -66,7 +66,7 @@ codes! {
         "`##` joins the spellings of the tokens on its two sides, and the result must be one preprocessing token (C99 6.10.3.3): `x ## 1` gives `x1` and `- ## >` gives `->`, but `+ ## -`, `) ## (` or two string literals do not. To put two tokens side by side, leave out the `##`.";
     // ---- syntax ----
     E0201: "syntax error",
-        "The parser found a token that cannot continue the program here. It skips to the next `;` or `}` and goes on, so later errors are reported too.";
+        "The parser found a token that cannot continue the program here. When a `;` would let it continue (a statement or declaration that ends without one, as in `int n = 4` followed by `for`), the error says \"expected `;`\" and points where the `;` belongs, and parsing goes on as if it were there. Otherwise the parser skips to the next `;` or `}` and goes on, so later errors are reported too.";
     E0202: "unexpected end of file",
         "The file ends in the middle of a declaration, statement or expression.";
     E0203: "nesting too deep",
@@ -176,6 +176,8 @@ codes! {
         "A constant is implicitly converted to a type that cannot represent it.";
     W0009: "typedef redefined",
         "A typedef name is defined again in the same scope with the same type. C11 allows this and traxcc accepts it, but C99 does not: `gcc -std=c99 -pedantic-errors` rejects the host build. Remove the repetition (an include guard usually does).";
+    W0010: "variable used uninitialised",
+        "A local variable declared without an initial value is read before any value is stored in it: on every path (\"is used uninitialised\") or on some (\"may be used uninitialised\"), as gcc's `-Wall` reports. Its value there is indeterminate (C99 6.7.8): traxcc may give 0 or what the register or stack slot held, and the host build something else. Parameters, initialised declarations and locals whose address is taken are not checked, and a store to one member or element counts as a store to the whole variable.";
 }
 
 /// The title and explanation of a code given as text (`E1001`), for `--explain`.

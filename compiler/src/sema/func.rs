@@ -249,5 +249,12 @@ impl Checker<'_> {
         func.params = param_ids;
         func.locals = cx.locals;
         func.body = Some(body);
+        // like gcc, only a program without errors is checked: an erroneous assignment would
+        // leave its variable looking unassigned
+        if !self.diags.has_errors() {
+            for d in super::uninit::check(&self.prog.funcs[id.0 as usize]) {
+                self.push(d);
+            }
+        }
     }
 }

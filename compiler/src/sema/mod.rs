@@ -9,7 +9,8 @@
 //! [`func`] (prototypes and definitions), [`expr`] (operands, lvalues, unary operators),
 //! [`ops`] (binary operators, assignment, `?:`), [`access`] (calls, subscripts, members),
 //! [`stmt`], [`init`] (initialisers), [`conv`] (conversions), [`consteval`] (constant
-//! folding on HIR), [`typedefs`] and [`enums`].
+//! folding on HIR), [`typedefs`] and [`enums`]; [`uninit`] is the W0010 dataflow over each
+//! finished function.
 
 pub mod access;
 pub mod consteval;
@@ -30,6 +31,7 @@ pub mod stmt;
 pub mod structs;
 pub mod typedefs;
 pub mod types;
+pub mod uninit;
 
 use crate::diag::{Diagnostic, Diags, Severity, codes};
 use crate::source::{SourceMap, Span};

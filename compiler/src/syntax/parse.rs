@@ -8,6 +8,11 @@
 //! * Recovered syntax errors become E0201 diagnostics; errors on a [`Token::BadToken`] are
 //!   dropped because the lexer already reported them. A fatal error (end of file, nesting
 //!   limit) ends the parse with what was built so far.
+//! * A missing `;` is repaired by insertion, as gcc reports it ("expected `;` before `for`"):
+//!   when the parser could have shifted a `;` where it failed, the parse is repeated with a
+//!   `;` inserted right after the previous token, and the repair is kept if it leaves fewer
+//!   errors. The error then points at the insertion point, and the follow-on errors that
+//!   skipping to the next `;` would cause are gone.
 
 use super::actions::ParseFail;
 use super::ast::{MAX_DEPTH, TranslationUnit};
@@ -17,6 +22,7 @@ use crate::diag::{Diagnostic, Diags, codes};
 use crate::pp::Tok;
 use crate::source::Span;
 use lalrpop_util::{ErrorRecovery, ParseError};
+use std::borrow::Cow;
 
 lalrpop_util::lalrpop_mod!(
     #[allow(clippy::all, unused_parens, unused_imports, missing_docs)]
@@ -37,27 +43,80 @@ pub fn parse(toks: &[Tok], diags: &mut Diags) -> TranslationUnit {
         );
         return TranslationUnit::default();
     }
-    let mut errors: Vec<ErrorRecovery<u32, Token, ParseFail>> = vec![];
-    let names = TypeNames::default();
-    let input = Classify::new(toks, &names);
-    let result = grammar::TranslationUnitParser::new().parse(&mut errors, &names, input);
     let end = toks.last().map(|t| t.span.end()).unwrap_or_default();
     // The file ending right after input the lexer or preprocessor rejected is not news.
     let bad_end = toks.last().is_some_and(|t| t.tok == Token::BadToken);
-    for e in errors {
-        if !(bad_end && matches!(e.error, ParseError::UnrecognizedEof { .. })) {
-            report(e.error, end, toks, diags);
+    let mut toks: Cow<[Tok]> = Cow::Borrowed(toks);
+    let mut attempt = parse_once(&toks, bad_end);
+    let mut inserted: Vec<Diagnostic> = vec![];
+    for _ in 0..MAX_INSERTIONS {
+        let Some((at, d)) = attempt.errors.iter().find_map(|e| missing_semicolon(e, &toks)) else { break };
+        let mut repaired = toks.to_vec();
+        repaired.insert(at, Tok { tok: Token::Semi, span: d.primary_span().unwrap_or_default() });
+        let next = parse_once(&repaired, bad_end);
+        if next.errors.len() >= attempt.errors.len() {
+            break; // the insertion does not help: report what the parser saw
         }
+        inserted.push(d);
+        toks = Cow::Owned(repaired);
+        attempt = next;
     }
-    match result {
+    // Repairs and the remaining errors, in source order.
+    let mut found: Vec<Diagnostic> = inserted;
+    for e in attempt.errors {
+        report(e, end, &toks, &mut found);
+    }
+    found.sort_by_key(|d| d.primary_span().map(|s| s.lo).unwrap_or(u32::MAX));
+    for d in found {
+        diags.push(d);
+    }
+    attempt.tu
+}
+
+/// Insertions of a missing `;` tried per file.
+const MAX_INSERTIONS: usize = 32;
+
+struct Attempt {
+    tu: TranslationUnit,
+    /// Recovered errors in order, then the fatal one (if any).
+    errors: Vec<ParseError<u32, Token, ParseFail>>,
+}
+
+fn parse_once(toks: &[Tok], bad_end: bool) -> Attempt {
+    let mut recovered: Vec<ErrorRecovery<u32, Token, ParseFail>> = vec![];
+    let names = TypeNames::default();
+    let input = Classify::new(toks, &names);
+    let result = grammar::TranslationUnitParser::new().parse(&mut recovered, &names, input);
+    let mut errors: Vec<_> = recovered.into_iter().map(|e| e.error).collect();
+    let tu = match result {
         Ok(tu) => tu,
         Err(e) => {
-            if !(bad_end && matches!(e, ParseError::UnrecognizedEof { .. })) {
-                report(e, end, toks, diags);
-            }
+            errors.push(e);
             TranslationUnit::default()
         }
+    };
+    errors.retain(|e| !(bad_end && matches!(e, ParseError::UnrecognizedEof { .. })));
+    Attempt { tu, errors }
+}
+
+/// A parse error the parser could have avoided by shifting a `;` instead: the token index to
+/// insert one at (right after the previous token) and the "expected `;`" diagnostic.
+fn missing_semicolon(e: &ParseError<u32, Token, ParseFail>, toks: &[Tok]) -> Option<(usize, Diagnostic)> {
+    let ParseError::UnrecognizedToken { token: (lo, tok, hi), expected } = e else { return None };
+    if *tok == Token::BadToken || !expected.iter().any(|x| x == "\";\"") {
+        return None;
     }
+    let i = toks.iter().position(|t| t.span.lo == *lo)?;
+    let prev = toks.get(i.checked_sub(1)?)?;
+    // `Name y` at the start of a declaration is an unknown type name, not a missing `;`
+    if prev.tok == Token::Semi || unknown_type_name(toks, *lo, tok).is_some() {
+        return None;
+    }
+    let at = prev.span.end();
+    let d = Diagnostic::error(codes::E0201, at, format!("expected `;` before {}", tok.describe()))
+        .with_label("expected `;` here")
+        .with_secondary(Span::new(*lo, *hi), "before this");
+    Some((i, d))
 }
 
 fn too_deep(toks: &[Tok]) -> Option<Span> {
@@ -161,7 +220,7 @@ fn unknown_type_name(toks: &[Tok], lo: u32, tok: &Token) -> Option<std::rc::Rc<s
     }
 }
 
-fn report(e: ParseError<u32, Token, ParseFail>, end: Span, toks: &[Tok], diags: &mut Diags) {
+fn report(e: ParseError<u32, Token, ParseFail>, end: Span, toks: &[Tok], diags: &mut Vec<Diagnostic>) {
     match e {
         ParseError::UnrecognizedToken {
             token: (lo, tok, hi),
