@@ -11,8 +11,9 @@
 //! ```
 //!
 //! This binary only parses the command line and calls [`traxcc::driver`]. Exit codes: 0 success
-//! (warnings allowed), 1 errors in the kernel, 2 command-line errors, 101 internal compiler
-//! error (a bug in traxcc, reported as such).
+//! (warnings allowed), 1 errors in the kernel or an unreadable input or config file, 2
+//! command-line errors (checked before any file is read), 101 internal compiler error (a bug in
+//! traxcc, reported as such). docs/traxcc.md documents the command line.
 
 use clap::{CommandFactory, FromArgMatches, Parser};
 use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
@@ -27,7 +28,8 @@ use traxcc::pp::{Define, PpOptions};
 #[command(
     name = "traxcc",
     version,
-    about = "Compile a TRaX kernel (C99 subset) to TRaX assembly"
+    about = "Compile a TRaX kernel (C99 subset) to TRaX assembly",
+    after_help = "Every option is checked before any file is read. Exit codes: 0 success (warnings allowed); 1 errors in the kernel, or an input or config file that cannot be read; 2 a bad command line; 101 an internal compiler error. See docs/traxcc.md."
 )]
 struct Cli {
     /// The kernel source file (`-` for standard input).
@@ -35,7 +37,9 @@ struct Cli {
     /// Stages to print, comma-separated: tokens, ast, hir, clif, clif-opt, vcode, asm.
     #[arg(long, default_value = "asm", value_name = "STAGES")]
     emit: String,
-    /// Optimisation level: -O0, -O1 or -O2 (the default).
+    /// Optimisation level: -O0, -O1 or -O2 (the default); `-O` alone is -O1, as in gcc. gcc's
+    /// -O3 and -Ofast give -O2, -Os, -Oz and -Og give -O1 (only `inline` functions are
+    /// inlined: the smallest optimised code), each with a note.
     #[arg(short = 'O', default_value = "2", value_name = "LEVEL")]
     opt: String,
     /// simtrax config file whose unit latencies the scheduler uses (default: default.config).
@@ -72,6 +76,45 @@ fn usage_error(msg: &str) -> ExitCode {
     ExitCode::from(2)
 }
 
+/// The level `-O<LEVEL>` asks for, and a note when gcc's spelling means something else here.
+fn opt_level(level: &str) -> Result<(traxcc::opt::OptLevel, Option<String>), String> {
+    use traxcc::opt::OptLevel;
+    Ok(match level {
+        "0" => (OptLevel::O0, None),
+        "1" => (OptLevel::O1, None),
+        "2" => (OptLevel::O2, None),
+        "3" | "fast" => (OptLevel::O2, Some(format!("traxcc's highest level is -O2; -O{level} compiles as -O2"))),
+        "s" | "z" | "g" => (
+            OptLevel::O1,
+            Some(format!("traxcc has no -O{level}; it compiles as -O1, which inlines only `inline` functions (the smallest optimised code)")),
+        ),
+        other => return Err(format!("unknown optimisation level `-O{other}` (use -O0, -O1 or -O2; gcc's -O3, -Ofast, -Os, -Oz and -Og are mapped to them)")),
+    })
+}
+
+/// gcc's reading of `-O`: alone it means -O1 and never takes the next argument as its level
+/// (`traxcc -O k.c` compiles k.c at -O1). clap would take `k.c` as the level, so a lone `-O`
+/// becomes `-O1` before parsing; `-O 2` (a level as the next argument) is refused.
+fn normalise_opt_flag(argv: Vec<std::ffi::OsString>) -> Result<Vec<std::ffi::OsString>, String> {
+    let mut out = Vec::with_capacity(argv.len());
+    let mut it = argv.into_iter().peekable();
+    let mut after_dashes = false;
+    while let Some(a) = it.next() {
+        if !after_dashes && a == "-O" {
+            if let Some(next) = it.peek().and_then(|n| n.to_str())
+                && opt_level(next).is_ok()
+            {
+                return Err(format!("write the optimisation level attached to `-O`: `-O{next}` (a lone `-O` is -O1, as in gcc)"));
+            }
+            out.push("-O1".into());
+            continue;
+        }
+        after_dashes |= a == "--";
+        out.push(a);
+    }
+    Ok(out)
+}
+
 /// `-D`/`-U` in command-line order (gcc processes them in order).
 fn defines(cli: &Cli, m: &clap::ArgMatches) -> Vec<Define> {
     let mut all: Vec<(usize, Define)> = vec![];
@@ -103,6 +146,16 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
             None => usage_error(&format!("unknown diagnostic code `{code}`")),
         };
     }
+    // every option is checked before any file is read
+    let opt = match opt_level(&cli.opt) {
+        Ok((level, note)) => {
+            if let Some(n) = note {
+                eprintln!("note: {n}");
+            }
+            level
+        }
+        Err(e) => return usage_error(&e),
+    };
     let Some(input) = cli.input.clone() else {
         return usage_error("no input file (try `traxcc --help`)");
     };
@@ -145,14 +198,16 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         ),
         defines: defines(&cli, &m),
     };
-    let Some(opt) = traxcc::opt::OptLevel::from_flag(&cli.opt) else {
-        return usage_error(&format!("unknown optimisation level `-O{}` (use -O0, -O1 or -O2)", cli.opt));
-    };
+
     let latencies = match &cli.config_file {
         None => traxcc::backend::latency::Latencies::default(),
+        // a config file that cannot be read or parsed is a bad input file (exit code 1)
         Some(p) => match std::fs::read_to_string(p).map_err(|e| e.to_string()).and_then(|t| traxcc::backend::latency::Latencies::parse(&t)) {
             Ok(l) => l,
-            Err(e) => return usage_error(&format!("config file `{}`: {e}", p.display())),
+            Err(e) => {
+                eprintln!("error: config file `{}`: {e}", p.display());
+                return ExitCode::from(1);
+            }
         },
     };
     let codegen = traxcc::codegen::CodegenOptions { opt, latencies, intermediate_text: false };
@@ -240,7 +295,11 @@ fn main() -> ExitCode {
         eprintln!("note: this is a bug in traxcc, not in your kernel{at}");
         eprintln!("note: please report it together with the input file");
     }));
-    let m = Cli::command().get_matches();
+    let argv = match normalise_opt_flag(std::env::args_os().collect()) {
+        Ok(a) => a,
+        Err(e) => return usage_error(&e),
+    };
+    let m = Cli::command().get_matches_from(argv);
     let cli = match Cli::from_arg_matches(&m) {
         Ok(c) => c,
         Err(e) => e.exit(),

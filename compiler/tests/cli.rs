@@ -223,3 +223,23 @@ fn explain() {
     let o = traxcc(&["--explain", "E9999"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn gcc_optimisation_levels_map_to_traxccs() {
+    let asm = |level: &str| {
+        let o = traxcc(&[level, "../kernels/bvh.c"]);
+        assert_eq!(o.status.code(), Some(0), "{level}: {}", stderr(&o));
+        (stdout(&o), stderr(&o))
+    };
+    let (o1, quiet) = asm("-O1");
+    assert!(quiet.is_empty(), "{quiet}");
+    let (o2, _) = asm("-O2");
+    // a lone -O is -O1 (as gcc), and does not swallow the input file
+    let o = traxcc(&["-O", "../kernels/bvh.c"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o) == o1 && stderr(&o).is_empty(), "-O differs from -O1");
+    let (o3, note) = asm("-O3");
+    assert!(o3 == o2 && note.contains("-O3 compiles as -O2"), "{note}");
+    let (os, note) = asm("-Os");
+    assert!(os == o1 && note.contains("-Os; it compiles as -O1"), "{note}");
+}

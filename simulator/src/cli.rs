@@ -4,6 +4,9 @@
 use clap::Parser;
 use std::path::PathBuf;
 
+mod validate;
+pub use validate::{USAGE_EXIT, UsageError, case_insensitive_match, parse_from, parse_window};
+
 /// Memory-image layout choice.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum LayoutArg {
@@ -17,7 +20,7 @@ pub enum LayoutArg {
 
 /// Simulate a TRaX kernel: load TRaX assembly and a scene, run every thread, write the image.
 #[derive(Parser, Debug, Clone)]
-#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.")]
+#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
 pub struct Args {
     /// The kernel's TRaX assembly file.
     #[arg(value_name = "KERNEL.s")]
@@ -95,7 +98,8 @@ pub struct Args {
     /// Global registers (atomics, barriers).
     #[arg(long = "num-globals", default_value_t = 8)]
     pub num_globals: usize,
-    /// Stop after this many cycles (instructions per thread in functional mode).
+    /// Stop after this many cycles (instructions per thread in functional mode); the report
+    /// then covers a partial frame and gives no frames or rays per second.
     #[arg(long = "stop-cycle", value_name = "N")]
     pub stop_cycle: Option<u64>,
     /// A thread that executes more instructions than this stops with an error.
@@ -170,7 +174,8 @@ pub struct Args {
     /// Per-cycle issue trace (1: what each thread issued or why it stalled).
     #[arg(long = "issue-verbosity", default_value_t = 0)]
     pub issue_verbosity: u32,
-    /// Limit the issue trace to cycles FROM..TO.
+    /// Limit the issue trace to cycles FROM..TO, both included (`100..200` is 101 cycles;
+    /// `FROM..` and `..TO` leave one end open).
     #[arg(long = "trace-cycles", value_name = "FROM..TO")]
     pub trace_cycles: Option<String>,
     /// simtrax's USIMM config file (accepted for compatibility; see docs/traxsim.md).
@@ -207,7 +212,9 @@ pub struct Args {
     /// and print a table; needs no kernel.
     #[arg(long)]
     pub bench: bool,
-    /// More detail in the report.
+    /// Print more about the run: the assembled program, the memory image region by region,
+    /// the chip configuration, and how long each phase took (assemble, scene, simulate,
+    /// outputs).
     #[arg(long)]
     pub verbose: bool,
 }
@@ -216,14 +223,7 @@ impl Args {
     /// The `--trace-cycles FROM..TO` window (inclusive); the whole run without it.
     pub fn trace_window(&self) -> Result<(u64, u64), String> {
         let Some(w) = &self.trace_cycles else { return Ok((0, u64::MAX)) };
-        let bad = || format!("--trace-cycles expects FROM..TO (cycle numbers, e.g. 100..200), got `{w}`");
-        let (a, b) = w.split_once("..").ok_or_else(bad)?;
-        let from = if a.is_empty() { 0 } else { a.trim().parse().map_err(|_| bad())? };
-        let to = if b.is_empty() { u64::MAX } else { b.trim().parse().map_err(|_| bad())? };
-        if from > to {
-            return Err(bad());
-        }
-        Ok((from, to))
+        parse_window(w).map_err(|e| e.0)
     }
 
     /// The kernel path from the positional argument or `--load-assembly`.

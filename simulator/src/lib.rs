@@ -21,3 +21,4 @@ pub mod run;
 pub mod scene;
 pub mod testing;
 pub mod timing;
+pub mod verbose;

@@ -207,6 +207,11 @@ pub struct Report {
     pub mode: String,
     /// Total cycles (timing) or the largest per-thread instruction count (functional).
     pub cycles: u64,
+    /// Every thread halted: the frame is finished. False after `--stop-cycle` or Ctrl-C; the
+    /// counters then cover the part that ran and `fps`/`mrays_per_second` are null.
+    pub complete: bool,
+    /// Why a partial run stopped (`--stop-cycle N` or `Ctrl-C`); null for a complete run.
+    pub stopped_by: Option<String>,
     /// Config file.
     pub config: String,
     /// TMs per L2.
@@ -217,12 +222,12 @@ pub struct Report {
     pub l2s: u32,
     /// Clock in MHz.
     pub clock_mhz: f64,
-    /// Frames per second at the clock (one run = one frame).
-    pub fps: f64,
+    /// Frames per second at the clock (one run = one frame); null for a partial run.
+    pub fps: Option<f64>,
     /// Rays per frame.
     pub rays_per_frame: u64,
-    /// Million rays per second at the clock.
-    pub mrays_per_second: f64,
+    /// Million rays per second at the clock; null for a partial run.
+    pub mrays_per_second: Option<f64>,
     /// Instructions.
     pub instructions: Instructions,
     /// Per TM.
@@ -269,14 +274,16 @@ impl Report {
         Report {
             mode: mode.into(),
             cycles,
+            complete: true,
+            stopped_by: None,
             config: info.config.clone(),
             tms_per_l2: info.shape.0,
             threads_per_tm: info.shape.1,
             l2s: info.shape.2,
             clock_mhz: info.clock_mhz,
-            fps,
+            fps: Some(fps),
             rays_per_frame: info.rays_per_frame,
-            mrays_per_second: fps * info.rays_per_frame as f64 / 1e6,
+            mrays_per_second: Some(fps * info.rays_per_frame as f64 / 1e6),
             instructions,
             tms: vec![],
             stalls: None,
@@ -356,6 +363,15 @@ impl Report {
         rep
     }
 
+    /// Mark the report as covering a run that stopped before every thread halted (`why`:
+    /// `--stop-cycle N` or `Ctrl-C`): no frame rates, and the text says so.
+    pub fn mark_partial(&mut self, why: &str) {
+        self.complete = false;
+        self.stopped_by = Some(why.to_string());
+        self.fps = None;
+        self.mrays_per_second = None;
+    }
+
     /// The report of a functional run (no timing: cycles = the longest thread's instruction count).
     pub fn functional(s: &FunctionalStats, info: &RunInfo) -> Report {
         let nop = |m: &str| OPCODES.iter().position(|i| i.mnemonic == m).map(|i| s.per_opcode[i]).unwrap_or(0);
@@ -395,6 +411,10 @@ impl fmt::Display for Report {
             self.l2s,
             self.config
         )?;
+        let partial = self.stopped_by.as_deref().filter(|_| !self.complete);
+        if let Some(why) = partial {
+            writeln!(f, "partial run:          stopped by {why} before every thread halted; the figures cover the part that ran")?;
+        }
         if self.mode == "functional" {
             writeln!(f, "cycles: not modelled (--functional); the longest thread executed {} instructions", self.cycles)?;
             if let Some(e) = &self.cycle_estimate {
@@ -406,8 +426,16 @@ impl fmt::Display for Report {
             }
         } else {
             writeln!(f, "cycles:               {}", self.cycles)?;
-            writeln!(f, "frames per second:    {:.4} at {} MHz", self.fps, self.clock_mhz)?;
-            writeln!(f, "rays per second:      {:.3} M ({} rays per frame)", self.mrays_per_second, self.rays_per_frame)?;
+            match (self.fps, self.mrays_per_second) {
+                (Some(fps), Some(mrays)) => {
+                    writeln!(f, "frames per second:    {fps:.4} at {} MHz", self.clock_mhz)?;
+                    writeln!(f, "rays per second:      {mrays:.3} M ({} rays per frame)", self.rays_per_frame)?;
+                }
+                _ => {
+                    writeln!(f, "frames per second:    - (the frame is not finished: a partial run has no frame rate)")?;
+                    writeln!(f, "rays per second:      - (not every ray of the frame was cast)")?;
+                }
+            }
         }
         let i = &self.instructions;
         writeln!(f, "instructions issued:  {} (+ {} nops)", i.issued, i.nops)?;

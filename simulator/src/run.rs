@@ -60,6 +60,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
         return crate::reference::cli::reference_only(args);
     }
+    let mut phases = crate::verbose::Phases::start();
     let kernel = args.kernel_path()?;
     let name = kernel.display().to_string();
     let text = std::fs::read_to_string(&kernel).map_err(|e| format!("cannot read kernel `{name}`: {e}"))?;
@@ -77,11 +78,19 @@ pub fn run(args: &Args) -> Result<(), String> {
         None => ChipConfig::default_config(),
     };
     chip.check_program(&program)?;
+    phases.mark("assemble");
 
     let opts = scene_options(args);
     let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+    phases.mark("scene");
     let mut out = std::io::stdout().lock();
     let _ = write!(out, "{report}");
+    if args.verbose {
+        let _ = write!(out, "{}", crate::verbose::program(&program, &name));
+        let _ = write!(out, "{}", crate::verbose::memory_map(&image));
+        let shape = (args.num_tms, args.num_thread_procs, args.num_l2s);
+        let _ = write!(out, "{}", crate::verbose::chip(&chip, shape, args.functional, args.disable_usimm));
+    }
     if args.write_mem_file {
         write_words(&args.mem_file, &image.words)?;
         let _ = writeln!(out, "wrote the memory image ({} words) to {}", image.words.len(), args.mem_file.display());
@@ -150,11 +159,18 @@ pub fn run(args: &Args) -> Result<(), String> {
             (r.end, report, profile)
         }
     };
+    phases.mark("simulate");
     let stopped = match &end {
         RunEnd::AllHalted => None,
         RunEnd::StopCycle { cycle, running } => Some((format!("stopped at --stop-cycle {cycle}"), running)),
         RunEnd::Interrupted { cycle, running } => Some((format!("interrupted (Ctrl-C) at cycle {cycle}"), running)),
     };
+    let mut report = report;
+    match &end {
+        RunEnd::AllHalted => {}
+        RunEnd::StopCycle { cycle, .. } => report.mark_partial(&format!("--stop-cycle {cycle}")),
+        RunEnd::Interrupted { .. } => report.mark_partial("Ctrl-C"),
+    }
     if let Some((what, running)) = stopped {
         eprintln!("warning: {what} with {} thread(s) still running:", running.len());
         for (gid, pc) in running.iter().take(8) {
@@ -182,6 +198,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     if let Some(img) = &ref_image {
         crate::reference::cli::after_run(args, img, &machine.shared.gmem)?;
+    }
+    phases.mark("outputs");
+    if args.verbose {
+        println!("{}", phases.line());
     }
     Ok(())
 }

@@ -78,7 +78,7 @@ fn bad_assembly_is_reported_with_position() {
 #[test]
 fn missing_and_bad_inputs() {
     let d = scratch("inputs");
-    assert_user_error(&traxsim(&[], &d), &["no kernel given"]);
+    assert_eq!(traxsim(&[], &d).status.code(), Some(2), "no kernel is a command-line error");
     assert_user_error(&traxsim(&["nope.s"], &d), &["cannot read kernel `nope.s`"]);
     let k = kernel("gradient.s");
     assert_user_error(&traxsim(&[&k, "--model", "missing.obj"], &d), &["missing.obj"]);
@@ -162,4 +162,17 @@ fn ctrl_c_stops_a_runaway_kernel_and_says_where_it_is() {
         assert!(d.join("spin.png").exists(), "the partial image is written");
         std::fs::remove_file(d.join("spin.png")).unwrap();
     }
+}
+
+#[test]
+fn verbose_prints_the_program_memory_map_chip_and_phase_times() {
+    let d = scratch("verbose");
+    let o = traxsim(&[&kernel("raycast.s"), "--width", "8", "--height", "8", "--no-png", "--verbose"], &d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    for needle in ["program: ", "instructions (", "memory map (", " framebuffer\n", " bvh nodes\n", "chip: 1 L2 x 1 TM x 1 thread = 1 thread", "units (latency/width): ", "phases: assemble ", ", scene ", ", simulate ", ", outputs "] {
+        assert!(out.contains(needle), "missing {needle:?} in:\n{out}");
+    }
+    let quiet = traxsim(&[&kernel("raycast.s"), "--width", "8", "--height", "8", "--no-png"], &d);
+    assert!(!String::from_utf8_lossy(&quiet.stdout).contains("phases:"), "without --verbose there are no phase times");
 }

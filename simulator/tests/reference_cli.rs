@@ -61,7 +61,7 @@ fn bad_reference_mode_is_a_clear_error() {
     let d = scratch("bad");
     let o = traxsim(&["--reference", "nonsense", "--width", "4", "--height", "4"], &d);
     let (_, err) = text(&o);
-    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(o.status.code(), Some(2), "a bad mode is a command-line error: {err}");
     assert!(err.contains("unknown reference mode `nonsense`") && !err.contains("panicked"), "{err}");
     let o = traxsim(&["--reference", "raycast", "--no-scene"], &d);
     assert_eq!(o.status.code(), Some(1));

@@ -109,18 +109,41 @@ fn issue_trace_shows_a_cycle_window() {
     assert_eq!(trace.len(), 3 * 2, "{trace:?}");
     assert!(trace[0].starts_with("cycle 300 TM 0 thread 0: "), "{trace:?}");
     assert!(trace.iter().any(|l| l.contains("issued")), "{trace:?}");
-    let (_, err, code) = traxsim(&[&raycast(), "--no-png", "--trace-cycles", "9..3"]);
-    assert_eq!(code, Some(1));
-    assert!(err.contains("--trace-cycles expects FROM..TO"), "{err}");
+    // a window that ends before it starts is a command-line error, found before any file is read
+    let (_, err, code) = traxsim(&["missing.s", "--no-png", "--trace-cycles", "9..3"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("--trace-cycles: expected FROM..TO (cycle numbers, both included") && err.contains("FROM is after TO"), "{err}");
 }
 
 #[test]
 fn stop_cycle_ends_a_timed_run_and_says_where_threads_were() {
-    let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--no-png", "--stop-cycle", "5000"]);
+    let json = tmp("partial.json");
+    let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--no-png", "--stop-cycle", "5000", "--stats-json", &json]);
     assert_eq!(code, Some(0), "{err}");
     assert!(out.contains("cycles:               5000"), "{out}");
     assert!(err.contains("stopped at --stop-cycle 5000 with 1 thread(s) still running"), "{err}");
     assert!(err.contains("thread 0 at pc"), "{err}");
+    // a partial frame has no frame rate: the report says so in text and JSON
+    assert!(out.contains("partial run:          stopped by --stop-cycle 5000 before every thread halted"), "{out}");
+    assert!(out.contains("frames per second:    - (the frame is not finished"), "{out}");
+    assert!(out.contains("rays per second:      - ("), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["complete"], serde_json::json!(false));
+    assert_eq!(v["stopped_by"], serde_json::json!("--stop-cycle 5000"));
+    assert!(v["fps"].is_null() && v["mrays_per_second"].is_null(), "{v}");
+    // the functional model's partial runs say so too
+    let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--no-png", "--functional", "--stop-cycle", "500", "--stats-json", &json]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("partial run:          stopped by --stop-cycle 500"), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["complete"], serde_json::json!(false));
+    // and a complete run is marked complete
+    let (out, err, code) = traxsim(&[&raycast(), "--width", "4", "--height", "4", "--no-png", "--stats-json", &json]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(!out.contains("partial run") && out.contains("frames per second:    "), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["complete"], serde_json::json!(true));
+    assert!(v["stopped_by"].is_null() && v["fps"].as_f64().is_some(), "{v}");
 }
 
 #[test]
