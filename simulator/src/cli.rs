@@ -54,8 +54,8 @@ pub struct Args {
     /// Far plane stored in camera word 33.
     #[arg(long = "far-value", default_value_t = 1000.0)]
     pub far_value: f32,
-    /// Background colour written to the background record (r g b).
-    #[arg(long, num_args = 3, value_names = ["R", "G", "B"], default_values_t = [0.561f32, 0.729, 0.988])]
+    /// Background colour written to the background record (r g b); white, as simtrax writes it.
+    #[arg(long, num_args = 3, value_names = ["R", "G", "B"], default_values_t = [1.0f32, 1.0, 1.0])]
     pub background: Vec<f32>,
     /// No scene: only the header and the framebuffer are loaded.
     #[arg(long = "no-scene")]

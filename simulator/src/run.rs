@@ -38,6 +38,7 @@ pub fn scene_options(a: &Args) -> SceneOptions {
         },
         max_leaf_size: a.max_leaf_size,
         heap_words: a.heap_words,
+        address_space_words: 0,
         background: [a.background[0], a.background[1], a.background[2]],
     }
 }
@@ -78,7 +79,12 @@ pub fn run(args: &Args) -> Result<(), String> {
     };
     chip.check_program(&program)?;
 
-    let opts = scene_options(args);
+    let mut opts = scene_options(args);
+    if opts.layout == Layout::Simtrax {
+        // simtrax's memory is its MEMORY line's size (2^29 words by default); kernels may use
+        // all of it, so it is the address space, allocated only where touched
+        opts.address_space_words = chip.memory.map_or(1 << 29, |m| m.size_words);
+    }
     let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
     let mut out = std::io::stdout().lock();
     let _ = write!(out, "{report}");
@@ -118,7 +124,14 @@ pub fn run(args: &Args) -> Result<(), String> {
     // --reference renders from the initial image after the run.
     let ref_image = args.reference.as_ref().map(|_| image.clone());
     let program = Arc::new(program);
-    let mut machine = Machine::new(program.clone(), image.words, config, Box::new(std::io::stdout()))
+    let mut words = image.words;
+    if image.address_space_words > words.len() as u64 {
+        // zeroed pages are mapped lazily: only what the image and the kernel touch is resident
+        let mut space = vec![0u32; image.address_space_words as usize];
+        space[..words.len()].copy_from_slice(&words);
+        words = space;
+    }
+    let mut machine = Machine::new(program.clone(), words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
     let info = |host_seconds: f64, sim_threads: usize| RunInfo {
         config: chip.source.clone(),
@@ -163,7 +176,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     }
     if let Some(p) = &args.dump_memory {
-        write_words(p, &machine.shared.gmem)?;
+        // a large address space is written up to its last non-zero word (at least the image)
+        let g = &machine.shared.gmem;
+        let last = g.iter().rposition(|&w| w != 0).map_or(0, |i| i + 1);
+        write_words(p, &g[..last.max(memory_words as usize).min(g.len())])?;
     }
     if let Some(path) = args.image_path() {
         let rgb = output::framebuffer_rgb(&machine.shared.gmem, fb, width, height);

@@ -221,8 +221,9 @@ pub fn plan(layout: Layout, c: &Counts) -> Plan {
 /// The loaded memory image.
 #[derive(Clone, Debug)]
 pub struct MemoryImage {
-    /// Every word of global memory, from address 0. Its length is the memory size
-    /// (header word 15 + 1): the image plus `heap_words` free words.
+    /// The image's words from address 0: the regions plus `heap_words` free words. Unless
+    /// the address space is larger ([`MemoryImage::address_space_words`]), this is the whole
+    /// memory (header word 15 + 1 words); beyond it memory reads as zero.
     pub words: Vec<u32>,
     /// The regions in address order (gaps and alignment padding are not listed).
     pub regions: Vec<Region>,
@@ -234,6 +235,9 @@ pub struct MemoryImage {
     pub height: u32,
     /// First free word (header word 14); `words[end..]` is the heap.
     pub end: u32,
+    /// Words of memory a kernel may address (header word 15 + 1): `words.len()`, or more
+    /// when the options ask for a larger address space (simtrax's layout: its MEMORY size).
+    pub address_space_words: u64,
 }
 
 impl MemoryImage {
@@ -323,6 +327,7 @@ pub(crate) struct Params {
     pub threads_per_tm: u32,
     pub heap_words: u32,
     pub background: [f32; 3],
+    pub address_space_words: u64,
 }
 
 /// A scene ready to be written.
@@ -361,6 +366,7 @@ pub(crate) fn write(p: &Params, scene: Option<&SceneData<'_>>) -> Result<MemoryI
             (size * 4) >> 30
         )));
     }
+    let space = size.max(p.address_space_words.min(MAX_WORDS));
     let mut w = vec![0u32; size as usize];
     let mut regions = vec![Region { name: "header", start: 0, len: HEADER_WORDS }];
     let mut add = |name: &'static str, start: Option<u64>, len: u64| {
@@ -389,7 +395,7 @@ pub(crate) fn write(p: &Params, scene: Option<&SceneData<'_>>) -> Result<MemoryI
         add("heap pointers", Some(pl.end), 2);
     }
 
-    write_header(&mut w, p, &pl, &counts, size);
+    write_header(&mut w, p, &pl, &counts, space);
 
     if let Some(zb) = pl.zbuffer {
         w[zb as usize..(zb + px) as usize].fill(1.0e6f32.to_bits());
@@ -418,7 +424,7 @@ pub(crate) fn write(p: &Params, scene: Option<&SceneData<'_>>) -> Result<MemoryI
         w[pl.end as usize] = a32(pl.end + 2);
         w[pl.end as usize + 1] = a32(pl.end + 2);
     }
-    Ok(MemoryImage { words: w, regions, layout: p.layout, width: p.width, height: p.height, end: a32(pl.end) })
+    Ok(MemoryImage { words: w, regions, layout: p.layout, width: p.width, height: p.height, end: a32(pl.end), address_space_words: space })
 }
 
 fn write_header(w: &mut [u32], p: &Params, pl: &Plan, c: &Counts, size: u64) {

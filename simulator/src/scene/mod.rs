@@ -68,7 +68,11 @@ pub struct SceneOptions {
     /// Free words after the image (the heap); memory size = END + heap_words (at least END + 2
     /// in the simtrax layout, which keeps its heap-queue pointers there).
     pub heap_words: u32,
-    /// `--background` colour, stored at header word 11's address (simtrax always writes 1,1,1).
+    /// Words of memory kernels may address (header word 15 + 1); 0 or less than the image:
+    /// the image alone. traxsim gives simtrax's layout its MEMORY size, 2^29 words by default.
+    pub address_space_words: u64,
+    /// `--background` colour, stored at header word 11's address (simtrax always writes 1,1,1,
+    /// whatever its `--background`; traxsim honours the option and defaults to the same white).
     pub background: [f32; 3],
 }
 
@@ -91,6 +95,7 @@ impl Default for SceneOptions {
             layout: Layout::Compact,
             max_leaf_size: DEFAULT_MAX_LEAF_SIZE,
             heap_words: 0,
+            address_space_words: 0,
             background: DEFAULT_BACKGROUND,
         }
     }
@@ -99,8 +104,9 @@ impl Default for SceneOptions {
 /// Default leaf-size bound. SAH with C_trav = C_isec = 1 rarely wants more than 4 triangles per
 /// leaf; 8 only stops pathological piles of coincident triangles.
 pub const DEFAULT_MAX_LEAF_SIZE: u32 = 8;
-/// The sky blue that simtrax's `--help` quotes for `--background`.
-pub const DEFAULT_BACKGROUND: [f32; 3] = [0.561, 0.729, 0.988];
+/// White, as simtrax's loader writes into the background record (its `--help` quotes a sky blue,
+/// 0.561 0.729 0.988, which it never stores; docs/simtrax-differences.md).
+pub const DEFAULT_BACKGROUND: [f32; 3] = [1.0, 1.0, 1.0];
 
 fn validate(o: &SceneOptions) -> Result<(), SceneError> {
     let bad = |m: String| Err(SceneError::Options(m));
@@ -174,6 +180,7 @@ fn params(o: &SceneOptions) -> layout::Params {
         threads_per_tm: o.threads_per_tm,
         heap_words: o.heap_words,
         background: o.background,
+        address_space_words: o.address_space_words,
     }
 }
 

@@ -63,6 +63,8 @@ pub struct SceneReport {
     pub image_words: u64,
     /// Memory size in bytes.
     pub image_bytes: u64,
+    /// Addressable words (header word 15 + 1), at least `image_words`.
+    pub address_space_words: u64,
     /// Time spent reading and parsing the model.
     pub load_time: Duration,
     /// Things worth knowing that did not stop the load.
@@ -85,6 +87,7 @@ impl SceneReport {
             layout,
             end: image.end,
             image_words: image.size_words() as u64,
+            address_space_words: image.address_space_words,
             image_bytes: image.size_bytes(),
             load_time: Duration::ZERO,
             warnings: Vec::new(),
@@ -176,6 +179,14 @@ impl fmt::Display for SceneReport {
             self.image_words,
             size(self.image_bytes)
         )?;
+        if self.address_space_words > self.image_words {
+            writeln!(
+                f,
+                "address space: {} words ({}), allocated where the kernel touches it",
+                self.address_space_words,
+                size(self.address_space_words * 4)
+            )?;
+        }
         for w in &self.warnings {
             writeln!(f, "warning: {w}")?;
         }

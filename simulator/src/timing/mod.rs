@@ -252,7 +252,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
         });
         next_tm += count;
     }
-    let gmem: Vec<AtomicU32> = m.shared.gmem.iter().map(|&w| AtomicU32::new(w)).collect();
+    let gmem = into_atomic(std::mem::take(&mut m.shared.gmem));
     let globals: Vec<AtomicU32> = m.shared.globals.iter().map(|&w| AtomicU32::new(w)).collect();
     let mut mem = MemSys {
         l2s: (0..cfg.num_l2s).map(|_| Cache::new(params.l2)).collect(),
@@ -300,7 +300,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     });
     // put the machine back together
     m.threads = parts.iter_mut().flat_map(|p| std::mem::take(&mut p.threads)).collect();
-    m.shared.gmem = gmem.into_iter().map(AtomicU32::into_inner).collect();
+    m.shared.gmem = from_atomic(gmem);
     m.shared.globals = globals.into_iter().map(AtomicU32::into_inner).collect();
     let end = outcome.map_err(|f| *f)?;
     // totals: every part's per-instruction counters, then the derived figures
@@ -513,4 +513,20 @@ impl Progress {
             b.finish_and_clear();
         }
     }
+}
+
+/// Global memory as atomics for the run, without a copy: a copy would touch every page of a
+/// large address space that is allocated only where touched (`--layout simtrax`).
+fn into_atomic(v: Vec<u32>) -> Vec<AtomicU32> {
+    let mut v = std::mem::ManuallyDrop::new(v);
+    // SAFETY: AtomicU32 has the size, alignment and bit validity of u32, so the allocation
+    // is a valid Vec<AtomicU32> of the same length and capacity; `v` is not used again.
+    unsafe { Vec::from_raw_parts(v.as_mut_ptr().cast::<AtomicU32>(), v.len(), v.capacity()) }
+}
+
+/// The inverse of [`into_atomic`], once no other thread holds a reference.
+fn from_atomic(v: Vec<AtomicU32>) -> Vec<u32> {
+    let mut v = std::mem::ManuallyDrop::new(v);
+    // SAFETY: as in `into_atomic`; the Vec is owned, so no atomic access is outstanding.
+    unsafe { Vec::from_raw_parts(v.as_mut_ptr().cast::<u32>(), v.len(), v.capacity()) }
 }
