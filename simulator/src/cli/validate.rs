@@ -145,6 +145,7 @@ impl Args {
                 width: 1,
                 height: 1,
                 end: 0,
+                address_space_words: 0,
             };
             crate::reference::RefMode::parse(m, &probe).map_err(|e| UsageError(format!("--reference: {e}")))?;
         }
