@@ -173,7 +173,7 @@ impl Machine {
         let Some(inst) = self.code.get(th.pc as usize) else {
             return Outcome::Fault(FaultKind::PcOutOfRange { pc: th.pc });
         };
-        execute(th, &mut self.shared, *inst)
+        execute(th, &mut self.shared, inst)
     }
 
     /// A fault report for thread `t` at its current PC.

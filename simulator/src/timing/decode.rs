@@ -1,5 +1,10 @@
 //! Per-instruction facts the issue loop needs, computed once per program: which registers an
 //! instruction reads and writes, its unit and latency, and what kind of timing it needs.
+//!
+//! The register lists are padded to a fixed length so the issue loop checks and writes the
+//! scoreboard without a loop whose trip count changes from one instruction to the next: an
+//! absent use reads [`Slots::ready`], an entry that is always 0 (ready since cycle 0), and an
+//! absent def writes [`Slots::sink`], an entry nothing reads.
 
 use super::params::Params;
 use trax_isa::opcode::{Flow, Opcode};
@@ -20,25 +25,55 @@ pub enum Special {
     Nop,
 }
 
+/// Uses an instruction can have (registers and the FP flag).
+pub const MAX_USES: usize = 4;
+/// Defs an instruction can have (`mult` writes HI and LO; compares write the FP flag).
+pub const MAX_DEFS: usize = 3;
+
+/// Where the FP flag and the two padding entries sit in each thread's scoreboard row.
+#[derive(Clone, Copy, Debug)]
+pub struct Slots {
+    /// The hidden FP flag, one past the last real register.
+    pub fcc: u16,
+    /// Always 0: what an absent use reads.
+    pub ready: u16,
+    /// Never read: what an absent def writes.
+    pub sink: u16,
+}
+
+impl Slots {
+    /// The layout for a program touching `live_regs` registers.
+    pub fn new(live_regs: usize) -> Slots {
+        let fcc = live_regs as u16;
+        Slots { fcc, ready: fcc + 1, sink: fcc + 2 }
+    }
+    /// Entries per thread.
+    pub fn stride(&self) -> usize {
+        self.sink as usize + 1
+    }
+}
+
 /// Decoded timing facts of one instruction, with the instruction itself (one lookup per issue).
 #[derive(Clone, Copy, Debug)]
 pub struct PcInfo {
     /// The instruction.
     pub inst: MachInst,
-    /// Registers read.
-    pub uses: [u16; 4],
-    /// How many of `uses` are valid.
-    pub n_uses: u8,
-    /// Registers written.
-    pub defs: [u16; 4],
-    /// How many of `defs` are valid.
-    pub n_defs: u8,
+    /// Registers read, padded with [`Slots::ready`].
+    pub uses: [u16; MAX_USES],
+    /// Registers written, padded with [`Slots::sink`].
+    pub defs: [u16; MAX_DEFS],
+    /// The producer tag stored with its results (the opcode, for stall attribution).
+    pub tag: u16,
     /// Unit index.
     pub unit: u8,
-    /// Result latency.
-    pub latency: u32,
     /// Special handling.
     pub special: Special,
+    /// `LOAD`, `STORE` or `ATOMIC_FPADD`: a global-memory access through the L1.
+    pub memory: bool,
+    /// 1 for a nop (not counted as issued), else 0.
+    pub nop: u8,
+    /// Result latency.
+    pub latency: u32,
     /// For LOAD/STORE: the base register and the word offset.
     pub base: u16,
     /// Word offset of a global access.
@@ -46,27 +81,27 @@ pub struct PcInfo {
 }
 
 /// Decode every instruction of a program. The hidden FP flag is scoreboarded as register
-/// `fcc` (one past the last real register), so it joins the use and def lists.
-pub fn decode(code: &[MachInst], p: &Params, fcc: u16) -> Vec<PcInfo> {
+/// `slots.fcc` (one past the last real register), so it joins the use and def lists.
+pub fn decode(code: &[MachInst], p: &Params, slots: Slots) -> Vec<PcInfo> {
+    let fcc = slots.fcc;
     code.iter()
         .map(|inst| {
             let info = inst.op.info();
             let u = info.uses(&inst.args);
             let d = info.defs(&inst.args);
-            let mut uses = [0u16; 4];
-            let mut defs = [0u16; 4];
-            let mut n_uses = u.as_slice().len();
-            let mut n_defs = d.as_slice().len();
+            let mut uses = [slots.ready; MAX_USES];
+            let mut defs = [slots.sink; MAX_DEFS];
+            let (n_uses, n_defs) = (u.as_slice().len(), d.as_slice().len());
             uses[..n_uses].copy_from_slice(u.as_slice());
             defs[..n_defs].copy_from_slice(d.as_slice());
-            // no instruction reads three registers and the FP flag, or writes four registers
+            // no instruction reads three registers and the FP flag, or writes three registers
+            // and the flag (checked here: the padded lists have no room for more)
+            assert!(n_uses + inst.op.uses_fcc() as usize <= MAX_USES && n_defs + inst.op.defs_fcc() as usize <= MAX_DEFS, "{:?}: too many registers for the scoreboard", inst.op);
             if inst.op.uses_fcc() {
                 uses[n_uses] = fcc;
-                n_uses += 1;
             }
             if inst.op.defs_fcc() {
                 defs[n_defs] = fcc;
-                n_defs += 1;
             }
             let special = match inst.op {
                 Opcode::Load => Special::Load,
@@ -84,12 +119,13 @@ pub fn decode(code: &[MachInst], p: &Params, fcc: u16) -> Vec<PcInfo> {
             PcInfo {
                 inst: *inst,
                 uses,
-                n_uses: n_uses as u8,
                 defs,
-                n_defs: n_defs as u8,
+                tag: inst.op as u16,
                 unit: p.unit(inst.op) as u8,
-                latency: p.latency[inst.op as usize],
                 special,
+                memory: matches!(special, Special::Load | Special::Store),
+                nop: (special == Special::Nop) as u8,
+                latency: p.latency[inst.op as usize],
                 base,
                 offset,
             }

@@ -96,11 +96,11 @@ impl MemSys {
                                 }
                             };
                             tm.l1.resolve_fill(addr, ready);
-                            tm.resolve_load(t as usize, reg, ready, ctx.pcinfo, threads, &mut part.pcstats);
+                            tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
                         }
                         MemReq::Merge(t, reg, addr) => {
                             let ready = tm.l1.fill_time(addr).unwrap_or(c) + self.l1_hit;
-                            tm.resolve_load(t as usize, reg, ready, ctx.pcinfo, threads, &mut part.pcstats);
+                            tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
                         }
                         MemReq::Store(addr) => {
                             let arrive = c + self.l1_hit;
@@ -117,9 +117,7 @@ impl MemSys {
             for part in parts.iter_mut() {
                 for k in 0..part.tms.len() {
                     if !part.tms[k].sync_waiters.is_empty() {
-                        let lo = part.tms[k].first - part.first_thread;
-                        let threads = &part.threads[lo..lo + part.tpt];
-                        part.tms[k].wake_sync(c, ctx.pcinfo, threads, &mut part.pcstats);
+                        part.tms[k].wake_sync(c, ctx.pcinfo, &mut part.pcstats);
                     }
                 }
             }

@@ -17,8 +17,10 @@
 pub mod cache;
 pub mod decode;
 pub mod dram;
+pub mod issue;
 pub mod memsys;
 pub mod params;
+pub mod queue;
 pub mod stats;
 pub mod tm;
 
@@ -114,8 +116,8 @@ impl Part {
             let lo = self.tms[k].first - self.first_thread;
             let (tm, d) = (&mut self.tms[k], &mut self.deferred[k]);
             if tm.active_at(c) {
-                if let Err(f) = tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d, &mut self.pcstats) {
-                    self.fault = Some(f);
+                if !tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d, &mut self.pcstats) {
+                    self.fault = tm.fault.take();
                     return;
                 }
                 if tm.halt_cycle == Some(c) {
@@ -226,7 +228,7 @@ impl Workers {
 
 /// Run every thread of `m` on the cycle-level model with `params`.
 pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<TimingResult, Fault> {
-    let pcinfo = decode::decode(&m.code, &params, m.live_regs as u16);
+    let pcinfo = decode::decode(&m.code, &params, decode::Slots::new(m.live_regs));
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
     let n_tms = (cfg.num_tms * cfg.num_l2s) as usize;

@@ -1,0 +1,274 @@
+//! Phase A of one TM's cycle: wake, issue from the ready queues, fetch (the state machine of
+//! `tm.rs`). This is the simulator's hot path (docs/PERFORMANCE.md says what each choice here
+//! bought): one decoded record per instruction, the scoreboard checked and written through the
+//! fixed-length register lists of `decode.rs`, queues that are rings, per-unit counters reset
+//! with one store, and faults kept in [`Tm::fault`] so the path returns plain values.
+
+use super::cache::{Lookup, PENDING};
+use super::decode::{PcInfo, Special};
+use super::params::FETCHES_PER_BANK;
+use super::stats::{PcStats, Stall};
+use super::tm::{Ctx, MemReq, PENDING_SLOT, TState, Tm, TmEnv};
+use crate::machine::thread::{Thread, ThreadStatus};
+use crate::machine::{Fault, FaultKind, Outcome, execute};
+use trax_isa::Unit;
+
+/// What an attempt to issue came to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Issue {
+    /// Issued (or went to wait at a barrier).
+    Done,
+    /// A resource (the L1 bank) refused it; the thread stays Ready.
+    Refused,
+    /// The thread faulted; the fault is in [`Tm::fault`].
+    Fault,
+}
+
+impl Tm {
+    /// Phase A of cycle `c`: wake, issue from the ready queues, fetch. Returns false when a
+    /// thread faulted (the fault is in [`Tm::fault`]).
+    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, ps: &mut PcStats) -> bool {
+        let env = &mut TmEnv { gmem: ctx.gmem, globals: ctx.globals, d, reg_names: &ctx.program.reg_names, stack: ctx.stack, first: self.first };
+        self.unit_used = [0; Unit::COUNT];
+        // Threads that issue below join the back of the fetch queue for the next cycle.
+        let mut left = self.fetch_q.len();
+        // operands that became ready
+        if self.sleepers.due(c) {
+            let Tm { sleepers, th, ready_q, ready_units, .. } = self;
+            sleepers.wake(c, |t| {
+                let tt = &mut th[t as usize];
+                tt.state = TState::Ready;
+                tt.since = c;
+                let unit = ctx.pcinfo[tt.pc as usize].unit as usize;
+                ready_q[unit].push_back(t);
+                *ready_units |= 1 << unit;
+            });
+        }
+        // threads holding an instruction with ready operands, oldest first, per unit
+        if self.ready_units != 0 && !self.issue_ready(c, ctx, threads, env, ps) {
+            return false;
+        }
+        // fetch, least recently issued first, while ports remain
+        if self.fetch_used.is_empty() {
+            // one bank (simtrax's default): the first two threads in line fetch
+            for _ in 0..left.min(FETCHES_PER_BANK as usize) {
+                let t = self.fetch_q.pop();
+                if !self.fetch(t as usize, c, ctx, threads, env, ps) {
+                    return false;
+                }
+            }
+            return true;
+        }
+        self.fetch_used.iter_mut().for_each(|u| *u = 0);
+        let mut ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
+        while ports > 0 && left > 0 {
+            left -= 1;
+            let t = self.fetch_q.pop();
+            let pc = self.th[t as usize].pc;
+            let within = match self.bank_mask {
+                Some(m) => pc & m,
+                None => pc % ctx.params.icache_banks,
+            };
+            let bank = self.icache_base[t as usize] + within;
+            if self.fetch_used[bank as usize] >= FETCHES_PER_BANK {
+                self.skipped.push(t);
+                continue;
+            }
+            self.fetch_used[bank as usize] += 1;
+            ports -= 1;
+            if !self.fetch(t as usize, c, ctx, threads, env, ps) {
+                return false;
+            }
+        }
+        while let Some(t) = self.skipped.pop() {
+            self.fetch_q.push_front(t);
+        }
+        true
+    }
+
+    /// Issue from the ready queues, unit by unit, oldest first, while the unit has slots.
+    fn issue_ready(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> bool {
+        let mut units = self.ready_units;
+        while units != 0 {
+            let u = units.trailing_zeros() as usize;
+            units &= units - 1;
+            while self.unit_used[u] < self.width[u] {
+                let Some(t) = self.ready_q[u].pop_front() else { break };
+                let pi = &ctx.pcinfo[self.th[t as usize].pc as usize];
+                match self.issue(t as usize, c, pi, ctx, threads, env, ps) {
+                    Issue::Done => {}
+                    Issue::Refused => self.busy.push(t),
+                    Issue::Fault => return false,
+                }
+            }
+            while let Some(t) = self.busy.pop() {
+                self.ready_q[u].push_front(t);
+            }
+            if self.ready_q[u].is_empty() {
+                self.ready_units &= !(1 << u);
+            }
+        }
+        true
+    }
+
+    /// Thread `t` got a fetch port in cycle `c`: it waits for its operands, waits for its
+    /// unit, or issues now. Inlined into the fetch loops (the common path of a cycle).
+    #[inline(always)]
+    fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> bool {
+        let pc = self.th[t].pc;
+        let Some(pi) = ctx.pcinfo.get(pc as usize) else {
+            return self.fail(FaultKind::PcOutOfRange { pc }, &threads[t], ctx) != Issue::Fault;
+        };
+        ps.stall(Stall::ICache, pc, c - self.th[t].since);
+        if pi.special == Special::Halt {
+            self.reach_halt(t, c, threads);
+            return true;
+        }
+        let row = &self.reg_ready[t * self.stride..][..self.stride];
+        let [a, b, d, e] = pi.uses;
+        let slot = row[a as usize].max(row[b as usize]).max(row[d as usize]).max(row[e as usize]);
+        if slot == PENDING_SLOT {
+            self.th[t].state = TState::Pending;
+            self.th[t].since = c;
+            return true;
+        }
+        let ready = slot >> 16;
+        if ready > c {
+            ps.data_stall(pc, slot as u16, ready - c);
+            self.th[t].state = TState::Sleep;
+            self.th[t].since = ready;
+            self.sleepers.push(ready, t as u32, c);
+            return true;
+        }
+        self.th[t].since = c;
+        let unit = pi.unit as usize;
+        if self.unit_used[unit] < self.width[unit] {
+            match self.issue(t, c, pi, ctx, threads, env, ps) {
+                Issue::Done => return true,
+                Issue::Fault => return false,
+                Issue::Refused => {}
+            }
+        }
+        self.th[t].state = TState::Ready;
+        self.ready_q[unit].push_back(t as u32);
+        self.ready_units |= 1 << unit;
+        true
+    }
+
+    /// Try to issue thread `t`'s held instruction `pi` in cycle `c` (its operands are ready
+    /// and its unit has a slot).
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn issue(&mut self, t: usize, c: u64, pi: &PcInfo, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> Issue {
+        let th = &mut threads[t];
+        let pc = self.th[t].pc;
+        let (mut gaddr, mut in_range) = (0, false);
+        if pi.memory {
+            gaddr = th.regs[pi.base as usize].wrapping_add(pi.offset as u32);
+            in_range = (gaddr as usize) < ctx.gmem.len();
+            if in_range && !self.l1.bank_free(gaddr, c) {
+                return Issue::Refused;
+            }
+        }
+        if th.executed >= ctx.max_instructions {
+            return self.fail(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx);
+        }
+        th.clock = c;
+        match execute(th, env, &pi.inst) {
+            Outcome::Done => {}
+            Outcome::Blocked => {
+                self.block(t, c, pc, ps);
+                return Issue::Done;
+            }
+            Outcome::Halt => unreachable!("HALT is handled at fetch"),
+            Outcome::Fault(k) => return self.fail(k, th, ctx),
+        }
+        let next_pc = th.pc;
+        self.unit_used[pi.unit as usize] += 1;
+        // waiting for the unit counts as a resource conflict of this instruction
+        let waited = c - self.th[t].since;
+        if waited > 0 {
+            ps.stall(Stall::Unit, pc, waited);
+            if pi.memory {
+                self.l1.stats.bank_conflicts += waited;
+            }
+        }
+        let slot = if in_range {
+            match self.memory_access(t, c, pi, gaddr, ctx, env) {
+                PENDING => PENDING_SLOT,
+                ready => ready << 16 | pi.tag as u64,
+            }
+        } else {
+            (c + pi.latency as u64) << 16 | pi.tag as u64
+        };
+        let row = &mut self.reg_ready[t * self.stride..][..self.stride];
+        for r in pi.defs {
+            row[r as usize] = slot;
+        }
+        // per-opcode and per-unit counts are derived from these at the end
+        ps.pc_exec[pc as usize] += 1;
+        self.nops += pi.nop as u64;
+        self.issued += 1 - pi.nop as u64;
+        let tt = &mut self.th[t];
+        tt.last_issue = c;
+        tt.last_pc = pc;
+        tt.pc = next_pc;
+        tt.state = TState::Fetch;
+        tt.since = c + 1;
+        self.fetch_q.push_back(t as u32);
+        Issue::Done
+    }
+
+    /// The L1 side of an issued `LOAD` (its result's ready cycle, or [`PENDING`]) or `STORE`.
+    fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, ctx: &Ctx, env: &mut TmEnv) -> u64 {
+        self.l1.use_bank(gaddr, c);
+        if pi.special == Special::Store {
+            self.l1.store();
+            env.d.mem.push(MemReq::Store(gaddr));
+            return c + pi.latency as u64;
+        }
+        let dest = pi.defs[0];
+        match self.l1.lookup(gaddr, c) {
+            Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
+            Lookup::Filling(PENDING) => {
+                env.d.mem.push(MemReq::Merge(t as u32, dest, gaddr));
+                PENDING
+            }
+            Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
+            Lookup::Miss => {
+                self.l1.start_fill(gaddr, PENDING);
+                env.d.mem.push(MemReq::Load(t as u32, dest, gaddr));
+                PENDING
+            }
+        }
+    }
+
+    /// A `BARRIER` or `SEM_ACQ` found its global register busy: wait until it changes.
+    #[cold]
+    fn block(&mut self, t: usize, c: u64, pc: u32, ps: &mut PcStats) {
+        let waited = c - self.th[t].since;
+        ps.stall(Stall::Unit, pc, waited);
+        self.th[t].state = TState::Sync;
+        self.th[t].since = c;
+        self.sync_waiters.push(t as u32);
+    }
+
+    /// Thread `t` fetched its `HALT`.
+    #[cold]
+    fn reach_halt(&mut self, t: usize, c: u64, threads: &mut [Thread]) {
+        self.th[t].state = TState::Halted;
+        self.th[t].since = c;
+        self.halted += 1;
+        threads[t].status = ThreadStatus::Halted;
+        if self.halted == self.n {
+            self.halt(c);
+        }
+    }
+
+    /// Keep the fault report of thread `th` for the chip loop.
+    #[cold]
+    fn fail(&mut self, k: FaultKind, th: &Thread, ctx: &Ctx) -> Issue {
+        self.fault = Some(Box::new(Fault::new(k, th, ctx.program)));
+        Issue::Fault
+    }
+}
