@@ -79,7 +79,7 @@ fn write_u32(m: &mut [u8], a: usize, v: u32) {
 
 /// Execute the instruction at `th.pc`. On `Done` the PC pair has advanced (a taken branch
 /// redirects `npc`, so its delay slot runs next); on anything else nothing has changed.
-#[inline]
+#[inline(always)]
 pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: &MachInst) -> Outcome {
     let [a0, a1, a2, _] = inst.args;
     let r = |th: &Thread, i: i32| th.regs[i as usize];

@@ -28,7 +28,7 @@ impl Tm {
     /// Phase A of cycle `c`: wake, issue from the ready queues, fetch. Returns false when a
     /// thread faulted (the fault is in [`Tm::fault`]).
     pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, ps: &mut PcStats) -> bool {
-        let env = &mut TmEnv { gmem: ctx.gmem, globals: ctx.globals, d, reg_names: &ctx.program.reg_names, stack: ctx.stack, first: self.first };
+        let env = &mut TmEnv { ctx, d, first: self.first };
         self.unit_used = [0; Unit::COUNT];
         // Threads that issue below join the back of the fetch queue for the next cycle.
         let mut left = self.fetch_q.len();
@@ -225,6 +225,7 @@ impl Tm {
         if pi.special == Special::Store {
             self.l1.store();
             env.d.mem.push(MemReq::Store(gaddr));
+            env.d.any = true;
             return c + pi.latency as u64;
         }
         let dest = pi.defs[0];
@@ -232,12 +233,14 @@ impl Tm {
             Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
             Lookup::Filling(PENDING) => {
                 env.d.mem.push(MemReq::Merge(t as u32, dest, gaddr));
+                env.d.any = true;
                 PENDING
             }
             Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
             Lookup::Miss => {
                 self.l1.start_fill(gaddr, PENDING);
                 env.d.mem.push(MemReq::Load(t as u32, dest, gaddr));
+                env.d.any = true;
                 PENDING
             }
         }

@@ -39,7 +39,7 @@ impl MemSys {
             }
             for k in 0..part.tms.len() {
                 let d = &mut part.deferred[k];
-                if d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty() {
+                if !std::mem::take(&mut d.any) {
                     continue;
                 }
                 for w in d.writes.drain(..) {

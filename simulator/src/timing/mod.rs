@@ -112,19 +112,18 @@ impl Part {
 
     /// Phase A of cycle `c` for every TM of the part.
     fn phase_a(&mut self, c: u64, ctx: &Ctx, trace: bool) {
-        for k in 0..self.tms.len() {
-            let lo = self.tms[k].first - self.first_thread;
-            let (tm, d) = (&mut self.tms[k], &mut self.deferred[k]);
-            if tm.active_at(c) {
-                if !tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d, &mut self.pcstats) {
-                    self.fault = tm.fault.take();
-                    return;
-                }
-                if tm.halt_cycle == Some(c) {
-                    self.halted_tms += 1;
-                }
-                self.deferred_any |= !(d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty());
+        let Part { tms, deferred, threads, first_thread, tpt, pcstats, .. } = self;
+        for (tm, d) in tms.iter_mut().zip(deferred.iter_mut()) {
+            if !tm.active_at(c) {
+                continue;
             }
+            let lo = tm.first - *first_thread;
+            if !tm.cycle(c, ctx, &mut threads[lo..lo + *tpt], d, pcstats) {
+                self.fault = tm.fault.take();
+                return;
+            }
+            self.halted_tms += (tm.halt_cycle == Some(c)) as usize;
+            self.deferred_any |= d.any;
         }
         if trace {
             self.trace_now(c, ctx);

@@ -115,49 +115,52 @@ pub struct Deferred {
     pub mem: Vec<MemReq>,
     /// Program output.
     pub out: Vec<u8>,
+    /// Whether any of the above was queued this cycle (phase B skips TMs without effects).
+    pub any: bool,
 }
 
-/// The deferring [`Env`] of one TM during its issue phase.
-pub struct TmEnv<'a> {
-    pub(super) gmem: &'a [AtomicU32],
-    pub(super) globals: &'a [AtomicU32],
+/// The deferring [`Env`] of one TM during its issue phase (three words, built once per cycle).
+pub struct TmEnv<'a, 'b> {
+    pub(super) ctx: &'a Ctx<'b>,
     pub(super) d: &'a mut Deferred,
-    pub(super) reg_names: &'a [String],
-    pub(super) stack: (Option<u16>, u32),
     pub(super) first: usize,
 }
 
-impl Env for TmEnv<'_> {
+impl Env for TmEnv<'_, '_> {
     fn gmem_len(&self) -> usize {
-        self.gmem.len()
+        self.ctx.gmem.len()
     }
     fn load(&self, i: usize) -> u32 {
-        self.gmem[i].load(Relaxed)
+        self.ctx.gmem[i].load(Relaxed)
     }
     fn store(&mut self, i: usize, v: u32) {
         self.d.writes.push(GWrite::Store(i as u32, v));
+        self.d.any = true;
     }
     fn fp_add(&mut self, i: usize, v: f32) {
         self.d.writes.push(GWrite::FpAdd(i as u32, v));
+        self.d.any = true;
     }
     fn globals_len(&self) -> usize {
-        self.globals.len()
+        self.ctx.globals.len()
     }
     fn global(&self, g: usize) -> u32 {
-        self.globals[g].load(Relaxed)
+        self.ctx.globals[g].load(Relaxed)
     }
     fn atomic(&mut self, op: AtomicOp, g: usize, gid: u32, dest: u16) -> Option<u32> {
         self.d.atomics.push(AtomicReq { t: gid - self.first as u32, dest, op, g: g as u32 });
+        self.d.any = true;
         None
     }
     fn reg_names(&self) -> &[String] {
-        self.reg_names
+        &self.ctx.program.reg_names
     }
     fn print(&mut self, bytes: &[u8]) {
         self.d.out.extend_from_slice(bytes);
+        self.d.any = true;
     }
     fn stack(&self) -> (Option<u16>, u32) {
-        self.stack
+        self.ctx.stack
     }
 }
 
