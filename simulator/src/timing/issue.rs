@@ -8,7 +8,7 @@ use super::cache::{Lookup, PENDING};
 use super::decode::{PcInfo, Special};
 use super::params::FETCHES_PER_BANK;
 use super::stats::{PcStats, Stall};
-use super::tm::{Ctx, MemReq, PENDING_SLOT, TState, Tm, TmEnv};
+use super::tm::{Ctx, MemReq, PENDING_SLOT, TState, ThreadTiming, Tm, TmEnv};
 use crate::machine::thread::{Thread, ThreadStatus};
 use crate::machine::{Fault, FaultKind, Outcome, execute};
 use trax_isa::Unit;
@@ -94,8 +94,8 @@ impl Tm {
             units &= units - 1;
             while self.unit_used[u] < self.width[u] {
                 let Some(t) = self.ready_q[u].pop_front() else { break };
-                let pi = &ctx.pcinfo[self.th[t as usize].pc as usize];
-                match self.issue(t as usize, c, pi, ctx, threads, env, ps) {
+                let ThreadTiming { pc, since, .. } = self.th[t as usize];
+                match self.issue(t as usize, pc, since, c, &ctx.pcinfo[pc as usize], ctx, threads, env, ps) {
                     Issue::Done => {}
                     Issue::Refused => self.busy.push(t),
                     Issue::Fault => return false,
@@ -115,11 +115,11 @@ impl Tm {
     /// unit, or issues now. Inlined into the fetch loops (the common path of a cycle).
     #[inline(always)]
     fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> bool {
-        let pc = self.th[t].pc;
+        let ThreadTiming { pc, since, .. } = self.th[t];
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
             return self.fail(FaultKind::PcOutOfRange { pc }, &threads[t], ctx) != Issue::Fault;
         };
-        ps.stall(Stall::ICache, pc, c - self.th[t].since);
+        ps.stall(Stall::ICache, pc, c - since);
         if pi.special == Special::Halt {
             self.reach_halt(t, c, threads);
             return true;
@@ -140,28 +140,29 @@ impl Tm {
             self.sleepers.push(ready, t as u32, c);
             return true;
         }
-        self.th[t].since = c;
         let unit = pi.unit as usize;
         if self.unit_used[unit] < self.width[unit] {
-            match self.issue(t, c, pi, ctx, threads, env, ps) {
+            // waiting begins (and, issued now, ends) in this cycle
+            match self.issue(t, pc, c, c, pi, ctx, threads, env, ps) {
                 Issue::Done => return true,
                 Issue::Fault => return false,
                 Issue::Refused => {}
             }
         }
+        self.th[t].since = c;
         self.th[t].state = TState::Ready;
         self.ready_q[unit].push_back(t as u32);
         self.ready_units |= 1 << unit;
         true
     }
 
-    /// Try to issue thread `t`'s held instruction `pi` in cycle `c` (its operands are ready
-    /// and its unit has a slot).
-    #[inline]
+    /// Try to issue thread `t`'s held instruction `pi` (at `pc`, waiting since `since`) in
+    /// cycle `c` (its operands are ready and its unit has a slot). Inlined into both callers,
+    /// so in the fetch path the wait (`since == c`) folds away.
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn issue(&mut self, t: usize, c: u64, pi: &PcInfo, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> Issue {
+    fn issue(&mut self, t: usize, pc: u32, since: u64, c: u64, pi: &PcInfo, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> Issue {
         let th = &mut threads[t];
-        let pc = self.th[t].pc;
         let (mut gaddr, mut in_range) = (0, false);
         if pi.memory {
             gaddr = th.regs[pi.base as usize].wrapping_add(pi.offset as u32);
@@ -177,6 +178,7 @@ impl Tm {
         match execute(th, env, &pi.inst) {
             Outcome::Done => {}
             Outcome::Blocked => {
+                self.th[t].since = since;
                 self.block(t, c, pc, ps);
                 return Issue::Done;
             }
@@ -186,7 +188,7 @@ impl Tm {
         let next_pc = th.pc;
         self.unit_used[pi.unit as usize] += 1;
         // waiting for the unit counts as a resource conflict of this instruction
-        let waited = c - self.th[t].since;
+        let waited = c - since;
         if waited > 0 {
             ps.stall(Stall::Unit, pc, waited);
             if pi.memory {
@@ -209,12 +211,7 @@ impl Tm {
         ps.pc_exec[pc as usize] += 1;
         self.nops += pi.nop as u64;
         self.issued += 1 - pi.nop as u64;
-        let tt = &mut self.th[t];
-        tt.last_issue = c;
-        tt.last_pc = pc;
-        tt.pc = next_pc;
-        tt.state = TState::Fetch;
-        tt.since = c + 1;
+        self.th[t] = ThreadTiming { state: TState::Fetch, pc: next_pc, last_pc: pc, since: c + 1, last_issue: c };
         self.fetch_q.push_back(t as u32);
         Issue::Done
     }
