@@ -162,6 +162,9 @@ impl Sleepers {
     #[inline]
     pub fn wake(&mut self, c: u64, mut wake: impl FnMut(u32)) {
         debug_assert!(c >= self.base);
+        // the wheel holds cycles base..base + WHEEL, and none before c (the TM was visited at
+        // every cycle something was due)
+        debug_assert!((self.base..c.min(self.base + WHEEL as u64)).all(|x| self.occupied & (1 << (x % WHEEL as u64)) == 0));
         // heap entries within reach of the wheel join it; past ones (cycle < c) wake first,
         // which is their place in (cycle, thread) order
         while let Some(&Reverse((w, t))) = self.far.peek() {
@@ -177,8 +180,6 @@ impl Sleepers {
                 self.occupied |= 1 << s;
             }
         }
-        // the slots of cycles base..c are empty (the TM was visited at each cycle something was due)
-        debug_assert!(c - self.base >= WHEEL as u64 || (self.base..c).all(|x| self.occupied & (1 << (x % WHEEL as u64)) == 0));
         let s = (c % WHEEL as u64) as usize;
         if self.occupied & (1 << s) != 0 {
             self.occupied &= !(1 << s);
@@ -206,7 +207,7 @@ mod tests {
         assert_eq!(r.pop_front(), Some(0));
         r.push_back(0);
         r.push_front(9 % 3);
-        assert_eq!((r.len(), r.peek(0), r.peek(1)), (4 - 1 + 0, 0, 1));
+        assert_eq!((r.len(), r.peek(0), r.peek(1)), (4, 0, 1));
         let all: Vec<u32> = std::iter::from_fn(|| r.pop_front()).collect();
         assert_eq!(all, vec![0, 1, 2, 0]);
         assert!(r.is_empty());
@@ -230,7 +231,8 @@ mod tests {
                 if std::mem::replace(&mut asleep[t as usize], true) {
                     continue; // a thread sleeps once at a time
                 }
-                let at = c + 1 + rnd(if rnd(4) == 0 { 300 } else { 20 });
+                let span = if rnd(4) == 0 { 300 } else { 20 };
+                let at = c + 1 + rnd(span);
                 s.push(at, t, c);
                 heap.push(Reverse((at, t)));
             }
