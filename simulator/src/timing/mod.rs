@@ -17,8 +17,10 @@
 pub mod cache;
 pub mod decode;
 pub mod dram;
+pub mod issue;
 pub mod memsys;
 pub mod params;
+pub mod queue;
 pub mod stats;
 pub mod tm;
 
@@ -110,19 +112,18 @@ impl Part {
 
     /// Phase A of cycle `c` for every TM of the part.
     fn phase_a(&mut self, c: u64, ctx: &Ctx, trace: bool) {
-        for k in 0..self.tms.len() {
-            let lo = self.tms[k].first - self.first_thread;
-            let (tm, d) = (&mut self.tms[k], &mut self.deferred[k]);
-            if tm.active_at(c) {
-                if let Err(f) = tm.cycle(c, ctx, &mut self.threads[lo..lo + self.tpt], d, &mut self.pcstats) {
-                    self.fault = Some(f);
-                    return;
-                }
-                if tm.halt_cycle == Some(c) {
-                    self.halted_tms += 1;
-                }
-                self.deferred_any |= !(d.writes.is_empty() && d.atomics.is_empty() && d.mem.is_empty() && d.out.is_empty());
+        let Part { tms, deferred, threads, first_thread, tpt, pcstats, .. } = self;
+        for (tm, d) in tms.iter_mut().zip(deferred.iter_mut()) {
+            if !tm.active_at(c) {
+                continue;
             }
+            let lo = tm.first - *first_thread;
+            if !tm.cycle(c, ctx, &mut threads[lo..lo + *tpt], d, pcstats) {
+                self.fault = tm.fault.take();
+                return;
+            }
+            self.halted_tms += (tm.halt_cycle == Some(c)) as usize;
+            self.deferred_any |= d.any;
         }
         if trace {
             self.trace_now(c, ctx);
@@ -226,7 +227,7 @@ impl Workers {
 
 /// Run every thread of `m` on the cycle-level model with `params`.
 pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<TimingResult, Fault> {
-    let pcinfo = decode::decode(&m.code, &params, m.live_regs as u16);
+    let pcinfo = decode::decode(&m.code, &params, decode::Slots::new(m.live_regs));
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
     let n_tms = (cfg.num_tms * cfg.num_l2s) as usize;
@@ -252,7 +253,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
         });
         next_tm += count;
     }
-    let gmem: Vec<AtomicU32> = m.shared.gmem.iter().map(|&w| AtomicU32::new(w)).collect();
+    let gmem = into_atomic(std::mem::take(&mut m.shared.gmem));
     let globals: Vec<AtomicU32> = m.shared.globals.iter().map(|&w| AtomicU32::new(w)).collect();
     let mut mem = MemSys {
         l2s: (0..cfg.num_l2s).map(|_| Cache::new(params.l2)).collect(),
@@ -300,7 +301,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     });
     // put the machine back together
     m.threads = parts.iter_mut().flat_map(|p| std::mem::take(&mut p.threads)).collect();
-    m.shared.gmem = gmem.into_iter().map(AtomicU32::into_inner).collect();
+    m.shared.gmem = from_atomic(gmem);
     m.shared.globals = globals.into_iter().map(AtomicU32::into_inner).collect();
     let end = outcome.map_err(|f| *f)?;
     // totals: every part's per-instruction counters, then the derived figures
@@ -513,4 +514,20 @@ impl Progress {
             b.finish_and_clear();
         }
     }
+}
+
+/// Global memory as atomics for the run, without a copy: a copy would touch every page of a
+/// large address space that is allocated only where touched (`--layout simtrax`).
+fn into_atomic(v: Vec<u32>) -> Vec<AtomicU32> {
+    let mut v = std::mem::ManuallyDrop::new(v);
+    // SAFETY: AtomicU32 has the size, alignment and bit validity of u32, so the allocation
+    // is a valid Vec<AtomicU32> of the same length and capacity; `v` is not used again.
+    unsafe { Vec::from_raw_parts(v.as_mut_ptr().cast::<AtomicU32>(), v.len(), v.capacity()) }
+}
+
+/// The inverse of [`into_atomic`], once no other thread holds a reference.
+fn from_atomic(v: Vec<AtomicU32>) -> Vec<u32> {
+    let mut v = std::mem::ManuallyDrop::new(v);
+    // SAFETY: as in `into_atomic`; the Vec is owned, so no atomic access is outstanding.
+    unsafe { Vec::from_raw_parts(v.as_mut_ptr().cast::<u32>(), v.len(), v.capacity()) }
 }
