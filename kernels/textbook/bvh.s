@@ -80,1128 +80,1120 @@
 main:
 trax_main:
 .trax_main.0:
-	addiu	$sp, $sp, -864
-	.loc	1 384 26
-	ATOMIC_INC	$11, $zero
-	.loc	1 102 20
-	LOAD	$12, $zero, 8
-	LOAD	$6, $zero, 10
-	LOAD	$5, $zero, 11
-	LOAD	$1, $zero, 12
-	.loc	1 95 21
-	LOAD	$8, $zero, 1
-	.loc	1 96 21
-	LOAD	$14, $zero, 4
-	.loc	1 176 20
-	LOAD	$15, $12, 0
-	.loc	1 46 18
-	LOAD	$9, $6, 0
-	.loc	1 177 19
-	LOAD	$24, $12, 3
-	.loc	1 187 20
-	LOAD	$25, $12, 1
-	.loc	1 47 18
-	LOAD	$10, $6, 1
-	.loc	1 188 19
-	LOAD	$26, $12, 4
-	.loc	1 198 20
-	LOAD	$27, $12, 2
-	.loc	1 48 18
-	LOAD	$13, $6, 2
-	.loc	1 199 19
-	LOAD	$4, $12, 5
-	.loc	1 46 18
-	LOAD	$2, $6, 12
-	sw	$2, 80($sp)
-	.loc	1 97 25
-	LOAD	$2, $zero, 2
-	sw	$2, 88($sp)
-	.loc	1 46 18
-	LOAD	$2, $6, 15
-	sw	$2, 84($sp)
-	.loc	1 98 25
-	LOAD	$2, $zero, 5
-	sw	$2, 76($sp)
-	.loc	1 46 18
-	LOAD	$2, $6, 18
-	sw	$2, 72($sp)
-	.loc	1 47 18
-	LOAD	$2, $6, 13
-	sw	$2, 64($sp)
-	LOAD	$2, $6, 16
-	sw	$2, 68($sp)
-	LOAD	$3, $6, 19
-	sw	$3, 60($sp)
-	.loc	1 48 18
-	LOAD	$f18, $6, 14
-	sw	$f18, 52($sp)
-	LOAD	$f0, $6, 17
-	sw	$f0, 56($sp)
-	LOAD	$f19, $6, 20
-	sw	$f19, 48($sp)
-	.loc	1 46 18
-	LOAD	$2, $5, 0
-	sw	$2, 20($sp)
-	.loc	1 47 18
-	LOAD	$6, $5, 1
-	sw	$6, 24($sp)
-	.loc	1 48 18
-	LOAD	$fp, $5, 2
-	sw	$fp, 28($sp)
-	.loc	1 46 18
-	LOAD	$3, $1, 0
-	sw	$3, 16($sp)
-	.loc	1 47 18
-	LOAD	$f1, $1, 1
-	sw	$f1, 12($sp)
-	.loc	1 48 18
-	LOAD	$f9, $1, 2
-	sw	$f9, 8($sp)
-	.loc	1 103 26
-	LOAD	$f19, $zero, 9
-	sw	$f19, 4($sp)
-	.loc	1 99 28
-	LOAD	$f10, $zero, 7
-	sw	$f10, 0($sp)
+	addiu	$sp, $sp, -840
+	LOAD	$12, $zero, 10
+	LOAD	$11, $zero, 12
+	LOAD	$10, $zero, 11
 	.loc	1 294 17
-	LOADIMM	$f2, 1
+	LOADIMM	$27, 1
+	.loc	1 46 18
+	LOAD	$8, $12, 0
+	.loc	1 47 18
+	LOAD	$9, $12, 1
+	.loc	1 48 18
+	LOAD	$f15, $12, 2
+	.loc	1 46 18
+	LOAD	$13, $12, 12
+	sw	$13, 56($sp)
+	.loc	1 47 18
+	LOAD	$f16, $12, 13
+	.loc	1 48 18
+	LOAD	$f10, $12, 14
+	sw	$f10, 36($sp)
+	.loc	1 46 18
+	LOAD	$13, $12, 15
+	sw	$13, 60($sp)
+	.loc	1 47 18
+	LOAD	$13, $12, 16
+	sw	$13, 44($sp)
+	.loc	1 48 18
+	LOAD	$f13, $12, 17
+	.loc	1 46 18
+	LOAD	$14, $12, 18
+	sw	$14, 48($sp)
+	.loc	1 47 18
+	LOAD	$15, $12, 19
+	sw	$15, 40($sp)
+	.loc	1 48 18
+	LOAD	$f12, $12, 20
+	.loc	1 46 18
+	LOAD	$24, $11, 0
+	sw	$24, 16($sp)
+	.loc	1 47 18
+	LOAD	$6, $11, 1
+	sw	$6, 12($sp)
+	.loc	1 48 18
+	LOAD	$14, $11, 2
+	sw	$14, 8($sp)
+	.loc	1 46 18
+	LOAD	$1, $10, 0
+	sw	$1, 20($sp)
+	.loc	1 47 18
+	LOAD	$2, $10, 1
+	sw	$2, 24($sp)
+	.loc	1 48 18
+	LOAD	$18, $10, 2
+	sw	$18, 28($sp)
+	.loc	1 384 26
+	ATOMIC_INC	$f6, $zero
+	LOAD	$3, $zero, 1
+	LOAD	$4, $zero, 4
+	LOAD	$f9, $zero, 8
+	LOAD	$24, $zero, 2
+	sw	$24, 64($sp)
+	LOAD	$15, $zero, 5
+	sw	$15, 52($sp)
+	LOAD	$f14, $zero, 9
+	LOAD	$f7, $zero, 7
+	sw	$f7, 0($sp)
 	.loc	1 384 49
-	mul	$f5, $8, $14
-	.loc	1 176 31
-	sub_s	$f4, $15, $9
-	sw	$f4, 44($sp)
-	.loc	1 177 30
-	sub_s	$f6, $24, $9
-	sw	$f6, 40($sp)
-	.loc	1 187 31
-	sub_s	$f7, $25, $10
-	sw	$f7, 36($sp)
-	.loc	1 188 30
-	sub_s	$f7, $26, $10
-	.loc	1 198 31
-	sub_s	$f11, $27, $13
-	.loc	1 199 30
-	sub_s	$f12, $4, $13
-	LOADIMM	$f15, 1065353216
+	mul	$7, $3, $4
+	LOADIMM	$f3, 1065353216
 	.loc	1 85 13
-	LOADIMM	$f8, 0
+	LOADIMM	$f5, 0
 	LOADIMM	$f10, 3
-	LOADIMM	$f13, 25
-	LOADIMM	$f14, 1045220557
-	LOADIMM	$f16, 1061997773
+	LOADIMM	$f7, 25
+	sw	$f7, 4($sp)
+	LOADIMM	$f0, 1045220557
+	LOADIMM	$f1, 1061997773
 	.loc	1 13 15
-	LOADIMM	$16, 953267991
+	LOADIMM	$f2, 953267991
 	.loc	1 12 21
-	LOADIMM	$17, 841731191
-	LOADIMM	$18, 2147483647
+	LOADIMM	$f8, 841731191
+	LOADIMM	$f11, 2147483647
 	.loc	1 355 46
-	LOADIMM	$19, 1008981770
-	LOADIMM	$20, -1082130432
+	LOADIMM	$f17, 1008981770
+	LOADIMM	$f18, -1082130432
 	.loc	1 226 49
-	LOADIMM	$21, 1900671690
-	LOADIMM	$22, 1073741824
-	.loc	1 384 49
-	slt	$14, $11, $f5
-	LOADIMM	$23, 1056964608
+	LOADIMM	$f19, 1900671690
+	LOADIMM	$16, 1073741824
+	LOADIMM	$17, 1056964608
 	.loc	1 222 15
-	negu	$f18, $f2
-	sw	$f18, 32($sp)
+	negu	$f7, $27
+	sw	$f7, 32($sp)
 	.loc	1 384 49
-	beqz	$14, .trax_main.113
-	addiu	$f20, $sp, 604
+	slt	$10, $f6, $7
+	beqz	$10, .trax_main.113
+	addiu	$f24, $sp, 580
 .trax_main.3:
 	.loc	1 385 23
-	div	$zero, $11, $8
-	mfhi	$14
+	div	$zero, $f6, $3
+	.loc	1 176 20
+	LOAD	$11, $f9, 0
+	.loc	1 177 19
+	LOAD	$10, $f9, 3
+	.loc	1 385 23
+	mfhi	$12
 	.loc	1 115 24
-	cvt_s_w	$14, $14
+	cvt_s_w	$12, $12
 	.loc	1 386 23
-	mflo	$f18
-	add_s	$14, $14, $23
+	mflo	$13
+	add_s	$12, $12, $17
 	.loc	1 116 24
-	cvt_s_w	$f18, $f18
-	mul_s	$14, $14, $22
-	add_s	$f18, $f18, $23
-	lw	$24, 88($sp)
+	cvt_s_w	$13, $13
+	mul_s	$12, $12, $16
+	add_s	$13, $13, $17
+	lw	$24, 64($sp)
 	.loc	1 115 43
-	mul_s	$14, $14, $24
-	mul_s	$f18, $f18, $22
-	sub_s	$f9, $14, $f15
-	lw	$26, 76($sp)
+	mul_s	$12, $12, $24
+	mul_s	$13, $13, $16
+	sub_s	$12, $12, $f3
+	lw	$15, 52($sp)
 	.loc	1 116 43
-	mul_s	$f19, $f18, $26
-	lw	$25, 84($sp)
+	mul_s	$14, $13, $15
+	lw	$15, 60($sp)
 	.loc	1 118 33
-	mul_s	$14, $f9, $25
-	sub_s	$f17, $f19, $f15
-	lw	$2, 68($sp)
+	mul_s	$13, $12, $15
+	sub_s	$f4, $14, $f3
+	lw	$1, 44($sp)
 	.loc	1 119 33
-	mul_s	$f18, $f9, $2
-	lw	$15, 80($sp)
+	mul_s	$15, $12, $1
+	lw	$24, 56($sp)
 	.loc	1 118 33
-	add_s	$14, $15, $14
-	lw	$27, 72($sp)
+	add_s	$13, $24, $13
+	lw	$6, 48($sp)
 	.loc	1 118 51
-	mul_s	$15, $f17, $27
-	lw	$1, 64($sp)
+	mul_s	$14, $f4, $6
 	.loc	1 119 33
-	add_s	$f18, $1, $f18
-	lw	$3, 60($sp)
+	add_s	$25, $f16, $15
+	lw	$f7, 40($sp)
 	.loc	1 119 51
-	mul_s	$f19, $f17, $3
-	lw	$f0, 56($sp)
+	mul_s	$15, $f4, $f7
 	.loc	1 120 33
-	mul_s	$24, $f9, $f0
+	mul_s	$24, $12, $f13
 	.loc	1 118 51
-	add_s	$f9, $14, $15
+	add_s	$12, $13, $14
 	.loc	1 119 51
-	add_s	$f23, $f18, $f19
-	lw	$f19, 52($sp)
+	add_s	$21, $25, $15
+	lw	$14, 36($sp)
 	.loc	1 120 33
-	add_s	$f18, $f19, $24
-	lw	$f19, 48($sp)
+	add_s	$13, $14, $24
 	.loc	1 120 51
-	mul_s	$f17, $f17, $f19
+	mul_s	$15, $f4, $f12
 	.loc	1 67 19
-	mul_s	$14, $f9, $f9
+	mul_s	$14, $12, $12
 	.loc	1 67 33
-	mul_s	$15, $f23, $f23
+	mul_s	$24, $21, $21
 	.loc	1 120 51
-	add_s	$f24, $f18, $f17
+	add_s	$22, $13, $15
 	.loc	1 67 33
-	add_s	$f17, $14, $15
+	add_s	$13, $14, $24
 	.loc	1 67 47
-	mul_s	$f18, $f24, $f24
-	add_s	$f17, $f17, $f18
-	FPINVSQRT	$f25, $f17
+	mul_s	$14, $22, $22
+	.loc	1 176 31
+	sub_s	$11, $11, $8
+	.loc	1 67 47
+	add_s	$13, $13, $14
+	.loc	1 177 30
+	sub_s	$10, $10, $8
+	FPINVSQRT	$23, $13
 	.loc	1 72 13
-	mul_s	$f22, $f9, $f25
-	FPINV	$f27, $f22
-	lw	$f4, 44($sp)
+	mul_s	$20, $12, $23
+	FPINV	$f20, $20
 	.loc	1 176 43
-	mul_s	$f17, $f4, $f27
-	lw	$f6, 40($sp)
+	mul_s	$11, $11, $f20
 	.loc	1 177 42
-	mul_s	$f19, $f6, $f27
-	FPMIN	$f18, $f19, $f17
-	FPMAX	$f19, $f17, $f19
-	FPMAX	$f17, $f18, $zero
-	FPMIN	$f18, $f19, $21
+	mul_s	$12, $10, $f20
+	FPMIN	$10, $12, $11
+	FPMAX	$11, $11, $12
+	FPMAX	$10, $10, $zero
+	FPMIN	$11, $11, $f19
 	.loc	1 184 14
-	c_olt_s	$f18, $f17
+	c_olt_s	$11, $10
 	bc1f	.trax_main.5
-	move	$f26, $21
+	lw	$19, 32($sp)
 .trax_main.4:
 	j	.trax_main.58
-	lw	$f21, 32($sp)
+	move	$fp, $f19
 .trax_main.5:
 	.loc	1 73 13
-	mul_s	$f28, $f23, $f25
-	FPINV	$f29, $f28
-	lw	$14, 36($sp)
+	mul_s	$f21, $21, $23
+	.loc	1 187 20
+	LOAD	$12, $f9, 1
+	FPINV	$f22, $f21
+	.loc	1 188 19
+	LOAD	$13, $f9, 4
+	.loc	1 187 31
+	sub_s	$12, $12, $9
+	.loc	1 188 30
+	sub_s	$13, $13, $9
 	.loc	1 187 43
-	mul_s	$f19, $14, $f29
+	mul_s	$12, $12, $f22
 	.loc	1 188 42
-	mul_s	$15, $f7, $f29
-	FPMIN	$14, $15, $f19
-	FPMAX	$f19, $f19, $15
-	FPMAX	$f17, $14, $f17
-	FPMIN	$f18, $f19, $f18
+	mul_s	$14, $13, $f22
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$10, $13, $10
+	FPMIN	$11, $12, $11
 	.loc	1 195 14
-	c_olt_s	$f18, $f17
+	c_olt_s	$11, $10
 	bc1f	.trax_main.7
-	move	$f26, $21
+	lw	$19, 32($sp)
 .trax_main.6:
 	j	.trax_main.58
-	lw	$f21, 32($sp)
+	move	$fp, $f19
 .trax_main.7:
 	.loc	1 74 13
-	mul_s	$f30, $f24, $f25
-	FPINV	$f31, $f30
+	mul_s	$f23, $22, $23
+	.loc	1 198 20
+	LOAD	$12, $f9, 2
+	FPINV	$f25, $f23
+	.loc	1 199 19
+	LOAD	$13, $f9, 5
+	.loc	1 198 31
+	sub_s	$12, $12, $f15
+	.loc	1 199 30
+	sub_s	$13, $13, $f15
 	.loc	1 198 43
-	mul_s	$f19, $f11, $f31
+	mul_s	$12, $12, $f25
 	.loc	1 199 42
-	mul_s	$15, $f12, $f31
-	FPMIN	$14, $15, $f19
-	FPMAX	$f19, $f19, $15
-	FPMAX	$14, $14, $f17
-	FPMIN	$15, $f19, $f18
+	mul_s	$14, $13, $f25
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$10, $13, $10
+	FPMIN	$11, $12, $11
 	.loc	1 206 14
-	c_olt_s	$15, $14
+	c_olt_s	$11, $10
 	bc1f	.trax_main.9
-	move	$f26, $21
+	lw	$19, 32($sp)
 .trax_main.8:
 	j	.trax_main.58
-	lw	$f21, 32($sp)
+	move	$fp, $f19
 .trax_main.9:
-	addiu	$4, $sp, 92
-	move	$5, $f8
-	move	$6, $f8
-	lw	$f21, 32($sp)
-	move	$f26, $21
+	addiu	$f26, $sp, 68
+	lw	$19, 32($sp)
+	move	$fp, $f19
+	move	$f27, $f5
+	move	$f28, $f5
 .trax_main.10:
-	sll	$14, $6, 3
+	sll	$10, $f28, 3
 .trax_main.10.d:
 	.loc	1 229 33
-	addu	$14, $12, $14
+	addu	$10, $f9, $10
 	.loc	1 230 27
-	LOAD	$fp, $14, 6
+	LOAD	$f29, $10, 6
 	.loc	1 232 21
-	bgez	$fp, .trax_main.31
-	LOAD	$6, $14, 7
+	bgez	$f29, .trax_main.31
+	.loc	1 231 27
+	LOAD	$f28, $10, 7
 .trax_main.11:
-	sll	$f18, $6, 3
+	sll	$10, $f28, 3
 	.loc	1 172 29
-	addu	$14, $12, $f18
+	addu	$f29, $f9, $10
 	.loc	1 176 20
-	LOAD	$f19, $14, 0
+	LOAD	$10, $f29, 0
 	.loc	1 177 19
-	LOAD	$f18, $14, 3
+	LOAD	$11, $f29, 3
 	.loc	1 176 31
-	sub_s	$15, $f19, $9
+	sub_s	$10, $10, $8
 	.loc	1 177 30
-	sub_s	$f19, $f18, $9
+	sub_s	$11, $11, $8
 	.loc	1 176 43
-	mul_s	$f17, $15, $f27
+	mul_s	$10, $10, $f20
 	.loc	1 177 42
-	mul_s	$f19, $f19, $f27
-	FPMIN	$15, $f19, $f17
-	FPMAX	$f19, $f17, $f19
-	FPMAX	$f17, $15, $zero
-	FPMIN	$f18, $f19, $f26
+	mul_s	$12, $11, $f20
+	FPMIN	$11, $12, $10
+	FPMAX	$12, $10, $12
+	FPMAX	$10, $11, $zero
+	FPMIN	$11, $12, $fp
 	.loc	1 184 14
-	c_olt_s	$f18, $f17
+	c_olt_s	$11, $10
 	bc1f	.trax_main.13
-	nop
+	move	$26, $f5
 .trax_main.12:
-	move	$f17, $f8
 	j	.trax_main.16
-	move	$f18, $f8
+	move	$1, $f5
 .trax_main.13:
 	.loc	1 187 20
-	LOAD	$15, $14, 1
+	LOAD	$12, $f29, 1
 	.loc	1 188 19
-	LOAD	$24, $14, 4
+	LOAD	$13, $f29, 4
 	.loc	1 187 31
-	sub_s	$15, $15, $10
+	sub_s	$12, $12, $9
 	.loc	1 188 30
-	sub_s	$24, $24, $10
+	sub_s	$13, $13, $9
 	.loc	1 187 43
-	mul_s	$15, $15, $f29
+	mul_s	$12, $12, $f22
 	.loc	1 188 42
-	mul_s	$25, $24, $f29
-	FPMIN	$24, $25, $15
-	FPMAX	$15, $15, $25
-	FPMAX	$f17, $24, $f17
-	FPMIN	$f18, $15, $f18
+	mul_s	$14, $13, $f22
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$10, $13, $10
+	FPMIN	$11, $12, $11
 	.loc	1 195 14
-	c_olt_s	$f18, $f17
+	c_olt_s	$11, $10
 	bc1f	.trax_main.15
-	nop
+	move	$26, $f5
 .trax_main.14:
-	move	$f17, $f8
 	j	.trax_main.16
-	move	$f18, $f8
+	move	$1, $f5
 .trax_main.15:
 	.loc	1 198 20
-	LOAD	$15, $14, 2
+	LOAD	$12, $f29, 2
 	.loc	1 199 19
-	LOAD	$24, $14, 5
+	LOAD	$13, $f29, 5
 	.loc	1 198 31
-	sub_s	$15, $15, $13
+	sub_s	$12, $12, $f15
 	.loc	1 199 30
-	sub_s	$24, $24, $13
+	sub_s	$13, $13, $f15
 	.loc	1 198 43
-	mul_s	$15, $15, $f31
+	mul_s	$12, $12, $f25
 	.loc	1 199 42
-	mul_s	$25, $24, $f31
-	FPMIN	$24, $25, $15
-	FPMAX	$15, $15, $25
-	FPMAX	$f17, $24, $f17
-	FPMIN	$15, $15, $f18
-	c_olt_s	$15, $f17
-	move	$f18, $f2
-	movt	$f18, $f8, $fcc0
-	movt	$f17, $f8, $fcc0
+	mul_s	$14, $13, $f25
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$26, $13, $10
+	FPMIN	$10, $12, $11
+	c_olt_s	$10, $26
+	move	$1, $27
+	movt	$1, $f5, $fcc0
+	movt	$26, $f5, $fcc0
 .trax_main.16:
 	.loc	1 176 20
-	LOAD	$15, $14, 8
+	LOAD	$10, $f29, 8
 	.loc	1 177 19
-	LOAD	$24, $14, 11
+	LOAD	$11, $f29, 11
 	.loc	1 176 31
-	sub_s	$15, $15, $9
+	sub_s	$10, $10, $8
 	.loc	1 177 30
-	sub_s	$24, $24, $9
+	sub_s	$11, $11, $8
 	.loc	1 176 43
-	mul_s	$15, $15, $f27
+	mul_s	$10, $10, $f20
 	.loc	1 177 42
-	mul_s	$25, $24, $f27
-	FPMIN	$24, $25, $15
-	FPMAX	$15, $15, $25
-	FPMAX	$f19, $24, $zero
-	FPMIN	$15, $15, $f26
+	mul_s	$12, $11, $f20
+	FPMIN	$11, $12, $10
+	FPMAX	$12, $10, $12
+	FPMAX	$10, $11, $zero
+	FPMIN	$11, $12, $fp
 	.loc	1 184 14
-	c_olt_s	$15, $f19
+	c_olt_s	$11, $10
 	bc1f	.trax_main.18
-	move	$f9, $f8
+	move	$f4, $f5
 .trax_main.17:
 	j	.trax_main.21
-	move	$f19, $f8
+	move	$10, $f5
 .trax_main.18:
 	.loc	1 187 20
-	LOAD	$24, $14, 9
+	LOAD	$12, $f29, 9
 	.loc	1 188 19
-	LOAD	$25, $14, 12
+	LOAD	$13, $f29, 12
 	.loc	1 187 31
-	sub_s	$24, $24, $10
+	sub_s	$12, $12, $9
 	.loc	1 188 30
-	sub_s	$25, $25, $10
+	sub_s	$13, $13, $9
 	.loc	1 187 43
-	mul_s	$24, $24, $f29
+	mul_s	$12, $12, $f22
 	.loc	1 188 42
-	mul_s	$26, $25, $f29
-	FPMIN	$25, $26, $24
-	FPMAX	$24, $24, $26
-	FPMAX	$f19, $25, $f19
-	FPMIN	$15, $24, $15
+	mul_s	$14, $13, $f22
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$10, $13, $10
+	FPMIN	$11, $12, $11
 	.loc	1 195 14
-	c_olt_s	$15, $f19
+	c_olt_s	$11, $10
 	bc1f	.trax_main.20
-	move	$f9, $f8
+	move	$f4, $f5
 .trax_main.19:
 	j	.trax_main.21
-	move	$f19, $f8
+	move	$10, $f5
 .trax_main.20:
 	.loc	1 198 20
-	LOAD	$24, $14, 10
+	LOAD	$12, $f29, 10
 	.loc	1 199 19
-	LOAD	$25, $14, 13
+	LOAD	$13, $f29, 13
 	.loc	1 198 31
-	sub_s	$14, $24, $13
+	sub_s	$12, $12, $f15
 	.loc	1 199 30
-	sub_s	$24, $25, $13
+	sub_s	$13, $13, $f15
 	.loc	1 198 43
-	mul_s	$14, $14, $f31
+	mul_s	$12, $12, $f25
 	.loc	1 199 42
-	mul_s	$25, $24, $f31
-	FPMIN	$24, $25, $14
-	FPMAX	$14, $14, $25
-	FPMAX	$f9, $24, $f19
-	FPMIN	$14, $14, $15
-	c_olt_s	$14, $f9
-	move	$f19, $f2
-	movt	$f19, $f8, $fcc0
-	movt	$f9, $f8, $fcc0
+	mul_s	$14, $13, $f25
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$f4, $13, $10
+	FPMIN	$10, $12, $11
+	c_olt_s	$10, $f4
+	move	$10, $27
+	movt	$10, $f5, $fcc0
+	movt	$f4, $f5, $fcc0
 .trax_main.21:
 	.loc	1 236 17
-	beqz	$f18, .trax_main.28
+	beqz	$1, .trax_main.28
 	nop
 .trax_main.22:
 	.loc	1 236 29
-	beqz	$f19, .trax_main.10.d
-	sll	$14, $6, 3
+	beqz	$10, .trax_main.10.d
+	sll	$10, $f28, 3
 .trax_main.24:
-	sll	$15, $5, 3
-	addiu	$14, $6, 1
+	sll	$11, $f27, 3
+	addiu	$10, $f28, 1
 	.loc	1 237 31
-	c_ole_s	$f17, $f9
+	c_ole_s	$26, $f4
 	bc1f	.trax_main.26
-	addu	$15, $4, $15
+	addu	$11, $f26, $11
 .trax_main.25:
 	.loc	1 238 27
-	sw	$14, 0($15)
+	sw	$10, 0($11)
 	.loc	1 240 28
 	j	.trax_main.27
 	.loc	1 239 27
-	sw	$f9, 4($15)
+	sw	$f4, 4($11)
 .trax_main.26:
 	.loc	1 242 27
-	sw	$6, 0($15)
+	sw	$f28, 0($11)
 	.loc	1 243 27
-	sw	$f17, 4($15)
-	move	$6, $14
+	sw	$26, 4($11)
+	move	$f28, $10
 .trax_main.27:
 	.loc	1 246 17
 	j	.trax_main.10
-	addiu	$5, $5, 1
+	addiu	$f27, $f27, 1
 .trax_main.28:
 	.loc	1 253 17
-	beqz	$f19, .trax_main.53
-	addiu	$6, $6, 1
+	beqz	$10, .trax_main.53
+	addiu	$f28, $f28, 1
 .trax_main.30:
 	.loc	1 254 32
 	j	.trax_main.10.d
-	sll	$14, $6, 3
+	sll	$10, $f28, 3
 .trax_main.31:
 	.loc	1 259 29
-	blez	$fp, .trax_main.53
+	blez	$f29, .trax_main.53
 	nop
 .trax_main.32:
-	move	$14, $f8
+	move	$f30, $f5
 .trax_main.34:
 	.loc	1 46 18
-	LOAD	$26, $6, 0
-	.loc	1 48 18
-	LOAD	$7, $6, 8
-	LOAD	$24, $6, 2
+	LOAD	$11, $f28, 0
 	.loc	1 47 18
-	LOAD	$f0, $6, 7
-	LOAD	$1, $6, 1
+	LOAD	$12, $f28, 1
+	.loc	1 48 18
+	LOAD	$18, $f28, 2
 	.loc	1 46 18
-	LOAD	$f1, $6, 6
-	LOAD	$f9, $6, 3
-	.loc	1 55 21
-	sub_s	$f17, $7, $24
-	.loc	1 54 21
-	sub_s	$f18, $f0, $1
+	LOAD	$4, $f28, 6
 	.loc	1 47 18
-	LOAD	$f3, $6, 4
-	.loc	1 53 21
-	sub_s	$f19, $f1, $26
-	.loc	1 60 21
-	mul_s	$27, $f28, $f17
-	.loc	1 60 35
-	mul_s	$3, $f30, $f18
-	.loc	1 61 21
-	mul_s	$2, $f30, $f19
-	.loc	1 61 35
-	mul_s	$f0, $f22, $f17
+	LOAD	$14, $f28, 7
 	.loc	1 48 18
-	LOAD	$15, $6, 5
-	.loc	1 53 21
-	sub_s	$25, $f9, $26
-	.loc	1 60 35
-	sub_s	$7, $27, $3
+	LOAD	$13, $f28, 8
+	.loc	1 46 18
+	LOAD	$10, $f28, 3
+	.loc	1 47 18
+	LOAD	$f4, $f28, 4
 	.loc	1 54 21
-	sub_s	$27, $f3, $1
-	.loc	1 61 35
-	sub_s	$f0, $2, $f0
-	.loc	1 62 21
-	mul_s	$f9, $f22, $f18
-	.loc	1 62 35
-	mul_s	$f1, $f28, $f19
-	.loc	1 67 19
-	mul_s	$3, $25, $7
-	.loc	1 67 33
-	mul_s	$f3, $27, $f0
+	sub_s	$f31, $14, $12
 	.loc	1 55 21
-	sub_s	$2, $15, $24
+	sub_s	$26, $13, $18
+	.loc	1 53 21
+	sub_s	$1, $4, $11
+	.loc	1 48 18
+	LOAD	$25, $f28, 5
+	.loc	1 60 21
+	mul_s	$13, $f21, $26
+	.loc	1 60 35
+	mul_s	$14, $f23, $f31
+	.loc	1 61 21
+	mul_s	$2, $f23, $1
+	.loc	1 61 35
+	mul_s	$4, $20, $26
+	.loc	1 53 21
+	sub_s	$10, $10, $11
+	.loc	1 60 35
+	sub_s	$14, $13, $14
+	.loc	1 54 21
+	sub_s	$13, $f4, $12
+	.loc	1 61 35
+	sub_s	$5, $2, $4
+	.loc	1 62 21
+	mul_s	$2, $20, $f31
 	.loc	1 62 35
-	sub_s	$f1, $f9, $f1
+	mul_s	$f4, $f21, $1
+	.loc	1 67 19
+	mul_s	$4, $10, $14
 	.loc	1 67 33
-	add_s	$f9, $3, $f3
+	mul_s	$15, $13, $5
+	.loc	1 55 21
+	sub_s	$25, $25, $18
+	.loc	1 62 35
+	sub_s	$f4, $2, $f4
+	.loc	1 67 33
+	add_s	$15, $4, $15
 	.loc	1 67 47
-	mul_s	$15, $2, $f1
-	add_s	$f3, $f9, $15
-	and_m	$15, $f3, $18
+	mul_s	$24, $25, $f4
+	add_s	$15, $15, $24
+	and_m	$24, $15, $f11
 	.loc	1 12 21
-	c_olt_s	$15, $17
+	c_olt_s	$24, $f8
 	bc1t	.trax_main.49
 	.loc	1 53 21
-	sub_s	$3, $9, $26
+	sub_s	$4, $8, $11
 .trax_main.36:
-	FPINV	$15, $f3
+	FPINV	$2, $15
 	.loc	1 54 21
-	sub_s	$1, $10, $1
+	sub_s	$12, $9, $12
 	.loc	1 67 19
-	mul_s	$26, $3, $7
+	mul_s	$11, $4, $14
 	.loc	1 67 33
-	mul_s	$7, $1, $f0
+	mul_s	$15, $12, $5
 	.loc	1 55 21
-	sub_s	$f9, $13, $24
+	sub_s	$14, $f15, $18
 	.loc	1 67 33
-	add_s	$24, $26, $7
+	add_s	$11, $11, $15
 	.loc	1 67 47
-	mul_s	$26, $f9, $f1
-	add_s	$24, $24, $26
+	mul_s	$15, $14, $f4
+	add_s	$11, $11, $15
 	.loc	1 141 33
-	mul_s	$26, $24, $15
+	mul_s	$11, $11, $2
 	.loc	1 142 13
-	c_olt_s	$26, $zero
+	c_olt_s	$11, $zero
 	bc1t	.trax_main.49
 	.loc	1 142 25
-	c_olt_s	$f15, $26
+	c_olt_s	$f3, $11
 .trax_main.38:
 	bc1t	.trax_main.49
 	nop
 .trax_main.40:
 	.loc	1 60 21
-	mul_s	$24, $1, $2
+	mul_s	$5, $12, $25
 	.loc	1 60 35
-	mul_s	$7, $f9, $27
+	mul_s	$15, $14, $13
 	.loc	1 61 21
-	mul_s	$f0, $f9, $25
+	mul_s	$14, $14, $10
 	.loc	1 61 35
-	mul_s	$2, $3, $2
+	mul_s	$24, $4, $25
 	.loc	1 60 35
-	sub_s	$7, $24, $7
+	sub_s	$5, $5, $15
 	.loc	1 61 35
-	sub_s	$f0, $f0, $2
+	sub_s	$14, $14, $24
 	.loc	1 62 21
-	mul_s	$f9, $3, $27
+	mul_s	$13, $4, $13
 	.loc	1 62 35
-	mul_s	$25, $1, $25
+	mul_s	$12, $12, $10
 	.loc	1 67 19
-	mul_s	$24, $f22, $7
+	mul_s	$10, $20, $5
 	.loc	1 67 33
-	mul_s	$27, $f28, $f0
+	mul_s	$15, $f21, $14
 	.loc	1 62 35
-	sub_s	$f1, $f9, $25
+	sub_s	$f4, $13, $12
 	.loc	1 67 33
-	add_s	$f9, $24, $27
+	add_s	$10, $10, $15
 	.loc	1 67 47
-	mul_s	$24, $f30, $f1
-	add_s	$24, $f9, $24
+	mul_s	$12, $f23, $f4
+	add_s	$10, $10, $12
 	.loc	1 145 35
-	mul_s	$24, $24, $15
+	mul_s	$10, $10, $2
 	.loc	1 146 13
-	c_olt_s	$24, $zero
+	c_olt_s	$10, $zero
 	bc1t	.trax_main.49
 	.loc	1 146 25
-	add_s	$24, $26, $24
+	add_s	$10, $11, $10
 .trax_main.42:
 	.loc	1 146 29
-	c_olt_s	$f15, $24
+	c_olt_s	$f3, $10
 	bc1t	.trax_main.49
 	nop
 .trax_main.44:
 	.loc	1 67 19
-	mul_s	$f9, $f19, $7
+	mul_s	$10, $1, $5
 	.loc	1 67 33
-	mul_s	$f18, $f18, $f0
+	mul_s	$11, $f31, $14
 	.loc	1 67 47
-	mul_s	$f17, $f17, $f1
+	mul_s	$f7, $26, $f4
 	.loc	1 67 33
-	add_s	$f9, $f9, $f18
+	add_s	$10, $10, $11
 	.loc	1 67 47
-	add_s	$f6, $f9, $f17
+	add_s	$f7, $10, $f7
 	.loc	1 148 31
-	mul_s	$f9, $f6, $15
+	mul_s	$10, $f7, $2
 	.loc	1 13 15
-	c_ole_s	$f9, $16
+	c_ole_s	$10, $f2
 	bc1t	.trax_main.49
 	.loc	1 149 28
-	c_ole_s	$f26, $f9
+	c_ole_s	$fp, $10
 .trax_main.46:
 	bc1t	.trax_main.49
-	c_olt_s	$f9, $f26
+	c_olt_s	$10, $fp
 .trax_main.48:
-	FPMIN	$f26, $f9, $f26
-	movt	$f21, $6, $fcc0
+	FPMIN	$fp, $10, $fp
+	movt	$19, $f28, $fcc0
 .trax_main.49:
-	addiu	$14, $14, 1
+	addiu	$f30, $f30, 1
 	.loc	1 259 29
-	bne	$14, $fp, .trax_main.34
-	addiu	$6, $6, 11
+	bne	$f30, $f29, .trax_main.34
+	addiu	$f28, $f28, 11
 .trax_main.53:
 	.loc	1 273 23
-	beqz	$5, .trax_main.58
-	sll	$14, $5, 3
+	beqz	$f27, .trax_main.58
+	sll	$10, $f27, 3
 .trax_main.55:
-	addu	$14, $4, $14
+	addu	$10, $f26, $10
 	.loc	1 276 23
-	lw	$15, -4($14)
+	lw	$11, -4($10)
 	.loc	1 276 31
-	c_olt_s	$15, $f26
+	c_olt_s	$11, $fp
 	bc1f	.trax_main.53
-	addiu	$5, $5, -1
+	addiu	$f27, $f27, -1
 .trax_main.56:
 	.loc	1 279 22
 	j	.trax_main.10
-	lw	$6, -8($14)
+	lw	$f28, -8($10)
 .trax_main.58:
 	.loc	1 336 18
-	bgez	$f21, .trax_main.60
-	nop
+	bgez	$19, .trax_main.60
+	lw	$10, 28($sp)
 .trax_main.59:
-	lw	$15, 4($sp)
-	lw	$7, 16($sp)
-	lw	$f0, 12($sp)
-	lw	$f9, 8($sp)
-	lw	$f17, 28($sp)
-	lw	$f18, 24($sp)
+	lw	$11, 20($sp)
+	lw	$13, 24($sp)
+	lw	$14, 4($sp)
+	lw	$24, 16($sp)
+	lw	$25, 8($sp)
 	j	.trax_main.101
-	lw	$f19, 20($sp)
+	lw	$6, 12($sp)
 .trax_main.60:
-	.loc	1 47 18
-	LOAD	$f18, $f21, 4
-	LOAD	$f17, $f21, 1
-	.loc	1 48 18
-	LOAD	$f19, $f21, 8
-	LOAD	$14, $f21, 2
-	LOAD	$15, $f21, 5
-	.loc	1 47 18
-	LOAD	$24, $f21, 7
 	.loc	1 46 18
-	LOAD	$25, $f21, 6
-	LOAD	$26, $f21, 0
-	LOAD	$1, $f21, 3
+	LOAD	$10, $19, 0
+	.loc	1 47 18
+	LOAD	$14, $19, 1
+	.loc	1 48 18
+	LOAD	$13, $19, 2
+	.loc	1 46 18
+	LOAD	$12, $19, 3
+	.loc	1 47 18
+	LOAD	$11, $19, 4
+	.loc	1 48 18
+	LOAD	$26, $19, 5
+	.loc	1 46 18
+	LOAD	$25, $19, 6
+	.loc	1 47 18
+	LOAD	$2, $19, 7
+	.loc	1 48 18
+	LOAD	$1, $19, 8
 	.loc	1 54 21
-	sub_s	$f9, $f18, $f17
+	sub_s	$11, $11, $14
 	.loc	1 55 21
-	sub_s	$f19, $f19, $14
-	sub_s	$27, $15, $14
+	sub_s	$26, $26, $13
 	.loc	1 54 21
-	sub_s	$f18, $24, $f17
+	sub_s	$14, $2, $14
+	.loc	1 55 21
+	sub_s	$13, $1, $13
 	.loc	1 53 21
-	sub_s	$14, $25, $26
-	sub_s	$15, $1, $26
+	sub_s	$25, $25, $10
+	sub_s	$10, $12, $10
 	.loc	1 60 21
-	mul_s	$24, $f9, $f19
+	mul_s	$12, $11, $13
 	.loc	1 60 35
-	mul_s	$25, $27, $f18
+	mul_s	$15, $26, $14
 	.loc	1 61 21
-	mul_s	$26, $27, $14
+	mul_s	$24, $26, $25
 	.loc	1 61 35
-	mul_s	$27, $15, $f19
+	mul_s	$13, $10, $13
 	.loc	1 60 35
-	sub_s	$f17, $24, $25
+	sub_s	$12, $12, $15
 	.loc	1 61 35
-	sub_s	$f19, $26, $27
+	sub_s	$13, $24, $13
 	.loc	1 62 21
-	mul_s	$f18, $15, $f18
+	mul_s	$10, $10, $14
 	.loc	1 62 35
-	mul_s	$14, $f9, $14
+	mul_s	$14, $11, $25
 	.loc	1 67 19
-	mul_s	$15, $f17, $f17
+	mul_s	$11, $12, $12
 	.loc	1 67 33
-	mul_s	$24, $f19, $f19
+	mul_s	$15, $13, $13
 	.loc	1 62 35
-	sub_s	$14, $f18, $14
+	sub_s	$14, $10, $14
 	.loc	1 67 33
-	add_s	$15, $15, $24
+	add_s	$11, $11, $15
 	.loc	1 67 47
-	mul_s	$24, $14, $14
-	mul_s	$4, $f23, $f25
-	add_s	$15, $15, $24
-	mul_s	$27, $f24, $f25
-	FPINVSQRT	$15, $15
+	mul_s	$15, $14, $14
+	mul_s	$10, $21, $23
+	add_s	$15, $11, $15
+	mul_s	$11, $22, $23
+	FPINVSQRT	$25, $15
 	.loc	1 72 13
-	mul_s	$f18, $f17, $15
+	mul_s	$1, $12, $25
 	.loc	1 73 13
-	mul_s	$f17, $f19, $15
+	mul_s	$26, $13, $25
 	.loc	1 67 19
-	mul_s	$24, $f18, $f22
+	mul_s	$12, $1, $20
 	.loc	1 67 33
-	mul_s	$25, $f17, $4
+	mul_s	$13, $26, $10
 	.loc	1 74 13
-	mul_s	$f19, $14, $15
+	mul_s	$f23, $14, $25
 	.loc	1 67 33
-	add_s	$14, $24, $25
+	add_s	$12, $12, $13
 	.loc	1 67 47
-	mul_s	$15, $f19, $27
-	add_s	$14, $14, $15
+	mul_s	$13, $f23, $11
+	add_s	$12, $12, $13
 	.loc	1 341 32
-	c_olt_s	$zero, $14
+	c_olt_s	$zero, $12
 	bc1f	.trax_main.63
 	nop
 .trax_main.62:
-	mul_s	$f18, $f18, $20
-	mul_s	$f17, $f17, $20
-	mul_s	$f19, $f19, $20
+	mul_s	$1, $1, $f18
+	mul_s	$26, $26, $f18
+	mul_s	$f23, $f23, $f18
 .trax_main.63:
 	.loc	1 343 29
-	mul_s	$14, $f26, $f22
+	mul_s	$12, $fp, $20
 	.loc	1 344 29
-	mul_s	$15, $f26, $4
+	mul_s	$10, $fp, $10
 	.loc	1 343 29
-	add_s	$14, $9, $14
+	add_s	$2, $8, $12
 	.loc	1 344 29
-	add_s	$1, $10, $15
+	add_s	$10, $9, $10
 	.loc	1 345 29
-	mul_s	$15, $f26, $27
-	lw	$7, 16($sp)
+	mul_s	$11, $fp, $11
+	lw	$24, 16($sp)
 	.loc	1 53 21
-	sub_s	$24, $7, $14
-	lw	$f0, 12($sp)
+	sub_s	$12, $24, $2
+	lw	$6, 12($sp)
 	.loc	1 54 21
-	sub_s	$25, $f0, $1
+	sub_s	$13, $6, $10
 	.loc	1 345 29
-	add_s	$15, $13, $15
+	add_s	$11, $f15, $11
 	.loc	1 67 19
-	mul_s	$27, $24, $24
+	mul_s	$15, $12, $12
 	.loc	1 67 33
-	mul_s	$2, $25, $25
-	lw	$f9, 8($sp)
+	mul_s	$4, $13, $13
+	lw	$25, 8($sp)
 	.loc	1 55 21
-	sub_s	$26, $f9, $15
+	sub_s	$14, $25, $11
 	.loc	1 67 33
-	add_s	$27, $27, $2
+	add_s	$15, $15, $4
 	.loc	1 67 47
-	mul_s	$2, $26, $26
-	add_s	$2, $27, $2
-	FPINVSQRT	$27, $2
-	.loc	1 72 13
-	mul_s	$5, $24, $27
-	.loc	1 73 13
-	mul_s	$6, $25, $27
-	.loc	1 67 19
-	mul_s	$24, $f18, $5
-	.loc	1 67 33
-	mul_s	$25, $f17, $6
-	.loc	1 74 13
-	mul_s	$f22, $26, $27
-	.loc	1 67 33
-	add_s	$24, $24, $25
-	.loc	1 67 47
-	mul_s	$25, $f19, $f22
-	add_s	$f23, $24, $25
-	.loc	1 352 15
-	c_olt_s	$zero, $f23
-	bc1t	.trax_main.65
+	mul_s	$4, $14, $14
+	add_s	$15, $15, $4
+	FPINVSQRT	$4, $15
 	.loc	1 347 30
-	FPSQRT	$4, $2
-.trax_main.64:
+	FPSQRT	$20, $15
+	.loc	1 72 13
+	mul_s	$21, $12, $4
+	.loc	1 73 13
+	mul_s	$22, $13, $4
+	.loc	1 67 19
+	mul_s	$12, $1, $21
+	.loc	1 67 33
+	mul_s	$13, $26, $22
+	.loc	1 74 13
+	mul_s	$23, $14, $4
+	.loc	1 67 33
+	add_s	$12, $12, $13
+	.loc	1 67 47
+	mul_s	$13, $f23, $23
+	add_s	$fp, $12, $13
 	.loc	1 352 15
-	j	.trax_main.100
-	move	$6, $f14
+	c_olt_s	$zero, $fp
+	bc1f	.trax_main.100
+	move	$f4, $f0
 .trax_main.65:
-	FPINV	$f24, $5
-	FPINV	$f25, $6
-	FPINV	$f26, $f22
+	FPINV	$f20, $21
+	FPINV	$f21, $22
+	FPINV	$f22, $23
 	.loc	1 353 46
-	mul_s	$24, $19, $f18
+	mul_s	$12, $f17, $1
 	.loc	1 354 46
-	mul_s	$25, $19, $f17
+	mul_s	$13, $f17, $26
 	.loc	1 355 46
-	mul_s	$f19, $19, $f19
+	mul_s	$14, $f17, $f23
 	.loc	1 353 46
-	add_s	$f27, $14, $24
+	add_s	$f23, $2, $12
 	.loc	1 354 46
-	add_s	$f28, $1, $25
+	add_s	$f25, $10, $13
 	.loc	1 355 46
-	add_s	$f29, $15, $f19
+	add_s	$f26, $11, $14
 	.loc	1 293 11
-	sw	$zero, 604($sp)
-	move	$f30, $f2
+	sw	$zero, 580($sp)
+	move	$f27, $27
 .trax_main.66:
-	sll	$14, $f30, 2
+	sll	$10, $f27, 2
 .trax_main.66.d:
-	addu	$14, $f20, $14
+	addu	$26, $f24, $10
 	.loc	1 295 26
-	lw	$15, -4($14)
-	sll	$15, $15, 3
+	lw	$10, -4($26)
+	sll	$10, $10, 3
 	.loc	1 172 29
-	addu	$15, $12, $15
+	addu	$1, $f9, $10
 	.loc	1 176 20
-	LOAD	$24, $15, 0
+	LOAD	$10, $1, 0
 	.loc	1 177 19
-	LOAD	$25, $15, 3
+	LOAD	$11, $1, 3
 	.loc	1 176 31
-	sub_s	$24, $24, $f27
+	sub_s	$10, $10, $f23
 	.loc	1 177 30
-	sub_s	$25, $25, $f27
+	sub_s	$11, $11, $f23
 	.loc	1 176 43
-	mul_s	$f19, $24, $f24
+	mul_s	$10, $10, $f20
 	.loc	1 177 42
-	mul_s	$25, $25, $f24
-	FPMIN	$24, $25, $f19
-	FPMAX	$25, $f19, $25
-	FPMAX	$f17, $24, $zero
-	FPMIN	$f18, $25, $4
+	mul_s	$12, $11, $f20
+	FPMIN	$11, $12, $10
+	FPMAX	$12, $10, $12
+	FPMAX	$10, $11, $zero
+	FPMIN	$11, $12, $20
 	.loc	1 184 14
-	c_olt_s	$f18, $f17
+	c_olt_s	$11, $10
 	bc1t	.trax_main.72
 	nop
 .trax_main.68:
 	.loc	1 187 20
-	LOAD	$24, $15, 1
+	LOAD	$12, $1, 1
 	.loc	1 188 19
-	LOAD	$25, $15, 4
+	LOAD	$13, $1, 4
 	.loc	1 187 31
-	sub_s	$24, $24, $f28
+	sub_s	$12, $12, $f25
 	.loc	1 188 30
-	sub_s	$25, $25, $f28
+	sub_s	$13, $13, $f25
 	.loc	1 187 43
-	mul_s	$24, $24, $f25
+	mul_s	$12, $12, $f21
 	.loc	1 188 42
-	mul_s	$26, $25, $f25
-	FPMIN	$25, $26, $24
-	FPMAX	$24, $24, $26
-	FPMAX	$f17, $25, $f17
-	FPMIN	$f18, $24, $f18
+	mul_s	$14, $13, $f21
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$10, $13, $10
+	FPMIN	$11, $12, $11
 	.loc	1 195 14
-	c_olt_s	$f18, $f17
+	c_olt_s	$11, $10
 	bc1t	.trax_main.72
 	nop
 .trax_main.70:
 	.loc	1 198 20
-	LOAD	$24, $15, 2
+	LOAD	$12, $1, 2
 	.loc	1 199 19
-	LOAD	$25, $15, 5
+	LOAD	$13, $1, 5
 	.loc	1 198 31
-	sub_s	$24, $24, $f29
+	sub_s	$12, $12, $f26
 	.loc	1 199 30
-	sub_s	$25, $25, $f29
+	sub_s	$13, $13, $f26
 	.loc	1 198 43
-	mul_s	$24, $24, $f26
+	mul_s	$12, $12, $f22
 	.loc	1 199 42
-	mul_s	$26, $25, $f26
-	FPMIN	$25, $26, $24
-	FPMAX	$24, $24, $26
-	FPMAX	$25, $25, $f17
-	FPMIN	$24, $24, $f18
+	mul_s	$14, $13, $f22
+	FPMIN	$13, $14, $12
+	FPMAX	$12, $12, $14
+	FPMAX	$10, $13, $10
+	FPMIN	$11, $12, $11
 	.loc	1 206 14
-	c_olt_s	$24, $25
+	c_olt_s	$11, $10
 	bc1f	.trax_main.73
 	nop
 .trax_main.72:
 	.loc	1 298 57
 	j	.trax_main.97
-	addiu	$f30, $f30, -1
+	addiu	$f27, $f27, -1
 .trax_main.73:
 	.loc	1 300 23
-	LOAD	$f31, $15, 6
+	LOAD	$f29, $1, 6
 	.loc	1 302 21
-	bgez	$f31, .trax_main.75
-	LOAD	$fp, $15, 7
+	bgez	$f29, .trax_main.75
+	.loc	1 301 23
+	LOAD	$f28, $1, 7
 .trax_main.74:
-	addiu	$f17, $fp, 1
+	addiu	$10, $f28, 1
 	.loc	1 303 19
-	sw	$f17, -4($14)
+	sw	$10, -4($26)
 	.loc	1 304 19
-	sw	$fp, 0($14)
+	sw	$f28, 0($26)
 	j	.trax_main.97
-	addiu	$f30, $f30, 1
+	addiu	$f27, $f27, 1
 .trax_main.75:
 	.loc	1 307 29
-	blez	$f31, .trax_main.96
+	blez	$f29, .trax_main.96
 	nop
 .trax_main.76:
-	move	$14, $f8
+	move	$f30, $f5
 .trax_main.78:
 	.loc	1 46 18
-	LOAD	$26, $fp, 0
-	.loc	1 48 18
-	LOAD	$25, $fp, 8
-	LOAD	$24, $fp, 2
+	LOAD	$11, $f28, 0
 	.loc	1 47 18
-	LOAD	$27, $fp, 7
-	LOAD	$1, $fp, 1
+	LOAD	$12, $f28, 1
+	.loc	1 48 18
+	LOAD	$10, $f28, 2
 	.loc	1 46 18
-	LOAD	$2, $fp, 6
-	LOAD	$15, $fp, 3
-	.loc	1 55 21
-	sub_s	$f17, $25, $24
-	.loc	1 54 21
-	sub_s	$f18, $27, $1
+	LOAD	$14, $f28, 6
 	.loc	1 47 18
-	LOAD	$27, $fp, 4
-	.loc	1 53 21
-	sub_s	$f19, $2, $26
-	.loc	1 60 21
-	mul_s	$3, $6, $f17
-	.loc	1 60 35
-	mul_s	$f3, $f22, $f18
-	.loc	1 61 21
-	mul_s	$f1, $f22, $f19
-	.loc	1 61 35
-	mul_s	$f4, $5, $f17
+	LOAD	$26, $f28, 7
 	.loc	1 48 18
-	LOAD	$2, $fp, 5
-	.loc	1 53 21
-	sub_s	$25, $15, $26
-	.loc	1 60 35
-	sub_s	$3, $3, $f3
+	LOAD	$1, $f28, 8
+	.loc	1 46 18
+	LOAD	$2, $f28, 3
+	.loc	1 47 18
+	LOAD	$13, $f28, 4
 	.loc	1 54 21
-	sub_s	$27, $27, $1
-	.loc	1 61 35
-	sub_s	$f1, $f1, $f4
-	.loc	1 62 21
-	mul_s	$15, $5, $f18
-	.loc	1 62 35
-	mul_s	$f3, $6, $f19
-	.loc	1 67 19
-	mul_s	$f4, $25, $3
-	.loc	1 67 33
-	mul_s	$f6, $27, $f1
+	sub_s	$26, $26, $12
 	.loc	1 55 21
-	sub_s	$2, $2, $24
+	sub_s	$f31, $1, $10
+	.loc	1 53 21
+	sub_s	$1, $14, $11
+	.loc	1 48 18
+	LOAD	$14, $f28, 5
+	.loc	1 60 21
+	mul_s	$4, $22, $f31
+	.loc	1 60 35
+	mul_s	$f4, $23, $26
+	.loc	1 61 21
+	mul_s	$5, $23, $1
+	.loc	1 61 35
+	mul_s	$15, $21, $f31
+	.loc	1 53 21
+	sub_s	$18, $2, $11
+	.loc	1 60 35
+	sub_s	$4, $4, $f4
+	.loc	1 54 21
+	sub_s	$13, $13, $12
+	.loc	1 61 35
+	sub_s	$5, $5, $15
+	.loc	1 62 21
+	mul_s	$2, $21, $26
 	.loc	1 62 35
-	sub_s	$f3, $15, $f3
+	mul_s	$f4, $22, $1
+	.loc	1 67 19
+	mul_s	$15, $18, $4
 	.loc	1 67 33
-	add_s	$15, $f4, $f6
+	mul_s	$f7, $13, $5
+	.loc	1 55 21
+	sub_s	$14, $14, $10
+	.loc	1 62 35
+	sub_s	$f4, $2, $f4
+	.loc	1 67 33
+	add_s	$15, $15, $f7
 	.loc	1 67 47
-	mul_s	$f4, $2, $f3
-	add_s	$15, $15, $f4
-	and_m	$f4, $15, $18
+	mul_s	$2, $14, $f4
+	add_s	$15, $15, $2
+	and_m	$2, $15, $f11
 	.loc	1 12 21
-	c_olt_s	$f4, $17
+	c_olt_s	$2, $f8
 	bc1t	.trax_main.93
 	.loc	1 53 21
-	sub_s	$26, $f27, $26
+	sub_s	$11, $f23, $11
 .trax_main.80:
-	FPINV	$15, $15
+	FPINV	$2, $15
 	.loc	1 54 21
-	sub_s	$1, $f28, $1
+	sub_s	$12, $f25, $12
 	.loc	1 67 19
-	mul_s	$f4, $26, $3
+	mul_s	$15, $11, $4
 	.loc	1 67 33
-	mul_s	$f1, $1, $f1
+	mul_s	$5, $12, $5
 	.loc	1 55 21
-	sub_s	$3, $f29, $24
+	sub_s	$4, $f26, $10
 	.loc	1 67 33
-	add_s	$24, $f4, $f1
+	add_s	$10, $15, $5
 	.loc	1 67 47
-	mul_s	$f1, $3, $f3
-	add_s	$24, $24, $f1
+	mul_s	$15, $4, $f4
+	add_s	$10, $10, $15
 	.loc	1 141 33
-	mul_s	$24, $24, $15
+	mul_s	$10, $10, $2
 	.loc	1 142 13
-	c_olt_s	$24, $zero
+	c_olt_s	$10, $zero
 	bc1t	.trax_main.93
 	.loc	1 142 25
-	c_olt_s	$f15, $24
+	c_olt_s	$f3, $10
 .trax_main.82:
 	bc1t	.trax_main.93
 	nop
 .trax_main.84:
 	.loc	1 60 21
-	mul_s	$f1, $1, $2
+	mul_s	$15, $12, $14
 	.loc	1 60 35
-	mul_s	$f3, $3, $27
+	mul_s	$5, $4, $13
 	.loc	1 61 21
-	mul_s	$3, $3, $25
+	mul_s	$4, $4, $18
 	.loc	1 61 35
-	mul_s	$f4, $26, $2
+	mul_s	$f4, $11, $14
 	.loc	1 60 35
-	sub_s	$2, $f1, $f3
+	sub_s	$14, $15, $5
 	.loc	1 61 35
-	sub_s	$3, $3, $f4
+	sub_s	$4, $4, $f4
 	.loc	1 62 21
-	mul_s	$26, $26, $27
+	mul_s	$11, $11, $13
 	.loc	1 62 35
-	mul_s	$25, $1, $25
+	mul_s	$13, $12, $18
 	.loc	1 67 19
-	mul_s	$27, $5, $2
+	mul_s	$12, $21, $14
 	.loc	1 67 33
-	mul_s	$1, $6, $3
+	mul_s	$15, $22, $4
 	.loc	1 62 35
-	sub_s	$25, $26, $25
+	sub_s	$11, $11, $13
 	.loc	1 67 33
-	add_s	$26, $27, $1
+	add_s	$12, $12, $15
 	.loc	1 67 47
-	mul_s	$27, $f22, $25
-	add_s	$26, $26, $27
+	mul_s	$13, $23, $11
+	add_s	$12, $12, $13
 	.loc	1 145 35
-	mul_s	$26, $26, $15
+	mul_s	$12, $12, $2
 	.loc	1 146 13
-	c_olt_s	$26, $zero
+	c_olt_s	$12, $zero
 	bc1t	.trax_main.93
 	.loc	1 146 25
-	add_s	$24, $24, $26
+	add_s	$10, $10, $12
 .trax_main.86:
 	.loc	1 146 29
-	c_olt_s	$f15, $24
+	c_olt_s	$f3, $10
 	bc1t	.trax_main.93
 	nop
 .trax_main.88:
 	.loc	1 67 19
-	mul_s	$24, $f19, $2
+	mul_s	$10, $1, $14
 	.loc	1 67 33
-	mul_s	$26, $f18, $3
+	mul_s	$12, $26, $4
 	.loc	1 67 47
-	mul_s	$25, $f17, $25
+	mul_s	$11, $f31, $11
 	.loc	1 67 33
-	add_s	$24, $24, $26
+	add_s	$10, $10, $12
 	.loc	1 67 47
-	add_s	$24, $24, $25
+	add_s	$10, $10, $11
 	.loc	1 148 31
-	mul_s	$15, $24, $15
+	mul_s	$10, $10, $2
 	.loc	1 13 15
-	c_ole_s	$15, $16
+	c_ole_s	$10, $f2
 	bc1t	.trax_main.93
 	.loc	1 149 28
-	c_ole_s	$4, $15
+	c_ole_s	$20, $10
 .trax_main.90:
-	bc1t	.trax_main.93.d
-	addiu	$14, $14, 1
-.trax_main.92:
-	j	.trax_main.100
-	move	$6, $f14
+	bc1f	.trax_main.100
+	move	$f4, $f0
 .trax_main.93:
-	addiu	$14, $14, 1
-.trax_main.93.d:
+	addiu	$f30, $f30, 1
 	.loc	1 307 29
-	bne	$14, $f31, .trax_main.78
-	addiu	$fp, $fp, 11
+	bne	$f30, $f29, .trax_main.78
+	addiu	$f28, $f28, 11
 .trax_main.96:
-	addiu	$f30, $f30, -1
+	addiu	$f27, $f27, -1
 .trax_main.97:
 	.loc	1 294 17
-	bgtz	$f30, .trax_main.66.d
-	sll	$14, $f30, 2
+	bgtz	$f27, .trax_main.66.d
+	sll	$10, $f27, 2
 .trax_main.99:
-	mul_s	$14, $f16, $f23
-	add_s	$6, $f14, $14
+	mul_s	$10, $f1, $fp
+	add_s	$f4, $f0, $10
 .trax_main.100:
 	.loc	1 360 17
-	LOAD	$14, $f21, 10
-	mul	$14, $14, $f13
-	lw	$15, 4($sp)
+	LOAD	$10, $19, 10
+	lw	$14, 4($sp)
+	mul	$10, $10, $14
 	.loc	1 361 39
-	addu	$25, $15, $14
+	addu	$10, $f14, $10
 	.loc	1 46 18
-	LOAD	$14, $25, 4
+	LOAD	$11, $10, 4
 	.loc	1 47 18
-	LOAD	$24, $25, 5
+	LOAD	$12, $10, 5
 	.loc	1 48 18
-	LOAD	$25, $25, 6
+	LOAD	$10, $10, 6
 	.loc	1 362 23
-	mul_s	$f19, $14, $6
+	mul_s	$11, $11, $f4
 	.loc	1 363 23
-	mul_s	$f18, $24, $6
+	mul_s	$13, $12, $f4
 	.loc	1 364 23
-	mul_s	$f17, $25, $6
+	mul_s	$10, $10, $f4
 .trax_main.101:
 	.loc	1 85 13
-	c_olt_s	$f19, $zero
-	bc1f	.trax_main.103
-	nop
-.trax_main.102:
-	j	.trax_main.104
-	move	$f19, $f8
+	c_olt_s	$11, $zero
+	bc1t	.trax_main.104
+	move	$15, $f5
 .trax_main.103:
-	FPMIN	$f19, $f15, $f19
+	FPMIN	$15, $f3, $11
 .trax_main.104:
-	mul	$11, $11, $f10
-	lw	$14, 0($sp)
+	mul	$12, $f6, $f10
+	lw	$11, 0($sp)
 	.loc	1 369 37
-	addu	$11, $14, $11
+	addu	$12, $11, $12
+	.loc	1 85 13
+	c_olt_s	$13, $zero
+	bc1f	.trax_main.106
 	.loc	1 370 33
-	STORE	$11, $f19, 0
+	STORE	$12, $15, 0
+.trax_main.105:
 	.loc	1 85 13
-	c_olt_s	$f18, $zero
-	bc1t	.trax_main.107
-	move	$24, $f8
+	j	.trax_main.107
+	move	$13, $f5
 .trax_main.106:
-	FPMIN	$24, $f15, $f18
+	FPMIN	$13, $f3, $13
 .trax_main.107:
+	c_olt_s	$10, $zero
+	bc1f	.trax_main.109
 	.loc	1 371 33
-	STORE	$11, $24, 1
+	STORE	$12, $13, 1
+.trax_main.108:
 	.loc	1 85 13
-	c_olt_s	$f17, $zero
-	bc1t	.trax_main.110
-	move	$24, $f8
+	j	.trax_main.110
+	move	$10, $f5
 .trax_main.109:
-	FPMIN	$24, $f15, $f17
+	FPMIN	$10, $f3, $10
 .trax_main.110:
 	.loc	1 372 33
-	STORE	$11, $24, 2
+	STORE	$12, $10, 2
 	.loc	1 384 77
-	ATOMIC_INC	$11, $zero
+	ATOMIC_INC	$f6, $zero
 	.loc	1 384 49
-	slt	$24, $11, $f5
-	beqz	$24, .trax_main.113
+	slt	$12, $f6, $7
+	beqz	$12, .trax_main.113
 	nop
 .trax_main.111:
-	sw	$14, 0($sp)
-	sw	$15, 4($sp)
-	sw	$f9, 8($sp)
-	sw	$f0, 12($sp)
+	sw	$11, 0($sp)
+	sw	$14, 4($sp)
+	sw	$25, 8($sp)
+	sw	$6, 12($sp)
 	j	.trax_main.3
-	sw	$7, 16($sp)
+	sw	$24, 16($sp)
 .trax_main.113:
 	jr	$ra
-	addiu	$sp, $sp, 864
+	addiu	$sp, $sp, 840
 .TRaX_INIT:

@@ -80,704 +80,708 @@
 main:
 trax_main:
 .trax_main.0:
+	addiu	$sp, $sp, -32
+	LOAD	$24, $zero, 10
+	LOAD	$1, $zero, 12
+	LOAD	$27, $zero, 11
+	.loc	1 156 15
+	LOADIMM	$18, 1
+	.loc	1 42 18
+	LOAD	$f14, $24, 0
+	.loc	1 43 18
+	LOAD	$f11, $24, 1
+	.loc	1 44 18
+	LOAD	$f6, $24, 2
+	.loc	1 42 18
+	LOAD	$9, $24, 12
+	sw	$9, 28($sp)
+	.loc	1 43 18
+	LOAD	$9, $24, 13
+	.loc	1 44 18
+	LOAD	$10, $24, 14
+	.loc	1 42 18
+	LOAD	$11, $24, 15
+	.loc	1 43 18
+	LOAD	$12, $24, 16
+	.loc	1 44 18
+	LOAD	$13, $24, 17
+	.loc	1 42 18
+	LOAD	$14, $24, 18
+	.loc	1 43 18
+	LOAD	$15, $24, 19
+	.loc	1 44 18
+	LOAD	$24, $24, 20
+	.loc	1 42 18
+	LOAD	$25, $1, 0
+	.loc	1 43 18
+	LOAD	$26, $1, 1
+	.loc	1 44 18
+	LOAD	$f17, $1, 2
+	.loc	1 42 18
+	LOAD	$f13, $27, 0
+	sw	$f13, 8($sp)
+	.loc	1 43 18
+	LOAD	$f15, $27, 1
+	sw	$f15, 12($sp)
+	.loc	1 44 18
+	LOAD	$f19, $27, 2
+	sw	$f19, 16($sp)
 	.loc	1 250 26
-	ATOMIC_INC	$11, $zero
-	LOAD	$f12, $zero, 10
-	LOAD	$15, $zero, 11
-	LOAD	$25, $zero, 12
-	.loc	1 91 21
-	LOAD	$12, $zero, 1
-	.loc	1 92 21
-	LOAD	$27, $zero, 4
-	.loc	1 97 30
-	LOAD	$8, $zero, 29
-	.loc	1 96 26
-	LOAD	$14, $zero, 28
-	.loc	1 93 25
-	LOAD	$13, $zero, 2
-	.loc	1 94 25
-	LOAD	$9, $zero, 5
-	.loc	1 42 18
-	LOAD	$10, $f12, 0
-	.loc	1 43 18
-	LOAD	$f17, $f12, 1
-	.loc	1 44 18
-	LOAD	$f13, $f12, 2
-	.loc	1 42 18
-	LOAD	$f5, $15, 0
-	.loc	1 43 18
-	LOAD	$f7, $15, 1
-	.loc	1 44 18
-	LOAD	$f9, $15, 2
-	.loc	1 42 18
-	LOAD	$15, $25, 0
-	.loc	1 43 18
-	LOAD	$24, $25, 1
-	.loc	1 44 18
-	LOAD	$f18, $25, 2
-	.loc	1 98 26
-	LOAD	$25, $zero, 9
-	.loc	1 95 28
-	LOAD	$26, $zero, 7
-	.loc	1 156 15
-	LOADIMM	$f8, 1
+	ATOMIC_INC	$f5, $zero
+	LOAD	$f3, $zero, 1
+	LOAD	$f8, $zero, 4
+	LOAD	$3, $zero, 29
+	LOAD	$f12, $zero, 28
+	sw	$f12, 4($sp)
+	LOAD	$f4, $zero, 2
+	LOAD	$1, $zero, 5
+	LOAD	$27, $zero, 9
+	LOAD	$2, $zero, 7
 	.loc	1 250 49
-	mul	$27, $12, $27
-	LOADIMM	$1, 1065353216
+	mul	$4, $f3, $f8
+	LOADIMM	$5, 1065353216
 	.loc	1 81 13
-	LOADIMM	$2, 0
-	LOADIMM	$3, 3
-	LOADIMM	$4, 25
-	LOADIMM	$5, 1045220557
-	LOADIMM	$6, 1061997773
+	LOADIMM	$f7, 0
+	sw	$f7, 0($sp)
+	LOADIMM	$7, 3
+	LOADIMM	$f0, 25
+	LOADIMM	$f1, 1045220557
+	LOADIMM	$f8, 1061997773
 	.loc	1 11 15
-	LOADIMM	$f2, 953267991
+	LOADIMM	$f16, 953267991
 	.loc	1 10 21
-	LOADIMM	$7, 841731191
-	LOADIMM	$f0, 2147483647
+	LOADIMM	$f2, 841731191
+	LOADIMM	$f9, 2147483647
 	.loc	1 221 46
-	LOADIMM	$f15, 1008981770
-	LOADIMM	$f1, -1082130432
+	LOADIMM	$f10, 1008981770
+	LOADIMM	$f18, -1082130432
 	.loc	1 158 21
-	LOADIMM	$f3, 1900671690
+	LOADIMM	$8, 1900671690
+	sw	$8, 20($sp)
 	.loc	1 111 36
-	LOADIMM	$f4, 1073741824
+	LOADIMM	$16, 1073741824
 	.loc	1 111 28
-	LOADIMM	$f6, 1056964608
+	LOADIMM	$17, 1056964608
 	.loc	1 250 49
-	slt	$f10, $11, $27
-	beqz	$f10, .trax_main.66
+	slt	$8, $f5, $4
 	.loc	1 156 15
-	negu	$f8, $f8
+	negu	$6, $18
+	.loc	1 250 49
+	beqz	$8, .trax_main.66
+	sw	$6, 24($sp)
 .trax_main.3:
 	.loc	1 251 23
-	div	$zero, $11, $12
-.trax_main.3.d:
-	.loc	1 43 18
-	LOAD	$19, $f12, 16
-	.loc	1 42 18
-	LOAD	$f16, $f12, 15
-	.loc	1 43 18
-	LOAD	$f19, $f12, 13
-	LOAD	$f14, $f12, 19
-	.loc	1 42 18
-	LOAD	$16, $f12, 12
-	LOAD	$17, $f12, 18
-	.loc	1 44 18
-	LOAD	$18, $f12, 17
-	LOAD	$f10, $f12, 14
-	LOAD	$f11, $f12, 20
-	.loc	1 251 23
-	mfhi	$f23
+	div	$zero, $f5, $f3
+	mfhi	$8
 	.loc	1 110 24
-	cvt_s_w	$f23, $f23
+	cvt_s_w	$8, $8
 	.loc	1 252 23
-	mflo	$21
+	mflo	$6
 	.loc	1 110 28
-	add_s	$f24, $f23, $f6
+	add_s	$8, $8, $17
 	.loc	1 111 24
-	cvt_s_w	$21, $21
+	cvt_s_w	$6, $6
 	.loc	1 110 36
-	mul_s	$f24, $f24, $f4
+	mul_s	$8, $8, $16
 	.loc	1 111 28
-	add_s	$21, $21, $f6
+	add_s	$6, $6, $17
 	.loc	1 110 43
-	mul_s	$f25, $f24, $13
+	mul_s	$8, $8, $f4
 	.loc	1 111 36
-	mul_s	$21, $21, $f4
+	mul_s	$6, $6, $16
 	.loc	1 110 57
-	sub_s	$20, $f25, $1
+	sub_s	$f12, $8, $5
 	.loc	1 111 43
-	mul_s	$22, $21, $9
+	mul_s	$8, $6, $1
 	.loc	1 114 33
-	mul_s	$f27, $20, $19
+	mul_s	$6, $f12, $12
 	.loc	1 111 57
-	sub_s	$19, $22, $1
+	sub_s	$f15, $8, $5
 	.loc	1 113 33
-	mul_s	$21, $20, $f16
+	mul_s	$f13, $f12, $11
 	.loc	1 114 33
-	add_s	$f16, $f19, $f27
+	add_s	$6, $9, $6
 	.loc	1 114 51
-	mul_s	$f14, $19, $f14
+	mul_s	$f7, $f15, $15
+	lw	$8, 28($sp)
 	.loc	1 113 33
-	add_s	$f19, $16, $21
+	add_s	$f19, $8, $f13
 	.loc	1 113 51
-	mul_s	$21, $19, $17
+	mul_s	$20, $f15, $14
 	.loc	1 115 33
-	mul_s	$16, $20, $18
+	mul_s	$18, $f12, $13
 	.loc	1 114 51
-	add_s	$f16, $f16, $f14
+	add_s	$f13, $6, $f7
 	.loc	1 113 51
-	add_s	$f14, $f19, $21
+	add_s	$f12, $f19, $20
 	.loc	1 115 33
-	add_s	$f19, $f10, $16
+	add_s	$f19, $10, $18
 	.loc	1 115 51
-	mul_s	$f11, $19, $f11
+	mul_s	$f7, $f15, $24
 	.loc	1 63 19
-	mul_s	$f10, $f14, $f14
+	mul_s	$6, $f12, $f12
 	.loc	1 63 33
-	mul_s	$f21, $f16, $f16
+	mul_s	$8, $f13, $f13
 	.loc	1 115 51
-	add_s	$f19, $f19, $f11
+	add_s	$f19, $f19, $f7
 	.loc	1 63 33
-	add_s	$f10, $f10, $f21
+	add_s	$8, $6, $8
 	.loc	1 63 47
-	mul_s	$f11, $f19, $f19
-	add_s	$f10, $f10, $f11
-	FPINVSQRT	$16, $f10
+	mul_s	$6, $f19, $f19
+	add_s	$8, $8, $6
+	FPINVSQRT	$6, $8
 	.loc	1 69 13
-	mul_s	$f11, $f16, $16
+	mul_s	$23, $f13, $6
 	.loc	1 70 13
-	mul_s	$f10, $f19, $16
+	mul_s	$20, $f19, $6
 	.loc	1 158 21
-	blez	$8, .trax_main.5
+	blez	$3, .trax_main.5
 	.loc	1 68 13
-	mul_s	$f14, $f14, $16
+	mul_s	$f24, $f12, $6
 .trax_main.4:
-	move	$f16, $f8
-	move	$f19, $f3
-	move	$16, $2
+	lw	$19, 24($sp)
+	lw	$21, 20($sp)
+	lw	$22, 0($sp)
 	.loc	1 158 21
 	j	.trax_main.6
-	move	$17, $14
+	lw	$fp, 4($sp)
 .trax_main.5:
-	move	$f16, $f8
+	lw	$19, 24($sp)
 	j	.trax_main.24
-	move	$f19, $f3
+	lw	$21, 20($sp)
 .trax_main.6:
 	.loc	1 42 18
-	LOAD	$23, $17, 0
-	.loc	1 44 18
-	LOAD	$18, $17, 8
-	LOAD	$21, $17, 2
+	LOAD	$f26, $fp, 0
 	.loc	1 43 18
-	LOAD	$19, $17, 7
-	LOAD	$f20, $17, 1
+	LOAD	$f27, $fp, 1
+	.loc	1 44 18
+	LOAD	$f23, $fp, 2
 	.loc	1 42 18
-	LOAD	$20, $17, 6
-	LOAD	$fp, $17, 3
-	.loc	1 51 21
-	sub_s	$f27, $18, $21
-	.loc	1 50 21
-	sub_s	$18, $19, $f20
+	LOAD	$f19, $fp, 6
 	.loc	1 43 18
-	LOAD	$f21, $17, 4
-	.loc	1 49 21
-	sub_s	$19, $20, $23
-	.loc	1 56 21
-	mul_s	$f22, $f11, $f27
-	.loc	1 56 35
-	mul_s	$f25, $f10, $18
-	.loc	1 57 21
-	mul_s	$f23, $f10, $19
-	.loc	1 57 35
-	mul_s	$f26, $f14, $f27
+	LOAD	$f13, $fp, 7
 	.loc	1 44 18
-	LOAD	$f24, $17, 5
-	.loc	1 49 21
-	sub_s	$22, $fp, $23
-	.loc	1 56 35
-	sub_s	$f22, $f22, $f25
+	LOAD	$f7, $fp, 8
+	.loc	1 42 18
+	LOAD	$f12, $fp, 3
+	.loc	1 43 18
+	LOAD	$6, $fp, 4
 	.loc	1 50 21
-	sub_s	$fp, $f21, $f20
-	.loc	1 57 35
-	sub_s	$f23, $f23, $f26
-	.loc	1 58 21
-	mul_s	$f25, $f14, $18
-	.loc	1 58 35
-	mul_s	$f28, $f11, $19
-	.loc	1 63 19
-	mul_s	$f26, $22, $f22
-	.loc	1 63 33
-	mul_s	$f29, $fp, $f23
+	sub_s	$f20, $f13, $f27
 	.loc	1 51 21
-	sub_s	$f21, $f24, $21
+	sub_s	$f29, $f7, $f23
+	.loc	1 49 21
+	sub_s	$f21, $f19, $f26
+	.loc	1 44 18
+	LOAD	$f7, $fp, 5
+	.loc	1 56 21
+	mul_s	$f13, $23, $f29
+	.loc	1 56 35
+	mul_s	$f19, $20, $f20
+	.loc	1 57 21
+	mul_s	$f15, $20, $f21
+	.loc	1 57 35
+	mul_s	$f22, $f24, $f29
+	.loc	1 49 21
+	sub_s	$f25, $f12, $f26
+	.loc	1 56 35
+	sub_s	$f12, $f13, $f19
+	.loc	1 50 21
+	sub_s	$6, $6, $f27
+	.loc	1 57 35
+	sub_s	$f13, $f15, $f22
+	.loc	1 58 21
+	mul_s	$f15, $f24, $f20
 	.loc	1 58 35
-	sub_s	$f24, $f25, $f28
+	mul_s	$f22, $23, $f21
+	.loc	1 63 19
+	mul_s	$f19, $f25, $f12
 	.loc	1 63 33
-	add_s	$f25, $f26, $f29
+	mul_s	$f28, $6, $f13
+	.loc	1 51 21
+	sub_s	$f7, $f7, $f23
+	.loc	1 58 35
+	sub_s	$f15, $f15, $f22
+	.loc	1 63 33
+	add_s	$8, $f19, $f28
 	.loc	1 63 47
-	mul_s	$f26, $f21, $f24
-	add_s	$20, $f25, $f26
-	and_m	$f26, $20, $f0
+	mul_s	$f19, $f7, $f15
+	add_s	$f19, $8, $f19
+	and_m	$8, $f19, $f9
 	.loc	1 10 21
-	c_olt_s	$f26, $7
+	c_olt_s	$8, $f2
 	bc1t	.trax_main.21
 	.loc	1 49 21
-	sub_s	$23, $10, $23
+	sub_s	$f26, $f14, $f26
 .trax_main.8:
-	FPINV	$20, $20
+	FPINV	$f22, $f19
 	.loc	1 50 21
-	sub_s	$f20, $f17, $f20
+	sub_s	$f27, $f11, $f27
 	.loc	1 63 19
-	mul_s	$f26, $23, $f22
+	mul_s	$f12, $f26, $f12
 	.loc	1 63 33
-	mul_s	$f28, $f20, $f23
+	mul_s	$8, $f27, $f13
 	.loc	1 51 21
-	sub_s	$f22, $f13, $21
+	sub_s	$f13, $f6, $f23
 	.loc	1 63 33
-	add_s	$f25, $f26, $f28
+	add_s	$8, $f12, $8
 	.loc	1 63 47
-	mul_s	$f28, $f22, $f24
-	add_s	$f25, $f25, $f28
+	mul_s	$f12, $f13, $f15
+	add_s	$8, $8, $f12
 	.loc	1 136 33
-	mul_s	$21, $f25, $20
+	mul_s	$f12, $8, $f22
 	.loc	1 137 13
-	c_olt_s	$21, $zero
+	c_olt_s	$f12, $zero
 	bc1t	.trax_main.21
 	.loc	1 137 25
-	c_olt_s	$1, $21
+	c_olt_s	$5, $f12
 .trax_main.10:
 	bc1t	.trax_main.21
 	nop
 .trax_main.12:
 	.loc	1 56 21
-	mul_s	$f29, $f20, $f21
+	mul_s	$f15, $f27, $f7
 	.loc	1 56 35
-	mul_s	$f31, $f22, $fp
+	mul_s	$f19, $f13, $6
 	.loc	1 57 21
-	mul_s	$f28, $f22, $22
+	mul_s	$f13, $f13, $f25
 	.loc	1 57 35
-	mul_s	$f30, $23, $f21
+	mul_s	$8, $f26, $f7
 	.loc	1 56 35
-	sub_s	$f21, $f29, $f31
+	sub_s	$f7, $f15, $f19
 	.loc	1 57 35
-	sub_s	$f22, $f28, $f30
+	sub_s	$f13, $f13, $8
 	.loc	1 58 21
-	mul_s	$f23, $23, $fp
+	mul_s	$6, $f26, $6
 	.loc	1 58 35
-	mul_s	$f25, $f20, $22
+	mul_s	$f19, $f27, $f25
 	.loc	1 63 19
-	mul_s	$f31, $f14, $f21
+	mul_s	$f15, $f24, $f7
 	.loc	1 63 33
-	mul_s	$23, $f11, $f22
+	mul_s	$8, $23, $f13
 	.loc	1 58 35
-	sub_s	$22, $f23, $f25
+	sub_s	$6, $6, $f19
 	.loc	1 63 33
-	add_s	$f26, $f31, $23
+	add_s	$8, $f15, $8
 	.loc	1 63 47
-	mul_s	$f28, $f10, $22
-	add_s	$f28, $f26, $f28
+	mul_s	$f15, $20, $6
+	add_s	$8, $8, $f15
 	.loc	1 140 35
-	mul_s	$f28, $f28, $20
+	mul_s	$8, $8, $f22
 	.loc	1 141 13
-	c_olt_s	$f28, $zero
+	c_olt_s	$8, $zero
 	bc1t	.trax_main.21
 	.loc	1 141 25
-	add_s	$f28, $21, $f28
+	add_s	$8, $f12, $8
 .trax_main.14:
 	.loc	1 141 29
-	c_olt_s	$1, $f28
+	c_olt_s	$5, $8
 	bc1t	.trax_main.21
 	nop
 .trax_main.16:
 	.loc	1 63 19
-	mul_s	$f25, $19, $f21
+	mul_s	$f7, $f21, $f7
 	.loc	1 63 33
-	mul_s	$f28, $18, $f22
+	mul_s	$8, $f20, $f13
 	.loc	1 63 47
-	mul_s	$f24, $f27, $22
+	mul_s	$6, $f29, $6
 	.loc	1 63 33
-	add_s	$f25, $f25, $f28
+	add_s	$8, $f7, $8
 	.loc	1 63 47
-	add_s	$f23, $f25, $f24
+	add_s	$8, $8, $6
 	.loc	1 143 31
-	mul_s	$f23, $f23, $20
-	c_ole_s	$f23, $f2
+	mul_s	$6, $8, $f22
+	c_ole_s	$6, $f16
 	bc1t	.trax_main.21
 	.loc	1 144 28
-	c_ole_s	$f19, $f23
+	c_ole_s	$21, $6
 .trax_main.18:
 	bc1t	.trax_main.21
-	c_olt_s	$f23, $f19
+	c_olt_s	$6, $21
 .trax_main.20:
-	FPMIN	$f19, $f23, $f19
-	movt	$f16, $17, $fcc0
+	FPMIN	$21, $6, $21
+	movt	$19, $fp, $fcc0
 .trax_main.21:
-	addiu	$16, $16, 1
+	addiu	$22, $22, 1
 	.loc	1 158 21
-	bne	$16, $8, .trax_main.6
-	addiu	$17, $17, 11
+	bne	$22, $3, .trax_main.6
+	addiu	$fp, $fp, 11
 .trax_main.24:
 	.loc	1 202 18
-	bgez	$f16, .trax_main.26
-	nop
+	bgez	$19, .trax_main.26
+	lw	$6, 16($sp)
 .trax_main.25:
-	move	$f10, $f9
-	move	$f11, $f7
+	lw	$f7, 12($sp)
 	j	.trax_main.54
-	move	$f14, $f5
+	lw	$f12, 8($sp)
 .trax_main.26:
-	.loc	1 43 18
-	LOAD	$f31, $f16, 4
-	LOAD	$f28, $f16, 1
-	.loc	1 44 18
-	LOAD	$16, $f16, 8
-	LOAD	$17, $f16, 2
-	LOAD	$18, $f16, 5
-	.loc	1 43 18
-	LOAD	$19, $f16, 7
 	.loc	1 42 18
-	LOAD	$f30, $f16, 6
-	LOAD	$20, $f16, 0
-	LOAD	$21, $f16, 3
+	LOAD	$6, $19, 0
+	.loc	1 43 18
+	LOAD	$f15, $19, 1
+	.loc	1 44 18
+	LOAD	$f13, $19, 2
+	.loc	1 42 18
+	LOAD	$f12, $19, 3
+	.loc	1 43 18
+	LOAD	$f7, $19, 4
+	.loc	1 44 18
+	LOAD	$18, $19, 5
+	.loc	1 42 18
+	LOAD	$f19, $19, 6
+	.loc	1 43 18
+	LOAD	$fp, $19, 7
+	.loc	1 44 18
+	LOAD	$22, $19, 8
 	.loc	1 50 21
-	sub_s	$f20, $f31, $f28
+	sub_s	$f7, $f7, $f15
 	.loc	1 51 21
-	sub_s	$f29, $16, $17
-	sub_s	$16, $18, $17
+	sub_s	$18, $18, $f13
 	.loc	1 50 21
-	sub_s	$f26, $19, $f28
+	sub_s	$f15, $fp, $f15
+	.loc	1 51 21
+	sub_s	$f31, $22, $f13
 	.loc	1 49 21
-	sub_s	$f27, $f30, $20
-	sub_s	$f28, $21, $20
+	sub_s	$f13, $f19, $6
+	sub_s	$f19, $f12, $6
 	.loc	1 56 21
-	mul_s	$17, $f20, $f29
+	mul_s	$6, $f7, $f31
 	.loc	1 56 35
-	mul_s	$18, $16, $f26
+	mul_s	$f12, $18, $f15
 	.loc	1 57 21
-	mul_s	$16, $16, $f27
+	mul_s	$18, $18, $f13
 	.loc	1 57 35
-	mul_s	$19, $f28, $f29
+	mul_s	$8, $f19, $f31
 	.loc	1 56 35
-	sub_s	$f24, $17, $18
+	sub_s	$6, $6, $f12
 	.loc	1 57 35
-	sub_s	$f25, $16, $19
+	sub_s	$f12, $18, $8
 	.loc	1 58 21
-	mul_s	$f30, $f28, $f26
+	mul_s	$f15, $f19, $f15
 	.loc	1 58 35
-	mul_s	$17, $f20, $f27
+	mul_s	$f7, $f7, $f13
 	.loc	1 63 19
-	mul_s	$16, $f24, $f24
+	mul_s	$f13, $6, $6
 	.loc	1 63 33
-	mul_s	$18, $f25, $f25
+	mul_s	$f19, $f12, $f12
 	.loc	1 58 35
-	sub_s	$f26, $f30, $17
+	sub_s	$f7, $f15, $f7
 	.loc	1 63 33
-	add_s	$16, $16, $18
+	add_s	$8, $f13, $f19
 	.loc	1 63 47
-	mul_s	$17, $f26, $f26
-	add_s	$16, $16, $17
-	FPINVSQRT	$f30, $16
+	mul_s	$f13, $f7, $f7
+	add_s	$8, $8, $f13
+	FPINVSQRT	$f13, $8
 	.loc	1 68 13
-	mul_s	$18, $f24, $f30
+	mul_s	$f21, $6, $f13
 	.loc	1 69 13
-	mul_s	$17, $f25, $f30
+	mul_s	$f20, $f12, $f13
 	.loc	1 63 19
-	mul_s	$16, $18, $f14
+	mul_s	$6, $f21, $f24
 	.loc	1 63 33
-	mul_s	$20, $17, $f11
+	mul_s	$f12, $f20, $23
 	.loc	1 70 13
-	mul_s	$19, $f26, $f30
+	mul_s	$f22, $f7, $f13
 	.loc	1 63 33
-	add_s	$16, $16, $20
+	add_s	$8, $6, $f12
 	.loc	1 63 47
-	mul_s	$20, $19, $f10
-	add_s	$16, $16, $20
+	mul_s	$6, $f22, $20
+	add_s	$8, $8, $6
 	.loc	1 207 32
-	c_olt_s	$zero, $16
+	c_olt_s	$zero, $8
 	bc1f	.trax_main.29
 	nop
 .trax_main.28:
-	mul_s	$18, $18, $f1
-	mul_s	$17, $17, $f1
-	mul_s	$19, $19, $f1
+	mul_s	$f21, $f21, $f18
+	mul_s	$f20, $f20, $f18
+	mul_s	$f22, $f22, $f18
 .trax_main.29:
 	.loc	1 209 29
-	mul_s	$f14, $f19, $f14
+	mul_s	$8, $21, $f24
 	.loc	1 210 29
-	mul_s	$f11, $f19, $f11
+	mul_s	$f7, $21, $23
 	.loc	1 209 29
-	add_s	$20, $10, $f14
+	add_s	$6, $f14, $8
 	.loc	1 210 29
-	add_s	$21, $f17, $f11
+	add_s	$f7, $f11, $f7
 	.loc	1 211 29
-	mul_s	$f14, $f19, $f10
+	mul_s	$f15, $21, $20
 	.loc	1 49 21
-	sub_s	$f10, $15, $20
+	sub_s	$f12, $25, $6
 	.loc	1 50 21
-	sub_s	$f11, $24, $21
+	sub_s	$f13, $26, $f7
 	.loc	1 211 29
-	add_s	$22, $f13, $f14
+	add_s	$f23, $f6, $f15
 	.loc	1 63 19
-	mul_s	$f19, $f10, $f10
+	mul_s	$f19, $f12, $f12
 	.loc	1 63 33
-	mul_s	$16, $f11, $f11
+	mul_s	$8, $f13, $f13
 	.loc	1 51 21
-	sub_s	$f14, $f18, $22
+	sub_s	$f15, $f17, $f23
 	.loc	1 63 33
-	add_s	$f19, $f19, $16
+	add_s	$8, $f19, $8
 	.loc	1 63 47
-	mul_s	$f31, $f14, $f14
-	add_s	$f19, $f19, $f31
-	FPINVSQRT	$f26, $f19
-	.loc	1 68 13
-	mul_s	$f10, $f10, $f26
-	.loc	1 69 13
-	mul_s	$f11, $f11, $f26
-	.loc	1 63 19
-	mul_s	$f31, $18, $f10
-	.loc	1 63 33
-	mul_s	$16, $17, $f11
-	.loc	1 70 13
-	mul_s	$f14, $f14, $f26
-	.loc	1 63 33
-	add_s	$f30, $f31, $16
-	.loc	1 63 47
-	mul_s	$16, $19, $f14
-	add_s	$16, $f30, $16
-	.loc	1 218 15
-	c_olt_s	$zero, $16
-	bc1t	.trax_main.31
+	mul_s	$f19, $f15, $f15
+	add_s	$8, $8, $f19
+	FPINVSQRT	$f19, $8
 	.loc	1 213 30
-	FPSQRT	$f19, $f19
-.trax_main.30:
+	FPSQRT	$20, $8
+	.loc	1 68 13
+	mul_s	$21, $f12, $f19
+	.loc	1 69 13
+	mul_s	$22, $f13, $f19
+	.loc	1 63 19
+	mul_s	$f12, $f21, $21
+	.loc	1 63 33
+	mul_s	$8, $f20, $22
+	.loc	1 70 13
+	mul_s	$23, $f15, $f19
+	.loc	1 63 33
+	add_s	$8, $f12, $8
+	.loc	1 63 47
+	mul_s	$f12, $f22, $23
+	add_s	$fp, $8, $f12
 	.loc	1 218 15
-	j	.trax_main.53
-	move	$f19, $5
+	c_olt_s	$zero, $fp
+	bc1f	.trax_main.53
+	move	$f19, $f1
 .trax_main.31:
 	.loc	1 219 46
-	mul_s	$18, $f15, $18
+	mul_s	$f12, $f10, $f21
 	.loc	1 220 46
-	mul_s	$23, $f15, $17
+	mul_s	$f13, $f10, $f20
 	.loc	1 221 46
-	mul_s	$f31, $f15, $19
+	mul_s	$f15, $f10, $f22
 	.loc	1 219 46
-	add_s	$17, $20, $18
+	add_s	$f20, $6, $f12
 	.loc	1 220 46
-	add_s	$18, $21, $23
+	add_s	$f21, $f7, $f13
 	.loc	1 175 21
-	blez	$8, .trax_main.52
+	blez	$3, .trax_main.52
 	.loc	1 221 46
-	add_s	$19, $22, $f31
+	add_s	$f22, $f23, $f15
 .trax_main.32:
-	move	$20, $2
-	move	$21, $14
+	lw	$f23, 0($sp)
+	lw	$f24, 4($sp)
 .trax_main.34:
 	.loc	1 42 18
-	LOAD	$f23, $21, 0
-	.loc	1 44 18
-	LOAD	$22, $21, 8
-	LOAD	$f21, $21, 2
+	LOAD	$f31, $f24, 0
 	.loc	1 43 18
-	LOAD	$23, $21, 7
-	LOAD	$f25, $21, 1
+	LOAD	$6, $f24, 1
+	.loc	1 44 18
+	LOAD	$f29, $f24, 2
 	.loc	1 42 18
-	LOAD	$fp, $21, 6
-	LOAD	$f20, $21, 3
-	.loc	1 51 21
-	sub_s	$22, $22, $f21
-	.loc	1 50 21
-	sub_s	$23, $23, $f25
+	LOAD	$f12, $f24, 6
 	.loc	1 43 18
-	LOAD	$f24, $21, 4
-	.loc	1 49 21
-	sub_s	$fp, $fp, $f23
-	.loc	1 56 21
-	mul_s	$f27, $f11, $22
-	.loc	1 56 35
-	mul_s	$f29, $f14, $23
-	.loc	1 57 21
-	mul_s	$f28, $f14, $fp
-	.loc	1 57 35
-	mul_s	$f30, $f10, $22
+	LOAD	$f19, $f24, 7
 	.loc	1 44 18
-	LOAD	$f26, $21, 5
-	.loc	1 49 21
-	sub_s	$f22, $f20, $f23
-	.loc	1 56 35
-	sub_s	$f31, $f27, $f29
+	LOAD	$f15, $f24, 8
+	.loc	1 42 18
+	LOAD	$f13, $f24, 3
+	.loc	1 43 18
+	LOAD	$f7, $f24, 4
 	.loc	1 50 21
-	sub_s	$f24, $f24, $f25
-	.loc	1 57 35
-	sub_s	$f30, $f28, $f30
-	.loc	1 58 21
-	mul_s	$f20, $f10, $23
-	.loc	1 58 35
-	mul_s	$f27, $f11, $fp
-	.loc	1 63 19
-	mul_s	$f28, $f22, $f31
-	.loc	1 63 33
-	mul_s	$f29, $f24, $f30
+	sub_s	$f25, $f19, $6
 	.loc	1 51 21
-	sub_s	$f26, $f26, $f21
+	sub_s	$f26, $f15, $f29
+	.loc	1 49 21
+	sub_s	$f27, $f12, $f31
+	.loc	1 44 18
+	LOAD	$f12, $f24, 5
+	.loc	1 56 21
+	mul_s	$f15, $22, $f26
+	.loc	1 56 35
+	mul_s	$18, $23, $f25
+	.loc	1 57 21
+	mul_s	$f19, $23, $f27
+	.loc	1 57 35
+	mul_s	$f28, $21, $f26
+	.loc	1 49 21
+	sub_s	$f30, $f13, $f31
+	.loc	1 56 35
+	sub_s	$f13, $f15, $18
+	.loc	1 50 21
+	sub_s	$f7, $f7, $6
+	.loc	1 57 35
+	sub_s	$f19, $f19, $f28
+	.loc	1 58 21
+	mul_s	$f15, $21, $f25
 	.loc	1 58 35
-	sub_s	$f27, $f20, $f27
+	mul_s	$18, $22, $f27
+	.loc	1 63 19
+	mul_s	$f28, $f30, $f13
 	.loc	1 63 33
-	add_s	$f20, $f28, $f29
+	mul_s	$8, $f7, $f19
+	.loc	1 51 21
+	sub_s	$f12, $f12, $f29
+	.loc	1 58 35
+	sub_s	$18, $f15, $18
+	.loc	1 63 33
+	add_s	$f15, $f28, $8
 	.loc	1 63 47
-	mul_s	$f28, $f26, $f27
-	add_s	$f20, $f20, $f28
-	and_m	$f28, $f20, $f0
+	mul_s	$8, $f12, $18
+	add_s	$8, $f15, $8
+	and_m	$f15, $8, $f9
 	.loc	1 10 21
-	c_olt_s	$f28, $7
+	c_olt_s	$f15, $f2
 	bc1t	.trax_main.49
 	.loc	1 49 21
-	sub_s	$f23, $17, $f23
+	sub_s	$f31, $f20, $f31
 .trax_main.36:
-	FPINV	$f20, $f20
+	FPINV	$f28, $8
 	.loc	1 50 21
-	sub_s	$f25, $18, $f25
+	sub_s	$f15, $f21, $6
 	.loc	1 63 19
-	mul_s	$f29, $f23, $f31
+	mul_s	$6, $f31, $f13
 	.loc	1 63 33
-	mul_s	$f30, $f25, $f30
+	mul_s	$f19, $f15, $f19
 	.loc	1 51 21
-	sub_s	$f28, $19, $f21
+	sub_s	$f13, $f22, $f29
 	.loc	1 63 33
-	add_s	$f21, $f29, $f30
+	add_s	$6, $6, $f19
 	.loc	1 63 47
-	mul_s	$f27, $f28, $f27
-	add_s	$f21, $f21, $f27
+	mul_s	$f19, $f13, $18
+	add_s	$6, $6, $f19
 	.loc	1 136 33
-	mul_s	$f21, $f21, $f20
+	mul_s	$6, $6, $f28
 	.loc	1 137 13
-	c_olt_s	$f21, $zero
+	c_olt_s	$6, $zero
 	bc1t	.trax_main.49
 	.loc	1 137 25
-	c_olt_s	$1, $f21
+	c_olt_s	$5, $6
 .trax_main.38:
 	bc1t	.trax_main.49
 	nop
 .trax_main.40:
 	.loc	1 56 21
-	mul_s	$f27, $f25, $f26
+	mul_s	$f19, $f15, $f12
 	.loc	1 56 35
-	mul_s	$f29, $f28, $f24
+	mul_s	$8, $f13, $f7
 	.loc	1 57 21
-	mul_s	$f30, $f28, $f22
+	mul_s	$f13, $f13, $f30
 	.loc	1 57 35
-	mul_s	$f26, $f23, $f26
+	mul_s	$18, $f31, $f12
 	.loc	1 56 35
-	sub_s	$f28, $f27, $f29
+	sub_s	$f12, $f19, $8
 	.loc	1 57 35
-	sub_s	$f27, $f30, $f26
+	sub_s	$f13, $f13, $18
 	.loc	1 58 21
-	mul_s	$f23, $f23, $f24
+	mul_s	$f7, $f31, $f7
 	.loc	1 58 35
-	mul_s	$f24, $f25, $f22
+	mul_s	$f19, $f15, $f30
 	.loc	1 63 19
-	mul_s	$f22, $f10, $f28
+	mul_s	$f15, $21, $f12
 	.loc	1 63 33
-	mul_s	$f25, $f11, $f27
+	mul_s	$8, $22, $f13
 	.loc	1 58 35
-	sub_s	$f29, $f23, $f24
+	sub_s	$f7, $f7, $f19
 	.loc	1 63 33
-	add_s	$f22, $f22, $f25
+	add_s	$f15, $f15, $8
 	.loc	1 63 47
-	mul_s	$f23, $f14, $f29
-	add_s	$f22, $f22, $f23
+	mul_s	$f19, $23, $f7
+	add_s	$f15, $f15, $f19
 	.loc	1 140 35
-	mul_s	$f22, $f22, $f20
+	mul_s	$f15, $f15, $f28
 	.loc	1 141 13
-	c_olt_s	$f22, $zero
+	c_olt_s	$f15, $zero
 	bc1t	.trax_main.49
 	.loc	1 141 25
-	add_s	$f21, $f21, $f22
+	add_s	$6, $6, $f15
 .trax_main.42:
 	.loc	1 141 29
-	c_olt_s	$1, $f21
+	c_olt_s	$5, $6
 	bc1t	.trax_main.49
 	nop
 .trax_main.44:
 	.loc	1 63 19
-	mul_s	$fp, $fp, $f28
+	mul_s	$6, $f27, $f12
 	.loc	1 63 33
-	mul_s	$23, $23, $f27
+	mul_s	$f12, $f25, $f13
 	.loc	1 63 47
-	mul_s	$22, $22, $f29
+	mul_s	$f7, $f26, $f7
 	.loc	1 63 33
-	add_s	$23, $fp, $23
+	add_s	$6, $6, $f12
 	.loc	1 63 47
-	add_s	$22, $23, $22
+	add_s	$6, $6, $f7
 	.loc	1 143 31
-	mul_s	$22, $22, $f20
+	mul_s	$8, $6, $f28
 	.loc	1 11 15
-	c_ole_s	$22, $f2
+	c_ole_s	$8, $f16
 	bc1t	.trax_main.49
 	.loc	1 144 28
-	c_ole_s	$f19, $22
+	c_ole_s	$20, $8
 .trax_main.46:
-	bc1t	.trax_main.49.d
-	addiu	$20, $20, 1
-.trax_main.48:
-	j	.trax_main.53
-	move	$f19, $5
+	bc1f	.trax_main.53
+	move	$f19, $f1
 .trax_main.49:
-	addiu	$20, $20, 1
-.trax_main.49.d:
+	addiu	$f23, $f23, 1
 	.loc	1 175 21
-	bne	$20, $8, .trax_main.34
-	addiu	$21, $21, 11
+	bne	$f23, $3, .trax_main.34
+	addiu	$f24, $f24, 11
 .trax_main.52:
-	mul_s	$f10, $6, $16
-	add_s	$f19, $5, $f10
+	mul_s	$6, $f8, $fp
+	add_s	$f19, $f1, $6
 .trax_main.53:
 	.loc	1 226 17
-	LOAD	$f10, $f16, 10
-	mul	$f10, $f10, $4
+	LOAD	$6, $19, 10
+	mul	$6, $6, $f0
 	.loc	1 227 39
-	addu	$f14, $25, $f10
+	addu	$6, $27, $6
 	.loc	1 42 18
-	LOAD	$f10, $f14, 4
+	LOAD	$f7, $6, 4
 	.loc	1 43 18
-	LOAD	$f11, $f14, 5
+	LOAD	$f13, $6, 5
 	.loc	1 44 18
-	LOAD	$f16, $f14, 6
+	LOAD	$6, $6, 6
 	.loc	1 228 23
-	mul_s	$f14, $f10, $f19
+	mul_s	$f12, $f7, $f19
 	.loc	1 229 23
-	mul_s	$f11, $f11, $f19
+	mul_s	$f7, $f13, $f19
 	.loc	1 230 23
-	mul_s	$f10, $f16, $f19
+	mul_s	$6, $6, $f19
 .trax_main.54:
 	.loc	1 81 13
-	c_olt_s	$f14, $zero
+	c_olt_s	$f12, $zero
 	bc1f	.trax_main.56
 	nop
 .trax_main.55:
 	j	.trax_main.57
-	move	$f14, $2
+	lw	$f12, 0($sp)
 .trax_main.56:
-	FPMIN	$f14, $1, $f14
+	FPMIN	$f12, $5, $f12
 .trax_main.57:
-	mul	$f16, $11, $3
+	mul	$f5, $f5, $7
 	.loc	1 235 37
-	addu	$11, $26, $f16
-	.loc	1 81 13
-	c_olt_s	$f11, $zero
-	bc1f	.trax_main.59
+	addu	$f5, $2, $f5
 	.loc	1 236 33
-	STORE	$11, $f14, 0
-.trax_main.58:
+	STORE	$f5, $f12, 0
 	.loc	1 81 13
-	j	.trax_main.60
-	move	$f11, $2
+	c_olt_s	$f7, $zero
+	bc1t	.trax_main.60
+	lw	$8, 0($sp)
 .trax_main.59:
-	FPMIN	$f11, $1, $f11
+	FPMIN	$8, $5, $f7
 .trax_main.60:
-	c_olt_s	$f10, $zero
+	c_olt_s	$6, $zero
 	bc1f	.trax_main.62
 	.loc	1 237 33
-	STORE	$11, $f11, 1
+	STORE	$f5, $8, 1
 .trax_main.61:
 	.loc	1 81 13
 	j	.trax_main.63
-	move	$f10, $2
+	lw	$6, 0($sp)
 .trax_main.62:
-	FPMIN	$f10, $1, $f10
+	FPMIN	$6, $5, $6
 .trax_main.63:
 	.loc	1 238 33
-	STORE	$11, $f10, 2
+	STORE	$f5, $6, 2
 	.loc	1 250 77
-	ATOMIC_INC	$11, $zero
+	ATOMIC_INC	$f5, $zero
 	.loc	1 250 49
-	slt	$f10, $11, $27
-	bnez	$f10, .trax_main.3.d
-	.loc	1 251 23
-	div	$zero, $11, $12
-.trax_main.66:
-	.loc	1 250 49
-	jr	$ra
+	slt	$6, $f5, $4
+	bnez	$6, .trax_main.3
 	nop
+.trax_main.66:
+	jr	$ra
+	addiu	$sp, $sp, 32
 .TRaX_INIT:

@@ -38,6 +38,7 @@ pub fn scene_options(a: &Args) -> SceneOptions {
         },
         max_leaf_size: a.max_leaf_size,
         heap_words: a.heap_words,
+        address_space_words: 0,
         background: [a.background[0], a.background[1], a.background[2]],
     }
 }
@@ -60,6 +61,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
         return crate::reference::cli::reference_only(args);
     }
+    let mut phases = crate::verbose::Phases::start();
     let kernel = args.kernel_path()?;
     let name = kernel.display().to_string();
     let text = std::fs::read_to_string(&kernel).map_err(|e| format!("cannot read kernel `{name}`: {e}"))?;
@@ -77,11 +79,24 @@ pub fn run(args: &Args) -> Result<(), String> {
         None => ChipConfig::default_config(),
     };
     chip.check_program(&program)?;
+    phases.mark("assemble");
 
-    let opts = scene_options(args);
+    let mut opts = scene_options(args);
+    if opts.layout == Layout::Simtrax {
+        // simtrax's memory is its MEMORY line's size (2^29 words by default); kernels may use
+        // all of it, so it is the address space, allocated only where touched
+        opts.address_space_words = chip.memory.map_or(1 << 29, |m| m.size_words);
+    }
     let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+    phases.mark("scene");
     let mut out = std::io::stdout().lock();
     let _ = write!(out, "{report}");
+    if args.verbose {
+        let _ = write!(out, "{}", crate::verbose::program(&program, &name));
+        let _ = write!(out, "{}", crate::verbose::memory_map(&image));
+        let shape = (args.num_tms, args.num_thread_procs, args.num_l2s);
+        let _ = write!(out, "{}", crate::verbose::chip(&chip, shape, args.functional, args.disable_usimm));
+    }
     if args.write_mem_file {
         write_words(&args.mem_file, &image.words)?;
         let _ = writeln!(out, "wrote the memory image ({} words) to {}", image.words.len(), args.mem_file.display());
@@ -118,7 +133,14 @@ pub fn run(args: &Args) -> Result<(), String> {
     // --reference renders from the initial image after the run.
     let ref_image = args.reference.as_ref().map(|_| image.clone());
     let program = Arc::new(program);
-    let mut machine = Machine::new(program.clone(), image.words, config, Box::new(std::io::stdout()))
+    let mut words = image.words;
+    if image.address_space_words > words.len() as u64 {
+        // zeroed pages are mapped lazily: only what the image and the kernel touch is resident
+        let mut space = vec![0u32; image.address_space_words as usize];
+        space[..words.len()].copy_from_slice(&words);
+        words = space;
+    }
+    let mut machine = Machine::new(program.clone(), words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
     let info = |host_seconds: f64, sim_threads: usize| RunInfo {
         config: chip.source.clone(),
@@ -150,11 +172,18 @@ pub fn run(args: &Args) -> Result<(), String> {
             (r.end, report, profile)
         }
     };
+    phases.mark("simulate");
     let stopped = match &end {
         RunEnd::AllHalted => None,
         RunEnd::StopCycle { cycle, running } => Some((format!("stopped at --stop-cycle {cycle}"), running)),
         RunEnd::Interrupted { cycle, running } => Some((format!("interrupted (Ctrl-C) at cycle {cycle}"), running)),
     };
+    let mut report = report;
+    match &end {
+        RunEnd::AllHalted => {}
+        RunEnd::StopCycle { cycle, .. } => report.mark_partial(&format!("--stop-cycle {cycle}")),
+        RunEnd::Interrupted { .. } => report.mark_partial("Ctrl-C"),
+    }
     if let Some((what, running)) = stopped {
         eprintln!("warning: {what} with {} thread(s) still running:", running.len());
         for (gid, pc) in running.iter().take(8) {
@@ -163,7 +192,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     }
     if let Some(p) = &args.dump_memory {
-        write_words(p, &machine.shared.gmem)?;
+        // a large address space is written up to its last non-zero word (at least the image)
+        let g = &machine.shared.gmem;
+        let last = g.iter().rposition(|&w| w != 0).map_or(0, |i| i + 1);
+        write_words(p, &g[..last.max(memory_words as usize).min(g.len())])?;
     }
     if let Some(path) = args.image_path() {
         let rgb = output::framebuffer_rgb(&machine.shared.gmem, fb, width, height);
@@ -182,6 +214,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     if let Some(img) = &ref_image {
         crate::reference::cli::after_run(args, img, &machine.shared.gmem)?;
+    }
+    phases.mark("outputs");
+    if args.verbose {
+        println!("{}", phases.line());
     }
     Ok(())
 }

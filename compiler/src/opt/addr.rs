@@ -59,7 +59,7 @@ pub struct Analysis {
 
 /// Whether `flags` are those of a plain C object access (forwardable, removable).
 pub fn plain_flags(flags: MemFlagsData) -> bool {
-    flags.notrap() && flags.aligned() && !flags.readonly() && flags.alias_region().is_none()
+    flags.notrap() && flags.aligned() && flags.alias_region().is_none()
 }
 
 /// The constant `v` is, if it is an `iconst`.

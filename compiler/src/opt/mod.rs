@@ -21,6 +21,7 @@ pub mod inline;
 pub mod loops;
 pub mod mem2reg;
 pub mod ranges;
+pub mod risk;
 pub mod simplify;
 pub mod sroa;
 
