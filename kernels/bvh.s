@@ -91,3082 +91,3085 @@ trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -944
 	.loc	1 91 50
-	LOAD	$f5, $zero, 10
+	LOAD	$f8, $zero, 10
 	.loc	2 10 25
-	LOADIMM	$8, 2139095040
-	LOADIMM	$11, 1
-	sw	$11, 48($sp)
+	LOADIMM	$f18, 2139095040
+	LOADIMM	$10, 1
+	sw	$10, 40($sp)
 	.loc	3 44 36
-	c_ole_s	$zero, $8
+	c_ole_s	$zero, $f18
 	.loc	4 53 63
-	LOAD	$9, $f5, 0
-	sw	$9, 104($sp)
+	LOAD	$8, $f8, 0
+	sw	$8, 100($sp)
 	.loc	4 53 79
-	LOAD	$11, $f5, 1
+	LOAD	$10, $f8, 1
 	.loc	4 53 95
-	LOAD	$12, $f5, 2
+	LOAD	$11, $f8, 2
 	.loc	4 53 63
-	LOAD	$f0, $f5, 12
-	sw	$f0, 160($sp)
+	LOAD	$f0, $f8, 12
+	sw	$f0, 156($sp)
 	.loc	4 53 79
-	LOAD	$14, $f5, 13
-	sw	$14, 140($sp)
+	LOAD	$14, $f8, 13
+	sw	$14, 136($sp)
 	.loc	4 53 95
-	LOAD	$15, $f5, 14
+	LOAD	$13, $f8, 14
+	sw	$13, 124($sp)
+	.loc	4 53 63
+	LOAD	$f3, $f8, 15
+	sw	$f3, 160($sp)
+	.loc	4 53 79
+	LOAD	$f6, $f8, 16
+	sw	$f6, 140($sp)
+	.loc	4 53 95
+	LOAD	$15, $f8, 17
 	sw	$15, 128($sp)
 	.loc	4 53 63
-	LOAD	$f2, $f5, 15
-	sw	$f2, 164($sp)
+	LOAD	$f0, $f8, 18
+	sw	$f0, 144($sp)
 	.loc	4 53 79
-	LOAD	$24, $f5, 16
-	sw	$24, 144($sp)
+	LOAD	$26, $f8, 19
+	sw	$26, 132($sp)
 	.loc	4 53 95
-	LOAD	$25, $f5, 17
-	sw	$25, 132($sp)
-	.loc	4 53 63
-	LOAD	$3, $f5, 18
-	sw	$3, 148($sp)
-	.loc	4 53 79
-	LOAD	$f8, $f5, 19
-	sw	$f8, 136($sp)
-	.loc	4 53 95
-	LOAD	$13, $f5, 20
-	sw	$13, 124($sp)
+	LOAD	$26, $f8, 20
+	sw	$26, 120($sp)
 	.loc	5 15 30
-	ATOMIC_INC	$f17, $zero
-	sw	$f17, 0($sp)
-	LOAD	$19, $zero, 1
-	LOAD	$13, $zero, 4
-	lw	$f3, 104($sp)
+	ATOMIC_INC	$f12, $zero
+	sw	$f12, 0($sp)
+	LOAD	$21, $zero, 1
+	LOAD	$12, $zero, 4
+	lw	$f10, 100($sp)
 	.loc	3 31 26
-	sub_s	$9, $f3, $f3
+	sub_s	$8, $f10, $f10
 	.loc	3 31 48
-	sub_s	$10, $11, $11
-	LOAD	$f14, $zero, 2
-	sw	$f14, 168($sp)
-	LOAD	$f15, $zero, 5
-	sw	$f15, 152($sp)
-	add_s	$10, $9, $10
+	sub_s	$9, $10, $10
+	LOAD	$f17, $zero, 2
+	sw	$f17, 164($sp)
+	LOAD	$f13, $zero, 5
+	sw	$f13, 148($sp)
+	add_s	$13, $8, $9
 	.loc	3 31 70
-	sub_s	$14, $12, $12
-	LOAD	$27, $zero, 8
-	LOAD	$f3, $zero, 11
-	sw	$f3, 108($sp)
+	sub_s	$14, $11, $11
+	LOAD	$24, $zero, 8
+	LOAD	$f4, $zero, 11
+	sw	$f4, 104($sp)
 	LOAD	$20, $zero, 12
-	sw	$20, 76($sp)
-	LOAD	$9, $zero, 9
-	sw	$9, 36($sp)
-	LOAD	$f15, $zero, 7
-	sw	$f15, 20($sp)
+	sw	$20, 72($sp)
+	LOAD	$8, $zero, 9
+	sw	$8, 28($sp)
+	LOAD	$f19, $zero, 7
+	sw	$f19, 12($sp)
 	.loc	5 15 47
-	mul	$f14, $19, $13
-	sw	$f14, 12($sp)
-	sw	$19, 172($sp)
+	mul	$f17, $21, $12
+	sw	$f17, 4($sp)
+	sw	$21, 168($sp)
 	.loc	3 31 70
-	add_s	$13, $10, $14
-	sw	$13, 120($sp)
-	LOADIMM	$17, 1065353216
+	add_s	$12, $13, $14
+	sw	$12, 116($sp)
+	LOADIMM	$16, 1065353216
+	sw	$16, 8($sp)
+	LOADIMM	$17, 3
 	sw	$17, 16($sp)
-	LOADIMM	$16, 3
-	sw	$16, 24($sp)
-	LOADIMM	$13, 1045220557
-	sw	$13, 28($sp)
-	LOADIMM	$13, 1061997773
-	sw	$13, 32($sp)
-	LOADIMM	$13, 25
-	sw	$13, 40($sp)
-	LOADIMM	$7, 0
-	sw	$7, 44($sp)
-	LOADIMM	$f7, 1065353219
+	LOADIMM	$12, 1045220557
+	sw	$12, 20($sp)
+	LOADIMM	$12, 1061997773
+	sw	$12, 24($sp)
+	LOADIMM	$12, 25
+	sw	$12, 32($sp)
+	LOADIMM	$3, 0
+	sw	$3, 36($sp)
+	LOADIMM	$f5, 1065353219
 	.loc	6 227 108
-	LOADIMM	$f9, 2147483647
-	LOADIMM	$f12, 1077936128
-	sw	$f12, 52($sp)
-	LOADIMM	$f13, 876609538
-	LOADIMM	$10, 1073741824
-	sw	$10, 56($sp)
+	LOADIMM	$f7, 2147483647
+	LOADIMM	$f14, 1077936128
+	sw	$f14, 44($sp)
+	LOADIMM	$f10, 876609538
+	LOADIMM	$9, 1073741824
+	sw	$9, 48($sp)
 	LOADIMM	$f11, 882900995
-	LOADIMM	$f26, 872415233
-	sw	$f26, 60($sp)
-	LOADIMM	$f18, 1166018560
-	LOADIMM	$21, 5
-	sw	$21, 64($sp)
-	LOADIMM	$2, 4
-	sw	$2, 68($sp)
+	LOADIMM	$f28, 872415233
+	sw	$f28, 52($sp)
+	LOADIMM	$f15, 1166018560
+	LOADIMM	$18, 11
+	sw	$18, 56($sp)
+	LOADIMM	$22, 5
+	sw	$22, 60($sp)
+	LOADIMM	$25, 4
+	sw	$25, 64($sp)
 	.loc	6 97 20
-	LOADIMM	$f10, 2
-	sw	$f10, 72($sp)
-	LOADIMM	$f28, 528482304
-	sw	$f28, 80($sp)
-	LOADIMM	$f19, 864026625
-	sw	$f19, 84($sp)
-	LOADIMM	$f6, 1602224128
-	sw	$f6, 88($sp)
+	LOADIMM	$f9, 2
+	sw	$f9, 68($sp)
+	LOADIMM	$f30, 528482304
+	sw	$f30, 76($sp)
+	LOADIMM	$f16, 864026625
+	sw	$f16, 80($sp)
+	LOADIMM	$f2, 1602224128
+	sw	$f2, 84($sp)
+	.loc	5 15 47
+	slt	$27, $f12, $f17
 	.loc	7 47 13
-	LOADIMM	$18, 226492416
-	sw	$18, 92($sp)
-	.loc	5 15 47
-	slt	$24, $f17, $f14
+	LOADIMM	$19, 226492416
+	sw	$19, 88($sp)
 	.loc	7 45 13
-	LOADIMM	$f21, 16777216
-	sw	$f21, 96($sp)
-	LOADIMM	$6, 887095302
-	sw	$6, 100($sp)
-	LOADIMM	$fp, 1056964608
-	lw	$14, 48($sp)
-	sw	$fp, 156($sp)
-	move	$13, $14
+	LOADIMM	$f23, 16777216
+	sw	$f23, 92($sp)
+	LOADIMM	$7, 887095302
+	sw	$7, 96($sp)
+	LOADIMM	$f21, 1056964608
+	lw	$3, 40($sp)
+	sw	$f21, 152($sp)
+	move	$15, $3
 	.loc	3 44 36
-	movf	$13, $zero, $fcc0
-	move	$26, $14
-	sw	$13, 116($sp)
+	movf	$15, $zero, $fcc0
+	move	$7, $3
+	sw	$15, 112($sp)
 	.loc	2 27 14
-	negu	$22, $26
+	negu	$23, $7
 	.loc	5 15 47
-	beqz	$24, .trax_main.331
-	sw	$22, 112($sp)
+	beqz	$27, .trax_main.331
+	sw	$23, 108($sp)
 .trax_main.1:
-	lw	$f17, 0($sp)
-	lw	$19, 172($sp)
+	lw	$f12, 0($sp)
+	lw	$21, 168($sp)
 .trax_main.3:
 	.loc	5 16 23
-	div	$zero, $f17, $19
-	sw	$19, 172($sp)
-	mfhi	$4
+	div	$zero, $f12, $21
+	sw	$21, 168($sp)
+	mfhi	$f0
 	.loc	2 53 24
-	cvt_s_w	$4, $4
+	cvt_s_w	$f0, $f0
 	.loc	5 16 39
-	mflo	$24
-	lw	$fp, 156($sp)
-	add_s	$5, $4, $fp
+	mflo	$1
+	lw	$f21, 152($sp)
+	add_s	$f1, $f0, $f21
 	.loc	2 54 24
-	cvt_s_w	$24, $24
-	lw	$18, 56($sp)
-	mul_s	$5, $5, $18
-	add_s	$25, $24, $fp
-	lw	$13, 168($sp)
+	cvt_s_w	$1, $1
+	lw	$18, 48($sp)
+	mul_s	$f1, $f1, $18
+	add_s	$2, $1, $f21
+	lw	$12, 164($sp)
 	.loc	2 53 43
-	mul_s	$6, $5, $13
-	mul_s	$25, $25, $18
-	lw	$f3, 16($sp)
-	sub_s	$14, $6, $f3
-	lw	$f15, 152($sp)
+	mul_s	$f2, $f1, $12
+	mul_s	$2, $2, $18
+	lw	$f4, 8($sp)
+	sub_s	$13, $f2, $f4
+	lw	$f13, 148($sp)
 	.loc	2 54 43
-	mul_s	$26, $25, $f15
-	lw	$f2, 164($sp)
+	mul_s	$3, $2, $f13
+	lw	$f8, 160($sp)
 	.loc	4 25 78
-	mul_s	$f0, $f2, $14
-	sub_s	$13, $26, $f3
-	lw	$6, 144($sp)
+	mul_s	$f6, $f8, $13
+	sub_s	$12, $3, $f4
+	lw	$f8, 140($sp)
 	.loc	4 25 87
-	mul_s	$24, $6, $14
-	lw	$9, 160($sp)
+	mul_s	$1, $f8, $13
+	lw	$f0, 156($sp)
 	.loc	4 22 82
-	add_s	$1, $9, $f0
-	lw	$3, 148($sp)
+	add_s	$4, $f0, $f6
+	lw	$f0, 144($sp)
 	.loc	4 25 78
-	mul_s	$2, $3, $13
-	lw	$3, 140($sp)
+	mul_s	$6, $f0, $12
+	lw	$14, 136($sp)
 	.loc	4 22 93
-	add_s	$24, $3, $24
-	lw	$f8, 136($sp)
+	add_s	$27, $14, $1
+	lw	$26, 132($sp)
 	.loc	4 25 87
-	mul_s	$25, $f8, $13
-	lw	$f6, 132($sp)
+	mul_s	$2, $26, $12
+	lw	$15, 128($sp)
 	.loc	4 25 96
-	mul_s	$14, $f6, $14
+	mul_s	$25, $15, $13
 	.loc	4 22 82
-	add_s	$15, $1, $2
+	add_s	$14, $4, $6
 	.loc	4 22 93
-	add_s	$24, $24, $25
-	lw	$f3, 128($sp)
+	add_s	$15, $27, $2
+	lw	$13, 124($sp)
 	.loc	4 22 104
-	add_s	$10, $f3, $14
-	lw	$9, 124($sp)
+	add_s	$25, $13, $25
+	lw	$f14, 120($sp)
 	.loc	4 25 96
-	mul_s	$13, $9, $13
+	mul_s	$26, $f14, $12
 	.loc	4 27 73
-	mul_s	$1, $15, $15
+	mul_s	$5, $14, $14
 	.loc	4 27 85
-	mul_s	$3, $24, $24
+	mul_s	$7, $15, $15
 	.loc	4 22 104
-	add_s	$13, $10, $13
+	add_s	$12, $25, $26
 	.loc	4 27 85
-	add_s	$14, $1, $3
+	add_s	$25, $5, $7
 	.loc	4 27 97
-	mul_s	$25, $13, $13
-	add_s	$14, $14, $25
-	FPINVSQRT	$14, $14
+	mul_s	$27, $12, $12
+	add_s	$26, $25, $27
+	FPINVSQRT	$13, $26
 	.loc	4 25 78
-	mul_s	$f22, $15, $14
+	mul_s	$f22, $14, $13
 	.loc	4 25 87
-	mul_s	$f23, $24, $14
+	mul_s	$f24, $15, $13
 	.loc	6 94 22
-	and_m	$f25, $f22, $f9
+	and_m	$f26, $f22, $f7
 	.loc	6 94 43
-	and_m	$f24, $f23, $f9
+	and_m	$f25, $f24, $f7
 	.loc	6 95 18
-	c_ole_s	$f24, $f25
+	c_ole_s	$f25, $f26
 	bc1f	.trax_main.8
 	.loc	4 25 96
-	mul_s	$1, $13, $14
+	mul_s	$4, $12, $13
 .trax_main.5:
 	.loc	6 94 64
-	and_m	$1, $1, $f9
+	and_m	$4, $4, $f7
 	.loc	6 95 30
-	c_ole_s	$1, $f25
+	c_ole_s	$4, $f26
 	bc1f	.trax_main.8
-	lw	$4, 44($sp)
+	lw	$27, 36($sp)
 .trax_main.6:
 	j	.trax_main.9
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.8:
-	mul_s	$3, $13, $14
-	and_m	$3, $3, $f9
-	c_ole_s	$3, $f24
-	lw	$9, 48($sp)
-	lw	$f10, 72($sp)
-	move	$4, $f10
-	movt	$4, $9, $fcc0
+	mul_s	$7, $12, $13
+	and_m	$7, $7, $f7
+	c_ole_s	$7, $f25
+	lw	$14, 40($sp)
+	lw	$f9, 68($sp)
+	move	$27, $f9
+	movt	$27, $14, $fcc0
 .trax_main.9:
 	.loc	6 96 20
-	bne	$4, $f10, .trax_main.11.d
-	addiu	$15, $4, 1
+	bne	$27, $f9, .trax_main.11.d
+	addiu	$14, $27, 1
 .trax_main.10:
-	lw	$15, 44($sp)
+	lw	$14, 36($sp)
 	j	.trax_main.12
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.11:
-	addiu	$15, $4, 1
+	addiu	$14, $27, 1
 .trax_main.11.d:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.12:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 	.loc	6 97 20
-	beq	$15, $f10, .trax_main.15
-	lw	$22, 44($sp)
+	beq	$14, $f9, .trax_main.15
+	lw	$6, 36($sp)
 .trax_main.14:
-	addiu	$22, $15, 1
+	addiu	$6, $14, 1
 .trax_main.15:
 	.loc	6 89 64
-	beqz	$4, .trax_main.20
+	beqz	$27, .trax_main.20
 	move	$25, $f22
 .trax_main.17:
-	lw	$26, 48($sp)
+	lw	$7, 40($sp)
 	.loc	6 89 80
-	beq	$4, $26, .trax_main.20
-	move	$25, $f23
+	beq	$27, $7, .trax_main.20
+	move	$25, $f24
 .trax_main.19:
-	mul_s	$25, $13, $14
+	mul_s	$25, $12, $13
 .trax_main.20:
 	c_olt_s	$25, $zero
-	move	$26, $15
-	movt	$26, $22, $fcc0
+	move	$1, $14
+	movt	$1, $6, $fcc0
 	.loc	6 89 64
-	beqz	$26, .trax_main.25
-	move	$2, $f22
+	beqz	$1, .trax_main.25
+	move	$3, $f22
 .trax_main.22:
-	lw	$f0, 48($sp)
+	lw	$f8, 40($sp)
 	.loc	6 89 80
-	beq	$26, $f0, .trax_main.25
-	move	$2, $f23
+	beq	$1, $f8, .trax_main.25
+	move	$3, $f24
 .trax_main.24:
-	mul_s	$2, $13, $14
+	mul_s	$3, $12, $13
 .trax_main.25:
 	c_olt_s	$25, $zero
-	movt	$22, $15, $fcc0
+	movt	$6, $14, $fcc0
 	.loc	6 89 64
-	beqz	$22, .trax_main.30
-	move	$7, $f22
+	beqz	$6, .trax_main.30
+	move	$f2, $f22
 .trax_main.27:
-	lw	$f10, 48($sp)
+	lw	$f17, 40($sp)
 	.loc	6 89 80
-	beq	$22, $f10, .trax_main.30
-	move	$7, $f23
+	beq	$6, $f17, .trax_main.30
+	move	$f2, $f24
 .trax_main.29:
-	mul_s	$7, $13, $14
+	mul_s	$f2, $12, $13
 .trax_main.30:
 	.loc	6 89 64
-	beqz	$26, .trax_main.33
-	lw	$f5, 104($sp)
+	beqz	$1, .trax_main.33
+	lw	$f8, 100($sp)
 .trax_main.32:
-	xori	$9, $26, 1
-	move	$f5, $12
-	movz	$f5, $11, $9
+	xori	$8, $1, 1
+	move	$f8, $11
+	movz	$f8, $10, $8
 .trax_main.33:
-	beqz	$22, .trax_main.36
-	lw	$1, 104($sp)
+	beqz	$6, .trax_main.36
+	lw	$f13, 100($sp)
 .trax_main.35:
-	xori	$9, $22, 1
-	move	$1, $12
-	movz	$1, $11, $9
+	xori	$8, $6, 1
+	move	$f13, $11
+	movz	$f13, $10, $8
 .trax_main.36:
-	beqz	$4, .trax_main.39
-	lw	$3, 104($sp)
+	beqz	$27, .trax_main.39
+	lw	$2, 100($sp)
 .trax_main.38:
-	xori	$9, $4, 1
-	move	$3, $12
-	movz	$3, $11, $9
+	xori	$8, $27, 1
+	move	$2, $11
+	movz	$2, $10, $8
 .trax_main.39:
 	.loc	3 31 92
-	sub_s	$10, $f22, $f22
+	sub_s	$9, $f22, $f22
 	.loc	3 31 114
-	sub_s	$9, $f23, $f23
-	lw	$15, 120($sp)
+	sub_s	$8, $f24, $f24
+	lw	$4, 116($sp)
 	.loc	3 31 92
-	add_s	$10, $15, $10
-	mul_s	$f27, $13, $14
+	add_s	$9, $4, $9
+	mul_s	$f27, $12, $13
 	.loc	3 31 114
-	add_s	$9, $10, $9
+	add_s	$8, $9, $8
 	.loc	3 31 136
-	sub_s	$10, $f27, $f27
-	add_s	$9, $9, $10
+	sub_s	$9, $f27, $f27
+	add_s	$8, $8, $9
 	.loc	3 32 17
-	c_eq_s	$9, $zero
+	c_eq_s	$8, $zero
 	bc1t	.trax_main.41
-	lw	$9, 44($sp)
+	lw	$8, 36($sp)
 .trax_main.40:
-	lw	$10, 44($sp)
+	lw	$9, 36($sp)
 	j	.trax_main.42
-	lw	$13, 116($sp)
+	lw	$15, 112($sp)
 .trax_main.41:
 	.loc	3 32 48
-	add_s	$9, $f25, $f24
-	and_m	$10, $f27, $f9
+	add_s	$8, $f26, $f25
+	and_m	$9, $f27, $f7
 	.loc	3 32 65
-	add_s	$9, $9, $10
-	c_olt_s	$zero, $9
-	lw	$9, 48($sp)
-	movf	$9, $zero, $fcc0
-	lw	$10, 44($sp)
-	lw	$13, 116($sp)
+	add_s	$8, $8, $9
+	c_olt_s	$zero, $8
+	lw	$14, 40($sp)
+	move	$8, $14
+	movf	$8, $zero, $fcc0
+	lw	$9, 36($sp)
+	lw	$15, 112($sp)
 .trax_main.42:
-	move	$14, $13
-	movz	$14, $10, $9
-	sw	$10, 44($sp)
+	move	$12, $15
+	movz	$12, $9, $8
+	sw	$9, 36($sp)
 	.loc	8 32 34
-	bnez	$14, .trax_main.44
-	sw	$13, 116($sp)
+	bnez	$12, .trax_main.44
+	sw	$15, 112($sp)
 .trax_main.43:
-	lw	$6, 108($sp)
-	move	$f31, $8
-	lw	$at, 112($sp)
+	lw	$7, 104($sp)
+	lw	$f20, 108($sp)
 	j	.trax_main.108
-	sw	$at, 4($sp)
+	move	$f31, $f18
 .trax_main.44:
-	FPINV	$f15, $f22
-	FPINV	$13, $f23
-	FPINV	$14, $f27
-	c_olt_s	$f15, $zero
-	lw	$9, 44($sp)
-	lw	$16, 24($sp)
-	move	$f16, $9
-	movt	$f16, $16, $fcc0
-	c_olt_s	$13, $zero
+	FPINV	$f19, $f22
+	FPINV	$12, $f24
+	FPINV	$13, $f27
+	c_olt_s	$f19, $zero
+	lw	$8, 36($sp)
+	lw	$17, 16($sp)
+	move	$14, $8
+	movt	$14, $17, $fcc0
+	c_olt_s	$12, $zero
+	lw	$9, 36($sp)
 	move	$15, $9
-	movt	$15, $16, $fcc0
-	subu	$5, $16, $f16
-	c_olt_s	$14, $zero
+	movt	$15, $17, $fcc0
+	subu	$4, $17, $14
+	c_olt_s	$13, $zero
 	.loc	3 71 75
-	addu	$9, $27, $5
-	lw	$f1, 68($sp)
-	subu	$f0, $f1, $15
-	lw	$10, 44($sp)
-	move	$f1, $10
-	movt	$f1, $16, $fcc0
-	LOAD	$6, $9, 0
+	addu	$26, $24, $4
+	lw	$f4, 64($sp)
+	subu	$5, $f4, $15
+	lw	$7, 36($sp)
+	move	$f0, $7
+	movt	$f0, $17, $fcc0
+	LOAD	$7, $26, 0
 	.loc	3 72 79
-	addu	$9, $27, $f0
-	lw	$21, 64($sp)
-	subu	$24, $21, $f1
+	addu	$f1, $24, $5
+	lw	$22, 60($sp)
+	subu	$26, $22, $f0
 	.loc	3 71 29
-	addu	$f3, $27, $f16
+	addu	$f3, $24, $14
 	.loc	3 72 79
-	LOAD	$f2, $9, 0
+	LOAD	$f1, $f1, 0
 	.loc	3 73 79
-	addu	$f4, $27, $24
+	addu	$f4, $24, $26
 	.loc	3 71 29
-	LOAD	$10, $f3, 0
-	addu	$f3, $27, $15
+	LOAD	$f6, $f3, 0
+	addu	$f3, $24, $15
 	.loc	3 73 79
-	LOAD	$f6, $f4, 0
+	LOAD	$f9, $f4, 0
 	.loc	3 72 34
 	LOAD	$f4, $f3, 1
-	addu	$f3, $27, $f1
+	addu	$f3, $24, $f0
 	.loc	3 73 34
 	LOAD	$f3, $f3, 2
-	lw	$9, 104($sp)
+	lw	$8, 100($sp)
 	.loc	3 71 81
-	sub_s	$9, $6, $9
+	sub_s	$8, $7, $8
 	.loc	3 72 85
-	sub_s	$6, $f2, $11
-	lw	$f2, 104($sp)
+	sub_s	$7, $f1, $10
+	lw	$f12, 100($sp)
 	.loc	3 71 35
-	sub_s	$f8, $10, $f2
+	sub_s	$f6, $f6, $f12
 	.loc	3 73 85
-	sub_s	$10, $f6, $12
+	sub_s	$f9, $f9, $11
 	.loc	3 71 92
-	mul_s	$f10, $9, $f15
+	mul_s	$f14, $8, $f19
 	.loc	3 72 39
-	sub_s	$f2, $f4, $11
+	sub_s	$f1, $f4, $10
 	.loc	3 72 96
-	mul_s	$f6, $6, $13
+	mul_s	$f12, $7, $12
 	.loc	3 73 39
-	sub_s	$6, $f3, $12
+	sub_s	$7, $f3, $11
 	.loc	3 71 46
-	mul_s	$f3, $f8, $f15
+	mul_s	$f3, $f6, $f19
 	.loc	3 73 96
-	mul_s	$f4, $10, $14
-	mul_s	$10, $f10, $f7
+	mul_s	$f4, $f9, $13
+	mul_s	$f6, $f14, $f5
 	.loc	3 72 50
-	mul_s	$f2, $f2, $13
-	mul_s	$f6, $f6, $f7
+	mul_s	$f1, $f1, $12
+	mul_s	$f9, $f12, $f5
 	.loc	3 73 50
-	mul_s	$6, $6, $14
-	FPMAX	$f8, $f3, $zero
-	mul_s	$f3, $f4, $f7
-	FPMIN	$f4, $10, $8
+	mul_s	$7, $7, $13
+	FPMAX	$f12, $f3, $zero
+	mul_s	$f3, $f4, $f5
+	FPMIN	$f4, $f6, $f18
 	.loc	3 75 36
-	FPMAX	$f2, $f2, $f8
+	FPMAX	$f1, $f1, $f12
 	.loc	3 76 36
-	FPMIN	$f4, $f6, $f4
+	FPMIN	$f4, $f9, $f4
 	.loc	3 75 36
-	FPMAX	$9, $6, $f2
+	FPMAX	$7, $7, $f1
 	.loc	3 76 36
-	FPMIN	$6, $f3, $f4
+	FPMIN	$f1, $f3, $f4
 	.loc	3 87 12
-	c_ole_s	$9, $6
+	c_ole_s	$7, $f1
 	bc1t	.trax_main.46.d
 	.loc	2 10 25
-	c_ole_s	$8, $9
+	c_ole_s	$f18, $7
 .trax_main.45:
-	lw	$6, 108($sp)
-	move	$f31, $8
-	lw	$at, 112($sp)
+	lw	$7, 104($sp)
+	lw	$f20, 108($sp)
 	.loc	3 87 12
 	j	.trax_main.108
-	sw	$at, 4($sp)
+	move	$f31, $f18
 .trax_main.46:
 	.loc	2 10 25
-	c_ole_s	$8, $9
+	c_ole_s	$f18, $7
 .trax_main.46.d:
 	bc1f	.trax_main.48
-	lw	$6, 108($sp)
+	lw	$7, 104($sp)
 .trax_main.47:
-	move	$f31, $8
-	lw	$at, 112($sp)
+	lw	$f20, 108($sp)
 	j	.trax_main.108
-	sw	$at, 4($sp)
+	move	$f31, $f18
 .trax_main.48:
 	.loc	9 48 16
-	div_s	$f2, $2, $25
-	div_s	$f4, $7, $25
+	div_s	$f1, $3, $25
+	div_s	$f3, $f2, $25
 	FPINV	$23, $25
 	.loc	8 27 41
-	addiu	$f29, $sp, 176
-	addiu	$f30, $sp, 432
-	lw	$25, 44($sp)
-	lw	$6, 44($sp)
-	move	$f31, $8
-	lw	$at, 112($sp)
-	sw	$at, 4($sp)
+	addiu	$fp, $sp, 172
+	addiu	$f29, $sp, 428
+	lw	$3, 36($sp)
+	lw	$f6, 36($sp)
+	lw	$f20, 108($sp)
+	move	$f31, $f18
 .trax_main.49:
-	sll	$2, $6, 3
+	sll	$7, $3, 3
 	.loc	8 35 30
-	addu	$2, $27, $2
+	addu	$7, $24, $7
 	.loc	8 36 27
-	LOAD	$f14, $2, 6
+	LOAD	$3, $7, 6
 	.loc	8 38 21
-	bgez	$f14, .trax_main.57
+	bgez	$3, .trax_main.57
 	.loc	8 37 27
-	LOAD	$f8, $2, 7
+	LOAD	$f17, $7, 7
 .trax_main.50:
-	sll	$f10, $f8, 3
+	sll	$f9, $f17, 3
 	.loc	8 39 52
-	addu	$f3, $27, $f10
+	addu	$f12, $24, $f9
 	.loc	3 71 75
-	addu	$f6, $f3, $5
-	LOAD	$2, $f6, 0
+	addu	$f9, $f12, $4
+	LOAD	$25, $f9, 0
 	.loc	3 72 79
-	addu	$f10, $f3, $f0
+	addu	$f2, $f12, $5
 	.loc	3 71 29
-	addu	$6, $f3, $f16
+	addu	$3, $f12, $14
 	.loc	3 72 79
-	LOAD	$f14, $f10, 0
+	LOAD	$f14, $f2, 0
 	.loc	3 73 79
-	addu	$18, $f3, $24
+	addu	$18, $f12, $26
 	.loc	3 71 29
-	LOAD	$f12, $6, 0
-	addu	$17, $f3, $15
+	LOAD	$f4, $3, 0
+	addu	$17, $f12, $15
 	.loc	3 73 79
 	LOAD	$16, $18, 0
 	.loc	3 71 75
-	LOAD	$f19, $f6, 8
+	LOAD	$19, $f9, 8
 	.loc	3 72 34
-	LOAD	$f6, $17, 1
-	addu	$10, $f3, $f1
+	LOAD	$f9, $17, 1
+	addu	$20, $f12, $f0
 	.loc	3 72 79
-	LOAD	$f17, $f10, 8
+	LOAD	$f16, $f2, 8
 	.loc	3 73 34
-	LOAD	$f10, $10, 2
+	LOAD	$f12, $20, 2
 	.loc	3 71 29
-	LOAD	$7, $6, 8
+	LOAD	$7, $3, 8
 	.loc	3 73 79
-	LOAD	$f3, $18, 8
-	lw	$9, 104($sp)
+	LOAD	$f2, $18, 8
+	lw	$8, 100($sp)
 	.loc	3 71 81
-	sub_s	$18, $2, $9
+	sub_s	$21, $25, $8
 	.loc	3 72 34
-	LOAD	$6, $17, 9
+	LOAD	$3, $17, 9
 	.loc	3 72 85
-	sub_s	$f14, $f14, $11
+	sub_s	$f14, $f14, $10
 	.loc	3 73 34
-	LOAD	$2, $10, 10
+	LOAD	$25, $20, 10
 	.loc	3 71 35
-	sub_s	$f12, $f12, $9
+	sub_s	$17, $f4, $8
 	.loc	3 73 85
-	sub_s	$10, $16, $12
+	sub_s	$18, $16, $11
 	.loc	3 71 92
-	mul_s	$18, $18, $f15
-	sub_s	$f26, $f19, $9
+	mul_s	$21, $21, $f19
+	sub_s	$f28, $19, $8
 	.loc	3 72 39
-	sub_s	$19, $f6, $11
+	sub_s	$f4, $f9, $10
 	.loc	3 72 96
-	mul_s	$20, $f14, $13
-	sub_s	$f14, $f17, $11
+	mul_s	$20, $f14, $12
+	sub_s	$f14, $f16, $10
 	.loc	3 73 39
-	sub_s	$f19, $f10, $12
+	sub_s	$19, $f12, $11
 	.loc	3 71 46
-	mul_s	$16, $f12, $f15
+	mul_s	$16, $17, $f19
 	.loc	3 73 96
-	mul_s	$17, $10, $14
-	mul_s	$18, $18, $f7
-	sub_s	$f6, $7, $9
-	sub_s	$f12, $f3, $12
-	mul_s	$f17, $f26, $f15
+	mul_s	$17, $18, $13
+	mul_s	$18, $21, $f5
+	sub_s	$f9, $7, $8
+	sub_s	$f2, $f2, $11
+	mul_s	$f16, $f28, $f19
 	.loc	3 72 50
-	mul_s	$7, $19, $13
-	mul_s	$f10, $20, $f7
-	sub_s	$f3, $6, $11
-	mul_s	$f14, $f14, $13
+	mul_s	$7, $f4, $12
+	mul_s	$f12, $20, $f5
+	sub_s	$f4, $3, $10
+	mul_s	$f14, $f14, $12
 	.loc	3 73 50
-	mul_s	$6, $f19, $14
-	FPMAX	$10, $16, $zero
-	mul_s	$f19, $17, $f7
+	mul_s	$3, $19, $13
+	FPMAX	$f21, $16, $zero
+	mul_s	$16, $17, $f5
 	.loc	3 76 36
-	FPMIN	$17, $18, $f31
-	sub_s	$16, $2, $12
-	mul_s	$f6, $f6, $f15
-	mul_s	$f12, $f12, $14
-	mul_s	$f17, $f17, $f7
+	FPMIN	$18, $18, $f31
+	sub_s	$17, $25, $11
+	mul_s	$f9, $f9, $f19
+	mul_s	$f2, $f2, $13
+	mul_s	$f16, $f16, $f5
 	.loc	3 75 36
-	FPMAX	$9, $7, $10
+	FPMAX	$8, $7, $f21
 	.loc	3 76 36
-	FPMIN	$10, $f10, $17
-	mul_s	$f10, $f3, $13
-	mul_s	$7, $f14, $f7
+	FPMIN	$9, $f12, $18
+	mul_s	$f12, $f4, $12
+	mul_s	$7, $f14, $f5
 	.loc	3 75 36
-	FPMAX	$2, $6, $9
+	FPMAX	$25, $3, $8
 	.loc	3 76 36
-	FPMIN	$9, $f19, $10
-	mul_s	$f14, $16, $14
-	FPMAX	$f19, $f6, $zero
-	mul_s	$6, $f12, $f7
-	FPMIN	$f3, $f17, $f31
-	c_ole_s	$2, $9
-	FPMAX	$f17, $f10, $f19
-	FPMIN	$f3, $7, $f3
-	movf	$2, $8, $fcc0
-	FPMAX	$7, $f14, $f17
-	FPMIN	$f3, $6, $f3
-	c_ole_s	$7, $f3
-	movf	$7, $8, $fcc0
+	FPMIN	$8, $16, $9
+	mul_s	$f14, $17, $13
+	FPMAX	$9, $f9, $zero
+	mul_s	$f2, $f2, $f5
+	FPMIN	$f4, $f16, $f31
+	c_ole_s	$25, $8
+	FPMAX	$8, $f12, $9
+	FPMIN	$f4, $7, $f4
+	movf	$25, $f18, $fcc0
+	FPMAX	$7, $f14, $8
+	FPMIN	$f4, $f2, $f4
+	c_ole_s	$7, $f4
+	movf	$7, $f18, $fcc0
 	.loc	2 10 25
-	c_olt_s	$2, $8
+	c_olt_s	$25, $f18
 	bc1f	.trax_main.54
-	addiu	$6, $f8, 1
+	addiu	$3, $f17, 1
 .trax_main.51:
-	c_olt_s	$7, $8
+	c_olt_s	$7, $f18
 	bc1t	.trax_main.53.d
-	c_ole_s	$2, $7
+	c_ole_s	$25, $7
 .trax_main.52:
 	j	.trax_main.49
-	move	$6, $f8
+	move	$3, $f17
 .trax_main.53:
-	c_ole_s	$2, $7
+	c_ole_s	$25, $7
 .trax_main.53.d:
-	sll	$f3, $25, 2
-	move	$f6, $f8
-	movt	$f6, $6, $fcc0
+	sll	$f2, $f6, 2
+	move	$f4, $f17
+	movt	$f4, $3, $fcc0
 	.loc	8 44 28
-	addu	$f10, $f29, $f3
-	sw	$f6, 0($f10)
-	movt	$2, $7, $fcc0
+	addu	$f9, $fp, $f2
+	sw	$f4, 0($f9)
+	movt	$25, $7, $fcc0
 	.loc	8 45 25
-	addu	$f6, $f30, $f3
-	sw	$2, 0($f6)
-	movt	$6, $f8, $fcc0
+	addu	$f9, $f29, $f2
+	sw	$25, 0($f9)
+	movt	$3, $f17, $fcc0
 	.loc	8 47 24
 	j	.trax_main.49
-	addiu	$25, $25, 1
+	addiu	$f6, $f6, 1
 .trax_main.54:
 	.loc	2 10 25
-	c_olt_s	$7, $8
+	c_olt_s	$7, $f18
 	bc1t	.trax_main.49
 	nop
 	j	.trax_main.103
 	nop
 .trax_main.57:
+	lw	$20, 56($sp)
+	mul	$8, $3, $20
+	addu	$8, $f17, $8
 	.loc	6 262 25
-	blez	$f14, .trax_main.103
-	nop
-.trax_main.58:
-	lw	$19, 44($sp)
+	blez	$3, .trax_main.103
+	addiu	$21, $8, -11
 .trax_main.60:
 	.loc	6 184 50
-	addu	$2, $f8, $4
+	addu	$25, $f17, $27
 	.loc	6 186 63
-	LOAD	$f17, $2, 3
+	LOAD	$f14, $25, 3
 	.loc	6 187 63
-	LOAD	$f19, $2, 6
+	LOAD	$3, $25, 6
 	.loc	6 184 18
-	addu	$6, $f8, $26
+	addu	$7, $f17, $1
 	.loc	6 184 34
-	addu	$f10, $f8, $22
+	addu	$f2, $f17, $6
 	.loc	6 186 23
-	LOAD	$f12, $6, 3
+	LOAD	$f12, $7, 3
 	.loc	6 186 43
-	LOAD	$f3, $f10, 3
+	LOAD	$f9, $f2, 3
 	.loc	6 187 23
-	LOAD	$9, $6, 6
+	LOAD	$8, $7, 6
 	.loc	6 187 43
-	LOAD	$f6, $f10, 6
+	LOAD	$f16, $f2, 6
 	.loc	6 197 58
-	sub_s	$21, $f19, $3
+	sub_s	$22, $3, $2
 	.loc	6 196 58
-	sub_s	$fp, $f17, $3
+	sub_s	$f21, $f14, $2
 	.loc	6 197 22
-	sub_s	$10, $9, $f5
+	sub_s	$3, $8, $f8
 	.loc	6 200 29
-	mul_s	$7, $f2, $21
+	mul_s	$f4, $f1, $22
 	.loc	6 196 40
-	sub_s	$f3, $f3, $1
+	sub_s	$f9, $f9, $f13
 	.loc	6 199 51
-	mul_s	$f17, $f4, $fp
+	mul_s	$f14, $f3, $f21
 	.loc	6 197 40
-	sub_s	$f19, $f6, $1
+	sub_s	$f16, $f16, $f13
 	.loc	6 200 51
-	mul_s	$17, $f4, $21
+	mul_s	$f23, $f3, $22
 	.loc	6 196 22
-	sub_s	$f12, $f12, $f5
+	sub_s	$18, $f12, $f8
 	.loc	6 199 29
-	mul_s	$9, $f2, $fp
+	mul_s	$8, $f1, $f21
 	.loc	6 200 29
-	sub_s	$f6, $10, $7
+	sub_s	$f12, $3, $f4
 	.loc	6 199 51
-	sub_s	$7, $f3, $f17
+	sub_s	$3, $f9, $f14
 	.loc	6 200 51
-	sub_s	$f28, $f19, $17
+	sub_s	$f30, $f16, $f23
 	.loc	6 199 29
-	sub_s	$f3, $f12, $9
+	sub_s	$f4, $18, $8
 	.loc	6 185 23
-	LOAD	$f17, $6, 0
+	LOAD	$f9, $7, 0
 	.loc	6 185 63
-	LOAD	$6, $2, 0
+	LOAD	$7, $25, 0
 	.loc	6 143 19
-	mul_s	$16, $f6, $7
+	mul_s	$20, $f12, $3
 	.loc	6 143 27
-	mul_s	$f12, $f28, $f3
-	sub_s	$2, $16, $f12
+	mul_s	$f14, $f30, $f4
+	sub_s	$25, $20, $f14
 	.loc	6 144 23
-	c_eq_s	$2, $zero
+	c_eq_s	$25, $zero
 	bc1f	.trax_main.63
 	.loc	6 185 43
-	LOAD	$f10, $f10, 0
+	LOAD	$f2, $f2, 0
 .trax_main.62:
-	mul_s	$10, $f18, $f6
-	mul_s	$f19, $f18, $7
-	mul_s	$17, $f18, $f28
-	mul_s	$18, $f18, $f3
+	mul_s	$25, $f15, $f12
+	mul_s	$f16, $f15, $3
+	mul_s	$16, $f15, $f30
+	mul_s	$17, $f15, $f4
 	.loc	6 134 27
-	sub_s	$9, $10, $f6
+	sub_s	$8, $25, $f12
 	.loc	6 134 47
-	sub_s	$f26, $f19, $7
+	sub_s	$9, $f16, $3
 	.loc	6 134 27
-	sub_s	$20, $17, $f28
+	sub_s	$f23, $16, $f30
 	.loc	6 134 47
-	sub_s	$f21, $18, $f3
+	sub_s	$19, $17, $f4
 	.loc	6 134 27
-	sub_s	$2, $10, $9
+	sub_s	$25, $25, $8
 	.loc	6 134 47
-	sub_s	$f26, $f19, $f26
+	sub_s	$f28, $f16, $9
 	.loc	6 134 27
-	sub_s	$17, $17, $20
+	sub_s	$16, $16, $f23
 	.loc	6 134 47
-	sub_s	$f21, $18, $f21
+	sub_s	$19, $17, $19
 	.loc	6 135 20
-	sub_s	$f19, $f6, $2
+	sub_s	$f16, $f12, $25
 	.loc	6 136 34
-	mul_s	$10, $2, $f26
+	mul_s	$8, $25, $f28
 	.loc	6 135 20
-	sub_s	$18, $f28, $17
+	sub_s	$f23, $f30, $16
 	.loc	6 136 34
-	mul_s	$9, $17, $f21
+	mul_s	$9, $16, $19
 	.loc	6 135 33
-	sub_s	$20, $7, $f26
+	sub_s	$17, $3, $f28
 	.loc	6 136 34
-	sub_s	$10, $16, $10
+	sub_s	$18, $20, $8
 	.loc	6 136 45
-	mul_s	$16, $f19, $f26
+	mul_s	$8, $f16, $f28
 	.loc	6 135 33
-	sub_s	$f26, $f3, $f21
+	sub_s	$f28, $f4, $19
 	.loc	6 136 34
-	sub_s	$9, $f12, $9
+	sub_s	$9, $f14, $9
 	.loc	6 136 45
-	mul_s	$f12, $18, $f21
-	sub_s	$10, $10, $16
+	mul_s	$19, $f23, $19
+	sub_s	$f14, $18, $8
 	.loc	6 136 56
-	mul_s	$2, $2, $20
+	mul_s	$25, $25, $17
 	.loc	6 136 45
-	sub_s	$9, $9, $f12
+	sub_s	$9, $9, $19
 	.loc	6 136 56
-	mul_s	$f21, $17, $f26
+	mul_s	$8, $16, $f28
 	.loc	6 136 17
-	mul_s	$f12, $f19, $20
+	mul_s	$f16, $f16, $17
 	.loc	6 136 56
-	sub_s	$10, $10, $2
+	sub_s	$25, $f14, $25
 	.loc	6 136 17
-	mul_s	$2, $18, $f26
+	mul_s	$f14, $f23, $f28
 	.loc	6 136 56
-	sub_s	$9, $9, $f21
-	sub_s	$10, $f12, $10
-	sub_s	$9, $2, $9
+	sub_s	$8, $9, $8
+	sub_s	$9, $f16, $25
+	sub_s	$8, $f14, $8
 	.loc	6 145 60
-	sub_s	$2, $10, $9
+	sub_s	$25, $9, $8
 .trax_main.63:
 	.loc	6 195 58
-	sub_s	$6, $6, $3
+	sub_s	$7, $7, $2
 	.loc	6 195 22
-	sub_s	$9, $f17, $f5
+	sub_s	$8, $f9, $f8
 	.loc	6 198 29
-	mul_s	$10, $f2, $6
+	mul_s	$9, $f1, $7
 	.loc	6 195 40
-	sub_s	$f10, $f10, $1
+	sub_s	$f2, $f2, $f13
 	.loc	6 198 51
-	mul_s	$f12, $f4, $6
+	mul_s	$f9, $f3, $7
 	.loc	6 198 29
-	sub_s	$f21, $9, $10
+	sub_s	$f23, $8, $9
 	.loc	6 198 51
-	sub_s	$16, $f10, $f12
+	sub_s	$16, $f2, $f9
 	.loc	6 143 19
-	mul_s	$f12, $f21, $f28
+	mul_s	$f14, $f23, $f30
 	.loc	6 143 27
-	mul_s	$f10, $16, $f6
-	sub_s	$f17, $f12, $f10
+	mul_s	$f9, $16, $f12
+	sub_s	$f2, $f14, $f9
 	.loc	6 144 23
-	c_eq_s	$f17, $zero
+	c_eq_s	$f2, $zero
 	bc1f	.trax_main.66
 	nop
 .trax_main.65:
-	mul_s	$10, $f18, $f21
-	mul_s	$f19, $f18, $f28
-	mul_s	$17, $f18, $16
-	mul_s	$18, $f18, $f6
+	mul_s	$f2, $f15, $f23
+	mul_s	$f16, $f15, $f30
+	mul_s	$17, $f15, $16
+	mul_s	$18, $f15, $f12
 	.loc	6 134 27
-	sub_s	$9, $10, $f21
-	sub_s	$f26, $f19, $f28
+	sub_s	$8, $f2, $f23
+	sub_s	$9, $f16, $f30
 	sub_s	$20, $17, $16
-	sub_s	$f20, $18, $f6
-	sub_s	$f17, $10, $9
-	sub_s	$f26, $f19, $f26
+	sub_s	$19, $18, $f12
+	sub_s	$f2, $f2, $8
+	sub_s	$f28, $f16, $9
 	sub_s	$17, $17, $20
-	sub_s	$20, $18, $f20
+	sub_s	$19, $18, $19
 	.loc	6 135 20
-	sub_s	$f19, $f21, $f17
+	sub_s	$f16, $f23, $f2
 	.loc	6 136 34
-	mul_s	$9, $f17, $f26
+	mul_s	$9, $f2, $f28
 	.loc	6 135 20
-	sub_s	$18, $16, $17
+	sub_s	$20, $16, $17
 	.loc	6 136 34
-	mul_s	$10, $17, $20
-	sub_s	$f28, $f28, $f26
-	sub_s	$9, $f12, $9
+	mul_s	$8, $17, $19
+	sub_s	$18, $f30, $f28
+	sub_s	$9, $f14, $9
 	.loc	6 136 45
-	mul_s	$f12, $f19, $f26
-	sub_s	$f6, $f6, $20
+	mul_s	$f14, $f16, $f28
+	sub_s	$f12, $f12, $19
 	.loc	6 136 34
-	sub_s	$10, $f10, $10
+	sub_s	$8, $f9, $8
 	.loc	6 136 45
-	mul_s	$f20, $18, $20
-	sub_s	$9, $9, $f12
+	mul_s	$f9, $20, $19
+	sub_s	$9, $9, $f14
 	.loc	6 136 56
-	mul_s	$f10, $f17, $f28
+	mul_s	$f2, $f2, $18
 	.loc	6 136 45
-	sub_s	$10, $10, $f20
+	sub_s	$8, $8, $f9
 	.loc	6 136 56
-	mul_s	$f17, $17, $f6
+	mul_s	$f14, $17, $f12
 	.loc	6 136 17
-	mul_s	$f12, $f19, $f28
+	mul_s	$f9, $f16, $18
 	.loc	6 136 56
-	sub_s	$9, $9, $f10
+	sub_s	$f2, $9, $f2
 	.loc	6 136 17
-	mul_s	$f6, $18, $f6
+	mul_s	$9, $20, $f12
 	.loc	6 136 56
-	sub_s	$10, $10, $f17
-	sub_s	$9, $f12, $9
-	sub_s	$10, $f6, $10
+	sub_s	$8, $8, $f14
+	sub_s	$f2, $f9, $f2
+	sub_s	$8, $9, $8
 	.loc	6 145 60
-	sub_s	$f17, $9, $10
+	sub_s	$f2, $f2, $8
 .trax_main.66:
 	.loc	6 143 19
-	mul_s	$f12, $f3, $16
+	mul_s	$f14, $f4, $16
 	.loc	6 143 27
-	mul_s	$f10, $7, $f21
-	sub_s	$f6, $f12, $f10
+	mul_s	$f9, $3, $f23
+	sub_s	$f12, $f14, $f9
 	.loc	6 144 23
-	c_eq_s	$f6, $zero
+	c_eq_s	$f12, $zero
 	bc1f	.trax_main.69.d
 	.loc	6 204 14
-	c_olt_s	$2, $zero
+	c_olt_s	$25, $zero
 .trax_main.68:
-	mul_s	$10, $f18, $f3
-	mul_s	$f19, $f18, $16
-	mul_s	$17, $f18, $7
-	mul_s	$18, $f18, $f21
-	sub_s	$9, $10, $f3
-	sub_s	$f26, $f19, $16
-	sub_s	$20, $17, $7
-	sub_s	$f20, $18, $f21
-	sub_s	$f6, $10, $9
-	sub_s	$f26, $f19, $f26
+	mul_s	$f12, $f15, $f4
+	mul_s	$f16, $f15, $16
+	mul_s	$17, $f15, $3
+	mul_s	$18, $f15, $f23
+	sub_s	$8, $f12, $f4
+	sub_s	$9, $f16, $16
+	sub_s	$20, $17, $3
+	sub_s	$19, $18, $f23
+	sub_s	$f12, $f12, $8
+	sub_s	$f28, $f16, $9
 	sub_s	$17, $17, $20
-	sub_s	$18, $18, $f20
-	sub_s	$f3, $f3, $f6
+	sub_s	$18, $18, $19
+	sub_s	$f4, $f4, $f12
 	.loc	6 136 34
-	mul_s	$9, $f6, $f26
-	sub_s	$f19, $7, $17
-	mul_s	$10, $17, $18
-	sub_s	$7, $16, $f26
-	sub_s	$9, $f12, $9
+	mul_s	$8, $f12, $f28
+	sub_s	$3, $3, $17
+	mul_s	$9, $17, $18
+	sub_s	$f16, $16, $f28
+	sub_s	$8, $f14, $8
 	.loc	6 136 45
-	mul_s	$16, $f3, $f26
-	sub_s	$f12, $f21, $18
+	mul_s	$16, $f4, $f28
+	sub_s	$f14, $f23, $18
 	.loc	6 136 34
-	sub_s	$10, $f10, $10
+	sub_s	$9, $f9, $9
 	.loc	6 136 45
-	mul_s	$f10, $f19, $18
-	sub_s	$9, $9, $16
+	mul_s	$f23, $3, $18
+	sub_s	$8, $8, $16
 	.loc	6 136 56
-	mul_s	$f6, $f6, $7
+	mul_s	$f9, $f12, $f16
 	.loc	6 136 45
-	sub_s	$10, $10, $f10
+	sub_s	$9, $9, $f23
 	.loc	6 136 56
-	mul_s	$f10, $17, $f12
+	mul_s	$f12, $17, $f14
 	.loc	6 136 17
-	mul_s	$7, $f3, $7
+	mul_s	$f4, $f4, $f16
 	.loc	6 136 56
-	sub_s	$9, $9, $f6
+	sub_s	$f9, $8, $f9
 	.loc	6 136 17
-	mul_s	$f3, $f19, $f12
+	mul_s	$8, $3, $f14
 	.loc	6 136 56
-	sub_s	$10, $10, $f10
-	sub_s	$9, $7, $9
-	sub_s	$10, $f3, $10
+	sub_s	$9, $9, $f12
+	sub_s	$3, $f4, $f9
+	sub_s	$8, $8, $9
 	.loc	6 145 60
-	sub_s	$f6, $9, $10
+	sub_s	$f12, $3, $8
 .trax_main.69:
 	.loc	6 204 14
-	c_olt_s	$2, $zero
+	c_olt_s	$25, $zero
 .trax_main.69.d:
 	bc1t	.trax_main.76.d
 	.loc	6 204 52
-	c_olt_s	$zero, $2
+	c_olt_s	$zero, $25
 .trax_main.71:
 	.loc	6 204 26
-	c_olt_s	$f17, $zero
+	c_olt_s	$f2, $zero
 	bc1t	.trax_main.76.d
 	.loc	6 204 52
-	c_olt_s	$zero, $2
+	c_olt_s	$zero, $25
 .trax_main.73:
 	.loc	6 204 38
-	c_olt_s	$f6, $zero
+	c_olt_s	$f12, $zero
 	bc1f	.trax_main.83.d
 	.loc	6 206 21
-	add_s	$9, $2, $f17
+	add_s	$9, $25, $f2
 .trax_main.76:
 	.loc	6 204 52
-	c_olt_s	$zero, $2
+	c_olt_s	$zero, $25
 .trax_main.76.d:
 	bc1f	.trax_main.78
-	lw	$9, 44($sp)
+	lw	$8, 36($sp)
 .trax_main.77:
-	move	$10, $8
-	lw	$2, 44($sp)
+	lw	$9, 36($sp)
+	lw	$25, 36($sp)
 	j	.trax_main.96
-	lw	$6, 44($sp)
+	move	$7, $f18
 .trax_main.78:
 	.loc	6 204 64
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $f2
 	bc1f	.trax_main.80
-	lw	$9, 44($sp)
+	lw	$8, 36($sp)
 .trax_main.79:
-	move	$10, $8
-	lw	$2, 44($sp)
+	lw	$9, 36($sp)
+	lw	$25, 36($sp)
 	j	.trax_main.96
-	lw	$6, 44($sp)
+	move	$7, $f18
 .trax_main.80:
 	.loc	6 204 76
-	c_olt_s	$zero, $f6
+	c_olt_s	$zero, $f12
 	bc1f	.trax_main.83
-	lw	$9, 44($sp)
+	lw	$8, 36($sp)
 .trax_main.81:
-	move	$10, $8
-	lw	$2, 44($sp)
+	lw	$9, 36($sp)
+	lw	$25, 36($sp)
 	j	.trax_main.96
-	lw	$6, 44($sp)
+	move	$7, $f18
 .trax_main.83:
 	.loc	6 206 21
-	add_s	$9, $2, $f17
+	add_s	$9, $25, $f2
 .trax_main.83.d:
 	.loc	6 206 25
-	add_s	$7, $9, $f6
+	add_s	$3, $9, $f12
 	.loc	6 207 17
-	and_m	$9, $7, $f9
+	and_m	$f4, $3, $f7
 	.loc	6 207 24
-	c_olt_s	$zero, $9
+	c_olt_s	$zero, $f4
 	bc1t	.trax_main.85.d
-	mul_s	$9, $23, $6
+	mul_s	$f4, $23, $7
 .trax_main.84:
-	lw	$9, 44($sp)
-	move	$10, $8
-	lw	$2, 44($sp)
+	lw	$8, 36($sp)
+	lw	$9, 36($sp)
+	lw	$25, 36($sp)
 	j	.trax_main.96
-	lw	$6, 44($sp)
+	move	$7, $f18
 .trax_main.85:
-	mul_s	$9, $23, $6
+	mul_s	$f4, $23, $7
 .trax_main.85.d:
-	mul_s	$10, $23, $fp
-	mul_s	$9, $2, $9
-	mul_s	$10, $f17, $10
-	mul_s	$f3, $23, $21
-	add_s	$9, $9, $10
-	mul_s	$10, $f6, $f3
+	mul_s	$f9, $23, $f21
+	mul_s	$f4, $25, $f4
+	mul_s	$f9, $f2, $f9
+	mul_s	$f14, $23, $22
+	add_s	$f4, $f4, $f9
+	mul_s	$f9, $f12, $f14
 	.loc	6 211 22
-	c_olt_s	$7, $zero
+	c_olt_s	$3, $zero
 	bc1f	.trax_main.88
-	add_s	$f3, $9, $10
+	add_s	$f4, $f4, $f9
 .trax_main.86:
 	.loc	6 211 30
-	neg_s	$f3, $f3
+	neg_s	$f4, $f4
 .trax_main.88:
 	.loc	6 212 22
-	c_olt_s	$7, $zero
+	c_olt_s	$3, $zero
 	bc1f	.trax_main.91
-	move	$f10, $7
+	move	$f9, $3
 .trax_main.90:
 	.loc	6 212 30
-	neg_s	$f10, $7
+	neg_s	$f9, $3
 .trax_main.91:
-	mul_s	$f12, $zero, $f10
+	mul_s	$f14, $zero, $f9
 	.loc	6 213 23
-	c_olt_s	$f12, $f3
+	c_olt_s	$f14, $f4
 	bc1t	.trax_main.93.d
 	.loc	6 213 42
-	mul_s	$f10, $f31, $f10
+	mul_s	$f9, $f31, $f9
 .trax_main.92:
-	lw	$9, 44($sp)
-	move	$10, $8
-	lw	$2, 44($sp)
+	lw	$8, 36($sp)
+	lw	$9, 36($sp)
+	lw	$25, 36($sp)
 	.loc	6 213 23
 	j	.trax_main.96
-	lw	$6, 44($sp)
+	move	$7, $f18
 .trax_main.93:
 	.loc	6 213 42
-	mul_s	$f10, $f31, $f10
+	mul_s	$f9, $f31, $f9
 .trax_main.93.d:
-	c_ole_s	$f3, $f10
+	c_ole_s	$f4, $f9
 	bc1t	.trax_main.95.d
-	FPINV	$7, $7
+	FPINV	$3, $3
 .trax_main.94:
-	lw	$9, 44($sp)
-	move	$10, $8
-	lw	$2, 44($sp)
+	lw	$8, 36($sp)
+	lw	$9, 36($sp)
+	lw	$25, 36($sp)
 	j	.trax_main.96
-	lw	$6, 44($sp)
+	move	$7, $f18
 .trax_main.95:
-	FPINV	$7, $7
+	FPINV	$3, $3
 .trax_main.95.d:
-	mul_s	$6, $23, $6
-	mul_s	$f3, $23, $fp
-	mul_s	$6, $2, $6
-	mul_s	$f3, $f17, $f3
-	mul_s	$f10, $23, $21
-	add_s	$6, $6, $f3
-	mul_s	$f3, $f6, $f10
-	add_s	$6, $6, $f3
+	mul_s	$7, $23, $7
+	mul_s	$f4, $23, $f21
+	mul_s	$7, $25, $7
+	mul_s	$f4, $f2, $f4
+	mul_s	$f9, $23, $22
+	add_s	$7, $7, $f4
+	mul_s	$f4, $f12, $f9
+	add_s	$7, $7, $f4
 	.loc	6 216 26
-	mul_s	$10, $6, $7
+	mul_s	$7, $7, $3
 	.loc	6 232 16
-	mul_s	$9, $2, $7
+	mul_s	$8, $25, $3
 	.loc	6 233 16
-	mul_s	$2, $f17, $7
+	mul_s	$9, $f2, $3
 	.loc	6 234 16
-	mul_s	$6, $f6, $7
+	mul_s	$25, $f12, $3
 .trax_main.96:
 	.loc	6 265 17
-	c_olt_s	$10, $f31
+	c_olt_s	$7, $f31
 	bc1f	.trax_main.99
 	nop
 .trax_main.98:
-	move	$f31, $10
-	sw	$f8, 4($sp)
+	move	$f20, $f17
+	move	$f31, $7
 .trax_main.99:
-	addiu	$19, $19, 1
 	.loc	6 262 25
-	bne	$19, $f14, .trax_main.60
-	addiu	$f8, $f8, 11
+	bne	$f17, $21, .trax_main.60
+	addiu	$f17, $f17, 11
 .trax_main.103:
 	.loc	8 63 23
-	beqz	$25, .trax_main.108
-	lw	$6, 108($sp)
+	beqz	$f6, .trax_main.108
+	lw	$7, 104($sp)
 .trax_main.105:
-	sll	$2, $25, 2
-	addu	$6, $f30, $2
+	sll	$3, $f6, 2
+	addu	$7, $f29, $3
 	.loc	8 66 25
-	lw	$6, -4($6)
+	lw	$7, -4($7)
 	.loc	8 66 31
-	c_olt_s	$6, $f31
+	c_olt_s	$7, $f31
 	bc1f	.trax_main.103
-	addiu	$25, $25, -1
+	addiu	$f6, $f6, -1
 .trax_main.106:
-	addu	$6, $f29, $2
+	addu	$7, $fp, $3
 	.loc	8 69 27
 	j	.trax_main.49
-	lw	$6, -4($6)
+	lw	$3, -4($7)
 .trax_main.108:
 	.loc	4 53 63
-	LOAD	$10, $6, 0
-	sw	$6, 108($sp)
+	LOAD	$27, $7, 0
+	sw	$7, 104($sp)
 	.loc	4 53 79
-	LOAD	$25, $6, 1
-	lw	$f20, 4($sp)
+	LOAD	$15, $7, 1
 	.loc	5 20 22
 	bgez	$f20, .trax_main.110
 	.loc	4 53 95
-	LOAD	$24, $6, 2
+	LOAD	$14, $7, 2
 .trax_main.109:
-	lw	$13, 32($sp)
-	lw	$14, 36($sp)
-	lw	$15, 28($sp)
-	lw	$26, 40($sp)
-	lw	$2, 60($sp)
-	lw	$f3, 16($sp)
-	lw	$f10, 56($sp)
-	lw	$f14, 52($sp)
+	lw	$12, 24($sp)
+	lw	$13, 28($sp)
+	lw	$25, 44($sp)
+	lw	$26, 20($sp)
+	lw	$7, 52($sp)
+	lw	$f0, 32($sp)
+	lw	$f4, 8($sp)
+	lw	$f9, 48($sp)
 	.loc	5 20 22
 	j	.trax_main.328
-	lw	$f19, 84($sp)
+	lw	$f16, 80($sp)
 .trax_main.110:
 	.loc	4 53 63
-	LOAD	$13, $f20, 0
+	LOAD	$12, $f20, 0
 	.loc	4 53 79
-	LOAD	$f16, $f20, 1
+	LOAD	$f13, $f20, 1
 	.loc	4 53 95
-	LOAD	$5, $f20, 2
+	LOAD	$f1, $f20, 2
 	.loc	4 53 63
-	LOAD	$24, $f20, 3
+	LOAD	$15, $f20, 3
 	.loc	4 53 79
-	LOAD	$15, $f20, 4
+	LOAD	$14, $f20, 4
 	.loc	4 53 95
-	LOAD	$f1, $f20, 5
+	LOAD	$f6, $f20, 5
 	.loc	4 53 63
-	LOAD	$14, $f20, 6
+	LOAD	$13, $f20, 6
 	.loc	4 53 79
-	LOAD	$f15, $f20, 7
+	LOAD	$f19, $f20, 7
 	.loc	4 53 95
-	LOAD	$f0, $f20, 8
+	LOAD	$f3, $f20, 8
 	.loc	4 23 93
-	sub_s	$3, $15, $f16
+	sub_s	$7, $14, $f13
 	.loc	4 23 104
-	sub_s	$f5, $f1, $5
+	sub_s	$f14, $f6, $f1
 	.loc	4 23 93
-	sub_s	$f3, $f15, $f16
+	sub_s	$f9, $f19, $f13
 	.loc	4 23 104
-	sub_s	$f8, $f0, $5
+	sub_s	$f17, $f3, $f1
 	.loc	4 23 82
-	sub_s	$f4, $14, $13
-	sub_s	$f6, $24, $13
+	sub_s	$f12, $13, $12
+	sub_s	$f16, $15, $12
 	.loc	4 31 21
-	mul_s	$f12, $3, $f8
+	mul_s	$8, $7, $f17
 	.loc	4 31 33
-	mul_s	$f14, $f5, $f3
+	mul_s	$9, $f14, $f9
 	.loc	4 31 44
-	mul_s	$f10, $f5, $f4
+	mul_s	$f14, $f14, $f12
 	.loc	4 31 56
-	mul_s	$f17, $f6, $f8
+	mul_s	$f17, $f16, $f17
 	.loc	4 31 33
-	sub_s	$7, $f12, $f14
+	sub_s	$f4, $8, $9
 	.loc	4 31 56
-	sub_s	$f2, $f10, $f17
+	sub_s	$f8, $f14, $f17
 	.loc	4 31 67
-	mul_s	$f5, $f6, $f3
+	mul_s	$f9, $f16, $f9
 	.loc	4 31 79
-	mul_s	$f8, $3, $f4
+	mul_s	$f12, $7, $f12
 	.loc	4 27 73
-	mul_s	$f14, $7, $7
+	mul_s	$f17, $f4, $f4
 	.loc	4 27 85
-	mul_s	$f17, $f2, $f2
+	mul_s	$8, $f8, $f8
 	.loc	4 31 79
-	sub_s	$f3, $f5, $f8
+	sub_s	$f9, $f9, $f12
 	.loc	4 27 85
-	add_s	$f8, $f14, $f17
+	add_s	$f12, $f17, $8
 	.loc	4 27 97
-	mul_s	$f10, $f3, $f3
-	add_s	$f10, $f8, $f10
-	FPINVSQRT	$f5, $f10
+	mul_s	$f14, $f9, $f9
+	add_s	$f14, $f12, $f14
+	FPINVSQRT	$f12, $f14
 	.loc	4 25 78
-	mul_s	$f30, $7, $f5
+	mul_s	$f29, $f4, $f12
 	.loc	4 25 87
-	mul_s	$f29, $f2, $f5
+	mul_s	$6, $f8, $f12
 	.loc	4 27 73
-	mul_s	$f10, $f30, $f22
+	mul_s	$f14, $f29, $f22
 	.loc	4 27 85
-	mul_s	$f12, $f29, $f23
+	mul_s	$f16, $6, $f24
 	.loc	4 25 96
-	mul_s	$4, $f3, $f5
+	mul_s	$27, $f9, $f12
 	.loc	4 27 85
-	add_s	$f8, $f10, $f12
+	add_s	$f12, $f14, $f16
 	.loc	4 27 97
-	mul_s	$f10, $4, $f27
-	add_s	$f10, $f8, $f10
+	mul_s	$f14, $27, $f27
+	add_s	$f14, $f12, $f14
 	.loc	7 35 98
-	c_olt_s	$zero, $f10
+	c_olt_s	$zero, $f14
 	bc1f	.trax_main.113.d
 	.loc	6 95 18
-	c_ole_s	$f24, $f25
+	c_ole_s	$f25, $f26
 .trax_main.112:
 	.loc	4 26 62
-	neg_s	$f30, $f30
-	.loc	4 26 68
 	neg_s	$f29, $f29
+	.loc	4 26 68
+	neg_s	$6, $6
 	.loc	4 26 74
-	neg_s	$4, $4
+	neg_s	$27, $27
 .trax_main.113:
 	.loc	6 95 18
-	c_ole_s	$f24, $f25
+	c_ole_s	$f25, $f26
 .trax_main.113.d:
 	bc1f	.trax_main.118
-	and_m	$f12, $f27, $f9
+	and_m	$f16, $f27, $f7
 .trax_main.115:
 	.loc	6 95 30
-	c_ole_s	$f12, $f25
+	c_ole_s	$f16, $f26
 	bc1f	.trax_main.118
-	lw	$1, 44($sp)
+	lw	$1, 36($sp)
 .trax_main.116:
 	j	.trax_main.119
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.118:
-	and_m	$f14, $f27, $f9
-	c_ole_s	$f14, $f24
-	lw	$9, 48($sp)
-	lw	$f10, 72($sp)
-	move	$1, $f10
-	movt	$1, $9, $fcc0
+	and_m	$f17, $f27, $f7
+	c_ole_s	$f17, $f25
+	lw	$25, 40($sp)
+	lw	$f9, 68($sp)
+	move	$1, $f9
+	movt	$1, $25, $fcc0
 .trax_main.119:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 	.loc	6 96 20
-	bne	$1, $f10, .trax_main.121.d
-	addiu	$6, $1, 1
+	bne	$1, $f9, .trax_main.121.d
+	addiu	$7, $1, 1
 .trax_main.120:
-	lw	$6, 44($sp)
+	lw	$7, 36($sp)
 	j	.trax_main.122
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.121:
-	addiu	$6, $1, 1
+	addiu	$7, $1, 1
 .trax_main.121.d:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.122:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 	.loc	6 97 20
-	beq	$6, $f10, .trax_main.125
-	lw	$7, 44($sp)
+	beq	$7, $f9, .trax_main.125
+	lw	$f9, 36($sp)
 .trax_main.124:
-	addiu	$7, $6, 1
+	addiu	$f9, $7, 1
 .trax_main.125:
 	.loc	6 89 64
 	beqz	$1, .trax_main.128
-	move	$f8, $f22
-.trax_main.127:
-	xori	$9, $1, 1
-	move	$f8, $f27
-	movz	$f8, $f23, $9
-.trax_main.128:
-	c_olt_s	$f8, $zero
-	move	$f10, $6
-	movt	$f10, $7, $fcc0
-	beqz	$f10, .trax_main.131
 	move	$f17, $f22
-.trax_main.130:
-	xori	$9, $f10, 1
+.trax_main.127:
+	xori	$8, $1, 1
 	move	$f17, $f27
-	movz	$f17, $f23, $9
+	movz	$f17, $f24, $8
+.trax_main.128:
+	c_olt_s	$f17, $zero
+	move	$f12, $7
+	movt	$f12, $f9, $fcc0
+	beqz	$f12, .trax_main.131
+	move	$25, $f22
+.trax_main.130:
+	xori	$8, $f12, 1
+	move	$25, $f27
+	movz	$25, $f24, $8
 .trax_main.131:
-	c_olt_s	$f8, $zero
-	movt	$7, $6, $fcc0
-	bnez	$7, .trax_main.133.d
-	xori	$9, $7, 1
+	c_olt_s	$f17, $zero
+	movt	$f9, $7, $fcc0
+	bnez	$f9, .trax_main.133.d
+	xori	$8, $f9, 1
 .trax_main.132:
 	j	.trax_main.134
 	move	$f27, $f22
 .trax_main.133:
-	xori	$9, $7, 1
+	xori	$8, $f9, 1
 .trax_main.133.d:
-	movz	$f27, $f23, $9
+	movz	$f27, $f24, $8
 .trax_main.134:
-	beqz	$f10, .trax_main.137
-	lw	$2, 104($sp)
+	beqz	$f12, .trax_main.137
+	lw	$4, 100($sp)
 .trax_main.136:
-	xori	$9, $f10, 1
-	move	$2, $12
-	movz	$2, $11, $9
+	xori	$8, $f12, 1
+	move	$4, $11
+	movz	$4, $10, $8
 .trax_main.137:
-	beqz	$7, .trax_main.140
-	lw	$3, 104($sp)
+	beqz	$f9, .trax_main.140
+	lw	$5, 100($sp)
 .trax_main.139:
-	xori	$9, $7, 1
-	move	$3, $12
-	movz	$3, $11, $9
+	xori	$8, $f9, 1
+	move	$5, $11
+	movz	$5, $10, $8
 .trax_main.140:
 	beqz	$1, .trax_main.143
-	lw	$26, 104($sp)
+	lw	$2, 100($sp)
 .trax_main.142:
-	xori	$9, $1, 1
-	move	$26, $12
-	movz	$26, $11, $9
+	xori	$8, $1, 1
+	move	$2, $11
+	movz	$2, $10, $8
 .trax_main.143:
 	.loc	9 48 16
-	div_s	$f4, $f17, $f8
-	div_s	$f3, $f27, $f8
+	div_s	$f8, $25, $f17
+	div_s	$f4, $f27, $f17
 	.loc	6 184 50
-	addu	$f12, $f20, $1
+	addu	$25, $f20, $1
 	.loc	6 186 63
-	LOAD	$25, $f12, 3
+	LOAD	$1, $25, 3
 	.loc	6 187 63
-	LOAD	$10, $f12, 6
+	LOAD	$26, $25, 6
 	.loc	6 184 18
-	addu	$f5, $f20, $f10
+	addu	$f12, $f20, $f12
 	.loc	6 184 34
-	addu	$f10, $f20, $7
+	addu	$f9, $f20, $f9
 	.loc	6 186 23
-	LOAD	$1, $f5, 3
+	LOAD	$3, $f12, 3
 	.loc	6 186 43
-	LOAD	$6, $f10, 3
+	LOAD	$f0, $f9, 3
 	.loc	6 187 23
-	LOAD	$7, $f5, 6
+	LOAD	$9, $f12, 6
 	.loc	6 187 43
-	LOAD	$9, $f10, 6
+	LOAD	$8, $f9, 6
 	.loc	6 197 58
-	sub_s	$f14, $10, $26
+	sub_s	$26, $26, $2
 	.loc	6 196 58
-	sub_s	$25, $25, $26
-	.loc	6 197 22
-	sub_s	$10, $7, $2
-	.loc	6 196 40
-	sub_s	$6, $6, $3
-	.loc	6 197 40
-	sub_s	$f2, $9, $3
-	.loc	6 200 29
-	mul_s	$9, $f4, $f14
-	.loc	6 199 51
-	mul_s	$f6, $f3, $25
-	.loc	6 200 51
-	mul_s	$f17, $f3, $f14
-	.loc	6 196 22
 	sub_s	$1, $1, $2
-	.loc	6 199 29
-	mul_s	$f19, $f4, $25
+	.loc	6 197 22
+	sub_s	$7, $9, $4
+	.loc	6 196 40
+	sub_s	$f0, $f0, $5
+	.loc	6 197 40
+	sub_s	$f14, $8, $5
 	.loc	6 200 29
-	sub_s	$7, $10, $9
+	mul_s	$f2, $f8, $26
 	.loc	6 199 51
-	sub_s	$6, $6, $f6
+	mul_s	$f16, $f4, $1
 	.loc	6 200 51
-	sub_s	$f2, $f2, $f17
+	mul_s	$8, $f4, $26
+	.loc	6 196 22
+	sub_s	$9, $3, $4
 	.loc	6 199 29
-	sub_s	$1, $1, $f19
+	mul_s	$3, $f8, $1
+	.loc	6 200 29
+	sub_s	$7, $7, $f2
+	.loc	6 199 51
+	sub_s	$f2, $f0, $f16
+	.loc	6 200 51
+	sub_s	$f0, $f14, $8
+	.loc	6 199 29
+	sub_s	$3, $9, $3
 	.loc	6 185 23
-	LOAD	$f6, $f5, 0
-	.loc	6 185 43
-	LOAD	$f5, $f10, 0
+	LOAD	$f12, $f12, 0
 	.loc	6 185 63
-	LOAD	$f10, $f12, 0
+	LOAD	$16, $25, 0
 	.loc	6 143 19
-	mul_s	$f31, $7, $6
+	mul_s	$17, $7, $f2
 	.loc	6 143 27
-	mul_s	$f12, $f2, $1
-	sub_s	$f17, $f31, $f12
+	mul_s	$f14, $f0, $3
+	sub_s	$25, $17, $f14
 	.loc	6 144 23
-	c_eq_s	$f17, $zero
+	c_eq_s	$25, $zero
 	bc1f	.trax_main.146
-	nop
+	.loc	6 185 43
+	LOAD	$f9, $f9, 0
 .trax_main.145:
 	.loc	6 133 26
-	mul_s	$f17, $f18, $7
+	mul_s	$25, $f15, $7
 	.loc	6 133 44
-	mul_s	$f19, $f18, $6
+	mul_s	$f16, $f15, $f2
 	.loc	6 133 26
-	mul_s	$10, $f18, $f2
+	mul_s	$f30, $f15, $f0
 	.loc	6 133 44
-	mul_s	$f24, $f18, $1
+	mul_s	$f28, $f15, $3
 	.loc	6 134 27
-	sub_s	$9, $f17, $7
+	sub_s	$8, $25, $7
 	.loc	6 134 47
-	sub_s	$16, $f19, $6
+	sub_s	$9, $f16, $f2
 	.loc	6 134 27
-	sub_s	$17, $10, $f2
+	sub_s	$18, $f30, $f0
 	.loc	6 134 47
-	sub_s	$18, $f24, $1
+	sub_s	$19, $f28, $3
 	.loc	6 134 27
-	sub_s	$f17, $f17, $9
+	sub_s	$25, $25, $8
 	.loc	6 134 47
-	sub_s	$19, $f19, $16
+	sub_s	$21, $f16, $9
 	.loc	6 134 27
-	sub_s	$f23, $10, $17
+	sub_s	$f27, $f30, $18
 	.loc	6 134 47
-	sub_s	$18, $f24, $18
+	sub_s	$20, $f28, $19
 	.loc	6 135 20
-	sub_s	$f19, $7, $f17
+	sub_s	$f16, $7, $25
 	.loc	6 136 34
-	mul_s	$9, $f17, $19
+	mul_s	$8, $25, $21
 	.loc	6 135 20
-	sub_s	$16, $f2, $f23
+	sub_s	$18, $f0, $f27
 	.loc	6 136 34
-	mul_s	$10, $f23, $18
+	mul_s	$9, $f27, $20
 	.loc	6 135 33
-	sub_s	$17, $6, $19
+	sub_s	$19, $f2, $21
 	.loc	6 136 34
-	sub_s	$9, $f31, $9
+	sub_s	$8, $17, $8
 	.loc	6 136 45
-	mul_s	$20, $f19, $19
+	mul_s	$21, $f16, $21
 	.loc	6 135 33
-	sub_s	$19, $1, $18
+	sub_s	$17, $3, $20
 	.loc	6 136 34
-	sub_s	$10, $f12, $10
+	sub_s	$9, $f14, $9
 	.loc	6 136 45
-	mul_s	$18, $16, $18
-	sub_s	$f12, $9, $20
+	mul_s	$20, $18, $20
+	sub_s	$f14, $8, $21
 	.loc	6 136 56
-	mul_s	$f17, $f17, $17
+	mul_s	$8, $25, $19
 	.loc	6 136 45
-	sub_s	$9, $10, $18
+	sub_s	$25, $9, $20
 	.loc	6 136 56
-	mul_s	$10, $f23, $19
+	mul_s	$9, $f27, $17
 	.loc	6 136 17
-	mul_s	$f19, $f19, $17
+	mul_s	$f16, $f16, $19
 	.loc	6 136 56
-	sub_s	$f12, $f12, $f17
+	sub_s	$f14, $f14, $8
 	.loc	6 136 17
-	mul_s	$f17, $16, $19
+	mul_s	$8, $18, $17
 	.loc	6 136 56
-	sub_s	$9, $9, $10
-	sub_s	$10, $f19, $f12
-	sub_s	$f12, $f17, $9
+	sub_s	$25, $25, $9
+	sub_s	$f14, $f16, $f14
+	sub_s	$25, $8, $25
 	.loc	6 145 60
-	sub_s	$f17, $10, $f12
+	sub_s	$25, $f14, $25
 .trax_main.146:
 	.loc	6 195 58
-	sub_s	$26, $f10, $26
+	sub_s	$2, $16, $2
 	.loc	6 195 22
-	sub_s	$9, $f6, $2
+	sub_s	$4, $f12, $4
 	.loc	6 198 29
-	mul_s	$2, $f4, $26
+	mul_s	$f8, $f8, $2
 	.loc	6 195 40
-	sub_s	$10, $f5, $3
+	sub_s	$5, $f9, $5
 	.loc	6 198 51
-	mul_s	$3, $f3, $26
+	mul_s	$f4, $f4, $2
 	.loc	6 198 29
-	sub_s	$2, $9, $2
+	sub_s	$4, $4, $f8
 	.loc	6 198 51
-	sub_s	$f3, $10, $3
+	sub_s	$f8, $5, $f4
 	.loc	6 143 19
-	mul_s	$f5, $2, $f2
+	mul_s	$f9, $4, $f0
 	.loc	6 143 27
-	mul_s	$f4, $f3, $7
-	sub_s	$3, $f5, $f4
+	mul_s	$f4, $f8, $7
+	sub_s	$5, $f9, $f4
 	.loc	6 144 23
-	c_eq_s	$3, $zero
+	c_eq_s	$5, $zero
 	bc1f	.trax_main.149
 	nop
 .trax_main.148:
 	.loc	6 133 26
-	mul_s	$3, $f18, $2
-	mul_s	$f6, $f18, $f2
-	mul_s	$10, $f18, $f3
-	mul_s	$f10, $f18, $7
+	mul_s	$5, $f15, $4
+	mul_s	$f12, $f15, $f0
+	mul_s	$f14, $f15, $f8
+	mul_s	$f16, $f15, $7
 	.loc	6 134 27
-	sub_s	$f12, $3, $2
-	sub_s	$f19, $f6, $f2
-	sub_s	$9, $10, $f3
-	sub_s	$f31, $f10, $7
-	sub_s	$3, $3, $f12
-	sub_s	$16, $f6, $f19
-	sub_s	$f6, $10, $9
-	sub_s	$f19, $f10, $f31
+	sub_s	$8, $5, $4
+	sub_s	$9, $f12, $f0
+	sub_s	$16, $f14, $f8
+	sub_s	$18, $f16, $7
+	sub_s	$5, $5, $8
+	sub_s	$17, $f12, $9
+	sub_s	$f12, $f14, $16
+	sub_s	$16, $f16, $18
 	.loc	6 135 20
-	sub_s	$f10, $2, $3
+	sub_s	$f14, $4, $5
 	.loc	6 136 34
-	mul_s	$10, $3, $16
+	mul_s	$9, $5, $17
 	.loc	6 135 20
-	sub_s	$f12, $f3, $f6
+	sub_s	$f16, $f8, $f12
 	.loc	6 136 34
-	mul_s	$9, $f6, $f19
-	sub_s	$f2, $f2, $16
-	sub_s	$f5, $f5, $10
+	mul_s	$8, $f12, $16
+	sub_s	$f0, $f0, $17
+	sub_s	$f9, $f9, $9
 	.loc	6 136 45
-	mul_s	$10, $f10, $16
-	sub_s	$7, $7, $f19
+	mul_s	$9, $f14, $17
+	sub_s	$7, $7, $16
 	.loc	6 136 34
-	sub_s	$9, $f4, $9
+	sub_s	$8, $f4, $8
 	.loc	6 136 45
-	mul_s	$f19, $f12, $f19
-	sub_s	$f4, $f5, $10
+	mul_s	$16, $f16, $16
+	sub_s	$f4, $f9, $9
 	.loc	6 136 56
-	mul_s	$f5, $3, $f2
+	mul_s	$f9, $5, $f0
 	.loc	6 136 45
-	sub_s	$9, $9, $f19
+	sub_s	$5, $8, $16
 	.loc	6 136 56
-	mul_s	$10, $f6, $7
+	mul_s	$8, $f12, $7
 	.loc	6 136 17
-	mul_s	$f2, $f10, $f2
+	mul_s	$f12, $f14, $f0
 	.loc	6 136 56
-	sub_s	$f4, $f4, $f5
+	sub_s	$f4, $f4, $f9
 	.loc	6 136 17
-	mul_s	$3, $f12, $7
+	mul_s	$7, $f16, $7
 	.loc	6 136 56
-	sub_s	$7, $9, $10
-	sub_s	$9, $f2, $f4
-	sub_s	$3, $3, $7
+	sub_s	$5, $5, $8
+	sub_s	$f0, $f12, $f4
+	sub_s	$5, $7, $5
 	.loc	6 145 60
-	sub_s	$3, $9, $3
+	sub_s	$5, $f0, $5
 .trax_main.149:
 	.loc	6 143 19
-	mul_s	$f4, $1, $f3
+	mul_s	$f4, $3, $f8
 	.loc	6 143 27
-	mul_s	$f2, $6, $2
-	sub_s	$7, $f4, $f2
+	mul_s	$f0, $f2, $4
+	sub_s	$7, $f4, $f0
 	.loc	6 144 23
 	c_eq_s	$7, $zero
 	bc1f	.trax_main.152.d
 	.loc	6 204 14
-	c_olt_s	$f17, $zero
+	c_olt_s	$25, $zero
 .trax_main.151:
-	mul_s	$7, $f18, $1
-	mul_s	$f5, $f18, $f3
-	mul_s	$10, $f18, $6
-	mul_s	$f6, $f18, $2
-	sub_s	$f10, $7, $1
-	sub_s	$f12, $f5, $f3
-	sub_s	$9, $10, $6
-	sub_s	$f19, $f6, $2
-	sub_s	$7, $7, $f10
-	sub_s	$f10, $f5, $f12
-	sub_s	$f5, $10, $9
-	sub_s	$f6, $f6, $f19
-	sub_s	$1, $1, $7
+	mul_s	$7, $f15, $3
+	mul_s	$f9, $f15, $f8
+	mul_s	$f12, $f15, $f2
+	mul_s	$f16, $f15, $4
+	sub_s	$f14, $7, $3
+	sub_s	$8, $f9, $f8
+	sub_s	$9, $f12, $f2
+	sub_s	$16, $f16, $4
+	sub_s	$7, $7, $f14
+	sub_s	$f14, $f9, $8
+	sub_s	$f9, $f12, $9
+	sub_s	$f12, $f16, $16
+	sub_s	$3, $3, $7
 	.loc	6 136 34
-	mul_s	$f12, $7, $f10
-	sub_s	$6, $6, $f5
-	mul_s	$9, $f5, $f6
-	sub_s	$f3, $f3, $f10
-	sub_s	$f4, $f4, $f12
+	mul_s	$8, $7, $f14
+	sub_s	$f2, $f2, $f9
+	mul_s	$f16, $f9, $f12
+	sub_s	$f8, $f8, $f14
+	sub_s	$f4, $f4, $8
 	.loc	6 136 45
-	mul_s	$f10, $1, $f10
-	sub_s	$2, $2, $f6
+	mul_s	$f14, $3, $f14
+	sub_s	$4, $4, $f12
 	.loc	6 136 34
-	sub_s	$9, $f2, $9
+	sub_s	$f16, $f0, $f16
 	.loc	6 136 45
-	mul_s	$10, $6, $f6
-	sub_s	$f2, $f4, $f10
+	mul_s	$f12, $f2, $f12
+	sub_s	$f0, $f4, $f14
 	.loc	6 136 56
-	mul_s	$7, $7, $f3
+	mul_s	$f4, $7, $f8
 	.loc	6 136 45
-	sub_s	$9, $9, $10
+	sub_s	$7, $f16, $f12
 	.loc	6 136 56
-	mul_s	$10, $f5, $2
+	mul_s	$f9, $f9, $4
 	.loc	6 136 17
-	mul_s	$f3, $1, $f3
+	mul_s	$f8, $3, $f8
 	.loc	6 136 56
-	sub_s	$7, $f2, $7
+	sub_s	$f4, $f0, $f4
 	.loc	6 136 17
-	mul_s	$1, $6, $2
+	mul_s	$3, $f2, $4
 	.loc	6 136 56
-	sub_s	$10, $9, $10
-	sub_s	$9, $f3, $7
-	sub_s	$10, $1, $10
+	sub_s	$4, $7, $f9
+	sub_s	$7, $f8, $f4
+	sub_s	$3, $3, $4
 	.loc	6 145 60
-	sub_s	$7, $9, $10
+	sub_s	$7, $7, $3
 .trax_main.152:
 	.loc	6 204 14
-	c_olt_s	$f17, $zero
+	c_olt_s	$25, $zero
 .trax_main.152.d:
 	bc1t	.trax_main.159.d
 	.loc	6 204 52
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $25
 .trax_main.154:
 	.loc	6 204 26
-	c_olt_s	$3, $zero
+	c_olt_s	$5, $zero
 	bc1t	.trax_main.159.d
 	.loc	6 204 52
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $25
 .trax_main.156:
 	.loc	6 204 38
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.166.d
 	.loc	6 206 21
-	add_s	$6, $f17, $3
+	add_s	$f2, $25, $5
 .trax_main.159:
 	.loc	6 204 52
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $25
 .trax_main.159.d:
 	bc1f	.trax_main.161
-	lw	$f2, 44($sp)
+	lw	$f4, 36($sp)
 .trax_main.160:
-	move	$f3, $8
-	lw	$f4, 44($sp)
+	lw	$f8, 36($sp)
+	lw	$f9, 36($sp)
 	j	.trax_main.179
-	lw	$f8, 44($sp)
+	move	$f12, $f18
 .trax_main.161:
 	.loc	6 204 64
-	c_olt_s	$zero, $3
+	c_olt_s	$zero, $5
 	bc1f	.trax_main.163
-	lw	$f2, 44($sp)
+	lw	$f4, 36($sp)
 .trax_main.162:
-	move	$f3, $8
-	lw	$f4, 44($sp)
+	lw	$f8, 36($sp)
+	lw	$f9, 36($sp)
 	j	.trax_main.179
-	lw	$f8, 44($sp)
+	move	$f12, $f18
 .trax_main.163:
 	.loc	6 204 76
 	c_olt_s	$zero, $7
 	bc1f	.trax_main.166
-	lw	$f2, 44($sp)
+	lw	$f4, 36($sp)
 .trax_main.164:
-	move	$f3, $8
-	lw	$f4, 44($sp)
+	lw	$f8, 36($sp)
+	lw	$f9, 36($sp)
 	j	.trax_main.179
-	lw	$f8, 44($sp)
+	move	$f12, $f18
 .trax_main.166:
 	.loc	6 206 21
-	add_s	$6, $f17, $3
+	add_s	$f2, $25, $5
 .trax_main.166.d:
 	.loc	6 206 25
-	add_s	$1, $6, $7
+	add_s	$3, $f2, $7
 	.loc	6 207 17
-	and_m	$6, $1, $f9
+	and_m	$f2, $3, $f7
 	.loc	6 207 24
-	c_olt_s	$zero, $6
+	c_olt_s	$zero, $f2
 	bc1t	.trax_main.168.d
-	FPINV	$6, $f8
+	FPINV	$f0, $f17
 .trax_main.167:
-	lw	$f2, 44($sp)
-	move	$f3, $8
-	lw	$f4, 44($sp)
+	lw	$f4, 36($sp)
+	lw	$f8, 36($sp)
+	lw	$f9, 36($sp)
 	j	.trax_main.179
-	lw	$f8, 44($sp)
+	move	$f12, $f18
 .trax_main.168:
-	FPINV	$6, $f8
+	FPINV	$f0, $f17
 .trax_main.168.d:
-	mul_s	$f2, $6, $26
-	mul_s	$f3, $6, $25
-	mul_s	$f2, $f17, $f2
-	mul_s	$f3, $3, $f3
-	mul_s	$f4, $6, $f14
-	add_s	$f2, $f2, $f3
-	mul_s	$f3, $7, $f4
+	mul_s	$f8, $f0, $2
+	mul_s	$f9, $f0, $1
+	mul_s	$f4, $25, $f8
+	mul_s	$f8, $5, $f9
+	mul_s	$f9, $f0, $26
+	add_s	$f4, $f4, $f8
+	mul_s	$f8, $7, $f9
 	.loc	6 211 22
-	c_olt_s	$1, $zero
+	c_olt_s	$3, $zero
 	bc1f	.trax_main.171
-	add_s	$2, $f2, $f3
+	add_s	$4, $f4, $f8
 .trax_main.169:
 	.loc	6 211 30
-	neg_s	$2, $2
+	neg_s	$4, $4
 .trax_main.171:
 	.loc	6 212 22
-	c_olt_s	$1, $zero
+	c_olt_s	$3, $zero
 	bc1f	.trax_main.174
-	move	$9, $1
+	move	$f0, $3
 .trax_main.173:
 	.loc	6 212 30
-	neg_s	$9, $1
+	neg_s	$f0, $3
 .trax_main.174:
-	mul_s	$f6, $zero, $9
+	mul_s	$f12, $zero, $f0
 	.loc	6 213 23
-	c_olt_s	$f6, $2
+	c_olt_s	$f12, $4
 	bc1t	.trax_main.176.d
-	mul_s	$f10, $8, $9
+	mul_s	$f12, $f18, $f0
 .trax_main.175:
-	lw	$f2, 44($sp)
-	move	$f3, $8
-	lw	$f4, 44($sp)
+	lw	$f4, 36($sp)
+	lw	$f8, 36($sp)
+	lw	$f9, 36($sp)
 	j	.trax_main.179
-	lw	$f8, 44($sp)
+	move	$f12, $f18
 .trax_main.176:
-	mul_s	$f10, $8, $9
+	mul_s	$f12, $f18, $f0
 .trax_main.176.d:
 	.loc	6 213 42
-	c_ole_s	$2, $f10
+	c_ole_s	$4, $f12
 	bc1t	.trax_main.178.d
-	FPINV	$f3, $f8
+	FPINV	$f8, $f17
 .trax_main.177:
-	lw	$f2, 44($sp)
-	move	$f3, $8
-	lw	$f4, 44($sp)
+	lw	$f4, 36($sp)
+	lw	$f8, 36($sp)
+	lw	$f9, 36($sp)
 	j	.trax_main.179
-	lw	$f8, 44($sp)
+	move	$f12, $f18
 .trax_main.178:
-	FPINV	$f3, $f8
+	FPINV	$f8, $f17
 .trax_main.178.d:
-	FPINV	$6, $1
-	mul_s	$f12, $f3, $26
-	mul_s	$f19, $f3, $25
-	mul_s	$f10, $f17, $f12
-	mul_s	$f12, $3, $f19
-	mul_s	$f14, $f3, $f14
-	add_s	$f8, $f10, $f12
-	mul_s	$f10, $7, $f14
+	FPINV	$f2, $3
+	mul_s	$f16, $f8, $2
+	mul_s	$f17, $f8, $1
+	mul_s	$f14, $25, $f16
+	mul_s	$f16, $5, $f17
+	mul_s	$f17, $f8, $26
+	add_s	$f12, $f14, $f16
+	mul_s	$f14, $7, $f17
 	.loc	6 232 16
-	mul_s	$f2, $f17, $6
-	add_s	$f8, $f8, $f10
+	mul_s	$f4, $25, $f2
+	add_s	$f12, $f12, $f14
 	.loc	6 233 16
-	mul_s	$f4, $3, $6
+	mul_s	$f8, $5, $f2
 	.loc	6 216 26
-	mul_s	$f3, $f8, $6
+	mul_s	$f12, $f12, $f2
 	.loc	6 234 16
-	mul_s	$f8, $7, $6
+	mul_s	$f9, $7, $f2
 .trax_main.179:
 	.loc	4 25 78
-	mul_s	$13, $13, $f2
-	mul_s	$25, $24, $f4
+	mul_s	$12, $12, $f4
+	mul_s	$15, $15, $f8
 	.loc	4 25 87
-	mul_s	$f14, $f16, $f2
-	mul_s	$f17, $15, $f4
+	mul_s	$f13, $f13, $f4
+	mul_s	$f17, $14, $f8
 	.loc	7 81 37
-	and_m	$f10, $13, $f9
+	and_m	$f12, $12, $f7
 	.loc	7 81 51
-	and_m	$f12, $25, $f9
+	and_m	$f14, $15, $f7
 	.loc	4 25 78
-	mul_s	$14, $14, $f8
+	mul_s	$13, $13, $f9
 	.loc	7 82 37
-	and_m	$f3, $f14, $f9
+	and_m	$f16, $f13, $f7
 	.loc	7 82 51
-	and_m	$f5, $f17, $f9
+	and_m	$8, $f17, $f7
 	.loc	4 25 87
-	mul_s	$f15, $f15, $f8
+	mul_s	$f19, $f19, $f9
 	.loc	4 25 96
-	mul_s	$24, $5, $f2
-	mul_s	$26, $f1, $f4
+	mul_s	$1, $f1, $f4
+	mul_s	$3, $f6, $f8
 	.loc	7 81 51
-	add_s	$f16, $f10, $f12
+	add_s	$14, $f12, $f14
 	.loc	7 82 51
-	add_s	$f4, $f3, $f5
+	add_s	$f8, $f16, $8
 	.loc	7 81 65
-	and_m	$f19, $14, $f9
+	and_m	$8, $13, $f7
 	.loc	7 82 65
-	and_m	$f10, $f15, $f9
+	and_m	$f12, $f19, $f7
 	.loc	7 83 37
-	and_m	$6, $24, $f9
+	and_m	$f2, $1, $f7
 	.loc	7 83 51
-	and_m	$f1, $26, $f9
+	and_m	$f4, $3, $f7
 	.loc	4 25 96
-	mul_s	$5, $f0, $f8
+	mul_s	$f0, $f3, $f9
 	.loc	7 81 65
-	add_s	$f19, $f16, $f19
+	add_s	$8, $14, $8
 	.loc	7 82 65
-	add_s	$f10, $f4, $f10
+	add_s	$f14, $f8, $f12
 	.loc	7 83 51
-	add_s	$f0, $6, $f1
+	add_s	$f4, $f2, $f4
 	.loc	7 83 65
-	and_m	$f2, $5, $f9
-	lw	$17, 100($sp)
-	mul_s	$9, $17, $f19
-	mul_s	$f16, $17, $f10
-	add_s	$f3, $f0, $f2
+	and_m	$f6, $f0, $f7
+	lw	$16, 96($sp)
+	mul_s	$8, $16, $8
+	mul_s	$9, $16, $f14
+	add_s	$f8, $f4, $f6
 	.loc	7 84 21
-	and_m	$10, $f30, $f9
+	and_m	$14, $f29, $f7
 	.loc	7 84 39
-	and_m	$15, $f29, $f9
+	and_m	$25, $6, $f7
 	.loc	7 84 28
-	mul_s	$f19, $10, $9
+	mul_s	$8, $14, $8
 	.loc	7 84 46
-	mul_s	$f16, $15, $f16
-	mul_s	$f6, $17, $f3
+	mul_s	$9, $25, $9
+	mul_s	$f12, $16, $f8
 	.loc	7 84 57
-	and_m	$f8, $4, $f9
+	and_m	$f14, $27, $f7
 	.loc	7 84 46
-	add_s	$f5, $f19, $f16
+	add_s	$f9, $8, $9
 	.loc	7 84 64
-	mul_s	$f8, $f8, $f6
-	add_s	$f3, $13, $25
-	add_s	$f16, $f5, $f8
-	add_s	$f5, $f3, $14
+	mul_s	$f12, $f14, $f12
+	add_s	$f8, $12, $15
+	add_s	$12, $f9, $f12
+	add_s	$f9, $f8, $13
 	.loc	7 85 37
-	mul_s	$f4, $f16, $f30
+	mul_s	$f8, $12, $f29
 	.loc	7 60 18
-	c_olt_s	$zero, $f4
+	c_olt_s	$zero, $f8
 	bc1f	.trax_main.185
-	add_s	$f22, $f5, $f4
+	add_s	$f22, $f9, $f8
 .trax_main.180:
 	.loc	7 44 21
-	and_m	$3, $f22, $f9
-	lw	$f28, 96($sp)
+	and_m	$7, $f22, $f7
+	lw	$f30, 92($sp)
 	.loc	7 45 13
-	c_olt_s	$3, $f28
+	c_olt_s	$7, $f30
 	bc1f	.trax_main.182
-	lw	$f19, 48($sp)
+	lw	$8, 40($sp)
 .trax_main.181:
-	sw	$f28, 96($sp)
-	add_s	$f22, $f22, $f19
+	sw	$f30, 92($sp)
+	add_s	$f22, $f22, $8
 	.loc	7 46 20
 	j	.trax_main.193
-	lw	$f19, 84($sp)
+	lw	$f16, 80($sp)
 .trax_main.182:
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
 	.loc	7 47 13
-	c_olt_s	$3, $20
+	c_olt_s	$7, $f23
 	bc1f	.trax_main.184
-	sw	$f28, 96($sp)
+	sw	$f30, 92($sp)
 .trax_main.183:
-	lw	$f21, 88($sp)
-	sw	$20, 92($sp)
-	mul_s	$3, $f22, $f21
+	lw	$19, 84($sp)
+	sw	$f23, 88($sp)
+	mul_s	$7, $f22, $19
 	.loc	7 49 27
-	and_m	$6, $3, $f9
-	lw	$f19, 84($sp)
-	mul_s	$6, $6, $f19
+	and_m	$f2, $7, $f7
+	lw	$f16, 80($sp)
+	mul_s	$f2, $f2, $f16
 	.loc	7 49 32
-	add_s	$6, $3, $6
-	lw	$10, 80($sp)
+	add_s	$f1, $7, $f2
+	lw	$9, 76($sp)
 	.loc	7 49 50
 	j	.trax_main.193
-	mul_s	$f22, $6, $10
+	mul_s	$f22, $f1, $9
 .trax_main.184:
-	lw	$f19, 84($sp)
-	sw	$20, 92($sp)
-	mul_s	$f5, $3, $f19
+	lw	$f16, 80($sp)
+	sw	$f23, 88($sp)
+	mul_s	$f9, $7, $f16
 	.loc	7 51 20
 	j	.trax_main.193
-	add_s	$f22, $f22, $f5
+	add_s	$f22, $f22, $f9
 .trax_main.185:
 	.loc	7 60 51
-	c_olt_s	$f4, $zero
+	c_olt_s	$f8, $zero
 	bc1f	.trax_main.193
-	lw	$f19, 84($sp)
+	lw	$f16, 80($sp)
 .trax_main.186:
 	.loc	7 54 71
-	neg_s	$9, $f22
+	neg_s	$8, $f22
 	.loc	7 44 21
-	and_m	$10, $9, $f9
-	lw	$f28, 96($sp)
+	and_m	$9, $8, $f7
+	lw	$f30, 92($sp)
 	.loc	7 45 13
-	c_olt_s	$10, $f28
+	c_olt_s	$9, $f30
 	bc1f	.trax_main.188.d
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
 .trax_main.187:
-	lw	$10, 48($sp)
+	lw	$9, 40($sp)
 	.loc	7 46 20
 	j	.trax_main.191
-	add_s	$f5, $9, $10
+	add_s	$f8, $8, $9
 .trax_main.188:
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
 .trax_main.188.d:
 	.loc	7 47 13
-	c_olt_s	$10, $20
+	c_olt_s	$9, $f23
 	bc1f	.trax_main.190
-	lw	$f21, 88($sp)
+	lw	$19, 84($sp)
 .trax_main.189:
-	mul_s	$9, $9, $f21
+	mul_s	$8, $8, $19
 	.loc	7 49 27
-	and_m	$10, $9, $f9
-	mul_s	$10, $10, $f19
+	and_m	$9, $8, $f7
+	mul_s	$9, $9, $f16
 	.loc	7 49 32
-	add_s	$9, $9, $10
-	lw	$10, 80($sp)
+	add_s	$8, $8, $9
+	lw	$9, 76($sp)
 	.loc	7 49 50
 	j	.trax_main.191
-	mul_s	$f5, $9, $10
+	mul_s	$f8, $8, $9
 .trax_main.190:
-	mul_s	$10, $10, $f19
+	mul_s	$9, $9, $f16
 	.loc	7 51 20
-	add_s	$f5, $9, $10
+	add_s	$f8, $8, $9
 .trax_main.191:
 	.loc	7 54 71
-	neg_s	$f22, $f5
+	neg_s	$f22, $f8
 .trax_main.193:
-	add_s	$f17, $f14, $f17
+	add_s	$9, $f13, $f17
 	.loc	7 85 65
-	mul_s	$f14, $f16, $f29
-	add_s	$f17, $f17, $f15
+	mul_s	$8, $12, $6
+	add_s	$9, $9, $f19
 	.loc	7 60 18
-	c_olt_s	$zero, $f14
+	c_olt_s	$zero, $8
 	bc1f	.trax_main.199
-	add_s	$f23, $f17, $f14
+	add_s	$f24, $9, $8
 .trax_main.194:
 	.loc	7 44 21
-	and_m	$f6, $f23, $f9
-	lw	$f28, 96($sp)
+	and_m	$f12, $f24, $f7
+	lw	$f30, 92($sp)
 	.loc	7 45 13
-	c_olt_s	$f6, $f28
+	c_olt_s	$f12, $f30
 	bc1f	.trax_main.196
-	lw	$2, 48($sp)
+	lw	$f4, 40($sp)
 .trax_main.195:
 	.loc	7 46 20
 	j	.trax_main.207
-	add_s	$f23, $f23, $2
+	add_s	$f24, $f24, $f4
 .trax_main.196:
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
 	.loc	7 47 13
-	c_olt_s	$f6, $20
+	c_olt_s	$f12, $f23
 	bc1f	.trax_main.198
-	lw	$f21, 88($sp)
+	lw	$19, 84($sp)
 .trax_main.197:
-	mul_s	$f6, $f23, $f21
+	mul_s	$f12, $f24, $19
 	.loc	7 49 27
-	and_m	$f10, $f6, $f9
-	mul_s	$f10, $f10, $f19
+	and_m	$f13, $f12, $f7
+	mul_s	$f13, $f13, $f16
 	.loc	7 49 32
-	add_s	$f8, $f6, $f10
-	lw	$10, 80($sp)
+	add_s	$f12, $f12, $f13
+	lw	$9, 76($sp)
 	.loc	7 49 50
 	j	.trax_main.207
-	mul_s	$f23, $f8, $10
+	mul_s	$f24, $f12, $9
 .trax_main.198:
-	mul_s	$f17, $f6, $f19
+	mul_s	$8, $f12, $f16
 	.loc	7 51 20
 	j	.trax_main.207
-	add_s	$f23, $f23, $f17
+	add_s	$f24, $f24, $8
 .trax_main.199:
 	.loc	7 60 51
-	c_olt_s	$f14, $zero
+	c_olt_s	$8, $zero
 	bc1f	.trax_main.207
 	.loc	7 54 71
-	neg_s	$9, $f23
+	neg_s	$8, $f24
 .trax_main.200:
 	.loc	7 44 21
-	and_m	$10, $9, $f9
-	lw	$f28, 96($sp)
+	and_m	$9, $8, $f7
+	lw	$f30, 92($sp)
 	.loc	7 45 13
-	c_olt_s	$10, $f28
-	bc1f	.trax_main.202
-	lw	$f12, 48($sp)
+	c_olt_s	$9, $f30
+	bc1f	.trax_main.202.d
+	lw	$f23, 88($sp)
 .trax_main.201:
+	lw	$9, 40($sp)
 	.loc	7 46 20
 	j	.trax_main.205
-	add_s	$10, $9, $f12
+	add_s	$13, $8, $9
 .trax_main.202:
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
+.trax_main.202.d:
 	.loc	7 47 13
-	c_olt_s	$10, $20
+	c_olt_s	$9, $f23
 	bc1f	.trax_main.204
-	lw	$f21, 88($sp)
+	lw	$19, 84($sp)
 .trax_main.203:
-	mul_s	$9, $9, $f21
+	mul_s	$8, $8, $19
 	.loc	7 49 27
-	and_m	$10, $9, $f9
-	mul_s	$10, $10, $f19
+	and_m	$9, $8, $f7
+	mul_s	$9, $9, $f16
 	.loc	7 49 32
-	add_s	$9, $9, $10
-	lw	$10, 80($sp)
+	add_s	$8, $8, $9
+	lw	$9, 76($sp)
 	.loc	7 49 50
 	j	.trax_main.205
-	mul_s	$10, $9, $10
+	mul_s	$13, $8, $9
 .trax_main.204:
-	mul_s	$10, $10, $f19
+	mul_s	$13, $9, $f16
 	.loc	7 51 20
-	add_s	$10, $9, $10
+	add_s	$13, $8, $13
 .trax_main.205:
 	.loc	7 54 71
-	neg_s	$f23, $10
+	neg_s	$f24, $13
 .trax_main.207:
-	add_s	$10, $24, $26
+	add_s	$9, $1, $3
 	.loc	7 85 93
-	mul_s	$9, $f16, $4
-	add_s	$10, $10, $5
+	mul_s	$8, $12, $27
+	add_s	$9, $9, $f0
 	.loc	7 60 18
-	c_olt_s	$zero, $9
+	c_olt_s	$zero, $8
 	bc1f	.trax_main.213
-	add_s	$f24, $10, $9
+	add_s	$f25, $9, $8
 .trax_main.208:
 	.loc	7 44 21
-	and_m	$f14, $f24, $f9
-	lw	$f28, 96($sp)
+	and_m	$f19, $f25, $f7
+	lw	$f30, 92($sp)
 	.loc	7 45 13
-	c_olt_s	$f14, $f28
+	c_olt_s	$f19, $f30
 	bc1f	.trax_main.210
-	lw	$9, 48($sp)
+	lw	$8, 40($sp)
 .trax_main.209:
-	add_s	$f24, $f24, $9
+	add_s	$f25, $f25, $8
 	.loc	7 46 20
 	j	.trax_main.221
-	lw	$f6, 76($sp)
+	lw	$f2, 72($sp)
 .trax_main.210:
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
 	.loc	7 47 13
-	c_olt_s	$f14, $20
+	c_olt_s	$f19, $f23
 	bc1f	.trax_main.212
-	lw	$f21, 88($sp)
+	lw	$19, 84($sp)
 .trax_main.211:
-	mul_s	$f12, $f24, $f21
+	mul_s	$f17, $f25, $19
 	.loc	7 49 27
-	and_m	$f15, $f12, $f9
-	mul_s	$f15, $f15, $f19
+	and_m	$f19, $f17, $f7
+	mul_s	$f19, $f19, $f16
 	.loc	7 49 32
-	add_s	$f14, $f12, $f15
-	lw	$10, 80($sp)
-	mul_s	$f24, $f14, $10
+	add_s	$f17, $f17, $f19
+	lw	$9, 76($sp)
+	mul_s	$f25, $f17, $9
 	.loc	7 49 50
 	j	.trax_main.221
-	lw	$f6, 76($sp)
+	lw	$f2, 72($sp)
 .trax_main.212:
-	mul_s	$9, $f14, $f19
+	mul_s	$8, $f19, $f16
 	.loc	7 51 20
-	add_s	$f24, $f24, $9
+	add_s	$f25, $f25, $8
 	j	.trax_main.221
-	lw	$f6, 76($sp)
+	lw	$f2, 72($sp)
 .trax_main.213:
 	.loc	7 60 51
-	c_olt_s	$9, $zero
+	c_olt_s	$8, $zero
 	bc1f	.trax_main.220
 	.loc	7 54 71
-	neg_s	$9, $f24
+	neg_s	$8, $f25
 .trax_main.214:
 	.loc	7 44 21
-	and_m	$10, $9, $f9
-	lw	$f28, 96($sp)
+	and_m	$12, $8, $f7
+	lw	$f30, 92($sp)
 	.loc	7 45 13
-	c_olt_s	$10, $f28
+	c_olt_s	$12, $f30
 	bc1f	.trax_main.216
-	lw	$15, 48($sp)
+	lw	$7, 40($sp)
 .trax_main.215:
 	.loc	7 46 20
 	j	.trax_main.219
-	add_s	$10, $9, $15
+	add_s	$12, $8, $7
 .trax_main.216:
-	lw	$20, 92($sp)
+	lw	$f23, 88($sp)
 	.loc	7 47 13
-	c_olt_s	$10, $20
+	c_olt_s	$12, $f23
 	bc1f	.trax_main.218
-	lw	$f21, 88($sp)
+	lw	$19, 84($sp)
 .trax_main.217:
-	mul_s	$9, $9, $f21
+	mul_s	$12, $8, $19
 	.loc	7 49 27
-	and_m	$10, $9, $f9
-	mul_s	$10, $10, $f19
+	and_m	$14, $12, $f7
+	mul_s	$14, $14, $f16
 	.loc	7 49 32
-	add_s	$9, $9, $10
-	lw	$10, 80($sp)
+	add_s	$13, $12, $14
+	lw	$9, 76($sp)
 	.loc	7 49 50
 	j	.trax_main.219
-	mul_s	$10, $9, $10
+	mul_s	$12, $13, $9
 .trax_main.218:
-	mul_s	$25, $10, $f19
+	mul_s	$2, $12, $f16
 	.loc	7 51 20
-	add_s	$10, $9, $25
+	add_s	$12, $8, $2
 .trax_main.219:
 	.loc	7 54 71
-	neg_s	$f24, $10
+	neg_s	$f25, $12
 	.loc	7 60 74
 	j	.trax_main.221
-	lw	$f6, 76($sp)
+	lw	$f2, 72($sp)
 .trax_main.220:
-	lw	$f6, 76($sp)
+	lw	$f2, 72($sp)
 .trax_main.221:
 	.loc	4 53 63
-	LOAD	$10, $f6, 0
+	LOAD	$9, $f2, 0
 	.loc	4 53 79
-	LOAD	$14, $f6, 1
+	LOAD	$13, $f2, 1
 	.loc	4 53 95
-	LOAD	$9, $f6, 2
+	LOAD	$8, $f2, 2
 	.loc	4 23 82
-	sub_s	$13, $10, $f22
+	sub_s	$12, $9, $f22
 	.loc	4 23 93
-	sub_s	$14, $14, $f23
+	sub_s	$13, $13, $f24
 	.loc	4 27 73
-	mul_s	$10, $13, $13
+	mul_s	$9, $12, $12
 	.loc	4 27 85
-	mul_s	$24, $14, $14
+	mul_s	$15, $13, $13
 	.loc	4 23 104
-	sub_s	$15, $9, $f24
+	sub_s	$14, $8, $f25
 	.loc	4 27 85
-	add_s	$9, $10, $24
+	add_s	$8, $9, $15
 	.loc	4 27 97
-	mul_s	$10, $15, $15
-	add_s	$9, $9, $10
-	FPINVSQRT	$10, $9
+	mul_s	$9, $14, $14
+	add_s	$8, $8, $9
+	FPINVSQRT	$15, $8
 	.loc	9 58 18
-	FPSQRT	$f25, $9
+	FPSQRT	$f26, $8
 	.loc	4 25 78
-	mul_s	$2, $13, $10
+	mul_s	$7, $12, $15
 	.loc	4 25 87
-	mul_s	$1, $14, $10
+	mul_s	$4, $13, $15
 	.loc	4 27 73
-	mul_s	$9, $f30, $2
+	mul_s	$8, $f29, $7
 	.loc	4 27 85
-	mul_s	$13, $f29, $1
+	mul_s	$9, $6, $4
 	.loc	4 25 96
-	mul_s	$3, $15, $10
+	mul_s	$3, $14, $15
 	.loc	4 27 85
-	add_s	$9, $9, $13
+	add_s	$8, $8, $9
 	.loc	4 27 97
-	mul_s	$10, $4, $3
-	add_s	$f17, $9, $10
-	move	$9, $f17
+	mul_s	$9, $27, $3
+	add_s	$f27, $8, $9
 	.loc	10 85 16
-	c_ole_s	$9, $zero
+	c_ole_s	$f27, $zero
 	bc1f	.trax_main.223
-	sw	$f6, 76($sp)
+	sw	$f2, 72($sp)
 .trax_main.222:
-	lw	$9, 44($sp)
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
+	lw	$f9, 48($sp)
 	j	.trax_main.327
-	lw	$f14, 52($sp)
+	lw	$f27, 36($sp)
 .trax_main.223:
 	.loc	6 94 22
-	and_m	$f14, $2, $f9
+	and_m	$f17, $7, $f7
 	.loc	6 94 43
-	and_m	$f15, $1, $f9
+	and_m	$f19, $4, $f7
 	.loc	6 95 18
-	c_ole_s	$f15, $f14
+	c_ole_s	$f19, $f17
 	bc1f	.trax_main.228
-	sw	$9, 8($sp)
-.trax_main.225:
 	.loc	6 94 64
-	and_m	$9, $3, $f9
+	and_m	$12, $3, $f7
+.trax_main.225:
 	.loc	6 95 30
-	c_ole_s	$9, $f14
+	c_ole_s	$12, $f17
 	bc1f	.trax_main.228
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.226:
 	j	.trax_main.229
-	lw	$f29, 44($sp)
+	lw	$f29, 36($sp)
 .trax_main.228:
-	and_m	$13, $3, $f9
-	c_ole_s	$13, $f15
-	lw	$9, 48($sp)
-	lw	$f10, 72($sp)
-	move	$f29, $f10
-	movt	$f29, $9, $fcc0
+	and_m	$15, $3, $f7
+	c_ole_s	$15, $f19
+	lw	$12, 40($sp)
+	lw	$f9, 68($sp)
+	move	$f29, $f9
+	movt	$f29, $12, $fcc0
 .trax_main.229:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 	.loc	6 96 20
-	bne	$f29, $f10, .trax_main.231.d
-	addiu	$f16, $f29, 1
+	bne	$f29, $f9, .trax_main.231.d
+	addiu	$14, $f29, 1
 .trax_main.230:
-	lw	$f10, 72($sp)
+	lw	$14, 36($sp)
 	j	.trax_main.232
-	lw	$f16, 44($sp)
+	lw	$f9, 68($sp)
 .trax_main.231:
-	addiu	$f16, $f29, 1
+	addiu	$14, $f29, 1
 .trax_main.231.d:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 .trax_main.232:
-	lw	$f10, 72($sp)
+	lw	$f9, 68($sp)
 	.loc	6 97 20
-	beq	$f16, $f10, .trax_main.235
-	lw	$f30, 44($sp)
+	beq	$14, $f9, .trax_main.235
+	lw	$f31, 36($sp)
 .trax_main.234:
-	addiu	$f30, $f16, 1
+	addiu	$f31, $14, 1
 .trax_main.235:
 	.loc	6 89 64
 	beqz	$f29, .trax_main.238
-	move	$13, $2
+	move	$13, $7
 .trax_main.237:
-	xori	$4, $f29, 1
+	xori	$5, $f29, 1
 	move	$13, $3
-	movz	$13, $1, $4
+	movz	$13, $4, $5
 .trax_main.238:
 	c_olt_s	$13, $zero
-	move	$f31, $f16
-	movt	$f31, $f30, $fcc0
-	beqz	$f31, .trax_main.241
-	move	$14, $2
+	move	$fp, $14
+	movt	$fp, $f31, $fcc0
+	beqz	$fp, .trax_main.241
+	move	$12, $7
 .trax_main.240:
-	xori	$6, $f31, 1
-	move	$14, $3
-	movz	$14, $1, $6
+	xori	$f2, $fp, 1
+	move	$12, $3
+	movz	$12, $4, $f2
 .trax_main.241:
 	c_olt_s	$13, $zero
-	movt	$f30, $f16, $fcc0
-	beqz	$f30, .trax_main.244
-	move	$15, $2
+	movt	$f31, $14, $fcc0
+	beqz	$f31, .trax_main.244
+	move	$14, $7
 .trax_main.243:
-	xori	$f3, $f30, 1
-	move	$15, $3
-	movz	$15, $1, $f3
+	xori	$f8, $f31, 1
+	move	$14, $3
+	movz	$14, $4, $f8
 .trax_main.244:
-	beqz	$f31, .trax_main.247
+	beqz	$fp, .trax_main.247
 	move	$23, $f22
 .trax_main.246:
-	xori	$f6, $f31, 1
-	move	$23, $f24
-	movz	$23, $f23, $f6
+	xori	$f12, $fp, 1
+	move	$23, $f25
+	movz	$23, $f24, $f12
 .trax_main.247:
-	beqz	$f30, .trax_main.250
-	move	$22, $f22
+	beqz	$f31, .trax_main.250
+	move	$27, $f22
 .trax_main.249:
-	xori	$f10, $f30, 1
-	move	$22, $f24
-	movz	$22, $f23, $f10
+	xori	$f13, $f31, 1
+	move	$27, $f25
+	movz	$27, $f24, $f13
 .trax_main.250:
 	beqz	$f29, .trax_main.253
-	move	$4, $f22
+	move	$6, $f22
 .trax_main.252:
-	xori	$f12, $f29, 1
-	move	$4, $f24
-	movz	$4, $f23, $f12
+	xori	$8, $f29, 1
+	move	$6, $f25
+	movz	$6, $f24, $8
 .trax_main.253:
 	.loc	3 31 26
-	sub_s	$f12, $f22, $f22
+	sub_s	$8, $f22, $f22
 	.loc	3 31 48
-	sub_s	$f17, $f23, $f23
+	sub_s	$15, $f24, $f24
 	.loc	3 31 70
-	sub_s	$f16, $f24, $f24
+	sub_s	$9, $f25, $f25
 	.loc	3 31 48
-	add_s	$9, $f12, $f17
+	add_s	$15, $8, $15
 	.loc	3 31 92
-	sub_s	$f17, $2, $2
+	sub_s	$8, $7, $7
 	.loc	3 31 70
-	add_s	$9, $9, $f16
+	add_s	$15, $15, $9
 	.loc	3 31 114
-	sub_s	$f16, $1, $1
+	sub_s	$9, $4, $4
 	.loc	3 31 92
-	add_s	$f17, $9, $f17
+	add_s	$8, $15, $8
 	.loc	3 31 136
-	sub_s	$9, $3, $3
+	sub_s	$15, $3, $3
 	.loc	3 31 114
-	add_s	$f16, $f17, $f16
+	add_s	$8, $8, $9
 	.loc	3 31 136
-	add_s	$f16, $f16, $9
+	add_s	$8, $8, $15
 	.loc	3 32 17
-	c_eq_s	$f16, $zero
-	bc1f	.trax_main.256
-	lw	$f16, 44($sp)
+	c_eq_s	$8, $zero
+	bc1t	.trax_main.255.d
+	.loc	3 32 48
+	add_s	$f17, $f17, $f19
+.trax_main.254:
+	.loc	3 32 17
+	j	.trax_main.256
+	lw	$f19, 36($sp)
 .trax_main.255:
 	.loc	3 32 48
-	add_s	$f12, $f14, $f15
-	and_m	$f14, $3, $f9
+	add_s	$f17, $f17, $f19
+.trax_main.255.d:
+	and_m	$f19, $3, $f7
 	.loc	3 32 65
-	add_s	$f14, $f12, $f14
-	c_olt_s	$zero, $f14
-	lw	$9, 48($sp)
-	move	$f16, $9
-	movf	$f16, $zero, $fcc0
+	add_s	$f17, $f17, $f19
+	c_olt_s	$zero, $f17
+	lw	$15, 40($sp)
+	move	$f19, $15
+	movf	$f19, $zero, $fcc0
 .trax_main.256:
 	.loc	3 44 22
-	beqz	$f16, .trax_main.259
-	lw	$9, 44($sp)
+	beqz	$f19, .trax_main.259
+	lw	$8, 36($sp)
 .trax_main.258:
-	c_ole_s	$zero, $f25
-	lw	$9, 48($sp)
-	movf	$9, $zero, $fcc0
+	c_ole_s	$zero, $f26
+	lw	$25, 40($sp)
+	move	$8, $25
+	movf	$8, $zero, $fcc0
 .trax_main.259:
 	.loc	8 84 34
-	bnez	$9, .trax_main.261
-	lw	$9, 8($sp)
+	bnez	$8, .trax_main.261
+	lw	$8, 36($sp)
 .trax_main.260:
-	lw	$10, 44($sp)
-	lw	$2, 60($sp)
-	lw	$7, 44($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$3, 36($sp)
+	lw	$7, 52($sp)
 	j	.trax_main.326
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.261:
-	FPINV	$26, $2
-	FPINV	$5, $1
-	FPINV	$f1, $3
-	c_olt_s	$26, $zero
-	lw	$7, 44($sp)
-	lw	$16, 24($sp)
-	move	$1, $7
-	movt	$1, $16, $fcc0
+	FPINV	$1, $7
+	FPINV	$5, $4
+	FPINV	$f3, $3
+	c_olt_s	$1, $zero
+	lw	$3, 36($sp)
+	lw	$17, 16($sp)
+	move	$2, $3
+	movt	$2, $17, $fcc0
 	c_olt_s	$5, $zero
-	move	$3, $7
-	movt	$3, $16, $fcc0
-	subu	$f0, $16, $1
-	c_olt_s	$f1, $zero
+	move	$4, $3
+	movt	$4, $17, $fcc0
+	subu	$f0, $17, $2
+	c_olt_s	$f3, $zero
 	.loc	3 71 75
-	addu	$9, $27, $f0
-	lw	$2, 68($sp)
-	subu	$f2, $2, $3
-	move	$f4, $7
-	movt	$f4, $16, $fcc0
-	LOAD	$f6, $9, 0
+	addu	$8, $24, $f0
+	lw	$f4, 64($sp)
+	subu	$f1, $f4, $4
+	move	$f8, $3
+	movt	$f8, $17, $fcc0
+	LOAD	$f9, $8, 0
 	.loc	3 72 79
-	addu	$10, $27, $f2
-	lw	$21, 64($sp)
-	subu	$f5, $21, $f4
+	addu	$9, $24, $f1
+	lw	$22, 60($sp)
+	subu	$f13, $22, $f8
 	.loc	3 71 29
-	addu	$9, $27, $1
+	addu	$8, $24, $2
 	.loc	3 72 79
-	LOAD	$f12, $10, 0
+	LOAD	$f17, $9, 0
 	.loc	3 73 79
-	addu	$10, $27, $f5
+	addu	$9, $24, $f13
 	.loc	3 71 29
-	LOAD	$25, $9, 0
-	addu	$9, $27, $3
+	LOAD	$26, $8, 0
+	addu	$8, $24, $4
 	.loc	3 73 79
-	LOAD	$2, $10, 0
+	LOAD	$3, $9, 0
 	.loc	3 72 34
-	LOAD	$24, $9, 1
-	addu	$9, $27, $f4
+	LOAD	$25, $8, 1
+	addu	$8, $24, $f8
 	.loc	3 73 34
-	LOAD	$10, $9, 2
+	LOAD	$15, $8, 2
 	.loc	3 71 81
-	sub_s	$f16, $f6, $f22
+	sub_s	$9, $f9, $f22
 	.loc	3 72 85
-	sub_s	$9, $f12, $f23
+	sub_s	$8, $f17, $f24
 	.loc	3 71 35
-	sub_s	$25, $25, $f22
+	sub_s	$26, $26, $f22
 	.loc	3 73 85
-	sub_s	$2, $2, $f24
+	sub_s	$3, $3, $f25
 	.loc	3 71 92
-	mul_s	$7, $f16, $26
+	mul_s	$f2, $9, $1
 	.loc	3 72 39
-	sub_s	$24, $24, $f23
+	sub_s	$25, $25, $f24
 	.loc	3 72 96
-	mul_s	$6, $9, $5
+	mul_s	$7, $8, $5
 	.loc	3 73 39
-	sub_s	$10, $10, $f24
+	sub_s	$15, $15, $f25
 	.loc	3 71 46
-	mul_s	$25, $25, $26
+	mul_s	$26, $26, $1
 	.loc	3 73 96
-	mul_s	$2, $2, $f1
-	mul_s	$7, $7, $f7
+	mul_s	$3, $3, $f3
+	mul_s	$f2, $f2, $f5
 	.loc	3 72 50
-	mul_s	$24, $24, $5
-	mul_s	$6, $6, $f7
+	mul_s	$25, $25, $5
+	mul_s	$7, $7, $f5
 	.loc	3 73 50
-	mul_s	$10, $10, $f1
-	FPMAX	$25, $25, $zero
-	mul_s	$9, $2, $f7
+	mul_s	$15, $15, $f3
+	FPMAX	$9, $26, $zero
+	mul_s	$8, $3, $f5
 	.loc	3 76 36
-	FPMIN	$2, $7, $f25
+	FPMIN	$26, $f2, $f26
 	.loc	3 75 36
-	FPMAX	$24, $24, $25
+	FPMAX	$25, $25, $9
 	.loc	3 76 36
-	FPMIN	$25, $6, $2
+	FPMIN	$26, $7, $26
 	.loc	3 75 36
-	FPMAX	$10, $10, $24
+	FPMAX	$9, $15, $25
 	.loc	3 76 36
-	FPMIN	$9, $9, $25
+	FPMIN	$8, $8, $26
 	.loc	3 87 12
-	c_ole_s	$10, $9
+	c_ole_s	$9, $8
 	bc1t	.trax_main.263.d
 	.loc	2 10 25
-	c_ole_s	$8, $10
+	c_ole_s	$f18, $9
 .trax_main.262:
-	lw	$9, 8($sp)
-	lw	$10, 44($sp)
-	lw	$2, 60($sp)
-	lw	$7, 44($sp)
-	lw	$f10, 56($sp)
+	lw	$8, 36($sp)
+	lw	$25, 44($sp)
+	lw	$3, 36($sp)
+	lw	$7, 52($sp)
 	.loc	3 87 12
 	j	.trax_main.326
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.263:
 	.loc	2 10 25
-	c_ole_s	$8, $10
+	c_ole_s	$f18, $9
 .trax_main.263.d:
 	bc1f	.trax_main.265
-	lw	$9, 8($sp)
+	lw	$8, 36($sp)
 .trax_main.264:
-	lw	$10, 44($sp)
-	lw	$2, 60($sp)
-	lw	$7, 44($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$3, 36($sp)
+	lw	$7, 52($sp)
 	j	.trax_main.326
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.265:
 	.loc	9 48 16
-	div_s	$f16, $14, $13
-	div_s	$f15, $15, $13
+	div_s	$f19, $12, $13
+	div_s	$12, $14, $13
 	FPINV	$13, $13
 	.loc	8 80 41
-	addiu	$14, $sp, 688
-	lw	$15, 44($sp)
-	lw	$24, 44($sp)
+	addiu	$14, $sp, 684
+	lw	$15, 36($sp)
+	lw	$26, 36($sp)
 .trax_main.266:
-	sll	$9, $24, 3
+	sll	$8, $26, 3
 	.loc	8 87 30
-	addu	$9, $27, $9
+	addu	$8, $24, $8
 	.loc	8 88 27
-	LOAD	$25, $9, 6
+	LOAD	$25, $8, 6
 	.loc	8 90 21
 	bgez	$25, .trax_main.275
 	.loc	8 89 27
-	LOAD	$24, $9, 7
+	LOAD	$26, $8, 7
 .trax_main.267:
-	sll	$25, $24, 3
+	sll	$25, $26, 3
 	.loc	8 91 51
-	addu	$2, $27, $25
+	addu	$3, $24, $25
 	.loc	3 71 75
-	addu	$10, $2, $f0
-	LOAD	$25, $10, 0
+	addu	$f4, $3, $f0
+	LOAD	$25, $f4, 0
 	.loc	3 72 79
-	addu	$7, $2, $f2
+	addu	$f2, $3, $f1
 	.loc	3 71 29
-	addu	$6, $2, $1
+	addu	$7, $3, $2
 	.loc	3 72 79
-	LOAD	$f8, $7, 0
+	LOAD	$f9, $f2, 0
 	.loc	3 73 79
-	addu	$f14, $2, $f5
+	addu	$f14, $3, $f13
 	.loc	3 71 29
-	LOAD	$f6, $6, 0
-	addu	$16, $2, $3
+	LOAD	$f6, $7, 0
+	addu	$16, $3, $4
 	.loc	3 73 79
-	LOAD	$f17, $f14, 0
+	LOAD	$f28, $f14, 0
 	.loc	3 71 75
-	LOAD	$f12, $10, 8
+	LOAD	$f17, $f4, 8
 	.loc	3 72 34
-	LOAD	$f3, $16, 1
-	addu	$10, $2, $f4
+	LOAD	$f4, $16, 1
+	addu	$17, $3, $f8
 	.loc	3 72 79
-	LOAD	$f10, $7, 8
+	LOAD	$f12, $f2, 8
 	.loc	3 73 34
-	LOAD	$7, $10, 2
+	LOAD	$f2, $17, 2
 	.loc	3 71 29
-	LOAD	$6, $6, 8
+	LOAD	$7, $7, 8
 	.loc	3 73 79
 	LOAD	$f14, $f14, 8
 	.loc	3 71 81
-	sub_s	$f26, $25, $f22
+	sub_s	$f30, $25, $f22
 	.loc	3 72 34
-	LOAD	$2, $16, 9
+	LOAD	$3, $16, 9
 	.loc	3 72 85
-	sub_s	$16, $f8, $f23
+	sub_s	$16, $f9, $f24
 	.loc	3 73 34
-	LOAD	$25, $10, 10
+	LOAD	$25, $17, 10
 	.loc	3 71 35
 	sub_s	$f6, $f6, $f22
 	.loc	3 73 85
-	sub_s	$10, $f17, $f24
+	sub_s	$f9, $f28, $f25
 	.loc	3 71 92
-	mul_s	$f8, $f26, $26
-	sub_s	$f12, $f12, $f22
+	mul_s	$17, $f30, $1
+	sub_s	$20, $f17, $f22
 	.loc	3 72 39
-	sub_s	$18, $f3, $f23
+	sub_s	$18, $f4, $f24
 	.loc	3 72 96
 	mul_s	$19, $16, $5
-	sub_s	$f10, $f10, $f23
+	sub_s	$f12, $f12, $f24
 	.loc	3 73 39
-	sub_s	$f3, $7, $f24
+	sub_s	$f4, $f2, $f25
 	.loc	3 71 46
-	mul_s	$f17, $f6, $26
+	mul_s	$f17, $f6, $1
 	.loc	3 73 96
-	mul_s	$16, $10, $f1
-	mul_s	$17, $f8, $f7
-	sub_s	$f6, $6, $f22
-	sub_s	$f8, $f14, $f24
-	mul_s	$f12, $f12, $26
+	mul_s	$16, $f9, $f3
+	mul_s	$17, $17, $f5
+	sub_s	$f6, $7, $f22
+	sub_s	$f9, $f14, $f25
+	mul_s	$f14, $20, $1
 	.loc	3 72 50
-	mul_s	$7, $18, $5
-	mul_s	$6, $19, $f7
-	sub_s	$2, $2, $f23
-	mul_s	$f10, $f10, $5
+	mul_s	$f2, $18, $5
+	mul_s	$7, $19, $f5
+	sub_s	$3, $3, $f24
+	mul_s	$f12, $f12, $5
 	.loc	3 73 50
-	mul_s	$f3, $f3, $f1
-	FPMAX	$10, $f17, $zero
-	mul_s	$f14, $16, $f7
+	mul_s	$f4, $f4, $f3
+	FPMAX	$18, $f17, $zero
+	mul_s	$f17, $16, $f5
 	.loc	3 76 36
-	FPMIN	$16, $17, $f25
-	sub_s	$f17, $25, $f24
-	mul_s	$f6, $f6, $26
-	mul_s	$f8, $f8, $f1
-	mul_s	$f12, $f12, $f7
+	FPMIN	$16, $17, $f26
+	sub_s	$25, $25, $f25
+	mul_s	$f6, $f6, $1
+	mul_s	$f9, $f9, $f3
+	mul_s	$f14, $f14, $f5
 	.loc	3 75 36
-	FPMAX	$9, $7, $10
+	FPMAX	$8, $f2, $18
 	.loc	3 76 36
-	FPMIN	$6, $6, $16
-	mul_s	$2, $2, $5
-	mul_s	$10, $f10, $f7
+	FPMIN	$9, $7, $16
+	mul_s	$7, $3, $5
+	mul_s	$f2, $f12, $f5
 	.loc	3 75 36
-	FPMAX	$25, $f3, $9
+	FPMAX	$3, $f4, $8
 	.loc	3 76 36
-	FPMIN	$f3, $f14, $6
-	mul_s	$6, $f17, $f1
+	FPMIN	$f12, $f17, $9
+	mul_s	$25, $25, $f3
 	FPMAX	$f6, $f6, $zero
-	mul_s	$7, $f8, $f7
-	FPMIN	$9, $f12, $f25
-	c_ole_s	$25, $f3
-	FPMAX	$2, $2, $f6
-	FPMIN	$9, $10, $9
-	movf	$25, $8, $fcc0
-	FPMAX	$f6, $6, $2
-	FPMIN	$9, $7, $9
-	c_ole_s	$f6, $9
-	movf	$f6, $8, $fcc0
+	mul_s	$f4, $f9, $f5
+	FPMIN	$8, $f14, $f26
+	c_ole_s	$3, $f12
+	FPMAX	$7, $7, $f6
+	FPMIN	$8, $f2, $8
+	movf	$3, $f18, $fcc0
+	FPMAX	$f2, $25, $7
+	FPMIN	$8, $f4, $8
+	c_ole_s	$f2, $8
+	movf	$f2, $f18, $fcc0
 	.loc	8 93 17
-	c_olt_s	$25, $8
+	c_olt_s	$3, $f18
 	bc1f	.trax_main.271
-	addiu	$f3, $24, 1
+	addiu	$f4, $26, 1
 .trax_main.268:
 	.loc	8 93 23
-	c_olt_s	$f6, $8
+	c_olt_s	$f2, $f18
 	bc1f	.trax_main.274
-	sll	$f6, $15, 2
+	sll	$f9, $15, 2
 .trax_main.270:
 	.loc	8 94 23
-	addu	$f6, $14, $f6
-	sw	$f3, 0($f6)
+	addu	$f6, $14, $f9
+	sw	$f4, 0($f6)
 	.loc	8 95 24
 	j	.trax_main.266
 	addiu	$15, $15, 1
 .trax_main.271:
 	.loc	8 98 23
-	c_olt_s	$f6, $8
+	c_olt_s	$f2, $f18
 	bc1t	.trax_main.274.d
-	c_olt_s	$25, $8
+	c_olt_s	$3, $f18
 .trax_main.273:
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
 	j	.trax_main.323
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.274:
-	c_olt_s	$25, $8
+	c_olt_s	$3, $f18
 .trax_main.274.d:
-	movt	$f3, $24, $fcc0
+	movt	$f4, $26, $fcc0
 	.loc	8 99 24
 	j	.trax_main.266
-	move	$24, $f3
+	move	$26, $f4
 .trax_main.275:
+	lw	$9, 56($sp)
+	mul	$7, $25, $9
+	addu	$7, $26, $7
 	.loc	8 103 33
 	bgtz	$25, .trax_main.278
-	lw	$f8, 44($sp)
+	addiu	$f17, $7, -11
 .trax_main.277:
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
 	j	.trax_main.323
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.278:
 	.loc	6 184 18
-	addu	$f10, $24, $f31
+	addu	$f9, $26, $fp
 	.loc	6 184 34
-	addu	$f17, $24, $f30
+	addu	$f14, $26, $f31
 	.loc	6 184 50
-	addu	$16, $24, $f29
+	addu	$16, $26, $f29
 	.loc	6 185 23
-	LOAD	$f3, $f10, 0
+	LOAD	$f2, $f9, 0
 	.loc	6 185 43
-	LOAD	$7, $f17, 0
+	LOAD	$3, $f14, 0
 	.loc	6 185 63
-	LOAD	$f6, $16, 0
+	LOAD	$f4, $16, 0
 	.loc	6 186 23
-	LOAD	$2, $f10, 3
+	LOAD	$25, $f9, 3
 	.loc	6 186 43
-	LOAD	$6, $f17, 3
+	LOAD	$7, $f14, 3
 	.loc	6 186 63
-	LOAD	$f14, $16, 3
+	LOAD	$f6, $16, 3
 	.loc	6 187 23
-	LOAD	$f12, $f10, 6
+	LOAD	$f12, $f9, 6
 	.loc	6 187 43
-	LOAD	$f10, $f17, 6
+	LOAD	$f9, $f14, 6
 	.loc	6 187 63
-	LOAD	$f17, $16, 6
+	LOAD	$f14, $16, 6
 	.loc	6 191 102
-	sub_s	$18, $f14, $f6
+	sub_s	$18, $f6, $f4
 	.loc	6 191 91
-	sub_s	$16, $6, $7
+	sub_s	$16, $7, $3
 	.loc	6 191 54
-	sub_s	$17, $f10, $7
+	sub_s	$17, $f9, $3
 	.loc	6 191 65
-	sub_s	$9, $f17, $f6
+	sub_s	$8, $f14, $f4
 	.loc	6 191 80
-	sub_s	$19, $2, $f3
+	sub_s	$19, $25, $f2
 	.loc	6 191 43
-	sub_s	$10, $f12, $f3
+	sub_s	$20, $f12, $f2
 	.loc	4 31 21
-	mul_s	$20, $17, $18
+	mul_s	$9, $17, $18
 	.loc	4 31 33
-	mul_s	$21, $9, $16
+	mul_s	$21, $8, $16
 	.loc	4 31 44
-	mul_s	$fp, $9, $19
+	mul_s	$22, $8, $19
 	.loc	4 31 56
-	mul_s	$18, $10, $18
+	mul_s	$18, $20, $18
 	.loc	4 31 33
-	sub_s	$9, $20, $21
+	sub_s	$8, $9, $21
 	.loc	4 31 56
-	sub_s	$18, $fp, $18
+	sub_s	$9, $22, $18
 	.loc	4 31 67
-	mul_s	$10, $10, $16
+	mul_s	$16, $20, $16
 	.loc	4 31 79
-	mul_s	$16, $17, $19
+	mul_s	$17, $17, $19
 	.loc	4 27 73
+	mul_s	$8, $8, $8
+	.loc	4 27 85
 	mul_s	$9, $9, $9
-	.loc	4 27 85
-	mul_s	$17, $18, $18
 	.loc	4 31 79
-	sub_s	$10, $10, $16
+	sub_s	$16, $16, $17
 	.loc	4 27 85
-	add_s	$9, $9, $17
+	add_s	$8, $8, $9
 	.loc	4 27 97
-	mul_s	$10, $10, $10
-	add_s	$9, $9, $10
+	mul_s	$9, $16, $16
+	add_s	$8, $8, $9
 	.loc	6 192 29
-	c_eq_s	$9, $zero
+	c_eq_s	$8, $zero
 	bc1f	.trax_main.280.d
 	.loc	6 197 58
-	sub_s	$fp, $f17, $4
+	sub_s	$f21, $f14, $6
 .trax_main.279:
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
 	.loc	6 192 29
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.280:
 	.loc	6 197 58
-	sub_s	$fp, $f17, $4
+	sub_s	$f21, $f14, $6
 .trax_main.280.d:
 	.loc	6 196 58
-	sub_s	$f14, $f14, $4
+	sub_s	$f6, $f6, $6
 	.loc	6 197 22
 	sub_s	$f12, $f12, $23
 	.loc	6 200 29
-	mul_s	$f17, $f16, $fp
+	mul_s	$f14, $f19, $f21
 	.loc	6 196 40
-	sub_s	$10, $6, $22
+	sub_s	$7, $7, $27
 	.loc	6 199 51
-	mul_s	$6, $f15, $f14
+	mul_s	$16, $12, $f6
 	.loc	6 197 40
-	sub_s	$f10, $f10, $22
+	sub_s	$f9, $f9, $27
 	.loc	6 200 51
-	mul_s	$9, $f15, $fp
+	mul_s	$8, $12, $f21
 	.loc	6 196 22
-	sub_s	$16, $2, $23
+	sub_s	$9, $25, $23
 	.loc	6 199 29
-	mul_s	$17, $f16, $f14
+	mul_s	$17, $f19, $f6
 	.loc	6 200 29
-	sub_s	$19, $f12, $f17
+	sub_s	$21, $f12, $f14
 	.loc	6 199 51
-	sub_s	$6, $10, $6
+	sub_s	$7, $7, $16
 	.loc	6 200 51
-	sub_s	$2, $f10, $9
+	sub_s	$25, $f9, $8
 	.loc	6 199 29
-	sub_s	$21, $16, $17
+	sub_s	$22, $9, $17
 	.loc	6 143 19
-	mul_s	$f12, $19, $6
+	mul_s	$f14, $21, $7
 	.loc	6 143 27
-	mul_s	$f10, $2, $21
-	sub_s	$f17, $f12, $f10
+	mul_s	$f9, $25, $22
+	sub_s	$f12, $f14, $f9
 	.loc	6 144 23
-	c_eq_s	$f17, $zero
+	c_eq_s	$f12, $zero
 	bc1f	.trax_main.283.d
 	.loc	6 195 58
-	sub_s	$17, $f6, $4
+	sub_s	$16, $f4, $6
 .trax_main.282:
 	.loc	6 133 26
-	mul_s	$f17, $f18, $19
+	mul_s	$f12, $f15, $21
 	.loc	6 133 44
-	mul_s	$10, $f18, $6
+	mul_s	$16, $f15, $7
 	.loc	6 133 26
-	mul_s	$16, $f18, $2
+	mul_s	$17, $f15, $25
 	.loc	6 133 44
-	mul_s	$17, $f18, $21
+	mul_s	$18, $f15, $22
 	.loc	6 134 27
-	sub_s	$9, $f17, $19
+	sub_s	$8, $f12, $21
 	.loc	6 134 47
-	sub_s	$18, $10, $6
+	sub_s	$9, $16, $7
 	.loc	6 134 27
-	sub_s	$20, $16, $2
+	sub_s	$19, $17, $25
 	.loc	6 134 47
-	sub_s	$f26, $17, $21
+	sub_s	$20, $18, $22
 	.loc	6 134 27
-	sub_s	$f17, $f17, $9
+	sub_s	$f12, $f12, $8
 	.loc	6 134 47
-	sub_s	$f21, $10, $18
+	sub_s	$f23, $16, $9
 	.loc	6 134 27
-	sub_s	$16, $16, $20
+	sub_s	$16, $17, $19
 	.loc	6 134 47
-	sub_s	$20, $17, $f26
+	sub_s	$19, $18, $20
 	.loc	6 135 20
-	sub_s	$17, $19, $f17
+	sub_s	$17, $21, $f12
 	.loc	6 136 34
-	mul_s	$9, $f17, $f21
+	mul_s	$8, $f12, $f23
 	.loc	6 135 20
-	sub_s	$f26, $2, $16
+	sub_s	$f28, $25, $16
 	.loc	6 136 34
-	mul_s	$10, $16, $20
+	mul_s	$9, $16, $19
 	.loc	6 135 33
-	sub_s	$18, $6, $f21
+	sub_s	$18, $7, $f23
 	.loc	6 136 34
-	sub_s	$9, $f12, $9
+	sub_s	$8, $f14, $8
 	.loc	6 136 45
-	mul_s	$f21, $17, $f21
+	mul_s	$20, $17, $f23
 	.loc	6 135 33
-	sub_s	$f12, $21, $20
+	sub_s	$f14, $22, $19
 	.loc	6 136 34
-	sub_s	$f10, $f10, $10
+	sub_s	$f9, $f9, $9
 	.loc	6 136 45
-	mul_s	$20, $f26, $20
-	sub_s	$9, $9, $f21
+	mul_s	$19, $f28, $19
+	sub_s	$8, $8, $20
 	.loc	6 136 56
-	mul_s	$10, $f17, $18
+	mul_s	$9, $f12, $18
 	.loc	6 136 45
-	sub_s	$f10, $f10, $20
+	sub_s	$f9, $f9, $19
 	.loc	6 136 56
-	mul_s	$16, $16, $f12
+	mul_s	$16, $16, $f14
 	.loc	6 136 17
-	mul_s	$f17, $17, $18
+	mul_s	$f12, $17, $18
 	.loc	6 136 56
-	sub_s	$9, $9, $10
+	sub_s	$8, $8, $9
 	.loc	6 136 17
-	mul_s	$f12, $f26, $f12
+	mul_s	$f14, $f28, $f14
 	.loc	6 136 56
-	sub_s	$f10, $f10, $16
-	sub_s	$f17, $f17, $9
-	sub_s	$f10, $f12, $f10
+	sub_s	$9, $f9, $16
+	sub_s	$f12, $f12, $8
+	sub_s	$f14, $f14, $9
 	.loc	6 145 60
-	sub_s	$f17, $f17, $f10
+	sub_s	$f12, $f12, $f14
 .trax_main.283:
 	.loc	6 195 58
-	sub_s	$17, $f6, $4
+	sub_s	$16, $f4, $6
 .trax_main.283.d:
 	.loc	6 195 22
-	sub_s	$f10, $f3, $23
+	sub_s	$f14, $f2, $23
 	.loc	6 198 29
-	mul_s	$f12, $f16, $17
+	mul_s	$8, $f19, $16
 	.loc	6 195 40
-	sub_s	$f6, $7, $22
+	sub_s	$f9, $3, $27
 	.loc	6 198 51
-	mul_s	$9, $f15, $17
+	mul_s	$9, $12, $16
 	.loc	6 198 29
-	sub_s	$f3, $f10, $f12
+	sub_s	$f4, $f14, $8
 	.loc	6 198 51
-	sub_s	$f6, $f6, $9
+	sub_s	$f2, $f9, $9
 	.loc	6 143 19
-	mul_s	$f12, $f3, $2
+	mul_s	$f14, $f4, $25
 	.loc	6 143 27
-	mul_s	$f10, $f6, $19
-	sub_s	$7, $f12, $f10
+	mul_s	$f9, $f2, $21
+	sub_s	$3, $f14, $f9
 	.loc	6 144 23
-	c_eq_s	$7, $zero
+	c_eq_s	$3, $zero
 	bc1f	.trax_main.286
 	nop
 .trax_main.285:
 	.loc	6 133 26
-	mul_s	$10, $f18, $f3
-	mul_s	$16, $f18, $2
-	mul_s	$18, $f18, $f6
-	mul_s	$20, $f18, $19
+	mul_s	$3, $f15, $f4
+	mul_s	$17, $f15, $25
+	mul_s	$18, $f15, $f2
+	mul_s	$19, $f15, $21
 	.loc	6 134 27
-	sub_s	$9, $10, $f3
-	sub_s	$f21, $16, $2
-	sub_s	$f26, $18, $f6
-	sub_s	$f27, $20, $19
-	sub_s	$7, $10, $9
-	sub_s	$f28, $16, $f21
-	sub_s	$16, $18, $f26
-	sub_s	$f21, $20, $f27
+	sub_s	$8, $3, $f4
+	sub_s	$9, $17, $25
+	sub_s	$20, $18, $f2
+	sub_s	$f23, $19, $21
+	sub_s	$3, $3, $8
+	sub_s	$f30, $17, $9
+	sub_s	$17, $18, $20
+	sub_s	$f23, $19, $f23
 	.loc	6 135 20
-	sub_s	$f26, $f3, $7
+	sub_s	$f28, $f4, $3
 	.loc	6 136 34
-	mul_s	$9, $7, $f28
+	mul_s	$8, $3, $f30
 	.loc	6 135 20
-	sub_s	$18, $f6, $16
+	sub_s	$18, $f2, $17
 	.loc	6 136 34
-	mul_s	$10, $16, $f21
-	sub_s	$20, $2, $f28
-	sub_s	$9, $f12, $9
+	mul_s	$9, $17, $f23
+	sub_s	$19, $25, $f30
+	sub_s	$8, $f14, $8
 	.loc	6 136 45
-	mul_s	$f27, $f26, $f28
-	sub_s	$f12, $19, $f21
+	mul_s	$f30, $f28, $f30
+	sub_s	$f14, $21, $f23
 	.loc	6 136 34
-	sub_s	$f10, $f10, $10
+	sub_s	$9, $f9, $9
 	.loc	6 136 45
-	mul_s	$f21, $18, $f21
-	sub_s	$9, $9, $f27
+	mul_s	$f9, $18, $f23
+	sub_s	$8, $8, $f30
 	.loc	6 136 56
-	mul_s	$10, $7, $20
+	mul_s	$3, $3, $19
 	.loc	6 136 45
-	sub_s	$f10, $f10, $f21
+	sub_s	$9, $9, $f9
 	.loc	6 136 56
-	mul_s	$16, $16, $f12
+	mul_s	$17, $17, $f14
 	.loc	6 136 17
-	mul_s	$7, $f26, $20
+	mul_s	$f9, $f28, $19
 	.loc	6 136 56
-	sub_s	$9, $9, $10
+	sub_s	$8, $8, $3
 	.loc	6 136 17
-	mul_s	$f12, $18, $f12
+	mul_s	$f14, $18, $f14
 	.loc	6 136 56
-	sub_s	$10, $f10, $16
-	sub_s	$f10, $7, $9
-	sub_s	$f12, $f12, $10
+	sub_s	$9, $9, $17
+	sub_s	$8, $f9, $8
+	sub_s	$f14, $f14, $9
 	.loc	6 145 60
-	sub_s	$7, $f10, $f12
+	sub_s	$3, $8, $f14
 .trax_main.286:
 	.loc	6 143 19
-	mul_s	$f12, $21, $f6
+	mul_s	$f14, $22, $f2
 	.loc	6 143 27
-	mul_s	$f10, $6, $f3
-	sub_s	$16, $f12, $f10
+	mul_s	$f9, $7, $f4
+	sub_s	$17, $f14, $f9
 	.loc	6 144 23
-	c_eq_s	$16, $zero
+	c_eq_s	$17, $zero
 	bc1f	.trax_main.289.d
 	.loc	6 204 14
-	c_olt_s	$f17, $zero
+	c_olt_s	$f12, $zero
 .trax_main.288:
-	mul_s	$10, $f18, $21
-	mul_s	$18, $f18, $f6
-	mul_s	$20, $f18, $6
-	mul_s	$f21, $f18, $f3
-	sub_s	$9, $10, $21
-	sub_s	$f26, $18, $f6
-	sub_s	$f27, $20, $6
-	sub_s	$f28, $f21, $f3
-	sub_s	$16, $10, $9
-	sub_s	$10, $18, $f26
-	sub_s	$f26, $20, $f27
-	sub_s	$f28, $f21, $f28
-	sub_s	$18, $21, $16
+	mul_s	$17, $f15, $22
+	mul_s	$18, $f15, $f2
+	mul_s	$19, $f15, $7
+	mul_s	$f23, $f15, $f4
+	sub_s	$8, $17, $22
+	sub_s	$9, $18, $f2
+	sub_s	$f28, $19, $7
+	sub_s	$f30, $f23, $f4
+	sub_s	$17, $17, $8
+	sub_s	$20, $18, $9
+	sub_s	$f28, $19, $f28
+	sub_s	$f30, $f23, $f30
+	sub_s	$18, $22, $17
 	.loc	6 136 34
-	mul_s	$9, $16, $10
-	sub_s	$20, $6, $f26
-	mul_s	$f27, $f26, $f28
-	sub_s	$f21, $f6, $10
-	sub_s	$9, $f12, $9
+	mul_s	$8, $17, $20
+	sub_s	$19, $7, $f28
+	mul_s	$9, $f28, $f30
+	sub_s	$f23, $f2, $20
+	sub_s	$8, $f14, $8
 	.loc	6 136 45
-	mul_s	$10, $18, $10
-	sub_s	$f12, $f3, $f28
+	mul_s	$20, $18, $20
+	sub_s	$f14, $f4, $f30
 	.loc	6 136 34
-	sub_s	$f10, $f10, $f27
+	sub_s	$9, $f9, $9
 	.loc	6 136 45
-	mul_s	$f27, $20, $f28
-	sub_s	$9, $9, $10
+	mul_s	$f30, $19, $f30
+	sub_s	$8, $8, $20
 	.loc	6 136 56
-	mul_s	$10, $16, $f21
+	mul_s	$f9, $17, $f23
 	.loc	6 136 45
-	sub_s	$f10, $f10, $f27
+	sub_s	$9, $9, $f30
 	.loc	6 136 56
-	mul_s	$16, $f26, $f12
+	mul_s	$17, $f28, $f14
 	.loc	6 136 17
-	mul_s	$f21, $18, $f21
+	mul_s	$f23, $18, $f23
 	.loc	6 136 56
-	sub_s	$9, $9, $10
+	sub_s	$8, $8, $f9
 	.loc	6 136 17
-	mul_s	$f12, $20, $f12
+	mul_s	$f14, $19, $f14
 	.loc	6 136 56
-	sub_s	$10, $f10, $16
-	sub_s	$9, $f21, $9
-	sub_s	$10, $f12, $10
+	sub_s	$9, $9, $17
+	sub_s	$8, $f23, $8
+	sub_s	$9, $f14, $9
 	.loc	6 145 60
-	sub_s	$16, $9, $10
+	sub_s	$17, $8, $9
 .trax_main.289:
 	.loc	6 204 14
-	c_olt_s	$f17, $zero
+	c_olt_s	$f12, $zero
 .trax_main.289.d:
 	bc1t	.trax_main.296.d
 	.loc	6 204 52
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $f12
 .trax_main.291:
 	.loc	6 204 26
-	c_olt_s	$7, $zero
+	c_olt_s	$3, $zero
 	bc1t	.trax_main.296.d
 	.loc	6 204 52
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $f12
 .trax_main.293:
 	.loc	6 204 38
-	c_olt_s	$16, $zero
+	c_olt_s	$17, $zero
 	bc1f	.trax_main.303.d
 	.loc	6 206 21
-	add_s	$9, $f17, $7
+	add_s	$8, $f12, $3
 .trax_main.296:
 	.loc	6 204 52
-	c_olt_s	$zero, $f17
+	c_olt_s	$zero, $f12
 .trax_main.296.d:
 	bc1f	.trax_main.298
-	lw	$f10, 56($sp)
+	lw	$f9, 48($sp)
 .trax_main.297:
-	lw	$2, 60($sp)
+	lw	$25, 44($sp)
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$7, 52($sp)
 .trax_main.298:
 	.loc	6 204 64
-	c_olt_s	$zero, $7
+	c_olt_s	$zero, $3
 	bc1f	.trax_main.300
-	lw	$f10, 56($sp)
+	lw	$f9, 48($sp)
 .trax_main.299:
-	lw	$2, 60($sp)
+	lw	$25, 44($sp)
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$7, 52($sp)
 .trax_main.300:
 	.loc	6 204 76
-	c_olt_s	$zero, $16
+	c_olt_s	$zero, $17
 	bc1f	.trax_main.303
-	lw	$f10, 56($sp)
+	lw	$f9, 48($sp)
 .trax_main.301:
-	lw	$2, 60($sp)
+	lw	$25, 44($sp)
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$7, 52($sp)
 .trax_main.303:
 	.loc	6 206 21
-	add_s	$9, $f17, $7
+	add_s	$8, $f12, $3
 .trax_main.303.d:
 	.loc	6 206 25
-	add_s	$f10, $9, $16
+	add_s	$f9, $8, $17
 	.loc	6 207 17
-	and_m	$9, $f10, $f9
+	and_m	$8, $f9, $f7
 	.loc	6 207 24
-	c_olt_s	$zero, $9
+	c_olt_s	$zero, $8
 	bc1t	.trax_main.305.d
-	mul_s	$9, $13, $17
+	mul_s	$8, $13, $16
 .trax_main.304:
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.305:
-	mul_s	$9, $13, $17
+	mul_s	$8, $13, $16
 .trax_main.305.d:
-	mul_s	$10, $13, $f14
-	mul_s	$9, $f17, $9
-	mul_s	$10, $7, $10
-	mul_s	$f12, $13, $fp
-	add_s	$9, $9, $10
-	mul_s	$10, $16, $f12
+	mul_s	$9, $13, $f6
+	mul_s	$8, $f12, $8
+	mul_s	$9, $3, $9
+	mul_s	$f14, $13, $f21
+	add_s	$8, $8, $9
+	mul_s	$9, $17, $f14
 	.loc	6 211 22
-	c_olt_s	$f10, $zero
+	c_olt_s	$f9, $zero
 	bc1f	.trax_main.308
-	add_s	$f12, $9, $10
+	add_s	$f14, $8, $9
 .trax_main.306:
 	.loc	6 211 30
-	neg_s	$f12, $f12
+	neg_s	$f14, $f14
 .trax_main.308:
 	.loc	6 212 22
-	c_olt_s	$f10, $zero
+	c_olt_s	$f9, $zero
 	bc1f	.trax_main.311
-	move	$9, $f10
+	move	$8, $f9
 .trax_main.310:
 	.loc	6 212 30
-	neg_s	$9, $f10
+	neg_s	$8, $f9
 .trax_main.311:
-	mul_s	$10, $zero, $9
+	mul_s	$9, $zero, $8
 	.loc	6 213 23
-	c_olt_s	$10, $f12
+	c_olt_s	$9, $f14
 	bc1t	.trax_main.313.d
 	.loc	6 213 42
-	mul_s	$9, $f25, $9
+	mul_s	$8, $f26, $8
 .trax_main.312:
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
 	.loc	6 213 23
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.313:
 	.loc	6 213 42
-	mul_s	$9, $f25, $9
+	mul_s	$8, $f26, $8
 .trax_main.313.d:
-	c_ole_s	$f12, $9
+	c_ole_s	$f14, $8
 	bc1t	.trax_main.315.d
-	mul_s	$17, $13, $17
+	mul_s	$16, $13, $16
 .trax_main.314:
-	lw	$2, 60($sp)
-	lw	$f10, 56($sp)
+	lw	$25, 44($sp)
+	lw	$7, 52($sp)
 	j	.trax_main.320
-	lw	$f14, 52($sp)
+	lw	$f9, 48($sp)
 .trax_main.315:
-	mul_s	$17, $13, $17
+	mul_s	$16, $13, $16
 .trax_main.315.d:
-	mul_s	$f12, $13, $f14
-	mul_s	$f14, $13, $fp
+	mul_s	$f14, $13, $f6
+	mul_s	$f6, $13, $f21
 	.loc	6 219 38
-	and_m	$9, $17, $f9
+	and_m	$8, $16, $f7
 	.loc	6 219 49
-	and_m	$10, $f12, $f9
+	and_m	$9, $f14, $f7
 	.loc	6 221 38
-	and_m	$f6, $f6, $f9
+	and_m	$f2, $f2, $f7
 	.loc	6 221 49
-	and_m	$18, $6, $f9
+	and_m	$18, $7, $f7
 	.loc	6 219 49
-	FPMAX	$10, $9, $10
+	FPMAX	$9, $8, $9
 	.loc	6 219 61
-	and_m	$6, $f14, $f9
+	and_m	$7, $f6, $f7
 	.loc	6 221 49
-	FPMAX	$9, $f6, $18
+	FPMAX	$8, $f2, $18
 	.loc	6 221 61
-	and_m	$2, $2, $f9
+	and_m	$25, $25, $f7
 	.loc	6 219 61
-	FPMAX	$6, $10, $6
+	FPMAX	$f2, $9, $7
 	.loc	6 220 38
-	and_m	$10, $f3, $f9
+	and_m	$9, $f4, $f7
 	.loc	6 220 49
-	and_m	$f3, $21, $f9
+	and_m	$7, $22, $f7
 	.loc	6 221 61
-	FPMAX	$f6, $9, $2
+	FPMAX	$25, $8, $25
 	.loc	6 220 49
-	FPMAX	$9, $10, $f3
+	FPMAX	$8, $9, $7
 	.loc	6 220 61
-	and_m	$10, $19, $f9
+	and_m	$7, $21, $f7
 	.loc	6 224 49
-	add_s	$f3, $f6, $6
+	add_s	$9, $25, $f2
 	.loc	6 220 61
-	FPMAX	$10, $9, $10
-	lw	$2, 60($sp)
-	mul_s	$9, $2, $10
-	mul_s	$18, $f11, $f3
+	FPMAX	$18, $8, $7
+	lw	$7, 52($sp)
+	mul_s	$8, $7, $18
+	mul_s	$9, $f11, $9
 	.loc	6 223 49
-	add_s	$19, $10, $6
-	FPINV	$f3, $f10
+	add_s	$19, $18, $f2
+	FPINV	$f4, $f9
 	.loc	6 225 56
-	mul_s	$9, $9, $f6
+	mul_s	$8, $8, $25
 	.loc	6 225 75
-	mul_s	$10, $18, $10
-	mul_s	$f10, $f11, $19
-	add_s	$10, $9, $10
+	mul_s	$9, $9, $18
+	mul_s	$18, $f11, $19
+	add_s	$f9, $8, $9
 	.loc	6 225 94
-	mul_s	$9, $f10, $f6
+	mul_s	$8, $18, $25
 	.loc	6 226 37
-	and_m	$f6, $f17, $f9
+	and_m	$9, $f12, $f7
 	.loc	6 226 47
-	and_m	$f10, $7, $f9
-	FPMAX	$f6, $f6, $f10
+	and_m	$25, $3, $f7
+	FPMAX	$9, $9, $25
 	.loc	6 226 58
-	and_m	$f10, $16, $f9
+	and_m	$25, $17, $f7
 	.loc	6 225 94
-	add_s	$9, $10, $9
+	add_s	$8, $f9, $8
 	.loc	6 226 58
-	FPMAX	$10, $f6, $f10
-	mul_s	$f6, $f13, $10
-	lw	$f10, 56($sp)
-	mul_s	$20, $f10, $9
+	FPMAX	$25, $9, $25
+	mul_s	$9, $f10, $25
+	lw	$f9, 48($sp)
+	mul_s	$f21, $f9, $8
 	.loc	6 227 55
-	mul_s	$9, $f6, $6
+	mul_s	$8, $9, $f2
 	.loc	6 227 74
-	mul_s	$f6, $20, $6
-	mul_s	$6, $f13, $6
-	mul_s	$f17, $f17, $17
-	mul_s	$7, $7, $f12
-	add_s	$9, $9, $f6
+	mul_s	$f21, $f21, $f2
+	mul_s	$f2, $f10, $f2
+	mul_s	$9, $f12, $16
+	mul_s	$3, $3, $f14
+	add_s	$8, $8, $f21
 	.loc	6 227 93
-	mul_s	$10, $6, $10
-	add_s	$f17, $f17, $7
-	mul_s	$6, $16, $f14
-	add_s	$9, $9, $10
-	add_s	$f17, $f17, $6
-	lw	$f14, 52($sp)
-	mul_s	$9, $f14, $9
+	mul_s	$25, $f2, $25
+	add_s	$9, $9, $3
+	mul_s	$3, $17, $f6
+	add_s	$f2, $8, $25
+	add_s	$8, $9, $3
+	lw	$25, 44($sp)
+	mul_s	$9, $25, $f2
 	.loc	6 227 108
-	and_m	$6, $f3, $f9
+	and_m	$3, $f4, $f7
 	.loc	6 216 26
-	mul_s	$10, $f17, $f3
+	mul_s	$8, $8, $f4
 	.loc	6 227 108
-	mul_s	$9, $9, $6
+	mul_s	$9, $9, $3
 	.loc	6 228 19
-	c_olt_s	$9, $10
+	c_olt_s	$9, $8
 	bc1f	.trax_main.320
 	.loc	2 10 25
-	c_olt_s	$10, $8
+	c_olt_s	$8, $f18
 .trax_main.317:
 	bc1f	.trax_main.320
-	lw	$9, 8($sp)
+	lw	$8, 40($sp)
 .trax_main.318:
-	lw	$10, 48($sp)
 	j	.trax_main.326
-	lw	$7, 44($sp)
+	lw	$3, 36($sp)
 .trax_main.320:
-	addiu	$f8, $f8, 1
 	.loc	8 103 33
-	beq	$f8, $25, .trax_main.323
-	addiu	$24, $24, 11
+	beq	$26, $f17, .trax_main.323
+	addiu	$8, $26, 11
 .trax_main.321:
-	sw	$f14, 52($sp)
-	sw	$f10, 56($sp)
+	move	$26, $8
+	sw	$25, 44($sp)
+	sw	$f9, 48($sp)
 	j	.trax_main.278
-	sw	$2, 60($sp)
+	sw	$7, 52($sp)
 .trax_main.323:
 	.loc	8 108 19
 	bnez	$15, .trax_main.325
-	lw	$9, 8($sp)
+	lw	$8, 36($sp)
 .trax_main.324:
-	lw	$10, 44($sp)
 	j	.trax_main.326
-	lw	$7, 44($sp)
+	lw	$3, 36($sp)
 .trax_main.325:
-	sll	$24, $15, 2
-	addu	$24, $14, $24
+	sll	$26, $15, 2
+	addu	$26, $14, $26
 	.loc	8 110 22
-	lw	$24, -4($24)
+	lw	$26, -4($26)
 	addiu	$15, $15, -1
-	sw	$f14, 52($sp)
-	sw	$f10, 56($sp)
+	sw	$25, 44($sp)
+	sw	$f9, 48($sp)
 	j	.trax_main.266
-	sw	$2, 60($sp)
+	sw	$7, 52($sp)
 .trax_main.326:
-	lw	$7, 44($sp)
-	movn	$9, $7, $10
+	lw	$3, 36($sp)
+	movn	$f27, $3, $8
 .trax_main.327:
 	.loc	6 70 54
-	LOAD	$14, $f20, 10
-	lw	$13, 32($sp)
-	mul_s	$10, $13, $9
-	lw	$26, 40($sp)
-	mul	$9, $14, $26
-	lw	$14, 36($sp)
+	LOAD	$8, $f20, 10
+	lw	$12, 24($sp)
+	mul_s	$14, $12, $f27
+	lw	$f0, 32($sp)
+	mul	$8, $8, $f0
+	lw	$13, 28($sp)
 	.loc	7 28 90
-	addu	$15, $14, $9
+	addu	$15, $13, $8
 	.loc	4 53 63
-	LOAD	$9, $15, 4
+	LOAD	$8, $15, 4
 	.loc	4 53 79
-	LOAD	$24, $15, 5
+	LOAD	$9, $15, 5
 	.loc	4 53 95
 	LOAD	$1, $15, 6
-	lw	$15, 28($sp)
-	add_s	$3, $15, $10
+	lw	$26, 20($sp)
+	add_s	$14, $26, $14
 	.loc	4 25 78
-	mul_s	$10, $9, $3
+	mul_s	$27, $8, $14
 	.loc	4 25 87
-	mul_s	$25, $24, $3
+	mul_s	$15, $9, $14
 	.loc	4 25 96
-	mul_s	$24, $1, $3
-	lw	$f3, 16($sp)
+	mul_s	$14, $1, $14
+	lw	$f4, 8($sp)
 .trax_main.328:
-	FPMIN	$9, $10, $f3
-	lw	$f17, 0($sp)
-	lw	$16, 24($sp)
-	mul	$10, $f17, $16
-	FPMAX	$9, $9, $zero
-	lw	$f15, 20($sp)
+	FPMIN	$8, $27, $f4
+	lw	$f12, 0($sp)
+	lw	$17, 16($sp)
+	mul	$9, $f12, $17
+	FPMAX	$8, $8, $zero
+	lw	$f19, 12($sp)
 	.loc	4 58 22
-	addu	$f16, $f15, $10
-	FPMIN	$10, $25, $f3
+	addu	$f17, $f19, $9
+	FPMIN	$9, $15, $f4
 	.loc	4 59 20
-	STORE	$f16, $9, 0
-	FPMAX	$9, $10, $zero
-	FPMIN	$10, $24, $f3
+	STORE	$f17, $8, 0
+	FPMAX	$8, $9, $zero
+	FPMIN	$9, $14, $f4
 	.loc	4 60 20
-	STORE	$f16, $9, 1
-	FPMAX	$9, $10, $zero
+	STORE	$f17, $8, 1
+	FPMAX	$8, $9, $zero
 	.loc	4 61 20
-	STORE	$f16, $9, 2
+	STORE	$f17, $8, 2
 	.loc	5 15 69
-	ATOMIC_INC	$f17, $zero
-	lw	$9, 12($sp)
+	ATOMIC_INC	$f12, $zero
+	lw	$f17, 4($sp)
 	.loc	5 15 47
-	slt	$10, $f17, $9
-	beqz	$10, .trax_main.331
-	sw	$f17, 0($sp)
+	slt	$8, $f12, $f17
+	beqz	$8, .trax_main.331
+	sw	$f12, 0($sp)
 .trax_main.329:
-	lw	$f17, 0($sp)
-	lw	$19, 172($sp)
-	sw	$9, 12($sp)
-	sw	$f3, 16($sp)
-	sw	$f15, 20($sp)
-	sw	$15, 28($sp)
-	sw	$13, 32($sp)
-	sw	$14, 36($sp)
-	sw	$26, 40($sp)
-	sw	$f14, 52($sp)
-	sw	$f10, 56($sp)
-	sw	$2, 60($sp)
+	lw	$f12, 0($sp)
+	lw	$21, 168($sp)
+	sw	$f17, 4($sp)
+	sw	$f4, 8($sp)
+	sw	$f19, 12($sp)
+	sw	$26, 20($sp)
+	sw	$12, 24($sp)
+	sw	$13, 28($sp)
+	sw	$f0, 32($sp)
+	sw	$25, 44($sp)
+	sw	$f9, 48($sp)
+	sw	$7, 52($sp)
 	j	.trax_main.3
-	sw	$f19, 84($sp)
+	sw	$f16, 80($sp)
 .trax_main.331:
 	jr	$ra
 	addiu	$sp, $sp, 944

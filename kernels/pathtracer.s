@@ -92,171 +92,173 @@ trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -1616
 	.loc	1 91 50
-	LOAD	$f1, $zero, 10
-	LOAD	$f0, $zero, 11
-	LOADIMM	$8, 1065353216
-	sw	$8, 80($sp)
-	LOADIMM	$f4, 3
-	sw	$f4, 88($sp)
+	LOAD	$f5, $zero, 10
+	LOAD	$f4, $zero, 11
+	LOADIMM	$f3, 1065353216
+	sw	$f3, 80($sp)
+	LOADIMM	$12, 3
+	sw	$12, 88($sp)
 	.loc	2 53 63
-	LOAD	$10, $f1, 0
-	sw	$10, 252($sp)
+	LOAD	$13, $f5, 0
+	sw	$13, 252($sp)
 	.loc	2 53 79
-	LOAD	$11, $f1, 1
-	sw	$11, 256($sp)
+	LOAD	$15, $f5, 1
+	sw	$15, 256($sp)
 	.loc	2 53 95
-	LOAD	$f12, $f1, 2
-	sw	$f12, 260($sp)
+	LOAD	$f9, $f5, 2
+	sw	$f9, 260($sp)
 	.loc	2 53 63
-	LOAD	$13, $f1, 12
-	sw	$13, 300($sp)
+	LOAD	$10, $f5, 12
+	sw	$10, 300($sp)
 	.loc	2 53 79
-	LOAD	$f16, $f1, 13
-	sw	$f16, 280($sp)
+	LOAD	$9, $f5, 13
+	sw	$9, 280($sp)
 	.loc	2 53 95
-	LOAD	$f7, $f1, 14
-	sw	$f7, 268($sp)
+	LOAD	$9, $f5, 14
+	sw	$9, 268($sp)
 	.loc	2 53 63
-	LOAD	$14, $f1, 15
+	LOAD	$14, $f5, 15
 	sw	$14, 304($sp)
 	.loc	2 53 79
-	LOAD	$f17, $f1, 16
-	sw	$f17, 284($sp)
+	LOAD	$24, $f5, 16
+	sw	$24, 284($sp)
 	.loc	2 53 95
-	LOAD	$14, $f1, 17
-	sw	$14, 272($sp)
+	LOAD	$f15, $f5, 17
+	sw	$f15, 272($sp)
 	.loc	2 53 63
-	LOAD	$27, $f1, 18
-	sw	$27, 288($sp)
+	LOAD	$25, $f5, 18
+	sw	$25, 288($sp)
 	.loc	2 53 79
-	LOAD	$12, $f1, 19
-	sw	$12, 276($sp)
+	LOAD	$1, $f5, 19
+	sw	$1, 276($sp)
 	.loc	2 53 95
-	LOAD	$f8, $f1, 20
-	sw	$f8, 264($sp)
+	LOAD	$f15, $f5, 20
+	sw	$f15, 264($sp)
 	.loc	2 53 63
-	LOAD	$3, $f0, 0
-	sw	$3, 108($sp)
+	LOAD	$f17, $f4, 0
+	sw	$f17, 108($sp)
 	.loc	2 53 79
-	LOAD	$f19, $f0, 1
-	sw	$f19, 104($sp)
+	LOAD	$3, $f4, 1
+	sw	$3, 104($sp)
 	.loc	2 53 95
-	LOAD	$f18, $f0, 2
-	sw	$f18, 100($sp)
+	LOAD	$f16, $f4, 2
+	sw	$f16, 100($sp)
 	.loc	3 51 30
-	ATOMIC_INC	$24, $zero
-	sw	$24, 60($sp)
-	LOAD	$f16, $zero, 1
-	sw	$f16, 332($sp)
-	LOAD	$f19, $zero, 4
-	LOAD	$f0, $zero, 17
-	sw	$f0, 96($sp)
+	ATOMIC_INC	$f14, $zero
+	sw	$f14, 60($sp)
+	LOAD	$9, $zero, 1
+	sw	$9, 332($sp)
+	LOAD	$8, $zero, 4
+	LOAD	$f1, $zero, 17
+	sw	$f1, 96($sp)
 	LOAD	$4, $zero, 16
 	sw	$4, 112($sp)
-	LOAD	$1, $zero, 2
-	sw	$1, 308($sp)
-	LOAD	$f28, $zero, 5
-	sw	$f28, 292($sp)
-	LOAD	$21, $zero, 8
-	sw	$21, 212($sp)
-	LOAD	$7, $zero, 9
-	sw	$7, 236($sp)
-	LOAD	$23, $zero, 12
-	sw	$23, 232($sp)
-	LOAD	$f26, $zero, 7
-	sw	$f26, 84($sp)
+	LOAD	$f25, $zero, 2
+	sw	$f25, 308($sp)
+	LOAD	$9, $zero, 5
+	sw	$9, 292($sp)
+	LOAD	$2, $zero, 8
+	LOAD	$f0, $zero, 9
+	sw	$f0, 236($sp)
+	LOAD	$fp, $zero, 12
+	sw	$fp, 232($sp)
+	LOAD	$f23, $zero, 7
+	lw	$9, 332($sp)
+	sw	$f23, 84($sp)
 	.loc	3 51 47
-	mul	$f15, $f16, $f19
-	sw	$f15, 76($sp)
+	mul	$f19, $9, $8
+	sw	$f19, 76($sp)
 	LOADIMM	$5, 2139095040
-	LOADIMM	$f25, 0
-	sw	$f25, 128($sp)
-	LOADIMM	$f20, 1056964608
-	sw	$f20, 136($sp)
-	LOADIMM	$2, 1073741824
-	sw	$2, 140($sp)
-	LOADIMM	$15, 864026624
-	sw	$15, 144($sp)
-	LOADIMM	$f6, 1
-	sw	$f6, 148($sp)
-	LOADIMM	$f13, 528482304
-	sw	$f13, 152($sp)
+	LOADIMM	$f22, 0
+	sw	$f22, 128($sp)
+	LOADIMM	$f21, 1056964608
+	sw	$f21, 136($sp)
+	LOADIMM	$f2, 1073741824
+	sw	$f2, 140($sp)
+	LOADIMM	$23, 864026624
+	sw	$23, 144($sp)
+	LOADIMM	$f5, 1
+	sw	$f5, 148($sp)
+	LOADIMM	$f10, 528482304
+	sw	$f10, 152($sp)
 	LOADIMM	$20, 864026625
 	sw	$20, 156($sp)
 	.loc	4 49 27
-	LOADIMM	$f10, 2147483647
-	LOADIMM	$f14, 1602224128
-	sw	$f14, 160($sp)
+	LOADIMM	$f8, 2147483647
+	LOADIMM	$f18, 1602224128
+	sw	$f18, 160($sp)
 	.loc	4 47 13
 	LOADIMM	$16, 226492416
 	sw	$16, 164($sp)
 	.loc	4 45 13
 	LOADIMM	$6, 16777216
 	sw	$6, 168($sp)
-	LOADIMM	$f9, 887095302
-	sw	$f9, 176($sp)
+	LOADIMM	$f6, 887095302
+	sw	$f6, 176($sp)
 	LOADIMM	$18, 1166018560
 	.loc	3 51 47
-	slt	$8, $24, $f15
+	slt	$10, $f14, $f19
 	.loc	5 97 20
-	LOADIMM	$9, 2
-	sw	$9, 188($sp)
+	LOADIMM	$8, 2
+	sw	$8, 188($sp)
 	.loc	3 50 41
-	cvt_s_w	$f2, $f0
-	sw	$f2, 92($sp)
+	cvt_s_w	$7, $f1
+	sw	$7, 92($sp)
 	LOADIMM	$19, 1065353219
 	.loc	5 227 93
-	LOADIMM	$f27, 1077936128
-	sw	$f27, 216($sp)
+	LOADIMM	$f24, 1077936128
+	sw	$f24, 212($sp)
 	.loc	5 222 39
 	LOADIMM	$21, 876609538
 	.loc	5 223 49
 	LOADIMM	$22, 882900995
 	.loc	5 225 47
-	LOADIMM	$f5, 872415233
-	sw	$f5, 220($sp)
-	LOADIMM	$fp, 5
-	sw	$fp, 224($sp)
+	LOADIMM	$f2, 872415233
+	sw	$f2, 216($sp)
+	LOADIMM	$12, 11
+	sw	$12, 220($sp)
+	LOADIMM	$f20, 5
+	sw	$f20, 224($sp)
 	LOADIMM	$17, 4
 	sw	$17, 228($sp)
 	LOADIMM	$26, 25
 	sw	$26, 240($sp)
-	LOADIMM	$25, -2073254261
-	sw	$25, 316($sp)
-	LOADIMM	$f22, 2146121005
-	sw	$f22, 320($sp)
-	LOADIMM	$f23, 6271
-	sw	$f23, 324($sp)
-	LOADIMM	$f28, 9781
+	LOADIMM	$f26, -2073254261
+	sw	$f26, 316($sp)
+	LOADIMM	$f27, 2146121005
+	sw	$f27, 320($sp)
+	LOADIMM	$f28, 6271
+	sw	$f28, 324($sp)
+	LOADIMM	$f13, 9781
 	.loc	3 51 47
-	beqz	$8, .trax_main.551
-	sw	$f28, 328($sp)
+	beqz	$10, .trax_main.551
+	sw	$f13, 328($sp)
 .trax_main.1:
-	lw	$24, 60($sp)
-	lw	$f16, 332($sp)
+	lw	$9, 332($sp)
+	lw	$f14, 60($sp)
 .trax_main.3:
 	.loc	3 52 23
-	div	$zero, $24, $f16
-	lw	$f6, 148($sp)
+	div	$zero, $f14, $9
+	lw	$f5, 148($sp)
 	.loc	6 27 14
-	negu	$f12, $f6
-	sw	$f12, 244($sp)
+	negu	$f9, $f5
+	sw	$f9, 244($sp)
 	.loc	3 52 23
-	mfhi	$4
+	mfhi	$f1
 	.loc	3 52 39
-	mflo	$6
+	mflo	$f2
 	.loc	6 70 24
-	cvt_s_w	$25, $4
-	sw	$25, 312($sp)
+	cvt_s_w	$15, $f1
+	sw	$15, 312($sp)
 	.loc	6 71 24
-	cvt_s_w	$f30, $6
-	lw	$f0, 96($sp)
+	cvt_s_w	$f13, $f2
+	lw	$f1, 96($sp)
 	.loc	3 58 29
-	blez	$f0, .trax_main.5
-	sw	$f30, 296($sp)
+	blez	$f1, .trax_main.5
+	sw	$f13, 296($sp)
 .trax_main.4:
-	lw	$24, 60($sp)
-	lw	$f28, 328($sp)
+	lw	$11, 328($sp)
+	lw	$f14, 60($sp)
 	lw	$at, 128($sp)
 	sw	$at, 56($sp)
 	sw	$at, 64($sp)
@@ -264,151 +266,151 @@ trax_main:
 	j	.trax_main.6
 	sw	$at, 72($sp)
 .trax_main.5:
-	lw	$13, 128($sp)
-	lw	$f0, 128($sp)
-	lw	$f2, 92($sp)
+	lw	$27, 112($sp)
+	lw	$7, 92($sp)
+	lw	$f1, 128($sp)
+	lw	$f2, 216($sp)
 	lw	$f4, 156($sp)
-	lw	$f5, 220($sp)
-	lw	$f15, 112($sp)
-	lw	$f20, 136($sp)
-	lw	$f27, 216($sp)
+	lw	$f21, 136($sp)
+	lw	$f24, 212($sp)
+	lw	$f30, 128($sp)
 	j	.trax_main.548
 	lw	$f31, 128($sp)
 .trax_main.6:
-	mul	$6, $24, $f28
+	mul	$f3, $f14, $11
 	lw	$26, 56($sp)
-	lw	$f23, 324($sp)
-	sw	$f28, 328($sp)
-	mul	$f0, $26, $f23
+	lw	$f28, 324($sp)
+	sw	$11, 328($sp)
+	mul	$f5, $26, $f28
 	.loc	7 28 65
-	addu	$7, $6, $f0
-	addiu	$6, $7, 1
-	srl_m	$f0, $6, 16
+	addu	$f4, $f3, $f5
+	addiu	$f3, $f4, 1
+	srl_m	$f5, $f3, 16
 	.loc	7 17 15
-	xor_m	$6, $6, $f0
-	lw	$f22, 320($sp)
-	mul	$6, $6, $f22
-	srl_m	$7, $6, 15
+	xor_m	$f3, $f3, $f5
+	lw	$f27, 320($sp)
+	mul	$f2, $f3, $f27
+	srl_m	$f4, $f2, 15
 	.loc	7 19 15
-	xor_m	$6, $6, $7
-	lw	$10, 316($sp)
-	mul	$4, $6, $10
-	srl_m	$6, $4, 16
+	xor_m	$f2, $f2, $f4
+	lw	$f26, 316($sp)
+	mul	$f1, $f2, $f26
+	srl_m	$f3, $f1, 16
 	.loc	7 21 15
-	xor_m	$6, $4, $6
-	ori	$4, $6, 1
-	sll	$6, $4, 13
+	xor_m	$f2, $f1, $f3
+	ori	$f1, $f2, 1
+	sll	$f3, $f1, 13
 	.loc	7 36 15
-	xor_m	$4, $4, $6
-	srl_m	$6, $4, 17
+	xor_m	$f1, $f1, $f3
+	srl_m	$f3, $f1, 17
 	.loc	7 37 15
-	xor_m	$4, $4, $6
-	sll	$6, $4, 5
+	xor_m	$f1, $f1, $f3
+	sll	$f3, $f1, 5
 	.loc	7 38 15
-	xor_m	$12, $4, $6
-	sll	$14, $12, 13
+	xor_m	$25, $f1, $f3
+	sll	$27, $25, 13
 	.loc	7 36 15
-	xor_m	$13, $12, $14
-	srl_m	$14, $13, 17
+	xor_m	$26, $25, $27
+	srl_m	$27, $26, 17
 	.loc	7 37 15
-	xor_m	$13, $13, $14
-	srl_m	$f2, $12, 8
-	sll	$15, $13, 5
+	xor_m	$26, $26, $27
+	srl_m	$f7, $25, 8
+	sll	$1, $26, 5
 	.loc	7 40 30
-	cvt_s_w	$f3, $f2
+	cvt_s_w	$f9, $f7
 	.loc	7 38 15
-	xor_m	$f1, $13, $15
-	lw	$15, 144($sp)
-	sw	$f1, 40($sp)
-	mul_s	$f4, $f3, $15
-	srl_m	$25, $f1, 8
+	xor_m	$f3, $26, $1
+	lw	$23, 144($sp)
+	sw	$f3, 40($sp)
+	mul_s	$f9, $f9, $23
+	srl_m	$3, $f3, 8
 	.loc	7 40 30
-	cvt_s_w	$25, $25
-	lw	$8, 312($sp)
+	cvt_s_w	$3, $3
+	lw	$15, 312($sp)
 	.loc	6 70 28
-	add_s	$f5, $8, $f4
-	mul_s	$26, $25, $15
-	lw	$2, 140($sp)
-	mul_s	$f5, $f5, $2
-	lw	$f30, 296($sp)
+	add_s	$f10, $15, $f9
+	mul_s	$4, $3, $23
+	lw	$8, 140($sp)
+	mul_s	$f10, $f10, $8
+	lw	$f13, 296($sp)
 	.loc	6 71 28
-	add_s	$26, $f30, $26
-	lw	$1, 308($sp)
+	add_s	$4, $f13, $4
+	lw	$f25, 308($sp)
 	.loc	6 70 41
-	mul_s	$f6, $f5, $1
-	mul_s	$26, $26, $2
-	lw	$f24, 80($sp)
-	sub_s	$8, $f6, $f24
-	lw	$f28, 292($sp)
+	mul_s	$f11, $f10, $f25
+	mul_s	$4, $4, $8
+	lw	$f9, 80($sp)
+	sub_s	$11, $f11, $f9
+	lw	$9, 292($sp)
 	.loc	6 71 41
-	mul_s	$27, $26, $f28
+	mul_s	$6, $4, $9
 	lw	$14, 304($sp)
 	.loc	2 25 78
-	mul_s	$f8, $14, $8
-	sub_s	$10, $27, $f24
-	lw	$f17, 284($sp)
+	mul_s	$f13, $14, $11
+	sub_s	$12, $6, $f9
+	lw	$24, 284($sp)
 	.loc	2 25 87
-	mul_s	$25, $f17, $8
-	lw	$13, 300($sp)
+	mul_s	$3, $24, $11
+	lw	$10, 300($sp)
 	.loc	2 22 82
-	add_s	$1, $13, $f8
-	lw	$27, 288($sp)
+	add_s	$6, $10, $f13
+	lw	$25, 288($sp)
 	.loc	2 25 78
-	mul_s	$3, $27, $10
-	lw	$f16, 280($sp)
+	mul_s	$f0, $25, $12
+	lw	$9, 280($sp)
 	.loc	2 22 93
-	add_s	$24, $f16, $25
-	lw	$12, 276($sp)
+	add_s	$3, $9, $3
+	lw	$1, 276($sp)
 	.loc	2 25 87
-	mul_s	$26, $12, $10
-	lw	$14, 272($sp)
+	mul_s	$4, $1, $12
+	lw	$f15, 272($sp)
 	.loc	2 25 96
-	mul_s	$13, $14, $8
+	mul_s	$26, $f15, $11
 	.loc	2 22 82
-	add_s	$8, $1, $3
+	add_s	$10, $6, $f0
 	.loc	2 22 93
-	add_s	$9, $24, $26
-	lw	$f7, 268($sp)
+	add_s	$11, $3, $4
+	lw	$9, 268($sp)
 	.loc	2 22 104
-	add_s	$11, $f7, $13
-	lw	$f8, 264($sp)
+	add_s	$24, $9, $26
+	lw	$f15, 264($sp)
 	.loc	2 25 96
-	mul_s	$13, $f8, $10
+	mul_s	$26, $f15, $12
 	.loc	2 27 73
-	mul_s	$3, $8, $8
+	mul_s	$7, $10, $10
 	.loc	2 27 85
-	mul_s	$4, $9, $9
+	mul_s	$f1, $11, $11
 	.loc	2 22 104
-	add_s	$10, $11, $13
+	add_s	$13, $24, $26
 	.loc	2 27 85
-	add_s	$14, $3, $4
+	add_s	$27, $7, $f1
 	.loc	2 27 97
-	mul_s	$24, $10, $10
+	mul_s	$3, $13, $13
 	c_ole_s	$zero, $5
-	add_s	$24, $14, $24
-	lw	$f6, 148($sp)
-	move	$4, $f6
+	add_s	$3, $27, $3
+	lw	$f5, 148($sp)
+	move	$4, $f5
 	movf	$4, $zero, $fcc0
 	sw	$4, 248($sp)
-	FPINVSQRT	$15, $24
+	FPINVSQRT	$1, $3
 	.loc	2 25 78
-	mul_s	$f25, $8, $15
-	sw	$f25, 36($sp)
+	mul_s	$f22, $10, $1
+	sw	$f22, 36($sp)
 	.loc	2 25 87
-	mul_s	$20, $9, $15
+	mul_s	$20, $11, $1
 	sw	$20, 4($sp)
 	.loc	2 25 96
-	mul_s	$2, $10, $15
-	lw	$f15, 112($sp)
+	mul_s	$13, $13, $1
+	lw	$27, 112($sp)
 	.loc	3 64 43
-	blez	$f15, .trax_main.8
-	sw	$2, 184($sp)
+	blez	$27, .trax_main.8
+	sw	$13, 184($sp)
 .trax_main.7:
-	sw	$f15, 112($sp)
-	lw	$12, 252($sp)
-	lw	$13, 260($sp)
-	lw	$f7, 256($sp)
-	lw	$f8, 36($sp)
+	sw	$27, 112($sp)
+	lw	$9, 252($sp)
+	lw	$10, 256($sp)
+	lw	$14, 260($sp)
+	lw	$24, 36($sp)
 	lw	$at, 128($sp)
 	sw	$at, 0($sp)
 	lw	$at, 80($sp)
@@ -421,702 +423,696 @@ trax_main:
 	j	.trax_main.9
 	sw	$at, 52($sp)
 .trax_main.8:
-	sw	$f15, 112($sp)
+	sw	$27, 112($sp)
 	lw	$26, 56($sp)
-	lw	$f0, 128($sp)
+	lw	$f2, 216($sp)
 	lw	$f4, 156($sp)
-	lw	$f5, 220($sp)
+	lw	$f14, 128($sp)
 	lw	$17, 128($sp)
-	lw	$f20, 136($sp)
-	lw	$f26, 128($sp)
+	lw	$f21, 136($sp)
+	lw	$f23, 128($sp)
 	j	.trax_main.545
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.9:
-	and_m	$f2, $f8, $f10
+	and_m	$f6, $24, $f8
 	lw	$20, 4($sp)
 	lw	$f11, 0($sp)
 	.loc	3 66 42
 	bnez	$f11, .trax_main.109
-	and_m	$f4, $20, $f10
+	and_m	$f10, $20, $f8
 .trax_main.10:
 	sw	$f11, 0($sp)
 	.loc	5 95 18
-	c_ole_s	$f4, $f2
+	c_ole_s	$f10, $f6
 	bc1f	.trax_main.15
-	lw	$2, 184($sp)
+	lw	$8, 184($sp)
 .trax_main.12:
-	lw	$2, 184($sp)
-	and_m	$8, $2, $f10
+	lw	$f19, 184($sp)
+	and_m	$8, $f19, $f8
 	.loc	5 95 30
-	c_ole_s	$8, $f2
+	c_ole_s	$8, $f6
 	bc1f	.trax_main.14
 	lw	$8, 188($sp)
 .trax_main.13:
 	j	.trax_main.16
-	lw	$10, 128($sp)
+	lw	$13, 128($sp)
 .trax_main.14:
-	lw	$2, 184($sp)
+	lw	$8, 184($sp)
 .trax_main.15:
-	and_m	$8, $2, $f10
-	c_ole_s	$8, $f4
+	and_m	$8, $8, $f8
+	c_ole_s	$8, $f10
 	lw	$8, 188($sp)
-	lw	$f6, 148($sp)
-	move	$10, $8
-	movt	$10, $f6, $fcc0
+	lw	$f5, 148($sp)
+	move	$13, $8
+	movt	$13, $f5, $fcc0
 .trax_main.16:
 	.loc	5 96 20
-	bne	$10, $8, .trax_main.18.d
-	addiu	$8, $10, 1
+	bne	$13, $8, .trax_main.18.d
+	addiu	$8, $13, 1
 .trax_main.17:
 	lw	$8, 128($sp)
 	j	.trax_main.19
-	lw	$f17, 188($sp)
+	lw	$11, 188($sp)
 .trax_main.18:
-	addiu	$8, $10, 1
+	addiu	$8, $13, 1
 .trax_main.18.d:
-	lw	$f17, 188($sp)
+	lw	$11, 188($sp)
 .trax_main.19:
-	lw	$f17, 188($sp)
+	lw	$11, 188($sp)
 	.loc	5 97 20
-	beq	$8, $f17, .trax_main.22
-	lw	$11, 128($sp)
+	beq	$8, $11, .trax_main.22
+	lw	$15, 128($sp)
 .trax_main.21:
-	addiu	$11, $8, 1
+	addiu	$15, $8, 1
 .trax_main.22:
 	.loc	5 89 64
-	beqz	$10, .trax_main.25
-	move	$9, $f8
+	beqz	$13, .trax_main.25
+	move	$11, $24
 .trax_main.24:
-	xori	$14, $10, 1
-	lw	$2, 184($sp)
+	xori	$25, $13, 1
+	lw	$11, 184($sp)
 	lw	$20, 4($sp)
-	move	$9, $2
-	movz	$9, $20, $14
+	movz	$11, $20, $25
 .trax_main.25:
-	c_olt_s	$9, $zero
-	move	$24, $8
-	movt	$24, $11, $fcc0
-	beqz	$24, .trax_main.28
-	move	$1, $f8
+	c_olt_s	$11, $zero
+	move	$26, $8
+	movt	$26, $15, $fcc0
+	beqz	$26, .trax_main.28
+	move	$6, $24
 .trax_main.27:
-	xori	$26, $24, 1
-	lw	$2, 184($sp)
+	xori	$3, $26, 1
+	lw	$25, 184($sp)
 	lw	$20, 4($sp)
-	move	$1, $2
-	movz	$1, $20, $26
+	move	$6, $25
+	movz	$6, $20, $3
 .trax_main.28:
-	c_olt_s	$9, $zero
-	movt	$11, $8, $fcc0
-	beqz	$11, .trax_main.31
-	move	$6, $f8
+	c_olt_s	$11, $zero
+	movt	$15, $8, $fcc0
+	beqz	$15, .trax_main.31
+	move	$f3, $24
 .trax_main.30:
-	xori	$4, $11, 1
-	lw	$2, 184($sp)
+	xori	$7, $15, 1
+	lw	$3, 184($sp)
 	lw	$20, 4($sp)
-	move	$6, $2
-	movz	$6, $20, $4
+	move	$f3, $3
+	movz	$f3, $20, $7
 .trax_main.31:
-	beqz	$24, .trax_main.34
-	move	$f11, $12
+	beqz	$26, .trax_main.34
+	move	$f7, $9
 .trax_main.33:
-	xori	$7, $24, 1
-	move	$f11, $13
-	movz	$f11, $f7, $7
+	xori	$f2, $26, 1
+	move	$f7, $14
+	movz	$f7, $10, $f2
 .trax_main.34:
-	beqz	$11, .trax_main.37
-	move	$f12, $12
+	beqz	$15, .trax_main.37
+	move	$f11, $9
 .trax_main.36:
-	xori	$f3, $11, 1
-	move	$f12, $13
-	movz	$f12, $f7, $f3
+	xori	$f5, $15, 1
+	move	$f11, $14
+	movz	$f11, $10, $f5
 .trax_main.37:
-	beqz	$10, .trax_main.40
-	move	$f16, $12
+	beqz	$13, .trax_main.40
+	move	$f17, $9
 .trax_main.39:
-	xori	$f5, $10, 1
-	move	$f16, $13
-	movz	$f16, $f7, $f5
+	xori	$f9, $13, 1
+	move	$f17, $14
+	movz	$f17, $10, $f9
 .trax_main.40:
-	sub_s	$f5, $12, $12
-	sub_s	$f9, $f7, $f7
-	sub_s	$f6, $13, $13
-	add_s	$f13, $f5, $f9
-	sub_s	$f9, $f8, $f8
-	sw	$f8, 36($sp)
-	add_s	$f8, $f13, $f6
+	sub_s	$f9, $9, $9
+	sub_s	$f13, $10, $10
+	sub_s	$f12, $14, $14
+	add_s	$f13, $f9, $f13
+	sub_s	$f9, $24, $24
+	add_s	$f13, $f13, $f12
 	lw	$8, 4($sp)
 	lw	$20, 4($sp)
-	sub_s	$f6, $20, $8
-	add_s	$f8, $f8, $f9
-	lw	$2, 184($sp)
-	lw	$f13, 184($sp)
-	sub_s	$f9, $2, $f13
-	add_s	$f6, $f8, $f6
-	add_s	$f6, $f6, $f9
+	sub_s	$f12, $20, $8
+	add_s	$f9, $f13, $f9
+	lw	$8, 184($sp)
+	lw	$12, 184($sp)
+	sub_s	$f13, $8, $12
+	add_s	$f9, $f9, $f12
+	add_s	$f9, $f9, $f13
 	.loc	8 32 17
-	c_eq_s	$f6, $zero
+	c_eq_s	$f9, $zero
 	bc1t	.trax_main.42
-	lw	$8, 128($sp)
+	sw	$24, 36($sp)
 .trax_main.41:
+	lw	$8, 128($sp)
 	lw	$4, 248($sp)
 	j	.trax_main.43
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.42:
-	add_s	$f5, $f2, $f4
-	lw	$2, 184($sp)
-	and_m	$f8, $2, $f10
-	add_s	$f6, $f5, $f8
-	c_olt_s	$zero, $f6
-	lw	$f6, 148($sp)
-	move	$8, $f6
+	add_s	$f9, $f6, $f10
+	lw	$8, 184($sp)
+	and_m	$f10, $8, $f8
+	add_s	$f9, $f9, $f10
+	c_olt_s	$zero, $f9
+	lw	$f5, 148($sp)
+	move	$8, $f5
 	movf	$8, $zero, $fcc0
 	lw	$4, 248($sp)
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.43:
-	move	$f8, $4
-	movz	$f8, $f25, $8
-	sw	$f25, 128($sp)
+	move	$f10, $4
+	movz	$f10, $f22, $8
+	sw	$f22, 128($sp)
 	.loc	9 32 34
-	bnez	$f8, .trax_main.45
+	bnez	$f10, .trax_main.45
 	sw	$4, 248($sp)
 .trax_main.44:
-	move	$9, $5
-	lw	$1, 244($sp)
-	lw	$f5, 220($sp)
+	move	$11, $5
+	lw	$f2, 216($sp)
+	lw	$f24, 212($sp)
 	j	.trax_main.212
-	lw	$f27, 216($sp)
+	lw	$f25, 244($sp)
 .trax_main.45:
-	lw	$f8, 36($sp)
-	FPINV	$25, $f8
+	lw	$24, 36($sp)
+	FPINV	$27, $24
 	lw	$20, 4($sp)
 	FPINV	$3, $20
-	lw	$2, 184($sp)
-	FPINV	$7, $2
-	c_olt_s	$25, $zero
-	lw	$f25, 128($sp)
-	lw	$f29, 88($sp)
-	move	$26, $f25
-	movt	$26, $f29, $fcc0
+	lw	$8, 184($sp)
+	FPINV	$7, $8
+	c_olt_s	$27, $zero
+	lw	$f22, 128($sp)
+	lw	$f31, 88($sp)
+	move	$4, $f22
+	movt	$4, $f31, $fcc0
 	c_olt_s	$3, $zero
-	move	$4, $f25
-	movt	$4, $f29, $fcc0
-	subu	$f0, $f29, $26
+	move	$f0, $f22
+	movt	$f0, $f31, $fcc0
+	subu	$f1, $f31, $4
 	c_olt_s	$7, $zero
-	lw	$f1, 212($sp)
-	addu	$f17, $f1, $f0
-	lw	$fp, 228($sp)
-	subu	$f2, $fp, $4
-	move	$f3, $f25
-	movt	$f3, $f29, $fcc0
+	addu	$8, $2, $f1
+	lw	$f20, 228($sp)
+	subu	$f6, $f20, $f0
+	move	$f12, $f22
+	movt	$f12, $f31, $fcc0
 	.loc	8 71 75
-	LOAD	$f1, $f17, 0
-	lw	$f4, 212($sp)
-	addu	$f19, $f4, $f2
-	lw	$f28, 224($sp)
-	subu	$f9, $f28, $f3
-	lw	$f8, 212($sp)
-	addu	$8, $f8, $26
+	LOAD	$f5, $8, 0
+	addu	$12, $2, $f6
+	lw	$8, 224($sp)
+	subu	$f4, $8, $f12
+	addu	$8, $2, $4
 	.loc	8 72 79
-	LOAD	$f5, $f19, 0
-	lw	$f13, 212($sp)
-	addu	$14, $f13, $f9
+	LOAD	$f9, $12, 0
+	addu	$12, $2, $f4
 	.loc	8 71 29
-	LOAD	$f17, $8, 0
-	addu	$8, $f13, $4
+	LOAD	$24, $8, 0
+	addu	$8, $2, $f0
 	.loc	8 73 79
-	LOAD	$f13, $14, 0
+	LOAD	$f15, $12, 0
 	.loc	8 72 34
-	LOAD	$14, $8, 1
-	lw	$f18, 212($sp)
-	addu	$8, $f18, $f3
+	LOAD	$12, $8, 1
+	addu	$8, $2, $f12
 	.loc	8 73 34
 	LOAD	$8, $8, 2
 	.loc	8 71 81
-	sub_s	$f15, $f1, $12
+	sub_s	$f13, $f5, $9
 	.loc	8 72 85
-	sub_s	$f14, $f5, $f7
+	sub_s	$f16, $f9, $10
 	.loc	8 71 35
-	sub_s	$15, $f17, $12
+	sub_s	$24, $24, $9
 	.loc	8 73 85
-	sub_s	$f18, $f13, $13
+	sub_s	$25, $f15, $14
 	.loc	8 71 92
-	mul_s	$f13, $f15, $25
+	mul_s	$f15, $f13, $27
 	.loc	8 72 39
-	sub_s	$14, $14, $f7
+	sub_s	$12, $12, $10
 	.loc	8 72 96
-	mul_s	$f17, $f14, $3
+	mul_s	$f2, $f16, $3
 	.loc	8 73 39
-	sub_s	$8, $8, $13
+	sub_s	$8, $8, $14
 	.loc	8 71 46
-	mul_s	$15, $15, $25
+	mul_s	$24, $24, $27
 	.loc	8 73 96
-	mul_s	$f1, $f18, $7
-	mul_s	$f18, $f13, $19
+	mul_s	$25, $25, $7
+	mul_s	$f5, $f15, $19
 	.loc	8 72 50
-	mul_s	$14, $14, $3
-	mul_s	$f17, $f17, $19
+	mul_s	$12, $12, $3
+	mul_s	$f2, $f2, $19
 	.loc	8 73 50
 	mul_s	$8, $8, $7
-	FPMAX	$15, $15, $zero
-	mul_s	$f19, $f1, $19
-	FPMIN	$27, $f18, $5
+	FPMAX	$1, $24, $zero
+	mul_s	$24, $25, $19
+	FPMIN	$25, $f5, $5
 	.loc	8 75 36
-	FPMAX	$14, $14, $15
+	FPMAX	$12, $12, $1
 	.loc	8 76 36
-	FPMIN	$15, $f17, $27
+	FPMIN	$25, $f2, $25
 	.loc	8 75 36
-	FPMAX	$8, $8, $14
+	FPMAX	$8, $8, $12
 	.loc	8 76 36
-	FPMIN	$14, $f19, $15
+	FPMIN	$12, $24, $25
 	.loc	8 87 12
-	c_ole_s	$8, $14
+	c_ole_s	$8, $12
 	bc1t	.trax_main.47.d
 	.loc	6 10 25
 	c_ole_s	$5, $8
 .trax_main.46:
-	move	$9, $5
-	lw	$1, 244($sp)
-	lw	$f5, 220($sp)
-	lw	$f27, 216($sp)
-	sw	$f29, 88($sp)
+	move	$11, $5
+	lw	$f2, 216($sp)
+	lw	$f24, 212($sp)
+	lw	$f25, 244($sp)
 	.loc	8 87 12
 	j	.trax_main.212
-	sw	$f28, 224($sp)
+	sw	$f31, 88($sp)
 .trax_main.47:
 	.loc	6 10 25
 	c_ole_s	$5, $8
 .trax_main.47.d:
 	bc1f	.trax_main.49
-	lw	$f5, 220($sp)
+	lw	$f2, 216($sp)
 .trax_main.48:
-	move	$9, $5
-	lw	$1, 244($sp)
-	lw	$f27, 216($sp)
-	sw	$f29, 88($sp)
+	move	$11, $5
+	lw	$f24, 212($sp)
+	lw	$f25, 244($sp)
 	j	.trax_main.212
-	sw	$f28, 224($sp)
+	sw	$f31, 88($sp)
 .trax_main.49:
 	.loc	10 48 16
-	div_s	$f15, $1, $9
-	div_s	$f17, $6, $9
-	FPINV	$f18, $9
+	div_s	$f10, $6, $11
+	div_s	$f13, $f3, $11
+	FPINV	$f14, $11
 	.loc	9 27 41
-	addiu	$f19, $sp, 336
-	addiu	$17, $sp, 592
-	lw	$8, 128($sp)
-	move	$9, $5
-	lw	$1, 244($sp)
-	lw	$23, 128($sp)
+	addiu	$f15, $sp, 336
+	addiu	$f16, $sp, 592
+	move	$11, $5
+	lw	$12, 128($sp)
+	lw	$f18, 128($sp)
+	lw	$f25, 244($sp)
 .trax_main.50:
-	sll	$8, $8, 3
-	lw	$27, 212($sp)
+	sll	$8, $12, 3
+.trax_main.50.d:
 	.loc	9 35 30
-	addu	$8, $27, $8
+	addu	$12, $2, $8
 	.loc	9 36 27
-	LOAD	$15, $8, 6
+	LOAD	$8, $12, 6
 	.loc	9 38 21
-	bgez	$15, .trax_main.58
+	bgez	$8, .trax_main.58
 	.loc	9 37 27
-	LOAD	$fp, $8, 7
+	LOAD	$f19, $12, 7
 .trax_main.51:
-	sll	$14, $fp, 3
-	lw	$6, 212($sp)
+	sll	$12, $f19, 3
 	.loc	9 39 52
-	addu	$15, $6, $14
+	addu	$12, $2, $12
 	.loc	8 71 75
-	addu	$f4, $15, $f0
-	LOAD	$8, $f4, 0
+	addu	$25, $12, $f1
+	LOAD	$8, $25, 0
 	.loc	8 72 79
-	addu	$f1, $15, $f2
+	addu	$6, $12, $f6
 	.loc	8 71 29
-	addu	$6, $15, $26
+	addu	$24, $12, $4
 	.loc	8 72 79
-	LOAD	$f8, $f1, 0
+	LOAD	$23, $6, 0
 	.loc	8 73 79
-	addu	$f13, $15, $f9
+	addu	$f20, $12, $f4
 	.loc	8 71 29
-	LOAD	$f6, $6, 0
-	addu	$f20, $15, $4
+	LOAD	$f9, $24, 0
+	addu	$fp, $12, $f0
 	.loc	8 73 79
-	LOAD	$14, $f13, 0
+	LOAD	$f22, $f20, 0
 	.loc	8 71 75
-	LOAD	$16, $f4, 8
+	LOAD	$17, $25, 8
 	.loc	8 72 34
-	LOAD	$f4, $f20, 1
-	addu	$f5, $15, $f3
+	LOAD	$f5, $fp, 1
+	addu	$25, $12, $f12
 	.loc	8 72 79
-	LOAD	$f14, $f1, 8
+	LOAD	$16, $6, 8
 	.loc	8 73 34
-	LOAD	$f1, $f5, 2
+	LOAD	$f3, $25, 2
 	.loc	8 71 29
-	LOAD	$6, $6, 8
+	LOAD	$24, $24, 8
 	.loc	8 73 79
-	LOAD	$f13, $f13, 8
+	LOAD	$6, $f20, 8
 	.loc	8 71 81
-	sub_s	$f22, $8, $12
+	sub_s	$f23, $8, $9
 	.loc	8 72 34
-	LOAD	$15, $f20, 9
+	LOAD	$12, $fp, 9
 	.loc	8 72 85
-	sub_s	$f8, $f8, $f7
+	sub_s	$f28, $23, $10
 	.loc	8 73 34
-	LOAD	$8, $f5, 10
+	LOAD	$8, $25, 10
 	.loc	8 71 35
-	sub_s	$f5, $f6, $12
+	sub_s	$25, $f9, $9
 	.loc	8 73 85
-	sub_s	$f6, $14, $13
+	sub_s	$f2, $f22, $14
 	.loc	8 71 92
-	mul_s	$f27, $f22, $25
-	sub_s	$f22, $16, $12
+	mul_s	$f9, $f23, $27
+	sub_s	$f23, $17, $9
 	.loc	8 72 39
-	sub_s	$14, $f4, $f7
+	sub_s	$f21, $f5, $10
 	.loc	8 72 96
-	mul_s	$f21, $f8, $3
-	sub_s	$f8, $f14, $f7
+	mul_s	$f22, $f28, $3
+	sub_s	$23, $16, $10
 	.loc	8 73 39
-	sub_s	$f1, $f1, $13
+	sub_s	$f3, $f3, $14
 	.loc	8 71 46
-	mul_s	$f14, $f5, $25
+	mul_s	$17, $25, $27
 	.loc	8 73 96
-	mul_s	$16, $f6, $7
-	mul_s	$f20, $f27, $19
-	sub_s	$f4, $6, $12
-	sub_s	$f6, $f13, $13
-	mul_s	$f13, $f22, $25
+	mul_s	$fp, $f2, $7
+	mul_s	$f20, $f9, $19
+	sub_s	$f5, $24, $9
+	sub_s	$f9, $6, $14
+	mul_s	$16, $f23, $27
 	.loc	8 72 50
-	mul_s	$6, $14, $3
-	mul_s	$14, $f21, $19
-	sub_s	$15, $15, $f7
-	mul_s	$f8, $f8, $3
+	mul_s	$6, $f21, $3
+	mul_s	$24, $f22, $19
+	sub_s	$12, $12, $10
+	mul_s	$23, $23, $3
 	.loc	8 73 50
-	mul_s	$f1, $f1, $7
-	FPMAX	$f5, $f14, $zero
-	mul_s	$16, $16, $19
+	mul_s	$f3, $f3, $7
+	FPMAX	$25, $17, $zero
+	mul_s	$17, $fp, $19
 	.loc	8 76 36
-	FPMIN	$f14, $f20, $9
-	sub_s	$8, $8, $13
-	mul_s	$f4, $f4, $25
-	mul_s	$f6, $f6, $7
-	mul_s	$f13, $f13, $19
+	FPMIN	$f2, $f20, $11
+	sub_s	$fp, $8, $14
+	mul_s	$f5, $f5, $27
+	mul_s	$f9, $f9, $7
+	mul_s	$f20, $16, $19
 	.loc	8 75 36
-	FPMAX	$27, $6, $f5
+	FPMAX	$8, $6, $25
 	.loc	8 76 36
-	FPMIN	$6, $14, $f14
-	mul_s	$14, $15, $3
-	mul_s	$15, $f8, $19
+	FPMIN	$6, $24, $f2
+	mul_s	$12, $12, $3
+	mul_s	$24, $23, $19
 	.loc	8 75 36
-	FPMAX	$f14, $f1, $27
+	FPMAX	$8, $f3, $8
 	.loc	8 76 36
-	FPMIN	$f1, $16, $6
-	mul_s	$6, $8, $7
-	FPMAX	$27, $f4, $zero
-	mul_s	$8, $f6, $19
-	FPMIN	$f4, $f13, $9
-	c_ole_s	$f14, $f1
-	FPMAX	$27, $14, $27
-	FPMIN	$15, $15, $f4
-	movf	$f14, $5, $fcc0
-	FPMAX	$14, $6, $27
-	FPMIN	$8, $8, $15
-	c_ole_s	$14, $8
-	movf	$14, $5, $fcc0
+	FPMIN	$f2, $17, $6
+	mul_s	$25, $fp, $7
+	FPMAX	$f3, $f5, $zero
+	mul_s	$6, $f9, $19
+	FPMIN	$f5, $f20, $11
+	c_ole_s	$8, $f2
+	FPMAX	$1, $12, $f3
+	FPMIN	$12, $24, $f5
+	movf	$8, $5, $fcc0
+	FPMAX	$24, $25, $1
+	FPMIN	$12, $6, $12
+	c_ole_s	$24, $12
+	movf	$24, $5, $fcc0
 	.loc	6 10 25
-	c_olt_s	$f14, $5
+	c_olt_s	$8, $5
 	bc1f	.trax_main.55
-	addiu	$8, $fp, 1
+	addiu	$12, $f19, 1
 .trax_main.52:
-	c_olt_s	$14, $5
+	c_olt_s	$24, $5
 	bc1t	.trax_main.54.d
-	c_ole_s	$f14, $14
+	c_ole_s	$8, $24
 .trax_main.53:
 	j	.trax_main.50
-	move	$8, $fp
+	move	$12, $f19
 .trax_main.54:
-	c_ole_s	$f14, $14
+	c_ole_s	$8, $24
 .trax_main.54.d:
-	sll	$15, $23, 2
-	move	$27, $fp
-	movt	$27, $8, $fcc0
+	sll	$25, $f18, 2
+	move	$1, $f19
+	movt	$1, $12, $fcc0
 	.loc	9 44 28
-	addu	$2, $f19, $15
-	sw	$27, 0($2)
-	movt	$f14, $14, $fcc0
+	addu	$6, $f15, $25
+	sw	$1, 0($6)
+	movt	$8, $24, $fcc0
 	.loc	9 45 25
-	addu	$14, $17, $15
-	sw	$f14, 0($14)
-	movt	$8, $fp, $fcc0
+	addu	$24, $f16, $25
+	sw	$8, 0($24)
+	movt	$12, $f19, $fcc0
 	.loc	9 47 24
 	j	.trax_main.50
-	addiu	$23, $23, 1
+	addiu	$f18, $f18, 1
 .trax_main.55:
 	.loc	6 10 25
-	c_olt_s	$14, $5
-	bc1t	.trax_main.50
-	nop
+	c_olt_s	$24, $5
+	bc1t	.trax_main.50.d
+	sll	$8, $12, 3
+.trax_main.57:
 	j	.trax_main.104
-	nop
+	lw	$f30, 220($sp)
 .trax_main.58:
+	lw	$f30, 220($sp)
+	mul	$6, $8, $f30
+	addu	$6, $f19, $6
 	.loc	5 262 25
-	blez	$15, .trax_main.104
-	nop
-.trax_main.59:
-	lw	$f4, 128($sp)
+	blez	$8, .trax_main.104
+	addiu	$16, $6, -11
 .trax_main.61:
 	.loc	5 184 50
-	addu	$6, $fp, $10
+	addu	$f5, $f19, $13
 	.loc	5 186 63
-	LOAD	$f1, $6, 3
+	LOAD	$25, $f5, 3
 	.loc	5 187 63
-	LOAD	$f5, $6, 6
+	LOAD	$6, $f5, 6
 	.loc	5 184 18
-	addu	$f6, $fp, $24
+	addu	$f9, $f19, $26
 	.loc	5 184 34
-	addu	$8, $fp, $11
+	addu	$8, $f19, $15
 	.loc	5 186 23
-	LOAD	$14, $f6, 3
+	LOAD	$24, $f9, 3
 	.loc	5 186 43
-	LOAD	$f8, $8, 3
+	LOAD	$17, $8, 3
 	.loc	5 187 23
-	LOAD	$27, $f6, 6
+	LOAD	$f2, $f9, 6
 	.loc	5 187 43
-	LOAD	$16, $8, 6
+	LOAD	$20, $8, 6
 	.loc	5 197 58
-	sub_s	$f13, $f5, $f16
+	sub_s	$f26, $6, $f17
 	.loc	5 196 58
-	sub_s	$f14, $f1, $f16
+	sub_s	$12, $25, $f17
 	.loc	5 197 22
-	sub_s	$f1, $27, $f11
+	sub_s	$f2, $f2, $f7
 	.loc	5 200 29
-	mul_s	$f5, $f15, $f13
+	mul_s	$f3, $f10, $f26
 	.loc	5 196 40
-	sub_s	$f8, $f8, $f12
+	sub_s	$6, $17, $f11
 	.loc	5 199 51
-	mul_s	$20, $f17, $f14
+	mul_s	$25, $f13, $12
 	.loc	5 197 40
-	sub_s	$16, $16, $f12
+	sub_s	$20, $20, $f11
 	.loc	5 200 51
-	mul_s	$f21, $f17, $f13
+	mul_s	$23, $f13, $f26
 	.loc	5 196 22
-	sub_s	$14, $14, $f11
+	sub_s	$24, $24, $f7
 	.loc	5 199 29
-	mul_s	$27, $f15, $f14
+	mul_s	$fp, $f10, $12
 	.loc	5 200 29
-	sub_s	$f20, $f1, $f5
+	sub_s	$17, $f2, $f3
 	.loc	5 199 51
-	sub_s	$f1, $f8, $20
+	sub_s	$6, $6, $25
 	.loc	5 200 51
-	sub_s	$f21, $16, $f21
+	sub_s	$23, $20, $23
 	.loc	5 199 29
-	sub_s	$f8, $14, $27
+	sub_s	$f3, $24, $fp
 	.loc	5 185 23
-	LOAD	$f22, $f6, 0
+	LOAD	$fp, $f9, 0
 	.loc	5 185 43
-	LOAD	$f6, $8, 0
+	LOAD	$f9, $8, 0
+	.loc	5 185 63
+	LOAD	$24, $f5, 0
 	.loc	5 143 19
-	mul_s	$f23, $f20, $f1
+	mul_s	$f20, $17, $6
 	.loc	5 143 27
-	mul_s	$16, $f21, $f8
-	sub_s	$8, $f23, $16
+	mul_s	$f5, $23, $f3
+	sub_s	$8, $f20, $f5
 	.loc	5 144 23
 	c_eq_s	$8, $zero
 	bc1f	.trax_main.64
-	.loc	5 185 63
-	LOAD	$6, $6, 0
+	nop
 .trax_main.63:
 	.loc	5 133 26
-	mul_s	$f5, $18, $f20
+	mul_s	$8, $18, $17
 	.loc	5 133 44
-	mul_s	$14, $18, $f1
+	mul_s	$25, $18, $6
 	.loc	5 133 26
-	mul_s	$20, $18, $f21
+	mul_s	$f2, $18, $23
 	.loc	5 133 44
-	mul_s	$f25, $18, $f8
+	mul_s	$20, $18, $f3
 	.loc	5 134 27
-	sub_s	$8, $f5, $f20
+	sub_s	$f21, $8, $17
 	.loc	5 134 47
-	sub_s	$27, $14, $f1
+	sub_s	$f22, $25, $6
 	.loc	5 134 27
-	sub_s	$f24, $20, $f21
+	sub_s	$f23, $f2, $23
 	.loc	5 134 47
-	sub_s	$f26, $f25, $f8
+	sub_s	$f24, $20, $f3
 	.loc	5 134 27
-	sub_s	$8, $f5, $8
+	sub_s	$8, $8, $f21
 	.loc	5 134 47
-	sub_s	$f5, $14, $27
+	sub_s	$25, $25, $f22
 	.loc	5 134 27
-	sub_s	$f24, $20, $f24
+	sub_s	$f21, $f2, $f23
 	.loc	5 134 47
-	sub_s	$f30, $f25, $f26
+	sub_s	$f28, $20, $f24
 	.loc	5 135 20
-	sub_s	$f25, $f20, $8
+	sub_s	$f22, $17, $8
 	.loc	5 136 34
-	mul_s	$27, $8, $f5
+	mul_s	$f2, $8, $25
 	.loc	5 135 20
-	sub_s	$f26, $f21, $f24
+	sub_s	$f23, $23, $f21
 	.loc	5 136 34
-	mul_s	$f27, $f24, $f30
+	mul_s	$f24, $f21, $f28
 	.loc	5 135 33
-	sub_s	$14, $f1, $f5
+	sub_s	$f27, $6, $25
 	.loc	5 136 34
-	sub_s	$20, $f23, $27
+	sub_s	$20, $f20, $f2
 	.loc	5 136 45
-	mul_s	$27, $f25, $f5
+	mul_s	$25, $f22, $25
 	.loc	5 135 33
-	sub_s	$f5, $f8, $f30
+	sub_s	$f2, $f3, $f28
 	.loc	5 136 34
-	sub_s	$f23, $16, $f27
+	sub_s	$f5, $f5, $f24
 	.loc	5 136 45
-	mul_s	$f27, $f26, $f30
-	sub_s	$16, $20, $27
+	mul_s	$1, $f23, $f28
+	sub_s	$25, $20, $25
 	.loc	5 136 56
-	mul_s	$27, $8, $14
+	mul_s	$8, $8, $f27
 	.loc	5 136 45
-	sub_s	$8, $f23, $f27
+	sub_s	$f5, $f5, $1
 	.loc	5 136 56
-	mul_s	$20, $f24, $f5
+	mul_s	$f20, $f21, $f2
 	.loc	5 136 17
-	mul_s	$14, $f25, $14
+	mul_s	$20, $f22, $f27
 	.loc	5 136 56
-	sub_s	$27, $16, $27
+	sub_s	$8, $25, $8
 	.loc	5 136 17
-	mul_s	$f5, $f26, $f5
+	mul_s	$25, $f23, $f2
 	.loc	5 136 56
-	sub_s	$8, $8, $20
-	sub_s	$14, $14, $27
-	sub_s	$f5, $f5, $8
+	sub_s	$1, $f5, $f20
+	sub_s	$f5, $20, $8
+	sub_s	$8, $25, $1
 	.loc	5 145 60
-	sub_s	$8, $14, $f5
+	sub_s	$8, $f5, $8
 .trax_main.64:
 	.loc	5 195 58
-	sub_s	$6, $6, $f16
+	sub_s	$24, $24, $f17
 	.loc	5 195 22
-	sub_s	$f5, $f22, $f11
+	sub_s	$f5, $fp, $f7
 	.loc	5 198 29
-	mul_s	$14, $f15, $6
+	mul_s	$25, $f10, $24
 	.loc	5 195 40
-	sub_s	$f6, $f6, $f12
+	sub_s	$f2, $f9, $f11
 	.loc	5 198 51
-	mul_s	$27, $f17, $6
+	mul_s	$f9, $f13, $24
 	.loc	5 198 29
-	sub_s	$f22, $f5, $14
+	sub_s	$fp, $f5, $25
 	.loc	5 198 51
-	sub_s	$f23, $f6, $27
+	sub_s	$f20, $f2, $f9
 	.loc	5 143 19
-	mul_s	$f24, $f22, $f21
+	mul_s	$f21, $fp, $23
 	.loc	5 143 27
-	mul_s	$f6, $f23, $f20
-	sub_s	$16, $f24, $f6
+	mul_s	$f5, $f20, $17
+	sub_s	$f9, $f21, $f5
 	.loc	5 144 23
-	c_eq_s	$16, $zero
+	c_eq_s	$f9, $zero
 	bc1f	.trax_main.67
 	nop
 .trax_main.66:
 	.loc	5 133 26
-	mul_s	$f5, $18, $f22
-	mul_s	$14, $18, $f21
-	mul_s	$20, $18, $f23
-	mul_s	$f26, $18, $f20
+	mul_s	$f9, $18, $fp
+	mul_s	$25, $18, $23
+	mul_s	$f2, $18, $f20
+	mul_s	$20, $18, $17
 	.loc	5 134 27
-	sub_s	$27, $f5, $f22
-	sub_s	$f25, $14, $f21
-	sub_s	$f27, $20, $f23
-	sub_s	$f30, $f26, $f20
-	sub_s	$16, $f5, $27
-	sub_s	$f5, $14, $f25
-	sub_s	$f25, $20, $f27
-	sub_s	$f31, $f26, $f30
+	sub_s	$f22, $f9, $fp
+	sub_s	$f23, $25, $23
+	sub_s	$f24, $f2, $f20
+	sub_s	$f27, $20, $17
+	sub_s	$f9, $f9, $f22
+	sub_s	$25, $25, $f23
+	sub_s	$f22, $f2, $f24
+	sub_s	$f28, $20, $f27
 	.loc	5 135 20
-	sub_s	$f26, $f22, $16
+	sub_s	$f23, $fp, $f9
 	.loc	5 136 34
-	mul_s	$27, $16, $f5
+	mul_s	$f2, $f9, $25
 	.loc	5 135 20
-	sub_s	$f30, $f23, $f25
+	sub_s	$f27, $f20, $f22
 	.loc	5 136 34
-	mul_s	$f27, $f25, $f31
-	sub_s	$14, $f21, $f5
-	sub_s	$20, $f24, $27
+	mul_s	$f24, $f22, $f28
+	sub_s	$23, $23, $25
+	sub_s	$20, $f21, $f2
 	.loc	5 136 45
-	mul_s	$27, $f26, $f5
-	sub_s	$f5, $f20, $f31
+	mul_s	$25, $f23, $25
+	sub_s	$f2, $17, $f28
 	.loc	5 136 34
-	sub_s	$f20, $f6, $f27
+	sub_s	$f5, $f5, $f24
 	.loc	5 136 45
-	mul_s	$f21, $f30, $f31
-	sub_s	$f6, $20, $27
+	mul_s	$1, $f27, $f28
+	sub_s	$25, $20, $25
 	.loc	5 136 56
-	mul_s	$27, $16, $14
+	mul_s	$f9, $f9, $23
 	.loc	5 136 45
-	sub_s	$16, $f20, $f21
+	sub_s	$f5, $f5, $1
 	.loc	5 136 56
-	mul_s	$20, $f25, $f5
+	mul_s	$20, $f22, $f2
 	.loc	5 136 17
-	mul_s	$14, $f26, $14
+	mul_s	$17, $f23, $23
 	.loc	5 136 56
-	sub_s	$27, $f6, $27
+	sub_s	$25, $25, $f9
 	.loc	5 136 17
-	mul_s	$f5, $f30, $f5
+	mul_s	$f9, $f27, $f2
 	.loc	5 136 56
-	sub_s	$f6, $16, $20
-	sub_s	$14, $14, $27
-	sub_s	$f5, $f5, $f6
+	sub_s	$1, $f5, $20
+	sub_s	$f5, $17, $25
+	sub_s	$f9, $f9, $1
 	.loc	5 145 60
-	sub_s	$16, $14, $f5
+	sub_s	$f9, $f5, $f9
 .trax_main.67:
 	.loc	5 143 19
-	mul_s	$f21, $f8, $f23
+	mul_s	$23, $f3, $f20
 	.loc	5 143 27
-	mul_s	$f6, $f1, $f22
-	sub_s	$f20, $f21, $f6
+	mul_s	$f5, $6, $fp
+	sub_s	$17, $23, $f5
 	.loc	5 144 23
-	c_eq_s	$f20, $zero
+	c_eq_s	$17, $zero
 	bc1f	.trax_main.70.d
 	.loc	5 204 14
 	c_olt_s	$8, $zero
 .trax_main.69:
-	mul_s	$14, $18, $f8
-	mul_s	$f5, $18, $f23
-	mul_s	$20, $18, $f1
-	mul_s	$f25, $18, $f22
-	sub_s	$27, $14, $f8
-	sub_s	$f24, $f5, $f23
-	sub_s	$f26, $20, $f1
-	sub_s	$f27, $f25, $f22
-	sub_s	$f20, $14, $27
-	sub_s	$f5, $f5, $f24
-	sub_s	$f24, $20, $f26
-	sub_s	$f25, $f25, $f27
-	sub_s	$f8, $f8, $f20
+	mul_s	$25, $18, $f3
+	mul_s	$f2, $18, $f20
+	mul_s	$20, $18, $6
+	mul_s	$f22, $18, $fp
+	sub_s	$17, $25, $f3
+	sub_s	$f21, $f2, $f20
+	sub_s	$f23, $20, $6
+	sub_s	$f24, $f22, $fp
+	sub_s	$17, $25, $17
+	sub_s	$25, $f2, $f21
+	sub_s	$f21, $20, $f23
+	sub_s	$f22, $f22, $f24
+	sub_s	$f3, $f3, $17
 	.loc	5 136 34
-	mul_s	$27, $f20, $f5
-	sub_s	$f1, $f1, $f24
-	mul_s	$f26, $f24, $f25
-	sub_s	$14, $f23, $f5
-	sub_s	$20, $f21, $27
+	mul_s	$f2, $17, $25
+	sub_s	$6, $6, $f21
+	mul_s	$f23, $f21, $f22
+	sub_s	$f20, $f20, $25
+	sub_s	$20, $23, $f2
 	.loc	5 136 45
-	mul_s	$27, $f8, $f5
-	sub_s	$f5, $f22, $f25
+	mul_s	$25, $f3, $25
+	sub_s	$f2, $fp, $f22
 	.loc	5 136 34
-	sub_s	$f21, $f6, $f26
+	sub_s	$f5, $f5, $f23
 	.loc	5 136 45
-	mul_s	$f22, $f1, $f25
-	sub_s	$f6, $20, $27
+	mul_s	$1, $6, $f22
+	sub_s	$25, $20, $25
 	.loc	5 136 56
-	mul_s	$27, $f20, $14
+	mul_s	$17, $17, $f20
 	.loc	5 136 45
-	sub_s	$20, $f21, $f22
+	sub_s	$f5, $f5, $1
 	.loc	5 136 56
-	mul_s	$f20, $f24, $f5
+	mul_s	$20, $f21, $f2
 	.loc	5 136 17
-	mul_s	$14, $f8, $14
+	mul_s	$f3, $f3, $f20
 	.loc	5 136 56
-	sub_s	$27, $f6, $27
+	sub_s	$25, $25, $17
 	.loc	5 136 17
-	mul_s	$f1, $f1, $f5
+	mul_s	$1, $6, $f2
 	.loc	5 136 56
-	sub_s	$f5, $20, $f20
-	sub_s	$f6, $14, $27
-	sub_s	$f5, $f1, $f5
+	sub_s	$f5, $f5, $20
+	sub_s	$f3, $f3, $25
+	sub_s	$f5, $1, $f5
 	.loc	5 145 60
-	sub_s	$f20, $f6, $f5
+	sub_s	$17, $f3, $f5
 .trax_main.70:
 	.loc	5 204 14
 	c_olt_s	$8, $zero
@@ -1126,1367 +1122,1367 @@ trax_main:
 	c_olt_s	$zero, $8
 .trax_main.72:
 	.loc	5 204 26
-	c_olt_s	$16, $zero
+	c_olt_s	$f9, $zero
 	bc1t	.trax_main.77.d
 	.loc	5 204 52
 	c_olt_s	$zero, $8
 .trax_main.74:
 	.loc	5 204 38
-	c_olt_s	$f20, $zero
+	c_olt_s	$17, $zero
 	bc1f	.trax_main.84.d
 	.loc	5 206 21
-	add_s	$14, $8, $16
+	add_s	$25, $8, $f9
 .trax_main.77:
 	.loc	5 204 52
 	c_olt_s	$zero, $8
 .trax_main.77.d:
 	bc1f	.trax_main.79
-	lw	$14, 128($sp)
+	lw	$25, 128($sp)
 .trax_main.78:
 	lw	$8, 128($sp)
-	lw	$27, 128($sp)
+	move	$12, $5
 	j	.trax_main.97
-	move	$6, $5
+	lw	$24, 128($sp)
 .trax_main.79:
 	.loc	5 204 64
-	c_olt_s	$zero, $16
+	c_olt_s	$zero, $f9
 	bc1f	.trax_main.81
-	lw	$14, 128($sp)
+	lw	$25, 128($sp)
 .trax_main.80:
 	lw	$8, 128($sp)
-	lw	$27, 128($sp)
+	move	$12, $5
 	j	.trax_main.97
-	move	$6, $5
+	lw	$24, 128($sp)
 .trax_main.81:
 	.loc	5 204 76
-	c_olt_s	$zero, $f20
+	c_olt_s	$zero, $17
 	bc1f	.trax_main.84
-	lw	$14, 128($sp)
+	lw	$25, 128($sp)
 .trax_main.82:
 	lw	$8, 128($sp)
-	lw	$27, 128($sp)
+	move	$12, $5
 	j	.trax_main.97
-	move	$6, $5
+	lw	$24, 128($sp)
 .trax_main.84:
 	.loc	5 206 21
-	add_s	$14, $8, $16
+	add_s	$25, $8, $f9
 .trax_main.84.d:
 	.loc	5 206 25
-	add_s	$f1, $14, $f20
+	add_s	$6, $25, $17
 	.loc	5 207 17
-	and_m	$14, $f1, $f10
+	and_m	$25, $6, $f8
 	.loc	5 207 24
-	c_olt_s	$zero, $14
+	c_olt_s	$zero, $25
 	bc1t	.trax_main.86.d
-	mul_s	$14, $f18, $6
+	mul_s	$25, $f14, $24
 .trax_main.85:
 	lw	$8, 128($sp)
-	lw	$14, 128($sp)
-	lw	$27, 128($sp)
+	move	$12, $5
+	lw	$24, 128($sp)
 	j	.trax_main.97
-	move	$6, $5
+	lw	$25, 128($sp)
 .trax_main.86:
-	mul_s	$14, $f18, $6
+	mul_s	$25, $f14, $24
 .trax_main.86.d:
-	mul_s	$27, $f18, $f14
-	mul_s	$14, $8, $14
-	mul_s	$27, $16, $27
-	mul_s	$2, $f18, $f13
-	add_s	$14, $14, $27
-	mul_s	$27, $f20, $2
+	mul_s	$1, $f14, $12
+	mul_s	$25, $8, $25
+	mul_s	$1, $f9, $1
+	mul_s	$f2, $f14, $f26
+	add_s	$25, $25, $1
+	mul_s	$1, $17, $f2
 	.loc	5 211 22
-	c_olt_s	$f1, $zero
+	c_olt_s	$6, $zero
 	bc1f	.trax_main.89
-	add_s	$f6, $14, $27
+	add_s	$f3, $25, $1
 .trax_main.87:
 	.loc	5 211 30
-	neg_s	$f6, $f6
+	neg_s	$f3, $f3
 .trax_main.89:
 	.loc	5 212 22
-	c_olt_s	$f1, $zero
+	c_olt_s	$6, $zero
 	bc1f	.trax_main.92
-	move	$f8, $f1
+	move	$25, $6
 .trax_main.91:
 	.loc	5 212 30
-	neg_s	$f8, $f1
+	neg_s	$25, $6
 .trax_main.92:
-	mul_s	$14, $zero, $f8
+	mul_s	$1, $zero, $25
 	.loc	5 213 23
-	c_olt_s	$14, $f6
+	c_olt_s	$1, $f3
 	bc1t	.trax_main.94.d
 	.loc	5 213 42
-	mul_s	$14, $9, $f8
+	mul_s	$25, $11, $25
 .trax_main.93:
 	lw	$8, 128($sp)
-	lw	$14, 128($sp)
-	lw	$27, 128($sp)
+	move	$12, $5
+	lw	$24, 128($sp)
 	.loc	5 213 23
 	j	.trax_main.97
-	move	$6, $5
+	lw	$25, 128($sp)
 .trax_main.94:
 	.loc	5 213 42
-	mul_s	$14, $9, $f8
+	mul_s	$25, $11, $25
 .trax_main.94.d:
-	c_ole_s	$f6, $14
+	c_ole_s	$f3, $25
 	bc1t	.trax_main.96.d
-	FPINV	$14, $f1
+	FPINV	$6, $6
 .trax_main.95:
 	lw	$8, 128($sp)
-	lw	$14, 128($sp)
-	lw	$27, 128($sp)
+	move	$12, $5
+	lw	$24, 128($sp)
 	j	.trax_main.97
-	move	$6, $5
+	lw	$25, 128($sp)
 .trax_main.96:
-	FPINV	$14, $f1
+	FPINV	$6, $6
 .trax_main.96.d:
-	mul_s	$27, $f18, $6
-	mul_s	$2, $f18, $f14
-	mul_s	$27, $8, $27
-	mul_s	$2, $16, $2
-	mul_s	$6, $f18, $f13
-	add_s	$27, $27, $2
-	mul_s	$2, $f20, $6
-	add_s	$27, $27, $2
+	mul_s	$24, $f14, $24
+	mul_s	$25, $f14, $12
+	mul_s	$12, $8, $24
+	mul_s	$24, $f9, $25
+	mul_s	$25, $f14, $f26
+	add_s	$12, $12, $24
+	mul_s	$24, $17, $25
+	add_s	$12, $12, $24
 	.loc	5 216 26
-	mul_s	$6, $27, $14
+	mul_s	$12, $12, $6
 	.loc	5 232 16
-	mul_s	$8, $8, $14
+	mul_s	$8, $8, $6
 	.loc	5 233 16
-	mul_s	$27, $16, $14
+	mul_s	$24, $f9, $6
 	.loc	5 234 16
-	mul_s	$14, $f20, $14
+	mul_s	$25, $17, $6
 .trax_main.97:
 	.loc	5 265 17
-	c_olt_s	$6, $9
+	c_olt_s	$12, $11
 	bc1f	.trax_main.100
 	nop
 .trax_main.99:
-	move	$9, $6
-	move	$1, $fp
+	move	$11, $12
+	move	$f25, $f19
 .trax_main.100:
-	addiu	$f4, $f4, 1
 	.loc	5 262 25
-	bne	$f4, $15, .trax_main.61
-	addiu	$fp, $fp, 11
+	bne	$f19, $16, .trax_main.61
+	addiu	$f19, $f19, 11
 .trax_main.104:
 	.loc	9 63 23
-	bnez	$23, .trax_main.106
-	lw	$f5, 220($sp)
+	bnez	$f18, .trax_main.106
+	lw	$f2, 216($sp)
 .trax_main.105:
-	lw	$f27, 216($sp)
-	sw	$f29, 88($sp)
+	lw	$f24, 212($sp)
+	sw	$f31, 88($sp)
 	j	.trax_main.212
-	sw	$f28, 224($sp)
+	sw	$f30, 220($sp)
 .trax_main.106:
-	sll	$8, $23, 2
-	addu	$14, $17, $8
+	sll	$8, $f18, 2
+	addu	$12, $f16, $8
 	.loc	9 66 25
-	lw	$14, -4($14)
+	lw	$12, -4($12)
 	.loc	9 66 31
-	c_olt_s	$14, $9
+	c_olt_s	$12, $11
 	bc1f	.trax_main.104
-	addiu	$23, $23, -1
+	addiu	$f18, $f18, -1
 .trax_main.107:
-	addu	$8, $f19, $8
+	addu	$8, $f15, $8
 	.loc	9 69 27
+	lw	$12, -4($8)
 	j	.trax_main.50
-	lw	$8, -4($8)
+	sw	$f30, 220($sp)
 .trax_main.109:
-	lw	$f28, 224($sp)
-	lw	$f29, 88($sp)
+	lw	$f30, 220($sp)
+	lw	$f31, 88($sp)
 	sw	$f11, 0($sp)
-	sw	$f8, 36($sp)
+	sw	$24, 36($sp)
 	.loc	5 95 18
-	c_ole_s	$f4, $f2
+	c_ole_s	$f10, $f6
 	bc1f	.trax_main.114
-	lw	$2, 184($sp)
+	lw	$8, 184($sp)
 .trax_main.111:
-	lw	$2, 184($sp)
+	lw	$8, 184($sp)
 	.loc	5 94 64
-	and_m	$4, $2, $f10
+	and_m	$f3, $8, $f8
 	.loc	5 95 30
-	c_ole_s	$4, $f2
+	c_ole_s	$f3, $f6
 	bc1f	.trax_main.113
 	lw	$8, 188($sp)
 .trax_main.112:
 	j	.trax_main.115
-	lw	$f18, 128($sp)
+	lw	$f13, 128($sp)
 .trax_main.113:
-	lw	$2, 184($sp)
+	lw	$8, 184($sp)
 .trax_main.114:
-	lw	$2, 184($sp)
-	and_m	$7, $2, $f10
-	c_ole_s	$7, $f4
+	lw	$8, 184($sp)
+	and_m	$f7, $8, $f8
+	c_ole_s	$f7, $f10
 	lw	$8, 188($sp)
-	lw	$f6, 148($sp)
-	move	$f18, $8
-	movt	$f18, $f6, $fcc0
+	lw	$f5, 148($sp)
+	move	$f13, $8
+	movt	$f13, $f5, $fcc0
 .trax_main.115:
 	lw	$8, 188($sp)
 	.loc	5 96 20
-	bne	$f18, $8, .trax_main.117.d
-	addiu	$f8, $f18, 1
+	bne	$f13, $8, .trax_main.117.d
+	addiu	$f11, $f13, 1
 .trax_main.116:
 	lw	$8, 188($sp)
 	j	.trax_main.118
-	lw	$f8, 128($sp)
+	lw	$f11, 128($sp)
 .trax_main.117:
-	addiu	$f8, $f18, 1
+	addiu	$f11, $f13, 1
 .trax_main.117.d:
 	lw	$8, 188($sp)
 .trax_main.118:
 	lw	$8, 188($sp)
 	.loc	5 97 20
-	beq	$f8, $8, .trax_main.121
-	lw	$f19, 128($sp)
+	beq	$f11, $8, .trax_main.121
+	lw	$f14, 128($sp)
 .trax_main.120:
-	addiu	$f19, $f8, 1
+	addiu	$f14, $f11, 1
 .trax_main.121:
 	.loc	5 89 64
-	beqz	$f18, .trax_main.124
+	beqz	$f13, .trax_main.124
 	lw	$8, 36($sp)
 .trax_main.123:
-	xori	$f9, $f18, 1
-	lw	$2, 184($sp)
+	xori	$f16, $f13, 1
+	lw	$3, 184($sp)
 	lw	$20, 4($sp)
-	move	$8, $2
-	movz	$8, $20, $f9
+	move	$8, $3
+	movz	$8, $20, $f16
 .trax_main.124:
 	c_olt_s	$8, $zero
-	move	$10, $f8
-	movt	$10, $f19, $fcc0
-	beqz	$10, .trax_main.127
-	lw	$9, 36($sp)
+	move	$f17, $f11
+	movt	$f17, $f14, $fcc0
+	beqz	$f17, .trax_main.127
+	lw	$11, 36($sp)
 .trax_main.126:
-	xori	$f14, $10, 1
-	lw	$2, 184($sp)
+	xori	$12, $f17, 1
+	lw	$f3, 184($sp)
 	lw	$20, 4($sp)
-	move	$9, $2
-	movz	$9, $20, $f14
+	move	$11, $f3
+	movz	$11, $20, $12
 .trax_main.127:
 	c_olt_s	$8, $zero
-	movt	$f19, $f8, $fcc0
-	beqz	$f19, .trax_main.130
-	lw	$15, 36($sp)
+	movt	$f14, $f11, $fcc0
+	beqz	$f14, .trax_main.130
+	lw	$12, 36($sp)
 .trax_main.129:
-	xori	$11, $f19, 1
-	lw	$2, 184($sp)
+	xori	$13, $f14, 1
+	lw	$f11, 184($sp)
 	lw	$20, 4($sp)
-	move	$15, $2
-	movz	$15, $20, $11
+	move	$12, $f11
+	movz	$12, $20, $13
 .trax_main.130:
-	beqz	$10, .trax_main.133
-	move	$11, $12
+	beqz	$f17, .trax_main.133
+	move	$13, $9
 .trax_main.132:
-	xori	$14, $10, 1
-	move	$11, $13
-	movz	$11, $f7, $14
+	xori	$15, $f17, 1
+	move	$13, $14
+	movz	$13, $10, $15
 .trax_main.133:
-	beqz	$f19, .trax_main.136
-	move	$24, $12
+	beqz	$f14, .trax_main.136
+	move	$15, $9
 .trax_main.135:
-	xori	$14, $f19, 1
-	move	$24, $13
-	movz	$24, $f7, $14
+	xori	$24, $f14, 1
+	move	$15, $14
+	movz	$15, $10, $24
 .trax_main.136:
-	beqz	$f18, .trax_main.139
-	move	$25, $12
+	beqz	$f13, .trax_main.139
+	move	$27, $9
 .trax_main.138:
-	xori	$14, $f18, 1
-	move	$25, $13
-	movz	$25, $f7, $14
+	xori	$24, $f13, 1
+	move	$27, $14
+	movz	$27, $10, $24
 .trax_main.139:
 	.loc	8 31 26
-	sub_s	$14, $12, $12
+	sub_s	$24, $9, $9
 	.loc	8 31 48
-	sub_s	$27, $f7, $f7
+	sub_s	$26, $10, $10
 	.loc	8 31 70
-	sub_s	$26, $13, $13
+	sub_s	$25, $14, $14
 	.loc	8 31 48
-	add_s	$27, $14, $27
-	lw	$14, 36($sp)
-	lw	$f8, 36($sp)
+	add_s	$26, $24, $26
+	lw	$24, 36($sp)
+	lw	$1, 36($sp)
 	.loc	8 31 92
-	sub_s	$14, $f8, $14
+	sub_s	$24, $24, $1
 	.loc	8 31 70
-	add_s	$27, $27, $26
-	lw	$26, 4($sp)
+	add_s	$26, $26, $25
+	lw	$25, 4($sp)
 	lw	$20, 4($sp)
 	.loc	8 31 114
-	sub_s	$26, $20, $26
+	sub_s	$25, $20, $25
 	.loc	8 31 92
-	add_s	$14, $27, $14
-	lw	$27, 184($sp)
-	lw	$2, 184($sp)
+	add_s	$24, $26, $24
+	lw	$26, 184($sp)
+	lw	$1, 184($sp)
 	.loc	8 31 136
-	sub_s	$27, $2, $27
+	sub_s	$26, $26, $1
 	.loc	8 31 114
-	add_s	$14, $14, $26
+	add_s	$24, $24, $25
 	.loc	8 31 136
-	add_s	$14, $14, $27
+	add_s	$24, $24, $26
 	.loc	8 32 17
-	c_eq_s	$14, $zero
+	c_eq_s	$24, $zero
 	bc1t	.trax_main.141
 	lw	$4, 248($sp)
 .trax_main.140:
-	lw	$f11, 128($sp)
+	lw	$f12, 128($sp)
 	j	.trax_main.142
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.141:
 	.loc	8 32 48
-	add_s	$14, $f2, $f4
-	lw	$2, 184($sp)
-	and_m	$26, $2, $f10
+	add_s	$24, $f6, $f10
+	lw	$25, 184($sp)
+	and_m	$25, $25, $f8
 	.loc	8 32 65
-	add_s	$14, $14, $26
-	c_olt_s	$zero, $14
-	lw	$f6, 148($sp)
-	move	$f11, $f6
-	movf	$f11, $zero, $fcc0
+	add_s	$24, $24, $25
+	c_olt_s	$zero, $24
+	lw	$f5, 148($sp)
+	move	$f12, $f5
+	movf	$f12, $zero, $fcc0
 	lw	$4, 248($sp)
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.142:
-	lw	$f25, 128($sp)
-	move	$14, $f25
-	movn	$14, $4, $f11
+	lw	$f22, 128($sp)
+	move	$24, $f22
+	movn	$24, $4, $f12
 	.loc	9 32 34
-	bnez	$14, .trax_main.144
-	lw	$1, 244($sp)
+	bnez	$24, .trax_main.144
+	lw	$f2, 216($sp)
 .trax_main.143:
-	move	$9, $5
-	lw	$f5, 220($sp)
-	lw	$f27, 216($sp)
-	sw	$f29, 88($sp)
+	move	$11, $5
+	lw	$f24, 212($sp)
+	lw	$f25, 244($sp)
+	sw	$f31, 88($sp)
 	j	.trax_main.212
-	sw	$f28, 224($sp)
+	sw	$f30, 220($sp)
 .trax_main.144:
-	lw	$f8, 36($sp)
-	FPINV	$26, $f8
+	lw	$24, 36($sp)
+	FPINV	$26, $24
 	lw	$20, 4($sp)
 	FPINV	$3, $20
-	lw	$2, 184($sp)
-	FPINV	$4, $2
+	lw	$1, 184($sp)
+	FPINV	$4, $1
 	c_olt_s	$26, $zero
-	lw	$f25, 128($sp)
-	move	$7, $f25
-	movt	$7, $f29, $fcc0
+	lw	$f22, 128($sp)
+	move	$f0, $f22
+	movt	$f0, $f31, $fcc0
 	c_olt_s	$3, $zero
-	move	$f0, $f25
-	movt	$f0, $f29, $fcc0
-	subu	$f15, $f29, $7
+	move	$f1, $f22
+	movt	$f1, $f31, $fcc0
+	subu	$f16, $f31, $f0
 	c_olt_s	$4, $zero
-	lw	$f12, 212($sp)
 	.loc	8 71 75
-	addu	$14, $f12, $f15
-	lw	$fp, 228($sp)
-	subu	$23, $fp, $f0
-	move	$fp, $f25
-	movt	$fp, $f29, $fcc0
-	sw	$f29, 88($sp)
-	LOAD	$14, $14, 0
-	lw	$f17, 212($sp)
+	addu	$24, $2, $f16
+	lw	$f20, 228($sp)
+	subu	$fp, $f20, $f1
+	move	$f20, $f22
+	movt	$f20, $f31, $fcc0
+	sw	$f31, 88($sp)
+	LOAD	$24, $24, 0
 	.loc	8 72 79
-	addu	$1, $f17, $23
-	subu	$f20, $f28, $fp
-	lw	$27, 212($sp)
-	sw	$f28, 224($sp)
+	addu	$25, $2, $fp
+	lw	$f7, 224($sp)
+	subu	$f21, $f7, $f20
 	.loc	8 71 29
-	addu	$27, $27, $7
+	addu	$6, $2, $f0
 	.loc	8 72 79
-	LOAD	$1, $1, 0
-	lw	$2, 212($sp)
+	LOAD	$25, $25, 0
 	.loc	8 73 79
-	addu	$6, $2, $f20
+	addu	$1, $2, $f21
 	.loc	8 71 29
-	LOAD	$f2, $27, 0
-	lw	$27, 212($sp)
-	addu	$27, $27, $f0
+	LOAD	$f2, $6, 0
+	addu	$6, $2, $f1
 	.loc	8 73 79
-	LOAD	$f3, $6, 0
+	LOAD	$f3, $1, 0
 	.loc	8 72 34
-	LOAD	$f1, $27, 1
-	lw	$27, 212($sp)
-	addu	$27, $27, $fp
+	LOAD	$7, $6, 1
+	addu	$6, $2, $f20
 	.loc	8 73 34
-	LOAD	$6, $27, 2
+	LOAD	$6, $6, 2
 	.loc	8 71 81
-	sub_s	$27, $14, $12
+	sub_s	$f4, $24, $9
 	.loc	8 72 85
-	sub_s	$f5, $1, $f7
+	sub_s	$25, $25, $10
 	.loc	8 71 35
-	sub_s	$14, $f2, $12
+	sub_s	$f2, $f2, $9
 	.loc	8 73 85
-	sub_s	$f2, $f3, $13
+	sub_s	$24, $f3, $14
 	.loc	8 71 92
-	mul_s	$f4, $27, $26
+	mul_s	$f4, $f4, $26
 	.loc	8 72 39
-	sub_s	$1, $f1, $f7
+	sub_s	$7, $7, $10
 	.loc	8 72 96
-	mul_s	$f3, $f5, $3
+	mul_s	$25, $25, $3
 	.loc	8 73 39
-	sub_s	$6, $6, $13
+	sub_s	$f3, $6, $14
 	.loc	8 71 46
-	mul_s	$f1, $14, $26
+	mul_s	$f2, $f2, $26
 	.loc	8 73 96
-	mul_s	$14, $f2, $4
-	mul_s	$f2, $f4, $19
+	mul_s	$6, $24, $4
+	mul_s	$24, $f4, $19
 	.loc	8 72 50
-	mul_s	$1, $1, $3
-	mul_s	$f3, $f3, $19
+	mul_s	$f4, $7, $3
+	mul_s	$25, $25, $19
 	.loc	8 73 50
-	mul_s	$6, $6, $4
-	FPMAX	$f1, $f1, $zero
-	mul_s	$14, $14, $19
-	FPMIN	$27, $f2, $5
+	mul_s	$f3, $f3, $4
+	FPMAX	$f5, $f2, $zero
+	mul_s	$6, $6, $19
+	FPMIN	$1, $24, $5
 	.loc	8 75 36
-	FPMAX	$f1, $1, $f1
+	FPMAX	$f5, $f4, $f5
 	.loc	8 76 36
-	FPMIN	$1, $f3, $27
+	FPMIN	$1, $25, $1
 	.loc	8 75 36
-	FPMAX	$27, $6, $f1
+	FPMAX	$25, $f3, $f5
 	.loc	8 76 36
-	FPMIN	$14, $14, $1
+	FPMIN	$1, $6, $1
 	.loc	8 87 12
-	c_ole_s	$27, $14
+	c_ole_s	$25, $1
 	bc1t	.trax_main.146.d
 	.loc	6 10 25
-	c_ole_s	$5, $27
+	c_ole_s	$5, $25
 .trax_main.145:
-	move	$9, $5
-	lw	$1, 244($sp)
-	lw	$f5, 220($sp)
+	move	$11, $5
+	lw	$f2, 216($sp)
+	lw	$f24, 212($sp)
+	lw	$f25, 244($sp)
 	.loc	8 87 12
 	j	.trax_main.212
-	lw	$f27, 216($sp)
+	sw	$f30, 220($sp)
 .trax_main.146:
 	.loc	6 10 25
-	c_ole_s	$5, $27
+	c_ole_s	$5, $25
 .trax_main.146.d:
 	bc1f	.trax_main.148
-	lw	$1, 244($sp)
+	lw	$f2, 216($sp)
 .trax_main.147:
-	move	$9, $5
-	lw	$f5, 220($sp)
+	move	$11, $5
+	lw	$f24, 212($sp)
+	lw	$f25, 244($sp)
 	j	.trax_main.212
-	lw	$f27, 216($sp)
+	sw	$f30, 220($sp)
 .trax_main.148:
 	.loc	10 48 16
-	div_s	$f2, $9, $8
-	div_s	$f3, $15, $8
+	div_s	$7, $11, $8
+	div_s	$f7, $12, $8
 	FPINV	$f11, $8
 	.loc	9 27 41
 	addiu	$f12, $sp, 848
-	addiu	$f16, $sp, 1104
-	move	$9, $5
-	lw	$1, 244($sp)
-	lw	$f8, 128($sp)
-	lw	$f17, 128($sp)
+	addiu	$f15, $sp, 1104
+	move	$11, $5
+	lw	$f10, 128($sp)
+	lw	$f19, 128($sp)
+	lw	$f25, 244($sp)
 .trax_main.149:
-	sll	$2, $f8, 3
+	sll	$f2, $f10, 3
 .trax_main.149.d:
-	lw	$f4, 212($sp)
 	.loc	9 35 30
-	addu	$2, $f4, $2
+	addu	$f3, $2, $f2
 	.loc	9 36 27
-	LOAD	$17, $2, 6
+	LOAD	$f2, $f3, 6
 	.loc	9 38 21
-	bgez	$17, .trax_main.157
+	bgez	$f2, .trax_main.157
 	.loc	9 37 27
-	LOAD	$f9, $2, 7
+	LOAD	$f6, $f3, 7
 .trax_main.150:
-	sll	$f13, $f9, 3
-	lw	$f8, 212($sp)
+	sll	$f18, $f6, 3
 	.loc	9 39 52
-	addu	$f6, $f8, $f13
+	addu	$f18, $2, $f18
 	.loc	8 71 75
-	addu	$f5, $f6, $f15
-	LOAD	$15, $f5, 0
+	addu	$f10, $f18, $f16
+	LOAD	$6, $f10, 0
 	.loc	8 72 79
-	addu	$f13, $f6, $23
+	addu	$24, $f18, $fp
 	.loc	8 71 29
-	addu	$8, $f6, $7
+	addu	$8, $f18, $f0
 	.loc	8 72 79
-	LOAD	$6, $f13, 0
+	LOAD	$f4, $24, 0
 	.loc	8 73 79
-	addu	$17, $f6, $f20
+	addu	$17, $f18, $f21
 	.loc	8 71 29
-	LOAD	$f4, $8, 0
-	addu	$16, $f6, $f0
+	LOAD	$f9, $8, 0
+	addu	$f3, $f18, $f1
 	.loc	8 73 79
-	LOAD	$14, $17, 0
+	LOAD	$16, $17, 0
 	.loc	8 71 75
-	LOAD	$f14, $f5, 8
+	LOAD	$f10, $f10, 8
 	.loc	8 72 34
-	LOAD	$f8, $16, 1
-	addu	$f5, $f6, $fp
+	LOAD	$12, $f3, 1
+	addu	$25, $f18, $f20
 	.loc	8 72 79
-	LOAD	$f6, $f13, 8
+	LOAD	$f5, $24, 8
 	.loc	8 73 34
-	LOAD	$f13, $f5, 2
+	LOAD	$f18, $25, 2
 	.loc	8 71 29
-	LOAD	$f1, $8, 8
+	LOAD	$24, $8, 8
 	.loc	8 73 79
 	LOAD	$8, $17, 8
 	.loc	8 71 81
-	sub_s	$17, $15, $12
+	sub_s	$20, $6, $9
 	.loc	8 72 34
-	LOAD	$15, $16, 9
+	LOAD	$f3, $f3, 9
 	.loc	8 72 85
-	sub_s	$16, $6, $f7
+	sub_s	$17, $f4, $10
 	.loc	8 73 34
-	LOAD	$6, $f5, 10
+	LOAD	$6, $25, 10
 	.loc	8 71 35
-	sub_s	$f4, $f4, $12
+	sub_s	$25, $f9, $9
 	.loc	8 73 85
-	sub_s	$f5, $14, $13
+	sub_s	$f2, $16, $14
 	.loc	8 71 92
-	mul_s	$20, $17, $26
-	sub_s	$f14, $f14, $12
+	mul_s	$f4, $20, $26
+	sub_s	$f23, $f10, $9
 	.loc	8 72 39
-	sub_s	$f22, $f8, $f7
+	sub_s	$f10, $12, $10
 	.loc	8 72 96
-	mul_s	$f23, $16, $3
-	sub_s	$f8, $f6, $f7
+	mul_s	$f22, $17, $3
+	sub_s	$23, $f5, $10
 	.loc	8 73 39
-	sub_s	$14, $f13, $13
+	sub_s	$12, $f18, $14
 	.loc	8 71 46
-	mul_s	$17, $f4, $26
+	mul_s	$f9, $25, $26
 	.loc	8 73 96
-	mul_s	$16, $f5, $4
-	mul_s	$f21, $20, $19
-	sub_s	$f1, $f1, $12
-	sub_s	$f4, $8, $13
-	mul_s	$f14, $f14, $26
+	mul_s	$16, $f2, $4
+	mul_s	$17, $f4, $19
+	sub_s	$f4, $24, $9
+	sub_s	$f5, $8, $14
+	mul_s	$24, $f23, $26
 	.loc	8 72 50
-	mul_s	$8, $f22, $3
-	mul_s	$f13, $f23, $19
-	sub_s	$f6, $15, $f7
-	mul_s	$f8, $f8, $3
+	mul_s	$8, $f10, $3
+	mul_s	$f18, $f22, $19
+	sub_s	$f10, $f3, $10
+	mul_s	$f3, $23, $3
 	.loc	8 73 50
-	mul_s	$14, $14, $4
-	FPMAX	$f5, $17, $zero
-	mul_s	$15, $16, $19
+	mul_s	$12, $12, $4
+	FPMAX	$25, $f9, $zero
+	mul_s	$f9, $16, $19
 	.loc	8 76 36
-	FPMIN	$16, $f21, $9
-	sub_s	$6, $6, $13
-	mul_s	$f1, $f1, $26
-	mul_s	$f4, $f4, $4
-	mul_s	$f14, $f14, $19
+	FPMIN	$f2, $17, $11
+	sub_s	$6, $6, $14
+	mul_s	$f4, $f4, $26
+	mul_s	$f5, $f5, $4
+	mul_s	$24, $24, $19
 	.loc	8 75 36
-	FPMAX	$8, $8, $f5
+	FPMAX	$8, $8, $25
 	.loc	8 76 36
-	FPMIN	$27, $f13, $16
-	mul_s	$f13, $f6, $3
-	mul_s	$f5, $f8, $19
+	FPMIN	$25, $f18, $f2
+	mul_s	$f18, $f10, $3
+	mul_s	$f2, $f3, $19
 	.loc	8 75 36
-	FPMAX	$8, $14, $8
+	FPMAX	$12, $12, $8
 	.loc	8 76 36
-	FPMIN	$15, $15, $27
-	mul_s	$14, $6, $4
-	FPMAX	$27, $f1, $zero
-	mul_s	$f1, $f4, $19
-	FPMIN	$f4, $f14, $9
-	c_ole_s	$8, $15
-	FPMAX	$15, $f13, $27
-	FPMIN	$f4, $f5, $f4
-	movf	$8, $5, $fcc0
-	FPMAX	$6, $14, $15
-	FPMIN	$f5, $f1, $f4
-	c_ole_s	$6, $f5
+	FPMIN	$25, $f9, $25
+	mul_s	$8, $6, $4
+	FPMAX	$6, $f4, $zero
+	mul_s	$f4, $f5, $19
+	FPMIN	$f9, $24, $11
+	c_ole_s	$12, $25
+	FPMAX	$24, $f18, $6
+	FPMIN	$f9, $f2, $f9
+	movf	$12, $5, $fcc0
+	FPMAX	$6, $8, $24
+	FPMIN	$f10, $f4, $f9
+	c_ole_s	$6, $f10
 	movf	$6, $5, $fcc0
 	.loc	6 10 25
-	c_olt_s	$8, $5
+	c_olt_s	$12, $5
 	bc1f	.trax_main.154
-	addiu	$f8, $f9, 1
+	addiu	$f10, $f6, 1
 .trax_main.151:
 	c_olt_s	$6, $5
 	bc1t	.trax_main.153.d
-	c_ole_s	$8, $6
+	c_ole_s	$12, $6
 .trax_main.152:
 	j	.trax_main.149
-	move	$f8, $f9
+	move	$f10, $f6
 .trax_main.153:
-	c_ole_s	$8, $6
+	c_ole_s	$12, $6
 .trax_main.153.d:
-	sll	$f4, $f17, 2
-	move	$f5, $f9
-	movt	$f5, $f8, $fcc0
+	sll	$f9, $f19, 2
+	move	$f18, $f6
+	movt	$f18, $f10, $fcc0
 	.loc	9 44 28
-	addu	$f6, $f12, $f4
-	sw	$f5, 0($f6)
-	movt	$8, $6, $fcc0
+	addu	$8, $f12, $f9
+	sw	$f18, 0($8)
+	movt	$12, $6, $fcc0
 	.loc	9 45 25
-	addu	$f5, $f16, $f4
-	sw	$8, 0($f5)
-	movt	$f8, $f9, $fcc0
+	addu	$f18, $f15, $f9
+	sw	$12, 0($f18)
+	movt	$f10, $f6, $fcc0
 	.loc	9 47 24
 	j	.trax_main.149
-	addiu	$f17, $f17, 1
+	addiu	$f19, $f19, 1
 .trax_main.154:
 	.loc	6 10 25
 	c_olt_s	$6, $5
 	bc1t	.trax_main.149.d
-	sll	$2, $f8, 3
+	sll	$f2, $f10, 3
 .trax_main.156:
-	lw	$f5, 220($sp)
+	lw	$f2, 216($sp)
+	lw	$f24, 212($sp)
 	j	.trax_main.207
-	lw	$f27, 216($sp)
+	sw	$f30, 220($sp)
 .trax_main.157:
+	mul	$8, $f2, $f30
+	sw	$f30, 220($sp)
+	addu	$8, $f6, $8
 	.loc	5 262 25
-	bgtz	$17, .trax_main.160
-	lw	$15, 128($sp)
+	bgtz	$f2, .trax_main.160
+	addiu	$f4, $8, -11
 .trax_main.159:
-	lw	$f5, 220($sp)
+	lw	$f2, 216($sp)
 	j	.trax_main.207
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.160:
 	.loc	5 184 18
-	addu	$14, $f9, $10
+	addu	$12, $f6, $f17
 	.loc	5 184 34
-	addu	$f5, $f9, $f19
+	addu	$25, $f6, $f14
 	.loc	5 184 50
-	addu	$f14, $f9, $f18
+	addu	$f2, $f6, $f13
 	.loc	5 185 23
-	LOAD	$f1, $14, 0
+	LOAD	$f3, $12, 0
 	.loc	5 185 43
-	LOAD	$8, $f5, 0
+	LOAD	$8, $25, 0
 	.loc	5 185 63
-	LOAD	$f22, $f14, 0
+	LOAD	$f9, $f2, 0
 	.loc	5 186 23
-	LOAD	$6, $14, 3
+	LOAD	$6, $12, 3
 	.loc	5 186 43
-	LOAD	$f4, $f5, 3
+	LOAD	$f10, $25, 3
 	.loc	5 186 63
-	LOAD	$f13, $f14, 3
+	LOAD	$24, $f2, 3
 	.loc	5 187 23
-	LOAD	$f8, $14, 6
+	LOAD	$12, $12, 6
 	.loc	5 187 43
-	LOAD	$f6, $f5, 6
+	LOAD	$f5, $25, 6
 	.loc	5 187 63
-	LOAD	$f14, $f14, 6
+	LOAD	$f18, $f2, 6
 	.loc	5 191 102
-	sub_s	$f5, $f13, $f22
+	sub_s	$25, $24, $f9
 	.loc	5 191 91
-	sub_s	$14, $f4, $8
+	sub_s	$23, $f10, $8
 	.loc	5 191 54
-	sub_s	$16, $f6, $8
+	sub_s	$f22, $f5, $8
 	.loc	5 191 65
-	sub_s	$f23, $f14, $f22
+	sub_s	$f26, $f18, $f9
 	.loc	5 191 80
-	sub_s	$20, $6, $f1
+	sub_s	$f2, $6, $f3
 	.loc	5 191 43
-	sub_s	$f21, $f8, $f1
+	sub_s	$f23, $12, $f3
 	.loc	2 31 21
-	mul_s	$27, $16, $f5
+	mul_s	$f31, $f22, $25
 	.loc	2 31 33
-	mul_s	$f26, $f23, $14
+	mul_s	$1, $f26, $23
 	.loc	2 31 44
-	mul_s	$f23, $f23, $20
+	mul_s	$f28, $f26, $f2
 	.loc	2 31 56
-	mul_s	$2, $f21, $f5
+	mul_s	$f30, $f23, $25
 	.loc	2 31 33
-	sub_s	$27, $27, $f26
+	sub_s	$25, $f31, $1
 	.loc	2 31 56
-	sub_s	$f5, $f23, $2
+	sub_s	$f30, $f28, $f30
 	.loc	2 31 67
-	mul_s	$14, $f21, $14
+	mul_s	$f23, $f23, $23
 	.loc	2 31 79
-	mul_s	$f21, $16, $20
+	mul_s	$1, $f22, $f2
 	.loc	2 27 73
-	mul_s	$27, $27, $27
+	mul_s	$25, $25, $25
 	.loc	2 27 85
-	mul_s	$2, $f5, $f5
+	mul_s	$f2, $f30, $f30
 	.loc	2 31 79
-	sub_s	$14, $14, $f21
+	sub_s	$1, $f23, $1
 	.loc	2 27 85
-	add_s	$27, $27, $2
+	add_s	$25, $25, $f2
 	.loc	2 27 97
-	mul_s	$14, $14, $14
-	add_s	$14, $27, $14
+	mul_s	$1, $1, $1
+	add_s	$25, $25, $1
 	.loc	5 192 29
-	c_eq_s	$14, $zero
+	c_eq_s	$25, $zero
 	bc1f	.trax_main.162.d
 	.loc	5 197 58
-	sub_s	$f14, $f14, $25
+	sub_s	$f18, $f18, $27
 .trax_main.161:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f5, 220($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	lw	$f2, 216($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	.loc	5 192 29
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.162:
 	.loc	5 197 58
-	sub_s	$f14, $f14, $25
+	sub_s	$f18, $f18, $27
 .trax_main.162.d:
 	.loc	5 196 58
-	sub_s	$16, $f13, $25
+	sub_s	$16, $24, $27
 	.loc	5 197 22
-	sub_s	$14, $f8, $11
+	sub_s	$12, $12, $13
 	.loc	5 200 29
-	mul_s	$f5, $f2, $f14
+	mul_s	$24, $7, $f18
 	.loc	5 196 40
-	sub_s	$f8, $f4, $24
+	sub_s	$25, $f10, $15
 	.loc	5 199 51
-	mul_s	$f13, $f3, $16
+	mul_s	$f2, $f7, $16
 	.loc	5 197 40
-	sub_s	$f6, $f6, $24
+	sub_s	$f5, $f5, $15
 	.loc	5 200 51
-	mul_s	$f21, $f3, $f14
+	mul_s	$f26, $f7, $f18
 	.loc	5 196 22
-	sub_s	$f23, $6, $11
+	sub_s	$f23, $6, $13
 	.loc	5 199 29
-	mul_s	$27, $f2, $16
+	mul_s	$f27, $7, $16
 	.loc	5 200 29
-	sub_s	$f4, $14, $f5
+	sub_s	$f10, $12, $24
 	.loc	5 199 51
-	sub_s	$f8, $f8, $f13
+	sub_s	$24, $25, $f2
 	.loc	5 200 51
-	sub_s	$6, $f6, $f21
+	sub_s	$6, $f5, $f26
 	.loc	5 199 29
-	sub_s	$f21, $f23, $27
+	sub_s	$17, $f23, $f27
 	.loc	5 143 19
-	mul_s	$f23, $f4, $f8
+	mul_s	$f22, $f10, $24
 	.loc	5 143 27
-	mul_s	$f6, $6, $f21
-	sub_s	$f13, $f23, $f6
+	mul_s	$f5, $6, $17
+	sub_s	$12, $f22, $f5
 	.loc	5 144 23
-	c_eq_s	$f13, $zero
+	c_eq_s	$12, $zero
 	bc1f	.trax_main.165
 	nop
 .trax_main.164:
-	mul_s	$14, $18, $f4
-	mul_s	$f5, $18, $f8
-	mul_s	$20, $18, $6
-	mul_s	$f25, $18, $f21
+	mul_s	$12, $18, $f10
+	mul_s	$25, $18, $24
+	mul_s	$f2, $18, $6
+	mul_s	$f23, $18, $17
 	.loc	5 134 27
-	sub_s	$27, $14, $f4
+	sub_s	$20, $12, $f10
 	.loc	5 134 47
-	sub_s	$f28, $f5, $f8
+	sub_s	$23, $25, $24
 	.loc	5 134 27
-	sub_s	$f24, $20, $6
+	sub_s	$f24, $f2, $6
 	.loc	5 134 47
-	sub_s	$f26, $f25, $f21
+	sub_s	$f26, $f23, $17
 	.loc	5 134 27
-	sub_s	$f13, $14, $27
+	sub_s	$12, $12, $20
 	.loc	5 134 47
-	sub_s	$f5, $f5, $f28
+	sub_s	$25, $25, $23
 	.loc	5 134 27
-	sub_s	$f24, $20, $f24
+	sub_s	$23, $f2, $f24
 	.loc	5 134 47
-	sub_s	$f26, $f25, $f26
+	sub_s	$f28, $f23, $f26
 	.loc	5 135 20
-	sub_s	$f30, $f4, $f13
+	sub_s	$f23, $f10, $12
 	.loc	5 136 34
-	mul_s	$27, $f13, $f5
+	mul_s	$f2, $12, $25
 	.loc	5 135 20
-	sub_s	$f25, $6, $f24
+	sub_s	$f26, $6, $23
 	.loc	5 136 34
-	mul_s	$f27, $f24, $f26
+	mul_s	$f29, $23, $f28
 	.loc	5 135 33
-	sub_s	$14, $f8, $f5
+	sub_s	$f27, $24, $25
 	.loc	5 136 34
-	sub_s	$20, $f23, $27
+	sub_s	$f2, $f22, $f2
 	.loc	5 136 45
-	mul_s	$27, $f30, $f5
+	mul_s	$20, $f23, $25
 	.loc	5 135 33
-	sub_s	$f5, $f21, $f26
+	sub_s	$25, $17, $f28
 	.loc	5 136 34
-	sub_s	$f23, $f6, $f27
+	sub_s	$f29, $f5, $f29
 	.loc	5 136 45
-	mul_s	$f26, $f25, $f26
-	sub_s	$f6, $20, $27
+	mul_s	$1, $f26, $f28
+	sub_s	$f2, $f2, $20
 	.loc	5 136 56
-	mul_s	$27, $f13, $14
+	mul_s	$f5, $12, $f27
 	.loc	5 136 45
-	sub_s	$f13, $f23, $f26
+	sub_s	$12, $f29, $1
 	.loc	5 136 56
-	mul_s	$f23, $f24, $f5
+	mul_s	$f29, $23, $25
 	.loc	5 136 17
-	mul_s	$14, $f30, $14
+	mul_s	$20, $f23, $f27
 	.loc	5 136 56
-	sub_s	$27, $f6, $27
+	sub_s	$1, $f2, $f5
 	.loc	5 136 17
-	mul_s	$f5, $f25, $f5
+	mul_s	$25, $f26, $25
 	.loc	5 136 56
-	sub_s	$2, $f13, $f23
-	sub_s	$14, $14, $27
-	sub_s	$27, $f5, $2
+	sub_s	$12, $12, $f29
+	sub_s	$1, $20, $1
+	sub_s	$12, $25, $12
 	.loc	5 145 60
-	sub_s	$f13, $14, $27
+	sub_s	$12, $1, $12
 .trax_main.165:
 	.loc	5 195 58
-	sub_s	$f23, $f22, $25
+	sub_s	$f9, $f9, $27
 	.loc	5 195 22
-	sub_s	$14, $f1, $11
+	sub_s	$25, $f3, $13
 	.loc	5 198 29
-	mul_s	$27, $f2, $f23
+	mul_s	$1, $7, $f9
 	.loc	5 195 40
-	sub_s	$8, $8, $24
+	sub_s	$8, $8, $15
 	.loc	5 198 51
-	mul_s	$2, $f3, $f23
+	mul_s	$f2, $f7, $f9
 	.loc	5 198 29
-	sub_s	$f22, $14, $27
+	sub_s	$23, $25, $1
 	.loc	5 198 51
-	sub_s	$f1, $8, $2
+	sub_s	$f22, $8, $f2
 	.loc	5 143 19
-	mul_s	$f24, $f22, $6
+	mul_s	$f5, $23, $6
 	.loc	5 143 27
-	mul_s	$f6, $f1, $f4
-	sub_s	$8, $f24, $f6
+	mul_s	$f3, $f22, $f10
+	sub_s	$8, $f5, $f3
 	.loc	5 144 23
 	c_eq_s	$8, $zero
 	bc1f	.trax_main.168.d
 	.loc	5 143 19
-	mul_s	$f25, $f21, $f1
+	mul_s	$f26, $17, $f22
 .trax_main.167:
-	mul_s	$8, $18, $f22
-	mul_s	$14, $18, $6
-	mul_s	$20, $18, $f1
-	mul_s	$f26, $18, $f4
+	mul_s	$8, $18, $23
+	mul_s	$25, $18, $6
+	mul_s	$f2, $18, $f22
+	mul_s	$f24, $18, $f10
 	.loc	5 134 27
-	sub_s	$27, $8, $f22
-	sub_s	$f5, $14, $6
-	sub_s	$f25, $20, $f1
-	sub_s	$f27, $f26, $f4
-	sub_s	$8, $8, $27
-	sub_s	$f5, $14, $f5
-	sub_s	$f25, $20, $f25
-	sub_s	$f28, $f26, $f27
+	sub_s	$20, $8, $23
+	sub_s	$f23, $25, $6
+	sub_s	$f26, $f2, $f22
+	sub_s	$f27, $f24, $f10
+	sub_s	$8, $8, $20
+	sub_s	$25, $25, $f23
+	sub_s	$f23, $f2, $f26
+	sub_s	$f29, $f24, $f27
 	.loc	5 135 20
-	sub_s	$f31, $f22, $8
+	sub_s	$f26, $23, $8
 	.loc	5 136 34
-	mul_s	$27, $8, $f5
+	mul_s	$f2, $8, $25
 	.loc	5 135 20
-	sub_s	$f26, $f1, $f25
+	sub_s	$f27, $f22, $f23
 	.loc	5 136 34
-	mul_s	$f27, $f25, $f28
-	sub_s	$14, $6, $f5
-	sub_s	$20, $f24, $27
+	mul_s	$f30, $f23, $f29
+	sub_s	$f28, $6, $25
+	sub_s	$f2, $f5, $f2
 	.loc	5 136 45
-	mul_s	$27, $f31, $f5
-	sub_s	$f5, $f4, $f28
+	mul_s	$f5, $f26, $25
+	sub_s	$25, $f10, $f29
 	.loc	5 136 34
-	sub_s	$f24, $f6, $f27
+	sub_s	$f30, $f3, $f30
 	.loc	5 136 45
-	mul_s	$f27, $f26, $f28
-	sub_s	$f6, $20, $27
+	mul_s	$1, $f27, $f29
+	sub_s	$f2, $f2, $f5
 	.loc	5 136 56
-	mul_s	$27, $8, $14
+	mul_s	$f3, $8, $f28
 	.loc	5 136 45
-	sub_s	$8, $f24, $f27
+	sub_s	$8, $f30, $1
 	.loc	5 136 56
-	mul_s	$f24, $f25, $f5
+	mul_s	$f30, $f23, $25
 	.loc	5 136 17
-	mul_s	$14, $f31, $14
+	mul_s	$f5, $f26, $f28
 	.loc	5 136 56
-	sub_s	$27, $f6, $27
+	sub_s	$1, $f2, $f3
 	.loc	5 136 17
-	mul_s	$f5, $f26, $f5
+	mul_s	$25, $f27, $25
 	.loc	5 136 56
-	sub_s	$8, $8, $f24
-	sub_s	$14, $14, $27
-	sub_s	$8, $f5, $8
+	sub_s	$8, $8, $f30
+	sub_s	$1, $f5, $1
+	sub_s	$8, $25, $8
 	.loc	5 145 60
-	sub_s	$8, $14, $8
+	sub_s	$8, $1, $8
 .trax_main.168:
 	.loc	5 143 19
-	mul_s	$f25, $f21, $f1
+	mul_s	$f26, $17, $f22
 .trax_main.168.d:
 	.loc	5 143 27
-	mul_s	$f6, $f8, $f22
-	sub_s	$f24, $f25, $f6
+	mul_s	$f5, $24, $23
+	sub_s	$f3, $f26, $f5
 	.loc	5 144 23
-	c_eq_s	$f24, $zero
+	c_eq_s	$f3, $zero
 	bc1f	.trax_main.171.d
 	.loc	5 204 14
-	c_olt_s	$f13, $zero
+	c_olt_s	$12, $zero
 .trax_main.170:
-	mul_s	$14, $18, $f21
-	mul_s	$f5, $18, $f1
-	mul_s	$20, $18, $f8
-	mul_s	$f27, $18, $f22
-	sub_s	$27, $14, $f21
-	sub_s	$f24, $f5, $f1
-	sub_s	$f28, $20, $f8
-	sub_s	$f29, $f27, $f22
-	sub_s	$f26, $14, $27
-	sub_s	$f5, $f5, $f24
-	sub_s	$f24, $20, $f28
-	sub_s	$f30, $f27, $f29
-	sub_s	$f28, $f21, $f26
+	mul_s	$25, $18, $17
+	mul_s	$f2, $18, $f22
+	mul_s	$f23, $18, $24
+	mul_s	$f24, $18, $23
+	sub_s	$f3, $25, $17
+	sub_s	$20, $f2, $f22
+	sub_s	$f27, $f23, $24
+	sub_s	$f28, $f24, $23
+	sub_s	$f3, $25, $f3
+	sub_s	$25, $f2, $20
+	sub_s	$f23, $f23, $f27
+	sub_s	$f30, $f24, $f28
+	sub_s	$f27, $17, $f3
 	.loc	5 136 34
-	mul_s	$27, $f26, $f5
-	sub_s	$f29, $f8, $f24
-	mul_s	$f27, $f24, $f30
-	sub_s	$14, $f1, $f5
-	sub_s	$20, $f25, $27
+	mul_s	$f2, $f3, $25
+	sub_s	$f28, $24, $f23
+	mul_s	$f31, $f23, $f30
+	sub_s	$f29, $f22, $25
+	sub_s	$f2, $f26, $f2
 	.loc	5 136 45
-	mul_s	$27, $f28, $f5
-	sub_s	$f5, $f22, $f30
+	mul_s	$20, $f27, $25
+	sub_s	$25, $23, $f30
 	.loc	5 136 34
-	sub_s	$f25, $f6, $f27
+	sub_s	$f31, $f5, $f31
 	.loc	5 136 45
-	mul_s	$f27, $f29, $f30
-	sub_s	$f6, $20, $27
+	mul_s	$1, $f28, $f30
+	sub_s	$f2, $f2, $20
 	.loc	5 136 56
-	mul_s	$27, $f26, $14
+	mul_s	$f5, $f3, $f29
 	.loc	5 136 45
-	sub_s	$f25, $f25, $f27
+	sub_s	$f3, $f31, $1
 	.loc	5 136 56
-	mul_s	$f26, $f24, $f5
+	mul_s	$f23, $f23, $25
 	.loc	5 136 17
-	mul_s	$14, $f28, $14
+	mul_s	$20, $f27, $f29
 	.loc	5 136 56
-	sub_s	$27, $f6, $27
+	sub_s	$f2, $f2, $f5
 	.loc	5 136 17
-	mul_s	$f5, $f29, $f5
+	mul_s	$25, $f28, $25
 	.loc	5 136 56
-	sub_s	$2, $f25, $f26
-	sub_s	$14, $14, $27
-	sub_s	$27, $f5, $2
+	sub_s	$1, $f3, $f23
+	sub_s	$f2, $20, $f2
+	sub_s	$25, $25, $1
 	.loc	5 145 60
-	sub_s	$f24, $14, $27
+	sub_s	$f3, $f2, $25
 .trax_main.171:
 	.loc	5 204 14
-	c_olt_s	$f13, $zero
+	c_olt_s	$12, $zero
 .trax_main.171.d:
 	bc1t	.trax_main.178.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f13
+	c_olt_s	$zero, $12
 .trax_main.173:
 	.loc	5 204 26
 	c_olt_s	$8, $zero
 	bc1t	.trax_main.178.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f13
+	c_olt_s	$zero, $12
 .trax_main.175:
 	.loc	5 204 38
-	c_olt_s	$f24, $zero
+	c_olt_s	$f3, $zero
 	bc1f	.trax_main.185.d
 	.loc	5 206 21
-	add_s	$27, $f13, $8
+	add_s	$f2, $12, $8
 .trax_main.178:
 	.loc	5 204 52
-	c_olt_s	$zero, $f13
+	c_olt_s	$zero, $12
 .trax_main.178.d:
 	bc1f	.trax_main.180
-	lw	$f5, 220($sp)
+	lw	$f2, 216($sp)
 .trax_main.179:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.180:
 	.loc	5 204 64
 	c_olt_s	$zero, $8
 	bc1f	.trax_main.182
-	lw	$f5, 220($sp)
+	lw	$f2, 216($sp)
 .trax_main.181:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.182:
 	.loc	5 204 76
-	c_olt_s	$zero, $f24
+	c_olt_s	$zero, $f3
 	bc1f	.trax_main.185
-	lw	$f5, 220($sp)
+	lw	$f2, 216($sp)
 .trax_main.183:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.185:
 	.loc	5 206 21
-	add_s	$27, $f13, $8
+	add_s	$f2, $12, $8
 .trax_main.185.d:
 	.loc	5 206 25
-	add_s	$f25, $27, $f24
+	add_s	$f28, $f2, $f3
 	.loc	5 207 17
-	and_m	$27, $f25, $f10
+	and_m	$f2, $f28, $f8
 	.loc	5 207 24
-	c_olt_s	$zero, $27
+	c_olt_s	$zero, $f2
 	bc1t	.trax_main.187.d
-	mul_s	$27, $f11, $f23
+	mul_s	$f2, $f11, $f9
 .trax_main.186:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f5, 220($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	lw	$f2, 216($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.187:
-	mul_s	$27, $f11, $f23
+	mul_s	$f2, $f11, $f9
 .trax_main.187.d:
-	mul_s	$2, $f11, $16
-	mul_s	$27, $f13, $27
-	mul_s	$2, $8, $2
-	mul_s	$f5, $f11, $f14
-	add_s	$27, $27, $2
-	mul_s	$2, $f24, $f5
+	mul_s	$f5, $f11, $16
+	mul_s	$f2, $12, $f2
+	mul_s	$f5, $8, $f5
+	mul_s	$25, $f11, $f18
+	add_s	$f2, $f2, $f5
+	mul_s	$f5, $f3, $25
 	.loc	5 211 22
-	c_olt_s	$f25, $zero
+	c_olt_s	$f28, $zero
 	bc1f	.trax_main.190
-	add_s	$f6, $27, $2
+	add_s	$f5, $f2, $f5
 .trax_main.188:
 	.loc	5 211 30
-	neg_s	$f6, $f6
+	neg_s	$f5, $f5
 .trax_main.190:
 	.loc	5 212 22
-	c_olt_s	$f25, $zero
+	c_olt_s	$f28, $zero
 	bc1f	.trax_main.193
-	move	$f5, $f25
+	move	$25, $f28
 .trax_main.192:
 	.loc	5 212 30
-	neg_s	$f5, $f25
+	neg_s	$25, $f28
 .trax_main.193:
-	mul_s	$14, $zero, $f5
+	mul_s	$1, $zero, $25
 	.loc	5 213 23
-	c_olt_s	$14, $f6
+	c_olt_s	$1, $f5
 	bc1t	.trax_main.195.d
 	.loc	5 213 42
-	mul_s	$f5, $9, $f5
+	mul_s	$25, $11, $25
 .trax_main.194:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f5, 220($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	lw	$f2, 216($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	.loc	5 213 23
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.195:
 	.loc	5 213 42
-	mul_s	$f5, $9, $f5
+	mul_s	$25, $11, $25
 .trax_main.195.d:
-	c_ole_s	$f6, $f5
+	c_ole_s	$f5, $25
 	bc1t	.trax_main.197.d
-	mul_s	$f23, $f11, $f23
+	mul_s	$f23, $f11, $f9
 .trax_main.196:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f5, 220($sp)
-	lw	$f6, 128($sp)
-	lw	$f8, 128($sp)
+	lw	$f2, 216($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
+	lw	$f18, 128($sp)
 	j	.trax_main.200
-	lw	$f27, 216($sp)
+	lw	$f24, 212($sp)
 .trax_main.197:
-	mul_s	$f23, $f11, $f23
+	mul_s	$f23, $f11, $f9
 .trax_main.197.d:
 	mul_s	$16, $f11, $16
-	mul_s	$f6, $f11, $f14
+	mul_s	$f9, $f11, $f18
 	.loc	5 219 38
-	and_m	$14, $f23, $f10
+	and_m	$f2, $f23, $f8
 	.loc	5 219 49
-	and_m	$27, $16, $f10
+	and_m	$f5, $16, $f8
 	.loc	5 221 38
-	and_m	$f1, $f1, $f10
+	and_m	$25, $f22, $f8
 	.loc	5 221 49
-	and_m	$f8, $f8, $f10
+	and_m	$24, $24, $f8
 	.loc	5 219 49
-	FPMAX	$27, $14, $27
+	FPMAX	$f2, $f2, $f5
 	.loc	5 219 61
-	and_m	$f5, $f6, $f10
+	and_m	$f5, $f9, $f8
 	.loc	5 221 49
-	FPMAX	$14, $f1, $f8
+	FPMAX	$24, $25, $24
 	.loc	5 221 61
-	and_m	$6, $6, $f10
+	and_m	$25, $6, $f8
 	.loc	5 219 61
-	FPMAX	$f1, $27, $f5
+	FPMAX	$6, $f2, $f5
 	.loc	5 220 38
-	and_m	$27, $f22, $f10
+	and_m	$f2, $23, $f8
 	.loc	5 220 49
-	and_m	$2, $f21, $f10
+	and_m	$f18, $17, $f8
 	.loc	5 221 61
-	FPMAX	$14, $14, $6
+	FPMAX	$f5, $24, $25
 	.loc	5 220 49
-	FPMAX	$27, $27, $2
+	FPMAX	$f2, $f2, $f18
 	.loc	5 220 61
-	and_m	$2, $f4, $f10
+	and_m	$f10, $f10, $f8
 	.loc	5 224 49
-	add_s	$6, $14, $f1
+	add_s	$24, $f5, $6
 	.loc	5 220 61
-	FPMAX	$f4, $27, $2
-	lw	$f5, 220($sp)
-	mul_s	$27, $f5, $f4
-	mul_s	$f8, $22, $6
+	FPMAX	$25, $f2, $f10
+	lw	$f2, 216($sp)
+	mul_s	$f10, $f2, $25
+	mul_s	$f18, $22, $24
 	.loc	5 223 49
-	add_s	$f14, $f4, $f1
-	FPINV	$6, $f25
+	add_s	$17, $25, $6
+	FPINV	$24, $f28
 	.loc	5 225 56
-	mul_s	$27, $27, $14
+	mul_s	$1, $f10, $f5
 	.loc	5 225 75
-	mul_s	$2, $f8, $f4
-	mul_s	$f8, $22, $f14
-	add_s	$f4, $27, $2
+	mul_s	$f10, $f18, $25
+	mul_s	$f18, $22, $17
+	add_s	$25, $1, $f10
 	.loc	5 225 94
-	mul_s	$14, $f8, $14
+	mul_s	$f5, $f18, $f5
 	.loc	5 226 37
-	and_m	$27, $f13, $f10
+	and_m	$1, $12, $f8
 	.loc	5 226 47
-	and_m	$2, $8, $f10
-	FPMAX	$27, $27, $2
+	and_m	$f10, $8, $f8
+	FPMAX	$1, $1, $f10
 	.loc	5 226 58
-	and_m	$2, $f24, $f10
+	and_m	$f10, $f3, $f8
 	.loc	5 225 94
-	add_s	$f4, $f4, $14
+	add_s	$f5, $25, $f5
 	.loc	5 226 58
-	FPMAX	$14, $27, $2
-	mul_s	$f14, $21, $14
-	lw	$2, 140($sp)
-	mul_s	$27, $2, $f4
+	FPMAX	$25, $1, $f10
+	mul_s	$1, $21, $25
+	lw	$f10, 140($sp)
+	mul_s	$f10, $f10, $f5
 	.loc	5 227 55
-	mul_s	$f4, $f14, $f1
+	mul_s	$f5, $1, $6
 	.loc	5 227 74
-	mul_s	$f8, $27, $f1
-	mul_s	$f1, $21, $f1
-	mul_s	$27, $f13, $f23
-	mul_s	$f14, $8, $16
-	add_s	$f4, $f4, $f8
+	mul_s	$f10, $f10, $6
+	mul_s	$f18, $21, $6
+	mul_s	$6, $12, $f23
+	mul_s	$1, $8, $16
+	add_s	$f5, $f5, $f10
 	.loc	5 227 93
-	mul_s	$f1, $f1, $14
-	add_s	$14, $27, $f14
-	mul_s	$27, $f24, $f6
-	add_s	$2, $f4, $f1
-	add_s	$14, $14, $27
-	lw	$f27, 216($sp)
-	mul_s	$27, $f27, $2
+	mul_s	$f10, $f18, $25
+	add_s	$25, $6, $1
+	mul_s	$1, $f3, $f9
+	add_s	$6, $f5, $f10
+	add_s	$25, $25, $1
+	lw	$f24, 212($sp)
+	mul_s	$6, $f24, $6
 	.loc	5 227 108
-	and_m	$2, $6, $f10
+	and_m	$f9, $24, $f8
 	.loc	5 216 26
-	mul_s	$f1, $14, $6
+	mul_s	$f5, $25, $24
 	.loc	5 227 108
-	mul_s	$27, $27, $2
+	mul_s	$f9, $6, $f9
 	.loc	5 228 19
-	c_olt_s	$27, $f1
+	c_olt_s	$f9, $f5
 	bc1t	.trax_main.199.d
 	.loc	5 232 16
-	mul_s	$f4, $f13, $6
+	mul_s	$f9, $12, $24
 .trax_main.198:
-	move	$f1, $5
-	lw	$f4, 128($sp)
-	lw	$f6, 128($sp)
+	move	$f5, $5
+	lw	$f9, 128($sp)
+	lw	$f10, 128($sp)
 	.loc	5 228 19
 	j	.trax_main.200
-	lw	$f8, 128($sp)
+	lw	$f18, 128($sp)
 .trax_main.199:
 	.loc	5 232 16
-	mul_s	$f4, $f13, $6
+	mul_s	$f9, $12, $24
 .trax_main.199.d:
 	.loc	5 233 16
-	mul_s	$f6, $8, $6
+	mul_s	$f10, $8, $24
 	.loc	5 234 16
-	mul_s	$f8, $f24, $6
+	mul_s	$f18, $f3, $24
 .trax_main.200:
 	.loc	5 265 17
-	c_olt_s	$f1, $9
-	bc1f	.trax_main.203
-	nop
+	c_olt_s	$f5, $11
+	bc1f	.trax_main.203.d
+	addiu	$f3, $f6, 11
 .trax_main.202:
-	move	$9, $f1
-	move	$1, $f9
+	move	$11, $f5
+	move	$f25, $f6
 .trax_main.203:
-	addiu	$15, $15, 1
+	addiu	$f3, $f6, 11
+.trax_main.203.d:
 	.loc	5 262 25
-	beq	$15, $17, .trax_main.207
-	addiu	$f9, $f9, 11
+	beq	$f6, $f4, .trax_main.207
+	move	$f6, $f3
 .trax_main.204:
-	sw	$f27, 216($sp)
+	sw	$f24, 212($sp)
 	j	.trax_main.160
-	sw	$f5, 220($sp)
+	sw	$f2, 216($sp)
 .trax_main.207:
 	.loc	9 63 23
-	beqz	$f17, .trax_main.212
-	sll	$6, $f17, 2
+	beqz	$f19, .trax_main.212
+	sll	$6, $f19, 2
 .trax_main.209:
-	addu	$2, $f16, $6
+	addu	$f3, $f15, $6
 	.loc	9 66 25
-	lw	$2, -4($2)
+	lw	$f3, -4($f3)
 	.loc	9 66 31
-	c_olt_s	$2, $9
+	c_olt_s	$f3, $11
 	bc1f	.trax_main.207
-	addiu	$f17, $f17, -1
+	addiu	$f19, $f19, -1
 .trax_main.210:
-	addu	$6, $f12, $6
+	addu	$f3, $f12, $6
 	.loc	9 69 27
-	lw	$f8, -4($6)
-	sw	$f27, 216($sp)
+	lw	$f10, -4($f3)
+	lw	$f30, 220($sp)
+	sw	$f24, 212($sp)
 	j	.trax_main.149
-	sw	$f5, 220($sp)
+	sw	$f2, 216($sp)
 .trax_main.212:
 	.loc	3 67 29
-	bgez	$1, .trax_main.214
-	lw	$7, 108($sp)
+	bgez	$f25, .trax_main.214
+	lw	$f0, 108($sp)
 .trax_main.213:
-	lw	$f16, 8($sp)
+	lw	$fp, 8($sp)
 	.loc	2 24 82
-	mul_s	$8, $f16, $7
-	lw	$3, 104($sp)
-	lw	$23, 12($sp)
+	mul_s	$8, $fp, $f0
+	lw	$f15, 12($sp)
+	lw	$f16, 104($sp)
 	.loc	2 24 93
-	mul_s	$9, $23, $3
-	lw	$f17, 16($sp)
-	lw	$3, 100($sp)
+	mul_s	$9, $f15, $f16
+	lw	$f17, 100($sp)
+	lw	$f19, 16($sp)
 	.loc	2 24 104
-	mul_s	$10, $f17, $3
-	lw	$f0, 44($sp)
+	mul_s	$10, $f19, $f17
+	lw	$17, 44($sp)
 	.loc	2 22 82
-	add_s	$f0, $f0, $8
-	lw	$f26, 48($sp)
-	sw	$f0, 44($sp)
+	add_s	$17, $17, $8
+	lw	$f14, 48($sp)
+	sw	$17, 44($sp)
 	.loc	2 22 93
-	add_s	$f26, $f26, $9
-	lw	$17, 52($sp)
-	sw	$f26, 48($sp)
+	add_s	$f14, $f14, $9
+	lw	$f23, 52($sp)
+	sw	$f14, 48($sp)
 	.loc	2 22 104
-	add_s	$17, $17, $10
-	sw	$17, 52($sp)
+	add_s	$f23, $f23, $10
+	sw	$f23, 52($sp)
 	lw	$26, 56($sp)
+	lw	$27, 112($sp)
 	lw	$f4, 156($sp)
-	lw	$f15, 112($sp)
 	.loc	3 68 68
 	j	.trax_main.545
-	lw	$f20, 136($sp)
+	lw	$f21, 136($sp)
 .trax_main.214:
 	.loc	2 53 63
-	LOAD	$8, $1, 0
+	LOAD	$8, $f25, 0
 	.loc	2 53 79
-	LOAD	$11, $1, 1
+	LOAD	$15, $f25, 1
 	.loc	2 53 95
-	LOAD	$10, $1, 2
+	LOAD	$13, $f25, 2
 	.loc	2 53 63
-	LOAD	$9, $1, 3
+	LOAD	$12, $f25, 3
 	.loc	2 53 79
-	LOAD	$15, $1, 4
+	LOAD	$11, $f25, 4
 	.loc	2 53 95
-	LOAD	$24, $1, 5
+	LOAD	$25, $f25, 5
 	.loc	2 53 63
-	LOAD	$14, $1, 6
+	LOAD	$24, $f25, 6
 	.loc	2 53 79
-	LOAD	$26, $1, 7
+	LOAD	$27, $f25, 7
 	.loc	2 53 95
-	LOAD	$25, $1, 8
+	LOAD	$26, $f25, 8
 	.loc	2 23 93
-	sub_s	$f19, $15, $11
+	sub_s	$11, $11, $15
 	.loc	2 23 104
-	sub_s	$15, $24, $10
+	sub_s	$25, $25, $13
 	.loc	2 23 93
-	sub_s	$11, $26, $11
+	sub_s	$15, $27, $15
 	.loc	2 23 104
-	sub_s	$24, $25, $10
+	sub_s	$26, $26, $13
 	.loc	2 23 82
-	sub_s	$10, $14, $8
-	sub_s	$14, $9, $8
+	sub_s	$13, $24, $8
+	sub_s	$24, $12, $8
 	.loc	2 31 21
-	mul_s	$8, $f19, $24
+	mul_s	$8, $11, $26
 	.loc	2 31 33
-	mul_s	$9, $15, $11
+	mul_s	$12, $25, $15
 	.loc	2 31 44
-	mul_s	$15, $15, $10
+	mul_s	$25, $25, $13
 	.loc	2 31 56
-	mul_s	$24, $14, $24
+	mul_s	$26, $24, $26
 	.loc	2 31 33
-	sub_s	$8, $8, $9
+	sub_s	$8, $8, $12
 	.loc	2 31 56
-	sub_s	$9, $15, $24
+	sub_s	$12, $25, $26
 	.loc	2 31 67
-	mul_s	$11, $14, $11
+	mul_s	$15, $24, $15
 	.loc	2 31 79
-	mul_s	$10, $f19, $10
+	mul_s	$11, $11, $13
 	.loc	2 27 73
-	mul_s	$14, $8, $8
+	mul_s	$13, $8, $8
 	.loc	2 27 85
-	mul_s	$15, $9, $9
+	mul_s	$24, $12, $12
 	.loc	2 31 79
-	sub_s	$10, $11, $10
+	sub_s	$11, $15, $11
 	.loc	2 27 85
-	add_s	$11, $14, $15
+	add_s	$13, $13, $24
 	.loc	2 27 97
-	mul_s	$14, $10, $10
-	add_s	$11, $11, $14
-	FPINVSQRT	$11, $11
+	mul_s	$15, $11, $11
+	add_s	$13, $13, $15
+	FPINVSQRT	$13, $13
 	.loc	2 25 78
-	mul_s	$f6, $8, $11
-	sw	$f6, 20($sp)
+	mul_s	$f5, $8, $13
+	sw	$f5, 20($sp)
 	.loc	2 25 87
-	mul_s	$f23, $9, $11
-	lw	$f8, 36($sp)
-	sw	$f23, 24($sp)
+	mul_s	$f28, $12, $13
+	lw	$24, 36($sp)
+	sw	$f28, 24($sp)
 	.loc	2 27 73
-	mul_s	$8, $f6, $f8
+	mul_s	$8, $f5, $24
 	lw	$20, 4($sp)
 	.loc	2 27 85
-	mul_s	$9, $f23, $20
+	mul_s	$12, $f28, $20
 	.loc	2 25 96
-	mul_s	$f22, $10, $11
+	mul_s	$f27, $11, $13
 	.loc	2 27 85
-	add_s	$8, $8, $9
-	lw	$2, 184($sp)
+	add_s	$8, $8, $12
+	lw	$11, 184($sp)
 	.loc	2 27 97
-	mul_s	$9, $f22, $2
-	add_s	$8, $8, $9
+	mul_s	$11, $f27, $11
+	add_s	$8, $8, $11
 	.loc	4 35 98
 	c_olt_s	$zero, $8
 	bc1f	.trax_main.217
-	sw	$f22, 28($sp)
+	sw	$f27, 28($sp)
 .trax_main.216:
-	lw	$f6, 20($sp)
+	lw	$f5, 20($sp)
 	.loc	2 26 62
-	neg_s	$f6, $f6
-	lw	$f23, 24($sp)
-	sw	$f6, 20($sp)
+	neg_s	$f5, $f5
+	lw	$f28, 24($sp)
+	sw	$f5, 20($sp)
 	.loc	2 26 68
-	neg_s	$f23, $f23
-	lw	$f22, 28($sp)
-	sw	$f23, 24($sp)
+	neg_s	$f28, $f28
+	lw	$f27, 28($sp)
+	sw	$f28, 24($sp)
 	.loc	2 26 74
-	neg_s	$f22, $f22
-	sw	$f22, 28($sp)
+	neg_s	$f27, $f27
+	sw	$f27, 28($sp)
 .trax_main.217:
 	.loc	5 70 54
-	LOAD	$8, $1, 10
-	lw	$f8, 36($sp)
-	and_m	$6, $f8, $f10
+	LOAD	$8, $f25, 10
+	lw	$24, 36($sp)
+	and_m	$6, $24, $f8
 	lw	$20, 4($sp)
 	sw	$6, 196($sp)
-	and_m	$f31, $20, $f10
-	lw	$7, 240($sp)
-	sw	$f31, 192($sp)
-	mul	$8, $8, $7
-	lw	$f15, 236($sp)
+	and_m	$f1, $20, $f8
+	lw	$27, 240($sp)
+	sw	$f1, 192($sp)
+	mul	$8, $8, $27
+	lw	$f29, 236($sp)
 	.loc	4 28 90
-	addu	$8, $f15, $8
+	addu	$8, $f29, $8
 	.loc	2 53 63
-	LOAD	$f30, $8, 4
-	sw	$f30, 124($sp)
+	LOAD	$f7, $8, 4
+	sw	$f7, 124($sp)
 	.loc	2 53 79
-	LOAD	$f28, $8, 5
-	sw	$f28, 120($sp)
+	LOAD	$11, $8, 5
+	sw	$11, 120($sp)
 	.loc	2 53 95
-	LOAD	$f3, $8, 6
+	LOAD	$11, $8, 6
 	.loc	5 95 18
-	c_ole_s	$f31, $6
+	c_ole_s	$f1, $6
 	bc1t	.trax_main.219
-	sw	$f3, 116($sp)
+	sw	$11, 116($sp)
 .trax_main.218:
-	sw	$f31, 192($sp)
+	sw	$f1, 192($sp)
 	sw	$6, 196($sp)
 	j	.trax_main.222
-	lw	$2, 184($sp)
+	lw	$3, 184($sp)
 .trax_main.219:
-	lw	$2, 184($sp)
-	sw	$f31, 192($sp)
-	and_m	$8, $2, $f10
+	lw	$25, 184($sp)
+	sw	$f1, 192($sp)
+	and_m	$8, $25, $f8
 	.loc	5 95 30
 	c_ole_s	$8, $6
 	bc1f	.trax_main.221
@@ -2494,2951 +2490,2954 @@ trax_main:
 .trax_main.220:
 	lw	$8, 188($sp)
 	j	.trax_main.223
-	lw	$9, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.221:
-	lw	$2, 184($sp)
+	lw	$3, 184($sp)
 .trax_main.222:
-	lw	$2, 184($sp)
-	and_m	$8, $2, $f10
-	lw	$f31, 192($sp)
-	c_ole_s	$8, $f31
+	lw	$3, 184($sp)
+	and_m	$11, $3, $f8
+	lw	$f1, 192($sp)
+	c_ole_s	$11, $f1
 	lw	$8, 188($sp)
-	lw	$f6, 148($sp)
-	move	$9, $8
-	movt	$9, $f6, $fcc0
+	lw	$f5, 148($sp)
+	move	$15, $8
+	movt	$15, $f5, $fcc0
 .trax_main.223:
 	lw	$8, 188($sp)
 	.loc	5 96 20
-	bne	$9, $8, .trax_main.225.d
-	addiu	$24, $9, 1
+	bne	$15, $8, .trax_main.225.d
+	addiu	$26, $15, 1
 .trax_main.224:
 	lw	$8, 188($sp)
 	j	.trax_main.226
-	lw	$24, 128($sp)
+	lw	$26, 128($sp)
 .trax_main.225:
-	addiu	$24, $9, 1
+	addiu	$26, $15, 1
 .trax_main.225.d:
 	lw	$8, 188($sp)
 .trax_main.226:
 	lw	$8, 188($sp)
 	.loc	5 97 20
-	beq	$24, $8, .trax_main.229
-	lw	$10, 128($sp)
+	beq	$26, $8, .trax_main.229
+	lw	$8, 128($sp)
 .trax_main.228:
-	addiu	$10, $24, 1
+	addiu	$8, $26, 1
 .trax_main.229:
 	.loc	5 89 64
-	beqz	$9, .trax_main.232
-	lw	$7, 36($sp)
+	beqz	$15, .trax_main.232
+	lw	$f0, 36($sp)
 .trax_main.231:
-	xori	$15, $9, 1
-	lw	$2, 184($sp)
+	xori	$1, $15, 1
+	lw	$f11, 184($sp)
 	lw	$20, 4($sp)
-	move	$7, $2
-	movz	$7, $20, $15
+	move	$f0, $f11
+	movz	$f0, $20, $1
 .trax_main.232:
-	c_olt_s	$7, $zero
-	move	$15, $24
-	movt	$15, $10, $fcc0
-	beqz	$15, .trax_main.235
-	lw	$f6, 36($sp)
+	c_olt_s	$f0, $zero
+	move	$24, $26
+	movt	$24, $8, $fcc0
+	beqz	$24, .trax_main.235
+	lw	$f9, 36($sp)
 .trax_main.234:
-	xori	$2, $15, 1
-	lw	$f6, 184($sp)
+	xori	$6, $24, 1
+	lw	$f19, 184($sp)
 	lw	$20, 4($sp)
-	movz	$f6, $20, $2
+	move	$f9, $f19
+	movz	$f9, $20, $6
 .trax_main.235:
-	c_olt_s	$7, $zero
-	movt	$10, $24, $fcc0
-	beqz	$10, .trax_main.238
-	lw	$f13, 36($sp)
+	c_olt_s	$f0, $zero
+	movt	$8, $26, $fcc0
+	beqz	$8, .trax_main.238
+	lw	$f16, 36($sp)
 .trax_main.237:
-	xori	$6, $10, 1
-	lw	$2, 184($sp)
+	xori	$f3, $8, 1
+	lw	$11, 184($sp)
 	lw	$20, 4($sp)
-	move	$f13, $2
-	movz	$f13, $20, $6
+	move	$f16, $11
+	movz	$f16, $20, $f3
 .trax_main.238:
-	beqz	$15, .trax_main.241
-	move	$f19, $12
+	beqz	$24, .trax_main.241
+	move	$11, $9
 .trax_main.240:
-	xori	$f1, $15, 1
-	move	$f19, $13
-	movz	$f19, $f7, $f1
+	xori	$f6, $24, 1
+	move	$11, $14
+	movz	$11, $10, $f6
 .trax_main.241:
-	beqz	$10, .trax_main.244
-	move	$11, $12
+	beqz	$8, .trax_main.244
+	move	$12, $9
 .trax_main.243:
-	xori	$f4, $10, 1
-	move	$11, $13
-	movz	$11, $f7, $f4
+	xori	$f10, $8, 1
+	move	$12, $14
+	movz	$12, $10, $f10
 .trax_main.244:
-	beqz	$9, .trax_main.247
-	move	$8, $12
+	beqz	$15, .trax_main.247
+	move	$13, $9
 .trax_main.246:
-	xori	$f8, $9, 1
-	move	$8, $13
-	movz	$8, $f7, $f8
+	xori	$f12, $15, 1
+	move	$13, $14
+	movz	$13, $10, $f12
 .trax_main.247:
 	.loc	10 48 16
-	div_s	$f14, $f6, $7
-	div_s	$f11, $f13, $7
+	div_s	$f19, $f9, $f0
+	div_s	$f16, $f16, $f0
 	.loc	5 184 50
-	addu	$f6, $1, $9
+	addu	$f12, $f25, $15
 	.loc	5 186 63
-	LOAD	$f1, $f6, 3
+	LOAD	$f6, $f12, 3
 	.loc	5 187 63
-	LOAD	$f8, $f6, 6
+	LOAD	$f11, $f12, 6
 	.loc	5 184 18
-	addu	$f12, $1, $15
+	addu	$f17, $f25, $24
 	.loc	5 184 34
-	addu	$f13, $1, $10
+	addu	$f18, $f25, $8
 	.loc	5 186 23
-	LOAD	$f0, $f12, 3
+	LOAD	$f4, $f17, 3
 	.loc	5 186 43
-	LOAD	$f9, $f13, 3
+	LOAD	$f13, $f18, 3
 	.loc	5 187 23
-	LOAD	$f15, $f12, 6
+	LOAD	$8, $f17, 6
 	.loc	5 187 43
-	LOAD	$f17, $f13, 6
+	LOAD	$f10, $f18, 6
 	.loc	5 197 58
-	sub_s	$9, $f8, $8
+	sub_s	$15, $f11, $13
 	.loc	5 196 58
-	sub_s	$15, $f1, $8
+	sub_s	$27, $f6, $13
 	.loc	5 197 22
-	sub_s	$f15, $f15, $f19
+	sub_s	$8, $8, $11
 	.loc	5 196 40
-	sub_s	$f16, $f9, $11
+	sub_s	$f15, $f13, $12
 	.loc	5 197 40
-	sub_s	$f9, $f17, $11
+	sub_s	$f13, $f10, $12
 	.loc	5 200 29
-	mul_s	$f17, $f14, $9
+	mul_s	$24, $f19, $15
 	.loc	5 199 51
-	mul_s	$f18, $f11, $15
+	mul_s	$25, $f16, $27
 	.loc	5 200 51
-	mul_s	$14, $f11, $9
+	mul_s	$26, $f16, $15
 	.loc	5 196 22
-	sub_s	$24, $f0, $f19
+	sub_s	$f14, $f4, $11
 	.loc	5 199 29
-	mul_s	$25, $f14, $15
+	mul_s	$3, $f19, $27
 	.loc	5 200 29
-	sub_s	$f8, $f15, $f17
+	sub_s	$f11, $8, $24
 	.loc	5 199 51
-	sub_s	$10, $f16, $f18
+	sub_s	$8, $f15, $25
 	.loc	5 200 51
-	sub_s	$26, $f9, $14
+	sub_s	$26, $f13, $26
 	.loc	5 199 29
-	sub_s	$25, $24, $25
+	sub_s	$3, $f14, $3
 	.loc	5 185 23
-	LOAD	$3, $f12, 0
+	LOAD	$4, $f17, 0
 	.loc	5 185 43
-	LOAD	$24, $f13, 0
+	LOAD	$24, $f18, 0
 	.loc	5 143 19
-	mul_s	$f12, $f8, $10
+	mul_s	$f17, $f11, $8
 	.loc	5 143 27
-	mul_s	$6, $26, $25
-	sub_s	$f2, $f12, $6
+	mul_s	$f1, $26, $3
+	sub_s	$f4, $f17, $f1
 	.loc	5 144 23
-	c_eq_s	$f2, $zero
+	c_eq_s	$f4, $zero
 	bc1f	.trax_main.250
 	.loc	5 185 63
-	LOAD	$4, $f6, 0
+	LOAD	$6, $f12, 0
 .trax_main.249:
 	.loc	5 133 26
-	mul_s	$14, $18, $f8
+	mul_s	$25, $18, $f11
 	.loc	5 133 44
-	mul_s	$f0, $18, $10
+	mul_s	$f3, $18, $8
 	.loc	5 133 26
-	mul_s	$f6, $18, $26
+	mul_s	$f12, $18, $26
 	.loc	5 133 44
-	mul_s	$f9, $18, $25
+	mul_s	$f10, $18, $3
 	.loc	5 134 27
-	sub_s	$27, $14, $f8
+	sub_s	$7, $25, $f11
 	.loc	5 134 47
-	sub_s	$f1, $f0, $10
+	sub_s	$f4, $f3, $8
 	.loc	5 134 27
-	sub_s	$f13, $f6, $26
+	sub_s	$f18, $f12, $26
 	.loc	5 134 47
-	sub_s	$f15, $f9, $25
+	sub_s	$f15, $f10, $3
 	.loc	5 134 27
-	sub_s	$f18, $14, $27
+	sub_s	$7, $25, $7
 	.loc	5 134 47
-	sub_s	$f1, $f0, $f1
+	sub_s	$25, $f3, $f4
 	.loc	5 134 27
-	sub_s	$f4, $f6, $f13
+	sub_s	$f9, $f12, $f18
 	.loc	5 134 47
-	sub_s	$f15, $f9, $f15
+	sub_s	$f15, $f10, $f15
 	.loc	5 135 20
-	sub_s	$f0, $f8, $f18
+	sub_s	$f3, $f11, $7
 	.loc	5 136 34
-	mul_s	$27, $f18, $f1
+	mul_s	$f5, $7, $25
 	.loc	5 135 20
-	sub_s	$f13, $26, $f4
+	sub_s	$f18, $26, $f9
 	.loc	5 136 34
-	mul_s	$f17, $f4, $f15
+	mul_s	$f6, $f9, $f15
 	.loc	5 135 33
-	sub_s	$14, $10, $f1
+	sub_s	$f4, $8, $25
 	.loc	5 136 34
-	sub_s	$f2, $f12, $27
+	sub_s	$f5, $f17, $f5
 	.loc	5 136 45
-	mul_s	$27, $f0, $f1
+	mul_s	$f7, $f3, $25
 	.loc	5 135 33
-	sub_s	$f16, $25, $f15
+	sub_s	$25, $3, $f15
 	.loc	5 136 34
-	sub_s	$f17, $6, $f17
+	sub_s	$f6, $f1, $f6
 	.loc	5 136 45
-	mul_s	$f1, $f13, $f15
-	sub_s	$6, $f2, $27
+	mul_s	$1, $f18, $f15
+	sub_s	$f1, $f5, $f7
 	.loc	5 136 56
-	mul_s	$27, $f18, $14
+	mul_s	$f5, $7, $f4
 	.loc	5 136 45
-	sub_s	$f17, $f17, $f1
+	sub_s	$7, $f6, $1
 	.loc	5 136 56
-	mul_s	$f18, $f4, $f16
+	mul_s	$f6, $f9, $25
 	.loc	5 136 17
-	mul_s	$14, $f0, $14
+	mul_s	$f3, $f3, $f4
 	.loc	5 136 56
-	sub_s	$27, $6, $27
+	sub_s	$1, $f1, $f5
 	.loc	5 136 17
-	mul_s	$6, $f13, $f16
+	mul_s	$25, $f18, $25
 	.loc	5 136 56
-	sub_s	$2, $f17, $f18
-	sub_s	$f18, $14, $27
-	sub_s	$14, $6, $2
+	sub_s	$7, $7, $f6
+	sub_s	$1, $f3, $1
+	sub_s	$25, $25, $7
 	.loc	5 145 60
-	sub_s	$f2, $f18, $14
+	sub_s	$f4, $1, $25
 .trax_main.250:
 	.loc	5 195 58
-	sub_s	$8, $4, $8
+	sub_s	$13, $6, $13
 	.loc	5 195 22
-	sub_s	$f17, $3, $f19
+	sub_s	$11, $4, $11
 	.loc	5 198 29
-	mul_s	$f19, $f14, $8
+	mul_s	$25, $f19, $13
 	.loc	5 195 40
-	sub_s	$f15, $24, $11
+	sub_s	$12, $24, $12
 	.loc	5 198 51
-	mul_s	$f18, $f11, $8
+	mul_s	$24, $f16, $13
 	.loc	5 198 29
-	sub_s	$f17, $f17, $f19
+	sub_s	$11, $11, $25
 	.loc	5 198 51
-	sub_s	$11, $f15, $f18
+	sub_s	$12, $12, $24
 	.loc	5 143 19
-	mul_s	$f11, $f17, $26
+	mul_s	$f16, $11, $26
 	.loc	5 143 27
-	mul_s	$3, $11, $f8
-	sub_s	$24, $f11, $3
+	mul_s	$f1, $12, $f11
+	sub_s	$24, $f16, $f1
 	.loc	5 144 23
 	c_eq_s	$24, $zero
 	bc1f	.trax_main.253
 	nop
 .trax_main.252:
 	.loc	5 133 26
-	mul_s	$14, $18, $f17
-	mul_s	$24, $18, $26
-	mul_s	$f6, $18, $11
-	mul_s	$f9, $18, $f8
+	mul_s	$24, $18, $11
+	mul_s	$25, $18, $26
+	mul_s	$f12, $18, $12
+	mul_s	$f10, $18, $f11
 	.loc	5 134 27
-	sub_s	$27, $14, $f17
-	sub_s	$4, $24, $26
-	sub_s	$f12, $f6, $11
-	sub_s	$f13, $f9, $f8
-	sub_s	$f18, $14, $27
-	sub_s	$4, $24, $4
-	sub_s	$f3, $f6, $f12
-	sub_s	$f9, $f9, $f13
+	sub_s	$4, $24, $11
+	sub_s	$6, $25, $26
+	sub_s	$f17, $f12, $12
+	sub_s	$f15, $f10, $f11
+	sub_s	$24, $24, $4
+	sub_s	$25, $25, $6
+	sub_s	$f9, $f12, $f17
+	sub_s	$f14, $f10, $f15
 	.loc	5 135 20
-	sub_s	$24, $f17, $f18
+	sub_s	$4, $11, $24
 	.loc	5 136 34
-	mul_s	$27, $f18, $4
+	mul_s	$6, $24, $25
 	.loc	5 135 20
-	sub_s	$f12, $11, $f3
+	sub_s	$f17, $12, $f9
 	.loc	5 136 34
-	mul_s	$f15, $f3, $f9
-	sub_s	$14, $26, $4
-	sub_s	$26, $f11, $27
+	mul_s	$7, $f9, $f14
+	sub_s	$26, $26, $25
+	sub_s	$6, $f16, $6
 	.loc	5 136 45
-	mul_s	$27, $24, $4
-	sub_s	$f13, $f8, $f9
+	mul_s	$25, $4, $25
+	sub_s	$f18, $f11, $f14
 	.loc	5 136 34
-	sub_s	$f15, $3, $f15
+	sub_s	$7, $f1, $7
 	.loc	5 136 45
-	mul_s	$f19, $f12, $f9
-	sub_s	$26, $26, $27
+	mul_s	$1, $f17, $f14
+	sub_s	$25, $6, $25
 	.loc	5 136 56
-	mul_s	$27, $f18, $14
+	mul_s	$6, $24, $26
 	.loc	5 136 45
-	sub_s	$f15, $f15, $f19
+	sub_s	$24, $7, $1
 	.loc	5 136 56
-	mul_s	$f18, $f3, $f13
+	mul_s	$7, $f9, $f18
 	.loc	5 136 17
-	mul_s	$14, $24, $14
+	mul_s	$26, $4, $26
 	.loc	5 136 56
-	sub_s	$24, $26, $27
+	sub_s	$25, $25, $6
 	.loc	5 136 17
-	mul_s	$f19, $f12, $f13
+	mul_s	$1, $f17, $f18
 	.loc	5 136 56
-	sub_s	$26, $f15, $f18
-	sub_s	$f18, $14, $24
-	sub_s	$f19, $f19, $26
+	sub_s	$24, $24, $7
+	sub_s	$25, $26, $25
+	sub_s	$24, $1, $24
 	.loc	5 145 60
-	sub_s	$24, $f18, $f19
+	sub_s	$24, $25, $24
 .trax_main.253:
 	.loc	5 143 19
-	mul_s	$f11, $25, $11
+	mul_s	$f16, $3, $12
 	.loc	5 143 27
-	mul_s	$3, $10, $f17
-	sub_s	$26, $f11, $3
+	mul_s	$7, $8, $11
+	sub_s	$26, $f16, $7
 	.loc	5 144 23
 	c_eq_s	$26, $zero
 	bc1f	.trax_main.256.d
 	.loc	5 204 14
-	c_olt_s	$f2, $zero
+	c_olt_s	$f4, $zero
 .trax_main.255:
-	mul_s	$14, $18, $25
-	mul_s	$26, $18, $11
-	mul_s	$f6, $18, $10
-	mul_s	$f4, $18, $f17
-	sub_s	$27, $14, $25
-	sub_s	$4, $26, $11
-	sub_s	$f12, $f6, $10
-	sub_s	$f9, $f4, $f17
-	sub_s	$f18, $14, $27
-	sub_s	$14, $26, $4
-	sub_s	$f3, $f6, $f12
-	sub_s	$f8, $f4, $f9
-	sub_s	$25, $25, $f18
+	mul_s	$25, $18, $3
+	mul_s	$4, $18, $12
+	mul_s	$f11, $18, $8
+	mul_s	$f9, $18, $11
+	sub_s	$26, $25, $3
+	sub_s	$6, $4, $12
+	sub_s	$f17, $f11, $8
+	sub_s	$f14, $f9, $11
+	sub_s	$26, $25, $26
+	sub_s	$25, $4, $6
+	sub_s	$f7, $f11, $f17
+	sub_s	$f13, $f9, $f14
+	sub_s	$3, $3, $26
 	.loc	5 136 34
-	mul_s	$26, $f18, $14
-	sub_s	$f12, $10, $f3
-	mul_s	$f14, $f3, $f8
-	sub_s	$10, $11, $14
-	sub_s	$11, $f11, $26
+	mul_s	$4, $26, $25
+	sub_s	$f15, $8, $f7
+	mul_s	$f19, $f7, $f13
+	sub_s	$8, $12, $25
+	sub_s	$12, $f16, $4
 	.loc	5 136 45
-	mul_s	$14, $25, $14
-	sub_s	$f13, $f17, $f8
+	mul_s	$25, $3, $25
+	sub_s	$f17, $11, $f13
 	.loc	5 136 34
-	sub_s	$f14, $3, $f14
+	sub_s	$f19, $7, $f19
 	.loc	5 136 45
-	mul_s	$f16, $f12, $f8
-	sub_s	$11, $11, $14
+	mul_s	$1, $f15, $f13
+	sub_s	$11, $12, $25
 	.loc	5 136 56
-	mul_s	$14, $f18, $10
+	mul_s	$12, $26, $8
 	.loc	5 136 45
-	sub_s	$f14, $f14, $f16
+	sub_s	$f19, $f19, $1
 	.loc	5 136 56
-	mul_s	$f16, $f3, $f13
+	mul_s	$25, $f7, $f17
 	.loc	5 136 17
-	mul_s	$10, $25, $10
+	mul_s	$8, $3, $8
 	.loc	5 136 56
-	sub_s	$11, $11, $14
+	sub_s	$11, $11, $12
 	.loc	5 136 17
-	mul_s	$f17, $f12, $f13
+	mul_s	$12, $f15, $f17
 	.loc	5 136 56
-	sub_s	$f18, $f14, $f16
-	sub_s	$f16, $10, $11
-	sub_s	$f18, $f17, $f18
+	sub_s	$25, $f19, $25
+	sub_s	$8, $8, $11
+	sub_s	$11, $12, $25
 	.loc	5 145 60
-	sub_s	$26, $f16, $f18
+	sub_s	$26, $8, $11
 .trax_main.256:
 	.loc	5 204 14
-	c_olt_s	$f2, $zero
+	c_olt_s	$f4, $zero
 .trax_main.256.d:
 	bc1t	.trax_main.263.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f2
+	c_olt_s	$zero, $f4
 .trax_main.258:
 	.loc	5 204 26
 	c_olt_s	$24, $zero
 	bc1t	.trax_main.263.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f2
+	c_olt_s	$zero, $f4
 .trax_main.260:
 	.loc	5 204 38
 	c_olt_s	$26, $zero
 	bc1f	.trax_main.270.d
 	.loc	5 206 21
-	add_s	$10, $f2, $24
+	add_s	$8, $f4, $24
 .trax_main.263:
 	.loc	5 204 52
-	c_olt_s	$zero, $f2
+	c_olt_s	$zero, $f4
 .trax_main.263.d:
 	bc1f	.trax_main.265
-	move	$2, $5
+	lw	$3, 128($sp)
 .trax_main.264:
+	move	$4, $5
 	lw	$6, 128($sp)
-	lw	$7, 128($sp)
 	j	.trax_main.283
-	lw	$f1, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.265:
 	.loc	5 204 64
 	c_olt_s	$zero, $24
 	bc1f	.trax_main.267
-	move	$2, $5
+	lw	$3, 128($sp)
 .trax_main.266:
+	move	$4, $5
 	lw	$6, 128($sp)
-	lw	$7, 128($sp)
 	j	.trax_main.283
-	lw	$f1, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.267:
 	.loc	5 204 76
 	c_olt_s	$zero, $26
 	bc1f	.trax_main.270
-	move	$2, $5
+	lw	$3, 128($sp)
 .trax_main.268:
+	move	$4, $5
 	lw	$6, 128($sp)
-	lw	$7, 128($sp)
 	j	.trax_main.283
-	lw	$f1, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.270:
 	.loc	5 206 21
-	add_s	$10, $f2, $24
+	add_s	$8, $f4, $24
 .trax_main.270.d:
 	.loc	5 206 25
-	add_s	$f8, $10, $26
+	add_s	$f12, $8, $26
 	.loc	5 207 17
-	and_m	$10, $f8, $f10
+	and_m	$8, $f12, $f8
 	.loc	5 207 24
-	c_olt_s	$zero, $10
+	c_olt_s	$zero, $8
 	bc1t	.trax_main.272.d
-	FPINV	$10, $7
+	FPINV	$8, $f0
 .trax_main.271:
-	move	$2, $5
+	lw	$3, 128($sp)
+	move	$4, $5
 	lw	$6, 128($sp)
-	lw	$7, 128($sp)
 	j	.trax_main.283
-	lw	$f1, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.272:
-	FPINV	$10, $7
+	FPINV	$8, $f0
 .trax_main.272.d:
-	mul_s	$11, $10, $8
-	mul_s	$14, $10, $15
-	mul_s	$11, $f2, $11
-	mul_s	$14, $24, $14
-	mul_s	$10, $10, $9
-	add_s	$11, $11, $14
-	mul_s	$10, $26, $10
+	mul_s	$11, $8, $13
+	mul_s	$12, $8, $27
+	mul_s	$11, $f4, $11
+	mul_s	$12, $24, $12
+	mul_s	$8, $8, $15
+	add_s	$11, $11, $12
+	mul_s	$8, $26, $8
 	.loc	5 211 22
-	c_olt_s	$f8, $zero
+	c_olt_s	$f12, $zero
 	bc1f	.trax_main.275
-	add_s	$10, $11, $10
+	add_s	$8, $11, $8
 .trax_main.273:
 	.loc	5 211 30
-	neg_s	$10, $10
+	neg_s	$8, $8
 .trax_main.275:
 	.loc	5 212 22
-	c_olt_s	$f8, $zero
+	c_olt_s	$f12, $zero
 	bc1f	.trax_main.278
-	move	$11, $f8
+	move	$11, $f12
 .trax_main.277:
 	.loc	5 212 30
-	neg_s	$11, $f8
+	neg_s	$11, $f12
 .trax_main.278:
-	mul_s	$14, $zero, $11
+	mul_s	$12, $zero, $11
 	.loc	5 213 23
-	c_olt_s	$14, $10
+	c_olt_s	$12, $8
 	bc1t	.trax_main.280.d
-	mul_s	$11, $5, $11
+	mul_s	$12, $5, $11
 .trax_main.279:
-	move	$2, $5
+	lw	$3, 128($sp)
+	move	$4, $5
 	lw	$6, 128($sp)
-	lw	$7, 128($sp)
 	j	.trax_main.283
-	lw	$f1, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.280:
-	mul_s	$11, $5, $11
+	mul_s	$12, $5, $11
 .trax_main.280.d:
 	.loc	5 213 42
-	c_ole_s	$10, $11
+	c_ole_s	$8, $12
 	bc1t	.trax_main.282.d
-	FPINV	$11, $7
+	FPINV	$11, $f0
 .trax_main.281:
-	move	$2, $5
+	lw	$3, 128($sp)
+	move	$4, $5
 	lw	$6, 128($sp)
-	lw	$7, 128($sp)
 	j	.trax_main.283
-	lw	$f1, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.282:
-	FPINV	$11, $7
+	FPINV	$11, $f0
 .trax_main.282.d:
-	FPINV	$10, $f8
-	mul_s	$14, $11, $8
-	mul_s	$15, $11, $15
-	mul_s	$8, $f2, $14
-	mul_s	$14, $24, $15
-	mul_s	$9, $11, $9
-	add_s	$8, $8, $14
-	mul_s	$9, $26, $9
+	FPINV	$8, $f12
+	mul_s	$25, $11, $13
+	mul_s	$27, $11, $27
+	mul_s	$13, $f4, $25
+	mul_s	$25, $24, $27
+	mul_s	$12, $11, $15
+	add_s	$11, $13, $25
+	mul_s	$13, $26, $12
 	.loc	5 232 16
-	mul_s	$7, $f2, $10
-	add_s	$8, $8, $9
+	mul_s	$3, $f4, $8
+	add_s	$12, $11, $13
 	.loc	5 233 16
-	mul_s	$f1, $24, $10
+	mul_s	$6, $24, $8
 	.loc	5 216 26
-	mul_s	$2, $8, $10
+	mul_s	$4, $12, $8
 	.loc	5 234 16
-	mul_s	$6, $26, $10
+	mul_s	$f0, $26, $8
 .trax_main.283:
 	.loc	2 53 63
-	LOAD	$11, $1, 0
+	LOAD	$12, $f25, 0
 	.loc	2 53 79
-	LOAD	$15, $1, 1
+	LOAD	$24, $f25, 1
 	.loc	2 53 63
-	LOAD	$26, $1, 3
+	LOAD	$15, $f25, 3
 	.loc	2 53 79
-	LOAD	$25, $1, 4
+	LOAD	$27, $f25, 4
 	.loc	2 53 95
-	LOAD	$8, $1, 2
-	LOAD	$9, $1, 5
+	LOAD	$8, $f25, 2
+	LOAD	$11, $f25, 5
 	.loc	2 53 63
-	LOAD	$24, $1, 6
+	LOAD	$25, $f25, 6
 	.loc	2 53 79
-	LOAD	$14, $1, 7
+	LOAD	$26, $f25, 7
 	.loc	2 53 95
-	LOAD	$10, $1, 8
+	LOAD	$13, $f25, 8
 	.loc	2 25 78
-	mul_s	$f19, $11, $7
-	mul_s	$11, $26, $f1
+	mul_s	$12, $12, $3
+	mul_s	$15, $15, $6
 	.loc	2 25 87
-	mul_s	$3, $15, $7
-	mul_s	$4, $25, $f1
+	mul_s	$7, $24, $3
+	mul_s	$f1, $27, $6
 	.loc	4 81 37
-	and_m	$25, $f19, $f10
+	and_m	$4, $12, $f8
 	.loc	4 81 51
-	and_m	$26, $11, $f10
+	and_m	$f3, $15, $f8
 	.loc	2 25 78
-	mul_s	$15, $24, $6
+	mul_s	$24, $25, $f0
 	.loc	4 82 37
-	and_m	$24, $3, $f10
+	and_m	$25, $7, $f8
 	.loc	4 82 51
-	and_m	$f2, $4, $f10
+	and_m	$27, $f1, $f8
 	.loc	2 25 87
-	mul_s	$f0, $14, $6
+	mul_s	$f7, $26, $f0
 	.loc	2 25 96
-	mul_s	$8, $8, $7
-	mul_s	$9, $9, $f1
+	mul_s	$8, $8, $3
+	mul_s	$11, $11, $6
 	.loc	4 81 51
-	add_s	$7, $25, $26
+	add_s	$f3, $4, $f3
 	.loc	4 82 51
-	add_s	$14, $24, $f2
+	add_s	$26, $25, $27
 	.loc	4 81 65
-	and_m	$f1, $15, $f10
+	and_m	$f4, $24, $f8
 	.loc	4 82 65
-	and_m	$24, $f0, $f10
+	and_m	$3, $f7, $f8
 	.loc	4 83 37
-	and_m	$25, $8, $f10
+	and_m	$25, $8, $f8
 	.loc	4 83 51
-	and_m	$26, $9, $f10
+	and_m	$27, $11, $f8
 	.loc	2 25 96
-	mul_s	$10, $10, $6
+	mul_s	$13, $13, $f0
 	.loc	4 81 65
-	add_s	$f1, $7, $f1
+	add_s	$f5, $f3, $f4
 	.loc	4 82 65
-	add_s	$27, $14, $24
+	add_s	$6, $26, $3
 	.loc	4 83 51
-	add_s	$14, $25, $26
+	add_s	$25, $25, $27
 	.loc	4 83 65
-	and_m	$24, $10, $f10
-	lw	$f29, 176($sp)
-	mul_s	$f3, $f29, $f1
-	mul_s	$6, $f29, $27
-	add_s	$14, $14, $24
-	lw	$f6, 20($sp)
+	and_m	$26, $13, $f8
+	lw	$27, 176($sp)
+	mul_s	$f9, $27, $f5
+	move	$f16, $27
+	mul_s	$f0, $f16, $6
+	add_s	$26, $25, $26
+	lw	$f5, 20($sp)
 	.loc	4 84 21
-	and_m	$24, $f6, $f10
-	lw	$f23, 24($sp)
-	sw	$24, 132($sp)
+	and_m	$23, $f5, $f8
+	lw	$f28, 24($sp)
+	sw	$23, 132($sp)
 	.loc	4 84 39
-	and_m	$24, $f23, $f10
-	lw	$25, 132($sp)
+	and_m	$f21, $f28, $f8
 	.loc	4 84 28
-	mul_s	$7, $25, $f3
+	mul_s	$f3, $23, $f9
 	.loc	4 84 46
-	mul_s	$f1, $24, $6
-	sw	$24, 180($sp)
-	mul_s	$25, $f29, $14
-	lw	$f22, 28($sp)
+	mul_s	$f4, $f21, $f0
+	lw	$25, 176($sp)
+	sw	$f21, 180($sp)
+	mul_s	$3, $25, $26
+	lw	$f27, 28($sp)
 	.loc	4 84 57
-	and_m	$f9, $f22, $f10
-	sw	$f9, 172($sp)
+	and_m	$f6, $f27, $f8
+	sw	$f6, 172($sp)
 	.loc	4 84 46
-	add_s	$26, $7, $f1
+	add_s	$4, $f3, $f4
 	.loc	4 84 64
-	mul_s	$27, $f9, $25
-	add_s	$24, $f19, $11
-	add_s	$f1, $26, $27
-	add_s	$25, $24, $15
+	mul_s	$6, $f6, $3
+	add_s	$1, $12, $15
+	add_s	$f6, $4, $6
+	add_s	$4, $1, $24
 	.loc	4 85 37
-	mul_s	$24, $f1, $f6
+	mul_s	$3, $f6, $f5
 	.loc	4 60 18
-	c_olt_s	$zero, $24
+	c_olt_s	$zero, $3
 	bc1f	.trax_main.289
-	add_s	$f20, $25, $24
+	add_s	$26, $4, $3
 .trax_main.284:
 	.loc	4 44 21
-	and_m	$11, $f20, $f10
+	and_m	$12, $26, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$11, $16
+	c_olt_s	$12, $16
 	bc1f	.trax_main.286
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.285:
 	sw	$16, 168($sp)
-	add_s	$f20, $f20, $f6
+	add_s	$26, $26, $f5
 	.loc	4 46 20
 	j	.trax_main.297
 	lw	$f4, 156($sp)
 .trax_main.286:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$11, $f14
+	c_olt_s	$12, $f18
 	bc1f	.trax_main.288
 	sw	$16, 168($sp)
 .trax_main.287:
-	lw	$f13, 160($sp)
-	sw	$f14, 164($sp)
-	mul_s	$11, $f20, $f13
+	lw	$f10, 160($sp)
+	sw	$f18, 164($sp)
+	mul_s	$12, $26, $f10
 	.loc	4 49 27
-	and_m	$14, $11, $f10
+	and_m	$15, $12, $f8
 	lw	$f4, 156($sp)
-	mul_s	$14, $14, $f4
+	mul_s	$15, $15, $f4
 	.loc	4 49 32
-	add_s	$11, $11, $14
+	add_s	$15, $12, $15
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.297
-	mul_s	$f20, $11, $20
+	mul_s	$26, $15, $20
 .trax_main.288:
 	lw	$f4, 156($sp)
-	sw	$f14, 164($sp)
-	mul_s	$25, $11, $f4
+	sw	$f18, 164($sp)
+	mul_s	$3, $12, $f4
 	.loc	4 51 20
 	j	.trax_main.297
-	add_s	$f20, $f20, $25
+	add_s	$26, $26, $3
 .trax_main.289:
 	.loc	4 60 51
-	c_olt_s	$24, $zero
+	c_olt_s	$3, $zero
 	bc1f	.trax_main.297
 	lw	$f4, 156($sp)
 .trax_main.290:
 	.loc	4 54 71
-	neg_s	$6, $f20
+	neg_s	$f3, $26
 	.loc	4 44 21
-	and_m	$f8, $6, $f10
+	and_m	$f12, $f3, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$f8, $16
+	c_olt_s	$f12, $16
 	bc1f	.trax_main.292
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.291:
 	.loc	4 46 20
 	j	.trax_main.295
-	add_s	$f6, $6, $f6
+	add_s	$f9, $f3, $f5
 .trax_main.292:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$f8, $f14
+	c_olt_s	$f12, $f18
 	bc1f	.trax_main.294
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.293:
-	mul_s	$f8, $6, $f13
+	mul_s	$f12, $f3, $f10
 	.loc	4 49 27
-	and_m	$f11, $f8, $f10
-	mul_s	$f11, $f11, $f4
+	and_m	$f15, $f12, $f8
+	mul_s	$f15, $f15, $f4
 	.loc	4 49 32
-	add_s	$f9, $f8, $f11
+	add_s	$f14, $f12, $f15
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.295
-	mul_s	$f6, $f9, $20
+	mul_s	$f9, $f14, $20
 .trax_main.294:
-	mul_s	$f17, $f8, $f4
+	mul_s	$12, $f12, $f4
 	.loc	4 51 20
-	add_s	$f6, $6, $f17
+	add_s	$f9, $f3, $12
 .trax_main.295:
 	.loc	4 54 71
-	neg_s	$f20, $f6
+	neg_s	$26, $f9
 .trax_main.297:
-	add_s	$f2, $3, $4
-	lw	$f23, 24($sp)
+	add_s	$f9, $7, $f1
+	lw	$f28, 24($sp)
 	.loc	4 85 65
-	mul_s	$7, $f1, $f23
-	add_s	$f2, $f2, $f0
+	mul_s	$f5, $f6, $f28
+	add_s	$f7, $f9, $f7
 	.loc	4 60 18
-	c_olt_s	$zero, $7
+	c_olt_s	$zero, $f5
 	bc1f	.trax_main.303
-	add_s	$26, $f2, $7
+	add_s	$3, $f7, $f5
 .trax_main.298:
 	.loc	4 44 21
-	and_m	$27, $26, $f10
+	and_m	$4, $3, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$27, $16
+	c_olt_s	$4, $16
 	bc1f	.trax_main.300
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.299:
 	.loc	4 46 20
 	j	.trax_main.311
-	add_s	$26, $26, $f6
+	add_s	$3, $3, $f5
 .trax_main.300:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$27, $f14
+	c_olt_s	$4, $f18
 	bc1f	.trax_main.302
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.301:
-	mul_s	$26, $26, $f13
+	mul_s	$4, $3, $f10
 	.loc	4 49 27
-	and_m	$2, $26, $f10
-	mul_s	$2, $2, $f4
+	and_m	$7, $4, $f8
+	mul_s	$7, $7, $f4
 	.loc	4 49 32
-	add_s	$2, $26, $2
+	add_s	$6, $4, $7
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.311
-	mul_s	$26, $2, $20
+	mul_s	$3, $6, $20
 .trax_main.302:
-	mul_s	$f2, $27, $f4
+	mul_s	$f7, $4, $f4
 	.loc	4 51 20
 	j	.trax_main.311
-	add_s	$26, $26, $f2
+	add_s	$3, $3, $f7
 .trax_main.303:
 	.loc	4 60 51
-	c_olt_s	$7, $zero
+	c_olt_s	$f5, $zero
 	bc1f	.trax_main.311
 	.loc	4 54 71
-	neg_s	$f9, $26
+	neg_s	$f14, $3
 .trax_main.304:
 	.loc	4 44 21
-	and_m	$f18, $f9, $f10
+	and_m	$12, $f14, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$f18, $16
+	c_olt_s	$12, $16
 	bc1f	.trax_main.306
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.305:
 	.loc	4 46 20
 	j	.trax_main.309
-	add_s	$11, $f9, $f6
+	add_s	$12, $f14, $f5
 .trax_main.306:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$f18, $f14
+	c_olt_s	$12, $f18
 	bc1f	.trax_main.308
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.307:
-	mul_s	$f18, $f9, $f13
+	mul_s	$12, $f14, $f10
 	.loc	4 49 27
-	and_m	$11, $f18, $f10
-	mul_s	$11, $11, $f4
+	and_m	$15, $12, $f8
+	mul_s	$15, $15, $f4
 	.loc	4 49 32
-	add_s	$11, $f18, $11
+	add_s	$12, $12, $15
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.309
-	mul_s	$11, $11, $20
+	mul_s	$12, $12, $20
 .trax_main.308:
-	mul_s	$11, $f18, $f4
+	mul_s	$12, $12, $f4
 	.loc	4 51 20
-	add_s	$11, $f9, $11
+	add_s	$12, $f14, $12
 .trax_main.309:
 	.loc	4 54 71
-	neg_s	$26, $11
+	neg_s	$3, $12
 .trax_main.311:
-	add_s	$f11, $8, $9
-	lw	$f22, 28($sp)
+	add_s	$f15, $8, $11
+	lw	$f27, 28($sp)
 	.loc	4 85 93
-	mul_s	$f9, $f1, $f22
-	add_s	$f11, $f11, $10
+	mul_s	$f14, $f6, $f27
+	add_s	$f16, $f15, $13
 	.loc	4 60 18
-	c_olt_s	$zero, $f9
+	c_olt_s	$zero, $f14
 	bc1f	.trax_main.317
-	add_s	$f18, $f11, $f9
+	add_s	$f16, $f16, $f14
 .trax_main.312:
 	.loc	4 44 21
-	and_m	$f1, $f18, $f10
+	and_m	$f6, $f16, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$f1, $16
+	c_olt_s	$f6, $16
 	bc1f	.trax_main.314
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.313:
-	add_s	$f18, $f18, $f6
+	add_s	$f16, $f16, $f5
 	.loc	4 46 20
 	j	.trax_main.325
-	lw	$f2, 232($sp)
+	lw	$7, 232($sp)
 .trax_main.314:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$f1, $f14
+	c_olt_s	$f6, $f18
 	bc1f	.trax_main.316
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.315:
-	mul_s	$f1, $f18, $f13
+	mul_s	$f6, $f16, $f10
 	.loc	4 49 27
-	and_m	$f6, $f1, $f10
-	mul_s	$f6, $f6, $f4
+	and_m	$f9, $f6, $f8
+	mul_s	$f9, $f9, $f4
 	.loc	4 49 32
-	add_s	$f3, $f1, $f6
+	add_s	$f9, $f6, $f9
 	lw	$20, 152($sp)
-	mul_s	$f18, $f3, $20
+	mul_s	$f16, $f9, $20
 	.loc	4 49 50
 	j	.trax_main.325
-	lw	$f2, 232($sp)
+	lw	$7, 232($sp)
 .trax_main.316:
-	mul_s	$f11, $f1, $f4
+	mul_s	$f17, $f6, $f4
 	.loc	4 51 20
-	add_s	$f18, $f18, $f11
+	add_s	$f16, $f16, $f17
 	j	.trax_main.325
-	lw	$f2, 232($sp)
+	lw	$7, 232($sp)
 .trax_main.317:
 	.loc	4 60 51
-	c_olt_s	$f9, $zero
+	c_olt_s	$f14, $zero
 	bc1f	.trax_main.324
 	.loc	4 54 71
-	neg_s	$f19, $f18
+	neg_s	$8, $f16
 .trax_main.318:
 	.loc	4 44 21
-	and_m	$8, $f19, $f10
+	and_m	$11, $8, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$8, $16
+	c_olt_s	$11, $16
 	bc1f	.trax_main.320
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.319:
 	.loc	4 46 20
 	j	.trax_main.323
-	add_s	$8, $f19, $f6
+	add_s	$8, $8, $f5
 .trax_main.320:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$8, $f14
+	c_olt_s	$11, $f18
 	bc1f	.trax_main.322
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.321:
-	mul_s	$8, $f19, $f13
+	mul_s	$8, $8, $f10
 	.loc	4 49 27
-	and_m	$9, $8, $f10
-	mul_s	$9, $9, $f4
+	and_m	$11, $8, $f8
+	mul_s	$11, $11, $f4
 	.loc	4 49 32
-	add_s	$8, $8, $9
+	add_s	$8, $8, $11
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.323
 	mul_s	$8, $8, $20
 .trax_main.322:
-	mul_s	$8, $8, $f4
+	mul_s	$11, $11, $f4
 	.loc	4 51 20
-	add_s	$8, $f19, $8
+	add_s	$8, $8, $11
 .trax_main.323:
 	.loc	4 54 71
-	neg_s	$f18, $8
+	neg_s	$f16, $8
 	.loc	4 60 74
 	j	.trax_main.325
-	lw	$f2, 232($sp)
+	lw	$7, 232($sp)
 .trax_main.324:
-	lw	$f2, 232($sp)
+	lw	$7, 232($sp)
 .trax_main.325:
 	.loc	2 53 63
-	LOAD	$8, $f2, 0
-	sw	$f2, 232($sp)
+	LOAD	$8, $7, 0
+	sw	$7, 232($sp)
 	.loc	2 53 79
-	LOAD	$9, $f2, 1
+	LOAD	$11, $7, 1
 	.loc	2 53 95
-	LOAD	$10, $f2, 2
+	LOAD	$12, $7, 2
 	.loc	2 23 82
-	sub_s	$8, $8, $f20
+	sub_s	$8, $8, $26
 	.loc	2 23 93
-	sub_s	$9, $9, $26
+	sub_s	$11, $11, $3
 	.loc	2 27 73
-	mul_s	$11, $8, $8
+	mul_s	$13, $8, $8
 	.loc	2 27 85
-	mul_s	$14, $9, $9
+	mul_s	$15, $11, $11
 	.loc	2 23 104
-	sub_s	$f17, $10, $f18
+	sub_s	$12, $12, $f16
 	.loc	2 27 85
-	add_s	$10, $11, $14
+	add_s	$13, $13, $15
 	.loc	2 27 97
-	mul_s	$11, $f17, $f17
-	add_s	$11, $10, $11
-	FPINVSQRT	$10, $11
+	mul_s	$15, $12, $12
+	add_s	$15, $13, $15
+	FPINVSQRT	$13, $15
 	.loc	2 25 78
-	mul_s	$24, $8, $10
+	mul_s	$6, $8, $13
 	.loc	2 25 87
-	mul_s	$25, $9, $10
-	lw	$f6, 20($sp)
+	mul_s	$24, $11, $13
+	lw	$f5, 20($sp)
 	.loc	2 27 73
-	mul_s	$8, $f6, $24
-	lw	$f23, 24($sp)
+	mul_s	$8, $f5, $6
+	lw	$f28, 24($sp)
 	.loc	2 27 85
-	mul_s	$9, $f23, $25
+	mul_s	$11, $f28, $24
 	.loc	2 25 96
-	mul_s	$6, $f17, $10
+	mul_s	$7, $12, $13
 	.loc	2 27 85
-	add_s	$8, $8, $9
-	lw	$f22, 28($sp)
+	add_s	$8, $8, $11
+	lw	$f27, 28($sp)
 	.loc	2 27 97
-	mul_s	$9, $f22, $6
-	add_s	$f1, $8, $9
+	mul_s	$11, $f27, $7
+	add_s	$f3, $8, $11
 	.loc	11 85 16
-	c_ole_s	$f1, $zero
+	c_ole_s	$f3, $zero
 	bc1f	.trax_main.327
 	.loc	10 58 18
-	FPSQRT	$f19, $11
+	FPSQRT	$f17, $15
 .trax_main.326:
-	lw	$8, 128($sp)
+	lw	$3, 128($sp)
 	lw	$6, 196($sp)
 	.loc	11 85 16
 	j	.trax_main.431
-	lw	$f31, 192($sp)
+	lw	$f1, 192($sp)
 .trax_main.327:
-	sw	$f1, 32($sp)
 	.loc	5 94 22
-	and_m	$f1, $24, $f10
+	and_m	$f6, $6, $f8
 	.loc	5 94 43
-	and_m	$f3, $25, $f10
+	and_m	$f9, $24, $f8
 	.loc	5 95 18
-	c_ole_s	$f3, $f1
+	c_ole_s	$f9, $f6
 	bc1f	.trax_main.332
-	.loc	5 94 64
-	and_m	$8, $6, $f10
+	sw	$f3, 32($sp)
 .trax_main.329:
+	.loc	5 94 64
+	and_m	$8, $7, $f8
 	.loc	5 95 30
-	c_ole_s	$8, $f1
+	c_ole_s	$8, $f6
 	bc1f	.trax_main.332
 	lw	$8, 188($sp)
 .trax_main.330:
 	j	.trax_main.333
-	lw	$3, 128($sp)
+	lw	$f0, 128($sp)
 .trax_main.332:
-	and_m	$8, $6, $f10
-	c_ole_s	$8, $f3
+	and_m	$8, $7, $f8
+	c_ole_s	$8, $f9
 	lw	$8, 188($sp)
-	lw	$f6, 148($sp)
-	move	$3, $8
-	movt	$3, $f6, $fcc0
+	lw	$f5, 148($sp)
+	move	$f0, $8
+	movt	$f0, $f5, $fcc0
 .trax_main.333:
 	lw	$8, 188($sp)
 	.loc	5 96 20
-	bne	$3, $8, .trax_main.335.d
-	addiu	$f15, $3, 1
+	bne	$f0, $8, .trax_main.335.d
+	addiu	$f19, $f0, 1
 .trax_main.334:
 	lw	$8, 188($sp)
 	j	.trax_main.336
-	lw	$f15, 128($sp)
+	lw	$f19, 128($sp)
 .trax_main.335:
-	addiu	$f15, $3, 1
+	addiu	$f19, $f0, 1
 .trax_main.335.d:
 	lw	$8, 188($sp)
 .trax_main.336:
 	lw	$8, 188($sp)
 	.loc	5 97 20
-	beq	$f15, $8, .trax_main.339
-	lw	$11, 128($sp)
+	beq	$f19, $8, .trax_main.339
+	lw	$f29, 128($sp)
 .trax_main.338:
-	addiu	$11, $f15, 1
+	addiu	$f29, $f19, 1
 .trax_main.339:
 	.loc	5 89 64
-	beqz	$3, .trax_main.342
-	move	$8, $24
-.trax_main.341:
-	xori	$14, $3, 1
+	beqz	$f0, .trax_main.342
 	move	$8, $6
-	movz	$8, $25, $14
+.trax_main.341:
+	xori	$25, $f0, 1
+	move	$8, $7
+	movz	$8, $24, $25
 .trax_main.342:
 	c_olt_s	$8, $zero
-	move	$7, $f15
-	movt	$7, $11, $fcc0
-	beqz	$7, .trax_main.345
-	move	$9, $24
+	move	$27, $f19
+	movt	$27, $f29, $fcc0
+	beqz	$27, .trax_main.345
+	move	$12, $6
 .trax_main.344:
-	xori	$27, $7, 1
-	move	$9, $6
-	movz	$9, $25, $27
+	xori	$4, $27, 1
+	move	$12, $7
+	movz	$12, $24, $4
 .trax_main.345:
 	c_olt_s	$8, $zero
-	movt	$11, $f15, $fcc0
-	beqz	$11, .trax_main.348
-	move	$15, $24
+	movt	$f29, $f19, $fcc0
+	beqz	$f29, .trax_main.348
+	move	$13, $6
 .trax_main.347:
-	xori	$2, $11, 1
-	move	$15, $6
-	movz	$15, $25, $2
+	xori	$f1, $f29, 1
+	move	$13, $7
+	movz	$13, $24, $f1
 .trax_main.348:
-	beqz	$7, .trax_main.351
-	move	$f15, $f20
+	beqz	$27, .trax_main.351
+	move	$4, $26
 .trax_main.350:
-	xori	$f0, $7, 1
-	move	$f15, $f18
-	movz	$f15, $26, $f0
+	xori	$f3, $27, 1
+	move	$4, $f16
+	movz	$4, $3, $f3
 .trax_main.351:
-	beqz	$11, .trax_main.354
-	move	$4, $f20
+	beqz	$f29, .trax_main.354
+	move	$f20, $26
 .trax_main.353:
-	xori	$f0, $11, 1
-	move	$4, $f18
-	movz	$4, $26, $f0
+	xori	$f5, $f29, 1
+	move	$f20, $f16
+	movz	$f20, $3, $f5
 .trax_main.354:
-	beqz	$3, .trax_main.357
-	move	$fp, $f20
+	beqz	$f0, .trax_main.357
+	move	$f13, $26
 .trax_main.356:
-	xori	$f6, $3, 1
-	move	$fp, $f18
-	movz	$fp, $26, $f6
+	xori	$f10, $f0, 1
+	move	$f13, $f16
+	movz	$f13, $3, $f10
 .trax_main.357:
 	.loc	8 31 26
-	sub_s	$f6, $f20, $f20
+	sub_s	$f10, $26, $26
 	.loc	8 31 48
-	sub_s	$f9, $26, $26
+	sub_s	$f12, $3, $3
 	.loc	8 31 70
-	sub_s	$f8, $f18, $f18
+	sub_s	$f11, $f16, $f16
 	.loc	8 31 48
-	add_s	$f9, $f6, $f9
+	add_s	$f12, $f10, $f12
 	.loc	8 31 92
-	sub_s	$f6, $24, $24
+	sub_s	$f10, $6, $6
 	.loc	8 31 70
-	add_s	$f9, $f9, $f8
+	add_s	$f12, $f12, $f11
 	.loc	8 31 114
-	sub_s	$f8, $25, $25
+	sub_s	$f11, $24, $24
 	.loc	8 31 92
-	add_s	$f6, $f9, $f6
+	add_s	$f10, $f12, $f10
 	.loc	8 31 136
-	sub_s	$f9, $6, $6
+	sub_s	$f12, $7, $7
 	.loc	8 31 114
-	add_s	$f6, $f6, $f8
+	add_s	$f10, $f10, $f11
 	.loc	8 31 136
-	add_s	$f6, $f6, $f9
+	add_s	$f10, $f10, $f12
 	.loc	8 32 17
-	c_eq_s	$f6, $zero
+	c_eq_s	$f10, $zero
 	bc1f	.trax_main.360
-	lw	$f16, 128($sp)
+	lw	$f18, 128($sp)
 .trax_main.359:
 	.loc	8 32 48
-	add_s	$f3, $f1, $f3
-	and_m	$f6, $6, $f10
+	add_s	$f9, $f6, $f9
+	and_m	$f10, $7, $f8
 	.loc	8 32 65
-	add_s	$f6, $f3, $f6
-	c_olt_s	$zero, $f6
-	lw	$f6, 148($sp)
-	move	$f16, $f6
-	movf	$f16, $zero, $fcc0
+	add_s	$f9, $f9, $f10
+	c_olt_s	$zero, $f9
+	lw	$f5, 148($sp)
+	move	$f18, $f5
+	movf	$f18, $zero, $fcc0
 .trax_main.360:
 	.loc	8 44 22
-	beqz	$f16, .trax_main.363
-	lw	$10, 128($sp)
+	beqz	$f18, .trax_main.363
+	lw	$11, 128($sp)
 .trax_main.362:
-	c_ole_s	$zero, $f19
-	lw	$f6, 148($sp)
-	move	$10, $f6
-	movf	$10, $zero, $fcc0
+	c_ole_s	$zero, $f17
+	lw	$f5, 148($sp)
+	move	$11, $f5
+	movf	$11, $zero, $fcc0
 .trax_main.363:
 	.loc	9 84 34
-	bnez	$10, .trax_main.365
-	lw	$f25, 128($sp)
+	bnez	$11, .trax_main.365
+	lw	$f22, 128($sp)
 .trax_main.364:
-	lw	$8, 32($sp)
+	lw	$8, 128($sp)
 	j	.trax_main.430
-	lw	$f18, 128($sp)
+	lw	$3, 32($sp)
 .trax_main.365:
-	FPINV	$10, $24
-	FPINV	$f28, $25
-	FPINV	$f30, $6
-	c_olt_s	$10, $zero
+	FPINV	$15, $6
+	FPINV	$11, $24
+	FPINV	$f7, $7
+	c_olt_s	$15, $zero
 	lw	$f12, 88($sp)
-	lw	$f25, 128($sp)
-	move	$f3, $f25
-	movt	$f3, $f12, $fcc0
-	c_olt_s	$f28, $zero
-	move	$f11, $f25
+	lw	$f22, 128($sp)
+	move	$f11, $f22
 	movt	$f11, $f12, $fcc0
-	subu	$f17, $f12, $f3
-	c_olt_s	$f30, $zero
-	lw	$14, 212($sp)
+	c_olt_s	$11, $zero
+	move	$f15, $f22
+	movt	$f15, $f12, $fcc0
+	subu	$fp, $f12, $f11
+	c_olt_s	$f7, $zero
 	.loc	8 71 75
-	addu	$14, $14, $f17
-	lw	$24, 228($sp)
-	sw	$f17, 208($sp)
-	subu	$f2, $24, $f11
-	move	$23, $f25
-	movt	$23, $f12, $fcc0
-	LOAD	$6, $14, 0
-	lw	$14, 212($sp)
+	addu	$24, $2, $fp
+	lw	$6, 228($sp)
+	sw	$fp, 208($sp)
+	subu	$17, $6, $f15
+	move	$7, $f22
+	movt	$7, $f12, $fcc0
+	LOAD	$f1, $24, 0
 	.loc	8 72 79
-	addu	$24, $14, $f2
-	lw	$2, 224($sp)
-	sw	$f2, 204($sp)
-	subu	$27, $2, $23
-	sw	$27, 200($sp)
+	addu	$25, $2, $17
+	lw	$f3, 224($sp)
+	sw	$17, 204($sp)
+	subu	$1, $f3, $7
+	sw	$1, 200($sp)
 	.loc	8 71 29
-	addu	$14, $14, $f3
+	addu	$24, $2, $f11
 	.loc	8 72 79
-	LOAD	$f6, $24, 0
-	lw	$24, 212($sp)
+	LOAD	$f9, $25, 0
 	.loc	8 73 79
-	addu	$24, $24, $27
+	addu	$25, $2, $1
 	.loc	8 71 29
-	LOAD	$f16, $14, 0
-	lw	$14, 212($sp)
-	addu	$14, $14, $f11
+	LOAD	$6, $24, 0
+	addu	$24, $2, $f15
 	.loc	8 73 79
-	LOAD	$f12, $24, 0
+	LOAD	$f18, $25, 0
 	.loc	8 72 34
-	LOAD	$24, $14, 1
-	lw	$14, 212($sp)
-	addu	$14, $14, $23
+	LOAD	$25, $24, 1
+	addu	$24, $2, $7
 	.loc	8 73 34
-	LOAD	$14, $14, 2
+	LOAD	$24, $24, 2
 	.loc	8 71 81
-	sub_s	$f8, $6, $f20
+	sub_s	$f12, $f1, $26
 	.loc	8 72 85
-	sub_s	$f13, $f6, $26
+	sub_s	$f19, $f9, $3
 	.loc	8 71 35
-	sub_s	$25, $f16, $f20
+	sub_s	$6, $6, $26
 	.loc	8 73 85
-	sub_s	$f16, $f12, $f18
+	sub_s	$f1, $f18, $f16
 	.loc	8 71 92
-	mul_s	$f12, $f8, $10
+	mul_s	$f18, $f12, $15
 	.loc	8 72 39
-	sub_s	$24, $24, $26
+	sub_s	$25, $25, $3
 	.loc	8 72 96
-	mul_s	$f17, $f13, $f28
+	mul_s	$f3, $f19, $11
 	.loc	8 73 39
-	sub_s	$14, $14, $f18
+	sub_s	$24, $24, $f16
 	.loc	8 71 46
-	mul_s	$25, $25, $10
+	mul_s	$6, $6, $15
 	.loc	8 73 96
-	mul_s	$6, $f16, $f30
-	mul_s	$f16, $f12, $19
+	mul_s	$f1, $f1, $f7
+	mul_s	$f5, $f18, $19
 	.loc	8 72 50
-	mul_s	$24, $24, $f28
-	mul_s	$f17, $f17, $19
+	mul_s	$25, $25, $11
+	mul_s	$f3, $f3, $19
 	.loc	8 73 50
-	mul_s	$14, $14, $f30
-	FPMAX	$27, $25, $zero
-	mul_s	$25, $6, $19
+	mul_s	$24, $24, $f7
+	FPMAX	$1, $6, $zero
+	mul_s	$6, $f1, $19
 	.loc	8 76 36
-	FPMIN	$2, $f16, $f19
+	FPMIN	$f1, $f5, $f17
 	.loc	8 75 36
-	FPMAX	$24, $24, $27
+	FPMAX	$25, $25, $1
 	.loc	8 76 36
-	FPMIN	$27, $f17, $2
+	FPMIN	$1, $f3, $f1
 	.loc	8 75 36
-	FPMAX	$14, $14, $24
+	FPMAX	$24, $24, $25
 	.loc	8 76 36
-	FPMIN	$24, $25, $27
+	FPMIN	$25, $6, $1
 	.loc	8 87 12
-	c_ole_s	$14, $24
+	c_ole_s	$24, $25
 	bc1t	.trax_main.367.d
 	.loc	6 10 25
-	c_ole_s	$5, $14
+	c_ole_s	$5, $24
 .trax_main.366:
-	lw	$8, 32($sp)
-	lw	$f18, 128($sp)
+	lw	$8, 128($sp)
+	lw	$3, 32($sp)
 	.loc	8 87 12
 	j	.trax_main.430
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.367:
 	.loc	6 10 25
-	c_ole_s	$5, $14
+	c_ole_s	$5, $24
 .trax_main.367.d:
 	bc1f	.trax_main.369
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.368:
-	lw	$8, 32($sp)
+	lw	$8, 128($sp)
 	j	.trax_main.430
-	lw	$f18, 128($sp)
+	lw	$3, 32($sp)
 .trax_main.369:
 	.loc	10 48 16
-	div_s	$17, $9, $8
-	div_s	$f26, $15, $8
-	FPINV	$f0, $8
+	div_s	$f23, $12, $8
+	div_s	$f14, $13, $8
+	FPINV	$f21, $8
 	.loc	9 80 41
-	addiu	$24, $sp, 1360
-	lw	$25, 128($sp)
-	lw	$f9, 128($sp)
+	addiu	$f6, $sp, 1360
+	lw	$13, 128($sp)
+	lw	$23, 128($sp)
 .trax_main.370:
-	sll	$8, $25, 3
-	lw	$9, 212($sp)
+	sll	$8, $23, 3
 	.loc	9 87 30
-	addu	$8, $9, $8
+	addu	$12, $2, $8
 	.loc	9 88 27
-	LOAD	$15, $8, 6
+	LOAD	$8, $12, 6
 	.loc	9 90 21
-	bgez	$15, .trax_main.379
+	bgez	$8, .trax_main.379
 	.loc	9 89 27
-	LOAD	$25, $8, 7
+	LOAD	$23, $12, 7
 .trax_main.371:
-	sll	$8, $25, 3
-	lw	$9, 212($sp)
+	sll	$12, $23, 3
 	.loc	9 91 51
-	addu	$9, $9, $8
-	lw	$f17, 208($sp)
+	addu	$12, $2, $12
+	lw	$fp, 208($sp)
 	.loc	8 71 75
-	addu	$6, $9, $f17
-	LOAD	$8, $6, 0
-	lw	$f2, 204($sp)
+	addu	$f1, $12, $fp
+	LOAD	$8, $f1, 0
+	lw	$17, 204($sp)
 	.loc	8 72 79
-	addu	$14, $9, $f2
+	addu	$6, $12, $17
 	.loc	8 71 29
-	addu	$15, $9, $f3
+	addu	$24, $12, $f11
 	.loc	8 72 79
-	LOAD	$f6, $14, 0
-	lw	$27, 200($sp)
+	LOAD	$f5, $6, 0
+	lw	$1, 200($sp)
 	.loc	8 73 79
-	addu	$f8, $9, $27
+	addu	$f12, $12, $1
 	.loc	8 71 29
-	LOAD	$f1, $15, 0
-	addu	$f16, $9, $f11
+	LOAD	$f3, $24, 0
+	addu	$25, $12, $f15
 	.loc	8 73 79
-	LOAD	$f14, $f8, 0
+	LOAD	$f18, $f12, 0
 	.loc	8 71 75
-	LOAD	$f13, $6, 8
+	LOAD	$f10, $f1, 8
 	.loc	8 72 34
-	LOAD	$6, $f16, 1
-	addu	$f17, $9, $23
+	LOAD	$f1, $25, 1
+	addu	$f19, $12, $7
 	.loc	8 72 79
-	LOAD	$f12, $14, 8
+	LOAD	$f9, $6, 8
 	.loc	8 73 34
-	LOAD	$14, $f17, 2
+	LOAD	$6, $f19, 2
 	.loc	8 71 29
-	LOAD	$15, $15, 8
+	LOAD	$24, $24, 8
 	.loc	8 73 79
-	LOAD	$f8, $f8, 8
+	LOAD	$f12, $f12, 8
 	.loc	8 71 81
-	sub_s	$f21, $8, $f20
+	sub_s	$f22, $8, $26
 	.loc	8 72 34
-	LOAD	$9, $f16, 9
+	LOAD	$12, $25, 9
 	.loc	8 72 85
-	sub_s	$f16, $f6, $26
+	sub_s	$f27, $f5, $3
 	.loc	8 73 34
-	LOAD	$8, $f17, 10
+	LOAD	$8, $f19, 10
 	.loc	8 71 35
-	sub_s	$f6, $f1, $f20
+	sub_s	$f3, $f3, $26
 	.loc	8 73 85
-	sub_s	$f17, $f14, $f18
+	sub_s	$f5, $f18, $f16
 	.loc	8 71 92
-	mul_s	$f25, $f21, $10
-	sub_s	$f14, $f13, $f20
+	mul_s	$f19, $f22, $15
+	sub_s	$f18, $f10, $26
 	.loc	8 72 39
-	sub_s	$6, $6, $26
+	sub_s	$25, $f1, $3
 	.loc	8 72 96
-	mul_s	$f16, $f16, $f28
-	sub_s	$f21, $f12, $26
+	mul_s	$20, $f27, $11
+	sub_s	$f9, $f9, $3
 	.loc	8 73 39
-	sub_s	$f1, $14, $f18
+	sub_s	$f1, $6, $f16
 	.loc	8 71 46
-	mul_s	$f12, $f6, $10
+	mul_s	$f10, $f3, $15
 	.loc	8 73 96
-	mul_s	$f13, $f17, $f30
-	mul_s	$16, $f25, $19
-	sub_s	$15, $15, $f20
-	sub_s	$f6, $f8, $f18
-	mul_s	$f14, $f14, $10
+	mul_s	$16, $f5, $f7
+	mul_s	$f22, $f19, $19
+	sub_s	$f3, $24, $26
+	sub_s	$f5, $f12, $f16
+	mul_s	$f18, $f18, $15
 	.loc	8 72 50
-	mul_s	$6, $6, $f28
-	mul_s	$14, $f16, $19
-	sub_s	$9, $9, $26
-	mul_s	$f8, $f21, $f28
+	mul_s	$6, $25, $11
+	mul_s	$24, $20, $19
+	sub_s	$12, $12, $3
+	mul_s	$f9, $f9, $11
 	.loc	8 73 50
-	mul_s	$f1, $f1, $f30
-	FPMAX	$f16, $f12, $zero
-	mul_s	$f12, $f13, $19
+	mul_s	$f1, $f1, $f7
+	FPMAX	$f19, $f10, $zero
+	mul_s	$f10, $16, $19
 	.loc	8 76 36
-	FPMIN	$f17, $16, $f19
-	sub_s	$f13, $8, $f18
-	mul_s	$15, $15, $10
-	mul_s	$f6, $f6, $f30
-	mul_s	$f14, $f14, $19
+	FPMIN	$16, $f22, $f17
+	sub_s	$25, $8, $f16
+	mul_s	$f3, $f3, $15
+	mul_s	$f5, $f5, $f7
+	mul_s	$f12, $f18, $19
 	.loc	8 75 36
-	FPMAX	$f16, $6, $f16
+	FPMAX	$f18, $6, $f19
 	.loc	8 76 36
-	FPMIN	$27, $14, $f17
-	mul_s	$9, $9, $f28
-	mul_s	$14, $f8, $19
+	FPMIN	$6, $24, $16
+	mul_s	$12, $12, $11
+	mul_s	$24, $f9, $19
 	.loc	8 75 36
-	FPMAX	$8, $f1, $f16
+	FPMAX	$8, $f1, $f18
 	.loc	8 76 36
-	FPMIN	$f1, $f12, $27
-	mul_s	$6, $f13, $f30
-	FPMAX	$27, $15, $zero
-	mul_s	$15, $f6, $19
-	FPMIN	$2, $f14, $f19
+	FPMIN	$f1, $f10, $6
+	mul_s	$25, $25, $f7
+	FPMAX	$1, $f3, $zero
+	mul_s	$6, $f5, $19
+	FPMIN	$f3, $f12, $f17
 	c_ole_s	$8, $f1
-	FPMAX	$27, $9, $27
-	FPMIN	$9, $14, $2
+	FPMAX	$1, $12, $1
+	FPMIN	$12, $24, $f3
 	movf	$8, $5, $fcc0
-	FPMAX	$6, $6, $27
-	FPMIN	$9, $15, $9
-	c_ole_s	$6, $9
-	movf	$6, $5, $fcc0
+	FPMAX	$25, $25, $1
+	FPMIN	$12, $6, $12
+	c_ole_s	$25, $12
+	movf	$25, $5, $fcc0
 	.loc	9 93 17
 	c_olt_s	$8, $5
 	bc1f	.trax_main.375
-	addiu	$14, $25, 1
+	addiu	$24, $23, 1
 .trax_main.372:
 	.loc	9 93 23
-	c_olt_s	$6, $5
+	c_olt_s	$25, $5
 	bc1f	.trax_main.378
-	sll	$27, $f9, 2
+	sll	$1, $13, 2
 .trax_main.374:
 	.loc	9 94 23
-	addu	$27, $24, $27
-	sw	$14, 0($27)
+	addu	$1, $f6, $1
+	sw	$24, 0($1)
 	.loc	9 95 24
 	j	.trax_main.370
-	addiu	$f9, $f9, 1
+	addiu	$13, $13, 1
 .trax_main.375:
 	.loc	9 98 23
-	c_olt_s	$6, $5
+	c_olt_s	$25, $5
 	bc1f	.trax_main.427
 	nop
 .trax_main.378:
 	c_olt_s	$8, $5
-	movt	$14, $25, $fcc0
+	movt	$24, $23, $fcc0
 	.loc	9 99 24
 	j	.trax_main.370
-	move	$25, $14
+	move	$23, $24
 .trax_main.379:
+	lw	$f31, 220($sp)
+	mul	$25, $8, $f31
+	addu	$25, $23, $25
 	.loc	9 103 33
-	blez	$15, .trax_main.427
-	nop
-.trax_main.380:
-	lw	$f12, 128($sp)
+	blez	$8, .trax_main.427
+	addiu	$f12, $25, -11
 .trax_main.382:
 	.loc	5 184 18
-	addu	$14, $25, $7
+	addu	$6, $23, $27
 	.loc	5 184 34
-	addu	$f8, $25, $11
+	addu	$f5, $23, $f29
 	.loc	5 184 50
-	addu	$f13, $25, $3
+	addu	$f10, $23, $f0
 	.loc	5 185 23
-	LOAD	$f21, $14, 0
+	LOAD	$f9, $6, 0
 	.loc	5 185 43
-	LOAD	$9, $f8, 0
+	LOAD	$f3, $f5, 0
 	.loc	5 185 63
-	LOAD	$f1, $f13, 0
+	LOAD	$f26, $f10, 0
 	.loc	5 186 23
-	LOAD	$8, $14, 3
+	LOAD	$8, $6, 3
 	.loc	5 186 43
-	LOAD	$f6, $f8, 3
+	LOAD	$12, $f5, 3
 	.loc	5 186 63
-	LOAD	$6, $f13, 3
+	LOAD	$f1, $f10, 3
 	.loc	5 187 23
-	LOAD	$f29, $14, 6
+	LOAD	$6, $6, 6
 	.loc	5 187 43
-	LOAD	$f8, $f8, 6
+	LOAD	$24, $f5, 6
 	.loc	5 187 63
-	LOAD	$f31, $f13, 6
+	LOAD	$f5, $f10, 6
 	.loc	5 191 102
-	sub_s	$f14, $6, $f1
+	sub_s	$25, $f1, $f26
 	.loc	5 191 91
-	sub_s	$14, $f6, $9
+	sub_s	$f10, $12, $f3
 	.loc	5 191 54
-	sub_s	$f13, $f8, $9
+	sub_s	$f18, $24, $f3
 	.loc	5 191 65
-	sub_s	$16, $f31, $f1
+	sub_s	$20, $f5, $f26
 	.loc	5 191 80
-	sub_s	$f16, $8, $f21
+	sub_s	$16, $8, $f9
 	.loc	5 191 43
-	sub_s	$f17, $f29, $f21
+	sub_s	$f19, $6, $f9
 	.loc	2 31 21
-	mul_s	$f2, $f13, $f14
+	mul_s	$17, $f18, $25
 	.loc	2 31 33
-	mul_s	$27, $16, $14
+	mul_s	$1, $20, $f10
 	.loc	2 31 44
-	mul_s	$16, $16, $f16
+	mul_s	$20, $20, $16
 	.loc	2 31 56
-	mul_s	$2, $f17, $f14
+	mul_s	$fp, $f19, $25
 	.loc	2 31 33
-	sub_s	$f14, $f2, $27
+	sub_s	$25, $17, $1
 	.loc	2 31 56
-	sub_s	$f2, $16, $2
+	sub_s	$17, $20, $fp
 	.loc	2 31 67
-	mul_s	$f17, $f17, $14
+	mul_s	$f10, $f19, $f10
 	.loc	2 31 79
-	mul_s	$f16, $f13, $f16
+	mul_s	$f19, $f18, $16
 	.loc	2 27 73
-	mul_s	$f13, $f14, $f14
+	mul_s	$f18, $25, $25
 	.loc	2 27 85
-	mul_s	$f14, $f2, $f2
+	mul_s	$25, $17, $17
 	.loc	2 31 79
-	sub_s	$f2, $f17, $f16
+	sub_s	$f10, $f10, $f19
 	.loc	2 27 85
-	add_s	$f13, $f13, $f14
+	add_s	$f18, $f18, $25
 	.loc	2 27 97
-	mul_s	$f2, $f2, $f2
-	add_s	$f2, $f13, $f2
+	mul_s	$f10, $f10, $f10
+	add_s	$f10, $f18, $f10
 	.loc	5 192 29
-	c_eq_s	$f2, $zero
+	c_eq_s	$f10, $zero
 	bc1t	.trax_main.424
 	.loc	5 197 58
-	sub_s	$f31, $f31, $fp
+	sub_s	$f31, $f5, $f13
 .trax_main.384:
 	.loc	5 196 58
-	sub_s	$6, $6, $fp
+	sub_s	$f1, $f1, $f13
 	.loc	5 197 22
-	sub_s	$f13, $f29, $f15
+	sub_s	$f5, $6, $4
 	.loc	5 200 29
-	mul_s	$f14, $17, $f31
+	mul_s	$f10, $f23, $f31
 	.loc	5 196 40
-	sub_s	$f6, $f6, $4
+	sub_s	$f18, $12, $f20
 	.loc	5 199 51
-	mul_s	$f16, $f26, $6
+	mul_s	$f19, $f14, $f1
 	.loc	5 197 40
-	sub_s	$f8, $f8, $4
+	sub_s	$6, $24, $f20
 	.loc	5 200 51
-	mul_s	$f17, $f26, $f31
+	mul_s	$24, $f14, $f31
 	.loc	5 196 22
-	sub_s	$14, $8, $f15
+	sub_s	$8, $8, $4
 	.loc	5 199 29
-	mul_s	$f2, $17, $6
+	mul_s	$25, $f23, $f1
 	.loc	5 200 29
-	sub_s	$f29, $f13, $f14
+	sub_s	$12, $f5, $f10
 	.loc	5 199 51
-	sub_s	$8, $f6, $f16
+	sub_s	$f22, $f18, $f19
 	.loc	5 200 51
-	sub_s	$f25, $f8, $f17
+	sub_s	$24, $6, $24
 	.loc	5 199 29
-	sub_s	$f8, $14, $f2
+	sub_s	$6, $8, $25
 	.loc	5 143 19
-	mul_s	$16, $f29, $8
+	mul_s	$f27, $12, $f22
 	.loc	5 143 27
-	mul_s	$f6, $f25, $f8
-	sub_s	$f24, $16, $f6
+	mul_s	$f5, $24, $6
+	sub_s	$8, $f27, $f5
 	.loc	5 144 23
-	c_eq_s	$f24, $zero
-	bc1f	.trax_main.387
-	nop
+	c_eq_s	$8, $zero
+	bc1f	.trax_main.387.d
+	.loc	5 195 58
+	sub_s	$f30, $f26, $f13
 .trax_main.386:
 	.loc	5 133 26
-	mul_s	$f13, $18, $f29
+	mul_s	$f10, $18, $12
 	.loc	5 133 44
-	mul_s	$f14, $18, $8
+	mul_s	$f18, $18, $f22
 	.loc	5 133 26
-	mul_s	$14, $18, $f25
+	mul_s	$f19, $18, $24
 	.loc	5 133 44
-	mul_s	$f17, $18, $f8
+	mul_s	$16, $18, $6
 	.loc	5 134 27
-	sub_s	$f16, $f13, $f29
+	sub_s	$8, $f10, $12
 	.loc	5 134 47
-	sub_s	$27, $f14, $8
+	sub_s	$25, $f18, $f22
 	.loc	5 134 27
-	sub_s	$f2, $14, $f25
+	sub_s	$17, $f19, $24
 	.loc	5 134 47
-	sub_s	$20, $f17, $f8
+	sub_s	$20, $16, $6
 	.loc	5 134 27
-	sub_s	$f22, $f13, $f16
+	sub_s	$8, $f10, $8
 	.loc	5 134 47
-	sub_s	$f16, $f14, $27
+	sub_s	$25, $f18, $25
 	.loc	5 134 27
-	sub_s	$f23, $14, $f2
+	sub_s	$f28, $f19, $17
 	.loc	5 134 47
-	sub_s	$14, $f17, $20
+	sub_s	$f10, $16, $20
 	.loc	5 135 20
-	sub_s	$f14, $f29, $f22
+	sub_s	$16, $12, $8
 	.loc	5 136 34
-	mul_s	$f17, $f22, $f16
+	mul_s	$f19, $8, $25
 	.loc	5 135 20
-	sub_s	$f24, $f25, $f23
+	sub_s	$f30, $24, $f28
 	.loc	5 136 34
-	mul_s	$20, $f23, $14
+	mul_s	$20, $f28, $f10
 	.loc	5 135 33
-	sub_s	$f13, $8, $f16
+	sub_s	$f18, $f22, $25
 	.loc	5 136 34
-	sub_s	$f17, $16, $f17
+	sub_s	$f19, $f27, $f19
 	.loc	5 136 45
-	mul_s	$27, $f14, $f16
+	mul_s	$17, $16, $25
 	.loc	5 135 33
-	sub_s	$f16, $f8, $14
+	sub_s	$25, $6, $f10
 	.loc	5 136 34
-	sub_s	$f2, $f6, $20
+	sub_s	$f5, $f5, $20
 	.loc	5 136 45
-	mul_s	$f6, $f24, $14
-	sub_s	$f17, $f17, $27
+	mul_s	$f10, $f30, $f10
+	sub_s	$f19, $f19, $17
 	.loc	5 136 56
-	mul_s	$14, $f22, $f13
+	mul_s	$8, $8, $f18
 	.loc	5 136 45
-	sub_s	$f6, $f2, $f6
+	sub_s	$f5, $f5, $f10
 	.loc	5 136 56
-	mul_s	$f2, $f23, $f16
+	mul_s	$f10, $f28, $25
 	.loc	5 136 17
-	mul_s	$f13, $f14, $f13
+	mul_s	$f18, $16, $f18
 	.loc	5 136 56
-	sub_s	$f17, $f17, $14
+	sub_s	$f19, $f19, $8
 	.loc	5 136 17
-	mul_s	$f14, $f24, $f16
+	mul_s	$8, $f30, $25
 	.loc	5 136 56
-	sub_s	$f2, $f6, $f2
-	sub_s	$f6, $f13, $f17
-	sub_s	$f2, $f14, $f2
+	sub_s	$f5, $f5, $f10
+	sub_s	$f10, $f18, $f19
+	sub_s	$f5, $8, $f5
 	.loc	5 145 60
-	sub_s	$f24, $f6, $f2
+	sub_s	$8, $f10, $f5
 .trax_main.387:
 	.loc	5 195 58
-	sub_s	$f1, $f1, $fp
+	sub_s	$f30, $f26, $f13
+.trax_main.387.d:
 	.loc	5 195 22
-	sub_s	$f2, $f21, $f15
+	sub_s	$f5, $f9, $4
 	.loc	5 198 29
-	mul_s	$f6, $17, $f1
+	mul_s	$f9, $f23, $f30
 	.loc	5 195 40
-	sub_s	$f13, $9, $4
+	sub_s	$f3, $f3, $f20
 	.loc	5 198 51
-	mul_s	$f14, $f26, $f1
+	mul_s	$f10, $f14, $f30
 	.loc	5 198 29
-	sub_s	$9, $f2, $f6
+	sub_s	$f9, $f5, $f9
 	.loc	5 198 51
-	sub_s	$f21, $f13, $f14
+	sub_s	$f3, $f3, $f10
 	.loc	5 143 19
-	mul_s	$16, $9, $f25
+	mul_s	$f27, $f9, $24
 	.loc	5 143 27
-	mul_s	$f6, $f21, $f29
-	sub_s	$f22, $16, $f6
+	mul_s	$f5, $f3, $12
+	sub_s	$f26, $f27, $f5
 	.loc	5 144 23
-	c_eq_s	$f22, $zero
-	bc1f	.trax_main.390
-	nop
+	c_eq_s	$f26, $zero
+	bc1f	.trax_main.390.d
+	.loc	5 143 19
+	mul_s	$f28, $6, $f3
 .trax_main.389:
 	.loc	5 133 26
-	mul_s	$f13, $18, $9
-	mul_s	$f14, $18, $f25
-	mul_s	$f17, $18, $f21
-	mul_s	$14, $18, $f29
+	mul_s	$f10, $18, $f9
+	mul_s	$f18, $18, $24
+	mul_s	$f19, $18, $f3
+	mul_s	$25, $18, $12
 	.loc	5 134 27
-	sub_s	$f16, $f13, $9
-	sub_s	$27, $f14, $f25
-	sub_s	$f2, $f17, $f21
-	sub_s	$20, $14, $f29
-	sub_s	$f22, $f13, $f16
-	sub_s	$f16, $f14, $27
-	sub_s	$f23, $f17, $f2
-	sub_s	$20, $14, $20
+	sub_s	$16, $f10, $f9
+	sub_s	$17, $f18, $24
+	sub_s	$fp, $f19, $f3
+	sub_s	$1, $25, $12
+	sub_s	$f26, $f10, $16
+	sub_s	$20, $f18, $17
+	sub_s	$f28, $f19, $fp
+	sub_s	$25, $25, $1
 	.loc	5 135 20
-	sub_s	$f14, $9, $f22
+	sub_s	$16, $f9, $f26
 	.loc	5 136 34
-	mul_s	$f17, $f22, $f16
+	mul_s	$f19, $f26, $20
 	.loc	5 135 20
-	sub_s	$f13, $f21, $f23
+	sub_s	$f18, $f3, $f28
 	.loc	5 136 34
-	mul_s	$f2, $f23, $20
-	sub_s	$14, $f25, $f16
-	sub_s	$f17, $16, $f17
+	mul_s	$fp, $f28, $25
+	sub_s	$f10, $24, $20
+	sub_s	$f19, $f27, $f19
 	.loc	5 136 45
-	mul_s	$27, $f14, $f16
-	sub_s	$f16, $f29, $20
+	mul_s	$17, $16, $20
+	sub_s	$20, $12, $25
 	.loc	5 136 34
-	sub_s	$f2, $f6, $f2
+	sub_s	$f5, $f5, $fp
 	.loc	5 136 45
-	mul_s	$f6, $f13, $20
-	sub_s	$f17, $f17, $27
+	mul_s	$1, $f18, $25
+	sub_s	$f19, $f19, $17
 	.loc	5 136 56
-	mul_s	$27, $f22, $14
+	mul_s	$25, $f26, $f10
 	.loc	5 136 45
-	sub_s	$f2, $f2, $f6
+	sub_s	$f5, $f5, $1
 	.loc	5 136 56
-	mul_s	$f6, $f23, $f16
+	mul_s	$1, $f28, $20
 	.loc	5 136 17
-	mul_s	$f14, $f14, $14
+	mul_s	$f10, $16, $f10
 	.loc	5 136 56
-	sub_s	$f17, $f17, $27
+	sub_s	$25, $f19, $25
 	.loc	5 136 17
-	mul_s	$f13, $f13, $f16
+	mul_s	$f18, $f18, $20
 	.loc	5 136 56
-	sub_s	$f2, $f2, $f6
-	sub_s	$f6, $f14, $f17
-	sub_s	$f2, $f13, $f2
+	sub_s	$f19, $f5, $1
+	sub_s	$f5, $f10, $25
+	sub_s	$f10, $f18, $f19
 	.loc	5 145 60
-	sub_s	$f22, $f6, $f2
+	sub_s	$f26, $f5, $f10
 .trax_main.390:
 	.loc	5 143 19
-	mul_s	$16, $f8, $f21
+	mul_s	$f28, $6, $f3
+.trax_main.390.d:
 	.loc	5 143 27
-	mul_s	$f6, $8, $9
-	sub_s	$f23, $16, $f6
+	mul_s	$f5, $f22, $f9
+	sub_s	$f27, $f28, $f5
 	.loc	5 144 23
-	c_eq_s	$f23, $zero
+	c_eq_s	$f27, $zero
 	bc1f	.trax_main.393.d
 	.loc	5 204 14
-	c_olt_s	$f24, $zero
+	c_olt_s	$8, $zero
 .trax_main.392:
-	mul_s	$f13, $18, $f8
-	mul_s	$f14, $18, $f21
-	mul_s	$f16, $18, $8
-	mul_s	$14, $18, $9
-	sub_s	$f17, $f13, $f8
-	sub_s	$27, $f14, $f21
-	sub_s	$f2, $f16, $8
-	sub_s	$20, $14, $9
-	sub_s	$f23, $f13, $f17
-	sub_s	$f17, $f14, $27
-	sub_s	$f14, $f16, $f2
-	sub_s	$f16, $14, $20
-	sub_s	$f13, $f8, $f23
+	mul_s	$f10, $18, $6
+	mul_s	$f18, $18, $f3
+	mul_s	$25, $18, $f22
+	mul_s	$20, $18, $f9
+	sub_s	$f19, $f10, $6
+	sub_s	$1, $f18, $f3
+	sub_s	$16, $25, $f22
+	sub_s	$17, $20, $f9
+	sub_s	$f27, $f10, $f19
+	sub_s	$f19, $f18, $1
+	sub_s	$16, $25, $16
+	sub_s	$20, $20, $17
+	sub_s	$f18, $6, $f27
 	.loc	5 136 34
-	mul_s	$f2, $f23, $f17
-	sub_s	$14, $8, $f14
-	mul_s	$27, $f14, $f16
-	sub_s	$20, $f21, $f17
-	sub_s	$f2, $16, $f2
+	mul_s	$1, $f27, $f19
+	sub_s	$f10, $f22, $16
+	mul_s	$17, $16, $20
+	sub_s	$25, $f3, $f19
+	sub_s	$fp, $f28, $1
 	.loc	5 136 45
-	mul_s	$16, $f13, $f17
-	sub_s	$f17, $9, $f16
+	mul_s	$1, $f18, $f19
+	sub_s	$f19, $f9, $20
 	.loc	5 136 34
-	sub_s	$f6, $f6, $27
+	sub_s	$17, $f5, $17
 	.loc	5 136 45
-	mul_s	$2, $14, $f16
-	sub_s	$f16, $f2, $16
+	mul_s	$20, $f10, $20
+	sub_s	$f5, $fp, $1
 	.loc	5 136 56
-	mul_s	$27, $f23, $20
+	mul_s	$1, $f27, $25
 	.loc	5 136 45
-	sub_s	$f2, $f6, $2
+	sub_s	$17, $17, $20
 	.loc	5 136 56
-	mul_s	$f14, $f14, $f17
+	mul_s	$16, $16, $f19
 	.loc	5 136 17
-	mul_s	$f6, $f13, $20
+	mul_s	$25, $f18, $25
 	.loc	5 136 56
-	sub_s	$27, $f16, $27
+	sub_s	$1, $f5, $1
 	.loc	5 136 17
-	mul_s	$f13, $14, $f17
+	mul_s	$f10, $f10, $f19
 	.loc	5 136 56
-	sub_s	$f14, $f2, $f14
-	sub_s	$f6, $f6, $27
-	sub_s	$f13, $f13, $f14
+	sub_s	$f18, $17, $16
+	sub_s	$f19, $25, $1
+	sub_s	$f10, $f10, $f18
 	.loc	5 145 60
-	sub_s	$f23, $f6, $f13
+	sub_s	$f27, $f19, $f10
 .trax_main.393:
 	.loc	5 204 14
-	c_olt_s	$f24, $zero
+	c_olt_s	$8, $zero
 .trax_main.393.d:
 	bc1t	.trax_main.400.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f24
+	c_olt_s	$zero, $8
 .trax_main.395:
 	.loc	5 204 26
-	c_olt_s	$f22, $zero
+	c_olt_s	$f26, $zero
 	bc1t	.trax_main.400.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f24
+	c_olt_s	$zero, $8
 .trax_main.397:
 	.loc	5 204 38
-	c_olt_s	$f23, $zero
+	c_olt_s	$f27, $zero
 	bc1f	.trax_main.407.d
 	.loc	5 206 21
-	add_s	$14, $f24, $f22
+	add_s	$25, $8, $f26
 .trax_main.400:
 	.loc	5 204 52
-	c_olt_s	$zero, $f24
+	c_olt_s	$zero, $8
 .trax_main.400.d:
 	bc1t	.trax_main.424
 	.loc	5 204 64
-	c_olt_s	$zero, $f22
+	c_olt_s	$zero, $f26
 .trax_main.402:
 	bc1t	.trax_main.424
 	.loc	5 204 76
-	c_olt_s	$zero, $f23
+	c_olt_s	$zero, $f27
 .trax_main.404:
 	bc1t	.trax_main.424
 	nop
 .trax_main.407:
 	.loc	5 206 21
-	add_s	$14, $f24, $f22
+	add_s	$25, $8, $f26
 .trax_main.407.d:
 	.loc	5 206 25
-	add_s	$f6, $14, $f23
+	add_s	$f28, $25, $f27
 	.loc	5 207 17
-	and_m	$14, $f6, $f10
+	and_m	$25, $f28, $f8
 	.loc	5 207 24
-	c_olt_s	$zero, $14
+	c_olt_s	$zero, $25
 	bc1f	.trax_main.424
-	mul_s	$14, $f0, $f1
+	mul_s	$25, $f21, $f30
 .trax_main.409:
-	mul_s	$27, $f0, $6
-	mul_s	$14, $f24, $14
-	mul_s	$27, $f22, $27
-	mul_s	$2, $f0, $f31
-	add_s	$14, $14, $27
-	mul_s	$27, $f23, $2
+	mul_s	$1, $f21, $f1
+	mul_s	$25, $8, $25
+	mul_s	$1, $f26, $1
+	mul_s	$f5, $f21, $f31
+	add_s	$25, $25, $1
+	mul_s	$1, $f27, $f5
 	.loc	5 211 22
-	c_olt_s	$f6, $zero
+	c_olt_s	$f28, $zero
 	bc1f	.trax_main.412
-	add_s	$f13, $14, $27
+	add_s	$f5, $25, $1
 .trax_main.410:
 	.loc	5 211 30
-	neg_s	$f13, $f13
+	neg_s	$f5, $f5
 .trax_main.412:
 	.loc	5 212 22
-	c_olt_s	$f6, $zero
+	c_olt_s	$f28, $zero
 	bc1f	.trax_main.415
-	move	$f14, $f6
+	move	$f10, $f28
 .trax_main.414:
 	.loc	5 212 30
-	neg_s	$f14, $f6
+	neg_s	$f10, $f28
 .trax_main.415:
-	mul_s	$14, $zero, $f14
+	mul_s	$25, $zero, $f10
 	.loc	5 213 23
-	c_olt_s	$14, $f13
+	c_olt_s	$25, $f5
 	bc1f	.trax_main.424
 	.loc	5 213 42
-	mul_s	$14, $f19, $f14
+	mul_s	$25, $f17, $f10
 .trax_main.417:
-	c_ole_s	$f13, $14
+	c_ole_s	$f5, $25
 	bc1f	.trax_main.424
-	mul_s	$f1, $f0, $f1
+	mul_s	$f30, $f21, $f30
 .trax_main.419:
-	mul_s	$16, $f0, $6
-	mul_s	$6, $f0, $f31
+	mul_s	$f5, $f21, $f1
+	mul_s	$f1, $f21, $f31
 	.loc	5 219 38
-	and_m	$14, $f1, $f10
+	and_m	$25, $f30, $f8
 	.loc	5 219 49
-	and_m	$27, $16, $f10
+	and_m	$1, $f5, $f8
 	.loc	5 221 38
-	and_m	$f13, $f21, $f10
+	and_m	$f10, $f3, $f8
 	.loc	5 221 49
-	and_m	$f14, $8, $f10
+	and_m	$f18, $f22, $f8
 	.loc	5 219 49
-	FPMAX	$8, $14, $27
+	FPMAX	$25, $25, $1
 	.loc	5 219 61
-	and_m	$14, $6, $f10
+	and_m	$1, $f1, $f8
 	.loc	5 221 49
-	FPMAX	$f13, $f13, $f14
+	FPMAX	$f10, $f10, $f18
 	.loc	5 221 61
-	and_m	$f14, $f25, $f10
+	and_m	$f18, $24, $f8
 	.loc	5 219 61
-	FPMAX	$8, $8, $14
+	FPMAX	$f3, $25, $1
 	.loc	5 220 38
-	and_m	$9, $9, $f10
+	and_m	$24, $f9, $f8
 	.loc	5 220 49
-	and_m	$14, $f8, $f10
+	and_m	$25, $6, $f8
 	.loc	5 221 61
-	FPMAX	$f8, $f13, $f14
+	FPMAX	$f9, $f10, $f18
 	.loc	5 220 49
-	FPMAX	$9, $9, $14
+	FPMAX	$24, $24, $25
 	.loc	5 220 61
-	and_m	$14, $f29, $f10
+	and_m	$25, $12, $f8
 	.loc	5 224 49
-	add_s	$f16, $f8, $8
+	add_s	$12, $f9, $f3
 	.loc	5 220 61
-	FPMAX	$f13, $9, $14
+	FPMAX	$f18, $24, $25
 	.loc	5 225 47
-	mul_s	$f14, $f5, $f13
+	mul_s	$f19, $f2, $f18
 	.loc	5 224 49
-	mul_s	$f16, $22, $f16
+	mul_s	$12, $22, $12
 	.loc	5 223 49
-	add_s	$f17, $f13, $8
-	FPINV	$f6, $f6
+	add_s	$24, $f18, $f3
+	FPINV	$6, $f28
 	.loc	5 225 56
-	mul_s	$f14, $f14, $f8
+	mul_s	$f19, $f19, $f9
 	.loc	5 225 75
-	mul_s	$f16, $f16, $f13
+	mul_s	$12, $12, $f18
 	.loc	5 223 49
-	mul_s	$f17, $22, $f17
+	mul_s	$24, $22, $24
 	.loc	5 225 75
-	add_s	$f13, $f14, $f16
+	add_s	$f18, $f19, $12
 	.loc	5 225 94
-	mul_s	$f14, $f17, $f8
+	mul_s	$f19, $24, $f9
 	.loc	5 226 37
-	and_m	$14, $f24, $f10
+	and_m	$25, $8, $f8
 	.loc	5 226 47
-	and_m	$27, $f22, $f10
-	FPMAX	$14, $14, $27
+	and_m	$1, $f26, $f8
+	FPMAX	$25, $25, $1
 	.loc	5 226 58
-	and_m	$27, $f23, $f10
+	and_m	$1, $f27, $f8
 	.loc	5 225 94
-	add_s	$f16, $f13, $f14
+	add_s	$f19, $f18, $f19
 	.loc	5 226 58
-	FPMAX	$f13, $14, $27
+	FPMAX	$f18, $25, $1
 	.loc	5 227 47
-	mul_s	$9, $21, $f13
-	lw	$2, 140($sp)
-	mul_s	$f17, $2, $f16
+	mul_s	$24, $21, $f18
+	lw	$25, 140($sp)
+	mul_s	$25, $25, $f19
 	.loc	5 227 55
-	mul_s	$f16, $9, $8
+	mul_s	$12, $24, $f3
 	.loc	5 227 74
-	mul_s	$9, $f17, $8
+	mul_s	$24, $25, $f3
 	.loc	5 222 39
-	mul_s	$f14, $21, $8
-	mul_s	$f8, $f24, $f1
-	mul_s	$f17, $f22, $16
+	mul_s	$f19, $21, $f3
+	mul_s	$f9, $8, $f30
+	mul_s	$25, $f26, $f5
 	.loc	5 227 74
-	add_s	$f16, $f16, $9
+	add_s	$8, $12, $24
 	.loc	5 227 93
-	mul_s	$8, $f14, $f13
-	add_s	$f8, $f8, $f17
-	mul_s	$f13, $f23, $6
-	add_s	$8, $f16, $8
-	add_s	$f8, $f8, $f13
-	mul_s	$f16, $f27, $8
+	mul_s	$12, $f19, $f18
+	add_s	$f9, $f9, $25
+	mul_s	$f18, $f27, $f1
+	add_s	$8, $8, $12
+	add_s	$f10, $f9, $f18
+	mul_s	$8, $f24, $8
 	.loc	5 227 108
-	and_m	$8, $f6, $f10
+	and_m	$24, $6, $f8
 	.loc	5 216 26
-	mul_s	$f17, $f8, $f6
+	mul_s	$12, $f10, $6
 	.loc	5 227 108
-	mul_s	$8, $f16, $8
+	mul_s	$8, $8, $24
 	.loc	5 228 19
-	c_olt_s	$8, $f17
+	c_olt_s	$8, $12
 	bc1f	.trax_main.424
 	.loc	6 10 25
-	c_olt_s	$f17, $5
+	c_olt_s	$12, $5
 .trax_main.421:
 	bc1f	.trax_main.424
-	lw	$8, 32($sp)
+	lw	$8, 148($sp)
 .trax_main.422:
-	lw	$f18, 148($sp)
+	lw	$3, 32($sp)
 	j	.trax_main.430
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.424:
-	addiu	$f12, $f12, 1
 	.loc	9 103 33
-	bne	$f12, $15, .trax_main.382
-	addiu	$25, $25, 11
+	bne	$23, $f12, .trax_main.382
+	addiu	$23, $23, 11
 .trax_main.427:
 	.loc	9 108 19
-	bnez	$f9, .trax_main.429
-	lw	$8, 32($sp)
+	bnez	$13, .trax_main.429
+	lw	$8, 128($sp)
 .trax_main.428:
-	lw	$f18, 128($sp)
+	lw	$3, 32($sp)
 	j	.trax_main.430
-	lw	$f25, 128($sp)
+	lw	$f22, 128($sp)
 .trax_main.429:
-	sll	$8, $f9, 2
-	addu	$8, $24, $8
+	sll	$8, $13, 2
+	addu	$8, $f6, $8
 	.loc	9 110 22
-	lw	$25, -4($8)
+	lw	$23, -4($8)
 	j	.trax_main.370
-	addiu	$f9, $f9, -1
+	addiu	$13, $13, -1
 .trax_main.430:
-	lw	$f25, 128($sp)
-	movn	$8, $f25, $f18
+	lw	$f22, 128($sp)
+	movn	$3, $f22, $8
 	lw	$6, 196($sp)
-	lw	$f31, 192($sp)
+	lw	$f1, 192($sp)
 .trax_main.431:
 	lw	$6, 196($sp)
-	lw	$f31, 192($sp)
+	lw	$f1, 192($sp)
 	.loc	5 95 18
-	c_ole_s	$f31, $6
+	c_ole_s	$f1, $6
 	bc1f	.trax_main.436
-	lw	$2, 184($sp)
+	lw	$f5, 184($sp)
 .trax_main.433:
-	lw	$2, 184($sp)
-	and_m	$9, $2, $f10
+	lw	$f0, 184($sp)
+	and_m	$8, $f0, $f8
 	lw	$6, 196($sp)
 	.loc	5 95 30
-	c_ole_s	$9, $6
+	c_ole_s	$8, $6
 	bc1f	.trax_main.435
-	lw	$9, 128($sp)
+	lw	$8, 128($sp)
 .trax_main.434:
 	j	.trax_main.437
-	lw	$10, 188($sp)
+	lw	$24, 188($sp)
 .trax_main.435:
-	lw	$2, 184($sp)
+	lw	$f5, 184($sp)
 .trax_main.436:
-	lw	$2, 184($sp)
-	and_m	$9, $2, $f10
-	lw	$f31, 192($sp)
-	c_ole_s	$9, $f31
-	lw	$9, 188($sp)
-	lw	$f6, 148($sp)
-	movt	$9, $f6, $fcc0
-	lw	$10, 188($sp)
+	lw	$f5, 184($sp)
+	and_m	$8, $f5, $f8
+	lw	$f1, 192($sp)
+	c_ole_s	$8, $f1
+	lw	$8, 188($sp)
+	lw	$f5, 148($sp)
+	movt	$8, $f5, $fcc0
+	lw	$24, 188($sp)
 .trax_main.437:
-	lw	$10, 188($sp)
+	lw	$24, 188($sp)
 	.loc	5 96 20
-	bne	$9, $10, .trax_main.439.d
-	addiu	$15, $9, 1
+	bne	$8, $24, .trax_main.439.d
+	addiu	$12, $8, 1
 .trax_main.438:
-	lw	$10, 188($sp)
+	lw	$12, 128($sp)
 	j	.trax_main.440
-	lw	$15, 128($sp)
+	lw	$4, 188($sp)
 .trax_main.439:
-	addiu	$15, $9, 1
+	addiu	$12, $8, 1
 .trax_main.439.d:
-	lw	$10, 188($sp)
+	lw	$4, 188($sp)
 .trax_main.440:
-	lw	$10, 188($sp)
+	lw	$4, 188($sp)
 	.loc	5 97 20
-	beq	$15, $10, .trax_main.443
-	lw	$f15, 128($sp)
+	beq	$12, $4, .trax_main.443
+	lw	$f19, 128($sp)
 .trax_main.442:
-	addiu	$f15, $15, 1
+	addiu	$f19, $12, 1
 .trax_main.443:
 	.loc	5 89 64
-	beqz	$9, .trax_main.446
-	lw	$10, 36($sp)
+	beqz	$8, .trax_main.446
+	lw	$15, 36($sp)
 .trax_main.445:
-	xori	$11, $9, 1
-	lw	$2, 184($sp)
+	xori	$11, $8, 1
+	lw	$13, 184($sp)
 	lw	$20, 4($sp)
-	move	$10, $2
-	movz	$10, $20, $11
+	move	$15, $13
+	movz	$15, $20, $11
 .trax_main.446:
-	c_olt_s	$10, $zero
-	move	$11, $15
-	movt	$11, $f15, $fcc0
+	c_olt_s	$15, $zero
+	move	$11, $12
+	movt	$11, $f19, $fcc0
 	beqz	$11, .trax_main.449
-	lw	$26, 36($sp)
+	lw	$4, 36($sp)
 .trax_main.448:
-	xori	$14, $11, 1
-	lw	$2, 184($sp)
+	xori	$13, $11, 1
+	lw	$24, 184($sp)
 	lw	$20, 4($sp)
-	move	$26, $2
-	movz	$26, $20, $14
+	move	$4, $24
+	movz	$4, $20, $13
 .trax_main.449:
-	c_olt_s	$10, $zero
-	movt	$f15, $15, $fcc0
-	beqz	$f15, .trax_main.452
-	xori	$14, $f15, 1
+	c_olt_s	$15, $zero
+	movt	$f19, $12, $fcc0
+	beqz	$f19, .trax_main.452
+	xori	$12, $f19, 1
 .trax_main.451:
-	lw	$2, 184($sp)
+	lw	$13, 184($sp)
 	lw	$20, 4($sp)
-	movz	$2, $20, $14
-	sw	$2, 184($sp)
+	movz	$13, $20, $12
+	sw	$13, 184($sp)
 	lw	$at, 184($sp)
 	sw	$at, 36($sp)
 .trax_main.452:
 	beqz	$11, .trax_main.455
-	move	$f8, $12
+	move	$f9, $9
 .trax_main.454:
-	xori	$14, $11, 1
-	move	$f8, $13
-	movz	$f8, $f7, $14
+	xori	$13, $11, 1
+	move	$f9, $14
+	movz	$f9, $10, $13
 .trax_main.455:
-	beqz	$f15, .trax_main.458
-	move	$f11, $12
+	beqz	$f19, .trax_main.458
+	move	$f15, $9
 .trax_main.457:
-	xori	$14, $f15, 1
-	move	$f11, $13
-	movz	$f11, $f7, $14
+	xori	$24, $f19, 1
+	move	$f15, $14
+	movz	$f15, $10, $24
 .trax_main.458:
-	beqz	$9, .trax_main.461
-	xori	$15, $9, 1
+	beqz	$8, .trax_main.461
+	xori	$27, $8, 1
 .trax_main.460:
-	movz	$13, $f7, $15
-	move	$12, $13
+	movz	$14, $10, $27
+	move	$9, $14
 .trax_main.461:
 	.loc	10 48 16
-	div_s	$3, $26, $10
-	lw	$13, 36($sp)
-	div_s	$27, $13, $10
+	div_s	$7, $4, $15
+	lw	$24, 36($sp)
+	div_s	$4, $24, $15
 	.loc	5 184 50
-	addu	$14, $1, $9
+	addu	$26, $f25, $8
 	.loc	5 186 63
-	LOAD	$13, $14, 3
+	LOAD	$13, $26, 3
 	.loc	5 187 63
-	LOAD	$15, $14, 6
+	LOAD	$27, $26, 6
 	.loc	5 184 18
-	addu	$4, $1, $11
+	addu	$6, $f25, $11
 	.loc	5 184 34
-	addu	$6, $1, $f15
+	addu	$f0, $f25, $f19
 	.loc	5 186 23
-	LOAD	$9, $4, 3
+	LOAD	$12, $6, 3
 	.loc	5 186 43
-	LOAD	$24, $6, 3
+	LOAD	$1, $f0, 3
 	.loc	5 187 23
-	LOAD	$7, $4, 6
+	LOAD	$f1, $6, 6
 	.loc	5 187 43
-	LOAD	$25, $6, 6
+	LOAD	$25, $f0, 6
 	.loc	5 197 58
-	sub_s	$11, $15, $12
+	sub_s	$10, $27, $9
 	.loc	5 196 58
-	sub_s	$13, $13, $12
+	sub_s	$11, $13, $9
 	.loc	5 197 22
-	sub_s	$7, $7, $f8
+	sub_s	$f1, $f1, $f9
 	.loc	5 196 40
-	sub_s	$26, $24, $f11
+	sub_s	$f3, $1, $f15
 	.loc	5 197 40
-	sub_s	$25, $25, $f11
+	sub_s	$1, $25, $f15
 	.loc	5 200 29
-	mul_s	$f0, $3, $11
+	mul_s	$f5, $7, $10
 	.loc	5 199 51
-	mul_s	$f1, $27, $13
+	mul_s	$f6, $4, $11
 	.loc	5 200 51
-	mul_s	$f2, $27, $11
+	mul_s	$f7, $4, $10
 	.loc	5 196 22
-	sub_s	$f3, $9, $f8
+	sub_s	$f10, $12, $f9
 	.loc	5 199 29
-	mul_s	$f6, $3, $13
+	mul_s	$f12, $7, $11
 	.loc	5 200 29
-	sub_s	$24, $7, $f0
+	sub_s	$27, $f1, $f5
 	.loc	5 199 51
-	sub_s	$f15, $26, $f1
+	sub_s	$f19, $f3, $f6
 	.loc	5 200 51
-	sub_s	$f7, $25, $f2
+	sub_s	$f11, $1, $f7
 	.loc	5 199 29
-	sub_s	$15, $f3, $f6
+	sub_s	$12, $f10, $f12
 	.loc	5 185 23
-	LOAD	$25, $4, 0
+	LOAD	$14, $6, 0
 	.loc	5 185 63
-	LOAD	$9, $14, 0
+	LOAD	$8, $26, 0
 	.loc	5 143 19
-	mul_s	$4, $24, $f15
+	mul_s	$6, $27, $f19
 	.loc	5 143 27
-	mul_s	$26, $f7, $15
-	sub_s	$14, $4, $26
+	mul_s	$24, $f11, $12
+	sub_s	$26, $6, $24
 	.loc	5 144 23
-	c_eq_s	$14, $zero
+	c_eq_s	$26, $zero
 	bc1f	.trax_main.464
 	.loc	5 185 43
-	LOAD	$f18, $6, 0
+	LOAD	$13, $f0, 0
 .trax_main.463:
 	.loc	5 133 26
-	mul_s	$f1, $18, $24
+	mul_s	$f5, $18, $27
 	.loc	5 133 44
-	mul_s	$f0, $18, $f15
+	mul_s	$f6, $18, $f19
 	.loc	5 133 26
-	mul_s	$14, $18, $f7
+	mul_s	$26, $18, $f11
 	.loc	5 133 44
-	mul_s	$6, $18, $15
+	mul_s	$1, $18, $12
 	.loc	5 134 27
-	sub_s	$f6, $f1, $24
+	sub_s	$f10, $f5, $27
 	.loc	5 134 47
-	sub_s	$f9, $f0, $f15
+	sub_s	$f12, $f6, $f19
 	.loc	5 134 27
-	sub_s	$f2, $14, $f7
+	sub_s	$f0, $26, $f11
 	.loc	5 134 47
-	sub_s	$f3, $6, $15
+	sub_s	$f1, $1, $12
 	.loc	5 134 27
-	sub_s	$7, $f1, $f6
+	sub_s	$f3, $f5, $f10
 	.loc	5 134 47
-	sub_s	$f6, $f0, $f9
+	sub_s	$f10, $f6, $f12
 	.loc	5 134 27
-	sub_s	$14, $14, $f2
+	sub_s	$25, $26, $f0
 	.loc	5 134 47
-	sub_s	$f0, $6, $f3
+	sub_s	$f1, $1, $f1
 	.loc	5 135 20
-	sub_s	$f9, $24, $7
+	sub_s	$f12, $27, $f3
 	.loc	5 136 34
-	mul_s	$f13, $7, $f6
+	mul_s	$f16, $f3, $f10
 	.loc	5 135 20
-	sub_s	$6, $f7, $14
+	sub_s	$f0, $f11, $25
 	.loc	5 136 34
-	mul_s	$f1, $14, $f0
+	mul_s	$f6, $25, $f1
 	.loc	5 135 33
-	sub_s	$f12, $f15, $f6
+	sub_s	$f13, $f19, $f10
 	.loc	5 136 34
-	sub_s	$f13, $4, $f13
+	sub_s	$f14, $6, $f16
 	.loc	5 136 45
-	mul_s	$f14, $f9, $f6
+	mul_s	$f16, $f12, $f10
 	.loc	5 135 33
-	sub_s	$4, $15, $f0
+	sub_s	$f5, $12, $f1
 	.loc	5 136 34
-	sub_s	$f1, $26, $f1
+	sub_s	$f6, $24, $f6
 	.loc	5 136 45
-	mul_s	$f0, $6, $f0
-	sub_s	$f13, $f13, $f14
+	mul_s	$f7, $f0, $f1
+	sub_s	$f16, $f14, $f16
 	.loc	5 136 56
-	mul_s	$f14, $7, $f12
+	mul_s	$f17, $f3, $f13
 	.loc	5 136 45
-	sub_s	$7, $f1, $f0
+	sub_s	$f1, $f6, $f7
 	.loc	5 136 56
-	mul_s	$f0, $14, $4
+	mul_s	$f3, $25, $f5
 	.loc	5 136 17
-	mul_s	$f16, $f9, $f12
+	mul_s	$f18, $f12, $f13
 	.loc	5 136 56
-	sub_s	$f17, $f13, $f14
+	sub_s	$24, $f16, $f17
 	.loc	5 136 17
-	mul_s	$f1, $6, $4
+	mul_s	$f5, $f0, $f5
 	.loc	5 136 56
-	sub_s	$f2, $7, $f0
-	sub_s	$7, $f16, $f17
-	sub_s	$f1, $f1, $f2
+	sub_s	$f6, $f1, $f3
+	sub_s	$f3, $f18, $24
+	sub_s	$f5, $f5, $f6
 	.loc	5 145 60
-	sub_s	$14, $7, $f1
+	sub_s	$26, $f3, $f5
 .trax_main.464:
 	.loc	5 195 58
-	sub_s	$9, $9, $12
+	sub_s	$8, $8, $9
 	.loc	5 195 22
-	sub_s	$6, $25, $f8
+	sub_s	$f3, $14, $f9
 	.loc	5 198 29
-	mul_s	$f0, $3, $9
+	mul_s	$f5, $7, $8
 	.loc	5 195 40
-	sub_s	$4, $f18, $f11
+	sub_s	$f0, $13, $f15
 	.loc	5 198 51
-	mul_s	$7, $27, $9
+	mul_s	$f6, $4, $8
 	.loc	5 198 29
-	sub_s	$6, $6, $f0
+	sub_s	$f1, $f3, $f5
 	.loc	5 198 51
-	sub_s	$f17, $4, $7
+	sub_s	$13, $f0, $f6
 	.loc	5 143 19
-	mul_s	$27, $6, $f7
+	mul_s	$4, $f1, $f11
 	.loc	5 143 27
-	mul_s	$25, $f17, $24
-	sub_s	$12, $27, $25
+	mul_s	$14, $13, $27
+	sub_s	$9, $4, $14
 	.loc	5 144 23
-	c_eq_s	$12, $zero
+	c_eq_s	$9, $zero
 	bc1f	.trax_main.467
 	nop
 .trax_main.466:
 	.loc	5 133 26
-	mul_s	$f2, $18, $6
-	mul_s	$f1, $18, $f7
-	mul_s	$26, $18, $f17
-	mul_s	$3, $18, $24
+	mul_s	$f6, $18, $f1
+	mul_s	$f5, $18, $f11
+	mul_s	$1, $18, $13
+	mul_s	$25, $18, $27
 	.loc	5 134 27
-	sub_s	$f8, $f2, $6
-	sub_s	$f6, $f1, $f7
-	sub_s	$4, $26, $f17
-	sub_s	$f0, $3, $24
-	sub_s	$7, $f2, $f8
-	sub_s	$f6, $f1, $f6
-	sub_s	$12, $26, $4
-	sub_s	$26, $3, $f0
+	sub_s	$f12, $f6, $f1
+	sub_s	$f10, $f5, $f11
+	sub_s	$6, $1, $13
+	sub_s	$7, $25, $27
+	sub_s	$f3, $f6, $f12
+	sub_s	$f9, $f5, $f10
+	sub_s	$24, $1, $6
+	sub_s	$7, $25, $7
 	.loc	5 135 20
-	sub_s	$f8, $6, $7
+	sub_s	$f12, $f1, $f3
 	.loc	5 136 34
-	mul_s	$f11, $7, $f6
+	mul_s	$f15, $f3, $f9
 	.loc	5 135 20
-	sub_s	$3, $f17, $12
+	sub_s	$6, $13, $24
 	.loc	5 136 34
-	mul_s	$f0, $12, $26
-	sub_s	$f9, $f7, $f6
-	sub_s	$f11, $27, $f11
+	mul_s	$f5, $24, $7
+	sub_s	$f13, $f11, $f9
+	sub_s	$f14, $4, $f15
 	.loc	5 136 45
-	mul_s	$f12, $f8, $f6
-	sub_s	$4, $24, $26
+	mul_s	$f16, $f12, $f9
+	sub_s	$f0, $27, $7
 	.loc	5 136 34
-	sub_s	$f0, $25, $f0
+	sub_s	$f5, $14, $f5
 	.loc	5 136 45
-	mul_s	$f1, $3, $26
-	sub_s	$f11, $f11, $f12
+	mul_s	$f6, $6, $7
+	sub_s	$f15, $f14, $f16
 	.loc	5 136 56
-	mul_s	$f13, $7, $f9
+	mul_s	$f17, $f3, $f13
 	.loc	5 136 45
-	sub_s	$7, $f0, $f1
+	sub_s	$f3, $f5, $f6
 	.loc	5 136 56
-	mul_s	$f0, $12, $4
+	mul_s	$f5, $24, $f0
 	.loc	5 136 17
-	mul_s	$f14, $f8, $f9
+	mul_s	$f18, $f12, $f13
 	.loc	5 136 56
-	sub_s	$f16, $f11, $f13
+	sub_s	$9, $f15, $f17
 	.loc	5 136 17
-	mul_s	$f1, $3, $4
+	mul_s	$f6, $6, $f0
 	.loc	5 136 56
-	sub_s	$f0, $7, $f0
-	sub_s	$7, $f14, $f16
-	sub_s	$f0, $f1, $f0
+	sub_s	$f5, $f3, $f5
+	sub_s	$f3, $f18, $9
+	sub_s	$f5, $f6, $f5
 	.loc	5 145 60
-	sub_s	$12, $7, $f0
+	sub_s	$9, $f3, $f5
 .trax_main.467:
 	.loc	5 143 19
-	mul_s	$27, $15, $f17
+	mul_s	$4, $12, $13
 	.loc	5 143 27
-	mul_s	$24, $f15, $6
-	sub_s	$f11, $27, $24
+	mul_s	$14, $f19, $f1
+	sub_s	$f15, $4, $14
 	.loc	5 144 23
-	c_eq_s	$f11, $zero
+	c_eq_s	$f15, $zero
 	bc1f	.trax_main.470.d
 	.loc	5 204 14
-	c_olt_s	$14, $zero
+	c_olt_s	$26, $zero
 .trax_main.469:
-	mul_s	$f3, $18, $15
-	mul_s	$f1, $18, $f17
-	mul_s	$25, $18, $f15
-	mul_s	$26, $18, $6
-	sub_s	$f8, $f3, $15
-	sub_s	$f6, $f1, $f17
-	sub_s	$3, $25, $f15
-	sub_s	$4, $26, $6
-	sub_s	$7, $f3, $f8
-	sub_s	$f6, $f1, $f6
-	sub_s	$25, $25, $3
-	sub_s	$3, $26, $4
-	sub_s	$f7, $15, $7
+	mul_s	$f7, $18, $12
+	mul_s	$f5, $18, $13
+	mul_s	$27, $18, $f19
+	mul_s	$25, $18, $f1
+	sub_s	$f12, $f7, $12
+	sub_s	$f10, $f5, $13
+	sub_s	$6, $27, $f19
+	sub_s	$1, $25, $f1
+	sub_s	$f3, $f7, $f12
+	sub_s	$f9, $f5, $f10
+	sub_s	$24, $27, $6
+	sub_s	$27, $25, $1
+	sub_s	$f11, $12, $f3
 	.loc	5 136 34
-	mul_s	$f11, $7, $f6
-	sub_s	$26, $f15, $25
-	mul_s	$4, $25, $3
-	sub_s	$f8, $f17, $f6
-	sub_s	$f11, $27, $f11
+	mul_s	$f15, $f3, $f9
+	sub_s	$6, $f19, $24
+	mul_s	$7, $24, $27
+	sub_s	$f12, $13, $f9
+	sub_s	$f14, $4, $f15
 	.loc	5 136 45
-	mul_s	$f12, $f7, $f6
-	sub_s	$27, $6, $3
+	mul_s	$f16, $f11, $f9
+	sub_s	$4, $f1, $27
 	.loc	5 136 34
-	sub_s	$4, $24, $4
+	sub_s	$7, $14, $7
 	.loc	5 136 45
-	mul_s	$6, $26, $3
-	sub_s	$f11, $f11, $f12
+	mul_s	$f0, $6, $27
+	sub_s	$f15, $f14, $f16
 	.loc	5 136 56
-	mul_s	$f13, $7, $f8
+	mul_s	$f17, $f3, $f12
 	.loc	5 136 45
-	sub_s	$3, $4, $6
+	sub_s	$7, $7, $f0
 	.loc	5 136 56
-	mul_s	$4, $25, $27
+	mul_s	$f0, $24, $4
 	.loc	5 136 17
-	mul_s	$f14, $f7, $f8
+	mul_s	$f18, $f11, $f12
 	.loc	5 136 56
-	sub_s	$f15, $f11, $f13
+	sub_s	$f19, $f15, $f17
 	.loc	5 136 17
-	mul_s	$6, $26, $27
+	mul_s	$f1, $6, $4
 	.loc	5 136 56
-	sub_s	$7, $3, $4
-	sub_s	$4, $f14, $f15
-	sub_s	$6, $6, $7
+	sub_s	$f3, $7, $f0
+	sub_s	$f0, $f18, $f19
+	sub_s	$f3, $f1, $f3
 	.loc	5 145 60
-	sub_s	$f11, $4, $6
+	sub_s	$f15, $f0, $f3
 .trax_main.470:
 	.loc	5 204 14
-	c_olt_s	$14, $zero
+	c_olt_s	$26, $zero
 .trax_main.470.d:
 	bc1t	.trax_main.477.d
 	.loc	5 204 52
-	c_olt_s	$zero, $14
+	c_olt_s	$zero, $26
 .trax_main.472:
 	.loc	5 204 26
-	c_olt_s	$12, $zero
+	c_olt_s	$9, $zero
 	bc1t	.trax_main.477.d
 	.loc	5 204 52
-	c_olt_s	$zero, $14
+	c_olt_s	$zero, $26
 .trax_main.474:
 	.loc	5 204 38
-	c_olt_s	$f11, $zero
+	c_olt_s	$f15, $zero
 	bc1f	.trax_main.484.d
 	.loc	5 206 21
-	add_s	$f12, $14, $12
+	add_s	$f16, $26, $9
 .trax_main.477:
 	.loc	5 204 52
-	c_olt_s	$zero, $14
+	c_olt_s	$zero, $26
 .trax_main.477.d:
 	bc1f	.trax_main.479.d
 	.loc	5 204 64
-	c_olt_s	$zero, $12
+	c_olt_s	$zero, $9
 .trax_main.478:
-	lw	$9, 128($sp)
-	lw	$10, 128($sp)
-	move	$11, $5
+	lw	$8, 128($sp)
+	move	$10, $5
+	lw	$11, 128($sp)
 	.loc	5 204 52
 	j	.trax_main.497
-	lw	$12, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.479:
 	.loc	5 204 64
-	c_olt_s	$zero, $12
+	c_olt_s	$zero, $9
 .trax_main.479.d:
 	bc1f	.trax_main.481.d
 	.loc	5 204 76
-	c_olt_s	$zero, $f11
+	c_olt_s	$zero, $f15
 .trax_main.480:
-	lw	$9, 128($sp)
-	lw	$10, 128($sp)
-	move	$11, $5
+	lw	$8, 128($sp)
+	move	$10, $5
+	lw	$11, 128($sp)
 	.loc	5 204 64
 	j	.trax_main.497
-	lw	$12, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.481:
 	.loc	5 204 76
-	c_olt_s	$zero, $f11
+	c_olt_s	$zero, $f15
 .trax_main.481.d:
 	bc1f	.trax_main.484.d
 	.loc	5 206 21
-	add_s	$f12, $14, $12
+	add_s	$f16, $26, $9
 .trax_main.482:
-	lw	$9, 128($sp)
-	lw	$10, 128($sp)
-	move	$11, $5
+	lw	$8, 128($sp)
+	move	$10, $5
+	lw	$11, 128($sp)
 	.loc	5 204 76
 	j	.trax_main.497
-	lw	$12, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.484:
 	.loc	5 206 21
-	add_s	$f12, $14, $12
+	add_s	$f16, $26, $9
 .trax_main.484.d:
 	.loc	5 206 25
-	add_s	$15, $f12, $f11
+	add_s	$27, $f16, $f15
 	.loc	5 207 17
-	and_m	$f13, $15, $f10
+	and_m	$f17, $27, $f8
 	.loc	5 207 24
-	c_olt_s	$zero, $f13
+	c_olt_s	$zero, $f17
 	bc1t	.trax_main.486.d
-	FPINV	$f12, $10
+	FPINV	$f16, $15
 .trax_main.485:
-	lw	$9, 128($sp)
-	lw	$10, 128($sp)
-	move	$11, $5
+	lw	$8, 128($sp)
+	move	$10, $5
+	lw	$11, 128($sp)
 	j	.trax_main.497
-	lw	$12, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.486:
-	FPINV	$f12, $10
+	FPINV	$f16, $15
 .trax_main.486.d:
-	mul_s	$f16, $f12, $9
-	mul_s	$f17, $f12, $13
-	mul_s	$f15, $14, $f16
-	mul_s	$f17, $12, $f17
-	mul_s	$f16, $f12, $11
-	add_s	$f14, $f15, $f17
-	mul_s	$f16, $f11, $f16
+	mul_s	$12, $f16, $8
+	mul_s	$13, $f16, $11
+	mul_s	$f19, $26, $12
+	mul_s	$12, $9, $13
+	mul_s	$13, $f16, $10
+	add_s	$f18, $f19, $12
+	mul_s	$12, $f15, $13
 	.loc	5 211 22
-	c_olt_s	$15, $zero
+	c_olt_s	$27, $zero
 	bc1f	.trax_main.489
-	add_s	$f13, $f14, $f16
+	add_s	$f17, $f18, $12
 .trax_main.487:
 	.loc	5 211 30
-	neg_s	$f13, $f13
+	neg_s	$f17, $f17
 .trax_main.489:
 	.loc	5 212 22
-	c_olt_s	$15, $zero
+	c_olt_s	$27, $zero
 	bc1f	.trax_main.492
-	move	$24, $15
+	move	$12, $27
 .trax_main.491:
 	.loc	5 212 30
-	neg_s	$24, $15
+	neg_s	$12, $27
 .trax_main.492:
-	mul_s	$25, $zero, $24
+	mul_s	$13, $zero, $12
 	.loc	5 213 23
-	c_olt_s	$25, $f13
+	c_olt_s	$13, $f17
 	bc1t	.trax_main.494.d
-	mul_s	$24, $5, $24
+	mul_s	$12, $5, $12
 .trax_main.493:
-	lw	$9, 128($sp)
-	lw	$10, 128($sp)
-	move	$11, $5
+	lw	$8, 128($sp)
+	move	$10, $5
+	lw	$11, 128($sp)
 	j	.trax_main.497
-	lw	$12, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.494:
-	mul_s	$24, $5, $24
+	mul_s	$12, $5, $12
 .trax_main.494.d:
 	.loc	5 213 42
-	c_ole_s	$f13, $24
+	c_ole_s	$f17, $12
 	bc1t	.trax_main.496.d
-	FPINV	$f18, $10
+	FPINV	$12, $15
 .trax_main.495:
-	lw	$9, 128($sp)
-	lw	$10, 128($sp)
-	move	$11, $5
+	lw	$8, 128($sp)
+	move	$10, $5
+	lw	$11, 128($sp)
 	j	.trax_main.497
-	lw	$12, 128($sp)
+	lw	$15, 128($sp)
 .trax_main.496:
-	FPINV	$f18, $10
+	FPINV	$12, $15
 .trax_main.496.d:
-	FPINV	$f13, $15
-	mul_s	$9, $f18, $9
-	mul_s	$10, $f18, $13
-	mul_s	$9, $14, $9
-	mul_s	$10, $12, $10
-	mul_s	$11, $f18, $11
-	add_s	$10, $9, $10
-	mul_s	$11, $f11, $11
+	FPINV	$f17, $27
+	mul_s	$8, $12, $8
+	mul_s	$11, $12, $11
+	mul_s	$8, $26, $8
+	mul_s	$11, $9, $11
+	mul_s	$12, $12, $10
+	add_s	$10, $8, $11
+	mul_s	$11, $f15, $12
 	.loc	5 232 16
-	mul_s	$9, $14, $f13
+	mul_s	$8, $26, $f17
 	add_s	$10, $10, $11
 	.loc	5 233 16
-	mul_s	$12, $12, $f13
+	mul_s	$11, $9, $f17
 	.loc	5 216 26
-	mul_s	$11, $10, $f13
+	mul_s	$10, $10, $f17
 	.loc	5 234 16
-	mul_s	$10, $f11, $f13
+	mul_s	$15, $f15, $f17
 .trax_main.497:
 	.loc	2 53 63
-	LOAD	$11, $1, 0
+	LOAD	$10, $f25, 0
 	.loc	2 53 79
-	LOAD	$f14, $1, 1
+	LOAD	$f18, $f25, 1
 	.loc	2 53 63
-	LOAD	$13, $1, 3
+	LOAD	$13, $f25, 3
 	.loc	2 53 79
-	LOAD	$f15, $1, 4
+	LOAD	$f19, $f25, 4
 	.loc	2 53 95
-	LOAD	$f7, $1, 2
-	LOAD	$f8, $1, 5
+	LOAD	$f11, $f25, 2
+	LOAD	$f12, $f25, 5
 	.loc	2 53 63
-	LOAD	$14, $1, 6
+	LOAD	$12, $f25, 6
 	.loc	2 53 79
-	LOAD	$f16, $1, 7
+	LOAD	$9, $f25, 7
 	.loc	2 53 95
-	LOAD	$f6, $1, 8
+	LOAD	$f9, $f25, 8
 	.loc	2 25 78
-	mul_s	$4, $11, $9
-	mul_s	$6, $13, $12
+	mul_s	$f0, $10, $8
+	mul_s	$f3, $13, $11
 	.loc	2 25 87
-	mul_s	$11, $f14, $9
-	mul_s	$13, $f15, $12
+	mul_s	$10, $f18, $8
+	mul_s	$13, $f19, $11
 	.loc	4 81 37
-	and_m	$15, $4, $f10
+	and_m	$24, $f0, $f8
 	.loc	4 81 51
-	and_m	$24, $6, $f10
+	and_m	$25, $f3, $f8
 	.loc	2 25 78
-	mul_s	$f1, $14, $10
+	mul_s	$f5, $12, $15
 	.loc	4 82 37
-	and_m	$25, $11, $f10
+	and_m	$12, $10, $f8
 	.loc	4 82 51
-	and_m	$26, $13, $f10
+	and_m	$26, $13, $f8
 	.loc	2 25 87
-	mul_s	$14, $f16, $10
+	mul_s	$14, $9, $15
 	.loc	2 25 96
-	mul_s	$f15, $f7, $9
-	mul_s	$f16, $f8, $12
+	mul_s	$f19, $f11, $8
+	mul_s	$8, $f12, $11
 	.loc	4 81 51
-	add_s	$12, $15, $24
+	add_s	$9, $24, $25
 	.loc	4 82 51
-	add_s	$15, $25, $26
+	add_s	$12, $12, $26
 	.loc	4 81 65
-	and_m	$24, $f1, $f10
+	and_m	$24, $f5, $f8
 	.loc	4 82 65
-	and_m	$25, $14, $f10
+	and_m	$25, $14, $f8
 	.loc	4 83 37
-	and_m	$26, $f15, $f10
+	and_m	$26, $f19, $f8
 	.loc	4 83 51
-	and_m	$27, $f16, $f10
+	and_m	$27, $8, $f8
 	.loc	2 25 96
-	mul_s	$9, $f6, $10
+	mul_s	$11, $f9, $15
 	.loc	4 81 65
-	add_s	$10, $12, $24
+	add_s	$15, $9, $24
 	.loc	4 82 65
-	add_s	$12, $15, $25
+	add_s	$9, $12, $25
 	.loc	4 83 51
-	add_s	$15, $26, $27
+	add_s	$12, $26, $27
 	.loc	4 83 65
-	and_m	$24, $9, $f10
-	lw	$f29, 176($sp)
-	mul_s	$10, $f29, $10
-	mul_s	$12, $f29, $12
-	add_s	$24, $15, $24
-	lw	$15, 132($sp)
+	and_m	$24, $11, $f8
+	lw	$25, 176($sp)
+	mul_s	$15, $25, $15
+	mul_s	$9, $25, $9
+	add_s	$24, $12, $24
+	lw	$23, 132($sp)
 	.loc	4 84 28
-	mul_s	$10, $15, $10
-	lw	$25, 180($sp)
+	mul_s	$12, $23, $15
+	lw	$f21, 180($sp)
 	.loc	4 84 46
-	mul_s	$12, $25, $12
-	mul_s	$24, $f29, $24
-	add_s	$10, $10, $12
-	lw	$f9, 172($sp)
+	mul_s	$9, $f21, $9
+	lw	$15, 176($sp)
+	mul_s	$15, $15, $24
+	add_s	$9, $12, $9
+	lw	$f6, 172($sp)
 	.loc	4 84 64
-	mul_s	$12, $f9, $24
-	add_s	$24, $4, $6
-	add_s	$10, $10, $12
-	add_s	$12, $24, $f1
-	lw	$f6, 20($sp)
+	mul_s	$12, $f6, $15
+	add_s	$15, $f0, $f3
+	add_s	$12, $9, $12
+	add_s	$9, $15, $f5
+	lw	$f5, 20($sp)
 	.loc	4 85 37
-	mul_s	$24, $10, $f6
+	mul_s	$15, $12, $f5
 	.loc	4 60 18
-	c_olt_s	$zero, $24
+	c_olt_s	$zero, $15
 	bc1f	.trax_main.503
-	add_s	$12, $12, $24
+	add_s	$9, $9, $15
 .trax_main.498:
 	.loc	4 44 21
-	and_m	$f17, $12, $f10
+	and_m	$15, $9, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$f17, $16
+	c_olt_s	$15, $16
 	bc1f	.trax_main.500
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.499:
 	.loc	4 46 20
 	j	.trax_main.511
-	add_s	$12, $12, $f6
+	add_s	$9, $9, $f5
 .trax_main.500:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$f17, $f14
+	c_olt_s	$15, $f18
 	bc1f	.trax_main.502
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.501:
-	mul_s	$f17, $12, $f13
+	mul_s	$9, $9, $f10
 	.loc	4 49 27
-	and_m	$12, $f17, $f10
-	mul_s	$12, $12, $f4
+	and_m	$15, $9, $f8
+	mul_s	$15, $15, $f4
 	.loc	4 49 32
-	add_s	$f19, $f17, $12
+	add_s	$9, $9, $15
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.511
-	mul_s	$12, $f19, $20
+	mul_s	$9, $9, $20
 .trax_main.502:
-	mul_s	$24, $f17, $f4
+	mul_s	$15, $15, $f4
 	.loc	4 51 20
 	j	.trax_main.511
-	add_s	$12, $12, $24
+	add_s	$9, $9, $15
 .trax_main.503:
 	.loc	4 60 51
-	c_olt_s	$24, $zero
+	c_olt_s	$15, $zero
 	bc1f	.trax_main.511
 	lw	$16, 168($sp)
 .trax_main.504:
 	.loc	4 54 71
-	neg_s	$12, $12
+	neg_s	$9, $9
 	.loc	4 44 21
-	and_m	$24, $12, $f10
+	and_m	$15, $9, $f8
 	.loc	4 45 13
-	c_olt_s	$24, $16
+	c_olt_s	$15, $16
 	bc1f	.trax_main.506
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.505:
 	.loc	4 46 20
 	j	.trax_main.509
-	add_s	$24, $12, $f6
+	add_s	$26, $9, $f5
 .trax_main.506:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$24, $f14
+	c_olt_s	$15, $f18
 	bc1f	.trax_main.508
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.507:
-	mul_s	$12, $12, $f13
+	mul_s	$15, $9, $f10
 	.loc	4 49 27
-	and_m	$24, $12, $f10
+	and_m	$24, $15, $f8
 	mul_s	$24, $24, $f4
 	.loc	4 49 32
-	add_s	$12, $12, $24
+	add_s	$15, $15, $24
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.509
-	mul_s	$24, $12, $20
+	mul_s	$26, $15, $20
 .trax_main.508:
-	mul_s	$26, $24, $f4
+	mul_s	$4, $15, $f4
 	.loc	4 51 20
-	add_s	$24, $12, $26
+	add_s	$26, $9, $4
 .trax_main.509:
 	.loc	4 54 71
-	neg_s	$12, $24
+	neg_s	$9, $26
 .trax_main.511:
-	add_s	$13, $11, $13
-	lw	$f23, 24($sp)
+	add_s	$10, $10, $13
+	lw	$f28, 24($sp)
 	.loc	4 85 65
-	mul_s	$11, $10, $f23
-	add_s	$13, $13, $14
+	mul_s	$13, $12, $f28
+	add_s	$10, $10, $14
 	.loc	4 60 18
-	c_olt_s	$zero, $11
+	c_olt_s	$zero, $13
 	bc1f	.trax_main.517
-	add_s	$f7, $13, $11
+	add_s	$10, $10, $13
 .trax_main.512:
 	.loc	4 44 21
-	and_m	$11, $f7, $f10
+	and_m	$13, $10, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$11, $16
+	c_olt_s	$13, $16
 	bc1f	.trax_main.514
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.513:
 	.loc	4 46 20
 	j	.trax_main.525
-	add_s	$f7, $f7, $f6
+	add_s	$10, $10, $f5
 .trax_main.514:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$11, $f14
+	c_olt_s	$13, $f18
 	bc1f	.trax_main.516
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.515:
-	mul_s	$11, $f7, $f13
+	mul_s	$10, $10, $f10
 	.loc	4 49 27
-	and_m	$13, $11, $f10
+	and_m	$13, $10, $f8
 	mul_s	$13, $13, $f4
 	.loc	4 49 32
-	add_s	$11, $11, $13
+	add_s	$10, $10, $13
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.525
-	mul_s	$f7, $11, $20
+	mul_s	$10, $10, $20
 .trax_main.516:
-	mul_s	$11, $11, $f4
+	mul_s	$13, $13, $f4
 	.loc	4 51 20
 	j	.trax_main.525
-	add_s	$f7, $f7, $11
+	add_s	$10, $10, $13
 .trax_main.517:
 	.loc	4 60 51
-	c_olt_s	$11, $zero
+	c_olt_s	$13, $zero
 	bc1f	.trax_main.525
 	.loc	4 54 71
-	neg_s	$11, $f7
+	neg_s	$14, $10
 .trax_main.518:
 	.loc	4 44 21
-	and_m	$27, $11, $f10
+	and_m	$4, $14, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$27, $16
+	c_olt_s	$4, $16
 	bc1f	.trax_main.520
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.519:
 	.loc	4 46 20
 	j	.trax_main.523
-	add_s	$11, $11, $f6
+	add_s	$10, $14, $f5
 .trax_main.520:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$27, $f14
+	c_olt_s	$4, $f18
 	bc1f	.trax_main.522
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.521:
-	mul_s	$27, $11, $f13
+	mul_s	$4, $14, $f10
 	.loc	4 49 27
-	and_m	$3, $27, $f10
-	mul_s	$3, $3, $f4
+	and_m	$7, $4, $f8
+	mul_s	$7, $7, $f4
 	.loc	4 49 32
-	add_s	$2, $27, $3
+	add_s	$6, $4, $7
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.523
-	mul_s	$11, $2, $20
+	mul_s	$10, $6, $20
 .trax_main.522:
-	mul_s	$f2, $27, $f4
+	mul_s	$f6, $4, $f4
 	.loc	4 51 20
-	add_s	$11, $11, $f2
+	add_s	$10, $14, $f6
 .trax_main.523:
 	.loc	4 54 71
-	neg_s	$f7, $11
+	neg_s	$10, $10
 .trax_main.525:
-	add_s	$11, $f15, $f16
-	lw	$f22, 28($sp)
+	add_s	$24, $f19, $8
+	lw	$f27, 28($sp)
 	.loc	4 85 93
-	mul_s	$10, $10, $f22
-	add_s	$13, $11, $9
+	mul_s	$15, $12, $f27
+	add_s	$24, $24, $11
 	.loc	4 60 18
-	c_olt_s	$zero, $10
+	c_olt_s	$zero, $15
 	bc1f	.trax_main.531
-	add_s	$13, $13, $10
+	add_s	$14, $24, $15
 .trax_main.526:
 	.loc	4 44 21
-	and_m	$9, $13, $f10
+	and_m	$8, $14, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$9, $16
+	c_olt_s	$8, $16
 	bc1f	.trax_main.528
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.527:
 	.loc	4 46 20
 	j	.trax_main.539
-	add_s	$13, $13, $f6
+	add_s	$14, $14, $f5
 .trax_main.528:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$9, $f14
+	c_olt_s	$8, $f18
 	bc1f	.trax_main.530
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.529:
-	mul_s	$9, $13, $f13
+	mul_s	$8, $14, $f10
 	.loc	4 49 27
-	and_m	$10, $9, $f10
-	mul_s	$10, $10, $f4
+	and_m	$11, $8, $f8
+	mul_s	$11, $11, $f4
 	.loc	4 49 32
-	add_s	$9, $9, $10
+	add_s	$8, $8, $11
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.539
-	mul_s	$13, $9, $20
+	mul_s	$14, $8, $20
 .trax_main.530:
-	mul_s	$10, $9, $f4
+	mul_s	$15, $8, $f4
 	.loc	4 51 20
 	j	.trax_main.539
-	add_s	$13, $13, $10
+	add_s	$14, $14, $15
 .trax_main.531:
 	.loc	4 60 51
-	c_olt_s	$10, $zero
+	c_olt_s	$15, $zero
 	bc1f	.trax_main.539
 	.loc	4 54 71
-	neg_s	$1, $13
+	neg_s	$6, $14
 .trax_main.532:
 	.loc	4 44 21
-	and_m	$f2, $1, $f10
+	and_m	$f6, $6, $f8
 	lw	$16, 168($sp)
 	.loc	4 45 13
-	c_olt_s	$f2, $16
+	c_olt_s	$f6, $16
 	bc1f	.trax_main.534
-	lw	$f6, 148($sp)
+	lw	$f5, 148($sp)
 .trax_main.533:
 	.loc	4 46 20
 	j	.trax_main.537
-	add_s	$f6, $1, $f6
+	add_s	$f9, $6, $f5
 .trax_main.534:
-	lw	$f14, 164($sp)
+	lw	$f18, 164($sp)
 	.loc	4 47 13
-	c_olt_s	$f2, $f14
+	c_olt_s	$f6, $f18
 	bc1f	.trax_main.536
-	lw	$f13, 160($sp)
+	lw	$f10, 160($sp)
 .trax_main.535:
-	mul_s	$f2, $1, $f13
+	mul_s	$f6, $6, $f10
 	.loc	4 49 27
-	and_m	$f6, $f2, $f10
-	mul_s	$f6, $f6, $f4
+	and_m	$f9, $f6, $f8
+	mul_s	$f9, $f9, $f4
 	.loc	4 49 32
-	add_s	$f6, $f2, $f6
+	add_s	$f9, $f6, $f9
 	lw	$20, 152($sp)
 	.loc	4 49 50
 	j	.trax_main.537
-	mul_s	$f6, $f6, $20
+	mul_s	$f9, $f9, $20
 .trax_main.536:
-	mul_s	$f12, $f2, $f4
+	mul_s	$f16, $f6, $f4
 	.loc	4 51 20
-	add_s	$f6, $1, $f12
+	add_s	$f9, $6, $f16
 .trax_main.537:
 	.loc	4 54 71
-	neg_s	$13, $f6
+	neg_s	$14, $f9
 .trax_main.539:
-	lw	$f1, 40($sp)
+	lw	$f3, 40($sp)
 .trax_main.540:
-	sll	$27, $f1, 13
+	sll	$4, $f3, 13
 	.loc	7 36 15
-	xor_m	$26, $f1, $27
-	srl_m	$1, $26, 17
+	xor_m	$4, $f3, $4
+	srl_m	$6, $4, 17
 	.loc	7 37 15
-	xor_m	$26, $26, $1
-	sll	$1, $26, 5
+	xor_m	$4, $4, $6
+	sll	$6, $4, 5
 	.loc	7 38 15
-	xor_m	$14, $26, $1
-	sll	$24, $14, 13
+	xor_m	$26, $4, $6
+	sll	$1, $26, 13
 	.loc	7 36 15
-	xor_m	$24, $14, $24
-	srl_m	$25, $24, 17
+	xor_m	$27, $26, $1
+	srl_m	$1, $27, 17
 	.loc	7 37 15
-	xor_m	$24, $24, $25
-	sll	$25, $24, 5
+	xor_m	$27, $27, $1
+	sll	$1, $27, 5
 	.loc	7 38 15
-	xor_m	$f1, $24, $25
-	srl_m	$7, $14, 8
-	srl_m	$25, $f1, 8
+	xor_m	$f3, $27, $1
+	srl_m	$f5, $26, 8
+	srl_m	$4, $f3, 8
 	.loc	7 40 30
-	cvt_s_w	$f0, $7
-	cvt_s_w	$25, $25
-	lw	$6, 144($sp)
-	mul_s	$f2, $f0, $6
-	lw	$f0, 144($sp)
-	mul_s	$26, $25, $f0
-	lw	$2, 140($sp)
-	mul_s	$f2, $2, $f2
-	mul_s	$26, $2, $26
-	lw	$f24, 80($sp)
-	sub_s	$f15, $f2, $f24
-	sub_s	$f9, $26, $f24
+	cvt_s_w	$f5, $f5
+	cvt_s_w	$4, $4
+	lw	$f10, 144($sp)
+	mul_s	$f5, $f5, $f10
+	lw	$f12, 144($sp)
+	mul_s	$4, $4, $f12
+	lw	$f17, 140($sp)
+	mul_s	$f6, $f17, $f5
+	lw	$f19, 140($sp)
+	mul_s	$4, $f19, $4
+	lw	$f9, 80($sp)
+	sub_s	$f19, $f6, $f9
+	sub_s	$f13, $4, $f9
 	.loc	3 32 17
-	mul_s	$27, $f15, $f15
+	mul_s	$4, $f19, $f19
 	.loc	3 32 25
-	mul_s	$2, $f9, $f9
-	add_s	$9, $27, $2
+	mul_s	$6, $f13, $f13
+	add_s	$8, $4, $6
 	.loc	3 33 19
-	c_ole_s	$f24, $9
+	c_ole_s	$f9, $8
 	bc1t	.trax_main.540
-	lw	$f20, 136($sp)
+	lw	$f21, 136($sp)
 .trax_main.542:
-	c_olt_s	$f20, $15
-	lw	$f24, 80($sp)
-	lw	$f25, 128($sp)
-	move	$24, $f25
-	movt	$24, $f24, $fcc0
-	move	$25, $f24
-	movt	$25, $f25, $fcc0
-	lw	$f22, 28($sp)
+	c_olt_s	$f21, $23
+	lw	$f9, 80($sp)
+	lw	$f22, 128($sp)
+	move	$27, $f22
+	movt	$27, $f9, $fcc0
+	move	$1, $f9
+	movt	$1, $f22, $fcc0
+	lw	$f27, 28($sp)
 	.loc	2 31 21
-	mul_s	$6, $24, $f22
-	lw	$f23, 24($sp)
-	mul_s	$f0, $zero, $f23
-	lw	$f6, 20($sp)
-	mul_s	$3, $zero, $f6
+	mul_s	$f5, $27, $f27
+	lw	$f28, 24($sp)
+	mul_s	$f6, $zero, $f28
+	lw	$f7, 20($sp)
+	mul_s	$7, $zero, $f7
 	.loc	2 31 56
-	mul_s	$7, $25, $f22
+	mul_s	$f1, $1, $f27
 	.loc	2 31 33
-	sub_s	$15, $6, $f0
+	sub_s	$26, $f5, $f6
 	.loc	2 31 56
-	sub_s	$14, $3, $7
+	sub_s	$24, $7, $f1
 	.loc	2 31 67
-	mul_s	$1, $25, $f23
+	mul_s	$6, $1, $f28
+	lw	$f5, 20($sp)
 	.loc	2 31 79
-	mul_s	$3, $24, $f6
+	mul_s	$7, $27, $f5
 	.loc	2 27 73
-	mul_s	$7, $15, $15
+	mul_s	$f5, $26, $26
 	.loc	2 27 85
-	mul_s	$f2, $14, $14
+	mul_s	$f6, $24, $24
 	.loc	2 31 79
-	sub_s	$27, $1, $3
+	sub_s	$4, $6, $7
 	.loc	2 27 85
-	add_s	$4, $7, $f2
+	add_s	$f0, $f5, $f6
 	.loc	2 27 97
-	mul_s	$6, $27, $27
-	sub_s	$24, $f24, $9
-	add_s	$6, $4, $6
+	mul_s	$f5, $4, $4
+	sub_s	$25, $f9, $8
+	add_s	$f5, $f0, $f5
 	.loc	10 58 18
-	FPSQRT	$9, $24
-	FPINVSQRT	$6, $6
-	lw	$f16, 8($sp)
-	lw	$f30, 124($sp)
+	FPSQRT	$11, $25
+	FPINVSQRT	$f1, $f5
+	lw	$f7, 124($sp)
+	lw	$fp, 8($sp)
 	.loc	2 24 82
-	mul_s	$f16, $f16, $f30
-	lw	$23, 12($sp)
-	lw	$f28, 120($sp)
+	mul_s	$fp, $fp, $f7
+	lw	$f5, 120($sp)
+	lw	$f15, 12($sp)
 	.loc	2 24 93
-	mul_s	$23, $23, $f28
-	lw	$f3, 116($sp)
-	lw	$f17, 16($sp)
+	mul_s	$f15, $f15, $f5
+	lw	$8, 16($sp)
+	lw	$f5, 116($sp)
 	.loc	2 24 104
-	mul_s	$f17, $f17, $f3
+	mul_s	$8, $8, $f5
 	.loc	2 25 78
-	mul_s	$10, $f16, $8
+	mul_s	$12, $fp, $3
 	.loc	2 25 87
-	mul_s	$11, $23, $8
+	mul_s	$13, $f15, $3
 	.loc	2 25 96
-	mul_s	$8, $f17, $8
-	lw	$f0, 44($sp)
+	mul_s	$15, $8, $3
+	lw	$17, 44($sp)
 	.loc	2 22 82
-	add_s	$f0, $f0, $10
-	lw	$f26, 48($sp)
+	add_s	$17, $17, $12
+	lw	$f14, 48($sp)
 	.loc	2 22 93
-	add_s	$f26, $f26, $11
-	lw	$17, 52($sp)
+	add_s	$f14, $f14, $13
+	lw	$f23, 52($sp)
 	.loc	2 22 104
-	add_s	$17, $17, $8
+	add_s	$f23, $f23, $15
 	lw	$f11, 0($sp)
 	addiu	$f11, $f11, 1
 	.loc	2 25 78
-	mul_s	$25, $15, $6
+	mul_s	$25, $26, $f1
 	.loc	2 25 96
-	mul_s	$15, $27, $6
+	mul_s	$27, $4, $f1
 	.loc	2 25 87
-	mul_s	$24, $14, $6
+	mul_s	$1, $24, $f1
 	.loc	2 31 21
-	mul_s	$f8, $f23, $15
+	mul_s	$f12, $f28, $27
 	.loc	2 31 33
-	mul_s	$f12, $f22, $24
+	mul_s	$f16, $f27, $1
 	.loc	2 31 44
-	mul_s	$f2, $f22, $25
+	mul_s	$f5, $f27, $25
+	lw	$12, 20($sp)
 	.loc	2 31 56
-	mul_s	$f3, $f6, $15
+	mul_s	$f7, $12, $27
 	.loc	2 31 33
-	sub_s	$f12, $f8, $f12
+	sub_s	$f16, $f12, $f16
 	.loc	2 31 56
-	sub_s	$f3, $f2, $f3
+	sub_s	$f7, $f5, $f7
+	lw	$f5, 20($sp)
 	.loc	2 31 67
-	mul_s	$27, $f6, $24
+	mul_s	$4, $f5, $1
 	.loc	2 31 79
-	mul_s	$3, $f23, $25
+	mul_s	$6, $f28, $25
 	.loc	2 25 78
-	mul_s	$f13, $25, $f15
-	mul_s	$f18, $f12, $f9
+	mul_s	$f17, $25, $f19
+	mul_s	$12, $f16, $f13
 	.loc	2 25 87
-	mul_s	$f6, $24, $f15
-	mul_s	$f8, $f3, $f9
+	mul_s	$f10, $1, $f19
+	mul_s	$f12, $f7, $f13
 	.loc	2 31 79
-	sub_s	$4, $27, $3
+	sub_s	$f0, $4, $6
 	.loc	2 22 82
-	add_s	$f14, $f13, $f18
-	lw	$8, 20($sp)
+	add_s	$f18, $f17, $12
 	.loc	2 25 78
-	mul_s	$f18, $8, $9
+	mul_s	$12, $f5, $11
 	.loc	2 22 93
-	add_s	$f12, $f6, $f8
+	add_s	$f16, $f10, $f12
 	.loc	2 25 87
-	mul_s	$f13, $f23, $9
+	mul_s	$f17, $f28, $11
 	.loc	2 25 96
-	mul_s	$7, $15, $f15
-	mul_s	$f2, $4, $f9
+	mul_s	$f5, $27, $f19
+	mul_s	$f6, $f0, $f13
 	.loc	2 22 82
-	add_s	$3, $f14, $f18
+	add_s	$6, $f18, $12
 	.loc	2 22 93
-	add_s	$4, $f12, $f13
+	add_s	$7, $f16, $f17
 	.loc	2 22 104
-	add_s	$f2, $7, $f2
+	add_s	$f5, $f5, $f6
 	.loc	2 25 96
-	mul_s	$f3, $f22, $9
+	mul_s	$f6, $f27, $11
 	.loc	2 27 73
-	mul_s	$f15, $3, $3
+	mul_s	$f19, $6, $6
 	.loc	2 27 85
-	mul_s	$f18, $4, $4
+	mul_s	$11, $7, $7
 	.loc	2 22 104
-	add_s	$6, $f2, $f3
+	add_s	$f1, $f5, $f6
 	.loc	2 27 85
-	add_s	$f3, $f15, $f18
+	add_s	$f7, $f19, $11
 	.loc	2 27 97
-	mul_s	$f6, $6, $6
-	add_s	$f6, $f3, $f6
-	FPINVSQRT	$f2, $f6
+	mul_s	$f9, $f1, $f1
+	add_s	$f9, $f7, $f9
+	FPINVSQRT	$f6, $f9
 	.loc	2 25 78
-	mul_s	$f8, $3, $f2
-	sw	$f8, 36($sp)
+	mul_s	$24, $6, $f6
+	sw	$24, 36($sp)
 	.loc	2 25 87
-	mul_s	$20, $4, $f2
+	mul_s	$20, $7, $f6
 	sw	$20, 4($sp)
 	.loc	2 25 96
-	mul_s	$2, $6, $f2
-	lw	$f15, 112($sp)
+	mul_s	$f9, $f1, $f6
+	lw	$27, 112($sp)
 	.loc	3 64 43
-	beq	$f11, $f15, .trax_main.544
-	sw	$2, 184($sp)
+	beq	$f11, $27, .trax_main.544
+	sw	$f9, 184($sp)
 .trax_main.543:
-	lw	$f8, 36($sp)
+	lw	$24, 36($sp)
 	sw	$f11, 0($sp)
-	sw	$f16, 8($sp)
-	sw	$23, 12($sp)
-	sw	$f17, 16($sp)
-	sw	$f1, 40($sp)
-	sw	$f0, 44($sp)
-	sw	$f26, 48($sp)
-	sw	$17, 52($sp)
-	sw	$f15, 112($sp)
-	sw	$f20, 136($sp)
+	sw	$fp, 8($sp)
+	sw	$f15, 12($sp)
+	sw	$8, 16($sp)
+	sw	$f3, 40($sp)
+	sw	$17, 44($sp)
+	sw	$f14, 48($sp)
+	sw	$f23, 52($sp)
+	sw	$27, 112($sp)
+	sw	$f21, 136($sp)
 	sw	$f4, 156($sp)
-	sw	$f27, 216($sp)
+	sw	$f24, 212($sp)
 	j	.trax_main.9
-	sw	$f5, 220($sp)
+	sw	$f2, 216($sp)
 .trax_main.544:
 	lw	$26, 56($sp)
 .trax_main.545:
 	addiu	$26, $26, 1
-	lw	$13, 64($sp)
+	lw	$f30, 64($sp)
 	.loc	2 22 82
-	add_s	$13, $13, $f0
-	lw	$f0, 68($sp)
+	add_s	$f30, $f30, $17
+	lw	$f1, 68($sp)
 	.loc	2 22 93
-	add_s	$f0, $f0, $f26
+	add_s	$f1, $f1, $f14
 	lw	$f31, 72($sp)
-	lw	$15, 96($sp)
+	lw	$7, 96($sp)
 	.loc	3 58 29
-	slt	$8, $26, $15
+	slt	$8, $26, $7
 	beqz	$8, .trax_main.547
 	.loc	2 22 104
-	add_s	$f31, $f31, $17
+	add_s	$f31, $f31, $f23
 .trax_main.546:
-	lw	$24, 60($sp)
-	lw	$f28, 328($sp)
+	lw	$11, 328($sp)
+	lw	$f14, 60($sp)
 	sw	$26, 56($sp)
-	sw	$13, 64($sp)
-	sw	$f0, 68($sp)
+	sw	$f30, 64($sp)
+	sw	$f1, 68($sp)
 	sw	$f31, 72($sp)
-	sw	$f15, 112($sp)
-	sw	$f20, 136($sp)
+	sw	$27, 112($sp)
+	sw	$f21, 136($sp)
 	sw	$f4, 156($sp)
-	sw	$f27, 216($sp)
+	sw	$f24, 212($sp)
 	.loc	3 58 29
 	j	.trax_main.6
-	sw	$f5, 220($sp)
+	sw	$f2, 216($sp)
 .trax_main.547:
-	lw	$f2, 92($sp)
+	lw	$7, 92($sp)
 .trax_main.548:
-	FPINV	$8, $f2
-	lw	$24, 60($sp)
+	FPINV	$9, $7
 	lw	$f12, 88($sp)
-	mul	$9, $24, $f12
-	lw	$f26, 84($sp)
+	lw	$f14, 60($sp)
+	mul	$8, $f14, $f12
+	lw	$f23, 84($sp)
 	.loc	2 58 22
-	addu	$f18, $f26, $9
+	addu	$8, $f23, $8
 	.loc	2 25 78
-	mul_s	$10, $13, $8
+	mul_s	$11, $f30, $9
 	.loc	2 25 87
-	mul_s	$9, $f0, $8
-	lw	$f24, 80($sp)
-	FPMIN	$10, $10, $f24
+	mul_s	$10, $f1, $9
+	lw	$f9, 80($sp)
+	FPMIN	$11, $11, $f9
 	.loc	2 25 96
-	mul_s	$8, $f31, $8
-	FPMAX	$10, $10, $zero
-	FPMIN	$9, $9, $f24
+	mul_s	$9, $f31, $9
+	FPMAX	$11, $11, $zero
+	FPMIN	$10, $10, $f9
 	.loc	2 59 20
-	STORE	$f18, $10, 0
-	FPMAX	$9, $9, $zero
-	FPMIN	$8, $8, $f24
+	STORE	$8, $11, 0
+	FPMAX	$10, $10, $zero
+	FPMIN	$9, $9, $f9
 	.loc	2 60 20
-	STORE	$f18, $9, 1
-	FPMAX	$8, $8, $zero
+	STORE	$8, $10, 1
+	FPMAX	$9, $9, $zero
 	.loc	2 61 20
-	STORE	$f18, $8, 2
+	STORE	$8, $9, 2
 	.loc	3 51 69
-	ATOMIC_INC	$24, $zero
-	lw	$f11, 76($sp)
+	ATOMIC_INC	$f14, $zero
+	lw	$f19, 76($sp)
 	.loc	3 51 47
-	slt	$8, $24, $f11
+	slt	$8, $f14, $f19
 	beqz	$8, .trax_main.551
-	sw	$24, 60($sp)
+	sw	$f14, 60($sp)
 .trax_main.549:
-	lw	$24, 60($sp)
-	lw	$f16, 332($sp)
-	sw	$f11, 76($sp)
-	sw	$f26, 84($sp)
-	sw	$f2, 92($sp)
-	sw	$f15, 112($sp)
-	sw	$f20, 136($sp)
+	lw	$9, 332($sp)
+	lw	$f14, 60($sp)
+	sw	$f19, 76($sp)
+	sw	$f23, 84($sp)
+	sw	$7, 92($sp)
+	sw	$27, 112($sp)
+	sw	$f21, 136($sp)
 	sw	$f4, 156($sp)
-	sw	$f27, 216($sp)
+	sw	$f24, 212($sp)
 	j	.trax_main.3
-	sw	$f5, 220($sp)
+	sw	$f2, 216($sp)
 .trax_main.551:
 	jr	$ra
 	addiu	$sp, $sp, 1616

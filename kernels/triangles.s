@@ -87,2301 +87,2307 @@
 main:
 trax_main:
 .trax_main.0:
-	addiu	$sp, $sp, -880
+	addiu	$sp, $sp, -888
 	.loc	1 91 50
 	LOAD	$9, $zero, 10
 	.loc	2 10 25
 	LOADIMM	$8, 1
-	LOADIMM	$f2, 1065353216
-	LOADIMM	$f10, 3
-	sw	$f10, 8($sp)
+	LOADIMM	$f0, 1065353216
+	LOADIMM	$f9, 3
+	sw	$f9, 8($sp)
 	.loc	3 53 63
-	LOAD	$26, $9, 0
-	sw	$26, 44($sp)
+	LOAD	$19, $9, 0
+	sw	$19, 48($sp)
 	.loc	3 53 79
-	LOAD	$12, $9, 1
+	LOAD	$10, $9, 1
 	.loc	3 53 95
-	LOAD	$15, $9, 2
+	LOAD	$13, $9, 2
 	.loc	3 53 63
-	LOAD	$10, $9, 12
-	sw	$10, 92($sp)
+	LOAD	$24, $9, 12
+	sw	$24, 100($sp)
 	.loc	3 53 79
 	LOAD	$f14, $9, 13
-	sw	$f14, 72($sp)
+	sw	$f14, 80($sp)
 	.loc	3 53 95
-	LOAD	$f6, $9, 14
-	sw	$f6, 60($sp)
+	LOAD	$f2, $9, 14
+	sw	$f2, 68($sp)
 	.loc	3 53 63
-	LOAD	$24, $9, 15
-	sw	$24, 96($sp)
+	LOAD	$11, $9, 15
+	sw	$11, 104($sp)
 	.loc	3 53 79
 	LOAD	$f15, $9, 16
-	sw	$f15, 76($sp)
+	sw	$f15, 84($sp)
 	.loc	3 53 95
-	LOAD	$f9, $9, 17
-	sw	$f9, 64($sp)
+	LOAD	$f7, $9, 17
+	sw	$f7, 72($sp)
 	.loc	3 53 63
-	LOAD	$10, $9, 18
-	sw	$10, 80($sp)
+	LOAD	$f9, $9, 18
+	sw	$f9, 88($sp)
 	.loc	3 53 79
-	LOAD	$11, $9, 19
-	sw	$11, 68($sp)
+	LOAD	$22, $9, 19
+	sw	$22, 76($sp)
 	.loc	3 53 95
 	LOAD	$f6, $9, 20
-	sw	$f6, 56($sp)
+	sw	$f6, 64($sp)
 	.loc	4 14 30
 	ATOMIC_INC	$6, $zero
 	LOAD	$23, $zero, 1
 	LOAD	$9, $zero, 4
-	LOAD	$10, $zero, 2
-	sw	$10, 100($sp)
-	LOAD	$1, $zero, 5
-	sw	$1, 84($sp)
-	LOAD	$25, $zero, 29
-	LOAD	$20, $zero, 28
-	sw	$20, 40($sp)
+	LOAD	$11, $zero, 2
+	sw	$11, 108($sp)
+	LOAD	$26, $zero, 5
+	sw	$26, 92($sp)
+	LOAD	$f13, $zero, 29
+	sw	$f13, 44($sp)
+	LOAD	$27, $zero, 28
+	sw	$27, 40($sp)
 	LOAD	$f13, $zero, 11
-	sw	$f13, 48($sp)
-	LOAD	$27, $zero, 12
-	LOAD	$2, $zero, 9
-	sw	$2, 20($sp)
-	LOAD	$4, $zero, 7
-	sw	$4, 4($sp)
+	sw	$f13, 52($sp)
+	LOAD	$f18, $zero, 12
+	LOAD	$1, $zero, 9
+	sw	$1, 20($sp)
+	LOAD	$3, $zero, 7
+	sw	$3, 4($sp)
 	.loc	4 14 47
-	mul	$11, $23, $9
-	sw	$11, 0($sp)
-	sw	$23, 104($sp)
-	LOADIMM	$7, 1045220557
-	sw	$7, 12($sp)
-	LOADIMM	$4, 1061997773
-	sw	$4, 16($sp)
-	LOADIMM	$f0, 25
-	sw	$f0, 24($sp)
-	LOADIMM	$f1, 0
-	sw	$f1, 28($sp)
+	mul	$14, $23, $9
+	sw	$14, 0($sp)
+	sw	$23, 112($sp)
+	LOADIMM	$4, 1045220557
+	sw	$4, 12($sp)
+	LOADIMM	$5, 1061997773
+	sw	$5, 16($sp)
+	LOADIMM	$f1, 25
+	sw	$f1, 24($sp)
+	LOADIMM	$f5, 0
+	sw	$f5, 28($sp)
 	.loc	2 10 25
-	LOADIMM	$f4, 2139095040
+	LOADIMM	$f3, 2139095040
 	.loc	5 227 108
-	LOADIMM	$f7, 2147483647
+	LOADIMM	$f4, 2147483647
 	LOADIMM	$f13, 1077936128
 	sw	$f13, 32($sp)
-	LOADIMM	$f16, 876609538
-	LOADIMM	$f11, 1073741824
-	LOADIMM	$f12, 882900995
+	LOADIMM	$f12, 876609538
+	LOADIMM	$f10, 1073741824
+	LOADIMM	$f11, 882900995
 	LOADIMM	$9, 872415233
 	sw	$9, 36($sp)
-	LOADIMM	$f17, 1166018560
+	LOADIMM	$f16, 1166018560
 	.loc	5 97 20
-	LOADIMM	$f18, 2
-	LOADIMM	$16, 528482304
-	LOADIMM	$17, 864026625
-	LOADIMM	$18, 1602224128
+	LOADIMM	$f17, 2
+	LOADIMM	$f31, 528482304
+	LOADIMM	$16, 864026625
+	LOADIMM	$17, 1602224128
 	.loc	4 14 47
-	slt	$f6, $6, $11
+	slt	$f6, $6, $14
 	.loc	6 47 13
-	LOADIMM	$19, 226492416
+	LOADIMM	$18, 226492416
 	.loc	2 27 14
-	negu	$f14, $8
-	sw	$f14, 52($sp)
+	negu	$f9, $8
+	sw	$f9, 56($sp)
 	.loc	6 45 13
-	LOADIMM	$21, 16777216
-	LOADIMM	$22, 887095302
-	LOADIMM	$f3, 1056964608
+	LOADIMM	$20, 16777216
+	LOADIMM	$21, 887095302
+	LOADIMM	$14, 11
+	sw	$14, 60($sp)
+	LOADIMM	$7, 1056964608
 	.loc	4 14 47
 	beqz	$f6, .trax_main.282
-	sw	$f3, 88($sp)
+	sw	$7, 96($sp)
 .trax_main.1:
-	lw	$23, 104($sp)
+	lw	$23, 112($sp)
 .trax_main.3:
 	.loc	4 15 23
 	div	$zero, $6, $23
-	sw	$23, 104($sp)
-	mfhi	$f13
+	sw	$23, 112($sp)
+	mfhi	$f14
 	.loc	2 53 24
-	cvt_s_w	$f13, $f13
+	cvt_s_w	$f14, $f14
 	.loc	4 15 39
-	mflo	$f6
-	lw	$f3, 88($sp)
-	add_s	$f14, $f13, $f3
+	mflo	$f7
+	lw	$7, 96($sp)
+	add_s	$f15, $f14, $7
 	.loc	2 54 24
-	cvt_s_w	$f6, $f6
-	mul_s	$f14, $f14, $f11
-	add_s	$f8, $f6, $f3
-	lw	$9, 100($sp)
+	cvt_s_w	$f7, $f7
+	mul_s	$f15, $f15, $f10
+	add_s	$f8, $f7, $7
+	lw	$9, 108($sp)
 	.loc	2 53 43
-	mul_s	$f15, $f14, $9
-	mul_s	$f8, $f8, $f11
-	sub_s	$3, $f15, $f2
-	lw	$1, 84($sp)
+	mul_s	$f19, $f15, $9
+	mul_s	$f8, $f8, $f10
+	sub_s	$4, $f19, $f0
+	lw	$26, 92($sp)
 	.loc	2 54 43
-	mul_s	$f8, $f8, $1
-	lw	$24, 96($sp)
+	mul_s	$f9, $f8, $26
+	lw	$9, 104($sp)
 	.loc	3 25 78
-	mul_s	$f19, $24, $3
-	sub_s	$4, $f8, $f2
-	lw	$f15, 76($sp)
+	mul_s	$f19, $9, $4
+	sub_s	$5, $f9, $f0
+	lw	$f15, 84($sp)
 	.loc	3 25 87
-	mul_s	$f6, $f15, $3
-	lw	$10, 92($sp)
+	mul_s	$f7, $f15, $4
+	lw	$24, 100($sp)
 	.loc	3 22 82
-	add_s	$f9, $10, $f19
-	lw	$10, 80($sp)
+	add_s	$f14, $24, $f19
+	lw	$f9, 88($sp)
 	.loc	3 25 78
-	mul_s	$f13, $10, $4
-	lw	$f14, 72($sp)
+	mul_s	$f13, $f9, $5
+	lw	$f19, 80($sp)
 	.loc	3 22 93
-	add_s	$f5, $f14, $f6
-	lw	$11, 68($sp)
+	add_s	$f6, $f19, $f7
+	lw	$22, 76($sp)
 	.loc	3 25 87
-	mul_s	$f8, $11, $4
-	lw	$f14, 64($sp)
+	mul_s	$f8, $22, $5
+	lw	$f7, 72($sp)
 	.loc	3 25 96
-	mul_s	$f3, $f14, $3
+	mul_s	$f5, $f7, $4
 	.loc	3 22 82
-	add_s	$2, $f9, $f13
+	add_s	$3, $f14, $f13
 	.loc	3 22 93
-	add_s	$3, $f5, $f8
-	lw	$f6, 60($sp)
+	add_s	$4, $f6, $f8
+	lw	$f2, 68($sp)
 	.loc	3 22 104
-	add_s	$f0, $f6, $f3
-	lw	$f6, 56($sp)
+	add_s	$f1, $f2, $f5
+	lw	$f6, 64($sp)
 	.loc	3 25 96
-	mul_s	$f3, $f6, $4
+	mul_s	$f5, $f6, $5
 	.loc	3 27 73
-	mul_s	$f10, $2, $2
-	.loc	3 27 85
 	mul_s	$f13, $3, $3
-	.loc	3 22 104
-	add_s	$f22, $f0, $f3
 	.loc	3 27 85
-	add_s	$f3, $f10, $f13
+	mul_s	$f14, $4, $4
+	.loc	3 22 104
+	add_s	$f24, $f1, $f5
+	.loc	3 27 85
+	add_s	$f5, $f13, $f14
 	.loc	3 27 97
-	mul_s	$f5, $f22, $f22
-	add_s	$f5, $f3, $f5
-	FPINVSQRT	$f25, $f5
+	mul_s	$f6, $f24, $f24
+	add_s	$f5, $f5, $f6
+	FPINVSQRT	$f26, $f5
 	.loc	3 25 78
-	mul_s	$fp, $2, $f25
+	mul_s	$f20, $3, $f26
 	.loc	3 25 87
-	mul_s	$f20, $3, $f25
+	mul_s	$f21, $4, $f26
 	.loc	5 94 22
-	and_m	$f23, $fp, $f7
+	and_m	$f23, $f20, $f4
 	.loc	5 94 43
-	and_m	$f21, $f20, $f7
+	and_m	$f22, $f21, $f4
 	.loc	5 95 18
-	c_ole_s	$f21, $f23
+	c_ole_s	$f22, $f23
 	bc1f	.trax_main.8
 	.loc	3 25 96
-	mul_s	$f9, $f22, $f25
+	mul_s	$f13, $f24, $f26
 .trax_main.5:
 	.loc	5 94 64
-	and_m	$f9, $f9, $f7
+	and_m	$f13, $f13, $f4
 	.loc	5 95 30
-	c_ole_s	$f9, $f23
+	c_ole_s	$f13, $f23
 	bc1t	.trax_main.9
-	lw	$13, 28($sp)
+	lw	$9, 28($sp)
 .trax_main.8:
-	mul_s	$f13, $f22, $f25
-	and_m	$f13, $f13, $f7
-	c_ole_s	$f13, $f21
-	move	$13, $f18
-	movt	$13, $8, $fcc0
+	mul_s	$f13, $f24, $f26
+	and_m	$f13, $f13, $f4
+	c_ole_s	$f13, $f22
+	move	$9, $f17
+	movt	$9, $8, $fcc0
 .trax_main.9:
 	.loc	5 96 20
-	beq	$13, $f18, .trax_main.12
-	lw	$24, 28($sp)
+	beq	$9, $f17, .trax_main.12
+	lw	$15, 28($sp)
 .trax_main.11:
-	addiu	$24, $13, 1
+	addiu	$15, $9, 1
 .trax_main.12:
 	.loc	5 97 20
-	beq	$24, $f18, .trax_main.15
-	lw	$14, 28($sp)
+	beq	$15, $f17, .trax_main.15
+	lw	$11, 28($sp)
 .trax_main.14:
-	addiu	$14, $24, 1
+	addiu	$11, $15, 1
 .trax_main.15:
 	.loc	5 89 64
-	beqz	$13, .trax_main.20
-	move	$9, $fp
+	beqz	$9, .trax_main.20
+	move	$26, $f20
 .trax_main.17:
 	.loc	5 89 80
-	beq	$13, $8, .trax_main.20
-	move	$9, $f20
+	beq	$9, $8, .trax_main.20
+	move	$26, $f21
 .trax_main.19:
-	mul_s	$9, $f22, $f25
+	mul_s	$26, $f24, $f26
 .trax_main.20:
-	c_olt_s	$9, $zero
-	move	$26, $24
-	movt	$26, $14, $fcc0
+	c_olt_s	$26, $zero
+	move	$12, $15
+	movt	$12, $11, $fcc0
 	.loc	5 89 64
-	beqz	$26, .trax_main.25
-	move	$10, $fp
+	beqz	$12, .trax_main.25
+	move	$27, $f20
 .trax_main.22:
 	.loc	5 89 80
-	beq	$26, $8, .trax_main.25
-	move	$10, $f20
+	beq	$12, $8, .trax_main.25
+	move	$27, $f21
 .trax_main.24:
-	mul_s	$10, $f22, $f25
+	mul_s	$27, $f24, $f26
 .trax_main.25:
-	c_olt_s	$9, $zero
-	movt	$14, $24, $fcc0
+	c_olt_s	$26, $zero
+	movt	$11, $15, $fcc0
 	.loc	5 89 64
-	beqz	$14, .trax_main.30
-	move	$1, $fp
+	beqz	$11, .trax_main.30
+	move	$1, $f20
 .trax_main.27:
 	.loc	5 89 80
-	beq	$14, $8, .trax_main.30
-	move	$1, $f20
+	beq	$11, $8, .trax_main.30
+	move	$1, $f21
 .trax_main.29:
-	mul_s	$1, $f22, $f25
+	mul_s	$1, $f24, $f26
 .trax_main.30:
 	.loc	5 89 64
-	beqz	$26, .trax_main.33
-	lw	$20, 44($sp)
+	beqz	$12, .trax_main.33
+	lw	$15, 48($sp)
 .trax_main.32:
-	xori	$11, $26, 1
-	move	$20, $15
-	movz	$20, $12, $11
+	xori	$14, $12, 1
+	move	$15, $13
+	movz	$15, $10, $14
 .trax_main.33:
-	beqz	$14, .trax_main.36
-	lw	$f26, 44($sp)
+	beqz	$11, .trax_main.36
+	lw	$24, 48($sp)
 .trax_main.35:
-	xori	$11, $14, 1
-	move	$f26, $15
-	movz	$f26, $12, $11
+	xori	$14, $11, 1
+	move	$24, $13
+	movz	$24, $10, $14
 .trax_main.36:
-	beqz	$13, .trax_main.39
-	lw	$f27, 44($sp)
+	beqz	$9, .trax_main.39
+	lw	$19, 48($sp)
 .trax_main.38:
-	xori	$11, $13, 1
-	move	$f27, $15
-	movz	$f27, $12, $11
+	xori	$14, $9, 1
+	move	$19, $13
+	movz	$19, $10, $14
 .trax_main.39:
 	.loc	7 48 16
-	div_s	$f28, $10, $9
-	div_s	$f29, $1, $9
+	div_s	$f25, $27, $26
+	div_s	$f28, $1, $26
+	FPINV	$f29, $26
+	lw	$14, 60($sp)
+	lw	$f13, 44($sp)
+	mul	$25, $f13, $14
+	lw	$27, 40($sp)
+	addu	$25, $27, $25
 	.loc	5 262 25
-	blez	$25, .trax_main.41
-	FPINV	$f30, $9
+	blez	$f13, .trax_main.41
+	addiu	$fp, $25, -11
 .trax_main.40:
-	lw	$9, 40($sp)
-	lw	$f19, 28($sp)
-	lw	$f24, 52($sp)
+	lw	$26, 40($sp)
+	lw	$f27, 56($sp)
 	j	.trax_main.42
-	move	$f31, $f4
+	move	$f30, $f3
 .trax_main.41:
-	lw	$f3, 48($sp)
-	lw	$f24, 52($sp)
+	lw	$7, 52($sp)
+	lw	$f27, 56($sp)
 	j	.trax_main.84
-	move	$f31, $f4
+	move	$f30, $f3
 .trax_main.42:
 	.loc	5 184 50
-	addu	$1, $9, $13
+	addu	$3, $26, $9
 	.loc	5 186 63
-	LOAD	$11, $1, 3
+	LOAD	$14, $3, 3
 	.loc	5 187 63
-	LOAD	$24, $1, 6
+	LOAD	$27, $3, 6
 	.loc	5 184 18
-	addu	$2, $9, $26
+	addu	$4, $26, $12
 	.loc	5 184 34
-	addu	$7, $9, $14
+	addu	$f7, $26, $11
 	.loc	5 186 23
-	LOAD	$3, $2, 3
+	LOAD	$2, $4, 3
 	.loc	5 186 43
-	LOAD	$f0, $7, 3
+	LOAD	$f2, $f7, 3
 	.loc	5 187 23
-	LOAD	$4, $2, 6
+	LOAD	$5, $4, 6
 	.loc	5 187 43
-	LOAD	$f5, $7, 6
+	LOAD	$f5, $f7, 6
 	.loc	5 197 58
-	sub_s	$10, $24, $f27
+	sub_s	$27, $27, $19
 	.loc	5 196 58
-	sub_s	$24, $11, $f27
+	sub_s	$1, $14, $19
 	.loc	5 197 22
-	sub_s	$4, $4, $20
+	sub_s	$5, $5, $15
 	.loc	5 200 29
-	mul_s	$5, $f28, $10
+	mul_s	$f1, $f25, $27
 	.loc	5 196 40
-	sub_s	$f1, $f0, $f26
+	sub_s	$f2, $f2, $24
 	.loc	5 199 51
-	mul_s	$f6, $f29, $24
+	mul_s	$f6, $f28, $1
 	.loc	5 197 40
-	sub_s	$f5, $f5, $f26
+	sub_s	$f8, $f5, $24
 	.loc	5 200 51
-	mul_s	$f8, $f29, $10
+	mul_s	$f9, $f28, $27
 	.loc	5 196 22
-	sub_s	$3, $3, $20
+	sub_s	$2, $2, $15
 	.loc	5 199 29
-	mul_s	$f3, $f28, $24
+	mul_s	$7, $f25, $1
 	.loc	5 200 29
-	sub_s	$f0, $4, $5
+	sub_s	$f5, $5, $f1
 	.loc	5 199 51
-	sub_s	$4, $f1, $f6
+	sub_s	$5, $f2, $f6
 	.loc	5 200 51
-	sub_s	$f5, $f5, $f8
+	sub_s	$f6, $f8, $f9
 	.loc	5 199 29
-	sub_s	$5, $3, $f3
+	sub_s	$f1, $2, $7
 	.loc	5 185 23
-	LOAD	$f1, $2, 0
-	.loc	5 185 63
-	LOAD	$2, $1, 0
-	.loc	5 143 19
-	mul_s	$f9, $f0, $4
-	.loc	5 143 27
-	mul_s	$f6, $f5, $5
-	sub_s	$1, $f9, $f6
-	.loc	5 144 23
-	c_eq_s	$1, $zero
-	bc1f	.trax_main.45
+	LOAD	$f2, $4, 0
 	.loc	5 185 43
-	LOAD	$7, $7, 0
+	LOAD	$f19, $f7, 0
+	.loc	5 185 63
+	LOAD	$4, $3, 0
+	.loc	5 143 19
+	mul_s	$f9, $f5, $5
+	.loc	5 143 27
+	mul_s	$f7, $f6, $f1
+	sub_s	$3, $f9, $f7
+	.loc	5 144 23
+	c_eq_s	$3, $zero
+	bc1f	.trax_main.45
+	nop
 .trax_main.44:
-	mul_s	$f8, $f17, $f0
-	mul_s	$f14, $f17, $4
-	mul_s	$1, $f17, $f5
-	mul_s	$3, $f17, $5
+	mul_s	$f8, $f16, $f5
+	mul_s	$f15, $f16, $5
+	mul_s	$14, $f16, $f6
+	mul_s	$2, $f16, $f1
 	.loc	5 134 27
-	sub_s	$f10, $f8, $f0
+	sub_s	$f13, $f8, $f5
 	.loc	5 134 47
-	sub_s	$f13, $f14, $4
+	sub_s	$25, $f15, $5
 	.loc	5 134 27
-	sub_s	$f3, $1, $f5
+	sub_s	$3, $14, $f6
 	.loc	5 134 47
-	sub_s	$f15, $3, $5
+	sub_s	$7, $2, $f1
 	.loc	5 134 27
-	sub_s	$f10, $f8, $f10
+	sub_s	$f14, $f8, $f13
 	.loc	5 134 47
-	sub_s	$23, $f14, $f13
+	sub_s	$23, $f15, $25
 	.loc	5 134 27
-	sub_s	$1, $1, $f3
+	sub_s	$3, $14, $3
 	.loc	5 134 47
-	sub_s	$11, $3, $f15
+	sub_s	$14, $2, $7
 	.loc	5 135 20
-	sub_s	$f14, $f0, $f10
+	sub_s	$f15, $f5, $f14
 	.loc	5 136 34
-	mul_s	$f13, $f10, $23
+	mul_s	$f13, $f14, $23
 	.loc	5 135 20
-	sub_s	$f15, $f5, $1
+	sub_s	$22, $f6, $3
 	.loc	5 136 34
-	mul_s	$f3, $1, $11
+	mul_s	$7, $3, $14
 	.loc	5 135 33
-	sub_s	$3, $4, $23
+	sub_s	$2, $5, $23
 	.loc	5 136 34
 	sub_s	$f8, $f9, $f13
 	.loc	5 136 45
-	mul_s	$f13, $f14, $23
+	mul_s	$f13, $f15, $23
 	.loc	5 135 33
-	sub_s	$f9, $5, $11
+	sub_s	$f9, $f1, $14
 	.loc	5 136 34
-	sub_s	$f3, $f6, $f3
+	sub_s	$7, $f7, $7
 	.loc	5 136 45
-	mul_s	$f6, $f15, $11
-	sub_s	$11, $f8, $f13
+	mul_s	$f7, $22, $14
+	sub_s	$14, $f8, $f13
 	.loc	5 136 56
-	mul_s	$f13, $f10, $3
+	mul_s	$f13, $f14, $2
 	.loc	5 136 45
-	sub_s	$f3, $f3, $f6
+	sub_s	$7, $7, $f7
 	.loc	5 136 56
-	mul_s	$f6, $1, $f9
+	mul_s	$f7, $3, $f9
 	.loc	5 136 17
-	mul_s	$f14, $f14, $3
+	mul_s	$f14, $f15, $2
 	.loc	5 136 56
-	sub_s	$11, $11, $f13
+	sub_s	$f15, $14, $f13
 	.loc	5 136 17
-	mul_s	$f8, $f15, $f9
+	mul_s	$f8, $22, $f9
 	.loc	5 136 56
-	sub_s	$f3, $f3, $f6
-	sub_s	$f6, $f14, $11
-	sub_s	$f3, $f8, $f3
+	sub_s	$f7, $7, $f7
+	sub_s	$7, $f14, $f15
+	sub_s	$f7, $f8, $f7
 	.loc	5 145 60
-	sub_s	$1, $f6, $f3
+	sub_s	$3, $7, $f7
 .trax_main.45:
 	.loc	5 195 58
-	sub_s	$2, $2, $f27
+	sub_s	$4, $4, $19
 	.loc	5 195 22
-	sub_s	$f1, $f1, $20
+	sub_s	$7, $f2, $15
 	.loc	5 198 29
-	mul_s	$f3, $f28, $2
+	mul_s	$f2, $f25, $4
 	.loc	5 195 40
-	sub_s	$3, $7, $f26
+	sub_s	$f8, $f19, $24
 	.loc	5 198 51
-	mul_s	$7, $f29, $2
+	mul_s	$f9, $f28, $4
 	.loc	5 198 29
-	sub_s	$f1, $f1, $f3
+	sub_s	$f7, $7, $f2
 	.loc	5 198 51
-	sub_s	$f6, $3, $7
+	sub_s	$f19, $f8, $f9
 	.loc	5 143 19
-	mul_s	$f10, $f1, $f5
+	mul_s	$f14, $f7, $f6
 	.loc	5 143 27
-	mul_s	$f9, $f6, $f0
-	sub_s	$7, $f10, $f9
+	mul_s	$f9, $f19, $f5
+	sub_s	$f2, $f14, $f9
 	.loc	5 144 23
-	c_eq_s	$7, $zero
+	c_eq_s	$f2, $zero
 	bc1f	.trax_main.48
 	nop
 .trax_main.47:
-	mul_s	$f8, $f17, $f1
-	mul_s	$f14, $f17, $f5
-	mul_s	$3, $f17, $f6
-	mul_s	$f15, $f17, $f0
+	mul_s	$f2, $f16, $f7
+	mul_s	$f8, $f16, $f6
+	mul_s	$14, $f16, $f19
+	mul_s	$2, $f16, $f5
 	.loc	5 134 27
-	sub_s	$f13, $f8, $f1
-	sub_s	$11, $f14, $f5
-	sub_s	$f3, $3, $f6
-	sub_s	$23, $f15, $f0
-	sub_s	$7, $f8, $f13
-	sub_s	$f8, $f14, $11
-	sub_s	$f14, $3, $f3
-	sub_s	$23, $f15, $23
+	sub_s	$f13, $f2, $f7
+	sub_s	$f15, $f8, $f6
+	sub_s	$7, $14, $f19
+	sub_s	$25, $2, $f5
+	sub_s	$f2, $f2, $f13
+	sub_s	$f8, $f8, $f15
+	sub_s	$f15, $14, $7
+	sub_s	$23, $2, $25
 	.loc	5 135 20
-	sub_s	$f15, $f1, $7
+	sub_s	$22, $f7, $f2
 	.loc	5 136 34
-	mul_s	$f13, $7, $f8
+	mul_s	$f13, $f2, $f8
 	.loc	5 135 20
-	sub_s	$3, $f6, $f14
+	sub_s	$2, $f19, $f15
 	.loc	5 136 34
-	mul_s	$f3, $f14, $23
-	sub_s	$11, $f5, $f8
-	sub_s	$f10, $f10, $f13
+	mul_s	$7, $f15, $23
+	sub_s	$14, $f6, $f8
+	sub_s	$f14, $f14, $f13
 	.loc	5 136 45
-	mul_s	$f13, $f15, $f8
-	sub_s	$f0, $f0, $23
+	mul_s	$f13, $22, $f8
+	sub_s	$f5, $f5, $23
 	.loc	5 136 34
-	sub_s	$f3, $f9, $f3
+	sub_s	$7, $f9, $7
 	.loc	5 136 45
-	mul_s	$f5, $3, $23
-	sub_s	$f10, $f10, $f13
+	mul_s	$f6, $2, $23
+	sub_s	$f14, $f14, $f13
 	.loc	5 136 56
-	mul_s	$f13, $7, $11
+	mul_s	$f13, $f2, $14
 	.loc	5 136 45
-	sub_s	$7, $f3, $f5
+	sub_s	$7, $7, $f6
 	.loc	5 136 56
-	mul_s	$f3, $f14, $f0
+	mul_s	$f2, $f15, $f5
 	.loc	5 136 17
-	mul_s	$f14, $f15, $11
+	mul_s	$f15, $22, $14
 	.loc	5 136 56
-	sub_s	$f15, $f10, $f13
+	sub_s	$14, $f14, $f13
 	.loc	5 136 17
-	mul_s	$f0, $3, $f0
+	mul_s	$f5, $2, $f5
 	.loc	5 136 56
-	sub_s	$7, $7, $f3
-	sub_s	$f3, $f14, $f15
-	sub_s	$7, $f0, $7
+	sub_s	$f2, $7, $f2
+	sub_s	$7, $f15, $14
+	sub_s	$f2, $f5, $f2
 	.loc	5 145 60
-	sub_s	$7, $f3, $7
+	sub_s	$f2, $7, $f2
 .trax_main.48:
 	.loc	5 143 19
-	mul_s	$f9, $5, $f6
+	mul_s	$f9, $f1, $f19
 	.loc	5 143 27
-	mul_s	$f5, $4, $f1
-	sub_s	$f0, $f9, $f5
+	mul_s	$f6, $5, $f7
+	sub_s	$f5, $f9, $f6
 	.loc	5 144 23
-	c_eq_s	$f0, $zero
+	c_eq_s	$f5, $zero
 	bc1f	.trax_main.51.d
 	.loc	5 204 14
-	c_olt_s	$1, $zero
+	c_olt_s	$3, $zero
 .trax_main.50:
-	mul_s	$f8, $f17, $5
-	mul_s	$f10, $f17, $f6
-	mul_s	$3, $f17, $4
-	mul_s	$11, $f17, $f1
-	sub_s	$f13, $f8, $5
-	sub_s	$f14, $f10, $f6
-	sub_s	$f3, $3, $4
-	sub_s	$f15, $11, $f1
-	sub_s	$f0, $f8, $f13
-	sub_s	$f8, $f10, $f14
-	sub_s	$f10, $3, $f3
-	sub_s	$11, $11, $f15
-	sub_s	$f14, $5, $f0
+	mul_s	$f5, $f16, $f1
+	mul_s	$f8, $f16, $f19
+	mul_s	$14, $f16, $5
+	mul_s	$2, $f16, $f7
+	sub_s	$f13, $f5, $f1
+	sub_s	$f14, $f8, $f19
+	sub_s	$7, $14, $5
+	sub_s	$25, $2, $f7
+	sub_s	$f5, $f5, $f13
+	sub_s	$f8, $f8, $f14
+	sub_s	$f14, $14, $7
+	sub_s	$14, $2, $25
+	sub_s	$f15, $f1, $f5
 	.loc	5 136 34
-	mul_s	$f13, $f0, $f8
-	sub_s	$3, $4, $f10
-	mul_s	$5, $f10, $11
-	sub_s	$f15, $f6, $f8
-	sub_s	$f9, $f9, $f13
+	mul_s	$f13, $f5, $f8
+	sub_s	$2, $5, $f14
+	mul_s	$f1, $f14, $14
+	sub_s	$f19, $f19, $f8
+	sub_s	$7, $f9, $f13
 	.loc	5 136 45
-	mul_s	$f13, $f14, $f8
-	sub_s	$4, $f1, $11
+	mul_s	$f13, $f15, $f8
+	sub_s	$5, $f7, $14
 	.loc	5 136 34
-	sub_s	$5, $f5, $5
+	sub_s	$f1, $f6, $f1
 	.loc	5 136 45
-	mul_s	$f1, $3, $11
-	sub_s	$11, $f9, $f13
+	mul_s	$f6, $2, $14
+	sub_s	$14, $7, $f13
 	.loc	5 136 56
-	mul_s	$f13, $f0, $f15
+	mul_s	$f13, $f5, $f19
 	.loc	5 136 45
-	sub_s	$5, $5, $f1
+	sub_s	$7, $f1, $f6
 	.loc	5 136 56
-	mul_s	$f0, $f10, $4
+	mul_s	$f1, $f14, $5
 	.loc	5 136 17
-	mul_s	$f14, $f14, $f15
+	mul_s	$f14, $f15, $f19
 	.loc	5 136 56
-	sub_s	$f15, $11, $f13
+	sub_s	$f15, $14, $f13
 	.loc	5 136 17
-	mul_s	$4, $3, $4
+	mul_s	$5, $2, $5
 	.loc	5 136 56
-	sub_s	$f0, $5, $f0
-	sub_s	$5, $f14, $f15
-	sub_s	$f0, $4, $f0
+	sub_s	$7, $7, $f1
+	sub_s	$f1, $f14, $f15
+	sub_s	$7, $5, $7
 	.loc	5 145 60
-	sub_s	$f0, $5, $f0
+	sub_s	$f5, $f1, $7
 .trax_main.51:
 	.loc	5 204 14
-	c_olt_s	$1, $zero
+	c_olt_s	$3, $zero
 .trax_main.51.d:
 	bc1t	.trax_main.58.d
 	.loc	5 204 52
-	c_olt_s	$zero, $1
+	c_olt_s	$zero, $3
 .trax_main.53:
 	.loc	5 204 26
-	c_olt_s	$7, $zero
+	c_olt_s	$f2, $zero
 	bc1t	.trax_main.58.d
 	.loc	5 204 52
-	c_olt_s	$zero, $1
+	c_olt_s	$zero, $3
 .trax_main.55:
 	.loc	5 204 38
-	c_olt_s	$f0, $zero
+	c_olt_s	$f5, $zero
 	bc1f	.trax_main.65.d
 	.loc	5 206 21
-	add_s	$f13, $1, $7
+	add_s	$f13, $3, $f2
 .trax_main.58:
 	.loc	5 204 52
-	c_olt_s	$zero, $1
+	c_olt_s	$zero, $3
 .trax_main.58.d:
 	bc1f	.trax_main.60
-	lw	$11, 28($sp)
+	move	$14, $f3
 .trax_main.59:
-	move	$10, $f4
-	lw	$24, 28($sp)
+	lw	$25, 28($sp)
+	lw	$27, 28($sp)
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.60:
 	.loc	5 204 64
-	c_olt_s	$zero, $7
+	c_olt_s	$zero, $f2
 	bc1f	.trax_main.62
-	lw	$11, 28($sp)
+	move	$14, $f3
 .trax_main.61:
-	move	$10, $f4
-	lw	$24, 28($sp)
+	lw	$25, 28($sp)
+	lw	$27, 28($sp)
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.62:
 	.loc	5 204 76
-	c_olt_s	$zero, $f0
+	c_olt_s	$zero, $f5
 	bc1f	.trax_main.65
-	lw	$11, 28($sp)
+	move	$14, $f3
 .trax_main.63:
-	move	$10, $f4
-	lw	$24, 28($sp)
+	lw	$25, 28($sp)
+	lw	$27, 28($sp)
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.65:
 	.loc	5 206 21
-	add_s	$f13, $1, $7
+	add_s	$f13, $3, $f2
 .trax_main.65.d:
 	.loc	5 206 25
-	add_s	$4, $f13, $f0
+	add_s	$5, $f13, $f5
 	.loc	5 207 17
-	and_m	$f13, $4, $f7
+	and_m	$f14, $5, $f4
 	.loc	5 207 24
-	c_olt_s	$zero, $f13
+	c_olt_s	$zero, $f14
 	bc1t	.trax_main.67.d
-	mul_s	$f15, $f30, $2
+	mul_s	$f19, $f29, $4
 .trax_main.66:
-	move	$10, $f4
-	lw	$11, 28($sp)
-	lw	$24, 28($sp)
+	move	$14, $f3
+	lw	$25, 28($sp)
+	lw	$27, 28($sp)
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.67:
-	mul_s	$f15, $f30, $2
+	mul_s	$f19, $f29, $4
 .trax_main.67.d:
-	mul_s	$11, $f30, $24
-	mul_s	$f14, $1, $f15
-	mul_s	$11, $7, $11
-	mul_s	$f15, $f30, $10
-	add_s	$f14, $f14, $11
-	mul_s	$11, $f0, $f15
+	mul_s	$14, $f29, $1
+	mul_s	$f15, $3, $f19
+	mul_s	$f19, $f2, $14
+	mul_s	$14, $f29, $27
+	add_s	$f15, $f15, $f19
+	mul_s	$f19, $f5, $14
 	.loc	5 211 22
-	c_olt_s	$4, $zero
+	c_olt_s	$5, $zero
 	bc1f	.trax_main.70
-	add_s	$f14, $f14, $11
+	add_s	$f14, $f15, $f19
 .trax_main.68:
 	.loc	5 211 30
 	neg_s	$f14, $f14
 .trax_main.70:
 	.loc	5 212 22
-	c_olt_s	$4, $zero
+	c_olt_s	$5, $zero
 	bc1f	.trax_main.73
-	move	$11, $4
+	move	$14, $5
 .trax_main.72:
 	.loc	5 212 30
-	neg_s	$11, $4
+	neg_s	$14, $5
 .trax_main.73:
-	mul_s	$3, $zero, $11
+	mul_s	$25, $zero, $14
 	.loc	5 213 23
-	c_olt_s	$3, $f14
+	c_olt_s	$25, $f14
 	bc1t	.trax_main.75.d
 	.loc	5 213 42
-	mul_s	$11, $f31, $11
+	mul_s	$14, $f30, $14
 .trax_main.74:
-	move	$10, $f4
-	lw	$11, 28($sp)
-	lw	$24, 28($sp)
+	move	$14, $f3
+	lw	$25, 28($sp)
+	lw	$27, 28($sp)
 	.loc	5 213 23
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.75:
 	.loc	5 213 42
-	mul_s	$11, $f31, $11
+	mul_s	$14, $f30, $14
 .trax_main.75.d:
-	c_ole_s	$f14, $11
+	c_ole_s	$f14, $14
 	bc1t	.trax_main.77.d
-	FPINV	$f14, $4
+	FPINV	$f14, $5
 .trax_main.76:
-	move	$10, $f4
-	lw	$11, 28($sp)
-	lw	$24, 28($sp)
+	move	$14, $f3
+	lw	$25, 28($sp)
+	lw	$27, 28($sp)
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.77:
-	FPINV	$f14, $4
+	FPINV	$f14, $5
 .trax_main.77.d:
-	mul_s	$11, $f30, $2
-	mul_s	$24, $f30, $24
-	mul_s	$11, $1, $11
-	mul_s	$24, $7, $24
-	mul_s	$10, $f30, $10
-	add_s	$11, $11, $24
-	mul_s	$10, $f0, $10
-	add_s	$10, $11, $10
+	mul_s	$14, $f29, $4
+	mul_s	$25, $f29, $1
+	mul_s	$14, $3, $14
+	mul_s	$25, $f2, $25
+	mul_s	$27, $f29, $27
+	add_s	$14, $14, $25
+	mul_s	$25, $f5, $27
+	add_s	$14, $14, $25
 	.loc	5 216 26
-	mul_s	$10, $10, $f14
+	mul_s	$14, $14, $f14
 	.loc	5 232 16
-	mul_s	$11, $1, $f14
+	mul_s	$25, $3, $f14
 	.loc	5 233 16
-	mul_s	$24, $7, $f14
+	mul_s	$27, $f2, $f14
 	.loc	5 234 16
-	mul_s	$1, $f0, $f14
+	mul_s	$1, $f5, $f14
 .trax_main.78:
 	.loc	5 265 17
-	c_olt_s	$10, $f31
+	c_olt_s	$14, $f30
 	bc1f	.trax_main.81
 	nop
 .trax_main.80:
-	move	$f24, $9
-	move	$f31, $10
+	move	$f27, $26
+	move	$f30, $14
 .trax_main.81:
-	addiu	$f19, $f19, 1
 	.loc	5 262 25
-	bne	$f19, $25, .trax_main.42
-	addiu	$9, $9, 11
+	bne	$26, $fp, .trax_main.42
+	addiu	$26, $26, 11
 .trax_main.83:
-	lw	$f3, 48($sp)
+	lw	$7, 52($sp)
 .trax_main.84:
 	.loc	3 53 63
-	LOAD	$11, $f3, 0
+	LOAD	$12, $7, 0
 	.loc	3 53 79
-	LOAD	$10, $f3, 1
+	LOAD	$11, $7, 1
 	.loc	4 19 22
-	bgez	$f24, .trax_main.86
+	bgez	$f27, .trax_main.86
 	.loc	3 53 95
-	LOAD	$9, $f3, 2
+	LOAD	$9, $7, 2
 .trax_main.85:
-	lw	$2, 20($sp)
-	lw	$3, 36($sp)
-	lw	$4, 16($sp)
-	lw	$7, 12($sp)
-	lw	$f0, 24($sp)
-	lw	$f1, 28($sp)
+	lw	$14, 36($sp)
+	lw	$1, 20($sp)
+	lw	$4, 12($sp)
+	lw	$5, 16($sp)
+	lw	$f1, 24($sp)
+	lw	$f5, 28($sp)
 	.loc	4 19 22
 	j	.trax_main.279
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.86:
 	.loc	3 53 63
-	LOAD	$14, $f24, 0
+	LOAD	$11, $f27, 0
 	.loc	3 53 79
-	LOAD	$f31, $f24, 1
+	LOAD	$19, $f27, 1
 	.loc	3 53 95
-	LOAD	$f27, $f24, 2
+	LOAD	$f28, $f27, 2
 	.loc	3 53 63
-	LOAD	$13, $f24, 3
+	LOAD	$24, $f27, 3
 	.loc	3 53 79
-	LOAD	$20, $f24, 4
+	LOAD	$9, $f27, 4
 	.loc	3 53 95
-	LOAD	$f29, $f24, 5
+	LOAD	$f29, $f27, 5
 	.loc	3 53 63
-	LOAD	$26, $f24, 6
+	LOAD	$15, $f27, 6
 	.loc	3 53 79
-	LOAD	$f30, $f24, 7
+	LOAD	$12, $f27, 7
 	.loc	3 53 95
-	LOAD	$f26, $f24, 8
+	LOAD	$f25, $f27, 8
 	.loc	3 23 93
-	sub_s	$9, $20, $f31
+	sub_s	$26, $9, $19
 	.loc	3 23 104
-	sub_s	$10, $f29, $f27
+	sub_s	$27, $f29, $f28
 	.loc	3 23 93
-	sub_s	$11, $f30, $f31
+	sub_s	$14, $12, $19
 	.loc	3 23 104
-	sub_s	$24, $f26, $f27
+	sub_s	$1, $f25, $f28
 	.loc	3 23 82
-	sub_s	$1, $26, $14
-	sub_s	$2, $13, $14
+	sub_s	$2, $15, $11
+	sub_s	$3, $24, $11
 	.loc	3 31 21
-	mul_s	$3, $9, $24
+	mul_s	$25, $26, $1
 	.loc	3 31 33
-	mul_s	$4, $10, $11
+	mul_s	$4, $27, $14
 	.loc	3 31 44
-	mul_s	$5, $10, $1
+	mul_s	$5, $27, $2
 	.loc	3 31 56
-	mul_s	$24, $2, $24
+	mul_s	$1, $3, $1
 	.loc	3 31 33
-	sub_s	$10, $3, $4
+	sub_s	$27, $25, $4
 	.loc	3 31 56
-	sub_s	$24, $5, $24
+	sub_s	$1, $5, $1
 	.loc	3 31 67
-	mul_s	$11, $2, $11
+	mul_s	$14, $3, $14
 	.loc	3 31 79
-	mul_s	$1, $9, $1
+	mul_s	$26, $26, $2
 	.loc	3 27 73
-	mul_s	$9, $10, $10
+	mul_s	$25, $27, $27
 	.loc	3 27 85
-	mul_s	$2, $24, $24
+	mul_s	$2, $1, $1
 	.loc	3 31 79
-	sub_s	$11, $11, $1
+	sub_s	$14, $14, $26
 	.loc	3 27 85
-	add_s	$1, $9, $2
+	add_s	$25, $25, $2
 	.loc	3 27 97
-	mul_s	$2, $11, $11
-	mul_s	$9, $f22, $f25
-	add_s	$1, $1, $2
-	FPINVSQRT	$1, $1
+	mul_s	$2, $14, $14
+	mul_s	$26, $f24, $f26
+	add_s	$25, $25, $2
+	FPINVSQRT	$2, $25
 	.loc	3 25 78
-	mul_s	$f22, $10, $1
+	mul_s	$f24, $27, $2
 	.loc	3 25 87
-	mul_s	$f25, $24, $1
+	mul_s	$f26, $1, $2
 	.loc	3 27 73
-	mul_s	$10, $f22, $fp
+	mul_s	$25, $f24, $f20
 	.loc	3 27 85
-	mul_s	$24, $f25, $f20
+	mul_s	$27, $f26, $f21
 	.loc	3 25 96
-	mul_s	$f28, $11, $1
+	mul_s	$f30, $14, $2
 	.loc	3 27 85
-	add_s	$10, $10, $24
+	add_s	$14, $25, $27
 	.loc	3 27 97
-	mul_s	$11, $f28, $9
-	add_s	$10, $10, $11
+	mul_s	$25, $f30, $26
+	add_s	$14, $14, $25
 	.loc	6 35 98
-	c_olt_s	$zero, $10
+	c_olt_s	$zero, $14
 	bc1f	.trax_main.89.d
 	.loc	5 95 18
-	c_ole_s	$f21, $f23
+	c_ole_s	$f22, $f23
 .trax_main.88:
 	.loc	3 26 62
-	neg_s	$f22, $f22
+	neg_s	$f24, $f24
 	.loc	3 26 68
-	neg_s	$f25, $f25
+	neg_s	$f26, $f26
 	.loc	3 26 74
-	neg_s	$f28, $f28
+	neg_s	$f30, $f30
 .trax_main.89:
 	.loc	5 95 18
-	c_ole_s	$f21, $f23
+	c_ole_s	$f22, $f23
 .trax_main.89.d:
 	bc1f	.trax_main.94
-	and_m	$10, $9, $f7
+	and_m	$14, $26, $f4
 .trax_main.91:
 	.loc	5 95 30
-	c_ole_s	$10, $f23
+	c_ole_s	$14, $f23
 	bc1t	.trax_main.95
-	lw	$1, 28($sp)
+	lw	$4, 28($sp)
 .trax_main.94:
-	and_m	$10, $9, $f7
-	c_ole_s	$10, $f21
-	move	$1, $f18
-	movt	$1, $8, $fcc0
+	and_m	$14, $26, $f4
+	c_ole_s	$14, $f22
+	move	$4, $f17
+	movt	$4, $8, $fcc0
 .trax_main.95:
 	.loc	5 96 20
-	beq	$1, $f18, .trax_main.98
-	lw	$7, 28($sp)
+	beq	$4, $f17, .trax_main.98
+	lw	$f1, 28($sp)
 .trax_main.97:
-	addiu	$7, $1, 1
+	addiu	$f1, $4, 1
 .trax_main.98:
 	.loc	5 97 20
-	beq	$7, $f18, .trax_main.101
-	lw	$10, 28($sp)
+	beq	$f1, $f17, .trax_main.101
+	lw	$27, 28($sp)
 .trax_main.100:
-	addiu	$10, $7, 1
+	addiu	$27, $f1, 1
 .trax_main.101:
 	.loc	5 89 64
-	beqz	$1, .trax_main.104
-	move	$f21, $fp
+	beqz	$4, .trax_main.104
+	move	$f22, $f20
 .trax_main.103:
-	xori	$24, $1, 1
-	move	$f21, $9
-	movz	$f21, $f20, $24
+	xori	$25, $4, 1
+	move	$f22, $26
+	movz	$f22, $f21, $25
 .trax_main.104:
-	c_olt_s	$f21, $zero
-	move	$2, $7
-	movt	$2, $10, $fcc0
-	beqz	$2, .trax_main.107
-	move	$f19, $fp
+	c_olt_s	$f22, $zero
+	move	$1, $f1
+	movt	$1, $27, $fcc0
+	beqz	$1, .trax_main.107
+	move	$f19, $f20
 .trax_main.106:
-	xori	$3, $2, 1
-	move	$f19, $9
-	movz	$f19, $f20, $3
+	xori	$3, $1, 1
+	move	$f19, $26
+	movz	$f19, $f21, $3
 .trax_main.107:
-	c_olt_s	$f21, $zero
-	movt	$10, $7, $fcc0
-	bnez	$10, .trax_main.109.d
-	xori	$7, $10, 1
+	c_olt_s	$f22, $zero
+	movt	$27, $f1, $fcc0
+	bnez	$27, .trax_main.109.d
+	xori	$f1, $27, 1
 .trax_main.108:
 	j	.trax_main.110
-	move	$9, $fp
+	move	$26, $f20
 .trax_main.109:
-	xori	$7, $10, 1
+	xori	$f1, $27, 1
 .trax_main.109.d:
-	movz	$9, $f20, $7
+	movz	$26, $f21, $f1
 .trax_main.110:
-	beqz	$2, .trax_main.113
-	lw	$4, 44($sp)
+	beqz	$1, .trax_main.113
+	lw	$f1, 48($sp)
 .trax_main.112:
-	xori	$7, $2, 1
-	move	$4, $15
-	movz	$4, $12, $7
+	xori	$f2, $1, 1
+	move	$f1, $13
+	movz	$f1, $10, $f2
 .trax_main.113:
-	beqz	$10, .trax_main.116
-	lw	$5, 44($sp)
+	beqz	$27, .trax_main.116
+	lw	$f2, 48($sp)
 .trax_main.115:
-	xori	$f5, $10, 1
-	move	$5, $15
-	movz	$5, $12, $f5
+	xori	$f5, $27, 1
+	move	$f2, $13
+	movz	$f2, $10, $f5
 .trax_main.116:
-	beqz	$1, .trax_main.119
-	lw	$24, 44($sp)
+	beqz	$4, .trax_main.119
+	lw	$3, 48($sp)
 .trax_main.118:
-	xori	$f5, $1, 1
-	move	$24, $15
-	movz	$24, $12, $f5
+	xori	$f5, $4, 1
+	move	$3, $13
+	movz	$3, $10, $f5
 .trax_main.119:
 	.loc	7 48 16
-	div_s	$fp, $f19, $f21
-	div_s	$f5, $9, $f21
+	div_s	$f21, $f19, $f22
+	div_s	$f20, $26, $f22
 	.loc	5 184 50
-	addu	$f19, $f24, $1
+	addu	$f23, $f27, $4
 	.loc	5 186 63
-	LOAD	$7, $f19, 3
+	LOAD	$5, $f23, 3
 	.loc	5 187 63
-	LOAD	$f1, $f19, 6
+	LOAD	$f5, $f23, 6
 	.loc	5 184 18
-	addu	$f6, $f24, $2
+	addu	$f7, $f27, $1
 	.loc	5 184 34
-	addu	$f9, $f24, $10
+	addu	$f9, $f27, $27
 	.loc	5 186 23
-	LOAD	$2, $f6, 3
+	LOAD	$4, $f7, 3
 	.loc	5 186 43
-	LOAD	$f10, $f9, 3
+	LOAD	$f6, $f9, 3
 	.loc	5 187 23
-	LOAD	$f8, $f6, 6
+	LOAD	$f13, $f7, 6
 	.loc	5 187 43
-	LOAD	$f0, $f9, 6
+	LOAD	$f8, $f9, 6
 	.loc	5 197 58
-	sub_s	$9, $f1, $24
+	sub_s	$26, $f5, $3
 	.loc	5 196 58
-	sub_s	$10, $7, $24
+	sub_s	$27, $5, $3
 	.loc	5 197 22
-	sub_s	$f8, $f8, $4
+	sub_s	$f14, $f13, $f1
 	.loc	5 196 40
-	sub_s	$f10, $f10, $5
+	sub_s	$f6, $f6, $f2
 	.loc	5 197 40
-	sub_s	$f14, $f0, $5
+	sub_s	$f8, $f8, $f2
 	.loc	5 200 29
-	mul_s	$f15, $fp, $9
+	mul_s	$f15, $f21, $26
 	.loc	5 199 51
-	mul_s	$11, $f5, $10
+	mul_s	$f19, $f20, $27
 	.loc	5 200 51
-	mul_s	$3, $f5, $9
+	mul_s	$14, $f20, $26
 	.loc	5 196 22
-	sub_s	$2, $2, $4
+	sub_s	$1, $4, $f1
 	.loc	5 199 29
-	mul_s	$f13, $fp, $10
+	mul_s	$f13, $f21, $27
 	.loc	5 200 29
-	sub_s	$7, $f8, $f15
+	sub_s	$f5, $f14, $f15
 	.loc	5 199 51
-	sub_s	$1, $f10, $11
+	sub_s	$4, $f6, $f19
 	.loc	5 200 51
-	sub_s	$f0, $f14, $3
+	sub_s	$f6, $f8, $14
 	.loc	5 199 29
-	sub_s	$2, $2, $f13
-	.loc	5 185 43
-	LOAD	$f1, $f9, 0
-	.loc	5 185 63
-	LOAD	$f20, $f19, 0
-	.loc	5 143 19
-	mul_s	$f10, $7, $1
-	.loc	5 143 27
-	mul_s	$f9, $f0, $2
-	sub_s	$f19, $f10, $f9
-	.loc	5 144 23
-	c_eq_s	$f19, $zero
-	bc1f	.trax_main.122
+	sub_s	$5, $1, $f13
 	.loc	5 185 23
-	LOAD	$f6, $f6, 0
+	LOAD	$f19, $f7, 0
+	.loc	5 185 43
+	LOAD	$f7, $f9, 0
+	.loc	5 143 19
+	mul_s	$f14, $f5, $4
+	.loc	5 143 27
+	mul_s	$f9, $f6, $5
+	sub_s	$1, $f14, $f9
+	.loc	5 144 23
+	c_eq_s	$1, $zero
+	bc1f	.trax_main.122
+	.loc	5 185 63
+	LOAD	$f23, $f23, 0
 .trax_main.121:
-	mul_s	$f15, $f17, $7
-	mul_s	$f19, $f17, $1
-	mul_s	$11, $f17, $f0
-	mul_s	$3, $f17, $2
+	mul_s	$14, $f16, $f5
+	mul_s	$1, $f16, $4
+	mul_s	$2, $f16, $f6
+	mul_s	$22, $f16, $5
 	.loc	5 134 27
-	sub_s	$f8, $f15, $7
+	sub_s	$25, $14, $f5
 	.loc	5 134 47
-	sub_s	$f13, $f19, $1
+	sub_s	$f8, $1, $4
 	.loc	5 134 27
-	sub_s	$23, $11, $f0
+	sub_s	$f13, $2, $f6
 	.loc	5 134 47
-	sub_s	$f23, $3, $2
+	sub_s	$23, $22, $5
 	.loc	5 134 27
-	sub_s	$f14, $f15, $f8
+	sub_s	$f15, $14, $25
 	.loc	5 134 47
-	sub_s	$f8, $f19, $f13
+	sub_s	$f8, $1, $f8
 	.loc	5 134 27
-	sub_s	$f19, $11, $23
+	sub_s	$1, $2, $f13
 	.loc	5 134 47
-	sub_s	$23, $3, $f23
+	sub_s	$23, $22, $23
 	.loc	5 135 20
-	sub_s	$3, $7, $f14
+	sub_s	$2, $f5, $f15
 	.loc	5 136 34
-	mul_s	$f23, $f14, $f8
+	mul_s	$25, $f15, $f8
 	.loc	5 135 20
-	sub_s	$f15, $f0, $f19
+	sub_s	$22, $f6, $1
 	.loc	5 136 34
-	mul_s	$f13, $f19, $23
+	mul_s	$f13, $1, $23
 	.loc	5 135 33
-	sub_s	$11, $1, $f8
+	sub_s	$14, $4, $f8
 	.loc	5 136 34
-	sub_s	$f23, $f10, $f23
+	sub_s	$25, $f14, $25
 	.loc	5 136 45
-	mul_s	$f8, $3, $f8
+	mul_s	$f8, $2, $f8
 	.loc	5 135 33
-	sub_s	$f10, $2, $23
+	sub_s	$f14, $5, $23
 	.loc	5 136 34
 	sub_s	$f13, $f9, $f13
 	.loc	5 136 45
-	mul_s	$23, $f15, $23
-	sub_s	$f8, $f23, $f8
+	mul_s	$f9, $22, $23
+	sub_s	$25, $25, $f8
 	.loc	5 136 56
-	mul_s	$f9, $f14, $11
+	mul_s	$f8, $f15, $14
 	.loc	5 136 45
-	sub_s	$f13, $f13, $23
+	sub_s	$f13, $f13, $f9
 	.loc	5 136 56
-	mul_s	$f14, $f19, $f10
+	mul_s	$f15, $1, $f14
 	.loc	5 136 17
-	mul_s	$11, $3, $11
+	mul_s	$14, $2, $14
 	.loc	5 136 56
-	sub_s	$3, $f8, $f9
+	sub_s	$25, $25, $f8
 	.loc	5 136 17
-	mul_s	$f15, $f15, $f10
+	mul_s	$f14, $22, $f14
 	.loc	5 136 56
-	sub_s	$f19, $f13, $f14
-	sub_s	$f13, $11, $3
-	sub_s	$f15, $f15, $f19
+	sub_s	$1, $f13, $f15
+	sub_s	$f15, $14, $25
+	sub_s	$14, $f14, $1
 	.loc	5 145 60
-	sub_s	$f19, $f13, $f15
+	sub_s	$1, $f15, $14
 .trax_main.122:
 	.loc	5 195 58
-	sub_s	$24, $f20, $24
+	sub_s	$3, $f23, $3
 	.loc	5 195 22
-	sub_s	$f13, $f6, $4
+	sub_s	$f13, $f19, $f1
 	.loc	5 198 29
-	mul_s	$f14, $fp, $24
+	mul_s	$f15, $f21, $3
 	.loc	5 195 40
-	sub_s	$f10, $f1, $5
+	sub_s	$f14, $f7, $f2
 	.loc	5 198 51
-	mul_s	$f15, $f5, $24
+	mul_s	$f19, $f20, $3
 	.loc	5 198 29
-	sub_s	$4, $f13, $f14
+	sub_s	$f2, $f13, $f15
 	.loc	5 198 51
-	sub_s	$f1, $f10, $f15
+	sub_s	$f7, $f14, $f19
 	.loc	5 143 19
-	mul_s	$f6, $4, $f0
+	mul_s	$f14, $f2, $f6
 	.loc	5 143 27
-	mul_s	$f5, $f1, $7
-	sub_s	$5, $f6, $f5
+	mul_s	$f9, $f7, $f5
+	sub_s	$f1, $f14, $f9
 	.loc	5 144 23
-	c_eq_s	$5, $zero
+	c_eq_s	$f1, $zero
 	bc1f	.trax_main.125
 	nop
 .trax_main.124:
-	mul_s	$11, $f17, $4
-	mul_s	$f15, $f17, $f0
-	mul_s	$f8, $f17, $f1
-	mul_s	$f10, $f17, $7
+	mul_s	$f19, $f16, $f2
+	mul_s	$14, $f16, $f6
+	mul_s	$2, $f16, $f7
+	mul_s	$22, $f16, $f5
 	.loc	5 134 27
-	sub_s	$3, $11, $4
-	sub_s	$5, $f15, $f0
-	sub_s	$f9, $f8, $f1
-	sub_s	$f13, $f10, $7
-	sub_s	$f14, $11, $3
-	sub_s	$5, $f15, $5
-	sub_s	$f9, $f8, $f9
-	sub_s	$f15, $f10, $f13
+	sub_s	$25, $f19, $f2
+	sub_s	$f1, $14, $f6
+	sub_s	$f13, $2, $f7
+	sub_s	$23, $22, $f5
+	sub_s	$f15, $f19, $25
+	sub_s	$f8, $14, $f1
+	sub_s	$f1, $2, $f13
+	sub_s	$22, $22, $23
 	.loc	5 135 20
-	sub_s	$3, $4, $f14
+	sub_s	$2, $f2, $f15
 	.loc	5 136 34
-	mul_s	$f8, $f14, $5
+	mul_s	$25, $f15, $f8
 	.loc	5 135 20
-	sub_s	$f10, $f1, $f9
+	sub_s	$f19, $f7, $f1
 	.loc	5 136 34
-	mul_s	$f13, $f9, $f15
-	sub_s	$11, $f0, $5
-	sub_s	$f0, $f6, $f8
+	mul_s	$f13, $f1, $22
+	sub_s	$14, $f6, $f8
+	sub_s	$25, $f14, $25
 	.loc	5 136 45
-	mul_s	$5, $3, $5
-	sub_s	$f8, $7, $f15
+	mul_s	$f6, $2, $f8
+	sub_s	$f14, $f5, $22
 	.loc	5 136 34
-	sub_s	$f13, $f5, $f13
+	sub_s	$f13, $f9, $f13
 	.loc	5 136 45
-	mul_s	$f15, $f10, $f15
-	sub_s	$5, $f0, $5
+	mul_s	$f8, $f19, $22
+	sub_s	$25, $25, $f6
 	.loc	5 136 56
-	mul_s	$7, $f14, $11
+	mul_s	$f5, $f15, $14
 	.loc	5 136 45
-	sub_s	$f13, $f13, $f15
+	sub_s	$f13, $f13, $f8
 	.loc	5 136 56
-	mul_s	$f14, $f9, $f8
+	mul_s	$f15, $f1, $f14
 	.loc	5 136 17
-	mul_s	$11, $3, $11
+	mul_s	$14, $2, $14
 	.loc	5 136 56
-	sub_s	$3, $5, $7
+	sub_s	$25, $25, $f5
 	.loc	5 136 17
-	mul_s	$f15, $f10, $f8
+	mul_s	$f14, $f19, $f14
 	.loc	5 136 56
-	sub_s	$f14, $f13, $f14
-	sub_s	$f13, $11, $3
-	sub_s	$f14, $f15, $f14
+	sub_s	$f15, $f13, $f15
+	sub_s	$f13, $14, $25
+	sub_s	$f15, $f14, $f15
 	.loc	5 145 60
-	sub_s	$5, $f13, $f14
+	sub_s	$f1, $f13, $f15
 .trax_main.125:
 	.loc	5 143 19
-	mul_s	$f6, $2, $f1
+	mul_s	$f9, $5, $f7
 	.loc	5 143 27
-	mul_s	$f0, $1, $4
-	sub_s	$7, $f6, $f0
+	mul_s	$f6, $4, $f2
+	sub_s	$f5, $f9, $f6
 	.loc	5 144 23
-	c_eq_s	$7, $zero
+	c_eq_s	$f5, $zero
 	bc1f	.trax_main.128.d
 	.loc	5 204 14
-	c_olt_s	$f19, $zero
+	c_olt_s	$1, $zero
 .trax_main.127:
-	mul_s	$11, $f17, $2
-	mul_s	$f15, $f17, $f1
-	mul_s	$f5, $f17, $1
-	mul_s	$f8, $f17, $4
-	sub_s	$3, $11, $2
-	sub_s	$7, $f15, $f1
-	sub_s	$f9, $f5, $1
-	sub_s	$f10, $f8, $4
-	sub_s	$f14, $11, $3
-	sub_s	$3, $f15, $7
-	sub_s	$7, $f5, $f9
-	sub_s	$f9, $f8, $f10
-	sub_s	$2, $2, $f14
+	mul_s	$f19, $f16, $5
+	mul_s	$14, $f16, $f7
+	mul_s	$f5, $f16, $4
+	mul_s	$f15, $f16, $f2
+	sub_s	$25, $f19, $5
+	sub_s	$2, $14, $f7
+	sub_s	$f13, $f5, $4
+	sub_s	$22, $f15, $f2
+	sub_s	$f14, $f19, $25
+	sub_s	$f8, $14, $2
+	sub_s	$f5, $f5, $f13
+	sub_s	$f19, $f15, $22
+	sub_s	$2, $5, $f14
 	.loc	5 136 34
-	mul_s	$f8, $f14, $3
-	sub_s	$f5, $1, $7
-	mul_s	$f10, $7, $f9
-	sub_s	$11, $f1, $3
-	sub_s	$1, $f6, $f8
+	mul_s	$25, $f14, $f8
+	sub_s	$f15, $4, $f5
+	mul_s	$f13, $f5, $f19
+	sub_s	$14, $f7, $f8
+	sub_s	$25, $f9, $25
 	.loc	5 136 45
-	mul_s	$3, $2, $3
-	sub_s	$f8, $4, $f9
+	mul_s	$4, $2, $f8
+	sub_s	$f8, $f2, $f19
 	.loc	5 136 34
-	sub_s	$f10, $f0, $f10
+	sub_s	$f13, $f6, $f13
 	.loc	5 136 45
-	mul_s	$f13, $f5, $f9
-	sub_s	$1, $1, $3
+	mul_s	$f19, $f15, $f19
+	sub_s	$25, $25, $4
 	.loc	5 136 56
-	mul_s	$3, $f14, $11
+	mul_s	$4, $f14, $14
 	.loc	5 136 45
-	sub_s	$f9, $f10, $f13
+	sub_s	$f13, $f13, $f19
 	.loc	5 136 56
-	mul_s	$f13, $7, $f8
-	.loc	5 136 17
-	mul_s	$11, $2, $11
-	.loc	5 136 56
-	sub_s	$1, $1, $3
-	.loc	5 136 17
 	mul_s	$f14, $f5, $f8
+	.loc	5 136 17
+	mul_s	$14, $2, $14
 	.loc	5 136 56
-	sub_s	$f13, $f9, $f13
-	sub_s	$f15, $11, $1
-	sub_s	$f13, $f14, $f13
+	sub_s	$25, $25, $4
+	.loc	5 136 17
+	mul_s	$f15, $f15, $f8
+	.loc	5 136 56
+	sub_s	$f14, $f13, $f14
+	sub_s	$f13, $14, $25
+	sub_s	$f14, $f15, $f14
 	.loc	5 145 60
-	sub_s	$7, $f15, $f13
+	sub_s	$f5, $f13, $f14
 .trax_main.128:
 	.loc	5 204 14
-	c_olt_s	$f19, $zero
+	c_olt_s	$1, $zero
 .trax_main.128.d:
 	bc1t	.trax_main.135.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f19
+	c_olt_s	$zero, $1
 .trax_main.130:
 	.loc	5 204 26
-	c_olt_s	$5, $zero
+	c_olt_s	$f1, $zero
 	bc1t	.trax_main.135.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f19
+	c_olt_s	$zero, $1
 .trax_main.132:
 	.loc	5 204 38
-	c_olt_s	$7, $zero
+	c_olt_s	$f5, $zero
 	bc1f	.trax_main.142.d
 	.loc	5 206 21
-	add_s	$11, $f19, $5
+	add_s	$14, $1, $f1
 .trax_main.135:
 	.loc	5 204 52
-	c_olt_s	$zero, $f19
+	c_olt_s	$zero, $1
 .trax_main.135.d:
 	bc1f	.trax_main.137
-	move	$f5, $f4
+	lw	$f6, 28($sp)
 .trax_main.136:
+	move	$f7, $f3
 	lw	$f9, 28($sp)
-	lw	$f10, 28($sp)
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.137:
 	.loc	5 204 64
-	c_olt_s	$zero, $5
+	c_olt_s	$zero, $f1
 	bc1f	.trax_main.139
-	move	$f5, $f4
+	lw	$f6, 28($sp)
 .trax_main.138:
+	move	$f7, $f3
 	lw	$f9, 28($sp)
-	lw	$f10, 28($sp)
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.139:
 	.loc	5 204 76
-	c_olt_s	$zero, $7
+	c_olt_s	$zero, $f5
 	bc1f	.trax_main.142
-	move	$f5, $f4
+	lw	$f6, 28($sp)
 .trax_main.140:
+	move	$f7, $f3
 	lw	$f9, 28($sp)
-	lw	$f10, 28($sp)
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.142:
 	.loc	5 206 21
-	add_s	$11, $f19, $5
+	add_s	$14, $1, $f1
 .trax_main.142.d:
 	.loc	5 206 25
-	add_s	$f5, $11, $7
+	add_s	$f6, $14, $f5
 	.loc	5 207 17
-	and_m	$11, $f5, $f7
+	and_m	$14, $f6, $f4
 	.loc	5 207 24
-	c_olt_s	$zero, $11
+	c_olt_s	$zero, $14
 	bc1t	.trax_main.144.d
-	FPINV	$11, $f21
+	FPINV	$14, $f22
 .trax_main.143:
-	move	$f5, $f4
+	lw	$f6, 28($sp)
+	move	$f7, $f3
 	lw	$f9, 28($sp)
-	lw	$f10, 28($sp)
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.144:
-	FPINV	$11, $f21
+	FPINV	$14, $f22
 .trax_main.144.d:
-	mul_s	$1, $11, $24
-	mul_s	$2, $11, $10
-	mul_s	$1, $f19, $1
-	mul_s	$2, $5, $2
-	mul_s	$11, $11, $9
-	add_s	$1, $1, $2
-	mul_s	$11, $7, $11
+	mul_s	$25, $14, $3
+	mul_s	$2, $14, $27
+	mul_s	$25, $1, $25
+	mul_s	$2, $f1, $2
+	mul_s	$14, $14, $26
+	add_s	$25, $25, $2
+	mul_s	$14, $f5, $14
 	.loc	5 211 22
-	c_olt_s	$f5, $zero
+	c_olt_s	$f6, $zero
 	bc1f	.trax_main.147
-	add_s	$1, $1, $11
+	add_s	$2, $25, $14
 .trax_main.145:
 	.loc	5 211 30
-	neg_s	$1, $1
+	neg_s	$2, $2
 .trax_main.147:
 	.loc	5 212 22
-	c_olt_s	$f5, $zero
+	c_olt_s	$f6, $zero
 	bc1f	.trax_main.150
-	move	$11, $f5
+	move	$14, $f6
 .trax_main.149:
 	.loc	5 212 30
-	neg_s	$11, $f5
+	neg_s	$14, $f6
 .trax_main.150:
-	mul_s	$2, $zero, $11
+	mul_s	$25, $zero, $14
 	.loc	5 213 23
-	c_olt_s	$2, $1
+	c_olt_s	$25, $2
 	bc1t	.trax_main.152.d
-	mul_s	$11, $f4, $11
+	mul_s	$14, $f3, $14
 .trax_main.151:
-	move	$f5, $f4
+	lw	$f6, 28($sp)
+	move	$f7, $f3
 	lw	$f9, 28($sp)
-	lw	$f10, 28($sp)
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.152:
-	mul_s	$11, $f4, $11
+	mul_s	$14, $f3, $14
 .trax_main.152.d:
 	.loc	5 213 42
-	c_ole_s	$1, $11
+	c_ole_s	$2, $14
 	bc1t	.trax_main.154.d
-	FPINV	$11, $f21
+	FPINV	$14, $f22
 .trax_main.153:
-	move	$f5, $f4
+	lw	$f6, 28($sp)
+	move	$f7, $f3
 	lw	$f9, 28($sp)
-	lw	$f10, 28($sp)
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.154:
-	FPINV	$11, $f21
+	FPINV	$14, $f22
 .trax_main.154.d:
-	FPINV	$1, $f5
-	mul_s	$24, $11, $24
-	mul_s	$2, $11, $10
-	mul_s	$10, $f19, $24
-	mul_s	$24, $5, $2
-	mul_s	$11, $11, $9
-	add_s	$9, $10, $24
-	mul_s	$10, $7, $11
+	FPINV	$2, $f6
+	mul_s	$25, $14, $3
+	mul_s	$27, $14, $27
+	mul_s	$25, $1, $25
+	mul_s	$27, $f1, $27
+	mul_s	$26, $14, $26
+	add_s	$14, $25, $27
+	mul_s	$25, $f5, $26
 	.loc	5 232 16
-	mul_s	$f10, $f19, $1
-	add_s	$9, $9, $10
+	mul_s	$f6, $1, $2
+	add_s	$14, $14, $25
 	.loc	5 233 16
-	mul_s	$f14, $5, $1
+	mul_s	$f9, $f1, $2
 	.loc	5 216 26
-	mul_s	$f5, $9, $1
+	mul_s	$f7, $14, $2
 	.loc	5 234 16
-	mul_s	$f9, $7, $1
+	mul_s	$f14, $f5, $2
 .trax_main.155:
 	.loc	3 25 78
-	mul_s	$f1, $14, $f10
-	mul_s	$f5, $13, $f14
+	mul_s	$f2, $11, $f6
+	mul_s	$f5, $24, $f9
 	.loc	3 25 87
-	mul_s	$9, $f31, $f10
-	mul_s	$24, $20, $f14
+	mul_s	$26, $19, $f6
+	mul_s	$27, $9, $f9
 	.loc	6 81 37
-	and_m	$11, $f1, $f7
+	and_m	$14, $f2, $f4
 	.loc	6 81 51
-	and_m	$13, $f5, $f7
+	and_m	$24, $f5, $f4
 	.loc	3 25 78
-	mul_s	$f6, $26, $f9
+	mul_s	$f7, $15, $f14
 	.loc	6 82 37
-	and_m	$14, $9, $f7
+	and_m	$15, $26, $f4
 	.loc	6 82 51
-	and_m	$1, $24, $f7
+	and_m	$25, $27, $f4
 	.loc	3 25 87
-	mul_s	$26, $f30, $f9
+	mul_s	$12, $12, $f14
 	.loc	3 25 96
-	mul_s	$f19, $f27, $f10
-	mul_s	$10, $f29, $f14
+	mul_s	$9, $f28, $f6
+	mul_s	$11, $f29, $f9
 	.loc	6 81 51
-	add_s	$11, $11, $13
+	add_s	$14, $14, $24
 	.loc	6 82 51
-	add_s	$14, $14, $1
+	add_s	$24, $15, $25
 	.loc	6 81 65
-	and_m	$1, $f6, $f7
+	and_m	$25, $f7, $f4
 	.loc	6 82 65
-	and_m	$2, $26, $f7
+	and_m	$1, $12, $f4
 	.loc	6 83 37
-	and_m	$3, $f19, $f7
+	and_m	$2, $9, $f4
 	.loc	6 83 51
-	and_m	$4, $10, $f7
+	and_m	$3, $11, $f4
 	.loc	3 25 96
-	mul_s	$13, $f26, $f9
+	mul_s	$15, $f25, $f14
 	.loc	6 81 65
-	add_s	$1, $11, $1
+	add_s	$14, $14, $25
 	.loc	6 82 65
-	add_s	$11, $14, $2
+	add_s	$24, $24, $1
 	.loc	6 83 51
-	add_s	$14, $3, $4
+	add_s	$1, $2, $3
 	.loc	6 83 65
-	and_m	$2, $13, $f7
-	mul_s	$1, $22, $1
-	mul_s	$11, $22, $11
-	add_s	$14, $14, $2
+	and_m	$2, $15, $f4
+	mul_s	$25, $21, $14
+	mul_s	$14, $21, $24
+	add_s	$24, $1, $2
 	.loc	6 84 21
-	and_m	$2, $f22, $f7
+	and_m	$1, $f24, $f4
 	.loc	6 84 39
-	and_m	$3, $f25, $f7
+	and_m	$2, $f26, $f4
 	.loc	6 84 28
-	mul_s	$1, $2, $1
+	mul_s	$25, $1, $25
 	.loc	6 84 46
-	mul_s	$11, $3, $11
-	mul_s	$14, $22, $14
-	.loc	6 84 57
-	and_m	$2, $f28, $f7
-	.loc	6 84 46
-	add_s	$11, $1, $11
-	.loc	6 84 64
 	mul_s	$14, $2, $14
-	add_s	$1, $f1, $f5
-	add_s	$14, $11, $14
-	add_s	$1, $1, $f6
+	mul_s	$24, $21, $24
+	.loc	6 84 57
+	and_m	$1, $f30, $f4
+	.loc	6 84 46
+	add_s	$14, $25, $14
+	.loc	6 84 64
+	mul_s	$24, $1, $24
+	add_s	$25, $f2, $f5
+	add_s	$24, $14, $24
+	add_s	$25, $25, $f7
 	.loc	6 85 37
-	mul_s	$11, $14, $f22
+	mul_s	$14, $24, $f24
 	.loc	6 60 18
-	c_olt_s	$zero, $11
+	c_olt_s	$zero, $14
 	bc1f	.trax_main.161
-	add_s	$fp, $1, $11
+	add_s	$f20, $25, $14
 .trax_main.156:
 	.loc	6 44 21
-	and_m	$11, $fp, $f7
+	and_m	$14, $f20, $f4
 	.loc	6 45 13
-	c_olt_s	$11, $21
+	c_olt_s	$14, $20
 	bc1f	.trax_main.158.d
 	.loc	6 47 13
-	c_olt_s	$11, $19
+	c_olt_s	$14, $18
 .trax_main.157:
 	.loc	6 46 20
 	j	.trax_main.169
-	add_s	$fp, $fp, $8
+	add_s	$f20, $f20, $8
 .trax_main.158:
 	.loc	6 47 13
-	c_olt_s	$11, $19
+	c_olt_s	$14, $18
 .trax_main.158.d:
 	bc1f	.trax_main.160
 	nop
 .trax_main.159:
-	mul_s	$11, $fp, $18
+	mul_s	$14, $f20, $17
 	.loc	6 49 27
-	and_m	$1, $11, $f7
-	mul_s	$1, $1, $17
+	and_m	$25, $14, $f4
+	mul_s	$25, $25, $16
 	.loc	6 49 32
-	add_s	$11, $11, $1
+	add_s	$14, $14, $25
 	.loc	6 49 50
 	j	.trax_main.169
-	mul_s	$fp, $11, $16
+	mul_s	$f20, $14, $f31
 .trax_main.160:
-	mul_s	$11, $11, $17
+	mul_s	$14, $14, $16
 	.loc	6 51 20
 	j	.trax_main.169
-	add_s	$fp, $fp, $11
+	add_s	$f20, $f20, $14
 .trax_main.161:
 	.loc	6 60 51
-	c_olt_s	$11, $zero
+	c_olt_s	$14, $zero
 	bc1f	.trax_main.169
 	.loc	6 54 71
-	neg_s	$11, $fp
+	neg_s	$14, $f20
 .trax_main.162:
 	.loc	6 44 21
-	and_m	$1, $11, $f7
+	and_m	$25, $14, $f4
 	.loc	6 45 13
-	c_olt_s	$1, $21
+	c_olt_s	$25, $20
 	bc1t	.trax_main.167
-	add_s	$f8, $11, $8
+	add_s	$f9, $14, $8
 .trax_main.164:
 	.loc	6 47 13
-	c_olt_s	$1, $19
+	c_olt_s	$25, $18
 	bc1f	.trax_main.166
 	nop
 .trax_main.165:
-	mul_s	$1, $11, $18
+	mul_s	$25, $14, $17
 	.loc	6 49 27
-	and_m	$2, $1, $f7
-	mul_s	$2, $2, $17
+	and_m	$1, $25, $f4
+	mul_s	$1, $1, $16
 	.loc	6 49 32
-	add_s	$1, $1, $2
+	add_s	$1, $25, $1
 	.loc	6 49 50
 	j	.trax_main.167
-	mul_s	$f8, $1, $16
+	mul_s	$f9, $1, $f31
 .trax_main.166:
-	mul_s	$7, $1, $17
+	mul_s	$f1, $25, $16
 	.loc	6 51 20
-	add_s	$f8, $11, $7
+	add_s	$f9, $14, $f1
 .trax_main.167:
 	.loc	6 54 71
-	neg_s	$fp, $f8
+	neg_s	$f20, $f9
 .trax_main.169:
-	add_s	$9, $9, $24
+	add_s	$25, $26, $27
 	.loc	6 85 65
-	mul_s	$11, $14, $f25
-	add_s	$24, $9, $26
+	mul_s	$14, $24, $f26
+	add_s	$12, $25, $12
 	.loc	6 60 18
-	c_olt_s	$zero, $11
+	c_olt_s	$zero, $14
 	bc1f	.trax_main.175
-	add_s	$9, $24, $11
+	add_s	$12, $12, $14
 .trax_main.170:
 	.loc	6 44 21
-	and_m	$11, $9, $f7
+	and_m	$14, $12, $f4
 	.loc	6 45 13
-	c_olt_s	$11, $21
+	c_olt_s	$14, $20
 	bc1f	.trax_main.172.d
 	.loc	6 47 13
-	c_olt_s	$11, $19
+	c_olt_s	$14, $18
 .trax_main.171:
 	.loc	6 46 20
 	j	.trax_main.183
-	add_s	$9, $9, $8
+	add_s	$12, $12, $8
 .trax_main.172:
 	.loc	6 47 13
-	c_olt_s	$11, $19
+	c_olt_s	$14, $18
 .trax_main.172.d:
 	bc1f	.trax_main.174
 	nop
 .trax_main.173:
-	mul_s	$9, $9, $18
+	mul_s	$12, $12, $17
 	.loc	6 49 27
-	and_m	$11, $9, $f7
-	mul_s	$11, $11, $17
+	and_m	$14, $12, $f4
+	mul_s	$14, $14, $16
 	.loc	6 49 32
-	add_s	$9, $9, $11
+	add_s	$12, $12, $14
 	.loc	6 49 50
 	j	.trax_main.183
-	mul_s	$9, $9, $16
+	mul_s	$12, $12, $f31
 .trax_main.174:
-	mul_s	$11, $11, $17
+	mul_s	$14, $14, $16
 	.loc	6 51 20
 	j	.trax_main.183
-	add_s	$9, $9, $11
+	add_s	$12, $12, $14
 .trax_main.175:
 	.loc	6 60 51
-	c_olt_s	$11, $zero
+	c_olt_s	$14, $zero
 	bc1f	.trax_main.183
 	.loc	6 54 71
-	neg_s	$26, $9
+	neg_s	$27, $12
 .trax_main.176:
 	.loc	6 44 21
-	and_m	$f0, $26, $f7
+	and_m	$f1, $27, $f4
 	.loc	6 45 13
-	c_olt_s	$f0, $21
+	c_olt_s	$f1, $20
 	bc1t	.trax_main.181
-	add_s	$11, $26, $8
+	add_s	$14, $27, $8
 .trax_main.178:
 	.loc	6 47 13
-	c_olt_s	$f0, $19
+	c_olt_s	$f1, $18
 	bc1f	.trax_main.180
 	nop
 .trax_main.179:
-	mul_s	$f0, $26, $18
+	mul_s	$f1, $27, $17
 	.loc	6 49 27
-	and_m	$f5, $f0, $f7
-	mul_s	$f5, $f5, $17
+	and_m	$f5, $f1, $f4
+	mul_s	$f5, $f5, $16
 	.loc	6 49 32
-	add_s	$f5, $f0, $f5
+	add_s	$f5, $f1, $f5
 	.loc	6 49 50
 	j	.trax_main.181
-	mul_s	$11, $f5, $16
+	mul_s	$14, $f5, $f31
 .trax_main.180:
-	mul_s	$f10, $f0, $17
+	mul_s	$f13, $f1, $16
 	.loc	6 51 20
-	add_s	$11, $26, $f10
+	add_s	$14, $27, $f13
 .trax_main.181:
 	.loc	6 54 71
-	neg_s	$9, $11
+	neg_s	$12, $14
 .trax_main.183:
-	add_s	$1, $f19, $10
+	add_s	$1, $9, $11
 	.loc	6 85 93
-	mul_s	$26, $14, $f28
-	add_s	$1, $1, $13
+	mul_s	$27, $24, $f30
+	add_s	$2, $1, $15
 	.loc	6 60 18
-	c_olt_s	$zero, $26
+	c_olt_s	$zero, $27
 	bc1f	.trax_main.189
-	add_s	$1, $1, $26
+	add_s	$26, $2, $27
 .trax_main.184:
 	.loc	6 44 21
-	and_m	$10, $1, $f7
+	and_m	$9, $26, $f4
 	.loc	6 45 13
-	c_olt_s	$10, $21
+	c_olt_s	$9, $20
 	bc1f	.trax_main.186.d
 	.loc	6 47 13
-	c_olt_s	$10, $19
+	c_olt_s	$9, $18
 .trax_main.185:
 	.loc	6 46 20
 	j	.trax_main.197
-	add_s	$1, $1, $8
+	add_s	$26, $26, $8
 .trax_main.186:
 	.loc	6 47 13
-	c_olt_s	$10, $19
+	c_olt_s	$9, $18
 .trax_main.186.d:
 	bc1f	.trax_main.188
 	nop
 .trax_main.187:
-	mul_s	$10, $1, $18
+	mul_s	$9, $26, $17
 	.loc	6 49 27
-	and_m	$11, $10, $f7
-	mul_s	$11, $11, $17
+	and_m	$11, $9, $f4
+	mul_s	$11, $11, $16
 	.loc	6 49 32
-	add_s	$10, $10, $11
+	add_s	$9, $9, $11
 	.loc	6 49 50
 	j	.trax_main.197
-	mul_s	$1, $10, $16
+	mul_s	$26, $9, $f31
 .trax_main.188:
-	mul_s	$26, $10, $17
+	mul_s	$27, $9, $16
 	.loc	6 51 20
 	j	.trax_main.197
-	add_s	$1, $1, $26
+	add_s	$26, $26, $27
 .trax_main.189:
 	.loc	6 60 51
-	c_olt_s	$26, $zero
+	c_olt_s	$27, $zero
 	bc1f	.trax_main.197
 	.loc	6 54 71
-	neg_s	$f1, $1
+	neg_s	$f2, $26
 .trax_main.190:
 	.loc	6 44 21
-	and_m	$f10, $f1, $f7
+	and_m	$f13, $f2, $f4
 	.loc	6 45 13
-	c_olt_s	$f10, $21
+	c_olt_s	$f13, $20
 	bc1t	.trax_main.195
-	add_s	$10, $f1, $8
+	add_s	$9, $f2, $8
 .trax_main.192:
 	.loc	6 47 13
-	c_olt_s	$f10, $19
+	c_olt_s	$f13, $18
 	bc1f	.trax_main.194
 	nop
 .trax_main.193:
-	mul_s	$f10, $f1, $18
+	mul_s	$f13, $f2, $17
 	.loc	6 49 27
-	and_m	$f13, $f10, $f7
-	mul_s	$f13, $f13, $17
+	and_m	$f14, $f13, $f4
+	mul_s	$f14, $f14, $16
 	.loc	6 49 32
-	add_s	$f13, $f10, $f13
+	add_s	$f13, $f13, $f14
 	.loc	6 49 50
 	j	.trax_main.195
-	mul_s	$10, $f13, $16
+	mul_s	$9, $f13, $f31
 .trax_main.194:
-	mul_s	$10, $f10, $17
+	mul_s	$9, $f13, $16
 	.loc	6 51 20
-	add_s	$10, $f1, $10
+	add_s	$9, $f2, $9
 .trax_main.195:
 	.loc	6 54 71
-	neg_s	$1, $10
+	neg_s	$26, $9
 .trax_main.197:
 	.loc	3 53 63
-	LOAD	$f0, $27, 0
+	LOAD	$f2, $f18, 0
 	.loc	3 53 79
-	LOAD	$f1, $27, 1
+	LOAD	$f5, $f18, 1
 	.loc	3 53 95
-	LOAD	$7, $27, 2
+	LOAD	$f1, $f18, 2
 	.loc	3 23 82
-	sub_s	$3, $f0, $fp
+	sub_s	$4, $f2, $f20
 	.loc	3 23 93
-	sub_s	$4, $f1, $9
+	sub_s	$5, $f5, $12
 	.loc	3 27 73
-	mul_s	$f5, $3, $3
+	mul_s	$f5, $4, $4
 	.loc	3 27 85
-	mul_s	$f6, $4, $4
+	mul_s	$f6, $5, $5
 	.loc	3 23 104
-	sub_s	$2, $7, $1
+	sub_s	$3, $f1, $26
 	.loc	3 27 85
 	add_s	$f5, $f5, $f6
 	.loc	3 27 97
-	mul_s	$f6, $2, $2
+	mul_s	$f6, $3, $3
 	add_s	$f5, $f5, $f6
-	FPINVSQRT	$7, $f5
+	FPINVSQRT	$f1, $f5
 	.loc	7 58 18
-	FPSQRT	$f20, $f5
+	FPSQRT	$f21, $f5
 	.loc	3 25 78
-	mul_s	$13, $3, $7
+	mul_s	$15, $4, $f1
 	.loc	3 25 87
-	mul_s	$10, $4, $7
+	mul_s	$11, $5, $f1
 	.loc	3 27 73
-	mul_s	$f5, $f22, $13
+	mul_s	$f5, $f24, $15
 	.loc	3 27 85
-	mul_s	$f6, $f25, $10
+	mul_s	$f7, $f26, $11
 	.loc	3 25 96
-	mul_s	$f0, $2, $7
+	mul_s	$f2, $3, $f1
 	.loc	3 27 85
-	add_s	$f5, $f5, $f6
+	add_s	$f5, $f5, $f7
 	.loc	3 27 97
-	mul_s	$f6, $f28, $f0
-	add_s	$f21, $f5, $f6
+	mul_s	$f6, $f30, $f2
+	add_s	$f22, $f5, $f6
 	.loc	8 85 16
-	c_ole_s	$f21, $zero
+	c_ole_s	$f22, $zero
 	bc1f	.trax_main.199
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 .trax_main.198:
-	lw	$f1, 28($sp)
-	lw	$f5, 32($sp)
+	lw	$f5, 28($sp)
+	lw	$f6, 32($sp)
 	j	.trax_main.278
-	lw	$f21, 28($sp)
+	lw	$f22, 28($sp)
 .trax_main.199:
 	.loc	5 94 22
-	and_m	$f6, $13, $f7
+	and_m	$f7, $15, $f4
 	.loc	5 94 43
-	and_m	$f5, $10, $f7
+	and_m	$f6, $11, $f4
 	.loc	5 95 18
-	c_ole_s	$f5, $f6
+	c_ole_s	$f6, $f7
 	bc1f	.trax_main.204
 	.loc	5 94 64
-	and_m	$f13, $f0, $f7
+	and_m	$f13, $f2, $f4
 .trax_main.201:
 	.loc	5 95 30
-	c_ole_s	$f13, $f6
+	c_ole_s	$f13, $f7
 	bc1t	.trax_main.205
-	lw	$f22, 28($sp)
+	lw	$f23, 28($sp)
 .trax_main.204:
-	and_m	$f13, $f0, $f7
-	c_ole_s	$f13, $f5
-	move	$f22, $f18
-	movt	$f22, $8, $fcc0
+	and_m	$f14, $f2, $f4
+	c_ole_s	$f14, $f6
+	move	$f23, $f17
+	movt	$f23, $8, $fcc0
 .trax_main.205:
 	.loc	5 96 20
-	beq	$f22, $f18, .trax_main.208
+	beq	$f23, $f17, .trax_main.208
 	lw	$f19, 28($sp)
 .trax_main.207:
-	addiu	$f19, $f22, 1
+	addiu	$f19, $f23, 1
 .trax_main.208:
 	.loc	5 97 20
-	beq	$f19, $f18, .trax_main.211
-	lw	$f23, 28($sp)
+	beq	$f19, $f17, .trax_main.211
+	lw	$f24, 28($sp)
 .trax_main.210:
-	addiu	$f23, $f19, 1
+	addiu	$f24, $f19, 1
 .trax_main.211:
 	.loc	5 89 64
-	beqz	$f22, .trax_main.214
-	move	$24, $13
+	beqz	$f23, .trax_main.214
+	move	$27, $15
 .trax_main.213:
-	xori	$11, $f22, 1
-	move	$24, $f0
-	movz	$24, $10, $11
+	xori	$9, $f23, 1
+	move	$27, $f2
+	movz	$27, $11, $9
 .trax_main.214:
-	c_olt_s	$24, $zero
-	move	$14, $f19
-	movt	$14, $f23, $fcc0
-	beqz	$14, .trax_main.217
-	move	$2, $13
+	c_olt_s	$27, $zero
+	move	$9, $f19
+	movt	$9, $f24, $fcc0
+	beqz	$9, .trax_main.217
+	move	$24, $15
 .trax_main.216:
-	xori	$11, $14, 1
-	move	$2, $f0
-	movz	$2, $10, $11
+	xori	$14, $9, 1
+	move	$24, $f2
+	movz	$24, $11, $14
 .trax_main.217:
-	c_olt_s	$24, $zero
-	movt	$f23, $f19, $fcc0
-	bnez	$f23, .trax_main.219.d
-	xori	$11, $f23, 1
+	c_olt_s	$27, $zero
+	movt	$f24, $f19, $fcc0
+	bnez	$f24, .trax_main.219.d
+	xori	$14, $f24, 1
 .trax_main.218:
 	j	.trax_main.220
-	move	$f0, $13
+	move	$f2, $15
 .trax_main.219:
-	xori	$11, $f23, 1
+	xori	$14, $f24, 1
 .trax_main.219.d:
-	movz	$f0, $10, $11
+	movz	$f2, $11, $14
 .trax_main.220:
-	beqz	$14, .trax_main.223
-	move	$13, $fp
+	beqz	$9, .trax_main.223
+	move	$15, $f20
 .trax_main.222:
-	xori	$10, $14, 1
-	move	$13, $1
-	movz	$13, $9, $10
+	xori	$11, $9, 1
+	move	$15, $26
+	movz	$15, $12, $11
 .trax_main.223:
-	beqz	$f23, .trax_main.226
-	move	$26, $fp
+	beqz	$f24, .trax_main.226
+	move	$11, $f20
 .trax_main.225:
-	xori	$10, $f23, 1
-	move	$26, $1
-	movz	$26, $9, $10
+	xori	$14, $f24, 1
+	move	$11, $26
+	movz	$11, $12, $14
 .trax_main.226:
-	beqz	$f22, .trax_main.229
-	xori	$10, $f22, 1
+	beqz	$f23, .trax_main.229
+	xori	$14, $f23, 1
 .trax_main.228:
-	movz	$1, $9, $10
-	move	$fp, $1
+	movz	$26, $12, $14
+	move	$f20, $26
 .trax_main.229:
 	.loc	7 48 16
-	div_s	$20, $2, $24
-	div_s	$f25, $f0, $24
+	div_s	$12, $24, $27
+	div_s	$24, $f2, $27
+	FPINV	$19, $27
+	lw	$f13, 44($sp)
 	.loc	8 55 25
-	blez	$25, .trax_main.231
-	FPINV	$f26, $24
-.trax_main.230:
-	lw	$f27, 40($sp)
-	j	.trax_main.232
-	lw	$f28, 28($sp)
+	bgtz	$f13, .trax_main.232
+	lw	$f25, 40($sp)
 .trax_main.231:
 	lw	$9, 28($sp)
-	lw	$3, 36($sp)
-	lw	$f1, 28($sp)
+	lw	$14, 36($sp)
+	lw	$f5, 28($sp)
 	j	.trax_main.277
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.232:
 	.loc	5 184 18
-	addu	$9, $f27, $14
+	addu	$14, $f25, $9
 	.loc	5 184 34
-	addu	$11, $f27, $f23
+	addu	$27, $f25, $f24
 	.loc	5 184 50
-	addu	$3, $f27, $f22
+	addu	$2, $f25, $f23
 	.loc	5 185 23
-	LOAD	$4, $9, 0
+	LOAD	$5, $14, 0
 	.loc	5 185 43
-	LOAD	$1, $11, 0
+	LOAD	$3, $27, 0
 	.loc	5 185 63
-	LOAD	$2, $3, 0
+	LOAD	$4, $2, 0
 	.loc	5 186 23
-	LOAD	$f19, $9, 3
+	LOAD	$f19, $14, 3
 	.loc	5 186 43
-	LOAD	$24, $11, 3
+	LOAD	$26, $27, 3
 	.loc	5 186 63
-	LOAD	$10, $3, 3
+	LOAD	$1, $2, 3
 	.loc	5 187 23
-	LOAD	$7, $9, 6
+	LOAD	$f2, $14, 6
 	.loc	5 187 43
-	LOAD	$5, $11, 6
+	LOAD	$f1, $27, 6
 	.loc	5 187 63
-	LOAD	$9, $3, 6
+	LOAD	$27, $2, 6
 	.loc	5 191 102
-	sub_s	$11, $10, $2
+	sub_s	$14, $1, $4
 	.loc	5 191 91
-	sub_s	$3, $24, $1
+	sub_s	$2, $26, $3
 	.loc	5 191 54
-	sub_s	$f0, $5, $1
+	sub_s	$f5, $f1, $3
 	.loc	5 191 65
-	sub_s	$f6, $9, $2
+	sub_s	$25, $27, $4
 	.loc	5 191 80
-	sub_s	$f1, $f19, $4
+	sub_s	$f6, $f19, $5
 	.loc	5 191 43
-	sub_s	$f5, $7, $4
+	sub_s	$f7, $f2, $5
 	.loc	3 31 21
-	mul_s	$f8, $f0, $11
+	mul_s	$f8, $f5, $14
 	.loc	3 31 33
-	mul_s	$f9, $f6, $3
+	mul_s	$f9, $25, $2
 	.loc	3 31 44
-	mul_s	$f10, $f6, $f1
+	mul_s	$25, $25, $f6
 	.loc	3 31 56
-	mul_s	$f13, $f5, $11
+	mul_s	$f13, $f7, $14
 	.loc	3 31 33
-	sub_s	$f6, $f8, $f9
+	sub_s	$f8, $f8, $f9
 	.loc	3 31 56
-	sub_s	$f8, $f10, $f13
+	sub_s	$f9, $25, $f13
 	.loc	3 31 67
-	mul_s	$11, $f5, $3
+	mul_s	$14, $f7, $2
 	.loc	3 31 79
-	mul_s	$f0, $f0, $f1
+	mul_s	$25, $f5, $f6
 	.loc	3 27 73
-	mul_s	$3, $f6, $f6
+	mul_s	$2, $f8, $f8
 	.loc	3 27 85
-	mul_s	$f1, $f8, $f8
+	mul_s	$f5, $f9, $f9
 	.loc	3 31 79
-	sub_s	$f0, $11, $f0
+	sub_s	$14, $14, $25
 	.loc	3 27 85
-	add_s	$3, $3, $f1
+	add_s	$25, $2, $f5
 	.loc	3 27 97
-	mul_s	$f0, $f0, $f0
-	add_s	$3, $3, $f0
+	mul_s	$2, $14, $14
+	add_s	$14, $25, $2
 	.loc	5 192 29
-	c_eq_s	$3, $zero
+	c_eq_s	$14, $zero
 	bc1f	.trax_main.234.d
 	.loc	5 197 58
-	sub_s	$9, $9, $fp
+	sub_s	$27, $27, $f20
 .trax_main.233:
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 	.loc	5 192 29
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.234:
 	.loc	5 197 58
-	sub_s	$9, $9, $fp
+	sub_s	$27, $27, $f20
 .trax_main.234.d:
 	.loc	5 196 58
-	sub_s	$10, $10, $fp
+	sub_s	$1, $1, $f20
 	.loc	5 197 22
-	sub_s	$3, $7, $13
+	sub_s	$2, $f2, $15
 	.loc	5 200 29
-	mul_s	$7, $20, $9
+	mul_s	$f2, $12, $27
 	.loc	5 196 40
-	sub_s	$24, $24, $26
+	sub_s	$14, $26, $11
 	.loc	5 199 51
-	mul_s	$f0, $f25, $10
+	mul_s	$f5, $24, $1
 	.loc	5 197 40
-	sub_s	$5, $5, $26
+	sub_s	$f1, $f1, $11
 	.loc	5 200 51
-	mul_s	$f1, $f25, $9
+	mul_s	$25, $24, $27
 	.loc	5 196 22
-	sub_s	$11, $f19, $13
+	sub_s	$f6, $f19, $15
 	.loc	5 199 29
-	mul_s	$f5, $20, $10
+	mul_s	$f7, $12, $1
 	.loc	5 200 29
-	sub_s	$f19, $3, $7
+	sub_s	$26, $2, $f2
 	.loc	5 199 51
-	sub_s	$f30, $24, $f0
+	sub_s	$f29, $14, $f5
 	.loc	5 200 51
-	sub_s	$f29, $5, $f1
+	sub_s	$f28, $f1, $25
 	.loc	5 199 29
-	sub_s	$24, $11, $f5
+	sub_s	$f26, $f6, $f7
 	.loc	5 143 19
-	mul_s	$7, $f19, $f30
+	mul_s	$f2, $26, $f29
 	.loc	5 143 27
-	mul_s	$5, $f29, $24
-	sub_s	$f31, $7, $5
+	mul_s	$f1, $f28, $f26
+	sub_s	$f30, $f2, $f1
 	.loc	5 144 23
-	c_eq_s	$f31, $zero
+	c_eq_s	$f30, $zero
 	bc1f	.trax_main.237
 	nop
 .trax_main.236:
-	mul_s	$3, $f17, $f19
-	mul_s	$f1, $f17, $f30
-	mul_s	$11, $f17, $f29
-	mul_s	$f5, $f17, $24
+	mul_s	$2, $f16, $26
+	mul_s	$f6, $f16, $f29
+	mul_s	$14, $f16, $f28
+	mul_s	$f7, $f16, $f26
 	.loc	5 134 27
-	sub_s	$f0, $3, $f19
+	sub_s	$f5, $2, $26
 	.loc	5 134 47
-	sub_s	$f6, $f1, $f30
+	sub_s	$f8, $f6, $f29
 	.loc	5 134 27
-	sub_s	$f9, $11, $f29
+	sub_s	$25, $14, $f28
 	.loc	5 134 47
-	sub_s	$f10, $f5, $24
+	sub_s	$f9, $f7, $f26
 	.loc	5 134 27
-	sub_s	$f0, $3, $f0
+	sub_s	$f5, $2, $f5
 	.loc	5 134 47
-	sub_s	$f8, $f1, $f6
+	sub_s	$f8, $f6, $f8
 	.loc	5 134 27
-	sub_s	$f1, $11, $f9
+	sub_s	$f6, $14, $25
 	.loc	5 134 47
-	sub_s	$11, $f5, $f10
+	sub_s	$14, $f7, $f9
 	.loc	5 135 20
-	sub_s	$f5, $f19, $f0
+	sub_s	$f7, $26, $f5
 	.loc	5 136 34
-	mul_s	$f9, $f0, $f8
+	mul_s	$f13, $f5, $f8
 	.loc	5 135 20
-	sub_s	$3, $f29, $f1
+	sub_s	$2, $f28, $f6
 	.loc	5 136 34
-	mul_s	$f10, $f1, $11
+	mul_s	$25, $f6, $14
 	.loc	5 135 33
-	sub_s	$f6, $f30, $f8
+	sub_s	$f9, $f29, $f8
 	.loc	5 136 34
-	sub_s	$f9, $7, $f9
+	sub_s	$f13, $f2, $f13
 	.loc	5 136 45
-	mul_s	$f8, $f5, $f8
+	mul_s	$f8, $f7, $f8
 	.loc	5 135 33
-	sub_s	$7, $24, $11
+	sub_s	$f2, $f26, $14
 	.loc	5 136 34
-	sub_s	$5, $5, $f10
+	sub_s	$25, $f1, $25
 	.loc	5 136 45
-	mul_s	$f10, $3, $11
-	sub_s	$f8, $f9, $f8
-	.loc	5 136 56
-	mul_s	$f9, $f0, $f6
-	.loc	5 136 45
-	sub_s	$5, $5, $f10
-	.loc	5 136 56
-	mul_s	$f0, $f1, $7
-	.loc	5 136 17
-	mul_s	$f5, $f5, $f6
-	.loc	5 136 56
-	sub_s	$f6, $f8, $f9
-	.loc	5 136 17
-	mul_s	$3, $3, $7
-	.loc	5 136 56
-	sub_s	$5, $5, $f0
-	sub_s	$7, $f5, $f6
-	sub_s	$3, $3, $5
-	.loc	5 145 60
-	sub_s	$f31, $7, $3
-.trax_main.237:
-	.loc	5 195 58
-	sub_s	$2, $2, $fp
-	.loc	5 195 22
-	sub_s	$3, $4, $13
-	.loc	5 198 29
-	mul_s	$4, $20, $2
-	.loc	5 195 40
-	sub_s	$5, $1, $26
-	.loc	5 198 51
-	mul_s	$7, $f25, $2
-	.loc	5 198 29
-	sub_s	$1, $3, $4
-	.loc	5 198 51
-	sub_s	$5, $5, $7
-	.loc	5 143 19
-	mul_s	$f0, $1, $f29
-	.loc	5 143 27
-	mul_s	$7, $5, $f19
-	sub_s	$4, $f0, $7
-	.loc	5 144 23
-	c_eq_s	$4, $zero
-	bc1f	.trax_main.240.d
-	.loc	5 143 19
-	mul_s	$f1, $24, $5
-.trax_main.239:
-	mul_s	$3, $f17, $1
-	mul_s	$f1, $f17, $f29
-	mul_s	$11, $f17, $5
-	mul_s	$f5, $f17, $f19
-	.loc	5 134 27
-	sub_s	$f6, $3, $1
-	sub_s	$f8, $f1, $f29
-	sub_s	$f9, $11, $5
-	sub_s	$f10, $f5, $f19
-	sub_s	$4, $3, $f6
-	sub_s	$f8, $f1, $f8
-	sub_s	$f1, $11, $f9
-	sub_s	$11, $f5, $f10
-	.loc	5 135 20
-	sub_s	$f5, $1, $4
-	.loc	5 136 34
-	mul_s	$f9, $4, $f8
-	.loc	5 135 20
-	sub_s	$3, $5, $f1
-	.loc	5 136 34
-	mul_s	$f10, $f1, $11
-	sub_s	$f6, $f29, $f8
-	sub_s	$f9, $f0, $f9
-	.loc	5 136 45
-	mul_s	$f8, $f5, $f8
-	sub_s	$f0, $f19, $11
-	.loc	5 136 34
-	sub_s	$7, $7, $f10
-	.loc	5 136 45
-	mul_s	$f10, $3, $11
-	sub_s	$f8, $f9, $f8
-	.loc	5 136 56
-	mul_s	$f9, $4, $f6
-	.loc	5 136 45
-	sub_s	$4, $7, $f10
-	.loc	5 136 56
-	mul_s	$7, $f1, $f0
-	.loc	5 136 17
-	mul_s	$f5, $f5, $f6
-	.loc	5 136 56
-	sub_s	$f8, $f8, $f9
-	.loc	5 136 17
-	mul_s	$3, $3, $f0
-	.loc	5 136 56
-	sub_s	$4, $4, $7
-	sub_s	$7, $f5, $f8
-	sub_s	$3, $3, $4
-	.loc	5 145 60
-	sub_s	$4, $7, $3
-.trax_main.240:
-	.loc	5 143 19
-	mul_s	$f1, $24, $5
-.trax_main.240.d:
-	.loc	5 143 27
-	mul_s	$f0, $f30, $1
-	sub_s	$7, $f1, $f0
-	.loc	5 144 23
-	c_eq_s	$7, $zero
-	bc1f	.trax_main.243.d
-	.loc	5 204 14
-	c_olt_s	$f31, $zero
-.trax_main.242:
-	mul_s	$7, $f17, $24
-	mul_s	$3, $f17, $5
-	mul_s	$11, $f17, $f30
-	mul_s	$f6, $f17, $1
-	sub_s	$f5, $7, $24
-	sub_s	$f8, $3, $5
-	sub_s	$f9, $11, $f30
-	sub_s	$f10, $f6, $1
-	sub_s	$7, $7, $f5
-	sub_s	$f8, $3, $f8
-	sub_s	$f5, $11, $f9
-	sub_s	$f10, $f6, $f10
-	sub_s	$f6, $24, $7
-	.loc	5 136 34
-	mul_s	$f13, $7, $f8
-	sub_s	$3, $f30, $f5
-	mul_s	$f14, $f5, $f10
-	sub_s	$f9, $5, $f8
-	sub_s	$f13, $f1, $f13
-	.loc	5 136 45
-	mul_s	$f8, $f6, $f8
-	sub_s	$f1, $1, $f10
-	.loc	5 136 34
-	sub_s	$f0, $f0, $f14
-	.loc	5 136 45
-	mul_s	$f14, $3, $f10
+	mul_s	$f1, $2, $14
 	sub_s	$f8, $f13, $f8
 	.loc	5 136 56
-	mul_s	$f10, $7, $f9
+	mul_s	$f5, $f5, $f9
 	.loc	5 136 45
-	sub_s	$7, $f0, $f14
+	sub_s	$25, $25, $f1
 	.loc	5 136 56
-	mul_s	$f0, $f5, $f1
+	mul_s	$f1, $f6, $f2
 	.loc	5 136 17
-	mul_s	$f9, $f6, $f9
+	mul_s	$f6, $f7, $f9
 	.loc	5 136 56
-	sub_s	$f10, $f8, $f10
+	sub_s	$f7, $f8, $f5
 	.loc	5 136 17
-	mul_s	$3, $3, $f1
+	mul_s	$2, $2, $f2
 	.loc	5 136 56
-	sub_s	$7, $7, $f0
-	sub_s	$f0, $f9, $f10
-	sub_s	$3, $3, $7
+	sub_s	$f1, $25, $f1
+	sub_s	$25, $f6, $f7
+	sub_s	$2, $2, $f1
 	.loc	5 145 60
-	sub_s	$7, $f0, $3
+	sub_s	$f30, $25, $2
+.trax_main.237:
+	.loc	5 195 58
+	sub_s	$4, $4, $f20
+	.loc	5 195 22
+	sub_s	$25, $5, $15
+	.loc	5 198 29
+	mul_s	$2, $12, $4
+	.loc	5 195 40
+	sub_s	$14, $3, $11
+	.loc	5 198 51
+	mul_s	$5, $24, $4
+	.loc	5 198 29
+	sub_s	$3, $25, $2
+	.loc	5 198 51
+	sub_s	$5, $14, $5
+	.loc	5 143 19
+	mul_s	$f5, $3, $f28
+	.loc	5 143 27
+	mul_s	$f2, $5, $26
+	sub_s	$f1, $f5, $f2
+	.loc	5 144 23
+	c_eq_s	$f1, $zero
+	bc1f	.trax_main.240.d
+	.loc	5 143 19
+	mul_s	$f6, $f26, $5
+.trax_main.239:
+	mul_s	$2, $f16, $3
+	mul_s	$f6, $f16, $f28
+	mul_s	$14, $f16, $5
+	mul_s	$f7, $f16, $26
+	.loc	5 134 27
+	sub_s	$f1, $2, $3
+	sub_s	$f8, $f6, $f28
+	sub_s	$25, $14, $5
+	sub_s	$f9, $f7, $26
+	sub_s	$f1, $2, $f1
+	sub_s	$f8, $f6, $f8
+	sub_s	$f6, $14, $25
+	sub_s	$14, $f7, $f9
+	.loc	5 135 20
+	sub_s	$f7, $3, $f1
+	.loc	5 136 34
+	mul_s	$f13, $f1, $f8
+	.loc	5 135 20
+	sub_s	$2, $5, $f6
+	.loc	5 136 34
+	mul_s	$25, $f6, $14
+	sub_s	$f9, $f28, $f8
+	sub_s	$f13, $f5, $f13
+	.loc	5 136 45
+	mul_s	$f8, $f7, $f8
+	sub_s	$f5, $26, $14
+	.loc	5 136 34
+	sub_s	$25, $f2, $25
+	.loc	5 136 45
+	mul_s	$f2, $2, $14
+	sub_s	$f8, $f13, $f8
+	.loc	5 136 56
+	mul_s	$f13, $f1, $f9
+	.loc	5 136 45
+	sub_s	$25, $25, $f2
+	.loc	5 136 56
+	mul_s	$f1, $f6, $f5
+	.loc	5 136 17
+	mul_s	$f6, $f7, $f9
+	.loc	5 136 56
+	sub_s	$f7, $f8, $f13
+	.loc	5 136 17
+	mul_s	$2, $2, $f5
+	.loc	5 136 56
+	sub_s	$f1, $25, $f1
+	sub_s	$f2, $f6, $f7
+	sub_s	$2, $2, $f1
+	.loc	5 145 60
+	sub_s	$f1, $f2, $2
+.trax_main.240:
+	.loc	5 143 19
+	mul_s	$f6, $f26, $5
+.trax_main.240.d:
+	.loc	5 143 27
+	mul_s	$f5, $f29, $3
+	sub_s	$f2, $f6, $f5
+	.loc	5 144 23
+	c_eq_s	$f2, $zero
+	bc1f	.trax_main.243.d
+	.loc	5 204 14
+	c_olt_s	$f30, $zero
+.trax_main.242:
+	mul_s	$f2, $f16, $f26
+	mul_s	$f7, $f16, $5
+	mul_s	$14, $f16, $f29
+	mul_s	$2, $f16, $3
+	sub_s	$f8, $f2, $f26
+	sub_s	$f9, $f7, $5
+	sub_s	$25, $14, $f29
+	sub_s	$f13, $2, $3
+	sub_s	$f2, $f2, $f8
+	sub_s	$f8, $f7, $f9
+	sub_s	$f7, $14, $25
+	sub_s	$14, $2, $f13
+	sub_s	$f9, $f26, $f2
+	.loc	5 136 34
+	mul_s	$f13, $f2, $f8
+	sub_s	$2, $f29, $f7
+	mul_s	$f15, $f7, $14
+	sub_s	$f14, $5, $f8
+	sub_s	$f13, $f6, $f13
+	.loc	5 136 45
+	mul_s	$f8, $f9, $f8
+	sub_s	$f6, $3, $14
+	.loc	5 136 34
+	sub_s	$f5, $f5, $f15
+	.loc	5 136 45
+	mul_s	$f15, $2, $14
+	sub_s	$f8, $f13, $f8
+	.loc	5 136 56
+	mul_s	$f13, $f2, $f14
+	.loc	5 136 45
+	sub_s	$f2, $f5, $f15
+	.loc	5 136 56
+	mul_s	$f5, $f7, $f6
+	.loc	5 136 17
+	mul_s	$f9, $f9, $f14
+	.loc	5 136 56
+	sub_s	$f13, $f8, $f13
+	.loc	5 136 17
+	mul_s	$2, $2, $f6
+	.loc	5 136 56
+	sub_s	$f2, $f2, $f5
+	sub_s	$f5, $f9, $f13
+	sub_s	$f2, $2, $f2
+	.loc	5 145 60
+	sub_s	$f2, $f5, $f2
 .trax_main.243:
 	.loc	5 204 14
-	c_olt_s	$f31, $zero
+	c_olt_s	$f30, $zero
 .trax_main.243.d:
 	bc1t	.trax_main.250.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f31
+	c_olt_s	$zero, $f30
 .trax_main.245:
 	.loc	5 204 26
-	c_olt_s	$4, $zero
+	c_olt_s	$f1, $zero
 	bc1t	.trax_main.250.d
 	.loc	5 204 52
-	c_olt_s	$zero, $f31
+	c_olt_s	$zero, $f30
 .trax_main.247:
 	.loc	5 204 38
-	c_olt_s	$7, $zero
+	c_olt_s	$f2, $zero
 	bc1f	.trax_main.257.d
 	.loc	5 206 21
-	add_s	$f9, $f31, $4
+	add_s	$f9, $f30, $f1
 .trax_main.250:
 	.loc	5 204 52
-	c_olt_s	$zero, $f31
+	c_olt_s	$zero, $f30
 .trax_main.250.d:
 	bc1f	.trax_main.252
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 .trax_main.251:
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.252:
 	.loc	5 204 64
-	c_olt_s	$zero, $4
+	c_olt_s	$zero, $f1
 	bc1f	.trax_main.254
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 .trax_main.253:
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.254:
 	.loc	5 204 76
-	c_olt_s	$zero, $7
+	c_olt_s	$zero, $f2
 	bc1f	.trax_main.257
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 .trax_main.255:
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.257:
 	.loc	5 206 21
-	add_s	$f9, $f31, $4
+	add_s	$f9, $f30, $f1
 .trax_main.257.d:
 	.loc	5 206 25
-	add_s	$f0, $f9, $7
+	add_s	$f5, $f9, $f2
 	.loc	5 207 17
-	and_m	$f10, $f0, $f7
+	and_m	$f13, $f5, $f4
 	.loc	5 207 24
-	c_olt_s	$zero, $f10
+	c_olt_s	$zero, $f13
 	bc1t	.trax_main.259.d
-	mul_s	$f13, $f26, $2
+	mul_s	$f13, $19, $4
 .trax_main.258:
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.259:
-	mul_s	$f13, $f26, $2
+	mul_s	$f13, $19, $4
 .trax_main.259.d:
-	mul_s	$f14, $f26, $10
-	mul_s	$f13, $f31, $f13
-	mul_s	$f14, $4, $f14
-	mul_s	$f15, $f26, $9
+	mul_s	$f14, $19, $1
+	mul_s	$f13, $f30, $f13
+	mul_s	$f14, $f1, $f14
+	mul_s	$f15, $19, $27
 	add_s	$f13, $f13, $f14
-	mul_s	$f14, $7, $f15
+	mul_s	$f14, $f2, $f15
 	.loc	5 211 22
-	c_olt_s	$f0, $zero
+	c_olt_s	$f5, $zero
 	bc1f	.trax_main.262
-	add_s	$3, $f13, $f14
+	add_s	$2, $f13, $f14
 .trax_main.260:
 	.loc	5 211 30
-	neg_s	$3, $3
+	neg_s	$2, $2
 .trax_main.262:
 	.loc	5 212 22
-	c_olt_s	$f0, $zero
+	c_olt_s	$f5, $zero
 	bc1f	.trax_main.265
-	move	$11, $f0
+	move	$14, $f5
 .trax_main.264:
 	.loc	5 212 30
-	neg_s	$11, $f0
+	neg_s	$14, $f5
 .trax_main.265:
-	mul_s	$f1, $zero, $11
+	mul_s	$f19, $zero, $14
 	.loc	5 213 23
-	c_olt_s	$f1, $3
+	c_olt_s	$f19, $2
 	bc1t	.trax_main.267.d
 	.loc	5 213 42
-	mul_s	$11, $f20, $11
+	mul_s	$f19, $f21, $14
 .trax_main.266:
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 	.loc	5 213 23
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.267:
 	.loc	5 213 42
-	mul_s	$11, $f20, $11
+	mul_s	$f19, $f21, $14
 .trax_main.267.d:
-	c_ole_s	$3, $11
+	c_ole_s	$2, $f19
 	bc1t	.trax_main.269.d
-	mul_s	$2, $f26, $2
+	mul_s	$f7, $19, $4
 .trax_main.268:
-	lw	$3, 36($sp)
+	lw	$14, 36($sp)
 	j	.trax_main.274
-	lw	$f5, 32($sp)
+	lw	$f6, 32($sp)
 .trax_main.269:
-	mul_s	$2, $f26, $2
+	mul_s	$f7, $19, $4
 .trax_main.269.d:
-	mul_s	$10, $f26, $10
-	mul_s	$f5, $f26, $9
+	mul_s	$f19, $19, $1
+	mul_s	$f6, $19, $27
 	.loc	5 219 38
-	and_m	$f8, $2, $f7
+	and_m	$f8, $f7, $f4
 	.loc	5 219 49
-	and_m	$f9, $10, $f7
+	and_m	$f9, $f19, $f4
 	.loc	5 221 38
-	and_m	$3, $5, $f7
+	and_m	$1, $5, $f4
 	.loc	5 221 49
-	and_m	$5, $f30, $f7
+	and_m	$4, $f29, $f4
 	.loc	5 219 49
 	FPMAX	$f8, $f8, $f9
 	.loc	5 219 61
-	and_m	$f10, $f5, $f7
+	and_m	$f13, $f6, $f4
 	.loc	5 221 49
-	FPMAX	$3, $3, $5
+	FPMAX	$2, $1, $4
 	.loc	5 221 61
-	and_m	$5, $f29, $f7
+	and_m	$4, $f28, $f4
 	.loc	5 219 61
-	FPMAX	$9, $f8, $f10
+	FPMAX	$27, $f8, $f13
 	.loc	5 220 38
-	and_m	$f8, $1, $f7
+	and_m	$f8, $3, $f4
 	.loc	5 220 49
-	and_m	$f10, $24, $f7
+	and_m	$f13, $f26, $f4
 	.loc	5 221 61
-	FPMAX	$1, $3, $5
+	FPMAX	$1, $2, $4
 	.loc	5 220 49
-	FPMAX	$f8, $f8, $f10
+	FPMAX	$f8, $f8, $f13
 	.loc	5 220 61
-	and_m	$f10, $f19, $f7
+	and_m	$f13, $26, $f4
 	.loc	5 224 49
-	add_s	$f1, $1, $9
+	add_s	$f9, $1, $27
 	.loc	5 220 61
-	FPMAX	$5, $f8, $f10
-	lw	$3, 36($sp)
-	mul_s	$f6, $3, $5
-	mul_s	$f8, $f12, $f1
+	FPMAX	$5, $f8, $f13
+	lw	$14, 36($sp)
+	mul_s	$f8, $14, $5
+	mul_s	$f9, $f11, $f9
 	.loc	5 223 49
-	add_s	$f1, $5, $9
-	FPINV	$24, $f0
+	add_s	$f13, $5, $27
+	FPINV	$26, $f5
 	.loc	5 225 56
-	mul_s	$f6, $f6, $1
+	mul_s	$f5, $f8, $1
 	.loc	5 225 75
-	mul_s	$f8, $f8, $5
-	mul_s	$f1, $f12, $f1
-	add_s	$f0, $f6, $f8
+	mul_s	$f8, $f9, $5
+	mul_s	$f9, $f11, $f13
+	add_s	$f5, $f5, $f8
 	.loc	5 225 94
-	mul_s	$f1, $f1, $1
+	mul_s	$f8, $f9, $1
 	.loc	5 226 37
-	and_m	$11, $f31, $f7
+	and_m	$25, $f30, $f4
 	.loc	5 226 47
-	and_m	$1, $4, $f7
-	FPMAX	$11, $11, $1
+	and_m	$1, $f1, $f4
+	FPMAX	$25, $25, $1
 	.loc	5 226 58
-	and_m	$1, $7, $f7
+	and_m	$1, $f2, $f4
 	.loc	5 225 94
-	add_s	$f6, $f0, $f1
+	add_s	$f8, $f5, $f8
 	.loc	5 226 58
-	FPMAX	$f0, $11, $1
-	mul_s	$11, $f16, $f0
-	mul_s	$f8, $f11, $f6
+	FPMAX	$f5, $25, $1
+	mul_s	$25, $f12, $f5
+	mul_s	$f9, $f10, $f8
 	.loc	5 227 55
-	mul_s	$f6, $11, $9
+	mul_s	$f8, $25, $27
 	.loc	5 227 74
-	mul_s	$f8, $f8, $9
-	mul_s	$f9, $f16, $9
-	mul_s	$2, $f31, $2
-	mul_s	$4, $4, $10
-	add_s	$f6, $f6, $f8
+	mul_s	$f9, $f9, $27
+	mul_s	$f13, $f12, $27
+	mul_s	$2, $f30, $f7
+	mul_s	$4, $f1, $f19
+	add_s	$f7, $f8, $f9
 	.loc	5 227 93
-	mul_s	$f8, $f9, $f0
+	mul_s	$f5, $f13, $f5
 	add_s	$2, $2, $4
-	mul_s	$4, $7, $f5
-	add_s	$f6, $f6, $f8
-	add_s	$4, $2, $4
-	lw	$f5, 32($sp)
-	mul_s	$f6, $f5, $f6
+	mul_s	$4, $f2, $f6
+	add_s	$f7, $f7, $f5
+	add_s	$3, $2, $4
+	lw	$f6, 32($sp)
+	mul_s	$f5, $f6, $f7
 	.loc	5 227 108
-	and_m	$f9, $24, $f7
+	and_m	$f7, $26, $f4
 	.loc	5 216 26
-	mul_s	$f8, $4, $24
+	mul_s	$f2, $3, $26
 	.loc	5 227 108
-	mul_s	$f6, $f6, $f9
+	mul_s	$f5, $f5, $f7
 	.loc	5 228 19
-	c_olt_s	$f6, $f8
+	c_olt_s	$f5, $f2
 	bc1f	.trax_main.274
 	.loc	2 10 25
-	c_olt_s	$f8, $f4
+	c_olt_s	$f2, $f3
 .trax_main.271:
 	bc1f	.trax_main.274
-	move	$9, $8
+	lw	$f5, 28($sp)
 .trax_main.272:
 	j	.trax_main.277
-	lw	$f1, 28($sp)
+	move	$9, $8
 .trax_main.274:
-	addiu	$f28, $f28, 1
 	.loc	8 55 25
-	beq	$f28, $25, .trax_main.276
-	addiu	$f27, $f27, 11
+	beq	$f25, $fp, .trax_main.276
+	addiu	$f7, $f25, 11
 .trax_main.275:
-	sw	$f5, 32($sp)
+	move	$f25, $f7
+	sw	$f6, 32($sp)
 	j	.trax_main.232
-	sw	$3, 36($sp)
+	sw	$14, 36($sp)
 .trax_main.276:
 	lw	$9, 28($sp)
-	lw	$f1, 28($sp)
+	lw	$f5, 28($sp)
 .trax_main.277:
-	movn	$f21, $f1, $9
+	movn	$f22, $f5, $9
 .trax_main.278:
 	.loc	5 70 54
-	LOAD	$f8, $f24, 10
-	lw	$4, 16($sp)
-	mul_s	$f6, $4, $f21
-	lw	$f0, 24($sp)
-	mul	$f8, $f8, $f0
-	lw	$2, 20($sp)
+	LOAD	$f8, $f27, 10
+	lw	$5, 16($sp)
+	mul_s	$f7, $5, $f22
+	lw	$f1, 24($sp)
+	mul	$f8, $f8, $f1
+	lw	$1, 20($sp)
 	.loc	6 28 90
-	addu	$f10, $2, $f8
+	addu	$f13, $1, $f8
 	.loc	3 53 63
-	LOAD	$f8, $f10, 4
+	LOAD	$f8, $f13, 4
 	.loc	3 53 79
-	LOAD	$f9, $f10, 5
+	LOAD	$f9, $f13, 5
 	.loc	3 53 95
-	LOAD	$f10, $f10, 6
-	lw	$7, 12($sp)
-	add_s	$f6, $7, $f6
+	LOAD	$f13, $f13, 6
+	lw	$4, 12($sp)
+	add_s	$f7, $4, $f7
 	.loc	3 25 78
-	mul_s	$11, $f8, $f6
+	mul_s	$12, $f8, $f7
 	.loc	3 25 87
-	mul_s	$10, $f9, $f6
+	mul_s	$11, $f9, $f7
 	.loc	3 25 96
-	mul_s	$9, $f10, $f6
+	mul_s	$9, $f13, $f7
 .trax_main.279:
-	FPMIN	$f6, $11, $f2
-	lw	$f10, 8($sp)
-	mul	$f8, $6, $f10
-	FPMAX	$f6, $f6, $zero
-	lw	$24, 4($sp)
+	FPMIN	$f7, $12, $f0
+	lw	$f9, 8($sp)
+	mul	$f8, $6, $f9
+	FPMAX	$f7, $f7, $zero
+	lw	$3, 4($sp)
 	.loc	3 58 22
-	addu	$6, $24, $f8
-	FPMIN	$f8, $10, $f2
+	addu	$6, $3, $f8
+	FPMIN	$f8, $11, $f0
 	.loc	3 59 20
-	STORE	$6, $f6, 0
-	FPMAX	$f6, $f8, $zero
-	FPMIN	$f8, $9, $f2
+	STORE	$6, $f7, 0
+	FPMAX	$f7, $f8, $zero
+	FPMIN	$f8, $9, $f0
 	.loc	3 60 20
-	STORE	$6, $f6, 1
-	FPMAX	$f6, $f8, $zero
+	STORE	$6, $f7, 1
+	FPMAX	$f7, $f8, $zero
 	.loc	3 61 20
-	STORE	$6, $f6, 2
+	STORE	$6, $f7, 2
 	.loc	4 14 69
 	ATOMIC_INC	$6, $zero
-	lw	$11, 0($sp)
+	lw	$9, 0($sp)
 	.loc	4 14 47
-	slt	$f6, $6, $11
-	beqz	$f6, .trax_main.282
-	lw	$23, 104($sp)
+	slt	$f7, $6, $9
+	beqz	$f7, .trax_main.282
+	lw	$23, 112($sp)
 .trax_main.280:
-	sw	$11, 0($sp)
-	sw	$24, 4($sp)
-	sw	$f10, 8($sp)
-	sw	$7, 12($sp)
-	sw	$4, 16($sp)
-	sw	$2, 20($sp)
-	sw	$f0, 24($sp)
-	sw	$f1, 28($sp)
-	sw	$f5, 32($sp)
-	sw	$3, 36($sp)
+	sw	$9, 0($sp)
+	sw	$3, 4($sp)
+	sw	$f9, 8($sp)
+	sw	$4, 12($sp)
+	sw	$5, 16($sp)
+	sw	$1, 20($sp)
+	sw	$f1, 24($sp)
+	sw	$f5, 28($sp)
+	sw	$f6, 32($sp)
+	sw	$14, 36($sp)
 	j	.trax_main.3
-	sw	$f3, 48($sp)
+	sw	$7, 52($sp)
 .trax_main.282:
 	jr	$ra
-	addiu	$sp, $sp, 880
+	addiu	$sp, $sp, 888
 .TRaX_INIT:

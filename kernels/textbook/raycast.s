@@ -80,25 +80,27 @@
 main:
 trax_main:
 .trax_main.0:
-	addiu	$sp, $sp, -32
+	addiu	$sp, $sp, -40
 	LOAD	$24, $zero, 10
 	LOAD	$1, $zero, 12
 	LOAD	$27, $zero, 11
 	.loc	1 156 15
-	LOADIMM	$18, 1
+	LOADIMM	$19, 1
 	.loc	1 42 18
-	LOAD	$f14, $24, 0
+	LOAD	$f12, $24, 0
 	.loc	1 43 18
-	LOAD	$f11, $24, 1
+	LOAD	$f9, $24, 1
 	.loc	1 44 18
-	LOAD	$f6, $24, 2
+	LOAD	$f4, $24, 2
 	.loc	1 42 18
 	LOAD	$9, $24, 12
 	sw	$9, 28($sp)
 	.loc	1 43 18
-	LOAD	$9, $24, 13
+	LOAD	$10, $24, 13
+	sw	$10, 32($sp)
 	.loc	1 44 18
-	LOAD	$10, $24, 14
+	LOAD	$11, $24, 14
+	sw	$11, 24($sp)
 	.loc	1 42 18
 	LOAD	$11, $24, 15
 	.loc	1 43 18
@@ -116,672 +118,668 @@ trax_main:
 	.loc	1 43 18
 	LOAD	$26, $1, 1
 	.loc	1 44 18
-	LOAD	$f17, $1, 2
+	LOAD	$f15, $1, 2
 	.loc	1 42 18
-	LOAD	$f13, $27, 0
-	sw	$f13, 8($sp)
+	LOAD	$f11, $27, 0
+	sw	$f11, 4($sp)
 	.loc	1 43 18
-	LOAD	$f15, $27, 1
-	sw	$f15, 12($sp)
+	LOAD	$f13, $27, 1
+	sw	$f13, 8($sp)
 	.loc	1 44 18
 	LOAD	$f19, $27, 2
-	sw	$f19, 16($sp)
+	sw	$f19, 12($sp)
 	.loc	1 250 26
-	ATOMIC_INC	$f5, $zero
+	ATOMIC_INC	$f8, $zero
 	LOAD	$f3, $zero, 1
-	LOAD	$f8, $zero, 4
-	LOAD	$3, $zero, 29
-	LOAD	$f12, $zero, 28
-	sw	$f12, 4($sp)
-	LOAD	$f4, $zero, 2
+	LOAD	$f10, $zero, 4
+	LOAD	$f5, $zero, 29
+	LOAD	$f6, $zero, 28
+	LOAD	$f7, $zero, 2
 	LOAD	$1, $zero, 5
 	LOAD	$27, $zero, 9
 	LOAD	$2, $zero, 7
 	.loc	1 250 49
-	mul	$4, $f3, $f8
-	LOADIMM	$5, 1065353216
+	mul	$3, $f3, $f10
+	LOADIMM	$4, 1065353216
 	.loc	1 81 13
-	LOADIMM	$f7, 0
-	sw	$f7, 0($sp)
-	LOADIMM	$7, 3
-	LOADIMM	$f0, 25
-	LOADIMM	$f1, 1045220557
-	LOADIMM	$f8, 1061997773
+	LOADIMM	$f10, 0
+	sw	$f10, 0($sp)
+	LOADIMM	$6, 3
+	LOADIMM	$7, 25
+	LOADIMM	$f0, 1045220557
+	LOADIMM	$f1, 1061997773
 	.loc	1 11 15
-	LOADIMM	$f16, 953267991
+	LOADIMM	$f14, 953267991
 	.loc	1 10 21
 	LOADIMM	$f2, 841731191
-	LOADIMM	$f9, 2147483647
+	LOADIMM	$f16, 2147483647
 	.loc	1 221 46
-	LOADIMM	$f10, 1008981770
+	LOADIMM	$f17, 1008981770
 	LOADIMM	$f18, -1082130432
 	.loc	1 158 21
 	LOADIMM	$8, 1900671690
-	sw	$8, 20($sp)
+	sw	$8, 16($sp)
+	LOADIMM	$16, 11
 	.loc	1 111 36
-	LOADIMM	$16, 1073741824
-	.loc	1 111 28
-	LOADIMM	$17, 1056964608
+	LOADIMM	$17, 1073741824
 	.loc	1 250 49
-	slt	$8, $f5, $4
+	slt	$8, $f8, $3
+	.loc	1 111 28
+	LOADIMM	$18, 1056964608
 	.loc	1 156 15
-	negu	$6, $18
+	negu	$9, $19
 	.loc	1 250 49
 	beqz	$8, .trax_main.66
-	sw	$6, 24($sp)
+	sw	$9, 20($sp)
 .trax_main.3:
 	.loc	1 251 23
-	div	$zero, $f5, $f3
+	div	$zero, $f8, $f3
+	mul	$5, $f5, $16
+	addu	$5, $f6, $5
+	addiu	$20, $5, -11
 	mfhi	$8
 	.loc	1 110 24
 	cvt_s_w	$8, $8
 	.loc	1 252 23
-	mflo	$6
+	mflo	$9
 	.loc	1 110 28
-	add_s	$8, $8, $17
+	add_s	$8, $8, $18
 	.loc	1 111 24
-	cvt_s_w	$6, $6
+	cvt_s_w	$9, $9
 	.loc	1 110 36
-	mul_s	$8, $8, $16
+	mul_s	$8, $8, $17
 	.loc	1 111 28
-	add_s	$6, $6, $17
+	add_s	$9, $9, $18
 	.loc	1 110 43
-	mul_s	$8, $8, $f4
+	mul_s	$8, $8, $f7
 	.loc	1 111 36
-	mul_s	$6, $6, $16
+	mul_s	$9, $9, $17
 	.loc	1 110 57
-	sub_s	$f12, $8, $5
+	sub_s	$f19, $8, $4
 	.loc	1 111 43
-	mul_s	$8, $6, $1
+	mul_s	$8, $9, $1
 	.loc	1 114 33
-	mul_s	$6, $f12, $12
+	mul_s	$9, $f19, $12
 	.loc	1 111 57
-	sub_s	$f15, $8, $5
+	sub_s	$8, $8, $4
 	.loc	1 113 33
-	mul_s	$f13, $f12, $11
+	mul_s	$f10, $f19, $11
+	lw	$10, 32($sp)
 	.loc	1 114 33
-	add_s	$6, $9, $6
+	add_s	$9, $10, $9
 	.loc	1 114 51
-	mul_s	$f7, $f15, $15
-	lw	$8, 28($sp)
+	mul_s	$5, $8, $15
+	lw	$f11, 28($sp)
 	.loc	1 113 33
-	add_s	$f19, $8, $f13
+	add_s	$f10, $f11, $f10
 	.loc	1 113 51
-	mul_s	$20, $f15, $14
+	mul_s	$f11, $8, $14
 	.loc	1 115 33
-	mul_s	$18, $f12, $13
+	mul_s	$19, $f19, $13
 	.loc	1 114 51
-	add_s	$f13, $6, $f7
+	add_s	$f19, $9, $5
 	.loc	1 113 51
-	add_s	$f12, $f19, $20
+	add_s	$f13, $f10, $f11
+	lw	$10, 24($sp)
 	.loc	1 115 33
-	add_s	$f19, $10, $18
+	add_s	$9, $10, $19
 	.loc	1 115 51
-	mul_s	$f7, $f15, $24
+	mul_s	$8, $8, $24
 	.loc	1 63 19
-	mul_s	$6, $f12, $f12
+	mul_s	$5, $f13, $f13
 	.loc	1 63 33
-	mul_s	$8, $f13, $f13
+	mul_s	$10, $f19, $f19
 	.loc	1 115 51
-	add_s	$f19, $f19, $f7
+	add_s	$8, $9, $8
 	.loc	1 63 33
-	add_s	$8, $6, $8
+	add_s	$9, $5, $10
 	.loc	1 63 47
-	mul_s	$6, $f19, $f19
-	add_s	$8, $8, $6
-	FPINVSQRT	$6, $8
+	mul_s	$10, $8, $8
+	add_s	$9, $9, $10
+	FPINVSQRT	$9, $9
 	.loc	1 69 13
-	mul_s	$23, $f13, $6
+	mul_s	$f20, $f19, $9
 	.loc	1 70 13
-	mul_s	$20, $f19, $6
+	mul_s	$22, $8, $9
 	.loc	1 158 21
-	blez	$3, .trax_main.5
+	blez	$f5, .trax_main.5
 	.loc	1 68 13
-	mul_s	$f24, $f12, $6
+	mul_s	$f26, $f13, $9
 .trax_main.4:
-	lw	$19, 24($sp)
 	lw	$21, 20($sp)
-	lw	$22, 0($sp)
+	lw	$23, 16($sp)
 	.loc	1 158 21
 	j	.trax_main.6
-	lw	$fp, 4($sp)
+	move	$fp, $f6
 .trax_main.5:
-	lw	$19, 24($sp)
-	j	.trax_main.24
 	lw	$21, 20($sp)
+	j	.trax_main.24
+	lw	$23, 16($sp)
 .trax_main.6:
 	.loc	1 42 18
-	LOAD	$f26, $fp, 0
+	LOAD	$f27, $fp, 0
 	.loc	1 43 18
-	LOAD	$f27, $fp, 1
+	LOAD	$f28, $fp, 1
 	.loc	1 44 18
-	LOAD	$f23, $fp, 2
+	LOAD	$f24, $fp, 2
 	.loc	1 42 18
-	LOAD	$f19, $fp, 6
+	LOAD	$8, $fp, 6
 	.loc	1 43 18
-	LOAD	$f13, $fp, 7
+	LOAD	$f11, $fp, 7
 	.loc	1 44 18
-	LOAD	$f7, $fp, 8
+	LOAD	$f10, $fp, 8
 	.loc	1 42 18
-	LOAD	$f12, $fp, 3
+	LOAD	$5, $fp, 3
 	.loc	1 43 18
-	LOAD	$6, $fp, 4
+	LOAD	$9, $fp, 4
 	.loc	1 50 21
-	sub_s	$f20, $f13, $f27
+	sub_s	$f21, $f11, $f28
 	.loc	1 51 21
-	sub_s	$f29, $f7, $f23
+	sub_s	$f30, $f10, $f24
 	.loc	1 49 21
-	sub_s	$f21, $f19, $f26
+	sub_s	$f22, $8, $f27
 	.loc	1 44 18
-	LOAD	$f7, $fp, 5
+	LOAD	$8, $fp, 5
 	.loc	1 56 21
-	mul_s	$f13, $23, $f29
+	mul_s	$f10, $f20, $f30
 	.loc	1 56 35
-	mul_s	$f19, $20, $f20
+	mul_s	$f11, $22, $f21
 	.loc	1 57 21
-	mul_s	$f15, $20, $f21
+	mul_s	$f13, $22, $f22
 	.loc	1 57 35
-	mul_s	$f22, $f24, $f29
+	mul_s	$f19, $f26, $f30
 	.loc	1 49 21
-	sub_s	$f25, $f12, $f26
+	sub_s	$f25, $5, $f27
 	.loc	1 56 35
-	sub_s	$f12, $f13, $f19
+	sub_s	$f11, $f10, $f11
 	.loc	1 50 21
-	sub_s	$6, $6, $f27
+	sub_s	$f10, $9, $f28
 	.loc	1 57 35
-	sub_s	$f13, $f15, $f22
+	sub_s	$f19, $f13, $f19
 	.loc	1 58 21
-	mul_s	$f15, $f24, $f20
+	mul_s	$9, $f26, $f21
 	.loc	1 58 35
-	mul_s	$f22, $23, $f21
+	mul_s	$f23, $f20, $f22
 	.loc	1 63 19
-	mul_s	$f19, $f25, $f12
+	mul_s	$f13, $f25, $f11
 	.loc	1 63 33
-	mul_s	$f28, $6, $f13
+	mul_s	$f29, $f10, $f19
 	.loc	1 51 21
-	sub_s	$f7, $f7, $f23
+	sub_s	$5, $8, $f24
 	.loc	1 58 35
-	sub_s	$f15, $f15, $f22
+	sub_s	$8, $9, $f23
 	.loc	1 63 33
-	add_s	$8, $f19, $f28
+	add_s	$9, $f13, $f29
 	.loc	1 63 47
-	mul_s	$f19, $f7, $f15
-	add_s	$f19, $8, $f19
-	and_m	$8, $f19, $f9
+	mul_s	$10, $5, $8
+	add_s	$9, $9, $10
+	and_m	$10, $9, $f16
 	.loc	1 10 21
-	c_olt_s	$8, $f2
+	c_olt_s	$10, $f2
 	bc1t	.trax_main.21
 	.loc	1 49 21
-	sub_s	$f26, $f14, $f26
+	sub_s	$f13, $f12, $f27
 .trax_main.8:
-	FPINV	$f22, $f19
+	FPINV	$f23, $9
 	.loc	1 50 21
-	sub_s	$f27, $f11, $f27
+	sub_s	$f27, $f9, $f28
 	.loc	1 63 19
-	mul_s	$f12, $f26, $f12
+	mul_s	$f11, $f13, $f11
 	.loc	1 63 33
-	mul_s	$8, $f27, $f13
+	mul_s	$10, $f27, $f19
 	.loc	1 51 21
-	sub_s	$f13, $f6, $f23
+	sub_s	$9, $f4, $f24
 	.loc	1 63 33
-	add_s	$8, $f12, $8
+	add_s	$10, $f11, $10
 	.loc	1 63 47
-	mul_s	$f12, $f13, $f15
-	add_s	$8, $8, $f12
+	mul_s	$8, $9, $8
+	add_s	$8, $10, $8
 	.loc	1 136 33
-	mul_s	$f12, $8, $f22
+	mul_s	$f11, $8, $f23
 	.loc	1 137 13
-	c_olt_s	$f12, $zero
+	c_olt_s	$f11, $zero
 	bc1t	.trax_main.21
 	.loc	1 137 25
-	c_olt_s	$5, $f12
+	c_olt_s	$4, $f11
 .trax_main.10:
 	bc1t	.trax_main.21
 	nop
 .trax_main.12:
 	.loc	1 56 21
-	mul_s	$f15, $f27, $f7
+	mul_s	$8, $f27, $5
 	.loc	1 56 35
-	mul_s	$f19, $f13, $6
+	mul_s	$f19, $9, $f10
 	.loc	1 57 21
-	mul_s	$f13, $f13, $f25
+	mul_s	$9, $9, $f25
 	.loc	1 57 35
-	mul_s	$8, $f26, $f7
+	mul_s	$10, $f13, $5
 	.loc	1 56 35
-	sub_s	$f7, $f15, $f19
+	sub_s	$8, $8, $f19
 	.loc	1 57 35
-	sub_s	$f13, $f13, $8
+	sub_s	$5, $9, $10
 	.loc	1 58 21
-	mul_s	$6, $f26, $6
+	mul_s	$9, $f13, $f10
 	.loc	1 58 35
-	mul_s	$f19, $f27, $f25
+	mul_s	$f13, $f27, $f25
 	.loc	1 63 19
-	mul_s	$f15, $f24, $f7
+	mul_s	$f10, $f26, $8
 	.loc	1 63 33
-	mul_s	$8, $23, $f13
+	mul_s	$10, $f20, $5
 	.loc	1 58 35
-	sub_s	$6, $6, $f19
+	sub_s	$9, $9, $f13
 	.loc	1 63 33
-	add_s	$8, $f15, $8
+	add_s	$10, $f10, $10
 	.loc	1 63 47
-	mul_s	$f15, $20, $6
-	add_s	$8, $8, $f15
+	mul_s	$f10, $22, $9
+	add_s	$10, $10, $f10
 	.loc	1 140 35
-	mul_s	$8, $8, $f22
+	mul_s	$10, $10, $f23
 	.loc	1 141 13
-	c_olt_s	$8, $zero
+	c_olt_s	$10, $zero
 	bc1t	.trax_main.21
 	.loc	1 141 25
-	add_s	$8, $f12, $8
+	add_s	$10, $f11, $10
 .trax_main.14:
 	.loc	1 141 29
-	c_olt_s	$5, $8
+	c_olt_s	$4, $10
 	bc1t	.trax_main.21
 	nop
 .trax_main.16:
 	.loc	1 63 19
-	mul_s	$f7, $f21, $f7
+	mul_s	$8, $f22, $8
 	.loc	1 63 33
-	mul_s	$8, $f20, $f13
+	mul_s	$10, $f21, $5
 	.loc	1 63 47
-	mul_s	$6, $f29, $6
+	mul_s	$9, $f30, $9
 	.loc	1 63 33
-	add_s	$8, $f7, $8
+	add_s	$8, $8, $10
 	.loc	1 63 47
-	add_s	$8, $8, $6
+	add_s	$8, $8, $9
 	.loc	1 143 31
-	mul_s	$6, $8, $f22
-	c_ole_s	$6, $f16
+	mul_s	$8, $8, $f23
+	c_ole_s	$8, $f14
 	bc1t	.trax_main.21
 	.loc	1 144 28
-	c_ole_s	$21, $6
+	c_ole_s	$23, $8
 .trax_main.18:
 	bc1t	.trax_main.21
-	c_olt_s	$6, $21
+	c_olt_s	$8, $23
 .trax_main.20:
-	FPMIN	$21, $6, $21
-	movt	$19, $fp, $fcc0
+	FPMIN	$23, $8, $23
+	movt	$21, $fp, $fcc0
 .trax_main.21:
-	addiu	$22, $22, 1
 	.loc	1 158 21
-	bne	$22, $3, .trax_main.6
+	bne	$fp, $20, .trax_main.6
 	addiu	$fp, $fp, 11
 .trax_main.24:
 	.loc	1 202 18
-	bgez	$19, .trax_main.26
-	lw	$6, 16($sp)
+	bgez	$21, .trax_main.26
+	lw	$8, 12($sp)
 .trax_main.25:
-	lw	$f7, 12($sp)
+	lw	$9, 4($sp)
 	j	.trax_main.54
-	lw	$f12, 8($sp)
+	lw	$5, 8($sp)
 .trax_main.26:
 	.loc	1 42 18
-	LOAD	$6, $19, 0
+	LOAD	$8, $21, 0
 	.loc	1 43 18
-	LOAD	$f15, $19, 1
+	LOAD	$f11, $21, 1
 	.loc	1 44 18
-	LOAD	$f13, $19, 2
+	LOAD	$f10, $21, 2
 	.loc	1 42 18
-	LOAD	$f12, $19, 3
+	LOAD	$9, $21, 3
 	.loc	1 43 18
-	LOAD	$f7, $19, 4
+	LOAD	$5, $21, 4
 	.loc	1 44 18
-	LOAD	$18, $19, 5
+	LOAD	$f19, $21, 5
 	.loc	1 42 18
-	LOAD	$f19, $19, 6
+	LOAD	$f13, $21, 6
 	.loc	1 43 18
-	LOAD	$fp, $19, 7
+	LOAD	$fp, $21, 7
 	.loc	1 44 18
-	LOAD	$22, $19, 8
+	LOAD	$19, $21, 8
 	.loc	1 50 21
-	sub_s	$f7, $f7, $f15
+	sub_s	$5, $5, $f11
 	.loc	1 51 21
-	sub_s	$18, $18, $f13
+	sub_s	$f19, $f19, $f10
 	.loc	1 50 21
-	sub_s	$f15, $fp, $f15
+	sub_s	$f11, $fp, $f11
 	.loc	1 51 21
-	sub_s	$f31, $22, $f13
+	sub_s	$19, $19, $f10
 	.loc	1 49 21
-	sub_s	$f13, $f19, $6
-	sub_s	$f19, $f12, $6
+	sub_s	$f10, $f13, $8
+	sub_s	$f13, $9, $8
 	.loc	1 56 21
-	mul_s	$6, $f7, $f31
+	mul_s	$8, $5, $19
 	.loc	1 56 35
-	mul_s	$f12, $18, $f15
+	mul_s	$9, $f19, $f11
 	.loc	1 57 21
-	mul_s	$18, $18, $f13
+	mul_s	$f19, $f19, $f10
 	.loc	1 57 35
-	mul_s	$8, $f19, $f31
+	mul_s	$10, $f13, $19
 	.loc	1 56 35
-	sub_s	$6, $6, $f12
+	sub_s	$8, $8, $9
 	.loc	1 57 35
-	sub_s	$f12, $18, $8
+	sub_s	$9, $f19, $10
 	.loc	1 58 21
-	mul_s	$f15, $f19, $f15
+	mul_s	$f11, $f13, $f11
 	.loc	1 58 35
-	mul_s	$f7, $f7, $f13
+	mul_s	$5, $5, $f10
 	.loc	1 63 19
-	mul_s	$f13, $6, $6
+	mul_s	$f10, $8, $8
 	.loc	1 63 33
-	mul_s	$f19, $f12, $f12
+	mul_s	$f13, $9, $9
 	.loc	1 58 35
-	sub_s	$f7, $f15, $f7
+	sub_s	$5, $f11, $5
 	.loc	1 63 33
-	add_s	$8, $f13, $f19
+	add_s	$10, $f10, $f13
 	.loc	1 63 47
-	mul_s	$f13, $f7, $f7
-	add_s	$8, $8, $f13
-	FPINVSQRT	$f13, $8
+	mul_s	$f10, $5, $5
+	add_s	$10, $10, $f10
+	FPINVSQRT	$f10, $10
 	.loc	1 68 13
-	mul_s	$f21, $6, $f13
+	mul_s	$f23, $8, $f10
 	.loc	1 69 13
-	mul_s	$f20, $f12, $f13
+	mul_s	$f22, $9, $f10
 	.loc	1 63 19
-	mul_s	$6, $f21, $f24
+	mul_s	$8, $f23, $f26
 	.loc	1 63 33
-	mul_s	$f12, $f20, $23
+	mul_s	$10, $f22, $f20
 	.loc	1 70 13
-	mul_s	$f22, $f7, $f13
+	mul_s	$f24, $5, $f10
 	.loc	1 63 33
-	add_s	$8, $6, $f12
+	add_s	$8, $8, $10
 	.loc	1 63 47
-	mul_s	$6, $f22, $20
-	add_s	$8, $8, $6
+	mul_s	$9, $f24, $22
+	add_s	$8, $8, $9
 	.loc	1 207 32
 	c_olt_s	$zero, $8
 	bc1f	.trax_main.29
 	nop
 .trax_main.28:
-	mul_s	$f21, $f21, $f18
-	mul_s	$f20, $f20, $f18
+	mul_s	$f23, $f23, $f18
 	mul_s	$f22, $f22, $f18
+	mul_s	$f24, $f24, $f18
 .trax_main.29:
 	.loc	1 209 29
-	mul_s	$8, $21, $f24
+	mul_s	$8, $23, $f26
 	.loc	1 210 29
-	mul_s	$f7, $21, $23
+	mul_s	$9, $23, $f20
 	.loc	1 209 29
-	add_s	$6, $f14, $8
+	add_s	$5, $f12, $8
 	.loc	1 210 29
-	add_s	$f7, $f11, $f7
+	add_s	$f10, $f9, $9
 	.loc	1 211 29
-	mul_s	$f15, $21, $20
+	mul_s	$f11, $23, $22
 	.loc	1 49 21
-	sub_s	$f12, $25, $6
+	sub_s	$8, $25, $5
 	.loc	1 50 21
-	sub_s	$f13, $26, $f7
+	sub_s	$9, $26, $f10
 	.loc	1 211 29
-	add_s	$f23, $f6, $f15
+	add_s	$f11, $f4, $f11
 	.loc	1 63 19
-	mul_s	$f19, $f12, $f12
+	mul_s	$f19, $8, $8
 	.loc	1 63 33
-	mul_s	$8, $f13, $f13
+	mul_s	$10, $9, $9
 	.loc	1 51 21
-	sub_s	$f15, $f17, $f23
+	sub_s	$f13, $f15, $f11
 	.loc	1 63 33
-	add_s	$8, $f19, $8
+	add_s	$10, $f19, $10
 	.loc	1 63 47
-	mul_s	$f19, $f15, $f15
-	add_s	$8, $8, $f19
-	FPINVSQRT	$f19, $8
+	mul_s	$f19, $f13, $f13
+	add_s	$10, $10, $f19
+	FPINVSQRT	$f19, $10
 	.loc	1 213 30
-	FPSQRT	$20, $8
+	FPSQRT	$22, $10
 	.loc	1 68 13
-	mul_s	$21, $f12, $f19
+	mul_s	$23, $8, $f19
 	.loc	1 69 13
-	mul_s	$22, $f13, $f19
+	mul_s	$fp, $9, $f19
 	.loc	1 63 19
-	mul_s	$f12, $f21, $21
+	mul_s	$8, $f23, $23
 	.loc	1 63 33
-	mul_s	$8, $f20, $22
+	mul_s	$9, $f22, $fp
 	.loc	1 70 13
-	mul_s	$23, $f15, $f19
+	mul_s	$f20, $f13, $f19
 	.loc	1 63 33
-	add_s	$8, $f12, $8
+	add_s	$8, $8, $9
 	.loc	1 63 47
-	mul_s	$f12, $f22, $23
-	add_s	$fp, $8, $f12
+	mul_s	$9, $f24, $f20
+	add_s	$f21, $8, $9
 	.loc	1 218 15
-	c_olt_s	$zero, $fp
+	c_olt_s	$zero, $f21
 	bc1f	.trax_main.53
-	move	$f19, $f1
+	move	$f19, $f0
 .trax_main.31:
 	.loc	1 219 46
-	mul_s	$f12, $f10, $f21
+	mul_s	$8, $f17, $f23
 	.loc	1 220 46
-	mul_s	$f13, $f10, $f20
+	mul_s	$9, $f17, $f22
 	.loc	1 221 46
-	mul_s	$f15, $f10, $f22
+	mul_s	$f13, $f17, $f24
 	.loc	1 219 46
-	add_s	$f20, $6, $f12
+	add_s	$f22, $5, $8
 	.loc	1 220 46
-	add_s	$f21, $f7, $f13
+	add_s	$f23, $f10, $9
 	.loc	1 175 21
-	blez	$3, .trax_main.52
+	blez	$f5, .trax_main.52
 	.loc	1 221 46
-	add_s	$f22, $f23, $f15
+	add_s	$f24, $f11, $f13
 .trax_main.32:
-	lw	$f23, 0($sp)
-	lw	$f24, 4($sp)
+	move	$f25, $f6
 .trax_main.34:
 	.loc	1 42 18
-	LOAD	$f31, $f24, 0
+	LOAD	$5, $f25, 0
 	.loc	1 43 18
-	LOAD	$6, $f24, 1
+	LOAD	$f10, $f25, 1
 	.loc	1 44 18
-	LOAD	$f29, $f24, 2
+	LOAD	$f30, $f25, 2
 	.loc	1 42 18
-	LOAD	$f12, $f24, 6
+	LOAD	$8, $f25, 6
 	.loc	1 43 18
-	LOAD	$f19, $f24, 7
+	LOAD	$9, $f25, 7
 	.loc	1 44 18
-	LOAD	$f15, $f24, 8
+	LOAD	$f13, $f25, 8
 	.loc	1 42 18
-	LOAD	$f13, $f24, 3
+	LOAD	$f19, $f25, 3
 	.loc	1 43 18
-	LOAD	$f7, $f24, 4
+	LOAD	$f11, $f25, 4
 	.loc	1 50 21
-	sub_s	$f25, $f19, $6
+	sub_s	$f26, $9, $f10
 	.loc	1 51 21
-	sub_s	$f26, $f15, $f29
+	sub_s	$f27, $f13, $f30
 	.loc	1 49 21
-	sub_s	$f27, $f12, $f31
+	sub_s	$f28, $8, $5
 	.loc	1 44 18
-	LOAD	$f12, $f24, 5
+	LOAD	$f13, $f25, 5
 	.loc	1 56 21
-	mul_s	$f15, $22, $f26
+	mul_s	$8, $fp, $f27
 	.loc	1 56 35
-	mul_s	$18, $23, $f25
+	mul_s	$19, $f20, $f26
 	.loc	1 57 21
-	mul_s	$f19, $23, $f27
+	mul_s	$9, $f20, $f28
 	.loc	1 57 35
-	mul_s	$f28, $21, $f26
+	mul_s	$f29, $23, $f27
 	.loc	1 49 21
-	sub_s	$f30, $f13, $f31
+	sub_s	$f31, $f19, $5
 	.loc	1 56 35
-	sub_s	$f13, $f15, $18
+	sub_s	$f19, $8, $19
 	.loc	1 50 21
-	sub_s	$f7, $f7, $6
+	sub_s	$f11, $f11, $f10
 	.loc	1 57 35
-	sub_s	$f19, $f19, $f28
+	sub_s	$8, $9, $f29
 	.loc	1 58 21
-	mul_s	$f15, $21, $f25
+	mul_s	$9, $23, $f26
 	.loc	1 58 35
-	mul_s	$18, $22, $f27
+	mul_s	$f29, $fp, $f28
 	.loc	1 63 19
-	mul_s	$f28, $f30, $f13
+	mul_s	$19, $f31, $f19
 	.loc	1 63 33
-	mul_s	$8, $f7, $f19
+	mul_s	$10, $f11, $8
 	.loc	1 51 21
-	sub_s	$f12, $f12, $f29
+	sub_s	$f13, $f13, $f30
 	.loc	1 58 35
-	sub_s	$18, $f15, $18
+	sub_s	$9, $9, $f29
 	.loc	1 63 33
-	add_s	$f15, $f28, $8
+	add_s	$10, $19, $10
 	.loc	1 63 47
-	mul_s	$8, $f12, $18
-	add_s	$8, $f15, $8
-	and_m	$f15, $8, $f9
+	mul_s	$19, $f13, $9
+	add_s	$10, $10, $19
+	and_m	$19, $10, $f16
 	.loc	1 10 21
-	c_olt_s	$f15, $f2
+	c_olt_s	$19, $f2
 	bc1t	.trax_main.49
 	.loc	1 49 21
-	sub_s	$f31, $f20, $f31
+	sub_s	$19, $f22, $5
 .trax_main.36:
-	FPINV	$f28, $8
+	FPINV	$f29, $10
 	.loc	1 50 21
-	sub_s	$f15, $f21, $6
+	sub_s	$f10, $f23, $f10
 	.loc	1 63 19
-	mul_s	$6, $f31, $f13
+	mul_s	$5, $19, $f19
 	.loc	1 63 33
-	mul_s	$f19, $f15, $f19
+	mul_s	$f19, $f10, $8
 	.loc	1 51 21
-	sub_s	$f13, $f22, $f29
+	sub_s	$8, $f24, $f30
 	.loc	1 63 33
-	add_s	$6, $6, $f19
+	add_s	$5, $5, $f19
 	.loc	1 63 47
-	mul_s	$f19, $f13, $18
-	add_s	$6, $6, $f19
+	mul_s	$f19, $8, $9
+	add_s	$5, $5, $f19
 	.loc	1 136 33
-	mul_s	$6, $6, $f28
+	mul_s	$5, $5, $f29
 	.loc	1 137 13
-	c_olt_s	$6, $zero
+	c_olt_s	$5, $zero
 	bc1t	.trax_main.49
 	.loc	1 137 25
-	c_olt_s	$5, $6
+	c_olt_s	$4, $5
 .trax_main.38:
 	bc1t	.trax_main.49
 	nop
 .trax_main.40:
 	.loc	1 56 21
-	mul_s	$f19, $f15, $f12
+	mul_s	$f19, $f10, $f13
 	.loc	1 56 35
-	mul_s	$8, $f13, $f7
+	mul_s	$9, $8, $f11
 	.loc	1 57 21
-	mul_s	$f13, $f13, $f30
+	mul_s	$10, $8, $f31
 	.loc	1 57 35
-	mul_s	$18, $f31, $f12
+	mul_s	$f13, $19, $f13
 	.loc	1 56 35
-	sub_s	$f12, $f19, $8
+	sub_s	$8, $f19, $9
 	.loc	1 57 35
-	sub_s	$f13, $f13, $18
+	sub_s	$f13, $10, $f13
 	.loc	1 58 21
-	mul_s	$f7, $f31, $f7
+	mul_s	$f11, $19, $f11
 	.loc	1 58 35
-	mul_s	$f19, $f15, $f30
+	mul_s	$f19, $f10, $f31
 	.loc	1 63 19
-	mul_s	$f15, $21, $f12
+	mul_s	$f10, $23, $8
 	.loc	1 63 33
-	mul_s	$8, $22, $f13
+	mul_s	$10, $fp, $f13
 	.loc	1 58 35
-	sub_s	$f7, $f7, $f19
+	sub_s	$9, $f11, $f19
 	.loc	1 63 33
-	add_s	$f15, $f15, $8
+	add_s	$f10, $f10, $10
 	.loc	1 63 47
-	mul_s	$f19, $23, $f7
-	add_s	$f15, $f15, $f19
+	mul_s	$f11, $f20, $9
+	add_s	$f10, $f10, $f11
 	.loc	1 140 35
-	mul_s	$f15, $f15, $f28
+	mul_s	$f10, $f10, $f29
 	.loc	1 141 13
-	c_olt_s	$f15, $zero
+	c_olt_s	$f10, $zero
 	bc1t	.trax_main.49
 	.loc	1 141 25
-	add_s	$6, $6, $f15
+	add_s	$5, $5, $f10
 .trax_main.42:
 	.loc	1 141 29
-	c_olt_s	$5, $6
+	c_olt_s	$4, $5
 	bc1t	.trax_main.49
 	nop
 .trax_main.44:
 	.loc	1 63 19
-	mul_s	$6, $f27, $f12
+	mul_s	$5, $f28, $8
 	.loc	1 63 33
-	mul_s	$f12, $f25, $f13
+	mul_s	$f10, $f26, $f13
 	.loc	1 63 47
-	mul_s	$f7, $f26, $f7
+	mul_s	$f11, $f27, $9
 	.loc	1 63 33
-	add_s	$6, $6, $f12
+	add_s	$5, $5, $f10
 	.loc	1 63 47
-	add_s	$6, $6, $f7
+	add_s	$10, $5, $f11
 	.loc	1 143 31
-	mul_s	$8, $6, $f28
+	mul_s	$8, $10, $f29
 	.loc	1 11 15
-	c_ole_s	$8, $f16
+	c_ole_s	$8, $f14
 	bc1t	.trax_main.49
 	.loc	1 144 28
-	c_ole_s	$20, $8
+	c_ole_s	$22, $8
 .trax_main.46:
 	bc1f	.trax_main.53
-	move	$f19, $f1
+	move	$f19, $f0
 .trax_main.49:
-	addiu	$f23, $f23, 1
 	.loc	1 175 21
-	bne	$f23, $3, .trax_main.34
-	addiu	$f24, $f24, 11
+	bne	$f25, $20, .trax_main.34
+	addiu	$f25, $f25, 11
 .trax_main.52:
-	mul_s	$6, $f8, $fp
-	add_s	$f19, $f1, $6
+	mul_s	$5, $f1, $f21
+	add_s	$f19, $f0, $5
 .trax_main.53:
 	.loc	1 226 17
-	LOAD	$6, $19, 10
-	mul	$6, $6, $f0
+	LOAD	$5, $21, 10
+	mul	$5, $5, $7
 	.loc	1 227 39
-	addu	$6, $27, $6
+	addu	$5, $27, $5
 	.loc	1 42 18
-	LOAD	$f7, $6, 4
+	LOAD	$f10, $5, 4
 	.loc	1 43 18
-	LOAD	$f13, $6, 5
+	LOAD	$f11, $5, 5
 	.loc	1 44 18
-	LOAD	$6, $6, 6
+	LOAD	$f13, $5, 6
 	.loc	1 228 23
-	mul_s	$f12, $f7, $f19
+	mul_s	$9, $f10, $f19
 	.loc	1 229 23
-	mul_s	$f7, $f13, $f19
+	mul_s	$5, $f11, $f19
 	.loc	1 230 23
-	mul_s	$6, $6, $f19
+	mul_s	$8, $f13, $f19
 .trax_main.54:
 	.loc	1 81 13
-	c_olt_s	$f12, $zero
-	bc1f	.trax_main.56
-	nop
-.trax_main.55:
-	j	.trax_main.57
-	lw	$f12, 0($sp)
+	c_olt_s	$9, $zero
+	bc1t	.trax_main.57
+	lw	$f10, 0($sp)
 .trax_main.56:
-	FPMIN	$f12, $5, $f12
+	FPMIN	$f10, $4, $9
 .trax_main.57:
-	mul	$f5, $f5, $7
+	mul	$f8, $f8, $6
 	.loc	1 235 37
-	addu	$f5, $2, $f5
+	addu	$9, $2, $f8
 	.loc	1 236 33
-	STORE	$f5, $f12, 0
+	STORE	$9, $f10, 0
 	.loc	1 81 13
-	c_olt_s	$f7, $zero
+	c_olt_s	$5, $zero
 	bc1t	.trax_main.60
-	lw	$8, 0($sp)
+	lw	$10, 0($sp)
 .trax_main.59:
-	FPMIN	$8, $5, $f7
+	FPMIN	$10, $4, $5
 .trax_main.60:
-	c_olt_s	$6, $zero
-	bc1f	.trax_main.62
 	.loc	1 237 33
-	STORE	$f5, $8, 1
-.trax_main.61:
+	STORE	$9, $10, 1
 	.loc	1 81 13
-	j	.trax_main.63
-	lw	$6, 0($sp)
+	c_olt_s	$8, $zero
+	bc1t	.trax_main.63
+	lw	$5, 0($sp)
 .trax_main.62:
-	FPMIN	$6, $5, $6
+	FPMIN	$5, $4, $8
 .trax_main.63:
 	.loc	1 238 33
-	STORE	$f5, $6, 2
+	STORE	$9, $5, 2
 	.loc	1 250 77
-	ATOMIC_INC	$f5, $zero
+	ATOMIC_INC	$f8, $zero
 	.loc	1 250 49
-	slt	$6, $f5, $4
-	bnez	$6, .trax_main.3
+	slt	$5, $f8, $3
+	bnez	$5, .trax_main.3
 	nop
 .trax_main.66:
 	jr	$ra
-	addiu	$sp, $sp, 32
+	addiu	$sp, $sp, 40
 .TRaX_INIT:

@@ -32,9 +32,9 @@ use trax_isa::syntax::Expr;
 /// How far back the filler looks for a candidate.
 const FILL_WINDOW: usize = 24;
 
-type Regs = u128;
+pub(crate) type Regs = u128;
 
-fn bits(regs: &[u16]) -> Regs {
+pub(crate) fn bits(regs: &[u16]) -> Regs {
     regs.iter().fold(0, |m, &r| if r < 128 { m | 1 << r } else { m })
 }
 
@@ -70,7 +70,7 @@ fn call_clobbers() -> Regs {
 }
 
 /// Registers live at the entry of each block.
-fn live_in(f: &PFunc) -> Vec<Regs> {
+pub(crate) fn live_in(f: &PFunc) -> Vec<Regs> {
     let ret = live_at_return(f);
     let n = f.blocks.len();
     let labels = label_map(f);

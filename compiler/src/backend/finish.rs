@@ -20,7 +20,12 @@ use trax_isa::syntax::Expr;
 /// Run the finishing passes on one function.
 pub fn finish(f: &mut PFunc, lat: &Latencies, optimize: bool) {
     if optimize {
+        // Before filling: a loop's split back edge `move r, s; j` takes the instruction that
+        // computes `s`, so the filler can make the branch over the jump carry it; after
+        // filling: copies the filler moved into slots.
+        super::copies::fold_copies(f);
         super::delay::fill_delay_slots(f);
+        super::copies::fold_copies(f);
     }
     guard_hazards(f, lat);
 }

@@ -11,6 +11,7 @@
 
 pub mod abi;
 pub mod asm;
+pub mod copies;
 pub mod delay;
 pub mod emit;
 pub mod finish;

@@ -11,6 +11,13 @@
 //! * **Exit test**: in a rotated loop whose entry edges are guarded by `i0 < n` and whose back
 //!   edges test `i + 1 < n`, `i < n` holds on every entry to the body, so `i + 1 <= n` (no
 //!   overflow) and the test is `i + 1 != n`: one `bne` instead of `slt` + `bnez`.
+//!
+//! After Cranelift's next round ([`replace_counters`], linear-function test replacement): a
+//! counter `i` used only to end the loop (`for (k = 0; k < n; k++, tri += 11)`) goes when
+//! another induction variable `p`, stepped by an odd constant `k`, can end it instead:
+//! `i + 1 != n` is `p != p0 + k (n - 1 - i0)` (multiplication by an odd number is a bijection
+//! modulo 2^32, so the two tests agree on every iteration), with the bound computed once before
+//! the loop. One `addiu` less per iteration, and `p`'s step fills the branch's delay slot.
 
 use cranelift_codegen::cursor::{Cursor, FuncCursor};
 use cranelift_codegen::dominator_tree::DominatorTree;
@@ -201,6 +208,170 @@ fn strength_reduce(func: &mut Function, la: &LoopAnalysis, lp: Loop, h: Block, i
         func.dfg.change_to_alias(a, p);
         func.layout.remove_inst(inst);
     }
+}
+
+/// `v` is `p + k` with `k` constant: `Some(k)`.
+fn step_of(func: &Function, v: Value, p: Value) -> Option<i64> {
+    let ValueDef::Result(d, _) = func.dfg.value_def(func.dfg.resolve_aliases(v)) else { return None };
+    let InstructionData::Binary { opcode: Opcode::Iadd, args: [a, b] } = func.dfg.insts[d] else { return None };
+    let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
+    if a == p {
+        iconst(func, b)
+    } else if b == p {
+        iconst(func, a)
+    } else {
+        None
+    }
+}
+
+/// Uses of every value as an instruction or block argument.
+fn use_counts(func: &Function) -> std::collections::HashMap<Value, usize> {
+    let mut m = std::collections::HashMap::new();
+    for b in func.layout.blocks() {
+        for i in func.layout.block_insts(b) {
+            for &a in func.dfg.inst_args(i) {
+                *m.entry(func.dfg.resolve_aliases(a)).or_insert(0) += 1;
+            }
+            for bc in func.dfg.insts[i].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables) {
+                for a in bc.args(&func.dfg.value_lists) {
+                    if let BlockArg::Value(v) = a {
+                        *m.entry(func.dfg.resolve_aliases(v)).or_insert(0) += 1;
+                    }
+                }
+            }
+        }
+    }
+    m
+}
+
+/// Drop argument `j` of destination `k` of branch `t`.
+fn remove_block_arg(func: &mut Function, t: Inst, k: usize, j: usize) {
+    use cranelift_codegen::ir::BlockCall;
+    let bc = func.dfg.insts[t].branch_destination(&func.dfg.jump_tables, &func.dfg.exception_tables)[k];
+    let block = bc.block(&func.dfg.value_lists);
+    let mut args: Vec<BlockArg> = bc.args(&func.dfg.value_lists).collect();
+    args.remove(j);
+    let new = BlockCall::new(block, args, &mut func.dfg.value_lists);
+    let dfg = &mut func.dfg;
+    dfg.insts[t].branch_destination_mut(&mut dfg.jump_tables, &mut dfg.exception_tables)[k] = new;
+}
+
+/// Linear-function test replacement on one loop (see the module comment); whether it did.
+fn replace_counter(func: &mut Function, cfg: &ControlFlowGraph, la: &LoopAnalysis, lp: Loop) -> bool {
+    let h = la.loop_header(lp);
+    let params: Vec<Value> = func.dfg.block_params(h).to_vec();
+    let uses = use_counts(func);
+    for (j, &i) in params.iter().enumerate() {
+        if func.dfg.value_type(i) != types::I32 {
+            continue;
+        }
+        let Some(es) = edges(func, cfg, la, lp, h, j) else { continue };
+        let entries: Vec<_> = es.iter().filter(|e| !e.3).copied().collect();
+        let backs: Vec<_> = es.iter().filter(|e| e.3).copied().collect();
+        if entries.len() != 1 || backs.is_empty() || !backs.iter().all(|e| is_step(func, e.2, i)) {
+            continue;
+        }
+        let (t0, k0, i0, _) = entries[0];
+        let Some(n) = less_than(func, t0, k0, i0) else { continue };
+        // Every back edge's branch ends the loop on `i + 1 != n`, and `i + 1` is used only by
+        // that test and the back edge; `i` only by its steps.
+        let mut latches = vec![];
+        let mut ok = true;
+        for &(t, k, next, _) in &backs {
+            let InstructionData::Brif { arg, .. } = func.dfg.insts[t] else { ok = false; break };
+            let ValueDef::Result(ci, _) = func.dfg.value_def(func.dfg.resolve_aliases(arg)) else { ok = false; break };
+            let InstructionData::IntCompare { cond, args: [a, b], .. } = func.dfg.insts[ci] else { ok = false; break };
+            let (a, b) = (func.dfg.resolve_aliases(a), func.dfg.resolve_aliases(b));
+            let want = if k == 0 { IntCC::NotEqual } else { IntCC::Equal };
+            let bound_ok = (a == next && same_value(func, b, n)) || (b == next && same_value(func, a, n));
+            if cond != want || !bound_ok || uses.get(&next).copied() != Some(2) || uses.get(&func.dfg.resolve_aliases(arg)).copied() != Some(1) {
+                ok = false;
+                break;
+            }
+            latches.push((t, k, ci, cond));
+        }
+        let steps: std::collections::HashSet<Value> = backs.iter().map(|e| e.2).collect();
+        if !ok || uses.get(&i).copied().unwrap_or(0) != steps.len() {
+            continue;
+        }
+        // Another induction variable with an odd constant step on every back edge.
+        let mut found = None;
+        for (jp, &p) in params.iter().enumerate() {
+            if jp == j || func.dfg.value_type(p) != types::I32 {
+                continue;
+            }
+            let Some(pe) = edges(func, cfg, la, lp, h, jp) else { continue };
+            let ks: Vec<Option<i64>> = pe.iter().filter(|e| e.3).map(|e| step_of(func, e.2, p)).collect();
+            let Some(Some(kk)) = ks.first().copied() else { continue };
+            if kk % 2 == 0 || !(-32768..=32767).contains(&kk) || ks.iter().any(|x| *x != Some(kk)) {
+                continue;
+            }
+            if let Some(p0) = pe.iter().find(|e| !e.3).map(|e| e.2) {
+                found = Some((p, p0, kk));
+                break;
+            }
+        }
+        let Some((p, p0, kk)) = found else { continue };
+        // last = p0 + kk (n - 1 - i0), before the entry branch: the test is `p != last` on the
+        // value before the step, so the step can fill the branch's delay slot.
+        let mut cur = FuncCursor::new(func).at_inst(t0);
+        let nv = match iconst(cur.func, n) {
+            Some(c) => cur.ins().iconst(types::I32, c as i32 as i64),
+            None => n,
+        };
+        let span = match iconst(cur.func, i0) {
+            Some(c) => cur.ins().iadd_imm_s(nv, -(c as i32 as i64) - 1),
+            None => {
+                let d = cur.ins().isub(nv, i0);
+                cur.ins().iadd_imm_s(d, -1)
+            }
+        };
+        let scaled = cur.ins().imul_imm_s(span, kk);
+        let p0v = match iconst(cur.func, p0) {
+            Some(c) => cur.ins().iconst(types::I32, c as i32 as i64),
+            None => p0,
+        };
+        let last = cur.ins().iadd(p0v, scaled);
+        for (_, _, ci, cond) in latches {
+            func.replace(ci).icmp(cond, p, last);
+        }
+        // `i` is dead: drop it from the header and every edge into it, and its steps.
+        for &(t, k, _, _) in &es {
+            remove_block_arg(func, t, k, j);
+        }
+        func.dfg.remove_block_param(i);
+        for v in steps {
+            if let ValueDef::Result(d, _) = func.dfg.value_def(v)
+                && func.layout.inst_block(d).is_some() {
+                    func.layout.remove_inst(d);
+                }
+        }
+        return true;
+    }
+    false
+}
+
+/// Linear-function test replacement on every loop (after Cranelift's second round, which
+/// removed what strength reduction left dead).
+pub fn replace_counters(func: &mut Function) {
+    for _ in 0..16 {
+        let cfg = ControlFlowGraph::with_function(func);
+        let domtree = DominatorTree::with_function(func, &cfg);
+        let mut la = LoopAnalysis::new();
+        la.compute(func, &cfg, &domtree);
+        let loops: Vec<Loop> = la.loops().collect();
+        let mut changed = false;
+        for lp in loops {
+            if replace_counter(func, &cfg, &la, lp) {
+                changed = true;
+                break;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    func.dfg.resolve_all_aliases();
 }
 
 /// Run both rewrites on every loop.

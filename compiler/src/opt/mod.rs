@@ -185,6 +185,7 @@ impl Passes<'_> {
         self.step(name, "if-convert", func, |f, _| ifconv::run(f));
         self.step(name, "loops", func, |f, _| loops::run(f));
         self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
+        self.step(name, "counters", func, |f, _| loops::replace_counters(f));
         self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
         // The egraph folds constants back into address arithmetic; split them out again and
         // share what is left (a BVH node's two children differ by a constant).

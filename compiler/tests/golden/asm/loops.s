@@ -3,64 +3,63 @@ main:
 trax_main:
 .trax_main.0:
 	.loc	1 8 39
-	LOAD	$f4, $zero, 9
+	LOAD	$f11, $zero, 9
 	.loc	1 8 22
-	LOAD	$12, $zero, 8
+	LOAD	$11, $zero, 8
+	LOADIMM	$f16, 7
 	.loc	1 11 52
-	LOAD	$f9, $zero, 3
-	LOADIMM	$5, 3
+	LOAD	$f8, $zero, 3
+	mul	$f17, $f11, $f16
+	addu	$f17, $11, $f17
+	LOADIMM	$7, 3
+	LOADIMM	$f14, 1069547520
+	addiu	$f10, $f17, -7
 	.loc	1 10 25
-	blez	$f4, .trax_main.2
-	LOADIMM	$f13, 1069547520
-.trax_main.1:
-	LOADIMM	$26, 0
-	j	.trax_main.3
-	move	$1, $26
+	bgtz	$f11, .trax_main.3
+	LOADIMM	$2, 0
 .trax_main.2:
 	j	.trax_main.6
-	LOADIMM	$26, 0
+	LOADIMM	$2, 0
 .trax_main.3:
 	.loc	1 11 31
-	LOAD	$f18, $12, 2
-	addiu	$1, $1, 1
-	addiu	$12, $12, 7
-	mul_s	$f19, $f18, $f13
+	LOAD	$8, $11, 2
+	mul_s	$8, $8, $f14
 	.loc	1 11 52
-	add_s	$f19, $f19, $f9
+	add_s	$8, $8, $f8
+	add_s	$2, $2, $8
 	.loc	1 10 25
-	bne	$1, $f4, .trax_main.3
-	.loc	1 11 52
-	add_s	$26, $26, $f19
+	bne	$11, $f10, .trax_main.3
+	addiu	$11, $11, 7
 .trax_main.6:
 	.loc	1 12 17
-	PRINT	$26
-	LOAD	$f6, $zero, 10
+	PRINT	$2
+	LOAD	$f8, $zero, 10
 	.loc	1 14 16
-	slti	$8, $f6, 2
+	slti	$8, $f8, 2
 	beqz	$8, .trax_main.9
-	LOADIMM	$f12, 0
+	LOADIMM	$f14, 0
 .trax_main.8:
 	j	.trax_main.15
-	LOADIMM	$f12, 0
+	LOADIMM	$f14, 0
 .trax_main.9:
-	andi	$8, $f6, 1
+	andi	$8, $f8, 1
 	.loc	1 15 18
 	beqz	$8, .trax_main.11
-	mul	$8, $f6, $5
+	mul	$8, $f8, $7
 .trax_main.10:
 	.loc	1 15 31
 	j	.trax_main.12
-	addiu	$f6, $8, 1
+	addiu	$f8, $8, 1
 .trax_main.11:
-	sra_m	$f6, $f6, 1
+	sra_m	$f8, $f8, 1
 .trax_main.12:
 	.loc	1 14 16
-	slti	$8, $f6, 2
+	slti	$8, $f8, 2
 	beqz	$8, .trax_main.9
-	addiu	$f12, $f12, 1
+	addiu	$f14, $f14, 1
 .trax_main.15:
 	.loc	1 18 17
-	PRINT	$f12
+	PRINT	$f14
 	jr	$ra
 	nop
 .TRaX_INIT:

@@ -14,14 +14,13 @@ trax_main:
 	addu	$9, $8, $10
 	LOAD	$11, $9, 0
 	addiu	$10, $10, 1
-	addiu	$9, $12, 4
 	.loc	1 10 25
 	slti	$13, $10, 40
 	.loc	1 11 11
 	sw	$11, 0($12)
 	.loc	1 10 25
 	bnez	$13, .trax_main.1
-	move	$12, $9
+	addiu	$12, $12, 4
 .trax_main.3:
 	.loc	1 16 25
 	LOADIMM	$12, 0
