@@ -230,7 +230,7 @@ pub fn print_tokens(toks: &[Tok], sm: &SourceMap, main: FileId) -> String {
         // Constants also show their value after phase 7 (`u` marks `unsigned`).
         let value = match &t.tok {
             crate::syntax::token::Token::IntLit(i) => {
-                format!(" = {}{}", i.value, if i.unsigned { "u" } else { "" })
+                format!(" = {}{}{}", i.value, if i.unsigned { "u" } else { "" }, if i.long { "l" } else { "" })
             }
             crate::syntax::token::Token::FloatLit(f) => format!(" = {f:?}"),
             crate::syntax::token::Token::CharLit(c) => format!(" = {c}"),

@@ -285,8 +285,9 @@ fn every_code_has_a_diag_golden_and_docs() {
     let mut missing_test = vec![];
     // E0110 needs a file that cannot be read; tests/cli.rs covers it.
     let elsewhere = ["E0110"];
-    for (code, _, _) in traxcc::diag::codes::ALL {
-        if !docs.contains(&format!("## {code}")) {
+    for (code, title, explain) in traxcc::diag::codes::ALL {
+        // The section says what `traxcc --explain` says, word for word.
+        if !docs.contains(&format!("## {code}: {title}\n\n{explain}\n")) {
             missing_doc.push(code.0);
         }
         let tag = if code.0.starts_with('W') {
@@ -300,7 +301,7 @@ fn every_code_has_a_diag_golden_and_docs() {
     }
     assert!(
         missing_doc.is_empty(),
-        "codes without a `## CODE` section in docs/diagnostics.md: {missing_doc:?}"
+        "codes whose `## CODE: title` section in docs/diagnostics.md is missing or differs from compiler/src/diag/codes.rs: {missing_doc:?}"
     );
     assert!(
         missing_test.is_empty(),

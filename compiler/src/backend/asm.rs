@@ -7,7 +7,7 @@
 
 use super::emit::{PFunc, PInst, POp};
 use super::regs;
-use crate::lower::DataObject;
+use crate::lower::{DataObject, DataRef};
 use std::collections::HashMap;
 use std::fmt::Write;
 use trax_isa::preamble;
@@ -55,18 +55,42 @@ pub fn data_layout(data: &[DataObject]) -> (u32, Vec<u32>) {
     (off, offs)
 }
 
-fn data_stmts(d: &DataObject) -> Vec<Stmt> {
-    if d.string && d.init.last() == Some(&0) {
+/// A data object's directives. A word holding an address is `.4byte label` (or
+/// `.4byte (label)+N`): the assembler writes the label's value, a function's instruction index
+/// or a data object's byte address.
+fn data_stmts(d: &DataObject, func_labels: &[String], data_labels: &[String]) -> Vec<Stmt> {
+    if d.string && d.init.last() == Some(&0) && d.init.len() > 1 {
         return vec![Stmt::Data(Data::Asciz(d.init[..d.init.len() - 1].to_vec()))];
     }
     let mut bytes = d.init.clone();
     bytes.resize(d.size.max(1) as usize, 0);
-    if bytes.iter().all(|b| *b == 0) {
+    if bytes.iter().all(|b| *b == 0) && d.relocs.is_empty() {
         return vec![Stmt::Data(Data::Space(Expr::Num(bytes.len() as i64)))];
     }
     let mut out = vec![];
     let mut chunks = bytes.chunks_exact(4);
-    let words: Vec<Expr> = chunks.by_ref().map(|c| Expr::Num(i32::from_le_bytes([c[0], c[1], c[2], c[3]]) as i64)).collect();
+    let words: Vec<Expr> = chunks
+        .by_ref()
+        .enumerate()
+        .map(|(k, c)| {
+            let w = i32::from_le_bytes([c[0], c[1], c[2], c[3]]) as i64;
+            match d.relocs.iter().find(|(o, _)| *o == 4 * k as u32) {
+                Some((_, r)) => {
+                    let label = match r {
+                        DataRef::Func(n) => func_labels[*n as usize].clone(),
+                        DataRef::Data(n) => data_labels[*n as usize].clone(),
+                    };
+                    let s = Expr::Sym(label);
+                    match w {
+                        0 => s,
+                        w if w < 0 => Expr::Sub(Box::new(s), Box::new(Expr::Num(-w))),
+                        w => Expr::Add(Box::new(s), Box::new(Expr::Num(w))),
+                    }
+                }
+                None => Expr::Num(w),
+            }
+        })
+        .collect();
     // At most 8 items per line keeps the file readable.
     for w in words.chunks(8) {
         out.push(Stmt::Data(Data::Word(w.to_vec())));
@@ -79,7 +103,7 @@ fn data_stmts(d: &DataObject) -> Vec<Stmt> {
 }
 
 /// Print the whole program.
-pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String], pos: &dyn SourcePositions) -> String {
+pub fn print_program(funcs: &[PFunc], data: &[DataObject], func_labels: &[String], data_labels: &[String], pos: &dyn SourcePositions) -> String {
     let mut s = String::new();
     let (data_size, offs) = data_layout(data);
     // The stack starts at 8192 unless the data segment needs that room.
@@ -125,7 +149,7 @@ pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String
             let _ = writeln!(s, "{}", Stmt::Data(Data::Space(Expr::Num((offs[k] - at) as i64))));
         }
         let _ = writeln!(s, "{}", Stmt::Label(data_labels[k].clone()));
-        for st in data_stmts(d) {
+        for st in data_stmts(d, func_labels, data_labels) {
             let _ = writeln!(s, "{st}");
         }
         at = offs[k] + d.size.max(1);

@@ -19,7 +19,7 @@
 //! it must preserve.
 
 use super::emit::{PBlock, PFunc, PInst, POp};
-use super::finish::{depends, is_control, label_map, mem_kind, successors, MemKind};
+use super::finish::{depends, is_control, is_indirect_call, label_map, mem_kind, successors, MemKind};
 use std::collections::{HashMap, HashSet};
 use trax_isa::opcode::{Flow, Opcode};
 use trax_isa::regs::abi;
@@ -79,6 +79,8 @@ fn live_in(f: &PFunc) -> Vec<Regs> {
             let mut l: Regs = succs[k].iter().fold(0, |m, &s| m | live[s]);
             for i in f.blocks[k].insts.iter().rev() {
                 match i.op.flow() {
+                    // A call through a pointer reads its target too.
+                    Flow::JumpReg if is_indirect_call(i) => l = (l & !call_clobbers()) | live_at_call() | bits(&i.uses()),
                     Flow::JumpReg => l = ret,
                     Flow::Call => l = (l & !call_clobbers()) | live_at_call(),
                     Flow::Halt => l = Regs::MAX,

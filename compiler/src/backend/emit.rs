@@ -14,7 +14,7 @@
 //! ```
 //! The frame size is a multiple of 8 (o32). A leaf function with nothing to save has no frame.
 
-use super::inst::{Arg, Base, BlockId, Cond, Imm, MInst};
+use super::inst::{Arg, Base, BlockId, Callee, Cond, Imm, MInst};
 use super::regs;
 use super::vcode::VCode;
 use crate::ice;
@@ -217,6 +217,7 @@ impl Emitter<'_> {
             Imm::Sym(d, o) => sym(&self.cx.data_labels[d as usize], o),
             Imm::Slot(s, o) => Expr::Num(self.frame.slot_off[s as usize] as i64 + o as i64),
             Imm::Incoming(o) => Expr::Num(self.frame.size as i64 + o as i64),
+            Imm::Func(n) => Expr::Sym(self.cx.func_labels[n as usize].clone()),
         }
     }
 
@@ -370,6 +371,10 @@ pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
     let n = v.blocks.len();
     let mut bodies: Vec<Vec<PInst>> = vec![vec![]; n];
     let mut terms: Vec<Option<(MInst, Vec<Allocation>, u32)>> = vec![None; n];
+    // Where a block's body continues under a label of its own: after an indirect call, whose
+    // return address is that label.
+    let mut resumes: Vec<Vec<(usize, String)>> = vec![vec![]; n];
+    let mut calls = 0;
     for b in 0..n {
         let mut body = if b == 0 { e.prologue() } else { vec![] };
         for item in out.block_insts_and_edits(v, regalloc2::Block::new(b)) {
@@ -382,10 +387,22 @@ pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
                     match inst {
                         MInst::Op { op, args } => body.push(e.op(*op, args, &allocs, loc)),
                         MInst::Args { .. } => {}
-                        MInst::Call { callee, .. } => {
-                            let label = &cx.func_labels[*callee as usize];
+                        MInst::Call { callee: Callee::Func(f), .. } => {
+                            let label = &cx.func_labels[*f as usize];
                             body.push(PInst::new(Opcode::Jal, vec![POp::Expr(Expr::Sym(label.clone()))], loc));
                             body.push(PInst::nop());
+                        }
+                        MInst::Call { callee: Callee::Reg(_), uses, .. } => {
+                            // TRaX has no `jalr`: set the link register to the return label,
+                            // then jump to the address (simtrax-isa.md §4.9). The target is the
+                            // operand after the fixed uses.
+                            let target = e.alloc_reg(allocs[uses.len()]);
+                            let ret = format!(".{}.r{calls}", cx.label);
+                            calls += 1;
+                            body.push(PInst::new(Opcode::Loadimm, vec![POp::Reg(abi::RA), POp::Expr(Expr::Sym(ret.clone()))], loc));
+                            body.push(PInst::new(Opcode::Jr, vec![POp::Reg(target)], loc));
+                            body.push(PInst::nop());
+                            resumes[b].push((body.len(), ret));
                         }
                         t => terms[b] = Some((t.clone(), allocs, loc)),
                     }
@@ -476,7 +493,15 @@ pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
             }
             _ => ice!("emit", "in function `{}`: block{b} has no terminator", v.name),
         }
-        blocks.push(PBlock { label: e.block_label(b as BlockId), insts });
+        // Split off the code after each indirect call under its return label.
+        let mut label = e.block_label(b as BlockId);
+        let mut cut = 0;
+        for (at, ret) in std::mem::take(&mut resumes[b]) {
+            let rest = insts.split_off(at - cut);
+            blocks.push(PBlock { label: std::mem::replace(&mut label, ret), insts: std::mem::replace(&mut insts, rest) });
+            cut = at;
+        }
+        blocks.push(PBlock { label, insts });
     }
     let mut entry_labels = vec![];
     if cx.is_entry {

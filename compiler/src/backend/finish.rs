@@ -109,6 +109,13 @@ pub(crate) fn is_control(i: &PInst) -> bool {
     i.op.flow() != Flow::Next
 }
 
+/// A call through a pointer: `jr r` with `r` other than `$ra` (emit.rs writes an indirect call
+/// as `LOADIMM $ra, ret; jr r` with `ret` the next block, TRaX having no `jalr`; a return is
+/// `jr $ra`). Like `jal`, it comes back to the instruction after its delay slot.
+pub(crate) fn is_indirect_call(i: &PInst) -> bool {
+    i.op == Opcode::Jr && !matches!(i.ops.first(), Some(POp::Reg(r)) if *r == abi::RA)
+}
+
 // ---- hazards ----------------------------------------------------------------------------------
 
 /// Cycles every register may still be pending where nothing is known (function entry, after
@@ -175,7 +182,7 @@ fn walk(b: &mut PBlock, mut state: Pending, lat: &Latencies, insert: bool) -> Pe
                 state.remove(&r);
             }
         }
-        if inst.op.flow() == Flow::Call {
+        if inst.op.flow() == Flow::Call || is_indirect_call(inst) {
             state = all_pending(lat);
         }
         i += 1;
@@ -204,6 +211,7 @@ pub(crate) fn successors(f: &PFunc, k: usize, labels: &HashMap<String, usize>) -
                     falls = false;
                 }
             }
+            Flow::JumpReg if is_indirect_call(inst) => {}
             Flow::JumpReg | Flow::Halt => falls = false,
             _ => {}
         }

@@ -28,6 +28,17 @@ pub enum Imm {
     /// Byte offset from `$sp` of a word in the caller's outgoing area (stack arguments and
     /// stack results): the frame size plus this offset.
     Incoming(u32),
+    /// The code address (instruction index) of function `n` of the module.
+    Func(u32),
+}
+
+/// What a call calls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Callee {
+    /// Function `n` of the module (`jal`).
+    Func(u32),
+    /// The code address in a register (`LOADIMM $ra, return; jr r`: TRaX has no `jalr`).
+    Reg(VReg),
 }
 
 /// A memory operand's base register.
@@ -112,10 +123,10 @@ pub enum MInst {
         /// Each argument's vreg and the register it arrives in.
         defs: Vec<(VReg, PReg)>,
     },
-    /// A call of function `callee` (`jal`), arguments and results in fixed registers.
+    /// A call (`jal`, or `jr` to a register), arguments and results in fixed registers.
     Call {
-        /// Index of the callee in the module.
-        callee: u32,
+        /// What is called.
+        callee: Callee,
         /// Register arguments.
         uses: Vec<(VReg, PReg)>,
         /// Register results.
@@ -186,8 +197,11 @@ impl MInst {
                 }
             }
             MInst::Args { defs } => out.extend(defs.iter().map(|(v, p)| Operand::reg_fixed_def(*v, *p))),
-            MInst::Call { uses, defs, .. } => {
+            MInst::Call { callee, uses, defs } => {
                 out.extend(uses.iter().map(|(v, p)| Operand::reg_fixed_use(*v, *p)));
+                if let Callee::Reg(t) = callee {
+                    out.push(Operand::reg_use(*t));
+                }
                 out.extend(defs.iter().map(|(v, p)| Operand::reg_fixed_def(*v, *p)));
             }
             MInst::Ret { uses } => out.extend(uses.iter().map(|(v, p)| Operand::reg_fixed_use(*v, *p))),
@@ -238,8 +252,11 @@ impl MInst {
                 }
             }
             MInst::Args { defs } => defs.iter_mut().for_each(|(v, _)| *v = f(*v)),
-            MInst::Call { uses, defs, .. } => {
+            MInst::Call { callee, uses, defs } => {
                 uses.iter_mut().for_each(|(v, _)| *v = f(*v));
+                if let Callee::Reg(t) = callee {
+                    *t = f(*t);
+                }
                 defs.iter_mut().for_each(|(v, _)| *v = f(*v));
             }
             MInst::Ret { uses } => uses.iter_mut().for_each(|(v, _)| *v = f(*v)),
@@ -269,6 +286,7 @@ impl fmt::Display for Imm {
             Imm::Slot(s, 0) => write!(f, "ss{s}"),
             Imm::Slot(s, o) => write!(f, "ss{s}{o:+}"),
             Imm::Incoming(o) => write!(f, "incoming+{o}"),
+            Imm::Func(n) => write!(f, "fn{n}"),
         }
     }
 }
@@ -316,7 +334,10 @@ impl fmt::Display for MInst {
                 Ok(())
             }
             MInst::Args { defs } => write!(f, "args {}", fixed(defs)),
-            MInst::Call { callee, uses, defs } => write!(f, "call fn{callee}({}) -> ({})", fixed(uses), fixed(defs)),
+            MInst::Call { callee: Callee::Func(n), uses, defs } => write!(f, "call fn{n}({}) -> ({})", fixed(uses), fixed(defs)),
+            MInst::Call { callee: Callee::Reg(t), uses, defs } => {
+                write!(f, "call v{}({}) -> ({})", t.vreg(), fixed(uses), fixed(defs))
+            }
             MInst::Ret { uses } => write!(f, "ret {}", fixed(uses)),
             MInst::Jump { target, args } => write!(f, "j block{target}({})", vlist(args)),
             MInst::Branch { cond, taken, not_taken } => {

@@ -23,7 +23,7 @@ pub mod regs;
 pub mod sched;
 pub mod vcode;
 
-use crate::lower::{Module, NS_BUILTIN, NS_FUNCTION};
+use crate::lower::{Module, BUILTIN_PRINTF, NS_BUILTIN, NS_FUNCTION};
 use crate::timing::Timings;
 use cranelift_codegen::ir::{ExternalName, Function, InstructionData};
 use latency::Latencies;
@@ -60,17 +60,23 @@ pub struct Output {
     pub asm: String,
 }
 
-/// Bytes of outgoing argument area `f`'s calls need.
+/// Bytes of outgoing argument area `f`'s calls need (direct and through pointers).
 fn outgoing_area(f: &Function) -> u32 {
     let mut area = 0;
     for b in f.layout.blocks() {
         for i in f.layout.block_insts(b) {
-            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
-                && let ExternalName::User(r) = f.dfg.ext_funcs[func_ref].name
-                    && f.params.user_named_funcs()[r].namespace == NS_FUNCTION {
+            match f.dfg.insts[i] {
+                InstructionData::Call { func_ref, .. } => {
+                    if let ExternalName::User(r) = f.dfg.ext_funcs[func_ref].name
+                        && f.params.user_named_funcs()[r].namespace == NS_FUNCTION
+                    {
                         let sig = &f.dfg.signatures[f.dfg.ext_funcs[func_ref].signature];
                         area = area.max(abi::compute(sig).area);
                     }
+                }
+                InstructionData::CallIndirect { sig_ref, .. } => area = area.max(abi::compute(&f.dfg.signatures[sig_ref]).area),
+                _ => {}
+            }
         }
     }
     area
@@ -84,6 +90,7 @@ fn print_area(f: &Function) -> u32 {
             if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
                 && let ExternalName::User(r) = f.dfg.ext_funcs[func_ref].name
                 && f.params.user_named_funcs()[r].namespace == NS_BUILTIN
+                && f.params.user_named_funcs()[r].index == BUILTIN_PRINTF
             {
                 let sig = &f.dfg.signatures[f.dfg.ext_funcs[func_ref].signature];
                 let floats: Vec<bool> = sig.params.iter().map(|p| p.value_type == cranelift_codegen::ir::types::F32).collect();
@@ -136,6 +143,6 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
         t.time("finish", || finish::finish(&mut pf, &opts.latencies, opts.optimize));
         pfuncs.push(pf);
     }
-    let asm = t.time("print", || asm::print_program(&pfuncs, &m.data, &data_labels, pos));
+    let asm = t.time("print", || asm::print_program(&pfuncs, &m.data, &func_labels, &data_labels, pos));
     Output { vcode: vcode_text, asm }
 }

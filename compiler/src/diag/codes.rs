@@ -34,7 +34,7 @@ codes! {
     E0004: "invalid numeric literal",
         "The token looks like a number but is not a valid C integer or floating constant (bad digit, bad suffix, missing exponent digits, hex floating constants).";
     E0005: "integer literal too large",
-        "The value does not fit in `int` or `unsigned int`. Decimal constants without a `u` suffix must fit in `int`, because C would give them type `long`, which traxcc does not have.";
+        "The value does not fit in 32 bits, or a decimal constant without a `u` suffix does not fit in `int` (or `long`, with an `l` suffix): `long` has 32 bits on TRaX, so C would give the constant type `long long`, which traxcc does not have. Write a `u` suffix for an unsigned constant.";
     E0006: "floating literal out of range",
         "The value overflows `float` (becomes infinity). traxcc gives unsuffixed floating constants type `float`.";
     E0007: "invalid character literal",
@@ -89,15 +89,15 @@ codes! {
     E1008: "wrong number of arguments",
         "A function is called with a different number of arguments than it declares.";
     E1009: "called object is not a function",
-        "Only declared functions (and intrinsics) can be called; traxcc has no function pointers.";
+        "Only functions, intrinsics and pointers to functions can be called (`f(x)`, `fp(x)`, `(*fp)(x)`, `table[i](x)`, `m->shade(h)`).";
     E1010: "no such struct member",
-        "The struct type has no member with that name.";
+        "The struct or union type has no member with that name.";
     E1011: "member access on a non-struct",
-        "`.` needs a struct on the left and `->` a pointer to a struct.";
+        "`.` needs a struct or union on the left and `->` a pointer to one.";
     E1012: "invalid subscript",
         "Only arrays and pointers can be subscripted, and the index must be an integer.";
     E1013: "incomplete type",
-        "An object of type `void` or of a struct that is declared but not defined, or arithmetic on `void *`.";
+        "An object of type `void`, of a struct or union that is declared but not defined, or of an array without a size that nothing completes; arithmetic on `void *` or on a pointer to a function; dereferencing `void *`.";
     E1014: "not an integer constant expression",
         "Array sizes, `case` labels and enumerator values need integer values known at compile time; an expression that reads a variable or calls a function is not constant (C99 6.6). Enumerators are constants.";
     E1015: "invalid array size",
@@ -123,11 +123,11 @@ codes! {
     E1025: "array index out of bounds",
         "A constant index is negative or past the end of the array.";
     E1026: "invalid `sizeof`",
-        "`sizeof` of a function, of `void` or of an incomplete struct.";
+        "`sizeof` of a function, of `void`, of an incomplete struct or union, or of an array whose size is not known (`extern int t[];`).";
     E1027: "invalid function declaration",
-        "A function returns an array or a function, a parameter has no name in a definition, or a parameter is `void` when others exist.";
+        "A function returns an array or a function, a parameter has no name in a definition, a parameter is `void` when others exist, a definition takes its function type from a typedef (C99 6.9.1: it needs its own parameter list), or a function that is used is never defined.";
     E1028: "invalid struct definition",
-        "A struct has a duplicate member, a member of incomplete type, or contains itself.";
+        "A struct or union has a duplicate member, a member of incomplete type or of function type (a pointer to a function is fine), no members, or contains itself.";
     E1029: "conflicting typedef",
         "A typedef name is defined again in the same scope as a different type. Repeating a typedef with the same type is allowed (C11; W0009); an inner scope may define the name afresh.";
     E1030: "enumerator value out of range",
@@ -135,28 +135,32 @@ codes! {
     E1031: "invalid enum",
         "`enum tag` names no enum defined so far (C has no forward declarations of enums: define the enumerators first), or an enum has no enumerators.";
     E1032: "invalid `printf` format",
-        "The format of `printf` must be a string literal, and traxcc checks it at compile time. Supported: flags `-0+ `, a decimal width, a precision with `%f` only, and the conversions `%d %i %u %x %X %c %f %%`. Refused: `%s` (kernels have no `char`), length modifiers (`%ld`), `*` widths, the `#` flag, and conversions traxsim does not implement (`%e %g %p %n` ...).";
+        "The format of `printf` must be a string literal, and traxcc checks it at compile time. Supported: flags `-0+ `, a decimal width, a precision with `%f` only, the conversions `%d %i %u %x %X %c %s %f %%`, and `l` for a `long` (`%ld %lu %lx`; `%lf` is `%f`). Refused: `h`, `hh` and `ll` (`char` and `short` arguments are promoted to `int`; there is no `long long`), `*` widths, the `#` flag, flags other than `-` and precisions on `%c` and `%s`, and conversions traxsim does not implement (`%e %g %p %n` ...).";
     E1033: "wrong number of `printf` arguments",
         "Every conversion of the format except `%%` consumes one argument, and every argument after the format needs a conversion. C leaves both mistakes undefined; traxcc rejects them.";
     E1034: "`printf` argument does not match its conversion",
-        "`%d %i %u %x %X %c` take an `int`, `unsigned`, `_Bool` or enum value; `%f` takes a `float` (promoted to `double`, as C's variadic arguments are). A `float` for `%d` or an integer for `%f` prints garbage in C; traxcc rejects it. Convert the argument with a cast, or use the other conversion.";
+        "`%d %i %u %x %X %c` take an `int`, `unsigned`, `_Bool`, `char`, `short` or enum value (promoted to `int`); `%ld %lu %lx` a `long` or `unsigned long` (and not an `int`: a host `long` has 64 bits); `%s` a pointer to `char`; `%f` a `float` (promoted to `double`, as C's variadic arguments are). A mismatch prints garbage in C; traxcc rejects it. Convert the argument with a cast, or use the other conversion.";
     E1035: "invalid designator",
         "A designator does not fit the object it designates into: `.name` inside the initialiser of an array or a scalar, `[index]` inside that of a struct or a scalar, or a designator going deeper than a scalar member (`.x.y` with `x` an `int`). Designators name a member of a struct (`.x =`, `.org.x =`) or an element of an array (`[2] =`).";
     E1036: "array designator out of range",
         "The index of an array designator (`[i] =`) must be an integer constant expression from 0 to the array's size minus one. For `T a[] = {...}` the largest index decides the size.";
     E1037: "initializer overrides part of a whole-struct initializer",
         "A member was initialised with an expression of struct type (`.org = v`), and a later designator initialises only part of it (`.org.x = 1`). C99 does not say whether the rest of `.org` keeps `v`'s values, and compilers differ, so traxcc refuses it. Designate each member, or initialise the struct once. Overriding a whole member, or a scalar, is fine: the later initialiser wins.";
+    E1038: "object declared `extern` but never defined",
+        "An object declared with `extern` (at file scope or in a block) is used, but the kernel never defines it. A kernel is one translation unit: define the object at file scope, with or without an initialiser (`int counter;` is a definition). An `extern` declaration may come before or after the definition, and may leave an array's size to it (`extern const float table[];`).";
     // ---- kernel restrictions ----
     E2001: "type not supported on TRaX",
-        "traxcc supports `int`, `unsigned`, `float`, `_Bool`, `void`, enums, structs, arrays and pointers to local objects, and typedef names for them. `double`, `long`, `short`, `char`, unions and `_Complex` are rejected; use `float` and `int`.";
+        "TRaX has single-precision floating point only: `double`, `long double` (and their constants, `1.0L`) and `_Complex` are rejected. Use `float` (and a struct of two floats for complex numbers).";
     E2002: "language feature not supported",
-        "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, compound literals outside functions, variable-length arrays (and typedefs of arrays without a size).";
+        "Not part of the kernel language: `goto` and labels, variadic function definitions and calls (a variadic prototype may be declared; `printf` is a builtin), variable-length arrays, function declarations inside functions, taking an intrinsic's address.";
     E2003: "missing or wrong entry point",
         "A kernel must define `void trax_main(void)`.";
     E2004: "intrinsic argument must be a constant",
         "Some intrinsics take an immediate operand (`trax_getid(1..3)`).";
     E2005: "object too large for local memory",
         "Each TRaX thread has 32 KiB of local memory for its stack and globals; the object does not fit.";
+    E2006: "`long long` is not supported",
+        "TRaX integers are 32 bits and traxcc has no 64-bit arithmetic, so `long long`, `unsigned long long` and `ll` constants (`10LL`, `%lld`) are refused. `long` is 32 bits, as on every ILP32 target such as MIPS o32; use `long`, `int`, or `float` for large magnitudes.";
     // ---- warnings ----
     W0001: "unused variable",
         "A local variable is declared but never used.";

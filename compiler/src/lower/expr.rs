@@ -180,6 +180,25 @@ impl FnLower<'_> {
                 let call = self.b.ins().call(r, &vals);
                 self.b.inst_results(call).to_vec()
             }
+            ExprKind::FuncAddr(f) => {
+                let r = self.func_ref(Callee::Func(*f));
+                vec![self.b.ins().func_addr(types::I32, r)]
+            }
+            ExprKind::CallPtr(callee, args) => {
+                // C evaluates the callee and the arguments in an unspecified order; gcc
+                // evaluates the arguments first, and so does traxcc.
+                let mut vals = vec![];
+                for a in args {
+                    vals.extend(self.value(a));
+                }
+                let target = self.scalar(callee);
+                let Some((Ty::Func(sig), _)) = callee.ty.pointee() else {
+                    ice!("lower", "call through `{}`", self.prog.structs.name(&callee.ty))
+                };
+                let sig = self.indirect_sig(&sig.params, &sig.ret);
+                let call = self.b.ins().call_indirect(sig, target, &vals);
+                self.b.inst_results(call).to_vec()
+            }
             ExprKind::Intrinsic(i, args) => self.intrinsic(*i, args),
             ExprKind::Printf(s, args) => {
                 // `call u3:0(format, args...)`: a call without results is a side effect, so the
@@ -200,6 +219,12 @@ impl FnLower<'_> {
                     ice!("lower", "member of a non-struct value")
                 };
                 let def = self.prog.structs.get(*id);
+                if def.is_union {
+                    // A union value is its raw bits: go through memory to read them as the
+                    // member's type.
+                    let fty = def.fields[*idx as usize].ty.clone();
+                    return self.reinterpret(&v, &a.ty, &fty);
+                }
                 let before: u32 = def.fields[..*idx as usize]
                     .iter()
                     .map(|f| self.prog.structs.leaf_count(&f.ty))
@@ -213,6 +238,19 @@ impl FnLower<'_> {
                 self.f.name
             ),
         }
+    }
+
+    /// The bytes of a value of type `from` read as a `to` (a union member of a union value):
+    /// through a stack slot of the union's size.
+    fn reinterpret(&mut self, v: &[Value], from: &Ty, to: &Ty) -> Vec<Value> {
+        use cranelift_codegen::ir::{StackSlotData, StackSlotKind};
+        let size = self.prog.structs.size(from).max(1);
+        let align = self.prog.structs.align(from).max(1);
+        let ss = self.b.create_sized_stack_slot(StackSlotData::new(StackSlotKind::ExplicitSlot, size, align.trailing_zeros() as u8));
+        let addr = self.b.ins().stack_addr(types::I32, ss, 0);
+        let loc = super::place::Loc::Mem { addr, off: 0, readonly: false, volatile: false };
+        self.store(&loc, from, v);
+        self.load(&loc, to)
     }
 
     fn single(&self, v: &[Value]) -> Value {
@@ -257,7 +295,7 @@ impl FnLower<'_> {
     fn compare(&mut self, op: BinOp, x: Value, y: Value, operand: &Ty) -> Value {
         match operand {
             Ty::Float => self.b.ins().fcmp(float_cc(op), x, y),
-            t => self.b.ins().icmp(int_cc(op, *t == Ty::Int), x, y),
+            t => self.b.ins().icmp(int_cc(op, t.is_signed()), x, y),
         }
     }
 
@@ -272,12 +310,12 @@ impl FnLower<'_> {
             (BinOp::Add, _) => ins.iadd(x, y),
             (BinOp::Sub, _) => ins.isub(x, y),
             (BinOp::Mul, _) => ins.imul(x, y),
-            (BinOp::Div, Ty::Int) => ins.sdiv(x, y),
+            (BinOp::Div, t) if t.is_signed() => ins.sdiv(x, y),
             (BinOp::Div, _) => ins.udiv(x, y),
-            (BinOp::Rem, Ty::Int) => ins.srem(x, y),
+            (BinOp::Rem, t) if t.is_signed() => ins.srem(x, y),
             (BinOp::Rem, _) => ins.urem(x, y),
             (BinOp::Shl, _) => ins.ishl(x, y),
-            (BinOp::Shr, Ty::Int) => ins.sshr(x, y),
+            (BinOp::Shr, t) if t.is_signed() => ins.sshr(x, y),
             (BinOp::Shr, _) => ins.ushr(x, y),
             (BinOp::And, _) => ins.band(x, y),
             (BinOp::Or, _) => ins.bor(x, y),
@@ -303,7 +341,30 @@ impl FnLower<'_> {
                 let n = self.b.ins().iadd_imm_s(w, delta as i64);
                 self.b.ins().icmp_imm_u(IntCC::NotEqual, n, 0)
             }
+            // `c++` on a `char` or `short`: computed in `int`, converted back (it wraps).
+            t if matches!(t.scalar(), Some(Scalar::I8 { .. } | Scalar::I16 { .. })) => {
+                let n = self.b.ins().iadd_imm_s(x, delta as i64);
+                self.convert(n, &Ty::Int, t)
+            }
             _ => self.b.ins().iadd_imm_s(x, delta as i64),
+        }
+    }
+
+    /// An `i32` holding integer bits, reduced to what a `char` or `short` holds: the low 8 or
+    /// 16 bits, sign- or zero-extended.
+    fn narrow(&mut self, x: Value, s: Scalar) -> Value {
+        let (bits, signed) = match s {
+            Scalar::I8 { signed } => (8, signed),
+            Scalar::I16 { signed } => (16, signed),
+            _ => return x,
+        };
+        if signed {
+            let k = self.b.ins().iconst(types::I32, 32 - bits);
+            let up = self.b.ins().ishl(x, k);
+            self.b.ins().sshr(up, k)
+        } else {
+            let m = self.b.ins().iconst(types::I32, (1i64 << bits) - 1);
+            self.b.ins().band(x, m)
         }
     }
 
@@ -315,21 +376,45 @@ impl FnLower<'_> {
             }
             ice!("lower", "conversion {from:?} -> {to:?}");
         };
-        let ins = self.b.ins();
+        // (bits, signed) of an integer kind held in an i32.
+        let int = |s: Scalar| match s {
+            Scalar::I8 { signed } => Some((8, signed)),
+            Scalar::I16 { signed } => Some((16, signed)),
+            Scalar::I32 => Some((32, false)),
+            _ => None,
+        };
         match (fs, ts) {
-            (Scalar::I32, Scalar::I32)
-            | (Scalar::Bool, Scalar::Bool)
-            | (Scalar::F32, Scalar::F32) => x,
+            (Scalar::Bool, Scalar::Bool) | (Scalar::F32, Scalar::F32) => x,
             (_, Scalar::Bool) => self.truth_i8(x, from),
-            (Scalar::Bool, Scalar::I32) => ins.uextend(types::I32, x),
+            // 0 or 1 fits every integer type.
+            (Scalar::Bool, Scalar::I8 { .. } | Scalar::I16 { .. } | Scalar::I32) => self.b.ins().uextend(types::I32, x),
             (Scalar::Bool, Scalar::F32) => {
-                let w = ins.uextend(types::I32, x);
+                let w = self.b.ins().uextend(types::I32, x);
                 self.b.ins().fcvt_from_uint(types::F32, w)
             }
-            (Scalar::I32, Scalar::F32) if *from == Ty::Int => ins.fcvt_from_sint(types::F32, x),
-            (Scalar::I32, Scalar::F32) => ins.fcvt_from_uint(types::F32, x),
-            (Scalar::F32, Scalar::I32) if *to == Ty::Int => ins.fcvt_to_sint_sat(types::I32, x),
-            (Scalar::F32, Scalar::I32) => ins.fcvt_to_uint_sat(types::I32, x),
+            (f, Scalar::F32) => {
+                // Values of the narrow types, signed or not, are exact as signed 32-bit ints.
+                if from.is_signed() || int(f).is_some_and(|(b, _)| b < 32) {
+                    self.b.ins().fcvt_from_sint(types::F32, x)
+                } else {
+                    self.b.ins().fcvt_from_uint(types::F32, x)
+                }
+            }
+            (Scalar::F32, Scalar::I32) if matches!(to, Ty::Uint | Ty::ULong) => self.b.ins().fcvt_to_uint_sat(types::I32, x),
+            (Scalar::F32, t) => {
+                // Narrow targets go through `int`, as the constant folder does.
+                let w = self.b.ins().fcvt_to_sint_sat(types::I32, x);
+                self.narrow(w, t)
+            }
+            (f, t) => {
+                let (Some((fb, fsg)), Some((tb, tsg))) = (int(f), int(t)) else {
+                    ice!("lower", "conversion {from:?} -> {to:?}")
+                };
+                // Nothing to do when every value of `from` is a value of `to` (an i32 target
+                // keeps the bits: `int` and `unsigned` share them).
+                let fits = tb == 32 || fb < tb && (tsg || !fsg) || fb == tb && fsg == tsg;
+                if fits { x } else { self.narrow(x, t) }
+            }
         }
     }
 

@@ -61,8 +61,8 @@ pub(super) struct FnLower<'a> {
     entry: Option<Block>,
     index_of: &'a [u32],
     fn_refs: HashMap<Callee, ir::FuncRef>,
-    /// `printf` references by parameter types (one per distinct signature).
-    printf_refs: HashMap<Vec<ir::Type>, ir::FuncRef>,
+    /// Builtin references (`printf`, the volatile accesses) by index and signature.
+    builtin_refs: HashMap<(u32, Vec<ir::Type>, Vec<ir::Type>), ir::FuncRef>,
     sigs: HashMap<Signature, ir::SigRef>,
     globals: HashMap<GlobalId, GlobalValue>,
     region: Option<AliasRegion>,
@@ -77,7 +77,7 @@ pub(super) fn leaf_types(prog: &Program, t: &Ty) -> Vec<ir::Type> {
         .collect()
 }
 
-fn signature(prog: &Program, params: &[Ty], ret: &Ty) -> Signature {
+pub(super) fn signature(prog: &Program, params: &[Ty], ret: &Ty) -> Signature {
     let mut sig = Signature::new(CALL_CONV);
     for p in params {
         sig.params
@@ -104,7 +104,7 @@ pub(super) fn lower_function(prog: &Program, f: &Func, index_of: &[u32]) -> Func
         entry: None,
         index_of,
         fn_refs: HashMap::new(),
-        printf_refs: HashMap::new(),
+        builtin_refs: HashMap::new(),
         sigs: HashMap::new(),
         globals: HashMap::new(),
         region: None,
@@ -153,6 +153,7 @@ impl FnLower<'_> {
                 kind: crate::sema::hir::PlaceKind::Local(pid),
                 ty: self.f.locals[pid.0 as usize].ty.clone(),
                 konst: false,
+                volatile: self.f.locals[pid.0 as usize].volatile,
                 span: self.f.span,
             };
             let loc = self.place(&place);
@@ -191,7 +192,7 @@ impl FnLower<'_> {
     pub fn zero(&mut self, s: Scalar) -> Value {
         match s {
             Scalar::Bool => self.b.ins().iconst(types::I8, 0),
-            Scalar::I32 => self.b.ins().iconst(types::I32, 0),
+            Scalar::I8 { .. } | Scalar::I16 { .. } | Scalar::I32 => self.b.ins().iconst(types::I32, 0),
             Scalar::F32 => self.b.ins().f32const(0.0),
         }
     }
@@ -299,14 +300,34 @@ impl FnLower<'_> {
     /// The builtin `printf` taking these parameters (the format's address first):
     /// `u3:0` (see [`super::NS_BUILTIN`]).
     pub fn printf_ref(&mut self, params: Vec<ir::Type>) -> ir::FuncRef {
-        if let Some(r) = self.printf_refs.get(&params) {
+        self.builtin_ref(super::BUILTIN_PRINTF, params, vec![])
+    }
+
+    /// Compiler builtin `u3:index` with this signature.
+    pub fn builtin_ref(&mut self, index: u32, params: Vec<ir::Type>, rets: Vec<ir::Type>) -> ir::FuncRef {
+        let key = (index, params, rets);
+        if let Some(r) = self.builtin_refs.get(&key) {
             return *r;
         }
         let mut sig = Signature::new(CALL_CONV);
-        sig.params.extend(params.iter().map(|t| AbiParam::new(*t)));
-        let r = self.import(UserExternalName::new(super::NS_BUILTIN, super::BUILTIN_PRINTF), sig);
-        self.printf_refs.insert(params, r);
+        sig.params.extend(key.1.iter().map(|t| AbiParam::new(*t)));
+        sig.returns.extend(key.2.iter().map(|t| AbiParam::new(*t)));
+        let r = self.import(UserExternalName::new(super::NS_BUILTIN, index), sig);
+        self.builtin_refs.insert(key, r);
         r
+    }
+
+    /// The signature reference of a call through a pointer to a function of this type.
+    pub fn indirect_sig(&mut self, params: &[Ty], ret: &Ty) -> ir::SigRef {
+        let sig = signature(self.prog, params, ret);
+        match self.sigs.get(&sig) {
+            Some(s) => *s,
+            None => {
+                let r = self.b.import_signature(sig.clone());
+                self.sigs.insert(sig, r);
+                r
+            }
+        }
     }
 
     fn import(&mut self, name: UserExternalName, sig: Signature) -> ir::FuncRef {

@@ -24,9 +24,10 @@ mod expr;
 mod func;
 mod place;
 mod stmt;
+pub mod volatile;
 
 use crate::ice;
-use crate::sema::hir::Program;
+use crate::sema::hir::{Program, Target};
 use cranelift_codegen::ir::{self, ExternalName, Function};
 use cranelift_codegen::settings::{self, Configurable};
 use std::fmt;
@@ -44,6 +45,7 @@ pub const NS_BUILTIN: u32 = 3;
 /// address of a NUL-terminated string; `i32` arguments are printed by the integer
 /// conversions, `f32` ones by `%f` (as doubles).
 pub const BUILTIN_PRINTF: u32 = 0;
+pub use volatile::{VolatileAccess, BUILTIN_VOLATILE_FIRST, BUILTIN_VOLATILE_LAST};
 
 /// A lowered function.
 pub struct FunctionDef {
@@ -72,6 +74,18 @@ pub struct DataObject {
     pub init: Vec<u8>,
     /// A `printf` format: `init` is text ending in its NUL (printed as `.asciz`).
     pub string: bool,
+    /// Words of `init` that hold an address: the byte offset of the word and what it points
+    /// at; the word itself holds the addend.
+    pub relocs: Vec<(u32, DataRef)>,
+}
+
+/// What a relocated data word points at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DataRef {
+    /// Function `n` of [`Module::functions`] (its instruction index).
+    Func(u32),
+    /// Data object `n` of [`Module::data`] (its local-store byte address).
+    Data(u32),
 }
 
 /// The lowered program.
@@ -135,6 +149,20 @@ pub fn lower(prog: &Program) -> Module {
             readonly: g.konst,
             init: g.init.clone(),
             string: false,
+            relocs: g
+                .relocs
+                .iter()
+                .map(|r| {
+                    let to = match r.target {
+                        Target::Global(x) => DataRef::Data(x.0),
+                        Target::Func(f) => match index_of.get(f.0 as usize) {
+                            Some(&i) if i != u32::MAX => DataRef::Func(i),
+                            _ => ice!("lower", "the address of `{}` is stored but the function is not emitted", prog.funcs[f.0 as usize].name),
+                        },
+                    };
+                    (r.offset, to)
+                })
+                .collect(),
         })
         .chain(prog.strings.iter().enumerate().map(|(i, s)| DataObject {
             name: format!(".fmt{i}"),
@@ -143,6 +171,7 @@ pub fn lower(prog: &Program) -> Module {
             readonly: true,
             init: s.clone(),
             string: true,
+            relocs: vec![],
         }))
         .collect();
     let entry = prog.entry.and_then(|e| {
@@ -187,9 +216,17 @@ impl fmt::Display for Module {
             } else {
                 d.init.iter().map(|b| format!("{b:02x}")).collect()
             };
+            let relocs: String = d
+                .relocs
+                .iter()
+                .map(|(o, r)| match r {
+                    DataRef::Func(n) => format!(" +{o}=u{NS_FUNCTION}:{n}"),
+                    DataRef::Data(n) => format!(" +{o}=u{NS_DATA}:{n}"),
+                })
+                .collect();
             writeln!(
                 f,
-                "; data u{NS_DATA}:{i} {}: size {} align {}{} = {init}",
+                "; data u{NS_DATA}:{i} {}: size {} align {}{} = {init}{relocs}",
                 d.name,
                 d.size,
                 d.align,
@@ -253,7 +290,7 @@ pub(crate) fn clif_ty(s: crate::sema::types::Scalar) -> ir::Type {
     use crate::sema::types::Scalar;
     match s {
         Scalar::Bool => ir::types::I8,
-        Scalar::I32 => ir::types::I32,
+        Scalar::I8 { .. } | Scalar::I16 { .. } | Scalar::I32 => ir::types::I32,
         Scalar::F32 => ir::types::F32,
     }
 }

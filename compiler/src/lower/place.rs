@@ -1,21 +1,23 @@
 //! Lvalues: where a place is (memory address + constant byte offset, or a run of SSA
 //! variables), and loading/storing whole values leaf by leaf.
 
-use super::clif_ty;
 use super::func::{FnLower, Storage};
 use crate::ice;
 use crate::sema::consteval;
 use crate::sema::hir::{Const, ExprKind, GlobalId, LocalId, Place, PlaceKind};
 use crate::sema::types::{Scalar, Ty};
+use super::volatile::VolatileAccess;
 use cranelift_codegen::ir::{InstBuilder, MemFlagsData, Value, types};
 
 /// A resolved place.
 pub(super) enum Loc {
-    /// Bytes at `addr + off` of local memory.
+    /// Bytes at `addr + off` of local memory; `volatile` accesses go through the builtins of
+    /// `volatile.rs`.
     Mem {
         addr: Value,
         off: i32,
         readonly: bool,
+        volatile: bool,
     },
     /// Leaves `leaf..` of a local's variables.
     Vars { local: LocalId, leaf: u32 },
@@ -54,16 +56,21 @@ impl FnLower<'_> {
                         addr,
                         off: 0,
                         readonly: false,
+                        volatile: p.volatile,
                     }
                 }
             },
             PlaceKind::Global(g) => {
                 let addr = self.global_addr(*g);
-                let readonly = self.prog.globals[g.0 as usize].konst;
+                let gl = &self.prog.globals[g.0 as usize];
+                // A `const` global is never written, unless it is also volatile (then each
+                // read must happen).
+                let readonly = gl.konst && !p.volatile;
                 Loc::Mem {
                     addr,
                     off: 0,
                     readonly,
+                    volatile: p.volatile,
                 }
             }
             PlaceKind::Compound(id, init) => {
@@ -72,6 +79,7 @@ impl FnLower<'_> {
                     kind: PlaceKind::Local(*id),
                     ty: p.ty.clone(),
                     konst: false,
+                    volatile: p.volatile,
                     span: p.span,
                 })
             }
@@ -81,6 +89,7 @@ impl FnLower<'_> {
                     addr,
                     off: 0,
                     readonly: false,
+                    volatile: p.volatile,
                 }
             }
             PlaceKind::Field(base, i) => {
@@ -90,10 +99,12 @@ impl FnLower<'_> {
                         addr,
                         off: o,
                         readonly,
+                        volatile,
                     } => Loc::Mem {
                         addr,
                         off: o + off as i32,
                         readonly,
+                        volatile: volatile || p.volatile,
                     },
                     Loc::Vars { local, leaf: l } => Loc::Vars {
                         local,
@@ -115,18 +126,21 @@ impl FnLower<'_> {
                             addr,
                             off,
                             readonly,
+                            volatile,
                         },
                         Some(k),
                     ) => Loc::Mem {
                         addr,
                         off: off + k * size as i32,
                         readonly,
+                        volatile,
                     },
                     (
                         Loc::Mem {
                             addr,
                             off,
                             readonly,
+                            volatile,
                         },
                         None,
                     ) => {
@@ -137,6 +151,7 @@ impl FnLower<'_> {
                             addr,
                             off,
                             readonly,
+                            volatile,
                         }
                     }
                     (Loc::Vars { local, leaf }, Some(k)) => Loc::Vars {
@@ -192,20 +207,77 @@ impl FnLower<'_> {
                 addr,
                 off,
                 readonly,
+                volatile,
             } => {
                 let mut flags = MemFlagsData::trusted();
                 if *readonly {
                     // A `const` global is never written, and its address is always valid.
                     flags = flags.with_readonly().with_can_move();
                 }
-                self.prog
-                    .structs
-                    .leaves(ty)
-                    .into_iter()
-                    .map(|(o, s)| self.b.ins().load(clif_ty(s), flags, *addr, *off + o as i32))
-                    .collect()
+                let leaves = self.prog.structs.leaves(ty);
+                let mut out = vec![];
+                for (o, s) in leaves {
+                    let at = *off + o as i32;
+                    out.push(if *volatile { self.volatile_load(s, *addr, at) } else { self.load_leaf(s, flags, *addr, at) });
+                }
+                out
             }
         }
+    }
+
+    /// One scalar from memory: narrow integers are extended to the `i32` that holds them.
+    fn load_leaf(&mut self, s: Scalar, flags: MemFlagsData, addr: Value, off: i32) -> Value {
+        let ins = self.b.ins();
+        match s {
+            Scalar::Bool => ins.load(types::I8, flags, addr, off),
+            Scalar::I8 { signed: true } => ins.sload8(types::I32, flags, addr, off),
+            Scalar::I8 { signed: false } => ins.uload8(types::I32, flags, addr, off),
+            Scalar::I16 { signed: true } => ins.sload16(types::I32, flags, addr, off),
+            Scalar::I16 { signed: false } => ins.uload16(types::I32, flags, addr, off),
+            Scalar::I32 => ins.load(types::I32, flags, addr, off),
+            Scalar::F32 => ins.load(types::F32, flags, addr, off),
+        }
+    }
+
+    /// One scalar to memory, as many bytes as it has.
+    fn store_leaf(&mut self, s: Scalar, v: Value, addr: Value, off: i32) {
+        let flags = MemFlagsData::trusted();
+        let ins = self.b.ins();
+        match s {
+            Scalar::I8 { .. } => ins.istore8(flags, v, addr, off),
+            Scalar::I16 { .. } => ins.istore16(flags, v, addr, off),
+            Scalar::Bool | Scalar::I32 | Scalar::F32 => ins.store(flags, v, addr, off),
+        };
+    }
+
+    /// A volatile read (a `u3:1..5` call, see `volatile.rs`).
+    fn volatile_load(&mut self, s: Scalar, addr: Value, off: i32) -> Value {
+        let a = if off == 0 { addr } else { self.b.ins().iadd_imm_s(addr, off as i64) };
+        let (access, ty) = match s {
+            Scalar::Bool => (VolatileAccess::LoadByte { signed: false }, types::I32),
+            Scalar::I8 { signed } => (VolatileAccess::LoadByte { signed }, types::I32),
+            Scalar::I16 { signed } => (VolatileAccess::LoadHalf { signed }, types::I32),
+            Scalar::I32 => (VolatileAccess::LoadWord, types::I32),
+            Scalar::F32 => (VolatileAccess::LoadWord, types::F32),
+        };
+        let r = self.builtin_ref(access.index(), vec![types::I32], vec![ty]);
+        let call = self.b.ins().call(r, &[a]);
+        let v = self.b.inst_results(call)[0];
+        if s == Scalar::Bool { self.b.ins().ireduce(types::I8, v) } else { v }
+    }
+
+    /// A volatile write (a `u3:6..8` call).
+    fn volatile_store(&mut self, s: Scalar, v: Value, addr: Value, off: i32) {
+        let a = if off == 0 { addr } else { self.b.ins().iadd_imm_s(addr, off as i64) };
+        let (access, v) = match s {
+            Scalar::Bool => (VolatileAccess::StoreByte, self.b.ins().uextend(types::I32, v)),
+            Scalar::I8 { .. } => (VolatileAccess::StoreByte, v),
+            Scalar::I16 { .. } => (VolatileAccess::StoreHalf, v),
+            Scalar::I32 | Scalar::F32 => (VolatileAccess::StoreWord, v),
+        };
+        let vt = self.b.func.dfg.value_type(v);
+        let r = self.builtin_ref(access.index(), vec![vt, types::I32], vec![]);
+        self.b.ins().call(r, &[v, a]);
     }
 
     /// Store every leaf of a value of type `ty`.
@@ -221,7 +293,7 @@ impl FnLower<'_> {
                     self.b.def_var(v, *x);
                 }
             }
-            Loc::Mem { addr, off, .. } => {
+            Loc::Mem { addr, off, volatile, .. } => {
                 let leaves = self.prog.structs.leaves(ty);
                 if vals.len() != leaves.len() {
                     ice!(
@@ -231,10 +303,13 @@ impl FnLower<'_> {
                         leaves.len()
                     );
                 }
-                for ((o, _), x) in leaves.into_iter().zip(vals) {
-                    self.b
-                        .ins()
-                        .store(MemFlagsData::trusted(), *x, *addr, *off + o as i32);
+                for ((o, s), x) in leaves.into_iter().zip(vals) {
+                    let at = *off + o as i32;
+                    if *volatile {
+                        self.volatile_store(s, *x, *addr, at);
+                    } else {
+                        self.store_leaf(s, *x, *addr, at);
+                    }
                 }
             }
         }
@@ -243,21 +318,31 @@ impl FnLower<'_> {
     /// A `const` global read at a constant offset: the constant itself (so `const` tables
     /// indexed by constants cost nothing).
     pub fn const_global_load(&mut self, p: &Place) -> Option<Vec<Value>> {
+        if p.volatile {
+            return None;
+        }
         let (g, off) = self.const_global_offset(p)?;
-        let init = &self.prog.globals[g.0 as usize].init;
+        let gl = &self.prog.globals[g.0 as usize];
+        let init = &gl.init;
+        let leaves = self.prog.structs.leaves(&p.ty);
+        // A word holding an address is only known to the assembler.
+        let end = off + self.prog.structs.size(&p.ty);
+        if gl.relocs.iter().any(|r| r.offset < end && off < r.offset + 4) {
+            return None;
+        }
         let mut out = vec![];
-        for (o, s) in self.prog.structs.leaves(&p.ty) {
+        for (o, s) in leaves {
             let at = (off + o) as usize;
+            let bytes = init.get(at..at + s.bytes() as usize)?;
+            let raw = bytes.iter().rev().fold(0u32, |w, b| w << 8 | *b as u32);
             let v = match s {
-                Scalar::Bool => self.b.ins().iconst(types::I8, *init.get(at)? as i64),
-                Scalar::I32 => {
-                    let w = u32::from_le_bytes(init.get(at..at + 4)?.try_into().ok()?);
-                    self.b.ins().iconst(types::I32, w as i32 as i64)
+                Scalar::Bool => self.b.ins().iconst(types::I8, raw as i64),
+                Scalar::I8 { signed: true } => self.b.ins().iconst(types::I32, raw as u8 as i8 as i64),
+                Scalar::I16 { signed: true } => self.b.ins().iconst(types::I32, raw as u16 as i16 as i64),
+                Scalar::I8 { signed: false } | Scalar::I16 { signed: false } | Scalar::I32 => {
+                    self.b.ins().iconst(types::I32, raw as i32 as i64)
                 }
-                Scalar::F32 => {
-                    let w = u32::from_le_bytes(init.get(at..at + 4)?.try_into().ok()?);
-                    self.b.ins().f32const(f32::from_bits(w))
-                }
+                Scalar::F32 => self.b.ins().f32const(f32::from_bits(raw)),
             };
             out.push(v);
         }
@@ -266,7 +351,7 @@ impl FnLower<'_> {
 
     fn const_global_offset(&self, p: &Place) -> Option<(GlobalId, u32)> {
         match &p.kind {
-            PlaceKind::Global(g) if self.prog.globals[g.0 as usize].konst => Some((*g, 0)),
+            PlaceKind::Global(g) if self.prog.globals[g.0 as usize].konst && !self.prog.globals[g.0 as usize].volatile => Some((*g, 0)),
             PlaceKind::Field(b, i) => {
                 let (g, o) = self.const_global_offset(b)?;
                 Some((g, o + self.leaf_offset_of_field(&b.ty, *i).0))

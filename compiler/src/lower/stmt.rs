@@ -16,7 +16,7 @@ use crate::ice;
 use crate::sema::hir::{Expr, Init, Place, PlaceKind, Stmt};
 use crate::sema::types::{Scalar, Ty};
 use cranelift_codegen::ir::condcodes::IntCC;
-use cranelift_codegen::ir::{Block, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::ir::{Block, InstBuilder, Value};
 use std::collections::{HashMap, HashSet};
 
 impl FnLower<'_> {
@@ -184,6 +184,7 @@ impl FnLower<'_> {
             kind: PlaceKind::Local(id),
             ty: ty.clone(),
             konst: false,
+            volatile: self.f.locals[id.0 as usize].volatile,
             span: self.f.span,
         };
         match init {
@@ -195,27 +196,30 @@ impl FnLower<'_> {
             Init::List(entries) => {
                 // Evaluate the listed values in order, zero the leaves nobody listed, then store.
                 let leaves = self.prog.structs.leaves(&ty);
+                // Leaf offsets and bytes the entries cover (a union's leaves are its chunks,
+                // which an entry for a narrower member covers only in part).
                 let mut covered: HashSet<u32> = HashSet::new();
+                let mut covered_bytes: HashSet<u32> = HashSet::new();
                 let mut vals: Vec<(u32, Ty, Vec<Value>)> = vec![];
                 for (off, e) in entries {
                     let v = self.value(e);
-                    for (o, _) in self.prog.structs.leaves(&e.ty) {
+                    for (o, s) in self.prog.structs.leaves(&e.ty) {
                         covered.insert(off + o);
+                        covered_bytes.extend(off + o..off + o + s.bytes());
                     }
                     vals.push((*off, e.ty.clone(), v));
                 }
                 match self.place(&place) {
                     Loc::Mem {
-                        addr, off: base, ..
+                        addr, off: base, volatile, ..
                     } => {
                         for (o, s) in &leaves {
-                            if !covered.contains(o) {
+                            if !(*o..*o + s.bytes()).all(|b| covered_bytes.contains(&b)) {
                                 let z = self.zero(*s);
-                                self.b.ins().store(
-                                    MemFlagsData::trusted(),
-                                    z,
-                                    addr,
-                                    base + *o as i32,
+                                self.store(
+                                    &Loc::Mem { addr, off: base + *o as i32, readonly: false, volatile },
+                                    &scalar_ty(*s),
+                                    &[z],
                                 );
                             }
                         }
@@ -225,6 +229,7 @@ impl FnLower<'_> {
                                     addr,
                                     off: base + off as i32,
                                     readonly: false,
+                                    volatile,
                                 },
                                 &t,
                                 &v,
@@ -261,6 +266,10 @@ impl FnLower<'_> {
 fn scalar_ty(s: Scalar) -> Ty {
     match s {
         Scalar::Bool => Ty::Bool,
+        Scalar::I8 { signed: true } => Ty::SChar,
+        Scalar::I8 { signed: false } => Ty::UChar,
+        Scalar::I16 { signed: true } => Ty::Short,
+        Scalar::I16 { signed: false } => Ty::UShort,
         Scalar::I32 => Ty::Int,
         Scalar::F32 => Ty::Float,
     }

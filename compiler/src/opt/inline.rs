@@ -45,22 +45,47 @@ fn call_sites(f: &Function) -> Vec<usize> {
     v
 }
 
+/// The module functions whose address `f` takes (`func_addr`): they can be called through a
+/// pointer, so they stay compiled even where every call was inlined.
+fn address_refs(f: &Function) -> Vec<usize> {
+    let mut v = vec![];
+    for b in f.layout.blocks() {
+        for i in f.layout.block_insts(b) {
+            if let InstructionData::FuncAddr { func_ref, .. } = f.dfg.insts[i]
+                && let Some(c) = callee_index(f, func_ref)
+            {
+                v.push(c);
+            }
+        }
+    }
+    v
+}
+
 fn size(f: &Function) -> usize {
     f.layout.blocks().map(|b| f.layout.block_insts(b).count()).sum()
 }
 
-/// Functions reachable from the entry through calls (all of them without an entry).
+/// Functions reachable from the entry through calls and taken addresses, and those whose
+/// address a data object holds (all of them without an entry).
 pub fn live_functions(m: &Module) -> Vec<bool> {
     let n = m.functions.len();
     let Some(e) = m.entry else { return vec![true; n] };
     let mut live = vec![false; n];
     let mut stack = vec![e];
+    for d in &m.data {
+        for (_, r) in &d.relocs {
+            if let crate::lower::DataRef::Func(f) = r {
+                stack.push(*f as usize);
+            }
+        }
+    }
     while let Some(f) = stack.pop() {
         if f >= n || live[f] {
             continue;
         }
         live[f] = true;
         stack.extend(call_sites(&m.functions[f].func));
+        stack.extend(address_refs(&m.functions[f].func));
     }
     live
 }

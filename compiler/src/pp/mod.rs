@@ -196,6 +196,7 @@ fn classify(t: Tok, diags: &mut Diags) -> Tok {
                 LitErrorKind::TooLarge => codes::E0005,
                 LitErrorKind::FloatRange => codes::E0006,
                 LitErrorKind::Unsupported => codes::E2001,
+                LitErrorKind::LongLong => codes::E2006,
             };
             let mut d = Diagnostic::error(code, t.span, e.message);
             if let Some(h) = e.help {
@@ -205,6 +206,7 @@ fn classify(t: Tok, diags: &mut Diags) -> Tok {
             Token::IntLit(IntLit {
                 value: 0,
                 unsigned: false,
+                long: false,
             })
         }
     };

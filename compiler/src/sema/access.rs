@@ -2,9 +2,9 @@
 
 use super::conv::{AssignCtx, convert};
 use super::expr::Operand;
-use super::hir::{Const, Expr, ExprKind, Place, PlaceKind};
+use super::hir::{Const, Expr, ExprKind, FuncId, Place, PlaceKind};
 use super::types::Ty;
-use super::{Checker, Sym, consteval};
+use super::{Checker, consteval};
 use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
 use crate::syntax::ast::{self, ExprKind as A};
@@ -26,70 +26,95 @@ impl Checker<'_> {
         {
             return self.printf_call(args, span);
         }
-        let callee = match &f.kind {
-            A::Ident(n) => match self.lookup(n) {
-                Some(Sym::Func(id)) => Ok(id),
-                Some(Sym::Intrinsic(i)) => Err(Some(i)),
-                None => {
-                    let mut d = Diagnostic::error(
-                        codes::E1022,
-                        f.span,
-                        format!("call of undeclared function `{n}`"),
-                    )
-                    .with_note("C99 has no implicit function declarations");
-                    if Intrinsic::from_name(n).is_some() {
-                        d = d
-                            .with_help(format!("`{n}` is a TRaX intrinsic: `#include \"trax.h\"`"));
-                    } else if let Some(s) = self.similar_name(n) {
-                        d = d.with_help(format!("a name with a similar spelling exists: `{s}`"));
+        if let A::Ident(n) = &f.kind
+            && self.lookup(n).is_none()
+        {
+            let mut d = Diagnostic::error(
+                codes::E1022,
+                f.span,
+                format!("call of undeclared function `{n}`"),
+            )
+            .with_note("C99 has no implicit function declarations");
+            if Intrinsic::from_name(n).is_some() {
+                d = d.with_help(format!("`{n}` is a TRaX intrinsic: `#include \"trax.h\"`"));
+            } else if let Some(s) = self.similar_name(n) {
+                d = d.with_help(format!("a name with a similar spelling exists: `{s}`"));
+            }
+            self.push(d);
+            for a in args {
+                self.rvalue(a);
+            }
+            return Expr::error(span);
+        }
+        // What is called: a named function, an intrinsic, or a pointer to a function (a
+        // variable, a member, a table element, `*fp`, any expression of that type).
+        let callee: Result<FuncId, Result<Intrinsic, Expr>> = match self.operand(f) {
+            Operand::Func(id, _) => Ok(id),
+            Operand::Intrinsic(i, _) => Err(Ok(i)),
+            op => {
+                let v = self.rvalue_of(op);
+                if v.ty.is_func_ptr() {
+                    Err(Err(v))
+                } else {
+                    if !v.ty.is_error() {
+                        self.push(
+                            Diagnostic::error(
+                                codes::E1009,
+                                f.span,
+                                format!(
+                                    "called object of type `{}` is not a function or a pointer to a function",
+                                    self.ty_name(&v.ty)
+                                ),
+                            ),
+                        );
                     }
-                    self.push(d);
                     for a in args {
                         self.rvalue(a);
                     }
                     return Expr::error(span);
                 }
-                Some(_) => Err(None),
-            },
-            _ => Err(None),
+            }
         };
-        let (name, params, ret): (std::rc::Rc<str>, Vec<Ty>, Ty) = match callee {
+        let (name, params, ret, variadic): (std::rc::Rc<str>, Vec<Ty>, Ty, bool) = match &callee {
             Ok(id) => {
                 let func = &mut self.prog.funcs[id.0 as usize];
-                func.called = true;
-                (func.name.clone(), func.param_tys.clone(), func.ret.clone())
+                // A variadic function cannot be called (below), so it need not be defined.
+                func.called |= !func.variadic;
+                (func.name.clone(), func.param_tys.clone(), func.ret.clone(), func.variadic)
             }
-            Err(Some(i)) => {
+            Err(Ok(i)) => {
                 let info = i.info();
                 (
                     info.name.into(),
                     info.params.iter().map(|c| ctype(*c)).collect(),
                     ctype(info.ret),
+                    false,
                 )
             }
-            Err(None) => {
-                let v = self.rvalue(f);
-                if !v.ty.is_error() {
-                    self.push(
-                        Diagnostic::error(
-                            codes::E1009,
-                            f.span,
-                            format!(
-                                "called object of type `{}` is not a function",
-                                self.ty_name(&v.ty)
-                            ),
-                        )
-                        .with_note(
-                            "only declared functions can be called; there are no function pointers",
-                        ),
-                    );
-                }
-                for a in args {
-                    self.rvalue(a);
-                }
-                return Expr::error(span);
-            }
+            Err(Err(v)) => match v.ty.pointee() {
+                Some((Ty::Func(sig), _)) => (
+                    std::rc::Rc::from(self.text(f.span)),
+                    sig.params.clone(),
+                    sig.ret.clone(),
+                    sig.variadic,
+                ),
+                _ => return Expr::error(span),
+            },
         };
+        if variadic {
+            self.push(
+                Diagnostic::error(codes::E2002, span, format!("calls of variadic functions are not supported (`{name}`)"))
+                    .with_note("a variadic function cannot be defined in a kernel, so it cannot be called either"),
+            );
+            for a in args {
+                self.rvalue(a);
+            }
+            return Expr::error(span);
+        }
+        if !ret.is_error() && ret != Ty::Void && !self.prog.structs.is_complete(&ret) {
+            self.err(codes::E1013, span, format!("calling a function with incomplete return type `{}`", self.ty_name(&ret)));
+            return Expr::error(span);
+        }
         if args.len() != params.len() {
             let d = Diagnostic::error(
                 codes::E1008,
@@ -102,10 +127,10 @@ impl Checker<'_> {
                     if args.len() == 1 { "was" } else { "were" }
                 ),
             );
-            let d = match callee {
+            let d = match &callee {
                 Ok(id) => d.with_secondary(self.prog.funcs[id.0 as usize].span, "declared here"),
-                Err(Some(i)) => d.with_note(i.info().c_prototype()),
-                Err(None) => d,
+                Err(Ok(i)) => d.with_note(i.info().c_prototype()),
+                Err(Err(v)) => d.with_note(format!("it has type `{}`", self.ty_name(&v.ty))),
             };
             self.push(d);
             for a in args {
@@ -127,7 +152,12 @@ impl Checker<'_> {
                 ty: ret,
                 span,
             },
-            Err(Some(intr)) => {
+            Err(Err(v)) => Expr {
+                kind: ExprKind::CallPtr(Box::new(v), hargs),
+                ty: ret,
+                span,
+            },
+            Err(Ok(intr)) => {
                 if let Some((idx, lo, hi)) = intr.info().const_arg {
                     let ok = match consteval::eval(&hargs[idx]) {
                         Ok(Const::Int(v)) => (lo..=hi).contains(&(v as i32)),
@@ -157,7 +187,6 @@ impl Checker<'_> {
                     span,
                 }
             }
-            Err(None) => Expr::error(span),
         }
     }
 
@@ -188,6 +217,8 @@ impl Checker<'_> {
                 unreachable!("matched above")
             };
             match consteval::eval(&idx) {
+                // An array of unknown size (`extern int t[];`) has no bounds to check.
+                Ok(Const::Int(_)) if n == 0 => {}
                 Ok(Const::Int(v)) => {
                     let v = v as i32;
                     if v < 0 || v as u32 > n || v as u32 == n && !one_past_ok {
@@ -209,11 +240,12 @@ impl Checker<'_> {
                 }
                 _ => self.mark_addr_taken(&p),
             }
-            let konst = p.konst;
+            let q = p.quals();
             return Operand::Place(Place {
                 kind: PlaceKind::Index(Box::new(p), Box::new(idx)),
                 ty: elem,
-                konst,
+                konst: q.konst,
+                volatile: q.volatile,
                 span,
             });
         }
@@ -241,11 +273,11 @@ impl Checker<'_> {
         let Some(elem) = self.elem_size(&ptr.ty, span) else {
             return Operand::Value(Expr::error(span));
         };
-        let (pt, k) = ptr
+        let (pt, q) = ptr
             .ty
             .pointee()
-            .map(|(t, k)| (t.clone(), k))
-            .unwrap_or((Ty::Error, false));
+            .map(|(t, q)| (t.clone(), q))
+            .unwrap_or((Ty::Error, Default::default()));
         let pty = ptr.ty.clone();
         let addr = Expr {
             kind: ExprKind::PtrAdd(Box::new(ptr), Box::new(convert(idx, &Ty::Int)), elem),
@@ -255,7 +287,8 @@ impl Checker<'_> {
         Operand::Place(Place {
             kind: PlaceKind::Deref(Box::new(addr)),
             ty: pt,
-            konst: k,
+            konst: q.konst,
+            volatile: q.volatile,
             span,
         })
     }
@@ -271,7 +304,7 @@ impl Checker<'_> {
                             codes::E1011,
                             m.span,
                             format!(
-                                "`.{}` needs a struct, found `{}`",
+                                "`.{}` needs a struct or union, found `{}`",
                                 m.name,
                                 self.ty_name(&v.ty)
                             ),
@@ -333,11 +366,12 @@ impl Checker<'_> {
         let Some((idx, f)) = self.find_field(id, m) else {
             return Operand::Value(Expr::error(span));
         };
-        let konst = p.konst || f.konst;
+        let (konst, volatile) = (p.konst || f.konst, p.volatile || f.volatile);
         Operand::Place(Place {
             kind: PlaceKind::Field(Box::new(p), idx),
             ty: f.ty,
             konst,
+            volatile,
             span,
         })
     }

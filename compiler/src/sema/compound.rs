@@ -5,16 +5,22 @@
 //! (designators, brace elision, zero fill) each time the expression is evaluated, and the
 //! expression is that local as an lvalue, so `.y`, `[i]`, `&` and array decay work on it. A
 //! local that is not address-taken lives in SSA variables, so a struct literal returned or
-//! passed by value costs no memory traffic. At file scope compound literals are refused
-//! (E2002): a global's initialiser must be constant, and traxcc has no address constants.
+//! passed by value costs no memory traffic.
+//!
+//! At file scope a compound literal is an unnamed object of static storage duration (a global
+//! of its own, `.clN`, initialised with constants), so its address is an address constant:
+//! `int *p = (int[]){ 1, 2, 3 };`, `const struct material *m = &(struct material){ ... };`.
+//! Its value is not a constant expression (`struct v a = (struct v){ 1, 2 };` is E1021, as
+//! gcc -pedantic-errors says).
 
 use super::Checker;
 use super::decl::{Ctx, DeclTy};
 use super::expr::Operand;
-use super::hir::{Expr, Init, Place, PlaceKind};
-use crate::diag::{Diagnostic, codes};
+use super::hir::{Expr, Global, GlobalId, Init, Place, PlaceKind};
+use super::types::{Quals, Ty};
+use crate::diag::codes;
 use crate::source::Span;
-use crate::syntax::ast::{InitItem, TypeName};
+use crate::syntax::ast::{InitItem, Initializer, TypeName};
 use std::rc::Rc;
 
 impl Checker<'_> {
@@ -25,31 +31,23 @@ impl Checker<'_> {
         span: Span,
     ) -> Operand {
         let base = self.specs(&t.specs, Ctx::TypeName);
-        let (ty, konst, unsized_array) =
-            match self.declarator_ty(&base.ty, base.konst, &t.declarator) {
+        let (ty, quals, unsized_array) =
+            match self.declarator_ty(&base.ty, base.quals, &t.declarator) {
                 DeclTy::Object {
                     ty,
-                    konst,
+                    quals,
                     unsized_array,
-                } => (ty, konst, unsized_array),
+                } => (ty, quals, unsized_array),
                 DeclTy::Func { .. } => {
-                    self.err(codes::E2002, t.span, "function types are not supported");
+                    self.err(codes::E1013, t.span, "a compound literal cannot have a function type");
                     return Operand::Value(Expr::error(span));
                 }
             };
-        if self.fcx.is_none() {
-            self.push(
-                Diagnostic::error(
-                    codes::E2002,
-                    span,
-                    "compound literals outside functions are not supported",
-                )
-                .with_help("initialise the global with a brace list: `= { ... }`"),
-            );
-            return Operand::Value(Expr::error(span));
-        }
         if ty.is_error() {
             return Operand::Value(Expr::error(span));
+        }
+        if self.fcx.is_none() {
+            return self.static_compound_literal(ty, quals, unsized_array, items, span);
         }
         if !self.prog.structs.is_complete(&ty) && !unsized_array {
             self.err(
@@ -75,14 +73,48 @@ impl Checker<'_> {
             );
             return Operand::Value(Expr::error(span));
         }
-        let lid = self.new_local(Rc::from("(compound literal)"), ty.clone(), konst, false, span);
+        let lid = self.new_local(Rc::from("(compound literal)"), ty.clone(), quals, false, span);
         self.mark_set(lid);
         self.mark_read(lid);
         Operand::Place(Place {
             kind: PlaceKind::Compound(lid, Box::new(Init::List(list))),
             ty,
-            konst,
+            konst: quals.konst,
+            volatile: quals.volatile,
             span,
         })
+    }
+
+    /// A compound literal at file scope: a global of its own.
+    fn static_compound_literal(&mut self, ty: Ty, quals: Quals, unsized_array: bool, items: &[InitItem], span: Span) -> Operand {
+        if !self.prog.structs.is_complete(&ty) && !unsized_array {
+            self.err(codes::E1013, span, format!("compound literal of incomplete type `{}`", self.ty_name(&ty)));
+            return Operand::Value(Expr::error(span));
+        }
+        let init = Initializer::List(items.to_vec(), span);
+        let (ty, bytes, relocs) = self.global_init(&ty, unsized_array, Some(&init), span);
+        let size = self.prog.structs.size(&ty);
+        if ty.is_error() || size > super::LOCAL_MEMORY_BYTES {
+            if !ty.is_error() {
+                self.err(codes::E2005, span, format!("the compound literal is {size} bytes, more than the {} bytes of local memory", super::LOCAL_MEMORY_BYTES));
+            }
+            return Operand::Value(Expr::error(span));
+        }
+        let g = GlobalId(self.prog.globals.len() as u32);
+        let name: Rc<str> = Rc::from(format!(".cl{}", self.static_literals));
+        self.static_literals += 1;
+        self.prog.globals.push(Global {
+            name,
+            ty: ty.clone(),
+            konst: quals.konst,
+            volatile: quals.volatile,
+            is_static: true,
+            init: bytes,
+            relocs,
+            is_extern: false,
+            used: true,
+            span,
+        });
+        Operand::Place(Place { kind: PlaceKind::Global(g), ty, konst: quals.konst, volatile: quals.volatile, span })
     }
 }

@@ -62,18 +62,33 @@ pub fn truthy(c: Const) -> bool {
     }
 }
 
-/// Convert a constant between scalar types.
+/// Convert a constant between scalar types. A `char` or `short` value is held sign- or
+/// zero-extended to 32 bits, as the lowered code holds it in a register.
 pub fn convert(c: Const, from: &Ty, to: &Ty) -> Const {
     match (c, to) {
         (c, Ty::Bool) => Const::Int(truthy(c) as u32),
-        (Const::Int(i), Ty::Float) => Const::Float(if *from == Ty::Uint {
-            i as f32
-        } else {
+        (Const::Int(i), Ty::Float) => Const::Float(if from.is_signed() {
             i as i32 as f32
+        } else {
+            i as f32
         }),
-        (Const::Float(f), Ty::Int) => Const::Int(f as i32 as u32),
-        (Const::Float(f), Ty::Uint | Ty::Ptr(..)) => Const::Int(f as u32),
+        (Const::Float(f), Ty::Uint | Ty::ULong | Ty::Ptr(..)) => Const::Int(f as u32),
+        // Narrower targets go through `int` (saturating), then wrap, as the lowered code does.
+        (Const::Float(f), t) if t.is_integer() => Const::Int(narrow(f as i32 as u32, t)),
+        (Const::Int(i), t) => Const::Int(narrow(i, t)),
         (c, _) => c,
+    }
+}
+
+/// The 32-bit register value of integer bits `i` converted to type `t` (C99 6.3.1.3: modulo
+/// 2^n for unsigned types; gcc's modulo for signed ones).
+pub fn narrow(i: u32, t: &Ty) -> u32 {
+    match t {
+        Ty::Char | Ty::SChar => i as u8 as i8 as i32 as u32,
+        Ty::UChar => i & 0xff,
+        Ty::Short => i as u16 as i16 as i32 as u32,
+        Ty::UShort => i & 0xffff,
+        _ => i,
     }
 }
 
@@ -98,7 +113,7 @@ fn binary(op: BinOp, a: Const, b: Const, ty: &Ty, span: Span) -> Result<Const, E
     let (Const::Int(x), Const::Int(y)) = (a, b) else {
         return Err(EvalError::NotConst(span));
     };
-    let signed = *ty == Ty::Int;
+    let signed = ty.is_signed();
     let (sx, sy) = (x as i32, y as i32);
     let cmp = |c: bool| Ok(Const::Int(c as u32));
     let v = match op {
@@ -126,11 +141,12 @@ fn binary(op: BinOp, a: Const, b: Const, ty: &Ty, span: Span) -> Result<Const, E
     Ok(Const::Int(v))
 }
 
-/// The little-endian bytes of a constant of scalar type `ty`.
+/// The little-endian bytes of a constant of scalar type `ty` (as many as the type's size).
 pub fn bytes(c: Const, ty: &Ty) -> Vec<u8> {
+    let n = ty.scalar().map_or(4, |s| s.bytes()) as usize;
     match (c, ty) {
         (c, Ty::Bool) => vec![truthy(c) as u8],
-        (Const::Int(i), _) => i.to_le_bytes().to_vec(),
+        (Const::Int(i), _) => i.to_le_bytes()[..n].to_vec(),
         (Const::Float(f), _) => f.to_bits().to_le_bytes().to_vec(),
     }
 }
@@ -196,5 +212,11 @@ mod tests {
             convert(Const::Float(0.5), &Ty::Float, &Ty::Bool),
             Const::Int(1)
         );
+        assert_eq!(convert(Const::Int(200), &Ty::Int, &Ty::Char), Const::Int(-56i32 as u32));
+        assert_eq!(convert(Const::Int(-1i32 as u32), &Ty::Int, &Ty::UChar), Const::Int(255));
+        assert_eq!(convert(Const::Int(0x18000), &Ty::Int, &Ty::Short), Const::Int(-32768i32 as u32));
+        assert_eq!(convert(Const::Int(-56i32 as u32), &Ty::Char, &Ty::Float), Const::Float(-56.0));
+        assert_eq!(convert(Const::Float(300.5), &Ty::Float, &Ty::UChar), Const::Int(44));
+        assert_eq!(bytes(Const::Int(-2i32 as u32), &Ty::Short), vec![0xfe, 0xff]);
     }
 }

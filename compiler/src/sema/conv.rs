@@ -66,24 +66,29 @@ impl Checker<'_> {
             return convert(e, to);
         }
         match (&from, to) {
-            (Ty::Ptr(fp, fk), Ty::Ptr(tp, tk)) => {
-                let compatible = fp == tp || **fp == Ty::Void || **tp == Ty::Void;
+            (Ty::Ptr(fp, fq), Ty::Ptr(tp, tq)) => {
+                // Object pointers convert to and from `void *`; function pointers only to their
+                // own type (C99 6.3.2.3: a function pointer and `void *` do not convert).
+                let void_ok = (**fp == Ty::Void && !matches!(**tp, Ty::Func(_)))
+                    || (**tp == Ty::Void && !matches!(**fp, Ty::Func(_)));
+                let compatible = fp == tp || void_ok;
                 if !compatible {
                     self.mismatch(span, &from, to, ctx, None);
                     return Expr::error(span);
                 }
-                if *fk && !*tk {
+                if !tq.contains(*fq) {
+                    let lost = if fq.konst && !tq.konst { "const" } else { "volatile" };
                     self.push(
                         Diagnostic::error(
                             codes::E1003,
                             span,
                             format!(
-                                "conversion from `{}` to `{}` discards the `const` qualifier",
+                                "conversion from `{}` to `{}` discards the `{lost}` qualifier",
                                 self.ty_name(&from),
                                 self.ty_name(to)
                             ),
                         )
-                        .with_label("points to const data")
+                        .with_label(format!("points to {lost} data"))
                         .with_note(format!("while {}", ctx.what())),
                     );
                     return Expr::error(span);
@@ -132,13 +137,9 @@ impl Checker<'_> {
     fn narrowing_warnings(&mut self, e: &Expr, to: &Ty, ctx: AssignCtx) {
         let c = consteval::eval(e).ok();
         match (&e.ty, to, c) {
-            (Ty::Float, Ty::Int | Ty::Uint, Some(Const::Float(f))) => {
-                let lo = if *to == Ty::Int { i32::MIN as f64 } else { 0.0 };
-                let hi = if *to == Ty::Int {
-                    i32::MAX as f64
-                } else {
-                    u32::MAX as f64
-                };
+            (Ty::Float, t, Some(Const::Float(f))) if t.is_integer() && *t != Ty::Bool => {
+                let (lo, hi) = int_range(t);
+                let (lo, hi) = (lo as f64, hi as f64);
                 if !((f as f64) >= lo && (f as f64) <= hi) {
                     self.push(Diagnostic::warning(
                         codes::W0008,
@@ -157,7 +158,7 @@ impl Checker<'_> {
                     ));
                 }
             }
-            (Ty::Float, Ty::Int | Ty::Uint, None) => {
+            (Ty::Float, t, None) if t.is_integer() && *t != Ty::Bool => {
                 self.push(
                     Diagnostic::warning(
                         codes::W0003,
@@ -174,14 +175,14 @@ impl Checker<'_> {
                     )),
                 );
             }
-            (Ty::Int | Ty::Uint, Ty::Float, Some(Const::Int(i))) => {
-                let exact = if e.ty == Ty::Int {
+            (f, Ty::Float, Some(Const::Int(i))) if f.is_integer() => {
+                let exact = if e.ty.is_signed() {
                     (i as i32 as f32) as i64 == i as i32 as i64
                 } else {
                     (i as f32) as u64 == i as u64
                 };
                 if !exact {
-                    let v = if e.ty == Ty::Int {
+                    let v = if e.ty.is_signed() {
                         (i as i32).to_string()
                     } else {
                         i.to_string()
@@ -193,6 +194,26 @@ impl Checker<'_> {
                             "implicit conversion to `float` changes {v} to {}",
                             consteval_float(i, &e.ty)
                         ),
+                    ));
+                }
+            }
+            // An integer constant that a `char` or `short` cannot hold (`char c = 300;`), as
+            // gcc's -Woverflow. Negative constants for an unsigned target are taken modulo 2^n
+            // on purpose (`unsigned char m = -1;`), so only values outside both ranges warn.
+            (f, t, Some(Const::Int(i))) if f.is_integer() && matches!(t, Ty::Char | Ty::SChar | Ty::UChar | Ty::Short | Ty::UShort) => {
+                let v = if f.is_signed() { i as i32 as i64 } else { i as i64 };
+                let (lo, hi) = int_range(t);
+                let fits = (lo..=hi).contains(&v) || !t.is_signed() && v < 0 && v >= -(hi + 1) / 2;
+                if !fits {
+                    let shown = match consteval::convert(Const::Int(i), f, t) {
+                        Const::Int(x) if t.is_signed() => (x as i32).to_string(),
+                        Const::Int(x) => x.to_string(),
+                        Const::Float(x) => x.to_string(),
+                    };
+                    self.push(Diagnostic::warning(
+                        codes::W0008,
+                        e.span,
+                        format!("implicit conversion to `{}` changes {v} to {shown}", self.ty_name(to)),
                     ));
                 }
             }
@@ -218,7 +239,9 @@ impl Checker<'_> {
         }
         let ok = match (&from, to) {
             (f, t) if f.is_arith() && t.is_arith() => true,
-            (Ty::Ptr(..), Ty::Ptr(..)) => true,
+            // Between object pointers, or between function pointers; not from one kind to the
+            // other (C99 leaves that undefined, and gcc -pedantic refuses it).
+            (Ty::Ptr(..), Ty::Ptr(..)) => from.is_func_ptr() == to.is_func_ptr(),
             (f, Ty::Ptr(..)) if f.is_integer() => true,
             (Ty::Ptr(..), t) if t.is_integer() => true,
             _ => false,
@@ -244,8 +267,21 @@ impl Checker<'_> {
     }
 }
 
+/// The values an integer type holds.
+pub(super) fn int_range(t: &Ty) -> (i64, i64) {
+    match t {
+        Ty::Bool => (0, 1),
+        Ty::Char | Ty::SChar => (-128, 127),
+        Ty::UChar => (0, 255),
+        Ty::Short => (-32768, 32767),
+        Ty::UShort => (0, 65535),
+        Ty::Uint | Ty::ULong => (0, u32::MAX as i64),
+        _ => (i32::MIN as i64, i32::MAX as i64),
+    }
+}
+
 fn consteval_float(i: u32, ty: &Ty) -> f32 {
-    if *ty == Ty::Int {
+    if ty.is_signed() {
         i as i32 as f32
     } else {
         i as f32

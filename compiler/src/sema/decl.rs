@@ -2,7 +2,7 @@
 //! function prototypes and definitions, intrinsic prototypes, and local declarations.
 
 use super::hir::{self, Global, GlobalId};
-use super::types::Ty;
+use super::types::{FuncSig, Quals, Ty};
 use super::{Checker, LOCAL_MEMORY_BYTES, Sym};
 use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
@@ -23,7 +23,7 @@ pub(super) enum Ctx {
 /// The meaning of a specifier list.
 pub(super) struct Base {
     pub ty: Ty,
-    pub konst: bool,
+    pub quals: Quals,
     pub storage: Option<(StorageClass, Span)>,
     pub inline: Option<Span>,
 }
@@ -32,7 +32,7 @@ pub(super) struct Base {
 pub(super) struct ParamInfo {
     pub name: Option<ast::Ident>,
     pub ty: Ty,
-    pub konst: bool,
+    pub quals: Quals,
     pub span: Span,
 }
 
@@ -40,28 +40,84 @@ pub(super) struct ParamInfo {
 pub(super) enum DeclTy {
     Object {
         ty: Ty,
-        konst: bool,
+        quals: Quals,
         unsized_array: bool,
     },
     Func {
         ret: Ty,
         params: Vec<ParamInfo>,
+        variadic: bool,
     },
 }
 
-/// Most `*` plus `[]`/`()` in one declarator.
+/// Most `*` plus `[]`/`()` in one declarator (nested parts included).
 const MAX_DERIVATIONS: usize = 16;
+
+/// Counts of the keyword type specifiers of one specifier list.
+#[derive(Default)]
+struct Keywords {
+    void: u32,
+    bool_: u32,
+    char_: u32,
+    short: u32,
+    int: u32,
+    long: u32,
+    float: u32,
+    double: u32,
+    signed: u32,
+    unsigned: u32,
+}
+
+impl Keywords {
+    /// The type the keywords name (C99 6.7.2p2), `Err(true)` for `long long`, `Err(false)` for
+    /// an impossible combination; `Ok(None)` if there are none.
+    fn ty(&self) -> Result<Option<Ty>, bool> {
+        let k = self;
+        let total = k.void + k.bool_ + k.char_ + k.short + k.int + k.long + k.float + k.signed + k.unsigned;
+        if total == 0 {
+            return Ok(None);
+        }
+        if k.signed + k.unsigned > 1 || k.int > 1 || k.char_ > 1 || k.short > 1 {
+            return Err(false);
+        }
+        let only = |n: u32| total == n;
+        let sign = k.signed + k.unsigned;
+        let unsigned = k.unsigned == 1;
+        Ok(Some(if k.void == 1 && only(1) {
+            Ty::Void
+        } else if k.bool_ == 1 && only(1) {
+            Ty::Bool
+        } else if k.float == 1 && only(1) {
+            Ty::Float
+        } else if k.char_ == 1 && only(1 + sign) {
+            match (k.signed, k.unsigned) {
+                (1, _) => Ty::SChar,
+                (_, 1) => Ty::UChar,
+                _ => Ty::Char,
+            }
+        } else if k.short == 1 && only(1 + sign + k.int) {
+            if unsigned { Ty::UShort } else { Ty::Short }
+        } else if k.long == 2 && only(2 + sign + k.int) {
+            return Err(true);
+        } else if k.long == 1 && only(1 + sign + k.int) {
+            if unsigned { Ty::ULong } else { Ty::Long }
+        } else if only(sign + k.int) {
+            if unsigned { Ty::Uint } else { Ty::Int }
+        } else {
+            return Err(false);
+        }))
+    }
+}
 
 impl Checker<'_> {
     // ---------------------------------------------------------------- specifiers
 
     pub(super) fn specs(&mut self, s: &ast::DeclSpecs, ctx: Ctx) -> Base {
         let mut storage: Option<(StorageClass, Span)> = None;
-        let mut konst = false;
+        let mut quals = Quals::NONE;
         let mut inline = None;
-        let (mut void, mut bool_, mut int, mut float, mut signed, mut unsigned) =
-            (0, 0, 0, 0, 0, 0);
-        // Struct, enum and typedef names: each is a whole type on its own.
+        let mut kw = Keywords::default();
+        // Struct, union, enum and typedef names: each is a whole type on its own.
         let mut named: Vec<Ty> = vec![];
         let mut failed = false;
         let mut first_type_span = None;
@@ -93,29 +149,29 @@ impl Checker<'_> {
                         storage = Some((*sc, span));
                     }
                 }
-                DeclSpec::Qual(Qualifier::Const) => konst = true,
-                DeclSpec::Qual(Qualifier::Volatile) => {
-                    self.push(
-                        Diagnostic::error(codes::E2002, span, "`volatile` is not supported")
-                            .with_note("TRaX threads share no memory with the compiler's view; global memory is reached only through intrinsics"),
-                    );
-                }
+                DeclSpec::Qual(Qualifier::Const) => quals.konst = true,
+                DeclSpec::Qual(Qualifier::Volatile) => quals.volatile = true,
                 DeclSpec::Qual(Qualifier::Restrict) => {}
                 DeclSpec::Inline => inline = Some(span),
                 DeclSpec::Type(t) => {
                     first_type_span.get_or_insert(span);
                     match t {
-                        TypeSpec::Void => void += 1,
-                        TypeSpec::Bool => bool_ += 1,
-                        TypeSpec::Int => int += 1,
-                        TypeSpec::Float => float += 1,
-                        TypeSpec::Signed => signed += 1,
-                        TypeSpec::Unsigned => unsigned += 1,
-                        TypeSpec::Struct(st) => named.push(self.struct_spec(st)),
+                        TypeSpec::Void => kw.void += 1,
+                        TypeSpec::Bool => kw.bool_ += 1,
+                        TypeSpec::Char => kw.char_ += 1,
+                        TypeSpec::Short => kw.short += 1,
+                        TypeSpec::Int => kw.int += 1,
+                        TypeSpec::Long => kw.long += 1,
+                        TypeSpec::Float => kw.float += 1,
+                        TypeSpec::Double => kw.double += 1,
+                        TypeSpec::Signed => kw.signed += 1,
+                        TypeSpec::Unsigned => kw.unsigned += 1,
+                        TypeSpec::Struct(st) => named.push(self.struct_spec(st, false)),
+                        TypeSpec::Union(st) => named.push(self.struct_spec(st, true)),
                         TypeSpec::Enum(e) => named.push(self.enum_spec(e)),
                         TypeSpec::TypedefName(n) => match self.typedef_type(n) {
-                            Some((t, k)) => {
-                                konst |= k;
+                            Some((t, q)) => {
+                                quals = quals.union(q);
                                 named.push(t);
                             }
                             None => failed = true,
@@ -133,18 +189,29 @@ impl Checker<'_> {
             .unwrap_or(s.span);
         let ty = if failed {
             Ty::Error
+        } else if kw.double > 0 {
+            let what = if kw.long > 0 { "`long double`" } else { "`double`" };
+            self.push(
+                Diagnostic::error(codes::E2001, whole, format!("{what} is not supported by traxcc"))
+                    .with_help("use `float`: TRaX has single-precision floating point only"),
+            );
+            Ty::Error
         } else {
-            match (void, bool_, int, float, signed, unsigned, named.len()) {
-                (1, 0, 0, 0, 0, 0, 0) => Ty::Void,
-                (0, 1, 0, 0, 0, 0, 0) => Ty::Bool,
-                (0, 0, 0..=1, 0, 0..=1, 0, 0) if int + signed > 0 => Ty::Int,
-                (0, 0, 0..=1, 0, 0, 1, 0) => Ty::Uint,
-                (0, 0, 0, 1, 0, 0, 0) => Ty::Float,
-                (0, 0, 0, 0, 0, 0, 1) => named.pop().unwrap_or(Ty::Error),
-                (0, 0, 0, 0, 0, 0, 0) => {
+            match (kw.ty(), named.len()) {
+                (Ok(Some(t)), 0) => t,
+                (Ok(None), 1) => named.pop().unwrap_or(Ty::Error),
+                (Ok(None), 0) => {
                     self.push(
                         Diagnostic::error(codes::E1020, s.span, "missing type specifier")
                             .with_note("C99 has no implicit `int`"),
+                    );
+                    Ty::Error
+                }
+                (Err(true), 0) => {
+                    self.push(
+                        Diagnostic::error(codes::E2006, whole, "`long long` is not supported by traxcc")
+                            .with_note("TRaX integers are 32 bits, and traxcc has no 64-bit arithmetic")
+                            .with_help("use `long` or `int` (32 bits), or `float` for large magnitudes"),
                     );
                     Ty::Error
                 }
@@ -166,7 +233,7 @@ impl Checker<'_> {
         }
         Base {
             ty,
-            konst,
+            quals,
             storage,
             inline,
         }
@@ -174,15 +241,7 @@ impl Checker<'_> {
 
     pub(super) fn unsupported_type(&mut self, t: &TypeSpec, span: Span) {
         let (what, help) = match t {
-            TypeSpec::Double => (
-                "`double`",
-                "use `float`: TRaX has single-precision floating point only",
-            ),
-            TypeSpec::Char => ("`char`", "use `int`"),
-            TypeSpec::Short => ("`short`", "use `int`: TRaX integers are 32 bits"),
-            TypeSpec::Long => ("`long`", "use `int`: TRaX integers are 32 bits"),
             TypeSpec::Complex => ("`_Complex`", "use a struct of two floats"),
-            TypeSpec::Union(_) => ("unions", "use a struct"),
             _ => ("this type", ""),
         };
         let mut d = Diagnostic::error(
@@ -198,13 +257,13 @@ impl Checker<'_> {
 
     // ---------------------------------------------------------------- declarators
 
-    pub(super) fn declarator_ty(
-        &mut self,
-        base: &Ty,
-        base_const: bool,
-        d: &ast::Declarator,
-    ) -> DeclTy {
-        if d.ptrs.len() + d.suffixes.len() > MAX_DERIVATIONS {
+    /// The type a declarator gives the base type `base` (qualified by `base_q`), following
+    /// C99 6.7.5: the pointers apply first, then the suffixes from right to left, then a
+    /// parenthesised inner declarator to the result (`float (*rows)[4]`: `rows` is a pointer to
+    /// `float[4]`; `int (*f)(int)`: a pointer to a function).
+    pub(super) fn declarator_ty(&mut self, base: &Ty, base_q: Quals, d: &ast::Declarator) -> DeclTy {
+        let error = DeclTy::Object { ty: Ty::Error, quals: Quals::NONE, unsized_array: false };
+        if d.derivations() > MAX_DERIVATIONS {
             self.err(
                 codes::E0203,
                 d.span,
@@ -212,32 +271,22 @@ impl Checker<'_> {
                     "declarator has more than {MAX_DERIVATIONS} pointer, array and function parts"
                 ),
             );
-            return DeclTy::Object {
-                ty: Ty::Error,
-                konst: false,
-                unsized_array: false,
-            };
+            return error;
         }
-        let (mut ty, mut konst) = (base.clone(), base_const);
-        for (quals, span) in &d.ptrs {
-            if quals.contains(&Qualifier::Volatile) {
-                self.err(codes::E2002, *span, "`volatile` is not supported");
-            }
-            ty = Ty::Ptr(Box::new(ty), konst);
-            konst = quals.contains(&Qualifier::Const);
+        let (mut ty, mut quals) = (base.clone(), base_q);
+        for (qs, _) in &d.ptrs {
+            ty = Ty::Ptr(Box::new(ty), quals);
+            quals = Quals { konst: qs.contains(&Qualifier::Const), volatile: qs.contains(&Qualifier::Volatile) };
         }
-        let mut unsized_array = false;
-        let mut func: Option<Vec<ParamInfo>> = None;
+        // The parameters of the function suffix next to the name (for a definition's names).
+        let mut named_params: Option<(Vec<ParamInfo>, bool)> = None;
+        let innermost = d.inner.is_none();
         for (i, s) in d.suffixes.iter().enumerate().rev() {
             match s {
                 DeclSuffix::Array(size, span) => {
-                    if func.is_some() {
+                    if matches!(ty, Ty::Func(_)) {
                         self.err(codes::E1027, *span, "arrays of functions are not allowed");
-                        return DeclTy::Object {
-                            ty: Ty::Error,
-                            konst,
-                            unsized_array,
-                        };
+                        return error;
                     }
                     if !ty.is_error() && !self.prog.structs.is_complete(&ty) {
                         self.err(
@@ -249,44 +298,60 @@ impl Checker<'_> {
                     }
                     let n = match size {
                         Some(e) => self.array_size(e),
-                        None if i == 0 => {
-                            unsized_array = true;
-                            0
-                        }
+                        // `T a[]`: completed by the initialiser (or a later definition).
+                        None if i == 0 && innermost => 0,
                         None => {
                             self.err(codes::E1015, *span, "array size missing");
                             1
                         }
                     };
+                    // Qualifiers of an array type are its elements' (C99 6.7.3p8).
                     ty = Ty::Array(Box::new(ty), n);
                 }
                 DeclSuffix::Function(params, span) => {
-                    if i != 0 || func.is_some() {
-                        self.err(codes::E2002, *span, "function pointers are not supported");
-                        return DeclTy::Object {
-                            ty: Ty::Error,
-                            konst,
-                            unsized_array,
-                        };
-                    }
                     if matches!(ty, Ty::Array(..)) {
                         self.err(codes::E1027, *span, "functions cannot return arrays");
                         ty = Ty::Error;
+                    } else if matches!(ty, Ty::Func(_)) {
+                        self.err(codes::E1027, *span, "functions cannot return functions");
+                        ty = Ty::Error;
                     }
-                    if params.variadic {
-                        self.err(codes::E2002, *span, "variadic functions are not supported");
+                    let list = self.params(params);
+                    let sig = FuncSig {
+                        ret: ty.clone(),
+                        params: list.iter().map(|p| p.ty.clone()).collect(),
+                        variadic: params.variadic,
+                    };
+                    if i == 0 && innermost {
+                        named_params = Some((list, params.variadic));
                     }
-                    func = Some(self.params(params));
+                    // A function's return type has no qualifiers (C99 6.7.3p4 makes them
+                    // meaningless for rvalues).
+                    quals = Quals::NONE;
+                    ty = Ty::Func(Box::new(sig));
                 }
             }
         }
-        match func {
-            Some(params) => DeclTy::Func { ret: ty, params },
-            None => DeclTy::Object {
-                ty,
-                konst,
-                unsized_array,
-            },
+        if let Some(inner) = &d.inner {
+            return self.declarator_ty(&ty, quals, inner);
+        }
+        match ty {
+            Ty::Func(sig) => {
+                let FuncSig { ret, params, variadic } = *sig;
+                let params = match named_params {
+                    Some((list, _)) => list,
+                    // A function type from a typedef (`shade_fn lambert;`): no parameter names.
+                    None => params
+                        .into_iter()
+                        .map(|ty| ParamInfo { name: None, ty, quals: Quals::NONE, span: d.span })
+                        .collect(),
+                };
+                DeclTy::Func { ret, params, variadic }
+            }
+            ty => {
+                let unsized_array = matches!(ty, Ty::Array(_, 0));
+                DeclTy::Object { ty, quals, unsized_array }
+            }
         }
     }
 
@@ -294,23 +359,21 @@ impl Checker<'_> {
         let mut out = vec![];
         for prm in &p.list {
             let base = self.specs(&prm.specs, Ctx::Param);
-            let (ty, konst) = match self.declarator_ty(&base.ty, base.konst, &prm.declarator) {
+            let (ty, quals) = match self.declarator_ty(&base.ty, base.quals, &prm.declarator) {
                 DeclTy::Object {
                     ty: Ty::Array(e, _),
-                    konst,
+                    quals,
                     ..
                 } => {
-                    // Array parameters are pointers (C99 6.7.5.3p7); the element keeps its const.
-                    (Ty::Ptr(e, konst), false)
+                    // Array parameters are pointers (C99 6.7.5.3p7); the element keeps its
+                    // qualifiers.
+                    (Ty::Ptr(e, quals), Quals::NONE)
                 }
-                DeclTy::Object { ty, konst, .. } => (ty, konst),
-                DeclTy::Func { .. } => {
-                    self.err(
-                        codes::E2002,
-                        prm.span,
-                        "function pointers are not supported",
-                    );
-                    (Ty::Error, false)
+                DeclTy::Object { ty, quals, .. } => (ty, quals),
+                // Function parameters are pointers to functions (C99 6.7.5.3p8).
+                DeclTy::Func { ret, params, variadic } => {
+                    let sig = FuncSig { ret, params: params.into_iter().map(|p| p.ty).collect(), variadic };
+                    (Ty::Func(Box::new(sig)).ptr_to(Quals::NONE), Quals::NONE)
                 }
             };
             if ty == Ty::Void {
@@ -319,7 +382,7 @@ impl Checker<'_> {
             out.push(ParamInfo {
                 name: prm.declarator.name.clone(),
                 ty,
-                konst,
+                quals,
                 span: prm.span,
             });
         }
@@ -356,8 +419,8 @@ impl Checker<'_> {
             let Some(name) = &id.declarator.name else {
                 continue;
             };
-            match self.declarator_ty(&base.ty, base.konst, &id.declarator) {
-                DeclTy::Func { ret, params } => {
+            match self.declarator_ty(&base.ty, base.quals, &id.declarator) {
+                DeclTy::Func { ret, params, variadic } => {
                     if id.init.is_some() {
                         self.err(
                             codes::E1021,
@@ -370,72 +433,192 @@ impl Checker<'_> {
                             self.intrinsic_decl(intr, name, &ret, &params, id.declarator.span)
                         }
                         None => {
-                            self.declare_function(name, ret, &params, &base, false);
+                            self.declare_function(name, ret, &params, variadic, &base, false);
                         }
                     }
                 }
-                DeclTy::Object {
-                    ty,
-                    konst,
-                    unsized_array,
-                } => {
-                    if let Some((StorageClass::Extern, sp)) = base.storage {
-                        self.push(
-                            Diagnostic::error(
-                                codes::E2002,
-                                sp,
-                                "`extern` objects are not supported",
-                            )
-                            .with_note(
-                                "a kernel is a single translation unit; define the object here",
-                            ),
-                        );
-                        continue;
-                    }
-                    let is_static = matches!(base.storage, Some((StorageClass::Static, _)));
-                    self.global_object(
-                        name,
-                        name.name.clone(),
-                        ty,
-                        konst,
-                        unsized_array,
-                        is_static,
-                        id.init.as_ref(),
-                        true,
-                    );
+                DeclTy::Object { ty, quals, .. } => {
+                    let storage = base.storage.map(|s| s.0);
+                    self.file_object(name, ty, quals, storage, id.init.as_ref());
                 }
             }
         }
     }
 
-    /// Create a global (also for `static` locals, bound in the current scope).
+    /// A file-scope object: a definition, a tentative definition (no initialiser), or an
+    /// `extern` declaration (C99 6.9.2). All of them name one object; its type may be completed
+    /// by a later declaration (`extern int t[]; int t[4] = {...};`).
+    fn file_object(
+        &mut self,
+        name: &ast::Ident,
+        ty: Ty,
+        quals: Quals,
+        storage: Option<StorageClass>,
+        init: Option<&ast::Initializer>,
+    ) {
+        let is_extern = storage == Some(StorageClass::Extern);
+        let is_static = storage == Some(StorageClass::Static);
+        if is_extern && init.is_some() {
+            self.push(
+                Diagnostic::error(codes::E1021, name.span, format!("`extern` declaration of `{}` has an initializer", name.name))
+                    .with_help("drop `extern` to define the object here"),
+            );
+            return;
+        }
+        let prev = match self.scopes[0].get(&name.name).copied() {
+            Some((Sym::Global(g), _)) => Some(g),
+            Some((_, prev)) => {
+                self.push(
+                    Diagnostic::error(codes::E1002, name.span, format!("`{}` redeclared as a different kind of symbol", name.name))
+                        .with_secondary(prev, "previous declaration here"),
+                );
+                return;
+            }
+            None => self.externs.get(&name.name).copied(),
+        };
+        let Some(g) = prev else {
+            if is_extern {
+                if !ty.is_error() {
+                    self.new_global(name, name.name.clone(), ty, quals, false, true);
+                }
+                return;
+            }
+            let no_size = matches!(ty, Ty::Array(_, 0));
+            if let Some(gid) = self.global_object(name, name.name.clone(), ty, quals, no_size, is_static, init, true) {
+                self.externs.insert(name.name.clone(), gid);
+                if init.is_some() {
+                    self.initialized.insert(gid, name.span);
+                }
+            }
+            return;
+        };
+        // Another declaration of an object seen before: the types must agree (an array may
+        // get its size), and at most one of them may have an initialiser.
+        let old = self.prog.globals[g.0 as usize].clone();
+        let merged = match (&old.ty, &ty) {
+            (a, b) if a == b => Some(a.clone()),
+            (Ty::Array(e1, 0), Ty::Array(e2, _)) if e1 == e2 => Some(ty.clone()),
+            (Ty::Array(e1, _), Ty::Array(e2, 0)) if e1 == e2 => Some(old.ty.clone()),
+            _ => None,
+        };
+        let same_quals = old.konst == quals.konst && old.volatile == quals.volatile;
+        let (Some(merged), true) = (merged, same_quals) else {
+            if !ty.is_error() && !old.ty.is_error() {
+                let shown = |me: &Self, t: &Ty, k: bool, v: bool| {
+                    me.prog.structs.name(t).to_string() + if k { " const" } else { "" } + if v { " volatile" } else { "" }
+                };
+                let (was, now) = (shown(self, &old.ty, old.konst, old.volatile), shown(self, &ty, quals.konst, quals.volatile));
+                self.push(
+                    Diagnostic::error(codes::E1002, name.span, format!("conflicting types for `{}`", name.name))
+                        .with_label(format!("declared here as `{now}`"))
+                        .with_secondary(old.span, format!("previously declared as `{was}`")),
+                );
+            }
+            return;
+        };
+        if !is_static && !is_extern && old.is_static {
+            self.push(
+                Diagnostic::error(codes::E1002, name.span, format!("non-static declaration of `{}` follows a static one", name.name))
+                    .with_secondary(old.span, "previous declaration here")
+                    .with_help("write `static` here too, or `extern` to refer to the static object"),
+            );
+            return;
+        }
+        if is_static && !old.is_static {
+            self.push(
+                Diagnostic::error(codes::E1002, name.span, format!("static declaration of `{}` follows a non-static one", name.name))
+                    .with_secondary(old.span, "previous declaration here"),
+            );
+            return;
+        }
+        if let (Some(_), Some(&first)) = (init, self.initialized.get(&g)) {
+            self.push(
+                Diagnostic::error(codes::E1002, name.span, format!("redefinition of `{}`", name.name))
+                    .with_secondary(first, "first initialised here"),
+            );
+            return;
+        }
+        if is_extern {
+            // `extern` after a definition (or another `extern`) only repeats it; it may give an
+            // no_size array its size.
+            if merged != old.ty && !old.is_extern {
+                self.prog.globals[g.0 as usize].ty = merged.clone();
+                self.prog.globals[g.0 as usize].init = vec![0; self.prog.structs.size(&merged) as usize];
+            } else {
+                self.prog.globals[g.0 as usize].ty = merged;
+            }
+            return;
+        }
+        // A definition or tentative definition of an object declared before.
+        let no_size = matches!(merged, Ty::Array(_, 0));
+        let (ty, bytes, relocs) = self.global_init(&merged, no_size, init, name.span);
+        if !self.object_type_ok(&ty, name) {
+            return;
+        }
+        if init.is_some() {
+            self.initialized.insert(g, name.span);
+        } else if !old.is_extern {
+            // A repeated tentative definition: nothing new.
+            return;
+        }
+        let gl = &mut self.prog.globals[g.0 as usize];
+        gl.ty = ty;
+        gl.init = bytes;
+        gl.relocs = relocs;
+        gl.is_extern = false;
+        gl.is_static |= is_static;
+        gl.span = name.span;
+        if !self.scopes[0].contains_key(&name.name) {
+            // First declared by a block-scope `extern`: the name enters file scope now.
+            self.bind(&name.name, Sym::Global(g), name.span);
+        }
+    }
+
+    /// A new global object record (not yet initialised), bound in the current scope.
+    fn new_global(&mut self, name: &ast::Ident, link_name: Rc<str>, ty: Ty, quals: Quals, is_static: bool, is_extern: bool) -> GlobalId {
+        let gid = GlobalId(self.prog.globals.len() as u32);
+        let size = self.prog.structs.size(&ty) as usize;
+        self.prog.globals.push(Global {
+            name: link_name.clone(),
+            ty,
+            konst: quals.konst,
+            volatile: quals.volatile,
+            is_static,
+            init: vec![0; size],
+            relocs: vec![],
+            is_extern,
+            used: false,
+            span: name.span,
+        });
+        if is_extern {
+            self.externs.insert(link_name, gid);
+        }
+        self.bind(&name.name, Sym::Global(gid), name.span);
+        gid
+    }
+
+    /// Create and initialise a global (also for `static` locals, bound in the current scope).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn global_object(
         &mut self,
         name: &ast::Ident,
         link_name: Rc<str>,
         ty: Ty,
-        konst: bool,
+        quals: Quals,
         unsized_array: bool,
         is_static: bool,
         init: Option<&ast::Initializer>,
         file_scope: bool,
     ) -> Option<GlobalId> {
-        let (ty, bytes) = self.global_init(&ty, unsized_array, init, name.span);
+        let (ty, bytes, relocs) = self.global_init(&ty, unsized_array, init, name.span);
         if !self.object_type_ok(&ty, name) {
             return None;
         }
-        let gid = GlobalId(self.prog.globals.len() as u32);
-        self.prog.globals.push(Global {
-            name: link_name,
-            ty,
-            konst,
-            is_static,
-            init: bytes,
-            span: name.span,
-        });
         let _ = file_scope;
-        self.bind(&name.name, Sym::Global(gid), name.span);
+        let gid = self.new_global(name, link_name, ty, quals, is_static, false);
+        let g = &mut self.prog.globals[gid.0 as usize];
+        g.init = bytes;
+        g.relocs = relocs;
         Some(gid)
     }
 
@@ -476,7 +659,7 @@ impl Checker<'_> {
             let Some(name) = &id.declarator.name else {
                 continue;
             };
-            match self.declarator_ty(&base.ty, base.konst, &id.declarator) {
+            match self.declarator_ty(&base.ty, base.quals, &id.declarator) {
                 DeclTy::Func { .. } => {
                     self.push(
                         Diagnostic::error(
@@ -489,12 +672,10 @@ impl Checker<'_> {
                 }
                 DeclTy::Object {
                     ty,
-                    konst,
+                    quals,
                     unsized_array,
                 } => match base.storage {
-                    Some((StorageClass::Extern, sp)) => {
-                        self.err(codes::E2002, sp, "`extern` objects are not supported");
-                    }
+                    Some((StorageClass::Extern, _)) => self.block_extern(name, ty, quals, id.init.is_some()),
                     Some((StorageClass::Static, _)) => {
                         let fname = self
                             .fcx
@@ -506,16 +687,48 @@ impl Checker<'_> {
                             name,
                             link,
                             ty,
-                            konst,
+                            quals,
                             unsized_array,
                             true,
                             id.init.as_ref(),
                             false,
                         );
                     }
-                    _ => self.local_object(name, ty, konst, unsized_array, id.init.as_ref(), out),
+                    _ => self.local_object(name, ty, quals, unsized_array, id.init.as_ref(), out),
                 },
             }
+        }
+    }
+
+    /// `extern T x;` in a block: the file-scope object `x` (declared before or after), under a
+    /// name of this block.
+    fn block_extern(&mut self, name: &ast::Ident, ty: Ty, quals: Quals, has_init: bool) {
+        if has_init {
+            self.err(codes::E1021, name.span, format!("`extern` declaration of `{}` has an initializer", name.name));
+            return;
+        }
+        let found = match self.scopes[0].get(&name.name).copied() {
+            Some((Sym::Global(g), _)) => Some(g),
+            _ => self.externs.get(&name.name).copied(),
+        };
+        match found {
+            Some(g) => {
+                let old = &self.prog.globals[g.0 as usize];
+                let ok = old.ty == ty || matches!((&old.ty, &ty), (Ty::Array(a, _), Ty::Array(b, 0)) if a == b);
+                if !ok && !ty.is_error() {
+                    let prev = old.span;
+                    self.push(
+                        Diagnostic::error(codes::E1002, name.span, format!("conflicting types for `{}`", name.name))
+                            .with_secondary(prev, "previous declaration here"),
+                    );
+                    return;
+                }
+                self.bind(&name.name, Sym::Global(g), name.span);
+            }
+            None if !ty.is_error() => {
+                self.new_global(name, name.name.clone(), ty, quals, false, true);
+            }
+            None => {}
         }
     }
 
@@ -523,7 +736,7 @@ impl Checker<'_> {
         &mut self,
         name: &ast::Ident,
         ty: Ty,
-        konst: bool,
+        quals: Quals,
         unsized_array: bool,
         init: Option<&ast::Initializer>,
         out: &mut Vec<hir::Stmt>,
@@ -534,7 +747,7 @@ impl Checker<'_> {
             if !self.object_type_ok(&ty, name) {
                 return;
             }
-            let lid = self.new_local(name.name.clone(), ty, konst, false, name.span);
+            let lid = self.new_local(name.name.clone(), ty, quals, false, name.span);
             self.bind(&name.name, Sym::Local(lid), name.span);
             self.mark_set(lid);
             out.push(hir::Stmt::Decl(lid, hinit));
@@ -545,7 +758,7 @@ impl Checker<'_> {
         let lid = self.new_local(
             name.name.clone(),
             if ok { ty.clone() } else { Ty::Error },
-            konst,
+            quals,
             false,
             name.span,
         );

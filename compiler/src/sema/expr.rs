@@ -3,8 +3,8 @@
 
 use super::conv::convert;
 use super::decl::{Ctx, DeclTy};
-use super::hir::{Const, Expr, ExprKind, Place, PlaceKind, UnOp};
-use super::types::Ty;
+use super::hir::{Const, Expr, ExprKind, FuncId, Place, PlaceKind, UnOp};
+use super::types::{Quals, Ty};
 use super::{Checker, Sym, consteval};
 use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
@@ -15,8 +15,12 @@ use trax_isa::intrinsics::Intrinsic;
 pub(super) enum Operand {
     Place(Place),
     Value(Expr),
-    Func(Span),
-    Intrinsic(Span),
+    /// A function designator: a named function.
+    Func(FuncId, Span),
+    /// A function designator reached through a pointer (`*fp`): the pointer.
+    FuncPtr(Expr),
+    /// The name of an intrinsic (only callable).
+    Intrinsic(Intrinsic, Span),
 }
 
 impl Checker<'_> {
@@ -71,6 +75,14 @@ impl Checker<'_> {
                 self.err(codes::E1024, s, "division by zero in a constant expression");
                 None
             }
+            Err(consteval::EvalError::NotConst(s)) if what == "array size" && self.fcx.is_some() => {
+                self.push(
+                    Diagnostic::error(codes::E2002, e.span, "variable-length arrays are not supported")
+                        .with_secondary(s, "not a constant")
+                        .with_help("give the array a constant size (its largest), or use a pointer into a larger array"),
+                );
+                None
+            }
             Err(consteval::EvalError::NotConst(s)) => {
                 self.push(
                     Diagnostic::error(
@@ -94,17 +106,18 @@ impl Checker<'_> {
                     // Array-to-pointer decay: &a[0]. The array's address escapes.
                     self.mark_addr_taken(&p);
                     let elem = (**elem).clone();
-                    let konst = p.konst;
+                    let quals = p.quals();
                     let zero = Expr::konst(Const::Int(0), Ty::Int, span);
                     let first = Place {
                         kind: PlaceKind::Index(Box::new(p), Box::new(zero)),
                         ty: elem.clone(),
-                        konst,
+                        konst: quals.konst,
+                        volatile: quals.volatile,
                         span,
                     };
                     return Expr {
                         kind: ExprKind::AddrOf(Box::new(first)),
-                        ty: elem.ptr_to(konst),
+                        ty: elem.ptr_to(quals),
                         span,
                     };
                 }
@@ -126,14 +139,27 @@ impl Checker<'_> {
                     span,
                 }
             }
-            Operand::Func(span) | Operand::Intrinsic(span) => {
+            // A function designator decays to a pointer to the function (C99 6.3.2.1p4).
+            Operand::Func(id, span) => self.func_addr(id, span),
+            Operand::FuncPtr(e) => e,
+            Operand::Intrinsic(i, span) => {
                 self.push(
-                    Diagnostic::error(codes::E2002, span, "function pointers are not supported")
-                        .with_help("functions can only be called"),
+                    Diagnostic::error(codes::E2002, span, format!("the intrinsic `{}` can only be called", i.name()))
+                        .with_note(format!("`{}` is a TRaX instruction, not a function with an address", i.name()))
+                        .with_help("wrap it in a function of your own to take that function's address"),
                 );
                 Expr::error(span)
             }
         }
+    }
+
+    /// The address of a function, as a pointer to its type.
+    pub(super) fn func_addr(&mut self, id: FuncId, span: Span) -> Expr {
+        let f = &mut self.prog.funcs[id.0 as usize];
+        // Its address may be called through: it must be defined, like a called function.
+        f.called = true;
+        let ty = Ty::Func(Box::new(f.sig())).ptr_to(Quals::NONE);
+        Expr { kind: ExprKind::FuncAddr(id), ty, span }
     }
 
     /// A modifiable lvalue (for assignment, `++`, `--`).
@@ -187,13 +213,15 @@ impl Checker<'_> {
         }
     }
 
+    /// The type a type name denotes (casts, `sizeof`); a function type is kept as one, so
+    /// `sizeof(int (int))` can say what is wrong.
     pub(super) fn type_name(&mut self, t: &ast::TypeName) -> Ty {
         let base = self.specs(&t.specs, Ctx::TypeName);
-        match self.declarator_ty(&base.ty, base.konst, &t.declarator) {
+        match self.declarator_ty(&base.ty, base.quals, &t.declarator) {
             DeclTy::Object { ty, .. } => ty,
-            DeclTy::Func { .. } => {
-                self.err(codes::E2002, t.span, "function types are not supported");
-                Ty::Error
+            DeclTy::Func { ret, params, variadic } => {
+                let params = params.into_iter().map(|p| p.ty).collect();
+                Ty::Func(Box::new(super::types::FuncSig { ret, params, variadic }))
             }
         }
     }
@@ -205,21 +233,18 @@ impl Checker<'_> {
             A::Ident(n) => self.ident(n, span),
             A::Int(i) => value(
                 ExprKind::Const(Const::Int(i.value)),
-                if i.unsigned { Ty::Uint } else { Ty::Int },
+                match (i.unsigned, i.long) {
+                    (false, false) => Ty::Int,
+                    (true, false) => Ty::Uint,
+                    (false, true) => Ty::Long,
+                    (true, true) => Ty::ULong,
+                },
             ),
             A::Float(f) => value(ExprKind::Const(Const::Float(*f)), Ty::Float),
-            A::Char(c) => value(ExprKind::Const(Const::Int(*c)), Ty::Int),
-            A::Str(_) => {
-                self.push(
-                    Diagnostic::error(
-                        codes::E2002,
-                        span,
-                        "string literals are only supported as the format of `printf`",
-                    )
-                    .with_note("kernels have no `char` type; print with `printf(\"x = %d\\n\", x)`"),
-                );
-                Operand::Value(Expr::error(span))
-            }
+            // C99 6.4.4.4p10: the value of a `char` holding the byte, converted to `int`
+            // (`'\xff'` is -1, plain `char` being signed).
+            A::Char(c) => value(ExprKind::Const(Const::Int(*c as u8 as i8 as i32 as u32)), Ty::Int),
+            A::Str(parts) => self.string_literal(parts, span),
             A::Unary(op, a) => self.unary(*op, a, span),
             A::Binary(op, a, b) => Operand::Value(self.binary(*op, a, b, span)),
             A::Assign(op, a, b) => Operand::Value(self.assign(*op, a, b, span)),
@@ -239,8 +264,11 @@ impl Checker<'_> {
                 let ty = match self.operand(a) {
                     Operand::Place(p) => p.ty,
                     Operand::Value(v) => v.ty,
-                    Operand::Func(..) | Operand::Intrinsic(..) => {
-                        self.err(codes::E1026, span, "`sizeof` of a function");
+                    Operand::Func(..) | Operand::FuncPtr(..) | Operand::Intrinsic(..) => {
+                        self.push(
+                            Diagnostic::error(codes::E1026, span, "`sizeof` of a function")
+                                .with_help("a pointer to a function has a size: `sizeof(&f)`"),
+                        );
                         Ty::Error
                     }
                 };
@@ -256,15 +284,13 @@ impl Checker<'_> {
             A::Arrow(a, m) => {
                 let p = self.rvalue(a);
                 match p.ty.pointee() {
-                    Some((Ty::Struct(_), k)) => {
-                        let (st, k) = (
-                            p.ty.pointee().map(|(t, _)| t.clone()).unwrap_or(Ty::Error),
-                            k,
-                        );
+                    Some((Ty::Struct(_), q)) => {
+                        let st = p.ty.pointee().map(|(t, _)| t.clone()).unwrap_or(Ty::Error);
                         let place = Place {
                             kind: PlaceKind::Deref(Box::new(p)),
                             ty: st,
-                            konst: k,
+                            konst: q.konst,
+                            volatile: q.volatile,
                             span: a.span,
                         };
                         self.field_place(place, m, span)
@@ -275,7 +301,7 @@ impl Checker<'_> {
                             codes::E1011,
                             m.span,
                             format!(
-                                "`->{}` needs a pointer to a struct, found `{}`",
+                                "`->{}` needs a pointer to a struct or union, found `{}`",
                                 m.name,
                                 self.ty_name(&p.ty)
                             ),
@@ -301,20 +327,23 @@ impl Checker<'_> {
                     kind: PlaceKind::Local(id),
                     ty: l.ty.clone(),
                     konst: l.konst,
+                    volatile: l.volatile,
                     span,
                 })
             }
             Some(Sym::Global(g)) => {
-                let gl = &self.prog.globals[g.0 as usize];
+                let gl = &mut self.prog.globals[g.0 as usize];
+                gl.used = true;
                 Operand::Place(Place {
                     kind: PlaceKind::Global(g),
                     ty: gl.ty.clone(),
                     konst: gl.konst,
+                    volatile: gl.volatile,
                     span,
                 })
             }
-            Some(Sym::Func(_)) => Operand::Func(span),
-            Some(Sym::Intrinsic(_)) => Operand::Intrinsic(span),
+            Some(Sym::Func(id)) => Operand::Func(id, span),
+            Some(Sym::Intrinsic(i)) => Operand::Intrinsic(i, span),
             Some(Sym::Enumerator(v)) => {
                 Operand::Value(Expr::konst(Const::Int(v as u32), Ty::Int, span))
             }
@@ -419,12 +448,22 @@ impl Checker<'_> {
             U::Deref => {
                 let p = self.rvalue(a);
                 match p.ty.pointee() {
-                    Some((t, k)) => {
-                        let (t, k) = (t.clone(), k);
+                    // `*fp` is the function itself, which decays back to the pointer.
+                    Some((Ty::Func(_), _)) => Operand::FuncPtr(Expr { span, ..p }),
+                    Some((t, _)) if *t == Ty::Void => {
+                        self.push(
+                            Diagnostic::error(codes::E1005, span, format!("cannot dereference `{}`", self.ty_name(&p.ty)))
+                                .with_help("convert it to a pointer to an object type first"),
+                        );
+                        Operand::Value(Expr::error(span))
+                    }
+                    Some((t, q)) => {
+                        let t = t.clone();
                         Operand::Place(Place {
                             kind: PlaceKind::Deref(Box::new(p)),
                             ty: t,
-                            konst: k,
+                            konst: q.konst,
+                            volatile: q.volatile,
                             span,
                         })
                     }
@@ -488,7 +527,7 @@ impl Checker<'_> {
         match op {
             Operand::Place(p) => {
                 self.mark_addr_taken(&p);
-                let ty = p.ty.clone().ptr_to(p.konst);
+                let ty = p.ty.clone().ptr_to(p.quals());
                 Operand::Value(Expr {
                     kind: ExprKind::AddrOf(Box::new(p)),
                     ty,
@@ -503,7 +542,60 @@ impl Checker<'_> {
                 );
                 Operand::Value(Expr::error(span))
             }
-            f @ (Operand::Func(..) | Operand::Intrinsic(..)) => Operand::Value(self.rvalue_of(f)),
+            // `&f` and `&*fp` are the function's address, as the designator's decay is.
+            Operand::Func(id, _) => Operand::Value(self.func_addr(id, span)),
+            Operand::FuncPtr(e) => Operand::Value(Expr { span, ..e }),
+            i @ Operand::Intrinsic(..) => Operand::Value(self.rvalue_of(i)),
         }
+    }
+
+    /// A string literal: an array of `char` holding the bytes and a NUL (C99 6.4.5), a
+    /// read-only data object shared by every identical literal.
+    pub(super) fn string_literal(&mut self, parts: &[std::rc::Rc<str>], span: Span) -> Operand {
+        let Some(bytes) = self.literal_bytes(parts, span) else {
+            return Operand::Value(Expr::error(span));
+        };
+        let g = self.literal_global(bytes);
+        let gl = &self.prog.globals[g.0 as usize];
+        Operand::Place(Place { kind: PlaceKind::Global(g), ty: gl.ty.clone(), konst: false, volatile: false, span })
+    }
+
+    /// The bytes of adjacent string literals, escapes decoded, with the terminating NUL.
+    pub(super) fn literal_bytes(&mut self, parts: &[std::rc::Rc<str>], span: Span) -> Option<Vec<u8>> {
+        let mut bytes = vec![];
+        for p in parts {
+            match crate::syntax::literal::string_bytes(p) {
+                Ok(b) => bytes.extend(b),
+                Err(m) => {
+                    self.err(codes::E0007, span, format!("invalid string literal: {m}"));
+                    return None;
+                }
+            }
+        }
+        bytes.push(0);
+        Some(bytes)
+    }
+
+    /// The data object of a string literal with these bytes (NUL included).
+    pub(super) fn literal_global(&mut self, bytes: Vec<u8>) -> super::hir::GlobalId {
+        if let Some(&g) = self.literals.get(&bytes) {
+            return g;
+        }
+        let g = super::hir::GlobalId(self.prog.globals.len() as u32);
+        let name: std::rc::Rc<str> = std::rc::Rc::from(format!(".str{}", self.literals.len()));
+        self.prog.globals.push(super::hir::Global {
+            name,
+            ty: Ty::Array(Box::new(Ty::Char), bytes.len() as u32),
+            konst: true,
+            volatile: false,
+            is_static: true,
+            init: bytes.clone(),
+            relocs: vec![],
+            is_extern: false,
+            used: true,
+            span: Span::default(),
+        });
+        self.literals.insert(bytes, g);
+        g
     }
 }

@@ -1,17 +1,23 @@
 //! `printf` format strings: the conversions a format asks for, checked against what both
 //! traxsim's `PRINTF` and the host's C library print the same way.
 //!
-//! Accepted: flags `-0+ `, a decimal width, a precision (`%f` only), and the conversions
-//! `d i u x X c f %`. Everything else (length modifiers, `*`, `#`, `%s`, `%e`, `%g`, `%p`, ...)
-//! is refused, because traxsim would print it differently from C or read the wrong argument.
+//! Accepted: flags `-0+ `, a decimal width, a precision (`%f` only), the conversions
+//! `d i u x X c s f %`, and the length modifier `l` on the integer conversions (a `long`) and
+//! on `%f` (which C99 ignores there). Everything else (`h`, `hh`, `ll`, `*`, `#`, `%e`, `%g`,
+//! `%p`, ...) is refused, because traxsim would print it differently from C or read the wrong
+//! argument.
 
 /// What kind of argument a conversion consumes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ArgClass {
     /// `%d %i %u %x %X %c`: an `int` or `unsigned` (after the integer promotions), one word.
     Int,
+    /// `%ld %li %lu %lx %lX`: a `long` or `unsigned long` (one word on TRaX).
+    Long,
     /// `%f`: a `float`, promoted to `double` (two words, 8-aligned, in the argument block).
     Float,
+    /// `%s`: a pointer to a NUL-terminated array of `char` (one word, its local address).
+    Str,
 }
 
 /// One conversion that consumes an argument.
@@ -36,7 +42,7 @@ fn refuse(message: impl Into<String>, help: Option<&str>) -> FormatError {
     FormatError { message: message.into(), help: help.map(str::to_string) }
 }
 
-const SUPPORTED: &str = "the supported conversions are `%d %i %u %x %X %c %f %%`, with flags `-0+ `, a width, and a precision for `%f`";
+const SUPPORTED: &str = "the supported conversions are `%d %i %u %x %X %c %s %f %%` (and `%ld %lu %lx` for `long`), with flags `-0+ `, a width, and a precision for `%f`";
 
 /// The conversions of `fmt` (the bytes up to the terminating NUL) in order.
 pub fn parse(fmt: &[u8]) -> Result<Vec<Conversion>, FormatError> {
@@ -70,6 +76,11 @@ pub fn parse(fmt: &[u8]) -> Result<Vec<Conversion>, FormatError> {
                 i += 1;
             }
         }
+        let mut long = 0;
+        while fmt.get(i) == Some(&b'l') {
+            long += 1;
+            i += 1;
+        }
         let Some(&c) = fmt.get(i) else {
             return Err(refuse("the format ends in the middle of a conversion", Some("write `%%` for a percent sign")));
         };
@@ -78,25 +89,31 @@ pub fn parse(fmt: &[u8]) -> Result<Vec<Conversion>, FormatError> {
         if c == b'*' {
             return Err(refuse(format!("`*` widths and precisions are not supported (in `{spec}`)"), Some("write the width as a number")));
         }
+        if long > 1 {
+            return Err(refuse(
+                format!("`{spec}` needs `long long`, which traxcc does not have"),
+                Some("kernel integers are 32 bits: write `%ld` for a `long`, `%d` for an `int`"),
+            ));
+        }
         let class = match c {
             b'%' => {
-                if !flags.is_empty() || width || precision {
+                if !flags.is_empty() || width || precision || long > 0 {
                     return Err(refuse(format!("`{spec}` is not a valid conversion"), Some("write `%%` for a percent sign")));
                 }
                 continue;
             }
-            b'd' | b'i' | b'u' | b'x' | b'X' | b'c' => ArgClass::Int,
+            b'd' | b'i' | b'u' | b'x' | b'X' if long == 1 => ArgClass::Long,
+            b'd' | b'i' | b'u' | b'x' | b'X' | b'c' if long == 0 => ArgClass::Int,
+            // `%lf` is `%f` in C99 (7.19.6.1p7).
             b'f' => ArgClass::Float,
-            b'h' | b'l' | b'L' | b'q' | b'j' | b'z' | b't' => {
-                return Err(refuse(
-                    format!("length modifiers are not supported (in `{spec}...`)"),
-                    Some("kernel integers are 32 bits and floats are promoted to double: write `%d`, `%u` or `%f`"),
-                ));
+            b's' if long == 0 => ArgClass::Str,
+            b'c' | b's' => {
+                return Err(refuse(format!("`{spec}` needs wide characters, which kernels do not have"), Some("write `%c` or `%s`")));
             }
-            b's' => {
+            b'h' | b'L' | b'q' | b'j' | b'z' | b't' => {
                 return Err(refuse(
-                    "`%s` is not supported: kernels have no `char` type, so there is no string to print",
-                    Some("write the text into the format itself"),
+                    format!("the length modifier in `{spec}...` is not supported"),
+                    Some("`char` and `short` arguments are promoted to `int`: write `%d`, `%u` or `%x` (`%ld` for a `long`)"),
                 ));
             }
             _ => {
@@ -104,14 +121,14 @@ pub fn parse(fmt: &[u8]) -> Result<Vec<Conversion>, FormatError> {
                 return Err(refuse(format!("`{shown}` is not a supported conversion"), Some(SUPPORTED)));
             }
         };
-        if precision && class == ArgClass::Int {
+        if precision && matches!(class, ArgClass::Int | ArgClass::Long | ArgClass::Str) {
             return Err(refuse(
                 format!("a precision is only supported with `%f`, not in `{spec}`"),
                 Some("traxsim ignores the precision of integer conversions; use a width with the `0` flag, e.g. `%03d`"),
             ));
         }
-        if c == b'c' && flags.iter().any(|f| *f != b'-') {
-            return Err(refuse(format!("`{spec}`: only the `-` flag is defined for `%c`"), None));
+        if matches!(c, b'c' | b's') && flags.iter().any(|f| *f != b'-') {
+            return Err(refuse(format!("`{spec}`: only the `-` flag is defined for `%{}`", c as char), None));
         }
         out.push(Conversion { spec, class });
     }
@@ -130,6 +147,7 @@ mod tests {
     fn conversions_and_classes() {
         use ArgClass::*;
         assert_eq!(classes("x = %d, %u %x%X %c %f %%\n"), Ok(vec![Int, Int, Int, Int, Int, Float]));
+        assert_eq!(classes("%s|%-8s|%8s %ld %lu %lx %lf"), Ok(vec![Str, Str, Str, Long, Long, Long, Float]));
         assert_eq!(classes("%-8.3f|%+05d|% i|%08.2f"), Ok(vec![Float, Int, Int, Float]));
         assert_eq!(parse(b"%-8.3f").unwrap()[0].spec, "%-8.3f");
         assert_eq!(classes("no conversions"), Ok(vec![]));
@@ -137,7 +155,7 @@ mod tests {
 
     #[test]
     fn refused() {
-        for f in ["%s", "%ld", "%e", "%g", "%p", "%*d", "%#x", "%.3d", "%5%", "%", "abc %", "%05c", "%F", "%n"] {
+        for f in ["%.3s", "%05s", "%lld", "%hd", "%hhx", "%lc", "%ls", "%e", "%g", "%p", "%*d", "%#x", "%.3d", "%5%", "%", "abc %", "%05c", "%F", "%n"] {
             assert!(parse(f.as_bytes()).is_err(), "{f} must be refused");
         }
     }

@@ -18,6 +18,7 @@ impl Checker<'_> {
         name: &ast::Ident,
         ret: Ty,
         params: &[ParamInfo],
+        variadic: bool,
         base: &Base,
         defining: bool,
     ) -> Option<FuncId> {
@@ -26,7 +27,7 @@ impl Checker<'_> {
         if let Some(Sym::Func(id)) = self.scopes[0].get(&name.name).map(|(s, _)| *s) {
             let f = &self.prog.funcs[id.0 as usize];
             let (prev, was_static, has_body) = (f.span, f.is_static, f.body.is_some());
-            if f.ret != ret || f.param_tys != tys {
+            if f.ret != ret || f.param_tys != tys || f.variadic != variadic {
                 self.push(
                     Diagnostic::error(
                         codes::E1002,
@@ -88,6 +89,7 @@ impl Checker<'_> {
             params: vec![],
             locals: vec![],
             body: None,
+            variadic,
             is_static,
             is_inline: base.inline.is_some(),
             span: name.span,
@@ -162,7 +164,7 @@ impl Checker<'_> {
         let Some(name) = &f.declarator.name else {
             return;
         };
-        let DeclTy::Func { ret, params } = self.declarator_ty(&base.ty, base.konst, &f.declarator)
+        let DeclTy::Func { ret, params, variadic } = self.declarator_ty(&base.ty, base.quals, &f.declarator)
         else {
             self.err(
                 codes::E1027,
@@ -190,7 +192,23 @@ impl Checker<'_> {
                 format!("return type `{}` is incomplete", self.ty_name(&ret)),
             );
         }
-        let Some(id) = self.declare_function(name, ret.clone(), &params, &base, true) else {
+        if variadic {
+            self.push(
+                Diagnostic::error(codes::E2002, f.declarator.span, format!("variadic function definitions are not supported (`{}`)", name.name))
+                    .with_note("TRaX kernels have no `va_list`; a variadic prototype may be declared, not defined or called")
+                    .with_help("pass the extra values as ordinary parameters (or an array)"),
+            );
+            return;
+        }
+        if !matches!(f.declarator.innermost().suffixes.first(), Some(ast::DeclSuffix::Function(..))) {
+            // C99 6.9.1p2: a definition's function type is not inherited from a typedef.
+            self.push(
+                Diagnostic::error(codes::E1027, f.declarator.span, format!("the definition of `{}` needs its own parameter list", name.name))
+                    .with_note("a function type from a typedef can declare a function, not define one (C99 6.9.1)"),
+            );
+            return;
+        }
+        let Some(id) = self.declare_function(name, ret.clone(), &params, false, &base, true) else {
             return;
         };
         self.fcx = Some(FnCx {
@@ -220,7 +238,7 @@ impl Checker<'_> {
                 );
                 continue;
             };
-            let lid = self.new_local(pname.name.clone(), p.ty.clone(), p.konst, true, pname.span);
+            let lid = self.new_local(pname.name.clone(), p.ty.clone(), p.quals, true, pname.span);
             self.bind(&pname.name, Sym::Local(lid), pname.span);
             param_ids.push(lid);
         }

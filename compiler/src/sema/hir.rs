@@ -11,7 +11,7 @@
 //!   that is not a constant) lives in memory; every other local can live in SSA variables;
 //! * constant indices into arrays are within bounds.
 
-use super::types::{Structs, Ty};
+use super::types::{FuncSig, Structs, Ty};
 use crate::source::Span;
 use std::rc::Rc;
 use trax_isa::intrinsics::Intrinsic;
@@ -42,6 +42,25 @@ pub struct Program {
     pub strings: Vec<Vec<u8>>,
 }
 
+/// What an address constant in a global's initial contents points at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// A function (its code address, an instruction index).
+    Func(FuncId),
+    /// A global object (its local-memory byte address).
+    Global(GlobalId),
+}
+
+/// An address stored in a global's initial contents: the word at `offset` holds the address of
+/// `target` plus the addend already written there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Reloc {
+    /// Byte offset of the word in the object.
+    pub offset: u32,
+    /// What it points at.
+    pub target: Target,
+}
+
 /// A global object.
 #[derive(Clone, Debug)]
 pub struct Global {
@@ -51,11 +70,21 @@ pub struct Global {
     pub ty: Ty,
     /// Declared `const`.
     pub konst: bool,
+    /// Declared `volatile`.
+    pub volatile: bool,
     /// `static`.
     pub is_static: bool,
-    /// Initial contents, `size` bytes, little-endian (zero where not initialised).
+    /// Initial contents, `size` bytes, little-endian (zero where not initialised); each
+    /// relocated word holds its addend.
     pub init: Vec<u8>,
-    /// Where it is declared.
+    /// Address constants in `init`.
+    pub relocs: Vec<Reloc>,
+    /// Only declared so far (`extern`, or a block-scope `extern`): no definition or tentative
+    /// definition has been seen.
+    pub is_extern: bool,
+    /// Read or written somewhere (an `extern` object that is used must be defined).
+    pub used: bool,
+    /// Where it is declared (the definition if there is one).
     pub span: Span,
 }
 
@@ -74,6 +103,8 @@ pub struct Func {
     pub locals: Vec<Local>,
     /// The body, if defined.
     pub body: Option<Stmt>,
+    /// Declared with `...` (a prototype only: it cannot be defined or called).
+    pub variadic: bool,
     /// `static`.
     pub is_static: bool,
     /// `inline`.
@@ -82,6 +113,13 @@ pub struct Func {
     pub span: Span,
     /// Called from somewhere.
     pub called: bool,
+}
+
+impl Func {
+    /// The function's type.
+    pub fn sig(&self) -> FuncSig {
+        FuncSig { ret: self.ret.clone(), params: self.param_tys.clone(), variadic: self.variadic }
+    }
 }
 
 /// A local variable or parameter.
@@ -93,6 +131,8 @@ pub struct Local {
     pub ty: Ty,
     /// Declared `const`.
     pub konst: bool,
+    /// Declared `volatile` (then also in memory).
+    pub volatile: bool,
     /// Must live in memory (see the module invariants).
     pub addr_taken: bool,
     /// A parameter.
@@ -154,6 +194,9 @@ pub struct Place {
     pub ty: Ty,
     /// Not modifiable (declared `const`, a `const` member, or through a pointer to `const`).
     pub konst: bool,
+    /// Accessed as `volatile` (a `volatile` object or member, or through a pointer to
+    /// `volatile`): every read and write happens, in memory.
+    pub volatile: bool,
     /// Where.
     pub span: Span,
 }
@@ -323,6 +366,10 @@ pub enum ExprKind {
     Convert(Box<Expr>),
     /// Call a function.
     Call(FuncId, Vec<Expr>),
+    /// Call through a pointer to a function (the callee expression, then the arguments).
+    CallPtr(Box<Expr>, Vec<Expr>),
+    /// The address of a function (a function designator decayed to a pointer).
+    FuncAddr(FuncId),
     /// Use an intrinsic (arguments already have its parameter types).
     Intrinsic(Intrinsic, Vec<Expr>),
     /// `printf`: the format (index into `Program::strings`) and the promoted arguments
@@ -354,6 +401,11 @@ impl Expr {
 }
 
 impl Place {
+    /// The qualifiers of the designated object.
+    pub fn quals(&self) -> super::types::Quals {
+        super::types::Quals { konst: self.konst, volatile: self.volatile }
+    }
+
     /// The local this place is (part of), if it is not reached through a pointer.
     pub fn root_local(&self) -> Option<LocalId> {
         match &self.kind {
@@ -365,13 +417,21 @@ impl Place {
 }
 
 impl Program {
-    /// Functions that can run: defined non-static functions and everything they call,
+    /// Functions that can run: defined non-static functions, functions whose address a
+    /// global's initial contents hold, and everything they call or take the address of,
     /// transitively. Unused `static` functions (like the accessors in trax.h) are not emitted.
     pub fn reachable_functions(&self) -> Vec<bool> {
         let mut live = vec![false; self.funcs.len()];
         let mut work: Vec<usize> = (0..self.funcs.len())
             .filter(|&i| self.funcs[i].body.is_some() && !self.funcs[i].is_static)
             .collect();
+        for g in &self.globals {
+            for r in &g.relocs {
+                if let Target::Func(f) = r.target {
+                    work.push(f.0 as usize);
+                }
+            }
+        }
         while let Some(i) = work.pop() {
             if live[i] {
                 continue;
@@ -451,6 +511,11 @@ impl Expr {
     fn calls(&self, f: &mut impl FnMut(FuncId)) {
         match &self.kind {
             ExprKind::Const(_) | ExprKind::Error => {}
+            ExprKind::FuncAddr(id) => f(*id),
+            ExprKind::CallPtr(c, args) => {
+                c.calls(f);
+                args.iter().for_each(|a| a.calls(f));
+            }
             ExprKind::Load(p) | ExprKind::AddrOf(p) | ExprKind::IncDec(p, _, _) => p.calls(f),
             ExprKind::Assign(p, e) | ExprKind::CompoundAssign(p, _, e) => {
                 p.calls(f);

@@ -83,7 +83,7 @@ impl P<'_> {
                 p.stmt(b);
             }),
             Stmt::Switch(c, values, default, b) => {
-                let signed = c.ty == Ty::Int;
+                let signed = c.ty.is_signed();
                 let vals: Vec<String> = values
                     .iter()
                     .map(|v| {
@@ -129,7 +129,12 @@ impl P<'_> {
     }
 
     fn place(&mut self, pl: &Place) {
-        let k = if pl.konst { " const" } else { "" };
+        let k = match (pl.konst, pl.volatile) {
+            (false, false) => "",
+            (true, false) => " const",
+            (false, true) => " volatile",
+            (true, true) => " const volatile",
+        };
         let t = self.ty(&pl.ty);
         match &pl.kind {
             PlaceKind::Local(id) => {
@@ -170,10 +175,7 @@ impl P<'_> {
         let t = self.ty(&e.ty);
         match &e.kind {
             ExprKind::Const(Const::Int(v)) => {
-                let shown = match e.ty {
-                    Ty::Int => (*v as i32).to_string(),
-                    _ => v.to_string(),
-                };
+                let shown = if e.ty.is_signed() { (*v as i32).to_string() } else { v.to_string() };
                 self.line(&format!("const {shown}: {t}"))
             }
             ExprKind::Const(Const::Float(f)) => self.line(&format!("const {f:?}: {t}")),
@@ -241,6 +243,16 @@ impl P<'_> {
                 let from = self.ty(&a.ty);
                 self.nest(&format!("convert {from} -> {t}"), |q| q.expr(a))
             }
+            ExprKind::FuncAddr(f) => {
+                let n = &self.prog.funcs[f.0 as usize].name;
+                self.line(&format!("func-addr {n}: {t}"))
+            }
+            ExprKind::CallPtr(c, args) => self.nest(&format!("call-ptr: {t}"), |q| {
+                q.expr(c);
+                for a in args {
+                    q.expr(a);
+                }
+            }),
             ExprKind::Call(f, args) => {
                 let n = &self.prog.funcs[f.0 as usize].name;
                 self.nest(&format!("call {n}: {t}"), |q| {
@@ -294,11 +306,12 @@ fn structs(out: &mut String, s: &Structs) {
         for f in &d.fields {
             let _ = writeln!(
                 out,
-                "  +{} {}: {}{}",
+                "  +{} {}: {}{}{}",
                 f.offset,
                 f.name,
                 s.name(&f.ty),
-                if f.konst { " const" } else { "" }
+                if f.konst { " const" } else { "" },
+                if f.volatile { " volatile" } else { "" }
             );
         }
     }
@@ -315,13 +328,26 @@ pub fn print(prog: &Program) -> String {
         } else {
             hex
         };
+        let relocs: String = g
+            .relocs
+            .iter()
+            .map(|r| {
+                let target = match r.target {
+                    Target::Func(f) => prog.funcs[f.0 as usize].name.to_string(),
+                    Target::Global(x) => format!("@{}", prog.globals[x.0 as usize].name),
+                };
+                format!(" +{}={target}", r.offset)
+            })
+            .collect();
         let _ = writeln!(
             out,
-            "global @{}: {}{}{} = {init}",
+            "global @{}: {}{}{}{}{} = {init}{relocs}",
             g.name,
             prog.structs.name(&g.ty),
             if g.konst { " const" } else { "" },
-            if g.is_static { " static" } else { "" }
+            if g.volatile { " volatile" } else { "" },
+            if g.is_static { " static" } else { "" },
+            if g.is_extern { " extern" } else { "" }
         );
     }
     let live = prog.reachable_functions();
@@ -353,6 +379,9 @@ pub fn print(prog: &Program) -> String {
             }
             if l.konst {
                 attrs.push_str(" const");
+            }
+            if l.volatile {
+                attrs.push_str(" volatile");
             }
             attrs.push_str(if l.addr_taken { " memory" } else { " ssa" });
             let _ = writeln!(

@@ -6,11 +6,57 @@ use super::Checker;
 use super::consteval;
 use super::init_list::Entries;
 use super::conv::AssignCtx;
-use super::hir::{Expr, Init};
-use super::types::Ty;
+use super::hir::{Const, Expr, ExprKind, Init, Place, PlaceKind, Reloc, Target};
+use super::types::{Structs, Ty};
 use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
-use crate::syntax::ast::{InitItem, Initializer};
+use crate::syntax::ast::{self, InitItem, Initializer};
+
+/// The string literal an initialiser is, if it is one (for arrays of `char`).
+pub(super) fn string_of(init: &Initializer) -> Option<(&[std::rc::Rc<str>], Span)> {
+    match init {
+        Initializer::Expr(ast::Expr { kind: ast::ExprKind::Str(parts), span, .. }) => Some((parts, *span)),
+        _ => None,
+    }
+}
+
+/// An address constant (C99 6.6p9): what it points at and the byte offset from it. `&g`,
+/// `&g.m`, `&t[3]`, an array or string literal (decayed), a function, plus or minus an
+/// integer constant, and casts of those to pointer types.
+pub(super) fn address_constant(e: &Expr, st: &Structs) -> Option<(Target, i64)> {
+    match &e.kind {
+        ExprKind::FuncAddr(f) => Some((Target::Func(*f), 0)),
+        ExprKind::AddrOf(p) => place_address(p, st),
+        ExprKind::Convert(a) if e.ty.is_ptr() && a.ty.is_ptr() => address_constant(a, st),
+        ExprKind::PtrAdd(p, i, elem) => {
+            let (t, o) = address_constant(p, st)?;
+            let Ok(Const::Int(k)) = consteval::eval(i) else { return None };
+            if matches!(t, Target::Func(_)) {
+                return None;
+            }
+            Some((t, o + k as i32 as i64 * *elem as i64))
+        }
+        _ => None,
+    }
+}
+
+fn place_address(p: &Place, st: &Structs) -> Option<(Target, i64)> {
+    match &p.kind {
+        PlaceKind::Global(g) => Some((Target::Global(*g), 0)),
+        PlaceKind::Field(b, i) => {
+            let (t, o) = place_address(b, st)?;
+            let Ty::Struct(id) = &b.ty else { return None };
+            Some((t, o + st.get(*id).fields.get(*i as usize)?.offset as i64))
+        }
+        PlaceKind::Index(b, i) => {
+            let (t, o) = place_address(b, st)?;
+            let Ok(Const::Int(k)) = consteval::eval(i) else { return None };
+            Some((t, o + k as i32 as i64 * st.size(&p.ty) as i64))
+        }
+        PlaceKind::Deref(e) => address_constant(e, st),
+        PlaceKind::Local(_) | PlaceKind::Compound(..) => None,
+    }
+}
 
 /// What [`Checker::flatten`] returns: the object's type, and the brace list or the expression.
 type Flat = (Ty, Option<Vec<(u32, Expr)>>, Option<Expr>);
@@ -19,6 +65,14 @@ impl Checker<'_> {
     /// Flatten an initialiser for an object of type `ty`; fixes the length of `T a[]`.
     /// Returns the (possibly completed) type and either the flattened list or the expression.
     fn flatten(&mut self, ty: &Ty, no_size: bool, init: &Initializer) -> Flat {
+        if let (Ty::Array(elem, n), Some((parts, span))) = (ty, string_of(init))
+            && elem.is_char()
+        {
+            let mut out = super::init_list::Entries::default();
+            let n = self.string_init(elem, *n, no_size, parts, span, 0, &mut out);
+            let ty = if no_size { Ty::Array(elem.clone(), n) } else { ty.clone() };
+            return (ty, Some(out.list), None);
+        }
         match init {
             Initializer::Expr(e) => {
                 if matches!(ty, Ty::Array(..)) {
@@ -85,29 +139,30 @@ impl Checker<'_> {
         (ty, init)
     }
 
-    /// The type and initial bytes of a global.
+    /// The type, initial bytes and address constants of a global.
     pub(super) fn global_init(
         &mut self,
         ty: &Ty,
         no_size: bool,
         init: Option<&Initializer>,
         span: Span,
-    ) -> (Ty, Vec<u8>) {
+    ) -> (Ty, Vec<u8>, Vec<Reloc>) {
         let Some(init) = init else {
             if no_size {
                 self.err(codes::E1015, span, "array size missing and no initializer");
-                return (Ty::Error, vec![]);
+                return (Ty::Error, vec![], vec![]);
             }
-            return (ty.clone(), vec![0; self.prog.structs.size(ty) as usize]);
+            return (ty.clone(), vec![0; self.prog.structs.size(ty) as usize], vec![]);
         };
         self.const_ctx += 1;
         let (ty, list, expr) = self.flatten(ty, no_size, init);
         self.const_ctx -= 1;
         let size = self.prog.structs.size(&ty);
         if size > super::LOCAL_MEMORY_BYTES {
-            return (ty, vec![]);
+            return (ty, vec![], vec![]);
         }
         let mut bytes = vec![0u8; size as usize];
+        let mut relocs = vec![];
         let entries: Vec<(u32, Expr)> = match (list, expr) {
             (Some(l), _) => l,
             (_, Some(e)) => vec![(0, e)],
@@ -123,13 +178,20 @@ impl Checker<'_> {
                     self.err(codes::E1024, s, "division by zero in a constant expression");
                     continue;
                 }
-                _ => {
-                    self.push(
-                        Diagnostic::error(codes::E1021, e.span, "initializer of a global must be a constant")
-                            .with_note("globals are initialised before the kernel runs; traxcc has no address constants"),
-                    );
-                    continue;
-                }
+                _ => match address_constant(&e, &self.prog.structs) {
+                    // The word holds the addend; the assembler adds the target's address.
+                    Some((target, addend)) if e.ty.is_ptr() => {
+                        relocs.push(Reloc { offset: off, target });
+                        Const::Int(addend as u32)
+                    }
+                    _ => {
+                        self.push(
+                            Diagnostic::error(codes::E1021, e.span, "initializer of a global must be a constant")
+                                .with_note("globals are initialised before the kernel runs: with constants and addresses of globals and functions (C99 6.6)"),
+                        );
+                        continue;
+                    }
+                },
             };
             let b = consteval::bytes(c, &e.ty);
             let o = off as usize;
@@ -137,6 +199,37 @@ impl Checker<'_> {
                 dst.copy_from_slice(&b);
             }
         }
-        (ty, bytes)
+        (ty, bytes, relocs)
+    }
+
+    /// Initialise the `char` array of `n` elements (or unsized) at byte `base` from a string
+    /// literal (C99 6.7.8p14): its bytes and NUL, which may be left out when the array has room
+    /// for the characters only. Returns the array's length.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn string_init(
+        &mut self,
+        elem: &Ty,
+        n: u32,
+        no_size: bool,
+        parts: &[std::rc::Rc<str>],
+        span: Span,
+        base: u32,
+        out: &mut super::init_list::Entries,
+    ) -> u32 {
+        let Some(bytes) = self.literal_bytes(parts, span) else { return n.max(1) };
+        let len = bytes.len() as u32;
+        let n = if no_size { len } else { n };
+        if len - 1 > n {
+            self.push(
+                Diagnostic::error(codes::E1021, span, format!("the string has {} characters, too many for `{}`", len - 1, self.ty_name(&Ty::Array(Box::new(elem.clone()), n))))
+                    .with_help(format!("make the array at least {len} elements long, or leave its size out")),
+            );
+            return n;
+        }
+        for (k, b) in bytes.iter().take(n as usize).enumerate() {
+            let v = consteval::convert(Const::Int(*b as u32), &Ty::UChar, elem);
+            self.put_entry(out, base + k as u32, Expr::konst(v, elem.clone(), span));
+        }
+        n
     }
 }

@@ -39,6 +39,9 @@ struct Frame {
     next: u32,
     /// The root of `T a[] = {...}`: any index fits.
     unbounded: bool,
+    /// A union whose one member has been initialised (a union takes one initialiser: its
+    /// first member's, or the designated one's).
+    filled: bool,
 }
 
 impl Frame {
@@ -48,6 +51,7 @@ impl Frame {
             base,
             next: 0,
             unbounded,
+            filled: false,
         }
     }
 }
@@ -67,6 +71,9 @@ impl Checker<'_> {
             }
             Ty::Struct(id) => {
                 let def = self.prog.structs.get(*id);
+                if def.is_union && f.filled {
+                    return None;
+                }
                 let fl = def.fields.get(k as usize)?;
                 Some((fl.ty.clone(), f.base + fl.offset))
             }
@@ -81,7 +88,9 @@ impl Checker<'_> {
             let top = stack.last()?;
             let k = top.next;
             if let Some(slot) = self.element(top, k) {
-                stack.last_mut().expect("not empty").next = k + 1;
+                let top = stack.last_mut().expect("not empty");
+                top.next = k + 1;
+                top.filled = true;
                 return Some(slot);
             }
             if stack.len() == 1 {
@@ -92,7 +101,7 @@ impl Checker<'_> {
     }
 
     /// Add an entry, dropping the earlier ones it overrides.
-    fn put(&mut self, out: &mut Entries, off: u32, v: Expr) {
+    pub(super) fn put_entry(&mut self, out: &mut Entries, off: u32, v: Expr) {
         let end = off + self.prog.structs.size(&v.ty).max(1);
         if off < out.hi {
             let sizes: Vec<u32> = out
@@ -141,6 +150,15 @@ impl Checker<'_> {
         out: &mut Entries,
         unbounded: bool,
     ) -> u32 {
+        // `char s[] = { "text" }`: a string literal, optionally in braces, initialises a whole
+        // array of `char` (C99 6.7.8p14).
+        if let ([item], Ty::Array(elem, n)) = (items, ty)
+            && item.designators.is_empty()
+            && elem.is_char()
+            && let Some((parts, span)) = super::init::string_of(&item.init)
+        {
+            return self.string_init(elem, *n, unbounded, parts, span, base, out);
+        }
         let mut stack = vec![Frame::new(ty.clone(), base, unbounded)];
         let mut count = 0;
         for item in items {
@@ -150,15 +168,30 @@ impl Checker<'_> {
                     continue;
                 }
             }
+            // A string literal is not evaluated until its element is known: it initialises an
+            // array of `char` in place, or decays to a pointer for a scalar element.
+            let string = super::init::string_of(&item.init);
             let mut value = match &item.init {
-                Initializer::Expr(e) => Some(self.rvalue(e)),
-                Initializer::List(..) => None,
+                Initializer::Expr(e) if string.is_none() => Some(self.rvalue(e)),
+                _ => None,
             };
             loop {
                 let Some((sty, soff)) = self.next_slot(&mut stack) else {
                     self.excess(item);
                     return count.max(stack[0].next);
                 };
+                if let (Some((parts, span)), Ty::Array(elem, n)) = (string, &sty)
+                    && elem.is_char()
+                {
+                    self.string_init(elem, *n, false, parts, span, soff, out);
+                    break;
+                }
+                if let (Some(_), Initializer::Expr(e)) = (string, &item.init)
+                    && value.is_none()
+                    && (sty.is_scalar() || sty.is_error())
+                {
+                    value = Some(self.rvalue(e));
+                }
                 match (&item.init, value.take()) {
                     (Initializer::List(sub, span), _) => {
                         if sub.is_empty() {
@@ -170,11 +203,11 @@ impl Checker<'_> {
                     }
                     (_, Some(v)) if sty.is_scalar() || sty.is_error() => {
                         let v = self.assign_convert(v, &sty, AssignCtx::Init);
-                        self.put(out, soff, v);
+                        self.put_entry(out, soff, v);
                         break;
                     }
                     (_, Some(v)) if matches!(sty, Ty::Struct(_)) && v.ty == sty || v.ty.is_error() => {
-                        self.put(out, soff, v);
+                        self.put_entry(out, soff, v);
                         break;
                     }
                     (_, v) => {
@@ -254,10 +287,14 @@ impl Checker<'_> {
             };
             let top = stack.last_mut().expect("not empty");
             top.next = k;
+            // A designator may pick another member of a union (`{ .u = 5 }`).
+            top.filled = false;
             if j + 1 < ds.len() {
                 let top = stack.last().expect("not empty");
                 let (cty, coff) = self.element(top, k).expect("checked above");
-                stack.last_mut().expect("not empty").next = k + 1;
+                let top = stack.last_mut().expect("not empty");
+                top.next = k + 1;
+                top.filled = true;
                 stack.push(Frame::new(cty, coff, false));
             }
         }

@@ -38,7 +38,7 @@ use hir::{FuncId, GlobalId, Local, LocalId, Program};
 use std::collections::HashMap;
 use std::rc::Rc;
 use trax_isa::intrinsics::Intrinsic;
-use types::{StructId, Ty};
+use types::{Quals, StructId, Ty};
 
 /// The largest object (local or global) in bytes: a TRaX thread's local memory.
 pub const LOCAL_MEMORY_BYTES: u32 = 32 * 1024;
@@ -70,11 +70,11 @@ pub(crate) enum Tag {
     Enum(Ty, Span),
 }
 
-/// A typedef: the type it names and whether that type is `const`.
+/// A typedef: the type it names and its qualifiers.
 #[derive(Clone, Debug)]
 pub(crate) struct Typedef {
     pub ty: Ty,
-    pub konst: bool,
+    pub quals: Quals,
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -118,6 +118,14 @@ pub struct Checker<'a> {
     const_ctx: u32,
     /// The next array index is the operand of `&`, where one past the end is allowed.
     addr_of_index: bool,
+    /// File-scope objects by name, also those only declared by a block-scope `extern`.
+    externs: HashMap<Rc<str>, GlobalId>,
+    /// Globals defined with an initialiser, and where.
+    initialized: HashMap<GlobalId, Span>,
+    /// The data object of each distinct string literal (bytes with the NUL).
+    literals: HashMap<Vec<u8>, GlobalId>,
+    /// File-scope compound literals so far (their globals are `.cl0`, `.cl1`, ...).
+    static_literals: u32,
 }
 
 /// Check a translation unit.
@@ -133,6 +141,10 @@ pub fn check(tu: &ast::TranslationUnit, sm: &SourceMap, diags: &mut Diags) -> Pr
         intrinsics: HashMap::new(),
         const_ctx: 0,
         addr_of_index: false,
+        externs: HashMap::new(),
+        initialized: HashMap::new(),
+        literals: HashMap::new(),
+        static_literals: 0,
     };
     for item in &tu.items {
         match item {
@@ -227,10 +239,13 @@ impl<'a> Checker<'a> {
         &mut self,
         name: Rc<str>,
         ty: Ty,
-        konst: bool,
+        quals: Quals,
         is_param: bool,
         span: Span,
     ) -> LocalId {
+        // A volatile object is accessed in memory every time; an object holding a union is
+        // never split into SSA variables (a member read reinterprets another member's bytes).
+        let in_memory = quals.volatile || self.prog.structs.has_volatile(&ty) || self.prog.structs.has_union(&ty);
         let f = self
             .fcx
             .as_mut()
@@ -238,8 +253,9 @@ impl<'a> Checker<'a> {
         f.locals.push(Local {
             name,
             ty,
-            konst,
-            addr_taken: false,
+            konst: quals.konst,
+            volatile: quals.volatile,
+            addr_taken: in_memory,
             is_param,
             span,
         });
@@ -331,6 +347,14 @@ impl<'a> Checker<'a> {
                     );
                 }
                 self.prog.entry = Some(FuncId(i as u32));
+            }
+        }
+        for g in &self.prog.globals {
+            if g.is_extern && g.used {
+                let d = Diagnostic::error(codes::E1038, g.span, format!("`{}` is declared `extern` but never defined", g.name))
+                    .with_note("a kernel is one translation unit: every object it uses must be defined in it")
+                    .with_help("define it at file scope in this file (a declaration without `extern` is a definition)");
+                self.diags.push(d);
             }
         }
         for i in 0..self.prog.funcs.len() {

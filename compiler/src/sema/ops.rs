@@ -108,9 +108,12 @@ impl Checker<'_> {
                         a.ty.pointee().map(|p| p.0.clone()),
                         b.ty.pointee().map(|p| p.0.clone()),
                     );
+                    // Function pointers compare for equality only (C99 6.5.8p2, 6.5.9p2).
+                    let funcs = a.ty.is_func_ptr() || b.ty.is_func_ptr();
                     let compatible = match (&pa, &pb) {
+                        (_, _) if funcs && !null_ok => false,
                         (Some(x), Some(y)) => {
-                            x == y || null_ok && (*x == Ty::Void || *y == Ty::Void)
+                            x == y || null_ok && !funcs && (*x == Ty::Void || *y == Ty::Void)
                         }
                         (Some(_), None) => null_ok && is_null_constant(&b),
                         (None, Some(_)) => null_ok && is_null_constant(&a),
@@ -292,10 +295,18 @@ impl Checker<'_> {
             b.ty.clone()
         } else if a.ty.is_ptr()
             && b.ty.is_ptr()
+            && !a.ty.is_func_ptr()
+            && !b.ty.is_func_ptr()
             && (a.ty.pointee().map(|p| p.0) == Some(&Ty::Void)
                 || b.ty.pointee().map(|p| p.0) == Some(&Ty::Void))
         {
-            Ty::Void.ptr_to(true)
+            let q = |t: &Ty| t.pointee().map(|p| p.1).unwrap_or_default();
+            Ty::Void.ptr_to(q(&a.ty).union(q(&b.ty)))
+        } else if let (Some((x, qa)), Some((y, qb))) = (a.ty.pointee(), b.ty.pointee())
+            && x == y
+        {
+            // Pointers to the same type with different qualifiers: the result has both.
+            x.clone().ptr_to(qa.union(qb))
         } else {
             self.push(
                 Diagnostic::error(

@@ -1,12 +1,12 @@
-//! `printf(format, ...)`: a builtin (there is no `char` and no variadic function in the
-//! kernel language, so it cannot be declared). The format must be a string literal; its
+//! `printf(format, ...)`: a builtin (the kernel language has no variadic function
+//! definitions, so it cannot be declared as C's is). The format must be a string literal; its
 //! conversions (`format.rs`) are checked against the arguments' number and types at compile
 //! time, as errors: E1032 (the format), E1033 (the count), E1034 (a type).
 //!
 //! The HIR is [`ExprKind::Printf`] of `void` type: the format's index in
 //! [`super::hir::Program::strings`] and the arguments after the promotions (`int` or
-//! `unsigned` for the integer conversions, `float` for `%f`; the back end widens floats to
-//! double).
+//! `unsigned` for the integer conversions, `long` for `%ld`, a `char` pointer for `%s`, `float`
+//! for `%f`; the back end widens floats to double).
 
 use super::conv::convert;
 use super::format::{self, ArgClass};
@@ -112,19 +112,39 @@ impl Checker<'_> {
                 ok = false;
                 continue;
             }
+            let char_ptr = matches!(v.ty.pointee(), Some((t, _)) if t.is_char());
             let want = match conv.class {
-                ArgClass::Int => v.ty.is_integer(),
+                ArgClass::Int => v.ty.is_integer() && !v.ty.is_long(),
+                // A host `long` is 64 bits: `%ld` must get a `long`, and `%d` must not.
+                ArgClass::Long => v.ty.is_long(),
                 ArgClass::Float => v.ty == Ty::Float,
+                ArgClass::Str => char_ptr,
             };
             if !want {
                 let (expects, help) = match conv.class {
                     ArgClass::Int => (
                         "an `int` or `unsigned` argument",
-                        if v.ty == Ty::Float { Some("print a float with `%f`, or convert it with `(int)`") } else { None },
+                        if v.ty == Ty::Float {
+                            Some("print a float with `%f`, or convert it with `(int)`")
+                        } else if v.ty.is_long() {
+                            Some("print a `long` with `%ld` (or `%lu`, `%lx`)")
+                        } else if char_ptr {
+                            Some("print a string with `%s`")
+                        } else {
+                            None
+                        },
+                    ),
+                    ArgClass::Long => (
+                        "a `long` or `unsigned long` argument",
+                        if v.ty.is_integer() { Some("print an `int` with `%d`, or convert it with `(long)`") } else { None },
                     ),
                     ArgClass::Float => (
                         "a `float` argument",
                         if v.ty.is_integer() { Some("print an integer with `%d` or `%u`, or convert it with `(float)`") } else { None },
+                    ),
+                    ArgClass::Str => (
+                        "a pointer to `char` (a string)",
+                        if v.ty.is_integer() { Some("print a character with `%c`") } else { None },
                     ),
                 };
                 let mut d = Diagnostic::error(
@@ -140,7 +160,8 @@ impl Checker<'_> {
                 ok = false;
                 continue;
             }
-            // The default argument promotions (`_Bool` to `int`); floats stay `float` in HIR.
+            // The default argument promotions (`_Bool`, `char` and `short` to `int`); floats stay
+            // `float` in HIR.
             let to = v.ty.promoted();
             hargs.push(convert(v, &to));
         }

@@ -98,10 +98,10 @@ impl Checker<'_> {
                     let bits = v as u32;
                     if let Some(i) = sw.values.iter().position(|x| *x == bits) {
                         let prev = sw.spans[i];
-                        let shown = if sw.ty == Ty::Uint {
-                            bits.to_string()
-                        } else {
+                        let shown = if sw.ty.is_signed() {
                             (bits as i32).to_string()
+                        } else {
+                            bits.to_string()
                         };
                         self.push(
                             Diagnostic::error(

@@ -1,7 +1,9 @@
-//! Struct types: tags and their scopes, definitions, member layout.
+//! Struct and union types: tags and their scopes, definitions, member layout. A union
+//! (C99 6.7.2.1) puts every member at offset 0 and is as large as its largest member, rounded
+//! to its alignment, as gcc lays it out.
 
 use super::decl::{Ctx, DeclTy};
-use super::types::{Field, StructDef, StructId, Ty, align_to};
+use super::types::{Field, Quals, StructDef, StructId, Ty, align_to};
 use super::{Checker, LOCAL_MEMORY_BYTES, Tag};
 use crate::diag::{Diagnostic, codes};
 use crate::source::Span;
@@ -11,17 +13,17 @@ use std::rc::Rc;
 impl Checker<'_> {
     // ---------------------------------------------------------------- structs
 
-    pub(super) fn struct_spec(&mut self, s: &ast::StructSpec) -> Ty {
+    pub(super) fn struct_spec(&mut self, s: &ast::StructSpec, is_union: bool) -> Ty {
+        let kw = if is_union { "union" } else { "struct" };
         let Some(fields) = &s.fields else {
             let Some(tag) = &s.tag else { return Ty::Error };
-            match self.tags.iter().rev().find_map(|t| t.get(&tag.name)) {
-                Some(Tag::Struct(id)) => return Ty::Struct(*id),
+            match self.tags.iter().rev().find_map(|t| t.get(&tag.name)).cloned() {
+                Some(Tag::Struct(id)) => return self.tag_kind_ok(tag, id, is_union),
                 Some(Tag::Enum(_, prev)) => {
-                    let prev = *prev;
                     self.wrong_tag(tag, "an enum", prev);
                     return Ty::Error;
                 }
-                None => return Ty::Struct(self.new_struct(Some(tag.name.clone()), tag.span)),
+                None => return Ty::Struct(self.new_struct(Some(tag.name.clone()), tag.span, is_union)),
             }
         };
         let id = match &s.tag {
@@ -30,30 +32,45 @@ impl Checker<'_> {
                     self.wrong_tag(tag, "an enum", prev);
                     return Ty::Error;
                 }
+                Some(Tag::Struct(id)) if self.prog.structs.get(id).is_union != is_union => {
+                    return self.tag_kind_ok(tag, id, is_union);
+                }
                 Some(Tag::Struct(id)) if self.prog.structs.get(id).complete => {
                     let prev = self.prog.structs.get(id).span;
                     self.push(
                         Diagnostic::error(
                             codes::E1002,
                             tag.span,
-                            format!("redefinition of `struct {}`", tag.name),
+                            format!("redefinition of `{kw} {}`", tag.name),
                         )
                         .with_secondary(prev, "previous definition here"),
                     );
                     return Ty::Struct(id);
                 }
                 Some(Tag::Struct(id)) => id,
-                None => self.new_struct(Some(tag.name.clone()), tag.span),
+                None => self.new_struct(Some(tag.name.clone()), tag.span, is_union),
             },
-            None => self.new_struct(None, s.span),
+            None => self.new_struct(None, s.span, is_union),
         };
         self.define_fields(id, fields, s.span);
         Ty::Struct(id)
     }
 
-    pub(super) fn new_struct(&mut self, tag: Option<Rc<str>>, span: Span) -> StructId {
+    /// `struct X` must name a struct and `union X` a union (one tag namespace).
+    fn tag_kind_ok(&mut self, tag: &ast::Ident, id: StructId, is_union: bool) -> Ty {
+        let d = self.prog.structs.get(id);
+        if d.is_union == is_union {
+            return Ty::Struct(id);
+        }
+        let prev = d.span;
+        self.wrong_tag(tag, if d.is_union { "a union" } else { "a struct" }, prev);
+        Ty::Error
+    }
+
+    pub(super) fn new_struct(&mut self, tag: Option<Rc<str>>, span: Span, is_union: bool) -> StructId {
         let id = StructId(self.prog.structs.defs.len() as u32);
         self.prog.structs.defs.push(StructDef {
+            is_union,
             tag: tag.clone(),
             fields: vec![],
             size: 0,
@@ -83,6 +100,8 @@ impl Checker<'_> {
     pub(super) fn define_fields(&mut self, id: StructId, decls: &[ast::FieldDecl], span: Span) {
         let mut fields: Vec<Field> = vec![];
         let (mut size, mut align) = (0u32, 1u32);
+        let is_union = self.prog.structs.get(id).is_union;
+        let kw = if is_union { "union" } else { "struct" };
         for fd in decls {
             if fd.specs.items.is_empty() {
                 continue; // a recovered syntax error
@@ -90,7 +109,7 @@ impl Checker<'_> {
             let base = self.specs(&fd.specs, Ctx::Field);
             for d in &fd.declarators {
                 let Some(name) = &d.name else { continue };
-                let (ty, konst) = match self.declarator_ty(&base.ty, base.konst, d) {
+                let (ty, quals) = match self.declarator_ty(&base.ty, base.quals, d) {
                     DeclTy::Object {
                         unsized_array: true,
                         ..
@@ -100,16 +119,17 @@ impl Checker<'_> {
                             d.span,
                             "flexible array members are not supported",
                         );
-                        (Ty::Error, false)
+                        (Ty::Error, Quals::NONE)
                     }
-                    DeclTy::Object { ty, konst, .. } => (ty, konst),
+                    DeclTy::Object { ty, quals, .. } => (ty, quals),
                     DeclTy::Func { .. } => {
-                        self.err(
+                        self.push(Diagnostic::error(
                             codes::E1028,
                             d.span,
                             format!("member `{}` declared as a function", name.name),
-                        );
-                        (Ty::Error, false)
+                        )
+                        .with_help(format!("a member can be a pointer to a function: `(*{})(...)`", name.name)));
+                        (Ty::Error, Quals::NONE)
                     }
                 };
                 if !ty.is_error() && !self.prog.structs.is_complete(&ty) {
@@ -137,24 +157,25 @@ impl Checker<'_> {
                     continue;
                 }
                 let (fs, fa) = (self.prog.structs.size(&ty), self.prog.structs.align(&ty));
-                let offset = align_to(size, fa);
-                size = offset.saturating_add(fs);
+                let offset = if is_union { 0 } else { align_to(size, fa) };
+                size = if is_union { size.max(fs) } else { offset.saturating_add(fs) };
                 align = align.max(fa);
                 fields.push(Field {
                     name: name.name.clone(),
                     ty,
-                    konst,
+                    konst: quals.konst,
+                    volatile: quals.volatile,
                     offset,
                     span: name.span,
                 });
             }
         }
         if decls.is_empty() {
-            self.err(codes::E1028, span, "a struct must have at least one member");
+            self.err(codes::E1028, span, format!("a {kw} must have at least one member"));
         }
         let size = align_to(size, align);
         if size > LOCAL_MEMORY_BYTES {
-            self.err(codes::E2005, span, format!("struct is {size} bytes, more than the {LOCAL_MEMORY_BYTES} bytes of local memory"));
+            self.err(codes::E2005, span, format!("{kw} is {size} bytes, more than the {LOCAL_MEMORY_BYTES} bytes of local memory"));
         }
         let def = &mut self.prog.structs.defs[id.0 as usize];
         def.fields = fields;

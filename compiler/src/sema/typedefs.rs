@@ -3,15 +3,18 @@
 //! A typedef name lives in the ordinary namespace with objects, functions and enumerators
 //! ([`Sym::Typedef`]), so it is scoped and hidden like them: `int T;` in an inner block hides a
 //! typedef `T`, and a typedef in an inner block hides an outer variable. The type it names is
-//! resolved once, where it is declared (`Typedef`); `const` in it stays a property of the
-//! objects declared with it (`typedef const int C; C x;` makes `x` const).
+//! resolved once, where it is declared (`Typedef`); `const` and `volatile` in it stay
+//! properties of the objects declared with it (`typedef const int C; C x;` makes `x` const).
+//! A typedef may name a function type (`typedef float shade_fn(const struct hit *);`, then
+//! `shade_fn *table[4];` or a prototype `shade_fn lambert;`) and an array type without a
+//! size (`typedef int Row[];`, each object sized by its initialiser).
 //!
 //! Redefinition in the same scope follows C11 (6.7p3): allowed if the type is the same, with a
 //! warning (W0009) because C99, and so `gcc -std=c99 -pedantic-errors` on the host path,
 //! rejects it; an error (E1029) if the type differs.
 
 use super::decl::{Base, DeclTy};
-use super::types::Ty;
+use super::types::{FuncSig, Quals, Ty};
 use super::{Checker, Sym, Typedef};
 use crate::diag::{Diagnostic, codes};
 use crate::syntax::ast;
@@ -33,46 +36,27 @@ impl Checker<'_> {
                     format!("typedef `{}` cannot have an initializer", name.name),
                 );
             }
-            let (ty, konst) = match self.declarator_ty(&base.ty, base.konst, &id.declarator) {
-                DeclTy::Object {
-                    unsized_array: true,
-                    ..
-                } => {
-                    self.push(
-                        Diagnostic::error(
-                            codes::E2002,
-                            id.declarator.span,
-                            "typedefs of arrays without a size are not supported",
-                        )
-                        .with_help("give the array type its size"),
-                    );
-                    (Ty::Error, false)
-                }
-                DeclTy::Object { ty, konst, .. } => (ty, konst),
-                DeclTy::Func { .. } => {
-                    self.push(
-                        Diagnostic::error(
-                            codes::E2002,
-                            id.declarator.span,
-                            "typedefs of function types are not supported",
-                        )
-                        .with_note("traxcc has no function pointers, which is what they are for"),
-                    );
-                    (Ty::Error, false)
+            // An unsized array type (`typedef int Row[];`) is completed by each object's
+            // initialiser; a function type names no object, only functions and pointees.
+            let (ty, quals) = match self.declarator_ty(&base.ty, base.quals, &id.declarator) {
+                DeclTy::Object { ty, quals, .. } => (ty, quals),
+                DeclTy::Func { ret, params, variadic } => {
+                    let sig = FuncSig { ret, params: params.into_iter().map(|p| p.ty).collect(), variadic };
+                    (Ty::Func(Box::new(sig)), Quals::NONE)
                 }
             };
-            self.bind_typedef(name, ty, konst);
+            self.bind_typedef(name, ty, quals);
         }
     }
 
-    fn bind_typedef(&mut self, name: &ast::Ident, ty: Ty, konst: bool) {
+    fn bind_typedef(&mut self, name: &ast::Ident, ty: Ty, quals: Quals) {
         let prev = self.scopes.last().and_then(|s| s.get(&name.name)).copied();
         if let Some((Sym::Typedef(i), prev_span)) = prev {
             let old = &self.typedefs[i as usize];
             if ty.is_error() || old.ty.is_error() {
                 return;
             }
-            if old.ty == ty && old.konst == konst {
+            if old.ty == ty && old.quals == quals {
                 self.push(
                     Diagnostic::warning(
                         codes::W0009,
@@ -89,8 +73,8 @@ impl Checker<'_> {
                 );
             } else {
                 let (was, now) = (
-                    self.typedef_ty_name(&old.ty, old.konst),
-                    self.typedef_ty_name(&ty, konst),
+                    self.typedef_ty_name(&old.ty, old.quals),
+                    self.typedef_ty_name(&ty, quals),
                 );
                 self.push(
                     Diagnostic::error(
@@ -110,24 +94,24 @@ impl Checker<'_> {
             }
         }
         let idx = self.typedefs.len() as u32;
-        self.typedefs.push(Typedef { ty, konst });
+        self.typedefs.push(Typedef { ty, quals });
         self.bind(&name.name, Sym::Typedef(idx), name.span);
     }
 
-    fn typedef_ty_name(&self, ty: &Ty, konst: bool) -> String {
+    fn typedef_ty_name(&self, ty: &Ty, quals: Quals) -> String {
         let n = self.ty_name(ty);
-        if konst { format!("const {n}") } else { n }
+        if quals.text().is_empty() { n } else { format!("{} {n}", quals.text()) }
     }
 
-    /// The type a typedef name denotes, and whether it is `const`.
-    pub(super) fn typedef_type(&mut self, n: &ast::Ident) -> Option<(Ty, bool)> {
+    /// The type a typedef name denotes, and its qualifiers.
+    pub(super) fn typedef_type(&mut self, n: &ast::Ident) -> Option<(Ty, Quals)> {
         match self.lookup(&n.name) {
             Some(Sym::Typedef(i)) => {
                 let t = &self.typedefs[i as usize];
                 if t.ty.is_error() {
                     return None;
                 }
-                Some((t.ty.clone(), t.konst))
+                Some((t.ty.clone(), t.quals))
             }
             // The parser classifies names with the same scopes, so this is a syntax the parser
             // took for a type in a scope sema disagrees with; say what sema sees.

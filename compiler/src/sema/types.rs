@@ -16,6 +16,54 @@ use crate::source::Span;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct StructId(pub u32);
 
+/// Type qualifiers of an object or of a pointer's pointee.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Quals {
+    /// `const`: not modifiable.
+    pub konst: bool,
+    /// `volatile`: every access happens, in order, in memory (see lower/volatile.rs).
+    pub volatile: bool,
+}
+
+impl Quals {
+    /// No qualifiers.
+    pub const NONE: Quals = Quals { konst: false, volatile: false };
+    /// `const`.
+    pub const CONST: Quals = Quals { konst: true, volatile: false };
+    /// `const` if `k`.
+    pub fn konst(k: bool) -> Quals {
+        Quals { konst: k, volatile: false }
+    }
+    /// Both sets of qualifiers.
+    pub fn union(self, o: Quals) -> Quals {
+        Quals { konst: self.konst || o.konst, volatile: self.volatile || o.volatile }
+    }
+    /// Whether every qualifier of `o` is in `self`.
+    pub fn contains(self, o: Quals) -> bool {
+        (self.konst || !o.konst) && (self.volatile || !o.volatile)
+    }
+    /// C spelling (`const volatile`), empty for none.
+    pub fn text(self) -> &'static str {
+        match (self.konst, self.volatile) {
+            (false, false) => "",
+            (true, false) => "const",
+            (false, true) => "volatile",
+            (true, true) => "const volatile",
+        }
+    }
+}
+
+/// A function type: what a function designator denotes and a function pointer points to.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct FuncSig {
+    /// The return type.
+    pub ret: Ty,
+    /// The parameter types (arrays and functions already adjusted to pointers).
+    pub params: Vec<Ty>,
+    /// Ends in `...` (only prototypes may: traxcc cannot define or call such functions).
+    pub variadic: bool,
+}
+
 /// A type.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Ty {
@@ -23,37 +71,99 @@ pub enum Ty {
     Void,
     /// `_Bool`
     Bool,
+    /// `char`: signed, as gcc has it on x86-64 and on MIPS
+    Char,
+    /// `signed char`
+    SChar,
+    /// `unsigned char`
+    UChar,
+    /// `short`
+    Short,
+    /// `unsigned short`
+    UShort,
     /// `int`
     Int,
     /// `unsigned int`
     Uint,
+    /// `long`: 32 bits, as on ILP32 targets such as MIPS o32
+    Long,
+    /// `unsigned long`: 32 bits
+    ULong,
     /// `float`
     Float,
-    /// Pointer; the flag says the pointee is `const`.
-    Ptr(Box<Ty>, bool),
+    /// Pointer, with the qualifiers of the pointee.
+    Ptr(Box<Ty>, Quals),
     /// Array of a fixed length.
     Array(Box<Ty>, u32),
-    /// A struct.
+    /// A struct or union ([`StructDef::is_union`]).
     Struct(StructId),
+    /// A function type (of a function designator, or the pointee of a function pointer).
+    Func(Box<FuncSig>),
     /// The type of an erroneous expression: accepted everywhere, so one mistake gives one error.
     Error,
 }
 
-/// The scalar kinds a value can have in IR.
+/// The scalar kinds a value can have in IR and memory.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Scalar {
     /// `_Bool`, one byte in memory, `i8` in CLIF.
     Bool,
-    /// `int`, `unsigned` and pointers: `i32`.
+    /// `char` types: one byte in memory, an `i32` in CLIF holding the value sign- or
+    /// zero-extended.
+    I8 {
+        /// Sign-extended (`char`, `signed char`) or zero-extended (`unsigned char`).
+        signed: bool,
+    },
+    /// `short` types: two bytes in memory, an extended `i32` in CLIF.
+    I16 {
+        /// Sign-extended (`short`) or zero-extended (`unsigned short`).
+        signed: bool,
+    },
+    /// `int`, `unsigned`, `long`, `unsigned long` and pointers: `i32`.
     I32,
     /// `float`: `f32`.
     F32,
 }
 
+impl Scalar {
+    /// Bytes in memory.
+    pub fn bytes(self) -> u32 {
+        match self {
+            Scalar::Bool | Scalar::I8 { .. } => 1,
+            Scalar::I16 { .. } => 2,
+            Scalar::I32 | Scalar::F32 => 4,
+        }
+    }
+}
+
 impl Ty {
-    /// `int`, `unsigned`, `_Bool` (integer types).
+    /// Integer types (`_Bool`, the `char`s, `short`s, `int`s and `long`s).
     pub fn is_integer(&self) -> bool {
-        matches!(self, Ty::Int | Ty::Uint | Ty::Bool)
+        matches!(
+            self,
+            Ty::Bool
+                | Ty::Char
+                | Ty::SChar
+                | Ty::UChar
+                | Ty::Short
+                | Ty::UShort
+                | Ty::Int
+                | Ty::Uint
+                | Ty::Long
+                | Ty::ULong
+        )
+    }
+    /// A signed integer type (plain `char` is signed).
+    pub fn is_signed(&self) -> bool {
+        matches!(self, Ty::Char | Ty::SChar | Ty::Short | Ty::Int | Ty::Long)
+    }
+    /// `char`, `signed char` or `unsigned char`.
+    pub fn is_char(&self) -> bool {
+        matches!(self, Ty::Char | Ty::SChar | Ty::UChar)
+    }
+    /// `long` or `unsigned long`.
+    pub fn is_long(&self) -> bool {
+        matches!(self, Ty::Long | Ty::ULong)
     }
     /// Integer or `float`.
     pub fn is_arith(&self) -> bool {
@@ -67,25 +177,30 @@ impl Ty {
     pub fn is_ptr(&self) -> bool {
         matches!(self, Ty::Ptr(..))
     }
+    /// A pointer to a function.
+    pub fn is_func_ptr(&self) -> bool {
+        matches!(self, Ty::Ptr(p, _) if matches!(**p, Ty::Func(_)))
+    }
     /// The error type.
     pub fn is_error(&self) -> bool {
         *self == Ty::Error
     }
-    /// The pointee of a pointer.
-    pub fn pointee(&self) -> Option<(&Ty, bool)> {
+    /// The pointee of a pointer and its qualifiers.
+    pub fn pointee(&self) -> Option<(&Ty, Quals)> {
         match self {
-            Ty::Ptr(t, k) => Some((t, *k)),
+            Ty::Ptr(t, q) => Some((t, *q)),
             _ => None,
         }
     }
-    /// Pointer to `self`.
-    pub fn ptr_to(self, konst: bool) -> Ty {
-        Ty::Ptr(Box::new(self), konst)
+    /// Pointer to `self` with pointee qualifiers `q`.
+    pub fn ptr_to(self, q: Quals) -> Ty {
+        Ty::Ptr(Box::new(self), q)
     }
-    /// The integer promotion (C99 6.3.1.1): `_Bool` becomes `int`.
+    /// The integer promotion (C99 6.3.1.1): `_Bool`, the `char`s and `short`s become `int`
+    /// (all their values fit in it).
     pub fn promoted(&self) -> Ty {
         match self {
-            Ty::Bool => Ty::Int,
+            Ty::Bool | Ty::Char | Ty::SChar | Ty::UChar | Ty::Short | Ty::UShort => Ty::Int,
             t => t.clone(),
         }
     }
@@ -93,19 +208,29 @@ impl Ty {
     pub fn scalar(&self) -> Option<Scalar> {
         match self {
             Ty::Bool => Some(Scalar::Bool),
-            Ty::Int | Ty::Uint | Ty::Ptr(..) => Some(Scalar::I32),
+            Ty::Char | Ty::SChar => Some(Scalar::I8 { signed: true }),
+            Ty::UChar => Some(Scalar::I8 { signed: false }),
+            Ty::Short => Some(Scalar::I16 { signed: true }),
+            Ty::UShort => Some(Scalar::I16 { signed: false }),
+            Ty::Int | Ty::Uint | Ty::Long | Ty::ULong | Ty::Ptr(..) => Some(Scalar::I32),
             Ty::Float => Some(Scalar::F32),
             _ => None,
         }
     }
 }
 
-/// The usual arithmetic conversions (C99 6.3.1.8) on traxcc's types.
+/// The usual arithmetic conversions (C99 6.3.1.8) on traxcc's types. `long` has `int`'s 32
+/// bits, so `long` with `unsigned int` is `unsigned long` (as on every ILP32 target).
 pub fn common_arith(a: &Ty, b: &Ty) -> Ty {
     let (a, b) = (a.promoted(), b.promoted());
-    if a == Ty::Float || b == Ty::Float {
+    let either = |t: Ty| a == t || b == t;
+    if either(Ty::Float) {
         Ty::Float
-    } else if a == Ty::Uint || b == Ty::Uint {
+    } else if either(Ty::ULong) || either(Ty::Long) && either(Ty::Uint) {
+        Ty::ULong
+    } else if either(Ty::Long) {
+        Ty::Long
+    } else if either(Ty::Uint) {
         Ty::Uint
     } else {
         Ty::Int
@@ -121,15 +246,19 @@ pub struct Field {
     pub ty: Ty,
     /// Declared `const`.
     pub konst: bool,
-    /// Byte offset in the struct.
+    /// Declared `volatile`.
+    pub volatile: bool,
+    /// Byte offset in the struct (0 in a union).
     pub offset: u32,
     /// Where it is declared.
     pub span: Span,
 }
 
-/// A struct type.
+/// A struct or union type.
 #[derive(Clone, Debug)]
 pub struct StructDef {
+    /// A union: every member at offset 0, the size of the largest.
+    pub is_union: bool,
     /// The tag (`None` for an anonymous struct).
     pub tag: Option<Rc<str>>,
     /// Members in order (empty until defined).
@@ -168,7 +297,7 @@ impl Structs {
     /// A complete type has a size (not `void`, not an undefined struct, not an error).
     pub fn is_complete(&self, t: &Ty) -> bool {
         match t {
-            Ty::Void | Ty::Error => false,
+            Ty::Void | Ty::Error | Ty::Func(_) => false,
             Ty::Struct(id) => self.get(*id).complete,
             Ty::Array(e, _) => self.is_complete(e),
             _ => true,
@@ -179,18 +308,20 @@ impl Structs {
     /// check sizes against the local-memory limit.
     pub fn size(&self, t: &Ty) -> u32 {
         match t {
-            Ty::Bool => 1,
-            Ty::Int | Ty::Uint | Ty::Float | Ty::Ptr(..) => 4,
+            Ty::Bool | Ty::Char | Ty::SChar | Ty::UChar => 1,
+            Ty::Short | Ty::UShort => 2,
+            Ty::Int | Ty::Uint | Ty::Long | Ty::ULong | Ty::Float | Ty::Ptr(..) => 4,
             Ty::Array(e, n) => self.size(e).saturating_mul(*n),
             Ty::Struct(id) => self.get(*id).size,
-            Ty::Void | Ty::Error => 0,
+            Ty::Void | Ty::Error | Ty::Func(_) => 0,
         }
     }
 
     /// Alignment in bytes.
     pub fn align(&self, t: &Ty) -> u32 {
         match t {
-            Ty::Bool => 1,
+            Ty::Bool | Ty::Char | Ty::SChar | Ty::UChar | Ty::Func(_) => 1,
+            Ty::Short | Ty::UShort => 2,
             Ty::Array(e, _) => self.align(e),
             Ty::Struct(id) => self.get(*id).align.max(1),
             _ => 4,
@@ -199,6 +330,11 @@ impl Structs {
 
     /// The scalar leaves of a type with their byte offsets, in member order.
     /// `struct { float x; int a[2]; }` is `[(0, F32), (4, I32), (8, I32)]`.
+    ///
+    /// A union's leaves are its bytes in chunks of its alignment (at most a word): a union
+    /// value is copied, passed and returned as raw bits, whichever member was written last
+    /// (reading another member reinterprets them, as gcc does). Unions are never split into
+    /// SSA variables member by member (sema keeps objects holding one in memory).
     pub fn leaves(&self, t: &Ty) -> Vec<(u32, Scalar)> {
         let mut out = vec![];
         self.leaves_into(t, 0, &mut out);
@@ -211,6 +347,18 @@ impl Structs {
                 let s = self.size(e);
                 for i in 0..*n {
                     self.leaves_into(e, base + i * s, out);
+                }
+            }
+            Ty::Struct(id) if self.get(*id).is_union => {
+                let d = self.get(*id);
+                let chunk = d.align.clamp(1, 4);
+                let s = match chunk {
+                    4 => Scalar::I32,
+                    2 => Scalar::I16 { signed: false },
+                    _ => Scalar::I8 { signed: false },
+                };
+                for k in 0..d.size / chunk {
+                    out.push((base + k * chunk, s));
                 }
             }
             Ty::Struct(id) => {
@@ -230,6 +378,10 @@ impl Structs {
     pub fn leaf_count(&self, t: &Ty) -> u32 {
         match t {
             Ty::Array(e, n) => self.leaf_count(e).saturating_mul(*n),
+            Ty::Struct(id) if self.get(*id).is_union => {
+                let d = self.get(*id);
+                d.size / d.align.clamp(1, 4)
+            }
             Ty::Struct(id) => self
                 .get(*id)
                 .fields
@@ -243,14 +395,37 @@ impl Structs {
 
     /// C spelling of a type, e.g. `struct Ray *`, `float [3]`, `const int *`.
     pub fn name(&self, t: &Ty) -> String {
-        self.declare(t, "")
+        self.declare(t, Quals::NONE, "")
     }
 
-    /// C declaration of `inner` with type `t` (`int (*)[4]`, `float v[3]`).
-    fn declare(&self, t: &Ty, inner: &str) -> String {
+    /// Whether a struct or union type holds a union anywhere (such objects live in memory).
+    pub fn has_union(&self, t: &Ty) -> bool {
+        match t {
+            Ty::Array(e, _) => self.has_union(e),
+            Ty::Struct(id) => {
+                let d = self.get(*id);
+                d.is_union || d.fields.iter().any(|f| self.has_union(&f.ty))
+            }
+            _ => false,
+        }
+    }
+
+    /// Whether any member (at any depth) of a struct or union type is `volatile`.
+    pub fn has_volatile(&self, t: &Ty) -> bool {
+        match t {
+            Ty::Array(e, _) => self.has_volatile(e),
+            Ty::Struct(id) => self.get(*id).fields.iter().any(|f| f.volatile || self.has_volatile(&f.ty)),
+            _ => false,
+        }
+    }
+
+    /// C declaration of `inner` with type `t` qualified by `q` (`int (*)[4]`, `float v[3]`,
+    /// `int *const *`, `float (*)(int)`).
+    fn declare(&self, t: &Ty, q: Quals, inner: &str) -> String {
         let join = |base: &str, inner: &str| {
+            let base = if q.text().is_empty() { base.to_string() } else { format!("{} {base}", q.text()) };
             if inner.is_empty() {
-                base.to_string()
+                base
             } else {
                 format!("{base} {inner}")
             }
@@ -258,35 +433,52 @@ impl Structs {
         match t {
             Ty::Void => join("void", inner),
             Ty::Bool => join("_Bool", inner),
+            Ty::Char => join("char", inner),
+            Ty::SChar => join("signed char", inner),
+            Ty::UChar => join("unsigned char", inner),
+            Ty::Short => join("short", inner),
+            Ty::UShort => join("unsigned short", inner),
             Ty::Int => join("int", inner),
             Ty::Uint => join("unsigned int", inner),
+            Ty::Long => join("long", inner),
+            Ty::ULong => join("unsigned long", inner),
             Ty::Float => join("float", inner),
             Ty::Error => join("<error>", inner),
             Ty::Struct(id) => {
                 let d = self.get(*id);
+                let kw = if d.is_union { "union" } else { "struct" };
                 let n = match &d.tag {
-                    Some(t) => format!("struct {t}"),
+                    Some(t) => format!("{kw} {t}"),
                     None => match &d.typedef_name {
                         Some(n) => n.to_string(),
-                        None => "struct <anonymous>".to_string(),
+                        None => format!("{kw} <anonymous>"),
                     },
                 };
                 join(&n, inner)
             }
-            Ty::Ptr(p, k) => {
-                let star = format!("*{inner}");
-                let star = if matches!(**p, Ty::Array(..)) {
-                    format!("({star})")
-                } else {
-                    star
-                };
-                if *k && !matches!(**p, Ty::Array(..)) {
-                    format!("const {}", self.declare(p, &star))
-                } else {
-                    self.declare(p, &star)
+            Ty::Ptr(p, pq) => {
+                // The pointer's own qualifiers (`q`) follow its star: `int *const p`.
+                let mut star = String::from("*");
+                if !q.text().is_empty() {
+                    star.push_str(q.text());
+                    if !inner.is_empty() {
+                        star.push(' ');
+                    }
                 }
+                star.push_str(inner);
+                let star = if matches!(**p, Ty::Array(..) | Ty::Func(_)) { format!("({star})") } else { star };
+                self.declare(p, *pq, &star)
             }
-            Ty::Array(e, n) => self.declare(e, &format!("{inner}[{n}]")),
+            // Qualifiers of an array are its elements'.
+            Ty::Array(e, n) => self.declare(e, q, &format!("{inner}[{n}]")),
+            Ty::Func(sig) => {
+                let mut params: Vec<String> = sig.params.iter().map(|p| self.name(p)).collect();
+                if sig.variadic {
+                    params.push("...".to_string());
+                }
+                let params = if params.is_empty() { "void".to_string() } else { params.join(", ") };
+                self.declare(&sig.ret, Quals::NONE, &format!("{inner}({params})"))
+            }
         }
     }
 }
@@ -304,6 +496,7 @@ mod tests {
                     name: "b".into(),
                     ty: Ty::Bool,
                     konst: false,
+                    volatile: false,
                     offset: 0,
                     span: Span::default(),
                 },
@@ -311,6 +504,7 @@ mod tests {
                     name: "x".into(),
                     ty: Ty::Float,
                     konst: false,
+                    volatile: false,
                     offset: 4,
                     span: Span::default(),
                 },
@@ -318,10 +512,12 @@ mod tests {
                     name: "a".into(),
                     ty: Ty::Array(Box::new(Ty::Int), 2),
                     konst: false,
+                    volatile: false,
                     offset: 8,
                     span: Span::default(),
                 },
             ],
+            is_union: false,
             size: 16,
             align: 4,
             complete: true,
@@ -345,10 +541,14 @@ mod tests {
             ]
         );
         assert_eq!(st.leaf_count(&p), 4);
-        assert_eq!(st.name(&p.clone().ptr_to(true)), "const struct P *");
+        assert_eq!(st.name(&p.clone().ptr_to(Quals::CONST)), "const struct P *");
+        assert_eq!(st.name(&Ty::Int.ptr_to(Quals::NONE).ptr_to(Quals::CONST)), "int *const *");
+        let f = Ty::Func(Box::new(FuncSig { ret: Ty::Float, params: vec![Ty::Int, Ty::Char.ptr_to(Quals::CONST)], variadic: false }));
+        assert_eq!(st.name(&f.clone().ptr_to(Quals::NONE)), "float (*)(int, const char *)");
+        assert_eq!(st.name(&Ty::Array(Box::new(f.ptr_to(Quals::NONE)), 3)), "float (*[3])(int, const char *)");
         assert_eq!(st.name(&Ty::Array(Box::new(Ty::Float), 3)), "float [3]");
         assert_eq!(
-            st.name(&Ty::Array(Box::new(Ty::Int), 4).ptr_to(false)),
+            st.name(&Ty::Array(Box::new(Ty::Int), 4).ptr_to(Quals::NONE)),
             "int (*)[4]"
         );
         assert_eq!(st.size(&Ty::Array(Box::new(p), 3)), 48);
@@ -359,6 +559,10 @@ mod tests {
         assert_eq!(common_arith(&Ty::Bool, &Ty::Bool), Ty::Int);
         assert_eq!(common_arith(&Ty::Int, &Ty::Uint), Ty::Uint);
         assert_eq!(common_arith(&Ty::Uint, &Ty::Float), Ty::Float);
+        assert_eq!(common_arith(&Ty::Char, &Ty::UShort), Ty::Int);
+        assert_eq!(common_arith(&Ty::Long, &Ty::Int), Ty::Long);
+        assert_eq!(common_arith(&Ty::Long, &Ty::Uint), Ty::ULong);
+        assert_eq!(common_arith(&Ty::ULong, &Ty::Int), Ty::ULong);
         assert_eq!(align_to(5, 4), 8);
         assert_eq!(align_to(8, 4), 8);
     }

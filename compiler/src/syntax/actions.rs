@@ -91,6 +91,24 @@ pub fn declarator(
     Declarator {
         ptrs,
         name,
+        inner: None,
+        suffixes,
+        span: Span::new(l, r),
+    }
+}
+
+/// A declarator whose core is a parenthesised declarator: `ptrs ( inner ) suffixes`.
+pub fn nested_declarator(
+    l: u32,
+    r: u32,
+    ptrs: Vec<(Vec<Qualifier>, Span)>,
+    inner: Declarator,
+    suffixes: Vec<DeclSuffix>,
+) -> Declarator {
+    Declarator {
+        ptrs,
+        name: inner.name.clone(),
+        inner: Some(Box::new(inner)),
         suffixes,
         span: Span::new(l, r),
     }
@@ -101,6 +119,7 @@ pub fn params(list: Vec<ParamDecl>, variadic: bool) -> Params {
     let void = list.len() == 1
         && list[0].declarator.ptrs.is_empty()
         && list[0].declarator.name.is_none()
+        && list[0].declarator.inner.is_none()
         && list[0].declarator.suffixes.is_empty()
         && list[0].specs.items.len() == 1
         && matches!(list[0].specs.items[0].0, DeclSpec::Type(TypeSpec::Void));

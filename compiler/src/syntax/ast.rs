@@ -105,7 +105,7 @@ pub enum StorageClass {
 pub enum Qualifier {
     /// `const`
     Const,
-    /// `volatile` (rejected by sema)
+    /// `volatile`
     Volatile,
     /// `restrict` (ignored)
     Restrict,
@@ -138,7 +138,7 @@ pub enum TypeSpec {
     Complex,
     /// `struct ...`
     Struct(StructSpec),
-    /// `union ...` (rejected)
+    /// `union ...`
     Union(StructSpec),
     /// `enum tag`, `enum tag { ... }` or `enum { ... }`
     Enum(EnumSpec),
@@ -189,19 +189,39 @@ pub struct FieldDecl {
     pub span: Span,
 }
 
-/// A declarator: pointers, a name (absent in abstract declarators) and suffixes.
-/// `int *const p[4]` is `ptrs=[const] name=p suffixes=[Array(4)]`, which means
-/// "array of 4 const pointers to int" (suffixes bind tighter than the pointers).
+/// A declarator: pointers, a name (absent in abstract declarators) or a parenthesised inner
+/// declarator, and suffixes. `int *const p[4]` is `ptrs=[const] name=p suffixes=[Array(4)]`,
+/// which means "array of 4 const pointers to int" (suffixes bind tighter than the pointers);
+/// `float (*rows)[4]` is `inner=(ptrs=[*] name=rows) suffixes=[Array(4)]`, "pointer to an
+/// array of 4 floats" (the inner declarator applies last).
 #[derive(Clone, Debug)]
 pub struct Declarator {
     /// One entry per `*`, with its qualifiers (outermost `*` first).
     pub ptrs: Vec<(Vec<Qualifier>, Span)>,
-    /// The declared name.
+    /// The declared name (for a parenthesised declarator, the inner one's name).
     pub name: Option<Ident>,
+    /// `( declarator )` in place of the name.
+    pub inner: Option<Box<Declarator>>,
     /// `[N]` and `(params)` suffixes, left to right.
     pub suffixes: Vec<DeclSuffix>,
     /// The whole declarator.
     pub span: Span,
+}
+
+impl Declarator {
+    /// The declarator holding the name (itself unless parenthesised).
+    pub fn innermost(&self) -> &Declarator {
+        let mut d = self;
+        while let Some(i) = &d.inner {
+            d = i;
+        }
+        d
+    }
+
+    /// Pointer, array and function parts, nested ones included.
+    pub fn derivations(&self) -> usize {
+        self.ptrs.len() + self.suffixes.len() + self.inner.as_ref().map_or(0, |i| i.derivations())
+    }
 }
 
 /// A declarator suffix.
@@ -509,7 +529,7 @@ pub enum ExprKind {
     Member(Box<Expr>, Ident),
     /// `p->m`
     Arrow(Box<Expr>, Ident),
-    /// `(T){...}` (rejected by sema, parsed for a clear message)
+    /// `(T){...}`
     CompoundLiteral(Box<TypeName>, Vec<InitItem>),
     /// Where the parser recovered.
     Error,

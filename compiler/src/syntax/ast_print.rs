@@ -252,7 +252,7 @@ impl P<'_> {
         match &e.kind {
             ExprKind::Ident(n) => self.line(&format!("ident {n}"), e.span),
             ExprKind::Int(i) => self.line(
-                &format!("int {}{}", i.value, if i.unsigned { "u" } else { "" }),
+                &format!("int {}{}{}", i.value, if i.unsigned { "u" } else { "" }, if i.long { "l" } else { "" }),
                 e.span,
             ),
             ExprKind::Float(f) => self.line(&format!("float {f:?}"), e.span),

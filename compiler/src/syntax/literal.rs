@@ -1,9 +1,11 @@
 //! Classifying preprocessing numbers into C constants (translation phase 7), and character
 //! escapes.
 //!
-//! Types follow C99 6.4.4.1 restricted to traxcc's types: an unsuffixed decimal constant is
-//! `int` and must fit it (C would move on to `long`, which traxcc lacks); an unsuffixed octal or
-//! hex constant is `int` or else `unsigned`; a `u` suffix makes it `unsigned`. Floating
+//! Types follow C99 6.4.4.1 with 32-bit `long` (ILP32, as MIPS o32): an unsuffixed decimal
+//! constant is `int` and must fit it (`long` has the same range, and C would move on to
+//! `long long`, which traxcc lacks); an unsuffixed octal or hex constant is `int` or else
+//! `unsigned`; a `u` suffix makes it `unsigned`, an `l` suffix `long` (or `unsigned long` for an
+//! octal or hex one that needs it), `ul` `unsigned long`; `ll` is refused (E2006). Floating
 //! constants are `float` with or without the `f` suffix (the documented deviation, like gcc's
 //! `-fsingle-precision-constant`).
 
@@ -29,8 +31,10 @@ pub enum LitErrorKind {
     TooLarge,
     /// Float overflows (E0006).
     FloatRange,
-    /// `long` / `long double` constant (E2001).
+    /// `long double` constant (E2001).
     Unsupported,
+    /// `long long` constant (E2006).
+    LongLong,
 }
 
 fn err(kind: LitErrorKind, message: impl Into<String>, help: Option<&str>) -> LitError {
@@ -108,13 +112,14 @@ fn int(text: &str) -> Result<IntLit, LitError> {
             }
         }
     }
-    if long > 0 {
+    if long > 1 {
         return Err(err(
-            LitErrorKind::Unsupported,
-            format!("`long` constant `{text}` is not supported"),
-            Some("traxcc integers are 32 bits; drop the `l` suffix"),
+            LitErrorKind::LongLong,
+            format!("`long long` constant `{text}` is not supported"),
+            Some("TRaX integers are 32 bits: write `l` for a (32-bit) `long`, or no suffix"),
         ));
     }
+    let long = long == 1;
     let value = if digits.is_empty() {
         Some(0)
     } else {
@@ -132,33 +137,26 @@ fn int(text: &str) -> Result<IntLit, LitError> {
         _ => return Err(too_large()),
     };
     if unsigned {
-        return Ok(IntLit {
-            value,
-            unsigned: true,
-        });
+        return Ok(IntLit { value, unsigned: true, long });
     }
     if value <= i32::MAX as u32 {
-        return Ok(IntLit {
-            value,
-            unsigned: false,
-        });
+        return Ok(IntLit { value, unsigned: false, long });
     }
     if radix == 10 {
+        let ty = if long { "long" } else { "int" };
         return Err(LitError {
             help: Some(format!(
-                "`{text}` does not fit in `int`; write `{text}u` for an `unsigned` constant"
-            )),
+                "`{text}` does not fit in `{ty}` (32 bits); write `{}u` for an unsigned constant",
+                text.trim_end_matches(['l', 'L'])
+            ) + if long { "l" } else { "" }),
             ..err(
                 LitErrorKind::TooLarge,
-                format!("integer constant `{text}` is too large for `int`"),
+                format!("integer constant `{text}` is too large for `{ty}`"),
                 None,
             )
         });
     }
-    Ok(IntLit {
-        value,
-        unsigned: true,
-    })
+    Ok(IntLit { value, unsigned: true, long })
 }
 
 fn float(text: &str) -> Result<f32, LitError> {
@@ -306,7 +304,10 @@ mod tests {
     }
 
     fn i(v: u32, unsigned: bool) -> Result<Number, LitErrorKind> {
-        Ok(Number::Int(IntLit { value: v, unsigned }))
+        Ok(Number::Int(IntLit { value: v, unsigned, long: false }))
+    }
+    fn l(v: u32, unsigned: bool) -> Result<Number, LitErrorKind> {
+        Ok(Number::Int(IntLit { value: v, unsigned, long: true }))
     }
     fn k(s: &str) -> Result<Number, LitErrorKind> {
         number(s).map_err(|e| e.kind)
@@ -325,7 +326,14 @@ mod tests {
         assert_eq!(k("08"), Err(LitErrorKind::Invalid));
         assert_eq!(k("0x"), Err(LitErrorKind::Invalid));
         assert_eq!(k("1uu"), Err(LitErrorKind::Invalid));
-        assert_eq!(k("10L"), Err(LitErrorKind::Unsupported));
+        assert_eq!(k("10L"), l(10, false));
+        assert_eq!(k("100000l"), l(100000, false));
+        assert_eq!(k("10UL"), l(10, true));
+        assert_eq!(k("10lu"), l(10, true));
+        assert_eq!(k("0xffffffffL"), l(u32::MAX, true));
+        assert_eq!(k("2147483648L"), Err(LitErrorKind::TooLarge));
+        assert_eq!(k("10LL"), Err(LitErrorKind::LongLong));
+        assert_eq!(k("10ull"), Err(LitErrorKind::LongLong));
         assert_eq!(k("99999999999999999999999999"), Err(LitErrorKind::TooLarge));
         assert_eq!(k("12abc"), Err(LitErrorKind::Invalid));
     }

@@ -30,8 +30,10 @@ pub enum LexErrorKind {
 pub struct IntLit {
     /// The value.
     pub value: u32,
-    /// True for type `unsigned int`, false for `int`.
+    /// Unsigned (`unsigned int` or `unsigned long`).
     pub unsigned: bool,
+    /// `long` or `unsigned long` (an `l` suffix).
+    pub long: bool,
 }
 
 fn line_comment(lex: &mut Lexer<Token>) -> logos::Skip {

@@ -4,10 +4,10 @@
 
 use super::Isel;
 use crate::backend::abi::{self, Loc};
-use crate::backend::inst::{Arg, Base, Imm, MInst};
+use crate::backend::inst::{Arg, Base, Callee, Imm, MInst};
 use crate::backend::regs;
-use crate::lower::{NS_BUILTIN, NS_FUNCTION};
-use cranelift_codegen::ir::{types, ExternalName, Inst, InstructionData, Value};
+use crate::lower::{VolatileAccess, BUILTIN_PRINTF, NS_BUILTIN, NS_FUNCTION};
+use cranelift_codegen::ir::{types, ExternalName, Inst, InstructionData, Opcode as Op, SigRef, Value};
 use trax_isa::intrinsics::{self, Intrinsic};
 use trax_isa::opcode::Opcode;
 use trax_isa::regs::abi as r;
@@ -21,6 +21,17 @@ fn base_arg(b: Base) -> Arg {
 
 impl Isel<'_> {
     pub(super) fn select_call(&mut self, i: Inst, data: InstructionData) {
+        if let InstructionData::CallIndirect { sig_ref, args, .. } = data {
+            // call_indirect sig, callee, args...: a call of a function known here is a `jal`.
+            let all: Vec<Value> = args.as_slice(&self.f.dfg.value_lists).to_vec();
+            let (target, args) = all.split_first().unwrap_or_else(|| self.ice("call_indirect without a callee"));
+            let results: Vec<Value> = self.f.dfg.inst_results(i).to_vec();
+            let callee = match self.producer(*target) {
+                Some((_, InstructionData::FuncAddr { opcode: Op::FuncAddr, func_ref })) => Callee::Func(self.function_index(func_ref)),
+                _ => Callee::Reg(self.reg(*target)),
+            };
+            return self.select_o32_call(callee, sig_ref, args, &results);
+        }
         let InstructionData::Call { func_ref, args, .. } = data else { self.ice("call") };
         let args: Vec<Value> = args.as_slice(&self.f.dfg.value_lists).to_vec();
         let results: Vec<Value> = self.f.dfg.inst_results(i).to_vec();
@@ -31,12 +42,56 @@ impl Isel<'_> {
             return self.select_intrinsic(intr, &args, &results);
         }
         if u.namespace == NS_BUILTIN {
-            return self.select_printf(&args);
+            if u.index == BUILTIN_PRINTF {
+                return self.select_printf(&args);
+            }
+            let Some(access) = VolatileAccess::from_index(u.index) else { self.ice(format!("unknown builtin u3:{}", u.index)) };
+            return self.select_volatile(access, &args, &results);
         }
         if u.namespace != NS_FUNCTION {
             self.ice(format!("call into namespace {}", u.namespace));
         }
         let sig_ref = self.f.dfg.ext_funcs[func_ref].signature;
+        self.select_o32_call(Callee::Func(u.index), sig_ref, &args, &results);
+    }
+
+    /// The module index of the function a `func_ref` names.
+    pub fn function_index(&self, func_ref: cranelift_codegen::ir::FuncRef) -> u32 {
+        let ExternalName::User(name) = self.f.dfg.ext_funcs[func_ref].name else { self.ice("a function that is not a user name") };
+        let u = &self.f.params.user_named_funcs()[name];
+        if u.namespace != NS_FUNCTION {
+            self.ice(format!("the address of a name in namespace {}", u.namespace));
+        }
+        u.index
+    }
+
+    /// A volatile access (`lower/volatile.rs`): one local-store instruction.
+    fn select_volatile(&mut self, access: VolatileAccess, args: &[Value], results: &[Value]) {
+        let op = match access {
+            VolatileAccess::LoadWord => Opcode::Lw,
+            VolatileAccess::LoadByte { signed: true } => Opcode::Lb,
+            VolatileAccess::LoadByte { signed: false } => Opcode::Lbu,
+            VolatileAccess::LoadHalf { signed: true } => Opcode::Lh,
+            VolatileAccess::LoadHalf { signed: false } => Opcode::Lhu,
+            VolatileAccess::StoreWord => Opcode::Sw,
+            VolatileAccess::StoreByte => Opcode::Sb,
+            VolatileAccess::StoreHalf => Opcode::Sh,
+        };
+        if access.is_store() {
+            let [val, addr] = args else { self.ice("a volatile store takes a value and an address") };
+            let x = self.use_arg(*val);
+            let (off, base) = self.local_addr(*addr, 0);
+            self.op(op, vec![x, Arg::Mem { off, base }]);
+        } else {
+            let ([addr], [r]) = (args, results) else { self.ice("a volatile load takes an address and has a result") };
+            let d = self.def(*r);
+            let (off, base) = self.local_addr(*addr, 0);
+            self.op(op, vec![Arg::Def(d), Arg::Mem { off, base }]);
+        }
+    }
+
+    /// A call with the o32 convention (`abi.rs`) of `sig_ref`.
+    fn select_o32_call(&mut self, callee: Callee, sig_ref: SigRef, args: &[Value], results: &[Value]) {
         let sig = abi::compute(&self.f.dfg.signatures[sig_ref]);
         let mut uses = vec![];
         for (v, loc) in args.iter().zip(&sig.params) {
@@ -63,7 +118,7 @@ impl Isel<'_> {
                 )),
             }
         }
-        self.emit(MInst::Call { callee: u.index, uses, defs });
+        self.emit(MInst::Call { callee, uses, defs });
         for l in loads {
             self.emit(l);
         }

@@ -90,8 +90,8 @@ impl Isel<'_> {
                 self.op(Opcode::CvtSW, vec![Arg::Def(d), x]);
             }
             Op::FcvtFromUint => {
-                if self.ty(args[0]) == types::I8 {
-                    // A zero-extended byte is a non-negative int.
+                if matches!(self.ty(args[0]), types::I8 | types::I16) {
+                    // A zero-extended byte or halfword is a non-negative int.
                     let x = self.use_arg(args[0]);
                     self.op(Opcode::CvtSW, vec![Arg::Def(d), x]);
                 } else {

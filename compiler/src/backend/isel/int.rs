@@ -2,8 +2,11 @@
 //! egraph introduces although the front end never writes them (`smulhi`/`umulhi` from division
 //! by constants, `smin/smax/umin/umax/iabs` from selects, `rotl/rotr`, `bmask`).
 //!
-//! `i8` values (C `_Bool`) are kept zero-extended in their 32-bit register, so a rule whose
-//! 32-bit result can have bits above bit 7 masks it with `andi 255` ([`Isel::narrow`]).
+//! `i8` and `i16` values (C `_Bool`, and what the egraph makes of `char`/`short` arithmetic:
+//! `(x << 24) >> 24` becomes `sextend.i32 (ireduce.i8 x)`, and `ireduce` moves into the
+//! operations below it) are kept zero-extended in their 32-bit register, so a rule whose
+//! 32-bit result can have bits above the type's width masks it with `andi 255` or
+//! `andi 65535` ([`Isel::narrow`]).
 
 use super::{fits_i16, fits_u16, Isel};
 use crate::backend::inst::{Arg, Imm, MInst};
@@ -16,28 +19,37 @@ fn imm(k: i32) -> Arg {
     Arg::Imm(Imm::Num(k))
 }
 
+/// The width of a type narrower than a register (`i8`, `i16`), held zero-extended.
+pub fn narrow_bits(ty: Type) -> Option<i32> {
+    match ty {
+        types::I8 => Some(8),
+        types::I16 => Some(16),
+        _ => None,
+    }
+}
+
 impl Isel<'_> {
     /// The register to compute a `ty` result into before [`Isel::narrow`].
     fn wide(&mut self, ty: Type, d: VReg) -> VReg {
-        if ty == types::I8 { self.temp() } else { d }
+        if narrow_bits(ty).is_some() { self.temp() } else { d }
     }
 
-    /// Finish an `i8` result computed in 32 bits into `t`: clear bits 8 and up.
+    /// Finish an `i8`/`i16` result computed in 32 bits into `t`: clear the bits above it.
     fn narrow(&mut self, ty: Type, t: VReg, d: VReg) {
-        if ty == types::I8 {
-            self.op(Opcode::Andi, vec![Arg::Def(d), Arg::Use(t), imm(255)]);
+        if let Some(bits) = narrow_bits(ty) {
+            self.op(Opcode::Andi, vec![Arg::Def(d), Arg::Use(t), imm((1 << bits) - 1)]);
         }
     }
 
     /// `x` sign-extended from its type to 32 bits.
     pub fn sext32(&mut self, x: Value) -> Arg {
-        if self.ty(x) != types::I8 {
+        let Some(bits) = narrow_bits(self.ty(x)) else {
             return self.use_arg(x);
-        }
+        };
         let r = self.reg(x);
         let (t, u) = (self.temp(), self.temp());
-        self.op(Opcode::Sll, vec![Arg::Def(t), Arg::Use(r), imm(24)]);
-        self.op(Opcode::SraM, vec![Arg::Def(u), Arg::Use(t), imm(24)]);
+        self.op(Opcode::Sll, vec![Arg::Def(t), Arg::Use(r), imm(32 - bits)]);
+        self.op(Opcode::SraM, vec![Arg::Def(u), Arg::Use(t), imm(32 - bits)]);
         Arg::Use(u)
     }
 
@@ -150,8 +162,8 @@ impl Isel<'_> {
             }
             Op::Bnot => {
                 let x = self.use_arg(args[0]);
-                if ty == types::I8 {
-                    self.op(Opcode::Xori, vec![Arg::Def(d), x, imm(255)]);
+                if let Some(bits) = narrow_bits(ty) {
+                    self.op(Opcode::Xori, vec![Arg::Def(d), x, imm((1 << bits) - 1)]);
                 } else {
                     self.op(Opcode::Not, vec![Arg::Def(d), x]);
                 }
@@ -194,16 +206,21 @@ impl Isel<'_> {
             }
             // ---- width changes ----
             Op::Uextend => {
-                // From i8 this is an alias (handled above); anything else is not produced.
-                self.ice(format!("uextend from {}", self.ty(args[0])))
+                // From i8/i16 to i32 this is an alias (handled above); i8 to i16 keeps the
+                // zero-extended bits too.
+                let x = self.use_arg(args[0]);
+                self.op(Opcode::Move, vec![Arg::Def(d), x]);
             }
             Op::Sextend => {
                 let x = self.sext32(args[0]);
-                self.op(Opcode::Move, vec![Arg::Def(d), x]);
+                let t = self.wide(ty, d);
+                self.op(Opcode::Move, vec![Arg::Def(t), x]);
+                self.narrow(ty, t, d);
             }
             Op::Ireduce => {
                 let x = self.use_arg(args[0]);
-                self.op(Opcode::Andi, vec![Arg::Def(d), x, imm(255)]);
+                let bits = narrow_bits(ty).unwrap_or_else(|| self.ice(format!("ireduce to {ty}")));
+                self.op(Opcode::Andi, vec![Arg::Def(d), x, imm((1 << bits) - 1)]);
             }
             _ => self.ice(format!("no rule for `{}`", self.f.dfg.display_inst(i))),
         }
@@ -219,7 +236,7 @@ impl Isel<'_> {
     }
 
     fn shift(&mut self, op: Op, ty: Type, x: Value, amt: Value, d: VReg) {
-        let bits = if ty == types::I8 { 8 } else { 32 };
+        let bits = narrow_bits(ty).unwrap_or(32);
         let (ri, rv) = match op {
             Op::Ishl => (Opcode::Sll, Opcode::Sllv),
             Op::Ushr => (Opcode::SrlM, Opcode::Srlv),

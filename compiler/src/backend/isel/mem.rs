@@ -112,20 +112,24 @@ impl Isel<'_> {
                     self.op(Opcode::Load, vec![Arg::Def(d), b, Arg::Imm(Imm::Num(k))]);
                     return;
                 }
+                if opcode == Op::Sload8 && self.ty(r) == types::I16 {
+                    // sload8.i16: the byte sign-extended to 16 bits, which live zero-extended.
+                    let (off, base) = self.local_addr(arg, off as i32);
+                    let t = self.temp();
+                    self.op(Opcode::Lb, vec![Arg::Def(t), Arg::Mem { off, base }]);
+                    self.op(Opcode::Andi, vec![Arg::Def(d), Arg::Use(t), Arg::Imm(Imm::Num(65535))]);
+                    return;
+                }
                 let mop = match (opcode, self.ty(r)) {
                     (Op::Load, types::I8) | (Op::Uload8, _) => Opcode::Lbu,
-                    (Op::Sload8, _) => Opcode::Lb,
-                    (Op::Uload16, _) => Opcode::Lhu,
-                    (Op::Sload16, _) => Opcode::Lh,
+                    (Op::Sload8, types::I32) => Opcode::Lb,
+                    (Op::Load, types::I16) | (Op::Uload16, _) => Opcode::Lhu,
+                    (Op::Sload16, types::I32) => Opcode::Lh,
                     (Op::Load, types::I32 | types::F32) => Opcode::Lw,
                     _ => self.ice(format!("no rule for `{}`", self.f.dfg.display_inst(i))),
                 };
                 let (off, base) = self.local_addr(arg, off as i32);
                 self.op(mop, vec![Arg::Def(d), Arg::Mem { off, base }]);
-                if opcode == Op::Sload8 && self.ty(r) == types::I8 {
-                    // lb sign-extends; an i8 lives zero-extended.
-                    self.ice("sload8 to i8");
-                }
             }
             InstructionData::Store { opcode, args: [val, addr], flags, offset } => {
                 let off: i64 = offset.into();
@@ -141,7 +145,7 @@ impl Isel<'_> {
                 }
                 let mop = match (opcode, self.ty(val)) {
                     (Op::Store, types::I8) | (Op::Istore8, _) => Opcode::Sb,
-                    (Op::Istore16, _) => Opcode::Sh,
+                    (Op::Store, types::I16) | (Op::Istore16, _) => Opcode::Sh,
                     (Op::Store, types::I32 | types::F32) => Opcode::Sw,
                     _ => self.ice(format!("no rule for `{}`", self.f.dfg.display_inst(i))),
                 };
@@ -158,6 +162,12 @@ impl Isel<'_> {
                 let d = self.def(self.f.dfg.first_result(i));
                 let (obj, o) = self.data_index(global_value);
                 self.op(Opcode::Loadimm, vec![Arg::Def(d), Arg::Imm(Imm::Sym(obj, o))]);
+            }
+            // A function's address is its entry's instruction index: `LOADIMM rd, label`.
+            InstructionData::FuncAddr { func_ref, .. } => {
+                let d = self.def(self.f.dfg.first_result(i));
+                let n = self.function_index(func_ref);
+                self.op(Opcode::Loadimm, vec![Arg::Def(d), Arg::Imm(Imm::Func(n))]);
             }
             _ => self.ice(format!("no rule for `{}`", self.f.dfg.display_inst(i))),
         }

@@ -83,8 +83,9 @@ fn is_pure(op: Op) -> bool {
         || matches!(op, Op::Trap | Op::Trapz | Op::Trapnz | Op::Debugtrap))
 }
 
-/// Values that are the same register as another value: `uextend` of an `i8` (an `i8` is kept
-/// zero-extended in its register) and `bitcast` between `i32` and `f32` (one register file).
+/// Values that are the same register as another value: `uextend` of an `i8` or `i16` to `i32`
+/// (they are kept zero-extended in their register) and `bitcast` between `i32` and `f32` (one
+/// register file).
 fn register_aliases(f: &Function) -> HashMap<Value, Value> {
     let mut m = HashMap::new();
     for b in f.layout.blocks() {
@@ -94,7 +95,7 @@ fn register_aliases(f: &Function) -> HashMap<Value, Value> {
                 let r = f.dfg.first_result(i);
                 let to = f.dfg.value_type(r);
                 let same = match opcode {
-                    Op::Uextend => from == types::I8 && to == types::I32,
+                    Op::Uextend => matches!(from, types::I8 | types::I16) && to == types::I32,
                     Op::Bitcast => from.bits() == 32 && to.bits() == 32,
                     _ => false,
                 };
@@ -455,7 +456,7 @@ impl<'a> Isel<'a> {
         let results: Vec<Value> = self.f.dfg.inst_results(i).to_vec();
         for &r in &results {
             let t = self.ty(r);
-            if !matches!(t, types::I8 | types::I32 | types::F32) {
+            if !matches!(t, types::I8 | types::I16 | types::I32 | types::F32) {
                 self.ice(format!("value {r} of type {t} in `{}`", self.f.dfg.display_inst(i)));
             }
         }
@@ -463,8 +464,8 @@ impl<'a> Isel<'a> {
             Op::Jump | Op::Brif | Op::Return | Op::Trap | Op::Trapz | Op::Trapnz | Op::BrTable => self.select_control(i, data),
             Op::Select => self.select_select(i, data),
             Op::Icmp | Op::Fcmp => self.select_compare_value(i, data),
-            Op::Call => self.select_call(i, data),
-            Op::Load | Op::Uload8 | Op::Sload8 | Op::Uload16 | Op::Sload16 | Op::Store | Op::Istore8 | Op::Istore16 | Op::StackAddr | Op::SymbolValue => {
+            Op::Call | Op::CallIndirect => self.select_call(i, data),
+            Op::Load | Op::Uload8 | Op::Sload8 | Op::Uload16 | Op::Sload16 | Op::Store | Op::Istore8 | Op::Istore16 | Op::StackAddr | Op::SymbolValue | Op::FuncAddr => {
                 self.select_mem(i, data)
             }
             Op::Fadd | Op::Fsub | Op::Fmul | Op::Fdiv | Op::Fneg | Op::Fabs | Op::Sqrt | Op::FcvtFromSint | Op::FcvtFromUint | Op::FcvtToSint

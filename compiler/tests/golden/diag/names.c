@@ -1,8 +1,8 @@
 /* Name resolution. */
 #include "trax.h"
 
-int counter;
-int counter;                    //~ ERROR E1002
+int counter = 1;
+int counter = 2;                //~ ERROR E1002
 static int f(int a);
 static float f(int a);          //~ ERROR E1002
 struct S { int a; };

@@ -18,8 +18,12 @@ void trax_main(void)
     printf("%d %d\n", i);                //~ ERROR E1033
     printf("%d\n", i, u);                //~ ERROR E1033
     printf();                            //~ ERROR E1033
-    printf("%s\n", i);                   //~ ERROR E1032
-    printf("%ld\n", i);                  //~ ERROR E1032
+    printf("%s\n", i);                   //~ ERROR E1034
+    printf("%ld\n", i);                  //~ ERROR E1034
+    printf("%d\n", 5L);                  //~ ERROR E1034
+    printf("%lld\n", i);                 //~ ERROR E1032
+    printf("%hd\n", i);                  //~ ERROR E1032
+    printf("%.2s\n", "abc");             //~ ERROR E1032
     printf("%.3d\n", i);                 //~ ERROR E1032
     printf("%e\n", f);                   //~ ERROR E1032
     printf("%*d\n", i, i);               //~ ERROR E1032
@@ -27,7 +31,7 @@ void trax_main(void)
     printf("bad \q escape");             //~ ERROR E1032
     printf(i);                           //~ ERROR E1032
     int n = printf("x");                 //~ ERROR E1003
-    trax_printi("n");                    //~ ERROR E2002
+    trax_printi("n");                    //~ ERROR E1003
     int q = printf;                      //~ ERROR E1001
     trax_printi(q);
     trax_printi(n);

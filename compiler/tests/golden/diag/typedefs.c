@@ -13,8 +13,10 @@ int V;
 typedef int V;                  //~ ERROR E1002
 typedef int W;
 float W;                        //~ ERROR E1002
-typedef int F(int);             //~ ERROR E2002
-typedef int A[];                //~ ERROR E2002
+typedef int F(int);
+F fdef { return 0; }            //~ ERROR E1027
+typedef int A[];
+A unsized;                      //~ ERROR E1015
 typedef int I = 3;              //~ ERROR E1021
 typedef int f(void) { return 0; } //~ ERROR E1020
 typedef inline int INL;         //~ ERROR E1020

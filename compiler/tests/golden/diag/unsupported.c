@@ -1,24 +1,26 @@
-/* What TRaX kernels may not use. */
+/* What TRaX kernels may not use, each with its own message. */
 #include "trax.h"
 
 double d;                       //~ ERROR E2001
-char ch;                        //~ ERROR E2001
-long l;                         //~ ERROR E2001
-short s;                        //~ ERROR E2001
-union U { int a; float b; } u;  //~ ERROR E2001
-volatile int vol;               //~ ERROR E2002
-extern int ext;                 //~ ERROR E2002
+long double ld;                 //~ ERROR E2001
+float _Complex z;               //~ ERROR E2001
+long long ll;                   //~ ERROR E2006
+unsigned long long int ull;     //~ ERROR E2006
 struct P { int x, y; };
-struct P pc = (struct P){ 1, 2 }; //~ ERROR E2002
-int variadic(int n, ...);       //~ ERROR E2002
+struct P pc = (struct P){ 1, 2 }; //~ ERROR E1021
+int sum(int n, ...);
+int variadic(int n, ...) { return n; } //~ ERROR E2002
+struct F { int n; int tail[]; }; //~ ERROR E1015
 
 void trax_main(void)
 {
     int x = 0;
     goto out;                   //~ ERROR E2002
 out:                            //~ ERROR E2002
-    x = sizeof("str");          //~ ERROR E2002
+    x = sum(1, 2);              //~ ERROR E2002
+    int n = x + 3;
+    int vla[n];                 //~ ERROR E2002
+    int local_fn(int);          //~ ERROR E2002
     struct P p = { 1, 2 };
-    int y = trax_main;          //~ ERROR E2002
-    trax_printi(x + p.x + y);
+    trax_printi(x + p.x + vla[0]);
 }
