@@ -73,7 +73,7 @@ macro_rules! exec_tests {
     };
 }
 
-exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros);
+exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, unions, chars, longs, volatile, fnptrs, declarators, ported);
 
 #[test]
 fn every_program_in_the_corpus_is_tested() {

@@ -35,9 +35,16 @@ pub(super) fn convert(e: Expr, to: &Ty) -> Expr {
         return e;
     }
     let span = e.span;
-    // Fold conversions of constants right away, so HIR shows `1.0` for `(float)1`.
+    // Fold conversions of constants right away, so HIR shows `1.0` for `(float)1`; to a `char`
+    // or `short`, fold constant expressions too (`(short)-3`), so no narrowing is emitted.
     if let ExprKind::Const(c) = e.kind
         && to.is_scalar()
+    {
+        return Expr::konst(consteval::convert(c, &e.ty, to), to.clone(), span);
+    }
+    if matches!(to.scalar(), Some(super::types::Scalar::I8 { .. } | super::types::Scalar::I16 { .. }))
+        && e.ty.is_arith()
+        && let Ok(c) = consteval::eval(&e)
     {
         return Expr::konst(consteval::convert(c, &e.ty, to), to.clone(), span);
     }
@@ -74,6 +81,16 @@ impl Checker<'_> {
                 let compatible = fp == tp || void_ok;
                 if !compatible {
                     self.mismatch(span, &from, to, ctx, None);
+                    return Expr::error(span);
+                }
+                if fq != tq && matches!(**fp, Ty::Array(..)) {
+                    // The qualifiers of an array are its elements': C99 has no conversion from
+                    // `float (*)[4]` to `const float (*)[4]` (C23 added it).
+                    self.push(
+                        Diagnostic::error(codes::E1003, span, format!("conversion from `{}` to `{}` changes the qualifiers of the array's elements", self.ty_name(&from), self.ty_name(to)))
+                            .with_note("C99 converts pointers to arrays only between the same element qualifiers")
+                            .with_note(format!("while {}", ctx.what())),
+                    );
                     return Expr::error(span);
                 }
                 if !tq.contains(*fq) {

@@ -212,10 +212,18 @@ impl Isel<'_> {
                 self.op(Opcode::Move, vec![Arg::Def(d), x]);
             }
             Op::Sextend => {
-                let x = self.sext32(args[0]);
-                let t = self.wide(ty, d);
-                self.op(Opcode::Move, vec![Arg::Def(t), x]);
-                self.narrow(ty, t, d);
+                let Some(bits) = narrow_bits(self.ty(args[0])) else { self.ice("sextend of a 32-bit value") };
+                // `sextend (ireduce x)` is what the egraph makes of `(x << k) >> k`: shift the
+                // 32-bit `x` itself, without clearing its high bits first.
+                let src = match self.producer(args[0]) {
+                    Some((_, InstructionData::Unary { opcode: Op::Ireduce, arg })) if self.ty(arg) == types::I32 => arg,
+                    _ => args[0],
+                };
+                let r = self.reg(src);
+                let (t, w) = (self.temp(), self.wide(ty, d));
+                self.op(Opcode::Sll, vec![Arg::Def(t), Arg::Use(r), imm(32 - bits)]);
+                self.op(Opcode::SraM, vec![Arg::Def(w), Arg::Use(t), imm(32 - bits)]);
+                self.narrow(ty, w, d);
             }
             Op::Ireduce => {
                 let x = self.use_arg(args[0]);
