@@ -91,13 +91,13 @@ fn data_stmts(d: &DataObject, func_labels: &[String], data_labels: &[String]) ->
             }
         })
         .collect();
-    // At most 8 items per line keeps the file readable.
-    for w in words.chunks(8) {
-        out.push(Stmt::Data(Data::Word(w.to_vec())));
+    // One item per line: simtrax's assembler reserves one item for a data line, whatever it
+    // lists (a second nonzero item is "Invalid data entry", a zero one is dropped).
+    for w in words {
+        out.push(Stmt::Data(Data::Word(vec![w])));
     }
-    let rest: Vec<Expr> = chunks.remainder().iter().map(|b| Expr::Num(*b as i64)).collect();
-    if !rest.is_empty() {
-        out.push(Stmt::Data(Data::Byte(rest)));
+    for b in chunks.remainder() {
+        out.push(Stmt::Data(Data::Byte(vec![Expr::Num(*b as i64)])));
     }
     out
 }

@@ -148,7 +148,8 @@ pub fn lower(prog: &Program) -> Module {
             align: prog.structs.align(&g.ty),
             readonly: g.konst,
             init: g.init.clone(),
-            string: false,
+            // A string literal without an inner NUL prints as `.asciz "..."`.
+            string: g.name.starts_with(".str") && g.init.iter().position(|b| *b == 0) == Some(g.init.len() - 1),
             relocs: g
                 .relocs
                 .iter()

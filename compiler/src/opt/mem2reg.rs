@@ -7,7 +7,10 @@
 //!
 //! A slot is promoted only if every use of every `stack_addr` of it is the address operand of a
 //! plain `load` or `store`, and its accesses never partially overlap (a 4-byte access at offset
-//! 4 and one at offset 6 would). Anything else (an address passed to a call, stored, compared,
+//! 4 and one at offset 6 would). An `i32` and an `f32` access at the same offset (a union written
+//! as one member and read as the other, `float_bits b; b.f = x; return b.i;`) share one variable,
+//! and the access of the other type becomes a `bitcast`, which costs nothing on TRaX's unified
+//! register file. Anything else (an address passed to a call, stored, compared,
 //! or indexed dynamically) leaves the slot in memory. A read before any write yields zero
 //! (the value is indeterminate in C). Promoted slots get size 0 so they take no frame space.
 
@@ -15,13 +18,20 @@ use cranelift_codegen::cursor::{Cursor, FuncCursor};
 use cranelift_codegen::dominator_tree::DominatorTree;
 use cranelift_codegen::entity::SecondaryMap;
 use cranelift_codegen::flowgraph::ControlFlowGraph;
-use cranelift_codegen::ir::{types, Block, BlockArg, Function, Inst, InstBuilder, InstructionData, Opcode, StackSlot, Type, Value};
+use cranelift_codegen::ir::{types, Block, BlockArg, Function, Inst, InstBuilder, InstructionData, MemFlagsData, Opcode, StackSlot, Type, Value};
 use std::collections::HashMap;
 
 #[derive(Clone, Copy)]
 enum Access {
-    Load { var: usize, result: Value },
-    Store { var: usize, value: Value },
+    /// `cast`: the load's type, when the variable has the other 32-bit type.
+    Load { var: usize, result: Value, cast: Option<Type> },
+    /// `cast`: the variable's type, when the stored value has the other 32-bit type.
+    Store { var: usize, value: Value, cast: Option<Type> },
+}
+
+/// An `i32` and an `f32`: the same four bytes read as either.
+fn puns(a: Type, b: Type) -> bool {
+    matches!((a, b), (types::I32, types::F32) | (types::F32, types::I32))
 }
 
 /// Promote what can be promoted in `func`.
@@ -85,7 +95,7 @@ pub fn run(func: &mut Function) {
         if escaped.contains_key(&ss) {
             continue;
         }
-        if !vars.iter().any(|&(s, o, t)| s == ss && o == off && t == ty) {
+        if !vars.iter().any(|&(s, o, t)| s == ss && o == off && (t == ty || puns(t, ty))) {
             vars.push((ss, off, ty));
         }
     }
@@ -103,14 +113,15 @@ pub fn run(func: &mut Function) {
     if vars.is_empty() {
         return;
     }
-    let var_of = |ss: StackSlot, off: i64, ty: Type| vars.iter().position(|&(s, o, t)| s == ss && o == off && t == ty);
+    let var_of = |ss: StackSlot, off: i64, ty: Type| vars.iter().position(|&(s, o, t)| s == ss && o == off && (t == ty || puns(t, ty)));
     let mut access: HashMap<Inst, Access> = HashMap::new();
     for &(ss, off, ty, i, store) in &raw {
         if let Some(v) = var_of(ss, off, ty) {
+            let vt = vars[v].2;
             let a = if store {
-                Access::Store { var: v, value: func.dfg.inst_args(i)[0] }
+                Access::Store { var: v, value: func.dfg.inst_args(i)[0], cast: (vt != ty).then_some(vt) }
             } else {
-                Access::Load { var: v, result: func.dfg.first_result(i) }
+                Access::Load { var: v, result: func.dfg.first_result(i), cast: (vt != ty).then_some(ty) }
             };
             access.insert(i, a);
         }
@@ -248,14 +259,21 @@ pub fn run(func: &mut Function) {
         let insts: Vec<Inst> = func.layout.block_insts(b).collect();
         for i in insts {
             match access.get(&i).copied() {
-                Some(Access::Load { var, result }) => {
-                    let cur = *stacks[var].last().unwrap_or(&zero[&vars[var].2]);
+                Some(Access::Load { var, result, cast }) => {
+                    let mut cur = *stacks[var].last().unwrap_or(&zero[&vars[var].2]);
+                    if let Some(t) = cast {
+                        cur = FuncCursor::new(func).at_inst(i).ins().bitcast(t, MemFlagsData::new(), cur);
+                    }
                     func.dfg.clear_results(i);
                     func.dfg.change_to_alias(result, cur);
                     func.layout.remove_inst(i);
                 }
-                Some(Access::Store { var, value }) => {
-                    stacks[var].push(func.dfg.resolve_aliases(value));
+                Some(Access::Store { var, value, cast }) => {
+                    let mut v = func.dfg.resolve_aliases(value);
+                    if let Some(t) = cast {
+                        v = FuncCursor::new(func).at_inst(i).ins().bitcast(t, MemFlagsData::new(), v);
+                    }
+                    stacks[var].push(v);
                     pushed.push(var);
                     func.layout.remove_inst(i);
                 }

@@ -106,6 +106,12 @@ impl Checker<'_> {
             if fd.specs.items.is_empty() {
                 continue; // a recovered syntax error
             }
+            for w in &fd.bit_fields {
+                self.push(
+                    Diagnostic::error(codes::E2002, *w, "bit-fields are not supported")
+                        .with_help("use a whole `unsigned` (or `unsigned char`/`short`) member and masks: `(flags >> 3) & 7`"),
+                );
+            }
             let base = self.specs(&fd.specs, Ctx::Field);
             for d in &fd.declarators {
                 let Some(name) = &d.name else { continue };

@@ -199,7 +199,12 @@ fn sub_exprs(x: &Expr, f: &mut impl FnMut(&Expr)) {
         }
     }
     match &x.kind {
-        ExprKind::Const(_) | ExprKind::Error => {}
+        ExprKind::Const(_) | ExprKind::Error | ExprKind::FuncAddr(_) => {}
+        // The arguments first, then the callee, as the lowered code evaluates them.
+        ExprKind::CallPtr(c, args) => {
+            args.iter().for_each(&mut *f);
+            f(c);
+        }
         ExprKind::Load(p) | ExprKind::AddrOf(p) | ExprKind::IncDec(p, _, _) => place(p, f),
         ExprKind::Assign(p, e) | ExprKind::CompoundAssign(p, _, e) => {
             place(p, f);

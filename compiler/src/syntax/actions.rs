@@ -161,3 +161,14 @@ pub fn param(
         span: Span::new(l, r),
     }
 }
+
+/// A member declaration; bit-field widths are kept aside.
+pub fn field_decl(l: u32, r: u32, specs: DeclSpecs, list: Vec<(Declarator, Option<Span>)>) -> FieldDecl {
+    let bit_fields = list.iter().filter_map(|(_, w)| *w).collect();
+    FieldDecl {
+        specs,
+        declarators: list.into_iter().map(|(d, _)| d).collect(),
+        bit_fields,
+        span: Span::new(l, r),
+    }
+}

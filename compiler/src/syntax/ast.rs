@@ -185,6 +185,8 @@ pub struct FieldDecl {
     pub specs: DeclSpecs,
     /// Member declarators.
     pub declarators: Vec<Declarator>,
+    /// The `: width` of each bit-field among them (refused by sema).
+    pub bit_fields: Vec<Span>,
     /// The whole member declaration.
     pub span: Span,
 }

@@ -143,10 +143,17 @@ impl P<'_> {
                 });
             }
         }
-        if let Some(n) = &d.name {
-            let _ = write!(text, " {}", n.name);
+        match (&d.inner, &d.name) {
+            (Some(_), _) => text.push_str(" (...)"),
+            (None, Some(n)) => {
+                let _ = write!(text, " {}", n.name);
+            }
+            (None, None) => {}
         }
         self.nest(&text, d.span, |p| {
+            if let Some(inner) = &d.inner {
+                p.declarator("nested", inner);
+            }
             for s in &d.suffixes {
                 match s {
                     DeclSuffix::Array(size, span) => p.nest("array", *span, |p| {

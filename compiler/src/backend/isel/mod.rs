@@ -90,7 +90,13 @@ fn register_aliases(f: &Function) -> HashMap<Value, Value> {
     let mut m = HashMap::new();
     for b in f.layout.blocks() {
         for i in f.layout.block_insts(b) {
-            if let InstructionData::Unary { opcode, arg } = f.dfg.insts[i] {
+            // `bitcast` has the `LoadNoOffset` format (it carries memory flags for its byte order).
+            let unary = match f.dfg.insts[i] {
+                InstructionData::Unary { opcode, arg } => Some((opcode, arg)),
+                InstructionData::LoadNoOffset { opcode: Op::Bitcast, arg, .. } => Some((Op::Bitcast, arg)),
+                _ => None,
+            };
+            if let Some((opcode, arg)) = unary {
                 let from = f.dfg.value_type(arg);
                 let r = f.dfg.first_result(i);
                 let to = f.dfg.value_type(r);

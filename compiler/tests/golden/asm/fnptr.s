@@ -50,5 +50,6 @@ mirror:
 	jr	$ra
 	neg_s	$f0, $f12
 table:
-	.4byte	lambert, mirror
+	.4byte	lambert
+	.4byte	mirror
 .TRaX_INIT:

@@ -11,6 +11,7 @@ struct P pc = (struct P){ 1, 2 }; //~ ERROR E1021
 int sum(int n, ...);
 int variadic(int n, ...) { return n; } //~ ERROR E2002
 struct F { int n; int tail[]; }; //~ ERROR E1015
+struct Node { unsigned leaf : 1; unsigned count; }; //~ ERROR E2002
 
 void trax_main(void)
 {
