@@ -100,12 +100,12 @@ static inline float GetEpsilon(void) { return loadf(0, TRAX_EPSILON); }
  * printf("pixel %d: t = %.3f\n", p, t) prints one line, `<Thread: N> ` and the text, on
  * traxsim (simtrax's PRINTF instruction; N is the global thread index) and, through the
  * definition below, on the host (N = 0, the host runs one thread). A newline is added if the
- * text does not end in one. traxcc knows printf as a builtin (kernels have no `char` and no
- * variadic functions, so it cannot be declared here):
+ * text does not end in one. traxcc knows printf as a builtin (kernels cannot define variadic
+ * functions, so it cannot be declared here):
  *   - the format must be a string literal; it is checked at compile time: flags `-0+ `, a
- *     width, a precision for %f only, conversions %d %i %u %x %X %c %f %% (E1032);
- *   - one argument per conversion (E1033); int, unsigned, _Bool or enum for %d %i %u %x %X %c,
- *     float for %f (E1034); floats are promoted to double, as in C;
+ *     width, a precision for %f only, conversions %d %i %u %x %X %c %s %f %% and %ld (E1032);
+ *   - one argument per conversion (E1033); an integer for %d %i %u %x %X %c, a long for %ld,
+ *     a char pointer for %s, float for %f (E1034); floats are promoted to double, as in C;
  *   - printf is a statement: it returns nothing on TRaX (use of its value is an error).
  * See docs/kernel-language.md, "printf". */
 #ifndef __TRAXCC__
