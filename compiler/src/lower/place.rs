@@ -211,14 +211,21 @@ impl FnLower<'_> {
             } => {
                 let mut flags = MemFlagsData::trusted();
                 if *readonly {
-                    // A `const` global is never written, and its address is always valid.
-                    flags = flags.with_readonly().with_can_move();
+                    // A `const` global is never written.
+                    flags = flags.with_readonly();
                 }
                 let leaves = self.prog.structs.leaves(ty);
                 let mut out = vec![];
                 for (o, s) in leaves {
                     let at = *off + o as i32;
-                    out.push(if *volatile { self.volatile_load(s, *addr, at) } else { self.load_leaf(s, flags, *addr, at) });
+                    if *volatile {
+                        out.push(self.volatile_load(s, *addr, at));
+                        continue;
+                    }
+                    // Its address is valid wherever the load goes (`can_move`) when it is the
+                    // global itself plus a constant inside it; an index may be guarded.
+                    let flags = if *readonly && self.inside_global(*addr, at, s.bytes()) { flags.with_can_move() } else { flags };
+                    out.push(self.load_leaf(s, flags, *addr, at));
                 }
                 out
             }
