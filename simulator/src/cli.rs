@@ -184,12 +184,18 @@ pub struct Args {
     /// simtrax's DRAM timing file (accepted for compatibility).
     #[arg(long = "vi-file", value_name = "FILE", hide = true)]
     pub vi_file: Option<PathBuf>,
-    /// simtrax's cache area tables (accepted for compatibility; traxsim reports no area).
-    #[arg(long = "dcacheparams", value_name = "FILE", hide = true)]
+    /// simtrax's CACTI table of data-cache area and energy (samples/configs/dcacheparams.txt),
+    /// for the L1 and L2 in the area and energy report. Default: ../samples/configs/ as
+    /// simtrax, else built-in entries for simtrax's shipped configs.
+    #[arg(long = "dcacheparams", value_name = "FILE")]
     pub dcacheparams: Option<PathBuf>,
-    /// simtrax's icache area tables (accepted for compatibility).
-    #[arg(long = "icacheparams", value_name = "FILE", hide = true)]
+    /// simtrax's table of instruction-cache area and energy (icacheparams.txt). Default as
+    /// --dcacheparams (built-in entries: 1 and 16 banks).
+    #[arg(long = "icacheparams", value_name = "FILE")]
     pub icacheparams: Option<PathBuf>,
+    /// Leave the L1 and L2 out of the chip area (as simtrax).
+    #[arg(long = "ignore-dcache-area")]
+    pub ignore_dcache_area: bool,
     /// Render the f64 reference of the scene (raycast, facing, flat, ids, box, path[:SAMPLES];
     /// docs/ACCURACY.md) as PNG and PFM. Without a kernel: to --output (default reference.png)
     /// and a .pfm beside it. With a kernel: after the run, to STEM.ref.png and STEM.ref.pfm

@@ -8,7 +8,9 @@
 //! ```
 //! Lines starting with `#` and blank lines are skipped. The built-in default equals simtrax's
 //! `samples/configs/default.config`. Unlike simtrax, an unknown or malformed line is an error
-//! (simtrax prints a message and carries on with garbage).
+//! (simtrax prints a message and carries on with garbage). The optional area (mm²) and energy
+//! (nJ per operation or access) columns feed the chip's area and energy ([`crate::power`]);
+//! a missing one takes the built-in value (functional units) or the CACTI table's (caches).
 
 use std::fmt;
 use trax_isa::{Program, Unit};
@@ -47,6 +49,15 @@ pub struct MemoryConfig {
     pub bandwidth: u32,
 }
 
+/// The optional area and energy columns of a config line.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct GivenCost {
+    /// Area in mm² (per unit for functional units, per cache for L1/L2).
+    pub area_mm2: Option<f32>,
+    /// Energy in nJ per operation (functional units) or per access (caches).
+    pub energy_nj: Option<f32>,
+}
+
 /// A whole config file.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct ChipConfig {
@@ -61,6 +72,16 @@ pub struct ChipConfig {
     pub l2: Option<CacheConfig>,
     /// Main memory.
     pub memory: Option<MemoryConfig>,
+    /// Area and energy columns per unit class (indexed like `units`; both FPINV units get
+    /// the FPINV line's), default when absent.
+    pub unit_costs: Vec<GivenCost>,
+    /// The L1 line's area and energy columns.
+    pub l1_cost: GivenCost,
+    /// The L2 line's area and energy columns.
+    pub l2_cost: GivenCost,
+    /// The config text (for `--stats-json`'s inputs and its hash).
+    #[serde(skip)]
+    pub text: String,
 }
 
 /// simtrax's `samples/configs/default.config`.
@@ -115,7 +136,17 @@ impl ChipConfig {
 
     /// Parse config text.
     pub fn parse(file: &str, text: &str) -> Result<ChipConfig, ConfigError> {
-        let mut c = ChipConfig { source: file.to_string(), units: vec![None; Unit::COUNT], l1: None, l2: None, memory: None };
+        let mut c = ChipConfig {
+            source: file.to_string(),
+            units: vec![None; Unit::COUNT],
+            l1: None,
+            l2: None,
+            memory: None,
+            unit_costs: vec![GivenCost::default(); Unit::COUNT],
+            l1_cost: GivenCost::default(),
+            l2_cost: GivenCost::default(),
+            text: text.to_string(),
+        };
         for u in [Unit::LocalStore, Unit::RegFile, Unit::GlobalRegs, Unit::None] {
             c.units[u.index()] = Some(UnitConfig { latency: 1, width: u32::MAX });
         }
@@ -133,7 +164,19 @@ impl ChipConfig {
             let opt_num = |k: usize, what: &str| -> Result<Option<u64>, ConfigError> {
                 if toks.get(k).is_none() { Ok(None) } else { num(k, what).map(Some) }
             };
-            // area and energy columns are accepted and ignored: traxsim reports no area/energy
+            let cost = |k: usize, nonneg_msg: &str| -> Result<GivenCost, ConfigError> {
+                let mut g = [None, None];
+                for (j, what) in ["an area in mm2", "an energy in nJ"].iter().enumerate() {
+                    if let Some(&(col, t)) = toks.get(k + j) {
+                        let v: f32 = t.parse().map_err(|_| err(col, format!("expected {what} (a number), found `{t}`")))?;
+                        if !(v.is_finite() && v >= 0.0) {
+                            return Err(err(col, format!("expected {what} {nonneg_msg}, found `{t}`")));
+                        }
+                        g[j] = Some(v);
+                    }
+                }
+                Ok(GivenCost { area_mm2: g[0], energy_nj: g[1] })
+            };
             let check_extra = |max: usize| -> Result<(), ConfigError> {
                 match toks.get(max) {
                     Some(&(col, t)) => Err(err(col, format!("unexpected `{t}`: a `{name}` line has at most {max} fields"))),
@@ -143,17 +186,14 @@ impl ChipConfig {
             if let Some(units) = unit_of(name) {
                 let latency = num(1, "a latency in cycles")? as u32;
                 let width = opt_num(2, "a unit count (width)")?.unwrap_or(1) as u32;
-                for (k, what) in [(3, "an area"), (4, "an energy")] {
-                    if let Some(&(col, t)) = toks.get(k) {
-                        t.parse::<f64>().map_err(|_| err(col, format!("expected {what} (a number), found `{t}`")))?;
-                    }
-                }
+                let given = cost(3, "(zero or more)")?;
                 check_extra(5)?;
                 if width == 0 {
                     return Err(err(toks[2].0, format!("a `{name}` line needs a width of at least 1")));
                 }
                 for u in units {
                     c.units[u.index()] = Some(UnitConfig { latency, width });
+                    c.unit_costs[u.index()] = given;
                 }
                 continue;
             }
@@ -165,11 +205,16 @@ impl ChipConfig {
                         banks: num(3, "a bank count")? as u32,
                         log2_line_words: num(4, "log2 of the line size in words")? as u32,
                     };
+                    let given = cost(5, "(zero or more)")?;
                     check_extra(7)?;
                     if !cache.capacity_words.is_power_of_two() || cache.banks == 0 || cache.log2_line_words > 10 || (1u32 << cache.log2_line_words) > cache.capacity_words {
                         return Err(err(col0, format!("`{name}` needs a power-of-two capacity of at least one line, at least one bank and a line of at most 1024 words")));
                     }
-                    if name == "L1" { c.l1 = Some(cache) } else { c.l2 = Some(cache) }
+                    if name == "L1" {
+                        (c.l1, c.l1_cost) = (Some(cache), given);
+                    } else {
+                        (c.l2, c.l2_cost) = (Some(cache), given);
+                    }
                 }
                 "MEMORY" => {
                     c.memory = Some(MemoryConfig {
@@ -274,7 +319,21 @@ mod tests {
         let e = ChipConfig::parse("x.config", "L1 1 8192 4 4\nL2 3 131072 8 5\n").unwrap_err();
         assert!(e.message.contains("line sizes must match"));
         assert!(ChipConfig::parse("x", "FPADD 2 0\n").is_err());
+        let e = ChipConfig::parse("x.config", "FPADD 2 2 0.003 -1\n").unwrap_err();
+        assert_eq!(e.to_string(), "x.config:1:17: expected an energy in nJ (zero or more), found `-1`");
         assert!(ChipConfig::parse("x", "L1 1 1000 4 4\n").is_err());
+    }
+
+    #[test]
+    fn area_and_energy_columns_are_kept() {
+        let c = ChipConfig::parse("x", "FPADD 2 2 0.004 0.008\nFPINV 16 1 0.2\nL1 1 8192 4 4 0.5 0.25\nL2 3 131072 8 4\n").unwrap();
+        assert_eq!(c.unit_costs[Unit::FpAdd.index()], GivenCost { area_mm2: Some(0.004), energy_nj: Some(0.008) });
+        for u in [Unit::FpInvSqrt, Unit::FpDiv] {
+            assert_eq!(c.unit_costs[u.index()], GivenCost { area_mm2: Some(0.2), energy_nj: None });
+        }
+        assert_eq!(c.unit_costs[Unit::FpMul.index()], GivenCost::default());
+        assert_eq!(c.l1_cost, GivenCost { area_mm2: Some(0.5), energy_nj: Some(0.25) });
+        assert_eq!(c.l2_cost, GivenCost::default());
     }
 
     #[test]

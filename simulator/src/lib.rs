@@ -4,7 +4,7 @@
 //! * [`functional`]: the untimed runner.
 //! * [`scene`]: OBJ/MTL/view/light loading, the BVH builder and the global-memory image.
 //! * [`timing`]: the cycle-level model.
-//! * [`report`], [`profile`]: what a run reports.
+//! * [`report`], [`profile`]: what a run reports; [`power`]: its area and energy.
 //! * [`output`]: framebuffer to PNG/PPM.
 
 pub mod bench;
@@ -14,6 +14,7 @@ pub mod functional;
 pub mod interrupt;
 pub mod machine;
 pub mod output;
+pub mod power;
 pub mod profile;
 pub mod reference;
 pub mod report;

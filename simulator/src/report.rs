@@ -31,6 +31,8 @@ pub struct RunInfo {
     pub widths: Vec<u32>,
     /// Instruction-fetch ports per TM (2 per icache bank), for the functional cycle estimate.
     pub fetch_ports: u32,
+    /// The parts' area and energy costs ([`crate::power`]); no area or energy without them.
+    pub costs: Option<crate::power::Costs>,
 }
 
 /// The functional mode's cycle estimate (docs/traxsim.md): the largest of three lower bounds
@@ -246,6 +248,18 @@ pub struct Report {
     pub memory_words: u64,
     /// Functional mode: the cycle estimate ([`CycleEstimate`]); null in timing mode.
     pub cycle_estimate: Option<CycleEstimate>,
+    /// Chip area by part, as simtrax computes it (docs/traxsim.md, "Area and energy").
+    pub area_mm2: Option<crate::power::Area>,
+    /// Energy of the run (one frame) by part (timing mode).
+    pub energy_j: Option<crate::power::Energy>,
+    /// Average power: energy / run time, = energy x frames per second (timing mode).
+    pub power_w: Option<f64>,
+    /// Rays per second per mm2 of chip (timing mode).
+    pub rays_per_second_per_mm2: Option<f64>,
+    /// Rays per joule (timing mode).
+    pub rays_per_joule: Option<f64>,
+    /// Parts whose cost table had no entry (counted as 0, as simtrax does).
+    pub costs_missing: Vec<String>,
     /// Host speed.
     pub host: Host,
 }
@@ -293,6 +307,12 @@ impl Report {
             dram: None,
             memory_words: info.memory_words,
             cycle_estimate: None,
+            area_mm2: info.costs.as_ref().map(|c| c.area()),
+            energy_j: None,
+            power_w: None,
+            rays_per_second_per_mm2: None,
+            rays_per_joule: None,
+            costs_missing: info.costs.as_ref().map(|c| c.missing.clone()).unwrap_or_default(),
             host: Host {
                 seconds: info.host_seconds,
                 instructions_per_second: total as f64 / info.host_seconds.max(1e-9),
@@ -360,6 +380,24 @@ impl Report {
             row_hit_rate: (!r.fixed_dram && d.reads > 0).then(|| d.row_hits as f64 / d.reads as f64),
             avg_read_latency: (d.reads > 0).then(|| d.read_latency_sum as f64 / d.reads as f64),
         });
+        if let Some(costs) = &info.costs {
+            let e = costs.energy(&crate::power::Activity {
+                per_opcode: &t.per_opcode,
+                l1_loads: r.l1.accesses - r.l1.stores,
+                l2_loads: r.l2.accesses - r.l2.stores,
+                cycles: r.cycles,
+                clock_hz: info.clock_mhz * 1e6,
+                dram_channels: (!r.fixed_dram).then_some(&d.channels[..]),
+            });
+            // energy over the run's time (the frame's, in a complete run)
+            let seconds = r.cycles as f64 / (info.clock_mhz * 1e6);
+            rep.power_w = (seconds > 0.0).then(|| e.total / seconds);
+            let area = rep.area_mm2.map(|a| a.total).unwrap_or(0.0);
+            let rays_per_second = rep.mrays_per_second.unwrap_or(0.0) * 1e6;
+            rep.rays_per_second_per_mm2 = (area > 0.0).then(|| rays_per_second / area);
+            rep.rays_per_joule = (e.total > 0.0).then(|| rep.rays_per_frame as f64 / e.total);
+            rep.energy_j = Some(e);
+        }
         rep
     }
 
@@ -370,6 +408,9 @@ impl Report {
         self.stopped_by = Some(why.to_string());
         self.fps = None;
         self.mrays_per_second = None;
+        // a partial frame's rays are unknown; its energy and power are those of the part that ran
+        self.rays_per_second_per_mm2 = None;
+        self.rays_per_joule = None;
     }
 
     /// The report of a functional run (no timing: cycles = the longest thread's instruction count).
@@ -504,6 +545,18 @@ impl fmt::Display for Report {
                 d.row_hit_rate.map(|h| format!("{h:.3}")).unwrap_or_else(|| "-".into()),
                 d.avg_read_latency.map(|h| format!("{h:.1} cycles")).unwrap_or_else(|| "-".into())
             )?;
+        }
+        if let Some(a) = &self.area_mm2 {
+            writeln!(f, "chip area:            {a}")?;
+        }
+        if let (Some(e), Some(p)) = (&self.energy_j, self.power_w) {
+            writeln!(f, "energy per frame:     {e}; power {p:.3} W")?;
+        }
+        if let (Some(a), Some(j)) = (self.rays_per_second_per_mm2, self.rays_per_joule) {
+            writeln!(f, "per area and energy:  {:.4} M rays/s per mm2, {:.4} M rays per J", a / 1e6, j / 1e6)?;
+        }
+        for m in &self.costs_missing {
+            writeln!(f, "  (no area/energy for the {m}: counted as 0)")?;
         }
         writeln!(f, "global memory image:  {} words ({:.1} KiB)", self.memory_words, self.memory_words as f64 * 4.0 / 1024.0)?;
         writeln!(

@@ -142,6 +142,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     let mut machine = Machine::new(program.clone(), words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
+    let costs = chip_costs(args, &chip)?;
+    for m in &costs.missing {
+        eprintln!("warning: no area/energy for the {m}: counted as 0 (pass simtrax's table with --dcacheparams/--icacheparams)");
+    }
     let info = |host_seconds: f64, sim_threads: usize| RunInfo {
         config: chip.source.clone(),
         shape: (args.num_tms, args.num_thread_procs, args.num_l2s),
@@ -152,6 +156,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         memory_words,
         widths: Unit::ALL.iter().map(|u| chip.unit(*u).map(|c| c.width).unwrap_or(0)).collect(),
         fetch_ports: 2 * args.num_icaches * args.num_icache_banks,
+        costs: Some(costs.clone()),
     };
     let t0 = Instant::now();
     let (end, report, profile) = match params {
@@ -220,6 +225,21 @@ pub fn run(args: &Args) -> Result<(), String> {
         println!("{}", phases.line());
     }
     Ok(())
+}
+
+/// The area and energy costs of the chip the arguments describe ([`crate::power`]).
+pub fn chip_costs(args: &Args, chip: &ChipConfig) -> Result<crate::power::Costs, String> {
+    use crate::power::tables::Table;
+    let dcache = Table::resolve(args.dcacheparams.as_deref(), "dcacheparams.txt", Table::builtin_dcache)?;
+    let icache = Table::resolve(args.icacheparams.as_deref(), "icacheparams.txt", Table::builtin_icache)?;
+    let shape = crate::power::Shape {
+        tms_per_l2: args.num_tms,
+        threads_per_tm: args.num_thread_procs,
+        l2s: args.num_l2s,
+        icaches: args.num_icaches,
+        icache_banks: args.num_icache_banks,
+    };
+    Ok(crate::power::Costs::new(chip, shape, &dcache, &icache, args.ignore_dcache_area))
 }
 
 /// Write words as raw little-endian 32-bit values (simtrax's `--write-mem-file` format).

@@ -22,6 +22,7 @@ fn info(tms: u32, tps: u32) -> RunInfo {
         memory_words: 0,
         widths: Unit::ALL.iter().map(|u| chip.unit(*u).map(|c| c.width).unwrap_or(0)).collect(),
         fetch_ports: 2,
+        costs: None,
     }
 }
 

@@ -21,8 +21,66 @@ const T_DATA: u64 = 4;
 /// Controller pass-through (queue insertion and scheduling) in DRAM cycles. simtrax measured
 /// an average open-row read latency of 35 DRAM cycles against T_CAS + T_DATA = 32.
 const T_CTRL: u64 = 3;
-const CHANNELS: usize = 16;
+/// Channels of the banked model.
+pub const CHANNELS: usize = 16;
 const BANKS: usize = 16;
+/// USIMM refreshes every rank 8 times per 8 x T_REFI DRAM cycles (T_REFI = 15,600), closing
+/// every row first; the standby-power accounting ([`ChannelActivity`]) follows that period.
+pub const REFRESH_PERIOD: u64 = 8 * 15_600;
+/// USIMM starts the refresh burst T_RP + 8 x T_RFC (28 + 8 x 220) cycles before each period's
+/// end; the rows are closed from there.
+pub const REFRESH_CLOSE: u64 = 28 + 8 * 220;
+
+/// What USIMM's power model needs of one channel (its single rank), in DRAM cycles (2 per
+/// core cycle). Kept for the energy report ([`crate::power::dram`]); it does not feed timing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ChannelActivity {
+    /// Column reads.
+    pub reads: u64,
+    /// Column writes.
+    pub writes: u64,
+    /// Row activations as USIMM would count them: every row miss, and the first access to a
+    /// bank after a refresh closed its row (the timing model keeps the row open across it).
+    pub activates: u64,
+    /// DRAM cycle of the last activation.
+    pub last_activate: u64,
+    /// DRAM cycles with at least one row open, up to the refresh period `epoch`.
+    pub active_cycles: u64,
+    /// The refresh period of `active_since` (period k spans [k, k+1) x REFRESH_PERIOD).
+    pub epoch: u64,
+    /// First activation in period `epoch`, if any.
+    pub active_since: Option<u64>,
+}
+
+impl ChannelActivity {
+    fn activate(&mut self, t: u64) {
+        self.activates += 1;
+        self.last_activate = self.last_activate.max(t);
+        let e = t / REFRESH_PERIOD;
+        if e > self.epoch || self.active_since.is_none() {
+            self.close_epoch();
+            self.epoch = e.max(self.epoch);
+            self.active_since = Some(t);
+        } else if let Some(a) = &mut self.active_since {
+            *a = (*a).min(t);
+        }
+    }
+    /// Rows closed at the refresh that ends period `epoch`.
+    fn close_epoch(&mut self) {
+        if let Some(a) = self.active_since.take() {
+            let close = (self.epoch + 1) * REFRESH_PERIOD - REFRESH_CLOSE;
+            self.active_cycles += close.saturating_sub(a);
+        }
+    }
+    /// DRAM cycles with a row open in a run that ended at DRAM cycle `end`.
+    pub fn active_cycles_until(&self, end: u64) -> u64 {
+        let open = self.active_since.map(|a| {
+            let close = ((self.epoch + 1) * REFRESH_PERIOD - REFRESH_CLOSE).min(end);
+            close.saturating_sub(a)
+        });
+        self.active_cycles + open.unwrap_or(0)
+    }
+}
 
 /// DRAM counters.
 #[derive(Clone, Copy, Debug, Default, Serialize)]
@@ -37,6 +95,9 @@ pub struct DramStats {
     pub row_misses: u64,
     /// Sum of read latencies in core cycles.
     pub read_latency_sum: u64,
+    /// Per channel, for the power model (banked model only; zero for the fixed one).
+    #[serde(skip)]
+    pub channels: [ChannelActivity; CHANNELS],
 }
 
 /// One DRAM bank's row buffer and timing state.
@@ -47,6 +108,8 @@ pub struct Bank {
     act_at: u64,
     /// Earliest DRAM cycle of the next column command.
     col_ready: u64,
+    /// Refresh period of the last access (power accounting: a refresh closes the row).
+    epoch: u64,
 }
 
 /// The memory behind the L2s.
@@ -101,11 +164,17 @@ impl Dram {
                 let row = (byte >> 21) as u32;
                 let b = &mut banks[channel * BANKS + bank];
                 let arrive = 2 * now + T_CTRL;
+                let activity = &mut stats.channels[channel];
                 let cas = if b.open_row == Some(row) {
                     if !write {
                         stats.row_hits += 1;
                     }
-                    arrive.max(b.col_ready)
+                    let cas = arrive.max(b.col_ready);
+                    if cas / REFRESH_PERIOD > b.epoch {
+                        // USIMM would re-open the row a refresh closed
+                        activity.activate(cas);
+                    }
+                    cas
                 } else {
                     if !write {
                         stats.row_misses += 1;
@@ -116,8 +185,11 @@ impl Dram {
                     };
                     b.act_at = act;
                     b.open_row = Some(row);
+                    activity.activate(act);
                     act + T_RCD
                 };
+                b.epoch = cas / REFRESH_PERIOD;
+                if write { activity.writes += 1 } else { activity.reads += 1 }
                 b.col_ready = cas + T_CCD;
                 let data = (cas + T_CAS).max(bus_free[channel]);
                 let done = data + T_DATA;
@@ -150,6 +222,26 @@ mod tests {
         let third = d.access(1 << 19, 300, false) - 300;
         assert!(third > first, "{third} vs {first}");
         assert_eq!(d.stats().row_hits, 1);
+        let ch = &d.stats().channels[0];
+        assert_eq!((ch.reads, ch.activates), (3, 2));
+    }
+
+    #[test]
+    fn refreshes_close_rows_for_the_power_accounting() {
+        let mut d = Dram::banked();
+        d.access(0, 0, false); // activates at DRAM cycle 3
+        d.access(16, 1000, false); // same row: no activation
+        let ch = d.stats().channels[0];
+        assert_eq!((ch.activates, ch.active_cycles_until(4000)), (1, 4000 - 3));
+        // the next refresh period: USIMM re-opens the row
+        let t = REFRESH_PERIOD; // DRAM cycles; the access arrives at core cycle t / 2
+        d.access(32, t / 2, false);
+        let ch = d.stats().channels[0];
+        assert_eq!(ch.activates, 2);
+        let first = REFRESH_PERIOD - REFRESH_CLOSE - 3;
+        assert_eq!(ch.active_cycles_until(t + 100), first + 100 - T_CTRL);
+        // another channel stayed closed
+        assert_eq!(d.stats().channels[1].active_cycles_until(t + 100), 0);
     }
 
     #[test]
