@@ -1,5 +1,6 @@
-//! Chip area and energy against simtrax's printed figures for two runs of kernels/bvh.s on a
-//! scene written here (a floor and a box, on which traxsim's and simtrax's BVH builders agree:
+//! Chip area and energy against simtrax's printed figures for two runs of kernels/bvh.s (the
+//! copy simtrax ran, frozen in tests/data/power/ so that compiler changes do not move the
+//! instruction counts) on a scene written here (a floor and a box, on which traxsim's and simtrax's BVH builders agree:
 //! 13 nodes, SAH cost 3.0625, so both execute the same instructions and the same loads).
 //!
 //! The simtrax figures were measured once with /work/simtrax-build/simtrax (commit 2217360) on
@@ -57,6 +58,11 @@ struct Simtrax {
     power_w: f64,
 }
 
+/// kernels/bvh.s as traxcc compiled it when simtrax was measured.
+fn frozen_bvh() -> String {
+    format!("{}/tests/data/power/bvh.s", env!("CARGO_MANIFEST_DIR"))
+}
+
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("traxsim-power-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -68,7 +74,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 fn run(dir: &Path, extra: &[&str]) -> Value {
-    let bvh = format!("{}/../kernels/bvh.s", env!("CARGO_MANIFEST_DIR"));
+    let bvh = frozen_bvh();
     let mut args = vec![
         "--load-assembly", &bvh, "--num-regs", "128", "--width", "32", "--height", "32", "--model", "scene.obj",
         "--view-file", "scene.view", "--light-file", "scene.light", "--no-png", "--stats-json", "stats.json",
