@@ -4,7 +4,9 @@
 use clap::Parser;
 use std::path::PathBuf;
 
+mod compat;
 mod validate;
+pub use compat::Compat;
 pub use validate::{USAGE_EXIT, UsageError, case_insensitive_match, parse_from, parse_window};
 
 /// Memory-image layout choice.
@@ -20,7 +22,7 @@ pub enum LayoutArg {
 
 /// Simulate a TRaX kernel: load TRaX assembly and a scene, run every thread, write the image.
 #[derive(Parser, Debug, Clone)]
-#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
+#[command(name = "traxsim", version, about, long_about = None, args_override_self = true, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
 pub struct Args {
     /// The kernel's TRaX assembly file.
     #[arg(value_name = "KERNEL.s")]
@@ -168,9 +170,10 @@ pub struct Args {
     /// Write the statistics as JSON to FILE (with --compare: the comparison's figures).
     #[arg(long = "stats-json", value_name = "FILE")]
     pub stats_json: Option<PathBuf>,
-    /// Write a per-instruction and per-source-line profile to FILE.
-    #[arg(long = "profile", value_name = "FILE")]
-    pub profile: Option<PathBuf>,
+    /// Profile: cycles per instruction and per source line, after the report (bare
+    /// `--profile`, as simtrax's flag) or into FILE.
+    #[arg(long = "profile", value_name = "FILE", num_args = 0..=1)]
+    pub profile: Option<Option<PathBuf>>,
     /// Per-cycle issue trace (1: what each thread issued or why it stalled).
     #[arg(long = "issue-verbosity", default_value_t = 0)]
     pub issue_verbosity: u32,
@@ -223,6 +226,9 @@ pub struct Args {
     /// outputs).
     #[arg(long)]
     pub verbose: bool,
+    /// simtrax's other options.
+    #[command(flatten)]
+    pub compat: Compat,
 }
 
 impl Args {

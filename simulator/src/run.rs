@@ -69,6 +69,15 @@ pub fn run(args: &Args) -> Result<(), String> {
     for w in &program.warnings {
         eprint!("{}", w.render(&name));
     }
+    for w in args.compat.warnings() {
+        eprintln!("warning: {w}");
+    }
+    if args.compat.print_instructions {
+        println!("Instruction listing:");
+        for pc in 0..program.insts.len() {
+            println!("{pc}\t{}", program.inst_text(pc).replace('\t', " "));
+        }
+    }
     if args.print_symbols {
         for (s, sym) in &program.symbols {
             println!("{s}\t{:?}\t{}", sym.kind, sym.value);
@@ -87,7 +96,12 @@ pub fn run(args: &Args) -> Result<(), String> {
         // all of it, so it is the address space, allocated only where touched
         opts.address_space_words = chip.memory.map_or(1 << 29, |m| m.size_words);
     }
-    let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+    let (image, report) = if args.compat.load_mem_file {
+        load_mem_image(&args.mem_file)?
+    } else {
+        let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+        (image, report.to_string())
+    };
     phases.mark("scene");
     let mut out = std::io::stdout().lock();
     let _ = write!(out, "{report}");
@@ -211,11 +225,14 @@ pub fn run(args: &Args) -> Result<(), String> {
         let json = serde_json::to_string_pretty(&report).map_err(|e| format!("cannot encode the statistics: {e}"))?;
         std::fs::write(p, json + "\n").map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
     }
-    if let (Some(p), Some(prof)) = (&args.profile, profile) {
+    if let (Some(Some(p)), Some(prof)) = (&args.profile, &profile) {
         std::fs::write(p, prof.to_string()).map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
     }
     if !args.no_cpi {
         print!("{report}");
+    }
+    if let (Some(None), Some(prof)) = (&args.profile, &profile) {
+        print!("{prof}");
     }
     if let Some(img) = &ref_image {
         crate::reference::cli::after_run(args, img, &machine.shared.gmem)?;
@@ -240,6 +257,35 @@ pub fn chip_costs(args: &Args, chip: &ChipConfig) -> Result<crate::power::Costs,
         icache_banks: args.num_icache_banks,
     };
     Ok(crate::power::Costs::new(chip, shape, &dcache, &icache, args.ignore_dcache_area))
+}
+
+/// `--load-mem-file`: global memory from a raw little-endian word file (as `--write-mem-file`
+/// and simtrax's write it); the image size, END and memory size come from its header.
+fn load_mem_image(path: &std::path::Path) -> Result<(scene::MemoryImage, String), String> {
+    use crate::scene::layout::header;
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read memory file `{}`: {e}", path.display()))?;
+    let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let bad = |m: String| format!("{}: not a memory image: {m}", path.display());
+    if bytes.len() % 4 != 0 || words.len() < header::CUR_TILE + 1 {
+        return Err(bad(format!("{} bytes, not a whole number of words after a 42-word header", bytes.len())));
+    }
+    let (width, height) = (words[header::XRES], words[header::YRES]);
+    let fb = words[header::START_FB] as u64;
+    if width == 0 || height == 0 || fb + 3 * width as u64 * height as u64 > words.len() as u64 {
+        return Err(bad(format!("header words 1 and 4 give a {width}x{height} image whose framebuffer at word {fb} does not fit in {} words", words.len())));
+    }
+    let space = (words[header::MEM_SIZE] as u64 + 1).max(words.len() as u64);
+    let text = format!("memory image: {} words loaded from {} ({width}x{height} pixels, END = {})\n", words.len(), path.display(), words[header::END_MEMORY]);
+    let image = scene::MemoryImage {
+        end: words[header::END_MEMORY],
+        words,
+        regions: vec![],
+        layout: Layout::Compact,
+        width,
+        height,
+        address_space_words: space,
+    };
+    Ok((image, text))
 }
 
 /// Write words as raw little-endian 32-bit values (simtrax's `--write-mem-file` format).

@@ -38,7 +38,9 @@ where
         Ok(m) => m,
         Err(e) => return Err(with_case_suggestion(e, &mut cmd)),
     };
-    Args::from_arg_matches(&m).map_err(|e| e.format(&mut cmd))
+    let mut a = Args::from_arg_matches(&m).map_err(|e| e.format(&mut cmd))?;
+    a.apply_compat();
+    Ok(a)
 }
 
 /// Every long option name and visible or hidden alias of `cmd`.
