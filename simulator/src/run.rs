@@ -69,6 +69,15 @@ pub fn run(args: &Args) -> Result<(), String> {
     for w in &program.warnings {
         eprint!("{}", w.render(&name));
     }
+    for w in args.compat.warnings() {
+        eprintln!("warning: {w}");
+    }
+    if args.compat.print_instructions {
+        println!("Instruction listing:");
+        for pc in 0..program.insts.len() {
+            println!("{pc}\t{}", program.inst_text(pc).replace('\t', " "));
+        }
+    }
     if args.print_symbols {
         for (s, sym) in &program.symbols {
             println!("{s}\t{:?}\t{}", sym.kind, sym.value);
@@ -87,7 +96,12 @@ pub fn run(args: &Args) -> Result<(), String> {
         // all of it, so it is the address space, allocated only where touched
         opts.address_space_words = chip.memory.map_or(1 << 29, |m| m.size_words);
     }
-    let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+    let (image, report) = if args.compat.load_mem_file {
+        load_mem_image(&args.mem_file)?
+    } else {
+        let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+        (image, report.to_string())
+    };
     phases.mark("scene");
     let mut out = std::io::stdout().lock();
     let _ = write!(out, "{report}");
@@ -142,6 +156,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     let mut machine = Machine::new(program.clone(), words, config, Box::new(std::io::stdout()))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
+    let costs = chip_costs(args, &chip)?;
+    for m in &costs.missing {
+        eprintln!("warning: no area/energy for the {m}: counted as 0 (pass simtrax's table with --dcacheparams/--icacheparams)");
+    }
     let info = |host_seconds: f64, sim_threads: usize| RunInfo {
         config: chip.source.clone(),
         shape: (args.num_tms, args.num_thread_procs, args.num_l2s),
@@ -152,6 +170,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         memory_words,
         widths: Unit::ALL.iter().map(|u| chip.unit(*u).map(|c| c.width).unwrap_or(0)).collect(),
         fetch_ports: 2 * args.num_icaches * args.num_icache_banks,
+        costs: Some(costs.clone()),
     };
     let t0 = Instant::now();
     let (end, report, profile) = match params {
@@ -206,11 +225,14 @@ pub fn run(args: &Args) -> Result<(), String> {
         let json = serde_json::to_string_pretty(&report).map_err(|e| format!("cannot encode the statistics: {e}"))?;
         std::fs::write(p, json + "\n").map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
     }
-    if let (Some(p), Some(prof)) = (&args.profile, profile) {
+    if let (Some(Some(p)), Some(prof)) = (&args.profile, &profile) {
         std::fs::write(p, prof.to_string()).map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
     }
     if !args.no_cpi {
         print!("{report}");
+    }
+    if let (Some(None), Some(prof)) = (&args.profile, &profile) {
+        print!("{prof}");
     }
     if let Some(img) = &ref_image {
         crate::reference::cli::after_run(args, img, &machine.shared.gmem)?;
@@ -220,6 +242,50 @@ pub fn run(args: &Args) -> Result<(), String> {
         println!("{}", phases.line());
     }
     Ok(())
+}
+
+/// The area and energy costs of the chip the arguments describe ([`crate::power`]).
+pub fn chip_costs(args: &Args, chip: &ChipConfig) -> Result<crate::power::Costs, String> {
+    use crate::power::tables::Table;
+    let dcache = Table::resolve(args.dcacheparams.as_deref(), "dcacheparams.txt", Table::builtin_dcache)?;
+    let icache = Table::resolve(args.icacheparams.as_deref(), "icacheparams.txt", Table::builtin_icache)?;
+    let shape = crate::power::Shape {
+        tms_per_l2: args.num_tms,
+        threads_per_tm: args.num_thread_procs,
+        l2s: args.num_l2s,
+        icaches: args.num_icaches,
+        icache_banks: args.num_icache_banks,
+    };
+    Ok(crate::power::Costs::new(chip, shape, &dcache, &icache, args.ignore_dcache_area))
+}
+
+/// `--load-mem-file`: global memory from a raw little-endian word file (as `--write-mem-file`
+/// and simtrax's write it); the image size, END and memory size come from its header.
+fn load_mem_image(path: &std::path::Path) -> Result<(scene::MemoryImage, String), String> {
+    use crate::scene::layout::header;
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read memory file `{}`: {e}", path.display()))?;
+    let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let bad = |m: String| format!("{}: not a memory image: {m}", path.display());
+    if bytes.len() % 4 != 0 || words.len() < header::CUR_TILE + 1 {
+        return Err(bad(format!("{} bytes, not a whole number of words after a 42-word header", bytes.len())));
+    }
+    let (width, height) = (words[header::XRES], words[header::YRES]);
+    let fb = words[header::START_FB] as u64;
+    if width == 0 || height == 0 || fb + 3 * width as u64 * height as u64 > words.len() as u64 {
+        return Err(bad(format!("header words 1 and 4 give a {width}x{height} image whose framebuffer at word {fb} does not fit in {} words", words.len())));
+    }
+    let space = (words[header::MEM_SIZE] as u64 + 1).max(words.len() as u64);
+    let text = format!("memory image: {} words loaded from {} ({width}x{height} pixels, END = {})\n", words.len(), path.display(), words[header::END_MEMORY]);
+    let image = scene::MemoryImage {
+        end: words[header::END_MEMORY],
+        words,
+        regions: vec![],
+        layout: Layout::Compact,
+        width,
+        height,
+        address_space_words: space,
+    };
+    Ok((image, text))
 }
 
 /// Write words as raw little-endian 32-bit values (simtrax's `--write-mem-file` format).
