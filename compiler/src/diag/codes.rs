@@ -38,7 +38,7 @@ codes! {
     E0006: "floating literal out of range",
         "The value overflows `float` (becomes infinity). traxcc gives unsuffixed floating constants type `float`.";
     E0007: "invalid character literal",
-        "Empty, multi-character or unknown-escape character literals.";
+        "Empty, multi-character or unknown-escape character literals, and unknown escapes in string literals (outside the format of `printf`, whose escapes are E1032).";
     // ---- preprocessor ----
     E0101: "unknown preprocessor directive",
         "Only `#include #define #undef #if #ifdef #ifndef #elif #else #endif #pragma #error #warning` and the null directive `#` are recognised.";

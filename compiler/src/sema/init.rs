@@ -76,11 +76,12 @@ impl Checker<'_> {
         match init {
             Initializer::Expr(e) => {
                 if matches!(ty, Ty::Array(..)) {
-                    self.err(
-                        codes::E1021,
-                        e.span,
-                        "an array must be initialised with a brace list",
-                    );
+                    let msg = if string_of(init).is_some() {
+                        format!("only an array of `char` can be initialised from a string literal, not `{}`", self.ty_name(ty))
+                    } else {
+                        "an array must be initialised with a brace list".to_string()
+                    };
+                    self.err(codes::E1021, e.span, msg);
                     return (ty.clone(), None, None);
                 }
                 let v = self.rvalue(e);

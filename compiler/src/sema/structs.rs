@@ -113,6 +113,19 @@ impl Checker<'_> {
                 );
             }
             let base = self.specs(&fd.specs, Ctx::Field);
+            if fd.declarators.is_empty() {
+                let anonymous = fd.specs.items.iter().any(|(sp, _)| {
+                    matches!(sp, ast::DeclSpec::Type(ast::TypeSpec::Struct(st) | ast::TypeSpec::Union(st)) if st.tag.is_none() && st.fields.is_some())
+                });
+                let d = if anonymous {
+                    Diagnostic::error(codes::E1028, fd.span, "anonymous struct and union members are C11, not C99")
+                        .with_help("name the member (`union { ... } u;`) and reach its fields through it")
+                } else {
+                    Diagnostic::error(codes::E1028, fd.span, "member declaration declares nothing").with_help("give it a name")
+                };
+                self.push(d);
+                continue;
+            }
             for d in &fd.declarators {
                 let Some(name) = &d.name else { continue };
                 let (ty, quals) = match self.declarator_ty(&base.ty, base.quals, d) {

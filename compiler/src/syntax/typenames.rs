@@ -370,6 +370,15 @@ mod tests {
     }
 
     #[test]
+    fn a_function_pointer_parameters_names_stay_in_its_prototype() {
+        // `T` names a parameter of `g`'s type only: in the body it is the typedef again, and
+        // `g` itself is in scope.
+        let ast = ok("typedef int T; int f(int (*g)(int T)) { T * p; p = 0; return g(1); }");
+        assert!(ast.contains("declarator * p"), "{ast}");
+        ok("typedef int T; float (*table[2])(T); T x;");
+    }
+
+    #[test]
     fn a_for_declaration_is_scoped_to_the_loop() {
         let src = "typedef int T; void f(void) { for (int T = 0; T < 2; T++) if (T) T * 2; else T - 1; T * q; q = 0; }";
         let ast = ok(src);

@@ -3,6 +3,7 @@
 
 union U { int i; float f; };
 struct S { union U u; union U u; };   //~ ERROR E1028
+struct A { union { int i; float f; }; int n; }; //~ ERROR E1028
 
 void trax_main(void)
 {
