@@ -288,9 +288,9 @@ fn main() -> ExitCode {
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
             .unwrap_or_default();
         if msg.starts_with("internal compiler error") {
-            eprintln!("{msg}");
+            eprintln!("error: {msg}");
         } else {
-            eprintln!("internal compiler error: unexpected panic: {msg}");
+            eprintln!("error: internal compiler error: unexpected panic: {msg}");
         }
         eprintln!("note: this is a bug in traxcc, not in your kernel{at}");
         eprintln!("note: please report it together with the input file");

@@ -22,7 +22,7 @@ pub enum LayoutArg {
 
 /// Simulate a TRaX kernel: load TRaX assembly and a scene, run every thread, write the image.
 #[derive(Parser, Debug, Clone)]
-#[command(name = "traxsim", version, about, long_about = None, args_override_self = true, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
+#[command(name = "traxsim", version, about, long_about = None, args_override_self = true, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 3 --stop-cycle reached with threads still running; 130 interrupted by Ctrl-C, 143 by SIGTERM (outputs of the partial run written).")]
 pub struct Args {
     /// The kernel's TRaX assembly file.
     #[arg(value_name = "KERNEL.s")]

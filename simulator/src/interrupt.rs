@@ -8,6 +8,18 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 static REQUESTED: AtomicBool = AtomicBool::new(false);
+/// The signal that asked to stop (SIGINT 2 or SIGTERM 15), 0 if none.
+static SIGNAL: std::sync::atomic::AtomicI32 = std::sync::atomic::AtomicI32::new(0);
+
+/// The exit code after a run stopped by a signal: 128 + the signal (130 Ctrl-C, 143 SIGTERM).
+pub fn exit_code() -> i32 {
+    128 + SIGNAL.load(Ordering::Relaxed).max(2)
+}
+
+/// How the run was stopped, for messages: `Ctrl-C` or `SIGTERM`.
+pub fn what() -> &'static str {
+    if SIGNAL.load(Ordering::Relaxed) == 15 { "SIGTERM" } else { "Ctrl-C" }
+}
 
 /// Whether Ctrl-C was pressed since [`install`].
 #[inline]
@@ -15,7 +27,8 @@ pub fn requested() -> bool {
     REQUESTED.load(Ordering::Relaxed)
 }
 
-/// Route SIGINT to [`requested`] (Unix; elsewhere Ctrl-C keeps its default action).
+/// Route SIGINT and SIGTERM (Slurm, `timeout`) to [`requested`] (Unix; elsewhere Ctrl-C keeps
+/// its default action).
 pub fn install() {
     #[cfg(unix)]
     sys::install();
@@ -23,10 +36,11 @@ pub fn install() {
 
 #[cfg(unix)]
 mod sys {
-    use super::REQUESTED;
+    use super::{REQUESTED, SIGNAL};
     use std::sync::atomic::Ordering;
 
     const SIGINT: i32 = 2;
+    const SIGTERM: i32 = 15;
     const SIG_DFL: usize = 0;
 
     unsafe extern "C" {
@@ -34,12 +48,13 @@ mod sys {
         fn signal(signum: i32, handler: usize) -> usize;
     }
 
-    extern "C" fn on_sigint(_: i32) {
-        // only async-signal-safe work here: an atomic store and `signal` itself
+    extern "C" fn on_sigint(sig: i32) {
+        // only async-signal-safe work here: atomic stores and `signal` itself
+        SIGNAL.store(sig, Ordering::Relaxed);
         REQUESTED.store(true, Ordering::Relaxed);
-        // SAFETY: restoring the default action of SIGINT, as POSIX allows in a handler
+        // SAFETY: restoring the default action of the signal, as POSIX allows in a handler
         unsafe {
-            signal(SIGINT, SIG_DFL);
+            signal(sig, SIG_DFL);
         }
     }
 
@@ -47,6 +62,7 @@ mod sys {
         // SAFETY: installs a handler that only stores to an atomic and resets itself
         unsafe {
             signal(SIGINT, on_sigint as extern "C" fn(i32) as usize);
+            signal(SIGTERM, on_sigint as extern "C" fn(i32) as usize);
         }
     }
 }

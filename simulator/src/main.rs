@@ -1,7 +1,8 @@
 //! `traxsim`: see `traxsim --help` and docs/traxsim.md.
 //!
 //! Exit codes: 0 success; 1 a bad input file or a kernel fault; 2 a bad command line (every
-//! option is checked before any file is read); 130 interrupted by Ctrl-C.
+//! option is checked before any file is read); 3 --stop-cycle reached with threads still
+//! running (outputs written); 130 interrupted by Ctrl-C, 143 by SIGTERM (outputs written).
 
 fn main() {
     let args = match traxsim::cli::parse_from(std::env::args_os()) {
@@ -15,11 +16,16 @@ fn main() {
     traxsim::interrupt::install();
     let result = if args.bench { traxsim::bench::run(args.sim_threads.max(2)) } else { traxsim::run::run(&args) };
     if let Err(msg) = result {
-        eprintln!("{}", msg.trim_end());
+        let msg = msg.trim_end();
+        // every diagnostic starts with `error` (codespan's `error[E..]:` included) or `warning:`
+        if msg.starts_with("error") { eprintln!("{msg}") } else { eprintln!("error: {msg}") }
         std::process::exit(1);
     }
     if traxsim::interrupt::requested() {
         // the partial results are written; say it was not a complete run
-        std::process::exit(130);
+        std::process::exit(traxsim::interrupt::exit_code());
+    }
+    if traxsim::run::stopped_with_threads_running() {
+        std::process::exit(traxsim::run::STOP_CYCLE_EXIT);
     }
 }

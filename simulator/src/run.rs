@@ -194,14 +194,17 @@ pub fn run(args: &Args) -> Result<(), String> {
     phases.mark("simulate");
     let stopped = match &end {
         RunEnd::AllHalted => None,
-        RunEnd::StopCycle { cycle, running } => Some((format!("stopped at --stop-cycle {cycle}"), running)),
-        RunEnd::Interrupted { cycle, running } => Some((format!("interrupted (Ctrl-C) at cycle {cycle}"), running)),
+        RunEnd::StopCycle { cycle, running } => {
+            STOPPED.store(!running.is_empty(), std::sync::atomic::Ordering::Relaxed);
+            Some((format!("stopped at --stop-cycle {cycle}"), running))
+        }
+        RunEnd::Interrupted { cycle, running } => Some((format!("interrupted ({}) at cycle {cycle}", crate::interrupt::what()), running)),
     };
     let mut report = report;
     match &end {
         RunEnd::AllHalted => {}
         RunEnd::StopCycle { cycle, .. } => report.mark_partial(&format!("--stop-cycle {cycle}")),
-        RunEnd::Interrupted { .. } => report.mark_partial("Ctrl-C"),
+        RunEnd::Interrupted { .. } => report.mark_partial(crate::interrupt::what()),
     }
     if let Some((what, running)) = stopped {
         eprintln!("warning: {what} with {} thread(s) still running:", running.len());
@@ -242,6 +245,17 @@ pub fn run(args: &Args) -> Result<(), String> {
         println!("{}", phases.line());
     }
     Ok(())
+}
+
+static STOPPED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The exit code of a run that reached `--stop-cycle` with threads still running (its outputs
+/// are written): distinct from success, a bad input (1), a bad command line (2) and signals.
+pub const STOP_CYCLE_EXIT: i32 = 3;
+
+/// Whether the last [`run`] reached `--stop-cycle` with threads still running.
+pub fn stopped_with_threads_running() -> bool {
+    STOPPED.load(std::sync::atomic::Ordering::Relaxed)
 }
 
 /// The area and energy costs of the chip the arguments describe ([`crate::power`]).

@@ -116,7 +116,7 @@ fn kernel_faults_stop_with_thread_pc_and_line() {
 }
 
 /// Ctrl-C (SIGINT) stops a run that would not end, with where each thread is, the partial
-/// outputs and exit code 130, in both models.
+/// outputs and exit code 130, in both models; SIGTERM (Slurm, `timeout`) likewise, exit 143.
 #[cfg(unix)]
 #[test]
 fn ctrl_c_stops_a_runaway_kernel_and_says_where_it_is() {
@@ -126,7 +126,9 @@ fn ctrl_c_stops_a_runaway_kernel_and_says_where_it_is() {
         trax_isa::preamble::preamble()
     );
     std::fs::write(d.join("spin.s"), &src).unwrap();
-    for mode in [&[][..], &["--functional"][..]] {
+    let cases: [(&[&str], &str, i32, &str); 3] =
+        [(&[], "-INT", 130, "Ctrl-C"), (&["--functional"], "-INT", 130, "Ctrl-C"), (&[], "-TERM", 143, "SIGTERM")];
+    for (mode, signal, exit, what) in cases {
         // the handler is installed right after argument parsing; if a loaded host delays that
         // past the signal, the process dies of SIGINT instead (no exit code) and we try later
         let mut done = None;
@@ -140,7 +142,7 @@ fn ctrl_c_stops_a_runaway_kernel_and_says_where_it_is() {
                 .spawn()
                 .unwrap();
             std::thread::sleep(std::time::Duration::from_millis(delay_ms));
-            let kill = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+            let kill = Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap();
             assert!(kill.success());
             let start = std::time::Instant::now();
             while child.try_wait().unwrap().is_none() {
@@ -155,8 +157,9 @@ fn ctrl_c_stops_a_runaway_kernel_and_says_where_it_is() {
         }
         let o = done.expect("traxsim handled SIGINT in one of the tries");
         let e = stderr(&o);
-        assert_eq!(o.status.code(), Some(130), "{mode:?}: {e}");
-        for needle in ["warning: interrupted (Ctrl-C) at cycle", "with 2 thread(s) still running", "thread 0 at pc", "(spin.c:7:5)"] {
+        assert_eq!(o.status.code(), Some(exit), "{mode:?} {signal}: {e}");
+        let interrupted = format!("warning: interrupted ({what}) at cycle");
+        for needle in [interrupted.as_str(), "with 2 thread(s) still running", "thread 0 at pc", "(spin.c:7:5)"] {
             assert!(e.contains(needle), "{mode:?}: missing {needle:?} in: {e}");
         }
         assert!(d.join("spin.png").exists(), "the partial image is written");

@@ -119,7 +119,9 @@ fn issue_trace_shows_a_cycle_window() {
 fn stop_cycle_ends_a_timed_run_and_says_where_threads_were() {
     let json = tmp("partial.json");
     let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--no-png", "--stop-cycle", "5000", "--stats-json", &json]);
-    assert_eq!(code, Some(0), "{err}");
+    // a documented exit code of its own, after the outputs are written
+    assert_eq!(code, Some(traxsim::run::STOP_CYCLE_EXIT), "{err}");
+    assert_eq!(traxsim::run::STOP_CYCLE_EXIT, 3);
     assert!(out.contains("cycles:               5000"), "{out}");
     assert!(err.contains("stopped at --stop-cycle 5000 with 1 thread(s) still running"), "{err}");
     assert!(err.contains("thread 0 at pc"), "{err}");
@@ -133,7 +135,7 @@ fn stop_cycle_ends_a_timed_run_and_says_where_threads_were() {
     assert!(v["fps"].is_null() && v["mrays_per_second"].is_null(), "{v}");
     // the functional model's partial runs say so too
     let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--no-png", "--functional", "--stop-cycle", "500", "--stats-json", &json]);
-    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(code, Some(3), "{err}");
     assert!(out.contains("partial run:          stopped by --stop-cycle 500"), "{out}");
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(v["complete"], serde_json::json!(false));
