@@ -14,6 +14,8 @@ pub mod light;
 pub mod mesh;
 mod mtl;
 mod obj;
+#[cfg(test)]
+mod obj_reference;
 mod report;
 pub mod tables;
 mod text;
