@@ -1,7 +1,9 @@
 //! `traxsim --bench`: the simulator's own speed on a compute-bound and a memory-bound
 //! program (the shapes of simtrax's measured `loop.s` and `mem.s`, simtrax-machine.md §8) and
-//! on the hand-written ray caster, in timing mode on 1 and N host threads and in functional
-//! mode, side by side in one run. Prints a Markdown table for docs/PERFORMANCE.md.
+//! on the hand-written ray caster and the compiled BVH kernel and path tracer, in timing mode on
+//! 1 and N host threads and in functional mode, side by side in one run; then OBJ loading and
+//! BVH building on the real models under `$TRAX_SCENES` (default `../shared/scenes`). Prints
+//! Markdown tables for docs/PERFORMANCE.md.
 
 use crate::config::ChipConfig;
 use crate::functional;
@@ -39,16 +41,61 @@ struct Case {
 fn cases() -> Vec<Case> {
     let (cornell, _) = scene::build_image(&SceneOptions { width: 64, height: 64, num_tms: 4, threads_per_tm: 32, ..Default::default() })
         .expect("the built-in scene builds");
+    let (path, _) = scene::build_image(&SceneOptions { width: 32, height: 32, num_samples: 2, ray_depth: 2, num_tms: 4, threads_per_tm: 32, ..Default::default() })
+        .expect("the built-in scene builds");
     vec![
         Case { name: "ALU loop (compute-bound)", src: alu_loop(), gmem: vec![0; 64], simtrax_ips: Some(0.48e6) },
         Case { name: "load loop (memory-bound)", src: load_loop(), gmem: vec![0; 128 * 2000 + 64], simtrax_ips: Some(0.27e6) },
         Case {
             name: "ray caster, Cornell 64x64",
             src: include_str!("../../kernels/handwritten/raycast.s").to_string(),
-            gmem: cornell.words,
+            gmem: cornell.words.clone(),
             simtrax_ips: None,
         },
+        Case { name: "kernels/bvh.s, Cornell 64x64", src: include_str!("../../kernels/bvh.s").to_string(), gmem: cornell.words, simtrax_ips: None },
+        Case { name: "kernels/pathtracer.s, Cornell 32x32, 2 spp, depth 2", src: include_str!("../../kernels/pathtracer.s").to_string(), gmem: path.words, simtrax_ips: None },
     ]
+}
+
+/// Where the benchmark looks for real models: `$TRAX_SCENES`, else `../shared/scenes`.
+fn scenes_dir() -> std::path::PathBuf {
+    std::env::var_os("TRAX_SCENES").map(Into::into).unwrap_or_else(|| "../shared/scenes".into())
+}
+
+/// Scene loading: OBJ parse speed and BVH build time on the models found (best of 3 each).
+fn scene_rows() -> Result<(), String> {
+    let dir = scenes_dir();
+    println!("\nScene loading ({}; best of 3 runs each; skipped when a model is absent)\n", dir.display());
+    println!("| model | triangles | OBJ MB | OBJ load ms | MB/s | BVH build ms | s per M triangles | nodes | SAH cost |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for name in ["bunny", "sponza", "dragon-48k", "dragon-871k"] {
+        let obj = dir.join(name).join(format!("{name}.obj"));
+        let Ok(meta) = std::fs::metadata(&obj) else { continue };
+        // with the model's own camera and light (framing a big model automatically is slow)
+        let file = |ext: &str| Some(dir.join(name).join(format!("{name}.{ext}"))).filter(|p| p.exists());
+        let opts = SceneOptions { model: Some(obj), view_file: file("view"), light_file: file("light"), width: 8, height: 8, ..Default::default() };
+        let (mut load, mut build) = (f64::MAX, f64::MAX);
+        let mut last = None;
+        for _ in 0..3 {
+            let (_, r) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+            let b = r.bvh.clone().ok_or("a model has a BVH")?;
+            load = load.min(r.load_time.as_secs_f64());
+            build = build.min(b.build_time.as_secs_f64());
+            last = Some((r.triangles, b));
+        }
+        let (tris, b) = last.expect("three runs");
+        let mb = meta.len() as f64 / 1e6;
+        println!(
+            "| {name} | {tris} | {mb:.1} | {:.0} | {:.0} | {:.0} | {:.2} | {} | {:.4} |",
+            load * 1e3,
+            mb / load,
+            build * 1e3,
+            build / (tris as f64 / 1e6),
+            b.nodes,
+            b.sah_cost
+        );
+    }
+    Ok(())
 }
 
 /// Run the benchmark and print the table; `threads` is the multi-threaded column's count.
@@ -93,5 +140,5 @@ pub fn run(threads: usize) -> Result<(), String> {
             println!("| {} | {mode} | {instr} | {cyc} | {secs:.3} | {:.1} | {cps} | {vs} |", case.name, ips / 1e6);
         }
     }
-    Ok(())
+    scene_rows()
 }
