@@ -143,10 +143,17 @@ impl P<'_> {
                 });
             }
         }
-        if let Some(n) = &d.name {
-            let _ = write!(text, " {}", n.name);
+        match (&d.inner, &d.name) {
+            (Some(_), _) => text.push_str(" (...)"),
+            (None, Some(n)) => {
+                let _ = write!(text, " {}", n.name);
+            }
+            (None, None) => {}
         }
         self.nest(&text, d.span, |p| {
+            if let Some(inner) = &d.inner {
+                p.declarator("nested", inner);
+            }
             for s in &d.suffixes {
                 match s {
                     DeclSuffix::Array(size, span) => p.nest("array", *span, |p| {
@@ -252,7 +259,7 @@ impl P<'_> {
         match &e.kind {
             ExprKind::Ident(n) => self.line(&format!("ident {n}"), e.span),
             ExprKind::Int(i) => self.line(
-                &format!("int {}{}", i.value, if i.unsigned { "u" } else { "" }),
+                &format!("int {}{}{}", i.value, if i.unsigned { "u" } else { "" }, if i.long { "l" } else { "" }),
                 e.span,
             ),
             ExprKind::Float(f) => self.line(&format!("float {f:?}"), e.span),
