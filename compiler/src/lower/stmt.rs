@@ -16,7 +16,7 @@ use crate::ice;
 use crate::sema::hir::{Expr, Init, Place, PlaceKind, Stmt};
 use crate::sema::types::{Scalar, Ty};
 use cranelift_codegen::ir::condcodes::IntCC;
-use cranelift_codegen::ir::{Block, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::ir::{Block, InstBuilder, Value};
 use std::collections::{HashMap, HashSet};
 
 impl FnLower<'_> {
@@ -187,6 +187,7 @@ impl FnLower<'_> {
             kind: PlaceKind::Local(id),
             ty: ty.clone(),
             konst: false,
+            volatile: self.f.locals[id.0 as usize].volatile,
             span: self.f.span,
         };
         match init {
@@ -198,27 +199,30 @@ impl FnLower<'_> {
             Init::List(entries) => {
                 // Evaluate the listed values in order, zero the leaves nobody listed, then store.
                 let leaves = self.prog.structs.leaves(&ty);
+                // Leaf offsets and bytes the entries cover (a union's leaves are its chunks,
+                // which an entry for a narrower member covers only in part).
                 let mut covered: HashSet<u32> = HashSet::new();
+                let mut covered_bytes: HashSet<u32> = HashSet::new();
                 let mut vals: Vec<(u32, Ty, Vec<Value>)> = vec![];
                 for (off, e) in entries {
                     let v = self.value(e);
-                    for (o, _) in self.prog.structs.leaves(&e.ty) {
+                    for (o, s) in self.prog.structs.leaves(&e.ty) {
                         covered.insert(off + o);
+                        covered_bytes.extend(off + o..off + o + s.bytes());
                     }
                     vals.push((*off, e.ty.clone(), v));
                 }
                 match self.place(&place) {
                     Loc::Mem {
-                        addr, off: base, ..
+                        addr, off: base, volatile, ..
                     } => {
                         for (o, s) in &leaves {
-                            if !covered.contains(o) {
+                            if !(*o..*o + s.bytes()).all(|b| covered_bytes.contains(&b)) {
                                 let z = self.zero(*s);
-                                self.b.ins().store(
-                                    MemFlagsData::trusted(),
-                                    z,
-                                    addr,
-                                    base + *o as i32,
+                                self.store(
+                                    &Loc::Mem { addr, off: base + *o as i32, readonly: false, volatile },
+                                    &scalar_ty(*s),
+                                    &[z],
                                 );
                             }
                         }
@@ -228,6 +232,7 @@ impl FnLower<'_> {
                                     addr,
                                     off: base + off as i32,
                                     readonly: false,
+                                    volatile,
                                 },
                                 &t,
                                 &v,
@@ -268,9 +273,16 @@ impl FnLower<'_> {
     /// an infeasible path needs): SSA variables get a zero definition, which costs nothing, and
     /// small stack slots (at most [`ZEROED_SLOT`] bytes, so an array is never cleared) get zero
     /// stores, which scalar replacement turns into the same zero definitions.
+    ///
+    /// A `volatile` object (or one with a `volatile` member) gets nothing: every access to it
+    /// must be one the source makes.
     fn decl_uninit(&mut self, id: crate::sema::hir::LocalId) {
-        let ty = self.f.locals[id.0 as usize].ty.clone();
-        let place = Place { kind: PlaceKind::Local(id), ty: ty.clone(), konst: false, span: self.f.span };
+        let local = &self.f.locals[id.0 as usize];
+        let (ty, volatile) = (local.ty.clone(), local.volatile);
+        if volatile || has_volatile(self.prog, &ty) {
+            return;
+        }
+        let place = Place { kind: PlaceKind::Local(id), ty: ty.clone(), konst: false, volatile: false, span: self.f.span };
         let leaves = self.prog.structs.leaves(&ty);
         match self.place(&place) {
             Loc::Mem { addr, off: base, .. } => {
@@ -279,7 +291,8 @@ impl FnLower<'_> {
                 }
                 for (o, s) in &leaves {
                     let z = self.zero(*s);
-                    self.b.ins().store(MemFlagsData::trusted(), z, addr, base + *o as i32);
+                    let at = Loc::Mem { addr, off: base + *o as i32, readonly: false, volatile: false };
+                    self.store(&at, &scalar_ty(*s), &[z]);
                 }
             }
             Loc::Vars { local, .. } => {
@@ -296,6 +309,14 @@ impl FnLower<'_> {
 /// usually fills) are zeroed where declared.
 const ZEROED_SLOT: u32 = 32;
 
+fn has_volatile(prog: &crate::sema::hir::Program, ty: &Ty) -> bool {
+    match ty {
+        Ty::Array(e, _) => has_volatile(prog, e),
+        Ty::Struct(id) => prog.structs.get(*id).fields.iter().any(|f| f.volatile || has_volatile(prog, &f.ty)),
+        _ => false,
+    }
+}
+
 fn has_array(prog: &crate::sema::hir::Program, ty: &Ty) -> bool {
     match ty {
         Ty::Array(..) => true,
@@ -308,6 +329,10 @@ fn has_array(prog: &crate::sema::hir::Program, ty: &Ty) -> bool {
 fn scalar_ty(s: Scalar) -> Ty {
     match s {
         Scalar::Bool => Ty::Bool,
+        Scalar::I8 { signed: true } => Ty::SChar,
+        Scalar::I8 { signed: false } => Ty::UChar,
+        Scalar::I16 { signed: true } => Ty::Short,
+        Scalar::I16 { signed: false } => Ty::UShort,
         Scalar::I32 => Ty::Int,
         Scalar::F32 => Ty::Float,
     }
