@@ -141,6 +141,15 @@ const DICT: &[&str] = &[
     "P(x,",
     "V(",
     "...",
+    "#define HEADER \"trax.h\"\n",
+    "#include HEADER\n",
+    "#include S(trax.h)\n",
+    "#if 0u - 1 > 0\n",
+    "#if 0 && 1 / 0\n",
+    "int main(void)",
+    "d != 0 && ",
+    "i < n && a[i] ",
+    "loadi(p, 0)",
     "@",
     "\u{FFFD}",
     "\0",
@@ -156,6 +165,7 @@ fn corpus() -> Vec<Vec<u8>> {
         "tests/golden/tokens",
         "tests/golden/diag",
         "../runtime",
+        "../tests/exec",
     ] {
         let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
             .expect("directory exists")

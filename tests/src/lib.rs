@@ -1,9 +1,11 @@
 //! Shared test helpers: compile kernel source with traxcc, run the assembly on traxsim.
 //! [`hardcase`]: the hard cases of issue 7 on traxsim and their host specification.
+//! [`randprog`]: the generator of the differential tests (`tests/tests/random_programs.rs`).
 //! [`bench`]: traxbench (`cargo run --release -p trax-tests --bin traxbench`).
 
 pub mod bench;
 pub mod hardcase;
+pub mod randprog;
 
 use std::path::{Path, PathBuf};
 use traxcc::codegen::{self, CodegenOptions, MapPositions};

@@ -17,13 +17,18 @@ fn exec_dir() -> PathBuf {
     root().join("tests").join("exec")
 }
 
-/// Build and run the program natively; its output lines.
+/// Build and run the program natively; its output lines. A kernel whose entry is its own
+/// `int main(void)` is linked without the runtime's `main` and may exit with any status (its
+/// result, which traxsim ignores).
 fn host_run(src: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(src).expect("source");
+    let own_main = text.contains("\nint main(void)") && !text.contains("void trax_main(");
     let dir = std::env::temp_dir().join(format!("trax-exec-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let exe = dir.join(src.file_stem().expect("a file name"));
     let out = Command::new("gcc")
         .args(["-std=c99", "-O1", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w"])
+        .args(own_main.then_some("-DTRAX_HOST_KERNEL_MAIN"))
         .arg("-I")
         .arg(root().join("runtime"))
         .arg(src)
@@ -35,7 +40,7 @@ fn host_run(src: &Path) -> Vec<String> {
         .expect("gcc must be installed for the execution tests");
     assert!(out.status.success(), "gcc failed on {}:\n{}", src.display(), String::from_utf8_lossy(&out.stderr));
     let run = Command::new(&exe).output().expect("the host build runs");
-    assert!(run.status.success(), "host run of {} failed", src.display());
+    assert!(run.status.success() || (own_main && run.status.code().is_some()), "host run of {} failed", src.display());
     String::from_utf8_lossy(&run.stdout).lines().map(str::to_string).collect()
 }
 
@@ -73,7 +78,7 @@ macro_rules! exec_tests {
     };
 }
 
-exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, guards);
+exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, guards, main_entry);
 
 #[test]
 fn every_program_in_the_corpus_is_tested() {

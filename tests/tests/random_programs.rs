@@ -1,200 +1,52 @@
-//! Differential testing with generated programs: a deterministic generator writes small
-//! kernels (int, unsigned, float and bool variables, arithmetic, compares, selects, `if`,
-//! bounded loops, helper calls, arrays, a struct) free of undefined behaviour; each is compiled
-//! at -O0, -O1 and -O2, run on traxsim, and compared with gcc's native build. A failure prints
-//! the program, which can be saved and reduced by hand.
+//! Differential testing with generated programs (`trax_tests::randprog`): each program is
+//! compiled by traxcc at -O0, -O1 and -O2, run on traxsim (functional model) over the
+//! generator's memory image, and compared with what gcc's native build prints over the same
+//! memory. The programs put divisions, array reads and global loads behind guards, in loops
+//! that run zero times and after early exits, so a compiler that runs an operation where the
+//! source does not makes the traxsim run fault.
+//!
+//! * `TRAX_RANDOM_PROGRAMS=N` programs (default 40, a few seconds), starting at program number
+//!   `TRAX_RANDOM_FIRST` (default 0); `TRAX_RANDOM_SHOW=N` prints program N. The long campaign of docs/kernel-language.md ("What
+//!   runs") is `TRAX_RANDOM_PROGRAMS=100000 cargo test --release -p trax-tests --test
+//!   random_programs -- --nocapture`.
+//! * gcc compiles the programs in batches (one translation unit of up to 250 programs, names
+//!   prefixed per program), on a second thread while traxsim runs the batch before.
+//! * Every failure (a compile error, a fault, a different output) is written to
+//!   `target/random-failures/pN.c` with what went wrong in its first comment, and counted; the
+//!   test fails at the end with the list. A failure that has been fixed becomes a minimised
+//!   program in `tests/exec/`.
 
-use std::fmt::Write;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 use std::process::Command;
-use trax_tests::{compile, root, run_functional};
+use trax_tests::randprog::{self, Gen};
+use trax_tests::{compile, root, run_with_memory};
 use traxcc::opt::OptLevel;
 
-/// xorshift64*: deterministic and dependency-free.
-struct Rng(u64);
+const BATCH: u64 = 250;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn pick<'a>(&mut self, v: &[&'a str]) -> &'a str {
-        v[self.below(v.len() as u64) as usize]
-    }
+fn scratch() -> PathBuf {
+    let d = root().join("target").join(format!("random-programs-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("scratch dir");
+    d
 }
 
-#[derive(Clone, Copy, PartialEq)]
-enum T {
-    I,
-    U,
-    F,
-}
-
-struct Gen {
-    rng: Rng,
-    ints: Vec<String>,
-    uns: Vec<String>,
-    floats: Vec<String>,
-}
-
-impl Gen {
-    fn var(&mut self, t: T) -> String {
-        let v = match t {
-            T::I => &self.ints,
-            T::U => &self.uns,
-            T::F => &self.floats,
-        };
-        v[self.rng.below(v.len() as u64) as usize].clone()
+/// gcc's outputs for programs `first..first + n`, one list of lines per program.
+fn host_batch(dir: &Path, memory_file: &Path, first: u64, n: u64) -> Result<Vec<Vec<String>>, String> {
+    let mut src = String::from("#include \"trax.h\"\n\nvoid trax_host_mark(void);\n\n");
+    for k in first..first + n {
+        let p = format!("p{k}_");
+        src.push_str(&Gen::new(k, &p).program(&format!("{p}main")));
+        src.push('\n');
     }
-
-    fn konst(&mut self, t: T) -> String {
-        match t {
-            T::I => ["0", "1", "-1", "7", "-13", "255", "32767", "-32768", "65536", "2147483647", "100000"][self.rng.below(11) as usize].to_string(),
-            T::U => ["0u", "1u", "3u", "10u", "32768u", "4000000000u", "4294967295u"][self.rng.below(7) as usize].to_string(),
-            T::F => ["0.0f", "1.0f", "-2.5f", "0.125f", "1e10f", "-3.75f", "1e-5f"][self.rng.below(7) as usize].to_string(),
-        }
+    src.push_str("void trax_main(void)\n{\n");
+    for k in first..first + n {
+        let _ = writeln!(src, "    p{k}_main();\n    trax_host_mark();");
     }
-
-    /// An expression of type `t` without undefined behaviour.
-    fn expr(&mut self, t: T, depth: u32) -> String {
-        if depth == 0 || self.rng.below(4) == 0 {
-            return if self.rng.below(3) == 0 { self.konst(t) } else { self.var(t) };
-        }
-        let (a, b) = (self.expr(t, depth - 1), self.expr(t, depth - 1));
-        match t {
-            T::I | T::U => {
-                let u = t == T::U;
-                match self.rng.below(12) {
-                    0 => format!("({a} + {b})"),
-                    1 => format!("({a} - {b})"),
-                    2 => format!("({a} * {b})"),
-                    // Divisors are odd and, for int, positive and small: no division by zero
-                    // and no INT_MIN / -1.
-                    3 if u => format!("({a} / ({b} | 1u))"),
-                    3 => format!("({a} / (({b} & 1023) | 1))"),
-                    4 if u => format!("({a} % ({b} | 1u))"),
-                    4 => format!("({a} % (({b} & 1023) | 1))"),
-                    5 => format!("({a} & {b})"),
-                    6 => format!("({a} | {b})"),
-                    7 => format!("({a} ^ {b})"),
-                    8 => format!("({a} << ({b} & 31))"),
-                    9 => format!("({a} >> ({b} & 31))"),
-                    10 => {
-                        let c = self.cond(depth - 1);
-                        format!("({c} ? {a} : {b})")
-                    }
-                    _ if u => format!("((unsigned){})", self.expr(T::I, depth - 1)),
-                    _ => format!("({}({}))", self.rng.pick(&["-", "~", "!"]), a),
-                }
-            }
-            T::F => match self.rng.below(8) {
-                0 => format!("({a} + {b})"),
-                1 => format!("({a} - {b})"),
-                2 => format!("({a} * {b})"),
-                3 => format!("({a} / ({b} + 3.0f))"),
-                4 => format!("min({a}, {b})"),
-                5 => format!("max({a}, {b})"),
-                6 => format!("(float)({})", self.expr(T::I, depth - 1)),
-                _ => {
-                    let c = self.cond(depth - 1);
-                    format!("({c} ? {a} : {b})")
-                }
-            },
-        }
-    }
-
-    fn cond(&mut self, depth: u32) -> String {
-        let t = [T::I, T::U, T::F][self.rng.below(3) as usize];
-        let (a, b) = (self.expr(t, depth.min(1)), self.expr(t, depth.min(1)));
-        let op = self.rng.pick(&["<", "<=", ">", ">=", "==", "!="]);
-        match self.rng.below(5) {
-            0 => format!("(({a} {op} {b}) && ({}))", self.cond(0)),
-            1 => format!("(({a} {op} {b}) || ({}))", self.cond(0)),
-            _ => format!("({a} {op} {b})"),
-        }
-    }
-
-    fn stmt(&mut self, out: &mut String, depth: u32, indent: usize) {
-        let pad = " ".repeat(indent);
-        let t = [T::I, T::U, T::F][self.rng.below(3) as usize];
-        match self.rng.below(if depth == 0 { 3 } else { 7 }) {
-            0..=2 => {
-                let v = self.var(t);
-                let e = self.expr(t, 3);
-                let op = if t == T::F { "=" } else { self.rng.pick(&["=", "+=", "-=", "^=", "|="]) };
-                let _ = writeln!(out, "{pad}{v} {op} {e};");
-            }
-            3 => {
-                let c = self.cond(2);
-                let _ = writeln!(out, "{pad}if {c} {{");
-                self.stmt(out, depth - 1, indent + 4);
-                let _ = writeln!(out, "{pad}}} else {{");
-                self.stmt(out, depth - 1, indent + 4);
-                let _ = writeln!(out, "{pad}}}");
-            }
-            4 => {
-                let n = 1 + self.rng.below(6);
-                let _ = writeln!(out, "{pad}for (int k{depth} = 0; k{depth} < {n}; k{depth}++) {{");
-                let v = self.var(T::I);
-                let _ = writeln!(out, "{pad}    {v} += k{depth} * {};", self.konst(T::I));
-                self.stmt(out, depth - 1, indent + 4);
-                let _ = writeln!(out, "{pad}}}");
-            }
-            5 => {
-                let (a, b) = (self.var(T::I), self.var(T::F));
-                let (x, y) = (self.expr(T::I, 2), self.expr(T::F, 2));
-                let _ = writeln!(out, "{pad}{a} = helper({x}, {y}, {b}, {a}, &{b});");
-            }
-            _ => {
-                let v = self.var(T::I);
-                let e = self.expr(T::I, 2);
-                let _ = writeln!(out, "{pad}arr[({e}) & 7] += {v};");
-                let _ = writeln!(out, "{pad}{v} ^= arr[({}) & 7];", self.expr(T::I, 1));
-                let _ = writeln!(out, "{pad}st.f = st.f * 0.5f + (float)(st.i & 255);");
-                let _ = writeln!(out, "{pad}st.i += {v} & 15;");
-            }
-        }
-    }
-
-    fn program(&mut self) -> String {
-        let mut s = String::from("#include \"trax.h\"\n\nstruct s { int i; float f; bool b; };\n\n");
-        s.push_str("static int helper(int x, float y, float z, int w, float *out)\n{\n    *out = y * 0.5f - z;\n    return (x ^ w) + (y < z ? 1 : 2);\n}\n\n");
-        s.push_str("void trax_main(void)\n{\n");
-        for (i, v) in self.ints.clone().iter().enumerate() {
-            let _ = writeln!(s, "    int {v} = loadi(0, {i}) + {};", self.konst(T::I));
-        }
-        for v in self.uns.clone() {
-            let _ = writeln!(s, "    unsigned {v} = {};", self.konst(T::U));
-        }
-        for v in self.floats.clone() {
-            let _ = writeln!(s, "    float {v} = {};", self.konst(T::F));
-        }
-        s.push_str("    int arr[8] = { 1, 2, 3, 4, 5, 6, 7, 8 };\n    struct s st = { 3, 1.5f, true };\n");
-        let n = 6 + self.rng.below(10);
-        for _ in 0..n {
-            self.stmt(&mut s, 2, 4);
-        }
-        for v in self.ints.iter().chain(&self.uns) {
-            let _ = writeln!(s, "    trax_printi((int){v});");
-        }
-        for v in &self.floats {
-            let _ = writeln!(s, "    trax_printf({v});");
-        }
-        s.push_str("    for (int i = 0; i < 8; i++)\n        trax_printi(arr[i]);\n    trax_printi(st.i);\n    trax_printf(st.f);\n    trax_printi(st.b);\n}\n");
-        s
-    }
-}
-
-fn host(src: &str, n: usize) -> Vec<String> {
-    let dir = std::env::temp_dir().join(format!("trax-random-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let c = dir.join(format!("p{n}.c"));
-    std::fs::write(&c, src).expect("write");
-    let exe = dir.join(format!("p{n}"));
+    src.push_str("}\n");
+    let c = dir.join(format!("batch{first}.c"));
+    std::fs::write(&c, &src).map_err(|e| e.to_string())?;
+    let exe = dir.join(format!("batch{first}"));
     let out = Command::new("gcc")
         .args(["-std=c99", "-O0", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-w", "-I"])
         .arg(root().join("runtime"))
@@ -203,28 +55,122 @@ fn host(src: &str, n: usize) -> Vec<String> {
         .args(["-lm", "-o"])
         .arg(&exe)
         .output()
-        .expect("gcc runs");
-    assert!(out.status.success(), "gcc rejected program {n}:\n{}\n{src}", String::from_utf8_lossy(&out.stderr));
-    let run = Command::new(&exe).output().expect("host run");
-    String::from_utf8_lossy(&run.stdout).lines().map(str::to_string).collect()
+        .map_err(|e| format!("gcc: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("gcc rejected batch {first}:\n{}", String::from_utf8_lossy(&out.stderr)));
+    }
+    let run = Command::new(&exe).env("TRAX_HOST_GMEM", memory_file).output().map_err(|e| e.to_string())?;
+    if !run.status.success() {
+        return Err(format!("the host build of batch {first} failed ({}): a generated program has undefined behaviour", run.status));
+    }
+    let text = String::from_utf8_lossy(&run.stdout);
+    let mut progs: Vec<Vec<String>> = vec![vec![]];
+    for l in text.lines() {
+        if l == "#" {
+            progs.push(vec![]);
+        } else if let Some(p) = progs.last_mut() {
+            p.push(l.to_string());
+        }
+    }
+    progs.pop();
+    if progs.len() as u64 != n {
+        return Err(format!("batch {first}: {} program outputs for {n} programs", progs.len()));
+    }
+    let _ = std::fs::remove_file(&c);
+    let _ = std::fs::remove_file(&exe);
+    Ok(progs)
+}
+
+/// What is wrong with program `n` at `level`, if anything.
+fn check(n: u64, src: &str, level: OptLevel, memory: &[u32], expected: &[String]) -> Option<String> {
+    let asm = match compile(&format!("p{n}.c"), src, level) {
+        Ok(a) => a,
+        Err(e) => return Some(format!("{level:?}: traxcc failed: {e}")),
+    };
+    match run_with_memory(&asm, memory.to_vec()) {
+        Err(e) => Some(format!("{level:?}: {}", e.lines().next().unwrap_or(""))),
+        Ok(got) if got != expected => {
+            let line = got.iter().zip(expected).position(|(a, b)| a != b).unwrap_or(got.len().min(expected.len()));
+            Some(format!(
+                "{level:?}: output line {} is {:?}, gcc printed {:?}",
+                line + 1,
+                got.get(line).map(String::as_str).unwrap_or("(nothing)"),
+                expected.get(line).map(String::as_str).unwrap_or("(nothing)")
+            ))
+        }
+        Ok(_) => None,
+    }
 }
 
 #[test]
 fn generated_programs_agree_with_gcc() {
-    let count: u64 = std::env::var("TRAX_RANDOM_PROGRAMS").ok().and_then(|s| s.parse().ok()).unwrap_or(25);
-    for n in 0..count {
-        let mut g = Gen {
-            rng: Rng(0x9e37_79b9_7f4a_7c15 ^ (n + 1).wrapping_mul(0x1234_5678_9abc_def1)),
-            ints: vec!["a".into(), "b".into(), "c".into()],
-            uns: vec!["u".into(), "w".into()],
-            floats: vec!["x".into(), "y".into()],
-        };
-        let src = g.program();
-        let expected = host(&src, n as usize);
-        for level in [OptLevel::O0, OptLevel::O1, OptLevel::O2] {
-            let asm = compile(&format!("random{n}.c"), &src, level).unwrap_or_else(|e| panic!("program {n} at {level:?}: {e}\n{src}"));
-            let got = run_functional(&asm, 64).unwrap_or_else(|e| panic!("program {n} at {level:?}: {e}\n{src}"));
-            assert!(got == expected, "program {n} at {level:?}: traxsim {got:?}\ngcc {expected:?}\n{src}");
+    let count: u64 = std::env::var("TRAX_RANDOM_PROGRAMS").ok().and_then(|s| s.parse().ok()).unwrap_or(40);
+    let first: u64 = std::env::var("TRAX_RANDOM_FIRST").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+    if let Some(n) = std::env::var("TRAX_RANDOM_SHOW").ok().and_then(|s| s.parse().ok()) {
+        println!("{}", randprog::kernel(n));
+    }
+    let dir = scratch();
+    let memory = randprog::memory();
+    let memory_file = dir.join("memory.bin");
+    let bytes: Vec<u8> = memory.iter().flat_map(|w| w.to_le_bytes()).collect();
+    std::fs::write(&memory_file, bytes).expect("memory file");
+    let failures_dir = root().join("target").join("random-failures");
+    let levels = [OptLevel::O0, OptLevel::O1, OptLevel::O2];
+    let batches: Vec<(u64, u64)> = (0..count.div_ceil(BATCH)).map(|b| (first + b * BATCH, BATCH.min(count - b * BATCH))).collect();
+    let start = std::time::Instant::now();
+    let mut failures: Vec<String> = vec![];
+    let mut runs = 0u64;
+    let spawn = |(f, n): (u64, u64)| {
+        let (dir, mf) = (dir.clone(), memory_file.clone());
+        std::thread::spawn(move || host_batch(&dir, &mf, f, n))
+    };
+    let mut next = batches.first().map(|&b| spawn(b));
+    for (i, &(f, n)) in batches.iter().enumerate() {
+        let expected = next.take().expect("a host job").join().expect("the host thread").unwrap_or_else(|e| panic!("{e}"));
+        next = batches.get(i + 1).map(|&b| spawn(b));
+        for (k, exp) in (f..f + n).zip(&expected) {
+            let src = randprog::kernel(k);
+            let wrong: Vec<String> = levels.iter().filter_map(|&l| check(k, &src, l, &memory, exp)).collect();
+            runs += levels.len() as u64;
+            if !wrong.is_empty() {
+                std::fs::create_dir_all(&failures_dir).expect("failures dir");
+                let path = failures_dir.join(format!("p{k}.c"));
+                std::fs::write(&path, format!("/* program {k}: {} */\n{src}", wrong.join("; "))).expect("write failure");
+                eprintln!("program {k}: {} ({})", wrong.join("; "), path.display());
+                failures.push(format!("p{k}"));
+            }
+        }
+        if batches.len() > 4 {
+            eprintln!("{} programs, {} failures, {:.0} s", f + n - first, failures.len(), start.elapsed().as_secs_f64());
         }
     }
+    let _ = std::fs::remove_dir_all(&dir);
+    println!(
+        "random programs {first}..{}: {count} programs x {} levels = {runs} traxsim runs against gcc, {} failing programs, {:.0} s",
+        first + count,
+        levels.len(),
+        failures.len(),
+        start.elapsed().as_secs_f64()
+    );
+    assert!(failures.is_empty(), "failing programs (target/random-failures/): {failures:?}");
+}
+
+/// The generator's risky operations are really there and really guarded: the programs
+/// contain each kind, and a program whose guards are removed faults on traxsim (so a
+/// compiler that ignored a guard would be caught).
+#[test]
+fn the_generator_exercises_every_guard() {
+    let all: String = (0..60).map(randprog::kernel).collect();
+    for needle in [" / o_zero;", "loadi(o_far,", "arr[o_huge", " != 0 && ", " != -1", "break;", "divide(", "first_div(", "find(", " != 0u", "loadi(", "< 8 && arr["] {
+        assert!(all.contains(needle), "no generated program contains `{needle}`");
+    }
+    let memory = randprog::memory();
+    let src = "#include \"trax.h\"\nvoid trax_main(void)\n{\n    int o_zero = loadi(0, 3);\n    int a = 7;\n    for (int k = 0; k < 1; k++)\n        a += 100 / o_zero;\n    trax_printi(a);\n}\n";
+    let asm = compile("unguarded.c", src, OptLevel::O2).expect("compiles");
+    let err = run_with_memory(&asm, memory.clone()).expect_err("an unguarded division by the opaque zero faults");
+    assert!(err.contains("DivideByZero"), "{err}");
+    for &(name, word, value) in randprog::OPAQUE {
+        assert_eq!(memory[word] as i32, value, "{name}");
+    }
+    assert!(randprog::OPAQUE.iter().any(|o| o.2 as usize >= randprog::MEMORY_WORDS), "an address outside the image");
 }

@@ -152,7 +152,7 @@ codes! {
     E2002: "language feature not supported",
         "Not part of the kernel language: `goto`, labels, string literals outside `#include` and the format of `printf`, variadic functions, function pointers (and typedefs of function types), `volatile`, `extern` objects, compound literals outside functions, variable-length arrays (and typedefs of arrays without a size).";
     E2003: "missing or wrong entry point",
-        "A kernel must define `void trax_main(void)`.";
+        "A kernel must define `void trax_main(void)` (or, without one, `int main(void)`).";
     E2004: "intrinsic argument must be a constant",
         "Some intrinsics take an immediate operand (`trax_getid(1..3)`).";
     E2005: "object too large for local memory",

@@ -4,7 +4,8 @@
 //! file's id; output: [`Tok`]s with number tokens already classified into C constants.
 //!
 //! * Directives: `#include "..."`/`<...>` (search: the including file's directory for `"..."`,
-//!   then every `-I` directory, then the runtime directory), `#define` (object-like and
+//!   then every `-I` directory, then the runtime directory; any other form is macro-expanded
+//!   first, C99 6.10.2p4), `#define` (object-like and
 //!   function-like, variadic, with `#` and `##`: [`subst`]), `#undef`, `#if #ifdef #ifndef #elif #else #endif` with `defined`,
 //!   `#pragma once`, `#error`, `#warning`, and the null directive.
 //! * Built in: `__LINE__` and `__FILE__` (at the outermost invocation's call site).
@@ -455,7 +456,7 @@ impl Preprocessor<'_> {
         let expanded = self.expand(toks, 0);
         let end = args.last().map(|t| t.span.end()).unwrap_or(dspan.end());
         match cond_expr::eval(&expanded, end) {
-            Ok(v) => v != 0,
+            Ok(v) => v.bits != 0,
             Err(e) => {
                 self.diags
                     .push(Diagnostic::error(codes::E0108, e.span, e.message));
@@ -578,21 +579,48 @@ impl Preprocessor<'_> {
         self.macros.insert(name, Rc::new(m));
     }
 
-    fn include(&mut self, args: &[PpTok], dspan: Span, file: FileId, depth: usize) {
-        let (name, angled, span) = match args {
-            [t] => match &t.tok {
-                Token::Str(s) => (s.to_string(), false, t.span),
-                _ => return self.malformed(dspan, "expected \"FILE\" or <FILE> after `#include`"),
-            },
+    /// The header name of an `#include`: `"FILE"` or `<FILE>` as written, or what the macros
+    /// of any other form expand to (C99 6.10.2p4: `#include HEADER` with `#define HEADER
+    /// "x.h"` or `<x.h>`; inside `<` `>` the tokens' spellings are joined, with one space where
+    /// the expansion has white space). `(name, angled, span)`.
+    fn header_name(&mut self, args: &[PpTok]) -> Option<(String, bool, Span)> {
+        match args {
+            [t] if matches!(t.tok, Token::Str(_)) => {
+                let Token::Str(s) = &t.tok else { return None };
+                return Some((s.to_string(), false, t.span));
+            }
             [first, .., last] if first.tok == Token::Lt && last.tok == Token::Gt => {
                 let inner = Span::new(first.span.hi, last.span.lo);
-                (
-                    self.sm.text(inner).trim().to_string(),
-                    true,
-                    Span::new(first.span.lo, last.span.hi),
-                )
+                return Some((self.sm.text(inner).trim().to_string(), true, Span::new(first.span.lo, last.span.hi)));
             }
-            _ => return self.malformed(dspan, "expected \"FILE\" or <FILE> after `#include`"),
+            [] => return None,
+            _ => {}
+        }
+        let span = Span::new(args[0].span.lo, args[args.len() - 1].span.hi);
+        let toks: Vec<ETok> = args.iter().map(|t| ETok::spaced(t.tok.clone(), t.span, t.space)).collect();
+        let expanded = self.expand(toks, 0);
+        match expanded.as_slice() {
+            [t] => match &t.tok {
+                Token::Str(s) => Some((s.to_string(), false, span)),
+                _ => None,
+            },
+            [first, inner @ .., last] if first.tok == Token::Lt && last.tok == Token::Gt && !inner.is_empty() => {
+                let mut name = String::new();
+                for (i, t) in inner.iter().enumerate() {
+                    if i > 0 && t.space {
+                        name.push(' ');
+                    }
+                    name.push_str(&self.spell(t));
+                }
+                Some((name, true, span))
+            }
+            _ => None,
+        }
+    }
+
+    fn include(&mut self, args: &[PpTok], dspan: Span, file: FileId, depth: usize) {
+        let Some((name, angled, span)) = self.header_name(args) else {
+            return self.malformed(dspan, "expected \"FILE\" or <FILE> after `#include`");
         };
         if depth + 1 >= MAX_INCLUDE_DEPTH {
             self.diags.push(

@@ -303,15 +303,28 @@ impl<'a> Checker<'a> {
     // ---------------------------------------------------------------- end of file
 
     fn finish(&mut self) {
-        let entry = self.prog.funcs.iter().position(|f| &*f.name == "trax_main");
+        let named = |s: &Self, n: &str| s.prog.funcs.iter().position(|f| &*f.name == n);
+        // Without `trax_main`, a defined `int main(void)` is the entry (simtrax's and
+        // llvm_trax's kernels are written so); its value is ignored.
+        let entry = named(self, "trax_main").or_else(|| named(self, "main").filter(|&i| self.prog.funcs[i].body.is_some()));
         match entry {
+            Some(i) if &*self.prog.funcs[i].name == "main" => {
+                let f = &self.prog.funcs[i];
+                if !matches!(f.ret, Ty::Int | Ty::Void) || !f.param_tys.is_empty() {
+                    let d = Diagnostic::error(codes::E2003, f.span, "`main` as the entry must be `int main(void)`")
+                        .with_label("wrong signature")
+                        .with_note("a kernel without `trax_main` starts at `main`; it takes no arguments and its result is ignored");
+                    self.push(d);
+                }
+                self.prog.entry = Some(FuncId(i as u32));
+            }
             None => self.push(
                 Diagnostic::global(
                     Severity::Error,
                     codes::E2003,
                     "no entry point: the kernel does not define `trax_main`",
                 )
-                .with_help("add `void trax_main(void) { ... }`"),
+                .with_help("add `void trax_main(void) { ... }` (or `int main(void) { ... }`)"),
             ),
             Some(i) => {
                 let f = &self.prog.funcs[i];

@@ -5,6 +5,7 @@
  * in the test harness's simulator runs. */
 /* the C library first: trax.h maps printf to the kernel's version */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "trax.h"
 #undef printf /* this file prints with C's printf; kernels get trax.h's: */
@@ -29,10 +30,28 @@ void trax_printf(float x) { int i; memcpy(&i, &x, 4); printf("%d\n", i); }
 int trax_clock(void) { return 0; }
 void barrier(int reg) { (void)reg; }
 
+/* The random-program tests (tests/tests/random_programs.rs) run with a memory image:
+ * TRAX_HOST_GMEM names a file of little-endian words, and trax_host_mark separates the
+ * outputs of the programs of one batch. */
+static void load_gmem(void)
+{
+    const char *path = getenv("TRAX_HOST_GMEM");
+    FILE *f = path ? fopen(path, "rb") : NULL;
+    if (!f)
+        return;
+    size_t n = fread(gmem, sizeof gmem[0], sizeof gmem / sizeof gmem[0], f);
+    (void)n;
+    fclose(f);
+}
+void trax_host_mark(void) { printf("#\n"); }
+
+#ifndef TRAX_HOST_KERNEL_MAIN
 void trax_main(void);
 
 int main(void)
 {
+    load_gmem();
     trax_main();
     return 0;
 }
+#endif /* with TRAX_HOST_KERNEL_MAIN the kernel's own `int main(void)` is the entry */

@@ -1,5 +1,7 @@
 /* Preprocessor errors and warnings. */
 #include "no_such_header.h"     //~ ERROR E0103
+#define NOT_A_HEADER 42
+#include NOT_A_HEADER            //~ ERROR E0102
 #frobnicate                     //~ ERROR E0101
 #define                         //~ ERROR E0102
 #define F(x) (x + 1)
