@@ -300,3 +300,152 @@ fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs
     f.blocks[k].insts[i + 1] = first;
     Some(new_label)
 }
+
+/// Each route, with an instruction that may trap (a `div`, a `LOAD`, an `lw`) and its proven
+/// twin: the filler moves an instruction onto a path that did not ask for it only when the
+/// risk column, with the proofs of `speculate.rs`, allows it.
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use trax_isa::regs::Reg;
+
+    fn r(x: Reg) -> POp {
+        POp::Reg(x)
+    }
+    fn n(k: i64) -> POp {
+        POp::Expr(Expr::Num(k))
+    }
+    fn l(s: &str) -> POp {
+        POp::Expr(Expr::Sym(s.into()))
+    }
+    fn i(op: Opcode, ops: Vec<POp>) -> PInst {
+        PInst::new(op, ops, 0)
+    }
+    fn block(label: &str, insts: Vec<PInst>) -> PBlock {
+        PBlock { label: label.into(), insts }
+    }
+    fn func(blocks: Vec<PBlock>) -> PFunc {
+        PFunc { entry_labels: vec!["f".into()], blocks, frame: 0, spills: 0 }
+    }
+    fn ret() -> Vec<PInst> {
+        vec![i(Opcode::Jr, vec![r(abi::RA)]), PInst::nop()]
+    }
+    const T: Reg = 10; // the tested register
+    const D: Reg = 11; // a divisor or base register of unknown value
+    const X: Reg = 12; // a result, dead on the other path
+    fn div(d: Reg) -> PInst {
+        i(Opcode::Div, vec![r(abi::ZERO), r(T), r(d)])
+    }
+    fn load(base: Reg, k: i64) -> PInst {
+        i(Opcode::Load, vec![r(X), r(base), n(k)])
+    }
+    fn lw(off: i64, base: Reg) -> PInst {
+        i(Opcode::Lw, vec![r(X), POp::Mem { off: Expr::Num(off), base }])
+    }
+    /// The instruction in the delay slot of the first control instruction of block `b`.
+    fn slot(f: &PFunc, b: usize) -> PInst {
+        let k = f.blocks[b].insts.iter().position(is_control).expect("a branch");
+        f.blocks[b].insts[k + 1].clone()
+    }
+
+    /// A proof that the branch depends on, so that route 1 cannot take it for the slot.
+    fn divisor_set(k: i64) -> Vec<PInst> {
+        vec![i(Opcode::Loadimm, vec![r(D), n(k)]), i(Opcode::Addu, vec![r(T), r(T), r(D)])]
+    }
+
+    /// Route 2: `beqz T, out` falls into a block that starts with `x`; `x` would run on the
+    /// taken path too. Whether `x` went into the slot.
+    fn fall_through(x: PInst, before: Vec<PInst>) -> bool {
+        let mut head = before;
+        head.extend([i(Opcode::Beqz, vec![r(T), l("out")]), PInst::nop()]);
+        let mut body = vec![x.clone(), i(Opcode::Print, vec![r(X)])];
+        body.extend(ret());
+        let mut f = func(vec![block("head", head), block("body", body), block("out", ret())]);
+        fill_delay_slots(&mut f);
+        slot(&f, 0) == x
+    }
+
+    #[test]
+    fn from_the_fall_through_block() {
+        assert!(!fall_through(div(D), vec![]), "a guarded div stays behind its guard");
+        assert!(!fall_through(div(D), divisor_set(0)));
+        assert!(fall_through(div(D), divisor_set(7)), "a non-zero constant divisor may go");
+        assert!(!fall_through(load(D, 5), vec![]), "a LOAD through an unknown base stays");
+        assert!(fall_through(load(abi::ZERO, 5), vec![]), "a header word may be read early");
+        assert!(fall_through(load(D, 5), vec![i(Opcode::Load, vec![r(T), r(D), n(5)])]), "the same access went first");
+        assert!(!fall_through(lw(0, D), vec![]), "an lw through a pointer stays");
+        assert!(fall_through(lw(8, abi::SP), vec![]), "a frame slot may be read early");
+        assert!(fall_through(lw(0, D), vec![i(Opcode::Lw, vec![r(T), POp::Mem { off: Expr::Num(0), base: D }])]));
+        assert!(fall_through(i(Opcode::Addu, vec![r(X), r(T), r(D)]), vec![]));
+    }
+
+    /// Route 3: the slot of a branch to `target` takes a copy of the target's first
+    /// instruction `x`; for a conditional branch the copy also runs on the fall-through path.
+    /// Whether the copy went into the slot.
+    fn from_target(x: PInst, conditional: bool, before: Vec<PInst>) -> bool {
+        let mut head = before;
+        if conditional {
+            head.extend([i(Opcode::Bnez, vec![r(T), l("target")]), PInst::nop()]);
+        } else {
+            head.extend([i(Opcode::J, vec![l("target")]), PInst::nop()]);
+        }
+        let mut target = vec![x.clone(), i(Opcode::Print, vec![r(X)])];
+        target.extend(ret());
+        // The fall-through path needs nothing `x` writes.
+        let mut f = func(vec![block("head", head), block("other", ret()), block("target", target)]);
+        fill_delay_slots(&mut f);
+        slot(&f, 0) == x
+    }
+
+    #[test]
+    fn from_the_target() {
+        assert!(!from_target(div(D), true, vec![]), "a div stays off the fall-through path");
+        assert!(from_target(div(D), true, divisor_set(3)));
+        assert!(!from_target(load(D, 1), true, vec![]));
+        assert!(from_target(load(abi::ZERO, 9), true, vec![]));
+        assert!(!from_target(lw(4, D), true, vec![]));
+        assert!(from_target(lw(4, D), true, vec![i(Opcode::Lw, vec![r(T), POp::Mem { off: Expr::Num(4), base: D }])]));
+        // After `j` the copy runs exactly when the original would have.
+        for x in [div(D), load(D, 1), lw(4, D)] {
+            assert!(from_target(x.clone(), false, vec![]), "{:?} after j", x.op);
+        }
+        assert!(!from_target(i(Opcode::Print, vec![r(T)]), false, vec![]), "an effect is never copied");
+    }
+
+    /// Branch over a jump: `beqz T, a; nop` falling into `b: x; j c; nop` becomes
+    /// `bnez T, c; x` falling into `a`, so `x` then runs on the way to `a` too.
+    fn over_jump(x: PInst) -> PFunc {
+        let head = vec![i(Opcode::Beqz, vec![r(T), l("a")]), PInst::nop()];
+        let b = vec![x, i(Opcode::J, vec![l("c")]), PInst::nop()];
+        let mut f = func(vec![block("head", head), block("b", b), block("a", ret()), block("c", ret())]);
+        fill_delay_slots(&mut f);
+        f
+    }
+
+    #[test]
+    fn branch_over_jump() {
+        let f = over_jump(i(Opcode::Addu, vec![r(X), r(T), r(T)]));
+        assert_eq!((f.blocks.len(), f.blocks[0].insts[0].op, slot(&f, 0).op), (3, Opcode::Bnez, Opcode::Addu));
+        for x in [div(D), load(D, 1), lw(4, D)] {
+            let f = over_jump(x.clone());
+            assert_eq!((f.blocks.len(), f.blocks[0].insts[0].op), (4, Opcode::Beqz), "{:?} stays off the way to `a`", x.op);
+            assert!(f.blocks[1].insts.contains(&x));
+        }
+    }
+
+    /// Route 1: an earlier instruction of the block moves into the slot; it ran on every path
+    /// already, but a div must not cross output it came after.
+    #[test]
+    fn from_before() {
+        let run = |before: Vec<PInst>| {
+            let mut head = before;
+            head.extend([i(Opcode::Beqz, vec![r(X), l("out")]), PInst::nop()]);
+            let mut f = func(vec![block("head", head), block("more", ret()), block("out", ret())]);
+            fill_delay_slots(&mut f);
+            slot(&f, 0)
+        };
+        assert_eq!(run(vec![div(D)]).op, Opcode::Div, "a div the block runs anyway fills the slot");
+        assert_eq!(run(vec![div(D), i(Opcode::Print, vec![r(T)])]), PInst::nop(), "but does not move past PRINT");
+        assert_eq!(run(vec![load(D, 1), i(Opcode::Print, vec![r(T)])]), PInst::nop());
+    }
+}
