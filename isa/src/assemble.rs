@@ -333,7 +333,7 @@ fn resolve(asm: &Asm, op: Opcode, k: Kind, operand: &Operand, n_text: i64) -> Re
         }
         (Kind::Mem, Operand::Mem { off, base }) => {
             let o = value(off)?;
-            if !(-32768..=32767).contains(&o) {
+            if !crate::opcode::MEM_OFFSET.contains(o) {
                 return Err((format!("offset {o} does not fit in 16 bits"), Some("the local store is 32 KiB; compute the address in a register".into())));
             }
             Ok((o as i32, asm.reg(base)? as i32))

@@ -92,6 +92,9 @@ impl ImmRange {
     }
 }
 
+/// The range of the offset of a local-store memory operand `off(base)` ([`Kind::Mem`]).
+pub const MEM_OFFSET: ImmRange = ImmRange::Signed16;
+
 /// The operand list of an instruction.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Shape {

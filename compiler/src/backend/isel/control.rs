@@ -68,7 +68,7 @@ impl Isel<'_> {
         let signed = is_signed(cc);
         let slt = if signed { Opcode::Slt } else { Opcode::Sltu };
         let slti = if signed { Opcode::Slti } else { Opcode::Sltiu };
-        let small = |k: Option<i32>| k.filter(|k| super::fits_i16(*k as i64));
+        let small = |k: Option<i32>| k.filter(|k| super::fits(slti, *k as i64));
         match cc {
             IntCC::Equal | IntCC::NotEqual => {
                 let nz = cc == IntCC::NotEqual;
@@ -79,7 +79,7 @@ impl Isel<'_> {
                     return (self.use_arg(b), nz);
                 }
                 let t = self.temp();
-                if let Some(k) = self.iconst(b).filter(|k| super::fits_u16(*k as i64)) {
+                if let Some(k) = self.iconst(b).filter(|k| super::fits(Opcode::Xori, *k as i64)) {
                     let x = self.use_arg(a);
                     self.op(Opcode::Xori, vec![Arg::Def(t), x, imm(k)]);
                 } else {
@@ -145,7 +145,7 @@ impl Isel<'_> {
                 self.op(Opcode::Sltu, vec![Arg::Def(d), Arg::Phys(regs::ZERO), t]);
             }
             IntCC::SignedLessThanOrEqual | IntCC::UnsignedLessThanOrEqual
-                if self.iconst(b).is_some_and(|k| super::fits_i16(k as i64 + 1) && (signed || k >= 0)) =>
+                if self.iconst(b).is_some_and(|k| super::fits(Opcode::Slti, k as i64 + 1) && (signed || k >= 0)) =>
             {
                 // prio 1: a <= k is a < k + 1
                 let k = self.iconst(b).unwrap_or(0) + 1;

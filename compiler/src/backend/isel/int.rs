@@ -5,7 +5,7 @@
 //! `i8` values (C `_Bool`) are kept zero-extended in their 32-bit register, so a rule whose
 //! 32-bit result can have bits above bit 7 masks it with `andi 255` ([`Isel::narrow`]).
 
-use super::{fits_i16, fits_u16, Isel};
+use super::{fits, Isel};
 use crate::backend::inst::{Arg, Imm, MInst};
 use cranelift_codegen::ir::{types, Inst, InstructionData, Opcode as Op, Type, Value};
 use regalloc2::VReg;
@@ -58,10 +58,10 @@ impl Isel<'_> {
                 let (a, b) = (args[0], args[1]);
                 let t = self.wide(ty, d);
                 // prio 1: one operand a constant that fits imm16 -> addiu
-                if let Some(k) = self.iconst(b).filter(|k| fits_i16(*k as i64)) {
+                if let Some(k) = self.iconst(b).filter(|k| fits(Opcode::Addiu, *k as i64)) {
                     let x = self.use_arg(a);
                     self.op(Opcode::Addiu, vec![Arg::Def(t), x, imm(k)]);
-                } else if let Some(k) = self.iconst(a).filter(|k| fits_i16(*k as i64)) {
+                } else if let Some(k) = self.iconst(a).filter(|k| fits(Opcode::Addiu, *k as i64)) {
                     let x = self.use_arg(b);
                     self.op(Opcode::Addiu, vec![Arg::Def(t), x, imm(k)]);
                 } else {
@@ -76,7 +76,7 @@ impl Isel<'_> {
                 let (a, b) = (args[0], args[1]);
                 let t = self.wide(ty, d);
                 // prio 1: constant subtrahend whose negation fits imm16 -> addiu
-                if let Some(k) = self.iconst(b).filter(|k| fits_i16(-(*k as i64))) {
+                if let Some(k) = self.iconst(b).filter(|k| fits(Opcode::Addiu, -(*k as i64))) {
                     let x = self.use_arg(a);
                     self.op(Opcode::Addiu, vec![Arg::Def(t), x, imm(-k)]);
                 } else {
@@ -137,10 +137,10 @@ impl Isel<'_> {
                     _ => (Opcode::Xori, Opcode::Xor),
                 };
                 // prio 1: a constant operand that fits the zero-extended imm16 -> andi/ori/xori
-                if let Some(k) = self.iconst(b).filter(|k| fits_u16(*k as i64)) {
+                if let Some(k) = self.iconst(b).filter(|k| fits(ri, *k as i64)) {
                     let x = self.use_arg(a);
                     self.op(ri, vec![Arg::Def(d), x, imm(k)]);
-                } else if let Some(k) = self.iconst(a).filter(|k| fits_u16(*k as i64)) {
+                } else if let Some(k) = self.iconst(a).filter(|k| fits(ri, *k as i64)) {
                     let x = self.use_arg(b);
                     self.op(ri, vec![Arg::Def(d), x, imm(k)]);
                 } else {

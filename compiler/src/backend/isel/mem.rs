@@ -6,7 +6,7 @@
 //! (`off($sp)`, resolved after frame layout), a data object (`(sym)+off($zero)`), a constant
 //! (`k($zero)`).
 
-use super::{fits_i16, Isel};
+use super::{fits_global_offset, fits_mem_offset, Isel};
 use crate::backend::inst::{Arg, Base, Imm};
 use crate::lower::{GLOBAL_MEMORY_REGION, NS_DATA};
 use cranelift_codegen::ir::{types, ExternalName, GlobalValueData, Inst, InstructionData, Opcode as Op, Value};
@@ -32,7 +32,7 @@ impl Isel<'_> {
     pub fn local_addr(&mut self, addr: Value, off: i32) -> (Imm, Base) {
         let addr = self.resolve(addr);
         if let Some(k) = self.iconst(addr)
-            && fits_i16(k as i64 + off as i64) {
+            && fits_mem_offset(k as i64 + off as i64) {
                 return (Imm::Num(k + off), Base::P(abi::ZERO));
             }
         match self.producer(addr).map(|(_, d)| d) {
@@ -50,7 +50,7 @@ impl Isel<'_> {
             Some(InstructionData::Binary { opcode: Op::Iadd, args: [x, y] }) => {
                 for (b, k) in [(x, y), (y, x)] {
                     if let Some(k) = self.iconst(k)
-                        && fits_i16(k as i64 + off as i64) {
+                        && fits_mem_offset(k as i64 + off as i64) {
                             return self.local_addr(b, k + off);
                         }
                 }
@@ -58,7 +58,7 @@ impl Isel<'_> {
             _ => {}
         }
         // base: the address register
-        if fits_i16(off as i64) {
+        if fits_mem_offset(off as i64) {
             return (Imm::Num(off), Base::V(self.reg(addr)));
         }
         let (k, a, t) = (self.const_reg(off as u32), self.reg(addr), self.temp());
@@ -70,18 +70,18 @@ impl Isel<'_> {
     pub fn global_addr(&mut self, addr: Value, off: i32) -> (i32, Base) {
         let addr = self.resolve(addr);
         if let Some(k) = self.iconst(addr)
-            && fits_i16(k as i64 + off as i64) {
+            && fits_global_offset(k as i64 + off as i64) {
                 return (k + off, Base::P(abi::ZERO));
             }
         if let Some((_, InstructionData::Binary { opcode: Op::Iadd, args: [x, y] })) = self.producer(addr) {
             for (b, k) in [(x, y), (y, x)] {
                 if let Some(k) = self.iconst(k)
-                    && fits_i16(k as i64 + off as i64) {
+                    && fits_global_offset(k as i64 + off as i64) {
                         return self.global_addr(b, k + off);
                     }
             }
         }
-        if fits_i16(off as i64) {
+        if fits_global_offset(off as i64) {
             return (off, Base::V(self.reg(addr)));
         }
         let (k, a, t) = (self.const_reg(off as u32), self.reg(addr), self.temp());

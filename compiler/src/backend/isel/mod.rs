@@ -510,13 +510,20 @@ impl<'a> Isel<'a> {
     }
 }
 
-/// Whether `k` fits a signed 16-bit immediate.
-pub fn fits_i16(k: i64) -> bool {
-    (-32768..=32767).contains(&k)
+/// Whether `k` fits the immediate operand of `op` (the instruction table's range).
+pub fn fits(op: Opcode, k: i64) -> bool {
+    op.info().shape.imm.contains(k)
 }
 
-/// Whether `k` fits an unsigned 16-bit immediate.
-pub fn fits_u16(k: i64) -> bool {
-    (0..=65535).contains(&k)
+/// Whether `k` fits the offset of a local-store `off(base)` operand.
+pub fn fits_mem_offset(k: i64) -> bool {
+    trax_isa::opcode::MEM_OFFSET.contains(k)
+}
+
+/// Whether `k` fits the word offset traxcc gives `LOAD`/`STORE`: the 16 bits a TRaX
+/// instruction word encodes, narrower than the table's range (the assembler, as simtrax's,
+/// accepts any 32-bit value), so traxcc's output never depends on the wider form.
+pub fn fits_global_offset(k: i64) -> bool {
+    trax_isa::opcode::ImmRange::Signed16.contains(k)
 }
 
