@@ -213,11 +213,17 @@ impl Gen {
     /// A test whose right operand is safe only because the left one short-circuits.
     fn guard(&mut self) -> String {
         let k = self.konst(T::I);
-        match self.rng.below(5) {
+        match self.rng.below(6) {
             0 => {
                 let d = self.int_operand();
                 let e = self.expr(T::I, 1);
                 format!("({d} != 0 && {d} != -1 && {e} / {d} > {k})")
+            }
+            5 => {
+                // one test suffices when the dividend cannot be INT_MIN
+                let d = self.int_operand();
+                let n = self.rng.pick(&["100", "1000", "-7"]);
+                format!("({d} != 0 && {n} / {d} > {k})")
             }
             1 => {
                 let d = self.var(T::U);
@@ -303,10 +309,30 @@ impl Gen {
     /// A statement whose risky part runs only when its guard holds.
     fn guarded(&mut self, out: &mut String, pad: &str) {
         let v = self.var(T::I);
-        match self.rng.below(6) {
+        match self.rng.below(9) {
             0 => {
                 let (d, e) = (self.int_operand(), self.expr(T::I, 2));
                 let _ = writeln!(out, "{pad}if ({d} != 0 && {d} != -1)\n{pad}    {v} += {e} / {d} + {e} % {d};");
+            }
+            6 => {
+                let (d, e) = (self.int_operand(), self.expr(T::I, 2));
+                let _ = writeln!(out, "{pad}if ({d} != 0)\n{pad}    {v} += (({e}) & 65535) / {d};");
+            }
+            7 => {
+                let d = self.int_operand();
+                let n = self.rng.pick(&["1000", "-100", "7"]);
+                let _ = writeln!(out, "{pad}{v} += {d} ? {n} % {d} : {v};");
+            }
+            8 => {
+                // a divisor read afresh each iteration (words 0..16: zeros, then 1..8), its
+                // constant dividend hoisted out of the loop: the guard branch is all the
+                // iteration does before the division
+                let k = self.counter();
+                let (m, off, bias) = (2 + self.rng.below(6), self.rng.pick(&["0", "4", "6", "8"]), self.rng.pick(&["0", "-1", "1"]));
+                let (n1, n2, c) = (self.rng.pick(&["100", "-100", "7"]), self.rng.pick(&["1000", "3"]), self.konst(T::I));
+                let _ = writeln!(out, "{pad}for (int {k} = 0; {k} < {m}; {k}++) {{\n{pad}    int d{k} = loadi(0, {k} + {off}) + {bias};");
+                let _ = writeln!(out, "{pad}    if (d{k} != 0 && {n1} / d{k} > {c})\n{pad}        {v} += 1;");
+                let _ = writeln!(out, "{pad}    if (d{k} != 0)\n{pad}        {v} += {n2} % d{k};\n{pad}}}");
             }
             1 => {
                 let (d, e, w) = (self.var(T::U), self.expr(T::U, 2), self.var(T::U));

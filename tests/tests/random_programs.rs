@@ -161,7 +161,7 @@ fn generated_programs_agree_with_gcc() {
 #[test]
 fn the_generator_exercises_every_guard() {
     let all: String = (0..60).map(randprog::kernel).collect();
-    for needle in [" / o_zero;", "loadi(o_far,", "arr[o_huge", " != 0 && ", " != -1", "break;", "divide(", "first_div(", "find(", " != 0u", "loadi(", "< 8 && arr["] {
+    for needle in ["int dk", " / o_zero;", "loadi(o_far,", "arr[o_huge", " != 0 && ", " != -1", "break;", "divide(", "first_div(", "find(", " != 0u", "loadi(", "< 8 && arr["] {
         assert!(all.contains(needle), "no generated program contains `{needle}`");
     }
     let memory = randprog::memory();
