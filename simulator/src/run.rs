@@ -147,6 +147,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     // --reference renders from the initial image after the run.
     let ref_image = args.reference.as_ref().map(|_| image.clone());
     let program = Arc::new(program);
+    check_host_memory(args, image.words.len() as u64)?;
     let mut words = image.words;
     if image.address_space_words > words.len() as u64 {
         // zeroed pages are mapped lazily: only what the image and the kernel touch is resident
@@ -243,6 +244,39 @@ pub fn run(args: &Args) -> Result<(), String> {
     phases.mark("outputs");
     if args.verbose {
         println!("{}", phases.line());
+    }
+    Ok(())
+}
+
+/// Host bytes a chip of this shape needs, roughly: per thread its 32 KiB local store, its
+/// registers and its scheduling state; per TM its L1 tags and queues; the memory image.
+pub fn host_bytes(args: &Args, image_words: u64) -> u64 {
+    let threads = args.num_tms as u64 * args.num_thread_procs as u64 * args.num_l2s as u64;
+    let tms = args.num_tms as u64 * args.num_l2s as u64;
+    threads * (32 * 1024 + 8 * args.num_regs as u64 + 512) + tms * 64 * 1024 + 8 * image_words
+}
+
+/// Refuse up front a chip whose host memory would exceed what the machine has available
+/// (Linux's MemAvailable), rather than allocating until the process is killed.
+fn check_host_memory(args: &Args, image_words: u64) -> Result<(), String> {
+    let need = host_bytes(args, image_words);
+    let Some(avail) = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("MemAvailable:")).and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok()))
+        .map(|kib| kib * 1024)
+    else {
+        return Ok(());
+    };
+    if need > avail {
+        let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
+        return Err(format!(
+            "a chip of {} TM(s) x {} thread(s) x {} L2(s) needs about {:.1} GiB of host memory (32 KiB of local store and about 1 KiB of state per thread), more than the {:.1} GiB this machine has available",
+            args.num_tms,
+            args.num_thread_procs,
+            args.num_l2s,
+            gib(need),
+            gib(avail)
+        ));
     }
     Ok(())
 }

@@ -59,3 +59,15 @@ fn compact_layout_memory_ends_with_the_image() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("outside"), "{err}");
 }
+
+#[test]
+fn a_chip_too_big_for_the_host_is_refused_up_front() {
+    // 2 x 10^9 threads: about 62 TiB of local stores, more than any machine has
+    let start = std::time::Instant::now();
+    let (o, _) = run(&["--no-scene", "--no-png", "--num-TMs", "100000", "--num-thread-procs", "20000"], "huge");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.starts_with("error: a chip of 100000 TM(s) x 20000 thread(s) x 1 L2(s) needs about "), "{err}");
+    assert!(err.contains("GiB of host memory") && err.contains("available"), "{err}");
+    assert!(start.elapsed().as_secs() < 30, "refused before allocating");
+}
