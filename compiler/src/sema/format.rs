@@ -117,7 +117,13 @@ pub fn parse(fmt: &[u8]) -> Result<Vec<Conversion>, FormatError> {
                 ));
             }
             _ => {
-                let shown = if c.is_ascii_graphic() { spec.clone() } else { format!("{}\\x{c:02x}", &spec[..spec.len() - 1]) };
+                // The conversion byte may be any byte (not a whole UTF-8 character): shown as
+                // `\xNN` after the text before it.
+                let shown = if c.is_ascii_graphic() {
+                    spec.clone()
+                } else {
+                    format!("{}\\x{c:02x}", String::from_utf8_lossy(&fmt[start..i - 1]))
+                };
                 return Err(refuse(format!("`{shown}` is not a supported conversion"), Some(SUPPORTED)));
             }
         };
@@ -155,6 +161,7 @@ mod tests {
 
     #[test]
     fn refused() {
+        assert!(parse("%\u{e9}".as_bytes()).is_err_and(|e| e.message.contains("%\\xc3")));
         for f in ["%.3s", "%05s", "%lld", "%hd", "%hhx", "%lc", "%ls", "%e", "%g", "%p", "%*d", "%#x", "%.3d", "%5%", "%", "abc %", "%05c", "%F", "%n"] {
             assert!(parse(f.as_bytes()).is_err(), "{f} must be refused");
         }
