@@ -79,111 +79,271 @@
 	.file	1 "kernels/bvh.c"
 	.file	2 "runtime/trax.h"
 	.file	3 "runtime/shade.h"
-	.file	4 "runtime/vec3.h"
-	.file	5 "runtime/box.h"
+	.file	4 "runtime/scene.h"
+	.file	5 "runtime/vec3.h"
 	.file	6 "runtime/ray.h"
-	.file	7 "runtime/triangle.h"
+	.file	7 "runtime/box.h"
 	.file	8 "runtime/bvh.h"
-	.file	9 "runtime/fmath.h"
-	.file	10 "runtime/scene.h"
+	.file	9 "runtime/triangle.h"
+	.file	10 "runtime/fmath.h"
+	#@inline	1 GetCamera 1 13 37 0
+	#@inline	2 background 1 19 25 0
+	#@inline	3 lambert 1 22 41 0
+	#@inline	4 light_position 4 83 65 3
+	#@inline	5 GetLight 3 30 65 4
+	#@inline	6 GetXRes 1 11 16 0
+	#@inline	7 camera_load 1 13 25 0
+	#@inline	8 v3_load 6 42 13 7
+	#@inline	9 GetYRes 1 11 34 0
+	#@inline	10 scene_closest 1 18 24 0
+	#@inline	11 scene_closest_with 4 40 86 10
+	#@inline	12 bvh_closest_with 4 31 9 11
+	#@inline	13 box_accepts_ray 8 32 10 12
+	#@inline	14 ray_valid 7 44 12 13
+	#@inline	15 v3_load 6 43 14 7
+	#@inline	16 v3_load 6 44 11 7
+	#@inline	17 GetInvXRes 1 12 19 0
+	#@inline	18 v3_load 6 45 11 7
+	#@inline	19 GetInvYRes 1 12 41 0
+	#@inline	20 scene_load 1 14 22 0
+	#@inline	21 GetBVH 4 20 13 20
+	#@inline	22 v3_load 3 32 53 2
+	#@inline	23 v3_load 3 30 57 4
+	#@inline	24 material_kd 1 23 26 0
+	#@inline	25 GetMaterials 3 28 68 24
+	#@inline	26 GetFrameBuffer 1 11 50 0
+	#@inline	27 scene_occluded 4 87 12 3
+	#@inline	28 bvh_any 4 53 16 27
+	#@inline	29 tri_intersect_shadow 8 104 21 28
+	#@inline	30 tri_test 9 255 12 29
+	#@inline	31 tri_watertight 9 243 12 30
+	#@inline	32 ray_frame_make 8 80 26 28
+	#@inline	33 spawn_origin 4 83 42 3
+	#@inline	34 offset_coord 3 85 71 33
+	#@inline	35 next_float_up 3 60 25 34
+	#@inline	36 no_hit 4 29 20 11
+	#@inline	37 camera_ray 1 17 24 0
+	#@inline	38 camera_dir 6 63 26 37
+	#@inline	39 v3_scale 6 55 34 38
+	#@inline	40 v3_add 6 55 19 38
+	#@inline	41 v3_scale 6 55 54 38
+	#@inline	42 v3_add 6 55 12 38
+	#@inline	43 v3_normalize 6 63 13 37
+	#@inline	44 v3_dot 5 42 87 43
+	#@inline	45 v3_scale 5 42 64 43
+	#@inline	46 ray_frame_make 4 33 30 11
+	#@inline	47 ray_frame_make 8 27 26 12
+	#@inline	48 v3_get 9 98 16 47
+	#@inline	49 v3_get 9 104 21 47
+	#@inline	50 v3_get 9 105 21 47
+	#@inline	51 v3_get 9 107 12 47
+	#@inline	52 v3_get 9 108 12 47
+	#@inline	53 v3_get 9 109 12 47
+	#@inline	54 box_entry 8 32 43 12
+	#@inline	55 box_interval 7 86 25 54
+	#@inline	56 trax_div 9 104 12 47
+	#@inline	57 trax_div 9 105 12 47
+	#@inline	58 box_entry 8 39 24 12
+	#@inline	59 box_interval 7 86 25 58
+	#@inline	60 tri_closest_with 8 59 13 12
+	#@inline	61 tri_test 9 264 19 60
+	#@inline	62 tri_watertight 9 243 12 61
+	#@inline	63 tri_edge 9 201 15 62
+	#@inline	64 tri_product_error 9 145 13 63
+	#@inline	65 tri_product_error 9 145 39 63
+	#@inline	66 tri_edge 9 202 15 62
+	#@inline	67 tri_product_error 9 145 13 66
+	#@inline	68 tri_product_error 9 145 39 66
+	#@inline	69 tri_edge 9 203 15 62
+	#@inline	70 tri_product_error 9 145 13 69
+	#@inline	71 tri_product_error 9 145 39 69
+	#@inline	72 tri_normal 1 21 42 0
+	#@inline	73 tri_load 9 75 25 72
+	#@inline	74 v3_load 9 65 12 73
+	#@inline	75 v3_load 9 64 12 73
+	#@inline	76 v3_load 9 66 12 73
+	#@inline	77 v3_sub 9 76 34 72
+	#@inline	78 v3_sub 9 76 54 72
+	#@inline	79 v3_cross 9 76 25 72
+	#@inline	80 v3_normalize 9 76 12 72
+	#@inline	81 v3_dot 5 42 87 80
+	#@inline	82 v3_scale 5 42 64 80
+	#@inline	83 face_forward 1 21 29 0
+	#@inline	84 v3_dot 3 35 81 83
+	#@inline	85 ray_frame_make 3 75 26 33
+	#@inline	86 v3_neg 3 35 105 83
+	#@inline	87 v3_get 9 98 16 85
+	#@inline	88 v3_get 9 104 21 85
+	#@inline	89 v3_get 9 105 21 85
+	#@inline	90 v3_get 9 107 12 85
+	#@inline	91 v3_get 9 108 12 85
+	#@inline	92 v3_get 9 109 12 85
+	#@inline	93 trax_div 9 104 12 85
+	#@inline	94 trax_div 9 105 12 85
+	#@inline	95 tri_hit_again 3 76 24 33
+	#@inline	96 tri_test 9 282 12 95
+	#@inline	97 tri_watertight 9 243 12 96
+	#@inline	98 tri_edge 9 201 15 97
+	#@inline	99 tri_product_error 9 145 13 98
+	#@inline	100 tri_product_error 9 145 39 98
+	#@inline	101 tri_edge 9 202 15 97
+	#@inline	102 tri_product_error 9 145 13 101
+	#@inline	103 tri_product_error 9 145 39 101
+	#@inline	104 tri_edge 9 203 15 97
+	#@inline	105 tri_product_error 9 145 13 104
+	#@inline	106 tri_product_error 9 145 39 104
+	#@inline	107 v3_scale 3 78 22 33
+	#@inline	108 v3_scale 3 78 49 33
+	#@inline	109 v3_scale 3 78 76 33
+	#@inline	110 offset_coord 3 85 15 33
+	#@inline	111 next_float_up 3 60 25 110
+	#@inline	112 next_float_down 3 60 58 110
+	#@inline	113 next_float_up 3 54 56 112
+	#@inline	114 offset_coord 3 85 43 33
+	#@inline	115 next_float_up 3 60 25 114
+	#@inline	116 next_float_down 3 60 58 114
+	#@inline	117 next_float_up 3 54 56 116
+	#@inline	118 next_float_down 3 60 58 34
+	#@inline	119 next_float_up 3 54 56 118
+	#@inline	120 shadow_ray_to 4 83 28 3
+	#@inline	121 v3_sub 4 71 22 120
+	#@inline	122 v3_length 4 72 14 120
+	#@inline	123 v3_dot 5 44 65 122
+	#@inline	124 trax_sqrt 5 44 55 122
+	#@inline	125 v3_scale 4 74 15 120
+	#@inline	126 v3_dot 4 84 17 3
+	#@inline	127 ray_frame_make 4 54 26 27
+	#@inline	128 v3_get 9 98 16 32
+	#@inline	129 v3_get 9 104 21 32
+	#@inline	130 v3_get 9 105 21 32
+	#@inline	131 v3_get 9 107 12 32
+	#@inline	132 v3_get 9 108 12 32
+	#@inline	133 v3_get 9 109 12 32
+	#@inline	134 box_accepts_ray 8 84 10 28
+	#@inline	135 ray_valid 7 44 12 134
+	#@inline	136 box_entry 8 84 44 28
+	#@inline	137 box_interval 7 86 25 136
+	#@inline	138 trax_div 9 104 12 32
+	#@inline	139 trax_div 9 105 12 32
+	#@inline	140 box_entry 8 91 23 28
+	#@inline	141 box_interval 7 86 25 140
+	#@inline	142 v3_cross 9 191 25 31
+	#@inline	143 v3_dot 9 192 13 31
+	#@inline	144 tri_edge 9 201 15 31
+	#@inline	145 tri_product_error 9 145 13 144
+	#@inline	146 tri_product_error 9 145 39 144
+	#@inline	147 tri_edge 9 202 15 31
+	#@inline	148 tri_product_error 9 145 13 147
+	#@inline	149 tri_product_error 9 145 39 147
+	#@inline	150 tri_edge 9 203 15 31
+	#@inline	151 tri_product_error 9 145 13 150
+	#@inline	152 tri_product_error 9 145 39 150
+	#@inline	153 tri_material 1 23 38 0
+	#@inline	154 v3_load 3 28 60 24
+	#@inline	155 v3_scale 1 23 17 0
+	#@inline	156 write_pixel 1 25 9 0
 main:
 trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -960
-	.loc	1 15 30
+	.loc	1 15 20
 	ATOMIC_INC	$f8, $zero
 	sw	$f8, 0($sp)
-	.loc	2 91 50
+	.loc	2 91 44	#@in 1
 	LOAD	$f5, $zero, 10
-	.loc	3 32 67
+	.loc	3 32 61	#@in 2
 	LOAD	$f2, $zero, 11
-	.loc	2 92 49
+	.loc	2 92 43	#@in 5
 	LOAD	$f1, $zero, 12
-	.loc	2 84 48
+	.loc	2 84 42	#@in 6
 	LOAD	$f13, $zero, 1
-	.loc	4 53 63
+	.loc	5 53 57	#@in 8
 	LOAD	$f6, $f5, 0
-	.loc	4 53 79
+	.loc	5 53 73	#@in 8
 	LOAD	$9, $f5, 1
-	.loc	4 53 95
+	.loc	5 53 89	#@in 8
 	LOAD	$10, $f5, 2
-	.loc	2 85 48
+	.loc	2 85 42	#@in 9
 	LOAD	$f14, $zero, 4
-	.loc	5 31 26
+	.loc	7 31 16	#@in 14
 	sub_s	$f11, $f6, $f6
 	sw	$f6, 112($sp)
-	.loc	5 31 48
+	.loc	7 31 38	#@in 14
 	sub_s	$f15, $9, $9
-	.loc	4 53 63
+	.loc	5 53 57	#@in 15
 	LOAD	$6, $f5, 12
 	sw	$6, 176($sp)
+	.loc	5 53 57	#@in 16
 	LOAD	$f0, $f5, 15
 	sw	$f0, 180($sp)
-	.loc	2 86 53
+	.loc	2 86 47	#@in 17
 	LOAD	$f4, $zero, 2
 	sw	$f4, 184($sp)
-	.loc	4 53 63
+	.loc	5 53 57	#@in 18
 	LOAD	$6, $f5, 18
 	sw	$6, 164($sp)
-	.loc	2 87 53
+	.loc	2 87 47	#@in 19
 	LOAD	$5, $zero, 5
 	sw	$5, 168($sp)
-	.loc	4 53 79
+	.loc	5 53 73	#@in 15
 	LOAD	$24, $f5, 13
 	sw	$24, 156($sp)
+	.loc	5 53 73	#@in 16
 	LOAD	$27, $f5, 16
 	sw	$27, 160($sp)
+	.loc	5 53 73	#@in 18
 	LOAD	$27, $f5, 19
 	sw	$27, 152($sp)
-	.loc	4 53 95
+	.loc	5 53 89	#@in 15
 	LOAD	$13, $f5, 14
 	sw	$13, 144($sp)
+	.loc	5 53 89	#@in 16
 	LOAD	$14, $f5, 17
 	sw	$14, 148($sp)
+	.loc	5 53 89	#@in 18
 	LOAD	$24, $f5, 20
 	sw	$24, 140($sp)
-	.loc	5 31 48
 	add_s	$11, $f11, $f15
-	.loc	5 31 70
+	.loc	7 31 60	#@in 14
 	sub_s	$12, $10, $10
-	.loc	2 89 47
+	.loc	2 89 41	#@in 21
 	LOAD	$15, $zero, 8
-	.loc	4 53 63
+	.loc	5 53 57	#@in 22
 	LOAD	$2, $f2, 0
 	sw	$2, 116($sp)
-	.loc	4 53 79
+	.loc	5 53 73	#@in 22
 	LOAD	$3, $f2, 1
 	sw	$3, 120($sp)
-	.loc	4 53 95
+	.loc	5 53 89	#@in 22
 	LOAD	$f25, $f2, 2
 	sw	$f25, 124($sp)
-	.loc	4 53 63
+	.loc	5 53 57	#@in 23
 	LOAD	$f4, $f1, 0
 	sw	$f4, 84($sp)
-	.loc	4 53 79
+	.loc	5 53 73	#@in 23
 	LOAD	$f7, $f1, 1
 	sw	$f7, 80($sp)
-	.loc	4 53 95
+	.loc	5 53 89	#@in 23
 	LOAD	$f3, $f1, 2
 	sw	$f3, 76($sp)
-	.loc	2 90 53
+	.loc	2 90 47	#@in 25
 	LOAD	$8, $zero, 9
 	sw	$8, 36($sp)
-	.loc	2 88 55
+	.loc	2 88 49	#@in 26
 	LOAD	$24, $zero, 7
 	sw	$24, 20($sp)
-	.loc	6 10 25
+	.loc	6 10 17	#@in 12
 	LOADIMM	$f2, 2139095040
+	.loc	6 10 17	#@in 28
 	LOADIMM	$1, 1
 	sw	$1, 48($sp)
-	.loc	1 15 47
+	.loc	1 15 40
 	mul	$18, $f13, $f14
 	sw	$18, 12($sp)
 	sw	$f13, 188($sp)
-	.loc	5 31 70
 	add_s	$f10, $11, $12
 	sw	$f10, 136($sp)
-	.loc	5 44 36
+	.loc	7 44 12	#@in 13
 	c_ole_s	$zero, $f2
 	LOADIMM	$23, 1065353216
 	sw	$23, 16($sp)
@@ -198,7 +358,7 @@ trax_main:
 	LOADIMM	$f9, 0
 	sw	$f9, 44($sp)
 	LOADIMM	$f15, 1065353219
-	.loc	7 227 108
+	.loc	9 227 102	#@in 31
 	LOADIMM	$f16, 2147483647
 	LOADIMM	$16, 1077936128
 	sw	$16, 52($sp)
@@ -213,10 +373,10 @@ trax_main:
 	sw	$19, 64($sp)
 	LOADIMM	$f22, 5
 	sw	$f22, 68($sp)
-	.loc	7 97 20
+	.loc	9 97 12	#@in 32
 	LOADIMM	$f17, 2
 	sw	$f17, 72($sp)
-	.loc	1 15 47
+	.loc	1 15 40
 	slt	$24, $f8, $18
 	LOADIMM	$f14, 528482304
 	sw	$f14, 88($sp)
@@ -224,10 +384,10 @@ trax_main:
 	sw	$21, 92($sp)
 	LOADIMM	$fp, 1602224128
 	sw	$fp, 96($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 35
 	LOADIMM	$f20, 226492416
 	sw	$f20, 100($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 35
 	LOADIMM	$f27, 16777216
 	sw	$f27, 104($sp)
 	LOADIMM	$11, 887095302
@@ -236,104 +396,104 @@ trax_main:
 	lw	$f5, 48($sp)
 	sw	$f21, 172($sp)
 	move	$25, $f5
-	.loc	5 44 36
+	.loc	7 44 12	#@in 13
 	movf	$25, $zero, $fcc0
 	move	$f9, $f5
 	sw	$25, 132($sp)
-	.loc	6 27 14
+	.loc	6 27 13	#@in 36
 	negu	$f24, $f9
-	.loc	1 15 47
+	.loc	1 15 40
 	beqz	$24, .trax_main.331
 	sw	$f24, 128($sp)
 .trax_main.1:
 	lw	$f8, 0($sp)
 	lw	$f13, 188($sp)
 .trax_main.3:
-	.loc	1 16 23
+	.loc	1 16 17
 	div	$zero, $f8, $f13
 	sw	$f13, 188($sp)
 	mfhi	$f0
-	.loc	6 53 24
+	.loc	6 53 17	#@in 38
 	cvt_s_w	$f0, $f0
-	.loc	1 16 39
+	.loc	1 16 33
 	mflo	$1
 	lw	$f22, 172($sp)
 	add_s	$f1, $f0, $f22
-	.loc	6 54 24
+	.loc	6 54 17	#@in 38
 	cvt_s_w	$1, $1
 	lw	$f27, 56($sp)
 	mul_s	$f1, $f1, $f27
 	add_s	$2, $1, $f22
 	lw	$f5, 184($sp)
-	.loc	6 53 43
 	mul_s	$f3, $f1, $f5
 	mul_s	$2, $2, $f27
 	lw	$23, 16($sp)
 	sub_s	$12, $f3, $23
 	lw	$5, 168($sp)
-	.loc	6 54 43
+	.loc	6 54 16	#@in 38
 	mul_s	$3, $2, $5
 	lw	$f5, 180($sp)
-	.loc	4 25 78
+	.loc	5 25 72	#@in 39
 	mul_s	$f4, $f5, $12
 	sub_s	$11, $3, $23
 	lw	$27, 160($sp)
-	.loc	4 25 87
+	.loc	5 25 81	#@in 39
 	mul_s	$1, $27, $12
 	lw	$6, 176($sp)
-	.loc	4 22 82
+	.loc	5 22 76	#@in 40
 	add_s	$4, $6, $f4
 	lw	$2, 164($sp)
-	.loc	4 25 78
+	.loc	5 25 72	#@in 41
 	mul_s	$6, $2, $11
 	lw	$f5, 156($sp)
-	.loc	4 22 93
+	.loc	5 22 87	#@in 40
 	add_s	$27, $f5, $1
 	lw	$8, 152($sp)
-	.loc	4 25 87
+	.loc	5 25 81	#@in 41
 	mul_s	$2, $8, $11
 	lw	$14, 148($sp)
-	.loc	4 25 96
+	.loc	5 25 90	#@in 39
 	mul_s	$24, $14, $12
-	.loc	4 22 82
+	.loc	5 22 76	#@in 42
 	add_s	$12, $4, $6
-	.loc	4 22 93
+	.loc	5 22 87	#@in 42
 	add_s	$13, $27, $2
 	lw	$f8, 144($sp)
-	.loc	4 22 104
+	.loc	5 22 98	#@in 40
 	add_s	$14, $f8, $24
 	lw	$f17, 140($sp)
-	.loc	4 25 96
+	.loc	5 25 90	#@in 41
 	mul_s	$24, $f17, $11
-	.loc	4 27 73
+	.loc	5 27 67	#@in 44
 	mul_s	$5, $12, $12
-	.loc	4 27 85
+	.loc	5 27 79	#@in 44
 	mul_s	$7, $13, $13
-	.loc	4 22 104
+	.loc	5 22 98	#@in 42
 	add_s	$11, $14, $24
-	.loc	4 27 85
+	.loc	5 27 67	#@in 44
 	add_s	$25, $5, $7
-	.loc	4 27 97
+	.loc	5 27 91	#@in 44
 	mul_s	$27, $11, $11
+	.loc	5 27 67	#@in 44
 	add_s	$26, $25, $27
 	FPINVSQRT	$24, $26
-	.loc	4 25 78
+	.loc	5 25 72	#@in 45
 	mul_s	$f28, $12, $24
-	.loc	4 25 87
+	.loc	5 25 81	#@in 45
 	mul_s	$f29, $13, $24
-	.loc	7 94 22
+	.loc	9 94 16	#@in 46
 	and_m	$f30, $f28, $f16
-	.loc	7 94 43
+	.loc	9 94 37	#@in 46
 	and_m	$26, $f29, $f16
-	.loc	7 95 18
+	.loc	9 95 12	#@in 47
 	c_ole_s	$26, $f30
 	bc1f	.trax_main.8
-	.loc	4 25 96
+	.loc	5 25 90	#@in 45
 	mul_s	$4, $11, $24
 .trax_main.5:
-	.loc	7 94 64
+	.loc	9 94 58	#@in 46
 	and_m	$4, $4, $f16
-	.loc	7 95 30
+	.loc	9 95 12	#@in 47
 	c_ole_s	$4, $f30
 	bc1f	.trax_main.8.d
 	mul_s	$7, $11, $24
@@ -351,7 +511,7 @@ trax_main:
 	move	$25, $f17
 	movt	$25, $4, $fcc0
 .trax_main.9:
-	.loc	7 96 20
+	.loc	9 96 12	#@in 47
 	bne	$25, $f17, .trax_main.11.d
 	addiu	$12, $25, 1
 .trax_main.10:
@@ -364,7 +524,7 @@ trax_main:
 	lw	$f17, 72($sp)
 .trax_main.12:
 	lw	$f17, 72($sp)
-	.loc	7 97 20
+	.loc	9 97 12	#@in 47
 	bne	$12, $f17, .trax_main.14
 	nop
 .trax_main.13:
@@ -373,12 +533,12 @@ trax_main:
 .trax_main.14:
 	addiu	$3, $12, 1
 .trax_main.15:
-	.loc	7 89 64
+	.loc	9 89 59	#@in 48
 	beqz	$25, .trax_main.20
 	move	$7, $f28
 .trax_main.17:
 	lw	$f9, 48($sp)
-	.loc	7 89 80
+	.loc	9 89 75	#@in 48
 	beq	$25, $f9, .trax_main.20
 	move	$7, $f29
 .trax_main.19:
@@ -387,12 +547,12 @@ trax_main:
 	c_olt_s	$7, $zero
 	move	$1, $12
 	movt	$1, $3, $fcc0
-	.loc	7 89 64
+	.loc	9 89 59	#@in 49
 	beqz	$1, .trax_main.25
 	move	$f1, $f28
 .trax_main.22:
 	lw	$f18, 48($sp)
-	.loc	7 89 80
+	.loc	9 89 75	#@in 49
 	beq	$1, $f18, .trax_main.25
 	move	$f1, $f29
 .trax_main.24:
@@ -400,18 +560,18 @@ trax_main:
 .trax_main.25:
 	c_olt_s	$7, $zero
 	movt	$3, $12, $fcc0
-	.loc	7 89 64
+	.loc	9 89 59	#@in 50
 	beqz	$3, .trax_main.30
 	move	$f7, $f28
 .trax_main.27:
 	lw	$8, 48($sp)
-	.loc	7 89 80
+	.loc	9 89 75	#@in 50
 	beq	$3, $8, .trax_main.30
 	move	$f7, $f29
 .trax_main.29:
 	mul_s	$f7, $11, $24
 .trax_main.30:
-	.loc	7 89 64
+	.loc	9 89 59	#@in 51
 	bnez	$1, .trax_main.32.d
 	xori	$8, $1, 1
 .trax_main.31:
@@ -423,6 +583,7 @@ trax_main:
 	move	$12, $10
 	movz	$12, $9, $8
 .trax_main.33:
+	.loc	9 89 59	#@in 52
 	bnez	$3, .trax_main.35.d
 	xori	$8, $3, 1
 .trax_main.34:
@@ -434,6 +595,7 @@ trax_main:
 	move	$13, $10
 	movz	$13, $9, $8
 .trax_main.36:
+	.loc	9 89 59	#@in 53
 	bnez	$25, .trax_main.38.d
 	xori	$8, $25, 1
 .trax_main.37:
@@ -445,36 +607,33 @@ trax_main:
 	move	$14, $10
 	movz	$14, $9, $8
 .trax_main.39:
-	.loc	5 31 92
+	.loc	7 31 82	#@in 14
 	sub_s	$27, $f28, $f28
-	.loc	5 31 114
+	.loc	7 31 104	#@in 14
 	sub_s	$8, $f29, $f29
 	lw	$f10, 136($sp)
-	.loc	5 31 92
 	add_s	$27, $f10, $27
 	mul_s	$2, $11, $24
-	.loc	5 31 114
 	add_s	$8, $27, $8
-	.loc	5 31 136
+	.loc	7 31 126	#@in 14
 	sub_s	$11, $2, $2
 	add_s	$8, $8, $11
-	.loc	5 32 17
+	.loc	7 32 12	#@in 14
 	c_eq_s	$8, $zero
 	bc1t	.trax_main.41.d
-	.loc	5 32 48
+	.loc	7 32 25	#@in 14
 	add_s	$8, $f30, $26
 .trax_main.40:
 	lw	$8, 44($sp)
 	lw	$24, 132($sp)
-	.loc	5 32 17
+	.loc	7 32 12	#@in 14
 	j	.trax_main.42
 	lw	$f9, 44($sp)
 .trax_main.41:
-	.loc	5 32 48
+	.loc	7 32 25	#@in 14
 	add_s	$8, $f30, $26
 .trax_main.41.d:
 	and_m	$11, $2, $f16
-	.loc	5 32 65
 	add_s	$8, $8, $11
 	c_olt_s	$zero, $8
 	lw	$5, 48($sp)
@@ -486,7 +645,7 @@ trax_main:
 	move	$11, $24
 	movz	$11, $f9, $8
 	sw	$f9, 44($sp)
-	.loc	8 32 34
+	.loc	8 32 10	#@in 12
 	bnez	$11, .trax_main.44
 	sw	$24, 132($sp)
 .trax_main.43:
@@ -511,80 +670,80 @@ trax_main:
 	subu	$f0, $20, $6
 	lw	$19, 64($sp)
 	subu	$f5, $19, $5
-	.loc	5 71 75
+	.loc	7 71 59	#@in 55
 	addu	$11, $15, $f0
 	lw	$f22, 68($sp)
 	subu	$f11, $f22, $4
-	.loc	5 72 79
+	.loc	7 72 63	#@in 55
 	addu	$8, $15, $f5
-	.loc	5 71 75
+	.loc	7 71 59	#@in 55
 	LOAD	$11, $11, 0
-	.loc	5 71 29
+	.loc	7 71 17	#@in 55
 	addu	$f4, $15, $6
-	.loc	5 73 79
+	.loc	7 73 63	#@in 55
 	addu	$f6, $15, $f11
-	.loc	5 72 79
+	.loc	7 72 63	#@in 55
 	LOAD	$8, $8, 0
 	addu	$f3, $15, $5
-	.loc	5 71 29
+	.loc	7 71 17	#@in 55
 	LOAD	$f8, $f4, 0
-	.loc	5 73 79
+	.loc	7 73 63	#@in 55
 	LOAD	$f9, $f6, 0
 	addu	$f6, $15, $4
-	.loc	5 72 34
+	.loc	7 72 17	#@in 55
 	LOAD	$f4, $f3, 1
-	.loc	5 73 34
+	.loc	7 73 17	#@in 55
 	LOAD	$f3, $f6, 2
 	lw	$f10, 112($sp)
-	.loc	5 71 81
+	.loc	7 71 59	#@in 55
 	sub_s	$f6, $11, $f10
-	.loc	5 72 85
+	.loc	7 72 63	#@in 55
 	sub_s	$11, $8, $9
-	.loc	5 71 35
+	.loc	7 71 17	#@in 55
 	sub_s	$f10, $f8, $f10
-	.loc	5 73 85
+	.loc	7 73 63	#@in 55
 	sub_s	$f9, $f9, $10
-	.loc	5 71 92
+	.loc	7 71 58	#@in 55
 	mul_s	$8, $f6, $f18
-	.loc	5 72 39
+	.loc	7 72 17	#@in 55
 	sub_s	$f8, $f4, $9
-	.loc	5 72 96
+	.loc	7 72 62	#@in 55
 	mul_s	$11, $11, $27
-	.loc	5 73 39
+	.loc	7 73 17	#@in 55
 	sub_s	$f4, $f3, $10
-	.loc	5 71 46
+	.loc	7 71 16	#@in 55
 	mul_s	$f3, $f10, $f18
-	.loc	5 73 96
+	.loc	7 73 62	#@in 55
 	mul_s	$f9, $f9, $24
 	mul_s	$f10, $8, $f15
-	.loc	5 72 50
+	.loc	7 72 16	#@in 55
 	mul_s	$f8, $f8, $27
 	mul_s	$11, $11, $f15
-	.loc	5 73 50
+	.loc	7 73 16	#@in 55
 	mul_s	$f4, $f4, $24
 	FPMAX	$f6, $f3, $zero
 	mul_s	$f3, $f9, $f15
 	FPMIN	$f9, $f10, $f2
-	.loc	5 75 36
+	.loc	7 75 20	#@in 55
 	FPMAX	$f6, $f8, $f6
-	.loc	5 76 36
+	.loc	7 76 20	#@in 55
 	FPMIN	$f8, $11, $f9
-	.loc	5 75 36
+	.loc	7 75 12	#@in 55
 	FPMAX	$f4, $f4, $f6
-	.loc	5 76 36
+	.loc	7 76 12	#@in 55
 	FPMIN	$f3, $f3, $f8
-	.loc	5 87 12
+	.loc	7 87 12	#@in 54
 	c_ole_s	$f4, $f3
 	bc1t	.trax_main.46.d
-	.loc	6 10 25
+	.loc	6 10 17	#@in 12
 	c_ole_s	$f2, $f4
 .trax_main.45:
 	move	$f12, $f2
-	.loc	5 87 12
+	.loc	7 87 12	#@in 54
 	j	.trax_main.108
 	lw	$f26, 128($sp)
 .trax_main.46:
-	.loc	6 10 25
+	.loc	6 10 17	#@in 12
 	c_ole_s	$f2, $f4
 .trax_main.46.d:
 	bc1f	.trax_main.48
@@ -593,13 +752,14 @@ trax_main:
 	j	.trax_main.108
 	lw	$f26, 128($sp)
 .trax_main.48:
-	.loc	9 48 16
+	.loc	10 48 12	#@in 56
 	div_s	$f1, $f1, $7
+	.loc	10 48 12	#@in 57
 	div_s	$f3, $f7, $7
 	FPINV	$f4, $7
-	.loc	8 44 57
+	.loc	8 44 17	#@in 12
 	addiu	$f7, $sp, 192
-	.loc	8 45 47
+	.loc	8 45 17	#@in 12
 	addiu	$f10, $sp, 448
 	lw	$11, 44($sp)
 	move	$f12, $f2
@@ -608,96 +768,96 @@ trax_main:
 	sw	$at, 4($sp)
 .trax_main.49:
 	sll	$7, $11, 3
-	.loc	8 35 30
+	.loc	8 35 20	#@in 12
 	addu	$7, $15, $7
-	.loc	8 36 27
+	.loc	8 36 21	#@in 12
 	LOAD	$f13, $7, 6
-	.loc	8 38 21
+	.loc	8 38 21	#@in 12
 	bgez	$f13, .trax_main.57
 	LOAD	$f25, $7, 7
 .trax_main.50:
 	sll	$f13, $f25, 3
-	.loc	8 39 52
+	.loc	8 39 42	#@in 12
 	addu	$f13, $15, $f13
-	.loc	5 71 75
+	.loc	7 71 59	#@in 59
 	addu	$f17, $f13, $f0
-	.loc	5 72 79
+	.loc	7 72 63	#@in 59
 	addu	$f14, $f13, $f5
-	.loc	5 71 75
+	.loc	7 71 59	#@in 59
 	LOAD	$f9, $f17, 0
-	.loc	5 71 29
+	.loc	7 71 17	#@in 59
 	addu	$11, $f13, $6
-	.loc	5 73 79
+	.loc	7 73 63	#@in 59
 	addu	$f22, $f13, $f11
-	.loc	5 72 79
+	.loc	7 72 63	#@in 59
 	LOAD	$f8, $f14, 0
 	addu	$20, $f13, $5
-	.loc	5 71 29
+	.loc	7 71 17	#@in 59
 	LOAD	$7, $11, 0
-	.loc	5 73 79
+	.loc	7 73 63	#@in 59
 	LOAD	$18, $f22, 0
 	LOAD	$f17, $f17, 8
 	addu	$19, $f13, $4
-	.loc	5 72 34
+	.loc	7 72 17	#@in 59
 	LOAD	$16, $20, 1
 	LOAD	$f14, $f14, 8
-	.loc	5 73 34
+	.loc	7 73 17	#@in 59
 	LOAD	$f13, $19, 2
 	lw	$f6, 112($sp)
-	.loc	5 71 81
+	.loc	7 71 59	#@in 59
 	sub_s	$22, $f9, $f6
 	LOAD	$f9, $11, 8
 	LOAD	$11, $f22, 8
-	.loc	5 72 85
+	.loc	7 72 63	#@in 59
 	sub_s	$21, $f8, $9
 	LOAD	$f8, $20, 9
-	.loc	5 71 35
+	.loc	7 71 17	#@in 59
 	sub_s	$8, $7, $f6
-	.loc	5 73 85
+	.loc	7 73 63	#@in 59
 	sub_s	$20, $18, $10
-	.loc	5 71 92
+	.loc	7 71 58	#@in 59
 	mul_s	$22, $22, $f18
 	LOAD	$7, $19, 10
 	sub_s	$18, $f17, $f6
-	.loc	5 72 39
+	.loc	7 72 17	#@in 59
 	sub_s	$f27, $16, $9
-	.loc	5 72 96
+	.loc	7 72 62	#@in 59
 	mul_s	$21, $21, $27
 	sub_s	$16, $f14, $9
-	.loc	5 73 39
+	.loc	7 73 17	#@in 59
 	sub_s	$f31, $f13, $10
-	.loc	5 71 46
+	.loc	7 71 16	#@in 59
 	mul_s	$f22, $8, $f18
-	.loc	5 73 96
+	.loc	7 73 62	#@in 59
 	mul_s	$20, $20, $24
 	mul_s	$19, $22, $f15
 	sub_s	$f14, $f9, $f6
 	sub_s	$f17, $11, $10
 	mul_s	$18, $18, $f18
-	.loc	5 72 50
+	.loc	7 72 16	#@in 59
 	mul_s	$11, $f27, $27
 	mul_s	$f9, $21, $f15
 	sub_s	$f13, $f8, $9
 	mul_s	$16, $16, $27
-	.loc	5 73 50
+	.loc	7 73 16	#@in 59
 	mul_s	$f8, $f31, $24
 	FPMAX	$8, $f22, $zero
 	mul_s	$20, $20, $f15
-	.loc	5 76 36
+	.loc	7 76 28	#@in 59
 	FPMIN	$21, $19, $f12
 	sub_s	$19, $7, $10
 	mul_s	$f14, $f14, $f18
 	mul_s	$f17, $f17, $24
 	mul_s	$18, $18, $f15
-	.loc	5 75 36
+	.loc	7 75 20	#@in 59
 	FPMAX	$11, $11, $8
-	.loc	5 76 36
+	.loc	7 76 20	#@in 59
 	FPMIN	$f6, $f9, $21
 	mul_s	$8, $f13, $27
 	mul_s	$f9, $16, $f15
-	.loc	5 75 36
+	.loc	7 75 12	#@in 59
 	FPMAX	$7, $f8, $11
-	.loc	5 76 36
+	.loc	7 76 12	#@in 59
 	FPMIN	$f8, $20, $f6
 	mul_s	$11, $19, $24
 	FPMAX	$f6, $f14, $zero
@@ -711,7 +871,7 @@ trax_main:
 	FPMIN	$f6, $f13, $f6
 	c_ole_s	$f8, $f6
 	movf	$f8, $f2, $fcc0
-	.loc	6 10 25
+	.loc	6 10 17	#@in 12
 	c_olt_s	$7, $f2
 	bc1f	.trax_main.54
 	addiu	$11, $f25, 1
@@ -728,83 +888,84 @@ trax_main:
 	sll	$f9, $f24, 2
 	move	$f13, $f25
 	movt	$f13, $11, $fcc0
-	.loc	8 44 28
+	.loc	8 44 17	#@in 12
 	addu	$f14, $f7, $f9
 	sw	$f13, 0($f14)
 	movt	$7, $f8, $fcc0
-	.loc	8 45 25
+	.loc	8 45 17	#@in 12
 	addu	$f13, $f10, $f9
 	sw	$7, 0($f13)
 	movt	$11, $f25, $fcc0
-	.loc	8 47 24
+	.loc	8 47 17	#@in 12
 	j	.trax_main.49
 	addiu	$f24, $f24, 1
 .trax_main.54:
-	.loc	6 10 25
+	.loc	6 10 17	#@in 12
 	c_olt_s	$f8, $f2
 	bc1t	.trax_main.49
 	nop
 	j	.trax_main.103
 	nop
 .trax_main.57:
-	.loc	7 262 25
+	.loc	9 262 25	#@in 60
 	blez	$f13, .trax_main.103
 	nop
 .trax_main.58:
 	lw	$7, 44($sp)
 .trax_main.60:
-	.loc	7 184 50
+	.loc	9 184 46	#@in 62
 	addu	$f8, $f25, $25
-	.loc	7 187 63
+	.loc	9 187 57	#@in 62
 	LOAD	$8, $f8, 6
-	.loc	7 186 63
+	.loc	9 186 57	#@in 62
 	LOAD	$f9, $f8, 3
-	.loc	7 184 18
+	.loc	9 184 14	#@in 62
 	addu	$19, $f25, $1
-	.loc	7 184 34
+	.loc	9 184 30	#@in 62
 	addu	$f22, $f25, $3
-	.loc	7 187 23
+	.loc	9 187 17	#@in 62
 	LOAD	$23, $19, 6
-	.loc	7 186 43
+	.loc	9 186 37	#@in 62
 	LOAD	$f17, $f22, 3
-	.loc	7 187 43
+	.loc	9 187 37	#@in 62
 	LOAD	$f14, $f22, 6
-	.loc	7 186 23
+	.loc	9 186 17	#@in 62
 	LOAD	$11, $19, 3
-	.loc	7 197 58
+	.loc	9 197 52	#@in 62
 	sub_s	$f31, $8, $14
-	.loc	7 196 58
+	.loc	9 196 52	#@in 62
 	sub_s	$18, $f9, $14
-	.loc	7 197 22
+	.loc	9 197 16	#@in 62
 	sub_s	$8, $23, $12
-	.loc	7 200 29
+	.loc	9 200 21	#@in 62
 	mul_s	$f9, $f1, $f31
-	.loc	7 196 40
+	.loc	9 196 34	#@in 62
 	sub_s	$f17, $f17, $13
-	.loc	7 199 51
+	.loc	9 199 43	#@in 62
 	mul_s	$f20, $f3, $18
-	.loc	7 197 40
+	.loc	9 197 34	#@in 62
 	sub_s	$f14, $f14, $13
-	.loc	7 200 51
+	.loc	9 200 43	#@in 62
 	mul_s	$fp, $f3, $f31
-	.loc	7 196 22
+	.loc	9 196 16	#@in 62
 	sub_s	$11, $11, $12
-	.loc	7 199 29
+	.loc	9 199 21	#@in 62
 	mul_s	$f6, $f1, $18
-	.loc	7 200 29
+	.loc	9 200 16	#@in 62
 	sub_s	$20, $8, $f9
-	.loc	7 199 51
+	.loc	9 199 38	#@in 62
 	sub_s	$f9, $f17, $f20
-	.loc	7 200 51
+	.loc	9 200 38	#@in 62
 	sub_s	$23, $f14, $fp
-	.loc	7 199 29
+	.loc	9 199 16	#@in 62
 	sub_s	$f14, $11, $f6
-	.loc	7 143 19
+	.loc	9 143 15	#@in 63
 	mul_s	$fp, $20, $f9
-	.loc	7 143 27
+	.loc	9 143 23	#@in 63
 	mul_s	$f17, $23, $f14
+	.loc	9 143 15	#@in 63
 	sub_s	$11, $fp, $f17
-	.loc	7 144 23
+	.loc	9 144 23	#@in 63
 	c_eq_s	$11, $zero
 	bc1f	.trax_main.63
 	mul_s	$8, $17, $20
@@ -812,88 +973,92 @@ trax_main:
 	mul_s	$f27, $17, $f9
 	mul_s	$16, $17, $23
 	mul_s	$21, $17, $f14
-	.loc	7 134 27
+	.loc	9 134 22	#@in 64
 	sub_s	$11, $8, $20
-	.loc	7 134 47
+	.loc	9 134 42	#@in 64
 	sub_s	$f6, $f27, $f9
-	.loc	7 134 27
+	.loc	9 134 22	#@in 65
 	sub_s	$22, $16, $23
-	.loc	7 134 47
+	.loc	9 134 42	#@in 65
 	sub_s	$f20, $21, $f14
-	.loc	7 134 27
+	.loc	9 134 16	#@in 64
 	sub_s	$11, $8, $11
-	.loc	7 134 47
+	.loc	9 134 36	#@in 64
 	sub_s	$f27, $f27, $f6
-	.loc	7 134 27
+	.loc	9 134 16	#@in 65
 	sub_s	$16, $16, $22
-	.loc	7 134 47
+	.loc	9 134 36	#@in 65
 	sub_s	$f21, $21, $f20
-	.loc	7 135 20
+	.loc	9 135 16	#@in 64
 	sub_s	$21, $20, $11
-	.loc	7 136 34
+	.loc	9 136 29	#@in 64
 	mul_s	$8, $11, $f27
-	.loc	7 135 20
+	.loc	9 135 16	#@in 65
 	sub_s	$22, $23, $16
-	.loc	7 136 34
+	.loc	9 136 29	#@in 65
 	mul_s	$f26, $16, $f21
-	.loc	7 135 33
+	.loc	9 135 29	#@in 64
 	sub_s	$f20, $f9, $f27
-	.loc	7 136 34
+	.loc	9 136 25	#@in 64
 	sub_s	$8, $fp, $8
-	.loc	7 136 45
+	.loc	9 136 40	#@in 64
 	mul_s	$f6, $21, $f27
-	.loc	7 135 33
+	.loc	9 135 29	#@in 65
 	sub_s	$fp, $f14, $f21
-	.loc	7 136 34
+	.loc	9 136 25	#@in 65
 	sub_s	$f17, $f17, $f26
-	.loc	7 136 45
+	.loc	9 136 40	#@in 65
 	mul_s	$f26, $22, $f21
+	.loc	9 136 24	#@in 64
 	sub_s	$8, $8, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 64
 	mul_s	$f6, $11, $f20
-	.loc	7 136 45
+	.loc	9 136 24	#@in 65
 	sub_s	$11, $f17, $f26
-	.loc	7 136 56
+	.loc	9 136 51	#@in 65
 	mul_s	$f26, $16, $fp
-	.loc	7 136 17
+	.loc	9 136 12	#@in 64
 	mul_s	$f17, $21, $f20
-	.loc	7 136 56
+	.loc	9 136 23	#@in 64
 	sub_s	$f6, $8, $f6
-	.loc	7 136 17
+	.loc	9 136 12	#@in 65
 	mul_s	$8, $22, $fp
-	.loc	7 136 56
+	.loc	9 136 23	#@in 65
 	sub_s	$11, $11, $f26
+	.loc	9 136 12	#@in 64
 	sub_s	$f6, $f17, $f6
+	.loc	9 136 12	#@in 65
 	sub_s	$8, $8, $11
-	.loc	7 145 60
+	.loc	9 145 13	#@in 63
 	sub_s	$11, $f6, $8
 .trax_main.63:
-	.loc	7 185 63
+	.loc	9 185 57	#@in 62
 	LOAD	$f8, $f8, 0
-	.loc	7 185 23
+	.loc	9 185 17	#@in 62
 	LOAD	$8, $19, 0
-	.loc	7 185 43
+	.loc	9 185 37	#@in 62
 	LOAD	$f6, $f22, 0
-	.loc	7 195 58
+	.loc	9 195 52	#@in 62
 	sub_s	$f8, $f8, $14
-	.loc	7 195 22
+	.loc	9 195 16	#@in 62
 	sub_s	$8, $8, $12
-	.loc	7 198 29
+	.loc	9 198 21	#@in 62
 	mul_s	$f17, $f1, $f8
-	.loc	7 195 40
+	.loc	9 195 34	#@in 62
 	sub_s	$f6, $f6, $13
-	.loc	7 198 51
+	.loc	9 198 43	#@in 62
 	mul_s	$f22, $f3, $f8
-	.loc	7 198 29
+	.loc	9 198 16	#@in 62
 	sub_s	$f21, $8, $f17
-	.loc	7 198 51
+	.loc	9 198 38	#@in 62
 	sub_s	$fp, $f6, $f22
-	.loc	7 143 19
+	.loc	9 143 15	#@in 66
 	mul_s	$f20, $f21, $23
-	.loc	7 143 27
+	.loc	9 143 23	#@in 66
 	mul_s	$f17, $fp, $20
+	.loc	9 143 15	#@in 66
 	sub_s	$19, $f20, $f17
-	.loc	7 144 23
+	.loc	9 144 23	#@in 66
 	c_eq_s	$19, $zero
 	bc1f	.trax_main.66
 	mul_s	$8, $17, $f21
@@ -901,61 +1066,69 @@ trax_main:
 	mul_s	$f27, $17, $23
 	mul_s	$16, $17, $fp
 	mul_s	$19, $17, $20
-	.loc	7 134 27
+	.loc	9 134 22	#@in 67
 	sub_s	$f6, $8, $f21
 	sub_s	$21, $f27, $23
+	.loc	9 134 22	#@in 68
 	sub_s	$22, $16, $fp
 	sub_s	$f26, $19, $20
+	.loc	9 134 16	#@in 67
 	sub_s	$f22, $8, $f6
 	sub_s	$8, $f27, $21
+	.loc	9 134 16	#@in 68
 	sub_s	$16, $16, $22
 	sub_s	$f27, $19, $f26
-	.loc	7 135 20
+	.loc	9 135 16	#@in 67
 	sub_s	$19, $f21, $f22
-	.loc	7 136 34
+	.loc	9 136 29	#@in 67
 	mul_s	$f6, $f22, $8
-	.loc	7 135 20
+	.loc	9 135 16	#@in 68
 	sub_s	$21, $fp, $16
-	.loc	7 136 34
+	.loc	9 136 29	#@in 68
 	mul_s	$f26, $16, $f27
 	sub_s	$22, $23, $8
+	.loc	9 136 25	#@in 67
 	sub_s	$23, $f20, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 67
 	mul_s	$f6, $19, $8
 	sub_s	$8, $20, $f27
-	.loc	7 136 34
+	.loc	9 136 25	#@in 68
 	sub_s	$f20, $f17, $f26
-	.loc	7 136 45
+	.loc	9 136 40	#@in 68
 	mul_s	$f26, $21, $f27
+	.loc	9 136 24	#@in 67
 	sub_s	$f17, $23, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 67
 	mul_s	$f6, $f22, $22
-	.loc	7 136 45
+	.loc	9 136 24	#@in 68
 	sub_s	$f20, $f20, $f26
-	.loc	7 136 56
+	.loc	9 136 51	#@in 68
 	mul_s	$f22, $16, $8
-	.loc	7 136 17
+	.loc	9 136 12	#@in 67
 	mul_s	$16, $19, $22
-	.loc	7 136 56
+	.loc	9 136 23	#@in 67
 	sub_s	$f6, $f17, $f6
-	.loc	7 136 17
+	.loc	9 136 12	#@in 68
 	mul_s	$8, $21, $8
-	.loc	7 136 56
+	.loc	9 136 23	#@in 68
 	sub_s	$f17, $f20, $f22
+	.loc	9 136 12	#@in 67
 	sub_s	$f6, $16, $f6
+	.loc	9 136 12	#@in 68
 	sub_s	$8, $8, $f17
-	.loc	7 145 60
+	.loc	9 145 13	#@in 66
 	sub_s	$19, $f6, $8
 .trax_main.66:
-	.loc	7 143 19
+	.loc	9 143 15	#@in 69
 	mul_s	$23, $f14, $fp
-	.loc	7 143 27
+	.loc	9 143 23	#@in 69
 	mul_s	$f17, $f9, $f21
+	.loc	9 143 15	#@in 69
 	sub_s	$20, $23, $f17
-	.loc	7 144 23
+	.loc	9 144 23	#@in 69
 	c_eq_s	$20, $zero
 	bc1f	.trax_main.69.d
-	.loc	7 204 14
+	.loc	9 204 14	#@in 62
 	c_olt_s	$11, $zero
 .trax_main.68:
 	mul_s	$8, $17, $f14
@@ -971,59 +1144,64 @@ trax_main:
 	sub_s	$16, $16, $22
 	sub_s	$21, $20, $f20
 	sub_s	$f14, $f14, $f22
-	.loc	7 136 34
+	.loc	9 136 29	#@in 70
 	mul_s	$f6, $f22, $8
 	sub_s	$f9, $f9, $16
+	.loc	9 136 29	#@in 71
 	mul_s	$f20, $16, $21
 	sub_s	$20, $fp, $8
+	.loc	9 136 25	#@in 70
 	sub_s	$22, $23, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 70
 	mul_s	$f6, $f14, $8
 	sub_s	$8, $f21, $21
-	.loc	7 136 34
+	.loc	9 136 25	#@in 71
 	sub_s	$23, $f17, $f20
-	.loc	7 136 45
+	.loc	9 136 40	#@in 71
 	mul_s	$f20, $f9, $21
+	.loc	9 136 24	#@in 70
 	sub_s	$f17, $22, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 70
 	mul_s	$f6, $f22, $20
-	.loc	7 136 45
+	.loc	9 136 24	#@in 71
 	sub_s	$23, $23, $f20
-	.loc	7 136 56
+	.loc	9 136 51	#@in 71
 	mul_s	$f20, $16, $8
-	.loc	7 136 17
+	.loc	9 136 12	#@in 70
 	mul_s	$f14, $f14, $20
-	.loc	7 136 56
+	.loc	9 136 23	#@in 70
 	sub_s	$f6, $f17, $f6
-	.loc	7 136 17
+	.loc	9 136 12	#@in 71
 	mul_s	$8, $f9, $8
-	.loc	7 136 56
+	.loc	9 136 23	#@in 71
 	sub_s	$f9, $23, $f20
+	.loc	9 136 12	#@in 70
 	sub_s	$f6, $f14, $f6
+	.loc	9 136 12	#@in 71
 	sub_s	$8, $8, $f9
-	.loc	7 145 60
+	.loc	9 145 13	#@in 69
 	sub_s	$20, $f6, $8
 .trax_main.69:
-	.loc	7 204 14
+	.loc	9 204 14	#@in 62
 	c_olt_s	$11, $zero
 .trax_main.69.d:
 	bc1t	.trax_main.76.d
-	.loc	7 204 52
+	.loc	9 204 52	#@in 62
 	c_olt_s	$zero, $11
 .trax_main.71:
-	.loc	7 204 26
+	.loc	9 204 26	#@in 62
 	c_olt_s	$19, $zero
 	bc1t	.trax_main.76.d
-	.loc	7 204 52
+	.loc	9 204 52	#@in 62
 	c_olt_s	$zero, $11
 .trax_main.73:
-	.loc	7 204 38
+	.loc	9 204 38	#@in 62
 	c_olt_s	$20, $zero
 	bc1f	.trax_main.83.d
-	.loc	7 206 21
+	.loc	9 206 17	#@in 62
 	add_s	$f6, $11, $19
 .trax_main.76:
-	.loc	7 204 52
+	.loc	9 204 52	#@in 62
 	c_olt_s	$zero, $11
 .trax_main.76.d:
 	bc1f	.trax_main.78
@@ -1034,7 +1212,7 @@ trax_main:
 	j	.trax_main.96
 	lw	$f8, 44($sp)
 .trax_main.78:
-	.loc	7 204 64
+	.loc	9 204 64	#@in 62
 	c_olt_s	$zero, $19
 	bc1f	.trax_main.80
 	move	$8, $f2
@@ -1044,7 +1222,7 @@ trax_main:
 	j	.trax_main.96
 	lw	$f8, 44($sp)
 .trax_main.80:
-	.loc	7 204 76
+	.loc	9 204 76	#@in 62
 	c_olt_s	$zero, $20
 	bc1f	.trax_main.83
 	move	$8, $f2
@@ -1054,14 +1232,13 @@ trax_main:
 	j	.trax_main.96
 	lw	$f8, 44($sp)
 .trax_main.83:
-	.loc	7 206 21
+	.loc	9 206 17	#@in 62
 	add_s	$f6, $11, $19
 .trax_main.83.d:
-	.loc	7 206 25
 	add_s	$f9, $f6, $20
-	.loc	7 207 17
+	.loc	9 207 11	#@in 62
 	and_m	$f6, $f9, $f16
-	.loc	7 207 24
+	.loc	9 207 24	#@in 62
 	c_olt_s	$zero, $f6
 	bc1t	.trax_main.85.d
 	mul_s	$f6, $f4, $f8
@@ -1080,37 +1257,37 @@ trax_main:
 	mul_s	$f17, $f4, $f31
 	add_s	$f6, $f6, $f14
 	mul_s	$f14, $20, $f17
-	.loc	7 211 22
+	.loc	9 211 16	#@in 62
 	c_olt_s	$f9, $zero
 	bc1f	.trax_main.88
 	add_s	$f14, $f6, $f14
 .trax_main.86:
-	.loc	7 211 30
+	.loc	9 211 29	#@in 62
 	neg_s	$f14, $f14
 .trax_main.88:
-	.loc	7 212 22
+	.loc	9 212 16	#@in 62
 	c_olt_s	$f9, $zero
 	bc1f	.trax_main.91
 	move	$f17, $f9
 .trax_main.90:
-	.loc	7 212 30
+	.loc	9 212 29	#@in 62
 	neg_s	$f17, $f9
 .trax_main.91:
 	mul_s	$f6, $zero, $f17
-	.loc	7 213 23
+	.loc	9 213 16	#@in 62
 	c_olt_s	$f6, $f14
 	bc1t	.trax_main.93.d
-	.loc	7 213 42
+	.loc	9 213 35	#@in 62
 	mul_s	$f6, $f12, $f17
 .trax_main.92:
 	move	$8, $f2
 	lw	$11, 44($sp)
 	lw	$f6, 44($sp)
-	.loc	7 213 23
+	.loc	9 213 16	#@in 62
 	j	.trax_main.96
 	lw	$f8, 44($sp)
 .trax_main.93:
-	.loc	7 213 42
+	.loc	9 213 35	#@in 62
 	mul_s	$f6, $f12, $f17
 .trax_main.93.d:
 	c_ole_s	$f14, $f6
@@ -1133,16 +1310,16 @@ trax_main:
 	add_s	$f6, $f6, $f8
 	mul_s	$f8, $20, $f14
 	add_s	$f6, $f6, $f8
-	.loc	7 216 26
+	.loc	9 216 15	#@in 62
 	mul_s	$8, $f6, $f9
-	.loc	7 232 16
+	.loc	9 232 12	#@in 62
 	mul_s	$11, $11, $f9
-	.loc	7 233 16
+	.loc	9 233 12	#@in 62
 	mul_s	$f6, $19, $f9
-	.loc	7 234 16
+	.loc	9 234 12	#@in 62
 	mul_s	$f8, $20, $f9
 .trax_main.96:
-	.loc	7 265 17
+	.loc	9 265 17	#@in 60
 	c_olt_s	$8, $f12
 	bc1f	.trax_main.99
 	nop
@@ -1151,11 +1328,11 @@ trax_main:
 	sw	$f25, 4($sp)
 .trax_main.99:
 	addiu	$7, $7, 1
-	.loc	7 262 25
+	.loc	9 262 25	#@in 60
 	bne	$7, $f13, .trax_main.60
 	addiu	$f25, $f25, 11
 .trax_main.103:
-	.loc	8 63 23
+	.loc	8 63 23	#@in 12
 	bnez	$f24, .trax_main.105.d
 	sll	$7, $f24, 2
 .trax_main.104:
@@ -1165,16 +1342,17 @@ trax_main:
 	sll	$7, $f24, 2
 .trax_main.105.d:
 	addu	$f6, $f10, $7
-	.loc	8 66 25
+	.loc	8 66 17	#@in 12
 	lw	$f6, -4($f6)
-	.loc	8 66 31
+	.loc	8 66 31	#@in 12
 	c_olt_s	$f6, $f12
 	bc1f	.trax_main.103
 	addiu	$f24, $f24, -1
 .trax_main.106:
 	addu	$f6, $f7, $7
-	.loc	8 69 27
+	.loc	8 69 9	#@in 12
 	j	.trax_main.49
+	.loc	8 69 16	#@in 12
 	lw	$11, -4($f6)
 .trax_main.108:
 	.loc	1 20 22
@@ -1195,92 +1373,100 @@ trax_main:
 	j	.trax_main.328
 	lw	$23, 16($sp)
 .trax_main.110:
-	.loc	4 53 79
+	.loc	5 53 73	#@in 74
 	LOAD	$f11, $f26, 4
+	.loc	5 53 73	#@in 75
 	LOAD	$f12, $f26, 1
-	.loc	4 53 95
+	.loc	5 53 89	#@in 76
 	LOAD	$5, $f26, 8
+	.loc	5 53 89	#@in 75
 	LOAD	$f0, $f26, 2
+	.loc	5 53 89	#@in 74
 	LOAD	$f1, $f26, 5
-	.loc	4 53 79
+	.loc	5 53 73	#@in 76
 	LOAD	$f10, $f26, 7
-	.loc	4 53 63
+	.loc	5 53 57	#@in 76
 	LOAD	$12, $f26, 6
+	.loc	5 53 57	#@in 75
 	LOAD	$13, $f26, 0
+	.loc	5 53 57	#@in 74
 	LOAD	$14, $f26, 3
-	.loc	4 23 93
+	.loc	5 23 87	#@in 77
 	sub_s	$6, $f11, $f12
-	.loc	4 23 104
+	.loc	5 23 98	#@in 78
 	sub_s	$f8, $5, $f0
+	.loc	5 23 98	#@in 77
 	sub_s	$f13, $f1, $f0
-	.loc	4 23 93
+	.loc	5 23 87	#@in 78
 	sub_s	$f5, $f10, $f12
-	.loc	4 23 82
+	.loc	5 23 76	#@in 78
 	sub_s	$f7, $12, $13
+	.loc	5 23 76	#@in 77
 	sub_s	$f9, $14, $13
-	.loc	4 31 21
+	.loc	5 31 15	#@in 79
 	mul_s	$f14, $6, $f8
-	.loc	4 31 33
+	.loc	5 31 27	#@in 79
 	mul_s	$f17, $f13, $f5
-	.loc	4 31 44
+	.loc	5 31 38	#@in 79
 	mul_s	$f13, $f13, $f7
-	.loc	4 31 56
+	.loc	5 31 50	#@in 79
 	mul_s	$f18, $f9, $f8
-	.loc	4 31 33
+	.loc	5 31 15	#@in 79
 	sub_s	$f3, $f14, $f17
-	.loc	4 31 56
+	.loc	5 31 38	#@in 79
 	sub_s	$f4, $f13, $f18
-	.loc	4 31 67
+	.loc	5 31 61	#@in 79
 	mul_s	$f8, $f9, $f5
-	.loc	4 31 79
+	.loc	5 31 73	#@in 79
 	mul_s	$f9, $6, $f7
-	.loc	4 27 73
+	.loc	5 27 67	#@in 81
 	mul_s	$f17, $f3, $f3
-	.loc	4 27 85
+	.loc	5 27 79	#@in 81
 	mul_s	$f18, $f4, $f4
-	.loc	4 31 79
+	.loc	5 31 61	#@in 79
 	sub_s	$f5, $f8, $f9
-	.loc	4 27 85
+	.loc	5 27 67	#@in 81
 	add_s	$f13, $f17, $f18
-	.loc	4 27 97
+	.loc	5 27 91	#@in 81
 	mul_s	$f14, $f5, $f5
+	.loc	5 27 67	#@in 81
 	add_s	$f13, $f13, $f14
 	FPINVSQRT	$f7, $f13
-	.loc	4 25 78
+	.loc	5 25 72	#@in 82
 	mul_s	$4, $f3, $f7
-	.loc	4 25 87
+	.loc	5 25 81	#@in 82
 	mul_s	$3, $f4, $f7
-	.loc	4 27 73
+	.loc	5 27 67	#@in 84
 	mul_s	$f13, $4, $f28
-	.loc	4 27 85
+	.loc	5 27 79	#@in 84
 	mul_s	$f14, $3, $f29
-	.loc	4 25 96
+	.loc	5 25 90	#@in 82
 	mul_s	$25, $f5, $f7
-	.loc	4 27 85
+	.loc	5 27 67	#@in 84
 	add_s	$f13, $f13, $f14
-	.loc	4 27 97
+	.loc	5 27 91	#@in 84
 	mul_s	$f14, $25, $2
+	.loc	5 27 67	#@in 84
 	add_s	$f13, $f13, $f14
-	.loc	3 35 98
+	.loc	3 35 81	#@in 83
 	c_olt_s	$zero, $f13
 	bc1f	.trax_main.113.d
-	.loc	7 95 18
+	.loc	9 95 12	#@in 85
 	c_ole_s	$26, $f30
 .trax_main.112:
-	.loc	4 26 62
+	.loc	5 26 61	#@in 86
 	neg_s	$4, $4
-	.loc	4 26 68
+	.loc	5 26 67	#@in 86
 	neg_s	$3, $3
-	.loc	4 26 74
+	.loc	5 26 73	#@in 86
 	neg_s	$25, $25
 .trax_main.113:
-	.loc	7 95 18
+	.loc	9 95 12	#@in 85
 	c_ole_s	$26, $f30
 .trax_main.113.d:
 	bc1f	.trax_main.118
 	and_m	$f13, $2, $f16
 .trax_main.115:
-	.loc	7 95 30
 	c_ole_s	$f13, $f30
 	bc1f	.trax_main.118.d
 	and_m	$f17, $2, $f16
@@ -1298,7 +1484,7 @@ trax_main:
 	movt	$7, $24, $fcc0
 .trax_main.119:
 	lw	$f17, 72($sp)
-	.loc	7 96 20
+	.loc	9 96 12	#@in 85
 	bne	$7, $f17, .trax_main.121.d
 	addiu	$f4, $7, 1
 .trax_main.120:
@@ -1311,7 +1497,7 @@ trax_main:
 	lw	$f17, 72($sp)
 .trax_main.122:
 	lw	$f17, 72($sp)
-	.loc	7 97 20
+	.loc	9 97 12	#@in 85
 	bne	$f4, $f17, .trax_main.124
 	nop
 .trax_main.123:
@@ -1320,7 +1506,7 @@ trax_main:
 .trax_main.124:
 	addiu	$f3, $f4, 1
 .trax_main.125:
-	.loc	7 89 64
+	.loc	9 89 59	#@in 87
 	beqz	$7, .trax_main.128
 	move	$f13, $f28
 .trax_main.127:
@@ -1331,6 +1517,7 @@ trax_main:
 	c_olt_s	$f13, $zero
 	move	$f14, $f4
 	movt	$f14, $f3, $fcc0
+	.loc	9 89 59	#@in 88
 	beqz	$f14, .trax_main.131
 	move	$f18, $f28
 .trax_main.130:
@@ -1340,6 +1527,7 @@ trax_main:
 .trax_main.131:
 	c_olt_s	$f13, $zero
 	movt	$f3, $f4, $fcc0
+	.loc	9 89 59	#@in 89
 	bnez	$f3, .trax_main.133.d
 	xori	$8, $f3, 1
 .trax_main.132:
@@ -1350,6 +1538,7 @@ trax_main:
 .trax_main.133.d:
 	movz	$2, $f29, $8
 .trax_main.134:
+	.loc	9 89 59	#@in 90
 	bnez	$f14, .trax_main.136.d
 	xori	$8, $f14, 1
 .trax_main.135:
@@ -1361,6 +1550,7 @@ trax_main:
 	move	$1, $10
 	movz	$1, $9, $8
 .trax_main.137:
+	.loc	9 89 59	#@in 91
 	bnez	$f3, .trax_main.139.d
 	xori	$8, $f3, 1
 .trax_main.138:
@@ -1372,6 +1562,7 @@ trax_main:
 	move	$6, $10
 	movz	$6, $9, $8
 .trax_main.140:
+	.loc	9 89 59	#@in 92
 	bnez	$7, .trax_main.142.d
 	xori	$8, $7, 1
 .trax_main.141:
@@ -1383,218 +1574,233 @@ trax_main:
 	move	$26, $10
 	movz	$26, $9, $8
 .trax_main.143:
-	.loc	9 48 16
+	.loc	10 48 12	#@in 93
 	div_s	$f5, $f18, $f13
+	.loc	10 48 12	#@in 94
 	div_s	$f4, $2, $f13
-	.loc	7 184 50
+	.loc	9 184 46	#@in 97
 	addu	$f7, $f26, $7
-	.loc	7 187 63
+	.loc	9 187 57	#@in 97
 	LOAD	$11, $f7, 6
-	.loc	7 186 63
+	.loc	9 186 57	#@in 97
 	LOAD	$24, $f7, 3
-	.loc	7 184 18
+	.loc	9 184 14	#@in 97
 	addu	$f8, $f26, $f14
-	.loc	7 184 34
+	.loc	9 184 30	#@in 97
 	addu	$f9, $f26, $f3
-	.loc	7 187 23
+	.loc	9 187 17	#@in 97
 	LOAD	$27, $f8, 6
-	.loc	7 186 43
+	.loc	9 186 37	#@in 97
 	LOAD	$2, $f9, 3
-	.loc	7 187 43
+	.loc	9 187 37	#@in 97
 	LOAD	$7, $f9, 6
-	.loc	7 186 23
+	.loc	9 186 17	#@in 97
 	LOAD	$8, $f8, 3
-	.loc	7 197 58
+	.loc	9 197 52	#@in 97
 	sub_s	$f18, $11, $26
-	.loc	7 196 58
+	.loc	9 196 52	#@in 97
 	sub_s	$24, $24, $26
-	.loc	7 197 22
+	.loc	9 197 16	#@in 97
 	sub_s	$11, $27, $1
-	.loc	7 196 40
+	.loc	9 196 34	#@in 97
 	sub_s	$27, $2, $6
-	.loc	7 197 40
+	.loc	9 197 34	#@in 97
 	sub_s	$7, $7, $6
-	.loc	7 200 29
+	.loc	9 200 21	#@in 97
 	mul_s	$2, $f5, $f18
-	.loc	7 199 51
+	.loc	9 199 43	#@in 97
 	mul_s	$f3, $f4, $24
-	.loc	7 200 51
+	.loc	9 200 43	#@in 97
 	mul_s	$f14, $f4, $f18
-	.loc	7 196 22
+	.loc	9 196 16	#@in 97
 	sub_s	$8, $8, $1
-	.loc	7 199 29
+	.loc	9 199 21	#@in 97
 	mul_s	$f6, $f5, $24
-	.loc	7 200 29
+	.loc	9 200 16	#@in 97
 	sub_s	$2, $11, $2
-	.loc	7 199 51
+	.loc	9 199 38	#@in 97
 	sub_s	$f3, $27, $f3
-	.loc	7 200 51
+	.loc	9 200 38	#@in 97
 	sub_s	$7, $7, $f14
-	.loc	7 199 29
+	.loc	9 199 16	#@in 97
 	sub_s	$27, $8, $f6
-	.loc	7 143 19
+	.loc	9 143 15	#@in 98
 	mul_s	$f17, $2, $f3
-	.loc	7 143 27
+	.loc	9 143 23	#@in 98
 	mul_s	$f14, $7, $27
+	.loc	9 143 15	#@in 98
 	sub_s	$11, $f17, $f14
-	.loc	7 144 23
+	.loc	9 144 23	#@in 98
 	c_eq_s	$11, $zero
 	bc1f	.trax_main.146
-	.loc	7 133 26
+	.loc	9 133 16	#@in 99
 	mul_s	$8, $17, $2
 .trax_main.145:
-	.loc	7 133 44
+	.loc	9 133 34	#@in 99
 	mul_s	$16, $17, $f3
-	.loc	7 133 26
+	.loc	9 133 16	#@in 100
 	mul_s	$f27, $17, $7
-	.loc	7 133 44
+	.loc	9 133 34	#@in 100
 	mul_s	$f28, $17, $27
-	.loc	7 134 27
+	.loc	9 134 22	#@in 99
 	sub_s	$f6, $8, $2
-	.loc	7 134 47
+	.loc	9 134 42	#@in 99
 	sub_s	$18, $16, $f3
-	.loc	7 134 27
+	.loc	9 134 22	#@in 100
 	sub_s	$19, $f27, $7
-	.loc	7 134 47
+	.loc	9 134 42	#@in 100
 	sub_s	$f31, $f28, $27
-	.loc	7 134 27
+	.loc	9 134 16	#@in 99
 	sub_s	$11, $8, $f6
-	.loc	7 134 47
+	.loc	9 134 36	#@in 99
 	sub_s	$8, $16, $18
-	.loc	7 134 27
+	.loc	9 134 16	#@in 100
 	sub_s	$f25, $f27, $19
-	.loc	7 134 47
+	.loc	9 134 36	#@in 100
 	sub_s	$f31, $f28, $f31
-	.loc	7 135 20
+	.loc	9 135 16	#@in 99
 	sub_s	$16, $2, $11
-	.loc	7 136 34
+	.loc	9 136 29	#@in 99
 	mul_s	$f6, $11, $8
-	.loc	7 135 20
+	.loc	9 135 16	#@in 100
 	sub_s	$18, $7, $f25
-	.loc	7 136 34
+	.loc	9 136 29	#@in 100
 	mul_s	$20, $f25, $f31
-	.loc	7 135 33
+	.loc	9 135 29	#@in 99
 	sub_s	$19, $f3, $8
-	.loc	7 136 34
+	.loc	9 136 25	#@in 99
 	sub_s	$f17, $f17, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 99
 	mul_s	$f6, $16, $8
-	.loc	7 135 33
+	.loc	9 135 29	#@in 100
 	sub_s	$8, $27, $f31
-	.loc	7 136 34
+	.loc	9 136 25	#@in 100
 	sub_s	$20, $f14, $20
-	.loc	7 136 45
+	.loc	9 136 40	#@in 100
 	mul_s	$21, $18, $f31
+	.loc	9 136 24	#@in 99
 	sub_s	$f14, $f17, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 99
 	mul_s	$f6, $11, $19
-	.loc	7 136 45
+	.loc	9 136 24	#@in 100
 	sub_s	$11, $20, $21
-	.loc	7 136 56
+	.loc	9 136 51	#@in 100
 	mul_s	$20, $f25, $8
-	.loc	7 136 17
+	.loc	9 136 12	#@in 99
 	mul_s	$f17, $16, $19
-	.loc	7 136 56
+	.loc	9 136 23	#@in 99
 	sub_s	$f6, $f14, $f6
-	.loc	7 136 17
+	.loc	9 136 12	#@in 100
 	mul_s	$f14, $18, $8
-	.loc	7 136 56
+	.loc	9 136 23	#@in 100
 	sub_s	$8, $11, $20
+	.loc	9 136 12	#@in 99
 	sub_s	$f6, $f17, $f6
+	.loc	9 136 12	#@in 100
 	sub_s	$f14, $f14, $8
-	.loc	7 145 60
+	.loc	9 145 13	#@in 98
 	sub_s	$11, $f6, $f14
 .trax_main.146:
-	.loc	7 185 63
+	.loc	9 185 57	#@in 97
 	LOAD	$f7, $f7, 0
-	.loc	7 185 23
+	.loc	9 185 17	#@in 97
 	LOAD	$f6, $f8, 0
-	.loc	7 185 43
+	.loc	9 185 37	#@in 97
 	LOAD	$8, $f9, 0
-	.loc	7 195 58
+	.loc	9 195 52	#@in 97
 	sub_s	$26, $f7, $26
-	.loc	7 195 22
+	.loc	9 195 16	#@in 97
 	sub_s	$1, $f6, $1
-	.loc	7 198 29
+	.loc	9 198 21	#@in 97
 	mul_s	$f5, $f5, $26
-	.loc	7 195 40
+	.loc	9 195 34	#@in 97
 	sub_s	$6, $8, $6
-	.loc	7 198 51
+	.loc	9 198 43	#@in 97
 	mul_s	$f4, $f4, $26
-	.loc	7 198 29
+	.loc	9 198 16	#@in 97
 	sub_s	$1, $1, $f5
-	.loc	7 198 51
+	.loc	9 198 38	#@in 97
 	sub_s	$f4, $6, $f4
-	.loc	7 143 19
+	.loc	9 143 15	#@in 101
 	mul_s	$f7, $1, $7
-	.loc	7 143 27
+	.loc	9 143 23	#@in 101
 	mul_s	$f5, $f4, $2
+	.loc	9 143 15	#@in 101
 	sub_s	$6, $f7, $f5
-	.loc	7 144 23
+	.loc	9 144 23	#@in 101
 	c_eq_s	$6, $zero
 	bc1f	.trax_main.149
 	nop
 .trax_main.148:
-	.loc	7 133 26
+	.loc	9 133 16	#@in 102
 	mul_s	$6, $17, $1
 	mul_s	$f8, $17, $7
+	.loc	9 133 16	#@in 103
 	mul_s	$f9, $17, $f4
 	mul_s	$f14, $17, $2
-	.loc	7 134 27
+	.loc	9 134 22	#@in 102
 	sub_s	$f6, $6, $1
 	sub_s	$f17, $f8, $7
+	.loc	9 134 22	#@in 103
 	sub_s	$16, $f9, $f4
 	sub_s	$f31, $f14, $2
+	.loc	9 134 16	#@in 102
 	sub_s	$6, $6, $f6
 	sub_s	$8, $f8, $f17
+	.loc	9 134 16	#@in 103
 	sub_s	$f8, $f9, $16
 	sub_s	$f17, $f14, $f31
-	.loc	7 135 20
+	.loc	9 135 16	#@in 102
 	sub_s	$f9, $1, $6
-	.loc	7 136 34
+	.loc	9 136 29	#@in 102
 	mul_s	$f6, $6, $8
-	.loc	7 135 20
+	.loc	9 135 16	#@in 103
 	sub_s	$f14, $f4, $f8
-	.loc	7 136 34
+	.loc	9 136 29	#@in 103
 	mul_s	$16, $f8, $f17
 	sub_s	$7, $7, $8
+	.loc	9 136 25	#@in 102
 	sub_s	$f7, $f7, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 102
 	mul_s	$f6, $f9, $8
 	sub_s	$8, $2, $f17
-	.loc	7 136 34
+	.loc	9 136 25	#@in 103
 	sub_s	$2, $f5, $16
-	.loc	7 136 45
+	.loc	9 136 40	#@in 103
 	mul_s	$f17, $f14, $f17
+	.loc	9 136 24	#@in 102
 	sub_s	$f5, $f7, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 102
 	mul_s	$f6, $6, $7
-	.loc	7 136 45
+	.loc	9 136 24	#@in 103
 	sub_s	$2, $2, $f17
-	.loc	7 136 56
+	.loc	9 136 51	#@in 103
 	mul_s	$6, $f8, $8
-	.loc	7 136 17
+	.loc	9 136 12	#@in 102
 	mul_s	$7, $f9, $7
-	.loc	7 136 56
+	.loc	9 136 23	#@in 102
 	sub_s	$f5, $f5, $f6
-	.loc	7 136 17
+	.loc	9 136 12	#@in 103
 	mul_s	$f6, $f14, $8
-	.loc	7 136 56
+	.loc	9 136 23	#@in 103
 	sub_s	$2, $2, $6
+	.loc	9 136 12	#@in 102
 	sub_s	$6, $7, $f5
+	.loc	9 136 12	#@in 103
 	sub_s	$2, $f6, $2
-	.loc	7 145 60
+	.loc	9 145 13	#@in 101
 	sub_s	$6, $6, $2
 .trax_main.149:
-	.loc	7 143 19
+	.loc	9 143 15	#@in 104
 	mul_s	$f5, $27, $f4
-	.loc	7 143 27
+	.loc	9 143 23	#@in 104
 	mul_s	$7, $f3, $1
+	.loc	9 143 15	#@in 104
 	sub_s	$2, $f5, $7
-	.loc	7 144 23
+	.loc	9 144 23	#@in 104
 	c_eq_s	$2, $zero
 	bc1f	.trax_main.152.d
-	.loc	7 204 14
+	.loc	9 204 14	#@in 97
 	c_olt_s	$11, $zero
 .trax_main.151:
 	mul_s	$2, $17, $27
@@ -1610,108 +1816,112 @@ trax_main:
 	sub_s	$f7, $8, $f17
 	sub_s	$f9, $f8, $f30
 	sub_s	$f8, $27, $2
-	.loc	7 136 34
+	.loc	9 136 29	#@in 105
 	mul_s	$f6, $2, $f14
 	sub_s	$27, $f3, $f7
+	.loc	9 136 29	#@in 106
 	mul_s	$f17, $f7, $f9
 	sub_s	$f3, $f4, $f14
+	.loc	9 136 25	#@in 105
 	sub_s	$f4, $f5, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 105
 	mul_s	$f5, $f8, $f14
 	sub_s	$8, $1, $f9
-	.loc	7 136 34
+	.loc	9 136 25	#@in 106
 	sub_s	$1, $7, $f17
-	.loc	7 136 45
+	.loc	9 136 40	#@in 106
 	mul_s	$f6, $27, $f9
+	.loc	9 136 24	#@in 105
 	sub_s	$7, $f4, $f5
-	.loc	7 136 56
+	.loc	9 136 51	#@in 105
 	mul_s	$f4, $2, $f3
-	.loc	7 136 45
+	.loc	9 136 24	#@in 106
 	sub_s	$1, $1, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 106
 	mul_s	$2, $f7, $8
-	.loc	7 136 17
+	.loc	9 136 12	#@in 105
 	mul_s	$f3, $f8, $f3
-	.loc	7 136 56
+	.loc	9 136 23	#@in 105
 	sub_s	$f4, $7, $f4
-	.loc	7 136 17
+	.loc	9 136 12	#@in 106
 	mul_s	$27, $27, $8
-	.loc	7 136 56
+	.loc	9 136 23	#@in 106
 	sub_s	$1, $1, $2
+	.loc	9 136 12	#@in 105
 	sub_s	$2, $f3, $f4
+	.loc	9 136 12	#@in 106
 	sub_s	$27, $27, $1
-	.loc	7 145 60
+	.loc	9 145 13	#@in 104
 	sub_s	$2, $2, $27
 .trax_main.152:
-	.loc	7 204 14
+	.loc	9 204 14	#@in 97
 	c_olt_s	$11, $zero
 .trax_main.152.d:
 	bc1t	.trax_main.159.d
-	.loc	7 204 52
+	.loc	9 204 52	#@in 97
 	c_olt_s	$zero, $11
 .trax_main.154:
-	.loc	7 204 26
+	.loc	9 204 26	#@in 97
 	c_olt_s	$6, $zero
 	bc1t	.trax_main.159.d
-	.loc	7 204 52
+	.loc	9 204 52	#@in 97
 	c_olt_s	$zero, $11
 .trax_main.156:
-	.loc	7 204 38
+	.loc	9 204 38	#@in 97
 	c_olt_s	$2, $zero
 	bc1f	.trax_main.166.d
-	.loc	7 206 21
+	.loc	9 206 17	#@in 97
 	add_s	$7, $11, $6
 .trax_main.159:
-	.loc	7 204 52
+	.loc	9 204 52	#@in 97
 	c_olt_s	$zero, $11
 .trax_main.159.d:
 	bc1f	.trax_main.161.d
-	.loc	7 204 64
+	.loc	9 204 64	#@in 97
 	c_olt_s	$zero, $6
 .trax_main.160:
 	lw	$f4, 44($sp)
 	move	$f6, $f2
 	lw	$f7, 44($sp)
-	.loc	7 204 52
+	.loc	9 204 52	#@in 97
 	j	.trax_main.179
 	lw	$f14, 44($sp)
 .trax_main.161:
-	.loc	7 204 64
+	.loc	9 204 64	#@in 97
 	c_olt_s	$zero, $6
 .trax_main.161.d:
 	bc1f	.trax_main.163.d
-	.loc	7 204 76
+	.loc	9 204 76	#@in 97
 	c_olt_s	$zero, $2
 .trax_main.162:
 	lw	$f4, 44($sp)
 	move	$f6, $f2
 	lw	$f7, 44($sp)
-	.loc	7 204 64
+	.loc	9 204 64	#@in 97
 	j	.trax_main.179
 	lw	$f14, 44($sp)
 .trax_main.163:
-	.loc	7 204 76
+	.loc	9 204 76	#@in 97
 	c_olt_s	$zero, $2
 .trax_main.163.d:
 	bc1f	.trax_main.166.d
-	.loc	7 206 21
+	.loc	9 206 17	#@in 97
 	add_s	$7, $11, $6
 .trax_main.164:
 	lw	$f4, 44($sp)
 	move	$f6, $f2
 	lw	$f7, 44($sp)
-	.loc	7 204 76
+	.loc	9 204 76	#@in 97
 	j	.trax_main.179
 	lw	$f14, 44($sp)
 .trax_main.166:
-	.loc	7 206 21
+	.loc	9 206 17	#@in 97
 	add_s	$7, $11, $6
 .trax_main.166.d:
-	.loc	7 206 25
 	add_s	$27, $7, $2
-	.loc	7 207 17
+	.loc	9 207 11	#@in 97
 	and_m	$f3, $27, $f16
-	.loc	7 207 24
+	.loc	9 207 24	#@in 97
 	c_olt_s	$zero, $f3
 	bc1t	.trax_main.168.d
 	FPINV	$7, $f13
@@ -1731,24 +1941,24 @@ trax_main:
 	mul_s	$f5, $7, $f18
 	add_s	$f3, $f3, $f4
 	mul_s	$f4, $2, $f5
-	.loc	7 211 22
+	.loc	9 211 16	#@in 97
 	c_olt_s	$27, $zero
 	bc1f	.trax_main.171
 	add_s	$1, $f3, $f4
 .trax_main.169:
-	.loc	7 211 30
+	.loc	9 211 29	#@in 97
 	neg_s	$1, $1
 .trax_main.171:
-	.loc	7 212 22
+	.loc	9 212 16	#@in 97
 	c_olt_s	$27, $zero
 	bc1f	.trax_main.174
 	move	$7, $27
 .trax_main.173:
-	.loc	7 212 30
+	.loc	9 212 29	#@in 97
 	neg_s	$7, $27
 .trax_main.174:
 	mul_s	$f8, $zero, $7
-	.loc	7 213 23
+	.loc	9 213 16	#@in 97
 	c_olt_s	$f8, $1
 	bc1t	.trax_main.176.d
 	mul_s	$f14, $f2, $7
@@ -1761,7 +1971,7 @@ trax_main:
 .trax_main.176:
 	mul_s	$f14, $f2, $7
 .trax_main.176.d:
-	.loc	7 213 42
+	.loc	9 213 35	#@in 97
 	c_ole_s	$1, $f14
 	bc1t	.trax_main.178.d
 	FPINV	$f5, $f13
@@ -1782,92 +1992,97 @@ trax_main:
 	mul_s	$f17, $f5, $f18
 	add_s	$f9, $f13, $f14
 	mul_s	$f13, $2, $f17
-	.loc	7 232 16
+	.loc	9 232 12	#@in 97
 	mul_s	$f4, $11, $f3
 	add_s	$f13, $f9, $f13
-	.loc	7 233 16
+	.loc	9 233 12	#@in 97
 	mul_s	$f7, $6, $f3
-	.loc	7 216 26
+	.loc	9 216 15	#@in 97
 	mul_s	$f6, $f13, $f3
-	.loc	7 234 16
+	.loc	9 234 12	#@in 97
 	mul_s	$f14, $2, $f3
 .trax_main.179:
-	.loc	4 25 78
+	.loc	5 25 72	#@in 107
 	mul_s	$13, $13, $f4
+	.loc	5 25 72	#@in 108
 	mul_s	$14, $14, $f7
-	.loc	4 25 87
+	.loc	5 25 81	#@in 107
 	mul_s	$f12, $f12, $f4
+	.loc	5 25 81	#@in 108
 	mul_s	$f13, $f11, $f7
-	.loc	3 81 37
+	.loc	3 81 31	#@in 33
 	and_m	$f11, $13, $f16
-	.loc	3 81 51
+	.loc	3 81 45	#@in 33
 	and_m	$f17, $14, $f16
-	.loc	4 25 78
+	.loc	5 25 72	#@in 109
 	mul_s	$12, $12, $f14
-	.loc	3 82 37
+	.loc	3 82 31	#@in 33
 	and_m	$f3, $f12, $f16
-	.loc	3 82 51
+	.loc	3 82 45	#@in 33
 	and_m	$f5, $f13, $f16
-	.loc	4 25 87
+	.loc	5 25 81	#@in 109
 	mul_s	$11, $f10, $f14
-	.loc	4 25 96
+	.loc	5 25 90	#@in 107
 	mul_s	$26, $f0, $f4
+	.loc	5 25 90	#@in 108
 	mul_s	$1, $f1, $f7
-	.loc	3 81 51
+	.loc	3 81 31	#@in 33
 	add_s	$f17, $f11, $f17
-	.loc	3 82 51
+	.loc	3 82 31	#@in 33
 	add_s	$f7, $f3, $f5
-	.loc	3 81 65
+	.loc	3 81 59	#@in 33
 	and_m	$f18, $12, $f16
-	.loc	3 82 65
+	.loc	3 82 59	#@in 33
 	and_m	$f9, $11, $f16
-	.loc	3 83 37
+	.loc	3 83 31	#@in 33
 	and_m	$f0, $26, $f16
-	.loc	3 83 51
+	.loc	3 83 45	#@in 33
 	and_m	$f3, $1, $f16
-	.loc	4 25 96
+	.loc	5 25 90	#@in 109
 	mul_s	$6, $5, $f14
-	.loc	3 81 65
+	.loc	3 81 31	#@in 33
 	add_s	$8, $f17, $f18
-	.loc	3 82 65
+	.loc	3 82 31	#@in 33
 	add_s	$f14, $f7, $f9
-	.loc	3 83 51
+	.loc	3 83 31	#@in 33
 	add_s	$f3, $f0, $f3
-	.loc	3 83 65
+	.loc	3 83 59	#@in 33
 	and_m	$f4, $6, $f16
 	lw	$23, 108($sp)
 	mul_s	$8, $23, $8
 	mul_s	$f17, $23, $f14
+	.loc	3 83 31	#@in 33
 	add_s	$f5, $f3, $f4
-	.loc	3 84 21
+	.loc	3 84 15	#@in 33
 	and_m	$24, $4, $f16
-	.loc	3 84 39
+	.loc	3 84 33	#@in 33
 	and_m	$27, $3, $f16
-	.loc	3 84 28
+	.loc	3 84 15	#@in 33
 	mul_s	$f18, $24, $8
-	.loc	3 84 46
+	.loc	3 84 33	#@in 33
 	mul_s	$8, $27, $f17
 	mul_s	$f8, $23, $f5
-	.loc	3 84 57
+	.loc	3 84 51	#@in 33
 	and_m	$f9, $25, $f16
-	.loc	3 84 46
+	.loc	3 84 15	#@in 33
 	add_s	$f7, $f18, $8
-	.loc	3 84 64
+	.loc	3 84 51	#@in 33
 	mul_s	$f9, $f9, $f8
 	add_s	$f5, $13, $14
+	.loc	3 84 15	#@in 33
 	add_s	$f18, $f7, $f9
 	add_s	$f7, $f5, $12
-	.loc	3 85 37
+	.loc	3 85 33	#@in 33
 	mul_s	$f6, $f18, $4
-	.loc	3 60 18
+	.loc	3 60 12	#@in 110
 	c_olt_s	$zero, $f6
 	bc1f	.trax_main.185
 	add_s	$f28, $f7, $f6
 .trax_main.180:
-	.loc	3 44 21
+	.loc	3 44 15	#@in 111
 	and_m	$5, $f28, $f16
 	lw	$f14, 104($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 111
 	c_olt_s	$5, $f14
 	bc1f	.trax_main.182
 	nop
@@ -1875,12 +2090,12 @@ trax_main:
 	lw	$8, 48($sp)
 	sw	$f14, 104($sp)
 	add_s	$f28, $f28, $8
-	.loc	3 46 20
+	.loc	3 46 16	#@in 111
 	j	.trax_main.193
 	lw	$21, 92($sp)
 .trax_main.182:
 	lw	$f27, 100($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 111
 	c_olt_s	$5, $f27
 	bc1f	.trax_main.184
 	sw	$f14, 104($sp)
@@ -1888,296 +2103,298 @@ trax_main:
 	lw	$f20, 96($sp)
 	sw	$f27, 100($sp)
 	mul_s	$5, $f28, $f20
-	.loc	3 49 27
+	.loc	3 49 21	#@in 111
 	and_m	$f0, $5, $f16
 	lw	$21, 92($sp)
 	mul_s	$f0, $f0, $21
-	.loc	3 49 32
+	.loc	3 49 17	#@in 111
 	add_s	$7, $5, $f0
 	lw	$8, 88($sp)
-	.loc	3 49 50
+	.loc	3 49 16	#@in 111
 	j	.trax_main.193
 	mul_s	$f28, $7, $8
 .trax_main.184:
 	lw	$21, 92($sp)
 	sw	$f27, 100($sp)
 	mul_s	$f7, $5, $21
-	.loc	3 51 20
+	.loc	3 51 12	#@in 111
 	j	.trax_main.193
 	add_s	$f28, $f28, $f7
 .trax_main.185:
-	.loc	3 60 51
+	.loc	3 60 45	#@in 110
 	c_olt_s	$f6, $zero
 	bc1f	.trax_main.193
 	lw	$21, 92($sp)
 .trax_main.186:
-	.loc	3 54 71
+	.loc	3 54 70	#@in 112
 	neg_s	$f17, $f28
-	.loc	3 44 21
+	.loc	3 44 15	#@in 113
 	and_m	$8, $f17, $f16
 	lw	$f14, 104($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 113
 	c_olt_s	$8, $f14
 	bc1f	.trax_main.188
 	nop
 .trax_main.187:
 	lw	$13, 48($sp)
-	.loc	3 46 20
+	.loc	3 46 16	#@in 113
 	j	.trax_main.191
 	add_s	$f8, $f17, $13
 .trax_main.188:
 	lw	$f27, 100($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 113
 	c_olt_s	$8, $f27
 	bc1f	.trax_main.190.d
 	mul_s	$8, $8, $21
 .trax_main.189:
 	lw	$f20, 96($sp)
 	mul_s	$8, $f17, $f20
-	.loc	3 49 27
+	.loc	3 49 21	#@in 113
 	and_m	$12, $8, $f16
 	mul_s	$12, $12, $21
-	.loc	3 49 32
+	.loc	3 49 17	#@in 113
 	add_s	$8, $8, $12
 	lw	$12, 88($sp)
-	.loc	3 49 50
+	.loc	3 49 16	#@in 113
 	j	.trax_main.191
 	mul_s	$f8, $8, $12
 .trax_main.190:
 	mul_s	$8, $8, $21
 .trax_main.190.d:
-	.loc	3 51 20
+	.loc	3 51 12	#@in 113
 	add_s	$f8, $f17, $8
 .trax_main.191:
-	.loc	3 54 71
+	.loc	3 54 55	#@in 112
 	neg_s	$f28, $f8
 .trax_main.193:
 	add_s	$8, $f12, $f13
-	.loc	3 85 65
+	.loc	3 85 61	#@in 33
 	mul_s	$f17, $f18, $3
 	add_s	$8, $8, $11
-	.loc	3 60 18
+	.loc	3 60 12	#@in 114
 	c_olt_s	$zero, $f17
 	bc1f	.trax_main.199
 	add_s	$f29, $8, $f17
 .trax_main.194:
-	.loc	3 44 21
+	.loc	3 44 15	#@in 115
 	and_m	$f8, $f29, $f16
 	lw	$f14, 104($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 115
 	c_olt_s	$f8, $f14
 	bc1f	.trax_main.196
 	nop
 .trax_main.195:
 	lw	$f9, 48($sp)
-	.loc	3 46 20
+	.loc	3 46 16	#@in 115
 	j	.trax_main.207
 	add_s	$f29, $f29, $f9
 .trax_main.196:
 	lw	$f27, 100($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 115
 	c_olt_s	$f8, $f27
 	bc1f	.trax_main.198.d
 	mul_s	$8, $f8, $21
 .trax_main.197:
 	lw	$f20, 96($sp)
 	mul_s	$f8, $f29, $f20
-	.loc	3 49 27
+	.loc	3 49 21	#@in 115
 	and_m	$f11, $f8, $f16
 	mul_s	$f11, $f11, $21
-	.loc	3 49 32
+	.loc	3 49 17	#@in 115
 	add_s	$f10, $f8, $f11
 	lw	$8, 88($sp)
-	.loc	3 49 50
+	.loc	3 49 16	#@in 115
 	j	.trax_main.207
 	mul_s	$f29, $f10, $8
 .trax_main.198:
 	mul_s	$8, $f8, $21
 .trax_main.198.d:
-	.loc	3 51 20
+	.loc	3 51 12	#@in 115
 	j	.trax_main.207
 	add_s	$f29, $f29, $8
 .trax_main.199:
-	.loc	3 60 51
+	.loc	3 60 45	#@in 114
 	c_olt_s	$f17, $zero
 	bc1f	.trax_main.207
-	.loc	3 54 71
+	.loc	3 54 70	#@in 116
 	neg_s	$8, $f29
 .trax_main.200:
-	.loc	3 44 21
+	.loc	3 44 15	#@in 117
 	and_m	$11, $8, $f16
 	lw	$f14, 104($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 117
 	c_olt_s	$11, $f14
 	bc1f	.trax_main.202
 	nop
 .trax_main.201:
 	lw	$11, 48($sp)
-	.loc	3 46 20
+	.loc	3 46 16	#@in 117
 	j	.trax_main.205
 	add_s	$12, $8, $11
 .trax_main.202:
 	lw	$f27, 100($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 117
 	c_olt_s	$11, $f27
 	bc1f	.trax_main.204.d
 	mul_s	$11, $11, $21
 .trax_main.203:
 	lw	$f20, 96($sp)
 	mul_s	$8, $8, $f20
-	.loc	3 49 27
+	.loc	3 49 21	#@in 117
 	and_m	$11, $8, $f16
 	mul_s	$11, $11, $21
-	.loc	3 49 32
+	.loc	3 49 17	#@in 117
 	add_s	$8, $8, $11
 	lw	$f4, 88($sp)
-	.loc	3 49 50
+	.loc	3 49 16	#@in 117
 	j	.trax_main.205
 	mul_s	$12, $8, $f4
 .trax_main.204:
 	mul_s	$11, $11, $21
 .trax_main.204.d:
-	.loc	3 51 20
+	.loc	3 51 12	#@in 117
 	add_s	$12, $8, $11
 .trax_main.205:
-	.loc	3 54 71
+	.loc	3 54 55	#@in 116
 	neg_s	$f29, $12
 .trax_main.207:
 	add_s	$11, $26, $1
-	.loc	3 85 93
+	.loc	3 85 89	#@in 33
 	mul_s	$8, $f18, $25
 	add_s	$11, $11, $6
-	.loc	3 60 18
+	.loc	3 60 12	#@in 34
 	c_olt_s	$zero, $8
 	bc1f	.trax_main.213
 	add_s	$f30, $11, $8
 .trax_main.208:
-	.loc	3 44 21
+	.loc	3 44 15	#@in 35
 	and_m	$f17, $f30, $f16
 	lw	$f14, 104($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 35
 	c_olt_s	$f17, $f14
 	bc1f	.trax_main.210
 	nop
 .trax_main.209:
 	lw	$13, 48($sp)
 	add_s	$f30, $f30, $13
-	.loc	3 46 20
+	.loc	3 46 16	#@in 35
 	j	.trax_main.221
 	lw	$f7, 84($sp)
 .trax_main.210:
 	lw	$f27, 100($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 35
 	c_olt_s	$f17, $f27
 	bc1f	.trax_main.212.d
 	mul_s	$8, $f17, $21
 .trax_main.211:
 	lw	$f20, 96($sp)
 	mul_s	$f14, $f30, $f20
-	.loc	3 49 27
+	.loc	3 49 21	#@in 35
 	and_m	$f17, $f14, $f16
 	mul_s	$f17, $f17, $21
-	.loc	3 49 32
+	.loc	3 49 17	#@in 35
 	add_s	$f17, $f14, $f17
 	lw	$8, 88($sp)
 	mul_s	$f30, $f17, $8
-	.loc	3 49 50
+	.loc	3 49 16	#@in 35
 	j	.trax_main.221
 	lw	$f7, 84($sp)
 .trax_main.212:
 	mul_s	$8, $f17, $21
 .trax_main.212.d:
-	.loc	3 51 20
+	.loc	3 51 12	#@in 35
 	add_s	$f30, $f30, $8
 	j	.trax_main.221
 	lw	$f7, 84($sp)
 .trax_main.213:
-	.loc	3 60 51
+	.loc	3 60 45	#@in 34
 	c_olt_s	$8, $zero
 	bc1f	.trax_main.220
-	.loc	3 54 71
+	.loc	3 54 70	#@in 118
 	neg_s	$8, $f30
 .trax_main.214:
-	.loc	3 44 21
+	.loc	3 44 15	#@in 119
 	and_m	$11, $8, $f16
 	lw	$f14, 104($sp)
-	.loc	3 45 13
+	.loc	3 45 13	#@in 119
 	c_olt_s	$11, $f14
 	bc1f	.trax_main.216
 	nop
 .trax_main.215:
 	lw	$f3, 48($sp)
-	.loc	3 46 20
+	.loc	3 46 16	#@in 119
 	j	.trax_main.219
 	add_s	$8, $8, $f3
 .trax_main.216:
 	lw	$f27, 100($sp)
-	.loc	3 47 13
+	.loc	3 47 13	#@in 119
 	c_olt_s	$11, $f27
 	bc1f	.trax_main.218.d
 	mul_s	$27, $11, $21
 .trax_main.217:
 	lw	$f20, 96($sp)
 	mul_s	$11, $8, $f20
-	.loc	3 49 27
+	.loc	3 49 21	#@in 119
 	and_m	$12, $11, $f16
 	mul_s	$12, $12, $21
-	.loc	3 49 32
+	.loc	3 49 17	#@in 119
 	add_s	$11, $11, $12
 	lw	$8, 88($sp)
-	.loc	3 49 50
+	.loc	3 49 16	#@in 119
 	j	.trax_main.219
 	mul_s	$8, $11, $8
 .trax_main.218:
 	mul_s	$27, $11, $21
 .trax_main.218.d:
-	.loc	3 51 20
+	.loc	3 51 12	#@in 119
 	add_s	$8, $8, $27
 .trax_main.219:
-	.loc	3 54 71
+	.loc	3 54 55	#@in 118
 	neg_s	$f30, $8
-	.loc	3 60 74
+	.loc	3 60 45	#@in 34
 	j	.trax_main.221
 	lw	$f7, 84($sp)
 .trax_main.220:
 	lw	$f7, 84($sp)
 .trax_main.221:
-	.loc	4 23 82
+	.loc	5 23 76	#@in 121
 	sub_s	$11, $f7, $f28
 	lw	$19, 80($sp)
-	.loc	4 23 93
+	.loc	5 23 87	#@in 121
 	sub_s	$12, $19, $f29
-	.loc	4 27 73
+	.loc	5 27 67	#@in 123
 	mul_s	$8, $11, $11
-	.loc	4 27 85
+	.loc	5 27 79	#@in 123
 	mul_s	$13, $12, $12
 	lw	$f4, 76($sp)
-	.loc	4 23 104
+	.loc	5 23 98	#@in 121
 	sub_s	$14, $f4, $f30
-	.loc	4 27 85
+	.loc	5 27 67	#@in 123
 	add_s	$8, $8, $13
-	.loc	4 27 97
+	.loc	5 27 91	#@in 123
 	mul_s	$13, $14, $14
+	.loc	5 27 67	#@in 123
 	add_s	$13, $8, $13
 	FPINVSQRT	$8, $13
-	.loc	9 58 18
+	.loc	10 58 12	#@in 124
 	FPSQRT	$f31, $13
-	.loc	4 25 78
+	.loc	5 25 72	#@in 125
 	mul_s	$13, $11, $8
-	.loc	4 25 87
+	.loc	5 25 81	#@in 125
 	mul_s	$27, $12, $8
-	.loc	4 27 73
+	.loc	5 27 67	#@in 126
 	mul_s	$11, $4, $13
-	.loc	4 27 85
+	.loc	5 27 79	#@in 126
 	mul_s	$12, $3, $27
-	.loc	4 25 96
+	.loc	5 25 90	#@in 125
 	mul_s	$6, $14, $8
-	.loc	4 27 85
+	.loc	5 27 67	#@in 126
 	add_s	$8, $11, $12
-	.loc	4 27 97
+	.loc	5 27 91	#@in 126
 	mul_s	$11, $25, $6
+	.loc	5 27 67	#@in 126
 	add_s	$f6, $8, $11
-	.loc	10 85 16
+	.loc	4 85 16	#@in 3
 	c_ole_s	$f6, $zero
 	bc1f	.trax_main.223
 	sw	$f7, 84($sp)
@@ -2188,18 +2405,18 @@ trax_main:
 	j	.trax_main.327
 	lw	$f17, 56($sp)
 .trax_main.223:
-	.loc	7 94 22
+	.loc	9 94 16	#@in 127
 	and_m	$f10, $13, $f16
-	.loc	7 94 43
+	.loc	9 94 37	#@in 127
 	and_m	$f12, $27, $f16
-	.loc	7 95 18
+	.loc	9 95 12	#@in 32
 	c_ole_s	$f12, $f10
 	bc1f	.trax_main.228
 	sw	$f6, 8($sp)
 .trax_main.225:
-	.loc	7 94 64
+	.loc	9 94 58	#@in 127
 	and_m	$8, $6, $f16
-	.loc	7 95 30
+	.loc	9 95 12	#@in 32
 	c_ole_s	$8, $f10
 	bc1f	.trax_main.228.d
 	and_m	$11, $6, $f16
@@ -2217,7 +2434,7 @@ trax_main:
 	movt	$2, $14, $fcc0
 .trax_main.229:
 	lw	$f17, 72($sp)
-	.loc	7 96 20
+	.loc	9 96 12	#@in 32
 	bne	$2, $f17, .trax_main.231.d
 	addiu	$f17, $2, 1
 .trax_main.230:
@@ -2230,7 +2447,7 @@ trax_main:
 	lw	$1, 72($sp)
 .trax_main.232:
 	lw	$1, 72($sp)
-	.loc	7 97 20
+	.loc	9 97 12	#@in 32
 	bne	$f17, $1, .trax_main.234
 	nop
 .trax_main.233:
@@ -2239,7 +2456,7 @@ trax_main:
 .trax_main.234:
 	addiu	$3, $f17, 1
 .trax_main.235:
-	.loc	7 89 64
+	.loc	9 89 59	#@in 128
 	beqz	$2, .trax_main.238
 	move	$11, $13
 .trax_main.237:
@@ -2250,6 +2467,7 @@ trax_main:
 	c_olt_s	$11, $zero
 	move	$f25, $f17
 	movt	$f25, $3, $fcc0
+	.loc	9 89 59	#@in 129
 	beqz	$f25, .trax_main.241
 	move	$24, $13
 .trax_main.240:
@@ -2259,6 +2477,7 @@ trax_main:
 .trax_main.241:
 	c_olt_s	$11, $zero
 	movt	$3, $f17, $fcc0
+	.loc	9 89 59	#@in 130
 	beqz	$3, .trax_main.244
 	move	$7, $13
 .trax_main.243:
@@ -2266,6 +2485,7 @@ trax_main:
 	move	$7, $6
 	movz	$7, $27, $f3
 .trax_main.244:
+	.loc	9 89 59	#@in 131
 	beqz	$f25, .trax_main.247
 	move	$f24, $f28
 .trax_main.246:
@@ -2273,6 +2493,7 @@ trax_main:
 	move	$f24, $f30
 	movz	$f24, $f29, $f6
 .trax_main.247:
+	.loc	9 89 59	#@in 132
 	beqz	$3, .trax_main.250
 	move	$25, $f28
 .trax_main.249:
@@ -2280,6 +2501,7 @@ trax_main:
 	move	$25, $f30
 	movz	$25, $f29, $f9
 .trax_main.250:
+	.loc	9 89 59	#@in 133
 	beqz	$2, .trax_main.253
 	move	$4, $f28
 .trax_main.252:
@@ -2287,50 +2509,44 @@ trax_main:
 	move	$4, $f30
 	movz	$4, $f29, $f13
 .trax_main.253:
-	.loc	5 31 26
+	.loc	7 31 16	#@in 135
 	sub_s	$f13, $f28, $f28
-	.loc	5 31 48
+	.loc	7 31 38	#@in 135
 	sub_s	$f17, $f29, $f29
-	.loc	5 31 70
+	.loc	7 31 60	#@in 135
 	sub_s	$f14, $f30, $f30
-	.loc	5 31 48
 	add_s	$f17, $f13, $f17
-	.loc	5 31 92
+	.loc	7 31 82	#@in 135
 	sub_s	$f13, $13, $13
-	.loc	5 31 70
 	add_s	$f17, $f17, $f14
-	.loc	5 31 114
+	.loc	7 31 104	#@in 135
 	sub_s	$f14, $27, $27
-	.loc	5 31 92
 	add_s	$f13, $f17, $f13
-	.loc	5 31 136
+	.loc	7 31 126	#@in 135
 	sub_s	$f17, $6, $6
-	.loc	5 31 114
 	add_s	$f13, $f13, $f14
-	.loc	5 31 136
 	add_s	$f13, $f13, $f17
-	.loc	5 32 17
+	.loc	7 32 12	#@in 135
 	c_eq_s	$f13, $zero
 	bc1t	.trax_main.255.d
-	.loc	5 32 48
+	.loc	7 32 25	#@in 135
 	add_s	$f12, $f10, $f12
 .trax_main.254:
-	.loc	5 32 17
+	.loc	7 32 12	#@in 135
 	j	.trax_main.256
 	lw	$f17, 44($sp)
 .trax_main.255:
-	.loc	5 32 48
+	.loc	7 32 25	#@in 135
 	add_s	$f12, $f10, $f12
 .trax_main.255.d:
 	and_m	$f14, $6, $f16
-	.loc	5 32 65
 	add_s	$f13, $f12, $f14
 	c_olt_s	$zero, $f13
 	lw	$12, 48($sp)
 	move	$f17, $12
 	movf	$f17, $zero, $fcc0
 .trax_main.256:
-	.loc	5 44 22
+	.loc	7 44 12	#@in 134
 	bnez	$f17, .trax_main.258.d
 	c_ole_s	$zero, $f31
 .trax_main.257:
@@ -2343,7 +2559,7 @@ trax_main:
 	move	$8, $26
 	movf	$8, $zero, $fcc0
 .trax_main.259:
-	.loc	8 84 34
+	.loc	8 84 10	#@in 28
 	bnez	$8, .trax_main.261.d
 	FPINV	$f1, $6
 .trax_main.260:
@@ -2373,72 +2589,72 @@ trax_main:
 	subu	$12, $20, $f0
 	lw	$f21, 64($sp)
 	subu	$13, $f21, $6
-	.loc	5 71 75
+	.loc	7 71 59	#@in 137
 	addu	$f5, $15, $12
 	lw	$18, 68($sp)
 	subu	$14, $18, $27
-	.loc	5 72 79
+	.loc	7 72 63	#@in 137
 	addu	$f11, $15, $13
-	.loc	5 71 75
+	.loc	7 71 59	#@in 137
 	LOAD	$f7, $f5, 0
-	.loc	5 71 29
+	.loc	7 71 17	#@in 137
 	addu	$26, $15, $f0
-	.loc	5 73 79
+	.loc	7 73 63	#@in 137
 	addu	$f3, $15, $14
-	.loc	5 72 79
+	.loc	7 72 63	#@in 137
 	LOAD	$f14, $f11, 0
 	addu	$8, $15, $6
-	.loc	5 71 29
+	.loc	7 71 17	#@in 137
 	LOAD	$f4, $26, 0
-	.loc	5 73 79
+	.loc	7 73 63	#@in 137
 	LOAD	$f5, $f3, 0
 	addu	$26, $15, $27
-	.loc	5 72 34
+	.loc	7 72 17	#@in 137
 	LOAD	$f3, $8, 1
-	.loc	5 73 34
+	.loc	7 73 17	#@in 137
 	LOAD	$8, $26, 2
-	.loc	5 71 81
+	.loc	7 71 59	#@in 137
 	sub_s	$f17, $f7, $f28
-	.loc	5 72 85
+	.loc	7 72 63	#@in 137
 	sub_s	$f8, $f14, $f29
-	.loc	5 71 35
+	.loc	7 71 17	#@in 137
 	sub_s	$f7, $f4, $f28
-	.loc	5 73 85
+	.loc	7 73 63	#@in 137
 	sub_s	$f5, $f5, $f30
-	.loc	5 71 92
+	.loc	7 71 58	#@in 137
 	mul_s	$f9, $f17, $1
-	.loc	5 72 39
+	.loc	7 72 17	#@in 137
 	sub_s	$f4, $f3, $f29
-	.loc	5 72 96
+	.loc	7 72 62	#@in 137
 	mul_s	$f8, $f8, $5
-	.loc	5 73 39
+	.loc	7 73 17	#@in 137
 	sub_s	$f3, $8, $f30
-	.loc	5 71 46
+	.loc	7 71 16	#@in 137
 	mul_s	$8, $f7, $1
-	.loc	5 73 96
+	.loc	7 73 62	#@in 137
 	mul_s	$f5, $f5, $f1
 	mul_s	$f7, $f9, $f15
-	.loc	5 72 50
+	.loc	7 72 16	#@in 137
 	mul_s	$f4, $f4, $5
 	mul_s	$f8, $f8, $f15
-	.loc	5 73 50
+	.loc	7 73 16	#@in 137
 	mul_s	$f3, $f3, $f1
 	FPMAX	$26, $8, $zero
 	mul_s	$8, $f5, $f15
-	.loc	5 76 36
+	.loc	7 76 28	#@in 137
 	FPMIN	$f5, $f7, $f31
-	.loc	5 75 36
+	.loc	7 75 20	#@in 137
 	FPMAX	$26, $f4, $26
-	.loc	5 76 36
+	.loc	7 76 20	#@in 137
 	FPMIN	$f4, $f8, $f5
-	.loc	5 75 36
+	.loc	7 75 12	#@in 137
 	FPMAX	$26, $f3, $26
-	.loc	5 76 36
+	.loc	7 76 12	#@in 137
 	FPMIN	$8, $8, $f4
-	.loc	5 87 12
+	.loc	7 87 12	#@in 136
 	c_ole_s	$26, $8
 	bc1t	.trax_main.263.d
-	.loc	6 10 25
+	.loc	6 10 17	#@in 28
 	c_ole_s	$f2, $26
 .trax_main.262:
 	lw	$8, 44($sp)
@@ -2446,15 +2662,15 @@ trax_main:
 	lw	$f3, 60($sp)
 	lw	$f6, 8($sp)
 	lw	$f9, 44($sp)
-	.loc	5 87 12
+	.loc	7 87 12	#@in 136
 	j	.trax_main.326
 	lw	$f17, 56($sp)
 .trax_main.263:
-	.loc	6 10 25
+	.loc	6 10 17	#@in 28
 	c_ole_s	$f2, $26
 .trax_main.263.d:
 	bc1f	.trax_main.265.d
-	.loc	9 48 16
+	.loc	10 48 12	#@in 138
 	div_s	$f18, $24, $11
 .trax_main.264:
 	lw	$8, 44($sp)
@@ -2462,110 +2678,111 @@ trax_main:
 	lw	$f3, 60($sp)
 	lw	$f6, 8($sp)
 	lw	$f9, 44($sp)
-	.loc	6 10 25
+	.loc	6 10 17	#@in 28
 	j	.trax_main.326
 	lw	$f17, 56($sp)
 .trax_main.265:
-	.loc	9 48 16
+	.loc	10 48 12	#@in 138
 	div_s	$f18, $24, $11
 .trax_main.265.d:
+	.loc	10 48 12	#@in 139
 	div_s	$24, $7, $11
 	FPINV	$f5, $11
-	.loc	8 94 39
+	.loc	8 94 17	#@in 28
 	addiu	$f10, $sp, 704
 	lw	$f11, 44($sp)
 	lw	$f12, 44($sp)
 .trax_main.266:
 	sll	$8, $f12, 3
-	.loc	8 87 30
+	.loc	8 87 20	#@in 28
 	addu	$8, $15, $8
-	.loc	8 88 27
+	.loc	8 88 21	#@in 28
 	LOAD	$7, $8, 6
-	.loc	8 90 21
+	.loc	8 90 21	#@in 28
 	bgez	$7, .trax_main.275
 	LOAD	$f12, $8, 7
 .trax_main.267:
 	sll	$26, $f12, 3
-	.loc	8 91 51
+	.loc	8 91 41	#@in 28
 	addu	$f4, $15, $26
-	.loc	5 71 75
+	.loc	7 71 59	#@in 141
 	addu	$f8, $f4, $12
-	.loc	5 72 79
+	.loc	7 72 63	#@in 141
 	addu	$f7, $f4, $13
-	.loc	5 71 75
+	.loc	7 71 59	#@in 141
 	LOAD	$f3, $f8, 0
-	.loc	5 71 29
+	.loc	7 71 17	#@in 141
 	addu	$f17, $f4, $f0
-	.loc	5 73 79
+	.loc	7 73 63	#@in 141
 	addu	$18, $f4, $14
-	.loc	5 72 79
+	.loc	7 72 63	#@in 141
 	LOAD	$7, $f7, 0
 	addu	$16, $f4, $6
-	.loc	5 71 29
+	.loc	7 71 17	#@in 141
 	LOAD	$f13, $f17, 0
-	.loc	5 73 79
+	.loc	7 73 63	#@in 141
 	LOAD	$11, $18, 0
 	LOAD	$f8, $f8, 8
 	addu	$22, $f4, $27
-	.loc	5 72 34
+	.loc	7 72 17	#@in 141
 	LOAD	$f9, $16, 1
 	LOAD	$f7, $f7, 8
-	.loc	5 73 34
+	.loc	7 73 17	#@in 141
 	LOAD	$f4, $22, 2
-	.loc	5 71 81
+	.loc	7 71 59	#@in 141
 	sub_s	$19, $f3, $f28
 	LOAD	$f3, $f17, 8
 	LOAD	$f17, $18, 8
-	.loc	5 72 85
+	.loc	7 72 63	#@in 141
 	sub_s	$f14, $7, $f29
 	LOAD	$7, $16, 9
-	.loc	5 71 35
+	.loc	7 71 17	#@in 141
 	sub_s	$8, $f13, $f28
-	.loc	5 73 85
+	.loc	7 73 63	#@in 141
 	sub_s	$18, $11, $f30
-	.loc	5 71 92
+	.loc	7 71 58	#@in 141
 	mul_s	$19, $19, $1
 	LOAD	$11, $22, 10
 	sub_s	$20, $f8, $f28
-	.loc	5 72 39
+	.loc	7 72 17	#@in 141
 	sub_s	$f9, $f9, $f29
-	.loc	5 72 96
+	.loc	7 72 62	#@in 141
 	mul_s	$f14, $f14, $5
 	sub_s	$f8, $f7, $f29
-	.loc	5 73 39
+	.loc	7 73 17	#@in 141
 	sub_s	$f13, $f4, $f30
-	.loc	5 71 46
+	.loc	7 71 16	#@in 141
 	mul_s	$16, $8, $1
-	.loc	5 73 96
+	.loc	7 73 62	#@in 141
 	mul_s	$18, $18, $f1
 	mul_s	$19, $19, $f15
 	sub_s	$f4, $f3, $f28
 	sub_s	$f7, $f17, $f30
 	mul_s	$f17, $20, $1
-	.loc	5 72 50
+	.loc	7 72 16	#@in 141
 	mul_s	$f9, $f9, $5
 	mul_s	$f3, $f14, $f15
 	sub_s	$7, $7, $f29
 	mul_s	$f8, $f8, $5
-	.loc	5 73 50
+	.loc	7 73 16	#@in 141
 	mul_s	$f13, $f13, $f1
 	FPMAX	$8, $16, $zero
 	mul_s	$16, $18, $f15
-	.loc	5 76 36
+	.loc	7 76 28	#@in 141
 	FPMIN	$18, $19, $f31
 	sub_s	$f14, $11, $f30
 	mul_s	$f4, $f4, $1
 	mul_s	$11, $f7, $f1
 	mul_s	$f7, $f17, $f15
-	.loc	5 75 36
+	.loc	7 75 20	#@in 141
 	FPMAX	$26, $f9, $8
-	.loc	5 76 36
+	.loc	7 76 20	#@in 141
 	FPMIN	$f6, $f3, $18
 	mul_s	$f3, $7, $5
 	mul_s	$8, $f8, $f15
-	.loc	5 75 36
+	.loc	7 75 12	#@in 141
 	FPMAX	$7, $f13, $26
-	.loc	5 76 36
+	.loc	7 76 12	#@in 141
 	FPMIN	$f6, $16, $f6
 	mul_s	$f8, $f14, $f1
 	FPMAX	$f4, $f4, $zero
@@ -2579,24 +2796,24 @@ trax_main:
 	FPMIN	$8, $11, $8
 	c_ole_s	$f4, $8
 	movf	$f4, $f2, $fcc0
-	.loc	8 93 17
+	.loc	8 93 17	#@in 28
 	c_olt_s	$7, $f2
 	bc1f	.trax_main.271
 	addiu	$f3, $f12, 1
 .trax_main.268:
-	.loc	8 93 23
+	.loc	8 93 23	#@in 28
 	c_olt_s	$f4, $f2
 	bc1f	.trax_main.274
 	sll	$f6, $f11, 2
 .trax_main.270:
-	.loc	8 94 23
+	.loc	8 94 17	#@in 28
 	addu	$f6, $f10, $f6
 	sw	$f3, 0($f6)
-	.loc	8 95 24
+	.loc	8 95 17	#@in 28
 	j	.trax_main.266
 	addiu	$f11, $f11, 1
 .trax_main.271:
-	.loc	8 98 23
+	.loc	8 98 23	#@in 28
 	c_olt_s	$f4, $f2
 	bc1t	.trax_main.274.d
 	c_olt_s	$7, $f2
@@ -2609,11 +2826,11 @@ trax_main:
 	c_olt_s	$7, $f2
 .trax_main.274.d:
 	movt	$f3, $f12, $fcc0
-	.loc	8 99 24
+	.loc	8 99 24	#@in 28
 	j	.trax_main.266
 	move	$f12, $f3
 .trax_main.275:
-	.loc	8 103 33
+	.loc	8 103 33	#@in 28
 	blez	$7, .trax_main.277
 	nop
 .trax_main.276:
@@ -2625,266 +2842,281 @@ trax_main:
 	j	.trax_main.323
 	lw	$f17, 56($sp)
 .trax_main.278:
-	.loc	7 184 34
+	.loc	9 184 30	#@in 31
 	addu	$f3, $f12, $3
-	.loc	7 184 50
+	.loc	9 184 46	#@in 31
 	addu	$f4, $f12, $2
-	.loc	7 184 18
+	.loc	9 184 14	#@in 31
 	addu	$f14, $f12, $f25
-	.loc	7 187 43
+	.loc	9 187 37	#@in 31
 	LOAD	$11, $f3, 6
-	.loc	7 185 43
+	.loc	9 185 37	#@in 31
 	LOAD	$f8, $f3, 0
-	.loc	7 186 63
+	.loc	9 186 57	#@in 31
 	LOAD	$f7, $f4, 3
-	.loc	7 185 63
+	.loc	9 185 57	#@in 31
 	LOAD	$f9, $f4, 0
-	.loc	7 187 63
+	.loc	9 187 57	#@in 31
 	LOAD	$f4, $f4, 6
-	.loc	7 186 43
+	.loc	9 186 37	#@in 31
 	LOAD	$f17, $f3, 3
-	.loc	7 186 23
+	.loc	9 186 17	#@in 31
 	LOAD	$f3, $f14, 3
-	.loc	7 185 23
+	.loc	9 185 17	#@in 31
 	LOAD	$20, $f14, 0
-	.loc	7 187 23
+	.loc	9 187 17	#@in 31
 	LOAD	$16, $f14, 6
-	.loc	7 191 54
+	.loc	9 191 48	#@in 31
 	sub_s	$18, $11, $f8
-	.loc	7 191 102
+	.loc	9 191 96	#@in 31
 	sub_s	$19, $f7, $f9
-	.loc	7 191 65
+	.loc	9 191 59	#@in 31
 	sub_s	$23, $f4, $f9
-	.loc	7 191 91
+	.loc	9 191 85	#@in 31
 	sub_s	$f14, $f17, $f8
-	.loc	7 191 80
+	.loc	9 191 74	#@in 31
 	sub_s	$8, $f3, $20
-	.loc	7 191 43
+	.loc	9 191 37	#@in 31
 	sub_s	$22, $16, $20
-	.loc	4 31 21
+	.loc	5 31 15	#@in 142
 	mul_s	$26, $18, $19
-	.loc	4 31 33
+	.loc	5 31 27	#@in 142
 	mul_s	$f6, $23, $f14
-	.loc	4 31 44
+	.loc	5 31 38	#@in 142
 	mul_s	$23, $23, $8
-	.loc	4 31 56
+	.loc	5 31 50	#@in 142
 	mul_s	$19, $22, $19
-	.loc	4 31 33
+	.loc	5 31 15	#@in 142
 	sub_s	$26, $26, $f6
-	.loc	4 31 56
+	.loc	5 31 38	#@in 142
 	sub_s	$f6, $23, $19
-	.loc	4 31 67
+	.loc	5 31 61	#@in 142
 	mul_s	$f14, $22, $f14
-	.loc	4 31 79
+	.loc	5 31 73	#@in 142
 	mul_s	$18, $18, $8
-	.loc	4 27 73
+	.loc	5 27 67	#@in 143
 	mul_s	$8, $26, $26
-	.loc	4 27 85
+	.loc	5 27 79	#@in 143
 	mul_s	$26, $f6, $f6
-	.loc	4 31 79
+	.loc	5 31 61	#@in 142
 	sub_s	$f6, $f14, $18
-	.loc	4 27 85
+	.loc	5 27 67	#@in 143
 	add_s	$f14, $8, $26
-	.loc	4 27 97
+	.loc	5 27 91	#@in 143
 	mul_s	$f6, $f6, $f6
+	.loc	5 27 67	#@in 143
 	add_s	$f6, $f14, $f6
-	.loc	7 192 29
+	.loc	9 192 29	#@in 31
 	c_eq_s	$f6, $zero
 	bc1f	.trax_main.280.d
-	.loc	7 197 58
+	.loc	9 197 52	#@in 31
 	sub_s	$f4, $f4, $4
 .trax_main.279:
 	lw	$11, 52($sp)
 	lw	$f3, 60($sp)
-	.loc	7 192 29
+	.loc	9 192 29	#@in 31
 	j	.trax_main.320
 	lw	$f17, 56($sp)
 .trax_main.280:
-	.loc	7 197 58
+	.loc	9 197 52	#@in 31
 	sub_s	$f4, $f4, $4
 .trax_main.280.d:
-	.loc	7 196 58
+	.loc	9 196 52	#@in 31
 	sub_s	$f7, $f7, $4
-	.loc	7 197 22
+	.loc	9 197 16	#@in 31
 	sub_s	$f14, $16, $f24
-	.loc	7 200 29
+	.loc	9 200 21	#@in 31
 	mul_s	$8, $f18, $f4
-	.loc	7 196 40
+	.loc	9 196 34	#@in 31
 	sub_s	$f17, $f17, $25
-	.loc	7 199 51
+	.loc	9 199 43	#@in 31
 	mul_s	$16, $24, $f7
-	.loc	7 197 40
+	.loc	9 197 34	#@in 31
 	sub_s	$11, $11, $25
-	.loc	7 200 51
+	.loc	9 200 43	#@in 31
 	mul_s	$19, $24, $f4
-	.loc	7 196 22
+	.loc	9 196 16	#@in 31
 	sub_s	$22, $f3, $f24
-	.loc	7 199 29
+	.loc	9 199 21	#@in 31
 	mul_s	$f6, $f18, $f7
-	.loc	7 200 29
+	.loc	9 200 16	#@in 31
 	sub_s	$f3, $f14, $8
-	.loc	7 199 51
+	.loc	9 199 38	#@in 31
 	sub_s	$18, $f17, $16
-	.loc	7 200 51
+	.loc	9 200 38	#@in 31
 	sub_s	$f22, $11, $19
-	.loc	7 199 29
+	.loc	9 199 16	#@in 31
 	sub_s	$19, $22, $f6
-	.loc	7 143 19
+	.loc	9 143 15	#@in 144
 	mul_s	$11, $f3, $18
-	.loc	7 143 27
+	.loc	9 143 23	#@in 144
 	mul_s	$f17, $f22, $19
+	.loc	9 143 15	#@in 144
 	sub_s	$f21, $11, $f17
-	.loc	7 144 23
+	.loc	9 144 23	#@in 144
 	c_eq_s	$f21, $zero
 	bc1f	.trax_main.283
-	.loc	7 133 26
+	.loc	9 133 16	#@in 145
 	mul_s	$f14, $17, $f3
 .trax_main.282:
-	.loc	7 133 44
+	.loc	9 133 34	#@in 145
 	mul_s	$8, $17, $18
-	.loc	7 133 26
+	.loc	9 133 16	#@in 146
 	mul_s	$22, $17, $f22
-	.loc	7 133 44
+	.loc	9 133 34	#@in 146
 	mul_s	$fp, $17, $19
-	.loc	7 134 27
+	.loc	9 134 22	#@in 145
 	sub_s	$26, $f14, $f3
-	.loc	7 134 47
+	.loc	9 134 42	#@in 145
 	sub_s	$f6, $8, $18
-	.loc	7 134 27
+	.loc	9 134 22	#@in 146
 	sub_s	$23, $22, $f22
-	.loc	7 134 47
+	.loc	9 134 42	#@in 146
 	sub_s	$f20, $fp, $19
-	.loc	7 134 27
+	.loc	9 134 16	#@in 145
 	sub_s	$16, $f14, $26
-	.loc	7 134 47
+	.loc	9 134 36	#@in 145
 	sub_s	$f14, $8, $f6
-	.loc	7 134 27
+	.loc	9 134 16	#@in 146
 	sub_s	$23, $22, $23
-	.loc	7 134 47
+	.loc	9 134 36	#@in 146
 	sub_s	$f20, $fp, $f20
-	.loc	7 135 20
+	.loc	9 135 16	#@in 145
 	sub_s	$22, $f3, $16
-	.loc	7 136 34
+	.loc	9 136 29	#@in 145
 	mul_s	$8, $16, $f14
-	.loc	7 135 20
+	.loc	9 135 16	#@in 146
 	sub_s	$f21, $f22, $23
-	.loc	7 136 34
+	.loc	9 136 29	#@in 146
 	mul_s	$f27, $23, $f20
-	.loc	7 135 33
+	.loc	9 135 29	#@in 145
 	sub_s	$fp, $18, $f14
-	.loc	7 136 34
+	.loc	9 136 25	#@in 145
 	sub_s	$8, $11, $8
-	.loc	7 136 45
+	.loc	9 136 40	#@in 145
 	mul_s	$11, $22, $f14
-	.loc	7 135 33
+	.loc	9 135 29	#@in 146
 	sub_s	$f14, $19, $f20
-	.loc	7 136 34
+	.loc	9 136 25	#@in 146
 	sub_s	$f6, $f17, $f27
-	.loc	7 136 45
+	.loc	9 136 40	#@in 146
 	mul_s	$f17, $f21, $f20
+	.loc	9 136 24	#@in 145
 	sub_s	$8, $8, $11
-	.loc	7 136 56
+	.loc	9 136 51	#@in 145
 	mul_s	$11, $16, $fp
-	.loc	7 136 45
+	.loc	9 136 24	#@in 146
 	sub_s	$f17, $f6, $f17
-	.loc	7 136 56
+	.loc	9 136 51	#@in 146
 	mul_s	$f6, $23, $f14
-	.loc	7 136 17
+	.loc	9 136 12	#@in 145
 	mul_s	$26, $22, $fp
-	.loc	7 136 56
+	.loc	9 136 23	#@in 145
 	sub_s	$8, $8, $11
-	.loc	7 136 17
+	.loc	9 136 12	#@in 146
 	mul_s	$f14, $f21, $f14
-	.loc	7 136 56
+	.loc	9 136 23	#@in 146
 	sub_s	$f17, $f17, $f6
+	.loc	9 136 12	#@in 145
 	sub_s	$8, $26, $8
+	.loc	9 136 12	#@in 146
 	sub_s	$f14, $f14, $f17
-	.loc	7 145 60
+	.loc	9 145 13	#@in 144
 	sub_s	$f21, $8, $f14
 .trax_main.283:
-	.loc	7 195 58
+	.loc	9 195 52	#@in 31
 	sub_s	$11, $f9, $4
-	.loc	7 195 22
+	.loc	9 195 16	#@in 31
 	sub_s	$f9, $20, $f24
-	.loc	7 198 29
+	.loc	9 198 21	#@in 31
 	mul_s	$f14, $f18, $11
-	.loc	7 195 40
+	.loc	9 195 34	#@in 31
 	sub_s	$f6, $f8, $25
-	.loc	7 198 51
+	.loc	9 198 43	#@in 31
 	mul_s	$f17, $24, $11
-	.loc	7 198 29
+	.loc	9 198 16	#@in 31
 	sub_s	$f8, $f9, $f14
-	.loc	7 198 51
+	.loc	9 198 38	#@in 31
 	sub_s	$23, $f6, $f17
-	.loc	7 143 19
+	.loc	9 143 15	#@in 147
 	mul_s	$16, $f8, $f22
-	.loc	7 143 27
+	.loc	9 143 23	#@in 147
 	mul_s	$f17, $23, $f3
+	.loc	9 143 15	#@in 147
 	sub_s	$f9, $16, $f17
-	.loc	7 144 23
+	.loc	9 144 23	#@in 147
 	c_eq_s	$f9, $zero
 	bc1f	.trax_main.286
-	.loc	7 133 26
+	.loc	9 133 16	#@in 148
 	mul_s	$f14, $17, $f8
 .trax_main.285:
 	mul_s	$8, $17, $f22
+	.loc	9 133 16	#@in 149
 	mul_s	$20, $17, $23
 	mul_s	$22, $17, $f3
-	.loc	7 134 27
+	.loc	9 134 22	#@in 148
 	sub_s	$26, $f14, $f8
 	sub_s	$f6, $8, $f22
+	.loc	9 134 22	#@in 149
 	sub_s	$fp, $20, $23
 	sub_s	$f20, $22, $f3
+	.loc	9 134 16	#@in 148
 	sub_s	$f9, $f14, $26
 	sub_s	$8, $8, $f6
+	.loc	9 134 16	#@in 149
 	sub_s	$20, $20, $fp
 	sub_s	$f27, $22, $f20
-	.loc	7 135 20
+	.loc	9 135 16	#@in 148
 	sub_s	$22, $f8, $f9
-	.loc	7 136 34
+	.loc	9 136 29	#@in 148
 	mul_s	$f6, $f9, $8
-	.loc	7 135 20
+	.loc	9 135 16	#@in 149
 	sub_s	$fp, $23, $20
-	.loc	7 136 34
+	.loc	9 136 29	#@in 149
 	mul_s	$26, $20, $f27
 	sub_s	$f20, $f22, $8
+	.loc	9 136 25	#@in 148
 	sub_s	$16, $16, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 148
 	mul_s	$8, $22, $8
 	sub_s	$f14, $f3, $f27
-	.loc	7 136 34
+	.loc	9 136 25	#@in 149
 	sub_s	$f17, $f17, $26
-	.loc	7 136 45
+	.loc	9 136 40	#@in 149
 	mul_s	$f6, $fp, $f27
+	.loc	9 136 24	#@in 148
 	sub_s	$8, $16, $8
-	.loc	7 136 56
+	.loc	9 136 51	#@in 148
 	mul_s	$26, $f9, $f20
-	.loc	7 136 45
+	.loc	9 136 24	#@in 149
 	sub_s	$f9, $f17, $f6
-	.loc	7 136 56
+	.loc	9 136 51	#@in 149
 	mul_s	$f17, $20, $f14
-	.loc	7 136 17
+	.loc	9 136 12	#@in 148
 	mul_s	$f6, $22, $f20
-	.loc	7 136 56
+	.loc	9 136 23	#@in 148
 	sub_s	$8, $8, $26
-	.loc	7 136 17
+	.loc	9 136 12	#@in 149
 	mul_s	$f14, $fp, $f14
-	.loc	7 136 56
+	.loc	9 136 23	#@in 149
 	sub_s	$f17, $f9, $f17
+	.loc	9 136 12	#@in 148
 	sub_s	$f9, $f6, $8
+	.loc	9 136 12	#@in 149
 	sub_s	$f14, $f14, $f17
-	.loc	7 145 60
+	.loc	9 145 13	#@in 147
 	sub_s	$f9, $f9, $f14
 .trax_main.286:
-	.loc	7 143 19
+	.loc	9 143 15	#@in 150
 	mul_s	$16, $19, $23
-	.loc	7 143 27
+	.loc	9 143 23	#@in 150
 	mul_s	$f17, $18, $f8
+	.loc	9 143 15	#@in 150
 	sub_s	$20, $16, $f17
-	.loc	7 144 23
+	.loc	9 144 23	#@in 150
 	c_eq_s	$20, $zero
 	bc1f	.trax_main.289.d
-	.loc	7 204 14
+	.loc	9 204 14	#@in 31
 	c_olt_s	$f21, $zero
 .trax_main.288:
 	mul_s	$f14, $17, $19
@@ -2900,105 +3132,109 @@ trax_main:
 	sub_s	$22, $22, $f20
 	sub_s	$f14, $fp, $f27
 	sub_s	$fp, $19, $20
-	.loc	7 136 34
+	.loc	9 136 29	#@in 151
 	mul_s	$26, $20, $8
 	sub_s	$f20, $18, $22
+	.loc	9 136 29	#@in 152
 	mul_s	$f6, $22, $f14
 	sub_s	$f27, $23, $8
+	.loc	9 136 25	#@in 151
 	sub_s	$26, $16, $26
-	.loc	7 136 45
+	.loc	9 136 40	#@in 151
 	mul_s	$16, $fp, $8
 	sub_s	$8, $f8, $f14
-	.loc	7 136 34
+	.loc	9 136 25	#@in 152
 	sub_s	$f17, $f17, $f6
-	.loc	7 136 45
+	.loc	9 136 40	#@in 152
 	mul_s	$f14, $f20, $f14
+	.loc	9 136 24	#@in 151
 	sub_s	$26, $26, $16
-	.loc	7 136 56
+	.loc	9 136 51	#@in 151
 	mul_s	$f6, $20, $f27
-	.loc	7 136 45
+	.loc	9 136 24	#@in 152
 	sub_s	$f14, $f17, $f14
-	.loc	7 136 56
+	.loc	9 136 51	#@in 152
 	mul_s	$16, $22, $8
-	.loc	7 136 17
+	.loc	9 136 12	#@in 151
 	mul_s	$f17, $fp, $f27
-	.loc	7 136 56
+	.loc	9 136 23	#@in 151
 	sub_s	$26, $26, $f6
-	.loc	7 136 17
+	.loc	9 136 12	#@in 152
 	mul_s	$8, $f20, $8
-	.loc	7 136 56
+	.loc	9 136 23	#@in 152
 	sub_s	$f14, $f14, $16
+	.loc	9 136 12	#@in 151
 	sub_s	$f17, $f17, $26
+	.loc	9 136 12	#@in 152
 	sub_s	$f14, $8, $f14
-	.loc	7 145 60
+	.loc	9 145 13	#@in 150
 	sub_s	$20, $f17, $f14
 .trax_main.289:
-	.loc	7 204 14
+	.loc	9 204 14	#@in 31
 	c_olt_s	$f21, $zero
 .trax_main.289.d:
 	bc1t	.trax_main.296.d
-	.loc	7 204 52
+	.loc	9 204 52	#@in 31
 	c_olt_s	$zero, $f21
 .trax_main.291:
-	.loc	7 204 26
+	.loc	9 204 26	#@in 31
 	c_olt_s	$f9, $zero
 	bc1t	.trax_main.296.d
-	.loc	7 204 52
+	.loc	9 204 52	#@in 31
 	c_olt_s	$zero, $f21
 .trax_main.293:
-	.loc	7 204 38
+	.loc	9 204 38	#@in 31
 	c_olt_s	$20, $zero
 	bc1f	.trax_main.303.d
-	.loc	7 206 21
+	.loc	9 206 17	#@in 31
 	add_s	$8, $f21, $f9
 .trax_main.296:
-	.loc	7 204 52
+	.loc	9 204 52	#@in 31
 	c_olt_s	$zero, $f21
 .trax_main.296.d:
 	bc1f	.trax_main.298.d
-	.loc	7 204 64
+	.loc	9 204 64	#@in 31
 	c_olt_s	$zero, $f9
 .trax_main.297:
 	lw	$11, 52($sp)
 	lw	$f3, 60($sp)
-	.loc	7 204 52
+	.loc	9 204 52	#@in 31
 	j	.trax_main.320
 	lw	$f17, 56($sp)
 .trax_main.298:
-	.loc	7 204 64
+	.loc	9 204 64	#@in 31
 	c_olt_s	$zero, $f9
 .trax_main.298.d:
 	bc1f	.trax_main.300.d
-	.loc	7 204 76
+	.loc	9 204 76	#@in 31
 	c_olt_s	$zero, $20
 .trax_main.299:
 	lw	$11, 52($sp)
 	lw	$f3, 60($sp)
-	.loc	7 204 64
+	.loc	9 204 64	#@in 31
 	j	.trax_main.320
 	lw	$f17, 56($sp)
 .trax_main.300:
-	.loc	7 204 76
+	.loc	9 204 76	#@in 31
 	c_olt_s	$zero, $20
 .trax_main.300.d:
 	bc1f	.trax_main.303.d
-	.loc	7 206 21
+	.loc	9 206 17	#@in 31
 	add_s	$8, $f21, $f9
 .trax_main.301:
 	lw	$11, 52($sp)
 	lw	$f3, 60($sp)
-	.loc	7 204 76
+	.loc	9 204 76	#@in 31
 	j	.trax_main.320
 	lw	$f17, 56($sp)
 .trax_main.303:
-	.loc	7 206 21
+	.loc	9 206 17	#@in 31
 	add_s	$8, $f21, $f9
 .trax_main.303.d:
-	.loc	7 206 25
 	add_s	$f17, $8, $20
-	.loc	7 207 17
+	.loc	9 207 11	#@in 31
 	and_m	$8, $f17, $f16
-	.loc	7 207 24
+	.loc	9 207 24	#@in 31
 	c_olt_s	$zero, $8
 	bc1t	.trax_main.305.d
 	mul_s	$8, $f5, $11
@@ -3016,36 +3252,36 @@ trax_main:
 	mul_s	$f6, $f5, $f4
 	add_s	$8, $8, $26
 	mul_s	$26, $20, $f6
-	.loc	7 211 22
+	.loc	9 211 16	#@in 31
 	c_olt_s	$f17, $zero
 	bc1f	.trax_main.308
 	add_s	$16, $8, $26
 .trax_main.306:
-	.loc	7 211 30
+	.loc	9 211 29	#@in 31
 	neg_s	$16, $16
 .trax_main.308:
-	.loc	7 212 22
+	.loc	9 212 16	#@in 31
 	c_olt_s	$f17, $zero
 	bc1f	.trax_main.311
 	move	$f6, $f17
 .trax_main.310:
-	.loc	7 212 30
+	.loc	9 212 29	#@in 31
 	neg_s	$f6, $f17
 .trax_main.311:
 	mul_s	$8, $zero, $f6
-	.loc	7 213 23
+	.loc	9 213 16	#@in 31
 	c_olt_s	$8, $16
 	bc1t	.trax_main.313.d
-	.loc	7 213 42
+	.loc	9 213 35	#@in 31
 	mul_s	$8, $f31, $f6
 .trax_main.312:
 	lw	$11, 52($sp)
 	lw	$f3, 60($sp)
-	.loc	7 213 23
+	.loc	9 213 16	#@in 31
 	j	.trax_main.320
 	lw	$f17, 56($sp)
 .trax_main.313:
-	.loc	7 213 42
+	.loc	9 213 35	#@in 31
 	mul_s	$8, $f31, $f6
 .trax_main.313.d:
 	c_ole_s	$16, $8
@@ -3061,92 +3297,96 @@ trax_main:
 .trax_main.315.d:
 	mul_s	$f7, $f5, $f7
 	mul_s	$11, $f5, $f4
-	.loc	7 219 38
+	.loc	9 219 32	#@in 31
 	and_m	$8, $16, $f16
-	.loc	7 219 49
+	.loc	9 219 43	#@in 31
 	and_m	$26, $f7, $f16
-	.loc	7 221 38
+	.loc	9 221 32	#@in 31
 	and_m	$f14, $23, $f16
-	.loc	7 221 49
+	.loc	9 221 43	#@in 31
 	and_m	$f6, $18, $f16
-	.loc	7 219 49
+	.loc	9 219 28	#@in 31
 	FPMAX	$8, $8, $26
-	.loc	7 219 61
+	.loc	9 219 55	#@in 31
 	and_m	$f4, $11, $f16
-	.loc	7 221 49
+	.loc	9 221 28	#@in 31
 	FPMAX	$f14, $f14, $f6
-	.loc	7 221 61
+	.loc	9 221 55	#@in 31
 	and_m	$26, $f22, $f16
-	.loc	7 219 61
+	.loc	9 219 24	#@in 31
 	FPMAX	$f4, $8, $f4
-	.loc	7 220 38
+	.loc	9 220 32	#@in 31
 	and_m	$8, $f8, $f16
-	.loc	7 220 49
+	.loc	9 220 43	#@in 31
 	and_m	$f6, $19, $f16
-	.loc	7 221 61
+	.loc	9 221 24	#@in 31
 	FPMAX	$18, $f14, $26
-	.loc	7 220 49
+	.loc	9 220 28	#@in 31
 	FPMAX	$8, $8, $f6
-	.loc	7 220 61
+	.loc	9 220 55	#@in 31
 	and_m	$26, $f3, $f16
-	.loc	7 224 49
+	.loc	9 224 40	#@in 31
 	add_s	$f6, $18, $f4
-	.loc	7 220 61
+	.loc	9 220 24	#@in 31
 	FPMAX	$8, $8, $26
 	lw	$f3, 60($sp)
 	mul_s	$26, $f3, $8
 	mul_s	$f6, $f23, $f6
-	.loc	7 223 49
+	.loc	9 223 40	#@in 31
 	add_s	$f14, $8, $f4
 	FPINV	$f8, $f17
-	.loc	7 225 56
+	.loc	9 52 21	#@in 31
 	mul_s	$26, $26, $18
-	.loc	7 225 75
+	.loc	9 225 65	#@in 31
 	mul_s	$8, $f6, $8
 	mul_s	$f6, $f23, $f14
+	.loc	9 52 21	#@in 31
 	add_s	$8, $26, $8
-	.loc	7 225 94
+	.loc	9 225 84	#@in 31
 	mul_s	$26, $f6, $18
-	.loc	7 226 37
+	.loc	9 226 31	#@in 31
 	and_m	$f6, $f21, $f16
-	.loc	7 226 47
+	.loc	9 226 41	#@in 31
 	and_m	$f14, $f9, $f16
+	.loc	9 226 27	#@in 31
 	FPMAX	$f6, $f6, $f14
-	.loc	7 226 58
+	.loc	9 226 52	#@in 31
 	and_m	$f14, $20, $f16
-	.loc	7 225 94
+	.loc	9 52 21	#@in 31
 	add_s	$26, $8, $26
-	.loc	7 226 58
+	.loc	9 226 23	#@in 31
 	FPMAX	$8, $f6, $f14
 	mul_s	$f6, $f19, $8
 	lw	$f17, 56($sp)
 	mul_s	$f14, $f17, $26
-	.loc	7 227 55
+	.loc	9 53 21	#@in 31
 	mul_s	$26, $f6, $f4
-	.loc	7 227 74
+	.loc	9 227 64	#@in 31
 	mul_s	$f6, $f14, $f4
 	mul_s	$f4, $f19, $f4
 	mul_s	$f14, $f21, $16
 	mul_s	$f7, $f9, $f7
+	.loc	9 53 21	#@in 31
 	add_s	$26, $26, $f6
-	.loc	7 227 93
+	.loc	9 227 83	#@in 31
 	mul_s	$8, $f4, $8
 	add_s	$f14, $f14, $f7
 	mul_s	$11, $20, $11
+	.loc	9 53 21	#@in 31
 	add_s	$8, $26, $8
 	add_s	$f14, $f14, $11
 	lw	$11, 52($sp)
 	mul_s	$8, $11, $8
-	.loc	7 227 108
+	.loc	9 227 102	#@in 31
 	and_m	$f4, $f8, $f16
-	.loc	7 216 26
+	.loc	9 216 15	#@in 31
 	mul_s	$26, $f14, $f8
-	.loc	7 227 108
+	.loc	9 227 25	#@in 31
 	mul_s	$8, $8, $f4
-	.loc	7 228 19
+	.loc	9 228 19	#@in 31
 	c_olt_s	$8, $26
 	bc1f	.trax_main.320
-	.loc	6 10 25
+	.loc	6 10 17	#@in 28
 	c_olt_s	$26, $f2
 .trax_main.317:
 	bc1f	.trax_main.320.d
@@ -3159,7 +3399,7 @@ trax_main:
 .trax_main.320:
 	addiu	$f13, $f13, 1
 .trax_main.320.d:
-	.loc	8 103 33
+	.loc	8 103 33	#@in 28
 	beq	$f13, $7, .trax_main.323
 	addiu	$f12, $f12, 11
 .trax_main.321:
@@ -3168,7 +3408,7 @@ trax_main:
 	j	.trax_main.278
 	sw	$f3, 60($sp)
 .trax_main.323:
-	.loc	8 108 19
+	.loc	8 108 19	#@in 28
 	bnez	$f11, .trax_main.325.d
 	sll	$26, $f11, 2
 .trax_main.324:
@@ -3180,39 +3420,41 @@ trax_main:
 	sll	$26, $f11, 2
 .trax_main.325.d:
 	addu	$26, $f10, $26
-	.loc	8 110 22
+	.loc	8 110 16	#@in 28
 	lw	$f12, -4($26)
+	.loc	8 110 22	#@in 28
 	addiu	$f11, $f11, -1
 	sw	$11, 52($sp)
 	sw	$f17, 56($sp)
+	.loc	8 110 9	#@in 28
 	j	.trax_main.266
 	sw	$f3, 60($sp)
 .trax_main.326:
 	lw	$f9, 44($sp)
 	movn	$f6, $f9, $8
 .trax_main.327:
-	.loc	7 70 54
+	.loc	9 70 48	#@in 153
 	LOAD	$12, $f26, 10
 	lw	$f12, 32($sp)
 	mul_s	$8, $f12, $f6
 	lw	$7, 40($sp)
 	mul	$13, $12, $7
 	lw	$12, 36($sp)
-	.loc	3 28 90
+	.loc	3 28 68	#@in 24
 	addu	$f18, $12, $13
-	.loc	4 53 63
+	.loc	5 53 57	#@in 154
 	LOAD	$13, $f18, 4
-	.loc	4 53 79
+	.loc	5 53 73	#@in 154
 	LOAD	$14, $f18, 5
-	.loc	4 53 95
+	.loc	5 53 89	#@in 154
 	LOAD	$24, $f18, 6
 	lw	$f11, 28($sp)
 	add_s	$8, $f11, $8
-	.loc	4 25 78
+	.loc	5 25 72	#@in 155
 	mul_s	$25, $13, $8
-	.loc	4 25 87
+	.loc	5 25 81	#@in 155
 	mul_s	$13, $14, $8
-	.loc	4 25 96
+	.loc	5 25 90	#@in 155
 	mul_s	$8, $24, $8
 	lw	$23, 16($sp)
 .trax_main.328:
@@ -3223,22 +3465,22 @@ trax_main:
 	mul	$25, $f8, $20
 	FPMAX	$14, $14, $zero
 	lw	$24, 20($sp)
-	.loc	4 58 22
+	.loc	5 58 13	#@in 156
 	addu	$f14, $24, $25
 	FPMIN	$13, $13, $23
-	.loc	4 59 20
+	.loc	5 59 5	#@in 156
 	STORE	$f14, $14, 0
 	FPMAX	$13, $13, $zero
 	FPMIN	$8, $8, $23
-	.loc	4 60 20
+	.loc	5 60 5	#@in 156
 	STORE	$f14, $13, 1
 	FPMAX	$8, $8, $zero
-	.loc	4 61 20
+	.loc	5 61 5	#@in 156
 	STORE	$f14, $8, 2
-	.loc	1 15 69
+	.loc	1 15 59
 	ATOMIC_INC	$f8, $zero
 	lw	$18, 12($sp)
-	.loc	1 15 47
+	.loc	1 15 40
 	slt	$8, $f8, $18
 	beqz	$8, .trax_main.331
 	sw	$f8, 0($sp)

@@ -12,7 +12,7 @@
 
 use crate::diag::{AsmDiag, AsmErrors, Severity};
 use crate::opcode::{Kind, Opcode};
-use crate::program::{MachInst, Program, SourceLoc, Symbol, SymbolKind};
+use crate::program::{InlineSite, MachInst, Program, SourceLoc, Symbol, SymbolKind};
 use crate::regs::{self, PREDECLARED, Reg};
 use crate::syntax::{Data, Expr, LineMessage, Operand, Parsed, Stmt, parse_line};
 use std::collections::BTreeMap;
@@ -197,7 +197,7 @@ pub fn assemble(file: &str, text: &str) -> Result<Program, AsmErrors> {
                 }
             }
             Stmt::Assign(name, e) => assigns.push((name.clone(), e.clone(), l.no, l.parsed.col)),
-            Stmt::Section(_) | Stmt::Loc { .. } | Stmt::File { .. } => {}
+            Stmt::Section(_) | Stmt::Loc { .. } | Stmt::File { .. } | Stmt::InlineSite { .. } => {}
         }
     }
     let stub_start = n_insts;
@@ -256,7 +256,21 @@ pub fn assemble(file: &str, text: &str) -> Result<Program, AsmErrors> {
             }
             Stmt::Data(_) if skipped || l.section == ".ctors" => {}
             Stmt::Data(d) => emit_data(&mut asm, &mut prog.data, d, l),
-            Stmt::Loc { file, line, col } => loc = Some(SourceLoc { file: *file, line: *line, col: *col }),
+            Stmt::Loc { file, line, col, site } => {
+                if *site != 0 && !prog.inline_sites.contains_key(site) {
+                    asm.error(l.no, l.parsed.col, format!("`#@in {site}` names an inline site no `#@inline` line declared before it"), None);
+                }
+                loc = Some(SourceLoc { file: *file, line: *line, col: *col, site: *site })
+            }
+            Stmt::InlineSite { id, callee, file, line, col, parent } => {
+                if *parent != 0 && !prog.inline_sites.contains_key(parent) {
+                    asm.error(l.no, l.parsed.col, format!("inline site {id}'s parent {parent} is not declared before it"), None);
+                }
+                let call = SourceLoc { file: *file, line: *line, col: *col, site: *parent };
+                if prog.inline_sites.insert(*id, InlineSite { callee: callee.clone(), call }).is_some() {
+                    asm.error(l.no, l.parsed.col, format!("inline site {id} is declared twice"), None);
+                }
+            }
             Stmt::File { num, name } => {
                 prog.files.insert(num.unwrap_or(0), name.clone());
             }

@@ -117,7 +117,11 @@ impl fmt::Display for Stmt {
             Stmt::Data(d) => write!(f, "{d}"),
             Stmt::Section(s) if s == ".text" => f.write_str("\t.text"),
             Stmt::Section(s) => write!(f, "\t.section\t{s}"),
-            Stmt::Loc { file, line, col } => write!(f, "\t.loc\t{file} {line} {col}"),
+            Stmt::Loc { file, line, col, site: 0 } => write!(f, "\t.loc\t{file} {line} {col}"),
+            Stmt::Loc { file, line, col, site } => write!(f, "\t.loc\t{file} {line} {col}\t#@in {site}"),
+            Stmt::InlineSite { id, callee, file, line, col, parent } => {
+                write!(f, "\t#@inline\t{id} {callee} {file} {line} {col} {parent}")
+            }
             Stmt::File { num: Some(n), name } => {
                 write!(f, "\t.file\t{n} ")?;
                 write_str_lit(f, name.as_bytes())

@@ -25,6 +25,30 @@ pub struct SourceLoc {
     pub line: u32,
     /// Column (0 if not given).
     pub col: u32,
+    /// The inline site ([`Program::inline_sites`]) the position is in; 0: the enclosing
+    /// function's own code.
+    pub site: u32,
+}
+
+/// An inlined call (`#@inline`, docs/assembler.md): `callee`'s body was inlined at `call`,
+/// which is itself in inline site `call.site` (0: in the function's own code).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InlineSite {
+    /// The inlined function.
+    pub callee: String,
+    /// Where it was called.
+    pub call: SourceLoc,
+}
+
+/// One frame of a backtrace.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Frame {
+    /// The function the position is in.
+    pub function: String,
+    /// `file:line:col`.
+    pub position: String,
+    /// This function's body was inlined into the next frame's (rather than called from it).
+    pub inlined: bool,
 }
 
 /// What a symbol names.
@@ -59,6 +83,8 @@ pub struct Program {
     pub locs: Vec<Option<SourceLoc>>,
     /// `.file` names by number.
     pub files: BTreeMap<u32, String>,
+    /// Inline sites by number (`#@inline`).
+    pub inline_sites: BTreeMap<u32, InlineSite>,
     /// The data segment, copied to address 0 of every thread's local store.
     pub data: Vec<u8>,
     /// Register names by index (the four predeclared ones first).
@@ -117,8 +143,64 @@ impl Program {
     /// A `file:line` description of instruction `pc`'s source position from `.loc`.
     pub fn source_position(&self, pc: usize) -> Option<String> {
         let loc = (*self.locs.get(pc)?)?;
+        Some(self.describe(loc))
+    }
+
+    /// `file:line:col` (or `file:line` without a column).
+    pub fn describe(&self, loc: SourceLoc) -> String {
         let file = self.files.get(&loc.file).cloned().unwrap_or_else(|| format!("file {}", loc.file));
-        Some(if loc.col > 0 { format!("{file}:{}:{}", loc.line, loc.col) } else { format!("{file}:{}", loc.line) })
+        if loc.col > 0 { format!("{file}:{}:{}", loc.line, loc.col) } else { format!("{file}:{}", loc.line) }
+    }
+
+    /// The function instruction `pc` belongs to: the nearest text label at or before it whose
+    /// name does not start with `.` (block labels do), preferring a name other than `main`
+    /// when several label the same instruction (traxcc's `main:` aliases the entry).
+    pub fn function_at(&self, pc: usize) -> Option<String> {
+        let mut best: Option<(i64, &str)> = None;
+        for (name, s) in &self.symbols {
+            if s.kind != SymbolKind::Text || name.starts_with('.') || s.value > pc as i64 {
+                continue;
+            }
+            let better = match best {
+                None => true,
+                Some((v, n)) => s.value > v || (s.value == v && n == "main"),
+            };
+            if better {
+                best = Some((s.value, name));
+            }
+        }
+        best.map(|(_, n)| n.to_string())
+    }
+
+    /// The source frames of instruction `pc`, innermost first: its own position, then, for
+    /// each inline site it is in, the call the inlined body stands for, down to the enclosing
+    /// function's own line. Empty without a `.loc`.
+    pub fn inline_frames(&self, pc: usize) -> Vec<Frame> {
+        let Some(Some(mut loc)) = self.locs.get(pc).copied() else { return vec![] };
+        let outer = self.function_at(pc).unwrap_or_else(|| "?".into());
+        let mut frames = vec![];
+        // a malformed file could make a cycle; sites only point to smaller numbers, but bound it
+        for _ in 0..=self.inline_sites.len() {
+            let site = self.inline_sites.get(&loc.site);
+            let function = site.map(|s| s.callee.clone()).unwrap_or_else(|| outer.clone());
+            frames.push(Frame { function, position: self.describe(loc), inlined: site.is_some() });
+            match site {
+                Some(s) => loc = s.call,
+                None => break,
+            }
+        }
+        frames
+    }
+
+    /// A backtrace through real calls as well: `calls` are the PCs of the calls (`jal`, `bal`)
+    /// the thread is inside, outermost first, as traxsim's machine records them. Calls without
+    /// a source position (the start-up code) are left out.
+    pub fn backtrace(&self, pc: usize, calls: &[u32]) -> Vec<Frame> {
+        let mut frames = self.inline_frames(pc);
+        for &c in calls.iter().rev() {
+            frames.extend(self.inline_frames(c as usize));
+        }
+        frames
     }
 }
 

@@ -4,7 +4,9 @@
 //! where simtrax would drop or misread something, the parser reports an error with the
 //! column instead. What it accepts beyond simtrax is listed in `docs/assembler.md`.
 //!
-//! * `#` starts a comment, except inside a string.
+//! * `#` starts a comment, except inside a string. Two comments carry inline call sites for
+//!   backtraces (docs/assembler.md, "Inlined calls"): a `#@inline ID CALLEE FILE LINE COL
+//!   PARENT` line, and `#@in ID` after a `.loc`. simtrax, like any assembler, skips them.
 //! * A label stands alone on its line (`name:`); simtrax silently drops anything after it.
 //! * Operands are separated by commas or blanks; `off(base)` is a memory operand.
 //! * Numbers are decimal or `0x` hex; symbols are `[0-9]*[.A-Za-z$_]+[.A-Za-z$_0-9]*`.
@@ -88,7 +90,7 @@ pub enum Stmt {
     Data(Data),
     /// `.text` (name `.text`) or `.section name`.
     Section(String),
-    /// `.loc file line col`
+    /// `.loc file line col`, with `#@in site` when the instructions come from an inlined call.
     Loc {
         /// File number (from `.file`).
         file: u32,
@@ -96,6 +98,25 @@ pub enum Stmt {
         line: u32,
         /// Source column.
         col: u32,
+        /// The [`Stmt::InlineSite`] the position is in; 0: the function's own code.
+        site: u32,
+    },
+    /// `#@inline id callee file line col parent`: inline site `id` is `callee`'s body inlined
+    /// at `file:line:col`, a call written in inline site `parent` (0: in the function's own
+    /// code). DWARF's `DW_TAG_inlined_subroutine` with its call file, line and column.
+    InlineSite {
+        /// Site number, from 1.
+        id: u32,
+        /// The inlined function.
+        callee: String,
+        /// The call's file number (from `.file`).
+        file: u32,
+        /// The call's line.
+        line: u32,
+        /// The call's column.
+        col: u32,
+        /// The site the call is in (0: none).
+        parent: u32,
     },
     /// `.file [n] "name"`
     File {
@@ -469,11 +490,69 @@ const DATA_ALLOCATING: &[&str] = &[
 /// Parse one line. `Ok(None)` for a blank or comment-only line.
 pub fn parse_line(line: &str) -> Result<Option<Parsed>, LineMessage> {
     let text = strip_comment(line);
+    let comment = &line[text.len()..];
     let toks = lex(text)?;
     if toks.is_empty() {
-        return Ok(None);
+        return inline_site(line, comment);
     }
-    let mut c = Cursor { toks: &toks, pos: 0, end_col: text.trim_end().len() as u32 + 1 };
+    let mut parsed = parse_tokens(text, &toks)?;
+    if let Some(p) = parsed.as_mut()
+        && let Stmt::Loc { site, .. } = &mut p.stmt
+    {
+        *site = loc_site(line, comment)?;
+    }
+    Ok(parsed)
+}
+
+/// The column (1-based) of `part`, a suffix of `line`.
+fn col_of(line: &str, part: &str) -> u32 {
+    (line.len() - part.len()) as u32 + 1
+}
+
+/// Numbers separated by blanks; the columns with them.
+fn words(line: &str, rest: &str) -> Vec<(u32, String)> {
+    let mut v = vec![];
+    let mut off = line.len() - rest.len();
+    for w in rest.split([' ', '\t']) {
+        if !w.is_empty() {
+            v.push((off as u32 + 1, w.trim_end_matches('\r').to_string()));
+        }
+        off += w.len() + 1;
+    }
+    v
+}
+
+/// `#@inline ID CALLEE FILE LINE COL PARENT` (a comment line); `Ok(None)` for any other
+/// comment.
+fn inline_site(line: &str, comment: &str) -> Result<Option<Parsed>, LineMessage> {
+    let Some(rest) = comment.strip_prefix("#@inline") else { return Ok(None) };
+    let col = col_of(line, comment);
+    let w = words(line, rest);
+    let bad = |c: u32| LineMessage::new(c, "expected `#@inline ID CALLEE FILE LINE COL PARENT` (numbers, and the inlined function's name)");
+    if w.len() != 6 || !(rest.starts_with(' ') || rest.starts_with('\t')) {
+        return Err(bad(w.get(6).map(|x| x.0).unwrap_or(col)));
+    }
+    let num = |k: usize| w[k].1.parse::<u32>().map_err(|_| bad(w[k].0));
+    let (id, file, l, c, parent) = (num(0)?, num(2)?, num(3)?, num(4)?, num(5)?);
+    if id == 0 || parent >= id {
+        return Err(LineMessage::new(w[0].0, format!("inline site {id} must be numbered from 1, after its parent site {parent}")));
+    }
+    let stmt = Stmt::InlineSite { id, callee: w[1].1.clone(), file, line: l, col: c, parent };
+    Ok(Some(Parsed { stmt, col, operand_cols: w.iter().map(|x| x.0).collect(), warnings: vec![] }))
+}
+
+/// The `#@in ID` comment after a `.loc` (0 without one).
+fn loc_site(line: &str, comment: &str) -> Result<u32, LineMessage> {
+    let Some(rest) = comment.strip_prefix("#@in") else { return Ok(0) };
+    let w = words(line, rest);
+    match (w.as_slice(), rest.starts_with(' ') || rest.starts_with('\t')) {
+        ([(_, n)], true) if n.parse::<u32>().is_ok() => Ok(n.parse().unwrap_or(0)),
+        _ => Err(LineMessage::new(col_of(line, comment), "expected `#@in ID` (the inline site of this `.loc`)")),
+    }
+}
+
+fn parse_tokens(text: &str, toks: &[Token]) -> Result<Option<Parsed>, LineMessage> {
+    let mut c = Cursor { toks, pos: 0, end_col: text.trim_end().len() as u32 + 1 };
     let col = toks[0].col;
     let mut operand_cols = Vec::new();
     let mut warnings = Vec::new();
@@ -635,7 +714,7 @@ fn directive(name: &str, col: u32, c: &mut Cursor, cols: &mut Vec<u32>) -> Resul
             }
             // trailing flags such as `prologue_end` or `is_stmt 0` are ignored
             c.pos = c.toks.len();
-            Stmt::Loc { file: nums[0], line: nums[1], col: nums[2] }
+            Stmt::Loc { file: nums[0], line: nums[1], col: nums[2], site: 0 }
         }
         ".file" => {
             let num = match c.peek_tok() {

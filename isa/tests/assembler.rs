@@ -117,3 +117,38 @@ fn warnings_are_kept() {
     assert_eq!(p.warnings.len(), 1);
     assert!(p.warnings[0].message.contains("crashes simtrax"));
 }
+
+/// `#@inline` and `#@in` (docs/assembler.md, "Inlined calls"): comments to simtrax, inline
+/// call sites to traxsim, which turns them into a backtrace down to the kernel's own line.
+#[test]
+fn inline_sites_give_backtraces() {
+    let src = program(
+        "\t.file\t1 \"k.c\"\n\t.file\t2 \"h.h\"\n\t#@inline\t1 mid 1 20 9 0\n\t#@inline\t2 leaf 2 7 12 1\n\
+         main:\n\t.loc\t1 19 3\n\taddiu\t$2, $zero, 1\n\t.loc\t2 3 5\t#@in 2\n\tLOAD\t$3, $2, 0\n\t.loc\t2 8 1\t#@in 1\n\tjal\thelper\n\tnop\n\
+         \tjr\t$ra\n\tnop\nhelper:\n\t.loc\t2 30 2\n\tjr\t$ra\n\tnop",
+    );
+    let p = assemble("t.s", &src).unwrap();
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+    let main = p.symbols["main"].value as usize;
+    let names = |fs: &[trax_isa::program::Frame]| fs.iter().map(|f| format!("{} {} {}", f.function, f.position, f.inlined)).collect::<Vec<_>>();
+    assert_eq!(names(&p.inline_frames(main)), ["main k.c:19:3 false"]);
+    assert_eq!(names(&p.inline_frames(main + 1)), ["leaf h.h:3:5 true", "mid h.h:7:12 true", "main k.c:20:9 false"]);
+    // a real call from inlined code: the callee's frame, then the call's chain
+    let helper = p.symbols["helper"].value as usize;
+    assert_eq!(names(&p.backtrace(helper, &[main as u32 + 2])), ["helper h.h:30:2 false", "mid h.h:8:1 true", "main k.c:20:9 false"]);
+    // the records round-trip through the printer
+    let printed: String = src.lines().filter(|l| l.contains("#@")).map(|l| {
+        let s = trax_isa::syntax::parse_line(l).unwrap().unwrap().stmt;
+        format!("{s}\n")
+    }).collect();
+    assert_eq!(printed, "\t#@inline\t1 mid 1 20 9 0\n\t#@inline\t2 leaf 2 7 12 1\n\t.loc\t2 3 5\t#@in 2\n\t.loc\t2 8 1\t#@in 1\n");
+    // mistakes in them are errors with their position
+    let pre = preamble::preamble().lines().count() as u32;
+    let errs = errors(&program("\t#@inline\t1 f 1 2\n\t#@inline\t1 f 1 2 3 1\nmain:\n\t.loc\t1 2 3\t#@in 4\n\tjr\t$ra\n\t.loc\t1 2 3\t#@in x\n\tnop"));
+    assert_eq!(errs, vec![
+        (pre + 1, 2, "expected `#@inline ID CALLEE FILE LINE COL PARENT` (numbers, and the inlined function's name)".to_string()),
+        (pre + 2, 11, "inline site 1 must be numbered from 1, after its parent site 1".to_string()),
+        (pre + 4, 2, "`#@in 4` names an inline site no `#@inline` line declared before it".to_string()),
+        (pre + 6, 13, "expected `#@in ID` (the inline site of this `.loc`)".to_string()),
+    ]);
+}

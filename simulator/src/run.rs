@@ -145,7 +145,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         None => {
             let result = functional::run(&mut machine, args.stop_cycle);
             let _ = machine.shared.out.flush();
-            let (end, stats) = result.map_err(|f| f.render(&name))?;
+            let (end, stats) = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64(), 1));
             let profile = args.profile.as_ref().map(|_| Profile::functional(&program, &stats));
             (end, report, profile)
@@ -153,7 +153,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         Some(params) => {
             let result = timing::run(&mut machine, params, &timing_opts);
             let _ = machine.shared.out.flush();
-            let r = result.map_err(|f| f.render(&name))?;
+            let r = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64(), r.sim_threads));
             let profile = args.profile.as_ref().map(|_| Profile::timing(&program, &r));
             (r.end, report, profile)

@@ -123,6 +123,7 @@ fn internal_errors_name_the_function_and_the_pass() {
         functions: vec![traxcc::lower::FunctionDef { name: "wide".into(), is_static: false, is_inline: false, func }],
         data: vec![],
         entry: None,
+        inlined: Default::default(),
     };
     let r = std::panic::catch_unwind(|| {
         let mut t = traxcc::timing::Timings::default();

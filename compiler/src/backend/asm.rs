@@ -4,10 +4,15 @@
 //!
 //! `.file`/`.loc` lines carry source positions: a `.loc` precedes every instruction whose
 //! position differs from the previous one, so traxsim's profile and fault reports name lines.
+//! Instructions that came from an inlined call carry `#@in SITE` after their `.loc`, and each
+//! site is declared once, after the `.file` lines, as `#@inline SITE CALLEE FILE LINE COL
+//! PARENT` (docs/assembler.md): traxsim prints the chain of inlined calls of a fault down to
+//! the kernel's own line; simtrax skips both as comments.
 
 use super::emit::{PFunc, PInst, POp};
 use super::regs;
 use crate::lower::DataObject;
+use crate::opt::sites::InlineSites;
 use std::collections::HashMap;
 use std::fmt::Write;
 use trax_isa::preamble;
@@ -78,18 +83,68 @@ fn data_stmts(d: &DataObject) -> Vec<Stmt> {
     out
 }
 
+/// File numbers, inline-site numbers and their declaration lines, assigned in order of use.
+struct Positions<'a> {
+    pos: &'a dyn SourcePositions,
+    sites: &'a InlineSites,
+    files: HashMap<String, u32>,
+    // Many instructions share a position; resolving one through the source map is not free.
+    cache: HashMap<u32, Option<(String, u32, u32)>>,
+    site_numbers: HashMap<u32, u32>,
+    file_lines: String,
+    site_lines: String,
+}
+
+impl Positions<'_> {
+    /// `(file number, line, col, inline site number)` of a CLIF location.
+    fn place(&mut self, loc: u32) -> Option<(u32, u32, u32, u32)> {
+        let (plain, site) = self.sites.resolve(loc);
+        if plain == 0 {
+            return None;
+        }
+        let pos = self.pos;
+        let (file, line, col) = self.cache.entry(plain).or_insert_with(|| pos.position(plain)).clone()?;
+        let next = self.files.len() as u32 + 1;
+        let n = *self.files.entry(file.clone()).or_insert_with(|| {
+            let _ = writeln!(self.file_lines, "{}", Stmt::File { num: Some(next), name: file.clone() });
+            next
+        });
+        let site = site.map(|s| self.site_number(s)).unwrap_or(0);
+        Some((n, line, col, site))
+    }
+
+    /// The assembly number of inline site `s`, declaring it (after its parent) on first use.
+    fn site_number(&mut self, s: u32) -> u32 {
+        if let Some(&n) = self.site_numbers.get(&s) {
+            return n;
+        }
+        let site = self.sites.sites[s as usize].clone();
+        let (file, line, col, parent) = self.place(site.call).unwrap_or((0, 0, 0, 0));
+        let id = self.site_numbers.len() as u32 + 1;
+        self.site_numbers.insert(s, id);
+        let decl = Stmt::InlineSite { id, callee: site.callee.to_string(), file, line, col, parent };
+        let _ = writeln!(self.site_lines, "{decl}");
+        id
+    }
+}
+
 /// Print the whole program.
-pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String], pos: &dyn SourcePositions) -> String {
+pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String], pos: &dyn SourcePositions, sites: &InlineSites) -> String {
     let mut s = String::new();
     let (data_size, offs) = data_layout(data);
     // The stack starts at 8192 unless the data segment needs that room.
     let stack_top = if data_size <= 4096 { preamble::DEFAULT_STACK_TOP } else { 32768 };
     s.push_str(&preamble::register_declarations());
     s.push_str(&preamble::startup(stack_top));
-    let mut files: HashMap<String, u32> = HashMap::new();
-    // Many instructions share a position; resolving one through the source map is not free.
-    let mut cache: HashMap<u32, Option<(String, u32, u32)>> = HashMap::new();
-    let mut file_lines = String::new();
+    let mut places = Positions {
+        pos,
+        sites,
+        files: HashMap::new(),
+        cache: HashMap::new(),
+        site_numbers: HashMap::new(),
+        file_lines: String::new(),
+        site_lines: String::new(),
+    };
     let mut body = String::new();
     for f in funcs {
         for l in &f.entry_labels {
@@ -100,23 +155,19 @@ pub fn print_program(funcs: &[PFunc], data: &[DataObject], data_labels: &[String
             let _ = writeln!(body, "{}", Stmt::Label(b.label.clone()));
             for i in &b.insts {
                 if i.loc != 0
-                    && let Some((file, line, col)) = cache.entry(i.loc).or_insert_with(|| pos.position(i.loc)).clone()
+                    && let Some(place) = places.place(i.loc)
+                    && last_loc != Some(place)
                 {
-                        let next = files.len() as u32 + 1;
-                        let n = *files.entry(file.clone()).or_insert_with(|| {
-                            let _ = writeln!(file_lines, "{}", Stmt::File { num: Some(next), name: file.clone() });
-                            next
-                        });
-                        if last_loc != Some((n, line, col)) {
-                            let _ = writeln!(body, "{}", Stmt::Loc { file: n, line, col });
-                            last_loc = Some((n, line, col));
-                        }
-                    }
+                    let (file, line, col, site) = place;
+                    let _ = writeln!(body, "{}", Stmt::Loc { file, line, col, site });
+                    last_loc = Some(place);
+                }
                 let _ = writeln!(body, "{}", stmt(i));
             }
         }
     }
-    s.push_str(&file_lines);
+    s.push_str(&places.file_lines);
+    s.push_str(&places.site_lines);
     s.push_str(&body);
     let mut at = 0u32;
     for (k, d) in data.iter().enumerate() {

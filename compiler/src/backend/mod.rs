@@ -136,6 +136,6 @@ pub fn compile(m: &Module, opts: &Options, pos: &dyn asm::SourcePositions, t: &m
         t.time("finish", || finish::finish(&mut pf, &opts.latencies, opts.optimize));
         pfuncs.push(pf);
     }
-    let asm = t.time("print", || asm::print_program(&pfuncs, &m.data, &data_labels, pos));
+    let asm = t.time("print", || asm::print_program(&pfuncs, &m.data, &data_labels, pos, &m.inlined));
     Output { vcode: vcode_text, asm }
 }

@@ -60,8 +60,20 @@ impl FnLower<'_> {
     /// Evaluate an expression.
     pub fn value(&mut self, e: &Expr) -> Vec<Value> {
         // Source positions for the backend's `.loc` lines: the byte position of the
-        // expression's start, plus one (0 means "no position").
-        self.b.set_srcloc(cranelift_codegen::ir::SourceLoc::new(e.span.lo.wrapping_add(1)));
+        // expression's start, plus one (0 means "no position"). The enclosing expression's
+        // is restored afterwards, so a call emitted after its arguments is at the call.
+        let outer = self.loc;
+        self.loc = cranelift_codegen::ir::SourceLoc::new(e.span.lo.wrapping_add(1));
+        self.b.set_srcloc(self.loc);
+        let v = self.value_of(e);
+        self.loc = outer;
+        if !outer.is_default() {
+            self.b.set_srcloc(outer);
+        }
+        v
+    }
+
+    fn value_of(&mut self, e: &Expr) -> Vec<Value> {
         match &e.kind {
             ExprKind::Const(c) => vec![self.constant(*c, &e.ty)],
             ExprKind::Load(p) => {

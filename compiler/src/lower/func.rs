@@ -66,6 +66,10 @@ pub(super) struct FnLower<'a> {
     sigs: HashMap<Signature, ir::SigRef>,
     globals: HashMap<GlobalId, GlobalValue>,
     region: Option<AliasRegion>,
+    /// The source location of the expression being lowered (restored when a sub-expression
+    /// is done, so an instruction emitted after its operands carries its own expression's
+    /// position, not its last operand's).
+    pub loc: ir::SourceLoc,
 }
 
 /// The CLIF value types of a C type's leaves.
@@ -108,6 +112,7 @@ pub(super) fn lower_function(prog: &Program, f: &Func, index_of: &[u32]) -> Func
         sigs: HashMap::new(),
         globals: HashMap::new(),
         region: None,
+        loc: ir::SourceLoc::default(),
     };
     l.run();
     func

@@ -82,6 +82,9 @@ pub struct Module {
     pub data: Vec<DataObject>,
     /// Index of `trax_main` in `functions`.
     pub entry: Option<usize>,
+    /// Where inlined instructions came from (tagged source locations, `opt/sites.rs`);
+    /// empty until the inliner runs.
+    pub inlined: crate::opt::sites::InlineSites,
 }
 
 /// The flags the verifier runs with (and a later optimiser will use).
@@ -153,6 +156,7 @@ pub fn lower(prog: &Program) -> Module {
         functions,
         data,
         entry,
+        inlined: Default::default(),
     }
 }
 

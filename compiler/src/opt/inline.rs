@@ -8,7 +8,8 @@
 //!   is then dead), as long as the caller stays below [`CALLER_LIMIT`] instructions.
 //! * Cranelift's inliner does not copy source locations; the inlined instructions are created
 //!   in a known order (the callee's blocks in depth-first pre-order, each block's instructions
-//!   in layout order), so their positions are copied from the callee afterwards.
+//!   in layout order), so their positions are copied from the callee afterwards, each tagged
+//!   with the inline site it came through (`sites.rs`): the callee and the call it replaced.
 
 use super::OptLevel;
 use crate::ice;
@@ -18,7 +19,9 @@ use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
 use cranelift_codegen::settings::Flags;
 use cranelift_codegen::traversals::Dfs;
 use cranelift_codegen::Context;
+use super::sites::InlineSites;
 use std::borrow::Cow;
+use std::rc::Rc;
 
 /// Functions at most this many instructions long are inlined at -O2.
 pub const SMALL: usize = 40;
@@ -130,26 +133,28 @@ fn sccs(graph: &[Vec<usize>]) -> Vec<Vec<usize>> {
 struct Inliner<'a> {
     funcs: &'a [Option<Function>],
     allow: &'a dyn Fn(usize) -> bool,
-    /// (callee, instructions and global values in the caller when it was inlined)
-    done: Vec<(usize, usize, usize)>,
+    /// (callee, instructions and global values in the caller when it was inlined, the call's
+    /// source location)
+    done: Vec<(usize, usize, usize, u32)>,
     grown: usize,
 }
 
 impl Inline for Inliner<'_> {
-    fn inline(&mut self, caller: &Function, _inst: ir::Inst, _op: ir::Opcode, callee: ir::FuncRef, _args: &[ir::Value]) -> InlineCommand<'_> {
+    fn inline(&mut self, caller: &Function, inst: ir::Inst, _op: ir::Opcode, callee: ir::FuncRef, _args: &[ir::Value]) -> InlineCommand<'_> {
         let Some(c) = callee_index(caller, callee) else { return InlineCommand::KeepCall };
         let Some(Some(body)) = self.funcs.get(c) else { return InlineCommand::KeepCall };
         if !(self.allow)(c) || self.grown + size(body) > CALLER_LIMIT {
             return InlineCommand::KeepCall;
         }
         self.grown += size(body);
-        self.done.push((c, caller.dfg.num_insts(), caller.global_values.len()));
+        self.done.push((c, caller.dfg.num_insts(), caller.global_values.len(), caller.srcloc(inst).bits()));
         InlineCommand::Inline { callee: Cow::Borrowed(body), visit_callee: false }
     }
 }
 
-/// Give the instructions Cranelift created for an inlined body the callee's positions.
-fn copy_srclocs(f: &mut Function, callee: &Function, first: usize) {
+/// Give the instructions Cranelift created for an inlined body the callee's positions, as
+/// seen through the call at `call` (a source location in `f`).
+fn copy_srclocs(f: &mut Function, callee: &Function, first: usize, sites: &mut InlineSites, name: &Rc<str>, call: u32) {
     let mut k = first;
     let mut dfs = Dfs::new();
     let order: Vec<ir::Block> = dfs.pre_order_iter(callee).collect();
@@ -166,7 +171,7 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize) {
             }
             let loc = callee.srcloc(ci);
             if !loc.is_default() {
-                f.set_srcloc(new, loc);
+                f.set_srcloc(new, ir::SourceLoc::new(sites.rebase(loc.bits(), name, call)));
             }
             k += 1;
         }
@@ -239,9 +244,10 @@ pub fn run(m: &mut Module, level: OptLevel, flags: &Flags) {
             }
             let done = std::mem::take(&mut inl.done);
             func = ctx.func;
-            for (c, first, first_gv) in done {
+            for (c, first, first_gv, call) in done {
                 if let Some(body) = &bodies[c] {
-                    copy_srclocs(&mut func, body, first);
+                    let name: Rc<str> = m.functions[c].name.as_str().into();
+                    copy_srclocs(&mut func, body, first, &mut m.inlined, &name, call);
                     fix_symbol_names(&mut func, body, first_gv);
                 }
             }

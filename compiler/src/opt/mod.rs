@@ -20,6 +20,7 @@ pub mod inline;
 pub mod loops;
 pub mod mem2reg;
 pub mod simplify;
+pub mod sites;
 
 use crate::ice;
 use crate::lower::{self, Module};

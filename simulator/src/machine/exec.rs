@@ -308,12 +308,19 @@ pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: MachInst) -> Outcome {
         Jal => {
             set!(regs::LINK as i32, th.pc + 2);
             next = a0 as u32;
+            th.enter_call(th.pc);
         }
         Bal => {
             set!(regs::LINK as i32, th.pc + 2);
             next = a1 as u32;
+            th.enter_call(th.pc);
         }
-        Jr => next = r(th, a0),
+        Jr => {
+            next = r(th, a0);
+            if a0 == regs::LINK as i32 {
+                th.leave_call();
+            }
+        }
         // ---- global memory ----
         Load => {
             let i = fault!(global_index(sh, r(th, a1).wrapping_add(a2 as u32)));
@@ -337,6 +344,9 @@ pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: MachInst) -> Outcome {
                 _ => AtomicOp::Add(r(th, a2)),
             };
             if let Some(v) = sh.atomic(op, g, th.gid, a0 as u16) {
+                if op == AtomicOp::Inc {
+                    th.last_atomic = Some((g as u32, v));
+                }
                 set!(a0, v)
             }
         }

@@ -4,6 +4,7 @@
 use super::thread::Thread;
 use std::fmt;
 use trax_isa::Program;
+use trax_isa::program::Frame;
 
 /// What went wrong in a thread.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -84,6 +85,12 @@ pub struct Fault {
     pub asm_line: u32,
     /// The source position from `.loc`, if any.
     pub source: Option<String>,
+    /// Innermost first: the faulting instruction's function, then each inlined call (from
+    /// the assembly's `#@inline` records) and each real call the thread was inside, down to
+    /// the kernel's own code. Empty without `.loc` lines.
+    pub backtrace: Vec<Frame>,
+    /// The global register and result of the thread's last `ATOMIC_INC` (its work item).
+    pub work_item: Option<(u32, u32)>,
 }
 
 impl Fault {
@@ -99,10 +106,17 @@ impl Fault {
             inst: if pc < p.insts.len() { p.inst_text(pc) } else { String::new() },
             asm_line: p.asm_lines.get(pc).copied().unwrap_or(0),
             source: p.source_position(pc),
+            backtrace: p.backtrace(pc, &th.calls),
+            work_item: th.last_atomic,
         }
     }
     /// The report, naming the assembly file.
     pub fn render(&self, asm_file: &str) -> String {
+        self.render_with_image(asm_file, None)
+    }
+    /// The report; with the image size, a work item that can be a pixel index is also
+    /// shown as a pixel.
+    pub fn render_with_image(&self, asm_file: &str, image: Option<(u32, u32)>) -> String {
         let mut s = format!(
             "error: thread {} (TM {}, thread {}) stopped at pc {}: {}\n",
             self.thread, self.tm, self.tp, self.pc, self.kind
@@ -113,6 +127,27 @@ impl Fault {
         }
         if let Some(src) = &self.source {
             s.push_str(&format!("  --> source: {src}\n"));
+        }
+        if self.backtrace.len() > 1 {
+            s.push_str("  backtrace, innermost first:\n");
+            let last = self.backtrace.len() - 1;
+            for (i, f) in self.backtrace.iter().enumerate() {
+                let how = match (i == last, f.inlined) {
+                    (true, _) => "",
+                    (false, true) => ", inlined into",
+                    (false, false) => ", called from",
+                };
+                s.push_str(&format!("    {i}: {} at {}{how}\n", f.function, f.position));
+            }
+        }
+        if let Some((g, v)) = self.work_item {
+            let pixel = match image {
+                Some((w, h)) if w > 0 && (v as u64) < w as u64 * h as u64 => {
+                    format!(" (pixel x {}, y {} of the {w}x{h} image, if the counter numbers pixels)", v % w, v / w)
+                }
+                _ => String::new(),
+            };
+            s.push_str(&format!("  work item: {v}, from the thread's last atomicinc({g}){pixel}\n"));
         }
         s
     }

@@ -48,7 +48,19 @@ pub struct Thread {
     pub tp: u32,
     /// The FPINV unit family is approximate (`--approx-rcp-rsqrt`, [`super::approx`]).
     pub approx_fpinv: bool,
+    /// PCs of the calls (`jal`, `bal`) the thread is inside, outermost first (a shadow call
+    /// stack: pushed by the call, popped by `jr $ra`), for fault backtraces. At most
+    /// [`MAX_CALL_DEPTH`] are kept; `deep_calls` counts the ones beyond.
+    pub calls: Vec<u32>,
+    /// Calls deeper than [`MAX_CALL_DEPTH`] not recorded in `calls`.
+    pub deep_calls: u32,
+    /// The global register and result of the thread's last `ATOMIC_INC`: the work item it
+    /// took (a pixel, in the usual `for (pix = atomicinc(0); ...)` loop), for fault reports.
+    pub last_atomic: Option<(u32, u32)>,
 }
+
+/// Calls recorded per thread for backtraces.
+pub const MAX_CALL_DEPTH: usize = 64;
 
 impl Thread {
     /// A thread at instruction 0 with the data segment at local address 0.
@@ -66,7 +78,44 @@ impl Thread {
         // starts; the others are offset so every thread gets its own deterministic stream
         // whatever the interleaving of threads.
         let rand = RAND_SEED.wrapping_add((gid as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)) & RAND_MASK;
-        Thread { regs: regs_, local, pc: 0, npc: 1, fcc: false, rand, status: ThreadStatus::Running, executed: 0, clock: 0, gid, tm, tp, approx_fpinv: false }
+        Thread {
+            regs: regs_,
+            local,
+            pc: 0,
+            npc: 1,
+            fcc: false,
+            rand,
+            status: ThreadStatus::Running,
+            executed: 0,
+            clock: 0,
+            gid,
+            tm,
+            tp,
+            approx_fpinv: false,
+            calls: Vec::with_capacity(MAX_CALL_DEPTH),
+            deep_calls: 0,
+            last_atomic: None,
+        }
+    }
+
+    /// A call at `pc` (`jal`, `bal`) is taken.
+    #[inline]
+    pub fn enter_call(&mut self, pc: u32) {
+        if self.calls.len() < MAX_CALL_DEPTH {
+            self.calls.push(pc);
+        } else {
+            self.deep_calls += 1;
+        }
+    }
+
+    /// `jr $ra` returns from the innermost call.
+    #[inline]
+    pub fn leave_call(&mut self) {
+        if self.deep_calls > 0 {
+            self.deep_calls -= 1;
+        } else {
+            self.calls.pop();
+        }
     }
 
     /// The next value of this thread's drand48 stream, in [0, 1).

@@ -71,6 +71,10 @@ impl MemSys {
                     changed |= new != old;
                     cell.store(new, Relaxed);
                     if let Some(v) = result {
+                        if a.op == AtomicOp::Inc {
+                            // the work item it took, for fault reports
+                            threads[a.t as usize].last_atomic = Some((a.g, v));
+                        }
                         tm.atomic_result(a.t as usize, a.dest, v, threads);
                     }
                 }

@@ -19,9 +19,10 @@ trax_main:
 	nop
 .trax_main.3:
 	move	$4, $16
-	.loc	1 11 17
+	.loc	1 11 14
 	jal	sq
 	nop
+	.loc	1 11 9
 	addu	$17, $17, $2
 .trax_main.4:
 	.loc	1 10 28
@@ -31,14 +32,14 @@ trax_main:
 	bnez	$5, .trax_main.3
 	nop
 .trax_main.7:
-	.loc	1 12 17
+	.loc	1 12 5
 	PRINT	$17
 	lw	$ra, 16($sp)
 	jr	$ra
 	addiu	$sp, $sp, 24
 sq:
 .sq.0:
-	.loc	1 5 35
+	.loc	1 5 31
 	mul	$2, $4, $4
 	jr	$ra
 	nop

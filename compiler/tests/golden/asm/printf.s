@@ -4,7 +4,7 @@ trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -48
 	sw	$ra, 40($sp)
-	.loc	1 18 44
+	.loc	1 18 9
 	LOADIMM	$16, 7
 	LOADIMM	$17, 1056964608
 	.loc	1 14 25
@@ -12,12 +12,14 @@ trax_main:
 	.loc	1 16 9
 	LOADIMM	$19, $.fmt1
 .trax_main.1:
-	.loc	1 15 26
+	.loc	1 15 19
 	cvt_s_w	$f4, $18
 	mul_s	$20, $f4, $17
-	.loc	1 16 53
+	.loc	1 16 9
 	sw	$19, 0($sp)
+	.loc	1 16 52
 	neg_s	$f5, $20
+	.loc	1 16 9
 	FTOD	$f3, $f4, $20
 	FTOD	$f7, $f8, $f5
 	sw	$18, 12($sp)
@@ -28,12 +30,12 @@ trax_main:
 	sw	$f8, 36($sp)
 	PRINTF	$sp
 	move	$4, $18
-	.loc	1 17 17
+	.loc	1 17 9
 	jal	leaf
 	move	$5, $20
-	.loc	1 18 34
+	.loc	1 18 33
 	negu	$f6, $18
-	.loc	1 18 44
+	.loc	1 18 9
 	FTOD	$f9, $f10, $20
 	FTOD	$f13, $f14, $20
 	sw	$19, 0($sp)
@@ -61,7 +63,6 @@ leaf:
 	addiu	$sp, $sp, -24
 	.loc	1 9 5
 	LOADIMM	$11, $.fmt0
-	.loc	1 9 34
 	FTOD	$13, $14, $5
 	sw	$11, 0($sp)
 	sw	$4, 12($sp)
