@@ -76,3429 +76,3335 @@
 	bal	$ra, main
 	nop
 	HALT
-	.file	1 "kernels/bvh.c"
-	.file	2 "runtime/trax.h"
-	.file	3 "runtime/shade.h"
+	.file	1 "runtime/trax.h"
+	.file	2 "kernels/bvh.c"
+	.file	3 "runtime/ray.h"
 	.file	4 "runtime/scene.h"
-	.file	5 "runtime/vec3.h"
-	.file	6 "runtime/ray.h"
-	.file	7 "runtime/box.h"
-	.file	8 "runtime/bvh.h"
-	.file	9 "runtime/triangle.h"
+	.file	5 "runtime/box.h"
+	.file	6 "runtime/bvh.h"
+	.file	7 "runtime/vec3.h"
+	.file	8 "runtime/triangle.h"
+	.file	9 "runtime/shade.h"
 	.file	10 "runtime/fmath.h"
-	#@inline	1 GetCamera 1 13 37 0
-	#@inline	2 background 1 19 25 0
-	#@inline	3 lambert 1 22 41 0
-	#@inline	4 light_position 4 83 65 3
-	#@inline	5 GetLight 3 30 65 4
-	#@inline	6 GetXRes 1 11 16 0
-	#@inline	7 camera_load 1 13 25 0
-	#@inline	8 v3_load 6 42 13 7
-	#@inline	9 GetYRes 1 11 34 0
-	#@inline	10 scene_closest 1 18 24 0
-	#@inline	11 scene_closest_with 4 40 86 10
-	#@inline	12 bvh_closest_with 4 31 9 11
-	#@inline	13 box_accepts_ray 8 32 10 12
-	#@inline	14 ray_valid 7 44 12 13
-	#@inline	15 v3_load 6 43 14 7
-	#@inline	16 v3_load 6 44 11 7
-	#@inline	17 GetInvXRes 1 12 19 0
-	#@inline	18 v3_load 6 45 11 7
-	#@inline	19 GetInvYRes 1 12 41 0
-	#@inline	20 scene_load 1 14 22 0
-	#@inline	21 GetBVH 4 20 13 20
-	#@inline	22 v3_load 3 32 53 2
-	#@inline	23 v3_load 3 30 57 4
-	#@inline	24 material_kd 1 23 26 0
-	#@inline	25 GetMaterials 3 28 68 24
-	#@inline	26 GetFrameBuffer 1 11 50 0
-	#@inline	27 scene_occluded 4 87 12 3
-	#@inline	28 bvh_any 4 53 16 27
-	#@inline	29 tri_intersect_shadow 8 104 21 28
-	#@inline	30 tri_test 9 255 12 29
-	#@inline	31 tri_watertight 9 243 12 30
-	#@inline	32 ray_frame_make 8 80 26 28
-	#@inline	33 spawn_origin 4 83 42 3
-	#@inline	34 offset_coord 3 85 71 33
-	#@inline	35 next_float_up 3 60 25 34
-	#@inline	36 no_hit 4 29 20 11
-	#@inline	37 camera_ray 1 17 24 0
-	#@inline	38 camera_dir 6 63 26 37
-	#@inline	39 v3_scale 6 55 34 38
-	#@inline	40 v3_add 6 55 19 38
-	#@inline	41 v3_scale 6 55 54 38
-	#@inline	42 v3_add 6 55 12 38
-	#@inline	43 v3_normalize 6 63 13 37
-	#@inline	44 v3_dot 5 42 87 43
-	#@inline	45 v3_scale 5 42 64 43
-	#@inline	46 ray_frame_make 4 33 30 11
-	#@inline	47 ray_frame_make 8 27 26 12
-	#@inline	48 v3_get 9 98 16 47
-	#@inline	49 v3_get 9 104 21 47
-	#@inline	50 v3_get 9 105 21 47
-	#@inline	51 v3_get 9 107 12 47
-	#@inline	52 v3_get 9 108 12 47
-	#@inline	53 v3_get 9 109 12 47
-	#@inline	54 box_entry 8 32 43 12
-	#@inline	55 box_interval 7 86 25 54
-	#@inline	56 trax_div 9 104 12 47
-	#@inline	57 trax_div 9 105 12 47
-	#@inline	58 box_entry 8 39 24 12
-	#@inline	59 box_interval 7 86 25 58
-	#@inline	60 tri_closest_with 8 59 13 12
-	#@inline	61 tri_test 9 264 19 60
-	#@inline	62 tri_watertight 9 243 12 61
-	#@inline	63 tri_edge 9 201 15 62
-	#@inline	64 tri_product_error 9 145 13 63
-	#@inline	65 tri_product_error 9 145 39 63
-	#@inline	66 tri_edge 9 202 15 62
-	#@inline	67 tri_product_error 9 145 13 66
-	#@inline	68 tri_product_error 9 145 39 66
-	#@inline	69 tri_edge 9 203 15 62
-	#@inline	70 tri_product_error 9 145 13 69
-	#@inline	71 tri_product_error 9 145 39 69
-	#@inline	72 tri_normal 1 21 42 0
-	#@inline	73 tri_load 9 75 25 72
-	#@inline	74 v3_load 9 65 12 73
-	#@inline	75 v3_load 9 64 12 73
-	#@inline	76 v3_load 9 66 12 73
-	#@inline	77 v3_sub 9 76 34 72
-	#@inline	78 v3_sub 9 76 54 72
-	#@inline	79 v3_cross 9 76 25 72
-	#@inline	80 v3_normalize 9 76 12 72
-	#@inline	81 v3_dot 5 42 87 80
-	#@inline	82 v3_scale 5 42 64 80
-	#@inline	83 face_forward 1 21 29 0
-	#@inline	84 v3_dot 3 35 81 83
-	#@inline	85 ray_frame_make 3 75 26 33
-	#@inline	86 v3_neg 3 35 105 83
-	#@inline	87 v3_get 9 98 16 85
-	#@inline	88 v3_get 9 104 21 85
-	#@inline	89 v3_get 9 105 21 85
-	#@inline	90 v3_get 9 107 12 85
-	#@inline	91 v3_get 9 108 12 85
-	#@inline	92 v3_get 9 109 12 85
-	#@inline	93 trax_div 9 104 12 85
-	#@inline	94 trax_div 9 105 12 85
-	#@inline	95 tri_hit_again 3 76 24 33
-	#@inline	96 tri_test 9 282 12 95
-	#@inline	97 tri_watertight 9 243 12 96
-	#@inline	98 tri_edge 9 201 15 97
-	#@inline	99 tri_product_error 9 145 13 98
-	#@inline	100 tri_product_error 9 145 39 98
-	#@inline	101 tri_edge 9 202 15 97
-	#@inline	102 tri_product_error 9 145 13 101
-	#@inline	103 tri_product_error 9 145 39 101
-	#@inline	104 tri_edge 9 203 15 97
-	#@inline	105 tri_product_error 9 145 13 104
-	#@inline	106 tri_product_error 9 145 39 104
-	#@inline	107 v3_scale 3 78 22 33
-	#@inline	108 v3_scale 3 78 49 33
-	#@inline	109 v3_scale 3 78 76 33
-	#@inline	110 offset_coord 3 85 15 33
-	#@inline	111 next_float_up 3 60 25 110
-	#@inline	112 next_float_down 3 60 58 110
-	#@inline	113 next_float_up 3 54 56 112
-	#@inline	114 offset_coord 3 85 43 33
-	#@inline	115 next_float_up 3 60 25 114
-	#@inline	116 next_float_down 3 60 58 114
-	#@inline	117 next_float_up 3 54 56 116
-	#@inline	118 next_float_down 3 60 58 34
-	#@inline	119 next_float_up 3 54 56 118
-	#@inline	120 shadow_ray_to 4 83 28 3
-	#@inline	121 v3_sub 4 71 22 120
-	#@inline	122 v3_length 4 72 14 120
-	#@inline	123 v3_dot 5 44 65 122
-	#@inline	124 trax_sqrt 5 44 55 122
-	#@inline	125 v3_scale 4 74 15 120
-	#@inline	126 v3_dot 4 84 17 3
-	#@inline	127 ray_frame_make 4 54 26 27
-	#@inline	128 v3_get 9 98 16 32
-	#@inline	129 v3_get 9 104 21 32
-	#@inline	130 v3_get 9 105 21 32
-	#@inline	131 v3_get 9 107 12 32
-	#@inline	132 v3_get 9 108 12 32
-	#@inline	133 v3_get 9 109 12 32
-	#@inline	134 box_accepts_ray 8 84 10 28
-	#@inline	135 ray_valid 7 44 12 134
-	#@inline	136 box_entry 8 84 44 28
-	#@inline	137 box_interval 7 86 25 136
-	#@inline	138 trax_div 9 104 12 32
-	#@inline	139 trax_div 9 105 12 32
-	#@inline	140 box_entry 8 91 23 28
-	#@inline	141 box_interval 7 86 25 140
-	#@inline	142 v3_cross 9 191 25 31
-	#@inline	143 v3_dot 9 192 13 31
-	#@inline	144 tri_edge 9 201 15 31
-	#@inline	145 tri_product_error 9 145 13 144
-	#@inline	146 tri_product_error 9 145 39 144
-	#@inline	147 tri_edge 9 202 15 31
-	#@inline	148 tri_product_error 9 145 13 147
-	#@inline	149 tri_product_error 9 145 39 147
-	#@inline	150 tri_edge 9 203 15 31
-	#@inline	151 tri_product_error 9 145 13 150
-	#@inline	152 tri_product_error 9 145 39 150
-	#@inline	153 tri_material 1 23 38 0
-	#@inline	154 v3_load 3 28 60 24
-	#@inline	155 v3_scale 1 23 17 0
-	#@inline	156 write_pixel 1 25 9 0
+	#@inline	1 GetCamera 2 13 37 0
+	#@inline	2 scene_closest 2 18 24 0
+	#@inline	3 scene_closest_with 4 40 86 2
+	#@inline	4 bvh_closest_with 4 31 9 3
+	#@inline	5 lambert 2 22 41 0
+	#@inline	6 scene_occluded 4 87 12 5
+	#@inline	7 bvh_any 4 53 16 6
+	#@inline	8 box_accepts_ray 6 32 10 4
+	#@inline	9 camera_load 2 13 25 0
+	#@inline	10 v3_load 3 42 13 9
+	#@inline	11 v3_load 3 43 14 9
+	#@inline	12 v3_load 3 44 11 9
+	#@inline	13 v3_load 3 45 11 9
+	#@inline	14 ray_valid 5 44 12 8
+	#@inline	15 tri_intersect_shadow 6 104 21 7
+	#@inline	16 tri_test 8 255 12 15
+	#@inline	17 tri_watertight 8 243 12 16
+	#@inline	18 ray_frame_make 6 80 26 7
+	#@inline	19 spawn_origin 4 83 42 5
+	#@inline	20 offset_coord 9 85 71 19
+	#@inline	21 next_float_up 9 60 25 20
+	#@inline	22 no_hit 4 29 20 3
+	#@inline	23 camera_ray 2 17 24 0
+	#@inline	24 camera_dir 3 63 26 23
+	#@inline	25 v3_scale 3 55 34 24
+	#@inline	26 v3_add 3 55 19 24
+	#@inline	27 v3_scale 3 55 54 24
+	#@inline	28 v3_add 3 55 12 24
+	#@inline	29 v3_normalize 3 63 13 23
+	#@inline	30 v3_dot 7 42 87 29
+	#@inline	31 v3_scale 7 42 64 29
+	#@inline	32 ray_frame_make 4 33 30 3
+	#@inline	33 ray_frame_make 6 27 26 4
+	#@inline	34 v3_get 8 98 16 33
+	#@inline	35 v3_get 8 104 21 33
+	#@inline	36 v3_get 8 105 21 33
+	#@inline	37 v3_get 8 107 12 33
+	#@inline	38 v3_get 8 108 12 33
+	#@inline	39 v3_get 8 109 12 33
+	#@inline	40 box_entry 6 32 43 4
+	#@inline	41 box_interval 5 86 25 40
+	#@inline	42 trax_div 8 104 12 33
+	#@inline	43 trax_div 8 105 12 33
+	#@inline	44 box_entry 6 39 24 4
+	#@inline	45 box_interval 5 86 25 44
+	#@inline	46 box_entry 6 40 24 4
+	#@inline	47 box_interval 5 86 25 46
+	#@inline	48 tri_closest_with 6 59 13 4
+	#@inline	49 tri_test 8 264 19 48
+	#@inline	50 tri_watertight 8 243 12 49
+	#@inline	51 tri_edge 8 201 15 50
+	#@inline	52 tri_product_error 8 145 13 51
+	#@inline	53 tri_product_error 8 145 39 51
+	#@inline	54 tri_edge 8 202 15 50
+	#@inline	55 tri_product_error 8 145 13 54
+	#@inline	56 tri_product_error 8 145 39 54
+	#@inline	57 tri_edge 8 203 15 50
+	#@inline	58 tri_product_error 8 145 13 57
+	#@inline	59 tri_product_error 8 145 39 57
+	#@inline	60 background 2 19 25 0
+	#@inline	61 v3_load 9 32 53 60
+	#@inline	62 tri_normal 2 21 42 0
+	#@inline	63 tri_load 8 75 25 62
+	#@inline	64 v3_load 8 64 12 63
+	#@inline	65 v3_load 8 65 12 63
+	#@inline	66 v3_load 8 66 12 63
+	#@inline	67 v3_sub 8 76 34 62
+	#@inline	68 v3_sub 8 76 54 62
+	#@inline	69 v3_cross 8 76 25 62
+	#@inline	70 v3_normalize 8 76 12 62
+	#@inline	71 v3_dot 7 42 87 70
+	#@inline	72 v3_scale 7 42 64 70
+	#@inline	73 face_forward 2 21 29 0
+	#@inline	74 v3_dot 9 35 81 73
+	#@inline	75 ray_frame_make 9 75 26 19
+	#@inline	76 v3_neg 9 35 105 73
+	#@inline	77 v3_get 8 98 16 75
+	#@inline	78 v3_get 8 104 21 75
+	#@inline	79 v3_get 8 105 21 75
+	#@inline	80 v3_get 8 107 12 75
+	#@inline	81 v3_get 8 108 12 75
+	#@inline	82 v3_get 8 109 12 75
+	#@inline	83 trax_div 8 104 12 75
+	#@inline	84 trax_div 8 105 12 75
+	#@inline	85 tri_hit_again 9 76 24 19
+	#@inline	86 tri_test 8 282 12 85
+	#@inline	87 tri_watertight 8 243 12 86
+	#@inline	88 tri_edge 8 201 15 87
+	#@inline	89 tri_product_error 8 145 13 88
+	#@inline	90 tri_product_error 8 145 39 88
+	#@inline	91 tri_edge 8 202 15 87
+	#@inline	92 tri_product_error 8 145 13 91
+	#@inline	93 tri_product_error 8 145 39 91
+	#@inline	94 tri_edge 8 203 15 87
+	#@inline	95 tri_product_error 8 145 13 94
+	#@inline	96 tri_product_error 8 145 39 94
+	#@inline	97 v3_scale 9 78 22 19
+	#@inline	98 v3_scale 9 78 49 19
+	#@inline	99 v3_scale 9 78 76 19
+	#@inline	100 offset_coord 9 85 15 19
+	#@inline	101 next_float_up 9 60 25 100
+	#@inline	102 next_float_down 9 60 58 100
+	#@inline	103 next_float_up 9 54 56 102
+	#@inline	104 offset_coord 9 85 43 19
+	#@inline	105 next_float_up 9 60 25 104
+	#@inline	106 next_float_down 9 60 58 104
+	#@inline	107 next_float_up 9 54 56 106
+	#@inline	108 next_float_down 9 60 58 20
+	#@inline	109 next_float_up 9 54 56 108
+	#@inline	110 light_position 4 83 65 5
+	#@inline	111 v3_load 9 30 57 110
+	#@inline	112 shadow_ray_to 4 83 28 5
+	#@inline	113 v3_sub 4 71 22 112
+	#@inline	114 v3_length 4 72 14 112
+	#@inline	115 v3_dot 7 44 65 114
+	#@inline	116 trax_sqrt 7 44 55 114
+	#@inline	117 v3_scale 4 74 15 112
+	#@inline	118 v3_dot 4 84 17 5
+	#@inline	119 ray_frame_make 4 54 26 6
+	#@inline	120 v3_get 8 98 16 18
+	#@inline	121 v3_get 8 104 21 18
+	#@inline	122 v3_get 8 105 21 18
+	#@inline	123 v3_get 8 107 12 18
+	#@inline	124 v3_get 8 108 12 18
+	#@inline	125 v3_get 8 109 12 18
+	#@inline	126 box_accepts_ray 6 84 10 7
+	#@inline	127 ray_valid 5 44 12 126
+	#@inline	128 box_entry 6 84 44 7
+	#@inline	129 box_interval 5 86 25 128
+	#@inline	130 trax_div 8 104 12 18
+	#@inline	131 trax_div 8 105 12 18
+	#@inline	132 box_entry 6 91 23 7
+	#@inline	133 box_interval 5 86 25 132
+	#@inline	134 box_entry 6 92 23 7
+	#@inline	135 box_interval 5 86 25 134
+	#@inline	136 v3_cross 8 191 25 17
+	#@inline	137 v3_dot 8 192 13 17
+	#@inline	138 tri_edge 8 201 15 17
+	#@inline	139 tri_product_error 8 145 13 138
+	#@inline	140 tri_product_error 8 145 39 138
+	#@inline	141 tri_edge 8 202 15 17
+	#@inline	142 tri_product_error 8 145 13 141
+	#@inline	143 tri_product_error 8 145 39 141
+	#@inline	144 tri_edge 8 203 15 17
+	#@inline	145 tri_product_error 8 145 13 144
+	#@inline	146 tri_product_error 8 145 39 144
+	#@inline	147 tri_material 2 23 38 0
+	#@inline	148 material_kd 2 23 26 0
+	#@inline	149 v3_load 9 28 60 148
+	#@inline	150 v3_scale 2 23 17 0
+	#@inline	151 write_pixel 2 25 9 0
 main:
 trax_main:
 .trax_main.0:
-	addiu	$sp, $sp, -960
-	.loc	1 15 20
-	ATOMIC_INC	$f8, $zero
-	sw	$f8, 0($sp)
-	.loc	2 91 44	#@in 1
+	addiu	$sp, $sp, -944
+	.loc	1 91 44	#@in 1
 	LOAD	$f5, $zero, 10
-	.loc	3 32 61	#@in 2
-	LOAD	$f2, $zero, 11
-	.loc	2 92 43	#@in 5
-	LOAD	$f1, $zero, 12
-	.loc	2 84 42	#@in 6
-	LOAD	$f13, $zero, 1
-	.loc	5 53 57	#@in 8
-	LOAD	$f6, $f5, 0
-	.loc	5 53 73	#@in 8
-	LOAD	$9, $f5, 1
-	.loc	5 53 89	#@in 8
-	LOAD	$10, $f5, 2
-	.loc	2 85 42	#@in 9
-	LOAD	$f14, $zero, 4
-	.loc	7 31 16	#@in 14
-	sub_s	$f11, $f6, $f6
-	sw	$f6, 112($sp)
-	.loc	7 31 38	#@in 14
-	sub_s	$f15, $9, $9
-	.loc	5 53 57	#@in 15
-	LOAD	$6, $f5, 12
-	sw	$6, 176($sp)
-	.loc	5 53 57	#@in 16
-	LOAD	$f0, $f5, 15
-	sw	$f0, 180($sp)
-	.loc	2 86 47	#@in 17
-	LOAD	$f4, $zero, 2
-	sw	$f4, 184($sp)
-	.loc	5 53 57	#@in 18
-	LOAD	$6, $f5, 18
-	sw	$6, 164($sp)
-	.loc	2 87 47	#@in 19
-	LOAD	$5, $zero, 5
-	sw	$5, 168($sp)
-	.loc	5 53 73	#@in 15
-	LOAD	$24, $f5, 13
-	sw	$24, 156($sp)
-	.loc	5 53 73	#@in 16
-	LOAD	$27, $f5, 16
-	sw	$27, 160($sp)
-	.loc	5 53 73	#@in 18
-	LOAD	$27, $f5, 19
-	sw	$27, 152($sp)
-	.loc	5 53 89	#@in 15
-	LOAD	$13, $f5, 14
-	sw	$13, 144($sp)
-	.loc	5 53 89	#@in 16
-	LOAD	$14, $f5, 17
-	sw	$14, 148($sp)
-	.loc	5 53 89	#@in 18
-	LOAD	$24, $f5, 20
-	sw	$24, 140($sp)
-	add_s	$11, $f11, $f15
-	.loc	7 31 60	#@in 14
-	sub_s	$12, $10, $10
-	.loc	2 89 41	#@in 21
-	LOAD	$15, $zero, 8
-	.loc	5 53 57	#@in 22
-	LOAD	$2, $f2, 0
-	sw	$2, 116($sp)
-	.loc	5 53 73	#@in 22
-	LOAD	$3, $f2, 1
-	sw	$3, 120($sp)
-	.loc	5 53 89	#@in 22
-	LOAD	$f25, $f2, 2
-	sw	$f25, 124($sp)
-	.loc	5 53 57	#@in 23
-	LOAD	$f4, $f1, 0
-	sw	$f4, 84($sp)
-	.loc	5 53 73	#@in 23
-	LOAD	$f7, $f1, 1
-	sw	$f7, 80($sp)
-	.loc	5 53 89	#@in 23
-	LOAD	$f3, $f1, 2
-	sw	$f3, 76($sp)
-	.loc	2 90 47	#@in 25
-	LOAD	$8, $zero, 9
-	sw	$8, 36($sp)
-	.loc	2 88 49	#@in 26
-	LOAD	$24, $zero, 7
-	sw	$24, 20($sp)
-	.loc	6 10 17	#@in 12
-	LOADIMM	$f2, 2139095040
-	.loc	6 10 17	#@in 28
-	LOADIMM	$1, 1
-	sw	$1, 48($sp)
-	.loc	1 15 40
-	mul	$18, $f13, $f14
-	sw	$18, 12($sp)
-	sw	$f13, 188($sp)
-	add_s	$f10, $11, $12
-	sw	$f10, 136($sp)
-	.loc	7 44 12	#@in 13
-	c_ole_s	$zero, $f2
-	LOADIMM	$23, 1065353216
-	sw	$23, 16($sp)
-	LOADIMM	$20, 3
-	sw	$20, 24($sp)
-	LOADIMM	$f11, 1045220557
-	sw	$f11, 28($sp)
-	LOADIMM	$f12, 1061997773
-	sw	$f12, 32($sp)
-	LOADIMM	$7, 25
-	sw	$7, 40($sp)
-	LOADIMM	$f9, 0
-	sw	$f9, 44($sp)
-	LOADIMM	$f15, 1065353219
-	.loc	9 227 102	#@in 31
-	LOADIMM	$f16, 2147483647
-	LOADIMM	$16, 1077936128
-	sw	$16, 52($sp)
-	LOADIMM	$f19, 876609538
-	LOADIMM	$8, 1073741824
-	sw	$8, 56($sp)
-	LOADIMM	$f23, 882900995
-	LOADIMM	$22, 872415233
-	sw	$22, 60($sp)
-	LOADIMM	$17, 1166018560
-	LOADIMM	$19, 4
-	sw	$19, 64($sp)
-	LOADIMM	$f22, 5
-	sw	$f22, 68($sp)
-	.loc	9 97 12	#@in 32
-	LOADIMM	$f17, 2
-	sw	$f17, 72($sp)
-	.loc	1 15 40
-	slt	$24, $f8, $18
-	LOADIMM	$f14, 528482304
-	sw	$f14, 88($sp)
-	LOADIMM	$21, 864026625
-	sw	$21, 92($sp)
-	LOADIMM	$fp, 1602224128
-	sw	$fp, 96($sp)
-	.loc	3 47 13	#@in 35
-	LOADIMM	$f20, 226492416
-	sw	$f20, 100($sp)
-	.loc	3 45 13	#@in 35
-	LOADIMM	$f27, 16777216
-	sw	$f27, 104($sp)
-	LOADIMM	$11, 887095302
-	sw	$11, 108($sp)
-	LOADIMM	$f21, 1056964608
-	lw	$f5, 48($sp)
-	sw	$f21, 172($sp)
-	move	$25, $f5
-	.loc	7 44 12	#@in 13
-	movf	$25, $zero, $fcc0
-	move	$f9, $f5
+	.loc	3 10 17	#@in 4
+	LOADIMM	$8, 2139095040
+	.loc	3 10 17	#@in 7
+	LOADIMM	$11, 1
+	sw	$11, 48($sp)
+	.loc	5 44 12	#@in 8
+	c_ole_s	$zero, $8
+	.loc	7 53 57	#@in 10
+	LOAD	$9, $f5, 0
+	sw	$9, 104($sp)
+	.loc	7 53 73	#@in 10
+	LOAD	$11, $f5, 1
+	.loc	7 53 89	#@in 10
+	LOAD	$12, $f5, 2
+	.loc	7 53 57	#@in 11
+	LOAD	$f0, $f5, 12
+	sw	$f0, 160($sp)
+	.loc	7 53 73	#@in 11
+	LOAD	$14, $f5, 13
+	sw	$14, 140($sp)
+	.loc	7 53 89	#@in 11
+	LOAD	$15, $f5, 14
+	sw	$15, 128($sp)
+	.loc	7 53 57	#@in 12
+	LOAD	$f2, $f5, 15
+	sw	$f2, 164($sp)
+	.loc	7 53 73	#@in 12
+	LOAD	$24, $f5, 16
+	sw	$24, 144($sp)
+	.loc	7 53 89	#@in 12
+	LOAD	$25, $f5, 17
 	sw	$25, 132($sp)
-	.loc	6 27 13	#@in 36
-	negu	$f24, $f9
-	.loc	1 15 40
+	.loc	7 53 57	#@in 13
+	LOAD	$3, $f5, 18
+	sw	$3, 148($sp)
+	.loc	7 53 73	#@in 13
+	LOAD	$f8, $f5, 19
+	sw	$f8, 136($sp)
+	.loc	7 53 89	#@in 13
+	LOAD	$13, $f5, 20
+	sw	$13, 124($sp)
+	.loc	2 15 20
+	ATOMIC_INC	$f17, $zero
+	sw	$f17, 0($sp)
+	LOAD	$19, $zero, 1
+	LOAD	$13, $zero, 4
+	lw	$f3, 104($sp)
+	.loc	5 31 16	#@in 14
+	sub_s	$9, $f3, $f3
+	.loc	5 31 38	#@in 14
+	sub_s	$10, $11, $11
+	LOAD	$f14, $zero, 2
+	sw	$f14, 168($sp)
+	LOAD	$f15, $zero, 5
+	sw	$f15, 152($sp)
+	add_s	$10, $9, $10
+	.loc	5 31 60	#@in 14
+	sub_s	$14, $12, $12
+	LOAD	$27, $zero, 8
+	LOAD	$f3, $zero, 11
+	sw	$f3, 108($sp)
+	LOAD	$20, $zero, 12
+	sw	$20, 76($sp)
+	LOAD	$9, $zero, 9
+	sw	$9, 36($sp)
+	LOAD	$f15, $zero, 7
+	sw	$f15, 20($sp)
+	.loc	2 15 40
+	mul	$f14, $19, $13
+	sw	$f14, 12($sp)
+	sw	$19, 172($sp)
+	add_s	$13, $10, $14
+	sw	$13, 120($sp)
+	LOADIMM	$17, 1065353216
+	sw	$17, 16($sp)
+	LOADIMM	$16, 3
+	sw	$16, 24($sp)
+	LOADIMM	$13, 1045220557
+	sw	$13, 28($sp)
+	LOADIMM	$13, 1061997773
+	sw	$13, 32($sp)
+	LOADIMM	$13, 25
+	sw	$13, 40($sp)
+	LOADIMM	$7, 0
+	sw	$7, 44($sp)
+	LOADIMM	$f7, 1065353219
+	.loc	8 227 102	#@in 17
+	LOADIMM	$f9, 2147483647
+	LOADIMM	$f12, 1077936128
+	sw	$f12, 52($sp)
+	LOADIMM	$f13, 876609538
+	LOADIMM	$10, 1073741824
+	sw	$10, 56($sp)
+	LOADIMM	$f11, 882900995
+	LOADIMM	$f26, 872415233
+	sw	$f26, 60($sp)
+	LOADIMM	$f18, 1166018560
+	LOADIMM	$21, 5
+	sw	$21, 64($sp)
+	LOADIMM	$2, 4
+	sw	$2, 68($sp)
+	.loc	8 97 12	#@in 18
+	LOADIMM	$f10, 2
+	sw	$f10, 72($sp)
+	LOADIMM	$f28, 528482304
+	sw	$f28, 80($sp)
+	LOADIMM	$f19, 864026625
+	sw	$f19, 84($sp)
+	LOADIMM	$f6, 1602224128
+	sw	$f6, 88($sp)
+	.loc	9 47 13	#@in 21
+	LOADIMM	$18, 226492416
+	sw	$18, 92($sp)
+	.loc	2 15 40
+	slt	$24, $f17, $f14
+	.loc	9 45 13	#@in 21
+	LOADIMM	$f21, 16777216
+	sw	$f21, 96($sp)
+	LOADIMM	$6, 887095302
+	sw	$6, 100($sp)
+	LOADIMM	$fp, 1056964608
+	lw	$14, 48($sp)
+	sw	$fp, 156($sp)
+	move	$13, $14
+	.loc	5 44 12	#@in 8
+	movf	$13, $zero, $fcc0
+	move	$26, $14
+	sw	$13, 116($sp)
+	.loc	3 27 13	#@in 22
+	negu	$22, $26
+	.loc	2 15 40
 	beqz	$24, .trax_main.331
-	sw	$f24, 128($sp)
+	sw	$22, 112($sp)
 .trax_main.1:
-	lw	$f8, 0($sp)
-	lw	$f13, 188($sp)
+	lw	$f17, 0($sp)
+	lw	$19, 172($sp)
 .trax_main.3:
-	.loc	1 16 17
-	div	$zero, $f8, $f13
-	sw	$f13, 188($sp)
-	mfhi	$f0
-	.loc	6 53 17	#@in 38
-	cvt_s_w	$f0, $f0
-	.loc	1 16 33
-	mflo	$1
-	lw	$f22, 172($sp)
-	add_s	$f1, $f0, $f22
-	.loc	6 54 17	#@in 38
-	cvt_s_w	$1, $1
-	lw	$f27, 56($sp)
-	mul_s	$f1, $f1, $f27
-	add_s	$2, $1, $f22
-	lw	$f5, 184($sp)
-	mul_s	$f3, $f1, $f5
-	mul_s	$2, $2, $f27
-	lw	$23, 16($sp)
-	sub_s	$12, $f3, $23
-	lw	$5, 168($sp)
-	.loc	6 54 16	#@in 38
-	mul_s	$3, $2, $5
-	lw	$f5, 180($sp)
-	.loc	5 25 72	#@in 39
-	mul_s	$f4, $f5, $12
-	sub_s	$11, $3, $23
-	lw	$27, 160($sp)
-	.loc	5 25 81	#@in 39
-	mul_s	$1, $27, $12
-	lw	$6, 176($sp)
-	.loc	5 22 76	#@in 40
-	add_s	$4, $6, $f4
-	lw	$2, 164($sp)
-	.loc	5 25 72	#@in 41
-	mul_s	$6, $2, $11
-	lw	$f5, 156($sp)
-	.loc	5 22 87	#@in 40
-	add_s	$27, $f5, $1
-	lw	$8, 152($sp)
-	.loc	5 25 81	#@in 41
-	mul_s	$2, $8, $11
-	lw	$14, 148($sp)
-	.loc	5 25 90	#@in 39
-	mul_s	$24, $14, $12
-	.loc	5 22 76	#@in 42
-	add_s	$12, $4, $6
-	.loc	5 22 87	#@in 42
-	add_s	$13, $27, $2
-	lw	$f8, 144($sp)
-	.loc	5 22 98	#@in 40
-	add_s	$14, $f8, $24
-	lw	$f17, 140($sp)
-	.loc	5 25 90	#@in 41
-	mul_s	$24, $f17, $11
-	.loc	5 27 67	#@in 44
-	mul_s	$5, $12, $12
-	.loc	5 27 79	#@in 44
-	mul_s	$7, $13, $13
-	.loc	5 22 98	#@in 42
-	add_s	$11, $14, $24
-	.loc	5 27 67	#@in 44
-	add_s	$25, $5, $7
-	.loc	5 27 91	#@in 44
-	mul_s	$27, $11, $11
-	.loc	5 27 67	#@in 44
-	add_s	$26, $25, $27
-	FPINVSQRT	$24, $26
-	.loc	5 25 72	#@in 45
-	mul_s	$f28, $12, $24
-	.loc	5 25 81	#@in 45
-	mul_s	$f29, $13, $24
-	.loc	9 94 16	#@in 46
-	and_m	$f30, $f28, $f16
-	.loc	9 94 37	#@in 46
-	and_m	$26, $f29, $f16
-	.loc	9 95 12	#@in 47
-	c_ole_s	$26, $f30
+	.loc	2 16 17
+	div	$zero, $f17, $19
+	sw	$19, 172($sp)
+	mfhi	$4
+	.loc	3 53 17	#@in 24
+	cvt_s_w	$4, $4
+	.loc	2 16 33
+	mflo	$24
+	lw	$fp, 156($sp)
+	add_s	$5, $4, $fp
+	.loc	3 54 17	#@in 24
+	cvt_s_w	$24, $24
+	lw	$18, 56($sp)
+	mul_s	$5, $5, $18
+	add_s	$25, $24, $fp
+	lw	$13, 168($sp)
+	mul_s	$6, $5, $13
+	mul_s	$25, $25, $18
+	lw	$f3, 16($sp)
+	sub_s	$14, $6, $f3
+	lw	$f15, 152($sp)
+	.loc	3 54 16	#@in 24
+	mul_s	$26, $25, $f15
+	lw	$f2, 164($sp)
+	.loc	7 25 72	#@in 25
+	mul_s	$f0, $f2, $14
+	sub_s	$13, $26, $f3
+	lw	$6, 144($sp)
+	.loc	7 25 81	#@in 25
+	mul_s	$24, $6, $14
+	lw	$9, 160($sp)
+	.loc	7 22 76	#@in 26
+	add_s	$1, $9, $f0
+	lw	$3, 148($sp)
+	.loc	7 25 72	#@in 27
+	mul_s	$2, $3, $13
+	lw	$3, 140($sp)
+	.loc	7 22 87	#@in 26
+	add_s	$24, $3, $24
+	lw	$f8, 136($sp)
+	.loc	7 25 81	#@in 27
+	mul_s	$25, $f8, $13
+	lw	$f6, 132($sp)
+	.loc	7 25 90	#@in 25
+	mul_s	$14, $f6, $14
+	.loc	7 22 76	#@in 28
+	add_s	$15, $1, $2
+	.loc	7 22 87	#@in 28
+	add_s	$24, $24, $25
+	lw	$f3, 128($sp)
+	.loc	7 22 98	#@in 26
+	add_s	$10, $f3, $14
+	lw	$9, 124($sp)
+	.loc	7 25 90	#@in 27
+	mul_s	$13, $9, $13
+	.loc	7 27 67	#@in 30
+	mul_s	$1, $15, $15
+	.loc	7 27 79	#@in 30
+	mul_s	$3, $24, $24
+	.loc	7 22 98	#@in 28
+	add_s	$13, $10, $13
+	.loc	7 27 67	#@in 30
+	add_s	$14, $1, $3
+	.loc	7 27 91	#@in 30
+	mul_s	$25, $13, $13
+	.loc	7 27 67	#@in 30
+	add_s	$14, $14, $25
+	FPINVSQRT	$14, $14
+	.loc	7 25 72	#@in 31
+	mul_s	$f22, $15, $14
+	.loc	7 25 81	#@in 31
+	mul_s	$f23, $24, $14
+	.loc	8 94 16	#@in 32
+	and_m	$f25, $f22, $f9
+	.loc	8 94 37	#@in 32
+	and_m	$f24, $f23, $f9
+	.loc	8 95 12	#@in 33
+	c_ole_s	$f24, $f25
 	bc1f	.trax_main.8
-	.loc	5 25 90	#@in 45
-	mul_s	$4, $11, $24
+	.loc	7 25 90	#@in 31
+	mul_s	$1, $13, $14
 .trax_main.5:
-	.loc	9 94 58	#@in 46
-	and_m	$4, $4, $f16
-	.loc	9 95 12	#@in 47
-	c_ole_s	$4, $f30
-	bc1f	.trax_main.8.d
-	mul_s	$7, $11, $24
+	.loc	8 94 58	#@in 32
+	and_m	$1, $1, $f9
+	.loc	8 95 12	#@in 33
+	c_ole_s	$1, $f25
+	bc1f	.trax_main.8
+	lw	$4, 44($sp)
 .trax_main.6:
-	lw	$25, 44($sp)
 	j	.trax_main.9
-	lw	$f17, 72($sp)
+	lw	$f10, 72($sp)
 .trax_main.8:
-	mul_s	$7, $11, $24
-.trax_main.8.d:
-	and_m	$7, $7, $f16
-	c_ole_s	$7, $26
-	lw	$4, 48($sp)
-	lw	$f17, 72($sp)
-	move	$25, $f17
-	movt	$25, $4, $fcc0
+	mul_s	$3, $13, $14
+	and_m	$3, $3, $f9
+	c_ole_s	$3, $f24
+	lw	$9, 48($sp)
+	lw	$f10, 72($sp)
+	move	$4, $f10
+	movt	$4, $9, $fcc0
 .trax_main.9:
-	.loc	9 96 12	#@in 47
-	bne	$25, $f17, .trax_main.11.d
-	addiu	$12, $25, 1
+	.loc	8 96 12	#@in 33
+	bne	$4, $f10, .trax_main.11.d
+	addiu	$15, $4, 1
 .trax_main.10:
-	lw	$12, 44($sp)
+	lw	$15, 44($sp)
 	j	.trax_main.12
-	lw	$f17, 72($sp)
+	lw	$f10, 72($sp)
 .trax_main.11:
-	addiu	$12, $25, 1
+	addiu	$15, $4, 1
 .trax_main.11.d:
-	lw	$f17, 72($sp)
+	lw	$f10, 72($sp)
 .trax_main.12:
-	lw	$f17, 72($sp)
-	.loc	9 97 12	#@in 47
-	bne	$12, $f17, .trax_main.14
-	nop
-.trax_main.13:
-	j	.trax_main.15
-	lw	$3, 44($sp)
+	lw	$f10, 72($sp)
+	.loc	8 97 12	#@in 33
+	beq	$15, $f10, .trax_main.15
+	lw	$22, 44($sp)
 .trax_main.14:
-	addiu	$3, $12, 1
+	addiu	$22, $15, 1
 .trax_main.15:
-	.loc	9 89 59	#@in 48
-	beqz	$25, .trax_main.20
-	move	$7, $f28
+	.loc	8 89 59	#@in 34
+	beqz	$4, .trax_main.20
+	move	$25, $f22
 .trax_main.17:
-	lw	$f9, 48($sp)
-	.loc	9 89 75	#@in 48
-	beq	$25, $f9, .trax_main.20
-	move	$7, $f29
+	lw	$26, 48($sp)
+	.loc	8 89 75	#@in 34
+	beq	$4, $26, .trax_main.20
+	move	$25, $f23
 .trax_main.19:
-	mul_s	$7, $11, $24
+	mul_s	$25, $13, $14
 .trax_main.20:
-	c_olt_s	$7, $zero
-	move	$1, $12
-	movt	$1, $3, $fcc0
-	.loc	9 89 59	#@in 49
-	beqz	$1, .trax_main.25
-	move	$f1, $f28
+	c_olt_s	$25, $zero
+	move	$26, $15
+	movt	$26, $22, $fcc0
+	.loc	8 89 59	#@in 35
+	beqz	$26, .trax_main.25
+	move	$2, $f22
 .trax_main.22:
-	lw	$f18, 48($sp)
-	.loc	9 89 75	#@in 49
-	beq	$1, $f18, .trax_main.25
-	move	$f1, $f29
+	lw	$f0, 48($sp)
+	.loc	8 89 75	#@in 35
+	beq	$26, $f0, .trax_main.25
+	move	$2, $f23
 .trax_main.24:
-	mul_s	$f1, $11, $24
+	mul_s	$2, $13, $14
 .trax_main.25:
-	c_olt_s	$7, $zero
-	movt	$3, $12, $fcc0
-	.loc	9 89 59	#@in 50
-	beqz	$3, .trax_main.30
-	move	$f7, $f28
+	c_olt_s	$25, $zero
+	movt	$22, $15, $fcc0
+	.loc	8 89 59	#@in 36
+	beqz	$22, .trax_main.30
+	move	$7, $f22
 .trax_main.27:
-	lw	$8, 48($sp)
-	.loc	9 89 75	#@in 50
-	beq	$3, $8, .trax_main.30
-	move	$f7, $f29
+	lw	$f10, 48($sp)
+	.loc	8 89 75	#@in 36
+	beq	$22, $f10, .trax_main.30
+	move	$7, $f23
 .trax_main.29:
-	mul_s	$f7, $11, $24
+	mul_s	$7, $13, $14
 .trax_main.30:
-	.loc	9 89 59	#@in 51
-	bnez	$1, .trax_main.32.d
-	xori	$8, $1, 1
-.trax_main.31:
-	j	.trax_main.33
-	lw	$12, 112($sp)
+	.loc	8 89 59	#@in 37
+	beqz	$26, .trax_main.33
+	lw	$f5, 104($sp)
 .trax_main.32:
-	xori	$8, $1, 1
-.trax_main.32.d:
-	move	$12, $10
-	movz	$12, $9, $8
+	xori	$9, $26, 1
+	move	$f5, $12
+	movz	$f5, $11, $9
 .trax_main.33:
-	.loc	9 89 59	#@in 52
-	bnez	$3, .trax_main.35.d
-	xori	$8, $3, 1
-.trax_main.34:
-	j	.trax_main.36
-	lw	$13, 112($sp)
+	.loc	8 89 59	#@in 38
+	beqz	$22, .trax_main.36
+	lw	$1, 104($sp)
 .trax_main.35:
-	xori	$8, $3, 1
-.trax_main.35.d:
-	move	$13, $10
-	movz	$13, $9, $8
+	xori	$9, $22, 1
+	move	$1, $12
+	movz	$1, $11, $9
 .trax_main.36:
-	.loc	9 89 59	#@in 53
-	bnez	$25, .trax_main.38.d
-	xori	$8, $25, 1
-.trax_main.37:
-	j	.trax_main.39
-	lw	$14, 112($sp)
+	.loc	8 89 59	#@in 39
+	beqz	$4, .trax_main.39
+	lw	$3, 104($sp)
 .trax_main.38:
-	xori	$8, $25, 1
-.trax_main.38.d:
-	move	$14, $10
-	movz	$14, $9, $8
+	xori	$9, $4, 1
+	move	$3, $12
+	movz	$3, $11, $9
 .trax_main.39:
-	.loc	7 31 82	#@in 14
-	sub_s	$27, $f28, $f28
-	.loc	7 31 104	#@in 14
-	sub_s	$8, $f29, $f29
-	lw	$f10, 136($sp)
-	add_s	$27, $f10, $27
-	mul_s	$2, $11, $24
-	add_s	$8, $27, $8
-	.loc	7 31 126	#@in 14
-	sub_s	$11, $2, $2
-	add_s	$8, $8, $11
-	.loc	7 32 12	#@in 14
-	c_eq_s	$8, $zero
-	bc1t	.trax_main.41.d
-	.loc	7 32 25	#@in 14
-	add_s	$8, $f30, $26
+	.loc	5 31 82	#@in 14
+	sub_s	$10, $f22, $f22
+	.loc	5 31 104	#@in 14
+	sub_s	$9, $f23, $f23
+	lw	$15, 120($sp)
+	add_s	$10, $15, $10
+	mul_s	$f27, $13, $14
+	add_s	$9, $10, $9
+	.loc	5 31 126	#@in 14
+	sub_s	$10, $f27, $f27
+	add_s	$9, $9, $10
+	.loc	5 32 12	#@in 14
+	c_eq_s	$9, $zero
+	bc1t	.trax_main.41
+	lw	$9, 44($sp)
 .trax_main.40:
-	lw	$8, 44($sp)
-	lw	$24, 132($sp)
-	.loc	7 32 12	#@in 14
+	lw	$10, 44($sp)
 	j	.trax_main.42
-	lw	$f9, 44($sp)
+	lw	$13, 116($sp)
 .trax_main.41:
-	.loc	7 32 25	#@in 14
-	add_s	$8, $f30, $26
-.trax_main.41.d:
-	and_m	$11, $2, $f16
-	add_s	$8, $8, $11
-	c_olt_s	$zero, $8
-	lw	$5, 48($sp)
-	move	$8, $5
-	movf	$8, $zero, $fcc0
-	lw	$24, 132($sp)
-	lw	$f9, 44($sp)
+	.loc	5 32 25	#@in 14
+	add_s	$9, $f25, $f24
+	and_m	$10, $f27, $f9
+	add_s	$9, $9, $10
+	c_olt_s	$zero, $9
+	lw	$9, 48($sp)
+	movf	$9, $zero, $fcc0
+	lw	$10, 44($sp)
+	lw	$13, 116($sp)
 .trax_main.42:
-	move	$11, $24
-	movz	$11, $f9, $8
-	sw	$f9, 44($sp)
-	.loc	8 32 10	#@in 12
-	bnez	$11, .trax_main.44
-	sw	$24, 132($sp)
+	move	$14, $13
+	movz	$14, $10, $9
+	sw	$10, 44($sp)
+	.loc	6 32 10	#@in 4
+	bnez	$14, .trax_main.44
+	sw	$13, 116($sp)
 .trax_main.43:
-	move	$f12, $f2
+	lw	$6, 108($sp)
+	move	$f31, $8
+	lw	$at, 112($sp)
 	j	.trax_main.108
-	lw	$f26, 128($sp)
+	sw	$at, 4($sp)
 .trax_main.44:
-	FPINV	$24, $2
-	FPINV	$27, $f29
-	FPINV	$f18, $f28
-	c_olt_s	$24, $zero
-	lw	$f9, 44($sp)
-	lw	$20, 24($sp)
-	move	$4, $f9
-	movt	$4, $20, $fcc0
-	c_olt_s	$27, $zero
-	move	$5, $f9
-	movt	$5, $20, $fcc0
-	c_olt_s	$f18, $zero
-	move	$6, $f9
-	movt	$6, $20, $fcc0
-	subu	$f0, $20, $6
-	lw	$19, 64($sp)
-	subu	$f5, $19, $5
-	.loc	7 71 59	#@in 55
-	addu	$11, $15, $f0
-	lw	$f22, 68($sp)
-	subu	$f11, $f22, $4
-	.loc	7 72 63	#@in 55
-	addu	$8, $15, $f5
-	.loc	7 71 59	#@in 55
-	LOAD	$11, $11, 0
-	.loc	7 71 17	#@in 55
-	addu	$f4, $15, $6
-	.loc	7 73 63	#@in 55
-	addu	$f6, $15, $f11
-	.loc	7 72 63	#@in 55
-	LOAD	$8, $8, 0
-	addu	$f3, $15, $5
-	.loc	7 71 17	#@in 55
-	LOAD	$f8, $f4, 0
-	.loc	7 73 63	#@in 55
-	LOAD	$f9, $f6, 0
-	addu	$f6, $15, $4
-	.loc	7 72 17	#@in 55
+	FPINV	$f15, $f22
+	FPINV	$13, $f23
+	FPINV	$14, $f27
+	c_olt_s	$f15, $zero
+	lw	$9, 44($sp)
+	lw	$16, 24($sp)
+	move	$f16, $9
+	movt	$f16, $16, $fcc0
+	c_olt_s	$13, $zero
+	move	$15, $9
+	movt	$15, $16, $fcc0
+	subu	$5, $16, $f16
+	c_olt_s	$14, $zero
+	.loc	5 71 59	#@in 41
+	addu	$9, $27, $5
+	lw	$f1, 68($sp)
+	subu	$f0, $f1, $15
+	lw	$10, 44($sp)
+	move	$f1, $10
+	movt	$f1, $16, $fcc0
+	LOAD	$6, $9, 0
+	.loc	5 72 63	#@in 41
+	addu	$9, $27, $f0
+	lw	$21, 64($sp)
+	subu	$24, $21, $f1
+	.loc	5 71 17	#@in 41
+	addu	$f3, $27, $f16
+	.loc	5 72 63	#@in 41
+	LOAD	$f2, $9, 0
+	.loc	5 73 63	#@in 41
+	addu	$f4, $27, $24
+	.loc	5 71 17	#@in 41
+	LOAD	$10, $f3, 0
+	addu	$f3, $27, $15
+	.loc	5 73 63	#@in 41
+	LOAD	$f6, $f4, 0
+	.loc	5 72 17	#@in 41
 	LOAD	$f4, $f3, 1
-	.loc	7 73 17	#@in 55
-	LOAD	$f3, $f6, 2
-	lw	$f10, 112($sp)
-	.loc	7 71 59	#@in 55
-	sub_s	$f6, $11, $f10
-	.loc	7 72 63	#@in 55
-	sub_s	$11, $8, $9
-	.loc	7 71 17	#@in 55
-	sub_s	$f10, $f8, $f10
-	.loc	7 73 63	#@in 55
-	sub_s	$f9, $f9, $10
-	.loc	7 71 58	#@in 55
-	mul_s	$8, $f6, $f18
-	.loc	7 72 17	#@in 55
-	sub_s	$f8, $f4, $9
-	.loc	7 72 62	#@in 55
-	mul_s	$11, $11, $27
-	.loc	7 73 17	#@in 55
-	sub_s	$f4, $f3, $10
-	.loc	7 71 16	#@in 55
-	mul_s	$f3, $f10, $f18
-	.loc	7 73 62	#@in 55
-	mul_s	$f9, $f9, $24
-	mul_s	$f10, $8, $f15
-	.loc	7 72 16	#@in 55
-	mul_s	$f8, $f8, $27
-	mul_s	$11, $11, $f15
-	.loc	7 73 16	#@in 55
-	mul_s	$f4, $f4, $24
-	FPMAX	$f6, $f3, $zero
-	mul_s	$f3, $f9, $f15
-	FPMIN	$f9, $f10, $f2
-	.loc	7 75 20	#@in 55
-	FPMAX	$f6, $f8, $f6
-	.loc	7 76 20	#@in 55
-	FPMIN	$f8, $11, $f9
-	.loc	7 75 12	#@in 55
-	FPMAX	$f4, $f4, $f6
-	.loc	7 76 12	#@in 55
-	FPMIN	$f3, $f3, $f8
-	.loc	7 87 12	#@in 54
-	c_ole_s	$f4, $f3
+	addu	$f3, $27, $f1
+	.loc	5 73 17	#@in 41
+	LOAD	$f3, $f3, 2
+	lw	$9, 104($sp)
+	.loc	5 71 59	#@in 41
+	sub_s	$9, $6, $9
+	.loc	5 72 63	#@in 41
+	sub_s	$6, $f2, $11
+	lw	$f2, 104($sp)
+	.loc	5 71 17	#@in 41
+	sub_s	$f8, $10, $f2
+	.loc	5 73 63	#@in 41
+	sub_s	$10, $f6, $12
+	.loc	5 71 58	#@in 41
+	mul_s	$f10, $9, $f15
+	.loc	5 72 17	#@in 41
+	sub_s	$f2, $f4, $11
+	.loc	5 72 62	#@in 41
+	mul_s	$f6, $6, $13
+	.loc	5 73 17	#@in 41
+	sub_s	$6, $f3, $12
+	.loc	5 71 16	#@in 41
+	mul_s	$f3, $f8, $f15
+	.loc	5 73 62	#@in 41
+	mul_s	$f4, $10, $14
+	mul_s	$10, $f10, $f7
+	.loc	5 72 16	#@in 41
+	mul_s	$f2, $f2, $13
+	mul_s	$f6, $f6, $f7
+	.loc	5 73 16	#@in 41
+	mul_s	$6, $6, $14
+	FPMAX	$f8, $f3, $zero
+	mul_s	$f3, $f4, $f7
+	FPMIN	$f4, $10, $8
+	.loc	5 75 20	#@in 41
+	FPMAX	$f2, $f2, $f8
+	.loc	5 76 20	#@in 41
+	FPMIN	$f4, $f6, $f4
+	.loc	5 75 12	#@in 41
+	FPMAX	$9, $6, $f2
+	.loc	5 76 12	#@in 41
+	FPMIN	$6, $f3, $f4
+	.loc	5 87 12	#@in 40
+	c_ole_s	$9, $6
 	bc1t	.trax_main.46.d
-	.loc	6 10 17	#@in 12
-	c_ole_s	$f2, $f4
+	.loc	3 10 17	#@in 4
+	c_ole_s	$8, $9
 .trax_main.45:
-	move	$f12, $f2
-	.loc	7 87 12	#@in 54
+	lw	$6, 108($sp)
+	move	$f31, $8
+	lw	$at, 112($sp)
+	.loc	5 87 12	#@in 40
 	j	.trax_main.108
-	lw	$f26, 128($sp)
+	sw	$at, 4($sp)
 .trax_main.46:
-	.loc	6 10 17	#@in 12
-	c_ole_s	$f2, $f4
+	.loc	3 10 17	#@in 4
+	c_ole_s	$8, $9
 .trax_main.46.d:
 	bc1f	.trax_main.48
-	move	$f12, $f2
+	lw	$6, 108($sp)
 .trax_main.47:
+	move	$f31, $8
+	lw	$at, 112($sp)
 	j	.trax_main.108
-	lw	$f26, 128($sp)
+	sw	$at, 4($sp)
 .trax_main.48:
-	.loc	10 48 12	#@in 56
-	div_s	$f1, $f1, $7
-	.loc	10 48 12	#@in 57
-	div_s	$f3, $f7, $7
-	FPINV	$f4, $7
-	.loc	8 44 17	#@in 12
-	addiu	$f7, $sp, 192
-	.loc	8 45 17	#@in 12
-	addiu	$f10, $sp, 448
-	lw	$11, 44($sp)
-	move	$f12, $f2
-	lw	$f24, 44($sp)
-	lw	$at, 128($sp)
+	.loc	10 48 12	#@in 42
+	div_s	$f2, $2, $25
+	.loc	10 48 12	#@in 43
+	div_s	$f4, $7, $25
+	FPINV	$23, $25
+	.loc	6 44 17	#@in 4
+	addiu	$f29, $sp, 176
+	.loc	6 45 17	#@in 4
+	addiu	$f30, $sp, 432
+	lw	$25, 44($sp)
+	lw	$6, 44($sp)
+	move	$f31, $8
+	lw	$at, 112($sp)
 	sw	$at, 4($sp)
 .trax_main.49:
-	sll	$7, $11, 3
-	.loc	8 35 20	#@in 12
-	addu	$7, $15, $7
-	.loc	8 36 21	#@in 12
-	LOAD	$f13, $7, 6
-	.loc	8 38 21	#@in 12
-	bgez	$f13, .trax_main.57
-	LOAD	$f25, $7, 7
+	sll	$2, $6, 3
+	.loc	6 35 20	#@in 4
+	addu	$2, $27, $2
+	.loc	6 36 21	#@in 4
+	LOAD	$f14, $2, 6
+	.loc	6 38 21	#@in 4
+	bgez	$f14, .trax_main.57
+	.loc	6 37 21	#@in 4
+	LOAD	$f8, $2, 7
 .trax_main.50:
-	sll	$f13, $f25, 3
-	.loc	8 39 42	#@in 12
-	addu	$f13, $15, $f13
-	.loc	7 71 59	#@in 59
-	addu	$f17, $f13, $f0
-	.loc	7 72 63	#@in 59
-	addu	$f14, $f13, $f5
-	.loc	7 71 59	#@in 59
-	LOAD	$f9, $f17, 0
-	.loc	7 71 17	#@in 59
-	addu	$11, $f13, $6
-	.loc	7 73 63	#@in 59
-	addu	$f22, $f13, $f11
-	.loc	7 72 63	#@in 59
-	LOAD	$f8, $f14, 0
-	addu	$20, $f13, $5
-	.loc	7 71 17	#@in 59
-	LOAD	$7, $11, 0
-	.loc	7 73 63	#@in 59
-	LOAD	$18, $f22, 0
-	LOAD	$f17, $f17, 8
-	addu	$19, $f13, $4
-	.loc	7 72 17	#@in 59
-	LOAD	$16, $20, 1
-	LOAD	$f14, $f14, 8
-	.loc	7 73 17	#@in 59
-	LOAD	$f13, $19, 2
-	lw	$f6, 112($sp)
-	.loc	7 71 59	#@in 59
-	sub_s	$22, $f9, $f6
-	LOAD	$f9, $11, 8
-	LOAD	$11, $f22, 8
-	.loc	7 72 63	#@in 59
-	sub_s	$21, $f8, $9
-	LOAD	$f8, $20, 9
-	.loc	7 71 17	#@in 59
-	sub_s	$8, $7, $f6
-	.loc	7 73 63	#@in 59
-	sub_s	$20, $18, $10
-	.loc	7 71 58	#@in 59
-	mul_s	$22, $22, $f18
-	LOAD	$7, $19, 10
-	sub_s	$18, $f17, $f6
-	.loc	7 72 17	#@in 59
-	sub_s	$f27, $16, $9
-	.loc	7 72 62	#@in 59
-	mul_s	$21, $21, $27
-	sub_s	$16, $f14, $9
-	.loc	7 73 17	#@in 59
-	sub_s	$f31, $f13, $10
-	.loc	7 71 16	#@in 59
-	mul_s	$f22, $8, $f18
-	.loc	7 73 62	#@in 59
-	mul_s	$20, $20, $24
-	mul_s	$19, $22, $f15
-	sub_s	$f14, $f9, $f6
-	sub_s	$f17, $11, $10
-	mul_s	$18, $18, $f18
-	.loc	7 72 16	#@in 59
-	mul_s	$11, $f27, $27
-	mul_s	$f9, $21, $f15
-	sub_s	$f13, $f8, $9
-	mul_s	$16, $16, $27
-	.loc	7 73 16	#@in 59
-	mul_s	$f8, $f31, $24
-	FPMAX	$8, $f22, $zero
-	mul_s	$20, $20, $f15
-	.loc	7 76 28	#@in 59
-	FPMIN	$21, $19, $f12
-	sub_s	$19, $7, $10
-	mul_s	$f14, $f14, $f18
-	mul_s	$f17, $f17, $24
+	sll	$f10, $f8, 3
+	.loc	6 39 42	#@in 4
+	addu	$f3, $27, $f10
+	.loc	5 71 59	#@in 45
+	addu	$f6, $f3, $5
+	LOAD	$2, $f6, 0
+	.loc	5 72 63	#@in 45
+	addu	$f10, $f3, $f0
+	.loc	5 71 17	#@in 45
+	addu	$6, $f3, $f16
+	.loc	5 72 63	#@in 45
+	LOAD	$f14, $f10, 0
+	.loc	5 73 63	#@in 45
+	addu	$18, $f3, $24
+	.loc	5 71 17	#@in 45
+	LOAD	$f12, $6, 0
+	addu	$17, $f3, $15
+	.loc	5 73 63	#@in 45
+	LOAD	$16, $18, 0
+	.loc	5 71 59	#@in 47
+	LOAD	$f19, $f6, 8
+	.loc	5 72 17	#@in 45
+	LOAD	$f6, $17, 1
+	addu	$10, $f3, $f1
+	.loc	5 72 63	#@in 47
+	LOAD	$f17, $f10, 8
+	.loc	5 73 17	#@in 45
+	LOAD	$f10, $10, 2
+	.loc	5 71 17	#@in 47
+	LOAD	$7, $6, 8
+	.loc	5 73 63	#@in 47
+	LOAD	$f3, $18, 8
+	lw	$9, 104($sp)
+	.loc	5 71 59	#@in 45
+	sub_s	$18, $2, $9
+	.loc	5 72 17	#@in 47
+	LOAD	$6, $17, 9
+	.loc	5 72 63	#@in 45
+	sub_s	$f14, $f14, $11
+	.loc	5 73 17	#@in 47
+	LOAD	$2, $10, 10
+	.loc	5 71 17	#@in 45
+	sub_s	$f12, $f12, $9
+	.loc	5 73 63	#@in 45
+	sub_s	$10, $16, $12
+	.loc	5 71 58	#@in 45
 	mul_s	$18, $18, $f15
-	.loc	7 75 20	#@in 59
-	FPMAX	$11, $11, $8
-	.loc	7 76 20	#@in 59
-	FPMIN	$f6, $f9, $21
-	mul_s	$8, $f13, $27
-	mul_s	$f9, $16, $f15
-	.loc	7 75 12	#@in 59
-	FPMAX	$7, $f8, $11
-	.loc	7 76 12	#@in 59
-	FPMIN	$f8, $20, $f6
-	mul_s	$11, $19, $24
-	FPMAX	$f6, $f14, $zero
-	mul_s	$f13, $f17, $f15
-	FPMIN	$f14, $18, $f12
-	c_ole_s	$7, $f8
-	FPMAX	$8, $8, $f6
-	FPMIN	$f6, $f9, $f14
-	movf	$7, $f2, $fcc0
-	FPMAX	$f8, $11, $8
-	FPMIN	$f6, $f13, $f6
-	c_ole_s	$f8, $f6
-	movf	$f8, $f2, $fcc0
-	.loc	6 10 17	#@in 12
-	c_olt_s	$7, $f2
+	sub_s	$f26, $f19, $9
+	.loc	5 72 17	#@in 45
+	sub_s	$19, $f6, $11
+	.loc	5 72 62	#@in 45
+	mul_s	$20, $f14, $13
+	sub_s	$f14, $f17, $11
+	.loc	5 73 17	#@in 45
+	sub_s	$f19, $f10, $12
+	.loc	5 71 16	#@in 45
+	mul_s	$16, $f12, $f15
+	.loc	5 73 62	#@in 45
+	mul_s	$17, $10, $14
+	mul_s	$18, $18, $f7
+	sub_s	$f6, $7, $9
+	sub_s	$f12, $f3, $12
+	mul_s	$f17, $f26, $f15
+	.loc	5 72 16	#@in 45
+	mul_s	$7, $19, $13
+	mul_s	$f10, $20, $f7
+	sub_s	$f3, $6, $11
+	mul_s	$f14, $f14, $13
+	.loc	5 73 16	#@in 45
+	mul_s	$6, $f19, $14
+	FPMAX	$10, $16, $zero
+	mul_s	$f19, $17, $f7
+	.loc	5 76 28	#@in 45
+	FPMIN	$17, $18, $f31
+	sub_s	$16, $2, $12
+	mul_s	$f6, $f6, $f15
+	mul_s	$f12, $f12, $14
+	mul_s	$f17, $f17, $f7
+	.loc	5 75 20	#@in 45
+	FPMAX	$9, $7, $10
+	.loc	5 76 20	#@in 45
+	FPMIN	$10, $f10, $17
+	mul_s	$f10, $f3, $13
+	mul_s	$7, $f14, $f7
+	.loc	5 75 12	#@in 45
+	FPMAX	$2, $6, $9
+	.loc	5 76 12	#@in 45
+	FPMIN	$9, $f19, $10
+	mul_s	$f14, $16, $14
+	FPMAX	$f19, $f6, $zero
+	mul_s	$6, $f12, $f7
+	FPMIN	$f3, $f17, $f31
+	c_ole_s	$2, $9
+	FPMAX	$f17, $f10, $f19
+	FPMIN	$f3, $7, $f3
+	movf	$2, $8, $fcc0
+	FPMAX	$7, $f14, $f17
+	FPMIN	$f3, $6, $f3
+	c_ole_s	$7, $f3
+	movf	$7, $8, $fcc0
+	.loc	3 10 17	#@in 4
+	c_olt_s	$2, $8
 	bc1f	.trax_main.54
-	addiu	$11, $f25, 1
+	addiu	$6, $f8, 1
 .trax_main.51:
-	c_olt_s	$f8, $f2
+	c_olt_s	$7, $8
 	bc1t	.trax_main.53.d
-	c_ole_s	$7, $f8
+	c_ole_s	$2, $7
 .trax_main.52:
 	j	.trax_main.49
-	move	$11, $f25
+	move	$6, $f8
 .trax_main.53:
-	c_ole_s	$7, $f8
+	c_ole_s	$2, $7
 .trax_main.53.d:
-	sll	$f9, $f24, 2
-	move	$f13, $f25
-	movt	$f13, $11, $fcc0
-	.loc	8 44 17	#@in 12
-	addu	$f14, $f7, $f9
-	sw	$f13, 0($f14)
-	movt	$7, $f8, $fcc0
-	.loc	8 45 17	#@in 12
-	addu	$f13, $f10, $f9
-	sw	$7, 0($f13)
-	movt	$11, $f25, $fcc0
-	.loc	8 47 17	#@in 12
+	sll	$f3, $25, 2
+	move	$f6, $f8
+	movt	$f6, $6, $fcc0
+	.loc	6 44 17	#@in 4
+	addu	$f10, $f29, $f3
+	sw	$f6, 0($f10)
+	movt	$2, $7, $fcc0
+	.loc	6 45 17	#@in 4
+	addu	$f6, $f30, $f3
+	sw	$2, 0($f6)
+	movt	$6, $f8, $fcc0
+	.loc	6 47 17	#@in 4
 	j	.trax_main.49
-	addiu	$f24, $f24, 1
+	addiu	$25, $25, 1
 .trax_main.54:
-	.loc	6 10 17	#@in 12
-	c_olt_s	$f8, $f2
+	.loc	3 10 17	#@in 4
+	c_olt_s	$7, $8
 	bc1t	.trax_main.49
 	nop
 	j	.trax_main.103
 	nop
 .trax_main.57:
-	.loc	9 262 25	#@in 60
-	blez	$f13, .trax_main.103
+	.loc	8 262 25	#@in 48
+	blez	$f14, .trax_main.103
 	nop
 .trax_main.58:
-	lw	$7, 44($sp)
+	lw	$19, 44($sp)
 .trax_main.60:
-	.loc	9 184 46	#@in 62
-	addu	$f8, $f25, $25
-	.loc	9 187 57	#@in 62
-	LOAD	$8, $f8, 6
-	.loc	9 186 57	#@in 62
-	LOAD	$f9, $f8, 3
-	.loc	9 184 14	#@in 62
-	addu	$19, $f25, $1
-	.loc	9 184 30	#@in 62
-	addu	$f22, $f25, $3
-	.loc	9 187 17	#@in 62
-	LOAD	$23, $19, 6
-	.loc	9 186 37	#@in 62
-	LOAD	$f17, $f22, 3
-	.loc	9 187 37	#@in 62
-	LOAD	$f14, $f22, 6
-	.loc	9 186 17	#@in 62
-	LOAD	$11, $19, 3
-	.loc	9 197 52	#@in 62
-	sub_s	$f31, $8, $14
-	.loc	9 196 52	#@in 62
-	sub_s	$18, $f9, $14
-	.loc	9 197 16	#@in 62
-	sub_s	$8, $23, $12
-	.loc	9 200 21	#@in 62
-	mul_s	$f9, $f1, $f31
-	.loc	9 196 34	#@in 62
-	sub_s	$f17, $f17, $13
-	.loc	9 199 43	#@in 62
-	mul_s	$f20, $f3, $18
-	.loc	9 197 34	#@in 62
-	sub_s	$f14, $f14, $13
-	.loc	9 200 43	#@in 62
-	mul_s	$fp, $f3, $f31
-	.loc	9 196 16	#@in 62
-	sub_s	$11, $11, $12
-	.loc	9 199 21	#@in 62
-	mul_s	$f6, $f1, $18
-	.loc	9 200 16	#@in 62
-	sub_s	$20, $8, $f9
-	.loc	9 199 38	#@in 62
-	sub_s	$f9, $f17, $f20
-	.loc	9 200 38	#@in 62
-	sub_s	$23, $f14, $fp
-	.loc	9 199 16	#@in 62
-	sub_s	$f14, $11, $f6
-	.loc	9 143 15	#@in 63
-	mul_s	$fp, $20, $f9
-	.loc	9 143 23	#@in 63
-	mul_s	$f17, $23, $f14
-	.loc	9 143 15	#@in 63
-	sub_s	$11, $fp, $f17
-	.loc	9 144 23	#@in 63
-	c_eq_s	$11, $zero
+	.loc	8 184 46	#@in 50
+	addu	$2, $f8, $4
+	.loc	8 186 57	#@in 50
+	LOAD	$f17, $2, 3
+	.loc	8 187 57	#@in 50
+	LOAD	$f19, $2, 6
+	.loc	8 184 14	#@in 50
+	addu	$6, $f8, $26
+	.loc	8 184 30	#@in 50
+	addu	$f10, $f8, $22
+	.loc	8 186 17	#@in 50
+	LOAD	$f12, $6, 3
+	.loc	8 186 37	#@in 50
+	LOAD	$f3, $f10, 3
+	.loc	8 187 17	#@in 50
+	LOAD	$9, $6, 6
+	.loc	8 187 37	#@in 50
+	LOAD	$f6, $f10, 6
+	.loc	8 197 52	#@in 50
+	sub_s	$21, $f19, $3
+	.loc	8 196 52	#@in 50
+	sub_s	$fp, $f17, $3
+	.loc	8 197 16	#@in 50
+	sub_s	$10, $9, $f5
+	.loc	8 200 21	#@in 50
+	mul_s	$7, $f2, $21
+	.loc	8 196 34	#@in 50
+	sub_s	$f3, $f3, $1
+	.loc	8 199 43	#@in 50
+	mul_s	$f17, $f4, $fp
+	.loc	8 197 34	#@in 50
+	sub_s	$f19, $f6, $1
+	.loc	8 200 43	#@in 50
+	mul_s	$17, $f4, $21
+	.loc	8 196 16	#@in 50
+	sub_s	$f12, $f12, $f5
+	.loc	8 199 21	#@in 50
+	mul_s	$9, $f2, $fp
+	.loc	8 200 16	#@in 50
+	sub_s	$f6, $10, $7
+	.loc	8 199 38	#@in 50
+	sub_s	$7, $f3, $f17
+	.loc	8 200 38	#@in 50
+	sub_s	$f28, $f19, $17
+	.loc	8 199 16	#@in 50
+	sub_s	$f3, $f12, $9
+	.loc	8 185 17	#@in 50
+	LOAD	$f17, $6, 0
+	.loc	8 185 57	#@in 50
+	LOAD	$6, $2, 0
+	.loc	8 143 15	#@in 51
+	mul_s	$16, $f6, $7
+	.loc	8 143 23	#@in 51
+	mul_s	$f12, $f28, $f3
+	.loc	8 143 15	#@in 51
+	sub_s	$2, $16, $f12
+	.loc	8 144 23	#@in 51
+	c_eq_s	$2, $zero
 	bc1f	.trax_main.63
-	mul_s	$8, $17, $20
+	.loc	8 185 37	#@in 50
+	LOAD	$f10, $f10, 0
 .trax_main.62:
-	mul_s	$f27, $17, $f9
-	mul_s	$16, $17, $23
-	mul_s	$21, $17, $f14
-	.loc	9 134 22	#@in 64
-	sub_s	$11, $8, $20
-	.loc	9 134 42	#@in 64
-	sub_s	$f6, $f27, $f9
-	.loc	9 134 22	#@in 65
-	sub_s	$22, $16, $23
-	.loc	9 134 42	#@in 65
-	sub_s	$f20, $21, $f14
-	.loc	9 134 16	#@in 64
-	sub_s	$11, $8, $11
-	.loc	9 134 36	#@in 64
-	sub_s	$f27, $f27, $f6
-	.loc	9 134 16	#@in 65
-	sub_s	$16, $16, $22
-	.loc	9 134 36	#@in 65
-	sub_s	$f21, $21, $f20
-	.loc	9 135 16	#@in 64
-	sub_s	$21, $20, $11
-	.loc	9 136 29	#@in 64
-	mul_s	$8, $11, $f27
-	.loc	9 135 16	#@in 65
-	sub_s	$22, $23, $16
-	.loc	9 136 29	#@in 65
-	mul_s	$f26, $16, $f21
-	.loc	9 135 29	#@in 64
-	sub_s	$f20, $f9, $f27
-	.loc	9 136 25	#@in 64
-	sub_s	$8, $fp, $8
-	.loc	9 136 40	#@in 64
-	mul_s	$f6, $21, $f27
-	.loc	9 135 29	#@in 65
-	sub_s	$fp, $f14, $f21
-	.loc	9 136 25	#@in 65
-	sub_s	$f17, $f17, $f26
-	.loc	9 136 40	#@in 65
-	mul_s	$f26, $22, $f21
-	.loc	9 136 24	#@in 64
-	sub_s	$8, $8, $f6
-	.loc	9 136 51	#@in 64
-	mul_s	$f6, $11, $f20
-	.loc	9 136 24	#@in 65
-	sub_s	$11, $f17, $f26
-	.loc	9 136 51	#@in 65
-	mul_s	$f26, $16, $fp
-	.loc	9 136 12	#@in 64
-	mul_s	$f17, $21, $f20
-	.loc	9 136 23	#@in 64
-	sub_s	$f6, $8, $f6
-	.loc	9 136 12	#@in 65
-	mul_s	$8, $22, $fp
-	.loc	9 136 23	#@in 65
-	sub_s	$11, $11, $f26
-	.loc	9 136 12	#@in 64
-	sub_s	$f6, $f17, $f6
-	.loc	9 136 12	#@in 65
-	sub_s	$8, $8, $11
-	.loc	9 145 13	#@in 63
-	sub_s	$11, $f6, $8
+	mul_s	$10, $f18, $f6
+	mul_s	$f19, $f18, $7
+	mul_s	$17, $f18, $f28
+	mul_s	$18, $f18, $f3
+	.loc	8 134 22	#@in 52
+	sub_s	$9, $10, $f6
+	.loc	8 134 42	#@in 52
+	sub_s	$f26, $f19, $7
+	.loc	8 134 22	#@in 53
+	sub_s	$20, $17, $f28
+	.loc	8 134 42	#@in 53
+	sub_s	$f21, $18, $f3
+	.loc	8 134 16	#@in 52
+	sub_s	$2, $10, $9
+	.loc	8 134 36	#@in 52
+	sub_s	$f26, $f19, $f26
+	.loc	8 134 16	#@in 53
+	sub_s	$17, $17, $20
+	.loc	8 134 36	#@in 53
+	sub_s	$f21, $18, $f21
+	.loc	8 135 16	#@in 52
+	sub_s	$f19, $f6, $2
+	.loc	8 136 29	#@in 52
+	mul_s	$10, $2, $f26
+	.loc	8 135 16	#@in 53
+	sub_s	$18, $f28, $17
+	.loc	8 136 29	#@in 53
+	mul_s	$9, $17, $f21
+	.loc	8 135 29	#@in 52
+	sub_s	$20, $7, $f26
+	.loc	8 136 25	#@in 52
+	sub_s	$10, $16, $10
+	.loc	8 136 40	#@in 52
+	mul_s	$16, $f19, $f26
+	.loc	8 135 29	#@in 53
+	sub_s	$f26, $f3, $f21
+	.loc	8 136 25	#@in 53
+	sub_s	$9, $f12, $9
+	.loc	8 136 40	#@in 53
+	mul_s	$f12, $18, $f21
+	.loc	8 136 24	#@in 52
+	sub_s	$10, $10, $16
+	.loc	8 136 51	#@in 52
+	mul_s	$2, $2, $20
+	.loc	8 136 24	#@in 53
+	sub_s	$9, $9, $f12
+	.loc	8 136 51	#@in 53
+	mul_s	$f21, $17, $f26
+	.loc	8 136 12	#@in 52
+	mul_s	$f12, $f19, $20
+	.loc	8 136 23	#@in 52
+	sub_s	$10, $10, $2
+	.loc	8 136 12	#@in 53
+	mul_s	$2, $18, $f26
+	.loc	8 136 23	#@in 53
+	sub_s	$9, $9, $f21
+	.loc	8 136 12	#@in 52
+	sub_s	$10, $f12, $10
+	.loc	8 136 12	#@in 53
+	sub_s	$9, $2, $9
+	.loc	8 145 13	#@in 51
+	sub_s	$2, $10, $9
 .trax_main.63:
-	.loc	9 185 57	#@in 62
-	LOAD	$f8, $f8, 0
-	.loc	9 185 17	#@in 62
-	LOAD	$8, $19, 0
-	.loc	9 185 37	#@in 62
-	LOAD	$f6, $f22, 0
-	.loc	9 195 52	#@in 62
-	sub_s	$f8, $f8, $14
-	.loc	9 195 16	#@in 62
-	sub_s	$8, $8, $12
-	.loc	9 198 21	#@in 62
-	mul_s	$f17, $f1, $f8
-	.loc	9 195 34	#@in 62
-	sub_s	$f6, $f6, $13
-	.loc	9 198 43	#@in 62
-	mul_s	$f22, $f3, $f8
-	.loc	9 198 16	#@in 62
-	sub_s	$f21, $8, $f17
-	.loc	9 198 38	#@in 62
-	sub_s	$fp, $f6, $f22
-	.loc	9 143 15	#@in 66
-	mul_s	$f20, $f21, $23
-	.loc	9 143 23	#@in 66
-	mul_s	$f17, $fp, $20
-	.loc	9 143 15	#@in 66
-	sub_s	$19, $f20, $f17
-	.loc	9 144 23	#@in 66
-	c_eq_s	$19, $zero
+	.loc	8 195 52	#@in 50
+	sub_s	$6, $6, $3
+	.loc	8 195 16	#@in 50
+	sub_s	$9, $f17, $f5
+	.loc	8 198 21	#@in 50
+	mul_s	$10, $f2, $6
+	.loc	8 195 34	#@in 50
+	sub_s	$f10, $f10, $1
+	.loc	8 198 43	#@in 50
+	mul_s	$f12, $f4, $6
+	.loc	8 198 16	#@in 50
+	sub_s	$f21, $9, $10
+	.loc	8 198 38	#@in 50
+	sub_s	$16, $f10, $f12
+	.loc	8 143 15	#@in 54
+	mul_s	$f12, $f21, $f28
+	.loc	8 143 23	#@in 54
+	mul_s	$f10, $16, $f6
+	.loc	8 143 15	#@in 54
+	sub_s	$f17, $f12, $f10
+	.loc	8 144 23	#@in 54
+	c_eq_s	$f17, $zero
 	bc1f	.trax_main.66
-	mul_s	$8, $17, $f21
+	mul_s	$10, $f18, $f21
 .trax_main.65:
-	mul_s	$f27, $17, $23
-	mul_s	$16, $17, $fp
-	mul_s	$19, $17, $20
-	.loc	9 134 22	#@in 67
-	sub_s	$f6, $8, $f21
-	sub_s	$21, $f27, $23
-	.loc	9 134 22	#@in 68
-	sub_s	$22, $16, $fp
-	sub_s	$f26, $19, $20
-	.loc	9 134 16	#@in 67
-	sub_s	$f22, $8, $f6
-	sub_s	$8, $f27, $21
-	.loc	9 134 16	#@in 68
-	sub_s	$16, $16, $22
-	sub_s	$f27, $19, $f26
-	.loc	9 135 16	#@in 67
-	sub_s	$19, $f21, $f22
-	.loc	9 136 29	#@in 67
-	mul_s	$f6, $f22, $8
-	.loc	9 135 16	#@in 68
-	sub_s	$21, $fp, $16
-	.loc	9 136 29	#@in 68
-	mul_s	$f26, $16, $f27
-	sub_s	$22, $23, $8
-	.loc	9 136 25	#@in 67
-	sub_s	$23, $f20, $f6
-	.loc	9 136 40	#@in 67
-	mul_s	$f6, $19, $8
-	sub_s	$8, $20, $f27
-	.loc	9 136 25	#@in 68
-	sub_s	$f20, $f17, $f26
-	.loc	9 136 40	#@in 68
-	mul_s	$f26, $21, $f27
-	.loc	9 136 24	#@in 67
-	sub_s	$f17, $23, $f6
-	.loc	9 136 51	#@in 67
-	mul_s	$f6, $f22, $22
-	.loc	9 136 24	#@in 68
-	sub_s	$f20, $f20, $f26
-	.loc	9 136 51	#@in 68
-	mul_s	$f22, $16, $8
-	.loc	9 136 12	#@in 67
-	mul_s	$16, $19, $22
-	.loc	9 136 23	#@in 67
-	sub_s	$f6, $f17, $f6
-	.loc	9 136 12	#@in 68
-	mul_s	$8, $21, $8
-	.loc	9 136 23	#@in 68
-	sub_s	$f17, $f20, $f22
-	.loc	9 136 12	#@in 67
-	sub_s	$f6, $16, $f6
-	.loc	9 136 12	#@in 68
-	sub_s	$8, $8, $f17
-	.loc	9 145 13	#@in 66
-	sub_s	$19, $f6, $8
+	mul_s	$f19, $f18, $f28
+	mul_s	$17, $f18, $16
+	mul_s	$18, $f18, $f6
+	.loc	8 134 22	#@in 55
+	sub_s	$9, $10, $f21
+	sub_s	$f26, $f19, $f28
+	.loc	8 134 22	#@in 56
+	sub_s	$20, $17, $16
+	sub_s	$f20, $18, $f6
+	.loc	8 134 16	#@in 55
+	sub_s	$f17, $10, $9
+	sub_s	$f26, $f19, $f26
+	.loc	8 134 16	#@in 56
+	sub_s	$17, $17, $20
+	sub_s	$20, $18, $f20
+	.loc	8 135 16	#@in 55
+	sub_s	$f19, $f21, $f17
+	.loc	8 136 29	#@in 55
+	mul_s	$9, $f17, $f26
+	.loc	8 135 16	#@in 56
+	sub_s	$18, $16, $17
+	.loc	8 136 29	#@in 56
+	mul_s	$10, $17, $20
+	sub_s	$f28, $f28, $f26
+	.loc	8 136 25	#@in 55
+	sub_s	$9, $f12, $9
+	.loc	8 136 40	#@in 55
+	mul_s	$f12, $f19, $f26
+	sub_s	$f6, $f6, $20
+	.loc	8 136 25	#@in 56
+	sub_s	$10, $f10, $10
+	.loc	8 136 40	#@in 56
+	mul_s	$f20, $18, $20
+	.loc	8 136 24	#@in 55
+	sub_s	$9, $9, $f12
+	.loc	8 136 51	#@in 55
+	mul_s	$f10, $f17, $f28
+	.loc	8 136 24	#@in 56
+	sub_s	$10, $10, $f20
+	.loc	8 136 51	#@in 56
+	mul_s	$f17, $17, $f6
+	.loc	8 136 12	#@in 55
+	mul_s	$f12, $f19, $f28
+	.loc	8 136 23	#@in 55
+	sub_s	$9, $9, $f10
+	.loc	8 136 12	#@in 56
+	mul_s	$f6, $18, $f6
+	.loc	8 136 23	#@in 56
+	sub_s	$10, $10, $f17
+	.loc	8 136 12	#@in 55
+	sub_s	$9, $f12, $9
+	.loc	8 136 12	#@in 56
+	sub_s	$10, $f6, $10
+	.loc	8 145 13	#@in 54
+	sub_s	$f17, $9, $10
 .trax_main.66:
-	.loc	9 143 15	#@in 69
-	mul_s	$23, $f14, $fp
-	.loc	9 143 23	#@in 69
-	mul_s	$f17, $f9, $f21
-	.loc	9 143 15	#@in 69
-	sub_s	$20, $23, $f17
-	.loc	9 144 23	#@in 69
-	c_eq_s	$20, $zero
+	.loc	8 143 15	#@in 57
+	mul_s	$f12, $f3, $16
+	.loc	8 143 23	#@in 57
+	mul_s	$f10, $7, $f21
+	.loc	8 143 15	#@in 57
+	sub_s	$f6, $f12, $f10
+	.loc	8 144 23	#@in 57
+	c_eq_s	$f6, $zero
 	bc1f	.trax_main.69.d
-	.loc	9 204 14	#@in 62
-	c_olt_s	$11, $zero
+	.loc	8 204 14	#@in 50
+	c_olt_s	$2, $zero
 .trax_main.68:
-	mul_s	$8, $17, $f14
-	mul_s	$f27, $17, $fp
-	mul_s	$16, $17, $f9
-	mul_s	$20, $17, $f21
-	sub_s	$f6, $8, $f14
-	sub_s	$21, $f27, $fp
-	sub_s	$22, $16, $f9
-	sub_s	$f20, $20, $f21
-	sub_s	$f22, $8, $f6
-	sub_s	$8, $f27, $21
-	sub_s	$16, $16, $22
-	sub_s	$21, $20, $f20
-	sub_s	$f14, $f14, $f22
-	.loc	9 136 29	#@in 70
-	mul_s	$f6, $f22, $8
-	sub_s	$f9, $f9, $16
-	.loc	9 136 29	#@in 71
-	mul_s	$f20, $16, $21
-	sub_s	$20, $fp, $8
-	.loc	9 136 25	#@in 70
-	sub_s	$22, $23, $f6
-	.loc	9 136 40	#@in 70
-	mul_s	$f6, $f14, $8
-	sub_s	$8, $f21, $21
-	.loc	9 136 25	#@in 71
-	sub_s	$23, $f17, $f20
-	.loc	9 136 40	#@in 71
-	mul_s	$f20, $f9, $21
-	.loc	9 136 24	#@in 70
-	sub_s	$f17, $22, $f6
-	.loc	9 136 51	#@in 70
-	mul_s	$f6, $f22, $20
-	.loc	9 136 24	#@in 71
-	sub_s	$23, $23, $f20
-	.loc	9 136 51	#@in 71
-	mul_s	$f20, $16, $8
-	.loc	9 136 12	#@in 70
-	mul_s	$f14, $f14, $20
-	.loc	9 136 23	#@in 70
-	sub_s	$f6, $f17, $f6
-	.loc	9 136 12	#@in 71
-	mul_s	$8, $f9, $8
-	.loc	9 136 23	#@in 71
-	sub_s	$f9, $23, $f20
-	.loc	9 136 12	#@in 70
-	sub_s	$f6, $f14, $f6
-	.loc	9 136 12	#@in 71
-	sub_s	$8, $8, $f9
-	.loc	9 145 13	#@in 69
-	sub_s	$20, $f6, $8
+	mul_s	$10, $f18, $f3
+	mul_s	$f19, $f18, $16
+	mul_s	$17, $f18, $7
+	mul_s	$18, $f18, $f21
+	sub_s	$9, $10, $f3
+	sub_s	$f26, $f19, $16
+	sub_s	$20, $17, $7
+	sub_s	$f20, $18, $f21
+	sub_s	$f6, $10, $9
+	sub_s	$f26, $f19, $f26
+	sub_s	$17, $17, $20
+	sub_s	$18, $18, $f20
+	sub_s	$f3, $f3, $f6
+	.loc	8 136 29	#@in 58
+	mul_s	$9, $f6, $f26
+	sub_s	$f19, $7, $17
+	.loc	8 136 29	#@in 59
+	mul_s	$10, $17, $18
+	sub_s	$7, $16, $f26
+	.loc	8 136 25	#@in 58
+	sub_s	$9, $f12, $9
+	.loc	8 136 40	#@in 58
+	mul_s	$16, $f3, $f26
+	sub_s	$f12, $f21, $18
+	.loc	8 136 25	#@in 59
+	sub_s	$10, $f10, $10
+	.loc	8 136 40	#@in 59
+	mul_s	$f10, $f19, $18
+	.loc	8 136 24	#@in 58
+	sub_s	$9, $9, $16
+	.loc	8 136 51	#@in 58
+	mul_s	$f6, $f6, $7
+	.loc	8 136 24	#@in 59
+	sub_s	$10, $10, $f10
+	.loc	8 136 51	#@in 59
+	mul_s	$f10, $17, $f12
+	.loc	8 136 12	#@in 58
+	mul_s	$7, $f3, $7
+	.loc	8 136 23	#@in 58
+	sub_s	$9, $9, $f6
+	.loc	8 136 12	#@in 59
+	mul_s	$f3, $f19, $f12
+	.loc	8 136 23	#@in 59
+	sub_s	$10, $10, $f10
+	.loc	8 136 12	#@in 58
+	sub_s	$9, $7, $9
+	.loc	8 136 12	#@in 59
+	sub_s	$10, $f3, $10
+	.loc	8 145 13	#@in 57
+	sub_s	$f6, $9, $10
 .trax_main.69:
-	.loc	9 204 14	#@in 62
-	c_olt_s	$11, $zero
+	.loc	8 204 14	#@in 50
+	c_olt_s	$2, $zero
 .trax_main.69.d:
 	bc1t	.trax_main.76.d
-	.loc	9 204 52	#@in 62
-	c_olt_s	$zero, $11
+	.loc	8 204 52	#@in 50
+	c_olt_s	$zero, $2
 .trax_main.71:
-	.loc	9 204 26	#@in 62
-	c_olt_s	$19, $zero
+	.loc	8 204 26	#@in 50
+	c_olt_s	$f17, $zero
 	bc1t	.trax_main.76.d
-	.loc	9 204 52	#@in 62
-	c_olt_s	$zero, $11
+	.loc	8 204 52	#@in 50
+	c_olt_s	$zero, $2
 .trax_main.73:
-	.loc	9 204 38	#@in 62
-	c_olt_s	$20, $zero
+	.loc	8 204 38	#@in 50
+	c_olt_s	$f6, $zero
 	bc1f	.trax_main.83.d
-	.loc	9 206 17	#@in 62
-	add_s	$f6, $11, $19
+	.loc	8 206 17	#@in 50
+	add_s	$9, $2, $f17
 .trax_main.76:
-	.loc	9 204 52	#@in 62
-	c_olt_s	$zero, $11
+	.loc	8 204 52	#@in 50
+	c_olt_s	$zero, $2
 .trax_main.76.d:
 	bc1f	.trax_main.78
-	move	$8, $f2
+	lw	$9, 44($sp)
 .trax_main.77:
-	lw	$11, 44($sp)
-	lw	$f6, 44($sp)
+	move	$10, $8
+	lw	$2, 44($sp)
 	j	.trax_main.96
-	lw	$f8, 44($sp)
+	lw	$6, 44($sp)
 .trax_main.78:
-	.loc	9 204 64	#@in 62
-	c_olt_s	$zero, $19
+	.loc	8 204 64	#@in 50
+	c_olt_s	$zero, $f17
 	bc1f	.trax_main.80
-	move	$8, $f2
+	lw	$9, 44($sp)
 .trax_main.79:
-	lw	$11, 44($sp)
-	lw	$f6, 44($sp)
+	move	$10, $8
+	lw	$2, 44($sp)
 	j	.trax_main.96
-	lw	$f8, 44($sp)
+	lw	$6, 44($sp)
 .trax_main.80:
-	.loc	9 204 76	#@in 62
-	c_olt_s	$zero, $20
-	bc1f	.trax_main.83
-	move	$8, $f2
-.trax_main.81:
-	lw	$11, 44($sp)
-	lw	$f6, 44($sp)
-	j	.trax_main.96
-	lw	$f8, 44($sp)
-.trax_main.83:
-	.loc	9 206 17	#@in 62
-	add_s	$f6, $11, $19
-.trax_main.83.d:
-	add_s	$f9, $f6, $20
-	.loc	9 207 11	#@in 62
-	and_m	$f6, $f9, $f16
-	.loc	9 207 24	#@in 62
+	.loc	8 204 76	#@in 50
 	c_olt_s	$zero, $f6
+	bc1f	.trax_main.83
+	lw	$9, 44($sp)
+.trax_main.81:
+	move	$10, $8
+	lw	$2, 44($sp)
+	j	.trax_main.96
+	lw	$6, 44($sp)
+.trax_main.83:
+	.loc	8 206 17	#@in 50
+	add_s	$9, $2, $f17
+.trax_main.83.d:
+	add_s	$7, $9, $f6
+	.loc	8 207 11	#@in 50
+	and_m	$9, $7, $f9
+	.loc	8 207 24	#@in 50
+	c_olt_s	$zero, $9
 	bc1t	.trax_main.85.d
-	mul_s	$f6, $f4, $f8
+	mul_s	$9, $23, $6
 .trax_main.84:
-	move	$8, $f2
-	lw	$11, 44($sp)
-	lw	$f6, 44($sp)
+	lw	$9, 44($sp)
+	move	$10, $8
+	lw	$2, 44($sp)
 	j	.trax_main.96
-	lw	$f8, 44($sp)
+	lw	$6, 44($sp)
 .trax_main.85:
-	mul_s	$f6, $f4, $f8
+	mul_s	$9, $23, $6
 .trax_main.85.d:
-	mul_s	$f14, $f4, $18
-	mul_s	$f6, $11, $f6
-	mul_s	$f14, $19, $f14
-	mul_s	$f17, $f4, $f31
-	add_s	$f6, $f6, $f14
-	mul_s	$f14, $20, $f17
-	.loc	9 211 16	#@in 62
-	c_olt_s	$f9, $zero
+	mul_s	$10, $23, $fp
+	mul_s	$9, $2, $9
+	mul_s	$10, $f17, $10
+	mul_s	$f3, $23, $21
+	add_s	$9, $9, $10
+	mul_s	$10, $f6, $f3
+	.loc	8 211 16	#@in 50
+	c_olt_s	$7, $zero
 	bc1f	.trax_main.88
-	add_s	$f14, $f6, $f14
+	add_s	$f3, $9, $10
 .trax_main.86:
-	.loc	9 211 29	#@in 62
-	neg_s	$f14, $f14
+	.loc	8 211 29	#@in 50
+	neg_s	$f3, $f3
 .trax_main.88:
-	.loc	9 212 16	#@in 62
-	c_olt_s	$f9, $zero
+	.loc	8 212 16	#@in 50
+	c_olt_s	$7, $zero
 	bc1f	.trax_main.91
-	move	$f17, $f9
+	move	$f10, $7
 .trax_main.90:
-	.loc	9 212 29	#@in 62
-	neg_s	$f17, $f9
+	.loc	8 212 29	#@in 50
+	neg_s	$f10, $7
 .trax_main.91:
-	mul_s	$f6, $zero, $f17
-	.loc	9 213 16	#@in 62
-	c_olt_s	$f6, $f14
+	mul_s	$f12, $zero, $f10
+	.loc	8 213 16	#@in 50
+	c_olt_s	$f12, $f3
 	bc1t	.trax_main.93.d
-	.loc	9 213 35	#@in 62
-	mul_s	$f6, $f12, $f17
+	.loc	8 213 35	#@in 50
+	mul_s	$f10, $f31, $f10
 .trax_main.92:
-	move	$8, $f2
-	lw	$11, 44($sp)
-	lw	$f6, 44($sp)
-	.loc	9 213 16	#@in 62
+	lw	$9, 44($sp)
+	move	$10, $8
+	lw	$2, 44($sp)
+	.loc	8 213 16	#@in 50
 	j	.trax_main.96
-	lw	$f8, 44($sp)
+	lw	$6, 44($sp)
 .trax_main.93:
-	.loc	9 213 35	#@in 62
-	mul_s	$f6, $f12, $f17
+	.loc	8 213 35	#@in 50
+	mul_s	$f10, $f31, $f10
 .trax_main.93.d:
-	c_ole_s	$f14, $f6
+	c_ole_s	$f3, $f10
 	bc1t	.trax_main.95.d
-	FPINV	$f9, $f9
+	FPINV	$7, $7
 .trax_main.94:
-	move	$8, $f2
-	lw	$11, 44($sp)
-	lw	$f6, 44($sp)
+	lw	$9, 44($sp)
+	move	$10, $8
+	lw	$2, 44($sp)
 	j	.trax_main.96
-	lw	$f8, 44($sp)
+	lw	$6, 44($sp)
 .trax_main.95:
-	FPINV	$f9, $f9
+	FPINV	$7, $7
 .trax_main.95.d:
-	mul_s	$f6, $f4, $f8
-	mul_s	$f8, $f4, $18
-	mul_s	$f6, $11, $f6
-	mul_s	$f8, $19, $f8
-	mul_s	$f14, $f4, $f31
-	add_s	$f6, $f6, $f8
-	mul_s	$f8, $20, $f14
-	add_s	$f6, $f6, $f8
-	.loc	9 216 15	#@in 62
-	mul_s	$8, $f6, $f9
-	.loc	9 232 12	#@in 62
-	mul_s	$11, $11, $f9
-	.loc	9 233 12	#@in 62
-	mul_s	$f6, $19, $f9
-	.loc	9 234 12	#@in 62
-	mul_s	$f8, $20, $f9
+	mul_s	$6, $23, $6
+	mul_s	$f3, $23, $fp
+	mul_s	$6, $2, $6
+	mul_s	$f3, $f17, $f3
+	mul_s	$f10, $23, $21
+	add_s	$6, $6, $f3
+	mul_s	$f3, $f6, $f10
+	add_s	$6, $6, $f3
+	.loc	8 216 15	#@in 50
+	mul_s	$10, $6, $7
+	.loc	8 232 12	#@in 50
+	mul_s	$9, $2, $7
+	.loc	8 233 12	#@in 50
+	mul_s	$2, $f17, $7
+	.loc	8 234 12	#@in 50
+	mul_s	$6, $f6, $7
 .trax_main.96:
-	.loc	9 265 17	#@in 60
-	c_olt_s	$8, $f12
+	.loc	8 265 17	#@in 48
+	c_olt_s	$10, $f31
 	bc1f	.trax_main.99
 	nop
 .trax_main.98:
-	move	$f12, $8
-	sw	$f25, 4($sp)
+	move	$f31, $10
+	sw	$f8, 4($sp)
 .trax_main.99:
-	addiu	$7, $7, 1
-	.loc	9 262 25	#@in 60
-	bne	$7, $f13, .trax_main.60
-	addiu	$f25, $f25, 11
+	addiu	$19, $19, 1
+	.loc	8 262 25	#@in 48
+	bne	$19, $f14, .trax_main.60
+	addiu	$f8, $f8, 11
 .trax_main.103:
-	.loc	8 63 23	#@in 12
-	bnez	$f24, .trax_main.105.d
-	sll	$7, $f24, 2
-.trax_main.104:
-	j	.trax_main.108
-	lw	$f26, 4($sp)
+	.loc	6 63 23	#@in 4
+	beqz	$25, .trax_main.108
+	lw	$6, 108($sp)
 .trax_main.105:
-	sll	$7, $f24, 2
-.trax_main.105.d:
-	addu	$f6, $f10, $7
-	.loc	8 66 17	#@in 12
-	lw	$f6, -4($f6)
-	.loc	8 66 31	#@in 12
-	c_olt_s	$f6, $f12
+	sll	$2, $25, 2
+	addu	$6, $f30, $2
+	.loc	6 66 17	#@in 4
+	lw	$6, -4($6)
+	.loc	6 66 31	#@in 4
+	c_olt_s	$6, $f31
 	bc1f	.trax_main.103
-	addiu	$f24, $f24, -1
+	addiu	$25, $25, -1
 .trax_main.106:
-	addu	$f6, $f7, $7
-	.loc	8 69 9	#@in 12
+	addu	$6, $f29, $2
+	.loc	6 69 9	#@in 4
 	j	.trax_main.49
-	.loc	8 69 16	#@in 12
-	lw	$11, -4($f6)
+	.loc	6 69 16	#@in 4
+	lw	$6, -4($6)
 .trax_main.108:
-	.loc	1 20 22
-	bgez	$f26, .trax_main.110
-	nop
+	.loc	7 53 57	#@in 61
+	LOAD	$10, $6, 0
+	sw	$6, 108($sp)
+	.loc	7 53 73	#@in 61
+	LOAD	$25, $6, 1
+	lw	$f20, 4($sp)
+	.loc	2 20 22
+	bgez	$f20, .trax_main.110
+	.loc	7 53 89	#@in 61
+	LOAD	$24, $6, 2
 .trax_main.109:
-	lw	$8, 124($sp)
-	lw	$11, 52($sp)
-	lw	$12, 36($sp)
-	lw	$13, 120($sp)
-	lw	$25, 116($sp)
-	lw	$7, 40($sp)
-	lw	$f3, 60($sp)
-	lw	$f11, 28($sp)
-	lw	$f12, 32($sp)
-	lw	$f17, 56($sp)
-	lw	$21, 92($sp)
+	lw	$13, 32($sp)
+	lw	$14, 36($sp)
+	lw	$15, 28($sp)
+	lw	$26, 40($sp)
+	lw	$2, 60($sp)
+	lw	$f3, 16($sp)
+	lw	$f10, 56($sp)
+	lw	$f14, 52($sp)
+	.loc	2 20 22
 	j	.trax_main.328
-	lw	$23, 16($sp)
+	lw	$f19, 84($sp)
 .trax_main.110:
-	.loc	5 53 73	#@in 74
-	LOAD	$f11, $f26, 4
-	.loc	5 53 73	#@in 75
-	LOAD	$f12, $f26, 1
-	.loc	5 53 89	#@in 76
-	LOAD	$5, $f26, 8
-	.loc	5 53 89	#@in 75
-	LOAD	$f0, $f26, 2
-	.loc	5 53 89	#@in 74
-	LOAD	$f1, $f26, 5
-	.loc	5 53 73	#@in 76
-	LOAD	$f10, $f26, 7
-	.loc	5 53 57	#@in 76
-	LOAD	$12, $f26, 6
-	.loc	5 53 57	#@in 75
-	LOAD	$13, $f26, 0
-	.loc	5 53 57	#@in 74
-	LOAD	$14, $f26, 3
-	.loc	5 23 87	#@in 77
-	sub_s	$6, $f11, $f12
-	.loc	5 23 98	#@in 78
-	sub_s	$f8, $5, $f0
-	.loc	5 23 98	#@in 77
-	sub_s	$f13, $f1, $f0
-	.loc	5 23 87	#@in 78
-	sub_s	$f5, $f10, $f12
-	.loc	5 23 76	#@in 78
-	sub_s	$f7, $12, $13
-	.loc	5 23 76	#@in 77
-	sub_s	$f9, $14, $13
-	.loc	5 31 15	#@in 79
-	mul_s	$f14, $6, $f8
-	.loc	5 31 27	#@in 79
-	mul_s	$f17, $f13, $f5
-	.loc	5 31 38	#@in 79
-	mul_s	$f13, $f13, $f7
-	.loc	5 31 50	#@in 79
-	mul_s	$f18, $f9, $f8
-	.loc	5 31 15	#@in 79
-	sub_s	$f3, $f14, $f17
-	.loc	5 31 38	#@in 79
-	sub_s	$f4, $f13, $f18
-	.loc	5 31 61	#@in 79
-	mul_s	$f8, $f9, $f5
-	.loc	5 31 73	#@in 79
-	mul_s	$f9, $6, $f7
-	.loc	5 27 67	#@in 81
-	mul_s	$f17, $f3, $f3
-	.loc	5 27 79	#@in 81
-	mul_s	$f18, $f4, $f4
-	.loc	5 31 61	#@in 79
-	sub_s	$f5, $f8, $f9
-	.loc	5 27 67	#@in 81
-	add_s	$f13, $f17, $f18
-	.loc	5 27 91	#@in 81
-	mul_s	$f14, $f5, $f5
-	.loc	5 27 67	#@in 81
-	add_s	$f13, $f13, $f14
-	FPINVSQRT	$f7, $f13
-	.loc	5 25 72	#@in 82
-	mul_s	$4, $f3, $f7
-	.loc	5 25 81	#@in 82
-	mul_s	$3, $f4, $f7
-	.loc	5 27 67	#@in 84
-	mul_s	$f13, $4, $f28
-	.loc	5 27 79	#@in 84
-	mul_s	$f14, $3, $f29
-	.loc	5 25 90	#@in 82
-	mul_s	$25, $f5, $f7
-	.loc	5 27 67	#@in 84
-	add_s	$f13, $f13, $f14
-	.loc	5 27 91	#@in 84
-	mul_s	$f14, $25, $2
-	.loc	5 27 67	#@in 84
-	add_s	$f13, $f13, $f14
-	.loc	3 35 81	#@in 83
-	c_olt_s	$zero, $f13
+	.loc	7 53 57	#@in 64
+	LOAD	$13, $f20, 0
+	.loc	7 53 73	#@in 64
+	LOAD	$f16, $f20, 1
+	.loc	7 53 89	#@in 64
+	LOAD	$5, $f20, 2
+	.loc	7 53 57	#@in 65
+	LOAD	$24, $f20, 3
+	.loc	7 53 73	#@in 65
+	LOAD	$15, $f20, 4
+	.loc	7 53 89	#@in 65
+	LOAD	$f1, $f20, 5
+	.loc	7 53 57	#@in 66
+	LOAD	$14, $f20, 6
+	.loc	7 53 73	#@in 66
+	LOAD	$f15, $f20, 7
+	.loc	7 53 89	#@in 66
+	LOAD	$f0, $f20, 8
+	.loc	7 23 87	#@in 67
+	sub_s	$3, $15, $f16
+	.loc	7 23 98	#@in 67
+	sub_s	$f5, $f1, $5
+	.loc	7 23 87	#@in 68
+	sub_s	$f3, $f15, $f16
+	.loc	7 23 98	#@in 68
+	sub_s	$f8, $f0, $5
+	.loc	7 23 76	#@in 68
+	sub_s	$f4, $14, $13
+	.loc	7 23 76	#@in 67
+	sub_s	$f6, $24, $13
+	.loc	7 31 15	#@in 69
+	mul_s	$f12, $3, $f8
+	.loc	7 31 27	#@in 69
+	mul_s	$f14, $f5, $f3
+	.loc	7 31 38	#@in 69
+	mul_s	$f10, $f5, $f4
+	.loc	7 31 50	#@in 69
+	mul_s	$f17, $f6, $f8
+	.loc	7 31 15	#@in 69
+	sub_s	$7, $f12, $f14
+	.loc	7 31 38	#@in 69
+	sub_s	$f2, $f10, $f17
+	.loc	7 31 61	#@in 69
+	mul_s	$f5, $f6, $f3
+	.loc	7 31 73	#@in 69
+	mul_s	$f8, $3, $f4
+	.loc	7 27 67	#@in 71
+	mul_s	$f14, $7, $7
+	.loc	7 27 79	#@in 71
+	mul_s	$f17, $f2, $f2
+	.loc	7 31 61	#@in 69
+	sub_s	$f3, $f5, $f8
+	.loc	7 27 67	#@in 71
+	add_s	$f8, $f14, $f17
+	.loc	7 27 91	#@in 71
+	mul_s	$f10, $f3, $f3
+	.loc	7 27 67	#@in 71
+	add_s	$f10, $f8, $f10
+	FPINVSQRT	$f5, $f10
+	.loc	7 25 72	#@in 72
+	mul_s	$f30, $7, $f5
+	.loc	7 25 81	#@in 72
+	mul_s	$f29, $f2, $f5
+	.loc	7 27 67	#@in 74
+	mul_s	$f10, $f30, $f22
+	.loc	7 27 79	#@in 74
+	mul_s	$f12, $f29, $f23
+	.loc	7 25 90	#@in 72
+	mul_s	$4, $f3, $f5
+	.loc	7 27 67	#@in 74
+	add_s	$f8, $f10, $f12
+	.loc	7 27 91	#@in 74
+	mul_s	$f10, $4, $f27
+	.loc	7 27 67	#@in 74
+	add_s	$f10, $f8, $f10
+	.loc	9 35 81	#@in 73
+	c_olt_s	$zero, $f10
 	bc1f	.trax_main.113.d
-	.loc	9 95 12	#@in 85
-	c_ole_s	$26, $f30
+	.loc	8 95 12	#@in 75
+	c_ole_s	$f24, $f25
 .trax_main.112:
-	.loc	5 26 61	#@in 86
+	.loc	7 26 61	#@in 76
+	neg_s	$f30, $f30
+	.loc	7 26 67	#@in 76
+	neg_s	$f29, $f29
+	.loc	7 26 73	#@in 76
 	neg_s	$4, $4
-	.loc	5 26 67	#@in 86
-	neg_s	$3, $3
-	.loc	5 26 73	#@in 86
-	neg_s	$25, $25
 .trax_main.113:
-	.loc	9 95 12	#@in 85
-	c_ole_s	$26, $f30
+	.loc	8 95 12	#@in 75
+	c_ole_s	$f24, $f25
 .trax_main.113.d:
 	bc1f	.trax_main.118
-	and_m	$f13, $2, $f16
+	and_m	$f12, $f27, $f9
 .trax_main.115:
-	c_ole_s	$f13, $f30
-	bc1f	.trax_main.118.d
-	and_m	$f17, $2, $f16
+	c_ole_s	$f12, $f25
+	bc1f	.trax_main.118
+	lw	$1, 44($sp)
 .trax_main.116:
-	lw	$7, 44($sp)
 	j	.trax_main.119
-	lw	$f17, 72($sp)
+	lw	$f10, 72($sp)
 .trax_main.118:
-	and_m	$f17, $2, $f16
-.trax_main.118.d:
-	c_ole_s	$f17, $26
-	lw	$24, 48($sp)
-	lw	$f17, 72($sp)
-	move	$7, $f17
-	movt	$7, $24, $fcc0
+	and_m	$f14, $f27, $f9
+	c_ole_s	$f14, $f24
+	lw	$9, 48($sp)
+	lw	$f10, 72($sp)
+	move	$1, $f10
+	movt	$1, $9, $fcc0
 .trax_main.119:
-	lw	$f17, 72($sp)
-	.loc	9 96 12	#@in 85
-	bne	$7, $f17, .trax_main.121.d
-	addiu	$f4, $7, 1
+	lw	$f10, 72($sp)
+	.loc	8 96 12	#@in 75
+	bne	$1, $f10, .trax_main.121.d
+	addiu	$6, $1, 1
 .trax_main.120:
-	lw	$f4, 44($sp)
+	lw	$6, 44($sp)
 	j	.trax_main.122
-	lw	$f17, 72($sp)
+	lw	$f10, 72($sp)
 .trax_main.121:
-	addiu	$f4, $7, 1
+	addiu	$6, $1, 1
 .trax_main.121.d:
-	lw	$f17, 72($sp)
+	lw	$f10, 72($sp)
 .trax_main.122:
-	lw	$f17, 72($sp)
-	.loc	9 97 12	#@in 85
-	bne	$f4, $f17, .trax_main.124
-	nop
-.trax_main.123:
-	j	.trax_main.125
-	lw	$f3, 44($sp)
+	lw	$f10, 72($sp)
+	.loc	8 97 12	#@in 75
+	beq	$6, $f10, .trax_main.125
+	lw	$7, 44($sp)
 .trax_main.124:
-	addiu	$f3, $f4, 1
+	addiu	$7, $6, 1
 .trax_main.125:
-	.loc	9 89 59	#@in 87
-	beqz	$7, .trax_main.128
-	move	$f13, $f28
+	.loc	8 89 59	#@in 77
+	beqz	$1, .trax_main.128
+	move	$f8, $f22
 .trax_main.127:
-	xori	$8, $7, 1
-	move	$f13, $2
-	movz	$f13, $f29, $8
+	xori	$9, $1, 1
+	move	$f8, $f27
+	movz	$f8, $f23, $9
 .trax_main.128:
-	c_olt_s	$f13, $zero
-	move	$f14, $f4
-	movt	$f14, $f3, $fcc0
-	.loc	9 89 59	#@in 88
-	beqz	$f14, .trax_main.131
-	move	$f18, $f28
+	c_olt_s	$f8, $zero
+	move	$f10, $6
+	movt	$f10, $7, $fcc0
+	.loc	8 89 59	#@in 78
+	beqz	$f10, .trax_main.131
+	move	$f17, $f22
 .trax_main.130:
-	xori	$8, $f14, 1
-	move	$f18, $2
-	movz	$f18, $f29, $8
+	xori	$9, $f10, 1
+	move	$f17, $f27
+	movz	$f17, $f23, $9
 .trax_main.131:
-	c_olt_s	$f13, $zero
-	movt	$f3, $f4, $fcc0
-	.loc	9 89 59	#@in 89
-	bnez	$f3, .trax_main.133.d
-	xori	$8, $f3, 1
+	c_olt_s	$f8, $zero
+	movt	$7, $6, $fcc0
+	.loc	8 89 59	#@in 79
+	bnez	$7, .trax_main.133.d
+	xori	$9, $7, 1
 .trax_main.132:
 	j	.trax_main.134
-	move	$2, $f28
+	move	$f27, $f22
 .trax_main.133:
-	xori	$8, $f3, 1
+	xori	$9, $7, 1
 .trax_main.133.d:
-	movz	$2, $f29, $8
+	movz	$f27, $f23, $9
 .trax_main.134:
-	.loc	9 89 59	#@in 90
-	bnez	$f14, .trax_main.136.d
-	xori	$8, $f14, 1
-.trax_main.135:
-	j	.trax_main.137
-	lw	$1, 112($sp)
+	.loc	8 89 59	#@in 80
+	beqz	$f10, .trax_main.137
+	lw	$2, 104($sp)
 .trax_main.136:
-	xori	$8, $f14, 1
-.trax_main.136.d:
-	move	$1, $10
-	movz	$1, $9, $8
+	xori	$9, $f10, 1
+	move	$2, $12
+	movz	$2, $11, $9
 .trax_main.137:
-	.loc	9 89 59	#@in 91
-	bnez	$f3, .trax_main.139.d
-	xori	$8, $f3, 1
-.trax_main.138:
-	j	.trax_main.140
-	lw	$6, 112($sp)
+	.loc	8 89 59	#@in 81
+	beqz	$7, .trax_main.140
+	lw	$3, 104($sp)
 .trax_main.139:
-	xori	$8, $f3, 1
-.trax_main.139.d:
-	move	$6, $10
-	movz	$6, $9, $8
+	xori	$9, $7, 1
+	move	$3, $12
+	movz	$3, $11, $9
 .trax_main.140:
-	.loc	9 89 59	#@in 92
-	bnez	$7, .trax_main.142.d
-	xori	$8, $7, 1
-.trax_main.141:
-	j	.trax_main.143
-	lw	$26, 112($sp)
+	.loc	8 89 59	#@in 82
+	beqz	$1, .trax_main.143
+	lw	$26, 104($sp)
 .trax_main.142:
-	xori	$8, $7, 1
-.trax_main.142.d:
-	move	$26, $10
-	movz	$26, $9, $8
+	xori	$9, $1, 1
+	move	$26, $12
+	movz	$26, $11, $9
 .trax_main.143:
-	.loc	10 48 12	#@in 93
-	div_s	$f5, $f18, $f13
-	.loc	10 48 12	#@in 94
-	div_s	$f4, $2, $f13
-	.loc	9 184 46	#@in 97
-	addu	$f7, $f26, $7
-	.loc	9 187 57	#@in 97
-	LOAD	$11, $f7, 6
-	.loc	9 186 57	#@in 97
-	LOAD	$24, $f7, 3
-	.loc	9 184 14	#@in 97
-	addu	$f8, $f26, $f14
-	.loc	9 184 30	#@in 97
-	addu	$f9, $f26, $f3
-	.loc	9 187 17	#@in 97
-	LOAD	$27, $f8, 6
-	.loc	9 186 37	#@in 97
-	LOAD	$2, $f9, 3
-	.loc	9 187 37	#@in 97
-	LOAD	$7, $f9, 6
-	.loc	9 186 17	#@in 97
-	LOAD	$8, $f8, 3
-	.loc	9 197 52	#@in 97
-	sub_s	$f18, $11, $26
-	.loc	9 196 52	#@in 97
-	sub_s	$24, $24, $26
-	.loc	9 197 16	#@in 97
-	sub_s	$11, $27, $1
-	.loc	9 196 34	#@in 97
-	sub_s	$27, $2, $6
-	.loc	9 197 34	#@in 97
-	sub_s	$7, $7, $6
-	.loc	9 200 21	#@in 97
-	mul_s	$2, $f5, $f18
-	.loc	9 199 43	#@in 97
-	mul_s	$f3, $f4, $24
-	.loc	9 200 43	#@in 97
-	mul_s	$f14, $f4, $f18
-	.loc	9 196 16	#@in 97
-	sub_s	$8, $8, $1
-	.loc	9 199 21	#@in 97
-	mul_s	$f6, $f5, $24
-	.loc	9 200 16	#@in 97
-	sub_s	$2, $11, $2
-	.loc	9 199 38	#@in 97
-	sub_s	$f3, $27, $f3
-	.loc	9 200 38	#@in 97
-	sub_s	$7, $7, $f14
-	.loc	9 199 16	#@in 97
-	sub_s	$27, $8, $f6
-	.loc	9 143 15	#@in 98
-	mul_s	$f17, $2, $f3
-	.loc	9 143 23	#@in 98
-	mul_s	$f14, $7, $27
-	.loc	9 143 15	#@in 98
-	sub_s	$11, $f17, $f14
-	.loc	9 144 23	#@in 98
-	c_eq_s	$11, $zero
+	.loc	10 48 12	#@in 83
+	div_s	$f4, $f17, $f8
+	.loc	10 48 12	#@in 84
+	div_s	$f3, $f27, $f8
+	.loc	8 184 46	#@in 87
+	addu	$f12, $f20, $1
+	.loc	8 186 57	#@in 87
+	LOAD	$25, $f12, 3
+	.loc	8 187 57	#@in 87
+	LOAD	$10, $f12, 6
+	.loc	8 184 14	#@in 87
+	addu	$f5, $f20, $f10
+	.loc	8 184 30	#@in 87
+	addu	$f10, $f20, $7
+	.loc	8 186 17	#@in 87
+	LOAD	$1, $f5, 3
+	.loc	8 186 37	#@in 87
+	LOAD	$6, $f10, 3
+	.loc	8 187 17	#@in 87
+	LOAD	$7, $f5, 6
+	.loc	8 187 37	#@in 87
+	LOAD	$9, $f10, 6
+	.loc	8 197 52	#@in 87
+	sub_s	$f14, $10, $26
+	.loc	8 196 52	#@in 87
+	sub_s	$25, $25, $26
+	.loc	8 197 16	#@in 87
+	sub_s	$10, $7, $2
+	.loc	8 196 34	#@in 87
+	sub_s	$6, $6, $3
+	.loc	8 197 34	#@in 87
+	sub_s	$f2, $9, $3
+	.loc	8 200 21	#@in 87
+	mul_s	$9, $f4, $f14
+	.loc	8 199 43	#@in 87
+	mul_s	$f6, $f3, $25
+	.loc	8 200 43	#@in 87
+	mul_s	$f17, $f3, $f14
+	.loc	8 196 16	#@in 87
+	sub_s	$1, $1, $2
+	.loc	8 199 21	#@in 87
+	mul_s	$f19, $f4, $25
+	.loc	8 200 16	#@in 87
+	sub_s	$7, $10, $9
+	.loc	8 199 38	#@in 87
+	sub_s	$6, $6, $f6
+	.loc	8 200 38	#@in 87
+	sub_s	$f2, $f2, $f17
+	.loc	8 199 16	#@in 87
+	sub_s	$1, $1, $f19
+	.loc	8 185 17	#@in 87
+	LOAD	$f6, $f5, 0
+	.loc	8 185 37	#@in 87
+	LOAD	$f5, $f10, 0
+	.loc	8 185 57	#@in 87
+	LOAD	$f10, $f12, 0
+	.loc	8 143 15	#@in 88
+	mul_s	$f31, $7, $6
+	.loc	8 143 23	#@in 88
+	mul_s	$f12, $f2, $1
+	.loc	8 143 15	#@in 88
+	sub_s	$f17, $f31, $f12
+	.loc	8 144 23	#@in 88
+	c_eq_s	$f17, $zero
 	bc1f	.trax_main.146
-	.loc	9 133 16	#@in 99
-	mul_s	$8, $17, $2
+	nop
 .trax_main.145:
-	.loc	9 133 34	#@in 99
-	mul_s	$16, $17, $f3
-	.loc	9 133 16	#@in 100
-	mul_s	$f27, $17, $7
-	.loc	9 133 34	#@in 100
-	mul_s	$f28, $17, $27
-	.loc	9 134 22	#@in 99
-	sub_s	$f6, $8, $2
-	.loc	9 134 42	#@in 99
-	sub_s	$18, $16, $f3
-	.loc	9 134 22	#@in 100
-	sub_s	$19, $f27, $7
-	.loc	9 134 42	#@in 100
-	sub_s	$f31, $f28, $27
-	.loc	9 134 16	#@in 99
-	sub_s	$11, $8, $f6
-	.loc	9 134 36	#@in 99
-	sub_s	$8, $16, $18
-	.loc	9 134 16	#@in 100
-	sub_s	$f25, $f27, $19
-	.loc	9 134 36	#@in 100
-	sub_s	$f31, $f28, $f31
-	.loc	9 135 16	#@in 99
-	sub_s	$16, $2, $11
-	.loc	9 136 29	#@in 99
-	mul_s	$f6, $11, $8
-	.loc	9 135 16	#@in 100
-	sub_s	$18, $7, $f25
-	.loc	9 136 29	#@in 100
-	mul_s	$20, $f25, $f31
-	.loc	9 135 29	#@in 99
-	sub_s	$19, $f3, $8
-	.loc	9 136 25	#@in 99
-	sub_s	$f17, $f17, $f6
-	.loc	9 136 40	#@in 99
-	mul_s	$f6, $16, $8
-	.loc	9 135 29	#@in 100
-	sub_s	$8, $27, $f31
-	.loc	9 136 25	#@in 100
-	sub_s	$20, $f14, $20
-	.loc	9 136 40	#@in 100
-	mul_s	$21, $18, $f31
-	.loc	9 136 24	#@in 99
-	sub_s	$f14, $f17, $f6
-	.loc	9 136 51	#@in 99
-	mul_s	$f6, $11, $19
-	.loc	9 136 24	#@in 100
-	sub_s	$11, $20, $21
-	.loc	9 136 51	#@in 100
-	mul_s	$20, $f25, $8
-	.loc	9 136 12	#@in 99
+	.loc	8 133 16	#@in 89
+	mul_s	$f17, $f18, $7
+	.loc	8 133 34	#@in 89
+	mul_s	$f19, $f18, $6
+	.loc	8 133 16	#@in 90
+	mul_s	$10, $f18, $f2
+	.loc	8 133 34	#@in 90
+	mul_s	$f24, $f18, $1
+	.loc	8 134 22	#@in 89
+	sub_s	$9, $f17, $7
+	.loc	8 134 42	#@in 89
+	sub_s	$16, $f19, $6
+	.loc	8 134 22	#@in 90
+	sub_s	$17, $10, $f2
+	.loc	8 134 42	#@in 90
+	sub_s	$18, $f24, $1
+	.loc	8 134 16	#@in 89
+	sub_s	$f17, $f17, $9
+	.loc	8 134 36	#@in 89
+	sub_s	$19, $f19, $16
+	.loc	8 134 16	#@in 90
+	sub_s	$f23, $10, $17
+	.loc	8 134 36	#@in 90
+	sub_s	$18, $f24, $18
+	.loc	8 135 16	#@in 89
+	sub_s	$f19, $7, $f17
+	.loc	8 136 29	#@in 89
+	mul_s	$9, $f17, $19
+	.loc	8 135 16	#@in 90
+	sub_s	$16, $f2, $f23
+	.loc	8 136 29	#@in 90
+	mul_s	$10, $f23, $18
+	.loc	8 135 29	#@in 89
+	sub_s	$17, $6, $19
+	.loc	8 136 25	#@in 89
+	sub_s	$9, $f31, $9
+	.loc	8 136 40	#@in 89
+	mul_s	$20, $f19, $19
+	.loc	8 135 29	#@in 90
+	sub_s	$19, $1, $18
+	.loc	8 136 25	#@in 90
+	sub_s	$10, $f12, $10
+	.loc	8 136 40	#@in 90
+	mul_s	$18, $16, $18
+	.loc	8 136 24	#@in 89
+	sub_s	$f12, $9, $20
+	.loc	8 136 51	#@in 89
+	mul_s	$f17, $f17, $17
+	.loc	8 136 24	#@in 90
+	sub_s	$9, $10, $18
+	.loc	8 136 51	#@in 90
+	mul_s	$10, $f23, $19
+	.loc	8 136 12	#@in 89
+	mul_s	$f19, $f19, $17
+	.loc	8 136 23	#@in 89
+	sub_s	$f12, $f12, $f17
+	.loc	8 136 12	#@in 90
 	mul_s	$f17, $16, $19
-	.loc	9 136 23	#@in 99
-	sub_s	$f6, $f14, $f6
-	.loc	9 136 12	#@in 100
-	mul_s	$f14, $18, $8
-	.loc	9 136 23	#@in 100
-	sub_s	$8, $11, $20
-	.loc	9 136 12	#@in 99
-	sub_s	$f6, $f17, $f6
-	.loc	9 136 12	#@in 100
-	sub_s	$f14, $f14, $8
-	.loc	9 145 13	#@in 98
-	sub_s	$11, $f6, $f14
+	.loc	8 136 23	#@in 90
+	sub_s	$9, $9, $10
+	.loc	8 136 12	#@in 89
+	sub_s	$10, $f19, $f12
+	.loc	8 136 12	#@in 90
+	sub_s	$f12, $f17, $9
+	.loc	8 145 13	#@in 88
+	sub_s	$f17, $10, $f12
 .trax_main.146:
-	.loc	9 185 57	#@in 97
-	LOAD	$f7, $f7, 0
-	.loc	9 185 17	#@in 97
-	LOAD	$f6, $f8, 0
-	.loc	9 185 37	#@in 97
-	LOAD	$8, $f9, 0
-	.loc	9 195 52	#@in 97
-	sub_s	$26, $f7, $26
-	.loc	9 195 16	#@in 97
-	sub_s	$1, $f6, $1
-	.loc	9 198 21	#@in 97
-	mul_s	$f5, $f5, $26
-	.loc	9 195 34	#@in 97
-	sub_s	$6, $8, $6
-	.loc	9 198 43	#@in 97
-	mul_s	$f4, $f4, $26
-	.loc	9 198 16	#@in 97
-	sub_s	$1, $1, $f5
-	.loc	9 198 38	#@in 97
-	sub_s	$f4, $6, $f4
-	.loc	9 143 15	#@in 101
-	mul_s	$f7, $1, $7
-	.loc	9 143 23	#@in 101
-	mul_s	$f5, $f4, $2
-	.loc	9 143 15	#@in 101
-	sub_s	$6, $f7, $f5
-	.loc	9 144 23	#@in 101
-	c_eq_s	$6, $zero
+	.loc	8 195 52	#@in 87
+	sub_s	$26, $f10, $26
+	.loc	8 195 16	#@in 87
+	sub_s	$9, $f6, $2
+	.loc	8 198 21	#@in 87
+	mul_s	$2, $f4, $26
+	.loc	8 195 34	#@in 87
+	sub_s	$10, $f5, $3
+	.loc	8 198 43	#@in 87
+	mul_s	$3, $f3, $26
+	.loc	8 198 16	#@in 87
+	sub_s	$2, $9, $2
+	.loc	8 198 38	#@in 87
+	sub_s	$f3, $10, $3
+	.loc	8 143 15	#@in 91
+	mul_s	$f5, $2, $f2
+	.loc	8 143 23	#@in 91
+	mul_s	$f4, $f3, $7
+	.loc	8 143 15	#@in 91
+	sub_s	$3, $f5, $f4
+	.loc	8 144 23	#@in 91
+	c_eq_s	$3, $zero
 	bc1f	.trax_main.149
 	nop
 .trax_main.148:
-	.loc	9 133 16	#@in 102
-	mul_s	$6, $17, $1
-	mul_s	$f8, $17, $7
-	.loc	9 133 16	#@in 103
-	mul_s	$f9, $17, $f4
-	mul_s	$f14, $17, $2
-	.loc	9 134 22	#@in 102
-	sub_s	$f6, $6, $1
-	sub_s	$f17, $f8, $7
-	.loc	9 134 22	#@in 103
-	sub_s	$16, $f9, $f4
-	sub_s	$f31, $f14, $2
-	.loc	9 134 16	#@in 102
-	sub_s	$6, $6, $f6
-	sub_s	$8, $f8, $f17
-	.loc	9 134 16	#@in 103
-	sub_s	$f8, $f9, $16
-	sub_s	$f17, $f14, $f31
-	.loc	9 135 16	#@in 102
-	sub_s	$f9, $1, $6
-	.loc	9 136 29	#@in 102
-	mul_s	$f6, $6, $8
-	.loc	9 135 16	#@in 103
-	sub_s	$f14, $f4, $f8
-	.loc	9 136 29	#@in 103
-	mul_s	$16, $f8, $f17
-	sub_s	$7, $7, $8
-	.loc	9 136 25	#@in 102
-	sub_s	$f7, $f7, $f6
-	.loc	9 136 40	#@in 102
-	mul_s	$f6, $f9, $8
-	sub_s	$8, $2, $f17
-	.loc	9 136 25	#@in 103
-	sub_s	$2, $f5, $16
-	.loc	9 136 40	#@in 103
-	mul_s	$f17, $f14, $f17
-	.loc	9 136 24	#@in 102
-	sub_s	$f5, $f7, $f6
-	.loc	9 136 51	#@in 102
-	mul_s	$f6, $6, $7
-	.loc	9 136 24	#@in 103
-	sub_s	$2, $2, $f17
-	.loc	9 136 51	#@in 103
-	mul_s	$6, $f8, $8
-	.loc	9 136 12	#@in 102
-	mul_s	$7, $f9, $7
-	.loc	9 136 23	#@in 102
-	sub_s	$f5, $f5, $f6
-	.loc	9 136 12	#@in 103
-	mul_s	$f6, $f14, $8
-	.loc	9 136 23	#@in 103
-	sub_s	$2, $2, $6
-	.loc	9 136 12	#@in 102
-	sub_s	$6, $7, $f5
-	.loc	9 136 12	#@in 103
-	sub_s	$2, $f6, $2
-	.loc	9 145 13	#@in 101
-	sub_s	$6, $6, $2
+	.loc	8 133 16	#@in 92
+	mul_s	$3, $f18, $2
+	mul_s	$f6, $f18, $f2
+	.loc	8 133 16	#@in 93
+	mul_s	$10, $f18, $f3
+	mul_s	$f10, $f18, $7
+	.loc	8 134 22	#@in 92
+	sub_s	$f12, $3, $2
+	sub_s	$f19, $f6, $f2
+	.loc	8 134 22	#@in 93
+	sub_s	$9, $10, $f3
+	sub_s	$f31, $f10, $7
+	.loc	8 134 16	#@in 92
+	sub_s	$3, $3, $f12
+	sub_s	$16, $f6, $f19
+	.loc	8 134 16	#@in 93
+	sub_s	$f6, $10, $9
+	sub_s	$f19, $f10, $f31
+	.loc	8 135 16	#@in 92
+	sub_s	$f10, $2, $3
+	.loc	8 136 29	#@in 92
+	mul_s	$10, $3, $16
+	.loc	8 135 16	#@in 93
+	sub_s	$f12, $f3, $f6
+	.loc	8 136 29	#@in 93
+	mul_s	$9, $f6, $f19
+	sub_s	$f2, $f2, $16
+	.loc	8 136 25	#@in 92
+	sub_s	$f5, $f5, $10
+	.loc	8 136 40	#@in 92
+	mul_s	$10, $f10, $16
+	sub_s	$7, $7, $f19
+	.loc	8 136 25	#@in 93
+	sub_s	$9, $f4, $9
+	.loc	8 136 40	#@in 93
+	mul_s	$f19, $f12, $f19
+	.loc	8 136 24	#@in 92
+	sub_s	$f4, $f5, $10
+	.loc	8 136 51	#@in 92
+	mul_s	$f5, $3, $f2
+	.loc	8 136 24	#@in 93
+	sub_s	$9, $9, $f19
+	.loc	8 136 51	#@in 93
+	mul_s	$10, $f6, $7
+	.loc	8 136 12	#@in 92
+	mul_s	$f2, $f10, $f2
+	.loc	8 136 23	#@in 92
+	sub_s	$f4, $f4, $f5
+	.loc	8 136 12	#@in 93
+	mul_s	$3, $f12, $7
+	.loc	8 136 23	#@in 93
+	sub_s	$7, $9, $10
+	.loc	8 136 12	#@in 92
+	sub_s	$9, $f2, $f4
+	.loc	8 136 12	#@in 93
+	sub_s	$3, $3, $7
+	.loc	8 145 13	#@in 91
+	sub_s	$3, $9, $3
 .trax_main.149:
-	.loc	9 143 15	#@in 104
-	mul_s	$f5, $27, $f4
-	.loc	9 143 23	#@in 104
-	mul_s	$7, $f3, $1
-	.loc	9 143 15	#@in 104
-	sub_s	$2, $f5, $7
-	.loc	9 144 23	#@in 104
-	c_eq_s	$2, $zero
+	.loc	8 143 15	#@in 94
+	mul_s	$f4, $1, $f3
+	.loc	8 143 23	#@in 94
+	mul_s	$f2, $6, $2
+	.loc	8 143 15	#@in 94
+	sub_s	$7, $f4, $f2
+	.loc	8 144 23	#@in 94
+	c_eq_s	$7, $zero
 	bc1f	.trax_main.152.d
-	.loc	9 204 14	#@in 97
-	c_olt_s	$11, $zero
+	.loc	8 204 14	#@in 87
+	c_olt_s	$f17, $zero
 .trax_main.151:
-	mul_s	$2, $17, $27
-	mul_s	$f7, $17, $f4
-	mul_s	$8, $17, $f3
-	mul_s	$f8, $17, $1
-	sub_s	$f6, $2, $27
-	sub_s	$f9, $f7, $f4
-	sub_s	$f17, $8, $f3
-	sub_s	$f30, $f8, $1
+	mul_s	$7, $f18, $1
+	mul_s	$f5, $f18, $f3
+	mul_s	$10, $f18, $6
+	mul_s	$f6, $f18, $2
+	sub_s	$f10, $7, $1
+	sub_s	$f12, $f5, $f3
+	sub_s	$9, $10, $6
+	sub_s	$f19, $f6, $2
+	sub_s	$7, $7, $f10
+	sub_s	$f10, $f5, $f12
+	sub_s	$f5, $10, $9
+	sub_s	$f6, $f6, $f19
+	sub_s	$1, $1, $7
+	.loc	8 136 29	#@in 95
+	mul_s	$f12, $7, $f10
+	sub_s	$6, $6, $f5
+	.loc	8 136 29	#@in 96
+	mul_s	$9, $f5, $f6
+	sub_s	$f3, $f3, $f10
+	.loc	8 136 25	#@in 95
+	sub_s	$f4, $f4, $f12
+	.loc	8 136 40	#@in 95
+	mul_s	$f10, $1, $f10
 	sub_s	$2, $2, $f6
-	sub_s	$f14, $f7, $f9
-	sub_s	$f7, $8, $f17
-	sub_s	$f9, $f8, $f30
-	sub_s	$f8, $27, $2
-	.loc	9 136 29	#@in 105
-	mul_s	$f6, $2, $f14
-	sub_s	$27, $f3, $f7
-	.loc	9 136 29	#@in 106
-	mul_s	$f17, $f7, $f9
-	sub_s	$f3, $f4, $f14
-	.loc	9 136 25	#@in 105
-	sub_s	$f4, $f5, $f6
-	.loc	9 136 40	#@in 105
-	mul_s	$f5, $f8, $f14
-	sub_s	$8, $1, $f9
-	.loc	9 136 25	#@in 106
-	sub_s	$1, $7, $f17
-	.loc	9 136 40	#@in 106
-	mul_s	$f6, $27, $f9
-	.loc	9 136 24	#@in 105
-	sub_s	$7, $f4, $f5
-	.loc	9 136 51	#@in 105
-	mul_s	$f4, $2, $f3
-	.loc	9 136 24	#@in 106
-	sub_s	$1, $1, $f6
-	.loc	9 136 51	#@in 106
-	mul_s	$2, $f7, $8
-	.loc	9 136 12	#@in 105
-	mul_s	$f3, $f8, $f3
-	.loc	9 136 23	#@in 105
-	sub_s	$f4, $7, $f4
-	.loc	9 136 12	#@in 106
-	mul_s	$27, $27, $8
-	.loc	9 136 23	#@in 106
-	sub_s	$1, $1, $2
-	.loc	9 136 12	#@in 105
-	sub_s	$2, $f3, $f4
-	.loc	9 136 12	#@in 106
-	sub_s	$27, $27, $1
-	.loc	9 145 13	#@in 104
-	sub_s	$2, $2, $27
+	.loc	8 136 25	#@in 96
+	sub_s	$9, $f2, $9
+	.loc	8 136 40	#@in 96
+	mul_s	$10, $6, $f6
+	.loc	8 136 24	#@in 95
+	sub_s	$f2, $f4, $f10
+	.loc	8 136 51	#@in 95
+	mul_s	$7, $7, $f3
+	.loc	8 136 24	#@in 96
+	sub_s	$9, $9, $10
+	.loc	8 136 51	#@in 96
+	mul_s	$10, $f5, $2
+	.loc	8 136 12	#@in 95
+	mul_s	$f3, $1, $f3
+	.loc	8 136 23	#@in 95
+	sub_s	$7, $f2, $7
+	.loc	8 136 12	#@in 96
+	mul_s	$1, $6, $2
+	.loc	8 136 23	#@in 96
+	sub_s	$10, $9, $10
+	.loc	8 136 12	#@in 95
+	sub_s	$9, $f3, $7
+	.loc	8 136 12	#@in 96
+	sub_s	$10, $1, $10
+	.loc	8 145 13	#@in 94
+	sub_s	$7, $9, $10
 .trax_main.152:
-	.loc	9 204 14	#@in 97
-	c_olt_s	$11, $zero
+	.loc	8 204 14	#@in 87
+	c_olt_s	$f17, $zero
 .trax_main.152.d:
 	bc1t	.trax_main.159.d
-	.loc	9 204 52	#@in 97
-	c_olt_s	$zero, $11
-.trax_main.154:
-	.loc	9 204 26	#@in 97
-	c_olt_s	$6, $zero
-	bc1t	.trax_main.159.d
-	.loc	9 204 52	#@in 97
-	c_olt_s	$zero, $11
-.trax_main.156:
-	.loc	9 204 38	#@in 97
-	c_olt_s	$2, $zero
-	bc1f	.trax_main.166.d
-	.loc	9 206 17	#@in 97
-	add_s	$7, $11, $6
-.trax_main.159:
-	.loc	9 204 52	#@in 97
-	c_olt_s	$zero, $11
-.trax_main.159.d:
-	bc1f	.trax_main.161.d
-	.loc	9 204 64	#@in 97
-	c_olt_s	$zero, $6
-.trax_main.160:
-	lw	$f4, 44($sp)
-	move	$f6, $f2
-	lw	$f7, 44($sp)
-	.loc	9 204 52	#@in 97
-	j	.trax_main.179
-	lw	$f14, 44($sp)
-.trax_main.161:
-	.loc	9 204 64	#@in 97
-	c_olt_s	$zero, $6
-.trax_main.161.d:
-	bc1f	.trax_main.163.d
-	.loc	9 204 76	#@in 97
-	c_olt_s	$zero, $2
-.trax_main.162:
-	lw	$f4, 44($sp)
-	move	$f6, $f2
-	lw	$f7, 44($sp)
-	.loc	9 204 64	#@in 97
-	j	.trax_main.179
-	lw	$f14, 44($sp)
-.trax_main.163:
-	.loc	9 204 76	#@in 97
-	c_olt_s	$zero, $2
-.trax_main.163.d:
-	bc1f	.trax_main.166.d
-	.loc	9 206 17	#@in 97
-	add_s	$7, $11, $6
-.trax_main.164:
-	lw	$f4, 44($sp)
-	move	$f6, $f2
-	lw	$f7, 44($sp)
-	.loc	9 204 76	#@in 97
-	j	.trax_main.179
-	lw	$f14, 44($sp)
-.trax_main.166:
-	.loc	9 206 17	#@in 97
-	add_s	$7, $11, $6
-.trax_main.166.d:
-	add_s	$27, $7, $2
-	.loc	9 207 11	#@in 97
-	and_m	$f3, $27, $f16
-	.loc	9 207 24	#@in 97
-	c_olt_s	$zero, $f3
-	bc1t	.trax_main.168.d
-	FPINV	$7, $f13
-.trax_main.167:
-	lw	$f4, 44($sp)
-	move	$f6, $f2
-	lw	$f7, 44($sp)
-	j	.trax_main.179
-	lw	$f14, 44($sp)
-.trax_main.168:
-	FPINV	$7, $f13
-.trax_main.168.d:
-	mul_s	$f3, $7, $26
-	mul_s	$f4, $7, $24
-	mul_s	$f3, $11, $f3
-	mul_s	$f4, $6, $f4
-	mul_s	$f5, $7, $f18
-	add_s	$f3, $f3, $f4
-	mul_s	$f4, $2, $f5
-	.loc	9 211 16	#@in 97
-	c_olt_s	$27, $zero
-	bc1f	.trax_main.171
-	add_s	$1, $f3, $f4
-.trax_main.169:
-	.loc	9 211 29	#@in 97
-	neg_s	$1, $1
-.trax_main.171:
-	.loc	9 212 16	#@in 97
-	c_olt_s	$27, $zero
-	bc1f	.trax_main.174
-	move	$7, $27
-.trax_main.173:
-	.loc	9 212 29	#@in 97
-	neg_s	$7, $27
-.trax_main.174:
-	mul_s	$f8, $zero, $7
-	.loc	9 213 16	#@in 97
-	c_olt_s	$f8, $1
-	bc1t	.trax_main.176.d
-	mul_s	$f14, $f2, $7
-.trax_main.175:
-	lw	$f4, 44($sp)
-	move	$f6, $f2
-	lw	$f7, 44($sp)
-	j	.trax_main.179
-	lw	$f14, 44($sp)
-.trax_main.176:
-	mul_s	$f14, $f2, $7
-.trax_main.176.d:
-	.loc	9 213 35	#@in 97
-	c_ole_s	$1, $f14
-	bc1t	.trax_main.178.d
-	FPINV	$f5, $f13
-.trax_main.177:
-	lw	$f4, 44($sp)
-	move	$f6, $f2
-	lw	$f7, 44($sp)
-	j	.trax_main.179
-	lw	$f14, 44($sp)
-.trax_main.178:
-	FPINV	$f5, $f13
-.trax_main.178.d:
-	FPINV	$f3, $27
-	mul_s	$f13, $f5, $26
-	mul_s	$f14, $f5, $24
-	mul_s	$f13, $11, $f13
-	mul_s	$f14, $6, $f14
-	mul_s	$f17, $f5, $f18
-	add_s	$f9, $f13, $f14
-	mul_s	$f13, $2, $f17
-	.loc	9 232 12	#@in 97
-	mul_s	$f4, $11, $f3
-	add_s	$f13, $f9, $f13
-	.loc	9 233 12	#@in 97
-	mul_s	$f7, $6, $f3
-	.loc	9 216 15	#@in 97
-	mul_s	$f6, $f13, $f3
-	.loc	9 234 12	#@in 97
-	mul_s	$f14, $2, $f3
-.trax_main.179:
-	.loc	5 25 72	#@in 107
-	mul_s	$13, $13, $f4
-	.loc	5 25 72	#@in 108
-	mul_s	$14, $14, $f7
-	.loc	5 25 81	#@in 107
-	mul_s	$f12, $f12, $f4
-	.loc	5 25 81	#@in 108
-	mul_s	$f13, $f11, $f7
-	.loc	3 81 31	#@in 33
-	and_m	$f11, $13, $f16
-	.loc	3 81 45	#@in 33
-	and_m	$f17, $14, $f16
-	.loc	5 25 72	#@in 109
-	mul_s	$12, $12, $f14
-	.loc	3 82 31	#@in 33
-	and_m	$f3, $f12, $f16
-	.loc	3 82 45	#@in 33
-	and_m	$f5, $f13, $f16
-	.loc	5 25 81	#@in 109
-	mul_s	$11, $f10, $f14
-	.loc	5 25 90	#@in 107
-	mul_s	$26, $f0, $f4
-	.loc	5 25 90	#@in 108
-	mul_s	$1, $f1, $f7
-	.loc	3 81 31	#@in 33
-	add_s	$f17, $f11, $f17
-	.loc	3 82 31	#@in 33
-	add_s	$f7, $f3, $f5
-	.loc	3 81 59	#@in 33
-	and_m	$f18, $12, $f16
-	.loc	3 82 59	#@in 33
-	and_m	$f9, $11, $f16
-	.loc	3 83 31	#@in 33
-	and_m	$f0, $26, $f16
-	.loc	3 83 45	#@in 33
-	and_m	$f3, $1, $f16
-	.loc	5 25 90	#@in 109
-	mul_s	$6, $5, $f14
-	.loc	3 81 31	#@in 33
-	add_s	$8, $f17, $f18
-	.loc	3 82 31	#@in 33
-	add_s	$f14, $f7, $f9
-	.loc	3 83 31	#@in 33
-	add_s	$f3, $f0, $f3
-	.loc	3 83 59	#@in 33
-	and_m	$f4, $6, $f16
-	lw	$23, 108($sp)
-	mul_s	$8, $23, $8
-	mul_s	$f17, $23, $f14
-	.loc	3 83 31	#@in 33
-	add_s	$f5, $f3, $f4
-	.loc	3 84 15	#@in 33
-	and_m	$24, $4, $f16
-	.loc	3 84 33	#@in 33
-	and_m	$27, $3, $f16
-	.loc	3 84 15	#@in 33
-	mul_s	$f18, $24, $8
-	.loc	3 84 33	#@in 33
-	mul_s	$8, $27, $f17
-	mul_s	$f8, $23, $f5
-	.loc	3 84 51	#@in 33
-	and_m	$f9, $25, $f16
-	.loc	3 84 15	#@in 33
-	add_s	$f7, $f18, $8
-	.loc	3 84 51	#@in 33
-	mul_s	$f9, $f9, $f8
-	add_s	$f5, $13, $14
-	.loc	3 84 15	#@in 33
-	add_s	$f18, $f7, $f9
-	add_s	$f7, $f5, $12
-	.loc	3 85 33	#@in 33
-	mul_s	$f6, $f18, $4
-	.loc	3 60 12	#@in 110
-	c_olt_s	$zero, $f6
-	bc1f	.trax_main.185
-	add_s	$f28, $f7, $f6
-.trax_main.180:
-	.loc	3 44 15	#@in 111
-	and_m	$5, $f28, $f16
-	lw	$f14, 104($sp)
-	.loc	3 45 13	#@in 111
-	c_olt_s	$5, $f14
-	bc1f	.trax_main.182
-	nop
-.trax_main.181:
-	lw	$8, 48($sp)
-	sw	$f14, 104($sp)
-	add_s	$f28, $f28, $8
-	.loc	3 46 16	#@in 111
-	j	.trax_main.193
-	lw	$21, 92($sp)
-.trax_main.182:
-	lw	$f27, 100($sp)
-	.loc	3 47 13	#@in 111
-	c_olt_s	$5, $f27
-	bc1f	.trax_main.184
-	sw	$f14, 104($sp)
-.trax_main.183:
-	lw	$f20, 96($sp)
-	sw	$f27, 100($sp)
-	mul_s	$5, $f28, $f20
-	.loc	3 49 21	#@in 111
-	and_m	$f0, $5, $f16
-	lw	$21, 92($sp)
-	mul_s	$f0, $f0, $21
-	.loc	3 49 17	#@in 111
-	add_s	$7, $5, $f0
-	lw	$8, 88($sp)
-	.loc	3 49 16	#@in 111
-	j	.trax_main.193
-	mul_s	$f28, $7, $8
-.trax_main.184:
-	lw	$21, 92($sp)
-	sw	$f27, 100($sp)
-	mul_s	$f7, $5, $21
-	.loc	3 51 12	#@in 111
-	j	.trax_main.193
-	add_s	$f28, $f28, $f7
-.trax_main.185:
-	.loc	3 60 45	#@in 110
-	c_olt_s	$f6, $zero
-	bc1f	.trax_main.193
-	lw	$21, 92($sp)
-.trax_main.186:
-	.loc	3 54 70	#@in 112
-	neg_s	$f17, $f28
-	.loc	3 44 15	#@in 113
-	and_m	$8, $f17, $f16
-	lw	$f14, 104($sp)
-	.loc	3 45 13	#@in 113
-	c_olt_s	$8, $f14
-	bc1f	.trax_main.188
-	nop
-.trax_main.187:
-	lw	$13, 48($sp)
-	.loc	3 46 16	#@in 113
-	j	.trax_main.191
-	add_s	$f8, $f17, $13
-.trax_main.188:
-	lw	$f27, 100($sp)
-	.loc	3 47 13	#@in 113
-	c_olt_s	$8, $f27
-	bc1f	.trax_main.190.d
-	mul_s	$8, $8, $21
-.trax_main.189:
-	lw	$f20, 96($sp)
-	mul_s	$8, $f17, $f20
-	.loc	3 49 21	#@in 113
-	and_m	$12, $8, $f16
-	mul_s	$12, $12, $21
-	.loc	3 49 17	#@in 113
-	add_s	$8, $8, $12
-	lw	$12, 88($sp)
-	.loc	3 49 16	#@in 113
-	j	.trax_main.191
-	mul_s	$f8, $8, $12
-.trax_main.190:
-	mul_s	$8, $8, $21
-.trax_main.190.d:
-	.loc	3 51 12	#@in 113
-	add_s	$f8, $f17, $8
-.trax_main.191:
-	.loc	3 54 55	#@in 112
-	neg_s	$f28, $f8
-.trax_main.193:
-	add_s	$8, $f12, $f13
-	.loc	3 85 61	#@in 33
-	mul_s	$f17, $f18, $3
-	add_s	$8, $8, $11
-	.loc	3 60 12	#@in 114
+	.loc	8 204 52	#@in 87
 	c_olt_s	$zero, $f17
-	bc1f	.trax_main.199
-	add_s	$f29, $8, $f17
-.trax_main.194:
-	.loc	3 44 15	#@in 115
-	and_m	$f8, $f29, $f16
-	lw	$f14, 104($sp)
-	.loc	3 45 13	#@in 115
-	c_olt_s	$f8, $f14
-	bc1f	.trax_main.196
-	nop
-.trax_main.195:
-	lw	$f9, 48($sp)
-	.loc	3 46 16	#@in 115
-	j	.trax_main.207
-	add_s	$f29, $f29, $f9
-.trax_main.196:
-	lw	$f27, 100($sp)
-	.loc	3 47 13	#@in 115
-	c_olt_s	$f8, $f27
-	bc1f	.trax_main.198.d
-	mul_s	$8, $f8, $21
-.trax_main.197:
-	lw	$f20, 96($sp)
-	mul_s	$f8, $f29, $f20
-	.loc	3 49 21	#@in 115
-	and_m	$f11, $f8, $f16
-	mul_s	$f11, $f11, $21
-	.loc	3 49 17	#@in 115
-	add_s	$f10, $f8, $f11
-	lw	$8, 88($sp)
-	.loc	3 49 16	#@in 115
-	j	.trax_main.207
-	mul_s	$f29, $f10, $8
-.trax_main.198:
-	mul_s	$8, $f8, $21
-.trax_main.198.d:
-	.loc	3 51 12	#@in 115
-	j	.trax_main.207
-	add_s	$f29, $f29, $8
-.trax_main.199:
-	.loc	3 60 45	#@in 114
-	c_olt_s	$f17, $zero
-	bc1f	.trax_main.207
-	.loc	3 54 70	#@in 116
-	neg_s	$8, $f29
-.trax_main.200:
-	.loc	3 44 15	#@in 117
-	and_m	$11, $8, $f16
-	lw	$f14, 104($sp)
-	.loc	3 45 13	#@in 117
-	c_olt_s	$11, $f14
-	bc1f	.trax_main.202
-	nop
-.trax_main.201:
-	lw	$11, 48($sp)
-	.loc	3 46 16	#@in 117
-	j	.trax_main.205
-	add_s	$12, $8, $11
-.trax_main.202:
-	lw	$f27, 100($sp)
-	.loc	3 47 13	#@in 117
-	c_olt_s	$11, $f27
-	bc1f	.trax_main.204.d
-	mul_s	$11, $11, $21
-.trax_main.203:
-	lw	$f20, 96($sp)
-	mul_s	$8, $8, $f20
-	.loc	3 49 21	#@in 117
-	and_m	$11, $8, $f16
-	mul_s	$11, $11, $21
-	.loc	3 49 17	#@in 117
-	add_s	$8, $8, $11
-	lw	$f4, 88($sp)
-	.loc	3 49 16	#@in 117
-	j	.trax_main.205
-	mul_s	$12, $8, $f4
-.trax_main.204:
-	mul_s	$11, $11, $21
-.trax_main.204.d:
-	.loc	3 51 12	#@in 117
-	add_s	$12, $8, $11
-.trax_main.205:
-	.loc	3 54 55	#@in 116
-	neg_s	$f29, $12
-.trax_main.207:
-	add_s	$11, $26, $1
-	.loc	3 85 89	#@in 33
-	mul_s	$8, $f18, $25
-	add_s	$11, $11, $6
-	.loc	3 60 12	#@in 34
-	c_olt_s	$zero, $8
-	bc1f	.trax_main.213
-	add_s	$f30, $11, $8
-.trax_main.208:
-	.loc	3 44 15	#@in 35
-	and_m	$f17, $f30, $f16
-	lw	$f14, 104($sp)
-	.loc	3 45 13	#@in 35
-	c_olt_s	$f17, $f14
-	bc1f	.trax_main.210
-	nop
-.trax_main.209:
-	lw	$13, 48($sp)
-	add_s	$f30, $f30, $13
-	.loc	3 46 16	#@in 35
-	j	.trax_main.221
-	lw	$f7, 84($sp)
-.trax_main.210:
-	lw	$f27, 100($sp)
-	.loc	3 47 13	#@in 35
-	c_olt_s	$f17, $f27
-	bc1f	.trax_main.212.d
-	mul_s	$8, $f17, $21
-.trax_main.211:
-	lw	$f20, 96($sp)
-	mul_s	$f14, $f30, $f20
-	.loc	3 49 21	#@in 35
-	and_m	$f17, $f14, $f16
-	mul_s	$f17, $f17, $21
-	.loc	3 49 17	#@in 35
-	add_s	$f17, $f14, $f17
-	lw	$8, 88($sp)
-	mul_s	$f30, $f17, $8
-	.loc	3 49 16	#@in 35
-	j	.trax_main.221
-	lw	$f7, 84($sp)
-.trax_main.212:
-	mul_s	$8, $f17, $21
-.trax_main.212.d:
-	.loc	3 51 12	#@in 35
-	add_s	$f30, $f30, $8
-	j	.trax_main.221
-	lw	$f7, 84($sp)
-.trax_main.213:
-	.loc	3 60 45	#@in 34
-	c_olt_s	$8, $zero
-	bc1f	.trax_main.220
-	.loc	3 54 70	#@in 118
-	neg_s	$8, $f30
-.trax_main.214:
-	.loc	3 44 15	#@in 119
-	and_m	$11, $8, $f16
-	lw	$f14, 104($sp)
-	.loc	3 45 13	#@in 119
-	c_olt_s	$11, $f14
-	bc1f	.trax_main.216
-	nop
-.trax_main.215:
-	lw	$f3, 48($sp)
-	.loc	3 46 16	#@in 119
-	j	.trax_main.219
-	add_s	$8, $8, $f3
-.trax_main.216:
-	lw	$f27, 100($sp)
-	.loc	3 47 13	#@in 119
-	c_olt_s	$11, $f27
-	bc1f	.trax_main.218.d
-	mul_s	$27, $11, $21
-.trax_main.217:
-	lw	$f20, 96($sp)
-	mul_s	$11, $8, $f20
-	.loc	3 49 21	#@in 119
-	and_m	$12, $11, $f16
-	mul_s	$12, $12, $21
-	.loc	3 49 17	#@in 119
-	add_s	$11, $11, $12
-	lw	$8, 88($sp)
-	.loc	3 49 16	#@in 119
-	j	.trax_main.219
-	mul_s	$8, $11, $8
-.trax_main.218:
-	mul_s	$27, $11, $21
-.trax_main.218.d:
-	.loc	3 51 12	#@in 119
-	add_s	$8, $8, $27
-.trax_main.219:
-	.loc	3 54 55	#@in 118
-	neg_s	$f30, $8
-	.loc	3 60 45	#@in 34
-	j	.trax_main.221
-	lw	$f7, 84($sp)
-.trax_main.220:
-	lw	$f7, 84($sp)
-.trax_main.221:
-	.loc	5 23 76	#@in 121
-	sub_s	$11, $f7, $f28
-	lw	$19, 80($sp)
-	.loc	5 23 87	#@in 121
-	sub_s	$12, $19, $f29
-	.loc	5 27 67	#@in 123
-	mul_s	$8, $11, $11
-	.loc	5 27 79	#@in 123
-	mul_s	$13, $12, $12
-	lw	$f4, 76($sp)
-	.loc	5 23 98	#@in 121
-	sub_s	$14, $f4, $f30
-	.loc	5 27 67	#@in 123
-	add_s	$8, $8, $13
-	.loc	5 27 91	#@in 123
-	mul_s	$13, $14, $14
-	.loc	5 27 67	#@in 123
-	add_s	$13, $8, $13
-	FPINVSQRT	$8, $13
-	.loc	10 58 12	#@in 124
-	FPSQRT	$f31, $13
-	.loc	5 25 72	#@in 125
-	mul_s	$13, $11, $8
-	.loc	5 25 81	#@in 125
-	mul_s	$27, $12, $8
-	.loc	5 27 67	#@in 126
-	mul_s	$11, $4, $13
-	.loc	5 27 79	#@in 126
-	mul_s	$12, $3, $27
-	.loc	5 25 90	#@in 125
-	mul_s	$6, $14, $8
-	.loc	5 27 67	#@in 126
-	add_s	$8, $11, $12
-	.loc	5 27 91	#@in 126
-	mul_s	$11, $25, $6
-	.loc	5 27 67	#@in 126
-	add_s	$f6, $8, $11
-	.loc	4 85 16	#@in 3
-	c_ole_s	$f6, $zero
-	bc1f	.trax_main.223
-	sw	$f7, 84($sp)
-.trax_main.222:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	lw	$f6, 44($sp)
-	j	.trax_main.327
-	lw	$f17, 56($sp)
-.trax_main.223:
-	.loc	9 94 16	#@in 127
-	and_m	$f10, $13, $f16
-	.loc	9 94 37	#@in 127
-	and_m	$f12, $27, $f16
-	.loc	9 95 12	#@in 32
-	c_ole_s	$f12, $f10
-	bc1f	.trax_main.228
-	sw	$f6, 8($sp)
-.trax_main.225:
-	.loc	9 94 58	#@in 127
-	and_m	$8, $6, $f16
-	.loc	9 95 12	#@in 32
-	c_ole_s	$8, $f10
-	bc1f	.trax_main.228.d
-	and_m	$11, $6, $f16
-.trax_main.226:
-	lw	$2, 44($sp)
-	j	.trax_main.229
-	lw	$f17, 72($sp)
-.trax_main.228:
-	and_m	$11, $6, $f16
-.trax_main.228.d:
-	c_ole_s	$11, $f12
-	lw	$14, 48($sp)
-	lw	$f17, 72($sp)
-	move	$2, $f17
-	movt	$2, $14, $fcc0
-.trax_main.229:
-	lw	$f17, 72($sp)
-	.loc	9 96 12	#@in 32
-	bne	$2, $f17, .trax_main.231.d
-	addiu	$f17, $2, 1
-.trax_main.230:
-	lw	$1, 72($sp)
-	j	.trax_main.232
-	lw	$f17, 44($sp)
-.trax_main.231:
-	addiu	$f17, $2, 1
-.trax_main.231.d:
-	lw	$1, 72($sp)
-.trax_main.232:
-	lw	$1, 72($sp)
-	.loc	9 97 12	#@in 32
-	bne	$f17, $1, .trax_main.234
-	nop
-.trax_main.233:
-	j	.trax_main.235
-	lw	$3, 44($sp)
-.trax_main.234:
-	addiu	$3, $f17, 1
-.trax_main.235:
-	.loc	9 89 59	#@in 128
-	beqz	$2, .trax_main.238
-	move	$11, $13
-.trax_main.237:
-	xori	$1, $2, 1
-	move	$11, $6
-	movz	$11, $27, $1
-.trax_main.238:
-	c_olt_s	$11, $zero
-	move	$f25, $f17
-	movt	$f25, $3, $fcc0
-	.loc	9 89 59	#@in 129
-	beqz	$f25, .trax_main.241
-	move	$24, $13
-.trax_main.240:
-	xori	$7, $f25, 1
-	move	$24, $6
-	movz	$24, $27, $7
-.trax_main.241:
-	c_olt_s	$11, $zero
-	movt	$3, $f17, $fcc0
-	.loc	9 89 59	#@in 130
-	beqz	$3, .trax_main.244
-	move	$7, $13
-.trax_main.243:
-	xori	$f3, $3, 1
-	move	$7, $6
-	movz	$7, $27, $f3
-.trax_main.244:
-	.loc	9 89 59	#@in 131
-	beqz	$f25, .trax_main.247
-	move	$f24, $f28
-.trax_main.246:
-	xori	$f6, $f25, 1
-	move	$f24, $f30
-	movz	$f24, $f29, $f6
-.trax_main.247:
-	.loc	9 89 59	#@in 132
-	beqz	$3, .trax_main.250
-	move	$25, $f28
-.trax_main.249:
-	xori	$f9, $3, 1
-	move	$25, $f30
-	movz	$25, $f29, $f9
-.trax_main.250:
-	.loc	9 89 59	#@in 133
-	beqz	$2, .trax_main.253
-	move	$4, $f28
-.trax_main.252:
-	xori	$f13, $2, 1
-	move	$4, $f30
-	movz	$4, $f29, $f13
-.trax_main.253:
-	.loc	7 31 16	#@in 135
-	sub_s	$f13, $f28, $f28
-	.loc	7 31 38	#@in 135
-	sub_s	$f17, $f29, $f29
-	.loc	7 31 60	#@in 135
-	sub_s	$f14, $f30, $f30
-	add_s	$f17, $f13, $f17
-	.loc	7 31 82	#@in 135
-	sub_s	$f13, $13, $13
-	add_s	$f17, $f17, $f14
-	.loc	7 31 104	#@in 135
-	sub_s	$f14, $27, $27
-	add_s	$f13, $f17, $f13
-	.loc	7 31 126	#@in 135
-	sub_s	$f17, $6, $6
-	add_s	$f13, $f13, $f14
-	add_s	$f13, $f13, $f17
-	.loc	7 32 12	#@in 135
-	c_eq_s	$f13, $zero
-	bc1t	.trax_main.255.d
-	.loc	7 32 25	#@in 135
-	add_s	$f12, $f10, $f12
-.trax_main.254:
-	.loc	7 32 12	#@in 135
-	j	.trax_main.256
-	lw	$f17, 44($sp)
-.trax_main.255:
-	.loc	7 32 25	#@in 135
-	add_s	$f12, $f10, $f12
-.trax_main.255.d:
-	and_m	$f14, $6, $f16
-	add_s	$f13, $f12, $f14
-	c_olt_s	$zero, $f13
-	lw	$12, 48($sp)
-	move	$f17, $12
-	movf	$f17, $zero, $fcc0
-.trax_main.256:
-	.loc	7 44 12	#@in 134
-	bnez	$f17, .trax_main.258.d
-	c_ole_s	$zero, $f31
-.trax_main.257:
-	j	.trax_main.259
-	lw	$8, 44($sp)
-.trax_main.258:
-	c_ole_s	$zero, $f31
-.trax_main.258.d:
-	lw	$26, 48($sp)
-	move	$8, $26
-	movf	$8, $zero, $fcc0
-.trax_main.259:
-	.loc	8 84 10	#@in 28
-	bnez	$8, .trax_main.261.d
-	FPINV	$f1, $6
-.trax_main.260:
-	lw	$8, 44($sp)
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	lw	$f6, 8($sp)
-	lw	$f9, 44($sp)
-	j	.trax_main.326
-	lw	$f17, 56($sp)
-.trax_main.261:
-	FPINV	$f1, $6
-.trax_main.261.d:
-	FPINV	$5, $27
-	FPINV	$1, $13
-	c_olt_s	$f1, $zero
-	lw	$f9, 44($sp)
-	lw	$20, 24($sp)
-	move	$27, $f9
-	movt	$27, $20, $fcc0
-	c_olt_s	$5, $zero
-	move	$6, $f9
-	movt	$6, $20, $fcc0
+.trax_main.154:
+	.loc	8 204 26	#@in 87
+	c_olt_s	$3, $zero
+	bc1t	.trax_main.159.d
+	.loc	8 204 52	#@in 87
+	c_olt_s	$zero, $f17
+.trax_main.156:
+	.loc	8 204 38	#@in 87
+	c_olt_s	$7, $zero
+	bc1f	.trax_main.166.d
+	.loc	8 206 17	#@in 87
+	add_s	$6, $f17, $3
+.trax_main.159:
+	.loc	8 204 52	#@in 87
+	c_olt_s	$zero, $f17
+.trax_main.159.d:
+	bc1f	.trax_main.161
+	lw	$f2, 44($sp)
+.trax_main.160:
+	move	$f3, $8
+	lw	$f4, 44($sp)
+	j	.trax_main.179
+	lw	$f8, 44($sp)
+.trax_main.161:
+	.loc	8 204 64	#@in 87
+	c_olt_s	$zero, $3
+	bc1f	.trax_main.163
+	lw	$f2, 44($sp)
+.trax_main.162:
+	move	$f3, $8
+	lw	$f4, 44($sp)
+	j	.trax_main.179
+	lw	$f8, 44($sp)
+.trax_main.163:
+	.loc	8 204 76	#@in 87
+	c_olt_s	$zero, $7
+	bc1f	.trax_main.166
+	lw	$f2, 44($sp)
+.trax_main.164:
+	move	$f3, $8
+	lw	$f4, 44($sp)
+	j	.trax_main.179
+	lw	$f8, 44($sp)
+.trax_main.166:
+	.loc	8 206 17	#@in 87
+	add_s	$6, $f17, $3
+.trax_main.166.d:
+	add_s	$1, $6, $7
+	.loc	8 207 11	#@in 87
+	and_m	$6, $1, $f9
+	.loc	8 207 24	#@in 87
+	c_olt_s	$zero, $6
+	bc1t	.trax_main.168.d
+	FPINV	$6, $f8
+.trax_main.167:
+	lw	$f2, 44($sp)
+	move	$f3, $8
+	lw	$f4, 44($sp)
+	j	.trax_main.179
+	lw	$f8, 44($sp)
+.trax_main.168:
+	FPINV	$6, $f8
+.trax_main.168.d:
+	mul_s	$f2, $6, $26
+	mul_s	$f3, $6, $25
+	mul_s	$f2, $f17, $f2
+	mul_s	$f3, $3, $f3
+	mul_s	$f4, $6, $f14
+	add_s	$f2, $f2, $f3
+	mul_s	$f3, $7, $f4
+	.loc	8 211 16	#@in 87
 	c_olt_s	$1, $zero
-	move	$f0, $f9
-	movt	$f0, $20, $fcc0
-	subu	$12, $20, $f0
-	lw	$f21, 64($sp)
-	subu	$13, $f21, $6
-	.loc	7 71 59	#@in 137
-	addu	$f5, $15, $12
-	lw	$18, 68($sp)
-	subu	$14, $18, $27
-	.loc	7 72 63	#@in 137
-	addu	$f11, $15, $13
-	.loc	7 71 59	#@in 137
-	LOAD	$f7, $f5, 0
-	.loc	7 71 17	#@in 137
-	addu	$26, $15, $f0
-	.loc	7 73 63	#@in 137
-	addu	$f3, $15, $14
-	.loc	7 72 63	#@in 137
-	LOAD	$f14, $f11, 0
-	addu	$8, $15, $6
-	.loc	7 71 17	#@in 137
-	LOAD	$f4, $26, 0
-	.loc	7 73 63	#@in 137
-	LOAD	$f5, $f3, 0
-	addu	$26, $15, $27
-	.loc	7 72 17	#@in 137
-	LOAD	$f3, $8, 1
-	.loc	7 73 17	#@in 137
-	LOAD	$8, $26, 2
-	.loc	7 71 59	#@in 137
-	sub_s	$f17, $f7, $f28
-	.loc	7 72 63	#@in 137
-	sub_s	$f8, $f14, $f29
-	.loc	7 71 17	#@in 137
-	sub_s	$f7, $f4, $f28
-	.loc	7 73 63	#@in 137
-	sub_s	$f5, $f5, $f30
-	.loc	7 71 58	#@in 137
-	mul_s	$f9, $f17, $1
-	.loc	7 72 17	#@in 137
-	sub_s	$f4, $f3, $f29
-	.loc	7 72 62	#@in 137
-	mul_s	$f8, $f8, $5
-	.loc	7 73 17	#@in 137
-	sub_s	$f3, $8, $f30
-	.loc	7 71 16	#@in 137
-	mul_s	$8, $f7, $1
-	.loc	7 73 62	#@in 137
-	mul_s	$f5, $f5, $f1
-	mul_s	$f7, $f9, $f15
-	.loc	7 72 16	#@in 137
-	mul_s	$f4, $f4, $5
-	mul_s	$f8, $f8, $f15
-	.loc	7 73 16	#@in 137
-	mul_s	$f3, $f3, $f1
-	FPMAX	$26, $8, $zero
-	mul_s	$8, $f5, $f15
-	.loc	7 76 28	#@in 137
-	FPMIN	$f5, $f7, $f31
-	.loc	7 75 20	#@in 137
-	FPMAX	$26, $f4, $26
-	.loc	7 76 20	#@in 137
-	FPMIN	$f4, $f8, $f5
-	.loc	7 75 12	#@in 137
-	FPMAX	$26, $f3, $26
-	.loc	7 76 12	#@in 137
-	FPMIN	$8, $8, $f4
-	.loc	7 87 12	#@in 136
-	c_ole_s	$26, $8
+	bc1f	.trax_main.171
+	add_s	$2, $f2, $f3
+.trax_main.169:
+	.loc	8 211 29	#@in 87
+	neg_s	$2, $2
+.trax_main.171:
+	.loc	8 212 16	#@in 87
+	c_olt_s	$1, $zero
+	bc1f	.trax_main.174
+	move	$9, $1
+.trax_main.173:
+	.loc	8 212 29	#@in 87
+	neg_s	$9, $1
+.trax_main.174:
+	mul_s	$f6, $zero, $9
+	.loc	8 213 16	#@in 87
+	c_olt_s	$f6, $2
+	bc1t	.trax_main.176.d
+	mul_s	$f10, $8, $9
+.trax_main.175:
+	lw	$f2, 44($sp)
+	move	$f3, $8
+	lw	$f4, 44($sp)
+	j	.trax_main.179
+	lw	$f8, 44($sp)
+.trax_main.176:
+	mul_s	$f10, $8, $9
+.trax_main.176.d:
+	.loc	8 213 35	#@in 87
+	c_ole_s	$2, $f10
+	bc1t	.trax_main.178.d
+	FPINV	$f3, $f8
+.trax_main.177:
+	lw	$f2, 44($sp)
+	move	$f3, $8
+	lw	$f4, 44($sp)
+	j	.trax_main.179
+	lw	$f8, 44($sp)
+.trax_main.178:
+	FPINV	$f3, $f8
+.trax_main.178.d:
+	FPINV	$6, $1
+	mul_s	$f12, $f3, $26
+	mul_s	$f19, $f3, $25
+	mul_s	$f10, $f17, $f12
+	mul_s	$f12, $3, $f19
+	mul_s	$f14, $f3, $f14
+	add_s	$f8, $f10, $f12
+	mul_s	$f10, $7, $f14
+	.loc	8 232 12	#@in 87
+	mul_s	$f2, $f17, $6
+	add_s	$f8, $f8, $f10
+	.loc	8 233 12	#@in 87
+	mul_s	$f4, $3, $6
+	.loc	8 216 15	#@in 87
+	mul_s	$f3, $f8, $6
+	.loc	8 234 12	#@in 87
+	mul_s	$f8, $7, $6
+.trax_main.179:
+	.loc	7 25 72	#@in 97
+	mul_s	$13, $13, $f2
+	.loc	7 25 72	#@in 98
+	mul_s	$25, $24, $f4
+	.loc	7 25 81	#@in 97
+	mul_s	$f14, $f16, $f2
+	.loc	7 25 81	#@in 98
+	mul_s	$f17, $15, $f4
+	.loc	9 81 31	#@in 19
+	and_m	$f10, $13, $f9
+	.loc	9 81 45	#@in 19
+	and_m	$f12, $25, $f9
+	.loc	7 25 72	#@in 99
+	mul_s	$14, $14, $f8
+	.loc	9 82 31	#@in 19
+	and_m	$f3, $f14, $f9
+	.loc	9 82 45	#@in 19
+	and_m	$f5, $f17, $f9
+	.loc	7 25 81	#@in 99
+	mul_s	$f15, $f15, $f8
+	.loc	7 25 90	#@in 97
+	mul_s	$24, $5, $f2
+	.loc	7 25 90	#@in 98
+	mul_s	$26, $f1, $f4
+	.loc	9 81 31	#@in 19
+	add_s	$f16, $f10, $f12
+	.loc	9 82 31	#@in 19
+	add_s	$f4, $f3, $f5
+	.loc	9 81 59	#@in 19
+	and_m	$f19, $14, $f9
+	.loc	9 82 59	#@in 19
+	and_m	$f10, $f15, $f9
+	.loc	9 83 31	#@in 19
+	and_m	$6, $24, $f9
+	.loc	9 83 45	#@in 19
+	and_m	$f1, $26, $f9
+	.loc	7 25 90	#@in 99
+	mul_s	$5, $f0, $f8
+	.loc	9 81 31	#@in 19
+	add_s	$f19, $f16, $f19
+	.loc	9 82 31	#@in 19
+	add_s	$f10, $f4, $f10
+	.loc	9 83 31	#@in 19
+	add_s	$f0, $6, $f1
+	.loc	9 83 59	#@in 19
+	and_m	$f2, $5, $f9
+	lw	$17, 100($sp)
+	mul_s	$9, $17, $f19
+	mul_s	$f16, $17, $f10
+	.loc	9 83 31	#@in 19
+	add_s	$f3, $f0, $f2
+	.loc	9 84 15	#@in 19
+	and_m	$10, $f30, $f9
+	.loc	9 84 33	#@in 19
+	and_m	$15, $f29, $f9
+	.loc	9 84 15	#@in 19
+	mul_s	$f19, $10, $9
+	.loc	9 84 33	#@in 19
+	mul_s	$f16, $15, $f16
+	mul_s	$f6, $17, $f3
+	.loc	9 84 51	#@in 19
+	and_m	$f8, $4, $f9
+	.loc	9 84 15	#@in 19
+	add_s	$f5, $f19, $f16
+	.loc	9 84 51	#@in 19
+	mul_s	$f8, $f8, $f6
+	add_s	$f3, $13, $25
+	.loc	9 84 15	#@in 19
+	add_s	$f16, $f5, $f8
+	add_s	$f5, $f3, $14
+	.loc	9 85 33	#@in 19
+	mul_s	$f4, $f16, $f30
+	.loc	9 60 12	#@in 100
+	c_olt_s	$zero, $f4
+	bc1f	.trax_main.185
+	add_s	$f22, $f5, $f4
+.trax_main.180:
+	.loc	9 44 15	#@in 101
+	and_m	$3, $f22, $f9
+	lw	$f28, 96($sp)
+	.loc	9 45 13	#@in 101
+	c_olt_s	$3, $f28
+	bc1f	.trax_main.182
+	lw	$f19, 48($sp)
+.trax_main.181:
+	sw	$f28, 96($sp)
+	add_s	$f22, $f22, $f19
+	.loc	9 46 16	#@in 101
+	j	.trax_main.193
+	lw	$f19, 84($sp)
+.trax_main.182:
+	lw	$20, 92($sp)
+	.loc	9 47 13	#@in 101
+	c_olt_s	$3, $20
+	bc1f	.trax_main.184
+	sw	$f28, 96($sp)
+.trax_main.183:
+	lw	$f21, 88($sp)
+	sw	$20, 92($sp)
+	mul_s	$3, $f22, $f21
+	.loc	9 49 21	#@in 101
+	and_m	$6, $3, $f9
+	lw	$f19, 84($sp)
+	mul_s	$6, $6, $f19
+	.loc	9 49 17	#@in 101
+	add_s	$6, $3, $6
+	lw	$10, 80($sp)
+	.loc	9 49 16	#@in 101
+	j	.trax_main.193
+	mul_s	$f22, $6, $10
+.trax_main.184:
+	lw	$f19, 84($sp)
+	sw	$20, 92($sp)
+	mul_s	$f5, $3, $f19
+	.loc	9 51 12	#@in 101
+	j	.trax_main.193
+	add_s	$f22, $f22, $f5
+.trax_main.185:
+	.loc	9 60 45	#@in 100
+	c_olt_s	$f4, $zero
+	bc1f	.trax_main.193
+	lw	$f19, 84($sp)
+.trax_main.186:
+	.loc	9 54 70	#@in 102
+	neg_s	$9, $f22
+	.loc	9 44 15	#@in 103
+	and_m	$10, $9, $f9
+	lw	$f28, 96($sp)
+	.loc	9 45 13	#@in 103
+	c_olt_s	$10, $f28
+	bc1f	.trax_main.188.d
+	lw	$20, 92($sp)
+.trax_main.187:
+	lw	$10, 48($sp)
+	.loc	9 46 16	#@in 103
+	j	.trax_main.191
+	add_s	$f5, $9, $10
+.trax_main.188:
+	lw	$20, 92($sp)
+.trax_main.188.d:
+	.loc	9 47 13	#@in 103
+	c_olt_s	$10, $20
+	bc1f	.trax_main.190
+	lw	$f21, 88($sp)
+.trax_main.189:
+	mul_s	$9, $9, $f21
+	.loc	9 49 21	#@in 103
+	and_m	$10, $9, $f9
+	mul_s	$10, $10, $f19
+	.loc	9 49 17	#@in 103
+	add_s	$9, $9, $10
+	lw	$10, 80($sp)
+	.loc	9 49 16	#@in 103
+	j	.trax_main.191
+	mul_s	$f5, $9, $10
+.trax_main.190:
+	mul_s	$10, $10, $f19
+	.loc	9 51 12	#@in 103
+	add_s	$f5, $9, $10
+.trax_main.191:
+	.loc	9 54 55	#@in 102
+	neg_s	$f22, $f5
+.trax_main.193:
+	add_s	$f17, $f14, $f17
+	.loc	9 85 61	#@in 19
+	mul_s	$f14, $f16, $f29
+	add_s	$f17, $f17, $f15
+	.loc	9 60 12	#@in 104
+	c_olt_s	$zero, $f14
+	bc1f	.trax_main.199
+	add_s	$f23, $f17, $f14
+.trax_main.194:
+	.loc	9 44 15	#@in 105
+	and_m	$f6, $f23, $f9
+	lw	$f28, 96($sp)
+	.loc	9 45 13	#@in 105
+	c_olt_s	$f6, $f28
+	bc1f	.trax_main.196
+	lw	$2, 48($sp)
+.trax_main.195:
+	.loc	9 46 16	#@in 105
+	j	.trax_main.207
+	add_s	$f23, $f23, $2
+.trax_main.196:
+	lw	$20, 92($sp)
+	.loc	9 47 13	#@in 105
+	c_olt_s	$f6, $20
+	bc1f	.trax_main.198
+	lw	$f21, 88($sp)
+.trax_main.197:
+	mul_s	$f6, $f23, $f21
+	.loc	9 49 21	#@in 105
+	and_m	$f10, $f6, $f9
+	mul_s	$f10, $f10, $f19
+	.loc	9 49 17	#@in 105
+	add_s	$f8, $f6, $f10
+	lw	$10, 80($sp)
+	.loc	9 49 16	#@in 105
+	j	.trax_main.207
+	mul_s	$f23, $f8, $10
+.trax_main.198:
+	mul_s	$f17, $f6, $f19
+	.loc	9 51 12	#@in 105
+	j	.trax_main.207
+	add_s	$f23, $f23, $f17
+.trax_main.199:
+	.loc	9 60 45	#@in 104
+	c_olt_s	$f14, $zero
+	bc1f	.trax_main.207
+	.loc	9 54 70	#@in 106
+	neg_s	$9, $f23
+.trax_main.200:
+	.loc	9 44 15	#@in 107
+	and_m	$10, $9, $f9
+	lw	$f28, 96($sp)
+	.loc	9 45 13	#@in 107
+	c_olt_s	$10, $f28
+	bc1f	.trax_main.202
+	lw	$f12, 48($sp)
+.trax_main.201:
+	.loc	9 46 16	#@in 107
+	j	.trax_main.205
+	add_s	$10, $9, $f12
+.trax_main.202:
+	lw	$20, 92($sp)
+	.loc	9 47 13	#@in 107
+	c_olt_s	$10, $20
+	bc1f	.trax_main.204
+	lw	$f21, 88($sp)
+.trax_main.203:
+	mul_s	$9, $9, $f21
+	.loc	9 49 21	#@in 107
+	and_m	$10, $9, $f9
+	mul_s	$10, $10, $f19
+	.loc	9 49 17	#@in 107
+	add_s	$9, $9, $10
+	lw	$10, 80($sp)
+	.loc	9 49 16	#@in 107
+	j	.trax_main.205
+	mul_s	$10, $9, $10
+.trax_main.204:
+	mul_s	$10, $10, $f19
+	.loc	9 51 12	#@in 107
+	add_s	$10, $9, $10
+.trax_main.205:
+	.loc	9 54 55	#@in 106
+	neg_s	$f23, $10
+.trax_main.207:
+	add_s	$10, $24, $26
+	.loc	9 85 89	#@in 19
+	mul_s	$9, $f16, $4
+	add_s	$10, $10, $5
+	.loc	9 60 12	#@in 20
+	c_olt_s	$zero, $9
+	bc1f	.trax_main.213
+	add_s	$f24, $10, $9
+.trax_main.208:
+	.loc	9 44 15	#@in 21
+	and_m	$f14, $f24, $f9
+	lw	$f28, 96($sp)
+	.loc	9 45 13	#@in 21
+	c_olt_s	$f14, $f28
+	bc1f	.trax_main.210
+	lw	$9, 48($sp)
+.trax_main.209:
+	add_s	$f24, $f24, $9
+	.loc	9 46 16	#@in 21
+	j	.trax_main.221
+	lw	$f6, 76($sp)
+.trax_main.210:
+	lw	$20, 92($sp)
+	.loc	9 47 13	#@in 21
+	c_olt_s	$f14, $20
+	bc1f	.trax_main.212
+	lw	$f21, 88($sp)
+.trax_main.211:
+	mul_s	$f12, $f24, $f21
+	.loc	9 49 21	#@in 21
+	and_m	$f15, $f12, $f9
+	mul_s	$f15, $f15, $f19
+	.loc	9 49 17	#@in 21
+	add_s	$f14, $f12, $f15
+	lw	$10, 80($sp)
+	mul_s	$f24, $f14, $10
+	.loc	9 49 16	#@in 21
+	j	.trax_main.221
+	lw	$f6, 76($sp)
+.trax_main.212:
+	mul_s	$9, $f14, $f19
+	.loc	9 51 12	#@in 21
+	add_s	$f24, $f24, $9
+	j	.trax_main.221
+	lw	$f6, 76($sp)
+.trax_main.213:
+	.loc	9 60 45	#@in 20
+	c_olt_s	$9, $zero
+	bc1f	.trax_main.220
+	.loc	9 54 70	#@in 108
+	neg_s	$9, $f24
+.trax_main.214:
+	.loc	9 44 15	#@in 109
+	and_m	$10, $9, $f9
+	lw	$f28, 96($sp)
+	.loc	9 45 13	#@in 109
+	c_olt_s	$10, $f28
+	bc1f	.trax_main.216
+	lw	$15, 48($sp)
+.trax_main.215:
+	.loc	9 46 16	#@in 109
+	j	.trax_main.219
+	add_s	$10, $9, $15
+.trax_main.216:
+	lw	$20, 92($sp)
+	.loc	9 47 13	#@in 109
+	c_olt_s	$10, $20
+	bc1f	.trax_main.218
+	lw	$f21, 88($sp)
+.trax_main.217:
+	mul_s	$9, $9, $f21
+	.loc	9 49 21	#@in 109
+	and_m	$10, $9, $f9
+	mul_s	$10, $10, $f19
+	.loc	9 49 17	#@in 109
+	add_s	$9, $9, $10
+	lw	$10, 80($sp)
+	.loc	9 49 16	#@in 109
+	j	.trax_main.219
+	mul_s	$10, $9, $10
+.trax_main.218:
+	mul_s	$25, $10, $f19
+	.loc	9 51 12	#@in 109
+	add_s	$10, $9, $25
+.trax_main.219:
+	.loc	9 54 55	#@in 108
+	neg_s	$f24, $10
+	.loc	9 60 45	#@in 20
+	j	.trax_main.221
+	lw	$f6, 76($sp)
+.trax_main.220:
+	lw	$f6, 76($sp)
+.trax_main.221:
+	.loc	7 53 57	#@in 111
+	LOAD	$10, $f6, 0
+	.loc	7 53 73	#@in 111
+	LOAD	$14, $f6, 1
+	.loc	7 53 89	#@in 111
+	LOAD	$9, $f6, 2
+	.loc	7 23 76	#@in 113
+	sub_s	$13, $10, $f22
+	.loc	7 23 87	#@in 113
+	sub_s	$14, $14, $f23
+	.loc	7 27 67	#@in 115
+	mul_s	$10, $13, $13
+	.loc	7 27 79	#@in 115
+	mul_s	$24, $14, $14
+	.loc	7 23 98	#@in 113
+	sub_s	$15, $9, $f24
+	.loc	7 27 67	#@in 115
+	add_s	$9, $10, $24
+	.loc	7 27 91	#@in 115
+	mul_s	$10, $15, $15
+	.loc	7 27 67	#@in 115
+	add_s	$9, $9, $10
+	FPINVSQRT	$10, $9
+	.loc	10 58 12	#@in 116
+	FPSQRT	$f25, $9
+	.loc	7 25 72	#@in 117
+	mul_s	$2, $13, $10
+	.loc	7 25 81	#@in 117
+	mul_s	$1, $14, $10
+	.loc	7 27 67	#@in 118
+	mul_s	$9, $f30, $2
+	.loc	7 27 79	#@in 118
+	mul_s	$13, $f29, $1
+	.loc	7 25 90	#@in 117
+	mul_s	$3, $15, $10
+	.loc	7 27 67	#@in 118
+	add_s	$9, $9, $13
+	.loc	7 27 91	#@in 118
+	mul_s	$10, $4, $3
+	.loc	7 27 67	#@in 118
+	add_s	$f17, $9, $10
+	move	$9, $f17
+	.loc	4 85 16	#@in 5
+	c_ole_s	$9, $zero
+	bc1f	.trax_main.223
+	sw	$f6, 76($sp)
+.trax_main.222:
+	lw	$9, 44($sp)
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
+	j	.trax_main.327
+	lw	$f14, 52($sp)
+.trax_main.223:
+	.loc	8 94 16	#@in 119
+	and_m	$f14, $2, $f9
+	.loc	8 94 37	#@in 119
+	and_m	$f15, $1, $f9
+	.loc	8 95 12	#@in 18
+	c_ole_s	$f15, $f14
+	bc1f	.trax_main.228
+	sw	$9, 8($sp)
+.trax_main.225:
+	.loc	8 94 58	#@in 119
+	and_m	$9, $3, $f9
+	.loc	8 95 12	#@in 18
+	c_ole_s	$9, $f14
+	bc1f	.trax_main.228
+	lw	$f10, 72($sp)
+.trax_main.226:
+	j	.trax_main.229
+	lw	$f29, 44($sp)
+.trax_main.228:
+	and_m	$13, $3, $f9
+	c_ole_s	$13, $f15
+	lw	$9, 48($sp)
+	lw	$f10, 72($sp)
+	move	$f29, $f10
+	movt	$f29, $9, $fcc0
+.trax_main.229:
+	lw	$f10, 72($sp)
+	.loc	8 96 12	#@in 18
+	bne	$f29, $f10, .trax_main.231.d
+	addiu	$f16, $f29, 1
+.trax_main.230:
+	lw	$f10, 72($sp)
+	j	.trax_main.232
+	lw	$f16, 44($sp)
+.trax_main.231:
+	addiu	$f16, $f29, 1
+.trax_main.231.d:
+	lw	$f10, 72($sp)
+.trax_main.232:
+	lw	$f10, 72($sp)
+	.loc	8 97 12	#@in 18
+	beq	$f16, $f10, .trax_main.235
+	lw	$f30, 44($sp)
+.trax_main.234:
+	addiu	$f30, $f16, 1
+.trax_main.235:
+	.loc	8 89 59	#@in 120
+	beqz	$f29, .trax_main.238
+	move	$13, $2
+.trax_main.237:
+	xori	$4, $f29, 1
+	move	$13, $3
+	movz	$13, $1, $4
+.trax_main.238:
+	c_olt_s	$13, $zero
+	move	$f31, $f16
+	movt	$f31, $f30, $fcc0
+	.loc	8 89 59	#@in 121
+	beqz	$f31, .trax_main.241
+	move	$14, $2
+.trax_main.240:
+	xori	$6, $f31, 1
+	move	$14, $3
+	movz	$14, $1, $6
+.trax_main.241:
+	c_olt_s	$13, $zero
+	movt	$f30, $f16, $fcc0
+	.loc	8 89 59	#@in 122
+	beqz	$f30, .trax_main.244
+	move	$15, $2
+.trax_main.243:
+	xori	$f3, $f30, 1
+	move	$15, $3
+	movz	$15, $1, $f3
+.trax_main.244:
+	.loc	8 89 59	#@in 123
+	beqz	$f31, .trax_main.247
+	move	$23, $f22
+.trax_main.246:
+	xori	$f6, $f31, 1
+	move	$23, $f24
+	movz	$23, $f23, $f6
+.trax_main.247:
+	.loc	8 89 59	#@in 124
+	beqz	$f30, .trax_main.250
+	move	$22, $f22
+.trax_main.249:
+	xori	$f10, $f30, 1
+	move	$22, $f24
+	movz	$22, $f23, $f10
+.trax_main.250:
+	.loc	8 89 59	#@in 125
+	beqz	$f29, .trax_main.253
+	move	$4, $f22
+.trax_main.252:
+	xori	$f12, $f29, 1
+	move	$4, $f24
+	movz	$4, $f23, $f12
+.trax_main.253:
+	.loc	5 31 16	#@in 127
+	sub_s	$f12, $f22, $f22
+	.loc	5 31 38	#@in 127
+	sub_s	$f17, $f23, $f23
+	.loc	5 31 60	#@in 127
+	sub_s	$f16, $f24, $f24
+	add_s	$9, $f12, $f17
+	.loc	5 31 82	#@in 127
+	sub_s	$f17, $2, $2
+	add_s	$9, $9, $f16
+	.loc	5 31 104	#@in 127
+	sub_s	$f16, $1, $1
+	add_s	$f17, $9, $f17
+	.loc	5 31 126	#@in 127
+	sub_s	$9, $3, $3
+	add_s	$f16, $f17, $f16
+	add_s	$f16, $f16, $9
+	.loc	5 32 12	#@in 127
+	c_eq_s	$f16, $zero
+	bc1f	.trax_main.256
+	lw	$f16, 44($sp)
+.trax_main.255:
+	.loc	5 32 25	#@in 127
+	add_s	$f12, $f14, $f15
+	and_m	$f14, $3, $f9
+	add_s	$f14, $f12, $f14
+	c_olt_s	$zero, $f14
+	lw	$9, 48($sp)
+	move	$f16, $9
+	movf	$f16, $zero, $fcc0
+.trax_main.256:
+	.loc	5 44 12	#@in 126
+	beqz	$f16, .trax_main.259
+	lw	$9, 44($sp)
+.trax_main.258:
+	c_ole_s	$zero, $f25
+	lw	$9, 48($sp)
+	movf	$9, $zero, $fcc0
+.trax_main.259:
+	.loc	6 84 10	#@in 7
+	bnez	$9, .trax_main.261
+	lw	$9, 8($sp)
+.trax_main.260:
+	lw	$10, 44($sp)
+	lw	$2, 60($sp)
+	lw	$7, 44($sp)
+	lw	$f10, 56($sp)
+	j	.trax_main.326
+	lw	$f14, 52($sp)
+.trax_main.261:
+	FPINV	$26, $2
+	FPINV	$5, $1
+	FPINV	$f1, $3
+	c_olt_s	$26, $zero
+	lw	$7, 44($sp)
+	lw	$16, 24($sp)
+	move	$1, $7
+	movt	$1, $16, $fcc0
+	c_olt_s	$5, $zero
+	move	$3, $7
+	movt	$3, $16, $fcc0
+	subu	$f0, $16, $1
+	c_olt_s	$f1, $zero
+	.loc	5 71 59	#@in 129
+	addu	$9, $27, $f0
+	lw	$2, 68($sp)
+	subu	$f2, $2, $3
+	move	$f4, $7
+	movt	$f4, $16, $fcc0
+	LOAD	$f6, $9, 0
+	.loc	5 72 63	#@in 129
+	addu	$10, $27, $f2
+	lw	$21, 64($sp)
+	subu	$f5, $21, $f4
+	.loc	5 71 17	#@in 129
+	addu	$9, $27, $1
+	.loc	5 72 63	#@in 129
+	LOAD	$f12, $10, 0
+	.loc	5 73 63	#@in 129
+	addu	$10, $27, $f5
+	.loc	5 71 17	#@in 129
+	LOAD	$25, $9, 0
+	addu	$9, $27, $3
+	.loc	5 73 63	#@in 129
+	LOAD	$2, $10, 0
+	.loc	5 72 17	#@in 129
+	LOAD	$24, $9, 1
+	addu	$9, $27, $f4
+	.loc	5 73 17	#@in 129
+	LOAD	$10, $9, 2
+	.loc	5 71 59	#@in 129
+	sub_s	$f16, $f6, $f22
+	.loc	5 72 63	#@in 129
+	sub_s	$9, $f12, $f23
+	.loc	5 71 17	#@in 129
+	sub_s	$25, $25, $f22
+	.loc	5 73 63	#@in 129
+	sub_s	$2, $2, $f24
+	.loc	5 71 58	#@in 129
+	mul_s	$7, $f16, $26
+	.loc	5 72 17	#@in 129
+	sub_s	$24, $24, $f23
+	.loc	5 72 62	#@in 129
+	mul_s	$6, $9, $5
+	.loc	5 73 17	#@in 129
+	sub_s	$10, $10, $f24
+	.loc	5 71 16	#@in 129
+	mul_s	$25, $25, $26
+	.loc	5 73 62	#@in 129
+	mul_s	$2, $2, $f1
+	mul_s	$7, $7, $f7
+	.loc	5 72 16	#@in 129
+	mul_s	$24, $24, $5
+	mul_s	$6, $6, $f7
+	.loc	5 73 16	#@in 129
+	mul_s	$10, $10, $f1
+	FPMAX	$25, $25, $zero
+	mul_s	$9, $2, $f7
+	.loc	5 76 28	#@in 129
+	FPMIN	$2, $7, $f25
+	.loc	5 75 20	#@in 129
+	FPMAX	$24, $24, $25
+	.loc	5 76 20	#@in 129
+	FPMIN	$25, $6, $2
+	.loc	5 75 12	#@in 129
+	FPMAX	$10, $10, $24
+	.loc	5 76 12	#@in 129
+	FPMIN	$9, $9, $25
+	.loc	5 87 12	#@in 128
+	c_ole_s	$10, $9
 	bc1t	.trax_main.263.d
-	.loc	6 10 17	#@in 28
-	c_ole_s	$f2, $26
+	.loc	3 10 17	#@in 7
+	c_ole_s	$8, $10
 .trax_main.262:
-	lw	$8, 44($sp)
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	lw	$f6, 8($sp)
-	lw	$f9, 44($sp)
-	.loc	7 87 12	#@in 136
+	lw	$9, 8($sp)
+	lw	$10, 44($sp)
+	lw	$2, 60($sp)
+	lw	$7, 44($sp)
+	lw	$f10, 56($sp)
+	.loc	5 87 12	#@in 128
 	j	.trax_main.326
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.263:
-	.loc	6 10 17	#@in 28
-	c_ole_s	$f2, $26
+	.loc	3 10 17	#@in 7
+	c_ole_s	$8, $10
 .trax_main.263.d:
-	bc1f	.trax_main.265.d
-	.loc	10 48 12	#@in 138
-	div_s	$f18, $24, $11
+	bc1f	.trax_main.265
+	lw	$9, 8($sp)
 .trax_main.264:
-	lw	$8, 44($sp)
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	lw	$f6, 8($sp)
-	lw	$f9, 44($sp)
-	.loc	6 10 17	#@in 28
+	lw	$10, 44($sp)
+	lw	$2, 60($sp)
+	lw	$7, 44($sp)
+	lw	$f10, 56($sp)
 	j	.trax_main.326
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.265:
-	.loc	10 48 12	#@in 138
-	div_s	$f18, $24, $11
-.trax_main.265.d:
-	.loc	10 48 12	#@in 139
-	div_s	$24, $7, $11
-	FPINV	$f5, $11
-	.loc	8 94 17	#@in 28
-	addiu	$f10, $sp, 704
-	lw	$f11, 44($sp)
-	lw	$f12, 44($sp)
+	.loc	10 48 12	#@in 130
+	div_s	$f16, $14, $13
+	.loc	10 48 12	#@in 131
+	div_s	$f15, $15, $13
+	FPINV	$13, $13
+	.loc	6 94 17	#@in 7
+	addiu	$14, $sp, 688
+	lw	$15, 44($sp)
+	lw	$24, 44($sp)
 .trax_main.266:
-	sll	$8, $f12, 3
-	.loc	8 87 20	#@in 28
-	addu	$8, $15, $8
-	.loc	8 88 21	#@in 28
-	LOAD	$7, $8, 6
-	.loc	8 90 21	#@in 28
-	bgez	$7, .trax_main.275
-	LOAD	$f12, $8, 7
+	sll	$9, $24, 3
+	.loc	6 87 20	#@in 7
+	addu	$9, $27, $9
+	.loc	6 88 21	#@in 7
+	LOAD	$25, $9, 6
+	.loc	6 90 21	#@in 7
+	bgez	$25, .trax_main.275
+	.loc	6 89 21	#@in 7
+	LOAD	$24, $9, 7
 .trax_main.267:
-	sll	$26, $f12, 3
-	.loc	8 91 41	#@in 28
-	addu	$f4, $15, $26
-	.loc	7 71 59	#@in 141
-	addu	$f8, $f4, $12
-	.loc	7 72 63	#@in 141
-	addu	$f7, $f4, $13
-	.loc	7 71 59	#@in 141
-	LOAD	$f3, $f8, 0
-	.loc	7 71 17	#@in 141
-	addu	$f17, $f4, $f0
-	.loc	7 73 63	#@in 141
-	addu	$18, $f4, $14
-	.loc	7 72 63	#@in 141
-	LOAD	$7, $f7, 0
-	addu	$16, $f4, $6
-	.loc	7 71 17	#@in 141
-	LOAD	$f13, $f17, 0
-	.loc	7 73 63	#@in 141
-	LOAD	$11, $18, 0
-	LOAD	$f8, $f8, 8
-	addu	$22, $f4, $27
-	.loc	7 72 17	#@in 141
-	LOAD	$f9, $16, 1
-	LOAD	$f7, $f7, 8
-	.loc	7 73 17	#@in 141
-	LOAD	$f4, $22, 2
-	.loc	7 71 59	#@in 141
-	sub_s	$19, $f3, $f28
-	LOAD	$f3, $f17, 8
-	LOAD	$f17, $18, 8
-	.loc	7 72 63	#@in 141
-	sub_s	$f14, $7, $f29
-	LOAD	$7, $16, 9
-	.loc	7 71 17	#@in 141
-	sub_s	$8, $f13, $f28
-	.loc	7 73 63	#@in 141
-	sub_s	$18, $11, $f30
-	.loc	7 71 58	#@in 141
-	mul_s	$19, $19, $1
-	LOAD	$11, $22, 10
-	sub_s	$20, $f8, $f28
-	.loc	7 72 17	#@in 141
-	sub_s	$f9, $f9, $f29
-	.loc	7 72 62	#@in 141
-	mul_s	$f14, $f14, $5
-	sub_s	$f8, $f7, $f29
-	.loc	7 73 17	#@in 141
-	sub_s	$f13, $f4, $f30
-	.loc	7 71 16	#@in 141
-	mul_s	$16, $8, $1
-	.loc	7 73 62	#@in 141
-	mul_s	$18, $18, $f1
-	mul_s	$19, $19, $f15
-	sub_s	$f4, $f3, $f28
-	sub_s	$f7, $f17, $f30
-	mul_s	$f17, $20, $1
-	.loc	7 72 16	#@in 141
-	mul_s	$f9, $f9, $5
-	mul_s	$f3, $f14, $f15
-	sub_s	$7, $7, $f29
-	mul_s	$f8, $f8, $5
-	.loc	7 73 16	#@in 141
-	mul_s	$f13, $f13, $f1
-	FPMAX	$8, $16, $zero
-	mul_s	$16, $18, $f15
-	.loc	7 76 28	#@in 141
-	FPMIN	$18, $19, $f31
-	sub_s	$f14, $11, $f30
-	mul_s	$f4, $f4, $1
-	mul_s	$11, $f7, $f1
-	mul_s	$f7, $f17, $f15
-	.loc	7 75 20	#@in 141
-	FPMAX	$26, $f9, $8
-	.loc	7 76 20	#@in 141
-	FPMIN	$f6, $f3, $18
-	mul_s	$f3, $7, $5
-	mul_s	$8, $f8, $f15
-	.loc	7 75 12	#@in 141
-	FPMAX	$7, $f13, $26
-	.loc	7 76 12	#@in 141
-	FPMIN	$f6, $16, $f6
-	mul_s	$f8, $f14, $f1
-	FPMAX	$f4, $f4, $zero
-	mul_s	$11, $11, $f15
-	FPMIN	$26, $f7, $f31
-	c_ole_s	$7, $f6
-	FPMAX	$f3, $f3, $f4
-	FPMIN	$8, $8, $26
-	movf	$7, $f2, $fcc0
-	FPMAX	$f4, $f8, $f3
-	FPMIN	$8, $11, $8
-	c_ole_s	$f4, $8
-	movf	$f4, $f2, $fcc0
-	.loc	8 93 17	#@in 28
-	c_olt_s	$7, $f2
+	sll	$25, $24, 3
+	.loc	6 91 41	#@in 7
+	addu	$2, $27, $25
+	.loc	5 71 59	#@in 133
+	addu	$10, $2, $f0
+	LOAD	$25, $10, 0
+	.loc	5 72 63	#@in 133
+	addu	$7, $2, $f2
+	.loc	5 71 17	#@in 133
+	addu	$6, $2, $1
+	.loc	5 72 63	#@in 133
+	LOAD	$f8, $7, 0
+	.loc	5 73 63	#@in 133
+	addu	$f14, $2, $f5
+	.loc	5 71 17	#@in 133
+	LOAD	$f6, $6, 0
+	addu	$16, $2, $3
+	.loc	5 73 63	#@in 133
+	LOAD	$f17, $f14, 0
+	.loc	5 71 59	#@in 135
+	LOAD	$f12, $10, 8
+	.loc	5 72 17	#@in 133
+	LOAD	$f3, $16, 1
+	addu	$10, $2, $f4
+	.loc	5 72 63	#@in 135
+	LOAD	$f10, $7, 8
+	.loc	5 73 17	#@in 133
+	LOAD	$7, $10, 2
+	.loc	5 71 17	#@in 135
+	LOAD	$6, $6, 8
+	.loc	5 73 63	#@in 135
+	LOAD	$f14, $f14, 8
+	.loc	5 71 59	#@in 133
+	sub_s	$f26, $25, $f22
+	.loc	5 72 17	#@in 135
+	LOAD	$2, $16, 9
+	.loc	5 72 63	#@in 133
+	sub_s	$16, $f8, $f23
+	.loc	5 73 17	#@in 135
+	LOAD	$25, $10, 10
+	.loc	5 71 17	#@in 133
+	sub_s	$f6, $f6, $f22
+	.loc	5 73 63	#@in 133
+	sub_s	$10, $f17, $f24
+	.loc	5 71 58	#@in 133
+	mul_s	$f8, $f26, $26
+	sub_s	$f12, $f12, $f22
+	.loc	5 72 17	#@in 133
+	sub_s	$18, $f3, $f23
+	.loc	5 72 62	#@in 133
+	mul_s	$19, $16, $5
+	sub_s	$f10, $f10, $f23
+	.loc	5 73 17	#@in 133
+	sub_s	$f3, $7, $f24
+	.loc	5 71 16	#@in 133
+	mul_s	$f17, $f6, $26
+	.loc	5 73 62	#@in 133
+	mul_s	$16, $10, $f1
+	mul_s	$17, $f8, $f7
+	sub_s	$f6, $6, $f22
+	sub_s	$f8, $f14, $f24
+	mul_s	$f12, $f12, $26
+	.loc	5 72 16	#@in 133
+	mul_s	$7, $18, $5
+	mul_s	$6, $19, $f7
+	sub_s	$2, $2, $f23
+	mul_s	$f10, $f10, $5
+	.loc	5 73 16	#@in 133
+	mul_s	$f3, $f3, $f1
+	FPMAX	$10, $f17, $zero
+	mul_s	$f14, $16, $f7
+	.loc	5 76 28	#@in 133
+	FPMIN	$16, $17, $f25
+	sub_s	$f17, $25, $f24
+	mul_s	$f6, $f6, $26
+	mul_s	$f8, $f8, $f1
+	mul_s	$f12, $f12, $f7
+	.loc	5 75 20	#@in 133
+	FPMAX	$9, $7, $10
+	.loc	5 76 20	#@in 133
+	FPMIN	$6, $6, $16
+	mul_s	$2, $2, $5
+	mul_s	$10, $f10, $f7
+	.loc	5 75 12	#@in 133
+	FPMAX	$25, $f3, $9
+	.loc	5 76 12	#@in 133
+	FPMIN	$f3, $f14, $6
+	mul_s	$6, $f17, $f1
+	FPMAX	$f6, $f6, $zero
+	mul_s	$7, $f8, $f7
+	FPMIN	$9, $f12, $f25
+	c_ole_s	$25, $f3
+	FPMAX	$2, $2, $f6
+	FPMIN	$9, $10, $9
+	movf	$25, $8, $fcc0
+	FPMAX	$f6, $6, $2
+	FPMIN	$9, $7, $9
+	c_ole_s	$f6, $9
+	movf	$f6, $8, $fcc0
+	.loc	6 93 17	#@in 7
+	c_olt_s	$25, $8
 	bc1f	.trax_main.271
-	addiu	$f3, $f12, 1
+	addiu	$f3, $24, 1
 .trax_main.268:
-	.loc	8 93 23	#@in 28
-	c_olt_s	$f4, $f2
+	.loc	6 93 23	#@in 7
+	c_olt_s	$f6, $8
 	bc1f	.trax_main.274
-	sll	$f6, $f11, 2
+	sll	$f6, $15, 2
 .trax_main.270:
-	.loc	8 94 17	#@in 28
-	addu	$f6, $f10, $f6
+	.loc	6 94 17	#@in 7
+	addu	$f6, $14, $f6
 	sw	$f3, 0($f6)
-	.loc	8 95 17	#@in 28
+	.loc	6 95 17	#@in 7
 	j	.trax_main.266
-	addiu	$f11, $f11, 1
+	addiu	$15, $15, 1
 .trax_main.271:
-	.loc	8 98 23	#@in 28
-	c_olt_s	$f4, $f2
+	.loc	6 98 23	#@in 7
+	c_olt_s	$f6, $8
 	bc1t	.trax_main.274.d
-	c_olt_s	$7, $f2
+	c_olt_s	$25, $8
 .trax_main.273:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
 	j	.trax_main.323
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.274:
-	c_olt_s	$7, $f2
+	c_olt_s	$25, $8
 .trax_main.274.d:
-	movt	$f3, $f12, $fcc0
-	.loc	8 99 24	#@in 28
+	movt	$f3, $24, $fcc0
+	.loc	6 99 24	#@in 7
 	j	.trax_main.266
-	move	$f12, $f3
+	move	$24, $f3
 .trax_main.275:
-	.loc	8 103 33	#@in 28
-	blez	$7, .trax_main.277
-	nop
-.trax_main.276:
-	j	.trax_main.278
-	lw	$f13, 44($sp)
+	.loc	6 103 33	#@in 7
+	bgtz	$25, .trax_main.278
+	lw	$f8, 44($sp)
 .trax_main.277:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
 	j	.trax_main.323
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.278:
-	.loc	9 184 30	#@in 31
-	addu	$f3, $f12, $3
-	.loc	9 184 46	#@in 31
-	addu	$f4, $f12, $2
-	.loc	9 184 14	#@in 31
-	addu	$f14, $f12, $f25
-	.loc	9 187 37	#@in 31
-	LOAD	$11, $f3, 6
-	.loc	9 185 37	#@in 31
-	LOAD	$f8, $f3, 0
-	.loc	9 186 57	#@in 31
-	LOAD	$f7, $f4, 3
-	.loc	9 185 57	#@in 31
-	LOAD	$f9, $f4, 0
-	.loc	9 187 57	#@in 31
-	LOAD	$f4, $f4, 6
-	.loc	9 186 37	#@in 31
-	LOAD	$f17, $f3, 3
-	.loc	9 186 17	#@in 31
-	LOAD	$f3, $f14, 3
-	.loc	9 185 17	#@in 31
-	LOAD	$20, $f14, 0
-	.loc	9 187 17	#@in 31
-	LOAD	$16, $f14, 6
-	.loc	9 191 48	#@in 31
-	sub_s	$18, $11, $f8
-	.loc	9 191 96	#@in 31
-	sub_s	$19, $f7, $f9
-	.loc	9 191 59	#@in 31
-	sub_s	$23, $f4, $f9
-	.loc	9 191 85	#@in 31
-	sub_s	$f14, $f17, $f8
-	.loc	9 191 74	#@in 31
-	sub_s	$8, $f3, $20
-	.loc	9 191 37	#@in 31
-	sub_s	$22, $16, $20
-	.loc	5 31 15	#@in 142
-	mul_s	$26, $18, $19
-	.loc	5 31 27	#@in 142
-	mul_s	$f6, $23, $f14
-	.loc	5 31 38	#@in 142
-	mul_s	$23, $23, $8
-	.loc	5 31 50	#@in 142
-	mul_s	$19, $22, $19
-	.loc	5 31 15	#@in 142
-	sub_s	$26, $26, $f6
-	.loc	5 31 38	#@in 142
-	sub_s	$f6, $23, $19
-	.loc	5 31 61	#@in 142
-	mul_s	$f14, $22, $f14
-	.loc	5 31 73	#@in 142
-	mul_s	$18, $18, $8
-	.loc	5 27 67	#@in 143
-	mul_s	$8, $26, $26
-	.loc	5 27 79	#@in 143
-	mul_s	$26, $f6, $f6
-	.loc	5 31 61	#@in 142
-	sub_s	$f6, $f14, $18
-	.loc	5 27 67	#@in 143
-	add_s	$f14, $8, $26
-	.loc	5 27 91	#@in 143
-	mul_s	$f6, $f6, $f6
-	.loc	5 27 67	#@in 143
-	add_s	$f6, $f14, $f6
-	.loc	9 192 29	#@in 31
-	c_eq_s	$f6, $zero
+	.loc	8 184 14	#@in 17
+	addu	$f10, $24, $f31
+	.loc	8 184 30	#@in 17
+	addu	$f17, $24, $f30
+	.loc	8 184 46	#@in 17
+	addu	$16, $24, $f29
+	.loc	8 185 17	#@in 17
+	LOAD	$f3, $f10, 0
+	.loc	8 185 37	#@in 17
+	LOAD	$7, $f17, 0
+	.loc	8 185 57	#@in 17
+	LOAD	$f6, $16, 0
+	.loc	8 186 17	#@in 17
+	LOAD	$2, $f10, 3
+	.loc	8 186 37	#@in 17
+	LOAD	$6, $f17, 3
+	.loc	8 186 57	#@in 17
+	LOAD	$f14, $16, 3
+	.loc	8 187 17	#@in 17
+	LOAD	$f12, $f10, 6
+	.loc	8 187 37	#@in 17
+	LOAD	$f10, $f17, 6
+	.loc	8 187 57	#@in 17
+	LOAD	$f17, $16, 6
+	.loc	8 191 96	#@in 17
+	sub_s	$18, $f14, $f6
+	.loc	8 191 85	#@in 17
+	sub_s	$16, $6, $7
+	.loc	8 191 48	#@in 17
+	sub_s	$17, $f10, $7
+	.loc	8 191 59	#@in 17
+	sub_s	$9, $f17, $f6
+	.loc	8 191 74	#@in 17
+	sub_s	$19, $2, $f3
+	.loc	8 191 37	#@in 17
+	sub_s	$10, $f12, $f3
+	.loc	7 31 15	#@in 136
+	mul_s	$20, $17, $18
+	.loc	7 31 27	#@in 136
+	mul_s	$21, $9, $16
+	.loc	7 31 38	#@in 136
+	mul_s	$fp, $9, $19
+	.loc	7 31 50	#@in 136
+	mul_s	$18, $10, $18
+	.loc	7 31 15	#@in 136
+	sub_s	$9, $20, $21
+	.loc	7 31 38	#@in 136
+	sub_s	$18, $fp, $18
+	.loc	7 31 61	#@in 136
+	mul_s	$10, $10, $16
+	.loc	7 31 73	#@in 136
+	mul_s	$16, $17, $19
+	.loc	7 27 67	#@in 137
+	mul_s	$9, $9, $9
+	.loc	7 27 79	#@in 137
+	mul_s	$17, $18, $18
+	.loc	7 31 61	#@in 136
+	sub_s	$10, $10, $16
+	.loc	7 27 67	#@in 137
+	add_s	$9, $9, $17
+	.loc	7 27 91	#@in 137
+	mul_s	$10, $10, $10
+	.loc	7 27 67	#@in 137
+	add_s	$9, $9, $10
+	.loc	8 192 29	#@in 17
+	c_eq_s	$9, $zero
 	bc1f	.trax_main.280.d
-	.loc	9 197 52	#@in 31
-	sub_s	$f4, $f4, $4
+	.loc	8 197 52	#@in 17
+	sub_s	$fp, $f17, $4
 .trax_main.279:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	.loc	9 192 29	#@in 31
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
+	.loc	8 192 29	#@in 17
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.280:
-	.loc	9 197 52	#@in 31
-	sub_s	$f4, $f4, $4
+	.loc	8 197 52	#@in 17
+	sub_s	$fp, $f17, $4
 .trax_main.280.d:
-	.loc	9 196 52	#@in 31
-	sub_s	$f7, $f7, $4
-	.loc	9 197 16	#@in 31
-	sub_s	$f14, $16, $f24
-	.loc	9 200 21	#@in 31
-	mul_s	$8, $f18, $f4
-	.loc	9 196 34	#@in 31
-	sub_s	$f17, $f17, $25
-	.loc	9 199 43	#@in 31
-	mul_s	$16, $24, $f7
-	.loc	9 197 34	#@in 31
-	sub_s	$11, $11, $25
-	.loc	9 200 43	#@in 31
-	mul_s	$19, $24, $f4
-	.loc	9 196 16	#@in 31
-	sub_s	$22, $f3, $f24
-	.loc	9 199 21	#@in 31
-	mul_s	$f6, $f18, $f7
-	.loc	9 200 16	#@in 31
-	sub_s	$f3, $f14, $8
-	.loc	9 199 38	#@in 31
-	sub_s	$18, $f17, $16
-	.loc	9 200 38	#@in 31
-	sub_s	$f22, $11, $19
-	.loc	9 199 16	#@in 31
-	sub_s	$19, $22, $f6
-	.loc	9 143 15	#@in 144
-	mul_s	$11, $f3, $18
-	.loc	9 143 23	#@in 144
-	mul_s	$f17, $f22, $19
-	.loc	9 143 15	#@in 144
-	sub_s	$f21, $11, $f17
-	.loc	9 144 23	#@in 144
-	c_eq_s	$f21, $zero
-	bc1f	.trax_main.283
-	.loc	9 133 16	#@in 145
-	mul_s	$f14, $17, $f3
+	.loc	8 196 52	#@in 17
+	sub_s	$f14, $f14, $4
+	.loc	8 197 16	#@in 17
+	sub_s	$f12, $f12, $23
+	.loc	8 200 21	#@in 17
+	mul_s	$f17, $f16, $fp
+	.loc	8 196 34	#@in 17
+	sub_s	$10, $6, $22
+	.loc	8 199 43	#@in 17
+	mul_s	$6, $f15, $f14
+	.loc	8 197 34	#@in 17
+	sub_s	$f10, $f10, $22
+	.loc	8 200 43	#@in 17
+	mul_s	$9, $f15, $fp
+	.loc	8 196 16	#@in 17
+	sub_s	$16, $2, $23
+	.loc	8 199 21	#@in 17
+	mul_s	$17, $f16, $f14
+	.loc	8 200 16	#@in 17
+	sub_s	$19, $f12, $f17
+	.loc	8 199 38	#@in 17
+	sub_s	$6, $10, $6
+	.loc	8 200 38	#@in 17
+	sub_s	$2, $f10, $9
+	.loc	8 199 16	#@in 17
+	sub_s	$21, $16, $17
+	.loc	8 143 15	#@in 138
+	mul_s	$f12, $19, $6
+	.loc	8 143 23	#@in 138
+	mul_s	$f10, $2, $21
+	.loc	8 143 15	#@in 138
+	sub_s	$f17, $f12, $f10
+	.loc	8 144 23	#@in 138
+	c_eq_s	$f17, $zero
+	bc1f	.trax_main.283.d
+	.loc	8 195 52	#@in 17
+	sub_s	$17, $f6, $4
 .trax_main.282:
-	.loc	9 133 34	#@in 145
-	mul_s	$8, $17, $18
-	.loc	9 133 16	#@in 146
-	mul_s	$22, $17, $f22
-	.loc	9 133 34	#@in 146
-	mul_s	$fp, $17, $19
-	.loc	9 134 22	#@in 145
-	sub_s	$26, $f14, $f3
-	.loc	9 134 42	#@in 145
-	sub_s	$f6, $8, $18
-	.loc	9 134 22	#@in 146
-	sub_s	$23, $22, $f22
-	.loc	9 134 42	#@in 146
-	sub_s	$f20, $fp, $19
-	.loc	9 134 16	#@in 145
-	sub_s	$16, $f14, $26
-	.loc	9 134 36	#@in 145
-	sub_s	$f14, $8, $f6
-	.loc	9 134 16	#@in 146
-	sub_s	$23, $22, $23
-	.loc	9 134 36	#@in 146
-	sub_s	$f20, $fp, $f20
-	.loc	9 135 16	#@in 145
-	sub_s	$22, $f3, $16
-	.loc	9 136 29	#@in 145
-	mul_s	$8, $16, $f14
-	.loc	9 135 16	#@in 146
-	sub_s	$f21, $f22, $23
-	.loc	9 136 29	#@in 146
-	mul_s	$f27, $23, $f20
-	.loc	9 135 29	#@in 145
-	sub_s	$fp, $18, $f14
-	.loc	9 136 25	#@in 145
-	sub_s	$8, $11, $8
-	.loc	9 136 40	#@in 145
-	mul_s	$11, $22, $f14
-	.loc	9 135 29	#@in 146
-	sub_s	$f14, $19, $f20
-	.loc	9 136 25	#@in 146
-	sub_s	$f6, $f17, $f27
-	.loc	9 136 40	#@in 146
-	mul_s	$f17, $f21, $f20
-	.loc	9 136 24	#@in 145
-	sub_s	$8, $8, $11
-	.loc	9 136 51	#@in 145
-	mul_s	$11, $16, $fp
-	.loc	9 136 24	#@in 146
-	sub_s	$f17, $f6, $f17
-	.loc	9 136 51	#@in 146
-	mul_s	$f6, $23, $f14
-	.loc	9 136 12	#@in 145
-	mul_s	$26, $22, $fp
-	.loc	9 136 23	#@in 145
-	sub_s	$8, $8, $11
-	.loc	9 136 12	#@in 146
-	mul_s	$f14, $f21, $f14
-	.loc	9 136 23	#@in 146
-	sub_s	$f17, $f17, $f6
-	.loc	9 136 12	#@in 145
-	sub_s	$8, $26, $8
-	.loc	9 136 12	#@in 146
-	sub_s	$f14, $f14, $f17
-	.loc	9 145 13	#@in 144
-	sub_s	$f21, $8, $f14
+	.loc	8 133 16	#@in 139
+	mul_s	$f17, $f18, $19
+	.loc	8 133 34	#@in 139
+	mul_s	$10, $f18, $6
+	.loc	8 133 16	#@in 140
+	mul_s	$16, $f18, $2
+	.loc	8 133 34	#@in 140
+	mul_s	$17, $f18, $21
+	.loc	8 134 22	#@in 139
+	sub_s	$9, $f17, $19
+	.loc	8 134 42	#@in 139
+	sub_s	$18, $10, $6
+	.loc	8 134 22	#@in 140
+	sub_s	$20, $16, $2
+	.loc	8 134 42	#@in 140
+	sub_s	$f26, $17, $21
+	.loc	8 134 16	#@in 139
+	sub_s	$f17, $f17, $9
+	.loc	8 134 36	#@in 139
+	sub_s	$f21, $10, $18
+	.loc	8 134 16	#@in 140
+	sub_s	$16, $16, $20
+	.loc	8 134 36	#@in 140
+	sub_s	$20, $17, $f26
+	.loc	8 135 16	#@in 139
+	sub_s	$17, $19, $f17
+	.loc	8 136 29	#@in 139
+	mul_s	$9, $f17, $f21
+	.loc	8 135 16	#@in 140
+	sub_s	$f26, $2, $16
+	.loc	8 136 29	#@in 140
+	mul_s	$10, $16, $20
+	.loc	8 135 29	#@in 139
+	sub_s	$18, $6, $f21
+	.loc	8 136 25	#@in 139
+	sub_s	$9, $f12, $9
+	.loc	8 136 40	#@in 139
+	mul_s	$f21, $17, $f21
+	.loc	8 135 29	#@in 140
+	sub_s	$f12, $21, $20
+	.loc	8 136 25	#@in 140
+	sub_s	$f10, $f10, $10
+	.loc	8 136 40	#@in 140
+	mul_s	$20, $f26, $20
+	.loc	8 136 24	#@in 139
+	sub_s	$9, $9, $f21
+	.loc	8 136 51	#@in 139
+	mul_s	$10, $f17, $18
+	.loc	8 136 24	#@in 140
+	sub_s	$f10, $f10, $20
+	.loc	8 136 51	#@in 140
+	mul_s	$16, $16, $f12
+	.loc	8 136 12	#@in 139
+	mul_s	$f17, $17, $18
+	.loc	8 136 23	#@in 139
+	sub_s	$9, $9, $10
+	.loc	8 136 12	#@in 140
+	mul_s	$f12, $f26, $f12
+	.loc	8 136 23	#@in 140
+	sub_s	$f10, $f10, $16
+	.loc	8 136 12	#@in 139
+	sub_s	$f17, $f17, $9
+	.loc	8 136 12	#@in 140
+	sub_s	$f10, $f12, $f10
+	.loc	8 145 13	#@in 138
+	sub_s	$f17, $f17, $f10
 .trax_main.283:
-	.loc	9 195 52	#@in 31
-	sub_s	$11, $f9, $4
-	.loc	9 195 16	#@in 31
-	sub_s	$f9, $20, $f24
-	.loc	9 198 21	#@in 31
-	mul_s	$f14, $f18, $11
-	.loc	9 195 34	#@in 31
-	sub_s	$f6, $f8, $25
-	.loc	9 198 43	#@in 31
-	mul_s	$f17, $24, $11
-	.loc	9 198 16	#@in 31
-	sub_s	$f8, $f9, $f14
-	.loc	9 198 38	#@in 31
-	sub_s	$23, $f6, $f17
-	.loc	9 143 15	#@in 147
-	mul_s	$16, $f8, $f22
-	.loc	9 143 23	#@in 147
-	mul_s	$f17, $23, $f3
-	.loc	9 143 15	#@in 147
-	sub_s	$f9, $16, $f17
-	.loc	9 144 23	#@in 147
-	c_eq_s	$f9, $zero
+	.loc	8 195 52	#@in 17
+	sub_s	$17, $f6, $4
+.trax_main.283.d:
+	.loc	8 195 16	#@in 17
+	sub_s	$f10, $f3, $23
+	.loc	8 198 21	#@in 17
+	mul_s	$f12, $f16, $17
+	.loc	8 195 34	#@in 17
+	sub_s	$f6, $7, $22
+	.loc	8 198 43	#@in 17
+	mul_s	$9, $f15, $17
+	.loc	8 198 16	#@in 17
+	sub_s	$f3, $f10, $f12
+	.loc	8 198 38	#@in 17
+	sub_s	$f6, $f6, $9
+	.loc	8 143 15	#@in 141
+	mul_s	$f12, $f3, $2
+	.loc	8 143 23	#@in 141
+	mul_s	$f10, $f6, $19
+	.loc	8 143 15	#@in 141
+	sub_s	$7, $f12, $f10
+	.loc	8 144 23	#@in 141
+	c_eq_s	$7, $zero
 	bc1f	.trax_main.286
-	.loc	9 133 16	#@in 148
-	mul_s	$f14, $17, $f8
+	.loc	8 133 16	#@in 142
+	mul_s	$10, $f18, $f3
 .trax_main.285:
-	mul_s	$8, $17, $f22
-	.loc	9 133 16	#@in 149
-	mul_s	$20, $17, $23
-	mul_s	$22, $17, $f3
-	.loc	9 134 22	#@in 148
-	sub_s	$26, $f14, $f8
-	sub_s	$f6, $8, $f22
-	.loc	9 134 22	#@in 149
-	sub_s	$fp, $20, $23
-	sub_s	$f20, $22, $f3
-	.loc	9 134 16	#@in 148
-	sub_s	$f9, $f14, $26
-	sub_s	$8, $8, $f6
-	.loc	9 134 16	#@in 149
-	sub_s	$20, $20, $fp
-	sub_s	$f27, $22, $f20
-	.loc	9 135 16	#@in 148
-	sub_s	$22, $f8, $f9
-	.loc	9 136 29	#@in 148
-	mul_s	$f6, $f9, $8
-	.loc	9 135 16	#@in 149
-	sub_s	$fp, $23, $20
-	.loc	9 136 29	#@in 149
-	mul_s	$26, $20, $f27
-	sub_s	$f20, $f22, $8
-	.loc	9 136 25	#@in 148
-	sub_s	$16, $16, $f6
-	.loc	9 136 40	#@in 148
-	mul_s	$8, $22, $8
-	sub_s	$f14, $f3, $f27
-	.loc	9 136 25	#@in 149
-	sub_s	$f17, $f17, $26
-	.loc	9 136 40	#@in 149
-	mul_s	$f6, $fp, $f27
-	.loc	9 136 24	#@in 148
-	sub_s	$8, $16, $8
-	.loc	9 136 51	#@in 148
-	mul_s	$26, $f9, $f20
-	.loc	9 136 24	#@in 149
-	sub_s	$f9, $f17, $f6
-	.loc	9 136 51	#@in 149
-	mul_s	$f17, $20, $f14
-	.loc	9 136 12	#@in 148
-	mul_s	$f6, $22, $f20
-	.loc	9 136 23	#@in 148
-	sub_s	$8, $8, $26
-	.loc	9 136 12	#@in 149
-	mul_s	$f14, $fp, $f14
-	.loc	9 136 23	#@in 149
-	sub_s	$f17, $f9, $f17
-	.loc	9 136 12	#@in 148
-	sub_s	$f9, $f6, $8
-	.loc	9 136 12	#@in 149
-	sub_s	$f14, $f14, $f17
-	.loc	9 145 13	#@in 147
-	sub_s	$f9, $f9, $f14
+	mul_s	$16, $f18, $2
+	.loc	8 133 16	#@in 143
+	mul_s	$18, $f18, $f6
+	mul_s	$20, $f18, $19
+	.loc	8 134 22	#@in 142
+	sub_s	$9, $10, $f3
+	sub_s	$f21, $16, $2
+	.loc	8 134 22	#@in 143
+	sub_s	$f26, $18, $f6
+	sub_s	$f27, $20, $19
+	.loc	8 134 16	#@in 142
+	sub_s	$7, $10, $9
+	sub_s	$f28, $16, $f21
+	.loc	8 134 16	#@in 143
+	sub_s	$16, $18, $f26
+	sub_s	$f21, $20, $f27
+	.loc	8 135 16	#@in 142
+	sub_s	$f26, $f3, $7
+	.loc	8 136 29	#@in 142
+	mul_s	$9, $7, $f28
+	.loc	8 135 16	#@in 143
+	sub_s	$18, $f6, $16
+	.loc	8 136 29	#@in 143
+	mul_s	$10, $16, $f21
+	sub_s	$20, $2, $f28
+	.loc	8 136 25	#@in 142
+	sub_s	$9, $f12, $9
+	.loc	8 136 40	#@in 142
+	mul_s	$f27, $f26, $f28
+	sub_s	$f12, $19, $f21
+	.loc	8 136 25	#@in 143
+	sub_s	$f10, $f10, $10
+	.loc	8 136 40	#@in 143
+	mul_s	$f21, $18, $f21
+	.loc	8 136 24	#@in 142
+	sub_s	$9, $9, $f27
+	.loc	8 136 51	#@in 142
+	mul_s	$10, $7, $20
+	.loc	8 136 24	#@in 143
+	sub_s	$f10, $f10, $f21
+	.loc	8 136 51	#@in 143
+	mul_s	$16, $16, $f12
+	.loc	8 136 12	#@in 142
+	mul_s	$7, $f26, $20
+	.loc	8 136 23	#@in 142
+	sub_s	$9, $9, $10
+	.loc	8 136 12	#@in 143
+	mul_s	$f12, $18, $f12
+	.loc	8 136 23	#@in 143
+	sub_s	$10, $f10, $16
+	.loc	8 136 12	#@in 142
+	sub_s	$f10, $7, $9
+	.loc	8 136 12	#@in 143
+	sub_s	$f12, $f12, $10
+	.loc	8 145 13	#@in 141
+	sub_s	$7, $f10, $f12
 .trax_main.286:
-	.loc	9 143 15	#@in 150
-	mul_s	$16, $19, $23
-	.loc	9 143 23	#@in 150
-	mul_s	$f17, $18, $f8
-	.loc	9 143 15	#@in 150
-	sub_s	$20, $16, $f17
-	.loc	9 144 23	#@in 150
-	c_eq_s	$20, $zero
+	.loc	8 143 15	#@in 144
+	mul_s	$f12, $21, $f6
+	.loc	8 143 23	#@in 144
+	mul_s	$f10, $6, $f3
+	.loc	8 143 15	#@in 144
+	sub_s	$16, $f12, $f10
+	.loc	8 144 23	#@in 144
+	c_eq_s	$16, $zero
 	bc1f	.trax_main.289.d
-	.loc	9 204 14	#@in 31
-	c_olt_s	$f21, $zero
+	.loc	8 204 14	#@in 17
+	c_olt_s	$f17, $zero
 .trax_main.288:
-	mul_s	$f14, $17, $19
-	mul_s	$8, $17, $23
-	mul_s	$22, $17, $18
-	mul_s	$fp, $17, $f8
-	sub_s	$26, $f14, $19
-	sub_s	$f6, $8, $23
-	sub_s	$f20, $22, $18
-	sub_s	$f27, $fp, $f8
-	sub_s	$20, $f14, $26
-	sub_s	$8, $8, $f6
-	sub_s	$22, $22, $f20
-	sub_s	$f14, $fp, $f27
-	sub_s	$fp, $19, $20
-	.loc	9 136 29	#@in 151
-	mul_s	$26, $20, $8
-	sub_s	$f20, $18, $22
-	.loc	9 136 29	#@in 152
-	mul_s	$f6, $22, $f14
-	sub_s	$f27, $23, $8
-	.loc	9 136 25	#@in 151
-	sub_s	$26, $16, $26
-	.loc	9 136 40	#@in 151
-	mul_s	$16, $fp, $8
-	sub_s	$8, $f8, $f14
-	.loc	9 136 25	#@in 152
-	sub_s	$f17, $f17, $f6
-	.loc	9 136 40	#@in 152
-	mul_s	$f14, $f20, $f14
-	.loc	9 136 24	#@in 151
-	sub_s	$26, $26, $16
-	.loc	9 136 51	#@in 151
-	mul_s	$f6, $20, $f27
-	.loc	9 136 24	#@in 152
-	sub_s	$f14, $f17, $f14
-	.loc	9 136 51	#@in 152
-	mul_s	$16, $22, $8
-	.loc	9 136 12	#@in 151
-	mul_s	$f17, $fp, $f27
-	.loc	9 136 23	#@in 151
-	sub_s	$26, $26, $f6
-	.loc	9 136 12	#@in 152
-	mul_s	$8, $f20, $8
-	.loc	9 136 23	#@in 152
-	sub_s	$f14, $f14, $16
-	.loc	9 136 12	#@in 151
-	sub_s	$f17, $f17, $26
-	.loc	9 136 12	#@in 152
-	sub_s	$f14, $8, $f14
-	.loc	9 145 13	#@in 150
-	sub_s	$20, $f17, $f14
+	mul_s	$10, $f18, $21
+	mul_s	$18, $f18, $f6
+	mul_s	$20, $f18, $6
+	mul_s	$f21, $f18, $f3
+	sub_s	$9, $10, $21
+	sub_s	$f26, $18, $f6
+	sub_s	$f27, $20, $6
+	sub_s	$f28, $f21, $f3
+	sub_s	$16, $10, $9
+	sub_s	$10, $18, $f26
+	sub_s	$f26, $20, $f27
+	sub_s	$f28, $f21, $f28
+	sub_s	$18, $21, $16
+	.loc	8 136 29	#@in 145
+	mul_s	$9, $16, $10
+	sub_s	$20, $6, $f26
+	.loc	8 136 29	#@in 146
+	mul_s	$f27, $f26, $f28
+	sub_s	$f21, $f6, $10
+	.loc	8 136 25	#@in 145
+	sub_s	$9, $f12, $9
+	.loc	8 136 40	#@in 145
+	mul_s	$10, $18, $10
+	sub_s	$f12, $f3, $f28
+	.loc	8 136 25	#@in 146
+	sub_s	$f10, $f10, $f27
+	.loc	8 136 40	#@in 146
+	mul_s	$f27, $20, $f28
+	.loc	8 136 24	#@in 145
+	sub_s	$9, $9, $10
+	.loc	8 136 51	#@in 145
+	mul_s	$10, $16, $f21
+	.loc	8 136 24	#@in 146
+	sub_s	$f10, $f10, $f27
+	.loc	8 136 51	#@in 146
+	mul_s	$16, $f26, $f12
+	.loc	8 136 12	#@in 145
+	mul_s	$f21, $18, $f21
+	.loc	8 136 23	#@in 145
+	sub_s	$9, $9, $10
+	.loc	8 136 12	#@in 146
+	mul_s	$f12, $20, $f12
+	.loc	8 136 23	#@in 146
+	sub_s	$10, $f10, $16
+	.loc	8 136 12	#@in 145
+	sub_s	$9, $f21, $9
+	.loc	8 136 12	#@in 146
+	sub_s	$10, $f12, $10
+	.loc	8 145 13	#@in 144
+	sub_s	$16, $9, $10
 .trax_main.289:
-	.loc	9 204 14	#@in 31
-	c_olt_s	$f21, $zero
+	.loc	8 204 14	#@in 17
+	c_olt_s	$f17, $zero
 .trax_main.289.d:
 	bc1t	.trax_main.296.d
-	.loc	9 204 52	#@in 31
-	c_olt_s	$zero, $f21
+	.loc	8 204 52	#@in 17
+	c_olt_s	$zero, $f17
 .trax_main.291:
-	.loc	9 204 26	#@in 31
-	c_olt_s	$f9, $zero
+	.loc	8 204 26	#@in 17
+	c_olt_s	$7, $zero
 	bc1t	.trax_main.296.d
-	.loc	9 204 52	#@in 31
-	c_olt_s	$zero, $f21
+	.loc	8 204 52	#@in 17
+	c_olt_s	$zero, $f17
 .trax_main.293:
-	.loc	9 204 38	#@in 31
-	c_olt_s	$20, $zero
+	.loc	8 204 38	#@in 17
+	c_olt_s	$16, $zero
 	bc1f	.trax_main.303.d
-	.loc	9 206 17	#@in 31
-	add_s	$8, $f21, $f9
+	.loc	8 206 17	#@in 17
+	add_s	$9, $f17, $7
 .trax_main.296:
-	.loc	9 204 52	#@in 31
-	c_olt_s	$zero, $f21
+	.loc	8 204 52	#@in 17
+	c_olt_s	$zero, $f17
 .trax_main.296.d:
 	bc1f	.trax_main.298.d
-	.loc	9 204 64	#@in 31
-	c_olt_s	$zero, $f9
+	.loc	8 204 64	#@in 17
+	c_olt_s	$zero, $7
 .trax_main.297:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	.loc	9 204 52	#@in 31
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
+	.loc	8 204 52	#@in 17
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.298:
-	.loc	9 204 64	#@in 31
-	c_olt_s	$zero, $f9
+	.loc	8 204 64	#@in 17
+	c_olt_s	$zero, $7
 .trax_main.298.d:
 	bc1f	.trax_main.300.d
-	.loc	9 204 76	#@in 31
-	c_olt_s	$zero, $20
+	.loc	8 204 76	#@in 17
+	c_olt_s	$zero, $16
 .trax_main.299:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	.loc	9 204 64	#@in 31
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
+	.loc	8 204 64	#@in 17
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.300:
-	.loc	9 204 76	#@in 31
-	c_olt_s	$zero, $20
+	.loc	8 204 76	#@in 17
+	c_olt_s	$zero, $16
 .trax_main.300.d:
 	bc1f	.trax_main.303.d
-	.loc	9 206 17	#@in 31
-	add_s	$8, $f21, $f9
+	.loc	8 206 17	#@in 17
+	add_s	$9, $f17, $7
 .trax_main.301:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	.loc	9 204 76	#@in 31
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
+	.loc	8 204 76	#@in 17
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.303:
-	.loc	9 206 17	#@in 31
-	add_s	$8, $f21, $f9
+	.loc	8 206 17	#@in 17
+	add_s	$9, $f17, $7
 .trax_main.303.d:
-	add_s	$f17, $8, $20
-	.loc	9 207 11	#@in 31
-	and_m	$8, $f17, $f16
-	.loc	9 207 24	#@in 31
-	c_olt_s	$zero, $8
+	add_s	$f10, $9, $16
+	.loc	8 207 11	#@in 17
+	and_m	$9, $f10, $f9
+	.loc	8 207 24	#@in 17
+	c_olt_s	$zero, $9
 	bc1t	.trax_main.305.d
-	mul_s	$8, $f5, $11
+	mul_s	$9, $13, $17
 .trax_main.304:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.305:
-	mul_s	$8, $f5, $11
+	mul_s	$9, $13, $17
 .trax_main.305.d:
-	mul_s	$26, $f5, $f7
-	mul_s	$8, $f21, $8
-	mul_s	$26, $f9, $26
-	mul_s	$f6, $f5, $f4
-	add_s	$8, $8, $26
-	mul_s	$26, $20, $f6
-	.loc	9 211 16	#@in 31
-	c_olt_s	$f17, $zero
+	mul_s	$10, $13, $f14
+	mul_s	$9, $f17, $9
+	mul_s	$10, $7, $10
+	mul_s	$f12, $13, $fp
+	add_s	$9, $9, $10
+	mul_s	$10, $16, $f12
+	.loc	8 211 16	#@in 17
+	c_olt_s	$f10, $zero
 	bc1f	.trax_main.308
-	add_s	$16, $8, $26
+	add_s	$f12, $9, $10
 .trax_main.306:
-	.loc	9 211 29	#@in 31
-	neg_s	$16, $16
+	.loc	8 211 29	#@in 17
+	neg_s	$f12, $f12
 .trax_main.308:
-	.loc	9 212 16	#@in 31
-	c_olt_s	$f17, $zero
+	.loc	8 212 16	#@in 17
+	c_olt_s	$f10, $zero
 	bc1f	.trax_main.311
-	move	$f6, $f17
+	move	$9, $f10
 .trax_main.310:
-	.loc	9 212 29	#@in 31
-	neg_s	$f6, $f17
+	.loc	8 212 29	#@in 17
+	neg_s	$9, $f10
 .trax_main.311:
-	mul_s	$8, $zero, $f6
-	.loc	9 213 16	#@in 31
-	c_olt_s	$8, $16
+	mul_s	$10, $zero, $9
+	.loc	8 213 16	#@in 17
+	c_olt_s	$10, $f12
 	bc1t	.trax_main.313.d
-	.loc	9 213 35	#@in 31
-	mul_s	$8, $f31, $f6
+	.loc	8 213 35	#@in 17
+	mul_s	$9, $f25, $9
 .trax_main.312:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
-	.loc	9 213 16	#@in 31
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
+	.loc	8 213 16	#@in 17
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.313:
-	.loc	9 213 35	#@in 31
-	mul_s	$8, $f31, $f6
+	.loc	8 213 35	#@in 17
+	mul_s	$9, $f25, $9
 .trax_main.313.d:
-	c_ole_s	$16, $8
+	c_ole_s	$f12, $9
 	bc1t	.trax_main.315.d
-	mul_s	$16, $f5, $11
+	mul_s	$17, $13, $17
 .trax_main.314:
-	lw	$11, 52($sp)
-	lw	$f3, 60($sp)
+	lw	$2, 60($sp)
+	lw	$f10, 56($sp)
 	j	.trax_main.320
-	lw	$f17, 56($sp)
+	lw	$f14, 52($sp)
 .trax_main.315:
-	mul_s	$16, $f5, $11
+	mul_s	$17, $13, $17
 .trax_main.315.d:
-	mul_s	$f7, $f5, $f7
-	mul_s	$11, $f5, $f4
-	.loc	9 219 32	#@in 31
-	and_m	$8, $16, $f16
-	.loc	9 219 43	#@in 31
-	and_m	$26, $f7, $f16
-	.loc	9 221 32	#@in 31
-	and_m	$f14, $23, $f16
-	.loc	9 221 43	#@in 31
-	and_m	$f6, $18, $f16
-	.loc	9 219 28	#@in 31
-	FPMAX	$8, $8, $26
-	.loc	9 219 55	#@in 31
-	and_m	$f4, $11, $f16
-	.loc	9 221 28	#@in 31
-	FPMAX	$f14, $f14, $f6
-	.loc	9 221 55	#@in 31
-	and_m	$26, $f22, $f16
-	.loc	9 219 24	#@in 31
-	FPMAX	$f4, $8, $f4
-	.loc	9 220 32	#@in 31
-	and_m	$8, $f8, $f16
-	.loc	9 220 43	#@in 31
-	and_m	$f6, $19, $f16
-	.loc	9 221 24	#@in 31
-	FPMAX	$18, $f14, $26
-	.loc	9 220 28	#@in 31
-	FPMAX	$8, $8, $f6
-	.loc	9 220 55	#@in 31
-	and_m	$26, $f3, $f16
-	.loc	9 224 40	#@in 31
-	add_s	$f6, $18, $f4
-	.loc	9 220 24	#@in 31
-	FPMAX	$8, $8, $26
-	lw	$f3, 60($sp)
-	mul_s	$26, $f3, $8
-	mul_s	$f6, $f23, $f6
-	.loc	9 223 40	#@in 31
-	add_s	$f14, $8, $f4
-	FPINV	$f8, $f17
-	.loc	9 52 21	#@in 31
-	mul_s	$26, $26, $18
-	.loc	9 225 65	#@in 31
-	mul_s	$8, $f6, $8
-	mul_s	$f6, $f23, $f14
-	.loc	9 52 21	#@in 31
-	add_s	$8, $26, $8
-	.loc	9 225 84	#@in 31
-	mul_s	$26, $f6, $18
-	.loc	9 226 31	#@in 31
-	and_m	$f6, $f21, $f16
-	.loc	9 226 41	#@in 31
-	and_m	$f14, $f9, $f16
-	.loc	9 226 27	#@in 31
-	FPMAX	$f6, $f6, $f14
-	.loc	9 226 52	#@in 31
-	and_m	$f14, $20, $f16
-	.loc	9 52 21	#@in 31
-	add_s	$26, $8, $26
-	.loc	9 226 23	#@in 31
-	FPMAX	$8, $f6, $f14
-	mul_s	$f6, $f19, $8
-	lw	$f17, 56($sp)
-	mul_s	$f14, $f17, $26
-	.loc	9 53 21	#@in 31
-	mul_s	$26, $f6, $f4
-	.loc	9 227 64	#@in 31
-	mul_s	$f6, $f14, $f4
-	mul_s	$f4, $f19, $f4
-	mul_s	$f14, $f21, $16
-	mul_s	$f7, $f9, $f7
-	.loc	9 53 21	#@in 31
-	add_s	$26, $26, $f6
-	.loc	9 227 83	#@in 31
-	mul_s	$8, $f4, $8
-	add_s	$f14, $f14, $f7
-	mul_s	$11, $20, $11
-	.loc	9 53 21	#@in 31
-	add_s	$8, $26, $8
-	add_s	$f14, $f14, $11
-	lw	$11, 52($sp)
-	mul_s	$8, $11, $8
-	.loc	9 227 102	#@in 31
-	and_m	$f4, $f8, $f16
-	.loc	9 216 15	#@in 31
-	mul_s	$26, $f14, $f8
-	.loc	9 227 25	#@in 31
-	mul_s	$8, $8, $f4
-	.loc	9 228 19	#@in 31
-	c_olt_s	$8, $26
+	mul_s	$f12, $13, $f14
+	mul_s	$f14, $13, $fp
+	.loc	8 219 32	#@in 17
+	and_m	$9, $17, $f9
+	.loc	8 219 43	#@in 17
+	and_m	$10, $f12, $f9
+	.loc	8 221 32	#@in 17
+	and_m	$f6, $f6, $f9
+	.loc	8 221 43	#@in 17
+	and_m	$18, $6, $f9
+	.loc	8 219 28	#@in 17
+	FPMAX	$10, $9, $10
+	.loc	8 219 55	#@in 17
+	and_m	$6, $f14, $f9
+	.loc	8 221 28	#@in 17
+	FPMAX	$9, $f6, $18
+	.loc	8 221 55	#@in 17
+	and_m	$2, $2, $f9
+	.loc	8 219 24	#@in 17
+	FPMAX	$6, $10, $6
+	.loc	8 220 32	#@in 17
+	and_m	$10, $f3, $f9
+	.loc	8 220 43	#@in 17
+	and_m	$f3, $21, $f9
+	.loc	8 221 24	#@in 17
+	FPMAX	$f6, $9, $2
+	.loc	8 220 28	#@in 17
+	FPMAX	$9, $10, $f3
+	.loc	8 220 55	#@in 17
+	and_m	$10, $19, $f9
+	.loc	8 224 40	#@in 17
+	add_s	$f3, $f6, $6
+	.loc	8 220 24	#@in 17
+	FPMAX	$10, $9, $10
+	lw	$2, 60($sp)
+	mul_s	$9, $2, $10
+	mul_s	$18, $f11, $f3
+	.loc	8 223 40	#@in 17
+	add_s	$19, $10, $6
+	FPINV	$f3, $f10
+	.loc	8 52 21	#@in 17
+	mul_s	$9, $9, $f6
+	.loc	8 225 65	#@in 17
+	mul_s	$10, $18, $10
+	mul_s	$f10, $f11, $19
+	.loc	8 52 21	#@in 17
+	add_s	$10, $9, $10
+	.loc	8 225 84	#@in 17
+	mul_s	$9, $f10, $f6
+	.loc	8 226 31	#@in 17
+	and_m	$f6, $f17, $f9
+	.loc	8 226 41	#@in 17
+	and_m	$f10, $7, $f9
+	.loc	8 226 27	#@in 17
+	FPMAX	$f6, $f6, $f10
+	.loc	8 226 52	#@in 17
+	and_m	$f10, $16, $f9
+	.loc	8 52 21	#@in 17
+	add_s	$9, $10, $9
+	.loc	8 226 23	#@in 17
+	FPMAX	$10, $f6, $f10
+	mul_s	$f6, $f13, $10
+	lw	$f10, 56($sp)
+	mul_s	$20, $f10, $9
+	.loc	8 53 21	#@in 17
+	mul_s	$9, $f6, $6
+	.loc	8 227 64	#@in 17
+	mul_s	$f6, $20, $6
+	mul_s	$6, $f13, $6
+	mul_s	$f17, $f17, $17
+	mul_s	$7, $7, $f12
+	.loc	8 53 21	#@in 17
+	add_s	$9, $9, $f6
+	.loc	8 227 83	#@in 17
+	mul_s	$10, $6, $10
+	add_s	$f17, $f17, $7
+	mul_s	$6, $16, $f14
+	.loc	8 53 21	#@in 17
+	add_s	$9, $9, $10
+	add_s	$f17, $f17, $6
+	lw	$f14, 52($sp)
+	mul_s	$9, $f14, $9
+	.loc	8 227 102	#@in 17
+	and_m	$6, $f3, $f9
+	.loc	8 216 15	#@in 17
+	mul_s	$10, $f17, $f3
+	.loc	8 227 25	#@in 17
+	mul_s	$9, $9, $6
+	.loc	8 228 19	#@in 17
+	c_olt_s	$9, $10
 	bc1f	.trax_main.320
-	.loc	6 10 17	#@in 28
-	c_olt_s	$26, $f2
+	.loc	3 10 17	#@in 7
+	c_olt_s	$10, $8
 .trax_main.317:
-	bc1f	.trax_main.320.d
-	addiu	$f13, $f13, 1
+	bc1f	.trax_main.320
+	lw	$9, 8($sp)
 .trax_main.318:
-	lw	$8, 48($sp)
-	lw	$f6, 8($sp)
+	lw	$10, 48($sp)
 	j	.trax_main.326
-	lw	$f9, 44($sp)
+	lw	$7, 44($sp)
 .trax_main.320:
-	addiu	$f13, $f13, 1
-.trax_main.320.d:
-	.loc	8 103 33	#@in 28
-	beq	$f13, $7, .trax_main.323
-	addiu	$f12, $f12, 11
+	addiu	$f8, $f8, 1
+	.loc	6 103 33	#@in 7
+	beq	$f8, $25, .trax_main.323
+	addiu	$24, $24, 11
 .trax_main.321:
-	sw	$11, 52($sp)
-	sw	$f17, 56($sp)
+	sw	$f14, 52($sp)
+	sw	$f10, 56($sp)
 	j	.trax_main.278
-	sw	$f3, 60($sp)
+	sw	$2, 60($sp)
 .trax_main.323:
-	.loc	8 108 19	#@in 28
-	bnez	$f11, .trax_main.325.d
-	sll	$26, $f11, 2
+	.loc	6 108 19	#@in 7
+	bnez	$15, .trax_main.325
+	lw	$9, 8($sp)
 .trax_main.324:
-	lw	$8, 44($sp)
-	lw	$f6, 8($sp)
+	lw	$10, 44($sp)
 	j	.trax_main.326
-	lw	$f9, 44($sp)
+	lw	$7, 44($sp)
 .trax_main.325:
-	sll	$26, $f11, 2
-.trax_main.325.d:
-	addu	$26, $f10, $26
-	.loc	8 110 16	#@in 28
-	lw	$f12, -4($26)
-	.loc	8 110 22	#@in 28
-	addiu	$f11, $f11, -1
-	sw	$11, 52($sp)
-	sw	$f17, 56($sp)
-	.loc	8 110 9	#@in 28
+	sll	$24, $15, 2
+	addu	$24, $14, $24
+	.loc	6 110 16	#@in 7
+	lw	$24, -4($24)
+	.loc	6 110 22	#@in 7
+	addiu	$15, $15, -1
+	sw	$f14, 52($sp)
+	sw	$f10, 56($sp)
+	.loc	6 110 9	#@in 7
 	j	.trax_main.266
-	sw	$f3, 60($sp)
+	sw	$2, 60($sp)
 .trax_main.326:
-	lw	$f9, 44($sp)
-	movn	$f6, $f9, $8
+	lw	$7, 44($sp)
+	movn	$9, $7, $10
 .trax_main.327:
-	.loc	9 70 48	#@in 153
-	LOAD	$12, $f26, 10
-	lw	$f12, 32($sp)
-	mul_s	$8, $f12, $f6
-	lw	$7, 40($sp)
-	mul	$13, $12, $7
-	lw	$12, 36($sp)
-	.loc	3 28 68	#@in 24
-	addu	$f18, $12, $13
-	.loc	5 53 57	#@in 154
-	LOAD	$13, $f18, 4
-	.loc	5 53 73	#@in 154
-	LOAD	$14, $f18, 5
-	.loc	5 53 89	#@in 154
-	LOAD	$24, $f18, 6
-	lw	$f11, 28($sp)
-	add_s	$8, $f11, $8
-	.loc	5 25 72	#@in 155
-	mul_s	$25, $13, $8
-	.loc	5 25 81	#@in 155
-	mul_s	$13, $14, $8
-	.loc	5 25 90	#@in 155
-	mul_s	$8, $24, $8
-	lw	$23, 16($sp)
+	.loc	8 70 48	#@in 147
+	LOAD	$14, $f20, 10
+	lw	$13, 32($sp)
+	mul_s	$10, $13, $9
+	lw	$26, 40($sp)
+	mul	$9, $14, $26
+	lw	$14, 36($sp)
+	.loc	9 28 68	#@in 148
+	addu	$15, $14, $9
+	.loc	7 53 57	#@in 149
+	LOAD	$9, $15, 4
+	.loc	7 53 73	#@in 149
+	LOAD	$24, $15, 5
+	.loc	7 53 89	#@in 149
+	LOAD	$1, $15, 6
+	lw	$15, 28($sp)
+	add_s	$3, $15, $10
+	.loc	7 25 72	#@in 150
+	mul_s	$10, $9, $3
+	.loc	7 25 81	#@in 150
+	mul_s	$25, $24, $3
+	.loc	7 25 90	#@in 150
+	mul_s	$24, $1, $3
+	lw	$f3, 16($sp)
 .trax_main.328:
-	lw	$23, 16($sp)
-	FPMIN	$14, $25, $23
-	lw	$f8, 0($sp)
-	lw	$20, 24($sp)
-	mul	$25, $f8, $20
-	FPMAX	$14, $14, $zero
-	lw	$24, 20($sp)
-	.loc	5 58 13	#@in 156
-	addu	$f14, $24, $25
-	FPMIN	$13, $13, $23
-	.loc	5 59 5	#@in 156
-	STORE	$f14, $14, 0
-	FPMAX	$13, $13, $zero
-	FPMIN	$8, $8, $23
-	.loc	5 60 5	#@in 156
-	STORE	$f14, $13, 1
-	FPMAX	$8, $8, $zero
-	.loc	5 61 5	#@in 156
-	STORE	$f14, $8, 2
-	.loc	1 15 59
-	ATOMIC_INC	$f8, $zero
-	lw	$18, 12($sp)
-	.loc	1 15 40
-	slt	$8, $f8, $18
-	beqz	$8, .trax_main.331
-	sw	$f8, 0($sp)
+	FPMIN	$9, $10, $f3
+	lw	$f17, 0($sp)
+	lw	$16, 24($sp)
+	mul	$10, $f17, $16
+	FPMAX	$9, $9, $zero
+	lw	$f15, 20($sp)
+	.loc	7 58 13	#@in 151
+	addu	$f16, $f15, $10
+	FPMIN	$10, $25, $f3
+	.loc	7 59 5	#@in 151
+	STORE	$f16, $9, 0
+	FPMAX	$9, $10, $zero
+	FPMIN	$10, $24, $f3
+	.loc	7 60 5	#@in 151
+	STORE	$f16, $9, 1
+	FPMAX	$9, $10, $zero
+	.loc	7 61 5	#@in 151
+	STORE	$f16, $9, 2
+	.loc	2 15 59
+	ATOMIC_INC	$f17, $zero
+	lw	$9, 12($sp)
+	.loc	2 15 40
+	slt	$10, $f17, $9
+	beqz	$10, .trax_main.331
+	sw	$f17, 0($sp)
 .trax_main.329:
-	lw	$f8, 0($sp)
-	lw	$f13, 188($sp)
-	sw	$18, 12($sp)
-	sw	$24, 20($sp)
-	sw	$f11, 28($sp)
-	sw	$f12, 32($sp)
-	sw	$12, 36($sp)
-	sw	$7, 40($sp)
-	sw	$11, 52($sp)
-	sw	$f17, 56($sp)
-	sw	$f3, 60($sp)
+	lw	$f17, 0($sp)
+	lw	$19, 172($sp)
+	sw	$9, 12($sp)
+	sw	$f3, 16($sp)
+	sw	$f15, 20($sp)
+	sw	$15, 28($sp)
+	sw	$13, 32($sp)
+	sw	$14, 36($sp)
+	sw	$26, 40($sp)
+	sw	$f14, 52($sp)
+	sw	$f10, 56($sp)
+	sw	$2, 60($sp)
 	j	.trax_main.3
-	sw	$21, 92($sp)
+	sw	$f19, 84($sp)
 .trax_main.331:
 	jr	$ra
-	addiu	$sp, $sp, 960
+	addiu	$sp, $sp, 944
 .TRaX_INIT:

@@ -82,13 +82,12 @@ trax_main:
 	mflo	$f6
 	.loc	1 19 43	#@in 3
 	mfhi	$f8
+	.loc	1 19 35	#@in 3
+	addu	$f7, $f6, $f8
+	.loc	1 27 5
+	PRINT	$f7
 	.loc	1 20 48	#@in 2
 	div	$zero, $25, $8
-	.loc	1 19 35	#@in 3
-	addu	$f8, $f6, $f8
-	.loc	1 27 5
-	PRINT	$f8
-	.loc	1 20 48	#@in 2
 	mflo	$f1
 	.loc	1 20 56	#@in 2
 	div	$zero, $24, $8
