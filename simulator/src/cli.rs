@@ -20,7 +20,7 @@ pub enum LayoutArg {
 
 /// Simulate a TRaX kernel: load TRaX assembly and a scene, run every thread, write the image.
 #[derive(Parser, Debug, Clone)]
-#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered. See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
+#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered (--model builtin:flake and builtin:terrain are the other built-in scenes). See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
 pub struct Args {
     /// The kernel's TRaX assembly file.
     #[arg(value_name = "KERNEL.s")]
@@ -30,7 +30,10 @@ pub struct Args {
     pub load_assembly: Option<PathBuf>,
 
     // ---- scene ----
-    /// Wavefront OBJ model (materials from its `mtllib`).
+    /// Wavefront OBJ model (materials from its `mtllib`), or a scene made in code:
+    /// `builtin:cornell`, `builtin:flake[:DEPTH]` (a sphere flake, DEPTH 0 to 5, default 2:
+    /// 10,922 triangles), `builtin:terrain[:N]` (an N x N height field, 2·N² triangles, N 1 to
+    /// 2048, default 64), each with its own camera and light.
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
     /// simtrax camera file (15 numbers); without it the model's bounds are framed.
@@ -110,6 +113,8 @@ pub struct Args {
     pub functional: bool,
     /// Model approximate FPINV, FPINVSQRT, FPSQRT and div_s units: each result is the exact one
     /// rounded to 12 significant bits (relative error at most 2^-12, like x86's rcpps/rsqrtps).
+    /// The shipped kernels then need recompiling with -DTRAX_RCP_REFINE (a Newton step per
+    /// operation); without it about a third of bvh.s's pixels are wrong (docs/traxsim.md).
     #[arg(long = "approx-rcp-rsqrt")]
     pub approx_rcp_rsqrt: bool,
 
@@ -200,6 +205,11 @@ pub struct Args {
     /// pixels and LDR-FLIP of TEST against REFERENCE; needs no kernel.
     #[arg(long, num_args = 2, value_names = ["REFERENCE", "TEST"])]
     pub compare: Option<Vec<PathBuf>>,
+    /// Write the framebuffer of a memory file (raw little-endian words with traxsim's header:
+    /// `--write-mem-file`, `--dump-memory`, or the `after.mem` of a native run) as an image,
+    /// to --output (default: FILE with the extension .png); needs no kernel.
+    #[arg(long = "mem-image", value_name = "FILE")]
+    pub mem_image: Option<PathBuf>,
     /// With --compare: write the per-pixel FLIP error as a grey-scale image (black 0, white 1;
     /// PNG, or PPM by the name) or, for a .pfm name, as floats.
     #[arg(long, value_name = "FILE", requires = "compare")]

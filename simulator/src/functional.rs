@@ -42,12 +42,22 @@ pub struct FunctionalStats {
 
 /// Run every thread to `HALT` (or to `stop_cycle` instructions per thread).
 pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, FunctionalStats), Fault> {
+    run_with_progress(m, stop_cycle, false)
+}
+
+/// [`run`], with a progress bar on standard error when it is a terminal and `show_progress`.
+pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress: bool) -> Result<(RunEnd, FunctionalStats), Fault> {
     let n = m.threads.len();
     let mut per_opcode = vec![0u64; OPCODES.len()];
     let mut per_pc = vec![0u64; m.code.len()];
     let limit = m.config.max_thread_instructions;
     let stop = stop_cycle.unwrap_or(u64::MAX);
     let mut stopped = vec![false; n];
+    let work = m.shared.gmem.get(crate::scene::header::XRES).copied().unwrap_or(0) as u64
+        * m.shared.gmem.get(crate::scene::header::YRES).copied().unwrap_or(0) as u64;
+    // dropped on every way out, which clears it
+    let mut bar = crate::progress::Progress::new(show_progress, work);
+    let (mut slices, mut next_look) = (0u64, 0u64);
     loop {
         let mut progress = false;
         let mut running = 0;
@@ -86,6 +96,13 @@ pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, Function
         }
         if running == 0 {
             break;
+        }
+        slices += running as u64;
+        if bar.enabled() && slices >= next_look {
+            next_look = slices + 4096;
+            let halted = m.threads.iter().filter(|t| t.status == ThreadStatus::Halted).count();
+            let at = format!("{} instructions per thread", m.threads.iter().map(|t| t.executed).max().unwrap_or(0));
+            bar.update(&at, m.shared.globals.first().copied().unwrap_or(0), halted, n);
         }
         if crate::interrupt::requested() {
             let running = m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();

@@ -15,6 +15,7 @@ pub mod interrupt;
 pub mod machine;
 pub mod output;
 pub mod profile;
+pub mod progress;
 pub mod reference;
 pub mod report;
 pub mod run;

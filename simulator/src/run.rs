@@ -58,6 +58,12 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
         return Ok(());
     }
+    if let Some(mem) = &args.mem_image {
+        let out = args.output.clone().unwrap_or_else(|| mem.with_extension("png"));
+        let (w, h) = mem_image(mem, &out)?;
+        println!("image: {} ({w}x{h}, the framebuffer of {})", out.display(), mem.display());
+        return Ok(());
+    }
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
         return crate::reference::cli::reference_only(args);
     }
@@ -156,7 +162,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let t0 = Instant::now();
     let (end, report, profile) = match params {
         None => {
-            let result = functional::run(&mut machine, args.stop_cycle);
+            let result = functional::run_with_progress(&mut machine, args.stop_cycle, true);
             let _ = machine.shared.out.flush();
             let (end, stats) = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64(), 1));
@@ -220,6 +226,30 @@ pub fn run(args: &Args) -> Result<(), String> {
         println!("{}", phases.line());
     }
     Ok(())
+}
+
+/// Read a memory file (raw little-endian words) and write its framebuffer (header words
+/// XRES, YRES and START_FB) to `out`; the image size.
+pub fn mem_image(mem: &std::path::Path, out: &std::path::Path) -> Result<(u32, u32), String> {
+    use crate::scene::header;
+    let bytes = std::fs::read(mem).map_err(|e| format!("cannot read memory file `{}`: {e}", mem.display()))?;
+    if bytes.len() % 4 != 0 {
+        return Err(format!("`{}` is not a memory file: {} bytes is not a whole number of 32-bit words", mem.display(), bytes.len()));
+    }
+    let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let word = |i: usize| words.get(i).copied().unwrap_or(0);
+    let (w, h, fb) = (word(header::XRES), word(header::YRES), word(header::START_FB) as u64);
+    let end = fb + 3 * w as u64 * h as u64;
+    if w == 0 || h == 0 || w > 1 << 16 || h > 1 << 16 || end > words.len() as u64 {
+        return Err(format!(
+            "`{}` is not a traxsim memory image: its header gives a {w}x{h} framebuffer at word {fb}, but the file has {} words (docs/memory-image.md)",
+            mem.display(),
+            words.len()
+        ));
+    }
+    let rgb = output::framebuffer_rgb(&words, fb as usize, w, h);
+    output::write_image(out, &rgb, w, h)?;
+    Ok((w, h))
 }
 
 /// Write words as raw little-endian 32-bit values (simtrax's `--write-mem-file` format).

@@ -176,3 +176,29 @@ fn verbose_prints_the_program_memory_map_chip_and_phase_times() {
     let quiet = traxsim(&[&kernel("raycast.s"), "--width", "8", "--height", "8", "--no-png"], &d);
     assert!(!String::from_utf8_lossy(&quiet.stdout).contains("phases:"), "without --verbose there are no phase times");
 }
+
+/// The built-in scenes render with their own camera and light, from a fresh clone.
+#[test]
+fn builtin_scenes_render_with_their_own_camera_and_light() {
+    let d = scratch("builtin");
+    let bvh = format!("{}/../kernels/bvh.s", env!("CARGO_MANIFEST_DIR"));
+    let render = |model: &str, png: &str| {
+        let o = traxsim(&[&bvh, "--model", model, "--width", "24", "--height", "24", "--num-thread-procs", "8", "--functional", "-o", png], &d);
+        assert!(o.status.success(), "{model}: {}", stderr(&o));
+        (String::from_utf8_lossy(&o.stdout).into_owned(), image::open(d.join(png)).unwrap().to_rgb8())
+    };
+    let (out, img) = render("builtin:terrain:16", "terrain.png");
+    assert!(out.contains("scene: built-in terrain, 16x16 cells (builtin:terrain:16): 512 triangles"), "{out}");
+    assert!(out.contains("camera: the built-in scene's own camera") && out.contains("the built-in scene's own light"), "{out}");
+    // water (blue over red) somewhere, the white sky in the top row
+    assert!(img.pixels().any(|p| p.0[2] as u16 > p.0[0] as u16 + 40), "no water");
+    assert_eq!(img.get_pixel(12, 0).0, [255, 255, 255], "the sky");
+    let (out, img) = render("builtin:flake:1", "flake.png");
+    assert!(out.contains("scene: built-in sphere flake, depth 1 (10 spheres; builtin:flake:1): 1202 triangles"), "{out}");
+    // the gold centre sphere in the middle of the picture
+    let c = img.get_pixel(12, 12).0;
+    assert!(c[0] > c[1] && c[1] > c[2] && c[0] > 60, "centre {c:?}");
+    // builtin:cornell is the default scene
+    let (out, _) = render("builtin:cornell", "cornell.png");
+    assert!(out.contains("scene: built-in Cornell box"), "{out}");
+}

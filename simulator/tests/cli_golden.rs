@@ -1,6 +1,7 @@
 //! Command-line mistakes and bad inputs, by golden files: each `tests/golden/cli/NAME.args`
 //! holds one command line (arguments separated by blanks, run in the crate's directory) and
-//! `NAME.stderr` the exit code and everything traxsim wrote to standard error.
+//! `NAME.stderr` the exit code and everything traxsim wrote to standard error (the crate's
+//! directory written `<crate>`).
 //! `BLESS=1 cargo test -p traxsim --test cli_golden` rewrites the `.stderr` files.
 
 use std::path::Path;
@@ -24,7 +25,9 @@ fn command_line_goldens() {
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .output()
             .unwrap();
-        let got = format!("exit code: {}\n\n{}", o.status.code().map(|c| c.to_string()).unwrap_or("signal".into()), String::from_utf8_lossy(&o.stderr));
+        // absolute paths name the checkout, wherever it is
+        let stderr = String::from_utf8_lossy(&o.stderr).replace(env!("CARGO_MANIFEST_DIR"), "<crate>");
+        let got = format!("exit code: {}\n\n{stderr}", o.status.code().map(|c| c.to_string()).unwrap_or("signal".into()));
         let want_path = case.with_extension("stderr");
         let want = std::fs::read_to_string(&want_path).unwrap_or_default();
         if got != want {

@@ -112,7 +112,10 @@ pub fn parse_window(w: &str) -> Result<(u64, u64), UsageError> {
 impl Args {
     /// What the command asks for: a kernel run, or one of the modes that need none.
     fn needs_kernel(&self) -> bool {
-        !(self.bench || self.compare.is_some() || (self.reference.is_some() && self.kernel.is_none() && self.load_assembly.is_none()))
+        !(self.bench
+            || self.compare.is_some()
+            || self.mem_image.is_some()
+            || (self.reference.is_some() && self.kernel.is_none() && self.load_assembly.is_none()))
     }
 
     /// Check every option and their combinations, reading no file.
@@ -127,6 +130,18 @@ impl Args {
             }
             if files.len() != 2 {
                 return err("--compare takes two image files: REFERENCE TEST".into());
+            }
+        }
+        if let Some(m) = &self.mem_image {
+            if let Some(k) = self.kernel.as_ref().or(self.load_assembly.as_ref()) {
+                return err(format!(
+                    "--mem-image converts the framebuffer of `{}` and runs no kernel, but `{}` was given too",
+                    m.display(),
+                    k.display()
+                ));
+            }
+            if self.compare.is_some() {
+                return err("--mem-image and --compare are two commands: give one".into());
             }
         }
         if let Some(p) = self.ppd
@@ -148,6 +163,9 @@ impl Args {
                 address_space_words: 0,
             };
             crate::reference::RefMode::parse(m, &probe).map_err(|e| UsageError(format!("--reference: {e}")))?;
+        }
+        if let Some(Some(Err(e))) = self.model.as_ref().map(|m| m.to_str().and_then(crate::scene::builtin::parse)) {
+            return err(format!("--model {e}"));
         }
         if self.width == 0 || self.height == 0 {
             return err(format!("--width and --height must be at least 1, got {}x{}", self.width, self.height));
@@ -282,6 +300,11 @@ mod tests {
         assert!(bad(&["nope.s", "--num-TMs", "0"]).contains("--num-TMs must be at least 1"));
         assert!(bad(&["nope.s", "--no-png", "-o", "a.png"]).contains("--no-png"));
         assert!(bad(&["k.s", "--compare", "a.png", "b.png"]).contains("runs no kernel"));
+        assert!(bad(&["k.s", "--model", "builtin:flake:12"]).contains("must be 0 to 5"));
+        assert!(bad(&["k.s", "--mem-image", "after.mem"]).contains("runs no kernel"));
+        assert!(bad(&["--mem-image", "after.mem", "-o", "a.gif"]).contains("must end in"));
+        assert!(args(&["--mem-image", "after.mem"]).unwrap().validate().is_ok());
+        assert!(bad(&["k.s", "--model", "builtin:sponza"]).contains("unknown built-in scene `builtin:sponza`"));
         assert!(args(&["nope.s", "--trace-cycles", "5..10", "--issue-verbosity", "1"]).unwrap().validate().is_ok());
         assert!(args(&["--compare", "a.png", "b.png"]).unwrap().validate().is_ok());
         assert!(args(&["--bench"]).unwrap().validate().is_ok());

@@ -19,6 +19,14 @@ const RAND_C: u64 = 0xB;
 const RAND_SEED: u64 = 0;
 const RAND_MASK: u64 = (1 << 48) - 1;
 
+/// SplitMix64's output function (Steele, Lea and Flood): a well-mixed 64-bit value per input.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
 /// Registers, local store, PC pair and FP flag of one thread.
 pub struct Thread {
     /// Register file (`--num-regs` words).
@@ -75,9 +83,11 @@ impl Thread {
         let mut local = vec![0u8; LOCAL_STORE_BYTES].into_boxed_slice();
         local[..data.len()].copy_from_slice(data);
         // Thread 0's stream is drand48's default one, as simtrax's single shared stream
-        // starts; the others are offset so every thread gets its own deterministic stream
-        // whatever the interleaving of threads.
-        let rand = RAND_SEED.wrapping_add((gid as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)) & RAND_MASK;
+        // starts (so a one-thread run draws what simtrax draws; its first value is 11/2^48,
+        // 3.9e-14). Every other thread starts at a hashed state, so the streams are
+        // unrelated: seeds in arithmetic progression (as before) made every draw of the
+        // threads an arithmetic progression modulo 1, the LCG being linear in its state.
+        let rand = if gid == 0 { RAND_SEED } else { splitmix64(gid as u64) & RAND_MASK };
         Thread {
             regs: regs_,
             local,
@@ -137,5 +147,21 @@ mod tests {
         assert!((v - 3.907985046680551e-14).abs() < 1e-20, "{v}");
         let mut u = Thread::new(1, 0, 1, 0, 8, &[]);
         assert_ne!(u.next_rand(), v);
+    }
+
+    #[test]
+    fn threads_draw_unrelated_streams() {
+        // the first draws of threads 1..=256: no constant step between neighbours (as seeds
+        // in arithmetic progression give), and spread over [0, 1)
+        let first: Vec<f64> = (1..=256u32).map(|g| Thread::new(g, 0, 0, 0, 8, &[]).next_rand()).collect();
+        let steps: Vec<f64> = first.windows(2).map(|w| (w[1] - w[0]).rem_euclid(1.0)).collect();
+        let same = steps.windows(2).filter(|s| (s[0] - s[1]).abs() < 1e-9).count();
+        assert!(same < 3, "{same} equal steps");
+        let mean = first.iter().sum::<f64>() / first.len() as f64;
+        assert!((mean - 0.5).abs() < 0.06, "mean {mean}");
+        for q in 0..4 {
+            let n = first.iter().filter(|&&v| v >= q as f64 / 4.0 && v < (q + 1) as f64 / 4.0).count();
+            assert!((40..=90).contains(&n), "quarter {q}: {n} of 256");
+        }
     }
 }

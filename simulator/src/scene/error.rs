@@ -75,7 +75,23 @@ impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SceneError::Io { path, what, source } => {
-                write!(f, "{}: cannot read {what}: {source}", path.display())
+                write!(f, "{}: cannot read {what}: {source}", path.display())?;
+                if source.kind() == io::ErrorKind::NotFound {
+                    // name what was looked for: relative names are relative to the working directory
+                    if let Ok(abs) = std::path::absolute(path)
+                        && abs != *path
+                    {
+                        write!(f, "\n  looked for {}", abs.display())?;
+                    }
+                    if *what == "model" {
+                        write!(
+                            f,
+                            "\n  the built-in scenes need no file: --model {}\n  real models: see \"Scenes\" in README.md",
+                            super::builtin::NAMES.replace(", builtin:", ", --model builtin:")
+                        )?;
+                    }
+                }
+                Ok(())
             }
             SceneError::Syntax { path, line, col, msg, source_line } => {
                 write!(f, "{}:{line}:{col}: {msg}", path.display())?;

@@ -5,6 +5,7 @@
 //! out, or a [`SceneError`] whose `Display` is ready to print (`file:line:col: what was expected`).
 //! Nothing here panics on bad input.
 
+pub mod builtin;
 pub mod bvh;
 pub mod cornell;
 mod dot;
@@ -33,7 +34,8 @@ use std::time::Instant;
 /// Everything that shapes the memory image. `Default` gives simtrax's defaults.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneOptions {
-    /// OBJ model (`--model`); `None` = the built-in Cornell box.
+    /// OBJ model (`--model`), or a built-in scene (`builtin:NAME[:N]`, [`builtin`]); `None` =
+    /// the built-in Cornell box.
     pub model: Option<PathBuf>,
     /// simtrax `.view` camera (`--view-file`); `None` = frame the model automatically (or the
     /// published camera for the built-in box).
@@ -146,7 +148,12 @@ pub fn build_image(opts: &SceneOptions) -> Result<(MemoryImage, SceneReport), Sc
     }
     let load_start = Instant::now();
     let (mesh, source) = match &opts.model {
-        Some(p) => (obj::load_obj(p, &mut warnings)?, SceneSource::Model(p.clone())),
+        Some(p) => match p.to_str().and_then(builtin::parse) {
+            Some(Ok(builtin::Builtin::Cornell)) => (cornell::mesh(), SceneSource::BuiltinCornell),
+            Some(Ok(b)) => (b.mesh(), SceneSource::Builtin(b)),
+            Some(Err(e)) => return Err(SceneError::Options(e)),
+            None => (obj::load_obj(p, &mut warnings)?, SceneSource::Model(p.clone())),
+        },
         None => (cornell::mesh(), SceneSource::BuiltinCornell),
     };
     let load_time = load_start.elapsed();
@@ -190,12 +197,16 @@ fn build_from_mesh(
     source: SceneSource,
     mut warnings: Vec<String>,
 ) -> Result<(MemoryImage, SceneReport), SceneError> {
-    let builtin = matches!(source, SceneSource::BuiltinCornell);
+    let builtin = match &source {
+        SceneSource::BuiltinCornell => Some(builtin::Builtin::Cornell),
+        SceneSource::Builtin(b) => Some(*b),
+        _ => None,
+    };
     let window = view::window_for(opts.width, opts.height);
-    let (view, camera_from) = match &opts.view_file {
-        Some(p) => (view::read_view_file(p)?, Provenance::File(p.clone())),
-        None if builtin => (cornell::view(window), Provenance::BuiltIn),
-        None => (view::frame_points(&mesh.positions, window), Provenance::Automatic),
+    let (view, camera_from) = match (&opts.view_file, builtin) {
+        (Some(p), _) => (view::read_view_file(p)?, Provenance::File(p.clone())),
+        (None, Some(b)) => (b.view(window), Provenance::BuiltIn),
+        (None, None) => (view::frame_points(&mesh.positions, window), Provenance::Automatic),
     };
     let [l, r, b, t] = view.window;
     let view_aspect = ((r - l) / (t - b)) as f64;
@@ -208,10 +219,10 @@ fn build_from_mesh(
     }
     let (lo, hi) = view::bounds(&mesh.positions);
     let centre = [(lo[0] + hi[0]) * 0.5, (lo[1] + hi[1]) * 0.5, (lo[2] + hi[2]) * 0.5];
-    let (light_pos, light_from) = match &opts.light_file {
-        Some(p) => (light::read_light_file(p)?, Provenance::File(p.clone())),
-        None if builtin => (cornell::LIGHT_POSITION, Provenance::BuiltIn),
-        None => (light::auto_light(&view, centre), Provenance::Automatic),
+    let (light_pos, light_from) = match (&opts.light_file, builtin) {
+        (Some(p), _) => (light::read_light_file(p)?, Provenance::File(p.clone())),
+        (None, Some(b)) => (b.light(), Provenance::BuiltIn),
+        (None, None) => (light::auto_light(&view, centre), Provenance::Automatic),
     };
     let camera = view::camera_block(&view, opts.far);
     let tree = bvh::build(&mesh.positions, opts.max_leaf_size);

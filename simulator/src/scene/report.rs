@@ -13,8 +13,10 @@ use std::time::Duration;
 pub enum SceneSource {
     /// An OBJ file.
     Model(PathBuf),
-    /// The built-in Cornell box (no `--model`).
+    /// The built-in Cornell box (no `--model`, or `builtin:cornell`).
     BuiltinCornell,
+    /// Another built-in scene (`--model builtin:NAME[:N]`).
+    Builtin(super::builtin::Builtin),
     /// A mesh made in code ([`super::build_image_from_mesh`]).
     Mesh,
     /// `--no-scene`.
@@ -113,6 +115,7 @@ impl fmt::Display for SceneReport {
         let what = match &self.source {
             SceneSource::Model(p) => format!("{}", p.display()),
             SceneSource::BuiltinCornell => "built-in Cornell box (published Cornell Box data)".into(),
+            SceneSource::Builtin(b) => b.describe(),
             SceneSource::Mesh => "mesh from code".into(),
             SceneSource::NoScene => "none (--no-scene)".into(),
         };
@@ -148,6 +151,7 @@ impl fmt::Display for SceneReport {
             let from = match from {
                 Provenance::File(p) => format!("from {}", p.display()),
                 Provenance::Automatic => "framed automatically (no --view-file)".into(),
+                Provenance::BuiltIn if matches!(self.source, SceneSource::Builtin(_)) => "the built-in scene's own camera".into(),
                 Provenance::BuiltIn => "the published Cornell camera".into(),
             };
             writeln!(
@@ -164,6 +168,7 @@ impl fmt::Display for SceneReport {
             let from = match from {
                 Provenance::File(p) => format!("from {}", p.display()),
                 Provenance::Automatic => "placed automatically above, left of and in front of the model (no --light-file)".into(),
+                Provenance::BuiltIn if matches!(self.source, SceneSource::Builtin(_)) => "the built-in scene's own light".into(),
                 Provenance::BuiltIn => "just below the Cornell light quad".into(),
             };
             writeln!(f, "light: {} {from}", v3(*l))?;

@@ -33,7 +33,7 @@ use memsys::MemSys;
 use params::Params;
 pub use params::TimingOptions;
 use stats::{PcStats, Stall, TmStats};
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::sync::atomic::{AtomicU32, AtomicU64, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use tm::{Ctx, Deferred, Tm};
@@ -360,7 +360,7 @@ fn cycle_loop(
 ) -> Result<RunEnd, Box<Fault>> {
     let hosts = parts.len();
     let n_tms: usize = parts.iter().map(|p| p.tms.len()).sum();
-    let mut progress = Progress::new(opts.progress);
+    let mut progress = crate::progress::Progress::new(opts.progress, work_items(ctx.gmem));
     let mut trace_out = std::io::BufWriter::new(std::io::stdout());
     let mut c: u64 = 0;
     let mut turns = 0u32;
@@ -440,7 +440,9 @@ fn cycle_loop(
             return Err(Box::new(Fault::new(FaultKind::Deadlock, th, ctx.program)));
         }
         c = next.max(c + 1);
-        progress.tick(c, parts);
+        if progress.due(turns as u64) {
+            show_progress(&mut progress, c, parts, ctx);
+        }
     }
 }
 
@@ -476,44 +478,18 @@ impl Part {
     }
 }
 
-/// A progress bar on stderr for long runs (only when stderr is a terminal; created after a
-/// second so short runs print nothing).
-struct Progress {
-    bar: Option<indicatif::ProgressBar>,
-    enabled: bool,
-    start: std::time::Instant,
+/// The pixels of the frame (header words XRES x YRES), the work the progress bar counts.
+fn work_items(gmem: &[AtomicU32]) -> u64 {
+    let word = |i: usize| gmem.get(i).map(|w| w.load(Ordering::Relaxed) as u64).unwrap_or(0);
+    word(crate::scene::header::XRES) * word(crate::scene::header::YRES)
 }
 
-impl Progress {
-    fn new(enabled: bool) -> Progress {
-        Progress { bar: None, enabled: enabled && std::io::stderr().is_terminal(), start: std::time::Instant::now() }
-    }
-    #[inline]
-    fn tick(&mut self, c: u64, parts: &[Part]) {
-        if self.enabled && c & 0xFFFF == 0 {
-            self.tick_slow(c, parts);
-        }
-    }
-    #[cold]
-    fn tick_slow(&mut self, c: u64, parts: &[Part]) {
-        if self.start.elapsed().as_millis() < 1000 {
-            return;
-        }
-        let bar = self.bar.get_or_insert_with(|| {
-            let p = indicatif::ProgressBar::new_spinner();
-            p.set_style(indicatif::ProgressStyle::with_template("{spinner} {elapsed} {msg}").expect("a valid template"));
-            p
-        });
-        let threads = parts.iter().map(|p| p.threads.len()).sum::<usize>();
-        let halted = parts.iter().flat_map(|p| p.threads.iter()).filter(|t| t.status == ThreadStatus::Halted).count();
-        bar.set_message(format!("cycle {c}, {halted}/{threads} threads halted"));
-        bar.tick();
-    }
-    fn finish(&mut self) {
-        if let Some(b) = self.bar.take() {
-            b.finish_and_clear();
-        }
-    }
+#[cold]
+fn show_progress(progress: &mut crate::progress::Progress, c: u64, parts: &[Part], ctx: &Ctx) {
+    let threads = parts.iter().map(|p| p.threads.len()).sum::<usize>();
+    let halted = parts.iter().flat_map(|p| p.threads.iter()).filter(|t| t.status == ThreadStatus::Halted).count();
+    let counter = ctx.globals.first().map(|g| g.load(Ordering::Relaxed)).unwrap_or(0);
+    progress.update(&format!("cycle {c}"), counter, halted, threads);
 }
 
 /// Global memory as atomics for the run, without a copy: a copy would touch every page of a
