@@ -4,7 +4,9 @@
 use clap::Parser;
 use std::path::PathBuf;
 
+mod compat;
 mod validate;
+pub use compat::Compat;
 pub use validate::{USAGE_EXIT, UsageError, case_insensitive_match, parse_from, parse_window};
 
 /// Memory-image layout choice.
@@ -20,7 +22,7 @@ pub enum LayoutArg {
 
 /// Simulate a TRaX kernel: load TRaX assembly and a scene, run every thread, write the image.
 #[derive(Parser, Debug, Clone)]
-#[command(name = "traxsim", version, about, long_about = None, after_help = "Without --model the built-in Cornell box is rendered (--model builtin:flake and builtin:terrain are the other built-in scenes). See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
+#[command(name = "traxsim", version, about, long_about = None, args_override_self = true, after_help = "Without --model the built-in Cornell box is rendered (--model builtin:flake and builtin:terrain are the other built-in scenes). See docs/traxsim.md for every option.\n\nExit codes: 0 success; 1 a bad input file (assembly, scene, config) or a kernel fault; 2 a bad command line (checked before any file is read); 130 interrupted by Ctrl-C.")]
 pub struct Args {
     /// The kernel's TRaX assembly file.
     #[arg(value_name = "KERNEL.s")]
@@ -173,9 +175,10 @@ pub struct Args {
     /// Write the statistics as JSON to FILE (with --compare: the comparison's figures).
     #[arg(long = "stats-json", value_name = "FILE")]
     pub stats_json: Option<PathBuf>,
-    /// Write a per-instruction and per-source-line profile to FILE.
-    #[arg(long = "profile", value_name = "FILE")]
-    pub profile: Option<PathBuf>,
+    /// Profile: cycles per instruction and per source line, after the report (bare
+    /// `--profile`, as simtrax's flag) or into FILE.
+    #[arg(long = "profile", value_name = "FILE", num_args = 0..=1)]
+    pub profile: Option<Option<PathBuf>>,
     /// Per-cycle issue trace (1: what each thread issued or why it stalled).
     #[arg(long = "issue-verbosity", default_value_t = 0)]
     pub issue_verbosity: u32,
@@ -189,12 +192,18 @@ pub struct Args {
     /// simtrax's DRAM timing file (accepted for compatibility).
     #[arg(long = "vi-file", value_name = "FILE", hide = true)]
     pub vi_file: Option<PathBuf>,
-    /// simtrax's cache area tables (accepted for compatibility; traxsim reports no area).
-    #[arg(long = "dcacheparams", value_name = "FILE", hide = true)]
+    /// simtrax's CACTI table of data-cache area and energy (samples/configs/dcacheparams.txt),
+    /// for the L1 and L2 in the area and energy report. Default: ../samples/configs/ as
+    /// simtrax, else built-in entries for simtrax's shipped configs.
+    #[arg(long = "dcacheparams", value_name = "FILE")]
     pub dcacheparams: Option<PathBuf>,
-    /// simtrax's icache area tables (accepted for compatibility).
-    #[arg(long = "icacheparams", value_name = "FILE", hide = true)]
+    /// simtrax's table of instruction-cache area and energy (icacheparams.txt). Default as
+    /// --dcacheparams (built-in entries: 1 and 16 banks).
+    #[arg(long = "icacheparams", value_name = "FILE")]
     pub icacheparams: Option<PathBuf>,
+    /// Leave the L1 and L2 out of the chip area (as simtrax).
+    #[arg(long = "ignore-dcache-area")]
+    pub ignore_dcache_area: bool,
     /// Render the f64 reference of the scene (raycast, facing, flat, ids, box, path[:SAMPLES];
     /// docs/ACCURACY.md) as PNG and PFM. Without a kernel: to --output (default reference.png)
     /// and a .pfm beside it. With a kernel: after the run, to STEM.ref.png and STEM.ref.pfm
@@ -227,6 +236,9 @@ pub struct Args {
     /// outputs).
     #[arg(long)]
     pub verbose: bool,
+    /// simtrax's other options.
+    #[command(flatten)]
+    pub compat: Compat,
 }
 
 impl Args {

@@ -319,6 +319,9 @@ pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: &MachInst) -> Outcome 
             next = r(th, a0);
             if a0 == regs::LINK as i32 {
                 th.leave_call();
+            } else if r(th, regs::LINK as i32) == th.pc + 2 {
+                // an indirect call (traxcc: `LOADIMM $ra, <return>` then `jr $reg`)
+                th.enter_call(th.pc);
             }
         }
         // ---- global memory ----
