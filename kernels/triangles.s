@@ -77,59 +77,190 @@
 	nop
 	HALT
 	.file	1 "runtime/trax.h"
-	.file	2 "runtime/ray.h"
-	.file	3 "runtime/vec3.h"
-	.file	4 "kernels/triangles.c"
-	.file	5 "runtime/triangle.h"
-	.file	6 "runtime/shade.h"
-	.file	7 "runtime/fmath.h"
-	.file	8 "runtime/scene.h"
+	.file	2 "kernels/triangles.c"
+	.file	3 "runtime/ray.h"
+	.file	4 "runtime/scene.h"
+	.file	5 "runtime/vec3.h"
+	.file	6 "runtime/triangle.h"
+	.file	7 "runtime/shade.h"
+	.file	8 "runtime/fmath.h"
+	#@inline	1 GetCamera 2 12 37 0
+	#@inline	2 lambert 2 21 41 0
+	#@inline	3 scene_occluded 4 87 12 2
+	#@inline	4 camera_load 2 12 25 0
+	#@inline	5 v3_load 3 42 13 4
+	#@inline	6 v3_load 3 43 14 4
+	#@inline	7 v3_load 3 44 11 4
+	#@inline	8 v3_load 3 45 11 4
+	#@inline	9 tri_intersect_shadow 4 56 13 3
+	#@inline	10 tri_test 6 255 12 9
+	#@inline	11 tri_watertight 6 243 12 10
+	#@inline	12 ray_frame_make 4 54 26 3
+	#@inline	13 spawn_origin 4 83 42 2
+	#@inline	14 offset_coord 7 85 71 13
+	#@inline	15 next_float_up 7 60 25 14
+	#@inline	16 scene_closest 2 17 24 0
+	#@inline	17 scene_closest_with 4 40 86 16
+	#@inline	18 no_hit 4 29 20 17
+	#@inline	19 camera_ray 2 16 24 0
+	#@inline	20 camera_dir 3 63 26 19
+	#@inline	21 v3_scale 3 55 34 20
+	#@inline	22 v3_add 3 55 19 20
+	#@inline	23 v3_scale 3 55 54 20
+	#@inline	24 v3_add 3 55 12 20
+	#@inline	25 v3_normalize 3 63 13 19
+	#@inline	26 v3_dot 5 42 87 25
+	#@inline	27 v3_scale 5 42 64 25
+	#@inline	28 ray_frame_make 4 33 30 17
+	#@inline	29 v3_get 6 98 16 28
+	#@inline	30 v3_get 6 104 21 28
+	#@inline	31 v3_get 6 105 21 28
+	#@inline	32 v3_get 6 107 12 28
+	#@inline	33 v3_get 6 108 12 28
+	#@inline	34 v3_get 6 109 12 28
+	#@inline	35 trax_div 6 104 12 28
+	#@inline	36 trax_div 6 105 12 28
+	#@inline	37 tri_closest_with 4 34 9 17
+	#@inline	38 tri_test 6 264 19 37
+	#@inline	39 tri_watertight 6 243 12 38
+	#@inline	40 tri_edge 6 201 15 39
+	#@inline	41 tri_product_error 6 145 13 40
+	#@inline	42 tri_product_error 6 145 39 40
+	#@inline	43 tri_edge 6 202 15 39
+	#@inline	44 tri_product_error 6 145 13 43
+	#@inline	45 tri_product_error 6 145 39 43
+	#@inline	46 tri_edge 6 203 15 39
+	#@inline	47 tri_product_error 6 145 13 46
+	#@inline	48 tri_product_error 6 145 39 46
+	#@inline	49 background 2 18 25 0
+	#@inline	50 v3_load 7 32 53 49
+	#@inline	51 tri_normal 2 20 42 0
+	#@inline	52 tri_load 6 75 25 51
+	#@inline	53 v3_load 6 64 12 52
+	#@inline	54 v3_load 6 65 12 52
+	#@inline	55 v3_load 6 66 12 52
+	#@inline	56 v3_sub 6 76 34 51
+	#@inline	57 v3_sub 6 76 54 51
+	#@inline	58 v3_cross 6 76 25 51
+	#@inline	59 v3_normalize 6 76 12 51
+	#@inline	60 v3_dot 5 42 87 59
+	#@inline	61 v3_scale 5 42 64 59
+	#@inline	62 face_forward 2 20 29 0
+	#@inline	63 v3_dot 7 35 81 62
+	#@inline	64 ray_frame_make 7 75 26 13
+	#@inline	65 v3_neg 7 35 105 62
+	#@inline	66 v3_get 6 98 16 64
+	#@inline	67 v3_get 6 104 21 64
+	#@inline	68 v3_get 6 105 21 64
+	#@inline	69 v3_get 6 107 12 64
+	#@inline	70 v3_get 6 108 12 64
+	#@inline	71 v3_get 6 109 12 64
+	#@inline	72 trax_div 6 104 12 64
+	#@inline	73 trax_div 6 105 12 64
+	#@inline	74 tri_hit_again 7 76 24 13
+	#@inline	75 tri_test 6 282 12 74
+	#@inline	76 tri_watertight 6 243 12 75
+	#@inline	77 tri_edge 6 201 15 76
+	#@inline	78 tri_product_error 6 145 13 77
+	#@inline	79 tri_product_error 6 145 39 77
+	#@inline	80 tri_edge 6 202 15 76
+	#@inline	81 tri_product_error 6 145 13 80
+	#@inline	82 tri_product_error 6 145 39 80
+	#@inline	83 tri_edge 6 203 15 76
+	#@inline	84 tri_product_error 6 145 13 83
+	#@inline	85 tri_product_error 6 145 39 83
+	#@inline	86 v3_scale 7 78 22 13
+	#@inline	87 v3_scale 7 78 49 13
+	#@inline	88 v3_scale 7 78 76 13
+	#@inline	89 offset_coord 7 85 15 13
+	#@inline	90 next_float_up 7 60 25 89
+	#@inline	91 next_float_down 7 60 58 89
+	#@inline	92 next_float_up 7 54 56 91
+	#@inline	93 offset_coord 7 85 43 13
+	#@inline	94 next_float_up 7 60 25 93
+	#@inline	95 next_float_down 7 60 58 93
+	#@inline	96 next_float_up 7 54 56 95
+	#@inline	97 next_float_down 7 60 58 14
+	#@inline	98 next_float_up 7 54 56 97
+	#@inline	99 light_position 4 83 65 2
+	#@inline	100 v3_load 7 30 57 99
+	#@inline	101 shadow_ray_to 4 83 28 2
+	#@inline	102 v3_sub 4 71 22 101
+	#@inline	103 v3_length 4 72 14 101
+	#@inline	104 v3_dot 5 44 65 103
+	#@inline	105 trax_sqrt 5 44 55 103
+	#@inline	106 v3_scale 4 74 15 101
+	#@inline	107 v3_dot 4 84 17 2
+	#@inline	108 v3_get 6 98 16 12
+	#@inline	109 v3_get 6 104 21 12
+	#@inline	110 v3_get 6 105 21 12
+	#@inline	111 v3_get 6 107 12 12
+	#@inline	112 v3_get 6 108 12 12
+	#@inline	113 v3_get 6 109 12 12
+	#@inline	114 trax_div 6 104 12 12
+	#@inline	115 trax_div 6 105 12 12
+	#@inline	116 v3_cross 6 191 25 11
+	#@inline	117 v3_dot 6 192 13 11
+	#@inline	118 tri_edge 6 201 15 11
+	#@inline	119 tri_product_error 6 145 13 118
+	#@inline	120 tri_product_error 6 145 39 118
+	#@inline	121 tri_edge 6 202 15 11
+	#@inline	122 tri_edge 6 203 15 11
+	#@inline	123 tri_product_error 6 145 13 121
+	#@inline	124 tri_product_error 6 145 39 121
+	#@inline	125 tri_product_error 6 145 13 122
+	#@inline	126 tri_product_error 6 145 39 122
+	#@inline	127 tri_material 2 22 38 0
+	#@inline	128 material_kd 2 22 26 0
+	#@inline	129 v3_load 7 28 60 128
+	#@inline	130 v3_scale 2 22 17 0
+	#@inline	131 write_pixel 2 24 9 0
 main:
 trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -880
-	.loc	1 91 50
+	.loc	1 91 44	#@in 1
 	LOAD	$9, $zero, 10
-	.loc	2 10 25
+	.loc	3 10 17	#@in 3
 	LOADIMM	$8, 1
 	LOADIMM	$f2, 1065353216
 	LOADIMM	$f10, 3
 	sw	$f10, 8($sp)
-	.loc	3 53 63
+	.loc	5 53 57	#@in 5
 	LOAD	$26, $9, 0
 	sw	$26, 44($sp)
-	.loc	3 53 79
+	.loc	5 53 73	#@in 5
 	LOAD	$12, $9, 1
-	.loc	3 53 95
+	.loc	5 53 89	#@in 5
 	LOAD	$15, $9, 2
-	.loc	3 53 63
+	.loc	5 53 57	#@in 6
 	LOAD	$10, $9, 12
 	sw	$10, 92($sp)
-	.loc	3 53 79
+	.loc	5 53 73	#@in 6
 	LOAD	$f14, $9, 13
 	sw	$f14, 72($sp)
-	.loc	3 53 95
+	.loc	5 53 89	#@in 6
 	LOAD	$f6, $9, 14
 	sw	$f6, 60($sp)
-	.loc	3 53 63
+	.loc	5 53 57	#@in 7
 	LOAD	$24, $9, 15
 	sw	$24, 96($sp)
-	.loc	3 53 79
+	.loc	5 53 73	#@in 7
 	LOAD	$f15, $9, 16
 	sw	$f15, 76($sp)
-	.loc	3 53 95
+	.loc	5 53 89	#@in 7
 	LOAD	$f9, $9, 17
 	sw	$f9, 64($sp)
-	.loc	3 53 63
+	.loc	5 53 57	#@in 8
 	LOAD	$10, $9, 18
 	sw	$10, 80($sp)
-	.loc	3 53 79
+	.loc	5 53 73	#@in 8
 	LOAD	$11, $9, 19
 	sw	$11, 68($sp)
-	.loc	3 53 95
+	.loc	5 53 89	#@in 8
 	LOAD	$f6, $9, 20
 	sw	$f6, 56($sp)
-	.loc	4 14 30
+	.loc	2 14 20
 	ATOMIC_INC	$6, $zero
 	LOAD	$23, $zero, 1
 	LOAD	$9, $zero, 4
@@ -147,7 +278,7 @@ trax_main:
 	sw	$2, 20($sp)
 	LOAD	$4, $zero, 7
 	sw	$4, 4($sp)
-	.loc	4 14 47
+	.loc	2 14 40
 	mul	$11, $23, $9
 	sw	$11, 0($sp)
 	sw	$23, 104($sp)
@@ -159,9 +290,9 @@ trax_main:
 	sw	$f0, 24($sp)
 	LOADIMM	$f1, 0
 	sw	$f1, 28($sp)
-	.loc	2 10 25
+	.loc	3 10 17	#@in 3
 	LOADIMM	$f4, 2139095040
-	.loc	5 227 108
+	.loc	6 227 102	#@in 11
 	LOADIMM	$f7, 2147483647
 	LOADIMM	$f13, 1077936128
 	sw	$f13, 32($sp)
@@ -171,111 +302,111 @@ trax_main:
 	LOADIMM	$9, 872415233
 	sw	$9, 36($sp)
 	LOADIMM	$f17, 1166018560
-	.loc	5 97 20
+	.loc	6 97 12	#@in 12
 	LOADIMM	$f18, 2
 	LOADIMM	$16, 528482304
 	LOADIMM	$17, 864026625
 	LOADIMM	$18, 1602224128
-	.loc	4 14 47
+	.loc	2 14 40
 	slt	$f6, $6, $11
-	.loc	6 47 13
+	.loc	7 47 13	#@in 15
 	LOADIMM	$19, 226492416
-	.loc	2 27 14
+	.loc	3 27 13	#@in 18
 	negu	$f14, $8
 	sw	$f14, 52($sp)
-	.loc	6 45 13
+	.loc	7 45 13	#@in 15
 	LOADIMM	$21, 16777216
 	LOADIMM	$22, 887095302
 	LOADIMM	$f3, 1056964608
-	.loc	4 14 47
+	.loc	2 14 40
 	beqz	$f6, .trax_main.282
 	sw	$f3, 88($sp)
 .trax_main.1:
 	lw	$23, 104($sp)
 .trax_main.3:
-	.loc	4 15 23
+	.loc	2 15 17
 	div	$zero, $6, $23
 	sw	$23, 104($sp)
 	mfhi	$f13
-	.loc	2 53 24
+	.loc	3 53 17	#@in 20
 	cvt_s_w	$f13, $f13
-	.loc	4 15 39
+	.loc	2 15 33
 	mflo	$f6
 	lw	$f3, 88($sp)
 	add_s	$f14, $f13, $f3
-	.loc	2 54 24
+	.loc	3 54 17	#@in 20
 	cvt_s_w	$f6, $f6
 	mul_s	$f14, $f14, $f11
 	add_s	$f8, $f6, $f3
 	lw	$9, 100($sp)
-	.loc	2 53 43
 	mul_s	$f15, $f14, $9
 	mul_s	$f8, $f8, $f11
 	sub_s	$3, $f15, $f2
 	lw	$1, 84($sp)
-	.loc	2 54 43
+	.loc	3 54 16	#@in 20
 	mul_s	$f8, $f8, $1
 	lw	$24, 96($sp)
-	.loc	3 25 78
+	.loc	5 25 72	#@in 21
 	mul_s	$f19, $24, $3
 	sub_s	$4, $f8, $f2
 	lw	$f15, 76($sp)
-	.loc	3 25 87
+	.loc	5 25 81	#@in 21
 	mul_s	$f6, $f15, $3
 	lw	$10, 92($sp)
-	.loc	3 22 82
+	.loc	5 22 76	#@in 22
 	add_s	$f9, $10, $f19
 	lw	$10, 80($sp)
-	.loc	3 25 78
+	.loc	5 25 72	#@in 23
 	mul_s	$f13, $10, $4
 	lw	$f14, 72($sp)
-	.loc	3 22 93
+	.loc	5 22 87	#@in 22
 	add_s	$f5, $f14, $f6
 	lw	$11, 68($sp)
-	.loc	3 25 87
+	.loc	5 25 81	#@in 23
 	mul_s	$f8, $11, $4
 	lw	$f14, 64($sp)
-	.loc	3 25 96
+	.loc	5 25 90	#@in 21
 	mul_s	$f3, $f14, $3
-	.loc	3 22 82
+	.loc	5 22 76	#@in 24
 	add_s	$2, $f9, $f13
-	.loc	3 22 93
+	.loc	5 22 87	#@in 24
 	add_s	$3, $f5, $f8
 	lw	$f6, 60($sp)
-	.loc	3 22 104
+	.loc	5 22 98	#@in 22
 	add_s	$f0, $f6, $f3
 	lw	$f6, 56($sp)
-	.loc	3 25 96
+	.loc	5 25 90	#@in 23
 	mul_s	$f3, $f6, $4
-	.loc	3 27 73
+	.loc	5 27 67	#@in 26
 	mul_s	$f10, $2, $2
-	.loc	3 27 85
+	.loc	5 27 79	#@in 26
 	mul_s	$f13, $3, $3
-	.loc	3 22 104
+	.loc	5 22 98	#@in 24
 	add_s	$f22, $f0, $f3
-	.loc	3 27 85
+	.loc	5 27 67	#@in 26
 	add_s	$f3, $f10, $f13
-	.loc	3 27 97
+	.loc	5 27 91	#@in 26
 	mul_s	$f5, $f22, $f22
+	.loc	5 27 67	#@in 26
 	add_s	$f5, $f3, $f5
 	FPINVSQRT	$f25, $f5
-	.loc	3 25 78
+	.loc	5 25 72	#@in 27
 	mul_s	$fp, $2, $f25
-	.loc	3 25 87
+	.loc	5 25 81	#@in 27
 	mul_s	$f20, $3, $f25
-	.loc	5 94 22
+	.loc	6 94 16	#@in 28
 	and_m	$f23, $fp, $f7
-	.loc	5 94 43
+	.loc	6 94 37	#@in 28
 	and_m	$f21, $f20, $f7
-	.loc	5 95 18
+	.loc	6 95 12	#@in 28
 	c_ole_s	$f21, $f23
 	bc1f	.trax_main.8
-	.loc	3 25 96
+	.loc	5 25 90	#@in 27
 	mul_s	$f9, $f22, $f25
 .trax_main.5:
-	.loc	5 94 64
+	.loc	6 94 58	#@in 28
 	and_m	$f9, $f9, $f7
-	.loc	5 95 30
+	.loc	6 95 12	#@in 28
 	c_ole_s	$f9, $f23
 	bc1t	.trax_main.9
 	lw	$13, 28($sp)
@@ -286,23 +417,23 @@ trax_main:
 	move	$13, $f18
 	movt	$13, $8, $fcc0
 .trax_main.9:
-	.loc	5 96 20
+	.loc	6 96 12	#@in 28
 	beq	$13, $f18, .trax_main.12
 	lw	$24, 28($sp)
 .trax_main.11:
 	addiu	$24, $13, 1
 .trax_main.12:
-	.loc	5 97 20
+	.loc	6 97 12	#@in 28
 	beq	$24, $f18, .trax_main.15
 	lw	$14, 28($sp)
 .trax_main.14:
 	addiu	$14, $24, 1
 .trax_main.15:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 29
 	beqz	$13, .trax_main.20
 	move	$9, $fp
 .trax_main.17:
-	.loc	5 89 80
+	.loc	6 89 75	#@in 29
 	beq	$13, $8, .trax_main.20
 	move	$9, $f20
 .trax_main.19:
@@ -311,11 +442,11 @@ trax_main:
 	c_olt_s	$9, $zero
 	move	$26, $24
 	movt	$26, $14, $fcc0
-	.loc	5 89 64
+	.loc	6 89 59	#@in 30
 	beqz	$26, .trax_main.25
 	move	$10, $fp
 .trax_main.22:
-	.loc	5 89 80
+	.loc	6 89 75	#@in 30
 	beq	$26, $8, .trax_main.25
 	move	$10, $f20
 .trax_main.24:
@@ -323,17 +454,17 @@ trax_main:
 .trax_main.25:
 	c_olt_s	$9, $zero
 	movt	$14, $24, $fcc0
-	.loc	5 89 64
+	.loc	6 89 59	#@in 31
 	beqz	$14, .trax_main.30
 	move	$1, $fp
 .trax_main.27:
-	.loc	5 89 80
+	.loc	6 89 75	#@in 31
 	beq	$14, $8, .trax_main.30
 	move	$1, $f20
 .trax_main.29:
 	mul_s	$1, $f22, $f25
 .trax_main.30:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 32
 	beqz	$26, .trax_main.33
 	lw	$20, 44($sp)
 .trax_main.32:
@@ -341,6 +472,7 @@ trax_main:
 	move	$20, $15
 	movz	$20, $12, $11
 .trax_main.33:
+	.loc	6 89 59	#@in 33
 	beqz	$14, .trax_main.36
 	lw	$f26, 44($sp)
 .trax_main.35:
@@ -348,6 +480,7 @@ trax_main:
 	move	$f26, $15
 	movz	$f26, $12, $11
 .trax_main.36:
+	.loc	6 89 59	#@in 34
 	beqz	$13, .trax_main.39
 	lw	$f27, 44($sp)
 .trax_main.38:
@@ -355,10 +488,11 @@ trax_main:
 	move	$f27, $15
 	movz	$f27, $12, $11
 .trax_main.39:
-	.loc	7 48 16
+	.loc	8 48 12	#@in 35
 	div_s	$f28, $10, $9
+	.loc	8 48 12	#@in 36
 	div_s	$f29, $1, $9
-	.loc	5 262 25
+	.loc	6 262 25	#@in 37
 	blez	$25, .trax_main.41
 	FPINV	$f30, $9
 .trax_main.40:
@@ -373,147 +507,152 @@ trax_main:
 	j	.trax_main.84
 	move	$f31, $f4
 .trax_main.42:
-	.loc	5 184 50
+	.loc	6 184 46	#@in 39
 	addu	$1, $9, $13
-	.loc	5 186 63
+	.loc	6 186 57	#@in 39
 	LOAD	$11, $1, 3
-	.loc	5 187 63
+	.loc	6 187 57	#@in 39
 	LOAD	$24, $1, 6
-	.loc	5 184 18
+	.loc	6 184 14	#@in 39
 	addu	$2, $9, $26
-	.loc	5 184 34
+	.loc	6 184 30	#@in 39
 	addu	$7, $9, $14
-	.loc	5 186 23
+	.loc	6 186 17	#@in 39
 	LOAD	$3, $2, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 39
 	LOAD	$f0, $7, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 39
 	LOAD	$4, $2, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 39
 	LOAD	$f5, $7, 6
-	.loc	5 197 58
+	.loc	6 197 52	#@in 39
 	sub_s	$10, $24, $f27
-	.loc	5 196 58
+	.loc	6 196 52	#@in 39
 	sub_s	$24, $11, $f27
-	.loc	5 197 22
+	.loc	6 197 16	#@in 39
 	sub_s	$4, $4, $20
-	.loc	5 200 29
+	.loc	6 200 21	#@in 39
 	mul_s	$5, $f28, $10
-	.loc	5 196 40
+	.loc	6 196 34	#@in 39
 	sub_s	$f1, $f0, $f26
-	.loc	5 199 51
+	.loc	6 199 43	#@in 39
 	mul_s	$f6, $f29, $24
-	.loc	5 197 40
+	.loc	6 197 34	#@in 39
 	sub_s	$f5, $f5, $f26
-	.loc	5 200 51
+	.loc	6 200 43	#@in 39
 	mul_s	$f8, $f29, $10
-	.loc	5 196 22
+	.loc	6 196 16	#@in 39
 	sub_s	$3, $3, $20
-	.loc	5 199 29
+	.loc	6 199 21	#@in 39
 	mul_s	$f3, $f28, $24
-	.loc	5 200 29
+	.loc	6 200 16	#@in 39
 	sub_s	$f0, $4, $5
-	.loc	5 199 51
+	.loc	6 199 38	#@in 39
 	sub_s	$4, $f1, $f6
-	.loc	5 200 51
+	.loc	6 200 38	#@in 39
 	sub_s	$f5, $f5, $f8
-	.loc	5 199 29
+	.loc	6 199 16	#@in 39
 	sub_s	$5, $3, $f3
-	.loc	5 185 23
+	.loc	6 185 17	#@in 39
 	LOAD	$f1, $2, 0
-	.loc	5 185 63
+	.loc	6 185 57	#@in 39
 	LOAD	$2, $1, 0
-	.loc	5 143 19
+	.loc	6 143 15	#@in 40
 	mul_s	$f9, $f0, $4
-	.loc	5 143 27
+	.loc	6 143 23	#@in 40
 	mul_s	$f6, $f5, $5
+	.loc	6 143 15	#@in 40
 	sub_s	$1, $f9, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 40
 	c_eq_s	$1, $zero
 	bc1f	.trax_main.45
-	.loc	5 185 43
+	.loc	6 185 37	#@in 39
 	LOAD	$7, $7, 0
 .trax_main.44:
 	mul_s	$f8, $f17, $f0
 	mul_s	$f14, $f17, $4
 	mul_s	$1, $f17, $f5
 	mul_s	$3, $f17, $5
-	.loc	5 134 27
+	.loc	6 134 22	#@in 41
 	sub_s	$f10, $f8, $f0
-	.loc	5 134 47
+	.loc	6 134 42	#@in 41
 	sub_s	$f13, $f14, $4
-	.loc	5 134 27
+	.loc	6 134 22	#@in 42
 	sub_s	$f3, $1, $f5
-	.loc	5 134 47
+	.loc	6 134 42	#@in 42
 	sub_s	$f15, $3, $5
-	.loc	5 134 27
+	.loc	6 134 16	#@in 41
 	sub_s	$f10, $f8, $f10
-	.loc	5 134 47
+	.loc	6 134 36	#@in 41
 	sub_s	$23, $f14, $f13
-	.loc	5 134 27
+	.loc	6 134 16	#@in 42
 	sub_s	$1, $1, $f3
-	.loc	5 134 47
+	.loc	6 134 36	#@in 42
 	sub_s	$11, $3, $f15
-	.loc	5 135 20
+	.loc	6 135 16	#@in 41
 	sub_s	$f14, $f0, $f10
-	.loc	5 136 34
+	.loc	6 136 29	#@in 41
 	mul_s	$f13, $f10, $23
-	.loc	5 135 20
+	.loc	6 135 16	#@in 42
 	sub_s	$f15, $f5, $1
-	.loc	5 136 34
+	.loc	6 136 29	#@in 42
 	mul_s	$f3, $1, $11
-	.loc	5 135 33
+	.loc	6 135 29	#@in 41
 	sub_s	$3, $4, $23
-	.loc	5 136 34
+	.loc	6 136 25	#@in 41
 	sub_s	$f8, $f9, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 41
 	mul_s	$f13, $f14, $23
-	.loc	5 135 33
+	.loc	6 135 29	#@in 42
 	sub_s	$f9, $5, $11
-	.loc	5 136 34
+	.loc	6 136 25	#@in 42
 	sub_s	$f3, $f6, $f3
-	.loc	5 136 45
+	.loc	6 136 40	#@in 42
 	mul_s	$f6, $f15, $11
+	.loc	6 136 24	#@in 41
 	sub_s	$11, $f8, $f13
-	.loc	5 136 56
+	.loc	6 136 51	#@in 41
 	mul_s	$f13, $f10, $3
-	.loc	5 136 45
+	.loc	6 136 24	#@in 42
 	sub_s	$f3, $f3, $f6
-	.loc	5 136 56
+	.loc	6 136 51	#@in 42
 	mul_s	$f6, $1, $f9
-	.loc	5 136 17
+	.loc	6 136 12	#@in 41
 	mul_s	$f14, $f14, $3
-	.loc	5 136 56
+	.loc	6 136 23	#@in 41
 	sub_s	$11, $11, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 42
 	mul_s	$f8, $f15, $f9
-	.loc	5 136 56
+	.loc	6 136 23	#@in 42
 	sub_s	$f3, $f3, $f6
+	.loc	6 136 12	#@in 41
 	sub_s	$f6, $f14, $11
+	.loc	6 136 12	#@in 42
 	sub_s	$f3, $f8, $f3
-	.loc	5 145 60
+	.loc	6 145 13	#@in 40
 	sub_s	$1, $f6, $f3
 .trax_main.45:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 39
 	sub_s	$2, $2, $f27
-	.loc	5 195 22
+	.loc	6 195 16	#@in 39
 	sub_s	$f1, $f1, $20
-	.loc	5 198 29
+	.loc	6 198 21	#@in 39
 	mul_s	$f3, $f28, $2
-	.loc	5 195 40
+	.loc	6 195 34	#@in 39
 	sub_s	$3, $7, $f26
-	.loc	5 198 51
+	.loc	6 198 43	#@in 39
 	mul_s	$7, $f29, $2
-	.loc	5 198 29
+	.loc	6 198 16	#@in 39
 	sub_s	$f1, $f1, $f3
-	.loc	5 198 51
+	.loc	6 198 38	#@in 39
 	sub_s	$f6, $3, $7
-	.loc	5 143 19
+	.loc	6 143 15	#@in 43
 	mul_s	$f10, $f1, $f5
-	.loc	5 143 27
+	.loc	6 143 23	#@in 43
 	mul_s	$f9, $f6, $f0
+	.loc	6 143 15	#@in 43
 	sub_s	$7, $f10, $f9
-	.loc	5 144 23
+	.loc	6 144 23	#@in 43
 	c_eq_s	$7, $zero
 	bc1f	.trax_main.48
 	mul_s	$f8, $f17, $f1
@@ -521,61 +660,69 @@ trax_main:
 	mul_s	$f14, $f17, $f5
 	mul_s	$3, $f17, $f6
 	mul_s	$f15, $f17, $f0
-	.loc	5 134 27
+	.loc	6 134 22	#@in 44
 	sub_s	$f13, $f8, $f1
 	sub_s	$11, $f14, $f5
+	.loc	6 134 22	#@in 45
 	sub_s	$f3, $3, $f6
 	sub_s	$23, $f15, $f0
+	.loc	6 134 16	#@in 44
 	sub_s	$7, $f8, $f13
 	sub_s	$f8, $f14, $11
+	.loc	6 134 16	#@in 45
 	sub_s	$f14, $3, $f3
 	sub_s	$23, $f15, $23
-	.loc	5 135 20
+	.loc	6 135 16	#@in 44
 	sub_s	$f15, $f1, $7
-	.loc	5 136 34
+	.loc	6 136 29	#@in 44
 	mul_s	$f13, $7, $f8
-	.loc	5 135 20
+	.loc	6 135 16	#@in 45
 	sub_s	$3, $f6, $f14
-	.loc	5 136 34
+	.loc	6 136 29	#@in 45
 	mul_s	$f3, $f14, $23
 	sub_s	$11, $f5, $f8
+	.loc	6 136 25	#@in 44
 	sub_s	$f10, $f10, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 44
 	mul_s	$f13, $f15, $f8
 	sub_s	$f0, $f0, $23
-	.loc	5 136 34
+	.loc	6 136 25	#@in 45
 	sub_s	$f3, $f9, $f3
-	.loc	5 136 45
+	.loc	6 136 40	#@in 45
 	mul_s	$f5, $3, $23
+	.loc	6 136 24	#@in 44
 	sub_s	$f10, $f10, $f13
-	.loc	5 136 56
+	.loc	6 136 51	#@in 44
 	mul_s	$f13, $7, $11
-	.loc	5 136 45
+	.loc	6 136 24	#@in 45
 	sub_s	$7, $f3, $f5
-	.loc	5 136 56
+	.loc	6 136 51	#@in 45
 	mul_s	$f3, $f14, $f0
-	.loc	5 136 17
+	.loc	6 136 12	#@in 44
 	mul_s	$f14, $f15, $11
-	.loc	5 136 56
+	.loc	6 136 23	#@in 44
 	sub_s	$f15, $f10, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 45
 	mul_s	$f0, $3, $f0
-	.loc	5 136 56
+	.loc	6 136 23	#@in 45
 	sub_s	$7, $7, $f3
+	.loc	6 136 12	#@in 44
 	sub_s	$f3, $f14, $f15
+	.loc	6 136 12	#@in 45
 	sub_s	$7, $f0, $7
-	.loc	5 145 60
+	.loc	6 145 13	#@in 43
 	sub_s	$7, $f3, $7
 .trax_main.48:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 46
 	mul_s	$f9, $5, $f6
-	.loc	5 143 27
+	.loc	6 143 23	#@in 46
 	mul_s	$f5, $4, $f1
+	.loc	6 143 15	#@in 46
 	sub_s	$f0, $f9, $f5
-	.loc	5 144 23
+	.loc	6 144 23	#@in 46
 	c_eq_s	$f0, $zero
 	bc1f	.trax_main.51.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 39
 	c_olt_s	$1, $zero
 .trax_main.50:
 	mul_s	$f8, $f17, $5
@@ -591,108 +738,112 @@ trax_main:
 	sub_s	$f10, $3, $f3
 	sub_s	$11, $11, $f15
 	sub_s	$f14, $5, $f0
-	.loc	5 136 34
+	.loc	6 136 29	#@in 47
 	mul_s	$f13, $f0, $f8
 	sub_s	$3, $4, $f10
+	.loc	6 136 29	#@in 48
 	mul_s	$5, $f10, $11
 	sub_s	$f15, $f6, $f8
+	.loc	6 136 25	#@in 47
 	sub_s	$f9, $f9, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 47
 	mul_s	$f13, $f14, $f8
 	sub_s	$4, $f1, $11
-	.loc	5 136 34
+	.loc	6 136 25	#@in 48
 	sub_s	$5, $f5, $5
-	.loc	5 136 45
+	.loc	6 136 40	#@in 48
 	mul_s	$f1, $3, $11
+	.loc	6 136 24	#@in 47
 	sub_s	$11, $f9, $f13
-	.loc	5 136 56
+	.loc	6 136 51	#@in 47
 	mul_s	$f13, $f0, $f15
-	.loc	5 136 45
+	.loc	6 136 24	#@in 48
 	sub_s	$5, $5, $f1
-	.loc	5 136 56
+	.loc	6 136 51	#@in 48
 	mul_s	$f0, $f10, $4
-	.loc	5 136 17
+	.loc	6 136 12	#@in 47
 	mul_s	$f14, $f14, $f15
-	.loc	5 136 56
+	.loc	6 136 23	#@in 47
 	sub_s	$f15, $11, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 48
 	mul_s	$4, $3, $4
-	.loc	5 136 56
+	.loc	6 136 23	#@in 48
 	sub_s	$f0, $5, $f0
+	.loc	6 136 12	#@in 47
 	sub_s	$5, $f14, $f15
+	.loc	6 136 12	#@in 48
 	sub_s	$f0, $4, $f0
-	.loc	5 145 60
+	.loc	6 145 13	#@in 46
 	sub_s	$f0, $5, $f0
 .trax_main.51:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 39
 	c_olt_s	$1, $zero
 .trax_main.51.d:
 	bc1t	.trax_main.58.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 39
 	c_olt_s	$zero, $1
 .trax_main.53:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 39
 	c_olt_s	$7, $zero
 	bc1t	.trax_main.58.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 39
 	c_olt_s	$zero, $1
 .trax_main.55:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 39
 	c_olt_s	$f0, $zero
 	bc1f	.trax_main.65.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 39
 	add_s	$f13, $1, $7
 .trax_main.58:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 39
 	c_olt_s	$zero, $1
 .trax_main.58.d:
 	bc1f	.trax_main.60.d
-	.loc	5 204 64
+	.loc	6 204 64	#@in 39
 	c_olt_s	$zero, $7
 .trax_main.59:
 	move	$10, $f4
 	lw	$11, 28($sp)
 	lw	$24, 28($sp)
-	.loc	5 204 52
+	.loc	6 204 52	#@in 39
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.60:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 39
 	c_olt_s	$zero, $7
 .trax_main.60.d:
 	bc1f	.trax_main.62.d
-	.loc	5 204 76
+	.loc	6 204 76	#@in 39
 	c_olt_s	$zero, $f0
 .trax_main.61:
 	move	$10, $f4
 	lw	$11, 28($sp)
 	lw	$24, 28($sp)
-	.loc	5 204 64
+	.loc	6 204 64	#@in 39
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.62:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 39
 	c_olt_s	$zero, $f0
 .trax_main.62.d:
 	bc1f	.trax_main.65.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 39
 	add_s	$f13, $1, $7
 .trax_main.63:
 	move	$10, $f4
 	lw	$11, 28($sp)
 	lw	$24, 28($sp)
-	.loc	5 204 76
+	.loc	6 204 76	#@in 39
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.65:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 39
 	add_s	$f13, $1, $7
 .trax_main.65.d:
-	.loc	5 206 25
 	add_s	$4, $f13, $f0
-	.loc	5 207 17
+	.loc	6 207 11	#@in 39
 	and_m	$f13, $4, $f7
-	.loc	5 207 24
+	.loc	6 207 24	#@in 39
 	c_olt_s	$zero, $f13
 	bc1t	.trax_main.67.d
 	mul_s	$f15, $f30, $2
@@ -711,37 +862,37 @@ trax_main:
 	mul_s	$f15, $f30, $10
 	add_s	$f14, $f14, $11
 	mul_s	$11, $f0, $f15
-	.loc	5 211 22
+	.loc	6 211 16	#@in 39
 	c_olt_s	$4, $zero
 	bc1f	.trax_main.70
 	add_s	$f14, $f14, $11
 .trax_main.68:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 39
 	neg_s	$f14, $f14
 .trax_main.70:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 39
 	c_olt_s	$4, $zero
 	bc1f	.trax_main.73
 	move	$11, $4
 .trax_main.72:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 39
 	neg_s	$11, $4
 .trax_main.73:
 	mul_s	$3, $zero, $11
-	.loc	5 213 23
+	.loc	6 213 16	#@in 39
 	c_olt_s	$3, $f14
 	bc1t	.trax_main.75.d
-	.loc	5 213 42
+	.loc	6 213 35	#@in 39
 	mul_s	$11, $f31, $11
 .trax_main.74:
 	move	$10, $f4
 	lw	$11, 28($sp)
 	lw	$24, 28($sp)
-	.loc	5 213 23
+	.loc	6 213 16	#@in 39
 	j	.trax_main.78
 	lw	$1, 28($sp)
 .trax_main.75:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 39
 	mul_s	$11, $f31, $11
 .trax_main.75.d:
 	c_ole_s	$f14, $11
@@ -764,16 +915,16 @@ trax_main:
 	add_s	$11, $11, $24
 	mul_s	$10, $f0, $10
 	add_s	$10, $11, $10
-	.loc	5 216 26
+	.loc	6 216 15	#@in 39
 	mul_s	$10, $10, $f14
-	.loc	5 232 16
+	.loc	6 232 12	#@in 39
 	mul_s	$11, $1, $f14
-	.loc	5 233 16
+	.loc	6 233 12	#@in 39
 	mul_s	$24, $7, $f14
-	.loc	5 234 16
+	.loc	6 234 12	#@in 39
 	mul_s	$1, $f0, $f14
 .trax_main.78:
-	.loc	5 265 17
+	.loc	6 265 17	#@in 37
 	c_olt_s	$10, $f31
 	bc1f	.trax_main.81
 	nop
@@ -782,19 +933,19 @@ trax_main:
 	move	$f31, $10
 .trax_main.81:
 	addiu	$f19, $f19, 1
-	.loc	5 262 25
+	.loc	6 262 25	#@in 37
 	bne	$f19, $25, .trax_main.42
 	addiu	$9, $9, 11
 .trax_main.83:
 	lw	$f3, 48($sp)
 .trax_main.84:
-	.loc	3 53 63
+	.loc	5 53 57	#@in 50
 	LOAD	$11, $f3, 0
-	.loc	3 53 79
+	.loc	5 53 73	#@in 50
 	LOAD	$10, $f3, 1
-	.loc	4 19 22
+	.loc	2 19 22
 	bgez	$f24, .trax_main.86
-	.loc	3 53 95
+	.loc	5 53 89	#@in 50
 	LOAD	$9, $f3, 2
 .trax_main.85:
 	lw	$2, 20($sp)
@@ -803,103 +954,105 @@ trax_main:
 	lw	$7, 12($sp)
 	lw	$f0, 24($sp)
 	lw	$f1, 28($sp)
-	.loc	4 19 22
+	.loc	2 19 22
 	j	.trax_main.279
 	lw	$f5, 32($sp)
 .trax_main.86:
-	.loc	3 53 63
+	.loc	5 53 57	#@in 53
 	LOAD	$14, $f24, 0
-	.loc	3 53 79
+	.loc	5 53 73	#@in 53
 	LOAD	$f31, $f24, 1
-	.loc	3 53 95
+	.loc	5 53 89	#@in 53
 	LOAD	$f27, $f24, 2
-	.loc	3 53 63
+	.loc	5 53 57	#@in 54
 	LOAD	$13, $f24, 3
-	.loc	3 53 79
+	.loc	5 53 73	#@in 54
 	LOAD	$20, $f24, 4
-	.loc	3 53 95
+	.loc	5 53 89	#@in 54
 	LOAD	$f29, $f24, 5
-	.loc	3 53 63
+	.loc	5 53 57	#@in 55
 	LOAD	$26, $f24, 6
-	.loc	3 53 79
+	.loc	5 53 73	#@in 55
 	LOAD	$f30, $f24, 7
-	.loc	3 53 95
+	.loc	5 53 89	#@in 55
 	LOAD	$f26, $f24, 8
-	.loc	3 23 93
+	.loc	5 23 87	#@in 56
 	sub_s	$9, $20, $f31
-	.loc	3 23 104
+	.loc	5 23 98	#@in 56
 	sub_s	$10, $f29, $f27
-	.loc	3 23 93
+	.loc	5 23 87	#@in 57
 	sub_s	$11, $f30, $f31
-	.loc	3 23 104
+	.loc	5 23 98	#@in 57
 	sub_s	$24, $f26, $f27
-	.loc	3 23 82
+	.loc	5 23 76	#@in 57
 	sub_s	$1, $26, $14
+	.loc	5 23 76	#@in 56
 	sub_s	$2, $13, $14
-	.loc	3 31 21
+	.loc	5 31 15	#@in 58
 	mul_s	$3, $9, $24
-	.loc	3 31 33
+	.loc	5 31 27	#@in 58
 	mul_s	$4, $10, $11
-	.loc	3 31 44
+	.loc	5 31 38	#@in 58
 	mul_s	$5, $10, $1
-	.loc	3 31 56
+	.loc	5 31 50	#@in 58
 	mul_s	$24, $2, $24
-	.loc	3 31 33
+	.loc	5 31 15	#@in 58
 	sub_s	$10, $3, $4
-	.loc	3 31 56
+	.loc	5 31 38	#@in 58
 	sub_s	$24, $5, $24
-	.loc	3 31 67
+	.loc	5 31 61	#@in 58
 	mul_s	$11, $2, $11
-	.loc	3 31 79
+	.loc	5 31 73	#@in 58
 	mul_s	$1, $9, $1
-	.loc	3 27 73
+	.loc	5 27 67	#@in 60
 	mul_s	$9, $10, $10
-	.loc	3 27 85
+	.loc	5 27 79	#@in 60
 	mul_s	$2, $24, $24
-	.loc	3 31 79
+	.loc	5 31 61	#@in 58
 	sub_s	$11, $11, $1
-	.loc	3 27 85
+	.loc	5 27 67	#@in 60
 	add_s	$1, $9, $2
-	.loc	3 27 97
+	.loc	5 27 91	#@in 60
 	mul_s	$2, $11, $11
 	mul_s	$9, $f22, $f25
+	.loc	5 27 67	#@in 60
 	add_s	$1, $1, $2
 	FPINVSQRT	$1, $1
-	.loc	3 25 78
+	.loc	5 25 72	#@in 61
 	mul_s	$f22, $10, $1
-	.loc	3 25 87
+	.loc	5 25 81	#@in 61
 	mul_s	$f25, $24, $1
-	.loc	3 27 73
+	.loc	5 27 67	#@in 63
 	mul_s	$10, $f22, $fp
-	.loc	3 27 85
+	.loc	5 27 79	#@in 63
 	mul_s	$24, $f25, $f20
-	.loc	3 25 96
+	.loc	5 25 90	#@in 61
 	mul_s	$f28, $11, $1
-	.loc	3 27 85
+	.loc	5 27 67	#@in 63
 	add_s	$10, $10, $24
-	.loc	3 27 97
+	.loc	5 27 91	#@in 63
 	mul_s	$11, $f28, $9
+	.loc	5 27 67	#@in 63
 	add_s	$10, $10, $11
-	.loc	6 35 98
+	.loc	7 35 81	#@in 62
 	c_olt_s	$zero, $10
 	bc1f	.trax_main.89.d
-	.loc	5 95 18
+	.loc	6 95 12	#@in 64
 	c_ole_s	$f21, $f23
 .trax_main.88:
-	.loc	3 26 62
+	.loc	5 26 61	#@in 65
 	neg_s	$f22, $f22
-	.loc	3 26 68
+	.loc	5 26 67	#@in 65
 	neg_s	$f25, $f25
-	.loc	3 26 74
+	.loc	5 26 73	#@in 65
 	neg_s	$f28, $f28
 .trax_main.89:
-	.loc	5 95 18
+	.loc	6 95 12	#@in 64
 	c_ole_s	$f21, $f23
 .trax_main.89.d:
 	bc1f	.trax_main.94
 	and_m	$10, $9, $f7
 .trax_main.91:
-	.loc	5 95 30
 	c_ole_s	$10, $f23
 	bc1t	.trax_main.95
 	lw	$1, 28($sp)
@@ -909,19 +1062,19 @@ trax_main:
 	move	$1, $f18
 	movt	$1, $8, $fcc0
 .trax_main.95:
-	.loc	5 96 20
+	.loc	6 96 12	#@in 64
 	beq	$1, $f18, .trax_main.98
 	lw	$7, 28($sp)
 .trax_main.97:
 	addiu	$7, $1, 1
 .trax_main.98:
-	.loc	5 97 20
+	.loc	6 97 12	#@in 64
 	beq	$7, $f18, .trax_main.101
 	lw	$10, 28($sp)
 .trax_main.100:
 	addiu	$10, $7, 1
 .trax_main.101:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 66
 	beqz	$1, .trax_main.104
 	move	$f21, $fp
 .trax_main.103:
@@ -932,6 +1085,7 @@ trax_main:
 	c_olt_s	$f21, $zero
 	move	$2, $7
 	movt	$2, $10, $fcc0
+	.loc	6 89 59	#@in 67
 	beqz	$2, .trax_main.107
 	move	$f19, $fp
 .trax_main.106:
@@ -941,6 +1095,7 @@ trax_main:
 .trax_main.107:
 	c_olt_s	$f21, $zero
 	movt	$10, $7, $fcc0
+	.loc	6 89 59	#@in 68
 	bnez	$10, .trax_main.109.d
 	xori	$7, $10, 1
 .trax_main.108:
@@ -951,6 +1106,7 @@ trax_main:
 .trax_main.109.d:
 	movz	$9, $f20, $7
 .trax_main.110:
+	.loc	6 89 59	#@in 69
 	beqz	$2, .trax_main.113
 	lw	$4, 44($sp)
 .trax_main.112:
@@ -958,6 +1114,7 @@ trax_main:
 	move	$4, $15
 	movz	$4, $12, $7
 .trax_main.113:
+	.loc	6 89 59	#@in 70
 	beqz	$10, .trax_main.116
 	lw	$5, 44($sp)
 .trax_main.115:
@@ -965,6 +1122,7 @@ trax_main:
 	move	$5, $15
 	movz	$5, $12, $f5
 .trax_main.116:
+	.loc	6 89 59	#@in 71
 	beqz	$1, .trax_main.119
 	lw	$24, 44($sp)
 .trax_main.118:
@@ -972,150 +1130,156 @@ trax_main:
 	move	$24, $15
 	movz	$24, $12, $f5
 .trax_main.119:
-	.loc	7 48 16
+	.loc	8 48 12	#@in 72
 	div_s	$fp, $f19, $f21
+	.loc	8 48 12	#@in 73
 	div_s	$f5, $9, $f21
-	.loc	5 184 50
+	.loc	6 184 46	#@in 76
 	addu	$f19, $f24, $1
-	.loc	5 186 63
+	.loc	6 186 57	#@in 76
 	LOAD	$7, $f19, 3
-	.loc	5 187 63
+	.loc	6 187 57	#@in 76
 	LOAD	$f1, $f19, 6
-	.loc	5 184 18
+	.loc	6 184 14	#@in 76
 	addu	$f6, $f24, $2
-	.loc	5 184 34
+	.loc	6 184 30	#@in 76
 	addu	$f9, $f24, $10
-	.loc	5 186 23
+	.loc	6 186 17	#@in 76
 	LOAD	$2, $f6, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 76
 	LOAD	$f10, $f9, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 76
 	LOAD	$f8, $f6, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 76
 	LOAD	$f0, $f9, 6
-	.loc	5 197 58
+	.loc	6 197 52	#@in 76
 	sub_s	$9, $f1, $24
-	.loc	5 196 58
+	.loc	6 196 52	#@in 76
 	sub_s	$10, $7, $24
-	.loc	5 197 22
+	.loc	6 197 16	#@in 76
 	sub_s	$f8, $f8, $4
-	.loc	5 196 40
+	.loc	6 196 34	#@in 76
 	sub_s	$f10, $f10, $5
-	.loc	5 197 40
+	.loc	6 197 34	#@in 76
 	sub_s	$f14, $f0, $5
-	.loc	5 200 29
+	.loc	6 200 21	#@in 76
 	mul_s	$f15, $fp, $9
-	.loc	5 199 51
+	.loc	6 199 43	#@in 76
 	mul_s	$11, $f5, $10
-	.loc	5 200 51
+	.loc	6 200 43	#@in 76
 	mul_s	$3, $f5, $9
-	.loc	5 196 22
+	.loc	6 196 16	#@in 76
 	sub_s	$2, $2, $4
-	.loc	5 199 29
+	.loc	6 199 21	#@in 76
 	mul_s	$f13, $fp, $10
-	.loc	5 200 29
+	.loc	6 200 16	#@in 76
 	sub_s	$7, $f8, $f15
-	.loc	5 199 51
+	.loc	6 199 38	#@in 76
 	sub_s	$1, $f10, $11
-	.loc	5 200 51
+	.loc	6 200 38	#@in 76
 	sub_s	$f0, $f14, $3
-	.loc	5 199 29
+	.loc	6 199 16	#@in 76
 	sub_s	$2, $2, $f13
-	.loc	5 185 43
+	.loc	6 185 37	#@in 76
 	LOAD	$f1, $f9, 0
-	.loc	5 185 63
+	.loc	6 185 57	#@in 76
 	LOAD	$f20, $f19, 0
-	.loc	5 143 19
+	.loc	6 143 15	#@in 77
 	mul_s	$f10, $7, $1
-	.loc	5 143 27
+	.loc	6 143 23	#@in 77
 	mul_s	$f9, $f0, $2
+	.loc	6 143 15	#@in 77
 	sub_s	$f19, $f10, $f9
-	.loc	5 144 23
+	.loc	6 144 23	#@in 77
 	c_eq_s	$f19, $zero
 	bc1f	.trax_main.122
-	.loc	5 185 23
+	.loc	6 185 17	#@in 76
 	LOAD	$f6, $f6, 0
 .trax_main.121:
 	mul_s	$f15, $f17, $7
 	mul_s	$f19, $f17, $1
 	mul_s	$11, $f17, $f0
 	mul_s	$3, $f17, $2
-	.loc	5 134 27
+	.loc	6 134 22	#@in 78
 	sub_s	$f8, $f15, $7
-	.loc	5 134 47
+	.loc	6 134 42	#@in 78
 	sub_s	$f13, $f19, $1
-	.loc	5 134 27
+	.loc	6 134 22	#@in 79
 	sub_s	$23, $11, $f0
-	.loc	5 134 47
+	.loc	6 134 42	#@in 79
 	sub_s	$f23, $3, $2
-	.loc	5 134 27
+	.loc	6 134 16	#@in 78
 	sub_s	$f14, $f15, $f8
-	.loc	5 134 47
+	.loc	6 134 36	#@in 78
 	sub_s	$f8, $f19, $f13
-	.loc	5 134 27
+	.loc	6 134 16	#@in 79
 	sub_s	$f19, $11, $23
-	.loc	5 134 47
+	.loc	6 134 36	#@in 79
 	sub_s	$23, $3, $f23
-	.loc	5 135 20
+	.loc	6 135 16	#@in 78
 	sub_s	$3, $7, $f14
-	.loc	5 136 34
+	.loc	6 136 29	#@in 78
 	mul_s	$f23, $f14, $f8
-	.loc	5 135 20
+	.loc	6 135 16	#@in 79
 	sub_s	$f15, $f0, $f19
-	.loc	5 136 34
+	.loc	6 136 29	#@in 79
 	mul_s	$f13, $f19, $23
-	.loc	5 135 33
+	.loc	6 135 29	#@in 78
 	sub_s	$11, $1, $f8
-	.loc	5 136 34
+	.loc	6 136 25	#@in 78
 	sub_s	$f23, $f10, $f23
-	.loc	5 136 45
+	.loc	6 136 40	#@in 78
 	mul_s	$f8, $3, $f8
-	.loc	5 135 33
+	.loc	6 135 29	#@in 79
 	sub_s	$f10, $2, $23
-	.loc	5 136 34
+	.loc	6 136 25	#@in 79
 	sub_s	$f13, $f9, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 79
 	mul_s	$23, $f15, $23
+	.loc	6 136 24	#@in 78
 	sub_s	$f8, $f23, $f8
-	.loc	5 136 56
+	.loc	6 136 51	#@in 78
 	mul_s	$f9, $f14, $11
-	.loc	5 136 45
+	.loc	6 136 24	#@in 79
 	sub_s	$f13, $f13, $23
-	.loc	5 136 56
+	.loc	6 136 51	#@in 79
 	mul_s	$f14, $f19, $f10
-	.loc	5 136 17
+	.loc	6 136 12	#@in 78
 	mul_s	$11, $3, $11
-	.loc	5 136 56
+	.loc	6 136 23	#@in 78
 	sub_s	$3, $f8, $f9
-	.loc	5 136 17
+	.loc	6 136 12	#@in 79
 	mul_s	$f15, $f15, $f10
-	.loc	5 136 56
+	.loc	6 136 23	#@in 79
 	sub_s	$f19, $f13, $f14
+	.loc	6 136 12	#@in 78
 	sub_s	$f13, $11, $3
+	.loc	6 136 12	#@in 79
 	sub_s	$f15, $f15, $f19
-	.loc	5 145 60
+	.loc	6 145 13	#@in 77
 	sub_s	$f19, $f13, $f15
 .trax_main.122:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 76
 	sub_s	$24, $f20, $24
-	.loc	5 195 22
+	.loc	6 195 16	#@in 76
 	sub_s	$f13, $f6, $4
-	.loc	5 198 29
+	.loc	6 198 21	#@in 76
 	mul_s	$f14, $fp, $24
-	.loc	5 195 40
+	.loc	6 195 34	#@in 76
 	sub_s	$f10, $f1, $5
-	.loc	5 198 51
+	.loc	6 198 43	#@in 76
 	mul_s	$f15, $f5, $24
-	.loc	5 198 29
+	.loc	6 198 16	#@in 76
 	sub_s	$4, $f13, $f14
-	.loc	5 198 51
+	.loc	6 198 38	#@in 76
 	sub_s	$f1, $f10, $f15
-	.loc	5 143 19
+	.loc	6 143 15	#@in 80
 	mul_s	$f6, $4, $f0
-	.loc	5 143 27
+	.loc	6 143 23	#@in 80
 	mul_s	$f5, $f1, $7
+	.loc	6 143 15	#@in 80
 	sub_s	$5, $f6, $f5
-	.loc	5 144 23
+	.loc	6 144 23	#@in 80
 	c_eq_s	$5, $zero
 	bc1f	.trax_main.125
 	mul_s	$11, $f17, $4
@@ -1123,61 +1287,69 @@ trax_main:
 	mul_s	$f15, $f17, $f0
 	mul_s	$f8, $f17, $f1
 	mul_s	$f10, $f17, $7
-	.loc	5 134 27
+	.loc	6 134 22	#@in 81
 	sub_s	$3, $11, $4
 	sub_s	$5, $f15, $f0
+	.loc	6 134 22	#@in 82
 	sub_s	$f9, $f8, $f1
 	sub_s	$f13, $f10, $7
+	.loc	6 134 16	#@in 81
 	sub_s	$f14, $11, $3
 	sub_s	$5, $f15, $5
+	.loc	6 134 16	#@in 82
 	sub_s	$f9, $f8, $f9
 	sub_s	$f15, $f10, $f13
-	.loc	5 135 20
+	.loc	6 135 16	#@in 81
 	sub_s	$3, $4, $f14
-	.loc	5 136 34
+	.loc	6 136 29	#@in 81
 	mul_s	$f8, $f14, $5
-	.loc	5 135 20
+	.loc	6 135 16	#@in 82
 	sub_s	$f10, $f1, $f9
-	.loc	5 136 34
+	.loc	6 136 29	#@in 82
 	mul_s	$f13, $f9, $f15
 	sub_s	$11, $f0, $5
+	.loc	6 136 25	#@in 81
 	sub_s	$f0, $f6, $f8
-	.loc	5 136 45
+	.loc	6 136 40	#@in 81
 	mul_s	$5, $3, $5
 	sub_s	$f8, $7, $f15
-	.loc	5 136 34
+	.loc	6 136 25	#@in 82
 	sub_s	$f13, $f5, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 82
 	mul_s	$f15, $f10, $f15
+	.loc	6 136 24	#@in 81
 	sub_s	$5, $f0, $5
-	.loc	5 136 56
+	.loc	6 136 51	#@in 81
 	mul_s	$7, $f14, $11
-	.loc	5 136 45
+	.loc	6 136 24	#@in 82
 	sub_s	$f13, $f13, $f15
-	.loc	5 136 56
+	.loc	6 136 51	#@in 82
 	mul_s	$f14, $f9, $f8
-	.loc	5 136 17
+	.loc	6 136 12	#@in 81
 	mul_s	$11, $3, $11
-	.loc	5 136 56
+	.loc	6 136 23	#@in 81
 	sub_s	$3, $5, $7
-	.loc	5 136 17
+	.loc	6 136 12	#@in 82
 	mul_s	$f15, $f10, $f8
-	.loc	5 136 56
+	.loc	6 136 23	#@in 82
 	sub_s	$f14, $f13, $f14
+	.loc	6 136 12	#@in 81
 	sub_s	$f13, $11, $3
+	.loc	6 136 12	#@in 82
 	sub_s	$f14, $f15, $f14
-	.loc	5 145 60
+	.loc	6 145 13	#@in 80
 	sub_s	$5, $f13, $f14
 .trax_main.125:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 83
 	mul_s	$f6, $2, $f1
-	.loc	5 143 27
+	.loc	6 143 23	#@in 83
 	mul_s	$f0, $1, $4
+	.loc	6 143 15	#@in 83
 	sub_s	$7, $f6, $f0
-	.loc	5 144 23
+	.loc	6 144 23	#@in 83
 	c_eq_s	$7, $zero
 	bc1f	.trax_main.128.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 76
 	c_olt_s	$f19, $zero
 .trax_main.127:
 	mul_s	$11, $f17, $2
@@ -1193,59 +1365,64 @@ trax_main:
 	sub_s	$7, $f5, $f9
 	sub_s	$f9, $f8, $f10
 	sub_s	$2, $2, $f14
-	.loc	5 136 34
+	.loc	6 136 29	#@in 84
 	mul_s	$f8, $f14, $3
 	sub_s	$f5, $1, $7
+	.loc	6 136 29	#@in 85
 	mul_s	$f10, $7, $f9
 	sub_s	$11, $f1, $3
+	.loc	6 136 25	#@in 84
 	sub_s	$1, $f6, $f8
-	.loc	5 136 45
+	.loc	6 136 40	#@in 84
 	mul_s	$3, $2, $3
 	sub_s	$f8, $4, $f9
-	.loc	5 136 34
+	.loc	6 136 25	#@in 85
 	sub_s	$f10, $f0, $f10
-	.loc	5 136 45
+	.loc	6 136 40	#@in 85
 	mul_s	$f13, $f5, $f9
+	.loc	6 136 24	#@in 84
 	sub_s	$1, $1, $3
-	.loc	5 136 56
+	.loc	6 136 51	#@in 84
 	mul_s	$3, $f14, $11
-	.loc	5 136 45
+	.loc	6 136 24	#@in 85
 	sub_s	$f9, $f10, $f13
-	.loc	5 136 56
+	.loc	6 136 51	#@in 85
 	mul_s	$f13, $7, $f8
-	.loc	5 136 17
+	.loc	6 136 12	#@in 84
 	mul_s	$11, $2, $11
-	.loc	5 136 56
+	.loc	6 136 23	#@in 84
 	sub_s	$1, $1, $3
-	.loc	5 136 17
+	.loc	6 136 12	#@in 85
 	mul_s	$f14, $f5, $f8
-	.loc	5 136 56
+	.loc	6 136 23	#@in 85
 	sub_s	$f13, $f9, $f13
+	.loc	6 136 12	#@in 84
 	sub_s	$f15, $11, $1
+	.loc	6 136 12	#@in 85
 	sub_s	$f13, $f14, $f13
-	.loc	5 145 60
+	.loc	6 145 13	#@in 83
 	sub_s	$7, $f15, $f13
 .trax_main.128:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 76
 	c_olt_s	$f19, $zero
 .trax_main.128.d:
 	bc1t	.trax_main.135.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 76
 	c_olt_s	$zero, $f19
 .trax_main.130:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 76
 	c_olt_s	$5, $zero
 	bc1t	.trax_main.135.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 76
 	c_olt_s	$zero, $f19
 .trax_main.132:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 76
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.142.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 76
 	add_s	$11, $f19, $5
 .trax_main.135:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 76
 	c_olt_s	$zero, $f19
 .trax_main.135.d:
 	bc1f	.trax_main.137
@@ -1256,7 +1433,7 @@ trax_main:
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.137:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 76
 	c_olt_s	$zero, $5
 	bc1f	.trax_main.139
 	move	$f5, $f4
@@ -1266,7 +1443,7 @@ trax_main:
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.139:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 76
 	c_olt_s	$zero, $7
 	bc1f	.trax_main.142
 	move	$f5, $f4
@@ -1276,14 +1453,13 @@ trax_main:
 	j	.trax_main.155
 	lw	$f14, 28($sp)
 .trax_main.142:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 76
 	add_s	$11, $f19, $5
 .trax_main.142.d:
-	.loc	5 206 25
 	add_s	$f5, $11, $7
-	.loc	5 207 17
+	.loc	6 207 11	#@in 76
 	and_m	$11, $f5, $f7
-	.loc	5 207 24
+	.loc	6 207 24	#@in 76
 	c_olt_s	$zero, $11
 	bc1t	.trax_main.144.d
 	FPINV	$11, $f21
@@ -1303,24 +1479,24 @@ trax_main:
 	mul_s	$11, $11, $9
 	add_s	$1, $1, $2
 	mul_s	$11, $7, $11
-	.loc	5 211 22
+	.loc	6 211 16	#@in 76
 	c_olt_s	$f5, $zero
 	bc1f	.trax_main.147
 	add_s	$1, $1, $11
 .trax_main.145:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 76
 	neg_s	$1, $1
 .trax_main.147:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 76
 	c_olt_s	$f5, $zero
 	bc1f	.trax_main.150
 	move	$11, $f5
 .trax_main.149:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 76
 	neg_s	$11, $f5
 .trax_main.150:
 	mul_s	$2, $zero, $11
-	.loc	5 213 23
+	.loc	6 213 16	#@in 76
 	c_olt_s	$2, $1
 	bc1t	.trax_main.152.d
 	mul_s	$11, $f4, $11
@@ -1333,7 +1509,7 @@ trax_main:
 .trax_main.152:
 	mul_s	$11, $f4, $11
 .trax_main.152.d:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 76
 	c_ole_s	$1, $11
 	bc1t	.trax_main.154.d
 	FPINV	$11, $f21
@@ -1354,355 +1530,362 @@ trax_main:
 	mul_s	$11, $11, $9
 	add_s	$9, $10, $24
 	mul_s	$10, $7, $11
-	.loc	5 232 16
+	.loc	6 232 12	#@in 76
 	mul_s	$f10, $f19, $1
 	add_s	$9, $9, $10
-	.loc	5 233 16
+	.loc	6 233 12	#@in 76
 	mul_s	$f14, $5, $1
-	.loc	5 216 26
+	.loc	6 216 15	#@in 76
 	mul_s	$f5, $9, $1
-	.loc	5 234 16
+	.loc	6 234 12	#@in 76
 	mul_s	$f9, $7, $1
 .trax_main.155:
-	.loc	3 25 78
+	.loc	5 25 72	#@in 86
 	mul_s	$f1, $14, $f10
+	.loc	5 25 72	#@in 87
 	mul_s	$f5, $13, $f14
-	.loc	3 25 87
+	.loc	5 25 81	#@in 86
 	mul_s	$9, $f31, $f10
+	.loc	5 25 81	#@in 87
 	mul_s	$24, $20, $f14
-	.loc	6 81 37
+	.loc	7 81 31	#@in 13
 	and_m	$11, $f1, $f7
-	.loc	6 81 51
+	.loc	7 81 45	#@in 13
 	and_m	$13, $f5, $f7
-	.loc	3 25 78
+	.loc	5 25 72	#@in 88
 	mul_s	$f6, $26, $f9
-	.loc	6 82 37
+	.loc	7 82 31	#@in 13
 	and_m	$14, $9, $f7
-	.loc	6 82 51
+	.loc	7 82 45	#@in 13
 	and_m	$1, $24, $f7
-	.loc	3 25 87
+	.loc	5 25 81	#@in 88
 	mul_s	$26, $f30, $f9
-	.loc	3 25 96
+	.loc	5 25 90	#@in 86
 	mul_s	$f19, $f27, $f10
+	.loc	5 25 90	#@in 87
 	mul_s	$10, $f29, $f14
-	.loc	6 81 51
+	.loc	7 81 31	#@in 13
 	add_s	$11, $11, $13
-	.loc	6 82 51
+	.loc	7 82 31	#@in 13
 	add_s	$14, $14, $1
-	.loc	6 81 65
+	.loc	7 81 59	#@in 13
 	and_m	$1, $f6, $f7
-	.loc	6 82 65
+	.loc	7 82 59	#@in 13
 	and_m	$2, $26, $f7
-	.loc	6 83 37
+	.loc	7 83 31	#@in 13
 	and_m	$3, $f19, $f7
-	.loc	6 83 51
+	.loc	7 83 45	#@in 13
 	and_m	$4, $10, $f7
-	.loc	3 25 96
+	.loc	5 25 90	#@in 88
 	mul_s	$13, $f26, $f9
-	.loc	6 81 65
+	.loc	7 81 31	#@in 13
 	add_s	$1, $11, $1
-	.loc	6 82 65
+	.loc	7 82 31	#@in 13
 	add_s	$11, $14, $2
-	.loc	6 83 51
+	.loc	7 83 31	#@in 13
 	add_s	$14, $3, $4
-	.loc	6 83 65
+	.loc	7 83 59	#@in 13
 	and_m	$2, $13, $f7
 	mul_s	$1, $22, $1
 	mul_s	$11, $22, $11
+	.loc	7 83 31	#@in 13
 	add_s	$14, $14, $2
-	.loc	6 84 21
+	.loc	7 84 15	#@in 13
 	and_m	$2, $f22, $f7
-	.loc	6 84 39
+	.loc	7 84 33	#@in 13
 	and_m	$3, $f25, $f7
-	.loc	6 84 28
+	.loc	7 84 15	#@in 13
 	mul_s	$1, $2, $1
-	.loc	6 84 46
+	.loc	7 84 33	#@in 13
 	mul_s	$11, $3, $11
 	mul_s	$14, $22, $14
-	.loc	6 84 57
+	.loc	7 84 51	#@in 13
 	and_m	$2, $f28, $f7
-	.loc	6 84 46
+	.loc	7 84 15	#@in 13
 	add_s	$11, $1, $11
-	.loc	6 84 64
+	.loc	7 84 51	#@in 13
 	mul_s	$14, $2, $14
 	add_s	$1, $f1, $f5
+	.loc	7 84 15	#@in 13
 	add_s	$14, $11, $14
 	add_s	$1, $1, $f6
-	.loc	6 85 37
+	.loc	7 85 33	#@in 13
 	mul_s	$11, $14, $f22
-	.loc	6 60 18
+	.loc	7 60 12	#@in 89
 	c_olt_s	$zero, $11
 	bc1f	.trax_main.161
 	add_s	$fp, $1, $11
 .trax_main.156:
-	.loc	6 44 21
+	.loc	7 44 15	#@in 90
 	and_m	$11, $fp, $f7
-	.loc	6 45 13
+	.loc	7 45 13	#@in 90
 	c_olt_s	$11, $21
 	bc1f	.trax_main.158.d
-	.loc	6 47 13
+	.loc	7 47 13	#@in 90
 	c_olt_s	$11, $19
 .trax_main.157:
-	.loc	6 46 20
+	.loc	7 46 16	#@in 90
 	j	.trax_main.169
 	add_s	$fp, $fp, $8
 .trax_main.158:
-	.loc	6 47 13
+	.loc	7 47 13	#@in 90
 	c_olt_s	$11, $19
 .trax_main.158.d:
 	bc1f	.trax_main.160.d
 	mul_s	$11, $11, $17
 .trax_main.159:
 	mul_s	$11, $fp, $18
-	.loc	6 49 27
+	.loc	7 49 21	#@in 90
 	and_m	$1, $11, $f7
 	mul_s	$1, $1, $17
-	.loc	6 49 32
+	.loc	7 49 17	#@in 90
 	add_s	$11, $11, $1
-	.loc	6 49 50
+	.loc	7 49 16	#@in 90
 	j	.trax_main.169
 	mul_s	$fp, $11, $16
 .trax_main.160:
 	mul_s	$11, $11, $17
 .trax_main.160.d:
-	.loc	6 51 20
+	.loc	7 51 12	#@in 90
 	j	.trax_main.169
 	add_s	$fp, $fp, $11
 .trax_main.161:
-	.loc	6 60 51
+	.loc	7 60 45	#@in 89
 	c_olt_s	$11, $zero
 	bc1f	.trax_main.169
-	.loc	6 54 71
+	.loc	7 54 70	#@in 91
 	neg_s	$11, $fp
 .trax_main.162:
-	.loc	6 44 21
+	.loc	7 44 15	#@in 92
 	and_m	$1, $11, $f7
-	.loc	6 45 13
+	.loc	7 45 13	#@in 92
 	c_olt_s	$1, $21
 	bc1t	.trax_main.167
 	add_s	$f8, $11, $8
 .trax_main.164:
-	.loc	6 47 13
+	.loc	7 47 13	#@in 92
 	c_olt_s	$1, $19
 	bc1f	.trax_main.166.d
 	mul_s	$7, $1, $17
 .trax_main.165:
 	mul_s	$1, $11, $18
-	.loc	6 49 27
+	.loc	7 49 21	#@in 92
 	and_m	$2, $1, $f7
 	mul_s	$2, $2, $17
-	.loc	6 49 32
+	.loc	7 49 17	#@in 92
 	add_s	$1, $1, $2
-	.loc	6 49 50
+	.loc	7 49 16	#@in 92
 	j	.trax_main.167
 	mul_s	$f8, $1, $16
 .trax_main.166:
 	mul_s	$7, $1, $17
 .trax_main.166.d:
-	.loc	6 51 20
+	.loc	7 51 12	#@in 92
 	add_s	$f8, $11, $7
 .trax_main.167:
-	.loc	6 54 71
+	.loc	7 54 55	#@in 91
 	neg_s	$fp, $f8
 .trax_main.169:
 	add_s	$9, $9, $24
-	.loc	6 85 65
+	.loc	7 85 61	#@in 13
 	mul_s	$11, $14, $f25
 	add_s	$24, $9, $26
-	.loc	6 60 18
+	.loc	7 60 12	#@in 93
 	c_olt_s	$zero, $11
 	bc1f	.trax_main.175
 	add_s	$9, $24, $11
 .trax_main.170:
-	.loc	6 44 21
+	.loc	7 44 15	#@in 94
 	and_m	$11, $9, $f7
-	.loc	6 45 13
+	.loc	7 45 13	#@in 94
 	c_olt_s	$11, $21
 	bc1f	.trax_main.172.d
-	.loc	6 47 13
+	.loc	7 47 13	#@in 94
 	c_olt_s	$11, $19
 .trax_main.171:
-	.loc	6 46 20
+	.loc	7 46 16	#@in 94
 	j	.trax_main.183
 	add_s	$9, $9, $8
 .trax_main.172:
-	.loc	6 47 13
+	.loc	7 47 13	#@in 94
 	c_olt_s	$11, $19
 .trax_main.172.d:
 	bc1f	.trax_main.174.d
 	mul_s	$11, $11, $17
 .trax_main.173:
 	mul_s	$9, $9, $18
-	.loc	6 49 27
+	.loc	7 49 21	#@in 94
 	and_m	$11, $9, $f7
 	mul_s	$11, $11, $17
-	.loc	6 49 32
+	.loc	7 49 17	#@in 94
 	add_s	$9, $9, $11
-	.loc	6 49 50
+	.loc	7 49 16	#@in 94
 	j	.trax_main.183
 	mul_s	$9, $9, $16
 .trax_main.174:
 	mul_s	$11, $11, $17
 .trax_main.174.d:
-	.loc	6 51 20
+	.loc	7 51 12	#@in 94
 	j	.trax_main.183
 	add_s	$9, $9, $11
 .trax_main.175:
-	.loc	6 60 51
+	.loc	7 60 45	#@in 93
 	c_olt_s	$11, $zero
 	bc1f	.trax_main.183
-	.loc	6 54 71
+	.loc	7 54 70	#@in 95
 	neg_s	$26, $9
 .trax_main.176:
-	.loc	6 44 21
+	.loc	7 44 15	#@in 96
 	and_m	$f0, $26, $f7
-	.loc	6 45 13
+	.loc	7 45 13	#@in 96
 	c_olt_s	$f0, $21
 	bc1t	.trax_main.181
 	add_s	$11, $26, $8
 .trax_main.178:
-	.loc	6 47 13
+	.loc	7 47 13	#@in 96
 	c_olt_s	$f0, $19
 	bc1f	.trax_main.180.d
 	mul_s	$f10, $f0, $17
 .trax_main.179:
 	mul_s	$f0, $26, $18
-	.loc	6 49 27
+	.loc	7 49 21	#@in 96
 	and_m	$f5, $f0, $f7
 	mul_s	$f5, $f5, $17
-	.loc	6 49 32
+	.loc	7 49 17	#@in 96
 	add_s	$f5, $f0, $f5
-	.loc	6 49 50
+	.loc	7 49 16	#@in 96
 	j	.trax_main.181
 	mul_s	$11, $f5, $16
 .trax_main.180:
 	mul_s	$f10, $f0, $17
 .trax_main.180.d:
-	.loc	6 51 20
+	.loc	7 51 12	#@in 96
 	add_s	$11, $26, $f10
 .trax_main.181:
-	.loc	6 54 71
+	.loc	7 54 55	#@in 95
 	neg_s	$9, $11
 .trax_main.183:
 	add_s	$1, $f19, $10
-	.loc	6 85 93
+	.loc	7 85 89	#@in 13
 	mul_s	$26, $14, $f28
 	add_s	$1, $1, $13
-	.loc	6 60 18
+	.loc	7 60 12	#@in 14
 	c_olt_s	$zero, $26
 	bc1f	.trax_main.189
 	add_s	$1, $1, $26
 .trax_main.184:
-	.loc	6 44 21
+	.loc	7 44 15	#@in 15
 	and_m	$10, $1, $f7
-	.loc	6 45 13
+	.loc	7 45 13	#@in 15
 	c_olt_s	$10, $21
 	bc1f	.trax_main.186.d
-	.loc	6 47 13
+	.loc	7 47 13	#@in 15
 	c_olt_s	$10, $19
 .trax_main.185:
-	.loc	6 46 20
+	.loc	7 46 16	#@in 15
 	j	.trax_main.197
 	add_s	$1, $1, $8
 .trax_main.186:
-	.loc	6 47 13
+	.loc	7 47 13	#@in 15
 	c_olt_s	$10, $19
 .trax_main.186.d:
 	bc1f	.trax_main.188.d
 	mul_s	$26, $10, $17
 .trax_main.187:
 	mul_s	$10, $1, $18
-	.loc	6 49 27
+	.loc	7 49 21	#@in 15
 	and_m	$11, $10, $f7
 	mul_s	$11, $11, $17
-	.loc	6 49 32
+	.loc	7 49 17	#@in 15
 	add_s	$10, $10, $11
-	.loc	6 49 50
+	.loc	7 49 16	#@in 15
 	j	.trax_main.197
 	mul_s	$1, $10, $16
 .trax_main.188:
 	mul_s	$26, $10, $17
 .trax_main.188.d:
-	.loc	6 51 20
+	.loc	7 51 12	#@in 15
 	j	.trax_main.197
 	add_s	$1, $1, $26
 .trax_main.189:
-	.loc	6 60 51
+	.loc	7 60 45	#@in 14
 	c_olt_s	$26, $zero
 	bc1f	.trax_main.197
-	.loc	6 54 71
+	.loc	7 54 70	#@in 97
 	neg_s	$f1, $1
 .trax_main.190:
-	.loc	6 44 21
+	.loc	7 44 15	#@in 98
 	and_m	$f10, $f1, $f7
-	.loc	6 45 13
+	.loc	7 45 13	#@in 98
 	c_olt_s	$f10, $21
 	bc1t	.trax_main.195
 	add_s	$10, $f1, $8
 .trax_main.192:
-	.loc	6 47 13
+	.loc	7 47 13	#@in 98
 	c_olt_s	$f10, $19
 	bc1f	.trax_main.194.d
 	mul_s	$10, $f10, $17
 .trax_main.193:
 	mul_s	$f10, $f1, $18
-	.loc	6 49 27
+	.loc	7 49 21	#@in 98
 	and_m	$f13, $f10, $f7
 	mul_s	$f13, $f13, $17
-	.loc	6 49 32
+	.loc	7 49 17	#@in 98
 	add_s	$f13, $f10, $f13
-	.loc	6 49 50
+	.loc	7 49 16	#@in 98
 	j	.trax_main.195
 	mul_s	$10, $f13, $16
 .trax_main.194:
 	mul_s	$10, $f10, $17
 .trax_main.194.d:
-	.loc	6 51 20
+	.loc	7 51 12	#@in 98
 	add_s	$10, $f1, $10
 .trax_main.195:
-	.loc	6 54 71
+	.loc	7 54 55	#@in 97
 	neg_s	$1, $10
 .trax_main.197:
-	.loc	3 53 63
+	.loc	5 53 57	#@in 100
 	LOAD	$f0, $27, 0
-	.loc	3 53 79
+	.loc	5 53 73	#@in 100
 	LOAD	$f1, $27, 1
-	.loc	3 53 95
+	.loc	5 53 89	#@in 100
 	LOAD	$7, $27, 2
-	.loc	3 23 82
+	.loc	5 23 76	#@in 102
 	sub_s	$3, $f0, $fp
-	.loc	3 23 93
+	.loc	5 23 87	#@in 102
 	sub_s	$4, $f1, $9
-	.loc	3 27 73
+	.loc	5 27 67	#@in 104
 	mul_s	$f5, $3, $3
-	.loc	3 27 85
+	.loc	5 27 79	#@in 104
 	mul_s	$f6, $4, $4
-	.loc	3 23 104
+	.loc	5 23 98	#@in 102
 	sub_s	$2, $7, $1
-	.loc	3 27 85
+	.loc	5 27 67	#@in 104
 	add_s	$f5, $f5, $f6
-	.loc	3 27 97
+	.loc	5 27 91	#@in 104
 	mul_s	$f6, $2, $2
+	.loc	5 27 67	#@in 104
 	add_s	$f5, $f5, $f6
 	FPINVSQRT	$7, $f5
-	.loc	7 58 18
+	.loc	8 58 12	#@in 105
 	FPSQRT	$f20, $f5
-	.loc	3 25 78
+	.loc	5 25 72	#@in 106
 	mul_s	$13, $3, $7
-	.loc	3 25 87
+	.loc	5 25 81	#@in 106
 	mul_s	$10, $4, $7
-	.loc	3 27 73
+	.loc	5 27 67	#@in 107
 	mul_s	$f5, $f22, $13
-	.loc	3 27 85
+	.loc	5 27 79	#@in 107
 	mul_s	$f6, $f25, $10
-	.loc	3 25 96
+	.loc	5 25 90	#@in 106
 	mul_s	$f0, $2, $7
-	.loc	3 27 85
+	.loc	5 27 67	#@in 107
 	add_s	$f5, $f5, $f6
-	.loc	3 27 97
+	.loc	5 27 91	#@in 107
 	mul_s	$f6, $f28, $f0
+	.loc	5 27 67	#@in 107
 	add_s	$f21, $f5, $f6
-	.loc	8 85 16
+	.loc	4 85 16	#@in 2
 	c_ole_s	$f21, $zero
 	bc1f	.trax_main.199
 	lw	$3, 36($sp)
@@ -1712,17 +1895,17 @@ trax_main:
 	j	.trax_main.278
 	lw	$f21, 28($sp)
 .trax_main.199:
-	.loc	5 94 22
+	.loc	6 94 16	#@in 12
 	and_m	$f6, $13, $f7
-	.loc	5 94 43
+	.loc	6 94 37	#@in 12
 	and_m	$f5, $10, $f7
-	.loc	5 95 18
+	.loc	6 95 12	#@in 12
 	c_ole_s	$f5, $f6
 	bc1f	.trax_main.204
-	.loc	5 94 64
+	.loc	6 94 58	#@in 12
 	and_m	$f13, $f0, $f7
 .trax_main.201:
-	.loc	5 95 30
+	.loc	6 95 12	#@in 12
 	c_ole_s	$f13, $f6
 	bc1t	.trax_main.205
 	lw	$f22, 28($sp)
@@ -1732,19 +1915,19 @@ trax_main:
 	move	$f22, $f18
 	movt	$f22, $8, $fcc0
 .trax_main.205:
-	.loc	5 96 20
+	.loc	6 96 12	#@in 12
 	beq	$f22, $f18, .trax_main.208
 	lw	$f19, 28($sp)
 .trax_main.207:
 	addiu	$f19, $f22, 1
 .trax_main.208:
-	.loc	5 97 20
+	.loc	6 97 12	#@in 12
 	beq	$f19, $f18, .trax_main.211
 	lw	$f23, 28($sp)
 .trax_main.210:
 	addiu	$f23, $f19, 1
 .trax_main.211:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 108
 	beqz	$f22, .trax_main.214
 	move	$24, $13
 .trax_main.213:
@@ -1755,6 +1938,7 @@ trax_main:
 	c_olt_s	$24, $zero
 	move	$14, $f19
 	movt	$14, $f23, $fcc0
+	.loc	6 89 59	#@in 109
 	beqz	$14, .trax_main.217
 	move	$2, $13
 .trax_main.216:
@@ -1764,6 +1948,7 @@ trax_main:
 .trax_main.217:
 	c_olt_s	$24, $zero
 	movt	$f23, $f19, $fcc0
+	.loc	6 89 59	#@in 110
 	bnez	$f23, .trax_main.219.d
 	xori	$11, $f23, 1
 .trax_main.218:
@@ -1774,6 +1959,7 @@ trax_main:
 .trax_main.219.d:
 	movz	$f0, $10, $11
 .trax_main.220:
+	.loc	6 89 59	#@in 111
 	beqz	$14, .trax_main.223
 	move	$13, $fp
 .trax_main.222:
@@ -1781,6 +1967,7 @@ trax_main:
 	move	$13, $1
 	movz	$13, $9, $10
 .trax_main.223:
+	.loc	6 89 59	#@in 112
 	beqz	$f23, .trax_main.226
 	move	$26, $fp
 .trax_main.225:
@@ -1788,16 +1975,18 @@ trax_main:
 	move	$26, $1
 	movz	$26, $9, $10
 .trax_main.226:
+	.loc	6 89 59	#@in 113
 	beqz	$f22, .trax_main.229
 	xori	$10, $f22, 1
 .trax_main.228:
 	movz	$1, $9, $10
 	move	$fp, $1
 .trax_main.229:
-	.loc	7 48 16
+	.loc	8 48 12	#@in 114
 	div_s	$20, $2, $24
+	.loc	8 48 12	#@in 115
 	div_s	$f25, $f0, $24
-	.loc	8 55 25
+	.loc	4 55 25	#@in 3
 	blez	$25, .trax_main.231
 	FPINV	$f26, $24
 .trax_main.230:
@@ -1811,115 +2000,117 @@ trax_main:
 	j	.trax_main.277
 	lw	$f5, 32($sp)
 .trax_main.232:
-	.loc	5 184 18
+	.loc	6 184 14	#@in 11
 	addu	$9, $f27, $14
-	.loc	5 184 34
+	.loc	6 184 30	#@in 11
 	addu	$11, $f27, $f23
-	.loc	5 184 50
+	.loc	6 184 46	#@in 11
 	addu	$3, $f27, $f22
-	.loc	5 185 23
+	.loc	6 185 17	#@in 11
 	LOAD	$4, $9, 0
-	.loc	5 185 43
+	.loc	6 185 37	#@in 11
 	LOAD	$1, $11, 0
-	.loc	5 185 63
+	.loc	6 185 57	#@in 11
 	LOAD	$2, $3, 0
-	.loc	5 186 23
+	.loc	6 186 17	#@in 11
 	LOAD	$f19, $9, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 11
 	LOAD	$24, $11, 3
-	.loc	5 186 63
+	.loc	6 186 57	#@in 11
 	LOAD	$10, $3, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 11
 	LOAD	$7, $9, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 11
 	LOAD	$5, $11, 6
-	.loc	5 187 63
+	.loc	6 187 57	#@in 11
 	LOAD	$9, $3, 6
-	.loc	5 191 102
+	.loc	6 191 96	#@in 11
 	sub_s	$11, $10, $2
-	.loc	5 191 91
+	.loc	6 191 85	#@in 11
 	sub_s	$3, $24, $1
-	.loc	5 191 54
+	.loc	6 191 48	#@in 11
 	sub_s	$f0, $5, $1
-	.loc	5 191 65
+	.loc	6 191 59	#@in 11
 	sub_s	$f6, $9, $2
-	.loc	5 191 80
+	.loc	6 191 74	#@in 11
 	sub_s	$f1, $f19, $4
-	.loc	5 191 43
+	.loc	6 191 37	#@in 11
 	sub_s	$f5, $7, $4
-	.loc	3 31 21
+	.loc	5 31 15	#@in 116
 	mul_s	$f8, $f0, $11
-	.loc	3 31 33
+	.loc	5 31 27	#@in 116
 	mul_s	$f9, $f6, $3
-	.loc	3 31 44
+	.loc	5 31 38	#@in 116
 	mul_s	$f10, $f6, $f1
-	.loc	3 31 56
+	.loc	5 31 50	#@in 116
 	mul_s	$f13, $f5, $11
-	.loc	3 31 33
+	.loc	5 31 15	#@in 116
 	sub_s	$f6, $f8, $f9
-	.loc	3 31 56
+	.loc	5 31 38	#@in 116
 	sub_s	$f8, $f10, $f13
-	.loc	3 31 67
+	.loc	5 31 61	#@in 116
 	mul_s	$11, $f5, $3
-	.loc	3 31 79
+	.loc	5 31 73	#@in 116
 	mul_s	$f0, $f0, $f1
-	.loc	3 27 73
+	.loc	5 27 67	#@in 117
 	mul_s	$3, $f6, $f6
-	.loc	3 27 85
+	.loc	5 27 79	#@in 117
 	mul_s	$f1, $f8, $f8
-	.loc	3 31 79
+	.loc	5 31 61	#@in 116
 	sub_s	$f0, $11, $f0
-	.loc	3 27 85
+	.loc	5 27 67	#@in 117
 	add_s	$3, $3, $f1
-	.loc	3 27 97
+	.loc	5 27 91	#@in 117
 	mul_s	$f0, $f0, $f0
+	.loc	5 27 67	#@in 117
 	add_s	$3, $3, $f0
-	.loc	5 192 29
+	.loc	6 192 29	#@in 11
 	c_eq_s	$3, $zero
 	bc1f	.trax_main.234.d
-	.loc	5 197 58
+	.loc	6 197 52	#@in 11
 	sub_s	$9, $9, $fp
 .trax_main.233:
 	lw	$3, 36($sp)
-	.loc	5 192 29
+	.loc	6 192 29	#@in 11
 	j	.trax_main.274
 	lw	$f5, 32($sp)
 .trax_main.234:
-	.loc	5 197 58
+	.loc	6 197 52	#@in 11
 	sub_s	$9, $9, $fp
 .trax_main.234.d:
-	.loc	5 196 58
+	.loc	6 196 52	#@in 11
 	sub_s	$10, $10, $fp
-	.loc	5 197 22
+	.loc	6 197 16	#@in 11
 	sub_s	$3, $7, $13
-	.loc	5 200 29
+	.loc	6 200 21	#@in 11
 	mul_s	$7, $20, $9
-	.loc	5 196 40
+	.loc	6 196 34	#@in 11
 	sub_s	$24, $24, $26
-	.loc	5 199 51
+	.loc	6 199 43	#@in 11
 	mul_s	$f0, $f25, $10
-	.loc	5 197 40
+	.loc	6 197 34	#@in 11
 	sub_s	$5, $5, $26
-	.loc	5 200 51
+	.loc	6 200 43	#@in 11
 	mul_s	$f1, $f25, $9
-	.loc	5 196 22
+	.loc	6 196 16	#@in 11
 	sub_s	$11, $f19, $13
-	.loc	5 199 29
+	.loc	6 199 21	#@in 11
 	mul_s	$f5, $20, $10
-	.loc	5 200 29
+	.loc	6 200 16	#@in 11
 	sub_s	$f19, $3, $7
-	.loc	5 199 51
+	.loc	6 199 38	#@in 11
 	sub_s	$f30, $24, $f0
-	.loc	5 200 51
+	.loc	6 200 38	#@in 11
 	sub_s	$f29, $5, $f1
-	.loc	5 199 29
+	.loc	6 199 16	#@in 11
 	sub_s	$24, $11, $f5
-	.loc	5 143 19
+	.loc	6 143 15	#@in 118
 	mul_s	$7, $f19, $f30
-	.loc	5 143 27
+	.loc	6 143 23	#@in 118
 	mul_s	$5, $f29, $24
+	.loc	6 143 15	#@in 118
 	sub_s	$f31, $7, $5
-	.loc	5 144 23
+	.loc	6 144 23	#@in 118
 	c_eq_s	$f31, $zero
 	bc1f	.trax_main.237
 	mul_s	$3, $f17, $f19
@@ -1927,147 +2118,159 @@ trax_main:
 	mul_s	$f1, $f17, $f30
 	mul_s	$11, $f17, $f29
 	mul_s	$f5, $f17, $24
-	.loc	5 134 27
+	.loc	6 134 22	#@in 119
 	sub_s	$f0, $3, $f19
-	.loc	5 134 47
+	.loc	6 134 42	#@in 119
 	sub_s	$f6, $f1, $f30
-	.loc	5 134 27
+	.loc	6 134 22	#@in 120
 	sub_s	$f9, $11, $f29
-	.loc	5 134 47
+	.loc	6 134 42	#@in 120
 	sub_s	$f10, $f5, $24
-	.loc	5 134 27
+	.loc	6 134 16	#@in 119
 	sub_s	$f0, $3, $f0
-	.loc	5 134 47
+	.loc	6 134 36	#@in 119
 	sub_s	$f8, $f1, $f6
-	.loc	5 134 27
+	.loc	6 134 16	#@in 120
 	sub_s	$f1, $11, $f9
-	.loc	5 134 47
+	.loc	6 134 36	#@in 120
 	sub_s	$11, $f5, $f10
-	.loc	5 135 20
+	.loc	6 135 16	#@in 119
 	sub_s	$f5, $f19, $f0
-	.loc	5 136 34
+	.loc	6 136 29	#@in 119
 	mul_s	$f9, $f0, $f8
-	.loc	5 135 20
+	.loc	6 135 16	#@in 120
 	sub_s	$3, $f29, $f1
-	.loc	5 136 34
+	.loc	6 136 29	#@in 120
 	mul_s	$f10, $f1, $11
-	.loc	5 135 33
+	.loc	6 135 29	#@in 119
 	sub_s	$f6, $f30, $f8
-	.loc	5 136 34
+	.loc	6 136 25	#@in 119
 	sub_s	$f9, $7, $f9
-	.loc	5 136 45
+	.loc	6 136 40	#@in 119
 	mul_s	$f8, $f5, $f8
-	.loc	5 135 33
+	.loc	6 135 29	#@in 120
 	sub_s	$7, $24, $11
-	.loc	5 136 34
+	.loc	6 136 25	#@in 120
 	sub_s	$5, $5, $f10
-	.loc	5 136 45
+	.loc	6 136 40	#@in 120
 	mul_s	$f10, $3, $11
+	.loc	6 136 24	#@in 119
 	sub_s	$f8, $f9, $f8
-	.loc	5 136 56
+	.loc	6 136 51	#@in 119
 	mul_s	$f9, $f0, $f6
-	.loc	5 136 45
+	.loc	6 136 24	#@in 120
 	sub_s	$5, $5, $f10
-	.loc	5 136 56
+	.loc	6 136 51	#@in 120
 	mul_s	$f0, $f1, $7
-	.loc	5 136 17
+	.loc	6 136 12	#@in 119
 	mul_s	$f5, $f5, $f6
-	.loc	5 136 56
+	.loc	6 136 23	#@in 119
 	sub_s	$f6, $f8, $f9
-	.loc	5 136 17
+	.loc	6 136 12	#@in 120
 	mul_s	$3, $3, $7
-	.loc	5 136 56
+	.loc	6 136 23	#@in 120
 	sub_s	$5, $5, $f0
+	.loc	6 136 12	#@in 119
 	sub_s	$7, $f5, $f6
+	.loc	6 136 12	#@in 120
 	sub_s	$3, $3, $5
-	.loc	5 145 60
+	.loc	6 145 13	#@in 118
 	sub_s	$f31, $7, $3
 .trax_main.237:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 11
 	sub_s	$2, $2, $fp
-	.loc	5 195 22
+	.loc	6 195 16	#@in 11
 	sub_s	$3, $4, $13
-	.loc	5 198 29
+	.loc	6 198 21	#@in 11
 	mul_s	$4, $20, $2
-	.loc	5 195 40
+	.loc	6 195 34	#@in 11
 	sub_s	$5, $1, $26
-	.loc	5 198 51
+	.loc	6 198 43	#@in 11
 	mul_s	$7, $f25, $2
-	.loc	5 198 29
+	.loc	6 198 16	#@in 11
 	sub_s	$1, $3, $4
-	.loc	5 198 51
+	.loc	6 198 38	#@in 11
 	sub_s	$5, $5, $7
-	.loc	5 143 19
+	.loc	6 143 15	#@in 121
 	mul_s	$f0, $1, $f29
-	.loc	5 143 27
+	.loc	6 143 23	#@in 121
 	mul_s	$7, $5, $f19
+	.loc	6 143 15	#@in 121
 	sub_s	$4, $f0, $7
-	.loc	5 144 23
+	.loc	6 144 23	#@in 121
 	c_eq_s	$4, $zero
 	bc1f	.trax_main.240.d
-	.loc	5 143 19
+	.loc	6 143 15	#@in 122
 	mul_s	$f1, $24, $5
 .trax_main.239:
 	mul_s	$3, $f17, $1
 	mul_s	$f1, $f17, $f29
 	mul_s	$11, $f17, $5
 	mul_s	$f5, $f17, $f19
-	.loc	5 134 27
+	.loc	6 134 22	#@in 123
 	sub_s	$f6, $3, $1
 	sub_s	$f8, $f1, $f29
+	.loc	6 134 22	#@in 124
 	sub_s	$f9, $11, $5
 	sub_s	$f10, $f5, $f19
+	.loc	6 134 16	#@in 123
 	sub_s	$4, $3, $f6
 	sub_s	$f8, $f1, $f8
+	.loc	6 134 16	#@in 124
 	sub_s	$f1, $11, $f9
 	sub_s	$11, $f5, $f10
-	.loc	5 135 20
+	.loc	6 135 16	#@in 123
 	sub_s	$f5, $1, $4
-	.loc	5 136 34
+	.loc	6 136 29	#@in 123
 	mul_s	$f9, $4, $f8
-	.loc	5 135 20
+	.loc	6 135 16	#@in 124
 	sub_s	$3, $5, $f1
-	.loc	5 136 34
+	.loc	6 136 29	#@in 124
 	mul_s	$f10, $f1, $11
 	sub_s	$f6, $f29, $f8
+	.loc	6 136 25	#@in 123
 	sub_s	$f9, $f0, $f9
-	.loc	5 136 45
+	.loc	6 136 40	#@in 123
 	mul_s	$f8, $f5, $f8
 	sub_s	$f0, $f19, $11
-	.loc	5 136 34
+	.loc	6 136 25	#@in 124
 	sub_s	$7, $7, $f10
-	.loc	5 136 45
+	.loc	6 136 40	#@in 124
 	mul_s	$f10, $3, $11
+	.loc	6 136 24	#@in 123
 	sub_s	$f8, $f9, $f8
-	.loc	5 136 56
+	.loc	6 136 51	#@in 123
 	mul_s	$f9, $4, $f6
-	.loc	5 136 45
+	.loc	6 136 24	#@in 124
 	sub_s	$4, $7, $f10
-	.loc	5 136 56
+	.loc	6 136 51	#@in 124
 	mul_s	$7, $f1, $f0
-	.loc	5 136 17
+	.loc	6 136 12	#@in 123
 	mul_s	$f5, $f5, $f6
-	.loc	5 136 56
+	.loc	6 136 23	#@in 123
 	sub_s	$f8, $f8, $f9
-	.loc	5 136 17
+	.loc	6 136 12	#@in 124
 	mul_s	$3, $3, $f0
-	.loc	5 136 56
+	.loc	6 136 23	#@in 124
 	sub_s	$4, $4, $7
+	.loc	6 136 12	#@in 123
 	sub_s	$7, $f5, $f8
+	.loc	6 136 12	#@in 124
 	sub_s	$3, $3, $4
-	.loc	5 145 60
+	.loc	6 145 13	#@in 121
 	sub_s	$4, $7, $3
 .trax_main.240:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 122
 	mul_s	$f1, $24, $5
 .trax_main.240.d:
-	.loc	5 143 27
+	.loc	6 143 23	#@in 122
 	mul_s	$f0, $f30, $1
+	.loc	6 143 15	#@in 122
 	sub_s	$7, $f1, $f0
-	.loc	5 144 23
+	.loc	6 144 23	#@in 122
 	c_eq_s	$7, $zero
 	bc1f	.trax_main.243.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 11
 	c_olt_s	$f31, $zero
 .trax_main.242:
 	mul_s	$7, $f17, $24
@@ -2083,59 +2286,64 @@ trax_main:
 	sub_s	$f5, $11, $f9
 	sub_s	$f10, $f6, $f10
 	sub_s	$f6, $24, $7
-	.loc	5 136 34
+	.loc	6 136 29	#@in 125
 	mul_s	$f13, $7, $f8
 	sub_s	$3, $f30, $f5
+	.loc	6 136 29	#@in 126
 	mul_s	$f14, $f5, $f10
 	sub_s	$f9, $5, $f8
+	.loc	6 136 25	#@in 125
 	sub_s	$f13, $f1, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 125
 	mul_s	$f8, $f6, $f8
 	sub_s	$f1, $1, $f10
-	.loc	5 136 34
+	.loc	6 136 25	#@in 126
 	sub_s	$f0, $f0, $f14
-	.loc	5 136 45
+	.loc	6 136 40	#@in 126
 	mul_s	$f14, $3, $f10
+	.loc	6 136 24	#@in 125
 	sub_s	$f8, $f13, $f8
-	.loc	5 136 56
+	.loc	6 136 51	#@in 125
 	mul_s	$f10, $7, $f9
-	.loc	5 136 45
+	.loc	6 136 24	#@in 126
 	sub_s	$7, $f0, $f14
-	.loc	5 136 56
+	.loc	6 136 51	#@in 126
 	mul_s	$f0, $f5, $f1
-	.loc	5 136 17
+	.loc	6 136 12	#@in 125
 	mul_s	$f9, $f6, $f9
-	.loc	5 136 56
+	.loc	6 136 23	#@in 125
 	sub_s	$f10, $f8, $f10
-	.loc	5 136 17
+	.loc	6 136 12	#@in 126
 	mul_s	$3, $3, $f1
-	.loc	5 136 56
+	.loc	6 136 23	#@in 126
 	sub_s	$7, $7, $f0
+	.loc	6 136 12	#@in 125
 	sub_s	$f0, $f9, $f10
+	.loc	6 136 12	#@in 126
 	sub_s	$3, $3, $7
-	.loc	5 145 60
+	.loc	6 145 13	#@in 122
 	sub_s	$7, $f0, $3
 .trax_main.243:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 11
 	c_olt_s	$f31, $zero
 .trax_main.243.d:
 	bc1t	.trax_main.250.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 11
 	c_olt_s	$zero, $f31
 .trax_main.245:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 11
 	c_olt_s	$4, $zero
 	bc1t	.trax_main.250.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 11
 	c_olt_s	$zero, $f31
 .trax_main.247:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 11
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.257.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 11
 	add_s	$f9, $f31, $4
 .trax_main.250:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 11
 	c_olt_s	$zero, $f31
 .trax_main.250.d:
 	bc1f	.trax_main.252
@@ -2144,7 +2352,7 @@ trax_main:
 	j	.trax_main.274
 	lw	$f5, 32($sp)
 .trax_main.252:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 11
 	c_olt_s	$zero, $4
 	bc1f	.trax_main.254
 	lw	$3, 36($sp)
@@ -2152,7 +2360,7 @@ trax_main:
 	j	.trax_main.274
 	lw	$f5, 32($sp)
 .trax_main.254:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 11
 	c_olt_s	$zero, $7
 	bc1f	.trax_main.257
 	lw	$3, 36($sp)
@@ -2160,14 +2368,13 @@ trax_main:
 	j	.trax_main.274
 	lw	$f5, 32($sp)
 .trax_main.257:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 11
 	add_s	$f9, $f31, $4
 .trax_main.257.d:
-	.loc	5 206 25
 	add_s	$f0, $f9, $7
-	.loc	5 207 17
+	.loc	6 207 11	#@in 11
 	and_m	$f10, $f0, $f7
-	.loc	5 207 24
+	.loc	6 207 24	#@in 11
 	c_olt_s	$zero, $f10
 	bc1t	.trax_main.259.d
 	mul_s	$f13, $f26, $2
@@ -2184,35 +2391,35 @@ trax_main:
 	mul_s	$f15, $f26, $9
 	add_s	$f13, $f13, $f14
 	mul_s	$f14, $7, $f15
-	.loc	5 211 22
+	.loc	6 211 16	#@in 11
 	c_olt_s	$f0, $zero
 	bc1f	.trax_main.262
 	add_s	$3, $f13, $f14
 .trax_main.260:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 11
 	neg_s	$3, $3
 .trax_main.262:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 11
 	c_olt_s	$f0, $zero
 	bc1f	.trax_main.265
 	move	$11, $f0
 .trax_main.264:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 11
 	neg_s	$11, $f0
 .trax_main.265:
 	mul_s	$f1, $zero, $11
-	.loc	5 213 23
+	.loc	6 213 16	#@in 11
 	c_olt_s	$f1, $3
 	bc1t	.trax_main.267.d
-	.loc	5 213 42
+	.loc	6 213 35	#@in 11
 	mul_s	$11, $f20, $11
 .trax_main.266:
 	lw	$3, 36($sp)
-	.loc	5 213 23
+	.loc	6 213 16	#@in 11
 	j	.trax_main.274
 	lw	$f5, 32($sp)
 .trax_main.267:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 11
 	mul_s	$11, $f20, $11
 .trax_main.267.d:
 	c_ole_s	$3, $11
@@ -2227,91 +2434,95 @@ trax_main:
 .trax_main.269.d:
 	mul_s	$10, $f26, $10
 	mul_s	$f5, $f26, $9
-	.loc	5 219 38
+	.loc	6 219 32	#@in 11
 	and_m	$f8, $2, $f7
-	.loc	5 219 49
+	.loc	6 219 43	#@in 11
 	and_m	$f9, $10, $f7
-	.loc	5 221 38
+	.loc	6 221 32	#@in 11
 	and_m	$3, $5, $f7
-	.loc	5 221 49
+	.loc	6 221 43	#@in 11
 	and_m	$5, $f30, $f7
-	.loc	5 219 49
+	.loc	6 219 28	#@in 11
 	FPMAX	$f8, $f8, $f9
-	.loc	5 219 61
+	.loc	6 219 55	#@in 11
 	and_m	$f10, $f5, $f7
-	.loc	5 221 49
+	.loc	6 221 28	#@in 11
 	FPMAX	$3, $3, $5
-	.loc	5 221 61
+	.loc	6 221 55	#@in 11
 	and_m	$5, $f29, $f7
-	.loc	5 219 61
+	.loc	6 219 24	#@in 11
 	FPMAX	$9, $f8, $f10
-	.loc	5 220 38
+	.loc	6 220 32	#@in 11
 	and_m	$f8, $1, $f7
-	.loc	5 220 49
+	.loc	6 220 43	#@in 11
 	and_m	$f10, $24, $f7
-	.loc	5 221 61
+	.loc	6 221 24	#@in 11
 	FPMAX	$1, $3, $5
-	.loc	5 220 49
+	.loc	6 220 28	#@in 11
 	FPMAX	$f8, $f8, $f10
-	.loc	5 220 61
+	.loc	6 220 55	#@in 11
 	and_m	$f10, $f19, $f7
-	.loc	5 224 49
+	.loc	6 224 40	#@in 11
 	add_s	$f1, $1, $9
-	.loc	5 220 61
+	.loc	6 220 24	#@in 11
 	FPMAX	$5, $f8, $f10
 	lw	$3, 36($sp)
 	mul_s	$f6, $3, $5
 	mul_s	$f8, $f12, $f1
-	.loc	5 223 49
+	.loc	6 223 40	#@in 11
 	add_s	$f1, $5, $9
 	FPINV	$24, $f0
-	.loc	5 225 56
+	.loc	6 52 21	#@in 11
 	mul_s	$f6, $f6, $1
-	.loc	5 225 75
+	.loc	6 225 65	#@in 11
 	mul_s	$f8, $f8, $5
 	mul_s	$f1, $f12, $f1
+	.loc	6 52 21	#@in 11
 	add_s	$f0, $f6, $f8
-	.loc	5 225 94
+	.loc	6 225 84	#@in 11
 	mul_s	$f1, $f1, $1
-	.loc	5 226 37
+	.loc	6 226 31	#@in 11
 	and_m	$11, $f31, $f7
-	.loc	5 226 47
+	.loc	6 226 41	#@in 11
 	and_m	$1, $4, $f7
+	.loc	6 226 27	#@in 11
 	FPMAX	$11, $11, $1
-	.loc	5 226 58
+	.loc	6 226 52	#@in 11
 	and_m	$1, $7, $f7
-	.loc	5 225 94
+	.loc	6 52 21	#@in 11
 	add_s	$f6, $f0, $f1
-	.loc	5 226 58
+	.loc	6 226 23	#@in 11
 	FPMAX	$f0, $11, $1
 	mul_s	$11, $f16, $f0
 	mul_s	$f8, $f11, $f6
-	.loc	5 227 55
+	.loc	6 53 21	#@in 11
 	mul_s	$f6, $11, $9
-	.loc	5 227 74
+	.loc	6 227 64	#@in 11
 	mul_s	$f8, $f8, $9
 	mul_s	$f9, $f16, $9
 	mul_s	$2, $f31, $2
 	mul_s	$4, $4, $10
+	.loc	6 53 21	#@in 11
 	add_s	$f6, $f6, $f8
-	.loc	5 227 93
+	.loc	6 227 83	#@in 11
 	mul_s	$f8, $f9, $f0
 	add_s	$2, $2, $4
 	mul_s	$4, $7, $f5
+	.loc	6 53 21	#@in 11
 	add_s	$f6, $f6, $f8
 	add_s	$4, $2, $4
 	lw	$f5, 32($sp)
 	mul_s	$f6, $f5, $f6
-	.loc	5 227 108
+	.loc	6 227 102	#@in 11
 	and_m	$f9, $24, $f7
-	.loc	5 216 26
+	.loc	6 216 15	#@in 11
 	mul_s	$f8, $4, $24
-	.loc	5 227 108
+	.loc	6 227 25	#@in 11
 	mul_s	$f6, $f6, $f9
-	.loc	5 228 19
+	.loc	6 228 19	#@in 11
 	c_olt_s	$f6, $f8
 	bc1f	.trax_main.274
-	.loc	2 10 25
+	.loc	3 10 17	#@in 3
 	c_olt_s	$f8, $f4
 .trax_main.271:
 	bc1f	.trax_main.274
@@ -2321,7 +2532,7 @@ trax_main:
 	lw	$f1, 28($sp)
 .trax_main.274:
 	addiu	$f28, $f28, 1
-	.loc	8 55 25
+	.loc	4 55 25	#@in 3
 	beq	$f28, $25, .trax_main.276
 	addiu	$f27, $f27, 11
 .trax_main.275:
@@ -2334,28 +2545,28 @@ trax_main:
 .trax_main.277:
 	movn	$f21, $f1, $9
 .trax_main.278:
-	.loc	5 70 54
+	.loc	6 70 48	#@in 127
 	LOAD	$f8, $f24, 10
 	lw	$4, 16($sp)
 	mul_s	$f6, $4, $f21
 	lw	$f0, 24($sp)
 	mul	$f8, $f8, $f0
 	lw	$2, 20($sp)
-	.loc	6 28 90
+	.loc	7 28 68	#@in 128
 	addu	$f10, $2, $f8
-	.loc	3 53 63
+	.loc	5 53 57	#@in 129
 	LOAD	$f8, $f10, 4
-	.loc	3 53 79
+	.loc	5 53 73	#@in 129
 	LOAD	$f9, $f10, 5
-	.loc	3 53 95
+	.loc	5 53 89	#@in 129
 	LOAD	$f10, $f10, 6
 	lw	$7, 12($sp)
 	add_s	$f6, $7, $f6
-	.loc	3 25 78
+	.loc	5 25 72	#@in 130
 	mul_s	$11, $f8, $f6
-	.loc	3 25 87
+	.loc	5 25 81	#@in 130
 	mul_s	$10, $f9, $f6
-	.loc	3 25 96
+	.loc	5 25 90	#@in 130
 	mul_s	$9, $f10, $f6
 .trax_main.279:
 	FPMIN	$f6, $11, $f2
@@ -2363,22 +2574,22 @@ trax_main:
 	mul	$f8, $6, $f10
 	FPMAX	$f6, $f6, $zero
 	lw	$24, 4($sp)
-	.loc	3 58 22
+	.loc	5 58 13	#@in 131
 	addu	$6, $24, $f8
 	FPMIN	$f8, $10, $f2
-	.loc	3 59 20
+	.loc	5 59 5	#@in 131
 	STORE	$6, $f6, 0
 	FPMAX	$f6, $f8, $zero
 	FPMIN	$f8, $9, $f2
-	.loc	3 60 20
+	.loc	5 60 5	#@in 131
 	STORE	$6, $f6, 1
 	FPMAX	$f6, $f8, $zero
-	.loc	3 61 20
+	.loc	5 61 5	#@in 131
 	STORE	$6, $f6, 2
-	.loc	4 14 69
+	.loc	2 14 59
 	ATOMIC_INC	$6, $zero
 	lw	$11, 0($sp)
-	.loc	4 14 47
+	.loc	2 14 40
 	slt	$f6, $6, $11
 	beqz	$f6, .trax_main.282
 	lw	$23, 104($sp)

@@ -58,6 +58,12 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
         return Ok(());
     }
+    if let Some(mem) = &args.mem_image {
+        let out = args.output.clone().unwrap_or_else(|| mem.with_extension("png"));
+        let (w, h) = mem_image(mem, &out)?;
+        println!("image: {} ({w}x{h}, the framebuffer of {})", out.display(), mem.display());
+        return Ok(());
+    }
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
         return crate::reference::cli::reference_only(args);
     }
@@ -176,9 +182,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     let t0 = Instant::now();
     let (end, report, profile) = match params {
         None => {
-            let result = functional::run(&mut machine, args.stop_cycle);
+            let result = functional::run_with_progress(&mut machine, args.stop_cycle, true);
             let _ = machine.shared.out.flush();
-            let (end, stats) = result.map_err(|f| f.render(&name))?;
+            let (end, stats) = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64(), 1));
             let profile = args.profile.as_ref().map(|_| Profile::functional(&program, &stats));
             (end, report, profile)
@@ -186,7 +192,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         Some(params) => {
             let result = timing::run(&mut machine, params, &timing_opts);
             let _ = machine.shared.out.flush();
-            let r = result.map_err(|f| f.render(&name))?;
+            let r = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64(), r.sim_threads));
             let profile = args.profile.as_ref().map(|_| Profile::timing(&program, &r));
             (r.end, report, profile)
@@ -290,6 +296,16 @@ pub const STOP_CYCLE_EXIT: i32 = 3;
 /// Whether the last [`run`] reached `--stop-cycle` with threads still running.
 pub fn stopped_with_threads_running() -> bool {
     STOPPED.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Read a memory file (raw little-endian words, checked as `--load-mem-file` checks it) and
+/// write its framebuffer (header words XRES, YRES and START_FB) to `out`; the image size.
+pub fn mem_image(mem: &std::path::Path, out: &std::path::Path) -> Result<(u32, u32), String> {
+    let (image, _) = load_mem_image(mem)?;
+    let fb = image.words[crate::scene::layout::header::START_FB] as usize;
+    let rgb = output::framebuffer_rgb(&image.words, fb, image.width, image.height);
+    output::write_image(out, &rgb, image.width, image.height)?;
+    Ok((image.width, image.height))
 }
 
 /// The area and energy costs of the chip the arguments describe ([`crate::power`]).

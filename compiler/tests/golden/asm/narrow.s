@@ -1,4 +1,5 @@
 	.file	1 "tests/golden/asm/narrow.c"
+	#@inline	1 length 1 28 17 0
 main:
 trax_main:
 .trax_main.0:
@@ -19,9 +20,9 @@ trax_main:
 	sb	$zero, 4($sp)
 	.loc	1 26 39
 	lb	$f7, 1($sp)
-	.loc	1 26 60
+	.loc	1 26 49
 	MOV	$f9, 1
-	.loc	1 17 14
+	.loc	1 17 12	#@in 1
 	lb	$f17, 0($sp)
 	bnez	$f17, .trax_main.3
 	LOADIMM	$f0, 0
@@ -34,10 +35,11 @@ trax_main:
 	bnez	$f19, .trax_main.3
 	addiu	$f0, $f0, 1
 .trax_main.6:
-	.loc	1 26 60
+	.loc	1 26 39
 	addu	$8, $f7, $f9
+	.loc	1 26 23
 	andi	$8, $8, 255
-	.loc	1 27 13
+	.loc	1 27 5
 	LOADIMM	$9, 45875200
 	sll	$8, $8, 16
 	addu	$8, $8, $9
@@ -45,8 +47,9 @@ trax_main:
 	LOADIMM	$9, 1065353216
 	addu	$8, $f0, $8
 	addu	$8, $8, $9
-	.loc	1 28 62
+	.loc	1 28 17
 	addiu	$8, $8, -3
+	.loc	1 28 5
 	PRINT	$8
 	jr	$ra
 	addiu	$sp, $sp, 8
