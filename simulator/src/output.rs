@@ -33,9 +33,10 @@ pub fn framebuffer_rgb(gmem: &[u32], fb: usize, width: u32, height: u32) -> Vec<
 pub fn write_image(path: &Path, rgb: &[u8], width: u32, height: u32) -> Result<(), String> {
     let err = |e: &dyn std::fmt::Display| format!("cannot write image `{}`: {e}", path.display());
     if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("ppm")) {
-        let mut f = std::fs::File::create(path).map_err(|e| err(&e))?;
-        write!(f, "P6\n{width} {height}\n255\n").map_err(|e| err(&e))?;
-        f.write_all(rgb).map_err(|e| err(&e))?;
+        // simtrax's exact bytes (`P6\nW H\n255\n`), so images compare equal with `cmp`;
+        // image's PNM encoder writes `P6\nW H 255\n` (PPM is read with its decoder)
+        let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| err(&e))?);
+        write!(f, "P6\n{width} {height}\n255\n").and_then(|_| f.write_all(rgb)).and_then(|_| f.flush()).map_err(|e| err(&e))?;
         return Ok(());
     }
     image::save_buffer_with_format(path, rgb, width, height, image::ExtendedColorType::Rgb8, image::ImageFormat::Png)

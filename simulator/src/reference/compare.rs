@@ -50,38 +50,13 @@ fn flip_rows(rgb: &[f32], width: usize, height: usize) -> Vec<f32> {
     rgb.chunks_exact(3 * width).rev().take(height).flatten().copied().collect()
 }
 
-/// Parse a binary PPM with a maximum value of 255 (as traxsim and simtrax write them).
+/// Parse a binary PPM (8-bit as traxsim and simtrax write them, or 16-bit) with `image`'s
+/// PNM decoder.
 fn parse_ppm(bytes: &[u8]) -> Result<ImageFile, String> {
-    let mut pos = 2;
-    let mut field = |what: &str| -> Result<u32, String> {
-        loop {
-            while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
-                pos += 1;
-            }
-            if bytes.get(pos) == Some(&b'#') {
-                while pos < bytes.len() && bytes[pos] != b'\n' {
-                    pos += 1;
-                }
-            } else {
-                break;
-            }
-        }
-        let start = pos;
-        while pos < bytes.len() && bytes[pos].is_ascii_digit() {
-            pos += 1;
-        }
-        std::str::from_utf8(&bytes[start..pos]).ok().and_then(|s| s.parse().ok()).ok_or_else(|| format!("bad PPM {what}"))
-    };
-    let (width, height, max) = (field("width")?, field("height")?, field("maximum value")?);
-    if max != 255 {
-        return Err(format!("PPM maximum value {max}: only 8-bit PPM (255) is read"));
-    }
-    let data = &bytes[(pos + 1).min(bytes.len())..];
-    let n = 3 * width as usize * height as usize;
-    if data.len() < n {
-        return Err(format!("PPM data too short: {} bytes for {width}x{height}", data.len()));
-    }
-    Ok(ImageFile { width, height, rgb: data[..n].iter().map(|&b| b as f32 / 255.0).collect() })
+    let img = image::load_from_memory_with_format(bytes, image::ImageFormat::Pnm).map_err(|e| format!("bad PPM: {e}"))?;
+    let rgb = img.to_rgb32f();
+    let (width, height) = rgb.dimensions();
+    Ok(ImageFile { width, height, rgb: rgb.into_raw() })
 }
 
 /// One image against another.
@@ -216,8 +191,9 @@ mod tests {
         let a = ImageFile { width: 2, height: 1, rgb: vec![0.0; 6] };
         let b = ImageFile { width: 1, height: 2, rgb: vec![0.0; 6] };
         assert!(compare_images(&a, &b, 67.0, 1e-3).unwrap_err().contains("differ in size"));
-        assert!(parse_ppm(b"P6\n2 1\n65535\n").unwrap_err().contains("only 8-bit"));
-        assert!(parse_ppm(b"P6\n2 1\n255\n\x00\x00").unwrap_err().contains("too short"));
+        assert!(parse_ppm(b"P6\n2 1\n255\n\x00\x00").unwrap_err().starts_with("bad PPM"));
+        let wide = parse_ppm(b"P6\n1 1\n65535\n\xff\xff\x00\x00\x80\x00").unwrap();
+        assert_eq!(wide.rgb[..2], [1.0, 0.0]);
         let p = parse_ppm(b"P6\n# comment\n1 1\n255\n\xff\x00\x33").unwrap();
         assert_eq!(p.rgb, vec![1.0, 0.0, 0.2]);
     }
