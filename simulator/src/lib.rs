@@ -11,6 +11,7 @@ pub mod bench;
 pub mod cli;
 pub mod config;
 pub mod functional;
+pub mod host_time;
 pub mod interrupt;
 pub mod machine;
 pub mod output;

@@ -21,7 +21,8 @@
 //!   adjacent and every left child has an odd index. Leaves are contiguous runs of the triangle
 //!   array in left-first depth-first order; inside a leaf, triangles are in x-midpoint order.
 
-use std::time::{Duration, Instant};
+use crate::host_time::Stopwatch;
+use std::time::Duration;
 
 /// One node as built (before the +0.001 on max and the address fix-up of the memory image).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,6 +65,8 @@ pub struct BvhStats {
     pub sah_cost: f64,
     /// Wall-clock build time (sorting, building and costing).
     pub build_time: Duration,
+    /// CPU time of the build, all host threads.
+    pub build_cpu: Duration,
 }
 
 /// A built BVH.
@@ -126,37 +129,55 @@ impl Aabb {
             self.hi[k] = self.hi[k].max(b.hi[k]);
         }
     }
-    #[inline]
+    #[cfg(test)]
     fn area(&self) -> f64 {
         box_area(&self.lo, &self.hi)
+    }
+}
+
+/// A box as the sweeps keep it: four lanes (the fourth is 0) so that growing it is one
+/// min and one max of four floats.
+#[derive(Clone, Copy)]
+#[repr(C, align(32))]
+struct B4 {
+    lo: [f32; 4],
+    hi: [f32; 4],
+}
+
+impl B4 {
+    const EMPTY: B4 = B4 { lo: [f32::INFINITY, f32::INFINITY, f32::INFINITY, 0.0], hi: [f32::NEG_INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY, 0.0] };
+    fn of(b: &Aabb) -> B4 {
+        B4 { lo: [b.lo[0], b.lo[1], b.lo[2], 0.0], hi: [b.hi[0], b.hi[1], b.hi[2], 0.0] }
+    }
+    fn aabb(&self) -> Aabb {
+        Aabb { lo: [self.lo[0], self.lo[1], self.lo[2]], hi: [self.hi[0], self.hi[1], self.hi[2]] }
+    }
+    /// The union, as [`Aabb::grow`] computes it except for the sign of a zero bound (a NaN
+    /// bound of `b` is ignored, as `f32::min` ignores it; `self` never holds one).
+    #[inline(always)]
+    fn grow(&mut self, b: &B4) {
+        for k in 0..4 {
+            self.lo[k] = if b.lo[k] < self.lo[k] { b.lo[k] } else { self.lo[k] };
+            self.hi[k] = if b.hi[k] > self.hi[k] { b.hi[k] } else { self.hi[k] };
+        }
+    }
+    /// [`box_area`], the same operations in the same order.
+    #[inline(always)]
+    fn area(&self) -> f64 {
+        let d = [self.hi[0] as f64 - self.lo[0] as f64, self.hi[1] as f64 - self.lo[1] as f64, self.hi[2] as f64 - self.lo[2] as f64];
+        if d[0] < 0.0 || d[1] < 0.0 || d[2] < 0.0 {
+            return 0.0;
+        }
+        2.0 * (d[0] * d[1] + d[0] * d[2] + d[1] * d[2])
     }
 }
 
 /// Build a BVH over triangles given as 9 floats each (p0, p1, p2). `max_leaf` ≥ 1.
 /// An empty input gives an empty tree.
 pub fn build(positions: &[f32], max_leaf: u32) -> Bvh {
-    let start = Instant::now();
+    let start = Stopwatch::start();
     let max_leaf = max_leaf.max(1) as usize;
     let n = positions.len() / 9;
-    let boxes: Vec<Aabb> = positions
-        .chunks_exact(9)
-        .map(|p| {
-            let mut b = Aabb::EMPTY;
-            for v in p.chunks_exact(3) {
-                b.grow(&Aabb { lo: [v[0], v[1], v[2]], hi: [v[0], v[1], v[2]] });
-            }
-            b
-        })
-        .collect();
-    // Halving each bound first keeps the midpoint finite for any finite input.
-    let mid = |t: u32, a: usize| boxes[t as usize].lo[a] * 0.5 + boxes[t as usize].hi[a] * 0.5;
-    let mut order: [Vec<u32>; 3] = std::array::from_fn(|a| {
-        let mut v: Vec<u32> = (0..n as u32).collect();
-        v.sort_unstable_by(|&x, &y| mid(x, a).total_cmp(&mid(y, a)).then(x.cmp(&y)));
-        v
-    });
-
-    let mut nodes: Vec<BvhNode> = Vec::with_capacity(2 * n.max(1));
     let mut stats = BvhStats {
         nodes: 0,
         leaves: 0,
@@ -166,136 +187,392 @@ pub fn build(positions: &[f32], max_leaf: u32) -> Bvh {
         forced_splits: 0,
         sah_cost: 0.0,
         build_time: Duration::ZERO,
+        build_cpu: Duration::ZERO,
     };
     if n == 0 {
-        stats.build_time = start.elapsed();
-        return Bvh { nodes, order: Vec::new(), stats };
+        (stats.build_time, stats.build_cpu) = (start.elapsed().wall, start.elapsed().cpu);
+        return Bvh { nodes: Vec::new(), order: Vec::new(), stats };
     }
+    let boxes: Vec<Aabb> = positions.chunks_exact(9).map(triangle_box).collect();
+    // Halving each bound first keeps the midpoint finite for any finite input.
+    let mid = |t: u32, a: usize| boxes[t as usize].lo[a] * 0.5 + boxes[t as usize].hi[a] * 0.5;
+    // The sweeps read triangle boxes in each axis order; labelling triangles along a space-filling
+    // curve keeps a node's boxes close together in memory at every level. Labels only place data:
+    // every order and tie-break below is by input index.
+    let perm = morton_order(&boxes);
+    let mut label = vec![0u32; n];
+    for (l, &t) in perm.iter().enumerate() {
+        label[t as usize] = l as u32;
+    }
+    // Each axis by (midpoint, input index): a stable radix sort of the midpoints' total-order
+    // keys, starting from input order.
+    let order: [Vec<u32>; 3] = std::array::from_fn(|a| {
+        let keys: Vec<u32> = (0..n as u32).map(|t| total_order_key(mid(t, a))).collect();
+        let mut v = radix_order(&keys, 32);
+        for t in v.iter_mut() {
+            *t = label[*t as usize];
+        }
+        v
+    });
+    drop(label);
+    let boxes: Vec<B4> = perm.iter().map(|&t| B4::of(&boxes[t as usize])).collect();
+    let mut root = B4::EMPTY;
+    for b in &boxes {
+        root.grow(b);
+    }
+    let mut b = Builder::new(&boxes, order, max_leaf, 0, COMPACT_AT);
+    let mut nodes: Vec<BvhNode> = Vec::with_capacity(2 * n);
     nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
-    let mut right_area = vec![0f64; n];
-    let mut is_left = vec![false; n];
-    let mut tmp = vec![0u32; n];
-    // (node, first, end, depth); popping the left child first gives simtrax's pre-order.
-    let mut stack: Vec<(u32, usize, usize, u32)> = vec![(0, 0, n, 0)];
-    while let Some((id, s, e, depth)) = stack.pop() {
-        let cnt = e - s;
-        let mut bb = Aabb::EMPTY;
-        for &t in &order[0][s..e] {
-            bb.grow(&boxes[t as usize]);
-        }
-        stats.max_depth = stats.max_depth.max(depth);
-        let node_area = bb.area();
-        let split = if cnt == 1 {
-            None
-        } else if node_area > 0.0 && node_area.is_finite() {
-            choose_split(&order, &boxes, s, e, node_area, max_leaf, &mut right_area, &mut stats.forced_splits)
-        } else if cnt > max_leaf {
-            Some((0, cnt / 2))
-        } else {
-            None
-        };
-        let node = &mut nodes[id as usize];
-        node.min = bb.lo;
-        node.max = bb.hi;
-        match split {
-            None => {
-                node.count = cnt as u32;
-                node.index = s as u32;
-                stats.leaves += 1;
-                stats.max_leaf_triangles = stats.max_leaf_triangles.max(cnt as u32);
-            }
-            Some((axis, k)) => {
-                let left = nodes.len() as u32;
-                nodes[id as usize].count = 0;
-                nodes[id as usize].index = left;
-                nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
-                nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
-                partition(&mut order, axis, s, e, s + k, &mut is_left, &mut tmp);
-                stack.push((left + 1, s + k, e, depth + 1));
-                stack.push((left, s, s + k, depth + 1));
-            }
-        }
-    }
+    b.subtree(&mut nodes, 0, 0, n, 0, root, &mut stats);
     stats.nodes = nodes.len() as u32;
     stats.sah_cost = sah_cost(&nodes);
-    let [x_order, _, _] = order;
-    stats.build_time = start.elapsed();
-    Bvh { nodes, order: x_order, stats }
+    let [x_order, _, _] = b.order;
+    let order = x_order.into_iter().map(|l| perm[l as usize]).collect();
+    let t = start.elapsed();
+    (stats.build_time, stats.build_cpu) = (t.wall, t.cpu);
+    Bvh { nodes, order, stats }
 }
 
-/// The split (axis, k) of `order[..][s..e]` by simtrax's SAH rules, or None for a leaf.
-#[allow(clippy::too_many_arguments)]
-fn choose_split(
-    order: &[Vec<u32>; 3],
-    boxes: &[Aabb],
-    s: usize,
-    e: usize,
-    node_area: f64,
+fn triangle_box(p: &[f32]) -> Aabb {
+    let mut b = Aabb::EMPTY;
+    for v in p.chunks_exact(3) {
+        b.grow(&Aabb { lo: [v[0], v[1], v[2]], hi: [v[0], v[1], v[2]] });
+    }
+    b
+}
+
+/// Triangle indices sorted by the 30-bit Morton code of their box centres (a radix sort; ties
+/// by index). Only a memory layout: any permutation gives the same tree.
+fn morton_order(boxes: &[Aabb]) -> Vec<u32> {
+    let mut lo = [f32::INFINITY; 3];
+    let mut hi = [f32::NEG_INFINITY; 3];
+    for b in boxes {
+        for a in 0..3 {
+            let c = b.lo[a] * 0.5 + b.hi[a] * 0.5;
+            lo[a] = lo[a].min(c);
+            hi[a] = hi[a].max(c);
+        }
+    }
+    let scale: [f32; 3] = std::array::from_fn(|a| if hi[a] > lo[a] { 1023.0 / (hi[a] - lo[a]) } else { 0.0 });
+    let spread = |v: u32| {
+        let mut x = v & 0x3ff;
+        x = (x | (x << 16)) & 0x030000ff;
+        x = (x | (x << 8)) & 0x0300f00f;
+        x = (x | (x << 4)) & 0x030c30c3;
+        (x | (x << 2)) & 0x09249249
+    };
+    let codes: Vec<u32> = boxes
+        .iter()
+        .map(|b| {
+            let q = |a: usize| (((b.lo[a] * 0.5 + b.hi[a] * 0.5) - lo[a]) * scale[a]).clamp(0.0, 1023.0) as u32;
+            spread(q(0)) | (spread(q(1)) << 1) | (spread(q(2)) << 2)
+        })
+        .collect();
+    radix_order(&codes, 30)
+}
+
+/// The bits of `x` as an unsigned key in `f32::total_cmp` order.
+fn total_order_key(x: f32) -> u32 {
+    let b = x.to_bits();
+    if b >> 31 == 1 { !b } else { b | 0x8000_0000 }
+}
+
+/// Indices 0..n sorted by `keys[i]` (the low `bits` bits), ties in index order: an LSD radix
+/// sort, 11 bits a pass.
+fn radix_order(keys: &[u32], bits: u32) -> Vec<u32> {
+    let mut items: Vec<u64> = keys.iter().enumerate().map(|(i, &k)| (k as u64) << 32 | i as u64).collect();
+    let mut tmp = vec![0u64; items.len()];
+    let mut shift = 32;
+    while shift < 32 + bits {
+        let mut count = vec![0usize; 2049];
+        for &it in &items {
+            count[((it >> shift) & 0x7ff) as usize + 1] += 1;
+        }
+        for d in 0..2048 {
+            count[d + 1] += count[d];
+        }
+        for &it in &items {
+            let d = ((it >> shift) & 0x7ff) as usize;
+            tmp[count[d]] = it;
+            count[d] += 1;
+        }
+        std::mem::swap(&mut items, &mut tmp);
+        shift += 11;
+    }
+    items.into_iter().map(|it| it as u32).collect()
+}
+
+/// The builder's working arrays, indexed by position in the triangle array (`order`, `gbox`,
+/// `xs`, `tmp`) or by label (`boxes`, `is_left`).
+struct Builder<'a> {
+    boxes: &'a [B4],
+    order: [Vec<u32>; 3],
+    gbox: Vec<B4>,
+    xs: Vec<f64>,
+    is_left: Vec<bool>,
+    tmp: Vec<u32>,
     max_leaf: usize,
-    right_area: &mut [f64],
-    forced_splits: &mut u32,
-) -> Option<(usize, usize)> {
-    let cnt = e - s;
-    let mut best_cost = cnt as f64;
-    let mut best = None;
-    // Cheapest split regardless of the leaf cost; ties closest to the median.
-    let mut fallback = (f64::INFINITY, usize::MAX, (0usize, cnt / 2));
-    for (axis, ord) in order.iter().enumerate() {
-        let ord = &ord[s..e];
-        let mut rb = Aabb::EMPTY;
-        for k in (1..cnt).rev() {
-            rb.grow(&boxes[ord[k] as usize]);
-            right_area[k] = rb.area();
-        }
-        let mut lb = Aabb::EMPTY;
-        let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
-        for k in 1..cnt {
-            lb.grow(&boxes[ord[k - 1] as usize]);
-            let cost = 1.0 + (k as f64 * lb.area() + (cnt - k) as f64 * right_area[k]) / node_area;
-            if cost <= axis_cost {
-                (axis_cost, axis_k) = (cost, k);
-            }
-            let dist = k.abs_diff(cnt / 2);
-            if cost < fallback.0 || (cost == fallback.0 && dist < fallback.1) {
-                fallback = (cost, dist, (axis, k));
-            }
-        }
-        if axis_cost < best_cost {
-            best_cost = axis_cost;
-            best = Some((axis, axis_k));
-        }
-    }
-    if best.is_none() && cnt > max_leaf {
-        *forced_splits += 1;
-        return Some(fallback.2);
-    }
-    best
+    /// Position of this builder's first triangle in the whole triangle array.
+    base: usize,
+    /// Subtrees of at most this many triangles are built on compact copies (0: never).
+    compact_at: usize,
+    /// Label to compact-copy position, for the labels of the subtree being copied.
+    remap: Vec<u32>,
 }
 
-/// Split the range [s, e) of all three orders so that the first `mid − s` triangles of
-/// `order[axis]` come first in each, keeping each order's relative sequence (stable).
-fn partition(order: &mut [Vec<u32>; 3], axis: usize, s: usize, e: usize, mid: usize, is_left: &mut [bool], tmp: &mut [u32]) {
-    for (i, &t) in order[axis][s..e].iter().enumerate() {
-        is_left[t as usize] = s + i < mid;
-    }
-    for (b, ord) in order.iter_mut().enumerate() {
-        if b == axis {
-            continue;
+/// Subtrees of at most this many triangles are built on their own compact copies of the
+/// boxes and orders, which stay in the host's L2 cache (8 K boxes are 256 KiB); above it the
+/// sweeps gather from the whole box array.
+const COMPACT_AT: usize = 8192;
+
+impl<'a> Builder<'a> {
+    fn new(boxes: &'a [B4], order: [Vec<u32>; 3], max_leaf: usize, base: usize, compact_at: usize) -> Self {
+        let n = order[0].len();
+        Builder {
+            boxes,
+            order,
+            gbox: vec![B4::EMPTY; n],
+            xs: vec![0.0; n],
+            is_left: vec![false; n],
+            tmp: vec![0; n],
+            max_leaf,
+            base,
+            compact_at,
+            remap: if compact_at > 0 && n > compact_at { vec![0; boxes.len()] } else { Vec::new() },
         }
-        let r = &mut ord[s..e];
-        let mut l = 0;
-        let mut rr = mid - s;
-        for &t in r.iter() {
-            if is_left[t as usize] {
-                tmp[l] = t;
-                l += 1;
+    }
+
+    /// Build the subtree of node `id` over positions [s, e) on compact copies: the
+    /// subtree's boxes in x order, labels renumbered to match, and its own scratch arrays.
+    #[allow(clippy::too_many_arguments)]
+    fn compact_subtree(&mut self, nodes: &mut Vec<BvhNode>, id: u32, s: usize, e: usize, depth: u32, bb: B4, stats: &mut BvhStats) {
+        let cnt = e - s;
+        let glab: Vec<u32> = self.order[0][s..e].to_vec();
+        for (i, &g) in glab.iter().enumerate() {
+            self.remap[g as usize] = i as u32;
+        }
+        let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize]).collect();
+        let remap = &self.remap;
+        let order = [(0..cnt as u32).collect(), self.order[1][s..e].iter().map(|&g| remap[g as usize]).collect(), self.order[2][s..e].iter().map(|&g| remap[g as usize]).collect()];
+        let mut local = Builder::new(&boxes, order, self.max_leaf, self.base + s, 0);
+        local.subtree(nodes, id, 0, cnt, depth, bb, stats);
+        for (dst, &l) in self.order[0][s..e].iter_mut().zip(&local.order[0]) {
+            *dst = glab[l as usize];
+        }
+    }
+
+    /// Build the subtree of node `id` (already allocated) over positions [s, e), whose box is
+    /// `bb`, appending its descendants to `nodes` in simtrax's pre-order.
+    #[allow(clippy::too_many_arguments)]
+    fn subtree(&mut self, nodes: &mut Vec<BvhNode>, id: u32, s: usize, e: usize, depth: u32, bb: B4, stats: &mut BvhStats) {
+        // (node, first, end, depth, box); popping the left child first gives simtrax's pre-order.
+        let mut stack: Vec<(u32, usize, usize, u32, B4)> = vec![(id, s, e, depth, bb)];
+        while let Some((id, s, e, depth, bb)) = stack.pop() {
+            let cnt = e - s;
+            if cnt <= self.compact_at && cnt > 1 {
+                self.compact_subtree(nodes, id, s, e, depth, bb, stats);
+                continue;
+            }
+            stats.max_depth = stats.max_depth.max(depth);
+            let node_area = bb.area();
+            let split = if cnt == 1 {
+                None
+            } else if node_area > 0.0 && node_area.is_finite() {
+                self.choose_split(s, e, node_area, &mut stats.forced_splits)
+            } else if cnt > self.max_leaf {
+                Some(self.split_boxes(s, e, 0, cnt / 2))
             } else {
-                tmp[rr] = t;
-                rr += 1;
+                None
+            };
+            // min/max fold to the same value in any order, except that +0.0 and -0.0 compare
+            // equal: a box with a zero bound is folded in x order, as simtrax's builder does, so
+            // that the sign of its zeros is the same.
+            let bb = if bb.lo[..3].iter().chain(&bb.hi[..3]).any(|&v| v == 0.0) { self.fold(0, s, e) } else { bb.aabb() };
+            let node = &mut nodes[id as usize];
+            node.min = bb.lo;
+            node.max = bb.hi;
+            match split {
+                None => {
+                    node.count = cnt as u32;
+                    node.index = (self.base + s) as u32;
+                    stats.leaves += 1;
+                    stats.max_leaf_triangles = stats.max_leaf_triangles.max(cnt as u32);
+                }
+                Some(Split { axis, k, left, right }) => {
+                    let l = nodes.len() as u32;
+                    nodes[id as usize].count = 0;
+                    nodes[id as usize].index = l;
+                    nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+                    nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+                    self.partition(axis, s, e, s + k);
+                    stack.push((l + 1, s + k, e, depth + 1, right));
+                    stack.push((l, s, s + k, depth + 1, left));
+                }
             }
         }
-        r.copy_from_slice(&tmp[..e - s]);
     }
+
+    /// The split of positions [s, e) by simtrax's SAH rules, or None for a leaf.
+    fn choose_split(&mut self, s: usize, e: usize, node_area: f64, forced_splits: &mut u32) -> Option<Split> {
+        let cnt = e - s;
+        let mut best_cost = cnt as f64;
+        let mut best: Option<Split> = None;
+        let boxes = self.boxes;
+        for axis in 0..3 {
+            let ord = &self.order[axis][s..e];
+            // The right sweep gathers the boxes once (the left one reads them in sequence) and
+            // keeps the right side's area; the left sweep overwrites it with the cost's
+            // numerator x(k) = k·A(L) + (n−k)·A(R).
+            let gbox = &mut self.gbox[s..e];
+            let xs = &mut self.xs[s..e];
+            let mut rb = B4::EMPTY;
+            for k in (1..cnt).rev() {
+                let b = boxes[ord[k] as usize];
+                gbox[k] = b;
+                rb.grow(&b);
+                xs[k] = rb.area();
+            }
+            gbox[0] = boxes[ord[0] as usize];
+            let mut lb = B4::EMPTY;
+            let (mut xmin, mut kmin, mut lbmin) = (f64::INFINITY, 0, B4::EMPTY);
+            for k in 1..cnt {
+                lb.grow(&gbox[k - 1]);
+                let x = k as f64 * lb.area() + (cnt - k) as f64 * xs[k];
+                xs[k] = x;
+                if x <= xmin {
+                    (xmin, kmin, lbmin) = (x, k, lb);
+                }
+            }
+            // cost(k) = 1 + x(k)/A rounds monotonically in x, so the least cost is cost(kmin);
+            // simtrax keeps the last k of least cost, which can only be a later k whose x is
+            // within rounding of xmin: those few are costed exactly.
+            let (axis_cost, axis_k) = if xmin.is_finite() {
+                let c = 1.0 + xmin / node_area;
+                let ulp = f64::from_bits(c.to_bits() + 1) - c;
+                let bound = ((c - 1.0) + 4.0 * ulp) * node_area * (1.0 + 1e-12);
+                let mut axis_k = kmin;
+                for k in (kmin + 1..cnt).rev() {
+                    if xs[k] <= bound && 1.0 + xs[k] / node_area == c {
+                        axis_k = k;
+                        break;
+                    }
+                }
+                (c, axis_k)
+            } else {
+                let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
+                for k in 1..cnt {
+                    let cost = 1.0 + xs[k] / node_area;
+                    if cost <= axis_cost {
+                        (axis_cost, axis_k) = (cost, k);
+                    }
+                }
+                (axis_cost, axis_k)
+            };
+            if axis_cost < best_cost && axis_k > 0 {
+                best_cost = axis_cost;
+                let mut left = lbmin;
+                if axis_k != kmin {
+                    left = B4::EMPTY;
+                    gbox[..axis_k].iter().for_each(|b| left.grow(b));
+                }
+                let mut right = B4::EMPTY;
+                gbox[axis_k..].iter().for_each(|b| right.grow(b));
+                best = Some(Split { axis, k: axis_k, left, right });
+            }
+        }
+        if best.is_none() && cnt > self.max_leaf {
+            *forced_splits += 1;
+            let (axis, k) = self.cheapest_split(s, e, node_area);
+            return Some(self.split_boxes(s, e, axis, k));
+        }
+        best
+    }
+
+    /// The cheapest split whatever the leaf cost, ties closest to the median, then first in
+    /// (axis, k) order (for nodes the bound forces to split).
+    fn cheapest_split(&mut self, s: usize, e: usize, node_area: f64) -> (usize, usize) {
+        let cnt = e - s;
+        let boxes = self.boxes;
+        let mut fallback = (f64::INFINITY, usize::MAX, (0usize, cnt / 2));
+        for axis in 0..3 {
+            let ord = &self.order[axis][s..e];
+            let xs = &mut self.xs[s..e];
+            let mut rb = B4::EMPTY;
+            for k in (1..cnt).rev() {
+                rb.grow(&boxes[ord[k] as usize]);
+                xs[k] = rb.area();
+            }
+            let mut lb = B4::EMPTY;
+            for k in 1..cnt {
+                lb.grow(&boxes[ord[k - 1] as usize]);
+                let cost = 1.0 + (k as f64 * lb.area() + (cnt - k) as f64 * xs[k]) / node_area;
+                let dist = k.abs_diff(cnt / 2);
+                if cost < fallback.0 || (cost == fallback.0 && dist < fallback.1) {
+                    fallback = (cost, dist, (axis, k));
+                }
+            }
+        }
+        fallback.2
+    }
+
+    /// The union of the boxes of `order[axis][s..e]`, folded in that order.
+    fn fold(&self, axis: usize, s: usize, e: usize) -> Aabb {
+        let mut b = Aabb::EMPTY;
+        for &t in &self.order[axis][s..e] {
+            b.grow(&self.boxes[t as usize].aabb());
+        }
+        b
+    }
+
+    /// The split after the first `k` triangles of `order[axis][s..e]`, with its children's boxes.
+    fn split_boxes(&self, s: usize, e: usize, axis: usize, k: usize) -> Split {
+        let (mut left, mut right) = (B4::EMPTY, B4::EMPTY);
+        let ord = &self.order[axis][s..e];
+        for &t in &ord[..k] {
+            left.grow(&self.boxes[t as usize]);
+        }
+        for &t in &ord[k..] {
+            right.grow(&self.boxes[t as usize]);
+        }
+        Split { axis, k, left, right }
+    }
+
+    /// Split the range [s, e) of all three orders so that the first `mid − s` triangles of
+    /// `order[axis]` come first in each, keeping each order's relative sequence (stable).
+    fn partition(&mut self, axis: usize, s: usize, e: usize, mid: usize) {
+        let is_left = &mut self.is_left;
+        for (i, &t) in self.order[axis][s..e].iter().enumerate() {
+            is_left[t as usize] = s + i < mid;
+        }
+        let tmp = &mut self.tmp[s..e];
+        for (b, ord) in self.order.iter_mut().enumerate() {
+            if b == axis {
+                continue;
+            }
+            let r = &mut ord[s..e];
+            let mut l = 0;
+            let mut rr = mid - s;
+            for &t in r.iter() {
+                if is_left[t as usize] {
+                    tmp[l] = t;
+                    l += 1;
+                } else {
+                    tmp[rr] = t;
+                    rr += 1;
+                }
+            }
+            r.copy_from_slice(tmp);
+        }
+    }
+}
+
+/// A chosen split: after the first `k` triangles of the node's `axis` order, with the
+/// children's tight boxes (min/max are exact, so these equal boxes recomputed from the children).
+struct Split {
+    axis: usize,
+    k: usize,
+    left: B4,
+    right: B4,
 }
 
 #[cfg(test)]

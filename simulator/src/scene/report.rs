@@ -134,14 +134,15 @@ impl fmt::Display for SceneReport {
             let forced = if b.forced_splits > 0 { format!(", {} split(s) forced by the bound", b.forced_splits) } else { String::new() };
             writeln!(
                 f,
-                "bvh: {} nodes, {} leaves, depth {}, largest leaf {} (bound {}{forced}), SAH cost {:.6}, built in {:.1} ms",
+                "bvh: {} nodes, {} leaves, depth {}, largest leaf {} (bound {}{forced}), SAH cost {:.6}, built in {:.1} ms ({:.1} ms CPU)",
                 b.nodes,
                 b.leaves,
                 b.max_depth,
                 b.max_leaf_triangles,
                 b.max_leaf_size,
                 b.sah_cost,
-                b.build_time.as_secs_f64() * 1e3
+                b.build_time.as_secs_f64() * 1e3,
+                b.build_cpu.as_secs_f64() * 1e3
             )?;
         }
         if let (Some(v), Some(from)) = (&self.view, &self.camera_from) {
