@@ -175,6 +175,12 @@ impl B4 {
 /// Build a BVH over triangles given as 9 floats each (p0, p1, p2). `max_leaf` ≥ 1.
 /// An empty input gives an empty tree.
 pub fn build(positions: &[f32], max_leaf: u32) -> Bvh {
+    build_compacting(positions, max_leaf, COMPACT_AT)
+}
+
+/// [`build`], building subtrees of at most `compact_at` triangles on compact copies (0: never).
+/// The tree does not depend on `compact_at`; tests vary it to reach every path on small inputs.
+pub(super) fn build_compacting(positions: &[f32], max_leaf: u32, compact_at: usize) -> Bvh {
     let start = Stopwatch::start();
     let max_leaf = max_leaf.max(1) as usize;
     let n = positions.len() / 9;
@@ -220,7 +226,7 @@ pub fn build(positions: &[f32], max_leaf: u32) -> Bvh {
     for b in &boxes {
         root.grow(b);
     }
-    let mut b = Builder::new(&boxes, order, max_leaf, 0, COMPACT_AT);
+    let mut b = Builder::new(&boxes, order, max_leaf, 0, compact_at);
     let mut nodes: Vec<BvhNode> = Vec::with_capacity(2 * n);
     nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
     b.subtree(&mut nodes, 0, 0, n, 0, root, &mut stats);
@@ -369,7 +375,8 @@ impl<'a> Builder<'a> {
         let mut stack: Vec<(u32, usize, usize, u32, B4)> = vec![(id, s, e, depth, bb)];
         while let Some((id, s, e, depth, bb)) = stack.pop() {
             let cnt = e - s;
-            if cnt <= self.compact_at && cnt > 1 {
+            // (`remap` is empty when the whole input fits: it is compact already.)
+            if cnt <= self.compact_at && cnt > 1 && !self.remap.is_empty() {
                 self.compact_subtree(nodes, id, s, e, depth, bb, stats);
                 continue;
             }

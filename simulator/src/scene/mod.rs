@@ -6,6 +6,8 @@
 //! Nothing here panics on bad input.
 
 pub mod bvh;
+#[cfg(test)]
+mod bvh_reference;
 pub mod cornell;
 mod dot;
 mod error;
