@@ -7,6 +7,8 @@
 
 pub mod builtin;
 pub mod bvh;
+#[cfg(test)]
+mod bvh_reference;
 pub mod cornell;
 mod dot;
 mod error;
