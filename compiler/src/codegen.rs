@@ -54,7 +54,11 @@ impl SourcePositions for MapPositions<'_> {
 /// Optimise and compile `m`.
 pub fn run(mut m: Module, opts: &CodegenOptions, pos: &dyn SourcePositions, t: &mut Timings) -> Products {
     let remarks = opt::optimize(&mut m, opts.opt, t);
-    let inline_remarks = remarks.iter().map(|r| render_remark(r, pos)).collect();
+    // A call that came from an inlined body has a tagged location: name its own line.
+    let inline_remarks = remarks
+        .iter()
+        .map(|r| render_remark(&opt::inline::Remark { loc: m.inlined.resolve(r.loc).0, ..r.clone() }, pos))
+        .collect();
     let clif_opt = if opts.intermediate_text { opt::print(&m) } else { String::new() };
     let bopts = backend::Options { optimize: opts.opt != OptLevel::O0, latencies: opts.latencies.clone(), vcode_text: opts.intermediate_text };
     let out = backend::compile(&m, &bopts, pos, t);

@@ -58,6 +58,12 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
         return Ok(());
     }
+    if let Some(mem) = &args.mem_image {
+        let out = args.output.clone().unwrap_or_else(|| mem.with_extension("png"));
+        let (w, h) = mem_image(mem, &out)?;
+        println!("image: {} ({w}x{h}, the framebuffer of {})", out.display(), mem.display());
+        return Ok(());
+    }
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
         return crate::reference::cli::reference_only(args);
     }
@@ -147,6 +153,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     // --reference renders from the initial image after the run.
     let ref_image = args.reference.as_ref().map(|_| image.clone());
     let program = Arc::new(program);
+    check_host_memory(args, image.words.len() as u64)?;
     let mut words = image.words;
     if image.address_space_words > words.len() as u64 {
         // zeroed pages are mapped lazily: only what the image and the kernel touch is resident
@@ -175,9 +182,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     let t0 = Instant::now();
     let (end, report, profile) = match params {
         None => {
-            let result = functional::run(&mut machine, args.stop_cycle);
+            let result = functional::run_with_progress(&mut machine, args.stop_cycle, true);
             let _ = machine.shared.out.flush();
-            let (end, stats) = result.map_err(|f| f.render(&name))?;
+            let (end, stats) = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::functional(&stats, &info(t0.elapsed().as_secs_f64(), 1));
             let profile = args.profile.as_ref().map(|_| Profile::functional(&program, &stats));
             (end, report, profile)
@@ -185,7 +192,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         Some(params) => {
             let result = timing::run(&mut machine, params, &timing_opts);
             let _ = machine.shared.out.flush();
-            let r = result.map_err(|f| f.render(&name))?;
+            let r = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64(), r.sim_threads));
             let profile = args.profile.as_ref().map(|_| Profile::timing(&program, &r));
             (r.end, report, profile)
@@ -247,6 +254,39 @@ pub fn run(args: &Args) -> Result<(), String> {
     Ok(())
 }
 
+/// Host bytes a chip of this shape needs, roughly: per thread its 32 KiB local store, its
+/// registers and its scheduling state; per TM its L1 tags and queues; the memory image.
+pub fn host_bytes(args: &Args, image_words: u64) -> u64 {
+    let threads = args.num_tms as u64 * args.num_thread_procs as u64 * args.num_l2s as u64;
+    let tms = args.num_tms as u64 * args.num_l2s as u64;
+    threads * (32 * 1024 + 8 * args.num_regs as u64 + 512) + tms * 64 * 1024 + 8 * image_words
+}
+
+/// Refuse up front a chip whose host memory would exceed what the machine has available
+/// (Linux's MemAvailable), rather than allocating until the process is killed.
+fn check_host_memory(args: &Args, image_words: u64) -> Result<(), String> {
+    let need = host_bytes(args, image_words);
+    let Some(avail) = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("MemAvailable:")).and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok()))
+        .map(|kib| kib * 1024)
+    else {
+        return Ok(());
+    };
+    if need > avail {
+        let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
+        return Err(format!(
+            "a chip of {} TM(s) x {} thread(s) x {} L2(s) needs about {:.1} GiB of host memory (32 KiB of local store and about 1 KiB of state per thread), more than the {:.1} GiB this machine has available",
+            args.num_tms,
+            args.num_thread_procs,
+            args.num_l2s,
+            gib(need),
+            gib(avail)
+        ));
+    }
+    Ok(())
+}
+
 static STOPPED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// The exit code of a run that reached `--stop-cycle` with threads still running (its outputs
@@ -256,6 +296,16 @@ pub const STOP_CYCLE_EXIT: i32 = 3;
 /// Whether the last [`run`] reached `--stop-cycle` with threads still running.
 pub fn stopped_with_threads_running() -> bool {
     STOPPED.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Read a memory file (raw little-endian words, checked as `--load-mem-file` checks it) and
+/// write its framebuffer (header words XRES, YRES and START_FB) to `out`; the image size.
+pub fn mem_image(mem: &std::path::Path, out: &std::path::Path) -> Result<(u32, u32), String> {
+    let (image, _) = load_mem_image(mem)?;
+    let fb = image.words[crate::scene::layout::header::START_FB] as usize;
+    let rgb = output::framebuffer_rgb(&image.words, fb, image.width, image.height);
+    output::write_image(out, &rgb, image.width, image.height)?;
+    Ok((image.width, image.height))
 }
 
 /// The area and energy costs of the chip the arguments describe ([`crate::power`]).

@@ -18,12 +18,14 @@
 //! * `X` is a one-cycle register instruction (integer add, logic, register file: its result is
 //!   ready for the loop's next iteration as the copy's was) with one result;
 //! * nothing between `X` and the copy reads or writes `s`, or writes `r` or an operand of `X`
-//!   (reads of `r` see its old value either way, the branch's included);
+//!   (reads of `r` see its old value either way, the branch's included), and no call lies
+//!   between them (a call writes every caller-saved register without naming them: `X`'s copy
+//!   in a callee-saved register is what keeps its value across the call);
 //! * `s` is dead after the copy, on every path.
 
 use super::delay::{bits, live_in, Regs};
 use super::emit::{PFunc, PInst, POp};
-use super::finish::{is_control, label_map};
+use super::finish::{is_control, is_indirect_call, label_map};
 use std::collections::HashMap;
 use trax_isa::opcode::{Flow, MemClass, Opcode};
 use trax_isa::unit::Unit;
@@ -83,6 +85,11 @@ fn foldable(x: &PInst) -> bool {
         && matches!(x.op.unit(), Unit::IntAdd | Unit::Bitwise | Unit::RegFile)
         && x.defs().len() == 1
         && matches!(x.ops.first(), Some(POp::Reg(d)) if x.defs() == [*d] && !x.uses().contains(d))
+}
+
+/// Whether `i` is a call: it overwrites the caller-saved registers, which its `defs` omit.
+fn is_call(i: &PInst) -> bool {
+    i.op.flow() == Flow::Call || is_indirect_call(i)
 }
 
 /// Fold the copies of `f` that can be folded.
@@ -154,7 +161,7 @@ fn fold_from_predecessor(f: &mut PFunc, k: usize, live: &[Regs], labels: &HashMa
     }
     let Some(x) = x else { return false };
     let operands = bits(&p[x].uses());
-    let blocked = p[x + 1..].iter().any(|i| bits(&i.defs()) & operands != 0 || i.defs().contains(&r) || i.uses().contains(&s) || i.defs().contains(&s));
+    let blocked = p[x + 1..].iter().any(|i| is_call(i) || bits(&i.defs()) & operands != 0 || i.defs().contains(&r) || i.uses().contains(&s) || i.defs().contains(&s));
     let in_slot = x >= 1 && is_control(&p[x - 1]);
     if !foldable(&p[x]) || blocked || in_slot {
         return false;
@@ -190,8 +197,61 @@ fn fold_at(insts: &[PInst], m: usize, live: Regs) -> Option<usize> {
     let x = x?;
     let xi = &insts[x];
     let operands = bits(&xi.uses());
-    let blocked = insts[x + 1..m].iter().any(|i| bits(&i.defs()) & operands != 0 || i.defs().contains(&r) || i.uses().contains(&s) || i.defs().contains(&s));
+    let blocked = insts[x + 1..m].iter().any(|i| is_call(i) || bits(&i.defs()) & operands != 0 || i.defs().contains(&r) || i.uses().contains(&s) || i.defs().contains(&s));
     // An instruction in the slot of an earlier control instruction stays there.
     let in_slot = x >= 1 && is_control(&insts[x - 1]);
     (foldable(xi) && !blocked && !in_slot).then_some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::backend::emit::PBlock;
+    use trax_isa::regs::abi;
+    use trax_isa::syntax::Expr;
+
+    fn i(op: Opcode, ops: Vec<POp>) -> PInst {
+        PInst::new(op, ops, 0)
+    }
+    fn r(x: u16) -> POp {
+        POp::Reg(x)
+    }
+    /// The kernel entry: nothing but `$sp` and `$ra` is live at its return.
+    fn func(blocks: Vec<PBlock>) -> PFunc {
+        PFunc { entry_labels: vec!["main".into()], blocks, frame: 0, spills: 0 }
+    }
+    fn block(label: &str, insts: Vec<PInst>) -> PBlock {
+        PBlock { label: label.into(), insts }
+    }
+    fn ret() -> Vec<PInst> {
+        vec![i(Opcode::Jr, vec![r(abi::RA)]), PInst::nop()]
+    }
+
+    /// `X: move $21, $2` saves a call's result in a callee-saved register across a second
+    /// call, and `move $8, $21` before a branch reads it back: folding the two would make the
+    /// branch read the second call's `$2` (random program 1 at -O1).
+    #[test]
+    fn a_copy_is_not_folded_across_a_call() {
+        let (v0, s, t) = (abi::V0, abi::gpr(21), abi::gpr(8));
+        let jal = || i(Opcode::Jal, vec![POp::Expr(Expr::Sym("g".into()))]);
+        let body = vec![
+            jal(),
+            PInst::nop(),
+            i(Opcode::Move, vec![r(s), r(v0)]),
+            jal(),
+            PInst::nop(),
+            i(Opcode::Move, vec![r(t), r(s)]),
+            i(Opcode::Beqz, vec![r(t), POp::Expr(Expr::Sym("out".into()))]),
+            PInst::nop(),
+        ];
+        let mut f = func(vec![block("f", body.clone()), block("next", ret()), block("out", ret())]);
+        fold_copies(&mut f);
+        assert_eq!(f.blocks[0].insts, body, "nothing may fold across the second call");
+        // Without the call in between the copy does fold.
+        let mut plain = body.clone();
+        plain.drain(3..5);
+        let mut f = func(vec![block("f", plain), block("next", ret()), block("out", ret())]);
+        fold_copies(&mut f);
+        assert_eq!(f.blocks[0].insts[2], i(Opcode::Move, vec![r(t), r(v0)]));
+    }
 }

@@ -20,7 +20,8 @@
 //! * Every decision at -O2 is recorded as a [`Remark`] (`traxcc --remarks=inline`).
 //! * Cranelift's inliner does not copy source locations; the inlined instructions are created
 //!   in a known order (the callee's blocks in depth-first pre-order, each block's instructions
-//!   in layout order), so their positions are copied from the callee afterwards.
+//!   in layout order), so their positions are copied from the callee afterwards, each tagged
+//!   with the inline site it came through (`sites.rs`): the callee and the call it replaced.
 
 use super::OptLevel;
 use crate::ice;
@@ -32,8 +33,10 @@ use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
 use cranelift_codegen::loop_analysis::LoopAnalysis;
 use cranelift_codegen::traversals::Dfs;
 use cranelift_codegen::Context;
+use super::sites::InlineSites;
 use std::borrow::Cow;
 use std::collections::HashSet;
+use std::rc::Rc;
 
 /// Functions costing at most this many instructions are inlined everywhere at -O2.
 pub const SMALL: usize = 40;
@@ -270,8 +273,9 @@ struct Inliner<'a> {
     caller: &'a str,
     decide: &'a dyn Fn(usize, bool, usize, usize) -> Decision,
     in_loop: HashSet<ir::Inst>,
-    /// (callee, instructions and global values in the caller when it was inlined)
-    done: Vec<(usize, usize, usize)>,
+    /// (callee, instructions and global values in the caller when it was inlined, the call's
+    /// source location)
+    done: Vec<(usize, usize, usize, u32)>,
     grown: usize,
     budget: usize,
     remarks: Vec<Remark>,
@@ -305,7 +309,7 @@ impl Inline for Inliner<'_> {
             return InlineCommand::KeepCall;
         }
         self.grown += n;
-        self.done.push((c, caller.dfg.num_insts(), caller.global_values.len()));
+        self.done.push((c, caller.dfg.num_insts(), caller.global_values.len(), caller.srcloc(inst).bits()));
         InlineCommand::Inline { callee: Cow::Borrowed(body), visit_callee: false }
     }
 }
@@ -330,8 +334,9 @@ fn calls_in_loops(f: &Function) -> HashSet<ir::Inst> {
     out
 }
 
-/// Give the instructions Cranelift created for an inlined body the callee's positions.
-fn copy_srclocs(f: &mut Function, callee: &Function, first: usize) {
+/// Give the instructions Cranelift created for an inlined body the callee's positions, as
+/// seen through the call at `call` (a source location in `f`).
+fn copy_srclocs(f: &mut Function, callee: &Function, first: usize, sites: &mut InlineSites, name: &Rc<str>, call: u32) {
     let mut k = first;
     let mut dfs = Dfs::new();
     let order: Vec<ir::Block> = dfs.pre_order_iter(callee).collect();
@@ -348,7 +353,7 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize) {
             }
             let loc = callee.srcloc(ci);
             if !loc.is_default() {
-                f.set_srcloc(new, loc);
+                f.set_srcloc(new, ir::SourceLoc::new(sites.rebase(loc.bits(), name, call)));
             }
             k += 1;
         }
@@ -488,9 +493,10 @@ pub(crate) fn run(m: &mut Module, level: OptLevel, pm: &mut super::Passes) -> Ve
                 let done = std::mem::take(&mut inl.done);
                 remarks.append(&mut inl.remarks);
                 func = ctx.func;
-                for (c, first, first_gv) in done {
+                for (c, first, first_gv, call) in done {
                     if let Some(body) = &bodies[c] {
-                        copy_srclocs(&mut func, body, first);
+                        let name: Rc<str> = m.functions[c].name.as_str().into();
+                        copy_srclocs(&mut func, body, first, &mut m.inlined, &name, call);
                         fix_symbol_names(&mut func, body, first_gv);
                     }
                 }

@@ -23,6 +23,7 @@ pub mod mem2reg;
 pub mod ranges;
 pub mod risk;
 pub mod simplify;
+pub mod sites;
 pub mod sroa;
 
 use crate::ice;
