@@ -167,9 +167,14 @@ pub struct Args {
     /// width x height x samples x this).
     #[arg(long = "rays-per-pixel", default_value_t = 1)]
     pub rays_per_pixel: u32,
-    /// Write the statistics as JSON to FILE (with --compare: the comparison's figures).
+    /// Write the statistics as JSON to FILE, `-` for stdout (the text then goes to stderr),
+    /// with what produced them: version, command line, input files' SHA-256, shapes, config
+    /// (schema: --stats-schema). With --compare: the comparison's figures.
     #[arg(long = "stats-json", value_name = "FILE")]
     pub stats_json: Option<PathBuf>,
+    /// Print the JSON Schema of --stats-json's document and exit.
+    #[arg(long = "stats-schema")]
+    pub stats_schema: bool,
     /// Profile: cycles per instruction and per source line, after the report (bare
     /// `--profile`, as simtrax's flag) or into FILE.
     #[arg(long = "profile", value_name = "FILE", num_args = 0..=1)]
@@ -229,9 +234,18 @@ pub struct Args {
     /// simtrax's other options.
     #[command(flatten)]
     pub compat: Compat,
+    /// The arguments as given, the program name first ([`parse_from`] fills it in), for
+    /// `--stats-json`'s `inputs`.
+    #[arg(skip)]
+    pub command_line: Vec<String>,
 }
 
 impl Args {
+    /// Whether `--stats-json -` sends the JSON to stdout (and so the text to stderr).
+    pub fn json_to_stdout(&self) -> bool {
+        self.stats_json.as_deref() == Some(std::path::Path::new("-"))
+    }
+
     /// The `--trace-cycles FROM..TO` window (inclusive); the whole run without it.
     pub fn trace_window(&self) -> Result<(u64, u64), String> {
         let Some(w) = &self.trace_cycles else { return Ok((0, u64::MAX)) };

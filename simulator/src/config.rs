@@ -242,8 +242,14 @@ impl ChipConfig {
 
     /// Read and parse a config file.
     pub fn load(path: &std::path::Path) -> Result<ChipConfig, String> {
+        ChipConfig::load_with_text(path).map(|(c, _)| c)
+    }
+
+    /// [`ChipConfig::load`], also returning the file's text (for `--stats-json`'s `inputs`).
+    pub fn load_with_text(path: &std::path::Path) -> Result<(ChipConfig, String), String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read config file `{}`: {e}", path.display()))?;
-        ChipConfig::parse(&path.display().to_string(), &text).map_err(|e| e.to_string())
+        let c = ChipConfig::parse(&path.display().to_string(), &text).map_err(|e| e.to_string())?;
+        Ok((c, text))
     }
 
     /// The parameters of a unit class, if configured.

@@ -11,6 +11,7 @@ pub mod bench;
 pub mod cli;
 pub mod config;
 pub mod functional;
+pub mod inputs;
 pub mod interrupt;
 pub mod machine;
 pub mod output;

@@ -4,6 +4,7 @@
 use crate::functional::FunctionalStats;
 use crate::timing::stats::{STALL_KINDS, Stall};
 use crate::timing::TimingResult;
+use schemars::JsonSchema;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt;
@@ -42,7 +43,7 @@ pub struct RunInfo {
 /// share (the functional and the timed run hand out the same work, in a different order). Close
 /// (under 1 % on the kernels) when each TM has enough threads to hide latencies, as on real TRaX
 /// chips; a few % low for one thread per TM, whose dependent instructions wait for operands.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct CycleEstimate {
     /// The estimate: the largest bound.
     pub cycles: u64,
@@ -94,7 +95,7 @@ impl CycleEstimate {
 }
 
 /// Instructions issued.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct Instructions {
     /// All issued instructions except nops.
     pub issued: u64,
@@ -107,7 +108,7 @@ pub struct Instructions {
 }
 
 /// One TM.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct TmReport {
     /// Global TM index.
     pub tm: usize,
@@ -120,7 +121,7 @@ pub struct TmReport {
 }
 
 /// Stall thread-cycles.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct Stalls {
     /// Operand produced by a non-memory instruction not ready.
     pub operand_not_ready: u64,
@@ -141,7 +142,7 @@ pub struct Stalls {
 }
 
 /// One unit class's use.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct UnitUse {
     /// Config name.
     pub unit: String,
@@ -154,7 +155,7 @@ pub struct UnitUse {
 }
 
 /// One cache level (all instances summed): the counters and the hit rate, flat in the JSON.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct CacheReport {
     /// Accesses, hits, misses, hits under miss, stores and bank-conflict cycles.
     #[serde(flatten)]
@@ -164,7 +165,7 @@ pub struct CacheReport {
 }
 
 /// Main memory.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct DramReport {
     /// `banked` or `fixed`.
     pub model: String,
@@ -181,7 +182,7 @@ pub struct DramReport {
 }
 
 /// Host-side speed.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, JsonSchema)]
 pub struct Host {
     /// Seconds in the simulation loop.
     pub seconds: f64,
@@ -202,9 +203,20 @@ pub fn peak_rss_kib() -> Option<u64> {
     line.split_whitespace().nth(1)?.parse().ok()
 }
 
-/// The whole report.
-#[derive(Clone, Debug, Serialize)]
+/// The whole report: what `--stats-json` writes (docs/stats-json.schema.json is its schema).
+#[derive(Clone, Debug, Serialize, JsonSchema)]
+#[schemars(title = "traxsim --stats-json")]
 pub struct Report {
+    /// The shape of this document ([`crate::inputs::SCHEMA_VERSION`]): raised when a field is
+    /// removed, renamed or changes meaning; new fields come without a raise.
+    pub schema_version: u32,
+    /// traxsim's version, with the git commit it was built from in parentheses when built
+    /// from a checkout (`0.1.0 (1bc30aacc8c2)`).
+    pub traxsim_version: String,
+    /// What produced the run: command line, input files and their SHA-256, image and chip
+    /// shape, config text, modelling flags (null only for reports made through the library
+    /// without them).
+    pub inputs: Option<crate::inputs::Inputs>,
     /// `timing` or `functional`.
     pub mode: String,
     /// Total cycles (timing) or the largest per-thread instruction count (functional).
@@ -286,6 +298,9 @@ impl Report {
         let fps = if cycles > 0 { secs / cycles as f64 } else { 0.0 };
         let total = instructions.issued + instructions.nops;
         Report {
+            schema_version: crate::inputs::SCHEMA_VERSION,
+            traxsim_version: crate::inputs::traxsim_version(),
+            inputs: None,
             mode: mode.into(),
             cycles,
             complete: true,
@@ -399,6 +414,13 @@ impl Report {
             rep.energy_j = Some(e);
         }
         rep
+    }
+
+    /// The JSON Schema of [`Report`] (draft 2020-12), pretty-printed with a final newline: the
+    /// text of docs/stats-json.schema.json and of `traxsim --stats-schema`.
+    pub fn json_schema() -> String {
+        let schema = schemars::schema_for!(Report);
+        serde_json::to_string_pretty(&schema).expect("a schema serialises") + "\n"
     }
 
     /// Mark the report as covering a run that stopped before every thread halted (`why`:

@@ -43,18 +43,38 @@ pub fn scene_options(a: &Args) -> SceneOptions {
     }
 }
 
-/// Run `traxsim` with `args`; progress and the report go to stdout, warnings to stderr.
+/// Where the text (report, scene summary, kernel output) goes: stdout, or stderr when
+/// `--stats-json -` takes stdout for the JSON.
+fn text_out(args: &Args) -> Box<dyn Write + Send> {
+    if args.json_to_stdout() { Box::new(std::io::stderr()) } else { Box::new(std::io::stdout()) }
+}
+
+/// Write `json` (one document, a final newline added) to `--stats-json`'s FILE or stdout.
+fn write_json(path: &std::path::Path, json: String) -> Result<(), String> {
+    if path == std::path::Path::new("-") {
+        let mut o = std::io::stdout().lock();
+        return o.write_all((json + "\n").as_bytes()).and_then(|_| o.flush()).map_err(|e| format!("cannot write the statistics to stdout: {e}"));
+    }
+    std::fs::write(path, json + "\n").map_err(|e| format!("cannot write `{}`: {e}", path.display()))
+}
+
+/// Run `traxsim` with `args`; progress and the report go to stdout (stderr with
+/// `--stats-json -`), warnings to stderr.
 pub fn run(args: &Args) -> Result<(), String> {
+    if args.stats_schema {
+        print!("{}", Report::json_schema());
+        return Ok(());
+    }
+    let mut tout = text_out(args);
     if let Some(files) = &args.compare {
         let ppd = args.ppd.unwrap_or_else(crate::reference::flip::default_ppd);
         if !(ppd.is_finite() && ppd > 0.0) {
             return Err(format!("--ppd: expected a positive number of pixels per degree, found {ppd}"));
         }
         let c = crate::reference::compare::compare_files(&files[0], &files[1], ppd, args.flip_map.as_deref())?;
-        print!("{c}");
+        let _ = write!(tout, "{c}");
         if let Some(p) = &args.stats_json {
-            let text = serde_json::to_string_pretty(&c.to_json()).map_err(|e| e.to_string())? + "\n";
-            std::fs::write(p, text).map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
+            write_json(p, serde_json::to_string_pretty(&c.to_json()).map_err(|e| e.to_string())?)?;
         }
         return Ok(());
     }
@@ -73,19 +93,19 @@ pub fn run(args: &Args) -> Result<(), String> {
         eprintln!("warning: {w}");
     }
     if args.compat.print_instructions {
-        println!("Instruction listing:");
+        let _ = writeln!(tout, "Instruction listing:");
         for pc in 0..program.insts.len() {
-            println!("{pc}\t{}", program.inst_text(pc).replace('\t', " "));
+            let _ = writeln!(tout, "{pc}\t{}", program.inst_text(pc).replace('\t', " "));
         }
     }
     if args.print_symbols {
         for (s, sym) in &program.symbols {
-            println!("{s}\t{:?}\t{}", sym.kind, sym.value);
+            let _ = writeln!(tout, "{s}\t{:?}\t{}", sym.kind, sym.value);
         }
     }
-    let chip = match &args.config_file {
-        Some(p) => ChipConfig::load(p)?,
-        None => ChipConfig::default_config(),
+    let (chip, config_text) = match &args.config_file {
+        Some(p) => ChipConfig::load_with_text(p)?,
+        None => (ChipConfig::default_config(), crate::config::DEFAULT_CONFIG.to_string()),
     };
     chip.check_program(&program)?;
     phases.mark("assemble");
@@ -103,7 +123,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         (image, report.to_string())
     };
     phases.mark("scene");
-    let mut out = std::io::stdout().lock();
+    let out = &mut tout;
     let _ = write!(out, "{report}");
     if args.verbose {
         let _ = write!(out, "{}", crate::verbose::program(&program, &name));
@@ -120,7 +140,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         let mut f = std::fs::File::create(&args.dot_file).map_err(|e| format!("cannot write `{}`: {e}", args.dot_file.display()))?;
         scene::write_dot(&image, depth, &mut f).map_err(|e| format!("cannot write `{}`: {e}", args.dot_file.display()))?;
     }
-    drop(out);
 
     let config = MachineConfig {
         num_regs: args.num_regs,
@@ -155,7 +174,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         space[..words.len()].copy_from_slice(&words);
         words = space;
     }
-    let mut machine = Machine::new(program.clone(), words, config, Box::new(std::io::stdout()))
+    let mut machine = Machine::new(program.clone(), words, config, text_out(args))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
     let costs = chip_costs(args, &chip)?;
     for m in &costs.missing {
@@ -223,28 +242,31 @@ pub fn run(args: &Args) -> Result<(), String> {
     if let Some(path) = args.image_path() {
         let rgb = output::framebuffer_rgb(&machine.shared.gmem, fb, width, height);
         output::write_image(&path, &rgb, width, height)?;
-        println!("image: {} ({width}x{height})", path.display());
+        let _ = writeln!(tout, "image: {} ({width}x{height})", path.display());
     }
     if let Some(p) = &args.stats_json {
+        let command_line = if args.command_line.is_empty() { std::env::args().collect() } else { args.command_line.clone() };
+        report.inputs = Some(crate::inputs::Inputs::describe(args, command_line, Some(&kernel), &chip.source, &config_text)?);
         let json = serde_json::to_string_pretty(&report).map_err(|e| format!("cannot encode the statistics: {e}"))?;
-        std::fs::write(p, json + "\n").map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
+        write_json(p, json)?;
     }
     if let (Some(Some(p)), Some(prof)) = (&args.profile, &profile) {
         std::fs::write(p, prof.to_string()).map_err(|e| format!("cannot write `{}`: {e}", p.display()))?;
     }
     if !args.no_cpi {
-        print!("{report}");
+        let _ = write!(tout, "{report}");
     }
     if let (Some(None), Some(prof)) = (&args.profile, &profile) {
-        print!("{prof}");
+        let _ = write!(tout, "{prof}");
     }
     if let Some(img) = &ref_image {
-        crate::reference::cli::after_run(args, img, &machine.shared.gmem)?;
+        crate::reference::cli::after_run(args, img, &machine.shared.gmem, &mut tout)?;
     }
     phases.mark("outputs");
     if args.verbose {
-        println!("{}", phases.line());
+        let _ = writeln!(tout, "{}", phases.line());
     }
+    let _ = tout.flush();
     Ok(())
 }
 

@@ -40,6 +40,7 @@ where
     };
     let mut a = Args::from_arg_matches(&m).map_err(|e| e.format(&mut cmd))?;
     a.apply_compat();
+    a.command_line = argv.iter().map(|s| s.to_string_lossy().into_owned()).collect();
     Ok(a)
 }
 
@@ -114,7 +115,7 @@ pub fn parse_window(w: &str) -> Result<(u64, u64), UsageError> {
 impl Args {
     /// What the command asks for: a kernel run, or one of the modes that need none.
     fn needs_kernel(&self) -> bool {
-        !(self.bench || self.compare.is_some() || (self.reference.is_some() && self.kernel.is_none() && self.load_assembly.is_none()))
+        !(self.bench || self.stats_schema || self.compare.is_some() || (self.reference.is_some() && self.kernel.is_none() && self.load_assembly.is_none()))
     }
 
     /// Check every option and their combinations, reading no file.

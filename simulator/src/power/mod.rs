@@ -47,7 +47,7 @@ pub fn builtin_unit_cost(u: Unit) -> Option<(f32, f32)> {
 }
 
 /// Chip area in mm², by part.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Area {
     /// The sum of the parts.
     pub total: f64,
@@ -66,7 +66,7 @@ pub struct Area {
 }
 
 /// Energy of the run (one frame) in J, by part.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Energy {
     /// The sum of the parts.
     pub total: f64,

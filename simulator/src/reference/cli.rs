@@ -130,12 +130,12 @@ impl fmt::Display for Comparison {
 
 /// After a kernel run with `--reference MODE`: write the reference beside the image and print
 /// the comparison.
-pub fn after_run(args: &Args, image: &MemoryImage, words: &[u32]) -> Result<(), String> {
+pub fn after_run(args: &Args, image: &MemoryImage, words: &[u32], out: &mut dyn std::io::Write) -> Result<(), String> {
     let mode = args.reference.as_deref().unwrap_or("raycast");
     let (png, pfm) = reference_paths(args.image_path().as_deref(), true);
     let r = write_reference(image, mode, &png, &pfm)?;
-    println!("reference `{mode}`: {} and {}", png.display(), pfm.display());
-    print!("{}", compare(image, words, &r)?);
+    let _ = writeln!(out, "reference `{mode}`: {} and {}", png.display(), pfm.display());
+    let _ = write!(out, "{}", compare(image, words, &r)?);
     Ok(())
 }
 

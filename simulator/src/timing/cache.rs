@@ -17,7 +17,7 @@ use crate::config::CacheConfig;
 pub const PENDING: u64 = u64::MAX;
 
 /// Counters of one cache.
-#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, schemars::JsonSchema)]
 pub struct CacheStats {
     /// Loads and stores.
     pub accesses: u64,
