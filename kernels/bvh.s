@@ -77,77 +77,229 @@
 	nop
 	HALT
 	.file	1 "runtime/trax.h"
-	.file	2 "runtime/ray.h"
-	.file	3 "runtime/box.h"
-	.file	4 "runtime/vec3.h"
-	.file	5 "kernels/bvh.c"
-	.file	6 "runtime/triangle.h"
-	.file	7 "runtime/shade.h"
-	.file	8 "runtime/bvh.h"
-	.file	9 "runtime/fmath.h"
-	.file	10 "runtime/scene.h"
+	.file	2 "kernels/bvh.c"
+	.file	3 "runtime/ray.h"
+	.file	4 "runtime/scene.h"
+	.file	5 "runtime/box.h"
+	.file	6 "runtime/bvh.h"
+	.file	7 "runtime/vec3.h"
+	.file	8 "runtime/triangle.h"
+	.file	9 "runtime/shade.h"
+	.file	10 "runtime/fmath.h"
+	#@inline	1 GetCamera 2 13 37 0
+	#@inline	2 scene_closest 2 18 24 0
+	#@inline	3 scene_closest_with 4 40 86 2
+	#@inline	4 bvh_closest_with 4 31 9 3
+	#@inline	5 lambert 2 22 41 0
+	#@inline	6 scene_occluded 4 87 12 5
+	#@inline	7 bvh_any 4 53 16 6
+	#@inline	8 box_accepts_ray 6 32 10 4
+	#@inline	9 camera_load 2 13 25 0
+	#@inline	10 v3_load 3 42 13 9
+	#@inline	11 v3_load 3 43 14 9
+	#@inline	12 v3_load 3 44 11 9
+	#@inline	13 v3_load 3 45 11 9
+	#@inline	14 ray_valid 5 44 12 8
+	#@inline	15 tri_intersect_shadow 6 104 21 7
+	#@inline	16 tri_test 8 255 12 15
+	#@inline	17 tri_watertight 8 243 12 16
+	#@inline	18 ray_frame_make 6 80 26 7
+	#@inline	19 spawn_origin 4 83 42 5
+	#@inline	20 offset_coord 9 85 71 19
+	#@inline	21 next_float_up 9 60 25 20
+	#@inline	22 no_hit 4 29 20 3
+	#@inline	23 camera_ray 2 17 24 0
+	#@inline	24 camera_dir 3 63 26 23
+	#@inline	25 v3_scale 3 55 34 24
+	#@inline	26 v3_add 3 55 19 24
+	#@inline	27 v3_scale 3 55 54 24
+	#@inline	28 v3_add 3 55 12 24
+	#@inline	29 v3_normalize 3 63 13 23
+	#@inline	30 v3_dot 7 42 87 29
+	#@inline	31 v3_scale 7 42 64 29
+	#@inline	32 ray_frame_make 4 33 30 3
+	#@inline	33 ray_frame_make 6 27 26 4
+	#@inline	34 v3_get 8 98 16 33
+	#@inline	35 v3_get 8 104 21 33
+	#@inline	36 v3_get 8 105 21 33
+	#@inline	37 v3_get 8 107 12 33
+	#@inline	38 v3_get 8 108 12 33
+	#@inline	39 v3_get 8 109 12 33
+	#@inline	40 box_entry 6 32 43 4
+	#@inline	41 box_interval 5 86 25 40
+	#@inline	42 trax_div 8 104 12 33
+	#@inline	43 trax_div 8 105 12 33
+	#@inline	44 box_entry 6 39 24 4
+	#@inline	45 box_interval 5 86 25 44
+	#@inline	46 box_entry 6 40 24 4
+	#@inline	47 box_interval 5 86 25 46
+	#@inline	48 tri_closest_with 6 59 13 4
+	#@inline	49 tri_test 8 264 19 48
+	#@inline	50 tri_watertight 8 243 12 49
+	#@inline	51 tri_edge 8 201 15 50
+	#@inline	52 tri_product_error 8 145 13 51
+	#@inline	53 tri_product_error 8 145 39 51
+	#@inline	54 tri_edge 8 202 15 50
+	#@inline	55 tri_product_error 8 145 13 54
+	#@inline	56 tri_product_error 8 145 39 54
+	#@inline	57 tri_edge 8 203 15 50
+	#@inline	58 tri_product_error 8 145 13 57
+	#@inline	59 tri_product_error 8 145 39 57
+	#@inline	60 background 2 19 25 0
+	#@inline	61 v3_load 9 32 53 60
+	#@inline	62 tri_normal 2 21 42 0
+	#@inline	63 tri_load 8 75 25 62
+	#@inline	64 v3_load 8 64 12 63
+	#@inline	65 v3_load 8 65 12 63
+	#@inline	66 v3_load 8 66 12 63
+	#@inline	67 v3_sub 8 76 34 62
+	#@inline	68 v3_sub 8 76 54 62
+	#@inline	69 v3_cross 8 76 25 62
+	#@inline	70 v3_normalize 8 76 12 62
+	#@inline	71 v3_dot 7 42 87 70
+	#@inline	72 v3_scale 7 42 64 70
+	#@inline	73 face_forward 2 21 29 0
+	#@inline	74 v3_dot 9 35 81 73
+	#@inline	75 ray_frame_make 9 75 26 19
+	#@inline	76 v3_neg 9 35 105 73
+	#@inline	77 v3_get 8 98 16 75
+	#@inline	78 v3_get 8 104 21 75
+	#@inline	79 v3_get 8 105 21 75
+	#@inline	80 v3_get 8 107 12 75
+	#@inline	81 v3_get 8 108 12 75
+	#@inline	82 v3_get 8 109 12 75
+	#@inline	83 trax_div 8 104 12 75
+	#@inline	84 trax_div 8 105 12 75
+	#@inline	85 tri_hit_again 9 76 24 19
+	#@inline	86 tri_test 8 282 12 85
+	#@inline	87 tri_watertight 8 243 12 86
+	#@inline	88 tri_edge 8 201 15 87
+	#@inline	89 tri_product_error 8 145 13 88
+	#@inline	90 tri_product_error 8 145 39 88
+	#@inline	91 tri_edge 8 202 15 87
+	#@inline	92 tri_product_error 8 145 13 91
+	#@inline	93 tri_product_error 8 145 39 91
+	#@inline	94 tri_edge 8 203 15 87
+	#@inline	95 tri_product_error 8 145 13 94
+	#@inline	96 tri_product_error 8 145 39 94
+	#@inline	97 v3_scale 9 78 22 19
+	#@inline	98 v3_scale 9 78 49 19
+	#@inline	99 v3_scale 9 78 76 19
+	#@inline	100 offset_coord 9 85 15 19
+	#@inline	101 next_float_up 9 60 25 100
+	#@inline	102 next_float_down 9 60 58 100
+	#@inline	103 next_float_up 9 54 56 102
+	#@inline	104 offset_coord 9 85 43 19
+	#@inline	105 next_float_up 9 60 25 104
+	#@inline	106 next_float_down 9 60 58 104
+	#@inline	107 next_float_up 9 54 56 106
+	#@inline	108 next_float_down 9 60 58 20
+	#@inline	109 next_float_up 9 54 56 108
+	#@inline	110 light_position 4 83 65 5
+	#@inline	111 v3_load 9 30 57 110
+	#@inline	112 shadow_ray_to 4 83 28 5
+	#@inline	113 v3_sub 4 71 22 112
+	#@inline	114 v3_length 4 72 14 112
+	#@inline	115 v3_dot 7 44 65 114
+	#@inline	116 trax_sqrt 7 44 55 114
+	#@inline	117 v3_scale 4 74 15 112
+	#@inline	118 v3_dot 4 84 17 5
+	#@inline	119 ray_frame_make 4 54 26 6
+	#@inline	120 v3_get 8 98 16 18
+	#@inline	121 v3_get 8 104 21 18
+	#@inline	122 v3_get 8 105 21 18
+	#@inline	123 v3_get 8 107 12 18
+	#@inline	124 v3_get 8 108 12 18
+	#@inline	125 v3_get 8 109 12 18
+	#@inline	126 box_accepts_ray 6 84 10 7
+	#@inline	127 ray_valid 5 44 12 126
+	#@inline	128 box_entry 6 84 44 7
+	#@inline	129 box_interval 5 86 25 128
+	#@inline	130 trax_div 8 104 12 18
+	#@inline	131 trax_div 8 105 12 18
+	#@inline	132 box_entry 6 91 23 7
+	#@inline	133 box_interval 5 86 25 132
+	#@inline	134 box_entry 6 92 23 7
+	#@inline	135 box_interval 5 86 25 134
+	#@inline	136 v3_cross 8 191 25 17
+	#@inline	137 v3_dot 8 192 13 17
+	#@inline	138 tri_edge 8 201 15 17
+	#@inline	139 tri_product_error 8 145 13 138
+	#@inline	140 tri_product_error 8 145 39 138
+	#@inline	141 tri_edge 8 202 15 17
+	#@inline	142 tri_product_error 8 145 13 141
+	#@inline	143 tri_product_error 8 145 39 141
+	#@inline	144 tri_edge 8 203 15 17
+	#@inline	145 tri_product_error 8 145 13 144
+	#@inline	146 tri_product_error 8 145 39 144
+	#@inline	147 tri_material 2 23 38 0
+	#@inline	148 material_kd 2 23 26 0
+	#@inline	149 v3_load 9 28 60 148
+	#@inline	150 v3_scale 2 23 17 0
+	#@inline	151 write_pixel 2 25 9 0
 main:
 trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -944
-	.loc	1 91 50
+	.loc	1 91 44	#@in 1
 	LOAD	$f5, $zero, 10
-	.loc	2 10 25
+	.loc	3 10 17	#@in 4
 	LOADIMM	$8, 2139095040
+	.loc	3 10 17	#@in 7
 	LOADIMM	$11, 1
 	sw	$11, 48($sp)
-	.loc	3 44 36
+	.loc	5 44 12	#@in 8
 	c_ole_s	$zero, $8
-	.loc	4 53 63
+	.loc	7 53 57	#@in 10
 	LOAD	$9, $f5, 0
 	sw	$9, 104($sp)
-	.loc	4 53 79
+	.loc	7 53 73	#@in 10
 	LOAD	$11, $f5, 1
-	.loc	4 53 95
+	.loc	7 53 89	#@in 10
 	LOAD	$12, $f5, 2
-	.loc	4 53 63
+	.loc	7 53 57	#@in 11
 	LOAD	$f0, $f5, 12
 	sw	$f0, 160($sp)
-	.loc	4 53 79
+	.loc	7 53 73	#@in 11
 	LOAD	$14, $f5, 13
 	sw	$14, 140($sp)
-	.loc	4 53 95
+	.loc	7 53 89	#@in 11
 	LOAD	$15, $f5, 14
 	sw	$15, 128($sp)
-	.loc	4 53 63
+	.loc	7 53 57	#@in 12
 	LOAD	$f2, $f5, 15
 	sw	$f2, 164($sp)
-	.loc	4 53 79
+	.loc	7 53 73	#@in 12
 	LOAD	$24, $f5, 16
 	sw	$24, 144($sp)
-	.loc	4 53 95
+	.loc	7 53 89	#@in 12
 	LOAD	$25, $f5, 17
 	sw	$25, 132($sp)
-	.loc	4 53 63
+	.loc	7 53 57	#@in 13
 	LOAD	$3, $f5, 18
 	sw	$3, 148($sp)
-	.loc	4 53 79
+	.loc	7 53 73	#@in 13
 	LOAD	$f8, $f5, 19
 	sw	$f8, 136($sp)
-	.loc	4 53 95
+	.loc	7 53 89	#@in 13
 	LOAD	$13, $f5, 20
 	sw	$13, 124($sp)
-	.loc	5 15 30
+	.loc	2 15 20
 	ATOMIC_INC	$f17, $zero
 	sw	$f17, 0($sp)
 	LOAD	$19, $zero, 1
 	LOAD	$13, $zero, 4
 	lw	$f3, 104($sp)
-	.loc	3 31 26
+	.loc	5 31 16	#@in 14
 	sub_s	$9, $f3, $f3
-	.loc	3 31 48
+	.loc	5 31 38	#@in 14
 	sub_s	$10, $11, $11
 	LOAD	$f14, $zero, 2
 	sw	$f14, 168($sp)
 	LOAD	$f15, $zero, 5
 	sw	$f15, 152($sp)
 	add_s	$10, $9, $10
-	.loc	3 31 70
+	.loc	5 31 60	#@in 14
 	sub_s	$14, $12, $12
 	LOAD	$27, $zero, 8
 	LOAD	$f3, $zero, 11
@@ -158,11 +310,10 @@ trax_main:
 	sw	$9, 36($sp)
 	LOAD	$f15, $zero, 7
 	sw	$f15, 20($sp)
-	.loc	5 15 47
+	.loc	2 15 40
 	mul	$f14, $19, $13
 	sw	$f14, 12($sp)
 	sw	$19, 172($sp)
-	.loc	3 31 70
 	add_s	$13, $10, $14
 	sw	$13, 120($sp)
 	LOADIMM	$17, 1065353216
@@ -178,7 +329,7 @@ trax_main:
 	LOADIMM	$7, 0
 	sw	$7, 44($sp)
 	LOADIMM	$f7, 1065353219
-	.loc	6 227 108
+	.loc	8 227 102	#@in 17
 	LOADIMM	$f9, 2147483647
 	LOADIMM	$f12, 1077936128
 	sw	$f12, 52($sp)
@@ -193,7 +344,7 @@ trax_main:
 	sw	$21, 64($sp)
 	LOADIMM	$2, 4
 	sw	$2, 68($sp)
-	.loc	6 97 20
+	.loc	8 97 12	#@in 18
 	LOADIMM	$f10, 2
 	sw	$f10, 72($sp)
 	LOADIMM	$f28, 528482304
@@ -202,12 +353,12 @@ trax_main:
 	sw	$f19, 84($sp)
 	LOADIMM	$f6, 1602224128
 	sw	$f6, 88($sp)
-	.loc	7 47 13
+	.loc	9 47 13	#@in 21
 	LOADIMM	$18, 226492416
 	sw	$18, 92($sp)
-	.loc	5 15 47
+	.loc	2 15 40
 	slt	$24, $f17, $f14
-	.loc	7 45 13
+	.loc	9 45 13	#@in 21
 	LOADIMM	$f21, 16777216
 	sw	$f21, 96($sp)
 	LOADIMM	$6, 887095302
@@ -216,104 +367,104 @@ trax_main:
 	lw	$14, 48($sp)
 	sw	$fp, 156($sp)
 	move	$13, $14
-	.loc	3 44 36
+	.loc	5 44 12	#@in 8
 	movf	$13, $zero, $fcc0
 	move	$26, $14
 	sw	$13, 116($sp)
-	.loc	2 27 14
+	.loc	3 27 13	#@in 22
 	negu	$22, $26
-	.loc	5 15 47
+	.loc	2 15 40
 	beqz	$24, .trax_main.331
 	sw	$22, 112($sp)
 .trax_main.1:
 	lw	$f17, 0($sp)
 	lw	$19, 172($sp)
 .trax_main.3:
-	.loc	5 16 23
+	.loc	2 16 17
 	div	$zero, $f17, $19
 	sw	$19, 172($sp)
 	mfhi	$4
-	.loc	2 53 24
+	.loc	3 53 17	#@in 24
 	cvt_s_w	$4, $4
-	.loc	5 16 39
+	.loc	2 16 33
 	mflo	$24
 	lw	$fp, 156($sp)
 	add_s	$5, $4, $fp
-	.loc	2 54 24
+	.loc	3 54 17	#@in 24
 	cvt_s_w	$24, $24
 	lw	$18, 56($sp)
 	mul_s	$5, $5, $18
 	add_s	$25, $24, $fp
 	lw	$13, 168($sp)
-	.loc	2 53 43
 	mul_s	$6, $5, $13
 	mul_s	$25, $25, $18
 	lw	$f3, 16($sp)
 	sub_s	$14, $6, $f3
 	lw	$f15, 152($sp)
-	.loc	2 54 43
+	.loc	3 54 16	#@in 24
 	mul_s	$26, $25, $f15
 	lw	$f2, 164($sp)
-	.loc	4 25 78
+	.loc	7 25 72	#@in 25
 	mul_s	$f0, $f2, $14
 	sub_s	$13, $26, $f3
 	lw	$6, 144($sp)
-	.loc	4 25 87
+	.loc	7 25 81	#@in 25
 	mul_s	$24, $6, $14
 	lw	$9, 160($sp)
-	.loc	4 22 82
+	.loc	7 22 76	#@in 26
 	add_s	$1, $9, $f0
 	lw	$3, 148($sp)
-	.loc	4 25 78
+	.loc	7 25 72	#@in 27
 	mul_s	$2, $3, $13
 	lw	$3, 140($sp)
-	.loc	4 22 93
+	.loc	7 22 87	#@in 26
 	add_s	$24, $3, $24
 	lw	$f8, 136($sp)
-	.loc	4 25 87
+	.loc	7 25 81	#@in 27
 	mul_s	$25, $f8, $13
 	lw	$f6, 132($sp)
-	.loc	4 25 96
+	.loc	7 25 90	#@in 25
 	mul_s	$14, $f6, $14
-	.loc	4 22 82
+	.loc	7 22 76	#@in 28
 	add_s	$15, $1, $2
-	.loc	4 22 93
+	.loc	7 22 87	#@in 28
 	add_s	$24, $24, $25
 	lw	$f3, 128($sp)
-	.loc	4 22 104
+	.loc	7 22 98	#@in 26
 	add_s	$10, $f3, $14
 	lw	$9, 124($sp)
-	.loc	4 25 96
+	.loc	7 25 90	#@in 27
 	mul_s	$13, $9, $13
-	.loc	4 27 73
+	.loc	7 27 67	#@in 30
 	mul_s	$1, $15, $15
-	.loc	4 27 85
+	.loc	7 27 79	#@in 30
 	mul_s	$3, $24, $24
-	.loc	4 22 104
+	.loc	7 22 98	#@in 28
 	add_s	$13, $10, $13
-	.loc	4 27 85
+	.loc	7 27 67	#@in 30
 	add_s	$14, $1, $3
-	.loc	4 27 97
+	.loc	7 27 91	#@in 30
 	mul_s	$25, $13, $13
+	.loc	7 27 67	#@in 30
 	add_s	$14, $14, $25
 	FPINVSQRT	$14, $14
-	.loc	4 25 78
+	.loc	7 25 72	#@in 31
 	mul_s	$f22, $15, $14
-	.loc	4 25 87
+	.loc	7 25 81	#@in 31
 	mul_s	$f23, $24, $14
-	.loc	6 94 22
+	.loc	8 94 16	#@in 32
 	and_m	$f25, $f22, $f9
-	.loc	6 94 43
+	.loc	8 94 37	#@in 32
 	and_m	$f24, $f23, $f9
-	.loc	6 95 18
+	.loc	8 95 12	#@in 33
 	c_ole_s	$f24, $f25
 	bc1f	.trax_main.8
-	.loc	4 25 96
+	.loc	7 25 90	#@in 31
 	mul_s	$1, $13, $14
 .trax_main.5:
-	.loc	6 94 64
+	.loc	8 94 58	#@in 32
 	and_m	$1, $1, $f9
-	.loc	6 95 30
+	.loc	8 95 12	#@in 33
 	c_ole_s	$1, $f25
 	bc1f	.trax_main.8
 	lw	$4, 44($sp)
@@ -329,7 +480,7 @@ trax_main:
 	move	$4, $f10
 	movt	$4, $9, $fcc0
 .trax_main.9:
-	.loc	6 96 20
+	.loc	8 96 12	#@in 33
 	bne	$4, $f10, .trax_main.11.d
 	addiu	$15, $4, 1
 .trax_main.10:
@@ -342,18 +493,18 @@ trax_main:
 	lw	$f10, 72($sp)
 .trax_main.12:
 	lw	$f10, 72($sp)
-	.loc	6 97 20
+	.loc	8 97 12	#@in 33
 	beq	$15, $f10, .trax_main.15
 	lw	$22, 44($sp)
 .trax_main.14:
 	addiu	$22, $15, 1
 .trax_main.15:
-	.loc	6 89 64
+	.loc	8 89 59	#@in 34
 	beqz	$4, .trax_main.20
 	move	$25, $f22
 .trax_main.17:
 	lw	$26, 48($sp)
-	.loc	6 89 80
+	.loc	8 89 75	#@in 34
 	beq	$4, $26, .trax_main.20
 	move	$25, $f23
 .trax_main.19:
@@ -362,12 +513,12 @@ trax_main:
 	c_olt_s	$25, $zero
 	move	$26, $15
 	movt	$26, $22, $fcc0
-	.loc	6 89 64
+	.loc	8 89 59	#@in 35
 	beqz	$26, .trax_main.25
 	move	$2, $f22
 .trax_main.22:
 	lw	$f0, 48($sp)
-	.loc	6 89 80
+	.loc	8 89 75	#@in 35
 	beq	$26, $f0, .trax_main.25
 	move	$2, $f23
 .trax_main.24:
@@ -375,18 +526,18 @@ trax_main:
 .trax_main.25:
 	c_olt_s	$25, $zero
 	movt	$22, $15, $fcc0
-	.loc	6 89 64
+	.loc	8 89 59	#@in 36
 	beqz	$22, .trax_main.30
 	move	$7, $f22
 .trax_main.27:
 	lw	$f10, 48($sp)
-	.loc	6 89 80
+	.loc	8 89 75	#@in 36
 	beq	$22, $f10, .trax_main.30
 	move	$7, $f23
 .trax_main.29:
 	mul_s	$7, $13, $14
 .trax_main.30:
-	.loc	6 89 64
+	.loc	8 89 59	#@in 37
 	beqz	$26, .trax_main.33
 	lw	$f5, 104($sp)
 .trax_main.32:
@@ -394,6 +545,7 @@ trax_main:
 	move	$f5, $12
 	movz	$f5, $11, $9
 .trax_main.33:
+	.loc	8 89 59	#@in 38
 	beqz	$22, .trax_main.36
 	lw	$1, 104($sp)
 .trax_main.35:
@@ -401,6 +553,7 @@ trax_main:
 	move	$1, $12
 	movz	$1, $11, $9
 .trax_main.36:
+	.loc	8 89 59	#@in 39
 	beqz	$4, .trax_main.39
 	lw	$3, 104($sp)
 .trax_main.38:
@@ -408,20 +561,18 @@ trax_main:
 	move	$3, $12
 	movz	$3, $11, $9
 .trax_main.39:
-	.loc	3 31 92
+	.loc	5 31 82	#@in 14
 	sub_s	$10, $f22, $f22
-	.loc	3 31 114
+	.loc	5 31 104	#@in 14
 	sub_s	$9, $f23, $f23
 	lw	$15, 120($sp)
-	.loc	3 31 92
 	add_s	$10, $15, $10
 	mul_s	$f27, $13, $14
-	.loc	3 31 114
 	add_s	$9, $10, $9
-	.loc	3 31 136
+	.loc	5 31 126	#@in 14
 	sub_s	$10, $f27, $f27
 	add_s	$9, $9, $10
-	.loc	3 32 17
+	.loc	5 32 12	#@in 14
 	c_eq_s	$9, $zero
 	bc1t	.trax_main.41
 	lw	$9, 44($sp)
@@ -430,10 +581,9 @@ trax_main:
 	j	.trax_main.42
 	lw	$13, 116($sp)
 .trax_main.41:
-	.loc	3 32 48
+	.loc	5 32 25	#@in 14
 	add_s	$9, $f25, $f24
 	and_m	$10, $f27, $f9
-	.loc	3 32 65
 	add_s	$9, $9, $10
 	c_olt_s	$zero, $9
 	lw	$9, 48($sp)
@@ -444,7 +594,7 @@ trax_main:
 	move	$14, $13
 	movz	$14, $10, $9
 	sw	$10, 44($sp)
-	.loc	8 32 34
+	.loc	6 32 10	#@in 4
 	bnez	$14, .trax_main.44
 	sw	$13, 116($sp)
 .trax_main.43:
@@ -467,7 +617,7 @@ trax_main:
 	movt	$15, $16, $fcc0
 	subu	$5, $16, $f16
 	c_olt_s	$14, $zero
-	.loc	3 71 75
+	.loc	5 71 59	#@in 41
 	addu	$9, $27, $5
 	lw	$f1, 68($sp)
 	subu	$f0, $f1, $15
@@ -475,79 +625,79 @@ trax_main:
 	move	$f1, $10
 	movt	$f1, $16, $fcc0
 	LOAD	$6, $9, 0
-	.loc	3 72 79
+	.loc	5 72 63	#@in 41
 	addu	$9, $27, $f0
 	lw	$21, 64($sp)
 	subu	$24, $21, $f1
-	.loc	3 71 29
+	.loc	5 71 17	#@in 41
 	addu	$f3, $27, $f16
-	.loc	3 72 79
+	.loc	5 72 63	#@in 41
 	LOAD	$f2, $9, 0
-	.loc	3 73 79
+	.loc	5 73 63	#@in 41
 	addu	$f4, $27, $24
-	.loc	3 71 29
+	.loc	5 71 17	#@in 41
 	LOAD	$10, $f3, 0
 	addu	$f3, $27, $15
-	.loc	3 73 79
+	.loc	5 73 63	#@in 41
 	LOAD	$f6, $f4, 0
-	.loc	3 72 34
+	.loc	5 72 17	#@in 41
 	LOAD	$f4, $f3, 1
 	addu	$f3, $27, $f1
-	.loc	3 73 34
+	.loc	5 73 17	#@in 41
 	LOAD	$f3, $f3, 2
 	lw	$9, 104($sp)
-	.loc	3 71 81
+	.loc	5 71 59	#@in 41
 	sub_s	$9, $6, $9
-	.loc	3 72 85
+	.loc	5 72 63	#@in 41
 	sub_s	$6, $f2, $11
 	lw	$f2, 104($sp)
-	.loc	3 71 35
+	.loc	5 71 17	#@in 41
 	sub_s	$f8, $10, $f2
-	.loc	3 73 85
+	.loc	5 73 63	#@in 41
 	sub_s	$10, $f6, $12
-	.loc	3 71 92
+	.loc	5 71 58	#@in 41
 	mul_s	$f10, $9, $f15
-	.loc	3 72 39
+	.loc	5 72 17	#@in 41
 	sub_s	$f2, $f4, $11
-	.loc	3 72 96
+	.loc	5 72 62	#@in 41
 	mul_s	$f6, $6, $13
-	.loc	3 73 39
+	.loc	5 73 17	#@in 41
 	sub_s	$6, $f3, $12
-	.loc	3 71 46
+	.loc	5 71 16	#@in 41
 	mul_s	$f3, $f8, $f15
-	.loc	3 73 96
+	.loc	5 73 62	#@in 41
 	mul_s	$f4, $10, $14
 	mul_s	$10, $f10, $f7
-	.loc	3 72 50
+	.loc	5 72 16	#@in 41
 	mul_s	$f2, $f2, $13
 	mul_s	$f6, $f6, $f7
-	.loc	3 73 50
+	.loc	5 73 16	#@in 41
 	mul_s	$6, $6, $14
 	FPMAX	$f8, $f3, $zero
 	mul_s	$f3, $f4, $f7
 	FPMIN	$f4, $10, $8
-	.loc	3 75 36
+	.loc	5 75 20	#@in 41
 	FPMAX	$f2, $f2, $f8
-	.loc	3 76 36
+	.loc	5 76 20	#@in 41
 	FPMIN	$f4, $f6, $f4
-	.loc	3 75 36
+	.loc	5 75 12	#@in 41
 	FPMAX	$9, $6, $f2
-	.loc	3 76 36
+	.loc	5 76 12	#@in 41
 	FPMIN	$6, $f3, $f4
-	.loc	3 87 12
+	.loc	5 87 12	#@in 40
 	c_ole_s	$9, $6
 	bc1t	.trax_main.46.d
-	.loc	2 10 25
+	.loc	3 10 17	#@in 4
 	c_ole_s	$8, $9
 .trax_main.45:
 	lw	$6, 108($sp)
 	move	$f31, $8
 	lw	$at, 112($sp)
-	.loc	3 87 12
+	.loc	5 87 12	#@in 40
 	j	.trax_main.108
 	sw	$at, 4($sp)
 .trax_main.46:
-	.loc	2 10 25
+	.loc	3 10 17	#@in 4
 	c_ole_s	$8, $9
 .trax_main.46.d:
 	bc1f	.trax_main.48
@@ -558,13 +708,14 @@ trax_main:
 	j	.trax_main.108
 	sw	$at, 4($sp)
 .trax_main.48:
-	.loc	9 48 16
+	.loc	10 48 12	#@in 42
 	div_s	$f2, $2, $25
+	.loc	10 48 12	#@in 43
 	div_s	$f4, $7, $25
 	FPINV	$23, $25
-	.loc	8 44 57
+	.loc	6 44 17	#@in 4
 	addiu	$f29, $sp, 176
-	.loc	8 45 47
+	.loc	6 45 17	#@in 4
 	addiu	$f30, $sp, 432
 	lw	$25, 44($sp)
 	lw	$6, 44($sp)
@@ -573,102 +724,102 @@ trax_main:
 	sw	$at, 4($sp)
 .trax_main.49:
 	sll	$2, $6, 3
-	.loc	8 35 30
+	.loc	6 35 20	#@in 4
 	addu	$2, $27, $2
-	.loc	8 36 27
+	.loc	6 36 21	#@in 4
 	LOAD	$f14, $2, 6
-	.loc	8 38 21
+	.loc	6 38 21	#@in 4
 	bgez	$f14, .trax_main.57
-	.loc	8 37 27
+	.loc	6 37 21	#@in 4
 	LOAD	$f8, $2, 7
 .trax_main.50:
 	sll	$f10, $f8, 3
-	.loc	8 39 52
+	.loc	6 39 42	#@in 4
 	addu	$f3, $27, $f10
-	.loc	3 71 75
+	.loc	5 71 59	#@in 45
 	addu	$f6, $f3, $5
 	LOAD	$2, $f6, 0
-	.loc	3 72 79
+	.loc	5 72 63	#@in 45
 	addu	$f10, $f3, $f0
-	.loc	3 71 29
+	.loc	5 71 17	#@in 45
 	addu	$6, $f3, $f16
-	.loc	3 72 79
+	.loc	5 72 63	#@in 45
 	LOAD	$f14, $f10, 0
-	.loc	3 73 79
+	.loc	5 73 63	#@in 45
 	addu	$18, $f3, $24
-	.loc	3 71 29
+	.loc	5 71 17	#@in 45
 	LOAD	$f12, $6, 0
 	addu	$17, $f3, $15
-	.loc	3 73 79
+	.loc	5 73 63	#@in 45
 	LOAD	$16, $18, 0
-	.loc	3 71 75
+	.loc	5 71 59	#@in 47
 	LOAD	$f19, $f6, 8
-	.loc	3 72 34
+	.loc	5 72 17	#@in 45
 	LOAD	$f6, $17, 1
 	addu	$10, $f3, $f1
-	.loc	3 72 79
+	.loc	5 72 63	#@in 47
 	LOAD	$f17, $f10, 8
-	.loc	3 73 34
+	.loc	5 73 17	#@in 45
 	LOAD	$f10, $10, 2
-	.loc	3 71 29
+	.loc	5 71 17	#@in 47
 	LOAD	$7, $6, 8
-	.loc	3 73 79
+	.loc	5 73 63	#@in 47
 	LOAD	$f3, $18, 8
 	lw	$9, 104($sp)
-	.loc	3 71 81
+	.loc	5 71 59	#@in 45
 	sub_s	$18, $2, $9
-	.loc	3 72 34
+	.loc	5 72 17	#@in 47
 	LOAD	$6, $17, 9
-	.loc	3 72 85
+	.loc	5 72 63	#@in 45
 	sub_s	$f14, $f14, $11
-	.loc	3 73 34
+	.loc	5 73 17	#@in 47
 	LOAD	$2, $10, 10
-	.loc	3 71 35
+	.loc	5 71 17	#@in 45
 	sub_s	$f12, $f12, $9
-	.loc	3 73 85
+	.loc	5 73 63	#@in 45
 	sub_s	$10, $16, $12
-	.loc	3 71 92
+	.loc	5 71 58	#@in 45
 	mul_s	$18, $18, $f15
 	sub_s	$f26, $f19, $9
-	.loc	3 72 39
+	.loc	5 72 17	#@in 45
 	sub_s	$19, $f6, $11
-	.loc	3 72 96
+	.loc	5 72 62	#@in 45
 	mul_s	$20, $f14, $13
 	sub_s	$f14, $f17, $11
-	.loc	3 73 39
+	.loc	5 73 17	#@in 45
 	sub_s	$f19, $f10, $12
-	.loc	3 71 46
+	.loc	5 71 16	#@in 45
 	mul_s	$16, $f12, $f15
-	.loc	3 73 96
+	.loc	5 73 62	#@in 45
 	mul_s	$17, $10, $14
 	mul_s	$18, $18, $f7
 	sub_s	$f6, $7, $9
 	sub_s	$f12, $f3, $12
 	mul_s	$f17, $f26, $f15
-	.loc	3 72 50
+	.loc	5 72 16	#@in 45
 	mul_s	$7, $19, $13
 	mul_s	$f10, $20, $f7
 	sub_s	$f3, $6, $11
 	mul_s	$f14, $f14, $13
-	.loc	3 73 50
+	.loc	5 73 16	#@in 45
 	mul_s	$6, $f19, $14
 	FPMAX	$10, $16, $zero
 	mul_s	$f19, $17, $f7
-	.loc	3 76 36
+	.loc	5 76 28	#@in 45
 	FPMIN	$17, $18, $f31
 	sub_s	$16, $2, $12
 	mul_s	$f6, $f6, $f15
 	mul_s	$f12, $f12, $14
 	mul_s	$f17, $f17, $f7
-	.loc	3 75 36
+	.loc	5 75 20	#@in 45
 	FPMAX	$9, $7, $10
-	.loc	3 76 36
+	.loc	5 76 20	#@in 45
 	FPMIN	$10, $f10, $17
 	mul_s	$f10, $f3, $13
 	mul_s	$7, $f14, $f7
-	.loc	3 75 36
+	.loc	5 75 12	#@in 45
 	FPMAX	$2, $6, $9
-	.loc	3 76 36
+	.loc	5 76 12	#@in 45
 	FPMIN	$9, $f19, $10
 	mul_s	$f14, $16, $14
 	FPMAX	$f19, $f6, $zero
@@ -682,7 +833,7 @@ trax_main:
 	FPMIN	$f3, $6, $f3
 	c_ole_s	$7, $f3
 	movf	$7, $8, $fcc0
-	.loc	2 10 25
+	.loc	3 10 17	#@in 4
 	c_olt_s	$2, $8
 	bc1f	.trax_main.54
 	addiu	$6, $f8, 1
@@ -699,172 +850,177 @@ trax_main:
 	sll	$f3, $25, 2
 	move	$f6, $f8
 	movt	$f6, $6, $fcc0
-	.loc	8 44 28
+	.loc	6 44 17	#@in 4
 	addu	$f10, $f29, $f3
 	sw	$f6, 0($f10)
 	movt	$2, $7, $fcc0
-	.loc	8 45 25
+	.loc	6 45 17	#@in 4
 	addu	$f6, $f30, $f3
 	sw	$2, 0($f6)
 	movt	$6, $f8, $fcc0
-	.loc	8 47 24
+	.loc	6 47 17	#@in 4
 	j	.trax_main.49
 	addiu	$25, $25, 1
 .trax_main.54:
-	.loc	2 10 25
+	.loc	3 10 17	#@in 4
 	c_olt_s	$7, $8
 	bc1t	.trax_main.49
 	nop
 	j	.trax_main.103
 	nop
 .trax_main.57:
-	.loc	6 262 25
+	.loc	8 262 25	#@in 48
 	blez	$f14, .trax_main.103
 	nop
 .trax_main.58:
 	lw	$19, 44($sp)
 .trax_main.60:
-	.loc	6 184 50
+	.loc	8 184 46	#@in 50
 	addu	$2, $f8, $4
-	.loc	6 186 63
+	.loc	8 186 57	#@in 50
 	LOAD	$f17, $2, 3
-	.loc	6 187 63
+	.loc	8 187 57	#@in 50
 	LOAD	$f19, $2, 6
-	.loc	6 184 18
+	.loc	8 184 14	#@in 50
 	addu	$6, $f8, $26
-	.loc	6 184 34
+	.loc	8 184 30	#@in 50
 	addu	$f10, $f8, $22
-	.loc	6 186 23
+	.loc	8 186 17	#@in 50
 	LOAD	$f12, $6, 3
-	.loc	6 186 43
+	.loc	8 186 37	#@in 50
 	LOAD	$f3, $f10, 3
-	.loc	6 187 23
+	.loc	8 187 17	#@in 50
 	LOAD	$9, $6, 6
-	.loc	6 187 43
+	.loc	8 187 37	#@in 50
 	LOAD	$f6, $f10, 6
-	.loc	6 197 58
+	.loc	8 197 52	#@in 50
 	sub_s	$21, $f19, $3
-	.loc	6 196 58
+	.loc	8 196 52	#@in 50
 	sub_s	$fp, $f17, $3
-	.loc	6 197 22
+	.loc	8 197 16	#@in 50
 	sub_s	$10, $9, $f5
-	.loc	6 200 29
+	.loc	8 200 21	#@in 50
 	mul_s	$7, $f2, $21
-	.loc	6 196 40
+	.loc	8 196 34	#@in 50
 	sub_s	$f3, $f3, $1
-	.loc	6 199 51
+	.loc	8 199 43	#@in 50
 	mul_s	$f17, $f4, $fp
-	.loc	6 197 40
+	.loc	8 197 34	#@in 50
 	sub_s	$f19, $f6, $1
-	.loc	6 200 51
+	.loc	8 200 43	#@in 50
 	mul_s	$17, $f4, $21
-	.loc	6 196 22
+	.loc	8 196 16	#@in 50
 	sub_s	$f12, $f12, $f5
-	.loc	6 199 29
+	.loc	8 199 21	#@in 50
 	mul_s	$9, $f2, $fp
-	.loc	6 200 29
+	.loc	8 200 16	#@in 50
 	sub_s	$f6, $10, $7
-	.loc	6 199 51
+	.loc	8 199 38	#@in 50
 	sub_s	$7, $f3, $f17
-	.loc	6 200 51
+	.loc	8 200 38	#@in 50
 	sub_s	$f28, $f19, $17
-	.loc	6 199 29
+	.loc	8 199 16	#@in 50
 	sub_s	$f3, $f12, $9
-	.loc	6 185 23
+	.loc	8 185 17	#@in 50
 	LOAD	$f17, $6, 0
-	.loc	6 185 63
+	.loc	8 185 57	#@in 50
 	LOAD	$6, $2, 0
-	.loc	6 143 19
+	.loc	8 143 15	#@in 51
 	mul_s	$16, $f6, $7
-	.loc	6 143 27
+	.loc	8 143 23	#@in 51
 	mul_s	$f12, $f28, $f3
+	.loc	8 143 15	#@in 51
 	sub_s	$2, $16, $f12
-	.loc	6 144 23
+	.loc	8 144 23	#@in 51
 	c_eq_s	$2, $zero
 	bc1f	.trax_main.63
-	.loc	6 185 43
+	.loc	8 185 37	#@in 50
 	LOAD	$f10, $f10, 0
 .trax_main.62:
 	mul_s	$10, $f18, $f6
 	mul_s	$f19, $f18, $7
 	mul_s	$17, $f18, $f28
 	mul_s	$18, $f18, $f3
-	.loc	6 134 27
+	.loc	8 134 22	#@in 52
 	sub_s	$9, $10, $f6
-	.loc	6 134 47
+	.loc	8 134 42	#@in 52
 	sub_s	$f26, $f19, $7
-	.loc	6 134 27
+	.loc	8 134 22	#@in 53
 	sub_s	$20, $17, $f28
-	.loc	6 134 47
+	.loc	8 134 42	#@in 53
 	sub_s	$f21, $18, $f3
-	.loc	6 134 27
+	.loc	8 134 16	#@in 52
 	sub_s	$2, $10, $9
-	.loc	6 134 47
+	.loc	8 134 36	#@in 52
 	sub_s	$f26, $f19, $f26
-	.loc	6 134 27
+	.loc	8 134 16	#@in 53
 	sub_s	$17, $17, $20
-	.loc	6 134 47
+	.loc	8 134 36	#@in 53
 	sub_s	$f21, $18, $f21
-	.loc	6 135 20
+	.loc	8 135 16	#@in 52
 	sub_s	$f19, $f6, $2
-	.loc	6 136 34
+	.loc	8 136 29	#@in 52
 	mul_s	$10, $2, $f26
-	.loc	6 135 20
+	.loc	8 135 16	#@in 53
 	sub_s	$18, $f28, $17
-	.loc	6 136 34
+	.loc	8 136 29	#@in 53
 	mul_s	$9, $17, $f21
-	.loc	6 135 33
+	.loc	8 135 29	#@in 52
 	sub_s	$20, $7, $f26
-	.loc	6 136 34
+	.loc	8 136 25	#@in 52
 	sub_s	$10, $16, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 52
 	mul_s	$16, $f19, $f26
-	.loc	6 135 33
+	.loc	8 135 29	#@in 53
 	sub_s	$f26, $f3, $f21
-	.loc	6 136 34
+	.loc	8 136 25	#@in 53
 	sub_s	$9, $f12, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 53
 	mul_s	$f12, $18, $f21
+	.loc	8 136 24	#@in 52
 	sub_s	$10, $10, $16
-	.loc	6 136 56
+	.loc	8 136 51	#@in 52
 	mul_s	$2, $2, $20
-	.loc	6 136 45
+	.loc	8 136 24	#@in 53
 	sub_s	$9, $9, $f12
-	.loc	6 136 56
+	.loc	8 136 51	#@in 53
 	mul_s	$f21, $17, $f26
-	.loc	6 136 17
+	.loc	8 136 12	#@in 52
 	mul_s	$f12, $f19, $20
-	.loc	6 136 56
+	.loc	8 136 23	#@in 52
 	sub_s	$10, $10, $2
-	.loc	6 136 17
+	.loc	8 136 12	#@in 53
 	mul_s	$2, $18, $f26
-	.loc	6 136 56
+	.loc	8 136 23	#@in 53
 	sub_s	$9, $9, $f21
+	.loc	8 136 12	#@in 52
 	sub_s	$10, $f12, $10
+	.loc	8 136 12	#@in 53
 	sub_s	$9, $2, $9
-	.loc	6 145 60
+	.loc	8 145 13	#@in 51
 	sub_s	$2, $10, $9
 .trax_main.63:
-	.loc	6 195 58
+	.loc	8 195 52	#@in 50
 	sub_s	$6, $6, $3
-	.loc	6 195 22
+	.loc	8 195 16	#@in 50
 	sub_s	$9, $f17, $f5
-	.loc	6 198 29
+	.loc	8 198 21	#@in 50
 	mul_s	$10, $f2, $6
-	.loc	6 195 40
+	.loc	8 195 34	#@in 50
 	sub_s	$f10, $f10, $1
-	.loc	6 198 51
+	.loc	8 198 43	#@in 50
 	mul_s	$f12, $f4, $6
-	.loc	6 198 29
+	.loc	8 198 16	#@in 50
 	sub_s	$f21, $9, $10
-	.loc	6 198 51
+	.loc	8 198 38	#@in 50
 	sub_s	$16, $f10, $f12
-	.loc	6 143 19
+	.loc	8 143 15	#@in 54
 	mul_s	$f12, $f21, $f28
-	.loc	6 143 27
+	.loc	8 143 23	#@in 54
 	mul_s	$f10, $16, $f6
+	.loc	8 143 15	#@in 54
 	sub_s	$f17, $f12, $f10
-	.loc	6 144 23
+	.loc	8 144 23	#@in 54
 	c_eq_s	$f17, $zero
 	bc1f	.trax_main.66
 	mul_s	$10, $f18, $f21
@@ -872,61 +1028,69 @@ trax_main:
 	mul_s	$f19, $f18, $f28
 	mul_s	$17, $f18, $16
 	mul_s	$18, $f18, $f6
-	.loc	6 134 27
+	.loc	8 134 22	#@in 55
 	sub_s	$9, $10, $f21
 	sub_s	$f26, $f19, $f28
+	.loc	8 134 22	#@in 56
 	sub_s	$20, $17, $16
 	sub_s	$f20, $18, $f6
+	.loc	8 134 16	#@in 55
 	sub_s	$f17, $10, $9
 	sub_s	$f26, $f19, $f26
+	.loc	8 134 16	#@in 56
 	sub_s	$17, $17, $20
 	sub_s	$20, $18, $f20
-	.loc	6 135 20
+	.loc	8 135 16	#@in 55
 	sub_s	$f19, $f21, $f17
-	.loc	6 136 34
+	.loc	8 136 29	#@in 55
 	mul_s	$9, $f17, $f26
-	.loc	6 135 20
+	.loc	8 135 16	#@in 56
 	sub_s	$18, $16, $17
-	.loc	6 136 34
+	.loc	8 136 29	#@in 56
 	mul_s	$10, $17, $20
 	sub_s	$f28, $f28, $f26
+	.loc	8 136 25	#@in 55
 	sub_s	$9, $f12, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 55
 	mul_s	$f12, $f19, $f26
 	sub_s	$f6, $f6, $20
-	.loc	6 136 34
+	.loc	8 136 25	#@in 56
 	sub_s	$10, $f10, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 56
 	mul_s	$f20, $18, $20
+	.loc	8 136 24	#@in 55
 	sub_s	$9, $9, $f12
-	.loc	6 136 56
+	.loc	8 136 51	#@in 55
 	mul_s	$f10, $f17, $f28
-	.loc	6 136 45
+	.loc	8 136 24	#@in 56
 	sub_s	$10, $10, $f20
-	.loc	6 136 56
+	.loc	8 136 51	#@in 56
 	mul_s	$f17, $17, $f6
-	.loc	6 136 17
+	.loc	8 136 12	#@in 55
 	mul_s	$f12, $f19, $f28
-	.loc	6 136 56
+	.loc	8 136 23	#@in 55
 	sub_s	$9, $9, $f10
-	.loc	6 136 17
+	.loc	8 136 12	#@in 56
 	mul_s	$f6, $18, $f6
-	.loc	6 136 56
+	.loc	8 136 23	#@in 56
 	sub_s	$10, $10, $f17
+	.loc	8 136 12	#@in 55
 	sub_s	$9, $f12, $9
+	.loc	8 136 12	#@in 56
 	sub_s	$10, $f6, $10
-	.loc	6 145 60
+	.loc	8 145 13	#@in 54
 	sub_s	$f17, $9, $10
 .trax_main.66:
-	.loc	6 143 19
+	.loc	8 143 15	#@in 57
 	mul_s	$f12, $f3, $16
-	.loc	6 143 27
+	.loc	8 143 23	#@in 57
 	mul_s	$f10, $7, $f21
+	.loc	8 143 15	#@in 57
 	sub_s	$f6, $f12, $f10
-	.loc	6 144 23
+	.loc	8 144 23	#@in 57
 	c_eq_s	$f6, $zero
 	bc1f	.trax_main.69.d
-	.loc	6 204 14
+	.loc	8 204 14	#@in 50
 	c_olt_s	$2, $zero
 .trax_main.68:
 	mul_s	$10, $f18, $f3
@@ -942,59 +1106,64 @@ trax_main:
 	sub_s	$17, $17, $20
 	sub_s	$18, $18, $f20
 	sub_s	$f3, $f3, $f6
-	.loc	6 136 34
+	.loc	8 136 29	#@in 58
 	mul_s	$9, $f6, $f26
 	sub_s	$f19, $7, $17
+	.loc	8 136 29	#@in 59
 	mul_s	$10, $17, $18
 	sub_s	$7, $16, $f26
+	.loc	8 136 25	#@in 58
 	sub_s	$9, $f12, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 58
 	mul_s	$16, $f3, $f26
 	sub_s	$f12, $f21, $18
-	.loc	6 136 34
+	.loc	8 136 25	#@in 59
 	sub_s	$10, $f10, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 59
 	mul_s	$f10, $f19, $18
+	.loc	8 136 24	#@in 58
 	sub_s	$9, $9, $16
-	.loc	6 136 56
+	.loc	8 136 51	#@in 58
 	mul_s	$f6, $f6, $7
-	.loc	6 136 45
+	.loc	8 136 24	#@in 59
 	sub_s	$10, $10, $f10
-	.loc	6 136 56
+	.loc	8 136 51	#@in 59
 	mul_s	$f10, $17, $f12
-	.loc	6 136 17
+	.loc	8 136 12	#@in 58
 	mul_s	$7, $f3, $7
-	.loc	6 136 56
+	.loc	8 136 23	#@in 58
 	sub_s	$9, $9, $f6
-	.loc	6 136 17
+	.loc	8 136 12	#@in 59
 	mul_s	$f3, $f19, $f12
-	.loc	6 136 56
+	.loc	8 136 23	#@in 59
 	sub_s	$10, $10, $f10
+	.loc	8 136 12	#@in 58
 	sub_s	$9, $7, $9
+	.loc	8 136 12	#@in 59
 	sub_s	$10, $f3, $10
-	.loc	6 145 60
+	.loc	8 145 13	#@in 57
 	sub_s	$f6, $9, $10
 .trax_main.69:
-	.loc	6 204 14
+	.loc	8 204 14	#@in 50
 	c_olt_s	$2, $zero
 .trax_main.69.d:
 	bc1t	.trax_main.76.d
-	.loc	6 204 52
+	.loc	8 204 52	#@in 50
 	c_olt_s	$zero, $2
 .trax_main.71:
-	.loc	6 204 26
+	.loc	8 204 26	#@in 50
 	c_olt_s	$f17, $zero
 	bc1t	.trax_main.76.d
-	.loc	6 204 52
+	.loc	8 204 52	#@in 50
 	c_olt_s	$zero, $2
 .trax_main.73:
-	.loc	6 204 38
+	.loc	8 204 38	#@in 50
 	c_olt_s	$f6, $zero
 	bc1f	.trax_main.83.d
-	.loc	6 206 21
+	.loc	8 206 17	#@in 50
 	add_s	$9, $2, $f17
 .trax_main.76:
-	.loc	6 204 52
+	.loc	8 204 52	#@in 50
 	c_olt_s	$zero, $2
 .trax_main.76.d:
 	bc1f	.trax_main.78
@@ -1005,7 +1174,7 @@ trax_main:
 	j	.trax_main.96
 	lw	$6, 44($sp)
 .trax_main.78:
-	.loc	6 204 64
+	.loc	8 204 64	#@in 50
 	c_olt_s	$zero, $f17
 	bc1f	.trax_main.80
 	lw	$9, 44($sp)
@@ -1015,7 +1184,7 @@ trax_main:
 	j	.trax_main.96
 	lw	$6, 44($sp)
 .trax_main.80:
-	.loc	6 204 76
+	.loc	8 204 76	#@in 50
 	c_olt_s	$zero, $f6
 	bc1f	.trax_main.83
 	lw	$9, 44($sp)
@@ -1025,14 +1194,13 @@ trax_main:
 	j	.trax_main.96
 	lw	$6, 44($sp)
 .trax_main.83:
-	.loc	6 206 21
+	.loc	8 206 17	#@in 50
 	add_s	$9, $2, $f17
 .trax_main.83.d:
-	.loc	6 206 25
 	add_s	$7, $9, $f6
-	.loc	6 207 17
+	.loc	8 207 11	#@in 50
 	and_m	$9, $7, $f9
-	.loc	6 207 24
+	.loc	8 207 24	#@in 50
 	c_olt_s	$zero, $9
 	bc1t	.trax_main.85.d
 	mul_s	$9, $23, $6
@@ -1051,37 +1219,37 @@ trax_main:
 	mul_s	$f3, $23, $21
 	add_s	$9, $9, $10
 	mul_s	$10, $f6, $f3
-	.loc	6 211 22
+	.loc	8 211 16	#@in 50
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.88
 	add_s	$f3, $9, $10
 .trax_main.86:
-	.loc	6 211 30
+	.loc	8 211 29	#@in 50
 	neg_s	$f3, $f3
 .trax_main.88:
-	.loc	6 212 22
+	.loc	8 212 16	#@in 50
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.91
 	move	$f10, $7
 .trax_main.90:
-	.loc	6 212 30
+	.loc	8 212 29	#@in 50
 	neg_s	$f10, $7
 .trax_main.91:
 	mul_s	$f12, $zero, $f10
-	.loc	6 213 23
+	.loc	8 213 16	#@in 50
 	c_olt_s	$f12, $f3
 	bc1t	.trax_main.93.d
-	.loc	6 213 42
+	.loc	8 213 35	#@in 50
 	mul_s	$f10, $f31, $f10
 .trax_main.92:
 	lw	$9, 44($sp)
 	move	$10, $8
 	lw	$2, 44($sp)
-	.loc	6 213 23
+	.loc	8 213 16	#@in 50
 	j	.trax_main.96
 	lw	$6, 44($sp)
 .trax_main.93:
-	.loc	6 213 42
+	.loc	8 213 35	#@in 50
 	mul_s	$f10, $f31, $f10
 .trax_main.93.d:
 	c_ole_s	$f3, $f10
@@ -1104,16 +1272,16 @@ trax_main:
 	add_s	$6, $6, $f3
 	mul_s	$f3, $f6, $f10
 	add_s	$6, $6, $f3
-	.loc	6 216 26
+	.loc	8 216 15	#@in 50
 	mul_s	$10, $6, $7
-	.loc	6 232 16
+	.loc	8 232 12	#@in 50
 	mul_s	$9, $2, $7
-	.loc	6 233 16
+	.loc	8 233 12	#@in 50
 	mul_s	$2, $f17, $7
-	.loc	6 234 16
+	.loc	8 234 12	#@in 50
 	mul_s	$6, $f6, $7
 .trax_main.96:
-	.loc	6 265 17
+	.loc	8 265 17	#@in 48
 	c_olt_s	$10, $f31
 	bc1f	.trax_main.99
 	nop
@@ -1122,37 +1290,38 @@ trax_main:
 	sw	$f8, 4($sp)
 .trax_main.99:
 	addiu	$19, $19, 1
-	.loc	6 262 25
+	.loc	8 262 25	#@in 48
 	bne	$19, $f14, .trax_main.60
 	addiu	$f8, $f8, 11
 .trax_main.103:
-	.loc	8 63 23
+	.loc	6 63 23	#@in 4
 	beqz	$25, .trax_main.108
 	lw	$6, 108($sp)
 .trax_main.105:
 	sll	$2, $25, 2
 	addu	$6, $f30, $2
-	.loc	8 66 25
+	.loc	6 66 17	#@in 4
 	lw	$6, -4($6)
-	.loc	8 66 31
+	.loc	6 66 31	#@in 4
 	c_olt_s	$6, $f31
 	bc1f	.trax_main.103
 	addiu	$25, $25, -1
 .trax_main.106:
 	addu	$6, $f29, $2
-	.loc	8 69 27
+	.loc	6 69 9	#@in 4
 	j	.trax_main.49
+	.loc	6 69 16	#@in 4
 	lw	$6, -4($6)
 .trax_main.108:
-	.loc	4 53 63
+	.loc	7 53 57	#@in 61
 	LOAD	$10, $6, 0
 	sw	$6, 108($sp)
-	.loc	4 53 79
+	.loc	7 53 73	#@in 61
 	LOAD	$25, $6, 1
 	lw	$f20, 4($sp)
-	.loc	5 20 22
+	.loc	2 20 22
 	bgez	$f20, .trax_main.110
-	.loc	4 53 95
+	.loc	7 53 89	#@in 61
 	LOAD	$24, $6, 2
 .trax_main.109:
 	lw	$13, 32($sp)
@@ -1163,102 +1332,104 @@ trax_main:
 	lw	$f3, 16($sp)
 	lw	$f10, 56($sp)
 	lw	$f14, 52($sp)
-	.loc	5 20 22
+	.loc	2 20 22
 	j	.trax_main.328
 	lw	$f19, 84($sp)
 .trax_main.110:
-	.loc	4 53 63
+	.loc	7 53 57	#@in 64
 	LOAD	$13, $f20, 0
-	.loc	4 53 79
+	.loc	7 53 73	#@in 64
 	LOAD	$f16, $f20, 1
-	.loc	4 53 95
+	.loc	7 53 89	#@in 64
 	LOAD	$5, $f20, 2
-	.loc	4 53 63
+	.loc	7 53 57	#@in 65
 	LOAD	$24, $f20, 3
-	.loc	4 53 79
+	.loc	7 53 73	#@in 65
 	LOAD	$15, $f20, 4
-	.loc	4 53 95
+	.loc	7 53 89	#@in 65
 	LOAD	$f1, $f20, 5
-	.loc	4 53 63
+	.loc	7 53 57	#@in 66
 	LOAD	$14, $f20, 6
-	.loc	4 53 79
+	.loc	7 53 73	#@in 66
 	LOAD	$f15, $f20, 7
-	.loc	4 53 95
+	.loc	7 53 89	#@in 66
 	LOAD	$f0, $f20, 8
-	.loc	4 23 93
+	.loc	7 23 87	#@in 67
 	sub_s	$3, $15, $f16
-	.loc	4 23 104
+	.loc	7 23 98	#@in 67
 	sub_s	$f5, $f1, $5
-	.loc	4 23 93
+	.loc	7 23 87	#@in 68
 	sub_s	$f3, $f15, $f16
-	.loc	4 23 104
+	.loc	7 23 98	#@in 68
 	sub_s	$f8, $f0, $5
-	.loc	4 23 82
+	.loc	7 23 76	#@in 68
 	sub_s	$f4, $14, $13
+	.loc	7 23 76	#@in 67
 	sub_s	$f6, $24, $13
-	.loc	4 31 21
+	.loc	7 31 15	#@in 69
 	mul_s	$f12, $3, $f8
-	.loc	4 31 33
+	.loc	7 31 27	#@in 69
 	mul_s	$f14, $f5, $f3
-	.loc	4 31 44
+	.loc	7 31 38	#@in 69
 	mul_s	$f10, $f5, $f4
-	.loc	4 31 56
+	.loc	7 31 50	#@in 69
 	mul_s	$f17, $f6, $f8
-	.loc	4 31 33
+	.loc	7 31 15	#@in 69
 	sub_s	$7, $f12, $f14
-	.loc	4 31 56
+	.loc	7 31 38	#@in 69
 	sub_s	$f2, $f10, $f17
-	.loc	4 31 67
+	.loc	7 31 61	#@in 69
 	mul_s	$f5, $f6, $f3
-	.loc	4 31 79
+	.loc	7 31 73	#@in 69
 	mul_s	$f8, $3, $f4
-	.loc	4 27 73
+	.loc	7 27 67	#@in 71
 	mul_s	$f14, $7, $7
-	.loc	4 27 85
+	.loc	7 27 79	#@in 71
 	mul_s	$f17, $f2, $f2
-	.loc	4 31 79
+	.loc	7 31 61	#@in 69
 	sub_s	$f3, $f5, $f8
-	.loc	4 27 85
+	.loc	7 27 67	#@in 71
 	add_s	$f8, $f14, $f17
-	.loc	4 27 97
+	.loc	7 27 91	#@in 71
 	mul_s	$f10, $f3, $f3
+	.loc	7 27 67	#@in 71
 	add_s	$f10, $f8, $f10
 	FPINVSQRT	$f5, $f10
-	.loc	4 25 78
+	.loc	7 25 72	#@in 72
 	mul_s	$f30, $7, $f5
-	.loc	4 25 87
+	.loc	7 25 81	#@in 72
 	mul_s	$f29, $f2, $f5
-	.loc	4 27 73
+	.loc	7 27 67	#@in 74
 	mul_s	$f10, $f30, $f22
-	.loc	4 27 85
+	.loc	7 27 79	#@in 74
 	mul_s	$f12, $f29, $f23
-	.loc	4 25 96
+	.loc	7 25 90	#@in 72
 	mul_s	$4, $f3, $f5
-	.loc	4 27 85
+	.loc	7 27 67	#@in 74
 	add_s	$f8, $f10, $f12
-	.loc	4 27 97
+	.loc	7 27 91	#@in 74
 	mul_s	$f10, $4, $f27
+	.loc	7 27 67	#@in 74
 	add_s	$f10, $f8, $f10
-	.loc	7 35 98
+	.loc	9 35 81	#@in 73
 	c_olt_s	$zero, $f10
 	bc1f	.trax_main.113.d
-	.loc	6 95 18
+	.loc	8 95 12	#@in 75
 	c_ole_s	$f24, $f25
 .trax_main.112:
-	.loc	4 26 62
+	.loc	7 26 61	#@in 76
 	neg_s	$f30, $f30
-	.loc	4 26 68
+	.loc	7 26 67	#@in 76
 	neg_s	$f29, $f29
-	.loc	4 26 74
+	.loc	7 26 73	#@in 76
 	neg_s	$4, $4
 .trax_main.113:
-	.loc	6 95 18
+	.loc	8 95 12	#@in 75
 	c_ole_s	$f24, $f25
 .trax_main.113.d:
 	bc1f	.trax_main.118
 	and_m	$f12, $f27, $f9
 .trax_main.115:
-	.loc	6 95 30
 	c_ole_s	$f12, $f25
 	bc1f	.trax_main.118
 	lw	$1, 44($sp)
@@ -1274,7 +1445,7 @@ trax_main:
 	movt	$1, $9, $fcc0
 .trax_main.119:
 	lw	$f10, 72($sp)
-	.loc	6 96 20
+	.loc	8 96 12	#@in 75
 	bne	$1, $f10, .trax_main.121.d
 	addiu	$6, $1, 1
 .trax_main.120:
@@ -1287,13 +1458,13 @@ trax_main:
 	lw	$f10, 72($sp)
 .trax_main.122:
 	lw	$f10, 72($sp)
-	.loc	6 97 20
+	.loc	8 97 12	#@in 75
 	beq	$6, $f10, .trax_main.125
 	lw	$7, 44($sp)
 .trax_main.124:
 	addiu	$7, $6, 1
 .trax_main.125:
-	.loc	6 89 64
+	.loc	8 89 59	#@in 77
 	beqz	$1, .trax_main.128
 	move	$f8, $f22
 .trax_main.127:
@@ -1304,6 +1475,7 @@ trax_main:
 	c_olt_s	$f8, $zero
 	move	$f10, $6
 	movt	$f10, $7, $fcc0
+	.loc	8 89 59	#@in 78
 	beqz	$f10, .trax_main.131
 	move	$f17, $f22
 .trax_main.130:
@@ -1313,6 +1485,7 @@ trax_main:
 .trax_main.131:
 	c_olt_s	$f8, $zero
 	movt	$7, $6, $fcc0
+	.loc	8 89 59	#@in 79
 	bnez	$7, .trax_main.133.d
 	xori	$9, $7, 1
 .trax_main.132:
@@ -1323,6 +1496,7 @@ trax_main:
 .trax_main.133.d:
 	movz	$f27, $f23, $9
 .trax_main.134:
+	.loc	8 89 59	#@in 80
 	beqz	$f10, .trax_main.137
 	lw	$2, 104($sp)
 .trax_main.136:
@@ -1330,6 +1504,7 @@ trax_main:
 	move	$2, $12
 	movz	$2, $11, $9
 .trax_main.137:
+	.loc	8 89 59	#@in 81
 	beqz	$7, .trax_main.140
 	lw	$3, 104($sp)
 .trax_main.139:
@@ -1337,6 +1512,7 @@ trax_main:
 	move	$3, $12
 	movz	$3, $11, $9
 .trax_main.140:
+	.loc	8 89 59	#@in 82
 	beqz	$1, .trax_main.143
 	lw	$26, 104($sp)
 .trax_main.142:
@@ -1344,219 +1520,234 @@ trax_main:
 	move	$26, $12
 	movz	$26, $11, $9
 .trax_main.143:
-	.loc	9 48 16
+	.loc	10 48 12	#@in 83
 	div_s	$f4, $f17, $f8
+	.loc	10 48 12	#@in 84
 	div_s	$f3, $f27, $f8
-	.loc	6 184 50
+	.loc	8 184 46	#@in 87
 	addu	$f12, $f20, $1
-	.loc	6 186 63
+	.loc	8 186 57	#@in 87
 	LOAD	$25, $f12, 3
-	.loc	6 187 63
+	.loc	8 187 57	#@in 87
 	LOAD	$10, $f12, 6
-	.loc	6 184 18
+	.loc	8 184 14	#@in 87
 	addu	$f5, $f20, $f10
-	.loc	6 184 34
+	.loc	8 184 30	#@in 87
 	addu	$f10, $f20, $7
-	.loc	6 186 23
+	.loc	8 186 17	#@in 87
 	LOAD	$1, $f5, 3
-	.loc	6 186 43
+	.loc	8 186 37	#@in 87
 	LOAD	$6, $f10, 3
-	.loc	6 187 23
+	.loc	8 187 17	#@in 87
 	LOAD	$7, $f5, 6
-	.loc	6 187 43
+	.loc	8 187 37	#@in 87
 	LOAD	$9, $f10, 6
-	.loc	6 197 58
+	.loc	8 197 52	#@in 87
 	sub_s	$f14, $10, $26
-	.loc	6 196 58
+	.loc	8 196 52	#@in 87
 	sub_s	$25, $25, $26
-	.loc	6 197 22
+	.loc	8 197 16	#@in 87
 	sub_s	$10, $7, $2
-	.loc	6 196 40
+	.loc	8 196 34	#@in 87
 	sub_s	$6, $6, $3
-	.loc	6 197 40
+	.loc	8 197 34	#@in 87
 	sub_s	$f2, $9, $3
-	.loc	6 200 29
+	.loc	8 200 21	#@in 87
 	mul_s	$9, $f4, $f14
-	.loc	6 199 51
+	.loc	8 199 43	#@in 87
 	mul_s	$f6, $f3, $25
-	.loc	6 200 51
+	.loc	8 200 43	#@in 87
 	mul_s	$f17, $f3, $f14
-	.loc	6 196 22
+	.loc	8 196 16	#@in 87
 	sub_s	$1, $1, $2
-	.loc	6 199 29
+	.loc	8 199 21	#@in 87
 	mul_s	$f19, $f4, $25
-	.loc	6 200 29
+	.loc	8 200 16	#@in 87
 	sub_s	$7, $10, $9
-	.loc	6 199 51
+	.loc	8 199 38	#@in 87
 	sub_s	$6, $6, $f6
-	.loc	6 200 51
+	.loc	8 200 38	#@in 87
 	sub_s	$f2, $f2, $f17
-	.loc	6 199 29
+	.loc	8 199 16	#@in 87
 	sub_s	$1, $1, $f19
-	.loc	6 185 23
+	.loc	8 185 17	#@in 87
 	LOAD	$f6, $f5, 0
-	.loc	6 185 43
+	.loc	8 185 37	#@in 87
 	LOAD	$f5, $f10, 0
-	.loc	6 185 63
+	.loc	8 185 57	#@in 87
 	LOAD	$f10, $f12, 0
-	.loc	6 143 19
+	.loc	8 143 15	#@in 88
 	mul_s	$f31, $7, $6
-	.loc	6 143 27
+	.loc	8 143 23	#@in 88
 	mul_s	$f12, $f2, $1
+	.loc	8 143 15	#@in 88
 	sub_s	$f17, $f31, $f12
-	.loc	6 144 23
+	.loc	8 144 23	#@in 88
 	c_eq_s	$f17, $zero
 	bc1f	.trax_main.146
 	nop
 .trax_main.145:
-	.loc	6 133 26
+	.loc	8 133 16	#@in 89
 	mul_s	$f17, $f18, $7
-	.loc	6 133 44
+	.loc	8 133 34	#@in 89
 	mul_s	$f19, $f18, $6
-	.loc	6 133 26
+	.loc	8 133 16	#@in 90
 	mul_s	$10, $f18, $f2
-	.loc	6 133 44
+	.loc	8 133 34	#@in 90
 	mul_s	$f24, $f18, $1
-	.loc	6 134 27
+	.loc	8 134 22	#@in 89
 	sub_s	$9, $f17, $7
-	.loc	6 134 47
+	.loc	8 134 42	#@in 89
 	sub_s	$16, $f19, $6
-	.loc	6 134 27
+	.loc	8 134 22	#@in 90
 	sub_s	$17, $10, $f2
-	.loc	6 134 47
+	.loc	8 134 42	#@in 90
 	sub_s	$18, $f24, $1
-	.loc	6 134 27
+	.loc	8 134 16	#@in 89
 	sub_s	$f17, $f17, $9
-	.loc	6 134 47
+	.loc	8 134 36	#@in 89
 	sub_s	$19, $f19, $16
-	.loc	6 134 27
+	.loc	8 134 16	#@in 90
 	sub_s	$f23, $10, $17
-	.loc	6 134 47
+	.loc	8 134 36	#@in 90
 	sub_s	$18, $f24, $18
-	.loc	6 135 20
+	.loc	8 135 16	#@in 89
 	sub_s	$f19, $7, $f17
-	.loc	6 136 34
+	.loc	8 136 29	#@in 89
 	mul_s	$9, $f17, $19
-	.loc	6 135 20
+	.loc	8 135 16	#@in 90
 	sub_s	$16, $f2, $f23
-	.loc	6 136 34
+	.loc	8 136 29	#@in 90
 	mul_s	$10, $f23, $18
-	.loc	6 135 33
+	.loc	8 135 29	#@in 89
 	sub_s	$17, $6, $19
-	.loc	6 136 34
+	.loc	8 136 25	#@in 89
 	sub_s	$9, $f31, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 89
 	mul_s	$20, $f19, $19
-	.loc	6 135 33
+	.loc	8 135 29	#@in 90
 	sub_s	$19, $1, $18
-	.loc	6 136 34
+	.loc	8 136 25	#@in 90
 	sub_s	$10, $f12, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 90
 	mul_s	$18, $16, $18
+	.loc	8 136 24	#@in 89
 	sub_s	$f12, $9, $20
-	.loc	6 136 56
+	.loc	8 136 51	#@in 89
 	mul_s	$f17, $f17, $17
-	.loc	6 136 45
+	.loc	8 136 24	#@in 90
 	sub_s	$9, $10, $18
-	.loc	6 136 56
+	.loc	8 136 51	#@in 90
 	mul_s	$10, $f23, $19
-	.loc	6 136 17
+	.loc	8 136 12	#@in 89
 	mul_s	$f19, $f19, $17
-	.loc	6 136 56
+	.loc	8 136 23	#@in 89
 	sub_s	$f12, $f12, $f17
-	.loc	6 136 17
+	.loc	8 136 12	#@in 90
 	mul_s	$f17, $16, $19
-	.loc	6 136 56
+	.loc	8 136 23	#@in 90
 	sub_s	$9, $9, $10
+	.loc	8 136 12	#@in 89
 	sub_s	$10, $f19, $f12
+	.loc	8 136 12	#@in 90
 	sub_s	$f12, $f17, $9
-	.loc	6 145 60
+	.loc	8 145 13	#@in 88
 	sub_s	$f17, $10, $f12
 .trax_main.146:
-	.loc	6 195 58
+	.loc	8 195 52	#@in 87
 	sub_s	$26, $f10, $26
-	.loc	6 195 22
+	.loc	8 195 16	#@in 87
 	sub_s	$9, $f6, $2
-	.loc	6 198 29
+	.loc	8 198 21	#@in 87
 	mul_s	$2, $f4, $26
-	.loc	6 195 40
+	.loc	8 195 34	#@in 87
 	sub_s	$10, $f5, $3
-	.loc	6 198 51
+	.loc	8 198 43	#@in 87
 	mul_s	$3, $f3, $26
-	.loc	6 198 29
+	.loc	8 198 16	#@in 87
 	sub_s	$2, $9, $2
-	.loc	6 198 51
+	.loc	8 198 38	#@in 87
 	sub_s	$f3, $10, $3
-	.loc	6 143 19
+	.loc	8 143 15	#@in 91
 	mul_s	$f5, $2, $f2
-	.loc	6 143 27
+	.loc	8 143 23	#@in 91
 	mul_s	$f4, $f3, $7
+	.loc	8 143 15	#@in 91
 	sub_s	$3, $f5, $f4
-	.loc	6 144 23
+	.loc	8 144 23	#@in 91
 	c_eq_s	$3, $zero
 	bc1f	.trax_main.149
 	nop
 .trax_main.148:
-	.loc	6 133 26
+	.loc	8 133 16	#@in 92
 	mul_s	$3, $f18, $2
 	mul_s	$f6, $f18, $f2
+	.loc	8 133 16	#@in 93
 	mul_s	$10, $f18, $f3
 	mul_s	$f10, $f18, $7
-	.loc	6 134 27
+	.loc	8 134 22	#@in 92
 	sub_s	$f12, $3, $2
 	sub_s	$f19, $f6, $f2
+	.loc	8 134 22	#@in 93
 	sub_s	$9, $10, $f3
 	sub_s	$f31, $f10, $7
+	.loc	8 134 16	#@in 92
 	sub_s	$3, $3, $f12
 	sub_s	$16, $f6, $f19
+	.loc	8 134 16	#@in 93
 	sub_s	$f6, $10, $9
 	sub_s	$f19, $f10, $f31
-	.loc	6 135 20
+	.loc	8 135 16	#@in 92
 	sub_s	$f10, $2, $3
-	.loc	6 136 34
+	.loc	8 136 29	#@in 92
 	mul_s	$10, $3, $16
-	.loc	6 135 20
+	.loc	8 135 16	#@in 93
 	sub_s	$f12, $f3, $f6
-	.loc	6 136 34
+	.loc	8 136 29	#@in 93
 	mul_s	$9, $f6, $f19
 	sub_s	$f2, $f2, $16
+	.loc	8 136 25	#@in 92
 	sub_s	$f5, $f5, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 92
 	mul_s	$10, $f10, $16
 	sub_s	$7, $7, $f19
-	.loc	6 136 34
+	.loc	8 136 25	#@in 93
 	sub_s	$9, $f4, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 93
 	mul_s	$f19, $f12, $f19
+	.loc	8 136 24	#@in 92
 	sub_s	$f4, $f5, $10
-	.loc	6 136 56
+	.loc	8 136 51	#@in 92
 	mul_s	$f5, $3, $f2
-	.loc	6 136 45
+	.loc	8 136 24	#@in 93
 	sub_s	$9, $9, $f19
-	.loc	6 136 56
+	.loc	8 136 51	#@in 93
 	mul_s	$10, $f6, $7
-	.loc	6 136 17
+	.loc	8 136 12	#@in 92
 	mul_s	$f2, $f10, $f2
-	.loc	6 136 56
+	.loc	8 136 23	#@in 92
 	sub_s	$f4, $f4, $f5
-	.loc	6 136 17
+	.loc	8 136 12	#@in 93
 	mul_s	$3, $f12, $7
-	.loc	6 136 56
+	.loc	8 136 23	#@in 93
 	sub_s	$7, $9, $10
+	.loc	8 136 12	#@in 92
 	sub_s	$9, $f2, $f4
+	.loc	8 136 12	#@in 93
 	sub_s	$3, $3, $7
-	.loc	6 145 60
+	.loc	8 145 13	#@in 91
 	sub_s	$3, $9, $3
 .trax_main.149:
-	.loc	6 143 19
+	.loc	8 143 15	#@in 94
 	mul_s	$f4, $1, $f3
-	.loc	6 143 27
+	.loc	8 143 23	#@in 94
 	mul_s	$f2, $6, $2
+	.loc	8 143 15	#@in 94
 	sub_s	$7, $f4, $f2
-	.loc	6 144 23
+	.loc	8 144 23	#@in 94
 	c_eq_s	$7, $zero
 	bc1f	.trax_main.152.d
-	.loc	6 204 14
+	.loc	8 204 14	#@in 87
 	c_olt_s	$f17, $zero
 .trax_main.151:
 	mul_s	$7, $f18, $1
@@ -1572,59 +1763,64 @@ trax_main:
 	sub_s	$f5, $10, $9
 	sub_s	$f6, $f6, $f19
 	sub_s	$1, $1, $7
-	.loc	6 136 34
+	.loc	8 136 29	#@in 95
 	mul_s	$f12, $7, $f10
 	sub_s	$6, $6, $f5
+	.loc	8 136 29	#@in 96
 	mul_s	$9, $f5, $f6
 	sub_s	$f3, $f3, $f10
+	.loc	8 136 25	#@in 95
 	sub_s	$f4, $f4, $f12
-	.loc	6 136 45
+	.loc	8 136 40	#@in 95
 	mul_s	$f10, $1, $f10
 	sub_s	$2, $2, $f6
-	.loc	6 136 34
+	.loc	8 136 25	#@in 96
 	sub_s	$9, $f2, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 96
 	mul_s	$10, $6, $f6
+	.loc	8 136 24	#@in 95
 	sub_s	$f2, $f4, $f10
-	.loc	6 136 56
+	.loc	8 136 51	#@in 95
 	mul_s	$7, $7, $f3
-	.loc	6 136 45
+	.loc	8 136 24	#@in 96
 	sub_s	$9, $9, $10
-	.loc	6 136 56
+	.loc	8 136 51	#@in 96
 	mul_s	$10, $f5, $2
-	.loc	6 136 17
+	.loc	8 136 12	#@in 95
 	mul_s	$f3, $1, $f3
-	.loc	6 136 56
+	.loc	8 136 23	#@in 95
 	sub_s	$7, $f2, $7
-	.loc	6 136 17
+	.loc	8 136 12	#@in 96
 	mul_s	$1, $6, $2
-	.loc	6 136 56
+	.loc	8 136 23	#@in 96
 	sub_s	$10, $9, $10
+	.loc	8 136 12	#@in 95
 	sub_s	$9, $f3, $7
+	.loc	8 136 12	#@in 96
 	sub_s	$10, $1, $10
-	.loc	6 145 60
+	.loc	8 145 13	#@in 94
 	sub_s	$7, $9, $10
 .trax_main.152:
-	.loc	6 204 14
+	.loc	8 204 14	#@in 87
 	c_olt_s	$f17, $zero
 .trax_main.152.d:
 	bc1t	.trax_main.159.d
-	.loc	6 204 52
+	.loc	8 204 52	#@in 87
 	c_olt_s	$zero, $f17
 .trax_main.154:
-	.loc	6 204 26
+	.loc	8 204 26	#@in 87
 	c_olt_s	$3, $zero
 	bc1t	.trax_main.159.d
-	.loc	6 204 52
+	.loc	8 204 52	#@in 87
 	c_olt_s	$zero, $f17
 .trax_main.156:
-	.loc	6 204 38
+	.loc	8 204 38	#@in 87
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.166.d
-	.loc	6 206 21
+	.loc	8 206 17	#@in 87
 	add_s	$6, $f17, $3
 .trax_main.159:
-	.loc	6 204 52
+	.loc	8 204 52	#@in 87
 	c_olt_s	$zero, $f17
 .trax_main.159.d:
 	bc1f	.trax_main.161
@@ -1635,7 +1831,7 @@ trax_main:
 	j	.trax_main.179
 	lw	$f8, 44($sp)
 .trax_main.161:
-	.loc	6 204 64
+	.loc	8 204 64	#@in 87
 	c_olt_s	$zero, $3
 	bc1f	.trax_main.163
 	lw	$f2, 44($sp)
@@ -1645,7 +1841,7 @@ trax_main:
 	j	.trax_main.179
 	lw	$f8, 44($sp)
 .trax_main.163:
-	.loc	6 204 76
+	.loc	8 204 76	#@in 87
 	c_olt_s	$zero, $7
 	bc1f	.trax_main.166
 	lw	$f2, 44($sp)
@@ -1655,14 +1851,13 @@ trax_main:
 	j	.trax_main.179
 	lw	$f8, 44($sp)
 .trax_main.166:
-	.loc	6 206 21
+	.loc	8 206 17	#@in 87
 	add_s	$6, $f17, $3
 .trax_main.166.d:
-	.loc	6 206 25
 	add_s	$1, $6, $7
-	.loc	6 207 17
+	.loc	8 207 11	#@in 87
 	and_m	$6, $1, $f9
-	.loc	6 207 24
+	.loc	8 207 24	#@in 87
 	c_olt_s	$zero, $6
 	bc1t	.trax_main.168.d
 	FPINV	$6, $f8
@@ -1682,24 +1877,24 @@ trax_main:
 	mul_s	$f4, $6, $f14
 	add_s	$f2, $f2, $f3
 	mul_s	$f3, $7, $f4
-	.loc	6 211 22
+	.loc	8 211 16	#@in 87
 	c_olt_s	$1, $zero
 	bc1f	.trax_main.171
 	add_s	$2, $f2, $f3
 .trax_main.169:
-	.loc	6 211 30
+	.loc	8 211 29	#@in 87
 	neg_s	$2, $2
 .trax_main.171:
-	.loc	6 212 22
+	.loc	8 212 16	#@in 87
 	c_olt_s	$1, $zero
 	bc1f	.trax_main.174
 	move	$9, $1
 .trax_main.173:
-	.loc	6 212 30
+	.loc	8 212 29	#@in 87
 	neg_s	$9, $1
 .trax_main.174:
 	mul_s	$f6, $zero, $9
-	.loc	6 213 23
+	.loc	8 213 16	#@in 87
 	c_olt_s	$f6, $2
 	bc1t	.trax_main.176.d
 	mul_s	$f10, $8, $9
@@ -1712,7 +1907,7 @@ trax_main:
 .trax_main.176:
 	mul_s	$f10, $8, $9
 .trax_main.176.d:
-	.loc	6 213 42
+	.loc	8 213 35	#@in 87
 	c_ole_s	$2, $f10
 	bc1t	.trax_main.178.d
 	FPINV	$f3, $f8
@@ -1733,104 +1928,109 @@ trax_main:
 	mul_s	$f14, $f3, $f14
 	add_s	$f8, $f10, $f12
 	mul_s	$f10, $7, $f14
-	.loc	6 232 16
+	.loc	8 232 12	#@in 87
 	mul_s	$f2, $f17, $6
 	add_s	$f8, $f8, $f10
-	.loc	6 233 16
+	.loc	8 233 12	#@in 87
 	mul_s	$f4, $3, $6
-	.loc	6 216 26
+	.loc	8 216 15	#@in 87
 	mul_s	$f3, $f8, $6
-	.loc	6 234 16
+	.loc	8 234 12	#@in 87
 	mul_s	$f8, $7, $6
 .trax_main.179:
-	.loc	4 25 78
+	.loc	7 25 72	#@in 97
 	mul_s	$13, $13, $f2
+	.loc	7 25 72	#@in 98
 	mul_s	$25, $24, $f4
-	.loc	4 25 87
+	.loc	7 25 81	#@in 97
 	mul_s	$f14, $f16, $f2
+	.loc	7 25 81	#@in 98
 	mul_s	$f17, $15, $f4
-	.loc	7 81 37
+	.loc	9 81 31	#@in 19
 	and_m	$f10, $13, $f9
-	.loc	7 81 51
+	.loc	9 81 45	#@in 19
 	and_m	$f12, $25, $f9
-	.loc	4 25 78
+	.loc	7 25 72	#@in 99
 	mul_s	$14, $14, $f8
-	.loc	7 82 37
+	.loc	9 82 31	#@in 19
 	and_m	$f3, $f14, $f9
-	.loc	7 82 51
+	.loc	9 82 45	#@in 19
 	and_m	$f5, $f17, $f9
-	.loc	4 25 87
+	.loc	7 25 81	#@in 99
 	mul_s	$f15, $f15, $f8
-	.loc	4 25 96
+	.loc	7 25 90	#@in 97
 	mul_s	$24, $5, $f2
+	.loc	7 25 90	#@in 98
 	mul_s	$26, $f1, $f4
-	.loc	7 81 51
+	.loc	9 81 31	#@in 19
 	add_s	$f16, $f10, $f12
-	.loc	7 82 51
+	.loc	9 82 31	#@in 19
 	add_s	$f4, $f3, $f5
-	.loc	7 81 65
+	.loc	9 81 59	#@in 19
 	and_m	$f19, $14, $f9
-	.loc	7 82 65
+	.loc	9 82 59	#@in 19
 	and_m	$f10, $f15, $f9
-	.loc	7 83 37
+	.loc	9 83 31	#@in 19
 	and_m	$6, $24, $f9
-	.loc	7 83 51
+	.loc	9 83 45	#@in 19
 	and_m	$f1, $26, $f9
-	.loc	4 25 96
+	.loc	7 25 90	#@in 99
 	mul_s	$5, $f0, $f8
-	.loc	7 81 65
+	.loc	9 81 31	#@in 19
 	add_s	$f19, $f16, $f19
-	.loc	7 82 65
+	.loc	9 82 31	#@in 19
 	add_s	$f10, $f4, $f10
-	.loc	7 83 51
+	.loc	9 83 31	#@in 19
 	add_s	$f0, $6, $f1
-	.loc	7 83 65
+	.loc	9 83 59	#@in 19
 	and_m	$f2, $5, $f9
 	lw	$17, 100($sp)
 	mul_s	$9, $17, $f19
 	mul_s	$f16, $17, $f10
+	.loc	9 83 31	#@in 19
 	add_s	$f3, $f0, $f2
-	.loc	7 84 21
+	.loc	9 84 15	#@in 19
 	and_m	$10, $f30, $f9
-	.loc	7 84 39
+	.loc	9 84 33	#@in 19
 	and_m	$15, $f29, $f9
-	.loc	7 84 28
+	.loc	9 84 15	#@in 19
 	mul_s	$f19, $10, $9
-	.loc	7 84 46
+	.loc	9 84 33	#@in 19
 	mul_s	$f16, $15, $f16
 	mul_s	$f6, $17, $f3
-	.loc	7 84 57
+	.loc	9 84 51	#@in 19
 	and_m	$f8, $4, $f9
-	.loc	7 84 46
+	.loc	9 84 15	#@in 19
 	add_s	$f5, $f19, $f16
-	.loc	7 84 64
+	.loc	9 84 51	#@in 19
 	mul_s	$f8, $f8, $f6
 	add_s	$f3, $13, $25
+	.loc	9 84 15	#@in 19
 	add_s	$f16, $f5, $f8
 	add_s	$f5, $f3, $14
-	.loc	7 85 37
+	.loc	9 85 33	#@in 19
 	mul_s	$f4, $f16, $f30
-	.loc	7 60 18
+	.loc	9 60 12	#@in 100
 	c_olt_s	$zero, $f4
 	bc1f	.trax_main.185
 	add_s	$f22, $f5, $f4
 .trax_main.180:
-	.loc	7 44 21
+	.loc	9 44 15	#@in 101
 	and_m	$3, $f22, $f9
 	lw	$f28, 96($sp)
-	.loc	7 45 13
+	.loc	9 45 13	#@in 101
 	c_olt_s	$3, $f28
 	bc1f	.trax_main.182
 	lw	$f19, 48($sp)
 .trax_main.181:
 	sw	$f28, 96($sp)
 	add_s	$f22, $f22, $f19
-	.loc	7 46 20
+	.loc	9 46 16	#@in 101
 	j	.trax_main.193
 	lw	$f19, 84($sp)
 .trax_main.182:
 	lw	$20, 92($sp)
-	.loc	7 47 13
+	.loc	9 47 13	#@in 101
 	c_olt_s	$3, $20
 	bc1f	.trax_main.184
 	sw	$f28, 96($sp)
@@ -1838,288 +2038,290 @@ trax_main:
 	lw	$f21, 88($sp)
 	sw	$20, 92($sp)
 	mul_s	$3, $f22, $f21
-	.loc	7 49 27
+	.loc	9 49 21	#@in 101
 	and_m	$6, $3, $f9
 	lw	$f19, 84($sp)
 	mul_s	$6, $6, $f19
-	.loc	7 49 32
+	.loc	9 49 17	#@in 101
 	add_s	$6, $3, $6
 	lw	$10, 80($sp)
-	.loc	7 49 50
+	.loc	9 49 16	#@in 101
 	j	.trax_main.193
 	mul_s	$f22, $6, $10
 .trax_main.184:
 	lw	$f19, 84($sp)
 	sw	$20, 92($sp)
 	mul_s	$f5, $3, $f19
-	.loc	7 51 20
+	.loc	9 51 12	#@in 101
 	j	.trax_main.193
 	add_s	$f22, $f22, $f5
 .trax_main.185:
-	.loc	7 60 51
+	.loc	9 60 45	#@in 100
 	c_olt_s	$f4, $zero
 	bc1f	.trax_main.193
 	lw	$f19, 84($sp)
 .trax_main.186:
-	.loc	7 54 71
+	.loc	9 54 70	#@in 102
 	neg_s	$9, $f22
-	.loc	7 44 21
+	.loc	9 44 15	#@in 103
 	and_m	$10, $9, $f9
 	lw	$f28, 96($sp)
-	.loc	7 45 13
+	.loc	9 45 13	#@in 103
 	c_olt_s	$10, $f28
 	bc1f	.trax_main.188.d
 	lw	$20, 92($sp)
 .trax_main.187:
 	lw	$10, 48($sp)
-	.loc	7 46 20
+	.loc	9 46 16	#@in 103
 	j	.trax_main.191
 	add_s	$f5, $9, $10
 .trax_main.188:
 	lw	$20, 92($sp)
 .trax_main.188.d:
-	.loc	7 47 13
+	.loc	9 47 13	#@in 103
 	c_olt_s	$10, $20
 	bc1f	.trax_main.190
 	lw	$f21, 88($sp)
 .trax_main.189:
 	mul_s	$9, $9, $f21
-	.loc	7 49 27
+	.loc	9 49 21	#@in 103
 	and_m	$10, $9, $f9
 	mul_s	$10, $10, $f19
-	.loc	7 49 32
+	.loc	9 49 17	#@in 103
 	add_s	$9, $9, $10
 	lw	$10, 80($sp)
-	.loc	7 49 50
+	.loc	9 49 16	#@in 103
 	j	.trax_main.191
 	mul_s	$f5, $9, $10
 .trax_main.190:
 	mul_s	$10, $10, $f19
-	.loc	7 51 20
+	.loc	9 51 12	#@in 103
 	add_s	$f5, $9, $10
 .trax_main.191:
-	.loc	7 54 71
+	.loc	9 54 55	#@in 102
 	neg_s	$f22, $f5
 .trax_main.193:
 	add_s	$f17, $f14, $f17
-	.loc	7 85 65
+	.loc	9 85 61	#@in 19
 	mul_s	$f14, $f16, $f29
 	add_s	$f17, $f17, $f15
-	.loc	7 60 18
+	.loc	9 60 12	#@in 104
 	c_olt_s	$zero, $f14
 	bc1f	.trax_main.199
 	add_s	$f23, $f17, $f14
 .trax_main.194:
-	.loc	7 44 21
+	.loc	9 44 15	#@in 105
 	and_m	$f6, $f23, $f9
 	lw	$f28, 96($sp)
-	.loc	7 45 13
+	.loc	9 45 13	#@in 105
 	c_olt_s	$f6, $f28
 	bc1f	.trax_main.196
 	lw	$2, 48($sp)
 .trax_main.195:
-	.loc	7 46 20
+	.loc	9 46 16	#@in 105
 	j	.trax_main.207
 	add_s	$f23, $f23, $2
 .trax_main.196:
 	lw	$20, 92($sp)
-	.loc	7 47 13
+	.loc	9 47 13	#@in 105
 	c_olt_s	$f6, $20
 	bc1f	.trax_main.198
 	lw	$f21, 88($sp)
 .trax_main.197:
 	mul_s	$f6, $f23, $f21
-	.loc	7 49 27
+	.loc	9 49 21	#@in 105
 	and_m	$f10, $f6, $f9
 	mul_s	$f10, $f10, $f19
-	.loc	7 49 32
+	.loc	9 49 17	#@in 105
 	add_s	$f8, $f6, $f10
 	lw	$10, 80($sp)
-	.loc	7 49 50
+	.loc	9 49 16	#@in 105
 	j	.trax_main.207
 	mul_s	$f23, $f8, $10
 .trax_main.198:
 	mul_s	$f17, $f6, $f19
-	.loc	7 51 20
+	.loc	9 51 12	#@in 105
 	j	.trax_main.207
 	add_s	$f23, $f23, $f17
 .trax_main.199:
-	.loc	7 60 51
+	.loc	9 60 45	#@in 104
 	c_olt_s	$f14, $zero
 	bc1f	.trax_main.207
-	.loc	7 54 71
+	.loc	9 54 70	#@in 106
 	neg_s	$9, $f23
 .trax_main.200:
-	.loc	7 44 21
+	.loc	9 44 15	#@in 107
 	and_m	$10, $9, $f9
 	lw	$f28, 96($sp)
-	.loc	7 45 13
+	.loc	9 45 13	#@in 107
 	c_olt_s	$10, $f28
 	bc1f	.trax_main.202
 	lw	$f12, 48($sp)
 .trax_main.201:
-	.loc	7 46 20
+	.loc	9 46 16	#@in 107
 	j	.trax_main.205
 	add_s	$10, $9, $f12
 .trax_main.202:
 	lw	$20, 92($sp)
-	.loc	7 47 13
+	.loc	9 47 13	#@in 107
 	c_olt_s	$10, $20
 	bc1f	.trax_main.204
 	lw	$f21, 88($sp)
 .trax_main.203:
 	mul_s	$9, $9, $f21
-	.loc	7 49 27
+	.loc	9 49 21	#@in 107
 	and_m	$10, $9, $f9
 	mul_s	$10, $10, $f19
-	.loc	7 49 32
+	.loc	9 49 17	#@in 107
 	add_s	$9, $9, $10
 	lw	$10, 80($sp)
-	.loc	7 49 50
+	.loc	9 49 16	#@in 107
 	j	.trax_main.205
 	mul_s	$10, $9, $10
 .trax_main.204:
 	mul_s	$10, $10, $f19
-	.loc	7 51 20
+	.loc	9 51 12	#@in 107
 	add_s	$10, $9, $10
 .trax_main.205:
-	.loc	7 54 71
+	.loc	9 54 55	#@in 106
 	neg_s	$f23, $10
 .trax_main.207:
 	add_s	$10, $24, $26
-	.loc	7 85 93
+	.loc	9 85 89	#@in 19
 	mul_s	$9, $f16, $4
 	add_s	$10, $10, $5
-	.loc	7 60 18
+	.loc	9 60 12	#@in 20
 	c_olt_s	$zero, $9
 	bc1f	.trax_main.213
 	add_s	$f24, $10, $9
 .trax_main.208:
-	.loc	7 44 21
+	.loc	9 44 15	#@in 21
 	and_m	$f14, $f24, $f9
 	lw	$f28, 96($sp)
-	.loc	7 45 13
+	.loc	9 45 13	#@in 21
 	c_olt_s	$f14, $f28
 	bc1f	.trax_main.210
 	lw	$9, 48($sp)
 .trax_main.209:
 	add_s	$f24, $f24, $9
-	.loc	7 46 20
+	.loc	9 46 16	#@in 21
 	j	.trax_main.221
 	lw	$f6, 76($sp)
 .trax_main.210:
 	lw	$20, 92($sp)
-	.loc	7 47 13
+	.loc	9 47 13	#@in 21
 	c_olt_s	$f14, $20
 	bc1f	.trax_main.212
 	lw	$f21, 88($sp)
 .trax_main.211:
 	mul_s	$f12, $f24, $f21
-	.loc	7 49 27
+	.loc	9 49 21	#@in 21
 	and_m	$f15, $f12, $f9
 	mul_s	$f15, $f15, $f19
-	.loc	7 49 32
+	.loc	9 49 17	#@in 21
 	add_s	$f14, $f12, $f15
 	lw	$10, 80($sp)
 	mul_s	$f24, $f14, $10
-	.loc	7 49 50
+	.loc	9 49 16	#@in 21
 	j	.trax_main.221
 	lw	$f6, 76($sp)
 .trax_main.212:
 	mul_s	$9, $f14, $f19
-	.loc	7 51 20
+	.loc	9 51 12	#@in 21
 	add_s	$f24, $f24, $9
 	j	.trax_main.221
 	lw	$f6, 76($sp)
 .trax_main.213:
-	.loc	7 60 51
+	.loc	9 60 45	#@in 20
 	c_olt_s	$9, $zero
 	bc1f	.trax_main.220
-	.loc	7 54 71
+	.loc	9 54 70	#@in 108
 	neg_s	$9, $f24
 .trax_main.214:
-	.loc	7 44 21
+	.loc	9 44 15	#@in 109
 	and_m	$10, $9, $f9
 	lw	$f28, 96($sp)
-	.loc	7 45 13
+	.loc	9 45 13	#@in 109
 	c_olt_s	$10, $f28
 	bc1f	.trax_main.216
 	lw	$15, 48($sp)
 .trax_main.215:
-	.loc	7 46 20
+	.loc	9 46 16	#@in 109
 	j	.trax_main.219
 	add_s	$10, $9, $15
 .trax_main.216:
 	lw	$20, 92($sp)
-	.loc	7 47 13
+	.loc	9 47 13	#@in 109
 	c_olt_s	$10, $20
 	bc1f	.trax_main.218
 	lw	$f21, 88($sp)
 .trax_main.217:
 	mul_s	$9, $9, $f21
-	.loc	7 49 27
+	.loc	9 49 21	#@in 109
 	and_m	$10, $9, $f9
 	mul_s	$10, $10, $f19
-	.loc	7 49 32
+	.loc	9 49 17	#@in 109
 	add_s	$9, $9, $10
 	lw	$10, 80($sp)
-	.loc	7 49 50
+	.loc	9 49 16	#@in 109
 	j	.trax_main.219
 	mul_s	$10, $9, $10
 .trax_main.218:
 	mul_s	$25, $10, $f19
-	.loc	7 51 20
+	.loc	9 51 12	#@in 109
 	add_s	$10, $9, $25
 .trax_main.219:
-	.loc	7 54 71
+	.loc	9 54 55	#@in 108
 	neg_s	$f24, $10
-	.loc	7 60 74
+	.loc	9 60 45	#@in 20
 	j	.trax_main.221
 	lw	$f6, 76($sp)
 .trax_main.220:
 	lw	$f6, 76($sp)
 .trax_main.221:
-	.loc	4 53 63
+	.loc	7 53 57	#@in 111
 	LOAD	$10, $f6, 0
-	.loc	4 53 79
+	.loc	7 53 73	#@in 111
 	LOAD	$14, $f6, 1
-	.loc	4 53 95
+	.loc	7 53 89	#@in 111
 	LOAD	$9, $f6, 2
-	.loc	4 23 82
+	.loc	7 23 76	#@in 113
 	sub_s	$13, $10, $f22
-	.loc	4 23 93
+	.loc	7 23 87	#@in 113
 	sub_s	$14, $14, $f23
-	.loc	4 27 73
+	.loc	7 27 67	#@in 115
 	mul_s	$10, $13, $13
-	.loc	4 27 85
+	.loc	7 27 79	#@in 115
 	mul_s	$24, $14, $14
-	.loc	4 23 104
+	.loc	7 23 98	#@in 113
 	sub_s	$15, $9, $f24
-	.loc	4 27 85
+	.loc	7 27 67	#@in 115
 	add_s	$9, $10, $24
-	.loc	4 27 97
+	.loc	7 27 91	#@in 115
 	mul_s	$10, $15, $15
+	.loc	7 27 67	#@in 115
 	add_s	$9, $9, $10
 	FPINVSQRT	$10, $9
-	.loc	9 58 18
+	.loc	10 58 12	#@in 116
 	FPSQRT	$f25, $9
-	.loc	4 25 78
+	.loc	7 25 72	#@in 117
 	mul_s	$2, $13, $10
-	.loc	4 25 87
+	.loc	7 25 81	#@in 117
 	mul_s	$1, $14, $10
-	.loc	4 27 73
+	.loc	7 27 67	#@in 118
 	mul_s	$9, $f30, $2
-	.loc	4 27 85
+	.loc	7 27 79	#@in 118
 	mul_s	$13, $f29, $1
-	.loc	4 25 96
+	.loc	7 25 90	#@in 117
 	mul_s	$3, $15, $10
-	.loc	4 27 85
+	.loc	7 27 67	#@in 118
 	add_s	$9, $9, $13
-	.loc	4 27 97
+	.loc	7 27 91	#@in 118
 	mul_s	$10, $4, $3
+	.loc	7 27 67	#@in 118
 	add_s	$f17, $9, $10
 	move	$9, $f17
-	.loc	10 85 16
+	.loc	4 85 16	#@in 5
 	c_ole_s	$9, $zero
 	bc1f	.trax_main.223
 	sw	$f6, 76($sp)
@@ -2130,18 +2332,18 @@ trax_main:
 	j	.trax_main.327
 	lw	$f14, 52($sp)
 .trax_main.223:
-	.loc	6 94 22
+	.loc	8 94 16	#@in 119
 	and_m	$f14, $2, $f9
-	.loc	6 94 43
+	.loc	8 94 37	#@in 119
 	and_m	$f15, $1, $f9
-	.loc	6 95 18
+	.loc	8 95 12	#@in 18
 	c_ole_s	$f15, $f14
 	bc1f	.trax_main.228
 	sw	$9, 8($sp)
 .trax_main.225:
-	.loc	6 94 64
+	.loc	8 94 58	#@in 119
 	and_m	$9, $3, $f9
-	.loc	6 95 30
+	.loc	8 95 12	#@in 18
 	c_ole_s	$9, $f14
 	bc1f	.trax_main.228
 	lw	$f10, 72($sp)
@@ -2157,7 +2359,7 @@ trax_main:
 	movt	$f29, $9, $fcc0
 .trax_main.229:
 	lw	$f10, 72($sp)
-	.loc	6 96 20
+	.loc	8 96 12	#@in 18
 	bne	$f29, $f10, .trax_main.231.d
 	addiu	$f16, $f29, 1
 .trax_main.230:
@@ -2170,13 +2372,13 @@ trax_main:
 	lw	$f10, 72($sp)
 .trax_main.232:
 	lw	$f10, 72($sp)
-	.loc	6 97 20
+	.loc	8 97 12	#@in 18
 	beq	$f16, $f10, .trax_main.235
 	lw	$f30, 44($sp)
 .trax_main.234:
 	addiu	$f30, $f16, 1
 .trax_main.235:
-	.loc	6 89 64
+	.loc	8 89 59	#@in 120
 	beqz	$f29, .trax_main.238
 	move	$13, $2
 .trax_main.237:
@@ -2187,6 +2389,7 @@ trax_main:
 	c_olt_s	$13, $zero
 	move	$f31, $f16
 	movt	$f31, $f30, $fcc0
+	.loc	8 89 59	#@in 121
 	beqz	$f31, .trax_main.241
 	move	$14, $2
 .trax_main.240:
@@ -2196,6 +2399,7 @@ trax_main:
 .trax_main.241:
 	c_olt_s	$13, $zero
 	movt	$f30, $f16, $fcc0
+	.loc	8 89 59	#@in 122
 	beqz	$f30, .trax_main.244
 	move	$15, $2
 .trax_main.243:
@@ -2203,6 +2407,7 @@ trax_main:
 	move	$15, $3
 	movz	$15, $1, $f3
 .trax_main.244:
+	.loc	8 89 59	#@in 123
 	beqz	$f31, .trax_main.247
 	move	$23, $f22
 .trax_main.246:
@@ -2210,6 +2415,7 @@ trax_main:
 	move	$23, $f24
 	movz	$23, $f23, $f6
 .trax_main.247:
+	.loc	8 89 59	#@in 124
 	beqz	$f30, .trax_main.250
 	move	$22, $f22
 .trax_main.249:
@@ -2217,6 +2423,7 @@ trax_main:
 	move	$22, $f24
 	movz	$22, $f23, $f10
 .trax_main.250:
+	.loc	8 89 59	#@in 125
 	beqz	$f29, .trax_main.253
 	move	$4, $f22
 .trax_main.252:
@@ -2224,44 +2431,38 @@ trax_main:
 	move	$4, $f24
 	movz	$4, $f23, $f12
 .trax_main.253:
-	.loc	3 31 26
+	.loc	5 31 16	#@in 127
 	sub_s	$f12, $f22, $f22
-	.loc	3 31 48
+	.loc	5 31 38	#@in 127
 	sub_s	$f17, $f23, $f23
-	.loc	3 31 70
+	.loc	5 31 60	#@in 127
 	sub_s	$f16, $f24, $f24
-	.loc	3 31 48
 	add_s	$9, $f12, $f17
-	.loc	3 31 92
+	.loc	5 31 82	#@in 127
 	sub_s	$f17, $2, $2
-	.loc	3 31 70
 	add_s	$9, $9, $f16
-	.loc	3 31 114
+	.loc	5 31 104	#@in 127
 	sub_s	$f16, $1, $1
-	.loc	3 31 92
 	add_s	$f17, $9, $f17
-	.loc	3 31 136
+	.loc	5 31 126	#@in 127
 	sub_s	$9, $3, $3
-	.loc	3 31 114
 	add_s	$f16, $f17, $f16
-	.loc	3 31 136
 	add_s	$f16, $f16, $9
-	.loc	3 32 17
+	.loc	5 32 12	#@in 127
 	c_eq_s	$f16, $zero
 	bc1f	.trax_main.256
 	lw	$f16, 44($sp)
 .trax_main.255:
-	.loc	3 32 48
+	.loc	5 32 25	#@in 127
 	add_s	$f12, $f14, $f15
 	and_m	$f14, $3, $f9
-	.loc	3 32 65
 	add_s	$f14, $f12, $f14
 	c_olt_s	$zero, $f14
 	lw	$9, 48($sp)
 	move	$f16, $9
 	movf	$f16, $zero, $fcc0
 .trax_main.256:
-	.loc	3 44 22
+	.loc	5 44 12	#@in 126
 	beqz	$f16, .trax_main.259
 	lw	$9, 44($sp)
 .trax_main.258:
@@ -2269,7 +2470,7 @@ trax_main:
 	lw	$9, 48($sp)
 	movf	$9, $zero, $fcc0
 .trax_main.259:
-	.loc	8 84 34
+	.loc	6 84 10	#@in 7
 	bnez	$9, .trax_main.261
 	lw	$9, 8($sp)
 .trax_main.260:
@@ -2293,75 +2494,75 @@ trax_main:
 	movt	$3, $16, $fcc0
 	subu	$f0, $16, $1
 	c_olt_s	$f1, $zero
-	.loc	3 71 75
+	.loc	5 71 59	#@in 129
 	addu	$9, $27, $f0
 	lw	$2, 68($sp)
 	subu	$f2, $2, $3
 	move	$f4, $7
 	movt	$f4, $16, $fcc0
 	LOAD	$f6, $9, 0
-	.loc	3 72 79
+	.loc	5 72 63	#@in 129
 	addu	$10, $27, $f2
 	lw	$21, 64($sp)
 	subu	$f5, $21, $f4
-	.loc	3 71 29
+	.loc	5 71 17	#@in 129
 	addu	$9, $27, $1
-	.loc	3 72 79
+	.loc	5 72 63	#@in 129
 	LOAD	$f12, $10, 0
-	.loc	3 73 79
+	.loc	5 73 63	#@in 129
 	addu	$10, $27, $f5
-	.loc	3 71 29
+	.loc	5 71 17	#@in 129
 	LOAD	$25, $9, 0
 	addu	$9, $27, $3
-	.loc	3 73 79
+	.loc	5 73 63	#@in 129
 	LOAD	$2, $10, 0
-	.loc	3 72 34
+	.loc	5 72 17	#@in 129
 	LOAD	$24, $9, 1
 	addu	$9, $27, $f4
-	.loc	3 73 34
+	.loc	5 73 17	#@in 129
 	LOAD	$10, $9, 2
-	.loc	3 71 81
+	.loc	5 71 59	#@in 129
 	sub_s	$f16, $f6, $f22
-	.loc	3 72 85
+	.loc	5 72 63	#@in 129
 	sub_s	$9, $f12, $f23
-	.loc	3 71 35
+	.loc	5 71 17	#@in 129
 	sub_s	$25, $25, $f22
-	.loc	3 73 85
+	.loc	5 73 63	#@in 129
 	sub_s	$2, $2, $f24
-	.loc	3 71 92
+	.loc	5 71 58	#@in 129
 	mul_s	$7, $f16, $26
-	.loc	3 72 39
+	.loc	5 72 17	#@in 129
 	sub_s	$24, $24, $f23
-	.loc	3 72 96
+	.loc	5 72 62	#@in 129
 	mul_s	$6, $9, $5
-	.loc	3 73 39
+	.loc	5 73 17	#@in 129
 	sub_s	$10, $10, $f24
-	.loc	3 71 46
+	.loc	5 71 16	#@in 129
 	mul_s	$25, $25, $26
-	.loc	3 73 96
+	.loc	5 73 62	#@in 129
 	mul_s	$2, $2, $f1
 	mul_s	$7, $7, $f7
-	.loc	3 72 50
+	.loc	5 72 16	#@in 129
 	mul_s	$24, $24, $5
 	mul_s	$6, $6, $f7
-	.loc	3 73 50
+	.loc	5 73 16	#@in 129
 	mul_s	$10, $10, $f1
 	FPMAX	$25, $25, $zero
 	mul_s	$9, $2, $f7
-	.loc	3 76 36
+	.loc	5 76 28	#@in 129
 	FPMIN	$2, $7, $f25
-	.loc	3 75 36
+	.loc	5 75 20	#@in 129
 	FPMAX	$24, $24, $25
-	.loc	3 76 36
+	.loc	5 76 20	#@in 129
 	FPMIN	$25, $6, $2
-	.loc	3 75 36
+	.loc	5 75 12	#@in 129
 	FPMAX	$10, $10, $24
-	.loc	3 76 36
+	.loc	5 76 12	#@in 129
 	FPMIN	$9, $9, $25
-	.loc	3 87 12
+	.loc	5 87 12	#@in 128
 	c_ole_s	$10, $9
 	bc1t	.trax_main.263.d
-	.loc	2 10 25
+	.loc	3 10 17	#@in 7
 	c_ole_s	$8, $10
 .trax_main.262:
 	lw	$9, 8($sp)
@@ -2369,11 +2570,11 @@ trax_main:
 	lw	$2, 60($sp)
 	lw	$7, 44($sp)
 	lw	$f10, 56($sp)
-	.loc	3 87 12
+	.loc	5 87 12	#@in 128
 	j	.trax_main.326
 	lw	$f14, 52($sp)
 .trax_main.263:
-	.loc	2 10 25
+	.loc	3 10 17	#@in 7
 	c_ole_s	$8, $10
 .trax_main.263.d:
 	bc1f	.trax_main.265
@@ -2386,111 +2587,112 @@ trax_main:
 	j	.trax_main.326
 	lw	$f14, 52($sp)
 .trax_main.265:
-	.loc	9 48 16
+	.loc	10 48 12	#@in 130
 	div_s	$f16, $14, $13
+	.loc	10 48 12	#@in 131
 	div_s	$f15, $15, $13
 	FPINV	$13, $13
-	.loc	8 94 39
+	.loc	6 94 17	#@in 7
 	addiu	$14, $sp, 688
 	lw	$15, 44($sp)
 	lw	$24, 44($sp)
 .trax_main.266:
 	sll	$9, $24, 3
-	.loc	8 87 30
+	.loc	6 87 20	#@in 7
 	addu	$9, $27, $9
-	.loc	8 88 27
+	.loc	6 88 21	#@in 7
 	LOAD	$25, $9, 6
-	.loc	8 90 21
+	.loc	6 90 21	#@in 7
 	bgez	$25, .trax_main.275
-	.loc	8 89 27
+	.loc	6 89 21	#@in 7
 	LOAD	$24, $9, 7
 .trax_main.267:
 	sll	$25, $24, 3
-	.loc	8 91 51
+	.loc	6 91 41	#@in 7
 	addu	$2, $27, $25
-	.loc	3 71 75
+	.loc	5 71 59	#@in 133
 	addu	$10, $2, $f0
 	LOAD	$25, $10, 0
-	.loc	3 72 79
+	.loc	5 72 63	#@in 133
 	addu	$7, $2, $f2
-	.loc	3 71 29
+	.loc	5 71 17	#@in 133
 	addu	$6, $2, $1
-	.loc	3 72 79
+	.loc	5 72 63	#@in 133
 	LOAD	$f8, $7, 0
-	.loc	3 73 79
+	.loc	5 73 63	#@in 133
 	addu	$f14, $2, $f5
-	.loc	3 71 29
+	.loc	5 71 17	#@in 133
 	LOAD	$f6, $6, 0
 	addu	$16, $2, $3
-	.loc	3 73 79
+	.loc	5 73 63	#@in 133
 	LOAD	$f17, $f14, 0
-	.loc	3 71 75
+	.loc	5 71 59	#@in 135
 	LOAD	$f12, $10, 8
-	.loc	3 72 34
+	.loc	5 72 17	#@in 133
 	LOAD	$f3, $16, 1
 	addu	$10, $2, $f4
-	.loc	3 72 79
+	.loc	5 72 63	#@in 135
 	LOAD	$f10, $7, 8
-	.loc	3 73 34
+	.loc	5 73 17	#@in 133
 	LOAD	$7, $10, 2
-	.loc	3 71 29
+	.loc	5 71 17	#@in 135
 	LOAD	$6, $6, 8
-	.loc	3 73 79
+	.loc	5 73 63	#@in 135
 	LOAD	$f14, $f14, 8
-	.loc	3 71 81
+	.loc	5 71 59	#@in 133
 	sub_s	$f26, $25, $f22
-	.loc	3 72 34
+	.loc	5 72 17	#@in 135
 	LOAD	$2, $16, 9
-	.loc	3 72 85
+	.loc	5 72 63	#@in 133
 	sub_s	$16, $f8, $f23
-	.loc	3 73 34
+	.loc	5 73 17	#@in 135
 	LOAD	$25, $10, 10
-	.loc	3 71 35
+	.loc	5 71 17	#@in 133
 	sub_s	$f6, $f6, $f22
-	.loc	3 73 85
+	.loc	5 73 63	#@in 133
 	sub_s	$10, $f17, $f24
-	.loc	3 71 92
+	.loc	5 71 58	#@in 133
 	mul_s	$f8, $f26, $26
 	sub_s	$f12, $f12, $f22
-	.loc	3 72 39
+	.loc	5 72 17	#@in 133
 	sub_s	$18, $f3, $f23
-	.loc	3 72 96
+	.loc	5 72 62	#@in 133
 	mul_s	$19, $16, $5
 	sub_s	$f10, $f10, $f23
-	.loc	3 73 39
+	.loc	5 73 17	#@in 133
 	sub_s	$f3, $7, $f24
-	.loc	3 71 46
+	.loc	5 71 16	#@in 133
 	mul_s	$f17, $f6, $26
-	.loc	3 73 96
+	.loc	5 73 62	#@in 133
 	mul_s	$16, $10, $f1
 	mul_s	$17, $f8, $f7
 	sub_s	$f6, $6, $f22
 	sub_s	$f8, $f14, $f24
 	mul_s	$f12, $f12, $26
-	.loc	3 72 50
+	.loc	5 72 16	#@in 133
 	mul_s	$7, $18, $5
 	mul_s	$6, $19, $f7
 	sub_s	$2, $2, $f23
 	mul_s	$f10, $f10, $5
-	.loc	3 73 50
+	.loc	5 73 16	#@in 133
 	mul_s	$f3, $f3, $f1
 	FPMAX	$10, $f17, $zero
 	mul_s	$f14, $16, $f7
-	.loc	3 76 36
+	.loc	5 76 28	#@in 133
 	FPMIN	$16, $17, $f25
 	sub_s	$f17, $25, $f24
 	mul_s	$f6, $f6, $26
 	mul_s	$f8, $f8, $f1
 	mul_s	$f12, $f12, $f7
-	.loc	3 75 36
+	.loc	5 75 20	#@in 133
 	FPMAX	$9, $7, $10
-	.loc	3 76 36
+	.loc	5 76 20	#@in 133
 	FPMIN	$6, $6, $16
 	mul_s	$2, $2, $5
 	mul_s	$10, $f10, $f7
-	.loc	3 75 36
+	.loc	5 75 12	#@in 133
 	FPMAX	$25, $f3, $9
-	.loc	3 76 36
+	.loc	5 76 12	#@in 133
 	FPMIN	$f3, $f14, $6
 	mul_s	$6, $f17, $f1
 	FPMAX	$f6, $f6, $zero
@@ -2504,24 +2706,24 @@ trax_main:
 	FPMIN	$9, $7, $9
 	c_ole_s	$f6, $9
 	movf	$f6, $8, $fcc0
-	.loc	8 93 17
+	.loc	6 93 17	#@in 7
 	c_olt_s	$25, $8
 	bc1f	.trax_main.271
 	addiu	$f3, $24, 1
 .trax_main.268:
-	.loc	8 93 23
+	.loc	6 93 23	#@in 7
 	c_olt_s	$f6, $8
 	bc1f	.trax_main.274
 	sll	$f6, $15, 2
 .trax_main.270:
-	.loc	8 94 23
+	.loc	6 94 17	#@in 7
 	addu	$f6, $14, $f6
 	sw	$f3, 0($f6)
-	.loc	8 95 24
+	.loc	6 95 17	#@in 7
 	j	.trax_main.266
 	addiu	$15, $15, 1
 .trax_main.271:
-	.loc	8 98 23
+	.loc	6 98 23	#@in 7
 	c_olt_s	$f6, $8
 	bc1t	.trax_main.274.d
 	c_olt_s	$25, $8
@@ -2534,11 +2736,11 @@ trax_main:
 	c_olt_s	$25, $8
 .trax_main.274.d:
 	movt	$f3, $24, $fcc0
-	.loc	8 99 24
+	.loc	6 99 24	#@in 7
 	j	.trax_main.266
 	move	$24, $f3
 .trax_main.275:
-	.loc	8 103 33
+	.loc	6 103 33	#@in 7
 	bgtz	$25, .trax_main.278
 	lw	$f8, 44($sp)
 .trax_main.277:
@@ -2547,269 +2749,284 @@ trax_main:
 	j	.trax_main.323
 	lw	$f14, 52($sp)
 .trax_main.278:
-	.loc	6 184 18
+	.loc	8 184 14	#@in 17
 	addu	$f10, $24, $f31
-	.loc	6 184 34
+	.loc	8 184 30	#@in 17
 	addu	$f17, $24, $f30
-	.loc	6 184 50
+	.loc	8 184 46	#@in 17
 	addu	$16, $24, $f29
-	.loc	6 185 23
+	.loc	8 185 17	#@in 17
 	LOAD	$f3, $f10, 0
-	.loc	6 185 43
+	.loc	8 185 37	#@in 17
 	LOAD	$7, $f17, 0
-	.loc	6 185 63
+	.loc	8 185 57	#@in 17
 	LOAD	$f6, $16, 0
-	.loc	6 186 23
+	.loc	8 186 17	#@in 17
 	LOAD	$2, $f10, 3
-	.loc	6 186 43
+	.loc	8 186 37	#@in 17
 	LOAD	$6, $f17, 3
-	.loc	6 186 63
+	.loc	8 186 57	#@in 17
 	LOAD	$f14, $16, 3
-	.loc	6 187 23
+	.loc	8 187 17	#@in 17
 	LOAD	$f12, $f10, 6
-	.loc	6 187 43
+	.loc	8 187 37	#@in 17
 	LOAD	$f10, $f17, 6
-	.loc	6 187 63
+	.loc	8 187 57	#@in 17
 	LOAD	$f17, $16, 6
-	.loc	6 191 102
+	.loc	8 191 96	#@in 17
 	sub_s	$18, $f14, $f6
-	.loc	6 191 91
+	.loc	8 191 85	#@in 17
 	sub_s	$16, $6, $7
-	.loc	6 191 54
+	.loc	8 191 48	#@in 17
 	sub_s	$17, $f10, $7
-	.loc	6 191 65
+	.loc	8 191 59	#@in 17
 	sub_s	$9, $f17, $f6
-	.loc	6 191 80
+	.loc	8 191 74	#@in 17
 	sub_s	$19, $2, $f3
-	.loc	6 191 43
+	.loc	8 191 37	#@in 17
 	sub_s	$10, $f12, $f3
-	.loc	4 31 21
+	.loc	7 31 15	#@in 136
 	mul_s	$20, $17, $18
-	.loc	4 31 33
+	.loc	7 31 27	#@in 136
 	mul_s	$21, $9, $16
-	.loc	4 31 44
+	.loc	7 31 38	#@in 136
 	mul_s	$fp, $9, $19
-	.loc	4 31 56
+	.loc	7 31 50	#@in 136
 	mul_s	$18, $10, $18
-	.loc	4 31 33
+	.loc	7 31 15	#@in 136
 	sub_s	$9, $20, $21
-	.loc	4 31 56
+	.loc	7 31 38	#@in 136
 	sub_s	$18, $fp, $18
-	.loc	4 31 67
+	.loc	7 31 61	#@in 136
 	mul_s	$10, $10, $16
-	.loc	4 31 79
+	.loc	7 31 73	#@in 136
 	mul_s	$16, $17, $19
-	.loc	4 27 73
+	.loc	7 27 67	#@in 137
 	mul_s	$9, $9, $9
-	.loc	4 27 85
+	.loc	7 27 79	#@in 137
 	mul_s	$17, $18, $18
-	.loc	4 31 79
+	.loc	7 31 61	#@in 136
 	sub_s	$10, $10, $16
-	.loc	4 27 85
+	.loc	7 27 67	#@in 137
 	add_s	$9, $9, $17
-	.loc	4 27 97
+	.loc	7 27 91	#@in 137
 	mul_s	$10, $10, $10
+	.loc	7 27 67	#@in 137
 	add_s	$9, $9, $10
-	.loc	6 192 29
+	.loc	8 192 29	#@in 17
 	c_eq_s	$9, $zero
 	bc1f	.trax_main.280.d
-	.loc	6 197 58
+	.loc	8 197 52	#@in 17
 	sub_s	$fp, $f17, $4
 .trax_main.279:
 	lw	$2, 60($sp)
 	lw	$f10, 56($sp)
-	.loc	6 192 29
+	.loc	8 192 29	#@in 17
 	j	.trax_main.320
 	lw	$f14, 52($sp)
 .trax_main.280:
-	.loc	6 197 58
+	.loc	8 197 52	#@in 17
 	sub_s	$fp, $f17, $4
 .trax_main.280.d:
-	.loc	6 196 58
+	.loc	8 196 52	#@in 17
 	sub_s	$f14, $f14, $4
-	.loc	6 197 22
+	.loc	8 197 16	#@in 17
 	sub_s	$f12, $f12, $23
-	.loc	6 200 29
+	.loc	8 200 21	#@in 17
 	mul_s	$f17, $f16, $fp
-	.loc	6 196 40
+	.loc	8 196 34	#@in 17
 	sub_s	$10, $6, $22
-	.loc	6 199 51
+	.loc	8 199 43	#@in 17
 	mul_s	$6, $f15, $f14
-	.loc	6 197 40
+	.loc	8 197 34	#@in 17
 	sub_s	$f10, $f10, $22
-	.loc	6 200 51
+	.loc	8 200 43	#@in 17
 	mul_s	$9, $f15, $fp
-	.loc	6 196 22
+	.loc	8 196 16	#@in 17
 	sub_s	$16, $2, $23
-	.loc	6 199 29
+	.loc	8 199 21	#@in 17
 	mul_s	$17, $f16, $f14
-	.loc	6 200 29
+	.loc	8 200 16	#@in 17
 	sub_s	$19, $f12, $f17
-	.loc	6 199 51
+	.loc	8 199 38	#@in 17
 	sub_s	$6, $10, $6
-	.loc	6 200 51
+	.loc	8 200 38	#@in 17
 	sub_s	$2, $f10, $9
-	.loc	6 199 29
+	.loc	8 199 16	#@in 17
 	sub_s	$21, $16, $17
-	.loc	6 143 19
+	.loc	8 143 15	#@in 138
 	mul_s	$f12, $19, $6
-	.loc	6 143 27
+	.loc	8 143 23	#@in 138
 	mul_s	$f10, $2, $21
+	.loc	8 143 15	#@in 138
 	sub_s	$f17, $f12, $f10
-	.loc	6 144 23
+	.loc	8 144 23	#@in 138
 	c_eq_s	$f17, $zero
 	bc1f	.trax_main.283.d
-	.loc	6 195 58
+	.loc	8 195 52	#@in 17
 	sub_s	$17, $f6, $4
 .trax_main.282:
-	.loc	6 133 26
+	.loc	8 133 16	#@in 139
 	mul_s	$f17, $f18, $19
-	.loc	6 133 44
+	.loc	8 133 34	#@in 139
 	mul_s	$10, $f18, $6
-	.loc	6 133 26
+	.loc	8 133 16	#@in 140
 	mul_s	$16, $f18, $2
-	.loc	6 133 44
+	.loc	8 133 34	#@in 140
 	mul_s	$17, $f18, $21
-	.loc	6 134 27
+	.loc	8 134 22	#@in 139
 	sub_s	$9, $f17, $19
-	.loc	6 134 47
+	.loc	8 134 42	#@in 139
 	sub_s	$18, $10, $6
-	.loc	6 134 27
+	.loc	8 134 22	#@in 140
 	sub_s	$20, $16, $2
-	.loc	6 134 47
+	.loc	8 134 42	#@in 140
 	sub_s	$f26, $17, $21
-	.loc	6 134 27
+	.loc	8 134 16	#@in 139
 	sub_s	$f17, $f17, $9
-	.loc	6 134 47
+	.loc	8 134 36	#@in 139
 	sub_s	$f21, $10, $18
-	.loc	6 134 27
+	.loc	8 134 16	#@in 140
 	sub_s	$16, $16, $20
-	.loc	6 134 47
+	.loc	8 134 36	#@in 140
 	sub_s	$20, $17, $f26
-	.loc	6 135 20
+	.loc	8 135 16	#@in 139
 	sub_s	$17, $19, $f17
-	.loc	6 136 34
+	.loc	8 136 29	#@in 139
 	mul_s	$9, $f17, $f21
-	.loc	6 135 20
+	.loc	8 135 16	#@in 140
 	sub_s	$f26, $2, $16
-	.loc	6 136 34
+	.loc	8 136 29	#@in 140
 	mul_s	$10, $16, $20
-	.loc	6 135 33
+	.loc	8 135 29	#@in 139
 	sub_s	$18, $6, $f21
-	.loc	6 136 34
+	.loc	8 136 25	#@in 139
 	sub_s	$9, $f12, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 139
 	mul_s	$f21, $17, $f21
-	.loc	6 135 33
+	.loc	8 135 29	#@in 140
 	sub_s	$f12, $21, $20
-	.loc	6 136 34
+	.loc	8 136 25	#@in 140
 	sub_s	$f10, $f10, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 140
 	mul_s	$20, $f26, $20
+	.loc	8 136 24	#@in 139
 	sub_s	$9, $9, $f21
-	.loc	6 136 56
+	.loc	8 136 51	#@in 139
 	mul_s	$10, $f17, $18
-	.loc	6 136 45
+	.loc	8 136 24	#@in 140
 	sub_s	$f10, $f10, $20
-	.loc	6 136 56
+	.loc	8 136 51	#@in 140
 	mul_s	$16, $16, $f12
-	.loc	6 136 17
+	.loc	8 136 12	#@in 139
 	mul_s	$f17, $17, $18
-	.loc	6 136 56
+	.loc	8 136 23	#@in 139
 	sub_s	$9, $9, $10
-	.loc	6 136 17
+	.loc	8 136 12	#@in 140
 	mul_s	$f12, $f26, $f12
-	.loc	6 136 56
+	.loc	8 136 23	#@in 140
 	sub_s	$f10, $f10, $16
+	.loc	8 136 12	#@in 139
 	sub_s	$f17, $f17, $9
+	.loc	8 136 12	#@in 140
 	sub_s	$f10, $f12, $f10
-	.loc	6 145 60
+	.loc	8 145 13	#@in 138
 	sub_s	$f17, $f17, $f10
 .trax_main.283:
-	.loc	6 195 58
+	.loc	8 195 52	#@in 17
 	sub_s	$17, $f6, $4
 .trax_main.283.d:
-	.loc	6 195 22
+	.loc	8 195 16	#@in 17
 	sub_s	$f10, $f3, $23
-	.loc	6 198 29
+	.loc	8 198 21	#@in 17
 	mul_s	$f12, $f16, $17
-	.loc	6 195 40
+	.loc	8 195 34	#@in 17
 	sub_s	$f6, $7, $22
-	.loc	6 198 51
+	.loc	8 198 43	#@in 17
 	mul_s	$9, $f15, $17
-	.loc	6 198 29
+	.loc	8 198 16	#@in 17
 	sub_s	$f3, $f10, $f12
-	.loc	6 198 51
+	.loc	8 198 38	#@in 17
 	sub_s	$f6, $f6, $9
-	.loc	6 143 19
+	.loc	8 143 15	#@in 141
 	mul_s	$f12, $f3, $2
-	.loc	6 143 27
+	.loc	8 143 23	#@in 141
 	mul_s	$f10, $f6, $19
+	.loc	8 143 15	#@in 141
 	sub_s	$7, $f12, $f10
-	.loc	6 144 23
+	.loc	8 144 23	#@in 141
 	c_eq_s	$7, $zero
 	bc1f	.trax_main.286
-	.loc	6 133 26
+	.loc	8 133 16	#@in 142
 	mul_s	$10, $f18, $f3
 .trax_main.285:
 	mul_s	$16, $f18, $2
+	.loc	8 133 16	#@in 143
 	mul_s	$18, $f18, $f6
 	mul_s	$20, $f18, $19
-	.loc	6 134 27
+	.loc	8 134 22	#@in 142
 	sub_s	$9, $10, $f3
 	sub_s	$f21, $16, $2
+	.loc	8 134 22	#@in 143
 	sub_s	$f26, $18, $f6
 	sub_s	$f27, $20, $19
+	.loc	8 134 16	#@in 142
 	sub_s	$7, $10, $9
 	sub_s	$f28, $16, $f21
+	.loc	8 134 16	#@in 143
 	sub_s	$16, $18, $f26
 	sub_s	$f21, $20, $f27
-	.loc	6 135 20
+	.loc	8 135 16	#@in 142
 	sub_s	$f26, $f3, $7
-	.loc	6 136 34
+	.loc	8 136 29	#@in 142
 	mul_s	$9, $7, $f28
-	.loc	6 135 20
+	.loc	8 135 16	#@in 143
 	sub_s	$18, $f6, $16
-	.loc	6 136 34
+	.loc	8 136 29	#@in 143
 	mul_s	$10, $16, $f21
 	sub_s	$20, $2, $f28
+	.loc	8 136 25	#@in 142
 	sub_s	$9, $f12, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 142
 	mul_s	$f27, $f26, $f28
 	sub_s	$f12, $19, $f21
-	.loc	6 136 34
+	.loc	8 136 25	#@in 143
 	sub_s	$f10, $f10, $10
-	.loc	6 136 45
+	.loc	8 136 40	#@in 143
 	mul_s	$f21, $18, $f21
+	.loc	8 136 24	#@in 142
 	sub_s	$9, $9, $f27
-	.loc	6 136 56
+	.loc	8 136 51	#@in 142
 	mul_s	$10, $7, $20
-	.loc	6 136 45
+	.loc	8 136 24	#@in 143
 	sub_s	$f10, $f10, $f21
-	.loc	6 136 56
+	.loc	8 136 51	#@in 143
 	mul_s	$16, $16, $f12
-	.loc	6 136 17
+	.loc	8 136 12	#@in 142
 	mul_s	$7, $f26, $20
-	.loc	6 136 56
+	.loc	8 136 23	#@in 142
 	sub_s	$9, $9, $10
-	.loc	6 136 17
+	.loc	8 136 12	#@in 143
 	mul_s	$f12, $18, $f12
-	.loc	6 136 56
+	.loc	8 136 23	#@in 143
 	sub_s	$10, $f10, $16
+	.loc	8 136 12	#@in 142
 	sub_s	$f10, $7, $9
+	.loc	8 136 12	#@in 143
 	sub_s	$f12, $f12, $10
-	.loc	6 145 60
+	.loc	8 145 13	#@in 141
 	sub_s	$7, $f10, $f12
 .trax_main.286:
-	.loc	6 143 19
+	.loc	8 143 15	#@in 144
 	mul_s	$f12, $21, $f6
-	.loc	6 143 27
+	.loc	8 143 23	#@in 144
 	mul_s	$f10, $6, $f3
+	.loc	8 143 15	#@in 144
 	sub_s	$16, $f12, $f10
-	.loc	6 144 23
+	.loc	8 144 23	#@in 144
 	c_eq_s	$16, $zero
 	bc1f	.trax_main.289.d
-	.loc	6 204 14
+	.loc	8 204 14	#@in 17
 	c_olt_s	$f17, $zero
 .trax_main.288:
 	mul_s	$10, $f18, $21
@@ -2825,105 +3042,109 @@ trax_main:
 	sub_s	$f26, $20, $f27
 	sub_s	$f28, $f21, $f28
 	sub_s	$18, $21, $16
-	.loc	6 136 34
+	.loc	8 136 29	#@in 145
 	mul_s	$9, $16, $10
 	sub_s	$20, $6, $f26
+	.loc	8 136 29	#@in 146
 	mul_s	$f27, $f26, $f28
 	sub_s	$f21, $f6, $10
+	.loc	8 136 25	#@in 145
 	sub_s	$9, $f12, $9
-	.loc	6 136 45
+	.loc	8 136 40	#@in 145
 	mul_s	$10, $18, $10
 	sub_s	$f12, $f3, $f28
-	.loc	6 136 34
+	.loc	8 136 25	#@in 146
 	sub_s	$f10, $f10, $f27
-	.loc	6 136 45
+	.loc	8 136 40	#@in 146
 	mul_s	$f27, $20, $f28
+	.loc	8 136 24	#@in 145
 	sub_s	$9, $9, $10
-	.loc	6 136 56
+	.loc	8 136 51	#@in 145
 	mul_s	$10, $16, $f21
-	.loc	6 136 45
+	.loc	8 136 24	#@in 146
 	sub_s	$f10, $f10, $f27
-	.loc	6 136 56
+	.loc	8 136 51	#@in 146
 	mul_s	$16, $f26, $f12
-	.loc	6 136 17
+	.loc	8 136 12	#@in 145
 	mul_s	$f21, $18, $f21
-	.loc	6 136 56
+	.loc	8 136 23	#@in 145
 	sub_s	$9, $9, $10
-	.loc	6 136 17
+	.loc	8 136 12	#@in 146
 	mul_s	$f12, $20, $f12
-	.loc	6 136 56
+	.loc	8 136 23	#@in 146
 	sub_s	$10, $f10, $16
+	.loc	8 136 12	#@in 145
 	sub_s	$9, $f21, $9
+	.loc	8 136 12	#@in 146
 	sub_s	$10, $f12, $10
-	.loc	6 145 60
+	.loc	8 145 13	#@in 144
 	sub_s	$16, $9, $10
 .trax_main.289:
-	.loc	6 204 14
+	.loc	8 204 14	#@in 17
 	c_olt_s	$f17, $zero
 .trax_main.289.d:
 	bc1t	.trax_main.296.d
-	.loc	6 204 52
+	.loc	8 204 52	#@in 17
 	c_olt_s	$zero, $f17
 .trax_main.291:
-	.loc	6 204 26
+	.loc	8 204 26	#@in 17
 	c_olt_s	$7, $zero
 	bc1t	.trax_main.296.d
-	.loc	6 204 52
+	.loc	8 204 52	#@in 17
 	c_olt_s	$zero, $f17
 .trax_main.293:
-	.loc	6 204 38
+	.loc	8 204 38	#@in 17
 	c_olt_s	$16, $zero
 	bc1f	.trax_main.303.d
-	.loc	6 206 21
+	.loc	8 206 17	#@in 17
 	add_s	$9, $f17, $7
 .trax_main.296:
-	.loc	6 204 52
+	.loc	8 204 52	#@in 17
 	c_olt_s	$zero, $f17
 .trax_main.296.d:
 	bc1f	.trax_main.298.d
-	.loc	6 204 64
+	.loc	8 204 64	#@in 17
 	c_olt_s	$zero, $7
 .trax_main.297:
 	lw	$2, 60($sp)
 	lw	$f10, 56($sp)
-	.loc	6 204 52
+	.loc	8 204 52	#@in 17
 	j	.trax_main.320
 	lw	$f14, 52($sp)
 .trax_main.298:
-	.loc	6 204 64
+	.loc	8 204 64	#@in 17
 	c_olt_s	$zero, $7
 .trax_main.298.d:
 	bc1f	.trax_main.300.d
-	.loc	6 204 76
+	.loc	8 204 76	#@in 17
 	c_olt_s	$zero, $16
 .trax_main.299:
 	lw	$2, 60($sp)
 	lw	$f10, 56($sp)
-	.loc	6 204 64
+	.loc	8 204 64	#@in 17
 	j	.trax_main.320
 	lw	$f14, 52($sp)
 .trax_main.300:
-	.loc	6 204 76
+	.loc	8 204 76	#@in 17
 	c_olt_s	$zero, $16
 .trax_main.300.d:
 	bc1f	.trax_main.303.d
-	.loc	6 206 21
+	.loc	8 206 17	#@in 17
 	add_s	$9, $f17, $7
 .trax_main.301:
 	lw	$2, 60($sp)
 	lw	$f10, 56($sp)
-	.loc	6 204 76
+	.loc	8 204 76	#@in 17
 	j	.trax_main.320
 	lw	$f14, 52($sp)
 .trax_main.303:
-	.loc	6 206 21
+	.loc	8 206 17	#@in 17
 	add_s	$9, $f17, $7
 .trax_main.303.d:
-	.loc	6 206 25
 	add_s	$f10, $9, $16
-	.loc	6 207 17
+	.loc	8 207 11	#@in 17
 	and_m	$9, $f10, $f9
-	.loc	6 207 24
+	.loc	8 207 24	#@in 17
 	c_olt_s	$zero, $9
 	bc1t	.trax_main.305.d
 	mul_s	$9, $13, $17
@@ -2941,36 +3162,36 @@ trax_main:
 	mul_s	$f12, $13, $fp
 	add_s	$9, $9, $10
 	mul_s	$10, $16, $f12
-	.loc	6 211 22
+	.loc	8 211 16	#@in 17
 	c_olt_s	$f10, $zero
 	bc1f	.trax_main.308
 	add_s	$f12, $9, $10
 .trax_main.306:
-	.loc	6 211 30
+	.loc	8 211 29	#@in 17
 	neg_s	$f12, $f12
 .trax_main.308:
-	.loc	6 212 22
+	.loc	8 212 16	#@in 17
 	c_olt_s	$f10, $zero
 	bc1f	.trax_main.311
 	move	$9, $f10
 .trax_main.310:
-	.loc	6 212 30
+	.loc	8 212 29	#@in 17
 	neg_s	$9, $f10
 .trax_main.311:
 	mul_s	$10, $zero, $9
-	.loc	6 213 23
+	.loc	8 213 16	#@in 17
 	c_olt_s	$10, $f12
 	bc1t	.trax_main.313.d
-	.loc	6 213 42
+	.loc	8 213 35	#@in 17
 	mul_s	$9, $f25, $9
 .trax_main.312:
 	lw	$2, 60($sp)
 	lw	$f10, 56($sp)
-	.loc	6 213 23
+	.loc	8 213 16	#@in 17
 	j	.trax_main.320
 	lw	$f14, 52($sp)
 .trax_main.313:
-	.loc	6 213 42
+	.loc	8 213 35	#@in 17
 	mul_s	$9, $f25, $9
 .trax_main.313.d:
 	c_ole_s	$f12, $9
@@ -2986,92 +3207,96 @@ trax_main:
 .trax_main.315.d:
 	mul_s	$f12, $13, $f14
 	mul_s	$f14, $13, $fp
-	.loc	6 219 38
+	.loc	8 219 32	#@in 17
 	and_m	$9, $17, $f9
-	.loc	6 219 49
+	.loc	8 219 43	#@in 17
 	and_m	$10, $f12, $f9
-	.loc	6 221 38
+	.loc	8 221 32	#@in 17
 	and_m	$f6, $f6, $f9
-	.loc	6 221 49
+	.loc	8 221 43	#@in 17
 	and_m	$18, $6, $f9
-	.loc	6 219 49
+	.loc	8 219 28	#@in 17
 	FPMAX	$10, $9, $10
-	.loc	6 219 61
+	.loc	8 219 55	#@in 17
 	and_m	$6, $f14, $f9
-	.loc	6 221 49
+	.loc	8 221 28	#@in 17
 	FPMAX	$9, $f6, $18
-	.loc	6 221 61
+	.loc	8 221 55	#@in 17
 	and_m	$2, $2, $f9
-	.loc	6 219 61
+	.loc	8 219 24	#@in 17
 	FPMAX	$6, $10, $6
-	.loc	6 220 38
+	.loc	8 220 32	#@in 17
 	and_m	$10, $f3, $f9
-	.loc	6 220 49
+	.loc	8 220 43	#@in 17
 	and_m	$f3, $21, $f9
-	.loc	6 221 61
+	.loc	8 221 24	#@in 17
 	FPMAX	$f6, $9, $2
-	.loc	6 220 49
+	.loc	8 220 28	#@in 17
 	FPMAX	$9, $10, $f3
-	.loc	6 220 61
+	.loc	8 220 55	#@in 17
 	and_m	$10, $19, $f9
-	.loc	6 224 49
+	.loc	8 224 40	#@in 17
 	add_s	$f3, $f6, $6
-	.loc	6 220 61
+	.loc	8 220 24	#@in 17
 	FPMAX	$10, $9, $10
 	lw	$2, 60($sp)
 	mul_s	$9, $2, $10
 	mul_s	$18, $f11, $f3
-	.loc	6 223 49
+	.loc	8 223 40	#@in 17
 	add_s	$19, $10, $6
 	FPINV	$f3, $f10
-	.loc	6 225 56
+	.loc	8 52 21	#@in 17
 	mul_s	$9, $9, $f6
-	.loc	6 225 75
+	.loc	8 225 65	#@in 17
 	mul_s	$10, $18, $10
 	mul_s	$f10, $f11, $19
+	.loc	8 52 21	#@in 17
 	add_s	$10, $9, $10
-	.loc	6 225 94
+	.loc	8 225 84	#@in 17
 	mul_s	$9, $f10, $f6
-	.loc	6 226 37
+	.loc	8 226 31	#@in 17
 	and_m	$f6, $f17, $f9
-	.loc	6 226 47
+	.loc	8 226 41	#@in 17
 	and_m	$f10, $7, $f9
+	.loc	8 226 27	#@in 17
 	FPMAX	$f6, $f6, $f10
-	.loc	6 226 58
+	.loc	8 226 52	#@in 17
 	and_m	$f10, $16, $f9
-	.loc	6 225 94
+	.loc	8 52 21	#@in 17
 	add_s	$9, $10, $9
-	.loc	6 226 58
+	.loc	8 226 23	#@in 17
 	FPMAX	$10, $f6, $f10
 	mul_s	$f6, $f13, $10
 	lw	$f10, 56($sp)
 	mul_s	$20, $f10, $9
-	.loc	6 227 55
+	.loc	8 53 21	#@in 17
 	mul_s	$9, $f6, $6
-	.loc	6 227 74
+	.loc	8 227 64	#@in 17
 	mul_s	$f6, $20, $6
 	mul_s	$6, $f13, $6
 	mul_s	$f17, $f17, $17
 	mul_s	$7, $7, $f12
+	.loc	8 53 21	#@in 17
 	add_s	$9, $9, $f6
-	.loc	6 227 93
+	.loc	8 227 83	#@in 17
 	mul_s	$10, $6, $10
 	add_s	$f17, $f17, $7
 	mul_s	$6, $16, $f14
+	.loc	8 53 21	#@in 17
 	add_s	$9, $9, $10
 	add_s	$f17, $f17, $6
 	lw	$f14, 52($sp)
 	mul_s	$9, $f14, $9
-	.loc	6 227 108
+	.loc	8 227 102	#@in 17
 	and_m	$6, $f3, $f9
-	.loc	6 216 26
+	.loc	8 216 15	#@in 17
 	mul_s	$10, $f17, $f3
-	.loc	6 227 108
+	.loc	8 227 25	#@in 17
 	mul_s	$9, $9, $6
-	.loc	6 228 19
+	.loc	8 228 19	#@in 17
 	c_olt_s	$9, $10
 	bc1f	.trax_main.320
-	.loc	2 10 25
+	.loc	3 10 17	#@in 7
 	c_olt_s	$10, $8
 .trax_main.317:
 	bc1f	.trax_main.320
@@ -3082,7 +3307,7 @@ trax_main:
 	lw	$7, 44($sp)
 .trax_main.320:
 	addiu	$f8, $f8, 1
-	.loc	8 103 33
+	.loc	6 103 33	#@in 7
 	beq	$f8, $25, .trax_main.323
 	addiu	$24, $24, 11
 .trax_main.321:
@@ -3091,7 +3316,7 @@ trax_main:
 	j	.trax_main.278
 	sw	$2, 60($sp)
 .trax_main.323:
-	.loc	8 108 19
+	.loc	6 108 19	#@in 7
 	bnez	$15, .trax_main.325
 	lw	$9, 8($sp)
 .trax_main.324:
@@ -3101,39 +3326,41 @@ trax_main:
 .trax_main.325:
 	sll	$24, $15, 2
 	addu	$24, $14, $24
-	.loc	8 110 22
+	.loc	6 110 16	#@in 7
 	lw	$24, -4($24)
+	.loc	6 110 22	#@in 7
 	addiu	$15, $15, -1
 	sw	$f14, 52($sp)
 	sw	$f10, 56($sp)
+	.loc	6 110 9	#@in 7
 	j	.trax_main.266
 	sw	$2, 60($sp)
 .trax_main.326:
 	lw	$7, 44($sp)
 	movn	$9, $7, $10
 .trax_main.327:
-	.loc	6 70 54
+	.loc	8 70 48	#@in 147
 	LOAD	$14, $f20, 10
 	lw	$13, 32($sp)
 	mul_s	$10, $13, $9
 	lw	$26, 40($sp)
 	mul	$9, $14, $26
 	lw	$14, 36($sp)
-	.loc	7 28 90
+	.loc	9 28 68	#@in 148
 	addu	$15, $14, $9
-	.loc	4 53 63
+	.loc	7 53 57	#@in 149
 	LOAD	$9, $15, 4
-	.loc	4 53 79
+	.loc	7 53 73	#@in 149
 	LOAD	$24, $15, 5
-	.loc	4 53 95
+	.loc	7 53 89	#@in 149
 	LOAD	$1, $15, 6
 	lw	$15, 28($sp)
 	add_s	$3, $15, $10
-	.loc	4 25 78
+	.loc	7 25 72	#@in 150
 	mul_s	$10, $9, $3
-	.loc	4 25 87
+	.loc	7 25 81	#@in 150
 	mul_s	$25, $24, $3
-	.loc	4 25 96
+	.loc	7 25 90	#@in 150
 	mul_s	$24, $1, $3
 	lw	$f3, 16($sp)
 .trax_main.328:
@@ -3143,22 +3370,22 @@ trax_main:
 	mul	$10, $f17, $16
 	FPMAX	$9, $9, $zero
 	lw	$f15, 20($sp)
-	.loc	4 58 22
+	.loc	7 58 13	#@in 151
 	addu	$f16, $f15, $10
 	FPMIN	$10, $25, $f3
-	.loc	4 59 20
+	.loc	7 59 5	#@in 151
 	STORE	$f16, $9, 0
 	FPMAX	$9, $10, $zero
 	FPMIN	$10, $24, $f3
-	.loc	4 60 20
+	.loc	7 60 5	#@in 151
 	STORE	$f16, $9, 1
 	FPMAX	$9, $10, $zero
-	.loc	4 61 20
+	.loc	7 61 5	#@in 151
 	STORE	$f16, $9, 2
-	.loc	5 15 69
+	.loc	2 15 59
 	ATOMIC_INC	$f17, $zero
 	lw	$9, 12($sp)
-	.loc	5 15 47
+	.loc	2 15 40
 	slt	$10, $f17, $9
 	beqz	$10, .trax_main.331
 	sw	$f17, 0($sp)

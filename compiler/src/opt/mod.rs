@@ -21,6 +21,7 @@ pub mod loops;
 pub mod mem2reg;
 pub mod risk;
 pub mod simplify;
+pub mod sites;
 
 use crate::ice;
 use crate::lower::{self, Module};
