@@ -317,6 +317,7 @@ struct Builder<'a> {
     xs: Vec<f64>,
     is_left: Vec<bool>,
     tmp: Vec<u32>,
+    blocks: Vec<Block>,
     max_leaf: usize,
     /// Position of this builder's first triangle in the whole triangle array.
     base: usize,
@@ -341,6 +342,7 @@ impl<'a> Builder<'a> {
             xs: vec![0.0; n],
             is_left: vec![false; n],
             tmp: vec![0; n],
+            blocks: Vec::with_capacity(n / BLOCK + 1),
             max_leaf,
             base,
             compact_at,
@@ -420,34 +422,80 @@ impl<'a> Builder<'a> {
     }
 
     /// The split of positions [s, e) by simtrax's SAH rules, or None for a leaf.
+    ///
+    /// Per axis the cost's numerator is x(k) = k·A(L_k) + (n−k)·A(R_k), L_k the box of the
+    /// first k triangles and R_k that of the others. Rounding is monotone and both areas are
+    /// monotone in k, so over a block of k in [k0, k1] the computed x(k) ≥ k0·A(L_k0) +
+    /// (n−k1)·A(R_k1), computed the same way. The sweeps grow boxes at every k but take areas
+    /// only at block boundaries; a block is costed k by k only if its bound does not exceed the
+    /// least boundary value, which every block holding the least x (or a tie with it) passes.
+    /// The result is the full sweep's, tie for tie (`bvh_reference.rs` checks it).
     fn choose_split(&mut self, s: usize, e: usize, node_area: f64, forced_splits: &mut u32) -> Option<Split> {
         let cnt = e - s;
         let mut best_cost = cnt as f64;
         let mut best: Option<Split> = None;
         let boxes = self.boxes;
+        let nb = (cnt - 1).div_ceil(BLOCK);
         for axis in 0..3 {
             let ord = &self.order[axis][s..e];
-            // The right sweep gathers the boxes once (the left one reads them in sequence) and
-            // keeps the right side's area; the left sweep overwrites it with the cost's
-            // numerator x(k) = k·A(L) + (n−k)·A(R).
             let gbox = &mut self.gbox[s..e];
             let xs = &mut self.xs[s..e];
+            let blocks = &mut self.blocks;
+            blocks.clear();
+            blocks.resize(nb, Block::default());
+            // Right sweep: gather the boxes in this axis' order (the left sweep and the block
+            // costing read them in sequence); R at each block's highest and lowest k.
             let mut rb = B4::EMPTY;
             for k in (1..cnt).rev() {
+                #[cfg(target_arch = "x86_64")]
+                if k >= PREFETCH {
+                    #[allow(unused_unsafe)]
+                    // SAFETY: a prefetch reads nothing the program sees; the address is in bounds.
+                    unsafe {
+                        core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(boxes.as_ptr().add(ord[k - PREFETCH] as usize) as *const i8)
+                    };
+                }
                 let b = boxes[ord[k] as usize];
                 gbox[k] = b;
                 rb.grow(&b);
-                xs[k] = rb.area();
+                let (j, i) = ((k - 1) / BLOCK, (k - 1) % BLOCK);
+                if i == BLOCK - 1 || k == cnt - 1 {
+                    blocks[j].r_hi = rb;
+                }
+                if i == 0 {
+                    blocks[j].r_lo = rb;
+                }
             }
             gbox[0] = boxes[ord[0] as usize];
+            // Left sweep: L at each block's lowest k, x there (exact) and the block's bound.
             let mut lb = B4::EMPTY;
-            let (mut xmin, mut kmin, mut lbmin) = (f64::INFINITY, 0, B4::EMPTY);
-            for k in 1..cnt {
-                lb.grow(&gbox[k - 1]);
-                let x = k as f64 * lb.area() + (cnt - k) as f64 * xs[k];
-                xs[k] = x;
-                if x <= xmin {
-                    (xmin, kmin, lbmin) = (x, k, lb);
+            let mut next = 0;
+            let mut upper = f64::INFINITY;
+            for (j, blk) in blocks.iter_mut().enumerate() {
+                let (k0, k1) = block_range(j, cnt);
+                while next < k0 {
+                    lb.grow(&gbox[next]);
+                    next += 1;
+                }
+                blk.l_lo = lb;
+                let la = lb.area();
+                let x0 = k0 as f64 * la + (cnt - k0) as f64 * blk.r_lo.area();
+                upper = upper.min(x0);
+                blk.bound = k0 as f64 * la + (cnt - k1) as f64 * blk.r_hi.area();
+            }
+            // Cost the blocks that can hold the least x, in order; the last k of least x wins.
+            let all = !upper.is_finite();
+            let (mut xmin, mut kmin) = (f64::INFINITY, 0);
+            for j in 0..nb {
+                if !all && blocks[j].bound > upper {
+                    continue;
+                }
+                cost_block(blocks, gbox, xs, j, cnt);
+                let (k0, k1) = block_range(j, cnt);
+                for (k, &x) in xs.iter().enumerate().take(k1 + 1).skip(k0) {
+                    if x <= xmin {
+                        (xmin, kmin) = (x, k);
+                    }
                 }
             }
             // cost(k) = 1 + x(k)/A rounds monotonically in x, so the least cost is cost(kmin);
@@ -458,17 +506,27 @@ impl<'a> Builder<'a> {
                 let ulp = f64::from_bits(c.to_bits() + 1) - c;
                 let bound = ((c - 1.0) + 4.0 * ulp) * node_area * (1.0 + 1e-12);
                 let mut axis_k = kmin;
-                for k in (kmin + 1..cnt).rev() {
-                    if xs[k] <= bound && 1.0 + xs[k] / node_area == c {
-                        axis_k = k;
-                        break;
+                'rescan: for j in ((kmin.saturating_sub(1)) / BLOCK..nb).rev() {
+                    if blocks[j].bound > bound {
+                        continue;
+                    }
+                    if !blocks[j].costed {
+                        cost_block(blocks, gbox, xs, j, cnt);
+                    }
+                    let (k0, k1) = block_range(j, cnt);
+                    for k in (k0.max(kmin + 1)..=k1).rev() {
+                        if xs[k] <= bound && 1.0 + xs[k] / node_area == c {
+                            axis_k = k;
+                            break 'rescan;
+                        }
                     }
                 }
                 (c, axis_k)
             } else {
+                // (every block is costed)
                 let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
-                for k in 1..cnt {
-                    let cost = 1.0 + xs[k] / node_area;
+                for (k, &x) in xs.iter().enumerate().take(cnt).skip(1) {
+                    let cost = 1.0 + x / node_area;
                     if cost <= axis_cost {
                         (axis_cost, axis_k) = (cost, k);
                     }
@@ -477,11 +535,9 @@ impl<'a> Builder<'a> {
             };
             if axis_cost < best_cost && axis_k > 0 {
                 best_cost = axis_cost;
-                let mut left = lbmin;
-                if axis_k != kmin {
-                    left = B4::EMPTY;
-                    gbox[..axis_k].iter().for_each(|b| left.grow(b));
-                }
+                let (k0, _) = block_range((axis_k - 1) / BLOCK, cnt);
+                let mut left = blocks[(axis_k - 1) / BLOCK].l_lo;
+                gbox[k0..axis_k].iter().for_each(|b| left.grow(b));
                 let mut right = B4::EMPTY;
                 gbox[axis_k..].iter().for_each(|b| right.grow(b));
                 best = Some(Split { axis, k: axis_k, left, right });
@@ -571,6 +627,57 @@ impl<'a> Builder<'a> {
             r.copy_from_slice(tmp);
         }
     }
+}
+
+/// Split positions are costed in blocks of this many k (see `choose_split`).
+const BLOCK: usize = 8;
+/// How far ahead (in positions) the right sweep prefetches the boxes it gathers.
+const PREFETCH: usize = 16;
+
+/// One block of split positions of one axis: boxes at its ends and its lower bound on x(k).
+#[derive(Clone, Copy)]
+struct Block {
+    /// R at the block's lowest / highest k, L at its lowest k.
+    r_lo: B4,
+    r_hi: B4,
+    l_lo: B4,
+    /// k0·A(L_k0) + (n−k1)·A(R_k1).
+    bound: f64,
+    /// `xs` holds x(k) for the block's k.
+    costed: bool,
+}
+
+impl Default for Block {
+    fn default() -> Self {
+        Block { r_lo: B4::EMPTY, r_hi: B4::EMPTY, l_lo: B4::EMPTY, bound: 0.0, costed: false }
+    }
+}
+
+/// The k of block `j` of a node of `cnt` triangles: [1 + j·BLOCK, min(that + BLOCK − 1, cnt − 1)].
+#[inline]
+fn block_range(j: usize, cnt: usize) -> (usize, usize) {
+    let k0 = 1 + j * BLOCK;
+    (k0, (k0 + BLOCK - 1).min(cnt - 1))
+}
+
+/// x(k) = k·A(L_k) + (n−k)·A(R_k) for every k of block `j` into `xs`, from the boxes at the
+/// block's ends grown in the sweeps' own order (so the areas are the sweeps' to the bit).
+fn cost_block(blocks: &mut [Block], gbox: &[B4], xs: &mut [f64], j: usize, cnt: usize) {
+    let (k0, k1) = block_range(j, cnt);
+    let mut ra = [0f64; BLOCK];
+    let mut r = if j + 1 < blocks.len() { blocks[j + 1].r_lo } else { B4::EMPTY };
+    for k in (k0..=k1).rev() {
+        r.grow(&gbox[k]);
+        ra[k - k0] = r.area();
+    }
+    let mut l = blocks[j].l_lo;
+    for k in k0..=k1 {
+        if k > k0 {
+            l.grow(&gbox[k - 1]);
+        }
+        xs[k] = k as f64 * l.area() + (cnt - k) as f64 * ra[k - k0];
+    }
+    blocks[j].costed = true;
 }
 
 /// A chosen split: after the first `k` triangles of the node's `axis` order, with the

@@ -282,6 +282,14 @@ mod tests {
         assert_same(&mixed, 8, "soup with a pile");
     }
 
+    /// CPU time of the calling thread, in seconds.
+    fn thread_cpu() -> f64 {
+        let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+        // SAFETY: clock_gettime writes the struct it is given.
+        unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+        t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+    }
+
     /// The real models, when `TRAX_BVH_CHECK_SCENES` names a directory of OBJ files (a check to run
     /// by hand in release mode: `TRAX_BVH_CHECK_SCENES=../shared/scenes cargo test --release -p
     /// traxsim bvh_reference -- --nocapture`).
@@ -305,14 +313,14 @@ mod tests {
         for obj in objs {
             let mut w = Vec::new();
             let mesh = crate::scene::obj::load_obj(&obj, &mut w).expect("model loads");
-            let t = std::time::Instant::now();
+            let t = thread_cpu();
             let (nodes, order, _) = build(&mesh.positions, 8);
-            let slow = t.elapsed();
-            let t = std::time::Instant::now();
+            let slow = thread_cpu() - t;
+            let t = thread_cpu();
             let fast = super::super::bvh::build(&mesh.positions, 8);
-            let quick = t.elapsed();
+            let quick = thread_cpu() - t;
             assert!(bits(&fast.nodes) == bits(&nodes) && fast.order == order, "{}: tree differs", obj.display());
-            eprintln!("{}: {} triangles, identical trees; reference {:.3} s, fast {:.3} s", obj.display(), order.len(), slow.as_secs_f64(), quick.as_secs_f64());
+            eprintln!("{}: {} triangles, identical trees; reference {slow:.3} s, fast {quick:.3} s (thread CPU time)", obj.display(), order.len());
         }
     }
 }
