@@ -195,6 +195,20 @@ pub struct Host {
     pub peak_rss_kib: Option<u64>,
 }
 
+/// Host wall-clock seconds of the run's phases: reading the model, building its BVH, the rest of
+/// the memory image (camera, light, layout) and the simulation (= `host.seconds`).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct PhaseSeconds {
+    /// Reading and parsing the model (or `--load-mem-file`'s file).
+    pub load: f64,
+    /// Building the BVH.
+    pub bvh: f64,
+    /// Camera, light and memory layout.
+    pub image: f64,
+    /// The simulation loop.
+    pub simulation: f64,
+}
+
 /// The process's peak resident set size (VmHWM), in KiB.
 pub fn peak_rss_kib() -> Option<u64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
@@ -262,6 +276,8 @@ pub struct Report {
     pub costs_missing: Vec<String>,
     /// Host speed.
     pub host: Host,
+    /// Host wall-clock time per phase, in seconds.
+    pub phases_s: PhaseSeconds,
 }
 
 fn unit_name(u: Unit) -> String {
@@ -320,6 +336,7 @@ impl Report {
                 sim_threads: info.sim_threads,
                 peak_rss_kib: peak_rss_kib(),
             },
+            phases_s: PhaseSeconds { simulation: info.host_seconds, ..Default::default() },
         }
     }
 
@@ -568,7 +585,9 @@ impl fmt::Display for Report {
             self.host.sim_threads,
             if self.host.sim_threads == 1 { "" } else { "s" },
             self.host.peak_rss_kib.map(|k| format!(", peak memory {:.1} MiB", k as f64 / 1024.0)).unwrap_or_default()
-        )
+        )?;
+        let p = &self.phases_s;
+        writeln!(f, "host phases: load {:.3} s, bvh {:.3} s, image {:.3} s, simulation {:.3} s", p.load, p.bvh, p.image, p.simulation)
     }
 }
 

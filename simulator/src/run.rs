@@ -8,7 +8,7 @@ use crate::functional::{self, RunEnd};
 use crate::machine::{Machine, MachineConfig};
 use crate::output;
 use crate::profile::Profile;
-use crate::report::{Report, RunInfo};
+use crate::report::{PhaseSeconds, Report, RunInfo};
 use crate::scene::{self, Layout, SceneOptions};
 use crate::timing::{self, TimingOptions};
 use trax_isa::Unit;
@@ -96,11 +96,19 @@ pub fn run(args: &Args) -> Result<(), String> {
         // all of it, so it is the address space, allocated only where touched
         opts.address_space_words = chip.memory.map_or(1 << 29, |m| m.size_words);
     }
-    let (image, report) = if args.compat.load_mem_file {
-        load_mem_image(&args.mem_file)?
+    let scene_start = Instant::now();
+    let (image, report, mut phase_s) = if args.compat.load_mem_file {
+        let (image, report) = load_mem_image(&args.mem_file)?;
+        (image, report, PhaseSeconds { load: scene_start.elapsed().as_secs_f64(), ..Default::default() })
     } else {
         let (image, report) = scene::build_image(&opts).map_err(|e| e.to_string())?;
-        (image, report.to_string())
+        let phases = PhaseSeconds {
+            load: report.load_time.as_secs_f64(),
+            bvh: report.bvh.as_ref().map_or(0.0, |b| b.build_time.as_secs_f64()),
+            image: report.image_time.as_secs_f64(),
+            simulation: 0.0,
+        };
+        (image, report.to_string(), phases)
     };
     phases.mark("scene");
     let mut out = std::io::stdout().lock();
@@ -202,6 +210,8 @@ pub fn run(args: &Args) -> Result<(), String> {
         RunEnd::Interrupted { cycle, running } => Some((format!("interrupted ({}) at cycle {cycle}", crate::interrupt::what()), running)),
     };
     let mut report = report;
+    phase_s.simulation = report.phases_s.simulation;
+    report.phases_s = phase_s;
     match &end {
         RunEnd::AllHalted => {}
         RunEnd::StopCycle { cycle, .. } => report.mark_partial(&format!("--stop-cycle {cycle}")),

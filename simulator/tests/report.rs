@@ -157,3 +157,40 @@ fn cornell_run_stays_small_in_host_memory() {
     let kib = v["host"]["peak_rss_kib"].as_u64().expect("Linux reports VmHWM");
     assert!(kib < 64 * 1024, "peak resident memory {kib} KiB");
 }
+
+#[test]
+fn phase_times_in_the_report_and_the_json() {
+    // a model written here: 200 triangles in a strip, loaded, its BVH built, framed automatically
+    let obj = tmp("strip.obj");
+    let mut text = String::new();
+    for i in 0..=100 {
+        text += &format!("v {i} 0 0\nv {i} 1 {}\n", i % 3);
+    }
+    for i in 0..100 {
+        let (a, b, c, d) = (2 * i + 1, 2 * i + 2, 2 * i + 3, 2 * i + 4);
+        text += &format!("f {a} {c} {b}\nf {b} {c} {d}\n");
+    }
+    std::fs::write(&obj, text).unwrap();
+    for functional in [false, true] {
+        let json = tmp(&format!("phases-{functional}.json"));
+        let mut args = vec![raycast(), "--model".into(), obj.clone(), "--width".into(), "8".into(), "--height".into(), "8".into(), "--no-png".into(), "--stats-json".into(), json.clone()];
+        if functional {
+            args.push("--functional".into());
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (out, err, code) = traxsim(&args);
+        assert_eq!(code, Some(0), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let p = &v["phases_s"];
+        let s = |k: &str| p[k].as_f64().unwrap_or_else(|| panic!("phases_s.{k} in {p}"));
+        for k in ["load", "bvh", "image", "simulation"] {
+            assert!(s(k) >= 0.0 && s(k) < 60.0, "{k}: {p}");
+        }
+        assert!(s("load") > 0.0 && s("bvh") > 0.0 && s("image") > 0.0, "{p}");
+        assert_eq!(s("simulation"), v["host"]["seconds"].as_f64().unwrap());
+        let line = out.lines().find(|l| l.starts_with("host phases: ")).unwrap_or_else(|| panic!("no phases line in\n{out}"));
+        assert!(line.contains(" s, bvh ") && line.contains(" s, image ") && line.contains(" s, simulation ") && line.ends_with(" s"), "{line}");
+        let _ = std::fs::remove_file(&json);
+    }
+    let _ = std::fs::remove_file(&obj);
+}

@@ -32,7 +32,7 @@ pub use report::{Provenance, SceneReport, SceneSource};
 pub use view::ViewParams;
 
 use std::path::PathBuf;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Everything that shapes the memory image. `Default` gives simtrax's defaults.
 #[derive(Clone, Debug, PartialEq)]
@@ -194,6 +194,7 @@ fn build_from_mesh(
     source: SceneSource,
     mut warnings: Vec<String>,
 ) -> Result<(MemoryImage, SceneReport), SceneError> {
+    let start = Instant::now();
     let builtin = matches!(source, SceneSource::BuiltinCornell);
     let window = view::window_for(opts.width, opts.height);
     let (view, camera_from) = match &opts.view_file {
@@ -238,6 +239,7 @@ fn build_from_mesh(
     report.light = Some(light_pos);
     report.light_from = Some(light_from);
     report.warnings = warnings;
+    report.image_time = start.elapsed().saturating_sub(report.bvh.as_ref().map_or(Duration::ZERO, |b| b.build_time));
     Ok((image, report))
 }
 

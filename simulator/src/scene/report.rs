@@ -67,6 +67,9 @@ pub struct SceneReport {
     pub address_space_words: u64,
     /// Time spent reading and parsing the model.
     pub load_time: Duration,
+    /// Time spent on the rest of the image (camera, light, memory layout), the BVH build
+    /// excepted.
+    pub image_time: Duration,
     /// Things worth knowing that did not stop the load.
     pub warnings: Vec<String>,
 }
@@ -90,6 +93,7 @@ impl SceneReport {
             address_space_words: image.address_space_words,
             image_bytes: image.size_bytes(),
             load_time: Duration::ZERO,
+            image_time: Duration::ZERO,
             warnings: Vec::new(),
         }
     }
