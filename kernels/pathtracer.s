@@ -77,73 +77,329 @@
 	nop
 	HALT
 	.file	1 "runtime/trax.h"
-	.file	2 "runtime/vec3.h"
-	.file	3 "kernels/pathtracer.c"
-	.file	4 "runtime/shade.h"
-	.file	5 "runtime/triangle.h"
-	.file	6 "runtime/ray.h"
-	.file	7 "runtime/rng.h"
-	.file	8 "runtime/box.h"
-	.file	9 "runtime/bvh.h"
-	.file	10 "runtime/fmath.h"
-	.file	11 "runtime/scene.h"
+	.file	2 "kernels/pathtracer.c"
+	.file	3 "runtime/vec3.h"
+	.file	4 "runtime/ray.h"
+	.file	5 "runtime/shade.h"
+	.file	6 "runtime/triangle.h"
+	.file	7 "runtime/bvh.h"
+	.file	8 "runtime/scene.h"
+	.file	9 "runtime/rng.h"
+	.file	10 "runtime/box.h"
+	.file	11 "runtime/fmath.h"
+	#@inline	1 GetCamera 2 47 37 0
+	#@inline	2 camera_load 2 47 25 0
+	#@inline	3 v3_load 4 42 13 2
+	#@inline	4 v3_load 4 43 14 2
+	#@inline	5 v3_load 4 44 11 2
+	#@inline	6 v3_load 4 45 11 2
+	#@inline	7 background 2 49 23 0
+	#@inline	8 v3_load 5 32 53 7
+	#@inline	9 spawn_origin 2 75 25 0
+	#@inline	10 offset_coord 5 85 71 9
+	#@inline	11 next_float_up 5 60 25 10
+	#@inline	12 ray_frame_make 5 75 26 9
+	#@inline	13 lambert 2 73 78 0
+	#@inline	14 scene_occluded 8 87 12 13
+	#@inline	15 bvh_any 8 53 16 14
+	#@inline	16 tri_intersect_shadow 7 104 21 15
+	#@inline	17 tri_test 6 255 12 16
+	#@inline	18 tri_watertight 6 243 12 17
+	#@inline	19 scene_closest_from_surface 2 66 69 0
+	#@inline	20 scene_closest_with 8 47 99 19
+	#@inline	21 no_hit 8 29 20 20
+	#@inline	22 camera_ray_jittered 2 61 28 0
+	#@inline	23 rng_seed 2 59 28 0
+	#@inline	24 rng_hash 9 28 11 23
+	#@inline	25 rng_next 2 21 24 0
+	#@inline	26 rng_next 2 21 24 0
+	#@inline	27 v3_scale 4 74 48 22
+	#@inline	28 v3_add 4 74 33 22
+	#@inline	29 v3_scale 4 74 68 22
+	#@inline	30 v3_add 4 74 26 22
+	#@inline	31 v3_normalize 4 74 13 22
+	#@inline	32 v3_dot 3 42 87 31
+	#@inline	33 v3_scale 3 42 64 31
+	#@inline	34 scene_closest 2 66 46 0
+	#@inline	35 scene_closest_with 8 40 86 34
+	#@inline	36 bvh_closest_with 8 31 9 35
+	#@inline	37 ray_frame_make 7 27 26 36
+	#@inline	38 v3_get 6 98 16 37
+	#@inline	39 v3_get 6 104 21 37
+	#@inline	40 v3_get 6 105 21 37
+	#@inline	41 v3_get 6 107 12 37
+	#@inline	42 v3_get 6 108 12 37
+	#@inline	43 v3_get 6 109 12 37
+	#@inline	44 box_accepts_ray 7 32 10 36
+	#@inline	45 ray_valid 10 44 12 44
+	#@inline	46 box_entry 7 32 43 36
+	#@inline	47 box_interval 10 86 25 46
+	#@inline	48 trax_div 6 104 12 37
+	#@inline	49 trax_div 6 105 12 37
+	#@inline	50 box_entry 7 39 24 36
+	#@inline	51 box_interval 10 86 25 50
+	#@inline	52 box_entry 7 40 24 36
+	#@inline	53 box_interval 10 86 25 52
+	#@inline	54 tri_closest_with 7 59 13 36
+	#@inline	55 tri_test 6 264 19 54
+	#@inline	56 tri_watertight 6 243 12 55
+	#@inline	57 tri_edge 6 201 15 56
+	#@inline	58 tri_product_error 6 145 13 57
+	#@inline	59 tri_product_error 6 145 39 57
+	#@inline	60 tri_edge 6 202 15 56
+	#@inline	61 tri_product_error 6 145 13 60
+	#@inline	62 tri_product_error 6 145 39 60
+	#@inline	63 tri_edge 6 203 15 56
+	#@inline	64 tri_product_error 6 145 13 63
+	#@inline	65 tri_product_error 6 145 39 63
+	#@inline	66 bvh_closest_with 8 31 9 20
+	#@inline	67 ray_frame_make 7 27 26 66
+	#@inline	68 ray_frame_make 8 33 30 20
+	#@inline	69 v3_get 6 98 16 67
+	#@inline	70 v3_get 6 104 21 67
+	#@inline	71 v3_get 6 105 21 67
+	#@inline	72 v3_get 6 107 12 67
+	#@inline	73 v3_get 6 108 12 67
+	#@inline	74 v3_get 6 109 12 67
+	#@inline	75 box_accepts_ray 7 32 10 66
+	#@inline	76 ray_valid 10 44 12 75
+	#@inline	77 box_entry 7 32 43 66
+	#@inline	78 box_interval 10 86 25 77
+	#@inline	79 trax_div 6 104 12 67
+	#@inline	80 trax_div 6 105 12 67
+	#@inline	81 box_entry 7 39 24 66
+	#@inline	82 box_interval 10 86 25 81
+	#@inline	83 box_entry 7 40 24 66
+	#@inline	84 box_interval 10 86 25 83
+	#@inline	85 tri_closest_with 7 59 13 66
+	#@inline	86 tri_test 6 264 19 85
+	#@inline	87 tri_watertight 6 243 12 86
+	#@inline	88 v3_cross 6 191 25 87
+	#@inline	89 v3_dot 6 192 13 87
+	#@inline	90 tri_edge 6 201 15 87
+	#@inline	91 tri_product_error 6 145 13 90
+	#@inline	92 tri_product_error 6 145 39 90
+	#@inline	93 tri_edge 6 202 15 87
+	#@inline	94 tri_edge 6 203 15 87
+	#@inline	95 tri_product_error 6 145 13 93
+	#@inline	96 tri_product_error 6 145 39 93
+	#@inline	97 tri_product_error 6 145 13 94
+	#@inline	98 tri_product_error 6 145 39 94
+	#@inline	99 v3_mul 2 68 49 0
+	#@inline	100 v3_add 2 68 32 0
+	#@inline	101 tri_normal 2 71 46 0
+	#@inline	102 tri_load 6 75 25 101
+	#@inline	103 v3_load 6 64 12 102
+	#@inline	104 v3_load 6 65 12 102
+	#@inline	105 v3_load 6 66 12 102
+	#@inline	106 v3_sub 6 76 34 101
+	#@inline	107 v3_sub 6 76 54 101
+	#@inline	108 v3_cross 6 76 25 101
+	#@inline	109 v3_normalize 6 76 12 101
+	#@inline	110 v3_dot 3 42 87 109
+	#@inline	111 v3_scale 3 42 64 109
+	#@inline	112 face_forward 2 71 33 0
+	#@inline	113 v3_dot 5 35 81 112
+	#@inline	114 v3_neg 5 35 105 112
+	#@inline	115 tri_material 2 72 46 0
+	#@inline	116 material_kd 2 72 34 0
+	#@inline	117 v3_load 5 28 60 116
+	#@inline	118 spawn_origin 8 83 42 13
+	#@inline	119 ray_frame_make 5 75 26 118
+	#@inline	120 v3_get 6 98 16 119
+	#@inline	121 v3_get 6 104 21 119
+	#@inline	122 v3_get 6 105 21 119
+	#@inline	123 v3_get 6 107 12 119
+	#@inline	124 v3_get 6 108 12 119
+	#@inline	125 v3_get 6 109 12 119
+	#@inline	126 trax_div 6 104 12 119
+	#@inline	127 trax_div 6 105 12 119
+	#@inline	128 tri_hit_again 5 76 24 118
+	#@inline	129 tri_test 6 282 12 128
+	#@inline	130 tri_watertight 6 243 12 129
+	#@inline	131 tri_edge 6 201 15 130
+	#@inline	132 tri_product_error 6 145 13 131
+	#@inline	133 tri_product_error 6 145 39 131
+	#@inline	134 tri_edge 6 202 15 130
+	#@inline	135 tri_product_error 6 145 13 134
+	#@inline	136 tri_product_error 6 145 39 134
+	#@inline	137 tri_edge 6 203 15 130
+	#@inline	138 tri_product_error 6 145 13 137
+	#@inline	139 tri_product_error 6 145 39 137
+	#@inline	140 tri_load 5 77 25 118
+	#@inline	141 v3_load 6 64 12 140
+	#@inline	142 v3_load 6 65 12 140
+	#@inline	143 v3_load 6 66 12 140
+	#@inline	144 v3_scale 5 78 22 118
+	#@inline	145 v3_scale 5 78 49 118
+	#@inline	146 v3_scale 5 78 76 118
+	#@inline	147 offset_coord 5 85 15 118
+	#@inline	148 next_float_up 5 60 25 147
+	#@inline	149 next_float_down 5 60 58 147
+	#@inline	150 next_float_up 5 54 56 149
+	#@inline	151 offset_coord 5 85 43 118
+	#@inline	152 next_float_up 5 60 25 151
+	#@inline	153 next_float_down 5 60 58 151
+	#@inline	154 next_float_up 5 54 56 153
+	#@inline	155 offset_coord 5 85 71 118
+	#@inline	156 next_float_up 5 60 25 155
+	#@inline	157 next_float_down 5 60 58 155
+	#@inline	158 next_float_up 5 54 56 157
+	#@inline	159 light_position 8 83 65 13
+	#@inline	160 v3_load 5 30 57 159
+	#@inline	161 shadow_ray_to 8 83 28 13
+	#@inline	162 v3_sub 8 71 22 161
+	#@inline	163 v3_length 8 72 14 161
+	#@inline	164 v3_dot 3 44 65 163
+	#@inline	165 v3_scale 8 74 15 161
+	#@inline	166 v3_dot 8 84 17 13
+	#@inline	167 trax_sqrt 3 44 55 163
+	#@inline	168 ray_frame_make 8 54 26 14
+	#@inline	169 ray_frame_make 7 80 26 15
+	#@inline	170 v3_get 6 98 16 169
+	#@inline	171 v3_get 6 104 21 169
+	#@inline	172 v3_get 6 105 21 169
+	#@inline	173 v3_get 6 107 12 169
+	#@inline	174 v3_get 6 108 12 169
+	#@inline	175 v3_get 6 109 12 169
+	#@inline	176 box_accepts_ray 7 84 10 15
+	#@inline	177 ray_valid 10 44 12 176
+	#@inline	178 box_entry 7 84 44 15
+	#@inline	179 box_interval 10 86 25 178
+	#@inline	180 trax_div 6 104 12 169
+	#@inline	181 trax_div 6 105 12 169
+	#@inline	182 box_entry 7 91 23 15
+	#@inline	183 box_interval 10 86 25 182
+	#@inline	184 box_entry 7 92 23 15
+	#@inline	185 box_interval 10 86 25 184
+	#@inline	186 v3_cross 6 191 25 18
+	#@inline	187 v3_dot 6 192 13 18
+	#@inline	188 tri_edge 6 201 15 18
+	#@inline	189 tri_product_error 6 145 13 188
+	#@inline	190 tri_product_error 6 145 39 188
+	#@inline	191 tri_edge 6 202 15 18
+	#@inline	192 tri_product_error 6 145 13 191
+	#@inline	193 tri_product_error 6 145 39 191
+	#@inline	194 tri_edge 6 203 15 18
+	#@inline	195 tri_product_error 6 145 13 194
+	#@inline	196 tri_product_error 6 145 39 194
+	#@inline	197 v3_get 6 98 16 12
+	#@inline	198 v3_get 6 104 21 12
+	#@inline	199 v3_get 6 105 21 12
+	#@inline	200 v3_get 6 107 12 12
+	#@inline	201 v3_get 6 108 12 12
+	#@inline	202 v3_get 6 109 12 12
+	#@inline	203 trax_div 6 104 12 12
+	#@inline	204 trax_div 6 105 12 12
+	#@inline	205 tri_hit_again 5 76 24 9
+	#@inline	206 tri_test 6 282 12 205
+	#@inline	207 tri_watertight 6 243 12 206
+	#@inline	208 tri_edge 6 201 15 207
+	#@inline	209 tri_product_error 6 145 13 208
+	#@inline	210 tri_product_error 6 145 39 208
+	#@inline	211 tri_edge 6 202 15 207
+	#@inline	212 tri_product_error 6 145 13 211
+	#@inline	213 tri_product_error 6 145 39 211
+	#@inline	214 tri_edge 6 203 15 207
+	#@inline	215 tri_product_error 6 145 13 214
+	#@inline	216 tri_product_error 6 145 39 214
+	#@inline	217 tri_load 5 77 25 9
+	#@inline	218 v3_load 6 64 12 217
+	#@inline	219 v3_load 6 65 12 217
+	#@inline	220 v3_load 6 66 12 217
+	#@inline	221 v3_scale 5 78 22 9
+	#@inline	222 v3_scale 5 78 49 9
+	#@inline	223 v3_scale 5 78 76 9
+	#@inline	224 offset_coord 5 85 15 9
+	#@inline	225 next_float_up 5 60 25 224
+	#@inline	226 next_float_down 5 60 58 224
+	#@inline	227 next_float_up 5 54 56 226
+	#@inline	228 offset_coord 5 85 43 9
+	#@inline	229 next_float_up 5 60 25 228
+	#@inline	230 next_float_down 5 60 58 228
+	#@inline	231 next_float_up 5 54 56 230
+	#@inline	232 next_float_down 5 60 58 10
+	#@inline	233 next_float_up 5 54 56 232
+	#@inline	234 cosine_direction 2 76 25 0
+	#@inline	235 rng_next 2 21 24 234
+	#@inline	236 rng_next 2 21 24 234
+	#@inline	237 v3_cross 2 37 34 234
+	#@inline	238 v3_normalize 2 37 21 234
+	#@inline	239 v3_dot 3 42 87 238
+	#@inline	240 trax_sqrt 2 34 15 234
+	#@inline	241 v3_mul 2 73 54 0
+	#@inline	242 v3_scale 2 73 45 0
+	#@inline	243 v3_add 2 73 28 0
+	#@inline	244 v3_scale 3 42 64 238
+	#@inline	245 v3_cross 2 38 21 234
+	#@inline	246 v3_scale 2 39 39 234
+	#@inline	247 v3_scale 2 39 55 234
+	#@inline	248 v3_add 2 39 32 234
+	#@inline	249 v3_scale 2 39 72 234
+	#@inline	250 v3_add 2 39 25 234
+	#@inline	251 v3_normalize 2 39 12 234
+	#@inline	252 v3_dot 3 42 87 251
+	#@inline	253 v3_scale 3 42 64 251
+	#@inline	254 v3_add 2 78 19 0
+	#@inline	255 write_pixel 2 80 9 0
+	#@inline	256 v3_scale 2 80 41 0
 main:
 trax_main:
 .trax_main.0:
 	addiu	$sp, $sp, -1616
-	.loc	1 91 50
+	.loc	1 91 44	#@in 1
 	LOAD	$f1, $zero, 10
 	LOAD	$f0, $zero, 11
 	LOADIMM	$8, 1065353216
 	sw	$8, 80($sp)
 	LOADIMM	$f4, 3
 	sw	$f4, 88($sp)
-	.loc	2 53 63
+	.loc	3 53 57	#@in 3
 	LOAD	$10, $f1, 0
 	sw	$10, 252($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 3
 	LOAD	$11, $f1, 1
 	sw	$11, 256($sp)
-	.loc	2 53 95
+	.loc	3 53 89	#@in 3
 	LOAD	$f12, $f1, 2
 	sw	$f12, 260($sp)
-	.loc	2 53 63
+	.loc	3 53 57	#@in 4
 	LOAD	$13, $f1, 12
 	sw	$13, 300($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 4
 	LOAD	$f16, $f1, 13
 	sw	$f16, 280($sp)
-	.loc	2 53 95
+	.loc	3 53 89	#@in 4
 	LOAD	$f7, $f1, 14
 	sw	$f7, 268($sp)
-	.loc	2 53 63
+	.loc	3 53 57	#@in 5
 	LOAD	$14, $f1, 15
 	sw	$14, 304($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 5
 	LOAD	$f17, $f1, 16
 	sw	$f17, 284($sp)
-	.loc	2 53 95
+	.loc	3 53 89	#@in 5
 	LOAD	$14, $f1, 17
 	sw	$14, 272($sp)
-	.loc	2 53 63
+	.loc	3 53 57	#@in 6
 	LOAD	$27, $f1, 18
 	sw	$27, 288($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 6
 	LOAD	$12, $f1, 19
 	sw	$12, 276($sp)
-	.loc	2 53 95
+	.loc	3 53 89	#@in 6
 	LOAD	$f8, $f1, 20
 	sw	$f8, 264($sp)
-	.loc	2 53 63
+	.loc	3 53 57	#@in 8
 	LOAD	$3, $f0, 0
 	sw	$3, 108($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 8
 	LOAD	$f19, $f0, 1
 	sw	$f19, 104($sp)
-	.loc	2 53 95
+	.loc	3 53 89	#@in 8
 	LOAD	$f18, $f0, 2
 	sw	$f18, 100($sp)
-	.loc	3 51 30
+	.loc	2 51 20
 	ATOMIC_INC	$24, $zero
 	sw	$24, 60($sp)
 	LOAD	$f16, $zero, 1
@@ -165,7 +421,7 @@ trax_main:
 	sw	$23, 232($sp)
 	LOAD	$f26, $zero, 7
 	sw	$f26, 84($sp)
-	.loc	3 51 47
+	.loc	2 51 40
 	mul	$f15, $f16, $f19
 	sw	$f15, 76($sp)
 	LOADIMM	$5, 2139095040
@@ -183,36 +439,36 @@ trax_main:
 	sw	$f13, 152($sp)
 	LOADIMM	$20, 864026625
 	sw	$20, 156($sp)
-	.loc	4 49 27
+	.loc	5 49 21	#@in 11
 	LOADIMM	$f10, 2147483647
 	LOADIMM	$f14, 1602224128
 	sw	$f14, 160($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 11
 	LOADIMM	$16, 226492416
 	sw	$16, 164($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 11
 	LOADIMM	$6, 16777216
 	sw	$6, 168($sp)
 	LOADIMM	$f9, 887095302
 	sw	$f9, 176($sp)
 	LOADIMM	$18, 1166018560
-	.loc	3 51 47
+	.loc	2 51 40
 	slt	$8, $24, $f15
-	.loc	5 97 20
+	.loc	6 97 12	#@in 12
 	LOADIMM	$9, 2
 	sw	$9, 188($sp)
-	.loc	3 50 41
+	.loc	2 50 34
 	cvt_s_w	$f2, $f0
 	sw	$f2, 92($sp)
 	LOADIMM	$19, 1065353219
-	.loc	5 227 93
+	.loc	6 227 25	#@in 18
 	LOADIMM	$f27, 1077936128
 	sw	$f27, 216($sp)
-	.loc	5 222 39
+	.loc	6 53 21	#@in 18
 	LOADIMM	$21, 876609538
-	.loc	5 223 49
+	.loc	6 54 21	#@in 18
 	LOADIMM	$22, 882900995
-	.loc	5 225 47
+	.loc	6 52 21	#@in 18
 	LOADIMM	$f5, 872415233
 	sw	$f5, 220($sp)
 	LOADIMM	$fp, 5
@@ -228,30 +484,30 @@ trax_main:
 	LOADIMM	$f23, 6271
 	sw	$f23, 324($sp)
 	LOADIMM	$f28, 9781
-	.loc	3 51 47
+	.loc	2 51 40
 	beqz	$8, .trax_main.551
 	sw	$f28, 328($sp)
 .trax_main.1:
 	lw	$24, 60($sp)
 	lw	$f16, 332($sp)
 .trax_main.3:
-	.loc	3 52 23
+	.loc	2 52 17
 	div	$zero, $24, $f16
 	lw	$f6, 148($sp)
-	.loc	6 27 14
+	.loc	4 27 13	#@in 21
 	negu	$f12, $f6
 	sw	$f12, 244($sp)
-	.loc	3 52 23
+	.loc	2 52 17
 	mfhi	$4
-	.loc	3 52 39
+	.loc	2 52 33
 	mflo	$6
-	.loc	6 70 24
+	.loc	4 70 17	#@in 22
 	cvt_s_w	$25, $4
 	sw	$25, 312($sp)
-	.loc	6 71 24
+	.loc	4 71 17	#@in 22
 	cvt_s_w	$f30, $6
 	lw	$f0, 96($sp)
-	.loc	3 58 29
+	.loc	2 58 29
 	blez	$f0, .trax_main.5
 	sw	$f30, 296($sp)
 .trax_main.4:
@@ -280,127 +536,127 @@ trax_main:
 	lw	$f23, 324($sp)
 	sw	$f28, 328($sp)
 	mul	$f0, $26, $f23
-	.loc	7 28 65
+	.loc	9 28 20	#@in 23
 	addu	$7, $6, $f0
 	addiu	$6, $7, 1
 	srl_m	$f0, $6, 16
-	.loc	7 17 15
+	.loc	9 17 5	#@in 24
 	xor_m	$6, $6, $f0
 	lw	$f22, 320($sp)
 	mul	$6, $6, $f22
 	srl_m	$7, $6, 15
-	.loc	7 19 15
+	.loc	9 19 5	#@in 24
 	xor_m	$6, $6, $7
 	lw	$10, 316($sp)
 	mul	$4, $6, $10
 	srl_m	$6, $4, 16
-	.loc	7 21 15
+	.loc	9 21 5	#@in 24
 	xor_m	$6, $4, $6
 	ori	$4, $6, 1
 	sll	$6, $4, 13
-	.loc	7 36 15
+	.loc	9 36 5	#@in 25
 	xor_m	$4, $4, $6
 	srl_m	$6, $4, 17
-	.loc	7 37 15
+	.loc	9 37 5	#@in 25
 	xor_m	$4, $4, $6
 	sll	$6, $4, 5
-	.loc	7 38 15
+	.loc	9 38 5	#@in 25
 	xor_m	$12, $4, $6
 	sll	$14, $12, 13
-	.loc	7 36 15
+	.loc	9 36 5	#@in 26
 	xor_m	$13, $12, $14
 	srl_m	$14, $13, 17
-	.loc	7 37 15
+	.loc	9 37 5	#@in 26
 	xor_m	$13, $13, $14
 	srl_m	$f2, $12, 8
 	sll	$15, $13, 5
-	.loc	7 40 30
+	.loc	9 40 12	#@in 25
 	cvt_s_w	$f3, $f2
-	.loc	7 38 15
+	.loc	9 38 5	#@in 26
 	xor_m	$f1, $13, $15
 	lw	$15, 144($sp)
 	sw	$f1, 40($sp)
 	mul_s	$f4, $f3, $15
 	srl_m	$25, $f1, 8
-	.loc	7 40 30
+	.loc	9 40 12	#@in 26
 	cvt_s_w	$25, $25
 	lw	$8, 312($sp)
-	.loc	6 70 28
+	.loc	4 70 17	#@in 22
 	add_s	$f5, $8, $f4
 	mul_s	$26, $25, $15
 	lw	$2, 140($sp)
 	mul_s	$f5, $f5, $2
 	lw	$f30, 296($sp)
-	.loc	6 71 28
+	.loc	4 71 17	#@in 22
 	add_s	$26, $f30, $26
 	lw	$1, 308($sp)
-	.loc	6 70 41
 	mul_s	$f6, $f5, $1
 	mul_s	$26, $26, $2
 	lw	$f24, 80($sp)
 	sub_s	$8, $f6, $f24
 	lw	$f28, 292($sp)
-	.loc	6 71 41
+	.loc	4 71 16	#@in 22
 	mul_s	$27, $26, $f28
 	lw	$14, 304($sp)
-	.loc	2 25 78
+	.loc	3 25 72	#@in 27
 	mul_s	$f8, $14, $8
 	sub_s	$10, $27, $f24
 	lw	$f17, 284($sp)
-	.loc	2 25 87
+	.loc	3 25 81	#@in 27
 	mul_s	$25, $f17, $8
 	lw	$13, 300($sp)
-	.loc	2 22 82
+	.loc	3 22 76	#@in 28
 	add_s	$1, $13, $f8
 	lw	$27, 288($sp)
-	.loc	2 25 78
+	.loc	3 25 72	#@in 29
 	mul_s	$3, $27, $10
 	lw	$f16, 280($sp)
-	.loc	2 22 93
+	.loc	3 22 87	#@in 28
 	add_s	$24, $f16, $25
 	lw	$12, 276($sp)
-	.loc	2 25 87
+	.loc	3 25 81	#@in 29
 	mul_s	$26, $12, $10
 	lw	$14, 272($sp)
-	.loc	2 25 96
+	.loc	3 25 90	#@in 27
 	mul_s	$13, $14, $8
-	.loc	2 22 82
+	.loc	3 22 76	#@in 30
 	add_s	$8, $1, $3
-	.loc	2 22 93
+	.loc	3 22 87	#@in 30
 	add_s	$9, $24, $26
 	lw	$f7, 268($sp)
-	.loc	2 22 104
+	.loc	3 22 98	#@in 28
 	add_s	$11, $f7, $13
 	lw	$f8, 264($sp)
-	.loc	2 25 96
+	.loc	3 25 90	#@in 29
 	mul_s	$13, $f8, $10
-	.loc	2 27 73
+	.loc	3 27 67	#@in 32
 	mul_s	$3, $8, $8
-	.loc	2 27 85
+	.loc	3 27 79	#@in 32
 	mul_s	$4, $9, $9
-	.loc	2 22 104
+	.loc	3 22 98	#@in 30
 	add_s	$10, $11, $13
-	.loc	2 27 85
+	.loc	3 27 67	#@in 32
 	add_s	$14, $3, $4
-	.loc	2 27 97
+	.loc	3 27 91	#@in 32
 	mul_s	$24, $10, $10
 	c_ole_s	$zero, $5
+	.loc	3 27 67	#@in 32
 	add_s	$24, $14, $24
 	lw	$f6, 148($sp)
 	move	$4, $f6
 	movf	$4, $zero, $fcc0
 	sw	$4, 248($sp)
 	FPINVSQRT	$15, $24
-	.loc	2 25 78
+	.loc	3 25 72	#@in 33
 	mul_s	$f25, $8, $15
 	sw	$f25, 36($sp)
-	.loc	2 25 87
+	.loc	3 25 81	#@in 33
 	mul_s	$20, $9, $15
 	sw	$20, 4($sp)
-	.loc	2 25 96
+	.loc	3 25 90	#@in 33
 	mul_s	$2, $10, $15
 	lw	$f15, 112($sp)
-	.loc	3 64 43
+	.loc	2 64 43
 	blez	$f15, .trax_main.8
 	sw	$2, 184($sp)
 .trax_main.7:
@@ -435,19 +691,18 @@ trax_main:
 	and_m	$f2, $f8, $f10
 	lw	$20, 4($sp)
 	lw	$f11, 0($sp)
-	.loc	3 66 42
+	.loc	2 66 32
 	bnez	$f11, .trax_main.109
 	and_m	$f4, $20, $f10
 .trax_main.10:
 	sw	$f11, 0($sp)
-	.loc	5 95 18
+	.loc	6 95 12	#@in 37
 	c_ole_s	$f4, $f2
 	bc1f	.trax_main.15
 	lw	$2, 184($sp)
 .trax_main.12:
 	lw	$2, 184($sp)
 	and_m	$8, $2, $f10
-	.loc	5 95 30
 	c_ole_s	$8, $f2
 	bc1f	.trax_main.14
 	lw	$8, 188($sp)
@@ -464,7 +719,7 @@ trax_main:
 	move	$10, $8
 	movt	$10, $f6, $fcc0
 .trax_main.16:
-	.loc	5 96 20
+	.loc	6 96 12	#@in 37
 	bne	$10, $8, .trax_main.18.d
 	addiu	$8, $10, 1
 .trax_main.17:
@@ -477,13 +732,13 @@ trax_main:
 	lw	$f17, 188($sp)
 .trax_main.19:
 	lw	$f17, 188($sp)
-	.loc	5 97 20
+	.loc	6 97 12	#@in 37
 	beq	$8, $f17, .trax_main.22
 	lw	$11, 128($sp)
 .trax_main.21:
 	addiu	$11, $8, 1
 .trax_main.22:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 38
 	beqz	$10, .trax_main.25
 	move	$9, $f8
 .trax_main.24:
@@ -496,6 +751,7 @@ trax_main:
 	c_olt_s	$9, $zero
 	move	$24, $8
 	movt	$24, $11, $fcc0
+	.loc	6 89 59	#@in 39
 	beqz	$24, .trax_main.28
 	move	$1, $f8
 .trax_main.27:
@@ -507,6 +763,7 @@ trax_main:
 .trax_main.28:
 	c_olt_s	$9, $zero
 	movt	$11, $8, $fcc0
+	.loc	6 89 59	#@in 40
 	beqz	$11, .trax_main.31
 	move	$6, $f8
 .trax_main.30:
@@ -516,6 +773,7 @@ trax_main:
 	move	$6, $2
 	movz	$6, $20, $4
 .trax_main.31:
+	.loc	6 89 59	#@in 41
 	beqz	$24, .trax_main.34
 	move	$f11, $12
 .trax_main.33:
@@ -523,6 +781,7 @@ trax_main:
 	move	$f11, $13
 	movz	$f11, $f7, $7
 .trax_main.34:
+	.loc	6 89 59	#@in 42
 	beqz	$11, .trax_main.37
 	move	$f12, $12
 .trax_main.36:
@@ -530,6 +789,7 @@ trax_main:
 	move	$f12, $13
 	movz	$f12, $f7, $f3
 .trax_main.37:
+	.loc	6 89 59	#@in 43
 	beqz	$10, .trax_main.40
 	move	$f16, $12
 .trax_main.39:
@@ -553,7 +813,7 @@ trax_main:
 	sub_s	$f9, $2, $f13
 	add_s	$f6, $f8, $f6
 	add_s	$f6, $f6, $f9
-	.loc	8 32 17
+	.loc	10 32 12	#@in 45
 	c_eq_s	$f6, $zero
 	bc1t	.trax_main.42
 	lw	$8, 128($sp)
@@ -576,7 +836,7 @@ trax_main:
 	move	$f8, $4
 	movz	$f8, $f25, $8
 	sw	$f25, 128($sp)
-	.loc	9 32 34
+	.loc	7 32 10	#@in 36
 	bnez	$f8, .trax_main.45
 	sw	$4, 248($sp)
 .trax_main.44:
@@ -608,7 +868,7 @@ trax_main:
 	subu	$f2, $fp, $4
 	move	$f3, $f25
 	movt	$f3, $f29, $fcc0
-	.loc	8 71 75
+	.loc	10 71 59	#@in 47
 	LOAD	$f1, $f17, 0
 	lw	$f4, 212($sp)
 	addu	$f19, $f4, $f2
@@ -616,62 +876,62 @@ trax_main:
 	subu	$f9, $f28, $f3
 	lw	$f8, 212($sp)
 	addu	$8, $f8, $26
-	.loc	8 72 79
+	.loc	10 72 63	#@in 47
 	LOAD	$f5, $f19, 0
 	lw	$f13, 212($sp)
 	addu	$14, $f13, $f9
-	.loc	8 71 29
+	.loc	10 71 17	#@in 47
 	LOAD	$f17, $8, 0
 	addu	$8, $f13, $4
-	.loc	8 73 79
+	.loc	10 73 63	#@in 47
 	LOAD	$f13, $14, 0
-	.loc	8 72 34
+	.loc	10 72 17	#@in 47
 	LOAD	$14, $8, 1
 	lw	$f18, 212($sp)
 	addu	$8, $f18, $f3
-	.loc	8 73 34
+	.loc	10 73 17	#@in 47
 	LOAD	$8, $8, 2
-	.loc	8 71 81
+	.loc	10 71 59	#@in 47
 	sub_s	$f15, $f1, $12
-	.loc	8 72 85
+	.loc	10 72 63	#@in 47
 	sub_s	$f14, $f5, $f7
-	.loc	8 71 35
+	.loc	10 71 17	#@in 47
 	sub_s	$15, $f17, $12
-	.loc	8 73 85
+	.loc	10 73 63	#@in 47
 	sub_s	$f18, $f13, $13
-	.loc	8 71 92
+	.loc	10 71 58	#@in 47
 	mul_s	$f13, $f15, $25
-	.loc	8 72 39
+	.loc	10 72 17	#@in 47
 	sub_s	$14, $14, $f7
-	.loc	8 72 96
+	.loc	10 72 62	#@in 47
 	mul_s	$f17, $f14, $3
-	.loc	8 73 39
+	.loc	10 73 17	#@in 47
 	sub_s	$8, $8, $13
-	.loc	8 71 46
+	.loc	10 71 16	#@in 47
 	mul_s	$15, $15, $25
-	.loc	8 73 96
+	.loc	10 73 62	#@in 47
 	mul_s	$f1, $f18, $7
 	mul_s	$f18, $f13, $19
-	.loc	8 72 50
+	.loc	10 72 16	#@in 47
 	mul_s	$14, $14, $3
 	mul_s	$f17, $f17, $19
-	.loc	8 73 50
+	.loc	10 73 16	#@in 47
 	mul_s	$8, $8, $7
 	FPMAX	$15, $15, $zero
 	mul_s	$f19, $f1, $19
 	FPMIN	$27, $f18, $5
-	.loc	8 75 36
+	.loc	10 75 20	#@in 47
 	FPMAX	$14, $14, $15
-	.loc	8 76 36
+	.loc	10 76 20	#@in 47
 	FPMIN	$15, $f17, $27
-	.loc	8 75 36
+	.loc	10 75 12	#@in 47
 	FPMAX	$8, $8, $14
-	.loc	8 76 36
+	.loc	10 76 12	#@in 47
 	FPMIN	$14, $f19, $15
-	.loc	8 87 12
+	.loc	10 87 12	#@in 46
 	c_ole_s	$8, $14
 	bc1t	.trax_main.47.d
-	.loc	6 10 25
+	.loc	4 10 17	#@in 36
 	c_ole_s	$5, $8
 .trax_main.46:
 	move	$9, $5
@@ -679,15 +939,15 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f27, 216($sp)
 	sw	$f29, 88($sp)
-	.loc	8 87 12
+	.loc	10 87 12	#@in 46
 	j	.trax_main.212
 	sw	$f28, 224($sp)
 .trax_main.47:
-	.loc	6 10 25
+	.loc	4 10 17	#@in 36
 	c_ole_s	$5, $8
 .trax_main.47.d:
 	bc1f	.trax_main.49.d
-	.loc	10 48 16
+	.loc	11 48 12	#@in 48
 	div_s	$f15, $1, $9
 .trax_main.48:
 	move	$9, $5
@@ -695,18 +955,19 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f27, 216($sp)
 	sw	$f29, 88($sp)
-	.loc	6 10 25
+	.loc	4 10 17	#@in 36
 	j	.trax_main.212
 	sw	$f28, 224($sp)
 .trax_main.49:
-	.loc	10 48 16
+	.loc	11 48 12	#@in 48
 	div_s	$f15, $1, $9
 .trax_main.49.d:
+	.loc	11 48 12	#@in 49
 	div_s	$f17, $6, $9
 	FPINV	$f18, $9
-	.loc	9 44 57
+	.loc	7 44 17	#@in 36
 	addiu	$f19, $sp, 336
-	.loc	9 45 47
+	.loc	7 45 17	#@in 36
 	addiu	$17, $sp, 592
 	lw	$8, 128($sp)
 	move	$9, $5
@@ -715,102 +976,102 @@ trax_main:
 .trax_main.50:
 	sll	$8, $8, 3
 	lw	$27, 212($sp)
-	.loc	9 35 30
+	.loc	7 35 20	#@in 36
 	addu	$8, $27, $8
-	.loc	9 36 27
+	.loc	7 36 21	#@in 36
 	LOAD	$15, $8, 6
-	.loc	9 38 21
+	.loc	7 38 21	#@in 36
 	bgez	$15, .trax_main.58
-	.loc	9 37 27
+	.loc	7 37 21	#@in 36
 	LOAD	$fp, $8, 7
 .trax_main.51:
 	sll	$14, $fp, 3
 	lw	$6, 212($sp)
-	.loc	9 39 52
+	.loc	7 39 42	#@in 36
 	addu	$15, $6, $14
-	.loc	8 71 75
+	.loc	10 71 59	#@in 51
 	addu	$f4, $15, $f0
 	LOAD	$8, $f4, 0
-	.loc	8 72 79
+	.loc	10 72 63	#@in 51
 	addu	$f1, $15, $f2
-	.loc	8 71 29
+	.loc	10 71 17	#@in 51
 	addu	$6, $15, $26
-	.loc	8 72 79
+	.loc	10 72 63	#@in 51
 	LOAD	$f8, $f1, 0
-	.loc	8 73 79
+	.loc	10 73 63	#@in 51
 	addu	$f13, $15, $f9
-	.loc	8 71 29
+	.loc	10 71 17	#@in 51
 	LOAD	$f6, $6, 0
 	addu	$f20, $15, $4
-	.loc	8 73 79
+	.loc	10 73 63	#@in 51
 	LOAD	$14, $f13, 0
-	.loc	8 71 75
+	.loc	10 71 59	#@in 53
 	LOAD	$16, $f4, 8
-	.loc	8 72 34
+	.loc	10 72 17	#@in 51
 	LOAD	$f4, $f20, 1
 	addu	$f5, $15, $f3
-	.loc	8 72 79
+	.loc	10 72 63	#@in 53
 	LOAD	$f14, $f1, 8
-	.loc	8 73 34
+	.loc	10 73 17	#@in 51
 	LOAD	$f1, $f5, 2
-	.loc	8 71 29
+	.loc	10 71 17	#@in 53
 	LOAD	$6, $6, 8
-	.loc	8 73 79
+	.loc	10 73 63	#@in 53
 	LOAD	$f13, $f13, 8
-	.loc	8 71 81
+	.loc	10 71 59	#@in 51
 	sub_s	$f22, $8, $12
-	.loc	8 72 34
+	.loc	10 72 17	#@in 53
 	LOAD	$15, $f20, 9
-	.loc	8 72 85
+	.loc	10 72 63	#@in 51
 	sub_s	$f8, $f8, $f7
-	.loc	8 73 34
+	.loc	10 73 17	#@in 53
 	LOAD	$8, $f5, 10
-	.loc	8 71 35
+	.loc	10 71 17	#@in 51
 	sub_s	$f5, $f6, $12
-	.loc	8 73 85
+	.loc	10 73 63	#@in 51
 	sub_s	$f6, $14, $13
-	.loc	8 71 92
+	.loc	10 71 58	#@in 51
 	mul_s	$f27, $f22, $25
 	sub_s	$f22, $16, $12
-	.loc	8 72 39
+	.loc	10 72 17	#@in 51
 	sub_s	$14, $f4, $f7
-	.loc	8 72 96
+	.loc	10 72 62	#@in 51
 	mul_s	$f21, $f8, $3
 	sub_s	$f8, $f14, $f7
-	.loc	8 73 39
+	.loc	10 73 17	#@in 51
 	sub_s	$f1, $f1, $13
-	.loc	8 71 46
+	.loc	10 71 16	#@in 51
 	mul_s	$f14, $f5, $25
-	.loc	8 73 96
+	.loc	10 73 62	#@in 51
 	mul_s	$16, $f6, $7
 	mul_s	$f20, $f27, $19
 	sub_s	$f4, $6, $12
 	sub_s	$f6, $f13, $13
 	mul_s	$f13, $f22, $25
-	.loc	8 72 50
+	.loc	10 72 16	#@in 51
 	mul_s	$6, $14, $3
 	mul_s	$14, $f21, $19
 	sub_s	$15, $15, $f7
 	mul_s	$f8, $f8, $3
-	.loc	8 73 50
+	.loc	10 73 16	#@in 51
 	mul_s	$f1, $f1, $7
 	FPMAX	$f5, $f14, $zero
 	mul_s	$16, $16, $19
-	.loc	8 76 36
+	.loc	10 76 28	#@in 51
 	FPMIN	$f14, $f20, $9
 	sub_s	$8, $8, $13
 	mul_s	$f4, $f4, $25
 	mul_s	$f6, $f6, $7
 	mul_s	$f13, $f13, $19
-	.loc	8 75 36
+	.loc	10 75 20	#@in 51
 	FPMAX	$27, $6, $f5
-	.loc	8 76 36
+	.loc	10 76 20	#@in 51
 	FPMIN	$6, $14, $f14
 	mul_s	$14, $15, $3
 	mul_s	$15, $f8, $19
-	.loc	8 75 36
+	.loc	10 75 12	#@in 51
 	FPMAX	$f14, $f1, $27
-	.loc	8 76 36
+	.loc	10 76 12	#@in 51
 	FPMIN	$f1, $16, $6
 	mul_s	$6, $8, $7
 	FPMAX	$27, $f4, $zero
@@ -824,7 +1085,7 @@ trax_main:
 	FPMIN	$8, $8, $15
 	c_ole_s	$14, $8
 	movf	$14, $5, $fcc0
-	.loc	6 10 25
+	.loc	4 10 17	#@in 36
 	c_olt_s	$f14, $5
 	bc1f	.trax_main.55
 	addiu	$8, $fp, 1
@@ -841,239 +1102,253 @@ trax_main:
 	sll	$15, $23, 2
 	move	$27, $fp
 	movt	$27, $8, $fcc0
-	.loc	9 44 28
+	.loc	7 44 17	#@in 36
 	addu	$2, $f19, $15
 	sw	$27, 0($2)
 	movt	$f14, $14, $fcc0
-	.loc	9 45 25
+	.loc	7 45 17	#@in 36
 	addu	$14, $17, $15
 	sw	$f14, 0($14)
 	movt	$8, $fp, $fcc0
-	.loc	9 47 24
+	.loc	7 47 17	#@in 36
 	j	.trax_main.50
 	addiu	$23, $23, 1
 .trax_main.55:
-	.loc	6 10 25
+	.loc	4 10 17	#@in 36
 	c_olt_s	$14, $5
 	bc1t	.trax_main.50
 	nop
 	j	.trax_main.104
 	nop
 .trax_main.58:
-	.loc	5 262 25
+	.loc	6 262 25	#@in 54
 	blez	$15, .trax_main.104
 	nop
 .trax_main.59:
 	lw	$f4, 128($sp)
 .trax_main.61:
-	.loc	5 184 50
+	.loc	6 184 46	#@in 56
 	addu	$6, $fp, $10
-	.loc	5 186 63
+	.loc	6 186 57	#@in 56
 	LOAD	$f1, $6, 3
-	.loc	5 187 63
+	.loc	6 187 57	#@in 56
 	LOAD	$f5, $6, 6
-	.loc	5 184 18
+	.loc	6 184 14	#@in 56
 	addu	$f6, $fp, $24
-	.loc	5 184 34
+	.loc	6 184 30	#@in 56
 	addu	$8, $fp, $11
-	.loc	5 186 23
+	.loc	6 186 17	#@in 56
 	LOAD	$14, $f6, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 56
 	LOAD	$f8, $8, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 56
 	LOAD	$27, $f6, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 56
 	LOAD	$16, $8, 6
-	.loc	5 197 58
+	.loc	6 197 52	#@in 56
 	sub_s	$f13, $f5, $f16
-	.loc	5 196 58
+	.loc	6 196 52	#@in 56
 	sub_s	$f14, $f1, $f16
-	.loc	5 197 22
+	.loc	6 197 16	#@in 56
 	sub_s	$f1, $27, $f11
-	.loc	5 200 29
+	.loc	6 200 21	#@in 56
 	mul_s	$f5, $f15, $f13
-	.loc	5 196 40
+	.loc	6 196 34	#@in 56
 	sub_s	$f8, $f8, $f12
-	.loc	5 199 51
+	.loc	6 199 43	#@in 56
 	mul_s	$20, $f17, $f14
-	.loc	5 197 40
+	.loc	6 197 34	#@in 56
 	sub_s	$16, $16, $f12
-	.loc	5 200 51
+	.loc	6 200 43	#@in 56
 	mul_s	$f21, $f17, $f13
-	.loc	5 196 22
+	.loc	6 196 16	#@in 56
 	sub_s	$14, $14, $f11
-	.loc	5 199 29
+	.loc	6 199 21	#@in 56
 	mul_s	$27, $f15, $f14
-	.loc	5 200 29
+	.loc	6 200 16	#@in 56
 	sub_s	$f20, $f1, $f5
-	.loc	5 199 51
+	.loc	6 199 38	#@in 56
 	sub_s	$f1, $f8, $20
-	.loc	5 200 51
+	.loc	6 200 38	#@in 56
 	sub_s	$f21, $16, $f21
-	.loc	5 199 29
+	.loc	6 199 16	#@in 56
 	sub_s	$f8, $14, $27
-	.loc	5 185 23
+	.loc	6 185 17	#@in 56
 	LOAD	$f22, $f6, 0
-	.loc	5 185 43
+	.loc	6 185 37	#@in 56
 	LOAD	$f6, $8, 0
-	.loc	5 143 19
+	.loc	6 143 15	#@in 57
 	mul_s	$f23, $f20, $f1
-	.loc	5 143 27
+	.loc	6 143 23	#@in 57
 	mul_s	$16, $f21, $f8
+	.loc	6 143 15	#@in 57
 	sub_s	$8, $f23, $16
-	.loc	5 144 23
+	.loc	6 144 23	#@in 57
 	c_eq_s	$8, $zero
 	bc1f	.trax_main.64
-	.loc	5 185 63
+	.loc	6 185 57	#@in 56
 	LOAD	$6, $6, 0
 .trax_main.63:
-	.loc	5 133 26
+	.loc	6 133 16	#@in 58
 	mul_s	$f5, $18, $f20
-	.loc	5 133 44
+	.loc	6 133 34	#@in 58
 	mul_s	$14, $18, $f1
-	.loc	5 133 26
+	.loc	6 133 16	#@in 59
 	mul_s	$20, $18, $f21
-	.loc	5 133 44
+	.loc	6 133 34	#@in 59
 	mul_s	$f25, $18, $f8
-	.loc	5 134 27
+	.loc	6 134 22	#@in 58
 	sub_s	$8, $f5, $f20
-	.loc	5 134 47
+	.loc	6 134 42	#@in 58
 	sub_s	$27, $14, $f1
-	.loc	5 134 27
+	.loc	6 134 22	#@in 59
 	sub_s	$f24, $20, $f21
-	.loc	5 134 47
+	.loc	6 134 42	#@in 59
 	sub_s	$f26, $f25, $f8
-	.loc	5 134 27
+	.loc	6 134 16	#@in 58
 	sub_s	$8, $f5, $8
-	.loc	5 134 47
+	.loc	6 134 36	#@in 58
 	sub_s	$f5, $14, $27
-	.loc	5 134 27
+	.loc	6 134 16	#@in 59
 	sub_s	$f24, $20, $f24
-	.loc	5 134 47
+	.loc	6 134 36	#@in 59
 	sub_s	$f30, $f25, $f26
-	.loc	5 135 20
+	.loc	6 135 16	#@in 58
 	sub_s	$f25, $f20, $8
-	.loc	5 136 34
+	.loc	6 136 29	#@in 58
 	mul_s	$27, $8, $f5
-	.loc	5 135 20
+	.loc	6 135 16	#@in 59
 	sub_s	$f26, $f21, $f24
-	.loc	5 136 34
+	.loc	6 136 29	#@in 59
 	mul_s	$f27, $f24, $f30
-	.loc	5 135 33
+	.loc	6 135 29	#@in 58
 	sub_s	$14, $f1, $f5
-	.loc	5 136 34
+	.loc	6 136 25	#@in 58
 	sub_s	$20, $f23, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 58
 	mul_s	$27, $f25, $f5
-	.loc	5 135 33
+	.loc	6 135 29	#@in 59
 	sub_s	$f5, $f8, $f30
-	.loc	5 136 34
+	.loc	6 136 25	#@in 59
 	sub_s	$f23, $16, $f27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 59
 	mul_s	$f27, $f26, $f30
+	.loc	6 136 24	#@in 58
 	sub_s	$16, $20, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 58
 	mul_s	$27, $8, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 59
 	sub_s	$8, $f23, $f27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 59
 	mul_s	$20, $f24, $f5
-	.loc	5 136 17
+	.loc	6 136 12	#@in 58
 	mul_s	$14, $f25, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 58
 	sub_s	$27, $16, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 59
 	mul_s	$f5, $f26, $f5
-	.loc	5 136 56
+	.loc	6 136 23	#@in 59
 	sub_s	$8, $8, $20
+	.loc	6 136 12	#@in 58
 	sub_s	$14, $14, $27
+	.loc	6 136 12	#@in 59
 	sub_s	$f5, $f5, $8
-	.loc	5 145 60
+	.loc	6 145 13	#@in 57
 	sub_s	$8, $14, $f5
 .trax_main.64:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 56
 	sub_s	$6, $6, $f16
-	.loc	5 195 22
+	.loc	6 195 16	#@in 56
 	sub_s	$f5, $f22, $f11
-	.loc	5 198 29
+	.loc	6 198 21	#@in 56
 	mul_s	$14, $f15, $6
-	.loc	5 195 40
+	.loc	6 195 34	#@in 56
 	sub_s	$f6, $f6, $f12
-	.loc	5 198 51
+	.loc	6 198 43	#@in 56
 	mul_s	$27, $f17, $6
-	.loc	5 198 29
+	.loc	6 198 16	#@in 56
 	sub_s	$f22, $f5, $14
-	.loc	5 198 51
+	.loc	6 198 38	#@in 56
 	sub_s	$f23, $f6, $27
-	.loc	5 143 19
+	.loc	6 143 15	#@in 60
 	mul_s	$f24, $f22, $f21
-	.loc	5 143 27
+	.loc	6 143 23	#@in 60
 	mul_s	$f6, $f23, $f20
+	.loc	6 143 15	#@in 60
 	sub_s	$16, $f24, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 60
 	c_eq_s	$16, $zero
 	bc1f	.trax_main.67
-	.loc	5 133 26
+	.loc	6 133 16	#@in 61
 	mul_s	$f5, $18, $f22
 .trax_main.66:
 	mul_s	$14, $18, $f21
+	.loc	6 133 16	#@in 62
 	mul_s	$20, $18, $f23
 	mul_s	$f26, $18, $f20
-	.loc	5 134 27
+	.loc	6 134 22	#@in 61
 	sub_s	$27, $f5, $f22
 	sub_s	$f25, $14, $f21
+	.loc	6 134 22	#@in 62
 	sub_s	$f27, $20, $f23
 	sub_s	$f30, $f26, $f20
+	.loc	6 134 16	#@in 61
 	sub_s	$16, $f5, $27
 	sub_s	$f5, $14, $f25
+	.loc	6 134 16	#@in 62
 	sub_s	$f25, $20, $f27
 	sub_s	$f31, $f26, $f30
-	.loc	5 135 20
+	.loc	6 135 16	#@in 61
 	sub_s	$f26, $f22, $16
-	.loc	5 136 34
+	.loc	6 136 29	#@in 61
 	mul_s	$27, $16, $f5
-	.loc	5 135 20
+	.loc	6 135 16	#@in 62
 	sub_s	$f30, $f23, $f25
-	.loc	5 136 34
+	.loc	6 136 29	#@in 62
 	mul_s	$f27, $f25, $f31
 	sub_s	$14, $f21, $f5
+	.loc	6 136 25	#@in 61
 	sub_s	$20, $f24, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 61
 	mul_s	$27, $f26, $f5
 	sub_s	$f5, $f20, $f31
-	.loc	5 136 34
+	.loc	6 136 25	#@in 62
 	sub_s	$f20, $f6, $f27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 62
 	mul_s	$f21, $f30, $f31
+	.loc	6 136 24	#@in 61
 	sub_s	$f6, $20, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 61
 	mul_s	$27, $16, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 62
 	sub_s	$16, $f20, $f21
-	.loc	5 136 56
+	.loc	6 136 51	#@in 62
 	mul_s	$20, $f25, $f5
-	.loc	5 136 17
+	.loc	6 136 12	#@in 61
 	mul_s	$14, $f26, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 61
 	sub_s	$27, $f6, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 62
 	mul_s	$f5, $f30, $f5
-	.loc	5 136 56
+	.loc	6 136 23	#@in 62
 	sub_s	$f6, $16, $20
+	.loc	6 136 12	#@in 61
 	sub_s	$14, $14, $27
+	.loc	6 136 12	#@in 62
 	sub_s	$f5, $f5, $f6
-	.loc	5 145 60
+	.loc	6 145 13	#@in 60
 	sub_s	$16, $14, $f5
 .trax_main.67:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 63
 	mul_s	$f21, $f8, $f23
-	.loc	5 143 27
+	.loc	6 143 23	#@in 63
 	mul_s	$f6, $f1, $f22
+	.loc	6 143 15	#@in 63
 	sub_s	$f20, $f21, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 63
 	c_eq_s	$f20, $zero
 	bc1f	.trax_main.70.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 56
 	c_olt_s	$8, $zero
 .trax_main.69:
 	mul_s	$14, $18, $f8
@@ -1089,108 +1364,112 @@ trax_main:
 	sub_s	$f24, $20, $f26
 	sub_s	$f25, $f25, $f27
 	sub_s	$f8, $f8, $f20
-	.loc	5 136 34
+	.loc	6 136 29	#@in 64
 	mul_s	$27, $f20, $f5
 	sub_s	$f1, $f1, $f24
+	.loc	6 136 29	#@in 65
 	mul_s	$f26, $f24, $f25
 	sub_s	$14, $f23, $f5
+	.loc	6 136 25	#@in 64
 	sub_s	$20, $f21, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 64
 	mul_s	$27, $f8, $f5
 	sub_s	$f5, $f22, $f25
-	.loc	5 136 34
+	.loc	6 136 25	#@in 65
 	sub_s	$f21, $f6, $f26
-	.loc	5 136 45
+	.loc	6 136 40	#@in 65
 	mul_s	$f22, $f1, $f25
+	.loc	6 136 24	#@in 64
 	sub_s	$f6, $20, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 64
 	mul_s	$27, $f20, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 65
 	sub_s	$20, $f21, $f22
-	.loc	5 136 56
+	.loc	6 136 51	#@in 65
 	mul_s	$f20, $f24, $f5
-	.loc	5 136 17
+	.loc	6 136 12	#@in 64
 	mul_s	$14, $f8, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 64
 	sub_s	$27, $f6, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 65
 	mul_s	$f1, $f1, $f5
-	.loc	5 136 56
+	.loc	6 136 23	#@in 65
 	sub_s	$f5, $20, $f20
+	.loc	6 136 12	#@in 64
 	sub_s	$f6, $14, $27
+	.loc	6 136 12	#@in 65
 	sub_s	$f5, $f1, $f5
-	.loc	5 145 60
+	.loc	6 145 13	#@in 63
 	sub_s	$f20, $f6, $f5
 .trax_main.70:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 56
 	c_olt_s	$8, $zero
 .trax_main.70.d:
 	bc1t	.trax_main.77.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 56
 	c_olt_s	$zero, $8
 .trax_main.72:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 56
 	c_olt_s	$16, $zero
 	bc1t	.trax_main.77.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 56
 	c_olt_s	$zero, $8
 .trax_main.74:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 56
 	c_olt_s	$f20, $zero
 	bc1f	.trax_main.84.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 56
 	add_s	$14, $8, $16
 .trax_main.77:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 56
 	c_olt_s	$zero, $8
 .trax_main.77.d:
 	bc1f	.trax_main.79.d
-	.loc	5 204 64
+	.loc	6 204 64	#@in 56
 	c_olt_s	$zero, $16
 .trax_main.78:
 	lw	$8, 128($sp)
 	lw	$14, 128($sp)
 	lw	$27, 128($sp)
-	.loc	5 204 52
+	.loc	6 204 52	#@in 56
 	j	.trax_main.97
 	move	$6, $5
 .trax_main.79:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 56
 	c_olt_s	$zero, $16
 .trax_main.79.d:
 	bc1f	.trax_main.81.d
-	.loc	5 204 76
+	.loc	6 204 76	#@in 56
 	c_olt_s	$zero, $f20
 .trax_main.80:
 	lw	$8, 128($sp)
 	lw	$14, 128($sp)
 	lw	$27, 128($sp)
-	.loc	5 204 64
+	.loc	6 204 64	#@in 56
 	j	.trax_main.97
 	move	$6, $5
 .trax_main.81:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 56
 	c_olt_s	$zero, $f20
 .trax_main.81.d:
 	bc1f	.trax_main.84.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 56
 	add_s	$14, $8, $16
 .trax_main.82:
 	lw	$8, 128($sp)
 	lw	$14, 128($sp)
 	lw	$27, 128($sp)
-	.loc	5 204 76
+	.loc	6 204 76	#@in 56
 	j	.trax_main.97
 	move	$6, $5
 .trax_main.84:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 56
 	add_s	$14, $8, $16
 .trax_main.84.d:
-	.loc	5 206 25
 	add_s	$f1, $14, $f20
-	.loc	5 207 17
+	.loc	6 207 11	#@in 56
 	and_m	$14, $f1, $f10
-	.loc	5 207 24
+	.loc	6 207 24	#@in 56
 	c_olt_s	$zero, $14
 	bc1t	.trax_main.86.d
 	mul_s	$14, $f18, $6
@@ -1209,37 +1488,37 @@ trax_main:
 	mul_s	$2, $f18, $f13
 	add_s	$14, $14, $27
 	mul_s	$27, $f20, $2
-	.loc	5 211 22
+	.loc	6 211 16	#@in 56
 	c_olt_s	$f1, $zero
 	bc1f	.trax_main.89
 	add_s	$f6, $14, $27
 .trax_main.87:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 56
 	neg_s	$f6, $f6
 .trax_main.89:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 56
 	c_olt_s	$f1, $zero
 	bc1f	.trax_main.92
 	move	$f8, $f1
 .trax_main.91:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 56
 	neg_s	$f8, $f1
 .trax_main.92:
 	mul_s	$14, $zero, $f8
-	.loc	5 213 23
+	.loc	6 213 16	#@in 56
 	c_olt_s	$14, $f6
 	bc1t	.trax_main.94.d
-	.loc	5 213 42
+	.loc	6 213 35	#@in 56
 	mul_s	$14, $9, $f8
 .trax_main.93:
 	lw	$8, 128($sp)
 	lw	$14, 128($sp)
 	lw	$27, 128($sp)
-	.loc	5 213 23
+	.loc	6 213 16	#@in 56
 	j	.trax_main.97
 	move	$6, $5
 .trax_main.94:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 56
 	mul_s	$14, $9, $f8
 .trax_main.94.d:
 	c_ole_s	$f6, $14
@@ -1262,16 +1541,16 @@ trax_main:
 	add_s	$27, $27, $2
 	mul_s	$2, $f20, $6
 	add_s	$27, $27, $2
-	.loc	5 216 26
+	.loc	6 216 15	#@in 56
 	mul_s	$6, $27, $14
-	.loc	5 232 16
+	.loc	6 232 12	#@in 56
 	mul_s	$8, $8, $14
-	.loc	5 233 16
+	.loc	6 233 12	#@in 56
 	mul_s	$27, $16, $14
-	.loc	5 234 16
+	.loc	6 234 12	#@in 56
 	mul_s	$14, $f20, $14
 .trax_main.97:
-	.loc	5 265 17
+	.loc	6 265 17	#@in 54
 	c_olt_s	$6, $9
 	bc1f	.trax_main.100
 	nop
@@ -1280,11 +1559,11 @@ trax_main:
 	move	$1, $fp
 .trax_main.100:
 	addiu	$f4, $f4, 1
-	.loc	5 262 25
+	.loc	6 262 25	#@in 54
 	bne	$f4, $15, .trax_main.61
 	addiu	$fp, $fp, 11
 .trax_main.104:
-	.loc	9 63 23
+	.loc	7 63 23	#@in 36
 	bnez	$23, .trax_main.106
 	lw	$f5, 220($sp)
 .trax_main.105:
@@ -1295,31 +1574,32 @@ trax_main:
 .trax_main.106:
 	sll	$8, $23, 2
 	addu	$14, $17, $8
-	.loc	9 66 25
+	.loc	7 66 17	#@in 36
 	lw	$14, -4($14)
-	.loc	9 66 31
+	.loc	7 66 31	#@in 36
 	c_olt_s	$14, $9
 	bc1f	.trax_main.104
 	addiu	$23, $23, -1
 .trax_main.107:
 	addu	$8, $f19, $8
-	.loc	9 69 27
+	.loc	7 69 9	#@in 36
 	j	.trax_main.50
+	.loc	7 69 16	#@in 36
 	lw	$8, -4($8)
 .trax_main.109:
 	lw	$f28, 224($sp)
 	lw	$f29, 88($sp)
 	sw	$f11, 0($sp)
 	sw	$f8, 36($sp)
-	.loc	5 95 18
+	.loc	6 95 12	#@in 67
 	c_ole_s	$f4, $f2
 	bc1f	.trax_main.114
 	lw	$2, 184($sp)
 .trax_main.111:
 	lw	$2, 184($sp)
-	.loc	5 94 64
+	.loc	6 94 58	#@in 68
 	and_m	$4, $2, $f10
-	.loc	5 95 30
+	.loc	6 95 12	#@in 67
 	c_ole_s	$4, $f2
 	bc1f	.trax_main.113
 	lw	$8, 188($sp)
@@ -1338,7 +1618,7 @@ trax_main:
 	movt	$f18, $f6, $fcc0
 .trax_main.115:
 	lw	$8, 188($sp)
-	.loc	5 96 20
+	.loc	6 96 12	#@in 67
 	bne	$f18, $8, .trax_main.117.d
 	addiu	$f8, $f18, 1
 .trax_main.116:
@@ -1351,13 +1631,13 @@ trax_main:
 	lw	$8, 188($sp)
 .trax_main.118:
 	lw	$8, 188($sp)
-	.loc	5 97 20
+	.loc	6 97 12	#@in 67
 	beq	$f8, $8, .trax_main.121
 	lw	$f19, 128($sp)
 .trax_main.120:
 	addiu	$f19, $f8, 1
 .trax_main.121:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 69
 	beqz	$f18, .trax_main.124
 	lw	$8, 36($sp)
 .trax_main.123:
@@ -1370,6 +1650,7 @@ trax_main:
 	c_olt_s	$8, $zero
 	move	$10, $f8
 	movt	$10, $f19, $fcc0
+	.loc	6 89 59	#@in 70
 	beqz	$10, .trax_main.127
 	lw	$9, 36($sp)
 .trax_main.126:
@@ -1381,6 +1662,7 @@ trax_main:
 .trax_main.127:
 	c_olt_s	$8, $zero
 	movt	$f19, $f8, $fcc0
+	.loc	6 89 59	#@in 71
 	beqz	$f19, .trax_main.130
 	lw	$15, 36($sp)
 .trax_main.129:
@@ -1390,6 +1672,7 @@ trax_main:
 	move	$15, $2
 	movz	$15, $20, $11
 .trax_main.130:
+	.loc	6 89 59	#@in 72
 	beqz	$10, .trax_main.133
 	move	$11, $12
 .trax_main.132:
@@ -1397,6 +1680,7 @@ trax_main:
 	move	$11, $13
 	movz	$11, $f7, $14
 .trax_main.133:
+	.loc	6 89 59	#@in 73
 	beqz	$f19, .trax_main.136
 	move	$24, $12
 .trax_main.135:
@@ -1404,6 +1688,7 @@ trax_main:
 	move	$24, $13
 	movz	$24, $f7, $14
 .trax_main.136:
+	.loc	6 89 59	#@in 74
 	beqz	$f18, .trax_main.139
 	move	$25, $12
 .trax_main.138:
@@ -1411,35 +1696,30 @@ trax_main:
 	move	$25, $13
 	movz	$25, $f7, $14
 .trax_main.139:
-	.loc	8 31 26
+	.loc	10 31 16	#@in 76
 	sub_s	$14, $12, $12
-	.loc	8 31 48
+	.loc	10 31 38	#@in 76
 	sub_s	$27, $f7, $f7
-	.loc	8 31 70
+	.loc	10 31 60	#@in 76
 	sub_s	$26, $13, $13
-	.loc	8 31 48
 	add_s	$27, $14, $27
 	lw	$14, 36($sp)
 	lw	$f8, 36($sp)
-	.loc	8 31 92
+	.loc	10 31 82	#@in 76
 	sub_s	$14, $f8, $14
-	.loc	8 31 70
 	add_s	$27, $27, $26
 	lw	$26, 4($sp)
 	lw	$20, 4($sp)
-	.loc	8 31 114
+	.loc	10 31 104	#@in 76
 	sub_s	$26, $20, $26
-	.loc	8 31 92
 	add_s	$14, $27, $14
 	lw	$27, 184($sp)
 	lw	$2, 184($sp)
-	.loc	8 31 136
+	.loc	10 31 126	#@in 76
 	sub_s	$27, $2, $27
-	.loc	8 31 114
 	add_s	$14, $14, $26
-	.loc	8 31 136
 	add_s	$14, $14, $27
-	.loc	8 32 17
+	.loc	10 32 12	#@in 76
 	c_eq_s	$14, $zero
 	bc1t	.trax_main.141
 	lw	$4, 248($sp)
@@ -1448,11 +1728,10 @@ trax_main:
 	j	.trax_main.142
 	lw	$f25, 128($sp)
 .trax_main.141:
-	.loc	8 32 48
+	.loc	10 32 25	#@in 76
 	add_s	$14, $f2, $f4
 	lw	$2, 184($sp)
 	and_m	$26, $2, $f10
-	.loc	8 32 65
 	add_s	$14, $14, $26
 	c_olt_s	$zero, $14
 	lw	$f6, 148($sp)
@@ -1464,7 +1743,7 @@ trax_main:
 	lw	$f25, 128($sp)
 	move	$14, $f25
 	movn	$14, $4, $f11
-	.loc	9 32 34
+	.loc	7 32 10	#@in 66
 	bnez	$14, .trax_main.144.d
 	lw	$f8, 36($sp)
 .trax_main.143:
@@ -1493,7 +1772,7 @@ trax_main:
 	subu	$f15, $f29, $7
 	c_olt_s	$4, $zero
 	lw	$f12, 212($sp)
-	.loc	8 71 75
+	.loc	10 71 59	#@in 78
 	addu	$14, $f12, $f15
 	lw	$fp, 228($sp)
 	subu	$23, $fp, $f0
@@ -1502,102 +1781,103 @@ trax_main:
 	sw	$f29, 88($sp)
 	LOAD	$14, $14, 0
 	lw	$f17, 212($sp)
-	.loc	8 72 79
+	.loc	10 72 63	#@in 78
 	addu	$1, $f17, $23
 	subu	$f20, $f28, $fp
 	lw	$27, 212($sp)
 	sw	$f28, 224($sp)
-	.loc	8 71 29
+	.loc	10 71 17	#@in 78
 	addu	$27, $27, $7
-	.loc	8 72 79
+	.loc	10 72 63	#@in 78
 	LOAD	$1, $1, 0
 	lw	$2, 212($sp)
-	.loc	8 73 79
+	.loc	10 73 63	#@in 78
 	addu	$6, $2, $f20
-	.loc	8 71 29
+	.loc	10 71 17	#@in 78
 	LOAD	$f2, $27, 0
 	lw	$27, 212($sp)
 	addu	$27, $27, $f0
-	.loc	8 73 79
+	.loc	10 73 63	#@in 78
 	LOAD	$f3, $6, 0
-	.loc	8 72 34
+	.loc	10 72 17	#@in 78
 	LOAD	$f1, $27, 1
 	lw	$27, 212($sp)
 	addu	$27, $27, $fp
-	.loc	8 73 34
+	.loc	10 73 17	#@in 78
 	LOAD	$6, $27, 2
-	.loc	8 71 81
+	.loc	10 71 59	#@in 78
 	sub_s	$27, $14, $12
-	.loc	8 72 85
+	.loc	10 72 63	#@in 78
 	sub_s	$f5, $1, $f7
-	.loc	8 71 35
+	.loc	10 71 17	#@in 78
 	sub_s	$14, $f2, $12
-	.loc	8 73 85
+	.loc	10 73 63	#@in 78
 	sub_s	$f2, $f3, $13
-	.loc	8 71 92
+	.loc	10 71 58	#@in 78
 	mul_s	$f4, $27, $26
-	.loc	8 72 39
+	.loc	10 72 17	#@in 78
 	sub_s	$1, $f1, $f7
-	.loc	8 72 96
+	.loc	10 72 62	#@in 78
 	mul_s	$f3, $f5, $3
-	.loc	8 73 39
+	.loc	10 73 17	#@in 78
 	sub_s	$6, $6, $13
-	.loc	8 71 46
+	.loc	10 71 16	#@in 78
 	mul_s	$f1, $14, $26
-	.loc	8 73 96
+	.loc	10 73 62	#@in 78
 	mul_s	$14, $f2, $4
 	mul_s	$f2, $f4, $19
-	.loc	8 72 50
+	.loc	10 72 16	#@in 78
 	mul_s	$1, $1, $3
 	mul_s	$f3, $f3, $19
-	.loc	8 73 50
+	.loc	10 73 16	#@in 78
 	mul_s	$6, $6, $4
 	FPMAX	$f1, $f1, $zero
 	mul_s	$14, $14, $19
 	FPMIN	$27, $f2, $5
-	.loc	8 75 36
+	.loc	10 75 20	#@in 78
 	FPMAX	$f1, $1, $f1
-	.loc	8 76 36
+	.loc	10 76 20	#@in 78
 	FPMIN	$1, $f3, $27
-	.loc	8 75 36
+	.loc	10 75 12	#@in 78
 	FPMAX	$27, $6, $f1
-	.loc	8 76 36
+	.loc	10 76 12	#@in 78
 	FPMIN	$14, $14, $1
-	.loc	8 87 12
+	.loc	10 87 12	#@in 77
 	c_ole_s	$27, $14
 	bc1t	.trax_main.146.d
-	.loc	6 10 25
+	.loc	4 10 17	#@in 66
 	c_ole_s	$5, $27
 .trax_main.145:
 	move	$9, $5
 	lw	$1, 244($sp)
 	lw	$f5, 220($sp)
-	.loc	8 87 12
+	.loc	10 87 12	#@in 77
 	j	.trax_main.212
 	lw	$f27, 216($sp)
 .trax_main.146:
-	.loc	6 10 25
+	.loc	4 10 17	#@in 66
 	c_ole_s	$5, $27
 .trax_main.146.d:
 	bc1f	.trax_main.148.d
-	.loc	10 48 16
+	.loc	11 48 12	#@in 79
 	div_s	$f2, $9, $8
 .trax_main.147:
 	move	$9, $5
 	lw	$1, 244($sp)
 	lw	$f5, 220($sp)
-	.loc	6 10 25
+	.loc	4 10 17	#@in 66
 	j	.trax_main.212
 	lw	$f27, 216($sp)
 .trax_main.148:
-	.loc	10 48 16
+	.loc	11 48 12	#@in 79
 	div_s	$f2, $9, $8
 .trax_main.148.d:
+	.loc	11 48 12	#@in 80
 	div_s	$f3, $15, $8
 	FPINV	$f11, $8
-	.loc	9 44 57
+	.loc	7 44 17	#@in 66
 	addiu	$f12, $sp, 848
-	.loc	9 45 47
+	.loc	7 45 17	#@in 66
 	addiu	$f16, $sp, 1104
 	move	$9, $5
 	lw	$1, 244($sp)
@@ -1607,102 +1887,102 @@ trax_main:
 	sll	$2, $f8, 3
 .trax_main.149.d:
 	lw	$f4, 212($sp)
-	.loc	9 35 30
+	.loc	7 35 20	#@in 66
 	addu	$2, $f4, $2
-	.loc	9 36 27
+	.loc	7 36 21	#@in 66
 	LOAD	$17, $2, 6
-	.loc	9 38 21
+	.loc	7 38 21	#@in 66
 	bgez	$17, .trax_main.157
-	.loc	9 37 27
+	.loc	7 37 21	#@in 66
 	LOAD	$f9, $2, 7
 .trax_main.150:
 	sll	$f13, $f9, 3
 	lw	$f8, 212($sp)
-	.loc	9 39 52
+	.loc	7 39 42	#@in 66
 	addu	$f6, $f8, $f13
-	.loc	8 71 75
+	.loc	10 71 59	#@in 82
 	addu	$f5, $f6, $f15
 	LOAD	$15, $f5, 0
-	.loc	8 72 79
+	.loc	10 72 63	#@in 82
 	addu	$f13, $f6, $23
-	.loc	8 71 29
+	.loc	10 71 17	#@in 82
 	addu	$8, $f6, $7
-	.loc	8 72 79
+	.loc	10 72 63	#@in 82
 	LOAD	$6, $f13, 0
-	.loc	8 73 79
+	.loc	10 73 63	#@in 82
 	addu	$17, $f6, $f20
-	.loc	8 71 29
+	.loc	10 71 17	#@in 82
 	LOAD	$f4, $8, 0
 	addu	$16, $f6, $f0
-	.loc	8 73 79
+	.loc	10 73 63	#@in 82
 	LOAD	$14, $17, 0
-	.loc	8 71 75
+	.loc	10 71 59	#@in 84
 	LOAD	$f14, $f5, 8
-	.loc	8 72 34
+	.loc	10 72 17	#@in 82
 	LOAD	$f8, $16, 1
 	addu	$f5, $f6, $fp
-	.loc	8 72 79
+	.loc	10 72 63	#@in 84
 	LOAD	$f6, $f13, 8
-	.loc	8 73 34
+	.loc	10 73 17	#@in 82
 	LOAD	$f13, $f5, 2
-	.loc	8 71 29
+	.loc	10 71 17	#@in 84
 	LOAD	$f1, $8, 8
-	.loc	8 73 79
+	.loc	10 73 63	#@in 84
 	LOAD	$8, $17, 8
-	.loc	8 71 81
+	.loc	10 71 59	#@in 82
 	sub_s	$17, $15, $12
-	.loc	8 72 34
+	.loc	10 72 17	#@in 84
 	LOAD	$15, $16, 9
-	.loc	8 72 85
+	.loc	10 72 63	#@in 82
 	sub_s	$16, $6, $f7
-	.loc	8 73 34
+	.loc	10 73 17	#@in 84
 	LOAD	$6, $f5, 10
-	.loc	8 71 35
+	.loc	10 71 17	#@in 82
 	sub_s	$f4, $f4, $12
-	.loc	8 73 85
+	.loc	10 73 63	#@in 82
 	sub_s	$f5, $14, $13
-	.loc	8 71 92
+	.loc	10 71 58	#@in 82
 	mul_s	$20, $17, $26
 	sub_s	$f14, $f14, $12
-	.loc	8 72 39
+	.loc	10 72 17	#@in 82
 	sub_s	$f22, $f8, $f7
-	.loc	8 72 96
+	.loc	10 72 62	#@in 82
 	mul_s	$f23, $16, $3
 	sub_s	$f8, $f6, $f7
-	.loc	8 73 39
+	.loc	10 73 17	#@in 82
 	sub_s	$14, $f13, $13
-	.loc	8 71 46
+	.loc	10 71 16	#@in 82
 	mul_s	$17, $f4, $26
-	.loc	8 73 96
+	.loc	10 73 62	#@in 82
 	mul_s	$16, $f5, $4
 	mul_s	$f21, $20, $19
 	sub_s	$f1, $f1, $12
 	sub_s	$f4, $8, $13
 	mul_s	$f14, $f14, $26
-	.loc	8 72 50
+	.loc	10 72 16	#@in 82
 	mul_s	$8, $f22, $3
 	mul_s	$f13, $f23, $19
 	sub_s	$f6, $15, $f7
 	mul_s	$f8, $f8, $3
-	.loc	8 73 50
+	.loc	10 73 16	#@in 82
 	mul_s	$14, $14, $4
 	FPMAX	$f5, $17, $zero
 	mul_s	$15, $16, $19
-	.loc	8 76 36
+	.loc	10 76 28	#@in 82
 	FPMIN	$16, $f21, $9
 	sub_s	$6, $6, $13
 	mul_s	$f1, $f1, $26
 	mul_s	$f4, $f4, $4
 	mul_s	$f14, $f14, $19
-	.loc	8 75 36
+	.loc	10 75 20	#@in 82
 	FPMAX	$8, $8, $f5
-	.loc	8 76 36
+	.loc	10 76 20	#@in 82
 	FPMIN	$27, $f13, $16
 	mul_s	$f13, $f6, $3
 	mul_s	$f5, $f8, $19
-	.loc	8 75 36
+	.loc	10 75 12	#@in 82
 	FPMAX	$8, $14, $8
-	.loc	8 76 36
+	.loc	10 76 12	#@in 82
 	FPMIN	$15, $15, $27
 	mul_s	$14, $6, $4
 	FPMAX	$27, $f1, $zero
@@ -1716,7 +1996,7 @@ trax_main:
 	FPMIN	$f5, $f1, $f4
 	c_ole_s	$6, $f5
 	movf	$6, $5, $fcc0
-	.loc	6 10 25
+	.loc	4 10 17	#@in 66
 	c_olt_s	$8, $5
 	bc1f	.trax_main.154
 	addiu	$f8, $f9, 1
@@ -1733,19 +2013,19 @@ trax_main:
 	sll	$f4, $f17, 2
 	move	$f5, $f9
 	movt	$f5, $f8, $fcc0
-	.loc	9 44 28
+	.loc	7 44 17	#@in 66
 	addu	$f6, $f12, $f4
 	sw	$f5, 0($f6)
 	movt	$8, $6, $fcc0
-	.loc	9 45 25
+	.loc	7 45 17	#@in 66
 	addu	$f5, $f16, $f4
 	sw	$8, 0($f5)
 	movt	$f8, $f9, $fcc0
-	.loc	9 47 24
+	.loc	7 47 17	#@in 66
 	j	.trax_main.149
 	addiu	$f17, $f17, 1
 .trax_main.154:
-	.loc	6 10 25
+	.loc	4 10 17	#@in 66
 	c_olt_s	$6, $5
 	bc1t	.trax_main.149.d
 	sll	$2, $f8, 3
@@ -1754,7 +2034,7 @@ trax_main:
 	j	.trax_main.207
 	lw	$f27, 216($sp)
 .trax_main.157:
-	.loc	5 262 25
+	.loc	6 262 25	#@in 85
 	bgtz	$17, .trax_main.160
 	lw	$15, 128($sp)
 .trax_main.159:
@@ -1762,73 +2042,74 @@ trax_main:
 	j	.trax_main.207
 	lw	$f27, 216($sp)
 .trax_main.160:
-	.loc	5 184 18
+	.loc	6 184 14	#@in 87
 	addu	$14, $f9, $10
-	.loc	5 184 34
+	.loc	6 184 30	#@in 87
 	addu	$f5, $f9, $f19
-	.loc	5 184 50
+	.loc	6 184 46	#@in 87
 	addu	$f14, $f9, $f18
-	.loc	5 185 23
+	.loc	6 185 17	#@in 87
 	LOAD	$f1, $14, 0
-	.loc	5 185 43
+	.loc	6 185 37	#@in 87
 	LOAD	$8, $f5, 0
-	.loc	5 185 63
+	.loc	6 185 57	#@in 87
 	LOAD	$f22, $f14, 0
-	.loc	5 186 23
+	.loc	6 186 17	#@in 87
 	LOAD	$6, $14, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 87
 	LOAD	$f4, $f5, 3
-	.loc	5 186 63
+	.loc	6 186 57	#@in 87
 	LOAD	$f13, $f14, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 87
 	LOAD	$f8, $14, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 87
 	LOAD	$f6, $f5, 6
-	.loc	5 187 63
+	.loc	6 187 57	#@in 87
 	LOAD	$f14, $f14, 6
-	.loc	5 191 102
+	.loc	6 191 96	#@in 87
 	sub_s	$f5, $f13, $f22
-	.loc	5 191 91
+	.loc	6 191 85	#@in 87
 	sub_s	$14, $f4, $8
-	.loc	5 191 54
+	.loc	6 191 48	#@in 87
 	sub_s	$16, $f6, $8
-	.loc	5 191 65
+	.loc	6 191 59	#@in 87
 	sub_s	$f23, $f14, $f22
-	.loc	5 191 80
+	.loc	6 191 74	#@in 87
 	sub_s	$20, $6, $f1
-	.loc	5 191 43
+	.loc	6 191 37	#@in 87
 	sub_s	$f21, $f8, $f1
-	.loc	2 31 21
+	.loc	3 31 15	#@in 88
 	mul_s	$27, $16, $f5
-	.loc	2 31 33
+	.loc	3 31 27	#@in 88
 	mul_s	$f26, $f23, $14
-	.loc	2 31 44
+	.loc	3 31 38	#@in 88
 	mul_s	$f23, $f23, $20
-	.loc	2 31 56
+	.loc	3 31 50	#@in 88
 	mul_s	$2, $f21, $f5
-	.loc	2 31 33
+	.loc	3 31 15	#@in 88
 	sub_s	$27, $27, $f26
-	.loc	2 31 56
+	.loc	3 31 38	#@in 88
 	sub_s	$f5, $f23, $2
-	.loc	2 31 67
+	.loc	3 31 61	#@in 88
 	mul_s	$14, $f21, $14
-	.loc	2 31 79
+	.loc	3 31 73	#@in 88
 	mul_s	$f21, $16, $20
-	.loc	2 27 73
+	.loc	3 27 67	#@in 89
 	mul_s	$27, $27, $27
-	.loc	2 27 85
+	.loc	3 27 79	#@in 89
 	mul_s	$2, $f5, $f5
-	.loc	2 31 79
+	.loc	3 31 61	#@in 88
 	sub_s	$14, $14, $f21
-	.loc	2 27 85
+	.loc	3 27 67	#@in 89
 	add_s	$27, $27, $2
-	.loc	2 27 97
+	.loc	3 27 91	#@in 89
 	mul_s	$14, $14, $14
+	.loc	3 27 67	#@in 89
 	add_s	$14, $27, $14
-	.loc	5 192 29
+	.loc	6 192 29	#@in 87
 	c_eq_s	$14, $zero
 	bc1f	.trax_main.162.d
-	.loc	5 197 58
+	.loc	6 197 52	#@in 87
 	sub_s	$f14, $f14, $25
 .trax_main.161:
 	move	$f1, $5
@@ -1836,45 +2117,46 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f6, 128($sp)
 	lw	$f8, 128($sp)
-	.loc	5 192 29
+	.loc	6 192 29	#@in 87
 	j	.trax_main.200
 	lw	$f27, 216($sp)
 .trax_main.162:
-	.loc	5 197 58
+	.loc	6 197 52	#@in 87
 	sub_s	$f14, $f14, $25
 .trax_main.162.d:
-	.loc	5 196 58
+	.loc	6 196 52	#@in 87
 	sub_s	$16, $f13, $25
-	.loc	5 197 22
+	.loc	6 197 16	#@in 87
 	sub_s	$14, $f8, $11
-	.loc	5 200 29
+	.loc	6 200 21	#@in 87
 	mul_s	$f5, $f2, $f14
-	.loc	5 196 40
+	.loc	6 196 34	#@in 87
 	sub_s	$f8, $f4, $24
-	.loc	5 199 51
+	.loc	6 199 43	#@in 87
 	mul_s	$f13, $f3, $16
-	.loc	5 197 40
+	.loc	6 197 34	#@in 87
 	sub_s	$f6, $f6, $24
-	.loc	5 200 51
+	.loc	6 200 43	#@in 87
 	mul_s	$f21, $f3, $f14
-	.loc	5 196 22
+	.loc	6 196 16	#@in 87
 	sub_s	$f23, $6, $11
-	.loc	5 199 29
+	.loc	6 199 21	#@in 87
 	mul_s	$27, $f2, $16
-	.loc	5 200 29
+	.loc	6 200 16	#@in 87
 	sub_s	$f4, $14, $f5
-	.loc	5 199 51
+	.loc	6 199 38	#@in 87
 	sub_s	$f8, $f8, $f13
-	.loc	5 200 51
+	.loc	6 200 38	#@in 87
 	sub_s	$6, $f6, $f21
-	.loc	5 199 29
+	.loc	6 199 16	#@in 87
 	sub_s	$f21, $f23, $27
-	.loc	5 143 19
+	.loc	6 143 15	#@in 90
 	mul_s	$f23, $f4, $f8
-	.loc	5 143 27
+	.loc	6 143 23	#@in 90
 	mul_s	$f6, $6, $f21
+	.loc	6 143 15	#@in 90
 	sub_s	$f13, $f23, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 90
 	c_eq_s	$f13, $zero
 	bc1f	.trax_main.165
 	mul_s	$14, $18, $f4
@@ -1882,147 +2164,159 @@ trax_main:
 	mul_s	$f5, $18, $f8
 	mul_s	$20, $18, $6
 	mul_s	$f25, $18, $f21
-	.loc	5 134 27
+	.loc	6 134 22	#@in 91
 	sub_s	$27, $14, $f4
-	.loc	5 134 47
+	.loc	6 134 42	#@in 91
 	sub_s	$f28, $f5, $f8
-	.loc	5 134 27
+	.loc	6 134 22	#@in 92
 	sub_s	$f24, $20, $6
-	.loc	5 134 47
+	.loc	6 134 42	#@in 92
 	sub_s	$f26, $f25, $f21
-	.loc	5 134 27
+	.loc	6 134 16	#@in 91
 	sub_s	$f13, $14, $27
-	.loc	5 134 47
+	.loc	6 134 36	#@in 91
 	sub_s	$f5, $f5, $f28
-	.loc	5 134 27
+	.loc	6 134 16	#@in 92
 	sub_s	$f24, $20, $f24
-	.loc	5 134 47
+	.loc	6 134 36	#@in 92
 	sub_s	$f26, $f25, $f26
-	.loc	5 135 20
+	.loc	6 135 16	#@in 91
 	sub_s	$f30, $f4, $f13
-	.loc	5 136 34
+	.loc	6 136 29	#@in 91
 	mul_s	$27, $f13, $f5
-	.loc	5 135 20
+	.loc	6 135 16	#@in 92
 	sub_s	$f25, $6, $f24
-	.loc	5 136 34
+	.loc	6 136 29	#@in 92
 	mul_s	$f27, $f24, $f26
-	.loc	5 135 33
+	.loc	6 135 29	#@in 91
 	sub_s	$14, $f8, $f5
-	.loc	5 136 34
+	.loc	6 136 25	#@in 91
 	sub_s	$20, $f23, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 91
 	mul_s	$27, $f30, $f5
-	.loc	5 135 33
+	.loc	6 135 29	#@in 92
 	sub_s	$f5, $f21, $f26
-	.loc	5 136 34
+	.loc	6 136 25	#@in 92
 	sub_s	$f23, $f6, $f27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 92
 	mul_s	$f26, $f25, $f26
+	.loc	6 136 24	#@in 91
 	sub_s	$f6, $20, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 91
 	mul_s	$27, $f13, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 92
 	sub_s	$f13, $f23, $f26
-	.loc	5 136 56
+	.loc	6 136 51	#@in 92
 	mul_s	$f23, $f24, $f5
-	.loc	5 136 17
+	.loc	6 136 12	#@in 91
 	mul_s	$14, $f30, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 91
 	sub_s	$27, $f6, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 92
 	mul_s	$f5, $f25, $f5
-	.loc	5 136 56
+	.loc	6 136 23	#@in 92
 	sub_s	$2, $f13, $f23
+	.loc	6 136 12	#@in 91
 	sub_s	$14, $14, $27
+	.loc	6 136 12	#@in 92
 	sub_s	$27, $f5, $2
-	.loc	5 145 60
+	.loc	6 145 13	#@in 90
 	sub_s	$f13, $14, $27
 .trax_main.165:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 87
 	sub_s	$f23, $f22, $25
-	.loc	5 195 22
+	.loc	6 195 16	#@in 87
 	sub_s	$14, $f1, $11
-	.loc	5 198 29
+	.loc	6 198 21	#@in 87
 	mul_s	$27, $f2, $f23
-	.loc	5 195 40
+	.loc	6 195 34	#@in 87
 	sub_s	$8, $8, $24
-	.loc	5 198 51
+	.loc	6 198 43	#@in 87
 	mul_s	$2, $f3, $f23
-	.loc	5 198 29
+	.loc	6 198 16	#@in 87
 	sub_s	$f22, $14, $27
-	.loc	5 198 51
+	.loc	6 198 38	#@in 87
 	sub_s	$f1, $8, $2
-	.loc	5 143 19
+	.loc	6 143 15	#@in 93
 	mul_s	$f24, $f22, $6
-	.loc	5 143 27
+	.loc	6 143 23	#@in 93
 	mul_s	$f6, $f1, $f4
+	.loc	6 143 15	#@in 93
 	sub_s	$8, $f24, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 93
 	c_eq_s	$8, $zero
 	bc1f	.trax_main.168.d
-	.loc	5 143 19
+	.loc	6 143 15	#@in 94
 	mul_s	$f25, $f21, $f1
 .trax_main.167:
 	mul_s	$8, $18, $f22
 	mul_s	$14, $18, $6
 	mul_s	$20, $18, $f1
 	mul_s	$f26, $18, $f4
-	.loc	5 134 27
+	.loc	6 134 22	#@in 95
 	sub_s	$27, $8, $f22
 	sub_s	$f5, $14, $6
+	.loc	6 134 22	#@in 96
 	sub_s	$f25, $20, $f1
 	sub_s	$f27, $f26, $f4
+	.loc	6 134 16	#@in 95
 	sub_s	$8, $8, $27
 	sub_s	$f5, $14, $f5
+	.loc	6 134 16	#@in 96
 	sub_s	$f25, $20, $f25
 	sub_s	$f28, $f26, $f27
-	.loc	5 135 20
+	.loc	6 135 16	#@in 95
 	sub_s	$f31, $f22, $8
-	.loc	5 136 34
+	.loc	6 136 29	#@in 95
 	mul_s	$27, $8, $f5
-	.loc	5 135 20
+	.loc	6 135 16	#@in 96
 	sub_s	$f26, $f1, $f25
-	.loc	5 136 34
+	.loc	6 136 29	#@in 96
 	mul_s	$f27, $f25, $f28
 	sub_s	$14, $6, $f5
+	.loc	6 136 25	#@in 95
 	sub_s	$20, $f24, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 95
 	mul_s	$27, $f31, $f5
 	sub_s	$f5, $f4, $f28
-	.loc	5 136 34
+	.loc	6 136 25	#@in 96
 	sub_s	$f24, $f6, $f27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 96
 	mul_s	$f27, $f26, $f28
+	.loc	6 136 24	#@in 95
 	sub_s	$f6, $20, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 95
 	mul_s	$27, $8, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 96
 	sub_s	$8, $f24, $f27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 96
 	mul_s	$f24, $f25, $f5
-	.loc	5 136 17
+	.loc	6 136 12	#@in 95
 	mul_s	$14, $f31, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 95
 	sub_s	$27, $f6, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 96
 	mul_s	$f5, $f26, $f5
-	.loc	5 136 56
+	.loc	6 136 23	#@in 96
 	sub_s	$8, $8, $f24
+	.loc	6 136 12	#@in 95
 	sub_s	$14, $14, $27
+	.loc	6 136 12	#@in 96
 	sub_s	$8, $f5, $8
-	.loc	5 145 60
+	.loc	6 145 13	#@in 93
 	sub_s	$8, $14, $8
 .trax_main.168:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 94
 	mul_s	$f25, $f21, $f1
 .trax_main.168.d:
-	.loc	5 143 27
+	.loc	6 143 23	#@in 94
 	mul_s	$f6, $f8, $f22
+	.loc	6 143 15	#@in 94
 	sub_s	$f24, $f25, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 94
 	c_eq_s	$f24, $zero
 	bc1f	.trax_main.171.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 87
 	c_olt_s	$f13, $zero
 .trax_main.170:
 	mul_s	$14, $18, $f21
@@ -2038,63 +2332,68 @@ trax_main:
 	sub_s	$f24, $20, $f28
 	sub_s	$f30, $f27, $f29
 	sub_s	$f28, $f21, $f26
-	.loc	5 136 34
+	.loc	6 136 29	#@in 97
 	mul_s	$27, $f26, $f5
 	sub_s	$f29, $f8, $f24
+	.loc	6 136 29	#@in 98
 	mul_s	$f27, $f24, $f30
 	sub_s	$14, $f1, $f5
+	.loc	6 136 25	#@in 97
 	sub_s	$20, $f25, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 97
 	mul_s	$27, $f28, $f5
 	sub_s	$f5, $f22, $f30
-	.loc	5 136 34
+	.loc	6 136 25	#@in 98
 	sub_s	$f25, $f6, $f27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 98
 	mul_s	$f27, $f29, $f30
+	.loc	6 136 24	#@in 97
 	sub_s	$f6, $20, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 97
 	mul_s	$27, $f26, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 98
 	sub_s	$f25, $f25, $f27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 98
 	mul_s	$f26, $f24, $f5
-	.loc	5 136 17
+	.loc	6 136 12	#@in 97
 	mul_s	$14, $f28, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 97
 	sub_s	$27, $f6, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 98
 	mul_s	$f5, $f29, $f5
-	.loc	5 136 56
+	.loc	6 136 23	#@in 98
 	sub_s	$2, $f25, $f26
+	.loc	6 136 12	#@in 97
 	sub_s	$14, $14, $27
+	.loc	6 136 12	#@in 98
 	sub_s	$27, $f5, $2
-	.loc	5 145 60
+	.loc	6 145 13	#@in 94
 	sub_s	$f24, $14, $27
 .trax_main.171:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 87
 	c_olt_s	$f13, $zero
 .trax_main.171.d:
 	bc1t	.trax_main.178.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 87
 	c_olt_s	$zero, $f13
 .trax_main.173:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 87
 	c_olt_s	$8, $zero
 	bc1t	.trax_main.178.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 87
 	c_olt_s	$zero, $f13
 .trax_main.175:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 87
 	c_olt_s	$f24, $zero
 	bc1f	.trax_main.185.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 87
 	add_s	$27, $f13, $8
 .trax_main.178:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 87
 	c_olt_s	$zero, $f13
 .trax_main.178.d:
 	bc1f	.trax_main.180.d
-	.loc	5 204 64
+	.loc	6 204 64	#@in 87
 	c_olt_s	$zero, $8
 .trax_main.179:
 	move	$f1, $5
@@ -2102,15 +2401,15 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f6, 128($sp)
 	lw	$f8, 128($sp)
-	.loc	5 204 52
+	.loc	6 204 52	#@in 87
 	j	.trax_main.200
 	lw	$f27, 216($sp)
 .trax_main.180:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 87
 	c_olt_s	$zero, $8
 .trax_main.180.d:
 	bc1f	.trax_main.182.d
-	.loc	5 204 76
+	.loc	6 204 76	#@in 87
 	c_olt_s	$zero, $f24
 .trax_main.181:
 	move	$f1, $5
@@ -2118,15 +2417,15 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f6, 128($sp)
 	lw	$f8, 128($sp)
-	.loc	5 204 64
+	.loc	6 204 64	#@in 87
 	j	.trax_main.200
 	lw	$f27, 216($sp)
 .trax_main.182:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 87
 	c_olt_s	$zero, $f24
 .trax_main.182.d:
 	bc1f	.trax_main.185.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 87
 	add_s	$27, $f13, $8
 .trax_main.183:
 	move	$f1, $5
@@ -2134,18 +2433,17 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f6, 128($sp)
 	lw	$f8, 128($sp)
-	.loc	5 204 76
+	.loc	6 204 76	#@in 87
 	j	.trax_main.200
 	lw	$f27, 216($sp)
 .trax_main.185:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 87
 	add_s	$27, $f13, $8
 .trax_main.185.d:
-	.loc	5 206 25
 	add_s	$f25, $27, $f24
-	.loc	5 207 17
+	.loc	6 207 11	#@in 87
 	and_m	$27, $f25, $f10
-	.loc	5 207 24
+	.loc	6 207 24	#@in 87
 	c_olt_s	$zero, $27
 	bc1t	.trax_main.187.d
 	mul_s	$27, $f11, $f23
@@ -2166,27 +2464,27 @@ trax_main:
 	mul_s	$f5, $f11, $f14
 	add_s	$27, $27, $2
 	mul_s	$2, $f24, $f5
-	.loc	5 211 22
+	.loc	6 211 16	#@in 87
 	c_olt_s	$f25, $zero
 	bc1f	.trax_main.190
 	add_s	$f6, $27, $2
 .trax_main.188:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 87
 	neg_s	$f6, $f6
 .trax_main.190:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 87
 	c_olt_s	$f25, $zero
 	bc1f	.trax_main.193
 	move	$f5, $f25
 .trax_main.192:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 87
 	neg_s	$f5, $f25
 .trax_main.193:
 	mul_s	$14, $zero, $f5
-	.loc	5 213 23
+	.loc	6 213 16	#@in 87
 	c_olt_s	$14, $f6
 	bc1t	.trax_main.195.d
-	.loc	5 213 42
+	.loc	6 213 35	#@in 87
 	mul_s	$f5, $9, $f5
 .trax_main.194:
 	move	$f1, $5
@@ -2194,11 +2492,11 @@ trax_main:
 	lw	$f5, 220($sp)
 	lw	$f6, 128($sp)
 	lw	$f8, 128($sp)
-	.loc	5 213 23
+	.loc	6 213 16	#@in 87
 	j	.trax_main.200
 	lw	$f27, 216($sp)
 .trax_main.195:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 87
 	mul_s	$f5, $9, $f5
 .trax_main.195.d:
 	c_ole_s	$f6, $f5
@@ -2217,110 +2515,114 @@ trax_main:
 .trax_main.197.d:
 	mul_s	$16, $f11, $16
 	mul_s	$f6, $f11, $f14
-	.loc	5 219 38
+	.loc	6 219 32	#@in 87
 	and_m	$14, $f23, $f10
-	.loc	5 219 49
+	.loc	6 219 43	#@in 87
 	and_m	$27, $16, $f10
-	.loc	5 221 38
+	.loc	6 221 32	#@in 87
 	and_m	$f1, $f1, $f10
-	.loc	5 221 49
+	.loc	6 221 43	#@in 87
 	and_m	$f8, $f8, $f10
-	.loc	5 219 49
+	.loc	6 219 28	#@in 87
 	FPMAX	$27, $14, $27
-	.loc	5 219 61
+	.loc	6 219 55	#@in 87
 	and_m	$f5, $f6, $f10
-	.loc	5 221 49
+	.loc	6 221 28	#@in 87
 	FPMAX	$14, $f1, $f8
-	.loc	5 221 61
+	.loc	6 221 55	#@in 87
 	and_m	$6, $6, $f10
-	.loc	5 219 61
+	.loc	6 219 24	#@in 87
 	FPMAX	$f1, $27, $f5
-	.loc	5 220 38
+	.loc	6 220 32	#@in 87
 	and_m	$27, $f22, $f10
-	.loc	5 220 49
+	.loc	6 220 43	#@in 87
 	and_m	$2, $f21, $f10
-	.loc	5 221 61
+	.loc	6 221 24	#@in 87
 	FPMAX	$14, $14, $6
-	.loc	5 220 49
+	.loc	6 220 28	#@in 87
 	FPMAX	$27, $27, $2
-	.loc	5 220 61
+	.loc	6 220 55	#@in 87
 	and_m	$2, $f4, $f10
-	.loc	5 224 49
+	.loc	6 224 40	#@in 87
 	add_s	$6, $14, $f1
-	.loc	5 220 61
+	.loc	6 220 24	#@in 87
 	FPMAX	$f4, $27, $2
 	lw	$f5, 220($sp)
 	mul_s	$27, $f5, $f4
 	mul_s	$f8, $22, $6
-	.loc	5 223 49
+	.loc	6 223 40	#@in 87
 	add_s	$f14, $f4, $f1
 	FPINV	$6, $f25
-	.loc	5 225 56
+	.loc	6 52 21	#@in 87
 	mul_s	$27, $27, $14
-	.loc	5 225 75
+	.loc	6 225 65	#@in 87
 	mul_s	$2, $f8, $f4
 	mul_s	$f8, $22, $f14
+	.loc	6 52 21	#@in 87
 	add_s	$f4, $27, $2
-	.loc	5 225 94
+	.loc	6 225 84	#@in 87
 	mul_s	$14, $f8, $14
-	.loc	5 226 37
+	.loc	6 226 31	#@in 87
 	and_m	$27, $f13, $f10
-	.loc	5 226 47
+	.loc	6 226 41	#@in 87
 	and_m	$2, $8, $f10
+	.loc	6 226 27	#@in 87
 	FPMAX	$27, $27, $2
-	.loc	5 226 58
+	.loc	6 226 52	#@in 87
 	and_m	$2, $f24, $f10
-	.loc	5 225 94
+	.loc	6 52 21	#@in 87
 	add_s	$f4, $f4, $14
-	.loc	5 226 58
+	.loc	6 226 23	#@in 87
 	FPMAX	$14, $27, $2
 	mul_s	$f14, $21, $14
 	lw	$2, 140($sp)
 	mul_s	$27, $2, $f4
-	.loc	5 227 55
+	.loc	6 53 21	#@in 87
 	mul_s	$f4, $f14, $f1
-	.loc	5 227 74
+	.loc	6 227 64	#@in 87
 	mul_s	$f8, $27, $f1
 	mul_s	$f1, $21, $f1
 	mul_s	$27, $f13, $f23
 	mul_s	$f14, $8, $16
+	.loc	6 53 21	#@in 87
 	add_s	$f4, $f4, $f8
-	.loc	5 227 93
+	.loc	6 227 83	#@in 87
 	mul_s	$f1, $f1, $14
 	add_s	$14, $27, $f14
 	mul_s	$27, $f24, $f6
+	.loc	6 53 21	#@in 87
 	add_s	$2, $f4, $f1
 	add_s	$14, $14, $27
 	lw	$f27, 216($sp)
 	mul_s	$27, $f27, $2
-	.loc	5 227 108
+	.loc	6 227 102	#@in 87
 	and_m	$2, $6, $f10
-	.loc	5 216 26
+	.loc	6 216 15	#@in 87
 	mul_s	$f1, $14, $6
-	.loc	5 227 108
+	.loc	6 227 25	#@in 87
 	mul_s	$27, $27, $2
-	.loc	5 228 19
+	.loc	6 228 19	#@in 87
 	c_olt_s	$27, $f1
 	bc1t	.trax_main.199.d
-	.loc	5 232 16
+	.loc	6 232 12	#@in 87
 	mul_s	$f4, $f13, $6
 .trax_main.198:
 	move	$f1, $5
 	lw	$f4, 128($sp)
 	lw	$f6, 128($sp)
-	.loc	5 228 19
+	.loc	6 228 19	#@in 87
 	j	.trax_main.200
 	lw	$f8, 128($sp)
 .trax_main.199:
-	.loc	5 232 16
+	.loc	6 232 12	#@in 87
 	mul_s	$f4, $f13, $6
 .trax_main.199.d:
-	.loc	5 233 16
+	.loc	6 233 12	#@in 87
 	mul_s	$f6, $8, $6
-	.loc	5 234 16
+	.loc	6 234 12	#@in 87
 	mul_s	$f8, $f24, $6
 .trax_main.200:
-	.loc	5 265 17
+	.loc	6 265 17	#@in 85
 	c_olt_s	$f1, $9
 	bc1f	.trax_main.203
 	nop
@@ -2329,7 +2631,7 @@ trax_main:
 	move	$1, $f9
 .trax_main.203:
 	addiu	$15, $15, 1
-	.loc	5 262 25
+	.loc	6 262 25	#@in 85
 	beq	$15, $17, .trax_main.207
 	addiu	$f9, $f9, 11
 .trax_main.204:
@@ -2337,155 +2639,159 @@ trax_main:
 	j	.trax_main.160
 	sw	$f5, 220($sp)
 .trax_main.207:
-	.loc	9 63 23
+	.loc	7 63 23	#@in 66
 	beqz	$f17, .trax_main.212
 	sll	$6, $f17, 2
 .trax_main.209:
 	addu	$2, $f16, $6
-	.loc	9 66 25
+	.loc	7 66 17	#@in 66
 	lw	$2, -4($2)
-	.loc	9 66 31
+	.loc	7 66 31	#@in 66
 	c_olt_s	$2, $9
 	bc1f	.trax_main.207
 	addiu	$f17, $f17, -1
 .trax_main.210:
 	addu	$6, $f12, $6
-	.loc	9 69 27
+	.loc	7 69 16	#@in 66
 	lw	$f8, -4($6)
 	sw	$f27, 216($sp)
+	.loc	7 69 9	#@in 66
 	j	.trax_main.149
 	sw	$f5, 220($sp)
 .trax_main.212:
-	.loc	3 67 29
+	.loc	2 67 29
 	bgez	$1, .trax_main.214
 	lw	$7, 108($sp)
 .trax_main.213:
 	lw	$f16, 8($sp)
-	.loc	2 24 82
+	.loc	3 24 76	#@in 99
 	mul_s	$8, $f16, $7
 	lw	$3, 104($sp)
 	lw	$23, 12($sp)
-	.loc	2 24 93
+	.loc	3 24 87	#@in 99
 	mul_s	$9, $23, $3
 	lw	$f17, 16($sp)
 	lw	$3, 100($sp)
-	.loc	2 24 104
+	.loc	3 24 98	#@in 99
 	mul_s	$10, $f17, $3
 	lw	$f0, 44($sp)
-	.loc	2 22 82
+	.loc	3 22 76	#@in 100
 	add_s	$f0, $f0, $8
 	lw	$f26, 48($sp)
 	sw	$f0, 44($sp)
-	.loc	2 22 93
+	.loc	3 22 87	#@in 100
 	add_s	$f26, $f26, $9
 	lw	$17, 52($sp)
 	sw	$f26, 48($sp)
-	.loc	2 22 104
+	.loc	3 22 98	#@in 100
 	add_s	$17, $17, $10
 	sw	$17, 52($sp)
 	lw	$26, 56($sp)
 	lw	$f4, 156($sp)
 	lw	$f15, 112($sp)
-	.loc	3 68 68
+	.loc	2 68 21
 	j	.trax_main.545
 	lw	$f20, 136($sp)
 .trax_main.214:
-	.loc	2 53 63
+	.loc	3 53 57	#@in 103
 	LOAD	$8, $1, 0
-	.loc	2 53 79
+	.loc	3 53 73	#@in 103
 	LOAD	$11, $1, 1
-	.loc	2 53 95
+	.loc	3 53 89	#@in 103
 	LOAD	$10, $1, 2
-	.loc	2 53 63
+	.loc	3 53 57	#@in 104
 	LOAD	$9, $1, 3
-	.loc	2 53 79
+	.loc	3 53 73	#@in 104
 	LOAD	$15, $1, 4
-	.loc	2 53 95
+	.loc	3 53 89	#@in 104
 	LOAD	$24, $1, 5
-	.loc	2 53 63
+	.loc	3 53 57	#@in 105
 	LOAD	$14, $1, 6
-	.loc	2 53 79
+	.loc	3 53 73	#@in 105
 	LOAD	$26, $1, 7
-	.loc	2 53 95
+	.loc	3 53 89	#@in 105
 	LOAD	$25, $1, 8
-	.loc	2 23 93
+	.loc	3 23 87	#@in 106
 	sub_s	$f19, $15, $11
-	.loc	2 23 104
+	.loc	3 23 98	#@in 106
 	sub_s	$15, $24, $10
-	.loc	2 23 93
+	.loc	3 23 87	#@in 107
 	sub_s	$11, $26, $11
-	.loc	2 23 104
+	.loc	3 23 98	#@in 107
 	sub_s	$24, $25, $10
-	.loc	2 23 82
+	.loc	3 23 76	#@in 107
 	sub_s	$10, $14, $8
+	.loc	3 23 76	#@in 106
 	sub_s	$14, $9, $8
-	.loc	2 31 21
+	.loc	3 31 15	#@in 108
 	mul_s	$8, $f19, $24
-	.loc	2 31 33
+	.loc	3 31 27	#@in 108
 	mul_s	$9, $15, $11
-	.loc	2 31 44
+	.loc	3 31 38	#@in 108
 	mul_s	$15, $15, $10
-	.loc	2 31 56
+	.loc	3 31 50	#@in 108
 	mul_s	$24, $14, $24
-	.loc	2 31 33
+	.loc	3 31 15	#@in 108
 	sub_s	$8, $8, $9
-	.loc	2 31 56
+	.loc	3 31 38	#@in 108
 	sub_s	$9, $15, $24
-	.loc	2 31 67
+	.loc	3 31 61	#@in 108
 	mul_s	$11, $14, $11
-	.loc	2 31 79
+	.loc	3 31 73	#@in 108
 	mul_s	$10, $f19, $10
-	.loc	2 27 73
+	.loc	3 27 67	#@in 110
 	mul_s	$14, $8, $8
-	.loc	2 27 85
+	.loc	3 27 79	#@in 110
 	mul_s	$15, $9, $9
-	.loc	2 31 79
+	.loc	3 31 61	#@in 108
 	sub_s	$10, $11, $10
-	.loc	2 27 85
+	.loc	3 27 67	#@in 110
 	add_s	$11, $14, $15
-	.loc	2 27 97
+	.loc	3 27 91	#@in 110
 	mul_s	$14, $10, $10
+	.loc	3 27 67	#@in 110
 	add_s	$11, $11, $14
 	FPINVSQRT	$11, $11
-	.loc	2 25 78
+	.loc	3 25 72	#@in 111
 	mul_s	$f6, $8, $11
 	sw	$f6, 20($sp)
-	.loc	2 25 87
+	.loc	3 25 81	#@in 111
 	mul_s	$f23, $9, $11
 	lw	$f8, 36($sp)
 	sw	$f23, 24($sp)
-	.loc	2 27 73
+	.loc	3 27 67	#@in 113
 	mul_s	$8, $f6, $f8
 	lw	$20, 4($sp)
-	.loc	2 27 85
+	.loc	3 27 79	#@in 113
 	mul_s	$9, $f23, $20
-	.loc	2 25 96
+	.loc	3 25 90	#@in 111
 	mul_s	$f22, $10, $11
-	.loc	2 27 85
+	.loc	3 27 67	#@in 113
 	add_s	$8, $8, $9
 	lw	$2, 184($sp)
-	.loc	2 27 97
+	.loc	3 27 91	#@in 113
 	mul_s	$9, $f22, $2
+	.loc	3 27 67	#@in 113
 	add_s	$8, $8, $9
-	.loc	4 35 98
+	.loc	5 35 81	#@in 112
 	c_olt_s	$zero, $8
 	bc1f	.trax_main.217
 	sw	$f22, 28($sp)
 .trax_main.216:
 	lw	$f6, 20($sp)
-	.loc	2 26 62
+	.loc	3 26 61	#@in 114
 	neg_s	$f6, $f6
 	lw	$f23, 24($sp)
 	sw	$f6, 20($sp)
-	.loc	2 26 68
+	.loc	3 26 67	#@in 114
 	neg_s	$f23, $f23
 	lw	$f22, 28($sp)
 	sw	$f23, 24($sp)
-	.loc	2 26 74
+	.loc	3 26 73	#@in 114
 	neg_s	$f22, $f22
 	sw	$f22, 28($sp)
 .trax_main.217:
-	.loc	5 70 54
+	.loc	6 70 48	#@in 115
 	LOAD	$8, $1, 10
 	lw	$f8, 36($sp)
 	and_m	$6, $f8, $f10
@@ -2496,17 +2802,17 @@ trax_main:
 	sw	$f31, 192($sp)
 	mul	$8, $8, $7
 	lw	$f15, 236($sp)
-	.loc	4 28 90
+	.loc	5 28 68	#@in 116
 	addu	$8, $f15, $8
-	.loc	2 53 63
+	.loc	3 53 57	#@in 117
 	LOAD	$f30, $8, 4
 	sw	$f30, 124($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 117
 	LOAD	$f28, $8, 5
 	sw	$f28, 120($sp)
-	.loc	2 53 95
+	.loc	3 53 89	#@in 117
 	LOAD	$f3, $8, 6
-	.loc	5 95 18
+	.loc	6 95 12	#@in 119
 	c_ole_s	$f31, $6
 	bc1t	.trax_main.219
 	sw	$f3, 116($sp)
@@ -2519,7 +2825,6 @@ trax_main:
 	lw	$2, 184($sp)
 	sw	$f31, 192($sp)
 	and_m	$8, $2, $f10
-	.loc	5 95 30
 	c_ole_s	$8, $6
 	bc1f	.trax_main.221
 	sw	$6, 196($sp)
@@ -2540,7 +2845,7 @@ trax_main:
 	movt	$9, $f6, $fcc0
 .trax_main.223:
 	lw	$8, 188($sp)
-	.loc	5 96 20
+	.loc	6 96 12	#@in 119
 	bne	$9, $8, .trax_main.225.d
 	addiu	$24, $9, 1
 .trax_main.224:
@@ -2553,13 +2858,13 @@ trax_main:
 	lw	$8, 188($sp)
 .trax_main.226:
 	lw	$8, 188($sp)
-	.loc	5 97 20
+	.loc	6 97 12	#@in 119
 	beq	$24, $8, .trax_main.229
 	lw	$10, 128($sp)
 .trax_main.228:
 	addiu	$10, $24, 1
 .trax_main.229:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 120
 	beqz	$9, .trax_main.232
 	lw	$7, 36($sp)
 .trax_main.231:
@@ -2572,6 +2877,7 @@ trax_main:
 	c_olt_s	$7, $zero
 	move	$15, $24
 	movt	$15, $10, $fcc0
+	.loc	6 89 59	#@in 121
 	beqz	$15, .trax_main.235
 	lw	$f6, 36($sp)
 .trax_main.234:
@@ -2582,6 +2888,7 @@ trax_main:
 .trax_main.235:
 	c_olt_s	$7, $zero
 	movt	$10, $24, $fcc0
+	.loc	6 89 59	#@in 122
 	beqz	$10, .trax_main.238
 	lw	$f13, 36($sp)
 .trax_main.237:
@@ -2591,6 +2898,7 @@ trax_main:
 	move	$f13, $2
 	movz	$f13, $20, $6
 .trax_main.238:
+	.loc	6 89 59	#@in 123
 	beqz	$15, .trax_main.241
 	move	$f19, $12
 .trax_main.240:
@@ -2598,6 +2906,7 @@ trax_main:
 	move	$f19, $13
 	movz	$f19, $f7, $f1
 .trax_main.241:
+	.loc	6 89 59	#@in 124
 	beqz	$10, .trax_main.244
 	move	$11, $12
 .trax_main.243:
@@ -2605,6 +2914,7 @@ trax_main:
 	move	$11, $13
 	movz	$11, $f7, $f4
 .trax_main.244:
+	.loc	6 89 59	#@in 125
 	beqz	$9, .trax_main.247
 	move	$8, $12
 .trax_main.246:
@@ -2612,217 +2922,232 @@ trax_main:
 	move	$8, $13
 	movz	$8, $f7, $f8
 .trax_main.247:
-	.loc	10 48 16
+	.loc	11 48 12	#@in 126
 	div_s	$f14, $f6, $7
+	.loc	11 48 12	#@in 127
 	div_s	$f11, $f13, $7
-	.loc	5 184 50
+	.loc	6 184 46	#@in 130
 	addu	$f6, $1, $9
-	.loc	5 186 63
+	.loc	6 186 57	#@in 130
 	LOAD	$f1, $f6, 3
-	.loc	5 187 63
+	.loc	6 187 57	#@in 130
 	LOAD	$f8, $f6, 6
-	.loc	5 184 18
+	.loc	6 184 14	#@in 130
 	addu	$f12, $1, $15
-	.loc	5 184 34
+	.loc	6 184 30	#@in 130
 	addu	$f13, $1, $10
-	.loc	5 186 23
+	.loc	6 186 17	#@in 130
 	LOAD	$f0, $f12, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 130
 	LOAD	$f9, $f13, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 130
 	LOAD	$f15, $f12, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 130
 	LOAD	$f17, $f13, 6
-	.loc	5 197 58
+	.loc	6 197 52	#@in 130
 	sub_s	$9, $f8, $8
-	.loc	5 196 58
+	.loc	6 196 52	#@in 130
 	sub_s	$15, $f1, $8
-	.loc	5 197 22
+	.loc	6 197 16	#@in 130
 	sub_s	$f15, $f15, $f19
-	.loc	5 196 40
+	.loc	6 196 34	#@in 130
 	sub_s	$f16, $f9, $11
-	.loc	5 197 40
+	.loc	6 197 34	#@in 130
 	sub_s	$f9, $f17, $11
-	.loc	5 200 29
+	.loc	6 200 21	#@in 130
 	mul_s	$f17, $f14, $9
-	.loc	5 199 51
+	.loc	6 199 43	#@in 130
 	mul_s	$f18, $f11, $15
-	.loc	5 200 51
+	.loc	6 200 43	#@in 130
 	mul_s	$14, $f11, $9
-	.loc	5 196 22
+	.loc	6 196 16	#@in 130
 	sub_s	$24, $f0, $f19
-	.loc	5 199 29
+	.loc	6 199 21	#@in 130
 	mul_s	$25, $f14, $15
-	.loc	5 200 29
+	.loc	6 200 16	#@in 130
 	sub_s	$f8, $f15, $f17
-	.loc	5 199 51
+	.loc	6 199 38	#@in 130
 	sub_s	$10, $f16, $f18
-	.loc	5 200 51
+	.loc	6 200 38	#@in 130
 	sub_s	$26, $f9, $14
-	.loc	5 199 29
+	.loc	6 199 16	#@in 130
 	sub_s	$25, $24, $25
-	.loc	5 185 23
+	.loc	6 185 17	#@in 130
 	LOAD	$3, $f12, 0
-	.loc	5 185 43
+	.loc	6 185 37	#@in 130
 	LOAD	$24, $f13, 0
-	.loc	5 143 19
+	.loc	6 143 15	#@in 131
 	mul_s	$f12, $f8, $10
-	.loc	5 143 27
+	.loc	6 143 23	#@in 131
 	mul_s	$6, $26, $25
+	.loc	6 143 15	#@in 131
 	sub_s	$f2, $f12, $6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 131
 	c_eq_s	$f2, $zero
 	bc1f	.trax_main.250
-	.loc	5 185 63
+	.loc	6 185 57	#@in 130
 	LOAD	$4, $f6, 0
 .trax_main.249:
-	.loc	5 133 26
+	.loc	6 133 16	#@in 132
 	mul_s	$14, $18, $f8
-	.loc	5 133 44
+	.loc	6 133 34	#@in 132
 	mul_s	$f0, $18, $10
-	.loc	5 133 26
+	.loc	6 133 16	#@in 133
 	mul_s	$f6, $18, $26
-	.loc	5 133 44
+	.loc	6 133 34	#@in 133
 	mul_s	$f9, $18, $25
-	.loc	5 134 27
+	.loc	6 134 22	#@in 132
 	sub_s	$27, $14, $f8
-	.loc	5 134 47
+	.loc	6 134 42	#@in 132
 	sub_s	$f1, $f0, $10
-	.loc	5 134 27
+	.loc	6 134 22	#@in 133
 	sub_s	$f13, $f6, $26
-	.loc	5 134 47
+	.loc	6 134 42	#@in 133
 	sub_s	$f15, $f9, $25
-	.loc	5 134 27
+	.loc	6 134 16	#@in 132
 	sub_s	$f18, $14, $27
-	.loc	5 134 47
+	.loc	6 134 36	#@in 132
 	sub_s	$f1, $f0, $f1
-	.loc	5 134 27
+	.loc	6 134 16	#@in 133
 	sub_s	$f4, $f6, $f13
-	.loc	5 134 47
+	.loc	6 134 36	#@in 133
 	sub_s	$f15, $f9, $f15
-	.loc	5 135 20
+	.loc	6 135 16	#@in 132
 	sub_s	$f0, $f8, $f18
-	.loc	5 136 34
+	.loc	6 136 29	#@in 132
 	mul_s	$27, $f18, $f1
-	.loc	5 135 20
+	.loc	6 135 16	#@in 133
 	sub_s	$f13, $26, $f4
-	.loc	5 136 34
+	.loc	6 136 29	#@in 133
 	mul_s	$f17, $f4, $f15
-	.loc	5 135 33
+	.loc	6 135 29	#@in 132
 	sub_s	$14, $10, $f1
-	.loc	5 136 34
+	.loc	6 136 25	#@in 132
 	sub_s	$f2, $f12, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 132
 	mul_s	$27, $f0, $f1
-	.loc	5 135 33
+	.loc	6 135 29	#@in 133
 	sub_s	$f16, $25, $f15
-	.loc	5 136 34
+	.loc	6 136 25	#@in 133
 	sub_s	$f17, $6, $f17
-	.loc	5 136 45
+	.loc	6 136 40	#@in 133
 	mul_s	$f1, $f13, $f15
+	.loc	6 136 24	#@in 132
 	sub_s	$6, $f2, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 132
 	mul_s	$27, $f18, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 133
 	sub_s	$f17, $f17, $f1
-	.loc	5 136 56
+	.loc	6 136 51	#@in 133
 	mul_s	$f18, $f4, $f16
-	.loc	5 136 17
+	.loc	6 136 12	#@in 132
 	mul_s	$14, $f0, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 132
 	sub_s	$27, $6, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 133
 	mul_s	$6, $f13, $f16
-	.loc	5 136 56
+	.loc	6 136 23	#@in 133
 	sub_s	$2, $f17, $f18
+	.loc	6 136 12	#@in 132
 	sub_s	$f18, $14, $27
+	.loc	6 136 12	#@in 133
 	sub_s	$14, $6, $2
-	.loc	5 145 60
+	.loc	6 145 13	#@in 131
 	sub_s	$f2, $f18, $14
 .trax_main.250:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 130
 	sub_s	$8, $4, $8
-	.loc	5 195 22
+	.loc	6 195 16	#@in 130
 	sub_s	$f17, $3, $f19
-	.loc	5 198 29
+	.loc	6 198 21	#@in 130
 	mul_s	$f19, $f14, $8
-	.loc	5 195 40
+	.loc	6 195 34	#@in 130
 	sub_s	$f15, $24, $11
-	.loc	5 198 51
+	.loc	6 198 43	#@in 130
 	mul_s	$f18, $f11, $8
-	.loc	5 198 29
+	.loc	6 198 16	#@in 130
 	sub_s	$f17, $f17, $f19
-	.loc	5 198 51
+	.loc	6 198 38	#@in 130
 	sub_s	$11, $f15, $f18
-	.loc	5 143 19
+	.loc	6 143 15	#@in 134
 	mul_s	$f11, $f17, $26
-	.loc	5 143 27
+	.loc	6 143 23	#@in 134
 	mul_s	$3, $11, $f8
+	.loc	6 143 15	#@in 134
 	sub_s	$24, $f11, $3
-	.loc	5 144 23
+	.loc	6 144 23	#@in 134
 	c_eq_s	$24, $zero
 	bc1f	.trax_main.253
-	.loc	5 133 26
+	.loc	6 133 16	#@in 135
 	mul_s	$14, $18, $f17
 .trax_main.252:
 	mul_s	$24, $18, $26
+	.loc	6 133 16	#@in 136
 	mul_s	$f6, $18, $11
 	mul_s	$f9, $18, $f8
-	.loc	5 134 27
+	.loc	6 134 22	#@in 135
 	sub_s	$27, $14, $f17
 	sub_s	$4, $24, $26
+	.loc	6 134 22	#@in 136
 	sub_s	$f12, $f6, $11
 	sub_s	$f13, $f9, $f8
+	.loc	6 134 16	#@in 135
 	sub_s	$f18, $14, $27
 	sub_s	$4, $24, $4
+	.loc	6 134 16	#@in 136
 	sub_s	$f3, $f6, $f12
 	sub_s	$f9, $f9, $f13
-	.loc	5 135 20
+	.loc	6 135 16	#@in 135
 	sub_s	$24, $f17, $f18
-	.loc	5 136 34
+	.loc	6 136 29	#@in 135
 	mul_s	$27, $f18, $4
-	.loc	5 135 20
+	.loc	6 135 16	#@in 136
 	sub_s	$f12, $11, $f3
-	.loc	5 136 34
+	.loc	6 136 29	#@in 136
 	mul_s	$f15, $f3, $f9
 	sub_s	$14, $26, $4
+	.loc	6 136 25	#@in 135
 	sub_s	$26, $f11, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 135
 	mul_s	$27, $24, $4
 	sub_s	$f13, $f8, $f9
-	.loc	5 136 34
+	.loc	6 136 25	#@in 136
 	sub_s	$f15, $3, $f15
-	.loc	5 136 45
+	.loc	6 136 40	#@in 136
 	mul_s	$f19, $f12, $f9
+	.loc	6 136 24	#@in 135
 	sub_s	$26, $26, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 135
 	mul_s	$27, $f18, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 136
 	sub_s	$f15, $f15, $f19
-	.loc	5 136 56
+	.loc	6 136 51	#@in 136
 	mul_s	$f18, $f3, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 135
 	mul_s	$14, $24, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 135
 	sub_s	$24, $26, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 136
 	mul_s	$f19, $f12, $f13
-	.loc	5 136 56
+	.loc	6 136 23	#@in 136
 	sub_s	$26, $f15, $f18
+	.loc	6 136 12	#@in 135
 	sub_s	$f18, $14, $24
+	.loc	6 136 12	#@in 136
 	sub_s	$f19, $f19, $26
-	.loc	5 145 60
+	.loc	6 145 13	#@in 134
 	sub_s	$24, $f18, $f19
 .trax_main.253:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 137
 	mul_s	$f11, $25, $11
-	.loc	5 143 27
+	.loc	6 143 23	#@in 137
 	mul_s	$3, $10, $f17
+	.loc	6 143 15	#@in 137
 	sub_s	$26, $f11, $3
-	.loc	5 144 23
+	.loc	6 144 23	#@in 137
 	c_eq_s	$26, $zero
 	bc1f	.trax_main.256.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 130
 	c_olt_s	$f2, $zero
 .trax_main.255:
 	mul_s	$14, $18, $25
@@ -2838,59 +3163,64 @@ trax_main:
 	sub_s	$f3, $f6, $f12
 	sub_s	$f8, $f4, $f9
 	sub_s	$25, $25, $f18
-	.loc	5 136 34
+	.loc	6 136 29	#@in 138
 	mul_s	$26, $f18, $14
 	sub_s	$f12, $10, $f3
+	.loc	6 136 29	#@in 139
 	mul_s	$f14, $f3, $f8
 	sub_s	$10, $11, $14
+	.loc	6 136 25	#@in 138
 	sub_s	$11, $f11, $26
-	.loc	5 136 45
+	.loc	6 136 40	#@in 138
 	mul_s	$14, $25, $14
 	sub_s	$f13, $f17, $f8
-	.loc	5 136 34
+	.loc	6 136 25	#@in 139
 	sub_s	$f14, $3, $f14
-	.loc	5 136 45
+	.loc	6 136 40	#@in 139
 	mul_s	$f16, $f12, $f8
+	.loc	6 136 24	#@in 138
 	sub_s	$11, $11, $14
-	.loc	5 136 56
+	.loc	6 136 51	#@in 138
 	mul_s	$14, $f18, $10
-	.loc	5 136 45
+	.loc	6 136 24	#@in 139
 	sub_s	$f14, $f14, $f16
-	.loc	5 136 56
+	.loc	6 136 51	#@in 139
 	mul_s	$f16, $f3, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 138
 	mul_s	$10, $25, $10
-	.loc	5 136 56
+	.loc	6 136 23	#@in 138
 	sub_s	$11, $11, $14
-	.loc	5 136 17
+	.loc	6 136 12	#@in 139
 	mul_s	$f17, $f12, $f13
-	.loc	5 136 56
+	.loc	6 136 23	#@in 139
 	sub_s	$f18, $f14, $f16
+	.loc	6 136 12	#@in 138
 	sub_s	$f16, $10, $11
+	.loc	6 136 12	#@in 139
 	sub_s	$f18, $f17, $f18
-	.loc	5 145 60
+	.loc	6 145 13	#@in 137
 	sub_s	$26, $f16, $f18
 .trax_main.256:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 130
 	c_olt_s	$f2, $zero
 .trax_main.256.d:
 	bc1t	.trax_main.263.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 130
 	c_olt_s	$zero, $f2
 .trax_main.258:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 130
 	c_olt_s	$24, $zero
 	bc1t	.trax_main.263.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 130
 	c_olt_s	$zero, $f2
 .trax_main.260:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 130
 	c_olt_s	$26, $zero
 	bc1f	.trax_main.270.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 130
 	add_s	$10, $f2, $24
 .trax_main.263:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 130
 	c_olt_s	$zero, $f2
 .trax_main.263.d:
 	bc1f	.trax_main.265
@@ -2901,7 +3231,7 @@ trax_main:
 	j	.trax_main.283
 	lw	$f1, 128($sp)
 .trax_main.265:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 130
 	c_olt_s	$zero, $24
 	bc1f	.trax_main.267
 	move	$2, $5
@@ -2911,7 +3241,7 @@ trax_main:
 	j	.trax_main.283
 	lw	$f1, 128($sp)
 .trax_main.267:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 130
 	c_olt_s	$zero, $26
 	bc1f	.trax_main.270
 	move	$2, $5
@@ -2921,14 +3251,13 @@ trax_main:
 	j	.trax_main.283
 	lw	$f1, 128($sp)
 .trax_main.270:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 130
 	add_s	$10, $f2, $24
 .trax_main.270.d:
-	.loc	5 206 25
 	add_s	$f8, $10, $26
-	.loc	5 207 17
+	.loc	6 207 11	#@in 130
 	and_m	$10, $f8, $f10
-	.loc	5 207 24
+	.loc	6 207 24	#@in 130
 	c_olt_s	$zero, $10
 	bc1t	.trax_main.272.d
 	FPINV	$10, $7
@@ -2948,24 +3277,24 @@ trax_main:
 	mul_s	$10, $10, $9
 	add_s	$11, $11, $14
 	mul_s	$10, $26, $10
-	.loc	5 211 22
+	.loc	6 211 16	#@in 130
 	c_olt_s	$f8, $zero
 	bc1f	.trax_main.275
 	add_s	$10, $11, $10
 .trax_main.273:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 130
 	neg_s	$10, $10
 .trax_main.275:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 130
 	c_olt_s	$f8, $zero
 	bc1f	.trax_main.278
 	move	$11, $f8
 .trax_main.277:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 130
 	neg_s	$11, $f8
 .trax_main.278:
 	mul_s	$14, $zero, $11
-	.loc	5 213 23
+	.loc	6 213 16	#@in 130
 	c_olt_s	$14, $10
 	bc1t	.trax_main.280.d
 	mul_s	$11, $5, $11
@@ -2978,7 +3307,7 @@ trax_main:
 .trax_main.280:
 	mul_s	$11, $5, $11
 .trax_main.280.d:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 130
 	c_ole_s	$10, $11
 	bc1t	.trax_main.282.d
 	FPINV	$11, $7
@@ -2999,128 +3328,134 @@ trax_main:
 	mul_s	$9, $11, $9
 	add_s	$8, $8, $14
 	mul_s	$9, $26, $9
-	.loc	5 232 16
+	.loc	6 232 12	#@in 130
 	mul_s	$7, $f2, $10
 	add_s	$8, $8, $9
-	.loc	5 233 16
+	.loc	6 233 12	#@in 130
 	mul_s	$f1, $24, $10
-	.loc	5 216 26
+	.loc	6 216 15	#@in 130
 	mul_s	$2, $8, $10
-	.loc	5 234 16
+	.loc	6 234 12	#@in 130
 	mul_s	$6, $26, $10
 .trax_main.283:
-	.loc	2 53 63
+	.loc	3 53 57	#@in 141
 	LOAD	$11, $1, 0
-	.loc	2 53 79
+	.loc	3 53 73	#@in 141
 	LOAD	$15, $1, 1
-	.loc	2 53 63
+	.loc	3 53 57	#@in 142
 	LOAD	$26, $1, 3
-	.loc	2 53 79
+	.loc	3 53 73	#@in 142
 	LOAD	$25, $1, 4
-	.loc	2 53 95
+	.loc	3 53 89	#@in 141
 	LOAD	$8, $1, 2
+	.loc	3 53 89	#@in 142
 	LOAD	$9, $1, 5
-	.loc	2 53 63
+	.loc	3 53 57	#@in 143
 	LOAD	$24, $1, 6
-	.loc	2 53 79
+	.loc	3 53 73	#@in 143
 	LOAD	$14, $1, 7
-	.loc	2 53 95
+	.loc	3 53 89	#@in 143
 	LOAD	$10, $1, 8
-	.loc	2 25 78
+	.loc	3 25 72	#@in 144
 	mul_s	$f19, $11, $7
+	.loc	3 25 72	#@in 145
 	mul_s	$11, $26, $f1
-	.loc	2 25 87
+	.loc	3 25 81	#@in 144
 	mul_s	$3, $15, $7
+	.loc	3 25 81	#@in 145
 	mul_s	$4, $25, $f1
-	.loc	4 81 37
+	.loc	5 81 31	#@in 118
 	and_m	$25, $f19, $f10
-	.loc	4 81 51
+	.loc	5 81 45	#@in 118
 	and_m	$26, $11, $f10
-	.loc	2 25 78
+	.loc	3 25 72	#@in 146
 	mul_s	$15, $24, $6
-	.loc	4 82 37
+	.loc	5 82 31	#@in 118
 	and_m	$24, $3, $f10
-	.loc	4 82 51
+	.loc	5 82 45	#@in 118
 	and_m	$f2, $4, $f10
-	.loc	2 25 87
+	.loc	3 25 81	#@in 146
 	mul_s	$f0, $14, $6
-	.loc	2 25 96
+	.loc	3 25 90	#@in 144
 	mul_s	$8, $8, $7
+	.loc	3 25 90	#@in 145
 	mul_s	$9, $9, $f1
-	.loc	4 81 51
+	.loc	5 81 31	#@in 118
 	add_s	$7, $25, $26
-	.loc	4 82 51
+	.loc	5 82 31	#@in 118
 	add_s	$14, $24, $f2
-	.loc	4 81 65
+	.loc	5 81 59	#@in 118
 	and_m	$f1, $15, $f10
-	.loc	4 82 65
+	.loc	5 82 59	#@in 118
 	and_m	$24, $f0, $f10
-	.loc	4 83 37
+	.loc	5 83 31	#@in 118
 	and_m	$25, $8, $f10
-	.loc	4 83 51
+	.loc	5 83 45	#@in 118
 	and_m	$26, $9, $f10
-	.loc	2 25 96
+	.loc	3 25 90	#@in 146
 	mul_s	$10, $10, $6
-	.loc	4 81 65
+	.loc	5 81 31	#@in 118
 	add_s	$f1, $7, $f1
-	.loc	4 82 65
+	.loc	5 82 31	#@in 118
 	add_s	$27, $14, $24
-	.loc	4 83 51
+	.loc	5 83 31	#@in 118
 	add_s	$14, $25, $26
-	.loc	4 83 65
+	.loc	5 83 59	#@in 118
 	and_m	$24, $10, $f10
 	lw	$f29, 176($sp)
 	mul_s	$f3, $f29, $f1
 	mul_s	$6, $f29, $27
+	.loc	5 83 31	#@in 118
 	add_s	$14, $14, $24
 	lw	$f6, 20($sp)
-	.loc	4 84 21
+	.loc	5 84 15	#@in 118
 	and_m	$24, $f6, $f10
 	lw	$f23, 24($sp)
 	sw	$24, 132($sp)
-	.loc	4 84 39
+	.loc	5 84 33	#@in 118
 	and_m	$24, $f23, $f10
 	lw	$25, 132($sp)
-	.loc	4 84 28
+	.loc	5 84 15	#@in 118
 	mul_s	$7, $25, $f3
-	.loc	4 84 46
+	.loc	5 84 33	#@in 118
 	mul_s	$f1, $24, $6
 	sw	$24, 180($sp)
 	mul_s	$25, $f29, $14
 	lw	$f22, 28($sp)
-	.loc	4 84 57
+	.loc	5 84 51	#@in 118
 	and_m	$f9, $f22, $f10
 	sw	$f9, 172($sp)
-	.loc	4 84 46
+	.loc	5 84 15	#@in 118
 	add_s	$26, $7, $f1
-	.loc	4 84 64
+	.loc	5 84 51	#@in 118
 	mul_s	$27, $f9, $25
 	add_s	$24, $f19, $11
+	.loc	5 84 15	#@in 118
 	add_s	$f1, $26, $27
 	add_s	$25, $24, $15
-	.loc	4 85 37
+	.loc	5 85 33	#@in 118
 	mul_s	$24, $f1, $f6
-	.loc	4 60 18
+	.loc	5 60 12	#@in 147
 	c_olt_s	$zero, $24
 	bc1f	.trax_main.289
 	add_s	$f20, $25, $24
 .trax_main.284:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 148
 	and_m	$11, $f20, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 148
 	c_olt_s	$11, $16
 	bc1f	.trax_main.286
 	lw	$f6, 148($sp)
 .trax_main.285:
 	sw	$16, 168($sp)
 	add_s	$f20, $f20, $f6
-	.loc	4 46 20
+	.loc	5 46 16	#@in 148
 	j	.trax_main.297
 	lw	$f4, 156($sp)
 .trax_main.286:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 148
 	c_olt_s	$11, $f14
 	bc1f	.trax_main.288
 	sw	$16, 168($sp)
@@ -3128,312 +3463,314 @@ trax_main:
 	lw	$f13, 160($sp)
 	sw	$f14, 164($sp)
 	mul_s	$11, $f20, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 148
 	and_m	$14, $11, $f10
 	lw	$f4, 156($sp)
 	mul_s	$14, $14, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 148
 	add_s	$11, $11, $14
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 148
 	j	.trax_main.297
 	mul_s	$f20, $11, $20
 .trax_main.288:
 	lw	$f4, 156($sp)
 	sw	$f14, 164($sp)
 	mul_s	$25, $11, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 148
 	j	.trax_main.297
 	add_s	$f20, $f20, $25
 .trax_main.289:
-	.loc	4 60 51
+	.loc	5 60 45	#@in 147
 	c_olt_s	$24, $zero
 	bc1f	.trax_main.297
 	lw	$f4, 156($sp)
 .trax_main.290:
-	.loc	4 54 71
+	.loc	5 54 70	#@in 149
 	neg_s	$6, $f20
-	.loc	4 44 21
+	.loc	5 44 15	#@in 150
 	and_m	$f8, $6, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 150
 	c_olt_s	$f8, $16
 	bc1f	.trax_main.292
 	lw	$f6, 148($sp)
 .trax_main.291:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 150
 	j	.trax_main.295
 	add_s	$f6, $6, $f6
 .trax_main.292:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 150
 	c_olt_s	$f8, $f14
 	bc1f	.trax_main.294
 	lw	$f13, 160($sp)
 .trax_main.293:
 	mul_s	$f8, $6, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 150
 	and_m	$f11, $f8, $f10
 	mul_s	$f11, $f11, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 150
 	add_s	$f9, $f8, $f11
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 150
 	j	.trax_main.295
 	mul_s	$f6, $f9, $20
 .trax_main.294:
 	mul_s	$f17, $f8, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 150
 	add_s	$f6, $6, $f17
 .trax_main.295:
-	.loc	4 54 71
+	.loc	5 54 55	#@in 149
 	neg_s	$f20, $f6
 .trax_main.297:
 	add_s	$f2, $3, $4
 	lw	$f23, 24($sp)
-	.loc	4 85 65
+	.loc	5 85 61	#@in 118
 	mul_s	$7, $f1, $f23
 	add_s	$f2, $f2, $f0
-	.loc	4 60 18
+	.loc	5 60 12	#@in 151
 	c_olt_s	$zero, $7
 	bc1f	.trax_main.303
 	add_s	$26, $f2, $7
 .trax_main.298:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 152
 	and_m	$27, $26, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 152
 	c_olt_s	$27, $16
 	bc1f	.trax_main.300
 	lw	$f6, 148($sp)
 .trax_main.299:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 152
 	j	.trax_main.311
 	add_s	$26, $26, $f6
 .trax_main.300:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 152
 	c_olt_s	$27, $f14
 	bc1f	.trax_main.302
 	lw	$f13, 160($sp)
 .trax_main.301:
 	mul_s	$26, $26, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 152
 	and_m	$2, $26, $f10
 	mul_s	$2, $2, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 152
 	add_s	$2, $26, $2
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 152
 	j	.trax_main.311
 	mul_s	$26, $2, $20
 .trax_main.302:
 	mul_s	$f2, $27, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 152
 	j	.trax_main.311
 	add_s	$26, $26, $f2
 .trax_main.303:
-	.loc	4 60 51
+	.loc	5 60 45	#@in 151
 	c_olt_s	$7, $zero
 	bc1f	.trax_main.311
-	.loc	4 54 71
+	.loc	5 54 70	#@in 153
 	neg_s	$f9, $26
 .trax_main.304:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 154
 	and_m	$f18, $f9, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 154
 	c_olt_s	$f18, $16
 	bc1f	.trax_main.306
 	lw	$f6, 148($sp)
 .trax_main.305:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 154
 	j	.trax_main.309
 	add_s	$11, $f9, $f6
 .trax_main.306:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 154
 	c_olt_s	$f18, $f14
 	bc1f	.trax_main.308
 	lw	$f13, 160($sp)
 .trax_main.307:
 	mul_s	$f18, $f9, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 154
 	and_m	$11, $f18, $f10
 	mul_s	$11, $11, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 154
 	add_s	$11, $f18, $11
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 154
 	j	.trax_main.309
 	mul_s	$11, $11, $20
 .trax_main.308:
 	mul_s	$11, $f18, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 154
 	add_s	$11, $f9, $11
 .trax_main.309:
-	.loc	4 54 71
+	.loc	5 54 55	#@in 153
 	neg_s	$26, $11
 .trax_main.311:
 	add_s	$f11, $8, $9
 	lw	$f22, 28($sp)
-	.loc	4 85 93
+	.loc	5 85 89	#@in 118
 	mul_s	$f9, $f1, $f22
 	add_s	$f11, $f11, $10
-	.loc	4 60 18
+	.loc	5 60 12	#@in 155
 	c_olt_s	$zero, $f9
 	bc1f	.trax_main.317
 	add_s	$f18, $f11, $f9
 .trax_main.312:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 156
 	and_m	$f1, $f18, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 156
 	c_olt_s	$f1, $16
 	bc1f	.trax_main.314
 	lw	$f6, 148($sp)
 .trax_main.313:
 	add_s	$f18, $f18, $f6
-	.loc	4 46 20
+	.loc	5 46 16	#@in 156
 	j	.trax_main.325
 	lw	$f2, 232($sp)
 .trax_main.314:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 156
 	c_olt_s	$f1, $f14
 	bc1f	.trax_main.316
 	lw	$f13, 160($sp)
 .trax_main.315:
 	mul_s	$f1, $f18, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 156
 	and_m	$f6, $f1, $f10
 	mul_s	$f6, $f6, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 156
 	add_s	$f3, $f1, $f6
 	lw	$20, 152($sp)
 	mul_s	$f18, $f3, $20
-	.loc	4 49 50
+	.loc	5 49 16	#@in 156
 	j	.trax_main.325
 	lw	$f2, 232($sp)
 .trax_main.316:
 	mul_s	$f11, $f1, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 156
 	add_s	$f18, $f18, $f11
 	j	.trax_main.325
 	lw	$f2, 232($sp)
 .trax_main.317:
-	.loc	4 60 51
+	.loc	5 60 45	#@in 155
 	c_olt_s	$f9, $zero
 	bc1f	.trax_main.324
-	.loc	4 54 71
+	.loc	5 54 70	#@in 157
 	neg_s	$f19, $f18
 .trax_main.318:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 158
 	and_m	$8, $f19, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 158
 	c_olt_s	$8, $16
 	bc1f	.trax_main.320
 	lw	$f6, 148($sp)
 .trax_main.319:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 158
 	j	.trax_main.323
 	add_s	$8, $f19, $f6
 .trax_main.320:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 158
 	c_olt_s	$8, $f14
 	bc1f	.trax_main.322
 	lw	$f13, 160($sp)
 .trax_main.321:
 	mul_s	$8, $f19, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 158
 	and_m	$9, $8, $f10
 	mul_s	$9, $9, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 158
 	add_s	$8, $8, $9
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 158
 	j	.trax_main.323
 	mul_s	$8, $8, $20
 .trax_main.322:
 	mul_s	$8, $8, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 158
 	add_s	$8, $f19, $8
 .trax_main.323:
-	.loc	4 54 71
+	.loc	5 54 55	#@in 157
 	neg_s	$f18, $8
-	.loc	4 60 74
+	.loc	5 60 45	#@in 155
 	j	.trax_main.325
 	lw	$f2, 232($sp)
 .trax_main.324:
 	lw	$f2, 232($sp)
 .trax_main.325:
-	.loc	2 53 63
+	.loc	3 53 57	#@in 160
 	LOAD	$8, $f2, 0
 	sw	$f2, 232($sp)
-	.loc	2 53 79
+	.loc	3 53 73	#@in 160
 	LOAD	$9, $f2, 1
-	.loc	2 53 95
+	.loc	3 53 89	#@in 160
 	LOAD	$10, $f2, 2
-	.loc	2 23 82
+	.loc	3 23 76	#@in 162
 	sub_s	$8, $8, $f20
-	.loc	2 23 93
+	.loc	3 23 87	#@in 162
 	sub_s	$9, $9, $26
-	.loc	2 27 73
+	.loc	3 27 67	#@in 164
 	mul_s	$11, $8, $8
-	.loc	2 27 85
+	.loc	3 27 79	#@in 164
 	mul_s	$14, $9, $9
-	.loc	2 23 104
+	.loc	3 23 98	#@in 162
 	sub_s	$f17, $10, $f18
-	.loc	2 27 85
+	.loc	3 27 67	#@in 164
 	add_s	$10, $11, $14
-	.loc	2 27 97
+	.loc	3 27 91	#@in 164
 	mul_s	$11, $f17, $f17
+	.loc	3 27 67	#@in 164
 	add_s	$11, $10, $11
 	FPINVSQRT	$10, $11
-	.loc	2 25 78
+	.loc	3 25 72	#@in 165
 	mul_s	$24, $8, $10
-	.loc	2 25 87
+	.loc	3 25 81	#@in 165
 	mul_s	$25, $9, $10
 	lw	$f6, 20($sp)
-	.loc	2 27 73
+	.loc	3 27 67	#@in 166
 	mul_s	$8, $f6, $24
 	lw	$f23, 24($sp)
-	.loc	2 27 85
+	.loc	3 27 79	#@in 166
 	mul_s	$9, $f23, $25
-	.loc	2 25 96
+	.loc	3 25 90	#@in 165
 	mul_s	$6, $f17, $10
-	.loc	2 27 85
+	.loc	3 27 67	#@in 166
 	add_s	$8, $8, $9
 	lw	$f22, 28($sp)
-	.loc	2 27 97
+	.loc	3 27 91	#@in 166
 	mul_s	$9, $f22, $6
+	.loc	3 27 67	#@in 166
 	add_s	$f1, $8, $9
-	.loc	11 85 16
+	.loc	8 85 16	#@in 13
 	c_ole_s	$f1, $zero
 	bc1f	.trax_main.327
-	.loc	10 58 18
+	.loc	11 58 12	#@in 167
 	FPSQRT	$f19, $11
 .trax_main.326:
 	lw	$8, 128($sp)
 	lw	$6, 196($sp)
-	.loc	11 85 16
+	.loc	8 85 16	#@in 13
 	j	.trax_main.431
 	lw	$f31, 192($sp)
 .trax_main.327:
 	sw	$f1, 32($sp)
-	.loc	5 94 22
+	.loc	6 94 16	#@in 168
 	and_m	$f1, $24, $f10
-	.loc	5 94 43
+	.loc	6 94 37	#@in 168
 	and_m	$f3, $25, $f10
-	.loc	5 95 18
+	.loc	6 95 12	#@in 169
 	c_ole_s	$f3, $f1
 	bc1f	.trax_main.332
-	.loc	5 94 64
+	.loc	6 94 58	#@in 168
 	and_m	$8, $6, $f10
 .trax_main.329:
-	.loc	5 95 30
+	.loc	6 95 12	#@in 169
 	c_ole_s	$8, $f1
 	bc1f	.trax_main.332
 	lw	$8, 188($sp)
@@ -3449,7 +3786,7 @@ trax_main:
 	movt	$3, $f6, $fcc0
 .trax_main.333:
 	lw	$8, 188($sp)
-	.loc	5 96 20
+	.loc	6 96 12	#@in 169
 	bne	$3, $8, .trax_main.335.d
 	addiu	$f15, $3, 1
 .trax_main.334:
@@ -3462,13 +3799,13 @@ trax_main:
 	lw	$8, 188($sp)
 .trax_main.336:
 	lw	$8, 188($sp)
-	.loc	5 97 20
+	.loc	6 97 12	#@in 169
 	beq	$f15, $8, .trax_main.339
 	lw	$11, 128($sp)
 .trax_main.338:
 	addiu	$11, $f15, 1
 .trax_main.339:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 170
 	beqz	$3, .trax_main.342
 	move	$8, $24
 .trax_main.341:
@@ -3479,6 +3816,7 @@ trax_main:
 	c_olt_s	$8, $zero
 	move	$7, $f15
 	movt	$7, $11, $fcc0
+	.loc	6 89 59	#@in 171
 	beqz	$7, .trax_main.345
 	move	$9, $24
 .trax_main.344:
@@ -3488,6 +3826,7 @@ trax_main:
 .trax_main.345:
 	c_olt_s	$8, $zero
 	movt	$11, $f15, $fcc0
+	.loc	6 89 59	#@in 172
 	beqz	$11, .trax_main.348
 	move	$15, $24
 .trax_main.347:
@@ -3495,6 +3834,7 @@ trax_main:
 	move	$15, $6
 	movz	$15, $25, $2
 .trax_main.348:
+	.loc	6 89 59	#@in 173
 	beqz	$7, .trax_main.351
 	move	$f15, $f20
 .trax_main.350:
@@ -3502,6 +3842,7 @@ trax_main:
 	move	$f15, $f18
 	movz	$f15, $26, $f0
 .trax_main.351:
+	.loc	6 89 59	#@in 174
 	beqz	$11, .trax_main.354
 	move	$4, $f20
 .trax_main.353:
@@ -3509,6 +3850,7 @@ trax_main:
 	move	$4, $f18
 	movz	$4, $26, $f0
 .trax_main.354:
+	.loc	6 89 59	#@in 175
 	beqz	$3, .trax_main.357
 	move	$fp, $f20
 .trax_main.356:
@@ -3516,44 +3858,38 @@ trax_main:
 	move	$fp, $f18
 	movz	$fp, $26, $f6
 .trax_main.357:
-	.loc	8 31 26
+	.loc	10 31 16	#@in 177
 	sub_s	$f6, $f20, $f20
-	.loc	8 31 48
+	.loc	10 31 38	#@in 177
 	sub_s	$f9, $26, $26
-	.loc	8 31 70
+	.loc	10 31 60	#@in 177
 	sub_s	$f8, $f18, $f18
-	.loc	8 31 48
 	add_s	$f9, $f6, $f9
-	.loc	8 31 92
+	.loc	10 31 82	#@in 177
 	sub_s	$f6, $24, $24
-	.loc	8 31 70
 	add_s	$f9, $f9, $f8
-	.loc	8 31 114
+	.loc	10 31 104	#@in 177
 	sub_s	$f8, $25, $25
-	.loc	8 31 92
 	add_s	$f6, $f9, $f6
-	.loc	8 31 136
+	.loc	10 31 126	#@in 177
 	sub_s	$f9, $6, $6
-	.loc	8 31 114
 	add_s	$f6, $f6, $f8
-	.loc	8 31 136
 	add_s	$f6, $f6, $f9
-	.loc	8 32 17
+	.loc	10 32 12	#@in 177
 	c_eq_s	$f6, $zero
 	bc1f	.trax_main.360
 	lw	$f16, 128($sp)
 .trax_main.359:
-	.loc	8 32 48
+	.loc	10 32 25	#@in 177
 	add_s	$f3, $f1, $f3
 	and_m	$f6, $6, $f10
-	.loc	8 32 65
 	add_s	$f6, $f3, $f6
 	c_olt_s	$zero, $f6
 	lw	$f6, 148($sp)
 	move	$f16, $f6
 	movf	$f16, $zero, $fcc0
 .trax_main.360:
-	.loc	8 44 22
+	.loc	10 44 12	#@in 176
 	beqz	$f16, .trax_main.363
 	lw	$10, 128($sp)
 .trax_main.362:
@@ -3562,7 +3898,7 @@ trax_main:
 	move	$10, $f6
 	movf	$10, $zero, $fcc0
 .trax_main.363:
-	.loc	9 84 34
+	.loc	7 84 10	#@in 15
 	bnez	$10, .trax_main.365.d
 	FPINV	$10, $24
 .trax_main.364:
@@ -3586,7 +3922,7 @@ trax_main:
 	subu	$f17, $f12, $f3
 	c_olt_s	$f30, $zero
 	lw	$14, 212($sp)
-	.loc	8 71 75
+	.loc	10 71 59	#@in 179
 	addu	$14, $14, $f17
 	lw	$24, 228($sp)
 	sw	$f17, 208($sp)
@@ -3595,205 +3931,206 @@ trax_main:
 	movt	$23, $f12, $fcc0
 	LOAD	$6, $14, 0
 	lw	$14, 212($sp)
-	.loc	8 72 79
+	.loc	10 72 63	#@in 179
 	addu	$24, $14, $f2
 	lw	$2, 224($sp)
 	sw	$f2, 204($sp)
 	subu	$27, $2, $23
 	sw	$27, 200($sp)
-	.loc	8 71 29
+	.loc	10 71 17	#@in 179
 	addu	$14, $14, $f3
-	.loc	8 72 79
+	.loc	10 72 63	#@in 179
 	LOAD	$f6, $24, 0
 	lw	$24, 212($sp)
-	.loc	8 73 79
+	.loc	10 73 63	#@in 179
 	addu	$24, $24, $27
-	.loc	8 71 29
+	.loc	10 71 17	#@in 179
 	LOAD	$f16, $14, 0
 	lw	$14, 212($sp)
 	addu	$14, $14, $f11
-	.loc	8 73 79
+	.loc	10 73 63	#@in 179
 	LOAD	$f12, $24, 0
-	.loc	8 72 34
+	.loc	10 72 17	#@in 179
 	LOAD	$24, $14, 1
 	lw	$14, 212($sp)
 	addu	$14, $14, $23
-	.loc	8 73 34
+	.loc	10 73 17	#@in 179
 	LOAD	$14, $14, 2
-	.loc	8 71 81
+	.loc	10 71 59	#@in 179
 	sub_s	$f8, $6, $f20
-	.loc	8 72 85
+	.loc	10 72 63	#@in 179
 	sub_s	$f13, $f6, $26
-	.loc	8 71 35
+	.loc	10 71 17	#@in 179
 	sub_s	$25, $f16, $f20
-	.loc	8 73 85
+	.loc	10 73 63	#@in 179
 	sub_s	$f16, $f12, $f18
-	.loc	8 71 92
+	.loc	10 71 58	#@in 179
 	mul_s	$f12, $f8, $10
-	.loc	8 72 39
+	.loc	10 72 17	#@in 179
 	sub_s	$24, $24, $26
-	.loc	8 72 96
+	.loc	10 72 62	#@in 179
 	mul_s	$f17, $f13, $f28
-	.loc	8 73 39
+	.loc	10 73 17	#@in 179
 	sub_s	$14, $14, $f18
-	.loc	8 71 46
+	.loc	10 71 16	#@in 179
 	mul_s	$25, $25, $10
-	.loc	8 73 96
+	.loc	10 73 62	#@in 179
 	mul_s	$6, $f16, $f30
 	mul_s	$f16, $f12, $19
-	.loc	8 72 50
+	.loc	10 72 16	#@in 179
 	mul_s	$24, $24, $f28
 	mul_s	$f17, $f17, $19
-	.loc	8 73 50
+	.loc	10 73 16	#@in 179
 	mul_s	$14, $14, $f30
 	FPMAX	$27, $25, $zero
 	mul_s	$25, $6, $19
-	.loc	8 76 36
+	.loc	10 76 28	#@in 179
 	FPMIN	$2, $f16, $f19
-	.loc	8 75 36
+	.loc	10 75 20	#@in 179
 	FPMAX	$24, $24, $27
-	.loc	8 76 36
+	.loc	10 76 20	#@in 179
 	FPMIN	$27, $f17, $2
-	.loc	8 75 36
+	.loc	10 75 12	#@in 179
 	FPMAX	$14, $14, $24
-	.loc	8 76 36
+	.loc	10 76 12	#@in 179
 	FPMIN	$24, $25, $27
-	.loc	8 87 12
+	.loc	10 87 12	#@in 178
 	c_ole_s	$14, $24
 	bc1t	.trax_main.367.d
-	.loc	6 10 25
+	.loc	4 10 17	#@in 15
 	c_ole_s	$5, $14
 .trax_main.366:
 	lw	$8, 32($sp)
 	lw	$f18, 128($sp)
-	.loc	8 87 12
+	.loc	10 87 12	#@in 178
 	j	.trax_main.430
 	lw	$f25, 128($sp)
 .trax_main.367:
-	.loc	6 10 25
+	.loc	4 10 17	#@in 15
 	c_ole_s	$5, $14
 .trax_main.367.d:
 	bc1f	.trax_main.369.d
-	.loc	10 48 16
+	.loc	11 48 12	#@in 180
 	div_s	$17, $9, $8
 .trax_main.368:
 	lw	$8, 32($sp)
 	lw	$f18, 128($sp)
-	.loc	6 10 25
+	.loc	4 10 17	#@in 15
 	j	.trax_main.430
 	lw	$f25, 128($sp)
 .trax_main.369:
-	.loc	10 48 16
+	.loc	11 48 12	#@in 180
 	div_s	$17, $9, $8
 .trax_main.369.d:
+	.loc	11 48 12	#@in 181
 	div_s	$f26, $15, $8
 	FPINV	$f0, $8
-	.loc	9 94 39
+	.loc	7 94 17	#@in 15
 	addiu	$24, $sp, 1360
 	lw	$25, 128($sp)
 	lw	$f9, 128($sp)
 .trax_main.370:
 	sll	$8, $25, 3
 	lw	$9, 212($sp)
-	.loc	9 87 30
+	.loc	7 87 20	#@in 15
 	addu	$8, $9, $8
-	.loc	9 88 27
+	.loc	7 88 21	#@in 15
 	LOAD	$15, $8, 6
-	.loc	9 90 21
+	.loc	7 90 21	#@in 15
 	bgez	$15, .trax_main.379
-	.loc	9 89 27
+	.loc	7 89 21	#@in 15
 	LOAD	$25, $8, 7
 .trax_main.371:
 	sll	$8, $25, 3
 	lw	$9, 212($sp)
-	.loc	9 91 51
+	.loc	7 91 41	#@in 15
 	addu	$9, $9, $8
 	lw	$f17, 208($sp)
-	.loc	8 71 75
+	.loc	10 71 59	#@in 183
 	addu	$6, $9, $f17
 	LOAD	$8, $6, 0
 	lw	$f2, 204($sp)
-	.loc	8 72 79
+	.loc	10 72 63	#@in 183
 	addu	$14, $9, $f2
-	.loc	8 71 29
+	.loc	10 71 17	#@in 183
 	addu	$15, $9, $f3
-	.loc	8 72 79
+	.loc	10 72 63	#@in 183
 	LOAD	$f6, $14, 0
 	lw	$27, 200($sp)
-	.loc	8 73 79
+	.loc	10 73 63	#@in 183
 	addu	$f8, $9, $27
-	.loc	8 71 29
+	.loc	10 71 17	#@in 183
 	LOAD	$f1, $15, 0
 	addu	$f16, $9, $f11
-	.loc	8 73 79
+	.loc	10 73 63	#@in 183
 	LOAD	$f14, $f8, 0
-	.loc	8 71 75
+	.loc	10 71 59	#@in 185
 	LOAD	$f13, $6, 8
-	.loc	8 72 34
+	.loc	10 72 17	#@in 183
 	LOAD	$6, $f16, 1
 	addu	$f17, $9, $23
-	.loc	8 72 79
+	.loc	10 72 63	#@in 185
 	LOAD	$f12, $14, 8
-	.loc	8 73 34
+	.loc	10 73 17	#@in 183
 	LOAD	$14, $f17, 2
-	.loc	8 71 29
+	.loc	10 71 17	#@in 185
 	LOAD	$15, $15, 8
-	.loc	8 73 79
+	.loc	10 73 63	#@in 185
 	LOAD	$f8, $f8, 8
-	.loc	8 71 81
+	.loc	10 71 59	#@in 183
 	sub_s	$f21, $8, $f20
-	.loc	8 72 34
+	.loc	10 72 17	#@in 185
 	LOAD	$9, $f16, 9
-	.loc	8 72 85
+	.loc	10 72 63	#@in 183
 	sub_s	$f16, $f6, $26
-	.loc	8 73 34
+	.loc	10 73 17	#@in 185
 	LOAD	$8, $f17, 10
-	.loc	8 71 35
+	.loc	10 71 17	#@in 183
 	sub_s	$f6, $f1, $f20
-	.loc	8 73 85
+	.loc	10 73 63	#@in 183
 	sub_s	$f17, $f14, $f18
-	.loc	8 71 92
+	.loc	10 71 58	#@in 183
 	mul_s	$f25, $f21, $10
 	sub_s	$f14, $f13, $f20
-	.loc	8 72 39
+	.loc	10 72 17	#@in 183
 	sub_s	$6, $6, $26
-	.loc	8 72 96
+	.loc	10 72 62	#@in 183
 	mul_s	$f16, $f16, $f28
 	sub_s	$f21, $f12, $26
-	.loc	8 73 39
+	.loc	10 73 17	#@in 183
 	sub_s	$f1, $14, $f18
-	.loc	8 71 46
+	.loc	10 71 16	#@in 183
 	mul_s	$f12, $f6, $10
-	.loc	8 73 96
+	.loc	10 73 62	#@in 183
 	mul_s	$f13, $f17, $f30
 	mul_s	$16, $f25, $19
 	sub_s	$15, $15, $f20
 	sub_s	$f6, $f8, $f18
 	mul_s	$f14, $f14, $10
-	.loc	8 72 50
+	.loc	10 72 16	#@in 183
 	mul_s	$6, $6, $f28
 	mul_s	$14, $f16, $19
 	sub_s	$9, $9, $26
 	mul_s	$f8, $f21, $f28
-	.loc	8 73 50
+	.loc	10 73 16	#@in 183
 	mul_s	$f1, $f1, $f30
 	FPMAX	$f16, $f12, $zero
 	mul_s	$f12, $f13, $19
-	.loc	8 76 36
+	.loc	10 76 28	#@in 183
 	FPMIN	$f17, $16, $f19
 	sub_s	$f13, $8, $f18
 	mul_s	$15, $15, $10
 	mul_s	$f6, $f6, $f30
 	mul_s	$f14, $f14, $19
-	.loc	8 75 36
+	.loc	10 75 20	#@in 183
 	FPMAX	$f16, $6, $f16
-	.loc	8 76 36
+	.loc	10 76 20	#@in 183
 	FPMIN	$27, $14, $f17
 	mul_s	$9, $9, $f28
 	mul_s	$14, $f8, $19
-	.loc	8 75 36
+	.loc	10 75 12	#@in 183
 	FPMAX	$8, $f1, $f16
-	.loc	8 76 36
+	.loc	10 76 12	#@in 183
 	FPMIN	$f1, $f12, $27
 	mul_s	$6, $f13, $f30
 	FPMAX	$27, $15, $zero
@@ -3807,291 +4144,306 @@ trax_main:
 	FPMIN	$9, $15, $9
 	c_ole_s	$6, $9
 	movf	$6, $5, $fcc0
-	.loc	9 93 17
+	.loc	7 93 17	#@in 15
 	c_olt_s	$8, $5
 	bc1f	.trax_main.375
 	addiu	$14, $25, 1
 .trax_main.372:
-	.loc	9 93 23
+	.loc	7 93 23	#@in 15
 	c_olt_s	$6, $5
 	bc1f	.trax_main.378
 	sll	$27, $f9, 2
 .trax_main.374:
-	.loc	9 94 23
+	.loc	7 94 17	#@in 15
 	addu	$27, $24, $27
 	sw	$14, 0($27)
-	.loc	9 95 24
+	.loc	7 95 17	#@in 15
 	j	.trax_main.370
 	addiu	$f9, $f9, 1
 .trax_main.375:
-	.loc	9 98 23
+	.loc	7 98 23	#@in 15
 	c_olt_s	$6, $5
 	bc1f	.trax_main.427
 	nop
 .trax_main.378:
 	c_olt_s	$8, $5
 	movt	$14, $25, $fcc0
-	.loc	9 99 24
+	.loc	7 99 24	#@in 15
 	j	.trax_main.370
 	move	$25, $14
 .trax_main.379:
-	.loc	9 103 33
+	.loc	7 103 33	#@in 15
 	blez	$15, .trax_main.427
 	nop
 .trax_main.380:
 	lw	$f12, 128($sp)
 .trax_main.382:
-	.loc	5 184 18
+	.loc	6 184 14	#@in 18
 	addu	$14, $25, $7
-	.loc	5 184 34
+	.loc	6 184 30	#@in 18
 	addu	$f8, $25, $11
-	.loc	5 184 50
+	.loc	6 184 46	#@in 18
 	addu	$f13, $25, $3
-	.loc	5 185 23
+	.loc	6 185 17	#@in 18
 	LOAD	$f21, $14, 0
-	.loc	5 185 43
+	.loc	6 185 37	#@in 18
 	LOAD	$9, $f8, 0
-	.loc	5 185 63
+	.loc	6 185 57	#@in 18
 	LOAD	$f1, $f13, 0
-	.loc	5 186 23
+	.loc	6 186 17	#@in 18
 	LOAD	$8, $14, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 18
 	LOAD	$f6, $f8, 3
-	.loc	5 186 63
+	.loc	6 186 57	#@in 18
 	LOAD	$6, $f13, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 18
 	LOAD	$f29, $14, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 18
 	LOAD	$f8, $f8, 6
-	.loc	5 187 63
+	.loc	6 187 57	#@in 18
 	LOAD	$f31, $f13, 6
-	.loc	5 191 102
+	.loc	6 191 96	#@in 18
 	sub_s	$f14, $6, $f1
-	.loc	5 191 91
+	.loc	6 191 85	#@in 18
 	sub_s	$14, $f6, $9
-	.loc	5 191 54
+	.loc	6 191 48	#@in 18
 	sub_s	$f13, $f8, $9
-	.loc	5 191 65
+	.loc	6 191 59	#@in 18
 	sub_s	$16, $f31, $f1
-	.loc	5 191 80
+	.loc	6 191 74	#@in 18
 	sub_s	$f16, $8, $f21
-	.loc	5 191 43
+	.loc	6 191 37	#@in 18
 	sub_s	$f17, $f29, $f21
-	.loc	2 31 21
+	.loc	3 31 15	#@in 186
 	mul_s	$f2, $f13, $f14
-	.loc	2 31 33
+	.loc	3 31 27	#@in 186
 	mul_s	$27, $16, $14
-	.loc	2 31 44
+	.loc	3 31 38	#@in 186
 	mul_s	$16, $16, $f16
-	.loc	2 31 56
+	.loc	3 31 50	#@in 186
 	mul_s	$2, $f17, $f14
-	.loc	2 31 33
+	.loc	3 31 15	#@in 186
 	sub_s	$f14, $f2, $27
-	.loc	2 31 56
+	.loc	3 31 38	#@in 186
 	sub_s	$f2, $16, $2
-	.loc	2 31 67
+	.loc	3 31 61	#@in 186
 	mul_s	$f17, $f17, $14
-	.loc	2 31 79
+	.loc	3 31 73	#@in 186
 	mul_s	$f16, $f13, $f16
-	.loc	2 27 73
+	.loc	3 27 67	#@in 187
 	mul_s	$f13, $f14, $f14
-	.loc	2 27 85
+	.loc	3 27 79	#@in 187
 	mul_s	$f14, $f2, $f2
-	.loc	2 31 79
+	.loc	3 31 61	#@in 186
 	sub_s	$f2, $f17, $f16
-	.loc	2 27 85
+	.loc	3 27 67	#@in 187
 	add_s	$f13, $f13, $f14
-	.loc	2 27 97
+	.loc	3 27 91	#@in 187
 	mul_s	$f2, $f2, $f2
+	.loc	3 27 67	#@in 187
 	add_s	$f2, $f13, $f2
-	.loc	5 192 29
+	.loc	6 192 29	#@in 18
 	c_eq_s	$f2, $zero
 	bc1t	.trax_main.424
-	.loc	5 197 58
+	.loc	6 197 52	#@in 18
 	sub_s	$f31, $f31, $fp
 .trax_main.384:
-	.loc	5 196 58
+	.loc	6 196 52	#@in 18
 	sub_s	$6, $6, $fp
-	.loc	5 197 22
+	.loc	6 197 16	#@in 18
 	sub_s	$f13, $f29, $f15
-	.loc	5 200 29
+	.loc	6 200 21	#@in 18
 	mul_s	$f14, $17, $f31
-	.loc	5 196 40
+	.loc	6 196 34	#@in 18
 	sub_s	$f6, $f6, $4
-	.loc	5 199 51
+	.loc	6 199 43	#@in 18
 	mul_s	$f16, $f26, $6
-	.loc	5 197 40
+	.loc	6 197 34	#@in 18
 	sub_s	$f8, $f8, $4
-	.loc	5 200 51
+	.loc	6 200 43	#@in 18
 	mul_s	$f17, $f26, $f31
-	.loc	5 196 22
+	.loc	6 196 16	#@in 18
 	sub_s	$14, $8, $f15
-	.loc	5 199 29
+	.loc	6 199 21	#@in 18
 	mul_s	$f2, $17, $6
-	.loc	5 200 29
+	.loc	6 200 16	#@in 18
 	sub_s	$f29, $f13, $f14
-	.loc	5 199 51
+	.loc	6 199 38	#@in 18
 	sub_s	$8, $f6, $f16
-	.loc	5 200 51
+	.loc	6 200 38	#@in 18
 	sub_s	$f25, $f8, $f17
-	.loc	5 199 29
+	.loc	6 199 16	#@in 18
 	sub_s	$f8, $14, $f2
-	.loc	5 143 19
+	.loc	6 143 15	#@in 188
 	mul_s	$16, $f29, $8
-	.loc	5 143 27
+	.loc	6 143 23	#@in 188
 	mul_s	$f6, $f25, $f8
+	.loc	6 143 15	#@in 188
 	sub_s	$f24, $16, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 188
 	c_eq_s	$f24, $zero
 	bc1f	.trax_main.387
-	.loc	5 133 26
+	.loc	6 133 16	#@in 189
 	mul_s	$f13, $18, $f29
 .trax_main.386:
-	.loc	5 133 44
+	.loc	6 133 34	#@in 189
 	mul_s	$f14, $18, $8
-	.loc	5 133 26
+	.loc	6 133 16	#@in 190
 	mul_s	$14, $18, $f25
-	.loc	5 133 44
+	.loc	6 133 34	#@in 190
 	mul_s	$f17, $18, $f8
-	.loc	5 134 27
+	.loc	6 134 22	#@in 189
 	sub_s	$f16, $f13, $f29
-	.loc	5 134 47
+	.loc	6 134 42	#@in 189
 	sub_s	$27, $f14, $8
-	.loc	5 134 27
+	.loc	6 134 22	#@in 190
 	sub_s	$f2, $14, $f25
-	.loc	5 134 47
+	.loc	6 134 42	#@in 190
 	sub_s	$20, $f17, $f8
-	.loc	5 134 27
+	.loc	6 134 16	#@in 189
 	sub_s	$f22, $f13, $f16
-	.loc	5 134 47
+	.loc	6 134 36	#@in 189
 	sub_s	$f16, $f14, $27
-	.loc	5 134 27
+	.loc	6 134 16	#@in 190
 	sub_s	$f23, $14, $f2
-	.loc	5 134 47
+	.loc	6 134 36	#@in 190
 	sub_s	$14, $f17, $20
-	.loc	5 135 20
+	.loc	6 135 16	#@in 189
 	sub_s	$f14, $f29, $f22
-	.loc	5 136 34
+	.loc	6 136 29	#@in 189
 	mul_s	$f17, $f22, $f16
-	.loc	5 135 20
+	.loc	6 135 16	#@in 190
 	sub_s	$f24, $f25, $f23
-	.loc	5 136 34
+	.loc	6 136 29	#@in 190
 	mul_s	$20, $f23, $14
-	.loc	5 135 33
+	.loc	6 135 29	#@in 189
 	sub_s	$f13, $8, $f16
-	.loc	5 136 34
+	.loc	6 136 25	#@in 189
 	sub_s	$f17, $16, $f17
-	.loc	5 136 45
+	.loc	6 136 40	#@in 189
 	mul_s	$27, $f14, $f16
-	.loc	5 135 33
+	.loc	6 135 29	#@in 190
 	sub_s	$f16, $f8, $14
-	.loc	5 136 34
+	.loc	6 136 25	#@in 190
 	sub_s	$f2, $f6, $20
-	.loc	5 136 45
+	.loc	6 136 40	#@in 190
 	mul_s	$f6, $f24, $14
+	.loc	6 136 24	#@in 189
 	sub_s	$f17, $f17, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 189
 	mul_s	$14, $f22, $f13
-	.loc	5 136 45
+	.loc	6 136 24	#@in 190
 	sub_s	$f6, $f2, $f6
-	.loc	5 136 56
+	.loc	6 136 51	#@in 190
 	mul_s	$f2, $f23, $f16
-	.loc	5 136 17
+	.loc	6 136 12	#@in 189
 	mul_s	$f13, $f14, $f13
-	.loc	5 136 56
+	.loc	6 136 23	#@in 189
 	sub_s	$f17, $f17, $14
-	.loc	5 136 17
+	.loc	6 136 12	#@in 190
 	mul_s	$f14, $f24, $f16
-	.loc	5 136 56
+	.loc	6 136 23	#@in 190
 	sub_s	$f2, $f6, $f2
+	.loc	6 136 12	#@in 189
 	sub_s	$f6, $f13, $f17
+	.loc	6 136 12	#@in 190
 	sub_s	$f2, $f14, $f2
-	.loc	5 145 60
+	.loc	6 145 13	#@in 188
 	sub_s	$f24, $f6, $f2
 .trax_main.387:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 18
 	sub_s	$f1, $f1, $fp
-	.loc	5 195 22
+	.loc	6 195 16	#@in 18
 	sub_s	$f2, $f21, $f15
-	.loc	5 198 29
+	.loc	6 198 21	#@in 18
 	mul_s	$f6, $17, $f1
-	.loc	5 195 40
+	.loc	6 195 34	#@in 18
 	sub_s	$f13, $9, $4
-	.loc	5 198 51
+	.loc	6 198 43	#@in 18
 	mul_s	$f14, $f26, $f1
-	.loc	5 198 29
+	.loc	6 198 16	#@in 18
 	sub_s	$9, $f2, $f6
-	.loc	5 198 51
+	.loc	6 198 38	#@in 18
 	sub_s	$f21, $f13, $f14
-	.loc	5 143 19
+	.loc	6 143 15	#@in 191
 	mul_s	$16, $9, $f25
-	.loc	5 143 27
+	.loc	6 143 23	#@in 191
 	mul_s	$f6, $f21, $f29
+	.loc	6 143 15	#@in 191
 	sub_s	$f22, $16, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 191
 	c_eq_s	$f22, $zero
 	bc1f	.trax_main.390
-	.loc	5 133 26
+	.loc	6 133 16	#@in 192
 	mul_s	$f13, $18, $9
 .trax_main.389:
 	mul_s	$f14, $18, $f25
+	.loc	6 133 16	#@in 193
 	mul_s	$f17, $18, $f21
 	mul_s	$14, $18, $f29
-	.loc	5 134 27
+	.loc	6 134 22	#@in 192
 	sub_s	$f16, $f13, $9
 	sub_s	$27, $f14, $f25
+	.loc	6 134 22	#@in 193
 	sub_s	$f2, $f17, $f21
 	sub_s	$20, $14, $f29
+	.loc	6 134 16	#@in 192
 	sub_s	$f22, $f13, $f16
 	sub_s	$f16, $f14, $27
+	.loc	6 134 16	#@in 193
 	sub_s	$f23, $f17, $f2
 	sub_s	$20, $14, $20
-	.loc	5 135 20
+	.loc	6 135 16	#@in 192
 	sub_s	$f14, $9, $f22
-	.loc	5 136 34
+	.loc	6 136 29	#@in 192
 	mul_s	$f17, $f22, $f16
-	.loc	5 135 20
+	.loc	6 135 16	#@in 193
 	sub_s	$f13, $f21, $f23
-	.loc	5 136 34
+	.loc	6 136 29	#@in 193
 	mul_s	$f2, $f23, $20
 	sub_s	$14, $f25, $f16
+	.loc	6 136 25	#@in 192
 	sub_s	$f17, $16, $f17
-	.loc	5 136 45
+	.loc	6 136 40	#@in 192
 	mul_s	$27, $f14, $f16
 	sub_s	$f16, $f29, $20
-	.loc	5 136 34
+	.loc	6 136 25	#@in 193
 	sub_s	$f2, $f6, $f2
-	.loc	5 136 45
+	.loc	6 136 40	#@in 193
 	mul_s	$f6, $f13, $20
+	.loc	6 136 24	#@in 192
 	sub_s	$f17, $f17, $27
-	.loc	5 136 56
+	.loc	6 136 51	#@in 192
 	mul_s	$27, $f22, $14
-	.loc	5 136 45
+	.loc	6 136 24	#@in 193
 	sub_s	$f2, $f2, $f6
-	.loc	5 136 56
+	.loc	6 136 51	#@in 193
 	mul_s	$f6, $f23, $f16
-	.loc	5 136 17
+	.loc	6 136 12	#@in 192
 	mul_s	$f14, $f14, $14
-	.loc	5 136 56
+	.loc	6 136 23	#@in 192
 	sub_s	$f17, $f17, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 193
 	mul_s	$f13, $f13, $f16
-	.loc	5 136 56
+	.loc	6 136 23	#@in 193
 	sub_s	$f2, $f2, $f6
+	.loc	6 136 12	#@in 192
 	sub_s	$f6, $f14, $f17
+	.loc	6 136 12	#@in 193
 	sub_s	$f2, $f13, $f2
-	.loc	5 145 60
+	.loc	6 145 13	#@in 191
 	sub_s	$f22, $f6, $f2
 .trax_main.390:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 194
 	mul_s	$16, $f8, $f21
-	.loc	5 143 27
+	.loc	6 143 23	#@in 194
 	mul_s	$f6, $8, $9
+	.loc	6 143 15	#@in 194
 	sub_s	$f23, $16, $f6
-	.loc	5 144 23
+	.loc	6 144 23	#@in 194
 	c_eq_s	$f23, $zero
 	bc1f	.trax_main.393.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 18
 	c_olt_s	$f24, $zero
 .trax_main.392:
 	mul_s	$f13, $18, $f8
@@ -4107,80 +4459,84 @@ trax_main:
 	sub_s	$f14, $f16, $f2
 	sub_s	$f16, $14, $20
 	sub_s	$f13, $f8, $f23
-	.loc	5 136 34
+	.loc	6 136 29	#@in 195
 	mul_s	$f2, $f23, $f17
 	sub_s	$14, $8, $f14
+	.loc	6 136 29	#@in 196
 	mul_s	$27, $f14, $f16
 	sub_s	$20, $f21, $f17
+	.loc	6 136 25	#@in 195
 	sub_s	$f2, $16, $f2
-	.loc	5 136 45
+	.loc	6 136 40	#@in 195
 	mul_s	$16, $f13, $f17
 	sub_s	$f17, $9, $f16
-	.loc	5 136 34
+	.loc	6 136 25	#@in 196
 	sub_s	$f6, $f6, $27
-	.loc	5 136 45
+	.loc	6 136 40	#@in 196
 	mul_s	$2, $14, $f16
+	.loc	6 136 24	#@in 195
 	sub_s	$f16, $f2, $16
-	.loc	5 136 56
+	.loc	6 136 51	#@in 195
 	mul_s	$27, $f23, $20
-	.loc	5 136 45
+	.loc	6 136 24	#@in 196
 	sub_s	$f2, $f6, $2
-	.loc	5 136 56
+	.loc	6 136 51	#@in 196
 	mul_s	$f14, $f14, $f17
-	.loc	5 136 17
+	.loc	6 136 12	#@in 195
 	mul_s	$f6, $f13, $20
-	.loc	5 136 56
+	.loc	6 136 23	#@in 195
 	sub_s	$27, $f16, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 196
 	mul_s	$f13, $14, $f17
-	.loc	5 136 56
+	.loc	6 136 23	#@in 196
 	sub_s	$f14, $f2, $f14
+	.loc	6 136 12	#@in 195
 	sub_s	$f6, $f6, $27
+	.loc	6 136 12	#@in 196
 	sub_s	$f13, $f13, $f14
-	.loc	5 145 60
+	.loc	6 145 13	#@in 194
 	sub_s	$f23, $f6, $f13
 .trax_main.393:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 18
 	c_olt_s	$f24, $zero
 .trax_main.393.d:
 	bc1t	.trax_main.400.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 18
 	c_olt_s	$zero, $f24
 .trax_main.395:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 18
 	c_olt_s	$f22, $zero
 	bc1t	.trax_main.400.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 18
 	c_olt_s	$zero, $f24
 .trax_main.397:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 18
 	c_olt_s	$f23, $zero
 	bc1f	.trax_main.407.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 18
 	add_s	$14, $f24, $f22
 .trax_main.400:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 18
 	c_olt_s	$zero, $f24
 .trax_main.400.d:
 	bc1t	.trax_main.424
-	.loc	5 204 64
+	.loc	6 204 64	#@in 18
 	c_olt_s	$zero, $f22
 .trax_main.402:
 	bc1t	.trax_main.424
-	.loc	5 204 76
+	.loc	6 204 76	#@in 18
 	c_olt_s	$zero, $f23
 .trax_main.404:
 	bc1t	.trax_main.424
 	nop
 .trax_main.407:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 18
 	add_s	$14, $f24, $f22
 .trax_main.407.d:
-	.loc	5 206 25
 	add_s	$f6, $14, $f23
-	.loc	5 207 17
+	.loc	6 207 11	#@in 18
 	and_m	$14, $f6, $f10
-	.loc	5 207 24
+	.loc	6 207 24	#@in 18
 	c_olt_s	$zero, $14
 	bc1f	.trax_main.424
 	mul_s	$14, $f0, $f1
@@ -4191,27 +4547,27 @@ trax_main:
 	mul_s	$2, $f0, $f31
 	add_s	$14, $14, $27
 	mul_s	$27, $f23, $2
-	.loc	5 211 22
+	.loc	6 211 16	#@in 18
 	c_olt_s	$f6, $zero
 	bc1f	.trax_main.412
 	add_s	$f13, $14, $27
 .trax_main.410:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 18
 	neg_s	$f13, $f13
 .trax_main.412:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 18
 	c_olt_s	$f6, $zero
 	bc1f	.trax_main.415
 	move	$f14, $f6
 .trax_main.414:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 18
 	neg_s	$f14, $f6
 .trax_main.415:
 	mul_s	$14, $zero, $f14
-	.loc	5 213 23
+	.loc	6 213 16	#@in 18
 	c_olt_s	$14, $f13
 	bc1f	.trax_main.424
-	.loc	5 213 42
+	.loc	6 213 35	#@in 18
 	mul_s	$14, $f19, $f14
 .trax_main.417:
 	c_ole_s	$f13, $14
@@ -4220,97 +4576,98 @@ trax_main:
 .trax_main.419:
 	mul_s	$16, $f0, $6
 	mul_s	$6, $f0, $f31
-	.loc	5 219 38
+	.loc	6 219 32	#@in 18
 	and_m	$14, $f1, $f10
-	.loc	5 219 49
+	.loc	6 219 43	#@in 18
 	and_m	$27, $16, $f10
-	.loc	5 221 38
+	.loc	6 221 32	#@in 18
 	and_m	$f13, $f21, $f10
-	.loc	5 221 49
+	.loc	6 221 43	#@in 18
 	and_m	$f14, $8, $f10
-	.loc	5 219 49
+	.loc	6 219 28	#@in 18
 	FPMAX	$8, $14, $27
-	.loc	5 219 61
+	.loc	6 219 55	#@in 18
 	and_m	$14, $6, $f10
-	.loc	5 221 49
+	.loc	6 221 28	#@in 18
 	FPMAX	$f13, $f13, $f14
-	.loc	5 221 61
+	.loc	6 221 55	#@in 18
 	and_m	$f14, $f25, $f10
-	.loc	5 219 61
+	.loc	6 219 24	#@in 18
 	FPMAX	$8, $8, $14
-	.loc	5 220 38
+	.loc	6 220 32	#@in 18
 	and_m	$9, $9, $f10
-	.loc	5 220 49
+	.loc	6 220 43	#@in 18
 	and_m	$14, $f8, $f10
-	.loc	5 221 61
+	.loc	6 221 24	#@in 18
 	FPMAX	$f8, $f13, $f14
-	.loc	5 220 49
+	.loc	6 220 28	#@in 18
 	FPMAX	$9, $9, $14
-	.loc	5 220 61
+	.loc	6 220 55	#@in 18
 	and_m	$14, $f29, $f10
-	.loc	5 224 49
+	.loc	6 224 40	#@in 18
 	add_s	$f16, $f8, $8
-	.loc	5 220 61
+	.loc	6 220 24	#@in 18
 	FPMAX	$f13, $9, $14
-	.loc	5 225 47
+	.loc	6 52 21	#@in 18
 	mul_s	$f14, $f5, $f13
-	.loc	5 224 49
+	.loc	6 54 21	#@in 18
 	mul_s	$f16, $22, $f16
-	.loc	5 223 49
+	.loc	6 223 40	#@in 18
 	add_s	$f17, $f13, $8
 	FPINV	$f6, $f6
-	.loc	5 225 56
+	.loc	6 52 21	#@in 18
 	mul_s	$f14, $f14, $f8
-	.loc	5 225 75
+	.loc	6 225 65	#@in 18
 	mul_s	$f16, $f16, $f13
-	.loc	5 223 49
+	.loc	6 54 21	#@in 18
 	mul_s	$f17, $22, $f17
-	.loc	5 225 75
+	.loc	6 52 21	#@in 18
 	add_s	$f13, $f14, $f16
-	.loc	5 225 94
+	.loc	6 225 84	#@in 18
 	mul_s	$f14, $f17, $f8
-	.loc	5 226 37
+	.loc	6 226 31	#@in 18
 	and_m	$14, $f24, $f10
-	.loc	5 226 47
+	.loc	6 226 41	#@in 18
 	and_m	$27, $f22, $f10
+	.loc	6 226 27	#@in 18
 	FPMAX	$14, $14, $27
-	.loc	5 226 58
+	.loc	6 226 52	#@in 18
 	and_m	$27, $f23, $f10
-	.loc	5 225 94
+	.loc	6 52 21	#@in 18
 	add_s	$f16, $f13, $f14
-	.loc	5 226 58
+	.loc	6 226 23	#@in 18
 	FPMAX	$f13, $14, $27
-	.loc	5 227 47
+	.loc	6 53 21	#@in 18
 	mul_s	$9, $21, $f13
 	lw	$2, 140($sp)
 	mul_s	$f17, $2, $f16
-	.loc	5 227 55
 	mul_s	$f16, $9, $8
-	.loc	5 227 74
+	.loc	6 227 64	#@in 18
 	mul_s	$9, $f17, $8
-	.loc	5 222 39
+	.loc	6 53 21	#@in 18
 	mul_s	$f14, $21, $8
 	mul_s	$f8, $f24, $f1
 	mul_s	$f17, $f22, $16
-	.loc	5 227 74
 	add_s	$f16, $f16, $9
-	.loc	5 227 93
+	.loc	6 227 83	#@in 18
 	mul_s	$8, $f14, $f13
 	add_s	$f8, $f8, $f17
 	mul_s	$f13, $f23, $6
+	.loc	6 53 21	#@in 18
 	add_s	$8, $f16, $8
 	add_s	$f8, $f8, $f13
+	.loc	6 227 25	#@in 18
 	mul_s	$f16, $f27, $8
-	.loc	5 227 108
+	.loc	6 227 102	#@in 18
 	and_m	$8, $f6, $f10
-	.loc	5 216 26
+	.loc	6 216 15	#@in 18
 	mul_s	$f17, $f8, $f6
-	.loc	5 227 108
+	.loc	6 227 25	#@in 18
 	mul_s	$8, $f16, $8
-	.loc	5 228 19
+	.loc	6 228 19	#@in 18
 	c_olt_s	$8, $f17
 	bc1f	.trax_main.424
-	.loc	6 10 25
+	.loc	4 10 17	#@in 15
 	c_olt_s	$f17, $5
 .trax_main.421:
 	bc1f	.trax_main.424
@@ -4321,11 +4678,11 @@ trax_main:
 	lw	$f25, 128($sp)
 .trax_main.424:
 	addiu	$f12, $f12, 1
-	.loc	9 103 33
+	.loc	7 103 33	#@in 15
 	bne	$f12, $15, .trax_main.382
 	addiu	$25, $25, 11
 .trax_main.427:
-	.loc	9 108 19
+	.loc	7 108 19	#@in 15
 	bnez	$f9, .trax_main.429
 	lw	$8, 32($sp)
 .trax_main.428:
@@ -4335,9 +4692,11 @@ trax_main:
 .trax_main.429:
 	sll	$8, $f9, 2
 	addu	$8, $24, $8
-	.loc	9 110 22
+	.loc	7 110 16	#@in 15
 	lw	$25, -4($8)
+	.loc	7 110 9	#@in 15
 	j	.trax_main.370
+	.loc	7 110 22	#@in 15
 	addiu	$f9, $f9, -1
 .trax_main.430:
 	lw	$f25, 128($sp)
@@ -4347,7 +4706,7 @@ trax_main:
 .trax_main.431:
 	lw	$6, 196($sp)
 	lw	$f31, 192($sp)
-	.loc	5 95 18
+	.loc	6 95 12	#@in 12
 	c_ole_s	$f31, $6
 	bc1f	.trax_main.436
 	lw	$2, 184($sp)
@@ -4355,7 +4714,6 @@ trax_main:
 	lw	$2, 184($sp)
 	and_m	$9, $2, $f10
 	lw	$6, 196($sp)
-	.loc	5 95 30
 	c_ole_s	$9, $6
 	bc1f	.trax_main.435
 	lw	$9, 128($sp)
@@ -4375,7 +4733,7 @@ trax_main:
 	lw	$10, 188($sp)
 .trax_main.437:
 	lw	$10, 188($sp)
-	.loc	5 96 20
+	.loc	6 96 12	#@in 12
 	bne	$9, $10, .trax_main.439.d
 	addiu	$15, $9, 1
 .trax_main.438:
@@ -4388,13 +4746,13 @@ trax_main:
 	lw	$10, 188($sp)
 .trax_main.440:
 	lw	$10, 188($sp)
-	.loc	5 97 20
+	.loc	6 97 12	#@in 12
 	beq	$15, $10, .trax_main.443
 	lw	$f15, 128($sp)
 .trax_main.442:
 	addiu	$f15, $15, 1
 .trax_main.443:
-	.loc	5 89 64
+	.loc	6 89 59	#@in 197
 	beqz	$9, .trax_main.446
 	lw	$10, 36($sp)
 .trax_main.445:
@@ -4407,6 +4765,7 @@ trax_main:
 	c_olt_s	$10, $zero
 	move	$11, $15
 	movt	$11, $f15, $fcc0
+	.loc	6 89 59	#@in 198
 	beqz	$11, .trax_main.449
 	lw	$26, 36($sp)
 .trax_main.448:
@@ -4418,6 +4777,7 @@ trax_main:
 .trax_main.449:
 	c_olt_s	$10, $zero
 	movt	$f15, $15, $fcc0
+	.loc	6 89 59	#@in 199
 	beqz	$f15, .trax_main.452
 	xori	$14, $f15, 1
 .trax_main.451:
@@ -4428,6 +4788,7 @@ trax_main:
 	lw	$at, 184($sp)
 	sw	$at, 36($sp)
 .trax_main.452:
+	.loc	6 89 59	#@in 200
 	beqz	$11, .trax_main.455
 	move	$f8, $12
 .trax_main.454:
@@ -4435,6 +4796,7 @@ trax_main:
 	move	$f8, $13
 	movz	$f8, $f7, $14
 .trax_main.455:
+	.loc	6 89 59	#@in 201
 	beqz	$f15, .trax_main.458
 	move	$f11, $12
 .trax_main.457:
@@ -4442,224 +4804,240 @@ trax_main:
 	move	$f11, $13
 	movz	$f11, $f7, $14
 .trax_main.458:
+	.loc	6 89 59	#@in 202
 	beqz	$9, .trax_main.461
 	xori	$15, $9, 1
 .trax_main.460:
 	movz	$13, $f7, $15
 	move	$12, $13
 .trax_main.461:
-	.loc	10 48 16
+	.loc	11 48 12	#@in 203
 	div_s	$3, $26, $10
 	lw	$13, 36($sp)
+	.loc	11 48 12	#@in 204
 	div_s	$27, $13, $10
-	.loc	5 184 50
+	.loc	6 184 46	#@in 207
 	addu	$14, $1, $9
-	.loc	5 186 63
+	.loc	6 186 57	#@in 207
 	LOAD	$13, $14, 3
-	.loc	5 187 63
+	.loc	6 187 57	#@in 207
 	LOAD	$15, $14, 6
-	.loc	5 184 18
+	.loc	6 184 14	#@in 207
 	addu	$4, $1, $11
-	.loc	5 184 34
+	.loc	6 184 30	#@in 207
 	addu	$6, $1, $f15
-	.loc	5 186 23
+	.loc	6 186 17	#@in 207
 	LOAD	$9, $4, 3
-	.loc	5 186 43
+	.loc	6 186 37	#@in 207
 	LOAD	$24, $6, 3
-	.loc	5 187 23
+	.loc	6 187 17	#@in 207
 	LOAD	$7, $4, 6
-	.loc	5 187 43
+	.loc	6 187 37	#@in 207
 	LOAD	$25, $6, 6
-	.loc	5 197 58
+	.loc	6 197 52	#@in 207
 	sub_s	$11, $15, $12
-	.loc	5 196 58
+	.loc	6 196 52	#@in 207
 	sub_s	$13, $13, $12
-	.loc	5 197 22
+	.loc	6 197 16	#@in 207
 	sub_s	$7, $7, $f8
-	.loc	5 196 40
+	.loc	6 196 34	#@in 207
 	sub_s	$26, $24, $f11
-	.loc	5 197 40
+	.loc	6 197 34	#@in 207
 	sub_s	$25, $25, $f11
-	.loc	5 200 29
+	.loc	6 200 21	#@in 207
 	mul_s	$f0, $3, $11
-	.loc	5 199 51
+	.loc	6 199 43	#@in 207
 	mul_s	$f1, $27, $13
-	.loc	5 200 51
+	.loc	6 200 43	#@in 207
 	mul_s	$f2, $27, $11
-	.loc	5 196 22
+	.loc	6 196 16	#@in 207
 	sub_s	$f3, $9, $f8
-	.loc	5 199 29
+	.loc	6 199 21	#@in 207
 	mul_s	$f6, $3, $13
-	.loc	5 200 29
+	.loc	6 200 16	#@in 207
 	sub_s	$24, $7, $f0
-	.loc	5 199 51
+	.loc	6 199 38	#@in 207
 	sub_s	$f15, $26, $f1
-	.loc	5 200 51
+	.loc	6 200 38	#@in 207
 	sub_s	$f7, $25, $f2
-	.loc	5 199 29
+	.loc	6 199 16	#@in 207
 	sub_s	$15, $f3, $f6
-	.loc	5 185 23
+	.loc	6 185 17	#@in 207
 	LOAD	$25, $4, 0
-	.loc	5 185 63
+	.loc	6 185 57	#@in 207
 	LOAD	$9, $14, 0
-	.loc	5 143 19
+	.loc	6 143 15	#@in 208
 	mul_s	$4, $24, $f15
-	.loc	5 143 27
+	.loc	6 143 23	#@in 208
 	mul_s	$26, $f7, $15
+	.loc	6 143 15	#@in 208
 	sub_s	$14, $4, $26
-	.loc	5 144 23
+	.loc	6 144 23	#@in 208
 	c_eq_s	$14, $zero
 	bc1f	.trax_main.464
-	.loc	5 185 43
+	.loc	6 185 37	#@in 207
 	LOAD	$f18, $6, 0
 .trax_main.463:
-	.loc	5 133 26
+	.loc	6 133 16	#@in 209
 	mul_s	$f1, $18, $24
-	.loc	5 133 44
+	.loc	6 133 34	#@in 209
 	mul_s	$f0, $18, $f15
-	.loc	5 133 26
+	.loc	6 133 16	#@in 210
 	mul_s	$14, $18, $f7
-	.loc	5 133 44
+	.loc	6 133 34	#@in 210
 	mul_s	$6, $18, $15
-	.loc	5 134 27
+	.loc	6 134 22	#@in 209
 	sub_s	$f6, $f1, $24
-	.loc	5 134 47
+	.loc	6 134 42	#@in 209
 	sub_s	$f9, $f0, $f15
-	.loc	5 134 27
+	.loc	6 134 22	#@in 210
 	sub_s	$f2, $14, $f7
-	.loc	5 134 47
+	.loc	6 134 42	#@in 210
 	sub_s	$f3, $6, $15
-	.loc	5 134 27
+	.loc	6 134 16	#@in 209
 	sub_s	$7, $f1, $f6
-	.loc	5 134 47
+	.loc	6 134 36	#@in 209
 	sub_s	$f6, $f0, $f9
-	.loc	5 134 27
+	.loc	6 134 16	#@in 210
 	sub_s	$14, $14, $f2
-	.loc	5 134 47
+	.loc	6 134 36	#@in 210
 	sub_s	$f0, $6, $f3
-	.loc	5 135 20
+	.loc	6 135 16	#@in 209
 	sub_s	$f9, $24, $7
-	.loc	5 136 34
+	.loc	6 136 29	#@in 209
 	mul_s	$f13, $7, $f6
-	.loc	5 135 20
+	.loc	6 135 16	#@in 210
 	sub_s	$6, $f7, $14
-	.loc	5 136 34
+	.loc	6 136 29	#@in 210
 	mul_s	$f1, $14, $f0
-	.loc	5 135 33
+	.loc	6 135 29	#@in 209
 	sub_s	$f12, $f15, $f6
-	.loc	5 136 34
+	.loc	6 136 25	#@in 209
 	sub_s	$f13, $4, $f13
-	.loc	5 136 45
+	.loc	6 136 40	#@in 209
 	mul_s	$f14, $f9, $f6
-	.loc	5 135 33
+	.loc	6 135 29	#@in 210
 	sub_s	$4, $15, $f0
-	.loc	5 136 34
+	.loc	6 136 25	#@in 210
 	sub_s	$f1, $26, $f1
-	.loc	5 136 45
+	.loc	6 136 40	#@in 210
 	mul_s	$f0, $6, $f0
+	.loc	6 136 24	#@in 209
 	sub_s	$f13, $f13, $f14
-	.loc	5 136 56
+	.loc	6 136 51	#@in 209
 	mul_s	$f14, $7, $f12
-	.loc	5 136 45
+	.loc	6 136 24	#@in 210
 	sub_s	$7, $f1, $f0
-	.loc	5 136 56
+	.loc	6 136 51	#@in 210
 	mul_s	$f0, $14, $4
-	.loc	5 136 17
+	.loc	6 136 12	#@in 209
 	mul_s	$f16, $f9, $f12
-	.loc	5 136 56
+	.loc	6 136 23	#@in 209
 	sub_s	$f17, $f13, $f14
-	.loc	5 136 17
+	.loc	6 136 12	#@in 210
 	mul_s	$f1, $6, $4
-	.loc	5 136 56
+	.loc	6 136 23	#@in 210
 	sub_s	$f2, $7, $f0
+	.loc	6 136 12	#@in 209
 	sub_s	$7, $f16, $f17
+	.loc	6 136 12	#@in 210
 	sub_s	$f1, $f1, $f2
-	.loc	5 145 60
+	.loc	6 145 13	#@in 208
 	sub_s	$14, $7, $f1
 .trax_main.464:
-	.loc	5 195 58
+	.loc	6 195 52	#@in 207
 	sub_s	$9, $9, $12
-	.loc	5 195 22
+	.loc	6 195 16	#@in 207
 	sub_s	$6, $25, $f8
-	.loc	5 198 29
+	.loc	6 198 21	#@in 207
 	mul_s	$f0, $3, $9
-	.loc	5 195 40
+	.loc	6 195 34	#@in 207
 	sub_s	$4, $f18, $f11
-	.loc	5 198 51
+	.loc	6 198 43	#@in 207
 	mul_s	$7, $27, $9
-	.loc	5 198 29
+	.loc	6 198 16	#@in 207
 	sub_s	$6, $6, $f0
-	.loc	5 198 51
+	.loc	6 198 38	#@in 207
 	sub_s	$f17, $4, $7
-	.loc	5 143 19
+	.loc	6 143 15	#@in 211
 	mul_s	$27, $6, $f7
-	.loc	5 143 27
+	.loc	6 143 23	#@in 211
 	mul_s	$25, $f17, $24
+	.loc	6 143 15	#@in 211
 	sub_s	$12, $27, $25
-	.loc	5 144 23
+	.loc	6 144 23	#@in 211
 	c_eq_s	$12, $zero
 	bc1f	.trax_main.467
-	.loc	5 133 26
+	.loc	6 133 16	#@in 212
 	mul_s	$f2, $18, $6
 .trax_main.466:
 	mul_s	$f1, $18, $f7
+	.loc	6 133 16	#@in 213
 	mul_s	$26, $18, $f17
 	mul_s	$3, $18, $24
-	.loc	5 134 27
+	.loc	6 134 22	#@in 212
 	sub_s	$f8, $f2, $6
 	sub_s	$f6, $f1, $f7
+	.loc	6 134 22	#@in 213
 	sub_s	$4, $26, $f17
 	sub_s	$f0, $3, $24
+	.loc	6 134 16	#@in 212
 	sub_s	$7, $f2, $f8
 	sub_s	$f6, $f1, $f6
+	.loc	6 134 16	#@in 213
 	sub_s	$12, $26, $4
 	sub_s	$26, $3, $f0
-	.loc	5 135 20
+	.loc	6 135 16	#@in 212
 	sub_s	$f8, $6, $7
-	.loc	5 136 34
+	.loc	6 136 29	#@in 212
 	mul_s	$f11, $7, $f6
-	.loc	5 135 20
+	.loc	6 135 16	#@in 213
 	sub_s	$3, $f17, $12
-	.loc	5 136 34
+	.loc	6 136 29	#@in 213
 	mul_s	$f0, $12, $26
 	sub_s	$f9, $f7, $f6
+	.loc	6 136 25	#@in 212
 	sub_s	$f11, $27, $f11
-	.loc	5 136 45
+	.loc	6 136 40	#@in 212
 	mul_s	$f12, $f8, $f6
 	sub_s	$4, $24, $26
-	.loc	5 136 34
+	.loc	6 136 25	#@in 213
 	sub_s	$f0, $25, $f0
-	.loc	5 136 45
+	.loc	6 136 40	#@in 213
 	mul_s	$f1, $3, $26
+	.loc	6 136 24	#@in 212
 	sub_s	$f11, $f11, $f12
-	.loc	5 136 56
+	.loc	6 136 51	#@in 212
 	mul_s	$f13, $7, $f9
-	.loc	5 136 45
+	.loc	6 136 24	#@in 213
 	sub_s	$7, $f0, $f1
-	.loc	5 136 56
+	.loc	6 136 51	#@in 213
 	mul_s	$f0, $12, $4
-	.loc	5 136 17
+	.loc	6 136 12	#@in 212
 	mul_s	$f14, $f8, $f9
-	.loc	5 136 56
+	.loc	6 136 23	#@in 212
 	sub_s	$f16, $f11, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 213
 	mul_s	$f1, $3, $4
-	.loc	5 136 56
+	.loc	6 136 23	#@in 213
 	sub_s	$f0, $7, $f0
+	.loc	6 136 12	#@in 212
 	sub_s	$7, $f14, $f16
+	.loc	6 136 12	#@in 213
 	sub_s	$f0, $f1, $f0
-	.loc	5 145 60
+	.loc	6 145 13	#@in 211
 	sub_s	$12, $7, $f0
 .trax_main.467:
-	.loc	5 143 19
+	.loc	6 143 15	#@in 214
 	mul_s	$27, $15, $f17
-	.loc	5 143 27
+	.loc	6 143 23	#@in 214
 	mul_s	$24, $f15, $6
+	.loc	6 143 15	#@in 214
 	sub_s	$f11, $27, $24
-	.loc	5 144 23
+	.loc	6 144 23	#@in 214
 	c_eq_s	$f11, $zero
 	bc1f	.trax_main.470.d
-	.loc	5 204 14
+	.loc	6 204 14	#@in 207
 	c_olt_s	$14, $zero
 .trax_main.469:
 	mul_s	$f3, $18, $15
@@ -4675,108 +5053,112 @@ trax_main:
 	sub_s	$25, $25, $3
 	sub_s	$3, $26, $4
 	sub_s	$f7, $15, $7
-	.loc	5 136 34
+	.loc	6 136 29	#@in 215
 	mul_s	$f11, $7, $f6
 	sub_s	$26, $f15, $25
+	.loc	6 136 29	#@in 216
 	mul_s	$4, $25, $3
 	sub_s	$f8, $f17, $f6
+	.loc	6 136 25	#@in 215
 	sub_s	$f11, $27, $f11
-	.loc	5 136 45
+	.loc	6 136 40	#@in 215
 	mul_s	$f12, $f7, $f6
 	sub_s	$27, $6, $3
-	.loc	5 136 34
+	.loc	6 136 25	#@in 216
 	sub_s	$4, $24, $4
-	.loc	5 136 45
+	.loc	6 136 40	#@in 216
 	mul_s	$6, $26, $3
+	.loc	6 136 24	#@in 215
 	sub_s	$f11, $f11, $f12
-	.loc	5 136 56
+	.loc	6 136 51	#@in 215
 	mul_s	$f13, $7, $f8
-	.loc	5 136 45
+	.loc	6 136 24	#@in 216
 	sub_s	$3, $4, $6
-	.loc	5 136 56
+	.loc	6 136 51	#@in 216
 	mul_s	$4, $25, $27
-	.loc	5 136 17
+	.loc	6 136 12	#@in 215
 	mul_s	$f14, $f7, $f8
-	.loc	5 136 56
+	.loc	6 136 23	#@in 215
 	sub_s	$f15, $f11, $f13
-	.loc	5 136 17
+	.loc	6 136 12	#@in 216
 	mul_s	$6, $26, $27
-	.loc	5 136 56
+	.loc	6 136 23	#@in 216
 	sub_s	$7, $3, $4
+	.loc	6 136 12	#@in 215
 	sub_s	$4, $f14, $f15
+	.loc	6 136 12	#@in 216
 	sub_s	$6, $6, $7
-	.loc	5 145 60
+	.loc	6 145 13	#@in 214
 	sub_s	$f11, $4, $6
 .trax_main.470:
-	.loc	5 204 14
+	.loc	6 204 14	#@in 207
 	c_olt_s	$14, $zero
 .trax_main.470.d:
 	bc1t	.trax_main.477.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 207
 	c_olt_s	$zero, $14
 .trax_main.472:
-	.loc	5 204 26
+	.loc	6 204 26	#@in 207
 	c_olt_s	$12, $zero
 	bc1t	.trax_main.477.d
-	.loc	5 204 52
+	.loc	6 204 52	#@in 207
 	c_olt_s	$zero, $14
 .trax_main.474:
-	.loc	5 204 38
+	.loc	6 204 38	#@in 207
 	c_olt_s	$f11, $zero
 	bc1f	.trax_main.484.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 207
 	add_s	$f12, $14, $12
 .trax_main.477:
-	.loc	5 204 52
+	.loc	6 204 52	#@in 207
 	c_olt_s	$zero, $14
 .trax_main.477.d:
 	bc1f	.trax_main.479.d
-	.loc	5 204 64
+	.loc	6 204 64	#@in 207
 	c_olt_s	$zero, $12
 .trax_main.478:
 	lw	$9, 128($sp)
 	lw	$10, 128($sp)
 	move	$11, $5
-	.loc	5 204 52
+	.loc	6 204 52	#@in 207
 	j	.trax_main.497
 	lw	$12, 128($sp)
 .trax_main.479:
-	.loc	5 204 64
+	.loc	6 204 64	#@in 207
 	c_olt_s	$zero, $12
 .trax_main.479.d:
 	bc1f	.trax_main.481.d
-	.loc	5 204 76
+	.loc	6 204 76	#@in 207
 	c_olt_s	$zero, $f11
 .trax_main.480:
 	lw	$9, 128($sp)
 	lw	$10, 128($sp)
 	move	$11, $5
-	.loc	5 204 64
+	.loc	6 204 64	#@in 207
 	j	.trax_main.497
 	lw	$12, 128($sp)
 .trax_main.481:
-	.loc	5 204 76
+	.loc	6 204 76	#@in 207
 	c_olt_s	$zero, $f11
 .trax_main.481.d:
 	bc1f	.trax_main.484.d
-	.loc	5 206 21
+	.loc	6 206 17	#@in 207
 	add_s	$f12, $14, $12
 .trax_main.482:
 	lw	$9, 128($sp)
 	lw	$10, 128($sp)
 	move	$11, $5
-	.loc	5 204 76
+	.loc	6 204 76	#@in 207
 	j	.trax_main.497
 	lw	$12, 128($sp)
 .trax_main.484:
-	.loc	5 206 21
+	.loc	6 206 17	#@in 207
 	add_s	$f12, $14, $12
 .trax_main.484.d:
-	.loc	5 206 25
 	add_s	$15, $f12, $f11
-	.loc	5 207 17
+	.loc	6 207 11	#@in 207
 	and_m	$f13, $15, $f10
-	.loc	5 207 24
+	.loc	6 207 24	#@in 207
 	c_olt_s	$zero, $f13
 	bc1t	.trax_main.486.d
 	FPINV	$f12, $10
@@ -4796,24 +5178,24 @@ trax_main:
 	mul_s	$f16, $f12, $11
 	add_s	$f14, $f15, $f17
 	mul_s	$f16, $f11, $f16
-	.loc	5 211 22
+	.loc	6 211 16	#@in 207
 	c_olt_s	$15, $zero
 	bc1f	.trax_main.489
 	add_s	$f13, $f14, $f16
 .trax_main.487:
-	.loc	5 211 30
+	.loc	6 211 29	#@in 207
 	neg_s	$f13, $f13
 .trax_main.489:
-	.loc	5 212 22
+	.loc	6 212 16	#@in 207
 	c_olt_s	$15, $zero
 	bc1f	.trax_main.492
 	move	$24, $15
 .trax_main.491:
-	.loc	5 212 30
+	.loc	6 212 29	#@in 207
 	neg_s	$24, $15
 .trax_main.492:
 	mul_s	$25, $zero, $24
-	.loc	5 213 23
+	.loc	6 213 16	#@in 207
 	c_olt_s	$25, $f13
 	bc1t	.trax_main.494.d
 	mul_s	$24, $5, $24
@@ -4826,7 +5208,7 @@ trax_main:
 .trax_main.494:
 	mul_s	$24, $5, $24
 .trax_main.494.d:
-	.loc	5 213 42
+	.loc	6 213 35	#@in 207
 	c_ole_s	$f13, $24
 	bc1t	.trax_main.496.d
 	FPINV	$f18, $10
@@ -4847,375 +5229,383 @@ trax_main:
 	mul_s	$11, $f18, $11
 	add_s	$10, $9, $10
 	mul_s	$11, $f11, $11
-	.loc	5 232 16
+	.loc	6 232 12	#@in 207
 	mul_s	$9, $14, $f13
 	add_s	$10, $10, $11
-	.loc	5 233 16
+	.loc	6 233 12	#@in 207
 	mul_s	$12, $12, $f13
-	.loc	5 216 26
+	.loc	6 216 15	#@in 207
 	mul_s	$11, $10, $f13
-	.loc	5 234 16
+	.loc	6 234 12	#@in 207
 	mul_s	$10, $f11, $f13
 .trax_main.497:
-	.loc	2 53 63
+	.loc	3 53 57	#@in 218
 	LOAD	$11, $1, 0
-	.loc	2 53 79
+	.loc	3 53 73	#@in 218
 	LOAD	$f14, $1, 1
-	.loc	2 53 63
+	.loc	3 53 57	#@in 219
 	LOAD	$13, $1, 3
-	.loc	2 53 79
+	.loc	3 53 73	#@in 219
 	LOAD	$f15, $1, 4
-	.loc	2 53 95
+	.loc	3 53 89	#@in 218
 	LOAD	$f7, $1, 2
+	.loc	3 53 89	#@in 219
 	LOAD	$f8, $1, 5
-	.loc	2 53 63
+	.loc	3 53 57	#@in 220
 	LOAD	$14, $1, 6
-	.loc	2 53 79
+	.loc	3 53 73	#@in 220
 	LOAD	$f16, $1, 7
-	.loc	2 53 95
+	.loc	3 53 89	#@in 220
 	LOAD	$f6, $1, 8
-	.loc	2 25 78
+	.loc	3 25 72	#@in 221
 	mul_s	$4, $11, $9
+	.loc	3 25 72	#@in 222
 	mul_s	$6, $13, $12
-	.loc	2 25 87
+	.loc	3 25 81	#@in 221
 	mul_s	$11, $f14, $9
+	.loc	3 25 81	#@in 222
 	mul_s	$13, $f15, $12
-	.loc	4 81 37
+	.loc	5 81 31	#@in 9
 	and_m	$15, $4, $f10
-	.loc	4 81 51
+	.loc	5 81 45	#@in 9
 	and_m	$24, $6, $f10
-	.loc	2 25 78
+	.loc	3 25 72	#@in 223
 	mul_s	$f1, $14, $10
-	.loc	4 82 37
+	.loc	5 82 31	#@in 9
 	and_m	$25, $11, $f10
-	.loc	4 82 51
+	.loc	5 82 45	#@in 9
 	and_m	$26, $13, $f10
-	.loc	2 25 87
+	.loc	3 25 81	#@in 223
 	mul_s	$14, $f16, $10
-	.loc	2 25 96
+	.loc	3 25 90	#@in 221
 	mul_s	$f15, $f7, $9
+	.loc	3 25 90	#@in 222
 	mul_s	$f16, $f8, $12
-	.loc	4 81 51
+	.loc	5 81 31	#@in 9
 	add_s	$12, $15, $24
-	.loc	4 82 51
+	.loc	5 82 31	#@in 9
 	add_s	$15, $25, $26
-	.loc	4 81 65
+	.loc	5 81 59	#@in 9
 	and_m	$24, $f1, $f10
-	.loc	4 82 65
+	.loc	5 82 59	#@in 9
 	and_m	$25, $14, $f10
-	.loc	4 83 37
+	.loc	5 83 31	#@in 9
 	and_m	$26, $f15, $f10
-	.loc	4 83 51
+	.loc	5 83 45	#@in 9
 	and_m	$27, $f16, $f10
-	.loc	2 25 96
+	.loc	3 25 90	#@in 223
 	mul_s	$9, $f6, $10
-	.loc	4 81 65
+	.loc	5 81 31	#@in 9
 	add_s	$10, $12, $24
-	.loc	4 82 65
+	.loc	5 82 31	#@in 9
 	add_s	$12, $15, $25
-	.loc	4 83 51
+	.loc	5 83 31	#@in 9
 	add_s	$15, $26, $27
-	.loc	4 83 65
+	.loc	5 83 59	#@in 9
 	and_m	$24, $9, $f10
 	lw	$f29, 176($sp)
 	mul_s	$10, $f29, $10
 	mul_s	$12, $f29, $12
+	.loc	5 83 31	#@in 9
 	add_s	$24, $15, $24
 	lw	$15, 132($sp)
-	.loc	4 84 28
+	.loc	5 84 15	#@in 9
 	mul_s	$10, $15, $10
 	lw	$25, 180($sp)
-	.loc	4 84 46
+	.loc	5 84 33	#@in 9
 	mul_s	$12, $25, $12
 	mul_s	$24, $f29, $24
+	.loc	5 84 15	#@in 9
 	add_s	$10, $10, $12
 	lw	$f9, 172($sp)
-	.loc	4 84 64
+	.loc	5 84 51	#@in 9
 	mul_s	$12, $f9, $24
 	add_s	$24, $4, $6
+	.loc	5 84 15	#@in 9
 	add_s	$10, $10, $12
 	add_s	$12, $24, $f1
 	lw	$f6, 20($sp)
-	.loc	4 85 37
+	.loc	5 85 33	#@in 9
 	mul_s	$24, $10, $f6
-	.loc	4 60 18
+	.loc	5 60 12	#@in 224
 	c_olt_s	$zero, $24
 	bc1f	.trax_main.503
 	add_s	$12, $12, $24
 .trax_main.498:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 225
 	and_m	$f17, $12, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 225
 	c_olt_s	$f17, $16
 	bc1f	.trax_main.500
 	lw	$f6, 148($sp)
 .trax_main.499:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 225
 	j	.trax_main.511
 	add_s	$12, $12, $f6
 .trax_main.500:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 225
 	c_olt_s	$f17, $f14
 	bc1f	.trax_main.502
 	lw	$f13, 160($sp)
 .trax_main.501:
 	mul_s	$f17, $12, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 225
 	and_m	$12, $f17, $f10
 	mul_s	$12, $12, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 225
 	add_s	$f19, $f17, $12
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 225
 	j	.trax_main.511
 	mul_s	$12, $f19, $20
 .trax_main.502:
 	mul_s	$24, $f17, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 225
 	j	.trax_main.511
 	add_s	$12, $12, $24
 .trax_main.503:
-	.loc	4 60 51
+	.loc	5 60 45	#@in 224
 	c_olt_s	$24, $zero
 	bc1f	.trax_main.511
 	nop
 .trax_main.504:
-	.loc	4 54 71
+	.loc	5 54 70	#@in 226
 	neg_s	$12, $12
-	.loc	4 44 21
+	.loc	5 44 15	#@in 227
 	and_m	$24, $12, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 227
 	c_olt_s	$24, $16
 	bc1f	.trax_main.506
 	lw	$f6, 148($sp)
 .trax_main.505:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 227
 	j	.trax_main.509
 	add_s	$24, $12, $f6
 .trax_main.506:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 227
 	c_olt_s	$24, $f14
 	bc1f	.trax_main.508
 	lw	$f13, 160($sp)
 .trax_main.507:
 	mul_s	$12, $12, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 227
 	and_m	$24, $12, $f10
 	mul_s	$24, $24, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 227
 	add_s	$12, $12, $24
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 227
 	j	.trax_main.509
 	mul_s	$24, $12, $20
 .trax_main.508:
 	mul_s	$26, $24, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 227
 	add_s	$24, $12, $26
 .trax_main.509:
-	.loc	4 54 71
+	.loc	5 54 55	#@in 226
 	neg_s	$12, $24
 .trax_main.511:
 	add_s	$13, $11, $13
 	lw	$f23, 24($sp)
-	.loc	4 85 65
+	.loc	5 85 61	#@in 9
 	mul_s	$11, $10, $f23
 	add_s	$13, $13, $14
-	.loc	4 60 18
+	.loc	5 60 12	#@in 228
 	c_olt_s	$zero, $11
 	bc1f	.trax_main.517
 	add_s	$f7, $13, $11
 .trax_main.512:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 229
 	and_m	$11, $f7, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 229
 	c_olt_s	$11, $16
 	bc1f	.trax_main.514
 	lw	$f6, 148($sp)
 .trax_main.513:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 229
 	j	.trax_main.525
 	add_s	$f7, $f7, $f6
 .trax_main.514:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 229
 	c_olt_s	$11, $f14
 	bc1f	.trax_main.516
 	lw	$f13, 160($sp)
 .trax_main.515:
 	mul_s	$11, $f7, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 229
 	and_m	$13, $11, $f10
 	mul_s	$13, $13, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 229
 	add_s	$11, $11, $13
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 229
 	j	.trax_main.525
 	mul_s	$f7, $11, $20
 .trax_main.516:
 	mul_s	$11, $11, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 229
 	j	.trax_main.525
 	add_s	$f7, $f7, $11
 .trax_main.517:
-	.loc	4 60 51
+	.loc	5 60 45	#@in 228
 	c_olt_s	$11, $zero
 	bc1f	.trax_main.525
-	.loc	4 54 71
+	.loc	5 54 70	#@in 230
 	neg_s	$11, $f7
 .trax_main.518:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 231
 	and_m	$27, $11, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 231
 	c_olt_s	$27, $16
 	bc1f	.trax_main.520
 	lw	$f6, 148($sp)
 .trax_main.519:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 231
 	j	.trax_main.523
 	add_s	$11, $11, $f6
 .trax_main.520:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 231
 	c_olt_s	$27, $f14
 	bc1f	.trax_main.522
 	lw	$f13, 160($sp)
 .trax_main.521:
 	mul_s	$27, $11, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 231
 	and_m	$3, $27, $f10
 	mul_s	$3, $3, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 231
 	add_s	$2, $27, $3
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 231
 	j	.trax_main.523
 	mul_s	$11, $2, $20
 .trax_main.522:
 	mul_s	$f2, $27, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 231
 	add_s	$11, $11, $f2
 .trax_main.523:
-	.loc	4 54 71
+	.loc	5 54 55	#@in 230
 	neg_s	$f7, $11
 .trax_main.525:
 	add_s	$11, $f15, $f16
 	lw	$f22, 28($sp)
-	.loc	4 85 93
+	.loc	5 85 89	#@in 9
 	mul_s	$10, $10, $f22
 	add_s	$13, $11, $9
-	.loc	4 60 18
+	.loc	5 60 12	#@in 10
 	c_olt_s	$zero, $10
 	bc1f	.trax_main.531
 	add_s	$13, $13, $10
 .trax_main.526:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 11
 	and_m	$9, $13, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 11
 	c_olt_s	$9, $16
 	bc1f	.trax_main.528
 	lw	$f6, 148($sp)
 .trax_main.527:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 11
 	j	.trax_main.539
 	add_s	$13, $13, $f6
 .trax_main.528:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 11
 	c_olt_s	$9, $f14
 	bc1f	.trax_main.530
 	lw	$f13, 160($sp)
 .trax_main.529:
 	mul_s	$9, $13, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 11
 	and_m	$10, $9, $f10
 	mul_s	$10, $10, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 11
 	add_s	$9, $9, $10
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 11
 	j	.trax_main.539
 	mul_s	$13, $9, $20
 .trax_main.530:
 	mul_s	$10, $9, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 11
 	j	.trax_main.539
 	add_s	$13, $13, $10
 .trax_main.531:
-	.loc	4 60 51
+	.loc	5 60 45	#@in 10
 	c_olt_s	$10, $zero
 	bc1f	.trax_main.539
-	.loc	4 54 71
+	.loc	5 54 70	#@in 232
 	neg_s	$1, $13
 .trax_main.532:
-	.loc	4 44 21
+	.loc	5 44 15	#@in 233
 	and_m	$f2, $1, $f10
 	lw	$16, 168($sp)
-	.loc	4 45 13
+	.loc	5 45 13	#@in 233
 	c_olt_s	$f2, $16
 	bc1f	.trax_main.534
 	lw	$f6, 148($sp)
 .trax_main.533:
-	.loc	4 46 20
+	.loc	5 46 16	#@in 233
 	j	.trax_main.537
 	add_s	$f6, $1, $f6
 .trax_main.534:
 	lw	$f14, 164($sp)
-	.loc	4 47 13
+	.loc	5 47 13	#@in 233
 	c_olt_s	$f2, $f14
 	bc1f	.trax_main.536
 	lw	$f13, 160($sp)
 .trax_main.535:
 	mul_s	$f2, $1, $f13
-	.loc	4 49 27
+	.loc	5 49 21	#@in 233
 	and_m	$f6, $f2, $f10
 	mul_s	$f6, $f6, $f4
-	.loc	4 49 32
+	.loc	5 49 17	#@in 233
 	add_s	$f6, $f2, $f6
 	lw	$20, 152($sp)
-	.loc	4 49 50
+	.loc	5 49 16	#@in 233
 	j	.trax_main.537
 	mul_s	$f6, $f6, $20
 .trax_main.536:
 	mul_s	$f12, $f2, $f4
-	.loc	4 51 20
+	.loc	5 51 12	#@in 233
 	add_s	$f6, $1, $f12
 .trax_main.537:
-	.loc	4 54 71
+	.loc	5 54 55	#@in 232
 	neg_s	$13, $f6
 .trax_main.539:
 	lw	$f1, 40($sp)
 .trax_main.540:
 	sll	$27, $f1, 13
-	.loc	7 36 15
+	.loc	9 36 5	#@in 235
 	xor_m	$26, $f1, $27
 	srl_m	$1, $26, 17
-	.loc	7 37 15
+	.loc	9 37 5	#@in 235
 	xor_m	$26, $26, $1
 	sll	$1, $26, 5
-	.loc	7 38 15
+	.loc	9 38 5	#@in 235
 	xor_m	$14, $26, $1
 	sll	$24, $14, 13
-	.loc	7 36 15
+	.loc	9 36 5	#@in 236
 	xor_m	$24, $14, $24
 	srl_m	$25, $24, 17
-	.loc	7 37 15
+	.loc	9 37 5	#@in 236
 	xor_m	$24, $24, $25
 	sll	$25, $24, 5
-	.loc	7 38 15
+	.loc	9 38 5	#@in 236
 	xor_m	$f1, $24, $25
 	srl_m	$7, $14, 8
 	srl_m	$25, $f1, 8
-	.loc	7 40 30
+	.loc	9 40 12	#@in 235
 	cvt_s_w	$f0, $7
+	.loc	9 40 12	#@in 236
 	cvt_s_w	$25, $25
 	lw	$6, 144($sp)
 	mul_s	$f2, $f0, $6
@@ -5227,12 +5617,13 @@ trax_main:
 	lw	$f24, 80($sp)
 	sub_s	$f15, $f2, $f24
 	sub_s	$f9, $26, $f24
-	.loc	3 32 17
+	.loc	2 32 13	#@in 234
 	mul_s	$27, $f15, $f15
-	.loc	3 32 25
+	.loc	2 32 21	#@in 234
 	mul_s	$2, $f9, $f9
+	.loc	2 32 13	#@in 234
 	add_s	$9, $27, $2
-	.loc	3 33 19
+	.loc	2 33 19	#@in 234
 	c_ole_s	$f24, $9
 	bc1t	.trax_main.540
 	lw	$f20, 136($sp)
@@ -5245,138 +5636,143 @@ trax_main:
 	move	$25, $f24
 	movt	$25, $f25, $fcc0
 	lw	$f22, 28($sp)
-	.loc	2 31 21
+	.loc	3 31 15	#@in 237
 	mul_s	$6, $24, $f22
 	lw	$f23, 24($sp)
 	mul_s	$f0, $zero, $f23
 	lw	$f6, 20($sp)
 	mul_s	$3, $zero, $f6
-	.loc	2 31 56
+	.loc	3 31 50	#@in 237
 	mul_s	$7, $25, $f22
-	.loc	2 31 33
+	.loc	3 31 15	#@in 237
 	sub_s	$15, $6, $f0
-	.loc	2 31 56
+	.loc	3 31 38	#@in 237
 	sub_s	$14, $3, $7
-	.loc	2 31 67
+	.loc	3 31 61	#@in 237
 	mul_s	$1, $25, $f23
-	.loc	2 31 79
+	.loc	3 31 73	#@in 237
 	mul_s	$3, $24, $f6
-	.loc	2 27 73
+	.loc	3 27 67	#@in 239
 	mul_s	$7, $15, $15
-	.loc	2 27 85
+	.loc	3 27 79	#@in 239
 	mul_s	$f2, $14, $14
-	.loc	2 31 79
+	.loc	3 31 61	#@in 237
 	sub_s	$27, $1, $3
-	.loc	2 27 85
+	.loc	3 27 67	#@in 239
 	add_s	$4, $7, $f2
-	.loc	2 27 97
+	.loc	3 27 91	#@in 239
 	mul_s	$6, $27, $27
 	sub_s	$24, $f24, $9
+	.loc	3 27 67	#@in 239
 	add_s	$6, $4, $6
-	.loc	10 58 18
+	.loc	11 58 12	#@in 240
 	FPSQRT	$9, $24
 	FPINVSQRT	$6, $6
 	lw	$f16, 8($sp)
 	lw	$f30, 124($sp)
-	.loc	2 24 82
+	.loc	3 24 76	#@in 241
 	mul_s	$f16, $f16, $f30
 	lw	$23, 12($sp)
 	lw	$f28, 120($sp)
-	.loc	2 24 93
+	.loc	3 24 87	#@in 241
 	mul_s	$23, $23, $f28
 	lw	$f3, 116($sp)
 	lw	$f17, 16($sp)
-	.loc	2 24 104
+	.loc	3 24 98	#@in 241
 	mul_s	$f17, $f17, $f3
-	.loc	2 25 78
+	.loc	3 25 72	#@in 242
 	mul_s	$10, $f16, $8
-	.loc	2 25 87
+	.loc	3 25 81	#@in 242
 	mul_s	$11, $23, $8
-	.loc	2 25 96
+	.loc	3 25 90	#@in 242
 	mul_s	$8, $f17, $8
 	lw	$f0, 44($sp)
-	.loc	2 22 82
+	.loc	3 22 76	#@in 243
 	add_s	$f0, $f0, $10
 	lw	$f26, 48($sp)
-	.loc	2 22 93
+	.loc	3 22 87	#@in 243
 	add_s	$f26, $f26, $11
 	lw	$17, 52($sp)
-	.loc	2 22 104
+	.loc	3 22 98	#@in 243
 	add_s	$17, $17, $8
 	lw	$f11, 0($sp)
 	addiu	$f11, $f11, 1
-	.loc	2 25 78
+	.loc	3 25 72	#@in 244
 	mul_s	$25, $15, $6
-	.loc	2 25 96
+	.loc	3 25 90	#@in 244
 	mul_s	$15, $27, $6
-	.loc	2 25 87
+	.loc	3 25 81	#@in 244
 	mul_s	$24, $14, $6
-	.loc	2 31 21
+	.loc	3 31 15	#@in 245
 	mul_s	$f8, $f23, $15
-	.loc	2 31 33
+	.loc	3 31 27	#@in 245
 	mul_s	$f12, $f22, $24
-	.loc	2 31 44
+	.loc	3 31 38	#@in 245
 	mul_s	$f2, $f22, $25
-	.loc	2 31 56
+	.loc	3 31 50	#@in 245
 	mul_s	$f3, $f6, $15
-	.loc	2 31 33
+	.loc	3 31 15	#@in 245
 	sub_s	$f12, $f8, $f12
-	.loc	2 31 56
+	.loc	3 31 38	#@in 245
 	sub_s	$f3, $f2, $f3
-	.loc	2 31 67
+	.loc	3 31 61	#@in 245
 	mul_s	$27, $f6, $24
-	.loc	2 31 79
+	.loc	3 31 73	#@in 245
 	mul_s	$3, $f23, $25
-	.loc	2 25 78
+	.loc	3 25 72	#@in 246
 	mul_s	$f13, $25, $f15
+	.loc	3 25 72	#@in 247
 	mul_s	$f18, $f12, $f9
-	.loc	2 25 87
+	.loc	3 25 81	#@in 246
 	mul_s	$f6, $24, $f15
+	.loc	3 25 81	#@in 247
 	mul_s	$f8, $f3, $f9
-	.loc	2 31 79
+	.loc	3 31 61	#@in 245
 	sub_s	$4, $27, $3
-	.loc	2 22 82
+	.loc	3 22 76	#@in 248
 	add_s	$f14, $f13, $f18
 	lw	$8, 20($sp)
-	.loc	2 25 78
+	.loc	3 25 72	#@in 249
 	mul_s	$f18, $8, $9
-	.loc	2 22 93
+	.loc	3 22 87	#@in 248
 	add_s	$f12, $f6, $f8
-	.loc	2 25 87
+	.loc	3 25 81	#@in 249
 	mul_s	$f13, $f23, $9
-	.loc	2 25 96
+	.loc	3 25 90	#@in 246
 	mul_s	$7, $15, $f15
+	.loc	3 25 90	#@in 247
 	mul_s	$f2, $4, $f9
-	.loc	2 22 82
+	.loc	3 22 76	#@in 250
 	add_s	$3, $f14, $f18
-	.loc	2 22 93
+	.loc	3 22 87	#@in 250
 	add_s	$4, $f12, $f13
-	.loc	2 22 104
+	.loc	3 22 98	#@in 248
 	add_s	$f2, $7, $f2
-	.loc	2 25 96
+	.loc	3 25 90	#@in 249
 	mul_s	$f3, $f22, $9
-	.loc	2 27 73
+	.loc	3 27 67	#@in 252
 	mul_s	$f15, $3, $3
-	.loc	2 27 85
+	.loc	3 27 79	#@in 252
 	mul_s	$f18, $4, $4
-	.loc	2 22 104
+	.loc	3 22 98	#@in 250
 	add_s	$6, $f2, $f3
-	.loc	2 27 85
+	.loc	3 27 67	#@in 252
 	add_s	$f3, $f15, $f18
-	.loc	2 27 97
+	.loc	3 27 91	#@in 252
 	mul_s	$f6, $6, $6
+	.loc	3 27 67	#@in 252
 	add_s	$f6, $f3, $f6
 	FPINVSQRT	$f2, $f6
-	.loc	2 25 78
+	.loc	3 25 72	#@in 253
 	mul_s	$f8, $3, $f2
 	sw	$f8, 36($sp)
-	.loc	2 25 87
+	.loc	3 25 81	#@in 253
 	mul_s	$20, $4, $f2
 	sw	$20, 4($sp)
-	.loc	2 25 96
+	.loc	3 25 90	#@in 253
 	mul_s	$2, $6, $f2
 	lw	$f15, 112($sp)
-	.loc	3 64 43
+	.loc	2 64 43
 	beq	$f11, $f15, .trax_main.544
 	sw	$2, 184($sp)
 .trax_main.543:
@@ -5400,17 +5796,17 @@ trax_main:
 .trax_main.545:
 	addiu	$26, $26, 1
 	lw	$13, 64($sp)
-	.loc	2 22 82
+	.loc	3 22 76	#@in 254
 	add_s	$13, $13, $f0
 	lw	$f0, 68($sp)
-	.loc	2 22 93
+	.loc	3 22 87	#@in 254
 	add_s	$f0, $f0, $f26
 	lw	$f31, 72($sp)
 	lw	$15, 96($sp)
-	.loc	3 58 29
+	.loc	2 58 29
 	slt	$8, $26, $15
 	beqz	$8, .trax_main.547
-	.loc	2 22 104
+	.loc	3 22 98	#@in 254
 	add_s	$f31, $f31, $17
 .trax_main.546:
 	lw	$24, 60($sp)
@@ -5423,7 +5819,7 @@ trax_main:
 	sw	$f20, 136($sp)
 	sw	$f4, 156($sp)
 	sw	$f27, 216($sp)
-	.loc	3 58 29
+	.loc	2 58 29
 	j	.trax_main.6
 	sw	$f5, 220($sp)
 .trax_main.547:
@@ -5434,31 +5830,31 @@ trax_main:
 	lw	$f12, 88($sp)
 	mul	$9, $24, $f12
 	lw	$f26, 84($sp)
-	.loc	2 58 22
+	.loc	3 58 13	#@in 255
 	addu	$f18, $f26, $9
-	.loc	2 25 78
+	.loc	3 25 72	#@in 256
 	mul_s	$10, $13, $8
-	.loc	2 25 87
+	.loc	3 25 81	#@in 256
 	mul_s	$9, $f0, $8
 	lw	$f24, 80($sp)
 	FPMIN	$10, $10, $f24
-	.loc	2 25 96
+	.loc	3 25 90	#@in 256
 	mul_s	$8, $f31, $8
 	FPMAX	$10, $10, $zero
 	FPMIN	$9, $9, $f24
-	.loc	2 59 20
+	.loc	3 59 5	#@in 255
 	STORE	$f18, $10, 0
 	FPMAX	$9, $9, $zero
 	FPMIN	$8, $8, $f24
-	.loc	2 60 20
+	.loc	3 60 5	#@in 255
 	STORE	$f18, $9, 1
 	FPMAX	$8, $8, $zero
-	.loc	2 61 20
+	.loc	3 61 5	#@in 255
 	STORE	$f18, $8, 2
-	.loc	3 51 69
+	.loc	2 51 59
 	ATOMIC_INC	$24, $zero
 	lw	$f11, 76($sp)
-	.loc	3 51 47
+	.loc	2 51 40
 	slt	$8, $24, $f11
 	beqz	$8, .trax_main.551
 	sw	$24, 60($sp)

@@ -17,6 +17,7 @@ pub mod machine;
 pub mod output;
 pub mod power;
 pub mod profile;
+pub mod progress;
 pub mod reference;
 pub mod report;
 pub mod run;

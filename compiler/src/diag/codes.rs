@@ -154,7 +154,7 @@ codes! {
     E2002: "language feature not supported",
         "Not part of the kernel language: `goto` and labels, variadic function definitions and calls (a variadic prototype may be declared; `printf` is a builtin), variable-length arrays, function declarations inside functions, taking an intrinsic's address.";
     E2003: "missing or wrong entry point",
-        "A kernel must define `void trax_main(void)`.";
+        "A kernel must define `void trax_main(void)` (or, without one, `int main(void)`).";
     E2004: "intrinsic argument must be a constant",
         "Some intrinsics take an immediate operand (`trax_getid(1..3)`).";
     E2005: "object too large for local memory",

@@ -19,6 +19,14 @@ const RAND_C: u64 = 0xB;
 const RAND_SEED: u64 = 0;
 const RAND_MASK: u64 = (1 << 48) - 1;
 
+/// SplitMix64's output function (Steele, Lea and Flood): a well-mixed 64-bit value per input.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
 /// Registers, local store, PC pair and FP flag of one thread.
 pub struct Thread {
     /// Register file (`--num-regs` words).
@@ -48,7 +56,19 @@ pub struct Thread {
     pub tp: u32,
     /// The FPINV unit family is approximate (`--approx-rcp-rsqrt`, [`super::approx`]).
     pub approx_fpinv: bool,
+    /// PCs of the calls (`jal`, `bal`) the thread is inside, outermost first (a shadow call
+    /// stack: pushed by the call, popped by `jr $ra`), for fault backtraces. At most
+    /// [`MAX_CALL_DEPTH`] are kept; `deep_calls` counts the ones beyond.
+    pub calls: Vec<u32>,
+    /// Calls deeper than [`MAX_CALL_DEPTH`] not recorded in `calls`.
+    pub deep_calls: u32,
+    /// The global register and result of the thread's last `ATOMIC_INC`: the work item it
+    /// took (a pixel, in the usual `for (pix = atomicinc(0); ...)` loop), for fault reports.
+    pub last_atomic: Option<(u32, u32)>,
 }
+
+/// Calls recorded per thread for backtraces.
+pub const MAX_CALL_DEPTH: usize = 64;
 
 impl Thread {
     /// A thread at instruction 0 with the data segment at local address 0.
@@ -63,10 +83,49 @@ impl Thread {
         let mut local = vec![0u8; LOCAL_STORE_BYTES].into_boxed_slice();
         local[..data.len()].copy_from_slice(data);
         // Thread 0's stream is drand48's default one, as simtrax's single shared stream
-        // starts; the others are offset so every thread gets its own deterministic stream
-        // whatever the interleaving of threads.
-        let rand = RAND_SEED.wrapping_add((gid as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)) & RAND_MASK;
-        Thread { regs: regs_, local, pc: 0, npc: 1, fcc: false, rand, status: ThreadStatus::Running, executed: 0, clock: 0, gid, tm, tp, approx_fpinv: false }
+        // starts (so a one-thread run draws what simtrax draws; its first value is 11/2^48,
+        // 3.9e-14). Every other thread starts at a hashed state, so the streams are
+        // unrelated: seeds in arithmetic progression (as before) made every draw of the
+        // threads an arithmetic progression modulo 1, the LCG being linear in its state.
+        let rand = if gid == 0 { RAND_SEED } else { splitmix64(gid as u64) & RAND_MASK };
+        Thread {
+            regs: regs_,
+            local,
+            pc: 0,
+            npc: 1,
+            fcc: false,
+            rand,
+            status: ThreadStatus::Running,
+            executed: 0,
+            clock: 0,
+            gid,
+            tm,
+            tp,
+            approx_fpinv: false,
+            calls: Vec::with_capacity(MAX_CALL_DEPTH),
+            deep_calls: 0,
+            last_atomic: None,
+        }
+    }
+
+    /// A call at `pc` (`jal`, `bal`) is taken.
+    #[inline]
+    pub fn enter_call(&mut self, pc: u32) {
+        if self.calls.len() < MAX_CALL_DEPTH {
+            self.calls.push(pc);
+        } else {
+            self.deep_calls += 1;
+        }
+    }
+
+    /// `jr $ra` returns from the innermost call.
+    #[inline]
+    pub fn leave_call(&mut self) {
+        if self.deep_calls > 0 {
+            self.deep_calls -= 1;
+        } else {
+            self.calls.pop();
+        }
     }
 
     /// The next value of this thread's drand48 stream, in [0, 1).
@@ -88,5 +147,21 @@ mod tests {
         assert!((v - 3.907985046680551e-14).abs() < 1e-20, "{v}");
         let mut u = Thread::new(1, 0, 1, 0, 8, &[]);
         assert_ne!(u.next_rand(), v);
+    }
+
+    #[test]
+    fn threads_draw_unrelated_streams() {
+        // the first draws of threads 1..=256: no constant step between neighbours (as seeds
+        // in arithmetic progression give), and spread over [0, 1)
+        let first: Vec<f64> = (1..=256u32).map(|g| Thread::new(g, 0, 0, 0, 8, &[]).next_rand()).collect();
+        let steps: Vec<f64> = first.windows(2).map(|w| (w[1] - w[0]).rem_euclid(1.0)).collect();
+        let same = steps.windows(2).filter(|s| (s[0] - s[1]).abs() < 1e-9).count();
+        assert!(same < 3, "{same} equal steps");
+        let mean = first.iter().sum::<f64>() / first.len() as f64;
+        assert!((mean - 0.5).abs() < 0.06, "mean {mean}");
+        for q in 0..4 {
+            let n = first.iter().filter(|&&v| v >= q as f64 / 4.0 && v < (q + 1) as f64 / 4.0).count();
+            assert!((40..=90).contains(&n), "quarter {q}: {n} of 256");
+        }
     }
 }
