@@ -74,7 +74,7 @@ def matrix(full):
 
 
 # figures that are host times, not results
-MASK = [re.compile(r"(loaded|built|read|laid out|written|took) in [0-9.]+ ?m?s"), re.compile(r"[0-9.]+ ?m?s CPU"), re.compile(r"^host( phases)?:.*$", re.M),
+MASK = [re.compile(r"(loaded|built|read|laid out|written|took) in [0-9.]+ ?m?s"), re.compile(r"[0-9.]+ ?m?s CPU"), re.compile(r"^host( time)?:.*$", re.M),
         re.compile(r"[0-9.]+ (s|ms)\b(?=.*(load|bvh|image|simulation))")]
 
 

@@ -1,4 +1,4 @@
-//! Host time measurements: wall clock and CPU time (user + system) of the process, so that
+//! Host time and memory: measurements of wall clock and CPU time (user + system) of the process, so that
 //! phase times mean something on a shared machine (a loaded host stretches wall-clock time;
 //! CPU time grows only with the work done, plus cache effects).
 
@@ -16,6 +16,20 @@ pub fn process_cpu() -> Duration {
     };
     let tv = |t: libc::timeval| Duration::new(t.tv_sec as u64, t.tv_usec as u32 * 1000);
     tv(ru.ru_utime) + tv(ru.ru_stime)
+}
+
+/// Make the allocator hand large blocks (1 MiB and more) straight back to the system when they
+/// are freed. glibc otherwise raises its mmap threshold to the largest block freed so far (up to
+/// 32 MiB): after the OBJ text is freed, the BVH builder's arrays come from the heap, stay
+/// resident when freed and the memory image is allocated beside them (on dragon-871k, 209 MiB
+/// peak instead of 145). Called once at start-up by the `traxsim` binary.
+pub fn return_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes a tuning parameter of the allocator; it is called before any
+    // other thread exists.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+    }
 }
 
 /// A started measurement of both clocks.

@@ -5,6 +5,7 @@
 //! running (outputs written); 130 interrupted by Ctrl-C, 143 by SIGTERM (outputs written).
 
 fn main() {
+    traxsim::host_time::return_freed_memory();
     let args = match traxsim::cli::parse_from(std::env::args_os()) {
         Ok(a) => a,
         Err(e) => e.exit(),

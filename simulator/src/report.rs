@@ -587,7 +587,7 @@ impl fmt::Display for Report {
             self.host.peak_rss_kib.map(|k| format!(", peak memory {:.1} MiB", k as f64 / 1024.0)).unwrap_or_default()
         )?;
         let p = &self.phases_s;
-        writeln!(f, "host phases: load {:.3} s, bvh {:.3} s, image {:.3} s, simulation {:.3} s", p.load, p.bvh, p.image, p.simulation)
+        writeln!(f, "host time: load {:.3} s, bvh {:.3} s, image {:.3} s, simulation {:.3} s", p.load, p.bvh, p.image, p.simulation)
     }
 }
 

@@ -188,7 +188,7 @@ fn phase_times_in_the_report_and_the_json() {
         }
         assert!(s("load") > 0.0 && s("bvh") > 0.0 && s("image") > 0.0, "{p}");
         assert_eq!(s("simulation"), v["host"]["seconds"].as_f64().unwrap());
-        let line = out.lines().find(|l| l.starts_with("host phases: ")).unwrap_or_else(|| panic!("no phases line in\n{out}"));
+        let line = out.lines().find(|l| l.starts_with("host time: ")).unwrap_or_else(|| panic!("no host time line in\n{out}"));
         assert!(line.contains(" s, bvh ") && line.contains(" s, image ") && line.contains(" s, simulation ") && line.ends_with(" s"), "{line}");
         let _ = std::fs::remove_file(&json);
     }

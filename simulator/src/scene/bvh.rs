@@ -199,13 +199,13 @@ pub(super) fn build_compacting(positions: &[f32], max_leaf: u32, compact_at: usi
         (stats.build_time, stats.build_cpu) = (start.elapsed().wall, start.elapsed().cpu);
         return Bvh { nodes: Vec::new(), order: Vec::new(), stats };
     }
-    let boxes: Vec<Aabb> = positions.chunks_exact(9).map(triangle_box).collect();
+    let aabbs: Vec<Aabb> = positions.chunks_exact(9).map(triangle_box).collect();
     // Halving each bound first keeps the midpoint finite for any finite input.
-    let mid = |t: u32, a: usize| boxes[t as usize].lo[a] * 0.5 + boxes[t as usize].hi[a] * 0.5;
+    let mid = |t: u32, a: usize| aabbs[t as usize].lo[a] * 0.5 + aabbs[t as usize].hi[a] * 0.5;
     // The sweeps read triangle boxes in each axis order; labelling triangles along a space-filling
     // curve keeps a node's boxes close together in memory at every level. Labels only place data:
     // every order and tie-break below is by input index.
-    let perm = morton_order(&boxes);
+    let perm = morton_order(&aabbs);
     let mut label = vec![0u32; n];
     for (l, &t) in perm.iter().enumerate() {
         label[t as usize] = l as u32;
@@ -221,7 +221,8 @@ pub(super) fn build_compacting(positions: &[f32], max_leaf: u32, compact_at: usi
         v
     });
     drop(label);
-    let boxes: Vec<B4> = perm.iter().map(|&t| B4::of(&boxes[t as usize])).collect();
+    let boxes: Vec<B4> = perm.iter().map(|&t| B4::of(&aabbs[t as usize])).collect();
+    drop(aabbs);
     let mut root = B4::EMPTY;
     for b in &boxes {
         root.grow(b);
@@ -314,7 +315,10 @@ struct Builder<'a> {
     boxes: &'a [B4],
     order: [Vec<u32>; 3],
     gbox: Vec<B4>,
+    /// Right-side areas of the forced-split sweep (sized on first use).
     xs: Vec<f64>,
+    /// x(k) of the costed blocks of the axis being costed.
+    costed: Vec<[f64; BLOCK]>,
     is_left: Vec<bool>,
     tmp: Vec<u32>,
     blocks: Vec<Block>,
@@ -338,8 +342,9 @@ impl<'a> Builder<'a> {
         Builder {
             boxes,
             order,
-            gbox: vec![B4::EMPTY; n],
-            xs: vec![0.0; n],
+            gbox: if compact_at > 0 && n > compact_at { Vec::new() } else { vec![B4::EMPTY; n] },
+            xs: Vec::new(),
+            costed: Vec::new(),
             is_left: vec![false; n],
             tmp: vec![0; n],
             blocks: Vec::with_capacity(n / BLOCK + 1),
@@ -436,111 +441,46 @@ impl<'a> Builder<'a> {
         let mut best: Option<Split> = None;
         let boxes = self.boxes;
         let nb = (cnt - 1).div_ceil(BLOCK);
+        // A compact builder gathers each axis' boxes into `gbox` once; the whole-input builder
+        // (nodes of more than COMPACT_AT triangles) gathers twice rather than hold n more boxes.
+        let gathered = !self.gbox.is_empty();
         for axis in 0..3 {
             let ord = &self.order[axis][s..e];
-            let gbox = &mut self.gbox[s..e];
-            let xs = &mut self.xs[s..e];
             let blocks = &mut self.blocks;
             blocks.clear();
             blocks.resize(nb, Block::default());
-            // Right sweep: gather the boxes in this axis' order (the left sweep and the block
-            // costing read them in sequence); R at each block's highest and lowest k.
+            let store = &mut self.costed;
+            let indexed = Indexed { ord, boxes };
+            // Right sweep: R at each block's highest and lowest k.
             let mut rb = B4::EMPTY;
             for k in (1..cnt).rev() {
-                #[cfg(target_arch = "x86_64")]
                 if k >= PREFETCH {
-                    #[allow(unused_unsafe)]
-                    // SAFETY: a prefetch reads nothing the program sees; the address is in bounds.
-                    unsafe {
-                        core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(boxes.as_ptr().add(ord[k - PREFETCH] as usize) as *const i8)
-                    };
+                    indexed.prefetch(k - PREFETCH);
                 }
-                let b = boxes[ord[k] as usize];
-                gbox[k] = b;
+                let b = indexed.at(k);
+                if gathered {
+                    self.gbox[s + k] = b;
+                }
                 rb.grow(&b);
                 let (j, i) = ((k - 1) / BLOCK, (k - 1) % BLOCK);
                 if i == BLOCK - 1 || k == cnt - 1 {
-                    blocks[j].r_hi = rb;
+                    blocks[j].r_hi_area = rb.area();
                 }
                 if i == 0 {
                     blocks[j].r_lo = rb;
                 }
             }
-            gbox[0] = boxes[ord[0] as usize];
-            // Left sweep: L at each block's lowest k, x there (exact) and the block's bound.
-            let mut lb = B4::EMPTY;
-            let mut next = 0;
-            let mut upper = f64::INFINITY;
-            for (j, blk) in blocks.iter_mut().enumerate() {
-                let (k0, k1) = block_range(j, cnt);
-                while next < k0 {
-                    lb.grow(&gbox[next]);
-                    next += 1;
-                }
-                blk.l_lo = lb;
-                let la = lb.area();
-                let x0 = k0 as f64 * la + (cnt - k0) as f64 * blk.r_lo.area();
-                upper = upper.min(x0);
-                blk.bound = k0 as f64 * la + (cnt - k1) as f64 * blk.r_hi.area();
-            }
-            // Cost the blocks that can hold the least x, in order; the last k of least x wins.
-            let all = !upper.is_finite();
-            let (mut xmin, mut kmin) = (f64::INFINITY, 0);
-            for j in 0..nb {
-                if !all && blocks[j].bound > upper {
-                    continue;
-                }
-                cost_block(blocks, gbox, xs, j, cnt);
-                let (k0, k1) = block_range(j, cnt);
-                for (k, &x) in xs.iter().enumerate().take(k1 + 1).skip(k0) {
-                    if x <= xmin {
-                        (xmin, kmin) = (x, k);
-                    }
-                }
-            }
-            // cost(k) = 1 + x(k)/A rounds monotonically in x, so the least cost is cost(kmin);
-            // simtrax keeps the last k of least cost, which can only be a later k whose x is
-            // within rounding of xmin: those few are costed exactly.
-            let (axis_cost, axis_k) = if xmin.is_finite() {
-                let c = 1.0 + xmin / node_area;
-                let ulp = f64::from_bits(c.to_bits() + 1) - c;
-                let bound = ((c - 1.0) + 4.0 * ulp) * node_area * (1.0 + 1e-12);
-                let mut axis_k = kmin;
-                'rescan: for j in ((kmin.saturating_sub(1)) / BLOCK..nb).rev() {
-                    if blocks[j].bound > bound {
-                        continue;
-                    }
-                    if !blocks[j].costed {
-                        cost_block(blocks, gbox, xs, j, cnt);
-                    }
-                    let (k0, k1) = block_range(j, cnt);
-                    for k in (k0.max(kmin + 1)..=k1).rev() {
-                        if xs[k] <= bound && 1.0 + xs[k] / node_area == c {
-                            axis_k = k;
-                            break 'rescan;
-                        }
-                    }
-                }
-                (c, axis_k)
+            let found = if gathered {
+                self.gbox[s] = indexed.at(0);
+                axis_split(&Gathered(&self.gbox[s..e]), cnt, node_area, blocks, store)
             } else {
-                // (every block is costed)
-                let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
-                for (k, &x) in xs.iter().enumerate().take(cnt).skip(1) {
-                    let cost = 1.0 + x / node_area;
-                    if cost <= axis_cost {
-                        (axis_cost, axis_k) = (cost, k);
-                    }
-                }
-                (axis_cost, axis_k)
+                axis_split(&indexed, cnt, node_area, blocks, store)
             };
-            if axis_cost < best_cost && axis_k > 0 {
-                best_cost = axis_cost;
-                let (k0, _) = block_range((axis_k - 1) / BLOCK, cnt);
-                let mut left = blocks[(axis_k - 1) / BLOCK].l_lo;
-                gbox[k0..axis_k].iter().for_each(|b| left.grow(b));
-                let mut right = B4::EMPTY;
-                gbox[axis_k..].iter().for_each(|b| right.grow(b));
-                best = Some(Split { axis, k: axis_k, left, right });
+            if let Some((cost, k, left, right)) = found {
+                if cost < best_cost {
+                    best_cost = cost;
+                    best = Some(Split { axis, k, left, right });
+                }
             }
         }
         if best.is_none() && cnt > self.max_leaf {
@@ -559,6 +499,9 @@ impl<'a> Builder<'a> {
         let mut fallback = (f64::INFINITY, usize::MAX, (0usize, cnt / 2));
         for axis in 0..3 {
             let ord = &self.order[axis][s..e];
+            if self.xs.len() < e {
+                self.xs.resize(e, 0.0);
+            }
             let xs = &mut self.xs[s..e];
             let mut rb = B4::EMPTY;
             for k in (1..cnt).rev() {
@@ -630,27 +573,36 @@ impl<'a> Builder<'a> {
 }
 
 /// Split positions are costed in blocks of this many k (see `choose_split`).
-const BLOCK: usize = 8;
+const BLOCK: usize = 16;
 /// How far ahead (in positions) the right sweep prefetches the boxes it gathers.
 const PREFETCH: usize = 16;
 
-/// One block of split positions of one axis: boxes at its ends and its lower bound on x(k).
+/// One block of split positions of one axis: boxes at its lowest k and its lower bound on x(k).
 #[derive(Clone, Copy)]
 struct Block {
-    /// R at the block's lowest / highest k, L at its lowest k.
+    /// R and L at the block's lowest k.
     r_lo: B4,
-    r_hi: B4,
     l_lo: B4,
+    /// A(R) at the block's highest k.
+    r_hi_area: f64,
     /// k0·A(L_k0) + (n−k1)·A(R_k1).
     bound: f64,
-    /// `xs` holds x(k) for the block's k.
-    costed: bool,
+    /// Where the block's x(k) are in the costed store, or NOT_COSTED.
+    slot: u32,
 }
+
+const NOT_COSTED: u32 = u32::MAX;
 
 impl Default for Block {
     fn default() -> Self {
-        Block { r_lo: B4::EMPTY, r_hi: B4::EMPTY, l_lo: B4::EMPTY, bound: 0.0, costed: false }
+        Block { r_lo: B4::EMPTY, l_lo: B4::EMPTY, r_hi_area: 0.0, bound: 0.0, slot: NOT_COSTED }
     }
+}
+
+/// x(k) of a costed block's k.
+#[inline]
+fn x_at(blocks: &[Block], store: &[[f64; BLOCK]], k: usize) -> f64 {
+    store[blocks[(k - 1) / BLOCK].slot as usize][(k - 1) % BLOCK]
 }
 
 /// The k of block `j` of a node of `cnt` triangles: [1 + j·BLOCK, min(that + BLOCK − 1, cnt − 1)].
@@ -662,22 +614,161 @@ fn block_range(j: usize, cnt: usize) -> (usize, usize) {
 
 /// x(k) = k·A(L_k) + (n−k)·A(R_k) for every k of block `j` into `xs`, from the boxes at the
 /// block's ends grown in the sweeps' own order (so the areas are the sweeps' to the bit).
-fn cost_block(blocks: &mut [Block], gbox: &[B4], xs: &mut [f64], j: usize, cnt: usize) {
+fn cost_block<A: AxisBoxes>(blocks: &mut [Block], at: &A, store: &mut Vec<[f64; BLOCK]>, j: usize, cnt: usize) {
     let (k0, k1) = block_range(j, cnt);
     let mut ra = [0f64; BLOCK];
     let mut r = if j + 1 < blocks.len() { blocks[j + 1].r_lo } else { B4::EMPTY };
     for k in (k0..=k1).rev() {
-        r.grow(&gbox[k]);
+        r.grow(&at.at(k));
         ra[k - k0] = r.area();
     }
     let mut l = blocks[j].l_lo;
+    let mut xs = [f64::NAN; BLOCK];
     for k in k0..=k1 {
         if k > k0 {
-            l.grow(&gbox[k - 1]);
+            l.grow(&at.at(k - 1));
         }
-        xs[k] = k as f64 * l.area() + (cnt - k) as f64 * ra[k - k0];
+        xs[k - k0] = k as f64 * l.area() + (cnt - k) as f64 * ra[k - k0];
     }
-    blocks[j].costed = true;
+    blocks[j].slot = store.len() as u32;
+    store.push(xs);
+}
+
+/// The boxes of one node in one axis' order.
+trait AxisBoxes {
+    /// The box at position k.
+    fn at(&self, k: usize) -> B4;
+    /// Hint that position k is read soon.
+    fn prefetch(&self, _k: usize) {}
+    /// Number of positions.
+    fn len(&self) -> usize;
+}
+
+/// Boxes gathered into axis order.
+struct Gathered<'a>(&'a [B4]);
+
+impl AxisBoxes for Gathered<'_> {
+    #[inline(always)]
+    fn at(&self, k: usize) -> B4 {
+        self.0[k]
+    }
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+}
+
+/// Boxes read through the axis order.
+struct Indexed<'a> {
+    ord: &'a [u32],
+    boxes: &'a [B4],
+}
+
+impl AxisBoxes for Indexed<'_> {
+    #[inline(always)]
+    fn at(&self, k: usize) -> B4 {
+        self.boxes[self.ord[k] as usize]
+    }
+    #[inline(always)]
+    fn prefetch(&self, k: usize) {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(b) = self.boxes.get(self.ord[k] as usize) {
+            #[allow(unused_unsafe)]
+            // SAFETY: a prefetch reads nothing the program sees; the address is that of a box.
+            unsafe {
+                core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(b as *const B4 as *const i8)
+            };
+        }
+    }
+    fn len(&self) -> usize {
+        self.ord.len()
+    }
+}
+
+/// One axis of `choose_split` after its right sweep filled the blocks' R boxes: the least cost,
+/// the last k that has it and the two children's boxes, or None if no split has a finite cost.
+fn axis_split<A: AxisBoxes>(at: &A, cnt: usize, node_area: f64, blocks: &mut [Block], store: &mut Vec<[f64; BLOCK]>) -> Option<(f64, usize, B4, B4)> {
+    let nb = blocks.len();
+    store.clear();
+    // Left sweep: L at each block's lowest k, x there (exact) and the block's bound.
+    let mut lb = B4::EMPTY;
+    let mut next = 0;
+    let mut upper = f64::INFINITY;
+    for (j, blk) in blocks.iter_mut().enumerate() {
+        let (k0, k1) = block_range(j, cnt);
+        while next < k0 {
+            if next + PREFETCH < cnt {
+                at.prefetch(next + PREFETCH);
+            }
+            lb.grow(&at.at(next));
+            next += 1;
+        }
+        blk.l_lo = lb;
+        let la = lb.area();
+        let x0 = k0 as f64 * la + (cnt - k0) as f64 * blk.r_lo.area();
+        upper = upper.min(x0);
+        blk.bound = k0 as f64 * la + (cnt - k1) as f64 * blk.r_hi_area;
+    }
+    // Cost the blocks that can hold the least x, in order; the last k of least x wins.
+    let all = !upper.is_finite();
+    let (mut xmin, mut kmin) = (f64::INFINITY, 0);
+    for j in 0..nb {
+        if !all && blocks[j].bound > upper {
+            continue;
+        }
+        cost_block(blocks, at, store, j, cnt);
+        let (k0, k1) = block_range(j, cnt);
+        for (k, &x) in store[blocks[j].slot as usize][..=k1 - k0].iter().enumerate() {
+            let k = k0 + k;
+            if x <= xmin {
+                (xmin, kmin) = (x, k);
+            }
+        }
+    }
+    // cost(k) = 1 + x(k)/A rounds monotonically in x, so the least cost is cost(kmin);
+    // simtrax keeps the last k of least cost, which can only be a later k whose x is
+    // within rounding of xmin: those few are costed exactly.
+    let (axis_cost, axis_k) = if xmin.is_finite() {
+        let c = 1.0 + xmin / node_area;
+        let ulp = f64::from_bits(c.to_bits() + 1) - c;
+        let bound = ((c - 1.0) + 4.0 * ulp) * node_area * (1.0 + 1e-12);
+        let mut axis_k = kmin;
+        'rescan: for j in ((kmin.saturating_sub(1)) / BLOCK..nb).rev() {
+            if blocks[j].bound > bound {
+                continue;
+            }
+            if blocks[j].slot == NOT_COSTED {
+                cost_block(blocks, at, store, j, cnt);
+            }
+            let (k0, k1) = block_range(j, cnt);
+            for k in (k0.max(kmin + 1)..=k1).rev() {
+                let x = x_at(blocks, store, k);
+                if x <= bound && 1.0 + x / node_area == c {
+                    axis_k = k;
+                    break 'rescan;
+                }
+            }
+        }
+        (c, axis_k)
+    } else {
+        // (every block is costed)
+        let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
+        for k in 1..cnt {
+            let cost = 1.0 + x_at(blocks, store, k) / node_area;
+            if cost <= axis_cost {
+                (axis_cost, axis_k) = (cost, k);
+            }
+        }
+        (axis_cost, axis_k)
+    };
+    if axis_k == 0 || !(axis_cost < f64::INFINITY) {
+        return None;
+    }
+    let (k0, _) = block_range((axis_k - 1) / BLOCK, cnt);
+    let mut left = blocks[(axis_k - 1) / BLOCK].l_lo;
+    (k0..axis_k).for_each(|k| left.grow(&at.at(k)));
+    let mut right = B4::EMPTY;
+    (axis_k..at.len()).for_each(|k| right.grow(&at.at(k)));
+    Some((axis_cost, axis_k, left, right))
 }
 
 /// A chosen split: after the first `k` triangles of the node's `axis` order, with the
