@@ -198,7 +198,7 @@ pub struct Host {
 
 /// Host wall-clock seconds of the run's phases: reading the model, building its BVH, the rest of
 /// the memory image (camera, light, layout) and the simulation (= `host.seconds`).
-#[derive(Clone, Debug, Default, Serialize)]
+#[derive(Clone, Debug, Default, Serialize, JsonSchema)]
 pub struct PhaseSeconds {
     /// Reading and parsing the model (or `--load-mem-file`'s file).
     pub load: f64,
