@@ -241,6 +241,21 @@ pub struct Args {
     /// outputs).
     #[arg(long)]
     pub verbose: bool,
+    /// Sweep: points run at once (each one process; default 0: the host's cores). A comma
+    /// list in --num-TMs, --num-thread-procs, --num-l2s, --num-regs, --num-icaches,
+    /// --num-icache-banks, --clock-mhz, --width, --height, --num-samples, --ray-depth,
+    /// --max-leaf-size or --config-file runs every combination (docs/sweeps.md).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub jobs: usize,
+    /// Sweep: one CSV row per point (its inputs and results).
+    #[arg(long = "sweep-csv", value_name = "FILE")]
+    pub sweep_csv: Option<PathBuf>,
+    /// Sweep: one JSON line per point (its swept values and whole --stats-json document).
+    #[arg(long = "sweep-jsonl", value_name = "FILE")]
+    pub sweep_jsonl: Option<PathBuf>,
+    /// Sweep: SVG plot of rays per second against chip area and energy, with the Pareto front.
+    #[arg(long = "sweep-svg", value_name = "FILE")]
+    pub sweep_svg: Option<PathBuf>,
     /// simtrax's other options.
     #[command(flatten)]
     pub compat: Compat,

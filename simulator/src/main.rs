@@ -5,6 +5,11 @@
 //! running (outputs written); 130 interrupted by Ctrl-C, 143 by SIGTERM (outputs written).
 
 fn main() {
+    let argv: Vec<String> = std::env::args_os().map(|a| a.to_string_lossy().into_owned()).collect();
+    if let Some(sweep) = traxsim::sweep::detect(&argv) {
+        traxsim::interrupt::install();
+        std::process::exit(traxsim::sweep::run(&sweep));
+    }
     let args = match traxsim::cli::parse_from(std::env::args_os()) {
         Ok(a) => a,
         Err(e) => e.exit(),

@@ -1,0 +1,176 @@
+//! A sweep's rows: the point's inputs and results, as CSV (`--sweep-csv`), JSON lines
+//! (`--sweep-jsonl`, each line with the point's whole `--stats-json` document) and a text
+//! summary.
+
+use super::{Dimension, Outcome, Sweep};
+use serde_json::{Value, json};
+use std::fmt::Write;
+
+/// One point's row.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// The point's number (0-based, the order of [`super::Sweep::points`]).
+    pub index: usize,
+    /// The swept options' values.
+    pub values: Vec<String>,
+    /// How it ran.
+    pub outcome: Outcome,
+}
+
+/// The CSV's columns after `point` and the swept options: name and where in the
+/// `--stats-json` document the value is (a JSON pointer; `ipc` is summed over the TMs).
+pub const COLUMNS: [(&str, &str); 24] = [
+    ("tms_per_l2", "/tms_per_l2"),
+    ("threads_per_tm", "/threads_per_tm"),
+    ("l2s", "/l2s"),
+    ("width", "/inputs/image/width"),
+    ("height", "/inputs/image/height"),
+    ("samples", "/inputs/image/samples"),
+    ("config", "/config"),
+    ("dram_model", "/dram/model"),
+    ("clock_mhz", "/clock_mhz"),
+    ("cycles", "/cycles"),
+    ("complete", "/complete"),
+    ("fps", "/fps"),
+    ("mrays_per_second", "/mrays_per_second"),
+    ("area_mm2", "/area_mm2/total"),
+    ("energy_j", "/energy_j/total"),
+    ("power_w", "/power_w"),
+    ("rays_per_second_per_mm2", "/rays_per_second_per_mm2"),
+    ("rays_per_joule", "/rays_per_joule"),
+    ("ipc", "ipc"),
+    ("l1_hit_rate", "/l1/hit_rate"),
+    ("l2_hit_rate", "/l2/hit_rate"),
+    ("dram_reads", "/dram/reads"),
+    ("instructions", "/instructions/issued"),
+    ("host_seconds", "/host/seconds"),
+];
+
+impl Row {
+    /// The row of point `index`.
+    pub fn new(index: usize, values: &[String], outcome: Outcome) -> Row {
+        Row { index, values: values.to_vec(), outcome }
+    }
+
+    /// A column's value from the point's document (null when it has none).
+    pub fn get(&self, pointer: &str) -> Value {
+        let Some(s) = &self.outcome.stats else { return Value::Null };
+        if pointer == "ipc" {
+            let tms = s["tms"].as_array();
+            return tms.map(|t| json!(t.iter().filter_map(|x| x["ipc"].as_f64()).sum::<f64>())).unwrap_or(Value::Null);
+        }
+        s.pointer(pointer).cloned().unwrap_or(Value::Null)
+    }
+
+    /// A number column (None when null or not a number).
+    pub fn number(&self, pointer: &str) -> Option<f64> {
+        self.get(pointer).as_f64()
+    }
+}
+
+fn csv_field(v: &Value) -> String {
+    let s = match v {
+        Value::Null => String::new(),
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    };
+    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s }
+}
+
+/// Column name of a swept option: `--num-TMs` → `num-TMs`.
+fn dim_name(d: &Dimension) -> &str {
+    d.option.trim_start_matches('-')
+}
+
+/// The CSV text: a header, then one row per point in point order.
+pub fn csv(dims: &[Dimension], rows: &[Row]) -> String {
+    let mut out = String::new();
+    let mut header: Vec<String> = vec!["point".into()];
+    header.extend(dims.iter().map(|d| csv_field(&Value::String(dim_name(d).into()))));
+    header.extend(COLUMNS.iter().map(|c| c.0.to_string()));
+    header.extend(["status".to_string(), "image".to_string()]);
+    let _ = writeln!(out, "{}", header.join(","));
+    for r in rows {
+        let mut f: Vec<String> = vec![r.index.to_string()];
+        f.extend(r.values.iter().map(|v| csv_field(&Value::String(v.clone()))));
+        f.extend(COLUMNS.iter().map(|c| csv_field(&r.get(c.1))));
+        f.push(csv_field(&Value::String(r.outcome.status.clone())));
+        f.push(r.outcome.image.as_ref().map(|p| csv_field(&Value::String(p.display().to_string()))).unwrap_or_default());
+        let _ = writeln!(out, "{}", f.join(","));
+    }
+    out
+}
+
+/// JSON lines: per point `{"point", "swept": {option: value}, "argv", "status", "exit_code",
+/// "image", "stats": the point's --stats-json document}`.
+pub fn jsonl(sweep: &Sweep, rows: &[Row]) -> String {
+    let mut out = String::new();
+    for r in rows {
+        let swept: serde_json::Map<String, Value> = sweep.dimensions.iter().zip(&r.values).map(|(d, v)| (dim_name(d).to_string(), Value::String(v.clone()))).collect();
+        let line = json!({
+            "point": r.index,
+            "swept": swept,
+            "argv": sweep.points[r.index].argv,
+            "status": r.outcome.status,
+            "exit_code": r.outcome.exit_code,
+            "image": r.outcome.image.as_ref().map(|p| p.display().to_string()),
+            "stats": r.outcome.stats.clone().unwrap_or(Value::Null),
+        });
+        let _ = writeln!(out, "{line}");
+    }
+    out
+}
+
+/// The text table printed at the end of a sweep.
+pub fn summary(dims: &[Dimension], rows: &[Row]) -> String {
+    let mut out = String::new();
+    let mut head = format!("{:>5}", "point");
+    for d in dims {
+        let _ = write!(head, " {:>w$}", dim_name(d), w = dim_name(d).len().max(6));
+    }
+    let _ = writeln!(out, "{head} {:>12} {:>10} {:>9} {:>10} {:>7} {:>6} {:>6}  status", "cycles", "Mrays/s", "area mm2", "energy mJ", "IPC", "L1 hit", "L2 hit");
+    for r in rows {
+        let mut line = format!("{:>5}", r.index);
+        for (d, v) in dims.iter().zip(&r.values) {
+            let _ = write!(line, " {:>w$}", v, w = dim_name(d).len().max(6));
+        }
+        let num = |p: &str, scale: f64, prec: usize| r.number(p).map(|x| format!("{:.prec$}", x * scale)).unwrap_or_else(|| "-".into());
+        let _ = writeln!(
+            out,
+            "{line} {:>12} {:>10} {:>9} {:>10} {:>7} {:>6} {:>6}  {}",
+            r.get("/cycles").as_u64().map(|c| c.to_string()).unwrap_or_else(|| "-".into()),
+            num("/mrays_per_second", 1.0, 3),
+            num("/area_mm2/total", 1.0, 2),
+            num("/energy_j/total", 1e3, 4),
+            num("ipc", 1.0, 2),
+            num("/l1/hit_rate", 1.0, 3),
+            num("/l2/hit_rate", 1.0, 3),
+            r.outcome.status
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(i: usize, stats: Value) -> Row {
+        Row::new(i, &["4".into()], Outcome { stats: Some(stats), exit_code: Some(0), status: "ok".into(), image: None })
+    }
+
+    #[test]
+    fn csv_quotes_and_sums_ipc() {
+        let dims = [Dimension { option: "--config-file".into(), values: vec![] }];
+        let r = row(0, json!({"cycles": 10, "config": "a,b.config", "tms": [{"ipc": 0.5}, {"ipc": 0.25}], "l1": {"hit_rate": null}}));
+        let t = csv(&dims, &[r]);
+        let mut lines = t.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(head[..2], ["point", "config-file"]);
+        assert_eq!(head.len(), 2 + COLUMNS.len() + 2);
+        let line = lines.next().unwrap();
+        assert!(line.contains(",\"a,b.config\","), "{line}");
+        assert!(line.contains(",0.75,"), "ipc summed: {line}");
+        assert!(line.ends_with(",ok,"), "{line}");
+    }
+}
