@@ -65,6 +65,16 @@ pub fn run(args: &Args) -> Result<(), String> {
         print!("{}", Report::json_schema());
         return Ok(());
     }
+    if let Some(shell) = args.completions {
+        use clap::CommandFactory;
+        clap_complete::generate(shell, &mut Args::command(), "traxsim", &mut std::io::stdout());
+        return Ok(());
+    }
+    if args.man_page {
+        use clap::CommandFactory;
+        let mut out = std::io::stdout().lock();
+        return clap_mangen::Man::new(Args::command()).render(&mut out).map_err(|e| format!("cannot write the man page: {e}"));
+    }
     let mut tout = text_out(args);
     if let Some(files) = &args.compare {
         let ppd = args.ppd.unwrap_or_else(crate::reference::flip::default_ppd);

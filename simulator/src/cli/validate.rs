@@ -117,6 +117,8 @@ impl Args {
     fn needs_kernel(&self) -> bool {
         !(self.bench
             || self.stats_schema
+            || self.completions.is_some()
+            || self.man_page
             || self.compare.is_some()
             || self.mem_image.is_some()
             || (self.reference.is_some() && self.kernel.is_none() && self.load_assembly.is_none()))
