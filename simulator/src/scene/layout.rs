@@ -330,10 +330,11 @@ pub(crate) struct Params {
     pub address_space_words: u64,
 }
 
-/// A scene ready to be written.
-pub(crate) struct SceneData<'a> {
-    pub mesh: &'a Mesh,
-    pub bvh: &'a Bvh,
+/// A scene ready to be written. [`write`] takes it and frees each part once it is in the
+/// image, so that the mesh, the tree and the image are not all resident at once.
+pub(crate) struct SceneData {
+    pub mesh: Mesh,
+    pub bvh: Bvh,
     pub camera: [f32; CAMERA_WORDS],
     pub light: [f32; 3],
 }
@@ -343,14 +344,14 @@ fn a32(a: u64) -> u32 {
 }
 
 /// Write the image.
-pub(crate) fn write(p: &Params, scene: Option<&SceneData<'_>>) -> Result<MemoryImage, SceneError> {
+pub(crate) fn write(p: &Params, scene: Option<SceneData>) -> Result<MemoryImage, SceneError> {
     let counts = Counts {
         width: p.width,
         height: p.height,
-        materials: scene.map_or(0, |s| s.mesh.materials.len() as u32),
-        nodes: scene.map_or(0, |s| s.bvh.nodes.len() as u32),
-        triangles: scene.map_or(0, |s| s.mesh.num_triangles() as u32),
-        normals: scene.is_some_and(|s| s.mesh.normals.is_some()),
+        materials: scene.as_ref().map_or(0, |s| s.mesh.materials.len() as u32),
+        nodes: scene.as_ref().map_or(0, |s| s.bvh.nodes.len() as u32),
+        triangles: scene.as_ref().map_or(0, |s| s.mesh.num_triangles() as u32),
+        normals: scene.as_ref().is_some_and(|s| s.mesh.normals.is_some()),
         scene: scene.is_some(),
     };
     let pl = plan(p.layout, &counts);
@@ -490,10 +491,9 @@ fn write_header(w: &mut [u32], p: &Params, pl: &Plan, c: &Counts, size: u64) {
     }
 }
 
-fn write_scene(w: &mut [u32], pl: &Plan, s: &SceneData<'_>) {
-    let mesh = s.mesh;
-    let nodes = &s.bvh.nodes;
-    let order = &s.bvh.order;
+fn write_scene(w: &mut [u32], pl: &Plan, s: SceneData) {
+    let SceneData { mesh, bvh, camera, light } = s;
+    let Bvh { nodes, order, .. } = bvh;
     if let Some(mat) = pl.materials {
         for (i, m) in mesh.materials.iter().enumerate() {
             let at = mat as usize + MATERIAL_WORDS * i;
@@ -501,23 +501,6 @@ fn write_scene(w: &mut [u32], pl: &Plan, s: &SceneData<'_>) {
         }
     }
     let tri = pl.triangles.unwrap_or(0);
-    if let Some(base) = pl.nodes {
-        for (i, nd) in nodes.iter().enumerate() {
-            let at = base as usize + NODE_WORDS * i;
-            for k in 0..3 {
-                w[at + k] = nd.min[k].to_bits();
-                // simtrax adds 0.001 to max when writing, so that no box is flat.
-                w[at + 3 + k] = (nd.max[k] + 0.001f32).to_bits();
-            }
-            if nd.is_leaf() {
-                w[at + 6] = nd.count;
-                w[at + 7] = a32(tri + TRIANGLE_WORDS as u64 * nd.index as u64);
-            } else {
-                w[at + 6] = -1i32 as u32;
-                w[at + 7] = nd.index;
-            }
-        }
-    }
     for (k, &t) in order.iter().enumerate() {
         let t = t as usize;
         let at = tri as usize + TRIANGLE_WORDS * k;
@@ -554,6 +537,29 @@ fn write_scene(w: &mut [u32], pl: &Plan, s: &SceneData<'_>) {
             }
         }
     }
+    // The triangles are in the image: the mesh goes before the nodes are written.
+    drop(mesh.positions);
+    drop(mesh.normals);
+    drop(mesh.texcoords);
+    drop(mesh.material);
+    drop(order);
+    if let Some(base) = pl.nodes {
+        for (i, nd) in nodes.iter().enumerate() {
+            let at = base as usize + NODE_WORDS * i;
+            for k in 0..3 {
+                w[at + k] = nd.min[k].to_bits();
+                // simtrax adds 0.001 to max when writing, so that no box is flat.
+                w[at + 3 + k] = (nd.max[k] + 0.001f32).to_bits();
+            }
+            if nd.is_leaf() {
+                w[at + 6] = nd.count;
+                w[at + 7] = a32(tri + TRIANGLE_WORDS as u64 * nd.index as u64);
+            } else {
+                w[at + 6] = -1i32 as u32;
+                w[at + 7] = nd.index;
+            }
+        }
+    }
     if let Some(costs) = pl.costs {
         for (i, nd) in nodes.iter().enumerate() {
             w[costs as usize + i] = (nd.count as f32).to_bits();
@@ -573,13 +579,13 @@ fn write_scene(w: &mut [u32], pl: &Plan, s: &SceneData<'_>) {
     }
     // Rotated flags stay 0.
     if let Some(cam) = pl.camera {
-        for (k, v) in s.camera.iter().enumerate() {
+        for (k, v) in camera.iter().enumerate() {
             w[cam as usize + k] = v.to_bits();
         }
     }
     if let Some(l) = pl.light {
         for k in 0..3 {
-            w[l as usize + k] = s.light[k].to_bits();
+            w[l as usize + k] = light[k].to_bits();
         }
     }
 }

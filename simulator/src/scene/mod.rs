@@ -237,14 +237,15 @@ fn build_from_mesh(
             tree.stats.max_depth
         ));
     }
-    let data = layout::SceneData { mesh: &mesh, bvh: &tree, camera, light: light_pos };
-    let image = layout::write(&params(opts), Some(&data))?;
+    let (triangles, materials, has_normals) = (mesh.num_triangles() as u32, mesh.materials.len() as u32, mesh.normals.is_some());
+    let stats = tree.stats.clone();
+    let image = layout::write(&params(opts), Some(layout::SceneData { mesh, bvh: tree, camera, light: light_pos }))?;
     let mut report = SceneReport::new(source, &image, opts.layout);
-    report.triangles = mesh.num_triangles() as u32;
-    report.materials = mesh.materials.len() as u32;
-    report.has_normals = mesh.normals.is_some();
+    report.triangles = triangles;
+    report.materials = materials;
+    report.has_normals = has_normals;
     report.bounds = Some(([lo[0] as f32, lo[1] as f32, lo[2] as f32], [hi[0] as f32, hi[1] as f32, hi[2] as f32]));
-    report.bvh = Some(tree.stats);
+    report.bvh = Some(stats);
     report.view = Some(view);
     report.camera_from = Some(camera_from);
     report.light = Some(light_pos);
