@@ -19,8 +19,10 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// A source file in Cargo's scratch directory for tests (target/tmp: rewritten each run,
+/// nothing left in the system's temporary directory or the checkout).
 fn temp(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("traxcc-cli-{}", std::process::id()));
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("traxcc-cli");
     std::fs::create_dir_all(&dir).expect("temp dir");
     let p = dir.join(name);
     std::fs::write(&p, text).expect("write temp file");
@@ -62,9 +64,17 @@ fn reads_the_kernel_from_standard_input() {
         child.stdin.take().unwrap().write_all(src.as_bytes()).unwrap();
         child.wait_with_output().unwrap()
     };
-    let o = run("int f(int x) { return x + 1; }\nvoid trax_main(void) { f(1); }\n");
+    let src = "int f(int x) { return x + 1; }\nvoid trax_main(void) { f(1); }\n";
+    let o = run(src);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(stdout(&o).contains("f"), "{}", stdout(&o));
+    // the kernel read from stdin is the kernel: both functions, the call and the constant
+    for needle in ["fn f(int) -> int\n", "fn trax_main() -> void\n", "call f: int\n", "binary +: int\n", "const 1: int\n"] {
+        assert!(stdout(&o).contains(needle), "`{needle}` not in\n{}", stdout(&o));
+    }
+    // and reading it from a file gives the same output
+    let from_file = traxcc(&[temp("stdin_twin.c", src).to_str().unwrap(), "--emit=hir"]);
+    assert_eq!(from_file.status.code(), Some(0), "{}", stderr(&from_file));
+    assert_eq!(stdout(&o), stdout(&from_file));
     let bad = run("int f(void) { return y; }\n");
     assert_eq!(bad.status.code(), Some(1));
     assert!(stderr(&bad).contains("<stdin>:1:"), "{}", stderr(&bad));

@@ -62,6 +62,17 @@ pub fn run_timed(
     chip: Option<&str>,
     fixed_dram: bool,
 ) -> (Machine, Result<crate::timing::TimingResult, Fault>, String) {
+    run_timed_with(src, gmem, config, chip, crate::timing::TimingOptions { fixed_dram, ..Default::default() })
+}
+
+/// [`run_timed`] with every timing option (icaches, banks, DRAM model) given.
+pub fn run_timed_with(
+    src: &str,
+    gmem: Vec<u32>,
+    config: MachineConfig,
+    chip: Option<&str>,
+    opts: crate::timing::TimingOptions,
+) -> (Machine, Result<crate::timing::TimingResult, Fault>, String) {
     let prog = assemble("test.s", src).unwrap_or_else(|e| panic!("{e}"));
     let chip = match chip {
         Some(t) => crate::config::ChipConfig::parse("test.config", t).unwrap_or_else(|e| panic!("{e}")),
@@ -70,8 +81,54 @@ pub fn run_timed(
     chip.check_program(&prog).unwrap_or_else(|e| panic!("{e}"));
     let cap = Capture::default();
     let mut machine = Machine::new(Arc::new(prog), gmem, config, Box::new(cap.clone())).unwrap_or_else(|e| panic!("{e}"));
-    let opts = crate::timing::TimingOptions { fixed_dram, ..Default::default() };
     let params = crate::timing::params(&chip, &opts).unwrap_or_else(|e| panic!("{e}"));
     let r = crate::timing::run(&mut machine, params, &opts);
     (machine, r, cap.text())
+}
+
+/// A scratch directory of one test, removed when it goes out of scope (kept, and named on
+/// stderr, when the test is panicking, so a failure can be inspected). Tests must not leave
+/// files behind, in the checkout or in the temporary directory.
+pub struct Scratch {
+    path: std::path::PathBuf,
+}
+
+impl Scratch {
+    /// A fresh empty directory `<temp>/trax-<name>-<pid>-<n>`.
+    pub fn new(name: &str) -> Scratch {
+        static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let path = std::env::temp_dir().join(format!("trax-{name}-{}-{n}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&path);
+        std::fs::create_dir_all(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        Scratch { path }
+    }
+
+    /// The directory.
+    pub fn path(&self) -> &std::path::Path {
+        &self.path
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            eprintln!("test scratch directory kept for inspection: {}", self.path.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.path);
+        }
+    }
+}
+
+impl std::ops::Deref for Scratch {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.path
+    }
+}
+
+impl AsRef<std::path::Path> for Scratch {
+    fn as_ref(&self) -> &std::path::Path {
+        &self.path
+    }
 }

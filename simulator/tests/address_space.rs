@@ -9,10 +9,8 @@ const FAR: &str = "\tREG\t$HI\n\tREG\t$LO\n\tREG\t$zero\n\tREG\t$at\n\tREG\t$2\n
 .TRaX_START_PREAMBLE:\n\txor_m\t$zero, $zero, $zero\n.start:\n\
 \tlui\t$4, 64\n\taddu\t$4, $4, $TID\n\tLOAD\t$2, $4, 0\n\taddiu\t$2, $2, 7\n\tSTORE\t$4, $2, 0\n\tLOAD\t$3, $4, 0\n\tHALT\n.TRaX_INIT:\n";
 
-fn run(args: &[&str], name: &str) -> (std::process::Output, std::path::PathBuf) {
-    let d = std::env::temp_dir().join(format!("traxsim-space-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+fn run(args: &[&str], name: &str) -> (std::process::Output, traxsim::testing::Scratch) {
+    let d = traxsim::testing::Scratch::new(&format!("space-{name}"));
     std::fs::write(d.join("far.s"), FAR).unwrap();
     let small = traxsim::config::DEFAULT_CONFIG.replace("MEMORY 100 536870912", "MEMORY 100 1048576");
     std::fs::write(d.join("small.config"), small).unwrap();

@@ -1,18 +1,15 @@
 //! The `traxsim` binary end to end: outputs, simtrax option names, and every kind of bad
 //! input giving a clear message and exit code 1 (never a panic).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
 fn traxsim(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_traxsim")).args(args).current_dir(dir).output().unwrap()
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("traxsim-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn scratch(name: &str) -> traxsim::testing::Scratch {
+    traxsim::testing::Scratch::new(&format!("cli-{name}"))
 }
 
 fn kernel(name: &str) -> String {

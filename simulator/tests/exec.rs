@@ -60,7 +60,7 @@ fn cases() -> Vec<(&'static str, &'static str, Want)> {
         ("move mov_s mfc1 mtc1", "addiu $8, $zero, 42\nmtc1 $8, $f1\nmov_s $f2, $f1\nmfc1 $9, $f2\nmove $2, $9", I(42)),
         ("lui", "lui $2, 16448", F(3.0)),
         ("LOADIMM", "LOADIMM $2, -123456789", I(-123456789)),
-        ("MOV reads a register by index", "MOV $2, 1", I(0)),
+        ("MOV reads a register by index (15 is $8)", "addiu $8, $zero, 7\nMOV $2, 15", I(7)),
         ("movn movz", "addiu $8, $zero, 5\naddiu $9, $zero, 1\naddiu $2, $zero, 1\nmovn $2, $8, $9\nmovz $2, $9, $9", I(5)),
         ("movn_s movz_s", "lui $8, 16256\naddiu $2, $zero, 0\nmovz_s $2, $8, $zero\nmovn_s $2, $zero, $zero", F(1.0)),
         ("movt movf", "lui $8, 16256\nc_eq_s $8, $8\naddiu $2, $zero, 9\nmovt $2, $8, $fcc0\nmovf $2, $zero, $fcc0", F(1.0)),
@@ -106,7 +106,8 @@ fn cases() -> Vec<(&'static str, &'static str, Want)> {
         ("ATOMIC_INC ATOMIC_DEC", "ATOMIC_INC $8, $zero\nATOMIC_INC $8, $zero\nATOMIC_DEC $9, $zero\nGLOBAL_READ $2, $zero\naddu $2, $2, $8", I(2)),
         ("ATOMIC_ADD returns the new value", "addiu $8, $zero, 1\naddiu $9, $zero, 5\nATOMIC_ADD $10, $8, $9\nATOMIC_ADD $2, $8, $9", I(10)),
         ("GLOBAL_STORE", "addiu $8, $zero, 3\naddiu $9, $zero, 44\nGLOBAL_STORE $8, $9\nGLOBAL_READ $2, $8", I(44)),
-        ("INC_RESET wraps at the thread count", "INC_RESET $8, $zero\nGLOBAL_READ $2, $zero", I(0)),
+        // one thread: 5 -> 6 (returns 5); then 0 == threads - 1 wraps to 0 (returns 0); $2 = 5*100 + 6*10 + 0
+        ("INC_RESET counts up, returns the old value and wraps at the thread count", "addiu $9, $zero, 5\nGLOBAL_STORE $zero, $9\nINC_RESET $8, $zero\nGLOBAL_READ $10, $zero\nGLOBAL_STORE $zero, $zero\nINC_RESET $11, $zero\nGLOBAL_READ $12, $zero\naddiu $13, $zero, 100\nmul $2, $8, $13\naddiu $13, $zero, 10\nmul $10, $10, $13\naddu $2, $2, $10\naddu $2, $2, $11\naddu $2, $2, $12", I(560)),
         ("BARRIER passes when zero", "BARRIER $zero\naddiu $2, $zero, 4", I(4)),
         ("SEM_ACQ SEM_REL", "SEM_ACQ $zero\nGLOBAL_READ $9, $zero\nSEM_REL $zero\nGLOBAL_READ $2, $zero\naddu $2, $2, $9", I(1)),
         ("global register bounds", "addiu $8, $zero, 8\nATOMIC_INC $2, $8", Fault(FaultKind::GlobalRegOutOfRange { index: 8, count: 8 })),
@@ -155,6 +156,25 @@ fn every_opcode_is_covered() {
     let missing: Vec<&str> = OPCODES.iter().filter(|i| !used.contains(&i.op)).map(|i| i.mnemonic).collect();
     assert!(missing.is_empty(), "opcodes without a semantics test: {missing:?}");
     assert!(used.contains(&Opcode::Halt));
+}
+
+#[test]
+fn mov_and_inc_reset_tell_threads_apart() {
+    // 2 TMs x 2 threads: MOV 1/2/3 give each thread its own ids, and INC_RESET hands out
+    // 0, 1, 2, 3 in the order the threads run it, wrapping the register back to 0
+    let src = with_preamble("INC_RESET $2, $zero\nMOV $3, 1\nMOV $8, 2\nMOV $9, 3\njr $ra\nnop");
+    let config = MachineConfig { num_tms: 2, threads_per_tm: 2, max_thread_instructions: 100_000, ..Default::default() };
+    let run = run_asm(&src, vec![0; 4], config);
+    run.result.as_ref().unwrap_or_else(|f| panic!("{}", f.render("t.s")));
+    let got: Vec<[u32; 4]> = run
+        .machine
+        .threads
+        .iter()
+        .map(|t| [abi::V0, abi::V1, abi::gpr(8), abi::gpr(9)].map(|r| t.regs[r as usize]))
+        .collect();
+    // [INC_RESET's result, thread in TM, TM, L2]
+    assert_eq!(got, vec![[0, 0, 0, 0], [1, 1, 0, 0], [2, 0, 1, 0], [3, 1, 1, 0]]);
+    assert_eq!(run.machine.shared.globals[0], 0, "the fourth INC_RESET wraps to 0");
 }
 
 #[test]

@@ -10,7 +10,7 @@
 //! functional-unit and total energy are compared with traxsim's plus the local store's.
 
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 const OBJ: &str = "# a floor and a box (traxsim's area/energy test)
@@ -63,10 +63,8 @@ fn frozen_bvh() -> String {
     format!("{}/tests/data/power/bvh.s", env!("CARGO_MANIFEST_DIR"))
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("traxsim-power-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+fn scratch(name: &str) -> traxsim::testing::Scratch {
+    let d = traxsim::testing::Scratch::new(&format!("power-{name}"));
     for (f, text) in [("scene.obj", OBJ), ("scene.mtl", MTL), ("scene.view", VIEW), ("scene.light", LIGHT), ("b.config", CONFIG_B), ("d.txt", DCACHE_ROWS), ("i.txt", ICACHE_ROWS)] {
         std::fs::write(d.join(f), text).unwrap();
     }

@@ -1,6 +1,6 @@
 //! `traxsim --reference MODE` and `--approx-rcp-rsqrt` end to end.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 use traxsim::machine::{approx, MachineConfig};
 
@@ -8,11 +8,8 @@ fn traxsim(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_traxsim")).args(args).current_dir(dir).output().unwrap()
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("traxsim-refcli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn scratch(name: &str) -> traxsim::testing::Scratch {
+    traxsim::testing::Scratch::new(&format!("refcli-{name}"))
 }
 
 fn raycast() -> String {

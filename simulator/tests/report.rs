@@ -14,8 +14,11 @@ fn traxsim(args: &[&str]) -> (String, String, Option<i32>) {
     (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned(), o.status.code())
 }
 
-fn tmp(name: &str) -> String {
-    std::env::temp_dir().join(format!("traxsim-report-{}-{name}", std::process::id())).display().to_string()
+/// A file `name` in a scratch directory that lives as long as the first element.
+fn tmp(name: &str) -> (traxsim::testing::Scratch, String) {
+    let d = traxsim::testing::Scratch::new("report");
+    let p = d.join(name).display().to_string();
+    (d, p)
 }
 
 #[test]
@@ -42,7 +45,7 @@ fn same_stats_and_image_whatever_the_host_thread_count() {
 
 #[test]
 fn json_report_has_the_figures() {
-    let json = tmp("stats.json");
+    let (_dir, json) = tmp("stats.json");
     let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--num-TMs", "2", "--num-thread-procs", "4", "--no-png", "--stats-json", &json, "--clock-mhz", "500"]);
     assert_eq!(code, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
@@ -78,8 +81,7 @@ fn json_report_has_the_figures() {
 
 #[test]
 fn profile_lists_hot_instructions_and_lines() {
-    let dir = std::env::temp_dir().join(format!("traxsim-prof-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = traxsim::testing::Scratch::new("prof");
     let src = traxsim::testing::with_preamble(
         "\t.file\t1 \"k.c\"\n\t.loc\t1 3 0\n\taddiu\t$2, $zero, 200\n$L:\n\t.loc\t1 5 0\n\tFPINV\t$8, $9\n\tadd_s\t$8, $8, $8\n\t.loc\t1 6 0\n\taddiu\t$2, $2, -1\n\tbnez\t$2, $L\n\tnop\n\tjr\t$ra\n\tnop",
     );
@@ -117,7 +119,7 @@ fn issue_trace_shows_a_cycle_window() {
 
 #[test]
 fn stop_cycle_ends_a_timed_run_and_says_where_threads_were() {
-    let json = tmp("partial.json");
+    let (_dir, json) = tmp("partial.json");
     let (out, err, code) = traxsim(&[&raycast(), "--width", "16", "--height", "16", "--no-png", "--stop-cycle", "5000", "--stats-json", &json]);
     // a documented exit code of its own, after the outputs are written
     assert_eq!(code, Some(traxsim::run::STOP_CYCLE_EXIT), "{err}");
@@ -150,7 +152,7 @@ fn stop_cycle_ends_a_timed_run_and_says_where_threads_were() {
 
 #[test]
 fn cornell_run_stays_small_in_host_memory() {
-    let json = tmp("rss.json");
+    let (_dir, json) = tmp("rss.json");
     let (_, err, code) = traxsim(&[&raycast(), "--num-TMs", "4", "--num-thread-procs", "32", "--width", "32", "--height", "32", "--no-png", "--stats-json", &json]);
     assert_eq!(code, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();

@@ -9,11 +9,8 @@ use traxsim::scene::{
 };
 
 /// A fresh temporary folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("traxsim-scene-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn scratch(name: &str) -> traxsim::testing::Scratch {
+    traxsim::testing::Scratch::new(&format!("scene-{name}"))
 }
 
 fn write(dir: &Path, name: &str, text: &str) -> PathBuf {

@@ -2,7 +2,7 @@
 //! a repeated option's last value wins, a bare `--profile` is simtrax's flag, and simtrax's
 //! sample-script command line runs verbatim.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
 /// (option, values) for every option simtrax's main.cc parses, with values this test makes
@@ -87,10 +87,8 @@ const SMALL: &str = "\tREG\t$HI\n\tREG\t$LO\n\tREG\t$zero\n\tREG\t$at\n\tREG\t$4
 const OBJ: &str = "mtllib ./CornellBox.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nusemtl white\nf 1 2 3 4\n# end\n";
 const MTL: &str = "newmtl white\nKd 0.8 0.8 0.8\n";
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("traxsim-opts-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+fn scratch(name: &str) -> traxsim::testing::Scratch {
+    let d = traxsim::testing::Scratch::new(&format!("opts-{name}"));
     let gradient = std::fs::read_to_string(format!("{}/../kernels/handwritten/gradient.s", env!("CARGO_MANIFEST_DIR"))).unwrap();
     for (f, text) in [
         ("CornellBox.obj", OBJ),

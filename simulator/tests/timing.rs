@@ -6,8 +6,8 @@
 //! issue right away issues at t + 1.
 
 use traxsim::machine::MachineConfig;
-use traxsim::testing::{run_timed, with_preamble};
-use traxsim::timing::TimingResult;
+use traxsim::testing::{run_timed, run_timed_with, with_preamble};
+use traxsim::timing::{TimingOptions, TimingResult};
 
 fn chip(tms: u32, tps: u32) -> MachineConfig {
     MachineConfig { num_tms: tms, threads_per_tm: tps, max_thread_instructions: 10_000_000, ..Default::default() }
@@ -127,46 +127,122 @@ fn atomics_issue_once_per_tm_per_cycle() {
     assert!(two_tms < one_tm * 6 / 10, "{two_tms} vs {one_tm}");
 }
 
-/// simtrax's documented cycle counts (simtrax-machine.md §8, simtrax-isa.md §9) for programs
-/// of the same shape as ours: within 10% is the target.
-fn within(got: u64, simtrax: u64, pct: f64) {
-    let err = (got as f64 - simtrax as f64).abs() / simtrax as f64 * 100.0;
-    assert!(err <= pct, "{got} cycles against simtrax's {simtrax} ({err:.2}% off)");
+/// One program of docs/timing-model.md's agreement table: traxsim's cycles and issued
+/// instructions (nops included).
+struct Agreement {
+    program: &'static str,
+    chip: &'static str,
+    /// simtrax's documented cycle count (simtrax-machine.md §8, simtrax-isa.md §9).
+    simtrax: u64,
+    cycles: u64,
+    issued: u64,
 }
 
-#[test]
-fn agrees_with_simtrax_on_an_alu_loop() {
-    // every thread: 10000 x { addiu; bne; nop }; 4 TMs x 32 threads, 1 icache bank
-    let src = format!(
+fn timed(src: &str, gmem: Vec<u32>, tms: u32, tps: u32, opts: TimingOptions) -> TimingResult {
+    let (_, r, _) = run_timed_with(src, gmem, chip(tms, tps), None, opts);
+    r.unwrap_or_else(|f| panic!("{}", f.render("t.s")))
+}
+
+fn agreement_rows() -> Vec<Agreement> {
+    let mut rows = vec![];
+    // every thread: 10000 x { addiu; bne; nop }; 4 TMs x 32 threads
+    let alu = format!(
         "{}.start:\n\txor_m\t$zero, $zero, $zero\n\taddiu\t$2, $zero, 0\n\tLOADIMM\t$3, 10000\nL:\n\taddiu\t$2, $2, 1\n\tbne\t$2, $3, L\n\tnop\n\tHALT\n.TRaX_INIT:\n",
         trax_isa::preamble::register_declarations()
     );
-    let (_, r, _) = run_timed(&src, vec![0; 64], chip(4, 32), None, false);
-    let r = r.unwrap();
-    within(r.cycles, 480_078, 1.0);
-    assert_eq!(r.total().issued + r.total().nops, 3_840_384);
-}
-
-#[test]
-fn agrees_with_simtrax_on_the_gradient_kernel() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../kernels/handwritten/gradient.s");
-    let src = std::fs::read_to_string(path).unwrap();
+    for (chip, icaches, banks, simtrax) in [("4 TMs x 32, 1 icache bank", 1, 1, 480_078), ("4 icaches x 16 banks", 4, 16, 320_077)] {
+        let r = timed(&alu, vec![0; 64], 4, 32, TimingOptions { num_icaches: icaches, num_icache_banks: banks, ..Default::default() });
+        let program = if banks == 1 { "ALU loop (10000 x addiu/bne/nop)" } else { "same" };
+        rows.push(Agreement { program, chip, simtrax, cycles: r.cycles, issued: r.total().issued + r.total().nops });
+    }
+    let gradient = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../kernels/handwritten/gradient.s")).unwrap();
     let opts = |w, h, tms, tps| traxsim::scene::SceneOptions { no_scene: true, width: w, height: h, num_tms: tms, threads_per_tm: tps, ..Default::default() };
-    for (w, h, tms, tps, simtrax) in [(64, 64, 1, 4, 47_184u64), (96, 48, 2, 8, 23_159)] {
+    for (w, h, tms, tps, program, chip, simtrax) in [(64, 64, 1, 4, "gradient 64x64", "1 TM x 4", 47_184), (96, 48, 2, 8, "gradient 96x48", "2 TMs x 8", 23_159)] {
         let (image, _) = traxsim::scene::build_image(&opts(w, h, tms, tps)).unwrap();
-        let (_, r, _) = run_timed(&src, image.words, chip(tms, tps), None, false);
-        within(r.unwrap().cycles, simtrax, 5.0);
+        let r = timed(&gradient, image.words, tms, tps, TimingOptions::default());
+        rows.push(Agreement { program, chip, simtrax, cycles: r.cycles, issued: r.total().issued + r.total().nops });
+    }
+    // every thread: 2000 x { LOAD; addiu; addu; addiu; bnez; nop } over its own 2000 words
+    let load = traxsim::bench::load_loop();
+    for (fixed, program, simtrax) in [(false, "load loop (2000 x LOAD/addiu/addu/addiu/bnez/nop), banked DRAM", 193_372), (true, "same, fixed DRAM", 192_544)] {
+        let r = timed(&load, vec![0; 128 * 2000 + 64], 4, 32, TimingOptions { fixed_dram: fixed, ..Default::default() });
+        rows.push(Agreement { program, chip: "4 TMs x 32", simtrax, cycles: r.cycles, issued: r.total().issued + r.total().nops });
+    }
+    rows
+}
+
+/// `480078` as `480 078`.
+fn spaced(n: u64) -> String {
+    let d = n.to_string();
+    let mut out = String::new();
+    for (i, c) in d.chars().enumerate() {
+        if i > 0 && (d.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// A relative difference in percent: one decimal from 0.1% up, one significant digit below.
+fn percent(x: f64) -> String {
+    if x >= 0.1 || x == 0.0 {
+        format!("{x:.1}%")
+    } else {
+        let decimals = (-x.log10()).ceil() as usize;
+        format!("{x:.decimals$}%")
+    }
+}
+
+fn agreement_markdown(rows: &[Agreement]) -> String {
+    let mut t = String::from("| program | chip | simtrax | traxsim | difference |\n|---|---|---|---|---|\n");
+    let mut worst: f64 = 0.0;
+    for r in rows {
+        let diff = (r.cycles as f64 - r.simtrax as f64).abs() / r.simtrax as f64 * 100.0;
+        worst = worst.max(diff);
+        t += &format!("| {} | {} | {} | {} | {} |\n", r.program, r.chip, spaced(r.simtrax), spaced(r.cycles), percent(diff));
+    }
+    let alu = rows[0].issued;
+    let load = rows[rows.len() - 1].issued;
+    t += &format!(
+        "\nThe largest difference is {}. The instruction counts agree exactly ({} for the loop, {} for the load loop).\n",
+        percent(worst),
+        spaced(alu),
+        spaced(load)
+    );
+    t
+}
+
+const BEGIN: &str = "<!-- BEGIN SIMTRAX AGREEMENT (cargo test -p traxsim --test timing; BLESS=1 to update) -->\n";
+const END: &str = "<!-- END SIMTRAX AGREEMENT -->\n";
+
+/// docs/timing-model.md's agreement table is this test's output: traxsim's cycle counts are
+/// pinned exactly (a change shows up as a diff of the document, `BLESS=1` rewrites it) and
+/// the differences it states are the measured ones.
+#[test]
+fn agreement_with_simtrax_in_the_timing_model_doc_is_current() {
+    let rows = agreement_rows();
+    // simtrax's instruction counts (simtrax-machine.md §8): these are exact, not a tolerance
+    assert_eq!([rows[0].issued, rows[1].issued], [3_840_384; 2], "ALU loop instructions");
+    assert_eq!([rows[4].issued, rows[5].issued], [1_537_024; 2], "load loop instructions");
+    let table = agreement_markdown(&rows);
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/timing-model.md");
+    let doc = std::fs::read_to_string(path).unwrap();
+    let (Some(b), Some(e)) = (doc.find(BEGIN), doc.find(END)) else { panic!("docs/timing-model.md lacks the agreement markers") };
+    let want = format!("{}{BEGIN}\n{table}\n{}", &doc[..b], &doc[e..]);
+    if doc != want {
+        if std::env::var_os("BLESS").is_some() {
+            std::fs::write(path, want).unwrap();
+        } else {
+            panic!("docs/timing-model.md's agreement table is stale (run `BLESS=1 cargo test -p traxsim --test timing`); measured:\n{table}");
+        }
     }
 }
 
 #[test]
-fn agrees_with_simtrax_on_a_load_loop() {
-    // every thread: 2000 x { LOAD; addiu; addu; addiu; bnez; nop } over its own 2000 words
-    let src = traxsim::bench::load_loop();
-    for (fixed, simtrax) in [(false, 193_372u64), (true, 192_544)] {
-        let (_, r, _) = run_timed(&src, vec![0; 128 * 2000 + 64], chip(4, 32), None, fixed);
-        let r = r.unwrap();
-        within(r.cycles, simtrax, 2.0);
-        assert_eq!(r.total().issued + r.total().nops, 1_537_024);
-    }
+fn percentages_are_written_as_the_doc_writes_them() {
+    let p = |got, simtrax| percent((got as f64 - simtrax as f64).abs() / simtrax as f64 * 100.0);
+    assert_eq!([p(480_064, 480_078), p(320_036, 320_077), p(48_220, 47_184), p(192_144, 193_372), p(192_198, 192_544)], ["0.003%", "0.01%", "2.2%", "0.6%", "0.2%"]);
+    assert_eq!(spaced(3_840_384), "3 840 384");
+    assert_eq!(spaced(999), "999");
 }

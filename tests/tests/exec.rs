@@ -23,8 +23,7 @@ fn exec_dir() -> PathBuf {
 fn host_run(src: &Path) -> Vec<String> {
     let text = std::fs::read_to_string(src).expect("source");
     let own_main = text.contains("\nint main(void)") && !text.contains("void trax_main(");
-    let dir = std::env::temp_dir().join(format!("trax-exec-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = traxsim::testing::Scratch::new("exec");
     let exe = dir.join(src.file_stem().expect("a file name"));
     let out = Command::new("gcc")
         .args(["-std=c99", "-O1", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w"])

@@ -35,8 +35,7 @@ fn fault_reports_name_the_chain_of_calls_and_the_pixel() {
     let mut cases: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "c")).collect();
     cases.sort();
     assert!(!cases.is_empty());
-    let tmp = std::env::temp_dir().join(format!("trax-faults-{}", std::process::id()));
-    std::fs::create_dir_all(&tmp).unwrap();
+    let tmp = traxsim::testing::Scratch::new("faults");
     let mut failures = vec![];
     for c in cases {
         let stem = c.file_stem().unwrap().to_string_lossy().into_owned();
@@ -67,6 +66,6 @@ fn fault_reports_name_the_chain_of_calls_and_the_pixel() {
             }
         }
     }
-    let _ = std::fs::remove_dir_all(&tmp);
+    drop(tmp);
     assert!(failures.is_empty(), "{}\n(BLESS=1 cargo test -p trax-tests --test faults to accept)", failures.join("\n"));
 }

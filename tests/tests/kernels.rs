@@ -7,13 +7,14 @@
 //! Every operation the kernels use is exact on both sides (traxsim's FPINVSQRT is a correctly
 //! rounded 1/sqrt, as the host's `1.0f / sqrtf(x)`), so no tolerance is needed.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Arc;
 use trax_tests::{compile_file, root};
 use traxcc::opt::OptLevel;
 use traxsim::machine::{Machine, MachineConfig};
 use traxsim::scene::{self, SceneOptions};
+use traxsim::testing::Scratch;
 
 struct Case {
     kernel: &'static str,
@@ -34,16 +35,11 @@ fn cases() -> Vec<Case> {
     ]
 }
 
-fn scratch() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("trax-kernels-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 fn image_for(case: &Case, n: usize) -> scene::MemoryImage {
     let mut opts = case.opts.clone();
+    let scratch = Scratch::new("kernels-view");
     if let Some(v) = case.view {
-        let p = scratch().join(format!("{}-{n}.view", case.kernel));
+        let p = scratch.join(format!("{}-{n}.view", case.kernel));
         std::fs::write(&p, v).unwrap();
         opts.view_file = Some(p);
     }
@@ -58,35 +54,83 @@ fn run_traxsim(asm: &str, words: Vec<u32>, tms: u32, tps: u32) -> Vec<u32> {
     m.shared.gmem
 }
 
-/// Serialises the native builds: tests run in parallel and two of them may need the same
-/// kernel's executable (one must not run it while the other's gcc is still writing it).
+/// Serialises the native builds within this process: tests run in parallel and two of them
+/// may need the same kernel's executable.
 static NATIVE_BUILD: std::sync::Mutex<()> = std::sync::Mutex::new(());
-/// Numbers each native run's memory files, so parallel runs of one kernel do not share them.
-static NATIVE_RUN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
-fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
-    let dir = scratch();
-    let exe = dir.join(format!("{kernel}-native"));
-    let guard = NATIVE_BUILD.lock().unwrap_or_else(|p| p.into_inner());
+const GCC_FLAGS: [&str; 6] = ["-std=c99", "-O1", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w"];
+
+/// A key of everything a native build reads: the kernel, every runtime file and the flags.
+fn native_key(kernel: &str) -> u64 {
+    use std::hash::{Hash, Hasher};
+    fn files(dir: &Path, out: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() { files(&p, out) } else { out.push(p) }
+        }
+    }
+    let mut inputs = vec![root().join("kernels").join(format!("{kernel}.c"))];
+    files(&root().join("runtime"), &mut inputs);
+    inputs[1..].sort();
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    GCC_FLAGS.hash(&mut h);
+    for p in &inputs {
+        p.strip_prefix(root()).unwrap().hash(&mut h);
+        std::fs::read(p).unwrap().hash(&mut h);
+    }
+    h.finish()
+}
+
+/// The kernel's native executable: built once per content of its inputs and kept in
+/// Cargo's per-target scratch directory (target/tmp), so later runs reuse it and a changed
+/// kernel or runtime is rebuilt. Older builds of the kernel are removed.
+fn native_exe(kernel: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("kernels-native");
+    std::fs::create_dir_all(&dir).unwrap();
+    let exe = dir.join(format!("{kernel}-{:016x}", native_key(kernel)));
+    let _guard = NATIVE_BUILD.lock().unwrap_or_else(|p| p.into_inner());
     if !exe.exists() {
+        // built under a name of this process, then renamed: another test process never runs
+        // a half-written executable
+        let part = exe.with_extension(format!("{}.part", std::process::id()));
         let out = Command::new("gcc")
-            .args(["-std=c99", "-O1", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w", "-I"])
+            .args(GCC_FLAGS)
+            .arg("-I")
             .arg(root().join("runtime"))
             .arg(root().join("kernels").join(format!("{kernel}.c")))
             .arg(root().join("runtime/host/trax_host.c"))
             .args(["-lm", "-o"])
-            .arg(&exe)
+            .arg(&part)
             .output()
             .expect("gcc must be installed for the kernel tests");
         assert!(out.status.success(), "gcc: {}", String::from_utf8_lossy(&out.stderr));
+        std::fs::rename(&part, &exe).unwrap();
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            if p != exe && name.strip_prefix(kernel).is_some_and(|rest| rest.len() == 17 && rest.starts_with('-')) {
+                let _ = std::fs::remove_file(&p);
+            }
+        }
     }
-    drop(guard);
-    let run = NATIVE_RUN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let (inp, outp) = (dir.join(format!("{kernel}-{run}.in.mem")), dir.join(format!("{kernel}-{run}.out.mem")));
+    exe
+}
+
+fn run_native(kernel: &str, words: &[u32]) -> Vec<u32> {
+    let exe = native_exe(kernel);
+    let scratch = Scratch::new("kernels-native");
+    let (inp, outp) = (scratch.join(format!("{kernel}.in.mem")), scratch.join(format!("{kernel}.out.mem")));
     traxsim::run::write_words(&inp, words).unwrap();
     let st = Command::new(&exe).arg(&inp).arg(&outp).status().unwrap();
     assert!(st.success(), "{kernel} native run failed");
     std::fs::read(&outp).unwrap().chunks(4).map(|c| u32::from_le_bytes(c.try_into().unwrap())).collect()
+}
+
+#[test]
+fn the_native_build_key_covers_the_kernel_and_the_runtime() {
+    // the same inputs give the same key (so later runs reuse the build); kernels differ
+    assert_eq!(native_key("bvh"), native_key("bvh"));
+    assert_ne!(native_key("bvh"), native_key("box"));
 }
 
 fn check_golden(name: &str, rgb: &[u8], w: u32, h: u32) {

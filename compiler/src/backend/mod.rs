@@ -62,7 +62,7 @@ pub struct Output {
 }
 
 /// Bytes of outgoing argument area `f`'s calls need (direct and through pointers).
-fn outgoing_area(f: &Function) -> u32 {
+pub fn outgoing_area(f: &Function) -> u32 {
     let mut area = 0;
     for b in f.layout.blocks() {
         for i in f.layout.block_insts(b) {
@@ -84,7 +84,7 @@ fn outgoing_area(f: &Function) -> u32 {
 }
 
 /// Bytes of `printf` argument block `f`'s prints need (0 without prints).
-fn print_area(f: &Function) -> u32 {
+pub fn print_area(f: &Function) -> u32 {
     let mut area = 0;
     for b in f.layout.blocks() {
         for i in f.layout.block_insts(b) {

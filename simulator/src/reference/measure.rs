@@ -30,30 +30,13 @@ pub struct TriRow {
 /// Score every variant on every triangle case (leaks first).
 pub fn triangle_rows() -> Vec<TriRow> {
     let cases: Vec<TriCase> = hardcases::leak_cases().into_iter().chain(hardcases::triangle_cases()).collect();
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(cases.len().max(1));
-    // Cases are independent; spread them over the host's threads (the result does not depend on
-    // how they are spread).
-    let chunks: Vec<Vec<(usize, TriRow)>> = std::thread::scope(|s| {
-        let jobs: Vec<_> = (0..threads)
-            .map(|k| {
-                let cases = &cases;
-                s.spawn(move || {
-                    (k..cases.len())
-                        .step_by(threads)
-                        .map(|i| {
-                            let c = &cases[i];
-                            let scores = TriTest::ALL.iter().map(|&t| hardcases::score_tri(c, t)).collect();
-                            (i, TriRow { name: c.name.clone(), set: c.set, family: c.family, rays: c.rays.len(), scores })
-                        })
-                        .collect()
-                })
-            })
-            .collect();
-        jobs.into_iter().map(|j| j.join().unwrap_or_default()).collect()
-    });
-    let mut rows: Vec<(usize, TriRow)> = chunks.into_iter().flatten().collect();
-    rows.sort_by_key(|(i, _)| *i);
-    rows.into_iter().map(|(_, r)| r).collect()
+    // Cases are independent; spread them over the host's threads (the result does not depend
+    // on how they are spread; a panicking case fails the whole table).
+    super::par::map_ordered(cases.len(), super::par::host_threads(), |i| {
+        let c = &cases[i];
+        let scores = TriTest::ALL.iter().map(|&t| hardcases::score_tri(c, t)).collect();
+        TriRow { name: c.name.clone(), set: c.set, family: c.family, rays: c.rays.len(), scores }
+    })
 }
 
 /// A slab variant's interval (or a miss) and whether it is right.

@@ -25,6 +25,7 @@ pub mod hardcases;
 pub mod io;
 pub mod measure;
 pub mod metrics;
+mod par;
 mod render;
 mod rng;
 pub mod scene;

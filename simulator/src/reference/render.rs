@@ -52,23 +52,10 @@ struct Px {
 /// Render an already extracted scene.
 pub fn render_scene(scene: &RefScene, mode: &RefMode, opts: &RefOptions) -> RefImage {
     let (w, h) = (scene.width as usize, scene.height as usize);
-    let threads = opts.threads.clamp(1, h.max(1));
     // Rows are dealt round-robin so that expensive regions are shared; each pixel depends only
     // on its own coordinates (and its own random stream), so the image does not depend on the
     // thread count.
-    let rows: Vec<Vec<(usize, Vec<Px>)>> = std::thread::scope(|s| {
-        let workers: Vec<_> = (0..threads)
-            .map(|k| {
-                s.spawn(move || {
-                    (k..h)
-                        .step_by(threads)
-                        .map(|y| (y, (0..w).map(|x| pixel(scene, mode, opts, x, y)).collect()))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        workers.into_iter().map(|j| j.join().unwrap_or_default()).collect()
-    });
+    let rows: Vec<Vec<Px>> = super::par::map_ordered(h, opts.threads, |y| (0..w).map(|x| pixel(scene, mode, opts, x, y)).collect());
     let n = w * h;
     let mut img = RefImage {
         width: scene.width,
@@ -79,7 +66,7 @@ pub fn render_scene(scene: &RefScene, mode: &RefMode, opts: &RefOptions) -> RefI
         ambiguous: vec![false; n],
         warnings: scene.warnings.clone(),
     };
-    for (y, row) in rows.into_iter().flatten() {
+    for (y, row) in rows.into_iter().enumerate() {
         for (x, p) in row.into_iter().enumerate() {
             let i = y * w + x;
             for k in 0..3 {

@@ -1,0 +1,10 @@
+// pass: finish
+// The divisor guard simtrax needs and delay slots filled from the loop.
+#include "trax.h"
+
+void trax_main(void) {
+    int n = loadi(0, 10), d = loadi(0, 11), s = 0;
+    for (int i = 0; i < n; i++)
+        s += loadi(i, 12) / d;
+    storei(s, 0, 13);
+}
