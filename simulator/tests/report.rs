@@ -163,7 +163,7 @@ fn cornell_run_stays_small_in_host_memory() {
 #[test]
 fn phase_times_in_the_report_and_the_json() {
     // a model written here: 200 triangles in a strip, loaded, its BVH built, framed automatically
-    let obj = tmp("strip.obj");
+    let (_obj_dir, obj) = tmp("strip.obj");
     let mut text = String::new();
     for i in 0..=100 {
         text += &format!("v {i} 0 0\nv {i} 1 {}\n", i % 3);
@@ -174,7 +174,7 @@ fn phase_times_in_the_report_and_the_json() {
     }
     std::fs::write(&obj, text).unwrap();
     for functional in [false, true] {
-        let json = tmp(&format!("phases-{functional}.json"));
+        let (_json_dir, json) = tmp(&format!("phases-{functional}.json"));
         let mut args = vec![raycast(), "--model".into(), obj.clone(), "--width".into(), "8".into(), "--height".into(), "8".into(), "--no-png".into(), "--stats-json".into(), json.clone()];
         if functional {
             args.push("--functional".into());
