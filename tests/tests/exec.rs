@@ -77,7 +77,7 @@ macro_rules! exec_tests {
     };
 }
 
-exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, guards, unions, chars, longs, volatile, fnptrs, declarators, ported, main_entry, textbook, call_results);
+exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, guards, unions, chars, longs, volatile, fnptrs, declarators, ported, main_entry, textbook, call_results, call_slot_live);
 
 #[test]
 fn every_program_in_the_corpus_is_tested() {

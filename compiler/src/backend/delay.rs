@@ -69,6 +69,18 @@ fn call_clobbers() -> Regs {
     bits(&c)
 }
 
+/// What is live before `i` takes effect, given `l` after it (`ret`: what a return needs).
+fn transfer(i: &PInst, l: Regs, ret: Regs) -> Regs {
+    match i.op.flow() {
+        // A call through a pointer reads its target too.
+        Flow::JumpReg if is_indirect_call(i) => (l & !call_clobbers()) | live_at_call() | bits(&i.uses()),
+        Flow::JumpReg => ret,
+        Flow::Call => (l & !call_clobbers()) | live_at_call(),
+        Flow::Halt => Regs::MAX,
+        _ => (l & !bits(&i.defs())) | bits(&i.uses()),
+    }
+}
+
 /// Registers live at the entry of each block.
 pub(crate) fn live_in(f: &PFunc) -> Vec<Regs> {
     let ret = live_at_return(f);
@@ -81,17 +93,20 @@ pub(crate) fn live_in(f: &PFunc) -> Vec<Regs> {
         changed = false;
         for k in (0..n).rev() {
             let mut l: Regs = succs[k].iter().fold(0, |m, &s| m | live[s]);
-            for i in f.blocks[k].insts.iter().rev() {
-                match i.op.flow() {
-                    // A call through a pointer reads its target too.
-                    Flow::JumpReg if is_indirect_call(i) => l = (l & !call_clobbers()) | live_at_call() | bits(&i.uses()),
-                    Flow::JumpReg => l = ret,
-                    Flow::Call => l = (l & !call_clobbers()) | live_at_call(),
-                    Flow::Halt => l = Regs::MAX,
-                    _ => {
-                        l &= !bits(&i.defs());
-                        l |= bits(&i.uses());
-                    }
+            let insts = &f.blocks[k].insts;
+            let mut j = insts.len();
+            while j > 0 {
+                j -= 1;
+                // A delay slot runs before its control instruction transfers (before the
+                // callee of a `jal` runs): what the slot reads must survive the call's clobbers.
+                if j >= 1 && is_control(&insts[j - 1]) {
+                    let (c, slot) = (&insts[j - 1], &insts[j]);
+                    l = transfer(c, l, ret);
+                    l = (l & !bits(&slot.defs())) | bits(&slot.uses());
+                    l |= bits(&c.uses());
+                    j -= 1;
+                } else {
+                    l = transfer(&insts[j], l, ret);
                 }
             }
             if l != live[k] {
@@ -399,6 +414,18 @@ mod tests {
         let mut f = func(vec![block("head", head), block("body", body), block("out", ret())]);
         fill_delay_slots(&mut f);
         slot(&f, 0) == x
+    }
+
+    /// A `jal`'s delay slot runs before the callee: a caller-saved register the slot reads
+    /// (an argument copied into `$7`) is live before the call (random program 5265 at -O1:
+    /// copy folding took it for dead and renamed its definition away).
+    #[test]
+    fn a_call_slot_reads_before_the_call_clobbers() {
+        let body = vec![i(Opcode::Jal, vec![l("g")]), i(Opcode::Move, vec![r(abi::gpr(7)), r(X)])];
+        let mut b = body;
+        b.extend(ret());
+        let f = func(vec![block("f", b)]);
+        assert!(live_in(&f)[0] & bits(&[X]) != 0, "the slot's operand is live at the block's entry");
     }
 
     #[test]
