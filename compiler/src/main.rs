@@ -202,12 +202,19 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
     let latencies = match &cli.config_file {
         None => traxcc::backend::latency::Latencies::default(),
         // a config file that cannot be read or parsed is a bad input file (exit code 1)
-        Some(p) => match std::fs::read_to_string(p).map_err(|e| e.to_string()).and_then(|t| traxcc::backend::latency::Latencies::parse(&t)) {
-            Ok(l) => l,
+        Some(p) => match std::fs::read_to_string(p) {
             Err(e) => {
                 eprintln!("error: config file `{}`: {e}", p.display());
                 return ExitCode::from(1);
             }
+            // traxsim's parser and messages (`file:line:col: what was expected`)
+            Ok(t) => match traxcc::backend::latency::Latencies::parse(&p.display().to_string(), &t) {
+                Ok(l) => l,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(1);
+                }
+            },
         },
     };
     let codegen = traxcc::codegen::CodegenOptions { opt, latencies, intermediate_text: false };

@@ -3,6 +3,8 @@
 //! * [`opcode`]: the instruction table (mnemonic, operand shape, unit, control flow, implicit
 //!   registers, semantics). The assembler, the simulator and the compiler's emitter all read it.
 //! * [`unit`]: functional-unit classes and their simtrax config-file names.
+//! * [`config`]: simtrax config files (units, caches, memory) and the built-in default, parsed
+//!   once for both tools.
 //! * [`regs`]: the register file, the predeclared and hard-wired indices, the canonical
 //!   register declarations and the o32 ABI roles.
 //! * [`syntax`] and [`print`]: one line of assembly text to a [`syntax::Stmt`] and back.
@@ -11,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod assemble;
+pub mod config;
 pub mod diag;
 pub mod doc;
 pub mod intrinsics;

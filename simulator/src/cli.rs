@@ -1,6 +1,8 @@
 //! The `traxsim` command line: simtrax's option names (so a simtrax user can switch) plus
 //! traxsim's own. Options that only the cycle-level model uses are accepted by every mode.
 
+use crate::scene::{Layout, SceneOptions};
+use crate::shape::ChipShape;
 use clap::Parser;
 use std::path::PathBuf;
 
@@ -276,6 +278,38 @@ impl Args {
     /// Whether `--stats-json -` sends the JSON to stdout (and so the text to stderr).
     pub fn json_to_stdout(&self) -> bool {
         self.stats_json.as_deref() == Some(std::path::Path::new("-"))
+    }
+
+    /// The chip shape the options give, checked ([`ChipShape::new`]).
+    pub fn chip_shape(&self) -> Result<ChipShape, String> {
+        ChipShape::new(self.num_tms, self.num_thread_procs, self.num_l2s)
+    }
+
+    /// The scene options the arguments describe, for the chip `shape`.
+    pub fn scene_options(&self, shape: ChipShape) -> SceneOptions {
+        SceneOptions {
+            model: self.model.clone(),
+            view_file: self.view_file.clone(),
+            light_file: self.light_file.clone(),
+            width: self.width,
+            height: self.height,
+            epsilon: self.epsilon,
+            num_samples: self.num_samples,
+            ray_depth: self.ray_depth,
+            num_tms: shape.tms_per_l2(),
+            threads_per_tm: shape.threads_per_tm(),
+            num_l2s: shape.l2s(),
+            far: self.far_value,
+            no_scene: self.no_scene,
+            layout: match self.layout {
+                LayoutArg::Compact => Layout::Compact,
+                LayoutArg::Simtrax => Layout::Simtrax,
+            },
+            max_leaf_size: self.max_leaf_size,
+            heap_words: self.heap_words,
+            address_space_words: 0,
+            background: [self.background[0], self.background[1], self.background[2]],
+        }
     }
 
     /// The `--trace-cycles FROM..TO` window (inclusive); the whole run without it.

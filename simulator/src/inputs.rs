@@ -215,6 +215,7 @@ impl Inputs {
     /// The inputs of a run with `args` (as parsed from `command_line`), kernel `kernel` and
     /// config `config_text` (`None`: the built-in default). Reads and hashes every input file.
     pub fn describe(args: &Args, command_line: Vec<String>, kernel: Option<&Path>, config_source: &str, config_text: &str) -> Result<Inputs, String> {
+        let shape = args.chip_shape()?;
         let model = digest(&args.model)?;
         let materials = match &args.model {
             Some(m) => material_libraries(m).iter().map(|p| FileDigest::of(p)).collect::<Result<_, _>>()?,
@@ -259,9 +260,9 @@ impl Inputs {
                 rays_per_pixel: args.rays_per_pixel,
             },
             chip: ChipInputs {
-                tms_per_l2: args.num_tms,
-                threads_per_tm: args.num_thread_procs,
-                l2s: args.num_l2s,
+                tms_per_l2: shape.tms_per_l2(),
+                threads_per_tm: shape.threads_per_tm(),
+                l2s: shape.l2s(),
                 num_regs: args.num_regs,
                 num_globals: args.num_globals,
                 icaches: args.num_icaches,

@@ -23,6 +23,7 @@ pub mod reference;
 pub mod report;
 pub mod run;
 pub mod scene;
+pub mod shape;
 pub mod sweep;
 pub mod testing;
 pub mod timing;

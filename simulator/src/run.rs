@@ -2,46 +2,20 @@
 //! and the report. Everything the user sees on a failure is a message, never a panic; the
 //! caller turns `Err` into exit code 1.
 
-use crate::cli::{Args, LayoutArg};
+use crate::cli::Args;
 use crate::config::ChipConfig;
 use crate::functional::{self, RunEnd};
 use crate::machine::{Machine, MachineConfig};
 use crate::output;
 use crate::profile::Profile;
 use crate::report::{PhaseSeconds, Report, RunInfo};
-use crate::scene::{self, Layout, SceneOptions};
+use crate::scene::{self, Layout};
+use crate::shape::ChipShape;
 use crate::timing::{self, TimingOptions};
 use trax_isa::Unit;
 use std::io::Write;
 use std::sync::Arc;
 use std::time::Instant;
-
-/// The scene options the arguments describe.
-pub fn scene_options(a: &Args) -> SceneOptions {
-    SceneOptions {
-        model: a.model.clone(),
-        view_file: a.view_file.clone(),
-        light_file: a.light_file.clone(),
-        width: a.width,
-        height: a.height,
-        epsilon: a.epsilon,
-        num_samples: a.num_samples,
-        ray_depth: a.ray_depth,
-        num_tms: a.num_tms,
-        threads_per_tm: a.num_thread_procs,
-        num_l2s: a.num_l2s,
-        far: a.far_value,
-        no_scene: a.no_scene,
-        layout: match a.layout {
-            LayoutArg::Compact => Layout::Compact,
-            LayoutArg::Simtrax => Layout::Simtrax,
-        },
-        max_leaf_size: a.max_leaf_size,
-        heap_words: a.heap_words,
-        address_space_words: 0,
-        background: [a.background[0], a.background[1], a.background[2]],
-    }
-}
 
 /// Where the text (report, scene summary, kernel output) goes: stdout, or stderr when
 /// `--stats-json -` takes stdout for the JSON.
@@ -126,7 +100,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     chip.check_program(&program)?;
     phases.mark("assemble");
 
-    let mut opts = scene_options(args);
+    let shape = args.chip_shape()?;
+    let mut opts = args.scene_options(shape);
     if opts.layout == Layout::Simtrax {
         // simtrax's memory is its MEMORY line's size (2^29 words by default); kernels may use
         // all of it, so it is the address space, allocated only where touched
@@ -152,8 +127,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     if args.verbose {
         let _ = write!(out, "{}", crate::verbose::program(&program, &name));
         let _ = write!(out, "{}", crate::verbose::memory_map(&image));
-        let shape = (args.num_tms, args.num_thread_procs, args.num_l2s);
-        let _ = write!(out, "{}", crate::verbose::chip(&chip, shape, args.functional, args.disable_usimm));
+        let _ = write!(out, "{}", crate::verbose::chip(&chip, shape.triple(), args.functional, args.disable_usimm));
     }
     if args.write_mem_file {
         write_words(&args.mem_file, &image.words)?;
@@ -167,9 +141,9 @@ pub fn run(args: &Args) -> Result<(), String> {
 
     let config = MachineConfig {
         num_regs: args.num_regs,
-        num_tms: args.num_tms,
-        threads_per_tm: args.num_thread_procs,
-        num_l2s: args.num_l2s,
+        num_tms: shape.tms_per_l2(),
+        threads_per_tm: shape.threads_per_tm(),
+        num_l2s: shape.l2s(),
         num_globals: args.num_globals,
         max_thread_instructions: args.max_instructions,
         approx_fpinv: args.approx_rcp_rsqrt,
@@ -190,7 +164,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     // --reference renders from the initial image after the run.
     let ref_image = args.reference.as_ref().map(|_| image.clone());
     let program = Arc::new(program);
-    check_host_memory(args, image.words.len() as u64)?;
+    check_host_memory(args, shape, image.words.len() as u64)?;
     let mut words = image.words;
     if image.address_space_words > words.len() as u64 {
         // zeroed pages are mapped lazily: only what the image and the kernel touch is resident
@@ -200,13 +174,13 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     let mut machine = Machine::new(program.clone(), words, config, text_out(args))
         .map_err(|e| format!("cannot load `{name}`: {e}"))?;
-    let costs = chip_costs(args, &chip)?;
+    let costs = chip_costs(args, shape, &chip)?;
     for m in &costs.missing {
         eprintln!("warning: no area/energy for the {m}: counted as 0 (pass simtrax's table with --dcacheparams/--icacheparams)");
     }
     let info = |host_seconds: f64, sim_threads: usize| RunInfo {
         config: chip.source.clone(),
-        shape: (args.num_tms, args.num_thread_procs, args.num_l2s),
+        shape: shape.triple(),
         clock_mhz: args.clock_mhz,
         rays_per_frame: width as u64 * height as u64 * args.num_samples as u64 * args.rays_per_pixel as u64,
         host_seconds,
@@ -298,16 +272,15 @@ pub fn run(args: &Args) -> Result<(), String> {
 
 /// Host bytes a chip of this shape needs, roughly: per thread its 32 KiB local store, its
 /// registers and its scheduling state; per TM its L1 tags and queues; the memory image.
-pub fn host_bytes(args: &Args, image_words: u64) -> u64 {
-    let threads = args.num_tms as u64 * args.num_thread_procs as u64 * args.num_l2s as u64;
-    let tms = args.num_tms as u64 * args.num_l2s as u64;
+pub fn host_bytes(args: &Args, shape: ChipShape, image_words: u64) -> u64 {
+    let (threads, tms) = (shape.threads(), shape.tms());
     threads * (32 * 1024 + 8 * args.num_regs as u64 + 512) + tms * 64 * 1024 + 8 * image_words
 }
 
 /// Refuse up front a chip whose host memory would exceed what the machine has available
 /// (Linux's MemAvailable), rather than allocating until the process is killed.
-fn check_host_memory(args: &Args, image_words: u64) -> Result<(), String> {
-    let need = host_bytes(args, image_words);
+fn check_host_memory(args: &Args, shape: ChipShape, image_words: u64) -> Result<(), String> {
+    let need = host_bytes(args, shape, image_words);
     let Some(avail) = std::fs::read_to_string("/proc/meminfo")
         .ok()
         .and_then(|s| s.lines().find(|l| l.starts_with("MemAvailable:")).and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok()))
@@ -318,10 +291,7 @@ fn check_host_memory(args: &Args, image_words: u64) -> Result<(), String> {
     if need > avail {
         let gib = |b: u64| b as f64 / (1u64 << 30) as f64;
         return Err(format!(
-            "a chip of {} TM(s) x {} thread(s) x {} L2(s) needs about {:.1} GiB of host memory (32 KiB of local store and about 1 KiB of state per thread), more than the {:.1} GiB this machine has available",
-            args.num_tms,
-            args.num_thread_procs,
-            args.num_l2s,
+            "a chip of {shape} needs about {:.1} GiB of host memory (32 KiB of local store and about 1 KiB of state per thread), more than the {:.1} GiB this machine has available",
             gib(need),
             gib(avail)
         ));
@@ -351,14 +321,14 @@ pub fn mem_image(mem: &std::path::Path, out: &std::path::Path) -> Result<(u32, u
 }
 
 /// The area and energy costs of the chip the arguments describe ([`crate::power`]).
-pub fn chip_costs(args: &Args, chip: &ChipConfig) -> Result<crate::power::Costs, String> {
+pub fn chip_costs(args: &Args, shape: ChipShape, chip: &ChipConfig) -> Result<crate::power::Costs, String> {
     use crate::power::tables::Table;
     let dcache = Table::resolve(args.dcacheparams.as_deref(), "dcacheparams.txt", Table::builtin_dcache)?;
     let icache = Table::resolve(args.icacheparams.as_deref(), "icacheparams.txt", Table::builtin_icache)?;
     let shape = crate::power::Shape {
-        tms_per_l2: args.num_tms,
-        threads_per_tm: args.num_thread_procs,
-        l2s: args.num_l2s,
+        tms_per_l2: shape.tms_per_l2(),
+        threads_per_tm: shape.threads_per_tm(),
+        l2s: shape.l2s(),
         icaches: args.num_icaches,
         icache_banks: args.num_icache_banks,
     };

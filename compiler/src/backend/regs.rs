@@ -12,25 +12,33 @@
 use regalloc2::{MachineEnv, PReg, PRegSet, RegClass};
 use trax_isa::regs::{abi, Reg};
 
-/// Caller-saved allocatable registers, in preference order: o32 temporaries and FP temporaries.
+/// Registers the ABI gives a role but the allocator never hands out: `$gp` (callee-saved in
+/// o32, but traxcc never writes it).
+const RESERVED: [Reg; 1] = [abi::GP];
+
+/// Caller-saved allocatable registers (the ABI's set, `isa/src/regs.rs`), in preference
+/// order: o32 temporaries, then `$1`, then `$2`,`$3` (results) and `$4-$7` (arguments) so that
+/// values that do not need them stay out of the way of calls, then the FP temporaries.
 fn caller_saved() -> Vec<Reg> {
-    let mut v: Vec<Reg> = vec![];
-    // $2,$3 (results) and $4-$7 (arguments) last among the integers so that values that do
-    // not need them stay out of the way of calls.
-    v.extend((8..=15).map(abi::gpr));
-    v.extend((24..=27).map(abi::gpr));
-    v.push(abi::gpr(1));
-    v.extend((2..=7).map(abi::gpr));
-    v.extend((0..=19).map(abi::fpr));
+    let rank = |r: Reg| {
+        if r == abi::gpr(1) {
+            1
+        } else if (abi::gpr(2)..=abi::gpr(7)).contains(&r) {
+            2
+        } else if r >= abi::fpr(0) {
+            3
+        } else {
+            0
+        }
+    };
+    let mut v: Vec<Reg> = abi::caller_saved().into_iter().filter(|r| !RESERVED.contains(r)).collect();
+    v.sort_by_key(|&r| rank(r)); // stable: the ABI's order within a rank
     v
 }
 
-/// Callee-saved allocatable registers (o32: `$16-$23`, `$fp`, `$f20-$f31`).
+/// Callee-saved allocatable registers (the ABI's set: `$16-$23`, `$fp`, `$f20-$f31`).
 fn callee_saved() -> Vec<Reg> {
-    let mut v: Vec<Reg> = (16..=23).map(abi::gpr).collect();
-    v.push(abi::FP);
-    v.extend((20..=31).map(abi::fpr));
-    v
+    abi::callee_saved().into_iter().filter(|r| !RESERVED.contains(r)).collect()
 }
 
 /// regalloc2's physical register `i` is TRaX register `PREGS[i]`; the last entry is the scratch.
@@ -113,5 +121,27 @@ mod tests {
         assert_eq!(trax_reg(preg(abi::fpr(20))), abi::fpr(20));
         assert!(is_callee_saved(abi::gpr(16)) && !is_callee_saved(abi::gpr(8)));
         assert_eq!(name(abi::SP), "$sp");
+    }
+
+    #[test]
+    fn the_allocatable_registers_are_the_abis() {
+        // the preference order regalloc2 sees (a change here changes every allocation)
+        let mut want: Vec<Reg> = (8..=15).map(abi::gpr).collect();
+        want.extend((24..=27).map(abi::gpr));
+        want.push(abi::gpr(1));
+        want.extend((2..=7).map(abi::gpr));
+        want.extend((0..=19).map(abi::fpr));
+        assert_eq!(caller_saved(), want);
+        let mut want: Vec<Reg> = (16..=23).map(abi::gpr).collect();
+        want.push(abi::FP);
+        want.extend((20..=31).map(abi::fpr));
+        assert_eq!(callee_saved(), want);
+        // every ABI register is allocatable except the reserved ones, and $at is the scratch
+        let mut abi_regs: Vec<Reg> = abi::caller_saved().into_iter().chain(abi::callee_saved()).filter(|r| !RESERVED.contains(r)).collect();
+        abi_regs.push(abi::AT);
+        let mut ours = PREGS.clone();
+        abi_regs.sort();
+        ours.sort();
+        assert_eq!(ours, abi_regs);
     }
 }

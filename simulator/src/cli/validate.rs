@@ -180,16 +180,8 @@ impl Args {
         if 3 * self.width as u64 * self.height as u64 > i32::MAX as u64 / 2 {
             return err(format!("a {}x{} image does not fit TRaX's global memory (3 words a pixel)", self.width, self.height));
         }
-        for (name, v) in [("--num-TMs", self.num_tms), ("--num-thread-procs", self.num_thread_procs), ("--num-l2s", self.num_l2s)] {
-            if v == 0 {
-                return err(format!("{name} must be at least 1"));
-            }
-        }
-        if self.num_tms as u64 * self.num_thread_procs as u64 * self.num_l2s as u64 > i32::MAX as u64 {
-            return err(format!(
-                "{} L2s x {} TMs x {} threads do not fit header word 25 (a signed 32-bit thread count)",
-                self.num_l2s, self.num_tms, self.num_thread_procs
-            ));
+        if let Err(e) = self.chip_shape() {
+            return err(e);
         }
         for (name, v) in [("--num-icaches", self.num_icaches), ("--num-icache-banks", self.num_icache_banks), ("--num-samples", self.num_samples), ("--rays-per-pixel", self.rays_per_pixel)] {
             if v == 0 {

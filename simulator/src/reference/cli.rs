@@ -49,7 +49,7 @@ pub fn write_reference(image: &MemoryImage, mode: &str, png: &Path, pfm: &Path) 
 /// `traxsim --reference MODE` without a kernel.
 pub fn reference_only(args: &Args) -> Result<(), String> {
     let mode = args.reference.as_deref().unwrap_or("raycast");
-    let (image, report) = scene::build_image(&crate::run::scene_options(args)).map_err(|e| e.to_string())?;
+    let (image, report) = scene::build_image(&args.scene_options(args.chip_shape()?)).map_err(|e| e.to_string())?;
     print!("{report}");
     // Without -o or --output-prefix the reference is not `out.png`, a kernel's default.
     let named = args.output.is_some() || args.output_prefix.is_some();

@@ -199,7 +199,7 @@ fn chip_args(o: &Options, size: u32) -> Vec<String> {
 pub fn image_for(args: &[String]) -> Result<(MemoryImage, scene::SceneReport), String> {
     use clap::Parser;
     let a = traxsim::cli::Args::try_parse_from(["traxsim".to_string(), "kernel.s".to_string()].into_iter().chain(args.iter().cloned())).map_err(|e| e.to_string())?;
-    scene::build_image(&traxsim::run::scene_options(&a)).map_err(|e| e.to_string())
+    scene::build_image(&a.scene_options(a.chip_shape()?)).map_err(|e| e.to_string())
 }
 
 fn log(msg: &str) {
