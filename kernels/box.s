@@ -380,13 +380,12 @@ trax_main:
 	c_ole_s	$zero, $fp
 .trax_main.10:
 	bc1f	.trax_main.29
-	nop
+	.loc	2 32 18
+	c_olt_s	$f27, $zero
 .trax_main.12:
 	mul_s	$17, $f18, $23
 	mul_s	$18, $f17, $23
 	mul_s	$19, $f19, $22
-	.loc	2 32 18
-	c_olt_s	$f27, $zero
 	bc1t	.trax_main.21
 	mul_s	$22, $f16, $22
 .trax_main.13:

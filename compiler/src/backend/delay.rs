@@ -32,9 +32,9 @@ use trax_isa::syntax::Expr;
 /// How far back the filler looks for a candidate.
 const FILL_WINDOW: usize = 24;
 
-type Regs = u128;
+pub(crate) type Regs = u128;
 
-fn bits(regs: &[u16]) -> Regs {
+pub(crate) fn bits(regs: &[u16]) -> Regs {
     regs.iter().fold(0, |m, &r| if r < 128 { m | 1 << r } else { m })
 }
 
@@ -70,7 +70,7 @@ fn call_clobbers() -> Regs {
 }
 
 /// Registers live at the entry of each block.
-fn live_in(f: &PFunc) -> Vec<Regs> {
+pub(crate) fn live_in(f: &PFunc) -> Vec<Regs> {
     let ret = live_at_return(f);
     let n = f.blocks.len();
     let labels = label_map(f);
@@ -101,6 +101,43 @@ fn live_in(f: &PFunc) -> Vec<Regs> {
         }
     }
     live
+}
+
+/// Whether running `i` on a path that does not need it costs only its issue slot: not an
+/// instruction of a unit a TM has one of (FP multiply, the divider and square-root units,
+/// integer multiply, conversions). On a chip whose instruction fetch keeps up (several
+/// instruction caches and banks), kernels run at the FP multiplier's limit, and a multiply
+/// wasted in a delay slot costs a cycle where a `nop` costs none. Only the side the static
+/// guess calls unlikely asks for this (`strict`): on the likely side the slot does work.
+fn cheap_to_waste(i: &PInst) -> bool {
+    use trax_isa::unit::Unit;
+    !matches!(i.op.unit(), Unit::FpMul | Unit::IntMul | Unit::FpDiv | Unit::FpInvSqrt | Unit::Conv)
+}
+
+/// How far into the fall-through block the filler looks for an instruction.
+const FALL_WINDOW: usize = 6;
+
+/// An instruction of the fall-through block `insts` that may run first, in the slot of a
+/// branch preceded by `before`: one of the first [`FALL_WINDOW`], speculable there
+/// ([`may_speculate`]: it also runs on the taken path), cheap to waste if `strict`, its
+/// results dead where the branch goes (`t_live`), and independent of the instructions before
+/// it. Never the block's last instruction (a control instruction).
+fn fall_through_candidate(insts: &[PInst], t_live: Regs, strict: bool, before: &[PInst]) -> Option<usize> {
+    for c in 0..insts.len().saturating_sub(1).min(FALL_WINDOW) {
+        let x = &insts[c];
+        if is_control(x) || (c > 0 && is_control(&insts[c - 1])) {
+            return None;
+        }
+        if x.op != Opcode::Nop
+            && may_speculate(x, before)
+            && (!strict || cheap_to_waste(x))
+            && bits(&x.defs()) & t_live == 0
+            && insts[..c].iter().all(|j| !depends(j, x))
+        {
+            return Some(c);
+        }
+    }
+    None
 }
 
 /// Every label some instruction branches to.
@@ -191,13 +228,10 @@ pub fn fill_delay_slots(f: &mut PFunc) {
                     if conditional && last && k + 1 < f.blocks.len() {
                         let next = &f.blocks[k + 1];
                         let t_live = target.as_deref().map(live_of).unwrap_or(Regs::MAX);
-                        if let Some(x) = next.insts.first()
-                            && may_speculate(x, &f.blocks[k].insts[..i])
-                            && !referenced.contains(&next.label)
-                            && bits(&x.defs()) & t_live == 0
-                            && next.insts.len() > 1
+                        if !referenced.contains(&next.label)
+                            && let Some(c) = fall_through_candidate(&next.insts, t_live, taken_first, &f.blocks[k].insts[..i])
                         {
-                            let x = f.blocks[k + 1].insts.remove(0);
+                            let x = f.blocks[k + 1].insts.remove(c);
                             f.blocks[k].insts[i + 1] = x;
                             break;
                         }
@@ -212,7 +246,7 @@ pub fn fill_delay_slots(f: &mut PFunc) {
                     } else {
                         0
                     };
-                    if let Some(label) = fill_from_target(f, k, i, t, fall_live, &mut splits) {
+                    if let Some(label) = fill_from_target(f, k, i, t, fall_live, conditional && !taken_first, &mut splits) {
                         referenced.insert(label);
                         break;
                     }
@@ -279,14 +313,14 @@ fn candidate(insts: &[PInst], br: usize, first_pinned: bool) -> Option<usize> {
 /// fall-through path of a conditional branch), and branch to the
 /// instruction after it: the target is split there when all slots are filled (`splits`).
 /// Returns the new label.
-fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs, splits: &mut HashMap<usize, String>) -> Option<String> {
+fn fill_from_target(f: &mut PFunc, k: usize, i: usize, t: usize, fall_live: Regs, strict: bool, splits: &mut HashMap<usize, String>) -> Option<String> {
     let first = f.blocks[t].insts.first()?.clone();
     // A conditional branch needs an instruction that may run on the other path too (whatever
-    // is live there); after a `j` the copy runs exactly when the original would have, so
-    // anything but an effect or a branch will do.
+    // is live there), and cheap to waste if that side is the likelier; after a `j` the copy
+    // runs exactly when the original would have, so anything but an effect or a branch will do.
     let conditional = f.blocks[k].insts[i].op.flow() == Flow::Branch;
     let movable = if conditional {
-        may_speculate(&first, &f.blocks[k].insts[..i])
+        may_speculate(&first, &f.blocks[k].insts[..i]) && (!strict || cheap_to_waste(&first))
     } else {
         !is_control(&first) && first.op.info().mem_class() != MemClass::Effect
     };
@@ -402,7 +436,11 @@ mod tests {
     #[test]
     fn from_the_target() {
         assert!(!from_target(div(D), true, vec![]), "a div stays off the fall-through path");
-        assert!(from_target(div(D), true, divisor_set(3)));
+        // A div the proof makes safe still stays: the forward branch is guessed not taken, so
+        // the copy would run, wasted, on the likelier path, and the divider is a unit a TM
+        // has one of (`cheap_to_waste`; the safety proof itself is route 2's test above).
+        assert!(!from_target(div(D), true, divisor_set(3)), "a wasted div costs the divider");
+        assert!(from_target(i(Opcode::Addu, vec![r(X), r(T), r(D)]), true, vec![]), "a cheap speculable instruction goes");
         assert!(!from_target(load(D, 1), true, vec![]));
         assert!(from_target(load(abi::ZERO, 9), true, vec![]));
         assert!(!from_target(lw(4, D), true, vec![]));

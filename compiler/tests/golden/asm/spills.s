@@ -7,21 +7,20 @@ trax_main:
 	LOAD	$8, $zero, 8
 	.loc	1 10 25
 	LOADIMM	$10, 0
-	.loc	1 11 9
+	.loc	1 8 13
 	addiu	$12, $sp, 0
 .trax_main.1:
 	.loc	1 11 16
 	addu	$9, $8, $10
 	LOAD	$11, $9, 0
 	addiu	$10, $10, 1
-	addiu	$9, $12, 4
 	.loc	1 10 25
 	slti	$13, $10, 40
 	.loc	1 11 9
 	sw	$11, 0($12)
 	.loc	1 10 25
 	bnez	$13, .trax_main.1
-	move	$12, $9
+	addiu	$12, $12, 4
 .trax_main.3:
 	.loc	1 16 25
 	LOADIMM	$12, 0
