@@ -34,14 +34,14 @@ use traxcc::pp::{Define, PpOptions};
 struct Cli {
     /// The kernel source file (`-` for standard input).
     input: Option<PathBuf>,
-    /// Stages to print, comma-separated: tokens, ast, hir, clif, clif-opt, vcode, asm.
-    #[arg(long, default_value = "asm", value_name = "STAGES")]
-    emit: String,
+    /// Stages to print, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "asm", value_name = "STAGES")]
+    emit: Vec<EmitArg>,
     /// Optimisation level: -O0, -O1 or -O2 (the default); `-O` alone is -O1, as in gcc. gcc's
     /// -O3 and -Ofast give -O2, -Os, -Oz and -Og give -O1 (only `inline` functions are
     /// inlined: the smallest optimised code), each with a note.
-    #[arg(short = 'O', default_value = "2", value_name = "LEVEL")]
-    opt: String,
+    #[arg(short = 'O', value_enum, default_value = "2", value_name = "LEVEL")]
+    opt: OptArg,
     /// simtrax config file whose unit latencies the scheduler uses (default: default.config).
     #[arg(long = "config-file", value_name = "FILE")]
     config_file: Option<PathBuf>,
@@ -63,12 +63,78 @@ struct Cli {
     /// The runtime include directory (default: the one next to this build of traxcc).
     #[arg(long, value_name = "DIR")]
     runtime_dir: Option<PathBuf>,
-    /// Diagnostic format: human or short.
-    #[arg(long, default_value = "human", value_name = "FORMAT")]
-    error_format: String,
+    /// Diagnostic format.
+    #[arg(long, value_enum, default_value = "human", value_name = "FORMAT")]
+    error_format: ErrorFormatArg,
     /// Print the explanation of a diagnostic code and exit.
     #[arg(long, value_name = "CODE")]
     explain: Option<String>,
+    /// Print a shell completion script for SHELL and exit.
+    #[arg(long, value_enum, value_name = "SHELL")]
+    completions: Option<clap_complete::Shell>,
+    /// Print traxcc's man page (roff) and exit (`traxcc --man-page > traxcc.1`).
+    #[arg(long = "man-page")]
+    man_page: bool,
+}
+
+/// `--emit` stages (driver::Stage by name; `vcode-alloc` is planned, refused with a note).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum EmitArg {
+    /// Preprocessed tokens.
+    Tokens,
+    /// The syntax tree.
+    Ast,
+    /// The typed high-level IR.
+    Hir,
+    /// Cranelift IR as lowered (verified).
+    Clif,
+    /// Cranelift IR after optimisation.
+    ClifOpt,
+    /// TRaX instructions on virtual registers.
+    Vcode,
+    /// TRaX assembly (the default).
+    Asm,
+    /// Not available yet.
+    #[value(hide = true)]
+    VcodeAlloc,
+}
+
+/// `-O` levels, gcc's spellings included.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum OptArg {
+    /// No optimisation.
+    #[value(name = "0")]
+    O0,
+    /// Optimise; inline only `inline` functions.
+    #[value(name = "1")]
+    O1,
+    /// Optimise, inline (the default).
+    #[value(name = "2")]
+    O2,
+    /// gcc's: -O2 here, with a note.
+    #[value(name = "3")]
+    O3,
+    /// gcc's: -O2 here, with a note.
+    #[value(name = "fast")]
+    Fast,
+    /// gcc's: -O1 here, with a note.
+    #[value(name = "s")]
+    S,
+    /// gcc's: -O1 here, with a note.
+    #[value(name = "z")]
+    Z,
+    /// gcc's: -O1 here, with a note.
+    #[value(name = "g")]
+    G,
+}
+
+/// `--error-format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum ErrorFormatArg {
+    /// rustc/clang style: the message, the source line and a caret.
+    Human,
+    /// One line per diagnostic: file:line:col: severity[code]: message.
+    Short,
 }
 
 fn usage_error(msg: &str) -> ExitCode {
@@ -77,19 +143,25 @@ fn usage_error(msg: &str) -> ExitCode {
 }
 
 /// The level `-O<LEVEL>` asks for, and a note when gcc's spelling means something else here.
-fn opt_level(level: &str) -> Result<(traxcc::opt::OptLevel, Option<String>), String> {
+fn opt_level(level: OptArg) -> (traxcc::opt::OptLevel, Option<String>) {
+    use clap::ValueEnum;
     use traxcc::opt::OptLevel;
-    Ok(match level {
-        "0" => (OptLevel::O0, None),
-        "1" => (OptLevel::O1, None),
-        "2" => (OptLevel::O2, None),
-        "3" | "fast" => (OptLevel::O2, Some(format!("traxcc's highest level is -O2; -O{level} compiles as -O2"))),
-        "s" | "z" | "g" => (
+    let name = level.to_possible_value().map(|v| v.get_name().to_string()).unwrap_or_default();
+    match level {
+        OptArg::O0 => (OptLevel::O0, None),
+        OptArg::O1 => (OptLevel::O1, None),
+        OptArg::O2 => (OptLevel::O2, None),
+        OptArg::O3 | OptArg::Fast => (OptLevel::O2, Some(format!("traxcc's highest level is -O2; -O{name} compiles as -O2"))),
+        OptArg::S | OptArg::Z | OptArg::G => (
             OptLevel::O1,
-            Some(format!("traxcc has no -O{level}; it compiles as -O1, which inlines only `inline` functions (the smallest optimised code)")),
+            Some(format!("traxcc has no -O{name}; it compiles as -O1, which inlines only `inline` functions (the smallest optimised code)")),
         ),
-        other => return Err(format!("unknown optimisation level `-O{other}` (use -O0, -O1 or -O2; gcc's -O3, -Ofast, -Os, -Oz and -Og are mapped to them)")),
-    })
+    }
+}
+
+/// Whether `s` is an `-O` level (for a lone `-O` followed by one).
+fn is_opt_level(s: &str) -> bool {
+    <OptArg as clap::ValueEnum>::from_str(s, false).is_ok()
 }
 
 /// gcc's reading of `-O`: alone it means -O1 and never takes the next argument as its level
@@ -102,7 +174,7 @@ fn normalise_opt_flag(argv: Vec<std::ffi::OsString>) -> Result<Vec<std::ffi::OsS
     while let Some(a) = it.next() {
         if !after_dashes && a == "-O" {
             if let Some(next) = it.peek().and_then(|n| n.to_str())
-                && opt_level(next).is_ok()
+                && is_opt_level(next)
             {
                 return Err(format!("write the optimisation level attached to `-O`: `-O{next}` (a lone `-O` is -O1, as in gcc)"));
             }
@@ -146,46 +218,43 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
             None => usage_error(&format!("unknown diagnostic code `{code}`")),
         };
     }
-    // every option is checked before any file is read
-    let opt = match opt_level(&cli.opt) {
-        Ok((level, note)) => {
-            if let Some(n) = note {
-                eprintln!("note: {n}");
+    if let Some(shell) = cli.completions {
+        clap_complete::generate(shell, &mut Cli::command(), "traxcc", &mut std::io::stdout());
+        return ExitCode::SUCCESS;
+    }
+    if cli.man_page {
+        return match clap_mangen::Man::new(Cli::command()).render(&mut std::io::stdout().lock()) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: cannot write the man page: {e}");
+                ExitCode::from(1)
             }
-            level
-        }
-        Err(e) => return usage_error(&e),
-    };
+        };
+    }
+    // every option is checked before any file is read
+    let (opt, note) = opt_level(cli.opt);
+    if let Some(n) = note {
+        eprintln!("note: {n}");
+    }
     let Some(input) = cli.input.clone() else {
         return usage_error("no input file (try `traxcc --help`)");
     };
-    let style = match cli.error_format.as_str() {
-        "human" => render::Style::Human,
-        "short" => render::Style::Short,
-        other => {
-            return usage_error(&format!(
-                "unknown error format `{other}` (use human or short)"
-            ));
-        }
+    let style = match cli.error_format {
+        ErrorFormatArg::Human => render::Style::Human,
+        ErrorFormatArg::Short => render::Style::Short,
     };
     let mut stages = vec![];
-    for name in cli.emit.split(',').map(str::trim) {
-        match Stage::from_name(name) {
+    for e in &cli.emit {
+        use clap::ValueEnum;
+        let name = e.to_possible_value().map(|v| v.get_name().to_string()).unwrap_or_default();
+        match Stage::from_name(&name) {
             Some(s) => stages.push(s),
             None => {
                 let avail: Vec<&str> = Stage::ALL.iter().map(|s| s.name()).collect();
-                let msg = if Stage::PLANNED.contains(&name) {
-                    format!(
-                        "`--emit={name}` is not available yet: the TRaX backend comes with a later traxcc; available stages: {}",
-                        avail.join(", ")
-                    )
-                } else {
-                    format!(
-                        "unknown stage `{name}`; available stages: {}",
-                        avail.join(", ")
-                    )
-                };
-                return usage_error(&msg);
+                return usage_error(&format!(
+                    "`--emit={name}` is not available yet: the TRaX backend comes with a later traxcc; available stages: {}",
+                    avail.join(", ")
+                ));
             }
         }
     }

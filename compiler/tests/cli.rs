@@ -104,7 +104,8 @@ fn unavailable_and_unknown_stages_are_usage_errors() {
     let o = traxcc(&["../kernels/gradient.c", "--emit=nonsense"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("unknown stage `nonsense`"),
+        stderr(&o).contains("invalid value 'nonsense' for '--emit <STAGES>'")
+            && stderr(&o).contains("[possible values: tokens, ast, hir, clif, clif-opt, vcode, asm]"),
         "{}",
         stderr(&o)
     );
@@ -242,4 +243,26 @@ fn gcc_optimisation_levels_map_to_traxccs() {
     assert!(o3 == o2 && note.contains("-O3 compiles as -O2"), "{note}");
     let (os, note) = asm("-Os");
     assert!(os == o1 && note.contains("-Os; it compiles as -O1"), "{note}");
+}
+
+#[test]
+fn completions_and_man_page_name_every_option() {
+    let longs = ["emit", "config-file", "time-passes", "runtime-dir", "error-format", "explain", "completions", "man-page"];
+    for shell in ["bash", "zsh", "fish"] {
+        let o = traxcc(&["--completions", shell]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let out = String::from_utf8_lossy(&o.stdout);
+        for l in longs {
+            assert!(out.contains(l), "{shell} completion lacks --{l}");
+        }
+        // the value enums are completed too
+        assert!(out.contains("clif-opt") && out.contains("short"), "{shell}: {out}");
+    }
+    let o = traxcc(&["--man-page"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let man = String::from_utf8_lossy(&o.stdout);
+    assert!(man.contains(".TH traxcc"), "{man}");
+    for l in longs {
+        assert!(man.contains(&format!("\\-\\-{}", l.replace('-', "\\-"))), "man page lacks --{l}");
+    }
 }
