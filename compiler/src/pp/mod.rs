@@ -17,6 +17,7 @@
 //! * Limits: `#include` depth [`MAX_INCLUDE_DEPTH`], conditional nesting [`MAX_IF_DEPTH`],
 //!   plus the expansion limits in [`expand`].
 
+pub mod embedded;
 pub mod cond_expr;
 pub mod expand;
 pub mod subst;
@@ -647,6 +648,20 @@ impl Preprocessor<'_> {
         dirs.extend(self.opts.include_dirs.iter().cloned());
         dirs.extend(self.opts.runtime_dir.iter().cloned());
         let found = dirs.iter().map(|d| d.join(&name)).find(|p| p.is_file());
+        if found.is_none()
+            && let Some(text) = embedded::header(&name)
+        {
+            // the built-in copy of a runtime header (an installed traxcc has no runtime/)
+            let shown = format!("{}/{name}", embedded::PREFIX);
+            let pseudo = PathBuf::from(&shown);
+            if self.once.contains(&pseudo) {
+                return;
+            }
+            if let Some(id) = self.sm.add_file(shown, pseudo, text.to_string()) {
+                self.run_file(id, depth + 1);
+            }
+            return;
+        }
         let Some(path) = found else {
             let d = Diagnostic::error(
                 codes::E0103,
@@ -663,6 +678,7 @@ impl Preprocessor<'_> {
                     })
                     .collect::<Vec<_>>()
                     .join(", ")
+                    + ", traxcc's built-in runtime headers"
             ));
             self.diags.push(d);
             return;
