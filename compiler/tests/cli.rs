@@ -1,7 +1,7 @@
 //! The `traxcc` binary: stages, output files, macros from the command line, exit codes and
 //! error formats.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn traxcc(args: &[&str]) -> Output {
@@ -265,4 +265,35 @@ fn completions_and_man_page_name_every_option() {
     for l in longs {
         assert!(man.contains(&format!("\\-\\-{}", l.replace('-', "\\-"))), "man page lacks --{l}");
     }
+}
+
+/// A traxcc copied out of the build (as `cargo install` does) and run from a directory with no
+/// runtime/ compiles kernels that include trax.h: the headers are built in (pp/embedded.rs).
+/// `tools/install_check.sh` does the real `cargo install --path` into a scratch root.
+#[test]
+fn a_copied_traxcc_needs_no_runtime_directory() {
+    let dir = std::env::temp_dir().join(format!("traxcc-installed-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("bin")).unwrap();
+    std::fs::create_dir_all(dir.join("empty")).unwrap();
+    let exe = dir.join("bin/traxcc");
+    std::fs::copy(env!("CARGO_BIN_EXE_traxcc"), &exe).unwrap();
+    let kernel = Path::new(env!("CARGO_MANIFEST_DIR")).join("../kernels/bvh.c");
+    std::fs::copy(&kernel, dir.join("bvh.c")).unwrap();
+    // an empty runtime directory stands for the source tree that an installed traxcc lacks
+    let o = Command::new(&exe).args(["bvh.c", "--runtime-dir", "empty", "-o", "-"]).current_dir(&dir).output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let built_in = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(built_in.contains("\"<traxcc runtime>/trax.h\""), "the .file lines name the built-in headers");
+    let o = traxcc(&[kernel.to_str().unwrap(), "-o", "-"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let on_disk = String::from_utf8_lossy(&o.stdout).into_owned();
+    let code = |s: &str| s.lines().filter(|l| !l.trim_start().starts_with(".file")).collect::<Vec<_>>().join("\n");
+    assert_eq!(code(&built_in), code(&on_disk), "the same code from the built-in and the on-disk headers");
+    // a header that is neither on disk nor built in is still an error, naming where it looked
+    std::fs::write(dir.join("k.c"), "#include \"nope.h\"\nvoid trax_main(void) {}\n").unwrap();
+    let o = Command::new(&exe).args(["k.c", "--runtime-dir", "empty"]).current_dir(&dir).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("traxcc's built-in runtime headers"), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).unwrap();
 }
