@@ -33,7 +33,7 @@ pub use report::{Provenance, SceneReport, SceneSource};
 pub use view::ViewParams;
 
 use std::path::PathBuf;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Everything that shapes the memory image. `Default` gives simtrax's defaults.
 #[derive(Clone, Debug, PartialEq)]
@@ -201,6 +201,7 @@ fn build_from_mesh(
     source: SceneSource,
     mut warnings: Vec<String>,
 ) -> Result<(MemoryImage, SceneReport), SceneError> {
+    let start = Instant::now();
     let builtin = match &source {
         SceneSource::BuiltinCornell => Some(builtin::Builtin::Cornell),
         SceneSource::Builtin(b) => Some(*b),
@@ -249,6 +250,7 @@ fn build_from_mesh(
     report.light = Some(light_pos);
     report.light_from = Some(light_from);
     report.warnings = warnings;
+    report.image_time = start.elapsed().saturating_sub(report.bvh.as_ref().map_or(Duration::ZERO, |b| b.build_time));
     Ok((image, report))
 }
 
