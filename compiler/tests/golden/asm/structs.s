@@ -41,11 +41,11 @@ trax_main:
 	LOADIMM	$f10, 0
 	.loc	1 25 5
 	PRINT	$f13
-	.loc	1 28 9
 	addiu	$f17, $sp, 0
 	move	$f15, $f17
 .trax_main.7:
 	addiu	$f10, $f10, 1
+	.loc	1 28 9
 	sw	$zero, 0($f15)
 	.loc	1 27 25
 	slti	$8, $f10, 8
