@@ -62,35 +62,47 @@ fn scenes_dir() -> std::path::PathBuf {
     std::env::var_os("TRAX_SCENES").map(Into::into).unwrap_or_else(|| "../shared/scenes".into())
 }
 
-/// Scene loading: OBJ parse speed and BVH build time on the models found (best of 3 each).
+/// Scene loading: OBJ parse speed and BVH build time on the models found (best of 3 each), then
+/// the built-in 8 M-triangle sphere flake (`builtin:flake:5`, generated, one run): the scale row.
 fn scene_rows() -> Result<(), String> {
     let dir = scenes_dir();
-    println!("\nScene loading ({}; best of 3 runs each; skipped when a model is absent)\n", dir.display());
-    println!("| model | triangles | OBJ MB | OBJ load ms | MB/s | BVH build ms | s per M triangles | nodes | SAH cost |");
-    println!("|---|---|---|---|---|---|---|---|---|");
-    for name in ["bunny", "sponza", "dragon-48k", "dragon-871k"] {
-        let obj = dir.join(name).join(format!("{name}.obj"));
-        let Ok(meta) = std::fs::metadata(&obj) else { continue };
-        // with the model's own camera and light (framing a big model automatically is slow)
-        let file = |ext: &str| Some(dir.join(name).join(format!("{name}.{ext}"))).filter(|p| p.exists());
-        let opts = SceneOptions { model: Some(obj), view_file: file("view"), light_file: file("light"), width: 8, height: 8, ..Default::default() };
-        let (mut load, mut build) = (f64::MAX, f64::MAX);
+    println!("\nScene loading ({}; best of 3 runs each, the generated flake once; skipped when a model is absent)\n", dir.display());
+    println!("| model | triangles | OBJ MB | load ms | MB/s | BVH build ms | BVH CPU ms | s per M triangles (CPU) | image ms | memory image MiB | nodes | SAH cost |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let models: Vec<(&str, Option<std::path::PathBuf>)> =
+        ["bunny", "sponza", "dragon-48k", "dragon-871k"].iter().map(|&n| (n, Some(dir.join(n).join(format!("{n}.obj"))))).chain([("builtin:flake:5", None)]).collect();
+    for (name, obj) in models {
+        let (opts, mb, runs) = match &obj {
+            Some(obj) => {
+                let Ok(meta) = std::fs::metadata(obj) else { continue };
+                // with the model's own camera and light (framing a big model automatically is slow)
+                let file = |ext: &str| Some(dir.join(name).join(format!("{name}.{ext}"))).filter(|p| p.exists());
+                let opts = SceneOptions { model: Some(obj.clone()), view_file: file("view"), light_file: file("light"), width: 8, height: 8, ..Default::default() };
+                (opts, Some(meta.len() as f64 / 1e6), 3)
+            }
+            None => (SceneOptions { model: Some(name.into()), width: 8, height: 8, ..Default::default() }, None, 1),
+        };
+        let (mut load, mut build, mut cpu, mut image) = (f64::MAX, f64::MAX, f64::MAX, f64::MAX);
         let mut last = None;
-        for _ in 0..3 {
-            let (_, r) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+        for _ in 0..runs {
+            let (img, r) = scene::build_image(&opts).map_err(|e| e.to_string())?;
             let b = r.bvh.clone().ok_or("a model has a BVH")?;
             load = load.min(r.load_time.as_secs_f64());
             build = build.min(b.build_time.as_secs_f64());
-            last = Some((r.triangles, b));
+            cpu = cpu.min(b.build_cpu.as_secs_f64());
+            image = image.min(r.image_time.as_secs_f64());
+            last = Some((r.triangles, b, img.words.len()));
         }
-        let (tris, b) = last.expect("three runs");
-        let mb = meta.len() as f64 / 1e6;
+        let (tris, b, words) = last.expect("at least one run");
+        let (mb_col, rate) = mb.map_or(("-".to_string(), "-".to_string()), |mb| (format!("{mb:.1}"), format!("{:.0}", mb / load)));
         println!(
-            "| {name} | {tris} | {mb:.1} | {:.0} | {:.0} | {:.0} | {:.2} | {} | {:.4} |",
+            "| {name} | {tris} | {mb_col} | {:.0} | {rate} | {:.0} | {:.0} | {:.2} | {:.0} | {:.1} | {} | {:.4} |",
             load * 1e3,
-            mb / load,
             build * 1e3,
-            build / (tris as f64 / 1e6),
+            cpu * 1e3,
+            cpu / (tris as f64 / 1e6),
+            image * 1e3,
+            words as f64 * 4.0 / (1 << 20) as f64,
             b.nodes,
             b.sah_cost
         );
