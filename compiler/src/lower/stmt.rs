@@ -178,7 +178,10 @@ impl FnLower<'_> {
 
     /// Initialise a local (a declaration, or a compound literal each time it is evaluated).
     pub(super) fn decl(&mut self, id: crate::sema::hir::LocalId, init: Option<&Init>) {
-        let Some(init) = init else { return };
+        let Some(init) = init else {
+            self.decl_uninit(id);
+            return;
+        };
         let ty = self.f.locals[id.0 as usize].ty.clone();
         let place = Place {
             kind: PlaceKind::Local(id),
@@ -259,6 +262,66 @@ impl FnLower<'_> {
                 }
             }
         }
+    }
+}
+
+impl FnLower<'_> {
+    /// A declaration without initialiser: the object's value is indeterminate (C99 6.7.8p10)
+    /// each time the declaration is reached, so traxcc gives it zero there, as mem2reg does for
+    /// a read before any write. This is what keeps `float t;` inside a loop body from being
+    /// carried from one iteration to the next in SSA form (a phi on the loop header that only
+    /// an infeasible path needs): SSA variables get a zero definition, which costs nothing, and
+    /// small stack slots (at most [`ZEROED_SLOT`] bytes, so an array is never cleared) get zero
+    /// stores, which scalar replacement turns into the same zero definitions.
+    ///
+    /// A `volatile` object (or one with a `volatile` member) gets nothing: every access to it
+    /// must be one the source makes.
+    fn decl_uninit(&mut self, id: crate::sema::hir::LocalId) {
+        let local = &self.f.locals[id.0 as usize];
+        let (ty, volatile) = (local.ty.clone(), local.volatile);
+        if volatile || has_volatile(self.prog, &ty) {
+            return;
+        }
+        let place = Place { kind: PlaceKind::Local(id), ty: ty.clone(), konst: false, volatile: false, span: self.f.span };
+        let leaves = self.prog.structs.leaves(&ty);
+        match self.place(&place) {
+            Loc::Mem { addr, off: base, .. } => {
+                if self.prog.structs.size(&ty) > ZEROED_SLOT || has_array(self.prog, &ty) {
+                    return;
+                }
+                for (o, s) in &leaves {
+                    let z = self.zero(*s);
+                    let at = Loc::Mem { addr, off: base + *o as i32, readonly: false, volatile: false };
+                    self.store(&at, &scalar_ty(*s), &[z]);
+                }
+            }
+            Loc::Vars { local, .. } => {
+                for (leaf, (_, s)) in leaves.iter().enumerate() {
+                    let z = self.zero(*s);
+                    self.store(&Loc::Vars { local, leaf: leaf as u32 }, &scalar_ty(*s), &[z]);
+                }
+            }
+        }
+    }
+}
+
+/// Uninitialised stack-slot locals up to this many bytes (and without arrays, which a loop
+/// usually fills) are zeroed where declared.
+const ZEROED_SLOT: u32 = 32;
+
+fn has_volatile(prog: &crate::sema::hir::Program, ty: &Ty) -> bool {
+    match ty {
+        Ty::Array(e, _) => has_volatile(prog, e),
+        Ty::Struct(id) => prog.structs.get(*id).fields.iter().any(|f| f.volatile || has_volatile(prog, &f.ty)),
+        _ => false,
+    }
+}
+
+fn has_array(prog: &crate::sema::hir::Program, ty: &Ty) -> bool {
+    match ty {
+        Ty::Array(..) => true,
+        Ty::Struct(id) => prog.structs.get(*id).fields.iter().any(|f| has_array(prog, &f.ty)),
+        _ => false,
     }
 }
 
