@@ -73,6 +73,10 @@ mod tests {
         }
         let e = w.elapsed();
         assert!(e.wall >= Duration::from_millis(30));
-        assert!(e.cpu > Duration::ZERO && e.cpu <= e.wall + Duration::from_millis(20), "{e:?}");
+        // Process CPU time counts every thread, and the test harness runs other tests in this
+        // process meanwhile: it can exceed the wall-clock time, but not by more than the
+        // host's cores allow.
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u32;
+        assert!(e.cpu > Duration::ZERO && e.cpu <= e.wall * cores + Duration::from_millis(20), "{e:?}");
     }
 }
