@@ -21,13 +21,10 @@ fn bless() -> bool {
     std::env::var_os("BLESS").is_some_and(|v| v != "0")
 }
 
+mod common;
+
 fn inputs(dir: &str) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("cannot read {dir}: {e}"))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "c"))
-        .collect();
-    v.sort();
+    let v = common::sorted_files(dir, "c");
     assert!(
         !v.is_empty(),
         "no inputs in {dir}: a golden directory must not be empty"

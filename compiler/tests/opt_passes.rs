@@ -17,14 +17,11 @@ use traxcc::opt::{self, OptLevel, Watch};
 use traxcc::pp::PpOptions;
 use traxcc::timing::Timings;
 
+mod common;
+
 fn inputs() -> Vec<PathBuf> {
     let dir = "tests/golden/opt_passes";
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("cannot read {dir}: {e}"))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "c"))
-        .collect();
-    v.sort();
+    let v = common::sorted_files(dir, "c");
     assert!(v.len() >= 5, "pass goldens missing in {dir}");
     v
 }
