@@ -196,10 +196,16 @@ pub struct Args {
     /// Per-cycle issue trace (1: what each thread issued or why it stalled).
     #[arg(help_heading = "Output and statistics", long = "issue-verbosity", default_value_t = 0)]
     pub issue_verbosity: u32,
-    /// Limit the issue trace to cycles FROM..TO, both included (`100..200` is 101 cycles;
-    /// `FROM..` and `..TO` leave one end open).
+    /// Limit the issue trace and --trace-json to cycles FROM..TO, both included (`100..200` is
+    /// 101 cycles; `FROM..` and `..TO` leave one end open).
     #[arg(help_heading = "Output and statistics", long = "trace-cycles", value_name = "FROM..TO")]
     pub trace_cycles: Option<String>,
+    /// Write a Chrome/Perfetto trace (Trace Event Format JSON, opens in ui.perfetto.dev) to
+    /// FILE: a track per hardware thread with its issue and stall slices, counters of unit
+    /// issues and cache traffic per cycle; 1 cycle = 1 us. The whole run without
+    /// --trace-cycles (docs/traxsim.md).
+    #[arg(help_heading = "Output and statistics", long = "trace-json", value_name = "FILE")]
+    pub trace_json: Option<PathBuf>,
     /// simtrax's USIMM config file (accepted for compatibility; see docs/traxsim.md).
     #[arg(help_heading = "Chip", long = "usimm-config", value_name = "FILE", hide = true)]
     pub usimm_config: Option<PathBuf>,

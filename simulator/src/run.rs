@@ -98,6 +98,11 @@ pub fn run(args: &Args) -> Result<(), String> {
         None => (ChipConfig::default_config(), crate::config::DEFAULT_CONFIG.to_string()),
     };
     chip.check_program(&program)?;
+    // created before the scene loads, so a trace that cannot be written stops the run at once
+    let mut trace = match &args.trace_json {
+        Some(p) if !args.functional => Some(timing::trace_json::TraceJson::create(p, args.trace_cycles.is_none())?),
+        _ => None,
+    };
     phases.mark("assemble");
 
     let shape = args.chip_shape()?;
@@ -201,8 +206,12 @@ pub fn run(args: &Args) -> Result<(), String> {
             (end, report, profile)
         }
         Some(params) => {
-            let result = timing::run(&mut machine, params, &timing_opts);
+            let result = timing::run_traced(&mut machine, params, &timing_opts, trace.as_mut());
             let _ = machine.shared.out.flush();
+            if let Some(t) = trace.take() {
+                // the trace is complete JSON even when the run faulted
+                t.finish()?;
+            }
             let r = result.map_err(|f| f.render_with_image(&name, Some((width, height))))?;
             let report = Report::timing(&r, &info(t0.elapsed().as_secs_f64(), r.sim_threads));
             let profile = args.profile.as_ref().map(|_| Profile::timing(&program, &r));

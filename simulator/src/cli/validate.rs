@@ -217,12 +217,15 @@ impl Args {
         }
         if let Some(w) = &self.trace_cycles {
             parse_window(w)?;
-            if self.issue_verbosity == 0 {
-                return err("--trace-cycles limits the issue trace, which is off: add --issue-verbosity 1".into());
+            if self.issue_verbosity == 0 && self.trace_json.is_none() {
+                return err("--trace-cycles limits the issue trace, which is off: add --issue-verbosity 1 or --trace-json FILE".into());
             }
             if self.functional {
                 return err("--trace-cycles and --issue-verbosity trace the cycle-level model; --functional has no cycles".into());
             }
+        }
+        if self.trace_json.is_some() && self.functional {
+            return err("--trace-json traces the cycle-level model; --functional has no cycles".into());
         }
         if self.no_png && (self.output.is_some() || self.output_prefix.is_some()) {
             return err("--no-png writes no image, but --output or --output-prefix names one: drop one of them".into());

@@ -218,6 +218,10 @@ pub fn run(sweep: &Sweep) -> i32 {
         }
     }
     let args = &parsed[0];
+    if args.trace_json.is_some() {
+        eprintln!("error: --trace-json in a sweep: every point would write the same file; trace one point on its own\n\nFor more information, try '--help'.");
+        return USAGE_EXIT;
+    }
     if args.stats_json.is_some() {
         eprintln!("error: --stats-json in a sweep: use --sweep-jsonl FILE (one document per point and line) or --sweep-csv FILE\n\nFor more information, try '--help'.");
         return USAGE_EXIT;

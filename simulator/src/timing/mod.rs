@@ -23,6 +23,7 @@ pub mod params;
 pub mod queue;
 pub mod stats;
 pub mod tm;
+pub mod trace_json;
 
 use crate::functional::RunEnd;
 use crate::machine::thread::{Thread, ThreadStatus};
@@ -227,6 +228,12 @@ impl Workers {
 
 /// Run every thread of `m` on the cycle-level model with `params`.
 pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<TimingResult, Fault> {
+    run_traced(m, params, opts, None)
+}
+
+/// [`run`], writing the cycles of `opts.trace_window` to `trace` (`--trace-json`). The caller
+/// [`finish`](trace_json::TraceJson::finish)es the trace, whatever the run's outcome.
+pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut trace: Option<&mut trace_json::TraceJson>) -> Result<TimingResult, Fault> {
     let pcinfo = decode::decode(&m.code, &params, decode::Slots::new(m.live_regs));
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
@@ -275,7 +282,10 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
         stack: (m.shared.sp_reg, m.shared.stack_limit),
         max_instructions: cfg.max_thread_instructions,
     };
-    let tracing = opts.issue_verbosity > 0;
+    if let Some(t) = trace.as_deref_mut() {
+        t.begin(&parts, &mem, &ctx);
+    }
+    let tracing = opts.issue_verbosity > 0 || trace.is_some();
     let (trace_from, trace_to) = opts.trace_window;
     let workers = Workers {
         generation: AtomicU64::new(0),
@@ -292,7 +302,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
             let h = scope.spawn(move || workers.work(w, ctx));
             workers.handles.lock().expect("worker handles")[w] = Some(h.thread().clone());
         }
-        let r = cycle_loop(&mut parts, &mut mem, &ctx, &workers, out, opts, (tracing, trace_from, trace_to));
+        let r = cycle_loop(&mut parts, &mut mem, &ctx, &workers, out, opts, (tracing, trace_from, trace_to), trace);
         workers.generation.store(u64::MAX, Ordering::Release);
         for h in workers.handles.lock().expect("worker handles").iter().flatten() {
             h.unpark();
@@ -357,7 +367,10 @@ fn cycle_loop(
     out: &mut Box<dyn Write + Send>,
     opts: &TimingOptions,
     (tracing, trace_from, trace_to): (bool, u64, u64),
+    mut json: Option<&mut trace_json::TraceJson>,
 ) -> Result<RunEnd, Box<Fault>> {
+    // `tracing`: the text trace or the JSON one visits every cycle of the window
+    let text = opts.issue_verbosity > 0;
     let hosts = parts.len();
     let n_tms: usize = parts.iter().map(|p| p.tms.len()).sum();
     let mut progress = crate::progress::Progress::new(opts.progress, work_items(ctx.gmem));
@@ -366,8 +379,12 @@ fn cycle_loop(
     let mut turns = 0u32;
     loop {
         let trace_now = tracing && c >= trace_from && c <= trace_to;
+        let text_now = trace_now && text;
+        if trace_now && let Some(j) = json.as_deref_mut() {
+            j.start_cycle(c, parts, mem);
+        }
         if hosts == 1 {
-            parts[0].phase_a(c, ctx, trace_now);
+            parts[0].phase_a(c, ctx, text_now);
         } else {
             // hand every other part to its worker, do the first here, take them back
             for (w, p) in parts.iter_mut().enumerate().skip(1) {
@@ -376,11 +393,11 @@ fn cycle_loop(
             workers.done.store(0, Ordering::Release);
             workers.cycle.store(c, Ordering::Release);
             workers.start();
-            parts[0].phase_a(c, ctx, trace_now);
+            parts[0].phase_a(c, ctx, text_now);
             workers.wait();
             for (w, p) in parts.iter_mut().enumerate().skip(1) {
                 *p = workers.slots[w].lock().expect("a worker slot").take().expect("the worker returns its part");
-                if trace_now {
+                if text_now {
                     // workers do not trace; trace their TMs here (the states are as phase A left them)
                     p.trace_now(c, ctx);
                 }
@@ -389,13 +406,19 @@ fn cycle_loop(
         if let Some(f) = parts.iter_mut().find_map(|p| p.fault.take()) {
             return Err(f);
         }
-        if trace_now {
+        if text_now {
             for p in parts.iter_mut() {
                 let _ = trace_out.write_all(&p.trace);
                 p.trace.clear();
             }
         }
+        if trace_now && let Some(j) = json.as_deref_mut() {
+            j.threads(c, parts, ctx);
+        }
         mem.phase_b(c, parts, ctx, out);
+        if trace_now && let Some(j) = json.as_deref_mut() {
+            j.memory(c, parts, mem);
+        }
         let tms = || parts.iter().flat_map(|p| p.tms.iter());
         let halted: usize = parts.iter().map(|p| p.halted_tms).sum();
         if halted == n_tms {
