@@ -334,6 +334,12 @@ fn bad_uses_are_errors() {
     let (_, err, code) = traxsim(&[RAYCAST, "--width", "4", "--height", "4", "--no-png", "--trace-json", "/nonexistent-dir/t.json"]);
     assert_eq!(code, Some(1), "{err}");
     assert!(err.starts_with("error: cannot create the trace `/nonexistent-dir/t.json`"), "{err}");
+    // a write that fails (a full disk) is an error naming the file, exit 1
+    if std::path::Path::new("/dev/full").exists() {
+        let (_, err, code) = traxsim(&[RAYCAST, "--width", "4", "--height", "4", "--no-png", "--no-cpi", "--trace-json", "/dev/full"]);
+        assert_eq!(code, Some(1), "{err}");
+        assert!(err.starts_with("error: cannot write the trace `/dev/full`"), "{err}");
+    }
     // the functional model has no cycles
     let (_, err, code) = traxsim(&[RAYCAST, "--functional", "--no-png", "--trace-json", "t.json"]);
     assert_eq!(code, Some(2), "{err}");

@@ -179,11 +179,11 @@ impl TraceJson {
     /// Create `path` for a trace; `whole_run` when no `--trace-cycles` limits it.
     pub fn create(path: &Path, whole_run: bool) -> Result<TraceJson, String> {
         let f = std::fs::File::create(path).map_err(|e| format!("cannot create the trace `{}`: {e}", path.display()))?;
-        Ok(TraceJson::to_writer(Box::new(f), &path.display().to_string(), whole_run))
+        Ok(TraceJson::with_writer(Box::new(f), &path.display().to_string(), whole_run))
     }
 
     /// A trace written to `w` (`name` is what messages call it).
-    pub fn to_writer(w: Box<dyn Write>, name: &str, whole_run: bool) -> TraceJson {
+    pub fn with_writer(w: Box<dyn Write>, name: &str, whole_run: bool) -> TraceJson {
         TraceJson {
             out: Out { sink: Sink { w: BufWriter::with_capacity(1 << 16, w), bytes: 0 }, err: None, first_event: true },
             name: name.to_string(),
