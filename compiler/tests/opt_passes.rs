@@ -78,3 +78,25 @@ fn passes() {
     }
     assert!(failures.is_empty(), "{}\n\nIf the new output is right: BLESS=1 cargo test -p traxcc --test opt_passes", failures.join("\n"));
 }
+
+/// If-conversion examines, after its first round, only the branches near what the round before
+/// changed (`ifconv::run`). It must reach the same function as re-examining every branch in
+/// every round (`ifconv::run_exhaustive`), on every kernel and every pass golden.
+#[test]
+fn if_conversion_neighbourhoods_match_exhaustive_rounds() {
+    let mut inputs = inputs();
+    inputs.extend(common::sorted_files("../kernels", "c"));
+    inputs.extend(common::sorted_files("../kernels/textbook", "c"));
+    let mut runs = 0;
+    for path in &inputs {
+        let mut s = Session::new(PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines: vec![] });
+        let f = s.load(path).unwrap();
+        let mut m = s.clif(f).unwrap_or_else(|| panic!("{}: does not compile", path.display()));
+        let mut watch = Watch::new("if-convert");
+        watch.reference = Some(opt::ifconv::run_exhaustive);
+        opt::optimize_watched(&mut m, OptLevel::O2, &mut Timings::default(), Some(&mut watch));
+        assert!(watch.differs.is_empty(), "{}: if-conversion differs from its exhaustive twin in {:?}", path.display(), watch.differs);
+        runs += watch.text.matches(": before\n").count();
+    }
+    assert!(inputs.len() >= 14 && runs >= inputs.len(), "if-conversion ran only {runs} times over {} inputs", inputs.len());
+}

@@ -602,21 +602,83 @@ fn footprint(func: &Function, t: Inst, out: &mut HashSet<Block>) {
     }
 }
 
+/// The blocks worth examining after a round that changed `touched` and moved use counts from
+/// `old` to `new`: the blocks that waited, and every block up to [`REACH`] CFG steps above a
+/// touched block or above the definition of a value whose use count changed.
+fn neighbourhood(func: &Function, cfg: &ControlFlowGraph, old: &Uses, new: &Uses, touched: &HashSet<Block>, waiting: &[Block]) -> HashSet<Block> {
+    /// A rewrite at `b` reads `b`'s targets, their targets and (known tests) the region below.
+    const REACH: usize = 3;
+    let mut seeds: Vec<Block> = touched.iter().copied().filter(|b| func.layout.is_block_inserted(*b)).collect();
+    for b in func.layout.blocks() {
+        for &p in func.dfg.block_params(b) {
+            if old[p] != new[p] {
+                seeds.push(b);
+            }
+        }
+        for i in func.layout.block_insts(b) {
+            if func.dfg.inst_results(i).iter().any(|&r| old[r] != new[r]) {
+                seeds.push(b);
+            }
+        }
+    }
+    let mut out: HashSet<Block> = HashSet::new();
+    let mut frontier = seeds;
+    for _ in 0..=REACH {
+        let mut next = vec![];
+        for b in frontier {
+            if out.insert(b) {
+                next.extend(cfg.pred_iter(b).map(|p| p.block));
+            }
+        }
+        frontier = next;
+    }
+    out.extend(waiting);
+    out
+}
+
 /// If-convert `func`.
 ///
 /// Use counts and the CFG are computed once per round. Within a round, a rewrite marks the
 /// blocks it read and changed, and later rewrites in the same round that would look at a
 /// marked block wait for the next round (whose counts are fresh), so stale data is never used.
+///
+/// A round looks only at the branches a rewrite of the round before can have made rewritable:
+/// those that waited, and those within a few CFG steps above a changed block or a block whose
+/// values changed use counts (a rewrite reads its targets and their targets). When such a round
+/// changes nothing, one round over every branch confirms the fixed point (anything the
+/// neighbourhood missed is found there and the rounds go on). Every branch of a large function
+/// used to be re-examined in each of its dozens of rounds (kernels/pathtracer.c: 77 rounds over
+/// 722 blocks, half of its compile time).
 pub fn run(func: &mut Function) {
+    run_rounds(func, true)
+}
+
+/// [`run`] with every round over every branch, as before the neighbourhoods: the reference a
+/// test holds [`run`] to (the same function on every kernel).
+#[doc(hidden)]
+pub fn run_exhaustive(func: &mut Function) {
+    run_rounds(func, false)
+}
+
+fn run_rounds(func: &mut Function, neighbourhoods: bool) {
     const MAX_ROUNDS: usize = 1_000;
+    // `None`: every block; otherwise the blocks worth a look this round.
+    let mut candidates: Option<HashSet<Block>> = None;
+    let mut last_uses: Option<Uses> = None;
+    let mut last_touched: HashSet<Block> = HashSet::new();
+    let mut waiting: Vec<Block> = vec![];
     for _ in 0..MAX_ROUNDS {
         let uses = use_counts(func);
         let cfg = ControlFlowGraph::with_function(func);
+        if let Some(old) = last_uses.as_ref().filter(|_| neighbourhoods) {
+            candidates = Some(neighbourhood(func, &cfg, old, &uses, &last_touched, &waiting));
+        }
         let mut changed = false;
         let mut touched: HashSet<Block> = HashSet::new();
+        waiting.clear();
         let blocks: Vec<Block> = func.layout.blocks().collect();
         for b in blocks {
-            if !func.layout.is_block_inserted(b) {
+            if candidates.as_ref().is_some_and(|c| !c.contains(&b)) || !func.layout.is_block_inserted(b) {
                 continue;
             }
             let Some(t) = func.layout.last_inst(b) else { continue };
@@ -627,6 +689,7 @@ pub fn run(func: &mut Function) {
             let mut fp = HashSet::new();
             footprint(func, t, &mut fp);
             if fp.iter().any(|x| touched.contains(x)) {
+                waiting.push(b);
                 continue;
             }
             // Follow a chain of trivial blocks in one rewrite (the uses of the blocks' own
@@ -658,8 +721,16 @@ pub fn run(func: &mut Function) {
             }
         }
         if !changed {
-            break;
+            if candidates.is_none() {
+                break;
+            }
+            // Confirm over every branch.
+            candidates = None;
+            last_uses = None;
+            continue;
         }
+        last_uses = Some(uses);
+        last_touched = touched;
     }
     func.dfg.resolve_all_aliases();
     correlated(func);

@@ -340,6 +340,7 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize, sites: &mut I
     let mut k = first;
     let mut dfs = Dfs::new();
     let order: Vec<ir::Block> = dfs.pre_order_iter(callee).collect();
+    let mut memo = std::collections::HashMap::new();
     for b in order {
         for ci in callee.layout.block_insts(b) {
             if k >= f.dfg.num_insts() {
@@ -353,7 +354,7 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize, sites: &mut I
             }
             let loc = callee.srcloc(ci);
             if !loc.is_default() {
-                f.set_srcloc(new, ir::SourceLoc::new(sites.rebase(loc.bits(), name, call)));
+                f.set_srcloc(new, ir::SourceLoc::new(sites.rebase_memo(loc.bits(), name, call, &mut memo)));
             }
             k += 1;
         }

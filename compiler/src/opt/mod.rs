@@ -126,6 +126,12 @@ pub struct Watch {
     pub pass: String,
     /// `; <pass> #<run> in <function>: before` / `: after` sections.
     pub text: String,
+    /// A reference implementation of the pass: each run of the watched pass is also done by
+    /// it, on a copy of the function, and a function where the two differ goes in `differs`
+    /// (a faster algorithm held to its slow, obvious twin).
+    pub reference: Option<fn(&mut Function)>,
+    /// `<function>: <pass> #<run>` for each run where the pass and `reference` disagreed.
+    pub differs: Vec<String>,
     runs: usize,
 }
 
@@ -154,11 +160,18 @@ impl Passes<'_> {
     /// Run pass `pass` on function `name`.
     pub(crate) fn step(&mut self, name: &str, pass: &'static str, func: &mut Function, f: impl FnOnce(&mut Function, &Flags)) {
         let before = self.watch.as_ref().filter(|w| w.pass == pass).map(|_| printable(func));
+        let twin = self.watch.as_ref().filter(|w| w.pass == pass).and_then(|w| w.reference).map(|r| (r, func.clone()));
         let flags = &self.flags;
         self.t.time(pass, || f(func, flags));
         verify(func, &self.flags, name, pass);
         if let (Some(b), Some(w)) = (before, self.watch.as_deref_mut()) {
             w.runs += 1;
+            if let Some((reference, mut copy)) = twin {
+                reference(&mut copy);
+                if printable(&copy) != printable(func) {
+                    w.differs.push(format!("{name}: {pass} #{}", w.runs));
+                }
+            }
             w.text.push_str(&format!("; {pass} #{} in {name}: before\n{b}\n; {pass} #{} in {name}: after\n{}\n", w.runs, w.runs, printable(func)));
         }
     }

@@ -84,8 +84,20 @@ impl InlineSites {
     /// The location, in the caller, of an instruction at `loc` in `callee`'s body when that
     /// body replaces the call at `call`. An instruction without a location keeps none.
     pub fn rebase(&mut self, loc: u32, callee: &Rc<str>, call: u32) -> u32 {
+        self.rebase_memo(loc, callee, call, &mut HashMap::new())
+    }
+
+    /// [`rebase`](Self::rebase) for a whole body inlined at one call: `memo` holds the
+    /// locations already rebased for this `callee` and `call` (a body repeats its locations,
+    /// and every instruction of a nested site used to walk the same chain of sites again,
+    /// 14 % of compiling kernels/pathtracer.c). Sites and tags are created in the same order
+    /// as without it.
+    pub fn rebase_memo(&mut self, loc: u32, callee: &Rc<str>, call: u32, memo: &mut HashMap<u32, u32>) -> u32 {
         if loc == 0 {
             return 0;
+        }
+        if let Some(&r) = memo.get(&loc) {
+            return r;
         }
         let (plain, inner) = self.resolve(loc);
         let site = match inner {
@@ -94,11 +106,13 @@ impl InlineSites {
             // code the callee had inlined itself: its site's call moves into the caller too
             Some(s) => {
                 let Site { callee: inner_callee, call: inner_call } = self.sites[s as usize].clone();
-                let moved = self.rebase(inner_call, callee, call);
+                let moved = self.rebase_memo(inner_call, callee, call, memo);
                 self.site(&inner_callee, moved)
             }
         };
-        self.tagged(plain, site)
+        let r = self.tagged(plain, site);
+        memo.insert(loc, r);
+        r
     }
 }
 
