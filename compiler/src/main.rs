@@ -6,7 +6,7 @@
 //!          ──[sema: sema/*.rs]─────────────────────────► hir::Program         --emit=hir   (typed, conversions explicit)
 //!          ──[lower: lower/*.rs (cranelift-frontend)]──► lower::Module        --emit=clif  (verified CLIF)
 //!          ──[opt: inline, mem2reg, Cranelift passes]──► lower::Module        --emit=clif-opt
-//!          ──[backend/isel (+ sched at -O1/-O2)]───────► VCode                --emit=vcode
+//!          ──[backend: isel (+ peephole, sched -O1+)]──► VCode                --emit=vcode
 //!          ──[regalloc2, emit, delay slots, hazards]───► TRaX assembly        --emit=asm   (the default)
 //! ```
 //!

@@ -5,14 +5,13 @@
 //! (`BLESS=1 cargo test -p traxcc --test passes` rewrites it; review the diff). A test whose
 //! pass changes nothing fails: it would not guard the pass.
 //!
-//! Passes: `isel` (CLIF -> VCode; "before" is the CLIF), `peephole` (`dedupe_hidden`),
-//! `sched` (`schedule_vcode`), `emit` (regalloc2 + frame, prologue/epilogue, layout; "before" is
-//! the VCode) and `finish` (hazard guards, then delay slots).
+//! The passes are `backend::PASSES`, run through `backend::compile_watched`: `isel` (CLIF ->
+//! VCode; "before" is the CLIF), `peephole`, `sched`, `regalloc` (VCode -> VCode with each
+//! operand's register and the allocator's moves), `emit` (-> physical code: frame,
+//! prologue/epilogue, layout), `copies` (both runs), `delay` and `hazards`.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use traxcc::backend::emit::{EmitCtx, PFunc};
-use traxcc::backend::{self, asm, isel, latency::Latencies, peephole, regalloc, sched};
+use traxcc::backend::{self, asm::NoPositions, Watch};
 use traxcc::driver::Session;
 use traxcc::opt::{self, OptLevel};
 use traxcc::pp::PpOptions;
@@ -21,87 +20,18 @@ fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/passes")
 }
 
-fn print_pfunc(f: &PFunc) -> String {
-    let mut s = String::new();
-    for l in &f.entry_labels {
-        let _ = writeln!(s, "{l}:");
-    }
-    for b in &f.blocks {
-        let _ = writeln!(s, "{}:", b.label);
-        for i in &b.insts {
-            let _ = writeln!(s, "{}", asm::stmt(i));
-        }
-    }
-    s
-}
-
-/// The before and after text of `pass` on every function the entry reaches.
+/// The before and after text of `pass` on every function the entry reaches, in the module's
+/// order (each run of a pass that runs twice, in turn).
 fn run(path: &Path, pass: &str) -> (String, String) {
     let mut s = Session::new(PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines: vec![] });
     let main = s.load(path).expect("the input exists");
     let mut m = s.clif(main).unwrap_or_else(|| panic!("{}: does not compile", path.display()));
     opt::optimize(&mut m, OptLevel::O2, &mut s.timings);
-    let (func_labels, data_labels) = backend::labels(&m);
-    let lat = Latencies::default();
-    let live = opt::inline::live_functions(&m);
-    let (mut before, mut after) = (String::new(), String::new());
-    for (fi, fd) in m.functions.iter().enumerate().filter(|(i, _)| live[*i]) {
-        let mut v = isel::select(&fd.func, &func_labels[fi]);
-        if pass == "isel" {
-            before += &fd.func.display().to_string();
-            after += &v.to_string();
-            continue;
-        }
-        let text = |v: &backend::vcode::VCode| v.to_string();
-        if pass == "peephole" {
-            before += &text(&v);
-        }
-        for b in &mut v.blocks {
-            peephole::dedupe_hidden(b);
-        }
-        // the pass edits the blocks; the flat VCode is rebuilt from them (in the pipeline,
-        // `schedule_vcode` does this)
-        v = backend::vcode::VCode::new(v.name.clone(), std::mem::take(&mut v.blocks), v.num_vregs);
-        match pass {
-            "peephole" => {
-                after += &text(&v);
-                continue;
-            }
-            "sched" => before += &text(&v),
-            _ => {}
-        }
-        sched::schedule_vcode(&mut v, &lat);
-        match pass {
-            "sched" => {
-                after += &text(&v);
-                continue;
-            }
-            "emit" => before += &text(&v),
-            _ => {}
-        }
-        let out = regalloc::allocate(&v);
-        let cx = EmitCtx {
-            func_labels: &func_labels,
-            data_labels: &data_labels,
-            slots: fd.func.sized_stack_slots.values().map(|s| (s.size, 1u32 << s.align_shift)).collect(),
-            out_area: backend::outgoing_area(&fd.func),
-            print_area: backend::print_area(&fd.func),
-            is_entry: m.entry == Some(fi),
-            label: func_labels[fi].clone(),
-        };
-        let mut pf = backend::emit::emit(&v, &out, &cx);
-        match pass {
-            "emit" => {
-                after += &print_pfunc(&pf);
-                continue;
-            }
-            "finish" => before += &print_pfunc(&pf),
-            other => panic!("{}: unknown pass `{other}`", path.display()),
-        }
-        backend::finish::finish(&mut pf, &lat, true);
-        after += &print_pfunc(&pf);
-    }
-    (before, after)
+    let mut w = Watch::new(pass);
+    backend::compile_watched(&m, &backend::Options::default(), &NoPositions, &mut s.timings, Some(&mut w));
+    assert!(!w.seen.is_empty(), "{}: no pass `{pass}` in backend::PASSES", path.display());
+    w.seen.sort_by_key(|s| s.function);
+    (w.seen.iter().map(|s| s.before.as_str()).collect(), w.seen.iter().map(|s| s.after.as_str()).collect())
 }
 
 #[test]
@@ -129,6 +59,6 @@ fn each_pass_on_its_inputs() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    let want: std::collections::BTreeSet<String> = ["emit", "finish", "isel", "peephole", "sched"].map(String::from).into();
+    let want: std::collections::BTreeSet<String> = backend::PASSES.iter().map(|p| p.name.to_string()).collect();
     assert_eq!(passes, want, "every back-end pass has a test of its own");
 }

@@ -9,10 +9,10 @@
 //! PARENT` (docs/assembler.md): traxsim prints the chain of inlined calls of a fault down to
 //! the kernel's own line; simtrax skips both as comments.
 
-use super::emit::{PFunc, PInst, POp};
+use super::pcode::{PFunc, PInst, POp};
 use super::regs;
 use crate::lower::{DataObject, DataRef};
-use crate::opt::sites::InlineSites;
+use crate::lower::sites::InlineSites;
 use std::collections::HashMap;
 use std::fmt::Write;
 use trax_isa::preamble;
@@ -213,5 +213,21 @@ pub fn print_program(
         at = offs[k] + d.size.max(1);
     }
     let _ = writeln!(s, "{}", preamble::INIT_LABEL);
+    s
+}
+
+/// One function's code as assembly lines, without source positions (`--emit`-free views of the
+/// physical code: a [`super::Watch`], the passes' filetests).
+pub fn function_text(f: &PFunc) -> String {
+    let mut s = String::new();
+    for l in &f.entry_labels {
+        let _ = writeln!(s, "{}", Stmt::Label(l.clone()));
+    }
+    for b in &f.blocks {
+        let _ = writeln!(s, "{}", Stmt::Label(b.label.clone()));
+        for i in &b.insts {
+            let _ = writeln!(s, "{}", stmt(i));
+        }
+    }
     s
 }

@@ -23,9 +23,9 @@
 //!   in a callee-saved register is what keeps its value across the call);
 //! * `s` is dead after the copy, on every path.
 
-use super::delay::{bits, live_in, Regs};
-use super::emit::{PFunc, PInst, POp};
-use super::finish::{is_control, is_indirect_call, label_map};
+use super::deps::{bits, Regs};
+use super::liveness::live_in;
+use super::pcode::{is_call, is_control, label_map, PFunc, PInst, POp};
 use std::collections::HashMap;
 use trax_isa::opcode::{Flow, MemClass, Opcode};
 use trax_isa::unit::Unit;
@@ -85,11 +85,6 @@ fn foldable(x: &PInst) -> bool {
         && matches!(x.op.unit(), Unit::IntAdd | Unit::Bitwise | Unit::RegFile)
         && x.defs().len() == 1
         && matches!(x.ops.first(), Some(POp::Reg(d)) if x.defs() == [*d] && !x.uses().contains(d))
-}
-
-/// Whether `i` is a call: it overwrites the caller-saved registers, which its `defs` omit.
-fn is_call(i: &PInst) -> bool {
-    i.op.flow() == Flow::Call || is_indirect_call(i)
 }
 
 /// Fold the copies of `f` that can be folded.
@@ -206,26 +201,9 @@ fn fold_at(insts: &[PInst], m: usize, live: Regs) -> Option<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::backend::emit::PBlock;
+    use crate::backend::pcode::build::*;
     use trax_isa::regs::abi;
     use trax_isa::syntax::Expr;
-
-    fn i(op: Opcode, ops: Vec<POp>) -> PInst {
-        PInst::new(op, ops, 0)
-    }
-    fn r(x: u16) -> POp {
-        POp::Reg(x)
-    }
-    /// The kernel entry: nothing but `$sp` and `$ra` is live at its return.
-    fn func(blocks: Vec<PBlock>) -> PFunc {
-        PFunc { entry_labels: vec!["main".into()], blocks, frame: 0, spills: 0 }
-    }
-    fn block(label: &str, insts: Vec<PInst>) -> PBlock {
-        PBlock { label: label.into(), insts }
-    }
-    fn ret() -> Vec<PInst> {
-        vec![i(Opcode::Jr, vec![r(abi::RA)]), PInst::nop()]
-    }
 
     /// `X: move $21, $2` saves a call's result in a callee-saved register across a second
     /// call, and `move $8, $21` before a branch reads it back: folding the two would make the
@@ -244,13 +222,13 @@ mod tests {
             i(Opcode::Beqz, vec![r(t), POp::Expr(Expr::Sym("out".into()))]),
             PInst::nop(),
         ];
-        let mut f = func(vec![block("f", body.clone()), block("next", ret()), block("out", ret())]);
+        let mut f = kernel(vec![block("f", body.clone()), block("next", ret()), block("out", ret())]);
         fold_copies(&mut f);
         assert_eq!(f.blocks[0].insts, body, "nothing may fold across the second call");
         // Without the call in between the copy does fold.
         let mut plain = body.clone();
         plain.drain(3..5);
-        let mut f = func(vec![block("f", plain), block("next", ret()), block("out", ret())]);
+        let mut f = kernel(vec![block("f", plain), block("next", ret()), block("out", ret())]);
         fold_copies(&mut f);
         assert_eq!(f.blocks[0].insts[2], i(Opcode::Move, vec![r(t), r(v0)]));
     }

@@ -15,6 +15,7 @@
 //! The frame size is a multiple of 8 (o32). A leaf function with nothing to save has no frame.
 
 use super::inst::{Arg, Base, BlockId, Callee, Cond, Imm, MInst};
+use super::pcode::{invert, PBlock, PFunc, PInst, POp};
 use super::regs;
 use super::vcode::VCode;
 use crate::ice;
@@ -22,128 +23,6 @@ use regalloc2::{Allocation, Edit, Function as _, InstOrEdit, Output};
 use trax_isa::opcode::{Kind, Opcode};
 use trax_isa::regs::{abi, Reg};
 use trax_isa::syntax::Expr;
-
-/// An operand of a physical instruction.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum POp {
-    /// A register.
-    Reg(Reg),
-    /// An immediate, a code label or a data label expression.
-    Expr(Expr),
-    /// `off(base)`.
-    Mem {
-        /// Byte offset.
-        off: Expr,
-        /// Base register.
-        base: Reg,
-    },
-}
-
-/// A TRaX instruction on physical registers.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct PInst {
-    /// The opcode.
-    pub op: Opcode,
-    /// The written operands.
-    pub ops: Vec<POp>,
-    /// Source location (CLIF `SourceLoc` bits, 0 = none).
-    pub loc: u32,
-}
-
-impl PInst {
-    /// A new instruction.
-    pub fn new(op: Opcode, ops: Vec<POp>, loc: u32) -> PInst {
-        PInst { op, ops, loc }
-    }
-
-    /// `nop`.
-    pub fn nop() -> PInst {
-        PInst::new(Opcode::Nop, vec![], 0)
-    }
-
-    /// The machine args in simtrax's numbering (registers as indices, immediates as 0), for
-    /// the ISA table's use/def queries.
-    pub fn margs(&self) -> [i32; 4] {
-        let mut a = [0i32; 4];
-        let mut k = 0;
-        for o in &self.ops {
-            match o {
-                POp::Reg(r) => {
-                    a[k] = *r as i32;
-                    k += 1;
-                }
-                POp::Expr(_) => k += 1,
-                POp::Mem { base, .. } => {
-                    a[k + 1] = *base as i32;
-                    k += 2;
-                }
-            }
-            if k >= 4 {
-                break;
-            }
-        }
-        a
-    }
-
-    /// Registers read (with the hidden FP flag as `$fcc0`).
-    pub fn uses(&self) -> Vec<Reg> {
-        let info = self.op.info();
-        let mut v = info.uses(&self.margs()).as_slice().to_vec();
-        if self.op.uses_fcc() {
-            v.push(abi::FCC0);
-        }
-        // MOV rd, N names register N as an immediate.
-        if self.op == Opcode::Mov
-            && let Some(POp::Expr(Expr::Num(n))) = self.ops.get(1) {
-                v.retain(|r| *r != 0);
-                v.push(*n as Reg);
-            }
-        v
-    }
-
-    /// Registers written (with the hidden FP flag as `$fcc0`).
-    pub fn defs(&self) -> Vec<Reg> {
-        let mut v = self.op.info().defs(&self.margs()).as_slice().to_vec();
-        if self.op.defs_fcc() {
-            v.push(abi::FCC0);
-        }
-        v
-    }
-
-    /// The code label this instruction branches to.
-    pub fn target(&self) -> Option<&str> {
-        if !self.op.flow().has_delay_slot() {
-            return None;
-        }
-        self.ops.iter().rev().find_map(|o| match o {
-            POp::Expr(Expr::Sym(s)) => Some(s.as_str()),
-            _ => None,
-        })
-    }
-}
-
-/// A block of physical code: its label and instructions (branches followed by their delay
-/// slot).
-#[derive(Clone, Debug, Default)]
-pub struct PBlock {
-    /// The label.
-    pub label: String,
-    /// Instructions.
-    pub insts: Vec<PInst>,
-}
-
-/// A function's physical code.
-#[derive(Clone, Debug)]
-pub struct PFunc {
-    /// Labels naming the entry (the C name; `main` too for `trax_main`).
-    pub entry_labels: Vec<String>,
-    /// Blocks in layout order.
-    pub blocks: Vec<PBlock>,
-    /// Frame size in bytes.
-    pub frame: u32,
-    /// Spill slots used.
-    pub spills: u32,
-}
 
 /// What emission needs besides the VCode.
 pub struct EmitCtx<'a> {
@@ -178,11 +57,6 @@ fn sym(label: &str, off: i32) -> Expr {
 
 fn num(n: i64) -> POp {
     POp::Expr(Expr::Num(n))
-}
-
-/// The branch with the opposite condition.
-pub fn invert(op: Opcode) -> Opcode {
-    op.inverse().unwrap_or_else(|| ice!("emit", "`{}` is not a conditional branch", op.mnemonic()))
 }
 
 struct Emitter<'a> {
@@ -356,7 +230,7 @@ pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
     let e = Emitter { v, cx, frame: Frame { size, slot_off, spill_base, saves } };
 
     // ---- bodies and terminators ----
-    let n = v.blocks.len();
+    let n = v.blocks().len();
     let mut bodies: Vec<Vec<PInst>> = vec![vec![]; n];
     let mut terms: Vec<Option<(MInst, Vec<Allocation>, u32)>> = vec![None; n];
     // Where a block's body continues under a label of its own: after an indirect call, whose
@@ -369,9 +243,9 @@ pub fn emit(v: &VCode, out: &Output, cx: &EmitCtx) -> PFunc {
             match item {
                 InstOrEdit::Edit(ed) => body.push(e.edit(ed)),
                 InstOrEdit::Inst(i) => {
-                    let inst = &v.insts[i.index()];
+                    let inst = v.inst(i.index());
                     let allocs = out.inst_allocs(i).to_vec();
-                    let loc = v.locs[i.index()];
+                    let loc = v.loc(i.index());
                     match inst {
                         MInst::Op { op, args } => body.push(e.op(*op, args, &allocs, loc)),
                         MInst::Args { .. } => {}

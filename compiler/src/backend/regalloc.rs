@@ -29,3 +29,30 @@ pub fn check(v: &VCode, env: &regalloc2::MachineEnv, out: &Output) {
         ice!("regalloc", "in function `{}`: the regalloc2 checker rejected the allocation: {e:?}\n{v}", v.name);
     }
 }
+
+/// The VCode with its allocation: each instruction with the registers (or spill slots) of its
+/// operands, in operand order, and the allocator's moves where they go.
+pub fn display(v: &VCode, out: &Output) -> String {
+    use regalloc2::{Allocation, Edit, Function as _, InstOrEdit};
+    let place = |a: &Allocation| match (a.as_reg(), a.as_stack()) {
+        (Some(p), _) => regs::name(regs::trax_reg(p)),
+        (None, Some(s)) => format!("spill{}", s.index()),
+        _ => "none".to_string(),
+    };
+    let mut s = format!("allocated {} {{\n", v.name);
+    for b in 0..v.num_blocks() {
+        s.push_str(&format!("block{b}:\n"));
+        for item in out.block_insts_and_edits(v, regalloc2::Block::new(b)) {
+            match item {
+                InstOrEdit::Edit(Edit::Move { from, to }) => s.push_str(&format!("    move {} <- {}\n", place(to), place(from))),
+                InstOrEdit::Inst(i) => {
+                    let allocs: Vec<String> = out.inst_allocs(i).iter().map(place).collect();
+                    let allocs = if allocs.is_empty() { String::new() } else { format!("  ; {}", allocs.join(", ")) };
+                    s.push_str(&format!("    {}{allocs}\n", v.inst(i.index())));
+                }
+            }
+        }
+    }
+    s.push_str("}\n");
+    s
+}

@@ -32,11 +32,11 @@ const PRESSURE: usize = 40;
 
 /// Schedule every block of `v` in place.
 pub fn schedule_vcode(v: &mut VCode, lat: &Latencies) {
-    let mut blocks = std::mem::take(&mut v.blocks);
-    for b in &mut blocks {
-        schedule_block(&mut b.insts, lat);
-    }
-    *v = VCode::new(std::mem::take(&mut v.name), blocks, v.num_vregs);
+    v.rewrite_blocks(|blocks| {
+        for b in blocks {
+            schedule_block(&mut b.insts, lat);
+        }
+    });
 }
 
 fn schedule_block(insts: &mut Vec<(MInst, u32)>, lat: &Latencies) {

@@ -17,7 +17,7 @@
 //! A register redefined, or a call or branch, between the proof and the new place ends the
 //! search: nothing is assumed across them.
 
-use super::emit::{PInst, POp};
+use super::pcode::{PInst, POp};
 use trax_isa::opcode::{Flow, Opcode, Risk, GLOBAL_HEADER_WORDS};
 use trax_isa::regs::{abi, Reg};
 use trax_isa::syntax::Expr;
@@ -148,19 +148,8 @@ fn global_address_proven(x: &PInst, before: &[PInst]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::backend::pcode::build::*;
 
-    fn r(x: Reg) -> POp {
-        POp::Reg(x)
-    }
-    fn n(k: i64) -> POp {
-        POp::Expr(Expr::Num(k))
-    }
-    fn i(op: Opcode, ops: Vec<POp>) -> PInst {
-        PInst::new(op, ops, 0)
-    }
-    fn mem(off: i64, base: Reg) -> POp {
-        POp::Mem { off: Expr::Num(off), base }
-    }
     const A: Reg = 10;
     const B: Reg = 11;
     const C: Reg = 12;

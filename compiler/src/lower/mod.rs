@@ -22,10 +22,12 @@
 //! * Loops are rotated: a guard, then a do-while body ending in the loop test, which is the
 //!   shape Cranelift 0.135's LICM hoists out of.
 
+pub mod calls;
 mod expr;
 mod func;
 mod place;
 mod stmt;
+pub mod sites;
 pub mod volatile;
 
 use crate::ice;
@@ -98,9 +100,9 @@ pub struct Module {
     pub data: Vec<DataObject>,
     /// Index of `trax_main` in `functions`.
     pub entry: Option<usize>,
-    /// Where inlined instructions came from (tagged source locations, `opt/sites.rs`);
-    /// empty until the inliner runs.
-    pub inlined: crate::opt::sites::InlineSites,
+    /// Where inlined instructions came from (tagged source locations, `sites.rs`); empty
+    /// until the inliner runs.
+    pub inlined: sites::InlineSites,
 }
 
 /// The flags the verifier runs with (and a later optimiser will use).

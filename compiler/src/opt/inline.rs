@@ -25,7 +25,9 @@
 
 use super::OptLevel;
 use crate::ice;
-use crate::lower::{Module, NS_FUNCTION};
+use crate::lower::calls::{call_sites, callee_index};
+use crate::lower::sites::InlineSites;
+use crate::lower::Module;
 use cranelift_codegen::dominator_tree::DominatorTree;
 use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::inline::{Inline, InlineCommand};
@@ -33,7 +35,6 @@ use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
 use cranelift_codegen::loop_analysis::LoopAnalysis;
 use cranelift_codegen::traversals::Dfs;
 use cranelift_codegen::Context;
-use super::sites::InlineSites;
 use std::borrow::Cow;
 use std::collections::HashSet;
 use std::rc::Rc;
@@ -64,69 +65,8 @@ pub struct Remark {
     pub reason: String,
 }
 
-fn callee_index(f: &Function, r: ir::FuncRef) -> Option<usize> {
-    let ExternalName::User(n) = f.dfg.ext_funcs[r].name else { return None };
-    let u = &f.params.user_named_funcs()[n];
-    (u.namespace == NS_FUNCTION).then_some(u.index as usize)
-}
-
-/// The module functions each function calls (with repetition: one entry per call site).
-fn call_sites(f: &Function) -> Vec<usize> {
-    let mut v = vec![];
-    for b in f.layout.blocks() {
-        for i in f.layout.block_insts(b) {
-            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
-                && let Some(c) = callee_index(f, func_ref) {
-                    v.push(c);
-                }
-        }
-    }
-    v
-}
-
-/// The module functions whose address `f` takes (`func_addr`): they can be called through a
-/// pointer, so they stay compiled even where every call was inlined.
-fn address_refs(f: &Function) -> Vec<usize> {
-    let mut v = vec![];
-    for b in f.layout.blocks() {
-        for i in f.layout.block_insts(b) {
-            if let InstructionData::FuncAddr { func_ref, .. } = f.dfg.insts[i]
-                && let Some(c) = callee_index(f, func_ref)
-            {
-                v.push(c);
-            }
-        }
-    }
-    v
-}
-
 fn size(f: &Function) -> usize {
     f.layout.blocks().map(|b| f.layout.block_insts(b).count()).sum()
-}
-
-/// Functions reachable from the entry through calls and taken addresses, and those whose
-/// address a data object holds (all of them without an entry).
-pub fn live_functions(m: &Module) -> Vec<bool> {
-    let n = m.functions.len();
-    let Some(e) = m.entry else { return vec![true; n] };
-    let mut live = vec![false; n];
-    let mut stack = vec![e];
-    for d in &m.data {
-        for (_, r) in &d.relocs {
-            if let crate::lower::DataRef::Func(f) = r {
-                stack.push(*f as usize);
-            }
-        }
-    }
-    while let Some(f) = stack.pop() {
-        if f >= n || live[f] {
-            continue;
-        }
-        live[f] = true;
-        stack.extend(call_sites(&m.functions[f].func));
-        stack.extend(address_refs(&m.functions[f].func));
-    }
-    live
 }
 
 /// Strongly connected components, callees before callers (Tarjan).

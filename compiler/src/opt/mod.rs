@@ -23,7 +23,6 @@ pub mod mem2reg;
 pub mod ranges;
 pub mod risk;
 pub mod simplify;
-pub mod sites;
 pub mod sroa;
 
 use crate::ice;
@@ -212,7 +211,7 @@ pub fn optimize_watched(m: &mut Module, level: OptLevel, t: &mut Timings, watch:
     let remarks = inline::run(m, level, &mut pm);
     // Functions inlined everywhere are dead: the backend never compiles them, so neither
     // does the optimiser.
-    let live = inline::live_functions(m);
+    let live = m.live_functions();
     for (f, _) in m.functions.iter_mut().zip(&live).filter(|(_, l)| **l) {
         let name = f.name.clone();
         pm.late(&name, &mut f.func);
@@ -222,7 +221,7 @@ pub fn optimize_watched(m: &mut Module, level: OptLevel, t: &mut Timings, watch:
 
 /// `--emit=clif-opt`: the functions the backend compiles, after optimisation.
 pub fn print(m: &Module) -> String {
-    let live = inline::live_functions(m);
+    let live = m.live_functions();
     let mut s = String::new();
     for (i, f) in m.functions.iter().enumerate() {
         if !live[i] {

@@ -1,5 +1,5 @@
-// pass: finish
-// The divisor guard simtrax needs and delay slots filled from the loop.
+// pass: delay
+// Delay slots filled from the loop, around the divisor guard.
 #include "trax.h"
 
 void trax_main(void) {
