@@ -11,6 +11,8 @@ use traxcc::driver::{Session, Stage};
 use traxcc::opt::OptLevel;
 use traxcc::pp::PpOptions;
 
+mod common;
+
 fn bless() -> bool {
     std::env::var_os("BLESS").is_some_and(|v| v != "0")
 }
@@ -47,12 +49,7 @@ fn compile_with(path: &Path, defines: Vec<traxcc::pp::Define>) -> String {
 
 #[test]
 fn golden_assembly() {
-    let mut inputs: Vec<PathBuf> = std::fs::read_dir("tests/golden/asm")
-        .expect("tests/golden/asm")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "c"))
-        .collect();
-    inputs.sort();
+    let inputs = common::sorted_files("tests/golden/asm", &["c"]);
     assert!(inputs.len() >= 8, "the golden directory lost its inputs");
     let mut failures = vec![];
     for input in &inputs {

@@ -12,6 +12,8 @@ use std::path::PathBuf;
 use traxcc::driver::Session;
 use traxcc::pp::PpOptions;
 
+mod common;
+
 /// xorshift64* — small, deterministic, good enough to pick edits.
 struct Rng(u64);
 
@@ -188,13 +190,7 @@ fn corpus() -> Vec<Vec<u8>> {
         "../tests/exec",
         "../runtime",
     ] {
-        let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
-            .expect("directory exists")
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "c" || x == "h"))
-            .collect();
-        paths.sort();
-        for p in paths {
+        for p in common::sorted_files(dir, &["c", "h"]) {
             let bytes = std::fs::read(&p).expect("readable");
             // The exponential-macro golden is slow by design; the robustness tests cover it.
             if bytes.len() < 20_000 && !p.ends_with("macro_bomb.c") {

@@ -9,6 +9,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod common;
+
 fn gcc() -> PathBuf {
     for c in ["/usr/bin/gcc", "/usr/local/bin/gcc"] {
         if Path::new(c).is_file() {
@@ -22,16 +24,6 @@ fn gcc() -> PathBuf {
              install gcc (apt-get install gcc)"
         ),
     }
-}
-
-fn c_files(dir: &str, ext: &str) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("cannot read {dir}: {e}"))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == ext))
-        .collect();
-    v.sort();
-    v
 }
 
 fn check(files: &[PathBuf]) {
@@ -98,15 +90,15 @@ fn run_stdin(cmd: &mut Command, input: &str) -> std::process::Output {
 
 #[test]
 fn kernels_are_c99() {
-    let mut files = c_files("../kernels", "c");
-    files.extend(c_files("../kernels/textbook", "c"));
+    let mut files = common::sorted_files("../kernels", &["c"]);
+    files.extend(common::sorted_files("../kernels/textbook", &["c"]));
     assert!(files.len() >= 8, "expected the test kernels in kernels/ and kernels/textbook/");
     check(&files);
 }
 
 #[test]
 fn runtime_headers_are_c99() {
-    let files = c_files("../runtime", "h");
+    let files = common::sorted_files("../runtime", &["h"]);
     assert!(
         files.iter().any(|f| f.ends_with("trax.h")),
         "runtime/trax.h is missing"
@@ -118,7 +110,7 @@ fn runtime_headers_are_c99() {
 fn accepted_golden_inputs_are_c99() {
     let mut files = vec![];
     for dir in ["tests/golden/ast", "tests/golden/hir", "tests/golden/clif"] {
-        files.extend(c_files(dir, "c"));
+        files.extend(common::sorted_files(dir, &["c"]));
     }
     check(&files);
 }

@@ -24,7 +24,7 @@ fn bless() -> bool {
 mod common;
 
 fn inputs(dir: &str) -> Vec<PathBuf> {
-    let v = common::sorted_files(dir, "c");
+    let v = common::sorted_files(dir, &["c"]);
     assert!(
         !v.is_empty(),
         "no inputs in {dir}: a golden directory must not be empty"

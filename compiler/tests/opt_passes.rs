@@ -21,7 +21,7 @@ mod common;
 
 fn inputs() -> Vec<PathBuf> {
     let dir = "tests/golden/opt_passes";
-    let v = common::sorted_files(dir, "c");
+    let v = common::sorted_files(dir, &["c"]);
     assert!(v.len() >= 5, "pass goldens missing in {dir}");
     v
 }

@@ -16,9 +16,7 @@ use traxcc::driver::Session;
 use traxcc::opt::{self, OptLevel};
 use traxcc::pp::PpOptions;
 
-fn dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/passes")
-}
+mod common;
 
 /// The before and after text of `pass` on every function the entry reaches, in the module's
 /// order (each run of a pass that runs twice, in turn).
@@ -36,9 +34,7 @@ fn run(path: &Path, pass: &str) -> (String, String) {
 
 #[test]
 fn each_pass_on_its_inputs() {
-    let mut inputs: Vec<PathBuf> =
-        std::fs::read_dir(dir()).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|x| x == "c")).collect();
-    inputs.sort();
+    let inputs = common::sorted_files("tests/golden/passes", &["c"]);
     let mut passes = std::collections::BTreeSet::new();
     let mut failures = vec![];
     for path in &inputs {

@@ -10,6 +10,8 @@ use std::path::PathBuf;
 use traxcc::driver::Session;
 use traxcc::pp::PpOptions;
 
+mod common;
+
 fn options() -> PpOptions {
     PpOptions {
         include_dirs: vec![],
@@ -50,13 +52,7 @@ fn assert_clean(name: &str, src: &str) {
 fn kernel_sources() -> Vec<(String, String)> {
     let mut out = vec![];
     for dir in ["../kernels", "tests/golden/clif", "tests/golden/hir"] {
-        let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
-            .expect("directory exists")
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "c"))
-            .collect();
-        paths.sort();
-        for p in paths {
+        for p in common::sorted_files(dir, &["c"]) {
             let text = std::fs::read_to_string(&p).expect("readable");
             // Includes are resolved relative to the file; rewrite them to the runtime dir.
             out.push((p.display().to_string(), text));

@@ -5,7 +5,7 @@
 //!   first), so a callee is inlined with its own callees already inlined, each body is copied
 //!   once per call site, and nothing recursive is ever inlined into itself.
 //! * Each function that has callers is *simplified* before anyone decides about it: scalar
-//!   replacement and mem2reg, Cranelift's passes, block merging (`super::early`). Its cost is
+//!   replacement and mem2reg, Cranelift's passes, block merging (`super::EARLY`). Its cost is
 //!   the size of that simplified body, the code a call site would really receive, not the
 //!   front end's unoptimised CLIF.
 //! * `-O1`: functions declared `inline`. `-O2`: also every function with a single call site
@@ -445,7 +445,7 @@ pub(crate) fn run(m: &mut Module, level: OptLevel, pm: &mut super::Passes) -> Ve
             // A function declared `inline` is inlined whatever it costs, so it needs no
             // measuring; it is inlined as written (the caller simplifies it with the rest).
             if sites[f] > 0 && !(inline_flag[f] && level >= OptLevel::O1) {
-                pm.early(&names[f], &mut func);
+                pm.run(&names[f], super::EARLY, &mut func);
             }
             if sites[f] > 0 {
                 info[f] = Some(callee_info(&func));

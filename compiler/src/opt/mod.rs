@@ -8,11 +8,16 @@
 //! * `-O2` (default): as `-O1`, and inline every small function and every function called once
 //!   (`inline.rs`), so helper-heavy kernels keep their rays and hits in registers.
 //!
+//! The passes are listed once, in [`EARLY`] (what a function gets before its callers decide
+//! whether to inline it) and [`LATE`] (after inlining), as `(name, function)`; [`Passes`] runs
+//! them, times each under its name (`--time-passes`), shows the one a [`Watch`] names, and in
+//! debug builds (and so in every test) runs the CLIF verifier after every pass, the last
+//! included: a failure is an internal compiler error naming the function and the pass.
+//!
 //! Cranelift's passes are replayed one by one with `settings::Flags` only, in the order
 //! `Context::optimize` runs them (dependencies.md §4.1): unreachable-code removal, constant
 //! phis, alias resolution, the egraph pass (GVN, constant folding, LICM, algebraic rewrites,
-//! alias analysis). In debug builds the verifier runs after every pass, and a failure is an
-//! internal compiler error naming the function and the pass.
+//! alias analysis), the verifier after each of them too.
 
 pub mod addr;
 pub mod hoist;
@@ -94,7 +99,8 @@ fn verify(func: &Function, flags: &Flags, name: &str, pass: &str) {
 }
 
 /// Cranelift's passes on one function, as `Context::optimize` runs them.
-pub fn cranelift_passes(func: &mut Function, name: &str, flags: &Flags) {
+pub fn cranelift_passes(func: &mut Function, cx: &Cx) {
+    let (flags, name) = (cx.flags, cx.function);
     let mut ctx = Context::for_function(std::mem::replace(func, Function::new()));
     let mut cp = ControlPlane::default();
     let check = |r: Result<(), cranelift_codegen::CodegenError>, ctx: &Context, pass: &str| {
@@ -115,6 +121,60 @@ pub fn cranelift_passes(func: &mut Function, name: &str, flags: &Flags) {
     check(r, &ctx, "egraph");
     *func = ctx.func;
 }
+
+/// What a pass knows besides the function it rewrites.
+pub struct Cx<'a> {
+    /// The optimiser's Cranelift flags.
+    pub flags: &'a Flags,
+    /// The function's name (for internal errors).
+    pub function: &'a str,
+}
+
+/// An optimisation pass: the name `--time-passes` and a [`Watch`] use, and what it does to one
+/// function.
+pub struct Pass {
+    /// Its name.
+    pub name: &'static str,
+    /// The pass.
+    pub run: fn(&mut Function, &Cx),
+}
+
+/// The simplification a function gets before its callers decide whether to inline it (its
+/// size afterwards is its inlining cost): scalar replacement and mem2reg, Cranelift's passes,
+/// straight-line block merging.
+pub const EARLY: &[Pass] = &[
+    Pass { name: "sroa", run: |f, _| sroa::run(f) },
+    Pass { name: "cranelift", run: cranelift_passes },
+    Pass { name: "merge-blocks", run: |f, _| simplify::merge_blocks(f) },
+];
+
+/// The pipeline every function still called gets after inlining.
+pub const LATE: &[Pass] = &[
+    Pass { name: "sroa", run: |f, _| sroa::run(f) },
+    Pass { name: "reassociate", run: |f, _| simplify::reassociate(f) },
+    Pass { name: "cranelift", run: cranelift_passes },
+    // If-conversion makes selects out of small branches; a second round of Cranelift's passes
+    // removes the blocks it left unreachable and simplifies the new selects. Merging first
+    // removes the chains of jump-only blocks inlining leaves behind, so if-conversion has far
+    // fewer (and cheaper) rewrites to make.
+    Pass { name: "merge-blocks", run: |f, _| simplify::merge_blocks(f) },
+    Pass { name: "ranges", run: |f, _| ranges::run(f) },
+    Pass { name: "if-convert", run: |f, _| ifconv::run(f) },
+    Pass { name: "loops", run: |f, _| loops::run(f) },
+    Pass { name: "cranelift", run: cranelift_passes },
+    Pass { name: "counters", run: |f, _| loops::replace_counters(f) },
+    Pass { name: "merge-blocks", run: |f, _| simplify::merge_blocks(f) },
+    // The egraph folds constants back into address arithmetic; split them out again and share
+    // what is left (a BVH node's two children differ by a constant).
+    Pass { name: "hoist", run: |f, _| hoist::run(f) },
+    Pass {
+        name: "gvn",
+        run: |f, _| {
+            simplify::reassociate(f);
+            simplify::gvn(f)
+        },
+    },
+];
 
 /// A request to see one pass at work: the harness of `compiler/tests/passes.rs` (and
 /// anyone debugging a pass) names it, the pass manager appends every function's CLIF before
@@ -150,50 +210,24 @@ pub(crate) struct Passes<'a> {
 }
 
 impl Passes<'_> {
-    /// Run pass `pass` on function `name`.
-    pub(crate) fn step(&mut self, name: &str, pass: &'static str, func: &mut Function, f: impl FnOnce(&mut Function, &Flags)) {
-        let before = self.watch.as_ref().filter(|w| w.pass == pass).map(|_| printable(func));
-        let flags = &self.flags;
-        self.t.time(pass, || f(func, flags));
-        verify(func, &self.flags, name, pass);
+    /// Run `pass` on function `name`.
+    fn step(&mut self, name: &str, pass: &Pass, func: &mut Function) {
+        let before = self.watch.as_ref().filter(|w| w.pass == pass.name).map(|_| printable(func));
+        let cx = Cx { flags: &self.flags, function: name };
+        self.t.time(pass.name, || (pass.run)(func, &cx));
+        verify(func, &self.flags, name, pass.name);
         if let (Some(b), Some(w)) = (before, self.watch.as_deref_mut()) {
             w.runs += 1;
-            w.text.push_str(&format!("; {pass} #{} in {name}: before\n{b}\n; {pass} #{} in {name}: after\n{}\n", w.runs, w.runs, printable(func)));
+            let p = pass.name;
+            w.text.push_str(&format!("; {p} #{} in {name}: before\n{b}\n; {p} #{} in {name}: after\n{}\n", w.runs, w.runs, printable(func)));
         }
     }
 
-    /// The simplification a function gets before its callers decide whether to inline it (its
-    /// size afterwards is its inlining cost): scalar replacement and mem2reg, Cranelift's
-    /// passes, straight-line block merging.
-    pub(crate) fn early(&mut self, name: &str, func: &mut Function) {
-        self.step(name, "sroa", func, |f, _| sroa::run(f));
-        self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
-        self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
-    }
-
-    /// The whole pipeline on one function, after inlining.
-    fn late(&mut self, name: &str, func: &mut Function) {
-        self.step(name, "sroa", func, |f, _| sroa::run(f));
-        self.step(name, "reassociate", func, |f, _| simplify::reassociate(f));
-        self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
-        // If-conversion makes selects out of small branches; a second round of Cranelift's
-        // passes removes the blocks it left unreachable and simplifies the new selects.
-        // Merging first removes the chains of jump-only blocks inlining leaves behind, so
-        // if-conversion has far fewer (and cheaper) rewrites to make.
-        self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
-        self.step(name, "ranges", func, |f, _| ranges::run(f));
-        self.step(name, "if-convert", func, |f, _| ifconv::run(f));
-        self.step(name, "loops", func, |f, _| loops::run(f));
-        self.step(name, "cranelift", func, |f, fl| cranelift_passes(f, name, fl));
-        self.step(name, "counters", func, |f, _| loops::replace_counters(f));
-        self.step(name, "merge-blocks", func, |f, _| simplify::merge_blocks(f));
-        // The egraph folds constants back into address arithmetic; split them out again and
-        // share what is left (a BVH node's two children differ by a constant).
-        self.step(name, "hoist", func, |f, _| hoist::run(f));
-        self.step(name, "gvn", func, |f, _| {
-            simplify::reassociate(f);
-            simplify::gvn(f)
-        });
+    /// Run `passes` in order on function `name`, each followed by the verifier (debug builds).
+    pub(crate) fn run(&mut self, name: &str, passes: &[Pass], func: &mut Function) {
+        for p in passes {
+            self.step(name, p, func);
+        }
     }
 }
 
@@ -214,7 +248,7 @@ pub fn optimize_watched(m: &mut Module, level: OptLevel, t: &mut Timings, watch:
     let live = m.live_functions();
     for (f, _) in m.functions.iter_mut().zip(&live).filter(|(_, l)| **l) {
         let name = f.name.clone();
-        pm.late(&name, &mut f.func);
+        pm.run(&name, LATE, &mut f.func);
     }
     remarks
 }
