@@ -5,8 +5,9 @@
 //! bit for bit.
 //!
 //! The host build uses `-fwrapv` (traxcc wraps signed overflow, as CLIF does),
-//! `-ffp-contract=off` (traxcc never fuses `a*b+c`) and `-fsingle-precision-constant` (the
-//! kernel language's one deviation from C99).
+//! `-ffp-contract=off` (traxcc never fuses `a*b+c`), `-fsingle-precision-constant` (the
+//! kernel language's one deviation from C99) and `-frounding-math` (gcc 12 folds `0.0f - x`
+//! into `-x` without it, even at -O0, which gives -0 for x = +0: `signed_zero.c`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -26,7 +27,7 @@ fn host_run(src: &Path) -> Vec<String> {
     let dir = traxsim::testing::Scratch::new("exec");
     let exe = dir.join(src.file_stem().expect("a file name"));
     let out = Command::new("gcc")
-        .args(["-std=c99", "-O1", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-fno-strict-aliasing", "-w"])
+        .args(["-std=c99", "-O1", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-frounding-math", "-fno-strict-aliasing", "-w"])
         .args(own_main.then_some("-DTRAX_HOST_KERNEL_MAIN"))
         .arg("-I")
         .arg(root().join("runtime"))
@@ -77,7 +78,7 @@ macro_rules! exec_tests {
     };
 }
 
-exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, guards, unions, chars, longs, volatile, fnptrs, declarators, ported, main_entry, textbook, call_results, call_slot_live);
+exec_tests!(arith, floats, control, structs, calls, pressure, globals, bools, compares, threading, typedefs, printf, designated, compound, macros, guards, unions, chars, longs, volatile, fnptrs, declarators, ported, main_entry, textbook, call_results, call_slot_live, signed_zero);
 
 #[test]
 fn every_program_in_the_corpus_is_tested() {

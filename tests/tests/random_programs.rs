@@ -9,6 +9,8 @@
 //!   `TRAX_RANDOM_FIRST` (default 0); `TRAX_RANDOM_SHOW=N` prints program N. The long campaign of docs/kernel-language.md ("What
 //!   runs") is `TRAX_RANDOM_PROGRAMS=100000 cargo test --release -p trax-tests --test
 //!   random_programs -- --nocapture`.
+//! * gcc compiles the programs with -frounding-math: without it gcc 12 folds `0.0f - (float)i`
+//!   into a negation even at -O0, a wrong -0 for i = 0 (program 65002; tests/exec/signed_zero.c).
 //! * gcc compiles the programs in batches (one translation unit of up to 250 programs, names
 //!   prefixed per program), on a second thread while traxsim runs the batch before.
 //! * Every failure (a compile error, a fault, a different output) is written to
@@ -48,7 +50,7 @@ fn host_batch(dir: &Path, memory_file: &Path, first: u64, n: u64) -> Result<Vec<
     std::fs::write(&c, &src).map_err(|e| e.to_string())?;
     let exe = dir.join(format!("batch{first}"));
     let out = Command::new("gcc")
-        .args(["-std=c99", "-O0", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-w", "-I"])
+        .args(["-std=c99", "-O0", "-fwrapv", "-ffp-contract=off", "-fsingle-precision-constant", "-frounding-math", "-w", "-I"])
         .arg(root().join("runtime"))
         .arg(&c)
         .arg(root().join("tests/exec/host/runtime.c"))
