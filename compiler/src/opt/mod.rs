@@ -185,6 +185,12 @@ pub struct Watch {
     pub pass: String,
     /// `; <pass> #<run> in <function>: before` / `: after` sections.
     pub text: String,
+    /// A reference implementation of the pass: each run of the watched pass is also done by
+    /// it, on a copy of the function, and a function where the two differ goes in `differs`
+    /// (a faster algorithm held to its slow, obvious twin).
+    pub reference: Option<fn(&mut Function)>,
+    /// `<function>: <pass> #<run>` for each run where the pass and `reference` disagreed.
+    pub differs: Vec<String>,
     runs: usize,
 }
 
@@ -212,13 +218,20 @@ pub(crate) struct Passes<'a> {
 impl Passes<'_> {
     /// Run `pass` on function `name`.
     fn step(&mut self, name: &str, pass: &Pass, func: &mut Function) {
-        let before = self.watch.as_ref().filter(|w| w.pass == pass.name).map(|_| printable(func));
+        let p = pass.name;
+        let before = self.watch.as_ref().filter(|w| w.pass == p).map(|_| printable(func));
+        let twin = self.watch.as_ref().filter(|w| w.pass == p).and_then(|w| w.reference).map(|r| (r, func.clone()));
         let cx = Cx { flags: &self.flags, function: name };
-        self.t.time(pass.name, || (pass.run)(func, &cx));
-        verify(func, &self.flags, name, pass.name);
+        self.t.time(p, || (pass.run)(func, &cx));
+        verify(func, &self.flags, name, p);
         if let (Some(b), Some(w)) = (before, self.watch.as_deref_mut()) {
             w.runs += 1;
-            let p = pass.name;
+            if let Some((reference, mut copy)) = twin {
+                reference(&mut copy);
+                if printable(&copy) != printable(func) {
+                    w.differs.push(format!("{name}: {p} #{}", w.runs));
+                }
+            }
             w.text.push_str(&format!("; {p} #{} in {name}: before\n{b}\n; {p} #{} in {name}: after\n{}\n", w.runs, w.runs, printable(func)));
         }
     }
