@@ -10,7 +10,9 @@
 //!          ──[regalloc2, emit, delay slots, hazards]───► TRaX assembly        --emit=asm   (the default)
 //! ```
 //!
-//! This binary only parses the command line and calls [`traxcc::driver`]. Exit codes: 0 success
+//! This binary checks the command line (all of it, before any file is read), reads the inputs
+//! (the kernel from a file or standard input, `--config-file`), runs one [`traxcc::driver`]
+//! session per `--emit` stage and prints what they made. Exit codes: 0 success
 //! (warnings allowed), 1 errors in the kernel or an unreadable input or config file, 2
 //! command-line errors (checked before any file is read), 101 internal compiler error (a bug in
 //! traxcc, reported as such). docs/traxcc.md documents the command line.
