@@ -7,6 +7,7 @@
 //! its instruction count.
 
 use crate::machine::thread::ThreadStatus;
+use crate::machine::exec::execute;
 use crate::machine::{Fault, FaultKind, Machine, Outcome};
 use trax_isa::opcode::OPCODES;
 
@@ -48,7 +49,6 @@ pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, Function
 /// [`run`], with a progress bar on standard error when it is a terminal and `show_progress`.
 pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress: bool) -> Result<(RunEnd, FunctionalStats), Fault> {
     let n = m.threads.len();
-    let mut per_opcode = vec![0u64; OPCODES.len()];
     let mut per_pc = vec![0u64; m.code.len()];
     let limit = m.config.max_thread_instructions;
     let stop = stop_cycle.unwrap_or(u64::MAX);
@@ -68,29 +68,50 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
                 continue;
             }
             running += 1;
-            for _ in 0..SLICE {
-                let th = &mut m.threads[t];
-                if th.executed >= stop {
-                    stopped[t] = true;
-                    break;
-                }
-                if th.executed >= limit {
-                    return Err(m.fault(t, FaultKind::InstructionLimit { limit }));
-                }
+            let th = &mut m.threads[t];
+            if th.executed >= stop {
+                stopped[t] = true;
+                continue;
+            }
+            if th.executed >= limit {
+                return Err(m.fault(t, FaultKind::InstructionLimit { limit }));
+            }
+            // The stop and limit checks once per slice, not per instruction: the slice ends
+            // where the first of them would (the next slice reports it).
+            let budget = (SLICE as u64).min(stop - th.executed).min(limit - th.executed);
+            let mut ended = false;
+            for _ in 0..budget {
                 th.clock = th.executed;
                 let pc = th.pc as usize;
-                match m.step(t) {
+                let Some(inst) = m.code.get(pc) else {
+                    let pc = th.pc;
+                    return Err(m.fault(t, FaultKind::PcOutOfRange { pc }));
+                };
+                match execute(th, &mut m.shared, inst) {
                     Outcome::Done => {
                         progress = true;
                         per_pc[pc] += 1;
-                        per_opcode[m.code[pc].op as usize] += 1;
                     }
                     Outcome::Halt => {
                         progress = true;
+                        ended = true;
                         break;
                     }
-                    Outcome::Blocked => break,
+                    Outcome::Blocked => {
+                        ended = true;
+                        break;
+                    }
                     Outcome::Fault(k) => return Err(m.fault(t, k)),
+                }
+            }
+            // A slice cut short by the stop or the limit ends as the per-instruction checks
+            // ended it: the limit faults now, before the other threads' turns.
+            if !ended && budget < SLICE as u64 {
+                let th = &m.threads[t];
+                if th.executed >= stop {
+                    stopped[t] = true;
+                } else if th.executed >= limit {
+                    return Err(m.fault(t, FaultKind::InstructionLimit { limit }));
                 }
             }
         }
@@ -107,7 +128,7 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
         if crate::interrupt::requested() {
             let running = m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
             let cycle = m.threads.iter().map(|t| t.executed).max().unwrap_or(0);
-            return Ok((RunEnd::Interrupted { cycle, running }, stats(m, per_opcode, per_pc)));
+            return Ok((RunEnd::Interrupted { cycle, running }, stats(m, per_pc)));
         }
         if !progress {
             if stopped.iter().any(|&s| s) {
@@ -117,14 +138,19 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
             return Err(m.fault(t, FaultKind::Deadlock));
         }
     }
-    let stats = stats(m, per_opcode, per_pc);
+    let stats = stats(m, per_pc);
     let running: Vec<(u32, u32)> =
         m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
     let end = if running.is_empty() { RunEnd::AllHalted } else { RunEnd::StopCycle { cycle: stop, running } };
     Ok((end, stats))
 }
 
-fn stats(m: &Machine, per_opcode: Vec<u64>, per_pc: Vec<u64>) -> FunctionalStats {
+fn stats(m: &Machine, per_pc: Vec<u64>) -> FunctionalStats {
+    // Per opcode from per PC: one count per executed instruction instead of two.
+    let mut per_opcode = vec![0u64; OPCODES.len()];
+    for (inst, &k) in m.code.iter().zip(&per_pc) {
+        per_opcode[inst.op as usize] += k;
+    }
     let per_thread: Vec<u64> = m.threads.iter().map(|t| t.executed).collect();
     FunctionalStats {
         instructions: per_thread.iter().sum(),

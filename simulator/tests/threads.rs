@@ -110,3 +110,22 @@ fn fault_report_names_thread_pc_instruction_and_line() {
         )
     );
 }
+
+/// The functional runner checks the instruction limit once per slice of 64 instructions, but
+/// a limit inside a slice still stops that thread at once, before the other threads' turns:
+/// here thread 0 spins into a limit of 100 (in its second slice) while thread 1 would load
+/// from outside memory at its 80th instruction (also in its second slice, after thread 0's).
+#[test]
+fn instruction_limit_inside_a_slice_faults_before_the_next_thread_runs() {
+    let src = with_preamble(
+        "ATOMIC_INC $8, $zero\nbnez $8, COUNT\nnop\nSPIN:\nj SPIN\nnop\nCOUNT:\nLOADIMM $9, 36\nLOOP:\naddiu $9, $9, -1\nbnez $9, LOOP\nnop\n\
+         LOADIMM $10, 1000000\nLOAD $11, $10, 0\njr $ra\nnop",
+    );
+    let cfg = MachineConfig { num_tms: 1, threads_per_tm: 2, max_thread_instructions: 100, ..Default::default() };
+    let run = run_asm(&src, vec![0; 16], cfg);
+    let f = run.result.unwrap_err();
+    assert_eq!(f.kind, FaultKind::InstructionLimit { limit: 100 }, "thread 0's limit comes first");
+    // and the counts: thread 1 stopped after its first slice
+    assert_eq!(run.machine.threads[0].executed, 100);
+    assert_eq!(run.machine.threads[1].executed, 64);
+}
