@@ -21,7 +21,7 @@ mod common;
 
 fn inputs() -> Vec<PathBuf> {
     let dir = "tests/golden/opt_passes";
-    let v = common::sorted_files(dir, "c");
+    let v = common::sorted_files(dir, &["c"]);
     assert!(v.len() >= 5, "pass goldens missing in {dir}");
     v
 }
@@ -85,8 +85,8 @@ fn passes() {
 #[test]
 fn if_conversion_neighbourhoods_match_exhaustive_rounds() {
     let mut inputs = inputs();
-    inputs.extend(common::sorted_files("../kernels", "c"));
-    inputs.extend(common::sorted_files("../kernels/textbook", "c"));
+    inputs.extend(common::sorted_files("../kernels", &["c"]));
+    inputs.extend(common::sorted_files("../kernels/textbook", &["c"]));
     let mut runs = 0;
     for path in &inputs {
         let mut s = Session::new(PpOptions { include_dirs: vec![], runtime_dir: Some(PathBuf::from("../runtime")), defines: vec![] });
