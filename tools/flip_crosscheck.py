@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Cross-check traxsim's LDR-FLIP (simulator/src/reference/flip.rs) against NVIDIA's own
+"""Cross-check traxsim's LDR-FLIP (accuracy/src/flip.rs) against NVIDIA's own
 implementation, the `flip-evaluator` package on PyPI.
 
     pip install flip-evaluator numpy pillow

@@ -10,8 +10,11 @@
 //! * [`syntax`] and [`print`]: one line of assembly text to a [`syntax::Stmt`] and back.
 //! * [`assemble`]: the two-pass assembler producing a [`program::Program`].
 //! * [`preamble`]: the canonical register declarations and start-up code.
+//! * [`approx`]: the error model of approximate FPINV units (`--approx-rcp-rsqrt`), shared by
+//!   the simulator's units and the accuracy toolkit's host emulation.
 #![warn(missing_docs)]
 
+pub mod approx;
 pub mod assemble;
 pub mod config;
 pub mod diag;

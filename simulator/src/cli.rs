@@ -7,6 +7,7 @@ use clap::Parser;
 use std::path::PathBuf;
 
 mod compat;
+pub mod reference;
 mod validate;
 pub use compat::Compat;
 pub use validate::{USAGE_EXIT, UsageError, case_insensitive_match, parse_from, parse_window};

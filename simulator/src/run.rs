@@ -69,7 +69,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         return Ok(());
     }
     if args.reference.is_some() && args.kernel.is_none() && args.load_assembly.is_none() {
-        return crate::reference::cli::reference_only(args);
+        return crate::cli::reference::reference_only(args);
     }
     let mut phases = crate::verbose::Phases::start();
     let kernel = args.kernel_path()?;
@@ -260,7 +260,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         let _ = write!(tout, "{prof}");
     }
     if let Some(img) = &ref_image {
-        crate::reference::cli::after_run(args, img, &machine.shared.gmem, &mut tout)?;
+        crate::cli::reference::after_run(args, img, &machine.shared.gmem, &mut tout)?;
     }
     phases.mark("outputs");
     if args.verbose {

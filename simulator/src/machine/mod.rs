@@ -5,7 +5,7 @@
 //! runner ([`crate::functional`]) and the cycle-level model. An instruction's effect is
 //! computed when it issues; timing is modelled separately, as in simtrax.
 
-pub mod approx;
+pub use trax_isa::approx;
 pub mod debug_print;
 pub mod env;
 pub mod exec;

@@ -23,7 +23,7 @@ use run::{RunReport, Runner};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use traxsim::reference::cli::Comparison;
+use traxsim::reference::kernel_error::Comparison;
 use traxsim::reference::hardcases;
 use traxsim::reference::{self, RefImage, RefMode, RefOptions};
 use traxsim::scene::{self, MemoryImage};
@@ -241,7 +241,7 @@ fn run_variant(
     if functional.words != timing.words {
         return Err(format!("{tag}: the functional and the timed run left different memory"));
     }
-    let cmp = traxsim::reference::cli::compare(image, &timing.words, reference)?;
+    let cmp = traxsim::reference::kernel_error::compare(image, &timing.words, reference)?;
     Ok(Row { variant: *v, approx, timing, functional, estimated: !timed, cmp })
 }
 
