@@ -162,7 +162,7 @@ pub fn build_image(opts: &SceneOptions) -> Result<(MemoryImage, SceneReport), Sc
             Some(Ok(builtin::Builtin::Cornell)) => (cornell::mesh(), SceneSource::BuiltinCornell),
             Some(Ok(b)) => (b.mesh(), SceneSource::Builtin(b)),
             Some(Err(e)) => return Err(SceneError::Options(e)),
-            None => (obj::load_obj(p, &mut warnings)?, SceneSource::Model(p.clone())),
+            None => (load_file(p, &mut warnings)?, SceneSource::Model(p.clone())),
         },
         None => (cornell::mesh(), SceneSource::BuiltinCornell),
     };
@@ -264,6 +264,12 @@ fn build_from_mesh(
 /// Load a model on its own (for tools and tests): the mesh and the loader's warnings.
 pub fn load_model(path: &std::path::Path) -> Result<(Mesh, Vec<String>), SceneError> {
     let mut w = Vec::new();
-    let m = obj::load_obj(path, &mut w)?;
+    let m = load_file(path, &mut w)?;
     Ok((m, w))
+}
+
+/// The one place a model file's format is chosen (a new format is a module and an arm here):
+/// every file is read as OBJ (with its MTL libraries), whatever its extension, as simtrax does.
+fn load_file(path: &std::path::Path, warnings: &mut Vec<String>) -> Result<Mesh, SceneError> {
+    obj::load_obj(path, warnings)
 }
