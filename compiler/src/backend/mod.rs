@@ -13,9 +13,10 @@
 //! -O1 and up only. After every pass, in debug builds (and so in every test), the verifier of
 //! the IR it produced runs ([`VCode::verify`], [`pcode::verify`]; regalloc2's checker after
 //! allocation), and a failure is an internal compiler error naming the function and the pass.
-//! Passes on one IR never import one another: the IRs and what the passes share live in
-//! `inst.rs`/`vcode.rs` (before allocation) and `pcode.rs`, `deps.rs`, `liveness.rs` (after);
-//! `compiler/tests/layering.rs` checks that the modules import one another without a cycle.
+//! No pass imports another: the IRs and what the passes share live in `inst.rs`/`vcode.rs`
+//! (before allocation) and `pcode.rs`, `deps.rs`, `liveness.rs`, `speculate.rs` (after).
+//! `compiler/tests/layering.rs` checks that, that the modules import one another without a
+//! cycle, and that nothing here reaches into `opt/`.
 //!
 //! `asm.rs` prints the program: preamble, functions, data, `.TRaX_INIT:`.
 
