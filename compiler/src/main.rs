@@ -6,11 +6,13 @@
 //!          ──[sema: sema/*.rs]─────────────────────────► hir::Program         --emit=hir   (typed, conversions explicit)
 //!          ──[lower: lower/*.rs (cranelift-frontend)]──► lower::Module        --emit=clif  (verified CLIF)
 //!          ──[opt: inline, mem2reg, Cranelift passes]──► lower::Module        --emit=clif-opt
-//!          ──[backend/isel (+ sched at -O1/-O2)]───────► VCode                --emit=vcode
+//!          ──[backend: isel (+ peephole, sched -O1+)]──► VCode                --emit=vcode
 //!          ──[regalloc2, emit, delay slots, hazards]───► TRaX assembly        --emit=asm   (the default)
 //! ```
 //!
-//! This binary only parses the command line and calls [`traxcc::driver`]. Exit codes: 0 success
+//! This binary checks the command line (all of it, before any file is read), reads the inputs
+//! (the kernel from a file or standard input, `--config-file`), runs one [`traxcc::driver`]
+//! session per `--emit` stage and prints what they made. Exit codes: 0 success
 //! (warnings allowed), 1 errors in the kernel or an unreadable input or config file, 2
 //! command-line errors (checked before any file is read), 101 internal compiler error (a bug in
 //! traxcc, reported as such). docs/traxcc.md documents the command line.
