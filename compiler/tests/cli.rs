@@ -287,11 +287,25 @@ fn a_copied_traxcc_needs_no_runtime_directory() {
     std::fs::create_dir_all(dir.join("bin")).unwrap();
     std::fs::create_dir_all(dir.join("empty")).unwrap();
     let exe = dir.join("bin/traxcc");
-    std::fs::copy(env!("CARGO_BIN_EXE_traxcc"), &exe).unwrap();
+    // A hard link where it can be: a copy's write descriptor may still be open in a child another
+    // test thread is forking at that moment, and running the copy then fails with "text file
+    // busy" (seen once); `run_copy` retries that case.
+    if std::fs::hard_link(env!("CARGO_BIN_EXE_traxcc"), &exe).is_err() {
+        std::fs::copy(env!("CARGO_BIN_EXE_traxcc"), &exe).unwrap();
+    }
+    let run_copy = |args: &[&str]| {
+        for _ in 0..100 {
+            match Command::new(&exe).args(args).current_dir(&dir).output() {
+                Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy => std::thread::sleep(std::time::Duration::from_millis(20)),
+                r => return r.unwrap(),
+            }
+        }
+        panic!("{} stayed busy", exe.display())
+    };
     let kernel = Path::new(env!("CARGO_MANIFEST_DIR")).join("../kernels/bvh.c");
     std::fs::copy(&kernel, dir.join("bvh.c")).unwrap();
     // an empty runtime directory stands for the source tree that an installed traxcc lacks
-    let o = Command::new(&exe).args(["bvh.c", "--runtime-dir", "empty", "-o", "-"]).current_dir(&dir).output().unwrap();
+    let o = run_copy(&["bvh.c", "--runtime-dir", "empty", "-o", "-"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let built_in = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(built_in.contains("\"<traxcc runtime>/trax.h\""), "the .file lines name the built-in headers");
@@ -302,7 +316,7 @@ fn a_copied_traxcc_needs_no_runtime_directory() {
     assert_eq!(code(&built_in), code(&on_disk), "the same code from the built-in and the on-disk headers");
     // a header that is neither on disk nor built in is still an error, naming where it looked
     std::fs::write(dir.join("k.c"), "#include \"nope.h\"\nvoid trax_main(void) {}\n").unwrap();
-    let o = Command::new(&exe).args(["k.c", "--runtime-dir", "empty"]).current_dir(&dir).output().unwrap();
+    let o = run_copy(&["k.c", "--runtime-dir", "empty"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("traxcc's built-in runtime headers"), "{}", stderr(&o));
     std::fs::remove_dir_all(&dir).unwrap();
