@@ -285,8 +285,6 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
     if let Some(t) = trace.as_deref_mut() {
         t.begin(&parts, &mem, &ctx);
     }
-    let tracing = opts.issue_verbosity > 0 || trace.is_some();
-    let (trace_from, trace_to) = opts.trace_window;
     let workers = Workers {
         generation: AtomicU64::new(0),
         cycle: AtomicU64::new(0),
@@ -302,7 +300,7 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
             let h = scope.spawn(move || workers.work(w, ctx));
             workers.handles.lock().expect("worker handles")[w] = Some(h.thread().clone());
         }
-        let r = cycle_loop(&mut parts, &mut mem, &ctx, &workers, out, opts, (tracing, trace_from, trace_to), trace);
+        let r = cycle_loop(&mut parts, &mut mem, &ctx, &workers, out, opts, trace);
         workers.generation.store(u64::MAX, Ordering::Release);
         for h in workers.handles.lock().expect("worker handles").iter().flatten() {
             h.unpark();
@@ -366,11 +364,12 @@ fn cycle_loop(
     workers: &Workers,
     out: &mut Box<dyn Write + Send>,
     opts: &TimingOptions,
-    (tracing, trace_from, trace_to): (bool, u64, u64),
     mut json: Option<&mut trace_json::TraceJson>,
 ) -> Result<RunEnd, Box<Fault>> {
-    // `tracing`: the text trace or the JSON one visits every cycle of the window
+    // the text trace or the JSON one (`tracing`) visits every cycle of the window
     let text = opts.issue_verbosity > 0;
+    let tracing = text || json.is_some();
+    let (trace_from, trace_to) = opts.trace_window;
     let hosts = parts.len();
     let n_tms: usize = parts.iter().map(|p| p.tms.len()).sum();
     let mut progress = crate::progress::Progress::new(opts.progress, work_items(ctx.gmem));
