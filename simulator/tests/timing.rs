@@ -45,10 +45,13 @@ fn threads_contend_for_a_shared_unit() {
     // alone: 40 FPINVs back to back
     assert_eq!(clock_diffs(&body, 1, 1, None, true).0, vec![41]);
     // two threads, one FPINV unit per TM: they take turns, so each needs about twice as long
+    // (a little less than 80 when the threads reach their first CLOCK a few cycles apart, so
+    // that their windows do not overlap entirely)
     let (d, r) = clock_diffs(&body, 1, 2, None, true);
     for x in &d {
-        assert!((79..=82).contains(x), "{d:?}");
+        assert!((76..=82).contains(x), "{d:?}");
     }
+    assert!(d.iter().sum::<u32>() >= 150, "{d:?}");
     assert!(r.total().stall[2] >= 40, "unit-busy stalls are counted: {:?}", r.total().stall);
     // two FPINV units: no contention
     let (d, _) = clock_diffs(&body, 1, 2, Some(WIDE), true);

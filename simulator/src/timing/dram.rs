@@ -18,9 +18,6 @@ const T_CAS: u64 = 28;
 const T_RAS: u64 = 70;
 const T_CCD: u64 = 4;
 const T_DATA: u64 = 4;
-/// Controller pass-through (queue insertion and scheduling) in DRAM cycles. simtrax measured
-/// an average open-row read latency of 35 DRAM cycles against T_CAS + T_DATA = 32.
-const T_CTRL: u64 = 3;
 /// Channels of the banked model.
 pub const CHANNELS: usize = 16;
 const BANKS: usize = 16;
@@ -163,7 +160,10 @@ impl Dram {
                 let bank = ((byte >> 17) & 15) as usize;
                 let row = (byte >> 21) as u32;
                 let b = &mut banks[channel * BANKS + bank];
-                let arrive = 2 * now + T_CTRL;
+                // a read simtrax inserts at core cycle c (DRAM cycle 2c) into an idle channel has
+                // its command issued at DRAM cycle 2c: the load wakes at c + (T_CAS + T_DATA) / 2
+                // = c + 16 (open row) or c + 30 (closed row) [measured, one thread]
+                let arrive = 2 * now;
                 let activity = &mut stats.channels[channel];
                 let cas = if b.open_row == Some(row) {
                     if !write {
@@ -194,7 +194,9 @@ impl Dram {
                 let data = (cas + T_CAS).max(bus_free[channel]);
                 let done = data + T_DATA;
                 bus_free[channel] = done;
-                let core = done.div_ceil(2);
+                // simtrax wakes the load at completion / 2, rounded down (memory_controller.cc,
+                // issue_request_command)
+                let core = done / 2;
                 if write {
                     stats.writes += 1;
                 } else {
@@ -212,12 +214,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn open_row_reads_take_about_17_core_cycles() {
+    fn open_row_reads_take_16_core_cycles_and_closed_ones_30_as_in_simtrax() {
         let mut d = Dram::banked();
         let first = d.access(0, 100, false) - 100; // row closed: activate + CAS
         let second = d.access(16, 200, false) - 200; // next line, same row
-        assert_eq!(second, (T_CTRL + T_CAS + T_DATA).div_ceil(2));
-        assert_eq!(first, (T_CTRL + T_RCD + T_CAS + T_DATA).div_ceil(2));
+        // simtrax: 16 and 30 core cycles from the load's issue [measured]
+        assert_eq!(second, (T_CAS + T_DATA).div_ceil(2));
+        assert_eq!((first, second), (30, 16));
         // another row of the same bank: precharge first
         let third = d.access(1 << 19, 300, false) - 300;
         assert!(third > first, "{third} vs {first}");
@@ -229,17 +232,17 @@ mod tests {
     #[test]
     fn refreshes_close_rows_for_the_power_accounting() {
         let mut d = Dram::banked();
-        d.access(0, 0, false); // activates at DRAM cycle 3
+        d.access(0, 0, false); // activates at DRAM cycle 0
         d.access(16, 1000, false); // same row: no activation
         let ch = d.stats().channels[0];
-        assert_eq!((ch.activates, ch.active_cycles_until(4000)), (1, 4000 - 3));
+        assert_eq!((ch.activates, ch.active_cycles_until(4000)), (1, 4000));
         // the next refresh period: USIMM re-opens the row
         let t = REFRESH_PERIOD; // DRAM cycles; the access arrives at core cycle t / 2
         d.access(32, t / 2, false);
         let ch = d.stats().channels[0];
         assert_eq!(ch.activates, 2);
-        let first = REFRESH_PERIOD - REFRESH_CLOSE - 3;
-        assert_eq!(ch.active_cycles_until(t + 100), first + 100 - T_CTRL);
+        let first = REFRESH_PERIOD - REFRESH_CLOSE;
+        assert_eq!(ch.active_cycles_until(t + 100), first + 100);
         // another channel stayed closed
         assert_eq!(d.stats().channels[1].active_cycles_until(t + 100), 0);
     }

@@ -1,7 +1,7 @@
-//! Phase A of one TM's cycle: wake, issue from the ready queues, fetch (the state machine of
-//! `tm.rs`). This is the simulator's hot path (docs/PERFORMANCE.md says what each choice here
+//! Phase A of one TM's cycle: wake, then retry held instructions and fetch in simtrax's thread
+//! order (the state machine of `tm.rs`). This is the simulator's hot path (docs/PERFORMANCE.md says what each choice here
 //! bought): one decoded record per instruction, the scoreboard checked and written through the
-//! fixed-length register lists of `decode.rs`, queues that are rings, per-unit counters reset
+//! fixed-length register lists of `decode.rs`, thread sets that are bitsets, per-unit counters reset
 //! with one store, and faults kept in [`Tm::fault`] so the path returns plain values.
 
 use super::cache::{Lookup, PENDING};
@@ -25,87 +25,94 @@ enum Issue {
 }
 
 impl Tm {
-    /// Phase A of cycle `c`: wake, issue from the ready queues, fetch. Returns false when a
-    /// thread faulted (the fault is in [`Tm::fault`]).
+    /// Phase A of cycle `c`: wake, then visit the threads that can act (`Ready` ones retry
+    /// their held instruction, `Fetch` ones fetch while ports remain) in simtrax's order.
+    /// Returns false when a thread faulted (the fault is in [`Tm::fault`]).
+    ///
+    /// simtrax (`IssueUnit::MultipleIssueClockFall`) visits every thread once per cycle,
+    /// starting at the one that issued longest ago (the lowest index among equals) and going on
+    /// round-robin by index; a thread that retries a held instruction does not also fetch.
+    /// Threads waiting on operands, at a barrier or at HALT fail without using anything, so
+    /// only `Ready` and `Fetch` threads are visited here (two bitsets), in that order.
     pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, ps: &mut PcStats) -> bool {
         let env = &mut TmEnv { ctx, d, first: self.first };
         self.unit_used = [0; Unit::COUNT];
-        // Threads that issue below join the back of the fetch queue for the next cycle.
-        let mut left = self.fetch_q.len();
         // operands that became ready
         if self.sleepers.due(c) {
-            let Tm { sleepers, th, ready_q, ready_units, .. } = self;
+            let Tm { sleepers, th, ready_bits, .. } = self;
             sleepers.wake(c, |t| {
                 let tt = &mut th[t as usize];
                 tt.state = TState::Ready;
                 tt.since = c;
-                let unit = ctx.pcinfo[tt.pc as usize].unit as usize;
-                ready_q[unit].push_back(t);
-                *ready_units |= 1 << unit;
+                ready_bits[t as usize >> 6] |= 1 << (t & 63);
             });
         }
-        // threads holding an instruction with ready operands, oldest first, per unit
-        if self.ready_units != 0 && !self.issue_ready(c, ctx, threads, env, ps) {
-            return false;
+        if self.start_stale {
+            self.start_stale = false;
+            self.start = self.longest_idle();
         }
-        // fetch, least recently issued first, while ports remain
-        if self.fetch_used.is_empty() {
-            // one bank (simtrax's default): the first two threads in line fetch
-            for _ in 0..left.min(FETCHES_PER_BANK as usize) {
-                let t = self.fetch_q.pop();
-                if !self.fetch(t as usize, c, ctx, threads, env, ps) {
-                    return false;
+        let single_bank = self.fetch_used.is_empty();
+        if !single_bank {
+            self.fetch_used.iter_mut().for_each(|u| *u = 0);
+        }
+        let mut ports = if single_bank { FETCHES_PER_BANK as usize } else { self.fetch_used.len() * FETCHES_PER_BANK as usize };
+        for w in 0..self.snap.len() {
+            self.snap[w] = self.fetch_bits[w] | self.ready_bits[w];
+        }
+        let (start, n) = (self.start, self.n);
+        for (lo, hi) in [(start, n), (0, start)] {
+            let mut w = lo >> 6;
+            while w << 6 < hi {
+                let mut m = self.snap[w];
+                if ports == 0 {
+                    // no fetch port left: only Ready threads can still act
+                    m &= self.ready_bits[w];
                 }
-            }
-            return true;
-        }
-        self.fetch_used.iter_mut().for_each(|u| *u = 0);
-        let mut ports = self.fetch_used.len() * FETCHES_PER_BANK as usize;
-        while ports > 0 && left > 0 {
-            left -= 1;
-            let t = self.fetch_q.pop();
-            let pc = self.th[t as usize].pc;
-            let within = match self.bank_mask {
-                Some(m) => pc & m,
-                None => pc % ctx.params.icache_banks,
-            };
-            let bank = self.icache_base[t as usize] + within;
-            if self.fetch_used[bank as usize] >= FETCHES_PER_BANK {
-                self.skipped.push(t);
-                continue;
-            }
-            self.fetch_used[bank as usize] += 1;
-            ports -= 1;
-            if !self.fetch(t as usize, c, ctx, threads, env, ps) {
-                return false;
-            }
-        }
-        while let Some(t) = self.skipped.pop() {
-            self.fetch_q.push_front(t);
-        }
-        true
-    }
-
-    /// Issue from the ready queues, unit by unit, oldest first, while the unit has slots.
-    fn issue_ready(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> bool {
-        let mut units = self.ready_units;
-        while units != 0 {
-            let u = units.trailing_zeros() as usize;
-            units &= units - 1;
-            while self.unit_used[u] < self.width[u] {
-                let Some(t) = self.ready_q[u].pop_front() else { break };
-                let ThreadTiming { pc, since, .. } = self.th[t as usize];
-                match self.issue(t as usize, pc, since, c, &ctx.pcinfo[pc as usize], ctx, threads, env, ps) {
-                    Issue::Done => {}
-                    Issue::Refused => self.busy.push(t),
-                    Issue::Fault => return false,
+                if w == lo >> 6 {
+                    m &= u64::MAX << (lo & 63);
                 }
-            }
-            while let Some(t) = self.busy.pop() {
-                self.ready_q[u].push_front(t);
-            }
-            if self.ready_q[u].is_empty() {
-                self.ready_units &= !(1 << u);
+                let top = hi - (w << 6);
+                if top < 64 {
+                    m &= (1u64 << top) - 1;
+                }
+                while m != 0 {
+                    let t = w << 6 | m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    if self.th[t].state == TState::Ready {
+                        let ThreadTiming { pc, since, .. } = self.th[t];
+                        let pi = &ctx.pcinfo[pc as usize];
+                        if self.unit_used[pi.unit as usize] < self.width[pi.unit as usize]
+                            && self.issue(t, pc, since, c, pi, ctx, threads, env, ps) == Issue::Fault
+                        {
+                            return false;
+                        }
+                        continue;
+                    }
+                    // a Fetch thread
+                    if ports == 0 {
+                        continue;
+                    }
+                    if !single_bank {
+                        let pc = self.th[t].pc;
+                        let within = match self.bank_mask {
+                            Some(m) => pc & m,
+                            None => pc % ctx.params.icache_banks,
+                        };
+                        let bank = (self.icache_base[t] + within) as usize;
+                        if self.fetch_used[bank] >= FETCHES_PER_BANK {
+                            continue;
+                        }
+                        self.fetch_used[bank] += 1;
+                    }
+                    ports -= 1;
+                    if !self.fetch(t, c, ctx, threads, env, ps) {
+                        return false;
+                    }
+                    if ports == 0 {
+                        m &= self.ready_bits[w];
+                    }
+                }
+                w += 1;
             }
         }
         true
@@ -120,6 +127,7 @@ impl Tm {
             return self.fail(FaultKind::PcOutOfRange { pc }, &threads[t], ctx) != Issue::Fault;
         };
         ps.stall(Stall::ICache, pc, c - since);
+        self.fetch_bits[t >> 6] &= !(1 << (t & 63));
         if pi.special == Special::Halt {
             self.reach_halt(t, c, threads);
             return true;
@@ -151,8 +159,7 @@ impl Tm {
         }
         self.th[t].since = c;
         self.th[t].state = TState::Ready;
-        self.ready_q[unit].push_back(t as u32);
-        self.ready_units |= 1 << unit;
+        self.ready_bits[t >> 6] |= 1 << (t & 63);
         true
     }
 
@@ -211,8 +218,13 @@ impl Tm {
         ps.pc_exec[pc as usize] += 1;
         self.nops += pi.nop as u64;
         self.issued += 1 - pi.nop as u64;
+        let last = self.th[t].last_issue;
+        self.issue_sum += c - if last == u64::MAX { 0 } else { last };
         self.th[t] = ThreadTiming { state: TState::Fetch, pc: next_pc, last_pc: pc, since: c + 1, last_issue: c };
-        self.fetch_q.push_back(t as u32);
+        self.ready_bits[t >> 6] &= !(1 << (t & 63));
+        self.fetch_bits[t >> 6] |= 1 << (t & 63);
+        self.start_stale |= t == self.start;
+        self.issued_last(t as u32);
         Issue::Done
     }
 
@@ -248,6 +260,8 @@ impl Tm {
     fn block(&mut self, t: usize, c: u64, pc: u32, ps: &mut PcStats) {
         let waited = c - self.th[t].since;
         ps.stall(Stall::Unit, pc, waited);
+        self.ready_bits[t >> 6] &= !(1 << (t & 63));
+        self.fetch_bits[t >> 6] &= !(1 << (t & 63));
         self.th[t].state = TState::Sync;
         self.th[t].since = c;
         self.sync_waiters.push(t as u32);

@@ -33,11 +33,31 @@ impl MemSys {
     /// then memory-system requests; barrier waiters wake if any global register changed.
     pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
         let mut changed = false;
+        let mut any = false;
         for part in parts.iter_mut() {
-            if !std::mem::take(&mut part.deferred_any) {
-                continue;
+            any |= std::mem::take(&mut part.deferred_any);
+        }
+        // simtrax clocks the TMs starting at the one whose threads issued longest ago in sum
+        // (main.cc, the per-cycle loop of each simulation thread), then by index: that order
+        // decides which TM's request takes an L2 bank, and whose atomic goes first
+        let total: usize = if any { parts.iter().map(|p| p.tms.len()).sum() } else { 0 };
+        let mut start = 0;
+        if any {
+            let mut best = u64::MAX;
+            for (i, tm) in parts.iter().flat_map(|p| p.tms.iter()).enumerate() {
+                if tm.issue_sum < best {
+                    (start, best) = (i, tm.issue_sum);
+                }
             }
-            for k in 0..part.tms.len() {
+        }
+        for i in 0..total {
+            let (mut p, mut k) = (0, (start + i) % total);
+            while k >= parts[p].tms.len() {
+                k -= parts[p].tms.len();
+                p += 1;
+            }
+            let part = &mut parts[p];
+            {
                 let d = &mut part.deferred[k];
                 if !std::mem::take(&mut d.any) {
                     continue;
@@ -85,19 +105,30 @@ impl MemSys {
                 for req in d.mem.drain(..) {
                     match req {
                         MemReq::Load(t, reg, addr) => {
-                            let arrive = c + self.l1_hit;
-                            let at = l2.take_bank_from(addr, arrive);
-                            l2.stats.bank_conflicts += at - arrive;
+                            // simtrax looks the L2 up in the cycle the load issued
+                            // (L2Cache::IssueInstruction from L1Cache::AcceptInstruction)
+                            let at = l2.take_bank_from(addr, c);
+                            l2.stats.bank_conflicts += at - c;
                             let ready = match l2.lookup(addr, at) {
-                                Lookup::Hit => at + self.l2_hit,
-                                Lookup::Filling(f) => f.max(at) + self.l2_hit,
-                                Lookup::Miss => {
-                                    let done = self.dram.access(addr, at, false);
-                                    // the fixed model's latency is counted from the L2 lookup
-                                    let r = if matches!(self.dram, Dram::Fixed { .. }) { at + self.l2_hit + self.mem_latency } else { done };
-                                    l2.start_fill(addr, r);
-                                    r
-                                }
+                                Lookup::Hit => at + self.l1_hit + self.l2_hit,
+                                // the L2 hit latency plus what remains of the fill, after the L1's
+                                Lookup::Filling(f) => f.max(at) + self.l1_hit + self.l2_hit,
+                                Lookup::Miss => match self.dram {
+                                    Dram::Fixed { .. } => {
+                                        // the L2 line is valid when MEMORY's latency has passed
+                                        // after the L2's; the load one L1 hit later
+                                        self.dram.access(addr, at, false);
+                                        l2.start_fill(addr, at + self.l2_hit + self.mem_latency);
+                                        at + self.l1_hit + self.l2_hit + self.mem_latency
+                                    }
+                                    Dram::Banked { .. } => {
+                                        // USIMM wakes the load and validates both lines when
+                                        // the data arrives; no cache latency is added
+                                        let done = self.dram.access(addr, at, false);
+                                        l2.start_fill(addr, done);
+                                        done
+                                    }
+                                },
                             };
                             tm.l1.resolve_fill(addr, ready);
                             tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
@@ -107,9 +138,8 @@ impl MemSys {
                             tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
                         }
                         MemReq::Store(addr) => {
-                            let arrive = c + self.l1_hit;
-                            let at = l2.take_bank_from(addr, arrive);
-                            l2.stats.bank_conflicts += at - arrive;
+                            let at = l2.take_bank_from(addr, c);
+                            l2.stats.bank_conflicts += at - c;
                             l2.store();
                             self.dram.access(addr, at, true);
                         }
@@ -121,7 +151,7 @@ impl MemSys {
             for part in parts.iter_mut() {
                 for k in 0..part.tms.len() {
                     if !part.tms[k].sync_waiters.is_empty() {
-                        part.tms[k].wake_sync(c, ctx.pcinfo, &mut part.pcstats);
+                        part.tms[k].wake_sync(c, &mut part.pcstats);
                     }
                 }
             }

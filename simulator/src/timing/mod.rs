@@ -256,7 +256,7 @@ pub fn run(m: &mut Machine, params: Params, opts: &TimingOptions) -> Result<Timi
     let gmem = into_atomic(std::mem::take(&mut m.shared.gmem));
     let globals: Vec<AtomicU32> = m.shared.globals.iter().map(|&w| AtomicU32::new(w)).collect();
     let mut mem = MemSys {
-        l2s: (0..cfg.num_l2s).map(|_| Cache::new(params.l2)).collect(),
+        l2s: (0..cfg.num_l2s).map(|_| Cache::new_l2(params.l2)).collect(),
         dram: if opts.fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() },
         tms_per_l2: cfg.num_tms as usize,
         l1_hit: params.l1.hit_latency as u64,

@@ -1,83 +1,9 @@
-//! The thread queues of a TM: FIFO rings of thread indices and the sleepers' timing wheel.
-//!
-//! Each thread is in at most one queue at a time, so a ring of `n` threads never holds more
-//! than `n` entries and needs no growth check. The queues are FIFOs, not bitsets, because the
-//! model's order is arrival order (a thread that became ready first issues first, a thread
-//! that issued longest ago fetches first); only the sleepers wake in thread order among those
-//! due in the same cycle, so they can be bitsets.
+//! The sleepers' timing wheel of a TM: threads waiting for their operands, woken in the cycle
+//! they become ready. (The threads that can act in a cycle are bitsets in `tm.rs`, visited in
+//! simtrax's rotation order.)
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
-
-/// A FIFO of thread indices with room for every thread of its TM.
-#[derive(Clone, Debug)]
-pub struct Ring {
-    buf: Box<[u32]>,
-    head: u32,
-    tail: u32,
-    mask: u32,
-}
-
-impl Ring {
-    /// An empty ring for `n` threads.
-    pub fn new(n: usize) -> Ring {
-        let cap = n.max(1).next_power_of_two();
-        Ring { buf: vec![0; cap].into_boxed_slice(), head: 0, tail: 0, mask: cap as u32 - 1 }
-    }
-    /// A ring holding `0..n` in order.
-    pub fn full(n: usize) -> Ring {
-        let mut r = Ring::new(n);
-        for t in 0..n as u32 {
-            r.push_back(t);
-        }
-        r
-    }
-    /// Entries.
-    #[inline(always)]
-    pub fn len(&self) -> usize {
-        self.tail.wrapping_sub(self.head) as usize
-    }
-    /// Whether it is empty.
-    #[inline(always)]
-    pub fn is_empty(&self) -> bool {
-        self.tail == self.head
-    }
-    /// Append a thread.
-    #[inline(always)]
-    pub fn push_back(&mut self, t: u32) {
-        debug_assert!(self.len() <= self.mask as usize);
-        self.buf[(self.tail & self.mask) as usize] = t;
-        self.tail = self.tail.wrapping_add(1);
-    }
-    /// Put a thread back at the front.
-    #[inline(always)]
-    pub fn push_front(&mut self, t: u32) {
-        debug_assert!(self.len() <= self.mask as usize);
-        self.head = self.head.wrapping_sub(1);
-        self.buf[(self.head & self.mask) as usize] = t;
-    }
-    /// Take the first thread, if any.
-    #[inline(always)]
-    pub fn pop_front(&mut self) -> Option<u32> {
-        if self.is_empty() {
-            return None;
-        }
-        Some(self.pop())
-    }
-    /// Take the first thread of a ring known not to be empty.
-    #[inline(always)]
-    pub fn pop(&mut self) -> u32 {
-        debug_assert!(!self.is_empty());
-        let t = self.buf[(self.head & self.mask) as usize];
-        self.head = self.head.wrapping_add(1);
-        t
-    }
-    /// The `k`-th entry from the front (`k < len`).
-    #[inline(always)]
-    pub fn peek(&self, k: usize) -> u32 {
-        self.buf[(self.head.wrapping_add(k as u32) & self.mask) as usize]
-    }
-}
 
 /// Slots of the wheel: waits shorter than this many cycles (every unit latency and L1/L2 hit
 /// of the shipped configs) go on the wheel; longer ones (DRAM misses) wait in a heap.
@@ -200,18 +126,6 @@ impl Sleepers {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn rings_are_fifos_with_a_front_door() {
-        let mut r = Ring::full(3);
-        assert_eq!(r.pop_front(), Some(0));
-        r.push_back(0);
-        r.push_front(9 % 3);
-        assert_eq!((r.len(), r.peek(0), r.peek(1)), (4, 0, 1));
-        let all: Vec<u32> = std::iter::from_fn(|| r.pop_front()).collect();
-        assert_eq!(all, vec![0, 1, 2, 0]);
-        assert!(r.is_empty());
-    }
 
     /// The wheel wakes threads in the order of a heap keyed by (cycle, thread).
     #[test]

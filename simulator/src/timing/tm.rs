@@ -11,23 +11,24 @@
 //!     └─ HALT: Halted                                   └─ Sync: BARRIER / SEM_ACQ waiting
 //! ```
 //!
-//! Only threads that can make progress are visited: `Fetch` threads wait in an LRU queue
-//! (threads that issued longest ago fetch first, as simtrax starts its round with the most
-//! starved thread), `Ready` threads in one FIFO per unit, `Sleep` threads on a timing wheel
-//! keyed by the cycle their operands are ready (`queue.rs`). When a queue's resource is used up
-//! for the cycle, the rest of the queue is not visited; the cycles a thread waits are added to
-//! its stall counters when it moves on. So a cycle costs time in proportion to what issues, not
-//! to the thread count.
+//! Each cycle visits the threads that can act, `Ready` ones (they retry their held
+//! instruction) and `Fetch` ones (they fetch while the instruction-cache ports last), in
+//! simtrax's order: starting at the thread that issued longest ago (the lowest index among
+//! equals) and then round-robin by index (`IssueUnit::MultipleIssueClockFall`). They are two
+//! bitsets, so a cycle visits only them; `Sleep` threads wait on a timing wheel keyed by the
+//! cycle their operands are ready (`queue.rs`) and `Pending`, `Sync` and `Halted` ones are not
+//! visited at all (in simtrax they retry and fail without using anything). The cycles a thread
+//! waits are added to its stall counters when it moves on.
 //!
 //! The issue path is what the simulator's speed is made of (docs/PERFORMANCE.md): one decoded
 //! record per instruction (`decode.rs`), the scoreboard checked and written through fixed-length
-//! padded register lists, queues that are rings of thread indices, and faults kept aside in
+//! padded register lists, thread sets that are bitsets, and faults kept aside in
 //! [`Tm::fault`] so the path returns plain values.
 
 use super::cache::Cache;
 use super::decode::{PcInfo, Slots};
 use super::params::Params;
-use super::queue::{Ring, Sleepers};
+use super::queue::Sleepers;
 use super::stats::{PcStats, Stall};
 use crate::machine::env::{AtomicOp, Env};
 use crate::machine::thread::Thread;
@@ -35,6 +36,9 @@ use crate::machine::Fault;
 use std::sync::atomic::AtomicU32;
 use std::sync::atomic::Ordering::Relaxed;
 use trax_isa::{MachInst, Opcode, Program, Unit};
+
+/// The end of the issue-order list.
+pub(super) const NO_THREAD: u32 = u32::MAX;
 
 /// A scoreboard entry whose ready cycle is not known yet.
 pub(super) const PENDING_SLOT: u64 = u64::MAX;
@@ -205,10 +209,26 @@ pub struct Tm {
     /// producer come out of one `max`. [`PENDING_SLOT`] marks a load whose latency is decided
     /// at the end of the cycle.
     pub(super) reg_ready: Vec<u64>,
-    pub(super) fetch_q: Ring,
-    pub(super) ready_q: Vec<Ring>,
-    /// Units with a non-empty ready queue.
-    pub(super) ready_units: u32,
+    /// Threads in `Fetch`, one bit each.
+    pub(super) fetch_bits: Vec<u64>,
+    /// Threads in `Ready`, one bit each.
+    pub(super) ready_bits: Vec<u64>,
+    /// Scratch: the threads a cycle visits (the union of the above when it began).
+    pub(super) snap: Vec<u64>,
+    /// The thread simtrax's round starts at: the one that issued longest ago.
+    pub(super) start: usize,
+    /// Whether `start` issued since it was chosen (only its issue can change the choice).
+    pub(super) start_stale: bool,
+    /// The threads in the order of their last issue, oldest first (a list linked through
+    /// these arrays; [`NO_THREAD`] ends it), so the longest-idle thread is found at its head.
+    pub(super) lru_prev: Vec<u32>,
+    pub(super) lru_next: Vec<u32>,
+    pub(super) lru_head: u32,
+    pub(super) lru_tail: u32,
+    /// The sum of its threads' last issue cycles (0 for a thread that never issued): the TM
+    /// with the smallest goes first in phase B, as simtrax clocks first the TM whose threads
+    /// issued longest ago.
+    pub issue_sum: u64,
     pub(super) sleepers: Sleepers,
     /// Threads waiting in `Sync`.
     pub sync_waiters: Vec<u32>,
@@ -220,10 +240,6 @@ pub struct Tm {
     pub(super) unit_used: [u32; Unit::COUNT],
     /// Per unit: issues per cycle (a copy of [`Params::width`], kept beside `unit_used`).
     pub(super) width: [u32; Unit::COUNT],
-    /// Scratch lists reused every cycle (threads refused by a busy bank, threads whose
-    /// instruction-cache bank was full), so the cycle loop allocates nothing.
-    pub(super) busy: Vec<u32>,
-    pub(super) skipped: Vec<u32>,
     /// Per instruction-cache bank: fetches this cycle (empty for a single bank, where the
     /// first two threads in line fetch).
     pub(super) fetch_used: Vec<u8>,
@@ -256,9 +272,16 @@ impl Tm {
             stride,
             th: vec![ThreadTiming { state: TState::Fetch, pc: 0, last_pc: 0, since: 0, last_issue: u64::MAX }; n],
             reg_ready: vec![0; n * stride],
-            fetch_q: Ring::full(n),
-            ready_q: vec![Ring::new(n); Unit::COUNT],
-            ready_units: 0,
+            fetch_bits: (0..n.div_ceil(64).max(1)).map(|w| if (w + 1) * 64 <= n { u64::MAX } else { (1u64 << (n - w * 64)) - 1 }).collect(),
+            ready_bits: vec![0; n.div_ceil(64).max(1)],
+            snap: vec![0; n.div_ceil(64).max(1)],
+            start: 0,
+            start_stale: false,
+            lru_prev: (0..n as u32).map(|t| if t == 0 { NO_THREAD } else { t - 1 }).collect(),
+            lru_next: (0..n as u32).map(|t| if t + 1 == n as u32 { NO_THREAD } else { t + 1 }).collect(),
+            lru_head: if n == 0 { NO_THREAD } else { 0 },
+            lru_tail: if n == 0 { NO_THREAD } else { n as u32 - 1 },
+            issue_sum: 0,
             sleepers: Sleepers::new(n),
             sync_waiters: Vec::new(),
             sync_scratch: Vec::new(),
@@ -266,8 +289,6 @@ impl Tm {
             halt_cycle: None,
             unit_used: [0; Unit::COUNT],
             width,
-            busy: Vec::new(),
-            skipped: Vec::new(),
             fetch_used: match params.icaches * params.icache_banks {
                 1 => vec![],
                 banks => vec![0; banks as usize],
@@ -285,7 +306,8 @@ impl Tm {
     /// Whether anything can happen in cycle `c` without outside help.
     #[inline]
     pub fn active_at(&self, c: u64) -> bool {
-        self.halt_cycle.is_none() && (!self.fetch_q.is_empty() || self.ready_units != 0 || self.sleepers.due(c))
+        self.halt_cycle.is_none()
+            && (self.sleepers.due(c) || self.fetch_bits.iter().zip(&self.ready_bits).any(|(f, r)| f | r != 0))
     }
 
     /// The next cycle something is due, if any.
@@ -303,9 +325,40 @@ impl Tm {
         pi.uses.iter().map(|&r| row[r as usize]).max().unwrap_or(0)
     }
 
-    fn push_ready(&mut self, t: u32, unit: usize) {
-        self.ready_q[unit].push_back(t);
-        self.ready_units |= 1 << unit;
+    /// The thread that issued longest ago (a thread that never issued counts as having issued
+    /// at cycle 0, as in simtrax), the lowest index among equals: the lowest index among the
+    /// threads at the head of the issue-order list that last issued in the same cycle.
+    pub(super) fn longest_idle(&self) -> usize {
+        let last = |t: u32| match self.th[t as usize].last_issue {
+            u64::MAX => 0,
+            x => x,
+        };
+        let mut t = self.lru_head;
+        if t == NO_THREAD {
+            return 0;
+        }
+        let oldest = last(t);
+        let mut best = t;
+        while t != NO_THREAD && last(t) == oldest {
+            best = best.min(t);
+            t = self.lru_next[t as usize];
+        }
+        best as usize
+    }
+
+    /// Thread `t` issued: it moves to the end of the issue-order list.
+    #[inline]
+    pub(super) fn issued_last(&mut self, t: u32) {
+        if self.lru_tail == t {
+            return;
+        }
+        let (p, n) = (self.lru_prev[t as usize], self.lru_next[t as usize]);
+        if p == NO_THREAD { self.lru_head = n } else { self.lru_next[p as usize] = n }
+        self.lru_prev[n as usize] = p;
+        self.lru_prev[t as usize] = self.lru_tail;
+        self.lru_next[t as usize] = NO_THREAD;
+        self.lru_next[self.lru_tail as usize] = t;
+        self.lru_tail = t;
     }
 
     /// Every thread reached HALT in cycle `c`.
@@ -351,7 +404,7 @@ impl Tm {
     }
 
     /// Global registers changed: threads at a barrier try again next cycle.
-    pub fn wake_sync(&mut self, c: u64, pcinfo: &[PcInfo], ps: &mut PcStats) {
+    pub fn wake_sync(&mut self, c: u64, ps: &mut PcStats) {
         std::mem::swap(&mut self.sync_waiters, &mut self.sync_scratch);
         for i in 0..self.sync_scratch.len() {
             let t = self.sync_scratch[i];
@@ -360,7 +413,7 @@ impl Tm {
             ps.stall(Stall::Sync, pc, waited);
             self.th[t as usize].state = TState::Ready;
             self.th[t as usize].since = c + 1;
-            self.push_ready(t, pcinfo[pc as usize].unit as usize);
+            self.ready_bits[t as usize >> 6] |= 1 << (t & 63);
         }
         self.sync_scratch.clear();
     }

@@ -1,0 +1,191 @@
+//! The memory system against simtrax on conflict-heavy strided loads (issue 14, item 10).
+//!
+//! The kernel is the shape of simtrax's own memory benchmark: every thread `g = CID * 32 + TID`
+//! sums 2000 consecutive words from `4096 + g * 2048`, one `LOAD` per iteration of
+//! { LOAD; addiu; addu; addiu; bne; nop }. Threads 2048 words apart collide in the direct-mapped
+//! L1 (8 threads per set with default.config) and, 64 threads apart, in the L2, so hit rates
+//! depend on when lines are replaced, on the order threads issue in and on DRAM timing.
+//!
+//! The simtrax figures are counts printed by simtrax (github.com/dkoptacs/simtrax, built from
+//! its sim/ directory) running this kernel, written to a file by `STRIDED` below, with
+//!
+//! ```text
+//! simtrax --no-scene --num-TMs T --num-thread-procs P --num-regs 128 --load-assembly strided.s \
+//!   --config-file CONFIG --dcacheparams dcacheparams.txt --icacheparams icacheparams.txt \
+//!   --usimm-config gddr5_8ch.cfg --vi-file 1Gb_x16_amd2GHz.vi [--disable-usimm]
+//! ```
+//!
+//! where CONFIG is simtrax's default.config, or it with the `L1` or `L2` capacity changed
+//! (the `cfg` column). "Total clock cycles", "L1 accesses", "L1 hits" and the sum of the
+//! L2s' "L2 accesses" and "L2 hits" are the five numbers of each row.
+//!
+//! docs/timing-model.md's memory-fidelity table is this test's output (BLESS=1 rewrites it),
+//! so traxsim's counts are pinned exactly and the differences it states are the measured ones.
+
+use traxsim::machine::MachineConfig;
+use traxsim::testing::run_timed_with;
+use traxsim::timing::TimingOptions;
+
+/// The benchmark kernel (our text; same shape as simtrax's `mem.s`).
+const STRIDED: &str = "\tREG\t$HI\n\tREG\t$LO\n\tREG\t$zero\n\tREG\t$at\n\tREG\t$2\n\tREG\t$3\n\tREG\t$4\n\tREG\t$5\n\tREG\t$6\n\tREG\t$7\n\tREG\t$sp\n\tREG\t$ra\n\
+.TRaX_START_PREAMBLE:\n\txor_m\t$zero, $zero, $zero\n.start:\n\taddiu\t$2, $zero, 0\n\tLOADIMM\t$3, 2000\n\taddiu\t$6, $zero, 0\n\
+\tsll\t$4, $CID, 5\n\taddu\t$4, $4, $TID\n\tsll\t$4, $4, 11\n\tLOADIMM\t$7, 4096\n\taddu\t$4, $4, $7\n\
+$loop:\n\tLOAD\t$5, $4, 0\n\taddiu\t$4, $4, 1\n\taddu\t$6, $6, $5\n\taddiu\t$2, $2, 1\n\tbne\t$2, $3, $loop\n\tnop\n\tHALT\n.TRaX_INIT:\n";
+
+/// simtrax's default.config with the L1 or L2 capacity (words) replaced.
+fn config(l1: u32, l2: u32) -> String {
+    format!(
+        "FPADD 2 2\nFPMIN 1 1\nFPCMP 1 1\nINTADD 1 1\nFPMUL 2 1\nINTMUL 1 1\nFPINV 16 1\nCONV 1 1\nBLT 1 1\nBITWISE 1 1\nDEBUG 1 100\nL1 1 {l1} 4 4\nMEMORY 100 536870912\nL2 3 {l2} 8 4\n"
+    )
+}
+
+/// Whether traxsim is expected within 0.02 of simtrax's hit rates on a row.
+#[derive(Clone, Copy, PartialEq)]
+enum Rates {
+    /// Every count equal.
+    Exact,
+    /// Within 0.02 (and cycles within 2 %).
+    Close,
+    /// Not yet: only cycles within 2 % (the DRAM scheduling or the L2 bank rule differs; see
+    /// docs/timing-model.md).
+    Differ,
+}
+
+struct Case {
+    tms: u32,
+    tps: u32,
+    l1: u32,
+    l2: u32,
+    fixed: bool,
+    /// simtrax: cycles, L1 accesses, L1 hits, L2 accesses, L2 hits.
+    simtrax: [u64; 5],
+    rates: Rates,
+}
+
+const fn case(tms: u32, tps: u32, l1: u32, l2: u32, fixed: bool, simtrax: [u64; 5], rates: Rates) -> Case {
+    Case { tms, tps, l1, l2, fixed, simtrax, rates }
+}
+
+use Rates::*;
+const D1: u32 = 8192;
+const D2: u32 = 131072;
+
+/// Measured on simtrax (2026-12-24, one simulation thread).
+const CASES: &[Case] = &[
+    case(1, 2, D1, D2, true, [24_765, 4_000, 3_750, 250, 0], Exact),
+    case(1, 2, D1, D2, false, [13_779, 4_000, 3_750, 250, 0], Exact),
+    case(1, 8, D1, D2, true, [48_204, 16_000, 13_854, 2_146, 1_146], Exact),
+    case(1, 8, D1, D2, false, [48_061, 16_000, 1_994, 14_006, 13_006], Exact),
+    case(1, 32, D1, D2, true, [192_223, 64_000, 40_271, 23_729, 19_729], Exact),
+    case(1, 32, D1, D2, false, [193_075, 64_000, 2_970, 61_030, 57_030], Differ),
+    case(2, 32, D1, D2, true, [192_213, 128_000, 80_114, 47_886, 39_886], Close),
+    case(4, 32, D1, D2, true, [192_811, 256_000, 181_429, 74_571, 54_810], Close),
+    case(4, 32, D1, D2, false, [194_147, 256_000, 20_972, 235_028, 77_205], Differ),
+    // L1 sweep
+    case(1, 32, 512, D2, true, [192_228, 64_000, 8_188, 55_812, 51_812], Exact),
+    case(4, 32, 512, D2, true, [193_360, 256_000, 134_084, 121_916, 100_996], Close),
+    case(1, 32, 32768, D2, true, [192_215, 64_000, 51_914, 12_086, 8_086], Exact),
+    case(4, 32, 32768, D2, true, [192_561, 256_000, 221_032, 34_968, 14_272], Differ),
+    case(4, 32, 32768, D2, false, [193_737, 256_000, 75_477, 180_523, 36_436], Differ),
+    // L2 sweep
+    case(4, 32, D1, 4096, true, [194_241, 256_000, 218_736, 37_264, 0], Close),
+    case(4, 32, D1, 16384, true, [194_759, 256_000, 211_180, 44_820, 9_034], Differ),
+    case(4, 32, D1, 524288, true, [192_236, 256_000, 157_893, 98_107, 82_107], Close),
+    case(4, 32, D1, 524288, false, [193_324, 256_000, 23_433, 232_567, 216_567], Differ),
+];
+
+fn run(c: &Case) -> [u64; 5] {
+    let chip = MachineConfig { num_tms: c.tms, threads_per_tm: c.tps, max_thread_instructions: 10_000_000, ..Default::default() };
+    let gmem = vec![0; 4096 + 2048 * 128 + 64];
+    let opts = TimingOptions { fixed_dram: c.fixed, ..Default::default() };
+    let (_, r, _) = run_timed_with(STRIDED, gmem, chip, Some(&config(c.l1, c.l2)), opts);
+    let r = r.unwrap_or_else(|f| panic!("{}", f.render("strided.s")));
+    [r.cycles, r.l1.accesses, r.l1.hits, r.l2.accesses, r.l2.hits]
+}
+
+fn rate(hits: u64, accesses: u64) -> f64 {
+    if accesses == 0 { 0.0 } else { hits as f64 / accesses as f64 }
+}
+
+fn table(rows: &[(&Case, [u64; 5])]) -> String {
+    let mut t = String::from(
+        "| chip | DRAM | L1, L2 words | cycles simtrax / traxsim (diff) | L1 hit rate simtrax / traxsim | L2 hit rate simtrax / traxsim |\n|---|---|---|---|---|---|\n",
+    );
+    for (c, got) in rows {
+        let s = c.simtrax;
+        let diff = (got[0] as f64 - s[0] as f64) / s[0] as f64 * 100.0;
+        t += &format!(
+            "| {} TM x {} | {} | {}, {} | {} / {} ({:+.2}%) | {:.3} / {:.3} | {:.3} / {:.3} |\n",
+            c.tms,
+            c.tps,
+            if c.fixed { "fixed" } else { "banked" },
+            c.l1,
+            c.l2,
+            s[0],
+            got[0],
+            diff,
+            rate(s[2], s[1]),
+            rate(got[2], got[1]),
+            rate(s[4], s[3]),
+            rate(got[4], got[3])
+        );
+    }
+    t
+}
+
+const BEGIN: &str = "<!-- BEGIN MEMORY FIDELITY (cargo test -p traxsim --test memory_fidelity; BLESS=1 to update) -->\n";
+const END: &str = "<!-- END MEMORY FIDELITY -->\n";
+
+#[test]
+fn strided_loads_agree_with_simtrax() {
+    let rows: Vec<(&Case, [u64; 5])> = CASES.iter().map(|c| (c, run(c))).collect();
+    let mut failures = vec![];
+    for (c, got) in &rows {
+        let s = c.simtrax;
+        let name = format!("{} TM x {}, L1 {}, L2 {}, {}", c.tms, c.tps, c.l1, c.l2, if c.fixed { "fixed DRAM" } else { "banked DRAM" });
+        // the program's loads, whatever the model
+        assert_eq!(got[1], s[1], "{name}: L1 accesses");
+        let cycles = (got[0] as f64 - s[0] as f64).abs() / s[0] as f64;
+        if cycles > 0.02 {
+            failures.push(format!("{name}: cycles {} vs simtrax {}", got[0], s[0]));
+        }
+        let (l1, l2) = ((rate(got[2], got[1]) - rate(s[2], s[1])).abs(), (rate(got[4], got[3]) - rate(s[4], s[3])).abs());
+        match c.rates {
+            Exact if *got != s => failures.push(format!("{name}: {got:?} vs simtrax {s:?} (expected equal)")),
+            Close if l1 > 0.02 || l2 > 0.02 => failures.push(format!("{name}: hit rates differ by {l1:.3} (L1), {l2:.3} (L2)")),
+            _ => {}
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    let t = table(&rows);
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/timing-model.md");
+    let doc = std::fs::read_to_string(path).unwrap();
+    let (Some(b), Some(e)) = (doc.find(BEGIN), doc.find(END)) else { panic!("docs/timing-model.md lacks the memory-fidelity markers") };
+    let want = format!("{}{BEGIN}\n{t}\n{}", &doc[..b], &doc[e..]);
+    if doc != want {
+        if std::env::var_os("BLESS").is_some() {
+            std::fs::write(path, want).unwrap();
+        } else {
+            panic!("docs/timing-model.md's memory-fidelity table is stale (run `BLESS=1 cargo test -p traxsim --test memory_fidelity`); measured:\n{t}");
+        }
+    }
+}
+
+/// A single load's latency from issue to use with the banked DRAM model, as simtrax gives it
+/// [measured: one thread, default.config]: 30 cycles for a closed row, 16 for an open one, 4
+/// for an L2 hit, 1 for an L1 hit.
+#[test]
+fn banked_dram_latencies_are_simtraxs() {
+    let probe = |(i, addr): (usize, &u32)| format!("LOADIMM $9, {addr}\nCLOCK $10\nLOAD $8, $9, 0\naddu $11, $8, $8\nCLOCK $12\nsubu ${}, $12, $10\n", 20 + i);
+    // closed row; next line, open row; same line; another channel; L1 miss, L2 hit (12288
+    // evicted line 4096 from the L1 only)
+    let addrs = [4096, 4112, 4113, 12288, 4096];
+    let body: String = addrs.iter().enumerate().map(probe).collect();
+    let src = traxsim::testing::with_preamble(&format!("{body}\njr $ra\nnop"));
+    let chip = MachineConfig { num_tms: 1, threads_per_tm: 1, max_thread_instructions: 10_000, ..Default::default() };
+    let (m, r, _) = run_timed_with(&src, vec![0; 1 << 15], chip, None, TimingOptions::default());
+    r.unwrap();
+    // CLOCK, the LOAD one cycle later, addu when the value is ready, CLOCK one later
+    let got: Vec<u32> = (0..addrs.len()).map(|i| m.threads[0].regs[20 + i + 7] - 2).collect();
+    assert_eq!(got, [30, 16, 1, 30, 4]);
+}
