@@ -5,7 +5,7 @@
 //!   first), so a callee is inlined with its own callees already inlined, each body is copied
 //!   once per call site, and nothing recursive is ever inlined into itself.
 //! * Each function that has callers is *simplified* before anyone decides about it: scalar
-//!   replacement and mem2reg, Cranelift's passes, block merging (`super::early`). Its cost is
+//!   replacement and mem2reg, Cranelift's passes, block merging (`super::EARLY`). Its cost is
 //!   the size of that simplified body, the code a call site would really receive, not the
 //!   front end's unoptimised CLIF.
 //! * `-O1`: functions declared `inline`. `-O2`: also every function with a single call site
@@ -25,7 +25,9 @@
 
 use super::OptLevel;
 use crate::ice;
-use crate::lower::{Module, NS_FUNCTION};
+use crate::lower::calls::{call_sites, callee_index};
+use crate::lower::sites::InlineSites;
+use crate::lower::Module;
 use cranelift_codegen::dominator_tree::DominatorTree;
 use cranelift_codegen::flowgraph::ControlFlowGraph;
 use cranelift_codegen::inline::{Inline, InlineCommand};
@@ -33,7 +35,6 @@ use cranelift_codegen::ir::{self, ExternalName, Function, InstructionData};
 use cranelift_codegen::loop_analysis::LoopAnalysis;
 use cranelift_codegen::traversals::Dfs;
 use cranelift_codegen::Context;
-use super::sites::InlineSites;
 use std::borrow::Cow;
 use std::collections::HashSet;
 use std::rc::Rc;
@@ -64,69 +65,8 @@ pub struct Remark {
     pub reason: String,
 }
 
-fn callee_index(f: &Function, r: ir::FuncRef) -> Option<usize> {
-    let ExternalName::User(n) = f.dfg.ext_funcs[r].name else { return None };
-    let u = &f.params.user_named_funcs()[n];
-    (u.namespace == NS_FUNCTION).then_some(u.index as usize)
-}
-
-/// The module functions each function calls (with repetition: one entry per call site).
-fn call_sites(f: &Function) -> Vec<usize> {
-    let mut v = vec![];
-    for b in f.layout.blocks() {
-        for i in f.layout.block_insts(b) {
-            if let InstructionData::Call { func_ref, .. } = f.dfg.insts[i]
-                && let Some(c) = callee_index(f, func_ref) {
-                    v.push(c);
-                }
-        }
-    }
-    v
-}
-
-/// The module functions whose address `f` takes (`func_addr`): they can be called through a
-/// pointer, so they stay compiled even where every call was inlined.
-fn address_refs(f: &Function) -> Vec<usize> {
-    let mut v = vec![];
-    for b in f.layout.blocks() {
-        for i in f.layout.block_insts(b) {
-            if let InstructionData::FuncAddr { func_ref, .. } = f.dfg.insts[i]
-                && let Some(c) = callee_index(f, func_ref)
-            {
-                v.push(c);
-            }
-        }
-    }
-    v
-}
-
 fn size(f: &Function) -> usize {
     f.layout.blocks().map(|b| f.layout.block_insts(b).count()).sum()
-}
-
-/// Functions reachable from the entry through calls and taken addresses, and those whose
-/// address a data object holds (all of them without an entry).
-pub fn live_functions(m: &Module) -> Vec<bool> {
-    let n = m.functions.len();
-    let Some(e) = m.entry else { return vec![true; n] };
-    let mut live = vec![false; n];
-    let mut stack = vec![e];
-    for d in &m.data {
-        for (_, r) in &d.relocs {
-            if let crate::lower::DataRef::Func(f) = r {
-                stack.push(*f as usize);
-            }
-        }
-    }
-    while let Some(f) = stack.pop() {
-        if f >= n || live[f] {
-            continue;
-        }
-        live[f] = true;
-        stack.extend(call_sites(&m.functions[f].func));
-        stack.extend(address_refs(&m.functions[f].func));
-    }
-    live
 }
 
 /// Strongly connected components, callees before callers (Tarjan).
@@ -340,6 +280,7 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize, sites: &mut I
     let mut k = first;
     let mut dfs = Dfs::new();
     let order: Vec<ir::Block> = dfs.pre_order_iter(callee).collect();
+    let mut memo = std::collections::HashMap::new();
     for b in order {
         for ci in callee.layout.block_insts(b) {
             if k >= f.dfg.num_insts() {
@@ -353,7 +294,7 @@ fn copy_srclocs(f: &mut Function, callee: &Function, first: usize, sites: &mut I
             }
             let loc = callee.srcloc(ci);
             if !loc.is_default() {
-                f.set_srcloc(new, ir::SourceLoc::new(sites.rebase(loc.bits(), name, call)));
+                f.set_srcloc(new, ir::SourceLoc::new(sites.rebase_memo(loc.bits(), name, call, &mut memo)));
             }
             k += 1;
         }
@@ -505,7 +446,7 @@ pub(crate) fn run(m: &mut Module, level: OptLevel, pm: &mut super::Passes) -> Ve
             // A function declared `inline` is inlined whatever it costs, so it needs no
             // measuring; it is inlined as written (the caller simplifies it with the rest).
             if sites[f] > 0 && !(inline_flag[f] && level >= OptLevel::O1) {
-                pm.early(&names[f], &mut func);
+                pm.run(&names[f], super::EARLY, &mut func);
             }
             if sites[f] > 0 {
                 info[f] = Some(callee_info(&func));
