@@ -287,9 +287,10 @@ fn it_agrees_with_the_text_issue_trace() {
     assert_eq!(text, json);
 }
 
-/// A kernel whose timing is known: FPINV (latency 16 in the default config) feeds an add, two
-/// threads share one FPMUL.
-const KNOWN: &str = "\tLOADIMM\t$8, 3\n\tmtc1\t$8, $f1\n\tcvt_s_w\t$f1, $f1\n\tFPINV\t$f2, $f1\n\tadd_s\t$f3, $f2, $f2\n\tmul_s\t$f4, $f3, $f3\n\tmul_s\t$f5, $f3, $f3\n\tjr\t$ra\n\tnop\n";
+/// A kernel whose timing is known: two threads start with four multiplies each on one FPMUL
+/// (they reach them a few cycles apart, so the last of one meets the first of the other), then
+/// FPINV (latency 16 in the default config) feeds an add.
+const KNOWN: &str = "\tmul_s\t$f6, $f7, $f7\n\tmul_s\t$f8, $f7, $f7\n\tmul_s\t$f9, $f7, $f7\n\tmul_s\t$f10, $f7, $f7\n\tLOADIMM\t$8, 3\n\tmtc1\t$8, $f1\n\tcvt_s_w\t$f1, $f1\n\tFPINV\t$f2, $f1\n\tadd_s\t$f3, $f2, $f2\n\tmul_s\t$f4, $f3, $f3\n\tmul_s\t$f5, $f3, $f3\n\tjr\t$ra\n\tnop\n";
 
 #[test]
 fn stall_slices_name_the_register_and_the_producer() {
@@ -310,7 +311,8 @@ fn stall_slices_name_the_register_and_the_producer() {
         assert!(add.cat == "issue" && add.name.starts_with("add_s $f3"), "{add:?}");
         assert!(slices.last().unwrap().name == "halted", "{slices:?}");
     }
-    // the second mul_s of one thread waits for the other's first: FPMUL has one slot
+    // one thread's multiplies meet the other's: FPMUL has one slot
+    // (later they are out of step, as on simtrax, and their last mul_s do not meet)
     assert!(t.tracks.values().flatten().any(|s| s.name == "stall: FPMUL busy" && s.args["cause"] == "unit busy"));
 }
 
