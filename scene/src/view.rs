@@ -171,7 +171,68 @@ pub fn frame_points(pts: &[f32], window: [f32; 4]) -> ViewParams {
 
 /// The sideways shift s (along basis axis `k`) that centres the projections (q_k − s)/(q_z + t):
 /// max + min = 0. The sum decreases as s grows, so bisection finds it.
+///
+/// Each step needs the largest and smallest projection at the midpoint. Over the bisection's
+/// interval [a, b] a point's projection x_q(s) runs from x_q(a) down to x_q(b) (the
+/// denominator is positive: `t` keeps every point in front of the eye), so a point whose
+/// x_q(a) is below the best x_q'(b) can never be the largest in that interval, and likewise for
+/// the smallest. At every one of the first steps, then every [`REFILTER`] steps, only the points that still can be are kept; the
+/// margin left for rounding is orders of magnitude above it, so the extremes are the same
+/// points, evaluated by the same expression, as over all points: the same bits
+/// ([`centre_shift_all`] is the reference a test holds this to). It made framing dragon-871k
+/// without a view file (about 480 passes over 871 k vertices) take 19.8 s.
 fn centre_shift(rel: &[[f64; 3]], t: f64, k: usize) -> f64 {
+    /// Bisection steps between two filterings, after the first [`EVERY_STEP`] (which each halve the
+    /// interval and filter: a filtering costs two evaluations per candidate, a step one).
+    const REFILTER: usize = 4;
+    const EVERY_STEP: usize = 12;
+    let x = |q: &[f64; 3], s: f64| (q[k] - s) / (q[2] + t);
+    let (mut a, mut b) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut big_q, mut small_den) = (0.0f64, f64::INFINITY);
+    for q in rel {
+        a = a.min(q[k]);
+        b = b.max(q[k]);
+        big_q = big_q.max(q[k].abs());
+        small_den = small_den.min(q[2] + t);
+    }
+    if a >= b {
+        return 0.0;
+    }
+    let mut hi_set: Vec<[f64; 3]> = rel.to_vec();
+    let mut lo_set: Vec<[f64; 3]> = vec![];
+    let mut split = false;
+    for step in 0..60 {
+        if step < EVERY_STEP || step % REFILTER == 0 {
+            // Rounding of (q_k - s) / (q_z + t) is below 4 ulps of |q_k| + |s| over the smallest
+            // denominator, plus 2 ulps of the result; the margin is 10^6 times that.
+            let margin = 1e-9 * (1.0 + (big_q + a.abs().max(b.abs())) / small_den);
+            let src: &[[f64; 3]] = if split { &hi_set } else { rel };
+            let floor_hi = src.iter().map(|q| x(q, b)).fold(f64::NEG_INFINITY, f64::max);
+            let src_lo: &[[f64; 3]] = if split { &lo_set } else { rel };
+            let ceil_lo = src_lo.iter().map(|q| x(q, a)).fold(f64::INFINITY, f64::min);
+            let margin_hi = margin * (1.0 + floor_hi.abs());
+            let margin_lo = margin * (1.0 + ceil_lo.abs());
+            let new_hi: Vec<[f64; 3]> = src.iter().filter(|q| x(q, a) >= floor_hi - margin_hi).copied().collect();
+            let new_lo: Vec<[f64; 3]> = src_lo.iter().filter(|q| x(q, b) <= ceil_lo + margin_lo).copied().collect();
+            hi_set = new_hi;
+            lo_set = new_lo;
+            split = true;
+        }
+        let m = 0.5 * (a + b);
+        let lo = lo_set.iter().map(|q| x(q, m)).fold(f64::INFINITY, f64::min);
+        let hi = hi_set.iter().map(|q| x(q, m)).fold(f64::NEG_INFINITY, f64::max);
+        if lo + hi > 0.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// [`centre_shift`] over every point at every step, as it was written first: the reference.
+#[cfg(test)]
+fn centre_shift_all(rel: &[[f64; 3]], t: f64, k: usize) -> f64 {
     let f = |s: f64| {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for q in rel {
@@ -340,5 +401,50 @@ mod tests {
         // Centred, and tight on at least one axis.
         assert!((xl + xh).abs() < 1e-3 && (yl + yh).abs() < 1e-3, "{xl} {xh} {yl} {yh}");
         assert!(xh > 0.899 || yh > 0.899);
+    }
+
+    /// The filtered bisection gives the bits of the one over every point, on clouds with many
+    /// near-ties at the extremes (points on spheres and on the faces of a box), far-off centres
+    /// and flat clouds.
+    #[test]
+    fn centring_on_candidates_gives_the_same_bits_as_on_every_point() {
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut checked = 0;
+        for case in 0..60 {
+            let n = 50 + 400 * (case as usize % 5);
+            let centre = [rnd() * 10f64.powi(case % 7) - 0.5, rnd() - 0.5, rnd() * 3.0];
+            let pts: Vec<[f64; 3]> = (0..n)
+                .map(|i: usize| {
+                    let (u, v) = (rnd() * std::f64::consts::TAU, rnd() * 2.0 - 1.0);
+                    let r = (1.0 - v * v).sqrt();
+                    let p = match case % 3 {
+                        0 => [r * u.cos(), r * u.sin(), v],
+                        // a box: one coordinate at +-1 (many exact ties)
+                        1 => {
+                            let mut p = [rnd() * 2.0 - 1.0, rnd() * 2.0 - 1.0, rnd() * 2.0 - 1.0];
+                            p[i % 3] = if i % 2 == 0 { 1.0 } else { -1.0 };
+                            p
+                        }
+                        _ => [rnd() * 4.0 - 2.0, (rnd() - 0.5) * 1e-6, rnd() - 0.5],
+                    };
+                    [p[0] + centre[0], p[1] + centre[1], p[2] * 0.5]
+                })
+                .collect();
+            let zmin = pts.iter().map(|q| q[2]).fold(f64::INFINITY, f64::min);
+            for t in [1e-3 - zmin, 0.5 - zmin, 4.0 - zmin, 1e3] {
+                for k in 0..2 {
+                    let (fast, all) = (centre_shift(&pts, t, k), centre_shift_all(&pts, t, k));
+                    assert_eq!(fast.to_bits(), all.to_bits(), "case {case}, t {t}, axis {k}: {fast} vs {all}");
+                    checked += 1;
+                }
+            }
+        }
+        assert_eq!(checked, 480);
     }
 }
