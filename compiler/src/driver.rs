@@ -16,6 +16,64 @@ use crate::syntax::{ast, ast_print, parse};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
+/// What to compile: a file, or text read elsewhere (standard input) under a display name.
+#[derive(Clone, Copy, Debug)]
+pub enum Input<'a> {
+    /// A kernel on disk.
+    File(&'a Path),
+    /// A kernel's text, named `name` in diagnostics; its quoted includes are looked up from the
+    /// working directory.
+    Text { name: &'a str, text: &'a str },
+}
+
+/// The result of [`compile_stages`].
+pub struct Compilation {
+    /// Every requested stage's text, in order, each under a `;; ==== stage ====` line when
+    /// there are several.
+    pub text: String,
+    /// Whether any stage reported an error.
+    pub failed: bool,
+    /// The last stage's session (it ran the most phases): its diagnostics, remarks and timings
+    /// are the ones to report.
+    pub last: Option<Session>,
+}
+
+/// Compile `input` once per stage of `stages`, each in a fresh session so that diagnostics are
+/// reported once per input (the last session's).
+pub fn compile_stages(pp: &PpOptions, codegen: &CodegenOptions, input: Input, stages: &[Stage]) -> Compilation {
+    let mut out = Compilation { text: String::new(), failed: false, last: None };
+    for (n, stage) in stages.iter().enumerate() {
+        let mut s = Session::new(pp.clone());
+        s.codegen = codegen.clone();
+        let main = match input {
+            Input::Text { name, text } => s.add_source(name, text),
+            Input::File(path) => s.load(path),
+        };
+        let text = main.and_then(|f| s.emit(f, *stage));
+        if stages.len() > 1 {
+            out.text.push_str(&format!(";; ==== {} ====\n", stage.name()));
+        }
+        if let Some(t) = text {
+            out.text.push_str(&t);
+        }
+        out.failed |= s.failed();
+        if n + 1 == stages.len() {
+            out.last = Some(s);
+        }
+    }
+    out
+}
+
+/// The scheduler's latencies from a simtrax config file (`--config-file`), or the built-in
+/// default.config's. The error is the message to print after `error: ` (a file that cannot be
+/// read, or traxsim's `file:line:col: what was expected`).
+pub fn latencies_from(path: Option<&Path>) -> Result<crate::backend::latency::Latencies, String> {
+    use crate::backend::latency::Latencies;
+    let Some(p) = path else { return Ok(Latencies::default()) };
+    let text = std::fs::read_to_string(p).map_err(|e| format!("config file `{}`: {e}", p.display()))?;
+    Latencies::parse(&p.display().to_string(), &text).map_err(|e| e.to_string())
+}
+
 /// A stage `--emit` can print.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Stage {

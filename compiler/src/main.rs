@@ -10,9 +10,10 @@
 //!          ──[regalloc2, emit, delay slots, hazards]───► TRaX assembly        --emit=asm   (the default)
 //! ```
 //!
-//! This binary checks the command line (all of it, before any file is read), reads the inputs
-//! (the kernel from a file or standard input, `--config-file`), runs one [`traxcc::driver`]
-//! session per `--emit` stage and prints what they made. Exit codes: 0 success
+//! This binary checks the command line (all of it, before any file is read), reads the kernel
+//! from standard input when it is `-`, hands the rest to [`traxcc::driver`]
+//! (`latencies_from` for `--config-file`, `compile_stages` for the `--emit` stages) and prints
+//! what it made, with the last session's diagnostics, remarks and pass times. Exit codes: 0 success
 //! (warnings allowed), 1 errors in the kernel or an unreadable input or config file, 2
 //! command-line errors (checked before any file is read), 101 internal compiler error (a bug in
 //! traxcc, reported as such). docs/traxcc.md documents the command line.
@@ -23,7 +24,7 @@ use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use traxcc::diag::{codes, render};
-use traxcc::driver::{self, Session, Stage};
+use traxcc::driver::{self, Stage};
 use traxcc::pp::{Define, PpOptions};
 
 #[derive(Parser, Debug)]
@@ -281,26 +282,15 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         defines: defines(&cli, &m),
     };
 
-    let latencies = match &cli.config_file {
-        None => traxcc::backend::latency::Latencies::default(),
+    let latencies = match driver::latencies_from(cli.config_file.as_deref()) {
+        Ok(l) => l,
         // a config file that cannot be read or parsed is a bad input file (exit code 1)
-        Some(p) => match std::fs::read_to_string(p) {
-            Err(e) => {
-                eprintln!("error: config file `{}`: {e}", p.display());
-                return ExitCode::from(1);
-            }
-            // traxsim's parser and messages (`file:line:col: what was expected`)
-            Ok(t) => match traxcc::backend::latency::Latencies::parse(&p.display().to_string(), &t) {
-                Ok(l) => l,
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::from(1);
-                }
-            },
-        },
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(1);
+        }
     };
     let codegen = traxcc::codegen::CodegenOptions { opt, latencies, intermediate_text: false };
-    let mut out = String::new();
     // `-` reads the kernel from standard input (named `<stdin>` in diagnostics; its quoted
     // includes are looked up from the working directory)
     let stdin_text = if input.as_os_str() == "-" {
@@ -313,30 +303,12 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
     } else {
         None
     };
-    let mut failed = false;
-    let mut sessions = vec![];
-    for (n, stage) in stages.iter().enumerate() {
-        // Each stage runs in a fresh session so diagnostics are reported once per input.
-        let mut s = Session::new(pp.clone());
-        s.codegen = codegen.clone();
-        let main = match &stdin_text {
-            Some(t) => s.add_source("<stdin>", t),
-            None => s.load(&input),
-        };
-        let text = main.and_then(|f| s.emit(f, *stage));
-        if stages.len() > 1 {
-            out.push_str(&format!(";; ==== {} ====\n", stage.name()));
-        }
-        if let Some(t) = text {
-            out.push_str(&t);
-        }
-        failed |= s.failed();
-        // Only the last session's diagnostics are printed: it ran the most phases.
-        if n + 1 == stages.len() {
-            sessions.push(s);
-        }
-    }
-    if let Some(s) = sessions.last() {
+    let input = match &stdin_text {
+        Some(text) => driver::Input::Text { name: "<stdin>", text },
+        None => driver::Input::File(&input),
+    };
+    let driver::Compilation { text: out, failed, last } = driver::compile_stages(&pp, &codegen, input, &stages);
+    if let Some(s) = &last {
         // termcolor's `Auto` only looks at TERM/NO_COLOR; colour only a real terminal.
         let choice = if std::io::stderr().is_terminal() {
             ColorChoice::Auto
@@ -346,12 +318,12 @@ fn run(cli: Cli, m: clap::ArgMatches) -> ExitCode {
         let mut err = StandardStream::stderr(choice);
         let _ = render::emit(&mut err, &s.diags, &s.sm, style);
     }
-    if let (true, Some(s)) = (inline_remarks, sessions.last()) {
+    if let (true, Some(s)) = (inline_remarks, &last) {
         for r in &s.inline_remarks {
             eprintln!("{r}");
         }
     }
-    if let (true, Some(s)) = (cli.time_passes, sessions.last()) {
+    if let (true, Some(s)) = (cli.time_passes, &last) {
         eprint!("{}", s.timings.report());
     }
     if failed {
