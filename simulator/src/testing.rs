@@ -87,3 +87,19 @@ pub fn run_timed_with(
     let r = crate::timing::run(&mut machine, params, &opts);
     (machine, r, cap.text())
 }
+
+/// Keep the section of the doc at `path` between the lines `begin` and `end` equal to `body`
+/// (a table a test measures and the doc shows): with `BLESS` set, rewrite it; otherwise panic,
+/// naming `bless` (the command that rewrites it) and showing what was measured.
+pub fn doc_section_is_current(path: &str, begin: &str, end: &str, body: &str, bless: &str) {
+    let doc = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let (Some(b), Some(e)) = (doc.find(begin), doc.find(end)) else { panic!("{path} lacks the markers {begin:?} and {end:?}") };
+    let want = format!("{}{begin}\n{body}\n{}", &doc[..b], &doc[e..]);
+    if doc != want {
+        if std::env::var_os("BLESS").is_some() {
+            std::fs::write(path, want).unwrap_or_else(|e| panic!("{path}: {e}"));
+        } else {
+            panic!("{path}: the section after {begin:?} is stale (run `BLESS=1 {bless}`); measured:\n{body}");
+        }
+    }
+}

@@ -158,17 +158,7 @@ fn strided_loads_agree_with_simtrax() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     let t = table(&rows);
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/timing-model.md");
-    let doc = std::fs::read_to_string(path).unwrap();
-    let (Some(b), Some(e)) = (doc.find(BEGIN), doc.find(END)) else { panic!("docs/timing-model.md lacks the memory-fidelity markers") };
-    let want = format!("{}{BEGIN}\n{t}\n{}", &doc[..b], &doc[e..]);
-    if doc != want {
-        if std::env::var_os("BLESS").is_some() {
-            std::fs::write(path, want).unwrap();
-        } else {
-            panic!("docs/timing-model.md's memory-fidelity table is stale (run `BLESS=1 cargo test -p traxsim --test memory_fidelity`); measured:\n{t}");
-        }
-    }
+    traxsim::testing::doc_section_is_current(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/timing-model.md"), BEGIN, END, &t, "cargo test -p traxsim --test memory_fidelity");
 }
 
 /// A single load's latency from issue to use with the banked DRAM model, as simtrax gives it

@@ -229,17 +229,7 @@ fn agreement_with_simtrax_in_the_timing_model_doc_is_current() {
     assert_eq!([rows[0].issued, rows[1].issued], [3_840_384; 2], "ALU loop instructions");
     assert_eq!([rows[4].issued, rows[5].issued], [1_537_024; 2], "load loop instructions");
     let table = agreement_markdown(&rows);
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/timing-model.md");
-    let doc = std::fs::read_to_string(path).unwrap();
-    let (Some(b), Some(e)) = (doc.find(BEGIN), doc.find(END)) else { panic!("docs/timing-model.md lacks the agreement markers") };
-    let want = format!("{}{BEGIN}\n{table}\n{}", &doc[..b], &doc[e..]);
-    if doc != want {
-        if std::env::var_os("BLESS").is_some() {
-            std::fs::write(path, want).unwrap();
-        } else {
-            panic!("docs/timing-model.md's agreement table is stale (run `BLESS=1 cargo test -p traxsim --test timing`); measured:\n{table}");
-        }
-    }
+    traxsim::testing::doc_section_is_current(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/timing-model.md"), BEGIN, END, &table, "cargo test -p traxsim --test timing");
 }
 
 #[test]
