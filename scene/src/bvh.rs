@@ -46,7 +46,7 @@ impl BvhNode {
 }
 
 /// Build statistics, for the run report and regression checks.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct BvhStats {
     /// Nodes (2·leaves − 1).
     pub nodes: u32,
@@ -175,12 +175,17 @@ impl B4 {
 /// Build a BVH over triangles given as 9 floats each (p0, p1, p2). `max_leaf` ≥ 1.
 /// An empty input gives an empty tree.
 pub fn build(positions: &[f32], max_leaf: u32) -> Bvh {
-    build_compacting(positions, max_leaf, COMPACT_AT)
+    let parallel_at = if std::thread::available_parallelism().map_or(1, |n| n.get()) > 1 { PARALLEL_AT } else { usize::MAX };
+    build_with(positions, max_leaf, COMPACT_AT, parallel_at)
 }
 
-/// [`build`], building subtrees of at most `compact_at` triangles on compact copies (0: never).
-/// The tree does not depend on `compact_at`; tests vary it to reach every path on small inputs.
-pub(super) fn build_compacting(positions: &[f32], max_leaf: u32, compact_at: usize) -> Bvh {
+/// Scenes of at least this many triangles build the root's two subtrees on two host threads.
+const PARALLEL_AT: usize = 1 << 16;
+
+/// [`build`], building subtrees of at most `compact_at` triangles on compact copies (0: never)
+/// and the root's right subtree on a second host thread when there are at least `parallel_at`
+/// triangles. The tree depends on neither; tests vary both to reach every path on small inputs.
+pub(super) fn build_with(positions: &[f32], max_leaf: u32, compact_at: usize, parallel_at: usize) -> Bvh {
     let start = Stopwatch::start();
     let max_leaf = max_leaf.max(1) as usize;
     let n = positions.len() / 9;
@@ -230,7 +235,11 @@ pub(super) fn build_compacting(positions: &[f32], max_leaf: u32, compact_at: usi
     let mut b = Builder::new(&boxes, order, max_leaf, 0, compact_at);
     let mut nodes: Vec<BvhNode> = Vec::with_capacity(2 * n);
     nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
-    b.subtree(&mut nodes, 0, 0, n, 0, root, &mut stats);
+    if n >= parallel_at {
+        b.subtree_on_two_threads(&mut nodes, n, root, &mut stats);
+    } else {
+        b.subtree(&mut nodes, 0, 0, n, 0, root, &mut stats);
+    }
     stats.nodes = nodes.len() as u32;
     stats.sah_cost = sah_cost(&nodes);
     let [x_order, _, _] = b.order;
@@ -331,6 +340,9 @@ struct Builder<'a> {
     remap: Vec<u32>,
 }
 
+/// A node still to build: (node, first position, end position, depth, box).
+type Pending = (u32, usize, usize, u32, B4);
+
 /// Subtrees of at most this many triangles are built on their own compact copies of the
 /// boxes and orders, which stay in the host's L2 cache (8 K boxes are 256 KiB); above it the
 /// sweeps gather from the whole box array.
@@ -355,23 +367,75 @@ impl<'a> Builder<'a> {
         }
     }
 
-    /// Build the subtree of node `id` over positions [s, e) on compact copies: the
-    /// subtree's boxes in x order, labels renumbered to match, and its own scratch arrays.
-    #[allow(clippy::too_many_arguments)]
-    fn compact_subtree(&mut self, nodes: &mut Vec<BvhNode>, id: u32, s: usize, e: usize, depth: u32, bb: B4, stats: &mut BvhStats) {
+    /// Positions [s, e) as a builder of their own would see them: the global labels in x order,
+    /// their boxes in that order, and the three orders renumbered to match.
+    fn compact_copy(&mut self, s: usize, e: usize) -> (Vec<u32>, Vec<B4>, [Vec<u32>; 3]) {
         let cnt = e - s;
         let glab: Vec<u32> = self.order[0][s..e].to_vec();
+        if self.remap.len() < self.boxes.len() {
+            self.remap = vec![0; self.boxes.len()];
+        }
         for (i, &g) in glab.iter().enumerate() {
             self.remap[g as usize] = i as u32;
         }
         let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize]).collect();
         let remap = &self.remap;
         let order = [(0..cnt as u32).collect(), self.order[1][s..e].iter().map(|&g| remap[g as usize]).collect(), self.order[2][s..e].iter().map(|&g| remap[g as usize]).collect()];
+        (glab, boxes, order)
+    }
+
+    /// Build the subtree of node `id` over positions [s, e) on compact copies: the
+    /// subtree's boxes in x order, labels renumbered to match, and its own scratch arrays.
+    #[allow(clippy::too_many_arguments)]
+    fn compact_subtree(&mut self, nodes: &mut Vec<BvhNode>, id: u32, s: usize, e: usize, depth: u32, bb: B4, stats: &mut BvhStats) {
+        let (glab, boxes, order) = self.compact_copy(s, e);
         let mut local = Builder::new(&boxes, order, self.max_leaf, self.base + s, 0);
-        local.subtree(nodes, id, 0, cnt, depth, bb, stats);
+        local.subtree(nodes, id, 0, e - s, depth, bb, stats);
         for (dst, &l) in self.order[0][s..e].iter_mut().zip(&local.order[0]) {
             *dst = glab[l as usize];
         }
+    }
+
+    /// [`subtree`](Self::subtree) from the root over all `n` triangles, with the root's right
+    /// subtree built on a second host thread, on a compact copy (as [`compact_subtree`] does),
+    /// into a node list of its own. The nodes are numbered in simtrax's pre-order, in which the
+    /// right child's descendants all follow the left child's, so that list is appended after the
+    /// left subtree's with its child indices moved up: the same nodes, bit for bit, as one thread
+    /// builds.
+    fn subtree_on_two_threads(&mut self, nodes: &mut Vec<BvhNode>, n: usize, root: B4, stats: &mut BvhStats) {
+        let Some([left, right]) = self.node(nodes, (0, 0, n, 0, root), stats) else { return };
+        let (rid, rs, re, rdepth, rbb) = right;
+        let (glab, boxes, order) = self.compact_copy(rs, re);
+        let (max_leaf, base, compact_at) = (self.max_leaf, self.base + rs, self.compact_at);
+        let mut rstats = BvhStats { max_leaf_size: stats.max_leaf_size, ..BvhStats::default() };
+        let (mut rnodes, rorder) = std::thread::scope(|scope| {
+            let other = scope.spawn(|| {
+                let mut local = Builder::new(&boxes, order, max_leaf, base, compact_at);
+                let mut rnodes = vec![BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 }];
+                local.subtree(&mut rnodes, 0, 0, re - rs, rdepth, rbb, &mut rstats);
+                let [x_order, _, _] = local.order;
+                (rnodes, x_order)
+            });
+            let (lid, ls, le, ldepth, lbb) = left;
+            self.subtree(nodes, lid, ls, le, ldepth, lbb, stats);
+            other.join().unwrap_or_else(|p| std::panic::resume_unwind(p))
+        });
+        // local node j >= 1 is node off + j - 1; the local root is `rid`
+        let off = nodes.len() as u32;
+        for nd in rnodes.iter_mut() {
+            if !nd.is_leaf() {
+                nd.index = off + nd.index - 1;
+            }
+        }
+        nodes[rid as usize] = rnodes[0];
+        nodes.extend_from_slice(&rnodes[1..]);
+        for (dst, &l) in self.order[0][rs..re].iter_mut().zip(&rorder) {
+            *dst = glab[l as usize];
+        }
+        stats.leaves += rstats.leaves;
+        stats.max_depth = stats.max_depth.max(rstats.max_depth);
+        stats.max_leaf_triangles = stats.max_leaf_triangles.max(rstats.max_leaf_triangles);
+        stats.forced_splits += rstats.forced_splits;
     }
 
     /// Build the subtree of node `id` (already allocated) over positions [s, e), whose box is
@@ -379,49 +443,61 @@ impl<'a> Builder<'a> {
     #[allow(clippy::too_many_arguments)]
     fn subtree(&mut self, nodes: &mut Vec<BvhNode>, id: u32, s: usize, e: usize, depth: u32, bb: B4, stats: &mut BvhStats) {
         // (node, first, end, depth, box); popping the left child first gives simtrax's pre-order.
-        let mut stack: Vec<(u32, usize, usize, u32, B4)> = vec![(id, s, e, depth, bb)];
-        while let Some((id, s, e, depth, bb)) = stack.pop() {
+        let mut stack: Vec<Pending> = vec![(id, s, e, depth, bb)];
+        while let Some(job) = stack.pop() {
+            let (id, s, e, depth, bb) = job;
             let cnt = e - s;
             // (`remap` is empty when the whole input fits: it is compact already.)
             if cnt <= self.compact_at && cnt > 1 && !self.remap.is_empty() {
                 self.compact_subtree(nodes, id, s, e, depth, bb, stats);
                 continue;
             }
-            stats.max_depth = stats.max_depth.max(depth);
-            let node_area = bb.area();
-            let split = if cnt == 1 {
+            if let Some([left, right]) = self.node(nodes, job, stats) {
+                stack.push(right);
+                stack.push(left);
+            }
+        }
+    }
+
+    /// Decide node `job`: fill in its box, and either make it a leaf (`None`) or split its
+    /// positions, allocate its two children (left, then right) and return them.
+    fn node(&mut self, nodes: &mut Vec<BvhNode>, job: Pending, stats: &mut BvhStats) -> Option<[Pending; 2]> {
+        let (id, s, e, depth, bb) = job;
+        let cnt = e - s;
+        stats.max_depth = stats.max_depth.max(depth);
+        let node_area = bb.area();
+        let split = if cnt == 1 {
+            None
+        } else if node_area > 0.0 && node_area.is_finite() {
+            self.choose_split(s, e, node_area, &mut stats.forced_splits)
+        } else if cnt > self.max_leaf {
+            Some(self.split_boxes(s, e, 0, cnt / 2))
+        } else {
+            None
+        };
+        // min/max fold to the same value in any order, except that +0.0 and -0.0 compare
+        // equal: a box with a zero bound is folded in x order, as simtrax's builder does, so
+        // that the sign of its zeros is the same.
+        let bb = if bb.lo[..3].iter().chain(&bb.hi[..3]).any(|&v| v == 0.0) { self.fold(0, s, e) } else { bb.aabb() };
+        let node = &mut nodes[id as usize];
+        node.min = bb.lo;
+        node.max = bb.hi;
+        match split {
+            None => {
+                node.count = cnt as u32;
+                node.index = (self.base + s) as u32;
+                stats.leaves += 1;
+                stats.max_leaf_triangles = stats.max_leaf_triangles.max(cnt as u32);
                 None
-            } else if node_area > 0.0 && node_area.is_finite() {
-                self.choose_split(s, e, node_area, &mut stats.forced_splits)
-            } else if cnt > self.max_leaf {
-                Some(self.split_boxes(s, e, 0, cnt / 2))
-            } else {
-                None
-            };
-            // min/max fold to the same value in any order, except that +0.0 and -0.0 compare
-            // equal: a box with a zero bound is folded in x order, as simtrax's builder does, so
-            // that the sign of its zeros is the same.
-            let bb = if bb.lo[..3].iter().chain(&bb.hi[..3]).any(|&v| v == 0.0) { self.fold(0, s, e) } else { bb.aabb() };
-            let node = &mut nodes[id as usize];
-            node.min = bb.lo;
-            node.max = bb.hi;
-            match split {
-                None => {
-                    node.count = cnt as u32;
-                    node.index = (self.base + s) as u32;
-                    stats.leaves += 1;
-                    stats.max_leaf_triangles = stats.max_leaf_triangles.max(cnt as u32);
-                }
-                Some(Split { axis, k, left, right }) => {
-                    let l = nodes.len() as u32;
-                    nodes[id as usize].count = 0;
-                    nodes[id as usize].index = l;
-                    nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
-                    nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
-                    self.partition(axis, s, e, s + k);
-                    stack.push((l + 1, s + k, e, depth + 1, right));
-                    stack.push((l, s, s + k, depth + 1, left));
-                }
+            }
+            Some(Split { axis, k, left, right }) => {
+                let l = nodes.len() as u32;
+                nodes[id as usize].count = 0;
+                nodes[id as usize].index = l;
+                nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+                nodes.push(BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 });
+                self.partition(axis, s, e, s + k);
+                Some([(l, s, s + k, depth + 1, left), (l + 1, s + k, e, depth + 1, right)])
             }
         }
     }

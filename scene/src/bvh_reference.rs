@@ -194,7 +194,7 @@ fn partition(order: &mut [Vec<u32>; 3], axis: usize, s: usize, e: usize, mid: us
 #[cfg(test)]
 mod tests {
     use super::super::bvh::tests::{soup, Lcg};
-    use super::super::bvh::{build_compacting, Bvh};
+    use super::super::bvh::{build_with, Bvh};
     use super::*;
 
     /// Node fields as bits, so that -0.0 and +0.0 differ.
@@ -204,9 +204,11 @@ mod tests {
 
     fn assert_same(p: &[f32], max_leaf: u32, what: &str) {
         let (nodes, order, st) = build(p, max_leaf);
-        for compact_at in [0, 2, 7, 64, 8192] {
-            let fast: Bvh = build_compacting(p, max_leaf, compact_at);
-            let w = format!("{what}, max_leaf {max_leaf}, compact_at {compact_at}");
+        // every compaction threshold, on one host thread and with the root's right subtree on a
+        // second one
+        for (compact_at, parallel_at) in [(0, usize::MAX), (2, usize::MAX), (7, usize::MAX), (64, usize::MAX), (8192, usize::MAX), (0, 2), (7, 2), (64, 2), (8192, 2)] {
+            let fast: Bvh = build_with(p, max_leaf, compact_at, parallel_at);
+            let w = format!("{what}, max_leaf {max_leaf}, compact_at {compact_at}, parallel_at {parallel_at}");
             assert_eq!(fast.nodes.len(), nodes.len(), "{w}: node count");
             let (a, b) = (bits(&fast.nodes), bits(&nodes));
             if let Some(i) = (0..a.len()).find(|&i| a[i] != b[i]) {
