@@ -85,7 +85,7 @@ fn plus_const(func: &Function, v: Value) -> Option<(Value, i64)> {
 
 /// Address arithmetic with the constants moved outwards, so that addresses differing by a
 /// constant share everything but the constant (which then folds into a load's immediate):
-/// `(x + c) << s` is `(x << s) + (c << s)`, `(x + c) * k` is `x * k + c * k`, and
+/// `(x + c) << s` is `(x << s) + (c << s)`, `(x + c) * k` (or `k * (x + c)`) is `x * k + c * k`, and
 /// `(a + c) + b` is `(a + b) + c`. In a BVH node test, the right child's six box words
 /// `bvh + 8 * (child + 1) + off` then reuse the left child's `bvh + 8 * child + off`, plus 8.
 /// Runs before the egraph, whose GVN merges the shared parts.
@@ -104,6 +104,8 @@ pub fn reassociate(func: &mut Function) {
                 let mut cur = FuncCursor::new(func).at_inst(i);
                 match opcode {
                     Opcode::Ishl | Opcode::Imul => {
+                        // `k * (x + c)` as well as `(x + c) * k`: C programmers write the scale first
+                        let (a, k) = if opcode == Opcode::Imul && iconst_of(cur.func, a).is_some() && iconst_of(cur.func, k).is_none() { (k, a) } else { (a, k) };
                         let (Some(s), Some((x, c))) = (iconst_of(cur.func, k), plus_const(cur.func, a)) else { continue };
                         let (inner, off) = if opcode == Opcode::Ishl {
                             if !(0..32).contains(&s) {
