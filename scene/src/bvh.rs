@@ -384,6 +384,14 @@ impl<'a> Builder<'a> {
         (glab, boxes, order)
     }
 
+    /// Take back positions [s, e) from a builder that worked on [`compact_copy`](Self::compact_copy)'s
+    /// copy: its final x order, in the global labels `glab`.
+    fn copy_back(&mut self, s: usize, e: usize, glab: &[u32], local_x_order: &[u32]) {
+        for (dst, &l) in self.order[0][s..e].iter_mut().zip(local_x_order) {
+            *dst = glab[l as usize];
+        }
+    }
+
     /// Build the subtree of node `id` over positions [s, e) on compact copies: the
     /// subtree's boxes in x order, labels renumbered to match, and its own scratch arrays.
     #[allow(clippy::too_many_arguments)]
@@ -391,9 +399,7 @@ impl<'a> Builder<'a> {
         let (glab, boxes, order) = self.compact_copy(s, e);
         let mut local = Builder::new(&boxes, order, self.max_leaf, self.base + s, 0);
         local.subtree(nodes, id, 0, e - s, depth, bb, stats);
-        for (dst, &l) in self.order[0][s..e].iter_mut().zip(&local.order[0]) {
-            *dst = glab[l as usize];
-        }
+        self.copy_back(s, e, &glab, &local.order[0]);
     }
 
     /// [`subtree`](Self::subtree) from the root over all `n` triangles, with the root's right
@@ -429,9 +435,7 @@ impl<'a> Builder<'a> {
         }
         nodes[rid as usize] = rnodes[0];
         nodes.extend_from_slice(&rnodes[1..]);
-        for (dst, &l) in self.order[0][rs..re].iter_mut().zip(&rorder) {
-            *dst = glab[l as usize];
-        }
+        self.copy_back(rs, re, &glab, &rorder);
         stats.leaves += rstats.leaves;
         stats.max_depth = stats.max_depth.max(rstats.max_depth);
         stats.max_leaf_triangles = stats.max_leaf_triangles.max(rstats.max_leaf_triangles);

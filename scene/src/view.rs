@@ -176,11 +176,12 @@ pub fn frame_points(pts: &[f32], window: [f32; 4]) -> ViewParams {
 /// interval [a, b] a point's projection x_q(s) runs from x_q(a) down to x_q(b) (the
 /// denominator is positive: `t` keeps every point in front of the eye), so a point whose
 /// x_q(a) is below the best x_q'(b) can never be the largest in that interval, and likewise for
-/// the smallest. At every one of the first steps, then every [`REFILTER`] steps, only the points that still can be are kept; the
-/// margin left for rounding is orders of magnitude above it, so the extremes are the same
-/// points, evaluated by the same expression, as over all points: the same bits
-/// ([`centre_shift_all`] is the reference a test holds this to). It made framing dragon-871k
-/// without a view file (about 480 passes over 871 k vertices) take 19.8 s.
+/// the smallest. At each of the first steps, then every [`REFILTER`] steps, only the points that
+/// still can be are kept; the margin left for rounding is orders of magnitude above it, so the
+/// extremes are the same points, evaluated by the same expression, as over all points: the same
+/// bits ([`centre_shift_all`] is the reference a test holds this to). Bisecting over every point
+/// made framing dragon-871k without a view file (about 480 passes over 871 k vertices) take
+/// 19.8 s.
 fn centre_shift(rel: &[[f64; 3]], t: f64, k: usize) -> f64 {
     /// Bisection steps between two filterings, after the first [`EVERY_STEP`] (which each halve the
     /// interval and filter: a filtering costs two evaluations per candidate, a step one).
@@ -198,25 +199,21 @@ fn centre_shift(rel: &[[f64; 3]], t: f64, k: usize) -> f64 {
     if a >= b {
         return 0.0;
     }
-    let mut hi_set: Vec<[f64; 3]> = rel.to_vec();
-    let mut lo_set: Vec<[f64; 3]> = vec![];
-    let mut split = false;
+    // The candidates for the largest and the smallest projection (step 0 filters every point).
+    let (mut hi_set, mut lo_set): (Vec<[f64; 3]>, Vec<[f64; 3]>) = (vec![], vec![]);
     for step in 0..60 {
         if step < EVERY_STEP || step % REFILTER == 0 {
             // Rounding of (q_k - s) / (q_z + t) is below 4 ulps of |q_k| + |s| over the smallest
             // denominator, plus 2 ulps of the result; the margin is 10^6 times that.
             let margin = 1e-9 * (1.0 + (big_q + a.abs().max(b.abs())) / small_den);
-            let src: &[[f64; 3]] = if split { &hi_set } else { rel };
-            let floor_hi = src.iter().map(|q| x(q, b)).fold(f64::NEG_INFINITY, f64::max);
-            let src_lo: &[[f64; 3]] = if split { &lo_set } else { rel };
+            let (src_hi, src_lo): (&[[f64; 3]], &[[f64; 3]]) = if step == 0 { (rel, rel) } else { (&hi_set, &lo_set) };
+            let floor_hi = src_hi.iter().map(|q| x(q, b)).fold(f64::NEG_INFINITY, f64::max);
             let ceil_lo = src_lo.iter().map(|q| x(q, a)).fold(f64::INFINITY, f64::min);
             let margin_hi = margin * (1.0 + floor_hi.abs());
             let margin_lo = margin * (1.0 + ceil_lo.abs());
-            let new_hi: Vec<[f64; 3]> = src.iter().filter(|q| x(q, a) >= floor_hi - margin_hi).copied().collect();
+            let new_hi: Vec<[f64; 3]> = src_hi.iter().filter(|q| x(q, a) >= floor_hi - margin_hi).copied().collect();
             let new_lo: Vec<[f64; 3]> = src_lo.iter().filter(|q| x(q, b) <= ceil_lo + margin_lo).copied().collect();
-            hi_set = new_hi;
-            lo_set = new_lo;
-            split = true;
+            (hi_set, lo_set) = (new_hi, new_lo);
         }
         let m = 0.5 * (a + b);
         let lo = lo_set.iter().map(|q| x(q, m)).fold(f64::INFINITY, f64::min);

@@ -7,8 +7,7 @@
 //! its instruction count.
 
 use crate::machine::thread::ThreadStatus;
-use crate::machine::exec::execute;
-use crate::machine::{Fault, FaultKind, Machine, Outcome};
+use crate::machine::{step, Fault, FaultKind, Machine, Outcome};
 use trax_isa::opcode::OPCODES;
 
 /// Instructions a thread runs before the next thread's turn.
@@ -83,11 +82,7 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
             for _ in 0..budget {
                 th.clock = th.executed;
                 let pc = th.pc as usize;
-                let Some(inst) = m.code.get(pc) else {
-                    let pc = th.pc;
-                    return Err(m.fault(t, FaultKind::PcOutOfRange { pc }));
-                };
-                match execute(th, &mut m.shared, inst) {
+                match step(th, &m.code, &mut m.shared) {
                     Outcome::Done => {
                         progress = true;
                         per_pc[pc] += 1;

@@ -219,20 +219,22 @@ impl Passes<'_> {
     /// Run `pass` on function `name`.
     fn step(&mut self, name: &str, pass: &Pass, func: &mut Function) {
         let p = pass.name;
-        let before = self.watch.as_ref().filter(|w| w.pass == p).map(|_| printable(func));
-        let twin = self.watch.as_ref().filter(|w| w.pass == p).and_then(|w| w.reference).map(|r| (r, func.clone()));
+        let watched = self.watch.as_ref().filter(|w| w.pass == p);
+        let before = watched.map(|_| printable(func));
+        let twin = watched.and_then(|w| w.reference).map(|r| (r, func.clone()));
         let cx = Cx { flags: &self.flags, function: name };
         self.t.time(p, || (pass.run)(func, &cx));
         verify(func, &self.flags, name, p);
         if let (Some(b), Some(w)) = (before, self.watch.as_deref_mut()) {
             w.runs += 1;
+            let after = printable(func);
             if let Some((reference, mut copy)) = twin {
                 reference(&mut copy);
-                if printable(&copy) != printable(func) {
+                if printable(&copy) != after {
                     w.differs.push(format!("{name}: {p} #{}", w.runs));
                 }
             }
-            w.text.push_str(&format!("; {p} #{} in {name}: before\n{b}\n; {p} #{} in {name}: after\n{}\n", w.runs, w.runs, printable(func)));
+            w.text.push_str(&format!("; {p} #{} in {name}: before\n{b}\n; {p} #{} in {name}: after\n{after}\n", w.runs, w.runs));
         }
     }
 

@@ -166,21 +166,21 @@ impl Machine {
         Ok(Machine { code: program.insts.clone(), program, threads, shared, config, live_regs })
     }
 
-    /// Execute one instruction of thread `t` (at its current PC).
-    #[inline]
-    pub fn step(&mut self, t: usize) -> Outcome {
-        let th = &mut self.threads[t];
-        let Some(inst) = self.code.get(th.pc as usize) else {
-            return Outcome::Fault(FaultKind::PcOutOfRange { pc: th.pc });
-        };
-        execute(th, &mut self.shared, inst)
-    }
-
     /// A fault report for thread `t` at its current PC.
     pub fn fault(&self, t: usize, kind: FaultKind) -> Fault {
         let th = &self.threads[t];
         Fault::new(kind, th, &self.program)
     }
+}
+
+/// Execute one instruction of thread `th` (at its current PC) of the program `code`. A free
+/// function over the machine's fields, so that a runner can hold one thread while it steps it.
+#[inline]
+pub fn step(th: &mut Thread, code: &[MachInst], shared: &mut Shared) -> Outcome {
+    let Some(inst) = code.get(th.pc as usize) else {
+        return Outcome::Fault(FaultKind::PcOutOfRange { pc: th.pc });
+    };
+    execute(th, shared, inst)
 }
 
 /// Refuse programs that use more registers than the machine has; return how many register
