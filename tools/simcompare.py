@@ -111,6 +111,9 @@ def outputs(d):
             j = json.load(open(path))
             j.pop("host", None)
             j.pop("phases", None)
+            j.pop("phases_s", None)
+            # the command line names the binary and the output files, which differ by design
+            j.get("inputs", {}).pop("command_line", None)
             got[f] = json.dumps(j, sort_keys=True, indent=1)
         elif f == "profile.txt":
             got[f] = masked(open(path).read())

@@ -7,7 +7,10 @@
 //! its instruction count.
 
 use crate::machine::thread::ThreadStatus;
-use crate::machine::{step, Fault, FaultKind, Machine, Outcome};
+use crate::machine::decoded::{Decoded, decode, exec_fast};
+use crate::machine::thread::Thread;
+use crate::machine::{Fault, FaultKind, Machine, Outcome, Shared, execute};
+use trax_isa::MachInst;
 use trax_isa::opcode::OPCODES;
 
 /// Instructions a thread runs before the next thread's turn.
@@ -48,7 +51,11 @@ pub fn run(m: &mut Machine, stop_cycle: Option<u64>) -> Result<(RunEnd, Function
 /// [`run`], with a progress bar on standard error when it is a terminal and `show_progress`.
 pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress: bool) -> Result<(RunEnd, FunctionalStats), Fault> {
     let n = m.threads.len();
-    let mut per_pc = vec![0u64; m.code.len()];
+    // the program decoded for the fast path, with its per-PC execution counts
+    let sp = m.shared.sp_reg;
+    let mut prog: Vec<Counted> =
+        m.code.iter().map(|i| Counted { d: decode(i, m.live_regs, sp, m.config.approx_fpinv), count: 0 }).collect();
+    assert!(m.threads.iter().all(|t| t.regs.len() == m.live_regs), "register files of live_regs entries");
     let limit = m.config.max_thread_instructions;
     let stop = stop_cycle.unwrap_or(u64::MAX);
     let mut stopped = vec![false; n];
@@ -78,27 +85,20 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
             // The stop and limit checks once per slice, not per instruction: the slice ends
             // where the first of them would (the next slice reports it).
             let budget = (SLICE as u64).min(stop - th.executed).min(limit - th.executed);
-            let mut ended = false;
-            for _ in 0..budget {
-                th.clock = th.executed;
-                let pc = th.pc as usize;
-                match step(th, &m.code, &mut m.shared) {
-                    Outcome::Done => {
-                        progress = true;
-                        per_pc[pc] += 1;
-                    }
-                    Outcome::Halt => {
-                        progress = true;
-                        ended = true;
-                        break;
-                    }
-                    Outcome::Blocked => {
-                        ended = true;
-                        break;
-                    }
-                    Outcome::Fault(k) => return Err(m.fault(t, k)),
+            let before = th.executed;
+            // SAFETY: every thread's register file is `live_regs` long (checked above) and
+            // `prog` was decoded for that length.
+            let end = unsafe { run_slice(th, &mut prog, &m.code, &mut m.shared, budget) };
+            progress |= th.executed > before;
+            let ended = match end {
+                SliceEnd::Budget => false,
+                SliceEnd::Halt => {
+                    progress = true;
+                    true
                 }
-            }
+                SliceEnd::Blocked => true,
+                SliceEnd::Fault(k) => return Err(m.fault(t, k)),
+            };
             // A slice cut short by the stop or the limit ends as the per-instruction checks
             // ended it: the limit faults now, before the other threads' turns.
             if !ended && budget < SLICE as u64 {
@@ -123,7 +123,7 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
         if crate::interrupt::requested() {
             let running = m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
             let cycle = m.threads.iter().map(|t| t.executed).max().unwrap_or(0);
-            return Ok((RunEnd::Interrupted { cycle, running }, stats(m, per_pc)));
+            return Ok((RunEnd::Interrupted { cycle, running }, stats(m, &prog)));
         }
         if !progress {
             if stopped.iter().any(|&s| s) {
@@ -133,14 +133,15 @@ pub fn run_with_progress(m: &mut Machine, stop_cycle: Option<u64>, show_progress
             return Err(m.fault(t, FaultKind::Deadlock));
         }
     }
-    let stats = stats(m, per_pc);
+    let stats = stats(m, &prog);
     let running: Vec<(u32, u32)> =
         m.threads.iter().filter(|t| t.status == ThreadStatus::Running).map(|t| (t.gid, t.pc)).collect();
     let end = if running.is_empty() { RunEnd::AllHalted } else { RunEnd::StopCycle { cycle: stop, running } };
     Ok((end, stats))
 }
 
-fn stats(m: &Machine, per_pc: Vec<u64>) -> FunctionalStats {
+fn stats(m: &Machine, prog: &[Counted]) -> FunctionalStats {
+    let per_pc: Vec<u64> = prog.iter().map(|c| c.count).collect();
     // Per opcode from per PC: one count per executed instruction instead of two.
     let mut per_opcode = vec![0u64; OPCODES.len()];
     for (inst, &k) in m.code.iter().zip(&per_pc) {
@@ -153,5 +154,77 @@ fn stats(m: &Machine, per_pc: Vec<u64>) -> FunctionalStats {
         per_thread,
         per_opcode,
         per_pc,
+    }
+}
+
+/// A decoded instruction and the number of times it executed (kept together: one line per
+/// instruction, touched once per execution).
+struct Counted {
+    d: Decoded,
+    count: u64,
+}
+
+/// How a thread's slice ended.
+enum SliceEnd {
+    /// It ran its budget.
+    Budget,
+    /// It reached `HALT`.
+    Halt,
+    /// It waits at a barrier or semaphore.
+    Blocked,
+    /// It faulted (the thread is at the faulting instruction, unchanged).
+    Fault(FaultKind),
+}
+
+/// Run thread `th` for up to `budget` instructions: the decoded fast path, with the PC pair
+/// and the count in locals, and the reference semantics ([`execute`] on `code`) for what the
+/// fast path leaves to them. The thread's state afterwards is what `budget` calls of
+/// [`execute`] at its PC (with `clock` set to the instruction count before each, as `CLOCK`
+/// reads it in this mode) would leave, `clock` aside (only `CLOCK` reads it, and it takes
+/// the reference path, which sets it first).
+///
+/// # Safety
+/// `prog` was decoded with a `live_regs` of at most `th.regs.len()`.
+#[inline(always)]
+unsafe fn run_slice(th: &mut Thread, prog: &mut [Counted], code: &[MachInst], sh: &mut Shared, budget: u64) -> SliceEnd {
+    let (mut pc, mut npc) = (th.pc, th.npc);
+    let mut executed = th.executed;
+    let end = executed + budget;
+    loop {
+        // the fast path, with the thread's parts borrowed once
+        let mut parts = th.parts();
+        let fell_out = loop {
+            if executed == end {
+                break false;
+            }
+            let Some(c) = prog.get_mut(pc as usize) else {
+                break true;
+            };
+            // SAFETY: the caller's guarantee.
+            let Some(next) = (unsafe { exec_fast(&mut parts, sh, &c.d, npc) }) else {
+                break true;
+            };
+            c.count += 1;
+            (pc, npc) = (npc, next);
+            executed += 1;
+        };
+        (th.pc, th.npc, th.executed) = (pc, npc, executed);
+        if !fell_out {
+            return SliceEnd::Budget;
+        }
+        // the reference path, for this one instruction
+        let Some(inst) = code.get(pc as usize) else {
+            return SliceEnd::Fault(FaultKind::PcOutOfRange { pc });
+        };
+        th.clock = executed;
+        match execute(th, sh, inst) {
+            Outcome::Done => {
+                prog[pc as usize].count += 1;
+                (pc, npc, executed) = (th.pc, th.npc, th.executed);
+            }
+            Outcome::Halt => return SliceEnd::Halt,
+            Outcome::Blocked => return SliceEnd::Blocked,
+            Outcome::Fault(k) => return SliceEnd::Fault(k),
+        }
     }
 }

@@ -47,6 +47,11 @@ pub trait Env {
     fn gmem_len(&self) -> usize;
     /// Read global word `i` (in range).
     fn load(&self, i: usize) -> u32;
+    /// Read global word `i`, or `None` if it is outside global memory.
+    #[inline(always)]
+    fn load_checked(&self, i: usize) -> Option<u32> {
+        (i < self.gmem_len()).then(|| self.load(i))
+    }
     /// Write global word `i` (in range).
     fn store(&mut self, i: usize, v: u32);
     /// Add to global word `i` as a float (in range).

@@ -36,6 +36,28 @@ fn b(x: f32) -> u32 {
     x.to_bits()
 }
 
+/// `x + y` with the NaN of the result fixed as x86's `addss` gives it with `x` as the first
+/// operand: a NaN `x`, quieted, whatever `y` is. (Rust leaves a NaN result's bits open, and
+/// the compiler may swap the operands of a commutative operation, which on x86 picks the
+/// other NaN when both are NaNs; this pins the choice, so every copy of the semantics, the
+/// reference one here and the fast path's, gives the same bits.) Otherwise the sum.
+#[inline(always)]
+pub fn fp_add(x: f32, y: f32) -> f32 {
+    if x.is_nan() { quiet(x) } else { x + y }
+}
+
+/// `x * y`, with the NaN rule of [`fp_add`].
+#[inline(always)]
+pub fn fp_mul(x: f32, y: f32) -> f32 {
+    if x.is_nan() { quiet(x) } else { x * y }
+}
+
+/// A NaN made quiet (the top mantissa bit set), as x86 returns a signalling NaN operand.
+#[inline(always)]
+fn quiet(x: f32) -> f32 {
+    f32::from_bits(x.to_bits() | 0x0040_0000)
+}
+
 /// The result of an FPINV-family unit: the exact f32 result, or its approximation.
 #[inline(always)]
 fn fpinv_unit(th: &Thread, exact: f32) -> f32 {
@@ -181,9 +203,9 @@ pub fn execute<E: Env>(th: &mut Thread, sh: &mut E, inst: &MachInst) -> Outcome 
             }
         }
         // ---- FP ----
-        AddS | FpAddL => set!(a0, b(f(r(th, a1)) + f(r(th, a2)))),
+        AddS | FpAddL => set!(a0, b(fp_add(f(r(th, a1)), f(r(th, a2))))),
         SubS | FpSubL => set!(a0, b(f(r(th, a1)) - f(r(th, a2)))),
-        MulS | FpMulL => set!(a0, b(f(r(th, a1)) * f(r(th, a2)))),
+        MulS | FpMulL => set!(a0, b(fp_mul(f(r(th, a1)), f(r(th, a2))))),
         // The FPINV unit family, exact unless `--approx-rcp-rsqrt` (super::approx).
         DivS | FpDivL => set!(a0, b(fpinv_unit(th, f(r(th, a1)) / f(r(th, a2))))),
         FpInv => set!(a0, b(fpinv_unit(th, 1.0 / f(r(th, a1))))),

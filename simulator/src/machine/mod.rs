@@ -1,12 +1,15 @@
 //! The architectural state of a TRaX chip and how it is built from a program and a memory
 //! image: per-thread registers and local stores, shared global memory, global registers.
 //!
-//! Both execution modes drive the same state through [`exec::execute`]: the functional
-//! runner ([`crate::functional`]) and the cycle-level model. An instruction's effect is
+//! Both execution modes drive the same state through the same semantics: the pre-decoded
+//! fast path of the common instructions ([`decoded`]) and [`exec::execute`], the reference
+//! for everything (the fast path hands it what it does not do). The functional runner
+//! ([`crate::functional`]) and the cycle-level model use both. An instruction's effect is
 //! computed when it issues; timing is modelled separately, as in simtrax.
 
 pub use trax_isa::approx;
 pub mod debug_print;
+pub mod decoded;
 pub mod env;
 pub mod exec;
 pub mod fault;
@@ -89,11 +92,15 @@ impl env::Env for Shared {
     fn load(&self, i: usize) -> u32 {
         self.gmem[i]
     }
+    #[inline(always)]
+    fn load_checked(&self, i: usize) -> Option<u32> {
+        self.gmem.get(i).copied()
+    }
     fn store(&mut self, i: usize, v: u32) {
         self.gmem[i] = v;
     }
     fn fp_add(&mut self, i: usize, v: f32) {
-        self.gmem[i] = (f32::from_bits(self.gmem[i]) + v).to_bits();
+        self.gmem[i] = exec::fp_add(f32::from_bits(self.gmem[i]), v).to_bits();
     }
     fn globals_len(&self) -> usize {
         self.globals.len()
@@ -171,16 +178,6 @@ impl Machine {
         let th = &self.threads[t];
         Fault::new(kind, th, &self.program)
     }
-}
-
-/// Execute one instruction of thread `th` (at its current PC) of the program `code`. A free
-/// function over the machine's fields, so that a runner can hold one thread while it steps it.
-#[inline]
-pub fn step(th: &mut Thread, code: &[MachInst], shared: &mut Shared) -> Outcome {
-    let Some(inst) = code.get(th.pc as usize) else {
-        return Outcome::Fault(FaultKind::PcOutOfRange { pc: th.pc });
-    };
-    execute(th, shared, inst)
 }
 
 /// Refuse programs that use more registers than the machine has; return how many register
