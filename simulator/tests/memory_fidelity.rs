@@ -25,6 +25,7 @@
 use traxsim::machine::MachineConfig;
 use traxsim::testing::run_timed_with;
 use traxsim::timing::TimingOptions;
+use traxsim::timing::stats::Stall;
 
 /// The benchmark kernel (our text; same shape as simtrax's `mem.s`).
 const STRIDED: &str = "\tREG\t$HI\n\tREG\t$LO\n\tREG\t$zero\n\tREG\t$at\n\tREG\t$2\n\tREG\t$3\n\tREG\t$4\n\tREG\t$5\n\tREG\t$6\n\tREG\t$7\n\tREG\t$sp\n\tREG\t$ra\n\
@@ -46,7 +47,7 @@ enum Rates {
     Exact,
     /// Within 0.02 (and cycles within 2 %).
     Close,
-    /// Not yet: only cycles within 2 % (the DRAM scheduling or the L2 bank rule differs; see
+    /// Not yet: only cycles within 2 % (USIMM's scheduling of DRAM reads differs; see
     /// docs/timing-model.md).
     Differ,
 }
@@ -85,11 +86,11 @@ const CASES: &[Case] = &[
     case(1, 32, 512, D2, true, [192_228, 64_000, 8_188, 55_812, 51_812], Exact),
     case(4, 32, 512, D2, true, [193_360, 256_000, 134_084, 121_916, 100_996], Close),
     case(1, 32, 32768, D2, true, [192_215, 64_000, 51_914, 12_086, 8_086], Exact),
-    case(4, 32, 32768, D2, true, [192_561, 256_000, 221_032, 34_968, 14_272], Differ),
+    case(4, 32, 32768, D2, true, [192_561, 256_000, 221_032, 34_968, 14_272], Close),
     case(4, 32, 32768, D2, false, [193_737, 256_000, 75_477, 180_523, 36_436], Differ),
     // L2 sweep
     case(4, 32, D1, 4096, true, [194_241, 256_000, 218_736, 37_264, 0], Close),
-    case(4, 32, D1, 16384, true, [194_759, 256_000, 211_180, 44_820, 9_034], Differ),
+    case(4, 32, D1, 16384, true, [194_759, 256_000, 211_180, 44_820, 9_034], Close),
     case(4, 32, D1, 524288, true, [192_236, 256_000, 157_893, 98_107, 82_107], Close),
     case(4, 32, D1, 524288, false, [193_324, 256_000, 23_433, 232_567, 216_567], Differ),
 ];
@@ -178,4 +179,38 @@ fn banked_dram_latencies_are_simtraxs() {
     // CLOCK, the LOAD one cycle later, addu when the value is ready, CLOCK one later
     let got: Vec<u32> = (0..addrs.len()).map(|i| m.threads[0].regs[20 + i + 7] - 2).collect();
     assert_eq!(got, [30, 16, 1, 30, 4]);
+}
+
+/// Two TMs whose threads load words of one L2 bank in the same cycle: as in simtrax
+/// (`L2Cache::IssueInstruction` refuses a load whose bank was used this cycle), the second
+/// TM's load is refused and its thread issues it again the next cycle, so its latency from
+/// the first attempt is one cycle longer and the L2 counts one bank conflict. The load's
+/// destination is its base register, so a retry that did not restore it would load from the
+/// loaded value instead.
+#[test]
+fn a_load_refused_by_a_busy_l2_bank_retries_the_next_cycle() {
+    // thread of TM k: $21 = 4096 + 2112k (another line and DRAM channel, the same L2 bank of
+    // 8); time the load
+    let body = "LOADIMM $21, 4096\nsll $22, $CID, 6\naddu $21, $21, $22\nsll $22, $CID, 11\naddu $21, $21, $22\nCLOCK $23\nLOAD $21, $21, 0\naddu $24, $21, $21\nCLOCK $25\nsubu $20, $25, $23\n";
+    let src = traxsim::testing::with_preamble(&format!("{body}\njr $ra\nnop"));
+    let mut gmem = vec![0; 1 << 15];
+    gmem[4096] = 7;
+    gmem[4096 + 2048 + 64] = 9;
+    for fixed in [true, false] {
+        let chip = MachineConfig { num_tms: 2, threads_per_tm: 1, max_thread_instructions: 10_000, ..Default::default() };
+        let opts = TimingOptions { fixed_dram: fixed, ..Default::default() };
+        let (m, r, _) = run_timed_with(&src, gmem.clone(), chip, None, opts);
+        let r = r.unwrap();
+        let latency: Vec<u32> = m.threads.iter().map(|t| t.regs[20 + 7]).collect();
+        let loaded: Vec<u32> = m.threads.iter().map(|t| t.regs[21 + 7]).collect();
+        assert_eq!(loaded, [7, 9], "fixed DRAM {fixed}: the retried load reads its own address");
+        assert_eq!(latency[1], latency[0] + 1, "fixed DRAM {fixed}: {latency:?}");
+        assert_eq!(r.l2.bank_conflicts, 1, "fixed DRAM {fixed}");
+        // the refused attempt is not counted as an access, a miss or an issue
+        assert_eq!((r.l1.accesses, r.l1.misses, r.l2.accesses), (2, 2, 2), "fixed DRAM {fixed}");
+        assert_eq!(r.tms[0].issued, r.tms[1].issued, "fixed DRAM {fixed}");
+        // the refused thread waited one cycle to issue (a queued request would have issued at
+        // once and waited for its operand instead)
+        assert_eq!(r.totals.stall[Stall::Unit as usize], 1, "fixed DRAM {fixed}");
+    }
 }

@@ -93,6 +93,12 @@ fn check(j: &Value, s: &Simtrax, dram_tol: f64) {
         // simtrax adds a stray area x 1e-6 for units whose area the config gives
         assert!((ours - theirs).abs() <= 1.5e-6, "area part {k}: {ours:.6} against simtrax's {theirs:.6}");
     }
+    // traxsim's cycles are within 1.5 % of simtrax's here (a frame this small ends when its
+    // last few pixels do, which any change of the thread schedule moves)
+    let cycles = j["cycles"].as_u64().unwrap();
+    assert!((cycles as f64 / s.cycles as f64 - 1.0).abs() < 0.015, "{cycles} cycles against simtrax's {}", s.cycles);
+    // DRAM energy is mostly background power x time: compared per cycle, at simtrax's cycles
+    let time = s.cycles as f64 / cycles as f64;
     let e = &j["energy_j"];
     let ls = f(e, "local_store");
     let mut energy = ["functional_units", "l1", "l2", "icache", "local_store", "register_files", "dram", "total"].map(|k| f(e, k));
@@ -100,19 +106,18 @@ fn check(j: &Value, s: &Simtrax, dram_tol: f64) {
     energy[7] += ls;
     let parts: f64 = energy[..7].iter().sum();
     assert!((parts - energy[7]).abs() < 1e-12, "the parts add up to the total");
-    for (k, (ours, theirs)) in energy[..7].iter().zip(s.energy).enumerate() {
+    for (k, (&ours, theirs)) in energy[..7].iter().zip(s.energy).enumerate() {
         // printed with 6 decimals; the parts counted from instructions and loads are exact
-        let tol = if k == 6 { dram_tol * theirs } else { 5e-7 + 1e-3 * theirs };
-        assert!((ours - theirs).abs() <= tol, "energy part {k}: {ours:.9} J against simtrax's {theirs:.6} J");
+        let (ours, tol) = if k == 6 { (ours * time, dram_tol * theirs) } else { (ours, 5e-7 + 1e-3 * theirs) };
+        assert!((ours - theirs).abs() <= tol, "energy part {k}: {ours:.9} J (at simtrax's cycles) against simtrax's {theirs:.6} J");
     }
     // simtrax's total to more digits: its power x its run time
     let total = s.power_w * s.cycles as f64 / 1e9;
     assert!((total - s.energy[7]).abs() < 1e-6);
     let tol = if s.energy[6] > 0.0 { dram_tol } else { 1e-4 };
-    assert!((energy[7] - total).abs() <= tol * total, "energy {:.9} J against simtrax's {total:.9} J", energy[7]);
-    // power = energy x frames per second; traxsim's cycles are within 1 % of simtrax's here
-    let cycles = j["cycles"].as_u64().unwrap();
-    assert!((cycles as f64 / s.cycles as f64 - 1.0).abs() < 0.015, "{cycles} cycles against simtrax's {}", s.cycles);
+    let ours = energy[7] - energy[6] * (1.0 - time);
+    assert!((ours - total).abs() <= tol * total, "energy {ours:.9} J (DRAM at simtrax's cycles) against simtrax's {total:.9} J");
+    // power = energy x frames per second
     let power = f(j, "power_w");
     assert!((power - (energy[7] - ls) * 1e9 / cycles as f64).abs() < 1e-9 * power.max(1.0));
     // rays per joule and per second per mm2 follow from the same figures
@@ -136,8 +141,8 @@ fn default_chip_with_banked_dram_matches_simtrax() {
     // no tables given: the built-in entries cover default.config
     let j = run(&d, &["--num-thread-procs", "32", "--num-cores", "4"]);
     assert_eq!(j["costs_missing"].as_array().unwrap().len(), 0);
-    // DRAM energy from the banked model's activity: within 0.5 % of USIMM's
-    check(&j, &simtrax, 5e-3);
+    // DRAM energy from the banked model's activity: within 0.2 % of USIMM's per cycle
+    check(&j, &simtrax, 2e-3);
 }
 
 #[test]

@@ -8,7 +8,7 @@ use super::cache::{Lookup, PENDING};
 use super::decode::{PcInfo, Special};
 use super::params::FETCHES_PER_BANK;
 use super::stats::{PcStats, Stall};
-use super::tm::{Ctx, MemReq, PENDING_SLOT, TState, ThreadTiming, Tm, TmEnv};
+use super::tm::{Ctx, LoadReq, MemReq, PENDING_SLOT, TState, ThreadTiming, Tm, TmEnv};
 use crate::machine::thread::{Thread, ThreadStatus};
 use crate::machine::{Fault, FaultKind, Outcome, execute};
 use trax_isa::Unit;
@@ -182,6 +182,8 @@ impl Tm {
             return self.fail(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx);
         }
         th.clock = c;
+        // what undoing a load needs, should the L2 refuse it in phase B
+        let undo = if pi.memory { (th.regs.get(pi.defs[0] as usize).copied().unwrap_or(0), self.th[t].last_issue) } else { (0, 0) };
         match execute(th, env, &pi.inst) {
             Outcome::Done => {}
             Outcome::Blocked => {
@@ -203,7 +205,7 @@ impl Tm {
             }
         }
         let slot = if in_range {
-            match self.memory_access(t, c, pi, gaddr, ctx, env) {
+            match self.memory_access(t, c, pi, gaddr, undo, ctx, env) {
                 PENDING => PENDING_SLOT,
                 ready => ready << 16 | pi.tag as u64,
             }
@@ -229,7 +231,8 @@ impl Tm {
     }
 
     /// The L1 side of an issued `LOAD` (its result's ready cycle, or [`PENDING`]) or `STORE`.
-    fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, ctx: &Ctx, env: &mut TmEnv) -> u64 {
+    #[allow(clippy::too_many_arguments)]
+    fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, undo: (u32, u64), ctx: &Ctx, env: &mut TmEnv) -> u64 {
         self.l1.use_bank(gaddr, c);
         if pi.special == Special::Store {
             self.l1.store();
@@ -237,18 +240,18 @@ impl Tm {
             env.d.any = true;
             return c + pi.latency as u64;
         }
-        let dest = pi.defs[0];
+        let req = LoadReq { t: t as u32, reg: pi.defs[0], addr: gaddr, old: undo.0, last_issue: undo.1 };
         match self.l1.lookup(gaddr, c) {
             Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
             Lookup::Filling(PENDING) => {
-                env.d.mem.push(MemReq::Merge(t as u32, dest, gaddr));
+                env.d.mem.push(MemReq::Merge(req));
                 env.d.any = true;
                 PENDING
             }
             Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
             Lookup::Miss => {
                 self.l1.start_fill(gaddr, PENDING);
-                env.d.mem.push(MemReq::Load(t as u32, dest, gaddr));
+                env.d.mem.push(MemReq::Load(req));
                 env.d.any = true;
                 PENDING
             }

@@ -4,7 +4,9 @@
 
 use super::cache::{Cache, Lookup};
 use super::dram::Dram;
-use super::tm::{Ctx, GWrite, MemReq};
+use super::tm::{Ctx, GWrite, LoadReq, MemReq, Tm};
+use super::stats::PcStats;
+use crate::machine::thread::Thread;
 use super::Part;
 use crate::machine::env::AtomicOp;
 use std::io::Write;
@@ -29,6 +31,47 @@ pub struct MemSys {
 }
 
 impl MemSys {
+    /// An L1 miss of cycle `c` reaches the L2. As in simtrax (`L2Cache::IssueInstruction`), a
+    /// load whose L2 bank another TM's access took this cycle is refused: the thread retries
+    /// it next cycle, and nothing of this attempt is counted but the L2's bank conflict.
+    #[allow(clippy::too_many_arguments)]
+    fn l2_load(&mut self, li: usize, tm: &mut Tm, threads: &mut [Thread], ps: &mut PcStats, ctx: &Ctx, c: u64, r: &LoadReq) {
+        let l2 = &mut self.l2s[li];
+        if !l2.bank_free(r.addr, c) {
+            l2.stats.bank_conflicts += 1;
+            tm.l1.cancel_fill(r.addr);
+            tm.l1.uncount_miss();
+            tm.refuse_load(r, c, threads, ps);
+            return;
+        }
+        l2.use_bank(r.addr, c);
+        // simtrax looks the L2 up in the cycle the load issued
+        // (L2Cache::IssueInstruction from L1Cache::AcceptInstruction)
+        let ready = match l2.lookup(r.addr, c) {
+            Lookup::Hit => c + self.l1_hit + self.l2_hit,
+            // the L2 hit latency plus what remains of the fill, after the L1's
+            Lookup::Filling(f) => f.max(c) + self.l1_hit + self.l2_hit,
+            Lookup::Miss => match self.dram {
+                Dram::Fixed { .. } => {
+                    // the L2 line is valid when MEMORY's latency has passed after the L2's;
+                    // the load one L1 hit later
+                    self.dram.access(r.addr, c, false);
+                    l2.start_fill(r.addr, c + self.l2_hit + self.mem_latency);
+                    c + self.l1_hit + self.l2_hit + self.mem_latency
+                }
+                Dram::Banked { .. } => {
+                    // USIMM wakes the load and validates both lines when the data arrives; no
+                    // cache latency is added
+                    let done = self.dram.access(r.addr, c, false);
+                    l2.start_fill(r.addr, done);
+                    done
+                }
+            },
+        };
+        tm.l1.resolve_fill(r.addr, ready);
+        tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
+    }
+
     /// Phase B of cycle `c`. Within a TM: global writes, output, global-register operations,
     /// then memory-system requests; barrier waiters wake if any global register changed.
     pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
@@ -101,43 +144,25 @@ impl MemSys {
                 if d.mem.is_empty() {
                     continue;
                 }
-                let l2 = &mut self.l2s[tm.index / self.tms_per_l2];
+                let li = tm.index / self.tms_per_l2;
                 for req in d.mem.drain(..) {
                     match req {
-                        MemReq::Load(t, reg, addr) => {
-                            // simtrax looks the L2 up in the cycle the load issued
-                            // (L2Cache::IssueInstruction from L1Cache::AcceptInstruction)
-                            let at = l2.take_bank_from(addr, c);
-                            l2.stats.bank_conflicts += at - c;
-                            let ready = match l2.lookup(addr, at) {
-                                Lookup::Hit => at + self.l1_hit + self.l2_hit,
-                                // the L2 hit latency plus what remains of the fill, after the L1's
-                                Lookup::Filling(f) => f.max(at) + self.l1_hit + self.l2_hit,
-                                Lookup::Miss => match self.dram {
-                                    Dram::Fixed { .. } => {
-                                        // the L2 line is valid when MEMORY's latency has passed
-                                        // after the L2's; the load one L1 hit later
-                                        self.dram.access(addr, at, false);
-                                        l2.start_fill(addr, at + self.l2_hit + self.mem_latency);
-                                        at + self.l1_hit + self.l2_hit + self.mem_latency
-                                    }
-                                    Dram::Banked { .. } => {
-                                        // USIMM wakes the load and validates both lines when
-                                        // the data arrives; no cache latency is added
-                                        let done = self.dram.access(addr, at, false);
-                                        l2.start_fill(addr, done);
-                                        done
-                                    }
-                                },
-                            };
-                            tm.l1.resolve_fill(addr, ready);
-                            tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
-                        }
-                        MemReq::Merge(t, reg, addr) => {
-                            let ready = tm.l1.fill_time(addr).unwrap_or(c) + self.l1_hit;
-                            tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
-                        }
+                        MemReq::Load(r) => self.l2_load(li, tm, threads, &mut part.pcstats, ctx, c, &r),
+                        MemReq::Merge(r) => match tm.l1.fill_time(r.addr) {
+                            Some(at) => {
+                                let ready = at + self.l1_hit;
+                                tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, &mut part.pcstats);
+                            }
+                            None => {
+                                // the load it merged with was refused: in simtrax no transfer
+                                // of the line is on the bus, so this load asks the L2 itself
+                                tm.l1.stats.hit_under_miss -= 1;
+                                tm.l1.start_fill(r.addr, super::cache::PENDING);
+                                self.l2_load(li, tm, threads, &mut part.pcstats, ctx, c, &r);
+                            }
+                        },
                         MemReq::Store(addr) => {
+                            let l2 = &mut self.l2s[li];
                             let at = l2.take_bank_from(addr, c);
                             l2.stats.bank_conflicts += at - c;
                             l2.store();

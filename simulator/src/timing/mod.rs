@@ -112,7 +112,7 @@ impl Part {
     }
 
     /// Phase A of cycle `c` for every TM of the part.
-    fn phase_a(&mut self, c: u64, ctx: &Ctx, trace: bool) {
+    fn phase_a(&mut self, c: u64, ctx: &Ctx) {
         let Part { tms, deferred, threads, first_thread, tpt, pcstats, .. } = self;
         for (tm, d) in tms.iter_mut().zip(deferred.iter_mut()) {
             if !tm.active_at(c) {
@@ -125,9 +125,6 @@ impl Part {
             }
             self.halted_tms += (tm.halt_cycle == Some(c)) as usize;
             self.deferred_any |= d.any;
-        }
-        if trace {
-            self.trace_now(c, ctx);
         }
     }
 }
@@ -195,7 +192,7 @@ impl Workers {
             let c = self.cycle.load(Ordering::Acquire);
             let mut slot = self.slots[w].lock().expect("a worker slot");
             if let Some(part) = slot.as_mut() {
-                part.phase_a(c, ctx, false);
+                part.phase_a(c, ctx);
             }
             drop(slot);
             if self.done.fetch_add(1, Ordering::AcqRel) + 2 == self.slots.len() {
@@ -383,7 +380,7 @@ fn cycle_loop(
             j.start_cycle(c, parts, mem);
         }
         if hosts == 1 {
-            parts[0].phase_a(c, ctx, text_now);
+            parts[0].phase_a(c, ctx);
         } else {
             // hand every other part to its worker, do the first here, take them back
             for (w, p) in parts.iter_mut().enumerate().skip(1) {
@@ -392,30 +389,26 @@ fn cycle_loop(
             workers.done.store(0, Ordering::Release);
             workers.cycle.store(c, Ordering::Release);
             workers.start();
-            parts[0].phase_a(c, ctx, text_now);
+            parts[0].phase_a(c, ctx);
             workers.wait();
             for (w, p) in parts.iter_mut().enumerate().skip(1) {
                 *p = workers.slots[w].lock().expect("a worker slot").take().expect("the worker returns its part");
-                if text_now {
-                    // workers do not trace; trace their TMs here (the states are as phase A left them)
-                    p.trace_now(c, ctx);
-                }
             }
         }
         if let Some(f) = parts.iter_mut().find_map(|p| p.fault.take()) {
             return Err(f);
         }
+        mem.phase_b(c, parts, ctx, out);
+        // the traces show the cycle as phase B left it: a load the L2 refused did not issue
         if text_now {
             for p in parts.iter_mut() {
+                p.trace_now(c, ctx);
                 let _ = trace_out.write_all(&p.trace);
                 p.trace.clear();
             }
         }
         if trace_now && let Some(j) = json.as_deref_mut() {
             j.threads(c, parts, ctx);
-        }
-        mem.phase_b(c, parts, ctx, out);
-        if trace_now && let Some(j) = json.as_deref_mut() {
             j.memory(c, parts, mem);
         }
         let tms = || parts.iter().flat_map(|p| p.tms.iter());

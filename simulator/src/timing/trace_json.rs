@@ -288,8 +288,9 @@ impl TraceJson {
         self.prev_dram = (d.reads, d.writes);
     }
 
-    /// After phase A of cycle `c` (before phase B changes thread states): every thread's issue
-    /// or stall, and the per-TM unit and thread-state counters.
+    /// After phase B of cycle `c` (so that a load the L2 refused shows as not issued; a thread
+    /// phase B woke from a barrier still shows at it): every thread's issue or stall, and the
+    /// per-TM unit and thread-state counters.
     pub(super) fn threads(&mut self, c: u64, parts: &[Part], ctx: &Ctx) {
         let per_tm = self.per_tm();
         let n_units = self.units.len();
@@ -469,6 +470,8 @@ fn state_key(tm: &Tm, t: usize, c: u64, ctx: &Ctx) -> Key {
             let kind = if op == trax_isa::Opcode::Load as u16 { Stall::Memory } else { Stall::Operand };
             stall(kind, r as u32 | (op as u32) << 16)
         }
+        // woken from a barrier at the end of the cycle (phase B)
+        TState::Ready if th.since > c => stall(Stall::Sync, 0),
         TState::Ready => {
             let pi = &ctx.pcinfo[pc as usize];
             let u = pi.unit as usize;
