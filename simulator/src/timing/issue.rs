@@ -59,60 +59,59 @@ impl Tm {
         for w in 0..self.snap.len() {
             self.snap[w] = self.fetch_bits[w] | self.ready_bits[w];
         }
-        let (start, n) = (self.start, self.n);
-        for (lo, hi) in [(start, n), (0, start)] {
-            let mut w = lo >> 6;
-            while w << 6 < hi {
-                let mut m = self.snap[w];
-                if ports == 0 {
-                    // no fetch port left: only Ready threads can still act
-                    m &= self.ready_bits[w];
-                }
-                if w == lo >> 6 {
-                    m &= u64::MAX << (lo & 63);
-                }
-                let top = hi - (w << 6);
-                if top < 64 {
-                    m &= (1u64 << top) - 1;
-                }
-                while m != 0 {
-                    let t = w << 6 | m.trailing_zeros() as usize;
-                    m &= m - 1;
-                    if self.th[t].state == TState::Ready {
-                        let ThreadTiming { pc, since, .. } = self.th[t];
-                        let pi = &ctx.pcinfo[pc as usize];
-                        if self.unit_used[pi.unit as usize] < self.width[pi.unit as usize]
-                            && self.issue(t, pc, since, c, pi, ctx, threads, env, ps) == Issue::Fault
-                        {
-                            return false;
-                        }
-                        continue;
-                    }
-                    // a Fetch thread
-                    if ports == 0 {
-                        continue;
-                    }
-                    if !single_bank {
-                        let pc = self.th[t].pc;
-                        let within = match self.bank_mask {
-                            Some(m) => pc & m,
-                            None => pc % ctx.params.icache_banks,
-                        };
-                        let bank = (self.icache_base[t] + within) as usize;
-                        if self.fetch_used[bank] >= FETCHES_PER_BANK {
-                            continue;
-                        }
-                        self.fetch_used[bank] += 1;
-                    }
-                    ports -= 1;
-                    if !self.fetch(t, c, ctx, threads, env, ps) {
+        // Threads start..n, then 0..start: the words from start's up, then from 0 back to
+        // start's, the first time its bits from start up, the last time those below (a bitset
+        // has no bits at or above n).
+        let (start, words) = (self.start, self.snap.len());
+        let sw = start >> 6;
+        for k in 0..=words {
+            let w = if sw + k < words { sw + k } else { sw + k - words };
+            let mut m = self.snap[w];
+            if k == 0 {
+                m &= u64::MAX << (start & 63);
+            } else if k == words {
+                m &= (1u64 << (start & 63)) - 1;
+            }
+            if ports == 0 {
+                // no fetch port left: only Ready threads can still act
+                m &= self.ready_bits[w];
+            }
+            while m != 0 {
+                let t = w << 6 | m.trailing_zeros() as usize;
+                m &= m - 1;
+                if self.th[t].state == TState::Ready {
+                    let ThreadTiming { pc, since, .. } = self.th[t];
+                    let pi = &ctx.pcinfo[pc as usize];
+                    if self.unit_used[pi.unit as usize] < self.width[pi.unit as usize]
+                        && self.issue(t, pc, since, c, pi, ctx, threads, env, ps) == Issue::Fault
+                    {
                         return false;
                     }
-                    if ports == 0 {
-                        m &= self.ready_bits[w];
-                    }
+                    continue;
                 }
-                w += 1;
+                // a Fetch thread
+                if ports == 0 {
+                    continue;
+                }
+                if !single_bank {
+                    let pc = self.th[t].pc;
+                    let within = match self.bank_mask {
+                        Some(m) => pc & m,
+                        None => pc % ctx.params.icache_banks,
+                    };
+                    let bank = (self.icache_base[t] + within) as usize;
+                    if self.fetch_used[bank] >= FETCHES_PER_BANK {
+                        continue;
+                    }
+                    self.fetch_used[bank] += 1;
+                }
+                ports -= 1;
+                if !self.fetch(t, c, ctx, threads, env, ps) {
+                    return false;
+                }
+                if ports == 0 {
+                    m &= self.ready_bits[w];
+                }
             }
         }
         true

@@ -37,9 +37,6 @@ use std::sync::atomic::AtomicU32;
 use std::sync::atomic::Ordering::Relaxed;
 use trax_isa::{MachInst, Opcode, Program, Unit};
 
-/// The end of the issue-order list.
-pub(super) const NO_THREAD: u32 = u32::MAX;
-
 /// A scoreboard entry whose ready cycle is not known yet.
 pub(super) const PENDING_SLOT: u64 = u64::MAX;
 
@@ -234,12 +231,12 @@ pub struct Tm {
     pub(super) start: usize,
     /// Whether `start` issued since it was chosen (only its issue can change the choice).
     pub(super) start_stale: bool,
-    /// The threads in the order of their last issue, oldest first (a list linked through
-    /// these arrays; [`NO_THREAD`] ends it), so the longest-idle thread is found at its head.
+    /// The threads in the order of their last issue, oldest first, so the longest-idle
+    /// thread is found at its head: a circular list linked through these arrays, with entry
+    /// `n` as its sentinel (its next is the head, its previous the tail), so that moving a
+    /// thread needs no test for the ends.
     pub(super) lru_prev: Vec<u32>,
     pub(super) lru_next: Vec<u32>,
-    pub(super) lru_head: u32,
-    pub(super) lru_tail: u32,
     /// The sum of its threads' last issue cycles (0 for a thread that never issued): the TM
     /// with the smallest goes first in phase B, as simtrax clocks first the TM whose threads
     /// issued longest ago.
@@ -292,10 +289,9 @@ impl Tm {
             snap: vec![0; n.div_ceil(64).max(1)],
             start: 0,
             start_stale: false,
-            lru_prev: (0..n as u32).map(|t| if t == 0 { NO_THREAD } else { t - 1 }).collect(),
-            lru_next: (0..n as u32).map(|t| if t + 1 == n as u32 { NO_THREAD } else { t + 1 }).collect(),
-            lru_head: if n == 0 { NO_THREAD } else { 0 },
-            lru_tail: if n == 0 { NO_THREAD } else { n as u32 - 1 },
+            // 0, 1, .., n - 1 after the sentinel n
+            lru_prev: (0..=n as u32).map(|t| if t == 0 { n as u32 } else { t - 1 }).collect(),
+            lru_next: (0..=n as u32).map(|t| if t == n as u32 { 0 } else { t + 1 }).collect(),
             issue_sum: 0,
             sleepers: Sleepers::new(n),
             sync_waiters: Vec::new(),
@@ -348,13 +344,14 @@ impl Tm {
             u64::MAX => 0,
             x => x,
         };
-        let mut t = self.lru_head;
-        if t == NO_THREAD {
+        let end = self.n as u32;
+        let mut t = self.lru_next[self.n];
+        if t == end {
             return 0;
         }
         let oldest = last(t);
         let mut best = t;
-        while t != NO_THREAD && last(t) == oldest {
+        while t != end && last(t) == oldest {
             best = best.min(t);
             t = self.lru_next[t as usize];
         }
@@ -362,18 +359,20 @@ impl Tm {
     }
 
     /// Thread `t` issued: it moves to the end of the issue-order list.
-    #[inline]
+    #[inline(always)]
     pub(super) fn issued_last(&mut self, t: u32) {
-        if self.lru_tail == t {
+        let end = self.n as u32;
+        let tail = self.lru_prev[end as usize];
+        if tail == t {
             return;
         }
         let (p, n) = (self.lru_prev[t as usize], self.lru_next[t as usize]);
-        if p == NO_THREAD { self.lru_head = n } else { self.lru_next[p as usize] = n }
+        self.lru_next[p as usize] = n;
         self.lru_prev[n as usize] = p;
-        self.lru_prev[t as usize] = self.lru_tail;
-        self.lru_next[t as usize] = NO_THREAD;
-        self.lru_next[self.lru_tail as usize] = t;
-        self.lru_tail = t;
+        self.lru_prev[t as usize] = tail;
+        self.lru_next[t as usize] = end;
+        self.lru_next[tail as usize] = t;
+        self.lru_prev[end as usize] = t;
     }
 
     /// Every thread reached HALT in cycle `c`.
@@ -436,21 +435,22 @@ impl Tm {
             u64::MAX => 0,
             v => v,
         };
+        let end = self.n as u32;
         // unlink
         let (p, n) = (self.lru_prev[t as usize], self.lru_next[t as usize]);
-        if p == NO_THREAD { self.lru_head = n } else { self.lru_next[p as usize] = n }
-        if n == NO_THREAD { self.lru_tail = p } else { self.lru_prev[n as usize] = p }
-        // before the first thread that issued later
+        self.lru_next[p as usize] = n;
+        self.lru_prev[n as usize] = p;
+        // before the first thread that issued later (or the sentinel: at the end)
         let k = key(self, t);
-        let mut u = self.lru_head;
-        while u != NO_THREAD && key(self, u) <= k {
+        let mut u = self.lru_next[end as usize];
+        while u != end && key(self, u) <= k {
             u = self.lru_next[u as usize];
         }
-        let before = if u == NO_THREAD { self.lru_tail } else { self.lru_prev[u as usize] };
+        let before = self.lru_prev[u as usize];
         self.lru_prev[t as usize] = before;
         self.lru_next[t as usize] = u;
-        if before == NO_THREAD { self.lru_head = t } else { self.lru_next[before as usize] = t }
-        if u == NO_THREAD { self.lru_tail = t } else { self.lru_prev[u as usize] = t }
+        self.lru_next[before as usize] = t;
+        self.lru_prev[u as usize] = t;
     }
 
     /// Write the result of a deferred global-register operation.
