@@ -1,9 +1,12 @@
 //! `traxsim --bench`: the simulator's own speed on a compute-bound and a memory-bound
 //! program (the shapes of simtrax's measured `loop.s` and `mem.s`, simtrax-machine.md §8) and
 //! on the hand-written ray caster and the compiled BVH kernel and path tracer, in timing mode on
-//! 1 and N host threads and in functional mode, side by side in one run; then OBJ loading and
+//! 1 and N host threads and in functional mode, side by side in one run; then the ray-tracing
+//! runs of issue 13 (bvh.s and pathtracer.s on the built-in Cornell box and on dragon-871k,
+//! 4 x 32 and 32 x 32 chips, default.config and 4 icaches x 16 banks); then OBJ loading and
 //! BVH building on the real models under `$TRAX_SCENES` (default `../shared/scenes`). Prints
-//! Markdown tables for docs/PERFORMANCE.md.
+//! Markdown tables for docs/PERFORMANCE.md (`tools/simtrax_side_by_side.py` runs the same
+//! ray-tracing runs on simtrax for the ratio).
 
 use crate::config::ChipConfig;
 use crate::functional;
@@ -110,6 +113,96 @@ fn scene_rows() -> Result<(), String> {
     Ok(())
 }
 
+/// One ray-tracing run of [`raytracing_rows`].
+struct RtRun {
+    kernel: &'static str,
+    src: &'static str,
+    /// `None`: the built-in Cornell box; else a model folder under [`scenes_dir`].
+    model: Option<&'static str>,
+    size: u32,
+    samples: u32,
+    depth: u32,
+}
+
+/// The ray-tracing runs of issue 13 on 1 host thread (timing and functional): simulated
+/// instructions per host second, where the simulator's time goes on real kernels. Each row
+/// is the best of 3 (dragon-871k: one run; its scene is built once per kernel).
+fn raytracing_rows() -> Result<(), String> {
+    let dir = scenes_dir();
+    let bvh = include_str!("../../kernels/bvh.s");
+    let path = include_str!("../../kernels/pathtracer.s");
+    let runs = [
+        RtRun { kernel: "bvh.s", src: bvh, model: None, size: 64, samples: 1, depth: 1 },
+        RtRun { kernel: "pathtracer.s", src: path, model: None, size: 32, samples: 2, depth: 2 },
+        RtRun { kernel: "bvh.s", src: bvh, model: Some("dragon-871k"), size: 64, samples: 1, depth: 1 },
+        RtRun { kernel: "pathtracer.s", src: path, model: Some("dragon-871k"), size: 32, samples: 2, depth: 2 },
+    ];
+    // (label, TMs, threads per TM, icaches, banks)
+    let chips = [("4 x 32, default.config", 4, 32, 1, 1), ("4 x 32, 4 icaches x 16 banks", 4, 32, 4, 16), ("32 x 32, default.config", 32, 32, 1, 1)];
+    println!("
+Ray-tracing runs (1 host thread; best of 3, dragon-871k once; skipped when a model is absent)
+");
+    println!("| kernel | scene | image | chip | simulated instructions | cycles | timing s | timing M instr/s | functional s | functional M instr/s |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    let chip_cfg = ChipConfig::default_config();
+    for run in &runs {
+        let (model, view, light) = match run.model {
+            None => (None, None, None),
+            Some(name) => {
+                let file = |ext: &str| dir.join(name).join(format!("{name}.{ext}"));
+                if !file("obj").exists() {
+                    continue;
+                }
+                (Some(file("obj")), Some(file("view")).filter(|p| p.exists()), Some(file("light")).filter(|p| p.exists()))
+            }
+        };
+        let reps = if run.model.is_some() { 1 } else { 3 };
+        let prog = Arc::new(trax_isa::assemble(run.kernel, run.src).map_err(|e| e.to_string())?);
+        for &(label, tms, tpt, icaches, banks) in &chips {
+            let opts = SceneOptions {
+                model: model.clone(),
+                view_file: view.clone(),
+                light_file: light.clone(),
+                width: run.size,
+                height: run.size,
+                num_samples: run.samples,
+                ray_depth: run.depth,
+                num_tms: tms,
+                threads_per_tm: tpt,
+                ..Default::default()
+            };
+            let (image, _) = scene::build_image(&opts).map_err(|e| e.to_string())?;
+            let cfg = MachineConfig { num_tms: tms, threads_per_tm: tpt, ..Default::default() };
+            let topts = TimingOptions { num_icaches: icaches, num_icache_banks: banks, ..Default::default() };
+            let (mut timed, mut func) = (f64::MAX, f64::MAX);
+            let (mut instr, mut cycles) = (0, 0);
+            for _ in 0..reps {
+                let mut m = Machine::new(prog.clone(), image.words.clone(), cfg.clone(), Box::new(std::io::sink())).map_err(|e| e.to_string())?;
+                let t0 = Instant::now();
+                let r = timing::run(&mut m, timing::params(&chip_cfg, &topts)?, &topts).map_err(|f| f.render(run.kernel))?;
+                timed = timed.min(t0.elapsed().as_secs_f64());
+                let t = r.total();
+                (instr, cycles) = (t.issued + t.nops, r.cycles);
+                let mut m = Machine::new(prog.clone(), image.words.clone(), cfg.clone(), Box::new(std::io::sink())).map_err(|e| e.to_string())?;
+                let t0 = Instant::now();
+                functional::run(&mut m, None).map_err(|f| f.render(run.kernel))?;
+                func = func.min(t0.elapsed().as_secs_f64());
+            }
+            let spp = if run.samples > 1 { format!(", {} spp, depth {}", run.samples, run.depth) } else { String::new() };
+            println!(
+                "| {} | {} | {}x{}{spp} | {label} | {instr} | {cycles} | {timed:.3} | {:.1} | {func:.3} | {:.1} |",
+                run.kernel,
+                run.model.unwrap_or("built-in Cornell"),
+                run.size,
+                run.size,
+                instr as f64 / timed / 1e6,
+                instr as f64 / func / 1e6
+            );
+        }
+    }
+    Ok(())
+}
+
 /// Run the benchmark and print the table; `threads` is the multi-threaded column's count.
 pub fn run(threads: usize) -> Result<(), String> {
     let chip = ChipConfig::default_config();
@@ -152,5 +245,6 @@ pub fn run(threads: usize) -> Result<(), String> {
             println!("| {} | {mode} | {instr} | {cyc} | {secs:.3} | {:.1} | {cps} | {vs} |", case.name, ips / 1e6);
         }
     }
+    raytracing_rows()?;
     scene_rows()
 }
