@@ -1,4 +1,4 @@
-//! The BVH builder as it was before the restructure of `bvh.rs` (one comparison sort per axis,
+//! The BVH builder as it was before the restructure of the builder (`bvh/`) (one comparison sort per axis,
 //! f32::min/max boxes folded in x order at every node, every split costed with its division):
 //! kept, for tests only, as the reference the fast builder must agree with bit for bit, node for
 //! node and triangle for triangle.
@@ -194,7 +194,7 @@ fn partition(order: &mut [Vec<u32>; 3], axis: usize, s: usize, e: usize, mid: us
 #[cfg(test)]
 mod tests {
     use super::super::bvh::tests::{soup, Lcg};
-    use super::super::bvh::{build_with, Bvh};
+    use super::super::bvh::{build_with, Bvh, Plan};
     use super::*;
 
     /// Node fields as bits, so that -0.0 and +0.0 differ.
@@ -204,11 +204,14 @@ mod tests {
 
     fn assert_same(p: &[f32], max_leaf: u32, what: &str) {
         let (nodes, order, st) = build(p, max_leaf);
-        // every compaction threshold, on one host thread and with the root's right subtree on a
-        // second one
-        for (compact_at, parallel_at) in [(0, usize::MAX), (2, usize::MAX), (7, usize::MAX), (64, usize::MAX), (8192, usize::MAX), (0, 2), (7, 2), (64, 2), (8192, 2)] {
-            let fast: Bvh = build_with(p, max_leaf, compact_at, parallel_at);
-            let w = format!("{what}, max_leaf {max_leaf}, compact_at {compact_at}, parallel_at {parallel_at}");
+        // every compaction threshold on one host thread; on two and three threads, tasks split
+        // down to a few triangles, compaction below and above the task size, and tasks only
+        // at the root
+        let one = |compact_at| Plan { compact_at, threads: 1, task_at: 0 };
+        let pool = |compact_at, threads, task_at| Plan { compact_at, threads, task_at };
+        for plan in [one(0), one(2), one(7), one(64), one(8192), pool(0, 2, 1), pool(7, 2, 2), pool(2, 2, 9), pool(64, 2, 16), pool(8192, 2, 300), pool(7, 3, 5), pool(8192, 3, 40), pool(64, 2, p.len() / 9 - 1)] {
+            let fast: Bvh = build_with(p, max_leaf, plan);
+            let w = format!("{what}, max_leaf {max_leaf}, {plan:?}");
             assert_eq!(fast.nodes.len(), nodes.len(), "{w}: node count");
             let (a, b) = (bits(&fast.nodes), bits(&nodes));
             if let Some(i) = (0..a.len()).find(|&i| a[i] != b[i]) {
@@ -318,11 +321,15 @@ mod tests {
             let t = thread_cpu();
             let (nodes, order, _) = build(&mesh.positions, 8);
             let slow = thread_cpu() - t;
-            let t = thread_cpu();
             let fast = super::super::bvh::build(&mesh.positions, 8);
-            let quick = thread_cpu() - t;
+            let quick = fast.stats.build_cpu.as_secs_f64();
             assert!(bits(&fast.nodes) == bits(&nodes) && fast.order == order, "{}: tree differs", obj.display());
-            eprintln!("{}: {} triangles, identical trees; reference {slow:.3} s, fast {quick:.3} s (thread CPU time)", obj.display(), order.len());
+            // and on one thread, and on three (whatever this host has)
+            for threads in [1, 3] {
+                let other = build_with(&mesh.positions, 8, Plan { threads, ..super::super::bvh::DEFAULT_PLAN });
+                assert!(bits(&other.nodes) == bits(&nodes) && other.order == order, "{}: tree differs on {threads} threads", obj.display());
+            }
+            eprintln!("{}: {} triangles, identical trees; reference {slow:.3} s (thread CPU time), fast {quick:.3} s (CPU time of all its threads)", obj.display(), order.len());
         }
     }
 }
