@@ -889,9 +889,7 @@ mod tests {
         use Opcode::*;
         let risk = |o: Opcode| o.info().risk();
         assert_eq!(risk(Div), Risk::DivideByZero);
-        for o in [Load] {
-            assert_eq!(risk(o), Risk::GlobalAddress);
-        }
+        assert_eq!(risk(Load), Risk::GlobalAddress);
         for o in [Lw, Lwc1, Lb, Lbu, Lh, Lhu, Lwl, Lwr] {
             assert_eq!(risk(o), Risk::LocalAddress, "{o:?}");
         }

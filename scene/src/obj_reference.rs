@@ -33,8 +33,6 @@ pub(crate) fn load_obj(path: &Path, warnings: &mut Vec<String>) -> Result<Mesh, 
     load_obj_source(&src, &read_mtl, warnings)
 }
 
-/// Reads a material library by the name written after `mtllib`.
-
 /// Load OBJ text; `read_mtl` supplies material libraries.
 pub(crate) fn load_obj_source(src: &Source<'_>, read_mtl: &MtlReader<'_>, warnings: &mut Vec<String>) -> Result<Mesh, SceneError> {
     let scan = scan(src)?;

@@ -36,7 +36,7 @@ pub fn fraction(counter: u32, work: u64, halted: usize, threads: usize) -> f64 {
 
 /// The time left at `fraction` done after `elapsed`, once it can be told (1 % done).
 pub fn time_left(elapsed: Duration, fraction: f64) -> Option<Duration> {
-    (fraction >= 0.01 && fraction < 1.0).then(|| elapsed.mul_f64((1.0 - fraction) / fraction))
+    (0.01..1.0).contains(&fraction).then(|| elapsed.mul_f64((1.0 - fraction) / fraction))
 }
 
 /// `1 h 02 min`, `3 min 05 s`, `42 s`.
@@ -67,7 +67,7 @@ impl Progress {
     /// Whether loop turn `turn` should update the bar (cheap; inline in the loops).
     #[inline]
     pub fn due(&self, turn: u64) -> bool {
-        self.enabled && turn % CHECK_EVERY == 0
+        self.enabled && turn.is_multiple_of(CHECK_EVERY)
     }
 
     /// Show where the run is: `at` (`cycle 123` or `456 instructions per thread`), the work

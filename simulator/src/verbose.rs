@@ -118,7 +118,7 @@ pub fn chip(c: &ChipConfig, shape: (u32, u32, u32), functional: bool, fixed_dram
     }
     if let Some(m) = c.memory {
         let dram = if fixed_dram { format!("fixed latency {} cycles (--disable-usimm)", m.latency) } else { "banked DRAM model".to_string() };
-        let _ = writeln!(s, "  memory: {} MiB, {} bytes/cycle, {dram}", m.size_words * 4 >> 20, m.bandwidth);
+        let _ = writeln!(s, "  memory: {} MiB, {} bytes/cycle, {dram}", (m.size_words * 4) >> 20, m.bandwidth);
     }
     s
 }

@@ -96,31 +96,31 @@ fn validate(root: &Value, schema: &Value, v: &Value, at: &str, errors: &mut Vec<
             return;
         }
     }
-    if let (Some(min), Some(x)) = (s.get("minimum").and_then(Value::as_f64), v.as_f64()) {
-        if x < min {
-            errors.push(format!("{at}: {x} < minimum {min}"));
-        }
+    if let (Some(min), Some(x)) = (s.get("minimum").and_then(Value::as_f64), v.as_f64())
+        && x < min
+    {
+        errors.push(format!("{at}: {x} < minimum {min}"));
     }
-    if let Some(e) = s.get("enum").and_then(Value::as_array) {
-        if !e.contains(v) {
-            errors.push(format!("{at}: {v} not in {e:?}"));
-        }
+    if let Some(e) = s.get("enum").and_then(Value::as_array)
+        && !e.contains(v)
+    {
+        errors.push(format!("{at}: {v} not in {e:?}"));
     }
-    if let Some(c) = s.get("const") {
-        if c != v {
-            errors.push(format!("{at}: {v} is not {c}"));
-        }
+    if let Some(c) = s.get("const")
+        && c != v
+    {
+        errors.push(format!("{at}: {v} is not {c}"));
     }
     if let Some(a) = v.as_array() {
-        if let Some(n) = s.get("minItems").and_then(Value::as_u64) {
-            if (a.len() as u64) < n {
-                errors.push(format!("{at}: fewer than {n} items"));
-            }
+        if let Some(n) = s.get("minItems").and_then(Value::as_u64)
+            && (a.len() as u64) < n
+        {
+            errors.push(format!("{at}: fewer than {n} items"));
         }
-        if let Some(n) = s.get("maxItems").and_then(Value::as_u64) {
-            if (a.len() as u64) > n {
-                errors.push(format!("{at}: more than {n} items"));
-            }
+        if let Some(n) = s.get("maxItems").and_then(Value::as_u64)
+            && (a.len() as u64) > n
+        {
+            errors.push(format!("{at}: more than {n} items"));
         }
         if let Some(items) = s.get("items") {
             for (i, x) in a.iter().enumerate() {
