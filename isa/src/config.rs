@@ -4,9 +4,11 @@
 //!
 //! ```text
 //! FPADD 2 2            # NAME latency width [area energy]
-//! L1 1 8192 4 4        # L1|L2 hit_latency capacity_words banks log2(line_words) [area energy]
+//! L1 1 8192 4 4        # LEVEL hit_latency capacity_words banks log2(line_words) [area energy]
 //! MEMORY 100 536870912 # latency size_words [bandwidth bytes/cycle, default 256]
 //! ```
+//! Cache levels (`LEVEL`: `L1`, `L2`) are the rows of [`CACHE_LEVELS`], which says how each is
+//! shared; the parser, the cycle-level model, the report and the area and energy iterate over it.
 //! Lines starting with `#` and blank lines are skipped. The built-in default equals simtrax's
 //! `samples/configs/default.config`. Unlike simtrax, an unknown or malformed line is an error
 //! (simtrax prints a message and carries on with garbage). The optional area (mm²) and energy
@@ -38,6 +40,67 @@ pub struct CacheConfig {
     pub log2_line_words: u32,
 }
 
+/// How many instances of a cache level the chip has and which TMs share one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sharing {
+    /// One per TM.
+    PerTm,
+    /// One per cluster of `--num-TMs` TMs (the L2: `--num-l2s` of them).
+    PerCluster,
+    /// One for the whole chip.
+    PerChip,
+}
+
+impl Sharing {
+    /// Instances on a chip of `clusters` x `tms_per_cluster` TMs.
+    pub fn instances(self, tms_per_cluster: usize, clusters: usize) -> usize {
+        match self {
+            Sharing::PerTm => tms_per_cluster * clusters,
+            Sharing::PerCluster => clusters,
+            Sharing::PerChip => 1,
+        }
+    }
+    /// TMs that share one instance (TM `k` uses instance `k / tms_per_instance`).
+    pub fn tms_per_instance(self, tms_per_cluster: usize, clusters: usize) -> usize {
+        match self {
+            Sharing::PerTm => 1,
+            Sharing::PerCluster => tms_per_cluster.max(1),
+            Sharing::PerChip => (tms_per_cluster * clusters).max(1),
+        }
+    }
+}
+
+/// One level of the data-cache hierarchy: a row of [`CACHE_LEVELS`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CacheLevel {
+    /// Its config line's name, also the report's (`L1`).
+    pub name: &'static str,
+    /// Its key in traxsim's `--stats-json`, area and energy (`l1`).
+    pub key: &'static str,
+    /// Whether the cycle-level model needs its line. A level that is not required and has no
+    /// line is not on the chip: nothing in the report, area or energy mentions it.
+    pub required: bool,
+    /// Which TMs share an instance.
+    pub sharing: Sharing,
+    /// What its instances are called in the report's documentation (`L1 data caches`).
+    pub plural: &'static str,
+}
+
+/// The data-cache levels, nearest the TM first. The first is the L1, looked up when a load
+/// issues; every other level is looked up at the end of the cycle (traxsim's phase B), in
+/// this order, a miss going on to the next and the last to main memory.
+pub const CACHE_LEVELS: [CacheLevel; 2] = [
+    CacheLevel { name: "L1", key: "l1", required: true, sharing: Sharing::PerTm, plural: "L1 data caches" },
+    CacheLevel { name: "L2", key: "l2", required: true, sharing: Sharing::PerCluster, plural: "L2 caches" },
+];
+
+/// Number of [`CACHE_LEVELS`].
+pub const CACHE_LEVEL_COUNT: usize = CACHE_LEVELS.len();
+/// The L1's index in [`CACHE_LEVELS`].
+pub const L1: usize = 0;
+/// The L2's index in [`CACHE_LEVELS`].
+pub const L2: usize = 1;
+
 /// Main memory.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MemoryConfig {
@@ -53,7 +116,7 @@ pub struct MemoryConfig {
 /// The optional area and energy columns of a config line.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GivenCost {
-    /// Area in mm² (per unit for functional units, per cache for L1/L2).
+    /// Area in mm² (per unit for functional units, per cache for cache levels).
     pub area_mm2: Option<f32>,
     /// Energy in nJ per operation (functional units) or per access (caches).
     pub energy_nj: Option<f32>,
@@ -67,19 +130,15 @@ pub struct ChipConfig {
     /// Per unit class (indexed by `Unit as usize`); `None` when the file has no line for it.
     /// Built-in units (local store, register file, global registers) are always present.
     pub units: Vec<Option<UnitConfig>>,
-    /// L1 data cache, one per TM.
-    pub l1: Option<CacheConfig>,
-    /// L2, one per cluster.
-    pub l2: Option<CacheConfig>,
+    /// Per cache level (indexed like [`CACHE_LEVELS`]); `None` when the file has no line for it.
+    pub caches: [Option<CacheConfig>; CACHE_LEVEL_COUNT],
     /// Main memory.
     pub memory: Option<MemoryConfig>,
     /// Area and energy columns per unit class (indexed like `units`; both FPINV units get
     /// the FPINV line's), default when absent.
     pub unit_costs: Vec<GivenCost>,
-    /// The L1 line's area and energy columns.
-    pub l1_cost: GivenCost,
-    /// The L2 line's area and energy columns.
-    pub l2_cost: GivenCost,
+    /// Each cache level's area and energy columns (indexed like [`CACHE_LEVELS`]).
+    pub cache_costs: [GivenCost; CACHE_LEVEL_COUNT],
     /// The config text (for `--stats-json`'s inputs and its hash).
     pub text: String,
 }
@@ -143,12 +202,10 @@ impl ChipConfig {
         let mut c = ChipConfig {
             source: file.to_string(),
             units: vec![None; Unit::COUNT],
-            l1: None,
-            l2: None,
+            caches: [None; CACHE_LEVEL_COUNT],
             memory: None,
             unit_costs: vec![GivenCost::default(); Unit::COUNT],
-            l1_cost: GivenCost::default(),
-            l2_cost: GivenCost::default(),
+            cache_costs: [GivenCost::default(); CACHE_LEVEL_COUNT],
             text: text.to_string(),
         };
         // Built-in units (no config line) answer in one cycle, and every thread has its own.
@@ -203,25 +260,22 @@ impl ChipConfig {
                 }
                 continue;
             }
-            match name {
-                "L1" | "L2" => {
-                    let cache = CacheConfig {
-                        hit_latency: num(1, "a hit latency")? as u32,
-                        capacity_words: num(2, "a capacity in words")? as u32,
-                        banks: num(3, "a bank count")? as u32,
-                        log2_line_words: num(4, "log2 of the line size in words")? as u32,
-                    };
-                    let given = cost(5, "(zero or more)")?;
-                    check_extra(7)?;
-                    if !cache.capacity_words.is_power_of_two() || cache.banks == 0 || cache.log2_line_words > 10 || (1u32 << cache.log2_line_words) > cache.capacity_words {
-                        return Err(err(col0, format!("`{name}` needs a power-of-two capacity of at least one line, at least one bank and a line of at most 1024 words")));
-                    }
-                    if name == "L1" {
-                        (c.l1, c.l1_cost) = (Some(cache), given);
-                    } else {
-                        (c.l2, c.l2_cost) = (Some(cache), given);
-                    }
+            if let Some(level) = CACHE_LEVELS.iter().position(|l| l.name == name) {
+                let cache = CacheConfig {
+                    hit_latency: num(1, "a hit latency")? as u32,
+                    capacity_words: num(2, "a capacity in words")? as u32,
+                    banks: num(3, "a bank count")? as u32,
+                    log2_line_words: num(4, "log2 of the line size in words")? as u32,
+                };
+                let given = cost(5, "(zero or more)")?;
+                check_extra(7)?;
+                if !cache.capacity_words.is_power_of_two() || cache.banks == 0 || cache.log2_line_words > 10 || (1u32 << cache.log2_line_words) > cache.capacity_words {
+                    return Err(err(col0, format!("`{name}` needs a power-of-two capacity of at least one line, at least one bank and a line of at most 1024 words")));
                 }
+                (c.caches[level], c.cache_costs[level]) = (Some(cache), given);
+                continue;
+            }
+            match name {
                 "MEMORY" => {
                     c.memory = Some(MemoryConfig {
                         latency: num(1, "a latency in cycles")? as u32,
@@ -232,14 +286,17 @@ impl ChipConfig {
                 }
                 "STREAM" => {} // simtrax's stream memory: no instruction traxsim runs uses it
                 _ => {
-                        return Err(err(col0, format!("unknown unit `{name}`: expected {}, L1, L2 or MEMORY", unit_line_names().join(", "))));
+                    let levels: Vec<&str> = CACHE_LEVELS.iter().map(|l| l.name).collect();
+                    return Err(err(col0, format!("unknown unit `{name}`: expected {}, {} or MEMORY", unit_line_names().join(", "), levels.join(", "))));
                 }
             }
         }
-        if let (Some(l1), Some(l2)) = (c.l1, c.l2)
-            && l1.log2_line_words != l2.log2_line_words
+        // one line size throughout: a fill moves one line from level to level
+        let mut given = CACHE_LEVELS.iter().zip(&c.caches).filter_map(|(l, k)| k.map(|k| (l.name, k.log2_line_words)));
+        if let Some((first, size)) = given.next()
+            && let Some((other, _)) = given.find(|&(_, s)| s != size)
         {
-            return Err(ConfigError { file: file.into(), line: 0, col: 0, message: "the L1 and L2 line sizes must match".into() });
+            return Err(ConfigError { file: file.into(), line: 0, col: 0, message: format!("the {first} and {other} line sizes must match") });
         }
         Ok(c)
     }
@@ -260,9 +317,14 @@ impl ChipConfig {
     /// The parameters of a unit class, if configured.
     pub fn unit(&self, u: Unit) -> Option<UnitConfig> {
         if u == Unit::GlobalMem {
-            return self.l1.map(|l| UnitConfig { latency: l.hit_latency, width: l.banks });
+            return self.caches[L1].map(|l| UnitConfig { latency: l.hit_latency, width: l.banks });
         }
         self.units[u.index()]
+    }
+
+    /// A cache level's parameters ([`L1`], [`L2`], ... index [`CACHE_LEVELS`]), if configured.
+    pub fn cache(&self, level: usize) -> Option<CacheConfig> {
+        self.caches[level]
     }
 
     /// Refuse a program that uses an instruction whose unit the config lacks (simtrax:
@@ -314,8 +376,8 @@ mod tests {
         assert_eq!(c.unit(Unit::FpDiv), Some(UnitConfig { latency: 16, width: 1 }));
         assert_eq!(c.unit(Unit::FpInvSqrt), Some(UnitConfig { latency: 16, width: 1 }));
         assert_eq!(c.unit(Unit::Debug), Some(UnitConfig { latency: 1, width: 100 }));
-        assert_eq!(c.l1, Some(CacheConfig { hit_latency: 1, capacity_words: 8192, banks: 4, log2_line_words: 4 }));
-        assert_eq!(c.l2, Some(CacheConfig { hit_latency: 3, capacity_words: 131072, banks: 8, log2_line_words: 4 }));
+        assert_eq!(c.cache(L1), Some(CacheConfig { hit_latency: 1, capacity_words: 8192, banks: 4, log2_line_words: 4 }));
+        assert_eq!(c.cache(L2), Some(CacheConfig { hit_latency: 3, capacity_words: 131072, banks: 8, log2_line_words: 4 }));
         assert_eq!(c.memory, Some(MemoryConfig { latency: 100, size_words: 536870912, bandwidth: 256 }));
     }
 
@@ -343,8 +405,8 @@ mod tests {
             assert_eq!(c.unit_costs[u.index()], GivenCost { area_mm2: Some(0.2), energy_nj: None });
         }
         assert_eq!(c.unit_costs[Unit::FpMul.index()], GivenCost::default());
-        assert_eq!(c.l1_cost, GivenCost { area_mm2: Some(0.5), energy_nj: Some(0.25) });
-        assert_eq!(c.l2_cost, GivenCost::default());
+        assert_eq!(c.cache_costs[L1], GivenCost { area_mm2: Some(0.5), energy_nj: Some(0.25) });
+        assert_eq!(c.cache_costs[L2], GivenCost::default());
     }
 
     #[test]

@@ -16,6 +16,7 @@ pub mod config;
 pub mod functional;
 pub mod inputs;
 pub mod interrupt;
+pub mod levels;
 pub mod machine;
 pub mod power;
 pub mod profile;

@@ -1,7 +1,9 @@
 //! The end-of-run report: one data structure, printed as text (`Display`) or JSON
 //! (`--stats-json`, with the total as a top-level `cycles` field).
 
+use crate::config::{CACHE_LEVELS, CacheLevel};
 use crate::functional::FunctionalStats;
+use crate::levels::{LevelFigure, PerLevel};
 use crate::timing::stats::{STALL_KINDS, Stall};
 use crate::timing::TimingResult;
 use schemars::JsonSchema;
@@ -155,7 +157,7 @@ pub struct UnitUse {
 }
 
 /// One cache level (all instances summed): the counters and the hit rate, flat in the JSON.
-#[derive(Clone, Debug, Serialize, JsonSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, JsonSchema)]
 pub struct CacheReport {
     /// Accesses, hits, misses, hits under miss, stores and bank-conflict cycles.
     #[serde(flatten)]
@@ -264,10 +266,9 @@ pub struct Report {
     pub stalls: Option<Stalls>,
     /// Unit utilisation (timing mode).
     pub units: Vec<UnitUse>,
-    /// L1 (timing mode).
-    pub l1: Option<CacheReport>,
-    /// L2 (timing mode).
-    pub l2: Option<CacheReport>,
+    /// Each cache level (`l1`, `l2`, ...; timing mode, null otherwise).
+    #[serde(flatten)]
+    pub caches: PerLevel<CacheFigures>,
     /// DRAM (timing mode).
     pub dram: Option<DramReport>,
     /// Global memory image in words.
@@ -290,6 +291,18 @@ pub struct Report {
     pub host: Host,
     /// Host wall-clock time per phase, in seconds.
     pub phases_s: PhaseSeconds,
+}
+
+/// A cache level's counters in [`Report`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CacheFigures;
+
+impl LevelFigure for CacheFigures {
+    type Value = Option<CacheReport>;
+    fn description(l: &CacheLevel) -> String {
+        format!("{} (timing mode).", l.name)
+    }
+    const REQUIRED: bool = false;
 }
 
 fn unit_name(u: Unit) -> String {
@@ -333,8 +346,8 @@ impl Report {
             tms: vec![],
             stalls: None,
             units: vec![],
-            l1: None,
-            l2: None,
+            // the levels every chip has, null (a timed run fills them in)
+            caches: PerLevel::from_fn(|i| CACHE_LEVELS[i].required, |_| None),
             dram: None,
             memory_words: info.memory_words,
             cycle_estimate: None,
@@ -401,8 +414,7 @@ impl Report {
                 }
             })
             .collect();
-        rep.l1 = Some(cache_report(&r.l1));
-        rep.l2 = Some(cache_report(&r.l2));
+        rep.caches = PerLevel::from_fn(|i| r.cache(i).is_some() || CACHE_LEVELS[i].required, |i| r.cache(i).map(cache_report));
         let d = &r.dram;
         rep.dram = Some(DramReport {
             model: if r.fixed_dram { "fixed".into() } else { "banked".into() },
@@ -415,8 +427,7 @@ impl Report {
         if let Some(costs) = &info.costs {
             let e = costs.energy(&crate::power::Activity {
                 per_opcode: &t.per_opcode,
-                l1_loads: r.l1.accesses - r.l1.stores,
-                l2_loads: r.l2.accesses - r.l2.stores,
+                cache_loads: std::array::from_fn(|i| r.cache(i).map_or(0, |c| c.accesses - c.stores)),
                 cycles: r.cycles,
                 clock_hz: info.clock_mhz * 1e6,
                 dram_channels: (!r.fixed_dram).then_some(&d.channels[..]),
@@ -557,11 +568,12 @@ impl fmt::Display for Report {
                 writeln!(f, "  {:<19} {:>7.2}% ({} issued, width {})", u.unit, u.utilisation_pct, u.issued, u.width)?;
             }
         }
-        for (name, c) in [("L1", &self.l1), ("L2", &self.l2)] {
+        for (level, c) in self.caches.iter() {
             if let Some(c) = c {
                 writeln!(
                     f,
-                    "{name}: {} accesses, {} hits, {} misses ({} hit under miss), {} stores, {} bank-conflict cycles, hit rate {}",
+                    "{}: {} accesses, {} hits, {} misses ({} hit under miss), {} stores, {} bank-conflict cycles, hit rate {}",
+                    level.name,
                     c.counts.accesses,
                     c.counts.hits,
                     c.counts.misses,

@@ -104,11 +104,12 @@ pub fn chip(c: &ChipConfig, shape: (u32, u32, u32), functional: bool, fixed_dram
         .filter_map(|u| c.unit(*u).map(|k| format!("{} {}/{}", u.config_name().unwrap_or("?"), k.latency, k.width)))
         .collect();
     let _ = writeln!(s, "  units (latency/width): {}", units.join(", "));
-    for (name, cache) in [("L1", c.l1), ("L2", c.l2)] {
+    for (level, cache) in crate::config::CACHE_LEVELS.iter().zip(c.caches) {
         if let Some(k) = cache {
             let _ = writeln!(
                 s,
-                "  {name}: {} KiB, {} banks, {}-word lines, hit latency {}",
+                "  {}: {} KiB, {} banks, {}-word lines, hit latency {}",
+                level.name,
                 k.capacity_words / 256,
                 k.banks,
                 1u32 << k.log2_line_words,

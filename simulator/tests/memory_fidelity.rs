@@ -100,7 +100,7 @@ fn run(c: &Case) -> [u64; 5] {
     let opts = TimingOptions { fixed_dram: c.fixed, ..Default::default() };
     let (_, r, _) = run_timed_with(STRIDED, gmem, chip, Some(&config(c.l1, c.l2)), opts);
     let r = r.unwrap_or_else(|f| panic!("{}", f.render("strided.s")));
-    [r.cycles, r.l1.accesses, r.l1.hits, r.l2.accesses, r.l2.hits]
+    [r.cycles, r.l1().accesses, r.l1().hits, r.l2().accesses, r.l2().hits]
 }
 
 fn rate(hits: u64, accesses: u64) -> f64 {

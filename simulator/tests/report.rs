@@ -36,7 +36,7 @@ fn same_stats_and_image_whatever_the_host_thread_count() {
         let r = traxsim::timing::run(&mut m, traxsim::timing::params(&chip, &opts).unwrap(), &opts).unwrap();
         assert_eq!(r.sim_threads, threads);
         let t = r.total();
-        runs.push((r.cycles, t.pc_exec.clone(), t.pc_stall.clone(), format!("{:?}{:?}{:?}", r.l1, r.l2, r.dram), m.shared.gmem));
+        runs.push((r.cycles, t.pc_exec.clone(), t.pc_stall.clone(), format!("{:?}{:?}", r.caches, r.dram), m.shared.gmem));
     }
     assert!(runs[0].0 > 1000);
     assert_eq!(runs[0], runs[1], "1 and 2 host threads");

@@ -88,14 +88,14 @@ fn loads_to_one_bank_in_the_same_cycle_conflict() {
     // two lockstep threads load from the same bank (same word), then from different banks
     let same = "LOAD $8, $zero, 64\naddu $9, $8, $8";
     let (d, r) = clock_diffs(same, 1, 2, Some(WIDE), true);
-    assert_eq!(r.l1.bank_conflicts, 1);
+    assert_eq!(r.l1().bank_conflicts, 1);
     assert_eq!(d[1], d[0] + 1, "the second thread waits one cycle for the bank: {d:?}");
     // the first thread's fill is shared: the second gets the line one L1 hit later
-    assert_eq!(r.l1.hit_under_miss, 1);
+    assert_eq!(r.l1().hit_under_miss, 1);
     // words 64 and 81: different lines, different L1 and L2 banks
     let differ = "MOV $10, 1\naddiu $11, $zero, 17\nmul $10, $10, $11\naddiu $10, $10, 64\nLOAD $8, $10, 0\naddu $9, $8, $8";
     let (d, r) = clock_diffs(differ, 1, 2, Some(WIDE), true);
-    assert_eq!(r.l1.bank_conflicts, 0);
+    assert_eq!(r.l1().bank_conflicts, 0);
     assert_eq!(d[0], d[1]);
 }
 

@@ -35,7 +35,7 @@ impl Latencies {
             }
         }
         let hit = |cache: Option<trax_isa::config::CacheConfig>, absent: u32| cache.map_or(absent, |k| k.hit_latency);
-        latency[Unit::GlobalMem.index()] = (hit(c.l1, 1) + hit(c.l2, 0)).max(1);
+        latency[Unit::GlobalMem.index()] = (hit(c.cache(trax_isa::config::L1), 1) + hit(c.cache(trax_isa::config::L2), 0)).max(1);
         width[Unit::GlobalMem.index()] = 1;
         Latencies { latency, width }
     }

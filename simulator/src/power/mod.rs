@@ -5,16 +5,19 @@
 //! Area, per TM: functional units Σ area × width over the config's unit lines (FPINV once,
 //! though it makes two units); the L1's table area; the icache's table area × icaches;
 //! 0.01396329 mm² of local store and 0.0147665 mm² of register file per thread. All × TMs,
-//! plus each L2's table area. Energy: each instruction costs its unit's energy, an icache
+//! plus each L2's table area (every cache level of [`CACHE_LEVELS`]: its table area × its
+//! instances). Energy: each instruction costs its unit's energy, an icache
 //! fetch, 3 register-file accesses (all but the legacy `NOP`) and, for local-store ops, a
-//! local-store access; each L1 or L2 load access its table energy; DRAM its power × run time.
+//! local-store access; each load access of a cache level its table energy; DRAM its power ×
+//! run time.
 //! simtrax does its arithmetic in f32 in places; so does this, where it shows in the printed
 //! digits. What differs from simtrax on purpose is in docs/simtrax-differences.md.
 
 pub mod dram;
 pub mod tables;
 
-use crate::config::{CacheConfig, ChipConfig, GivenCost};
+use crate::config::{CACHE_LEVEL_COUNT, CACHE_LEVELS, CacheConfig, CacheLevel, ChipConfig, GivenCost, Sharing};
+use crate::levels::{LevelFigure, PerLevel};
 use serde::Serialize;
 use std::fmt;
 use tables::{Entry, Table};
@@ -46,6 +49,30 @@ pub fn builtin_unit_cost(u: Unit) -> Option<(f32, f32)> {
     })
 }
 
+/// A cache level's area in [`Area`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CacheArea;
+
+impl LevelFigure for CacheArea {
+    type Value = f64;
+    fn description(l: &CacheLevel) -> String {
+        format!("{} (0 with `--ignore-dcache-area`).", l.plural)
+    }
+    const REQUIRED: bool = true;
+}
+
+/// A cache level's energy in [`Energy`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CacheEnergy;
+
+impl LevelFigure for CacheEnergy {
+    type Value = f64;
+    fn description(l: &CacheLevel) -> String {
+        format!("{} (loads; stores are write-around).", l.plural)
+    }
+    const REQUIRED: bool = true;
+}
+
 /// Chip area in mm², by part.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Area {
@@ -53,10 +80,9 @@ pub struct Area {
     pub total: f64,
     /// Functional units of every TM.
     pub functional_units: f64,
-    /// L1 data caches (0 with `--ignore-dcache-area`).
-    pub l1: f64,
-    /// L2 caches (0 with `--ignore-dcache-area`).
-    pub l2: f64,
+    /// Each cache level's instances (`l1`, `l2`, ...).
+    #[serde(flatten)]
+    pub caches: PerLevel<CacheArea>,
     /// Instruction caches.
     pub icache: f64,
     /// Local stores.
@@ -72,10 +98,9 @@ pub struct Energy {
     pub total: f64,
     /// Functional units.
     pub functional_units: f64,
-    /// L1 data caches (loads; stores are write-around).
-    pub l1: f64,
-    /// L2 caches (loads).
-    pub l2: f64,
+    /// Each cache level's instances (`l1`, `l2`, ...).
+    #[serde(flatten)]
+    pub caches: PerLevel<CacheEnergy>,
     /// Instruction fetches.
     pub icache: f64,
     /// Local-store accesses.
@@ -110,8 +135,9 @@ pub struct Costs {
     units: Vec<Option<(f32, f32)>>,
     /// Σ area × width over the config's functional-unit lines (one TM).
     fu_area: f64,
-    l1: Entry,
-    l2: Entry,
+    /// Per cache level (indexed like [`CACHE_LEVELS`]): one instance's area and energy, for
+    /// the levels the chip has or requires.
+    caches: [Option<Entry>; CACHE_LEVEL_COUNT],
     icache: Entry,
     shape: Shape,
     ignore_dcache_area: bool,
@@ -150,14 +176,16 @@ impl Costs {
                 fu_area += (cost.0 * cfg.width as f32) as f64;
             }
         }
-        let l1 = cache_cost("L1", config.l1.as_ref(), config.l1_cost, dcache, &mut missing);
-        let l2 = cache_cost("L2", config.l2.as_ref(), config.l2_cost, dcache, &mut missing);
+        let caches = std::array::from_fn(|i| {
+            let (level, cfg) = (&CACHE_LEVELS[i], config.cache(i));
+            (level.required || cfg.is_some()).then(|| cache_cost(level.name, cfg.as_ref(), config.cache_costs[i], dcache, &mut missing))
+        });
         let ishape = (4096, shape.icache_banks, 4);
         let icache = icache.lookup(ishape).unwrap_or_else(|| {
             missing.push(format!("instruction cache ({} B, {} banks, {}-B lines) in {}", ishape.0, ishape.1, ishape.2, icache.source));
             Entry { area_mm2: 0.0, energy_nj: 0.0 }
         });
-        Costs { units, fu_area, l1, l2, icache, shape, ignore_dcache_area, missing }
+        Costs { units, fu_area, caches, icache, shape, ignore_dcache_area, missing }
     }
 
     /// The chip's area.
@@ -165,15 +193,29 @@ impl Costs {
         let s = self.shape;
         let tms = s.tms_per_l2 as f32 * s.l2s as f32;
         let functional_units = self.fu_area * tms as f64;
-        let (mut l1, mut l2) = ((self.l1.area_mm2 * tms) as f64, self.l2.area_mm2 as f64 * s.l2s as f64);
-        if self.ignore_dcache_area {
-            (l1, l2) = (0.0, 0.0);
-        }
+        let caches = PerLevel::from_fn(
+            |i| self.caches[i].is_some(),
+            |i| {
+                let (e, sharing) = (self.caches[i].unwrap_or(Entry { area_mm2: 0.0, energy_nj: 0.0 }), CACHE_LEVELS[i].sharing);
+                let n = sharing.instances(s.tms_per_l2 as usize, s.l2s as usize);
+                match sharing {
+                    _ if self.ignore_dcache_area => 0.0,
+                    // simtrax multiplies the per-TM parts in f32 (its TM count is a float)
+                    Sharing::PerTm => (e.area_mm2 * n as f32) as f64,
+                    _ => e.area_mm2 as f64 * n as f64,
+                }
+            },
+        );
         let icache = (self.icache.area_mm2 * s.icaches as f32 * tms) as f64;
         let local_store = ((LOCAL_STORE_AREA_MM2 * s.threads_per_tm as f64) as f32 * tms) as f64;
         let register_files = (REGISTER_FILE_AREA_MM2 * s.threads_per_tm as f32 * tms) as f64;
-        let total = functional_units + l1 + l2 + icache + local_store + register_files;
-        Area { total, functional_units, l1, l2, icache, local_store, register_files }
+        // summed in the order of the parts, as simtrax adds them
+        let mut total = functional_units;
+        for (_, a) in caches.iter() {
+            total += a;
+        }
+        let total = total + icache + local_store + register_files;
+        Area { total, functional_units, caches, icache, local_store, register_files }
     }
 
     /// The energy of a timed run from its counters.
@@ -196,16 +238,26 @@ impl Costs {
             }
         }
         let nj = 1e9f64;
-        let l1 = ((self.l1.energy_nj * c.l1_loads as f32) / 1e9f32) as f64;
-        let l2 = (self.l2.energy_nj * c.l2_loads as f32) as f64 / nj;
+        let caches = PerLevel::<CacheEnergy>::from_fn(
+            |i| self.caches[i].is_some(),
+            |i| {
+                let (e, loads) = (self.caches[i].map_or(0.0, |e| e.energy_nj), c.cache_loads[i] as f32);
+                // simtrax divides the L1's in f32
+                if CACHE_LEVELS[i].sharing == Sharing::PerTm { ((e * loads) / 1e9f32) as f64 } else { (e * loads) as f64 / nj }
+            },
+        );
         let seconds = c.cycles as f64 / c.clock_hz;
         let dram = match c.dram_channels {
             Some(ch) => dram::total_w(ch, c.cycles) * seconds,
             None => 0.0,
         };
         let (functional_units, icache, local_store, register_files) = (fu / nj, ic / nj, ls / nj, rf / nj);
-        let total = functional_units + l1 + l2 + icache + local_store + register_files + dram;
-        Energy { total, functional_units, l1, l2, icache, local_store, register_files, dram }
+        let mut total = functional_units;
+        for (_, e) in caches.iter() {
+            total += e;
+        }
+        let total = total + icache + local_store + register_files + dram;
+        Energy { total, functional_units, caches, icache, local_store, register_files, dram }
     }
 }
 
@@ -214,10 +266,9 @@ impl Costs {
 pub struct Activity<'a> {
     /// Instructions issued per opcode (nops included, `HALT` not).
     pub per_opcode: &'a [u64],
-    /// L1 accesses that were not stores, all L1s.
-    pub l1_loads: u64,
-    /// L2 accesses that were not stores, all L2s.
-    pub l2_loads: u64,
+    /// Per cache level (indexed like [`CACHE_LEVELS`]): accesses that were not stores, all
+    /// instances.
+    pub cache_loads: [u64; CACHE_LEVEL_COUNT],
     /// Total cycles.
     pub cycles: u64,
     /// Clock in Hz.
@@ -228,25 +279,19 @@ pub struct Activity<'a> {
 
 impl fmt::Display for Area {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{:.6} mm2 (functional units {:.6}, L1 {:.6}, L2 {:.6}, icache {:.6}, local store {:.6}, register files {:.6})",
-            self.total, self.functional_units, self.l1, self.l2, self.icache, self.local_store, self.register_files
-        )
+        write!(f, "{:.6} mm2 (functional units {:.6}, ", self.total, self.functional_units)?;
+        for (l, a) in self.caches.iter() {
+            write!(f, "{} {a:.6}, ", l.name)?;
+        }
+        write!(f, "icache {:.6}, local store {:.6}, register files {:.6})", self.icache, self.local_store, self.register_files)
     }
 }
 
 impl fmt::Display for Energy {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let parts = [
-            ("functional units", self.functional_units),
-            ("L1", self.l1),
-            ("L2", self.l2),
-            ("icache", self.icache),
-            ("local store", self.local_store),
-            ("register files", self.register_files),
-            ("DRAM", self.dram),
-        ];
+        let mut parts = vec![("functional units", self.functional_units)];
+        parts.extend(self.caches.iter().map(|(l, e)| (l.name, *e)));
+        parts.extend([("icache", self.icache), ("local store", self.local_store), ("register files", self.register_files), ("DRAM", self.dram)]);
         let list: Vec<String> = parts.iter().map(|(n, v)| format!("{n} {}", joules(*v))).collect();
         write!(f, "{} ({})", joules(self.total), list.join(", "))
     }
@@ -268,6 +313,7 @@ pub fn joules(j: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::{L1, L2};
 
     fn shape(tms: u32, threads: u32, l2s: u32, icaches: u32, banks: u32) -> Shape {
         Shape { tms_per_l2: tms, threads_per_tm: threads, l2s, icaches, icache_banks: banks }
@@ -279,7 +325,7 @@ mod tests {
         let c = Costs::new(&ChipConfig::default_config(), shape(4, 32, 1, 1, 1), &Table::builtin_dcache(), &Table::builtin_icache(), false);
         assert!(c.missing.is_empty(), "{:?}", c.missing);
         let a = c.area();
-        let printed: Vec<String> = [a.functional_units, a.l1, a.l2, a.icache, a.local_store, a.register_files, a.total]
+        let printed: Vec<String> = [a.functional_units, a.caches.values[L1].unwrap(), a.caches.values[L2].unwrap(), a.icache, a.local_store, a.register_files, a.total]
             .iter()
             .map(|v| format!("{v:.6}"))
             .collect();
@@ -296,12 +342,11 @@ mod tests {
         let a = c.area();
         // FPADD 0.01 x 2 + FPINV 0.112 x 1 per TM, 4 TMs; the two L2s' given area
         assert!((a.functional_units - 4.0 * (0.02 + 0.112)).abs() < 1e-6, "{a:?}");
-        assert_eq!((a.l1, a.icache), (0.0, 0.0));
-        assert!((a.l2 - 3.0).abs() < 1e-6);
+        assert_eq!((a.caches.values[L1], a.icache), (Some(0.0), 0.0));
+        assert!((a.caches.values[L2].unwrap() - 3.0).abs() < 1e-6);
         let e = c.energy(&Activity {
             per_opcode: &counts(&[(Opcode::AddS, 1000), (Opcode::Lw, 10), (Opcode::NopL, 5), (Opcode::Nop, 5)]),
-            l1_loads: 0,
-            l2_loads: 100,
+            cache_loads: std::array::from_fn(|i| if i == L2 { 100 } else { 0 }),
             cycles: 1000,
             clock_hz: 1e9,
             dram_channels: None,
@@ -310,10 +355,10 @@ mod tests {
         assert!((e.local_store - 10.0 * 0.00692867e-9).abs() < 1e-15);
         // every instruction but the legacy NOP: 3 register-file accesses
         assert!((e.register_files - 1015.0 * 3.0 * 0.00789613e-9).abs() < 1e-15);
-        assert!((e.l2 - 100.0 * 0.5e-9).abs() < 1e-15);
+        assert!((e.caches.values[L2].unwrap() - 100.0 * 0.5e-9).abs() < 1e-15);
         assert_eq!(e.dram, 0.0);
         let with = Costs::new(&cfg, shape(2, 4, 2, 2, 4), &Table::builtin_dcache(), &Table::builtin_icache(), true).area();
-        assert_eq!((with.l1, with.l2), (0.0, 0.0));
+        assert_eq!(with.caches.iter().map(|(l, a)| (l.name, *a)).collect::<Vec<_>>(), [("L1", 0.0), ("L2", 0.0)]);
     }
 
     fn counts(v: &[(Opcode, u64)]) -> Vec<u64> {

@@ -3,6 +3,7 @@
 //! summary.
 
 use super::{Dimension, Outcome, Sweep};
+use crate::config::{CACHE_LEVELS, CacheLevel};
 use serde_json::{Value, json};
 use std::fmt::Write;
 
@@ -18,8 +19,9 @@ pub struct Row {
 }
 
 /// The CSV's columns after `point` and the swept options: name and where in the
-/// `--stats-json` document the value is (a JSON pointer; `ipc` is summed over the TMs).
-pub const COLUMNS: [(&str, &str); 24] = [
+/// `--stats-json` document the value is (a JSON pointer; `ipc` is summed over the TMs). The
+/// cache levels' hit rates ([`levels`]) come between `ipc` and `dram_reads`.
+pub const COLUMNS: [(&str, &str); 22] = [
     ("tms_per_l2", "/tms_per_l2"),
     ("threads_per_tm", "/threads_per_tm"),
     ("l2s", "/l2s"),
@@ -39,8 +41,6 @@ pub const COLUMNS: [(&str, &str); 24] = [
     ("rays_per_second_per_mm2", "/rays_per_second_per_mm2"),
     ("rays_per_joule", "/rays_per_joule"),
     ("ipc", "ipc"),
-    ("l1_hit_rate", "/l1/hit_rate"),
-    ("l2_hit_rate", "/l2/hit_rate"),
     ("dram_reads", "/dram/reads"),
     ("instructions", "/instructions/issued"),
     ("host_seconds", "/host/seconds"),
@@ -82,18 +82,34 @@ fn dim_name(d: &Dimension) -> &str {
     d.option.trim_start_matches('-')
 }
 
+/// The cache levels the table shows: the required ones and any a point's chip has.
+pub fn levels(rows: &[Row]) -> Vec<&'static CacheLevel> {
+    let on_chip = |l: &CacheLevel| rows.iter().any(|r| r.outcome.stats.as_ref().is_some_and(|s| s.get(l.key).is_some()));
+    CACHE_LEVELS.iter().filter(|l| l.required || on_chip(l)).collect()
+}
+
+/// Every CSV column after the swept options: [`COLUMNS`] with a `LEVEL_hit_rate` per level.
+fn columns(rows: &[Row]) -> Vec<(String, String)> {
+    let at = COLUMNS.iter().position(|c| c.0 == "ipc").map_or(COLUMNS.len(), |i| i + 1);
+    let mut v: Vec<(String, String)> = COLUMNS.iter().map(|c| (c.0.to_string(), c.1.to_string())).collect();
+    let hit_rates = levels(rows).into_iter().map(|l| (format!("{}_hit_rate", l.key), format!("/{}/hit_rate", l.key)));
+    v.splice(at..at, hit_rates);
+    v
+}
+
 /// The CSV text: a header, then one row per point in point order.
 pub fn csv(dims: &[Dimension], rows: &[Row]) -> String {
     let mut out = String::new();
+    let columns = columns(rows);
     let mut header: Vec<String> = vec!["point".into()];
     header.extend(dims.iter().map(|d| csv_field(&Value::String(dim_name(d).into()))));
-    header.extend(COLUMNS.iter().map(|c| c.0.to_string()));
+    header.extend(columns.iter().map(|c| c.0.clone()));
     header.extend(["status".to_string(), "image".to_string()]);
     let _ = writeln!(out, "{}", header.join(","));
     for r in rows {
         let mut f: Vec<String> = vec![r.index.to_string()];
         f.extend(r.values.iter().map(|v| csv_field(&Value::String(v.clone()))));
-        f.extend(COLUMNS.iter().map(|c| csv_field(&r.get(c.1))));
+        f.extend(columns.iter().map(|c| csv_field(&r.get(&c.1))));
         f.push(csv_field(&Value::String(r.outcome.status.clone())));
         f.push(r.outcome.image.as_ref().map(|p| csv_field(&Value::String(p.display().to_string()))).unwrap_or_default());
         let _ = writeln!(out, "{}", f.join(","));
@@ -128,25 +144,31 @@ pub fn summary(dims: &[Dimension], rows: &[Row]) -> String {
     for d in dims {
         let _ = write!(head, " {:>w$}", dim_name(d), w = dim_name(d).len().max(6));
     }
-    let _ = writeln!(out, "{head} {:>12} {:>10} {:>9} {:>10} {:>7} {:>6} {:>6}  status", "cycles", "Mrays/s", "area mm2", "energy mJ", "IPC", "L1 hit", "L2 hit");
+    let levels = levels(rows);
+    let _ = write!(out, "{head} {:>12} {:>10} {:>9} {:>10} {:>7}", "cycles", "Mrays/s", "area mm2", "energy mJ", "IPC");
+    for l in &levels {
+        let _ = write!(out, " {:>6}", format!("{} hit", l.name));
+    }
+    let _ = writeln!(out, "  status");
     for r in rows {
         let mut line = format!("{:>5}", r.index);
         for (d, v) in dims.iter().zip(&r.values) {
             let _ = write!(line, " {:>w$}", v, w = dim_name(d).len().max(6));
         }
         let num = |p: &str, scale: f64, prec: usize| r.number(p).map(|x| format!("{:.prec$}", x * scale)).unwrap_or_else(|| "-".into());
-        let _ = writeln!(
+        let _ = write!(
             out,
-            "{line} {:>12} {:>10} {:>9} {:>10} {:>7} {:>6} {:>6}  {}",
+            "{line} {:>12} {:>10} {:>9} {:>10} {:>7}",
             r.get("/cycles").as_u64().map(|c| c.to_string()).unwrap_or_else(|| "-".into()),
             num("/mrays_per_second", 1.0, 3),
             num("/area_mm2/total", 1.0, 2),
             num("/energy_j/total", 1e3, 4),
             num("ipc", 1.0, 2),
-            num("/l1/hit_rate", 1.0, 3),
-            num("/l2/hit_rate", 1.0, 3),
-            r.outcome.status
         );
+        for l in &levels {
+            let _ = write!(out, " {:>6}", num(&format!("/{}/hit_rate", l.key), 1.0, 3));
+        }
+        let _ = writeln!(out, "  {}", r.outcome.status);
     }
     out
 }
@@ -167,7 +189,8 @@ mod tests {
         let mut lines = t.lines();
         let head: Vec<&str> = lines.next().unwrap().split(',').collect();
         assert_eq!(head[..2], ["point", "config-file"]);
-        assert_eq!(head.len(), 2 + COLUMNS.len() + 2);
+        assert_eq!(head.len(), 2 + COLUMNS.len() + 2 + 2, "with the L1's and L2's hit rates");
+        assert_eq!(head[2 + 19..2 + 21], ["l1_hit_rate", "l2_hit_rate"], "after ipc");
         let line = lines.next().unwrap();
         assert!(line.contains(",\"a,b.config\","), "{line}");
         assert!(line.contains(",0.75,"), "ipc summed: {line}");

@@ -20,7 +20,7 @@ use crate::config::CacheConfig;
 pub const PENDING: u64 = u64::MAX;
 
 /// Counters of one cache.
-#[derive(Clone, Copy, Debug, Default, serde::Serialize, schemars::JsonSchema)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, schemars::JsonSchema)]
 pub struct CacheStats {
     /// Loads and stores.
     pub accesses: u64,

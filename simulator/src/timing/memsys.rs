@@ -1,27 +1,48 @@
-//! Phase B of a cycle: the L2s, DRAM, global memory and global registers apply what every TM
-//! queued in phase A, in TM order (and in issue order within a TM), so the outcome does not
-//! depend on which host thread simulated which TM.
+//! Phase B of a cycle: the cache levels below the L1 (the L2s, any optional level), DRAM,
+//! global memory and global registers apply what every TM queued in phase A, in TM order (and
+//! in issue order within a TM), so the outcome does not depend on which host thread simulated
+//! which TM.
+//!
+//! ```text
+//! load that missed the L1 at cycle c:   for each level below the L1, nearest first:
+//!     take the instance's bank (from c, or the cycle the level above took its bank)
+//!     hit / merge with a fill  -> ready = that cycle (or the fill's) + the hit latencies so far
+//!     miss                     -> next level; after the last, DRAM
+//!   every level that missed starts a fill: ready - the hit latencies above it (fixed DRAM or a
+//!   hit below), or the banked DRAM's completion (USIMM validates every line then)
+//! store: each level's bank in turn, counted (write-through, no allocate), then DRAM
+//! ```
 
 use super::cache::{Cache, Lookup};
 use super::dram::Dram;
-use super::tm::{Ctx, GWrite, MemReq};
-use super::Part;
+use super::params::Params;
+use super::tm::{Ctx, GWrite, MemReq, Tm};
+use super::{LevelStats, Part};
+use crate::config::CACHE_LEVELS;
 use crate::machine::env::AtomicOp;
 use std::io::Write;
 use std::sync::atomic::Ordering::Relaxed;
 
+/// A cache level below the L1: its instances and which TMs use each.
+pub struct SharedLevel {
+    /// Its row of [`CACHE_LEVELS`].
+    pub level: usize,
+    /// Its instances (TM `k` uses `caches[k / tms_per_cache]`).
+    pub caches: Vec<Cache>,
+    /// TMs per instance.
+    pub tms_per_cache: usize,
+    /// Hit latency.
+    pub hit: u64,
+}
+
 /// The memory system shared by the TMs.
 pub struct MemSys {
-    /// One L2 per cluster.
-    pub l2s: Vec<Cache>,
+    /// The cache levels below the L1, nearest first (the L2 first).
+    pub levels: Vec<SharedLevel>,
     /// Main memory.
     pub dram: Dram,
-    /// TMs per L2 (which L2 a TM uses).
-    pub tms_per_l2: usize,
     /// L1 hit latency.
     pub l1_hit: u64,
-    /// L2 hit latency.
-    pub l2_hit: u64,
     /// MEMORY latency (fixed-DRAM mode).
     pub mem_latency: u64,
     /// Threads on the chip (`INC_RESET`).
@@ -29,6 +50,96 @@ pub struct MemSys {
 }
 
 impl MemSys {
+    /// The memory system of a chip of `clusters` x `tms_per_cluster` TMs: every level of
+    /// `params` but the L1 (the TMs hold theirs), each instance empty.
+    pub fn new(params: &Params, tms_per_cluster: usize, clusters: usize, fixed_dram: bool, total_threads: u32) -> MemSys {
+        let levels = params.levels[1..]
+            .iter()
+            .map(|&(level, cfg)| {
+                let sharing = CACHE_LEVELS[level].sharing;
+                SharedLevel {
+                    level,
+                    caches: (0..sharing.instances(tms_per_cluster, clusters)).map(|_| Cache::new_l2(cfg)).collect(),
+                    tms_per_cache: sharing.tms_per_instance(tms_per_cluster, clusters),
+                    hit: cfg.hit_latency as u64,
+                }
+            })
+            .collect();
+        MemSys {
+            levels,
+            dram: if fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() },
+            l1_hit: params.l1.hit_latency as u64,
+            mem_latency: params.mem_latency as u64,
+            total_threads,
+        }
+    }
+
+    /// Every level's counters, all instances summed, the L1 (from `tms`) first.
+    pub fn level_stats(&self, tms: &[Tm]) -> Vec<LevelStats> {
+        let mut l1 = LevelStats { level: crate::config::L1, instances: tms.len(), stats: Default::default() };
+        for tm in tms {
+            l1.stats.add(&tm.l1.stats);
+        }
+        let mut v = vec![l1];
+        for lv in &self.levels {
+            let mut s = LevelStats { level: lv.level, instances: lv.caches.len(), stats: Default::default() };
+            for c in &lv.caches {
+                s.stats.add(&c.stats);
+            }
+            v.push(s);
+        }
+        v
+    }
+
+    /// A load from TM `tm` that missed its L1 in cycle `c`: the cycle its value is ready, the
+    /// levels below looked up and filled as the module comment says.
+    #[inline]
+    fn load(&mut self, tm: usize, addr: u32, c: u64) -> u64 {
+        // `lat`: the hit latencies from the L1 to the level looked up; `at`: its bank's cycle
+        let (mut lat, mut at) = (self.l1_hit, c);
+        let (mut found, mut missed) = (None, 0);
+        for (k, lv) in self.levels.iter_mut().enumerate() {
+            let cache = &mut lv.caches[tm / lv.tms_per_cache];
+            // simtrax looks the L2 up in the cycle the load issued (L2Cache::IssueInstruction
+            // from L1Cache::AcceptInstruction); a level below in the cycle the one above did
+            let t = cache.take_bank_from(addr, at);
+            cache.stats.bank_conflicts += t - at;
+            at = t;
+            lat += lv.hit;
+            match cache.lookup(addr, at) {
+                Lookup::Hit => found = Some(at + lat),
+                // the hit latencies plus what remains of the fill
+                Lookup::Filling(f) => found = Some(f.max(at) + lat),
+                Lookup::Miss => {
+                    missed = k + 1;
+                    continue;
+                }
+            }
+            break;
+        }
+        let (ready, banked) = match found {
+            Some(r) => (r, false),
+            None => match self.dram {
+                Dram::Fixed { .. } => {
+                    // the value is ready the hit latencies of every level plus MEMORY's after
+                    // the last lookup, and each missed line the latencies above it earlier (the
+                    // L2's one L1 hit before the load, as simtrax validates it)
+                    self.dram.access(addr, at, false);
+                    (at + lat + self.mem_latency, false)
+                }
+                // USIMM wakes the load and validates every line when the data arrives; no
+                // cache latency is added
+                Dram::Banked { .. } => (self.dram.access(addr, at, false), true),
+            },
+        };
+        let mut above = self.l1_hit;
+        for lv in &mut self.levels[..missed] {
+            lv.caches[tm / lv.tms_per_cache].start_fill(addr, if banked { ready } else { ready - above });
+            above += lv.hit;
+        }
+        ready
+    }
+
     /// Phase B of cycle `c`. Within a TM: global writes, output, global-register operations,
     /// then memory-system requests; barrier waiters wake if any global register changed.
     pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
@@ -101,35 +212,10 @@ impl MemSys {
                 if d.mem.is_empty() {
                     continue;
                 }
-                let l2 = &mut self.l2s[tm.index / self.tms_per_l2];
                 for req in d.mem.drain(..) {
                     match req {
                         MemReq::Load(t, reg, addr) => {
-                            // simtrax looks the L2 up in the cycle the load issued
-                            // (L2Cache::IssueInstruction from L1Cache::AcceptInstruction)
-                            let at = l2.take_bank_from(addr, c);
-                            l2.stats.bank_conflicts += at - c;
-                            let ready = match l2.lookup(addr, at) {
-                                Lookup::Hit => at + self.l1_hit + self.l2_hit,
-                                // the L2 hit latency plus what remains of the fill, after the L1's
-                                Lookup::Filling(f) => f.max(at) + self.l1_hit + self.l2_hit,
-                                Lookup::Miss => match self.dram {
-                                    Dram::Fixed { .. } => {
-                                        // the L2 line is valid when MEMORY's latency has passed
-                                        // after the L2's; the load one L1 hit later
-                                        self.dram.access(addr, at, false);
-                                        l2.start_fill(addr, at + self.l2_hit + self.mem_latency);
-                                        at + self.l1_hit + self.l2_hit + self.mem_latency
-                                    }
-                                    Dram::Banked { .. } => {
-                                        // USIMM wakes the load and validates both lines when
-                                        // the data arrives; no cache latency is added
-                                        let done = self.dram.access(addr, at, false);
-                                        l2.start_fill(addr, done);
-                                        done
-                                    }
-                                },
-                            };
+                            let ready = self.load(tm.index, addr, c);
                             tm.l1.resolve_fill(addr, ready);
                             tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
                         }
@@ -138,9 +224,14 @@ impl MemSys {
                             tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
                         }
                         MemReq::Store(addr) => {
-                            let at = l2.take_bank_from(addr, c);
-                            l2.stats.bank_conflicts += at - c;
-                            l2.store();
+                            let mut at = c;
+                            for lv in self.levels.iter_mut() {
+                                let cache = &mut lv.caches[tm.index / lv.tms_per_cache];
+                                let t = cache.take_bank_from(addr, at);
+                                cache.stats.bank_conflicts += t - at;
+                                cache.store();
+                                at = t;
+                            }
                             self.dram.access(addr, at, true);
                         }
                     }

@@ -7,6 +7,10 @@
 //!        + instruction caches (2 fetches per bank per cycle)
 //! ```
 //!
+//! The cache levels are the rows of [`crate::config::CACHE_LEVELS`] the config has a line for
+//! ([`Params::levels`]): the L1 lives in its TM, every level below in [`MemSys`], and the run's
+//! counters are one [`LevelStats`] per level.
+//!
 //! Each cycle has two phases. Phase A: every TM issues (`tm.rs`); an instruction's effect on
 //! its own thread happens at issue, as in simtrax, while effects other threads could see
 //! (global stores, atomics, L2/DRAM traffic, output) are queued. Phase B (`memsys.rs`): the
@@ -28,8 +32,7 @@ pub mod trace_json;
 use crate::functional::RunEnd;
 use crate::machine::thread::{Thread, ThreadStatus};
 use crate::machine::{Fault, FaultKind, Machine};
-use cache::{Cache, CacheStats};
-use dram::Dram;
+use cache::CacheStats;
 use memsys::MemSys;
 use params::Params;
 pub use params::TimingOptions;
@@ -50,10 +53,8 @@ pub struct TimingResult {
     pub tms: Vec<TmSummary>,
     /// The whole chip's counters.
     pub totals: TmStats,
-    /// All L1s together.
-    pub l1: CacheStats,
-    /// All L2s together.
-    pub l2: CacheStats,
+    /// Per cache level on the chip, nearest the TM first (the L1, the L2, ...).
+    pub caches: Vec<LevelStats>,
     /// DRAM counters.
     pub dram: dram::DramStats,
     /// Whether DRAM was the fixed-latency model.
@@ -73,10 +74,33 @@ pub struct TmSummary {
     pub halt_cycle: Option<u64>,
 }
 
+/// One cache level's counters at the end of a run.
+#[derive(Clone, Copy, Debug)]
+pub struct LevelStats {
+    /// Its row of [`crate::config::CACHE_LEVELS`].
+    pub level: usize,
+    /// Its instances on the chip.
+    pub instances: usize,
+    /// All instances' counters summed.
+    pub stats: CacheStats,
+}
+
 impl TimingResult {
     /// The whole chip's counters.
     pub fn total(&self) -> TmStats {
         self.totals.clone()
+    }
+    /// A cache level's counters ([`crate::config::L1`], ...), if the chip has the level.
+    pub fn cache(&self, level: usize) -> Option<&CacheStats> {
+        self.caches.iter().find(|c| c.level == level).map(|c| &c.stats)
+    }
+    /// All L1s' counters.
+    pub fn l1(&self) -> &CacheStats {
+        &self.caches[0].stats
+    }
+    /// All L2s' counters.
+    pub fn l2(&self) -> &CacheStats {
+        self.cache(crate::config::L2).expect("the L2 is a required level")
     }
 }
 
@@ -262,15 +286,7 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
     }
     let gmem = into_atomic(std::mem::take(&mut m.shared.gmem));
     let globals: Vec<AtomicU32> = m.shared.globals.iter().map(|&w| AtomicU32::new(w)).collect();
-    let mut mem = MemSys {
-        l2s: (0..cfg.num_l2s).map(|_| Cache::new_l2(params.l2)).collect(),
-        dram: if opts.fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() },
-        tms_per_l2: cfg.num_tms as usize,
-        l1_hit: params.l1.hit_latency as u64,
-        l2_hit: params.l2.hit_latency as u64,
-        mem_latency: params.mem_latency as u64,
-        total_threads: m.shared.total_threads,
-    };
+    let mut mem = MemSys::new(&params, cfg.num_tms as usize, cfg.num_l2s as usize, opts.fixed_dram, m.shared.total_threads);
     let program = m.program.clone();
     let ctx = Ctx {
         code: &m.code,
@@ -331,14 +347,7 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
     totals.stall[Stall::Halted as usize] = tms.iter().map(|t| t.halted_stall).sum();
     totals.threads = tms.iter().map(|t| t.n).sum();
     totals.finish(&pcinfo);
-    let mut l1 = CacheStats::default();
-    for tm in &tms {
-        l1.add(&tm.l1.stats);
-    }
-    let mut l2 = CacheStats::default();
-    for c2 in &mem.l2s {
-        l2.add(&c2.stats);
-    }
+    let caches = mem.level_stats(&tms);
     let cycles = match &end {
         RunEnd::AllHalted => tms.iter().filter_map(|t| t.halt_cycle).max().unwrap_or(0) + 1,
         RunEnd::StopCycle { cycle, .. } | RunEnd::Interrupted { cycle, .. } => *cycle,
@@ -348,8 +357,7 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
         cycles,
         tms: tms.iter().map(|t| TmSummary { issued: t.issued, nops: t.nops, halt_cycle: t.halt_cycle }).collect(),
         totals,
-        l1,
-        l2,
+        caches,
         dram: *mem.dram.stats(),
         fixed_dram: opts.fixed_dram,
         sim_threads: hosts,

@@ -1,7 +1,7 @@
 //! The timing parameters of a run, resolved once from the config file and the options into
 //! flat arrays the cycle loop indexes directly.
 
-use crate::config::{CacheConfig, ChipConfig};
+use crate::config::{CACHE_LEVELS, CacheConfig, ChipConfig, L1};
 use trax_isa::{Opcode, Unit};
 use trax_isa::opcode::OPCODES;
 
@@ -53,10 +53,11 @@ pub struct Params {
     pub latency: Vec<u32>,
     /// Per unit: instructions a TM may issue to it per cycle (`u32::MAX`: unlimited).
     pub width: Vec<u32>,
-    /// L1 (one per TM).
+    /// The L1 (one per TM; looked up at issue).
     pub l1: CacheConfig,
-    /// L2 (one per cluster).
-    pub l2: CacheConfig,
+    /// Every cache level on the chip, nearest the TM first (the L1, the L2, then any optional
+    /// level the config has a line for): its row of [`CACHE_LEVELS`] and its parameters.
+    pub levels: Vec<(usize, CacheConfig)>,
     /// MEMORY latency.
     pub mem_latency: u32,
     /// Link-register latency (the branch unit's).
@@ -70,8 +71,16 @@ pub struct Params {
 impl Params {
     /// Resolve against a config (the program was already checked against it).
     pub fn new(chip: &ChipConfig, o: &TimingOptions) -> Result<Params, String> {
-        let l1 = chip.l1.ok_or("the config has no `L1` line; the cycle-level model needs one")?;
-        let l2 = chip.l2.ok_or("the config has no `L2` line; the cycle-level model needs one")?;
+        let mut levels = Vec::new();
+        for (i, level) in CACHE_LEVELS.iter().enumerate() {
+            match chip.cache(i) {
+                Some(c) => levels.push((i, c)),
+                None if level.required => return Err(format!("the config has no `{}` line; the cycle-level model needs one", level.name)),
+                None => {}
+            }
+        }
+        let l1 = levels[0].1;
+        debug_assert_eq!(levels[0].0, L1, "the L1 is the first level and required");
         let mem_latency = chip.memory.map(|m| m.latency).unwrap_or(100);
         let mut width = vec![u32::MAX; Unit::COUNT];
         let mut unit_latency = [1u32; Unit::COUNT];
@@ -101,7 +110,7 @@ impl Params {
             latency,
             width,
             l1,
-            l2,
+            levels,
             mem_latency,
             branch_latency: unit_latency[Unit::Branch.index()],
             icaches: o.num_icaches,

@@ -6,7 +6,8 @@
 //!                                 "X" issue slices, one cycle long, named by the instruction
 //!                                 "X" stall slices, consecutive cycles of one reason coalesced
 //!                              counters: issues per unit, threads by state, L1 hits/misses
-//! process "L2 k"               counter: L2 hits/misses
+//! process "L2 k"               counter: L2 hits/misses (so for every cache level below the
+//!                              L1, level by level, instance by instance)
 //! process "DRAM"               counter: DRAM line reads/writes
 //! ```
 //!
@@ -23,6 +24,7 @@
 use super::Part;
 use super::cache::CacheStats;
 use super::memsys::MemSys;
+use crate::config::CACHE_LEVELS;
 use super::stats::Stall;
 use super::tm::{Ctx, PENDING_SLOT, TState, Tm};
 use std::io::{self, BufWriter, Write};
@@ -158,18 +160,21 @@ pub struct TraceJson {
     unit_names: Vec<&'static str>,
     /// Units some instruction of the program issues to (the unit counter's columns).
     units: Vec<usize>,
-    /// TMs, threads, L2s (known after [`TraceJson::begin`]).
+    /// TMs (known after [`TraceJson::begin`]).
     n_tms: usize,
-    n_l2s: usize,
+    /// Per instance of a cache level below the L1 (the L2s first): its level's name and its
+    /// index in the level.
+    shared: Vec<(&'static str, usize)>,
     /// Threads per TM.
     tpt: usize,
     open: Vec<Open>,
     /// Last written value of every counter, per TM `units.len() + states + 2 (L1)`, then 2 per
-    /// L2, then 2 for DRAM; and the cache and DRAM totals at the end of the previous cycle.
+    /// instance of [`TraceJson::shared`], then 2 for DRAM; and the cache and DRAM totals at the
+    /// end of the previous cycle.
     last: Vec<u64>,
     scratch: Vec<u64>,
     prev_l1: Vec<CacheStats>,
-    prev_l2: Vec<CacheStats>,
+    prev_shared: Vec<CacheStats>,
     prev_dram: (u64, u64),
     /// Traced cycles: the first (the baseline is taken before it) and one past the last.
     span: Option<(u64, u64)>,
@@ -194,19 +199,19 @@ impl TraceJson {
             unit_names: vec![],
             units: vec![],
             n_tms: 0,
-            n_l2s: 0,
+            shared: vec![],
             tpt: 1,
             open: vec![],
             last: vec![],
             scratch: vec![],
             prev_l1: vec![],
-            prev_l2: vec![],
+            prev_shared: vec![],
             prev_dram: (0, 0),
             span: None,
         }
     }
 
-    /// The header and the names of every track: processes per TM, L2 and DRAM, a thread per
+    /// The header and the names of every track: processes per TM, cache below the L1 and DRAM, a thread per
     /// hardware thread. Called once, before the first cycle.
     pub(super) fn begin(&mut self, parts: &[Part], mem: &MemSys, ctx: &Ctx) {
         let p = ctx.program;
@@ -230,12 +235,12 @@ impl TraceJson {
         let stride = tms.first().map_or(0, |t| t.stride);
         self.reg_names = (0..stride).map(|r| if r + 3 == stride { "the FP flag".into() } else { p.reg_name(r as _) }).collect();
         self.n_tms = tms.len();
-        self.n_l2s = mem.l2s.len();
+        self.shared = mem.levels.iter().flat_map(|lv| (0..lv.caches.len()).map(|k| (CACHE_LEVELS[lv.level].name, k))).collect();
         let threads: usize = tms.iter().map(|t| t.n).sum();
         self.tpt = tms.first().map_or(1, |t| t.n.max(1));
         self.open = vec![Open { key: NO_KEY, start: 0, end: 0 }; threads];
         // nothing written yet: the first traced cycle writes every series
-        self.last = vec![u64::MAX; self.n_tms * self.per_tm() + 2 * self.n_l2s + 2];
+        self.last = vec![u64::MAX; self.n_tms * self.per_tm() + 2 * self.shared.len() + 2];
         self.out.write(format_args!("{{\"traceEvents\":["));
         for tm in &tms {
             let pid = tm.index + 1;
@@ -250,9 +255,9 @@ impl TraceJson {
                 self.out.event(format_args!("\"ph\":\"M\",\"name\":\"thread_sort_index\",\"pid\":{pid},\"tid\":{tid},\"args\":{{\"sort_index\":{t}}}"));
             }
         }
-        for k in 0..self.n_l2s {
-            let pid = self.l2_pid(k);
-            self.out.event(format_args!("\"ph\":\"M\",\"name\":\"process_name\",\"pid\":{pid},\"tid\":{pid},\"args\":{{\"name\":\"L2 {k}\"}}"));
+        for (j, &(name, k)) in self.shared.iter().enumerate() {
+            let pid = self.shared_pid(j);
+            self.out.event(format_args!("\"ph\":\"M\",\"name\":\"process_name\",\"pid\":{pid},\"tid\":{pid},\"args\":{{\"name\":\"{name} {k}\"}}"));
             self.out.event(format_args!("\"ph\":\"M\",\"name\":\"process_sort_index\",\"pid\":{pid},\"tid\":{pid},\"args\":{{\"sort_index\":{pid}}}"));
         }
         let pid = self.dram_pid();
@@ -268,11 +273,11 @@ impl TraceJson {
     fn tid(&self, gid: usize) -> usize {
         self.dram_pid() + 1 + gid
     }
-    fn l2_pid(&self, k: usize) -> usize {
-        self.n_tms + 1 + k
+    fn shared_pid(&self, j: usize) -> usize {
+        self.n_tms + 1 + j
     }
     fn dram_pid(&self) -> usize {
-        self.n_tms + self.n_l2s + 1
+        self.n_tms + self.shared.len() + 1
     }
 
     /// Before phase A of a traced cycle `c`: the first one records the cache and DRAM totals
@@ -283,7 +288,7 @@ impl TraceJson {
         }
         self.span = Some((c, c));
         self.prev_l1 = parts.iter().flat_map(|p| p.tms.iter()).map(|t| t.l1.stats).collect();
-        self.prev_l2 = mem.l2s.iter().map(|l| l.stats).collect();
+        self.prev_shared = mem.levels.iter().flat_map(|lv| lv.caches.iter().map(|c| c.stats)).collect();
         let d = mem.dram.stats();
         self.prev_dram = (d.reads, d.writes);
     }
@@ -336,12 +341,12 @@ impl TraceJson {
             let at = tm.index * per_tm + per_tm - 2;
             self.out.counter(tm.index + 1, "L1", c, &v, &HITS_MISSES, &mut self.last[at..at + 2]);
         }
-        for k in 0..self.n_l2s {
-            let (now, before) = (mem.l2s[k].stats, std::mem::replace(&mut self.prev_l2[k], mem.l2s[k].stats));
+        for (j, cache) in mem.levels.iter().flat_map(|lv| lv.caches.iter()).enumerate() {
+            let (now, before) = (cache.stats, std::mem::replace(&mut self.prev_shared[j], cache.stats));
             let v = [now.hits - before.hits, now.misses - before.misses];
-            let at = self.n_tms * per_tm + 2 * k;
-            let pid = self.l2_pid(k);
-            self.out.counter(pid, "L2", c, &v, &HITS_MISSES, &mut self.last[at..at + 2]);
+            let at = self.n_tms * per_tm + 2 * j;
+            let pid = self.shared_pid(j);
+            self.out.counter(pid, self.shared[j].0, c, &v, &HITS_MISSES, &mut self.last[at..at + 2]);
         }
         let d = mem.dram.stats();
         let v = [d.reads - self.prev_dram.0, d.writes - self.prev_dram.1];
@@ -424,9 +429,9 @@ impl TraceJson {
                 self.out.counter(k + 1, "threads", to, &zeros[..STATE_NAMES.len()], &STATE_NAMES, states);
                 self.out.counter(k + 1, "L1", to, &[0, 0], &HITS_MISSES, l1);
             }
-            for k in 0..self.n_l2s {
-                let (at, pid) = (self.n_tms * per_tm + 2 * k, self.l2_pid(k));
-                self.out.counter(pid, "L2", to, &[0, 0], &HITS_MISSES, &mut self.last[at..at + 2]);
+            for j in 0..self.shared.len() {
+                let (at, pid) = (self.n_tms * per_tm + 2 * j, self.shared_pid(j));
+                self.out.counter(pid, self.shared[j].0, to, &[0, 0], &HITS_MISSES, &mut self.last[at..at + 2]);
             }
             let (at, pid) = (self.last.len() - 2, self.dram_pid());
             self.out.counter(pid, "DRAM lines", to, &[0, 0], &READS_WRITES, &mut self.last[at..]);
