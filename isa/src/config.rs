@@ -398,6 +398,18 @@ mod tests {
     }
 
     #[test]
+    fn cache_levels_start_at_the_l1_and_count_their_instances() {
+        // the timing model looks the first level up at issue, in the TM, and needs the L2 below
+        assert_eq!((CACHE_LEVELS[L1].name, CACHE_LEVELS[L1].sharing, CACHE_LEVELS[L2].name), ("L1", Sharing::PerTm, "L2"));
+        assert!(CACHE_LEVELS[L1].required && CACHE_LEVELS[L2].required);
+        for l in CACHE_LEVELS {
+            assert_eq!(l.key, l.name.to_lowercase(), "the JSON key is the name");
+        }
+        let all = [Sharing::PerTm, Sharing::PerCluster, Sharing::PerChip];
+        assert_eq!(all.map(|s| (s.instances(4, 3), s.tms_per_instance(4, 3))), [(12, 1), (3, 4), (1, 12)]);
+    }
+
+    #[test]
     fn area_and_energy_columns_are_kept() {
         let c = ChipConfig::parse("x", "FPADD 2 2 0.004 0.008\nFPINV 16 1 0.2\nL1 1 8192 4 4 0.5 0.25\nL2 3 131072 8 4\n").unwrap();
         assert_eq!(c.unit_costs[Unit::FpAdd.index()], GivenCost { area_mm2: Some(0.004), energy_nj: Some(0.008) });

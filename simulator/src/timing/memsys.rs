@@ -140,6 +140,20 @@ impl MemSys {
         ready
     }
 
+    /// A store from TM `tm` in cycle `c`: every level's bank in turn, then DRAM.
+    #[inline]
+    fn store(&mut self, tm: usize, addr: u32, c: u64) {
+        let mut at = c;
+        for lv in self.levels.iter_mut() {
+            let cache = &mut lv.caches[tm / lv.tms_per_cache];
+            let t = cache.take_bank_from(addr, at);
+            cache.stats.bank_conflicts += t - at;
+            cache.store();
+            at = t;
+        }
+        self.dram.access(addr, at, true);
+    }
+
     /// Phase B of cycle `c`. Within a TM: global writes, output, global-register operations,
     /// then memory-system requests; barrier waiters wake if any global register changed.
     pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
@@ -223,17 +237,7 @@ impl MemSys {
                             let ready = tm.l1.fill_time(addr).unwrap_or(c) + self.l1_hit;
                             tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
                         }
-                        MemReq::Store(addr) => {
-                            let mut at = c;
-                            for lv in self.levels.iter_mut() {
-                                let cache = &mut lv.caches[tm.index / lv.tms_per_cache];
-                                let t = cache.take_bank_from(addr, at);
-                                cache.stats.bank_conflicts += t - at;
-                                cache.store();
-                                at = t;
-                            }
-                            self.dram.access(addr, at, true);
-                        }
+                        MemReq::Store(addr) => self.store(tm.index, addr, c),
                     }
                 }
             }
@@ -247,5 +251,58 @@ impl MemSys {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::ChipConfig;
+    use crate::timing::TimingOptions;
+
+    /// The default chip (2 clusters of 2 TMs) with one more level below its L2, as a row of
+    /// `CACHE_LEVELS` with a config line adds one: hit latency 10, 2^20 words (so lines 131,072
+    /// words apart share an L2 set, not one of its sets).
+    fn three_levels(fixed: bool) -> MemSys {
+        let mut p = Params::new(&ChipConfig::default_config(), &TimingOptions::default()).unwrap();
+        let mut below = p.levels[1];
+        (below.1.hit_latency, below.1.capacity_words) = (10, 1 << 20);
+        p.levels.push(below);
+        MemSys::new(&p, 2, 2, fixed, 1)
+    }
+
+    #[test]
+    fn a_load_walks_the_levels_below_the_l1_and_fills_those_that_missed() {
+        let mut m = three_levels(true);
+        assert_eq!(m.levels.iter().map(|l| l.caches.len()).collect::<Vec<_>>(), [2, 2]);
+        // a miss everywhere: L1 1 + L2 3 + 10 + MEMORY 100 after the lookup
+        assert_eq!(m.load(0, 100, 10), 124);
+        // a fill in flight below the L1: merged, ready the hit latencies after it
+        assert_eq!(m.load(1, 101, 50), 123 + 4, "the L2 line is valid one L1 hit before the load");
+        assert_eq!(m.load(0, 100, 200), 204, "an L2 hit");
+        // the same L2 set, another line of the level below: it misses both and replaces the L2's
+        assert_eq!(m.load(0, 100 + 131_072, 300), 414);
+        assert_eq!(m.load(0, 100, 500), 514, "L2 miss, a hit below: 1 + 3 + 10");
+        assert_eq!(m.load(0, 100, 600), 604, "the hit below filled the L2");
+        // TM 2 is in the other cluster: its own instances of both levels
+        assert_eq!(m.load(2, 100, 700), 814);
+        let counts = |m: &MemSys, k: usize| m.levels[k].caches.iter().map(|c| (c.stats.accesses, c.stats.hits)).collect::<Vec<_>>();
+        assert_eq!(counts(&m, 0), [(6, 2), (1, 0)], "the merge is a miss (a hit under miss)");
+        assert_eq!(m.levels[0].caches[0].stats.hit_under_miss, 1);
+        assert_eq!(counts(&m, 1), [(3, 1), (1, 0)], "only L2 misses reach the level below");
+        m.store(3, 100, 900);
+        assert_eq!((m.levels[0].caches[1].stats.stores, m.levels[1].caches[1].stats.stores), (1, 1), "a store passes every level");
+        assert_eq!(m.dram.stats().writes, 1);
+    }
+
+    #[test]
+    fn banked_dram_fills_every_level_that_missed_when_its_data_arrives() {
+        let mut m = three_levels(false);
+        let done = m.load(0, 100, 10);
+        assert!(done > 10 && done < 200, "{done}");
+        assert_eq!(m.load(0, 100, done + 5), done + 5 + 4, "the L2 holds the line");
+        // evict it from the L2: the level below still holds it from the same fill
+        let other = m.load(0, 100 + 131_072, done + 10);
+        assert_eq!(m.load(0, 100, other + 5), other + 5 + 14);
     }
 }
