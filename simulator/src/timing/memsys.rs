@@ -5,7 +5,8 @@
 //!
 //! ```text
 //! load that missed the L1 at cycle c:   for each level below the L1, nearest first:
-//!     take the instance's bank (from c, or the cycle the level above took its bank)
+//!     the first (the L2): its bank taken this cycle -> refused, the thread retries next cycle
+//!     a level further down: its bank from the cycle the level above took its own
 //!     hit / merge with a fill  -> ready = that cycle (or the fill's) + the hit latencies so far
 //!     miss                     -> next level; after the last, DRAM
 //!   every level that missed starts a fill: ready - the hit latencies above it (fixed DRAM or a
@@ -16,10 +17,12 @@
 use super::cache::{Cache, Lookup};
 use super::dram::Dram;
 use super::params::Params;
-use super::tm::{Ctx, GWrite, MemReq, Tm};
+use super::stats::PcStats;
+use super::tm::{Ctx, GWrite, LoadReq, MemReq, Tm};
 use super::{LevelStats, Part};
 use crate::config::CACHE_LEVELS;
 use crate::machine::env::AtomicOp;
+use crate::machine::thread::Thread;
 use std::io::Write;
 use std::sync::atomic::Ordering::Relaxed;
 
@@ -91,20 +94,49 @@ impl MemSys {
         v
     }
 
+    /// An L1 miss of cycle `c` goes below the L1: the load's value is ready when
+    /// [`MemSys::load`] says, or the L2 refused it.
+    #[allow(clippy::too_many_arguments)]
+    fn l1_miss(&mut self, tm: &mut Tm, threads: &mut [Thread], ps: &mut PcStats, ctx: &Ctx, c: u64, r: &LoadReq) {
+        match self.load(tm.index, r.addr, c) {
+            Some(ready) => {
+                tm.l1.resolve_fill(r.addr, ready);
+                tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
+            }
+            None => {
+                tm.l1.cancel_fill(r.addr);
+                tm.l1.uncount_miss();
+                tm.refuse_load(r, c, threads, ps);
+            }
+        }
+    }
+
     /// A load from TM `tm` that missed its L1 in cycle `c`: the cycle its value is ready, the
-    /// levels below looked up and filled as the module comment says.
+    /// levels below looked up and filled as the module comment says; `None` if the first level
+    /// below refused it.
     #[inline]
-    fn load(&mut self, tm: usize, addr: u32, c: u64) -> u64 {
+    fn load(&mut self, tm: usize, addr: u32, c: u64) -> Option<u64> {
         // `lat`: the hit latencies from the L1 to the level looked up; `at`: its bank's cycle
         let (mut lat, mut at) = (self.l1_hit, c);
         let (mut found, mut missed) = (None, 0);
         for (k, lv) in self.levels.iter_mut().enumerate() {
             let cache = &mut lv.caches[tm / lv.tms_per_cache];
-            // simtrax looks the L2 up in the cycle the load issued (L2Cache::IssueInstruction
-            // from L1Cache::AcceptInstruction); a level below in the cycle the one above did
-            let t = cache.take_bank_from(addr, at);
-            cache.stats.bank_conflicts += t - at;
-            at = t;
+            if k == 0 {
+                // As in simtrax (`L2Cache::IssueInstruction`), the L2 refuses a load whose bank
+                // another TM's access took this cycle: the thread retries it next cycle, and
+                // nothing of this attempt is counted but the L2's bank conflict. It looks the
+                // load up in the cycle the load issued (from `L1Cache::AcceptInstruction`).
+                if !cache.bank_free(addr, c) {
+                    cache.stats.bank_conflicts += 1;
+                    return None;
+                }
+                cache.use_bank(addr, c);
+            } else {
+                // a level further down (none in simtrax): the request waits for its bank
+                let t = cache.take_bank_from(addr, at);
+                cache.stats.bank_conflicts += t - at;
+                at = t;
+            }
             lat += lv.hit;
             match cache.lookup(addr, at) {
                 Lookup::Hit => found = Some(at + lat),
@@ -137,7 +169,7 @@ impl MemSys {
             lv.caches[tm / lv.tms_per_cache].start_fill(addr, if banked { ready } else { ready - above });
             above += lv.hit;
         }
-        ready
+        Some(ready)
     }
 
     /// A store from TM `tm` in cycle `c`: every level's bank in turn, then DRAM.
@@ -228,15 +260,20 @@ impl MemSys {
                 }
                 for req in d.mem.drain(..) {
                     match req {
-                        MemReq::Load(t, reg, addr) => {
-                            let ready = self.load(tm.index, addr, c);
-                            tm.l1.resolve_fill(addr, ready);
-                            tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
-                        }
-                        MemReq::Merge(t, reg, addr) => {
-                            let ready = tm.l1.fill_time(addr).unwrap_or(c) + self.l1_hit;
-                            tm.resolve_load(t as usize, reg, ready, c, ctx.pcinfo, &mut part.pcstats);
-                        }
+                        MemReq::Load(r) => self.l1_miss(tm, threads, &mut part.pcstats, ctx, c, &r),
+                        MemReq::Merge(r) => match tm.l1.fill_time(r.addr) {
+                            Some(at) => {
+                                let ready = at + self.l1_hit;
+                                tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, &mut part.pcstats);
+                            }
+                            None => {
+                                // the load it merged with was refused: in simtrax no transfer
+                                // of the line is on the bus, so this load asks the L2 itself
+                                tm.l1.stats.hit_under_miss -= 1;
+                                tm.l1.start_fill(r.addr, super::cache::PENDING);
+                                self.l1_miss(tm, threads, &mut part.pcstats, ctx, c, &r);
+                            }
+                        },
                         MemReq::Store(addr) => self.store(tm.index, addr, c),
                     }
                 }
@@ -276,20 +313,25 @@ mod tests {
         let mut m = three_levels(true);
         assert_eq!(m.levels.iter().map(|l| l.caches.len()).collect::<Vec<_>>(), [2, 2]);
         // a miss everywhere: L1 1 + L2 3 + 10 + MEMORY 100 after the lookup
-        assert_eq!(m.load(0, 100, 10), 124);
+        assert_eq!(m.load(0, 100, 10).unwrap(), 124);
         // a fill in flight below the L1: merged, ready the hit latencies after it
-        assert_eq!(m.load(1, 101, 50), 123 + 4, "the L2 line is valid one L1 hit before the load");
-        assert_eq!(m.load(0, 100, 200), 204, "an L2 hit");
+        assert_eq!(m.load(1, 101, 50).unwrap(), 123 + 4, "the L2 line is valid one L1 hit before the load");
+        assert_eq!(m.load(0, 100, 200).unwrap(), 204, "an L2 hit");
         // the same L2 set, another line of the level below: it misses both and replaces the L2's
-        assert_eq!(m.load(0, 100 + 131_072, 300), 414);
-        assert_eq!(m.load(0, 100, 500), 514, "L2 miss, a hit below: 1 + 3 + 10");
-        assert_eq!(m.load(0, 100, 600), 604, "the hit below filled the L2");
+        assert_eq!(m.load(0, 100 + 131_072, 300).unwrap(), 414);
+        assert_eq!(m.load(0, 100, 500).unwrap(), 514, "L2 miss, a hit below: 1 + 3 + 10");
+        assert_eq!(m.load(0, 100, 600).unwrap(), 604, "the hit below filled the L2");
         // TM 2 is in the other cluster: its own instances of both levels
-        assert_eq!(m.load(2, 100, 700), 814);
+        assert_eq!(m.load(2, 100, 700).unwrap(), 814);
+        assert_eq!(m.load(0, 100, 1000).unwrap(), 1004);
         let counts = |m: &MemSys, k: usize| m.levels[k].caches.iter().map(|c| (c.stats.accesses, c.stats.hits)).collect::<Vec<_>>();
-        assert_eq!(counts(&m, 0), [(6, 2), (1, 0)], "the merge is a miss (a hit under miss)");
+        assert_eq!(counts(&m, 0), [(7, 3), (1, 0)], "the merge is a miss (a hit under miss)");
         assert_eq!(m.levels[0].caches[0].stats.hit_under_miss, 1);
         assert_eq!(counts(&m, 1), [(3, 1), (1, 0)], "only L2 misses reach the level below");
+        // the L2 refuses a load whose bank another access took this cycle; the level below
+        // queues for its banks
+        assert_eq!(m.load(1, 100 + 8, 1000), None, "word 108 is in word 100's L2 bank, taken at 1000 by TM 0");
+        assert_eq!((m.levels[0].caches[0].stats.accesses, m.levels[0].caches[0].stats.bank_conflicts), (7, 1), "only the conflict counts");
         m.store(3, 100, 900);
         assert_eq!((m.levels[0].caches[1].stats.stores, m.levels[1].caches[1].stats.stores), (1, 1), "a store passes every level");
         assert_eq!(m.dram.stats().writes, 1);
@@ -298,11 +340,11 @@ mod tests {
     #[test]
     fn banked_dram_fills_every_level_that_missed_when_its_data_arrives() {
         let mut m = three_levels(false);
-        let done = m.load(0, 100, 10);
+        let done = m.load(0, 100, 10).unwrap();
         assert!(done > 10 && done < 200, "{done}");
-        assert_eq!(m.load(0, 100, done + 5), done + 5 + 4, "the L2 holds the line");
+        assert_eq!(m.load(0, 100, done + 5).unwrap(), done + 5 + 4, "the L2 holds the line");
         // evict it from the L2: the level below still holds it from the same fill
-        let other = m.load(0, 100 + 131_072, done + 10);
-        assert_eq!(m.load(0, 100, other + 5), other + 5 + 14);
+        let other = m.load(0, 100 + 131_072, done + 10).unwrap();
+        assert_eq!(m.load(0, 100, other + 5).unwrap(), other + 5 + 14);
     }
 }
