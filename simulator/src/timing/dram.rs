@@ -5,9 +5,12 @@
 //! 16 channels, and `1Gb_x16_amd2GHz.vi`): 16 channels x 16 banks, 64-byte lines, address
 //! mapping 1 (from the low bits: 6 bits line offset, 7 column, 4 channel, 4 bank, row), open-page
 //! policy, DRAM clock = 2 x core clock, and in DRAM cycles T_RCD = T_RP = T_CAS = 28,
-//! T_RAS = 70, T_CCD = 4, T_DATA_TRANS = 4. Each request reserves its bank and its channel's
-//! data bus when it arrives (first come, first served in arrival order), which makes its
-//! completion time known at once and the model O(1) per request; USIMM's FR-FCFS reordering
+//! T_RAS = 70, T_CCD = 4, T_DATA_TRANS = 4, T_RTP = 15. Each request reserves its bank and its
+//! channel's data bus when it arrives (first come, first served in arrival order), which makes
+//! its completion time known at once and the model O(1) per request. USIMM's forced refresh is
+//! modelled: every 8 x T_REFI DRAM cycles all rows close, and no command issues that would
+//! reach into the refresh burst before the period's end (see [`REFRESH_CLOSE`]). USIMM's
+//! scheduler (one command per channel per cycle, FCFS among issuable commands), T_RRD, T_FAW
 //! and write batching are not modelled (docs/timing-model.md says what that changes).
 
 use serde::Serialize;
@@ -18,6 +21,7 @@ const T_CAS: u64 = 28;
 const T_RAS: u64 = 70;
 const T_CCD: u64 = 4;
 const T_DATA: u64 = 4;
+const T_RTP: u64 = 15;
 /// Channels of the banked model.
 pub const CHANNELS: usize = 16;
 const BANKS: usize = 16;
@@ -25,7 +29,7 @@ const BANKS: usize = 16;
 /// every row first; the standby-power accounting ([`ChannelActivity`]) follows that period.
 pub const REFRESH_PERIOD: u64 = 8 * 15_600;
 /// USIMM starts the refresh burst T_RP + 8 x T_RFC (28 + 8 x 220) cycles before each period's
-/// end; the rows are closed from there.
+/// end (`refresh_issue_deadline`); the rows are closed and no command issues from there.
 pub const REFRESH_CLOSE: u64 = 28 + 8 * 220;
 
 /// What USIMM's power model needs of one channel (its single rank), in DRAM cycles (2 per
@@ -36,8 +40,8 @@ pub struct ChannelActivity {
     pub reads: u64,
     /// Column writes.
     pub writes: u64,
-    /// Row activations as USIMM would count them: every row miss, and the first access to a
-    /// bank after a refresh closed its row (the timing model keeps the row open across it).
+    /// Row activations: every row miss, including the first access to a bank after a refresh
+    /// closed its row.
     pub activates: u64,
     /// DRAM cycle of the last activation.
     pub last_activate: u64,
@@ -165,28 +169,55 @@ impl Dram {
                 // = c + 16 (open row) or c + 30 (closed row) [measured, one thread]
                 let arrive = 2 * now;
                 let activity = &mut stats.channels[channel];
-                let cas = if b.open_row == Some(row) {
-                    if !write {
-                        stats.row_hits += 1;
+                let mut t = arrive.max(b.col_ready);
+                if b.open_row.is_some() && t / REFRESH_PERIOD > b.epoch {
+                    // a refresh closed every row since the bank's last command
+                    b.open_row = None;
+                }
+                let mut counted = false;
+                let cas = loop {
+                    // USIMM issues nothing that would reach into a refresh: from
+                    // `refresh_issue_deadline` (REFRESH_CLOSE before the period's end) until the
+                    // period ends every row is closed and every command waits; before it, an
+                    // ACT waits if T_RAS, a column read if T_RTP, a PRE if T_RP would cross it
+                    let end = (t / REFRESH_PERIOD + 1) * REFRESH_PERIOD;
+                    let blocked_from = end - REFRESH_CLOSE;
+                    let after_refresh = |t: u64, margin: u64| t + margin > blocked_from;
+                    match b.open_row {
+                        Some(r) if r == row => {
+                            if after_refresh(t, T_RTP) {
+                                (t, b.open_row) = (end, None);
+                                continue;
+                            }
+                            if !write && !counted {
+                                stats.row_hits += 1;
+                            }
+                            break t;
+                        }
+                        Some(_) => {
+                            let pre = t.max(b.act_at + T_RAS);
+                            if pre >= end || after_refresh(pre, T_RP) {
+                                // the refresh closes the row first
+                                (t, b.open_row) = (end.max(pre), None);
+                                continue;
+                            }
+                            (t, b.open_row) = (pre + T_RP, None);
+                        }
+                        None => {
+                            if after_refresh(t, T_RAS) {
+                                t = end;
+                                continue;
+                            }
+                            if !write && !counted {
+                                stats.row_misses += 1;
+                                counted = true;
+                            }
+                            b.act_at = t;
+                            b.open_row = Some(row);
+                            activity.activate(t);
+                            break t + T_RCD;
+                        }
                     }
-                    let cas = arrive.max(b.col_ready);
-                    if cas / REFRESH_PERIOD > b.epoch {
-                        // USIMM would re-open the row a refresh closed
-                        activity.activate(cas);
-                    }
-                    cas
-                } else {
-                    if !write {
-                        stats.row_misses += 1;
-                    }
-                    let act = match b.open_row {
-                        None => arrive.max(b.col_ready),
-                        Some(_) => arrive.max(b.col_ready).max(b.act_at + T_RAS) + T_RP,
-                    };
-                    b.act_at = act;
-                    b.open_row = Some(row);
-                    activity.activate(act);
-                    act + T_RCD
                 };
                 b.epoch = cas / REFRESH_PERIOD;
                 if write { activity.writes += 1 } else { activity.reads += 1 }
@@ -245,6 +276,28 @@ mod tests {
         assert_eq!(ch.active_cycles_until(t + 100), first + 100);
         // another channel stayed closed
         assert_eq!(d.stats().channels[1].active_cycles_until(t + 100), 0);
+    }
+
+    /// USIMM's forced refresh: from `refresh_issue_deadline` (REFRESH_CLOSE before the end of
+    /// each 8 x T_REFI period) no command issues and every row closes, and just before it a
+    /// column read waits if T_RTP, an activation if T_RAS would reach into it.
+    #[test]
+    fn refresh_blocks_commands_and_closes_rows() {
+        let mut d = Dram::banked();
+        let blocked = REFRESH_PERIOD - REFRESH_CLOSE; // DRAM cycle
+        d.access(0, 0, false); // opens row 0 of channel 0, bank 0
+        // a read arriving in the refresh burst waits for its end, and its row is closed by then
+        let c = (blocked + 100) / 2; // core cycle
+        assert_eq!(d.access(16, c, false), (REFRESH_PERIOD + T_RCD + T_CAS + T_DATA) / 2);
+        assert_eq!((d.stats().row_hits, d.stats().row_misses), (0, 2));
+        // a column read whose T_RTP would cross the next deadline waits too
+        let next = 2 * REFRESH_PERIOD - REFRESH_CLOSE;
+        let c = (next - T_RTP + 2) / 2;
+        assert_eq!(d.access(32, c, false), (2 * REFRESH_PERIOD + T_RCD + T_CAS + T_DATA) / 2);
+        // far enough before the next one, the row opened after the refresh hits at once
+        let c = (3 * REFRESH_PERIOD - REFRESH_CLOSE - 200) / 2;
+        assert_eq!(d.access(48, c, false), c + (T_CAS + T_DATA) / 2);
+        assert_eq!((d.stats().row_hits, d.stats().row_misses), (1, 3));
     }
 
     #[test]
