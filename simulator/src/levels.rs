@@ -116,3 +116,50 @@ impl<F: LevelFigure> JsonSchema for PerLevel<F> {
         Schema::from(o)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{L1, L2};
+
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    struct Count;
+
+    impl LevelFigure for Count {
+        type Value = u32;
+        fn description(l: &CacheLevel) -> String {
+            format!("{} count.", l.name)
+        }
+        const REQUIRED: bool = true;
+    }
+
+    #[derive(Serialize, JsonSchema)]
+    struct Doc {
+        before: u32,
+        #[serde(flatten)]
+        caches: PerLevel<Count>,
+        after: u32,
+    }
+
+    #[test]
+    fn entries_are_properties_in_place_and_absent_levels_write_nothing() {
+        let doc = Doc { before: 1, caches: PerLevel::from_fn(|i| i == L2, |i| 10 + i as u32), after: 2 };
+        assert_eq!(serde_json::to_string(&doc).unwrap(), r#"{"before":1,"l2":11,"after":2}"#);
+        let all = PerLevel::<Count>::from_fn(|_| true, |i| i as u32);
+        assert_eq!(all.iter().map(|(l, v)| (l.key, *v)).collect::<Vec<_>>(), CACHE_LEVELS.iter().enumerate().map(|(i, l)| (l.key, i as u32)).collect::<Vec<_>>());
+        assert_eq!((all.get(L1), PerLevel::<Count>::none().get(L1)), (Some(&0), None));
+        assert_eq!(format!("{:?}", doc.caches), r#"{"l2": 11}"#);
+    }
+
+    #[test]
+    fn the_schema_has_every_level_and_requires_the_required_ones() {
+        let schema = serde_json::to_value(schemars::schema_for!(Doc)).unwrap();
+        for l in &CACHE_LEVELS {
+            let p = &schema["properties"][l.key];
+            assert_eq!(p["description"], format!("{} count.", l.name));
+            assert_eq!(p["type"], "integer");
+            let required = schema["required"].as_array().unwrap().iter().any(|r| r == l.key);
+            assert_eq!(required, l.required, "{}", l.key);
+        }
+    }
+}
