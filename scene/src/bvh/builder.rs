@@ -4,7 +4,7 @@
 //! several threads at once over the same arrays (`parallel.rs`).
 
 use super::boxes::{Aabb, B4};
-use super::sweep::{axis_split, AxisBoxes, Block, Gathered, Indexed, Split, BLOCK, PREFETCH};
+use super::sweep::{axis_best, Block, Split, BLOCK};
 use super::{BvhNode, BvhStats};
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering::Relaxed};
 
@@ -82,6 +82,9 @@ pub(super) struct Builder<'a, 's> {
     scratch: &'s mut Scratch,
     cfg: Config,
     base: usize,
+    /// Cost the z axis on a second thread (for the root on a multi-core host: until it splits,
+    /// the other workers have nothing to do).
+    axes_on_two_threads: bool,
 }
 
 impl<'a, 's> Builder<'a, 's> {
@@ -89,7 +92,12 @@ impl<'a, 's> Builder<'a, 's> {
         // Without compact copies the sweeps gather every node's boxes (a builder of the
         // whole array only when it is small or in tests).
         let gbox = if lab.remap.is_empty() { vec![B4::EMPTY; tmp.len()] } else { Vec::new() };
-        Builder { boxes: lab.boxes, is_left: &lab.is_left, remap: &lab.remap, order, tmp, gbox, scratch, cfg, base }
+        Builder { boxes: lab.boxes, is_left: &lab.is_left, remap: &lab.remap, order, tmp, gbox, scratch, cfg, base, axes_on_two_threads: false }
+    }
+
+    /// This builder with the z axis of its nodes costed on a second thread.
+    pub(super) fn axes_on_two_threads(self) -> Self {
+        Builder { axes_on_two_threads: true, ..self }
     }
 
     /// The builder's slices back, to be split between the builders of two children.
@@ -193,50 +201,35 @@ impl<'a, 's> Builder<'a, 's> {
     /// The result is the full sweep's, tie for tie (`bvh_reference.rs` checks it).
     fn choose_split(&mut self, s: usize, e: usize, node_area: f64, forced_splits: &mut u32) -> Option<Split> {
         let cnt = e - s;
+        let boxes = self.boxes;
+        // A compact builder gathers each axis' boxes into `gbox` once; the whole-input builder
+        // (nodes of more than COMPACT_AT triangles) gathers again in the few blocks it costs
+        // rather than hold n more boxes.
+        let found: [_; 3] = if self.axes_on_two_threads {
+            // z on a second thread with blocks of its own, x and y here (any gathering gives the
+            // same costs)
+            let [x, y, z] = [&self.order[0][s..e], &self.order[1][s..e], &self.order[2][s..e]];
+            let scratch = &mut *self.scratch;
+            std::thread::scope(|scope| {
+                let other = scope.spawn(|| axis_best(z, boxes, &mut [], node_area, &mut Vec::new(), &mut Vec::new()));
+                let x = axis_best(x, boxes, &mut [], node_area, &mut scratch.blocks, &mut scratch.costed);
+                let y = axis_best(y, boxes, &mut [], node_area, &mut scratch.blocks, &mut scratch.costed);
+                [x, y, other.join().unwrap_or_else(|p| std::panic::resume_unwind(p))]
+            })
+        } else {
+            let gbox = if self.gbox.is_empty() { &mut [][..] } else { &mut self.gbox[s..e] };
+            std::array::from_fn(|axis| axis_best(&self.order[axis][s..e], boxes, gbox, node_area, &mut self.scratch.blocks, &mut self.scratch.costed))
+        };
+        // simtrax's rules: a later axis wins only if strictly cheaper, and a split only if
+        // strictly cheaper than the leaf.
         let mut best_cost = cnt as f64;
         let mut best: Option<Split> = None;
-        let boxes = self.boxes;
-        let nb = (cnt - 1).div_ceil(BLOCK);
-        // A compact builder gathers each axis' boxes into `gbox` once; the whole-input builder
-        // (nodes of more than COMPACT_AT triangles) gathers twice rather than hold n more boxes.
-        let gathered = !self.gbox.is_empty();
-        for axis in 0..3 {
-            let ord = &self.order[axis][s..e];
-            let blocks = &mut self.scratch.blocks;
-            blocks.clear();
-            blocks.resize(nb, Block::default());
-            let store = &mut self.scratch.costed;
-            let indexed = Indexed { ord, boxes };
-            // Right sweep: R at each block's highest and lowest k.
-            let mut rb = B4::EMPTY;
-            for k in (1..cnt).rev() {
-                if k >= PREFETCH {
-                    indexed.prefetch(k - PREFETCH);
-                }
-                let b = indexed.at(k);
-                if gathered {
-                    self.gbox[s + k] = b;
-                }
-                rb.grow(&b);
-                let (j, i) = ((k - 1) / BLOCK, (k - 1) % BLOCK);
-                if i == BLOCK - 1 || k == cnt - 1 {
-                    blocks[j].r_hi_area = rb.area();
-                }
-                if i == 0 {
-                    blocks[j].r_lo = rb;
-                }
-            }
-            let found = if gathered {
-                self.gbox[s] = indexed.at(0);
-                axis_split(&Gathered(&self.gbox[s..e]), cnt, node_area, blocks, store)
-            } else {
-                axis_split(&indexed, cnt, node_area, blocks, store)
-            };
-            if let Some((cost, k, left, right)) = found {
-                if cost < best_cost {
-                    best_cost = cost;
-                    best = Some(Split { axis, k, left, right });
-                }
+        for (axis, f) in found.into_iter().enumerate() {
+            if let Some((cost, k, left, right)) = f
+                && cost < best_cost
+            {
+                best_cost = cost;
+                best = Some(Split { axis, k, left, right });
             }
         }
         if best.is_none() && cnt > self.cfg.max_leaf {
@@ -314,14 +307,12 @@ impl<'a, 's> Builder<'a, 's> {
             let r = &mut ord[s..e];
             let mut l = 0;
             let mut rr = mid - s;
+            // Without a branch: which side a triangle goes is close to a coin toss at the top.
             for &t in r.iter() {
-                if is_left[t as usize].load(Relaxed) {
-                    tmp[l] = t;
-                    l += 1;
-                } else {
-                    tmp[rr] = t;
-                    rr += 1;
-                }
+                let left = is_left[t as usize].load(Relaxed);
+                tmp[if left { l } else { rr }] = t;
+                l += left as usize;
+                rr += !left as usize;
             }
             r.copy_from_slice(tmp);
         }

@@ -187,7 +187,7 @@ pub(super) fn build_with(positions: &[f32], max_leaf: u32, plan: Plan) -> Bvh {
         (stats.build_time, stats.build_cpu) = (start.elapsed().wall, start.elapsed().cpu);
         return Bvh { nodes: Vec::new(), order: Vec::new(), stats };
     }
-    let Presorted { perm, boxes, order: [mut x_order, mut y_order, mut z_order] } = presort(positions);
+    let Presorted { perm, boxes, order: [mut x_order, mut y_order, mut z_order] } = presort(positions, plan.threads);
     let mut root = B4::EMPTY;
     for b in &boxes {
         root.grow(b);

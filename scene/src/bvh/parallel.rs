@@ -119,6 +119,10 @@ fn work(pool: &Pool<'_>, lab: &Labelled<'_>, cfg: Config, task_at: usize) -> Bvh
         let cnt = tmp.len();
         let mut nodes = vec![BvhNode { min: [0.0; 3], max: [0.0; 3], count: 0, index: 0 }];
         let mut b = Builder::new(lab, order, tmp, &mut scratch, base, cfg);
+        if id == 0 {
+            // the root: the other workers wait for its split
+            b = b.axes_on_two_threads();
+        }
         let done = if cnt > task_at {
             let children = b.node(&mut nodes, (0, 0, cnt, depth, bb), &mut stats);
             let (order, tmp) = b.into_slices();

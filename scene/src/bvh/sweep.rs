@@ -15,6 +15,8 @@ pub(super) struct Block {
     /// R and L at the block's lowest k.
     pub(super) r_lo: B4,
     pub(super) l_lo: B4,
+    /// The union of the boxes at the block's positions k0..=k1 (what L gains over the block).
+    pub(super) own: B4,
     /// A(R) at the block's highest k.
     pub(super) r_hi_area: f64,
     /// k0·A(L_k0) + (n−k1)·A(R_k1).
@@ -27,7 +29,7 @@ pub(super) const NOT_COSTED: u32 = u32::MAX;
 
 impl Default for Block {
     fn default() -> Self {
-        Block { r_lo: B4::EMPTY, l_lo: B4::EMPTY, r_hi_area: 0.0, bound: 0.0, slot: NOT_COSTED }
+        Block { r_lo: B4::EMPTY, l_lo: B4::EMPTY, own: B4::EMPTY, r_hi_area: 0.0, bound: 0.0, slot: NOT_COSTED }
     }
 }
 
@@ -72,8 +74,6 @@ pub(super) trait AxisBoxes {
     fn at(&self, k: usize) -> B4;
     /// Hint that position k is read soon.
     fn prefetch(&self, _k: usize) {}
-    /// Number of positions.
-    fn len(&self) -> usize;
 }
 
 /// Boxes gathered into axis order.
@@ -83,9 +83,6 @@ impl AxisBoxes for Gathered<'_> {
     #[inline(always)]
     fn at(&self, k: usize) -> B4 {
         self.0[k]
-    }
-    fn len(&self) -> usize {
-        self.0.len()
     }
 }
 
@@ -111,34 +108,27 @@ impl AxisBoxes for Indexed<'_> {
             };
         }
     }
-    fn len(&self) -> usize {
-        self.ord.len()
-    }
 }
 
-/// One axis of `choose_split` after its right sweep filled the blocks' R boxes: the least cost,
+/// One axis of `choose_split` after its right sweep filled the blocks' R and own boxes: the least cost,
 /// the last k that has it and the two children's boxes, or None if no split has a finite cost.
 pub(super) fn axis_split<A: AxisBoxes>(at: &A, cnt: usize, node_area: f64, blocks: &mut [Block], store: &mut Vec<[f64; BLOCK]>) -> Option<(f64, usize, B4, B4)> {
     let nb = blocks.len();
     store.clear();
-    // Left sweep: L at each block's lowest k, x there (exact) and the block's bound.
+    // Left sweep, a block at a time: L at each block's lowest k, x there (exact) and the
+    // block's bound. (Unions are exact: any grouping gives the same box, up to the sign of a
+    // zero bound, which no area sees and node boxes do not take from here.)
     let mut lb = B4::EMPTY;
-    let mut next = 0;
+    lb.grow(&at.at(0));
     let mut upper = f64::INFINITY;
     for (j, blk) in blocks.iter_mut().enumerate() {
         let (k0, k1) = block_range(j, cnt);
-        while next < k0 {
-            if next + PREFETCH < cnt {
-                at.prefetch(next + PREFETCH);
-            }
-            lb.grow(&at.at(next));
-            next += 1;
-        }
         blk.l_lo = lb;
         let la = lb.area();
         let x0 = k0 as f64 * la + (cnt - k0) as f64 * blk.r_lo.area();
         upper = upper.min(x0);
         blk.bound = k0 as f64 * la + (cnt - k1) as f64 * blk.r_hi_area;
+        lb.grow(&blk.own);
     }
     // Cost the blocks that can hold the least x, in order; the last k of least x wins.
     let all = !upper.is_finite();
@@ -198,8 +188,9 @@ pub(super) fn axis_split<A: AxisBoxes>(at: &A, cnt: usize, node_area: f64, block
     let (k0, _) = block_range((axis_k - 1) / BLOCK, cnt);
     let mut left = blocks[(axis_k - 1) / BLOCK].l_lo;
     (k0..axis_k).for_each(|k| left.grow(&at.at(k)));
-    let mut right = B4::EMPTY;
-    (axis_k..at.len()).for_each(|k| right.grow(&at.at(k)));
+    let (j, k1) = ((axis_k - 1) / BLOCK, block_range((axis_k - 1) / BLOCK, cnt).1);
+    let mut right = if j + 1 < nb { blocks[j + 1].r_lo } else { B4::EMPTY };
+    (axis_k..=k1).for_each(|k| right.grow(&at.at(k)));
     Some((axis_cost, axis_k, left, right))
 }
 
@@ -210,4 +201,45 @@ pub(super) struct Split {
     pub(super) k: usize,
     pub(super) left: B4,
     pub(super) right: B4,
+}
+
+/// One axis of `Builder::choose_split` over the node whose boxes are `boxes[ord[k]]`: the
+/// least cost, the last k that has it and the children's boxes (see [`axis_split`]). A
+/// non-empty `gbox` (one box per position) receives the boxes in `ord`'s order, and the sweeps
+/// read them there.
+pub(super) fn axis_best(ord: &[u32], boxes: &[B4], gbox: &mut [B4], node_area: f64, blocks: &mut Vec<Block>, store: &mut Vec<[f64; BLOCK]>) -> Option<(f64, usize, B4, B4)> {
+    let cnt = ord.len();
+    let gathered = !gbox.is_empty();
+    blocks.clear();
+    blocks.resize((cnt - 1).div_ceil(BLOCK), Block::default());
+    let indexed = Indexed { ord, boxes };
+    // Right sweep: R at each block's highest and lowest k, and each block's own boxes.
+    let mut rb = B4::EMPTY;
+    let mut own = B4::EMPTY;
+    for k in (1..cnt).rev() {
+        if k >= PREFETCH {
+            indexed.prefetch(k - PREFETCH);
+        }
+        let b = indexed.at(k);
+        if gathered {
+            gbox[k] = b;
+        }
+        rb.grow(&b);
+        own.grow(&b);
+        let (j, i) = ((k - 1) / BLOCK, (k - 1) % BLOCK);
+        if i == BLOCK - 1 || k == cnt - 1 {
+            blocks[j].r_hi_area = rb.area();
+        }
+        if i == 0 {
+            blocks[j].r_lo = rb;
+            blocks[j].own = own;
+            own = B4::EMPTY;
+        }
+    }
+    if gathered {
+        gbox[0] = indexed.at(0);
+        axis_split(&Gathered(gbox), cnt, node_area, blocks, store)
+    } else {
+        axis_split(&indexed, cnt, node_area, blocks, store)
+    }
 }
