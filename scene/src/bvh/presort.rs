@@ -21,9 +21,12 @@ pub(super) fn presort(positions: &[f32], threads: usize) -> Presorted {
     // bits, 24 bytes a triangle less, and fewer fresh pages to fault in.
     let tri = |t: usize| triangle_box(&positions[9 * t..9 * t + 9]);
     // Halving each bound first keeps the midpoint finite for any finite input.
+    // (`triangle_box` on one axis: the same operations.)
     let mid = |t: usize, a: usize| {
-        let b = tri(t);
-        b.lo[a] * 0.5 + b.hi[a] * 0.5
+        let v = [positions[9 * t + a], positions[9 * t + 3 + a], positions[9 * t + 6 + a]];
+        let lo = f32::INFINITY.min(v[0]).min(v[1]).min(v[2]);
+        let hi = f32::NEG_INFINITY.max(v[0]).max(v[1]).max(v[2]);
+        lo * 0.5 + hi * 0.5
     };
     // Each axis by (midpoint, input index): a stable radix sort of the midpoints' total-order
     // keys, starting from input order.

@@ -7,7 +7,7 @@ use super::boxes::B4;
 /// Split positions are costed in blocks of this many k (see `choose_split`).
 pub(super) const BLOCK: usize = 16;
 /// How far ahead (in positions) the right sweep prefetches the boxes it gathers.
-pub(super) const PREFETCH: usize = 16;
+pub(super) const PREFETCH: usize = 64;
 
 /// One block of split positions of one axis: boxes at its lowest k and its lower bound on x(k).
 #[derive(Clone, Copy)]
@@ -209,6 +209,9 @@ pub(super) struct Split {
 /// read them there.
 pub(super) fn axis_best(ord: &[u32], boxes: &[B4], gbox: &mut [B4], node_area: f64, blocks: &mut Vec<Block>, store: &mut Vec<[f64; BLOCK]>) -> Option<(f64, usize, B4, B4)> {
     let cnt = ord.len();
+    if cnt <= SMALL {
+        return small_axis(ord, boxes, node_area);
+    }
     let gathered = !gbox.is_empty();
     blocks.clear();
     blocks.resize((cnt - 1).div_ceil(BLOCK), Block::default());
@@ -242,4 +245,42 @@ pub(super) fn axis_best(ord: &[u32], boxes: &[B4], gbox: &mut [B4], node_area: f
     } else {
         axis_split(&indexed, cnt, node_area, blocks, store)
     }
+}
+
+/// Nodes of at most this many triangles are costed position by position at once
+/// ([`small_axis`]); most nodes are this small.
+const SMALL: usize = 32;
+
+/// [`axis_best`] for a node of at most [`SMALL`] triangles: every position costed, in one pass
+/// each way over the boxes copied out once. The same choice as the blocks': x(k) by the same
+/// expression from the same boxes, and the last k of least cost (a NaN cost never chosen).
+fn small_axis(ord: &[u32], boxes: &[B4], node_area: f64) -> Option<(f64, usize, B4, B4)> {
+    let cnt = ord.len();
+    let mut bx = [B4::EMPTY; SMALL];
+    for (b, &t) in bx.iter_mut().zip(ord) {
+        *b = boxes[t as usize];
+    }
+    let mut ra = [0f64; SMALL];
+    let mut r = B4::EMPTY;
+    for k in (1..cnt).rev() {
+        r.grow(&bx[k]);
+        ra[k] = r.area();
+    }
+    let (mut axis_cost, mut axis_k) = (f64::INFINITY, 0);
+    let mut l = B4::EMPTY;
+    let mut left = B4::EMPTY;
+    for k in 1..cnt {
+        l.grow(&bx[k - 1]);
+        let x = k as f64 * l.area() + (cnt - k) as f64 * ra[k];
+        let cost = 1.0 + x / node_area;
+        if cost <= axis_cost {
+            (axis_cost, axis_k, left) = (cost, k, l);
+        }
+    }
+    if axis_k == 0 || !(axis_cost < f64::INFINITY) {
+        return None;
+    }
+    let mut right = B4::EMPTY;
+    bx[axis_k..cnt].iter().for_each(|b| right.grow(b));
+    Some((axis_cost, axis_k, left, right))
 }
