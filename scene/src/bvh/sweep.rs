@@ -12,11 +12,12 @@ pub(super) const PREFETCH: usize = 64;
 /// One block of split positions of one axis: boxes at its lowest k and its lower bound on x(k).
 #[derive(Clone, Copy)]
 pub(super) struct Block {
-    /// R and L at the block's lowest k.
+    /// R at the block's lowest k.
     pub(super) r_lo: B4,
+    /// Until the left sweep, the union of the boxes at the block's own positions k0..=k1
+    /// (what L gains over the block); after it, L at the block's lowest k. (One field for
+    /// both: the root's blocks are a few MiB.)
     pub(super) l_lo: B4,
-    /// The union of the boxes at the block's positions k0..=k1 (what L gains over the block).
-    pub(super) own: B4,
     /// A(R) at the block's highest k.
     pub(super) r_hi_area: f64,
     /// k0·A(L_k0) + (n−k1)·A(R_k1).
@@ -29,7 +30,7 @@ pub(super) const NOT_COSTED: u32 = u32::MAX;
 
 impl Default for Block {
     fn default() -> Self {
-        Block { r_lo: B4::EMPTY, l_lo: B4::EMPTY, own: B4::EMPTY, r_hi_area: 0.0, bound: 0.0, slot: NOT_COSTED }
+        Block { r_lo: B4::EMPTY, l_lo: B4::EMPTY, r_hi_area: 0.0, bound: 0.0, slot: NOT_COSTED }
     }
 }
 
@@ -123,12 +124,12 @@ pub(super) fn axis_split<A: AxisBoxes>(at: &A, cnt: usize, node_area: f64, block
     let mut upper = f64::INFINITY;
     for (j, blk) in blocks.iter_mut().enumerate() {
         let (k0, k1) = block_range(j, cnt);
-        blk.l_lo = lb;
+        let own = std::mem::replace(&mut blk.l_lo, lb);
         let la = lb.area();
         let x0 = k0 as f64 * la + (cnt - k0) as f64 * blk.r_lo.area();
         upper = upper.min(x0);
         blk.bound = k0 as f64 * la + (cnt - k1) as f64 * blk.r_hi_area;
-        lb.grow(&blk.own);
+        lb.grow(&own);
     }
     // Cost the blocks that can hold the least x, in order; the last k of least x wins.
     let all = !upper.is_finite();
@@ -216,10 +217,10 @@ pub(super) fn axis_best(ord: &[u32], boxes: &[B4], gbox: &mut [B4], node_area: f
     blocks.clear();
     blocks.resize((cnt - 1).div_ceil(BLOCK), Block::default());
     let indexed = Indexed { ord, boxes };
-    // Right sweep: R at each block's highest and lowest k, and each block's own boxes.
+    // Right sweep, block by block from the last: R at each block's highest and lowest k, and
+    // each block's own boxes (kept in `l_lo` until the left sweep).
     let mut rb = B4::EMPTY;
-    let mut own = B4::EMPTY;
-    for k in (1..cnt).rev() {
+    let mut take = |k: usize| {
         if k >= PREFETCH {
             indexed.prefetch(k - PREFETCH);
         }
@@ -227,17 +228,22 @@ pub(super) fn axis_best(ord: &[u32], boxes: &[B4], gbox: &mut [B4], node_area: f
         if gathered {
             gbox[k] = b;
         }
-        rb.grow(&b);
-        own.grow(&b);
-        let (j, i) = ((k - 1) / BLOCK, (k - 1) % BLOCK);
-        if i == BLOCK - 1 || k == cnt - 1 {
-            blocks[j].r_hi_area = rb.area();
+        b
+    };
+    for j in (0..blocks.len()).rev() {
+        let (k0, k1) = block_range(j, cnt);
+        // (grown from empty, not copied, so that a NaN bound is ignored as everywhere)
+        let mut own = B4::EMPTY;
+        own.grow(&take(k1));
+        rb.grow(&own);
+        blocks[j].r_hi_area = rb.area();
+        for k in (k0..k1).rev() {
+            let b = take(k);
+            rb.grow(&b);
+            own.grow(&b);
         }
-        if i == 0 {
-            blocks[j].r_lo = rb;
-            blocks[j].own = own;
-            own = B4::EMPTY;
-        }
+        blocks[j].r_lo = rb;
+        blocks[j].l_lo = own;
     }
     if gathered {
         gbox[0] = indexed.at(0);
