@@ -67,7 +67,7 @@ fn scenes_dir() -> std::path::PathBuf {
 fn scene_rows() -> Result<(), String> {
     let dir = scenes_dir();
     println!("\nScene loading ({}; best of 3 runs each, the generated flake once; skipped when a model is absent)\n", dir.display());
-    println!("| model | triangles | OBJ MB | load ms | MB/s | BVH build ms | BVH CPU ms | s per M triangles (CPU) | image ms | memory image MiB | nodes | SAH cost |");
+    println!("| model | triangles | OBJ MB | load ms | MB/s | BVH build ms | BVH CPU ms | BVH s per M triangles (wall, CPU) | image ms | memory image MiB | nodes | SAH cost |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     let models: Vec<(&str, Option<std::path::PathBuf>)> =
         ["bunny", "sponza", "dragon-48k", "dragon-871k"].iter().map(|&n| (n, Some(dir.join(n).join(format!("{n}.obj"))))).chain([("builtin:flake:5", None)]).collect();
@@ -96,10 +96,11 @@ fn scene_rows() -> Result<(), String> {
         let (tris, b, words) = last.expect("at least one run");
         let (mb_col, rate) = mb.map_or(("-".to_string(), "-".to_string()), |mb| (format!("{mb:.1}"), format!("{:.0}", mb / load)));
         println!(
-            "| {name} | {tris} | {mb_col} | {:.0} | {rate} | {:.0} | {:.0} | {:.2} | {:.0} | {:.1} | {} | {:.4} |",
+            "| {name} | {tris} | {mb_col} | {:.0} | {rate} | {:.0} | {:.0} | {:.2}, {:.2} | {:.0} | {:.1} | {} | {:.4} |",
             load * 1e3,
             build * 1e3,
             cpu * 1e3,
+            build / (tris as f64 / 1e6),
             cpu / (tris as f64 / 1e6),
             image * 1e3,
             words as f64 * 4.0 / (1 << 20) as f64,
