@@ -1,5 +1,6 @@
-//! The common instructions pre-decoded, and their semantics on the decoded records: the fast
-//! path of both execution modes.
+//! The common instructions pre-decoded, and their semantics on the decoded records: the
+//! functional runner's fast path. (The cycle-level model was measured with it too and was no
+//! faster: docs/PERFORMANCE.md. It runs the reference semantics.)
 //!
 //! [`decode`] turns a [`MachInst`] into a [`Decoded`] record once per program: one of a few
 //! dozen operations ([`Op`]; aliases such as `addu`/`ADD` or `not_m`/`xori` share one), the
@@ -15,7 +16,7 @@
 use super::env::Env;
 use super::exec::{fp_add, fp_mul, trunc_to_i32};
 use super::thread::Thread;
-use super::{LOCAL_STORE_BYTES, Outcome};
+use super::LOCAL_STORE_BYTES;
 use trax_isa::opcode::Opcode;
 use trax_isa::{MachInst, regs};
 
@@ -401,32 +402,33 @@ pub unsafe fn exec_fast<E: Env>(th: &mut Parts, sh: &mut E, d: &Decoded, npc: u3
 const _: () = assert!(std::mem::size_of::<Decoded>() == 12);
 const _: () = assert!(LOCAL_STORE_BYTES < (u32::MAX / 2) as usize);
 
-/// Execute `inst` (decoded as `d`) of thread `th` at its PC: the fast path, or the reference
-/// semantics where it declines. The same [`Outcome`] and state as [`super::execute`].
-///
-/// # Safety
-/// As [`exec_fast`]: every register field of `d` is below `th.regs.len()`.
-#[inline(always)]
-pub unsafe fn step_decoded<E: Env>(th: &mut Thread, sh: &mut E, d: &Decoded, inst: &MachInst) -> Outcome {
-    let npc = th.npc;
-    // SAFETY: the caller's guarantee.
-    match unsafe { exec_fast(&mut th.parts(), sh, d, npc) } {
-        Some(next) => {
-            th.pc = npc;
-            th.npc = next;
-            th.executed += 1;
-            Outcome::Done
-        }
-        None => super::execute(th, sh, inst),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::machine::Shared;
+    use crate::machine::{Outcome, Shared};
     use std::sync::Arc;
     use trax_isa::opcode::OPCODES;
+
+    /// Execute `inst` (decoded as `d`) of thread `th` at its PC: the fast path, or the reference
+    /// semantics where it declines, as the functional runner does: the same [`Outcome`] and
+    /// state as [`crate::machine::execute`].
+    ///
+    /// # Safety
+    /// As [`exec_fast`]: every register field of `d` is below `th.regs.len()`.
+    #[inline(always)]
+    unsafe fn step_decoded<E: Env>(th: &mut Thread, sh: &mut E, d: &Decoded, inst: &MachInst) -> Outcome {
+        let npc = th.npc;
+        // SAFETY: the caller's guarantee.
+        match unsafe { exec_fast(&mut th.parts(), sh, d, npc) } {
+            Some(next) => {
+                th.pc = npc;
+                th.npc = next;
+                th.executed += 1;
+                Outcome::Done
+            }
+            None => crate::machine::execute(th, sh, inst),
+        }
+    }
 
     const LIVE: usize = 48;
     const SP: u16 = 29;
