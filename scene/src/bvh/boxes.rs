@@ -34,6 +34,27 @@ pub(super) fn triangle_box(p: &[f32]) -> Aabb {
     b
 }
 
+/// A triangle box as a builder stores it: the whole input's as [`Aabb`] (24 bytes), a compact
+/// copy's as [`B4`] (in cache; no widening at each read).
+pub(super) trait StoredBox: Copy + Send + Sync {
+    /// The box in four lanes.
+    fn b4(&self) -> B4;
+}
+
+impl StoredBox for Aabb {
+    #[inline(always)]
+    fn b4(&self) -> B4 {
+        B4::of(self)
+    }
+}
+
+impl StoredBox for B4 {
+    #[inline(always)]
+    fn b4(&self) -> B4 {
+        *self
+    }
+}
+
 /// A box as the sweeps keep it: four lanes (the fourth is 0) so that growing it is one
 /// min and one max of four floats.
 #[derive(Clone, Copy)]

@@ -3,7 +3,7 @@
 //! positions' slices of the orders and scratch, so that builders of disjoint runs can work on
 //! several threads at once over the same arrays (`parallel.rs`).
 
-use super::boxes::{Aabb, B4};
+use super::boxes::{Aabb, StoredBox, B4};
 use super::sweep::{axis_best, Block, Split, BLOCK};
 use super::{BvhNode, BvhStats};
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering::Relaxed};
@@ -23,8 +23,8 @@ pub(super) struct Config {
 /// The arrays indexed by label. Builders of disjoint runs of positions hold disjoint sets of
 /// labels, so each writes only its own entries; the flags are atomics (relaxed: plain loads
 /// and stores) only so that such builders can share them across threads.
-pub(super) struct Labelled<'a> {
-    boxes: &'a [B4],
+pub(super) struct Labelled<'a, T> {
+    boxes: &'a [T],
     /// Which side of the split being applied a triangle goes to.
     is_left: Vec<AtomicBool>,
     /// Label to compact-copy position, for the labels of a subtree being copied (empty: this
@@ -32,8 +32,8 @@ pub(super) struct Labelled<'a> {
     remap: Vec<AtomicU32>,
 }
 
-impl<'a> Labelled<'a> {
-    pub(super) fn new(boxes: &'a [B4], compact_copies: bool) -> Self {
+impl<'a, T> Labelled<'a, T> {
+    pub(super) fn new(boxes: &'a [T], compact_copies: bool) -> Self {
         let n = boxes.len();
         Labelled { boxes, is_left: (0..n).map(|_| AtomicBool::new(false)).collect(), remap: if compact_copies { (0..n).map(|_| AtomicU32::new(0)).collect() } else { Vec::new() } }
     }
@@ -70,8 +70,8 @@ impl Scratch {
 /// The builder of one run of positions: its slices of the three orders (labels, in each axis'
 /// order) and of the partition's scratch, indexed from 0; position 0 is position `base` of the
 /// whole triangle array.
-pub(super) struct Builder<'a, 's> {
-    boxes: &'s [B4],
+pub(super) struct Builder<'a, 's, T> {
+    boxes: &'s [T],
     is_left: &'s [AtomicBool],
     remap: &'s [AtomicU32],
     order: [&'a mut [u32]; 3],
@@ -87,8 +87,8 @@ pub(super) struct Builder<'a, 's> {
     axes_on_two_threads: bool,
 }
 
-impl<'a, 's> Builder<'a, 's> {
-    pub(super) fn new(lab: &'s Labelled<'_>, order: [&'a mut [u32]; 3], tmp: &'a mut [u32], scratch: &'s mut Scratch, base: usize, cfg: Config) -> Self {
+impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
+    pub(super) fn new(lab: &'s Labelled<'_, T>, order: [&'a mut [u32]; 3], tmp: &'a mut [u32], scratch: &'s mut Scratch, base: usize, cfg: Config) -> Self {
         // Without compact copies the sweeps gather every node's boxes (a builder of the
         // whole array only when it is small or in tests).
         let gbox = if lab.remap.is_empty() { vec![B4::EMPTY; tmp.len()] } else { Vec::new() };
@@ -115,7 +115,7 @@ impl<'a, 's> Builder<'a, 's> {
         for (i, &g) in glab.iter().enumerate() {
             self.remap[g as usize].store(i as u32, Relaxed);
         }
-        let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize]).collect();
+        let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize].b4()).collect();
         let remap = |g: &u32| self.remap[*g as usize].load(Relaxed);
         let [mut x, mut y, mut z]: [Vec<u32>; 3] = [(0..cnt as u32).collect(), self.order[1][s..e].iter().map(remap).collect(), self.order[2][s..e].iter().map(remap).collect()];
         let lab = Labelled::new(&boxes, false);
@@ -254,12 +254,12 @@ impl<'a, 's> Builder<'a, 's> {
             let xs = &mut self.scratch.xs[..cnt];
             let mut rb = B4::EMPTY;
             for k in (1..cnt).rev() {
-                rb.grow(&boxes[ord[k] as usize]);
+                rb.grow(&boxes[ord[k] as usize].b4());
                 xs[k] = rb.area();
             }
             let mut lb = B4::EMPTY;
             for k in 1..cnt {
-                lb.grow(&boxes[ord[k - 1] as usize]);
+                lb.grow(&boxes[ord[k - 1] as usize].b4());
                 let cost = 1.0 + (k as f64 * lb.area() + (cnt - k) as f64 * xs[k]) / node_area;
                 let dist = k.abs_diff(cnt / 2);
                 if cost < fallback.0 || (cost == fallback.0 && dist < fallback.1) {
@@ -274,7 +274,7 @@ impl<'a, 's> Builder<'a, 's> {
     fn fold(&self, axis: usize, s: usize, e: usize) -> Aabb {
         let mut b = Aabb::EMPTY;
         for &t in &self.order[axis][s..e] {
-            b.grow(&self.boxes[t as usize].aabb());
+            b.grow(&self.boxes[t as usize].b4().aabb());
         }
         b
     }
@@ -284,10 +284,10 @@ impl<'a, 's> Builder<'a, 's> {
         let (mut left, mut right) = (B4::EMPTY, B4::EMPTY);
         let ord = &self.order[axis][s..e];
         for &t in &ord[..k] {
-            left.grow(&self.boxes[t as usize]);
+            left.grow(&self.boxes[t as usize].b4());
         }
         for &t in &ord[k..] {
-            right.grow(&self.boxes[t as usize]);
+            right.grow(&self.boxes[t as usize].b4());
         }
         Split { axis, k, left, right }
     }

@@ -190,7 +190,7 @@ pub(super) fn build_with(positions: &[f32], max_leaf: u32, plan: Plan) -> Bvh {
     let Presorted { perm, boxes, order: [mut x_order, mut y_order, mut z_order] } = presort(positions, plan.threads);
     let mut root = B4::EMPTY;
     for b in &boxes {
-        root.grow(b);
+        root.grow(&B4::of(b));
     }
     let cfg = Config { max_leaf, compact_at: plan.compact_at };
     let lab = Labelled::new(&boxes, plan.compact_at > 0 && n > plan.compact_at);

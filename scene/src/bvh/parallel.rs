@@ -8,7 +8,7 @@
 //! numbering one thread gives: the tree is the same bit for bit whatever the number of threads
 //! and however the tasks were scheduled.
 
-use super::boxes::B4;
+use super::boxes::{Aabb, B4};
 use super::builder::{Builder, Config, Labelled, Scratch};
 use super::{BvhNode, BvhStats};
 use std::sync::{Condvar, Mutex, MutexGuard};
@@ -88,7 +88,7 @@ impl Drop for Busy<'_, '_> {
 /// tasks of more than `task_at` triangles splitting into two. Statistics are summed into
 /// `stats`; the nodes come back as parts to [`join`] once the caller has freed the arrays.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn build(lab: &Labelled<'_>, order: [&mut [u32]; 3], tmp: &mut [u32], root: B4, cfg: Config, threads: usize, task_at: usize, stats: &mut BvhStats) -> Parts {
+pub(super) fn build(lab: &Labelled<'_, Aabb>, order: [&mut [u32]; 3], tmp: &mut [u32], root: B4, cfg: Config, threads: usize, task_at: usize, stats: &mut BvhStats) -> Parts {
     let pool = Pool { state: Mutex::new(State { tasks: vec![Task { id: 0, base: 0, depth: 0, bb: root, order, tmp }], busy: 0, done: vec![None] }), wake: Condvar::new() };
     let parts = std::thread::scope(|scope| {
         let others: Vec<_> = (1..threads).map(|_| scope.spawn(|| work(&pool, lab, cfg, task_at))).collect();
@@ -110,7 +110,7 @@ pub(super) fn build(lab: &Labelled<'_>, order: [&mut [u32]; 3], tmp: &mut [u32],
 }
 
 /// One worker: tasks until there are none; its share of the statistics.
-fn work(pool: &Pool<'_>, lab: &Labelled<'_>, cfg: Config, task_at: usize) -> BvhStats {
+fn work(pool: &Pool<'_>, lab: &Labelled<'_, Aabb>, cfg: Config, task_at: usize) -> BvhStats {
     let mut stats = BvhStats::default();
     let mut scratch = Scratch::default();
     while let Some(task) = pool.take() {

@@ -1,14 +1,14 @@
 //! The builder's starting point: triangles labelled along a Morton curve (a memory layout
 //! only) and sorted once on each axis by their midpoints, ties by input index.
 
-use super::boxes::{triangle_box, B4};
+use super::boxes::{triangle_box, Aabb};
 
 /// What the builder starts from.
 pub(super) struct Presorted {
     /// `perm[label]` = the input index of the triangle with that label.
     pub(super) perm: Vec<u32>,
-    /// The triangles' boxes, by label.
-    pub(super) boxes: Vec<B4>,
+    /// The triangles' boxes, by label (24 bytes each: widened to four lanes where read).
+    pub(super) boxes: Vec<Aabb>,
     /// Labels in (midpoint, input index) order, one list per axis.
     pub(super) order: [Vec<u32>; 3],
 }
@@ -55,7 +55,7 @@ pub(super) fn presort(positions: &[f32], threads: usize) -> Presorted {
         }
         v
     };
-    let ((x, y), (z, boxes)) = both(threads > 1, || (relabel(x), relabel(y)), || (relabel(z), perm.iter().map(|&t| B4::of(&tri(t as usize))).collect()));
+    let ((x, y), (z, boxes)) = both(threads > 1, || (relabel(x), relabel(y)), || (relabel(z), perm.iter().map(|&t| tri(t as usize)).collect()));
     drop(label);
     Presorted { perm, boxes, order: [x, y, z] }
 }

@@ -2,7 +2,7 @@
 //! but take areas only at block ends, and blocks costed position by position only where a
 //! rounding-safe lower bound says the least cost can be (see `Builder::choose_split`).
 
-use super::boxes::B4;
+use super::boxes::{StoredBox, B4};
 
 /// Split positions are costed in blocks of this many k (see `choose_split`).
 pub(super) const BLOCK: usize = 16;
@@ -88,15 +88,15 @@ impl AxisBoxes for Gathered<'_> {
 }
 
 /// Boxes read through the axis order.
-pub(super) struct Indexed<'a> {
+pub(super) struct Indexed<'a, T> {
     pub(super) ord: &'a [u32],
-    pub(super) boxes: &'a [B4],
+    pub(super) boxes: &'a [T],
 }
 
-impl AxisBoxes for Indexed<'_> {
+impl<T: StoredBox> AxisBoxes for Indexed<'_, T> {
     #[inline(always)]
     fn at(&self, k: usize) -> B4 {
-        self.boxes[self.ord[k] as usize]
+        self.boxes[self.ord[k] as usize].b4()
     }
     #[inline(always)]
     fn prefetch(&self, k: usize) {
@@ -105,7 +105,7 @@ impl AxisBoxes for Indexed<'_> {
             #[allow(unused_unsafe)]
             // SAFETY: a prefetch reads nothing the program sees; the address is that of a box.
             unsafe {
-                core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(b as *const B4 as *const i8)
+                core::arch::x86_64::_mm_prefetch::<{ core::arch::x86_64::_MM_HINT_T0 }>(b as *const T as *const i8)
             };
         }
     }
@@ -208,7 +208,7 @@ pub(super) struct Split {
 /// least cost, the last k that has it and the children's boxes (see [`axis_split`]). A
 /// non-empty `gbox` (one box per position) receives the boxes in `ord`'s order, and the sweeps
 /// read them there.
-pub(super) fn axis_best(ord: &[u32], boxes: &[B4], gbox: &mut [B4], node_area: f64, blocks: &mut Vec<Block>, store: &mut Vec<[f64; BLOCK]>) -> Option<(f64, usize, B4, B4)> {
+pub(super) fn axis_best<T: StoredBox>(ord: &[u32], boxes: &[T], gbox: &mut [B4], node_area: f64, blocks: &mut Vec<Block>, store: &mut Vec<[f64; BLOCK]>) -> Option<(f64, usize, B4, B4)> {
     let cnt = ord.len();
     if cnt <= SMALL {
         return small_axis(ord, boxes, node_area);
@@ -260,11 +260,11 @@ const SMALL: usize = 32;
 /// [`axis_best`] for a node of at most [`SMALL`] triangles: every position costed, in one pass
 /// each way over the boxes copied out once. The same choice as the blocks': x(k) by the same
 /// expression from the same boxes, and the last k of least cost (a NaN cost never chosen).
-fn small_axis(ord: &[u32], boxes: &[B4], node_area: f64) -> Option<(f64, usize, B4, B4)> {
+fn small_axis<T: StoredBox>(ord: &[u32], boxes: &[T], node_area: f64) -> Option<(f64, usize, B4, B4)> {
     let cnt = ord.len();
     let mut bx = [B4::EMPTY; SMALL];
     for (b, &t) in bx.iter_mut().zip(ord) {
-        *b = boxes[t as usize];
+        *b = boxes[t as usize].b4();
     }
     let mut ra = [0f64; SMALL];
     let mut r = B4::EMPTY;
