@@ -6,7 +6,7 @@
 use super::boxes::{Aabb, StoredBox, B4};
 use super::sweep::{axis_best, Block, Split, BLOCK};
 use super::{BvhNode, BvhStats};
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering::Relaxed};
+use std::sync::atomic::{AtomicU16, Ordering::Relaxed};
 
 /// A node still to build: (node, first position, end position, depth, box).
 pub(super) type Pending = (u32, usize, usize, u32, B4);
@@ -21,21 +21,22 @@ pub(super) struct Config {
 }
 
 /// The arrays indexed by label. Builders of disjoint runs of positions hold disjoint sets of
-/// labels, so each writes only its own entries; the flags are atomics (relaxed: plain loads
+/// labels, so each writes only its own entries; the marks are atomics (relaxed: plain loads
 /// and stores) only so that such builders can share them across threads.
 pub(super) struct Labelled<'a, T> {
     boxes: &'a [T],
-    /// Which side of the split being applied a triangle goes to.
-    is_left: Vec<AtomicBool>,
-    /// Label to compact-copy position, for the labels of a subtree being copied (empty: this
-    /// build makes no compact copies).
-    remap: Vec<AtomicU32>,
+    /// One mark per label, for two uses that never overlap for one triangle: while a split is
+    /// applied, 1 if the triangle goes left; while a compact copy is made, its position in the
+    /// copy (copies have at most 2^16 triangles).
+    mark: Vec<AtomicU16>,
+    /// Whether subtrees are built on compact copies.
+    compact_copies: bool,
 }
 
 impl<'a, T> Labelled<'a, T> {
     pub(super) fn new(boxes: &'a [T], compact_copies: bool) -> Self {
         let n = boxes.len();
-        Labelled { boxes, is_left: (0..n).map(|_| AtomicBool::new(false)).collect(), remap: if compact_copies { (0..n).map(|_| AtomicU32::new(0)).collect() } else { Vec::new() } }
+        Labelled { boxes, mark: (0..n).map(|_| AtomicU16::new(0)).collect(), compact_copies }
     }
 }
 
@@ -72,8 +73,8 @@ impl Scratch {
 /// whole triangle array.
 pub(super) struct Builder<'a, 's, T> {
     boxes: &'s [T],
-    is_left: &'s [AtomicBool],
-    remap: &'s [AtomicU32],
+    mark: &'s [AtomicU16],
+    compact_copies: bool,
     order: [&'a mut [u32]; 3],
     tmp: &'a mut [u32],
     /// A compact builder's boxes gathered in one axis' order (empty in a builder on the whole
@@ -91,8 +92,8 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
     pub(super) fn new(lab: &'s Labelled<'_, T>, order: [&'a mut [u32]; 3], tmp: &'a mut [u32], scratch: &'s mut Scratch, base: usize, cfg: Config) -> Self {
         // Without compact copies the sweeps gather every node's boxes (a builder of the
         // whole array only when it is small or in tests).
-        let gbox = if lab.remap.is_empty() { vec![B4::EMPTY; tmp.len()] } else { Vec::new() };
-        Builder { boxes: lab.boxes, is_left: &lab.is_left, remap: &lab.remap, order, tmp, gbox, scratch, cfg, base, axes_on_two_threads: false }
+        let gbox = if lab.compact_copies { Vec::new() } else { vec![B4::EMPTY; tmp.len()] };
+        Builder { boxes: lab.boxes, mark: &lab.mark, compact_copies: lab.compact_copies, order, tmp, gbox, scratch, cfg, base, axes_on_two_threads: false }
     }
 
     /// This builder with the z axis of its nodes costed on a second thread.
@@ -113,10 +114,10 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
         let cnt = e - s;
         let glab: Vec<u32> = self.order[0][s..e].to_vec();
         for (i, &g) in glab.iter().enumerate() {
-            self.remap[g as usize].store(i as u32, Relaxed);
+            self.mark[g as usize].store(i as u16, Relaxed);
         }
         let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize].b4()).collect();
-        let remap = |g: &u32| self.remap[*g as usize].load(Relaxed);
+        let remap = |g: &u32| self.mark[*g as usize].load(Relaxed) as u32;
         let [mut x, mut y, mut z]: [Vec<u32>; 3] = [(0..cnt as u32).collect(), self.order[1][s..e].iter().map(remap).collect(), self.order[2][s..e].iter().map(remap).collect()];
         let lab = Labelled::new(&boxes, false);
         let mut tmp = vec![0u32; cnt];
@@ -136,7 +137,7 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
         while let Some(job) = stack.pop() {
             let (id, s, e, depth, bb) = job;
             let cnt = e - s;
-            if cnt <= self.cfg.compact_at && cnt > 1 && !self.remap.is_empty() {
+            if cnt <= self.cfg.compact_at && cnt > 1 && self.compact_copies {
                 self.compact_subtree(nodes, id, s, e, depth, bb, stats);
                 continue;
             }
@@ -295,9 +296,9 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
     /// Split the range [s, e) of all three orders so that the first `mid − s` triangles of
     /// `order[axis]` come first in each, keeping each order's relative sequence (stable).
     fn partition(&mut self, axis: usize, s: usize, e: usize, mid: usize) {
-        let is_left = self.is_left;
+        let is_left = self.mark;
         for (i, &t) in self.order[axis][s..e].iter().enumerate() {
-            is_left[t as usize].store(s + i < mid, Relaxed);
+            is_left[t as usize].store((s + i < mid) as u16, Relaxed);
         }
         let tmp = &mut self.tmp[s..e];
         for (b, ord) in self.order.iter_mut().enumerate() {
@@ -309,7 +310,7 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
             let mut rr = mid - s;
             // Without a branch: which side a triangle goes is close to a coin toss at the top.
             for &t in r.iter() {
-                let left = is_left[t as usize].load(Relaxed);
+                let left = is_left[t as usize].load(Relaxed) == 1;
                 tmp[if left { l } else { rr }] = t;
                 l += left as usize;
                 rr += !left as usize;

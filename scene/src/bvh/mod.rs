@@ -159,7 +159,8 @@ const COMPACT_AT: usize = 8192;
 /// every path on small inputs).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Plan {
-    /// Subtrees of at most this many triangles are built on compact copies (0: never).
+    /// Subtrees of at most this many triangles are built on compact copies (0: never; at most
+    /// 2^16, the positions of a copy are marked in 16 bits).
     pub(super) compact_at: usize,
     /// Host threads (1: the calling thread alone, no tasks).
     pub(super) threads: usize,
@@ -192,6 +193,7 @@ pub(super) fn build_with(positions: &[f32], max_leaf: u32, plan: Plan) -> Bvh {
     for b in &boxes {
         root.grow(&B4::of(b));
     }
+    assert!(plan.compact_at <= 1 << 16, "compact copies of at most 2^16 triangles");
     let cfg = Config { max_leaf, compact_at: plan.compact_at };
     let lab = Labelled::new(&boxes, plan.compact_at > 0 && n > plan.compact_at);
     let mut tmp = vec![0u32; n];
