@@ -101,7 +101,7 @@ fn run(c: &Case) -> [u64; 5] {
     let opts = TimingOptions { fixed_dram: c.fixed, ..Default::default() };
     let (_, r, _) = run_timed_with(STRIDED, gmem, chip, Some(&config(c.l1, c.l2)), opts);
     let r = r.unwrap_or_else(|f| panic!("{}", f.render("strided.s")));
-    [r.cycles, r.l1.accesses, r.l1.hits, r.l2.accesses, r.l2.hits]
+    [r.cycles, r.l1().accesses, r.l1().hits, r.l2().accesses, r.l2().hits]
 }
 
 fn rate(hits: u64, accesses: u64) -> f64 {
@@ -205,9 +205,9 @@ fn a_load_refused_by_a_busy_l2_bank_retries_the_next_cycle() {
         let loaded: Vec<u32> = m.threads.iter().map(|t| t.regs[21 + 7]).collect();
         assert_eq!(loaded, [7, 9], "fixed DRAM {fixed}: the retried load reads its own address");
         assert_eq!(latency[1], latency[0] + 1, "fixed DRAM {fixed}: {latency:?}");
-        assert_eq!(r.l2.bank_conflicts, 1, "fixed DRAM {fixed}");
+        assert_eq!(r.l2().bank_conflicts, 1, "fixed DRAM {fixed}");
         // the refused attempt is not counted as an access, a miss or an issue
-        assert_eq!((r.l1.accesses, r.l1.misses, r.l2.accesses), (2, 2, 2), "fixed DRAM {fixed}");
+        assert_eq!((r.l1().accesses, r.l1().misses, r.l2().accesses), (2, 2, 2), "fixed DRAM {fixed}");
         assert_eq!(r.tms[0].issued, r.tms[1].issued, "fixed DRAM {fixed}");
         // the refused thread waited one cycle to issue (a queued request would have issued at
         // once and waited for its operand instead)

@@ -1,29 +1,51 @@
-//! Phase B of a cycle: the L2s, DRAM, global memory and global registers apply what every TM
-//! queued in phase A, in TM order (and in issue order within a TM), so the outcome does not
-//! depend on which host thread simulated which TM.
+//! Phase B of a cycle: the cache levels below the L1 (the L2s, any optional level), DRAM,
+//! global memory and global registers apply what every TM queued in phase A, in TM order (and
+//! in issue order within a TM), so the outcome does not depend on which host thread simulated
+//! which TM.
+//!
+//! ```text
+//! load that missed the L1 at cycle c:   for each level below the L1, nearest first:
+//!     the first (the L2): its bank taken this cycle -> refused, the thread retries next cycle
+//!     a level further down: its bank from the cycle the level above took its own
+//!     hit / merge with a fill  -> ready = that cycle (or the fill's) + the hit latencies so far
+//!     miss                     -> next level; after the last, DRAM
+//!   every level that missed starts a fill: ready - the hit latencies above it (fixed DRAM or a
+//!   hit below), or the banked DRAM's completion (USIMM validates every line then)
+//! store: each level's bank in turn, counted (write-through, no allocate), then DRAM
+//! ```
 
 use super::cache::{Cache, Lookup};
 use super::dram::Dram;
-use super::tm::{Ctx, GWrite, LoadReq, MemReq, Tm};
+use super::params::Params;
 use super::stats::PcStats;
-use crate::machine::thread::Thread;
-use super::Part;
+use super::tm::{Ctx, GWrite, LoadReq, MemReq, Tm};
+use super::{LevelStats, Part};
+use crate::config::CACHE_LEVELS;
 use crate::machine::env::AtomicOp;
+use crate::machine::thread::Thread;
 use std::io::Write;
 use std::sync::atomic::Ordering::Relaxed;
 
+/// A cache level below the L1: its instances and which TMs use each.
+pub struct SharedLevel {
+    /// Its row of [`CACHE_LEVELS`].
+    pub level: usize,
+    /// Its instances (TM `k` uses `caches[k / tms_per_cache]`).
+    pub caches: Vec<Cache>,
+    /// TMs per instance.
+    pub tms_per_cache: usize,
+    /// Hit latency.
+    pub hit: u64,
+}
+
 /// The memory system shared by the TMs.
 pub struct MemSys {
-    /// One L2 per cluster.
-    pub l2s: Vec<Cache>,
+    /// The cache levels below the L1, nearest first (the L2 first).
+    pub levels: Vec<SharedLevel>,
     /// Main memory.
     pub dram: Dram,
-    /// TMs per L2 (which L2 a TM uses).
-    pub tms_per_l2: usize,
     /// L1 hit latency.
     pub l1_hit: u64,
-    /// L2 hit latency.
-    pub l2_hit: u64,
     /// MEMORY latency (fixed-DRAM mode).
     pub mem_latency: u64,
     /// Threads on the chip (`INC_RESET`).
@@ -31,45 +53,137 @@ pub struct MemSys {
 }
 
 impl MemSys {
-    /// An L1 miss of cycle `c` reaches the L2. As in simtrax (`L2Cache::IssueInstruction`), a
-    /// load whose L2 bank another TM's access took this cycle is refused: the thread retries
-    /// it next cycle, and nothing of this attempt is counted but the L2's bank conflict.
-    #[allow(clippy::too_many_arguments)]
-    fn l2_load(&mut self, li: usize, tm: &mut Tm, threads: &mut [Thread], ps: &mut PcStats, ctx: &Ctx, c: u64, r: &LoadReq) {
-        let l2 = &mut self.l2s[li];
-        if !l2.bank_free(r.addr, c) {
-            l2.stats.bank_conflicts += 1;
-            tm.l1.cancel_fill(r.addr);
-            tm.l1.uncount_miss();
-            tm.refuse_load(r, c, threads, ps);
-            return;
+    /// The memory system of a chip of `clusters` x `tms_per_cluster` TMs: every level of
+    /// `params` but the L1 (the TMs hold theirs), each instance empty.
+    pub fn new(params: &Params, tms_per_cluster: usize, clusters: usize, fixed_dram: bool, total_threads: u32) -> MemSys {
+        let levels = params.levels[1..]
+            .iter()
+            .map(|&(level, cfg)| {
+                let sharing = CACHE_LEVELS[level].sharing;
+                SharedLevel {
+                    level,
+                    caches: (0..sharing.instances(tms_per_cluster, clusters)).map(|_| Cache::new_l2(cfg)).collect(),
+                    tms_per_cache: sharing.tms_per_instance(tms_per_cluster, clusters),
+                    hit: cfg.hit_latency as u64,
+                }
+            })
+            .collect();
+        MemSys {
+            levels,
+            dram: if fixed_dram { Dram::fixed(params.mem_latency) } else { Dram::banked() },
+            l1_hit: params.l1.hit_latency as u64,
+            mem_latency: params.mem_latency as u64,
+            total_threads,
         }
-        l2.use_bank(r.addr, c);
-        // simtrax looks the L2 up in the cycle the load issued
-        // (L2Cache::IssueInstruction from L1Cache::AcceptInstruction)
-        let ready = match l2.lookup(r.addr, c) {
-            Lookup::Hit => c + self.l1_hit + self.l2_hit,
-            // the L2 hit latency plus what remains of the fill, after the L1's
-            Lookup::Filling(f) => f.max(c) + self.l1_hit + self.l2_hit,
-            Lookup::Miss => match self.dram {
+    }
+
+    /// Every level's counters, all instances summed, the L1 (from `tms`) first.
+    pub fn level_stats(&self, tms: &[Tm]) -> Vec<LevelStats> {
+        let mut l1 = LevelStats { level: crate::config::L1, instances: tms.len(), stats: Default::default() };
+        for tm in tms {
+            l1.stats.add(&tm.l1.stats);
+        }
+        let mut v = vec![l1];
+        for lv in &self.levels {
+            let mut s = LevelStats { level: lv.level, instances: lv.caches.len(), stats: Default::default() };
+            for c in &lv.caches {
+                s.stats.add(&c.stats);
+            }
+            v.push(s);
+        }
+        v
+    }
+
+    /// An L1 miss of cycle `c` goes below the L1: the load's value is ready when
+    /// [`MemSys::load`] says, or the L2 refused it.
+    #[allow(clippy::too_many_arguments)]
+    fn l1_miss(&mut self, tm: &mut Tm, threads: &mut [Thread], ps: &mut PcStats, ctx: &Ctx, c: u64, r: &LoadReq) {
+        match self.load(tm.index, r.addr, c) {
+            Some(ready) => {
+                tm.l1.resolve_fill(r.addr, ready);
+                tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
+            }
+            None => {
+                tm.l1.cancel_fill(r.addr);
+                tm.l1.uncount_miss();
+                tm.refuse_load(r, c, threads, ps);
+            }
+        }
+    }
+
+    /// A load from TM `tm` that missed its L1 in cycle `c`: the cycle its value is ready, the
+    /// levels below looked up and filled as the module comment says; `None` if the first level
+    /// below refused it.
+    #[inline]
+    fn load(&mut self, tm: usize, addr: u32, c: u64) -> Option<u64> {
+        // `lat`: the hit latencies from the L1 to the level looked up; `at`: its bank's cycle
+        let (mut lat, mut at) = (self.l1_hit, c);
+        let (mut found, mut missed) = (None, 0);
+        for (k, lv) in self.levels.iter_mut().enumerate() {
+            let cache = &mut lv.caches[tm / lv.tms_per_cache];
+            if k == 0 {
+                // As in simtrax (`L2Cache::IssueInstruction`), the L2 refuses a load whose bank
+                // another TM's access took this cycle: the thread retries it next cycle, and
+                // nothing of this attempt is counted but the L2's bank conflict. It looks the
+                // load up in the cycle the load issued (from `L1Cache::AcceptInstruction`).
+                if !cache.bank_free(addr, c) {
+                    cache.stats.bank_conflicts += 1;
+                    return None;
+                }
+                cache.use_bank(addr, c);
+            } else {
+                // a level further down (none in simtrax): the request waits for its bank
+                let t = cache.take_bank_from(addr, at);
+                cache.stats.bank_conflicts += t - at;
+                at = t;
+            }
+            lat += lv.hit;
+            match cache.lookup(addr, at) {
+                Lookup::Hit => found = Some(at + lat),
+                // the hit latencies plus what remains of the fill
+                Lookup::Filling(f) => found = Some(f.max(at) + lat),
+                Lookup::Miss => {
+                    missed = k + 1;
+                    continue;
+                }
+            }
+            break;
+        }
+        let (ready, banked) = match found {
+            Some(r) => (r, false),
+            None => match self.dram {
                 Dram::Fixed { .. } => {
-                    // the L2 line is valid when MEMORY's latency has passed after the L2's;
-                    // the load one L1 hit later
-                    self.dram.access(r.addr, c, false);
-                    l2.start_fill(r.addr, c + self.l2_hit + self.mem_latency);
-                    c + self.l1_hit + self.l2_hit + self.mem_latency
+                    // the value is ready the hit latencies of every level plus MEMORY's after
+                    // the last lookup, and each missed line the latencies above it earlier (the
+                    // L2's one L1 hit before the load, as simtrax validates it)
+                    self.dram.access(addr, at, false);
+                    (at + lat + self.mem_latency, false)
                 }
-                Dram::Banked { .. } => {
-                    // USIMM wakes the load and validates both lines when the data arrives; no
-                    // cache latency is added
-                    let done = self.dram.access(r.addr, c, false);
-                    l2.start_fill(r.addr, done);
-                    done
-                }
+                // USIMM wakes the load and validates every line when the data arrives; no
+                // cache latency is added
+                Dram::Banked { .. } => (self.dram.access(addr, at, false), true),
             },
         };
-        tm.l1.resolve_fill(r.addr, ready);
-        tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
+        let mut above = self.l1_hit;
+        for lv in &mut self.levels[..missed] {
+            lv.caches[tm / lv.tms_per_cache].start_fill(addr, if banked { ready } else { ready - above });
+            above += lv.hit;
+        }
+        Some(ready)
+    }
+
+    /// A store from TM `tm` in cycle `c`: every level's bank in turn, then DRAM.
+    #[inline]
+    fn store(&mut self, tm: usize, addr: u32, c: u64) {
+        let mut at = c;
+        for lv in self.levels.iter_mut() {
+            let cache = &mut lv.caches[tm / lv.tms_per_cache];
+            let t = cache.take_bank_from(addr, at);
+            cache.stats.bank_conflicts += t - at;
+            cache.store();
+            at = t;
+        }
+        self.dram.access(addr, at, true);
     }
 
     /// Phase B of cycle `c`. Within a TM: global writes, output, global-register operations,
@@ -144,10 +258,9 @@ impl MemSys {
                 if d.mem.is_empty() {
                     continue;
                 }
-                let li = tm.index / self.tms_per_l2;
                 for req in d.mem.drain(..) {
                     match req {
-                        MemReq::Load(r) => self.l2_load(li, tm, threads, &mut part.pcstats, ctx, c, &r),
+                        MemReq::Load(r) => self.l1_miss(tm, threads, &mut part.pcstats, ctx, c, &r),
                         MemReq::Merge(r) => match tm.l1.fill_time(r.addr) {
                             Some(at) => {
                                 let ready = at + self.l1_hit;
@@ -158,16 +271,10 @@ impl MemSys {
                                 // of the line is on the bus, so this load asks the L2 itself
                                 tm.l1.stats.hit_under_miss -= 1;
                                 tm.l1.start_fill(r.addr, super::cache::PENDING);
-                                self.l2_load(li, tm, threads, &mut part.pcstats, ctx, c, &r);
+                                self.l1_miss(tm, threads, &mut part.pcstats, ctx, c, &r);
                             }
                         },
-                        MemReq::Store(addr) => {
-                            let l2 = &mut self.l2s[li];
-                            let at = l2.take_bank_from(addr, c);
-                            l2.stats.bank_conflicts += at - c;
-                            l2.store();
-                            self.dram.access(addr, at, true);
-                        }
+                        MemReq::Store(addr) => self.store(tm.index, addr, c),
                     }
                 }
             }
@@ -181,5 +288,63 @@ impl MemSys {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::ChipConfig;
+    use crate::timing::TimingOptions;
+
+    /// The default chip (2 clusters of 2 TMs) with one more level below its L2, as a row of
+    /// `CACHE_LEVELS` with a config line adds one: hit latency 10, 2^20 words (so lines 131,072
+    /// words apart share an L2 set, not one of its sets).
+    fn three_levels(fixed: bool) -> MemSys {
+        let mut p = Params::new(&ChipConfig::default_config(), &TimingOptions::default()).unwrap();
+        let mut below = p.levels[1];
+        (below.1.hit_latency, below.1.capacity_words) = (10, 1 << 20);
+        p.levels.push(below);
+        MemSys::new(&p, 2, 2, fixed, 1)
+    }
+
+    #[test]
+    fn a_load_walks_the_levels_below_the_l1_and_fills_those_that_missed() {
+        let mut m = three_levels(true);
+        assert_eq!(m.levels.iter().map(|l| l.caches.len()).collect::<Vec<_>>(), [2, 2]);
+        // a miss everywhere: L1 1 + L2 3 + 10 + MEMORY 100 after the lookup
+        assert_eq!(m.load(0, 100, 10).unwrap(), 124);
+        // a fill in flight below the L1: merged, ready the hit latencies after it
+        assert_eq!(m.load(1, 101, 50).unwrap(), 123 + 4, "the L2 line is valid one L1 hit before the load");
+        assert_eq!(m.load(0, 100, 200).unwrap(), 204, "an L2 hit");
+        // the same L2 set, another line of the level below: it misses both and replaces the L2's
+        assert_eq!(m.load(0, 100 + 131_072, 300).unwrap(), 414);
+        assert_eq!(m.load(0, 100, 500).unwrap(), 514, "L2 miss, a hit below: 1 + 3 + 10");
+        assert_eq!(m.load(0, 100, 600).unwrap(), 604, "the hit below filled the L2");
+        // TM 2 is in the other cluster: its own instances of both levels
+        assert_eq!(m.load(2, 100, 700).unwrap(), 814);
+        assert_eq!(m.load(0, 100, 1000).unwrap(), 1004);
+        let counts = |m: &MemSys, k: usize| m.levels[k].caches.iter().map(|c| (c.stats.accesses, c.stats.hits)).collect::<Vec<_>>();
+        assert_eq!(counts(&m, 0), [(7, 3), (1, 0)], "the merge is a miss (a hit under miss)");
+        assert_eq!(m.levels[0].caches[0].stats.hit_under_miss, 1);
+        assert_eq!(counts(&m, 1), [(3, 1), (1, 0)], "only L2 misses reach the level below");
+        // the L2 refuses a load whose bank another access took this cycle; the level below
+        // queues for its banks
+        assert_eq!(m.load(1, 100 + 8, 1000), None, "word 108 is in word 100's L2 bank, taken at 1000 by TM 0");
+        assert_eq!((m.levels[0].caches[0].stats.accesses, m.levels[0].caches[0].stats.bank_conflicts), (7, 1), "only the conflict counts");
+        m.store(3, 100, 900);
+        assert_eq!((m.levels[0].caches[1].stats.stores, m.levels[1].caches[1].stats.stores), (1, 1), "a store passes every level");
+        assert_eq!(m.dram.stats().writes, 1);
+    }
+
+    #[test]
+    fn banked_dram_fills_every_level_that_missed_when_its_data_arrives() {
+        let mut m = three_levels(false);
+        let done = m.load(0, 100, 10).unwrap();
+        assert!(done > 10 && done < 200, "{done}");
+        assert_eq!(m.load(0, 100, done + 5).unwrap(), done + 5 + 4, "the L2 holds the line");
+        // evict it from the L2: the level below still holds it from the same fill
+        let other = m.load(0, 100 + 131_072, done + 10).unwrap();
+        assert_eq!(m.load(0, 100, other + 5).unwrap(), other + 5 + 14);
     }
 }
