@@ -211,3 +211,20 @@ fn print_and_printf_output() {
          <Thread: 0> d=-5 c=A f=3.00 x=00ff % done\n"
     );
 }
+
+/// `ATOMIC_FPADD` of two NaNs gives the same bits in both models: the first operand's (the
+/// memory word's), quieted, as exec::fp_add pins it; the cycle-level model applies the add in
+/// its phase B and must not let the host's operand order choose the NaN.
+#[test]
+fn atomic_fp_add_of_two_nans_agrees_between_the_models() {
+    let body = "addiu $8, $zero, 2\nLOADIMM $9, 2143289345\nLOADIMM $10, 2143289346\nSTORE $8, $9, 1\nATOMIC_FPADD $8, $10, 1\nLOAD $2, $8, 1";
+    let src = with_preamble(&format!("{body}\n\tjr\t$ra\n\tnop"));
+    let config = MachineConfig { max_thread_instructions: 100_000, ..Default::default() };
+    let functional = run_asm(&src, vec![0; 4], config.clone());
+    functional.result.as_ref().unwrap_or_else(|f| panic!("{}", f.render("test.s")));
+    let (timed, r, _) = traxsim::testing::run_timed(&src, vec![0; 4], config, None, false);
+    r.unwrap_or_else(|f| panic!("{}", f.render("test.s")));
+    let word = |m: &traxsim::machine::Machine| m.shared.gmem[3];
+    assert_eq!(word(&functional.machine), 0x7fc0_0001, "the memory word's NaN");
+    assert_eq!(word(&timed), word(&functional.machine));
+}

@@ -191,6 +191,10 @@ impl Args {
         if self.num_regs == 0 {
             return err("--num-regs must be at least 1".into());
         }
+        if self.num_regs > 1 << 16 {
+            // instructions hold register numbers in 16 bits
+            return err(format!("--num-regs must be at most 65536, got {}", self.num_regs));
+        }
         if !(1..=127).contains(&self.max_leaf_size) {
             return err(format!(
                 "--max-leaf-size must be 1 to 127 (simtrax's builder keeps leaf counts in a signed byte), got {}",

@@ -174,7 +174,6 @@ impl Dram {
                     // a refresh closed every row since the bank's last command
                     b.open_row = None;
                 }
-                let mut counted = false;
                 let cas = loop {
                     // USIMM issues nothing that would reach into a refresh: from
                     // `refresh_issue_deadline` (REFRESH_CLOSE before the period's end) until the
@@ -189,7 +188,7 @@ impl Dram {
                                 (t, b.open_row) = (end, None);
                                 continue;
                             }
-                            if !write && !counted {
+                            if !write {
                                 stats.row_hits += 1;
                             }
                             break t;
@@ -208,9 +207,8 @@ impl Dram {
                                 t = end;
                                 continue;
                             }
-                            if !write && !counted {
+                            if !write {
                                 stats.row_misses += 1;
-                                counted = true;
                             }
                             b.act_at = t;
                             b.open_row = Some(row);

@@ -224,7 +224,8 @@ impl MemSys {
                         GWrite::Store(i, v) => ctx.gmem[i as usize].store(v, Relaxed),
                         GWrite::FpAdd(i, v) => {
                             let x = &ctx.gmem[i as usize];
-                            x.store((f32::from_bits(x.load(Relaxed)) + v).to_bits(), Relaxed);
+                            // the functional model's rule for two NaNs (exec::fp_add)
+                            x.store(crate::machine::exec::fp_add(f32::from_bits(x.load(Relaxed)), v).to_bits(), Relaxed);
                         }
                     }
                 }
