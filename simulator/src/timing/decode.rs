@@ -116,6 +116,10 @@ pub fn decode(code: &[MachInst], p: &Params, slots: Slots) -> Vec<PcInfo> {
                 None => (0, 0),
             };
             debug_assert!(info.unit != Unit::Branch || info.flow != Flow::Next);
+            // the issue loop indexes each thread's scoreboard row by these without a check
+            // (the scoreboard invariant of `Tm`)
+            assert!(uses.iter().chain(&defs).all(|&r| (r as usize) < slots.stride()), "{:?}: register outside the scoreboard", inst.op);
+            assert!(p.unit(inst.op) < Unit::COUNT);
             PcInfo {
                 inst: *inst,
                 uses,

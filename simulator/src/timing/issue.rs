@@ -8,7 +8,7 @@ use super::cache::{Lookup, PENDING};
 use super::decode::{PcInfo, Special};
 use super::params::FETCHES_PER_BANK;
 use super::stats::{PcStats, Stall};
-use super::tm::{Ctx, LoadReq, MemReq, PENDING_SLOT, TState, ThreadTiming, Tm, TmEnv};
+use super::tm::{Ctx, LoadReq, MemReq, PENDING_SLOT, TState, ThreadTiming, Tm, TmEnv, at, at_mut};
 use crate::machine::thread::{Thread, ThreadStatus};
 use crate::machine::{Fault, FaultKind, Outcome, execute};
 use trax_isa::Unit;
@@ -35,6 +35,12 @@ impl Tm {
     /// Threads waiting on operands, at a barrier or at HALT fail without using anything, so
     /// only `Ready` and `Fetch` threads are visited here (two bitsets), in that order.
     pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, ps: &mut PcStats) -> bool {
+        // the invariants of `Tm` that let the issue path index without bounds checks: the
+        // thread slice is the caller's (checked here, once a cycle); the rest is built so
+        assert_eq!(threads.len(), self.n, "TM {}: thread slice of the wrong length", self.index);
+        debug_assert!(self.th.len() == self.n && self.reg_ready.len() == self.n * self.stride);
+        debug_assert!(self.lru_prev.len() == self.n + 1 && self.lru_next.len() == self.n + 1);
+        debug_assert!(ps.pc_exec.len() == ctx.pcinfo.len() && ps.pc_stall.iter().all(|r| r.len() == ctx.pcinfo.len()));
         let env = &mut TmEnv { ctx, d, first: self.first };
         self.unit_used = [0; Unit::COUNT];
         // operands that became ready
@@ -79,10 +85,15 @@ impl Tm {
             while m != 0 {
                 let t = w << 6 | m.trailing_zeros() as usize;
                 m &= m - 1;
-                if self.th[t].state == TState::Ready {
-                    let ThreadTiming { pc, since, .. } = self.th[t];
-                    let pi = &ctx.pcinfo[pc as usize];
-                    if self.unit_used[pi.unit as usize] < self.width[pi.unit as usize]
+                // SAFETY: t < n (the thread invariant of `Tm`)
+                let tt = unsafe { *at(&self.th, t) };
+                if tt.state == TState::Ready {
+                    let ThreadTiming { pc, since, .. } = tt;
+                    // SAFETY: a Ready thread's PC was checked at its fetch; units are below
+                    // Unit::COUNT (the PC and unit invariants of `Tm`)
+                    let pi = unsafe { at(ctx.pcinfo, pc as usize) };
+                    let unit = pi.unit as usize;
+                    if unsafe { *at(&self.unit_used, unit) < *at(&self.width, unit) }
                         && self.issue(t, pc, since, c, pi, ctx, threads, env, ps) == Issue::Fault
                     {
                         return false;
@@ -94,7 +105,7 @@ impl Tm {
                     continue;
                 }
                 if !single_bank {
-                    let pc = self.th[t].pc;
+                    let pc = tt.pc;
                     let within = match self.bank_mask {
                         Some(m) => pc & m,
                         None => pc % ctx.params.icache_banks,
@@ -121,34 +132,44 @@ impl Tm {
     /// unit, or issues now. Inlined into the fetch loops (the common path of a cycle).
     #[inline(always)]
     fn fetch(&mut self, t: usize, c: u64, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> bool {
-        let ThreadTiming { pc, since, .. } = self.th[t];
+        // SAFETY (every unchecked index below): t < n, the thread invariant of `Tm`
+        let ThreadTiming { pc, since, .. } = unsafe { *at(&self.th, t) };
         let Some(pi) = ctx.pcinfo.get(pc as usize) else {
-            return self.fail(FaultKind::PcOutOfRange { pc }, &threads[t], ctx) != Issue::Fault;
+            return self.fail(FaultKind::PcOutOfRange { pc }, unsafe { at(threads, t) }, ctx) != Issue::Fault;
         };
-        ps.stall(Stall::ICache, pc, c - since);
-        self.fetch_bits[t >> 6] &= !(1 << (t & 63));
+        // SAFETY: pc < pcinfo.len(), the length of the counters (the PC invariant of `Tm`)
+        unsafe { ps.stall_at(Stall::ICache, pc, c - since) };
+        *unsafe { at_mut(&mut self.fetch_bits, t >> 6) } &= !(1 << (t & 63));
         if pi.special == Special::Halt {
             self.reach_halt(t, c, threads);
             return true;
         }
-        let row = &self.reg_ready[t * self.stride..][..self.stride];
+        let base = t * self.stride;
         let [a, b, d, e] = pi.uses;
-        let slot = row[a as usize].max(row[b as usize]).max(row[d as usize]).max(row[e as usize]);
+        // SAFETY: t < n and every use < stride, so base + use < n * stride (the scoreboard
+        // invariant of `Tm`)
+        let slot = unsafe {
+            let r = |u: u16| *at(&self.reg_ready, base + u as usize);
+            r(a).max(r(b)).max(r(d)).max(r(e))
+        };
         if slot == PENDING_SLOT {
-            self.th[t].state = TState::Pending;
-            self.th[t].since = c;
+            let tt = unsafe { at_mut(&mut self.th, t) };
+            tt.state = TState::Pending;
+            tt.since = c;
             return true;
         }
         let ready = slot >> 16;
         if ready > c {
             ps.data_stall(pc, slot as u16, ready - c);
-            self.th[t].state = TState::Sleep;
-            self.th[t].since = ready;
+            let tt = unsafe { at_mut(&mut self.th, t) };
+            tt.state = TState::Sleep;
+            tt.since = ready;
             self.sleepers.push(ready, t as u32, c);
             return true;
         }
         let unit = pi.unit as usize;
-        if self.unit_used[unit] < self.width[unit] {
+        // SAFETY: unit < Unit::COUNT (the unit invariant of `Tm`)
+        if unsafe { *at(&self.unit_used, unit) < *at(&self.width, unit) } {
             // waiting begins (and, issued now, ends) in this cycle
             match self.issue(t, pc, c, c, pi, ctx, threads, env, ps) {
                 Issue::Done => return true,
@@ -156,9 +177,10 @@ impl Tm {
                 Issue::Refused => {}
             }
         }
-        self.th[t].since = c;
-        self.th[t].state = TState::Ready;
-        self.ready_bits[t >> 6] |= 1 << (t & 63);
+        let tt = unsafe { at_mut(&mut self.th, t) };
+        tt.since = c;
+        tt.state = TState::Ready;
+        *unsafe { at_mut(&mut self.ready_bits, t >> 6) } |= 1 << (t & 63);
         true
     }
 
@@ -168,7 +190,9 @@ impl Tm {
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn issue(&mut self, t: usize, pc: u32, since: u64, c: u64, pi: &PcInfo, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> Issue {
-        let th = &mut threads[t];
+        // SAFETY (every unchecked index below): t < n, the thread invariant of `Tm`; the
+        // scoreboard, PC and unit invariants for the others
+        let th = unsafe { at_mut(threads, t) };
         let (mut gaddr, mut in_range) = (0, false);
         if pi.memory {
             gaddr = th.regs[pi.base as usize].wrapping_add(pi.offset as u32);
@@ -182,11 +206,11 @@ impl Tm {
         }
         th.clock = c;
         // what undoing a load needs, should the L2 refuse it in phase B
-        let undo = if pi.memory { (th.regs.get(pi.defs[0] as usize).copied().unwrap_or(0), self.th[t].last_issue) } else { (0, 0) };
+        let undo = if pi.memory { (th.regs.get(pi.defs[0] as usize).copied().unwrap_or(0), unsafe { at(&self.th, t) }.last_issue) } else { (0, 0) };
         match execute(th, env, &pi.inst) {
             Outcome::Done => {}
             Outcome::Blocked => {
-                self.th[t].since = since;
+                unsafe { at_mut(&mut self.th, t) }.since = since;
                 self.block(t, c, pc, ps);
                 return Issue::Done;
             }
@@ -194,11 +218,11 @@ impl Tm {
             Outcome::Fault(k) => return self.fail(k, th, ctx),
         }
         let next_pc = th.pc;
-        self.unit_used[pi.unit as usize] += 1;
+        *unsafe { at_mut(&mut self.unit_used, pi.unit as usize) } += 1;
         // waiting for the unit counts as a resource conflict of this instruction
         let waited = c - since;
         if waited > 0 {
-            ps.stall(Stall::Unit, pc, waited);
+            unsafe { ps.stall_at(Stall::Unit, pc, waited) };
             if pi.memory {
                 self.l1.stats.bank_conflicts += waited;
             }
@@ -211,19 +235,20 @@ impl Tm {
         } else {
             (c + pi.latency as u64) << 16 | pi.tag as u64
         };
-        let row = &mut self.reg_ready[t * self.stride..][..self.stride];
+        let base = t * self.stride;
         for r in pi.defs {
-            row[r as usize] = slot;
+            *unsafe { at_mut(&mut self.reg_ready, base + r as usize) } = slot;
         }
         // per-opcode and per-unit counts are derived from these at the end
-        ps.pc_exec[pc as usize] += 1;
+        *unsafe { at_mut(&mut ps.pc_exec, pc as usize) } += 1;
         self.nops += pi.nop as u64;
         self.issued += 1 - pi.nop as u64;
-        let last = self.th[t].last_issue;
+        let tt = unsafe { at_mut(&mut self.th, t) };
+        let last = tt.last_issue;
         self.issue_sum += c - if last == u64::MAX { 0 } else { last };
-        self.th[t] = ThreadTiming { state: TState::Fetch, pc: next_pc, last_pc: pc, since: c + 1, last_issue: c };
-        self.ready_bits[t >> 6] &= !(1 << (t & 63));
-        self.fetch_bits[t >> 6] |= 1 << (t & 63);
+        *tt = ThreadTiming { state: TState::Fetch, pc: next_pc, last_pc: pc, since: c + 1, last_issue: c };
+        *unsafe { at_mut(&mut self.ready_bits, t >> 6) } &= !(1 << (t & 63));
+        *unsafe { at_mut(&mut self.fetch_bits, t >> 6) } |= 1 << (t & 63);
         self.start_stale |= t == self.start;
         self.issued_last(t as u32);
         Issue::Done

@@ -68,6 +68,19 @@ impl PcStats {
             self.pc_stall[kind as usize][pc as usize] += cycles;
         }
     }
+    /// [`PcStats::stall`] without the bounds check, for the issue path.
+    ///
+    /// # Safety
+    /// `pc` is below the program length the counters were made for.
+    #[inline]
+    pub unsafe fn stall_at(&mut self, kind: Stall, pc: u32, cycles: u64) {
+        if cycles > 0 {
+            let row = &mut self.pc_stall[kind as usize];
+            debug_assert!((pc as usize) < row.len());
+            // SAFETY: the caller guarantees pc < the program length, the length of every row
+            unsafe { *row.get_unchecked_mut(pc as usize) += cycles };
+        }
+    }
     /// Charge operand-stall cycles, split into memory and other operands by the producer.
     #[inline]
     pub fn data_stall(&mut self, pc: u32, prod: u16, cycles: u64) {

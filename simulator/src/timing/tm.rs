@@ -37,6 +37,29 @@ use std::sync::atomic::AtomicU32;
 use std::sync::atomic::Ordering::Relaxed;
 use trax_isa::{MachInst, Opcode, Program, Unit};
 
+/// `v[i]` without a bounds check, for the issue path, where every index is in range by one of
+/// the invariants of [`Tm`] (checked once, not per access; `debug_assert` in test builds).
+///
+/// # Safety
+/// `i < v.len()`.
+#[inline(always)]
+pub(super) unsafe fn at<T>(v: &[T], i: usize) -> &T {
+    debug_assert!(i < v.len(), "index {i} out of range for length {}", v.len());
+    // SAFETY: the caller guarantees i < v.len()
+    unsafe { v.get_unchecked(i) }
+}
+
+/// `&mut v[i]` without a bounds check, as [`at`].
+///
+/// # Safety
+/// `i < v.len()`.
+#[inline(always)]
+pub(super) unsafe fn at_mut<T>(v: &mut [T], i: usize) -> &mut T {
+    debug_assert!(i < v.len(), "index {i} out of range for length {}", v.len());
+    // SAFETY: the caller guarantees i < v.len()
+    unsafe { v.get_unchecked_mut(i) }
+}
+
 /// A scoreboard entry whose ready cycle is not known yet.
 pub(super) const PENDING_SLOT: u64 = u64::MAX;
 
@@ -203,6 +226,19 @@ pub struct Ctx<'a> {
 }
 
 /// One TM's timing state.
+///
+/// The issue path (`issue.rs`) indexes its arrays without bounds checks ([`at`]), by these
+/// invariants:
+/// - **threads**: a thread index `t` comes from `fetch_bits`, `ready_bits`, `snap` or the
+///   sleepers, which hold no bit at or above `n`; `th` has `n` records and the thread slice
+///   [`Tm::cycle`] gets has `n` threads (asserted on entry);
+/// - **issue order**: `lru_prev` and `lru_next` have `n + 1` entries and hold indices `<= n`;
+/// - **scoreboard**: `reg_ready` has `n * stride` entries and every use and def of a decoded
+///   record is below `stride` (asserted by `decode`);
+/// - **PCs**: a thread in `Ready` holds an instruction it fetched, whose PC was checked
+///   against `pcinfo` at the fetch; `pcinfo`, `pc_exec` and every `pc_stall` row have one
+///   entry per instruction (asserted on entry to [`Tm::cycle`]);
+/// - **units**: a decoded record's `unit` is a [`Unit`] index, below [`Unit::COUNT`].
 pub struct Tm {
     /// Global TM index.
     pub index: usize,
@@ -362,17 +398,22 @@ impl Tm {
     #[inline(always)]
     pub(super) fn issued_last(&mut self, t: u32) {
         let end = self.n as u32;
-        let tail = self.lru_prev[end as usize];
-        if tail == t {
-            return;
+        let (prev, next) = (&mut self.lru_prev[..], &mut self.lru_next[..]);
+        // SAFETY: t < n and the lists hold indices <= n in n + 1 entries (the thread and
+        // issue-order invariants of `Tm`)
+        unsafe {
+            let tail = *at(prev, end as usize);
+            if tail == t {
+                return;
+            }
+            let (p, n) = (*at(prev, t as usize), *at(next, t as usize));
+            *at_mut(next, p as usize) = n;
+            *at_mut(prev, n as usize) = p;
+            *at_mut(prev, t as usize) = tail;
+            *at_mut(next, t as usize) = end;
+            *at_mut(next, tail as usize) = t;
+            *at_mut(prev, end as usize) = t;
         }
-        let (p, n) = (self.lru_prev[t as usize], self.lru_next[t as usize]);
-        self.lru_next[p as usize] = n;
-        self.lru_prev[n as usize] = p;
-        self.lru_prev[t as usize] = tail;
-        self.lru_next[t as usize] = end;
-        self.lru_next[tail as usize] = t;
-        self.lru_prev[end as usize] = t;
     }
 
     /// Every thread reached HALT in cycle `c`.
