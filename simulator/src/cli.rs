@@ -161,8 +161,9 @@ pub struct Args {
     pub num_icache_banks: u32,
     /// Host threads for the cycle-level model. The default, 0, uses the available cores but
     /// gives each at least 16 TMs (a smaller chip runs on one host thread: handing TMs over
-    /// every simulated cycle costs more than it saves, docs/PERFORMANCE.md). Results are the
-    /// same for any value.
+    /// every simulated cycle costs more than it saves, docs/PERFORMANCE.md). A host thread
+    /// simulates whole L2 clusters (their TMs issue in turn, as in simtrax), so there are at
+    /// most `--num-l2s`. Results are the same for any value.
     #[arg(help_heading = "Run", long = "sim-threads", visible_alias = "simulation-threads", default_value_t = 0)]
     pub sim_threads: usize,
     /// Fixed-latency DRAM (the MEMORY line's latency) instead of the banked DRAM model.

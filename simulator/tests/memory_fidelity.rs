@@ -17,7 +17,8 @@
 //!
 //! where CONFIG is simtrax's default.config, or it with the `L1` or `L2` capacity changed
 //! (the `cfg` column). "Total clock cycles", "L1 accesses", "L1 hits" and the sum of the
-//! L2s' "L2 accesses" and "L2 hits" are the five numbers of each row.
+//! L2s' "L2 accesses" and "L2 hits" are the five numbers of each row. A row of fewer loads
+//! per thread ran the kernel with the `LOADIMM $3, 2000` operand edited.
 //!
 //! docs/timing-model.md's memory-fidelity table is this test's output (BLESS=1 rewrites it),
 //! so traxsim's counts are pinned exactly and the differences it states are the measured ones.
@@ -27,7 +28,8 @@ use traxsim::testing::run_timed_with;
 use traxsim::timing::TimingOptions;
 use traxsim::timing::stats::Stall;
 
-/// The benchmark kernel (our text; same shape as simtrax's `mem.s`).
+/// The benchmark kernel (our text; same shape as simtrax's `mem.s`), 2000 iterations (a row
+/// with other `iters` replaces that `LOADIMM`'s operand).
 const STRIDED: &str = "\tREG\t$HI\n\tREG\t$LO\n\tREG\t$zero\n\tREG\t$at\n\tREG\t$2\n\tREG\t$3\n\tREG\t$4\n\tREG\t$5\n\tREG\t$6\n\tREG\t$7\n\tREG\t$sp\n\tREG\t$ra\n\
 .TRaX_START_PREAMBLE:\n\txor_m\t$zero, $zero, $zero\n.start:\n\taddiu\t$2, $zero, 0\n\tLOADIMM\t$3, 2000\n\taddiu\t$6, $zero, 0\n\
 \tsll\t$4, $CID, 5\n\taddu\t$4, $4, $TID\n\tsll\t$4, $4, 11\n\tLOADIMM\t$7, 4096\n\taddu\t$4, $4, $7\n\
@@ -40,19 +42,19 @@ fn config(l1: u32, l2: u32) -> String {
     )
 }
 
-/// Whether traxsim is expected within 0.02 of simtrax's hit rates on a row.
+/// What traxsim is expected to agree with simtrax on, on a row.
 #[derive(Clone, Copy, PartialEq)]
 enum Rates {
     /// Every count equal.
     Exact,
-    /// Within 0.02 (and cycles within 2 %).
-    Close,
     /// Not yet: only cycles within 2 % (USIMM's scheduling of DRAM reads differs; see
     /// docs/timing-model.md).
     Differ,
 }
 
 struct Case {
+    /// Loop iterations (loads per thread).
+    iters: u32,
     tms: u32,
     tps: u32,
     l1: u32,
@@ -64,7 +66,7 @@ struct Case {
 }
 
 const fn case(tms: u32, tps: u32, l1: u32, l2: u32, fixed: bool, simtrax: [u64; 5], rates: Rates) -> Case {
-    Case { tms, tps, l1, l2, fixed, simtrax, rates }
+    Case { iters: 2000, tms, tps, l1, l2, fixed, simtrax, rates }
 }
 
 use Rates::*;
@@ -79,19 +81,22 @@ const CASES: &[Case] = &[
     case(1, 8, D1, D2, false, [48_061, 16_000, 1_994, 14_006, 13_006], Exact),
     case(1, 32, D1, D2, true, [192_223, 64_000, 40_271, 23_729, 19_729], Exact),
     case(1, 32, D1, D2, false, [193_075, 64_000, 2_970, 61_030, 57_030], Exact),
-    case(2, 32, D1, D2, true, [192_213, 128_000, 80_114, 47_886, 39_886], Close),
-    case(4, 32, D1, D2, true, [192_811, 256_000, 181_429, 74_571, 54_810], Close),
+    case(2, 32, D1, D2, true, [192_213, 128_000, 80_114, 47_886, 39_886], Exact),
+    case(4, 32, D1, D2, true, [192_811, 256_000, 181_429, 74_571, 54_810], Exact),
     case(4, 32, D1, D2, false, [194_147, 256_000, 20_972, 235_028, 77_205], Differ),
+    // the smallest run found where the TMs' order and the L2's refusals (issued in turn, as
+    // simtrax clocks the TMs) decide the counts: 40 loads per thread
+    Case { iters: 40, ..case(2, 6, D1, D2, true, [990, 480, 242, 238, 202], Exact) },
     // L1 sweep
     case(1, 32, 512, D2, true, [192_228, 64_000, 8_188, 55_812, 51_812], Exact),
-    case(4, 32, 512, D2, true, [193_360, 256_000, 134_084, 121_916, 100_996], Close),
+    case(4, 32, 512, D2, true, [193_360, 256_000, 134_084, 121_916, 100_996], Exact),
     case(1, 32, 32768, D2, true, [192_215, 64_000, 51_914, 12_086, 8_086], Exact),
-    case(4, 32, 32768, D2, true, [192_561, 256_000, 221_032, 34_968, 14_272], Close),
+    case(4, 32, 32768, D2, true, [192_561, 256_000, 221_032, 34_968, 14_272], Exact),
     case(4, 32, 32768, D2, false, [193_737, 256_000, 75_477, 180_523, 36_436], Differ),
     // L2 sweep
-    case(4, 32, D1, 4096, true, [194_241, 256_000, 218_736, 37_264, 0], Close),
-    case(4, 32, D1, 16384, true, [194_759, 256_000, 211_180, 44_820, 9_034], Close),
-    case(4, 32, D1, 524288, true, [192_236, 256_000, 157_893, 98_107, 82_107], Close),
+    case(4, 32, D1, 4096, true, [194_241, 256_000, 218_736, 37_264, 0], Exact),
+    case(4, 32, D1, 16384, true, [194_759, 256_000, 211_180, 44_820, 9_034], Exact),
+    case(4, 32, D1, 524288, true, [192_236, 256_000, 157_893, 98_107, 82_107], Exact),
     case(4, 32, D1, 524288, false, [193_324, 256_000, 23_433, 232_567, 216_567], Differ),
 ];
 
@@ -99,7 +104,9 @@ fn run(c: &Case) -> [u64; 5] {
     let chip = MachineConfig { num_tms: c.tms, threads_per_tm: c.tps, max_thread_instructions: 10_000_000, ..Default::default() };
     let gmem = vec![0; 4096 + 2048 * 128 + 64];
     let opts = TimingOptions { fixed_dram: c.fixed, ..Default::default() };
-    let (_, r, _) = run_timed_with(STRIDED, gmem, chip, Some(&config(c.l1, c.l2)), opts);
+    let src = STRIDED.replace("LOADIMM\t$3, 2000", &format!("LOADIMM\t$3, {}", c.iters));
+    assert!(c.iters == 2000 || src != STRIDED, "the kernel's iteration count is replaced");
+    let (_, r, _) = run_timed_with(&src, gmem, chip, Some(&config(c.l1, c.l2)), opts);
     let r = r.unwrap_or_else(|f| panic!("{}", f.render("strided.s")));
     [r.cycles, r.l1().accesses, r.l1().hits, r.l2().accesses, r.l2().hits]
 }
@@ -116,9 +123,10 @@ fn table(rows: &[(&Case, [u64; 5])]) -> String {
         let s = c.simtrax;
         let diff = (got[0] as f64 - s[0] as f64) / s[0] as f64 * 100.0;
         t += &format!(
-            "| {} TM x {} | {} | {}, {} | {} / {} ({:+.2}%) | {:.3} / {:.3} | {:.3} / {:.3} |\n",
+            "| {} TM x {}{} | {} | {}, {} | {} / {} ({:+.2}%) | {:.3} / {:.3} | {:.3} / {:.3} |\n",
             c.tms,
             c.tps,
+            if c.iters == 2000 { String::new() } else { format!(", {} loads", c.iters) },
             if c.fixed { "fixed" } else { "banked" },
             c.l1,
             c.l2,
@@ -143,18 +151,15 @@ fn strided_loads_agree_with_simtrax() {
     let mut failures = vec![];
     for (c, got) in &rows {
         let s = c.simtrax;
-        let name = format!("{} TM x {}, L1 {}, L2 {}, {}", c.tms, c.tps, c.l1, c.l2, if c.fixed { "fixed DRAM" } else { "banked DRAM" });
+        let name = format!("{} TM x {} ({} loads), L1 {}, L2 {}, {}", c.tms, c.tps, c.iters, c.l1, c.l2, if c.fixed { "fixed DRAM" } else { "banked DRAM" });
         // the program's loads, whatever the model
         assert_eq!(got[1], s[1], "{name}: L1 accesses");
         let cycles = (got[0] as f64 - s[0] as f64).abs() / s[0] as f64;
         if cycles > 0.02 {
             failures.push(format!("{name}: cycles {} vs simtrax {}", got[0], s[0]));
         }
-        let (l1, l2) = ((rate(got[2], got[1]) - rate(s[2], s[1])).abs(), (rate(got[4], got[3]) - rate(s[4], s[3])).abs());
-        match c.rates {
-            Exact if *got != s => failures.push(format!("{name}: {got:?} vs simtrax {s:?} (expected equal)")),
-            Close if l1 > 0.02 || l2 > 0.02 => failures.push(format!("{name}: hit rates differ by {l1:.3} (L1), {l2:.3} (L2)")),
-            _ => {}
+        if c.rates == Exact && *got != s {
+            failures.push(format!("{name}: {got:?} vs simtrax {s:?} (expected equal)"));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

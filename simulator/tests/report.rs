@@ -29,8 +29,9 @@ fn same_stats_and_image_whatever_the_host_thread_count() {
     let prog = std::sync::Arc::new(trax_isa::assemble("r.s", &src).unwrap());
     let chip = traxsim::config::ChipConfig::default_config();
     let mut runs = Vec::new();
+    // three L2 clusters of one TM: a host thread simulates whole clusters
     for threads in [1, 2, 3] {
-        let config = MachineConfig { num_tms: 3, threads_per_tm: 4, ..Default::default() };
+        let config = MachineConfig { num_tms: 1, num_l2s: 3, threads_per_tm: 4, ..Default::default() };
         let mut m = traxsim::machine::Machine::new(prog.clone(), image.words.clone(), config, Box::new(std::io::sink())).unwrap();
         let opts = traxsim::timing::TimingOptions { sim_threads: threads, ..Default::default() };
         let r = traxsim::timing::run(&mut m, traxsim::timing::params(&chip, &opts).unwrap(), &opts).unwrap();
@@ -41,6 +42,13 @@ fn same_stats_and_image_whatever_the_host_thread_count() {
     assert!(runs[0].0 > 1000);
     assert_eq!(runs[0], runs[1], "1 and 2 host threads");
     assert_eq!(runs[0], runs[2], "1 and 3 host threads");
+    // the TMs of one L2 issue in turn (their loads take its banks as they issue), so such a
+    // chip runs on one host thread whatever is asked
+    let config = MachineConfig { num_tms: 3, threads_per_tm: 4, ..Default::default() };
+    let mut m = traxsim::machine::Machine::new(prog.clone(), image.words.clone(), config, Box::new(std::io::sink())).unwrap();
+    let opts = traxsim::timing::TimingOptions { sim_threads: 2, ..Default::default() };
+    let r = traxsim::timing::run(&mut m, traxsim::timing::params(&chip, &opts).unwrap(), &opts).unwrap();
+    assert_eq!(r.sim_threads, 1);
 }
 
 #[test]

@@ -249,7 +249,8 @@ fn a_whole_run_matches_the_report() {
 fn the_same_bytes_whatever_the_host_thread_count() {
     let dir = Scratch::new("trace-json");
     let args = |n: &'static str| {
-        vec![RAYCAST.into(), "--width".into(), "8".into(), "--height".into(), "8".into(), "--num-TMs".into(), "3".into(), "--num-thread-procs".into(), "4".into()]
+        // three L2 clusters of one TM (a host thread simulates whole clusters)
+        vec![RAYCAST.into(), "--width".into(), "8".into(), "--height".into(), "8".into(), "--num-TMs".into(), "1".into(), "--num-l2s".into(), "3".into(), "--num-thread-procs".into(), "4".into()]
             .into_iter()
             .chain(["--no-png", "--no-cpi", "--trace-cycles", "200..2199", "--stop-cycle", "2500", "--sim-threads", n].map(String::from))
             .collect::<Vec<_>>()

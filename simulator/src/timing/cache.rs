@@ -203,6 +203,17 @@ impl Cache {
         }
         None
     }
+    /// Whether a load of `addr` at cycle `now` would miss (neither held nor being filled),
+    /// without counting it.
+    #[inline]
+    pub fn would_miss(&mut self, addr: u32, now: u64) -> bool {
+        let line = self.line_of(addr);
+        let s = self.set_of(line);
+        if self.head[s] != NONE {
+            self.commit(s, if self.commit_same_cycle { now } else { now.saturating_sub(1) });
+        }
+        self.tags[s] != line && self.in_flight(s, line).is_none()
+    }
     /// Look a load up at cycle `now` (counts the access).
     pub fn lookup(&mut self, addr: u32, now: u64) -> Lookup {
         let line = self.line_of(addr);

@@ -34,8 +34,8 @@ impl Tm {
     /// round-robin by index; a thread that retries a held instruction does not also fetch.
     /// Threads waiting on operands, at a barrier or at HALT fail without using anything, so
     /// only `Ready` and `Fetch` threads are visited here (two bitsets), in that order.
-    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, ps: &mut PcStats) -> bool {
-        let env = &mut TmEnv { ctx, d, first: self.first };
+    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, l2: &mut super::memsys::L2Ports, ps: &mut PcStats) -> bool {
+        let env = &mut TmEnv { ctx, d, first: self.first, l2 };
         self.unit_used = [0; Unit::COUNT];
         // operands that became ready
         if self.sleepers.due(c) {
@@ -176,6 +176,12 @@ impl Tm {
             if in_range && !self.l1.bank_free(gaddr, c) {
                 return Issue::Refused;
             }
+            // an L1 miss whose L2 bank an earlier load took this cycle: refused by the L2,
+            // the L1 bank stays free (memsys::L2Ports)
+            if in_range && pi.special == Special::Load && !env.l2.free(gaddr, c) && self.l1.would_miss(gaddr, c) {
+                env.l2.conflicts += 1;
+                return Issue::Refused;
+            }
         }
         if th.executed >= ctx.max_instructions {
             return self.fail(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx);
@@ -249,6 +255,7 @@ impl Tm {
             }
             Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
             Lookup::Miss => {
+                env.l2.take(gaddr, c);
                 self.l1.start_fill(gaddr, PENDING);
                 env.d.mem.push(MemReq::Load(req));
                 env.d.any = true;

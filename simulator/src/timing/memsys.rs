@@ -4,8 +4,9 @@
 //! which TM.
 //!
 //! ```text
-//! load that missed the L1 at cycle c:   for each level below the L1, nearest first:
-//!     the first (the L2): its bank taken this cycle -> refused, the thread retries next cycle
+//! load that missed the L1 at cycle c (its L2 bank taken or refused in phase A, L2Ports):
+//!                                       for each level below the L1, nearest first:
+//!     the first (the L2): its bank taken this cycle by a store -> refused, retried next cycle
 //!     a level further down: its bank from the cycle the level above took its own
 //!     hit / merge with a fill  -> ready = that cycle (or the fill's) + the hit latencies so far
 //!     miss                     -> next level; after the last, DRAM
@@ -25,6 +26,40 @@ use crate::machine::env::AtomicOp;
 use crate::machine::thread::Thread;
 use std::io::Write;
 use std::sync::atomic::Ordering::Relaxed;
+
+/// The banks of one L2 instance as the loads of its TMs take them in phase A. simtrax's L2
+/// refuses a load whose bank an earlier access took in the same cycle
+/// (`L2Cache::IssueInstruction`, `last_issued[bank_id] == issuer_current_cycle`), and the L1
+/// then refuses the instruction without taking its own bank (`L1Cache::AcceptInstruction`), so
+/// a later thread of the same TM may use that L1 bank in the same cycle. Deciding it in phase
+/// A, while the TM issues, needs the TMs sharing the L2 to issue one after the other in the
+/// cycle's TM order (as simtrax clocks them), which is why a host thread's part holds whole
+/// L2 clusters.
+#[derive(Clone, Debug)]
+pub struct L2Ports {
+    /// Per bank: the last cycle a load took it.
+    used: Vec<u64>,
+    /// Loads refused since phase B last collected them.
+    pub conflicts: u64,
+}
+
+impl L2Ports {
+    /// The ports of an L2 of `banks` banks, none taken.
+    pub fn new(banks: u32) -> L2Ports {
+        L2Ports { used: vec![u64::MAX; banks.max(1) as usize], conflicts: 0 }
+    }
+    /// Whether the bank of `addr` is free in cycle `c`.
+    #[inline]
+    pub fn free(&self, addr: u32, c: u64) -> bool {
+        self.used[addr as usize % self.used.len()] != c
+    }
+    /// A load that missed its L1 takes the bank of `addr` in cycle `c`.
+    #[inline]
+    pub fn take(&mut self, addr: u32, c: u64) {
+        let n = self.used.len();
+        self.used[addr as usize % n] = c;
+    }
+}
 
 /// A cache level below the L1: its instances and which TMs use each.
 pub struct SharedLevel {
@@ -123,9 +158,11 @@ impl MemSys {
             let cache = &mut lv.caches[tm / lv.tms_per_cache];
             if k == 0 {
                 // As in simtrax (`L2Cache::IssueInstruction`), the L2 refuses a load whose bank
-                // another TM's access took this cycle: the thread retries it next cycle, and
-                // nothing of this attempt is counted but the L2's bank conflict. It looks the
-                // load up in the cycle the load issued (from `L1Cache::AcceptInstruction`).
+                // another access took this cycle: the thread retries it next cycle, and
+                // nothing of this attempt is counted but the L2's bank conflict. Loads were
+                // refused by loads in phase A (`L2Ports`); here only a store of this cycle can
+                // have taken the bank. It looks the load up in the cycle the load issued (from
+                // `L1Cache::AcceptInstruction`).
                 if !cache.bank_free(addr, c) {
                     cache.stats.bank_conflicts += 1;
                     return None;
@@ -186,27 +223,23 @@ impl MemSys {
         self.dram.access(addr, at, true);
     }
 
-    /// Phase B of cycle `c`. Within a TM: global writes, output, global-register operations,
-    /// then memory-system requests; barrier waiters wake if any global register changed.
-    pub fn phase_b(&mut self, c: u64, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
+    /// Phase B of cycle `c`, the TMs in the cycle's order (from TM `start`, round-robin by
+    /// index: the order simtrax clocks them in, which decides whose atomic goes first). Within a
+    /// TM: global writes, output, global-register operations, then memory-system requests;
+    /// barrier waiters wake if any global register changed.
+    pub fn phase_b(&mut self, c: u64, start: usize, parts: &mut [Part], ctx: &Ctx, out: &mut Box<dyn Write + Send>) {
         let mut changed = false;
         let mut any = false;
         for part in parts.iter_mut() {
             any |= std::mem::take(&mut part.deferred_any);
-        }
-        // simtrax clocks the TMs starting at the one whose threads issued longest ago in sum
-        // (main.cc, the per-cycle loop of each simulation thread), then by index: that order
-        // decides which TM's request takes an L2 bank, and whose atomic goes first
-        let total: usize = if any { parts.iter().map(|p| p.tms.len()).sum() } else { 0 };
-        let mut start = 0;
-        if any {
-            let mut best = u64::MAX;
-            for (i, tm) in parts.iter().flat_map(|p| p.tms.iter()).enumerate() {
-                if tm.issue_sum < best {
-                    (start, best) = (i, tm.issue_sum);
+            // the loads the L2 refused in phase A
+            for (i, p) in part.l2.iter_mut().enumerate() {
+                if p.conflicts > 0 {
+                    self.levels[0].caches[part.l2_first + i].stats.bank_conflicts += std::mem::take(&mut p.conflicts);
                 }
             }
         }
+        let total: usize = if any { parts.iter().map(|p| p.tms.len()).sum() } else { 0 };
         for i in 0..total {
             let (mut p, mut k) = (0, (start + i) % total);
             while k >= parts[p].tms.len() {

@@ -14,9 +14,12 @@
 //! Each cycle has two phases. Phase A: every TM issues (`tm.rs`); an instruction's effect on
 //! its own thread happens at issue, as in simtrax, while effects other threads could see
 //! (global stores, atomics, L2/DRAM traffic, output) are queued. Phase B (`memsys.rs`): the
-//! queues are applied in TM order. Phase A never reads anything another TM writes in the same
-//! cycle, so TMs can issue on several host threads (`--sim-threads`) and the result is the same
-//! bit for bit. Cycles in which no TM can do anything are skipped.
+//! queues are applied in TM order. In phase A the TMs of an L2 issue one after another in the
+//! same order, as simtrax clocks them, since a load takes its L2 bank (or is refused) as it
+//! issues ([`memsys::L2Ports`]); apart from that, phase A never reads anything another TM
+//! writes in the same cycle, so L2 clusters can issue on several host threads
+//! (`--sim-threads`) and the result is the same bit for bit. Cycles in which no TM can do
+//! anything are skipped.
 
 pub mod cache;
 pub mod decode;
@@ -104,7 +107,8 @@ impl TimingResult {
     }
 }
 
-/// A contiguous range of TMs with their threads: what one host thread simulates in phase A.
+/// A contiguous range of whole L2 clusters (their TMs and threads): what one host thread
+/// simulates in phase A.
 pub struct Part {
     /// The TMs.
     pub tms: Vec<Tm>,
@@ -124,6 +128,12 @@ pub struct Part {
     pub halted_tms: usize,
     /// Whether phase A queued any effect for phase B this cycle.
     pub deferred_any: bool,
+    /// The banks of the part's L2 instances (a part holds whole L2 clusters).
+    pub l2: Vec<memsys::L2Ports>,
+    /// The index of its first L2 instance.
+    pub l2_first: usize,
+    /// TMs per L2 instance.
+    pub tms_per_l2: usize,
     /// Per-instruction counters of this part's TMs.
     pub pcstats: PcStats,
 }
@@ -135,20 +145,32 @@ impl Part {
         &mut self.threads[lo..lo + self.tpt]
     }
 
-    /// Phase A of cycle `c` for every TM of the part.
-    fn phase_a(&mut self, c: u64, ctx: &Ctx) {
-        let Part { tms, deferred, threads, first_thread, tpt, pcstats, .. } = self;
-        for (tm, d) in tms.iter_mut().zip(deferred.iter_mut()) {
+    /// Phase A of cycle `c` for every TM of the part, in the cycle's TM order: from TM
+    /// `start` (if it is one of the part's) round-robin by index. simtrax clocks the TMs one
+    /// after another in that order, so a TM's loads find the L2 banks its predecessors took.
+    fn phase_a(&mut self, c: u64, start: usize, ctx: &Ctx) {
+        let Part { tms, deferred, threads, first_thread, tpt, pcstats, l2, l2_first, tms_per_l2, fault, halted_tms, deferred_any, .. } = self;
+        let n = tms.len();
+        let Some(first_tm) = tms.first().map(|t| t.index) else { return };
+        let s = if (first_tm..first_tm + n).contains(&start) { start - first_tm } else { 0 };
+        for i in 0..n {
+            let k = if s + i < n { s + i } else { s + i - n };
+            let tm = &mut tms[k];
             if !tm.active_at(c) {
                 continue;
             }
             let lo = tm.first - *first_thread;
-            if !tm.cycle(c, ctx, &mut threads[lo..lo + *tpt], d, pcstats) {
-                self.fault = tm.fault.take();
-                return;
+            let ports = &mut l2[tm.index / *tms_per_l2 - *l2_first];
+            if !tm.cycle(c, ctx, &mut threads[lo..lo + *tpt], &mut deferred[k], ports, pcstats) {
+                // the fault of the lowest thread, whatever the order and the parts
+                let f = tm.fault.take();
+                if fault.as_ref().is_none_or(|g| f.as_ref().is_some_and(|f| f.thread < g.thread)) {
+                    *fault = f;
+                }
+                continue;
             }
-            self.halted_tms += (tm.halt_cycle == Some(c)) as usize;
-            self.deferred_any |= d.any;
+            *halted_tms += (tm.halt_cycle == Some(c)) as usize;
+            *deferred_any |= deferred[k].any;
         }
     }
 }
@@ -180,6 +202,8 @@ struct Workers {
     generation: AtomicU64,
     /// The cycle to simulate.
     cycle: AtomicU64,
+    /// The TM its TM order starts at.
+    start: AtomicUsize,
     /// Workers that finished phase A of the current generation.
     done: AtomicUsize,
     /// Each worker's part while it works on it.
@@ -214,9 +238,10 @@ impl Workers {
             spins = 0;
             seen = g;
             let c = self.cycle.load(Ordering::Acquire);
+            let start = self.start.load(Ordering::Acquire);
             let mut slot = self.slots[w].lock().expect("a worker slot");
             if let Some(part) = slot.as_mut() {
-                part.phase_a(c, ctx);
+                part.phase_a(c, start, ctx);
             }
             drop(slot);
             if self.done.fetch_add(1, Ordering::AcqRel) + 2 == self.slots.len() {
@@ -259,13 +284,18 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
     let cfg = m.config.clone();
     let tpt = cfg.threads_per_tm as usize;
     let n_tms = (cfg.num_tms * cfg.num_l2s) as usize;
-    let hosts = host_threads(opts.sim_threads, n_tms);
-    // split the TMs (and their threads) into `hosts` contiguous parts of nearly equal size
+    let mut mem = MemSys::new(&params, cfg.num_tms as usize, cfg.num_l2s as usize, opts.fixed_dram, m.shared.total_threads);
+    // the TMs sharing an L2 issue one after the other (memsys::L2Ports), so a host thread
+    // simulates whole L2 clusters
+    let (tms_per_l2, l2_banks) = (mem.levels[0].tms_per_cache, params.levels[1].1.banks);
+    let clusters = n_tms / tms_per_l2;
+    let hosts = host_threads(opts.sim_threads, n_tms).min(clusters);
+    // split the clusters (their TMs and threads) into `hosts` contiguous parts of nearly equal size
     let mut threads = std::mem::take(&mut m.threads).into_iter();
     let mut parts: Vec<Part> = Vec::new();
     let mut next_tm = 0;
     for h in 0..hosts {
-        let count = n_tms / hosts + usize::from(h < n_tms % hosts);
+        let count = (clusters / hosts + usize::from(h < clusters % hosts)) * tms_per_l2;
         let tms: Vec<Tm> = (next_tm..next_tm + count).map(|k| Tm::new(k, k * tpt, tpt, m.live_regs, &params)).collect();
         parts.push(Part {
             tms,
@@ -277,13 +307,15 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
             trace: Vec::new(),
             halted_tms: 0,
             deferred_any: false,
+            l2: vec![memsys::L2Ports::new(l2_banks); count / tms_per_l2],
+            l2_first: next_tm / tms_per_l2,
+            tms_per_l2,
             pcstats: PcStats::new(m.code.len()),
         });
         next_tm += count;
     }
     let gmem = into_atomic(std::mem::take(&mut m.shared.gmem));
     let globals: Vec<AtomicU32> = m.shared.globals.iter().map(|&w| AtomicU32::new(w)).collect();
-    let mut mem = MemSys::new(&params, cfg.num_tms as usize, cfg.num_l2s as usize, opts.fixed_dram, m.shared.total_threads);
     let program = m.program.clone();
     let ctx = Ctx {
         code: &m.code,
@@ -301,6 +333,7 @@ pub fn run_traced(m: &mut Machine, params: Params, opts: &TimingOptions, mut tra
     let workers = Workers {
         generation: AtomicU64::new(0),
         cycle: AtomicU64::new(0),
+        start: AtomicUsize::new(0),
         done: AtomicUsize::new(0),
         slots: (0..hosts).map(|_| Mutex::new(None)).collect(),
         handles: Mutex::new(vec![None; hosts]),
@@ -387,8 +420,18 @@ fn cycle_loop(
         if trace_now && let Some(j) = json.as_deref_mut() {
             j.start_cycle(c, parts, mem);
         }
+        // simtrax clocks first the TM whose threads issued longest ago in sum (main.cc,
+        // CoreThread: the largest CountStalls, chosen before any TM is clocked), the lowest
+        // index among equals, then the others round-robin by index
+        let mut start = 0;
+        let mut best = u64::MAX;
+        for (i, tm) in parts.iter().flat_map(|p| p.tms.iter()).enumerate() {
+            if tm.issue_sum < best {
+                (start, best) = (i, tm.issue_sum);
+            }
+        }
         if hosts == 1 {
-            parts[0].phase_a(c, ctx);
+            parts[0].phase_a(c, start, ctx);
         } else {
             // hand every other part to its worker, do the first here, take them back
             for (w, p) in parts.iter_mut().enumerate().skip(1) {
@@ -396,8 +439,9 @@ fn cycle_loop(
             }
             workers.done.store(0, Ordering::Release);
             workers.cycle.store(c, Ordering::Release);
+            workers.start.store(start, Ordering::Release);
             workers.start();
-            parts[0].phase_a(c, ctx);
+            parts[0].phase_a(c, start, ctx);
             workers.wait();
             for (w, p) in parts.iter_mut().enumerate().skip(1) {
                 *p = workers.slots[w].lock().expect("a worker slot").take().expect("the worker returns its part");
@@ -406,7 +450,7 @@ fn cycle_loop(
         if let Some(f) = parts.iter_mut().find_map(|p| p.fault.take()) {
             return Err(f);
         }
-        mem.phase_b(c, parts, ctx, out);
+        mem.phase_b(c, start, parts, ctx, out);
         // the traces show the cycle as phase B left it: a load the L2 refused did not issue
         if text_now {
             for p in parts.iter_mut() {
@@ -480,6 +524,9 @@ fn empty_part() -> Part {
         trace: vec![],
         halted_tms: 0,
         deferred_any: false,
+        l2: vec![],
+        l2_first: 0,
+        tms_per_l2: 1,
         pcstats: PcStats::new(0),
     }
 }

@@ -135,11 +135,13 @@ pub struct Deferred {
     pub any: bool,
 }
 
-/// The deferring [`Env`] of one TM during its issue phase (three words, built once per cycle).
+/// The deferring [`Env`] of one TM during its issue phase (four words, built once per cycle).
 pub struct TmEnv<'a, 'b> {
     pub(super) ctx: &'a Ctx<'b>,
     pub(super) d: &'a mut Deferred,
     pub(super) first: usize,
+    /// The banks of the TM's L2 (loads that miss the L1 take them as they issue).
+    pub(super) l2: &'a mut super::memsys::L2Ports,
 }
 
 impl Env for TmEnv<'_, '_> {
