@@ -3,10 +3,10 @@
 //! positions' slices of the orders and scratch, so that builders of disjoint runs can work on
 //! several threads at once over the same arrays (`parallel.rs`).
 
-use super::boxes::{Aabb, B4};
-use super::sweep::{axis_split, AxisBoxes, Block, Gathered, Indexed, Split, BLOCK, PREFETCH};
+use super::boxes::{Aabb, StoredBox, B4};
+use super::sweep::{axis_best, Block, Split, BLOCK};
 use super::{BvhNode, BvhStats};
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering::Relaxed};
+use std::sync::atomic::{AtomicU16, Ordering::Relaxed};
 
 /// A node still to build: (node, first position, end position, depth, box).
 pub(super) type Pending = (u32, usize, usize, u32, B4);
@@ -21,21 +21,22 @@ pub(super) struct Config {
 }
 
 /// The arrays indexed by label. Builders of disjoint runs of positions hold disjoint sets of
-/// labels, so each writes only its own entries; the flags are atomics (relaxed: plain loads
+/// labels, so each writes only its own entries; the marks are atomics (relaxed: plain loads
 /// and stores) only so that such builders can share them across threads.
-pub(super) struct Labelled<'a> {
-    boxes: &'a [B4],
-    /// Which side of the split being applied a triangle goes to.
-    is_left: Vec<AtomicBool>,
-    /// Label to compact-copy position, for the labels of a subtree being copied (empty: this
-    /// build makes no compact copies).
-    remap: Vec<AtomicU32>,
+pub(super) struct Labelled<'a, T> {
+    boxes: &'a [T],
+    /// One mark per label, for two uses that never overlap for one triangle: while a split is
+    /// applied, 1 if the triangle goes left; while a compact copy is made, its position in the
+    /// copy (copies have at most 2^16 triangles).
+    mark: Vec<AtomicU16>,
+    /// Whether subtrees are built on compact copies.
+    compact_copies: bool,
 }
 
-impl<'a> Labelled<'a> {
-    pub(super) fn new(boxes: &'a [B4], compact_copies: bool) -> Self {
+impl<'a, T> Labelled<'a, T> {
+    pub(super) fn new(boxes: &'a [T], compact_copies: bool) -> Self {
         let n = boxes.len();
-        Labelled { boxes, is_left: (0..n).map(|_| AtomicBool::new(false)).collect(), remap: if compact_copies { (0..n).map(|_| AtomicU32::new(0)).collect() } else { Vec::new() } }
+        Labelled { boxes, mark: (0..n).map(|_| AtomicU16::new(0)).collect(), compact_copies }
     }
 }
 
@@ -70,10 +71,10 @@ impl Scratch {
 /// The builder of one run of positions: its slices of the three orders (labels, in each axis'
 /// order) and of the partition's scratch, indexed from 0; position 0 is position `base` of the
 /// whole triangle array.
-pub(super) struct Builder<'a, 's> {
-    boxes: &'s [B4],
-    is_left: &'s [AtomicBool],
-    remap: &'s [AtomicU32],
+pub(super) struct Builder<'a, 's, T> {
+    boxes: &'s [T],
+    mark: &'s [AtomicU16],
+    compact_copies: bool,
     order: [&'a mut [u32]; 3],
     tmp: &'a mut [u32],
     /// A compact builder's boxes gathered in one axis' order (empty in a builder on the whole
@@ -82,14 +83,22 @@ pub(super) struct Builder<'a, 's> {
     scratch: &'s mut Scratch,
     cfg: Config,
     base: usize,
+    /// Cost the z axis on a second thread (for the root on a multi-core host: until it splits,
+    /// the other workers have nothing to do).
+    axes_on_two_threads: bool,
 }
 
-impl<'a, 's> Builder<'a, 's> {
-    pub(super) fn new(lab: &'s Labelled<'_>, order: [&'a mut [u32]; 3], tmp: &'a mut [u32], scratch: &'s mut Scratch, base: usize, cfg: Config) -> Self {
+impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
+    pub(super) fn new(lab: &'s Labelled<'_, T>, order: [&'a mut [u32]; 3], tmp: &'a mut [u32], scratch: &'s mut Scratch, base: usize, cfg: Config) -> Self {
         // Without compact copies the sweeps gather every node's boxes (a builder of the
         // whole array only when it is small or in tests).
-        let gbox = if lab.remap.is_empty() { vec![B4::EMPTY; tmp.len()] } else { Vec::new() };
-        Builder { boxes: lab.boxes, is_left: &lab.is_left, remap: &lab.remap, order, tmp, gbox, scratch, cfg, base }
+        let gbox = if lab.compact_copies { Vec::new() } else { vec![B4::EMPTY; tmp.len()] };
+        Builder { boxes: lab.boxes, mark: &lab.mark, compact_copies: lab.compact_copies, order, tmp, gbox, scratch, cfg, base, axes_on_two_threads: false }
+    }
+
+    /// This builder with the z axis of its nodes costed on a second thread.
+    pub(super) fn axes_on_two_threads(self) -> Self {
+        Builder { axes_on_two_threads: true, ..self }
     }
 
     /// The builder's slices back, to be split between the builders of two children.
@@ -105,10 +114,10 @@ impl<'a, 's> Builder<'a, 's> {
         let cnt = e - s;
         let glab: Vec<u32> = self.order[0][s..e].to_vec();
         for (i, &g) in glab.iter().enumerate() {
-            self.remap[g as usize].store(i as u32, Relaxed);
+            self.mark[g as usize].store(i as u16, Relaxed);
         }
-        let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize]).collect();
-        let remap = |g: &u32| self.remap[*g as usize].load(Relaxed);
+        let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize].b4()).collect();
+        let remap = |g: &u32| self.mark[*g as usize].load(Relaxed) as u32;
         let [mut x, mut y, mut z]: [Vec<u32>; 3] = [(0..cnt as u32).collect(), self.order[1][s..e].iter().map(remap).collect(), self.order[2][s..e].iter().map(remap).collect()];
         let lab = Labelled::new(&boxes, false);
         let mut tmp = vec![0u32; cnt];
@@ -128,7 +137,7 @@ impl<'a, 's> Builder<'a, 's> {
         while let Some(job) = stack.pop() {
             let (id, s, e, depth, bb) = job;
             let cnt = e - s;
-            if cnt <= self.cfg.compact_at && cnt > 1 && !self.remap.is_empty() {
+            if cnt <= self.cfg.compact_at && cnt > 1 && self.compact_copies {
                 self.compact_subtree(nodes, id, s, e, depth, bb, stats);
                 continue;
             }
@@ -193,50 +202,35 @@ impl<'a, 's> Builder<'a, 's> {
     /// The result is the full sweep's, tie for tie (`bvh_reference.rs` checks it).
     fn choose_split(&mut self, s: usize, e: usize, node_area: f64, forced_splits: &mut u32) -> Option<Split> {
         let cnt = e - s;
+        let boxes = self.boxes;
+        // A compact builder gathers each axis' boxes into `gbox` once; the whole-input builder
+        // (nodes of more than COMPACT_AT triangles) gathers again in the few blocks it costs
+        // rather than hold n more boxes.
+        let found: [_; 3] = if self.axes_on_two_threads {
+            // z on a second thread with blocks of its own, x and y here (any gathering gives the
+            // same costs)
+            let [x, y, z] = [&self.order[0][s..e], &self.order[1][s..e], &self.order[2][s..e]];
+            let scratch = &mut *self.scratch;
+            std::thread::scope(|scope| {
+                let other = scope.spawn(|| axis_best(z, boxes, &mut [], node_area, &mut Vec::new(), &mut Vec::new()));
+                let x = axis_best(x, boxes, &mut [], node_area, &mut scratch.blocks, &mut scratch.costed);
+                let y = axis_best(y, boxes, &mut [], node_area, &mut scratch.blocks, &mut scratch.costed);
+                [x, y, other.join().unwrap_or_else(|p| std::panic::resume_unwind(p))]
+            })
+        } else {
+            let gbox = if self.gbox.is_empty() { &mut [][..] } else { &mut self.gbox[s..e] };
+            std::array::from_fn(|axis| axis_best(&self.order[axis][s..e], boxes, gbox, node_area, &mut self.scratch.blocks, &mut self.scratch.costed))
+        };
+        // simtrax's rules: a later axis wins only if strictly cheaper, and a split only if
+        // strictly cheaper than the leaf.
         let mut best_cost = cnt as f64;
         let mut best: Option<Split> = None;
-        let boxes = self.boxes;
-        let nb = (cnt - 1).div_ceil(BLOCK);
-        // A compact builder gathers each axis' boxes into `gbox` once; the whole-input builder
-        // (nodes of more than COMPACT_AT triangles) gathers twice rather than hold n more boxes.
-        let gathered = !self.gbox.is_empty();
-        for axis in 0..3 {
-            let ord = &self.order[axis][s..e];
-            let blocks = &mut self.scratch.blocks;
-            blocks.clear();
-            blocks.resize(nb, Block::default());
-            let store = &mut self.scratch.costed;
-            let indexed = Indexed { ord, boxes };
-            // Right sweep: R at each block's highest and lowest k.
-            let mut rb = B4::EMPTY;
-            for k in (1..cnt).rev() {
-                if k >= PREFETCH {
-                    indexed.prefetch(k - PREFETCH);
-                }
-                let b = indexed.at(k);
-                if gathered {
-                    self.gbox[s + k] = b;
-                }
-                rb.grow(&b);
-                let (j, i) = ((k - 1) / BLOCK, (k - 1) % BLOCK);
-                if i == BLOCK - 1 || k == cnt - 1 {
-                    blocks[j].r_hi_area = rb.area();
-                }
-                if i == 0 {
-                    blocks[j].r_lo = rb;
-                }
-            }
-            let found = if gathered {
-                self.gbox[s] = indexed.at(0);
-                axis_split(&Gathered(&self.gbox[s..e]), cnt, node_area, blocks, store)
-            } else {
-                axis_split(&indexed, cnt, node_area, blocks, store)
-            };
-            if let Some((cost, k, left, right)) = found {
-                if cost < best_cost {
-                    best_cost = cost;
-                    best = Some(Split { axis, k, left, right });
-                }
+        for (axis, f) in found.into_iter().enumerate() {
+            if let Some((cost, k, left, right)) = f
+                && cost < best_cost
+            {
+                best_cost = cost;
+                best = Some(Split { axis, k, left, right });
             }
         }
         if best.is_none() && cnt > self.cfg.max_leaf {
@@ -261,12 +255,12 @@ impl<'a, 's> Builder<'a, 's> {
             let xs = &mut self.scratch.xs[..cnt];
             let mut rb = B4::EMPTY;
             for k in (1..cnt).rev() {
-                rb.grow(&boxes[ord[k] as usize]);
+                rb.grow(&boxes[ord[k] as usize].b4());
                 xs[k] = rb.area();
             }
             let mut lb = B4::EMPTY;
             for k in 1..cnt {
-                lb.grow(&boxes[ord[k - 1] as usize]);
+                lb.grow(&boxes[ord[k - 1] as usize].b4());
                 let cost = 1.0 + (k as f64 * lb.area() + (cnt - k) as f64 * xs[k]) / node_area;
                 let dist = k.abs_diff(cnt / 2);
                 if cost < fallback.0 || (cost == fallback.0 && dist < fallback.1) {
@@ -281,7 +275,7 @@ impl<'a, 's> Builder<'a, 's> {
     fn fold(&self, axis: usize, s: usize, e: usize) -> Aabb {
         let mut b = Aabb::EMPTY;
         for &t in &self.order[axis][s..e] {
-            b.grow(&self.boxes[t as usize].aabb());
+            b.grow(&self.boxes[t as usize].b4().aabb());
         }
         b
     }
@@ -291,10 +285,10 @@ impl<'a, 's> Builder<'a, 's> {
         let (mut left, mut right) = (B4::EMPTY, B4::EMPTY);
         let ord = &self.order[axis][s..e];
         for &t in &ord[..k] {
-            left.grow(&self.boxes[t as usize]);
+            left.grow(&self.boxes[t as usize].b4());
         }
         for &t in &ord[k..] {
-            right.grow(&self.boxes[t as usize]);
+            right.grow(&self.boxes[t as usize].b4());
         }
         Split { axis, k, left, right }
     }
@@ -302,9 +296,9 @@ impl<'a, 's> Builder<'a, 's> {
     /// Split the range [s, e) of all three orders so that the first `mid − s` triangles of
     /// `order[axis]` come first in each, keeping each order's relative sequence (stable).
     fn partition(&mut self, axis: usize, s: usize, e: usize, mid: usize) {
-        let is_left = self.is_left;
+        let is_left = self.mark;
         for (i, &t) in self.order[axis][s..e].iter().enumerate() {
-            is_left[t as usize].store(s + i < mid, Relaxed);
+            is_left[t as usize].store((s + i < mid) as u16, Relaxed);
         }
         let tmp = &mut self.tmp[s..e];
         for (b, ord) in self.order.iter_mut().enumerate() {
@@ -314,14 +308,12 @@ impl<'a, 's> Builder<'a, 's> {
             let r = &mut ord[s..e];
             let mut l = 0;
             let mut rr = mid - s;
+            // Without a branch: which side a triangle goes is close to a coin toss at the top.
             for &t in r.iter() {
-                if is_left[t as usize].load(Relaxed) {
-                    tmp[l] = t;
-                    l += 1;
-                } else {
-                    tmp[rr] = t;
-                    rr += 1;
-                }
+                let left = is_left[t as usize].load(Relaxed) == 1;
+                tmp[if left { l } else { rr }] = t;
+                l += left as usize;
+                rr += !left as usize;
             }
             r.copy_from_slice(tmp);
         }
