@@ -176,9 +176,9 @@ impl Tm {
             if in_range && !self.l1.bank_free(gaddr, c) {
                 return Issue::Refused;
             }
-            // an L1 miss whose L2 bank an earlier load took this cycle: refused by the L2,
-            // the L1 bank stays free (memsys::L2Ports)
-            if in_range && pi.special == Special::Load && !env.l2.free(gaddr, c) && self.l1.would_miss(gaddr, c) {
+            // a store, or an L1 miss, whose L2 bank an earlier access took this cycle: refused
+            // by the L2, the L1 bank stays free (memsys::L2Ports)
+            if in_range && !env.l2.free(gaddr, c) && (pi.special == Special::Store || self.l1.would_miss(gaddr, c)) {
                 env.l2.conflicts += 1;
                 return Issue::Refused;
             }
@@ -240,6 +240,7 @@ impl Tm {
     fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, undo: (u32, u64), ctx: &Ctx, env: &mut TmEnv) -> u64 {
         self.l1.use_bank(gaddr, c);
         if pi.special == Special::Store {
+            env.l2.take(gaddr, c);
             self.l1.store();
             env.d.mem.push(MemReq::Store(gaddr));
             env.d.any = true;

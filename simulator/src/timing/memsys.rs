@@ -6,7 +6,8 @@
 //! ```text
 //! load that missed the L1 at cycle c (its L2 bank taken or refused in phase A, L2Ports):
 //!                                       for each level below the L1, nearest first:
-//!     the first (the L2): its bank taken this cycle by a store -> refused, retried next cycle
+//!     the first (the L2): its bank taken this cycle -> refused, retried next cycle (only
+//!       callers that did not take the bank in phase A, as the tests below, can meet that)
 //!     a level further down: its bank from the cycle the level above took its own
 //!     hit / merge with a fill  -> ready = that cycle (or the fill's) + the hit latencies so far
 //!     miss                     -> next level; after the last, DRAM
@@ -27,19 +28,20 @@ use crate::machine::thread::Thread;
 use std::io::Write;
 use std::sync::atomic::Ordering::Relaxed;
 
-/// The banks of one L2 instance as the loads of its TMs take them in phase A. simtrax's L2
-/// refuses a load whose bank an earlier access took in the same cycle
-/// (`L2Cache::IssueInstruction`, `last_issued[bank_id] == issuer_current_cycle`), and the L1
-/// then refuses the instruction without taking its own bank (`L1Cache::AcceptInstruction`), so
-/// a later thread of the same TM may use that L1 bank in the same cycle. Deciding it in phase
+/// The banks of one L2 instance as the loads that miss the L1 and the stores of its TMs take
+/// them in phase A. simtrax's L2 refuses an access whose bank an earlier one took in the same
+/// cycle (`L2Cache::IssueInstruction`, `last_issued[bank_id] == issuer_current_cycle`), and
+/// the L1 then refuses the instruction without taking its own bank
+/// (`L1Cache::AcceptInstruction`), so a later thread of the same TM may use that L1 bank in the
+/// same cycle. Deciding it in phase
 /// A, while the TM issues, needs the TMs sharing the L2 to issue one after the other in the
 /// cycle's TM order (as simtrax clocks them), which is why a host thread's part holds whole
 /// L2 clusters.
 #[derive(Clone, Debug)]
 pub struct L2Ports {
-    /// Per bank: the last cycle a load took it.
+    /// Per bank: the last cycle an access took it.
     used: Vec<u64>,
-    /// Loads refused since phase B last collected them.
+    /// Accesses refused since phase B last collected them.
     pub conflicts: u64,
 }
 
@@ -53,7 +55,7 @@ impl L2Ports {
     pub fn free(&self, addr: u32, c: u64) -> bool {
         self.used[addr as usize % self.used.len()] != c
     }
-    /// A load that missed its L1 takes the bank of `addr` in cycle `c`.
+    /// A load that missed its L1, or a store, takes the bank of `addr` in cycle `c`.
     #[inline]
     pub fn take(&mut self, addr: u32, c: u64) {
         let n = self.used.len();
@@ -159,10 +161,9 @@ impl MemSys {
             if k == 0 {
                 // As in simtrax (`L2Cache::IssueInstruction`), the L2 refuses a load whose bank
                 // another access took this cycle: the thread retries it next cycle, and
-                // nothing of this attempt is counted but the L2's bank conflict. Loads were
-                // refused by loads in phase A (`L2Ports`); here only a store of this cycle can
-                // have taken the bank. It looks the load up in the cycle the load issued (from
-                // `L1Cache::AcceptInstruction`).
+                // nothing of this attempt is counted but the L2's bank conflict. The chip loop
+                // refuses in phase A already (`L2Ports`), so there this never happens. It looks
+                // the load up in the cycle the load issued (from `L1Cache::AcceptInstruction`).
                 if !cache.bank_free(addr, c) {
                     cache.stats.bank_conflicts += 1;
                     return None;
