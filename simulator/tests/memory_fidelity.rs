@@ -219,3 +219,27 @@ fn a_load_refused_by_a_busy_l2_bank_retries_the_next_cycle() {
         assert_eq!(r.totals.stall[Stall::Unit as usize], 1, "fixed DRAM {fixed}");
     }
 }
+
+/// Stores are refused by a taken L2 bank as loads are (simtrax's `L1Cache::AcceptInstruction`
+/// asks `L2Cache::IssueInstruction` for a store too): two TMs store to one L2 bank in the same
+/// cycle, the second TM's store issues one cycle later, writes nothing while refused and its
+/// value lands all the same.
+#[test]
+fn a_store_refused_by_a_busy_l2_bank_retries_the_next_cycle() {
+    // thread of TM k: $21 = 4096 + 2112k (the same L2 bank of 8); time the store by the
+    // CLOCKs around it
+    let body = "LOADIMM $21, 4096\nsll $22, $CID, 6\naddu $21, $21, $22\nsll $22, $CID, 11\naddu $21, $21, $22\naddiu $24, $CID, 5\nCLOCK $23\nSTORE $21, $24, 0\nCLOCK $25\nsubu $20, $25, $23\n";
+    let src = traxsim::testing::with_preamble(&format!("{body}\njr $ra\nnop"));
+    for fixed in [true, false] {
+        let chip = MachineConfig { num_tms: 2, threads_per_tm: 1, max_thread_instructions: 10_000, ..Default::default() };
+        let opts = TimingOptions { fixed_dram: fixed, ..Default::default() };
+        let (m, r, _) = run_timed_with(&src, vec![0; 1 << 15], chip, None, opts);
+        let r = r.unwrap();
+        let took: Vec<u32> = m.threads.iter().map(|t| t.regs[20 + 7]).collect();
+        assert_eq!(took[1], took[0] + 1, "fixed DRAM {fixed}: {took:?}");
+        assert_eq!((m.shared.gmem[4096], m.shared.gmem[4096 + 2112]), (5, 6), "fixed DRAM {fixed}");
+        assert_eq!(r.l2().bank_conflicts, 1, "fixed DRAM {fixed}");
+        assert_eq!((r.l1().stores, r.l2().stores), (2, 2), "fixed DRAM {fixed}: the refused attempt is not counted");
+        assert_eq!(r.totals.stall[Stall::Unit as usize], 1, "fixed DRAM {fixed}");
+    }
+}
