@@ -106,6 +106,16 @@ pub fn box_area(min: &[f32; 3], max: &[f32; 3]) -> f64 {
     2.0 * (d[0] * d[1] + d[0] * d[2] + d[1] * d[2])
 }
 
+/// The SAH cost of interior node `n` from its children and their costs.
+fn interior_cost(n: &BvhNode, (l, cl): (&BvhNode, f64), (r, cr): (&BvhNode, f64)) -> f64 {
+    let a = box_area(&n.min, &n.max);
+    if a > 0.0 {
+        1.0 + (box_area(&l.min, &l.max) * cl + box_area(&r.min, &r.max) * cr) / a
+    } else {
+        1.0 + cl + cr
+    }
+}
+
 /// simtrax's SAH cost of a tree. A zero-area interior node (where the formula is 0/0) costs
 /// 1 + C_L + C_R: a ray that reaches it is taken to reach both children.
 pub fn sah_cost(nodes: &[BvhNode]) -> f64 {
@@ -120,12 +130,7 @@ pub fn sah_cost(nodes: &[BvhNode]) -> f64 {
             n.count as f64
         } else {
             let (l, r) = (n.index as usize, n.index as usize + 1);
-            let a = box_area(&n.min, &n.max);
-            if a > 0.0 {
-                1.0 + (box_area(&nodes[l].min, &nodes[l].max) * cost[l] + box_area(&nodes[r].min, &nodes[r].max) * cost[r]) / a
-            } else {
-                1.0 + cost[l] + cost[r]
-            }
+            interior_cost(n, (&nodes[l], cost[l]), (&nodes[r], cost[r]))
         };
     }
     cost[0]
@@ -199,7 +204,7 @@ pub(super) fn build_with(positions: &[f32], max_leaf: u32, plan: Plan) -> Bvh {
     let mut tmp = vec![0u32; n];
     let order = [&mut x_order[..], &mut y_order[..], &mut z_order[..]];
     let built = if plan.threads > 1 {
-        Err(parallel::build(&lab, order, &mut tmp, root, cfg, plan.threads, plan.task_at, &mut stats))
+        Err(parallel::build(&lab, &perm, order, &mut tmp, root, cfg, plan.threads, plan.task_at, &mut stats))
     } else {
         let mut scratch = Scratch::default();
         let mut nodes: Vec<BvhNode> = Vec::with_capacity(2 * n);
@@ -210,12 +215,19 @@ pub(super) fn build_with(positions: &[f32], max_leaf: u32, plan: Plan) -> Bvh {
     // Only the x order is left to read: the rest goes before the nodes are joined and costed.
     drop(lab);
     drop((tmp, y_order, z_order, boxes));
-    let nodes = built.unwrap_or_else(parallel::join);
+    // (the workers costed their own subtrees)
+    let (nodes, cost) = built.map_or_else(parallel::join, |nodes| {
+        let cost = sah_cost(&nodes);
+        (nodes, cost)
+    });
     stats.nodes = nodes.len() as u32;
-    stats.sah_cost = sah_cost(&nodes);
+    stats.sah_cost = cost;
+    // labels to input indices (the workers did it for their own positions)
     let mut order = x_order;
-    for l in order.iter_mut() {
-        *l = perm[*l as usize];
+    if plan.threads == 1 {
+        for l in order.iter_mut() {
+            *l = perm[*l as usize];
+        }
     }
     let t = start.elapsed();
     (stats.build_time, stats.build_cpu) = (t.wall, t.cpu);

@@ -10,14 +10,14 @@
 
 use super::boxes::{Aabb, B4};
 use super::builder::{Builder, Config, Labelled, Scratch};
-use super::{BvhNode, BvhStats};
+use super::{interior_cost, sah_cost, BvhNode, BvhStats};
 use std::sync::{Condvar, Mutex, MutexGuard};
 
 /// What a task left: its nodes, or a split node whose children are two other tasks.
 pub(super) enum Done {
-    /// A subtree built on one thread: its root's record first, then its descendants; interior
-    /// nodes index their left child in this list.
-    Built(Vec<BvhNode>),
+    /// A subtree built on one thread: its root's record first, then its descendants (interior
+    /// nodes index their left child in this list), and its SAH cost.
+    Built(Vec<BvhNode>, f64),
     /// A node split by a task of its own (its child index is set when the lists are joined),
     /// and the ids of its left and right children's tasks.
     Split(BvhNode, usize, usize),
@@ -88,11 +88,11 @@ impl Drop for Busy<'_, '_> {
 /// tasks of more than `task_at` triangles splitting into two. Statistics are summed into
 /// `stats`; the nodes come back as parts to [`join`] once the caller has freed the arrays.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn build(lab: &Labelled<'_, Aabb>, order: [&mut [u32]; 3], tmp: &mut [u32], root: B4, cfg: Config, threads: usize, task_at: usize, stats: &mut BvhStats) -> Parts {
+pub(super) fn build(lab: &Labelled<'_, Aabb>, perm: &[u32], order: [&mut [u32]; 3], tmp: &mut [u32], root: B4, cfg: Config, threads: usize, task_at: usize, stats: &mut BvhStats) -> Parts {
     let pool = Pool { state: Mutex::new(State { tasks: vec![Task { id: 0, base: 0, depth: 0, bb: root, order, tmp }], busy: 0, done: vec![None] }), wake: Condvar::new() };
     let parts = std::thread::scope(|scope| {
-        let others: Vec<_> = (1..threads).map(|_| scope.spawn(|| work(&pool, lab, cfg, task_at))).collect();
-        let mut parts = vec![work(&pool, lab, cfg, task_at)];
+        let others: Vec<_> = (1..threads).map(|_| scope.spawn(|| work(&pool, lab, perm, cfg, task_at))).collect();
+        let mut parts = vec![work(&pool, lab, perm, cfg, task_at)];
         for h in others {
             parts.push(h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)));
         }
@@ -109,8 +109,10 @@ pub(super) fn build(lab: &Labelled<'_, Aabb>, order: [&mut [u32]; 3], tmp: &mut 
     Parts(st.done)
 }
 
-/// One worker: tasks until there are none; its share of the statistics.
-fn work(pool: &Pool<'_>, lab: &Labelled<'_, Aabb>, cfg: Config, task_at: usize) -> BvhStats {
+/// One worker: tasks until there are none; its share of the statistics. A task that builds its
+/// subtree leaves its positions' x order final, and turns it from labels into input indices
+/// (`perm`) there and then.
+fn work(pool: &Pool<'_>, lab: &Labelled<'_, Aabb>, perm: &[u32], cfg: Config, task_at: usize) -> BvhStats {
     let mut stats = BvhStats::default();
     let mut scratch = Scratch::default();
     while let Some(task) = pool.take() {
@@ -127,7 +129,11 @@ fn work(pool: &Pool<'_>, lab: &Labelled<'_, Aabb>, cfg: Config, task_at: usize) 
             let children = b.node(&mut nodes, (0, 0, cnt, depth, bb), &mut stats);
             let (order, tmp) = b.into_slices();
             match children {
-                None => Done::Built(nodes),
+                None => {
+                    order[0].iter_mut().for_each(|l| *l = perm[*l as usize]);
+                    let cost = sah_cost(&nodes);
+                    Done::Built(nodes, cost)
+                }
                 Some([(_, _, k, ldepth, lbb), (_, _, _, rdepth, rbb)]) => {
                     let [(ox, rx), (oy, ry), (oz, rz)] = order.map(|o| o.split_at_mut(k));
                     let (tl, tr) = tmp.split_at_mut(k);
@@ -145,18 +151,36 @@ fn work(pool: &Pool<'_>, lab: &Labelled<'_, Aabb>, cfg: Config, task_at: usize) 
             }
         } else {
             b.subtree(&mut nodes, 0, 0, cnt, depth, bb, &mut stats);
-            Done::Built(nodes)
+            let (order, _) = b.into_slices();
+            order[0].iter_mut().for_each(|l| *l = perm[*l as usize]);
+            let cost = sah_cost(&nodes);
+            Done::Built(nodes, cost)
         };
         pool.lock().done[id] = Some(done);
     }
     stats
 }
 
-/// The parts' nodes as one list in simtrax's pre-order, each part freed once copied.
-pub(super) fn join(parts: Parts) -> Vec<BvhNode> {
+/// The parts' nodes as one list in simtrax's pre-order, each part freed once copied, and the
+/// tree's SAH cost (each node's from its children's, as `sah_cost` takes it).
+pub(super) fn join(parts: Parts) -> (Vec<BvhNode>, f64) {
     let mut done = parts.0;
+    // A task's children have larger ids than it.
+    let record = |d: &Option<Done>| match d {
+        Some(Done::Built(v, _)) => v[0],
+        Some(Done::Split(nd, ..)) => *nd,
+        None => unreachable!("every task finished"),
+    };
+    let mut cost = vec![0f64; done.len()];
+    for id in (0..done.len()).rev() {
+        cost[id] = match &done[id] {
+            Some(Done::Built(_, c)) => *c,
+            Some(Done::Split(nd, l, r)) => interior_cost(nd, (&record(&done[*l]), cost[*l]), (&record(&done[*r]), cost[*r])),
+            None => unreachable!("every task finished"),
+        };
+    }
     let total = 1 + done.iter().map(|d| match d {
-        Some(Done::Built(v)) => v.len() - 1,
+        Some(Done::Built(v, _)) => v.len() - 1,
         Some(Done::Split(..)) => 2,
         None => unreachable!("every task finished"),
     }).sum::<usize>();
@@ -167,7 +191,7 @@ pub(super) fn join(parts: Parts) -> Vec<BvhNode> {
     let mut stack = vec![(0usize, 0usize)];
     while let Some((id, slot)) = stack.pop() {
         match done[id].take().expect("each task is placed once") {
-            Done::Built(v) => {
+            Done::Built(v, _) => {
                 // local node j ≥ 1 goes to first + j − 1
                 let first = out.len() as u32;
                 let place = |mut nd: BvhNode| {
@@ -190,5 +214,5 @@ pub(super) fn join(parts: Parts) -> Vec<BvhNode> {
         }
     }
     debug_assert_eq!(out.len(), total);
-    out
+    (out, cost[0])
 }
