@@ -75,8 +75,8 @@ def main():
     ]
     load = os.getloadavg()
     print(f"simtrax side by side: load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} at the start, {os.cpu_count()} CPUs\n")
-    print("| kernel | scene | image | chip | simtrax s | traxsim s | ratio | cycles simtrax / traxsim (diff) | image |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| kernel | scene | image | chip | simtrax s | traxsim s | ratio | cycles simtrax / traxsim (diff) | L1 / L2 hit rate simtrax | traxsim | energy mJ simtrax / traxsim | image |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     failed = False
     with tempfile.TemporaryDirectory() as tmp:
         for kernel, folder, obj, size, spp, depth in RUNS:
@@ -100,6 +100,9 @@ def main():
                     failed = True
                     continue
                 s_cycles = int(m.group(1))
+                grab = lambda pat, text: (lambda x: float(x.group(1)) if x else float("nan"))(re.search(pat, text, re.M))
+                s_l1, s_l2 = grab(r"^L1 hit rate:\s*([0-9.]+)", s.stdout), grab(r"^L2 hit rate:\s*([0-9.]+)", s.stdout)
+                s_energy = grab(r"^Energy consumption \(Joules\):(?:\n.*)*?\n\s*Total:\s*([0-9.]+)", s.stdout) * 1e3
                 best, t_cycles = None, None
                 for _ in range(a.reps):
                     t_secs, t = timed([traxsim, asm] + scene + shape + ["-o", "out.ppm"], tx_dir)
@@ -109,10 +112,12 @@ def main():
                         sys.exit(1)
                     t_cycles = int(m.group(1))
                     best = t_secs if best is None else min(best, t_secs)
+                t_l1, t_l2 = grab(r"^L1: .*hit rate ([0-9.]+)", t.stdout), grab(r"^L2: .*hit rate ([0-9.]+)", t.stdout)
+                t_energy = grab(r"^energy per frame:\s*([0-9.]+) mJ", t.stdout)
                 same = filecmp.cmp(os.path.join(st_dir, "out.ppm"), os.path.join(tx_dir, "out.ppm"), shallow=False)
                 diff = (t_cycles - s_cycles) / s_cycles * 100
                 img = f"{size}x{size}" + (f", {spp} spp, depth {depth}" if spp > 1 else "")
-                print(f"| {kernel} | {folder} | {img} | {label} | {s_secs:.2f} | {best:.2f} | {s_secs / best:.0f}x | {s_cycles} / {t_cycles} ({diff:+.2f}%) | {'identical' if same else 'DIFFERENT'} |", flush=True)
+                print(f"| {kernel} | {folder} | {img} | {label} | {s_secs:.2f} | {best:.2f} | {s_secs / best:.0f}x | {s_cycles} / {t_cycles} ({diff:+.2f}%) | {s_l1:.4f} / {s_l2:.4f} | {t_l1:.4f} / {t_l2:.4f} | {s_energy:.3f} / {t_energy:.3f} | {'identical' if same else 'DIFFERENT'} |", flush=True)
     load = os.getloadavg()
     print(f"\nload average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} at the end")
     sys.exit(1 if failed else 0)
