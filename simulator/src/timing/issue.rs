@@ -34,14 +34,14 @@ impl Tm {
     /// round-robin by index; a thread that retries a held instruction does not also fetch.
     /// Threads waiting on operands, at a barrier or at HALT fail without using anything, so
     /// only `Ready` and `Fetch` threads are visited here (two bitsets), in that order.
-    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, ps: &mut PcStats) -> bool {
+    pub fn cycle(&mut self, c: u64, ctx: &Ctx, threads: &mut [Thread], d: &mut super::tm::Deferred, l2: &mut super::memsys::L2Ports, ps: &mut PcStats) -> bool {
         // the invariants of `Tm` that let the issue path index without bounds checks: the
         // thread slice is the caller's (checked here, once a cycle); the rest is built so
         assert_eq!(threads.len(), self.n, "TM {}: thread slice of the wrong length", self.index);
         debug_assert!(self.th.len() == self.n && self.reg_ready.len() == self.n * self.stride);
         debug_assert!(self.lru_prev.len() == self.n + 1 && self.lru_next.len() == self.n + 1);
         debug_assert!(ps.pc_exec.len() == ctx.pcinfo.len() && ps.pc_stall.iter().all(|r| r.len() == ctx.pcinfo.len()));
-        let env = &mut TmEnv { ctx, d, first: self.first };
+        let env = &mut TmEnv { ctx, d, first: self.first, l2 };
         self.unit_used = [0; Unit::COUNT];
         // operands that became ready
         if self.sleepers.due(c) {
@@ -200,6 +200,12 @@ impl Tm {
             if in_range && !self.l1.bank_free(gaddr, c) {
                 return Issue::Refused;
             }
+            // a store, or an L1 miss, whose L2 bank an earlier access took this cycle: refused
+            // by the L2, the L1 bank stays free (memsys::L2Ports)
+            if in_range && !env.l2.free(gaddr, c) && (pi.special == Special::Store || self.l1.would_miss(gaddr, c)) {
+                env.l2.conflicts += 1;
+                return Issue::Refused;
+            }
         }
         if th.executed >= ctx.max_instructions {
             return self.fail(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx);
@@ -259,6 +265,7 @@ impl Tm {
     fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, undo: (u32, u64), ctx: &Ctx, env: &mut TmEnv) -> u64 {
         self.l1.use_bank(gaddr, c);
         if pi.special == Special::Store {
+            env.l2.take(gaddr, c);
             self.l1.store();
             env.d.mem.push(MemReq::Store(gaddr));
             env.d.any = true;
@@ -274,6 +281,7 @@ impl Tm {
             }
             Lookup::Filling(at) => at + ctx.params.l1.hit_latency as u64,
             Lookup::Miss => {
+                env.l2.take(gaddr, c);
                 self.l1.start_fill(gaddr, PENDING);
                 env.d.mem.push(MemReq::Load(req));
                 env.d.any = true;
