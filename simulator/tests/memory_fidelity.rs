@@ -82,11 +82,14 @@ const CASES: &[Case] = &[
     case(1, 32, D1, D2, true, [192_223, 64_000, 40_271, 23_729, 19_729], Exact),
     case(1, 32, D1, D2, false, [193_075, 64_000, 2_970, 61_030, 57_030], Exact),
     case(2, 32, D1, D2, true, [192_213, 128_000, 80_114, 47_886, 39_886], Exact),
+    case(2, 32, D1, D2, false, [193_357, 128_000, 4_700, 123_300, 115_300], Exact),
     case(4, 32, D1, D2, true, [192_811, 256_000, 181_429, 74_571, 54_810], Exact),
     case(4, 32, D1, D2, false, [194_147, 256_000, 20_972, 235_028, 77_205], Differ),
     // the smallest run found where the TMs' order and the L2's refusals (issued in turn, as
     // simtrax clocks the TMs) decide the counts: 40 loads per thread
     Case { iters: 40, ..case(2, 6, D1, D2, true, [990, 480, 242, 238, 202], Exact) },
+    // the smallest where two TMs' first misses activate two banks of one DRAM channel (T_RRD)
+    Case { iters: 20, ..case(2, 2, D1, D2, false, [181, 80, 72, 8, 0], Exact) },
     // L1 sweep
     case(1, 32, 512, D2, true, [192_228, 64_000, 8_188, 55_812, 51_812], Exact),
     case(4, 32, 512, D2, true, [193_360, 256_000, 134_084, 121_916, 100_996], Exact),

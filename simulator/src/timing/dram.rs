@@ -5,13 +5,14 @@
 //! 16 channels, and `1Gb_x16_amd2GHz.vi`): 16 channels x 16 banks, 64-byte lines, address
 //! mapping 1 (from the low bits: 6 bits line offset, 7 column, 4 channel, 4 bank, row), open-page
 //! policy, DRAM clock = 2 x core clock, and in DRAM cycles T_RCD = T_RP = T_CAS = 28,
-//! T_RAS = 70, T_CCD = 4, T_DATA_TRANS = 4, T_RTP = 15. Each request reserves its bank and its
+//! T_RAS = 70, T_CCD = 4, T_DATA_TRANS = 4, T_RTP = 15, T_RRD = 13 (between two activations
+//! of a channel's rank). Each request reserves its bank, its channel's activation slot and its
 //! channel's data bus when it arrives (first come, first served in arrival order), which makes
 //! its completion time known at once and the model O(1) per request. USIMM's forced refresh is
 //! modelled: every 8 x T_REFI DRAM cycles all rows close, and no command issues that would
 //! reach into the refresh burst before the period's end (see [`REFRESH_CLOSE`]). USIMM's
-//! scheduler (one command per channel per cycle, FCFS among issuable commands), T_RRD, T_FAW
-//! and write batching are not modelled (docs/timing-model.md says what that changes).
+//! scheduler (one command per channel per cycle, FCFS among issuable commands), T_FAW and
+//! write batching are not modelled (docs/timing-model.md says what that changes).
 
 use serde::Serialize;
 
@@ -22,6 +23,7 @@ const T_RAS: u64 = 70;
 const T_CCD: u64 = 4;
 const T_DATA: u64 = 4;
 const T_RTP: u64 = 15;
+const T_RRD: u64 = 13;
 /// Channels of the banked model.
 pub const CHANNELS: usize = 16;
 const BANKS: usize = 16;
@@ -203,6 +205,11 @@ impl Dram {
                             (t, b.open_row) = (pre + T_RP, None);
                         }
                         None => {
+                            // USIMM keeps T_RRD between two activations of a rank (one
+                            // per channel here); in reservation order, after the latest
+                            if activity.activates > 0 {
+                                t = t.max(activity.last_activate + T_RRD);
+                            }
                             if after_refresh(t, T_RAS) {
                                 t = end;
                                 continue;
@@ -296,6 +303,20 @@ mod tests {
         let c = (3 * REFRESH_PERIOD - REFRESH_CLOSE - 200) / 2;
         assert_eq!(d.access(48, c, false), c + (T_CAS + T_DATA) / 2);
         assert_eq!((d.stats().row_hits, d.stats().row_misses), (1, 3));
+    }
+
+    /// Two activations in one channel are T_RRD apart (USIMM's `T_RRD`), whatever their banks;
+    /// another channel's are not held back.
+    #[test]
+    fn activations_of_a_channel_are_t_rrd_apart() {
+        let mut d = Dram::banked();
+        let first = d.access(0, 100, false) - 100;
+        // word 1 << 15 is byte 1 << 17: bank 1 of channel 0, activated one core cycle later
+        let second = d.access(1 << 15, 101, false) - 101;
+        assert_eq!(first, (T_RCD + T_CAS + T_DATA) / 2);
+        assert_eq!(second, (T_RRD - 2 + T_RCD + T_CAS + T_DATA) / 2);
+        // channel 1 (byte bit 13): at once
+        assert_eq!(d.access(1 << 11, 101, false) - 101, first);
     }
 
     #[test]
