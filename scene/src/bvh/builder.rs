@@ -119,6 +119,10 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
         let boxes: Vec<B4> = glab.iter().map(|&g| self.boxes[g as usize].b4()).collect();
         let remap = |g: &u32| self.mark[*g as usize].load(Relaxed) as u32;
         let [mut x, mut y, mut z]: [Vec<u32>; 3] = [(0..cnt as u32).collect(), self.order[1][s..e].iter().map(remap).collect(), self.order[2][s..e].iter().map(remap).collect()];
+        // This builder never reads these positions of the y and z orders and the scratch again.
+        release(&mut self.order[1][s..e]);
+        release(&mut self.order[2][s..e]);
+        release(&mut self.tmp[s..e]);
         let lab = Labelled::new(&boxes, false);
         let mut tmp = vec![0u32; cnt];
         let mut local = Builder::new(&lab, [&mut x, &mut y, &mut z], &mut tmp, &mut *self.scratch, self.base + s, Config { compact_at: 0, ..self.cfg });
@@ -318,4 +322,27 @@ impl<'a, 's, T: StoredBox> Builder<'a, 's, T> {
             r.copy_from_slice(tmp);
         }
     }
+}
+
+/// Give the memory pages that lie wholly inside `dead` back to the system: positions whose
+/// values are never read again (a subtree's y and z orders and partition scratch, once they are
+/// copied for its compact build), so that the build's peak does not hold 12 bytes a triangle of
+/// finished work. The values read as zeros afterwards.
+fn release(dead: &mut [u32]) {
+    #[cfg(target_os = "linux")]
+    {
+        // SAFETY: sysconf only reads a system constant.
+        let page = unsafe { libc::sysconf(libc::_SC_PAGESIZE) };
+        let Ok(page) = usize::try_from(page) else { return };
+        let start = dead.as_mut_ptr() as usize;
+        let (a, b) = (start.next_multiple_of(page), (start + std::mem::size_of_val(dead)) / page * page);
+        if b > a {
+            // SAFETY: [a, b) lies inside `dead`, which is borrowed exclusively here, in private
+            // anonymous memory (the heap or an anonymous map): madvise replaces its pages by zero
+            // pages, valid u32s that nothing reads. A failure leaves the memory as it was.
+            unsafe { libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_DONTNEED) };
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = dead;
 }
