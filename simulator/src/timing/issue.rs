@@ -42,15 +42,20 @@ impl Tm {
         debug_assert!(self.lru_prev.len() == self.n + 1 && self.lru_next.len() == self.n + 1);
         debug_assert!(ps.pc_exec.len() == ctx.pcinfo.len() && ps.pc_stall.iter().all(|r| r.len() == ctx.pcinfo.len()));
         let env = &mut TmEnv { ctx, d, first: self.first, l2 };
+        debug_assert!(self.ready_on_consistent(ctx.pcinfo));
         self.unit_used = [0; Unit::COUNT];
+        self.full_units = 0;
         // operands that became ready
         if self.sleepers.due(c) {
-            let Tm { sleepers, th, ready_bits, .. } = self;
+            let Tm { sleepers, th, ready_bits, ready_on, .. } = self;
+            let words = ready_bits.len();
             sleepers.wake(c, |t| {
                 let tt = &mut th[t as usize];
                 tt.state = TState::Ready;
                 tt.since = c;
                 ready_bits[t as usize >> 6] |= 1 << (t & 63);
+                let unit = ctx.pcinfo[tt.pc as usize].unit as usize;
+                ready_on[unit * words + (t as usize >> 6)] |= 1 << (t & 63);
             });
         }
         if self.start_stale {
@@ -82,6 +87,9 @@ impl Tm {
                 // no fetch port left: only Ready threads can still act
                 m &= self.ready_bits[w];
             }
+            // Ready threads whose unit is full fail without using anything: not visited
+            let mut full_seen = self.full_units;
+            m &= !self.blocked_by(full_seen, w);
             while m != 0 {
                 let t = w << 6 | m.trailing_zeros() as usize;
                 m &= m - 1;
@@ -94,9 +102,13 @@ impl Tm {
                     let pi = unsafe { at(ctx.pcinfo, pc as usize) };
                     let unit = pi.unit as usize;
                     if unsafe { *at(&self.unit_used, unit) < *at(&self.width, unit) }
-                        && self.issue(t, pc, since, c, pi, ctx, threads, env, ps) == Issue::Fault
+                        && self.issue::<true>(t, pc, since, c, pi, ctx, threads, env, ps) == Issue::Fault
                     {
                         return false;
+                    }
+                    if self.full_units != full_seen {
+                        m &= !self.blocked_by(self.full_units & !full_seen, w);
+                        full_seen = self.full_units;
                     }
                     continue;
                 }
@@ -119,6 +131,10 @@ impl Tm {
                 ports -= 1;
                 if !self.fetch(t, c, ctx, threads, env, ps) {
                     return false;
+                }
+                if self.full_units != full_seen {
+                    m &= !self.blocked_by(self.full_units & !full_seen, w);
+                    full_seen = self.full_units;
                 }
                 if ports == 0 {
                     m &= self.ready_bits[w];
@@ -171,7 +187,7 @@ impl Tm {
         // SAFETY: unit < Unit::COUNT (the unit invariant of `Tm`)
         if unsafe { *at(&self.unit_used, unit) < *at(&self.width, unit) } {
             // waiting begins (and, issued now, ends) in this cycle
-            match self.issue(t, pc, c, c, pi, ctx, threads, env, ps) {
+            match self.issue::<false>(t, pc, c, c, pi, ctx, threads, env, ps) {
                 Issue::Done => return true,
                 Issue::Fault => return false,
                 Issue::Refused => {}
@@ -181,6 +197,7 @@ impl Tm {
         tt.since = c;
         tt.state = TState::Ready;
         *unsafe { at_mut(&mut self.ready_bits, t >> 6) } |= 1 << (t & 63);
+        self.set_ready_on(t, unit);
         true
     }
 
@@ -189,7 +206,7 @@ impl Tm {
     /// so in the fetch path the wait (`since == c`) folds away.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn issue(&mut self, t: usize, pc: u32, since: u64, c: u64, pi: &PcInfo, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> Issue {
+    fn issue<const FROM_READY: bool>(&mut self, t: usize, pc: u32, since: u64, c: u64, pi: &PcInfo, ctx: &Ctx, threads: &mut [Thread], env: &mut TmEnv, ps: &mut PcStats) -> Issue {
         // SAFETY (every unchecked index below): t < n, the thread invariant of `Tm`; the
         // scoreboard, PC and unit invariants for the others
         let th = unsafe { at_mut(threads, t) };
@@ -217,14 +234,18 @@ impl Tm {
             Outcome::Done => {}
             Outcome::Blocked => {
                 unsafe { at_mut(&mut self.th, t) }.since = since;
-                self.block(t, c, pc, ps);
+                self.block(t, c, pc, pi.unit as usize, ps);
                 return Issue::Done;
             }
             Outcome::Halt => unreachable!("HALT is handled at fetch"),
             Outcome::Fault(k) => return self.fail(k, th, ctx),
         }
         let next_pc = th.pc;
-        *unsafe { at_mut(&mut self.unit_used, pi.unit as usize) } += 1;
+        let used = unsafe { at_mut(&mut self.unit_used, pi.unit as usize) };
+        *used += 1;
+        if self.skip_full && *used >= unsafe { *at(&self.width, pi.unit as usize) } {
+            self.full_units |= 1 << pi.unit;
+        }
         // waiting for the unit counts as a resource conflict of this instruction
         let waited = c - since;
         if waited > 0 {
@@ -253,7 +274,10 @@ impl Tm {
         let last = tt.last_issue;
         self.issue_sum += c - if last == u64::MAX { 0 } else { last };
         *tt = ThreadTiming { state: TState::Fetch, pc: next_pc, last_pc: pc, since: c + 1, last_issue: c };
-        *unsafe { at_mut(&mut self.ready_bits, t >> 6) } &= !(1 << (t & 63));
+        if FROM_READY {
+            *unsafe { at_mut(&mut self.ready_bits, t >> 6) } &= !(1 << (t & 63));
+            self.clear_ready_on(t, pi.unit as usize);
+        }
         *unsafe { at_mut(&mut self.fetch_bits, t >> 6) } |= 1 << (t & 63);
         self.start_stale |= t == self.start;
         self.issued_last(t as u32);
@@ -292,10 +316,11 @@ impl Tm {
 
     /// A `BARRIER` or `SEM_ACQ` found its global register busy: wait until it changes.
     #[cold]
-    fn block(&mut self, t: usize, c: u64, pc: u32, ps: &mut PcStats) {
+    fn block(&mut self, t: usize, c: u64, pc: u32, unit: usize, ps: &mut PcStats) {
         let waited = c - self.th[t].since;
         ps.stall(Stall::Unit, pc, waited);
         self.ready_bits[t >> 6] &= !(1 << (t & 63));
+        self.clear_ready_on(t, unit);
         self.fetch_bits[t >> 6] &= !(1 << (t & 63));
         self.th[t].state = TState::Sync;
         self.th[t].since = c;

@@ -143,7 +143,7 @@ impl MemSys {
             None => {
                 tm.l1.cancel_fill(r.addr);
                 tm.l1.uncount_miss();
-                tm.refuse_load(r, c, threads, ps);
+                tm.refuse_load(r, c, threads, ps, ctx.pcinfo);
             }
         }
     }
@@ -318,7 +318,7 @@ impl MemSys {
             for part in parts.iter_mut() {
                 for k in 0..part.tms.len() {
                     if !part.tms[k].sync_waiters.is_empty() {
-                        part.tms[k].wake_sync(c, &mut part.pcstats);
+                        part.tms[k].wake_sync(c, &mut part.pcstats, ctx.pcinfo);
                     }
                 }
             }

@@ -253,6 +253,17 @@ pub struct Tm {
     /// Per-thread issue state, one record per thread (one cache line holds what the issue
     /// path touches).
     pub(super) th: Vec<ThreadTiming>,
+    /// Per unit, the `Ready` threads whose held instruction needs it (a bitset of the TM's
+    /// threads per unit, `Unit::COUNT` x the words of `ready_bits`): once a unit is full in a
+    /// cycle, its threads are masked out of the visit instead of each failing its test.
+    pub(super) ready_on: Vec<u64>,
+    /// Bit `u`: unit `u` has no issue slot left this cycle (kept only when `skip_full`).
+    pub(super) full_units: u32,
+    /// Whether the visit skips the threads of full units: with several instruction-cache
+    /// banks, where a cycle visits many `Ready` threads that wait for a unit (1.25x on
+    /// bvh.s, 4 icaches x 16 banks); with one bank a cycle fetches 2 and visits few, and
+    /// the bookkeeping costs more than it saves (3 % slower). The visit's result is the same.
+    pub(super) skip_full: bool,
     /// The scoreboard, per thread `stride` entries (registers, the FP flag, the padding
     /// entries of [`Slots`]): the cycle the value is ready in the high 48 bits and the opcode
     /// that wrote it (for stall attribution) in the low 16, so the latest operand and its
@@ -321,6 +332,9 @@ impl Tm {
             n,
             stride,
             th: vec![ThreadTiming { state: TState::Fetch, pc: 0, last_pc: 0, since: 0, last_issue: u64::MAX }; n],
+            ready_on: vec![0; Unit::COUNT * n.div_ceil(64).max(1)],
+            full_units: 0,
+            skip_full: params.icaches * params.icache_banks > 1,
             reg_ready: vec![0; n * stride],
             fetch_bits: (0..n.div_ceil(64).max(1)).map(|w| if (w + 1) * 64 <= n { u64::MAX } else { (1u64 << (n - w * 64)) - 1 }).collect(),
             ready_bits: vec![0; n.div_ceil(64).max(1)],
@@ -396,6 +410,45 @@ impl Tm {
         best as usize
     }
 
+    /// The `Ready` threads of word `w` whose unit is one of `full` (a set of units).
+    #[inline(always)]
+    pub(super) fn blocked_by(&self, mut full: u32, w: usize) -> u64 {
+        let (words, mut b) = (self.ready_bits.len(), 0);
+        while full != 0 {
+            let u = full.trailing_zeros() as usize;
+            full &= full - 1;
+            b |= self.ready_on[u * words + w];
+        }
+        b
+    }
+
+    /// Whether `ready_on` holds exactly the `Ready` threads, each under its held
+    /// instruction's unit (checked by `debug_assert` at every cycle).
+    pub(super) fn ready_on_consistent(&self, pcinfo: &[PcInfo]) -> bool {
+        let words = self.ready_bits.len();
+        (0..self.n).all(|t| {
+            let ready = self.ready_bits[t >> 6] >> (t & 63) & 1 != 0;
+            (0..Unit::COUNT).all(|u| {
+                let on = self.ready_on[u * words + (t >> 6)] >> (t & 63) & 1 != 0;
+                on == (ready && pcinfo[self.th[t].pc as usize].unit as usize == u)
+            })
+        })
+    }
+
+    /// Thread `t`, now `Ready`, holds an instruction for unit `u`.
+    #[inline(always)]
+    pub(super) fn set_ready_on(&mut self, t: usize, u: usize) {
+        let words = self.ready_bits.len();
+        self.ready_on[u * words + (t >> 6)] |= 1 << (t & 63);
+    }
+
+    /// Thread `t`, holding an instruction for unit `u`, is no longer `Ready`.
+    #[inline(always)]
+    pub(super) fn clear_ready_on(&mut self, t: usize, u: usize) {
+        let words = self.ready_bits.len();
+        self.ready_on[u * words + (t >> 6)] &= !(1 << (t & 63));
+    }
+
     /// Thread `t` issued: it moves to the end of the issue-order list.
     #[inline(always)]
     pub(super) fn issued_last(&mut self, t: u32) {
@@ -452,7 +505,7 @@ impl Tm {
     /// load next cycle (simtrax: `L2Cache::IssueInstruction` returns false, the L1 refuses the
     /// instruction and the thread keeps it fetched). Its wait so far was counted at the issue;
     /// the wait from here is counted when it issues.
-    pub fn refuse_load(&mut self, r: &LoadReq, c: u64, threads: &mut [Thread], ps: &mut PcStats) {
+    pub fn refuse_load(&mut self, r: &LoadReq, c: u64, threads: &mut [Thread], ps: &mut PcStats, pcinfo: &[PcInfo]) {
         let t = r.t as usize;
         let pc = self.th[t].last_pc;
         let th = &mut threads[t];
@@ -467,6 +520,7 @@ impl Tm {
         self.th[t] = ThreadTiming { state: TState::Ready, pc, last_pc: pc, since: c, last_issue: r.last_issue };
         self.fetch_bits[t >> 6] &= !(1 << (t & 63));
         self.ready_bits[t >> 6] |= 1 << (t & 63);
+        self.set_ready_on(t, pcinfo[pc as usize].unit as usize);
         self.reinsert_by_last_issue(t as u32);
         self.start_stale = true;
     }
@@ -510,7 +564,7 @@ impl Tm {
     }
 
     /// Global registers changed: threads at a barrier try again next cycle.
-    pub fn wake_sync(&mut self, c: u64, ps: &mut PcStats) {
+    pub fn wake_sync(&mut self, c: u64, ps: &mut PcStats, pcinfo: &[PcInfo]) {
         std::mem::swap(&mut self.sync_waiters, &mut self.sync_scratch);
         for i in 0..self.sync_scratch.len() {
             let t = self.sync_scratch[i];
@@ -520,6 +574,7 @@ impl Tm {
             self.th[t as usize].state = TState::Ready;
             self.th[t as usize].since = c + 1;
             self.ready_bits[t as usize >> 6] |= 1 << (t & 63);
+            self.set_ready_on(t as usize, pcinfo[pc as usize].unit as usize);
         }
         self.sync_scratch.clear();
     }
