@@ -137,6 +137,13 @@ struct Agreement {
     chip: &'static str,
     /// simtrax's documented cycle count (simtrax-machine.md §8, simtrax-isa.md §9).
     simtrax: u64,
+    /// What simtrax built from its sources (github.com/dkoptacs/simtrax, commit 2217360) prints
+    /// for the same program: `simtrax --no-scene --num-TMs T --num-thread-procs P --num-regs 128
+    /// --load-assembly PROGRAM.s` with its sample default.config, dcacheparams.txt,
+    /// icacheparams.txt, usimm_configs/gddr5_8ch.cfg and 1Gb_x16_amd2GHz.vi (and the row's
+    /// icache, image and DRAM options), measured 2026-12-24. The documented figures came from
+    /// another build or other options; this one is the oracle the differences are taken against.
+    measured: u64,
     cycles: u64,
     issued: u64,
 }
@@ -153,23 +160,23 @@ fn agreement_rows() -> Vec<Agreement> {
         "{}.start:\n\txor_m\t$zero, $zero, $zero\n\taddiu\t$2, $zero, 0\n\tLOADIMM\t$3, 10000\nL:\n\taddiu\t$2, $2, 1\n\tbne\t$2, $3, L\n\tnop\n\tHALT\n.TRaX_INIT:\n",
         trax_isa::preamble::register_declarations()
     );
-    for (chip, icaches, banks, simtrax) in [("4 TMs x 32, 1 icache bank", 1, 1, 480_078), ("4 icaches x 16 banks", 4, 16, 320_077)] {
+    for (chip, icaches, banks, simtrax, measured) in [("4 TMs x 32, 1 icache bank", 1, 1, 480_078, 480_068), ("4 icaches x 16 banks", 4, 16, 320_077, 320_045)] {
         let r = timed(&alu, vec![0; 64], 4, 32, TimingOptions { num_icaches: icaches, num_icache_banks: banks, ..Default::default() });
         let program = if banks == 1 { "ALU loop (10000 x addiu/bne/nop)" } else { "same" };
-        rows.push(Agreement { program, chip, simtrax, cycles: r.cycles, issued: r.total().issued + r.total().nops });
+        rows.push(Agreement { program, chip, simtrax, measured, cycles: r.cycles, issued: r.total().issued + r.total().nops });
     }
     let gradient = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../kernels/handwritten/gradient.s")).unwrap();
     let opts = |w, h, tms, tps| traxsim::scene::SceneOptions { no_scene: true, width: w, height: h, num_tms: tms, threads_per_tm: tps, ..Default::default() };
-    for (w, h, tms, tps, program, chip, simtrax) in [(64, 64, 1, 4, "gradient 64x64", "1 TM x 4", 47_184), (96, 48, 2, 8, "gradient 96x48", "2 TMs x 8", 23_159)] {
+    for (w, h, tms, tps, program, chip, simtrax, measured) in [(64, 64, 1, 4, "gradient 64x64", "1 TM x 4", 47_184, 47_182), (96, 48, 2, 8, "gradient 96x48", "2 TMs x 8", 23_159, 23_155)] {
         let (image, _) = traxsim::scene::build_image(&opts(w, h, tms, tps)).unwrap();
         let r = timed(&gradient, image.words, tms, tps, TimingOptions::default());
-        rows.push(Agreement { program, chip, simtrax, cycles: r.cycles, issued: r.total().issued + r.total().nops });
+        rows.push(Agreement { program, chip, simtrax, measured, cycles: r.cycles, issued: r.total().issued + r.total().nops });
     }
     // every thread: 2000 x { LOAD; addiu; addu; addiu; bnez; nop } over its own 2000 words
     let load = traxsim::bench::load_loop();
-    for (fixed, program, simtrax) in [(false, "load loop (2000 x LOAD/addiu/addu/addiu/bnez/nop), banked DRAM", 193_372), (true, "same, fixed DRAM", 192_544)] {
+    for (fixed, program, simtrax, measured) in [(false, "load loop (2000 x LOAD/addiu/addu/addiu/bnez/nop), banked DRAM", 193_372, 193_418), (true, "same, fixed DRAM", 192_544, 192_219)] {
         let r = timed(&load, vec![0; 128 * 2000 + 64], 4, 32, TimingOptions { fixed_dram: fixed, ..Default::default() });
-        rows.push(Agreement { program, chip: "4 TMs x 32", simtrax, cycles: r.cycles, issued: r.total().issued + r.total().nops });
+        rows.push(Agreement { program, chip: "4 TMs x 32", simtrax, measured, cycles: r.cycles, issued: r.total().issued + r.total().nops });
     }
     rows
 }
@@ -198,12 +205,12 @@ fn percent(x: f64) -> String {
 }
 
 fn agreement_markdown(rows: &[Agreement]) -> String {
-    let mut t = String::from("| program | chip | simtrax | traxsim | difference |\n|---|---|---|---|---|\n");
+    let mut t = String::from("| program | chip | simtrax documented | simtrax 2217360 measured | traxsim | difference (to measured) |\n|---|---|---|---|---|---|\n");
     let mut worst: f64 = 0.0;
     for r in rows {
-        let diff = (r.cycles as f64 - r.simtrax as f64).abs() / r.simtrax as f64 * 100.0;
+        let diff = (r.cycles as f64 - r.measured as f64).abs() / r.measured as f64 * 100.0;
         worst = worst.max(diff);
-        t += &format!("| {} | {} | {} | {} | {} |\n", r.program, r.chip, spaced(r.simtrax), spaced(r.cycles), percent(diff));
+        t += &format!("| {} | {} | {} | {} | {} | {} |\n", r.program, r.chip, spaced(r.simtrax), spaced(r.measured), spaced(r.cycles), percent(diff));
     }
     let alu = rows[0].issued;
     let load = rows[rows.len() - 1].issued;
