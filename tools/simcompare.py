@@ -114,6 +114,8 @@ def outputs(d):
             j.pop("phases_s", None)
             # the command line names the binary and the output files, which differ by design
             j.get("inputs", {}).pop("command_line", None)
+            # the two binaries are two builds: their version strings name their commits
+            j.pop("traxsim_version", None)
             got[f] = json.dumps(j, sort_keys=True, indent=1)
         elif f == "profile.txt":
             got[f] = masked(open(path).read())

@@ -267,29 +267,6 @@ impl Cache {
             }
         }
     }
-    /// Forget the pending fill of the line holding `addr` (the L2 refused its load).
-    pub fn cancel_fill(&mut self, addr: u32) {
-        let line = self.line_of(addr);
-        let s = self.set_of(line);
-        let mut prev = NONE;
-        let mut i = self.head[s];
-        while i != NONE {
-            let f = self.fills[i as usize];
-            if f.line == line && f.at == PENDING {
-                if prev == NONE { self.head[s] = f.next } else { self.fills[prev as usize].next = f.next }
-                self.fills[i as usize].next = self.free;
-                self.free = i;
-                return;
-            }
-            prev = i;
-            i = f.next;
-        }
-    }
-    /// Undo the counts of a load [`Cache::lookup`] found missing (the L2 refused it).
-    pub fn uncount_miss(&mut self) {
-        self.stats.accesses -= 1;
-        self.stats.misses -= 1;
-    }
     /// Set the completion time of a pending fill of the line holding `addr`.
     pub fn resolve_fill(&mut self, addr: u32, at: u64) {
         let line = self.line_of(addr);

@@ -228,8 +228,6 @@ impl Tm {
             return self.fail(FaultKind::InstructionLimit { limit: ctx.max_instructions }, th, ctx);
         }
         th.clock = c;
-        // what undoing a load needs, should the L2 refuse it in phase B
-        let undo = if pi.memory { (th.regs.get(pi.defs[0] as usize).copied().unwrap_or(0), unsafe { at(&self.th, t) }.last_issue) } else { (0, 0) };
         match execute(th, env, &pi.inst) {
             Outcome::Done => {}
             Outcome::Blocked => {
@@ -255,7 +253,7 @@ impl Tm {
             }
         }
         let slot = if in_range {
-            match self.memory_access(t, c, pi, gaddr, undo, ctx, env) {
+            match self.memory_access(t, c, pi, gaddr, ctx, env) {
                 PENDING => PENDING_SLOT,
                 ready => ready << 16 | pi.tag as u64,
             }
@@ -285,8 +283,7 @@ impl Tm {
     }
 
     /// The L1 side of an issued `LOAD` (its result's ready cycle, or [`PENDING`]) or `STORE`.
-    #[allow(clippy::too_many_arguments)]
-    fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, undo: (u32, u64), ctx: &Ctx, env: &mut TmEnv) -> u64 {
+    fn memory_access(&mut self, t: usize, c: u64, pi: &PcInfo, gaddr: u32, ctx: &Ctx, env: &mut TmEnv) -> u64 {
         self.l1.use_bank(gaddr, c);
         if pi.special == Special::Store {
             env.l2.take(gaddr, c);
@@ -295,7 +292,7 @@ impl Tm {
             env.d.any = true;
             return c + pi.latency as u64;
         }
-        let req = LoadReq { t: t as u32, reg: pi.defs[0], addr: gaddr, old: undo.0, last_issue: undo.1 };
+        let req = LoadReq { t: t as u32, reg: pi.defs[0], addr: gaddr };
         match self.l1.lookup(gaddr, c) {
             Lookup::Hit => c + ctx.params.l1.hit_latency as u64,
             Lookup::Filling(PENDING) => {

@@ -6,8 +6,7 @@
 //! ```text
 //! load that missed the L1 at cycle c (its L2 bank taken or refused in phase A, L2Ports):
 //!                                       for each level below the L1, nearest first:
-//!     the first (the L2): its bank taken this cycle -> refused, retried next cycle (only
-//!       callers that did not take the bank in phase A, as the tests below, can meet that)
+//!     the first (the L2): looked up in the cycle the load issued (its bank taken in phase A)
 //!     a level further down: its bank from the cycle the level above took its own
 //!     hit / merge with a fill  -> ready = that cycle (or the fill's) + the hit latencies so far
 //!     miss                     -> next level; after the last, DRAM
@@ -24,7 +23,6 @@ use super::tm::{Ctx, GWrite, LoadReq, MemReq, Tm};
 use super::{LevelStats, Part};
 use crate::config::CACHE_LEVELS;
 use crate::machine::env::AtomicOp;
-use crate::machine::thread::Thread;
 use std::io::Write;
 use std::sync::atomic::Ordering::Relaxed;
 
@@ -131,43 +129,40 @@ impl MemSys {
         v
     }
 
-    /// An L1 miss of cycle `c` goes below the L1: the load's value is ready when
-    /// [`MemSys::load`] says, or the L2 refused it.
-    #[allow(clippy::too_many_arguments)]
-    fn l1_miss(&mut self, tm: &mut Tm, threads: &mut [Thread], ps: &mut PcStats, ctx: &Ctx, c: u64, r: &LoadReq) {
-        match self.load(tm.index, r.addr, c) {
-            Some(ready) => {
-                tm.l1.resolve_fill(r.addr, ready);
-                tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
-            }
-            None => {
-                tm.l1.cancel_fill(r.addr);
-                tm.l1.uncount_miss();
-                tm.refuse_load(r, c, threads, ps, ctx.pcinfo);
-            }
-        }
+    /// An L1 miss of cycle `c` goes below the L1; its L2 bank was taken in phase A
+    /// ([`L2Ports`]), so the L2 cannot refuse it here.
+    fn l1_miss(&mut self, tm: &mut Tm, ps: &mut PcStats, ctx: &Ctx, c: u64, r: &LoadReq) {
+        let ready = self.load_taken(tm.index, r.addr, c);
+        tm.l1.resolve_fill(r.addr, ready);
+        tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
     }
 
-    /// A load from TM `tm` that missed its L1 in cycle `c`: the cycle its value is ready, the
-    /// levels below looked up and filled as the module comment says; `None` if the first level
-    /// below refused it.
-    #[inline]
+    /// [`MemSys::load_taken`] for a caller that did not take the L2 bank in phase A: `None` if
+    /// the L2 refuses it, as simtrax's `L2Cache::IssueInstruction` refuses a load whose bank
+    /// another access took this cycle (only the conflict is counted).
+    #[cfg(test)]
     fn load(&mut self, tm: usize, addr: u32, c: u64) -> Option<u64> {
+        let l2 = &mut self.levels[0];
+        let cache = &mut l2.caches[tm / l2.tms_per_cache];
+        if !cache.bank_free(addr, c) {
+            cache.stats.bank_conflicts += 1;
+            return None;
+        }
+        Some(self.load_taken(tm, addr, c))
+    }
+
+    /// A load from TM `tm` that missed its L1 in cycle `c`, its L2 bank taken: the cycle its
+    /// value is ready, the levels below looked up and filled as the module comment says.
+    #[inline]
+    fn load_taken(&mut self, tm: usize, addr: u32, c: u64) -> u64 {
         // `lat`: the hit latencies from the L1 to the level looked up; `at`: its bank's cycle
         let (mut lat, mut at) = (self.l1_hit, c);
         let (mut found, mut missed) = (None, 0);
         for (k, lv) in self.levels.iter_mut().enumerate() {
             let cache = &mut lv.caches[tm / lv.tms_per_cache];
             if k == 0 {
-                // As in simtrax (`L2Cache::IssueInstruction`), the L2 refuses a load whose bank
-                // another access took this cycle: the thread retries it next cycle, and
-                // nothing of this attempt is counted but the L2's bank conflict. The chip loop
-                // refuses in phase A already (`L2Ports`), so there this never happens. It looks
-                // the load up in the cycle the load issued (from `L1Cache::AcceptInstruction`).
-                if !cache.bank_free(addr, c) {
-                    cache.stats.bank_conflicts += 1;
-                    return None;
-                }
+                // the L2 is looked up in the cycle the load issued (from
+                // `L1Cache::AcceptInstruction`); its bank is this load's this cycle
                 cache.use_bank(addr, c);
             } else {
                 // a level further down (none in simtrax): the request waits for its bank
@@ -207,7 +202,7 @@ impl MemSys {
             lv.caches[tm / lv.tms_per_cache].start_fill(addr, if banked { ready } else { ready - above });
             above += lv.hit;
         }
-        Some(ready)
+        ready
     }
 
     /// A store from TM `tm` in cycle `c`: every level's bank in turn, then DRAM.
@@ -295,20 +290,13 @@ impl MemSys {
                 }
                 for req in d.mem.drain(..) {
                     match req {
-                        MemReq::Load(r) => self.l1_miss(tm, threads, &mut part.pcstats, ctx, c, &r),
-                        MemReq::Merge(r) => match tm.l1.fill_time(r.addr) {
-                            Some(at) => {
-                                let ready = at + self.l1_hit;
-                                tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, &mut part.pcstats);
-                            }
-                            None => {
-                                // the load it merged with was refused: in simtrax no transfer
-                                // of the line is on the bus, so this load asks the L2 itself
-                                tm.l1.stats.hit_under_miss -= 1;
-                                tm.l1.start_fill(r.addr, super::cache::PENDING);
-                                self.l1_miss(tm, threads, &mut part.pcstats, ctx, c, &r);
-                            }
-                        },
+                        MemReq::Load(r) => self.l1_miss(tm, &mut part.pcstats, ctx, c, &r),
+                        MemReq::Merge(r) => {
+                            // the fill it merged with was requested earlier this cycle by a load
+                            // of the same TM (a refused load starts none), and is resolved by now
+                            let at = tm.l1.fill_time(r.addr).unwrap_or(c);
+                            tm.resolve_load(r.t as usize, r.reg, at + self.l1_hit, c, ctx.pcinfo, &mut part.pcstats);
+                        }
                         MemReq::Store(addr) => self.store(tm.index, addr, c),
                     }
                 }

@@ -116,7 +116,7 @@ pub struct AtomicReq {
     pub g: u32,
 }
 
-/// A load that reached phase B, with what undoing its issue needs (the L2 may refuse it).
+/// A load that missed the L1 (its L2 bank taken in phase A), resolved in phase B.
 #[derive(Clone, Copy, Debug)]
 pub struct LoadReq {
     /// Local thread index.
@@ -125,10 +125,6 @@ pub struct LoadReq {
     pub reg: u16,
     /// Word address.
     pub addr: u32,
-    /// The destination register's value before the load.
-    pub old: u32,
-    /// The thread's last issue cycle before the load.
-    pub last_issue: u64,
 }
 
 /// An L1 event the L2 and DRAM resolve at the end of the cycle.
@@ -498,56 +494,6 @@ impl Tm {
                 self.sleepers.push(ready, t as u32, c);
             }
         }
-    }
-
-    /// The L2 refused thread `t`'s load `r` issued in cycle `c` (its bank was taken by another
-    /// TM this cycle): undo the issue, as if the thread had not issued, so that it retries the
-    /// load next cycle (simtrax: `L2Cache::IssueInstruction` returns false, the L1 refuses the
-    /// instruction and the thread keeps it fetched). Its wait so far was counted at the issue;
-    /// the wait from here is counted when it issues.
-    pub fn refuse_load(&mut self, r: &LoadReq, c: u64, threads: &mut [Thread], ps: &mut PcStats, pcinfo: &[PcInfo]) {
-        let t = r.t as usize;
-        let pc = self.th[t].last_pc;
-        let th = &mut threads[t];
-        th.npc = th.pc;
-        th.pc = pc;
-        th.executed -= 1;
-        th.regs[r.reg as usize] = r.old;
-        self.reg_ready[t * self.stride + r.reg as usize] = c << 16 | Opcode::Load as u64;
-        ps.pc_exec[pc as usize] -= 1;
-        self.issued -= 1;
-        self.issue_sum -= c - if r.last_issue == u64::MAX { 0 } else { r.last_issue };
-        self.th[t] = ThreadTiming { state: TState::Ready, pc, last_pc: pc, since: c, last_issue: r.last_issue };
-        self.fetch_bits[t >> 6] &= !(1 << (t & 63));
-        self.ready_bits[t >> 6] |= 1 << (t & 63);
-        self.set_ready_on(t, pcinfo[pc as usize].unit as usize);
-        self.reinsert_by_last_issue(t as u32);
-        self.start_stale = true;
-    }
-
-    /// Move thread `t` back to its place in the issue-order list (sorted by last issue; the
-    /// order among equals does not matter to [`Tm::longest_idle`]).
-    fn reinsert_by_last_issue(&mut self, t: u32) {
-        let key = |tm: &Tm, x: u32| match tm.th[x as usize].last_issue {
-            u64::MAX => 0,
-            v => v,
-        };
-        let end = self.n as u32;
-        // unlink
-        let (p, n) = (self.lru_prev[t as usize], self.lru_next[t as usize]);
-        self.lru_next[p as usize] = n;
-        self.lru_prev[n as usize] = p;
-        // before the first thread that issued later (or the sentinel: at the end)
-        let k = key(self, t);
-        let mut u = self.lru_next[end as usize];
-        while u != end && key(self, u) <= k {
-            u = self.lru_next[u as usize];
-        }
-        let before = self.lru_prev[u as usize];
-        self.lru_prev[t as usize] = before;
-        self.lru_next[t as usize] = u;
-        self.lru_next[before as usize] = t;
-        self.lru_prev[u as usize] = t;
     }
 
     /// Write the result of a deferred global-register operation.
