@@ -319,6 +319,19 @@ mod tests {
         assert_eq!(d.access(1 << 11, 101, false) - 101, first);
     }
 
+    /// An activation that T_RRD pushes past the end of a refresh period keeps its T_RRD: the
+    /// refresh window of the period it lands in decides, not the one it arrived in.
+    #[test]
+    fn t_rrd_holds_across_the_end_of_a_refresh() {
+        let mut d = Dram::banked();
+        let c = (REFRESH_PERIOD - REFRESH_CLOSE + 100) / 2; // in the refresh burst
+        // bank 0 of channel 0 activates when the period ends
+        assert_eq!(d.access(0, c, false), (REFRESH_PERIOD + T_RCD + T_CAS + T_DATA) / 2);
+        // bank 1 of the same channel, arriving in the burst too: T_RRD after that activation
+        let b = d.access(1 << 15, c, false);
+        assert_eq!(b, (REFRESH_PERIOD + T_RRD + T_RCD + T_CAS + T_DATA) / 2);
+    }
+
     #[test]
     fn a_busy_bus_queues_requests() {
         let mut d = Dram::banked();

@@ -137,20 +137,6 @@ impl MemSys {
         tm.resolve_load(r.t as usize, r.reg, ready, c, ctx.pcinfo, ps);
     }
 
-    /// [`MemSys::load_taken`] for a caller that did not take the L2 bank in phase A: `None` if
-    /// the L2 refuses it, as simtrax's `L2Cache::IssueInstruction` refuses a load whose bank
-    /// another access took this cycle (only the conflict is counted).
-    #[cfg(test)]
-    fn load(&mut self, tm: usize, addr: u32, c: u64) -> Option<u64> {
-        let l2 = &mut self.levels[0];
-        let cache = &mut l2.caches[tm / l2.tms_per_cache];
-        if !cache.bank_free(addr, c) {
-            cache.stats.bank_conflicts += 1;
-            return None;
-        }
-        Some(self.load_taken(tm, addr, c))
-    }
-
     /// A load from TM `tm` that missed its L1 in cycle `c`, its L2 bank taken: the cycle its
     /// value is ready, the levels below looked up and filled as the module comment says.
     #[inline]
@@ -160,11 +146,9 @@ impl MemSys {
         let (mut found, mut missed) = (None, 0);
         for (k, lv) in self.levels.iter_mut().enumerate() {
             let cache = &mut lv.caches[tm / lv.tms_per_cache];
-            if k == 0 {
-                // the L2 is looked up in the cycle the load issued (from
-                // `L1Cache::AcceptInstruction`); its bank is this load's this cycle
-                cache.use_bank(addr, c);
-            } else {
+            // the L2 is looked up in the cycle the load issued (from
+            // `L1Cache::AcceptInstruction`), its bank taken in phase A ([`L2Ports`])
+            if k > 0 {
                 // a level further down (none in simtrax): the request waits for its bank
                 let t = cache.take_bank_from(addr, at);
                 cache.stats.bank_conflicts += t - at;
@@ -209,12 +193,15 @@ impl MemSys {
     #[inline]
     fn store(&mut self, tm: usize, addr: u32, c: u64) {
         let mut at = c;
-        for lv in self.levels.iter_mut() {
+        for (k, lv) in self.levels.iter_mut().enumerate() {
             let cache = &mut lv.caches[tm / lv.tms_per_cache];
-            let t = cache.take_bank_from(addr, at);
-            cache.stats.bank_conflicts += t - at;
+            // the L2's bank was taken in phase A ([`L2Ports`]); a level below waits for its own
+            if k > 0 {
+                let t = cache.take_bank_from(addr, at);
+                cache.stats.bank_conflicts += t - at;
+                at = t;
+            }
             cache.store();
-            at = t;
         }
         self.dram.access(addr, at, true);
     }
@@ -336,25 +323,27 @@ mod tests {
         let mut m = three_levels(true);
         assert_eq!(m.levels.iter().map(|l| l.caches.len()).collect::<Vec<_>>(), [2, 2]);
         // a miss everywhere: L1 1 + L2 3 + 10 + MEMORY 100 after the lookup
-        assert_eq!(m.load(0, 100, 10).unwrap(), 124);
+        assert_eq!(m.load_taken(0, 100, 10), 124);
         // a fill in flight below the L1: merged, ready the hit latencies after it
-        assert_eq!(m.load(1, 101, 50).unwrap(), 123 + 4, "the L2 line is valid one L1 hit before the load");
-        assert_eq!(m.load(0, 100, 200).unwrap(), 204, "an L2 hit");
+        assert_eq!(m.load_taken(1, 101, 50), 123 + 4, "the L2 line is valid one L1 hit before the load");
+        assert_eq!(m.load_taken(0, 100, 200), 204, "an L2 hit");
         // the same L2 set, another line of the level below: it misses both and replaces the L2's
-        assert_eq!(m.load(0, 100 + 131_072, 300).unwrap(), 414);
-        assert_eq!(m.load(0, 100, 500).unwrap(), 514, "L2 miss, a hit below: 1 + 3 + 10");
-        assert_eq!(m.load(0, 100, 600).unwrap(), 604, "the hit below filled the L2");
+        assert_eq!(m.load_taken(0, 100 + 131_072, 300), 414);
+        assert_eq!(m.load_taken(0, 100, 500), 514, "L2 miss, a hit below: 1 + 3 + 10");
+        assert_eq!(m.load_taken(0, 100, 600), 604, "the hit below filled the L2");
         // TM 2 is in the other cluster: its own instances of both levels
-        assert_eq!(m.load(2, 100, 700).unwrap(), 814);
-        assert_eq!(m.load(0, 100, 1000).unwrap(), 1004);
+        assert_eq!(m.load_taken(2, 100, 700), 814);
+        assert_eq!(m.load_taken(0, 100, 1000), 1004);
         let counts = |m: &MemSys, k: usize| m.levels[k].caches.iter().map(|c| (c.stats.accesses, c.stats.hits)).collect::<Vec<_>>();
         assert_eq!(counts(&m, 0), [(7, 3), (1, 0)], "the merge is a miss (a hit under miss)");
         assert_eq!(m.levels[0].caches[0].stats.hit_under_miss, 1);
         assert_eq!(counts(&m, 1), [(3, 1), (1, 0)], "only L2 misses reach the level below");
-        // the L2 refuses a load whose bank another access took this cycle; the level below
-        // queues for its banks
-        assert_eq!(m.load(1, 100 + 8, 1000), None, "word 108 is in word 100's L2 bank, taken at 1000 by TM 0");
-        assert_eq!((m.levels[0].caches[0].stats.accesses, m.levels[0].caches[0].stats.bank_conflicts), (7, 1), "only the conflict counts");
+        // the L2 refuses an access whose bank another access took this cycle (in phase A:
+        // tests/memory_fidelity.rs has the whole run, with the counts)
+        let mut ports = L2Ports::new(m.levels[0].caches[0].cfg.banks);
+        ports.take(100, 1000);
+        assert!(!ports.free(100 + 8, 1000), "word 108 is in word 100's L2 bank, taken at 1000 by TM 0");
+        assert!(ports.free(100 + 8, 1001) && ports.free(101, 1000), "the next cycle, or another bank");
         m.store(3, 100, 900);
         assert_eq!((m.levels[0].caches[1].stats.stores, m.levels[1].caches[1].stats.stores), (1, 1), "a store passes every level");
         assert_eq!(m.dram.stats().writes, 1);
@@ -363,11 +352,11 @@ mod tests {
     #[test]
     fn banked_dram_fills_every_level_that_missed_when_its_data_arrives() {
         let mut m = three_levels(false);
-        let done = m.load(0, 100, 10).unwrap();
+        let done = m.load_taken(0, 100, 10);
         assert!(done > 10 && done < 200, "{done}");
-        assert_eq!(m.load(0, 100, done + 5).unwrap(), done + 5 + 4, "the L2 holds the line");
+        assert_eq!(m.load_taken(0, 100, done + 5), done + 5 + 4, "the L2 holds the line");
         // evict it from the L2: the level below still holds it from the same fill
-        let other = m.load(0, 100 + 131_072, done + 10).unwrap();
-        assert_eq!(m.load(0, 100, other + 5).unwrap(), other + 5 + 14);
+        let other = m.load_taken(0, 100 + 131_072, done + 10);
+        assert_eq!(m.load_taken(0, 100, other + 5), other + 5 + 14);
     }
 }
