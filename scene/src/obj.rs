@@ -457,37 +457,47 @@ fn parse_coordinate(s: &str) -> Result<f32, super::text::NumErr> {
         Some(b'+') => (false, 1),
         _ => (false, 0),
     };
-    let digits_from = i;
     let mut mant = 0u64;
-    while let Some(&c) = b.get(i) {
+    let int_digits = take_digits(b, &mut i, &mut mant);
+    let mut frac = 0;
+    if b.get(i) == Some(&b'.') {
+        i += 1;
+        frac = take_digits(b, &mut i, &mut mant);
+    }
+    if i == b.len()
+        && let Some(v) = exact_decimal(neg, mant, int_digits + frac, frac)
+    {
+        return Ok(v);
+    }
+    parse_finite(s)
+}
+
+/// The decimal `±mant / 10^frac` (`digits` digits in all) when one `f32` division gives it
+/// correctly rounded: a mantissa below 2^24 and a power of ten up to 10^10 (Clinger's fast path).
+#[inline(always)]
+fn exact_decimal(neg: bool, mant: u64, digits: usize, frac: usize) -> Option<f32> {
+    if digits == 0 || digits > 18 || frac > 10 || mant >= 1 << 24 {
+        return None;
+    }
+    const POW: [f32; 11] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10];
+    let v = mant as f32 / POW[frac];
+    Some(if neg { -v } else { v })
+}
+
+/// The decimal digits of `b` from `*i` on, appended to `mant` (wrapping: more than 18 digits
+/// leave the fast path anyway); `*i` moves past them. Returns how many there were.
+#[inline(always)]
+fn take_digits(b: &[u8], i: &mut usize, mant: &mut u64) -> usize {
+    let from = *i;
+    while let Some(&c) = b.get(*i) {
         let d = c.wrapping_sub(b'0');
         if d > 9 {
             break;
         }
-        mant = mant * 10 + d as u64;
-        i += 1;
+        *mant = mant.wrapping_mul(10).wrapping_add(d as u64);
+        *i += 1;
     }
-    let int_digits = i - digits_from;
-    let mut frac = 0;
-    if b.get(i) == Some(&b'.') {
-        i += 1;
-        let f0 = i;
-        while let Some(&c) = b.get(i) {
-            let d = c.wrapping_sub(b'0');
-            if d > 9 {
-                break;
-            }
-            mant = mant * 10 + d as u64;
-            i += 1;
-        }
-        frac = i - f0;
-    }
-    if i == b.len() && int_digits + frac > 0 && int_digits + frac <= 18 && frac <= 10 && mant < 1 << 24 {
-        const POW: [f32; 11] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10];
-        let v = mant as f32 / POW[frac];
-        return Ok(if neg { -v } else { v });
-    }
-    parse_finite(s)
+    *i - from
 }
 
 /// Where the line that continues at `i` ends, if only spaces (and a `\r` before its `\n`) are
@@ -511,26 +521,17 @@ fn line_end(b: &[u8], mut i: usize) -> Option<usize> {
 fn fast_number(b: &[u8], mut i: usize) -> Option<(f32, usize)> {
     let neg = b.get(i) == Some(&b'-');
     i += neg as usize;
-    let (mut mant, mut n, mut frac) = (0u64, 0usize, 0usize);
-    while let Some(d) = b.get(i).map(|c| c.wrapping_sub(b'0')).filter(|&d| d <= 9) {
-        mant = mant * 10 + d as u64;
-        n += 1;
-        i += 1;
-    }
+    let mut mant = 0u64;
+    let n = take_digits(b, &mut i, &mut mant);
+    let mut frac = 0;
     if b.get(i) == Some(&b'.') {
         i += 1;
-        while let Some(d) = b.get(i).map(|c| c.wrapping_sub(b'0')).filter(|&d| d <= 9) {
-            mant = mant * 10 + d as u64;
-            frac += 1;
-            i += 1;
-        }
+        frac = take_digits(b, &mut i, &mut mant);
     }
-    if n + frac == 0 || n + frac > 18 || frac > 10 || mant >= 1 << 24 || !matches!(b.get(i), None | Some(b' ' | b'\n' | b'\r')) {
+    if !matches!(b.get(i), None | Some(b' ' | b'\n' | b'\r')) {
         return None;
     }
-    const POW: [f32; 11] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10];
-    let v = mant as f32 / POW[frac];
-    Some((if neg { -v } else { v }, i))
+    exact_decimal(neg, mant, n + frac, frac).map(|v| (v, i))
 }
 
 /// A positive decimal index (at most 9 digits) at `i`: its value and where it ends.
@@ -539,7 +540,8 @@ fn fast_index(b: &[u8], mut i: usize) -> Option<(usize, usize)> {
     let s = i;
     let mut v = 0usize;
     while let Some(d) = b.get(i).map(|c| c.wrapping_sub(b'0')).filter(|&d| d <= 9) {
-        v = v * 10 + d as usize;
+        // wrapping: more than 9 digits are refused below
+        v = v.wrapping_mul(10).wrapping_add(d as usize);
         i += 1;
     }
     (i > s && i - s <= 9).then_some((v, i))
@@ -638,6 +640,17 @@ mod tests {
     }
 
     const SQUARE: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+
+    /// Numbers longer than the fast paths take (more than 18 digits) leave them without
+    /// overflowing their accumulators, and read as `str::parse` reads them.
+    #[test]
+    fn long_numbers_leave_the_fast_paths_without_overflow() {
+        let long = ["1234567890123456789012345", "0.00000000000000000000000012", "-99999999999999999999.5"];
+        let m = load(&format!("v {} {} {}\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", long[0], long[1], long[2])).unwrap();
+        let want: Vec<f32> = long.iter().map(|x| x.parse().unwrap()).collect();
+        assert_eq!(m.positions[..3], want[..]);
+        assert!(load("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1234567890123456789012345\n").is_err(), "an index of 25 digits is out of range");
+    }
 
     #[test]
     fn quads_polygons_and_negative_indices() {
